@@ -1,0 +1,12 @@
+# One plugin library holding every dp3d style. LAMMPS loads each '*plugin.so'
+# of the directories on LAMMPS_PLUGIN_PATH; the name must end in 'plugin'.
+add_library(dp3dplugin MODULE dp3d_plugin.cpp pair_dp3d.cpp)
+set_target_properties(dp3dplugin PROPERTIES PREFIX "" SUFFIX ".so"
+                      CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_VISIBILITY_PRESET default)
+target_include_directories(dp3dplugin PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                           ${LAMMPS_INCLUDE_DIR} ${MPI_INCLUDE_DIR})
+target_compile_definitions(dp3dplugin PRIVATE LAMMPS_SMALLBIG
+                           DP3D_LAMMPS_VERSION="${DP3D_LAMMPS_VERSION}")
+target_compile_options(dp3dplugin PRIVATE -O3 -Wall)
+# Symbols of liblammps resolve when LAMMPS dlopen()s the plugin: no link needed.
+install(TARGETS dp3dplugin LIBRARY DESTINATION dp3d_lmp)

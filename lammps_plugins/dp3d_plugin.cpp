@@ -1,0 +1,46 @@
+// Registration of the dp3d-lmp styles with LAMMPS.
+#include "lammpsplugin_abi.h"
+
+#include "lammps.h"
+#include "pair_dp3d.h"
+#include "utils.h"
+
+#include <cstring>
+
+#ifndef DP3D_LAMMPS_VERSION
+#error "DP3D_LAMMPS_VERSION must be defined by the build (the pinned wheel's lmp->version)"
+#endif
+
+using namespace LAMMPS_NS;
+
+static void *pair_dp3d_creator(void *lmp)
+{
+  return (void *) new PairDp3d((LAMMPS *) lmp);
+}
+
+extern "C" void lammpsplugin_init(void *lmpptr, void *handle, void *regfunc)
+{
+  auto *lmp = (LAMMPS *) lmpptr;
+
+  // Refuse to register into a LAMMPS other than the one we were built for:
+  // the styles use class layouts of that exact version.
+  if (strcmp(lmp->version, DP3D_LAMMPS_VERSION) != 0) {
+    utils::logmesg(lmp,
+                   "ERROR: dp3d plugin refused: it was built for LAMMPS version '{}' but was loaded "
+                   "into LAMMPS version '{}'. Reinstall dp3d-lmp against the pinned lammps wheel.\n",
+                   DP3D_LAMMPS_VERSION, lmp->version);
+    return;
+  }
+
+  auto reg = (lammpsplugin_regfunc) regfunc;
+  lammpsplugin_t plugin;
+  plugin.version = DP3D_LAMMPS_VERSION;
+  plugin.author = "dp3d-lmp developers";
+  plugin.handle = handle;
+
+  plugin.style = "pair";
+  plugin.name = "dp3d";
+  plugin.info = "dp3D contact laws (Hertz normal, guide eq. 1)";
+  plugin.creator.v1 = (lammpsplugin_factory1 *) &pair_dp3d_creator;
+  reg(&plugin, lmp);
+}

@@ -1,0 +1,1 @@
+"""Pure-Python translators of dp3D files (installed as dp3d_lmp.translators)."""

@@ -1,0 +1,39 @@
+"""Numbers as dp3D's Fortran writes and reads them."""
+
+from __future__ import annotations
+
+import math
+import re
+
+# 0.1000E+12, 1.E-07, .3, 20.5E+33, 1810.E+09, -0., 7.89D-03, 10
+_REAL = re.compile(r"^[+-]?(\d+\.?\d*|\.\d+)([EeDd][+-]?\d+)?$")
+_INT = re.compile(r"^[+-]?\d+$")
+
+
+def parse_real(text: str) -> float:
+    """Parse a Fortran real. Raises ValueError on anything else, NaN and Inf included."""
+    t = text.strip()
+    if not _REAL.match(t):
+        raise ValueError(f"'{text}' is not a number")
+    value = float(t.replace("D", "E").replace("d", "e"))
+    if not math.isfinite(value):
+        raise ValueError(f"'{text}' is not a finite number")
+    return value
+
+
+def parse_int(text: str) -> int:
+    t = text.strip()
+    if not _INT.match(t):
+        raise ValueError(f"'{text}' is not an integer")
+    return int(t)
+
+
+def format_e(value: float, digits: int = 12) -> str:
+    """Fortran E format with a leading '0.' mantissa, e.g. 0.209994526031E-04."""
+    if value == 0.0:
+        return f"0.{'0' * digits}E+00"
+    mant, exp = f"{abs(value):.{digits - 1}e}".split("e")
+    exp10 = int(exp) + 1
+    digits_str = mant.replace(".", "")
+    sign = "-" if value < 0 else ""
+    return f"{sign}0.{digits_str}E{exp10:+03d}"

@@ -1,0 +1,385 @@
+"""The one table of input_dp3D keywords (guide section 6 and the section 2 examples).
+
+It drives the parser (translators/input_dp3d.py), its error messages, and
+docs/keywords.md (``python -m dp3d_lmp.translators.keywords`` regenerates it).
+
+A *class* is what a ``# name:`` line of input_dp3D opens; the lines that
+follow give its keywords. Keyword forms:
+
+- ``flag``      a bare word: ``no_rotation``
+- ``value``     ``kw=value``
+- ``material``  ``kw(i)=value``, i a material index 0-9
+- ``pair``      ``kw(i,j)=value``; ``(i,j)`` and ``(j,i)`` are the same entry
+- ``particle``  ``kw=i,value``, i a particle number (repeatable)
+- ``condition`` ``kw>=value`` or ``kw<=value``
+- ``text``      the whole line is the value (a file name)
+- ``materials`` bare material indices 0-9 (sintering materials)
+- ``axes``      a periodicity/affinity token such as ``1x1y0z``
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+FLAG, VALUE, MATERIAL, PAIR, PARTICLE, CONDITION, TEXT, MATERIALS, AXES = (
+    "flag", "value", "material", "pair", "particle", "condition", "text", "materials", "axes",
+)
+REAL, INT, STR = "real", "int", "str"
+AXES_TOKENS = tuple(f"{a}x{b}y{c}z" for a in "10" for b in "10" for c in "10")
+
+
+@dataclass(frozen=True)
+class Keyword:
+    name: str
+    form: str
+    type: str = REAL
+    default: object = None
+    unit: str = ""
+    meaning: str = ""
+    aliases: tuple[str, ...] = ()
+    ops: tuple[str, ...] = (">=", "<=")  # for CONDITION
+
+
+@dataclass(frozen=True)
+class KeywordClass:
+    key: str                       # canonical header, lower case, units stripped
+    group: str                     # guide class: simulation conditions, models, ...
+    section: str                   # guide section that documents it
+    multiple: bool
+    keywords: tuple[Keyword, ...]
+    required: bool = False
+    headers: tuple[str, ...] = ()  # other spellings found in real files
+    repeated_blocks: bool = False  # e.g. one block per temperature stage
+    meaning: str = ""
+
+    def names(self) -> list[str]:
+        out = []
+        for k in self.keywords:
+            out.append(k.name)
+            out.extend(k.aliases)
+        return out
+
+    def find(self, name: str) -> Keyword | None:
+        for k in self.keywords:
+            if name == k.name or name in k.aliases:
+                return k
+        return None
+
+
+def _k(*args, **kw) -> Keyword:
+    return Keyword(*args, **kw)
+
+
+_SCHEDULE = (
+    _k("density", VALUE, unit="-", meaning="each increment of relative density"),
+    _k("epsilon", VALUE, unit="-", meaning="each increment of strain"),
+    _k("pressure", VALUE, unit="Pa", meaning="each increment of pressure"),
+    _k("aoR", VALUE, unit="-", meaning="each increment of mean contact size a/R", aliases=("aor",)),
+    _k("time", VALUE, unit="s", meaning="each increment of time"),
+    _k("timestep", VALUE, INT, unit="steps", meaning="each increment of time steps"),
+    _k("sigxx", VALUE, unit="Pa", meaning="each increment of sigma_xx"),
+    _k("sigyy", VALUE, unit="Pa", meaning="each increment of sigma_yy"),
+    _k("sigzz", VALUE, unit="Pa", meaning="each increment of sigma_zz"),
+    _k("none", FLAG, meaning="never"),
+    _k("end", FLAG, meaning="only upon termination"),
+)
+
+_E = "0.D0"
+
+CLASSES: tuple[KeywordClass, ...] = (
+    # ---------------------------------------------------------------- simulation conditions
+    KeywordClass("coordinate file", "simulation conditions", "6", False,
+                 (_k("file", TEXT, STR, meaning="name of the input coordinate file"),),
+                 required=True),
+    KeywordClass("mode key word", "simulation conditions", "6", False, (
+        _k("jamming", FLAG, meaning="jamming mode: elastic interactions only"),
+        _k("elasto_plasticity", FLAG, meaning="elasto-plastic mode",
+           aliases=("elasto-plasticity",)),
+        _k("viscoplasticity", FLAG, meaning="viscoplastic mode"),
+        _k("sintering", FLAG, meaning="sintering mode, forbids rotations"),
+    ), required=True),
+    KeywordClass("general key words", "simulation conditions", "6", True, (
+        _k("none", FLAG, meaning="no specific keyword"),
+        _k("stress_ref", FLAG, meaning="a reference sphere, rectangle or object gives stresses"),
+        _k("large_dens", VALUE, unit="-",
+           meaning="large-density (visco)plastic models; value: density of incompressibility"),
+        _k("no_rotation", FLAG, meaning="forbids rotations"),
+        _k("rot_elast_only", FLAG, meaning="forbids rotations for non-elastic contacts"),
+        _k("constant_velocity", FLAG, meaning="boundary velocity v = l0 * epsdot (not l * epsdot)"),
+        _k("gravity", FLAG, meaning="gravity is accounted for"),
+        _k("thermal", FLAG, meaning="solid thermal conduction"),
+        _k("PID_controller", FLAG, meaning="PID stress controller instead of proportional (2.2)"),
+    )),
+    # ---------------------------------------------------------------- models
+    KeywordClass("elasto_plasticity and jamming key words", "models", "6", False, (
+        _k("none", FLAG, meaning="no specific keyword"),
+        _k("bonds", FLAG, meaning="bonds listed in the coordinate file are used"),
+        _k("no_elasticity", FLAG, meaning="no Hertzian interaction, only plasticity"),
+        _k("linear_elasticity", FLAG, meaning="linear elastic repulsion for non-bonded contacts"),
+    ), headers=("elasto-plasticity and jamming key words",)),
+    KeywordClass("bond key words", "models", "6", True, (
+        _k("large_bonds_full", FLAG, meaning="standard bond model [7,24]"),
+        _k("large_bonds", FLAG, meaning="older bond model [23,36]"),
+        _k("small_bonds", FLAG, meaning="small bond model (listed in examples 2.10, 2.11)"),
+        _k("geom", FLAG, meaning="contact size from the geometric intersection"),
+        _k("toughness", FLAG, meaning="toughness model for bond fracture [14]"),
+        _k("impinge", FLAG, meaning="listed in the examples' option lines"),
+        _k("only_bonds", FLAG, meaning="non-bonded particles transmit no force"),
+        _k("clump_cluster", FLAG, meaning="bonded particles are clumped together"),
+        _k("beam", FLAG, meaning="resisting moments enter the bond stress [24]"),
+        _k("stiffness", FLAG, meaning="bond stiffness from K_N, K_T"),
+        _k("Rankine", FLAG, meaning="Rankine criterion for bond failure [26]"),
+        _k("iso_bonds", VALUE, unit="-", meaning="all bonds get the same a/R"),
+        _k("psi_bar", VALUE, unit="-", meaning="fixed Psi-bar of eq. (A5) of [7]"),
+        _k("unload_stiff_ratio", VALUE, unit="-", meaning="unloading/loading bond stiffness"),
+        _k("plast_stiff_ratio", VALUE, unit="-", meaning="listed in the examples' option lines"),
+        _k("strength_deviation", VALUE, unit="Pa or J/m2",
+           meaning="standard deviation of a Gaussian bond strength"),
+    )),
+    KeywordClass("viscoplastic model", "models", "6", False, (
+        _k("standard", FLAG, meaning="sigma = sigma1 eps^M epsdot^N"),
+        _k("oriented", FLAG, meaning="crystal-orientation dependent sigma1 (ice)"),
+    )),
+    KeywordClass("sintering model", "models", "6", False, (
+        _k("Parhami_Mc_Meeking", FLAG, meaning="Parhami and McMeeking [8,9]",
+           aliases=("Parhami_McMeeking",)),
+        _k("Bouvard_Pan", FLAG, meaning="Bouvard and Pan [15,28,29]"),
+        _k("viscous", FLAG, meaning="viscous sintering model"),
+    )),
+    KeywordClass("friction model", "models", "6", False, (
+        _k("Hertz_Mindlin", FLAG, meaning="simplified Hertz-Mindlin, eq. (4)"),
+        _k("Coulomb", FLAG, meaning="always sliding, Coulomb"),
+        _k("shear", FLAG, meaning="force opposes the relative shear velocity"),
+    )),
+    KeywordClass("adhesion model", "models", "6", False, (
+        _k("JKR", FLAG, meaning="JKR adhesion, eq. (2)"),
+        _k("DMT", FLAG, meaning="DMT adhesion, eq. (2)"),
+    )),
+    # ---------------------------------------------------------------- outputs
+    KeywordClass("simulation termination", "outputs", "6", True, (
+        _k("density", CONDITION, unit="-", meaning="relative density", ops=(">=",)),
+        _k("epsilon", CONDITION, unit="-", meaning="|strain| on x, y or z", ops=(">=",)),
+        _k("pressure", CONDITION, unit="Pa", meaning="pressure"),
+        _k("epsvdot", CONDITION, unit="1/s", meaning="volumetric strain rate (jamming)",
+           ops=("<=",)),
+        _k("aoR", CONDITION, unit="-", meaning="mean contact size a/R", ops=(">=",),
+           aliases=("aor",)),
+        _k("time", CONDITION, unit="s", meaning="time", ops=(">=",)),
+        _k("timestep", CONDITION, INT, unit="steps", meaning="time step count", ops=(">=",)),
+        _k("sigxx", CONDITION, unit="Pa", meaning="sigma_xx"),
+        _k("sigyy", CONDITION, unit="Pa", meaning="sigma_yy"),
+        _k("sigzz", CONDITION, unit="Pa", meaning="sigma_zz"),
+        _k("fracture", VALUE, unit="-",
+           meaning="stop when stress <= value * max stress (with another criterion)"),
+    ), required=True),
+    KeywordClass("writing coordinate files", "outputs", "6", False, _SCHEDULE),
+    KeywordClass("writing output files", "outputs", "6", False, _SCHEDULE),
+    KeywordClass("writing contact history files", "outputs", "6", False, _SCHEDULE),
+    # ---------------------------------------------------------------- loadings
+    KeywordClass("periodic conditions", "loadings", "6", False,
+                 (_k("periodicity", AXES, STR, default="1x1y1z", meaning="periodic axes"),)),
+    KeywordClass("loading conditions", "loadings", "6", True, (
+        _k("none", FLAG, meaning="no loading"),
+        _k("epsxdot", VALUE, default=0.0, unit="1/s", meaning="strain rate on x"),
+        _k("epsydot", VALUE, default=0.0, unit="1/s", meaning="strain rate on y"),
+        _k("epszdot", VALUE, default=0.0, unit="1/s", meaning="strain rate on z"),
+        _k("sigxx", VALUE, unit="Pa", meaning="imposed sigma_xx"),
+        _k("sigyy", VALUE, unit="Pa", meaning="imposed sigma_yy"),
+        _k("sigzz", VALUE, unit="Pa", meaning="imposed sigma_zz"),
+        _k("equal_stress", VALUE, INT, default=0, meaning="special stress controls"),
+        _k("pressure", VALUE, unit="Pa", meaning="imposed pressure (jamming)"),
+    )),
+    KeywordClass("imposed disp. rotation force on part i", "loadings", "6", True, (
+        _k("none", FLAG, meaning="no imposed displacement or force"),
+        _k("deltax", PARTICLE, unit="m/s", meaning="imposed displacement rate on x"),
+        _k("deltay", PARTICLE, unit="m/s", meaning="imposed displacement rate on y"),
+        _k("deltaz", PARTICLE, unit="m/s", meaning="imposed displacement rate on z"),
+        _k("deltar", PARTICLE, unit="rad/s", meaning="imposed rotation"),
+        _k("deltaFx", PARTICLE, unit="N/s", meaning="imposed force rate on x"),
+        _k("deltaFy", PARTICLE, unit="N/s", meaning="imposed force rate on y"),
+        _k("deltaFz", PARTICLE, unit="N/s", meaning="imposed force rate on z"),
+    )),
+    KeywordClass("temperatures and duration for stage", "loadings", "6", True, (
+        _k("none", FLAG, meaning="no imposed temperature"),
+        _k("T_init", VALUE, default=0.0, unit="degC", meaning="initial temperature of stage"),
+        _k("T_final", VALUE, default=0.0, unit="degC", meaning="final temperature of stage"),
+        _k("time", VALUE, default=0.0, unit="s", meaning="duration (0: unlimited)"),
+    ), repeated_blocks=True),
+    KeywordClass("properties of marked particles", "loadings", "6", True, (
+        _k("fixed_Temp", VALUE, unit="degC", meaning="marked particles have a fixed temperature"),
+        _k("surface_Temp", VALUE, unit="degC", meaning="marked particles touch a surface at T"),
+    )),
+    # ---------------------------------------------------------------- materials
+    KeywordClass("elastic parameters", "materials", "6", True, (
+        _k("E", MATERIAL, default=0.0, unit="Pa", meaning="Young's modulus"),
+        _k("poisson", MATERIAL, default=0.0, unit="-", meaning="Poisson's ratio"),
+        _k("delta_c", MATERIAL, default=0.0, unit="-", meaning="coating indentation / R (Fig. 30)"),
+        _k("fact_mult", MATERIAL, default=1.0, unit="-", meaning="modulus factor (Fig. 30)"),
+    )),
+    KeywordClass("plastic parameters", "materials", "6", True, (
+        _k("sigy", MATERIAL, default=1e33, unit="Pa", meaning="sigma_1 of sigma=sigma_1 eps^M"),
+        _k("Mstrain", VALUE, default=0.0, unit="-", meaning="hardening exponent M"),
+        _k("Nvisco", VALUE, default=0.0, unit="-", meaning="creep exponent N"),
+    )),
+    KeywordClass("friction parameters", "materials", "6", True,
+                 (_k("frict", PAIR, default=0.0, unit="-", meaning="friction coefficient"),)),
+    KeywordClass("work of adhesion parameters", "materials", "6", True,
+                 (_k("adhes", PAIR, default=0.0, unit="J/m2", meaning="work of adhesion w"),)),
+    KeywordClass("bond toughness parameters", "materials", "6", True,
+                 (_k("toughness", PAIR, default=0.0, unit="J/m2", meaning="bond toughness"),)),
+    KeywordClass("bond stiffnesses", "materials", "6", True, (
+        _k("K_N", MATERIAL, default=0.0, unit="Pa", meaning="normal bond stiffness"),
+        _k("K_T", MATERIAL, default=0.0, unit="Pa", meaning="tangential bond stiffness"),
+    )),
+    KeywordClass("bond strength in tension", "materials", "6", True,
+                 (_k("sig_N", PAIR, default=0.0, unit="Pa", meaning="bond strength in tension"),)),
+    KeywordClass("bond strength in shear", "materials", "2.7, 2.9", True,
+                 (_k("sig_T", PAIR, default=0.0, unit="Pa", meaning="bond strength in shear"),)),
+    KeywordClass("sintering material", "materials", "6", True,
+                 (_k("materials", MATERIALS, INT, meaning="indices of sintering materials"),),
+                 headers=("sintering materials",)),
+    KeywordClass("surface energy parameters for sintering", "materials", "6", True,
+                 (_k("gamma_s", PAIR, default=0.0, unit="J/m2", meaning="surface energy"),)),
+    KeywordClass("diffusion parameter", "materials", "6", True, (
+        _k("DeltabD0b", PAIR, default=0.0, unit="m3/s", meaning="grain-boundary diffusion"),
+        _k("Qb", PAIR, default=0.0, unit="kJ/mol", meaning="activation energy"),
+    ), headers=("diffusion parameter activation energy",)),
+    KeywordClass("pre-exponential viscosity coefficient", "materials", "6", True,
+                 (_k("eta_0", PAIR, default=0.0, unit="Pa.s", meaning="viscosity prefactor"),)),
+    KeywordClass("activation energy", "materials", "6", True,
+                 (_k("Qb", PAIR, default=0.0, unit="kJ/mol", meaning="activation energy"),)),
+    KeywordClass("dihedral angle", "materials", "6", True,
+                 (_k("chi", PAIR, default=180.0, unit="deg", meaning="dihedral angle"),)),
+    KeywordClass("atomic volume and coarsening parameter", "materials", "6", True, (
+        _k("omega", MATERIAL, default=0.0, unit="m3", meaning="atomic volume"),
+        _k("coarsen", MATERIAL, default=0.0, unit="-", meaning="coarsening parameter"),
+    ), headers=("atom vol", "atomic volume")),
+    KeywordClass("alpha parameter for sintering", "materials", "2.17", True,
+                 (_k("alpha", PAIR, default=0.0, unit="-", meaning="alpha of eq. (44)"),)),
+    KeywordClass("mobility activation energy", "materials", "2.18", True, (
+        _k("Mob0", MATERIAL, default=0.0, unit="m3/(N.s)", meaning="grain-boundary mobility"),
+        _k("Qmob", MATERIAL, default=0.0, unit="kJ/mol", meaning="activation energy"),
+    ), headers=("mobility",)),
+    KeywordClass("surface diffusion activation energy", "materials", "2.18", True, (
+        _k("D0s", MATERIAL, default=0.0, unit="m2/s", meaning="surface diffusion"),
+        _k("Qs", MATERIAL, default=0.0, unit="kJ/mol", meaning="activation energy"),
+    ), headers=("surface diffusion",)),
+    KeywordClass("dilatation parameter", "materials", "6", True,
+                 (_k("dilate", MATERIAL, default=0.0, unit="1/s", meaning="(1/R) dR/dt"),)),
+    KeywordClass("density", "materials", "6", True,
+                 (_k("ro", MATERIAL, default=7.89e-3, unit="g/mm3", meaning="material density",
+                     aliases=("rho",)),)),
+    KeywordClass("dissipation parameter", "materials", "6", True,
+                 (_k("dissip", PAIR, default=0.0, unit="s", meaning="Poschel dissipation [38]"),)),
+    KeywordClass("thermal expansion", "materials", "6", True,
+                 (_k("T_thermal", MATERIAL, default=0.0, unit="1/K",
+                     meaning="linear thermal expansion", aliases=("T_expansion",)),)),
+    KeywordClass("thermal diffusivity", "materials", "2.14", True,
+                 (_k("T_diffusivity", MATERIAL, default=0.0, unit="m2/s",
+                     meaning="thermal diffusivity"),)),
+    # ---------------------------------------------------------------- numerics
+    KeywordClass("affine motion conditions", "numerics", "6", True,
+                 (_k("affine", AXES, STR, default="1x1y1z", meaning="axes with affine motion"),)),
+    KeywordClass("control of strain-rates for quasi-static conditions", "numerics", "6", True, (
+        _k("none", FLAG, meaning="strain rates strictly as given"),
+        _k("aoamean", VALUE, unit="-", meaning="divide rates when a bond of a/a_mean breaks"),
+        _k("break", VALUE, unit="-", meaning="divide rates near bond strength"),
+        _k("epsilon", VALUE, unit="-", meaning="divide rates past a strain"),
+        _k("ferror", VALUE, unit="-", meaning="proportional control on force error"),
+        _k("kin_energy", VALUE, unit="-", meaning="proportional control on kinetic energy"),
+        _k("vmax", VALUE, unit="m/s", meaning="proportional control on max velocity"),
+        _k("ctrl_fact", VALUE, unit="-", meaning="bound of the rate multiplier"),
+    )),
+    KeywordClass("numerical parameters", "numerics", "6", True, (
+        _k("safe_dt", VALUE, default=5e-3, unit="-", meaning="factor on the critical time step"),
+        _k("upscale", MATERIAL, default=1.0, unit="-",
+           meaning="mass upscaling: 1 computed, 0 none, else a multiplier"),
+        _k("damping", VALUE, default=0.05, unit="-", meaning="numerical (Cundall) damping",
+           aliases=("dampng",)),
+        _k("fixed_dt", VALUE, unit="s", meaning="imposed time step"),
+        _k("random_seed", VALUE, INT, meaning="seed for random distributions"),
+        _k("potential_contact", VALUE, unit="-", meaning="radius factor for potential contacts"),
+        _k("aff_fact", VALUE, default=1.0, unit="-", meaning="multiplier of affine displacement"),
+        _k("P_fact", VALUE, default=1.0, unit="-", meaning="PID proportional factor"),
+        _k("I_fact", VALUE, default=1.0, unit="-", meaning="PID integral factor"),
+        _k("D_fact", VALUE, default=1.0, unit="-", meaning="PID derivative factor"),
+    )),
+)
+
+BY_KEY: dict[str, KeywordClass] = {c.key: c for c in CLASSES}
+
+
+def canonical_header(text: str) -> str:
+    """Reduce a ``# name:`` line to its class key: lower case, no units, no stage number."""
+    import re
+
+    t = text.strip().lstrip("#").strip()
+    t = t.rstrip(":").strip()
+    while True:                                # units and '(s)' plurals, nested too
+        u = re.sub(r"\([^()]*\)", " ", t)
+        if u == t:
+            break
+        t = u
+    t = t.replace(",", " ").replace("\u00b0", " ")
+    t = re.sub(r"\bstage\s*\d+\b", "stage", t)
+    t = re.sub(r"\s+", " ", t).strip().lower()
+    return t
+
+
+def find_class(header_key: str) -> KeywordClass | None:
+    """The class a canonical header names: exact key, alternate spelling, or a prefix."""
+    for c in CLASSES:
+        if header_key == c.key or header_key in c.headers:
+            return c
+    for c in CLASSES:
+        for h in (c.key, *c.headers):
+            if header_key.startswith(h) or (len(header_key) > 8 and h.startswith(header_key)):
+                return c
+    return None
+
+
+def keywords_markdown() -> str:
+    """docs/keywords.md, generated from the table."""
+    from dp3d_lmp.translators.support import support_note
+
+    out = [
+        "# input_dp3D keywords",
+        "",
+        "Generated from `translators/keywords.py` by "
+        "`python -m dp3d_lmp.translators.keywords > docs/keywords.md`. Do not edit by hand.",
+        "",
+        "Each `# name:` line of `input_dp3D` opens a class; the lines after it give its "
+        "keywords. `(i)` is a material index 0-9, `(i,j)` a material pair (same as `(j,i)`), "
+        "`i,v` a particle number and a value. The last column says what dp3d-lmp does with it "
+        "today.",
+        "",
+    ]
+    group = None
+    for c in CLASSES:
+        if c.group != group:
+            group = c.group
+            out += [f"## {group}", ""]
+        mult = "several keywords" if c.multiple else "one keyword"
+        blocks = ", repeated blocks" if c.repeated_blocks else ""
+        req = ", required" if c.required else ""
+        out += [f"### `# {c.key}:` ({mult}{blocks}{req}; guide section {c.section})", ""]
+        out += ["| keyword | form | type | default | unit | meaning | dp3d-lmp |",
+                "|---|---|---|---|---|---|---|"]
+        for k in c.keywords:
+            shown = {
+                FLAG: k.name, VALUE: f"{k.name}=", MATERIAL: f"{k.name}(i)=",
+                PAIR: f"{k.name}(i,j)=", PARTICLE: f"{k.name}=i,v",
+                CONDITION: " ".join(f"{k.name}{op}" for op in k.ops), TEXT: "file name",
+                MATERIALS: "0 ... 9", AXES: "1x1y1z ... 0x0y0z",
+            }[k.form]
+            if k.aliases:
+                shown += " (also " + ", ".join(k.aliases) + ")"
+            default = "" if k.default is None else str(k.default)
+            out.append(f"| `{shown}` | {k.form} | {k.type} | {default} | {k.unit} | "
+                       f"{k.meaning} | {support_note(c, k)} |")
+        out.append("")
+    return "\n".join(out) + "\n"
+
+
+if __name__ == "__main__":
+    print(keywords_markdown(), end="")
