@@ -375,7 +375,8 @@ def keywords_markdown() -> str:
             if k.aliases:
                 shown += " (also " + ", ".join(k.aliases) + ")"
             default = "" if k.default is None else str(k.default)
-            out.append(f"| `{shown}` | {k.form} | {k.type} | {default} | {k.unit} | "
+            typ = "-" if k.form == FLAG else k.type
+            out.append(f"| `{shown}` | {k.form} | {typ} | {default} | {k.unit} | "
                        f"{k.meaning} | {support_note(c, k)} |")
         out.append("")
     return "\n".join(out) + "\n"

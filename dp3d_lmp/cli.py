@@ -1,0 +1,119 @@
+"""The dp3d-lmp command line."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from dp3d_lmp.translators.errors import Dp3dInputError
+
+SUBCOMMANDS = ("run", "translate", "coord")
+
+EPILOG = """examples:
+  dp3d-lmp examples/elastic_compaction             translate and run; outputs in CASE/output/
+  mpirun -np 2 dp3d-lmp examples/elastic_compaction --out /tmp/run2
+  dp3d-lmp translate examples/elastic_compaction   write CASE/lammps/in.dp3d for 'lmp -in'
+  dp3d-lmp coord CASE/lammps/dumps/coord.*.lammpstrj -o coords/
+"""
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="dp3d-lmp", description="Run dp3D cases on LAMMPS.",
+                                epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = p.add_subparsers(dest="command", required=True)
+    unit_help = ("length unit of the coordinate file: m (default; what the guide's examples "
+                 "use) or mm (what guide section 4 says); see docs/units.md")
+    r = sub.add_parser("run", help="translate CASE_DIR and run it (the default command)")
+    r.add_argument("case_dir", type=Path)
+    r.add_argument("--out", type=Path, help="output folder (default CASE_DIR/output)")
+    r.add_argument("--overwrite", action="store_true", help="reuse a non-empty output folder")
+    r.add_argument("--length-unit", choices=("m", "mm"), default="m", help=unit_help)
+    t = sub.add_parser("translate", help="write the LAMMPS input of CASE_DIR")
+    t.add_argument("case_dir", type=Path)
+    t.add_argument("-o", "--out", type=Path, help="folder (default CASE_DIR/lammps)")
+    t.add_argument("--length-unit", choices=("m", "mm"), default="m", help=unit_help)
+    c = sub.add_parser("coord", help="convert LAMMPS dumps of our inputs to _coordNNNN files")
+    c.add_argument("dumps", type=Path, nargs="+")
+    c.add_argument("-o", "--out", type=Path, default=Path("."), help="folder for _coord files")
+    c.add_argument("--overwrite", action="store_true")
+    return p
+
+
+def _rank() -> int:
+    from mpi4py import MPI
+
+    return MPI.COMM_WORLD.Get_rank()
+
+
+def _say(text: str) -> None:
+    if _rank() == 0:
+        print(text, flush=True)
+
+
+def main(argv: list[str] | None = None) -> int:
+    argv = list(sys.argv[1:] if argv is None else argv)
+    if argv and argv[0] not in SUBCOMMANDS and not argv[0].startswith("-"):
+        argv.insert(0, "run")
+    args = _parser().parse_args(argv)
+    try:
+        if args.command == "translate":
+            from .case_io import translate_case
+
+            tr = translate_case(args.case_dir, args.length_unit)
+            out = args.out or args.case_dir / "lammps"
+            if _rank() == 0:
+                out = tr.write(out)
+            for n in tr.notes:
+                _say(n)
+            _say(f"wrote {out}/in.dp3d; run it with: lmp -in {out}/in.dp3d")
+            return 0
+        if args.command == "coord":
+            from .dumps import dumps_to_coords
+
+            written = dumps_to_coords(args.dumps, args.out, args.overwrite)
+            _say(f"wrote {len(written)} _coord files in {args.out}")
+            return 0
+        return _run(args)
+    except Dp3dInputError as exc:
+        _say(f"dp3d-lmp: error: {exc}")
+        return 2
+    except FileExistsError as exc:
+        _say(f"dp3d-lmp: error: {exc}")
+        return 2
+
+
+def _run(args: argparse.Namespace) -> int:
+    from mpi4py import MPI
+
+    from .case_io import translate_case
+    from .driver import RunFailed, run_translation
+
+    comm = MPI.COMM_WORLD
+    out = (args.out or args.case_dir / "output").resolve()
+    if out.exists() and any(out.iterdir()) and not args.overwrite:
+        _say(f"dp3d-lmp: error: output folder {out} is not empty; use --overwrite or --out")
+        return 2
+    comm.Barrier()
+    tr = translate_case(args.case_dir, args.length_unit)
+    lammps_dir = out / "lammps"
+    if comm.Get_rank() == 0:
+        tr.write(lammps_dir)
+    comm.Barrier()
+    for n in tr.notes:
+        _say(n)
+    _say(f"running {args.case_dir} on {comm.Get_size()} MPI rank(s); LAMMPS input in "
+         f"{lammps_dir}")
+    try:
+        rec = run_translation(tr, lammps_dir, out, comm, progress=_say)
+    except RunFailed as exc:
+        _say(f"dp3d-lmp: run failed: {exc}\n(see {out / 'log'})")
+        return 3
+    _say(f"done at step {int(rec['timestep'])}: density {rec['density']:.4f}, pressure "
+         f"{rec['pressure']:.4e} Pa")
+    _say(f"dp3D outputs (log, tstress, zave, _coordNNNN) are in {out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,171 @@
+"""Run a translated case through the LAMMPS library and write the dp3D outputs.
+
+The physics is all in the generated case.lmp; this module only runs it in
+chunks (the same chunks as in.dp3d), and between chunks writes the dp3D files
+on their schedule. It does no per-step work.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+from dp3d_lmp.translators.coordfile import CoordFile, Particle, format_coord
+from dp3d_lmp.translators.lammps_input import CHUNK_KEYWORDS, RUN_CHUNK, Translation
+
+from .schedule import Schedule
+from .writers import TSTRESS_COLUMNS, ZAVE_COLUMNS, ColumnFile, LogFile
+
+THERMO = ("step", "time", "dt", "v_dp3d_density", "v_dp3d_epsx", "v_dp3d_epsy", "v_dp3d_epsz",
+          "v_dp3d_epsmax", "v_dp3d_sigxx", "v_dp3d_sigyy", "v_dp3d_sigzz", "v_dp3d_sigxy",
+          "v_dp3d_sigxz", "v_dp3d_sigyz", "v_dp3d_pressure", "ke", "c_dp3d_zsum", "atoms")
+
+
+class RunFailed(Exception):
+    """A run that blew up: NaN, lost atoms or LAMMPS error. The message is the diagnosis."""
+
+
+_THERMO_NAMES = {"Step": "timestep", "Time": "time", "Dt": "dt", "KinEng": "kin_energy",
+                 "Atoms": "atoms", "c_dp3d_zsum": "zsum"}
+
+
+def _record(thermo: dict) -> dict[str, float]:
+    """The last thermo line as dp3D's quantities (timestep, density, sigxx, ...)."""
+    r: dict[str, float] = {}
+    for k, v in thermo.items():
+        name = _THERMO_NAMES.get(k, k.removeprefix("v_dp3d_"))
+        r[name] = float(v)
+    n = r["atoms"]
+    r["z_mean"] = r["zsum"] / n if n else 0.0
+    r["n_contacts"] = r["zsum"] / 2.0
+    return r
+
+
+def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
+                    progress=print) -> dict[str, float]:
+    """Run the case written in lammps_dir; dp3D files go to out_dir (rank 0 only)."""
+    from mpi4py import MPI  # noqa: F401  (MPI before lammps: design card)
+
+    import lammps
+
+    world = comm if comm is not None else MPI.COMM_WORLD
+    rank = world.Get_rank()
+    lmp = lammps.lammps(comm=world, cmdargs=["-log", str(lammps_dir / "log.lammps"),
+                                             "-screen", "none", "-var", "dp3d_dir",
+                                             str(lammps_dir)])
+    files: dict[str, object] = {}
+    log: LogFile | None = None
+    try:
+        if rank == 0:
+            out_dir.mkdir(parents=True, exist_ok=True)
+            log = LogFile(out_dir / "log")
+            log.header(f"dp3d-lmp run of {tr.meta['case_dir']}")
+            log.line(f"mode: {tr.case.mode}")
+            log.line(f"coordinate file: {tr.meta['coordinate_file']} "
+                     f"(length unit {tr.length_unit})")
+            log.line(f"particles: {tr.coord.n_particles}   MPI ranks: {world.Get_size()}")
+            for note in tr.notes:
+                log.line(note)
+            log.line(f"LAMMPS input: {lammps_dir / 'in.dp3d'}")
+            log.line("")
+            files["tstress"] = ColumnFile(out_dir / "tstress", TSTRESS_COLUMNS)
+            files["zave"] = ColumnFile(out_dir / "zave", ZAVE_COLUMNS)
+        try:
+            lmp.command(f"include {lammps_dir / 'case.lmp'}")
+            lmp.command("compute dp3d_contacts all contact/atom")
+            lmp.command("compute dp3d_zsum all reduce sum c_dp3d_contacts")
+            lmp.command("thermo_style custom " + " ".join(THERMO))
+            lmp.command("thermo_modify norm no")
+            lmp.command(f"thermo {RUN_CHUNK}")
+            lmp.command("run 0")
+        except Exception as exc:  # LAMMPS reports a bad generated input this way
+            raise RunFailed(f"LAMMPS refused the generated input: {exc}") from None
+
+        out_sched = Schedule(*tr.case.schedule("writing output files"))
+        coord_sched = Schedule(*tr.case.schedule("writing coordinate files"))
+        rec = _record(lmp.last_thermo())
+        out_sched.first(rec)
+        coord_sched.first(rec)
+        n_coord = 0
+        _write_rows(files, rec)
+        if coord_sched.what not in ("none", "end"):
+            n_coord += 1
+            _write_coord(lmp, tr, out_dir, n_coord, rank)
+        n_atoms = rec["atoms"]
+        while True:
+            try:
+                lmp.command(f"run {RUN_CHUNK} {CHUNK_KEYWORDS}")
+            except Exception as exc:
+                raise RunFailed(f"LAMMPS stopped at step ~{int(rec['timestep'])}: {exc}") \
+                    from None
+            stop = lmp.extract_variable("dp3d_stop") != 0.0
+            if stop:  # fix halt ended the chunk early, before its thermo line
+                lmp.command("run 0 post no")
+            rec = _record(lmp.last_thermo())
+            _check_health(rec, n_atoms)
+            if out_sched.due(rec) or stop:
+                _write_rows(files, rec)
+                if log:
+                    log.line(f"step {int(rec['timestep']):10d}  time {rec['time']:.6e} s  "
+                             f"density {rec['density']:.5f}  pressure {rec['pressure']:.5e} Pa"
+                             f"  Z {rec['z_mean']:.3f}")
+            if coord_sched.due(rec) or (stop and coord_sched.what != "none"):
+                n_coord += 1
+                _write_coord(lmp, tr, out_dir, n_coord, rank)
+                if log:
+                    log.line(f"  wrote _coord{n_coord:04d}")
+            if stop:
+                break
+            if rank == 0 and int(rec["timestep"]) % (100 * RUN_CHUNK) == 0:
+                progress(f"step {int(rec['timestep'])}  density {rec['density']:.4f}  "
+                         f"pressure {rec['pressure']:.4e} Pa")
+        if log:
+            log.line("")
+            log.line(f"simulation terminated at step {int(rec['timestep'])}, time "
+                     f"{rec['time']:.6e} s: density {rec['density']:.5f}, "
+                     f"pressure {rec['pressure']:.5e} Pa")
+        return rec
+    except RunFailed as exc:
+        if log:
+            log.line(f"RUN FAILED: {exc}")
+        raise
+    finally:
+        for f in files.values():
+            f.close()  # type: ignore[attr-defined]
+        if log:
+            log.close()
+        lmp.close()
+
+
+def _check_health(rec: dict[str, float], n_atoms: float) -> None:
+    if rec["atoms"] != n_atoms:
+        raise RunFailed(f"atoms were lost at step {int(rec['timestep'])}: {int(rec['atoms'])} "
+                        f"of {int(n_atoms)} left; the time step is too large or the packing "
+                        "exploded (check safe_dt and upscale(1))")
+    for k in ("pressure", "kin_energy", "density"):
+        if not math.isfinite(rec[k]):
+            raise RunFailed(f"{k} became {rec[k]} at step {int(rec['timestep'])}: the run "
+                            "blew up numerically (check safe_dt, fixed_dt and upscale(1))")
+
+
+def _write_rows(files: dict, rec: dict[str, float]) -> None:
+    if "tstress" in files:
+        files["tstress"].row(rec)
+        files["zave"].row(rec)
+
+
+def _write_coord(lmp, tr: Translation, out_dir: Path, number: int, rank: int) -> None:
+    """Gather positions (collective) and write _coordNNNN on rank 0."""
+    x = lmp.gather_atoms("x", 1, 3)
+    rad = lmp.gather_atoms("radius", 1, 1)
+    if rank != 0:
+        return
+    boxlo, boxhi, *_ = lmp.extract_box()
+    s = tr.meta["length_scale_to_m"]
+    parts = []
+    for k, p in enumerate(tr.coord.particles):
+        parts.append(Particle(p.material, p.label, x[3 * k] / s, x[3 * k + 1] / s,
+                              x[3 * k + 2] / s, rad[k] / s, p.tagged, p.spied, p.marked))
+    c = CoordFile(box=(boxlo[0] / s, boxlo[1] / s, boxlo[2] / s, boxhi[0] / s, boxhi[1] / s,
+                       boxhi[2] / s), particles=tuple(parts))
+    (out_dir / f"_coord{number:04d}").write_text(format_coord(c))

@@ -1,0 +1,109 @@
+"""LAMMPS dump files written by our inputs -> dp3D _coordNNNN files.
+
+Our inputs write ``dump custom`` text with the columns ``id type x y z radius``.
+We read that format ourselves rather than through MDAnalysis: it is ours, it is
+a dozen lines to read, and it keeps a heavy dependency out of the install
+(docs/architecture.md).
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from pathlib import Path
+
+from dp3d_lmp.translators.coordfile import CoordFile, Particle, format_coord, read_coord
+from dp3d_lmp.translators.errors import Dp3dInputError
+
+
+@dataclass(frozen=True)
+class DumpFrame:
+    timestep: int
+    box: tuple[float, float, float, float, float, float]
+    columns: dict[str, list[float]]
+
+
+def read_dump(path: str | Path) -> list[DumpFrame]:
+    p = Path(path)
+    if not p.is_file():
+        raise Dp3dInputError("dump file not found", str(p))
+    lines = p.read_text().splitlines()
+    frames: list[DumpFrame] = []
+    i = 0
+    try:
+        while i < len(lines):
+            if not lines[i].startswith("ITEM: TIMESTEP"):
+                raise ValueError(f"line {i + 1}: expected 'ITEM: TIMESTEP'")
+            step = int(lines[i + 1])
+            n = int(lines[i + 3])
+            if not lines[i + 4].startswith("ITEM: BOX BOUNDS"):
+                raise ValueError(f"line {i + 5}: expected 'ITEM: BOX BOUNDS'")
+            bounds = [tuple(map(float, lines[i + 5 + a].split()[:2])) for a in range(3)]
+            head = lines[i + 8].split()
+            if head[:2] != ["ITEM:", "ATOMS"]:
+                raise ValueError(f"line {i + 9}: expected 'ITEM: ATOMS'")
+            names = head[2:]
+            cols: dict[str, list[float]] = {k: [] for k in names}
+            for row in lines[i + 9:i + 9 + n]:
+                for k, v in zip(names, row.split()):
+                    cols[k].append(float(v))
+            box = (bounds[0][0], bounds[1][0], bounds[2][0], bounds[0][1], bounds[1][1],
+                   bounds[2][1])
+            frames.append(DumpFrame(step, box, cols))
+            i += 9 + n
+    except (ValueError, IndexError) as exc:
+        raise Dp3dInputError(f"not a LAMMPS text dump written by dp3d-lmp: {exc}", str(p)) \
+            from None
+    return frames
+
+
+def find_case_meta(dump: Path) -> dict:
+    for d in (dump.parent, dump.parent.parent):
+        f = d / "dp3d_case.json"
+        if f.is_file():
+            return json.loads(f.read_text())
+    raise Dp3dInputError("no dp3d_case.json beside the dump or one folder up: convert dumps "
+                         "from a folder written by 'dp3d-lmp translate'", str(dump))
+
+
+def frame_to_coord(frame: DumpFrame, original: CoordFile, scale: float) -> CoordFile:
+    need = {"id", "x", "y", "z", "radius"}
+    if not need <= set(frame.columns):
+        raise Dp3dInputError(f"dump lacks columns {sorted(need - set(frame.columns))}")
+    ids = [int(v) for v in frame.columns["id"]]
+    order = sorted(range(len(ids)), key=lambda k: ids[k])
+    if len(ids) != original.n_particles:
+        raise Dp3dInputError(f"dump has {len(ids)} atoms, the case has "
+                             f"{original.n_particles} particles")
+    parts = []
+    for k in order:
+        p = original.particles[ids[k] - 1]
+        parts.append(Particle(p.material, p.label, frame.columns["x"][k] / scale,
+                              frame.columns["y"][k] / scale, frame.columns["z"][k] / scale,
+                              frame.columns["radius"][k] / scale, p.tagged, p.spied, p.marked))
+    return CoordFile(box=tuple(v / scale for v in frame.box), particles=tuple(parts),
+                     objects=original.objects, bonds=original.bonds,
+                     bond_type=original.bond_type)
+
+
+def dumps_to_coords(dumps: list[Path], out_dir: Path, overwrite: bool = False) -> list[Path]:
+    written: list[Path] = []
+    out_dir.mkdir(parents=True, exist_ok=True)
+    frames: list[tuple[DumpFrame, dict]] = []
+    for d in dumps:
+        meta = find_case_meta(d)
+        frames += [(f, meta) for f in read_dump(d)]
+    frames.sort(key=lambda fm: fm[0].timestep)
+    originals: dict[str, CoordFile] = {}
+    for n, (frame, meta) in enumerate(frames, start=1):
+        src = meta["coordinate_file"]
+        if src not in originals:
+            originals[src] = read_coord(src)
+        c = frame_to_coord(frame, originals[src], meta["length_scale_to_m"])
+        target = out_dir / f"_coord{n:04d}"
+        if target.exists() and not overwrite:
+            raise Dp3dInputError("exists; refusing to overwrite it (use --overwrite)",
+                                 str(target))
+        target.write_text(format_coord(c))
+        written.append(target)
+    return written

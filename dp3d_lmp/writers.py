@@ -1,0 +1,50 @@
+"""Writers of dp3D output files (guide section 5) from quantities read off LAMMPS."""
+
+from __future__ import annotations
+
+import datetime
+from pathlib import Path
+from typing import TextIO
+
+TSTRESS_COLUMNS = ("timestep", "time", "dt", "density", "epsx", "epsy", "epsz", "sigxx",
+                   "sigyy", "sigzz", "sigxy", "sigxz", "sigyz", "pressure", "kin_energy")
+ZAVE_COLUMNS = ("timestep", "time", "density", "z_mean", "n_contacts")
+
+
+class ColumnFile:
+    """A dp3D-style table: one header line of labels, then one row per output increment."""
+
+    def __init__(self, path: Path, columns: tuple[str, ...]):
+        self.columns = columns
+        self.fh: TextIO = path.open("w")
+        self.fh.write(" ".join(f"{c:>20s}" for c in columns) + "\n")
+
+    def row(self, values: dict[str, float]) -> None:
+        cells = []
+        for c in self.columns:
+            v = values[c]
+            cells.append(f"{int(v):20d}" if c == "timestep" else f"{v:20.12e}")
+        self.fh.write(" ".join(cells) + "\n")
+        self.fh.flush()
+
+    def close(self) -> None:
+        self.fh.close()
+
+
+class LogFile:
+    """The ``log`` file: a readable summary of the run, kept even when it fails (5.1)."""
+
+    def __init__(self, path: Path):
+        self.fh: TextIO = path.open("w")
+
+    def line(self, text: str = "") -> None:
+        self.fh.write(text + "\n")
+        self.fh.flush()
+
+    def header(self, title: str) -> None:
+        stamp = datetime.datetime.now().isoformat(timespec="seconds")
+        self.line(f"{title}  ({stamp})")
+        self.line("-" * 72)
+
+    def close(self) -> None:
+        self.fh.close()

@@ -1,0 +1,57 @@
+"""Time step and mass upscaling (docs/numerics.md)."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+# Quasi-static limit of the inertial number I = epsdot d sqrt(rho/P) (notes section 8).
+INERTIAL_NUMBER_TARGET = 1.0e-3
+# Reference stress of the computed upscaling under strain control: the mean stress of
+# Hertzian packings at contact indentations delta/R of order 1e-3 is about 1e-4 E*.
+REFERENCE_STRESS_FRACTION_OF_ESTAR = 1.0e-4
+
+
+def effective_modulus(e1: float, nu1: float, e2: float, nu2: float) -> float:
+    """E* of guide eq. (1): 1/E* = (1-nu1^2)/E1 + (1-nu2^2)/E2."""
+    return 1.0 / ((1.0 - nu1 * nu1) / e1 + (1.0 - nu2 * nu2) / e2)
+
+
+def rayleigh_time(radius: float, density: float, young: float, poisson: float) -> float:
+    """Rayleigh-wave crossing time of a sphere, the usual critical step of Hertzian DEM:
+    t_R = pi R sqrt(rho/G) / (0.1631 nu + 0.8766), G = E / (2 (1 + nu))."""
+    shear = young / (2.0 * (1.0 + poisson))
+    return math.pi * radius * math.sqrt(density / shear) / (0.1631 * poisson + 0.8766)
+
+
+@dataclass(frozen=True)
+class Numerics:
+    mass_scale: float        # factor on every particle density
+    timestep: float          # s
+    critical_time: float     # Rayleigh time of the lightest, stiffest particle, scaled
+    how: str                 # one line for the log
+
+
+def choose_numerics(*, r_min: float, d_mean: float, materials: dict[int, tuple[float, float,
+                    float]], estar_max: float, strain_rate: float, safe_dt: float,
+                    upscale: float, fixed_dt: float | None,
+                    reference_stress: float | None = None) -> Numerics:
+    """materials: index -> (E, poisson, density kg/m3) for the materials present."""
+    if upscale == 0.0 or strain_rate == 0.0:
+        scale = 1.0
+        how = "no mass upscaling" if upscale == 0.0 else "no upscaling (no strain rate)"
+    else:
+        rho_max = max(m[2] for m in materials.values())
+        p_ref = reference_stress or REFERENCE_STRESS_FRACTION_OF_ESTAR * estar_max
+        # I = epsdot d sqrt(s rho / P) = I_target  ->  s = (I_target / (epsdot d))^2 P / rho
+        computed = (INERTIAL_NUMBER_TARGET / (strain_rate * d_mean)) ** 2 * p_ref / rho_max
+        scale = computed * (1.0 if upscale == 1.0 else upscale)
+        how = (f"computed mass upscaling {computed:.4g} (inertial number "
+               f"{INERTIAL_NUMBER_TARGET:g} at reference stress {p_ref:.4g} Pa)")
+        if upscale != 1.0:
+            how += f" x upscale(1)={upscale:g}"
+    t_crit = min(rayleigh_time(r_min, rho * scale, e, nu) for e, nu, rho in materials.values())
+    if fixed_dt is not None:
+        return Numerics(scale, fixed_dt, t_crit, how + f"; fixed_dt={fixed_dt:g} s")
+    return Numerics(scale, safe_dt * t_crit, t_crit,
+                    how + f"; dt = safe_dt {safe_dt:g} x Rayleigh time {t_crit:.4g} s")

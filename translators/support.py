@@ -1,0 +1,152 @@
+"""What this version translates, keyword by keyword, and the errors for the rest.
+
+A keyword given with its default value asks for nothing and is accepted.
+Any other keyword that no translation implements yet raises NotSupportedYet:
+never silence.
+"""
+
+from __future__ import annotations
+
+from .errors import NotSupportedYet
+from .input_dp3d import Case
+from .keywords import BY_KEY, KeywordClass, Keyword
+
+# (class key, keyword name) -> how it is translated. Absent: not supported yet.
+SUPPORTED: dict[tuple[str, str], str] = {
+    ("coordinate file", "file"): "read (guide 4)",
+    ("mode key word", "jamming"): "elastic contacts only (guide 2.2)",
+    ("general key words", "none"): "yes",
+    ("general key words", "no_rotation"): "fix nve instead of nve/sphere",
+    ("general key words", "constant_velocity"): "fix deform erate instead of trate",
+    ("elasto_plasticity and jamming key words", "none"): "Hertz normal law, eq. (1)",
+    ("friction model", "Hertz_Mindlin"): "only with every frict = 0",
+    ("friction model", "Coulomb"): "only with every frict = 0",
+    ("friction model", "shear"): "only with every frict = 0",
+    ("adhesion model", "JKR"): "only with every adhes = 0",
+    ("adhesion model", "DMT"): "only with every adhes = 0",
+    ("simulation termination", "density"): "fix halt",
+    ("simulation termination", "epsilon"): "fix halt",
+    ("simulation termination", "pressure"): "fix halt",
+    ("simulation termination", "time"): "fix halt",
+    ("simulation termination", "timestep"): "fix halt",
+    ("simulation termination", "sigxx"): "fix halt",
+    ("simulation termination", "sigyy"): "fix halt",
+    ("simulation termination", "sigzz"): "fix halt",
+    ("periodic conditions", "periodicity"): "1x1y1z only",
+    ("loading conditions", "none"): "yes",
+    ("loading conditions", "epsxdot"): "fix deform",
+    ("loading conditions", "epsydot"): "fix deform",
+    ("loading conditions", "epszdot"): "fix deform",
+    ("imposed disp. rotation force on part i", "none"): "yes",
+    ("temperatures and duration for stage", "none"): "yes",
+    ("elastic parameters", "E"): "E* of pair dp3d",
+    ("elastic parameters", "poisson"): "E* of pair dp3d",
+    ("plastic parameters", "sigy"): "ignored in jamming mode (guide 2.2)",
+    ("plastic parameters", "Mstrain"): "ignored in jamming mode (guide 2.2)",
+    ("plastic parameters", "Nvisco"): "ignored in jamming mode (guide 2.2)",
+    ("friction parameters", "frict"): "0 only (frictionless)",
+    ("work of adhesion parameters", "adhes"): "0 only (no adhesion)",
+    ("density", "ro"): "particle density, g/mm3 -> kg/m3",
+    ("affine motion conditions", "affine"): "1x1y1z only (fix deform remap x)",
+    ("control of strain-rates for quasi-static conditions", "none"): "yes",
+    ("numerical parameters", "safe_dt"): "time step, docs/numerics.md",
+    ("numerical parameters", "upscale"): "upscale(1): mass upscaling, docs/numerics.md",
+    ("numerical parameters", "damping"): "fix damping/cundall",
+    ("numerical parameters", "fixed_dt"): "timestep",
+    ("numerical parameters", "random_seed"): "no random distribution in the supported models",
+    ("numerical parameters", "potential_contact"): "neighbor skin",
+}
+for _name in ("density", "epsilon", "pressure", "time", "timestep", "sigxx", "sigyy", "sigzz",
+              "none", "end"):
+    SUPPORTED[("writing coordinate files", _name)] = "dp3d-lmp driver schedule"
+    SUPPORTED[("writing output files", _name)] = "dp3d-lmp driver schedule"
+SUPPORTED[("writing contact history files", "none")] = "yes"
+
+# Guide sections to cite for what comes later.
+LATER: dict[str, str] = {
+    "mode key word": "guide 2.3, 2.16, 2.19",
+    "general key words": "guide 6",
+    "elasto_plasticity and jamming key words": "guide 2.2, 2.8",
+    "bond key words": "guide 2.8-2.13",
+    "viscoplastic model": "guide 2.19",
+    "sintering model": "guide 2.16",
+    "simulation termination": "guide 6",
+    "writing coordinate files": "guide 6",
+    "writing output files": "guide 6",
+    "writing contact history files": "guide 5.10",
+    "periodic conditions": "guide 2.6, 6",
+    "loading conditions": "guide 2.2, 6",
+    "imposed disp. rotation force on part i": "guide 2.12, 2.13",
+    "temperatures and duration for stage": "guide 2.16, 2.17",
+    "properties of marked particles": "guide 2.14",
+    "affine motion conditions": "guide 6",
+    "control of strain-rates for quasi-static conditions": "guide 6",
+    "numerical parameters": "guide 6",
+}
+
+
+def support_note(cls: KeywordClass, kw: Keyword) -> str:
+    got = SUPPORTED.get((cls.key, kw.name))
+    if got:
+        return got
+    return f"not supported yet ({LATER.get(cls.key, 'guide ' + cls.section)})"
+
+
+def _unsupported(case: Case, cls_key: str, token: str, line: int, why: str = "") -> None:
+    cls = BY_KEY[cls_key]
+    sec = LATER.get(cls_key, "guide " + cls.section)
+    extra = f": {why}" if why else ""
+    raise NotSupportedYet(f"not supported yet: {token} in '# {cls_key}:' ({sec}){extra}",
+                          case.path, line)
+
+
+def check_supported(case: Case) -> None:
+    """Raise NotSupportedYet for the first keyword this version cannot translate."""
+    for b in case.blocks:
+        cls = BY_KEY[b.key]
+        for e in b.flags:
+            if (b.key, e.keyword) not in SUPPORTED:
+                _unsupported(case, b.key, e.keyword, e.line)
+        for name, e in b.values.items():
+            kw = cls.find(name)
+            if (b.key, name) in SUPPORTED or (kw is not None and kw.default == e.value):
+                continue
+            _unsupported(case, b.key, f"{name}={e.value}", e.line)
+        for c in b.conditions:
+            if (b.key, c.name) not in SUPPORTED:
+                _unsupported(case, b.key, f"{c.name}{c.op}{c.value}", c.line)
+        for name, per in b.materials.items():
+            kw = cls.find(name)
+            for i, e in per.items():
+                if (b.key, name) in SUPPORTED or (kw is not None and kw.default == e.value):
+                    continue
+                _unsupported(case, b.key, f"{name}({i})={e.value}", e.line)
+        for name, per in b.pairs.items():
+            kw = cls.find(name)
+            for (i, j), e in per.items():
+                ok = (b.key, name) in SUPPORTED and name not in ("frict", "adhes")
+                if ok or (kw is not None and kw.default == e.value):
+                    continue
+                if name in ("frict", "adhes") and e.value == 0.0:
+                    continue
+                law = "tangential laws, eq. (4)" if name == "frict" else "adhesion, eq. (2)"
+                _unsupported(case, b.key, f"{name}({i},{j})={e.value}", e.line,
+                             f"only 0 is supported so far ({law})")
+        for name, pid, val, line in b.particles:
+            _unsupported(case, b.key, f"{name}={pid},{val}", line)
+    per = case.value("periodic conditions", "periodicity", "1x1y1z")
+    if per != "1x1y1z":
+        b = case.block("periodic conditions")
+        _unsupported(case, "periodic conditions", per, b.line if b else 0,
+                     "only fully periodic boxes so far")
+    aff = case.value("affine motion conditions", "affine", "1x1y1z")
+    if aff != "1x1y1z":
+        b = case.block("affine motion conditions")
+        _unsupported(case, "affine motion conditions", aff, b.line if b else 0,
+                     "per-axis affine motion needs the plugin fix")
+    ups = case.material_values("numerical parameters", "upscale")
+    for i, v in ups.items():
+        if i != 1 and v != 1.0:
+            b = case.block("numerical parameters")
+            _unsupported(case, "numerical parameters", f"upscale({i})={v}", b.line if b else 0,
+                         "the guide defines upscale(1) only")
