@@ -45,7 +45,7 @@ def read_dump(path: str | Path) -> list[DumpFrame]:
             names = head[2:]
             cols: dict[str, list[float]] = {k: [] for k in names}
             for row in lines[i + 9:i + 9 + n]:
-                for k, v in zip(names, row.split()):
+                for k, v in zip(names, row.split(), strict=True):
                     cols[k].append(float(v))
             box = (bounds[0][0], bounds[1][0], bounds[2][0], bounds[0][1], bounds[1][1],
                    bounds[2][1])

@@ -193,8 +193,7 @@ def _number(kw: Keyword, text: str, path: str, line: int, token: str) -> float |
     except ValueError as exc:
         expected = "an integer" if kw.type == INT else "a real number (e.g. 0.1000E+12)"
         raise Dp3dInputError(
-            f"keyword '{kw.name}' in '# {token}': expected {expected}, found '{text}' ({exc})",
-            path, line,
+            f"keyword {token}: expected {expected}, found '{text}' ({exc})", path, line,
         ) from None
 
 
@@ -301,7 +300,7 @@ def _add_token(b: _Builder, token: str, lineno: int, path: str, warnings: list[s
         raise Dp3dInputError(
             f"unknown keyword '{token}' in class '# {cls.key}:'"
             + did_you_mean(name, cls.names()), path, lineno)
-    where = f"{kw.name} in '# {cls.key}:'"
+    where = f"'{kw.name}' in '# {cls.key}:'"
 
     if not cls.multiple and b.count > 1:
         warnings.append(f"{path}:{lineno}: '# {cls.key}:' takes one keyword; "

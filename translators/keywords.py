@@ -333,7 +333,7 @@ def find_class(header_key: str) -> KeywordClass | None:
             return c
     for c in CLASSES:
         for h in (c.key, *c.headers):
-            if header_key.startswith(h) or (len(header_key) > 8 and h.startswith(header_key)):
+            if header_key.startswith(h + " "):
                 return c
     return None
 

@@ -214,7 +214,6 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         "# Hertz normal law, guide eq. (1); E* of each material pair",
         "pair_style dp3d",
     ]
-    present = sorted({i for ij in estar for i in ij})
     es_any = max(estar.values())
     for i in range(ntypes):
         for j in range(i, ntypes):
@@ -229,7 +228,7 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         f"timestep {numerics.timestep:.10e}",
         "fix dp3d_integrate all " + ("nve" if no_rotation else "nve/sphere"),
     ]
-    moving = [(a, r) for a, r in zip("xyz", rates) if r != 0.0]
+    moving = [(a, r) for a, r in zip("xyz", rates, strict=True) if r != 0.0]
     if moving:
         args = " ".join(f"{a} {style} {r:.10e}" for a, r in moving)
         out += [f"# strain rates (1/s); {style}: "

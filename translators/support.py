@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from .errors import NotSupportedYet
 from .input_dp3d import Case
-from .keywords import BY_KEY, KeywordClass, Keyword
+from .keywords import BY_KEY, Keyword, KeywordClass
 
 # (class key, keyword name) -> how it is translated. Absent: not supported yet.
 SUPPORTED: dict[tuple[str, str], str] = {

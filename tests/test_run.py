@@ -1,0 +1,135 @@
+"""A case from input_dp3D to dp3D outputs: dp3d-lmp, lmp -in, 2 MPI ranks, dumps."""
+
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+from dp3d_lmp.translators.coordfile import read_coord
+
+from dp3d_lmp.dumps import dumps_to_coords, read_dump
+
+BIN = Path(sys.executable).parent
+TARGET_DENSITY = 0.67   # the example's 'density>=0.6700E+00'
+
+
+def run(args, cwd=None, timeout=600):
+    out = subprocess.run(args, capture_output=True, text=True, cwd=cwd, timeout=timeout)
+    return out.returncode, out.stdout + out.stderr
+
+
+def table(path):
+    lines = path.read_text().splitlines()
+    head = lines[0].split()
+    return [dict(zip(head, map(float, row.split()), strict=True)) for row in lines[1:]]
+
+
+def test_end_to_end(example_copy, tmp_path):
+    before = {p.name: p.read_bytes() for p in example_copy.iterdir()}
+    rc, text = run([str(BIN / "dp3d-lmp"), str(example_copy)])
+    assert rc == 0, text
+    out = example_copy / "output"
+    assert f"dp3D outputs (log, tstress, zave, _coordNNNN) are in {out}" in text
+    rows = table(out / "tstress")
+    dens = [r["density"] for r in rows]
+    assert dens[0] == pytest.approx(0.30, abs=1e-3)
+    assert dens[-1] >= TARGET_DENSITY and dens[-1] < TARGET_DENSITY + 0.001
+    assert all(b >= a for a, b in zip(dens[:-1], dens[1:], strict=True))           # compaction
+    # schedule: one row per 0.002 of density (the last row is the termination)
+    steps = [b - a for a, b in zip(dens[:-2], dens[1:-1], strict=True)]
+    assert min(steps) >= 0.002 * (1 - 1e-6) and max(steps) < 0.0025
+    # a frictionless Hertz packing is loose (p = 0) in the gas, stressed past jamming
+    assert rows[0]["pressure"] == 0.0 and rows[-1]["pressure"] > 1e7
+    zave = table(out / "zave")
+    assert zave[-1]["z_mean"] > 6.0                               # isostatic Z = 6 for frictionless
+    coords = sorted(out.glob("_coord*"))
+    assert len(coords) >= 7
+    last = read_coord(coords[-1])
+    vol = 1.0
+    for a in range(3):
+        vol *= last.box[a + 3] - last.box[a]
+    solid = sum(4.0 / 3.0 * 3.141592653589793 * p.radius ** 3 for p in last.particles)
+    assert solid / vol == pytest.approx(dens[-1], rel=1e-9)
+    assert sum(p.tagged for p in last.particles) == 2            # flags carried over
+    assert "simulation terminated" in (out / "log").read_text()
+    # inputs are never written to
+    assert {p.name: p.read_bytes() for p in example_copy.iterdir() if p.name != "output"} == before
+    # an existing output is refused without --overwrite
+    rc, text = run([str(BIN / "dp3d-lmp"), str(example_copy)])
+    assert rc == 2 and "is not empty; use --overwrite" in text and "Traceback" not in text
+
+
+def test_lmp_in_follows_the_same_trajectory(example_copy, tmp_path):
+    rc, text = run([str(BIN / "dp3d-lmp"), str(example_copy), "--out", str(tmp_path / "o")])
+    assert rc == 0, text
+    final_driver = table(tmp_path / "o" / "tstress")[-1]
+    rc, text = run([str(BIN / "dp3d-lmp"), "translate", str(example_copy), "-o",
+                    str(tmp_path / "t")])
+    assert rc == 0, text
+    rc, text = run([str(BIN / "lmp"), "-in", str(tmp_path / "t" / "in.dp3d"), "-log",
+                    str(tmp_path / "lmp.log")], cwd="/")
+    assert rc == 0, text
+    log = (tmp_path / "lmp.log").read_text()
+    line = [x for x in log.splitlines() if x.startswith("dp3d: terminated at step")][-1]
+    assert int(line.split()[4]) == int(final_driver["timestep"])
+    assert float(line.split()[-1]) == pytest.approx(final_driver["density"], rel=1e-12)
+    # dumps back to _coord files: positions and radii to the printed precision
+    dumps = sorted((tmp_path / "t" / "dumps").glob("coord.*.lammpstrj"))
+    written = dumps_to_coords(dumps, tmp_path / "coords")
+    assert len(written) == len(dumps)
+    frame = read_dump(tmp_path / "t" / "dumps" / "coord.0.lammpstrj")[0]
+    first = read_coord(written[0])
+    original = read_coord(example_copy / "gas200")
+    ids = [int(v) for v in frame.columns["id"]]
+    for k, i in enumerate(ids):
+        p, q = first.particles[i - 1], original.particles[i - 1]
+        assert p.x == pytest.approx(frame.columns["x"][k], rel=1e-11, abs=1e-18)
+        assert p.radius == pytest.approx(q.radius, rel=1e-11)
+        assert p.tagged == q.tagged and p.label == q.label
+
+
+def test_two_mpi_ranks(example_copy, tmp_path):
+    mpirun = BIN / "mpirun"
+    if not mpirun.exists():
+        pytest.skip("the mpich wheel's mpirun is missing")
+    rc, text = run([str(mpirun), "-np", "2", str(BIN / "dp3d-lmp"), str(example_copy), "--out",
+                    str(tmp_path / "o2")])
+    assert rc == 0, text
+    assert text.count("done at step") == 1                       # rank 0 alone speaks
+    rows = table(tmp_path / "o2" / "tstress")
+    assert rows[-1]["density"] >= TARGET_DENSITY
+    assert "MPI ranks: 2" in (tmp_path / "o2" / "log").read_text()
+    rc, text = run([str(mpirun), "-np", "2", str(BIN / "lmp"), "-in",
+                    str(tmp_path / "o2" / "lammps" / "in.dp3d"), "-log",
+                    str(tmp_path / "lmp2.log")])
+    assert rc == 0, text
+    assert "with 2 MPI tasks" in (tmp_path / "lmp2.log").read_text()
+
+
+def test_not_supported_yet_is_said(tmp_path):
+    src = Path(__file__).resolve().parents[1] / "examples" / "closedie_compact"
+    case = tmp_path / "c"
+    shutil.copytree(src, case)
+    shutil.copy(Path(__file__).resolve().parents[1] / "examples" / "elastic_compaction" /
+                "gas200", case / "p400p6365ur")
+    rc, text = run([str(BIN / "dp3d-lmp"), "translate", str(case)])
+    assert rc == 2 and "Traceback" not in text
+    assert "not supported yet: elasto_plasticity in '# mode key word:'" in text
+    assert "input_dp3D:10:" in text
+
+
+def test_missing_coordinate_file(tmp_path):
+    src = Path(__file__).resolve().parents[1] / "examples" / "gaz_to_pack"
+    shutil.copytree(src, tmp_path / "g")
+    rc, text = run([str(BIN / "dp3d-lmp"), str(tmp_path / "g")])
+    assert rc == 2 and "Traceback" not in text
+    assert "coordinate file 'lognorm_400init' named under '# coordinate file:' not found" in text
+
+
+def test_nonzero_friction_refused(example_copy):
+    p = example_copy / "input_dp3D"
+    p.write_text(p.read_text().replace("frict(1,1)=0.", "frict(1,1)=0.3"))
+    rc, text = run([str(BIN / "dp3d-lmp"), "translate", str(example_copy)])
+    assert rc == 2
+    assert "not supported yet: frict(1,1)=0.3" in text and "eq. (4)" in text
