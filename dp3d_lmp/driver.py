@@ -95,8 +95,13 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
             try:
                 lmp.command(f"run {RUN_CHUNK} {CHUNK_KEYWORDS}")
             except Exception as exc:
-                raise RunFailed(f"LAMMPS stopped at step ~{int(rec['timestep'])}: {exc}") \
-                    from None
+                hint = ""
+                if "Lost atoms" in str(exc):
+                    hint = ("\ndiagnosis: particles moved further than the neighbour skin in "
+                            "one step: the time step is too large for the contact stiffness "
+                            "(check safe_dt, fixed_dt and upscale(1))")
+                raise RunFailed(f"LAMMPS stopped after step {int(rec['timestep'])}: "
+                                f"{str(exc).strip()}{hint}") from None
             stop = lmp.extract_variable("dp3d_stop") != 0.0
             if stop:  # fix halt ended the chunk early, before its thermo line
                 lmp.command("run 0 post no")

@@ -54,8 +54,9 @@ def test_hertz_scaling(delta):
     assert f[1][0] == pytest.approx(hertz_reference(estar, R1, R1, delta), rel=1e-12)
 
 
-def test_virial_is_dp3d_stress_eq71():
-    """sigma_xx V = (R1 + R2 - delta) N n_x n_x, compression positive."""
+def test_virial_is_love_stress_eq63():
+    """LAMMPS P_xx V = (R1 + R2 - delta) N for a repulsive contact along x; dp3D's
+    sigma_xx (tension positive) is its negative (docs/units.md)."""
     estar = effective_modulus(E, NU, E, NU)
     _, pxx_v, d = two_particles(R1, R2, DELTA, estar)
     assert pxx_v == pytest.approx(d * hertz_reference(estar, R1, R2, DELTA), rel=1e-12)

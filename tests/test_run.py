@@ -133,3 +133,23 @@ def test_nonzero_friction_refused(example_copy):
     rc, text = run([str(BIN / "dp3d-lmp"), "translate", str(example_copy)])
     assert rc == 2
     assert "not supported yet: frict(1,1)=0.3" in text and "eq. (4)" in text
+
+
+def test_dp3d_stress_signs(example_copy, tmp_path):
+    """In compaction dp3D's stresses are negative (tension positive), pressure positive."""
+    rc, text = run([str(BIN / "dp3d-lmp"), str(example_copy), "--out", str(tmp_path / "o")])
+    assert rc == 0, text
+    last = table(tmp_path / "o" / "tstress")[-1]
+    assert last["sigxx"] < 0 and last["sigyy"] < 0 and last["sigzz"] < 0
+    assert last["pressure"] == pytest.approx(-(last["sigxx"] + last["sigyy"] + last["sigzz"])
+                                             / 3.0, rel=1e-9)
+    assert last["epsx"] < 0
+
+
+def test_blow_up_stops_with_a_diagnosis(example_copy, tmp_path):
+    p = example_copy / "input_dp3D"
+    p.write_text(p.read_text().replace("damping=0.5000E-01", "damping=0.5000E-01\nfixed_dt=5."))
+    rc, text = run([str(BIN / "dp3d-lmp"), str(example_copy), "--out", str(tmp_path / "o")])
+    assert rc == 3 and "Traceback" not in text
+    assert "Lost atoms" in text and "time step is too large" in text
+    assert "RUN FAILED" in (tmp_path / "o" / "log").read_text()

@@ -29,9 +29,10 @@ CHUNK_KEYWORDS = "start 0 stop 1000000000000 pre no post no"
 DEFAULT_SKIN_FACTOR = 0.1  # neighbour skin, in mean particle diameters
 VERSION = "0.1.0"
 
-# dp3D stress convention: eq. (71) with N > 0 in compression gives sigma > 0 in
-# compression, which is LAMMPS's virial pressure tensor (docs/units.md).
-_SIGMA = {"sigxx": 1, "sigyy": 2, "sigzz": 3}
+# dp3D signs stresses tension positive (guide 2.7: "sigzz>=-50.E+06 ... 50 MPa
+# compressive") and pressure compression positive (2.4: "pressure>=200.E+06"):
+# sigma_ij = -P_ij of LAMMPS's virial pressure tensor, pressure = P (docs/units.md).
+_SIGMA = {"sigxx": 1, "sigyy": 2, "sigzz": 3, "sigxy": 4, "sigxz": 5, "sigyz": 6}
 
 
 @dataclass
@@ -242,7 +243,8 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
     lx, ly, lz = (box[3] - box[0], box[4] - box[1], box[5] - box[2])
     out += [
         "",
-        "# Macroscopic measures (dp3D sign: compression positive, docs/units.md)",
+        "# Macroscopic measures (dp3D signs: stress tension positive, pressure compression "
+        "positive; docs/units.md)",
         f"variable dp3d_vsolid equal {vsolid:.16e}",
         "variable dp3d_density equal v_dp3d_vsolid/vol",
         f"variable dp3d_epsx equal ln(lx/{lx:.16e})",
@@ -256,9 +258,7 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         "variable dp3d_pressure equal c_dp3d_stress",
     ]
     for name, k in _SIGMA.items():
-        out.append(f"variable dp3d_{name} equal c_dp3d_stress[{k}]")
-    for k, name in ((4, "sigxy"), (5, "sigxz"), (6, "sigyz")):
-        out.append(f"variable dp3d_{name} equal c_dp3d_stress[{k}]")
+        out.append(f"variable dp3d_{name} equal -c_dp3d_stress[{k}]")
     conds = []
     for c in case.termination:
         var = {"density": "v_dp3d_density", "epsilon": "v_dp3d_epsmax",
