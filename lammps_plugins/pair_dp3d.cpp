@@ -1,14 +1,21 @@
 #include "pair_dp3d.h"
 
+#include "laws/adhesion.h"
 #include "laws/hertz.h"
+#include "laws/tangential.h"
+#include "laws/vec3.h"
+#include "neigh_history_view.h"
 
 #include "atom.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "force.h"
 #include "memory.h"
+#include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
+#include "update.h"
 #include "utils.h"
 
 #include <cmath>
@@ -17,19 +24,37 @@
 
 using namespace LAMMPS_NS;
 
-PairDp3d::PairDp3d(LAMMPS *lmp) : Pair(lmp), estar(nullptr), maxrad(nullptr), allocated_n(0)
+static const char HISTORY_ID[] = "NEIGH_HISTORY_DP3D";
+static const char DUMMY_ID[] = "NEIGH_HISTORY_DP3D_DUMMY";
+static constexpr int NHISTORY = 3;    // tangential force (Mindlin) or displacement (Coulomb)
+
+PairDp3d::PairDp3d(LAMMPS *lmp) :
+    Pair(lmp), estar(nullptr), work(nullptr), gstar(nullptr), mu(nullptr), normal_of(nullptr),
+    tangential_of(nullptr), maxrad(nullptr), normal(HERTZ), tangential(NO_FRICTION), affine(0),
+    fix_history(nullptr)
 {
   single_enable = 0;
   finitecutflag = 1;
   no_virial_fdotr_compute = 1;    // the virial is tallied per contact (ev_tally_xyz)
+  // Placeholder that keeps the history fix at the place of the pair in the fix list;
+  // replaced by NEIGH_HISTORY in init_style() when a tangential law needs history.
+  modify->add_fix(std::string(DUMMY_ID) + " all DUMMY");
 }
 
 PairDp3d::~PairDp3d()
 {
+  if (copymode) return;
+  if (modify->get_fix_by_id(HISTORY_ID)) modify->delete_fix(HISTORY_ID);
+  if (modify->get_fix_by_id(DUMMY_ID)) modify->delete_fix(DUMMY_ID);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
     memory->destroy(estar);
+    memory->destroy(work);
+    memory->destroy(gstar);
+    memory->destroy(mu);
+    memory->destroy(normal_of);
+    memory->destroy(tangential_of);
   }
   delete[] maxrad;
 }
@@ -41,48 +66,92 @@ void PairDp3d::allocate()
   memory->create(setflag, n + 1, n + 1, "pair:setflag");
   memory->create(cutsq, n + 1, n + 1, "pair:cutsq");
   memory->create(estar, n + 1, n + 1, "pair:estar");
+  memory->create(work, n + 1, n + 1, "pair:work");
+  memory->create(gstar, n + 1, n + 1, "pair:gstar");
+  memory->create(mu, n + 1, n + 1, "pair:mu");
+  memory->create(normal_of, n + 1, n + 1, "pair:normal_of");
+  memory->create(tangential_of, n + 1, n + 1, "pair:tangential_of");
   for (int i = 0; i <= n; i++)
     for (int j = 0; j <= n; j++) {
       setflag[i][j] = 0;
-      estar[i][j] = 0.0;
+      estar[i][j] = work[i][j] = gstar[i][j] = mu[i][j] = 0.0;
+      normal_of[i][j] = HERTZ;
+      tangential_of[i][j] = NO_FRICTION;
     }
   maxrad = new double[n + 1];
-  allocated_n = n;
 }
 
+// pair_style dp3d [affine yes|no]
 void PairDp3d::settings(int narg, char **arg)
 {
-  if (narg != 0) error->all(FLERR, "pair_style dp3d takes no arguments, found '{}'", arg[0]);
+  affine = 0;
+  int iarg = 0;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "affine") == 0 && iarg + 1 < narg) {
+      affine = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
+    } else {
+      error->all(FLERR, "pair_style dp3d: unknown argument '{}' (expected: affine yes|no)",
+                 arg[iarg]);
+    }
+  }
 }
 
-// pair_coeff I J hertz Estar
+// pair_coeff I J hertz Estar [dmt w | jkr w] [mindlin Gstar mu | coulomb mu | shear mu]
 void PairDp3d::coeff(int narg, char **arg)
 {
   if (!allocated) allocate();
-  if (narg < 4) error->all(FLERR, "pair_coeff for dp3d: expected 'I J hertz Estar'");
+  if (narg < 4) error->all(FLERR, "pair_coeff dp3d: expected 'I J hertz E* ...'");
 
   int ilo, ihi, jlo, jhi;
   utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
   utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
 
-  double estar_one = -1.0;
+  double es = -1.0, w = 0.0, gs = 0.0, m = 0.0;
+  int nlaw = HERTZ, tlaw = NO_FRICTION;
+  auto value = [&](int k, const char *what) {
+    if (k >= narg) error->all(FLERR, "pair_coeff dp3d: '{}' needs a value", what);
+    const double v = utils::numeric(FLERR, arg[k], false, lmp);
+    if (v < 0.0) error->all(FLERR, "pair_coeff dp3d: {} must be >= 0, found {}", what, v);
+    return v;
+  };
   int iarg = 2;
   while (iarg < narg) {
-    if (strcmp(arg[iarg], "hertz") == 0) {
-      if (iarg + 2 > narg) error->all(FLERR, "pair_coeff dp3d: 'hertz' needs E*");
-      estar_one = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (estar_one <= 0.0) error->all(FLERR, "pair_coeff dp3d: E* must be > 0");
+    const char *kw = arg[iarg];
+    if (strcmp(kw, "hertz") == 0) {
+      es = value(iarg + 1, "hertz E*");
+      iarg += 2;
+    } else if (strcmp(kw, "dmt") == 0 || strcmp(kw, "jkr") == 0) {
+      nlaw = kw[0] == 'd' ? DMT : JKR;
+      w = value(iarg + 1, "work of adhesion");
+      iarg += 2;
+    } else if (strcmp(kw, "mindlin") == 0) {
+      tlaw = MINDLIN;
+      gs = value(iarg + 1, "mindlin G*");
+      m = value(iarg + 2, "friction coefficient");
+      iarg += 3;
+    } else if (strcmp(kw, "coulomb") == 0 || strcmp(kw, "shear") == 0) {
+      tlaw = kw[0] == 'c' ? COULOMB : SHEAR;
+      m = value(iarg + 1, "friction coefficient");
       iarg += 2;
     } else {
-      error->all(FLERR, "pair_coeff dp3d: unknown keyword '{}' (known: hertz)", arg[iarg]);
+      error->all(FLERR,
+                 "pair_coeff dp3d: unknown keyword '{}' (known: hertz dmt jkr mindlin coulomb "
+                 "shear)",
+                 kw);
     }
   }
-  if (estar_one < 0.0) error->all(FLERR, "pair_coeff dp3d: a normal law (hertz) is required");
+  if (es <= 0.0) error->all(FLERR, "pair_coeff dp3d: 'hertz E*' with E* > 0 is required");
 
   int count = 0;
   for (int i = ilo; i <= ihi; i++)
     for (int j = MAX(jlo, i); j <= jhi; j++) {
-      estar[i][j] = estar_one;
+      estar[i][j] = es;
+      work[i][j] = w;
+      gstar[i][j] = gs;
+      mu[i][j] = m;
+      normal_of[i][j] = nlaw;
+      tangential_of[i][j] = tlaw;
       setflag[i][j] = 1;
       count++;
     }
@@ -96,10 +165,34 @@ void PairDp3d::init_style()
   if (comm->ghost_velocity == 0)
     error->all(FLERR, "pair_style dp3d requires ghost velocities: use 'comm_modify vel yes'");
 
-  neighbor->add_request(this, NeighConst::REQ_SIZE);
+  // dp3D chooses one normal and one tangential law for the whole scene.
+  const int n = atom->ntypes;
+  normal = normal_of[1][1];
+  tangential = tangential_of[1][1];
+  for (int i = 1; i <= n; i++)
+    for (int j = i; j <= n; j++)
+      if (normal_of[i][j] != normal || tangential_of[i][j] != tangential)
+        error->all(FLERR, "pair_coeff dp3d: types {} {} use other laws than types 1 1; dp3D "
+                   "uses one friction and one adhesion model per scene", i, j);
+
+  const bool history = tangential == MINDLIN || tangential == COULOMB;
+  if (history) {
+    neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_HISTORY);
+    if (!fix_history) {
+      fix_history = modify->replace_fix(DUMMY_ID, std::string(HISTORY_ID) + " all NEIGH_HISTORY " +
+                                        std::to_string(NHISTORY), 1);
+      auto *view = reinterpret_cast<NeighHistoryView *>(fix_history);
+      if (strcmp(fix_history->style, "NEIGH_HISTORY") != 0 || view->pair != nullptr ||
+          view->use_bit_flag != 1 || view->firstflag != nullptr)
+        error->all(FLERR, "pair dp3d: LAMMPS's NEIGH_HISTORY fix does not have the layout of "
+                   "the pinned LAMMPS version; reinstall dp3d-lmp against it");
+      view->pair = this;
+    }
+  } else {
+    neighbor->add_request(this, NeighConst::REQ_SIZE);
+  }
 
   // Largest radius of each type, over all ranks, sets the neighbor cutoff.
-  const int n = atom->ntypes;
   double *local = new double[n + 1];
   for (int t = 0; t <= n; t++) local[t] = 0.0;
   for (int i = 0; i < atom->nlocal; i++)
@@ -110,21 +203,82 @@ void PairDp3d::init_style()
 
 double PairDp3d::init_one(int i, int j)
 {
-  if (setflag[i][j] == 0) error->all(FLERR, "pair_coeff dp3d: no coefficients for types {} {}", i, j);
+  if (setflag[i][j] == 0)
+    error->all(FLERR, "pair_coeff dp3d: no coefficients for types {} {}", i, j);
   estar[j][i] = estar[i][j];
+  work[j][i] = work[i][j];
+  gstar[j][i] = gstar[i][j];
+  mu[j][i] = mu[i][j];
+  normal_of[j][i] = normal_of[i][j];
+  tangential_of[j][i] = tangential_of[i][j];
   return maxrad[i] + maxrad[j];
+}
+
+void *PairDp3d::extract(const char *name, int &dim)
+{
+  dim = 0;
+  if (strcmp(name, "history") == 0) return (void *) fix_history;
+  return nullptr;
 }
 
 void PairDp3d::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
+  // One specialised kernel per combination of laws: no per-contact branch on the law.
+  const int key = (normal * 4 + tangential) * 2 + affine;
+  switch (key) {
+#define DP3D_CASE(N, T, A) \
+  case (N * 4 + T) * 2 + A: eval<N, T, A>(eflag, vflag); break;
+    DP3D_CASE(HERTZ, NO_FRICTION, 0) DP3D_CASE(HERTZ, NO_FRICTION, 1)
+    DP3D_CASE(HERTZ, MINDLIN, 0) DP3D_CASE(HERTZ, MINDLIN, 1)
+    DP3D_CASE(HERTZ, COULOMB, 0) DP3D_CASE(HERTZ, COULOMB, 1)
+    DP3D_CASE(HERTZ, SHEAR, 0) DP3D_CASE(HERTZ, SHEAR, 1)
+    DP3D_CASE(DMT, NO_FRICTION, 0) DP3D_CASE(DMT, NO_FRICTION, 1)
+    DP3D_CASE(DMT, MINDLIN, 0) DP3D_CASE(DMT, MINDLIN, 1)
+    DP3D_CASE(DMT, COULOMB, 0) DP3D_CASE(DMT, COULOMB, 1)
+    DP3D_CASE(DMT, SHEAR, 0) DP3D_CASE(DMT, SHEAR, 1)
+    DP3D_CASE(JKR, NO_FRICTION, 0) DP3D_CASE(JKR, NO_FRICTION, 1)
+    DP3D_CASE(JKR, MINDLIN, 0) DP3D_CASE(JKR, MINDLIN, 1)
+    DP3D_CASE(JKR, COULOMB, 0) DP3D_CASE(JKR, COULOMB, 1)
+    DP3D_CASE(JKR, SHEAR, 0) DP3D_CASE(JKR, SHEAR, 1)
+#undef DP3D_CASE
+    default: error->all(FLERR, "pair dp3d: unknown law combination");
+  }
+}
 
+template <int NORMAL, int TANGENTIAL, int AFFINE> void PairDp3d::eval(int eflag, int /*vflag*/)
+{
+  constexpr bool HISTORY = TANGENTIAL == MINDLIN || TANGENTIAL == COULOMB;
   double **x = atom->x;
+  double **v = atom->v;
   double **f = atom->f;
+  double **omega = atom->omega;
+  double **torque = atom->torque;
   double *radius = atom->radius;
   int *type = atom->type;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
+  const double dt = update->dt;
+  // setup() of a run recomputes forces: it must not advance the contact history
+  const double dt_history = update->setupflag ? 0.0 : dt;
+
+  // affine velocity gradient of a deforming orthogonal box: v_aff = L_dot/L * x
+  double grad[3] = {0.0, 0.0, 0.0};
+  if (AFFINE) {
+    grad[0] = domain->h_rate[0] / domain->h[0];
+    grad[1] = domain->h_rate[1] / domain->h[1];
+    grad[2] = domain->h_rate[2] / domain->h[2];
+  }
+
+  int **firstflag = nullptr;
+  double **firstvalue = nullptr;
+  if (HISTORY) {
+    auto *view = reinterpret_cast<NeighHistoryView *>(fix_history);
+    if (view->nall_neigh != nlocal + atom->nghost)
+      error->one(FLERR, "pair dp3d: contact history out of step with the neighbor list");
+    firstflag = view->firstflag;
+    firstvalue = view->firstvalue;
+  }
 
   const int inum = list->inum;
   int *ilist = list->ilist;
@@ -133,40 +287,84 @@ void PairDp3d::compute(int eflag, int vflag)
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
-    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
     const double radi = radius[i];
     const int itype = type[i];
     int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
+    int *touch = HISTORY ? firstflag[i] : nullptr;
+    double *allhist = HISTORY ? firstvalue[i] : nullptr;
 
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      const double delx = xi - x[j][0];
-      const double dely = yi - x[j][1];
-      const double delz = zi - x[j][2];
-      const double rsq = delx * delx + dely * dely + delz * delz;
-      const double radsum = radi + radius[j];
-      if (rsq >= radsum * radsum || rsq == 0.0) continue;
-
-      const double r = sqrt(rsq);
-      const double delta = radsum - r;
-      const double rstar = radi * radius[j] / radsum;
-      const double es = estar[itype][type[j]];
-      const double fn = dp3d::hertz_force(es, rstar, delta);
-      const double fpair = fn / r;
-      const double fx = delx * fpair, fy = dely * fpair, fz = delz * fpair;
-
-      f[i][0] += fx;
-      f[i][1] += fy;
-      f[i][2] += fz;
-      if (newton_pair || j < nlocal) {
-        f[j][0] -= fx;
-        f[j][1] -= fy;
-        f[j][2] -= fz;
+      const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+      const double rsq = dp3d::dot3(del, del);
+      const double radj = radius[j];
+      const double radsum = radi + radj;
+      if (rsq >= radsum * radsum || rsq == 0.0) {
+        if (HISTORY) {
+          touch[jj] = 0;
+          double *h = &allhist[NHISTORY * jj];
+          h[0] = h[1] = h[2] = 0.0;
+        }
+        continue;
       }
+      const int jtype = type[j];
+      const double r = std::sqrt(rsq);
+      const double rinv = 1.0 / r;
+      const double nx[3] = {del[0] * rinv, del[1] * rinv, del[2] * rinv};
+      const double delta = radsum - r;
+      const double rstar = radi * radj / radsum;
+      const double es = estar[itype][jtype];
+      const double a = dp3d::hertz_contact_radius(rstar, delta);
+      const double fn_hertz = (4.0 / 3.0) * es * a * delta;    // eq. (1)
+      double fn = fn_hertz;
+      if (NORMAL == DMT) fn -= dp3d::dmt_adhesive_force(work[itype][jtype], rstar);
+      if (NORMAL == JKR) fn -= dp3d::jkr_dp3d_adhesive_force(work[itype][jtype], es, a);
+
+      double fsum[3] = {fn * nx[0], fn * nx[1], fn * nx[2]};
+
+      if (TANGENTIAL != NO_FRICTION) {
+        // relative velocity of the contact point of i with respect to j
+        double vr[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
+        if (AFFINE)
+          for (int k = 0; k < 3; k++) vr[k] += grad[k] * del[k];
+        const double vn = dp3d::dot3(vr, nx);
+        double wr[3], wxn[3];
+        for (int k = 0; k < 3; k++) wr[k] = radi * omega[i][k] + radj * omega[j][k];
+        dp3d::cross3(wr, nx, wxn);
+        double vtr[3];
+        for (int k = 0; k < 3; k++) vtr[k] = vr[k] - vn * nx[k] - wxn[k];
+
+        const double fs_crit = mu[itype][jtype] * fn_hertz;    // |T| <= mu N_Hertz, eq. (4)
+        double ft[3];
+        if (TANGENTIAL == MINDLIN) {
+          touch[jj] = 1;
+          dp3d::mindlin_force(&allhist[NHISTORY * jj], nx, vtr, 8.0 * gstar[itype][jtype] * a,
+                              dt_history, fs_crit, ft);
+        } else if (TANGENTIAL == COULOMB) {
+          touch[jj] = 1;
+          dp3d::coulomb_force(&allhist[NHISTORY * jj], nx, vtr, dt_history, fs_crit, ft);
+        } else {
+          dp3d::shear_friction_force(vtr, fs_crit, ft);
+        }
+        for (int k = 0; k < 3; k++) fsum[k] += ft[k];
+
+        // torques: lever arm from each centre to the contact plane
+        double nxft[3];
+        dp3d::cross3(nx, ft, nxft);
+        const double di = radi - 0.5 * delta, dj = radj - 0.5 * delta;
+        for (int k = 0; k < 3; k++) torque[i][k] -= di * nxft[k];
+        if (newton_pair || j < nlocal)
+          for (int k = 0; k < 3; k++) torque[j][k] -= dj * nxft[k];
+      }
+
+      for (int k = 0; k < 3; k++) f[i][k] += fsum[k];
+      if (newton_pair || j < nlocal)
+        for (int k = 0; k < 3; k++) f[j][k] -= fsum[k];
       if (evflag) {
-        const double evdwl = eflag ? 0.4 * fn * delta : 0.0;    // elastic energy 2/5 N delta
-        ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fx, fy, fz, delx, dely, delz);
+        const double evdwl = eflag ? 0.4 * fn_hertz * delta : 0.0;    // 2/5 N_Hertz delta
+        ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fsum[0], fsum[1], fsum[2], del[0],
+                     del[1], del[2]);
       }
     }
   }

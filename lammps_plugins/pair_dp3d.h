@@ -9,6 +9,9 @@ namespace LAMMPS_NS {
 
 class PairDp3d : public Pair {
  public:
+  enum Normal { HERTZ = 0, DMT = 1, JKR = 2 };
+  enum Tangential { NO_FRICTION = 0, MINDLIN = 1, COULOMB = 2, SHEAR = 3 };
+
   PairDp3d(class LAMMPS *);
   ~PairDp3d() override;
 
@@ -17,13 +20,21 @@ class PairDp3d : public Pair {
   void coeff(int, char **) override;
   void init_style() override;
   double init_one(int, int) override;
+  void *extract(const char *, int &) override;
 
  protected:
-  double **estar;     // effective modulus E* of each type pair (Pa), guide eq. (1)
+  double **estar;     // effective modulus E* (Pa), guide eq. (1)
+  double **work;      // work of adhesion w (J/m2), eq. (2)
+  double **gstar;     // effective shear modulus G* (Pa): stiffness 8 G* a, eq. (4)
+  double **mu;        // friction coefficient
+  int **normal_of, **tangential_of;
   double *maxrad;     // largest radius of each type, for the neighbor cutoff
-  int allocated_n;
+  int normal, tangential;    // the laws, the same for every type pair
+  int affine;                // add the affine velocity of the box to the contact slip
+  class Fix *fix_history;    // LAMMPS's NEIGH_HISTORY fix, seen through a view
 
   void allocate();
+  template <int NORMAL, int TANGENTIAL, int AFFINE> void eval(int, int);
 };
 
 }    // namespace LAMMPS_NS

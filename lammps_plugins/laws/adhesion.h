@@ -1,0 +1,24 @@
+// Adhesive normal laws of the jamming and elastic modes, guide eq. (2).
+#ifndef DP3D_LAW_ADHESION_H
+#define DP3D_LAW_ADHESION_H
+
+#include <cmath>
+
+namespace dp3d {
+
+// DMT, eq. (2): N = N_Hertz - 2 pi w R*; w is the work of adhesion (J/m2).
+inline double dmt_adhesive_force(double w, double rstar)
+{
+  return 2.0 * M_PI * w * rstar;
+}
+
+// dp3D's JKR, eq. (2) with the exponent repaired (notes section 2): the adhesive term is
+// 2 sqrt(2 pi w E*) a^(3/2) with the Hertzian contact radius a = sqrt(R* delta), eq. (3).
+inline double jkr_dp3d_adhesive_force(double w, double estar, double a)
+{
+  return 2.0 * std::sqrt(2.0 * M_PI * w * estar) * a * std::sqrt(a);
+}
+
+}    // namespace dp3d
+
+#endif

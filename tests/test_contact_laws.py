@@ -1,0 +1,176 @@
+"""Pair dp3d laws on two particles against guide eqs. (1)-(4), and against native
+pair granular hertz/material + mindlin/force on a dense packing."""
+
+import math
+
+import numpy as np
+import pytest
+from mpi4py import MPI  # noqa: F401
+
+import lammps
+from dp3d_lmp.translators.numerics import effective_modulus
+
+E, NU, R1, R2 = 1.0e9, 0.3, 1.0e-3, 2.0e-3
+ESTAR = effective_modulus(E, NU, E, NU)
+GSTAR = E / (4.0 * (2.0 - NU) * (1.0 + NU))   # 1/G* = (2-nu)/G + (2-nu)/G, G = E/(2(1+nu))
+
+
+def rstar(r1, r2):
+    return r1 * r2 / (r1 + r2)
+
+
+def pair_lmp(coeff, r1=R1, r2=R2, delta=10e-6, vt=0.0, dt=1e-7):
+    """Particle 2 at +x from particle 1; particle 1 slides along +y at vt."""
+    lmp = lammps.lammps(cmdargs=["-screen", "none", "-log", "none"])
+    d = r1 + r2 - delta
+    for c in ("units si", "atom_style sphere", "atom_modify map array", "newton on",
+              "boundary f f f", "comm_modify vel yes",
+              "region b block -0.01 0.01 -0.01 0.01 -0.01 0.01", "create_box 1 b",
+              "create_atoms 1 single 0 0 0", f"create_atoms 1 single {d!r} 0 0",
+              f"set atom 1 diameter {2 * r1!r}", f"set atom 2 diameter {2 * r2!r}",
+              "pair_style dp3d", f"pair_coeff 1 1 hertz {ESTAR!r} {coeff}",
+              f"timestep {dt!r}", f"velocity all set 0 0 0", f"set atom 1 vy {vt!r}",
+              "run 0"):
+        lmp.command(c)
+    return lmp
+
+
+def forces(lmp):
+    return lmp.numpy.extract_atom("f")[:2].copy(), lmp.numpy.extract_atom("torque")[:2].copy()
+
+
+def hertz(delta, r1=R1, r2=R2):
+    return 4.0 / 3.0 * ESTAR * math.sqrt(rstar(r1, r2)) * delta ** 1.5     # eq. (1)
+
+
+@pytest.mark.parametrize("delta", [1e-7, 1e-6, 1e-5])
+@pytest.mark.parametrize("r2", [1e-3, 2e-3, 5e-3])
+def test_dmt(delta, r2):
+    w = 0.5
+    lmp = pair_lmp(f"dmt {w}", r2=r2, delta=delta)
+    f, _ = forces(lmp)
+    expected = hertz(delta, R1, r2) - 2.0 * math.pi * w * rstar(R1, r2)   # eq. (2)
+    assert f[1][0] == pytest.approx(expected, rel=1e-12)
+    lmp.close()
+
+
+@pytest.mark.parametrize("delta", [1e-7, 1e-6, 1e-5])
+@pytest.mark.parametrize("r2", [1e-3, 2e-3, 5e-3])
+def test_dp3d_jkr(delta, r2):
+    w = 1.0
+    lmp = pair_lmp(f"jkr {w}", r2=r2, delta=delta)
+    f, _ = forces(lmp)
+    a = math.sqrt(rstar(R1, r2) * delta)                                    # eq. (3)
+    expected = hertz(delta, R1, r2) - 2.0 * math.sqrt(2.0 * math.pi * w * ESTAR) * a ** 1.5
+    assert f[1][0] == pytest.approx(expected, rel=1e-12)
+    lmp.close()
+
+
+def test_dp3d_jkr_reference_value():
+    """The notes' table: dp3D-JKR with w = 1 at R = 1, 2 mm, delta = 10 um is 0.511467 N."""
+    lmp = pair_lmp("jkr 1.0")
+    f, _ = forces(lmp)
+    assert f[1][0] == pytest.approx(0.511467, rel=1e-6)
+    lmp.close()
+
+
+def test_no_adhesion_outside_contact():
+    lmp = pair_lmp("jkr 1.0", delta=-1e-6)
+    assert np.abs(forces(lmp)[0]).max() == 0.0
+    lmp.close()
+
+
+def test_mindlin_stick_then_slip():
+    """Eq. (4): T = -8 G* a u_t while below mu N_Hertz, then |T| = mu N_Hertz."""
+    mu, delta, vt, dt = 0.3, 10e-6, 1e-3, 1e-8
+    lmp = pair_lmp(f"mindlin {GSTAR!r} {mu}", delta=delta, vt=vt, dt=dt)
+    a = math.sqrt(rstar(R1, R2) * delta)
+    kt = 8.0 * GSTAR * a
+    limit = mu * hertz(delta)
+    # no time integrator: positions and velocities stay, only the history evolves
+    steps = 5
+    lmp.command(f"run {steps}")
+    f, t = forces(lmp)
+    # history holds -kt * (accumulated tangential displacement) of particle 1 along y
+    ut = vt * dt * steps           # one increment per step, none in the setup of a run
+    assert -f[0][1] == pytest.approx(kt * ut, rel=1e-6)
+    assert kt * ut < limit
+    # the force acts at the contact plane, R1 - delta/2 from the centre of 1 along +x
+    assert t[0][2] == pytest.approx((R1 - delta / 2) * f[0][1], rel=1e-12)
+    assert t[1][2] == pytest.approx((R2 - delta / 2) * f[0][1], rel=1e-12)
+    nslip = int(limit / (kt * vt * dt)) + 10
+    lmp.command(f"run {nslip}")
+    f, _ = forces(lmp)
+    assert -f[0][1] == pytest.approx(limit, rel=1e-12)
+    lmp.close()
+
+
+def test_coulomb_always_slides():
+    mu, delta = 0.3, 10e-6
+    lmp = pair_lmp(f"coulomb {mu}", delta=delta, vt=1e-9, dt=1e-8)
+    lmp.command("run 1")
+    f, _ = forces(lmp)
+    assert -f[0][1] == pytest.approx(mu * hertz(delta), rel=1e-12)   # any slip: full mu N
+    lmp.close()
+
+
+def test_shear_opposes_the_current_slip_velocity():
+    mu, delta = 0.2, 10e-6
+    lmp = pair_lmp(f"shear {mu}", delta=delta, vt=-1e-4)
+    f, _ = forces(lmp)
+    assert f[0][1] == pytest.approx(mu * hertz(delta), rel=1e-12)    # v along -y: T along +y
+    lmp.close()
+
+
+def _packing(tmp_path):
+    """A jammed packing of the bundled example, with random velocities and spins."""
+    from pathlib import Path
+
+    from dp3d_lmp.case_io import translate_case
+
+    tr = translate_case(Path(__file__).resolve().parents[1] / "examples" / "elastic_compaction")
+    folder = tr.write(tmp_path / "tr")
+    lmp = lammps.lammps(cmdargs=["-screen", "none", "-log", "none", "-var", "dp3d_dir",
+                                 str(folder)])
+    lmp.command(f"include {folder}/case.lmp")
+    lmp.command("run 139000")
+    lmp.command(f"write_data {tmp_path}/packed.data")
+    lmp.close()
+    return tmp_path / "packed.data", tr.numerics.timestep
+
+
+def _run_scene(data, dt, pair_lines, steps):
+    lmp = lammps.lammps(cmdargs=["-screen", "none", "-log", "none"])
+    for c in ("units si", "atom_style sphere", "atom_modify map array", "boundary p p p",
+              "newton on", "comm_modify vel yes", f"read_data {data}",
+              "neighbor 1e-5 bin", "neigh_modify delay 0 every 1 check yes", *pair_lines,
+              f"timestep {dt!r}", "variable rv atom 1e-7*(random(-1,1,4321))",
+              "variable rw atom 1e-3*(random(-1,1,8765))",
+              "set group all vx v_rv vy v_rv vz v_rv omega v_rw v_rw v_rw",
+              "fix i all nve/sphere", f"run {steps}"):
+        lmp.command(c)
+    f, t = lmp.numpy.extract_atom("f"), lmp.numpy.extract_atom("torque")
+    n = lmp.extract_global("nlocal")
+    ids = lmp.numpy.extract_atom("id")[:n]
+    order = np.argsort(ids)
+    out = f[:n][order].copy(), t[:n][order].copy()
+    lmp.close()
+    return out
+
+
+def test_mindlin_equals_native_granular(tmp_path):
+    """Our Hertz-Mindlin equals native hertz/material + mindlin/force (zero damping)."""
+    data, dt = _packing(tmp_path)
+    e, nu, mu = 2.0e11, 0.3, 0.5
+    es = effective_modulus(e, nu, e, nu)
+    gs = e / (4.0 * (2.0 - nu) * (1.0 + nu))
+    ours = _run_scene(data, dt, ["pair_style dp3d",
+                                 f"pair_coeff * * hertz {es!r} mindlin {gs!r} {mu}"], 300)
+    native = _run_scene(data, dt, ["pair_style granular",
+                                   f"pair_coeff * * hertz/material {e!r} 0.0 {nu!r} "
+                                   f"tangential mindlin/force NULL 0.0 {mu} damping velocity"],
+                        300)
+    for a, b in zip(ours, native, strict=True):
+        scale = np.abs(b).max()
+        assert scale > 0
+        assert np.abs(a - b).max() <= 1e-10 * scale
