@@ -3,12 +3,11 @@ pair granular hertz/material + mindlin/force on a dense packing."""
 
 import math
 
+import lammps
 import numpy as np
 import pytest
-from mpi4py import MPI  # noqa: F401
-
-import lammps
 from dp3d_lmp.translators.numerics import effective_modulus
+from mpi4py import MPI  # noqa: F401
 
 E, NU, R1, R2 = 1.0e9, 0.3, 1.0e-3, 2.0e-3
 ESTAR = effective_modulus(E, NU, E, NU)
@@ -29,7 +28,7 @@ def pair_lmp(coeff, r1=R1, r2=R2, delta=10e-6, vt=0.0, dt=1e-7):
               "create_atoms 1 single 0 0 0", f"create_atoms 1 single {d!r} 0 0",
               f"set atom 1 diameter {2 * r1!r}", f"set atom 2 diameter {2 * r2!r}",
               "pair_style dp3d", f"pair_coeff 1 1 hertz {ESTAR!r} {coeff}",
-              f"timestep {dt!r}", f"velocity all set 0 0 0", f"set atom 1 vy {vt!r}",
+              f"timestep {dt!r}", "velocity all set 0 0 0", f"set atom 1 vy {vt!r}",
               "run 0"):
         lmp.command(c)
     return lmp

@@ -127,12 +127,28 @@ def test_missing_coordinate_file(tmp_path):
     assert "coordinate file 'lognorm_400init' named under '# coordinate file:' not found" in text
 
 
-def test_nonzero_friction_refused(example_copy):
+def test_friction_and_adhesion_translate_to_the_pair(example_copy, tmp_path):
     p = example_copy / "input_dp3D"
-    p.write_text(p.read_text().replace("frict(1,1)=0.", "frict(1,1)=0.3"))
-    rc, text = run([str(BIN / "dp3d-lmp"), "translate", str(example_copy)])
-    assert rc == 2
-    assert "not supported yet: frict(1,1)=0.3" in text and "eq. (4)" in text
+    p.write_text(p.read_text().replace("frict(1,1)=0.", "frict(1,1)=0.3")
+                 .replace("adhes(1,1)=0.", "adhes(1,1)=0.2"))
+    rc, text = run([str(BIN / "dp3d-lmp"), "translate", str(example_copy), "-o",
+                    str(tmp_path / "t")])
+    assert rc == 0, text
+    lmp = (tmp_path / "t" / "case.lmp").read_text()
+    gstar = 2.0e11 / (4.0 * (2.0 - 0.3) * (1.0 + 0.3))
+    assert f"pair_coeff 2 2 hertz 1.0989010989e+11 dmt 2.0000000000e-01 mindlin {gstar:.10e} " \
+           "3.0000000000e-01" in lmp
+    assert "pair_style dp3d affine yes" in lmp
+
+
+def test_frictionless_scene_pays_for_no_friction(example_copy, tmp_path):
+    rc, text = run([str(BIN / "dp3d-lmp"), "translate", str(example_copy), "-o",
+                    str(tmp_path / "t")])
+    assert rc == 0, text
+    lmp = (tmp_path / "t" / "case.lmp").read_text()
+    code = [line for line in lmp.splitlines() if not line.startswith("#")]
+    for word in ("mindlin", "coulomb", "shear", "dmt", "jkr", "affine", "voronoi", "bond"):
+        assert all(word not in line for line in code), word
 
 
 def test_dp3d_stress_signs(example_copy, tmp_path):

@@ -18,7 +18,7 @@ from pathlib import Path
 from .coordfile import CoordFile
 from .errors import Dp3dInputError
 from .input_dp3d import Case
-from .numerics import Numerics, choose_numerics, effective_modulus
+from .numerics import Numerics, choose_numerics, effective_modulus, effective_shear_modulus
 from .support import check_supported
 from .units import LENGTH_SCALES, RADIUS_WARN_RANGE_M, density_si
 
@@ -122,6 +122,7 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
 
     estar = {(i, j): effective_modulus(mats[i][0], mats[i][1], mats[j][0], mats[j][1])
              for i in present for j in present if i <= j}
+    laws = contact_laws(case, mats, present)
     rates = case.strain_rates
     rate_max = max(abs(r) for r in rates)
     upscale = case.material_values("numerical parameters", "upscale").get(1, 1.0)
@@ -135,7 +136,7 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
 
     box = [v * scale for v in coord.box]
     data = _data_file(coord, scale, numerics.mass_scale, mats, max(present) + 1)
-    lmp = _case_lmp(case, coord, box, radii, estar, max(present) + 1, numerics, rates)
+    lmp = _case_lmp(case, coord, box, radii, estar, laws, max(present) + 1, numerics, rates)
     vsolid = sum(4.0 / 3.0 * math.pi * r ** 3 for r in radii)
     meta = {
         "dp3d_lmp_version": VERSION,
@@ -182,9 +183,43 @@ def _data_file(coord: CoordFile, scale: float, mass_scale: float,
     return "\n".join(lines) + "\n"
 
 
+def contact_laws(case: Case, mats: dict[int, tuple[float, float, float]],
+                 present: list[int]) -> dict[tuple[int, int], str]:
+    """The pair_coeff law words of each material pair beyond 'hertz E*' (guide 2.2).
+
+    Adhesion and friction enter only when some pair has a non-zero w or mu: a scene
+    without them pays nothing (no history, no adhesive term).
+    """
+    adhes = case.pair_values("work of adhesion parameters", "adhes")
+    frict = case.pair_values("friction parameters", "frict")
+    adhesion = (case.flags("adhesion model") or ("JKR",))[-1]
+    friction = (case.flags("friction model") or ("Hertz_Mindlin",))[-1]
+    any_w = any(v > 0.0 for v in adhes.values())
+    any_mu = any(v > 0.0 for v in frict.values())
+    out: dict[tuple[int, int], str] = {}
+    for i in present:
+        for j in present:
+            if i > j:
+                continue
+            words = []
+            if any_w:
+                words.append(f"{'dmt' if adhesion == 'DMT' else 'jkr'} "
+                             f"{adhes.get((i, j), 0.0):.10e}")
+            if any_mu:
+                mu = frict.get((i, j), 0.0)
+                if friction == "Hertz_Mindlin":
+                    gs = effective_shear_modulus(mats[i][0], mats[i][1], mats[j][0],
+                                                 mats[j][1])
+                    words.append(f"mindlin {gs:.10e} {mu:.10e}")
+                else:
+                    words.append(f"{friction.lower()} {mu:.10e}")
+            out[(i, j)] = " ".join(words)
+    return out
+
+
 def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float],
-              estar: dict[tuple[int, int], float], ntypes: int, numerics: Numerics,
-              rates: tuple[float, float, float]) -> str:
+              estar: dict[tuple[int, int], float], laws: dict[tuple[int, int], str],
+              ntypes: int, numerics: Numerics, rates: tuple[float, float, float]) -> str:
     r_mean = sum(radii) / len(radii)
     pc = case.value("numerical parameters", "potential_contact")
     if pc is not None:
@@ -212,16 +247,23 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         f"neighbor {skin:.10e} bin",
         "neigh_modify delay 0 every 1 check yes",
         "",
-        "# Hertz normal law, guide eq. (1); E* of each material pair",
-        "pair_style dp3d",
+        "# Contact laws of guide 2.2: Hertz normal law, eq. (1), with E* of each material",
+        "# pair; adhesion (eq. 2) and friction (eq. 4) only where w or mu is non-zero",
+        "# affine yes: the slip of a contact includes the affine velocity of the deforming",
+        "# box, which 'fix deform remap x' leaves out of the particle velocities (notes 4)",
+        "pair_style dp3d" + (" affine yes" if any(rates) and _has_friction(laws) else ""),
     ]
     es_any = max(estar.values())
+    filler = next(iter(laws.values()))
+    filler = " ".join(w if not _is_number(w) else "0.0" for w in filler.split())
     for i in range(ntypes):
         for j in range(i, ntypes):
             if (i, j) in estar:
-                out.append(f"pair_coeff {i + 1} {j + 1} hertz {estar[(i, j)]:.10e}")
+                law = f" {laws[(i, j)]}" if laws[(i, j)] else ""
+                out.append(f"pair_coeff {i + 1} {j + 1} hertz {estar[(i, j)]:.10e}{law}")
             else:
-                out.append(f"pair_coeff {i + 1} {j + 1} hertz {es_any:.10e}  "
+                law = f" {filler}" if filler else ""
+                out.append(f"pair_coeff {i + 1} {j + 1} hertz {es_any:.10e}{law}  "
                            "# no particle of this material pair")
     out += [
         "",
@@ -273,6 +315,18 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         "",
     ]
     return "\n".join(out)
+
+
+def _has_friction(laws: dict[tuple[int, int], str]) -> bool:
+    return any(w in law for law in laws.values() for w in ("mindlin", "coulomb", "shear"))
+
+
+def _is_number(word: str) -> bool:
+    try:
+        float(word)
+    except ValueError:
+        return False
+    return True
 
 
 def _dump_every(case: Case, dt: float, rates: tuple[float, float, float], box: list[float],

@@ -17,6 +17,13 @@ def effective_modulus(e1: float, nu1: float, e2: float, nu2: float) -> float:
     return 1.0 / ((1.0 - nu1 * nu1) / e1 + (1.0 - nu2 * nu2) / e2)
 
 
+def effective_shear_modulus(e1: float, nu1: float, e2: float, nu2: float) -> float:
+    """G* of guide eq. (4): 1/G* = (2-nu1)/G1 + (2-nu2)/G2, G = E / (2 (1 + nu)); the
+    tangential stiffness is 8 G* a (notes section 7)."""
+    g1, g2 = e1 / (2.0 * (1.0 + nu1)), e2 / (2.0 * (1.0 + nu2))
+    return 1.0 / ((2.0 - nu1) / g1 + (2.0 - nu2) / g2)
+
+
 def rayleigh_time(radius: float, density: float, young: float, poisson: float) -> float:
     """Rayleigh-wave crossing time of a sphere, the usual critical step of Hertzian DEM:
     t_R = pi R sqrt(rho/G) / (0.1631 nu + 0.8766), G = E / (2 (1 + nu))."""

@@ -19,11 +19,11 @@ SUPPORTED: dict[tuple[str, str], str] = {
     ("general key words", "no_rotation"): "fix nve instead of nve/sphere",
     ("general key words", "constant_velocity"): "fix deform erate instead of trate",
     ("elasto_plasticity and jamming key words", "none"): "Hertz normal law, eq. (1)",
-    ("friction model", "Hertz_Mindlin"): "only with every frict = 0",
-    ("friction model", "Coulomb"): "only with every frict = 0",
-    ("friction model", "shear"): "only with every frict = 0",
-    ("adhesion model", "JKR"): "only with every adhes = 0",
-    ("adhesion model", "DMT"): "only with every adhes = 0",
+    ("friction model", "Hertz_Mindlin"): "pair dp3d mindlin (guide eq. 4)",
+    ("friction model", "Coulomb"): "pair dp3d coulomb (guide eq. 4)",
+    ("friction model", "shear"): "pair dp3d shear (guide eq. 4)",
+    ("adhesion model", "JKR"): "pair dp3d jkr: dp3D's JKR, eq. (2) (notes section 2)",
+    ("adhesion model", "DMT"): "pair dp3d dmt, eq. (2)",
     ("simulation termination", "density"): "fix halt",
     ("simulation termination", "epsilon"): "fix halt",
     ("simulation termination", "pressure"): "fix halt",
@@ -44,8 +44,8 @@ SUPPORTED: dict[tuple[str, str], str] = {
     ("plastic parameters", "sigy"): "ignored in jamming mode (guide 2.2)",
     ("plastic parameters", "Mstrain"): "ignored in jamming mode (guide 2.2)",
     ("plastic parameters", "Nvisco"): "ignored in jamming mode (guide 2.2)",
-    ("friction parameters", "frict"): "0 only (frictionless)",
-    ("work of adhesion parameters", "adhes"): "0 only (no adhesion)",
+    ("friction parameters", "frict"): "friction coefficient mu of eq. (4)",
+    ("work of adhesion parameters", "adhes"): "work of adhesion w of eq. (2)",
     ("density", "ro"): "particle density, g/mm3 -> kg/m3",
     ("affine motion conditions", "affine"): "1x1y1z only (fix deform remap x)",
     ("control of strain-rates for quasi-static conditions", "none"): "yes",
@@ -124,14 +124,9 @@ def check_supported(case: Case) -> None:
         for name, per in b.pairs.items():
             kw = cls.find(name)
             for (i, j), e in per.items():
-                ok = (b.key, name) in SUPPORTED and name not in ("frict", "adhes")
-                if ok or (kw is not None and kw.default == e.value):
+                if (b.key, name) in SUPPORTED or (kw is not None and kw.default == e.value):
                     continue
-                if name in ("frict", "adhes") and e.value == 0.0:
-                    continue
-                law = "tangential laws, eq. (4)" if name == "frict" else "adhesion, eq. (2)"
-                _unsupported(case, b.key, f"{name}({i},{j})={e.value}", e.line,
-                             f"only 0 is supported so far ({law})")
+                _unsupported(case, b.key, f"{name}({i},{j})={e.value}", e.line)
         for name, pid, val, line in b.particles:
             _unsupported(case, b.key, f"{name}={pid},{val}", line)
     per = case.value("periodic conditions", "periodicity", "1x1y1z")
