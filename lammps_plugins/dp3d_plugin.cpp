@@ -2,6 +2,7 @@
 #include "lammpsplugin_abi.h"
 
 #include "lammps.h"
+#include "fix_dp3d_box.h"
 #include "pair_dp3d.h"
 #include "utils.h"
 
@@ -16,6 +17,11 @@ using namespace LAMMPS_NS;
 static void *pair_dp3d_creator(void *lmp)
 {
   return (void *) new PairDp3d((LAMMPS *) lmp);
+}
+
+static void *fix_dp3d_box_creator(void *lmp, int argc, char **argv)
+{
+  return (void *) new FixDp3dBox((LAMMPS *) lmp, argc, argv);
 }
 
 extern "C" void lammpsplugin_init(void *lmpptr, void *handle, void *regfunc)
@@ -40,7 +46,13 @@ extern "C" void lammpsplugin_init(void *lmpptr, void *handle, void *regfunc)
 
   plugin.style = "pair";
   plugin.name = "dp3d";
-  plugin.info = "dp3D contact laws (Hertz normal, guide eq. 1)";
+  plugin.info = "dp3D contact laws: Hertz, DMT, JKR; Hertz-Mindlin, Coulomb, shear";
   plugin.creator.v1 = (lammpsplugin_factory1 *) &pair_dp3d_creator;
+  reg(&plugin, lmp);
+
+  plugin.style = "fix";
+  plugin.name = "dp3d/box";
+  plugin.info = "dp3D box loading: strain rates, stress and pressure control, affine axes";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_dp3d_box_creator;
   reg(&plugin, lmp);
 }

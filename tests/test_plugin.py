@@ -57,7 +57,7 @@ def test_refuses_other_lammps_version(tmp_path):
     src = ROOT / "lammps_plugins"
     cmd = [cxx, "-shared", "-fPIC", "-std=c++17", "-O0", f"-I{src}", f"-I{paths[0]}",
            f"-I{paths[1]}", "-DLAMMPS_SMALLBIG", '-DDP3D_LAMMPS_VERSION="1 Jan 2000"',
-           str(src / "dp3d_plugin.cpp"), str(src / "pair_dp3d.cpp"), "-o", str(so)]
+           *map(str, sorted(src.glob("*.cpp"))), "-o", str(so)]
     try:
         subprocess.run(cmd, check=True, capture_output=True, timeout=300)
     except FileNotFoundError:

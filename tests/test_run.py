@@ -147,7 +147,8 @@ def test_frictionless_scene_pays_for_no_friction(example_copy, tmp_path):
     assert rc == 0, text
     lmp = (tmp_path / "t" / "case.lmp").read_text()
     code = [line for line in lmp.splitlines() if not line.startswith("#")]
-    for word in ("mindlin", "coulomb", "shear", "dmt", "jkr", "affine", "voronoi", "bond"):
+    assert "pair_style dp3d" in code                       # no 'affine yes' slip correction
+    for word in ("mindlin", "coulomb", "shear", "dmt", "jkr", "voronoi", "bond"):
         assert all(word not in line for line in code), word
 
 

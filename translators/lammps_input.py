@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from .coordfile import CoordFile
-from .errors import Dp3dInputError
+from .errors import Dp3dInputError, NotSupportedYet
 from .input_dp3d import Case
 from .numerics import Numerics, choose_numerics, effective_modulus, effective_shear_modulus
 from .support import check_supported
@@ -230,7 +230,6 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
     else:
         skin = DEFAULT_SKIN_FACTOR * 2.0 * r_mean
     no_rotation = "no_rotation" in case.flags("general key words")
-    style = "erate" if "constant_velocity" in case.flags("general key words") else "trate"
     damping = case.value("numerical parameters", "damping", 0.05)
 
     out = [
@@ -240,7 +239,7 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         "atom_style sphere",
         "atom_modify map array",
         "dimension 3",
-        "boundary p p p",
+        "boundary " + " ".join("p" if p else "s" for p in case.periodic),
         "newton on",
         "comm_modify vel yes",
         "read_data ${dp3d_dir}/case.data",
@@ -271,13 +270,9 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         f"timestep {numerics.timestep:.10e}",
         "fix dp3d_integrate all " + ("nve" if no_rotation else "nve/sphere"),
     ]
-    moving = [(a, r) for a, r in zip("xyz", rates, strict=True) if r != 0.0]
-    if moving:
-        args = " ".join(f"{a} {style} {r:.10e}" for a, r in moving)
-        out += [f"# strain rates (1/s); {style}: "
-                + ("L = L0 (1 + epsdot t), constant_velocity" if style == "erate"
-                   else "L = L0 exp(epsdot t)"),
-                f"fix dp3d_deform all deform 1 {args} remap x"]
+    out += ["compute dp3d_stress all pressure NULL virial"]
+    loading = box_loading(case, rates)
+    out += loading
     if damping:
         out += ["# Cundall local non-viscous damping (notes section 7)",
                 f"fix dp3d_damping all damping/cundall {damping:.10e} {damping:.10e}"]
@@ -296,8 +291,8 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         "abs(v_dp3d_epsy))",
         "variable dp3d_epsmax equal ternary(v_dp3d_epsxy>abs(v_dp3d_epsz),v_dp3d_epsxy,"
         "abs(v_dp3d_epsz))",
-        "compute dp3d_stress all pressure NULL virial",
         "variable dp3d_pressure equal c_dp3d_stress",
+        "variable dp3d_epsvdot equal " + ("f_dp3d_box[4]" if loading else "0.0"),
     ]
     for name, k in _SIGMA.items():
         out.append(f"variable dp3d_{name} equal -c_dp3d_stress[{k}]")
@@ -305,7 +300,8 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
     for c in case.termination:
         var = {"density": "v_dp3d_density", "epsilon": "v_dp3d_epsmax",
                "pressure": "v_dp3d_pressure", "time": "time", "timestep": "step",
-               "sigxx": "v_dp3d_sigxx", "sigyy": "v_dp3d_sigyy", "sigzz": "v_dp3d_sigzz"}[c.name]
+               "sigxx": "v_dp3d_sigxx", "sigyy": "v_dp3d_sigyy", "sigzz": "v_dp3d_sigzz",
+               "epsvdot": "abs(v_dp3d_epsvdot)"}[c.name]
         conds.append(f"({var} {c.op} {c.value:.10e})")
     out += [
         "",
@@ -315,6 +311,63 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         "",
     ]
     return "\n".join(out)
+
+
+def box_loading(case: Case, rates: tuple[float, float, float]) -> list[str]:
+    """fix dp3d/box from '# loading conditions:' and '# affine motion conditions:'.
+
+    Strain rates are imposed per axis; sigxx= ... control the axis stress (tension
+    positive) and pressure= the pressure, with the axis strain rates as the largest rate
+    the controller may use (guide section 6: "strain-rates still must be given to help
+    the controller").
+    """
+    b = case.block("loading conditions")
+    line = b.line if b else None
+    args: list[str] = []
+    pressure = case.value("loading conditions", "pressure")
+    sig = {a: case.value("loading conditions", f"sig{a}{a}") for a in "xyz"}
+    if pressure is not None and any(v is not None for v in sig.values()):
+        raise Dp3dInputError("pressure= and sigxx=/sigyy=/sigzz= together: give one kind of "
+                             "stress control ('# loading conditions:', guide 6)", case.path, line)
+    for k, a in enumerate("xyz"):
+        if not case.periodic[k]:
+            if rates[k] != 0.0 or sig[a] is not None or pressure is not None:
+                raise NotSupportedYet(
+                    f"not supported yet: loading axis {a} is not periodic; without objects "
+                    "(guide 4.3) a free surface cannot be loaded", case.path, line)
+            continue
+        if sig[a] is not None:
+            if sig[a] == 0.0:
+                raise NotSupportedYet(f"not supported yet: sig{a}{a}=0 needs a stress scale "
+                                      "for its controller (guide 2.16)", case.path, line)
+            if rates[k] == 0.0:
+                raise Dp3dInputError(f"sig{a}{a}= needs eps{a}dot= to set the strain rate of "
+                                     "its controller (guide 6)", case.path, line)
+            args.append(f"{a} stress {sig[a]:.10e} {rates[k]:.10e} {abs(sig[a]):.10e}")
+        elif rates[k] != 0.0 and pressure is None:
+            args.append(f"{a} rate {rates[k]:.10e}")
+    if pressure is not None:
+        if pressure <= 0.0:
+            raise Dp3dInputError(f"pressure={pressure}: expected a positive pressure (Pa)",
+                                 case.path, line)
+        r0 = max(abs(r) for r in rates)
+        if r0 == 0.0:
+            raise Dp3dInputError("pressure= needs strain rates epsxdot= ... to set the rate of "
+                                 "its controller (guide 6)", case.path, line)
+        args.append(f"pressure {pressure:.10e} {r0:.10e}")
+    if not args:
+        return []
+    aff = " ".join("1" if f else "0" for f in case.affine)
+    vel = "constant" if "constant_velocity" in case.flags("general key words") else "current"
+    gain = case.value("numerical parameters", "P_fact", 1.0)
+    control = pressure is not None or any(v is not None for v in sig.values())
+    extra = f" gain {gain:.10e} stress_compute dp3d_stress" if control else ""
+    return [
+        "# box loading (guide 6): strain rates per axis, stress or pressure control; "
+        f"velocity {vel}:",
+        "#   current: v = l epsdot (L = L0 exp(epsdot t)); constant: v = l0 epsdot",
+        f"fix dp3d_box all dp3d/box {' '.join(args)} affine {aff} velocity {vel}{extra}",
+    ]
 
 
 def _has_friction(laws: dict[tuple[int, int], str]) -> bool:

@@ -32,11 +32,17 @@ SUPPORTED: dict[tuple[str, str], str] = {
     ("simulation termination", "sigxx"): "fix halt",
     ("simulation termination", "sigyy"): "fix halt",
     ("simulation termination", "sigzz"): "fix halt",
-    ("periodic conditions", "periodicity"): "1x1y1z only",
+    ("periodic conditions", "periodicity"): "boundary p (periodic) or s (free surface)",
     ("loading conditions", "none"): "yes",
-    ("loading conditions", "epsxdot"): "fix deform",
-    ("loading conditions", "epsydot"): "fix deform",
-    ("loading conditions", "epszdot"): "fix deform",
+    ("loading conditions", "epsxdot"): "fix dp3d/box",
+    ("loading conditions", "epsydot"): "fix dp3d/box",
+    ("loading conditions", "epszdot"): "fix dp3d/box",
+    ("loading conditions", "sigxx"): "fix dp3d/box stress control (proportional)",
+    ("loading conditions", "sigyy"): "fix dp3d/box stress control (proportional)",
+    ("loading conditions", "sigzz"): "fix dp3d/box stress control (proportional)",
+    ("loading conditions", "pressure"): "fix dp3d/box pressure control (proportional)",
+    ("simulation termination", "epsvdot"): "fix halt on fix dp3d/box's volumetric rate",
+    ("numerical parameters", "P_fact"): "gain of the proportional controller",
     ("imposed disp. rotation force on part i", "none"): "yes",
     ("temperatures and duration for stage", "none"): "yes",
     ("elastic parameters", "E"): "E* of pair dp3d",
@@ -47,7 +53,7 @@ SUPPORTED: dict[tuple[str, str], str] = {
     ("friction parameters", "frict"): "friction coefficient mu of eq. (4)",
     ("work of adhesion parameters", "adhes"): "work of adhesion w of eq. (2)",
     ("density", "ro"): "particle density, g/mm3 -> kg/m3",
-    ("affine motion conditions", "affine"): "1x1y1z only (fix deform remap x)",
+    ("affine motion conditions", "affine"): "fix dp3d/box affine axes",
     ("control of strain-rates for quasi-static conditions", "none"): "yes",
     ("numerical parameters", "safe_dt"): "time step, docs/numerics.md",
     ("numerical parameters", "upscale"): "upscale(1): mass upscaling, docs/numerics.md",
@@ -129,16 +135,6 @@ def check_supported(case: Case) -> None:
                 _unsupported(case, b.key, f"{name}({i},{j})={e.value}", e.line)
         for name, pid, val, line in b.particles:
             _unsupported(case, b.key, f"{name}={pid},{val}", line)
-    per = case.value("periodic conditions", "periodicity", "1x1y1z")
-    if per != "1x1y1z":
-        b = case.block("periodic conditions")
-        _unsupported(case, "periodic conditions", per, b.line if b else 0,
-                     "only fully periodic boxes so far")
-    aff = case.value("affine motion conditions", "affine", "1x1y1z")
-    if aff != "1x1y1z":
-        b = case.block("affine motion conditions")
-        _unsupported(case, "affine motion conditions", aff, b.line if b else 0,
-                     "per-axis affine motion needs the plugin fix")
     ups = case.material_values("numerical parameters", "upscale")
     for i, v in ups.items():
         if i != 1 and v != 1.0:

@@ -1,0 +1,185 @@
+#include "fix_dp3d_box.h"
+
+#include "laws/box_control.h"
+
+#include "atom.h"
+#include "compute.h"
+#include "domain.h"
+#include "error.h"
+#include "modify.h"
+#include "update.h"
+#include "utils.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+// fix ID group dp3d/box [x|y|z rate R | x|y|z stress S R0 SREF] [pressure P R0]
+//     [affine AX AY AZ] [velocity current|constant] [gain G] [stress_compute ID]
+FixDp3dBox::FixDp3dBox(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), gain(1.0), constant_velocity(0), started(0), id_stress(nullptr),
+    stress(nullptr)
+{
+  for (int k = 0; k < 3; k++) {
+    mode[k] = FREE;
+    rate0[k] = target[k] = epsdot[k] = 0.0;
+    sref[k] = 1.0;
+    affine[k] = 1;
+    length0[k] = 0.0;
+  }
+  auto num = [&](int i) {
+    if (i >= narg) error->all(FLERR, "fix dp3d/box: missing value after '{}'", arg[i - 1]);
+    return utils::numeric(FLERR, arg[i], false, lmp);
+  };
+  int iarg = 3;
+  while (iarg < narg) {
+    const char *kw = arg[iarg];
+    const int axis = (strlen(kw) == 1 && kw[0] >= 'x' && kw[0] <= 'z') ? kw[0] - 'x' : -1;
+    if (axis >= 0) {
+      if (iarg + 2 > narg) error->all(FLERR, "fix dp3d/box: '{}' needs a mode", kw);
+      if (strcmp(arg[iarg + 1], "rate") == 0) {
+        mode[axis] = RATE;
+        rate0[axis] = num(iarg + 2);
+        iarg += 3;
+      } else if (strcmp(arg[iarg + 1], "stress") == 0) {
+        mode[axis] = STRESS;
+        target[axis] = num(iarg + 2);
+        rate0[axis] = num(iarg + 3);
+        sref[axis] = num(iarg + 4);
+        if (sref[axis] <= 0.0) error->all(FLERR, "fix dp3d/box: stress scale must be > 0");
+        iarg += 5;
+      } else {
+        error->all(FLERR, "fix dp3d/box: axis mode must be 'rate' or 'stress', found '{}'",
+                   arg[iarg + 1]);
+      }
+    } else if (strcmp(kw, "pressure") == 0) {
+      const double p = num(iarg + 1), r = num(iarg + 2);
+      if (p <= 0.0) error->all(FLERR, "fix dp3d/box: target pressure must be > 0");
+      for (int k = 0; k < 3; k++) {
+        mode[k] = PRESSURE;
+        target[k] = p;
+        sref[k] = p;
+        rate0[k] = r;
+      }
+      iarg += 3;
+    } else if (strcmp(kw, "affine") == 0) {
+      for (int k = 0; k < 3; k++) affine[k] = (int) num(iarg + 1 + k) != 0;
+      iarg += 4;
+    } else if (strcmp(kw, "velocity") == 0 && iarg + 1 < narg) {
+      if (strcmp(arg[iarg + 1], "constant") == 0) constant_velocity = 1;
+      else if (strcmp(arg[iarg + 1], "current") == 0) constant_velocity = 0;
+      else error->all(FLERR, "fix dp3d/box: velocity must be current or constant");
+      iarg += 2;
+    } else if (strcmp(kw, "gain") == 0) {
+      gain = num(iarg + 1);
+      iarg += 2;
+    } else if (strcmp(kw, "stress_compute") == 0 && iarg + 1 < narg) {
+      id_stress = utils::strdup(arg[iarg + 1]);
+      iarg += 2;
+    } else {
+      error->all(FLERR, "fix dp3d/box: unknown keyword '{}'", kw);
+    }
+  }
+  if (domain->triclinic) error->all(FLERR, "fix dp3d/box requires an orthogonal box");
+  for (int k = 0; k < 3; k++)
+    if (mode[k] != FREE && !domain->periodicity[k])
+      error->all(FLERR, "fix dp3d/box: axis {} is not periodic", "xyz"[k]);
+  for (int k = 0; k < 3; k++)
+    if ((mode[k] == STRESS || mode[k] == PRESSURE) && id_stress == nullptr)
+      error->all(FLERR, "fix dp3d/box: stress control needs 'stress_compute ID'");
+
+  nevery = 1;
+  box_change = BOX_CHANGE_SIZE;
+  no_change_box = 1;
+  time_depend = 1;
+  vector_flag = 1;
+  size_vector = 7;    // epsdot x y z, volumetric epsdot, true strain x y z
+  global_freq = 1;
+  extvector = 0;
+}
+
+FixDp3dBox::~FixDp3dBox()
+{
+  delete[] id_stress;
+}
+
+int FixDp3dBox::setmask()
+{
+  return END_OF_STEP;
+}
+
+void FixDp3dBox::init()
+{
+  if (id_stress) {
+    stress = modify->get_compute_by_id(id_stress);
+    if (!stress) error->all(FLERR, "fix dp3d/box: no compute '{}'", id_stress);
+    if (!stress->vector_flag || stress->size_vector < 6)
+      error->all(FLERR, "fix dp3d/box: compute '{}' is not a pressure tensor", id_stress);
+  }
+  if (!started) {
+    for (int k = 0; k < 3; k++) length0[k] = domain->prd[k];
+    started = 1;
+  }
+  for (int k = 0; k < 6; k++) domain->h_rate[k] = 0.0;
+  for (int k = 0; k < 3; k++) domain->h_ratelo[k] = 0.0;
+}
+
+void FixDp3dBox::setup(int /*vflag*/)
+{
+  if (stress) stress->addstep(update->ntimestep + 1);
+}
+
+void FixDp3dBox::end_of_step()
+{
+  const double dt = update->dt;
+  double sigma[3] = {0.0, 0.0, 0.0};
+  double pressure = 0.0;
+  if (stress) {
+    modify->clearstep_compute();
+    stress->compute_vector();
+    for (int k = 0; k < 3; k++) sigma[k] = -stress->vector[k];    // dp3D: tension positive
+    pressure = (stress->vector[0] + stress->vector[1] + stress->vector[2]) / 3.0;
+    modify->addstep_compute(update->ntimestep + 1);
+  }
+
+  double scale[3] = {1.0, 1.0, 1.0};
+  for (int k = 0; k < 3; k++) {
+    if (mode[k] == RATE) epsdot[k] = rate0[k];
+    else if (mode[k] == STRESS)
+      epsdot[k] = dp3d::proportional_strain_rate(target[k], sigma[k], sref[k], rate0[k], gain);
+    else if (mode[k] == PRESSURE)    // pressure P = -mean stress; target mean stress -P0
+      epsdot[k] = dp3d::proportional_strain_rate(-target[k], -pressure, sref[k], rate0[k], gain);
+    else epsdot[k] = 0.0;
+    if (mode[k] == FREE) continue;
+    const double l = domain->prd[k];
+    const double lnew = dp3d::next_length(l, length0[k], epsdot[k], dt, constant_velocity);
+    const double mid = 0.5 * (domain->boxlo[k] + domain->boxhi[k]);
+    domain->boxlo[k] = mid - 0.5 * lnew;
+    domain->boxhi[k] = mid + 0.5 * lnew;
+    scale[k] = lnew / l;
+    domain->h_rate[k] = affine[k] ? (lnew - l) / dt : 0.0;
+    domain->h_ratelo[k] = -0.5 * domain->h_rate[k];
+  }
+
+  // affine motion of the particles on the affine axes, about the box centre
+  double **x = atom->x;
+  int *mask = atom->mask;
+  double mid[3];
+  for (int k = 0; k < 3; k++) mid[k] = 0.5 * (domain->boxlo[k] + domain->boxhi[k]);
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    for (int k = 0; k < 3; k++)
+      if (affine[k] && mode[k] != FREE) x[i][k] = mid[k] + (x[i][k] - mid[k]) * scale[k];
+  }
+  domain->set_global_box();
+  domain->set_local_box();
+}
+
+double FixDp3dBox::compute_vector(int n)
+{
+  if (n < 3) return epsdot[n];
+  if (n == 3) return epsdot[0] + epsdot[1] + epsdot[2];
+  return std::log(domain->prd[n - 4] / length0[n - 4]);
+}

@@ -1,0 +1,39 @@
+// fix dp3d/box: the periodic box under dp3D's loading conditions.
+// Per axis: an imposed strain rate, or a stress control (proportional); pressure on
+// all axes; affine remap of particle positions per axis.
+#ifndef DP3D_FIX_DP3D_BOX_H
+#define DP3D_FIX_DP3D_BOX_H
+
+#include "fix.h"
+
+namespace LAMMPS_NS {
+
+class FixDp3dBox : public Fix {
+ public:
+  FixDp3dBox(class LAMMPS *, int, char **);
+  ~FixDp3dBox() override;
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
+  void end_of_step() override;
+  double compute_vector(int) override;
+
+ protected:
+  enum Mode { FREE = 0, RATE = 1, STRESS = 2, PRESSURE = 3 };
+  int mode[3];
+  double rate0[3];       // imposed or scale strain rate of each axis (1/s)
+  double target[3];      // target dp3D stress (tension positive) or pressure (Pa)
+  double sref[3];        // stress scale of the controller (Pa)
+  double gain;           // P_fact
+  int affine[3];         // 1: positions follow the box on this axis
+  int constant_velocity;
+  double length0[3];     // box lengths at the start
+  double epsdot[3];      // current strain rates
+  int started;
+  char *id_stress;
+  class Compute *stress;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif

@@ -1,0 +1,32 @@
+// Strain rate of a box axis under dp3D's loading conditions (guide 2.2, section 6).
+#ifndef DP3D_LAW_BOX_CONTROL_H
+#define DP3D_LAW_BOX_CONTROL_H
+
+#include <algorithm>
+#include <cmath>
+
+namespace dp3d {
+
+// Proportional stress control: the imposed strain rate epsdot0 of the axis sets the
+// scale, the stress error (tension positive) relative to sref sets the fraction:
+//   epsdot = |epsdot0| * clamp(gain * (target - sigma) / sref, -1, 1).
+// A too compressive stress (sigma < target) gives an extension, and the reverse.
+inline double proportional_strain_rate(double target, double sigma, double sref,
+                                       double epsdot0, double gain)
+{
+  const double e = gain * (target - sigma) / sref;
+  return std::fabs(epsdot0) * std::max(-1.0, std::min(1.0, e));
+}
+
+// New box length after dt at strain rate epsdot: true strain rate (dp3D's default,
+// v = l epsdot) or constant velocity v = l0 epsdot (constant_velocity).
+inline double next_length(double length, double length0, double epsdot, double dt,
+                          bool constant_velocity)
+{
+  if (constant_velocity) return length + length0 * epsdot * dt;
+  return length * std::exp(epsdot * dt);
+}
+
+}    // namespace dp3d
+
+#endif
