@@ -13,8 +13,9 @@ import tempfile
 import time
 from pathlib import Path
 
-import lammps
 from mpi4py import MPI  # noqa: F401
+
+import lammps
 
 from dp3d_lmp.case_io import translate_case
 

@@ -44,8 +44,9 @@ def _record(thermo: dict) -> dict[str, float]:
 def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
                     progress=print) -> dict[str, float]:
     """Run the case written in lammps_dir; dp3D files go to out_dir (rank 0 only)."""
-    import lammps
     from mpi4py import MPI  # noqa: F401  (MPI before lammps: design card)
+
+    import lammps
 
     world = comm if comm is not None else MPI.COMM_WORLD
     rank = world.Get_rank()

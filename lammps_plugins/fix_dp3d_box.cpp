@@ -129,6 +129,16 @@ void FixDp3dBox::init()
 void FixDp3dBox::setup(int /*vflag*/)
 {
   if (stress) stress->addstep(update->ntimestep + 1);
+  // The forces of the first step already see the affine slip of the imposed rates.
+  const double dt = update->dt;
+  for (int k = 0; k < 3; k++) {
+    if (mode[k] == RATE) epsdot[k] = rate0[k];
+    if (mode[k] == FREE || !affine[k]) continue;
+    const double l = domain->prd[k];
+    const double lnew = dp3d::next_length(l, length0[k], epsdot[k], dt, constant_velocity);
+    domain->h_rate[k] = (lnew - l) / dt;
+    domain->h_ratelo[k] = -0.5 * domain->h_rate[k];
+  }
 }
 
 void FixDp3dBox::end_of_step()

@@ -3,11 +3,13 @@ pair granular hertz/material + mindlin/force on a dense packing."""
 
 import math
 
+from mpi4py import MPI  # noqa: F401
+
 import lammps
 import numpy as np
 import pytest
+
 from dp3d_lmp.translators.numerics import effective_modulus
-from mpi4py import MPI  # noqa: F401
 
 E, NU, R1, R2 = 1.0e9, 0.3, 1.0e-3, 2.0e-3
 ESTAR = effective_modulus(E, NU, E, NU)

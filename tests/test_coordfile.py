@@ -3,6 +3,7 @@
 from pathlib import Path
 
 import pytest
+
 from dp3d_lmp.translators.coordfile import format_coord, parse_coord_text, read_coord
 from dp3d_lmp.translators.errors import Dp3dInputError
 

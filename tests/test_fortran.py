@@ -1,4 +1,5 @@
 import pytest
+
 from dp3d_lmp.translators.fortran import format_e, parse_real
 
 

@@ -2,10 +2,12 @@
 
 import math
 
+from mpi4py import MPI  # noqa: F401
+
 import lammps
 import pytest
+
 from dp3d_lmp.translators.numerics import effective_modulus
-from mpi4py import MPI  # noqa: F401
 
 E, NU, R1, R2, DELTA = 1.0e9, 0.3, 1.0e-3, 2.0e-3, 10.0e-6
 

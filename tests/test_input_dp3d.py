@@ -3,6 +3,7 @@
 from pathlib import Path
 
 import pytest
+
 from dp3d_lmp.translators.errors import Dp3dInputError
 from dp3d_lmp.translators.input_dp3d import parse_input_dp3d, parse_input_text
 

@@ -4,9 +4,10 @@ import subprocess
 import sys
 from pathlib import Path
 
+from mpi4py import MPI  # noqa: F401  (before lammps)
+
 import lammps
 import pytest
-from mpi4py import MPI  # noqa: F401  (before lammps)
 
 from dp3d_lmp.plugin import plugin_path
 

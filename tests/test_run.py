@@ -6,9 +6,9 @@ import sys
 from pathlib import Path
 
 import pytest
-from dp3d_lmp.translators.coordfile import read_coord
 
 from dp3d_lmp.dumps import dumps_to_coords, read_dump
+from dp3d_lmp.translators.coordfile import read_coord
 
 BIN = Path(sys.executable).parent
 TARGET_DENSITY = 0.67   # the example's 'density>=0.6700E+00'

@@ -8,6 +8,7 @@ Run: python make_coord.py  (writes gas200, refuses to overwrite it).
 import math
 
 import numpy as np
+
 from dp3d_lmp.translators.coordfile import CoordFile, Particle, write_coord
 
 N, R_MEAN, SPREAD, DENSITY, SEED = 200, 50.0e-6, 0.05, 0.30, 2

@@ -1,0 +1,138 @@
+"""fix dp3d/box: strain rates, affine axes, the affine slip of contacts, pressure control."""
+
+import math
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+from mpi4py import MPI  # noqa: F401
+
+import lammps
+import numpy as np
+import pytest
+
+from dp3d_lmp.translators.coordfile import read_coord
+
+ROOT = Path(__file__).resolve().parents[1]
+BIN = Path(sys.executable).parent
+
+
+def box_lmp(fix_args, positions, dt=1e-3, diameter=1e-4, pair="pair_coeff * * hertz 1e9"):
+    lmp = lammps.lammps(cmdargs=["-screen", "none", "-log", "none"])
+    for c in ("units si", "atom_style sphere", "atom_modify map array", "boundary p p p",
+              "comm_modify vel yes", "region b block -0.01 0.01 -0.01 0.01 -0.01 0.01",
+              "create_box 1 b"):
+        lmp.command(c)
+    for p in positions:
+        lmp.command(f"create_atoms 1 single {p[0]!r} {p[1]!r} {p[2]!r}")
+    for c in (f"set group all diameter {diameter!r}", "pair_style dp3d" + (
+              " affine yes" if "mindlin" in pair else ""), pair,
+              "compute s all pressure NULL virial", f"timestep {dt!r}",
+              f"fix b all dp3d/box {fix_args}"):
+        lmp.command(c)
+    return lmp
+
+
+def test_true_strain_rate_and_affine_axes():
+    rate, dt, steps = -0.2, 1e-3, 500
+    lmp = box_lmp(f"x rate {rate} z rate {rate} affine 1 1 0", [(0.004, 0.0, 0.004)], dt)
+    lmp.command(f"run {steps}")
+    t = steps * dt
+    box = lmp.extract_box()
+    lx = box[1][0] - box[0][0]
+    assert lx == pytest.approx(0.02 * math.exp(rate * t), rel=1e-12)    # L = L0 exp(epsdot t)
+    x = lmp.numpy.extract_atom("x")[0]
+    assert x[0] == pytest.approx(0.004 * math.exp(rate * t), rel=1e-12)  # affine on x
+    assert x[2] == pytest.approx(0.004, rel=1e-15)                       # not on z
+    assert lmp.numpy.extract_fix("b", 0, 1, 3) == pytest.approx(2 * rate)  # volumetric rate
+    lmp.close()
+
+
+def test_constant_velocity():
+    rate, dt, steps = -0.2, 1e-3, 500
+    lmp = box_lmp(f"y rate {rate} velocity constant", [(0.0, 0.0, 0.0)], dt)
+    lmp.command(f"run {steps}")
+    box = lmp.extract_box()
+    assert box[1][1] - box[0][1] == pytest.approx(0.02 * (1 + rate * steps * dt), rel=1e-12)
+    lmp.close()
+
+
+def test_affine_slip_of_a_sheared_contact():
+    """A pair at 45 degrees under pure shear (x extends, y shortens) slides tangentially at
+    epsdot * r; with the affine correction the Mindlin force grows as 8 G* a epsdot r t
+    (notes section 4), although the particles have no velocity."""
+    d, delta, rate, dt, steps = 1e-4, 1e-7, 1e-2, 1e-6, 50
+    r = d - delta
+    c = r / math.sqrt(2.0) / 2.0
+    gstar, mu = 1e9, 1.0
+    lmp = box_lmp(f"x rate {rate} y rate {-rate}", [(-c, -c, 0.0), (c, c, 0.0)], dt, d,
+                  f"pair_coeff * * hertz 1e9 mindlin {gstar} {mu}")
+    lmp.command(f"run {steps}")
+    f = lmp.numpy.extract_atom("f")[:2]
+    n = np.array([1.0, 1.0, 0.0]) / math.sqrt(2.0)
+    ft = f[1] - np.dot(f[1], n) * n
+    a = math.sqrt(d / 4.0 * delta)
+    expected = 8.0 * gstar * a * rate * r * steps * dt
+    assert np.linalg.norm(ft) == pytest.approx(expected, rel=1e-3)
+    lmp.close()
+
+
+def _run_case(tmp_path, edit):
+    case = tmp_path / "case"
+    shutil.copytree(ROOT / "examples" / "elastic_compaction", case,
+                    ignore=shutil.ignore_patterns("output", "lammps"))
+    p = case / "input_dp3D"
+    p.write_text(edit(p.read_text()))
+    out = subprocess.run([str(BIN / "dp3d-lmp"), str(case)], capture_output=True, text=True,
+                         timeout=600)
+    assert out.returncode == 0, out.stdout + out.stderr
+    lines = (case / "output" / "tstress").read_text().splitlines()
+    head = lines[0].split()
+    rows = [dict(zip(head, map(float, x.split()), strict=True)) for x in lines[1:]]
+    return case, rows
+
+
+def coordination_without_rattlers(coord) -> float:
+    """Mean contact number of the particles with at least 4 contacts, found recursively."""
+    x = np.array([[p.x, p.y, p.z] for p in coord.particles])
+    rad = np.array([p.radius for p in coord.particles])
+    box = np.array(coord.box[3:]) - np.array(coord.box[:3])
+    d = x[:, None, :] - x[None, :, :]
+    d -= box * np.round(d / box)
+    touching = np.linalg.norm(d, axis=2) < rad[:, None] + rad[None, :]
+    np.fill_diagonal(touching, False)
+    keep = np.ones(len(x), bool)
+    while True:
+        z = (touching & keep[None, :]).sum(axis=1)
+        drop = keep & (z < 4)
+        if not drop.any():
+            break
+        keep &= ~drop
+    return float(z[keep].mean())
+
+
+def test_pressure_control_jams_a_frictionless_packing(tmp_path):
+    """pressure=1 MPa: the proportional controller reaches and holds the pressure; the
+    frictionless packing jams near phi_J = 0.64 with isostatic Z = 6 (notes section 7)."""
+    case, rows = _run_case(tmp_path, lambda s: s.replace(
+        "density>=0.6700E+00", "epsvdot<=0.1000E-07\ntime>=0.2000E+05").replace(
+        "epszdot=-0.1000E-03", "epszdot=-0.1000E-03\npressure=0.1000E+07"))
+    last = rows[-1]
+    assert last["time"] < 2.0e4                          # stopped on epsvdot, not on time
+    assert last["pressure"] == pytest.approx(1.0e6, rel=1e-3)
+    assert 0.62 <= last["density"] <= 0.65
+    coord = read_coord(sorted((case / "output").glob("_coord*"))[-1])
+    z = coordination_without_rattlers(coord)
+    assert 5.7 <= z <= 6.3
+
+
+def test_axis_stress_control(tmp_path):
+    """sigzz=-1 MPa (tension positive) on z, the other axes held: sigma_zz reaches it."""
+    case, rows = _run_case(tmp_path, lambda s: s.replace(
+        "density>=0.6700E+00", "epsvdot<=0.1000E-08\ntime>=0.2000E+05").replace(
+        "epsxdot=-0.1000E-03\nepsydot=-0.1000E-03\nepszdot=-0.1000E-03",
+        "epsxdot=0.\nepsydot=0.\nepszdot=-0.1000E-02\nsigzz=-0.1000E+07"))
+    last = rows[-1]
+    assert last["sigzz"] == pytest.approx(-1.0e6, rel=1e-2)
+    assert last["epsx"] == 0.0 and last["epsz"] < 0.0
