@@ -16,9 +16,10 @@ from dp3d_lmp.translators.lammps_input import CHUNK_KEYWORDS, RUN_CHUNK, Transla
 from .schedule import Schedule
 from .writers import TSTRESS_COLUMNS, ZAVE_COLUMNS, ColumnFile, LogFile
 
-THERMO = ("step", "time", "dt", "v_dp3d_density", "v_dp3d_epsx", "v_dp3d_epsy", "v_dp3d_epsz",
-          "v_dp3d_epsmax", "v_dp3d_sigxx", "v_dp3d_sigyy", "v_dp3d_sigzz", "v_dp3d_sigxy",
-          "v_dp3d_sigxz", "v_dp3d_sigyz", "v_dp3d_pressure", "ke", "c_dp3d_zsum", "atoms")
+THERMO = ("step", "time", "dt", "v_dp3d_density", "v_dp3d_eps_xx", "v_dp3d_eps_yy",
+          "v_dp3d_eps_zz", "v_dp3d_epsmax", "v_dp3d_epsvdot", "v_dp3d_sig_xx", "v_dp3d_sig_yy",
+          "v_dp3d_sig_zz", "v_dp3d_sig_xy", "v_dp3d_sig_xz", "v_dp3d_sig_yz", "v_dp3d_pressure",
+          "ke", "v_dp3d_ekin_norm", "v_dp3d_z", "v_dp3d_aoR", "c_dp3d_state[1]", "atoms")
 
 
 class RunFailed(Exception):
@@ -26,18 +27,15 @@ class RunFailed(Exception):
 
 
 _THERMO_NAMES = {"Step": "timestep", "Time": "time", "Dt": "dt", "KinEng": "kin_energy",
-                 "Atoms": "atoms", "c_dp3d_zsum": "zsum"}
+                 "Atoms": "atoms", "c_dp3d_state[1]": "n_contacts", "v_dp3d_z": "z_mean"}
 
 
 def _record(thermo: dict) -> dict[str, float]:
-    """The last thermo line as dp3D's quantities (timestep, density, sigxx, ...)."""
+    """The last thermo line as dp3D's quantities (timestep, density, sig_xx, ...)."""
     r: dict[str, float] = {}
     for k, v in thermo.items():
         name = _THERMO_NAMES.get(k, k.removeprefix("v_dp3d_"))
         r[name] = float(v)
-    n = r["atoms"]
-    r["z_mean"] = r["zsum"] / n if n else 0.0
-    r["n_contacts"] = r["zsum"] / 2.0
     return r
 
 
@@ -72,8 +70,6 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
             files["zave"] = ColumnFile(out_dir / "zave", ZAVE_COLUMNS)
         try:
             lmp.command(f"include {lammps_dir / 'case.lmp'}")
-            lmp.command("compute dp3d_contacts all contact/atom")
-            lmp.command("compute dp3d_zsum all reduce sum c_dp3d_contacts")
             lmp.command("thermo_style custom " + " ".join(THERMO))
             lmp.command("thermo_modify norm no")
             lmp.command(f"thermo {RUN_CHUNK}")

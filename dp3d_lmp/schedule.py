@@ -6,7 +6,8 @@ from dataclasses import dataclass
 
 # schedule quantity -> key of the macroscopic record
 QUANTITY = {"density": "density", "epsilon": "epsmax", "pressure": "pressure", "time": "time",
-            "timestep": "timestep", "sigxx": "sigxx", "sigyy": "sigyy", "sigzz": "sigzz"}
+            "timestep": "timestep", "sigxx": "sig_xx", "sigyy": "sig_yy", "sigzz": "sig_zz",
+            "aoR": "aoR"}
 
 
 @dataclass

@@ -6,9 +6,10 @@ import datetime
 from pathlib import Path
 from typing import TextIO
 
-TSTRESS_COLUMNS = ("timestep", "time", "dt", "density", "epsx", "epsy", "epsz", "sigxx",
-                   "sigyy", "sigzz", "sigxy", "sigxz", "sigyz", "pressure", "kin_energy")
-ZAVE_COLUMNS = ("timestep", "time", "density", "z_mean", "n_contacts")
+TSTRESS_COLUMNS = ("timestep", "time", "dt", "density", "eps_xx", "eps_yy", "eps_zz", "sig_xx",
+                   "sig_yy", "sig_zz", "sig_xy", "sig_xz", "sig_yz", "pressure", "epsvdot",
+                   "kin_energy", "ekin_norm")
+ZAVE_COLUMNS = ("timestep", "time", "density", "z_mean", "aoR", "n_contacts")
 
 
 class ColumnFile:
@@ -23,7 +24,7 @@ class ColumnFile:
         cells = []
         for c in self.columns:
             v = values[c]
-            cells.append(f"{int(v):20d}" if c == "timestep" else f"{v:20.12e}")
+            cells.append(f"{int(v):20d}" if c in ("timestep", "n_contacts") else f"{v:20.12e}")
         self.fh.write(" ".join(cells) + "\n")
         self.fh.flush()
 

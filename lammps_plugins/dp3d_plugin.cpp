@@ -2,6 +2,7 @@
 #include "lammpsplugin_abi.h"
 
 #include "lammps.h"
+#include "compute_dp3d_state.h"
 #include "fix_dp3d_box.h"
 #include "pair_dp3d.h"
 #include "utils.h"
@@ -22,6 +23,11 @@ static void *pair_dp3d_creator(void *lmp)
 static void *fix_dp3d_box_creator(void *lmp, int argc, char **argv)
 {
   return (void *) new FixDp3dBox((LAMMPS *) lmp, argc, argv);
+}
+
+static void *compute_dp3d_state_creator(void *lmp, int argc, char **argv)
+{
+  return (void *) new ComputeDp3dState((LAMMPS *) lmp, argc, argv);
 }
 
 extern "C" void lammpsplugin_init(void *lmpptr, void *handle, void *regfunc)
@@ -54,5 +60,11 @@ extern "C" void lammpsplugin_init(void *lmpptr, void *handle, void *regfunc)
   plugin.name = "dp3d/box";
   plugin.info = "dp3D box loading: strain rates, stress and pressure control, affine axes";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_dp3d_box_creator;
+  reg(&plugin, lmp);
+
+  plugin.style = "compute";
+  plugin.name = "dp3d/state";
+  plugin.info = "contact statistics of pair dp3d: contacts, mean a, max N R";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_dp3d_state_creator;
   reg(&plugin, lmp);
 }

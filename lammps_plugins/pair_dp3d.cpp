@@ -33,6 +33,7 @@ PairDp3d::PairDp3d(LAMMPS *lmp) :
     tangential_of(nullptr), maxrad(nullptr), normal(HERTZ), tangential(NO_FRICTION), affine(0),
     fix_history(nullptr)
 {
+  contact_stats[0] = contact_stats[1] = contact_stats[2] = 0.0;
   single_enable = 0;
   finitecutflag = 1;
   no_virial_fdotr_compute = 1;    // the virial is tallied per contact (ev_tally_xyz)
@@ -218,35 +219,49 @@ void *PairDp3d::extract(const char *name, int &dim)
 {
   dim = 0;
   if (strcmp(name, "history") == 0) return (void *) fix_history;
+  if (strcmp(name, "dp3d_contact_stats") == 0) {
+    dim = 1;
+    return (void *) contact_stats;
+  }
   return nullptr;
 }
 
 void PairDp3d::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
-  // One specialised kernel per combination of laws: no per-contact branch on the law.
-  const int key = (normal * 4 + tangential) * 2 + affine;
-  switch (key) {
-#define DP3D_CASE(N, T, A) \
-  case (N * 4 + T) * 2 + A: eval<N, T, A>(eflag, vflag); break;
-    DP3D_CASE(HERTZ, NO_FRICTION, 0) DP3D_CASE(HERTZ, NO_FRICTION, 1)
-    DP3D_CASE(HERTZ, MINDLIN, 0) DP3D_CASE(HERTZ, MINDLIN, 1)
-    DP3D_CASE(HERTZ, COULOMB, 0) DP3D_CASE(HERTZ, COULOMB, 1)
-    DP3D_CASE(HERTZ, SHEAR, 0) DP3D_CASE(HERTZ, SHEAR, 1)
-    DP3D_CASE(DMT, NO_FRICTION, 0) DP3D_CASE(DMT, NO_FRICTION, 1)
-    DP3D_CASE(DMT, MINDLIN, 0) DP3D_CASE(DMT, MINDLIN, 1)
-    DP3D_CASE(DMT, COULOMB, 0) DP3D_CASE(DMT, COULOMB, 1)
-    DP3D_CASE(DMT, SHEAR, 0) DP3D_CASE(DMT, SHEAR, 1)
-    DP3D_CASE(JKR, NO_FRICTION, 0) DP3D_CASE(JKR, NO_FRICTION, 1)
-    DP3D_CASE(JKR, MINDLIN, 0) DP3D_CASE(JKR, MINDLIN, 1)
-    DP3D_CASE(JKR, COULOMB, 0) DP3D_CASE(JKR, COULOMB, 1)
-    DP3D_CASE(JKR, SHEAR, 0) DP3D_CASE(JKR, SHEAR, 1)
-#undef DP3D_CASE
-    default: error->all(FLERR, "pair dp3d: unknown law combination");
+  // One kernel specialised to the scene's laws: no per-contact branch on the law.
+  switch (normal) {
+    case DMT: eval_tangential<DMT>(eflag, vflag); break;
+    case JKR: eval_tangential<JKR>(eflag, vflag); break;
+    default: eval_tangential<HERTZ>(eflag, vflag);
   }
 }
 
-template <int NORMAL, int TANGENTIAL, int AFFINE> void PairDp3d::eval(int eflag, int /*vflag*/)
+template <int NORMAL> void PairDp3d::eval_tangential(int eflag, int vflag)
+{
+  switch (tangential) {
+    case MINDLIN: eval_affine<NORMAL, MINDLIN>(eflag, vflag); break;
+    case COULOMB: eval_affine<NORMAL, COULOMB>(eflag, vflag); break;
+    case SHEAR: eval_affine<NORMAL, SHEAR>(eflag, vflag); break;
+    default: eval_affine<NORMAL, NO_FRICTION>(eflag, vflag);
+  }
+}
+
+template <int NORMAL, int TANGENTIAL> void PairDp3d::eval_affine(int eflag, int vflag)
+{
+  if (affine) eval_stats<NORMAL, TANGENTIAL, 1>(eflag, vflag);
+  else eval_stats<NORMAL, TANGENTIAL, 0>(eflag, vflag);
+}
+
+template <int NORMAL, int TANGENTIAL, int AFFINE> void PairDp3d::eval_stats(int eflag, int vflag)
+{
+  contact_stats[0] = contact_stats[1] = contact_stats[2] = 0.0;
+  if (eflag_global) eval<NORMAL, TANGENTIAL, AFFINE, 1>(eflag, vflag);
+  else eval<NORMAL, TANGENTIAL, AFFINE, 0>(eflag, vflag);
+}
+
+template <int NORMAL, int TANGENTIAL, int AFFINE, int STATS>
+void PairDp3d::eval(int eflag, int /*vflag*/)
 {
   constexpr bool HISTORY = TANGENTIAL == MINDLIN || TANGENTIAL == COULOMB;
   double **x = atom->x;
@@ -361,6 +376,13 @@ template <int NORMAL, int TANGENTIAL, int AFFINE> void PairDp3d::eval(int eflag,
       for (int k = 0; k < 3; k++) f[i][k] += fsum[k];
       if (newton_pair || j < nlocal)
         for (int k = 0; k < 3; k++) f[j][k] -= fsum[k];
+      if (STATS) {
+        // with newton off a contact with a ghost is seen by two ranks: half each
+        const double w = (newton_pair || j < nlocal) ? 1.0 : 0.5;
+        contact_stats[0] += w;
+        contact_stats[1] += w * a;
+        contact_stats[2] = MAX(contact_stats[2], std::fabs(fn) * MAX(radi, radj));
+      }
       if (evflag) {
         const double evdwl = eflag ? 0.4 * fn_hertz * delta : 0.0;    // 2/5 N_Hertz delta
         ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fsum[0], fsum[1], fsum[2], del[0],

@@ -32,9 +32,15 @@ class PairDp3d : public Pair {
   int normal, tangential;    // the laws, the same for every type pair
   int affine;                // add the affine velocity of the box to the contact slip
   class Fix *fix_history;    // LAMMPS's NEIGH_HISTORY fix, seen through a view
+  // Contact statistics of this rank, tallied on energy steps only (compute dp3d/state):
+  // number of contacts, sum of contact radii a, max over contacts of |N| R.
+  double contact_stats[3];
 
   void allocate();
-  template <int NORMAL, int TANGENTIAL, int AFFINE> void eval(int, int);
+  template <int NORMAL, int TANGENTIAL, int AFFINE, int STATS> void eval(int, int);
+  template <int NORMAL, int TANGENTIAL, int AFFINE> void eval_stats(int, int);
+  template <int NORMAL, int TANGENTIAL> void eval_affine(int, int);
+  template <int NORMAL> void eval_tangential(int, int);
 };
 
 }    // namespace LAMMPS_NS

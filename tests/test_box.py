@@ -134,5 +134,5 @@ def test_axis_stress_control(tmp_path):
         "epsxdot=-0.1000E-03\nepsydot=-0.1000E-03\nepszdot=-0.1000E-03",
         "epsxdot=0.\nepsydot=0.\nepszdot=-0.1000E-02\nsigzz=-0.1000E+07"))
     last = rows[-1]
-    assert last["sigzz"] == pytest.approx(-1.0e6, rel=1e-2)
-    assert last["epsx"] == 0.0 and last["epsz"] < 0.0
+    assert last["sig_zz"] == pytest.approx(-1.0e6, rel=1e-2)
+    assert last["eps_xx"] == 0.0 and last["eps_zz"] < 0.0

@@ -157,10 +157,10 @@ def test_dp3d_stress_signs(example_copy, tmp_path):
     rc, text = run([str(BIN / "dp3d-lmp"), str(example_copy), "--out", str(tmp_path / "o")])
     assert rc == 0, text
     last = table(tmp_path / "o" / "tstress")[-1]
-    assert last["sigxx"] < 0 and last["sigyy"] < 0 and last["sigzz"] < 0
-    assert last["pressure"] == pytest.approx(-(last["sigxx"] + last["sigyy"] + last["sigzz"])
+    assert last["sig_xx"] < 0 and last["sig_yy"] < 0 and last["sig_zz"] < 0
+    assert last["pressure"] == pytest.approx(-(last["sig_xx"] + last["sig_yy"] + last["sig_zz"])
                                              / 3.0, rel=1e-9)
-    assert last["epsx"] < 0
+    assert last["eps_xx"] < 0
 
 
 def test_blow_up_stops_with_a_diagnosis(example_copy, tmp_path):

@@ -55,10 +55,7 @@ class Translation:
 variable dp3d_dir index {folder}
 include ${{dp3d_dir}}/case.lmp
 
-compute dp3d_contacts all contact/atom
-compute dp3d_zsum all reduce sum c_dp3d_contacts
-variable dp3d_z equal c_dp3d_zsum/count(all)
-thermo_style custom step time dt v_dp3d_density v_dp3d_pressure v_dp3d_z ke
+thermo_style custom step time dt v_dp3d_density v_dp3d_pressure v_dp3d_z v_dp3d_aoR ke
 thermo_modify norm no
 thermo {dump_every}
 shell mkdir ${{dp3d_dir}}/dumps
@@ -284,24 +281,34 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         "positive; docs/units.md)",
         f"variable dp3d_vsolid equal {vsolid:.16e}",
         "variable dp3d_density equal v_dp3d_vsolid/vol",
-        f"variable dp3d_epsx equal ln(lx/{lx:.16e})",
-        f"variable dp3d_epsy equal ln(ly/{ly:.16e})",
-        f"variable dp3d_epsz equal ln(lz/{lz:.16e})",
-        "variable dp3d_epsxy equal ternary(abs(v_dp3d_epsx)>abs(v_dp3d_epsy),abs(v_dp3d_epsx),"
-        "abs(v_dp3d_epsy))",
-        "variable dp3d_epsmax equal ternary(v_dp3d_epsxy>abs(v_dp3d_epsz),v_dp3d_epsxy,"
-        "abs(v_dp3d_epsz))",
+        f"variable dp3d_eps_xx equal ln(lx/{lx:.16e})",
+        f"variable dp3d_eps_yy equal ln(ly/{ly:.16e})",
+        f"variable dp3d_eps_zz equal ln(lz/{lz:.16e})",
+        "variable dp3d_epsmax_xy equal ternary(abs(v_dp3d_eps_xx)>abs(v_dp3d_eps_yy),"
+        "abs(v_dp3d_eps_xx),abs(v_dp3d_eps_yy))",
+        "variable dp3d_epsmax equal ternary(v_dp3d_epsmax_xy>abs(v_dp3d_eps_zz),v_dp3d_epsmax_xy,"
+        "abs(v_dp3d_eps_zz))",
         "variable dp3d_pressure equal c_dp3d_stress",
         "variable dp3d_epsvdot equal " + ("f_dp3d_box[4]" if loading else "0.0"),
     ]
     for name, k in _SIGMA.items():
-        out.append(f"variable dp3d_{name} equal -c_dp3d_stress[{k}]")
+        out.append(f"variable dp3d_sig_{name[3:]} equal -c_dp3d_stress[{k}]")
+    out += [
+        "# contacts of pair dp3d, tallied only on the steps that use them",
+        "compute dp3d_state all dp3d/state",
+        "compute dp3d_erot all erotate/sphere",
+        "variable dp3d_z equal 2.0*c_dp3d_state[1]/atoms",
+        f"variable dp3d_aoR equal c_dp3d_state[2]/{r_mean:.16e}",
+        "# normalised kinetic energy, guide eq. (24): (Ec translation + rotation)/(n max(NR))",
+        "variable dp3d_ekin_norm equal ternary(c_dp3d_state[3]>0.0,"
+        "(ke+c_dp3d_erot)/(atoms*c_dp3d_state[3]),0.0)",
+    ]
     conds = []
     for c in case.termination:
         var = {"density": "v_dp3d_density", "epsilon": "v_dp3d_epsmax",
                "pressure": "v_dp3d_pressure", "time": "time", "timestep": "step",
-               "sigxx": "v_dp3d_sigxx", "sigyy": "v_dp3d_sigyy", "sigzz": "v_dp3d_sigzz",
-               "epsvdot": "abs(v_dp3d_epsvdot)"}[c.name]
+               "sigxx": "v_dp3d_sig_xx", "sigyy": "v_dp3d_sig_yy", "sigzz": "v_dp3d_sig_zz",
+               "epsvdot": "abs(v_dp3d_epsvdot)", "aoR": "v_dp3d_aoR"}[c.name]
         conds.append(f"({var} {c.op} {c.value:.10e})")
     out += [
         "",

@@ -42,6 +42,7 @@ SUPPORTED: dict[tuple[str, str], str] = {
     ("loading conditions", "sigzz"): "fix dp3d/box stress control (proportional)",
     ("loading conditions", "pressure"): "fix dp3d/box pressure control (proportional)",
     ("simulation termination", "epsvdot"): "fix halt on fix dp3d/box's volumetric rate",
+    ("simulation termination", "aoR"): "fix halt on compute dp3d/state",
     ("numerical parameters", "P_fact"): "gain of the proportional controller",
     ("imposed disp. rotation force on part i", "none"): "yes",
     ("temperatures and duration for stage", "none"): "yes",
@@ -63,7 +64,7 @@ SUPPORTED: dict[tuple[str, str], str] = {
     ("numerical parameters", "potential_contact"): "neighbor skin",
 }
 for _name in ("density", "epsilon", "pressure", "time", "timestep", "sigxx", "sigyy", "sigzz",
-              "none", "end"):
+              "aoR", "none", "end"):
     SUPPORTED[("writing coordinate files", _name)] = "dp3d-lmp driver schedule"
     SUPPORTED[("writing output files", _name)] = "dp3d-lmp driver schedule"
 SUPPORTED[("writing contact history files", "none")] = "yes"

@@ -1,0 +1,52 @@
+#include "compute_dp3d_state.h"
+
+#include "error.h"
+#include "force.h"
+#include "pair.h"
+#include "update.h"
+
+#include <mpi.h>
+
+using namespace LAMMPS_NS;
+
+// compute ID all dp3d/state
+//   [1] number of contacts   [2] mean contact radius a (m)   [3] max |N| R (N m)
+ComputeDp3dState::ComputeDp3dState(LAMMPS *lmp, int narg, char **arg) :
+    Compute(lmp, narg, arg), stats(nullptr)
+{
+  if (narg != 3) error->all(FLERR, "compute dp3d/state takes no arguments");
+  vector_flag = 1;
+  size_vector = 3;
+  extvector = 0;
+  peflag = 1;      // the pair tallies contact statistics on energy steps only
+  timeflag = 1;
+  vector = new double[3];
+}
+
+ComputeDp3dState::~ComputeDp3dState()
+{
+  delete[] vector;
+}
+
+void ComputeDp3dState::init()
+{
+  Pair *pair = force->pair_match("dp3d", 1);
+  if (!pair) error->all(FLERR, "compute dp3d/state needs pair_style dp3d");
+  int dim = 0;
+  stats = (double *) pair->extract("dp3d_contact_stats", dim);
+  if (!stats) error->all(FLERR, "pair dp3d does not provide contact statistics");
+}
+
+void ComputeDp3dState::compute_vector()
+{
+  invoked_vector = update->ntimestep;
+  if (update->eflag_global != invoked_vector)
+    error->all(FLERR, "compute dp3d/state: contacts were not tallied on this time step");
+  double sums[2] = {stats[0], stats[1]}, all[2];
+  MPI_Allreduce(sums, all, 2, MPI_DOUBLE, MPI_SUM, world);
+  double nrmax;
+  MPI_Allreduce(&stats[2], &nrmax, 1, MPI_DOUBLE, MPI_MAX, world);
+  vector[0] = all[0];
+  vector[1] = all[0] > 0.0 ? all[1] / all[0] : 0.0;
+  vector[2] = nrmax;
+}
