@@ -8,13 +8,14 @@ from pathlib import Path
 
 from dp3d_lmp.translators.errors import Dp3dInputError
 
-SUBCOMMANDS = ("run", "translate", "coord")
+SUBCOMMANDS = ("run", "translate", "coord", "gas")
 
 EPILOG = """examples:
   dp3d-lmp examples/elastic_compaction             translate and run; outputs in CASE/output/
   mpirun -np 2 dp3d-lmp examples/elastic_compaction --out /tmp/run2
   dp3d-lmp translate examples/elastic_compaction   write CASE/lammps/in.dp3d for 'lmp -in'
   dp3d-lmp coord CASE/lammps/dumps/coord.*.lammpstrj -o coords/
+  dp3d-lmp gas examples/generate_gas_particles     write the gas of DIR/input_gas (cdp3D -gas)
 """
 
 
@@ -37,6 +38,10 @@ def _parser() -> argparse.ArgumentParser:
     c.add_argument("dumps", type=Path, nargs="+")
     c.add_argument("-o", "--out", type=Path, default=Path("."), help="folder for _coord files")
     c.add_argument("--overwrite", action="store_true")
+    g = sub.add_parser("gas", help="make the gas of particles of DIR/input_gas, like cdp3D -gas "
+                       "(guide 2.1); e.g. dp3d-lmp gas examples/generate_gas_particles")
+    g.add_argument("folder", type=Path, nargs="?", default=Path("."))
+    g.add_argument("--overwrite", action="store_true", help="replace an existing file")
     return p
 
 
@@ -67,6 +72,13 @@ def main(argv: list[str] | None = None) -> int:
             for n in tr.notes:
                 _say(n)
             _say(f"wrote {out}/in.dp3d; run it with: lmp -in {out}/in.dp3d")
+            return 0
+        if args.command == "gas":
+            from dp3d_lmp.translators.gas import generate_gas
+
+            path, coord = generate_gas(args.folder, args.overwrite)
+            _say(f"wrote {path}: {coord.n_particles} particles, mean radius "
+                 f"{coord.computed_mean_radius() * 1e6:.4g} microm")
             return 0
         if args.command == "coord":
             from .dumps import dumps_to_coords

@@ -21,6 +21,7 @@ from .keywords import (
     MATERIALS,
     PAIR,
     PARTICLE,
+    STR,
     TEXT,
     VALUE,
     Keyword,
@@ -187,7 +188,11 @@ def _tokens(line: str) -> list[str]:
     return out
 
 
-def _number(kw: Keyword, text: str, path: str, line: int, token: str) -> float | int:
+def _number(kw: Keyword, text: str, path: str, line: int, token: str) -> float | int | str:
+    if kw.type == STR:
+        if not text:
+            raise Dp3dInputError(f"keyword {token}: expected a name after '='", path, line)
+        return text
     try:
         return parse_int(text) if kw.type == INT else parse_real(text)
     except ValueError as exc:
@@ -217,11 +222,13 @@ def parse_input_dp3d(path: str | Path) -> Case:
     return parse_input_text(text, str(p))
 
 
-def parse_input_text(text: str, path: str = "input_dp3D") -> Case:
+def parse_input_text(text: str, path: str = "input_dp3D",
+                     classes: tuple[KeywordClass, ...] = CLASSES) -> Case:
+    """Parse keyword-class text (input_dp3D, or input_gas with its own table)."""
     blocks: list[ClassBlock] = []
     warnings: list[str] = []
     current: _Builder | None = None
-    known_headers = [c.key for c in CLASSES]
+    known_headers = [c.key for c in classes]
 
     def close() -> None:
         nonlocal current
@@ -237,7 +244,7 @@ def parse_input_text(text: str, path: str = "input_dp3D") -> Case:
             body = line.lstrip("#").strip()
             if body.endswith(":") and body[:-1].strip():
                 key = canonical_header(body)
-                cls = find_class(key)
+                cls = find_class(key, classes)
                 if cls is None:
                     raise Dp3dInputError(
                         f"unknown keyword class '# {body}'" + did_you_mean(key, known_headers),
@@ -255,7 +262,7 @@ def parse_input_text(text: str, path: str = "input_dp3D") -> Case:
 
     close()
     case = Case(path=path, blocks=tuple(blocks), warnings=tuple(warnings))
-    _check_required(case, path)
+    _check_required(case, path, classes)
     return case
 
 
@@ -275,7 +282,7 @@ def _add_token(b: _Builder, token: str, lineno: int, path: str, warnings: list[s
         prev = b.values["materials"]
         b.values["materials"] = Entry("materials", prev.value + (idx,), lineno)
         return
-    if form == AXES:
+    if form == AXES and (token in AXES_TOKENS or cls.find(token) is None):
         if token not in AXES_TOKENS:
             raise Dp3dInputError(
                 f"'# {cls.key}:' expects one of {' '.join(AXES_TOKENS)}, found '{token}'"
@@ -382,8 +389,8 @@ def _split(token: str) -> tuple[str, str | None, str]:
     return token, None, ""
 
 
-def _check_required(case: Case, path: str) -> None:
-    for c in CLASSES:
+def _check_required(case: Case, path: str, classes: tuple[KeywordClass, ...]) -> None:
+    for c in classes:
         if c.required and case.block(c.key) is None:
             raise Dp3dInputError(f"required keyword class '# {c.key}:' is missing", path)
         if c.required:

@@ -322,16 +322,19 @@ def canonical_header(text: str) -> str:
         t = u
     t = t.replace(",", " ").replace("\u00b0", " ")
     t = re.sub(r"\bstage\s*\d+\b", "stage", t)
+    t = re.sub(r"\s+\d+$", "", t)                 # '# prop. of class ... 2:' (input_gas)
     t = re.sub(r"\s+", " ", t).strip().lower()
     return t
 
 
-def find_class(header_key: str) -> KeywordClass | None:
+def find_class(header_key: str,
+               classes: tuple[KeywordClass, ...] | None = None) -> KeywordClass | None:
     """The class a canonical header names: exact key, alternate spelling, or a prefix."""
-    for c in CLASSES:
+    classes = CLASSES if classes is None else classes
+    for c in classes:
         if header_key == c.key or header_key in c.headers:
             return c
-    for c in CLASSES:
+    for c in classes:
         for h in (c.key, *c.headers):
             if header_key.startswith(h + " "):
                 return c
