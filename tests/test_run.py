@@ -122,6 +122,7 @@ def test_not_supported_yet_is_said(tmp_path):
 def test_missing_coordinate_file(tmp_path):
     src = Path(__file__).resolve().parents[1] / "examples" / "gaz_to_pack"
     shutil.copytree(src, tmp_path / "g")
+    (tmp_path / "g" / "lognorm_400init").unlink()
     rc, text = run([str(BIN / "dp3d-lmp"), str(tmp_path / "g")])
     assert rc == 2 and "Traceback" not in text
     assert "coordinate file 'lognorm_400init' named under '# coordinate file:' not found" in text
