@@ -107,7 +107,10 @@ FixDp3dBox::~FixDp3dBox()
 
 int FixDp3dBox::setmask()
 {
-  return END_OF_STEP;
+  // the box moves right after the positions (post_integrate), so that the forces, the
+  // termination test and a final output all see the same box; the controller reads the
+  // stress of the step at its end (end_of_step)
+  return POST_INTEGRATE | END_OF_STEP;
 }
 
 void FixDp3dBox::init()
@@ -153,8 +156,7 @@ void FixDp3dBox::end_of_step()
     pressure = (stress->vector[0] + stress->vector[1] + stress->vector[2]) / 3.0;
     modify->addstep_compute(update->ntimestep + 1);
   }
-
-  double scale[3] = {1.0, 1.0, 1.0};
+  // strain rates of the next step, and the affine slip rate its contacts will see
   for (int k = 0; k < 3; k++) {
     if (mode[k] == RATE) epsdot[k] = rate0[k];
     else if (mode[k] == STRESS)
@@ -165,12 +167,23 @@ void FixDp3dBox::end_of_step()
     if (mode[k] == FREE) continue;
     const double l = domain->prd[k];
     const double lnew = dp3d::next_length(l, length0[k], epsdot[k], dt, constant_velocity);
+    domain->h_rate[k] = affine[k] ? (lnew - l) / dt : 0.0;
+    domain->h_ratelo[k] = -0.5 * domain->h_rate[k];
+  }
+}
+
+void FixDp3dBox::post_integrate()
+{
+  const double dt = update->dt;
+  double scale[3] = {1.0, 1.0, 1.0};
+  for (int k = 0; k < 3; k++) {
+    if (mode[k] == FREE) continue;
+    const double l = domain->prd[k];
+    const double lnew = dp3d::next_length(l, length0[k], epsdot[k], dt, constant_velocity);
     const double mid = 0.5 * (domain->boxlo[k] + domain->boxhi[k]);
     domain->boxlo[k] = mid - 0.5 * lnew;
     domain->boxhi[k] = mid + 0.5 * lnew;
     scale[k] = lnew / l;
-    domain->h_rate[k] = affine[k] ? (lnew - l) / dt : 0.0;
-    domain->h_ratelo[k] = -0.5 * domain->h_rate[k];
   }
 
   // affine motion of the particles on the affine axes, about the box centre

@@ -15,6 +15,7 @@ class FixDp3dBox : public Fix {
   int setmask() override;
   void init() override;
   void setup(int) override;
+  void post_integrate() override;
   void end_of_step() override;
   double compute_vector(int) override;
 

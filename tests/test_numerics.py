@@ -1,0 +1,86 @@
+"""Time step, upscaling, Cundall damping and the Love stress (guide eq. 63)."""
+
+import math
+from pathlib import Path
+
+from mpi4py import MPI  # noqa: F401
+
+import lammps
+import numpy as np
+import pytest
+
+from dp3d_lmp.case_io import load_case
+from dp3d_lmp.translators.lammps_input import translate
+from dp3d_lmp.translators.numerics import INERTIAL_NUMBER_TARGET, effective_modulus
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def test_time_step_is_safe_dt_times_rayleigh_time():
+    case, coord = load_case(ROOT / "examples" / "elastic_compaction")
+    tr = translate(case, coord, ROOT / "examples" / "elastic_compaction")
+    e, nu, rho = 2.0e11, 0.3, 7.89e-3 * 1e6
+    r_min = min(p.radius for p in coord.particles)
+    d_mean = 2.0 * sum(p.radius for p in coord.particles) / coord.n_particles
+    # computed upscaling: inertial number 1e-3 at the reference stress 1e-4 E*
+    p_ref = 1e-4 * effective_modulus(e, nu, e, nu)
+    s = (INERTIAL_NUMBER_TARGET / (1e-4 * d_mean)) ** 2 * p_ref / rho
+    assert tr.numerics.mass_scale == pytest.approx(s, rel=1e-12)
+    g = e / (2.0 * (1.0 + nu))
+    t_r = math.pi * r_min * math.sqrt(rho * s / g) / (0.1631 * nu + 0.8766)
+    assert tr.numerics.timestep == pytest.approx(0.1 * t_r, rel=1e-12)      # safe_dt=0.1
+    assert f"timestep {tr.numerics.timestep:.10e}" in tr.case_lmp
+
+
+def test_cundall_damping():
+    """fix damping/cundall: F_k <- F_k - gamma |F_k| sign(F_k v_k) (notes 7); a component
+    with v_k = 0 is reduced too in this LAMMPS (sign(0) = +1)."""
+    gamma = 0.05
+    lmp = lammps.lammps(cmdargs=["-screen", "none", "-log", "none"])
+    for c in ("units si", "atom_style sphere", "boundary f f f",
+              "region b block -1 1 -1 1 -1 1", "create_box 1 b", "create_atoms 1 single 0 0 0",
+              "velocity all set 1.0 -1.0 0.0", "fix f all addforce 2.0 2.0 -2.0",
+              f"fix d all damping/cundall {gamma} {gamma}", "run 0"):
+        lmp.command(c)
+    f = lmp.numpy.extract_atom("f")[0]
+    assert f[0] == pytest.approx(2.0 * (1 - gamma), rel=1e-14)   # F.v > 0: reduced
+    assert f[1] == pytest.approx(2.0 * (1 + gamma), rel=1e-14)   # F.v < 0: increased
+    assert f[2] == pytest.approx(-2.0 * (1 - gamma), rel=1e-14)  # v = 0: reduced
+    lmp.close()
+
+
+def test_love_stress_of_three_particles():
+    """sigma_ij V = -sum over contacts of f_i l_j (tension positive), hand computed."""
+    estar, r = 1.0e10, 1.0e-3
+    pos = np.array([[0.0, 0.0, 0.0], [1.99e-3, 0.0, 0.0], [0.5e-3, 1.9e-3, 0.3e-3]])
+    lmp = lammps.lammps(cmdargs=["-screen", "none", "-log", "none"])
+    for c in ("units si", "atom_style sphere", "atom_modify map array", "boundary p p p",
+              "comm_modify vel yes", "region b block -4e-3 4e-3 -4e-3 4e-3 -4e-3 4e-3",
+              "create_box 1 b"):
+        lmp.command(c)
+    for p in pos:
+        lmp.command(f"create_atoms 1 single {p[0]:.17g} {p[1]:.17g} {p[2]:.17g}")
+    for c in (f"set group all diameter {2 * r!r}", "pair_style dp3d",
+              f"pair_coeff 1 1 hertz {estar!r}", "compute s all pressure NULL virial",
+              "variable sxy equal -c_s[4]", "thermo_style custom step c_s[1] c_s[2] c_s[3] "
+              "c_s[4] c_s[5] c_s[6] vol", "run 0"):
+        lmp.command(c)
+    th = lmp.last_thermo()
+    lmp.close()
+    sigma = np.zeros((3, 3))
+    for i in range(3):
+        for j in range(i + 1, 3):
+            lvec = pos[i] - pos[j]
+            dist = np.linalg.norm(lvec)
+            delta = 2 * r - dist
+            if delta <= 0:
+                continue
+            n = 4.0 / 3.0 * estar * math.sqrt(r / 2 * delta) * delta     # eq. (1)
+            f = n * lvec / dist                                           # on i, repulsive
+            sigma -= np.outer(f, lvec)
+    vol = 8e-3 ** 3
+    sigma /= vol
+    assert np.count_nonzero(sigma) > 4            # two contacts, off-diagonal terms present
+    p = [th[f"c_s[{k}]"] for k in range(1, 7)]
+    lammps_sigma = -np.array([[p[0], p[3], p[4]], [p[3], p[1], p[5]], [p[4], p[5], p[2]]])
+    assert lammps_sigma == pytest.approx(sigma, rel=1e-12, abs=1e-12 * np.abs(sigma).max())
