@@ -13,8 +13,9 @@ from pathlib import Path
 from dp3d_lmp.translators.coordfile import CoordFile, Particle, format_coord
 from dp3d_lmp.translators.lammps_input import CHUNK_KEYWORDS, RUN_CHUNK, Translation
 
+from .progress import Progress
 from .schedule import Schedule
-from .writers import TSTRESS_COLUMNS, ZAVE_COLUMNS, ColumnFile, LogFile
+from .writers import CSTATUS_COLUMNS, TSTRESS_COLUMNS, ZAVE_COLUMNS, ColumnFile, LogFile
 
 THERMO = ("step", "time", "dt", "v_dp3d_density", "v_dp3d_eps_xx", "v_dp3d_eps_yy",
           "v_dp3d_eps_zz", "v_dp3d_epsmax", "v_dp3d_epsvdot", "v_dp3d_sig_xx", "v_dp3d_sig_yy",
@@ -68,6 +69,10 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
             log.line("")
             files["tstress"] = ColumnFile(out_dir / "tstress", TSTRESS_COLUMNS)
             files["zave"] = ColumnFile(out_dir / "zave", ZAVE_COLUMNS)
+            files["cstatus"] = ColumnFile(out_dir / "cstatus", CSTATUS_COLUMNS)
+            warnings = [n for n in tr.notes if n.startswith("WARNING")] + list(tr.case.warnings)
+            if warnings:
+                (out_dir / "warnings").write_text("\n".join(warnings) + "\n")
         try:
             lmp.command(f"include {lammps_dir / 'case.lmp'}")
             lmp.command("thermo_style custom " + " ".join(THERMO))
@@ -88,6 +93,7 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
             n_coord += 1
             _write_coord(lmp, tr, out_dir, n_coord, rank)
         n_atoms = rec["atoms"]
+        progress_line = Progress(tr.case.termination, rec)
         while True:
             try:
                 lmp.command(f"run {RUN_CHUNK} {CHUNK_KEYWORDS}")
@@ -118,8 +124,7 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
             if stop:
                 break
             if rank == 0 and int(rec["timestep"]) % (100 * RUN_CHUNK) == 0:
-                progress(f"step {int(rec['timestep'])}  density {rec['density']:.4f}  "
-                         f"pressure {rec['pressure']:.4e} Pa")
+                progress(progress_line.line(rec))
         if log:
             log.line("")
             log.line(f"simulation terminated at step {int(rec['timestep'])}, time "
@@ -153,6 +158,8 @@ def _write_rows(files: dict, rec: dict[str, float]) -> None:
     if "tstress" in files:
         files["tstress"].row(rec)
         files["zave"].row(rec)
+        # the elastic modes know one contact status (guide 5.8): every contact is hertzian
+        files["cstatus"].row({**rec, "hertzian": rec["n_contacts"]})
 
 
 def _write_coord(lmp, tr: Translation, out_dir: Path, number: int, rank: int) -> None:

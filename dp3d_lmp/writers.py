@@ -10,6 +10,8 @@ TSTRESS_COLUMNS = ("timestep", "time", "dt", "density", "eps_xx", "eps_yy", "eps
                    "sig_yy", "sig_zz", "sig_xy", "sig_xz", "sig_yz", "pressure", "epsvdot",
                    "kin_energy", "ekin_norm")
 ZAVE_COLUMNS = ("timestep", "time", "density", "z_mean", "aoR", "n_contacts")
+CONTACT_STATUSES = ("hertzian",)   # dp3D status names (guide 5.8) known so far
+CSTATUS_COLUMNS = ("timestep", "time", *CONTACT_STATUSES)
 
 
 class ColumnFile:
@@ -24,7 +26,8 @@ class ColumnFile:
         cells = []
         for c in self.columns:
             v = values[c]
-            cells.append(f"{int(v):20d}" if c in ("timestep", "n_contacts") else f"{v:20.12e}")
+            integer = c in ("timestep", "n_contacts") or c in CONTACT_STATUSES
+            cells.append(f"{int(v):20d}" if integer else f"{v:20.12e}")
         self.fh.write(" ".join(cells) + "\n")
         self.fh.flush()
 

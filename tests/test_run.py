@@ -171,3 +171,21 @@ def test_blow_up_stops_with_a_diagnosis(example_copy, tmp_path):
     assert rc == 3 and "Traceback" not in text
     assert "Lost atoms" in text and "time step is too large" in text
     assert "RUN FAILED" in (tmp_path / "o" / "log").read_text()
+
+
+def test_warnings_cstatus_and_length_unit(example_copy, tmp_path):
+    p = example_copy / "input_dp3D"
+    p.write_text(p.read_text().replace("Hertz_Mindlin\n", "Hertz_Mindlin\nCoulomb\n"))
+    rc, text = run([str(BIN / "dp3d-lmp"), str(example_copy), "--out", str(tmp_path / "o"),
+                    "--length-unit", "mm"])
+    assert rc == 0, text
+    out = tmp_path / "o"
+    warnings = (out / "warnings").read_text()
+    assert "'# friction model:' takes one keyword; 'Coulomb' replaces the earlier one" in warnings
+    assert "(length unit mm)" in (out / "log").read_text()
+    zave, cstatus = table(out / "zave"), table(out / "cstatus")
+    assert [r["hertzian"] for r in cstatus] == [r["n_contacts"] for r in zave]
+    # mm: the same packing 1000 times smaller, the same relative density path
+    assert table(out / "tstress")[-1]["density"] >= TARGET_DENSITY
+    first = read_coord(sorted(out.glob("_coord*"))[0])
+    assert first.computed_mean_radius() == pytest.approx(50e-6, rel=0.01)   # written in mm
