@@ -78,15 +78,19 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
             lmp.command("thermo_style custom " + " ".join(THERMO))
             lmp.command("thermo_modify norm no")
             lmp.command(f"thermo {RUN_CHUNK}")
+            if tr.case.schedule("writing contact history files")[0] != "none":
+                lmp.command("compute dp3d_contacts all dp3d/contacts")
             lmp.command("run 0")
         except Exception as exc:  # LAMMPS reports a bad generated input this way
             raise RunFailed(f"LAMMPS refused the generated input: {exc}") from None
 
         out_sched = Schedule(*tr.case.schedule("writing output files"))
         coord_sched = Schedule(*tr.case.schedule("writing coordinate files"))
+        histc_sched = Schedule(*tr.case.schedule("writing contact history files"))
         rec = _record(lmp.last_thermo())
         out_sched.first(rec)
         coord_sched.first(rec)
+        histc_sched.first(rec)
         n_coord = 0
         _write_rows(files, rec)
         if coord_sched.what not in ("none", "end"):
@@ -121,6 +125,10 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
                 _write_coord(lmp, tr, out_dir, n_coord, rank)
                 if log:
                     log.line(f"  wrote _coord{n_coord:04d}")
+            if histc_sched.due(rec) or (stop and histc_sched.what != "none"):
+                name = write_histc(lmp, tr, out_dir, n_coord, world, rec)
+                if log and name:
+                    log.line(f"  wrote {name}")
             if stop:
                 break
             if rank == 0 and int(rec["timestep"]) % (100 * RUN_CHUNK) == 0:
@@ -160,6 +168,40 @@ def _write_rows(files: dict, rec: dict[str, float]) -> None:
         files["zave"].row(rec)
         # the elastic modes know one contact status (guide 5.8): every contact is hertzian
         files["cstatus"].row({**rec, "hertzian": rec["n_contacts"]})
+
+
+def write_histc(lmp, tr: Translation, out_dir: Path, n_coord: int, world,
+                rec: dict[str, float]) -> str | None:
+    """Gather the contacts of every rank and write _NNNN_histc on rank 0 (guide 5.10).
+
+    NNNN is the number of the last _coord file. Format: docs/outputs.md.
+    """
+    import numpy as np
+    from lammps import LMP_STYLE_LOCAL, LMP_TYPE_ARRAY
+
+    rows = lmp.numpy.extract_compute("dp3d_contacts", LMP_STYLE_LOCAL, LMP_TYPE_ARRAY)
+    mine = np.zeros((0, 8)) if rows is None else np.array(rows, dtype=float).reshape(-1, 8)
+    parts = world.gather(mine, root=0)
+    if world.Get_rank() != 0:
+        return None
+    contacts = np.concatenate(parts)
+    contacts = contacts[np.lexsort((contacts[:, 1], contacts[:, 0]))]
+    s = tr.meta["length_scale_to_m"]
+    friction = (tr.case.flags("friction model") or ("Hertz_Mindlin",))[-1]
+    h_unit = s if friction == "Coulomb" else 1.0
+    name = f"_{n_coord:04d}_histc"
+    unit = tr.length_unit
+    with (out_dir / name).open("w") as fh:
+        fh.write(f"contacts: {len(contacts)} step: {int(rec['timestep'])} time: "
+                 f"{rec['time']:.12e} friction_model: {friction} length_unit: {unit}\n")
+        fh.write(f"{'i':>8s} {'j':>8s} {'delta(' + unit + ')':>20s} {'a(' + unit + ')':>20s} "
+                 f"{'N(N)':>20s} {'h_x':>20s} {'h_y':>20s} {'h_z':>20s}\n")
+        for c in contacts:
+            vals = (c[2] / s, c[3] / s, c[4], c[5] / h_unit + 0.0, c[6] / h_unit + 0.0,
+                    c[7] / h_unit + 0.0)
+            fh.write(f"{int(c[0]):8d} {int(c[1]):8d} " + " ".join(f"{v:20.12e}" for v in vals)
+                     + "\n")
+    return name
 
 
 def _write_coord(lmp, tr: Translation, out_dir: Path, number: int, rank: int) -> None:

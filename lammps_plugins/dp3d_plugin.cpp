@@ -2,6 +2,7 @@
 #include "lammpsplugin_abi.h"
 
 #include "lammps.h"
+#include "compute_dp3d_contacts.h"
 #include "compute_dp3d_state.h"
 #include "fix_dp3d_box.h"
 #include "pair_dp3d.h"
@@ -28,6 +29,11 @@ static void *fix_dp3d_box_creator(void *lmp, int argc, char **argv)
 static void *compute_dp3d_state_creator(void *lmp, int argc, char **argv)
 {
   return (void *) new ComputeDp3dState((LAMMPS *) lmp, argc, argv);
+}
+
+static void *compute_dp3d_contacts_creator(void *lmp, int argc, char **argv)
+{
+  return (void *) new ComputeDp3dContacts((LAMMPS *) lmp, argc, argv);
 }
 
 extern "C" void lammpsplugin_init(void *lmpptr, void *handle, void *regfunc)
@@ -66,5 +72,10 @@ extern "C" void lammpsplugin_init(void *lmpptr, void *handle, void *regfunc)
   plugin.name = "dp3d/state";
   plugin.info = "contact statistics of pair dp3d: contacts, mean a, max N R";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_dp3d_state_creator;
+  reg(&plugin, lmp);
+
+  plugin.name = "dp3d/contacts";
+  plugin.info = "contacts of pair dp3d as a local array: tags, overlap, a, N, history";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_dp3d_contacts_creator;
   reg(&plugin, lmp);
 }

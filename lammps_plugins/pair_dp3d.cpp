@@ -226,6 +226,51 @@ void *PairDp3d::extract(const char *name, int &dim)
   return nullptr;
 }
 
+int PairDp3d::contact_list(std::vector<double> &out)
+{
+  double **x = atom->x;
+  double *radius = atom->radius;
+  int *type = atom->type;
+  tagint *tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  const bool history = tangential == MINDLIN || tangential == COULOMB;
+  double **firstvalue = nullptr;
+  if (history) firstvalue = reinterpret_cast<NeighHistoryView *>(fix_history)->firstvalue;
+  int count = 0;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    int *jlist = list->firstneigh[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      // with newton off a pair with a ghost is listed on two ranks: keep one
+      if (!force->newton_pair && j >= nlocal && tag[i] > tag[j]) continue;
+      const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+      const double rsq = dp3d::dot3(del, del);
+      const double radsum = radius[i] + radius[j];
+      if (rsq >= radsum * radsum || rsq == 0.0) continue;
+      const double delta = radsum - std::sqrt(rsq);
+      const double rstar = radius[i] * radius[j] / radsum;
+      const double es = estar[type[i]][type[j]];
+      const double a = dp3d::hertz_contact_radius(rstar, delta);
+      double fn = (4.0 / 3.0) * es * a * delta;
+      if (normal == DMT) fn -= dp3d::dmt_adhesive_force(work[type[i]][type[j]], rstar);
+      if (normal == JKR) fn -= dp3d::jkr_dp3d_adhesive_force(work[type[i]][type[j]], es, a);
+      double h[3] = {0.0, 0.0, 0.0};
+      if (history)
+        for (int k = 0; k < 3; k++) h[k] = firstvalue[i][NHISTORY * jj + k];
+      const bool swap = tag[i] > tag[j];    // rows are written from the lower tag
+      out.push_back((double) (swap ? tag[j] : tag[i]));
+      out.push_back((double) (swap ? tag[i] : tag[j]));
+      out.push_back(delta);
+      out.push_back(a);
+      out.push_back(fn);
+      for (int k = 0; k < 3; k++) out.push_back(swap ? -h[k] : h[k]);
+      count++;
+    }
+  }
+  return count;
+}
+
 void PairDp3d::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);

@@ -5,6 +5,8 @@
 
 #include "pair.h"
 
+#include <vector>
+
 namespace LAMMPS_NS {
 
 class PairDp3d : public Pair {
@@ -21,6 +23,12 @@ class PairDp3d : public Pair {
   void init_style() override;
   double init_one(int, int) override;
   void *extract(const char *, int &) override;
+
+  // Contacts owned by this rank, each once over all ranks: for each, CONTACT_COLUMNS
+  // values: tag i < tag j, overlap, contact radius a, normal force N (repulsive > 0),
+  // and the three history values (on i), appended to out. Returns the count.
+  static constexpr int CONTACT_COLUMNS = 8;
+  int contact_list(std::vector<double> &out);
 
  protected:
   double **estar;     // effective modulus E* (Pa), guide eq. (1)

@@ -189,3 +189,35 @@ def test_warnings_cstatus_and_length_unit(example_copy, tmp_path):
     assert table(out / "tstress")[-1]["density"] >= TARGET_DENSITY
     first = read_coord(sorted(out.glob("_coord*"))[0])
     assert first.computed_mean_radius() == pytest.approx(50e-6, rel=0.01)   # written in mm
+
+
+def test_contact_history_file(example_copy, tmp_path):
+    """'end' under '# writing contact history files:' writes _NNNN_histc (guide 5.10):
+    every contact once, with N and the Mindlin force within mu N_Hertz."""
+    p = example_copy / "input_dp3D"
+    p.write_text(p.read_text().replace("frict(1,1)=0.", "frict(1,1)=0.3")
+                 .replace("# density= epsilon= pressure= aoR= time= timestep= none end\nnone",
+                          "# density= epsilon= pressure= aoR= time= timestep= none end\nend"))
+    rc, text = run([str(BIN / "dp3d-lmp"), str(example_copy), "--out", str(tmp_path / "o")])
+    assert rc == 0, text
+    out = tmp_path / "o"
+    last_coord = sorted(out.glob("_coord*"))[-1].name
+    histc = out / f"_{last_coord[-4:]}_histc"
+    lines = histc.read_text().splitlines()
+    n = int(lines[0].split()[1])
+    rows = [list(map(float, x.split())) for x in lines[2:]]
+    assert n == len(rows) == table(out / "zave")[-1]["n_contacts"] > 0
+    pairs = {(int(r[0]), int(r[1])) for r in rows}
+    assert len(pairs) == n and all(i < j for i, j in pairs)
+    radius = [q.radius for q in read_coord(example_copy / "gas200").particles]
+    for r in rows:
+        delta, a, force = r[2], r[3], r[4]
+        ri, rj = radius[int(r[0]) - 1], radius[int(r[1]) - 1]
+        assert delta > 0 and force > 0
+        assert a == pytest.approx((ri * rj / (ri + rj) * delta) ** 0.5, rel=1e-9)   # eq. (3)
+        h = (r[5] ** 2 + r[6] ** 2 + r[7] ** 2) ** 0.5
+        assert h <= 0.3 * force * (1 + 1e-9)                   # |T| <= mu N_Hertz
+    # a run started beside such a file refuses until restarts are supported
+    (example_copy / "gas200_histc").write_text(histc.read_text())
+    rc, text = run([str(BIN / "dp3d-lmp"), "translate", str(example_copy)])
+    assert rc == 2 and "not supported yet: restarting from the contact history" in text

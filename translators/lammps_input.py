@@ -87,6 +87,11 @@ print "dp3d: terminated at step $(step) time $(time) density $(v_dp3d_density)"
 def translate(case: Case, coord: CoordFile, case_dir: str | Path,
               length_unit: str = "m") -> Translation:
     check_supported(case)
+    if coord.path and Path(coord.path + "_histc").exists():
+        raise NotSupportedYet(f"not supported yet: restarting from the contact history "
+                              f"{Path(coord.path).name}_histc beside the coordinate file "
+                              "(guide 2.5, 5.10); move it away to start without history",
+                              coord.path + "_histc")
     if coord.objects:
         raise Dp3dInputError("not supported yet: objects in the coordinate file (guide 4.3)",
                              coord.path)

@@ -67,7 +67,9 @@ for _name in ("density", "epsilon", "pressure", "time", "timestep", "sigxx", "si
               "aoR", "none", "end"):
     SUPPORTED[("writing coordinate files", _name)] = "dp3d-lmp driver schedule"
     SUPPORTED[("writing output files", _name)] = "dp3d-lmp driver schedule"
-SUPPORTED[("writing contact history files", "none")] = "yes"
+for _name in ("density", "epsilon", "pressure", "time", "timestep", "sigxx", "sigyy", "sigzz",
+              "aoR", "none", "end"):
+    SUPPORTED[("writing contact history files", _name)] = "_NNNN_histc (docs/outputs.md)"
 
 # Guide sections to cite for what comes later.
 LATER: dict[str, str] = {
