@@ -66,6 +66,10 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
             for note in tr.notes:
                 log.line(note)
             log.line(f"LAMMPS input: {lammps_dir / 'in.dp3d'}")
+            log.line("translated into (case.lmp):")
+            for cmd in tr.case_lmp.splitlines():
+                if cmd.startswith(("pair_", "fix ", "timestep", "boundary")):
+                    log.line(f"  {cmd}")
             log.line("")
             files["tstress"] = ColumnFile(out_dir / "tstress", TSTRESS_COLUMNS)
             files["zave"] = ColumnFile(out_dir / "zave", ZAVE_COLUMNS)

@@ -1,7 +1,5 @@
 #include "fix_dp3d_box.h"
 
-#include "laws/box_control.h"
-
 #include "atom.h"
 #include "compute.h"
 #include "domain.h"
@@ -17,9 +15,10 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 // fix ID group dp3d/box [x|y|z rate R | x|y|z stress S R0 SREF] [pressure P R0]
-//     [affine AX AY AZ] [velocity current|constant] [gain G] [stress_compute ID]
+//     [affine AX AY AZ] [velocity current|constant] [gain G] [pid KI KD TAU]
+//     [stress_compute ID]
 FixDp3dBox::FixDp3dBox(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), gain(1.0), constant_velocity(0), started(0), id_stress(nullptr),
+    Fix(lmp, narg, arg), gain(1.0), pid(0), ki(0.0), kd(0.0), tau(0.0), constant_velocity(0), started(0), id_stress(nullptr),
     stress(nullptr)
 {
   for (int k = 0; k < 3; k++) {
@@ -72,6 +71,13 @@ FixDp3dBox::FixDp3dBox(LAMMPS *lmp, int narg, char **arg) :
       else if (strcmp(arg[iarg + 1], "current") == 0) constant_velocity = 0;
       else error->all(FLERR, "fix dp3d/box: velocity must be current or constant");
       iarg += 2;
+    } else if (strcmp(kw, "pid") == 0) {
+      pid = 1;
+      ki = num(iarg + 1);
+      kd = num(iarg + 2);
+      tau = num(iarg + 3);
+      if (tau <= 0.0) error->all(FLERR, "fix dp3d/box: pid time constant must be > 0");
+      iarg += 4;
     } else if (strcmp(kw, "gain") == 0) {
       gain = num(iarg + 1);
       iarg += 2;
@@ -159,11 +165,14 @@ void FixDp3dBox::end_of_step()
   // strain rates of the next step, and the affine slip rate its contacts will see
   for (int k = 0; k < 3; k++) {
     if (mode[k] == RATE) epsdot[k] = rate0[k];
-    else if (mode[k] == STRESS)
-      epsdot[k] = dp3d::proportional_strain_rate(target[k], sigma[k], sref[k], rate0[k], gain);
-    else if (mode[k] == PRESSURE)    // pressure P = -mean stress; target mean stress -P0
-      epsdot[k] = dp3d::proportional_strain_rate(-target[k], -pressure, sref[k], rate0[k], gain);
-    else epsdot[k] = 0.0;
+    else if (mode[k] == STRESS || mode[k] == PRESSURE) {
+      // pressure P = -mean stress, its target the mean stress -P0
+      const double tgt = mode[k] == STRESS ? target[k] : -target[k];
+      const double sig = mode[k] == STRESS ? sigma[k] : -pressure;
+      epsdot[k] = pid ? dp3d::pid_strain_rate(tgt, sig, sref[k], rate0[k], gain, ki, kd, tau,
+                                              dt, pid_state[k])
+                      : dp3d::proportional_strain_rate(tgt, sig, sref[k], rate0[k], gain);
+    } else epsdot[k] = 0.0;
     if (mode[k] == FREE) continue;
     const double l = domain->prd[k];
     const double lnew = dp3d::next_length(l, length0[k], epsdot[k], dt, constant_velocity);

@@ -5,6 +5,7 @@
 #define DP3D_FIX_DP3D_BOX_H
 
 #include "fix.h"
+#include "laws/box_control.h"
 
 namespace LAMMPS_NS {
 
@@ -26,6 +27,9 @@ class FixDp3dBox : public Fix {
   double target[3];      // target dp3D stress (tension positive) or pressure (Pa)
   double sref[3];        // stress scale of the controller (Pa)
   double gain;           // P_fact
+  int pid;               // 1: PID_controller, else proportional
+  double ki, kd, tau;    // PID integral and derivative gains, time constant (s)
+  dp3d::PidState pid_state[3];
   int affine[3];         // 1: positions follow the box on this axis
   int constant_velocity;
   double length0[3];     // box lengths at the start

@@ -2,6 +2,7 @@
 
 #include "laws/adhesion.h"
 #include "laws/hertz.h"
+#include "laws/linear.h"
 #include "laws/tangential.h"
 #include "laws/vec3.h"
 #include "neigh_history_view.h"
@@ -98,7 +99,7 @@ void PairDp3d::settings(int narg, char **arg)
   }
 }
 
-// pair_coeff I J hertz Estar [dmt w | jkr w] [mindlin Gstar mu | coulomb mu | shear mu]
+// pair_coeff I J hertz Estar [linear | dmt w | jkr w] [mindlin Gstar mu | coulomb mu | shear mu]
 void PairDp3d::coeff(int narg, char **arg)
 {
   if (!allocated) allocate();
@@ -122,7 +123,12 @@ void PairDp3d::coeff(int narg, char **arg)
     if (strcmp(kw, "hertz") == 0) {
       es = value(iarg + 1, "hertz E*");
       iarg += 2;
+    } else if (strcmp(kw, "linear") == 0) {
+      if (nlaw != HERTZ) error->all(FLERR, "pair_coeff dp3d: 'linear' excludes dmt and jkr");
+      nlaw = LINEAR;
+      iarg += 1;
     } else if (strcmp(kw, "dmt") == 0 || strcmp(kw, "jkr") == 0) {
+      if (nlaw == LINEAR) error->all(FLERR, "pair_coeff dp3d: 'linear' excludes dmt and jkr");
       nlaw = kw[0] == 'd' ? DMT : JKR;
       w = value(iarg + 1, "work of adhesion");
       iarg += 2;
@@ -252,7 +258,8 @@ int PairDp3d::contact_list(std::vector<double> &out)
       const double rstar = radius[i] * radius[j] / radsum;
       const double es = estar[type[i]][type[j]];
       const double a = dp3d::hertz_contact_radius(rstar, delta);
-      double fn = (4.0 / 3.0) * es * a * delta;
+      double fn = normal == LINEAR ? dp3d::linear_force(es, rstar, delta)
+                                   : (4.0 / 3.0) * es * a * delta;
       if (normal == DMT) fn -= dp3d::dmt_adhesive_force(work[type[i]][type[j]], rstar);
       if (normal == JKR) fn -= dp3d::jkr_dp3d_adhesive_force(work[type[i]][type[j]], es, a);
       double h[3] = {0.0, 0.0, 0.0};
@@ -278,6 +285,7 @@ void PairDp3d::compute(int eflag, int vflag)
   switch (normal) {
     case DMT: eval_tangential<DMT>(eflag, vflag); break;
     case JKR: eval_tangential<JKR>(eflag, vflag); break;
+    case LINEAR: eval_tangential<LINEAR>(eflag, vflag); break;
     default: eval_tangential<HERTZ>(eflag, vflag);
   }
 }
@@ -376,7 +384,9 @@ void PairDp3d::eval(int eflag, int /*vflag*/)
       const double rstar = radi * radj / radsum;
       const double es = estar[itype][jtype];
       const double a = dp3d::hertz_contact_radius(rstar, delta);
-      const double fn_hertz = (4.0 / 3.0) * es * a * delta;    // eq. (1)
+      // elastic repulsion: Hertz, eq. (1), or linear_elasticity (laws/linear.h)
+      const double fn_hertz = NORMAL == LINEAR ? dp3d::linear_force(es, rstar, delta)
+                                               : (4.0 / 3.0) * es * a * delta;
       double fn = fn_hertz;
       if (NORMAL == DMT) fn -= dp3d::dmt_adhesive_force(work[itype][jtype], rstar);
       if (NORMAL == JKR) fn -= dp3d::jkr_dp3d_adhesive_force(work[itype][jtype], es, a);
@@ -429,7 +439,8 @@ void PairDp3d::eval(int eflag, int /*vflag*/)
         contact_stats[2] = MAX(contact_stats[2], std::fabs(fn) * MAX(radi, radj));
       }
       if (evflag) {
-        const double evdwl = eflag ? 0.4 * fn_hertz * delta : 0.0;    // 2/5 N_Hertz delta
+        // elastic energy: 2/5 N delta (Hertz), 1/2 N delta (linear)
+        const double evdwl = eflag ? (NORMAL == LINEAR ? 0.5 : 0.4) * fn_hertz * delta : 0.0;
         ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fsum[0], fsum[1], fsum[2], del[0],
                      del[1], del[2]);
       }

@@ -11,7 +11,7 @@ namespace LAMMPS_NS {
 
 class PairDp3d : public Pair {
  public:
-  enum Normal { HERTZ = 0, DMT = 1, JKR = 2 };
+  enum Normal { HERTZ = 0, DMT = 1, JKR = 2, LINEAR = 3 };
   enum Tangential { NO_FRICTION = 0, MINDLIN = 1, COULOMB = 2, SHEAR = 3 };
 
   PairDp3d(class LAMMPS *);

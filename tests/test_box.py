@@ -136,3 +136,50 @@ def test_axis_stress_control(tmp_path):
     last = rows[-1]
     assert last["sig_zz"] == pytest.approx(-1.0e6, rel=1e-2)
     assert last["eps_xx"] == 0.0 and last["eps_zz"] < 0.0
+
+
+def test_pid_controller_reaches_and_holds_the_pressure(tmp_path):
+    case, rows = _run_case(tmp_path, lambda s: s.replace(
+        "density>=0.6700E+00", "time>=0.4000E+04").replace(
+        "# constant_velocity gravity thermal\nnone", "# constant_velocity gravity thermal\n"
+        "PID_controller").replace(
+        "epszdot=-0.1000E-03", "epszdot=-0.1000E-03\npressure=0.1000E+07"))
+    lmp = (case / "output" / "lammps" / "case.lmp").read_text()
+    assert " pid " in lmp
+    held = [r["pressure"] for r in rows if r["time"] >= 3.0e3]
+    assert held, "the run reaches the holding period"
+    assert max(abs(p - 1.0e6) for p in held) <= 0.02e6
+
+
+def test_equal_stress_is_refused_with_its_reason(tmp_path):
+    with pytest.raises(AssertionError, match="equal_stress=1"):
+        _run_case(tmp_path, lambda s: s.replace("epszdot=-0.1000E-03",
+                                                "epszdot=-0.1000E-03\nequal_stress=1"))
+
+
+def test_jamming_of_400_frictionless_monodisperse_spheres(tmp_path):
+    """Frictionless monodisperse jamming: phi in [0.62, 0.65], Z in [5.7, 6.3] without
+    rattlers (O'Hern et al. 2003; notes section 7)."""
+    from dp3d_lmp.translators.gas import generate_gas
+
+    case = tmp_path / "jam"
+    shutil.copytree(ROOT / "examples" / "elastic_compaction", case,
+                    ignore=shutil.ignore_patterns("output", "lammps", "gas200"))
+    (case / "input_gas").write_text(
+        "# coordinate file:\ngas200\n# packing density to reach:\npacking_density=0.30\n"
+        "# boundary conditions:\n1x1y1z\n# size distribution:\nplus_minus\n"
+        "# prop. of class (particle sizes in microm) 1:\nnumber=400\nmat=1\nname=cu\n"
+        "particle_size=100.\ndeviation=0.\n# random seed:\nrandom_seed=5\n")
+    generate_gas(case)
+    p = case / "input_dp3D"
+    p.write_text(p.read_text().replace(
+        "density>=0.6700E+00", "epsvdot<=0.1000E-07\ntime>=0.2000E+05").replace(
+        "epszdot=-0.1000E-03", "epszdot=-0.1000E-03\npressure=0.1000E+07"))
+    out = subprocess.run([str(BIN / "dp3d-lmp"), str(case)], capture_output=True, text=True,
+                         timeout=600)
+    assert out.returncode == 0, out.stdout + out.stderr
+    coord = read_coord(sorted((case / "output").glob("_coord*"))[-1])
+    phi = sum(4.0 / 3.0 * math.pi * q.radius ** 3 for q in coord.particles) / np.prod(
+        np.array(coord.box[3:]) - np.array(coord.box[:3]))
+    assert 0.62 <= phi <= 0.65
+    assert 5.7 <= coordination_without_rattlers(coord) <= 6.3

@@ -175,3 +175,12 @@ def test_mindlin_equals_native_granular(tmp_path):
         scale = np.abs(b).max()
         assert scale > 0
         assert np.abs(a - b).max() <= 1e-10 * scale
+
+
+@pytest.mark.parametrize("delta", [1e-7, 1e-5])
+def test_linear_elasticity(delta):
+    """linear_elasticity: N = k_n delta with dp3d-lmp's k_n = 0.2 E* R* (laws/linear.h)."""
+    lmp = pair_lmp("linear", delta=delta)
+    f, _ = forces(lmp)
+    assert f[1][0] == pytest.approx(0.2 * ESTAR * rstar(R1, R2) * delta, rel=1e-12)
+    lmp.close()

@@ -28,6 +28,11 @@ RUN_CHUNK = 100          # steps between two checks of the output schedule
 CHUNK_KEYWORDS = "start 0 stop 1000000000000 pre no post no"
 DEFAULT_SKIN_FACTOR = 0.1  # neighbour skin, in mean particle diameters
 VERSION = "0.1.0"
+# PID_controller: dp3d-lmp's standard gains (P, I, D), which P_fact, I_fact, D_fact multiply,
+# and its time constant: the time the given strain rate takes to strain the box by 1e-3
+# (docs/contact_laws.md).
+PID_STANDARD_GAINS = (1.0, 1.0, 0.1)
+PID_STRAIN_SCALE = 1.0e-3
 
 # dp3D signs stresses tension positive (guide 2.7: "sigzz>=-50.E+06 ... 50 MPa
 # compressive") and pressure compression positive (2.4: "pressure>=200.E+06"):
@@ -198,12 +203,18 @@ def contact_laws(case: Case, mats: dict[int, tuple[float, float, float]],
     friction = (case.flags("friction model") or ("Hertz_Mindlin",))[-1]
     any_w = any(v > 0.0 for v in adhes.values())
     any_mu = any(v > 0.0 for v in frict.values())
+    linear = "linear_elasticity" in case.flags("elasto_plasticity and jamming key words")
+    if linear and any_w:
+        b = case.block("elasto_plasticity and jamming key words")
+        raise NotSupportedYet("not supported yet: adhesion (adhes > 0) with linear_elasticity: "
+                              "the guide defines adhesion on Hertzian contacts only (eq. 2)",
+                              case.path, b.line if b else None)
     out: dict[tuple[int, int], str] = {}
     for i in present:
         for j in present:
             if i > j:
                 continue
-            words = []
+            words = ["linear"] if linear else []
             if any_w:
                 words.append(f"{'dmt' if adhesion == 'DMT' else 'jkr'} "
                              f"{adhes.get((i, j), 0.0):.10e}")
@@ -335,6 +346,11 @@ def box_loading(case: Case, rates: tuple[float, float, float]) -> list[str]:
     """
     b = case.block("loading conditions")
     line = b.line if b else None
+    equal = case.value("loading conditions", "equal_stress", 0)
+    if equal:
+        raise NotSupportedYet(f"not supported yet: equal_stress={equal} ('# loading "
+                              "conditions:'): the guide only points to dp3D's source "
+                              "(compute_strnx_nstrn.f90) for what it does", case.path, line)
     args: list[str] = []
     pressure = case.value("loading conditions", "pressure")
     sig = {a: case.value("loading conditions", f"sig{a}{a}") for a in "xyz"}
@@ -374,6 +390,17 @@ def box_loading(case: Case, rates: tuple[float, float, float]) -> list[str]:
     gain = case.value("numerical parameters", "P_fact", 1.0)
     control = pressure is not None or any(v is not None for v in sig.values())
     extra = f" gain {gain:.10e} stress_compute dp3d_stress" if control else ""
+    pid = "PID_controller" in case.flags("general key words")
+    if not pid:
+        for name in ("I_fact", "D_fact"):
+            if case.value("numerical parameters", name, 1.0) != 1.0:
+                raise Dp3dInputError(f"{name}= acts only with PID_controller under "
+                                     "'# general key words:' (guide 6)", case.path)
+    elif control:
+        r0 = max(abs(r) for r in rates)
+        ki = PID_STANDARD_GAINS[1] * case.value("numerical parameters", "I_fact", 1.0)
+        kd = PID_STANDARD_GAINS[2] * case.value("numerical parameters", "D_fact", 1.0)
+        extra += f" pid {ki:.10e} {kd:.10e} {PID_STRAIN_SCALE / r0:.10e}"
     return [
         "# box loading (guide 6): strain rates per axis, stress or pressure control; "
         f"velocity {vel}:",

@@ -44,6 +44,12 @@ SUPPORTED: dict[tuple[str, str], str] = {
     ("simulation termination", "epsvdot"): "fix halt on fix dp3d/box's volumetric rate",
     ("simulation termination", "aoR"): "fix halt on compute dp3d/state",
     ("numerical parameters", "P_fact"): "gain of the proportional controller",
+    ("numerical parameters", "I_fact"): "PID integral gain (with PID_controller)",
+    ("numerical parameters", "D_fact"): "PID derivative gain (with PID_controller)",
+    ("general key words", "PID_controller"): "fix dp3d/box pid (docs/contact_laws.md)",
+    ("elasto_plasticity and jamming key words", "linear_elasticity"):
+        "pair dp3d linear: k_n = 0.2 E* R* (docs/contact_laws.md)",
+    ("loading conditions", "equal_stress"): "0 only",
     ("imposed disp. rotation force on part i", "none"): "yes",
     ("temperatures and duration for stage", "none"): "yes",
     ("elastic parameters", "E"): "E* of pair dp3d",

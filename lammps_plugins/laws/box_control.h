@@ -18,6 +18,33 @@ inline double proportional_strain_rate(double target, double sigma, double sref,
   return std::fabs(epsdot0) * std::max(-1.0, std::min(1.0, e));
 }
 
+// PID_controller (guide 2.2; its law is not in the guide, dp3d-lmp's choice in
+// docs/contact_laws.md): on the normalised error e = (target - sigma) / sref,
+//   epsdot = |epsdot0| clamp(kp e + ki I / tau + kd tau de/dt, -1, 1),  I = integral of e dt,
+// with the integral held where it alone would saturate the rate (anti-windup).
+struct PidState {
+  double integral = 0.0;
+  double previous = 0.0;
+  bool started = false;
+};
+
+inline double pid_strain_rate(double target, double sigma, double sref, double epsdot0,
+                              double kp, double ki, double kd, double tau, double dt,
+                              PidState &st)
+{
+  const double e = (target - sigma) / sref;
+  const double dedt = st.started ? (e - st.previous) / dt : 0.0;
+  st.previous = e;
+  st.started = true;
+  st.integral += e * dt;
+  if (ki > 0.0) {
+    const double cap = tau / ki;
+    st.integral = std::max(-cap, std::min(cap, st.integral));
+  }
+  const double u = kp * e + ki * st.integral / tau + kd * tau * dedt;
+  return std::fabs(epsdot0) * std::max(-1.0, std::min(1.0, u));
+}
+
 // New box length after dt at strain rate epsdot: true strain rate (dp3D's default,
 // v = l epsdot) or constant velocity v = l0 epsdot (constant_velocity).
 inline double next_length(double length, double length0, double epsdot, double dt,
