@@ -184,3 +184,59 @@ def test_linear_elasticity(delta):
     f, _ = forces(lmp)
     assert f[1][0] == pytest.approx(0.2 * ESTAR * rstar(R1, R2) * delta, rel=1e-12)
     lmp.close()
+
+
+SCENE_SCRIPT = """
+import sys
+from mpi4py import MPI
+import lammps
+import numpy as np
+
+data, dt, pair_style, pair_coeff, out = sys.argv[1:6]
+lmp = lammps.lammps(comm=MPI.COMM_WORLD, cmdargs=["-screen", "none", "-log", "none"])
+for c in ("units si", "atom_style sphere", "atom_modify map array", "boundary p p p",
+          "newton on", "comm_modify vel yes", f"read_data {data}", "neighbor 2e-7 bin",
+          "neigh_modify delay 0 every 1 check yes", f"pair_style {pair_style}",
+          f"pair_coeff {pair_coeff}", f"timestep {dt}",
+          "variable rv atom 3e-6*(random(-1,1,4321))",
+          "variable rw atom 3e-2*(random(-1,1,8765))",
+          "set group all vx v_rv vy v_rv vz v_rv omega v_rw v_rw v_rw",
+          "fix i all nve/sphere", "run 400"):
+    lmp.command(c)
+f = np.array(lmp.gather_atoms("f", 1, 3)).reshape(-1, 3)
+t = np.array(lmp.gather_atoms("torque", 1, 3)).reshape(-1, 3)
+if MPI.COMM_WORLD.Get_rank() == 0:
+    np.save(out, np.concatenate([f, t]))
+"""
+
+
+def test_history_survives_rebuilds_wrapping_and_migration(tmp_path):
+    """On 2 ranks with a small skin (many neighbour rebuilds, particles crossing periodic
+    and sub-domain boundaries) our Mindlin history equals native granular's to 1e-10."""
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    mpirun = Path(sys.executable).parent / "mpirun"
+    if not mpirun.exists():
+        pytest.skip("the mpich wheel's mpirun is missing")
+    data, dt = _packing(tmp_path)
+    script = tmp_path / "scene.py"
+    script.write_text(SCENE_SCRIPT)
+    e, nu, mu = 2.0e11, 0.3, 0.5
+    es = effective_modulus(e, nu, e, nu)
+    gs = e / (4.0 * (2.0 - nu) * (1.0 + nu))
+    runs = {"dp3d": ("dp3d", f"* * hertz {es!r} mindlin {gs!r} {mu}"),
+            "native": ("granular", f"* * hertz/material {e!r} 0.0 {nu!r} tangential "
+                                   f"mindlin/force NULL 0.0 {mu} damping velocity")}
+    res = {}
+    for name, (style, coeff) in runs.items():
+        out = tmp_path / f"{name}.npy"
+        p = subprocess.run([str(mpirun), "-np", "2", sys.executable, str(script), str(data),
+                            repr(dt), style, coeff, str(out)], capture_output=True, text=True,
+                           timeout=600)
+        assert p.returncode == 0, p.stdout + p.stderr
+        res[name] = np.load(out)
+    scale = np.abs(res["native"]).max()
+    assert scale > 0
+    assert np.abs(res["dp3d"] - res["native"]).max() <= 1e-10 * scale
