@@ -8,6 +8,7 @@
 #include "update.h"
 #include "utils.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -16,9 +17,10 @@ using namespace FixConst;
 
 // fix ID group dp3d/box [x|y|z rate R | x|y|z stress S R0 SREF] [pressure P R0]
 //     [affine AX AY AZ] [velocity current|constant] [gain G] [pid KI KD TAU]
-//     [stress_compute ID]
+//     [fracture_axis x|y|z] [stress_compute ID]
 FixDp3dBox::FixDp3dBox(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), gain(1.0), pid(0), ki(0.0), kd(0.0), tau(0.0), constant_velocity(0), started(0), id_stress(nullptr),
+    Fix(lmp, narg, arg), gain(1.0), pid(0), ki(0.0), kd(0.0), tau(0.0), constant_velocity(0), fracture_axis(-1),
+    sigma_abs(0.0), sigma_abs_max(0.0), started(0), id_stress(nullptr),
     stress(nullptr)
 {
   for (int k = 0; k < 3; k++) {
@@ -78,6 +80,12 @@ FixDp3dBox::FixDp3dBox(LAMMPS *lmp, int narg, char **arg) :
       tau = num(iarg + 3);
       if (tau <= 0.0) error->all(FLERR, "fix dp3d/box: pid time constant must be > 0");
       iarg += 4;
+    } else if (strcmp(kw, "fracture_axis") == 0 && iarg + 1 < narg) {
+      const char *a = arg[iarg + 1];
+      if (strlen(a) != 1 || a[0] < 'x' || a[0] > 'z')
+        error->all(FLERR, "fix dp3d/box: fracture_axis must be x, y or z");
+      fracture_axis = a[0] - 'x';
+      iarg += 2;
     } else if (strcmp(kw, "gain") == 0) {
       gain = num(iarg + 1);
       iarg += 2;
@@ -92,6 +100,8 @@ FixDp3dBox::FixDp3dBox(LAMMPS *lmp, int narg, char **arg) :
   for (int k = 0; k < 3; k++)
     if (mode[k] != FREE && !domain->periodicity[k])
       error->all(FLERR, "fix dp3d/box: axis {} is not periodic", "xyz"[k]);
+  if (fracture_axis >= 0 && id_stress == nullptr)
+    error->all(FLERR, "fix dp3d/box: fracture_axis needs 'stress_compute ID'");
   for (int k = 0; k < 3; k++)
     if ((mode[k] == STRESS || mode[k] == PRESSURE) && id_stress == nullptr)
       error->all(FLERR, "fix dp3d/box: stress control needs 'stress_compute ID'");
@@ -101,7 +111,9 @@ FixDp3dBox::FixDp3dBox(LAMMPS *lmp, int narg, char **arg) :
   no_change_box = 1;
   time_depend = 1;
   vector_flag = 1;
-  size_vector = 7;    // epsdot x y z, volumetric epsdot, true strain x y z
+  // epsdot x y z, volumetric epsdot, true strain x y z, max |sigma| and |sigma| of the
+  // fracture axis (fracture= criterion)
+  size_vector = 9;
   global_freq = 1;
   extvector = 0;
 }
@@ -161,6 +173,10 @@ void FixDp3dBox::end_of_step()
     for (int k = 0; k < 3; k++) sigma[k] = -stress->vector[k];    // dp3D: tension positive
     pressure = (stress->vector[0] + stress->vector[1] + stress->vector[2]) / 3.0;
     modify->addstep_compute(update->ntimestep + 1);
+    if (fracture_axis >= 0) {
+      sigma_abs = std::fabs(sigma[fracture_axis]);
+      sigma_abs_max = std::max(sigma_abs_max, sigma_abs);
+    }
   }
   // strain rates of the next step, and the affine slip rate its contacts will see
   for (int k = 0; k < 3; k++) {
@@ -213,5 +229,7 @@ double FixDp3dBox::compute_vector(int n)
 {
   if (n < 3) return epsdot[n];
   if (n == 3) return epsdot[0] + epsdot[1] + epsdot[2];
+  if (n == 7) return sigma_abs_max;
+  if (n == 8) return sigma_abs;
   return std::log(domain->prd[n - 4] / length0[n - 4]);
 }

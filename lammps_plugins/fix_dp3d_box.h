@@ -34,6 +34,8 @@ class FixDp3dBox : public Fix {
   int constant_velocity;
   double length0[3];     // box lengths at the start
   double epsdot[3];      // current strain rates
+  int fracture_axis;     // -1, or the axis whose stress the fracture= criterion follows
+  double sigma_abs, sigma_abs_max;    // |stress| of that axis, now and its maximum
   int started;
   char *id_stress;
   class Compute *stress;

@@ -321,6 +321,10 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
     ]
     conds = []
     for c in case.termination:
+        if c.name == "fracture":   # a maximum was reached, and the stress fell below f of it
+            conds.append(f"((f_dp3d_box[8] > 0.0) && (f_dp3d_box[9] <= {c.value:.10e}*"
+                         "f_dp3d_box[8]))")
+            continue
         var = {"density": "v_dp3d_density", "epsilon": "v_dp3d_epsmax",
                "pressure": "v_dp3d_pressure", "time": "time", "timestep": "step",
                "sigxx": "v_dp3d_sig_xx", "sigyy": "v_dp3d_sig_yy", "sigzz": "v_dp3d_sig_zz",
@@ -383,13 +387,25 @@ def box_loading(case: Case, rates: tuple[float, float, float]) -> list[str]:
             raise Dp3dInputError("pressure= needs strain rates epsxdot= ... to set the rate of "
                                  "its controller (guide 6)", case.path, line)
         args.append(f"pressure {pressure:.10e} {r0:.10e}")
+    fracture = [c for c in case.termination if c.name == "fracture"]
+    if fracture and len(case.termination) == 1:
+        raise Dp3dInputError("fracture= must be combined with another termination criterion "
+                             "(guide 6)", case.path, fracture[0].line)
     if not args:
+        if fracture:
+            raise Dp3dInputError("fracture= needs a loaded axis (a strain rate or a stress)",
+                                 case.path, fracture[0].line)
         return []
     aff = " ".join("1" if f else "0" for f in case.affine)
     vel = "constant" if "constant_velocity" in case.flags("general key words") else "current"
     gain = case.value("numerical parameters", "P_fact", 1.0)
     control = pressure is not None or any(v is not None for v in sig.values())
-    extra = f" gain {gain:.10e} stress_compute dp3d_stress" if control else ""
+    extra = f" gain {gain:.10e}" if control else ""
+    if fracture:     # the stress of the most strained axis (guide 2.9)
+        axis = "xyz"[max(range(3), key=lambda k: abs(rates[k]))]
+        extra += f" fracture_axis {axis}"
+    if control or fracture:
+        extra += " stress_compute dp3d_stress"
     pid = "PID_controller" in case.flags("general key words")
     if not pid:
         for name in ("I_fact", "D_fact"):

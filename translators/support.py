@@ -43,6 +43,7 @@ SUPPORTED: dict[tuple[str, str], str] = {
     ("loading conditions", "pressure"): "fix dp3d/box pressure control (proportional)",
     ("simulation termination", "epsvdot"): "fix halt on fix dp3d/box's volumetric rate",
     ("simulation termination", "aoR"): "fix halt on compute dp3d/state",
+    ("simulation termination", "fracture"): "fix halt on fix dp3d/box's max stress",
     ("numerical parameters", "P_fact"): "gain of the proportional controller",
     ("numerical parameters", "I_fact"): "PID integral gain (with PID_controller)",
     ("numerical parameters", "D_fact"): "PID derivative gain (with PID_controller)",
