@@ -17,7 +17,7 @@ SUPPORTED: dict[tuple[str, str], str] = {
     ("mode key word", "jamming"): "elastic contacts only (guide 2.2)",
     ("general key words", "none"): "yes",
     ("general key words", "no_rotation"): "fix nve instead of nve/sphere",
-    ("general key words", "constant_velocity"): "fix deform erate instead of trate",
+    ("general key words", "constant_velocity"): "fix dp3d/box velocity constant",
     ("elasto_plasticity and jamming key words", "none"): "Hertz normal law, eq. (1)",
     ("friction model", "Hertz_Mindlin"): "pair dp3d mindlin (guide eq. 4)",
     ("friction model", "Coulomb"): "pair dp3d coulomb (guide eq. 4)",
