@@ -41,6 +41,8 @@ def test_end_to_end(example_copy, tmp_path):
     assert min(steps) >= 0.002 * (1 - 1e-6) and max(steps) < 0.0025
     # a frictionless Hertz packing is loose (p = 0) in the gas, stressed past jamming
     assert rows[0]["pressure"] == 0.0 and rows[-1]["pressure"] > 1e7
+    # quasi-static at the end: normalised kinetic energy (eq. 24) in dp3D's range
+    assert 0.0 < rows[-1]["ekin_norm"] <= 1e-7
     zave = table(out / "zave")
     assert zave[-1]["z_mean"] > 6.0                               # isostatic Z = 6 for frictionless
     coords = sorted(out.glob("_coord*"))

@@ -5,8 +5,11 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-# Quasi-static limit of the inertial number I = epsdot d sqrt(rho/P) (notes section 8).
-INERTIAL_NUMBER_TARGET = 1.0e-3
+# Target inertial number I = epsdot d sqrt(s rho/P) of the upscaled run (notes section 8:
+# quasi-static below 1e-3). The normalised kinetic energy of guide eq. (24) scales as I^2
+# (both go as s rho epsdot^2 d^2 / P), so I = 10^-3.5 aims at the guide's quasi-static
+# range 1e-8 - 1e-7 for eq. (24) (docs/numerics.md).
+INERTIAL_NUMBER_TARGET = 10 ** -3.5
 # Reference stress of the computed upscaling under strain control: the mean stress of
 # Hertzian packings at contact indentations delta/R of order 1e-3 is about 1e-4 E*.
 REFERENCE_STRESS_FRACTION_OF_ESTAR = 1.0e-4
