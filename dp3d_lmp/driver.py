@@ -196,8 +196,6 @@ def write_histc(lmp, tr: Translation, out_dir: Path, n_coord: int, world,
     name = f"_{n_coord:04d}_histc"
     unit = tr.length_unit
     with (out_dir / name).open("w") as fh:
-        fh.write(f"contacts: {len(contacts)} step: {int(rec['timestep'])} time: "
-                 f"{rec['time']:.12e} friction_model: {friction} length_unit: {unit}\n")
         fh.write(f"{'i':>8s} {'j':>8s} {'delta(' + unit + ')':>20s} {'a(' + unit + ')':>20s} "
                  f"{'N(N)':>20s} {'h_x':>20s} {'h_y':>20s} {'h_z':>20s}\n")
         for c in contacts:
@@ -205,7 +203,7 @@ def write_histc(lmp, tr: Translation, out_dir: Path, n_coord: int, world,
                     c[7] / h_unit + 0.0)
             fh.write(f"{int(c[0]):8d} {int(c[1]):8d} " + " ".join(f"{v:20.12e}" for v in vals)
                      + "\n")
-    return name
+    return f"{name} ({len(contacts)} contacts, friction model {friction}, lengths in {unit})"
 
 
 def _write_coord(lmp, tr: Translation, out_dir: Path, number: int, rank: int) -> None:

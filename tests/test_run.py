@@ -206,9 +206,12 @@ def test_contact_history_file(example_copy, tmp_path):
     last_coord = sorted(out.glob("_coord*"))[-1].name
     histc = out / f"_{last_coord[-4:]}_histc"
     lines = histc.read_text().splitlines()
-    n = int(lines[0].split()[1])
-    rows = [list(map(float, x.split())) for x in lines[2:]]
-    assert n == len(rows) == table(out / "zave")[-1]["n_contacts"] > 0
+    assert lines[0].split()[:2] == ["i", "j"]
+    rows = [list(map(float, x.split())) for x in lines[1:]]
+    n = len(rows)
+    assert n == table(out / "zave")[-1]["n_contacts"] > 0
+    assert f"{histc.name} ({n} contacts, friction model Hertz_Mindlin" in (
+        out / "log").read_text()
     pairs = {(int(r[0]), int(r[1])) for r in rows}
     assert len(pairs) == n and all(i < j for i, j in pairs)
     radius = [q.radius for q in read_coord(example_copy / "gas200").particles]
