@@ -17,10 +17,11 @@ from .progress import Progress
 from .schedule import Schedule
 from .writers import CSTATUS_COLUMNS, TSTRESS_COLUMNS, ZAVE_COLUMNS, ColumnFile, LogFile
 
-THERMO = ("step", "time", "dt", "v_dp3d_density", "v_dp3d_eps_xx", "v_dp3d_eps_yy",
-          "v_dp3d_eps_zz", "v_dp3d_epsmax", "v_dp3d_epsvdot", "v_dp3d_sig_xx", "v_dp3d_sig_yy",
-          "v_dp3d_sig_zz", "v_dp3d_sig_xy", "v_dp3d_sig_xz", "v_dp3d_sig_yz", "v_dp3d_pressure",
-          "ke", "v_dp3d_ekin_norm", "v_dp3d_z", "v_dp3d_aoR", "c_dp3d_state[1]", "atoms")
+THERMO = ("step", "time", "dt", "v_dp3d_density", "v_dp3d_density_geom", "v_dp3d_eps_xx",
+          "v_dp3d_eps_yy", "v_dp3d_eps_zz", "v_dp3d_epsmax", "v_dp3d_epsvdot", "v_dp3d_sig_xx",
+          "v_dp3d_sig_yy", "v_dp3d_sig_zz", "v_dp3d_sig_xy", "v_dp3d_sig_xz", "v_dp3d_sig_yz",
+          "v_dp3d_pressure", "ke", "v_dp3d_ekin_norm", "v_dp3d_z", "v_dp3d_aoR",
+          "c_dp3d_state[1]", "atoms")
 
 
 class RunFailed(Exception):

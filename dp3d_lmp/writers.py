@@ -6,9 +6,9 @@ import datetime
 from pathlib import Path
 from typing import TextIO
 
-TSTRESS_COLUMNS = ("timestep", "time", "dt", "density", "eps_xx", "eps_yy", "eps_zz", "sig_xx",
-                   "sig_yy", "sig_zz", "sig_xy", "sig_xz", "sig_yz", "pressure", "epsvdot",
-                   "kin_energy", "ekin_norm")
+TSTRESS_COLUMNS = ("timestep", "time", "dt", "density", "density_geom", "eps_xx", "eps_yy",
+                   "eps_zz", "sig_xx", "sig_yy", "sig_zz", "sig_xy", "sig_xz", "sig_yz",
+                   "pressure", "epsvdot", "kin_energy", "ekin_norm")
 ZAVE_COLUMNS = ("timestep", "time", "density", "z_mean", "aoR", "n_contacts")
 CONTACT_STATUSES = ("hertzian",)   # dp3D status names (guide 5.8) known so far
 CSTATUS_COLUMNS = ("timestep", "time", *CONTACT_STATUSES)

@@ -11,16 +11,17 @@ using namespace LAMMPS_NS;
 
 // compute ID all dp3d/state
 //   [1] number of contacts   [2] mean contact radius a (m)   [3] max |N| R (N m)
+//   [4] summed lens volume of the overlaps (m3)
 ComputeDp3dState::ComputeDp3dState(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), stats(nullptr)
 {
   if (narg != 3) error->all(FLERR, "compute dp3d/state takes no arguments");
   vector_flag = 1;
-  size_vector = 3;
+  size_vector = 4;
   extvector = 0;
   peflag = 1;      // the pair tallies contact statistics on energy steps only
   timeflag = 1;
-  vector = new double[3];
+  vector = new double[4];
 }
 
 ComputeDp3dState::~ComputeDp3dState()
@@ -42,11 +43,12 @@ void ComputeDp3dState::compute_vector()
   invoked_vector = update->ntimestep;
   if (update->eflag_global != invoked_vector)
     error->all(FLERR, "compute dp3d/state: contacts were not tallied on this time step");
-  double sums[2] = {stats[0], stats[1]}, all[2];
-  MPI_Allreduce(sums, all, 2, MPI_DOUBLE, MPI_SUM, world);
+  double sums[3] = {stats[0], stats[1], stats[3]}, all[3];
+  MPI_Allreduce(sums, all, 3, MPI_DOUBLE, MPI_SUM, world);
   double nrmax;
   MPI_Allreduce(&stats[2], &nrmax, 1, MPI_DOUBLE, MPI_MAX, world);
   vector[0] = all[0];
   vector[1] = all[0] > 0.0 ? all[1] / all[0] : 0.0;
   vector[2] = nrmax;
+  vector[3] = all[2];
 }

@@ -1,6 +1,7 @@
 #include "pair_dp3d.h"
 
 #include "laws/adhesion.h"
+#include "laws/geometry.h"
 #include "laws/hertz.h"
 #include "laws/linear.h"
 #include "laws/tangential.h"
@@ -34,7 +35,7 @@ PairDp3d::PairDp3d(LAMMPS *lmp) :
     tangential_of(nullptr), maxrad(nullptr), normal(HERTZ), tangential(NO_FRICTION), affine(0),
     fix_history(nullptr)
 {
-  contact_stats[0] = contact_stats[1] = contact_stats[2] = 0.0;
+  contact_stats[0] = contact_stats[1] = contact_stats[2] = contact_stats[3] = 0.0;
   single_enable = 0;
   finitecutflag = 1;
   no_virial_fdotr_compute = 1;    // the virial is tallied per contact (ev_tally_xyz)
@@ -308,7 +309,7 @@ template <int NORMAL, int TANGENTIAL> void PairDp3d::eval_affine(int eflag, int 
 
 template <int NORMAL, int TANGENTIAL, int AFFINE> void PairDp3d::eval_stats(int eflag, int vflag)
 {
-  contact_stats[0] = contact_stats[1] = contact_stats[2] = 0.0;
+  contact_stats[0] = contact_stats[1] = contact_stats[2] = contact_stats[3] = 0.0;
   if (eflag_global) eval<NORMAL, TANGENTIAL, AFFINE, 1>(eflag, vflag);
   else eval<NORMAL, TANGENTIAL, AFFINE, 0>(eflag, vflag);
 }
@@ -437,6 +438,7 @@ void PairDp3d::eval(int eflag, int /*vflag*/)
         contact_stats[0] += w;
         contact_stats[1] += w * a;
         contact_stats[2] = MAX(contact_stats[2], std::fabs(fn) * MAX(radi, radj));
+        contact_stats[3] += w * dp3d::lens_volume(radi, radj, r);
       }
       if (evflag) {
         // elastic energy: 2/5 N delta (Hertz), 1/2 N delta (linear)

@@ -41,8 +41,9 @@ class PairDp3d : public Pair {
   int affine;                // add the affine velocity of the box to the contact slip
   class Fix *fix_history;    // LAMMPS's NEIGH_HISTORY fix, seen through a view
   // Contact statistics of this rank, tallied on energy steps only (compute dp3d/state):
-  // number of contacts, sum of contact radii a, max over contacts of |N| R.
-  double contact_stats[3];
+  // number of contacts, sum of contact radii a, max over contacts of |N| R, sum of the
+  // lens volumes of the overlaps.
+  double contact_stats[4];
 
   void allocate();
   template <int NORMAL, int TANGENTIAL, int AFFINE, int STATS> void eval(int, int);

@@ -84,3 +84,26 @@ def test_love_stress_of_three_particles():
     p = [th[f"c_s[{k}]"] for k in range(1, 7)]
     lammps_sigma = -np.array([[p[0], p[3], p[4]], [p[3], p[1], p[5]], [p[4], p[5], p[2]]])
     assert lammps_sigma == pytest.approx(sigma, rel=1e-12, abs=1e-12 * np.abs(sigma).max())
+
+
+def test_geometric_density_counts_each_overlap_once():
+    """c_dp3d_state[4] is the lens volume of the overlaps: two spherical caps."""
+    r1, r2, d = 1.0e-3, 1.5e-3, 2.3e-3
+    lmp = lammps.lammps(cmdargs=["-screen", "none", "-log", "none"])
+    for c in ("units si", "atom_style sphere", "atom_modify map array", "boundary p p p",
+              "comm_modify vel yes", "region b block -4e-3 4e-3 -4e-3 4e-3 -4e-3 4e-3",
+              "create_box 1 b", "create_atoms 1 single 0 0 0", f"create_atoms 1 single {d} 0 0",
+              f"set atom 1 diameter {2 * r1}", f"set atom 2 diameter {2 * r2}",
+              "pair_style dp3d", "pair_coeff 1 1 hertz 1e9", "compute st all dp3d/state",
+              "thermo_style custom step c_st[1] c_st[4]", "run 0"):
+        lmp.command(c)
+    th = lmp.last_thermo()
+    lmp.close()
+    x = (d * d + r1 * r1 - r2 * r2) / (2 * d)        # plane of the intersection circle
+    h1, h2 = r1 - x, r2 - (d - x)
+
+    def cap(r, h):
+        return math.pi * h * h * (3 * r - h) / 3
+
+    assert th["c_st[1]"] == 1
+    assert th["c_st[4]"] == pytest.approx(cap(r1, h1) + cap(r2, h2), rel=1e-12)
