@@ -8,7 +8,7 @@ from pathlib import Path
 
 from dp3d_lmp.translators.errors import Dp3dInputError
 
-SUBCOMMANDS = ("run", "translate", "coord", "gas")
+SUBCOMMANDS = ("run", "translate", "coord", "gas", "plot", "info")
 
 EPILOG = """examples:
   dp3d-lmp examples/elastic_compaction             translate and run; outputs in CASE/output/
@@ -16,6 +16,8 @@ EPILOG = """examples:
   dp3d-lmp translate examples/elastic_compaction   write CASE/lammps/in.dp3d for 'lmp -in'
   dp3d-lmp coord CASE/lammps/dumps/coord.*.lammpstrj -o coords/
   dp3d-lmp gas examples/generate_gas_particles     write the gas of DIR/input_gas (cdp3D -gas)
+  dp3d-lmp plot --dir CASE/output -dens -sigzz -sigxx   PNG of curves (ddp3D); also: ddp3d
+  dp3d-lmp info CASE/gas200                        what cdp3D -info tells
 """
 
 
@@ -42,6 +44,24 @@ def _parser() -> argparse.ArgumentParser:
                        "(guide 2.1); e.g. dp3d-lmp gas examples/generate_gas_particles")
     g.add_argument("folder", type=Path, nargs="?", default=Path("."))
     g.add_argument("--overwrite", action="store_true", help="replace an existing file")
+    pl = sub.add_parser(
+        "plot", formatter_class=argparse.RawDescriptionHelpFormatter,
+        help="curves of a run's outputs as PNG, like ddp3D (guide 3.5)",
+        description="Plot y labels against an x label from tstress, zave and cstatus, as "
+                    "ddp3D does. Without labels: list the x labels; with one: list the y "
+                    "labels.",
+        epilog="examples:\n  dp3d-lmp plot --dir out -dens -sigzz -sigxx\n"
+               "  dp3d-lmp plot --dir out -dens -z xrange/0.6:0.7/ yrange/4:8/\n"
+               "  dp3d-lmp plot -histo -z out/_coord0009\n  ddp3d -dens -p   (in an output "
+               "folder)")
+    pl.add_argument("--dir", type=Path, default=Path("."), help="the run's output folder")
+    pl.add_argument("-o", "--out", dest="png", type=Path, help="PNG file to write")
+    pl.add_argument("--overwrite", action="store_true", help="replace an existing PNG")
+    pl.add_argument("labels", nargs=argparse.REMAINDER, help="-x -y1 -y2 ... [xrange/a:b/]")
+    inf = sub.add_parser("info", help="numbers of a coordinate file, like cdp3D -info; e.g. "
+                         "dp3d-lmp info examples/elastic_compaction/gas200")
+    inf.add_argument("file", type=Path)
+    inf.add_argument("--length-unit", choices=("m", "mm"), default="m", help=unit_help)
     return p
 
 
@@ -60,6 +80,18 @@ def main(argv: list[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     if argv and argv[0] not in SUBCOMMANDS and not argv[0].startswith("-"):
         argv.insert(0, "run")
+    if argv and argv[0] == "plot":      # ddp3D labels start with '-': keep them for plot
+        known = {"--dir", "-o", "--out", "--overwrite"}
+        opts, labels, k = [], [], 1
+        while k < len(argv):
+            if argv[k] in known:
+                take = 1 if argv[k] == "--overwrite" else 2
+                opts += argv[k:k + take]
+                k += take
+            else:
+                labels.append(argv[k])
+                k += 1
+        argv = ["plot", *opts, "--", *labels]
     args = _parser().parse_args(argv)
     try:
         if args.command == "translate":
@@ -79,6 +111,17 @@ def main(argv: list[str] | None = None) -> int:
             path, coord = generate_gas(args.folder, args.overwrite)
             _say(f"wrote {path}: {coord.n_particles} particles, mean radius "
                  f"{coord.computed_mean_radius() * 1e6:.4g} microm")
+            return 0
+        if args.command == "plot":
+            from .plot import run as plot_run
+
+            _say(plot_run(args.labels, args.dir, args.png, args.overwrite))
+            return 0
+        if args.command == "info":
+            from .info import info_lines
+
+            for line in info_lines(args.file, args.length_unit):
+                _say(line)
             return 0
         if args.command == "coord":
             from .dumps import dumps_to_coords

@@ -1,0 +1,52 @@
+"""dp3d-lmp info FILE: what cdp3D -info tells about a coordinate file (guide 1.7, 2.1)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from dp3d_lmp.translators.coordfile import read_coord
+from dp3d_lmp.translators.errors import Dp3dInputError
+from dp3d_lmp.translators.input_dp3d import parse_input_dp3d
+from dp3d_lmp.translators.units import LENGTH_SCALES
+
+from .packing import coordination, relative_density
+
+
+def _periodicity(path: Path) -> tuple[tuple[bool, bool, bool], str]:
+    """Coordinate files do not store periodicity: take it from an input_dp3D beside the file
+    that names it, else assume periodic axes."""
+    inp = path.parent / "input_dp3D"
+    if inp.is_file():
+        try:
+            case = parse_input_dp3d(inp)
+        except Dp3dInputError:
+            case = None
+        if case is not None and Path(case.coordinate_file).name == path.name:
+            return case.periodic, f"from {inp}"
+    return (True, True, True), "assumed (coordinate files do not store it)"
+
+
+def info_lines(path: str | Path, length_unit: str = "m") -> list[str]:
+    p = Path(path)
+    c = read_coord(p)
+    periodic, origin = _periodicity(p)
+    z = coordination(c, periodic)
+    tagged = [k + 1 for k, q in enumerate(c.particles) if q.tagged]
+    spied = [k + 1 for k, q in enumerate(c.particles) if q.spied]
+    to_um = LENGTH_SCALES[length_unit] * 1e6
+    flags = " ".join("T" if f else "F" for f in periodic)
+    lines = [
+        f"For packing {p.name}",
+        f"Number of particles: {c.n_particles}",
+        f"Number of objects: {len(c.objects)}",
+        f"Number of bonds: {len(c.bonds)}",
+        f"Relative density: {relative_density(c):.5f}",
+        f"Mean particle radius (in microm): {c.computed_mean_radius() * to_um:.6f}",
+        f"Periodic conditions in the 3 directions {flags} ({origin})",
+        f"Mean coordination number: {z.mean():.6f}",
+    ]
+    if tagged:
+        lines.append(f"There are {len(tagged)} tagged particles " + " ".join(map(str, tagged)))
+    if spied:
+        lines.append(f"There are {len(spied)} spied particles " + " ".join(map(str, spied)))
+    return lines

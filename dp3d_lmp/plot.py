@@ -1,0 +1,232 @@
+"""dp3d-lmp plot / ddp3d: ddp3D's curves (guide 3.5) as PNG files made with matplotlib.
+
+    ddp3d -dens -sigzz -sigxx [xrange/a:b/] [yrange/a:b/]      curves of a run's outputs
+    ddp3d -histo -z _coord0009                                  coordination histogram
+
+Labels come from the headers of the run's `tstress`, `zave` and `cstatus` files: a column
+`sig_xx` is `-sigxx` (underscores dropped); dp3D's own spellings are kept as aliases
+(`-dens`, `-dgeom`, `-epsx`, `-z`, `-p`, `-time_s`, `-time_h`, `-time_y`).
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from dp3d_lmp.translators.errors import Dp3dInputError
+
+DATA_FILES = ("tstress", "zave", "cstatus")
+# dp3D spelling -> (column, factor, axis label)
+ALIASES = {
+    "dens": ("density", 1.0, "relative density"),
+    "dgeom": ("density_geom", 1.0, "relative density (geometric contacts)"),
+    "epsx": ("eps_xx", 1.0, "strain xx"),
+    "epsy": ("eps_yy", 1.0, "strain yy"),
+    "epsz": ("eps_zz", 1.0, "strain zz"),
+    "time_s": ("time", 1.0, "time (s)"),
+    "time_h": ("time", 1.0 / 3600.0, "time (h)"),
+    "time_y": ("time", 1.0 / (3600.0 * 24.0 * 365.25), "time (year)"),
+    "timestep": ("timestep", 1.0, "time step"),
+    "p": ("pressure", 1.0e-6, "pressure (MPa)"),
+    "z": ("z_mean", 1.0, "mean coordination"),
+}
+X_LABELS = ("dens", "dgeom", "epsx", "epsy", "epsz", "time_s", "time_h", "time_y", "timestep",
+            "p")
+UNITS = {"sig": "Pa", "pressure": "Pa", "time": "s", "dt": "s", "epsvdot": "1/s",
+         "kin_energy": "J"}
+
+
+@dataclass
+class Series:
+    column: str
+    factor: float
+    label: str
+
+
+def read_table(path: Path) -> dict[str, np.ndarray]:
+    lines = path.read_text().splitlines()
+    if not lines:
+        raise Dp3dInputError("empty file", str(path))
+    head = lines[0].split()
+    rows = np.array([list(map(float, x.split())) for x in lines[1:] if x.strip()])
+    rows = rows.reshape(-1, len(head))
+    return {h: rows[:, k] for k, h in enumerate(head)}
+
+
+def load_run(folder: Path) -> dict[str, dict[str, np.ndarray]]:
+    tables = {n: read_table(folder / n) for n in DATA_FILES if (folder / n).is_file()}
+    if not tables:
+        raise Dp3dInputError(f"no {', '.join(DATA_FILES)} file: not the output folder of a run "
+                             "(use --dir)", str(folder))
+    return tables
+
+
+def _column_series(col: str) -> Series:
+    """A column as plotted: stresses in MPa (readable), the rest in the file's unit."""
+    unit = next((u for k, u in UNITS.items() if col.startswith(k)), "")
+    if unit == "Pa":
+        return Series(col, 1.0e-6, f"{col} (MPa)")
+    return Series(col, 1.0, f"{col} ({unit})" if unit else col)
+
+
+def series_for(name: str, tables: dict[str, dict[str, np.ndarray]]) -> Series:
+    columns = {c for t in tables.values() for c in t}
+    if name in ALIASES and ALIASES[name][0] in columns:
+        col, f, label = ALIASES[name]
+        return Series(col, f, label)
+    for col in sorted(columns):
+        if col.replace("_", "") == name or col == name:
+            return _column_series(col)
+    raise Dp3dInputError(f"unknown label -{name}; valid labels: " + " ".join(
+        "-" + n for n in valid_y_labels(tables)))
+
+
+def valid_x_labels(tables: dict[str, dict[str, np.ndarray]]) -> list[str]:
+    columns = {c for t in tables.values() for c in t}
+    return [n for n in X_LABELS if ALIASES[n][0] in columns]
+
+
+def valid_y_labels(tables: dict[str, dict[str, np.ndarray]]) -> list[str]:
+    out = [n for n, (c, _, _) in ALIASES.items() if n not in X_LABELS or n == "p"]
+    out = [n for n in out if any(ALIASES[n][0] in t for t in tables.values())]
+    for t in tables.values():
+        for c in t:
+            lab = c.replace("_", "")
+            if lab not in out and c != "timestep":
+                out.append(lab)
+    return out
+
+
+def _values(s: Series, tables: dict[str, dict[str, np.ndarray]], steps: np.ndarray) -> np.ndarray:
+    for t in tables.values():
+        if s.column in t:
+            index = {int(v): k for k, v in enumerate(t["timestep"])}
+            return np.array([t[s.column][index[int(v)]] for v in steps]) * s.factor
+    raise AssertionError(s.column)
+
+
+def _range(text: str) -> tuple[float, float]:
+    m = re.fullmatch(r"[xy]range/([^:]+):([^/]+)/", text)
+    if not m:
+        raise Dp3dInputError(f"'{text}': expected xrange/min:max/ or yrange/min:max/")
+    try:
+        return float(m.group(1)), float(m.group(2))
+    except ValueError:
+        raise Dp3dInputError(f"'{text}': min and max must be numbers") from None
+
+
+def curves(folder: Path, labels: list[str], xrange: tuple[float, float] | None = None,
+           yrange: tuple[float, float] | None = None):
+    """The matplotlib figure of y labels against an x label, from a run's output folder."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    tables = load_run(folder)
+    if labels[0] not in valid_x_labels(tables):
+        raise Dp3dInputError(f"unknown x label -{labels[0]}; valid x labels: "
+                             + " ".join("-" + n for n in valid_x_labels(tables)))
+    xs = series_for(labels[0], tables)
+    ys = [series_for(n, tables) for n in labels[1:]]
+    # the rows that every needed file shares (tstress, zave and cstatus share time steps)
+    needed = [t for t in tables.values() if any(s.column in t for s in (xs, *ys))]
+    steps = needed[0]["timestep"]
+    for t in needed[1:]:
+        steps = np.intersect1d(steps, t["timestep"])
+    x = _values(xs, tables, steps)
+    fig, ax = plt.subplots(figsize=(8, 5.5), dpi=110)
+    for s in ys:
+        ax.plot(x, _values(s, tables, steps), label=s.label, linewidth=1.6)
+    ax.set_xlabel(xs.label, fontsize=12)
+    units = sorted({m.group(1) for s in ys if (m := re.search(r"\((.*)\)", s.label))})
+    ylabel = ys[0].label if len(ys) == 1 else ("value" + (f" ({', '.join(units)})"
+                                                          if units else ""))
+    ax.set_ylabel(ylabel, fontsize=12)
+    if xrange:
+        ax.set_xlim(*xrange)
+    if yrange:
+        ax.set_ylim(*yrange)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=11)
+    ax.set_title(f"{folder.resolve().name}: " + " ".join("-" + n for n in labels), fontsize=11)
+    fig.tight_layout()
+    return fig
+
+
+def histogram(coord_file: Path, label: str):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from dp3d_lmp.translators.coordfile import read_coord
+
+    from .info import _periodicity
+    from .packing import coordination
+
+    if label != "z":
+        raise Dp3dInputError(f"unknown histogram label -{label}; valid: -z")
+    c = read_coord(coord_file)
+    z = coordination(c, _periodicity(coord_file)[0])
+    fig, ax = plt.subplots(figsize=(8, 5.5), dpi=110)
+    ax.hist(z, bins=np.arange(z.max() + 2) - 0.5,
+            label=f"file {coord_file.name}: mean {z.mean():.3f}")
+    ax.set_xlabel("coordination number", fontsize=12)
+    ax.set_ylabel("number of particles", fontsize=12)
+    ax.legend(fontsize=11)
+    fig.tight_layout()
+    return fig
+
+
+def run(args: list[str], folder: Path, out: Path | None, overwrite: bool) -> str:
+    """Parse ddp3D-style arguments; return what to print."""
+    args = [a for a in args if a != "--"]
+    labels = [a[1:] for a in args if a.startswith("-")]
+    rest = [a for a in args if not a.startswith("-")]
+    xr = yr = None
+    files = []
+    for a in rest:
+        if a.startswith("xrange/"):
+            xr = _range(a)
+        elif a.startswith("yrange/"):
+            yr = _range(a)
+        else:
+            files.append(a)
+    if labels and labels[0] == "histo":
+        if len(labels) != 2 or len(files) != 1:
+            raise Dp3dInputError("expected: -histo -z COORDFILE")
+        fig = histogram(Path(files[0]), labels[1])
+        target = out or Path(files[0]).with_name(f"histo_{labels[1]}_{Path(files[0]).name}.png")
+    elif labels and labels[0] in ("tag", "spy"):
+        raise Dp3dInputError(f"not supported yet: -{labels[0]} plots (their _tag/_spy files "
+                             "come with the plasticity work, guide 5.12-5.13)")
+    else:
+        tables = load_run(folder)
+        if not labels:
+            return "valid x labels: " + " ".join("-" + n for n in valid_x_labels(tables))
+        if len(labels) == 1:
+            series_for(labels[0], tables)
+            return f"valid y labels for -{labels[0]}: " + " ".join(
+                "-" + n for n in valid_y_labels(tables))
+        if files:
+            raise Dp3dInputError(f"unexpected argument '{files[0]}'")
+        fig = curves(folder, labels, xr, yr)
+        target = out or folder / ("plot_" + "_".join(labels) + ".png")
+    if target.exists() and not overwrite:
+        raise Dp3dInputError("exists; refusing to overwrite it (use --overwrite)", str(target))
+    fig.savefig(target)
+    return f"wrote {target}"
+
+
+def ddp3d_main(argv: list[str] | None = None) -> int:
+    """The `ddp3d` console command: ddp3D's spelling, in the current folder (or --dir)."""
+    import sys
+
+    from .cli import main
+
+    argv = list(sys.argv[1:] if argv is None else argv)
+    return main(["plot", *argv])

@@ -1,0 +1,106 @@
+"""dp3d-lmp plot (ddp3D), info (cdp3D -info) on a real run."""
+
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from dp3d_lmp.info import info_lines
+from dp3d_lmp.packing import coordination
+from dp3d_lmp.plot import curves, histogram, read_table
+from dp3d_lmp.translators.coordfile import read_coord
+from dp3d_lmp.translators.errors import Dp3dInputError
+
+ROOT = Path(__file__).resolve().parents[1]
+BIN = Path(sys.executable).parent
+
+
+@pytest.fixture(scope="module")
+def run_output(tmp_path_factory):
+    case = tmp_path_factory.mktemp("run") / "case"
+    shutil.copytree(ROOT / "examples" / "elastic_compaction", case,
+                    ignore=shutil.ignore_patterns("output", "lammps"))
+    out = subprocess.run([str(BIN / "dp3d-lmp"), str(case)], capture_output=True, text=True,
+                         timeout=600)
+    assert out.returncode == 0, out.stdout + out.stderr
+    return case / "output"
+
+
+def test_plotted_data_are_the_file_columns(run_output):
+    fig = curves(run_output, ["dens", "sigzz", "p"])
+    tstress = read_table(run_output / "tstress")
+    (ax,) = fig.axes
+    sig, p = ax.lines
+    assert np.array_equal(sig.get_xdata(), tstress["density"])
+    assert np.allclose(sig.get_ydata(), tstress["sig_zz"] * 1e-6, rtol=1e-15, atol=0)  # MPa
+    assert np.allclose(p.get_ydata(), tstress["pressure"] * 1e-6, rtol=1e-15, atol=0)
+    assert ax.get_xlabel() == "relative density" and "MPa" in ax.get_ylabel()
+    assert [t.get_text() for t in ax.get_legend().get_texts()] == ["sig_zz (MPa)",
+                                                                   "pressure (MPa)"]
+
+
+def test_columns_of_two_files_are_joined_on_the_time_step(run_output):
+    fig = curves(run_output, ["epsz", "z"], xrange=(-0.3, 0.0), yrange=(0.0, 8.0))
+    (line,) = fig.axes[0].lines
+    tstress, zave = read_table(run_output / "tstress"), read_table(run_output / "zave")
+    assert np.array_equal(line.get_xdata(), tstress["eps_zz"])
+    assert np.array_equal(line.get_ydata(), zave["z_mean"])
+    assert fig.axes[0].get_xlim() == (-0.3, 0.0)
+
+
+def test_unknown_labels_list_the_valid_ones(run_output):
+    with pytest.raises(Dp3dInputError, match="unknown label -sigww; valid labels: .*-sigzz"):
+        curves(run_output, ["dens", "sigww"])
+    with pytest.raises(Dp3dInputError, match="unknown x label -foo; valid x labels: -dens"):
+        curves(run_output, ["foo", "sigzz"])
+
+
+def test_cli_lists_labels_and_writes_a_png(run_output, tmp_path):
+    def ddp3d(*args):
+        return subprocess.run([str(BIN / "ddp3d"), *args], capture_output=True, text=True,
+                              cwd=run_output, timeout=120)
+
+    out = ddp3d()
+    assert out.returncode == 0 and out.stdout.startswith("valid x labels: -dens")
+    out = ddp3d("-dens")
+    assert "valid y labels for -dens:" in out.stdout and "-sigzz" in out.stdout
+    png = tmp_path / "p.png"
+    out = ddp3d("-dens", "-sigzz", "-sigxx", "-o", str(png))
+    assert out.returncode == 0, out.stdout + out.stderr
+    import matplotlib.image as mpimg
+
+    img = mpimg.imread(png)
+    assert img.shape[0] > 400 and img.shape[1] > 600 and img.std() > 0.01   # not blank
+    out = ddp3d("-dens", "-sigzz", "-sigxx", "-o", str(png))
+    assert out.returncode == 2 and "refusing to overwrite" in out.stdout
+
+
+def test_histogram_of_coordination(run_output):
+    coord = sorted(run_output.glob("_coord*"))[-1]
+    fig = histogram(coord, "z")
+    heights = sum(p.get_height() for p in fig.axes[0].patches)
+    assert heights == read_coord(coord).n_particles
+
+
+def test_info_counts(run_output):
+    lines = info_lines(ROOT / "examples" / "elastic_compaction" / "gas200")
+    assert "Number of particles: 200" in lines
+    assert "Number of objects: 0" in lines and "Number of bonds: 0" in lines
+    assert "Relative density: 0.30000" in lines
+    assert any(x.startswith("Mean particle radius (in microm): 50.01") for x in lines)
+    assert "There are 2 tagged particles 1 2" in lines
+    last = sorted(run_output.glob("_coord*"))[-1]
+    z = coordination(read_coord(last)).mean()
+    assert f"Mean coordination number: {z:.6f}" in info_lines(last)
+    zave = read_table(run_output / "zave")
+    assert z == pytest.approx(zave["z_mean"][-1], rel=1e-12)   # LAMMPS and the file agree
+
+
+def test_info_of_fig29():
+    lines = info_lines(ROOT / "tests" / "data" / "fig29_coord.txt")
+    assert "Number of objects: 3" in lines and "Number of bonds: 8" in lines
+    assert "There are 3 tagged particles 5 6 9" in lines
+    assert "There are 2 spied particles 8 9" in lines
