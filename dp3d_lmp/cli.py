@@ -8,7 +8,7 @@ from pathlib import Path
 
 from dp3d_lmp.translators.errors import Dp3dInputError
 
-SUBCOMMANDS = ("run", "translate", "coord", "gas", "plot", "info")
+SUBCOMMANDS = ("run", "translate", "coord", "gas", "plot", "info", "view")
 
 EPILOG = """examples:
   dp3d-lmp examples/elastic_compaction             translate and run; outputs in CASE/output/
@@ -18,6 +18,7 @@ EPILOG = """examples:
   dp3d-lmp gas examples/generate_gas_particles     write the gas of DIR/input_gas (cdp3D -gas)
   dp3d-lmp plot --dir CASE/output -dens -sigzz -sigxx   PNG of curves (ddp3D); also: ddp3d
   dp3d-lmp info CASE/gas200                        what cdp3D -info tells
+  dp3d-lmp view -z CASE/output/_coord0009          picture + OVITO file (vdp3D); also: vdp3d
 """
 
 
@@ -58,6 +59,17 @@ def _parser() -> argparse.ArgumentParser:
     pl.add_argument("-o", "--out", dest="png", type=Path, help="PNG file to write")
     pl.add_argument("--overwrite", action="store_true", help="replace an existing PNG")
     pl.add_argument("labels", nargs=argparse.REMAINDER, help="-x -y1 -y2 ... [xrange/a:b/]")
+    vw = sub.add_parser(
+        "view", formatter_class=argparse.RawDescriptionHelpFormatter,
+        help="picture and OVITO file of a _coord file coloured by a property, like vdp3D",
+        description="Write FILE_PROP.xyz (extended XYZ for OVITO) and FILE_PROP.png. "
+                    "Properties: -z -disp -dispx -dispy -dispz -force -radius.",
+        epilog="examples:\n  dp3d-lmp view -z out/_coord0009\n"
+               "  dp3d-lmp view -dispz out/_coord0009\n"
+               "  dp3d-lmp view -anim -z out      (every _coord of the run, and a GIF)\n"
+               "  vdp3d -force out/_coord0009")
+    vw.add_argument("--overwrite", action="store_true", help="replace existing pictures")
+    vw.add_argument("items", nargs=argparse.REMAINDER, help="[-anim] -PROPERTY FILE")
     inf = sub.add_parser("info", help="numbers of a coordinate file, like cdp3D -info; e.g. "
                          "dp3d-lmp info examples/elastic_compaction/gas200")
     inf.add_argument("file", type=Path)
@@ -80,6 +92,9 @@ def main(argv: list[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     if argv and argv[0] not in SUBCOMMANDS and not argv[0].startswith("-"):
         argv.insert(0, "run")
+    if argv and argv[0] == "view":      # vdp3D options start with '-' too
+        opts = ["--overwrite"] if "--overwrite" in argv else []
+        argv = ["view", *opts, "--", *[a for a in argv[1:] if a != "--overwrite"]]
     if argv and argv[0] == "plot":      # ddp3D labels start with '-': keep them for plot
         known = {"--dir", "-o", "--out", "--overwrite"}
         opts, labels, k = [], [], 1
@@ -116,6 +131,11 @@ def main(argv: list[str] | None = None) -> int:
             from .plot import run as plot_run
 
             _say(plot_run(args.labels, args.dir, args.png, args.overwrite))
+            return 0
+        if args.command == "view":
+            from .view import run as view_run
+
+            _say(view_run(args.items, args.overwrite))
             return 0
         if args.command == "info":
             from .info import info_lines

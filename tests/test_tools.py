@@ -104,3 +104,60 @@ def test_info_of_fig29():
     assert "Number of objects: 3" in lines and "Number of bonds: 8" in lines
     assert "There are 3 tagged particles 5 6 9" in lines
     assert "There are 2 spied particles 8 9" in lines
+
+
+def _coordination_direct(coord):
+    """O(N^2) count of overlapping pairs with periodic images, independent of the tool."""
+    x = np.array([[p.x, p.y, p.z] for p in coord.particles])
+    r = np.array([p.radius for p in coord.particles])
+    size = np.array(coord.box[3:]) - np.array(coord.box[:3])
+    d = x[:, None] - x[None]
+    d -= size * np.round(d / size)
+    touch = np.linalg.norm(d, axis=2) < r[:, None] + r[None]
+    np.fill_diagonal(touch, False)
+    return touch.sum(axis=1)
+
+
+def test_view_file_has_the_property_column(run_output, tmp_path):
+    from dp3d_lmp.view import view
+
+    src = sorted(run_output.glob("_coord*"))[-1]
+    xyz, png = view(src, "z", tmp_path)
+    lines = xyz.read_text().splitlines()
+    assert int(lines[0]) == 200
+    assert "Properties=species:S:1:pos:R:3:radius:R:1:coordination:I:1" in lines[1]
+    z = np.array([int(x.split()[-1]) for x in lines[2:]])
+    assert np.array_equal(z, _coordination_direct(read_coord(src)))
+    import matplotlib.image as mpimg
+
+    img = mpimg.imread(png)
+    assert img.shape[:2] == (800, 900)
+    assert img[..., :3].std() > 0.05                      # a picture, not a blank page
+
+
+def test_view_force_and_displacement(run_output, tmp_path):
+    from dp3d_lmp.view import particle_property
+
+    last = sorted(run_output.glob("_coord*"))[-1]
+    force, _ = particle_property(last, "force")
+    assert force.max() > 0 and (force >= 0).all()
+    disp, _ = particle_property(last, "disp")
+    assert disp.max() > 0
+    first, _ = particle_property(sorted(run_output.glob("_coord*"))[0], "disp")
+    assert np.all(first == 0)                              # from the first _coord itself
+    with pytest.raises(Dp3dInputError, match="not supported yet: -dens"):
+        particle_property(last, "dens")
+    with pytest.raises(Dp3dInputError, match="unknown property -foo; valid: -z"):
+        particle_property(last, "foo")
+
+
+def test_view_anim_makes_a_gif(run_output, tmp_path):
+    folder = tmp_path / "out"
+    shutil.copytree(run_output, folder)
+    out = subprocess.run([str(BIN / "vdp3d"), "-anim", "-z", str(folder)], capture_output=True,
+                         text=True, timeout=600)
+    assert out.returncode == 0, out.stdout + out.stderr
+    from PIL import Image
+
+    gif = Image.open(folder / "anim_z.gif")
+    assert gif.n_frames == len(list(folder.glob("_coord[0-9]*[0-9]")))

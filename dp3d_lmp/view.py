@@ -1,0 +1,227 @@
+"""dp3d-lmp view / vdp3d / ovdp3d: vdp3D's pictures of a packing (guide 3.1).
+
+For a `_coord` file and a per-particle property it writes an extended-XYZ file (OVITO
+reads it: species, position, radius and the property as named columns, the periodic cell)
+and renders a PNG with matplotlib: spheres drawn back to front in an oblique view, coloured
+by the property, with a colour bar.
+
+Properties: -z coordination; -disp, -dispx, -dispy, -dispz displacement from the first
+_coord file of the folder; -force the largest normal contact force on the particle (its
+contact law from the run's input, next to the output folder); -radius.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import re
+from pathlib import Path
+
+import numpy as np
+
+from dp3d_lmp.translators.coordfile import CoordFile, read_coord
+from dp3d_lmp.translators.errors import Dp3dInputError
+
+from .packing import box_size, contact_pairs
+
+PROPERTIES = ("z", "disp", "dispx", "dispy", "dispz", "force", "radius")
+UNITS = {"max_normal_force": "max normal force (N)", "displacement": "displacement",
+         "radius": "radius", "coordination": "coordination"}
+LATER = {"dens": "local Voronoi density (objects and large_dens work)",
+         "class": "cluster ids (bonds work)", "Temp": "temperatures (thermal work)",
+         "sig": "per-particle stress, eqs. (61)-(62)"}
+
+
+def coord_files(folder: Path) -> list[Path]:
+    """The _coordNNNN files of a run folder, in order (not the pictures made of them)."""
+    return sorted(p for p in folder.glob("_coord*") if re.fullmatch(r"_coord\d+", p.name))
+
+
+def _first_coord(path: Path) -> Path:
+    coords = coord_files(path.parent)
+    return coords[0] if coords else path
+
+
+def _run_case(path: Path):
+    """The case of a run's output folder, from its lammps/dp3d_case.json."""
+    meta = path.parent / "lammps" / "dp3d_case.json"
+    if not meta.is_file():
+        raise Dp3dInputError("-force needs the run's output folder (lammps/dp3d_case.json "
+                             "beside the _coord file) to know the contact law", str(path))
+    from dp3d_lmp.case_io import load_case
+
+    info = json.loads(meta.read_text())
+    return load_case(Path(info["input_dp3D"]).parent)[0], info
+
+
+def particle_property(path: Path, name: str) -> tuple[np.ndarray, str]:
+    c = read_coord(path)
+    if name == "z":
+        z = np.zeros(c.n_particles, int)
+        for i, j in contact_pairs(c):
+            z[i] += 1
+            z[j] += 1
+        return z, "coordination"
+    if name == "radius":
+        return np.array([p.radius for p in c.particles]), "radius"
+    if name.startswith("disp"):
+        ref = read_coord(_first_coord(path))
+        if ref.n_particles != c.n_particles:
+            raise Dp3dInputError(f"{_first_coord(path).name} has another particle count")
+        x = np.array([[p.x, p.y, p.z] for p in c.particles])
+        x0 = np.array([[p.x, p.y, p.z] for p in ref.particles])
+        d = x - x0
+        size = box_size(c)
+        d -= size * np.round(d / size)          # periodic jumps are not displacements
+        if name == "disp":
+            return np.linalg.norm(d, axis=1), "displacement"
+        k = "xyz".index(name[-1])
+        return d[:, k], f"displacement_{name[-1]}"
+    if name == "force":
+        return _max_normal_force(path, c), "max_normal_force"
+    if name in LATER or name.startswith("sig"):
+        what = LATER.get(name, LATER["sig"])
+        raise Dp3dInputError(f"not supported yet: -{name}, {what} (guide 3.1)")
+    raise Dp3dInputError(f"unknown property -{name}; valid: " + " ".join(
+        "-" + p for p in PROPERTIES))
+
+
+def _max_normal_force(path: Path, c: CoordFile) -> np.ndarray:
+    from dp3d_lmp.translators.numerics import effective_modulus
+
+    case, info = _run_case(path)
+    s = info["length_scale_to_m"]
+    young = case.material_values("elastic parameters", "E")
+    nu = case.material_values("elastic parameters", "poisson")
+    adhes = case.pair_values("work of adhesion parameters", "adhes")
+    model = (case.flags("adhesion model") or ("JKR",))[-1]
+    x = np.array([[p.x, p.y, p.z] for p in c.particles]) * s
+    r = np.array([p.radius for p in c.particles]) * s
+    mat = [p.material for p in c.particles]
+    size = box_size(c) * s
+    out = np.zeros(c.n_particles)
+    for i, j in contact_pairs(c):
+        d = x[i] - x[j]
+        d -= size * np.round(d / size)
+        delta = r[i] + r[j] - np.linalg.norm(d)
+        rstar = r[i] * r[j] / (r[i] + r[j])
+        mi, mj = mat[i], mat[j]
+        es = effective_modulus(young[mi], nu.get(mi, 0.0), young[mj], nu.get(mj, 0.0))
+        a = math.sqrt(rstar * delta)
+        n = 4.0 / 3.0 * es * a * delta                        # eq. (1)
+        w = adhes.get((min(mi, mj), max(mi, mj)), 0.0)
+        if w:
+            n -= 2 * math.pi * w * rstar if model == "DMT" else \
+                2 * math.sqrt(2 * math.pi * w * es) * a ** 1.5     # eq. (2)
+        out[i], out[j] = max(out[i], n), max(out[j], n)
+    return out
+
+
+def write_xyz(c: CoordFile, values: np.ndarray, name: str, target: Path) -> None:
+    lo, size = np.array(c.box[:3]), box_size(c)
+    kind = "I" if values.dtype.kind in "iu" else "R"
+    lines = [str(c.n_particles),
+             f'Lattice="{size[0]:.12e} 0 0 0 {size[1]:.12e} 0 0 0 {size[2]:.12e}" '
+             f'Origin="{lo[0]:.12e} {lo[1]:.12e} {lo[2]:.12e}" '
+             f"Properties=species:S:1:pos:R:3:radius:R:1:{name}:{kind}:1 pbc=\"T T T\""]
+    for p, v in zip(c.particles, values, strict=True):
+        val = f"{int(v)}" if kind == "I" else f"{v:.12e}"
+        lines.append(f"{p.label} {p.x:.12e} {p.y:.12e} {p.z:.12e} {p.radius:.12e} {val}")
+    target.write_text("\n".join(lines) + "\n")
+
+
+def render(c: CoordFile, values: np.ndarray, label: str, title: str, target: Path,
+           pixels: tuple[int, int] = (900, 800)) -> None:
+    """Spheres in an oblique orthographic view, painted back to front."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.collections import PatchCollection
+    from matplotlib.patches import Circle
+
+    x = np.array([[p.x, p.y, p.z] for p in c.particles])
+    r = np.array([p.radius for p in c.particles])
+    az, el = math.radians(35.0), math.radians(25.0)
+    right = np.array([math.cos(az), math.sin(az), 0.0])
+    view = np.array([-math.sin(az) * math.cos(el), math.cos(az) * math.cos(el), math.sin(el)])
+    up = np.cross(view, right)
+    u, v, depth = x @ right, x @ up, x @ view
+    order = np.argsort(-depth)                     # far first, near last
+    dpi = 100
+    fig, ax = plt.subplots(figsize=(pixels[0] / dpi, pixels[1] / dpi), dpi=dpi)
+    patches = [Circle((u[k], v[k]), r[k]) for k in order]
+    coll = PatchCollection(patches, cmap="viridis", edgecolor="k", linewidth=0.3)
+    coll.set_array(np.asarray(values, float)[order])
+    ax.add_collection(coll)
+    pad = r.max()
+    ax.set_xlim(u.min() - pad, u.max() + pad)
+    ax.set_ylim(v.min() - pad, v.max() + pad)
+    ax.set_aspect("equal")
+    ax.set_axis_off()
+    # the edges of the cell, for orientation
+    lo, hi = np.array(c.box[:3]), np.array(c.box[3:])
+    corners = np.array([[(lo, hi)[(k >> a) & 1][a] for a in range(3)] for k in range(8)])
+    for a_ in range(8):
+        for b_ in range(a_ + 1, 8):
+            if bin(a_ ^ b_).count("1") == 1:
+                seg = corners[[a_, b_]]
+                ax.plot(seg @ right, seg @ up, color="0.5", linewidth=0.6, zorder=0)
+    fig.colorbar(coll, ax=ax, label=UNITS.get(label, label), shrink=0.8)
+    ax.set_title(title, fontsize=11)
+    fig.savefig(target, dpi=dpi)
+    plt.close(fig)
+
+
+def view(path: Path, prop: str, out_dir: Path | None = None, overwrite: bool = False
+         ) -> list[Path]:
+    c = read_coord(path)
+    values, name = particle_property(path, prop)
+    folder = out_dir or path.parent
+    xyz = folder / f"{path.name}_{prop}.xyz"
+    png = folder / f"{path.name}_{prop}.png"
+    for t in (xyz, png):
+        if t.exists() and not overwrite:
+            raise Dp3dInputError("exists; refusing to overwrite it (use --overwrite)", str(t))
+    write_xyz(c, values, name, xyz)
+    render(c, values, name, f"{path.name}: {name}", png)
+    return [xyz, png]
+
+
+def animate(folder: Path, prop: str, overwrite: bool = False) -> list[Path]:
+    """-anim: one picture per _coord file of a run, and an animated GIF of them."""
+    from PIL import Image
+
+    coords = coord_files(folder)
+    if not coords:
+        raise Dp3dInputError("no _coordNNNN file", str(folder))
+    pngs = [view(c, prop, folder, overwrite)[1] for c in coords]
+    gif = folder / f"anim_{prop}.gif"
+    if gif.exists() and not overwrite:
+        raise Dp3dInputError("exists; refusing to overwrite it (use --overwrite)", str(gif))
+    frames = [Image.open(p).convert("P") for p in pngs]
+    frames[0].save(gif, save_all=True, append_images=frames[1:], duration=500, loop=0)
+    return [*pngs, gif]
+
+
+def run(args: list[str], overwrite: bool) -> str:
+    args = [a for a in args if a != "--"]
+    anim = "-anim" in args
+    args = [a for a in args if a != "-anim"]
+    props = [a[1:] for a in args if a.startswith("-")]
+    files = [Path(a) for a in args if not a.startswith("-")]
+    if len(props) != 1 or len(files) != 1:
+        raise Dp3dInputError("expected: [-anim] -PROPERTY FILE (a _coord file, or with -anim "
+                             "a run's output folder); properties: "
+                             + " ".join("-" + p for p in PROPERTIES))
+    written = animate(files[0], props[0], overwrite) if anim else view(files[0], props[0],
+                                                                        None, overwrite)
+    return "wrote " + " ".join(str(w) for w in written)
+
+
+def vdp3d_main(argv: list[str] | None = None) -> int:
+    import sys
+
+    from .cli import main
+
+    return main(["view", *(sys.argv[1:] if argv is None else argv)])
