@@ -16,3 +16,25 @@ def example_copy(tmp_path):
     shutil.copytree(EXAMPLES / "elastic_compaction", dst,
                     ignore=shutil.ignore_patterns("output", "lammps"))
     return dst
+
+
+def read_rows(path: Path) -> list[dict[str, float]]:
+    """A dp3D column file (tstress, zave, cstatus) as one dict per row."""
+    lines = path.read_text().splitlines()
+    head = lines[0].split()
+    return [dict(zip(head, map(float, x.split()), strict=True)) for x in lines[1:]]
+
+
+def run_edited_example(tmp_path: Path, edit) -> Path:
+    """Copy examples/elastic_compaction, apply edit() to its input_dp3D, run dp3d-lmp."""
+    import subprocess
+
+    case = tmp_path / "case"
+    shutil.copytree(EXAMPLES / "elastic_compaction", case,
+                    ignore=shutil.ignore_patterns("output", "lammps"))
+    p = case / "input_dp3D"
+    p.write_text(edit(p.read_text()))
+    out = subprocess.run([str(BIN / "dp3d-lmp"), str(case)], capture_output=True, text=True,
+                         timeout=600)
+    assert out.returncode == 0, out.stdout + out.stderr
+    return case

@@ -11,6 +11,7 @@ from mpi4py import MPI  # noqa: F401
 import lammps
 import numpy as np
 import pytest
+from conftest import read_rows, run_edited_example
 
 from dp3d_lmp.translators.coordfile import read_coord
 
@@ -79,18 +80,8 @@ def test_affine_slip_of_a_sheared_contact():
 
 
 def _run_case(tmp_path, edit):
-    case = tmp_path / "case"
-    shutil.copytree(ROOT / "examples" / "elastic_compaction", case,
-                    ignore=shutil.ignore_patterns("output", "lammps"))
-    p = case / "input_dp3D"
-    p.write_text(edit(p.read_text()))
-    out = subprocess.run([str(BIN / "dp3d-lmp"), str(case)], capture_output=True, text=True,
-                         timeout=600)
-    assert out.returncode == 0, out.stdout + out.stderr
-    lines = (case / "output" / "tstress").read_text().splitlines()
-    head = lines[0].split()
-    rows = [dict(zip(head, map(float, x.split()), strict=True)) for x in lines[1:]]
-    return case, rows
+    case = run_edited_example(tmp_path, edit)
+    return case, read_rows(case / "output" / "tstress")
 
 
 def coordination_without_rattlers(coord) -> float:

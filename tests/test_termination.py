@@ -6,27 +6,15 @@ import sys
 from pathlib import Path
 
 import pytest
+from conftest import read_rows, run_edited_example
 
 ROOT = Path(__file__).resolve().parents[1]
 BIN = Path(sys.executable).parent
 
 
 def run_with(tmp_path, condition):
-    case = tmp_path / "case"
-    shutil.copytree(ROOT / "examples" / "elastic_compaction", case,
-                    ignore=shutil.ignore_patterns("output", "lammps"))
-    p = case / "input_dp3D"
-    p.write_text(p.read_text().replace("density>=0.6700E+00", condition))
-    out = subprocess.run([str(BIN / "dp3d-lmp"), str(case)], capture_output=True, text=True,
-                         timeout=600)
-    assert out.returncode == 0, out.stdout + out.stderr
-
-    def table(name):
-        lines = (case / "output" / name).read_text().splitlines()
-        head = lines[0].split()
-        return [dict(zip(head, map(float, x.split()), strict=True)) for x in lines[1:]]
-
-    return table("tstress"), table("zave")
+    case = run_edited_example(tmp_path, lambda s: s.replace("density>=0.6700E+00", condition))
+    return read_rows(case / "output" / "tstress"), read_rows(case / "output" / "zave")
 
 
 @pytest.mark.parametrize("condition,column,file,op,value", [
