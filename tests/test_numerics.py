@@ -107,3 +107,33 @@ def test_geometric_density_counts_each_overlap_once():
 
     assert th["c_st[1]"] == 1
     assert th["c_st[4]"] == pytest.approx(cap(r1, h1) + cap(r2, h2), rel=1e-12)
+
+
+@pytest.mark.parametrize("upscale,factor", [("0.0000E+00", 0.0), ("0.2000E+01", 2.0)])
+def test_upscale_none_or_multiplier(tmp_path, upscale, factor):
+    import shutil
+
+    from dp3d_lmp.translators.input_dp3d import parse_input_text
+
+    case_dir = ROOT / "examples" / "elastic_compaction"
+    case, coord = load_case(case_dir)
+    computed = translate(case, coord, case_dir).numerics.mass_scale
+    text = (case_dir / "input_dp3D").read_text().replace("upscale(1)=0.1000E+01",
+                                                          f"upscale(1)={upscale}")
+    edited = translate(parse_input_text(text, str(tmp_path / "input_dp3D")), coord, tmp_path)
+    expected = 1.0 if factor == 0.0 else factor * computed
+    assert edited.numerics.mass_scale == pytest.approx(expected, rel=1e-12)
+    shutil.rmtree(tmp_path, ignore_errors=True)
+
+
+def test_rotation_and_velocity_keywords_reach_the_input(tmp_path):
+    from dp3d_lmp.translators.input_dp3d import parse_input_text
+
+    case_dir = ROOT / "examples" / "elastic_compaction"
+    _, coord = load_case(case_dir)
+    text = (case_dir / "input_dp3D").read_text().replace(
+        "# constant_velocity gravity thermal\nnone",
+        "# constant_velocity gravity thermal\nno_rotation\nconstant_velocity")
+    lmp = translate(parse_input_text(text), coord, tmp_path).case_lmp
+    assert "fix dp3d_integrate all nve\n" in lmp + "\n"     # no rotations integrated
+    assert "velocity constant" in lmp                      # v = l0 epsdot
