@@ -28,15 +28,26 @@ def _parser() -> argparse.ArgumentParser:
     sub = p.add_subparsers(dest="command", required=True)
     unit_help = ("length unit of the coordinate file: m (default; what the guide's examples "
                  "use) or mm (what guide section 4 says); see docs/units.md")
+    plastic_help = ("alternatives of guide eq. (6) (notes 1): --plastic-prefactor printed "
+                    "(2^(1-M), default) or storakers (2^(1-M/2)); --sigma-mixing printed "
+                    "((1/s1+1/s2)^-1, default) or storakers")
     r = sub.add_parser("run", help="translate CASE_DIR and run it (the default command)")
     r.add_argument("case_dir", type=Path)
     r.add_argument("--out", type=Path, help="output folder (default CASE_DIR/output)")
     r.add_argument("--overwrite", action="store_true", help="reuse a non-empty output folder")
     r.add_argument("--length-unit", choices=("m", "mm"), default="m", help=unit_help)
+    r.add_argument("--plastic-prefactor", choices=("printed", "storakers"), default="printed",
+                   help=plastic_help)
+    r.add_argument("--sigma-mixing", choices=("printed", "storakers"), default="printed",
+                   help=plastic_help)
     t = sub.add_parser("translate", help="write the LAMMPS input of CASE_DIR")
     t.add_argument("case_dir", type=Path)
     t.add_argument("-o", "--out", type=Path, help="folder (default CASE_DIR/lammps)")
     t.add_argument("--length-unit", choices=("m", "mm"), default="m", help=unit_help)
+    t.add_argument("--plastic-prefactor", choices=("printed", "storakers"), default="printed",
+                   help=plastic_help)
+    t.add_argument("--sigma-mixing", choices=("printed", "storakers"), default="printed",
+                   help=plastic_help)
     c = sub.add_parser("coord", help="convert LAMMPS dumps of our inputs to _coordNNNN files")
     c.add_argument("dumps", type=Path, nargs="+")
     c.add_argument("-o", "--out", type=Path, default=Path("."), help="folder for _coord files")
@@ -77,6 +88,10 @@ def _parser() -> argparse.ArgumentParser:
     return p
 
 
+def _plastic(args: argparse.Namespace) -> dict[str, str]:
+    return {"prefactor": args.plastic_prefactor, "sigma_mixing": args.sigma_mixing}
+
+
 def _rank() -> int:
     from mpi4py import MPI
 
@@ -112,7 +127,7 @@ def main(argv: list[str] | None = None) -> int:
         if args.command == "translate":
             from .case_io import translate_case
 
-            tr = translate_case(args.case_dir, args.length_unit)
+            tr = translate_case(args.case_dir, args.length_unit, _plastic(args))
             out = args.out or args.case_dir / "lammps"
             if _rank() == 0:
                 out = tr.write(out)
@@ -170,7 +185,7 @@ def _run(args: argparse.Namespace) -> int:
         _say(f"dp3d-lmp: error: output folder {out} is not empty; use --overwrite or --out")
         return 2
     comm.Barrier()
-    tr = translate_case(args.case_dir, args.length_unit)
+    tr = translate_case(args.case_dir, args.length_unit, _plastic(args))
     lammps_dir = out / "lammps"
     if comm.Get_rank() == 0:
         tr.write(lammps_dir)

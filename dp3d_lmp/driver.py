@@ -21,7 +21,7 @@ THERMO = ("step", "time", "dt", "v_dp3d_density", "v_dp3d_density_geom", "v_dp3d
           "v_dp3d_eps_yy", "v_dp3d_eps_zz", "v_dp3d_epsmax", "v_dp3d_epsvdot", "v_dp3d_sig_xx",
           "v_dp3d_sig_yy", "v_dp3d_sig_zz", "v_dp3d_sig_xy", "v_dp3d_sig_xz", "v_dp3d_sig_yz",
           "v_dp3d_pressure", "ke", "v_dp3d_ekin_norm", "v_dp3d_z", "v_dp3d_aoR",
-          "c_dp3d_state[1]", "atoms")
+          "c_dp3d_state[1]", "c_dp3d_state[5]", "c_dp3d_state[6]", "atoms")
 
 
 class RunFailed(Exception):
@@ -29,7 +29,8 @@ class RunFailed(Exception):
 
 
 _THERMO_NAMES = {"Step": "timestep", "Time": "time", "Dt": "dt", "KinEng": "kin_energy",
-                 "Atoms": "atoms", "c_dp3d_state[1]": "n_contacts", "v_dp3d_z": "z_mean"}
+                 "Atoms": "atoms", "c_dp3d_state[1]": "n_contacts", "v_dp3d_z": "z_mean",
+                 "c_dp3d_state[5]": "plastic", "c_dp3d_state[6]": "plast_unl"}
 
 
 def _record(thermo: dict) -> dict[str, float]:
@@ -171,8 +172,9 @@ def _write_rows(files: dict, rec: dict[str, float]) -> None:
     if "tstress" in files:
         files["tstress"].row(rec)
         files["zave"].row(rec)
-        # the elastic modes know one contact status (guide 5.8): every contact is hertzian
-        files["cstatus"].row({**rec, "hertzian": rec["n_contacts"]})
+        # contact statuses (guide 5.8): plastic, plast_unl, and the rest hertzian
+        hertzian = rec["n_contacts"] - rec["plastic"] - rec["plast_unl"]
+        files["cstatus"].row({**rec, "hertzian": hertzian})
 
 
 def write_histc(lmp, tr: Translation, out_dir: Path, n_coord: int, world,

@@ -10,7 +10,7 @@ TSTRESS_COLUMNS = ("timestep", "time", "dt", "density", "density_geom", "eps_xx"
                    "eps_zz", "sig_xx", "sig_yy", "sig_zz", "sig_xy", "sig_xz", "sig_yz",
                    "pressure", "epsvdot", "kin_energy", "ekin_norm")
 ZAVE_COLUMNS = ("timestep", "time", "density", "z_mean", "aoR", "n_contacts")
-CONTACT_STATUSES = ("hertzian",)   # dp3D status names (guide 5.8) known so far
+CONTACT_STATUSES = ("hertzian", "plastic", "plast_unl")   # dp3D status names (guide 5.8)
 CSTATUS_COLUMNS = ("timestep", "time", *CONTACT_STATUSES)
 
 

@@ -12,16 +12,17 @@ using namespace LAMMPS_NS;
 // compute ID all dp3d/state
 //   [1] number of contacts   [2] mean contact radius a (m)   [3] max |N| R (N m)
 //   [4] summed lens volume of the overlaps (m3)
+//   [5] contacts loading plastically   [6] plastic contacts unloading elastically
 ComputeDp3dState::ComputeDp3dState(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), stats(nullptr)
 {
   if (narg != 3) error->all(FLERR, "compute dp3d/state takes no arguments");
   vector_flag = 1;
-  size_vector = 4;
+  size_vector = 6;
   extvector = 0;
   peflag = 1;      // the pair tallies contact statistics on energy steps only
   timeflag = 1;
-  vector = new double[4];
+  vector = new double[6];
 }
 
 ComputeDp3dState::~ComputeDp3dState()
@@ -43,12 +44,14 @@ void ComputeDp3dState::compute_vector()
   invoked_vector = update->ntimestep;
   if (update->eflag_global != invoked_vector)
     error->all(FLERR, "compute dp3d/state: contacts were not tallied on this time step");
-  double sums[3] = {stats[0], stats[1], stats[3]}, all[3];
-  MPI_Allreduce(sums, all, 3, MPI_DOUBLE, MPI_SUM, world);
+  double sums[5] = {stats[0], stats[1], stats[3], stats[4], stats[5]}, all[5];
+  MPI_Allreduce(sums, all, 5, MPI_DOUBLE, MPI_SUM, world);
   double nrmax;
   MPI_Allreduce(&stats[2], &nrmax, 1, MPI_DOUBLE, MPI_MAX, world);
   vector[0] = all[0];
   vector[1] = all[0] > 0.0 ? all[1] / all[0] : 0.0;
   vector[2] = nrmax;
   vector[3] = all[2];
+  vector[4] = all[3];
+  vector[5] = all[4];
 }

@@ -4,6 +4,7 @@
 #include "laws/geometry.h"
 #include "laws/hertz.h"
 #include "laws/linear.h"
+#include "laws/plastic.h"
 #include "laws/tangential.h"
 #include "laws/vec3.h"
 #include "neigh_history_view.h"
@@ -28,14 +29,18 @@ using namespace LAMMPS_NS;
 
 static const char HISTORY_ID[] = "NEIGH_HISTORY_DP3D";
 static const char DUMMY_ID[] = "NEIGH_HISTORY_DP3D_DUMMY";
-static constexpr int NHISTORY = 3;    // tangential force (Mindlin) or displacement (Coulomb)
+// History per contact: [0..2] tangential force (Mindlin) or displacement (Coulomb);
+// with plasticity also [3] delta_max, [4] 1 once the contact is plastic.
+static constexpr int NTANGENTIAL = 3;
+static constexpr int NPLASTIC = 2;
 
 PairDp3d::PairDp3d(LAMMPS *lmp) :
-    Pair(lmp), estar(nullptr), work(nullptr), gstar(nullptr), mu(nullptr), normal_of(nullptr),
+    Pair(lmp), estar(nullptr), work(nullptr), gstar(nullptr), mu(nullptr), sigma_star(nullptr),
+    hardening(nullptr), normal_of(nullptr),
     tangential_of(nullptr), maxrad(nullptr), normal(HERTZ), tangential(NO_FRICTION), affine(0),
-    fix_history(nullptr)
+    no_elasticity(0), prefactor_storakers(0), nhistory(NTANGENTIAL), fix_history(nullptr)
 {
-  contact_stats[0] = contact_stats[1] = contact_stats[2] = contact_stats[3] = 0.0;
+  for (double &v : contact_stats) v = 0.0;
   single_enable = 0;
   finitecutflag = 1;
   no_virial_fdotr_compute = 1;    // the virial is tallied per contact (ev_tally_xyz)
@@ -56,6 +61,8 @@ PairDp3d::~PairDp3d()
     memory->destroy(work);
     memory->destroy(gstar);
     memory->destroy(mu);
+    memory->destroy(sigma_star);
+    memory->destroy(hardening);
     memory->destroy(normal_of);
     memory->destroy(tangential_of);
   }
@@ -72,35 +79,47 @@ void PairDp3d::allocate()
   memory->create(work, n + 1, n + 1, "pair:work");
   memory->create(gstar, n + 1, n + 1, "pair:gstar");
   memory->create(mu, n + 1, n + 1, "pair:mu");
+  memory->create(sigma_star, n + 1, n + 1, "pair:sigma_star");
+  memory->create(hardening, n + 1, n + 1, "pair:hardening");
   memory->create(normal_of, n + 1, n + 1, "pair:normal_of");
   memory->create(tangential_of, n + 1, n + 1, "pair:tangential_of");
   for (int i = 0; i <= n; i++)
     for (int j = 0; j <= n; j++) {
       setflag[i][j] = 0;
       estar[i][j] = work[i][j] = gstar[i][j] = mu[i][j] = 0.0;
+      sigma_star[i][j] = hardening[i][j] = 0.0;
       normal_of[i][j] = HERTZ;
       tangential_of[i][j] = NO_FRICTION;
     }
   maxrad = new double[n + 1];
 }
 
-// pair_style dp3d [affine yes|no]
+// pair_style dp3d [affine yes|no] [no_elasticity yes|no] [prefactor printed|storakers]
 void PairDp3d::settings(int narg, char **arg)
 {
-  affine = 0;
+  affine = no_elasticity = prefactor_storakers = 0;
   int iarg = 0;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "affine") == 0 && iarg + 1 < narg) {
       affine = utils::logical(FLERR, arg[iarg + 1], false, lmp);
       iarg += 2;
+    } else if (strcmp(arg[iarg], "no_elasticity") == 0 && iarg + 1 < narg) {
+      no_elasticity = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "prefactor") == 0 && iarg + 1 < narg) {
+      if (strcmp(arg[iarg + 1], "storakers") == 0) prefactor_storakers = 1;
+      else if (strcmp(arg[iarg + 1], "printed") != 0)
+        error->all(FLERR, "pair_style dp3d: prefactor must be printed or storakers");
+      iarg += 2;
     } else {
-      error->all(FLERR, "pair_style dp3d: unknown argument '{}' (expected: affine yes|no)",
-                 arg[iarg]);
+      error->all(FLERR, "pair_style dp3d: unknown argument '{}' (expected: affine yes|no, "
+                 "no_elasticity yes|no, prefactor printed|storakers)", arg[iarg]);
     }
   }
 }
 
-// pair_coeff I J hertz Estar [linear | dmt w | jkr w] [mindlin Gstar mu | coulomb mu | shear mu]
+// pair_coeff I J hertz Estar [linear | dmt w | jkr w | plastic sigma* M]
+//     [mindlin Gstar mu | coulomb mu | shear mu]
 void PairDp3d::coeff(int narg, char **arg)
 {
   if (!allocated) allocate();
@@ -110,7 +129,7 @@ void PairDp3d::coeff(int narg, char **arg)
   utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
   utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
 
-  double es = -1.0, w = 0.0, gs = 0.0, m = 0.0;
+  double es = -1.0, w = 0.0, gs = 0.0, m = 0.0, sig = 0.0, hard = 0.0;
   int nlaw = HERTZ, tlaw = NO_FRICTION;
   auto value = [&](int k, const char *what) {
     if (k >= narg) error->all(FLERR, "pair_coeff dp3d: '{}' needs a value", what);
@@ -124,6 +143,13 @@ void PairDp3d::coeff(int narg, char **arg)
     if (strcmp(kw, "hertz") == 0) {
       es = value(iarg + 1, "hertz E*");
       iarg += 2;
+    } else if (strcmp(kw, "plastic") == 0) {
+      if (nlaw != HERTZ) error->all(FLERR, "pair_coeff dp3d: 'plastic' excludes other laws");
+      nlaw = PLASTIC;
+      sig = value(iarg + 1, "plastic sigma*");
+      hard = value(iarg + 2, "plastic hardening M");
+      if (sig <= 0.0) error->all(FLERR, "pair_coeff dp3d: plastic sigma* must be > 0");
+      iarg += 3;
     } else if (strcmp(kw, "linear") == 0) {
       if (nlaw != HERTZ) error->all(FLERR, "pair_coeff dp3d: 'linear' excludes dmt and jkr");
       nlaw = LINEAR;
@@ -158,6 +184,8 @@ void PairDp3d::coeff(int narg, char **arg)
       work[i][j] = w;
       gstar[i][j] = gs;
       mu[i][j] = m;
+      sigma_star[i][j] = sig;
+      hardening[i][j] = hard;
       normal_of[i][j] = nlaw;
       tangential_of[i][j] = tlaw;
       setflag[i][j] = 1;
@@ -183,12 +211,15 @@ void PairDp3d::init_style()
         error->all(FLERR, "pair_coeff dp3d: types {} {} use other laws than types 1 1; dp3D "
                    "uses one friction and one adhesion model per scene", i, j);
 
-  const bool history = tangential == MINDLIN || tangential == COULOMB;
+  const bool history = tangential == MINDLIN || tangential == COULOMB || normal == PLASTIC;
+  nhistory = NTANGENTIAL + (normal == PLASTIC ? NPLASTIC : 0);
+  // plastic values are the same seen from both particles: not negated on transfer
+  nondefault_history_transfer = normal == PLASTIC ? 1 : 0;
   if (history) {
     neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_HISTORY);
     if (!fix_history) {
       fix_history = modify->replace_fix(DUMMY_ID, std::string(HISTORY_ID) + " all NEIGH_HISTORY " +
-                                        std::to_string(NHISTORY), 1);
+                                        std::to_string(nhistory), 1);
       auto *view = reinterpret_cast<NeighHistoryView *>(fix_history);
       if (strcmp(fix_history->style, "NEIGH_HISTORY") != 0 || view->pair != nullptr ||
           view->use_bit_flag != 1 || view->firstflag != nullptr)
@@ -217,6 +248,8 @@ double PairDp3d::init_one(int i, int j)
   work[j][i] = work[i][j];
   gstar[j][i] = gstar[i][j];
   mu[j][i] = mu[i][j];
+  sigma_star[j][i] = sigma_star[i][j];
+  hardening[j][i] = hardening[i][j];
   normal_of[j][i] = normal_of[i][j];
   tangential_of[j][i] = tangential_of[i][j];
   return maxrad[i] + maxrad[j];
@@ -233,6 +266,62 @@ void *PairDp3d::extract(const char *name, int &dim)
   return nullptr;
 }
 
+void PairDp3d::transfer_history(double *source, double *target, int, int)
+{
+  for (int k = 0; k < NTANGENTIAL; k++) target[k] = -source[k];    // vectors change sign
+  for (int k = NTANGENTIAL; k < nhistory; k++) target[k] = source[k];
+}
+
+// Normal force of a contact: returns N (adhesion included), sets the contact radius a and
+// the repulsive part that limits friction (N_Hertz of eq. 4, or the plastic force).
+template <int NORMAL>
+double PairDp3d::normal_force(int itype, int jtype, double rstar, double delta, double *hist,
+                              bool update, double &a, double &n_repulsive, int &status) const
+{
+  const double es = estar[itype][jtype];
+  status = HERTZIAN;
+  if (NORMAL == PLASTIC) {
+    const double sig = sigma_star[itype][jtype], M = hardening[itype][jtype];
+    const double c2 = dp3d::storakers_c2(M);
+    double &delta_max = hist[NTANGENTIAL];
+    double &plastic = hist[NTANGENTIAL + 1];
+    if (delta >= delta_max) {    // loading: elastic until N_plast <= N_Hertz, eq. (9)
+      const double a_hertz = dp3d::hertz_contact_radius(rstar, delta);
+      const double n_hertz = (4.0 / 3.0) * es * a_hertz * delta;
+      const double n_plast =
+          dp3d::storakers_force(sig, c2, M, rstar, delta, prefactor_storakers);
+      if (update) delta_max = delta;
+      if (no_elasticity || plastic != 0.0 || n_plast <= n_hertz) {
+        if (update) plastic = 1.0;
+        status = PLASTIC_LOADING;
+        a = dp3d::plastic_contact_radius(c2, rstar, delta);
+        n_repulsive = n_plast;
+      } else {
+        a = a_hertz;
+        n_repulsive = n_hertz;
+      }
+    } else if (plastic != 0.0) {    // elastic unloading and reloading, eq. (10)
+      const double a0 = dp3d::plastic_contact_radius(c2, rstar, delta_max);
+      const double nmax =
+          dp3d::storakers_force(sig, c2, M, rstar, delta_max, prefactor_storakers);
+      n_repulsive = dp3d::mj_unloading_force(es, nmax, a0, delta_max, delta, a);
+      status = PLASTIC_UNLOADING;
+    } else {    // a contact that never yielded unloads along Hertz
+      a = dp3d::hertz_contact_radius(rstar, delta);
+      n_repulsive = (4.0 / 3.0) * es * a * delta;
+    }
+    return n_repulsive;
+  }
+  a = dp3d::hertz_contact_radius(rstar, delta);
+  // elastic repulsion: Hertz, eq. (1), or linear_elasticity (laws/linear.h)
+  n_repulsive = NORMAL == LINEAR ? dp3d::linear_force(es, rstar, delta)
+                                 : (4.0 / 3.0) * es * a * delta;
+  double fn = n_repulsive;
+  if (NORMAL == DMT) fn -= dp3d::dmt_adhesive_force(work[itype][jtype], rstar);
+  if (NORMAL == JKR) fn -= dp3d::jkr_dp3d_adhesive_force(work[itype][jtype], es, a);
+  return fn;
+}
+
 int PairDp3d::contact_list(std::vector<double> &out)
 {
   double **x = atom->x;
@@ -240,7 +329,7 @@ int PairDp3d::contact_list(std::vector<double> &out)
   int *type = atom->type;
   tagint *tag = atom->tag;
   const int nlocal = atom->nlocal;
-  const bool history = tangential == MINDLIN || tangential == COULOMB;
+  const bool history = tangential == MINDLIN || tangential == COULOMB || normal == PLASTIC;
   double **firstvalue = nullptr;
   if (history) firstvalue = reinterpret_cast<NeighHistoryView *>(fix_history)->firstvalue;
   int count = 0;
@@ -257,15 +346,25 @@ int PairDp3d::contact_list(std::vector<double> &out)
       if (rsq >= radsum * radsum || rsq == 0.0) continue;
       const double delta = radsum - std::sqrt(rsq);
       const double rstar = radius[i] * radius[j] / radsum;
-      const double es = estar[type[i]][type[j]];
-      const double a = dp3d::hertz_contact_radius(rstar, delta);
-      double fn = normal == LINEAR ? dp3d::linear_force(es, rstar, delta)
-                                   : (4.0 / 3.0) * es * a * delta;
-      if (normal == DMT) fn -= dp3d::dmt_adhesive_force(work[type[i]][type[j]], rstar);
-      if (normal == JKR) fn -= dp3d::jkr_dp3d_adhesive_force(work[type[i]][type[j]], es, a);
+      double a, n_rep, fn;
+      int st;
+      double *hist = history ? &firstvalue[i][nhistory * jj] : nullptr;
+      switch (normal) {
+        case DMT: fn = normal_force<DMT>(type[i], type[j], rstar, delta, hist, false, a, n_rep, st);
+          break;
+        case JKR: fn = normal_force<JKR>(type[i], type[j], rstar, delta, hist, false, a, n_rep, st);
+          break;
+        case LINEAR:
+          fn = normal_force<LINEAR>(type[i], type[j], rstar, delta, hist, false, a, n_rep, st);
+          break;
+        case PLASTIC:
+          fn = normal_force<PLASTIC>(type[i], type[j], rstar, delta, hist, false, a, n_rep, st);
+          break;
+        default: fn = normal_force<HERTZ>(type[i], type[j], rstar, delta, hist, false, a, n_rep, st);
+      }
       double h[3] = {0.0, 0.0, 0.0};
       if (history)
-        for (int k = 0; k < 3; k++) h[k] = firstvalue[i][NHISTORY * jj + k];
+        for (int k = 0; k < 3; k++) h[k] = firstvalue[i][nhistory * jj + k];
       const bool swap = tag[i] > tag[j];    // rows are written from the lower tag
       out.push_back((double) (swap ? tag[j] : tag[i]));
       out.push_back((double) (swap ? tag[i] : tag[j]));
@@ -287,6 +386,7 @@ void PairDp3d::compute(int eflag, int vflag)
     case DMT: eval_tangential<DMT>(eflag, vflag); break;
     case JKR: eval_tangential<JKR>(eflag, vflag); break;
     case LINEAR: eval_tangential<LINEAR>(eflag, vflag); break;
+    case PLASTIC: eval_tangential<PLASTIC>(eflag, vflag); break;
     default: eval_tangential<HERTZ>(eflag, vflag);
   }
 }
@@ -309,7 +409,7 @@ template <int NORMAL, int TANGENTIAL> void PairDp3d::eval_affine(int eflag, int 
 
 template <int NORMAL, int TANGENTIAL, int AFFINE> void PairDp3d::eval_stats(int eflag, int vflag)
 {
-  contact_stats[0] = contact_stats[1] = contact_stats[2] = contact_stats[3] = 0.0;
+  for (double &v : contact_stats) v = 0.0;
   if (eflag_global) eval<NORMAL, TANGENTIAL, AFFINE, 1>(eflag, vflag);
   else eval<NORMAL, TANGENTIAL, AFFINE, 0>(eflag, vflag);
 }
@@ -317,7 +417,8 @@ template <int NORMAL, int TANGENTIAL, int AFFINE> void PairDp3d::eval_stats(int 
 template <int NORMAL, int TANGENTIAL, int AFFINE, int STATS>
 void PairDp3d::eval(int eflag, int /*vflag*/)
 {
-  constexpr bool HISTORY = TANGENTIAL == MINDLIN || TANGENTIAL == COULOMB;
+  constexpr bool HISTORY = TANGENTIAL == MINDLIN || TANGENTIAL == COULOMB || NORMAL == PLASTIC;
+  const int nh = nhistory;
   double **x = atom->x;
   double **v = atom->v;
   double **f = atom->f;
@@ -372,8 +473,8 @@ void PairDp3d::eval(int eflag, int /*vflag*/)
       if (rsq >= radsum * radsum || rsq == 0.0) {
         if (HISTORY) {
           touch[jj] = 0;
-          double *h = &allhist[NHISTORY * jj];
-          h[0] = h[1] = h[2] = 0.0;
+          double *h = &allhist[nh * jj];
+          for (int k = 0; k < nh; k++) h[k] = 0.0;
         }
         continue;
       }
@@ -383,14 +484,12 @@ void PairDp3d::eval(int eflag, int /*vflag*/)
       const double nx[3] = {del[0] * rinv, del[1] * rinv, del[2] * rinv};
       const double delta = radsum - r;
       const double rstar = radi * radj / radsum;
-      const double es = estar[itype][jtype];
-      const double a = dp3d::hertz_contact_radius(rstar, delta);
-      // elastic repulsion: Hertz, eq. (1), or linear_elasticity (laws/linear.h)
-      const double fn_hertz = NORMAL == LINEAR ? dp3d::linear_force(es, rstar, delta)
-                                               : (4.0 / 3.0) * es * a * delta;
-      double fn = fn_hertz;
-      if (NORMAL == DMT) fn -= dp3d::dmt_adhesive_force(work[itype][jtype], rstar);
-      if (NORMAL == JKR) fn -= dp3d::jkr_dp3d_adhesive_force(work[itype][jtype], es, a);
+      double *hist = HISTORY ? &allhist[nh * jj] : nullptr;
+      if (HISTORY) touch[jj] = 1;
+      double a, fn_hertz;    // contact radius; repulsive part that limits friction
+      int status;
+      const double fn =
+          normal_force<NORMAL>(itype, jtype, rstar, delta, hist, true, a, fn_hertz, status);
 
       double fsum[3] = {fn * nx[0], fn * nx[1], fn * nx[2]};
 
@@ -406,15 +505,14 @@ void PairDp3d::eval(int eflag, int /*vflag*/)
         double vtr[3];
         for (int k = 0; k < 3; k++) vtr[k] = vr[k] - vn * nx[k] - wxn[k];
 
-        const double fs_crit = mu[itype][jtype] * fn_hertz;    // |T| <= mu N_Hertz, eq. (4)
+        // |T| <= mu N_Hertz, eq. (4); mu times the plastic force on plastic contacts
+        const double fs_crit = mu[itype][jtype] * fn_hertz;
         double ft[3];
         if (TANGENTIAL == MINDLIN) {
-          touch[jj] = 1;
-          dp3d::mindlin_force(&allhist[NHISTORY * jj], nx, vtr, 8.0 * gstar[itype][jtype] * a,
-                              dt_history, fs_crit, ft);
+          dp3d::mindlin_force(hist, nx, vtr, 8.0 * gstar[itype][jtype] * a, dt_history, fs_crit,
+                              ft);
         } else if (TANGENTIAL == COULOMB) {
-          touch[jj] = 1;
-          dp3d::coulomb_force(&allhist[NHISTORY * jj], nx, vtr, dt_history, fs_crit, ft);
+          dp3d::coulomb_force(hist, nx, vtr, dt_history, fs_crit, ft);
         } else {
           dp3d::shear_friction_force(vtr, fs_crit, ft);
         }
@@ -439,10 +537,14 @@ void PairDp3d::eval(int eflag, int /*vflag*/)
         contact_stats[1] += w * a;
         contact_stats[2] = MAX(contact_stats[2], std::fabs(fn) * MAX(radi, radj));
         contact_stats[3] += w * dp3d::lens_volume(radi, radj, r);
+        if (status == PLASTIC_LOADING) contact_stats[4] += w;
+        if (status == PLASTIC_UNLOADING) contact_stats[5] += w;
       }
       if (evflag) {
-        // elastic energy: 2/5 N delta (Hertz), 1/2 N delta (linear)
-        const double evdwl = eflag ? (NORMAL == LINEAR ? 0.5 : 0.4) * fn_hertz * delta : 0.0;
+        // elastic energy: 2/5 N delta (Hertz), 1/2 N delta (linear); not tallied (0) for
+        // plastic contacts, whose work is dissipated
+        const double ecoef = NORMAL == LINEAR ? 0.5 : (NORMAL == PLASTIC ? 0.0 : 0.4);
+        const double evdwl = eflag ? ecoef * fn_hertz * delta : 0.0;
         ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fsum[0], fsum[1], fsum[2], del[0],
                      del[1], del[2]);
       }

@@ -11,8 +11,9 @@ namespace LAMMPS_NS {
 
 class PairDp3d : public Pair {
  public:
-  enum Normal { HERTZ = 0, DMT = 1, JKR = 2, LINEAR = 3 };
+  enum Normal { HERTZ = 0, DMT = 1, JKR = 2, LINEAR = 3, PLASTIC = 4 };
   enum Tangential { NO_FRICTION = 0, MINDLIN = 1, COULOMB = 2, SHEAR = 3 };
+  enum Status { HERTZIAN = 0, PLASTIC_LOADING = 1, PLASTIC_UNLOADING = 2 };    // guide 5.8
 
   PairDp3d(class LAMMPS *);
   ~PairDp3d() override;
@@ -23,6 +24,7 @@ class PairDp3d : public Pair {
   void init_style() override;
   double init_one(int, int) override;
   void *extract(const char *, int &) override;
+  void transfer_history(double *, double *, int, int) override;
 
   // Contacts owned by this rank, each once over all ranks: for each, CONTACT_COLUMNS
   // values: tag i < tag j, overlap, contact radius a, normal force N (repulsive > 0),
@@ -35,17 +37,25 @@ class PairDp3d : public Pair {
   double **work;      // work of adhesion w (J/m2), eq. (2)
   double **gstar;     // effective shear modulus G* (Pa): stiffness 8 G* a, eq. (4)
   double **mu;        // friction coefficient
+  double **sigma_star;    // Storakers strength sigma* of the pair (Pa), eq. (6)
+  double **hardening;     // M = 1/m, eq. (5)
   int **normal_of, **tangential_of;
   double *maxrad;     // largest radius of each type, for the neighbor cutoff
   int normal, tangential;    // the laws, the same for every type pair
   int affine;                // add the affine velocity of the box to the contact slip
+  int no_elasticity;         // plastic from the first contact (no_elasticity keyword)
+  int prefactor_storakers;   // eq. (6) prefactor 2^(1-M/2) (notes 1) instead of 2^(1-M)
+  int nhistory;              // history values per contact: 3 tangential, + delta_max, plastic
   class Fix *fix_history;    // LAMMPS's NEIGH_HISTORY fix, seen through a view
   // Contact statistics of this rank, tallied on energy steps only (compute dp3d/state):
   // number of contacts, sum of contact radii a, max over contacts of |N| R, sum of the
-  // lens volumes of the overlaps.
-  double contact_stats[4];
+  // lens volumes of the overlaps, contacts loading plastically, plastic contacts unloading.
+  double contact_stats[6];
 
   void allocate();
+  template <int NORMAL>
+  double normal_force(int itype, int jtype, double rstar, double delta, double *hist,
+                      bool update, double &a, double &n_repulsive, int &status) const;
   template <int NORMAL, int TANGENTIAL, int AFFINE, int STATS> void eval(int, int);
   template <int NORMAL, int TANGENTIAL, int AFFINE> void eval_stats(int, int);
   template <int NORMAL, int TANGENTIAL> void eval_affine(int, int);

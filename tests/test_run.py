@@ -110,15 +110,15 @@ def test_two_mpi_ranks(example_copy, tmp_path):
 
 
 def test_not_supported_yet_is_said(tmp_path):
-    src = Path(__file__).resolve().parents[1] / "examples" / "closedie_compact"
+    src = Path(__file__).resolve().parents[1] / "examples" / "sinter_velocity"
     case = tmp_path / "c"
     shutil.copytree(src, case)
     shutil.copy(Path(__file__).resolve().parents[1] / "examples" / "elastic_compaction" /
-                "gas200", case / "p400p6365ur")
+                "gas200", case / "p400p6365R6p75")
     rc, text = run([str(BIN / "dp3d-lmp"), "translate", str(case)])
     assert rc == 2 and "Traceback" not in text
-    assert "not supported yet: elasto_plasticity in '# mode key word:'" in text
-    assert "input_dp3D:10:" in text
+    assert "not supported yet: sintering in '# mode key word:'" in text
+    assert "input_dp3D:9:" in text
 
 
 def test_missing_coordinate_file(tmp_path):

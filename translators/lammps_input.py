@@ -90,7 +90,11 @@ print "dp3d: terminated at step $(step) time $(time) density $(v_dp3d_density)"
 
 
 def translate(case: Case, coord: CoordFile, case_dir: str | Path,
-              length_unit: str = "m") -> Translation:
+              length_unit: str = "m", plastic_options: dict[str, str] | None = None
+              ) -> Translation:
+    """plastic_options: 'prefactor' (printed|storakers) and 'sigma_mixing'
+    (printed|storakers), the alternatives of guide eq. (6) (notes 1)."""
+    plastic_options = dict(plastic_options or {})
     check_supported(case)
     if coord.path and Path(coord.path + "_histc").exists():
         raise NotSupportedYet(f"not supported yet: restarting from the contact history "
@@ -129,7 +133,7 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
 
     estar = {(i, j): effective_modulus(mats[i][0], mats[i][1], mats[j][0], mats[j][1])
              for i in present for j in present if i <= j}
-    laws = contact_laws(case, mats, present)
+    laws = contact_laws(case, mats, present, plastic_options.get("sigma_mixing", "printed"))
     rates = case.strain_rates
     rate_max = max(abs(r) for r in rates)
     upscale = case.material_values("numerical parameters", "upscale").get(1, 1.0)
@@ -143,7 +147,15 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
 
     box = [v * scale for v in coord.box]
     data = _data_file(coord, scale, numerics.mass_scale, mats, max(present) + 1)
-    lmp = _case_lmp(case, coord, box, radii, estar, laws, max(present) + 1, numerics, rates)
+    if case.mode == "elasto_plasticity":
+        pre = plastic_options.setdefault("prefactor", "printed")
+        mix = plastic_options.setdefault("sigma_mixing", "printed")
+        notes.append(f"plasticity: Storakers eq. (6) with the {pre} prefactor "
+                     f"({'2^(1-M)' if pre == 'printed' else '2^(1-M/2)'}), c^2 = 1.43 "
+                     f"exp(-0.97 M) (notes 1), sigma* mixing {mix}; Mesarovic-Johnson "
+                     "unloading, eq. (10)")
+    lmp = _case_lmp(case, coord, box, radii, estar, laws, max(present) + 1, numerics, rates,
+                    plastic_options)
     vsolid = sum(4.0 / 3.0 * math.pi * r ** 3 for r in radii)
     meta = {
         "dp3d_lmp_version": VERSION,
@@ -190,8 +202,20 @@ def _data_file(coord: CoordFile, scale: float, mass_scale: float,
     return "\n".join(lines) + "\n"
 
 
+def sigma_star(s1: float, s2: float, hardening: float, mixing: str) -> float:
+    """The pair's Storakers strength: eq. (6) as printed, (1/s1 + 1/s2)^-1, or Storakers'
+    (s1^-m + s2^-m)^(-1/m), m = 1/M (notes 1), which tends to min(s1, s2) as M -> 0."""
+    if mixing == "printed":
+        return 1.0 / (1.0 / s1 + 1.0 / s2)
+    if hardening == 0.0:
+        return min(s1, s2)
+    m = 1.0 / hardening
+    lo = min(s1, s2)     # scaled to keep s^-m finite for the 1e33 'elastic' strengths
+    return lo * ((s1 / lo) ** -m + (s2 / lo) ** -m) ** (-1.0 / m)
+
+
 def contact_laws(case: Case, mats: dict[int, tuple[float, float, float]],
-                 present: list[int]) -> dict[tuple[int, int], str]:
+                 present: list[int], mixing: str = "printed") -> dict[tuple[int, int], str]:
     """The pair_coeff law words of each material pair beyond 'hertz E*' (guide 2.2).
 
     Adhesion and friction enter only when some pair has a non-zero w or mu: a scene
@@ -209,12 +233,28 @@ def contact_laws(case: Case, mats: dict[int, tuple[float, float, float]],
         raise NotSupportedYet("not supported yet: adhesion (adhes > 0) with linear_elasticity: "
                               "the guide defines adhesion on Hertzian contacts only (eq. 2)",
                               case.path, b.line if b else None)
+    plastic = case.mode == "elasto_plasticity"
+    if "no_elasticity" in case.flags("elasto_plasticity and jamming key words") and not plastic:
+        b = case.block("elasto_plasticity and jamming key words")
+        raise Dp3dInputError("no_elasticity acts only in the elasto_plasticity mode (guide 6)",
+                             case.path, b.line if b else None)
+    if plastic and any_w:
+        b = case.block("work of adhesion parameters")
+        raise NotSupportedYet("not supported yet: adhesion (adhes > 0) in elasto_plasticity: "
+                              "Mesarovic-Johnson unloading with adhesion and snap-off, "
+                              "eqs. (10)-(12)", case.path, b.line if b else None)
+    sigy = case.material_values("plastic parameters", "sigy")
+    hardening = case.value("plastic parameters", "Mstrain", 0.0)
     out: dict[tuple[int, int], str] = {}
     for i in present:
         for j in present:
             if i > j:
                 continue
             words = ["linear"] if linear else []
+            if plastic:
+                s1, s2 = sigy.get(i, 1e33), sigy.get(j, 1e33)
+                words.append(f"plastic {sigma_star(s1, s2, hardening, mixing):.10e} "
+                             f"{hardening:.10e}")
             if any_w:
                 words.append(f"{'dmt' if adhesion == 'DMT' else 'jkr'} "
                              f"{adhes.get((i, j), 0.0):.10e}")
@@ -232,7 +272,8 @@ def contact_laws(case: Case, mats: dict[int, tuple[float, float, float]],
 
 def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float],
               estar: dict[tuple[int, int], float], laws: dict[tuple[int, int], str],
-              ntypes: int, numerics: Numerics, rates: tuple[float, float, float]) -> str:
+              ntypes: int, numerics: Numerics, rates: tuple[float, float, float],
+              plastic_options: dict[str, str]) -> str:
     r_mean = sum(radii) / len(radii)
     pc = case.value("numerical parameters", "potential_contact")
     if pc is not None:
@@ -263,11 +304,11 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         "# pair; adhesion (eq. 2) and friction (eq. 4) only where w or mu is non-zero",
         "# affine yes: the slip of a contact includes the affine velocity of the deforming",
         "# box, which 'fix deform remap x' leaves out of the particle velocities (notes 4)",
-        "pair_style dp3d" + (" affine yes" if any(rates) and _has_friction(laws) else ""),
+        "pair_style dp3d" + (" affine yes" if any(rates) and _has_friction(laws) else "")
+        + _plastic_style(case, plastic_options),
     ]
     es_any = max(estar.values())
-    filler = next(iter(laws.values()))
-    filler = " ".join(w if not _is_number(w) else "0.0" for w in filler.split())
+    filler = next(iter(laws.values()))    # same laws (dp3D: one per scene), never used
     for i in range(ntypes):
         for j in range(i, ntypes):
             if (i, j) in estar:
@@ -427,16 +468,17 @@ def box_loading(case: Case, rates: tuple[float, float, float]) -> list[str]:
     ]
 
 
+def _plastic_style(case: Case, options: dict[str, str]) -> str:
+    if case.mode != "elasto_plasticity":
+        return ""
+    out = " prefactor " + options.get("prefactor", "printed")
+    if "no_elasticity" in case.flags("elasto_plasticity and jamming key words"):
+        out += " no_elasticity yes"
+    return out
+
+
 def _has_friction(laws: dict[tuple[int, int], str]) -> bool:
     return any(w in law for law in laws.values() for w in ("mindlin", "coulomb", "shear"))
-
-
-def _is_number(word: str) -> bool:
-    try:
-        float(word)
-    except ValueError:
-        return False
-    return True
 
 
 def _dump_every(case: Case, dt: float, rates: tuple[float, float, float], box: list[float],

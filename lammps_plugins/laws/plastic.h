@@ -1,0 +1,51 @@
+// Storakers plastic loading, guide eqs. (5)-(9), and Mesarovic-Johnson elastic unloading,
+// eq. (10) (notes/contact_law_references.md, sections 1-2).
+#ifndef DP3D_LAW_PLASTIC_H
+#define DP3D_LAW_PLASTIC_H
+
+#include <cmath>
+
+namespace dp3d {
+
+// c(m)^2 = 1.43 exp(-0.97 M), M = 1/m (notes 1; the printed "1.43 exp(m)" is OCR damage).
+inline double storakers_c2(double M)
+{
+  return 1.43 * std::exp(-0.97 * M);
+}
+
+// Eq. (6) as printed: N = 2^(1-M) 3^(1-M) pi sigma* c^(2+M) R*^(1-M/2) delta^(1+M/2);
+// with prefactor_storakers the notes' 2^(1-M/2) replaces 2^(1-M). M = 0 gives eq. (7).
+inline double storakers_force(double sigma_star, double c2, double M, double rstar,
+                              double delta, bool prefactor_storakers)
+{
+  const double two = prefactor_storakers ? std::pow(2.0, 1.0 - 0.5 * M) : std::pow(2.0, 1.0 - M);
+  return two * std::pow(3.0, 1.0 - M) * M_PI * sigma_star * std::pow(c2, 1.0 + 0.5 * M) *
+      std::pow(rstar, 1.0 - 0.5 * M) * std::pow(delta, 1.0 + 0.5 * M);
+}
+
+// Eq. (8): plastic contact radius a^2 = 2 c^2 R* delta.
+inline double plastic_contact_radius(double c2, double rstar, double delta)
+{
+  return std::sqrt(2.0 * c2 * rstar * delta);
+}
+
+// Eq. (10) without adhesion: elastic unloading from (delta_max, N_max, a0).
+// p0 = N_max / (pi a0^2); x = a/a0 = sqrt(1 - [E* (delta_max - delta) / (2 p0 a0)]^2) (notes 2);
+// N = 2 p0 a0^2 (asin x - x sqrt(1 - x^2)). Returns N and sets a = x a0.
+inline double mj_unloading_force(double estar, double nmax, double a0, double delta_max,
+                                 double delta, double &a)
+{
+  const double p0 = nmax / (M_PI * a0 * a0);
+  const double s = estar * (delta_max - delta) / (2.0 * p0 * a0);
+  if (s >= 1.0) {
+    a = 0.0;
+    return 0.0;    // fully unloaded: the contact is open
+  }
+  const double x = std::sqrt(1.0 - s * s);
+  a = x * a0;
+  return 2.0 * p0 * a0 * a0 * (std::asin(x) - x * std::sqrt(1.0 - x * x));
+}
+
+}    // namespace dp3d
+
+#endif

@@ -1,0 +1,56 @@
+"""Close-die compaction in the elasto_plasticity mode (guide 2.3) on a jammed packing."""
+
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+from conftest import read_rows, run_edited_example
+
+BIN = Path(sys.executable).parent
+
+
+def closedie(jammed: Path, case: Path, sigy: str) -> list[dict[str, float]]:
+    case.mkdir()
+    (case / "p200").write_text(jammed.read_text())
+    text = (Path(__file__).resolve().parents[1] / "examples" / "elastic_compaction" /
+            "input_dp3D").read_text()
+    for a, b in (("gas200\n", "p200\n"), ("\njamming\n", "\nelasto_plasticity\n"),
+                 ("density>=0.6700E+00", "density>=0.7000E+00"),
+                 ("\nHertz_Mindlin\n", "\nshear\n"), ("E(1)=0.2000E+12", "E(1)=0.1200E+12"),
+                 ("poisson(1)=0.3000E+00", "poisson(1)=0.3400E+00"),
+                 ("frict(1,1)=0.", "frict(1,1)=0.1"),
+                 ("epsxdot=-0.1000E-03\nepsydot=-0.1000E-03", "epsxdot=0.\nepsydot=0."),
+                 ("# friction parameters:", "# plastic parameters (Pa for stress):\n"
+                  f"sigy(1)={sigy}\nMstrain=0.\n\n# friction parameters:")):
+        assert a in text, a
+        text = text.replace(a, b)
+    (case / "input_dp3D").write_text(text)
+    out = subprocess.run([str(BIN / "dp3d-lmp"), str(case)], capture_output=True, text=True,
+                         timeout=900)
+    assert out.returncode == 0, out.stdout + out.stderr
+    assert "plasticity: Storakers eq. (6) with the printed prefactor" in (
+        case / "output" / "log").read_text()
+    return read_rows(case / "output" / "tstress")
+
+
+def test_closedie_compaction_of_plastic_particles(tmp_path):
+    jam = run_edited_example(tmp_path / "jam", lambda s: s.replace(
+        "density>=0.6700E+00", "epsvdot<=0.1000E-07\ntime>=0.2000E+05").replace(
+        "epszdot=-0.1000E-03", "epszdot=-0.1000E-03\npressure=0.1000E+07"))
+    jammed = sorted((jam / "output").glob("_coord*"))[-1]
+    plastic = closedie(jammed, tmp_path / "plastic", "0.4000E+09")
+    last = plastic[-1]
+    assert last["density"] >= 0.70
+    # close-die: the axial stress is the largest in magnitude (guide 2.3 exercise)
+    assert last["sig_zz"] < last["sig_xx"] < 0 and last["sig_zz"] < last["sig_yy"] < 0
+    assert last["eps_xx"] == 0.0 and last["eps_yy"] == 0.0
+    status = read_rows(tmp_path / "plastic" / "output" / "cstatus")[-1]
+    assert status["plastic"] > 0 and status["plast_unl"] > 0
+    # the same compaction of elastic particles (sigy = 0.4E+33, the guide's exercise) is
+    # much stiffer, and none of its contacts yields
+    elastic = closedie(jammed, tmp_path / "elastic", "0.4000E+33")
+    assert abs(elastic[-1]["sig_zz"]) > 2.0 * abs(last["sig_zz"])
+    status = read_rows(tmp_path / "elastic" / "output" / "cstatus")[-1]
+    assert status["plastic"] == 0 and status["plast_unl"] == 0
+    assert math.isfinite(last["pressure"]) and last["pressure"] > 0

@@ -1,0 +1,129 @@
+"""Storakers plastic loading (guide eqs. 5-9) and Mesarovic-Johnson unloading (eq. 10),
+on two particles, against references written here from the notes (sections 1-2)."""
+
+import math
+
+from mpi4py import MPI  # noqa: F401
+
+import lammps
+import pytest
+
+E, NU, SIGY = 1.2e11, 0.34, 4.0e8
+ESTAR = 1.0 / (2 * (1 - NU * NU) / E)
+R1 = R2 = 1.0e-4
+RSTAR = R1 * R2 / (R1 + R2)
+SIGMA_STAR = 1.0 / (1.0 / SIGY + 1.0 / SIGY)       # eq. (6) as printed
+
+
+def c2(m):
+    return 1.43 * math.exp(-0.97 * m)              # notes 1
+
+
+def n_plast(delta, m=0.0, prefactor="printed"):
+    two = 2 ** (1 - m / 2) if prefactor == "storakers" else 2 ** (1 - m)
+    return (two * 3 ** (1 - m) * math.pi * SIGMA_STAR * c2(m) ** (1 + m / 2)
+            * RSTAR ** (1 - m / 2) * delta ** (1 + m / 2))
+
+
+def n_hertz(delta):
+    return 4.0 / 3.0 * ESTAR * math.sqrt(RSTAR * delta) * delta
+
+
+def delta_yield():
+    """Perfectly plastic switch, eq. (9): (81 pi^2 / 4) c^4 sigma*^2 R* / E*^2 (notes 1)."""
+    return 81 * math.pi ** 2 / 4 * c2(0.0) ** 2 * SIGMA_STAR ** 2 * RSTAR / ESTAR ** 2
+
+
+def mj(delta, delta_max, m=0.0):
+    """Eq. (10) without adhesion, x from the overlap (notes 2)."""
+    nmax = n_plast(delta_max, m)
+    a0 = math.sqrt(2 * c2(m) * RSTAR * delta_max)
+    p0 = nmax / (math.pi * a0 * a0)
+    s = ESTAR * (delta_max - delta) / (2 * p0 * a0)
+    if s >= 1:
+        return 0.0
+    x = math.sqrt(1 - s * s)
+    return 2 * p0 * a0 * a0 * (math.asin(x) - x * math.sqrt(1 - x * x))
+
+
+class Pair:
+    def __init__(self, m=0.0, style=""):
+        self.lmp = lammps.lammps(cmdargs=["-screen", "none", "-log", "none"])
+        for c in ("units si", "atom_style sphere", "atom_modify map array", "newton on",
+                  "boundary f f f", "comm_modify vel yes",
+                  "region b block -0.01 0.01 -0.01 0.01 -0.01 0.01", "create_box 1 b",
+                  "create_atoms 1 single 0 0 0", f"create_atoms 1 single {2 * R1!r} 0 0",
+                  f"set group all diameter {2 * R1!r}", f"pair_style dp3d {style}",
+                  f"pair_coeff 1 1 hertz {ESTAR!r} plastic {SIGMA_STAR!r} {m!r}",
+                  "timestep 1e-9", "run 0"):
+            self.lmp.command(c)
+
+    def force_at(self, delta):
+        self.lmp.command(f"set atom 2 x {float(R1 + R2 - delta):.17g}")
+        self.lmp.command("run 1")
+        return self.lmp.numpy.extract_atom("f")[1][0]
+
+    def close(self):
+        self.lmp.close()
+
+
+def test_elastic_then_plastic_loading():
+    dy = delta_yield()
+    assert n_plast(dy) == pytest.approx(n_hertz(dy), rel=1e-12)   # the switch of eq. (9)
+    p = Pair()
+    assert p.force_at(0.5 * dy) == pytest.approx(n_hertz(0.5 * dy), rel=1e-12)
+    assert p.force_at(2.0 * dy) == pytest.approx(n_plast(2.0 * dy), rel=1e-12)
+    # eq. (7): 6 pi sigma* c^2 R* delta; mean pressure N / (pi a^2) = 3 sigma* (notes 1)
+    d = 3.0 * dy
+    f = p.force_at(d)
+    assert f == pytest.approx(6 * math.pi * SIGMA_STAR * c2(0) * RSTAR * d, rel=1e-12)
+    assert f / (math.pi * 2 * c2(0) * RSTAR * d) == pytest.approx(3 * SIGMA_STAR, rel=1e-12)
+    p.close()
+
+
+def test_unloading_reloading_and_opening():
+    dmax = 5.0 * delta_yield()
+    p = Pair()
+    p.force_at(0.5 * dmax)
+    nmax = p.force_at(dmax)
+    assert nmax == pytest.approx(n_plast(dmax), rel=1e-12)
+    a0 = math.sqrt(2 * c2(0) * RSTAR * dmax)
+    recovery = 2 * (nmax / (math.pi * a0 * a0)) * a0 / ESTAR   # elastic recovery 2 p0 a0/E*
+    for frac in (0.1, 0.5, 0.9):
+        d = dmax - frac * recovery
+        assert p.force_at(d) == pytest.approx(mj(d, dmax), rel=1e-10)
+    assert p.force_at(dmax - 1.01 * recovery) == 0.0                # open, no adhesion
+    d = dmax - 0.3 * recovery                                       # reloading is elastic:
+    assert p.force_at(d) == pytest.approx(mj(d, dmax), rel=1e-10)   # the same curve
+    assert p.force_at(dmax) == pytest.approx(nmax, rel=1e-12)
+    assert p.force_at(1.2 * dmax) == pytest.approx(n_plast(1.2 * dmax), rel=1e-12)
+    p.close()
+
+
+def test_an_elastic_contact_unloads_along_hertz():
+    dy = delta_yield()
+    p = Pair()
+    p.force_at(0.8 * dy)
+    assert p.force_at(0.4 * dy) == pytest.approx(n_hertz(0.4 * dy), rel=1e-12)
+    p.close()
+
+
+def test_hardening_and_prefactor_options():
+    m, d = 0.5, 2e-7
+    p = Pair(m, "no_elasticity yes")
+    assert p.force_at(d) == pytest.approx(n_plast(d, m), rel=1e-12)
+    p.close()
+    p = Pair(m, "no_elasticity yes prefactor storakers")
+    assert p.force_at(d) == pytest.approx(n_plast(d, m, "storakers"), rel=1e-12)
+    assert n_plast(d, m, "storakers") / n_plast(d, m) == pytest.approx(2 ** 0.25, rel=1e-12)
+    p.close()
+
+
+def test_very_large_sigy_is_elastic():
+    """The guide's exercise: sigy ~ 1e33 makes the material elastic."""
+    lmp = Pair().lmp
+    lmp.command(f"pair_coeff 1 1 hertz {ESTAR!r} plastic 0.2e33 0.0")
+    lmp.command(f"set atom 2 x {R1 + R2 - 1e-6!r}")
+    lmp.command("run 1")
+    assert lmp.numpy.extract_atom("f")[1][0] == pytest.approx(n_hertz(1e-6), rel=1e-12)
+    lmp.close()
