@@ -11,6 +11,8 @@ import math
 from pathlib import Path
 
 from dp3d_lmp.translators.coordfile import CoordFile, Particle, format_coord
+from dp3d_lmp.translators.histc import COLUMNS as HISTC_COLUMNS
+from dp3d_lmp.translators.histc import header as histc_header
 from dp3d_lmp.translators.lammps_input import CHUNK_KEYWORDS, RUN_CHUNK, Translation
 
 from .progress import Progress
@@ -187,7 +189,8 @@ def write_histc(lmp, tr: Translation, out_dir: Path, n_coord: int, world,
     from lammps import LMP_STYLE_LOCAL, LMP_TYPE_ARRAY
 
     rows = lmp.numpy.extract_compute("dp3d_contacts", LMP_STYLE_LOCAL, LMP_TYPE_ARRAY)
-    mine = np.zeros((0, 8)) if rows is None else np.array(rows, dtype=float).reshape(-1, 8)
+    ncol = len(HISTC_COLUMNS)
+    mine = np.zeros((0, ncol)) if rows is None else np.array(rows, dtype=float).reshape(-1, ncol)
     parts = world.gather(mine, root=0)
     if world.Get_rank() != 0:
         return None
@@ -199,13 +202,12 @@ def write_histc(lmp, tr: Translation, out_dir: Path, n_coord: int, world,
     name = f"_{n_coord:04d}_histc"
     unit = tr.length_unit
     with (out_dir / name).open("w") as fh:
-        fh.write(f"{'i':>8s} {'j':>8s} {'delta(' + unit + ')':>20s} {'a(' + unit + ')':>20s} "
-                 f"{'N(N)':>20s} {'h_x':>20s} {'h_y':>20s} {'h_z':>20s}\n")
+        fh.write(histc_header(unit) + "\n")
         for c in contacts:
             vals = (c[2] / s, c[3] / s, c[4], c[5] / h_unit + 0.0, c[6] / h_unit + 0.0,
-                    c[7] / h_unit + 0.0)
+                    c[7] / h_unit + 0.0, c[8] / s)
             fh.write(f"{int(c[0]):8d} {int(c[1]):8d} " + " ".join(f"{v:20.12e}" for v in vals)
-                     + "\n")
+                     + f" {int(c[9]):20d}\n")
     return f"{name} ({len(contacts)} contacts, friction model {friction}, lengths in {unit})"
 
 

@@ -21,7 +21,9 @@
 #include "update.h"
 #include "utils.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <mpi.h>
 
@@ -38,7 +40,8 @@ PairDp3d::PairDp3d(LAMMPS *lmp) :
     Pair(lmp), estar(nullptr), work(nullptr), gstar(nullptr), mu(nullptr), sigma_star(nullptr),
     hardening(nullptr), normal_of(nullptr),
     tangential_of(nullptr), maxrad(nullptr), normal(HERTZ), tangential(NO_FRICTION), affine(0),
-    no_elasticity(0), prefactor_storakers(0), nhistory(NTANGENTIAL), fix_history(nullptr)
+    no_elasticity(0), prefactor_storakers(0), nhistory(NTANGENTIAL), fix_history(nullptr),
+    history_pending(false)
 {
   for (double &v : contact_stats) v = 0.0;
   single_enable = 0;
@@ -106,6 +109,10 @@ void PairDp3d::settings(int narg, char **arg)
     } else if (strcmp(arg[iarg], "no_elasticity") == 0 && iarg + 1 < narg) {
       no_elasticity = utils::logical(FLERR, arg[iarg + 1], false, lmp);
       iarg += 2;
+    } else if (strcmp(arg[iarg], "history_file") == 0 && iarg + 1 < narg) {
+      history_file = arg[iarg + 1];
+      history_pending = true;
+      iarg += 2;
     } else if (strcmp(arg[iarg], "prefactor") == 0 && iarg + 1 < narg) {
       if (strcmp(arg[iarg + 1], "storakers") == 0) prefactor_storakers = 1;
       else if (strcmp(arg[iarg + 1], "printed") != 0)
@@ -113,7 +120,8 @@ void PairDp3d::settings(int narg, char **arg)
       iarg += 2;
     } else {
       error->all(FLERR, "pair_style dp3d: unknown argument '{}' (expected: affine yes|no, "
-                 "no_elasticity yes|no, prefactor printed|storakers)", arg[iarg]);
+                 "no_elasticity yes|no, prefactor printed|storakers, history_file PATH)",
+                 arg[iarg]);
     }
   }
 }
@@ -266,6 +274,53 @@ void *PairDp3d::extract(const char *name, int &dim)
   return nullptr;
 }
 
+// The contact history of a restart: rows "tag_i tag_j h_x h_y h_z delta_max plastic"
+// (tag_i < tag_j, h on tag_i, SI units), given to the contacts found at the first force
+// computation. Pairs of the file that do not touch are ignored (they had separated).
+void PairDp3d::setup()
+{
+  if (history_pending && !fix_history)
+    error->all(FLERR, "pair dp3d: history_file needs a law with contact history");
+}
+
+void PairDp3d::apply_history_file()
+{
+  history_pending = false;
+  FILE *fp = fopen(history_file.c_str(), "r");
+  if (!fp) error->one(FLERR, "pair dp3d: cannot open contact history file {}", history_file);
+  std::vector<std::pair<std::pair<tagint, tagint>, std::vector<double>>> rows;
+  char line[1024];
+  while (fgets(line, sizeof(line), fp)) {
+    long ti, tj;
+    double v[5];
+    if (sscanf(line, "%ld %ld %lg %lg %lg %lg %lg", &ti, &tj, &v[0], &v[1], &v[2], &v[3],
+               &v[4]) != 7)
+      continue;    // the header line
+    rows.push_back({{(tagint) ti, (tagint) tj}, std::vector<double>(v, v + 5)});
+  }
+  fclose(fp);
+  std::sort(rows.begin(), rows.end());
+  auto *view = reinterpret_cast<NeighHistoryView *>(fix_history);
+  tagint *tag = atom->tag;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    int *jlist = list->firstneigh[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const bool swap = tag[i] > tag[j];
+      const std::pair<tagint, tagint> key =
+          swap ? std::make_pair(tag[j], tag[i]) : std::make_pair(tag[i], tag[j]);
+      auto it = std::lower_bound(rows.begin(), rows.end(),
+                                 std::make_pair(key, std::vector<double>()));
+      if (it == rows.end() || it->first != key) continue;
+      double *h = &view->firstvalue[i][nhistory * jj];
+      for (int k = 0; k < NTANGENTIAL; k++) h[k] = swap ? -it->second[k] : it->second[k];
+      for (int k = NTANGENTIAL; k < nhistory; k++) h[k] = it->second[k];
+      view->firstflag[i][jj] = 1;
+    }
+  }
+}
+
 void PairDp3d::transfer_history(double *source, double *target, int, int)
 {
   for (int k = 0; k < NTANGENTIAL; k++) target[k] = -source[k];    // vectors change sign
@@ -372,6 +427,9 @@ int PairDp3d::contact_list(std::vector<double> &out)
       out.push_back(a);
       out.push_back(fn);
       for (int k = 0; k < 3; k++) out.push_back(swap ? -h[k] : h[k]);
+      const bool plastic_law = normal == PLASTIC;
+      out.push_back(plastic_law ? hist[NTANGENTIAL] : 0.0);
+      out.push_back(plastic_law ? hist[NTANGENTIAL + 1] : 0.0);
       count++;
     }
   }
@@ -381,6 +439,7 @@ int PairDp3d::contact_list(std::vector<double> &out)
 void PairDp3d::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
+  if (history_pending) apply_history_file();
   // One kernel specialised to the scene's laws: no per-contact branch on the law.
   switch (normal) {
     case DMT: eval_tangential<DMT>(eflag, vflag); break;

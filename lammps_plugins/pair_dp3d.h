@@ -5,6 +5,7 @@
 
 #include "pair.h"
 
+#include <string>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -24,12 +25,14 @@ class PairDp3d : public Pair {
   void init_style() override;
   double init_one(int, int) override;
   void *extract(const char *, int &) override;
+  void setup() override;
   void transfer_history(double *, double *, int, int) override;
 
   // Contacts owned by this rank, each once over all ranks: for each, CONTACT_COLUMNS
   // values: tag i < tag j, overlap, contact radius a, normal force N (repulsive > 0),
-  // and the three history values (on i), appended to out. Returns the count.
-  static constexpr int CONTACT_COLUMNS = 8;
+  // the three tangential history values (on i), delta_max and the plastic flag, appended
+  // to out. Returns the count.
+  static constexpr int CONTACT_COLUMNS = 10;
   int contact_list(std::vector<double> &out);
 
  protected:
@@ -47,6 +50,9 @@ class PairDp3d : public Pair {
   int prefactor_storakers;   // eq. (6) prefactor 2^(1-M/2) (notes 1) instead of 2^(1-M)
   int nhistory;              // history values per contact: 3 tangential, + delta_max, plastic
   class Fix *fix_history;    // LAMMPS's NEIGH_HISTORY fix, seen through a view
+  std::string history_file;  // contact history to start from (a _histc converted to SI)
+  bool history_pending;      // not yet applied to the contacts
+  void apply_history_file();
   // Contact statistics of this rank, tallied on energy steps only (compute dp3d/state):
   // number of contacts, sum of contact radii a, max over contacts of |N| R, sum of the
   // lens volumes of the overlaps, contacts loading plastically, plastic contacts unloading.

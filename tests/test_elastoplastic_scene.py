@@ -5,22 +5,25 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
 from conftest import read_rows, run_edited_example
 
 BIN = Path(sys.executable).parent
 
 
-def closedie(jammed: Path, case: Path, sigy: str) -> list[dict[str, float]]:
+def closedie(jammed: Path, case: Path, sigy: str, friction: str = "shear"
+             ) -> list[dict[str, float]]:
     case.mkdir()
     (case / "p200").write_text(jammed.read_text())
     text = (Path(__file__).resolve().parents[1] / "examples" / "elastic_compaction" /
             "input_dp3D").read_text()
     for a, b in (("gas200\n", "p200\n"), ("\njamming\n", "\nelasto_plasticity\n"),
                  ("density>=0.6700E+00", "density>=0.7000E+00"),
-                 ("\nHertz_Mindlin\n", "\nshear\n"), ("E(1)=0.2000E+12", "E(1)=0.1200E+12"),
+                 ("\nHertz_Mindlin\n", f"\n{friction}\n"), ("E(1)=0.2000E+12", "E(1)=0.1200E+12"),
                  ("poisson(1)=0.3000E+00", "poisson(1)=0.3400E+00"),
                  ("frict(1,1)=0.", "frict(1,1)=0.1"),
                  ("epsxdot=-0.1000E-03\nepsydot=-0.1000E-03", "epsxdot=0.\nepsydot=0."),
+                 ("timestep= none end\nnone", "timestep= none end\nend"),
                  ("# friction parameters:", "# plastic parameters (Pa for stress):\n"
                   f"sigy(1)={sigy}\nMstrain=0.\n\n# friction parameters:")):
         assert a in text, a
@@ -54,3 +57,42 @@ def test_closedie_compaction_of_plastic_particles(tmp_path):
     status = read_rows(tmp_path / "elastic" / "output" / "cstatus")[-1]
     assert status["plastic"] == 0 and status["plast_unl"] == 0
     assert math.isfinite(last["pressure"]) and last["pressure"] > 0
+
+
+def test_restart_from_the_contact_history(tmp_path):
+    """An unloading restarted from the last _coord and its _histc starts from the stress the
+    compaction ended with (guide 2.5); without the _histc it does not (the guide's
+    exercise): plastified contacts that were unloading would reload plastically."""
+    jam = run_edited_example(tmp_path / "jam", lambda s: s.replace(
+        "density>=0.6700E+00", "epsvdot<=0.1000E-07\ntime>=0.2000E+05").replace(
+        "epszdot=-0.1000E-03", "epszdot=-0.1000E-03\npressure=0.1000E+07"))
+    jammed = sorted((jam / "output").glob("_coord*"))[-1]
+    # Hertz_Mindlin: its friction is contact history; 'shear' friction would depend on the
+    # velocities, which a _coord file does not keep
+    compaction = closedie(jammed, tmp_path / "compact", "0.4000E+09", "Hertz_Mindlin")
+    out = tmp_path / "compact" / "output"
+    last = sorted(p for p in out.glob("_coord*") if p.name[6:].isdigit())[-1]
+    histc = out / f"_{last.name[6:]}_histc"
+    assert histc.exists()
+
+    def unload(name, with_history):
+        case = tmp_path / name
+        case.mkdir()
+        (case / "p200").write_text(last.read_text())
+        if with_history:
+            (case / "p200_histc").write_text(histc.read_text())
+        text = (tmp_path / "compact" / "input_dp3D").read_text()
+        text = text.replace("density>=0.7000E+00", "timestep>=200").replace(
+            "epszdot=-0.1000E-03", "epszdot=0.1000E-03")
+        (case / "input_dp3D").write_text(text)
+        r = subprocess.run([str(BIN / "dp3d-lmp"), str(case)], capture_output=True,
+                           text=True, timeout=600)
+        assert r.returncode == 0, r.stdout + r.stderr
+        return read_rows(case / "output" / "tstress")[0]
+
+    end = compaction[-1]
+    restarted = unload("with", True)
+    for k in ("sig_xx", "sig_yy", "sig_zz"):
+        assert restarted[k] == pytest.approx(end[k], rel=1e-6)
+    blind = unload("without", False)
+    assert abs(blind["sig_zz"] - end["sig_zz"]) > 1e-3 * abs(end["sig_zz"])

@@ -222,7 +222,10 @@ def test_contact_history_file(example_copy, tmp_path):
         assert a == pytest.approx((ri * rj / (ri + rj) * delta) ** 0.5, rel=1e-9)   # eq. (3)
         h = (r[5] ** 2 + r[6] ** 2 + r[7] ** 2) ** 0.5
         assert h <= 0.3 * force * (1 + 1e-9)                   # |T| <= mu N_Hertz
-    # a run started beside such a file refuses until restarts are supported
+    # a _histc beside the coordinate file is read back (guide 2.5)
     (example_copy / "gas200_histc").write_text(histc.read_text())
-    rc, text = run([str(BIN / "dp3d-lmp"), "translate", str(example_copy)])
-    assert rc == 2 and "not supported yet: restarting from the contact history" in text
+    rc, text = run([str(BIN / "dp3d-lmp"), "translate", str(example_copy), "-o",
+                    str(tmp_path / "t")])
+    assert rc == 0 and f"contact history: {n} contacts from" in text
+    assert "history_file ${dp3d_dir}/contact_history.si" in (tmp_path / "t" / "case.lmp"
+                                                             ).read_text()

@@ -17,6 +17,7 @@ from pathlib import Path
 
 from .coordfile import CoordFile
 from .errors import Dp3dInputError, NotSupportedYet
+from .histc import read_histc, si_history_text
 from .input_dp3d import Case
 from .numerics import Numerics, choose_numerics, effective_modulus, effective_shear_modulus
 from .support import check_supported
@@ -50,6 +51,7 @@ class Translation:
     case_lmp: str
     meta: dict
     notes: list[str] = field(default_factory=list)
+    extra_files: dict[str, str] = field(default_factory=dict)
 
     def in_dp3d(self, folder: Path) -> str:
         dump_every = self.meta["dump_every"]
@@ -86,6 +88,8 @@ print "dp3d: terminated at step $(step) time $(time) density $(v_dp3d_density)"
         (out / "case.lmp").write_text(self.case_lmp)
         (out / "in.dp3d").write_text(self.in_dp3d(out))
         (out / "dp3d_case.json").write_text(json.dumps(self.meta, indent=1) + "\n")
+        for name, text in self.extra_files.items():
+            (out / name).write_text(text)
         return out
 
 
@@ -96,11 +100,6 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
     (printed|storakers), the alternatives of guide eq. (6) (notes 1)."""
     plastic_options = dict(plastic_options or {})
     check_supported(case)
-    if coord.path and Path(coord.path + "_histc").exists():
-        raise NotSupportedYet(f"not supported yet: restarting from the contact history "
-                              f"{Path(coord.path).name}_histc beside the coordinate file "
-                              "(guide 2.5, 5.10); move it away to start without history",
-                              coord.path + "_histc")
     if coord.objects:
         raise Dp3dInputError("not supported yet: objects in the coordinate file (guide 4.3)",
                              coord.path)
@@ -154,8 +153,15 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
                      f"({'2^(1-M)' if pre == 'printed' else '2^(1-M/2)'}), c^2 = 1.43 "
                      f"exp(-0.97 M) (notes 1), sigma* mixing {mix}; Mesarovic-Johnson "
                      "unloading, eq. (10)")
+    extra_files: dict[str, str] = {}
+    histc = Path(coord.path + "_histc") if coord.path else None
+    if histc is not None and histc.exists():
+        rows = read_histc(histc, coord.n_particles)
+        friction = (case.flags("friction model") or ("Hertz_Mindlin",))[-1]
+        extra_files["contact_history.si"] = si_history_text(rows, scale, friction == "Coulomb")
+        notes.append(f"contact history: {len(rows)} contacts from {histc} (guide 2.5)")
     lmp = _case_lmp(case, coord, box, radii, estar, laws, max(present) + 1, numerics, rates,
-                    plastic_options)
+                    plastic_options, bool(extra_files))
     vsolid = sum(4.0 / 3.0 * math.pi * r ** 3 for r in radii)
     meta = {
         "dp3d_lmp_version": VERSION,
@@ -176,7 +182,7 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
         },
         "notes": notes,
     }
-    return Translation(case, coord, length_unit, numerics, data, lmp, meta, notes)
+    return Translation(case, coord, length_unit, numerics, data, lmp, meta, notes, extra_files)
 
 
 def _data_file(coord: CoordFile, scale: float, mass_scale: float,
@@ -273,7 +279,7 @@ def contact_laws(case: Case, mats: dict[int, tuple[float, float, float]],
 def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float],
               estar: dict[tuple[int, int], float], laws: dict[tuple[int, int], str],
               ntypes: int, numerics: Numerics, rates: tuple[float, float, float],
-              plastic_options: dict[str, str]) -> str:
+              plastic_options: dict[str, str], restart_history: bool = False) -> str:
     r_mean = sum(radii) / len(radii)
     pc = case.value("numerical parameters", "potential_contact")
     if pc is not None:
@@ -305,7 +311,8 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         "# affine yes: the slip of a contact includes the affine velocity of the deforming",
         "# box, which 'fix deform remap x' leaves out of the particle velocities (notes 4)",
         "pair_style dp3d" + (" affine yes" if any(rates) and _has_friction(laws) else "")
-        + _plastic_style(case, plastic_options),
+        + _plastic_style(case, plastic_options)
+        + (" history_file ${dp3d_dir}/contact_history.si" if restart_history else ""),
     ]
     es_any = max(estar.values())
     filler = next(iter(laws.values()))    # same laws (dp3D: one per scene), never used

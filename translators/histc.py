@@ -1,0 +1,64 @@
+"""_histc contact-history files (guide 5.10): the format dp3d-lmp writes (docs/outputs.md)
+and reads back to restart a case with its contact history (guide 2.5)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+from .errors import Dp3dInputError
+from .fortran import parse_int, parse_real
+
+COLUMNS = ("i", "j", "delta", "a", "N", "h_x", "h_y", "h_z", "delta_max", "plastic")
+
+
+@dataclass(frozen=True)
+class ContactHistory:
+    i: int
+    j: int
+    h: tuple[float, float, float]     # tangential history on particle i
+    delta_max: float
+    plastic: bool
+
+
+def header(length_unit: str) -> str:
+    u = length_unit
+    names = ("i", "j", f"delta({u})", f"a({u})", "N(N)", "h_x", "h_y", "h_z",
+             f"delta_max({u})", "plastic")
+    return " ".join(f"{n:>8s}" if k < 2 else f"{n:>20s}" for k, n in enumerate(names))
+
+
+def read_histc(path: str | Path, n_particles: int) -> list[ContactHistory]:
+    p = Path(path)
+    lines = p.read_text().splitlines()
+    if not lines or [w.split("(")[0] for w in lines[0].split()] != list(COLUMNS):
+        raise Dp3dInputError("expected the _histc header line '" + " ".join(COLUMNS)
+                             + "' (docs/outputs.md)", str(p), 1)
+    out = []
+    for k, line in enumerate(lines[1:], start=2):
+        w = line.split()
+        if not w:
+            continue
+        if len(w) != len(COLUMNS):
+            raise Dp3dInputError(f"expected {len(COLUMNS)} columns, found {len(w)}", str(p), k)
+        try:
+            i, j = parse_int(w[0]), parse_int(w[1])
+            v = [parse_real(x) for x in w[2:]]
+        except ValueError as exc:
+            raise Dp3dInputError(f"not a number: {exc}", str(p), k) from None
+        if not (1 <= i < j <= n_particles):
+            raise Dp3dInputError(f"contact {i}-{j}: expected 1 <= i < j <= {n_particles}",
+                                 str(p), k)
+        out.append(ContactHistory(i, j, (v[3], v[4], v[5]), v[6], v[7] != 0.0))
+    return out
+
+
+def si_history_text(rows: list[ContactHistory], length_scale: float,
+                    tangential_is_length: bool) -> str:
+    """The file pair dp3d reads: tag_i tag_j h_x h_y h_z delta_max plastic, in SI."""
+    hs = length_scale if tangential_is_length else 1.0
+    out = ["# tag_i tag_j h_x h_y h_z delta_max plastic (SI; from a _histc file)"]
+    for r in rows:
+        out.append(f"{r.i} {r.j} {r.h[0] * hs:.16e} {r.h[1] * hs:.16e} {r.h[2] * hs:.16e} "
+                   f"{r.delta_max * length_scale:.16e} {1 if r.plastic else 0}")
+    return "\n".join(out) + "\n"
