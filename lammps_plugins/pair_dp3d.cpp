@@ -41,7 +41,7 @@ PairDp3d::PairDp3d(LAMMPS *lmp) :
     hardening(nullptr), normal_of(nullptr),
     tangential_of(nullptr), maxrad(nullptr), normal(HERTZ), tangential(NO_FRICTION), affine(0),
     no_elasticity(0), prefactor_storakers(0), nhistory(NTANGENTIAL), fix_history(nullptr),
-    history_pending(false)
+    history_pending(false), chi_warned(false)
 {
   for (double &v : contact_stats) v = 0.0;
   single_enable = 0;
@@ -138,6 +138,7 @@ void PairDp3d::coeff(int narg, char **arg)
   utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
 
   double es = -1.0, w = 0.0, gs = 0.0, m = 0.0, sig = 0.0, hard = 0.0;
+  bool plastic_seen = false;
   int nlaw = HERTZ, tlaw = NO_FRICTION;
   auto value = [&](int k, const char *what) {
     if (k >= narg) error->all(FLERR, "pair_coeff dp3d: '{}' needs a value", what);
@@ -152,8 +153,10 @@ void PairDp3d::coeff(int narg, char **arg)
       es = value(iarg + 1, "hertz E*");
       iarg += 2;
     } else if (strcmp(kw, "plastic") == 0) {
-      if (nlaw != HERTZ) error->all(FLERR, "pair_coeff dp3d: 'plastic' excludes other laws");
-      nlaw = PLASTIC;
+      if (nlaw != HERTZ && nlaw != JKR)
+        error->all(FLERR, "pair_coeff dp3d: 'plastic' combines with 'jkr' only");
+      plastic_seen = true;
+      nlaw = PLASTIC;    // its unloading carries the JKR-type adhesion of eq. (10)
       sig = value(iarg + 1, "plastic sigma*");
       hard = value(iarg + 2, "plastic hardening M");
       if (sig <= 0.0) error->all(FLERR, "pair_coeff dp3d: plastic sigma* must be > 0");
@@ -164,7 +167,9 @@ void PairDp3d::coeff(int narg, char **arg)
       iarg += 1;
     } else if (strcmp(kw, "dmt") == 0 || strcmp(kw, "jkr") == 0) {
       if (nlaw == LINEAR) error->all(FLERR, "pair_coeff dp3d: 'linear' excludes dmt and jkr");
-      nlaw = kw[0] == 'd' ? DMT : JKR;
+      if (plastic_seen && kw[0] == 'd')
+        error->all(FLERR, "pair_coeff dp3d: 'plastic' combines with 'jkr' only");
+      if (!plastic_seen) nlaw = kw[0] == 'd' ? DMT : JKR;
       w = value(iarg + 1, "work of adhesion");
       iarg += 2;
     } else if (strcmp(kw, "mindlin") == 0) {
@@ -347,7 +352,7 @@ double PairDp3d::normal_force(int itype, int jtype, double rstar, double delta, 
           dp3d::storakers_force(sig, c2, M, rstar, delta, prefactor_storakers);
       if (update) delta_max = delta;
       if (no_elasticity || plastic != 0.0 || n_plast <= n_hertz) {
-        if (update) plastic = 1.0;
+        if (update && plastic == 0.0) plastic = 1.0;
         status = PLASTIC_LOADING;
         a = dp3d::plastic_contact_radius(c2, rstar, delta);
         n_repulsive = n_plast;
@@ -355,15 +360,42 @@ double PairDp3d::normal_force(int itype, int jtype, double rstar, double delta, 
         a = a_hertz;
         n_repulsive = n_hertz;
       }
+      // JKR adhesion on loading too (docs/contact_laws.md: no force jump when unloading
+      // starts); none once the contact has snapped (plastic == 2)
+      const double w = work[itype][jtype];
+      if (w > 0.0 && plastic != 2.0) return n_repulsive - dp3d::jkr_dp3d_adhesive_force(w, es, a);
     } else if (plastic != 0.0) {    // elastic unloading and reloading, eq. (10)
       const double a0 = dp3d::plastic_contact_radius(c2, rstar, delta_max);
       const double nmax =
           dp3d::storakers_force(sig, c2, M, rstar, delta_max, prefactor_storakers);
       n_repulsive = dp3d::mj_unloading_force(es, nmax, a0, delta_max, delta, a);
       status = PLASTIC_UNLOADING;
-    } else {    // a contact that never yielded unloads along Hertz
+      const double w = work[itype][jtype];
+      if (w > 0.0 && plastic == 1.0) {    // adhesive and not snapped yet: eqs. (10)-(12)
+        const double chi = dp3d::snap_chi(w, es, sig, a0);
+        const double x_snap = dp3d::snap_radius_ratio(chi);
+        if (x_snap > 1.0)
+          error->one(FLERR, "pair dp3d: (a/a0)_snap = {:.4g} > 1 (chi = {:.4g}): the work of "
+                     "adhesion is too large for the unloading model, guide eq. (11)", x_snap,
+                     chi);
+        if (chi >= 0.1 && !chi_warned) {
+          chi_warned = true;
+          error->warning(FLERR, "pair dp3d: chi = {:.4g} >= 0.1 (guide eq. 12): the unloading of "
+                         "this adhesive plastic contact is not purely elastic, eq. (10) may not "
+                         "hold", chi);
+        }
+        if (a < x_snap * a0) {
+          if (update) plastic = 2.0;    // snapped: the adhesion is gone for good
+        } else {
+          return n_repulsive - dp3d::jkr_dp3d_adhesive_force(w, es, a);
+        }
+      }
+      return n_repulsive;
+    } else {    // a contact that never yielded unloads along Hertz (JKR adhesion)
       a = dp3d::hertz_contact_radius(rstar, delta);
       n_repulsive = (4.0 / 3.0) * es * a * delta;
+      const double w = work[itype][jtype];
+      if (w > 0.0) return n_repulsive - dp3d::jkr_dp3d_adhesive_force(w, es, a);
     }
     return n_repulsive;
   }

@@ -52,6 +52,7 @@ class PairDp3d : public Pair {
   class Fix *fix_history;    // LAMMPS's NEIGH_HISTORY fix, seen through a view
   std::string history_file;  // contact history to start from (a _histc converted to SI)
   bool history_pending;      // not yet applied to the contacts
+  mutable bool chi_warned;   // the chi >= 0.1 warning of eq. (12) is given once
   void apply_history_file();
   // Contact statistics of this rank, tallied on energy steps only (compute dp3d/state):
   // number of contacts, sum of contact radii a, max over contacts of |N| R, sum of the

@@ -127,3 +127,40 @@ def test_very_large_sigy_is_elastic():
     lmp.command("run 1")
     assert lmp.numpy.extract_atom("f")[1][0] == pytest.approx(n_hertz(1e-6), rel=1e-12)
     lmp.close()
+
+
+def adhesive(w, a):
+    return 2 * math.sqrt(2 * math.pi * w * ESTAR) * a ** 1.5       # eq. (10), second term
+
+
+def test_adhesive_unloading_and_snap_off():
+    """Eq. (10) with adhesion until a/a0 falls below (a/a0)_snap of eqs. (11)-(12)."""
+    dmax = 5.0 * delta_yield()
+    a0 = math.sqrt(2 * c2(0) * RSTAR * dmax)
+    x_snap = 0.5
+    chi = x_snap ** 3 * 4 / (9 * (math.pi - 2))
+    w = chi * 9 * SIGMA_STAR ** 2 * a0 * (2 * math.pi - 4) / (math.pi * ESTAR)
+    p = Pair()
+    p.lmp.command(f"pair_coeff 1 1 hertz {ESTAR!r} jkr {w!r} plastic {SIGMA_STAR!r} 0.0")
+    f = p.force_at(dmax)
+    assert f == pytest.approx(n_plast(dmax) - adhesive(w, a0), rel=1e-12)   # loading
+    nmax = n_plast(dmax)
+    recovery = 2 * (nmax / (math.pi * a0 * a0)) * a0 / ESTAR
+    for x in (0.9, 0.6):                                   # above the snap radius
+        d = dmax - recovery * math.sqrt(1 - x * x)
+        assert p.force_at(d) == pytest.approx(mj(d, dmax) - adhesive(w, x * a0), rel=1e-9)
+    d = dmax - recovery * math.sqrt(1 - 0.4 ** 2)          # below: snapped, no adhesion
+    assert p.force_at(d) == pytest.approx(mj(d, dmax), rel=1e-9)
+    d = dmax - recovery * math.sqrt(1 - 0.9 ** 2)          # and for good
+    assert p.force_at(d) == pytest.approx(mj(d, dmax), rel=1e-9)
+    p.close()
+
+
+def test_too_much_adhesion_stops_the_run():
+    """(a/a0)_snap > 1: dp3D stops, 'not possible to treat this problem' (guide 2.5)."""
+    dmax = 5.0 * delta_yield()
+    p = Pair()
+    p.lmp.command(f"pair_coeff 1 1 hertz {ESTAR!r} jkr 1.0e4 plastic {SIGMA_STAR!r} 0.0")
+    p.force_at(dmax)
+    with pytest.raises(Exception, match=r"\(a/a0\)_snap = .* > 1"):
+        p.force_at(0.99 * dmax)

@@ -46,6 +46,18 @@ inline double mj_unloading_force(double estar, double nmax, double a0, double de
   return 2.0 * p0 * a0 * a0 * (std::asin(x) - x * std::sqrt(1.0 - x * x));
 }
 
+// Eqs. (11)-(12): chi = (pi / (2 pi - 4)) w E* / (9 sigma*^2 a0) and the snap-off radius
+// ratio (a/a0)_snap = (9 (pi - 2) / 4)^(1/3) chi^(1/3) of an adhesive plastic contact.
+inline double snap_chi(double w, double estar, double sigma_star, double a0)
+{
+  return (M_PI / (2.0 * M_PI - 4.0)) * w * estar / (9.0 * sigma_star * sigma_star * a0);
+}
+
+inline double snap_radius_ratio(double chi)
+{
+  return std::cbrt(9.0 * (M_PI - 2.0) / 4.0 * chi);
+}
+
 }    // namespace dp3d
 
 #endif
