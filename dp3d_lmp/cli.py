@@ -107,10 +107,11 @@ def main(argv: list[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     if argv and argv[0] not in SUBCOMMANDS and not argv[0].startswith("-"):
         argv.insert(0, "run")
-    if argv and argv[0] == "view":      # vdp3D options start with '-' too
+    wants_help = any(a in ("-h", "--help") for a in argv[1:2])
+    if argv and argv[0] == "view" and not wants_help:   # vdp3D options start with '-' too
         opts = ["--overwrite"] if "--overwrite" in argv else []
         argv = ["view", *opts, "--", *[a for a in argv[1:] if a != "--overwrite"]]
-    if argv and argv[0] == "plot":      # ddp3D labels start with '-': keep them for plot
+    if argv and argv[0] == "plot" and not wants_help:   # ddp3D labels start with '-' too
         known = {"--dir", "-o", "--out", "--overwrite"}
         opts, labels, k = [], [], 1
         while k < len(argv):

@@ -161,3 +161,13 @@ def test_view_anim_makes_a_gif(run_output, tmp_path):
 
     gif = Image.open(folder / "anim_z.gif")
     assert gif.n_frames == len(list(folder.glob("_coord[0-9]*[0-9]")))
+
+
+@pytest.mark.parametrize("command", ["run", "translate", "coord", "gas", "plot", "view", "info"])
+def test_every_command_documents_itself(command):
+    out = subprocess.run([str(BIN / "dp3d-lmp"), command, "--help"], capture_output=True,
+                         text=True, timeout=60)
+    assert out.returncode == 0 and "usage: dp3d-lmp" in out.stdout
+    top = subprocess.run([str(BIN / "dp3d-lmp"), "--help"], capture_output=True, text=True,
+                         timeout=60).stdout
+    assert f"dp3d-lmp {command}" in top or command == "run"      # an example for each
