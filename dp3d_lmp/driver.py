@@ -11,7 +11,6 @@ import math
 from pathlib import Path
 
 from dp3d_lmp.translators.coordfile import CoordFile, Particle, format_coord
-from dp3d_lmp.translators.histc import COLUMNS as HISTC_COLUMNS
 from dp3d_lmp.translators.histc import header as histc_header
 from dp3d_lmp.translators.lammps_input import CHUNK_KEYWORDS, RUN_CHUNK, Translation
 
@@ -86,7 +85,8 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
             lmp.command("thermo_style custom " + " ".join(THERMO))
             lmp.command("thermo_modify norm no")
             lmp.command(f"thermo {RUN_CHUNK}")
-            if tr.case.schedule("writing contact history files")[0] != "none":
+            tracked = any(p.tagged or p.spied for p in tr.coord.particles)
+            if tr.case.schedule("writing contact history files")[0] != "none" or tracked:
                 lmp.command("compute dp3d_contacts all dp3d/contacts")
             lmp.command("run 0")
         except Exception as exc:  # LAMMPS reports a bad generated input this way
@@ -124,6 +124,8 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
             _check_health(rec, n_atoms)
             if out_sched.due(rec) or stop:
                 _write_rows(files, rec)
+                if tracked:
+                    write_tags_and_spies(lmp, tr, out_dir, world, rec, files)
                 if log:
                     log.line(f"step {int(rec['timestep']):10d}  time {rec['time']:.6e} s  "
                              f"density {rec['density']:.5f}  pressure {rec['pressure']:.5e} Pa"
@@ -152,8 +154,8 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
             log.line(f"RUN FAILED: {exc}")
         raise
     finally:
-        for f in files.values():
-            f.close()  # type: ignore[attr-defined]
+        for fh in files.values():
+            fh.close()  # type: ignore[attr-defined]
         if log:
             log.close()
         lmp.close()
@@ -179,23 +181,71 @@ def _write_rows(files: dict, rec: dict[str, float]) -> None:
         files["cstatus"].row({**rec, "hertzian": hertzian})
 
 
+CONTACT_COLUMNS = 12   # compute dp3d/contacts: i j delta a N h(3) delta_max plastic status |T|
+
+
+def gather_contacts(lmp, world):
+    """Every contact of every rank (compute dp3d/contacts), sorted, on rank 0; else None."""
+    import numpy as np
+    from lammps import LMP_STYLE_LOCAL, LMP_TYPE_ARRAY
+
+    rows = lmp.numpy.extract_compute("dp3d_contacts", LMP_STYLE_LOCAL, LMP_TYPE_ARRAY)
+    n = CONTACT_COLUMNS
+    mine = np.zeros((0, n)) if rows is None else np.array(rows, dtype=float).reshape(-1, n)
+    parts = world.gather(mine, root=0)
+    if world.Get_rank() != 0:
+        return None
+    contacts = np.concatenate(parts)
+    return contacts[np.lexsort((contacts[:, 1], contacts[:, 0]))]
+
+
+TAG_COLUMNS = ("timestep", "time", "density", "indentation", "contact_radius", "force_n",
+               "force_t", "status")
+SPY_COLUMNS = ("timestep", "time", "x", "y", "z", "vx", "vy", "vz", "fx", "fy", "fz",
+               "coordination")
+
+
+def write_tags_and_spies(lmp, tr: Translation, out_dir: Path, world, rec: dict[str, float],
+                         files: dict) -> None:
+    """Rows of the _tagNNNNNN_MMMMMM (contacts between tagged particles) and _spyNNNNNN
+    (spied particles) files, guide 5.12-5.13. Collective: every rank calls it."""
+    tagged = {k + 1 for k, p in enumerate(tr.coord.particles) if p.tagged}
+    spied = [k + 1 for k, p in enumerate(tr.coord.particles) if p.spied]
+    contacts = gather_contacts(lmp, world)
+    x = lmp.gather_atoms("x", 1, 3) if spied else None
+    v = lmp.gather_atoms("v", 1, 3) if spied else None
+    f = lmp.gather_atoms("f", 1, 3) if spied else None
+    if contacts is None:
+        return
+    s = tr.meta["length_scale_to_m"]
+    for c in contacts:
+        i, j = int(c[0]), int(c[1])
+        if i in tagged and j in tagged:
+            name = f"_tag{i:06d}_{j:06d}"
+            if name not in files:
+                files[name] = ColumnFile(out_dir / name, TAG_COLUMNS)
+            files[name].row({**rec, "indentation": c[2] / s, "contact_radius": c[3] / s,
+                             "force_n": c[4], "force_t": c[11], "status": c[10]})
+    for pid in spied:
+        name = f"_spy{pid:06d}"
+        if name not in files:
+            files[name] = ColumnFile(out_dir / name, SPY_COLUMNS)
+        k = 3 * (pid - 1)
+        z = int(((contacts[:, 0] == pid) | (contacts[:, 1] == pid)).sum())
+        files[name].row({**rec, "x": x[k] / s, "y": x[k + 1] / s, "z": x[k + 2] / s,
+                         "vx": v[k] / s, "vy": v[k + 1] / s, "vz": v[k + 2] / s,
+                         "fx": f[k], "fy": f[k + 1], "fz": f[k + 2], "coordination": z})
+
+
 def write_histc(lmp, tr: Translation, out_dir: Path, n_coord: int, world,
                 rec: dict[str, float]) -> str | None:
     """Gather the contacts of every rank and write _NNNN_histc on rank 0 (guide 5.10).
 
     NNNN is the number of the last _coord file. Format: docs/outputs.md.
     """
-    import numpy as np
-    from lammps import LMP_STYLE_LOCAL, LMP_TYPE_ARRAY
-
-    rows = lmp.numpy.extract_compute("dp3d_contacts", LMP_STYLE_LOCAL, LMP_TYPE_ARRAY)
-    ncol = len(HISTC_COLUMNS)
-    mine = np.zeros((0, ncol)) if rows is None else np.array(rows, dtype=float).reshape(-1, ncol)
-    parts = world.gather(mine, root=0)
-    if world.Get_rank() != 0:
+    contacts = gather_contacts(lmp, world)
+    if contacts is None:
         return None
-    contacts = np.concatenate(parts)
-    contacts = contacts[np.lexsort((contacts[:, 1], contacts[:, 0]))]
     s = tr.meta["length_scale_to_m"]
     friction = (tr.case.flags("friction model") or ("Hertz_Mindlin",))[-1]
     h_unit = s if friction == "Coulomb" else 1.0

@@ -10,6 +10,7 @@ TSTRESS_COLUMNS = ("timestep", "time", "dt", "density", "density_geom", "eps_xx"
                    "eps_zz", "sig_xx", "sig_yy", "sig_zz", "sig_xy", "sig_xz", "sig_yz",
                    "pressure", "epsvdot", "kin_energy", "ekin_norm")
 ZAVE_COLUMNS = ("timestep", "time", "density", "z_mean", "aoR", "n_contacts")
+INTEGER_COLUMNS = ("timestep", "n_contacts", "status", "coordination")
 CONTACT_STATUSES = ("hertzian", "plastic", "plast_unl")   # dp3D status names (guide 5.8)
 CSTATUS_COLUMNS = ("timestep", "time", *CONTACT_STATUSES)
 
@@ -26,7 +27,7 @@ class ColumnFile:
         cells = []
         for c in self.columns:
             v = values[c]
-            integer = c in ("timestep", "n_contacts") or c in CONTACT_STATUSES
+            integer = c in INTEGER_COLUMNS or c in CONTACT_STATUSES
             cells.append(f"{int(v):20d}" if integer else f"{v:20.12e}")
         self.fh.write(" ".join(cells) + "\n")
         self.fh.flush()

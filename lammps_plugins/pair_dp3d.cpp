@@ -326,6 +326,34 @@ void PairDp3d::apply_history_file()
   }
 }
 
+// |T| of a contact as the last force computation gave it: the stored Mindlin force, mu N
+// for Coulomb, and for shear mu N when the contact slides (its slip velocity is not 0).
+double PairDp3d::tangential_force_magnitude(int i, int j, const double *del, double n_rep,
+                                            const double *h) const
+{
+  const double m = mu[atom->type[i]][atom->type[j]];
+  if (tangential == MINDLIN) return dp3d::len3(h);
+  if (tangential == COULOMB) return m * n_rep;
+  if (tangential != SHEAR) return 0.0;
+  double **v = atom->v, **omega = atom->omega;
+  const double r = dp3d::len3(del);
+  const double nx[3] = {del[0] / r, del[1] / r, del[2] / r};
+  double vr[3], wr[3], wxn[3];
+  for (int k = 0; k < 3; k++) {
+    vr[k] = v[i][k] - v[j][k];
+    if (affine) vr[k] += domain->h_rate[k] / domain->h[k] * del[k];
+    wr[k] = atom->radius[i] * omega[i][k] + atom->radius[j] * omega[j][k];
+  }
+  dp3d::cross3(wr, nx, wxn);
+  const double vn = dp3d::dot3(vr, nx);
+  double vt2 = 0.0;
+  for (int k = 0; k < 3; k++) {
+    const double c = vr[k] - vn * nx[k] - wxn[k];
+    vt2 += c * c;
+  }
+  return vt2 > 0.0 ? m * n_rep : 0.0;
+}
+
 void PairDp3d::transfer_history(double *source, double *target, int, int)
 {
   for (int k = 0; k < NTANGENTIAL; k++) target[k] = -source[k];    // vectors change sign
@@ -462,6 +490,8 @@ int PairDp3d::contact_list(std::vector<double> &out)
       const bool plastic_law = normal == PLASTIC;
       out.push_back(plastic_law ? hist[NTANGENTIAL] : 0.0);
       out.push_back(plastic_law ? hist[NTANGENTIAL + 1] : 0.0);
+      out.push_back((double) st);
+      out.push_back(tangential_force_magnitude(i, j, del, n_rep, h));
       count++;
     }
   }

@@ -30,9 +30,10 @@ class PairDp3d : public Pair {
 
   // Contacts owned by this rank, each once over all ranks: for each, CONTACT_COLUMNS
   // values: tag i < tag j, overlap, contact radius a, normal force N (repulsive > 0),
-  // the three tangential history values (on i), delta_max and the plastic flag, appended
-  // to out. Returns the count.
-  static constexpr int CONTACT_COLUMNS = 10;
+  // the three tangential history values (on i), delta_max, the plastic flag, the contact
+  // status (Status) and the magnitude of the tangential force, appended to out. Returns
+  // the count.
+  static constexpr int CONTACT_COLUMNS = 12;
   int contact_list(std::vector<double> &out);
 
  protected:
@@ -54,6 +55,8 @@ class PairDp3d : public Pair {
   bool history_pending;      // not yet applied to the contacts
   mutable bool chi_warned;   // the chi >= 0.1 warning of eq. (12) is given once
   void apply_history_file();
+  double tangential_force_magnitude(int i, int j, const double *del, double n_rep,
+                                    const double *h) const;
   // Contact statistics of this rank, tallied on energy steps only (compute dp3d/state):
   // number of contacts, sum of contact radii a, max over contacts of |N| R, sum of the
   // lens volumes of the overlaps, contacts loading plastically, plastic contacts unloading.

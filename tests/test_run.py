@@ -229,3 +229,40 @@ def test_contact_history_file(example_copy, tmp_path):
     assert rc == 0 and f"contact history: {n} contacts from" in text
     assert "history_file ${dp3d_dir}/contact_history.si" in (tmp_path / "t" / "case.lmp"
                                                              ).read_text()
+
+
+def test_tag_and_spy_files(example_copy, tmp_path):
+    """_tagNNNNNN_MMMMMM for contacts between tagged particles, _spyNNNNNN for spied ones
+    (guide 5.12-5.13), written at the output increments."""
+    import dataclasses
+    import math
+
+    from dp3d_lmp.packing import coordination
+    from dp3d_lmp.translators.coordfile import format_coord
+
+    c = read_coord(example_copy / "gas200")
+    parts = tuple(dataclasses.replace(p, tagged=k < 40, spied=k == 2)
+                  for k, p in enumerate(c.particles))
+    (example_copy / "gas200").write_text(format_coord(dataclasses.replace(c, particles=parts)))
+    rc, text = run([str(BIN / "dp3d-lmp"), str(example_copy), "--out", str(tmp_path / "o")])
+    assert rc == 0, text
+    out = tmp_path / "o"
+    tags = sorted(out.glob("_tag*"))
+    assert tags
+    radius = [p.radius for p in parts]
+    estar = 2.0e11 / (2 * (1 - 0.3 ** 2))
+    for f in tags:
+        i, j = int(f.name[4:10]), int(f.name[11:17])
+        assert i < j <= 40
+        row = table(f)[-1]
+        rstar = radius[i - 1] * radius[j - 1] / (radius[i - 1] + radius[j - 1])
+        d = row["indentation"]
+        assert row["force_n"] == pytest.approx(4 / 3 * estar * math.sqrt(rstar) * d ** 1.5,
+                                               rel=1e-9)             # eq. (1)
+        assert row["contact_radius"] == pytest.approx(math.sqrt(rstar * d), rel=1e-9)
+        assert row["status"] == 0                                     # hertzian
+    spy = table(out / "_spy000003")
+    last = read_coord(sorted(out.glob("_coord*"))[-1])
+    assert spy[-1]["x"] == pytest.approx(last.particles[2].x, rel=1e-9)
+    assert spy[-1]["coordination"] == coordination(last)[2]
+    assert spy[-1]["timestep"] == table(out / "tstress")[-1]["timestep"]
