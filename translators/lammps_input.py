@@ -25,7 +25,7 @@ from .units import LENGTH_SCALES, RADIUS_WARN_RANGE_M, density_si
 
 RUN_CHUNK = 100          # steps between two checks of the output schedule
 # Every chunk continues one long run: 'start 0 stop ...' keeps time-dependent fixes
-# (fix deform) counting from step 0, 'pre no' skips the re-initialisation.
+# counting from step 0, 'pre no' skips the re-initialisation between chunks.
 CHUNK_KEYWORDS = "start 0 stop 1000000000000 pre no post no"
 DEFAULT_SKIN_FACTOR = 0.1  # neighbour skin, in mean particle diameters
 VERSION = "0.1.0"
