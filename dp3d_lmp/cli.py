@@ -8,7 +8,8 @@ from pathlib import Path
 
 from dp3d_lmp.translators.errors import Dp3dInputError
 
-SUBCOMMANDS = ("run", "translate", "coord", "gas", "plot", "info", "view")
+SUBCOMMANDS = ("run", "translate", "coord", "gas", "plot", "info", "view", "tag", "spy",
+               "mixture")
 
 EPILOG = """examples:
   dp3d-lmp examples/elastic_compaction             translate and run; outputs in CASE/output/
@@ -19,6 +20,9 @@ EPILOG = """examples:
   dp3d-lmp plot --dir CASE/output -dens -sigzz -sigxx   PNG of curves (ddp3D); also: ddp3d
   dp3d-lmp info CASE/gas200                        what cdp3D -info tells
   dp3d-lmp view -z CASE/output/_coord0009          picture + OVITO file (vdp3D); also: vdp3d
+  dp3d-lmp tag p400 20 33 213                      p400_tag with particles 20 33 213 tagged
+  dp3d-lmp spy fiber20 20                          fiber20_spy with particle 20 spied
+  dp3d-lmp mixture p400 --fraction 0.2 --material 2 --label ni   p400_mixt (cdp3D -mixture)
 """
 
 
@@ -81,6 +85,21 @@ def _parser() -> argparse.ArgumentParser:
                "  vdp3d -force out/_coord0009")
     vw.add_argument("--overwrite", action="store_true", help="replace existing pictures")
     vw.add_argument("items", nargs=argparse.REMAINDER, help="[-anim] -PROPERTY FILE")
+    for flag, verb in (("tag", "tagged"), ("spy", "spied")):
+        fp = sub.add_parser(flag, help=f"FILE_{flag} with particles nn mm ... {verb}, like "
+                            f"cdp3D -{flag}; e.g. dp3d-lmp {flag} p400 20 33")
+        fp.add_argument("file", type=Path)
+        fp.add_argument("numbers", type=int, nargs="+", help="particle numbers (1-based)")
+        fp.add_argument("--overwrite", action="store_true")
+    mx = sub.add_parser("mixture", help="FILE_mixt: a random fraction of the particles made "
+                        "of another material, like cdp3D -mixture (homogeneous); e.g. dp3d-lmp "
+                        "mixture p400 --fraction 0.2 --material 2 --label ni")
+    mx.add_argument("file", type=Path)
+    mx.add_argument("--fraction", type=float, required=True, help="number fraction, e.g. 0.2")
+    mx.add_argument("--material", type=int, required=True, help="material index 0-9")
+    mx.add_argument("--label", default="ni", help="particle label (guide 4.2), default ni")
+    mx.add_argument("--seed", type=int, default=1, help="random seed, default 1")
+    mx.add_argument("--overwrite", action="store_true")
     inf = sub.add_parser("info", help="numbers of a coordinate file, like cdp3D -info; e.g. "
                          "dp3d-lmp info examples/elastic_compaction/gas200")
     inf.add_argument("file", type=Path)
@@ -147,6 +166,19 @@ def main(argv: list[str] | None = None) -> int:
             from .plot import run as plot_run
 
             _say(plot_run(args.labels, args.dir, args.png, args.overwrite))
+            return 0
+        if args.command in ("tag", "spy"):
+            from .editing import flag_particles
+
+            target = flag_particles(args.file, args.numbers, args.command, args.overwrite)
+            _say(f"wrote {target}")
+            return 0
+        if args.command == "mixture":
+            from .editing import mixture
+
+            target = mixture(args.file, args.fraction, args.material, args.label, args.seed,
+                             args.overwrite)
+            _say(f"wrote {target}")
             return 0
         if args.command == "view":
             from .view import run as view_run

@@ -163,7 +163,8 @@ def test_view_anim_makes_a_gif(run_output, tmp_path):
     assert gif.n_frames == len(list(folder.glob("_coord[0-9]*[0-9]")))
 
 
-@pytest.mark.parametrize("command", ["run", "translate", "coord", "gas", "plot", "view", "info"])
+@pytest.mark.parametrize("command", ["run", "translate", "coord", "gas", "plot", "view", "info",
+                                     "tag", "spy", "mixture"])
 def test_every_command_documents_itself(command):
     out = subprocess.run([str(BIN / "dp3d-lmp"), command, "--help"], capture_output=True,
                          text=True, timeout=60)
@@ -171,3 +172,31 @@ def test_every_command_documents_itself(command):
     top = subprocess.run([str(BIN / "dp3d-lmp"), "--help"], capture_output=True, text=True,
                          timeout=60).stdout
     assert f"dp3d-lmp {command}" in top or command == "run"      # an example for each
+
+
+def test_tag_spy_and_mixture_editing(tmp_path):
+    src = tmp_path / "p"
+    shutil.copy(ROOT / "examples" / "elastic_compaction" / "gas200", src)
+    before = src.read_bytes()
+
+    def cli(*args):
+        return subprocess.run([str(BIN / "dp3d-lmp"), *args], capture_output=True, text=True,
+                              timeout=60)
+
+    assert cli("tag", str(src), "5", "7").returncode == 0
+    tagged = read_coord(tmp_path / "p_tag")
+    assert [k + 1 for k, q in enumerate(tagged.particles) if q.tagged] == [1, 2, 5, 7]
+    assert cli("spy", str(src), "3").returncode == 0
+    assert [k + 1 for k, q in enumerate(read_coord(tmp_path / "p_spy").particles)
+            if q.spied] == [3]
+    out = cli("mixture", str(src), "--fraction", "0.2", "--material", "2", "--label", "ni")
+    assert out.returncode == 0, out.stdout
+    mixt = read_coord(tmp_path / "p_mixt")
+    assert sum(q.material == 2 and q.label == "ni" for q in mixt.particles) == 40
+    assert [(q.x, q.radius) for q in mixt.particles] == [
+        (q.x, q.radius) for q in read_coord(src).particles]
+    assert src.read_bytes() == before                       # the input is never written to
+    out = cli("tag", str(src), "999")
+    assert out.returncode == 2 and "particle numbers must be 1..200" in out.stdout
+    out = cli("tag", str(src), "5")
+    assert out.returncode == 2 and "refusing to overwrite" in out.stdout
