@@ -36,7 +36,7 @@ ALIASES = {
 X_LABELS = ("dens", "dgeom", "epsx", "epsy", "epsz", "time_s", "time_h", "time_y", "timestep",
             "p")
 UNITS = {"sig": "Pa", "pressure": "Pa", "time": "s", "dt": "s", "epsvdot": "1/s",
-         "kin_energy": "J"}
+         "kin_energy": "J", "force": "N"}
 
 
 @dataclass
@@ -157,6 +157,63 @@ def curves(folder: Path, labels: list[str], xrange: tuple[float, float] | None =
     return fig
 
 
+# dp3D's spellings for the _tag and _spy columns (guide 3.5: ddp3D -tag -indent -forceN)
+TRACK_ALIASES = {"indent": "indentation", "forceN": "force_n", "forceT": "force_t",
+                 "a": "contact_radius", "dens": "density", "time_s": "time",
+                 "timestep": "timestep"}
+
+
+def track_labels(table: dict[str, np.ndarray]) -> list[str]:
+    """dp3D's spellings for the columns present, then the other columns."""
+    out = [a for a, c in TRACK_ALIASES.items() if c in table]
+    taken = {TRACK_ALIASES[a] for a in out}
+    return out + [c.replace("_", "") for c in table if c not in taken]
+
+
+def tracked_curves(folder: Path, kind: str, xlabel: str, ylabels: list[str],
+                   xrange: tuple[float, float] | None = None,
+                   yrange: tuple[float, float] | None = None):
+    """ddp3D -tag / -spy: one curve per _tag (contact) or _spy (particle) file."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    files = sorted(folder.glob(f"_{kind}*"))
+    if not files:
+        raise Dp3dInputError(f"no _{kind} file", str(folder))
+
+    def column(name: str, table: dict[str, np.ndarray]) -> str:
+        col = TRACK_ALIASES.get(name, name)
+        for c in table:
+            if c == col or c.replace("_", "") == name:
+                return c
+        raise Dp3dInputError(f"unknown label -{name} for -{kind}; valid labels: " + " ".join(
+            "-" + n for n in track_labels(table)))
+
+    fig, ax = plt.subplots(figsize=(8, 5.5), dpi=110)
+    for f in files:
+        t = read_table(f)
+        xc = column(xlabel, t)
+        for yl in ylabels:
+            yc = column(yl, t)
+            tail = f"{yc} " if len(ylabels) > 1 else ""
+            ax.plot(t[xc], t[yc], label=f"{tail}{f.name.lstrip('_')}", linewidth=1.4)
+    ax.set_xlabel(_column_series(xc).label, fontsize=12)
+    ax.set_ylabel(", ".join(_column_series(column(y, t)).label for y in ylabels), fontsize=12)
+    if xrange:
+        ax.set_xlim(*xrange)
+    if yrange:
+        ax.set_ylim(*yrange)
+    ax.grid(alpha=0.3)
+    if len(files) * len(ylabels) <= 12:
+        ax.legend(fontsize=9)
+    ax.set_title(f"{folder.resolve().name}: -{kind} -{xlabel} " +
+                 " ".join("-" + y for y in ylabels), fontsize=11)
+    fig.tight_layout()
+    return fig
+
+
 def histogram(coord_file: Path, label: str):
     import matplotlib
 
@@ -202,8 +259,15 @@ def run(args: list[str], folder: Path, out: Path | None, overwrite: bool) -> str
         fig = histogram(Path(files[0]), labels[1])
         target = out or Path(files[0]).with_name(f"histo_{labels[1]}_{Path(files[0]).name}.png")
     elif labels and labels[0] in ("tag", "spy"):
-        raise Dp3dInputError(f"not supported yet: -{labels[0]} plots (their _tag/_spy files "
-                             "come with the plasticity work, guide 5.12-5.13)")
+        if len(labels) < 3:
+            kind = labels[0]
+            files_ = sorted(folder.glob(f"_{kind}*"))
+            if not files_:
+                raise Dp3dInputError(f"no _{kind} file", str(folder))
+            cols = read_table(files_[0])
+            return f"valid labels for -{kind}: " + " ".join("-" + n for n in track_labels(cols))
+        fig = tracked_curves(folder, labels[0], labels[1], labels[2:], xr, yr)
+        target = out or folder / ("plot_" + "_".join(labels) + ".png")
     else:
         tables = load_run(folder)
         if not labels:

@@ -200,3 +200,35 @@ def test_tag_spy_and_mixture_editing(tmp_path):
     assert out.returncode == 2 and "particle numbers must be 1..200" in out.stdout
     out = cli("tag", str(src), "5")
     assert out.returncode == 2 and "refusing to overwrite" in out.stdout
+
+
+def test_tag_and_spy_plots(tmp_path):
+    import dataclasses
+
+    from dp3d_lmp.plot import tracked_curves
+    from dp3d_lmp.translators.coordfile import format_coord
+
+    case = tmp_path / "case"
+    shutil.copytree(ROOT / "examples" / "elastic_compaction", case,
+                    ignore=shutil.ignore_patterns("output", "lammps"))
+    c = read_coord(case / "gas200")
+    parts = tuple(dataclasses.replace(p, tagged=k < 40, spied=k == 2)
+                  for k, p in enumerate(c.particles))
+    (case / "gas200").write_text(format_coord(dataclasses.replace(c, particles=parts)))
+    out = subprocess.run([str(BIN / "dp3d-lmp"), str(case)], capture_output=True, text=True,
+                         timeout=600)
+    assert out.returncode == 0, out.stdout + out.stderr
+    o = case / "output"
+    fig = tracked_curves(o, "tag", "indent", ["forceN"])
+    tags = sorted(o.glob("_tag*"))
+    assert len(fig.axes[0].lines) == len(tags) > 0
+    t = read_table(tags[0])
+    line = fig.axes[0].lines[0]
+    assert np.array_equal(line.get_xdata(), t["indentation"])
+    assert np.array_equal(line.get_ydata(), t["force_n"])
+    fig = tracked_curves(o, "spy", "time_s", ["coordination"])
+    assert np.array_equal(fig.axes[0].lines[0].get_ydata(),
+                          read_table(o / "_spy000003")["coordination"])
+    with pytest.raises(Dp3dInputError, match="unknown label -foo for -tag; valid labels: "
+                                             "-indent"):
+        tracked_curves(o, "tag", "indent", ["foo"])
