@@ -42,18 +42,6 @@ def _first_coord(path: Path) -> Path:
     return coords[0] if coords else path
 
 
-def _run_case(path: Path):
-    """The case of a run's output folder, from its lammps/dp3d_case.json."""
-    meta = path.parent / "lammps" / "dp3d_case.json"
-    if not meta.is_file():
-        raise Dp3dInputError("-force needs the run's output folder (lammps/dp3d_case.json "
-                             "beside the _coord file) to know the contact law", str(path))
-    from dp3d_lmp.case_io import load_case
-
-    info = json.loads(meta.read_text())
-    return load_case(Path(info["input_dp3D"]).parent)[0], info
-
-
 def particle_property(path: Path, name: str) -> tuple[np.ndarray, str]:
     c = read_coord(path)
     if name == "z":
@@ -87,33 +75,40 @@ def particle_property(path: Path, name: str) -> tuple[np.ndarray, str]:
 
 
 def _max_normal_force(path: Path, c: CoordFile) -> np.ndarray:
-    from dp3d_lmp.translators.numerics import effective_modulus
+    """The run's own contact law, evaluated by LAMMPS and pair dp3d on this configuration
+    (no second copy of the laws here). Plastified contacts count as loading: a _coord
+    file has no contact history."""
+    from mpi4py import MPI  # noqa: F401  (before lammps)
 
-    case, info = _run_case(path)
-    s = info["length_scale_to_m"]
-    young = case.material_values("elastic parameters", "E")
-    nu = case.material_values("elastic parameters", "poisson")
-    adhes = case.pair_values("work of adhesion parameters", "adhes")
-    model = (case.flags("adhesion model") or ("JKR",))[-1]
-    x = np.array([[p.x, p.y, p.z] for p in c.particles]) * s
-    r = np.array([p.radius for p in c.particles]) * s
-    mat = [p.material for p in c.particles]
-    size = box_size(c) * s
+    import lammps
+    from lammps import LMP_STYLE_LOCAL, LMP_TYPE_ARRAY
+
+    folder = path.parent / "lammps"
+    meta = folder / "dp3d_case.json"
+    if not meta.is_file():
+        raise Dp3dInputError("-force needs the run's output folder (lammps/dp3d_case.json "
+                             "beside the _coord file) to know the contact law", str(path))
+    s = json.loads(meta.read_text())["length_scale_to_m"]
+    lmp = lammps.lammps(cmdargs=["-screen", "none", "-log", "none", "-var", "dp3d_dir",
+                                 str(folder)])
+    try:
+        lmp.command(f"include {folder / 'case.lmp'}")
+        lo, hi = np.array(c.box[:3]) * s, np.array(c.box[3:]) * s
+        lmp.command("change_box all " + " ".join(
+            f"{a} final {float(lo[k]):.17g} {float(hi[k]):.17g}" for k, a in enumerate("xyz"))
+            + " units box")
+        x = (np.array([[p.x, p.y, p.z] for p in c.particles]) * s).ravel()
+        lmp.scatter_atoms("x", 1, 3, (len(x) * lammps.c_double)(*x))
+        lmp.command("compute dp3d_view all dp3d/contacts")
+        lmp.command("run 0 post no")
+        rows = lmp.numpy.extract_compute("dp3d_view", LMP_STYLE_LOCAL, LMP_TYPE_ARRAY)
+        rows = np.zeros((0, 12)) if rows is None else np.array(rows).reshape(-1, 12)
+    finally:
+        lmp.close()
     out = np.zeros(c.n_particles)
-    for i, j in contact_pairs(c):
-        d = x[i] - x[j]
-        d -= size * np.round(d / size)
-        delta = r[i] + r[j] - np.linalg.norm(d)
-        rstar = r[i] * r[j] / (r[i] + r[j])
-        mi, mj = mat[i], mat[j]
-        es = effective_modulus(young[mi], nu.get(mi, 0.0), young[mj], nu.get(mj, 0.0))
-        a = math.sqrt(rstar * delta)
-        n = 4.0 / 3.0 * es * a * delta                        # eq. (1)
-        w = adhes.get((min(mi, mj), max(mi, mj)), 0.0)
-        if w:
-            n -= 2 * math.pi * w * rstar if model == "DMT" else \
-                2 * math.sqrt(2 * math.pi * w * es) * a ** 1.5     # eq. (2)
-        out[i], out[j] = max(out[i], n), max(out[j], n)
+    for row in rows:
+        for t in (int(row[0]), int(row[1])):
+            out[t - 1] = max(out[t - 1], row[4])
     return out
 
 

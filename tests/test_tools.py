@@ -140,7 +140,21 @@ def test_view_force_and_displacement(run_output, tmp_path):
 
     last = sorted(run_output.glob("_coord*"))[-1]
     force, _ = particle_property(last, "force")
-    assert force.max() > 0 and (force >= 0).all()
+    # independent reference: eq. (1) on every overlapping pair of the file
+    c = read_coord(last)
+    x = np.array([[p.x, p.y, p.z] for p in c.particles])
+    r = np.array([p.radius for p in c.particles])
+    size = np.array(c.box[3:]) - np.array(c.box[:3])
+    d = x[:, None] - x[None]
+    d -= size * np.round(d / size)
+    delta = r[:, None] + r[None] - np.linalg.norm(d, axis=2)
+    np.fill_diagonal(delta, 0.0)
+    rstar = r[:, None] * r[None] / (r[:, None] + r[None])
+    estar = 2.0e11 / (2 * (1 - 0.3 ** 2))
+    hertz = np.where(delta > 0, 4 / 3 * estar * np.sqrt(rstar) * np.clip(delta, 0, None) ** 1.5,
+                     0.0)
+    assert force.max() > 0
+    assert np.allclose(force, hertz.max(axis=1), rtol=1e-9, atol=0)
     disp, _ = particle_property(last, "disp")
     assert disp.max() > 0
     first, _ = particle_property(sorted(run_output.glob("_coord*"))[0], "disp")
