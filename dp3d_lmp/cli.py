@@ -35,23 +35,22 @@ def _parser() -> argparse.ArgumentParser:
     plastic_help = ("alternatives of guide eq. (6) (notes 1): --plastic-prefactor printed "
                     "(2^(1-M), default) or storakers (2^(1-M/2)); --sigma-mixing printed "
                     "((1/s1+1/s2)^-1, default) or storakers")
+
+    def translation_options(sp: argparse.ArgumentParser) -> None:
+        sp.add_argument("--length-unit", choices=("m", "mm"), default="m", help=unit_help)
+        for opt in ("--plastic-prefactor", "--sigma-mixing"):
+            sp.add_argument(opt, choices=("printed", "storakers"), default="printed",
+                            help=plastic_help)
+
     r = sub.add_parser("run", help="translate CASE_DIR and run it (the default command)")
     r.add_argument("case_dir", type=Path)
     r.add_argument("--out", type=Path, help="output folder (default CASE_DIR/output)")
     r.add_argument("--overwrite", action="store_true", help="reuse a non-empty output folder")
-    r.add_argument("--length-unit", choices=("m", "mm"), default="m", help=unit_help)
-    r.add_argument("--plastic-prefactor", choices=("printed", "storakers"), default="printed",
-                   help=plastic_help)
-    r.add_argument("--sigma-mixing", choices=("printed", "storakers"), default="printed",
-                   help=plastic_help)
+    translation_options(r)
     t = sub.add_parser("translate", help="write the LAMMPS input of CASE_DIR")
     t.add_argument("case_dir", type=Path)
     t.add_argument("-o", "--out", type=Path, help="folder (default CASE_DIR/lammps)")
-    t.add_argument("--length-unit", choices=("m", "mm"), default="m", help=unit_help)
-    t.add_argument("--plastic-prefactor", choices=("printed", "storakers"), default="printed",
-                   help=plastic_help)
-    t.add_argument("--sigma-mixing", choices=("printed", "storakers"), default="printed",
-                   help=plastic_help)
+    translation_options(t)
     c = sub.add_parser("coord", help="convert LAMMPS dumps of our inputs to _coordNNNN files")
     c.add_argument("dumps", type=Path, nargs="+")
     c.add_argument("-o", "--out", type=Path, default=Path("."), help="folder for _coord files")

@@ -22,7 +22,7 @@ import numpy as np
 from dp3d_lmp.translators.coordfile import CoordFile, read_coord
 from dp3d_lmp.translators.errors import Dp3dInputError
 
-from .packing import box_size, contact_pairs
+from .packing import box_size, coordination
 
 PROPERTIES = ("z", "disp", "dispx", "dispy", "dispz", "force", "radius")
 UNITS = {"max_normal_force": "max normal force (N)", "displacement": "displacement",
@@ -45,11 +45,7 @@ def _first_coord(path: Path) -> Path:
 def particle_property(path: Path, name: str) -> tuple[np.ndarray, str]:
     c = read_coord(path)
     if name == "z":
-        z = np.zeros(c.n_particles, int)
-        for i, j in contact_pairs(c):
-            z[i] += 1
-            z[j] += 1
-        return z, "coordination"
+        return coordination(c), "coordination"
     if name == "radius":
         return np.array([p.radius for p in c.particles]), "radius"
     if name.startswith("disp"):

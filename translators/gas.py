@@ -28,14 +28,11 @@ import numpy as np
 from .coordfile import PARTICLE_LABELS, CoordFile, CoordObject, Particle, write_coord
 from .errors import Dp3dInputError, NotSupportedYet
 from .input_dp3d import Case, parse_input_text
-from .keywords import AXES, FLAG, INT, STR, TEXT, VALUE, Keyword, KeywordClass
+from .keywords import AXES, FLAG, INT, STR, TEXT, VALUE, KeywordClass
+from .keywords import spec as _k
 
 MICRON = 1.0e-6
 MAX_TRIES = 20000           # random positions tried for one particle before giving up
-
-
-def _k(*a, **kw) -> Keyword:
-    return Keyword(*a, **kw)
 
 
 GAS_CLASSES: tuple[KeywordClass, ...] = (

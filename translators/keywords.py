@@ -66,8 +66,12 @@ class KeywordClass:
         return None
 
 
-def _k(*args, **kw) -> Keyword:
+def spec(*args, **kw) -> Keyword:
+    """Shorthand for one Keyword of a table (this one and input_gas's)."""
     return Keyword(*args, **kw)
+
+
+_k = spec
 
 
 _SCHEDULE = (

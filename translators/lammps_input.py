@@ -448,7 +448,7 @@ def box_loading(case: Case, rates: tuple[float, float, float]) -> list[str]:
         return []
     aff = " ".join("1" if f else "0" for f in case.affine)
     vel = "constant" if "constant_velocity" in case.flags("general key words") else "current"
-    gain = case.value("numerical parameters", "P_fact", 1.0)
+    gain = PID_STANDARD_GAINS[0] * case.value("numerical parameters", "P_fact", 1.0)
     control = pressure is not None or any(v is not None for v in sig.values())
     extra = f" gain {gain:.10e}" if control else ""
     if fracture:     # the stress of the most strained axis (guide 2.9)

@@ -75,8 +75,6 @@ for _name in ("density", "epsilon", "pressure", "time", "timestep", "sigxx", "si
               "aoR", "none", "end"):
     SUPPORTED[("writing coordinate files", _name)] = "dp3d-lmp driver schedule"
     SUPPORTED[("writing output files", _name)] = "dp3d-lmp driver schedule"
-for _name in ("density", "epsilon", "pressure", "time", "timestep", "sigxx", "sigyy", "sigzz",
-              "aoR", "none", "end"):
     SUPPORTED[("writing contact history files", _name)] = "_NNNN_histc (docs/outputs.md)"
 
 # Guide sections to cite for what comes later.
