@@ -57,6 +57,7 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
                                              str(lammps_dir)])
     files: dict[str, object] = {}
     log: LogFile | None = None
+    material_columns = tr.meta.get("material_stress_columns", [])   # eq. (64), composites
     try:
         if rank == 0:
             out_dir.mkdir(parents=True, exist_ok=True)
@@ -74,7 +75,8 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
                 if cmd.startswith(("pair_", "fix ", "timestep", "boundary")):
                     log.line(f"  {cmd}")
             log.line("")
-            files["tstress"] = ColumnFile(out_dir / "tstress", TSTRESS_COLUMNS)
+            files["tstress"] = ColumnFile(out_dir / "tstress",
+                                          TSTRESS_COLUMNS + tuple(material_columns))
             files["zave"] = ColumnFile(out_dir / "zave", ZAVE_COLUMNS)
             files["cstatus"] = ColumnFile(out_dir / "cstatus", CSTATUS_COLUMNS)
             warnings = [n for n in tr.notes if n.startswith("WARNING")] + list(tr.case.warnings)
@@ -82,7 +84,8 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
                 (out_dir / "warnings").write_text("\n".join(warnings) + "\n")
         try:
             lmp.command(f"include {lammps_dir / 'case.lmp'}")
-            lmp.command("thermo_style custom " + " ".join(THERMO))
+            lmp.command("thermo_style custom " + " ".join(
+                THERMO + tuple(f"v_dp3d_{c}" for c in material_columns)))
             lmp.command("thermo_modify norm no")
             lmp.command(f"thermo {RUN_CHUNK}")
             tracked = any(p.tagged or p.spied for p in tr.coord.particles)

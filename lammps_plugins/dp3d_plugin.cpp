@@ -3,6 +3,7 @@
 
 #include "lammps.h"
 #include "compute_dp3d_contacts.h"
+#include "compute_dp3d_material_stress.h"
 #include "compute_dp3d_state.h"
 #include "fix_dp3d_box.h"
 #include "pair_dp3d.h"
@@ -29,6 +30,11 @@ static void *fix_dp3d_box_creator(void *lmp, int argc, char **argv)
 static void *compute_dp3d_state_creator(void *lmp, int argc, char **argv)
 {
   return (void *) new ComputeDp3dState((LAMMPS *) lmp, argc, argv);
+}
+
+static void *compute_dp3d_material_stress_creator(void *lmp, int argc, char **argv)
+{
+  return (void *) new ComputeDp3dMaterialStress((LAMMPS *) lmp, argc, argv);
 }
 
 static void *compute_dp3d_contacts_creator(void *lmp, int argc, char **argv)
@@ -58,7 +64,7 @@ extern "C" void lammpsplugin_init(void *lmpptr, void *handle, void *regfunc)
 
   plugin.style = "pair";
   plugin.name = "dp3d";
-  plugin.info = "dp3D contact laws: Hertz, DMT, JKR; Hertz-Mindlin, Coulomb, shear";
+  plugin.info = "dp3D contact laws: Hertz, linear, DMT, JKR, plastic, coated; Hertz-Mindlin, Coulomb, shear";
   plugin.creator.v1 = (lammpsplugin_factory1 *) &pair_dp3d_creator;
   reg(&plugin, lmp);
 
@@ -77,5 +83,10 @@ extern "C" void lammpsplugin_init(void *lmpptr, void *handle, void *regfunc)
   plugin.name = "dp3d/contacts";
   plugin.info = "contacts of pair dp3d as a local array: tags, overlap, a, N, history";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_dp3d_contacts_creator;
+  reg(&plugin, lmp);
+
+  plugin.name = "dp3d/material_stress";
+  plugin.info = "stress partition per material of pair dp3d, guide eq. (64)";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_dp3d_material_stress_creator;
   reg(&plugin, lmp);
 }

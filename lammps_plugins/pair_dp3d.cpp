@@ -1,6 +1,7 @@
 #include "pair_dp3d.h"
 
 #include "laws/adhesion.h"
+#include "laws/coated.h"
 #include "laws/geometry.h"
 #include "laws/hertz.h"
 #include "laws/linear.h"
@@ -32,15 +33,17 @@ using namespace LAMMPS_NS;
 static const char HISTORY_ID[] = "NEIGH_HISTORY_DP3D";
 static const char DUMMY_ID[] = "NEIGH_HISTORY_DP3D_DUMMY";
 // History per contact: [0..2] tangential force (Mindlin) or displacement (Coulomb);
-// with plasticity also [3] delta_max, [4] 1 once the contact is plastic.
+// with plasticity also [3] delta_max, [4] 1 once the contact is plastic (2 once snapped);
+// for coated particles [3] delta_max, [4] 1 once the contact is on branch 2 (Fig. 30).
 static constexpr int NTANGENTIAL = 3;
 static constexpr int NPLASTIC = 2;
 
 PairDp3d::PairDp3d(LAMMPS *lmp) :
     Pair(lmp), estar(nullptr), work(nullptr), gstar(nullptr), mu(nullptr), sigma_star(nullptr),
-    hardening(nullptr), normal_of(nullptr),
+    hardening(nullptr), estar_coated(nullptr), gstar_coated(nullptr), coat_fraction(nullptr),
+    normal_of(nullptr),
     tangential_of(nullptr), maxrad(nullptr), normal(HERTZ), tangential(NO_FRICTION), affine(0),
-    no_elasticity(0), prefactor_storakers(0), nhistory(NTANGENTIAL), fix_history(nullptr),
+    no_elasticity(0), prefactor_storakers(0), rot_elast_only(0), material_stress(0), nhistory(NTANGENTIAL), fix_history(nullptr),
     history_pending(false), chi_warned(false)
 {
   for (double &v : contact_stats) v = 0.0;
@@ -66,6 +69,9 @@ PairDp3d::~PairDp3d()
     memory->destroy(mu);
     memory->destroy(sigma_star);
     memory->destroy(hardening);
+    memory->destroy(estar_coated);
+    memory->destroy(gstar_coated);
+    memory->destroy(coat_fraction);
     memory->destroy(normal_of);
     memory->destroy(tangential_of);
   }
@@ -84,6 +90,9 @@ void PairDp3d::allocate()
   memory->create(mu, n + 1, n + 1, "pair:mu");
   memory->create(sigma_star, n + 1, n + 1, "pair:sigma_star");
   memory->create(hardening, n + 1, n + 1, "pair:hardening");
+  memory->create(estar_coated, n + 1, n + 1, "pair:estar_coated");
+  memory->create(gstar_coated, n + 1, n + 1, "pair:gstar_coated");
+  memory->create(coat_fraction, n + 1, n + 1, "pair:coat_fraction");
   memory->create(normal_of, n + 1, n + 1, "pair:normal_of");
   memory->create(tangential_of, n + 1, n + 1, "pair:tangential_of");
   for (int i = 0; i <= n; i++)
@@ -91,16 +100,19 @@ void PairDp3d::allocate()
       setflag[i][j] = 0;
       estar[i][j] = work[i][j] = gstar[i][j] = mu[i][j] = 0.0;
       sigma_star[i][j] = hardening[i][j] = 0.0;
+      estar_coated[i][j] = gstar_coated[i][j] = coat_fraction[i][j] = 0.0;
       normal_of[i][j] = HERTZ;
       tangential_of[i][j] = NO_FRICTION;
     }
   maxrad = new double[n + 1];
+  material_virial.assign(6 * (n + 1), 0.0);
 }
 
 // pair_style dp3d [affine yes|no] [no_elasticity yes|no] [prefactor printed|storakers]
+//     [history_file PATH] [rot_elast_only yes|no] [material_stress yes|no]
 void PairDp3d::settings(int narg, char **arg)
 {
-  affine = no_elasticity = prefactor_storakers = 0;
+  affine = no_elasticity = prefactor_storakers = rot_elast_only = material_stress = 0;
   int iarg = 0;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "affine") == 0 && iarg + 1 < narg) {
@@ -108,6 +120,12 @@ void PairDp3d::settings(int narg, char **arg)
       iarg += 2;
     } else if (strcmp(arg[iarg], "no_elasticity") == 0 && iarg + 1 < narg) {
       no_elasticity = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "rot_elast_only") == 0 && iarg + 1 < narg) {
+      rot_elast_only = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "material_stress") == 0 && iarg + 1 < narg) {
+      material_stress = utils::logical(FLERR, arg[iarg + 1], false, lmp);
       iarg += 2;
     } else if (strcmp(arg[iarg], "history_file") == 0 && iarg + 1 < narg) {
       history_file = arg[iarg + 1];
@@ -120,14 +138,15 @@ void PairDp3d::settings(int narg, char **arg)
       iarg += 2;
     } else {
       error->all(FLERR, "pair_style dp3d: unknown argument '{}' (expected: affine yes|no, "
-                 "no_elasticity yes|no, prefactor printed|storakers, history_file PATH)",
+                 "no_elasticity yes|no, prefactor printed|storakers, history_file PATH, "
+                 "rot_elast_only yes|no, material_stress yes|no)",
                  arg[iarg]);
     }
   }
 }
 
 // pair_coeff I J hertz Estar [linear | dmt w | jkr w | plastic sigma* M]
-//     [mindlin Gstar mu | coulomb mu | shear mu]
+//     [coated E2* G2* delta_c_I delta_c_J] [mindlin Gstar mu | coulomb mu | shear mu]
 void PairDp3d::coeff(int narg, char **arg)
 {
   if (!allocated) allocate();
@@ -138,6 +157,7 @@ void PairDp3d::coeff(int narg, char **arg)
   utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
 
   double es = -1.0, w = 0.0, gs = 0.0, m = 0.0, sig = 0.0, hard = 0.0;
+  double es2 = 0.0, gs2 = 0.0, coat_i = 0.0, coat_j = 0.0;
   bool plastic_seen = false;
   int nlaw = HERTZ, tlaw = NO_FRICTION;
   auto value = [&](int k, const char *what) {
@@ -155,17 +175,28 @@ void PairDp3d::coeff(int narg, char **arg)
     } else if (strcmp(kw, "plastic") == 0) {
       if (nlaw != HERTZ && nlaw != JKR)
         error->all(FLERR, "pair_coeff dp3d: 'plastic' combines with 'jkr' only");
+      if (nlaw == COATED) error->all(FLERR, "pair_coeff dp3d: 'coated' combines with hertz only");
       plastic_seen = true;
       nlaw = PLASTIC;    // its unloading carries the JKR-type adhesion of eq. (10)
       sig = value(iarg + 1, "plastic sigma*");
       hard = value(iarg + 2, "plastic hardening M");
       if (sig <= 0.0) error->all(FLERR, "pair_coeff dp3d: plastic sigma* must be > 0");
       iarg += 3;
+    } else if (strcmp(kw, "coated") == 0) {
+      if (nlaw != HERTZ) error->all(FLERR, "pair_coeff dp3d: 'coated' combines with hertz only");
+      nlaw = COATED;
+      es2 = value(iarg + 1, "coated E2*");
+      gs2 = value(iarg + 2, "coated G2*");
+      coat_i = value(iarg + 3, "coated delta_c of type I");
+      coat_j = value(iarg + 4, "coated delta_c of type J");
+      if (es2 <= 0.0) error->all(FLERR, "pair_coeff dp3d: coated E2* must be > 0");
+      iarg += 5;
     } else if (strcmp(kw, "linear") == 0) {
       if (nlaw != HERTZ) error->all(FLERR, "pair_coeff dp3d: 'linear' excludes dmt and jkr");
       nlaw = LINEAR;
       iarg += 1;
     } else if (strcmp(kw, "dmt") == 0 || strcmp(kw, "jkr") == 0) {
+      if (nlaw == COATED) error->all(FLERR, "pair_coeff dp3d: 'coated' combines with hertz only");
       if (nlaw == LINEAR) error->all(FLERR, "pair_coeff dp3d: 'linear' excludes dmt and jkr");
       if (plastic_seen && kw[0] == 'd')
         error->all(FLERR, "pair_coeff dp3d: 'plastic' combines with 'jkr' only");
@@ -183,8 +214,8 @@ void PairDp3d::coeff(int narg, char **arg)
       iarg += 2;
     } else {
       error->all(FLERR,
-                 "pair_coeff dp3d: unknown keyword '{}' (known: hertz dmt jkr mindlin coulomb "
-                 "shear)",
+                 "pair_coeff dp3d: unknown keyword '{}' (known: hertz linear dmt jkr plastic "
+                 "coated mindlin coulomb shear)",
                  kw);
     }
   }
@@ -199,6 +230,10 @@ void PairDp3d::coeff(int narg, char **arg)
       mu[i][j] = m;
       sigma_star[i][j] = sig;
       hardening[i][j] = hard;
+      estar_coated[i][j] = es2;
+      gstar_coated[i][j] = gs2;
+      coat_fraction[i][j] = coat_i;    // I's share of delta_c; J's is kept in [j][i]
+      coat_fraction[j][i] = i == j ? coat_i : coat_j;
       normal_of[i][j] = nlaw;
       tangential_of[i][j] = tlaw;
       setflag[i][j] = 1;
@@ -224,10 +259,11 @@ void PairDp3d::init_style()
         error->all(FLERR, "pair_coeff dp3d: types {} {} use other laws than types 1 1; dp3D "
                    "uses one friction and one adhesion model per scene", i, j);
 
-  const bool history = tangential == MINDLIN || tangential == COULOMB || normal == PLASTIC;
-  nhistory = NTANGENTIAL + (normal == PLASTIC ? NPLASTIC : 0);
-  // plastic values are the same seen from both particles: not negated on transfer
-  nondefault_history_transfer = normal == PLASTIC ? 1 : 0;
+  const bool extra = normal == PLASTIC || normal == COATED;    // delta_max and a flag
+  const bool history = tangential == MINDLIN || tangential == COULOMB || extra;
+  nhistory = NTANGENTIAL + (extra ? NPLASTIC : 0);
+  // delta_max and the flag are the same seen from both particles: not negated on transfer
+  nondefault_history_transfer = extra ? 1 : 0;
   if (history) {
     neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_HISTORY);
     if (!fix_history) {
@@ -263,6 +299,8 @@ double PairDp3d::init_one(int i, int j)
   mu[j][i] = mu[i][j];
   sigma_star[j][i] = sigma_star[i][j];
   hardening[j][i] = hardening[i][j];
+  estar_coated[j][i] = estar_coated[i][j];
+  gstar_coated[j][i] = gstar_coated[i][j];    // coat_fraction is not symmetric
   normal_of[j][i] = normal_of[i][j];
   tangential_of[j][i] = tangential_of[i][j];
   return maxrad[i] + maxrad[j];
@@ -275,6 +313,10 @@ void *PairDp3d::extract(const char *name, int &dim)
   if (strcmp(name, "dp3d_contact_stats") == 0) {
     dim = 1;
     return (void *) contact_stats;
+  }
+  if (strcmp(name, "dp3d_material_virial") == 0) {
+    dim = 1;
+    return material_stress ? (void *) material_virial.data() : nullptr;
   }
   return nullptr;
 }
@@ -363,11 +405,25 @@ void PairDp3d::transfer_history(double *source, double *target, int, int)
 // Normal force of a contact: returns N (adhesion included), sets the contact radius a and
 // the repulsive part that limits friction (N_Hertz of eq. 4, or the plastic force).
 template <int NORMAL>
-double PairDp3d::normal_force(int itype, int jtype, double rstar, double delta, double *hist,
-                              bool update, double &a, double &n_repulsive, int &status) const
+double PairDp3d::normal_force(int itype, int jtype, double rstar, double delta,
+                              double delta_coat, double *hist, bool update, double &a,
+                              double &n_repulsive, int &status) const
 {
   const double es = estar[itype][jtype];
   status = HERTZIAN;
+  if (NORMAL == COATED) {    // Fig. 30: branch 2 for good once delta has reached delta_c
+    double &delta_max = hist[NTANGENTIAL];
+    if (update && delta > delta_max) delta_max = delta;
+    a = dp3d::hertz_contact_radius(rstar, delta);
+    if (MAX(delta, delta_max) >= delta_coat) {
+      if (update) hist[NTANGENTIAL + 1] = 1.0;
+      n_repulsive =
+          dp3d::coated_branch2_force(es, estar_coated[itype][jtype], rstar, delta, delta_coat);
+    } else {
+      n_repulsive = (4.0 / 3.0) * es * a * delta;    // eq. (1)
+    }
+    return n_repulsive;
+  }
   if (NORMAL == PLASTIC) {
     const double sig = sigma_star[itype][jtype], M = hardening[itype][jtype];
     const double c2 = dp3d::storakers_c2(M);
@@ -444,7 +500,8 @@ int PairDp3d::contact_list(std::vector<double> &out)
   int *type = atom->type;
   tagint *tag = atom->tag;
   const int nlocal = atom->nlocal;
-  const bool history = tangential == MINDLIN || tangential == COULOMB || normal == PLASTIC;
+  const bool extra = normal == PLASTIC || normal == COATED;
+  const bool history = tangential == MINDLIN || tangential == COULOMB || extra;
   double **firstvalue = nullptr;
   if (history) firstvalue = reinterpret_cast<NeighHistoryView *>(fix_history)->firstvalue;
   int count = 0;
@@ -464,18 +521,23 @@ int PairDp3d::contact_list(std::vector<double> &out)
       double a, n_rep, fn;
       int st;
       double *hist = history ? &firstvalue[i][nhistory * jj] : nullptr;
+      const int ti = type[i], tj = type[j];
+      const double dc = coat_fraction[ti][tj] * radius[i] + coat_fraction[tj][ti] * radius[j];
       switch (normal) {
-        case DMT: fn = normal_force<DMT>(type[i], type[j], rstar, delta, hist, false, a, n_rep, st);
+        case DMT: fn = normal_force<DMT>(ti, tj, rstar, delta, dc, hist, false, a, n_rep, st);
           break;
-        case JKR: fn = normal_force<JKR>(type[i], type[j], rstar, delta, hist, false, a, n_rep, st);
+        case JKR: fn = normal_force<JKR>(ti, tj, rstar, delta, dc, hist, false, a, n_rep, st);
           break;
         case LINEAR:
-          fn = normal_force<LINEAR>(type[i], type[j], rstar, delta, hist, false, a, n_rep, st);
+          fn = normal_force<LINEAR>(ti, tj, rstar, delta, dc, hist, false, a, n_rep, st);
           break;
         case PLASTIC:
-          fn = normal_force<PLASTIC>(type[i], type[j], rstar, delta, hist, false, a, n_rep, st);
+          fn = normal_force<PLASTIC>(ti, tj, rstar, delta, dc, hist, false, a, n_rep, st);
           break;
-        default: fn = normal_force<HERTZ>(type[i], type[j], rstar, delta, hist, false, a, n_rep, st);
+        case COATED:
+          fn = normal_force<COATED>(ti, tj, rstar, delta, dc, hist, false, a, n_rep, st);
+          break;
+        default: fn = normal_force<HERTZ>(ti, tj, rstar, delta, dc, hist, false, a, n_rep, st);
       }
       double h[3] = {0.0, 0.0, 0.0};
       if (history)
@@ -487,9 +549,8 @@ int PairDp3d::contact_list(std::vector<double> &out)
       out.push_back(a);
       out.push_back(fn);
       for (int k = 0; k < 3; k++) out.push_back(swap ? -h[k] : h[k]);
-      const bool plastic_law = normal == PLASTIC;
-      out.push_back(plastic_law ? hist[NTANGENTIAL] : 0.0);
-      out.push_back(plastic_law ? hist[NTANGENTIAL + 1] : 0.0);
+      out.push_back(extra ? hist[NTANGENTIAL] : 0.0);
+      out.push_back(extra ? hist[NTANGENTIAL + 1] : 0.0);
       out.push_back((double) st);
       out.push_back(tangential_force_magnitude(i, j, del, n_rep, h));
       count++;
@@ -508,6 +569,7 @@ void PairDp3d::compute(int eflag, int vflag)
     case JKR: eval_tangential<JKR>(eflag, vflag); break;
     case LINEAR: eval_tangential<LINEAR>(eflag, vflag); break;
     case PLASTIC: eval_tangential<PLASTIC>(eflag, vflag); break;
+    case COATED: eval_tangential<COATED>(eflag, vflag); break;
     default: eval_tangential<HERTZ>(eflag, vflag);
   }
 }
@@ -531,6 +593,8 @@ template <int NORMAL, int TANGENTIAL> void PairDp3d::eval_affine(int eflag, int 
 template <int NORMAL, int TANGENTIAL, int AFFINE> void PairDp3d::eval_stats(int eflag, int vflag)
 {
   for (double &v : contact_stats) v = 0.0;
+  if (eflag_global && material_stress)
+    std::fill(material_virial.begin(), material_virial.end(), 0.0);
   if (eflag_global) eval<NORMAL, TANGENTIAL, AFFINE, 1>(eflag, vflag);
   else eval<NORMAL, TANGENTIAL, AFFINE, 0>(eflag, vflag);
 }
@@ -538,7 +602,8 @@ template <int NORMAL, int TANGENTIAL, int AFFINE> void PairDp3d::eval_stats(int 
 template <int NORMAL, int TANGENTIAL, int AFFINE, int STATS>
 void PairDp3d::eval(int eflag, int /*vflag*/)
 {
-  constexpr bool HISTORY = TANGENTIAL == MINDLIN || TANGENTIAL == COULOMB || NORMAL == PLASTIC;
+  constexpr bool HISTORY =
+      TANGENTIAL == MINDLIN || TANGENTIAL == COULOMB || NORMAL == PLASTIC || NORMAL == COATED;
   const int nh = nhistory;
   double **x = atom->x;
   double **v = atom->v;
@@ -607,10 +672,16 @@ void PairDp3d::eval(int eflag, int /*vflag*/)
       const double rstar = radi * radj / radsum;
       double *hist = HISTORY ? &allhist[nh * jj] : nullptr;
       if (HISTORY) touch[jj] = 1;
+      // coated particles: delta_c = t_i + t_j, t = delta_c(material) R (Fig. 30)
+      const double delta_coat =
+          NORMAL == COATED ? coat_fraction[itype][jtype] * radi + coat_fraction[jtype][itype] * radj
+                           : 0.0;
       double a, fn_hertz;    // contact radius; repulsive part that limits friction
       int status;
-      const double fn =
-          normal_force<NORMAL>(itype, jtype, rstar, delta, hist, true, a, fn_hertz, status);
+      const double fn = normal_force<NORMAL>(itype, jtype, rstar, delta, delta_coat, hist, true, a,
+                                             fn_hertz, status);
+      // rot_elast_only: a non-elastic contact neither sees nor drives rotations
+      const bool rolling = !(NORMAL == PLASTIC && rot_elast_only && status != HERTZIAN);
 
       double fsum[3] = {fn * nx[0], fn * nx[1], fn * nx[2]};
 
@@ -620,9 +691,9 @@ void PairDp3d::eval(int eflag, int /*vflag*/)
         if (AFFINE)
           for (int k = 0; k < 3; k++) vr[k] += grad[k] * del[k];
         const double vn = dp3d::dot3(vr, nx);
-        double wr[3], wxn[3];
+        double wr[3], wxn[3] = {0.0, 0.0, 0.0};
         for (int k = 0; k < 3; k++) wr[k] = radi * omega[i][k] + radj * omega[j][k];
-        dp3d::cross3(wr, nx, wxn);
+        if (rolling) dp3d::cross3(wr, nx, wxn);
         double vtr[3];
         for (int k = 0; k < 3; k++) vtr[k] = vr[k] - vn * nx[k] - wxn[k];
 
@@ -630,8 +701,11 @@ void PairDp3d::eval(int eflag, int /*vflag*/)
         const double fs_crit = mu[itype][jtype] * fn_hertz;
         double ft[3];
         if (TANGENTIAL == MINDLIN) {
-          dp3d::mindlin_force(hist, nx, vtr, 8.0 * gstar[itype][jtype] * a, dt_history, fs_crit,
-                              ft);
+          // coated particles on branch 2 shear with the multiplied moduli too
+          const double gs = (NORMAL == COATED && hist[NTANGENTIAL + 1] != 0.0)
+                                ? gstar_coated[itype][jtype]
+                                : gstar[itype][jtype];
+          dp3d::mindlin_force(hist, nx, vtr, 8.0 * gs * a, dt_history, fs_crit, ft);
         } else if (TANGENTIAL == COULOMB) {
           dp3d::coulomb_force(hist, nx, vtr, dt_history, fs_crit, ft);
         } else {
@@ -640,12 +714,14 @@ void PairDp3d::eval(int eflag, int /*vflag*/)
         for (int k = 0; k < 3; k++) fsum[k] += ft[k];
 
         // torques: lever arm from each centre to the contact plane
-        double nxft[3];
-        dp3d::cross3(nx, ft, nxft);
-        const double di = radi - 0.5 * delta, dj = radj - 0.5 * delta;
-        for (int k = 0; k < 3; k++) torque[i][k] -= di * nxft[k];
-        if (newton_pair || j < nlocal)
-          for (int k = 0; k < 3; k++) torque[j][k] -= dj * nxft[k];
+        if (rolling) {
+          double nxft[3];
+          dp3d::cross3(nx, ft, nxft);
+          const double di = radi - 0.5 * delta, dj = radj - 0.5 * delta;
+          for (int k = 0; k < 3; k++) torque[i][k] -= di * nxft[k];
+          if (newton_pair || j < nlocal)
+            for (int k = 0; k < 3; k++) torque[j][k] -= dj * nxft[k];
+        }
       }
 
       for (int k = 0; k < 3; k++) f[i][k] += fsum[k];
@@ -660,11 +736,25 @@ void PairDp3d::eval(int eflag, int /*vflag*/)
         contact_stats[3] += w * dp3d::lens_volume(radi, radj, r);
         if (status == PLASTIC_LOADING) contact_stats[4] += w;
         if (status == PLASTIC_UNLOADING) contact_stats[5] += w;
+        if (material_stress) {
+          // eq. (64): each particle's share is its branch vector (R - delta/2) n to the
+          // contact point; the two shares add up to the contact's term of eq. (63)
+          const double vir[6] = {del[0] * fsum[0], del[1] * fsum[1], del[2] * fsum[2],
+                                 del[0] * fsum[1], del[0] * fsum[2], del[1] * fsum[2]};
+          const double si = w * (radi - 0.5 * delta) * rinv, sj = w * (radj - 0.5 * delta) * rinv;
+          double *vi = &material_virial[6 * itype], *vj = &material_virial[6 * jtype];
+          for (int k = 0; k < 6; k++) {
+            vi[k] += si * vir[k];
+            vj[k] += sj * vir[k];
+          }
+        }
       }
       if (evflag) {
         // elastic energy: 2/5 N delta (Hertz), 1/2 N delta (linear); not tallied (0) for
         // plastic contacts, whose work is dissipated
-        const double ecoef = NORMAL == LINEAR ? 0.5 : (NORMAL == PLASTIC ? 0.0 : 0.4);
+        // (nor for coated ones, whose branch 2 is not a Hertz energy)
+        const double ecoef =
+            NORMAL == LINEAR ? 0.5 : ((NORMAL == PLASTIC || NORMAL == COATED) ? 0.0 : 0.4);
         const double evdwl = eflag ? ecoef * fn_hertz * delta : 0.0;
         ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fsum[0], fsum[1], fsum[2], del[0],
                      del[1], del[2]);

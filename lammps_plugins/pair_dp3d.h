@@ -12,7 +12,7 @@ namespace LAMMPS_NS {
 
 class PairDp3d : public Pair {
  public:
-  enum Normal { HERTZ = 0, DMT = 1, JKR = 2, LINEAR = 3, PLASTIC = 4 };
+  enum Normal { HERTZ = 0, DMT = 1, JKR = 2, LINEAR = 3, PLASTIC = 4, COATED = 5 };
   enum Tangential { NO_FRICTION = 0, MINDLIN = 1, COULOMB = 2, SHEAR = 3 };
   enum Status { HERTZIAN = 0, PLASTIC_LOADING = 1, PLASTIC_UNLOADING = 2 };    // guide 5.8
 
@@ -43,12 +43,17 @@ class PairDp3d : public Pair {
   double **mu;        // friction coefficient
   double **sigma_star;    // Storakers strength sigma* of the pair (Pa), eq. (6)
   double **hardening;     // M = 1/m, eq. (5)
+  double **estar_coated;     // E* with both moduli multiplied by fact_mult, Fig. 30
+  double **gstar_coated;     // G* likewise, for Mindlin friction on branch 2
+  double **coat_fraction;    // [i][j]: delta_c of type i's material: t_i = delta_c R_i
   int **normal_of, **tangential_of;
   double *maxrad;     // largest radius of each type, for the neighbor cutoff
   int normal, tangential;    // the laws, the same for every type pair
   int affine;                // add the affine velocity of the box to the contact slip
   int no_elasticity;         // plastic from the first contact (no_elasticity keyword)
   int prefactor_storakers;   // eq. (6) prefactor 2^(1-M/2) (notes 1) instead of 2^(1-M)
+  int rot_elast_only;        // non-elastic contacts neither see nor drive rotations
+  int material_stress;       // tally the per-material stress of eq. (64) on energy steps
   int nhistory;              // history values per contact: 3 tangential, + delta_max, plastic
   class Fix *fix_history;    // LAMMPS's NEIGH_HISTORY fix, seen through a view
   std::string history_file;  // contact history to start from (a _histc converted to SI)
@@ -61,11 +66,16 @@ class PairDp3d : public Pair {
   // number of contacts, sum of contact radii a, max over contacts of |N| R, sum of the
   // lens volumes of the overlaps, contacts loading plastically, plastic contacts unloading.
   double contact_stats[6];
+  // Per type t, [6 t .. 6 t + 5]: this rank's sum over contacts of the branch vector from
+  // the centre of the type-t particle to the contact point times the contact force, eq.
+  // (64), in LAMMPS's virial order xx yy zz xy xz yz (compute dp3d/material_stress).
+  std::vector<double> material_virial;
 
   void allocate();
   template <int NORMAL>
-  double normal_force(int itype, int jtype, double rstar, double delta, double *hist,
-                      bool update, double &a, double &n_repulsive, int &status) const;
+  double normal_force(int itype, int jtype, double rstar, double delta, double delta_coat,
+                      double *hist, bool update, double &a, double &n_repulsive,
+                      int &status) const;
   template <int NORMAL, int TANGENTIAL, int AFFINE, int STATS> void eval(int, int);
   template <int NORMAL, int TANGENTIAL, int AFFINE> void eval_stats(int, int);
   template <int NORMAL, int TANGENTIAL> void eval_affine(int, int);

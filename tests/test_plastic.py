@@ -164,3 +164,36 @@ def test_too_much_adhesion_stops_the_run():
     p.force_at(dmax)
     with pytest.raises(Exception, match=r"\(a/a0\)_snap = .* > 1"):
         p.force_at(0.99 * dmax)
+
+
+@pytest.mark.parametrize("rot_elast_only", [False, True])
+def test_rot_elast_only_frees_plastic_contacts_of_rotations(rot_elast_only):
+    """rot_elast_only (guide 6): plastic contacts neither drive nor see rotations; elastic
+    contacts keep theirs. Sliding contact, shear friction mu N_plast (eq. 4)."""
+    mu = 0.3
+    p = Pair(0.0, "rot_elast_only yes" if rot_elast_only else "")
+    lmp = p.lmp
+    lmp.command(f"pair_coeff 1 1 hertz {ESTAR!r} plastic {SIGMA_STAR!r} 0.0 shear {mu!r}")
+    lmp.command("velocity all set 0 0 0")
+    lmp.command("set atom 2 vy 1e-3")
+    lmp.command("set atom 2 omega 0 0 0")
+    torques = {}
+    for name, delta in (("elastic", 0.5 * delta_yield()), ("plastic", 3.0 * delta_yield())):
+        lmp.command("set atom * x 0")          # fresh contact for each case
+        lmp.command("run 1")
+        lmp.command(f"set atom 2 x {float(R1 + R2 - delta):.17g}")
+        lmp.command("run 1")
+        f = lmp.numpy.extract_atom("f")[1]
+        t = lmp.numpy.extract_atom("torque")[1]
+        n = n_hertz(delta) if name == "elastic" else n_plast(delta)
+        assert f[1] == pytest.approx(-mu * n, rel=1e-10)      # slides: |T| = mu N, opposed
+        torques[name] = t[2]
+    # the elastic contact always drives a rotation: lever (R - delta/2) times T
+    assert torques["elastic"] != 0.0
+    if rot_elast_only:
+        assert torques["plastic"] == 0.0
+    else:
+        d = 3.0 * delta_yield()
+        assert abs(torques["plastic"]) == pytest.approx((R2 - d / 2) * mu * n_plast(d),
+                                                        rel=1e-10)
+    p.close()

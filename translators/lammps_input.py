@@ -174,6 +174,7 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
         "mass_scale": numerics.mass_scale,
         "timestep": numerics.timestep,
         "solid_volume_m3": vsolid,
+        "material_stress_columns": material_stress_columns(coord),
         "run_chunk": RUN_CHUNK,
         "dump_every": _dump_every(case, numerics.timestep, rates, box, vsolid),
         "schedules": {
@@ -251,6 +252,7 @@ def contact_laws(case: Case, mats: dict[int, tuple[float, float, float]],
                               case.path, b.line if b else None)
     sigy = case.material_values("plastic parameters", "sigy")
     hardening = case.value("plastic parameters", "Mstrain", 0.0)
+    coat = coating(case, present, plastic, linear or any_w)
     out: dict[tuple[int, int], str] = {}
     for i in present:
         for j in present:
@@ -261,6 +263,12 @@ def contact_laws(case: Case, mats: dict[int, tuple[float, float, float]],
                 s1, s2 = sigy.get(i, 1e33), sigy.get(j, 1e33)
                 words.append(f"plastic {sigma_star(s1, s2, hardening, mixing):.10e} "
                              f"{hardening:.10e}")
+            if coat:
+                (ei, ni, _), (ej, nj, _) = mats[i], mats[j]
+                fi, fj = coat[i][1], coat[j][1]
+                words.append(f"coated {effective_modulus(fi * ei, ni, fj * ej, nj):.10e} "
+                             f"{effective_shear_modulus(fi * ei, ni, fj * ej, nj):.10e} "
+                             f"{coat[i][0]:.10e} {coat[j][0]:.10e}")
             if any_w:
                 words.append(f"{'dmt' if adhesion == 'DMT' else 'jkr'} "
                              f"{adhes.get((i, j), 0.0):.10e}")
@@ -274,6 +282,29 @@ def contact_laws(case: Case, mats: dict[int, tuple[float, float, float]],
                     words.append(f"{friction.lower()} {mu:.10e}")
             out[(i, j)] = " ".join(words)
     return out
+
+
+def coating(case: Case, present: list[int], plastic: bool, other_normal_law: bool
+            ) -> dict[int, tuple[float, float]]:
+    """(delta_c, fact_mult) of each present material when some particle is coated (guide
+    Fig. 30), else {}. The guide defines the coating for elastic Hertzian particles."""
+    delta_c = case.material_values("elastic parameters", "delta_c")
+    fact = case.material_values("elastic parameters", "fact_mult")
+    coat = {m: (delta_c.get(m, 0.0), fact.get(m, 1.0)) for m in present}
+    if all(c == (0.0, 1.0) for c in coat.values()):
+        return {}
+    b = case.block("elastic parameters")
+    line = b.line if b else None
+    for m, (dc, f) in coat.items():
+        if dc < 0.0 or f <= 0.0:
+            raise Dp3dInputError(f"delta_c({m})={dc}, fact_mult({m})={f}: expected delta_c >= 0 "
+                                 "and fact_mult > 0 (guide Fig. 30)", case.path, line)
+    if plastic or other_normal_law:
+        raise NotSupportedYet("not supported yet: coated particles (delta_c, fact_mult) with "
+                              "plasticity, adhesion or linear_elasticity: the guide defines "
+                              "the coating of elastic Hertzian particles (Fig. 30)",
+                              case.path, line)
+    return coat
 
 
 def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float],
@@ -312,7 +343,8 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         "# box, which 'fix deform remap x' leaves out of the particle velocities (notes 4)",
         "pair_style dp3d" + (" affine yes" if any(rates) and _has_friction(laws) else "")
         + _plastic_style(case, plastic_options)
-        + (" history_file ${dp3d_dir}/contact_history.si" if restart_history else ""),
+        + (" history_file ${dp3d_dir}/contact_history.si" if restart_history else "")
+        + (" material_stress yes" if len(material_stress_columns(coord)) else ""),
     ]
     es_any = max(estar.values())
     filler = next(iter(laws.values()))    # same laws (dp3D: one per scene), never used
@@ -357,6 +389,14 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
     ]
     for name, k in _SIGMA.items():
         out.append(f"variable dp3d_sig_{name[3:]} equal -c_dp3d_stress[{k}]")
+    if material_stress_columns(coord):
+        out += ["# composite: stress partition per material, guide eq. (64); the materials'",
+                "# contributions add up to the stress of eq. (63)",
+                "compute dp3d_matstress all dp3d/material_stress"]
+        for col in material_stress_columns(coord):
+            comp, mat = col[4:6], int(col.rsplit("_", 1)[1])
+            k = 6 * mat + 1 + ["xx", "yy", "zz", "xy", "xz", "yz"].index(comp)   # type mat + 1
+            out.append(f"variable dp3d_{col} equal -c_dp3d_matstress[{k}]")
     out += [
         "# contacts of pair dp3d, tallied only on the steps that use them",
         "compute dp3d_state all dp3d/state",
@@ -477,11 +517,22 @@ def box_loading(case: Case, rates: tuple[float, float, float]) -> list[str]:
 
 def _plastic_style(case: Case, options: dict[str, str]) -> str:
     if case.mode != "elasto_plasticity":
-        return ""
+        return ""    # rot_elast_only changes nothing where every contact is elastic
     out = " prefactor " + options.get("prefactor", "printed")
     if "no_elasticity" in case.flags("elasto_plasticity and jamming key words"):
         out += " no_elasticity yes"
+    if "rot_elast_only" in case.flags("general key words"):
+        out += " rot_elast_only yes"
     return out
+
+
+def material_stress_columns(coord: CoordFile) -> list[str]:
+    """The tstress columns of eq. (64), sig_xx_mat_N ..., for a packing of several
+    materials; none for one material."""
+    present = sorted({p.material for p in coord.particles})
+    if len(present) < 2:
+        return []
+    return [f"sig_{c}_mat_{m}" for m in present for c in ("xx", "yy", "zz", "xy", "xz", "yz")]
 
 
 def _has_friction(laws: dict[tuple[int, int], str]) -> bool:

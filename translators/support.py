@@ -57,6 +57,10 @@ SUPPORTED: dict[tuple[str, str], str] = {
     ("temperatures and duration for stage", "none"): "yes",
     ("elastic parameters", "E"): "E* of pair dp3d",
     ("elastic parameters", "poisson"): "E* of pair dp3d",
+    ("elastic parameters", "delta_c"): "pair dp3d coated (Fig. 30; docs/contact_laws.md)",
+    ("elastic parameters", "fact_mult"): "pair dp3d coated (Fig. 30; docs/contact_laws.md)",
+    ("general key words", "rot_elast_only"):
+        "pair dp3d rot_elast_only: plastic contacts neither see nor drive rotations",
     ("plastic parameters", "sigy"): "sigma_1 of eq. (5) (ignored in jamming mode, 2.2)",
     ("plastic parameters", "Mstrain"): "M of eq. (5) (ignored in jamming mode, 2.2)",
     ("friction parameters", "frict"): "friction coefficient mu of eq. (4)",

@@ -1,0 +1,36 @@
+// Coated elastic particles, guide Fig. 30 (delta_c and fact_mult keywords).
+//
+// Branch 1 (delta < delta_c = t_i + t_j, t = delta_c(mat) R): Hertz, eq. (1), with E*.
+// Branch 2 (once delta >= delta_c): the moduli are multiplied by fact_mult, giving E2*,
+// and the force stays continuous at delta_c:
+//     N = 4/3 R*^(1/2) [E2* delta^(3/2) - (E2* - E*) delta_c^(3/2)].
+// N vanishes at delta_c^u = delta_c (1 - E*/E2*)^(2/3), which is the guide's
+// delta_c (1 - 1/fact_mult)^(2/3) when both particles carry the same fact_mult: below it
+// the contact has failed and transmits no normal force (Fig. 30b). Derivation and the
+// choices the guide leaves open: docs/contact_laws.md.
+#ifndef DP3D_LAW_COATED_H
+#define DP3D_LAW_COATED_H
+
+#include <cmath>
+
+namespace dp3d {
+
+// Normal force on branch 2 (>= 0: zero once the contact has failed).
+inline double coated_branch2_force(double estar, double estar2, double rstar, double delta,
+                                   double delta_coat)
+{
+  const double n = (4.0 / 3.0) * std::sqrt(rstar) *
+                   (estar2 * delta * std::sqrt(delta) -
+                    (estar2 - estar) * delta_coat * std::sqrt(delta_coat));
+  return n > 0.0 ? n : 0.0;
+}
+
+// Indentation below which a contact on branch 2 has failed, Fig. 30b.
+inline double coated_failure_indentation(double estar, double estar2, double delta_coat)
+{
+  return delta_coat * std::pow(1.0 - estar / estar2, 2.0 / 3.0);
+}
+
+}    // namespace dp3d
+
+#endif
