@@ -72,13 +72,20 @@ def _column_series(col: str) -> Series:
     return Series(col, 1.0, f"{col} ({unit})" if unit else col)
 
 
+def dp3d_label(col: str) -> str:
+    """ddp3D's label of a column: underscores dropped, except in the composites' columns,
+    which dp3D spells -sigzz_mat_1 (guide 3.6)."""
+    m = re.fullmatch(r"sig_(\w\w)_mat_(\d+)", col)
+    return f"sig{m.group(1)}_mat_{m.group(2)}" if m else col.replace("_", "")
+
+
 def series_for(name: str, tables: dict[str, dict[str, np.ndarray]]) -> Series:
     columns = {c for t in tables.values() for c in t}
     if name in ALIASES and ALIASES[name][0] in columns:
         col, f, label = ALIASES[name]
         return Series(col, f, label)
     for col in sorted(columns):
-        if col.replace("_", "") == name or col == name:
+        if dp3d_label(col) == name or col == name:
             return _column_series(col)
     raise Dp3dInputError(f"unknown label -{name}; valid labels: " + " ".join(
         "-" + n for n in valid_y_labels(tables)))
@@ -94,7 +101,7 @@ def valid_y_labels(tables: dict[str, dict[str, np.ndarray]]) -> list[str]:
     out = [n for n in out if any(ALIASES[n][0] in t for t in tables.values())]
     for t in tables.values():
         for c in t:
-            lab = c.replace("_", "")
+            lab = dp3d_label(c)
             if lab not in out and c != "timestep":
                 out.append(lab)
     return out

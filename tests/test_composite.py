@@ -86,3 +86,15 @@ def test_material_columns_of_a_composite_compaction_add_up(tmp_path):
                                           abs=1e-9 * abs(row["sig_zz"]) + 1e-300)
     # both materials carry load; the stiff material 2 carries more per particle
     assert last["sig_zz_mat_1"] < 0.0 and last["sig_zz_mat_2"] < 0.0
+    # ddp3D -dens -sigzz_mat_1 -sigzz_mat_2 -sigzz (guide 3.6): the plotted curves are the
+    # file's columns, in MPa
+    import numpy as np
+
+    from dp3d_lmp.plot import curves, read_table
+
+    fig = curves(case / "output", ["dens", "sigzz_mat_1", "sigzz_mat_2", "sigzz"])
+    table = read_table(case / "output" / "tstress")
+    (ax,) = fig.axes
+    for line, col in zip(ax.lines, ("sig_zz_mat_1", "sig_zz_mat_2", "sig_zz"), strict=True):
+        assert np.allclose(line.get_ydata(), table[col] * 1e-6, rtol=1e-15, atol=0)
+    fig.savefig(tmp_path / "composite.png")
