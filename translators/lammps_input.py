@@ -143,6 +143,8 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
         safe_dt=case.value("numerical parameters", "safe_dt", 5e-3), upscale=upscale,
         fixed_dt=fixed_dt)
     notes.append("numerics: " + numerics.how)
+    if numerics.warning:
+        notes.append(numerics.warning)
 
     box = [v * scale for v in coord.box]
     data = _data_file(coord, scale, numerics.mass_scale, mats, max(present) + 1)

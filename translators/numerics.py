@@ -13,6 +13,8 @@ INERTIAL_NUMBER_TARGET = 10 ** -3.5
 # Reference stress of the computed upscaling under strain control: the mean stress of
 # Hertzian packings at contact indentations delta/R of order 1e-3 is about 1e-4 E*.
 REFERENCE_STRESS_FRACTION_OF_ESTAR = 1.0e-4
+# Above this inertial number a compaction is not quasi-static (notes section 8).
+QUASI_STATIC_INERTIAL_NUMBER = 1.0e-3
 
 
 def effective_modulus(e1: float, nu1: float, e2: float, nu2: float) -> float:
@@ -40,6 +42,7 @@ class Numerics:
     timestep: float          # s
     critical_time: float     # Rayleigh time of the lightest, stiffest particle, scaled
     how: str                 # one line for the log
+    warning: str = ""        # set when the loading cannot be quasi-static
 
 
 def choose_numerics(*, r_min: float, d_mean: float, materials: dict[int, tuple[float, float,
@@ -47,21 +50,32 @@ def choose_numerics(*, r_min: float, d_mean: float, materials: dict[int, tuple[f
                     upscale: float, fixed_dt: float | None,
                     reference_stress: float | None = None) -> Numerics:
     """materials: index -> (E, poisson, density kg/m3) for the materials present."""
+    rho_max = max(m[2] for m in materials.values())
+    p_ref = reference_stress or REFERENCE_STRESS_FRACTION_OF_ESTAR * estar_max
     if upscale == 0.0 or strain_rate == 0.0:
         scale = 1.0
         how = "no mass upscaling" if upscale == 0.0 else "no upscaling (no strain rate)"
     else:
-        rho_max = max(m[2] for m in materials.values())
-        p_ref = reference_stress or REFERENCE_STRESS_FRACTION_OF_ESTAR * estar_max
         # I = epsdot d sqrt(s rho / P) = I_target  ->  s = (I_target / (epsdot d))^2 P / rho
         computed = (INERTIAL_NUMBER_TARGET / (strain_rate * d_mean)) ** 2 * p_ref / rho_max
+        # an upscaling never lightens the particles: at rates too fast for I_target with
+        # the real masses, the masses stay real (and the warning below says so)
+        computed = max(computed, 1.0)
         scale = computed * (1.0 if upscale == 1.0 else upscale)
         how = (f"computed mass upscaling {computed:.4g} (inertial number "
                f"{INERTIAL_NUMBER_TARGET:g} at reference stress {p_ref:.4g} Pa)")
         if upscale != 1.0:
             how += f" x upscale(1)={upscale:g}"
+    inertial = strain_rate * d_mean * math.sqrt(scale * rho_max / p_ref)
+    warning = ""
+    if inertial > QUASI_STATIC_INERTIAL_NUMBER:
+        warning = (f"WARNING: not quasi-static: the strain rate {strain_rate:g} 1/s gives an "
+                   f"inertial number {inertial:.3g} > {QUASI_STATIC_INERTIAL_NUMBER:g} at the "
+                   f"reference stress {p_ref:.4g} Pa with these masses (docs/numerics.md): "
+                   "lower the strain rate, or leave upscale(1)=1 to let dp3d-lmp choose the "
+                   "mass upscaling")
     t_crit = min(rayleigh_time(r_min, rho * scale, e, nu) for e, nu, rho in materials.values())
     if fixed_dt is not None:
-        return Numerics(scale, fixed_dt, t_crit, how + f"; fixed_dt={fixed_dt:g} s")
+        return Numerics(scale, fixed_dt, t_crit, how + f"; fixed_dt={fixed_dt:g} s", warning)
     return Numerics(scale, safe_dt * t_crit, t_crit,
-                    how + f"; dt = safe_dt {safe_dt:g} x Rayleigh time {t_crit:.4g} s")
+                    how + f"; dt = safe_dt {safe_dt:g} x Rayleigh time {t_crit:.4g} s", warning)
