@@ -246,8 +246,6 @@ void PairDp3d::init_style()
 {
   if (!atom->radius_flag || !atom->rmass_flag)
     error->all(FLERR, "pair_style dp3d requires atom_style sphere (radius and mass)");
-  if (comm->ghost_velocity == 0)
-    error->all(FLERR, "pair_style dp3d requires ghost velocities: use 'comm_modify vel yes'");
 
   // dp3D chooses one normal and one tangential law for the whole scene.
   const int n = atom->ntypes;
@@ -258,6 +256,11 @@ void PairDp3d::init_style()
       if (normal_of[i][j] != normal || tangential_of[i][j] != tangential)
         error->all(FLERR, "pair_coeff dp3d: types {} {} use other laws than types 1 1; dp3D "
                    "uses one friction and one adhesion model per scene", i, j);
+  // only friction reads the velocities of ghost particles: a frictionless scene need not
+  // communicate them
+  if (tangential != NO_FRICTION && comm->ghost_velocity == 0)
+    error->all(FLERR, "pair_style dp3d with friction requires ghost velocities: use "
+               "'comm_modify vel yes'");
 
   const bool extra = normal == PLASTIC || normal == COATED;    // delta_max and a flag
   const bool history = tangential == MINDLIN || tangential == COULOMB || extra;

@@ -334,7 +334,8 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         "dimension 3",
         "boundary " + " ".join("p" if p else "s" for p in case.periodic),
         "newton on",
-        "comm_modify vel yes",
+        *(["comm_modify vel yes  # friction reads the velocities of ghost particles"]
+          if _has_friction(laws) else []),
         "read_data ${dp3d_dir}/case.data",
         f"neighbor {skin:.10e} bin",
         "neigh_modify delay 0 every 1 check yes",

@@ -1,0 +1,34 @@
+"""Only the effects a scene calls for (design rule 2): the generated LAMMPS input of a
+frictionless, non-adhesive jamming scene holds the Hertz law, the box loading, damping,
+the measures its outputs need and the termination, and nothing else."""
+
+import subprocess
+
+from conftest import BIN, EXAMPLES
+
+
+def code_lines(folder):
+    text = (folder / "case.lmp").read_text()
+    return [line.split("#")[0].strip() for line in text.splitlines()
+            if line.split("#")[0].strip()]
+
+
+def test_jamming_scene_without_adhesion_or_friction_is_minimal(tmp_path):
+    out = subprocess.run([str(BIN / "dp3d-lmp"), "translate", str(EXAMPLES / "elastic_compaction"),
+                          "-o", str(tmp_path / "t")], capture_output=True, text=True)
+    assert out.returncode == 0, out.stdout + out.stderr
+    code = code_lines(tmp_path / "t")
+    # the pair: Hertz only, no setting
+    assert "pair_style dp3d" in code
+    assert all(c.split()[5:] == [] for c in code if c.startswith("pair_coeff"))
+    # the fixes and computes, exactly
+    fixes = sorted(c.split()[3] for c in code if c.startswith("fix "))
+    assert fixes == ["damping/cundall", "dp3d/box", "halt", "nve/sphere"]
+    computes = sorted(c.split()[3] for c in code if c.startswith("compute "))
+    assert computes == ["dp3d/state", "erotate/sphere", "pressure"]
+    # no ghost velocities (only friction reads them), no history, no extra machinery
+    words = " ".join(code)
+    for absent in ("comm_modify", "dmt", "jkr", "mindlin", "coulomb", "shear", "plastic",
+                   "coated", "bond", "voronoi", "temp", "heat", "material_stress", "matstress",
+                   "history", "dump", "contacts", "affine yes", "rot_elast_only"):
+        assert absent not in words, absent
