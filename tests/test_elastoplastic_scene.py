@@ -75,7 +75,7 @@ def test_restart_from_the_contact_history(tmp_path):
     histc = out / f"_{last.name[6:]}_histc"
     assert histc.exists()
 
-    def unload(name, with_history):
+    def unload(name, with_history, ranks=1):
         case = tmp_path / name
         case.mkdir()
         (case / "p200").write_text(last.read_text())
@@ -85,14 +85,24 @@ def test_restart_from_the_contact_history(tmp_path):
         text = text.replace("density>=0.7000E+00", "timestep>=200").replace(
             "epszdot=-0.1000E-03", "epszdot=0.1000E-03")
         (case / "input_dp3D").write_text(text)
-        r = subprocess.run([str(BIN / "dp3d-lmp"), str(case)], capture_output=True,
+        mpi = [str(BIN / "mpirun"), "-np", str(ranks)] if ranks > 1 else []
+        r = subprocess.run([*mpi, str(BIN / "dp3d-lmp"), str(case)], capture_output=True,
                            text=True, timeout=600)
         assert r.returncode == 0, r.stdout + r.stderr
         return read_rows(case / "output" / "tstress")[0]
 
+    # The restart point itself: a _coord file keeps no velocities (guide 4), so later steps
+    # of a restarted run cannot follow the continuous one; its forces at the restart can.
+    # Tolerance: positions are written with 12 significant digits, ~1e-16 m here, on
+    # overlaps of ~1e-7 m: up to 1e-9 relative in delta and 1.5e-9 in a force, errors that
+    # the stress sum averages out (the 1e-9 holds: measured on 1 and 2 ranks).
     end = compaction[-1]
-    restarted = unload("with", True)
-    for k in ("sig_xx", "sig_yy", "sig_zz"):
-        assert restarted[k] == pytest.approx(end[k], rel=1e-6)
+    for ranks in (1, 2):
+        if ranks == 2 and not (BIN / "mpirun").exists():
+            pytest.skip("the mpich wheel's mpirun is missing")
+        restarted = unload(f"with{ranks}", True, ranks)
+        for k in ("sig_xx", "sig_yy", "sig_zz", "sig_xy", "sig_xz", "sig_yz"):
+            assert restarted[k] == pytest.approx(end[k], rel=1e-9,
+                                                 abs=1e-9 * abs(end["sig_zz"])), (ranks, k)
     blind = unload("without", False)
     assert abs(blind["sig_zz"] - end["sig_zz"]) > 1e-3 * abs(end["sig_zz"])
