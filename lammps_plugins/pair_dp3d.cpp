@@ -40,7 +40,7 @@ static constexpr int NPLASTIC = 2;
 
 PairDp3d::PairDp3d(LAMMPS *lmp) :
     Pair(lmp), estar(nullptr), work(nullptr), gstar(nullptr), mu(nullptr), sigma_star(nullptr),
-    hardening(nullptr), estar_coated(nullptr), gstar_coated(nullptr), coat_fraction(nullptr),
+    hardening(nullptr), plastic_c2(nullptr), plastic_prefactor(nullptr), estar_coated(nullptr), gstar_coated(nullptr), coat_fraction(nullptr),
     normal_of(nullptr),
     tangential_of(nullptr), maxrad(nullptr), normal(HERTZ), tangential(NO_FRICTION), affine(0),
     no_elasticity(0), prefactor_storakers(0), rot_elast_only(0), material_stress(0), nhistory(NTANGENTIAL), fix_history(nullptr),
@@ -69,6 +69,8 @@ PairDp3d::~PairDp3d()
     memory->destroy(mu);
     memory->destroy(sigma_star);
     memory->destroy(hardening);
+    memory->destroy(plastic_c2);
+    memory->destroy(plastic_prefactor);
     memory->destroy(estar_coated);
     memory->destroy(gstar_coated);
     memory->destroy(coat_fraction);
@@ -90,6 +92,8 @@ void PairDp3d::allocate()
   memory->create(mu, n + 1, n + 1, "pair:mu");
   memory->create(sigma_star, n + 1, n + 1, "pair:sigma_star");
   memory->create(hardening, n + 1, n + 1, "pair:hardening");
+  memory->create(plastic_c2, n + 1, n + 1, "pair:plastic_c2");
+  memory->create(plastic_prefactor, n + 1, n + 1, "pair:plastic_prefactor");
   memory->create(estar_coated, n + 1, n + 1, "pair:estar_coated");
   memory->create(gstar_coated, n + 1, n + 1, "pair:gstar_coated");
   memory->create(coat_fraction, n + 1, n + 1, "pair:coat_fraction");
@@ -100,6 +104,7 @@ void PairDp3d::allocate()
       setflag[i][j] = 0;
       estar[i][j] = work[i][j] = gstar[i][j] = mu[i][j] = 0.0;
       sigma_star[i][j] = hardening[i][j] = 0.0;
+      plastic_c2[i][j] = plastic_prefactor[i][j] = 0.0;
       estar_coated[i][j] = gstar_coated[i][j] = coat_fraction[i][j] = 0.0;
       normal_of[i][j] = HERTZ;
       tangential_of[i][j] = NO_FRICTION;
@@ -302,6 +307,9 @@ double PairDp3d::init_one(int i, int j)
   mu[j][i] = mu[i][j];
   sigma_star[j][i] = sigma_star[i][j];
   hardening[j][i] = hardening[i][j];
+  plastic_c2[i][j] = plastic_c2[j][i] = dp3d::storakers_c2(hardening[i][j]);
+  plastic_prefactor[i][j] = plastic_prefactor[j][i] = dp3d::storakers_prefactor(
+      sigma_star[i][j], plastic_c2[i][j], hardening[i][j], prefactor_storakers);
   estar_coated[j][i] = estar_coated[i][j];
   gstar_coated[j][i] = gstar_coated[i][j];    // coat_fraction is not symmetric
   normal_of[j][i] = normal_of[i][j];
@@ -429,16 +437,17 @@ double PairDp3d::normal_force(int itype, int jtype, double rstar, double delta,
   }
   if (NORMAL == PLASTIC) {
     const double sig = sigma_star[itype][jtype], M = hardening[itype][jtype];
-    const double c2 = dp3d::storakers_c2(M);
+    const double c2 = plastic_c2[itype][jtype], k = plastic_prefactor[itype][jtype];
     double &delta_max = hist[NTANGENTIAL];
     double &plastic = hist[NTANGENTIAL + 1];
     if (delta >= delta_max) {    // loading: elastic until N_plast <= N_Hertz, eq. (9)
-      const double a_hertz = dp3d::hertz_contact_radius(rstar, delta);
-      const double n_hertz = (4.0 / 3.0) * es * a_hertz * delta;
-      const double n_plast =
-          dp3d::storakers_force(sig, c2, M, rstar, delta, prefactor_storakers);
+      const double n_plast = dp3d::storakers_force(k, M, rstar, delta);
       if (update) delta_max = delta;
-      if (no_elasticity || plastic != 0.0 || n_plast <= n_hertz) {
+      // a contact that has yielded stays plastic: Hertz is evaluated only before that
+      const bool yielded = no_elasticity || plastic != 0.0;
+      const double a_hertz = yielded ? 0.0 : dp3d::hertz_contact_radius(rstar, delta);
+      const double n_hertz = (4.0 / 3.0) * es * a_hertz * delta;
+      if (yielded || n_plast <= n_hertz) {
         if (update && plastic == 0.0) plastic = 1.0;
         status = PLASTIC_LOADING;
         a = dp3d::plastic_contact_radius(c2, rstar, delta);
@@ -453,8 +462,7 @@ double PairDp3d::normal_force(int itype, int jtype, double rstar, double delta,
       if (w > 0.0 && plastic != 2.0) return n_repulsive - dp3d::jkr_dp3d_adhesive_force(w, es, a);
     } else if (plastic != 0.0) {    // elastic unloading and reloading, eq. (10)
       const double a0 = dp3d::plastic_contact_radius(c2, rstar, delta_max);
-      const double nmax =
-          dp3d::storakers_force(sig, c2, M, rstar, delta_max, prefactor_storakers);
+      const double nmax = dp3d::storakers_force(k, M, rstar, delta_max);
       n_repulsive = dp3d::mj_unloading_force(es, nmax, a0, delta_max, delta, a);
       status = PLASTIC_UNLOADING;
       const double w = work[itype][jtype];

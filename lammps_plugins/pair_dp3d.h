@@ -43,6 +43,8 @@ class PairDp3d : public Pair {
   double **mu;        // friction coefficient
   double **sigma_star;    // Storakers strength sigma* of the pair (Pa), eq. (6)
   double **hardening;     // M = 1/m, eq. (5)
+  double **plastic_c2;          // c(M)^2 of the pair (notes 1), set by init_one
+  double **plastic_prefactor;   // K of eq. (6), N = K R*^(1-M/2) delta^(1+M/2)
   double **estar_coated;     // E* with both moduli multiplied by fact_mult, Fig. 30
   double **gstar_coated;     // G* likewise, for Mindlin friction on branch 2
   double **coat_fraction;    // [i][j]: delta_c of type i's material: t_i = delta_c R_i

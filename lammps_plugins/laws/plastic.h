@@ -13,14 +13,21 @@ inline double storakers_c2(double M)
   return 1.43 * std::exp(-0.97 * M);
 }
 
-// Eq. (6) as printed: N = 2^(1-M) 3^(1-M) pi sigma* c^(2+M) R*^(1-M/2) delta^(1+M/2);
-// with prefactor_storakers the notes' 2^(1-M/2) replaces 2^(1-M). M = 0 gives eq. (7).
-inline double storakers_force(double sigma_star, double c2, double M, double rstar,
-                              double delta, bool prefactor_storakers)
+// Eq. (6) as printed: N = K R*^(1-M/2) delta^(1+M/2), with the prefactor
+// K = 2^(1-M) 3^(1-M) pi sigma* c^(2+M); with prefactor_storakers the notes' 2^(1-M/2)
+// replaces 2^(1-M). K depends on the material pair only: computed once per pair.
+inline double storakers_prefactor(double sigma_star, double c2, double M,
+                                  bool prefactor_storakers)
 {
   const double two = prefactor_storakers ? std::pow(2.0, 1.0 - 0.5 * M) : std::pow(2.0, 1.0 - M);
-  return two * std::pow(3.0, 1.0 - M) * M_PI * sigma_star * std::pow(c2, 1.0 + 0.5 * M) *
-      std::pow(rstar, 1.0 - 0.5 * M) * std::pow(delta, 1.0 + 0.5 * M);
+  return two * std::pow(3.0, 1.0 - M) * M_PI * sigma_star * std::pow(c2, 1.0 + 0.5 * M);
+}
+
+// N of eq. (6) from its prefactor K; M = 0 (perfect plasticity) is eq. (7), N = K R* delta.
+inline double storakers_force(double prefactor, double M, double rstar, double delta)
+{
+  if (M == 0.0) return prefactor * rstar * delta;
+  return prefactor * std::pow(rstar, 1.0 - 0.5 * M) * std::pow(delta, 1.0 + 0.5 * M);
 }
 
 // Eq. (8): plastic contact radius a^2 = 2 c^2 R* delta.

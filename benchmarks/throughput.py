@@ -1,0 +1,243 @@
+"""Throughput of dp3d-lmp's paths, as ratios measured in one run; regenerates
+docs/performance.md (issue: accuracy, cost and throughput).
+
+Scene: the end of examples/elastic_compaction (jammed at a relative density of 0.67),
+replicated REP^3 times (REP=4: 12,800 spheres), periodic, under fix deform (isostatic
+compression), fix nve/sphere and fix damping/cundall, 1 core unless said.
+
+    python benchmarks/throughput.py [--rep 4] [--steps 1000] [--write-doc] [--profile]
+
+Tables: particle-steps/s of each pair path against native pair granular; the cost of an
+all-on translation against the minimal one; memory per particle (LAMMPS's own count of
+its allocations, neighbour lists and contact history included); the driver's overhead
+over lmp -in; 1 against 2 MPI ranks; with --profile, where the time goes (valgrind
+callgrind, which counts instructions and is not disturbed by a noisy machine).
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+BIN = Path(sys.executable).parent
+E, NU, MU = 2.0e11, 0.3, 0.3
+ESTAR = E / (2.0 * (1.0 - NU * NU))
+GSTAR = E / (4.0 * (2.0 - NU) * (1.0 + NU))
+SIGY = 4.0e8                   # plastic paths: yield stress of the material (Pa)
+# (name, setup lines, pair lines); the native twin of each of ours is the row before it
+PATHS = [
+    ("native hertz/material, frictionless", ["comm_modify vel yes"],   # granular needs it
+     ["pair_style granular", f"pair_coeff * * hertz/material {E!r} 0.0 {NU!r} tangential "
+      "linear_nohistory 0.0 0.0 damping velocity"]),
+    ("dp3d hertz, frictionless", [], ["pair_style dp3d", f"pair_coeff * * hertz {ESTAR!r}"]),
+    ("native hertz/material + mindlin/force", ["comm_modify vel yes"],
+     ["pair_style granular", f"pair_coeff * * hertz/material {E!r} 0.0 {NU!r} tangential "
+      f"mindlin/force NULL 0.0 {MU} damping velocity"]),
+    ("dp3d hertz + mindlin (affine slip)", ["comm_modify vel yes"],
+     ["pair_style dp3d affine yes", f"pair_coeff * * hertz {ESTAR!r} mindlin {GSTAR!r} {MU}"]),
+    ("native mdr + mindlin (plastic)", ["comm_modify vel yes", "newton off"],
+     ["pair_style granular", f"pair_coeff * * mdr {E!r} {NU!r} {SIGY!r} 0.0 0.5 0.5 "
+      f"tangential mindlin NULL 0.0 {MU} damping mdr 1"]),
+    ("dp3d plastic + mindlin (affine slip)", ["comm_modify vel yes"],
+     ["pair_style dp3d affine yes", f"pair_coeff * * hertz {ESTAR!r} plastic {SIGY / 2!r} 0.0 "
+      f"mindlin {GSTAR!r} {MU}"]),
+]
+# the scene's own translation against a deliberately all-on one of the same scene
+ALL_ON = ("dp3d all on: mindlin + jkr + material stress, statistics every step",
+          ["comm_modify vel yes"],
+          ["pair_style dp3d affine yes material_stress yes",
+           f"pair_coeff * * hertz {ESTAR!r} jkr 0.01 mindlin {GSTAR!r} {MU}",
+           "compute st all dp3d/state", "compute ms all dp3d/material_stress",
+           "compute ct all dp3d/contacts", "compute erot all erotate/sphere",
+           "thermo_style custom step press c_st[1] c_ms[3] c_erot", "thermo 1"])
+
+
+def packed_data(rep: int, work: Path) -> Path:
+    from mpi4py import MPI  # noqa: F401
+
+    import lammps
+
+    from dp3d_lmp.case_io import translate_case
+
+    tr = translate_case(ROOT / "examples" / "elastic_compaction")
+    folder = tr.write(work / "tr")
+    lmp = lammps.lammps(cmdargs=["-screen", "none", "-log", "none", "-var", "dp3d_dir",
+                                 str(folder)])
+    lmp.command(f"include {folder}/case.lmp")
+    lmp.command("run 5000000")      # fix halt of case.lmp ends it at density 0.67
+    lmp.command(f"replicate {rep} {rep} {rep}")
+    lmp.command(f"write_data {work}/packed.data")
+    lmp.close()
+    return work / "packed.data"
+
+
+def bench_input(data: Path, setup: list[str], pair: list[str], steps: int) -> str:
+    atom_style = "sphere 1" if any("mdr" in p for p in pair) else "sphere"
+    newton = "off" if "newton off" in setup else "on"
+    lines = ["units si", f"atom_style {atom_style}", "boundary p p p", f"newton {newton}",
+             *[s for s in setup if not s.startswith("newton")], f"read_data {data}",
+             "neighbor 1e-5 bin", "neigh_modify delay 0 every 1 check yes", *pair,
+             "timestep 1e-2", "fix i all nve/sphere", "fix c all damping/cundall 0.05 0.05",
+             "fix d all deform 1 x trate -1e-5 y trate -1e-5 z trate -1e-5 remap x",
+             "run 100", 'variable t0 equal "time"', "print TIMER_START",
+             f"run {steps}", "print TIMER_END", "print PRESSURE=$(press)"]
+    return "\n".join(lines) + "\n"
+
+
+def run_lmp(script: Path, ranks: int = 1) -> tuple[float, float, float]:
+    """(seconds of the timed run, avg MB per rank of LAMMPS's allocations, pressure)."""
+    log = script.with_suffix(".log")
+    cmd = [str(BIN / "lmp"), "-in", str(script), "-log", str(log), "-screen", "none"]
+    if ranks > 1:
+        cmd = [str(BIN / "mpirun"), "-np", str(ranks), *cmd]
+    env = dict(os.environ, OMP_NUM_THREADS="1")
+    done = subprocess.run(cmd, env=env, capture_output=True, text=True)
+    text = log.read_text() if log.exists() else ""
+    if done.returncode != 0:
+        raise SystemExit(f"{script.name} failed:\n{text[-2000:]}{done.stderr[-2000:]}")
+    # the timed run is the second 'Loop time' of the log
+    loops = [float(m) for m in re.findall(r"Loop time of ([0-9.eE+-]+)", text)]
+    mem = [float(m) for m in re.findall(r"Per MPI rank memory allocation \(min/avg/max\) = "
+                                        r"[0-9.eE+-]+ \| ([0-9.eE+-]+)", text)]
+    press = float(re.findall(r"PRESSURE=([0-9.eE+-]+)", text)[-1])
+    return loops[-1], mem[-1], press
+
+
+def natoms(data: Path) -> int:
+    for line in data.read_text().splitlines()[:10]:
+        if line.strip().endswith("atoms"):
+            return int(line.split()[0])
+    raise ValueError(data)
+
+
+def driver_overhead(work: Path) -> tuple[float, float]:
+    """Seconds of dp3d-lmp and of lmp -in on the main example's generated input (best of 2)."""
+    case = work / "case"
+    shutil.copytree(ROOT / "examples" / "elastic_compaction", case,
+                    ignore=shutil.ignore_patterns("output", "lammps"))
+    subprocess.run([str(BIN / "dp3d-lmp"), "translate", str(case), "-o", str(work / "tr2")],
+                   check=True, capture_output=True)
+    best_driver = best_lmp = float("inf")
+    for k in range(2):
+        t0 = time.perf_counter()
+        subprocess.run([str(BIN / "dp3d-lmp"), str(case), "--out", str(work / f"o{k}")],
+                       check=True, capture_output=True)
+        best_driver = min(best_driver, time.perf_counter() - t0)
+        t0 = time.perf_counter()
+        subprocess.run([str(BIN / "lmp"), "-in", str(work / "tr2" / "in.dp3d"), "-log",
+                        str(work / f"l{k}.log"), "-screen", "none"], check=True,
+                       capture_output=True)
+        best_lmp = min(best_lmp, time.perf_counter() - t0)
+        shutil.rmtree(work / "tr2" / "dumps", ignore_errors=True)
+    return best_driver, best_lmp
+
+
+def profile(data_small: Path, work: Path, steps: int) -> list[tuple[float, str]]:
+    """Share of instructions (callgrind, exclusive) of the top functions of the HM path."""
+    name, setup, pair = PATHS[3]
+    script = work / "profile.in"
+    script.write_text(bench_input(data_small, setup, pair, steps))
+    out = work / "callgrind.out"
+    env = dict(os.environ, OMP_NUM_THREADS="1")
+    subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={out}",
+                    sys.executable, "-c", "from lammps.executable import lmp; lmp()", "-in",
+                    str(script), "-log", "none", "-screen", "none"], check=True, env=env,
+                   capture_output=True)
+    text = subprocess.run(["callgrind_annotate", "--inclusive=no", str(out)], check=True,
+                          capture_output=True, text=True).stdout
+    rows = []
+    for line in text.splitlines():
+        m = re.match(r"\s*([0-9,]+) \(\s*([0-9.]+)%\)\s+(\S.*)", line)
+        if m:
+            rows.append((float(m.group(2)), m.group(3).split(" [")[0][:90]))
+    return rows[1:9]   # the first row is the program total
+
+
+def table(header: list[str], rows: list[list[str]]) -> str:
+    out = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    out += ["| " + " | ".join(r) + " |" for r in rows]
+    return "\n".join(out)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--rep", type=int, default=4)
+    ap.add_argument("--steps", type=int, default=1000)
+    ap.add_argument("--write-doc", action="store_true")
+    ap.add_argument("--profile", action="store_true")
+    args = ap.parse_args()
+    sections = []
+    with tempfile.TemporaryDirectory() as tmp:
+        work = Path(tmp)
+        data = packed_data(args.rep, work)
+        n = natoms(data)
+        rates, mems = {}, {}
+        for k, (name, setup, pair) in enumerate([*PATHS, ALL_ON]):
+            script = work / f"p{k}.in"
+            script.write_text(bench_input(data, setup, pair, args.steps))
+            seconds, mem, _ = run_lmp(script)
+            rates[name], mems[name] = n * args.steps / seconds, mem
+            print(f"{name}: {rates[name]:.3e} particle-steps/s", file=sys.stderr)
+        rows = []
+        for k, (name, _, _) in enumerate(PATHS):
+            native = PATHS[k - k % 2][0]
+            rows.append([name, f"{rates[name]:.3e}", f"{rates[name] / rates[native]:.2f}"])
+        sections.append((f"Pair paths ({n} spheres, {args.steps} steps, 1 core)",
+                         table(["path", "particle-steps/s", "ratio to its native twin"], rows)))
+        minimal, allon = PATHS[1][0], ALL_ON[0]
+        sections.append(("Only what the scene calls for", table(
+            ["translation", "particle-steps/s", "ratio"],
+            [[minimal + " (the jamming scene's own)", f"{rates[minimal]:.3e}", "1.00"],
+             [allon, f"{rates[allon]:.3e}", f"{rates[allon] / rates[minimal]:.2f}"]])))
+        sections.append(("Memory per particle (LAMMPS's count: atoms, neighbour lists, "
+                         "contact history)", table(
+            ["path", "MB per rank", "bytes per particle"],
+            [[name, f"{mems[name]:.1f}", f"{mems[name] * 1048576 / n:.0f}"]
+             for name in [p[0] for p in PATHS] + [allon]])))
+        drv, lmp_in = driver_overhead(work)
+        sections.append(("Driver overhead (examples/elastic_compaction, whole run, best of 2)",
+                         table(["path", "s", "overhead"],
+                               [["lmp -in in.dp3d", f"{lmp_in:.2f}", ""],
+                                ["dp3d-lmp", f"{drv:.2f}", f"{(drv / lmp_in - 1) * 100:.1f} %"]])))
+        if (BIN / "mpirun").exists():
+            name, setup, pair = PATHS[3]
+            script = work / "mpi.in"
+            script.write_text(bench_input(data, setup, pair, args.steps))
+            t1, _, p1 = run_lmp(script, 1)
+            t2, _, p2 = run_lmp(script, 2)
+            sections.append((f"MPI ({name}, {n} spheres)", table(
+                ["ranks", "s", "speed-up", "parallel efficiency", "final pressure (Pa)"],
+                [["1", f"{t1:.2f}", "1.00", "100 %", f"{p1:.10e}"],
+                 ["2", f"{t2:.2f}", f"{t1 / t2:.2f}", f"{t1 / t2 / 2 * 100:.0f} %",
+                  f"{p2:.10e}"]])))
+        if args.profile:
+            small = packed_data(2, work / "small") if (work / "small").mkdir() is None else None
+            rows = profile(small, work, 300)
+            sections.append(("Where the time goes (callgrind, exclusive instructions, "
+                             f"{PATHS[3][0]}, {natoms(small)} spheres, 300 steps)",
+                             table(["share", "function"], [[f"{s:.1f} %", f"`{f}`"]
+                                                          for s, f in rows])))
+    text = "\n\n".join(f"### {title}\n\n{body}" for title, body in sections)
+    print(text)
+    if args.write_doc:
+        doc = ROOT / "docs" / "performance.md"
+        head, sep, _ = doc.read_text().partition("<!-- measured -->")
+        if not sep:
+            raise SystemExit("docs/performance.md has no '<!-- measured -->' marker")
+        stamp = time.strftime("%Y-%m-%d")
+        doc.write_text(f"{head}<!-- measured -->\n\nMeasured {stamp} by "
+                       f"`python benchmarks/throughput.py --rep {args.rep} --steps "
+                       f"{args.steps}{' --profile' if args.profile else ''} --write-doc`.\n\n"
+                       + text + "\n")
+
+
+if __name__ == "__main__":
+    main()
