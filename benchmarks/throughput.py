@@ -118,26 +118,78 @@ def natoms(data: Path) -> int:
     raise ValueError(data)
 
 
-def driver_overhead(work: Path) -> tuple[float, float]:
-    """Seconds of dp3d-lmp and of lmp -in on the main example's generated input (best of 2)."""
-    case = work / "case"
+def replicated_case(work: Path, rep: int, steps: int) -> Path:
+    """examples/elastic_compaction with its gas replicated rep^3 times, stopped after steps."""
+    import dataclasses
+
+    from dp3d_lmp.translators.coordfile import read_coord, write_coord
+
+    case = work / f"case{rep}"
     shutil.copytree(ROOT / "examples" / "elastic_compaction", case,
                     ignore=shutil.ignore_patterns("output", "lammps"))
+    if rep > 1:
+        c = read_coord(case / "gas200")
+        lo, hi = c.box[:3], c.box[3:]
+        size = [h - low for low, h in zip(lo, hi, strict=True)]
+        parts = [dataclasses.replace(p, x=p.x + i * size[0], y=p.y + j * size[1],
+                                     z=p.z + k * size[2])
+                 for i in range(rep) for j in range(rep) for k in range(rep)
+                 for p in c.particles]
+        box = (*lo, *(low + rep * d for low, d in zip(lo, size, strict=True)))
+        write_coord(dataclasses.replace(c, particles=tuple(parts), box=box), case / "gas200",
+                    overwrite=True)
+        text = (case / "input_dp3D").read_text()
+        (case / "input_dp3D").write_text(text.replace("density>=0.6700E+00",
+                                                      f"timestep>={steps}"))
+    return case
+
+
+def driver_overhead(work: Path, rep: int = 1, steps: int = 0) -> list[list[str]]:
+    """A case run by dp3d-lmp and by lmp -in on the same generated input (best of 2 each):
+    whole commands (Python start-up and imports included), and in one process
+    (run_translation against lammps.file(in.dp3d)), which is what a long run pays."""
+    from mpi4py import MPI  # noqa: F401
+
+    import lammps
+
+    from dp3d_lmp.case_io import translate_case
+    from dp3d_lmp.driver import run_translation
+
+    case = replicated_case(work, rep, steps)
+    work = work / f"overhead{rep}"
     subprocess.run([str(BIN / "dp3d-lmp"), "translate", str(case), "-o", str(work / "tr2")],
                    check=True, capture_output=True)
-    best_driver = best_lmp = float("inf")
+    best = {"cmd_driver": 1e30, "cmd_lmp": 1e30, "in_driver": 1e30, "in_lmp": 1e30}
+
+    def clock(key, fn, *args, **kwargs):
+        t0 = time.perf_counter()
+        fn(*args, **kwargs)
+        best[key] = min(best[key], time.perf_counter() - t0)
+
+    def plain_lmp(folder):
+        lmp = lammps.lammps(cmdargs=["-screen", "none", "-log", "none"])
+        lmp.file(str(folder / "in.dp3d"))
+        lmp.close()
+
     for k in range(2):
-        t0 = time.perf_counter()
-        subprocess.run([str(BIN / "dp3d-lmp"), str(case), "--out", str(work / f"o{k}")],
-                       check=True, capture_output=True)
-        best_driver = min(best_driver, time.perf_counter() - t0)
-        t0 = time.perf_counter()
-        subprocess.run([str(BIN / "lmp"), "-in", str(work / "tr2" / "in.dp3d"), "-log",
-                        str(work / f"l{k}.log"), "-screen", "none"], check=True,
-                       capture_output=True)
-        best_lmp = min(best_lmp, time.perf_counter() - t0)
+        clock("cmd_driver", subprocess.run, [str(BIN / "dp3d-lmp"), str(case), "--out",
+                                             str(work / f"o{k}")], check=True,
+              capture_output=True)
+        clock("cmd_lmp", subprocess.run, [str(BIN / "lmp"), "-in", str(work / "tr2" / "in.dp3d"),
+                                          "-log", str(work / f"l{k}.log"), "-screen", "none"],
+              check=True, capture_output=True)
         shutil.rmtree(work / "tr2" / "dumps", ignore_errors=True)
-    return best_driver, best_lmp
+        tr = translate_case(case)
+        folder = tr.write(work / f"in{k}")
+        clock("in_driver", run_translation, tr, folder, work / f"io{k}",
+              progress=lambda line: None)
+        clock("in_lmp", plain_lmp, folder)
+    return [["whole commands: lmp -in in.dp3d", f"{best['cmd_lmp']:.2f}", ""],
+            ["whole commands: dp3d-lmp", f"{best['cmd_driver']:.2f}",
+             f"{(best['cmd_driver'] / best['cmd_lmp'] - 1) * 100:.1f} %"],
+            ["in one process: lammps.file(in.dp3d)", f"{best['in_lmp']:.2f}", ""],
+            ["in one process: dp3d_lmp.driver.run_translation", f"{best['in_driver']:.2f}",
+             f"{(best['in_driver'] / best['in_lmp'] - 1) * 100:.1f} %"]]
 
 
 def profile(data_small: Path, work: Path, steps: int) -> list[tuple[float, str]]:
@@ -202,11 +254,12 @@ def main() -> None:
             ["path", "MB per rank", "bytes per particle"],
             [[name, f"{mems[name]:.1f}", f"{mems[name] * 1048576 / n:.0f}"]
              for name in [p[0] for p in PATHS] + [allon]])))
-        drv, lmp_in = driver_overhead(work)
-        sections.append(("Driver overhead (examples/elastic_compaction, whole run, best of 2)",
-                         table(["path", "s", "overhead"],
-                               [["lmp -in in.dp3d", f"{lmp_in:.2f}", ""],
-                                ["dp3d-lmp", f"{drv:.2f}", f"{(drv / lmp_in - 1) * 100:.1f} %"]])))
+        sections.append(("Driver overhead (examples/elastic_compaction, whole run: 200 "
+                         "spheres, the worst case for a per-chunk cost)",
+                         table(["path", "s", "overhead"], driver_overhead(work))))
+        sections.append(("Driver overhead (the same gas replicated 3x3x3: 5400 spheres, first "
+                         "20000 steps)",
+                         table(["path", "s", "overhead"], driver_overhead(work, 3, 20000))))
         if (BIN / "mpirun").exists():
             name, setup, pair = PATHS[3]
             script = work / "mpi.in"

@@ -14,8 +14,8 @@ from dp3d_lmp.translators.coordfile import CoordFile, Particle, format_coord
 from dp3d_lmp.translators.histc import header as histc_header
 from dp3d_lmp.translators.lammps_input import CHUNK_KEYWORDS, RUN_CHUNK, Translation
 
-from .progress import Progress
-from .schedule import Schedule
+from .progress import RECORD_KEY, Progress
+from .schedule import QUANTITY, Schedule
 from .writers import CSTATUS_COLUMNS, TSTRESS_COLUMNS, ZAVE_COLUMNS, ColumnFile, LogFile
 
 THERMO = ("step", "time", "dt", "v_dp3d_density", "v_dp3d_density_geom", "v_dp3d_eps_xx",
@@ -32,6 +32,25 @@ class RunFailed(Exception):
 _THERMO_NAMES = {"Step": "timestep", "Time": "time", "Dt": "dt", "KinEng": "kin_energy",
                  "Atoms": "atoms", "c_dp3d_state[1]": "n_contacts", "v_dp3d_z": "z_mean",
                  "c_dp3d_state[5]": "plastic", "c_dp3d_state[6]": "plast_unl"}
+
+
+def _light_variables(tr: Translation) -> dict[str, str]:
+    """Record keys the driver reads after every chunk, and the equal-style variables that
+    give them: what the schedules, the progress line and the health checks need. Reading
+    these few is ~20 times cheaper than the whole thermo line, which is read only when a
+    row is written."""
+    keys = {"timestep", "time", "density", "pressure", "atoms"}
+    for name in ("writing output files", "writing coordinate files",
+                 "writing contact history files"):
+        what = tr.case.schedule(name)[0]
+        if what in QUANTITY:
+            keys.add(QUANTITY[what])
+    keys.update(RECORD_KEY[c.name] for c in tr.case.termination if c.name in RECORD_KEY)
+    return {k: f"dp3d_{k}" for k in sorted(keys)}
+
+
+def _light_record(lmp, variables: dict[str, str]) -> dict[str, float]:
+    return {k: float(lmp.extract_variable(v)) for k, v in variables.items()}
 
 
 def _record(thermo: dict) -> dict[str, float]:
@@ -88,6 +107,9 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
                 THERMO + tuple(f"v_dp3d_{c}" for c in material_columns)))
             lmp.command("thermo_modify norm no")
             lmp.command(f"thermo {RUN_CHUNK}")
+            for name, formula in (("dp3d_timestep", "step"), ("dp3d_time", "time"),
+                                  ("dp3d_atoms", "atoms")):     # driver I/O only
+                lmp.command(f"variable {name} equal {formula}")
             tracked = any(p.tagged or p.spied for p in tr.coord.particles)
             if tr.case.schedule("writing contact history files")[0] != "none" or tracked:
                 lmp.command("compute dp3d_contacts all dp3d/contacts")
@@ -109,6 +131,7 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
             _write_coord(lmp, tr, out_dir, n_coord, rank)
         n_atoms = rec["atoms"]
         progress_line = Progress(tr.case.termination, rec)
+        light = _light_variables(tr)
         while True:
             try:
                 lmp.command(f"run {RUN_CHUNK} {CHUNK_KEYWORDS}")
@@ -123,9 +146,15 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
             stop = lmp.extract_variable("dp3d_stop") != 0.0
             if stop:  # fix halt ended the chunk early, before its thermo line
                 lmp.command("run 0 post no")
-            rec = _record(lmp.last_thermo())
-            _check_health(rec, n_atoms)
-            if out_sched.due(rec) or stop:
+            now = _light_record(lmp, light)
+            _check_health(now, n_atoms)
+            out_due, coord_due, histc_due = (out_sched.due(now), coord_sched.due(now),
+                                             histc_sched.due(now))
+            if out_due or coord_due or histc_due or stop:
+                rec = _record(lmp.last_thermo())
+            else:
+                rec = now
+            if out_due or stop:
                 _write_rows(files, rec)
                 if tracked:
                     write_tags_and_spies(lmp, tr, out_dir, world, rec, files)
@@ -133,12 +162,12 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
                     log.line(f"step {int(rec['timestep']):10d}  time {rec['time']:.6e} s  "
                              f"density {rec['density']:.5f}  pressure {rec['pressure']:.5e} Pa"
                              f"  Z {rec['z_mean']:.3f}")
-            if coord_sched.due(rec) or (stop and coord_sched.what != "none"):
+            if coord_due or (stop and coord_sched.what != "none"):
                 n_coord += 1
                 _write_coord(lmp, tr, out_dir, n_coord, rank)
                 if log:
                     log.line(f"  wrote _coord{n_coord:04d}")
-            if histc_sched.due(rec) or (stop and histc_sched.what != "none"):
+            if histc_due or (stop and histc_sched.what != "none"):
                 name = write_histc(lmp, tr, out_dir, n_coord, world, rec)
                 if log and name:
                     log.line(f"  wrote {name}")
@@ -170,7 +199,7 @@ def _check_health(rec: dict[str, float], n_atoms: float) -> None:
                         f"of {int(n_atoms)} left; the time step is too large or the packing "
                         "exploded (check safe_dt and upscale(1))")
     for k in ("pressure", "kin_energy", "density"):
-        if not math.isfinite(rec[k]):
+        if k in rec and not math.isfinite(rec[k]):
             raise RunFailed(f"{k} became {rec[k]} at step {int(rec['timestep'])}: the run "
                             "blew up numerically (check safe_dt, fixed_dt and upscale(1))")
 

@@ -30,3 +30,59 @@ def test_gaz_to_pack(tmp_path):
     assert last["pressure"] <= 2.0e4 * 1.01       # the controller never overshoots much
     assert list(o.glob("_*_histc"))               # 'end' under contact history files
     assert len(list(o.glob("_coord*"))) >= 25     # density=0.01 from 0.30 to 0.55
+
+
+def _run_example(tmp_path, name, edits):
+    case = tmp_path / name
+    shutil.copytree(ROOT / "examples" / name, case,
+                    ignore=shutil.ignore_patterns("output", "lammps", "*.png"))
+    p = case / "input_dp3D"
+    text = p.read_text()
+    for a, b in edits:
+        assert a in text, a
+        text = text.replace(a, b)
+    p.write_text(text)
+    out = subprocess.run([str(BIN / "dp3d-lmp"), str(case)], capture_output=True, text=True,
+                         timeout=600)
+    assert out.returncode == 0, out.stdout + out.stderr
+    return case / "output"
+
+
+def _rows(path):
+    lines = path.read_text().splitlines()
+    head = lines[0].split()
+    return [dict(zip(head, map(float, x.split()), strict=True)) for x in lines[1:]]
+
+
+def test_unl_rel(tmp_path):
+    """Guide 2.5 on the packing and _histc of closedie_compact at 0.85 (README), stopped at
+    100 MPa instead of 1 MPa. The unloading starts from the compacted state (191 MPa, the
+    axial stress the largest, as the close die left it), reads the contact history, and
+    unloads the plastified contacts elastically."""
+    o = _run_example(tmp_path, "unl_rel", [("pressure<=1.E+06", "pressure<=1.E+08")])
+    assert "contact history: 1894 contacts from" in (o / "log").read_text()
+    rows = _rows(o / "tstress")
+    first, last = rows[0], rows[-1]
+    assert 1.85e8 < first["pressure"] < 1.95e8
+    assert first["sig_zz"] < first["sig_yy"] < 0 and first["sig_zz"] < first["sig_xx"] < 0
+    assert last["pressure"] <= 1.0e8 and last["density"] < first["density"]
+    status = _rows(o / "cstatus")[-1]
+    assert status["plastic"] == 0 and status["plast_unl"] > 0.95 * (
+        status["plast_unl"] + status["hertzian"])
+
+
+def test_composite(tmp_path):
+    """Guide 2.4 stopped at 10 MPa instead of 200 MPa: isostatic compaction of the 20 %
+    composite (make_coord.py); the per-material stresses add up to the total (eq. 64), and
+    the three tagged contacts behave as their materials say: the 1-1 contact yields,
+    the 2-2 contact (sigy(2) = 0.2E+12) stays Hertzian."""
+    o = _run_example(tmp_path, "composite", [("pressure>=200.E+06", "pressure>=10.E+06")])
+    last = _rows(o / "tstress")[-1]
+    assert last["pressure"] >= 1.0e7
+    for c in ("xx", "yy", "zz"):
+        assert abs(last[f"sig_{c}_mat_1"] + last[f"sig_{c}_mat_2"] - last[f"sig_{c}"]) <= \
+            1e-9 * abs(last[f"sig_{c}"])
+    tags = {p.name: _rows(p) for p in o.glob("_tag*")}
+    assert {"_tag000075_000319", "_tag000241_000317", "_tag000103_000364"} <= set(tags)
+    assert tags["_tag000075_000319"][-1]["status"] == 1.0       # 1-1: plastic
+    assert all(r["status"] == 0.0 for r in tags["_tag000103_000364"])   # 2-2: hertzian
