@@ -197,19 +197,26 @@ def profile(data_small: Path, work: Path, steps: int) -> list[tuple[float, str]]
     name, setup, pair = PATHS[3]
     script = work / "profile.in"
     script.write_text(bench_input(data_small, setup, pair, steps))
-    out = work / "callgrind.out"
     env = dict(os.environ, OMP_NUM_THREADS="1")
-    subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={out}",
-                    sys.executable, "-c", "from lammps.executable import lmp; lmp()", "-in",
+    # the wheel's lmp starts the LAMMPS binary as a child process: trace children, and
+    # count instructions inside LAMMPS's time integration only (not start-up and setup)
+    subprocess.run(["valgrind", "--tool=callgrind", "--trace-children=yes",
+                    f"--callgrind-out-file={work}/callgrind.%p.out",
+                    "--toggle-collect=LAMMPS_NS::Verlet::run*", str(BIN / "lmp"), "-in",
                     str(script), "-log", "none", "-screen", "none"], check=True, env=env,
                    capture_output=True)
+    out = max(work.glob("callgrind.*.out"), key=lambda f: f.stat().st_size)
     text = subprocess.run(["callgrind_annotate", "--inclusive=no", str(out)], check=True,
                           capture_output=True, text=True).stdout
     rows = []
     for line in text.splitlines():
         m = re.match(r"\s*([0-9,]+) \(\s*([0-9.]+)%\)\s+(\S.*)", line)
         if m:
-            rows.append((float(m.group(2)), m.group(3).split(" [")[0][:90]))
+            where = m.group(3).split(" [")[0]
+            head, _, rest = where.partition(":")     # 'file:function', '???:function'
+            if rest and not rest.startswith(":") and (head == "???" or "/" in head):
+                where = rest
+            rows.append((float(m.group(2)), where[:90]))
     return rows[1:9]   # the first row is the program total
 
 
@@ -262,11 +269,11 @@ def main() -> None:
                          table(["path", "s", "overhead"], driver_overhead(work, 3, 20000))))
         if (BIN / "mpirun").exists():
             name, setup, pair = PATHS[3]
-            script = work / "mpi.in"
-            script.write_text(bench_input(data, setup, pair, args.steps))
+            script = work / "mpi.in"     # longer: a 2-rank run of 1-2 s is all noise
+            script.write_text(bench_input(data, setup, pair, 3 * args.steps))
             t1, _, p1 = run_lmp(script, 1)
             t2, _, p2 = run_lmp(script, 2)
-            sections.append((f"MPI ({name}, {n} spheres)", table(
+            sections.append((f"MPI ({name}, {n} spheres, {3 * args.steps} steps)", table(
                 ["ranks", "s", "speed-up", "parallel efficiency", "final pressure (Pa)"],
                 [["1", f"{t1:.2f}", "1.00", "100 %", f"{p1:.10e}"],
                  ["2", f"{t2:.2f}", f"{t1 / t2:.2f}", f"{t1 / t2 / 2 * 100:.0f} %",

@@ -1,0 +1,207 @@
+"""What accuracy costs: sweep one numerical knob at a time around the defaults, record
+wall time, step count and the error against a converged reference run; regenerates
+docs/accuracy_cost.md and its Pareto plots (issue: accuracy, cost and throughput).
+
+Scenes (small enough for a sweep on a laptop core; the 400- and 4000-particle variants
+are the same script with --particles, see the doc):
+- jamming (guide 2.2): examples/elastic_compaction's 200-sphere gas compacted under a
+  pressure of 1 MPa until the volumetric rate falls below 1e-8 /s; error: final relative
+  density and mean coordination against the reference.
+- closedie (guide 2.3): the jammed packing of the default jamming run, compacted in a
+  close die in the elasto_plasticity mode (sigy 400 MPa, shear friction 0.1) to 0.70;
+  error: max and RMS relative deviation of sigma_zz(rho) on a density grid.
+
+    python benchmarks/accuracy_cost.py [--write-doc]
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+BIN = Path(sys.executable).parent
+DEFAULTS = {"safe_dt": 0.1, "upscale": 1.0, "rate": 1.0e-4, "damping": 0.05}
+# one knob at a time; the reference is the converged corner (smaller step, lighter mass)
+VARIANTS = [
+    ("default", {}),
+    ("reference", {"safe_dt": 0.025, "upscale": 0.1}),
+    ("safe_dt 0.05", {"safe_dt": 0.05}),
+    ("safe_dt 0.2", {"safe_dt": 0.2}),
+    ("upscale(1) 0.3", {"upscale": 0.3}),
+    ("upscale(1) 10", {"upscale": 10.0}),
+    ("strain rate x10", {"rate": 1.0e-3}),
+    ("damping 0.01", {"damping": 0.01}),
+    ("damping 0.2", {"damping": 0.2}),
+]
+
+
+def edit(text: str, pairs: list[tuple[str, str]]) -> str:
+    for a, b in pairs:
+        assert a in text, a
+        text = text.replace(a, b)
+    return text
+
+
+def knobs(k: dict[str, float]) -> list[tuple[str, str]]:
+    v = {**DEFAULTS, **k}
+    return [("safe_dt=0.1000E+00", f"safe_dt={v['safe_dt']:.4E}"),
+            ("upscale(1)=0.1000E+01", f"upscale(1)={v['upscale']:.4E}"),
+            ("damping=0.5000E-01", f"damping={v['damping']:.4E}")]
+
+
+def rate(k: dict[str, float]) -> str:
+    return f"{-{**DEFAULTS, **k}['rate']:.4E}"
+
+
+def run(case: Path) -> tuple[float, int, Path]:
+    t0 = time.perf_counter()
+    out = subprocess.run([str(BIN / "dp3d-lmp"), str(case)], capture_output=True, text=True)
+    wall = time.perf_counter() - t0
+    if out.returncode != 0:
+        raise SystemExit(out.stdout + out.stderr)
+    rows = (case / "output" / "tstress").read_text().splitlines()
+    return wall, int(float(rows[-1].split()[0])), case / "output"
+
+
+def jamming_case(work: Path, name: str, k: dict[str, float]) -> Path:
+    case = work / "jam" / name
+    shutil.copytree(ROOT / "examples" / "elastic_compaction", case,
+                    ignore=shutil.ignore_patterns("output", "lammps"))
+    p = case / "input_dp3D"
+    pairs = knobs(k) + [("density>=0.6700E+00", "epsvdot<=0.1000E-07\ntime>=0.2000E+05"),
+                        ("epsxdot=-0.1000E-03", f"epsxdot={rate(k)}"),
+                        ("epsydot=-0.1000E-03", f"epsydot={rate(k)}"),
+                        ("epszdot=-0.1000E-03", f"epszdot={rate(k)}\npressure=0.1000E+07")]
+    p.write_text(edit(p.read_text(), pairs))
+    return case
+
+
+def closedie_case(work: Path, name: str, k: dict[str, float], packing: Path) -> Path:
+    case = work / "closedie" / name
+    case.mkdir(parents=True)
+    (case / "gas200").write_text(packing.read_text())
+    text = (ROOT / "examples" / "elastic_compaction" / "input_dp3D").read_text()
+    text = edit(text, knobs(k) + [
+        ("\njamming\n", "\nelasto_plasticity\n"), ("density>=0.6700E+00", "density>=0.7000E+00"),
+        ("density=0.2000E-02", "density=0.1000E-02"), ("\nHertz_Mindlin\n", "\nshear\n"),
+        ("E(1)=0.2000E+12", "E(1)=0.1200E+12"), ("poisson(1)=0.3000E+00", "poisson(1)=0.3400E+00"),
+        ("frict(1,1)=0.", "frict(1,1)=0.1"),
+        ("epsxdot=-0.1000E-03\nepsydot=-0.1000E-03\nepszdot=-0.1000E-03",
+         f"epsxdot=0.\nepsydot=0.\nepszdot={rate(k)}"),
+        ("# friction parameters:", "# plastic parameters (Pa for stress):\nsigy(1)=0.4000E+09\n"
+         "Mstrain=0.\n\n# friction parameters:")])
+    (case / "input_dp3D").write_text(text)
+    return case
+
+
+def table_of(path: Path) -> dict[str, np.ndarray]:
+    lines = path.read_text().splitlines()
+    head = lines[0].split()
+    rows = np.array([list(map(float, x.split())) for x in lines[1:]])
+    return {h: rows[:, i] for i, h in enumerate(head)}
+
+
+def curve_error(out: Path, ref: Path) -> tuple[float, float]:
+    """Max and RMS of |sigma_zz - ref| / |ref| on a density grid where the reference carries
+    at least 5 % of its final stress."""
+    a, b = table_of(out / "tstress"), table_of(ref / "tstress")
+    lo = b["density"][np.argmax(np.abs(b["sig_zz"]) > 0.05 * abs(b["sig_zz"][-1]))]
+    grid = np.linspace(max(lo, a["density"][0]), min(a["density"][-1], b["density"][-1]), 50)
+    sa = np.interp(grid, a["density"], a["sig_zz"])
+    sb = np.interp(grid, b["density"], b["sig_zz"])
+    rel = np.abs(sa - sb) / np.abs(sb)
+    return float(rel.max()), float(math.sqrt(np.mean(rel ** 2)))
+
+
+def final_state(out: Path) -> tuple[float, float]:
+    z = table_of(out / "zave")
+    return float(z["density"][-1]), float(z["z_mean"][-1])
+
+
+def pareto_png(rows: list[dict], key: str, label: str, path: Path, title: str) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7.5, 5), dpi=110)
+    for r in rows:
+        if r["name"] == "reference":
+            continue
+        ax.scatter(r["wall"], max(r[key], 1e-6), s=40,
+                   color="tab:red" if r["name"] == "default" else "tab:blue")
+        ax.annotate(r["name"], (r["wall"], max(r[key], 1e-6)), textcoords="offset points",
+                    xytext=(5, 4), fontsize=9)
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("wall time (s, one core)", fontsize=11)
+    ax.set_ylabel(label, fontsize=11)
+    ax.set_title(title, fontsize=11)
+    ax.grid(alpha=0.3, which="both")
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--write-doc", action="store_true")
+    args = ap.parse_args()
+    jam_rows, die_rows = [], []
+    with tempfile.TemporaryDirectory() as tmp:
+        work = Path(tmp)
+        outs = {}
+        for name, k in VARIANTS:
+            wall, steps, out = run(jamming_case(work, name, k))
+            outs[name] = out
+            jam_rows.append({"name": name, "wall": wall, "steps": steps})
+            print(f"jamming {name}: {wall:.1f} s", file=sys.stderr)
+        ref_phi, ref_z = final_state(outs["reference"])
+        for r in jam_rows:
+            phi, z = final_state(outs[r["name"]])
+            r.update(phi=phi, z=z, err_phi=abs(phi - ref_phi), err_z=abs(z - ref_z))
+        packing = sorted(p for p in outs["default"].glob("_coord*") if p.name[6:].isdigit())[-1]
+        die_outs = {}
+        for name, k in VARIANTS:
+            wall, steps, out = run(closedie_case(work, name, k, packing))
+            die_outs[name] = out
+            die_rows.append({"name": name, "wall": wall, "steps": steps})
+            print(f"closedie {name}: {wall:.1f} s", file=sys.stderr)
+        for r in die_rows:
+            r["max"], r["rms"] = curve_error(die_outs[r["name"]], die_outs["reference"])
+    docs = ROOT / "docs"
+    pareto_png(jam_rows, "err_phi", "|phi - phi_ref| at the end", docs / "accuracy_jamming.png",
+               "jamming (200 spheres, 1 MPa): error against cost")
+    pareto_png(die_rows, "rms", "RMS relative error of sigma_zz(rho)",
+               docs / "accuracy_closedie.png",
+               "close-die to 0.70 (200 spheres): error against cost")
+    jam = ["| run | wall (s) | steps | final phi | final Z | abs(phi - phi_ref) | abs(Z - Z_ref) |",
+           "|---|---|---|---|---|---|---|"]
+    jam += [f"| {r['name']} | {r['wall']:.1f} | {r['steps']} | {r['phi']:.4f} | {r['z']:.3f} | "
+            f"{r['err_phi']:.1e} | {r['err_z']:.2f} |" for r in jam_rows]
+    die = ["| run | wall (s) | steps | max rel. error of sigma_zz | RMS rel. error |",
+           "|---|---|---|---|---|"]
+    die += [f"| {r['name']} | {r['wall']:.1f} | {r['steps']} | {r['max']:.1e} | {r['rms']:.1e} |"
+            for r in die_rows]
+    text = "### Jamming\n\n" + "\n".join(jam) + "\n\n### Close-die compaction\n\n" + "\n".join(die)
+    print(text)
+    if args.write_doc:
+        doc = docs / "accuracy_cost.md"
+        head, sep, _ = doc.read_text().partition("<!-- measured -->")
+        if not sep:
+            raise SystemExit("docs/accuracy_cost.md has no '<!-- measured -->' marker")
+        doc.write_text(f"{head}<!-- measured -->\n\nMeasured {time.strftime('%Y-%m-%d')} by "
+                       "`python benchmarks/accuracy_cost.py --write-doc`.\n\n" + text + "\n")
+
+
+if __name__ == "__main__":
+    main()
