@@ -26,6 +26,26 @@ EPILOG = """examples:
 """
 
 
+# The example of each subcommand's --help (the top-level --help lists them all).
+EXAMPLES = {
+    "run": "dp3d-lmp run examples/elastic_compaction --out /tmp/run1   (same as dp3d-lmp CASE)",
+    "translate": "dp3d-lmp translate examples/elastic_compaction -o /tmp/lmp; "
+                 "lmp -in /tmp/lmp/in.dp3d",
+    "coord": "dp3d-lmp coord CASE/lammps/dumps/coord.*.lammpstrj -o coords/",
+    "gas": "dp3d-lmp gas examples/generate_gas_particles",
+    "tag": "dp3d-lmp tag p400 20 33 213      (writes p400_tag; cdp3D -tag p400 20 33 213)",
+    "spy": "dp3d-lmp spy fiber20 20          (writes fiber20_spy; cdp3D -spy fiber20 20)",
+    "mixture": "dp3d-lmp mixture p400 --fraction 0.2 --material 2 --label ni   "
+               "(writes p400_mixt; cdp3D -mixture)",
+    "info": "dp3d-lmp info examples/elastic_compaction/gas200",
+}
+
+
+def _example(command: str) -> dict:
+    return {"epilog": f"example:\n  {EXAMPLES[command]}",
+            "formatter_class": argparse.RawDescriptionHelpFormatter}
+
+
 def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="dp3d-lmp", description="Run dp3D cases on LAMMPS.",
                                 epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -42,21 +62,25 @@ def _parser() -> argparse.ArgumentParser:
             sp.add_argument(opt, choices=("printed", "storakers"), default="printed",
                             help=plastic_help)
 
-    r = sub.add_parser("run", help="translate CASE_DIR and run it (the default command)")
+    r = sub.add_parser("run", help="translate CASE_DIR and run it (the default command)",
+                       **_example("run"))
     r.add_argument("case_dir", type=Path)
     r.add_argument("--out", type=Path, help="output folder (default CASE_DIR/output)")
     r.add_argument("--overwrite", action="store_true", help="reuse a non-empty output folder")
     translation_options(r)
-    t = sub.add_parser("translate", help="write the LAMMPS input of CASE_DIR")
+    t = sub.add_parser("translate", help="write the LAMMPS input of CASE_DIR",
+                       **_example("translate"))
     t.add_argument("case_dir", type=Path)
     t.add_argument("-o", "--out", type=Path, help="folder (default CASE_DIR/lammps)")
     translation_options(t)
-    c = sub.add_parser("coord", help="convert LAMMPS dumps of our inputs to _coordNNNN files")
+    c = sub.add_parser("coord", help="convert LAMMPS dumps of our inputs to _coordNNNN files",
+                       **_example("coord"))
     c.add_argument("dumps", type=Path, nargs="+")
     c.add_argument("-o", "--out", type=Path, default=Path("."), help="folder for _coord files")
     c.add_argument("--overwrite", action="store_true")
     g = sub.add_parser("gas", help="make the gas of particles of DIR/input_gas, like cdp3D -gas "
-                       "(guide 2.1); e.g. dp3d-lmp gas examples/generate_gas_particles")
+                       "(guide 2.1); e.g. dp3d-lmp gas examples/generate_gas_particles",
+                       **_example("gas"))
     g.add_argument("folder", type=Path, nargs="?", default=Path("."))
     g.add_argument("--overwrite", action="store_true", help="replace an existing file")
     pl = sub.add_parser(
@@ -86,13 +110,15 @@ def _parser() -> argparse.ArgumentParser:
     vw.add_argument("items", nargs=argparse.REMAINDER, help="[-anim] -PROPERTY FILE")
     for flag, verb in (("tag", "tagged"), ("spy", "spied")):
         fp = sub.add_parser(flag, help=f"FILE_{flag} with particles nn mm ... {verb}, like "
-                            f"cdp3D -{flag}; e.g. dp3d-lmp {flag} p400 20 33")
+                            f"cdp3D -{flag}; e.g. dp3d-lmp {flag} p400 20 33",
+                            **_example(flag))
         fp.add_argument("file", type=Path)
         fp.add_argument("numbers", type=int, nargs="+", help="particle numbers (1-based)")
         fp.add_argument("--overwrite", action="store_true")
     mx = sub.add_parser("mixture", help="FILE_mixt: a random fraction of the particles made "
                         "of another material, like cdp3D -mixture (homogeneous); e.g. dp3d-lmp "
-                        "mixture p400 --fraction 0.2 --material 2 --label ni")
+                        "mixture p400 --fraction 0.2 --material 2 --label ni",
+                        **_example("mixture"))
     mx.add_argument("file", type=Path)
     mx.add_argument("--fraction", type=float, required=True, help="number fraction, e.g. 0.2")
     mx.add_argument("--material", type=int, required=True, help="material index 0-9")
@@ -100,7 +126,8 @@ def _parser() -> argparse.ArgumentParser:
     mx.add_argument("--seed", type=int, default=1, help="random seed, default 1")
     mx.add_argument("--overwrite", action="store_true")
     inf = sub.add_parser("info", help="numbers of a coordinate file, like cdp3D -info; e.g. "
-                         "dp3d-lmp info examples/elastic_compaction/gas200")
+                         "dp3d-lmp info examples/elastic_compaction/gas200",
+                         **_example("info"))
     inf.add_argument("file", type=Path)
     inf.add_argument("--length-unit", choices=("m", "mm"), default="m", help=unit_help)
     return p

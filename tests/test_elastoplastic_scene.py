@@ -50,6 +50,13 @@ def test_closedie_compaction_of_plastic_particles(tmp_path):
     assert last["eps_xx"] == 0.0 and last["eps_yy"] == 0.0
     status = read_rows(tmp_path / "plastic" / "output" / "cstatus")[-1]
     assert status["plastic"] > 0 and status["plast_unl"] > 0
+    # the mean coordination grows with density (the check), from the jammed
+    # packing's to the end: compare the first and last tenth of the rows
+    zave = read_rows(tmp_path / "plastic" / "output" / "zave")
+    tenth = max(1, len(zave) // 10)
+    z_start = sum(r["z_mean"] for r in zave[:tenth]) / tenth
+    z_end = sum(r["z_mean"] for r in zave[-tenth:]) / tenth
+    assert z_end > z_start + 0.5
     # the same compaction of elastic particles (sigy = 0.4E+33, the guide's exercise) is
     # much stiffer, and none of its contacts yields
     elastic = closedie(jammed, tmp_path / "elastic", "0.4000E+33")

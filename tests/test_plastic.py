@@ -197,3 +197,25 @@ def test_rot_elast_only_frees_plastic_contacts_of_rotations(rot_elast_only):
         assert abs(torques["plastic"]) == pytest.approx((R2 - d / 2) * mu * n_plast(d),
                                                         rel=1e-10)
     p.close()
+
+
+def test_hardening_contact_through_load_unload_reload():
+    """M = 0.5 (the issue's hardening case), no_elasticity: loading along eq. (6), elastic
+    unloading along eq. (10) with a0 from eq. (8) at delta_max, reloading on the same curve
+    and plastic loading again beyond delta_max."""
+    m, dmax = 0.5, 4e-7
+    p = Pair(m, "no_elasticity yes")
+    try:
+        assert p.force_at(0.5 * dmax) == pytest.approx(n_plast(0.5 * dmax, m), rel=1e-12)
+        nmax = p.force_at(dmax)
+        assert nmax == pytest.approx(n_plast(dmax, m), rel=1e-12)
+        a0 = math.sqrt(2 * c2(m) * RSTAR * dmax)
+        recovery = 2 * (nmax / (math.pi * a0 * a0)) * a0 / ESTAR
+        for frac in (0.2, 0.6, 0.95):
+            d = dmax - frac * recovery
+            assert p.force_at(d) == pytest.approx(mj(d, dmax, m), rel=1e-10)
+        d = dmax - 0.4 * recovery
+        assert p.force_at(d) == pytest.approx(mj(d, dmax, m), rel=1e-10)     # reloading
+        assert p.force_at(1.5 * dmax) == pytest.approx(n_plast(1.5 * dmax, m), rel=1e-12)
+    finally:
+        p.close()

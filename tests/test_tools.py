@@ -183,6 +183,7 @@ def test_every_command_documents_itself(command):
     out = subprocess.run([str(BIN / "dp3d-lmp"), command, "--help"], capture_output=True,
                          text=True, timeout=60)
     assert out.returncode == 0 and "usage: dp3d-lmp" in out.stdout
+    assert f"dp3d-lmp {command}" in out.stdout.split("example", 1)[1]   # its own example
     top = subprocess.run([str(BIN / "dp3d-lmp"), "--help"], capture_output=True, text=True,
                          timeout=60).stdout
     assert f"dp3d-lmp {command}" in top or command == "run"      # an example for each
