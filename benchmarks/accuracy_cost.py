@@ -73,7 +73,7 @@ def run(case: Path) -> tuple[float, int, Path]:
 
 
 def jamming_case(work: Path, name: str, k: dict[str, float]) -> Path:
-    case = work / "jam" / name
+    case = work / "jam" / name.replace(" ", "_")
     shutil.copytree(ROOT / "examples" / "elastic_compaction", case,
                     ignore=shutil.ignore_patterns("output", "lammps"))
     p = case / "input_dp3D"
@@ -86,7 +86,7 @@ def jamming_case(work: Path, name: str, k: dict[str, float]) -> Path:
 
 
 def closedie_case(work: Path, name: str, k: dict[str, float], packing: Path) -> Path:
-    case = work / "closedie" / name
+    case = work / "closedie" / name.replace(" ", "_")
     case.mkdir(parents=True)
     (case / "gas200").write_text(packing.read_text())
     text = (ROOT / "examples" / "elastic_compaction" / "input_dp3D").read_text()

@@ -175,6 +175,7 @@ def main(argv: list[str] | None = None) -> int:
 
             tr = translate_case(args.case_dir, args.length_unit, _plastic(args))
             out = args.out or args.case_dir / "lammps"
+            _no_space(Path(out).resolve())
             if _rank() == 0:
                 out = tr.write(out)
             for n in tr.notes:
@@ -232,6 +233,13 @@ def main(argv: list[str] | None = None) -> int:
         return 2
 
 
+def _no_space(folder: Path) -> None:
+    if any(ch.isspace() for ch in str(folder)):
+        raise Dp3dInputError(f"the output folder '{folder}' has a space in its path, which "
+                             "LAMMPS's input commands (include, read_data) cannot take; give "
+                             "--out (or -o) a path without spaces")
+
+
 def _run(args: argparse.Namespace) -> int:
     from mpi4py import MPI
 
@@ -240,6 +248,7 @@ def _run(args: argparse.Namespace) -> int:
 
     comm = MPI.COMM_WORLD
     out = (args.out or args.case_dir / "output").resolve()
+    _no_space(out)
     if out.exists() and any(out.iterdir()) and not args.overwrite:
         _say(f"dp3d-lmp: error: output folder {out} is not empty; use --overwrite or --out")
         return 2

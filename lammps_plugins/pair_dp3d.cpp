@@ -570,6 +570,80 @@ int PairDp3d::contact_list(std::vector<double> &out)
   return count;
 }
 
+double PairDp3d::object_contact(int i, int jtype, const double *n, double delta,
+                                const double *v_obj, double *hist, double dt_history,
+                                double *force, double *torque_i, int &status)
+{
+  switch (normal) {
+    case DMT:
+      return object_contact_law<DMT>(i, jtype, n, delta, v_obj, hist, dt_history, force,
+                                     torque_i, status);
+    case JKR:
+      return object_contact_law<JKR>(i, jtype, n, delta, v_obj, hist, dt_history, force,
+                                     torque_i, status);
+    case LINEAR:
+      return object_contact_law<LINEAR>(i, jtype, n, delta, v_obj, hist, dt_history, force,
+                                        torque_i, status);
+    case PLASTIC:
+      return object_contact_law<PLASTIC>(i, jtype, n, delta, v_obj, hist, dt_history, force,
+                                         torque_i, status);
+    case COATED:
+      return object_contact_law<COATED>(i, jtype, n, delta, v_obj, hist, dt_history, force,
+                                        torque_i, status);
+    default:
+      return object_contact_law<HERTZ>(i, jtype, n, delta, v_obj, hist, dt_history, force,
+                                       torque_i, status);
+  }
+}
+
+template <int NORMAL>
+double PairDp3d::object_contact_law(int i, int jtype, const double *n, double delta,
+                                    const double *v_obj, double *hist, double dt_history,
+                                    double *force, double *torque_i, int &status)
+{
+  const int itype = atom->type[i];
+  const double radi = atom->radius[i];
+  // the object's coating, if any, is not counted: t = delta_c R is that of the particle
+  const double delta_coat = NORMAL == COATED ? coat_fraction[itype][jtype] * radi : 0.0;
+  double a, n_rep;
+  const double fn =
+      normal_force<NORMAL>(itype, jtype, radi, delta, delta_coat, hist, true, a, n_rep, status);
+  for (int k = 0; k < 3; k++) {
+    force[k] = fn * n[k];
+    torque_i[k] = 0.0;
+  }
+  if (tangential == NO_FRICTION) return fn;
+  double **v = atom->v, **omega = atom->omega;
+  double vr[3], wr[3], wxn[3] = {0.0, 0.0, 0.0};
+  for (int k = 0; k < 3; k++) {
+    vr[k] = v[i][k] - v_obj[k];
+    wr[k] = radi * omega[i][k];
+  }
+  const bool rolling = !(NORMAL == PLASTIC && rot_elast_only && status != HERTZIAN);
+  if (rolling) dp3d::cross3(wr, n, wxn);
+  const double vn = dp3d::dot3(vr, n);
+  double vtr[3], ft[3];
+  for (int k = 0; k < 3; k++) vtr[k] = vr[k] - vn * n[k] - wxn[k];
+  const double fs_crit = mu[itype][jtype] * n_rep;    // eq. (4)
+  if (tangential == MINDLIN) {
+    const double gs = (NORMAL == COATED && hist[NTANGENTIAL + 1] != 0.0)
+                          ? gstar_coated[itype][jtype]
+                          : gstar[itype][jtype];
+    dp3d::mindlin_force(hist, n, vtr, 8.0 * gs * a, dt_history, fs_crit, ft);
+  } else if (tangential == COULOMB) {
+    dp3d::coulomb_force(hist, n, vtr, dt_history, fs_crit, ft);
+  } else {
+    dp3d::shear_friction_force(vtr, fs_crit, ft);
+  }
+  for (int k = 0; k < 3; k++) force[k] += ft[k];
+  if (rolling) {
+    double nxft[3];
+    dp3d::cross3(n, ft, nxft);
+    for (int k = 0; k < 3; k++) torque_i[k] = -(radi - 0.5 * delta) * nxft[k];
+  }
+  return fn;
+}
+
 void PairDp3d::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);

@@ -36,6 +36,17 @@ class PairDp3d : public Pair {
   static constexpr int CONTACT_COLUMNS = 12;
   int contact_list(std::vector<double> &out);
 
+  // A particle against a rigid object of type jtype (guide 4.3): the same normal and
+  // tangential laws as between particles, with R* = R of the particle (the object's radius
+  // is infinite). n: unit normal from the object to the particle centre; delta: overlap;
+  // v_obj: velocity of the object's surface at the contact; hist: this contact's history
+  // (history_size() values); dt_history: 0 when the history must not advance. Sets the
+  // force and torque on the particle; returns the normal force N (repulsive > 0).
+  double object_contact(int i, int jtype, const double *n, double delta, const double *v_obj,
+                        double *hist, double dt_history, double *force, double *torque_i,
+                        int &status);
+  int history_size() const { return nhistory; }
+
  protected:
   double **estar;     // effective modulus E* (Pa), guide eq. (1)
   double **work;      // work of adhesion w (J/m2), eq. (2)
@@ -82,6 +93,10 @@ class PairDp3d : public Pair {
   template <int NORMAL, int TANGENTIAL, int AFFINE> void eval_stats(int, int);
   template <int NORMAL, int TANGENTIAL> void eval_affine(int, int);
   template <int NORMAL> void eval_tangential(int, int);
+  template <int NORMAL>
+  double object_contact_law(int i, int jtype, const double *n, double delta,
+                            const double *v_obj, double *hist, double dt_history,
+                            double *force, double *torque_i, int &status);
 };
 
 }    // namespace LAMMPS_NS

@@ -266,3 +266,10 @@ def test_tag_and_spy_files(example_copy, tmp_path):
     assert spy[-1]["x"] == pytest.approx(last.particles[2].x, rel=1e-9)
     assert spy[-1]["coordination"] == coordination(last)[2]
     assert spy[-1]["timestep"] == table(out / "tstress")[-1]["timestep"]
+
+
+def test_output_path_with_a_space_is_refused(example_copy, tmp_path):
+    out = tmp_path / "my runs" / "o"
+    rc, text = run([str(BIN / "dp3d-lmp"), str(example_copy), "--out", str(out)])
+    assert rc == 2 and "Traceback" not in text
+    assert "has a space in its path" in text and not out.exists()
