@@ -7,6 +7,7 @@ on their schedule. It does no per-step work.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from pathlib import Path
 
@@ -53,11 +54,22 @@ def _light_record(lmp, variables: dict[str, str]) -> dict[str, float]:
     return {k: float(lmp.extract_variable(v)) for k, v in variables.items()}
 
 
-def _record(thermo: dict) -> dict[str, float]:
+# the 'object' file (guide 4.5): per object, the vector of its fix dp3d/plane
+OBJECT_VALUES = ("fx", "fy", "fz", "r", "sig", "contacts")
+
+
+def object_thermo(tr: Translation) -> dict[str, str]:
+    """Thermo keywords of the objects' fixes -> their 'object' file columns."""
+    return {f"f_{o['fix']}[{k + 1}]": f"{name}_{o['number']}"
+            for o in tr.meta.get("objects", []) for k, name in enumerate(OBJECT_VALUES)}
+
+
+def _record(thermo: dict, extra_names: dict[str, str] | None = None) -> dict[str, float]:
     """The last thermo line as dp3D's quantities (timestep, density, sig_xx, ...)."""
     r: dict[str, float] = {}
+    names = {**_THERMO_NAMES, **(extra_names or {})}
     for k, v in thermo.items():
-        name = _THERMO_NAMES.get(k, k.removeprefix("v_dp3d_"))
+        name = names.get(k, k.removeprefix("v_dp3d_"))
         r[name] = float(v)
     return r
 
@@ -77,6 +89,7 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
     files: dict[str, object] = {}
     log: LogFile | None = None
     material_columns = tr.meta.get("material_stress_columns", [])   # eq. (64), composites
+    objects = object_thermo(tr)
     try:
         if rank == 0:
             out_dir.mkdir(parents=True, exist_ok=True)
@@ -98,13 +111,16 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
                                           TSTRESS_COLUMNS + tuple(material_columns))
             files["zave"] = ColumnFile(out_dir / "zave", ZAVE_COLUMNS)
             files["cstatus"] = ColumnFile(out_dir / "cstatus", CSTATUS_COLUMNS)
+            if objects:
+                files["object"] = ColumnFile(out_dir / "object", ("timestep", "time", "density",
+                                                                  *objects.values()))
             warnings = [n for n in tr.notes if n.startswith("WARNING")] + list(tr.case.warnings)
             if warnings:
                 (out_dir / "warnings").write_text("\n".join(warnings) + "\n")
         try:
             lmp.command(f"include {lammps_dir / 'case.lmp'}")
             lmp.command("thermo_style custom " + " ".join(
-                THERMO + tuple(f"v_dp3d_{c}" for c in material_columns)))
+                THERMO + tuple(f"v_dp3d_{c}" for c in material_columns) + tuple(objects)))
             lmp.command("thermo_modify norm no")
             lmp.command(f"thermo {RUN_CHUNK}")
             for name, formula in (("dp3d_timestep", "step"), ("dp3d_time", "time"),
@@ -120,7 +136,7 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
         out_sched = Schedule(*tr.case.schedule("writing output files"))
         coord_sched = Schedule(*tr.case.schedule("writing coordinate files"))
         histc_sched = Schedule(*tr.case.schedule("writing contact history files"))
-        rec = _record(lmp.last_thermo())
+        rec = _record(lmp.last_thermo(), objects)
         out_sched.first(rec)
         coord_sched.first(rec)
         histc_sched.first(rec)
@@ -128,7 +144,7 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
         _write_rows(files, rec)
         if coord_sched.what not in ("none", "end"):
             n_coord += 1
-            _write_coord(lmp, tr, out_dir, n_coord, rank)
+            _write_coord(lmp, tr, out_dir, n_coord, rank, rec)
         n_atoms = rec["atoms"]
         progress_line = Progress(tr.case.termination, rec)
         light = _light_variables(tr)
@@ -151,7 +167,7 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
             out_due, coord_due, histc_due = (out_sched.due(now), coord_sched.due(now),
                                              histc_sched.due(now))
             if out_due or coord_due or histc_due or stop:
-                rec = _record(lmp.last_thermo())
+                rec = _record(lmp.last_thermo(), objects)
             else:
                 rec = now
             if out_due or stop:
@@ -164,7 +180,7 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
                              f"  Z {rec['z_mean']:.3f}")
             if coord_due or (stop and coord_sched.what != "none"):
                 n_coord += 1
-                _write_coord(lmp, tr, out_dir, n_coord, rank)
+                _write_coord(lmp, tr, out_dir, n_coord, rank, rec)
                 if log:
                     log.line(f"  wrote _coord{n_coord:04d}")
             if histc_due or (stop and histc_sched.what != "none"):
@@ -211,6 +227,8 @@ def _write_rows(files: dict, rec: dict[str, float]) -> None:
         # contact statuses (guide 5.8): plastic, plast_unl, and the rest hertzian
         hertzian = rec["n_contacts"] - rec["plastic"] - rec["plast_unl"]
         files["cstatus"].row({**rec, "hertzian": hertzian})
+    if "object" in files:
+        files["object"].row(rec)
 
 
 CONTACT_COLUMNS = 12   # compute dp3d/contacts: i j delta a N h(3) delta_max plastic status |T|
@@ -293,7 +311,8 @@ def write_histc(lmp, tr: Translation, out_dir: Path, n_coord: int, world,
     return f"{name} ({len(contacts)} contacts, friction model {friction}, lengths in {unit})"
 
 
-def _write_coord(lmp, tr: Translation, out_dir: Path, number: int, rank: int) -> None:
+def _write_coord(lmp, tr: Translation, out_dir: Path, number: int, rank: int,
+                 rec: dict[str, float] | None = None) -> None:
     """Gather positions (collective) and write _coordNNNN on rank 0."""
     x = lmp.gather_atoms("x", 1, 3)
     rad = lmp.gather_atoms("radius", 1, 1)
@@ -305,6 +324,19 @@ def _write_coord(lmp, tr: Translation, out_dir: Path, number: int, rank: int) ->
     for k, p in enumerate(tr.coord.particles):
         parts.append(Particle(p.material, p.label, x[3 * k] / s, x[3 * k + 1] / s,
                               x[3 * k + 2] / s, rad[k] / s, p.tagged, p.spied, p.marked))
-    c = CoordFile(box=(boxlo[0] / s, boxlo[1] / s, boxlo[2] / s, boxhi[0] / s, boxhi[1] / s,
-                       boxhi[2] / s), particles=tuple(parts))
+    lo = [boxlo[k] / s for k in range(3)]
+    hi = [boxhi[k] / s for k in range(3)]
+    objects = []
+    for k, o in enumerate(tr.coord.objects):      # planes where they are now
+        r = rec.get(f"r_{tr.coord.n_particles + k + 1}") if rec else None
+        if r is None:
+            objects.append(o)
+            continue
+        objects.append(dataclasses.replace(o, params=(*o.params[:3], r / s)))
+        axis = next(a for a in range(3) if abs(o.params[a]) > 0.5)
+        if o.params[axis] > 0:            # the box of a walled axis is its planes
+            hi[axis] = r / s
+        else:
+            lo[axis] = -r / s
+    c = CoordFile(box=(*lo, *hi), particles=tuple(parts), objects=tuple(objects))
     (out_dir / f"_coord{number:04d}").write_text(format_coord(c))

@@ -57,6 +57,10 @@ FixDp3dPlane::FixDp3dPlane(LAMMPS *lmp, int narg, char **arg) :
   }
   vector_flag = 1;
   size_vector = 6;
+  // the wall contacts enter Love's stress, eq. (63), with the branch vector from the
+  // particle centre to the contact point (docs/contact_laws.md)
+  virial_global_flag = 1;
+  thermo_virial = 1;
   global_freq = 1;
   extvector = 0;
   for (int k = 0; k < 4; k++) local[k] = total[k] = 0.0;
@@ -102,8 +106,9 @@ double FixDp3dPlane::position(double t) const
   return r0 * std::exp(strain_rate * (t - t0));
 }
 
-void FixDp3dPlane::post_force(int /*vflag*/)
+void FixDp3dPlane::post_force(int vflag)
 {
+  v_init(vflag);
   double **x = atom->x, **f = atom->f, **torque = atom->torque;
   double *radius = atom->radius;
   int *mask = atom->mask;
@@ -135,6 +140,16 @@ void FixDp3dPlane::post_force(int /*vflag*/)
       local[k] -= fc[k];
     }
     local[3] += 1.0;
+    if (vflag_global) {
+      const double arm = radius[i] - 0.5 * delta;
+      const double del[3] = {arm * n_in[0], arm * n_in[1], arm * n_in[2]};
+      virial[0] += del[0] * fc[0];
+      virial[1] += del[1] * fc[1];
+      virial[2] += del[2] * fc[2];
+      virial[3] += del[0] * fc[1];
+      virial[4] += del[0] * fc[2];
+      virial[5] += del[1] * fc[2];
+    }
   }
 }
 

@@ -86,3 +86,74 @@ def test_plane_motion_is_exact():
                                                                   rel=1e-14)
     finally:
         lmp.close()
+
+
+def _walled_case(tmp_path):
+    """examples/elastic_compaction's gas between two planes normal to z, just clear of the
+    particles, compacted along z only (periodic x and y)."""
+    import dataclasses
+    import shutil
+
+    from conftest import EXAMPLES
+
+    from dp3d_lmp.translators.coordfile import CoordObject, read_coord, write_coord
+
+    case = tmp_path / "walls"
+    shutil.copytree(EXAMPLES / "elastic_compaction", case,
+                    ignore=shutil.ignore_patterns("output", "lammps"))
+    c = read_coord(case / "gas200")
+    top = max(p.z + p.radius for p in c.particles) * 1.001
+    bottom = -min(p.z - p.radius for p in c.particles) * 1.001
+    planes = (CoordObject(0, "plane", (0.0, 0.0, 1.0, top)),
+              CoordObject(0, "plane", (0.0, 0.0, -1.0, bottom)))
+    write_coord(dataclasses.replace(c, objects=planes), case / "gas200", overwrite=True)
+    p = case / "input_dp3D"
+    text = p.read_text()
+    for a, b in (("density>=0.6700E+00", "density>=0.6000E+00"),
+                 ("epsxdot=-0.1000E-03", "epsxdot=0."), ("epsydot=-0.1000E-03", "epsydot=0."),
+                 ("0x0y0z\n1x1y1z\n\n# loading", "0x0y0z\n1x1y0z\n\n# loading"),
+                 ("E(1)=0.2000E+12", "E(0)=0.2000E+12\nE(1)=0.2000E+12"),
+                 ("poisson(1)=0.3000E+00", "poisson(0)=0.3000E+00\npoisson(1)=0.3000E+00")):
+        assert a in text, a
+        text = text.replace(a, b)
+    p.write_text(text)
+    return case, top, bottom
+
+
+def test_compaction_between_two_planes(tmp_path):
+    """Uniaxial compaction between walls (guide 4.3-4.4): the planes move at the axis's
+    strain rate (eq. 66), exactly; the forces on the two planes balance; the stress on the
+    planes, -F.n/A, is the Love stress sigma_zz of the packing between them (eq. 63, the
+    wall contacts included with their branch vector: the average-stress theorem makes the
+    two equal in equilibrium; without the wall term Love's sum is 2R/L = 29 % lower here),
+    within 2 % in this quasi-static run; the _coord files carry the moved planes."""
+    import subprocess
+
+    from conftest import BIN, read_rows
+
+    from dp3d_lmp.translators.coordfile import read_coord
+
+    case, top, bottom = _walled_case(tmp_path)
+    out = subprocess.run([str(BIN / "dp3d-lmp"), str(case)], capture_output=True, text=True,
+                         timeout=600)
+    assert out.returncode == 0, out.stdout + out.stderr
+    o = case / "output"
+    lmp_in = (o / "lammps" / "case.lmp").read_text()
+    assert "dp3d/plane 0.0 0.0 1.0" in lmp_in and "boundary p p s" in lmp_in
+    rows = read_rows(o / "tstress")
+    objs = read_rows(o / "object")
+    last, wall = rows[-1], objs[-1]
+    assert last["density"] >= 0.60
+    n = 200   # particles: the planes are objects 201 and 202
+    t = wall["time"]
+    assert wall["r_201"] == pytest.approx(top * math.exp(-1e-4 * t), rel=1e-12)
+    assert wall["r_202"] == pytest.approx(bottom * math.exp(-1e-4 * t), rel=1e-12)
+    # density over the volume between the planes
+    coord = read_coord(sorted(p for p in o.glob("_coord*") if p.name[6:].isdigit())[-1])
+    assert len(coord.objects) == 2 and coord.n_particles == n
+    assert coord.objects[0].params[3] == pytest.approx(wall["r_201"], rel=1e-9)
+    # the walls carry the load: balanced forces, and their stress is Love's sigma_zz
+    assert wall["fz_201"] > 0 and wall["fz_202"] < 0
+    assert wall["fz_201"] == pytest.approx(-wall["fz_202"], rel=0.05)
+    assert wall["sig_201"] < 0 and wall["sig_201"] == pytest.approx(last["sig_zz"], rel=0.02)
+    assert last["sig_zz"] < last["sig_xx"] < 0

@@ -20,6 +20,7 @@ from .errors import Dp3dInputError, NotSupportedYet
 from .histc import read_histc, si_history_text
 from .input_dp3d import Case
 from .numerics import Numerics, choose_numerics, effective_modulus, effective_shear_modulus
+from .objects import PlaneFix, plane_fixes, walled_lengths
 from .support import check_supported
 from .units import LENGTH_SCALES, RADIUS_WARN_RANGE_M, density_si
 
@@ -100,9 +101,6 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
     (printed|storakers), the alternatives of guide eq. (6) (notes 1)."""
     plastic_options = dict(plastic_options or {})
     check_supported(case)
-    if coord.objects:
-        raise Dp3dInputError("not supported yet: objects in the coordinate file (guide 4.3)",
-                             coord.path)
     if coord.bonds:
         raise Dp3dInputError("not supported yet: bonded contacts in the coordinate file "
                              "(guide 4.6)", coord.path)
@@ -115,7 +113,8 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
                      f"[{lo:g} m, {hi:g} m]: check the length unit (--length-unit, "
                      "docs/units.md)")
 
-    present = sorted({p.material for p in coord.particles})
+    # the materials of the particles and of the objects (guide 4.3: usually 0)
+    present = sorted({p.material for p in coord.particles} | {o.material for o in coord.objects})
     young = case.material_values("elastic parameters", "E")
     poisson = case.material_values("elastic parameters", "poisson")
     ro = case.material_values("density", "ro")
@@ -134,6 +133,7 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
              for i in present for j in present if i <= j}
     laws = contact_laws(case, mats, present, plastic_options.get("sigma_mixing", "printed"))
     rates = case.strain_rates
+    planes = plane_fixes(case, coord, scale, rates)
     rate_max = max(abs(r) for r in rates)
     upscale = case.material_values("numerical parameters", "upscale").get(1, 1.0)
     fixed_dt = case.value("numerical parameters", "fixed_dt")
@@ -163,7 +163,7 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
         extra_files["contact_history.si"] = si_history_text(rows, scale, friction == "Coulomb")
         notes.append(f"contact history: {len(rows)} contacts from {histc} (guide 2.5)")
     lmp = _case_lmp(case, coord, box, radii, estar, laws, max(present) + 1, numerics, rates,
-                    plastic_options, bool(extra_files))
+                    plastic_options, bool(extra_files), planes)
     vsolid = sum(4.0 / 3.0 * math.pi * r ** 3 for r in radii)
     meta = {
         "dp3d_lmp_version": VERSION,
@@ -177,6 +177,7 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
         "timestep": numerics.timestep,
         "solid_volume_m3": vsolid,
         "material_stress_columns": material_stress_columns(coord),
+        "objects": [{"fix": p.fix_id, "number": p.number} for p in planes],
         "run_chunk": RUN_CHUNK,
         "dump_every": _dump_every(case, numerics.timestep, rates, box, vsolid),
         "schedules": {
@@ -312,7 +313,8 @@ def coating(case: Case, present: list[int], plastic: bool, other_normal_law: boo
 def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float],
               estar: dict[tuple[int, int], float], laws: dict[tuple[int, int], str],
               ntypes: int, numerics: Numerics, rates: tuple[float, float, float],
-              plastic_options: dict[str, str], restart_history: bool = False) -> str:
+              plastic_options: dict[str, str], restart_history: bool = False,
+              planes: list[PlaneFix] | None = None) -> str:
     r_mean = sum(radii) / len(radii)
     pc = case.value("numerical parameters", "potential_contact")
     if pc is not None:
@@ -367,31 +369,45 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         "fix dp3d_integrate all " + ("nve" if no_rotation else "nve/sphere"),
     ]
     out += ["compute dp3d_stress all pressure NULL virial"]
-    loading = box_loading(case, rates)
+    planes = planes or []
+    walls = walled_lengths(planes)
+    # a walled axis is loaded by its planes, not by the box
+    box_rates = (0.0 if 0 in walls else rates[0], 0.0 if 1 in walls else rates[1],
+                 0.0 if 2 in walls else rates[2])
+    loading = box_loading(case, box_rates, tuple(walls))
     out += loading
+    if planes:
+        out += ["# Objects of the coordinate file (guide 4.3-4.4): planes, through the laws of",
+                "# pair dp3d with the object's material", *[p.command for p in planes]]
     if damping:
         out += ["# Cundall local non-viscous damping (notes section 7)",
                 f"fix dp3d_damping all damping/cundall {damping:.10e} {damping:.10e}"]
     vsolid = sum(4.0 / 3.0 * math.pi * r ** 3 for r in radii)
     lx, ly, lz = (box[3] - box[0], box[4] - box[1], box[5] - box[2])
+    # the length of each axis: the box, or the distance between its two planes
+    length = [walls.get(k, n) for k, n in enumerate(("lx", "ly", "lz"))]
     out += [
         "",
         "# Macroscopic measures (dp3D signs: stress tension positive, pressure compression "
         "positive; docs/units.md)",
         f"variable dp3d_vsolid equal {vsolid:.16e}",
-        "variable dp3d_density equal v_dp3d_vsolid/vol",
-        f"variable dp3d_eps_xx equal ln(lx/{lx:.16e})",
-        f"variable dp3d_eps_yy equal ln(ly/{ly:.16e})",
-        f"variable dp3d_eps_zz equal ln(lz/{lz:.16e})",
+        f"variable dp3d_volume equal {'*'.join(length)}",
+        "variable dp3d_density equal v_dp3d_vsolid/v_dp3d_volume",
+        f"variable dp3d_eps_xx equal ln({length[0]}/{lx:.16e})",
+        f"variable dp3d_eps_yy equal ln({length[1]}/{ly:.16e})",
+        f"variable dp3d_eps_zz equal ln({length[2]}/{lz:.16e})",
         "variable dp3d_epsmax_xy equal ternary(abs(v_dp3d_eps_xx)>abs(v_dp3d_eps_yy),"
         "abs(v_dp3d_eps_xx),abs(v_dp3d_eps_yy))",
         "variable dp3d_epsmax equal ternary(v_dp3d_epsmax_xy>abs(v_dp3d_eps_zz),v_dp3d_epsmax_xy,"
         "abs(v_dp3d_eps_zz))",
-        "variable dp3d_pressure equal c_dp3d_stress",
+        "variable dp3d_pressure equal " + ("c_dp3d_stress*vol/v_dp3d_volume" if walls
+                                           else "c_dp3d_stress"),
         "variable dp3d_epsvdot equal " + ("f_dp3d_box[4]" if loading else "0.0"),
     ]
     for name, k in _SIGMA.items():
-        out.append(f"variable dp3d_sig_{name[3:]} equal -c_dp3d_stress[{k}]")
+        # eq. (63) over the packing's volume (LAMMPS's pressure divides by the box's)
+        out.append(f"variable dp3d_sig_{name[3:]} equal -c_dp3d_stress[{k}]*vol/v_dp3d_volume"
+                   if walls else f"variable dp3d_sig_{name[3:]} equal -c_dp3d_stress[{k}]")
     if material_stress_columns(coord):
         out += ["# composite: stress partition per material, guide eq. (64); the materials'",
                 "# contributions add up to the stress of eq. (63)",
@@ -399,7 +415,8 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         for col in material_stress_columns(coord):
             comp, mat = col[4:6], int(col.rsplit("_", 1)[1])
             k = 6 * mat + 1 + ["xx", "yy", "zz", "xy", "xz", "yz"].index(comp)   # type mat + 1
-            out.append(f"variable dp3d_{col} equal -c_dp3d_matstress[{k}]")
+            out.append(f"variable dp3d_{col} equal -c_dp3d_matstress[{k}]"
+                       + ("*vol/v_dp3d_volume" if walls else ""))
     out += [
         "# contacts of pair dp3d, tallied only on the steps that use them",
         "compute dp3d_state all dp3d/state",
@@ -407,7 +424,7 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         "variable dp3d_z equal 2.0*c_dp3d_state[1]/atoms",
         f"variable dp3d_aoR equal c_dp3d_state[2]/{r_mean:.16e}",
         "# relative density counting each overlap lens once (docs/outputs.md)",
-        "variable dp3d_density_geom equal (v_dp3d_vsolid-c_dp3d_state[4])/vol",
+        "variable dp3d_density_geom equal (v_dp3d_vsolid-c_dp3d_state[4])/v_dp3d_volume",
         "# normalised kinetic energy, guide eq. (24): (Ec translation + rotation)/(n max(NR))",
         "variable dp3d_ekin_norm equal ternary(c_dp3d_state[3]>0.0,"
         "(ke+c_dp3d_erot)/(atoms*c_dp3d_state[3]),0.0)",
@@ -433,7 +450,8 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
     return "\n".join(out)
 
 
-def box_loading(case: Case, rates: tuple[float, float, float]) -> list[str]:
+def box_loading(case: Case, rates: tuple[float, float, float],
+                walled: tuple[int, ...] = ()) -> list[str]:
     """fix dp3d/box from '# loading conditions:' and '# affine motion conditions:'.
 
     Strain rates are imposed per axis; sigxx= ... control the axis stress (tension
@@ -456,6 +474,8 @@ def box_loading(case: Case, rates: tuple[float, float, float]) -> list[str]:
                              "stress control ('# loading conditions:', guide 6)", case.path, line)
     for k, a in enumerate("xyz"):
         if not case.periodic[k]:
+            if k in walled and sig[a] is None and pressure is None:
+                continue     # its planes move with its strain rate
             if rates[k] != 0.0 or sig[a] is not None or pressure is not None:
                 raise NotSupportedYet(
                     f"not supported yet: loading axis {a} is not periodic; without objects "
