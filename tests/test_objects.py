@@ -157,3 +157,27 @@ def test_compaction_between_two_planes(tmp_path):
     assert wall["fz_201"] == pytest.approx(-wall["fz_202"], rel=0.05)
     assert wall["sig_201"] < 0 and wall["sig_201"] == pytest.approx(last["sig_zz"], rel=0.02)
     assert last["sig_zz"] < last["sig_xx"] < 0
+
+
+def test_planes_on_two_mpi_ranks(tmp_path):
+    """The walled compaction on 2 ranks: particles and their wall histories migrate
+    between ranks; the planes follow the same exact motion and carry the same load level
+    as Love's stress; the final stress itself differs from the one-rank run (just above
+    jamming, rounding differences change it by tens of %), so the wall-Love agreement is
+    checked at 5 %: at these low stresses the run is a little less quasi-static."""
+    import subprocess
+
+    from conftest import BIN, read_rows
+
+    if not (BIN / "mpirun").exists():
+        pytest.skip("the mpich wheel's mpirun is missing")
+    case, top, _ = _walled_case(tmp_path)
+    out = subprocess.run([str(BIN / "mpirun"), "-np", "2", str(BIN / "dp3d-lmp"), str(case)],
+                         capture_output=True, text=True, timeout=600)
+    assert out.returncode == 0, out.stdout + out.stderr
+    wall = read_rows(case / "output" / "object")[-1]
+    last = read_rows(case / "output" / "tstress")[-1]
+    assert "MPI ranks: 2" in (case / "output" / "log").read_text()
+    assert wall["r_201"] == pytest.approx(top * math.exp(-1e-4 * wall["time"]), rel=1e-12)
+    assert wall["sig_201"] == pytest.approx(last["sig_zz"], rel=0.05)
+    assert last["density"] >= 0.60
