@@ -333,6 +333,8 @@ def _write_coord(lmp, tr: Translation, out_dir: Path, number: int, rank: int,
             objects.append(o)
             continue
         objects.append(dataclasses.replace(o, params=(*o.params[:3], r / s)))
+        if o.kind != "plane":
+            continue
         axis = next(a for a in range(3) if abs(o.params[a]) > 0.5)
         if o.params[axis] > 0:            # the box of a walled axis is its planes
             hi[axis] = r / s

@@ -6,7 +6,7 @@
 #include "compute_dp3d_material_stress.h"
 #include "compute_dp3d_state.h"
 #include "fix_dp3d_box.h"
-#include "fix_dp3d_plane.h"
+#include "fix_dp3d_object.h"
 #include "pair_dp3d.h"
 #include "utils.h"
 
@@ -28,9 +28,9 @@ static void *fix_dp3d_box_creator(void *lmp, int argc, char **argv)
   return (void *) new FixDp3dBox((LAMMPS *) lmp, argc, argv);
 }
 
-static void *fix_dp3d_plane_creator(void *lmp, int argc, char **argv)
+static void *fix_dp3d_object_creator(void *lmp, int argc, char **argv)
 {
-  return (void *) new FixDp3dPlane((LAMMPS *) lmp, argc, argv);
+  return (void *) new FixDp3dObject((LAMMPS *) lmp, argc, argv);
 }
 
 static void *compute_dp3d_state_creator(void *lmp, int argc, char **argv)
@@ -80,9 +80,9 @@ extern "C" void lammpsplugin_init(void *lmpptr, void *handle, void *regfunc)
   plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_dp3d_box_creator;
   reg(&plugin, lmp);
 
-  plugin.name = "dp3d/plane";
-  plugin.info = "dp3D plane object: contacts through pair dp3d's laws, motion of guide 4.4";
-  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_dp3d_plane_creator;
+  plugin.name = "dp3d/object";
+  plugin.info = "dp3D objects (plane, sphere, cylinder): pair dp3d's laws, guide 4.4 motion";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_dp3d_object_creator;
   reg(&plugin, lmp);
 
   plugin.style = "compute";

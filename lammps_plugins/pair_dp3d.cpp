@@ -570,35 +570,36 @@ int PairDp3d::contact_list(std::vector<double> &out)
   return count;
 }
 
-double PairDp3d::object_contact(int i, int jtype, const double *n, double delta,
+double PairDp3d::object_contact(int i, int jtype, const double *n, double delta, double rstar,
                                 const double *v_obj, double *hist, double dt_history,
                                 double *force, double *torque_i, int &status)
 {
   switch (normal) {
     case DMT:
-      return object_contact_law<DMT>(i, jtype, n, delta, v_obj, hist, dt_history, force,
+      return object_contact_law<DMT>(i, jtype, n, delta, rstar, v_obj, hist, dt_history, force,
                                      torque_i, status);
     case JKR:
-      return object_contact_law<JKR>(i, jtype, n, delta, v_obj, hist, dt_history, force,
+      return object_contact_law<JKR>(i, jtype, n, delta, rstar, v_obj, hist, dt_history, force,
                                      torque_i, status);
     case LINEAR:
-      return object_contact_law<LINEAR>(i, jtype, n, delta, v_obj, hist, dt_history, force,
+      return object_contact_law<LINEAR>(i, jtype, n, delta, rstar, v_obj, hist, dt_history, force,
                                         torque_i, status);
     case PLASTIC:
-      return object_contact_law<PLASTIC>(i, jtype, n, delta, v_obj, hist, dt_history, force,
+      return object_contact_law<PLASTIC>(i, jtype, n, delta, rstar, v_obj, hist, dt_history, force,
                                          torque_i, status);
     case COATED:
-      return object_contact_law<COATED>(i, jtype, n, delta, v_obj, hist, dt_history, force,
+      return object_contact_law<COATED>(i, jtype, n, delta, rstar, v_obj, hist, dt_history, force,
                                         torque_i, status);
     default:
-      return object_contact_law<HERTZ>(i, jtype, n, delta, v_obj, hist, dt_history, force,
+      return object_contact_law<HERTZ>(i, jtype, n, delta, rstar, v_obj, hist, dt_history, force,
                                        torque_i, status);
   }
 }
 
 template <int NORMAL>
 double PairDp3d::object_contact_law(int i, int jtype, const double *n, double delta,
-                                    const double *v_obj, double *hist, double dt_history,
+                                    double rstar, const double *v_obj, double *hist,
+                                    double dt_history,
                                     double *force, double *torque_i, int &status)
 {
   const int itype = atom->type[i];
@@ -607,7 +608,7 @@ double PairDp3d::object_contact_law(int i, int jtype, const double *n, double de
   const double delta_coat = NORMAL == COATED ? coat_fraction[itype][jtype] * radi : 0.0;
   double a, n_rep;
   const double fn =
-      normal_force<NORMAL>(itype, jtype, radi, delta, delta_coat, hist, true, a, n_rep, status);
+      normal_force<NORMAL>(itype, jtype, rstar, delta, delta_coat, hist, true, a, n_rep, status);
   for (int k = 0; k < 3; k++) {
     force[k] = fn * n[k];
     torque_i[k] = 0.0;

@@ -37,14 +37,15 @@ class PairDp3d : public Pair {
   int contact_list(std::vector<double> &out);
 
   // A particle against a rigid object of type jtype (guide 4.3): the same normal and
-  // tangential laws as between particles, with R* = R of the particle (the object's radius
-  // is infinite). n: unit normal from the object to the particle centre; delta: overlap;
+  // tangential laws as between particles, with the contact's effective radius rstar (R of
+  // the particle against a plane). n: unit normal from the object to the particle centre;
+  // delta: overlap;
   // v_obj: velocity of the object's surface at the contact; hist: this contact's history
   // (history_size() values); dt_history: 0 when the history must not advance. Sets the
   // force and torque on the particle; returns the normal force N (repulsive > 0).
-  double object_contact(int i, int jtype, const double *n, double delta, const double *v_obj,
-                        double *hist, double dt_history, double *force, double *torque_i,
-                        int &status);
+  double object_contact(int i, int jtype, const double *n, double delta, double rstar,
+                        const double *v_obj, double *hist, double dt_history, double *force,
+                        double *torque_i, int &status);
   int history_size() const { return nhistory; }
 
  protected:
@@ -94,7 +95,7 @@ class PairDp3d : public Pair {
   template <int NORMAL, int TANGENTIAL> void eval_affine(int, int);
   template <int NORMAL> void eval_tangential(int, int);
   template <int NORMAL>
-  double object_contact_law(int i, int jtype, const double *n, double delta,
+  double object_contact_law(int i, int jtype, const double *n, double delta, double rstar,
                             const double *v_obj, double *hist, double dt_history,
                             double *force, double *torque_i, int &status);
 };

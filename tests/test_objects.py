@@ -24,7 +24,7 @@ def sphere_and_plane(law: str = "", plane_r: float = 0.0, extra: str = ""):
               f"create_atoms 2 single 0 0 {-3 * R!r}", f"set atom 1 diameter {2 * R!r}",
               "pair_style dp3d", f"pair_coeff * * hertz {ESTAR!r}{law}",
               # z = plane_r, normal +z: the particle lies below it
-              f"fix wall all dp3d/plane 0 0 1 {plane_r!r} 1{extra}",
+              f"fix wall all dp3d/object plane 0 0 1 {plane_r!r} 1{extra}",
               "timestep 1e-9", "run 0"):
         lmp.command(c)
     return lmp
@@ -139,7 +139,7 @@ def test_compaction_between_two_planes(tmp_path):
     assert out.returncode == 0, out.stdout + out.stderr
     o = case / "output"
     lmp_in = (o / "lammps" / "case.lmp").read_text()
-    assert "dp3d/plane 0.0 0.0 1.0" in lmp_in and "boundary p p s" in lmp_in
+    assert "dp3d/object plane 0.0 0.0 1.0" in lmp_in and "boundary p p s" in lmp_in
     rows = read_rows(o / "tstress")
     objs = read_rows(o / "object")
     last, wall = rows[-1], objs[-1]
@@ -181,3 +181,112 @@ def test_planes_on_two_mpi_ranks(tmp_path):
     assert wall["r_201"] == pytest.approx(top * math.exp(-1e-4 * wall["time"]), rel=1e-12)
     assert wall["sig_201"] == pytest.approx(last["sig_zz"], rel=0.05)
     assert last["density"] >= 0.60
+
+
+def _one_particle_and(fix: str, x: float, y: float = 0.0, z: float = 0.0):
+    lmp = lammps.lammps(cmdargs=["-screen", "none", "-log", "none"])
+    for c in ("units si", "atom_style sphere", "atom_modify map array", "newton on",
+              "boundary f f f", "comm_modify vel yes",
+              "region b block -0.01 0.01 -0.01 0.01 -0.01 0.01", "create_box 2 b",
+              f"create_atoms 2 single {x!r} {y!r} {z!r}", f"set atom 1 diameter {2 * R!r}",
+              "pair_style dp3d", f"pair_coeff * * hertz {ESTAR!r}", f"fix obj all {fix}",
+              "timestep 1e-9", "run 0"):
+        lmp.command(c)
+    return lmp
+
+
+def test_hertz_against_a_sphere_object():
+    """spher (guide 4.3): a particle outside a sphere of radius RS, R* = R RS / (R + RS)."""
+    rs, delta = 3.0e-4, 2.0e-6
+    lmp = _one_particle_and(f"dp3d/object sphere 0 0 0 {rs!r} 1", rs + R - delta)
+    try:
+        lmp.command("run 1")
+        rstar = R * rs / (R + rs)
+        n = 4.0 / 3.0 * ESTAR * math.sqrt(rstar) * delta ** 1.5
+        assert lmp.numpy.extract_atom("f")[0][0] == pytest.approx(n, rel=1e-10)
+        assert lmp.extract_fix("obj", 0, 1, 0) == pytest.approx(-n, rel=1e-10)
+    finally:
+        lmp.close()
+
+
+@pytest.mark.parametrize("inside", [True, False])
+def test_hertz_against_a_cylinder_from_inside_and_outside(inside):
+    """cylin along z (guide 4.3, 2.6's concentric cylinders): a particle inside is pushed
+    towards the axis, one outside away from it; Hertz with the geometric mean of the
+    principal relative radii R and (1/R -+ 1/RC)^-1 (docs/contact_laws.md)."""
+    rc, delta = 1.0e-3, 2.0e-6
+    x = rc - R + delta if inside else rc + R - delta
+    side = "inside" if inside else "outside"
+    lmp = _one_particle_and(f"dp3d/object cylinder 0 0 1 {rc!r} 0 0 0 1 {side}", x)
+    try:
+        lmp.command("run 1")
+        r2 = 1.0 / (1.0 / R + (-1.0 if inside else 1.0) / rc)
+        n = 4.0 / 3.0 * ESTAR * math.sqrt(math.sqrt(R * r2)) * delta ** 1.5
+        fx = lmp.numpy.extract_atom("f")[0][0]
+        assert fx == pytest.approx(-n if inside else n, rel=1e-10)
+    finally:
+        lmp.close()
+
+
+def test_sphere_object_motion_is_exact():
+    """irate of a sphere (eq. 68): dC/dt = V C per coordinate, C(t) = C0 exp(V t)."""
+    c0, v, dt = 2.0e-3, -3.0e-2, 1.0e-3
+    lmp = _one_particle_and(f"dp3d/object sphere 0 {c0!r} 0 1e-4 1 rate 0 {v!r} 0 0", -5e-3)
+    try:
+        lmp.command(f"timestep {dt!r}")
+        # a particle held still (no integrator) where the moving sphere will touch it after
+        # 500 steps
+        t = 500 * dt
+        cy = c0 * math.exp(v * t)
+        lmp.command(f"set atom 1 x 0 y {cy + 1e-4 + R - 1e-6:.17g} z 0")
+        lmp.command("velocity all set 0 0 0")
+        lmp.command("run 500")
+        rstar = R * 1e-4 / (R + 1e-4)
+        n = 4.0 / 3.0 * ESTAR * math.sqrt(rstar) * 1e-6 ** 1.5
+        assert lmp.extract_fix("obj", 0, 1, 5) == 1.0
+        assert lmp.numpy.extract_atom("f")[0][1] == pytest.approx(n, rel=1e-6)
+    finally:
+        lmp.close()
+
+
+def test_particles_inside_a_shrinking_cylinder(tmp_path):
+    """The gas inside a cylinder along z (periodic z), whose radius follows the common
+    strain rate of x and y (eq. 66 for a cylinder): the translation loads x and y through
+    the cylinder, measures the volume as pi RC^2 Lz, and runs."""
+    import dataclasses
+    import shutil
+    import subprocess
+
+    from conftest import BIN, EXAMPLES, read_rows
+
+    from dp3d_lmp.translators.coordfile import CoordObject, read_coord, write_coord
+
+    case = tmp_path / "cyl"
+    shutil.copytree(EXAMPLES / "elastic_compaction", case,
+                    ignore=shutil.ignore_patterns("output", "lammps"))
+    c = read_coord(case / "gas200")
+    rc = max(math.hypot(p.x, p.y) + p.radius for p in c.particles) * 1.001
+    cyl = CoordObject(0, "cylin", (0.0, 0.0, 1.0, rc), axis_point=(0.0, 0.0, 0.0))
+    write_coord(dataclasses.replace(c, objects=(cyl,)), case / "gas200", overwrite=True)
+    p = case / "input_dp3D"
+    text = p.read_text()
+    for a, b in (("density>=0.6700E+00", "timestep>=3000"), ("epszdot=-0.1000E-03", "epszdot=0."),
+                 ("0x0y0z\n1x1y1z\n\n# loading", "0x0y0z\n0x0y1z\n\n# loading"),
+                 ("E(1)=0.2000E+12", "E(0)=0.2000E+12\nE(1)=0.2000E+12"),
+                 ("poisson(1)=0.3000E+00", "poisson(0)=0.3000E+00\npoisson(1)=0.3000E+00")):
+        assert a in text, a
+        text = text.replace(a, b)
+    p.write_text(text)
+    out = subprocess.run([str(BIN / "dp3d-lmp"), str(case)], capture_output=True, text=True,
+                         timeout=600)
+    assert out.returncode == 0, out.stdout + out.stderr
+    lmp_in = (case / "output" / "lammps" / "case.lmp").read_text()
+    assert "dp3d/object cylinder 0.0 0.0 1.0" in lmp_in and " inside rate 0 0 0 -1.0" in lmp_in
+    assert "variable dp3d_volume equal (PI*f_dp3d_obj201[4]^2)*lz" in lmp_in
+    assert "fix dp3d_box" not in lmp_in            # x and y are the cylinder's
+    rows = read_rows(case / "output" / "tstress")
+    vsolid = sum(4 / 3 * math.pi * q.radius ** 3 for q in c.particles)
+    lz = c.box[5] - c.box[2]
+    assert rows[0]["density"] == pytest.approx(vsolid / (math.pi * rc * rc * lz), rel=1e-9)
+    obj = read_rows(case / "output" / "object")[-1]
+    assert obj["r_201"] == pytest.approx(rc * math.exp(-1e-4 * obj["time"]), rel=1e-12)

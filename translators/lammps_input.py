@@ -20,7 +20,7 @@ from .errors import Dp3dInputError, NotSupportedYet
 from .histc import read_histc, si_history_text
 from .input_dp3d import Case
 from .numerics import Numerics, choose_numerics, effective_modulus, effective_shear_modulus
-from .objects import PlaneFix, plane_fixes, walled_lengths
+from .objects import PlaneFix, bounded_axes, packing_measures, plane_fixes
 from .support import check_supported
 from .units import LENGTH_SCALES, RADIUS_WARN_RANGE_M, density_si
 
@@ -370,11 +370,12 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
     ]
     out += ["compute dp3d_stress all pressure NULL virial"]
     planes = planes or []
-    walls = walled_lengths(planes)
-    # a walled axis is loaded by its planes, not by the box
-    box_rates = (0.0 if 0 in walls else rates[0], 0.0 if 1 in walls else rates[1],
-                 0.0 if 2 in walls else rates[2])
-    loading = box_loading(case, box_rates, tuple(walls))
+    bounded = bounded_axes(planes)
+    walls = bool(bounded)
+    # an axis bounded by objects is loaded by them, not by the box
+    box_rates = (0.0 if 0 in bounded else rates[0], 0.0 if 1 in bounded else rates[1],
+                 0.0 if 2 in bounded else rates[2])
+    loading = box_loading(case, box_rates, bounded)
     out += loading
     if planes:
         out += ["# Objects of the coordinate file (guide 4.3-4.4): planes, through the laws of",
@@ -384,18 +385,18 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
                 f"fix dp3d_damping all damping/cundall {damping:.10e} {damping:.10e}"]
     vsolid = sum(4.0 / 3.0 * math.pi * r ** 3 for r in radii)
     lx, ly, lz = (box[3] - box[0], box[4] - box[1], box[5] - box[2])
-    # the length of each axis: the box, or the distance between its two planes
-    length = [walls.get(k, n) for k, n in enumerate(("lx", "ly", "lz"))]
+    # the length of each axis, and the volume: the box, or what the objects bound
+    length, start, volume = packing_measures(planes, (lx, ly, lz))
     out += [
         "",
         "# Macroscopic measures (dp3D signs: stress tension positive, pressure compression "
         "positive; docs/units.md)",
         f"variable dp3d_vsolid equal {vsolid:.16e}",
-        f"variable dp3d_volume equal {'*'.join(length)}",
+        f"variable dp3d_volume equal {volume}",
         "variable dp3d_density equal v_dp3d_vsolid/v_dp3d_volume",
-        f"variable dp3d_eps_xx equal ln({length[0]}/{lx:.16e})",
-        f"variable dp3d_eps_yy equal ln({length[1]}/{ly:.16e})",
-        f"variable dp3d_eps_zz equal ln({length[2]}/{lz:.16e})",
+        f"variable dp3d_eps_xx equal ln({length[0]}/{start[0]:.16e})",
+        f"variable dp3d_eps_yy equal ln({length[1]}/{start[1]:.16e})",
+        f"variable dp3d_eps_zz equal ln({length[2]}/{start[2]:.16e})",
         "variable dp3d_epsmax_xy equal ternary(abs(v_dp3d_eps_xx)>abs(v_dp3d_eps_yy),"
         "abs(v_dp3d_eps_xx),abs(v_dp3d_eps_yy))",
         "variable dp3d_epsmax equal ternary(v_dp3d_epsmax_xy>abs(v_dp3d_eps_zz),v_dp3d_epsmax_xy,"

@@ -1,11 +1,14 @@
 """Objects of the coordinate file (guide 4.3-4.5) as LAMMPS fixes: what this version
 translates, and a clear 'not supported yet' for the rest.
 
-A plane normal to x, y or z becomes ``fix dp3d/plane``: its contacts use pair dp3d's laws
-with the object's material; by default its R follows the strain rate of its axis from
-'# loading conditions:' (eq. 66), 'irate'/'srate' lines set (VX VY VZ VR) instead
-(eqs. 66-67). An axis bounded by two opposite planes is measured between them: its length
-is R(+n) + R(-n), for the relative density and the stresses (docs/outputs.md).
+Each object becomes a ``fix dp3d/object``: its contacts use pair dp3d's laws with the
+object's material. A plane normal to x, y or z: by default its R follows the strain rate of
+its axis from '# loading conditions:' (eq. 66); 'irate'/'srate' lines set (VX VY VZ VR)
+instead (eqs. 66-67). A sphere stays put unless a motion line moves it (eq. 68). A
+cylinder along x, y or z keeps the particles on the side where most of them are; its
+radius follows the common strain rate of the two other axes, or VR; 'irota' spins it
+(eq. 70). An axis bounded by two opposite planes is measured between them: its length is
+R(+n) + R(-n), for the relative density and the stresses (docs/outputs.md).
 """
 
 from __future__ import annotations
@@ -23,9 +26,12 @@ AXES = "xyz"
 class PlaneFix:
     fix_id: str
     number: int            # the object's number in dp3D's numbering (after the particles)
-    axis: int
-    sign: int              # +1: normal +axis (upper wall), -1: lower wall
+    axis: int              # the box axis of a plane's normal or a cylinder's axis; -1: none
+    sign: int              # plane: +1 normal +axis (upper wall), -1 lower wall; cylinder:
+                           # +1 particles inside, -1 outside; sphere: 0
     command: str
+    kind: str = "plane"
+    size0: float = 0.0     # R of a plane, radius of a sphere or cylinder, at the start (m)
 
 
 def _axis_of(o: CoordObject) -> tuple[int, int] | None:
@@ -45,12 +51,15 @@ def plane_fixes(case: Case, coord: CoordFile, scale: float,
     for k, o in enumerate(coord.objects):
         number = coord.n_particles + k + 1
         name = f"object {number} ({o.kind})"
-        if o.kind != "plane":
-            raise NotSupportedYet(f"not supported yet: {name}: only planes are translated so "
-                                  "far (guide 4.3)", where)
         if o.slave_of is not None or o.stress_ref:
             what = "slave" if o.slave_of is not None else "stress_ref"
             raise NotSupportedYet(f"not supported yet: {name}: '{what}' (guide 4.4-4.5)", where)
+        if o.kind == "spher":
+            out.append(_sphere(o, number, name, where, scale))
+            continue
+        if o.kind == "cylin":
+            out.append(_cylinder(case, coord, o, number, name, where, scale, rates))
+            continue
         ax = _axis_of(o)
         if ax is None:
             raise NotSupportedYet(f"not supported yet: {name}: a plane whose normal is not x, y "
@@ -69,16 +78,76 @@ def plane_fixes(case: Case, coord: CoordFile, scale: float,
             vx, vy, vz, vr = m.values
         r = o.params[3] * scale
         fid = f"dp3d_obj{number}"
-        cmd = (f"fix {fid} all dp3d/plane {o.params[0]:.1f} {o.params[1]:.1f} "
+        cmd = (f"fix {fid} all dp3d/object plane {o.params[0]:.1f} {o.params[1]:.1f} "
                f"{o.params[2]:.1f} {r:.16e} {o.material + 1} rate {vx:.10e} {vy:.10e} "
                f"{vz:.10e} {vr:.10e}")
-        out.append(PlaneFix(fid, number, axis, sign, cmd))
+        out.append(PlaneFix(fid, number, axis, sign, cmd, "plane", r))
     return out
+
+
+def _motion(o: CoordObject, name: str, where: str, allowed: tuple[str, ...]
+            ) -> dict[str, tuple[float, float, float, float]]:
+    got: dict[str, tuple[float, float, float, float]] = {}
+    for m in o.motions:
+        kind = "irate" if m.kind == "srate" else m.kind     # no controller drives objects yet
+        if kind not in allowed:
+            raise NotSupportedYet(f"not supported yet: {name}: '{m.kind}' motion (guide 4.4)",
+                                  where)
+        got[kind] = m.values
+    return got
+
+
+def _sphere(o: CoordObject, number: int, name: str, where: str, scale: float) -> PlaneFix:
+    vx, vy, vz, vr = _motion(o, name, where, ("irate",)).get("irate", (0.0, 0.0, 0.0, 0.0))
+    c = [v * scale for v in o.params[:3]]
+    fid = f"dp3d_obj{number}"
+    cmd = (f"fix {fid} all dp3d/object sphere {c[0]:.16e} {c[1]:.16e} {c[2]:.16e} "
+           f"{o.params[3] * scale:.16e} {o.material + 1} rate {vx:.10e} {vy:.10e} {vz:.10e} "
+           f"{vr:.10e}")
+    return PlaneFix(fid, number, -1, 0, cmd, "sphere", o.params[3] * scale)
+
+
+def _cylinder(case: Case, coord: CoordFile, o: CoordObject, number: int, name: str,
+              where: str, scale: float, rates: tuple[float, float, float]) -> PlaneFix:
+    ax = _axis_of(o)
+    if ax is None:
+        raise NotSupportedYet(f"not supported yet: {name}: a cylinder whose axis is not x, y "
+                              f"or z (axis {o.params[:3]})", where)
+    axis = ax[0]
+    others = [k for k in range(3) if k != axis]
+    if any(case.periodic[k] for k in others):
+        raise Dp3dInputError(f"{name} runs along {AXES[axis]}: the two other axes must not be "
+                             "periodic ('# periodic conditions:')", case.path)
+    p0 = o.axis_point or (0.0, 0.0, 0.0)
+    inside = 0
+    for p in coord.particles:
+        d = [(p.x, p.y, p.z)[k] - p0[k] for k in others]
+        inside += 1 if d[0] ** 2 + d[1] ** 2 < o.params[3] ** 2 else -1
+    motion = _motion(o, name, where, ("irate", "irota"))
+    r_other = {rates[k] for k in others}
+    if "irate" in motion:
+        vr = motion["irate"][3]
+    elif len(r_other) == 1:
+        vr = r_other.pop()       # eq. (66) for a cylinder: the radial strain rate
+    else:
+        raise NotSupportedYet(f"not supported yet: {name}: the strain rates of "
+                              f"{AXES[others[0]]} and {AXES[others[1]]} differ, so the radius "
+                              "has no single rate; give it an irate line", where)
+    spin = motion.get("irota", (0.0, 0.0, 0.0, 0.0))[:3]
+    fid = f"dp3d_obj{number}"
+    cmd = (f"fix {fid} all dp3d/object cylinder {o.params[0]:.1f} {o.params[1]:.1f} "
+           f"{o.params[2]:.1f} {o.params[3] * scale:.16e} {p0[0] * scale:.16e} "
+           f"{p0[1] * scale:.16e} {p0[2] * scale:.16e} {o.material + 1} "
+           f"{'inside' if inside >= 0 else 'outside'} rate 0 0 0 {vr:.10e} "
+           f"spin {spin[0]:.10e} {spin[1]:.10e} {spin[2]:.10e}")
+    return PlaneFix(fid, number, axis, 1 if inside >= 0 else -1, cmd, "cylinder",
+                    o.params[3] * scale)
 
 
 def walled_lengths(planes: list[PlaneFix]) -> dict[int, str]:
     """Axis -> LAMMPS formula of its length between two opposite planes."""
     lengths: dict[int, str] = {}
+    planes = [p for p in planes if p.kind == "plane"]
     for axis in range(3):
         up = [p for p in planes if p.axis == axis and p.sign > 0]
         down = [p for p in planes if p.axis == axis and p.sign < 0]
@@ -89,3 +158,42 @@ def walled_lengths(planes: list[PlaneFix]) -> dict[int, str]:
                                   "the volume of the packing needs two opposite planes (or a "
                                   "stress_ref volume, guide 4.5)")
     return lengths
+
+
+def packing_measures(objects: list[PlaneFix], box_lengths: tuple[float, float, float]
+                     ) -> tuple[list[str], list[float], str]:
+    """Per axis, the LAMMPS formula of the packing's length and its value at the start, and
+    the formula of its volume. An axis between two planes is their distance; the two axes
+    across a cylinder that holds the particles are its diameter, and the volume is then
+    its cross-section (less that of coaxial cylinders the particles surround) times the
+    length along it. Otherwise: the box."""
+    lengths = walled_lengths(objects)
+    formula = [lengths.get(k, n) for k, n in enumerate(("lx", "ly", "lz"))]
+    start = list(box_lengths)
+    for axis in lengths:
+        up = next(p for p in objects if p.kind == "plane" and p.axis == axis and p.sign > 0)
+        down = next(p for p in objects if p.kind == "plane" and p.axis == axis and p.sign < 0)
+        start[axis] = up.size0 + down.size0
+    volume = "*".join(formula)
+    holders = [p for p in objects if p.kind == "cylinder" and p.sign > 0]
+    if len(holders) > 1:
+        raise NotSupportedYet("not supported yet: several cylinders holding the particles")
+    if holders:
+        c = holders[0]
+        cores = [p for p in objects if p.kind == "cylinder" and p.sign < 0 and p.axis == c.axis]
+        for k in range(3):
+            if k != c.axis:
+                formula[k] = f"(2.0*f_{c.fix_id}[4])"
+                start[k] = 2.0 * c.size0
+        section = f"PI*f_{c.fix_id}[4]^2" + "".join(f"-PI*f_{p.fix_id}[4]^2" for p in cores)
+        volume = f"({section})*{formula[c.axis]}"
+    return formula, start, volume
+
+
+def bounded_axes(objects: list[PlaneFix]) -> tuple[int, ...]:
+    """Axes that objects load instead of the box: between two planes, across a cylinder."""
+    axes = set(walled_lengths(objects))
+    for c in objects:
+        if c.kind == "cylinder" and c.sign > 0:
+            axes.update(k for k in range(3) if k != c.axis)
+    return tuple(sorted(axes))

@@ -1,0 +1,282 @@
+#include "fix_dp3d_object.h"
+
+#include "laws/vec3.h"
+#include "pair_dp3d.h"
+
+#include "atom.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "update.h"
+#include "utils.h"
+
+#include <cmath>
+#include <cstring>
+#include <mpi.h>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+// room for the longest contact history of pair dp3d: 3 tangential + delta_max + flag
+static constexpr int HISTORY_CAPACITY = 5;
+
+// fix ID group dp3d/object plane NX NY NZ R TYPE [rate VX VY VZ VR]
+// fix ID group dp3d/object sphere CX CY CZ RS TYPE [rate VX VY VZ VR]
+// fix ID group dp3d/object cylinder AX AY AZ RC PX PY PZ TYPE inside|outside
+//     [rate VX VY VZ VR] [spin WX WY WZ]
+//   plane: NX x + NY y + NZ z = R (eq. 65), normal away from the particles; its surface
+//     slides at (VX, VY, VZ) R (eq. 67) and (1/R) dR/dt = VR (eq. 66).
+//   sphere: centre C, radius RS, particles outside; each centre coordinate follows
+//     dC/dt = V C (eq. 68) and (1/RS) dRS/dt = VR.
+//   cylinder: unit axis A through P, radius RC, the particles inside or outside;
+//     (1/RC) dRC/dt = VR; 'spin' is the angular velocity of irota (eq. 70).
+//   Every motion is integrated exactly: X(t) = X(t0) exp(rate (t - t0)).
+// Global vector: [1-3] force of the particles on the object (N), [4] its R (plane) or
+// radius (m), [5] normal stress -N/A (Pa, dp3D's sign, compression negative), N the sum of
+// the normal forces on it and A the cross-section of the box (plane normal to x, y or z),
+// the side 2 pi RC L of a cylinder along a box axis (L the box length), or 4 pi RS^2;
+// 0 where A is not defined; [6] number of contacts.
+FixDp3dObject::FixDp3dObject(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), kind(PLANE), size0(0.0), inside(0), t0(0.0), object_type(0), axis(-1),
+    pair(nullptr), nhistory(HISTORY_CAPACITY), history(nullptr), nmax_history(0), reduced(0)
+{
+  if (narg < 9) error->all(FLERR, "fix dp3d/object: expected 'plane|sphere|cylinder ...'");
+  for (int k = 0; k < 3; k++) vec[k] = point[k] = spin[k] = 0.0;
+  for (double &r : rate) r = 0.0;
+  int iarg = 3;
+  auto num = [&](int i) {
+    if (i >= narg) error->all(FLERR, "fix dp3d/object: missing value after '{}'", arg[i - 1]);
+    return utils::numeric(FLERR, arg[i], false, lmp);
+  };
+  if (strcmp(arg[iarg], "plane") == 0) kind = PLANE;
+  else if (strcmp(arg[iarg], "sphere") == 0) kind = SPHERE;
+  else if (strcmp(arg[iarg], "cylinder") == 0) kind = CYLINDER;
+  else error->all(FLERR, "fix dp3d/object: unknown object '{}' (plane, sphere, cylinder)",
+                  arg[iarg]);
+  for (int k = 0; k < 3; k++) vec[k] = num(iarg + 1 + k);
+  size0 = num(iarg + 4);
+  iarg += 5;
+  if (kind == CYLINDER) {
+    for (int k = 0; k < 3; k++) point[k] = num(iarg + k);
+    iarg += 3;
+  }
+  object_type = utils::inumeric(FLERR, arg[iarg], false, lmp);
+  if (object_type < 1 || object_type > atom->ntypes)
+    error->all(FLERR, "fix dp3d/object: TYPE {} is not an atom type", object_type);
+  iarg++;
+  if (kind == CYLINDER) {
+    if (iarg >= narg || (strcmp(arg[iarg], "inside") != 0 && strcmp(arg[iarg], "outside") != 0))
+      error->all(FLERR, "fix dp3d/object cylinder: expected 'inside' or 'outside'");
+    inside = strcmp(arg[iarg], "inside") == 0;
+    iarg++;
+  }
+  if (kind != SPHERE) {
+    const double len = dp3d::len3(vec);
+    if (std::fabs(len - 1.0) > 1.0e-6)
+      error->all(FLERR, "fix dp3d/object: the normal or axis must be a unit vector (|v| = {})",
+                 len);
+    for (int k = 0; k < 3; k++) vec[k] /= len;
+    for (int k = 0; k < 3; k++)
+      if (std::fabs(std::fabs(vec[k]) - 1.0) < 1.0e-12) axis = k;
+  }
+  if (kind != PLANE && size0 <= 0.0) error->all(FLERR, "fix dp3d/object: radius must be > 0");
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "rate") == 0) {
+      for (int k = 0; k < 4; k++) rate[k] = num(iarg + 1 + k);
+      iarg += 5;
+    } else if (strcmp(arg[iarg], "spin") == 0 && kind == CYLINDER) {
+      for (int k = 0; k < 3; k++) spin[k] = num(iarg + 1 + k);
+      iarg += 4;
+    } else {
+      error->all(FLERR, "fix dp3d/object: unknown keyword '{}'", arg[iarg]);
+    }
+  }
+  vector_flag = 1;
+  size_vector = 6;
+  global_freq = 1;
+  extvector = 0;
+  // the object contacts enter Love's stress, eq. (63), with the branch vector from the
+  // particle centre to the contact point (docs/contact_laws.md)
+  virial_global_flag = 1;
+  thermo_virial = 1;
+  for (int k = 0; k < 5; k++) local[k] = total[k] = 0.0;
+  t0 = current_time();
+  // per-particle contact history travels with the particles between ranks
+  maxexchange = HISTORY_CAPACITY;
+  grow_arrays(atom->nmax);
+  atom->add_callback(Atom::GROW);
+}
+
+FixDp3dObject::~FixDp3dObject()
+{
+  atom->delete_callback(id, Atom::GROW);
+  memory->destroy(history);
+}
+
+int FixDp3dObject::setmask()
+{
+  return POST_FORCE;
+}
+
+void FixDp3dObject::init()
+{
+  pair = dynamic_cast<PairDp3d *>(force->pair_match("dp3d", 1));
+  if (!pair) error->all(FLERR, "fix dp3d/object needs pair_style dp3d");
+  if (pair->history_size() > HISTORY_CAPACITY)
+    error->all(FLERR, "fix dp3d/object: pair dp3d keeps {} history values per contact, more "
+               "than the {} of this fix", pair->history_size(), HISTORY_CAPACITY);
+}
+
+void FixDp3dObject::setup(int vflag)
+{
+  post_force(vflag);
+}
+
+double FixDp3dObject::current_time() const
+{
+  return update->atime + (update->ntimestep - update->atimestep) * update->dt;
+}
+
+double FixDp3dObject::size_at(double t) const
+{
+  return size0 * std::exp(rate[3] * (t - t0));
+}
+
+void FixDp3dObject::post_force(int vflag)
+{
+  v_init(vflag);
+  double **x = atom->x, **f = atom->f, **torque = atom->torque;
+  double *radius = atom->radius;
+  int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  const double t = current_time();
+  const double size = size_at(t);
+  double centre[3];
+  for (int k = 0; k < 3; k++) centre[k] = vec[k] * std::exp(rate[k] * (t - t0));    // eq. (68)
+  const double dt_history = update->setupflag ? 0.0 : update->dt;
+  for (int k = 0; k < 5; k++) local[k] = 0.0;
+  reduced = 0;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double rp = radius[i];
+    double n_in[3];          // unit normal from the object to the particle centre
+    double delta, rstar, v_obj[3];
+    if (kind == PLANE) {
+      const double gap = size - dp3d::dot3(vec, x[i]);
+      delta = rp - gap;
+      if (delta > 0.0)
+        for (int k = 0; k < 3; k++) {
+          n_in[k] = -vec[k];
+          // eqs. (66)-(67): sliding at (VX, VY, VZ) R, moving along the normal at VR R
+          v_obj[k] = rate[k] * size + rate[3] * size * vec[k];
+        }
+      rstar = rp;    // the plane's radius is infinite
+    } else if (kind == SPHERE) {
+      double d[3];
+      for (int k = 0; k < 3; k++) d[k] = x[i][k] - centre[k];
+      const double r = dp3d::len3(d);
+      delta = rp + size - r;
+      if (delta > 0.0 && r > 0.0)
+        for (int k = 0; k < 3; k++) {
+          n_in[k] = d[k] / r;
+          v_obj[k] = rate[k] * centre[k] + rate[3] * size * n_in[k];
+        }
+      rstar = rp * size / (rp + size);
+    } else {
+      double d[3];
+      for (int k = 0; k < 3; k++) d[k] = x[i][k] - point[k];
+      const double along = dp3d::dot3(d, vec);
+      double radial[3];
+      for (int k = 0; k < 3; k++) radial[k] = d[k] - along * vec[k];
+      const double rho = dp3d::len3(radial);
+      delta = inside ? rp + rho - size : rp + size - rho;
+      if (delta > 0.0 && rho > 0.0) {
+        const double s = inside ? -1.0 : 1.0;    // inside: pushed towards the axis
+        double xc[3], wxr[3];
+        for (int k = 0; k < 3; k++) n_in[k] = s * radial[k] / rho;
+        // surface velocity at the contact: rotation (eq. 70) and radial growth
+        for (int k = 0; k < 3; k++) xc[k] = radial[k] * (size / rho);
+        dp3d::cross3(spin, xc, wxr);
+        for (int k = 0; k < 3; k++) v_obj[k] = wxr[k] + rate[3] * size * radial[k] / rho;
+      }
+      // sphere against a cylinder: principal radii rp and (1/rp +- 1/RC)^-1 of the relative
+      // curvature; Hertz with their geometric mean (docs/contact_laws.md)
+      const double r2 = 1.0 / (1.0 / rp + (inside ? -1.0 : 1.0) / size);
+      rstar = std::sqrt(rp * r2);
+    }
+    if (delta <= 0.0) {
+      for (int k = 0; k < nhistory; k++) history[i][k] = 0.0;
+      continue;
+    }
+    double fc[3], tq[3];
+    int status;
+    pair->object_contact(i, object_type, n_in, delta, rstar, v_obj, history[i], dt_history, fc,
+                         tq, status);
+    for (int k = 0; k < 3; k++) {
+      f[i][k] += fc[k];
+      torque[i][k] += tq[k];
+      local[k] -= fc[k];
+    }
+    local[3] += 1.0;
+    local[4] += dp3d::dot3(fc, n_in);
+    if (vflag_global) {
+      const double arm = rp - 0.5 * delta;
+      const double del[3] = {arm * n_in[0], arm * n_in[1], arm * n_in[2]};
+      virial[0] += del[0] * fc[0];
+      virial[1] += del[1] * fc[1];
+      virial[2] += del[2] * fc[2];
+      virial[3] += del[0] * fc[1];
+      virial[4] += del[0] * fc[2];
+      virial[5] += del[1] * fc[2];
+    }
+  }
+}
+
+double FixDp3dObject::compute_vector(int n)
+{
+  if (!reduced) {
+    MPI_Allreduce(local, total, 5, MPI_DOUBLE, MPI_SUM, world);
+    reduced = 1;
+  }
+  if (n < 3) return total[n];
+  if (n == 3) return size_at(current_time());
+  if (n == 5) return total[3];
+  const double prd[3] = {domain->xprd, domain->yprd, domain->zprd};
+  const double size = size_at(current_time());
+  double area = 0.0;
+  if (kind == PLANE && axis >= 0) area = prd[(axis + 1) % 3] * prd[(axis + 2) % 3];
+  if (kind == CYLINDER && axis >= 0) area = 2.0 * M_PI * size * prd[axis];
+  if (kind == SPHERE) area = 4.0 * M_PI * size * size;
+  return area > 0.0 ? -total[4] / area : 0.0;
+}
+
+double FixDp3dObject::memory_usage()
+{
+  return (double) atom->nmax * nhistory * sizeof(double);
+}
+
+void FixDp3dObject::grow_arrays(int nmax)
+{
+  memory->grow(history, nmax, nhistory, "dp3d/object:history");
+  for (int i = nmax_history; i < nmax; i++)    // new particles start without contact
+    for (int k = 0; k < nhistory; k++) history[i][k] = 0.0;
+  nmax_history = nmax;
+}
+
+void FixDp3dObject::copy_arrays(int i, int j, int /*delflag*/)
+{
+  for (int k = 0; k < nhistory; k++) history[j][k] = history[i][k];
+}
+
+int FixDp3dObject::pack_exchange(int i, double *buf)
+{
+  for (int k = 0; k < nhistory; k++) buf[k] = history[i][k];
+  return nhistory;
+}
+
+int FixDp3dObject::unpack_exchange(int nlocal, double *buf)
+{
+  for (int k = 0; k < nhistory; k++) history[nlocal][k] = buf[k];
+  return nhistory;
+}

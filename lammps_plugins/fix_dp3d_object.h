@@ -1,0 +1,54 @@
+// fix dp3d/object: a rigid object of the coordinate file (guide 4.3: plane, sphere or
+// cylinder) that touches the particles through pair dp3d's laws and moves as guide 4.4
+// says (eqs. 66-70), its motion evaluated exactly in time.
+#ifndef DP3D_FIX_DP3D_OBJECT_H
+#define DP3D_FIX_DP3D_OBJECT_H
+
+#include "fix.h"
+
+namespace LAMMPS_NS {
+
+class FixDp3dObject : public Fix {
+ public:
+  FixDp3dObject(class LAMMPS *, int, char **);
+  ~FixDp3dObject() override;
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
+  void post_force(int) override;
+  double compute_vector(int) override;
+
+  double memory_usage() override;
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+
+ protected:
+  enum Kind { PLANE = 0, SPHERE = 1, CYLINDER = 2 };
+  int kind;
+  double vec[3];         // plane: unit normal away from the particles (eq. 65); sphere:
+                         // centre at t0; cylinder: unit axis
+  double size0;          // plane R, sphere or cylinder radius, at time t0
+  double point[3];       // cylinder: a point of the axis (C_cyl)
+  int inside;            // cylinder: the particles are inside it
+  double t0;             // simulation time at which the object is as given
+  int object_type;       // atom type of the object's material
+  double rate[4];        // guide 4.4's four values (VX VY VZ VR)
+  double spin[3];        // cylinder: angular velocity (irota, eq. 70)
+  int axis;              // the box axis of a plane's normal or a cylinder's axis, or -1
+  class PairDp3d *pair;
+  int nhistory;
+  double **history;      // per particle: the contact history with this object
+  int nmax_history;
+  double local[5];       // this rank's force on the object (3), contacts, normal push
+  double total[5];
+  int reduced;
+
+  double current_time() const;
+  double size_at(double t) const;    // size0 exp(VR (t - t0)), eq. (66)
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
