@@ -22,13 +22,15 @@ using namespace FixConst;
 static constexpr int HISTORY_CAPACITY = 5;
 
 // fix ID group dp3d/object plane NX NY NZ R TYPE [rate VX VY VZ VR]
-// fix ID group dp3d/object sphere CX CY CZ RS TYPE [rate VX VY VZ VR]
+// fix ID group dp3d/object sphere CX CY CZ RS TYPE [rate VX VY VZ VR] [follow BX BY BZ]
 // fix ID group dp3d/object cylinder AX AY AZ RC PX PY PZ TYPE inside|outside
 //     [rate VX VY VZ VR] [spin WX WY WZ]
 //   plane: NX x + NY y + NZ z = R (eq. 65), normal away from the particles; its surface
 //     slides at (VX, VY, VZ) R (eq. 67) and (1/R) dR/dt = VR (eq. 66).
 //   sphere: centre C, radius RS, particles outside; each centre coordinate follows
-//     dC/dt = V C (eq. 68) and (1/RS) dRS/dt = VR.
+//     dC/dt = V C (eq. 68) and (1/RS) dRS/dt = VR. 'follow B': a slave of the master whose
+//     centre starts at B and moves at the rates V (eq. 69): C(t) = C + B (exp(V t) - 1),
+//     the master's displacement.
 //   cylinder: unit axis A through P, radius RC, the particles inside or outside;
 //     (1/RC) dRC/dt = VR; 'spin' is the angular velocity of irota (eq. 70).
 //   Every motion is integrated exactly: X(t) = X(t0) exp(rate (t - t0)).
@@ -42,7 +44,7 @@ FixDp3dObject::FixDp3dObject(LAMMPS *lmp, int narg, char **arg) :
     pair(nullptr), nhistory(HISTORY_CAPACITY), history(nullptr), nmax_history(0), reduced(0)
 {
   if (narg < 9) error->all(FLERR, "fix dp3d/object: expected 'plane|sphere|cylinder ...'");
-  for (int k = 0; k < 3; k++) vec[k] = point[k] = spin[k] = 0.0;
+  for (int k = 0; k < 3; k++) vec[k] = point[k] = spin[k] = base[k] = 0.0;
   for (double &r : rate) r = 0.0;
   int iarg = 3;
   auto num = [&](int i) {
@@ -71,6 +73,8 @@ FixDp3dObject::FixDp3dObject(LAMMPS *lmp, int narg, char **arg) :
     inside = strcmp(arg[iarg], "inside") == 0;
     iarg++;
   }
+  if (!follow_set(narg, arg))
+    for (int k = 0; k < 3; k++) base[k] = vec[k];    // a master moves itself
   if (kind != SPHERE) {
     const double len = dp3d::len3(vec);
     if (std::fabs(len - 1.0) > 1.0e-6)
@@ -85,6 +89,9 @@ FixDp3dObject::FixDp3dObject(LAMMPS *lmp, int narg, char **arg) :
     if (strcmp(arg[iarg], "rate") == 0) {
       for (int k = 0; k < 4; k++) rate[k] = num(iarg + 1 + k);
       iarg += 5;
+    } else if (strcmp(arg[iarg], "follow") == 0 && kind == SPHERE) {
+      for (int k = 0; k < 3; k++) base[k] = num(iarg + 1 + k);
+      iarg += 4;
     } else if (strcmp(arg[iarg], "spin") == 0 && kind == CYLINDER) {
       for (int k = 0; k < 3; k++) spin[k] = num(iarg + 1 + k);
       iarg += 4;
@@ -133,6 +140,13 @@ void FixDp3dObject::setup(int vflag)
   post_force(vflag);
 }
 
+bool FixDp3dObject::follow_set(int narg, char **arg) const
+{
+  for (int i = 3; i < narg; i++)
+    if (strcmp(arg[i], "follow") == 0) return true;
+  return false;
+}
+
 double FixDp3dObject::current_time() const
 {
   return update->atime + (update->ntimestep - update->atimestep) * update->dt;
@@ -153,7 +167,8 @@ void FixDp3dObject::post_force(int vflag)
   const double t = current_time();
   const double size = size_at(t);
   double centre[3];
-  for (int k = 0; k < 3; k++) centre[k] = vec[k] * std::exp(rate[k] * (t - t0));    // eq. (68)
+  for (int k = 0; k < 3; k++)    // eqs. (68)-(69)
+    centre[k] = vec[k] + base[k] * (std::exp(rate[k] * (t - t0)) - 1.0);
   const double dt_history = update->setupflag ? 0.0 : update->dt;
   for (int k = 0; k < 5; k++) local[k] = 0.0;
   reduced = 0;
@@ -180,7 +195,7 @@ void FixDp3dObject::post_force(int vflag)
       if (delta > 0.0 && r > 0.0)
         for (int k = 0; k < 3; k++) {
           n_in[k] = d[k] / r;
-          v_obj[k] = rate[k] * centre[k] + rate[3] * size * n_in[k];
+          v_obj[k] = rate[k] * (centre[k] - vec[k] + base[k]) + rate[3] * size * n_in[k];
         }
       rstar = rp * size / (rp + size);
     } else {

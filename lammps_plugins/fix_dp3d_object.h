@@ -31,6 +31,7 @@ class FixDp3dObject : public Fix {
                          // centre at t0; cylinder: unit axis
   double size0;          // plane R, sphere or cylinder radius, at time t0
   double point[3];       // cylinder: a point of the axis (C_cyl)
+  double base[3];        // sphere: the centre whose motion it follows (its own, or a master's)
   int inside;            // cylinder: the particles are inside it
   double t0;             // simulation time at which the object is as given
   int object_type;       // atom type of the object's material
@@ -45,6 +46,7 @@ class FixDp3dObject : public Fix {
   double total[5];
   int reduced;
 
+  bool follow_set(int narg, char **arg) const;
   double current_time() const;
   double size_at(double t) const;    // size0 exp(VR (t - t0)), eq. (66)
 };

@@ -290,3 +290,62 @@ def test_particles_inside_a_shrinking_cylinder(tmp_path):
     assert rows[0]["density"] == pytest.approx(vsolid / (math.pi * rc * rc * lz), rel=1e-9)
     obj = read_rows(case / "output" / "object")[-1]
     assert obj["r_201"] == pytest.approx(rc * math.exp(-1e-4 * obj["time"]), rel=1e-12)
+
+
+def test_a_slave_sphere_follows_its_master():
+    """slave (eq. 69): the slave's centre moves by the master's displacement, C_s(t) =
+    C_s + C_m (exp(V t) - 1), here checked through the contact it makes with a particle
+    held where the slave arrives after 400 steps."""
+    cm, v, dt, rs = 2.0e-3, -3.0e-2, 1.0e-3, 1.0e-4
+    cs = 4.0e-3                                 # the slave starts 2 mm beyond the master
+    fix = f"dp3d/object sphere 0 {cs!r} 0 {rs!r} 1 rate 0 {v!r} 0 0 follow 0 {cm!r} 0"
+    lmp = _one_particle_and(fix, -5e-3)
+    try:
+        lmp.command(f"timestep {dt!r}")
+        t = 400 * dt
+        y = cs + cm * (math.exp(v * t) - 1.0)
+        lmp.command(f"set atom 1 x 0 y {y + rs + R - 1e-6:.17g} z 0")
+        lmp.command("run 400")
+        rstar = R * rs / (R + rs)
+        n = 4.0 / 3.0 * ESTAR * math.sqrt(rstar) * 1e-6 ** 1.5
+        assert lmp.numpy.extract_atom("f")[0][1] == pytest.approx(n, rel=1e-6)
+    finally:
+        lmp.close()
+
+
+def test_slave_and_master_spheres_translate(tmp_path):
+    """Guide 4.4's master/slave spheres in a coordinate file become two fixes, the slave
+    following the master's centre at the master's rates; a slave naming no sphere is a
+    clear error that names the file and line."""
+    import dataclasses
+    import shutil
+    import subprocess
+
+    from conftest import BIN, EXAMPLES
+
+    from dp3d_lmp.translators.coordfile import CoordObject, Motion, read_coord, write_coord
+
+    case = tmp_path / "spheres"
+    shutil.copytree(EXAMPLES / "elastic_compaction", case,
+                    ignore=shutil.ignore_patterns("output", "lammps"))
+    p = case / "input_dp3D"
+    p.write_text(p.read_text().replace("E(1)=0.2000E+12", "E(0)=0.2000E+12\nE(1)=0.2000E+12")
+                 .replace("poisson(1)=0.3000E+00", "poisson(0)=0.3000E+00\npoisson(1)=0.3000E+00"))
+    c = read_coord(case / "gas200")
+
+    def with_objects(slave_of):
+        objs = (CoordObject(0, "spher", (0.0, 1e-3, 0.0, 5e-5), slave_of=slave_of),
+                CoordObject(0, "spher", (0.0, 2e-3, 0.0, 5e-5),
+                            motions=(Motion("irate", (0.0, -1e-5, 0.0, 0.0)),)))
+        write_coord(dataclasses.replace(c, objects=objs), case / "gas200", overwrite=True)
+        return subprocess.run([str(BIN / "dp3d-lmp"), "translate", str(case), "-o",
+                               str(tmp_path / f"t{slave_of}")], capture_output=True, text=True)
+
+    out = with_objects(202)
+    assert out.returncode == 0, out.stdout + out.stderr
+    lmp = (tmp_path / "t202" / "case.lmp").read_text()
+    assert "fix dp3d_obj201 all dp3d/object sphere" in lmp and "follow 0.0000000000000000e+00 " \
+        "2.0000000000000000e-03" in lmp
+    assert "rate 0.0000000000e+00 -1.0000000000e-05" in lmp.split("dp3d_obj201")[1]
+    out = with_objects(5)
+    assert out.returncode == 2 and "is slave of 5, which is not an object" in out.stdout

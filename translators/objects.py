@@ -51,11 +51,13 @@ def plane_fixes(case: Case, coord: CoordFile, scale: float,
     for k, o in enumerate(coord.objects):
         number = coord.n_particles + k + 1
         name = f"object {number} ({o.kind})"
-        if o.slave_of is not None or o.stress_ref:
-            what = "slave" if o.slave_of is not None else "stress_ref"
-            raise NotSupportedYet(f"not supported yet: {name}: '{what}' (guide 4.4-4.5)", where)
+        if o.stress_ref:
+            raise NotSupportedYet(f"not supported yet: {name}: 'stress_ref' (guide 4.5)", where)
+        if o.slave_of is not None and o.kind != "spher":
+            raise NotSupportedYet(f"not supported yet: {name}: 'slave' of an object other "
+                                  "than a sphere (guide 4.4)", where)
         if o.kind == "spher":
-            out.append(_sphere(o, number, name, where, scale))
+            out.append(_sphere(coord, o, number, name, where, scale))
             continue
         if o.kind == "cylin":
             out.append(_cylinder(case, coord, o, number, name, where, scale, rates))
@@ -97,13 +99,27 @@ def _motion(o: CoordObject, name: str, where: str, allowed: tuple[str, ...]
     return got
 
 
-def _sphere(o: CoordObject, number: int, name: str, where: str, scale: float) -> PlaneFix:
+def _sphere(coord: CoordFile, o: CoordObject, number: int, name: str, where: str,
+            scale: float) -> PlaneFix:
     vx, vy, vz, vr = _motion(o, name, where, ("irate",)).get("irate", (0.0, 0.0, 0.0, 0.0))
     c = [v * scale for v in o.params[:3]]
+    follow = ""
+    if o.slave_of is not None:     # eq. (69): the master's motion, rigidly
+        k = o.slave_of - coord.n_particles - 1
+        master = coord.objects[k] if 0 <= k < len(coord.objects) else None
+        if master is None or master.kind != "spher" or master.slave_of is not None:
+            raise Dp3dInputError(f"{name}: 'slave {o.slave_of}' must name a master sphere "
+                                 f"(objects are numbered {coord.n_particles + 1} to "
+                                 f"{coord.n_particles + len(coord.objects)})", where)
+        vx, vy, vz, _ = _motion(master, name, where, ("irate",)).get(
+            "irate", (0.0, 0.0, 0.0, 0.0))
+        vr = 0.0
+        b = [v * scale for v in master.params[:3]]
+        follow = f" follow {b[0]:.16e} {b[1]:.16e} {b[2]:.16e}"
     fid = f"dp3d_obj{number}"
     cmd = (f"fix {fid} all dp3d/object sphere {c[0]:.16e} {c[1]:.16e} {c[2]:.16e} "
            f"{o.params[3] * scale:.16e} {o.material + 1} rate {vx:.10e} {vy:.10e} {vz:.10e} "
-           f"{vr:.10e}")
+           f"{vr:.10e}{follow}")
     return PlaneFix(fid, number, -1, 0, cmd, "sphere", o.params[3] * scale)
 
 
