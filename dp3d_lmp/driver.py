@@ -234,6 +234,24 @@ def _write_rows(files: dict, rec: dict[str, float]) -> None:
 CONTACT_COLUMNS = 12   # compute dp3d/contacts: i j delta a N h(3) delta_max plastic status |T|
 
 
+OBJECT_CONTACT_COLUMNS = 6   # fix dp3d/object: tag delta a N |T| status
+
+
+def gather_rows(lmp, world, fix_id: str, ncols: int):
+    """The local array of fix fix_id from every rank, sorted, on rank 0; else None."""
+    import numpy as np
+    from lammps import LMP_STYLE_LOCAL, LMP_TYPE_ARRAY
+
+    rows = lmp.numpy.extract_fix(fix_id, LMP_STYLE_LOCAL, LMP_TYPE_ARRAY)   # its rows only
+    mine = np.zeros((0, ncols)) if rows is None else np.array(rows, dtype=float)
+    mine = mine.reshape(-1, ncols)
+    parts = world.gather(mine, root=0)
+    if world.Get_rank() != 0:
+        return None
+    allrows = np.concatenate(parts)
+    return allrows[np.lexsort(allrows.T[::-1])] if len(allrows) else allrows
+
+
 def gather_contacts(lmp, world):
     """Every contact of every rank (compute dp3d/contacts), sorted, on rank 0; else None."""
     import numpy as np
@@ -262,6 +280,9 @@ def write_tags_and_spies(lmp, tr: Translation, out_dir: Path, world, rec: dict[s
     tagged = {k + 1 for k, p in enumerate(tr.coord.particles) if p.tagged}
     spied = [k + 1 for k, p in enumerate(tr.coord.particles) if p.spied]
     contacts = gather_contacts(lmp, world)
+    # contacts of tagged particles with objects (all objects are tagged, guide 4.3)
+    with_objects = [(o["number"], gather_rows(lmp, world, o["fix"], OBJECT_CONTACT_COLUMNS))
+                    for o in tr.meta.get("objects", [])] if tagged else []
     x = lmp.gather_atoms("x", 1, 3) if spied else None
     v = lmp.gather_atoms("v", 1, 3) if spied else None
     f = lmp.gather_atoms("f", 1, 3) if spied else None
@@ -276,6 +297,15 @@ def write_tags_and_spies(lmp, tr: Translation, out_dir: Path, world, rec: dict[s
                 files[name] = ColumnFile(out_dir / name, TAG_COLUMNS)
             files[name].row({**rec, "indentation": c[2] / s, "contact_radius": c[3] / s,
                              "force_n": c[4], "force_t": c[11], "status": c[10]})
+    for number, rows in with_objects:
+        for c in rows if rows is not None else ():
+            if int(c[0]) not in tagged:
+                continue
+            name = f"_tag{int(c[0]):06d}_{number:06d}"
+            if name not in files:
+                files[name] = ColumnFile(out_dir / name, TAG_COLUMNS)
+            files[name].row({**rec, "indentation": c[1] / s, "contact_radius": c[2] / s,
+                             "force_n": c[3], "force_t": c[4], "status": c[5]})
     for pid in spied:
         name = f"_spy{pid:06d}"
         if name not in files:

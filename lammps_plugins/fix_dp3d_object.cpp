@@ -39,9 +39,13 @@ static constexpr int HISTORY_CAPACITY = 5;
 // the normal forces on it and A the cross-section of the box (plane normal to x, y or z),
 // the side 2 pi RC L of a cylinder along a box axis (L the box length), or 4 pi RS^2;
 // 0 where A is not defined; [6] number of contacts.
+// Local array, one row per contact of this rank at the last force computation: particle
+// tag, overlap, contact radius a, normal force N (repulsive > 0), |T|, contact status (the
+// _tag files of contacts between a tagged particle and an object, guide 5.12).
 FixDp3dObject::FixDp3dObject(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), kind(PLANE), size0(0.0), inside(0), t0(0.0), object_type(0), axis(-1),
-    pair(nullptr), nhistory(HISTORY_CAPACITY), history(nullptr), nmax_history(0), reduced(0)
+    pair(nullptr), nhistory(HISTORY_CAPACITY), history(nullptr), nmax_history(0), reduced(0),
+    maxlocal(0)
 {
   if (narg < 9) error->all(FLERR, "fix dp3d/object: expected 'plane|sphere|cylinder ...'");
   for (int k = 0; k < 3; k++) vec[k] = point[k] = spin[k] = base[k] = 0.0;
@@ -107,6 +111,10 @@ FixDp3dObject::FixDp3dObject(LAMMPS *lmp, int narg, char **arg) :
   // particle centre to the contact point (docs/contact_laws.md)
   virial_global_flag = 1;
   thermo_virial = 1;
+  local_flag = 1;
+  size_local_cols = LOCAL_COLUMNS;
+  size_local_rows = 0;
+  array_local = nullptr;
   for (int k = 0; k < 5; k++) local[k] = total[k] = 0.0;
   t0 = current_time();
   // per-particle contact history travels with the particles between ranks
@@ -119,6 +127,7 @@ FixDp3dObject::~FixDp3dObject()
 {
   atom->delete_callback(id, Atom::GROW);
   memory->destroy(history);
+  memory->destroy(array_local);
 }
 
 int FixDp3dObject::setmask()
@@ -172,6 +181,7 @@ void FixDp3dObject::post_force(int vflag)
   const double dt_history = update->setupflag ? 0.0 : update->dt;
   for (int k = 0; k < 5; k++) local[k] = 0.0;
   reduced = 0;
+  rows.clear();
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const double rp = radius[i];
@@ -224,10 +234,15 @@ void FixDp3dObject::post_force(int vflag)
       for (int k = 0; k < nhistory; k++) history[i][k] = 0.0;
       continue;
     }
-    double fc[3], tq[3];
+    double fc[3], tq[3], a;
     int status;
-    pair->object_contact(i, object_type, n_in, delta, rstar, v_obj, history[i], dt_history, fc,
-                         tq, status);
+    const double fn = pair->object_contact(i, object_type, n_in, delta, rstar, v_obj, history[i],
+                                           dt_history, fc, tq, status, a);
+    double ft[3];
+    for (int k = 0; k < 3; k++) ft[k] = fc[k] - fn * n_in[k];
+    const double row[LOCAL_COLUMNS] = {(double) atom->tag[i], delta, a, fn, dp3d::len3(ft),
+                                       (double) status};
+    rows.insert(rows.end(), row, row + LOCAL_COLUMNS);
     for (int k = 0; k < 3; k++) {
       f[i][k] += fc[k];
       torque[i][k] += tq[k];
@@ -246,6 +261,20 @@ void FixDp3dObject::post_force(int vflag)
       virial[5] += del[1] * fc[2];
     }
   }
+  publish_rows();
+}
+
+void FixDp3dObject::publish_rows()
+{
+  const int n = (int) rows.size() / LOCAL_COLUMNS;
+  if (n > maxlocal || !array_local) {
+    maxlocal = n > 0 ? n : 1;
+    memory->destroy(array_local);
+    memory->create(array_local, maxlocal, LOCAL_COLUMNS, "dp3d/object:array_local");
+  }
+  for (int r = 0; r < n; r++)
+    for (int c = 0; c < LOCAL_COLUMNS; c++) array_local[r][c] = rows[LOCAL_COLUMNS * r + c];
+  size_local_rows = n;
 }
 
 double FixDp3dObject::compute_vector(int n)

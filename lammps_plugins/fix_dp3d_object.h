@@ -6,6 +6,8 @@
 
 #include "fix.h"
 
+#include <vector>
+
 namespace LAMMPS_NS {
 
 class FixDp3dObject : public Fix {
@@ -45,8 +47,12 @@ class FixDp3dObject : public Fix {
   double local[5];       // this rank's force on the object (3), contacts, normal push
   double total[5];
   int reduced;
+  int maxlocal;          // rows of array_local allocated
 
   bool follow_set(int narg, char **arg) const;
+  static constexpr int LOCAL_COLUMNS = 6;
+  std::vector<double> rows;    // this step's contacts, LOCAL_COLUMNS values each
+  void publish_rows();
   double current_time() const;
   double size_at(double t) const;    // size0 exp(VR (t - t0)), eq. (66)
 };

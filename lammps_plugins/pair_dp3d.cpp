@@ -572,27 +572,27 @@ int PairDp3d::contact_list(std::vector<double> &out)
 
 double PairDp3d::object_contact(int i, int jtype, const double *n, double delta, double rstar,
                                 const double *v_obj, double *hist, double dt_history,
-                                double *force, double *torque_i, int &status)
+                                double *force, double *torque_i, int &status, double &a)
 {
   switch (normal) {
     case DMT:
       return object_contact_law<DMT>(i, jtype, n, delta, rstar, v_obj, hist, dt_history, force,
-                                     torque_i, status);
+                                     torque_i, status, a);
     case JKR:
       return object_contact_law<JKR>(i, jtype, n, delta, rstar, v_obj, hist, dt_history, force,
-                                     torque_i, status);
+                                     torque_i, status, a);
     case LINEAR:
       return object_contact_law<LINEAR>(i, jtype, n, delta, rstar, v_obj, hist, dt_history, force,
-                                        torque_i, status);
+                                        torque_i, status, a);
     case PLASTIC:
       return object_contact_law<PLASTIC>(i, jtype, n, delta, rstar, v_obj, hist, dt_history, force,
-                                         torque_i, status);
+                                         torque_i, status, a);
     case COATED:
       return object_contact_law<COATED>(i, jtype, n, delta, rstar, v_obj, hist, dt_history, force,
-                                        torque_i, status);
+                                        torque_i, status, a);
     default:
       return object_contact_law<HERTZ>(i, jtype, n, delta, rstar, v_obj, hist, dt_history, force,
-                                       torque_i, status);
+                                       torque_i, status, a);
   }
 }
 
@@ -600,13 +600,13 @@ template <int NORMAL>
 double PairDp3d::object_contact_law(int i, int jtype, const double *n, double delta,
                                     double rstar, const double *v_obj, double *hist,
                                     double dt_history,
-                                    double *force, double *torque_i, int &status)
+                                    double *force, double *torque_i, int &status, double &a)
 {
   const int itype = atom->type[i];
   const double radi = atom->radius[i];
   // the object's coating, if any, is not counted: t = delta_c R is that of the particle
   const double delta_coat = NORMAL == COATED ? coat_fraction[itype][jtype] * radi : 0.0;
-  double a, n_rep;
+  double n_rep;
   const double fn =
       normal_force<NORMAL>(itype, jtype, rstar, delta, delta_coat, hist, true, a, n_rep, status);
   for (int k = 0; k < 3; k++) {

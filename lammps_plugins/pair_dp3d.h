@@ -45,7 +45,7 @@ class PairDp3d : public Pair {
   // force and torque on the particle; returns the normal force N (repulsive > 0).
   double object_contact(int i, int jtype, const double *n, double delta, double rstar,
                         const double *v_obj, double *hist, double dt_history, double *force,
-                        double *torque_i, int &status);
+                        double *torque_i, int &status, double &a);
   int history_size() const { return nhistory; }
 
  protected:
@@ -97,7 +97,7 @@ class PairDp3d : public Pair {
   template <int NORMAL>
   double object_contact_law(int i, int jtype, const double *n, double delta, double rstar,
                             const double *v_obj, double *hist, double dt_history,
-                            double *force, double *torque_i, int &status);
+                            double *force, double *torque_i, int &status, double &a);
 };
 
 }    // namespace LAMMPS_NS

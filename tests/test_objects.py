@@ -349,3 +349,32 @@ def test_slave_and_master_spheres_translate(tmp_path):
     assert "rate 0.0000000000e+00 -1.0000000000e-05" in lmp.split("dp3d_obj201")[1]
     out = with_objects(5)
     assert out.returncode == 2 and "is slave of 5, which is not an object" in out.stdout
+
+
+def test_tagged_particles_against_the_walls_have_tag_files(tmp_path):
+    """_tagNNNNNN_MMMMMM for a tagged particle touching an object (guide 5.12: objects are
+    all tagged), M the object's number: the walled compaction's tagged particles that reach
+    a plane get one, with the force of eq. (1) for their indentation (R* = R)."""
+    import subprocess
+
+    from conftest import BIN, read_rows
+
+    from dp3d_lmp.translators.coordfile import read_coord
+
+    case, _, _ = _walled_case(tmp_path)
+    text = (case / "gas200").read_text().replace("1 cu ", "1 cu*")    # tag every particle
+    (case / "gas200").write_text(text)
+    out = subprocess.run([str(BIN / "dp3d-lmp"), str(case)], capture_output=True, text=True,
+                         timeout=600)
+    assert out.returncode == 0, out.stdout + out.stderr
+    walls = sorted(p for p in (case / "output").glob("_tag*_0002[01]*"))
+    assert walls, "no _tag file of a particle against a plane"
+    c = read_coord(case / "gas200")
+    estar = effective_modulus(2e11, 0.3, 2e11, 0.3)
+    for f in walls[:5]:
+        pid = int(f.name[4:10])
+        r = c.particles[pid - 1].radius
+        for row in read_rows(f):
+            if row["status"] == 0 and row["indentation"] > 0:
+                n = 4 / 3 * estar * math.sqrt(r) * row["indentation"] ** 1.5
+                assert row["force_n"] == pytest.approx(n, rel=1e-9)
