@@ -166,3 +166,44 @@ def test_time_step_above_the_stable_limit_stops_with_advice(tmp_path):
     for name in ("tstress", "zave", "cstatus"):
         for r in read_rows(out / name):
             assert all(math.isfinite(v) for v in r.values()), (name, r)
+
+
+def test_strong_adhesion_with_snap_off_on_unloading(tmp_path):
+    """Plastic particles compacted in a close die, then unloaded from the last _coord and
+    _histc with a strong work of adhesion switched on (w = 2 J/m2, JKR; chi ~ 0.06 here,
+    below the guide's 0.1): the adhesive plastified contacts pull the compact into tension
+    until they snap off (eqs. 10-12) and open. Switching adhesion on at the restart is a
+    sudden load, the hardest way in: the run must stay bounded, its tension finite."""
+    from conftest import run_edited_example
+    from test_elastoplastic_scene import closedie
+
+    jam = run_edited_example(tmp_path / "jam", lambda s: s.replace(
+        "density>=0.6700E+00", "epsvdot<=0.1000E-07\ntime>=0.2000E+05").replace(
+        "epszdot=-0.1000E-03", "epszdot=-0.1000E-03\npressure=0.1000E+07"))
+    jammed = sorted((jam / "output").glob("_coord*"))[-1]
+    compact = tmp_path / "compact"
+    closedie(jammed, compact, "0.4000E+09", "Hertz_Mindlin")
+    # the compaction above has no adhesion; the unloading turns it on (w = 2 J/m2)
+    out = compact / "output"
+    last = sorted(p for p in out.glob("_coord*") if p.name[6:].isdigit())[-1]
+    case = tmp_path / "unload"
+    case.mkdir()
+    (case / "p200").write_text(last.read_text())
+    (case / "p200_histc").write_text((out / f"_{last.name[6:]}_histc").read_text())
+    text = (compact / "input_dp3D").read_text()
+    for a, b in (("density>=0.7000E+00", "timestep>=60000"),
+                 ("epszdot=-0.1000E-03", "epszdot=0.1000E-03"),
+                 ("adhes(1,1)=0.", "adhes(1,1)=0.2000E+01"), ("\nDMT\n", "\nJKR\n")):
+        assert a in text, a
+        text = text.replace(a, b)
+    (case / "input_dp3D").write_text(text)
+    r = subprocess.run([str(BIN / "dp3d-lmp"), str(case)], capture_output=True, text=True,
+                       timeout=600)
+    assert r.returncode == 0, r.stdout + r.stderr
+    rows = assert_bounded(case)
+    assert rows[0]["sig_zz"] < 0.0                 # starts compressed
+    assert max(row["sig_zz"] for row in rows) > 0.0    # adhesion pulls: tension
+    # the tension stays far below the compaction stress (measured: 0.34 MPa against 60)
+    assert max(row["sig_zz"] for row in rows) < 0.05 * abs(rows[0]["sig_zz"])
+    zave = read_rows(case / "output" / "zave")
+    assert zave[-1]["n_contacts"] < 0.9 * zave[0]["n_contacts"]   # snapped and opened
