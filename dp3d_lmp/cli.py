@@ -101,7 +101,8 @@ def _parser() -> argparse.ArgumentParser:
         "view", formatter_class=argparse.RawDescriptionHelpFormatter,
         help="picture and OVITO file of a _coord file coloured by a property, like vdp3D",
         description="Write FILE_PROP.xyz (extended XYZ for OVITO) and FILE_PROP.png. "
-                    "Properties: -z -disp -dispx -dispy -dispz -force -radius.",
+                    "Properties: -z -disp -dispx -dispy -dispz -force -radius -sigxx -sigyy "
+                    "-sigzz -sigxy -sigxz -sigyz -press.",
         epilog="examples:\n  dp3d-lmp view -z out/_coord0009\n"
                "  dp3d-lmp view -dispz out/_coord0009\n"
                "  dp3d-lmp view -anim -z out      (every _coord of the run, and a GIF)\n"

@@ -126,6 +126,8 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
             for name, formula in (("dp3d_timestep", "step"), ("dp3d_time", "time"),
                                   ("dp3d_atoms", "atoms")):     # driver I/O only
                 lmp.command(f"variable {name} equal {formula}")
+            if tr.meta.get("particle_stress"):     # the stress columns of _coord files
+                lmp.command("compute dp3d_pvirial all dp3d/particle_virial")
             tracked = any(p.tagged or p.spied for p in tr.coord.particles)
             if tr.case.schedule("writing contact history files")[0] != "none" or tracked:
                 lmp.command("compute dp3d_contacts all dp3d/contacts")
@@ -346,14 +348,23 @@ def _write_coord(lmp, tr: Translation, out_dir: Path, number: int, rank: int,
     """Gather positions (collective) and write _coordNNNN on rank 0."""
     x = lmp.gather_atoms("x", 1, 3)
     rad = lmp.gather_atoms("radius", 1, 1)
+    virial = lmp.gather("c_dp3d_pvirial", 1, 6) if tr.meta.get("particle_stress") else None
     if rank != 0:
         return
     boxlo, boxhi, *_ = lmp.extract_box()
     s = tr.meta["length_scale_to_m"]
     parts = []
+    density = rec["density"] if rec and "density" in rec else None
     for k, p in enumerate(tr.coord.particles):
+        extra: tuple[str, ...] = ()
+        if virial is not None and density:
+            # the particle's stress, eq. (63) over its volume of eq. (61),
+            # V = (4/3) pi R^3 / rho (docs/outputs.md); dp3D's sign, tension positive
+            volume = 4.0 / 3.0 * math.pi * rad[k] ** 3 / density
+            extra = tuple(f"{-virial[6 * k + c] / volume:.12e}" for c in range(6))
         parts.append(Particle(p.material, p.label, x[3 * k] / s, x[3 * k + 1] / s,
-                              x[3 * k + 2] / s, rad[k] / s, p.tagged, p.spied, p.marked))
+                              x[3 * k + 2] / s, rad[k] / s, p.tagged, p.spied, p.marked,
+                              extra))
     lo = [boxlo[k] / s for k in range(3)]
     hi = [boxhi[k] / s for k in range(3)]
     objects = []

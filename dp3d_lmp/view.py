@@ -7,7 +7,9 @@ by the property, with a colour bar.
 
 Properties: -z coordination; -disp, -dispx, -dispy, -dispz displacement from the first
 _coord file of the folder; -force the largest normal contact force on the particle (its
-contact law from the run's input, next to the output folder); -radius.
+contact law from the run's input, next to the output folder); -radius; -sigxx ... -sigyz
+and -press the particle's stress (tension positive) and pressure, from the six stress
+columns that dp3d-lmp writes after R in its _coord files (eq. 61, guide 3.1.30).
 """
 
 from __future__ import annotations
@@ -24,12 +26,14 @@ from dp3d_lmp.translators.errors import Dp3dInputError
 
 from .packing import box_size, coordination
 
-PROPERTIES = ("z", "disp", "dispx", "dispy", "dispz", "force", "radius")
+STRESS = ("sigxx", "sigyy", "sigzz", "sigxy", "sigxz", "sigyz")
+PROPERTIES = ("z", "disp", "dispx", "dispy", "dispz", "force", "radius", *STRESS, "press")
 UNITS = {"max_normal_force": "max normal force (N)", "displacement": "displacement",
-         "radius": "radius", "coordination": "coordination"}
+         "radius": "radius", "coordination": "coordination", "pressure": "pressure (Pa)",
+         **{f"sig_{c}": f"sigma_{c} (Pa)" for c in ("xx", "yy", "zz", "xy", "xz", "yz")}}
 LATER = {"dens": "local Voronoi density (objects and large_dens work)",
          "class": "cluster ids (bonds work)", "Temp": "temperatures (thermal work)",
-         "sig": "per-particle stress, eqs. (61)-(62)"}
+         "sigvor": "per-particle stress over the Voronoi volume, eq. (62)"}
 
 
 def coord_files(folder: Path) -> list[Path]:
@@ -63,11 +67,24 @@ def particle_property(path: Path, name: str) -> tuple[np.ndarray, str]:
         return d[:, k], f"displacement_{name[-1]}"
     if name == "force":
         return _max_normal_force(path, c), "max_normal_force"
-    if name in LATER or name.startswith("sig"):
-        what = LATER.get(name, LATER["sig"])
-        raise Dp3dInputError(f"not supported yet: -{name}, {what} (guide 3.1)")
+    if name in STRESS or name == "press":
+        return _particle_stress(path, c, name)
+    if name in LATER:
+        raise Dp3dInputError(f"not supported yet: -{name}, {LATER[name]} (guide 3.1)")
     raise Dp3dInputError(f"unknown property -{name}; valid: " + " ".join(
         "-" + p for p in PROPERTIES))
+
+
+def _particle_stress(path: Path, c: CoordFile, name: str) -> tuple[np.ndarray, str]:
+    """A stress component (Pa) or the pressure of each particle, from the _coord file."""
+    if any(len(p.extra) < 6 for p in c.particles):
+        raise Dp3dInputError(f"-{name}: this coordinate file has no per-particle stress "
+                             "columns (dp3d-lmp writes six after R in the _coord files of a "
+                             "run)", str(path))
+    sig = np.array([[float(v) for v in p.extra[:6]] for p in c.particles])
+    if name == "press":
+        return -sig[:, :3].mean(axis=1), "pressure"
+    return sig[:, STRESS.index(name)], f"sig_{name[3:]}"
 
 
 def _max_normal_force(path: Path, c: CoordFile) -> np.ndarray:

@@ -4,6 +4,7 @@
 #include "lammps.h"
 #include "compute_dp3d_contacts.h"
 #include "compute_dp3d_material_stress.h"
+#include "compute_dp3d_particle_virial.h"
 #include "compute_dp3d_state.h"
 #include "fix_dp3d_box.h"
 #include "fix_dp3d_object.h"
@@ -41,6 +42,11 @@ static void *compute_dp3d_state_creator(void *lmp, int argc, char **argv)
 static void *compute_dp3d_material_stress_creator(void *lmp, int argc, char **argv)
 {
   return (void *) new ComputeDp3dMaterialStress((LAMMPS *) lmp, argc, argv);
+}
+
+static void *compute_dp3d_particle_virial_creator(void *lmp, int argc, char **argv)
+{
+  return (void *) new ComputeDp3dParticleVirial((LAMMPS *) lmp, argc, argv);
 }
 
 static void *compute_dp3d_contacts_creator(void *lmp, int argc, char **argv)
@@ -99,5 +105,10 @@ extern "C" void lammpsplugin_init(void *lmpptr, void *handle, void *regfunc)
   plugin.name = "dp3d/material_stress";
   plugin.info = "stress partition per material of pair dp3d, guide eq. (64)";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_dp3d_material_stress_creator;
+  reg(&plugin, lmp);
+
+  plugin.name = "dp3d/particle_virial";
+  plugin.info = "each particle's share of the contact virial, guide eqs. (61)-(64)";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_dp3d_particle_virial_creator;
   reg(&plugin, lmp);
 }

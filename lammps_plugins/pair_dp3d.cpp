@@ -43,7 +43,8 @@ PairDp3d::PairDp3d(LAMMPS *lmp) :
     hardening(nullptr), plastic_c2(nullptr), plastic_prefactor(nullptr), estar_coated(nullptr), gstar_coated(nullptr), coat_fraction(nullptr),
     normal_of(nullptr),
     tangential_of(nullptr), maxrad(nullptr), normal(HERTZ), tangential(NO_FRICTION), affine(0),
-    no_elasticity(0), prefactor_storakers(0), rot_elast_only(0), material_stress(0), nhistory(NTANGENTIAL), fix_history(nullptr),
+    no_elasticity(0), prefactor_storakers(0), rot_elast_only(0), material_stress(0), particle_stress(0), nmax_particle(0),
+    particle_virial(nullptr), nhistory(NTANGENTIAL), fix_history(nullptr),
     history_pending(false), chi_warned(false)
 {
   for (double &v : contact_stats) v = 0.0;
@@ -78,6 +79,7 @@ PairDp3d::~PairDp3d()
     memory->destroy(tangential_of);
   }
   delete[] maxrad;
+  memory->destroy(particle_virial);
 }
 
 void PairDp3d::allocate()
@@ -115,9 +117,11 @@ void PairDp3d::allocate()
 
 // pair_style dp3d [affine yes|no] [no_elasticity yes|no] [prefactor printed|storakers]
 //     [history_file PATH] [rot_elast_only yes|no] [material_stress yes|no]
+//     [particle_stress yes|no]
 void PairDp3d::settings(int narg, char **arg)
 {
   affine = no_elasticity = prefactor_storakers = rot_elast_only = material_stress = 0;
+  particle_stress = 0;
   int iarg = 0;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "affine") == 0 && iarg + 1 < narg) {
@@ -128,6 +132,10 @@ void PairDp3d::settings(int narg, char **arg)
       iarg += 2;
     } else if (strcmp(arg[iarg], "rot_elast_only") == 0 && iarg + 1 < narg) {
       rot_elast_only = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "particle_stress") == 0 && iarg + 1 < narg) {
+      particle_stress = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      comm_reverse = particle_stress ? 6 : 0;
       iarg += 2;
     } else if (strcmp(arg[iarg], "material_stress") == 0 && iarg + 1 < narg) {
       material_stress = utils::logical(FLERR, arg[iarg + 1], false, lmp);
@@ -144,7 +152,7 @@ void PairDp3d::settings(int narg, char **arg)
     } else {
       error->all(FLERR, "pair_style dp3d: unknown argument '{}' (expected: affine yes|no, "
                  "no_elasticity yes|no, prefactor printed|storakers, history_file PATH, "
-                 "rot_elast_only yes|no, material_stress yes|no)",
+                 "rot_elast_only yes|no, material_stress yes|no, particle_stress yes|no)",
                  arg[iarg]);
     }
   }
@@ -325,6 +333,10 @@ void *PairDp3d::extract(const char *name, int &dim)
     dim = 1;
     return (void *) contact_stats;
   }
+  if (strcmp(name, "dp3d_particle_virial") == 0) {
+    dim = 2;
+    return particle_stress ? (void *) particle_virial : nullptr;
+  }
   if (strcmp(name, "dp3d_material_virial") == 0) {
     dim = 1;
     return material_stress ? (void *) material_virial.data() : nullptr;
@@ -405,6 +417,21 @@ double PairDp3d::tangential_force_magnitude(int i, int j, const double *del, dou
     vt2 += c * c;
   }
   return vt2 > 0.0 ? m * n_rep : 0.0;
+}
+
+int PairDp3d::pack_reverse_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++)
+    for (int k = 0; k < 6; k++) buf[m++] = particle_virial[i][k];
+  return m;
+}
+
+void PairDp3d::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  int m = 0;
+  for (int i = 0; i < n; i++)
+    for (int k = 0; k < 6; k++) particle_virial[list[i]][k] += buf[m++];
 }
 
 void PairDp3d::transfer_history(double *source, double *target, int, int)
@@ -681,8 +708,20 @@ template <int NORMAL, int TANGENTIAL, int AFFINE> void PairDp3d::eval_stats(int 
   for (double &v : contact_stats) v = 0.0;
   if (eflag_global && material_stress)
     std::fill(material_virial.begin(), material_virial.end(), 0.0);
+  if (eflag_global && particle_stress) {
+    const int nall = atom->nlocal + atom->nghost;
+    if (atom->nmax > nmax_particle) {
+      nmax_particle = atom->nmax;
+      memory->destroy(particle_virial);
+      memory->create(particle_virial, nmax_particle, 6, "pair:particle_virial");
+    }
+    for (int i = 0; i < nall; i++)
+      for (int k = 0; k < 6; k++) particle_virial[i][k] = 0.0;
+  }
   if (eflag_global) eval<NORMAL, TANGENTIAL, AFFINE, 1>(eflag, vflag);
   else eval<NORMAL, TANGENTIAL, AFFINE, 0>(eflag, vflag);
+  // the shares tallied on ghost particles go back to their owners
+  if (eflag_global && particle_stress && force->newton_pair) comm->reverse_comm(this);
 }
 
 template <int NORMAL, int TANGENTIAL, int AFFINE, int STATS>
@@ -822,16 +861,25 @@ void PairDp3d::eval(int eflag, int /*vflag*/)
         contact_stats[3] += w * dp3d::lens_volume(radi, radj, r);
         if (status == PLASTIC_LOADING) contact_stats[4] += w;
         if (status == PLASTIC_UNLOADING) contact_stats[5] += w;
-        if (material_stress) {
+        if (material_stress || particle_stress) {
           // eq. (64): each particle's share is its branch vector (R - delta/2) n to the
           // contact point; the two shares add up to the contact's term of eq. (63)
           const double vir[6] = {del[0] * fsum[0], del[1] * fsum[1], del[2] * fsum[2],
                                  del[0] * fsum[1], del[0] * fsum[2], del[1] * fsum[2]};
-          const double si = w * (radi - 0.5 * delta) * rinv, sj = w * (radj - 0.5 * delta) * rinv;
-          double *vi = &material_virial[6 * itype], *vj = &material_virial[6 * jtype];
-          for (int k = 0; k < 6; k++) {
-            vi[k] += si * vir[k];
-            vj[k] += sj * vir[k];
+          const double ci = (radi - 0.5 * delta) * rinv, cj = (radj - 0.5 * delta) * rinv;
+          if (particle_stress) {
+            // i owns its share; j's goes to j here when this rank holds the pair for both
+            // (newton on: reverse-communicated from ghosts), else the rank owning j adds it
+            for (int k = 0; k < 6; k++) particle_virial[i][k] += ci * vir[k];
+            if (newton_pair || j < nlocal)
+              for (int k = 0; k < 6; k++) particle_virial[j][k] += cj * vir[k];
+          }
+          if (material_stress) {
+            double *vi = &material_virial[6 * itype], *vj = &material_virial[6 * jtype];
+            for (int k = 0; k < 6; k++) {
+              vi[k] += w * ci * vir[k];
+              vj[k] += w * cj * vir[k];
+            }
           }
         }
       }

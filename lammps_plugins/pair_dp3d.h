@@ -27,6 +27,8 @@ class PairDp3d : public Pair {
   void *extract(const char *, int &) override;
   void setup() override;
   void transfer_history(double *, double *, int, int) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
 
   // Contacts owned by this rank, each once over all ranks: for each, CONTACT_COLUMNS
   // values: tag i < tag j, overlap, contact radius a, normal force N (repulsive > 0),
@@ -68,6 +70,9 @@ class PairDp3d : public Pair {
   int prefactor_storakers;   // eq. (6) prefactor 2^(1-M/2) (notes 1) instead of 2^(1-M)
   int rot_elast_only;        // non-elastic contacts neither see nor drive rotations
   int material_stress;       // tally the per-material stress of eq. (64) on energy steps
+  int particle_stress;       // tally each particle's branch virial on energy steps
+  int nmax_particle;         // rows of particle_virial
+  double **particle_virial;  // per particle: sum over its contacts of (R - delta/2) n_a F_b
   int nhistory;              // history values per contact: 3 tangential, + delta_max, plastic
   class Fix *fix_history;    // LAMMPS's NEIGH_HISTORY fix, seen through a view
   std::string history_file;  // contact history to start from (a _histc converted to SI)

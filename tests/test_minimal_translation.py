@@ -18,8 +18,9 @@ def test_jamming_scene_without_adhesion_or_friction_is_minimal(tmp_path):
                           "-o", str(tmp_path / "t")], capture_output=True, text=True)
     assert out.returncode == 0, out.stdout + out.stderr
     code = code_lines(tmp_path / "t")
-    # the pair: Hertz only, no setting
-    assert "pair_style dp3d" in code
+    # the pair: Hertz only; its one setting serves the scene's own _coord files (their
+    # per-particle stress columns, tallied on output steps only)
+    assert "pair_style dp3d particle_stress yes" in code
     assert all(c.split()[5:] == [] for c in code if c.startswith("pair_coeff"))
     # the fixes and computes, exactly
     fixes = sorted(c.split()[3] for c in code if c.startswith("fix "))

@@ -141,7 +141,7 @@ def test_friction_and_adhesion_translate_to_the_pair(example_copy, tmp_path):
     gstar = 2.0e11 / (4.0 * (2.0 - 0.3) * (1.0 + 0.3))
     assert f"pair_coeff 2 2 hertz 1.0989010989e+11 dmt 2.0000000000e-01 mindlin {gstar:.10e} " \
            "3.0000000000e-01" in lmp
-    assert "pair_style dp3d affine yes" in lmp
+    assert "pair_style dp3d affine yes particle_stress yes" in lmp
 
 
 def test_frictionless_scene_pays_for_no_friction(example_copy, tmp_path):
@@ -150,7 +150,7 @@ def test_frictionless_scene_pays_for_no_friction(example_copy, tmp_path):
     assert rc == 0, text
     lmp = (tmp_path / "t" / "case.lmp").read_text()
     code = [line for line in lmp.splitlines() if not line.startswith("#")]
-    assert "pair_style dp3d" in code                       # no 'affine yes' slip correction
+    assert "pair_style dp3d particle_stress yes" in code   # no affine slip correction
     for word in ("mindlin", "coulomb", "shear", "dmt", "jkr", "voronoi", "bond"):
         assert all(word not in line for line in code), word
 

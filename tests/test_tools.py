@@ -247,3 +247,27 @@ def test_tag_and_spy_plots(tmp_path):
     with pytest.raises(Dp3dInputError, match="unknown label -foo for -tag; valid labels: "
                                              "-indent"):
         tracked_curves(o, "tag", "indent", ["foo"])
+
+
+def test_particle_stresses_of_the_coord_files(run_output, tmp_path):
+    """The six stress columns after R (eq. 61: V_p = 4/3 pi R^3 / rho): the particles'
+    stresses, weighted by their volumes, add up to the packing's Love stress of the same
+    step (eq. 63) -- the last _coord file and the last tstress row are both written at
+    the stop; and view -sigzz shows that column."""
+    last = sorted(p for p in run_output.glob("_coord*") if p.name[6:].isdigit())[-1]
+    c = read_coord(last)
+    tstress = read_table(run_output / "tstress")
+    r3 = np.array([p.radius ** 3 for p in c.particles])
+    for k, col in enumerate(("sig_xx", "sig_yy", "sig_zz", "sig_xy", "sig_xz", "sig_yz")):
+        sig = np.array([float(p.extra[k]) for p in c.particles])
+        total = tstress[col][-1]
+        assert (sig * r3).sum() / r3.sum() == pytest.approx(total, rel=1e-9,
+                                                             abs=1e-9 * abs(tstress["sig_zz"][-1]))
+    shutil.copy(last, tmp_path / last.name)
+    out = subprocess.run([str(BIN / "dp3d-lmp"), "view", "-sigzz", str(tmp_path / last.name)],
+                         capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stdout + out.stderr
+    xyz = (tmp_path / f"{last.name}_sigzz.xyz").read_text().splitlines()
+    assert "sig_zz:R:1" in xyz[1]
+    values = [float(line.split()[-1]) for line in xyz[2:]]
+    assert values == pytest.approx([float(p.extra[2]) for p in c.particles], rel=1e-12)

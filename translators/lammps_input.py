@@ -177,6 +177,7 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
         "timestep": numerics.timestep,
         "solid_volume_m3": vsolid,
         "material_stress_columns": material_stress_columns(coord),
+        "particle_stress": writes_coordinates(case),
         "objects": [{"fix": p.fix_id, "number": p.number} for p in planes],
         "run_chunk": RUN_CHUNK,
         "dump_every": _dump_every(case, numerics.timestep, rates, box, vsolid),
@@ -349,7 +350,9 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         "pair_style dp3d" + (" affine yes" if any(rates) and _has_friction(laws) else "")
         + _plastic_style(case, plastic_options)
         + (" history_file ${dp3d_dir}/contact_history.si" if restart_history else "")
-        + (" material_stress yes" if len(material_stress_columns(coord)) else ""),
+        + (" material_stress yes" if len(material_stress_columns(coord)) else "")
+        # the per-particle stress columns of the _coord files (guide 3.1.30, eq. 61)
+        + (" particle_stress yes" if writes_coordinates(case) else ""),
     ]
     es_any = max(estar.values())
     filler = next(iter(laws.values()))    # same laws (dp3D: one per scene), never used
@@ -548,6 +551,10 @@ def _plastic_style(case: Case, options: dict[str, str]) -> str:
     if "rot_elast_only" in case.flags("general key words"):
         out += " rot_elast_only yes"
     return out
+
+
+def writes_coordinates(case: Case) -> bool:
+    return case.schedule("writing coordinate files")[0] != "none"
 
 
 def material_stress_columns(coord: CoordFile) -> list[str]:

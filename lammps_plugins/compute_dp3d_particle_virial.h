@@ -1,0 +1,24 @@
+// compute dp3d/particle_virial: each particle's share of the contact virial, the branch
+// vector weighting of guide eq. (64), for the per-particle stress of eqs. (61)-(62).
+#ifndef DP3D_COMPUTE_DP3D_PARTICLE_VIRIAL_H
+#define DP3D_COMPUTE_DP3D_PARTICLE_VIRIAL_H
+
+#include "compute.h"
+
+namespace LAMMPS_NS {
+
+class ComputeDp3dParticleVirial : public Compute {
+ public:
+  ComputeDp3dParticleVirial(class LAMMPS *, int, char **);
+  ~ComputeDp3dParticleVirial() override;
+  void init() override;
+  void compute_peratom() override;
+
+ protected:
+  class Pair *pair;
+  int nmax;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
