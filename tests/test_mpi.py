@@ -58,3 +58,10 @@ def test_one_and_two_ranks_agree(tmp_path):
     scale = max(abs(one[k]) for k in ("sig_xx", "sig_yy", "sig_zz"))
     for k in ("sig_xx", "sig_yy", "sig_zz", "sig_xy", "sig_xz", "sig_yz", "pressure"):
         assert abs(two[k] - one[k]) <= 1e-9 * scale, k
+    # the particles' stresses of the last _coord (eq. 61): each rank tallies its particles'
+    # shares, the ghosts' go back to their owners; the same to 1e-9 as on one rank
+    last = sorted(p for p in (tmp_path / "one").glob("_coord*") if p.name[6:].isdigit())[-1]
+    c1, c2 = read_coord(last), read_coord(tmp_path / "two" / last.name)
+    for p1, p2 in zip(c1.particles, c2.particles, strict=True):
+        for a, b in zip(p1.extra, p2.extra, strict=True):
+            assert abs(float(a) - float(b)) <= 1e-9 * scale
