@@ -102,7 +102,7 @@ def _parser() -> argparse.ArgumentParser:
         help="picture and OVITO file of a _coord file coloured by a property, like vdp3D",
         description="Write FILE_PROP.xyz (extended XYZ for OVITO) and FILE_PROP.png. "
                     "Properties: -z -disp -dispx -dispy -dispz -force -radius -sigxx -sigyy "
-                    "-sigzz -sigxy -sigxz -sigyz -press.",
+                    "-sigzz -sigxy -sigxz -sigyz -press -dens.",
         epilog="examples:\n  dp3d-lmp view -z out/_coord0009\n"
                "  dp3d-lmp view -dispz out/_coord0009\n"
                "  dp3d-lmp view -anim -z out      (every _coord of the run, and a GIF)\n"

@@ -9,7 +9,9 @@ Properties: -z coordination; -disp, -dispx, -dispy, -dispz displacement from the
 _coord file of the folder; -force the largest normal contact force on the particle (its
 contact law from the run's input, next to the output folder); -radius; -sigxx ... -sigyz
 and -press the particle's stress (tension positive) and pressure, from the six stress
-columns that dp3d-lmp writes after R in its _coord files (eq. 61, guide 3.1.30).
+columns that dp3d-lmp writes after R in its _coord files (eq. 61, guide 3.1.30); -dens the
+local density of each particle, its volume over that of its cell in the radical Voronoi
+tessellation (LAMMPS compute voronoi/atom, guide 3.1.10).
 """
 
 from __future__ import annotations
@@ -27,12 +29,13 @@ from dp3d_lmp.translators.errors import Dp3dInputError
 from .packing import box_size, coordination
 
 STRESS = ("sigxx", "sigyy", "sigzz", "sigxy", "sigxz", "sigyz")
-PROPERTIES = ("z", "disp", "dispx", "dispy", "dispz", "force", "radius", *STRESS, "press")
+PROPERTIES = ("z", "disp", "dispx", "dispy", "dispz", "force", "radius", *STRESS, "press",
+              "dens")
 UNITS = {"max_normal_force": "max normal force (N)", "displacement": "displacement",
          "radius": "radius", "coordination": "coordination", "pressure": "pressure (Pa)",
+         "voronoi_density": "local (Voronoi) relative density",
          **{f"sig_{c}": f"sigma_{c} (Pa)" for c in ("xx", "yy", "zz", "xy", "xz", "yz")}}
-LATER = {"dens": "local Voronoi density (objects and large_dens work)",
-         "class": "cluster ids (bonds work)", "Temp": "temperatures (thermal work)",
+LATER = {"class": "cluster ids (bonds work)", "Temp": "temperatures (thermal work)",
          "sigvor": "per-particle stress over the Voronoi volume, eq. (62)"}
 
 
@@ -69,10 +72,55 @@ def particle_property(path: Path, name: str) -> tuple[np.ndarray, str]:
         return _max_normal_force(path, c), "max_normal_force"
     if name in STRESS or name == "press":
         return _particle_stress(path, c, name)
+    if name == "dens":
+        return voronoi_density(path, c), "voronoi_density"
     if name in LATER:
         raise Dp3dInputError(f"not supported yet: -{name}, {LATER[name]} (guide 3.1)")
     raise Dp3dInputError(f"unknown property -{name}; valid: " + " ".join(
         "-" + p for p in PROPERTIES))
+
+
+def voronoi_density(path: Path, c: CoordFile) -> np.ndarray:
+    """Each particle's volume over its cell's in the radical Voronoi tessellation of the
+    packing (weights = radii), computed by LAMMPS's compute voronoi/atom. The ghost cutoff
+    is set to 3 largest diameters: with LAMMPS's default the cells come out wrong without
+    a warning (notes, lammps_22Jul2025 section 6). Periodicity from an input_dp3D beside
+    the file, else periodic."""
+    from mpi4py import MPI  # noqa: F401  (before lammps)
+
+    import lammps
+
+    from .info import _periodicity
+
+    periodic, _ = _periodicity(path)
+    r = np.array([p.radius for p in c.particles])
+    lmp = lammps.lammps(cmdargs=["-screen", "none", "-log", "none"])
+    try:
+        lo, hi = c.box[:3], c.box[3:]
+        for cmd in ("units si", "atom_style sphere", "atom_modify map array",
+                    "boundary " + " ".join("p" if f else "f" for f in periodic),
+                    "region box block " + " ".join(
+                        f"{float(lo[k]):.17g} {float(hi[k]):.17g}" for k in range(3)),
+                    "create_box 1 box", f"comm_modify cutoff {6.0 * float(r.max()):.17g}",
+                    # no pair interaction is needed: a skin of the particle size, not
+                    # LAMMPS's 1 mm default for SI units
+                    f"neighbor {0.1 * float(r.max()):.17g} bin"):
+            lmp.command(cmd)
+        for k, p in enumerate(c.particles):
+            lmp.command(f"create_atoms 1 single {p.x:.17g} {p.y:.17g} {p.z:.17g} units box")
+            lmp.command(f"set atom {k + 1} diameter {2.0 * p.radius:.17g}")
+        lmp.command("variable dp3d_r atom radius")
+        lmp.command("compute dp3d_vor all voronoi/atom radius v_dp3d_r")
+        lmp.command("pair_style zero 1e-30")
+        lmp.command("pair_coeff * *")
+        lmp.command("run 0 post no")
+        cells = np.array(lmp.numpy.extract_compute("dp3d_vor", 1, 2))[:c.n_particles, 0]
+        ids = np.array(lmp.numpy.extract_atom("id"))[:c.n_particles]
+    finally:
+        lmp.close()
+    volume = np.empty(c.n_particles)
+    volume[ids - 1] = cells
+    return 4.0 / 3.0 * np.pi * r ** 3 / volume
 
 
 def _particle_stress(path: Path, c: CoordFile, name: str) -> tuple[np.ndarray, str]:

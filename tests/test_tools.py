@@ -271,3 +271,26 @@ def test_particle_stresses_of_the_coord_files(run_output, tmp_path):
     assert "sig_zz:R:1" in xyz[1]
     values = [float(line.split()[-1]) for line in xyz[2:]]
     assert values == pytest.approx([float(p.extra[2]) for p in c.particles], rel=1e-12)
+
+
+def test_view_local_voronoi_density(run_output, tmp_path):
+    """view -dens (vdp3D -dens, guide 3.1.10): each particle's volume over its radical
+    Voronoi cell. The cells tile the periodic box (to 1e-6: LAMMPS's ghost cutoff is set
+    large enough), so the particles' volumes over their densities add up to it, and the
+    local densities scatter around the packing's."""
+    from dp3d_lmp.packing import relative_density
+    from dp3d_lmp.view import voronoi_density
+
+    last = sorted(p for p in run_output.glob("_coord*") if p.name[6:].isdigit())[-1]
+    c = read_coord(last)
+    dens = voronoi_density(last, c)
+    r = np.array([p.radius for p in c.particles])
+    box = np.prod(np.array(c.box[3:]) - np.array(c.box[:3]))
+    assert (4 / 3 * np.pi * r ** 3 / dens).sum() == pytest.approx(box, rel=1e-6)
+    assert dens.min() < relative_density(c) < dens.max() < 1.0
+    shutil.copy(last, tmp_path / last.name)
+    out = subprocess.run([str(BIN / "dp3d-lmp"), "view", "-dens", str(tmp_path / last.name)],
+                         capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stdout + out.stderr
+    xyz = (tmp_path / f"{last.name}_dens.xyz").read_text().splitlines()
+    assert "voronoi_density:R:1" in xyz[1]
