@@ -147,6 +147,8 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
         if coord_sched.what not in ("none", "end"):
             n_coord += 1
             _write_coord(lmp, tr, out_dir, n_coord, rank, rec)
+            if log:
+                log.line(f"  wrote _coord{n_coord:04d} at step {int(rec['timestep'])}")
         n_atoms = rec["atoms"]
         progress_line = Progress(tr.case.termination, rec)
         light = _light_variables(tr)
@@ -184,7 +186,7 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
                 n_coord += 1
                 _write_coord(lmp, tr, out_dir, n_coord, rank, rec)
                 if log:
-                    log.line(f"  wrote _coord{n_coord:04d}")
+                    log.line(f"  wrote _coord{n_coord:04d} at step {int(rec['timestep'])}")
             if histc_due or (stop and histc_sched.what != "none"):
                 name = write_histc(lmp, tr, out_dir, n_coord, world, rec)
                 if log and name:

@@ -2,6 +2,7 @@
 
     ddp3d -dens -sigzz -sigxx [xrange/a:b/] [yrange/a:b/]      curves of a run's outputs
     ddp3d -histo -z _coord0009                                  coordination histogram
+    ddp3d -dens -sigzz anim      the curves with a point that follows the _coord files (GIF)
 
 Labels come from the headers of the run's `tstress`, `zave` and `cstatus` files: a column
 `sig_xx` is `-sigxx` (underscores dropped); dp3D's own spellings are kept as aliases
@@ -164,6 +165,45 @@ def curves(folder: Path, labels: list[str], xrange: tuple[float, float] | None =
     return fig
 
 
+def coord_steps(folder: Path) -> list[tuple[str, int]]:
+    """(_coord file, time step) of each coordinate file of a run, from its log."""
+    log = folder / "log"
+    if not log.is_file():
+        raise Dp3dInputError("anim needs the run's log (which says when each _coord was "
+                             "written)", str(folder))
+    return [(m.group(1), int(m.group(2))) for m in
+            re.finditer(r"wrote (_coord\d+) at step (\d+)", log.read_text())]
+
+
+def animate(fig, folder: Path, labels: list[str], target: Path) -> int:
+    """ddp3D's anim: the figure's curves with a marker, per curve, at the state of each
+    _coord file in turn, written as an animated GIF; returns the number of frames."""
+    from matplotlib.animation import PillowWriter
+
+    tables = load_run(folder)
+    xs = series_for(labels[0], tables)
+    steps_of = coord_steps(folder)
+    if not steps_of:
+        raise Dp3dInputError("the log names no _coord file with its time step (runs before "
+                             "this version did not log it)", str(folder / "log"))
+    (ax,) = fig.axes
+    lines = list(ax.lines)
+    markers = [ax.plot([], [], "o", color=ln.get_color(), markersize=9)[0] for ln in lines]
+    title = ax.get_title()
+    table = next(t for t in tables.values() if xs.column in t)
+    writer = PillowWriter(fps=4)
+    with writer.saving(fig, str(target), dpi=80):
+        for name, step in steps_of:
+            k = int(np.argmin(np.abs(table["timestep"] - step)))    # the row of that step
+            for ln, mk in zip(lines, markers, strict=True):
+                x, y = ln.get_xdata(), ln.get_ydata()
+                kk = min(k, len(x) - 1)
+                mk.set_data([x[kk]], [y[kk]])
+            ax.set_title(f"{title}  ({name}, step {step})", fontsize=10)
+            writer.grab_frame()
+    return len(steps_of)
+
+
 # dp3D's spellings for the _tag and _spy columns (guide 3.5: ddp3D -tag -indent -forceN)
 TRACK_ALIASES = {"indent": "indentation", "forceN": "force_n", "forceT": "force_t",
                  "a": "contact_radius", "dens": "density", "time_s": "time",
@@ -253,6 +293,8 @@ def run(args: list[str], folder: Path, out: Path | None, overwrite: bool) -> str
     rest = [a for a in args if not a.startswith("-")]
     xr = yr = None
     files = []
+    anim = "anim" in rest
+    rest = [a for a in rest if a != "anim"]
     for a in rest:
         if a.startswith("xrange/"):
             xr = _range(a)
@@ -287,6 +329,13 @@ def run(args: list[str], folder: Path, out: Path | None, overwrite: bool) -> str
             raise Dp3dInputError(f"unexpected argument '{files[0]}'")
         fig = curves(folder, labels, xr, yr)
         target = out or folder / ("plot_" + "_".join(labels) + ".png")
+        if anim:
+            target = target.with_suffix(".gif")
+            if target.exists() and not overwrite:
+                raise Dp3dInputError("exists; refusing to overwrite it (use --overwrite)",
+                                     str(target))
+            frames = animate(fig, folder, labels, target)
+            return f"wrote {target} ({frames} frames, one per _coord file)"
     if target.exists() and not overwrite:
         raise Dp3dInputError("exists; refusing to overwrite it (use --overwrite)", str(target))
     fig.savefig(target)

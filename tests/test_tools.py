@@ -159,8 +159,8 @@ def test_view_force_and_displacement(run_output, tmp_path):
     assert disp.max() > 0
     first, _ = particle_property(sorted(run_output.glob("_coord*"))[0], "disp")
     assert np.all(first == 0)                              # from the first _coord itself
-    with pytest.raises(Dp3dInputError, match="not supported yet: -dens"):
-        particle_property(last, "dens")
+    with pytest.raises(Dp3dInputError, match="not supported yet: -class"):
+        particle_property(last, "class")
     with pytest.raises(Dp3dInputError, match="unknown property -foo; valid: -z"):
         particle_property(last, "foo")
 
@@ -294,3 +294,21 @@ def test_view_local_voronoi_density(run_output, tmp_path):
     assert out.returncode == 0, out.stdout + out.stderr
     xyz = (tmp_path / f"{last.name}_dens.xyz").read_text().splitlines()
     assert "voronoi_density:R:1" in xyz[1]
+
+
+def test_plot_anim_follows_the_coord_files(run_output, tmp_path):
+    """ddp3D's anim (guide 3.5): a GIF with one frame per _coord file, each with a point on
+    the curve at the time step the log gives for that file."""
+    from PIL import Image
+
+    from dp3d_lmp.plot import coord_steps
+
+    steps = coord_steps(run_output)
+    coords = [p for p in run_output.glob("_coord*") if p.name[6:].isdigit()]
+    assert [n for n, _ in steps] == sorted(p.name for p in coords)
+    out = subprocess.run([str(BIN / "dp3d-lmp"), "plot", "--dir", str(run_output), "-o",
+                          str(tmp_path / "anim.png"), "-dens", "-sigzz", "anim"],
+                         capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stdout + out.stderr
+    gif = Image.open(tmp_path / "anim.gif")
+    assert gif.n_frames == len(coords)
