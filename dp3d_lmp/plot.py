@@ -19,7 +19,7 @@ import numpy as np
 
 from dp3d_lmp.translators.errors import Dp3dInputError
 
-DATA_FILES = ("tstress", "zave", "cstatus")
+DATA_FILES = ("tstress", "zave", "cstatus", "object")
 # dp3D spelling -> (column, factor, axis label)
 ALIASES = {
     "dens": ("density", 1.0, "relative density"),

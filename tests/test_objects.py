@@ -157,6 +157,11 @@ def test_compaction_between_two_planes(tmp_path):
     assert wall["fz_201"] == pytest.approx(-wall["fz_202"], rel=0.05)
     assert wall["sig_201"] < 0 and wall["sig_201"] == pytest.approx(last["sig_zz"], rel=0.02)
     assert last["sig_zz"] < last["sig_xx"] < 0
+    # ddp3d -dens -sig201: the object file's columns are plot labels too
+    from dp3d_lmp.plot import curves
+
+    (ax,) = curves(o, ["dens", "sig201", "sigzz"]).axes
+    assert ax.lines[0].get_ydata()[-1] == pytest.approx(wall["sig_201"] * 1e-6, rel=1e-12)
 
 
 def test_planes_on_two_mpi_ranks(tmp_path):
