@@ -9,7 +9,7 @@ from pathlib import Path
 from dp3d_lmp.translators.errors import Dp3dInputError
 
 SUBCOMMANDS = ("run", "translate", "coord", "gas", "plot", "info", "view", "tag", "spy",
-               "mixture")
+               "mixture", "rmobj", "bc", "cut_cyl")
 
 EPILOG = """examples:
   dp3d-lmp examples/elastic_compaction             translate and run; outputs in CASE/output/
@@ -23,6 +23,9 @@ EPILOG = """examples:
   dp3d-lmp tag p400 20 33 213                      p400_tag with particles 20 33 213 tagged
   dp3d-lmp spy fiber20 20                          fiber20_spy with particle 20 spied
   dp3d-lmp mixture p400 --fraction 0.2 --material 2 --label ni   p400_mixt (cdp3D -mixture)
+  dp3d-lmp rmobj cylp85                            cylp85_rm without objects (cdp3D -rmobj)
+  dp3d-lmp bc cylp85_rm --axis z                   two z planes instead of periodicity (-bc)
+  dp3d-lmp cut_cyl p4000 --radius 8e-3 --inner 2e-3   a hollow cylinder of particles (-cut_cyl)
 """
 
 
@@ -38,6 +41,10 @@ EXAMPLES = {
     "mixture": "dp3d-lmp mixture p400 --fraction 0.2 --material 2 --label ni   "
                "(writes p400_mixt; cdp3D -mixture)",
     "info": "dp3d-lmp info examples/elastic_compaction/gas200",
+    "rmobj": "dp3d-lmp rmobj cylp85      (writes cylp85_rm; cdp3D -rmobj cylp85)",
+    "bc": "dp3d-lmp bc cylp85_rm --axis z   (writes cylp85_rm_bc; cdp3D -bc)",
+    "cut_cyl": "dp3d-lmp cut_cyl p4000 --radius 8e-3 --inner 2e-3   (writes p4000_rm; "
+               "cdp3D -cut_cyl)",
 }
 
 
@@ -126,6 +133,26 @@ def _parser() -> argparse.ArgumentParser:
     mx.add_argument("--label", default="ni", help="particle label (guide 4.2), default ni")
     mx.add_argument("--seed", type=int, default=1, help="random seed, default 1")
     mx.add_argument("--overwrite", action="store_true")
+    rm = sub.add_parser("rmobj", help="FILE_rm without the objects, like cdp3D -rmobj",
+                        **_example("rmobj"))
+    rm.add_argument("file", type=Path)
+    rm.add_argument("--overwrite", action="store_true")
+    bc = sub.add_parser("bc", help="FILE_bc: two planes normal to an axis, tangent to the "
+                        "furthest particles, like cdp3D -bc", **_example("bc"))
+    bc.add_argument("file", type=Path)
+    bc.add_argument("--axis", default="z", help="x, y or z (default z)")
+    bc.add_argument("--gap", type=float, default=0.0, help="extra distance to the particles")
+    bc.add_argument("--material", type=int, default=0, help="the planes' material, default 0")
+    bc.add_argument("--overwrite", action="store_true")
+    cc = sub.add_parser("cut_cyl", help="FILE_rm: the particles inside a cylinder (and outside "
+                        "an inner one), with the cylinders as objects, like cdp3D -cut_cyl",
+                        **_example("cut_cyl"))
+    cc.add_argument("file", type=Path)
+    cc.add_argument("--radius", type=float, required=True, help="outer radius (file's unit)")
+    cc.add_argument("--inner", type=float, default=0.0, help="inner radius, 0 for none")
+    cc.add_argument("--axis", default="z", help="x, y or z (default z)")
+    cc.add_argument("--material", type=int, default=0, help="the cylinders' material")
+    cc.add_argument("--overwrite", action="store_true")
     inf = sub.add_parser("info", help="numbers of a coordinate file, like cdp3D -info; e.g. "
                          "dp3d-lmp info examples/elastic_compaction/gas200",
                          **_example("info"))
@@ -199,6 +226,19 @@ def main(argv: list[str] | None = None) -> int:
             from .editing import flag_particles
 
             target = flag_particles(args.file, args.numbers, args.command, args.overwrite)
+            _say(f"wrote {target}")
+            return 0
+        if args.command in ("rmobj", "bc", "cut_cyl"):
+            from . import boundaries
+
+            if args.command == "rmobj":
+                target = boundaries.remove_objects(args.file, args.overwrite)
+            elif args.command == "bc":
+                target = boundaries.planes_for_axis(args.file, args.axis, args.gap,
+                                                    args.material, args.overwrite)
+            else:
+                target = boundaries.cut_cylinder(args.file, args.radius, args.inner, args.axis,
+                                                 args.material, args.overwrite)
             _say(f"wrote {target}")
             return 0
         if args.command == "mixture":

@@ -178,7 +178,7 @@ def test_view_anim_makes_a_gif(run_output, tmp_path):
 
 
 @pytest.mark.parametrize("command", ["run", "translate", "coord", "gas", "plot", "view", "info",
-                                     "tag", "spy", "mixture"])
+                                     "tag", "spy", "mixture", "rmobj", "bc", "cut_cyl"])
 def test_every_command_documents_itself(command):
     out = subprocess.run([str(BIN / "dp3d-lmp"), command, "--help"], capture_output=True,
                          text=True, timeout=60)
@@ -312,3 +312,45 @@ def test_plot_anim_follows_the_coord_files(run_output, tmp_path):
     assert out.returncode == 0, out.stdout + out.stderr
     gif = Image.open(tmp_path / "anim.gif")
     assert gif.n_frames == len(coords)
+
+
+def test_cut_cyl_bc_and_rmobj(tmp_path):
+    """cdp3D -cut_cyl, -bc, -rmobj (guide 3.3, 2.6): a hollow cylinder cut out of a packing
+    keeps exactly the particles wholly between the two radii, with both cylinders as
+    objects; -bc adds two planes tangent to the furthest particles; -rmobj removes the
+    objects again. None touches its input."""
+    import math
+
+    src = ROOT / "examples" / "closedie_compact" / "p400p6365ur"
+    f = tmp_path / "p400"
+    shutil.copy(src, f)
+    before = f.read_text()
+    c = read_coord(f)
+    half = 0.5 * (c.box[3] - c.box[0])
+    run = [str(BIN / "dp3d-lmp")]
+    out = subprocess.run([*run, "cut_cyl", str(f), "--radius", repr(0.9 * half), "--inner",
+                          repr(0.3 * half)], capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    cut = read_coord(tmp_path / "p400_rm")
+    centre = [0.5 * (c.box[j] + c.box[j + 3]) for j in range(3)]
+
+    def rho(p):
+        return math.hypot(p.x - centre[0], p.y - centre[1])
+
+    expected = [p for p in c.particles
+                if rho(p) + p.radius <= 0.9 * half and rho(p) - p.radius >= 0.3 * half]
+    assert len(cut.particles) == len(expected) > 0
+    assert [o.kind for o in cut.objects] == ["cylin", "cylin"]
+    assert cut.objects[0].params[3] == pytest.approx(0.9 * half)
+    out = subprocess.run([*run, "bc", str(tmp_path / "p400_rm"), "--axis", "z"],
+                         capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    walled = read_coord(tmp_path / "p400_rm_bc")
+    assert len(walled.objects) == 4
+    top = max(p.z + p.radius for p in cut.particles)
+    assert walled.objects[2].params == pytest.approx((0.0, 0.0, 1.0, top))
+    out = subprocess.run([*run, "rmobj", str(tmp_path / "p400_rm_bc")], capture_output=True,
+                         text=True)
+    assert out.returncode == 0, out.stderr
+    assert read_coord(tmp_path / "p400_rm_bc_rm").objects == ()
+    assert f.read_text() == before
