@@ -9,7 +9,7 @@ from pathlib import Path
 from dp3d_lmp.translators.errors import Dp3dInputError
 
 SUBCOMMANDS = ("run", "translate", "coord", "gas", "plot", "info", "view", "tag", "spy",
-               "mixture", "rmobj", "bc", "cut_cyl")
+               "mixture", "rmobj", "bc", "cut_cyl", "voronoi")
 
 EPILOG = """examples:
   dp3d-lmp examples/elastic_compaction             translate and run; outputs in CASE/output/
@@ -26,6 +26,7 @@ EPILOG = """examples:
   dp3d-lmp rmobj cylp85                            cylp85_rm without objects (cdp3D -rmobj)
   dp3d-lmp bc cylp85_rm --axis z                   two z planes instead of periodicity (-bc)
   dp3d-lmp cut_cyl p4000 --radius 8e-3 --inner 2e-3   a hollow cylinder of particles (-cut_cyl)
+  dp3d-lmp voronoi p4kpartp5                       p4kpartp5_voronoi_dens (vdp3D -dens)
 """
 
 
@@ -45,6 +46,7 @@ EXAMPLES = {
     "bc": "dp3d-lmp bc cylp85_rm --axis z   (writes cylp85_rm_bc; cdp3D -bc)",
     "cut_cyl": "dp3d-lmp cut_cyl p4000 --radius 8e-3 --inner 2e-3   (writes p4000_rm; "
                "cdp3D -cut_cyl)",
+    "voronoi": "dp3d-lmp voronoi p4kpartp5   (writes p4kpartp5_voronoi_dens; vdp3D -dens)",
 }
 
 
@@ -153,6 +155,11 @@ def _parser() -> argparse.ArgumentParser:
     cc.add_argument("--axis", default="z", help="x, y or z (default z)")
     cc.add_argument("--material", type=int, default=0, help="the cylinders' material")
     cc.add_argument("--overwrite", action="store_true")
+    vo = sub.add_parser("voronoi", help="FILE_voronoi_dens: each particle's local density in "
+                        "the radical Voronoi tessellation, like vdp3D -dens",
+                        **_example("voronoi"))
+    vo.add_argument("file", type=Path)
+    vo.add_argument("--overwrite", action="store_true")
     inf = sub.add_parser("info", help="numbers of a coordinate file, like cdp3D -info; e.g. "
                          "dp3d-lmp info examples/elastic_compaction/gas200",
                          **_example("info"))
@@ -227,6 +234,11 @@ def main(argv: list[str] | None = None) -> int:
 
             target = flag_particles(args.file, args.numbers, args.command, args.overwrite)
             _say(f"wrote {target}")
+            return 0
+        if args.command == "voronoi":
+            from .view import write_voronoi_densities
+
+            _say(f"wrote {write_voronoi_densities(args.file, args.overwrite)}")
             return 0
         if args.command in ("rmobj", "bc", "cut_cyl"):
             from . import boundaries

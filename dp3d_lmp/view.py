@@ -123,6 +123,19 @@ def voronoi_density(path: Path, c: CoordFile) -> np.ndarray:
     return 4.0 / 3.0 * np.pi * r ** 3 / volume
 
 
+def write_voronoi_densities(path: Path, overwrite: bool = False) -> Path:
+    """FILE_voronoi_dens (docs/outputs.md): a header line, then 'n density' for each
+    particle n = 1..N, its local relative density in the radical Voronoi tessellation."""
+    target = path.with_name(f"{path.name}_voronoi_dens")
+    if target.exists() and not overwrite:
+        raise FileExistsError(f"{target} exists; refusing to overwrite it")
+    dens = voronoi_density(path, read_coord(path))
+    lines = [f"# local relative density (radical Voronoi cells) of the particles of {path.name}"]
+    lines += [f"{k + 1:8d} {d:.12e}" for k, d in enumerate(dens)]
+    target.write_text("\n".join(lines) + "\n")
+    return target
+
+
 def _particle_stress(path: Path, c: CoordFile, name: str) -> tuple[np.ndarray, str]:
     """A stress component (Pa) or the pressure of each particle, from the _coord file."""
     if any(len(p.extra) < 6 for p in c.particles):

@@ -273,3 +273,19 @@ def test_output_path_with_a_space_is_refused(example_copy, tmp_path):
     rc, text = run([str(BIN / "dp3d-lmp"), str(example_copy), "--out", str(out)])
     assert rc == 2 and "Traceback" not in text
     assert "has a space in its path" in text and not out.exists()
+
+
+def test_large_dens_names_the_missing_coefficients(example_copy, tmp_path):
+    p = example_copy / "input_dp3D"
+    text = p.read_text()
+    assert "# general key words:" in text
+    lines = text.splitlines()
+    k = next(i for i, line in enumerate(lines) if line.startswith("# general key words:"))
+    j = next(i for i in range(k + 1, len(lines)) if not lines[i].startswith("#"))
+    lines[j] = "large_dens=0.9"
+    p.write_text("\n".join(lines) + "\n")
+    rc, text = run([str(BIN / "dp3d-lmp"), "translate", str(example_copy), "-o",
+                    str(tmp_path / "t")])
+    assert rc == 2 and "Traceback" not in text
+    assert "not supported yet: large_dens=0.9" in text
+    assert "alpha1(m), beta1(m), gamma1(m), delta1 and alpha2(m)" in text

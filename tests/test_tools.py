@@ -178,7 +178,8 @@ def test_view_anim_makes_a_gif(run_output, tmp_path):
 
 
 @pytest.mark.parametrize("command", ["run", "translate", "coord", "gas", "plot", "view", "info",
-                                     "tag", "spy", "mixture", "rmobj", "bc", "cut_cyl"])
+                                     "tag", "spy", "mixture", "rmobj", "bc", "cut_cyl",
+                                     "voronoi"])
 def test_every_command_documents_itself(command):
     out = subprocess.run([str(BIN / "dp3d-lmp"), command, "--help"], capture_output=True,
                          text=True, timeout=60)
@@ -294,6 +295,13 @@ def test_view_local_voronoi_density(run_output, tmp_path):
     assert out.returncode == 0, out.stdout + out.stderr
     xyz = (tmp_path / f"{last.name}_dens.xyz").read_text().splitlines()
     assert "voronoi_density:R:1" in xyz[1]
+    # dp3d-lmp voronoi writes the same densities into FILE_voronoi_dens
+    out = subprocess.run([str(BIN / "dp3d-lmp"), "voronoi", str(tmp_path / last.name)],
+                         capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stdout + out.stderr
+    rows = (tmp_path / f"{last.name}_voronoi_dens").read_text().splitlines()[1:]
+    assert [int(r.split()[0]) for r in rows] == list(range(1, c.n_particles + 1))
+    assert [float(r.split()[1]) for r in rows] == pytest.approx(list(dens), rel=1e-10)
 
 
 def test_plot_anim_follows_the_coord_files(run_output, tmp_path):

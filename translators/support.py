@@ -111,9 +111,23 @@ def support_note(cls: KeywordClass, kw: Keyword) -> str:
     return f"not supported yet ({LATER.get(cls.key, 'guide ' + cls.section)})"
 
 
+# Why some keywords wait, when the reason is more than "later".
+REASONS: dict[tuple[str, str], str] = {
+    ("general key words", "large_dens"):
+        "eqs. (15)-(18) need the coefficients alpha1(m), beta1(m), gamma1(m), delta1 and "
+        "alpha2(m) of Harthong et al. (2009), which neither the guide nor the project's "
+        "notes give; the local Voronoi densities it starts from are available "
+        "(dp3d-lmp view -dens, guide 3.1.10)",
+    ("general key words", "stress_ref"):
+        "the stress of a reference volume or object does not drive the controller yet; "
+        "the objects' stresses are written to the 'object' file",
+}
+
+
 def _unsupported(case: Case, cls_key: str, token: str, line: int, why: str = "") -> None:
     cls = BY_KEY[cls_key]
     sec = LATER.get(cls_key, "guide " + cls.section)
+    why = why or REASONS.get((cls_key, token.split("=")[0]), "")
     extra = f": {why}" if why else ""
     raise NotSupportedYet(f"not supported yet: {token} in '# {cls_key}:' ({sec}){extra}",
                           case.path, line)
