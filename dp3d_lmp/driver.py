@@ -54,7 +54,7 @@ def _light_record(lmp, variables: dict[str, str]) -> dict[str, float]:
     return {k: float(lmp.extract_variable(v)) for k, v in variables.items()}
 
 
-# the 'object' file (guide 4.5): per object, the vector of its fix dp3d/plane
+# the 'object' file (guide 4.5): per object, the vector of its fix dp3d/object
 OBJECT_VALUES = ("fx", "fy", "fz", "r", "sig", "contacts")
 
 
