@@ -144,7 +144,18 @@ def replicated_case(work: Path, rep: int, steps: int) -> Path:
     return case
 
 
-def driver_overhead(work: Path, rep: int = 1, steps: int = 0) -> list[list[str]]:
+def dense_case(work: Path, steps: int) -> Path:
+    """examples/closedie_compact (400 jammed plastic spheres, dense), stopped after steps."""
+    case = work / "dense"
+    shutil.copytree(ROOT / "examples" / "closedie_compact", case,
+                    ignore=shutil.ignore_patterns("output", "lammps", "make_packing", "*.png"))
+    text = (case / "input_dp3D").read_text()
+    (case / "input_dp3D").write_text(text.replace("density>=0.8500E+00", f"timestep>={steps}"))
+    return case
+
+
+def driver_overhead(work: Path, rep: int = 1, steps: int = 0,
+                    case: Path | None = None) -> list[list[str]]:
     """A case run by dp3d-lmp and by lmp -in on the same generated input (best of 2 each):
     whole commands (Python start-up and imports included), and in one process
     (run_translation against lammps.file(in.dp3d)), which is what a long run pays."""
@@ -155,8 +166,8 @@ def driver_overhead(work: Path, rep: int = 1, steps: int = 0) -> list[list[str]]
     from dp3d_lmp.case_io import translate_case
     from dp3d_lmp.driver import run_translation
 
-    case = replicated_case(work, rep, steps)
-    work = work / f"overhead{rep}"
+    case = case or replicated_case(work, rep, steps)
+    work = work / f"overhead{case.name}"
     subprocess.run([str(BIN / "dp3d-lmp"), "translate", str(case), "-o", str(work / "tr2")],
                    check=True, capture_output=True)
     best = {"cmd_driver": 1e30, "cmd_lmp": 1e30, "in_driver": 1e30, "in_lmp": 1e30}
@@ -267,6 +278,10 @@ def main() -> None:
         sections.append(("Driver overhead (the same gas replicated 3x3x3: 5400 spheres, first "
                          "20000 steps)",
                          table(["path", "s", "overhead"], driver_overhead(work, 3, 20000))))
+        sections.append(("Driver overhead (examples/closedie_compact: 400 jammed plastic "
+                         "spheres, dense, first 100000 steps)",
+                         table(["path", "s", "overhead"],
+                               driver_overhead(work, case=dense_case(work, 100000)))))
         if (BIN / "mpirun").exists():
             name, setup, pair = PATHS[3]
             script = work / "mpi.in"     # longer: a 2-rank run of 1-2 s is all noise
