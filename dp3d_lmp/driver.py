@@ -238,7 +238,7 @@ def _write_rows(files: dict, rec: dict[str, float]) -> None:
 CONTACT_COLUMNS = 12   # compute dp3d/contacts: i j delta a N h(3) delta_max plastic status |T|
 
 
-OBJECT_CONTACT_COLUMNS = 6   # fix dp3d/object: tag delta a N |T| status
+OBJECT_CONTACT_COLUMNS = 11  # fix dp3d/object: tag delta a N |T| status h(3) delta_max flag
 
 
 def gather_rows(lmp, world, fix_id: str, ncols: int):
@@ -328,6 +328,8 @@ def write_histc(lmp, tr: Translation, out_dir: Path, n_coord: int, world,
     NNNN is the number of the last _coord file. Format: docs/outputs.md.
     """
     contacts = gather_contacts(lmp, world)
+    objects = [(o["number"], gather_rows(lmp, world, o["fix"], OBJECT_CONTACT_COLUMNS))
+               for o in tr.meta.get("objects", [])]
     if contacts is None:
         return None
     s = tr.meta["length_scale_to_m"]
@@ -342,7 +344,16 @@ def write_histc(lmp, tr: Translation, out_dir: Path, n_coord: int, world,
                     c[7] / h_unit + 0.0, c[8] / s)
             fh.write(f"{int(c[0]):8d} {int(c[1]):8d} " + " ".join(f"{v:20.12e}" for v in vals)
                      + f" {int(c[9]):20d}\n")
-    return f"{name} ({len(contacts)} contacts, friction model {friction}, lengths in {unit})"
+        n_obj = 0
+        for number, rows in objects:       # contacts with objects: j is the object's number
+            for c in rows:
+                vals = (c[1] / s, c[2] / s, c[3], c[6] / h_unit + 0.0, c[7] / h_unit + 0.0,
+                        c[8] / h_unit + 0.0, c[9] / s)
+                fh.write(f"{int(c[0]):8d} {number:8d} "
+                         + " ".join(f"{v:20.12e}" for v in vals) + f" {int(c[10]):20d}\n")
+                n_obj += 1
+    return (f"{name} ({len(contacts)} contacts, {n_obj} with objects, friction model "
+            f"{friction}, lengths in {unit})")
 
 
 def _write_coord(lmp, tr: Translation, out_dir: Path, number: int, rank: int,

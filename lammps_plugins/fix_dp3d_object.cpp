@@ -41,7 +41,10 @@ static constexpr int HISTORY_CAPACITY = 5;
 // 0 where A is not defined; [6] number of contacts.
 // Local array, one row per contact of this rank at the last force computation: particle
 // tag, overlap, contact radius a, normal force N (repulsive > 0), |T|, contact status (the
-// _tag files of contacts between a tagged particle and an object, guide 5.12).
+// _tag files of contacts between a tagged particle and an object, guide 5.12), then the
+// contact history: tangential (3, on the particle), delta_max, flag (the _histc files).
+// 'history_file PATH' (rows "tag h_x h_y h_z delta_max flag", SI) restores the history of
+// the contacts it lists at the first force computation (a restart from _histc).
 FixDp3dObject::FixDp3dObject(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), kind(PLANE), size0(0.0), inside(0), t0(0.0), object_type(0), axis(-1),
     pair(nullptr), nhistory(HISTORY_CAPACITY), history(nullptr), nmax_history(0), reduced(0),
@@ -93,6 +96,9 @@ FixDp3dObject::FixDp3dObject(LAMMPS *lmp, int narg, char **arg) :
     if (strcmp(arg[iarg], "rate") == 0) {
       for (int k = 0; k < 4; k++) rate[k] = num(iarg + 1 + k);
       iarg += 5;
+    } else if (strcmp(arg[iarg], "history_file") == 0 && iarg + 1 < narg) {
+      history_file = arg[iarg + 1];
+      iarg += 2;
     } else if (strcmp(arg[iarg], "follow") == 0 && kind == SPHERE) {
       for (int k = 0; k < 3; k++) base[k] = num(iarg + 1 + k);
       iarg += 4;
@@ -166,9 +172,29 @@ double FixDp3dObject::size_at(double t) const
   return size0 * std::exp(rate[3] * (t - t0));
 }
 
+void FixDp3dObject::apply_history_file()
+{
+  FILE *fp = fopen(history_file.c_str(), "r");
+  if (!fp) error->one(FLERR, "fix dp3d/object: cannot open contact history file {}",
+                      history_file);
+  char line[1024];
+  while (fgets(line, sizeof(line), fp)) {
+    long tag;
+    double v[5];
+    if (sscanf(line, "%ld %lg %lg %lg %lg %lg", &tag, &v[0], &v[1], &v[2], &v[3], &v[4]) != 6)
+      continue;    // the header line
+    const int i = atom->map((tagint) tag);
+    if (i < 0 || i >= atom->nlocal) continue;    // another rank's particle
+    for (int k = 0; k < 5 && k < nhistory; k++) history[i][k] = v[k];
+  }
+  fclose(fp);
+  history_file.clear();
+}
+
 void FixDp3dObject::post_force(int vflag)
 {
   v_init(vflag);
+  if (!history_file.empty()) apply_history_file();
   double **x = atom->x, **f = atom->f, **torque = atom->torque;
   double *radius = atom->radius;
   int *mask = atom->mask;
@@ -240,8 +266,9 @@ void FixDp3dObject::post_force(int vflag)
                                            dt_history, fc, tq, status, a);
     double ft[3];
     for (int k = 0; k < 3; k++) ft[k] = fc[k] - fn * n_in[k];
+    const double *h = history[i];
     const double row[LOCAL_COLUMNS] = {(double) atom->tag[i], delta, a, fn, dp3d::len3(ft),
-                                       (double) status};
+                                       (double) status, h[0], h[1], h[2], h[3], h[4]};
     rows.insert(rows.end(), row, row + LOCAL_COLUMNS);
     for (int k = 0; k < 3; k++) {
       f[i][k] += fc[k];

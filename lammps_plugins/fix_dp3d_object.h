@@ -6,6 +6,7 @@
 
 #include "fix.h"
 
+#include <string>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -50,9 +51,11 @@ class FixDp3dObject : public Fix {
   int maxlocal;          // rows of array_local allocated
 
   bool follow_set(int narg, char **arg) const;
-  static constexpr int LOCAL_COLUMNS = 6;
+  static constexpr int LOCAL_COLUMNS = 11;
   std::vector<double> rows;    // this step's contacts, LOCAL_COLUMNS values each
   void publish_rows();
+  std::string history_file;    // contact history to start from (a _histc, SI)
+  void apply_history_file();
   double current_time() const;
   double size_at(double t) const;    // size0 exp(VR (t - t0)), eq. (66)
 };

@@ -383,3 +383,53 @@ def test_tagged_particles_against_the_walls_have_tag_files(tmp_path):
             if row["status"] == 0 and row["indentation"] > 0:
                 n = 4 / 3 * estar * math.sqrt(r) * row["indentation"] ** 1.5
                 assert row["force_n"] == pytest.approx(n, rel=1e-9)
+
+
+def test_restart_keeps_the_contact_history_with_the_walls(tmp_path):
+    """A walled compaction of plastic particles, then a restart from its last _coord and
+    _histc (guide 2.5): the _histc carries the particle-wall contacts too (j = the object's
+    number), so the restart starts from the wall forces the compaction ended with; without
+    the _histc the plastified wall contacts start afresh and the force differs."""
+    import shutil
+    import subprocess
+
+    from conftest import BIN, read_rows
+
+    case, _, _ = _walled_case(tmp_path)
+    p = case / "input_dp3D"
+    text = p.read_text()
+    for a, b in (("\njamming\n", "\nelasto_plasticity\n"),
+                 ("timestep= none end\nnone", "timestep= none end\nend"),
+                 ("# friction parameters:", "# plastic parameters (Pa for stress):\n"
+                  "sigy(1)=0.4000E+09\nMstrain=0.\n\n# friction parameters:")):
+        assert a in text, a
+        text = text.replace(a, b)
+    p.write_text(text)
+    out = subprocess.run([str(BIN / "dp3d-lmp"), str(case)], capture_output=True, text=True,
+                         timeout=600)
+    assert out.returncode == 0, out.stdout + out.stderr
+    o = case / "output"
+    end = read_rows(o / "object")[-1]
+    last = sorted(q for q in o.glob("_coord*") if q.name[6:].isdigit())[-1]
+    histc = o / f"_{last.name[6:]}_histc"
+    rows = [line.split() for line in histc.read_text().splitlines()[1:]]
+    assert any(int(r[1]) in (201, 202) for r in rows)          # wall contacts are there
+
+    def restart(name, with_history):
+        d = tmp_path / name
+        d.mkdir()
+        shutil.copy(last, d / "gas200")
+        if with_history:
+            shutil.copy(histc, d / "gas200_histc")
+        (d / "input_dp3D").write_text(text.replace("density>=0.6000E+00", "timestep>=100"))
+        r = subprocess.run([str(BIN / "dp3d-lmp"), str(d)], capture_output=True, text=True,
+                           timeout=600)
+        assert r.returncode == 0, r.stdout + r.stderr
+        assert "contact history:" in (d / "output" / "log").read_text() or not with_history
+        return read_rows(d / "output" / "object")[0]
+
+    first = restart("with", True)
+    for k in ("fz_201", "fz_202"):
+        assert first[k] == pytest.approx(end[k], rel=1e-8)
+    blind = restart("without", False)
+    assert abs(blind["fz_201"] - end["fz_201"]) > 1e-3 * abs(end["fz_201"])

@@ -28,7 +28,8 @@ def header(length_unit: str) -> str:
     return " ".join(f"{n:>8s}" if k < 2 else f"{n:>20s}" for k, n in enumerate(names))
 
 
-def read_histc(path: str | Path, n_particles: int) -> list[ContactHistory]:
+def read_histc(path: str | Path, n_particles: int, n_objects: int = 0) -> list[ContactHistory]:
+    """The contacts of a _histc file; j > n_particles is a contact with object j."""
     p = Path(path)
     lines = p.read_text().splitlines()
     if not lines or [w.split("(")[0] for w in lines[0].split()] != list(COLUMNS):
@@ -46,11 +47,23 @@ def read_histc(path: str | Path, n_particles: int) -> list[ContactHistory]:
             v = [parse_real(x) for x in w[2:]]
         except ValueError as exc:
             raise Dp3dInputError(f"not a number: {exc}", str(p), k) from None
-        if not (1 <= i < j <= n_particles):
-            raise Dp3dInputError(f"contact {i}-{j}: expected 1 <= i < j <= {n_particles}",
-                                 str(p), k)
+        if not (1 <= i <= n_particles and i < j <= n_particles + n_objects):
+            raise Dp3dInputError(f"contact {i}-{j}: expected 1 <= i < j <= "
+                                 f"{n_particles + n_objects} and i <= {n_particles} (particles "
+                                 "first, then objects)", str(p), k)
         out.append(ContactHistory(i, j, (v[3], v[4], v[5]), v[6], v[7] != 0.0))
     return out
+
+
+def si_object_history_text(rows: list[ContactHistory], length_scale: float,
+                           tangential_is_length: bool) -> str:
+    """The file fix dp3d/object reads: tag h_x h_y h_z delta_max plastic, in SI."""
+    hs = length_scale if tangential_is_length else 1.0
+    out = ["# tag h_x h_y h_z delta_max plastic (SI; contacts with this object, from _histc)"]
+    for r in rows:
+        out.append(f"{r.i} {r.h[0] * hs:.16e} {r.h[1] * hs:.16e} {r.h[2] * hs:.16e} "
+                   f"{r.delta_max * length_scale:.16e} {1 if r.plastic else 0}")
+    return "\n".join(out) + "\n"
 
 
 def si_history_text(rows: list[ContactHistory], length_scale: float,

@@ -10,6 +10,7 @@ Files written into the translation folder:
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 from dataclasses import dataclass, field
@@ -17,7 +18,7 @@ from pathlib import Path
 
 from .coordfile import CoordFile
 from .errors import Dp3dInputError, NotSupportedYet
-from .histc import read_histc, si_history_text
+from .histc import read_histc, si_history_text, si_object_history_text
 from .input_dp3d import Case
 from .numerics import Numerics, choose_numerics, effective_modulus, effective_shear_modulus
 from .objects import PlaneFix, bounded_axes, packing_measures, plane_fixes
@@ -158,9 +159,18 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
     extra_files: dict[str, str] = {}
     histc = Path(coord.path + "_histc") if coord.path else None
     if histc is not None and histc.exists():
-        rows = read_histc(histc, coord.n_particles)
+        rows = read_histc(histc, coord.n_particles, len(coord.objects))
         friction = (case.flags("friction model") or ("Hertz_Mindlin",))[-1]
-        extra_files["contact_history.si"] = si_history_text(rows, scale, friction == "Coulomb")
+        coulomb = friction == "Coulomb"
+        pair_rows = [r for r in rows if r.j <= coord.n_particles]
+        extra_files["contact_history.si"] = si_history_text(pair_rows, scale, coulomb)
+        for k, fix in enumerate(planes):     # contacts with objects restart in their fixes
+            mine = [r for r in rows if r.j == fix.number]
+            if mine:
+                name = f"object_history_{fix.number}.si"
+                extra_files[name] = si_object_history_text(mine, scale, coulomb)
+                planes[k] = dataclasses.replace(
+                    fix, command=fix.command + f" history_file ${{dp3d_dir}}/{name}")
         notes.append(f"contact history: {len(rows)} contacts from {histc} (guide 2.5)")
     lmp = _case_lmp(case, coord, box, radii, estar, laws, max(present) + 1, numerics, rates,
                     plastic_options, bool(extra_files), planes)
