@@ -352,8 +352,9 @@ def write_histc(lmp, tr: Translation, out_dir: Path, n_coord: int, world,
                 fh.write(f"{int(c[0]):8d} {number:8d} "
                          + " ".join(f"{v:20.12e}" for v in vals) + f" {int(c[10]):20d}\n")
                 n_obj += 1
-    return (f"{name} ({len(contacts)} contacts, {n_obj} with objects, friction model "
-            f"{friction}, lengths in {unit})")
+    with_objects = f" and {n_obj} with objects" if objects else ""
+    return (f"{name} ({len(contacts)} contacts{with_objects}, friction model {friction}, "
+            f"lengths in {unit})")
 
 
 def _write_coord(lmp, tr: Translation, out_dir: Path, number: int, rank: int,
