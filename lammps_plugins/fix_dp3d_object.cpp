@@ -51,6 +51,7 @@ FixDp3dObject::FixDp3dObject(LAMMPS *lmp, int narg, char **arg) :
     maxlocal(0)
 {
   if (narg < 9) error->all(FLERR, "fix dp3d/object: expected 'plane|sphere|cylinder ...'");
+  bool follows = false;
   for (int k = 0; k < 3; k++) vec[k] = point[k] = spin[k] = base[k] = 0.0;
   for (double &r : rate) r = 0.0;
   int iarg = 3;
@@ -80,8 +81,6 @@ FixDp3dObject::FixDp3dObject(LAMMPS *lmp, int narg, char **arg) :
     inside = strcmp(arg[iarg], "inside") == 0;
     iarg++;
   }
-  if (!follow_set(narg, arg))
-    for (int k = 0; k < 3; k++) base[k] = vec[k];    // a master moves itself
   if (kind != SPHERE) {
     const double len = dp3d::len3(vec);
     if (std::fabs(len - 1.0) > 1.0e-6)
@@ -101,6 +100,7 @@ FixDp3dObject::FixDp3dObject(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
     } else if (strcmp(arg[iarg], "follow") == 0 && kind == SPHERE) {
       for (int k = 0; k < 3; k++) base[k] = num(iarg + 1 + k);
+      follows = true;
       iarg += 4;
     } else if (strcmp(arg[iarg], "spin") == 0 && kind == CYLINDER) {
       for (int k = 0; k < 3; k++) spin[k] = num(iarg + 1 + k);
@@ -109,6 +109,8 @@ FixDp3dObject::FixDp3dObject(LAMMPS *lmp, int narg, char **arg) :
       error->all(FLERR, "fix dp3d/object: unknown keyword '{}'", arg[iarg]);
     }
   }
+  if (!follows)
+    for (int k = 0; k < 3; k++) base[k] = vec[k];    // a master moves itself
   vector_flag = 1;
   size_vector = 6;
   global_freq = 1;
@@ -153,13 +155,6 @@ void FixDp3dObject::init()
 void FixDp3dObject::setup(int vflag)
 {
   post_force(vflag);
-}
-
-bool FixDp3dObject::follow_set(int narg, char **arg) const
-{
-  for (int i = 3; i < narg; i++)
-    if (strcmp(arg[i], "follow") == 0) return true;
-  return false;
 }
 
 double FixDp3dObject::current_time() const

@@ -50,7 +50,6 @@ class FixDp3dObject : public Fix {
   int reduced;
   int maxlocal;          // rows of array_local allocated
 
-  bool follow_set(int narg, char **arg) const;
   static constexpr int LOCAL_COLUMNS = 11;
   std::vector<double> rows;    // this step's contacts, LOCAL_COLUMNS values each
   void publish_rows();

@@ -623,6 +623,26 @@ double PairDp3d::object_contact(int i, int jtype, const double *n, double delta,
   }
 }
 
+// The tangential force of a contact, eq. (4) and section 6, for particle pairs and objects
+// alike; law is a compile-time constant in the pair kernels, so the branch folds away there.
+template <int NORMAL>
+void PairDp3d::tangential_law(int law, int itype, int jtype, double *hist, const double *n,
+                              const double *vtr, double a, double dt_history, double fs_crit,
+                              double *ft) const
+{
+  if (law == MINDLIN) {
+    // coated particles on branch 2 shear with the multiplied moduli too
+    const double gs = (NORMAL == COATED && hist[NTANGENTIAL + 1] != 0.0)
+                          ? gstar_coated[itype][jtype]
+                          : gstar[itype][jtype];
+    dp3d::mindlin_force(hist, n, vtr, 8.0 * gs * a, dt_history, fs_crit, ft);
+  } else if (law == COULOMB) {
+    dp3d::coulomb_force(hist, n, vtr, dt_history, fs_crit, ft);
+  } else {
+    dp3d::shear_friction_force(vtr, fs_crit, ft);
+  }
+}
+
 template <int NORMAL>
 double PairDp3d::object_contact_law(int i, int jtype, const double *n, double delta,
                                     double rstar, const double *v_obj, double *hist,
@@ -653,16 +673,7 @@ double PairDp3d::object_contact_law(int i, int jtype, const double *n, double de
   double vtr[3], ft[3];
   for (int k = 0; k < 3; k++) vtr[k] = vr[k] - vn * n[k] - wxn[k];
   const double fs_crit = mu[itype][jtype] * n_rep;    // eq. (4)
-  if (tangential == MINDLIN) {
-    const double gs = (NORMAL == COATED && hist[NTANGENTIAL + 1] != 0.0)
-                          ? gstar_coated[itype][jtype]
-                          : gstar[itype][jtype];
-    dp3d::mindlin_force(hist, n, vtr, 8.0 * gs * a, dt_history, fs_crit, ft);
-  } else if (tangential == COULOMB) {
-    dp3d::coulomb_force(hist, n, vtr, dt_history, fs_crit, ft);
-  } else {
-    dp3d::shear_friction_force(vtr, fs_crit, ft);
-  }
+  tangential_law<NORMAL>(tangential, itype, jtype, hist, n, vtr, a, dt_history, fs_crit, ft);
   for (int k = 0; k < 3; k++) force[k] += ft[k];
   if (rolling) {
     double nxft[3];
@@ -825,17 +836,8 @@ void PairDp3d::eval(int eflag, int /*vflag*/)
         // |T| <= mu N_Hertz, eq. (4); mu times the plastic force on plastic contacts
         const double fs_crit = mu[itype][jtype] * fn_hertz;
         double ft[3];
-        if (TANGENTIAL == MINDLIN) {
-          // coated particles on branch 2 shear with the multiplied moduli too
-          const double gs = (NORMAL == COATED && hist[NTANGENTIAL + 1] != 0.0)
-                                ? gstar_coated[itype][jtype]
-                                : gstar[itype][jtype];
-          dp3d::mindlin_force(hist, nx, vtr, 8.0 * gs * a, dt_history, fs_crit, ft);
-        } else if (TANGENTIAL == COULOMB) {
-          dp3d::coulomb_force(hist, nx, vtr, dt_history, fs_crit, ft);
-        } else {
-          dp3d::shear_friction_force(vtr, fs_crit, ft);
-        }
+        tangential_law<NORMAL>(TANGENTIAL, itype, jtype, hist, nx, vtr, a, dt_history, fs_crit,
+                               ft);
         for (int k = 0; k < 3; k++) fsum[k] += ft[k];
 
         // torques: lever arm from each centre to the contact plane

@@ -100,6 +100,10 @@ class PairDp3d : public Pair {
   template <int NORMAL, int TANGENTIAL> void eval_affine(int, int);
   template <int NORMAL> void eval_tangential(int, int);
   template <int NORMAL>
+  void tangential_law(int law, int itype, int jtype, double *hist, const double *n,
+                      const double *vtr, double a, double dt_history, double fs_crit,
+                      double *ft) const;
+  template <int NORMAL>
   double object_contact_law(int i, int jtype, const double *n, double delta, double rstar,
                             const double *v_obj, double *hist, double dt_history,
                             double *force, double *torque_i, int &status, double &a);

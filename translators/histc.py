@@ -55,23 +55,23 @@ def read_histc(path: str | Path, n_particles: int, n_objects: int = 0) -> list[C
     return out
 
 
+def _si_rows(rows: list[ContactHistory], length_scale: float, tangential_is_length: bool,
+             with_j: bool) -> list[str]:
+    hs = length_scale if tangential_is_length else 1.0
+    return [f"{r.i}" + (f" {r.j}" if with_j else "")
+            + f" {r.h[0] * hs:.16e} {r.h[1] * hs:.16e} {r.h[2] * hs:.16e} "
+              f"{r.delta_max * length_scale:.16e} {1 if r.plastic else 0}" for r in rows]
+
+
 def si_object_history_text(rows: list[ContactHistory], length_scale: float,
                            tangential_is_length: bool) -> str:
     """The file fix dp3d/object reads: tag h_x h_y h_z delta_max plastic, in SI."""
-    hs = length_scale if tangential_is_length else 1.0
     out = ["# tag h_x h_y h_z delta_max plastic (SI; contacts with this object, from _histc)"]
-    for r in rows:
-        out.append(f"{r.i} {r.h[0] * hs:.16e} {r.h[1] * hs:.16e} {r.h[2] * hs:.16e} "
-                   f"{r.delta_max * length_scale:.16e} {1 if r.plastic else 0}")
-    return "\n".join(out) + "\n"
+    return "\n".join(out + _si_rows(rows, length_scale, tangential_is_length, False)) + "\n"
 
 
 def si_history_text(rows: list[ContactHistory], length_scale: float,
                     tangential_is_length: bool) -> str:
     """The file pair dp3d reads: tag_i tag_j h_x h_y h_z delta_max plastic, in SI."""
-    hs = length_scale if tangential_is_length else 1.0
     out = ["# tag_i tag_j h_x h_y h_z delta_max plastic (SI; from a _histc file)"]
-    for r in rows:
-        out.append(f"{r.i} {r.j} {r.h[0] * hs:.16e} {r.h[1] * hs:.16e} {r.h[2] * hs:.16e} "
-                   f"{r.delta_max * length_scale:.16e} {1 if r.plastic else 0}")
-    return "\n".join(out) + "\n"
+    return "\n".join(out + _si_rows(rows, length_scale, tangential_is_length, True)) + "\n"

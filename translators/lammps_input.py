@@ -21,7 +21,7 @@ from .errors import Dp3dInputError, NotSupportedYet
 from .histc import read_histc, si_history_text, si_object_history_text
 from .input_dp3d import Case
 from .numerics import Numerics, choose_numerics, effective_modulus, effective_shear_modulus
-from .objects import PlaneFix, bounded_axes, packing_measures, plane_fixes
+from .objects import ObjectFix, bounded_axes, packing_measures, plane_fixes
 from .support import check_supported
 from .units import LENGTH_SCALES, RADIUS_WARN_RANGE_M, density_si
 
@@ -325,7 +325,7 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
               estar: dict[tuple[int, int], float], laws: dict[tuple[int, int], str],
               ntypes: int, numerics: Numerics, rates: tuple[float, float, float],
               plastic_options: dict[str, str], restart_history: bool = False,
-              planes: list[PlaneFix] | None = None) -> str:
+              planes: list[ObjectFix] | None = None) -> str:
     r_mean = sum(radii) / len(radii)
     pc = case.value("numerical parameters", "potential_contact")
     if pc is not None:

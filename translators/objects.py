@@ -23,7 +23,7 @@ AXES = "xyz"
 
 
 @dataclass(frozen=True)
-class PlaneFix:
+class ObjectFix:
     fix_id: str
     number: int            # the object's number in dp3D's numbering (after the particles)
     axis: int              # the box axis of a plane's normal or a cylinder's axis; -1: none
@@ -44,9 +44,9 @@ def _axis_of(o: CoordObject) -> tuple[int, int] | None:
 
 
 def plane_fixes(case: Case, coord: CoordFile, scale: float,
-                rates: tuple[float, float, float]) -> list[PlaneFix]:
+                rates: tuple[float, float, float]) -> list[ObjectFix]:
     """The fixes of the coordinate file's objects; NotSupportedYet for what is not yet."""
-    out: list[PlaneFix] = []
+    out: list[ObjectFix] = []
     where = coord.path or "coordinate file"
     for k, o in enumerate(coord.objects):
         number = coord.n_particles + k + 1
@@ -83,7 +83,7 @@ def plane_fixes(case: Case, coord: CoordFile, scale: float,
         cmd = (f"fix {fid} all dp3d/object plane {o.params[0]:.1f} {o.params[1]:.1f} "
                f"{o.params[2]:.1f} {r:.16e} {o.material + 1} rate {vx:.10e} {vy:.10e} "
                f"{vz:.10e} {vr:.10e}")
-        out.append(PlaneFix(fid, number, axis, sign, cmd, "plane", r))
+        out.append(ObjectFix(fid, number, axis, sign, cmd, "plane", r))
     return out
 
 
@@ -100,7 +100,7 @@ def _motion(o: CoordObject, name: str, where: str, allowed: tuple[str, ...]
 
 
 def _sphere(coord: CoordFile, o: CoordObject, number: int, name: str, where: str,
-            scale: float) -> PlaneFix:
+            scale: float) -> ObjectFix:
     vx, vy, vz, vr = _motion(o, name, where, ("irate",)).get("irate", (0.0, 0.0, 0.0, 0.0))
     c = [v * scale for v in o.params[:3]]
     follow = ""
@@ -120,11 +120,11 @@ def _sphere(coord: CoordFile, o: CoordObject, number: int, name: str, where: str
     cmd = (f"fix {fid} all dp3d/object sphere {c[0]:.16e} {c[1]:.16e} {c[2]:.16e} "
            f"{o.params[3] * scale:.16e} {o.material + 1} rate {vx:.10e} {vy:.10e} {vz:.10e} "
            f"{vr:.10e}{follow}")
-    return PlaneFix(fid, number, -1, 0, cmd, "sphere", o.params[3] * scale)
+    return ObjectFix(fid, number, -1, 0, cmd, "sphere", o.params[3] * scale)
 
 
 def _cylinder(case: Case, coord: CoordFile, o: CoordObject, number: int, name: str,
-              where: str, scale: float, rates: tuple[float, float, float]) -> PlaneFix:
+              where: str, scale: float, rates: tuple[float, float, float]) -> ObjectFix:
     ax = _axis_of(o)
     if ax is None:
         raise NotSupportedYet(f"not supported yet: {name}: a cylinder whose axis is not x, y "
@@ -156,11 +156,11 @@ def _cylinder(case: Case, coord: CoordFile, o: CoordObject, number: int, name: s
            f"{p0[1] * scale:.16e} {p0[2] * scale:.16e} {o.material + 1} "
            f"{'inside' if inside >= 0 else 'outside'} rate 0 0 0 {vr:.10e} "
            f"spin {spin[0]:.10e} {spin[1]:.10e} {spin[2]:.10e}")
-    return PlaneFix(fid, number, axis, 1 if inside >= 0 else -1, cmd, "cylinder",
+    return ObjectFix(fid, number, axis, 1 if inside >= 0 else -1, cmd, "cylinder",
                     o.params[3] * scale)
 
 
-def walled_lengths(planes: list[PlaneFix]) -> dict[int, str]:
+def walled_lengths(planes: list[ObjectFix]) -> dict[int, str]:
     """Axis -> LAMMPS formula of its length between two opposite planes."""
     lengths: dict[int, str] = {}
     planes = [p for p in planes if p.kind == "plane"]
@@ -176,7 +176,7 @@ def walled_lengths(planes: list[PlaneFix]) -> dict[int, str]:
     return lengths
 
 
-def packing_measures(objects: list[PlaneFix], box_lengths: tuple[float, float, float]
+def packing_measures(objects: list[ObjectFix], box_lengths: tuple[float, float, float]
                      ) -> tuple[list[str], list[float], str]:
     """Per axis, the LAMMPS formula of the packing's length and its value at the start, and
     the formula of its volume. An axis between two planes is their distance; the two axes
@@ -206,7 +206,7 @@ def packing_measures(objects: list[PlaneFix], box_lengths: tuple[float, float, f
     return formula, start, volume
 
 
-def bounded_axes(objects: list[PlaneFix]) -> tuple[int, ...]:
+def bounded_axes(objects: list[ObjectFix]) -> tuple[int, ...]:
     """Axes that objects load instead of the box: between two planes, across a cylinder."""
     axes = set(walled_lengths(objects))
     for c in objects:
