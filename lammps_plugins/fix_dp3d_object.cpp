@@ -7,9 +7,12 @@
 #include "domain.h"
 #include "error.h"
 #include "force.h"
+#include "input.h"
+#include "modify.h"
 #include "memory.h"
 #include "update.h"
 #include "utils.h"
+#include "variable.h"
 
 #include <cmath>
 #include <cstring>
@@ -34,11 +37,17 @@ static constexpr int HISTORY_CAPACITY = 5;
 //   cylinder: unit axis A through P, radius RC, the particles inside or outside;
 //     (1/RC) dRC/dt = VR; 'spin' is the angular velocity of irota (eq. 70).
 //   Every motion is integrated exactly: X(t) = X(t0) exp(rate (t - t0)).
+// 'area NAME': the equal-style variable v_NAME is the area A of the stress below (the
+//   translator gives the packing's cross-section, or a cylinder's side).
+// 'control S SREF G [pid KI KD TAU]' (guide 4.5, stress_ref): after each step VR is set so
+//   that the stress [5] goes to S, with the law of fix dp3d/box and the VR of 'rate' as the
+//   largest rate; R(t) then integrates the piecewise constant VR exactly.
+// 'scale_with ID': R grows as that of fix ID (a plane opposite a controlled one).
 // Global vector: [1-3] force of the particles on the object (N), [4] its R (plane) or
 // radius (m), [5] normal stress -N/A (Pa, dp3D's sign, compression negative), N the sum of
 // the normal forces on it and A the cross-section of the box (plane normal to x, y or z),
 // the side 2 pi RC L of a cylinder along a box axis (L the box length), or 4 pi RS^2;
-// 0 where A is not defined; [6] number of contacts.
+// 0 where A is not defined; [6] number of contacts; [7] N (repulsive > 0), [8] VR now.
 // Local array, one row per contact of this rank at the last force computation: particle
 // tag, overlap, contact radius a, normal force N (repulsive > 0), |T|, contact status (the
 // _tag files of contacts between a tagged particle and an object, guide 5.12), then the
@@ -48,7 +57,8 @@ static constexpr int HISTORY_CAPACITY = 5;
 FixDp3dObject::FixDp3dObject(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), kind(PLANE), size0(0.0), inside(0), t0(0.0), object_type(0), axis(-1),
     pair(nullptr), nhistory(HISTORY_CAPACITY), history(nullptr), nmax_history(0), reduced(0),
-    maxlocal(0)
+    maxlocal(0), area_ivar(-1), controlled(0), target(0.0), sref(1.0), gain(1.0), rate0(0.0),
+    pid(0), ki(0.0), kd(0.0), tau(1.0), t_ref(0.0), growth_ref(1.0), control_started(0), leader(nullptr)
 {
   if (narg < 9) error->all(FLERR, "fix dp3d/object: expected 'plane|sphere|cylinder ...'");
   bool follows = false;
@@ -102,6 +112,26 @@ FixDp3dObject::FixDp3dObject(LAMMPS *lmp, int narg, char **arg) :
       for (int k = 0; k < 3; k++) base[k] = num(iarg + 1 + k);
       follows = true;
       iarg += 4;
+    } else if (strcmp(arg[iarg], "area") == 0 && iarg + 1 < narg) {
+      area_variable = arg[iarg + 1];
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "control") == 0) {
+      controlled = 1;
+      target = num(iarg + 1);
+      sref = num(iarg + 2);
+      gain = num(iarg + 3);
+      if (sref <= 0.0) error->all(FLERR, "fix dp3d/object: control stress scale must be > 0");
+      iarg += 4;
+    } else if (strcmp(arg[iarg], "pid") == 0) {
+      pid = 1;
+      ki = num(iarg + 1);
+      kd = num(iarg + 2);
+      tau = num(iarg + 3);
+      if (tau <= 0.0) error->all(FLERR, "fix dp3d/object: pid time constant must be > 0");
+      iarg += 4;
+    } else if (strcmp(arg[iarg], "scale_with") == 0 && iarg + 1 < narg) {
+      leader_id = arg[iarg + 1];
+      iarg += 2;
     } else if (strcmp(arg[iarg], "spin") == 0 && kind == CYLINDER) {
       for (int k = 0; k < 3; k++) spin[k] = num(iarg + 1 + k);
       iarg += 4;
@@ -111,8 +141,15 @@ FixDp3dObject::FixDp3dObject(LAMMPS *lmp, int narg, char **arg) :
   }
   if (!follows)
     for (int k = 0; k < 3; k++) base[k] = vec[k];    // a master moves itself
+  if (controlled && area_variable.empty())
+    error->all(FLERR, "fix dp3d/object: 'control' needs 'area NAME'");
+  if (controlled && !leader_id.empty())
+    error->all(FLERR, "fix dp3d/object: 'control' and 'scale_with' exclude each other");
+  if (controlled && kind == CYLINDER && !inside)
+    error->all(FLERR, "fix dp3d/object: 'control' of a cylinder needs the particles inside");
+  rate0 = rate[3];
   vector_flag = 1;
-  size_vector = 6;
+  size_vector = 8;
   global_freq = 1;
   extvector = 0;
   // the object contacts enter Love's stress, eq. (63), with the branch vector from the
@@ -124,7 +161,7 @@ FixDp3dObject::FixDp3dObject(LAMMPS *lmp, int narg, char **arg) :
   size_local_rows = 0;
   array_local = nullptr;
   for (int k = 0; k < 5; k++) local[k] = total[k] = 0.0;
-  t0 = current_time();
+  t0 = t_ref = current_time();
   // per-particle contact history travels with the particles between ranks
   maxexchange = HISTORY_CAPACITY;
   grow_arrays(atom->nmax);
@@ -140,7 +177,7 @@ FixDp3dObject::~FixDp3dObject()
 
 int FixDp3dObject::setmask()
 {
-  return POST_FORCE;
+  return controlled ? (POST_FORCE | END_OF_STEP) : POST_FORCE;
 }
 
 void FixDp3dObject::init()
@@ -150,11 +187,40 @@ void FixDp3dObject::init()
   if (pair->history_size() > HISTORY_CAPACITY)
     error->all(FLERR, "fix dp3d/object: pair dp3d keeps {} history values per contact, more "
                "than the {} of this fix", pair->history_size(), HISTORY_CAPACITY);
+  if (!area_variable.empty()) {
+    area_ivar = input->variable->find(area_variable.c_str());
+    if (area_ivar < 0)
+      error->all(FLERR, "fix dp3d/object: no variable '{}' for its area", area_variable);
+    if (!input->variable->equalstyle(area_ivar))
+      error->all(FLERR, "fix dp3d/object: variable '{}' is not equal-style", area_variable);
+  }
+  if (!leader_id.empty()) {
+    leader = dynamic_cast<FixDp3dObject *>(modify->get_fix_by_id(leader_id));
+    if (!leader) error->all(FLERR, "fix dp3d/object: 'scale_with {}' names no fix dp3d/object",
+                            leader_id);
+  }
 }
 
 void FixDp3dObject::setup(int vflag)
 {
   post_force(vflag);
+  // the first step already moves under control; later runs (the driver's chunks) go on
+  // from the rate of the last step, so that chunks do not change the trajectory
+  if (controlled && !control_started) end_of_step();
+  control_started = 1;
+}
+
+void FixDp3dObject::end_of_step()
+{
+  // guide 4.5: the stress on this object drives its strain rate (fix dp3d/box's law)
+  const double t = current_time();
+  const double sigma = stress_now();
+  const double vr = pid ? dp3d::pid_strain_rate(target, sigma, sref, rate0, gain, ki, kd, tau,
+                                                update->dt, pid_state)
+                        : dp3d::proportional_strain_rate(target, sigma, sref, rate0, gain);
+  growth_ref = growth_at(t);
+  t_ref = t;
+  rate[3] = vr;
 }
 
 double FixDp3dObject::current_time() const
@@ -162,9 +228,19 @@ double FixDp3dObject::current_time() const
   return update->atime + (update->ntimestep - update->atimestep) * update->dt;
 }
 
+double FixDp3dObject::growth_at(double t) const
+{
+  return growth_ref * std::exp(rate[3] * (t - t_ref));
+}
+
 double FixDp3dObject::size_at(double t) const
 {
-  return size0 * std::exp(rate[3] * (t - t0));
+  return size0 * (leader ? leader->growth_at(t) : growth_at(t));
+}
+
+double FixDp3dObject::radial_rate() const
+{
+  return leader ? leader->rate[3] : rate[3];
 }
 
 void FixDp3dObject::apply_history_file()
@@ -196,6 +272,7 @@ void FixDp3dObject::post_force(int vflag)
   const int nlocal = atom->nlocal;
   const double t = current_time();
   const double size = size_at(t);
+  const double vr = radial_rate();
   double centre[3];
   for (int k = 0; k < 3; k++)    // eqs. (68)-(69)
     centre[k] = vec[k] + base[k] * (std::exp(rate[k] * (t - t0)) - 1.0);
@@ -215,7 +292,7 @@ void FixDp3dObject::post_force(int vflag)
         for (int k = 0; k < 3; k++) {
           n_in[k] = -vec[k];
           // eqs. (66)-(67): sliding at (VX, VY, VZ) R, moving along the normal at VR R
-          v_obj[k] = rate[k] * size + rate[3] * size * vec[k];
+          v_obj[k] = rate[k] * size + vr * size * vec[k];
         }
       rstar = rp;    // the plane's radius is infinite
     } else if (kind == SPHERE) {
@@ -226,7 +303,7 @@ void FixDp3dObject::post_force(int vflag)
       if (delta > 0.0 && r > 0.0)
         for (int k = 0; k < 3; k++) {
           n_in[k] = d[k] / r;
-          v_obj[k] = rate[k] * (centre[k] - vec[k] + base[k]) + rate[3] * size * n_in[k];
+          v_obj[k] = rate[k] * (centre[k] - vec[k] + base[k]) + vr * size * n_in[k];
         }
       rstar = rp * size / (rp + size);
     } else {
@@ -244,7 +321,7 @@ void FixDp3dObject::post_force(int vflag)
         // surface velocity at the contact: rotation (eq. 70) and radial growth
         for (int k = 0; k < 3; k++) xc[k] = radial[k] * (size / rho);
         dp3d::cross3(spin, xc, wxr);
-        for (int k = 0; k < 3; k++) v_obj[k] = wxr[k] + rate[3] * size * radial[k] / rho;
+        for (int k = 0; k < 3; k++) v_obj[k] = wxr[k] + vr * size * radial[k] / rho;
       }
       // sphere against a cylinder: principal radii rp and (1/rp +- 1/RC)^-1 of the relative
       // curvature; Hertz with their geometric mean (docs/contact_laws.md)
@@ -299,6 +376,22 @@ void FixDp3dObject::publish_rows()
   size_local_rows = n;
 }
 
+double FixDp3dObject::stress_now()
+{
+  if (!reduced) {
+    MPI_Allreduce(local, total, 5, MPI_DOUBLE, MPI_SUM, world);
+    reduced = 1;
+  }
+  const double prd[3] = {domain->xprd, domain->yprd, domain->zprd};
+  const double size = size_at(current_time());
+  double area = 0.0;
+  if (area_ivar >= 0) area = input->variable->compute_equal(area_ivar);
+  else if (kind == PLANE && axis >= 0) area = prd[(axis + 1) % 3] * prd[(axis + 2) % 3];
+  else if (kind == CYLINDER && axis >= 0) area = 2.0 * M_PI * size * prd[axis];
+  else if (kind == SPHERE) area = 4.0 * M_PI * size * size;
+  return area > 0.0 ? -total[4] / area : 0.0;
+}
+
 double FixDp3dObject::compute_vector(int n)
 {
   if (!reduced) {
@@ -307,14 +400,10 @@ double FixDp3dObject::compute_vector(int n)
   }
   if (n < 3) return total[n];
   if (n == 3) return size_at(current_time());
+  if (n == 4) return stress_now();
   if (n == 5) return total[3];
-  const double prd[3] = {domain->xprd, domain->yprd, domain->zprd};
-  const double size = size_at(current_time());
-  double area = 0.0;
-  if (kind == PLANE && axis >= 0) area = prd[(axis + 1) % 3] * prd[(axis + 2) % 3];
-  if (kind == CYLINDER && axis >= 0) area = 2.0 * M_PI * size * prd[axis];
-  if (kind == SPHERE) area = 4.0 * M_PI * size * size;
-  return area > 0.0 ? -total[4] / area : 0.0;
+  if (n == 6) return total[4];
+  return radial_rate();
 }
 
 double FixDp3dObject::memory_usage()

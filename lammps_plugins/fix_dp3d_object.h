@@ -5,6 +5,7 @@
 #define DP3D_FIX_DP3D_OBJECT_H
 
 #include "fix.h"
+#include "laws/box_control.h"
 
 #include <string>
 #include <vector>
@@ -19,6 +20,7 @@ class FixDp3dObject : public Fix {
   void init() override;
   void setup(int) override;
   void post_force(int) override;
+  void end_of_step() override;
   double compute_vector(int) override;
 
   double memory_usage() override;
@@ -56,7 +58,24 @@ class FixDp3dObject : public Fix {
   std::string history_file;    // contact history to start from (a _histc, SI)
   void apply_history_file();
   double current_time() const;
-  double size_at(double t) const;    // size0 exp(VR (t - t0)), eq. (66)
+  double size_at(double t) const;    // size0 x growth since t0 (its own, or its leader's)
+  double growth_at(double t) const;  // size / size0: exp(VR (t - t0)), eq. (66), piecewise
+                                     // where a stress controller changes VR
+  double radial_rate() const;        // (1/R) dR/dt now
+  double stress_now();               // -N / area (dp3D's sign), 0 without an area
+
+  // stress control (guide 4.5, stress_ref): VR follows the stress on this object
+  std::string area_variable;   // equal-style variable: the area the stress divides by
+  int area_ivar;
+  int controlled;
+  double target, sref, gain, rate0;
+  int pid;
+  double ki, kd, tau;
+  dp3d::PidState pid_state;
+  double t_ref, growth_ref;    // growth_at(t) = growth_ref exp(VR (t - t_ref))
+  int control_started;
+  std::string leader_id;       // 'scale_with ID': R scales as the leader's (a plane opposite a
+  FixDp3dObject *leader;       // stress-controlled one)
 };
 
 }    // namespace LAMMPS_NS

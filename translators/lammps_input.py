@@ -21,7 +21,15 @@ from .errors import Dp3dInputError, NotSupportedYet
 from .histc import read_histc, si_history_text, si_object_history_text
 from .input_dp3d import Case
 from .numerics import Numerics, choose_numerics, effective_modulus, effective_shear_modulus
-from .objects import ObjectFix, bounded_axes, packing_measures, plane_fixes
+from .objects import (
+    ObjectFix,
+    area_formulas,
+    bounded_axes,
+    packing_measures,
+    plane_fixes,
+    stress_references,
+)
+from .stress_ref import check_stress_ref, controller_gains, object_stress_control
 from .support import check_supported
 from .units import LENGTH_SCALES, RADIUS_WARN_RANGE_M, density_si
 
@@ -31,11 +39,6 @@ RUN_CHUNK = 100          # steps between two checks of the output schedule
 CHUNK_KEYWORDS = "start 0 stop 1000000000000 pre no post no"
 DEFAULT_SKIN_FACTOR = 0.1  # neighbour skin, in mean particle diameters
 VERSION = "0.1.0"
-# PID_controller: dp3d-lmp's standard gains (P, I, D), which P_fact, I_fact, D_fact multiply,
-# and its time constant: the time the given strain rate takes to strain the box by 1e-3
-# (docs/contact_laws.md).
-PID_STANDARD_GAINS = (1.0, 1.0, 0.1)
-PID_STRAIN_SCALE = 1.0e-3
 
 # dp3D signs stresses tension positive (guide 2.7: "sigzz>=-50.E+06 ... 50 MPa
 # compressive") and pressure compression positive (2.4: "pressure>=200.E+06"):
@@ -102,6 +105,7 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
     (printed|storakers), the alternatives of guide eq. (6) (notes 1)."""
     plastic_options = dict(plastic_options or {})
     check_supported(case)
+    check_stress_ref(case, coord)
     if coord.bonds:
         raise Dp3dInputError("not supported yet: bonded contacts in the coordinate file "
                              "(guide 4.6)", coord.path)
@@ -388,18 +392,24 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
     # an axis bounded by objects is loaded by them, not by the box
     box_rates = (0.0 if 0 in bounded else rates[0], 0.0 if 1 in bounded else rates[1],
                  0.0 if 2 in bounded else rates[2])
-    loading = box_loading(case, box_rates, bounded)
+    planes, object_controlled = object_stress_control(case, planes, rates)
+    loading = box_loading(case, box_rates, bounded, object_controlled)
     out += loading
-    if planes:
-        out += ["# Objects of the coordinate file (guide 4.3-4.4): planes, through the laws of",
-                "# pair dp3d with the object's material", *[p.command for p in planes]]
-    if damping:
-        out += ["# Cundall local non-viscous damping (notes section 7)",
-                f"fix dp3d_damping all damping/cundall {damping:.10e} {damping:.10e}"]
     vsolid = sum(4.0 / 3.0 * math.pi * r ** 3 for r in radii)
     lx, ly, lz = (box[3] - box[0], box[4] - box[1], box[5] - box[2])
     # the length of each axis, and the volume: the box, or what the objects bound
     length, start, volume = packing_measures(planes, (lx, ly, lz))
+    if planes:
+        areas = area_formulas(planes, length, volume)
+        out += ["# Objects of the coordinate file (guide 4.3-4.5), through the laws of pair dp3d",
+                "# with the object's material; the area each one's stress divides by",
+                *[f"variable dp3d_area_{p.number} equal {areas[p.fix_id]}" for p in planes
+                  if p.fix_id in areas],
+                *[p.command + (f" area dp3d_area_{p.number}" if p.fix_id in areas else "")
+                  for p in planes]]
+    if damping:
+        out += ["# Cundall local non-viscous damping (notes section 7)",
+                f"fix dp3d_damping all damping/cundall {damping:.10e} {damping:.10e}"]
     out += [
         "",
         "# Macroscopic measures (dp3D signs: stress tension positive, pressure compression "
@@ -414,14 +424,19 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         "abs(v_dp3d_eps_xx),abs(v_dp3d_eps_yy))",
         "variable dp3d_epsmax equal ternary(v_dp3d_epsmax_xy>abs(v_dp3d_eps_zz),v_dp3d_epsmax_xy,"
         "abs(v_dp3d_eps_zz))",
-        "variable dp3d_pressure equal " + ("c_dp3d_stress*vol/v_dp3d_volume" if walls
-                                           else "c_dp3d_stress"),
         "variable dp3d_epsvdot equal " + ("f_dp3d_box[4]" if loading else "0.0"),
     ]
+    refs = stress_references(planes) if "stress_ref" in case.flags("general key words") else {}
     for name, k in _SIGMA.items():
+        if k - 1 in refs:    # guide 4.5: the stress on the stress_ref object
+            out.append(f"variable dp3d_sig_{name[3:]} equal f_{refs[k - 1].fix_id}[5]")
+            continue
         # eq. (63) over the packing's volume (LAMMPS's pressure divides by the box's)
         out.append(f"variable dp3d_sig_{name[3:]} equal -c_dp3d_stress[{k}]*vol/v_dp3d_volume"
                    if walls else f"variable dp3d_sig_{name[3:]} equal -c_dp3d_stress[{k}]")
+    out.append("variable dp3d_pressure equal "
+               + ("-(v_dp3d_sig_xx+v_dp3d_sig_yy+v_dp3d_sig_zz)/3.0" if refs
+                  else "c_dp3d_stress*vol/v_dp3d_volume" if walls else "c_dp3d_stress"))
     if material_stress_columns(coord):
         out += ["# composite: stress partition per material, guide eq. (64); the materials'",
                 "# contributions add up to the stress of eq. (63)",
@@ -465,7 +480,8 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
 
 
 def box_loading(case: Case, rates: tuple[float, float, float],
-                walled: tuple[int, ...] = ()) -> list[str]:
+                walled: tuple[int, ...] = (), object_controlled: set[int] | None = None
+                ) -> list[str]:
     """fix dp3d/box from '# loading conditions:' and '# affine motion conditions:'.
 
     Strain rates are imposed per axis; sigxx= ... control the axis stress (tension
@@ -486,10 +502,17 @@ def box_loading(case: Case, rates: tuple[float, float, float],
     if pressure is not None and any(v is not None for v in sig.values()):
         raise Dp3dInputError("pressure= and sigxx=/sigyy=/sigzz= together: give one kind of "
                              "stress control ('# loading conditions:', guide 6)", case.path, line)
+    object_controlled = object_controlled or set()
     for k, a in enumerate("xyz"):
         if not case.periodic[k]:
-            if k in walled and sig[a] is None and pressure is None:
-                continue     # its planes move with its strain rate
+            if k in walled and (sig[a] is None or k in object_controlled) and pressure is None:
+                continue     # its planes move with its strain rate, or a stress_ref object's
+            if k in walled:
+                raise NotSupportedYet(
+                    f"not supported yet: sig{a}{a}= or pressure= on axis {a}, which objects "
+                    "bound: mark the object to control with '. stress_ref' in the coordinate "
+                    "file and give 'stress_ref' under '# general key words:' (guide 4.5)",
+                    case.path, line)
             if rates[k] != 0.0 or sig[a] is not None or pressure is not None:
                 raise NotSupportedYet(
                     f"not supported yet: loading axis {a} is not periodic; without objects "
@@ -525,25 +548,16 @@ def box_loading(case: Case, rates: tuple[float, float, float],
         return []
     aff = " ".join("1" if f else "0" for f in case.affine)
     vel = "constant" if "constant_velocity" in case.flags("general key words") else "current"
-    gain = PID_STANDARD_GAINS[0] * case.value("numerical parameters", "P_fact", 1.0)
     control = pressure is not None or any(v is not None for v in sig.values())
+    gain, pid_args = controller_gains(case, max(abs(r) for r in rates) or 1.0)
     extra = f" gain {gain:.10e}" if control else ""
     if fracture:     # the stress of the most strained axis (guide 2.9)
         axis = "xyz"[max(range(3), key=lambda k: abs(rates[k]))]
         extra += f" fracture_axis {axis}"
     if control or fracture:
         extra += " stress_compute dp3d_stress"
-    pid = "PID_controller" in case.flags("general key words")
-    if not pid:
-        for name in ("I_fact", "D_fact"):
-            if case.value("numerical parameters", name, 1.0) != 1.0:
-                raise Dp3dInputError(f"{name}= acts only with PID_controller under "
-                                     "'# general key words:' (guide 6)", case.path)
-    elif control:
-        r0 = max(abs(r) for r in rates)
-        ki = PID_STANDARD_GAINS[1] * case.value("numerical parameters", "I_fact", 1.0)
-        kd = PID_STANDARD_GAINS[2] * case.value("numerical parameters", "D_fact", 1.0)
-        extra += f" pid {ki:.10e} {kd:.10e} {PID_STRAIN_SCALE / r0:.10e}"
+    if control:
+        extra += pid_args
     return [
         "# box loading (guide 6): strain rates per axis, stress or pressure control; "
         f"velocity {vel}:",

@@ -32,6 +32,8 @@ class ObjectFix:
     command: str
     kind: str = "plane"
     size0: float = 0.0     # R of a plane, radius of a sphere or cylinder, at the start (m)
+    stress_ref: bool = False       # '. stress_ref': its stress is the axis's reference
+    default_motion: bool = True    # R follows its axis's strain rate (no motion line)
 
 
 def _axis_of(o: CoordObject) -> tuple[int, int] | None:
@@ -51,8 +53,9 @@ def plane_fixes(case: Case, coord: CoordFile, scale: float,
     for k, o in enumerate(coord.objects):
         number = coord.n_particles + k + 1
         name = f"object {number} ({o.kind})"
-        if o.stress_ref:
-            raise NotSupportedYet(f"not supported yet: {name}: 'stress_ref' (guide 4.5)", where)
+        if o.stress_ref and o.kind == "spher":
+            raise Dp3dInputError(f"{name}: '. stress_ref' is for planes normal to x, y or z and "
+                                 "cylinders (guide 4.5), not spheres", where)
         if o.slave_of is not None and o.kind != "spher":
             raise NotSupportedYet(f"not supported yet: {name}: 'slave' of an object other "
                                   "than a sphere (guide 4.4)", where)
@@ -83,7 +86,8 @@ def plane_fixes(case: Case, coord: CoordFile, scale: float,
         cmd = (f"fix {fid} all dp3d/object plane {o.params[0]:.1f} {o.params[1]:.1f} "
                f"{o.params[2]:.1f} {r:.16e} {o.material + 1} rate {vx:.10e} {vy:.10e} "
                f"{vz:.10e} {vr:.10e}")
-        out.append(ObjectFix(fid, number, axis, sign, cmd, "plane", r))
+        out.append(ObjectFix(fid, number, axis, sign, cmd, "plane", r, o.stress_ref,
+                             not o.motions))
     return out
 
 
@@ -156,8 +160,12 @@ def _cylinder(case: Case, coord: CoordFile, o: CoordObject, number: int, name: s
            f"{p0[1] * scale:.16e} {p0[2] * scale:.16e} {o.material + 1} "
            f"{'inside' if inside >= 0 else 'outside'} rate 0 0 0 {vr:.10e} "
            f"spin {spin[0]:.10e} {spin[1]:.10e} {spin[2]:.10e}")
+    if o.stress_ref and inside < 0:
+        raise Dp3dInputError(f"{name}: '. stress_ref' on a cylinder the particles surround: "
+                             "its radial stress is that of the cylinder holding them "
+                             "(guide 4.5)", where)
     return ObjectFix(fid, number, axis, 1 if inside >= 0 else -1, cmd, "cylinder",
-                    o.params[3] * scale)
+                     o.params[3] * scale, o.stress_ref, "irate" not in motion)
 
 
 def walled_lengths(planes: list[ObjectFix]) -> dict[int, str]:
@@ -213,3 +221,32 @@ def bounded_axes(objects: list[ObjectFix]) -> tuple[int, ...]:
         if c.kind == "cylinder" and c.sign > 0:
             axes.update(k for k in range(3) if k != c.axis)
     return tuple(sorted(axes))
+
+
+def stress_references(objects: list[ObjectFix]) -> dict[int, ObjectFix]:
+    """Axis -> the object whose stress is that axis's reference stress (guide 4.5,
+    stress_ref): a plane for its normal's axis, a cylinder for the two axes across it."""
+    refs: dict[int, ObjectFix] = {}
+    for o in objects:
+        if not o.stress_ref:
+            continue
+        axes = [o.axis] if o.kind == "plane" else [k for k in range(3) if k != o.axis]
+        for k in axes:
+            if k in refs:
+                raise Dp3dInputError(f"objects {refs[k].number} and {o.number} are both "
+                                     f"'. stress_ref' for axis {AXES[k]}: give one (guide 4.5)")
+            refs[k] = o
+    return refs
+
+
+def area_formulas(objects: list[ObjectFix], length: list[str], volume: str) -> dict[str, str]:
+    """Fix id -> LAMMPS formula of the area its stress divides by: a plane normal to an
+    axis, the packing's cross-section (its volume over its length along that axis); a
+    cylinder, its side 2 pi Rc L."""
+    out: dict[str, str] = {}
+    for o in objects:
+        if o.kind == "plane":
+            out[o.fix_id] = f"({volume})/{length[o.axis]}"
+        elif o.kind == "cylinder":
+            out[o.fix_id] = f"2.0*PI*f_{o.fix_id}[4]*{length[o.axis]}"
+    return out

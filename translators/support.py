@@ -19,6 +19,9 @@ SUPPORTED: dict[tuple[str, str], str] = {
     ("elasto_plasticity and jamming key words", "no_elasticity"): "plastic from first contact",
     ("general key words", "none"): "yes",
     ("general key words", "no_rotation"): "fix nve instead of nve/sphere",
+    ("general key words", "stress_ref"):
+        "objects marked '. stress_ref' give their axes' stresses and take their stress "
+        "control (fix dp3d/object control); reference volumes (_ref) not yet",
     ("general key words", "constant_velocity"): "fix dp3d/box velocity constant",
     ("elasto_plasticity and jamming key words", "none"): "Hertz normal law, eq. (1)",
     ("friction model", "Hertz_Mindlin"): "pair dp3d mindlin (guide eq. 4)",
@@ -118,9 +121,6 @@ REASONS: dict[tuple[str, str], str] = {
         "alpha2(m) of Harthong et al. (2009), which neither the guide nor the project's "
         "notes give; the local Voronoi densities it starts from are available "
         "(dp3d-lmp view -dens, guide 3.1.10)",
-    ("general key words", "stress_ref"):
-        "the stress of a reference volume or object does not drive the controller yet; "
-        "the objects' stresses are written to the 'object' file",
 }
 
 

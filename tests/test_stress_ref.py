@@ -1,0 +1,167 @@
+"""stress_ref (guide 4.5): the stress on an object marked '. stress_ref' is the reference
+stress of its axis, and drives the strain rate of that object under sigzz= control."""
+
+import dataclasses
+import math
+import shutil
+import subprocess
+
+import pytest
+from conftest import BIN, read_rows
+
+from dp3d_lmp.translators.coordfile import read_coord, write_coord
+
+
+def _run(case):
+    out = subprocess.run([str(BIN / "dp3d-lmp"), str(case)], capture_output=True, text=True,
+                         timeout=600)
+    assert out.returncode == 0, out.stdout + out.stderr
+    return out
+
+
+@pytest.fixture(scope="module")
+def dense_walled(tmp_path_factory):
+    """The walled compaction of test_objects (200 frictionless spheres between two planes
+    normal to z, periodic x and y) run to a relative density of 0.66, where the planes
+    carry about -470 MPa: its last _coord file is the start of the cases below."""
+    from test_objects import _walled_case
+
+    tmp = tmp_path_factory.mktemp("stress_ref")
+    case, _, _ = _walled_case(tmp)
+    p = case / "input_dp3D"
+    p.write_text(p.read_text().replace("density>=0.6000E+00", "density>=0.6600E+00"))
+    _run(case)
+    last = sorted(q for q in (case / "output").glob("_coord*") if q.name[6:].isdigit())[-1]
+    return case, last
+
+
+def _restart(dense_walled, tmp_path, edits, mark=(0,)):
+    """A copy of the dense walled case that starts from its last _coord, with the planes
+    of `mark` (0: the top one, object 201) marked '. stress_ref' and input_dp3D edited."""
+    case, last = dense_walled
+    new = tmp_path / "restart"
+    shutil.copytree(case, new, ignore=shutil.ignore_patterns("output"))
+    c = read_coord(last)
+    objects = tuple(dataclasses.replace(o, stress_ref=k in mark)
+                    for k, o in enumerate(c.objects))
+    write_coord(dataclasses.replace(c, objects=objects), new / "gas200", overwrite=True)
+    p = new / "input_dp3D"
+    text = p.read_text()
+    for a, b in edits:
+        assert a in text, a
+        text = text.replace(a, b)
+    p.write_text(text)
+    return new
+
+
+GENERAL = ("# constant_velocity gravity thermal\nnone", "# constant_velocity gravity thermal\n"
+           "stress_ref")
+
+
+def test_a_stress_controlled_plane_reaches_and_holds_its_target(dense_walled, tmp_path):
+    """sigzz=-300 MPa with the top plane as stress_ref, from -470 MPa: the controller
+    (law of the box controller, P_fact=4) moves the top plane back, the bottom plane with
+    it (the same R(t)/R(0)); the plane's stress comes within 0.5 % of the target in about
+    ten time constants and holds it over the last third of the run; tstress's sig_zz is
+    the plane's stress (guide 4.5), and Love's stress of the packing, the box pressure
+    tensor, agrees with it to 3 % in this quasi-static state (the average-stress theorem)."""
+    target = -3.0e8
+    case = _restart(dense_walled, tmp_path, (
+        GENERAL, ("density>=0.6600E+00", "time>=0.6000E+03"),
+        ("epszdot=-0.1000E-03", "epszdot=-0.1000E-03\nsigzz=-0.3000E+09"),
+        ("damping=0.5000E-01", "damping=0.5000E-01\nP_fact=0.4000E+01"),
+        ("\ndensity=0.2000E-02", "\ntime=0.2000E+02")))
+    _run(case)
+    o = case / "output"
+    lmp_in = (o / "lammps" / "case.lmp").read_text()
+    assert "control -3.0000000000e+08" in lmp_in and "scale_with dp3d_obj201" in lmp_in
+    assert "fix dp3d_box" not in lmp_in        # the box does not move: the walls load z
+    rows, objs = read_rows(o / "tstress"), read_rows(o / "object")
+    assert objs[0]["sig_201"] < 1.5 * target          # it starts well above the target
+    late = objs[2 * len(objs) // 3:]
+    assert all(r["sig_201"] == pytest.approx(target, rel=5e-3) for r in late)
+    assert rows[-1]["sig_zz"] == pytest.approx(objs[-1]["sig_201"], rel=1e-12)
+    # the planes moved apart (unloading), the bottom one by the same factor
+    start = read_coord(case / "gas200").objects
+    g_top = objs[-1]["r_201"] / start[0].params[3]
+    g_bottom = objs[-1]["r_202"] / start[1].params[3]
+    assert g_top > 1.0 and g_bottom == pytest.approx(g_top, rel=1e-12)
+    assert objs[-1]["sig_202"] == pytest.approx(target, rel=0.02)
+    assert rows[-1]["density"] < rows[0]["density"]
+
+
+def test_a_stress_ref_plane_sets_the_stop_condition(dense_walled, tmp_path):
+    """Without stress control, stress_ref only makes the plane's stress the reference:
+    tstress's sig_zz is the plane's, and sigzz<= stops the compaction when the plane
+    reaches it (guide 2.7), while the box's Love stress is free to differ."""
+    case = _restart(dense_walled, tmp_path, (
+        GENERAL, ("density>=0.6600E+00", "sigzz<=-0.6000E+09"),
+        ("\ndensity=0.2000E-02", "\ntime=0.2000E+02")))
+    _run(case)
+    o = case / "output"
+    rows, objs = read_rows(o / "tstress"), read_rows(o / "object")
+    assert rows[-1]["sig_zz"] == pytest.approx(objs[-1]["sig_201"], rel=1e-12)
+    assert rows[-1]["sig_zz"] <= -6.0e8 and rows[-2]["sig_zz"] > -6.0e8
+    # R follows eq. (66) at the axis's strain rate: no controller
+    t = objs[-1]["time"]
+    r0 = read_coord(case / "gas200").objects[0].params[3]
+    assert objs[-1]["r_201"] == pytest.approx(r0 * math.exp(-1e-4 * t), rel=1e-12)
+
+
+@pytest.mark.parametrize("edit, marked, message", [
+    # the general key word without a marked object
+    ((GENERAL,), (), "needs an object marked '. stress_ref'"),
+    # a marked object without the general key word
+    ((), (0,), "lacks 'stress_ref'"),
+    # stress control of a walled axis without a stress_ref object
+    (((  "epszdot=-0.1000E-03", "epszdot=-0.1000E-03\nsigzz=-0.3000E+09"),), (),
+     "mark the object to control with '. stress_ref'"),
+    # two references for one axis
+    ((GENERAL,), (0, 1), "are both '. stress_ref' for axis z"),
+])
+def test_stress_ref_mistakes_get_clear_errors(dense_walled, tmp_path, edit, marked, message):
+    case = _restart(dense_walled, tmp_path, edit, mark=marked)
+    out = subprocess.run([str(BIN / "dp3d-lmp"), str(case)], capture_output=True, text=True,
+                         timeout=120)
+    assert out.returncode != 0
+    assert message in out.stderr + out.stdout
+    assert "Traceback" not in out.stderr
+
+
+def test_a_stress_ref_cylinder_controls_its_radius(tmp_path):
+    """A cylinder along z marked '. stress_ref' with sigxx=sigyy=-100 MPa: its radial
+    stress is sig_xx and sig_yy of tstress, and its controller drives the radius. The gas
+    inside carries no stress yet, so the controller asks for the largest rate, the axes'
+    -1e-4: R(t) = R0 exp(-1e-4 t), and the volume is pi R^2 Lz."""
+    from conftest import EXAMPLES
+
+    from dp3d_lmp.translators.coordfile import CoordObject
+
+    case = tmp_path / "cyl"
+    shutil.copytree(EXAMPLES / "elastic_compaction", case,
+                    ignore=shutil.ignore_patterns("output", "lammps"))
+    c = read_coord(case / "gas200")
+    rc = max(math.hypot(p.x, p.y) + p.radius for p in c.particles) * 1.001
+    cyl = CoordObject(0, "cylin", (0.0, 0.0, 1.0, rc), axis_point=(0.0, 0.0, 0.0),
+                      stress_ref=True)
+    write_coord(dataclasses.replace(c, objects=(cyl,)), case / "gas200", overwrite=True)
+    p = case / "input_dp3D"
+    text = p.read_text()
+    for a, b in (GENERAL, ("density>=0.6700E+00", "timestep>=3000"),
+                 ("epszdot=-0.1000E-03", "epszdot=0.\nsigxx=-0.1000E+09\nsigyy=-0.1000E+09"),
+                 ("0x0y0z\n1x1y1z\n\n# loading", "0x0y0z\n0x0y1z\n\n# loading"),
+                 ("E(1)=0.2000E+12", "E(0)=0.2000E+12\nE(1)=0.2000E+12"),
+                 ("poisson(1)=0.3000E+00", "poisson(0)=0.3000E+00\npoisson(1)=0.3000E+00")):
+        assert a in text, a
+        text = text.replace(a, b)
+    p.write_text(text)
+    _run(case)
+    lmp_in = (case / "output" / "lammps" / "case.lmp").read_text()
+    assert "variable dp3d_area_201 equal 2.0*PI*f_dp3d_obj201[4]*lz" in lmp_in
+    assert " inside rate 0 0 0 -1.0" in lmp_in and "control -1.0000000000e+08" in lmp_in
+    assert "variable dp3d_sig_xx equal f_dp3d_obj201[5]" in lmp_in
+    assert "variable dp3d_sig_yy equal f_dp3d_obj201[5]" in lmp_in
+    rows, objs = read_rows(case / "output" / "tstress"), read_rows(case / "output" / "object")
+    assert rows[-1]["sig_xx"] == objs[-1]["sig_201"] == rows[-1]["sig_yy"]
+    assert objs[-1]["r_201"] == pytest.approx(rc * math.exp(-1e-4 * objs[-1]["time"]),
+                                              rel=1e-12)

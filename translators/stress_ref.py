@@ -1,0 +1,106 @@
+"""stress_ref (guide 4.5): objects whose stress is the reference stress of their axes, and
+stress control through them.
+
+A plane normal to x, y or z marked '. stress_ref' gives the stress of its axis; a cylinder
+along a box axis gives the radial stress, that of the two axes across it. With the general
+key word 'stress_ref', these stresses replace Love's stress of eq. (63) for those axes in
+the stop conditions, the output schedules and tstress. Where '# loading conditions:' asks
+for the stress of such an axis (sigzz= ...), the object's own strain rate (eq. 66) is the
+one the controller drives, with the law of the box controller; the plane opposite a
+controlled plane moves with it.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+
+from .coordfile import CoordFile
+from .errors import Dp3dInputError, NotSupportedYet
+from .input_dp3d import Case
+from .objects import AXES, ObjectFix, stress_references
+
+# PID_controller: dp3d-lmp's standard gains (P, I, D), which P_fact, I_fact, D_fact multiply,
+# and its time constant: the time the given strain rate takes to strain the box by 1e-3
+# (docs/contact_laws.md).
+PID_STANDARD_GAINS = (1.0, 1.0, 0.1)
+PID_STRAIN_SCALE = 1.0e-3
+
+
+def controller_gains(case: Case, r0: float) -> tuple[float, str]:
+    """The proportional gain, and ' pid KI KD TAU' under PID_controller (else '')."""
+    gain = PID_STANDARD_GAINS[0] * case.value("numerical parameters", "P_fact", 1.0)
+    if "PID_controller" not in case.flags("general key words"):
+        for name in ("I_fact", "D_fact"):
+            if case.value("numerical parameters", name, 1.0) != 1.0:
+                raise Dp3dInputError(f"{name}= acts only with PID_controller under "
+                                     "'# general key words:' (guide 6)", case.path)
+        return gain, ""
+    ki = PID_STANDARD_GAINS[1] * case.value("numerical parameters", "I_fact", 1.0)
+    kd = PID_STANDARD_GAINS[2] * case.value("numerical parameters", "D_fact", 1.0)
+    return gain, f" pid {ki:.10e} {kd:.10e} {PID_STRAIN_SCALE / r0:.10e}"
+
+
+def check_stress_ref(case: Case, coord: CoordFile) -> None:
+    """The general key word and the objects' '. stress_ref' lines go together (guide 4.5)."""
+    flag = "stress_ref" in case.flags("general key words")
+    marked = [coord.n_particles + k + 1 for k, o in enumerate(coord.objects) if o.stress_ref]
+    where = coord.path or "coordinate file"
+    if marked and not flag:
+        raise Dp3dInputError(f"object {marked[0]} is marked '. stress_ref' but '# general key "
+                             "words:' of input_dp3D lacks 'stress_ref': give both (guide 4.5)",
+                             where)
+    if flag and not marked:
+        ref = Path(f"{coord.path}_ref") if coord.path else None
+        if ref is not None and ref.exists():
+            raise NotSupportedYet(f"not supported yet: the reference volume of {ref} (guide "
+                                  "3.1.23-24); stress_ref works with objects marked "
+                                  "'. stress_ref' (guide 4.5)", case.path)
+        raise Dp3dInputError("'stress_ref' under '# general key words:' needs an object "
+                             f"marked '. stress_ref' in {where} (guide 4.5) or a reference "
+                             f"volume file {where}_ref", case.path)
+
+
+def object_stress_control(case: Case, objects: list[ObjectFix], rates: tuple[float, float, float]
+                          ) -> tuple[list[ObjectFix], set[int]]:
+    """The objects with 'control' (and 'scale_with' for the planes opposite), and the axes
+    whose stress control they take over from the box."""
+    refs = stress_references(objects)
+    sig = {k: case.value("loading conditions", f"sig{a}{a}") for k, a in enumerate(AXES)}
+    b = case.block("loading conditions")
+    line = b.line if b else None
+    pressure = case.value("loading conditions", "pressure")
+    if pressure is not None and refs:
+        raise NotSupportedYet("not supported yet: pressure= with stress_ref objects; give "
+                              "sigxx= ... for the axes they load (guide 4.5)", case.path, line)
+    commands = {o.fix_id: o.command for o in objects}
+    controlled: set[int] = set()
+    for ref in {o.fix_id: o for o in refs.values()}.values():
+        axes = [k for k, o in refs.items() if o is ref and sig[k] is not None]
+        if not axes:
+            continue      # a reference stress only (stop conditions, outputs)
+        targets = {sig[k] for k in axes}
+        if ref.kind == "cylinder" and (len(axes) != 2 or len(targets) != 1):
+            raise Dp3dInputError(f"object {ref.number} (cylinder along {AXES[ref.axis]}) "
+                                 "controls the radial stress: give the same sig"
+                                 + "".join(f"{AXES[k]}{AXES[k]}= " for k in range(3)
+                                           if k != ref.axis)
+                                 + "(guide 4.5)", case.path, line)
+        target = targets.pop()
+        if target == 0.0:
+            raise NotSupportedYet("not supported yet: a stress_ref target of 0 needs a stress "
+                                  "scale for its controller (guide 2.16)", case.path, line)
+        r0 = max(abs(rates[k]) for k in axes)
+        if r0 == 0.0 or not ref.default_motion:
+            raise Dp3dInputError(f"sig{AXES[axes[0]] * 2}= on object {ref.number} needs the "
+                                 f"strain rate eps{AXES[axes[0]]}dot= of its axis, and no "
+                                 "irate line on it, to set the rate of its controller "
+                                 "(guide 4.5, 6)", case.path, line)
+        gain, pid = controller_gains(case, r0)
+        commands[ref.fix_id] += f" control {target:.10e} {abs(target):.10e} {gain:.10e}{pid}"
+        controlled.update(axes)
+        if ref.kind == "plane":
+            for o in objects:      # the opposite plane moves with the controlled one
+                if o.kind == "plane" and o.axis == ref.axis and o is not ref and o.default_motion:
+                    commands[o.fix_id] += f" scale_with {ref.fix_id}"
+    return [dataclasses.replace(o, command=commands[o.fix_id]) for o in objects], controlled
