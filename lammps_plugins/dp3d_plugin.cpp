@@ -8,6 +8,7 @@
 #include "compute_dp3d_state.h"
 #include "fix_dp3d_box.h"
 #include "fix_dp3d_object.h"
+#include "fix_dp3d_local_density.h"
 #include "pair_dp3d.h"
 #include "utils.h"
 
@@ -32,6 +33,11 @@ static void *fix_dp3d_box_creator(void *lmp, int argc, char **argv)
 static void *fix_dp3d_object_creator(void *lmp, int argc, char **argv)
 {
   return (void *) new FixDp3dObject((LAMMPS *) lmp, argc, argv);
+}
+
+static void *fix_dp3d_local_density_creator(void *lmp, int argc, char **argv)
+{
+  return (void *) new FixDp3dLocalDensity((LAMMPS *) lmp, argc, argv);
 }
 
 static void *compute_dp3d_state_creator(void *lmp, int argc, char **argv)
@@ -89,6 +95,11 @@ extern "C" void lammpsplugin_init(void *lmpptr, void *handle, void *regfunc)
   plugin.name = "dp3d/object";
   plugin.info = "dp3D objects (plane, sphere, cylinder): pair dp3d's laws, guide 4.4 motion";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_dp3d_object_creator;
+  reg(&plugin, lmp);
+
+  plugin.name = "dp3d/local_density";
+  plugin.info = "local Voronoi density of each particle for large_dens, guide eq. (18)";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_dp3d_local_density_creator;
   reg(&plugin, lmp);
 
   plugin.style = "compute";

@@ -21,8 +21,9 @@
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
-// room for the longest contact history of pair dp3d: 3 tangential + delta_max + flag
-static constexpr int HISTORY_CAPACITY = 5;
+// room for the longest contact history of pair dp3d: 3 tangential + delta_max + flag,
+// + N_1 under large_dens
+static constexpr int HISTORY_CAPACITY = 6;
 
 // fix ID group dp3d/object plane NX NY NZ R TYPE [rate VX VY VZ VR]
 // fix ID group dp3d/object sphere CX CY CZ RS TYPE [rate VX VY VZ VR] [follow BX BY BZ]

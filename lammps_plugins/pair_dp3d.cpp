@@ -6,6 +6,7 @@
 #include "laws/hertz.h"
 #include "laws/linear.h"
 #include "laws/plastic.h"
+#include "laws/large_dens.h"
 #include "laws/tangential.h"
 #include "laws/vec3.h"
 #include "neigh_history_view.h"
@@ -34,13 +35,17 @@ static const char HISTORY_ID[] = "NEIGH_HISTORY_DP3D";
 static const char DUMMY_ID[] = "NEIGH_HISTORY_DP3D_DUMMY";
 // History per contact: [0..2] tangential force (Mindlin) or displacement (Coulomb);
 // with plasticity also [3] delta_max, [4] 1 once the contact is plastic (2 once snapped);
-// for coated particles [3] delta_max, [4] 1 once the contact is on branch 2 (Fig. 30).
+// for coated particles [3] delta_max, [4] 1 once the contact is on branch 2 (Fig. 30);
+// under large_dens [3] delta_1 (the largest overlap), [4] 1 once bonded, 2 once the bond
+// has broken, [5] N_1, the force reached at delta_1 (eqs. 14, 19).
 static constexpr int NTANGENTIAL = 3;
 static constexpr int NPLASTIC = 2;
+static constexpr int NLARGE_DENS = 3;
 
 PairDp3d::PairDp3d(LAMMPS *lmp) :
     Pair(lmp), estar(nullptr), work(nullptr), gstar(nullptr), mu(nullptr), sigma_star(nullptr),
     hardening(nullptr), plastic_c2(nullptr), plastic_prefactor(nullptr), estar_coated(nullptr), gstar_coated(nullptr), coat_fraction(nullptr),
+    hd_alpha1(nullptr), hd_beta1(nullptr), hd_gamma1(nullptr), hd_delta1(nullptr), hd_alpha2(nullptr), hd_d1(nullptr), hd_sigma_n(nullptr), rho_index(-1), rho0_index(-1),
     normal_of(nullptr),
     tangential_of(nullptr), maxrad(nullptr), normal(HERTZ), tangential(NO_FRICTION), affine(0),
     no_elasticity(0), prefactor_storakers(0), rot_elast_only(0), material_stress(0), particle_stress(0), nmax_particle(0),
@@ -75,6 +80,13 @@ PairDp3d::~PairDp3d()
     memory->destroy(estar_coated);
     memory->destroy(gstar_coated);
     memory->destroy(coat_fraction);
+    memory->destroy(hd_alpha1);
+    memory->destroy(hd_beta1);
+    memory->destroy(hd_gamma1);
+    memory->destroy(hd_delta1);
+    memory->destroy(hd_alpha2);
+    memory->destroy(hd_d1);
+    memory->destroy(hd_sigma_n);
     memory->destroy(normal_of);
     memory->destroy(tangential_of);
   }
@@ -99,6 +111,13 @@ void PairDp3d::allocate()
   memory->create(estar_coated, n + 1, n + 1, "pair:estar_coated");
   memory->create(gstar_coated, n + 1, n + 1, "pair:gstar_coated");
   memory->create(coat_fraction, n + 1, n + 1, "pair:coat_fraction");
+  memory->create(hd_alpha1, n + 1, n + 1, "pair:hd_alpha1");
+  memory->create(hd_beta1, n + 1, n + 1, "pair:hd_beta1");
+  memory->create(hd_gamma1, n + 1, n + 1, "pair:hd_gamma1");
+  memory->create(hd_delta1, n + 1, n + 1, "pair:hd_delta1");
+  memory->create(hd_alpha2, n + 1, n + 1, "pair:hd_alpha2");
+  memory->create(hd_d1, n + 1, n + 1, "pair:hd_d1");
+  memory->create(hd_sigma_n, n + 1, n + 1, "pair:hd_sigma_n");
   memory->create(normal_of, n + 1, n + 1, "pair:normal_of");
   memory->create(tangential_of, n + 1, n + 1, "pair:tangential_of");
   for (int i = 0; i <= n; i++)
@@ -108,6 +127,7 @@ void PairDp3d::allocate()
       sigma_star[i][j] = hardening[i][j] = 0.0;
       plastic_c2[i][j] = plastic_prefactor[i][j] = 0.0;
       estar_coated[i][j] = gstar_coated[i][j] = coat_fraction[i][j] = 0.0;
+      hd_alpha1[i][j] = hd_beta1[i][j] = hd_gamma1[i][j] = hd_delta1[i][j] = hd_alpha2[i][j] = hd_d1[i][j] = hd_sigma_n[i][j] = 0.0;
       normal_of[i][j] = HERTZ;
       tangential_of[i][j] = NO_FRICTION;
     }
@@ -159,7 +179,9 @@ void PairDp3d::settings(int narg, char **arg)
 }
 
 // pair_coeff I J hertz Estar [linear | dmt w | jkr w | plastic sigma* M]
-//     [coated E2* G2* delta_c_I delta_c_J] [mindlin Gstar mu | coulomb mu | shear mu]
+//     [coated E2* G2* delta_c_I delta_c_J]
+//     [large_dens sigma* M alpha1 beta1 gamma1 delta1 alpha2 d1 sigma_N]
+//     [mindlin Gstar mu | coulomb mu | shear mu]
 void PairDp3d::coeff(int narg, char **arg)
 {
   if (!allocated) allocate();
@@ -171,6 +193,7 @@ void PairDp3d::coeff(int narg, char **arg)
 
   double es = -1.0, w = 0.0, gs = 0.0, m = 0.0, sig = 0.0, hard = 0.0;
   double es2 = 0.0, gs2 = 0.0, coat_i = 0.0, coat_j = 0.0;
+  double hd[7] = {0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0};    // large_dens, in the order of HD
   bool plastic_seen = false;
   int nlaw = HERTZ, tlaw = NO_FRICTION;
   auto value = [&](int k, const char *what) {
@@ -195,6 +218,24 @@ void PairDp3d::coeff(int narg, char **arg)
       hard = value(iarg + 2, "plastic hardening M");
       if (sig <= 0.0) error->all(FLERR, "pair_coeff dp3d: plastic sigma* must be > 0");
       iarg += 3;
+    } else if (strcmp(kw, "large_dens") == 0) {
+      if (nlaw != HERTZ)
+        error->all(FLERR, "pair_coeff dp3d: 'large_dens' combines with hertz and friction only");
+      nlaw = LARGE_DENS;
+      sig = value(iarg + 1, "large_dens sigma*");
+      hard = value(iarg + 2, "large_dens hardening M");
+      if (sig <= 0.0) error->all(FLERR, "pair_coeff dp3d: large_dens sigma* must be > 0");
+      // alpha1, beta1, gamma1, delta1, alpha2 (eqs. 17-18) may be of any sign
+      for (int k = 0; k < 5; k++) {
+        if (iarg + 3 + k >= narg)
+          error->all(FLERR, "pair_coeff dp3d: large_dens needs sigma* M alpha1 beta1 gamma1 "
+                     "delta1 alpha2 d1 sigma_N");
+        hd[k] = utils::numeric(FLERR, arg[iarg + 3 + k], false, lmp);
+      }
+      hd[5] = value(iarg + 8, "large_dens d1");
+      hd[6] = value(iarg + 9, "large_dens sigma_N");
+      if (hd[5] <= 0.0) error->all(FLERR, "pair_coeff dp3d: large_dens d1 must be > 0");
+      iarg += 10;
     } else if (strcmp(kw, "coated") == 0) {
       if (nlaw != HERTZ) error->all(FLERR, "pair_coeff dp3d: 'coated' combines with hertz only");
       nlaw = COATED;
@@ -247,6 +288,13 @@ void PairDp3d::coeff(int narg, char **arg)
       gstar_coated[i][j] = gs2;
       coat_fraction[i][j] = coat_i;    // I's share of delta_c; J's is kept in [j][i]
       coat_fraction[j][i] = i == j ? coat_i : coat_j;
+      hd_alpha1[i][j] = hd[0];
+      hd_beta1[i][j] = hd[1];
+      hd_gamma1[i][j] = hd[2];
+      hd_delta1[i][j] = hd[3];
+      hd_alpha2[i][j] = hd[4];
+      hd_d1[i][j] = hd[5];
+      hd_sigma_n[i][j] = hd[6];
       normal_of[i][j] = nlaw;
       tangential_of[i][j] = tlaw;
       setflag[i][j] = 1;
@@ -275,9 +323,18 @@ void PairDp3d::init_style()
     error->all(FLERR, "pair_style dp3d with friction requires ghost velocities: use "
                "'comm_modify vel yes'");
 
-  const bool extra = normal == PLASTIC || normal == COATED;    // delta_max and a flag
+  // delta_max and a flag (and N_1 under large_dens)
+  const bool extra = normal == PLASTIC || normal == COATED || normal == LARGE_DENS;
   const bool history = tangential == MINDLIN || tangential == COULOMB || extra;
-  nhistory = NTANGENTIAL + (extra ? NPLASTIC : 0);
+  nhistory = NTANGENTIAL + (normal == LARGE_DENS ? NLARGE_DENS : extra ? NPLASTIC : 0);
+  if (normal == LARGE_DENS) {    // the local densities of eq. (18), kept by fix property/atom
+    int flag, cols;
+    rho_index = atom->find_custom("dp3d_rho", flag, cols);
+    rho0_index = atom->find_custom("dp3d_rho0", flag, cols);
+    if (rho_index < 0 || rho0_index < 0)
+      error->all(FLERR, "pair dp3d large_dens needs 'fix property/atom d_dp3d_rho d_dp3d_rho0 "
+                 "ghost yes' and fix dp3d/local_density");
+  }
   // delta_max and the flag are the same seen from both particles: not negated on transfer
   nondefault_history_transfer = extra ? 1 : 0;
   if (history) {
@@ -319,6 +376,13 @@ double PairDp3d::init_one(int i, int j)
   plastic_prefactor[i][j] = plastic_prefactor[j][i] = dp3d::storakers_prefactor(
       sigma_star[i][j], plastic_c2[i][j], hardening[i][j], prefactor_storakers);
   estar_coated[j][i] = estar_coated[i][j];
+  hd_alpha1[j][i] = hd_alpha1[i][j];
+  hd_beta1[j][i] = hd_beta1[i][j];
+  hd_gamma1[j][i] = hd_gamma1[i][j];
+  hd_delta1[j][i] = hd_delta1[i][j];
+  hd_alpha2[j][i] = hd_alpha2[i][j];
+  hd_d1[j][i] = hd_d1[i][j];
+  hd_sigma_n[j][i] = hd_sigma_n[i][j];
   gstar_coated[j][i] = gstar_coated[i][j];    // coat_fraction is not symmetric
   normal_of[j][i] = normal_of[i][j];
   tangential_of[j][i] = tangential_of[i][j];
@@ -445,7 +509,7 @@ void PairDp3d::transfer_history(double *source, double *target, int, int)
 template <int NORMAL>
 double PairDp3d::normal_force(int itype, int jtype, double rstar, double delta,
                               double delta_coat, double *hist, bool update, double &a,
-                              double &n_repulsive, int &status) const
+                              double &n_repulsive, int &status, double rho, double rho0) const
 {
   const double es = estar[itype][jtype];
   status = HERTZIAN;
@@ -461,6 +525,42 @@ double PairDp3d::normal_force(int itype, int jtype, double rstar, double delta,
       n_repulsive = (4.0 / 3.0) * es * a * delta;    // eq. (1)
     }
     return n_repulsive;
+  }
+  if (NORMAL == LARGE_DENS) {    // guide 2.7, eqs. (14)-(23)
+    const double c2 = plastic_c2[itype][jtype];
+    double &delta_1 = hist[NTANGENTIAL];
+    double &bond = hist[NTANGENTIAL + 1];
+    double &n_1 = hist[NTANGENTIAL + 2];
+    if (delta >= delta_1) {    // plastic loading, eq. (14): dN = 2 S d(delta)
+      const dp3d::HarthongCoefficients hc = {hd_alpha1[itype][jtype], hd_beta1[itype][jtype],
+                                             hd_gamma1[itype][jtype], hd_delta1[itype][jtype],
+                                             hd_alpha2[itype][jtype]};
+      a = dp3d::bond_radius(c2, rstar, delta);
+      const double s = dp3d::harthong_stiffness(hc, sigma_star[itype][jtype], rstar, delta, rho,
+                                                rho0, hd_d1[itype][jtype],
+                                                dp3d::bond_stiffness(es, a));
+      const double n = n_1 + 2.0 * s * (delta - delta_1);
+      if (update) {
+        n_1 = n;
+        delta_1 = delta;
+        if (bond == 0.0) bond = 1.0;
+      }
+      status = PLASTIC_LOADING;
+      n_repulsive = n;
+      return n;
+    }
+    // below delta_1: the elastic branch of the bond, eq. (19), which breaks in tension at
+    // N_max (eq. 21); a broken bond pushes only, up to delta_snap (eq. 23)
+    a = dp3d::bond_radius(c2, rstar, delta_1);
+    const double k = dp3d::bond_stiffness(es, a);
+    double n = dp3d::bond_unloading_force(n_1, k, delta_1, delta, bond == 2.0);
+    if (bond != 2.0 && n < -dp3d::bond_strength(hd_sigma_n[itype][jtype], a)) {
+      if (update) bond = 2.0;
+      n = 0.0;
+    }
+    status = PLASTIC_UNLOADING;
+    n_repulsive = MAX(n, 0.0);
+    return n;
   }
   if (NORMAL == PLASTIC) {
     const double sig = sigma_star[itype][jtype], M = hardening[itype][jtype];
@@ -531,6 +631,18 @@ double PairDp3d::normal_force(int itype, int jtype, double rstar, double delta,
   return fn;
 }
 
+double PairDp3d::contact_density(int i, int j) const
+{
+  const double *rho = atom->dvector[rho_index];
+  return j < 0 ? rho[i] : 0.5 * (rho[i] + rho[j]);
+}
+
+double PairDp3d::contact_density0(int i, int j) const
+{
+  const double *rho0 = atom->dvector[rho0_index];
+  return j < 0 ? rho0[i] : 0.5 * (rho0[i] + rho0[j]);
+}
+
 int PairDp3d::contact_list(std::vector<double> &out)
 {
   double **x = atom->x;
@@ -538,7 +650,7 @@ int PairDp3d::contact_list(std::vector<double> &out)
   int *type = atom->type;
   tagint *tag = atom->tag;
   const int nlocal = atom->nlocal;
-  const bool extra = normal == PLASTIC || normal == COATED;
+  const bool extra = normal == PLASTIC || normal == COATED || normal == LARGE_DENS;
   const bool history = tangential == MINDLIN || tangential == COULOMB || extra;
   double **firstvalue = nullptr;
   if (history) firstvalue = reinterpret_cast<NeighHistoryView *>(fix_history)->firstvalue;
@@ -574,6 +686,10 @@ int PairDp3d::contact_list(std::vector<double> &out)
           break;
         case COATED:
           fn = normal_force<COATED>(ti, tj, rstar, delta, dc, hist, false, a, n_rep, st);
+          break;
+        case LARGE_DENS:
+          fn = normal_force<LARGE_DENS>(ti, tj, rstar, delta, dc, hist, false, a, n_rep, st,
+                                        contact_density(i, j), contact_density0(i, j));
           break;
         default: fn = normal_force<HERTZ>(ti, tj, rstar, delta, dc, hist, false, a, n_rep, st);
       }
@@ -617,6 +733,9 @@ double PairDp3d::object_contact(int i, int jtype, const double *n, double delta,
     case COATED:
       return object_contact_law<COATED>(i, jtype, n, delta, rstar, v_obj, hist, dt_history, force,
                                         torque_i, status, a);
+    case LARGE_DENS:
+      return object_contact_law<LARGE_DENS>(i, jtype, n, delta, rstar, v_obj, hist, dt_history,
+                                            force, torque_i, status, a);
     default:
       return object_contact_law<HERTZ>(i, jtype, n, delta, rstar, v_obj, hist, dt_history, force,
                                        torque_i, status, a);
@@ -654,8 +773,11 @@ double PairDp3d::object_contact_law(int i, int jtype, const double *n, double de
   // the object's coating, if any, is not counted: t = delta_c R is that of the particle
   const double delta_coat = NORMAL == COATED ? coat_fraction[itype][jtype] * radi : 0.0;
   double n_rep;
-  const double fn =
-      normal_force<NORMAL>(itype, jtype, rstar, delta, delta_coat, hist, true, a, n_rep, status);
+  // large_dens against an object: the particle's own local density
+  const double rho = NORMAL == LARGE_DENS ? contact_density(i, -1) : 0.0;
+  const double rho0 = NORMAL == LARGE_DENS ? contact_density0(i, -1) : 0.0;
+  const double fn = normal_force<NORMAL>(itype, jtype, rstar, delta, delta_coat, hist, true, a,
+                                         n_rep, status, rho, rho0);
   for (int k = 0; k < 3; k++) {
     force[k] = fn * n[k];
     torque_i[k] = 0.0;
@@ -667,7 +789,8 @@ double PairDp3d::object_contact_law(int i, int jtype, const double *n, double de
     vr[k] = v[i][k] - v_obj[k];
     wr[k] = radi * omega[i][k];
   }
-  const bool rolling = !(NORMAL == PLASTIC && rot_elast_only && status != HERTZIAN);
+  const bool rolling =
+      !((NORMAL == PLASTIC || NORMAL == LARGE_DENS) && rot_elast_only && status != HERTZIAN);
   if (rolling) dp3d::cross3(wr, n, wxn);
   const double vn = dp3d::dot3(vr, n);
   double vtr[3], ft[3];
@@ -694,6 +817,7 @@ void PairDp3d::compute(int eflag, int vflag)
     case LINEAR: eval_tangential<LINEAR>(eflag, vflag); break;
     case PLASTIC: eval_tangential<PLASTIC>(eflag, vflag); break;
     case COATED: eval_tangential<COATED>(eflag, vflag); break;
+    case LARGE_DENS: eval_tangential<LARGE_DENS>(eflag, vflag); break;
     default: eval_tangential<HERTZ>(eflag, vflag);
   }
 }
@@ -739,7 +863,8 @@ template <int NORMAL, int TANGENTIAL, int AFFINE, int STATS>
 void PairDp3d::eval(int eflag, int /*vflag*/)
 {
   constexpr bool HISTORY =
-      TANGENTIAL == MINDLIN || TANGENTIAL == COULOMB || NORMAL == PLASTIC || NORMAL == COATED;
+      TANGENTIAL == MINDLIN || TANGENTIAL == COULOMB || NORMAL == PLASTIC || NORMAL == COATED ||
+      NORMAL == LARGE_DENS;
   const int nh = nhistory;
   double **x = atom->x;
   double **v = atom->v;
@@ -814,10 +939,13 @@ void PairDp3d::eval(int eflag, int /*vflag*/)
                            : 0.0;
       double a, fn_hertz;    // contact radius; repulsive part that limits friction
       int status;
+      const double rho = NORMAL == LARGE_DENS ? contact_density(i, j) : 0.0;
+      const double rho0 = NORMAL == LARGE_DENS ? contact_density0(i, j) : 0.0;
       const double fn = normal_force<NORMAL>(itype, jtype, rstar, delta, delta_coat, hist, true, a,
-                                             fn_hertz, status);
+                                             fn_hertz, status, rho, rho0);
       // rot_elast_only: a non-elastic contact neither sees nor drives rotations
-      const bool rolling = !(NORMAL == PLASTIC && rot_elast_only && status != HERTZIAN);
+      const bool rolling =
+      !((NORMAL == PLASTIC || NORMAL == LARGE_DENS) && rot_elast_only && status != HERTZIAN);
 
       double fsum[3] = {fn * nx[0], fn * nx[1], fn * nx[2]};
 
@@ -890,7 +1018,8 @@ void PairDp3d::eval(int eflag, int /*vflag*/)
         // plastic contacts, whose work is dissipated
         // (nor for coated ones, whose branch 2 is not a Hertz energy)
         const double ecoef =
-            NORMAL == LINEAR ? 0.5 : ((NORMAL == PLASTIC || NORMAL == COATED) ? 0.0 : 0.4);
+            NORMAL == LINEAR ? 0.5
+            : ((NORMAL == PLASTIC || NORMAL == COATED || NORMAL == LARGE_DENS) ? 0.0 : 0.4);
         const double evdwl = eflag ? ecoef * fn_hertz * delta : 0.0;
         ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fsum[0], fsum[1], fsum[2], del[0],
                      del[1], del[2]);

@@ -12,7 +12,7 @@ namespace LAMMPS_NS {
 
 class PairDp3d : public Pair {
  public:
-  enum Normal { HERTZ = 0, DMT = 1, JKR = 2, LINEAR = 3, PLASTIC = 4, COATED = 5 };
+  enum Normal { HERTZ = 0, DMT = 1, JKR = 2, LINEAR = 3, PLASTIC = 4, COATED = 5, LARGE_DENS = 6 };
   enum Tangential { NO_FRICTION = 0, MINDLIN = 1, COULOMB = 2, SHEAR = 3 };
   enum Status { HERTZIAN = 0, PLASTIC_LOADING = 1, PLASTIC_UNLOADING = 2 };    // guide 5.8
 
@@ -62,6 +62,12 @@ class PairDp3d : public Pair {
   double **estar_coated;     // E* with both moduli multiplied by fact_mult, Fig. 30
   double **gstar_coated;     // G* likewise, for Mindlin friction on branch 2
   double **coat_fraction;    // [i][j]: delta_c of type i's material: t_i = delta_c R_i
+  // large_dens (guide 2.7): Harthong coefficients of eqs. (17)-(18), d1 of eq. (18) and the
+  // bond strength sigma_N of eq. (21), per type pair
+  double **hd_alpha1, **hd_beta1, **hd_gamma1, **hd_delta1, **hd_alpha2, **hd_d1, **hd_sigma_n;
+  int rho_index, rho0_index;    // atom->dvector of the local densities (fix property/atom)
+  double contact_density(int i, int j) const;     // rho_ij: the mean of the two particles'
+  double contact_density0(int i, int j) const;
   int **normal_of, **tangential_of;
   double *maxrad;     // largest radius of each type, for the neighbor cutoff
   int normal, tangential;    // the laws, the same for every type pair
@@ -94,7 +100,7 @@ class PairDp3d : public Pair {
   template <int NORMAL>
   double normal_force(int itype, int jtype, double rstar, double delta, double delta_coat,
                       double *hist, bool update, double &a, double &n_repulsive,
-                      int &status) const;
+                      int &status, double rho = 0.0, double rho0 = 0.0) const;
   template <int NORMAL, int TANGENTIAL, int AFFINE, int STATS> void eval(int, int);
   template <int NORMAL, int TANGENTIAL, int AFFINE> void eval_stats(int, int);
   template <int NORMAL, int TANGENTIAL> void eval_affine(int, int);

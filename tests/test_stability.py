@@ -207,3 +207,45 @@ def test_strong_adhesion_with_snap_off_on_unloading(tmp_path):
     assert max(row["sig_zz"] for row in rows) < 0.05 * abs(rows[0]["sig_zz"])
     zave = read_rows(case / "output" / "zave")
     assert zave[-1]["n_contacts"] < 0.9 * zave[0]["n_contacts"]   # snapped and opened
+
+
+def test_large_dens_compaction_to_095(tmp_path):
+    """large_dens (guide 2.7, d1 = 1) from the gas to a relative density of 0.95, with
+    test Harthong coefficients (the published ones are not known, notes 3) whose eq. (18)
+    term hardens the packing as the local densities approach 1: the compaction reaches
+    0.95 bounded, its pressure rising all the way and faster at the end (the density
+    hardening), with the local densities refreshed along the run."""
+    def edit(text):
+        return replace(
+            ("\njamming\n", "\nelasto_plasticity\n"),
+            ("# constant_velocity gravity thermal\nnone",
+             "# constant_velocity gravity thermal\nlarge_dens=1."),
+            ("density>=0.6700E+00", "density>=0.9500E+00"),
+            ("E(1)=0.2000E+12", "E(1)=0.1200E+12"), ("poisson(1)=0.3000E+00",
+                                                      "poisson(1)=0.3400E+00"),
+            ("# friction parameters:", "# plastic parameters (Pa for stress):\n"
+             "sigy(1)=0.1000E+09\nMstrain=0.\n\n# bond strength in tension (Pa):\n"
+             "sig_N(1,1)=0.5000E+09\n\n# friction parameters:"))(text)
+
+    case = tmp_path / "case"
+    shutil.copytree(EXAMPLES / "elastic_compaction", case,
+                    ignore=shutil.ignore_patterns("output", "lammps"))
+    (case / "input_dp3D").write_text(edit((case / "input_dp3D").read_text()))
+    (case / "harthong_coefficients").write_text(
+        "# test values, not Harthong et al.'s\nalpha1=6.7\nbeta1=0.\ngamma1=0.\ndelta1=0.\n"
+        "alpha2=20.\n")
+    out = subprocess.run([str(BIN / "dp3d-lmp"), "voronoi", str(case / "gas200")],
+                         capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    out = subprocess.run([str(BIN / "dp3d-lmp"), str(case)], capture_output=True, text=True,
+                         timeout=900)
+    assert out.returncode == 0, out.stdout + out.stderr
+    rows = assert_bounded(case)
+    assert rows[-1]["density"] >= 0.95
+    dense = [r for r in rows if r["density"] > 0.75]
+    p = [r["pressure"] for r in dense]
+    assert all(b > a for a, b in zip(p, p[1:], strict=False))
+    # d p / d rho between 0.85 and 0.95 above that between 0.75 and 0.85
+    def at(d):
+        return min(dense, key=lambda r: abs(r["density"] - d))["pressure"]
+    assert at(0.95) - at(0.85) > at(0.85) - at(0.75) > 0

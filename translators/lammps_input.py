@@ -20,6 +20,16 @@ from .coordfile import CoordFile
 from .errors import Dp3dInputError, NotSupportedYet
 from .histc import read_histc, si_history_text, si_object_history_text
 from .input_dp3d import Case
+from .large_dens import (
+    VORONOI_GHOST_DIAMETERS,
+    check_large_dens,
+    harthong_sigma_star,
+    large_dens_d1,
+    local_density_commands,
+    read_harthong,
+    read_initial_densities,
+    refresh_steps,
+)
 from .numerics import Numerics, choose_numerics, effective_modulus, effective_shear_modulus
 from .objects import (
     ObjectFix,
@@ -106,6 +116,9 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
     plastic_options = dict(plastic_options or {})
     check_supported(case)
     check_stress_ref(case, coord)
+    d1 = large_dens_d1(case)
+    check_large_dens(case, d1)
+    large_dens = (d1, read_harthong(case)) if d1 is not None else None
     if coord.bonds:
         raise Dp3dInputError("not supported yet: bonded contacts in the coordinate file "
                              "(guide 4.6)", coord.path)
@@ -136,7 +149,8 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
 
     estar = {(i, j): effective_modulus(mats[i][0], mats[i][1], mats[j][0], mats[j][1])
              for i in present for j in present if i <= j}
-    laws = contact_laws(case, mats, present, plastic_options.get("sigma_mixing", "printed"))
+    laws = contact_laws(case, mats, present, plastic_options.get("sigma_mixing", "printed"),
+                        large_dens)
     rates = case.strain_rates
     planes = plane_fixes(case, coord, scale, rates)
     rate_max = max(abs(r) for r in rates)
@@ -153,7 +167,12 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
 
     box = [v * scale for v in coord.box]
     data = _data_file(coord, scale, numerics.mass_scale, mats, max(present) + 1)
-    if case.mode == "elasto_plasticity":
+    if large_dens is not None:
+        notes.append("plasticity: large_dens, guide eqs. (14)-(23), with d1 = "
+                     f"{large_dens[0]:g} and the Harthong coefficients of "
+                     f"{Path(case.path).parent / 'harthong_coefficients'}: "
+                     + ", ".join(f"{k}={v:g}" for k, v in large_dens[1].items()))
+    elif case.mode == "elasto_plasticity":
         pre = plastic_options.setdefault("prefactor", "printed")
         mix = plastic_options.setdefault("sigma_mixing", "printed")
         notes.append(f"plasticity: Storakers eq. (6) with the {pre} prefactor "
@@ -162,6 +181,12 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
                      "unloading, eq. (10)")
     extra_files: dict[str, str] = {}
     histc = Path(coord.path + "_histc") if coord.path else None
+    if large_dens is not None:
+        extra_files["initial_density.si"] = read_initial_densities(coord)
+        if histc is not None and histc.exists():
+            raise NotSupportedYet(f"not supported yet: a restart from {histc} under large_dens "
+                                  "(its contacts need N1, which _histc does not keep)",
+                                  case.path)
     if histc is not None and histc.exists():
         rows = read_histc(histc, coord.n_particles, len(coord.objects))
         friction = (case.flags("friction model") or ("Hertz_Mindlin",))[-1]
@@ -176,8 +201,11 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
                 planes[k] = dataclasses.replace(
                     fix, command=fix.command + f" history_file ${{dp3d_dir}}/{name}")
         notes.append(f"contact history: {len(rows)} contacts from {histc} (guide 2.5)")
+    every = (refresh_steps(rate_max, numerics.timestep) if large_dens is not None else 0)
+    if every:
+        notes.append(f"large_dens: local densities refreshed every {every} steps")
     lmp = _case_lmp(case, coord, box, radii, estar, laws, max(present) + 1, numerics, rates,
-                    plastic_options, bool(extra_files), planes)
+                    plastic_options, "contact_history.si" in extra_files, planes, every)
     vsolid = sum(4.0 / 3.0 * math.pi * r ** 3 for r in radii)
     meta = {
         "dp3d_lmp_version": VERSION,
@@ -240,7 +268,9 @@ def sigma_star(s1: float, s2: float, hardening: float, mixing: str) -> float:
 
 
 def contact_laws(case: Case, mats: dict[int, tuple[float, float, float]],
-                 present: list[int], mixing: str = "printed") -> dict[tuple[int, int], str]:
+                 present: list[int], mixing: str = "printed",
+                 large_dens: tuple[float, dict[str, float]] | None = None
+                 ) -> dict[tuple[int, int], str]:
     """The pair_coeff law words of each material pair beyond 'hertz E*' (guide 2.2).
 
     Adhesion and friction enter only when some pair has a non-zero w or mu: a scene
@@ -277,7 +307,14 @@ def contact_laws(case: Case, mats: dict[int, tuple[float, float, float]],
             if i > j:
                 continue
             words = ["linear"] if linear else []
-            if plastic:
+            if large_dens is not None:     # guide 2.7: eqs. (15)-(22)
+                d1, hc = large_dens
+                s1, s2 = sigy.get(i, 1e33), sigy.get(j, 1e33)
+                sig_n = case.pair_values("bond strength in tension", "sig_N").get((i, j), 0.0)
+                words.append(f"large_dens {harthong_sigma_star(s1, s2, hardening):.10e} "
+                             f"{hardening:.10e} " + " ".join(f"{hc[k]:.10e}" for k in hc)
+                             + f" {d1:.10e} {sig_n:.10e}")
+            elif plastic:
                 s1, s2 = sigy.get(i, 1e33), sigy.get(j, 1e33)
                 words.append(f"plastic {sigma_star(s1, s2, hardening, mixing):.10e} "
                              f"{hardening:.10e}")
@@ -329,7 +366,7 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
               estar: dict[tuple[int, int], float], laws: dict[tuple[int, int], str],
               ntypes: int, numerics: Numerics, rates: tuple[float, float, float],
               plastic_options: dict[str, str], restart_history: bool = False,
-              planes: list[ObjectFix] | None = None) -> str:
+              planes: list[ObjectFix] | None = None, large_dens_every: int = 0) -> str:
     r_mean = sum(radii) / len(radii)
     pc = case.value("numerical parameters", "potential_contact")
     if pc is not None:
@@ -353,6 +390,8 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         "newton on",
         *(["comm_modify vel yes  # friction reads the velocities of ghost particles"]
           if _has_friction(laws) else []),
+        *([f"comm_modify cutoff {VORONOI_GHOST_DIAMETERS * 2.0 * max(radii):.10e}  # the "
+           "Voronoi cells of large_dens need ghosts this far"] if large_dens_every else []),
         "read_data ${dp3d_dir}/case.data",
         f"neighbor {skin:.10e} bin",
         "neigh_modify delay 0 every 1 check yes",
@@ -368,6 +407,8 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         # the per-particle stress columns of the _coord files (guide 3.1.30, eq. 61)
         + (" particle_stress yes" if writes_coordinates(case) else ""),
     ]
+    if large_dens_every:
+        out += local_density_commands(large_dens_every)
     es_any = max(estar.values())
     filler = next(iter(laws.values()))    # same laws (dp3D: one per scene), never used
     for i in range(ntypes):

@@ -19,6 +19,10 @@ SUPPORTED: dict[tuple[str, str], str] = {
     ("elasto_plasticity and jamming key words", "no_elasticity"): "plastic from first contact",
     ("general key words", "none"): "yes",
     ("general key words", "no_rotation"): "fix nve instead of nve/sphere",
+    ("general key words", "large_dens"):
+        "pair dp3d large_dens + fix dp3d/local_density (Voronoi); the Harthong coefficients "
+        "from CASE/harthong_coefficients (no defaults: docs/contact_laws.md)",
+    ("bond strength in tension", "sig_N"): "large_dens only: eq. (21) (bonds: not yet)",
     ("general key words", "stress_ref"):
         "objects marked '. stress_ref' give their axes' stresses and take their stress "
         "control (fix dp3d/object control); reference volumes (_ref) not yet",
@@ -116,11 +120,6 @@ def support_note(cls: KeywordClass, kw: Keyword) -> str:
 
 # Why some keywords wait, when the reason is more than "later".
 REASONS: dict[tuple[str, str], str] = {
-    ("general key words", "large_dens"):
-        "eqs. (15)-(18) need the coefficients alpha1(m), beta1(m), gamma1(m), delta1 and "
-        "alpha2(m) of Harthong et al. (2009), which neither the guide nor the project's "
-        "notes give; the local Voronoi densities it starts from are available "
-        "(dp3d-lmp view -dens, guide 3.1.10)",
 }
 
 

@@ -1,0 +1,164 @@
+#include "fix_dp3d_local_density.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "compute.h"
+#include "error.h"
+#include "modify.h"
+#include "update.h"
+#include "utils.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <mpi.h>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+// fix ID group dp3d/local_density VORONOI_ID every N density0_file PATH
+//   VORONOI_ID: a 'compute voronoi/atom radius v_r' (its column 1, the cell volume);
+//   every N: steps between two tessellations (the densities hold in between);
+//   density0_file: each particle's initial local density (FILE_voronoi_dens).
+// Writes the per-atom properties d_dp3d_rho (now) and d_dp3d_rho0 (initial) of a 'fix
+// property/atom d_dp3d_rho d_dp3d_rho0 ghost yes', owned and ghost atoms, that pair dp3d's
+// large_dens law reads. Global vector: [1] mean, [2] largest local density at the last
+// tessellation, [3] the step of that tessellation.
+FixDp3dLocalDensity::FixDp3dLocalDensity(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), voronoi(nullptr), rho_index(-1), rho0_index(-1), loaded(0),
+    last_refresh(-1)
+{
+  if (narg < 4) error->all(FLERR, "fix dp3d/local_density: expected 'VORONOI_ID every N ...'");
+  compute_id = arg[3];
+  nevery = 0;
+  int iarg = 4;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "every") == 0 && iarg + 1 < narg) {
+      nevery = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "density0_file") == 0 && iarg + 1 < narg) {
+      density0_file = arg[iarg + 1];
+      iarg += 2;
+    } else {
+      error->all(FLERR, "fix dp3d/local_density: unknown keyword '{}'", arg[iarg]);
+    }
+  }
+  if (nevery <= 0) error->all(FLERR, "fix dp3d/local_density: 'every N' with N > 0 is required");
+  if (density0_file.empty()) error->all(FLERR, "fix dp3d/local_density: density0_file is required");
+  comm_forward = 2;
+  vector_flag = 1;
+  size_vector = 3;
+  global_freq = 1;
+  extvector = 0;
+}
+
+int FixDp3dLocalDensity::setmask()
+{
+  return PRE_FORCE;
+}
+
+void FixDp3dLocalDensity::init()
+{
+  voronoi = modify->get_compute_by_id(compute_id);
+  if (!voronoi || strcmp(voronoi->style, "voronoi/atom") != 0 || !voronoi->peratom_flag ||
+      voronoi->size_peratom_cols < 1)
+    error->all(FLERR, "fix dp3d/local_density: '{}' is not a compute voronoi/atom", compute_id);
+  int flag, cols;
+  rho_index = atom->find_custom("dp3d_rho", flag, cols);
+  rho0_index = atom->find_custom("dp3d_rho0", flag, cols);
+  if (rho_index < 0 || rho0_index < 0)
+    error->all(FLERR, "fix dp3d/local_density needs 'fix property/atom d_dp3d_rho d_dp3d_rho0 "
+               "ghost yes'");
+}
+
+void FixDp3dLocalDensity::read_density0()
+{
+  double *rho0 = atom->dvector[rho0_index];
+  for (int i = 0; i < atom->nlocal; i++) rho0[i] = -1.0;
+  FILE *fp = fopen(density0_file.c_str(), "r");
+  if (!fp) error->one(FLERR, "fix dp3d/local_density: cannot open {}", density0_file);
+  char line[512];
+  while (fgets(line, sizeof(line), fp)) {
+    long tag;
+    double d;
+    if (line[0] == '#' || sscanf(line, "%ld %lg", &tag, &d) != 2) continue;
+    const int i = atom->map((tagint) tag);
+    if (i >= 0 && i < atom->nlocal) rho0[i] = d;
+  }
+  fclose(fp);
+  int missing = 0;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (rho0[i] < 0.0) missing++;
+  int all = 0;
+  MPI_Allreduce(&missing, &all, 1, MPI_INT, MPI_SUM, world);
+  if (all) error->all(FLERR, "fix dp3d/local_density: {} particles have no density in {}", all,
+                      density0_file);
+  loaded = 1;
+}
+
+void FixDp3dLocalDensity::setup_pre_force(int /*vflag*/)
+{
+  if (!loaded) read_density0();
+  refresh();
+}
+
+void FixDp3dLocalDensity::pre_force(int /*vflag*/)
+{
+  if (update->ntimestep % nevery == 0) refresh();
+}
+
+void FixDp3dLocalDensity::refresh()
+{
+  if (last_refresh == update->ntimestep) {    // the same positions: ghosts only
+    comm->forward_comm(this);
+    return;
+  }
+  if (voronoi->invoked_peratom != update->ntimestep) voronoi->compute_peratom();
+  voronoi->invoked_peratom = update->ntimestep;
+  double *rho = atom->dvector[rho_index];
+  double *radius = atom->radius;
+  double **cell = voronoi->array_atom;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const double v = cell[i][0];
+    rho[i] = v > 0.0 ? (4.0 / 3.0) * M_PI * radius[i] * radius[i] * radius[i] / v : 0.0;
+  }
+  comm->forward_comm(this);
+  last_refresh = update->ntimestep;
+}
+
+double FixDp3dLocalDensity::compute_vector(int n)
+{
+  if (n == 2) return (double) last_refresh;
+  const double *rho = atom->dvector[rho_index];
+  double local[2] = {0.0, 0.0}, total[2];
+  for (int i = 0; i < atom->nlocal; i++) {
+    local[0] += rho[i];
+    if (rho[i] > local[1]) local[1] = rho[i];
+  }
+  MPI_Allreduce(&local[0], &total[0], 1, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(&local[1], &total[1], 1, MPI_DOUBLE, MPI_MAX, world);
+  if (n == 0) return atom->natoms > 0 ? total[0] / (double) atom->natoms : 0.0;
+  return total[1];
+}
+
+int FixDp3dLocalDensity::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/,
+                                           int * /*pbc*/)
+{
+  const double *rho = atom->dvector[rho_index], *rho0 = atom->dvector[rho0_index];
+  int m = 0;
+  for (int k = 0; k < n; k++) {
+    buf[m++] = rho[list[k]];
+    buf[m++] = rho0[list[k]];
+  }
+  return m;
+}
+
+void FixDp3dLocalDensity::unpack_forward_comm(int n, int first, double *buf)
+{
+  double *rho = atom->dvector[rho_index], *rho0 = atom->dvector[rho0_index];
+  int m = 0;
+  for (int i = first; i < first + n; i++) {
+    rho[i] = buf[m++];
+    rho0[i] = buf[m++];
+  }
+}

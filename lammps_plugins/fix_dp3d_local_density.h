@@ -1,0 +1,37 @@
+// fix dp3d/local_density: each particle's local relative density for large_dens (guide
+// 2.7, eq. 18): its volume over its cell of the radical Voronoi tessellation, refreshed
+// every N steps, and its initial value read from a FILE_voronoi_dens.
+#ifndef DP3D_FIX_DP3D_LOCAL_DENSITY_H
+#define DP3D_FIX_DP3D_LOCAL_DENSITY_H
+
+#include "fix.h"
+
+#include <string>
+
+namespace LAMMPS_NS {
+
+class FixDp3dLocalDensity : public Fix {
+ public:
+  FixDp3dLocalDensity(class LAMMPS *, int, char **);
+  int setmask() override;
+  void init() override;
+  void setup_pre_force(int) override;
+  void pre_force(int) override;
+  double compute_vector(int) override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+
+ protected:
+  std::string compute_id;     // compute voronoi/atom radius
+  class Compute *voronoi;
+  std::string density0_file;  // rows "n density" (FILE_voronoi_dens, docs/outputs.md)
+  int rho_index, rho0_index;  // atom->dvector of fix property/atom d_dp3d_rho d_dp3d_rho0
+  int loaded;
+  bigint last_refresh;
+  void refresh();
+  void read_density0();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif

@@ -1,0 +1,219 @@
+"""large_dens (guide 2.7, eqs. 14-23) on two particles in a periodic box, whose radical
+Voronoi cells are each half the box (the two equal spheres are images of each other under
+the inversion through their midpoint): the local density is rho = (4/3) pi R^3 / (V/2),
+set by the box size alone.
+
+The Harthong coefficients here are test values, chosen to exercise each term: the
+published ones are not known (notes 3), so dp3d-lmp has no defaults."""
+
+import math
+
+from mpi4py import MPI  # noqa: F401
+
+import lammps
+import pytest
+
+R = 1.0e-4
+RSTAR = R / 2
+ESTAR = 1.0e11
+SIGMA = 1.0e8            # sigma* of eq. (16)
+C2 = 1.43                # c^2 at M = 0 (notes 1)
+A1, B1, G1, D1C, A2 = 1.0, 2.0, 0.5, 3.0, 10.0     # alpha1 beta1 gamma1 delta1 alpha2
+D1 = 0.5                 # large_dens=0.5: incompressible at a local density of 0.5
+SIGMA_N = 5.0e8
+RHO0 = 0.3
+
+
+def local_density(ly: float) -> float:
+    return (4.0 / 3.0) * math.pi * R ** 3 / (4.0 * R * ly * ly / 2.0)
+
+
+def s1(delta):           # eq. (17)
+    x = delta / (2 * RSTAR)
+    return A1 * math.exp(B1 * x) + G1 * math.exp(-D1C * x)
+
+
+def s2(rho):             # eq. (18)
+    return A2 * max(0.0, rho - RHO0) ** 2 / (D1 - rho)
+
+
+def bond_stiffness(delta_1):     # eqs. (19)-(20), (22), f_N = 1
+    return 2.0 * ESTAR * math.sqrt(2.0 * C2 * RSTAR * delta_1)
+
+
+def two_particles(tmp_path, ly=2.2 * R):
+    dens = tmp_path / "p_voronoi_dens"
+    dens.write_text(f"# test\n1 {RHO0}\n2 {RHO0}\n")
+    lmp = lammps.lammps(cmdargs=["-screen", "none", "-log", "none"])
+    for c in ("units si", "atom_style sphere", "atom_modify map array", "newton on",
+              "boundary p p p", "comm_modify cutoff 0.0008",
+              f"region b block {-2 * R!r} {2 * R!r} {-ly / 2!r} {ly / 2!r} {-ly / 2!r} "
+              f"{ly / 2!r}", "create_box 1 b",
+              f"create_atoms 1 single {-R!r} 0 0", f"create_atoms 1 single {R!r} 0 0",
+              f"set group all diameter {2 * R!r}", "set group all density 7800",
+              "fix dens all property/atom d_dp3d_rho d_dp3d_rho0 ghost yes",
+              "variable r atom radius", "compute voro all voronoi/atom radius v_r",
+              f"fix local all dp3d/local_density voro every 1 density0_file {dens}",
+              "pair_style dp3d",
+              f"pair_coeff * * hertz {ESTAR!r} large_dens {SIGMA!r} 0 {A1!r} {B1!r} {G1!r} "
+              f"{D1C!r} {A2!r} {D1!r} {SIGMA_N!r}",
+              "timestep 1e-12", "run 0"):
+        lmp.command(c)
+    return lmp
+
+
+def force_at(lmp, delta):
+    """Repulsive normal force at overlap delta (particles along x, not moving)."""
+    lmp.command(f"set atom 1 x {float(-R + delta / 2):.17g}")
+    lmp.command(f"set atom 2 x {float(R - delta / 2):.17g}")
+    lmp.command("run 1")
+    return -lmp.numpy.extract_atom("f")[0][0]
+
+
+def test_the_voronoi_density_of_two_particles(tmp_path):
+    lmp = two_particles(tmp_path)
+    assert lmp.extract_fix("local", 0, 1, 0) == pytest.approx(local_density(2.2 * R), rel=1e-9)
+    lmp.close()
+
+
+def test_plastic_loading_stiffness_follows_eqs_14_to_18(tmp_path):
+    """dN = 2 S d(delta), S = 2 sigma* R* (S1 + S2) while below the bond stiffness: the
+    increments of N match eq. (14) with S at the new overlap, to 1e-6."""
+    lmp = two_particles(tmp_path)
+    rho = local_density(2.2 * R)
+    n_prev, d_prev = 0.0, 0.0
+    for delta in (1e-7, 2e-7, 4e-7, 8e-7):
+        n = force_at(lmp, delta)
+        s = 2 * SIGMA * RSTAR * (s1(delta) + s2(rho))
+        assert s < bond_stiffness(delta)            # the cap of eq. (20) is not reached
+        assert n - n_prev == pytest.approx(2 * s * (delta - d_prev), rel=1e-6)
+        n_prev, d_prev = n, delta
+    lmp.close()
+
+
+def test_stiffness_rises_without_bound_towards_d1_then_the_bond_caps_it(tmp_path):
+    """Shrinking the box raises the local density towards d1 = 0.5: the loading stiffness
+    follows S2 ~ 1/(d1 - rho) (eq. 18), growing without bound, until eq. (20) caps it at
+    the bond's elastic stiffness; at rho >= d1 the contact loads at that cap."""
+    stiff = []
+    for ly in (2.2 * R, 2.1 * R, 2.06 * R, 2.055 * R, 2.0 * R):
+        lmp = two_particles(tmp_path, ly)
+        rho = local_density(ly)
+        n1 = force_at(lmp, 4e-7)
+        n2 = force_at(lmp, 4.001e-7)
+        k = (n2 - n1) / 1e-10
+        s = 2 * SIGMA * RSTAR * (s1(4.001e-7) + (s2(rho) if rho < D1 else math.inf))
+        cap = bond_stiffness(4.001e-7)
+        assert k == pytest.approx(2 * min(s, cap), rel=1e-5), (ly, rho)
+        stiff.append((rho, k, s < cap))
+        lmp.close()
+    assert [r for r, _, _ in stiff] == sorted(r for r, _, _ in stiff)
+    assert all(b[1] > a[1] for a, b in zip(stiff, stiff[1:], strict=False))  # stiffer
+    assert stiff[0][2] and not stiff[-1][2] and stiff[-1][0] >= D1   # the cap at the end
+
+
+def test_unloading_tension_break_and_snap_follow_eqs_19_to_23(tmp_path):
+    """Below delta_1 the bond unloads elastically, N = N1 - K (delta_1 - delta) (eq. 19),
+    K = 2 E* a_b and a_b^2 = 2 c^2 R* delta_1 (eq. 22); it holds tension down to
+    -sigma_N pi a_b^2 (eq. 21), then breaks: N = 0 there, and later only compression,
+    which returns for delta_1 - delta < delta_snap = N1/K (eq. 23)."""
+    lmp = two_particles(tmp_path)
+    d1 = 8e-7
+    for delta in (2e-7, 4e-7, d1):
+        n1 = force_at(lmp, delta)
+    k = bond_stiffness(d1)
+    a_b = math.sqrt(2 * C2 * RSTAR * d1)
+    d_snap = n1 / k
+    assert force_at(lmp, d1 - 0.5 * d_snap) == pytest.approx(n1 - k * 0.5 * d_snap, rel=1e-9)
+    n_max = SIGMA_N * math.pi * a_b ** 2
+    d_break = d1 - (n1 + n_max) / k          # where the tension reaches N_max
+    assert d_break > 0
+    just_before = force_at(lmp, d_break + 1e-3 * (d1 - d_break))
+    assert just_before < 0 and -just_before == pytest.approx(n_max, rel=2e-3)
+    assert force_at(lmp, d_break - 1e-3 * (d1 - d_break)) == 0.0     # broken
+    assert force_at(lmp, d1 - 2 * d_snap) == 0.0
+    back = d1 - 0.5 * d_snap
+    assert force_at(lmp, back) == pytest.approx(n1 - k * 0.5 * d_snap, rel=1e-9)
+    # past delta_1 it loads plastically again, from N1
+    assert force_at(lmp, 1.2 * d1) > n1
+    lmp.close()
+
+
+# --- the translation of large_dens=d1 (input_dp3D) -------------------------------------
+
+def _large_dens_case(tmp_path, coefficients: str | None, densities: bool = True,
+                     extra: tuple[tuple[str, str], ...] = ()):
+    import shutil
+    import subprocess
+
+    from conftest import BIN, EXAMPLES
+
+    case = tmp_path / "ld"
+    shutil.copytree(EXAMPLES / "elastic_compaction", case,
+                    ignore=shutil.ignore_patterns("output", "lammps"))
+    p = case / "input_dp3D"
+    text = p.read_text()
+    for a, b in (("\njamming\n", "\nelasto_plasticity\n"),
+                 ("# constant_velocity gravity thermal\nnone",
+                  "# constant_velocity gravity thermal\nlarge_dens=0.9"),
+                 ("# friction parameters:", "# plastic parameters (Pa for stress):\n"
+                  "sigy(1)=0.1000E+09\nMstrain=0.5\n\n# bond strength in tension (Pa):\n"
+                  "sig_N(1,1)=0.5000E+09\n\n# friction parameters:"), *extra):
+        assert a in text, a
+        text = text.replace(a, b)
+    p.write_text(text)
+    if coefficients is not None:
+        (case / "harthong_coefficients").write_text(coefficients)
+    if densities:
+        out = subprocess.run([str(BIN / "dp3d-lmp"), "voronoi", str(case / "gas200")],
+                             capture_output=True, text=True)
+        assert out.returncode == 0, out.stderr
+    return subprocess.run([str(BIN / "dp3d-lmp"), "translate", str(case), "-o",
+                           str(tmp_path / "t")], capture_output=True, text=True)
+
+
+TEST_COEFFICIENTS = "# test values\nalpha1=1.5\nbeta1=2.\ngamma1=0.5\ndelta1=3.\nalpha2=10.\n"
+
+
+def test_large_dens_translates_to_the_law_and_the_local_densities(tmp_path):
+    out = _large_dens_case(tmp_path, TEST_COEFFICIENTS)
+    assert out.returncode == 0, out.stdout + out.stderr
+    lmp = (tmp_path / "t" / "case.lmp").read_text()
+    # eq. (16) for identical particles: sigma* = 2^(1/m) (2 sigma^-m)^(-1/m) = sigma
+    assert ("large_dens 1.0000000000e+08 5.0000000000e-01 1.5000000000e+00 2.0000000000e+00 "
+            "5.0000000000e-01 3.0000000000e+00 1.0000000000e+01 9.0000000000e-01 "
+            "5.0000000000e+08") in lmp
+    assert "fix dp3d_rho all property/atom d_dp3d_rho d_dp3d_rho0 ghost yes" in lmp
+    assert "compute dp3d_voronoi all voronoi/atom radius v_dp3d_radius" in lmp
+    assert "dp3d/local_density dp3d_voronoi every" in lmp and "comm_modify cutoff" in lmp
+    rows = (tmp_path / "t" / "initial_density.si").read_text().split("\n")
+    assert len([r for r in rows if r]) == 200
+
+
+def test_harthong_sigma_star_is_eq_16():
+    from dp3d_lmp.translators.large_dens import harthong_sigma_star
+
+    m = 2.0
+    assert harthong_sigma_star(1e8, 3e8, 1 / m) == pytest.approx(
+        2 ** (1 / m) * (1e8 ** -m + 3e8 ** -m) ** (-1 / m), rel=1e-12)
+    assert harthong_sigma_star(1e8, 2e34, 0.0) == 1e8          # M = 0: the weaker one
+
+
+@pytest.mark.parametrize("coefficients, densities, message", [
+    (None, True, "alpha1(m), beta1(m), gamma1(m), delta1 and alpha2(m) of Harthong"),
+    ("alpha1=1.\nbeta1=2.\ngamma1=0.\n", True, "missing delta1, alpha2"),
+    ("alpha1=1.\nbeta1=x\n", True, "beta1: expected a number, found 'x'"),
+    (TEST_COEFFICIENTS, False, "make it with 'dp3d-lmp voronoi"),
+])
+def test_large_dens_without_its_inputs_is_a_clear_error(tmp_path, coefficients, densities,
+                                                        message):
+    out = _large_dens_case(tmp_path, coefficients, densities)
+    assert out.returncode != 0
+    assert message in out.stderr + out.stdout
+    assert "Traceback" not in out.stderr
+
+
+def test_sig_n_without_large_dens_is_not_supported_yet(tmp_path):
+    out = _large_dens_case(tmp_path, TEST_COEFFICIENTS, extra=(
+        ("large_dens=0.9", "none"),))
+    assert out.returncode != 0 and "sig_N (bond strength in tension)" in out.stderr + out.stdout
