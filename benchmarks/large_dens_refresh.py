@@ -79,8 +79,8 @@ def main() -> None:
         results = [(s, *run(case, s)) for s in STRAINS]
     grid = np.linspace(0.70, TARGET - 0.005, 40)
     ref = np.interp(grid, results[0][3], results[0][4])
-    lines = ["| refresh strain | tessellations | wall time (s) | time / reference | max dev. of p(ρ) | RMS dev. |",
-             "|---|---|---|---|---|---|"]
+    lines = ["| refresh strain | tessellations | wall time (s) | time / reference "
+             "| max dev. of p(ρ) | RMS dev. |", "|---|---|---|---|---|---|"]
     for s, wall, n, d, p in results:
         dev = np.interp(grid, d, p) / ref - 1.0
         lines.append(f"| {s:.0e} | {n} | {wall:.1f} | {wall / results[0][1]:.2f} | "

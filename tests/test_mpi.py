@@ -65,3 +65,57 @@ def test_one_and_two_ranks_agree(tmp_path):
     for p1, p2 in zip(c1.particles, c2.particles, strict=True):
         for a, b in zip(p1.extra, p2.extra, strict=True):
             assert abs(float(a) - float(b)) <= 1e-9 * scale
+
+
+@pytest.mark.parametrize("alpha2, tolerance", [(0.0, 1e-9), (100.0, 1e-5)])
+def test_large_dens_on_one_and_two_ranks(tmp_path, alpha2, tolerance):
+    """large_dens from a jammed packing, 5000 steps with four tessellations: the local
+    densities of the particles near the rank boundary reach the other rank's contacts as
+    ghosts (fix dp3d/local_density's forward communication).
+
+    Without the density term of eq. (18) (alpha2 = 0) the stresses agree to 1e-9, the
+    tolerance of the test above. With it they agree to 1e-5 only: LAMMPS's compute
+    voronoi/atom gives about ten of these 200 cells a volume that differs between 1 and 2
+    ranks by up to 3e-4 relative (measured; the cells on the rank boundary), and the run
+    carries that difference (measured: 1.3e-7 on the stresses; docs/contact_laws.md)."""
+    mpirun = BIN / "mpirun"
+    if not mpirun.exists():
+        pytest.skip("the mpich wheel's mpirun is missing")
+    jam = tmp_path / "jam"
+    shutil.copytree(ROOT / "examples" / "elastic_compaction", jam,
+                    ignore=shutil.ignore_patterns("output", "lammps"))
+    p = jam / "input_dp3D"
+    p.write_text(p.read_text().replace("density>=0.6700E+00", "epsvdot<=0.1000E-07\n"
+                                       "time>=0.2000E+05")
+                 .replace("epszdot=-0.1000E-03", "epszdot=-0.1000E-03\npressure=0.1000E+07"))
+    run([str(BIN / "dp3d-lmp"), str(jam)])
+    case = tmp_path / "ld"
+    case.mkdir()
+    (case / "gas200").write_text(format_coord(read_coord(
+        sorted((jam / "output").glob("_coord*"))[-1])))
+    text = p.read_text().replace("epsvdot<=0.1000E-07\ntime>=0.2000E+05", "timestep>=5000")
+    text = text.replace("\npressure=0.1000E+07", "")
+    for a, b in (("\njamming\n", "\nelasto_plasticity\n"),
+                 ("# constant_velocity gravity thermal\nnone",
+                  "# constant_velocity gravity thermal\nlarge_dens=0.8"),
+                 ("# friction parameters:", "# plastic parameters (Pa for stress):\n"
+                  "sigy(1)=0.1000E+09\nMstrain=0.\n\n# friction parameters:")):
+        assert a in text, a
+        text = text.replace(a, b)
+    (case / "input_dp3D").write_text(text)
+    (case / "harthong_coefficients").write_text(
+        "# test values\nalpha1=6.7\nbeta1=0.\ngamma1=0.\ndelta1=0.\n"
+        f"alpha2={alpha2}\n")
+    run([str(BIN / "dp3d-lmp"), "voronoi", str(case / "gas200")])
+    run([str(BIN / "dp3d-lmp"), str(case), "--out", str(tmp_path / "one")])
+    run([str(mpirun), "-np", "2", str(BIN / "dp3d-lmp"), str(case), "--out",
+         str(tmp_path / "two")])
+    log = (tmp_path / "one" / "log").read_text()
+    every = int(log.split("refreshed every ")[1].split()[0])
+    assert 5000 // every >= 3                            # several tessellations
+    one, two = last_row(tmp_path / "one" / "tstress"), last_row(tmp_path / "two" / "tstress")
+    assert one["timestep"] == two["timestep"] == 5000
+    assert one["pressure"] > 1e6
+    scale = max(abs(one[k]) for k in ("sig_xx", "sig_yy", "sig_zz"))
+    for k in ("sig_xx", "sig_yy", "sig_zz", "sig_xy", "sig_xz", "sig_yz", "pressure"):
+        assert abs(two[k] - one[k]) <= tolerance * scale, k
