@@ -9,7 +9,7 @@ from pathlib import Path
 from dp3d_lmp.translators.errors import Dp3dInputError
 
 SUBCOMMANDS = ("run", "translate", "coord", "gas", "plot", "info", "view", "tag", "spy",
-               "mixture", "rmobj", "bc", "cut_cyl", "voronoi")
+               "mixture", "rmobj", "bc", "cut_cyl", "voronoi", "ref_sphere", "ref_rect")
 
 EPILOG = """examples:
   dp3d-lmp examples/elastic_compaction             translate and run; outputs in CASE/output/
@@ -27,6 +27,8 @@ EPILOG = """examples:
   dp3d-lmp bc cylp85_rm --axis z                   two z planes instead of periodicity (-bc)
   dp3d-lmp cut_cyl p4000 --radius 8e-3 --inner 2e-3   a hollow cylinder of particles (-cut_cyl)
   dp3d-lmp voronoi p4kpartp5                       p4kpartp5_voronoi_dens (vdp3D -dens)
+  dp3d-lmp ref_sphere p400 12 57                   p400_ref: a reference sphere (-ref_sphere)
+  dp3d-lmp ref_rect p400 12 57 --normal z          p400_ref: a reference slice (-ref_rect)
 """
 
 
@@ -47,6 +49,10 @@ EXAMPLES = {
     "cut_cyl": "dp3d-lmp cut_cyl p4000 --radius 8e-3 --inner 2e-3   (writes p4000_rm; "
                "cdp3D -cut_cyl)",
     "voronoi": "dp3d-lmp voronoi p4kpartp5   (writes p4kpartp5_voronoi_dens; vdp3D -dens)",
+    "ref_sphere": "dp3d-lmp ref_sphere p400 12 57   (writes p400_ref: centre particle 12, "
+                  "through particle 57; vdp3D -ref_sphere)",
+    "ref_rect": "dp3d-lmp ref_rect p400 12 57 --normal z   (writes p400_ref: corners at "
+                "particles 12 and 57; vdp3D -ref_rect)",
 }
 
 
@@ -160,6 +166,19 @@ def _parser() -> argparse.ArgumentParser:
                         **_example("voronoi"))
     vo.add_argument("file", type=Path)
     vo.add_argument("--overwrite", action="store_true")
+    rs = sub.add_parser("ref_sphere", help="FILE_ref: a reference sphere centred on particle I "
+                        "through particle J, like vdp3D -ref_sphere (docs/outputs.md)",
+                        **_example("ref_sphere"))
+    rr = sub.add_parser("ref_rect", help="FILE_ref: a reference slice with corners at particles "
+                        "I and J, like vdp3D -ref_rect (docs/outputs.md)",
+                        **_example("ref_rect"))
+    for q in (rs, rr):
+        q.add_argument("file", type=Path)
+        q.add_argument("i", type=int, help="particle number (1-based)")
+        q.add_argument("j", type=int, help="particle number (1-based)")
+        q.add_argument("--overwrite", action="store_true")
+    rr.add_argument("--normal", choices=("x", "y", "z"), required=True,
+                    help="the axis normal to the slice")
     inf = sub.add_parser("info", help="numbers of a coordinate file, like cdp3D -info; e.g. "
                          "dp3d-lmp info examples/elastic_compaction/gas200",
                          **_example("info"))
@@ -239,6 +258,14 @@ def main(argv: list[str] | None = None) -> int:
             from .view import write_voronoi_densities
 
             _say(f"wrote {write_voronoi_densities(args.file, args.overwrite)}")
+            return 0
+        if args.command in ("ref_sphere", "ref_rect"):
+            from .editing import write_reference
+
+            normal = getattr(args, "normal", None)
+            target = write_reference(args.file, args.command[4:], args.i, args.j, normal,
+                                     args.overwrite)
+            _say(f"wrote {target}")
             return 0
         if args.command in ("rmobj", "bc", "cut_cyl"):
             from . import boundaries

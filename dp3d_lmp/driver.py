@@ -126,8 +126,8 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
             for name, formula in (("dp3d_timestep", "step"), ("dp3d_time", "time"),
                                   ("dp3d_atoms", "atoms")):     # driver I/O only
                 lmp.command(f"variable {name} equal {formula}")
-            if tr.meta.get("particle_stress"):     # the stress columns of _coord files
-                lmp.command("compute dp3d_pvirial all dp3d/particle_virial")
+            if tr.meta.get("particle_stress") and not tr.meta.get("particle_virial_in_case"):
+                lmp.command("compute dp3d_pvirial all dp3d/particle_virial")  # _coord columns
             tracked = any(p.tagged or p.spied for p in tr.coord.particles)
             if tr.case.schedule("writing contact history files")[0] != "none" or tracked:
                 lmp.command("compute dp3d_contacts all dp3d/contacts")

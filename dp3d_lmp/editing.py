@@ -53,3 +53,24 @@ def mixture(path: Path, fraction: float, material: int, label: str, seed: int,
     target = path.with_name(f"{path.name}_mixt")
     write_coord(dataclasses.replace(c, particles=parts), target, overwrite)
     return target
+
+
+def write_reference(path: Path, kind: str, i: int, j: int, normal: str | None,
+                    overwrite: bool = False) -> Path:
+    """vdp3D -ref_sphere / -ref_rect: FILE_ref, the reference sphere centred on particle i
+    through particle j, or the slice with corners at particles i and j (docs/outputs.md)."""
+    from dp3d_lmp.translators.reference_volume import (
+        format_reference,
+        read_reference,
+        reference_from_particles,
+    )
+
+    c = read_coord(path)
+    target = path.with_name(f"{path.name}_ref")
+    if target.exists() and not overwrite:
+        raise FileExistsError(f"{target} exists; refusing to overwrite it")
+    axis = None if normal is None else tuple(1.0 if a == normal else 0.0 for a in "xyz")
+    ref = reference_from_particles(c, "sphere" if kind == "sphere" else "slice", i, j, axis)
+    target.write_text(format_reference(ref))
+    read_reference(target)     # what was written reads back (a slice of no volume fails)
+    return target

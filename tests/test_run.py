@@ -275,7 +275,9 @@ def test_output_path_with_a_space_is_refused(example_copy, tmp_path):
     assert "has a space in its path" in text and not out.exists()
 
 
-def test_large_dens_names_the_missing_coefficients(example_copy, tmp_path):
+def test_large_dens_in_the_jamming_mode_is_refused(example_copy, tmp_path):
+    """large_dens is a plastic law (guide 2.7): in the jamming mode it is a clear error
+    (its missing coefficients: tests/test_large_dens.py)."""
     p = example_copy / "input_dp3D"
     text = p.read_text()
     assert "# general key words:" in text
@@ -287,5 +289,4 @@ def test_large_dens_names_the_missing_coefficients(example_copy, tmp_path):
     rc, text = run([str(BIN / "dp3d-lmp"), "translate", str(example_copy), "-o",
                     str(tmp_path / "t")])
     assert rc == 2 and "Traceback" not in text
-    assert "not supported yet: large_dens=0.9" in text
-    assert "alpha1(m), beta1(m), gamma1(m), delta1 and alpha2(m)" in text
+    assert "large_dens acts in the elasto_plasticity mode (guide 2.7)" in text

@@ -39,6 +39,13 @@ from .objects import (
     plane_fixes,
     stress_references,
 )
+from .reference_volume import (
+    ReferenceVolume,
+    check_inside,
+    read_reference,
+    reference_commands,
+    reference_path,
+)
 from .stress_ref import check_stress_ref, controller_gains, object_stress_control
 from .support import check_supported
 from .units import LENGTH_SCALES, RADIUS_WARN_RANGE_M, density_si
@@ -204,8 +211,15 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
     every = (refresh_steps(rate_max, numerics.timestep) if large_dens is not None else 0)
     if every:
         notes.append(f"large_dens: local densities refreshed every {every} steps")
+    ref_path = reference_path(coord)
+    reference = read_reference(ref_path) if ref_path is not None and ref_path.exists() else None
+    if reference is not None:
+        check_inside(reference, coord)
+        notes.append(f"reference volume: the {reference.kind} of {ref_path} gives the density"
+                     + (" and the stress" if _reference_stress(case, reference) else ""))
     lmp = _case_lmp(case, coord, box, radii, estar, laws, max(present) + 1, numerics, rates,
-                    plastic_options, "contact_history.si" in extra_files, planes, every)
+                    plastic_options, "contact_history.si" in extra_files, planes, every,
+                    reference, scale)
     vsolid = sum(4.0 / 3.0 * math.pi * r ** 3 for r in radii)
     meta = {
         "dp3d_lmp_version": VERSION,
@@ -220,6 +234,8 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
         "solid_volume_m3": vsolid,
         "material_stress_columns": material_stress_columns(coord),
         "particle_stress": writes_coordinates(case),
+        # compute dp3d_pvirial is in case.lmp (the reference volume's stress needs it)
+        "particle_virial_in_case": _reference_stress(case, reference),
         "objects": [{"fix": p.fix_id, "number": p.number} for p in planes],
         "run_chunk": RUN_CHUNK,
         "dump_every": _dump_every(case, numerics.timestep, rates, box, vsolid),
@@ -366,7 +382,8 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
               estar: dict[tuple[int, int], float], laws: dict[tuple[int, int], str],
               ntypes: int, numerics: Numerics, rates: tuple[float, float, float],
               plastic_options: dict[str, str], restart_history: bool = False,
-              planes: list[ObjectFix] | None = None, large_dens_every: int = 0) -> str:
+              planes: list[ObjectFix] | None = None, large_dens_every: int = 0,
+              reference: ReferenceVolume | None = None, scale: float = 1.0) -> str:
     r_mean = sum(radii) / len(radii)
     pc = case.value("numerical parameters", "potential_contact")
     if pc is not None:
@@ -404,8 +421,10 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         + _plastic_style(case, plastic_options)
         + (" history_file ${dp3d_dir}/contact_history.si" if restart_history else "")
         + (" material_stress yes" if len(material_stress_columns(coord)) else "")
-        # the per-particle stress columns of the _coord files (guide 3.1.30, eq. 61)
-        + (" particle_stress yes" if writes_coordinates(case) else ""),
+        # the per-particle stress columns of the _coord files (guide 3.1.30, eq. 61), and
+        # the stress of a reference volume
+        + (" particle_stress yes" if writes_coordinates(case)
+           or _reference_stress(case, reference) else ""),
     ]
     if large_dens_every:
         out += local_density_commands(large_dens_every)
@@ -451,13 +470,17 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
     if damping:
         out += ["# Cundall local non-viscous damping (notes section 7)",
                 f"fix dp3d_damping all damping/cundall {damping:.10e} {damping:.10e}"]
+    ref_lines, ref_formulas = ([], {}) if reference is None else reference_commands(
+        reference, scale, box, _reference_stress(case, reference))
+    out += ref_lines
     out += [
         "",
         "# Macroscopic measures (dp3D signs: stress tension positive, pressure compression "
         "positive; docs/units.md)",
         f"variable dp3d_vsolid equal {vsolid:.16e}",
         f"variable dp3d_volume equal {volume}",
-        "variable dp3d_density equal v_dp3d_vsolid/v_dp3d_volume",
+        "variable dp3d_density equal " + ("v_dp3d_vsolid/v_dp3d_volume" if reference is None
+                                          else ref_formulas["density"]),
         f"variable dp3d_eps_xx equal ln({length[0]}/{start[0]:.16e})",
         f"variable dp3d_eps_yy equal ln({length[1]}/{start[1]:.16e})",
         f"variable dp3d_eps_zz equal ln({length[2]}/{start[2]:.16e})",
@@ -472,11 +495,15 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         if k - 1 in refs:    # guide 4.5: the stress on the stress_ref object
             out.append(f"variable dp3d_sig_{name[3:]} equal f_{refs[k - 1].fix_id}[5]")
             continue
+        if f"sig_{name[3:]}" in ref_formulas:    # the reference volume's (guide 3.1.27)
+            out.append(f"variable dp3d_sig_{name[3:]} equal {ref_formulas[f'sig_{name[3:]}']}")
+            continue
         # eq. (63) over the packing's volume (LAMMPS's pressure divides by the box's)
         out.append(f"variable dp3d_sig_{name[3:]} equal -c_dp3d_stress[{k}]*vol/v_dp3d_volume"
                    if walls else f"variable dp3d_sig_{name[3:]} equal -c_dp3d_stress[{k}]")
     out.append("variable dp3d_pressure equal "
-               + ("-(v_dp3d_sig_xx+v_dp3d_sig_yy+v_dp3d_sig_zz)/3.0" if refs
+               + ("-(v_dp3d_sig_xx+v_dp3d_sig_yy+v_dp3d_sig_zz)/3.0"
+                  if refs or "sig_xx" in ref_formulas
                   else "c_dp3d_stress*vol/v_dp3d_volume" if walls else "c_dp3d_stress"))
     if material_stress_columns(coord):
         out += ["# composite: stress partition per material, guide eq. (64); the materials'",
@@ -616,6 +643,10 @@ def _plastic_style(case: Case, options: dict[str, str]) -> str:
     if "rot_elast_only" in case.flags("general key words"):
         out += " rot_elast_only yes"
     return out
+
+
+def _reference_stress(case: Case, reference: ReferenceVolume | None) -> bool:
+    return reference is not None and "stress_ref" in case.flags("general key words")
 
 
 def writes_coordinates(case: Case) -> bool:

@@ -50,12 +50,19 @@ def check_stress_ref(case: Case, coord: CoordFile) -> None:
         raise Dp3dInputError(f"object {marked[0]} is marked '. stress_ref' but '# general key "
                              "words:' of input_dp3D lacks 'stress_ref': give both (guide 4.5)",
                              where)
+    ref = Path(f"{coord.path}_ref") if coord.path else None
+    if marked and ref is not None and ref.exists():
+        raise Dp3dInputError(f"both a reference volume ({ref}) and objects marked '. "
+                             "stress_ref': give one source of reference stresses (guide 4.5)",
+                             case.path)
     if flag and not marked:
-        ref = Path(f"{coord.path}_ref") if coord.path else None
         if ref is not None and ref.exists():
-            raise NotSupportedYet(f"not supported yet: the reference volume of {ref} (guide "
-                                  "3.1.23-24); stress_ref works with objects marked "
-                                  "'. stress_ref' (guide 4.5)", case.path)
+            if any(case.value("loading conditions", f"sig{a}{a}") is not None for a in AXES) \
+                    or case.value("loading conditions", "pressure") is not None:
+                raise NotSupportedYet(f"not supported yet: stress control from the reference "
+                                      f"volume of {ref}; its stress is measured (tstress, stop "
+                                      "conditions) but does not drive the box", case.path)
+            return
         raise Dp3dInputError("'stress_ref' under '# general key words:' needs an object "
                              f"marked '. stress_ref' in {where} (guide 4.5) or a reference "
                              f"volume file {where}_ref", case.path)

@@ -1,0 +1,131 @@
+"""Reference volumes (guide 3.1.27-28, 4.5): the density, and with stress_ref the stress,
+of the particles whose centre lies inside a sphere or a slice that deforms with the box."""
+
+import math
+import shutil
+import subprocess
+
+import pytest
+from conftest import BIN, EXAMPLES, read_rows
+
+from dp3d_lmp.translators.coordfile import read_coord
+
+
+def _case(tmp_path, ref_text: str | None, general: str = "stress_ref",
+          extra: tuple[tuple[str, str], ...] = ()):
+    case = tmp_path / "case"
+    shutil.copytree(EXAMPLES / "elastic_compaction", case,
+                    ignore=shutil.ignore_patterns("output", "lammps"))
+    p = case / "input_dp3D"
+    text = p.read_text()
+    for a, b in (("# constant_velocity gravity thermal\nnone",
+                  f"# constant_velocity gravity thermal\n{general}"),
+                 ("density>=0.6700E+00", "density>=0.6600E+00"), *extra):
+        assert a in text, a
+        text = text.replace(a, b)
+    p.write_text(text)
+    if ref_text is not None:
+        (case / "gas200_ref").write_text(ref_text)
+    return case
+
+
+def test_reference_sphere_density_and_stress(tmp_path):
+    """A sphere of 0.3 box lengths at the box centre (written by dp3d-lmp ref_sphere's
+    format): at the end of the compaction, tstress's density and stress are those of the
+    particles whose centre lies in the sphere, moved and scaled with the box, recomputed
+    here from the last _coord file (its per-particle stresses, eq. 61, times their
+    volumes), to 1e-9; the density inside is within 5 % of the box's (a homogeneous
+    compaction)."""
+    c = read_coord(EXAMPLES / "elastic_compaction" / "gas200")
+    lo, hi = c.box[:3], c.box[3:]
+    mid0 = [0.5 * (lo[k] + hi[k]) for k in range(3)]
+    len0 = [hi[k] - lo[k] for k in range(3)]
+    r0 = 0.3 * min(len0)
+    case = _case(tmp_path, "# test\nsphere " + " ".join(f"{v!r}" for v in (*mid0, r0)) + "\n")
+    out = subprocess.run([str(BIN / "dp3d-lmp"), str(case)], capture_output=True, text=True,
+                         timeout=600)
+    assert out.returncode == 0, out.stdout + out.stderr
+    o = case / "output"
+    assert "reference volume: the sphere" in (o / "log").read_text()
+    last = read_rows(o / "tstress")[-1]
+    final = read_coord(sorted(q for q in o.glob("_coord*") if q.name[6:].isdigit())[-1])
+    flo, fhi = final.box[:3], final.box[3:]
+    length = [fhi[k] - flo[k] for k in range(3)]
+    centre = [0.5 * (flo[k] + fhi[k]) for k in range(3)]     # mid0 moved affinely
+    r = r0 * (math.prod(length) / math.prod(len0)) ** (1 / 3)
+    inside = [p for p in final.particles
+              if math.dist((p.x, p.y, p.z), centre) < r]
+    assert 10 < len(inside) < 150
+    v_ref = 4 / 3 * math.pi * r ** 3
+    solid = sum(4 / 3 * math.pi * p.radius ** 3 for p in inside)
+    assert last["density"] == pytest.approx(solid / v_ref, rel=1e-9)
+    box_density = sum(4 / 3 * math.pi * p.radius ** 3 for p in final.particles) / math.prod(
+        length)
+    assert last["density"] == pytest.approx(box_density, rel=0.05)
+    # the stress of the sphere: sum of the particles' sigma_i V_i over V_ref, with
+    # V_i = (4/3) pi R^3 / rho the volume of eq. (61) the _coord columns use
+    for k, name in enumerate(("sig_xx", "sig_yy", "sig_zz", "sig_xy", "sig_xz", "sig_yz")):
+        total = sum(float(p.extra[k]) * (4 / 3 * math.pi * p.radius ** 3 / last["density"])
+                    for p in inside)
+        scale = max(abs(last[n]) for n in ("sig_xx", "sig_yy", "sig_zz"))
+        assert abs(last[name] - total / v_ref) <= 1e-9 * scale, name
+    assert last["sig_zz"] < 0 and last["pressure"] > 0
+
+
+def test_reference_slice_gives_the_density_only_without_stress_ref(tmp_path):
+    """A slice (block between two corners) without the general key word stress_ref: the
+    density is that of the slice, the stress stays Love's over the box."""
+    c = read_coord(EXAMPLES / "elastic_compaction" / "gas200")
+    lo, hi = c.box[:3], c.box[3:]
+    a = [lo[k] + 0.2 * (hi[k] - lo[k]) for k in range(3)]
+    b = [lo[k] + 0.8 * (hi[k] - lo[k]) for k in range(3)]
+    case = _case(tmp_path, "slice " + " ".join(f"{v!r}" for v in (*a, *b, 0.0, 0.0, 1.0))
+                 + "\n", general="none")
+    out = subprocess.run([str(BIN / "dp3d-lmp"), "translate", str(case), "-o",
+                          str(tmp_path / "t")], capture_output=True, text=True)
+    assert out.returncode == 0, out.stdout + out.stderr
+    lmp = (tmp_path / "t" / "case.lmp").read_text()
+    assert "region dp3d_ref block v_dp3d_ref_x1" in lmp
+    assert "variable dp3d_density equal c_dp3d_ref_solid/v_dp3d_ref_volume" in lmp
+    assert "variable dp3d_sig_zz equal -c_dp3d_stress[3]" in lmp
+    assert "dp3d_ref_w" not in lmp and "particle_virial" not in lmp
+
+
+def test_ref_tools_write_the_file(tmp_path):
+    """dp3d-lmp ref_sphere FILE I J: centre particle I, radius the distance to J; ref_rect:
+    the corners at I and J with the given normal; neither overwrites."""
+    src = tmp_path / "p"
+    shutil.copy(EXAMPLES / "elastic_compaction" / "gas200", src)
+    out = subprocess.run([str(BIN / "dp3d-lmp"), "ref_sphere", str(src), "3", "7"],
+                         capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    from dp3d_lmp.translators.reference_volume import read_reference
+
+    c = read_coord(src)
+    ref = read_reference(tmp_path / "p_ref")
+    p3, p7 = c.particles[2], c.particles[6]
+    assert ref.kind == "sphere" and ref.values[:3] == pytest.approx((p3.x, p3.y, p3.z))
+    assert ref.values[3] == pytest.approx(math.dist((p3.x, p3.y, p3.z), (p7.x, p7.y, p7.z)))
+    again = subprocess.run([str(BIN / "dp3d-lmp"), "ref_rect", str(src), "3", "7", "--normal",
+                            "z"], capture_output=True, text=True)
+    assert again.returncode != 0 and "refusing to overwrite" in again.stderr + again.stdout
+    ok = subprocess.run([str(BIN / "dp3d-lmp"), "ref_rect", str(src), "3", "7", "--normal",
+                         "z", "--overwrite"], capture_output=True, text=True)
+    assert ok.returncode == 0, ok.stderr
+    assert read_reference(tmp_path / "p_ref").kind == "slice"
+
+
+@pytest.mark.parametrize("ref_text, general, extra, message", [
+    ("sphere 0 0 0\n", "stress_ref", (), "expected 'sphere CX CY CZ R'"),
+    ("slice 0 0 0 1e-4 1e-4 1e-4 1 1 0\n", "stress_ref", (), "expected one along x, y or z"),
+    ("sphere 0 0 0 1.0\n", "stress_ref", (), "leaves the box"),
+    ("sphere 0 0 0 1e-4\n", "stress_ref", (("epszdot=-0.1000E-03",
+                                             "epszdot=-0.1000E-03\nsigzz=-0.1000E+07"),),
+     "not supported yet: stress control from the reference volume"),
+])
+def test_reference_volume_mistakes(tmp_path, ref_text, general, extra, message):
+    case = _case(tmp_path, ref_text, general, extra)
+    out = subprocess.run([str(BIN / "dp3d-lmp"), "translate", str(case), "-o",
+                          str(tmp_path / "t")], capture_output=True, text=True)
+    assert out.returncode != 0
+    assert message in out.stderr + out.stdout and "Traceback" not in out.stderr

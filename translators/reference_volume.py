@@ -1,0 +1,164 @@
+"""Reference volumes (guide 3.1.27-28, 4.5): '<coordinate file>_ref', a sphere or a
+rectangular slice in which dp3D measures the relative density and, with 'stress_ref', the
+stress.
+
+File format (dp3d-lmp's; the guide does not print dp3D's): comment lines start with '#';
+one line, lengths in the coordinate file's unit,
+
+    sphere CX CY CZ R
+    slice X1 Y1 Z1 X2 Y2 Z2 NX NY NZ
+
+the slice being the block between the corners (X1, Y1, Z1) and (X2, Y2, Z2), with a normal
+(NX, NY, NZ) along x, y or z. 'dp3d-lmp ref_sphere' and 'dp3d-lmp ref_rect' write it
+(vdp3D -ref_sphere, -ref_rect).
+
+In the run, the volume deforms with the box: its centre (a slice: its corners) moves
+affinely with the box, a sphere's radius scales as the cube root of the box volume. The
+density is the volume of the particles whose centre lies inside over the reference volume;
+the stress is Love's sum, eq. (63), of those particles' shares (eq. 64, compute
+dp3d/particle_virial) over the reference volume.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+from .coordfile import CoordFile
+from .errors import Dp3dInputError
+
+AXES = "xyz"
+
+
+@dataclass(frozen=True)
+class ReferenceVolume:
+    kind: str                   # sphere | slice
+    values: tuple[float, ...]   # coordinate-file unit
+    path: str
+
+    def volume(self) -> float:
+        if self.kind == "sphere":
+            return 4.0 / 3.0 * math.pi * self.values[3] ** 3
+        a, b = self.values[:3], self.values[3:6]
+        return abs((b[0] - a[0]) * (b[1] - a[1]) * (b[2] - a[2]))
+
+
+def reference_path(coord: CoordFile) -> Path | None:
+    return Path(f"{coord.path}_ref") if coord.path else None
+
+
+def read_reference(path: Path) -> ReferenceVolume:
+    lines = [(n, raw.split("#", 1)[0].split()) for n, raw in
+             enumerate(path.read_text().splitlines(), start=1)]
+    lines = [(n, w) for n, w in lines if w]
+    if len(lines) != 1:
+        raise Dp3dInputError("expected one line, 'sphere CX CY CZ R' or 'slice X1 Y1 Z1 X2 Y2 "
+                             f"Z2 NX NY NZ', found {len(lines)}", str(path))
+    n, words = lines[0]
+    kind, nums = words[0], words[1:]
+    want = {"sphere": 4, "slice": 9}.get(kind)
+    if want is None or len(nums) != want:
+        raise Dp3dInputError("expected 'sphere CX CY CZ R' or 'slice X1 Y1 Z1 X2 Y2 Z2 NX NY "
+                             f"NZ', found '{' '.join(words)}'", str(path), n)
+    try:
+        values = tuple(float(v.replace("D", "E")) for v in nums)
+    except ValueError:
+        raise Dp3dInputError(f"expected numbers after '{kind}', found '{' '.join(nums)}'",
+                             str(path), n) from None
+    ref = ReferenceVolume(kind, values, str(path))
+    if kind == "sphere" and values[3] <= 0.0:
+        raise Dp3dInputError(f"sphere radius {values[3]}: expected > 0", str(path), n)
+    if kind == "slice":
+        normal = values[6:9]
+        if sum(1 for v in normal if v != 0.0) != 1:
+            raise Dp3dInputError(f"slice normal {normal}: expected one along x, y or z",
+                                 str(path), n)
+        if ref.volume() == 0.0:
+            raise Dp3dInputError("slice: its two corners bound no volume", str(path), n)
+    return ref
+
+
+def format_reference(ref: ReferenceVolume) -> str:
+    head = "# dp3d-lmp reference volume (guide 3.1.27-28): lengths in the coordinate file's unit"
+    return f"{head}\n{ref.kind} " + " ".join(f"{v:.12e}" for v in ref.values) + "\n"
+
+
+def check_inside(ref: ReferenceVolume, coord: CoordFile) -> None:
+    """The reference volume must lie inside the box: particles are counted by their
+    centre, and the images of a periodic box are not."""
+    lo, hi = coord.box[:3], coord.box[3:]
+    if ref.kind == "sphere":
+        c, r = ref.values[:3], ref.values[3]
+        inside = all(lo[k] <= c[k] - r and c[k] + r <= hi[k] for k in range(3))
+    else:
+        pts = (ref.values[:3], ref.values[3:6])
+        inside = all(lo[k] <= p[k] <= hi[k] for p in pts for k in range(3))
+    if not inside:
+        raise Dp3dInputError(f"the reference {ref.kind} leaves the box of {coord.path}: "
+                             "particles are counted by their centre inside it, within the box",
+                             ref.path)
+
+
+def reference_commands(ref: ReferenceVolume, scale: float, box: list[float], stress: bool
+                       ) -> tuple[list[str], dict[str, str]]:
+    """LAMMPS commands of the reference volume, and the formulas they define: 'density',
+    and with stress the six components 'sig_xx' ... (dp3D's sign, tension positive)."""
+    mid0 = [0.5 * (box[k] + box[k + 3]) for k in range(3)]
+    len0 = [box[k + 3] - box[k] for k in range(3)]
+    vol0 = len0[0] * len0[1] * len0[2]
+    lo, hi, ln = ("xlo", "ylo", "zlo"), ("xhi", "yhi", "zhi"), ("lx", "ly", "lz")
+
+    def affine(k: int, x0: float) -> str:      # a point that moves with the box
+        return (f"0.5*({lo[k]}+{hi[k]})+({x0 * scale - mid0[k]:.16e})*{ln[k]}/"
+                f"{len0[k]:.16e}")
+
+    out = ["# reference volume of guide 3.1.27-28 (" + Path(ref.path).name + "), deforming with "
+           "the box: the density", "# (and the stress) of the particles whose centre is inside"]
+    if ref.kind == "sphere":
+        for k in range(3):
+            out.append(f"variable dp3d_ref_c{AXES[k]} equal {affine(k, ref.values[k])}")
+        out += [f"variable dp3d_ref_r equal {ref.values[3] * scale:.16e}*(vol/{vol0:.16e})^"
+                "(1.0/3.0)",
+                "variable dp3d_ref_volume equal 4.0/3.0*PI*v_dp3d_ref_r^3",
+                "region dp3d_ref sphere v_dp3d_ref_cx v_dp3d_ref_cy v_dp3d_ref_cz v_dp3d_ref_r"]
+    else:
+        a, b = ref.values[:3], ref.values[3:6]
+        bounds = []
+        for k in range(3):
+            x1, x2 = sorted((a[k], b[k]))
+            out.append(f"variable dp3d_ref_{AXES[k]}1 equal {affine(k, x1)}")
+            out.append(f"variable dp3d_ref_{AXES[k]}2 equal {affine(k, x2)}")
+            bounds += [f"v_dp3d_ref_{AXES[k]}1", f"v_dp3d_ref_{AXES[k]}2"]
+        out += ["variable dp3d_ref_volume equal (v_dp3d_ref_x2-v_dp3d_ref_x1)*"
+                "(v_dp3d_ref_y2-v_dp3d_ref_y1)*(v_dp3d_ref_z2-v_dp3d_ref_z1)",
+                "region dp3d_ref block " + " ".join(bounds) + " units box"]
+    out += ["variable dp3d_pvol atom 4.0/3.0*PI*radius^3",
+            "compute dp3d_ref_solid all reduce/region dp3d_ref sum v_dp3d_pvol"]
+    formulas = {"density": "c_dp3d_ref_solid/v_dp3d_ref_volume"}
+    if stress:
+        out += ["compute dp3d_pvirial all dp3d/particle_virial",
+                "compute dp3d_ref_w all reduce/region dp3d_ref sum "
+                + " ".join(f"c_dp3d_pvirial[{k}]" for k in range(1, 7))]
+        for k, c in enumerate(("xx", "yy", "zz", "xy", "xz", "yz"), start=1):
+            formulas[f"sig_{c}"] = f"-c_dp3d_ref_w[{k}]/v_dp3d_ref_volume"
+    return out, formulas
+
+
+def reference_from_particles(coord: CoordFile, kind: str, i: int, j: int,
+                             normal: tuple[float, float, float] | None = None
+                             ) -> ReferenceVolume:
+    """vdp3D -ref_sphere / -ref_rect with particle numbers instead of rasmol picks: the
+    sphere centred on particle i through particle j's centre, or the slice with corners
+    at the centres of i and j."""
+    n = coord.n_particles
+    for k in (i, j):
+        if not 1 <= k <= n:
+            raise Dp3dInputError(f"particle {k}: expected a number in 1..{n}", coord.path)
+    p, q = coord.particles[i - 1], coord.particles[j - 1]
+    path = f"{coord.path}_ref"
+    if kind == "sphere":
+        r = math.dist((p.x, p.y, p.z), (q.x, q.y, q.z))
+        return ReferenceVolume("sphere", (p.x, p.y, p.z, r), path)
+    assert normal is not None
+    return ReferenceVolume("slice", (p.x, p.y, p.z, q.x, q.y, q.z, *normal), path)
