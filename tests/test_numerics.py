@@ -137,3 +137,18 @@ def test_rotation_and_velocity_keywords_reach_the_input(tmp_path):
     lmp = translate(parse_input_text(text), coord, tmp_path).case_lmp
     assert "fix dp3d_integrate all nve\n" in lmp + "\n"     # no rotations integrated
     assert "velocity constant" in lmp                      # v = l0 epsdot
+
+
+@pytest.mark.parametrize("fixed_dt, warns", [(0.05, True), (0.005, False)])
+def test_a_fixed_dt_far_above_the_safe_step_warns(fixed_dt, warns):
+    """Guide 2.7's fixed_dt=0.05 s, with the masses dp3d-lmp computes for its 0.5 mm
+    particles (Rayleigh time ~0.09 s), is 0.57 of the Rayleigh time: a warning that names
+    safe_dt (above 0.2 of it); a tenth of that step passes silently."""
+    from dp3d_lmp.translators.numerics import choose_numerics
+
+    n = choose_numerics(r_min=4.75e-4, d_mean=1e-3, materials={1: (1e11, 0.34, 7890.0)},
+                        estar_max=5.65e10, strain_rate=1e-4, safe_dt=0.1, upscale=1.0,
+                        fixed_dt=fixed_dt)
+    assert n.timestep == fixed_dt
+    assert ("WARNING: fixed_dt=" in n.warning and "safe_dt=" in n.warning) == warns
+    assert (fixed_dt / n.critical_time > 0.2) == warns

@@ -42,7 +42,12 @@ class Numerics:
     timestep: float          # s
     critical_time: float     # Rayleigh time of the lightest, stiffest particle, scaled
     how: str                 # one line for the log
-    warning: str = ""        # set when the loading cannot be quasi-static
+    warning: str = ""        # set when the loading cannot be quasi-static, or fixed_dt is large
+
+
+# a fixed_dt above this fraction of the Rayleigh time gets a warning (the examples use
+# safe_dt 0.01-0.1; guide 2.7's fixed_dt=0.05 s is 0.57 of it with dp3d-lmp's masses)
+FIXED_DT_WARN_FRACTION = 0.2
 
 
 def choose_numerics(*, r_min: float, d_mean: float, materials: dict[int, tuple[float, float,
@@ -76,6 +81,12 @@ def choose_numerics(*, r_min: float, d_mean: float, materials: dict[int, tuple[f
                    "mass upscaling")
     t_crit = min(rayleigh_time(r_min, rho * scale, e, nu) for e, nu, rho in materials.values())
     if fixed_dt is not None:
+        if fixed_dt > FIXED_DT_WARN_FRACTION * t_crit:
+            warning = "\n".join(w for w in (warning, (
+                f"WARNING: fixed_dt={fixed_dt:g} s is {fixed_dt / t_crit:.2g} of the Rayleigh "
+                f"time {t_crit:.4g} s with these masses (docs/numerics.md): a quasi-static "
+                f"run takes at most {FIXED_DT_WARN_FRACTION:g} of it; a dp3D fixed_dt assumes "
+                "dp3D's mass upscaling, so prefer safe_dt=")) if w)
         return Numerics(scale, fixed_dt, t_crit, how + f"; fixed_dt={fixed_dt:g} s", warning)
     return Numerics(scale, safe_dt * t_crit, t_crit,
                     how + f"; dt = safe_dt {safe_dt:g} x Rayleigh time {t_crit:.4g} s", warning)
