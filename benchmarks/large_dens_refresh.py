@@ -103,7 +103,8 @@ def main() -> None:
             f"{platform.system()}), LAMMPS {lammps.__version__}.\n\n"
             f"{table}\n\n"
             "The default, `REFRESH_STRAIN = 1e-3` in `translators/large_dens.py`, is chosen from\n"
-            "this table: see the text of docs/contact_laws.md (large_dens).\n")
+            "this table: docs/contact_laws.md (large_dens) says what it buys. The wall times\n"
+            "are of one run each on a shared 2-core machine: read them as rough ratios.\n")
         print(f"wrote {doc}")
 
 

@@ -86,3 +86,35 @@ def test_composite(tmp_path):
     assert {"_tag000075_000319", "_tag000241_000317", "_tag000103_000364"} <= set(tags)
     assert tags["_tag000075_000319"][-1]["status"] == 1.0       # 1-1: plastic
     assert all(r["status"] == 0.0 for r in tags["_tag000103_000364"])   # 2-2: hertzian
+
+
+def test_large_dens_example(tmp_path):
+    """Guide 2.7 on a 300-particle version of the example's packing (make_coord.py 300):
+    as transcribed, the case stops with the error that names the missing Harthong
+    coefficients; without_large_dens/ (the same listing without large_dens and sig_N, and
+    safe_dt for the guide's fixed_dt) compacts the particles in the cylinder between the
+    pistons, the stresses being those of the stress_ref objects (guide 4.5): the axial
+    stress of the top piston is more compressive than the radial stress of the cylinder
+    (a die), and both are the object file's."""
+    case = tmp_path / "large_dens"
+    shutil.copytree(ROOT / "examples" / "large_dens", case,
+                    ignore=shutil.ignore_patterns("output", "lammps", "*.png", "p4kpartp5*"))
+    made = subprocess.run([sys.executable, str(case / "make_coord.py"), "300"], cwd=case,
+                          capture_output=True, text=True, timeout=300)
+    assert made.returncode == 0, made.stderr
+    subprocess.run([str(BIN / "dp3d-lmp"), "voronoi", str(case / "p4kpartp5")], check=True,
+                   capture_output=True)
+    out = subprocess.run([str(BIN / "dp3d-lmp"), str(case)], capture_output=True, text=True)
+    assert out.returncode == 2 and "Traceback" not in out.stderr
+    assert "alpha1(m), beta1(m), gamma1(m), delta1 and alpha2(m)" in out.stderr + out.stdout
+    plain = case / "without_large_dens"
+    p = plain / "input_dp3D"
+    p.write_text(p.read_text().replace("density>=0.95", "density>=0.55"))
+    out = subprocess.run([str(BIN / "dp3d-lmp"), str(plain)], capture_output=True, text=True,
+                         timeout=900)
+    assert out.returncode == 0, out.stdout + out.stderr
+    last = _rows(plain / "output" / "tstress")[-1]
+    obj = _rows(plain / "output" / "object")[-1]
+    assert last["density"] >= 0.55
+    assert last["sig_zz"] == obj["sig_302"] and last["sig_xx"] == obj["sig_301"]
+    assert last["sig_zz"] < last["sig_xx"] < 0
