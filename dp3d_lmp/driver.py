@@ -22,7 +22,7 @@ from .writers import CSTATUS_COLUMNS, TSTRESS_COLUMNS, ZAVE_COLUMNS, ColumnFile,
 THERMO = ("step", "time", "dt", "v_dp3d_density", "v_dp3d_density_geom", "v_dp3d_eps_xx",
           "v_dp3d_eps_yy", "v_dp3d_eps_zz", "v_dp3d_epsmax", "v_dp3d_epsvdot", "v_dp3d_sig_xx",
           "v_dp3d_sig_yy", "v_dp3d_sig_zz", "v_dp3d_sig_xy", "v_dp3d_sig_xz", "v_dp3d_sig_yz",
-          "v_dp3d_pressure", "ke", "v_dp3d_ekin_norm", "v_dp3d_z", "v_dp3d_aoR",
+          "v_dp3d_pressure", "c_dp3d_ke", "v_dp3d_ekin_norm", "v_dp3d_z", "v_dp3d_aoR",
           "c_dp3d_state[1]", "c_dp3d_state[5]", "c_dp3d_state[6]", "atoms")
 
 
@@ -30,8 +30,9 @@ class RunFailed(Exception):
     """A run that blew up: NaN, lost atoms or LAMMPS error. The message is the diagnosis."""
 
 
-_THERMO_NAMES = {"Step": "timestep", "Time": "time", "Dt": "dt", "KinEng": "kin_energy",
-                 "Atoms": "atoms", "c_dp3d_state[1]": "n_contacts", "v_dp3d_z": "z_mean",
+# thermo keyword -> dp3D's quantity (the others: v_dp3d_NAME -> NAME)
+_THERMO_NAMES = {"step": "timestep", "time": "time", "dt": "dt", "c_dp3d_ke": "kin_energy",
+                 "atoms": "atoms", "c_dp3d_state[1]": "n_contacts", "v_dp3d_z": "z_mean",
                  "c_dp3d_state[5]": "plastic", "c_dp3d_state[6]": "plast_unl"}
 
 
@@ -64,14 +65,28 @@ def object_thermo(tr: Translation) -> dict[str, str]:
             for o in tr.meta.get("objects", []) for k, name in enumerate(OBJECT_VALUES)}
 
 
-def _record(thermo: dict, extra_names: dict[str, str] | None = None) -> dict[str, float]:
-    """The last thermo line as dp3D's quantities (timestep, density, sig_xx, ...)."""
-    r: dict[str, float] = {}
+def record_variables(keywords: tuple[str, ...], extra_names: dict[str, str] | None = None
+                     ) -> tuple[dict[str, str], list[str]]:
+    """dp3D's quantity (timestep, density, sig_xx, ...) -> the equal-style variable that
+    gives it, for each thermo keyword of a full record; and the commands that define the
+    variables of the keywords that are not variables already (step, ke, c_..., f_...)."""
     names = {**_THERMO_NAMES, **(extra_names or {})}
-    for k, v in thermo.items():
-        name = names.get(k, k.removeprefix("v_dp3d_"))
-        r[name] = float(v)
-    return r
+    out: dict[str, str] = {}
+    commands: list[str] = []
+    for k, key in enumerate(keywords):
+        name = names.get(key, key.removeprefix("v_dp3d_"))
+        if key.startswith("v_"):
+            out[name] = key[2:]
+        else:
+            out[name] = f"dp3d_rec{k}"
+            commands.append(f"variable dp3d_rec{k} equal {key}")
+    return out, commands
+
+
+def _record(lmp, variables: dict[str, str]) -> dict[str, float]:
+    """The full record at the end of a chunk (the computes are current there: LAMMPS
+    evaluates its thermo output, however short, at the last step of every run)."""
+    return {k: float(lmp.extract_variable(v)) for k, v in variables.items()}
 
 
 def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
@@ -119,8 +134,14 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
                 (out_dir / "warnings").write_text("\n".join(warnings) + "\n")
         try:
             lmp.command(f"include {lammps_dir / 'case.lmp'}")
-            lmp.command("thermo_style custom " + " ".join(
-                THERMO + tuple(f"v_dp3d_{c}" for c in material_columns) + tuple(objects)))
+            # the record is read from variables; the thermo line only marks the chunk ends
+            # (one column, so that LAMMPS does not evaluate the whole record twice a chunk)
+            full, defs = record_variables(
+                THERMO + tuple(f"v_dp3d_{c}" for c in material_columns) + tuple(objects),
+                objects)
+            for cmd in defs:
+                lmp.command(cmd)
+            lmp.command("thermo_style custom step")
             lmp.command("thermo_modify norm no")
             lmp.command(f"thermo {RUN_CHUNK}")
             for name, formula in (("dp3d_timestep", "step"), ("dp3d_time", "time"),
@@ -138,7 +159,7 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
         out_sched = Schedule(*tr.case.schedule("writing output files"))
         coord_sched = Schedule(*tr.case.schedule("writing coordinate files"))
         histc_sched = Schedule(*tr.case.schedule("writing contact history files"))
-        rec = _record(lmp.last_thermo(), objects)
+        rec = _record(lmp, full)
         out_sched.first(rec)
         coord_sched.first(rec)
         histc_sched.first(rec)
@@ -171,7 +192,7 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
             out_due, coord_due, histc_due = (out_sched.due(now), coord_sched.due(now),
                                              histc_sched.due(now))
             if out_due or coord_due or histc_due or stop:
-                rec = _record(lmp.last_thermo(), objects)
+                rec = _record(lmp, full)
             else:
                 rec = now
             if out_due or stop:

@@ -26,7 +26,7 @@ def test_jamming_scene_without_adhesion_or_friction_is_minimal(tmp_path):
     fixes = sorted(c.split()[3] for c in code if c.startswith("fix "))
     assert fixes == ["damping/cundall", "dp3d/box", "halt", "nve/sphere"]
     computes = sorted(c.split()[3] for c in code if c.startswith("compute "))
-    assert computes == ["dp3d/state", "erotate/sphere", "pressure"]
+    assert computes == ["dp3d/state", "erotate/sphere", "ke", "pressure"]
     # no ghost velocities (only friction reads them), no history, no extra machinery
     words = " ".join(code)
     for absent in ("comm_modify", "dmt", "jkr", "mindlin", "coulomb", "shear", "plastic",

@@ -518,13 +518,14 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         "# contacts of pair dp3d, tallied only on the steps that use them",
         "compute dp3d_state all dp3d/state",
         "compute dp3d_erot all erotate/sphere",
+        "compute dp3d_ke all ke",
         "variable dp3d_z equal 2.0*c_dp3d_state[1]/atoms",
         f"variable dp3d_aoR equal c_dp3d_state[2]/{r_mean:.16e}",
         "# relative density counting each overlap lens once (docs/outputs.md)",
         "variable dp3d_density_geom equal (v_dp3d_vsolid-c_dp3d_state[4])/v_dp3d_volume",
         "# normalised kinetic energy, guide eq. (24): (Ec translation + rotation)/(n max(NR))",
         "variable dp3d_ekin_norm equal ternary(c_dp3d_state[3]>0.0,"
-        "(ke+c_dp3d_erot)/(atoms*c_dp3d_state[3]),0.0)",
+        "(c_dp3d_ke+c_dp3d_erot)/(atoms*c_dp3d_state[3]),0.0)",
     ]
     conds = []
     for c in case.termination:
