@@ -26,17 +26,20 @@ using namespace FixConst;
 static constexpr int HISTORY_CAPACITY = 6;
 
 // fix ID group dp3d/object plane NX NY NZ R TYPE [rate VX VY VZ VR]
-// fix ID group dp3d/object sphere CX CY CZ RS TYPE [rate VX VY VZ VR] [follow BX BY BZ]
+// fix ID group dp3d/object sphere CX CY CZ RS TYPE [rate VX VY VZ VR]
 // fix ID group dp3d/object cylinder AX AY AZ RC PX PY PZ TYPE inside|outside
 //     [rate VX VY VZ VR] [spin WX WY WZ]
+//   any of them: [follow BX BY BZ WX WY WZ]
 //   plane: NX x + NY y + NZ z = R (eq. 65), normal away from the particles; its surface
 //     slides at (VX, VY, VZ) R (eq. 67) and (1/R) dR/dt = VR (eq. 66).
 //   sphere: centre C, radius RS, particles outside; each centre coordinate follows
-//     dC/dt = V C (eq. 68) and (1/RS) dRS/dt = VR. 'follow B': a slave of the master whose
-//     centre starts at B and moves at the rates V (eq. 69): C(t) = C + B (exp(V t) - 1),
-//     the master's displacement.
+//     dC/dt = V C (eq. 68) and (1/RS) dRS/dt = VR.
 //   cylinder: unit axis A through P, radius RC, the particles inside or outside;
 //     (1/RC) dRC/dt = VR; 'spin' is the angular velocity of irota (eq. 70).
+//   'follow B W': a slave (eq. 69) translated rigidly by its master's displacement
+//     D(t) = B (exp(W t) - 1), per component (a master sphere: B its centre, W its rates;
+//     a master plane: B = R n, W = VR): a sphere's centre, a plane's R (by n.D) and a
+//     cylinder's axis point move by D, and the surface moves at dD/dt.
 //   Every motion is integrated exactly: X(t) = X(t0) exp(rate (t - t0)).
 // 'area NAME': the equal-style variable v_NAME is the area A of the stress below (the
 //   translator gives the packing's cross-section, or a cylinder's side).
@@ -62,8 +65,7 @@ FixDp3dObject::FixDp3dObject(LAMMPS *lmp, int narg, char **arg) :
     pid(0), ki(0.0), kd(0.0), tau(1.0), t_ref(0.0), growth_ref(1.0), control_started(0), leader(nullptr)
 {
   if (narg < 9) error->all(FLERR, "fix dp3d/object: expected 'plane|sphere|cylinder ...'");
-  bool follows = false;
-  for (int k = 0; k < 3; k++) vec[k] = point[k] = spin[k] = base[k] = 0.0;
+  for (int k = 0; k < 3; k++) vec[k] = point[k] = spin[k] = follow_base[k] = follow_rate[k] = 0.0;
   for (double &r : rate) r = 0.0;
   int iarg = 3;
   auto num = [&](int i) {
@@ -109,10 +111,10 @@ FixDp3dObject::FixDp3dObject(LAMMPS *lmp, int narg, char **arg) :
     } else if (strcmp(arg[iarg], "history_file") == 0 && iarg + 1 < narg) {
       history_file = arg[iarg + 1];
       iarg += 2;
-    } else if (strcmp(arg[iarg], "follow") == 0 && kind == SPHERE) {
-      for (int k = 0; k < 3; k++) base[k] = num(iarg + 1 + k);
-      follows = true;
-      iarg += 4;
+    } else if (strcmp(arg[iarg], "follow") == 0) {
+      for (int k = 0; k < 3; k++) follow_base[k] = num(iarg + 1 + k);
+      for (int k = 0; k < 3; k++) follow_rate[k] = num(iarg + 4 + k);
+      iarg += 7;
     } else if (strcmp(arg[iarg], "area") == 0 && iarg + 1 < narg) {
       area_variable = arg[iarg + 1];
       iarg += 2;
@@ -140,8 +142,6 @@ FixDp3dObject::FixDp3dObject(LAMMPS *lmp, int narg, char **arg) :
       error->all(FLERR, "fix dp3d/object: unknown keyword '{}'", arg[iarg]);
     }
   }
-  if (!follows)
-    for (int k = 0; k < 3; k++) base[k] = vec[k];    // a master moves itself
   if (controlled && area_variable.empty())
     error->all(FLERR, "fix dp3d/object: 'control' needs 'area NAME'");
   if (controlled && !leader_id.empty())
@@ -239,6 +239,15 @@ double FixDp3dObject::size_at(double t) const
   return size0 * (leader ? leader->growth_at(t) : growth_at(t));
 }
 
+void FixDp3dObject::follow_displacement(double t, double *disp, double *disp_rate) const
+{
+  for (int k = 0; k < 3; k++) {
+    const double e = std::exp(follow_rate[k] * (t - t0));
+    disp[k] = follow_base[k] * (e - 1.0);
+    disp_rate[k] = follow_base[k] * follow_rate[k] * e;
+  }
+}
+
 double FixDp3dObject::radial_rate() const
 {
   return leader ? leader->rate[3] : rate[3];
@@ -272,11 +281,15 @@ void FixDp3dObject::post_force(int vflag)
   int *mask = atom->mask;
   const int nlocal = atom->nlocal;
   const double t = current_time();
-  const double size = size_at(t);
+  double disp[3], disp_rate[3];    // eq. (69): the master's displacement and its rate
+  follow_displacement(t, disp, disp_rate);
+  const double size = size_at(t) + (kind == PLANE ? dp3d::dot3(vec, disp) : 0.0);
   const double vr = radial_rate();
-  double centre[3];
-  for (int k = 0; k < 3; k++)    // eqs. (68)-(69)
-    centre[k] = vec[k] + base[k] * (std::exp(rate[k] * (t - t0)) - 1.0);
+  double centre[3], axis_point[3];
+  for (int k = 0; k < 3; k++) {    // eqs. (68)-(69)
+    centre[k] = vec[k] * std::exp(rate[k] * (t - t0)) + disp[k];
+    axis_point[k] = point[k] + disp[k];
+  }
   const double dt_history = update->setupflag ? 0.0 : update->dt;
   for (int k = 0; k < 5; k++) local[k] = 0.0;
   reduced = 0;
@@ -293,7 +306,7 @@ void FixDp3dObject::post_force(int vflag)
         for (int k = 0; k < 3; k++) {
           n_in[k] = -vec[k];
           // eqs. (66)-(67): sliding at (VX, VY, VZ) R, moving along the normal at VR R
-          v_obj[k] = rate[k] * size + vr * size * vec[k];
+          v_obj[k] = rate[k] * size + vr * size * vec[k] + disp_rate[k];
         }
       rstar = rp;    // the plane's radius is infinite
     } else if (kind == SPHERE) {
@@ -304,12 +317,12 @@ void FixDp3dObject::post_force(int vflag)
       if (delta > 0.0 && r > 0.0)
         for (int k = 0; k < 3; k++) {
           n_in[k] = d[k] / r;
-          v_obj[k] = rate[k] * (centre[k] - vec[k] + base[k]) + vr * size * n_in[k];
+          v_obj[k] = rate[k] * (centre[k] - disp[k]) + disp_rate[k] + vr * size * n_in[k];
         }
       rstar = rp * size / (rp + size);
     } else {
       double d[3];
-      for (int k = 0; k < 3; k++) d[k] = x[i][k] - point[k];
+      for (int k = 0; k < 3; k++) d[k] = x[i][k] - axis_point[k];
       const double along = dp3d::dot3(d, vec);
       double radial[3];
       for (int k = 0; k < 3; k++) radial[k] = d[k] - along * vec[k];
@@ -322,7 +335,8 @@ void FixDp3dObject::post_force(int vflag)
         // surface velocity at the contact: rotation (eq. 70) and radial growth
         for (int k = 0; k < 3; k++) xc[k] = radial[k] * (size / rho);
         dp3d::cross3(spin, xc, wxr);
-        for (int k = 0; k < 3; k++) v_obj[k] = wxr[k] + vr * size * radial[k] / rho;
+        for (int k = 0; k < 3; k++)
+          v_obj[k] = wxr[k] + vr * size * radial[k] / rho + disp_rate[k];
       }
       // sphere against a cylinder: principal radii rp and (1/rp +- 1/RC)^-1 of the relative
       // curvature; Hertz with their geometric mean (docs/contact_laws.md)
@@ -400,7 +414,11 @@ double FixDp3dObject::compute_vector(int n)
     reduced = 1;
   }
   if (n < 3) return total[n];
-  if (n == 3) return size_at(current_time());
+  if (n == 3) {    // a plane's R includes its master's displacement (eq. 69)
+    double disp[3], disp_rate[3];
+    follow_displacement(current_time(), disp, disp_rate);
+    return size_at(current_time()) + (kind == PLANE ? dp3d::dot3(vec, disp) : 0.0);
+  }
   if (n == 4) return stress_now();
   if (n == 5) return total[3];
   if (n == 6) return total[4];

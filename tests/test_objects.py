@@ -303,7 +303,7 @@ def test_a_slave_sphere_follows_its_master():
     held where the slave arrives after 400 steps."""
     cm, v, dt, rs = 2.0e-3, -3.0e-2, 1.0e-3, 1.0e-4
     cs = 4.0e-3                                 # the slave starts 2 mm beyond the master
-    fix = f"dp3d/object sphere 0 {cs!r} 0 {rs!r} 1 rate 0 {v!r} 0 0 follow 0 {cm!r} 0"
+    fix = f"dp3d/object sphere 0 {cs!r} 0 {rs!r} 1 follow 0 {cm!r} 0 0 {v!r} 0"
     lmp = _one_particle_and(fix, -5e-3)
     try:
         lmp.command(f"timestep {dt!r}")
@@ -314,6 +314,29 @@ def test_a_slave_sphere_follows_its_master():
         rstar = R * rs / (R + rs)
         n = 4.0 / 3.0 * ESTAR * math.sqrt(rstar) * 1e-6 ** 1.5
         assert lmp.numpy.extract_atom("f")[0][1] == pytest.approx(n, rel=1e-6)
+    finally:
+        lmp.close()
+
+
+def test_a_slave_plane_follows_its_master_plane():
+    """slave (eq. 69) of a plane: the slave, normal -z at z = -Rs, moves with the master
+    plane (normal +z, R(t) = Rm exp(VR t)) by the master's displacement Rm (exp(VR t) - 1)
+    along +z, so that its own R is Rs - Rm (exp(VR t) - 1); checked through the Hertz force
+    on a particle placed 1 micrometre into the slave where it arrives after 400 steps."""
+    rm, vr, dt, rs = 3.0e-3, -5.0e-2, 1.0e-3, 2.0e-3
+    fixes = (f"dp3d/object plane 0 0 1 {rm!r} 1 rate 0 0 0 {vr!r}",
+             f"dp3d/object plane 0 0 -1 {rs!r} 1 follow 0 0 {rm!r} {vr!r} {vr!r} {vr!r}")
+    lmp = _one_particle_and(fixes[0], 0.0)
+    try:
+        lmp.command(f"fix slave all {fixes[1]}")
+        lmp.command(f"timestep {dt!r}")
+        t = 400 * dt
+        z_slave = -rs + rm * (math.exp(vr * t) - 1.0)      # the slave plane's position
+        lmp.command(f"set atom 1 x 0 y 0 z {z_slave + R - 1e-6:.17g}")
+        lmp.command("run 400")
+        n = 4.0 / 3.0 * ESTAR * math.sqrt(R) * 1e-6 ** 1.5
+        assert lmp.numpy.extract_atom("f")[0][2] == pytest.approx(n, rel=1e-6)
+        assert lmp.extract_fix("slave", 0, 1, 3) == pytest.approx(-z_slave, rel=1e-12)
     finally:
         lmp.close()
 
@@ -350,8 +373,11 @@ def test_slave_and_master_spheres_translate(tmp_path):
     assert out.returncode == 0, out.stdout + out.stderr
     lmp = (tmp_path / "t202" / "case.lmp").read_text()
     assert "fix dp3d_obj201 all dp3d/object sphere" in lmp and "follow 0.0000000000000000e+00 " \
-        "2.0000000000000000e-03" in lmp
-    assert "rate 0.0000000000e+00 -1.0000000000e-05" in lmp.split("dp3d_obj201")[1]
+        "2.0000000000000000e-03 0.0000000000000000e+00 0.0000000000e+00 -1.0000000000e-05 " \
+        "0.0000000000e+00" in lmp
+    # the slave's own rates are zero: it moves by the master's displacement only
+    assert "rate 0.0000000000e+00 0.0000000000e+00 0.0000000000e+00 0.0000000000e+00 follow" \
+        in lmp.split("dp3d_obj201")[1]
     out = with_objects(5)
     assert out.returncode == 2 and "is slave of 5, which is not an object" in out.stdout
 

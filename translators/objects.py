@@ -56,14 +56,16 @@ def plane_fixes(case: Case, coord: CoordFile, scale: float,
         if o.stress_ref and o.kind == "spher":
             raise Dp3dInputError(f"{name}: '. stress_ref' is for planes normal to x, y or z and "
                                  "cylinders (guide 4.5), not spheres", where)
-        if o.slave_of is not None and o.kind != "spher":
-            raise NotSupportedYet(f"not supported yet: {name}: 'slave' of an object other "
-                                  "than a sphere (guide 4.4)", where)
+        if o.slave_of is not None and o.motions:
+            raise Dp3dInputError(f"{name} is a slave (guide 4.4, eq. 69): it moves with its "
+                                 "master only, so it takes no motion line of its own", where)
+        follow = (_follow_master(case, coord, o, name, where, scale, rates)
+                  if o.slave_of is not None else "")
         if o.kind == "spher":
-            out.append(_sphere(coord, o, number, name, where, scale))
+            out.append(_sphere(o, number, name, where, scale, follow))
             continue
         if o.kind == "cylin":
-            out.append(_cylinder(case, coord, o, number, name, where, scale, rates))
+            out.append(_cylinder(case, coord, o, number, name, where, scale, rates, follow))
             continue
         ax = _axis_of(o)
         if ax is None:
@@ -74,8 +76,8 @@ def plane_fixes(case: Case, coord: CoordFile, scale: float,
             raise Dp3dInputError(f"{name} is normal to {AXES[axis]}, which '# periodic "
                                  "conditions:' makes periodic: a wall needs a non-periodic axis "
                                  "(e.g. 1x1y0z for walls normal to z)", case.path)
-        # eq. (66): by default the strain rate of the plane's axis
-        vx, vy, vz, vr = 0.0, 0.0, 0.0, rates[axis]
+        # eq. (66): by default the strain rate of the plane's axis; a slave: its master's
+        vx, vy, vz, vr = 0.0, 0.0, 0.0, 0.0 if follow else rates[axis]
         for m in o.motions:
             if m.kind not in ("irate", "srate", "rate"):
                 raise NotSupportedYet(f"not supported yet: {name}: '{m.kind}' motion "
@@ -85,9 +87,9 @@ def plane_fixes(case: Case, coord: CoordFile, scale: float,
         fid = f"dp3d_obj{number}"
         cmd = (f"fix {fid} all dp3d/object plane {o.params[0]:.1f} {o.params[1]:.1f} "
                f"{o.params[2]:.1f} {r:.16e} {o.material + 1} rate {vx:.10e} {vy:.10e} "
-               f"{vz:.10e} {vr:.10e}")
+               f"{vz:.10e} {vr:.10e}{follow}")
         out.append(ObjectFix(fid, number, axis, sign, cmd, "plane", r, o.stress_ref,
-                             not o.motions))
+                             not o.motions and not follow))
     return out
 
 
@@ -103,23 +105,47 @@ def _motion(o: CoordObject, name: str, where: str, allowed: tuple[str, ...]
     return got
 
 
-def _sphere(coord: CoordFile, o: CoordObject, number: int, name: str, where: str,
-            scale: float) -> ObjectFix:
-    vx, vy, vz, vr = _motion(o, name, where, ("irate",)).get("irate", (0.0, 0.0, 0.0, 0.0))
-    c = [v * scale for v in o.params[:3]]
-    follow = ""
-    if o.slave_of is not None:     # eq. (69): the master's motion, rigidly
-        k = o.slave_of - coord.n_particles - 1
-        master = coord.objects[k] if 0 <= k < len(coord.objects) else None
-        if master is None or master.kind != "spher" or master.slave_of is not None:
-            raise Dp3dInputError(f"{name}: 'slave {o.slave_of}' must name a master sphere "
-                                 f"(objects are numbered {coord.n_particles + 1} to "
-                                 f"{coord.n_particles + len(coord.objects)})", where)
+def _follow_master(case: Case, coord: CoordFile, o: CoordObject, name: str, where: str,
+                   scale: float, rates: tuple[float, float, float]) -> str:
+    """' follow BX BY BZ WX WY WZ' of a slave (eq. 69): its master's displacement
+    B (exp(W t) - 1). A master sphere translates at its irate rates (eq. 68); a master
+    plane along its normal at its VR (eq. 66); a cylinder does not translate."""
+    k = o.slave_of - coord.n_particles - 1
+    master = coord.objects[k] if 0 <= k < len(coord.objects) else None
+    if master is None or master.slave_of is not None:
+        raise Dp3dInputError(f"{name}: 'slave {o.slave_of}' must name a master object, not a "
+                             f"slave (objects are numbered {coord.n_particles + 1} to "
+                             f"{coord.n_particles + len(coord.objects)})", where)
+    if master.stress_ref and "stress_ref" in case.flags("general key words"):
+        raise NotSupportedYet(f"not supported yet: {name}: a slave of the stress_ref object "
+                              f"{o.slave_of}, whose controlled motion is not a fixed rate", where)
+    b, w = (0.0, 0.0, 0.0), (0.0, 0.0, 0.0)
+    if master.kind == "spher":
         vx, vy, vz, _ = _motion(master, name, where, ("irate",)).get(
             "irate", (0.0, 0.0, 0.0, 0.0))
-        vr = 0.0
-        b = [v * scale for v in master.params[:3]]
-        follow = f" follow {b[0]:.16e} {b[1]:.16e} {b[2]:.16e}"
+        b, w = tuple(v * scale for v in master.params[:3]), (vx, vy, vz)
+    elif master.kind == "plane":
+        ax = _axis_of(master)
+        vx, vy, vz, vr = 0.0, 0.0, 0.0, rates[ax[0]] if ax else 0.0
+        for m in master.motions:
+            vx, vy, vz, vr = m.values
+        if (vx, vy, vz) != (0.0, 0.0, 0.0):
+            raise NotSupportedYet(f"not supported yet: {name}: a slave of the sliding plane "
+                                  f"{o.slave_of} (its tangential displacement is not of the "
+                                  "form of eq. 69)", where)
+        b = tuple(n * master.params[3] * scale for n in master.params[:3])
+        w = (vr, vr, vr)
+    elif any(m.kind == "irota" for m in master.motions):
+        raise NotSupportedYet(f"not supported yet: {name}: a slave of the spinning cylinder "
+                              f"{o.slave_of} (a rigid rotation about its axis)", where)
+    return " follow " + " ".join(f"{v:.16e}" for v in b) + " " + " ".join(
+        f"{v:.10e}" for v in w)
+
+
+def _sphere(o: CoordObject, number: int, name: str, where: str, scale: float,
+            follow: str = "") -> ObjectFix:
+    vx, vy, vz, vr = _motion(o, name, where, ("irate",)).get("irate", (0.0, 0.0, 0.0, 0.0))
+    c = [v * scale for v in o.params[:3]]
     fid = f"dp3d_obj{number}"
     cmd = (f"fix {fid} all dp3d/object sphere {c[0]:.16e} {c[1]:.16e} {c[2]:.16e} "
            f"{o.params[3] * scale:.16e} {o.material + 1} rate {vx:.10e} {vy:.10e} {vz:.10e} "
@@ -128,7 +154,8 @@ def _sphere(coord: CoordFile, o: CoordObject, number: int, name: str, where: str
 
 
 def _cylinder(case: Case, coord: CoordFile, o: CoordObject, number: int, name: str,
-              where: str, scale: float, rates: tuple[float, float, float]) -> ObjectFix:
+              where: str, scale: float, rates: tuple[float, float, float],
+              follow: str = "") -> ObjectFix:
     ax = _axis_of(o)
     if ax is None:
         raise NotSupportedYet(f"not supported yet: {name}: a cylinder whose axis is not x, y "
@@ -145,7 +172,9 @@ def _cylinder(case: Case, coord: CoordFile, o: CoordObject, number: int, name: s
         inside += 1 if d[0] ** 2 + d[1] ** 2 < o.params[3] ** 2 else -1
     motion = _motion(o, name, where, ("irate", "irota"))
     r_other = {rates[k] for k in others}
-    if "irate" in motion:
+    if follow:
+        vr = 0.0                 # a slave: its master's rigid motion only (eq. 69)
+    elif "irate" in motion:
         vr = motion["irate"][3]
     elif len(r_other) == 1:
         vr = r_other.pop()       # eq. (66) for a cylinder: the radial strain rate
@@ -159,13 +188,13 @@ def _cylinder(case: Case, coord: CoordFile, o: CoordObject, number: int, name: s
            f"{o.params[2]:.1f} {o.params[3] * scale:.16e} {p0[0] * scale:.16e} "
            f"{p0[1] * scale:.16e} {p0[2] * scale:.16e} {o.material + 1} "
            f"{'inside' if inside >= 0 else 'outside'} rate 0 0 0 {vr:.10e} "
-           f"spin {spin[0]:.10e} {spin[1]:.10e} {spin[2]:.10e}")
+           f"spin {spin[0]:.10e} {spin[1]:.10e} {spin[2]:.10e}{follow}")
     if o.stress_ref and inside < 0:
         raise Dp3dInputError(f"{name}: '. stress_ref' on a cylinder the particles surround: "
                              "its radial stress is that of the cylinder holding them "
                              "(guide 4.5)", where)
     return ObjectFix(fid, number, axis, 1 if inside >= 0 else -1, cmd, "cylinder",
-                     o.params[3] * scale, o.stress_ref, "irate" not in motion)
+                     o.params[3] * scale, o.stress_ref, "irate" not in motion and not follow)
 
 
 def walled_lengths(planes: list[ObjectFix]) -> dict[int, str]:
