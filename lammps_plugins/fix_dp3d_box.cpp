@@ -4,9 +4,11 @@
 #include "compute.h"
 #include "domain.h"
 #include "error.h"
+#include "input.h"
 #include "modify.h"
 #include "update.h"
 #include "utils.h"
+#include "variable.h"
 
 #include <algorithm>
 #include <cmath>
@@ -17,7 +19,9 @@ using namespace FixConst;
 
 // fix ID group dp3d/box [x|y|z rate R | x|y|z stress S R0 SREF] [pressure P R0]
 //     [affine AX AY AZ] [velocity current|constant] [gain G] [pid KI KD TAU]
-//     [fracture_axis x|y|z] [stress_compute ID]
+//     [fracture_axis x|y|z] [stress_compute ID | stress_variables VXX VYY VZZ]
+// stress_variables: equal-style variables that give the axis stresses directly, in
+// dp3D's sign (tension positive), e.g. those of a reference volume (guide 4.5).
 FixDp3dBox::FixDp3dBox(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), gain(1.0), pid(0), ki(0.0), kd(0.0), tau(0.0), constant_velocity(0), fracture_axis(-1),
     sigma_abs(0.0), sigma_abs_max(0.0), started(0), id_stress(nullptr),
@@ -89,6 +93,9 @@ FixDp3dBox::FixDp3dBox(LAMMPS *lmp, int narg, char **arg) :
     } else if (strcmp(kw, "gain") == 0) {
       gain = num(iarg + 1);
       iarg += 2;
+    } else if (strcmp(kw, "stress_variables") == 0 && iarg + 3 < narg) {
+      for (int k = 0; k < 3; k++) stress_variable_names[k] = arg[iarg + 1 + k];
+      iarg += 4;
     } else if (strcmp(kw, "stress_compute") == 0 && iarg + 1 < narg) {
       id_stress = utils::strdup(arg[iarg + 1]);
       iarg += 2;
@@ -100,11 +107,16 @@ FixDp3dBox::FixDp3dBox(LAMMPS *lmp, int narg, char **arg) :
   for (int k = 0; k < 3; k++)
     if (mode[k] != FREE && !domain->periodicity[k])
       error->all(FLERR, "fix dp3d/box: axis {} is not periodic", "xyz"[k]);
-  if (fracture_axis >= 0 && id_stress == nullptr)
+  const bool source = id_stress != nullptr || !stress_variable_names[0].empty();
+  if (id_stress != nullptr && !stress_variable_names[0].empty())
+    error->all(FLERR, "fix dp3d/box: give stress_compute or stress_variables, not both");
+  if (fracture_axis >= 0 && !source)
     error->all(FLERR, "fix dp3d/box: fracture_axis needs 'stress_compute ID'");
-  for (int k = 0; k < 3; k++)
-    if ((mode[k] == STRESS || mode[k] == PRESSURE) && id_stress == nullptr)
+  for (int k = 0; k < 3; k++) {
+    stress_ivar[k] = -1;
+    if ((mode[k] == STRESS || mode[k] == PRESSURE) && !source)
       error->all(FLERR, "fix dp3d/box: stress control needs 'stress_compute ID'");
+  }
 
   nevery = 1;
   box_change = BOX_CHANGE_SIZE;
@@ -139,6 +151,12 @@ void FixDp3dBox::init()
     if (!stress->vector_flag || stress->size_vector < 6)
       error->all(FLERR, "fix dp3d/box: compute '{}' is not a pressure tensor", id_stress);
   }
+  for (int k = 0; k < 3 && !stress_variable_names[0].empty(); k++) {
+    stress_ivar[k] = input->variable->find(stress_variable_names[k].c_str());
+    if (stress_ivar[k] < 0 || !input->variable->equalstyle(stress_ivar[k]))
+      error->all(FLERR, "fix dp3d/box: '{}' is not an equal-style variable",
+                 stress_variable_names[k]);
+  }
   if (!started) {
     for (int k = 0; k < 3; k++) length0[k] = domain->prd[k];
     started = 1;
@@ -150,6 +168,7 @@ void FixDp3dBox::init()
 void FixDp3dBox::setup(int /*vflag*/)
 {
   if (stress) stress->addstep(update->ntimestep + 1);
+  if (stress_ivar[0] >= 0) modify->addstep_compute(update->ntimestep + 1);
   // The forces of the first step already see the affine slip of the imposed rates.
   const double dt = update->dt;
   for (int k = 0; k < 3; k++) {
@@ -167,12 +186,7 @@ void FixDp3dBox::end_of_step()
   const double dt = update->dt;
   double sigma[3] = {0.0, 0.0, 0.0};
   double pressure = 0.0;
-  if (stress) {
-    modify->clearstep_compute();
-    stress->compute_vector();
-    for (int k = 0; k < 3; k++) sigma[k] = -stress->vector[k];    // dp3D: tension positive
-    pressure = (stress->vector[0] + stress->vector[1] + stress->vector[2]) / 3.0;
-    modify->addstep_compute(update->ntimestep + 1);
+  if (read_stress(sigma, pressure)) {
     if (fracture_axis >= 0) {
       sigma_abs = std::fabs(sigma[fracture_axis]);
       sigma_abs_max = std::max(sigma_abs_max, sigma_abs);
@@ -195,6 +209,23 @@ void FixDp3dBox::end_of_step()
     domain->h_rate[k] = affine[k] ? (lnew - l) / dt : 0.0;
     domain->h_ratelo[k] = -0.5 * domain->h_rate[k];
   }
+}
+
+// The stresses of the step (dp3D's sign) and the pressure; false without a stress source.
+// The computes they use are asked for again at the next step.
+bool FixDp3dBox::read_stress(double *sigma, double &pressure)
+{
+  if (!stress && stress_ivar[0] < 0) return false;
+  modify->clearstep_compute();
+  if (stress) {
+    stress->compute_vector();
+    for (int k = 0; k < 3; k++) sigma[k] = -stress->vector[k];    // dp3D: tension positive
+  } else {
+    for (int k = 0; k < 3; k++) sigma[k] = input->variable->compute_equal(stress_ivar[k]);
+  }
+  pressure = -(sigma[0] + sigma[1] + sigma[2]) / 3.0;
+  modify->addstep_compute(update->ntimestep + 1);
+  return true;
 }
 
 void FixDp3dBox::post_integrate()

@@ -5,6 +5,8 @@
 #define DP3D_FIX_DP3D_BOX_H
 
 #include "fix.h"
+
+#include <string>
 #include "laws/box_control.h"
 
 namespace LAMMPS_NS {
@@ -39,6 +41,9 @@ class FixDp3dBox : public Fix {
   int started;
   char *id_stress;
   class Compute *stress;
+  std::string stress_variable_names[3];    // 'stress_variables': dp3D's sigma_xx, yy, zz
+  int stress_ivar[3];
+  bool read_stress(double *sigma, double &pressure);
 };
 
 }    // namespace LAMMPS_NS

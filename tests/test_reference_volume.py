@@ -91,6 +91,42 @@ def test_reference_slice_gives_the_density_only_without_stress_ref(tmp_path):
     assert "dp3d_ref_w" not in lmp and "particle_virial" not in lmp
 
 
+def test_pressure_control_from_a_reference_slice(tmp_path):
+    """pressure=1 MPa with stress_ref and a reference slice (the middle 90 % of the box
+    along each axis, some 150 particles): the box controller reads the slice's stress
+    (fix dp3d/box stress_variables), and tstress's pressure, the slice's, reaches 1 MPa
+    and holds it over the last quarter of the run (from t = 3000 s) to 1 % (measured:
+    1e-4, the packing at rest); the box's own Love pressure,
+    from the last _coord file's particle stresses, is close to it (a homogeneous
+    packing)."""
+    c = read_coord(EXAMPLES / "elastic_compaction" / "gas200")
+    lo, hi = c.box[:3], c.box[3:]
+    a = [lo[k] + 0.05 * (hi[k] - lo[k]) for k in range(3)]
+    b = [lo[k] + 0.95 * (hi[k] - lo[k]) for k in range(3)]
+    case = _case(tmp_path, "slice " + " ".join(f"{v!r}" for v in (*a, *b, 0.0, 0.0, 1.0))
+                 + "\n", extra=(("density>=0.6600E+00", "time>=0.4000E+04"),
+                                ("\ndensity=0.2000E-02", "\ntime=0.1000E+03"),
+                                ("epszdot=-0.1000E-03",
+                                 "epszdot=-0.1000E-03\npressure=0.1000E+07")))
+    out = subprocess.run([str(BIN / "dp3d-lmp"), str(case)], capture_output=True, text=True,
+                         timeout=600)
+    assert out.returncode == 0, out.stdout + out.stderr
+    lmp = (case / "output" / "lammps" / "case.lmp").read_text()
+    assert "stress_variables dp3d_sig_xx dp3d_sig_yy dp3d_sig_zz" in lmp
+    rows = read_rows(case / "output" / "tstress")
+    tail = [r for r in rows if r["time"] >= 3000.0]      # a row every 100 s
+    assert len(tail) >= 9
+    assert all(r["pressure"] == pytest.approx(1.0e6, rel=0.01) for r in tail)
+    final = read_coord(sorted(q for q in (case / "output").glob("_coord*")
+                              if q.name[6:].isdigit())[-1])
+    length = [final.box[k + 3] - final.box[k] for k in range(3)]
+    # sum of sigma_i V_i over the box volume: Love's pressure of the whole packing
+    vol_i = [4 / 3 * math.pi * p.radius ** 3 / rows[-1]["density"] for p in final.particles]
+    love = -sum(sum(float(p.extra[k]) for k in range(3)) / 3 * v
+                for p, v in zip(final.particles, vol_i, strict=True)) / math.prod(length)
+    assert love == pytest.approx(1.0e6, rel=0.25)
+
+
 def test_ref_tools_write_the_file(tmp_path):
     """dp3d-lmp ref_sphere FILE I J: centre particle I, radius the distance to J; ref_rect:
     the corners at I and J with the given normal; neither overwrites."""
@@ -119,9 +155,6 @@ def test_ref_tools_write_the_file(tmp_path):
     ("sphere 0 0 0\n", "stress_ref", (), "expected 'sphere CX CY CZ R'"),
     ("slice 0 0 0 1e-4 1e-4 1e-4 1 1 0\n", "stress_ref", (), "expected one along x, y or z"),
     ("sphere 0 0 0 1.0\n", "stress_ref", (), "leaves the box"),
-    ("sphere 0 0 0 1e-4\n", "stress_ref", (("epszdot=-0.1000E-03",
-                                             "epszdot=-0.1000E-03\nsigzz=-0.1000E+07"),),
-     "not supported yet: stress control from the reference volume"),
 ])
 def test_reference_volume_mistakes(tmp_path, ref_text, general, extra, message):
     case = _case(tmp_path, ref_text, general, extra)

@@ -453,7 +453,8 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
     box_rates = (0.0 if 0 in bounded else rates[0], 0.0 if 1 in bounded else rates[1],
                  0.0 if 2 in bounded else rates[2])
     planes, object_controlled = object_stress_control(case, planes, rates)
-    loading = box_loading(case, box_rates, bounded, object_controlled)
+    loading = box_loading(case, box_rates, bounded, object_controlled,
+                          _reference_stress(case, reference))
     out += loading
     vsolid = sum(4.0 / 3.0 * math.pi * r ** 3 for r in radii)
     lx, ly, lz = (box[3] - box[0], box[4] - box[1], box[5] - box[2])
@@ -549,8 +550,8 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
 
 
 def box_loading(case: Case, rates: tuple[float, float, float],
-                walled: tuple[int, ...] = (), object_controlled: set[int] | None = None
-                ) -> list[str]:
+                walled: tuple[int, ...] = (), object_controlled: set[int] | None = None,
+                reference_stress: bool = False) -> list[str]:
     """fix dp3d/box from '# loading conditions:' and '# affine motion conditions:'.
 
     Strain rates are imposed per axis; sigxx= ... control the axis stress (tension
@@ -623,8 +624,9 @@ def box_loading(case: Case, rates: tuple[float, float, float],
     if fracture:     # the stress of the most strained axis (guide 2.9)
         axis = "xyz"[max(range(3), key=lambda k: abs(rates[k]))]
         extra += f" fracture_axis {axis}"
-    if control or fracture:
-        extra += " stress_compute dp3d_stress"
+    if control or fracture:    # the stress of the reference volume, or Love's of the box
+        extra += (" stress_variables dp3d_sig_xx dp3d_sig_yy dp3d_sig_zz" if reference_stress
+                  else " stress_compute dp3d_stress")
     if control:
         extra += pid_args
     return [

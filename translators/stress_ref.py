@@ -57,12 +57,7 @@ def check_stress_ref(case: Case, coord: CoordFile) -> None:
                              case.path)
     if flag and not marked:
         if ref is not None and ref.exists():
-            if any(case.value("loading conditions", f"sig{a}{a}") is not None for a in AXES) \
-                    or case.value("loading conditions", "pressure") is not None:
-                raise NotSupportedYet(f"not supported yet: stress control from the reference "
-                                      f"volume of {ref}; its stress is measured (tstress, stop "
-                                      "conditions) but does not drive the box", case.path)
-            return
+            return      # the reference volume's stress (reference_volume.py)
         raise Dp3dInputError("'stress_ref' under '# general key words:' needs an object "
                              f"marked '. stress_ref' in {where} (guide 4.5) or a reference "
                              f"volume file {where}_ref", case.path)

@@ -25,7 +25,7 @@ SUPPORTED: dict[tuple[str, str], str] = {
     ("bond strength in tension", "sig_N"): "large_dens only: eq. (21) (bonds: not yet)",
     ("general key words", "stress_ref"):
         "objects marked '. stress_ref' give their axes' stresses and take their stress "
-        "control (fix dp3d/object control); a FILE_ref volume gives the stress (measured)",
+        "control (fix dp3d/object control); a FILE_ref volume gives the stress and drives the box",
     ("general key words", "constant_velocity"): "fix dp3d/box velocity constant",
     ("elasto_plasticity and jamming key words", "none"): "Hertz normal law, eq. (1)",
     ("friction model", "Hertz_Mindlin"): "pair dp3d mindlin (guide eq. 4)",
