@@ -114,12 +114,10 @@ def voronoi_density(path: Path, c: CoordFile) -> np.ndarray:
         lmp.command("pair_style zero 1e-30")
         lmp.command("pair_coeff * *")
         lmp.command("run 0 post no")
-        cells = np.array(lmp.numpy.extract_compute("dp3d_vor", 1, 2))[:c.n_particles, 0]
-        ids = np.array(lmp.numpy.extract_atom("id"))[:c.n_particles]
+        # every rank gets all cells, in atom-id order (mpirun -np N dp3d-lmp voronoi ...)
+        volume = np.array(lmp.gather("c_dp3d_vor", 1, 2)).reshape(-1, 2)[:, 0]
     finally:
         lmp.close()
-    volume = np.empty(c.n_particles)
-    volume[ids - 1] = cells
     return 4.0 / 3.0 * np.pi * r ** 3 / volume
 
 
@@ -130,6 +128,10 @@ def write_voronoi_densities(path: Path, overwrite: bool = False) -> Path:
     if target.exists() and not overwrite:
         raise FileExistsError(f"{target} exists; refusing to overwrite it")
     dens = voronoi_density(path, read_coord(path))
+    from mpi4py import MPI
+
+    if MPI.COMM_WORLD.Get_rank() != 0:
+        return target                    # rank 0 writes
     lines = [f"# local relative density (radical Voronoi cells) of the particles of {path.name}"]
     lines += [f"{k + 1:8d} {d:.12e}" for k, d in enumerate(dens)]
     target.write_text("\n".join(lines) + "\n")

@@ -274,6 +274,34 @@ def test_particle_stresses_of_the_coord_files(run_output, tmp_path):
     assert values == pytest.approx([float(p.extra[2]) for p in c.particles], rel=1e-12)
 
 
+def test_voronoi_densities_on_one_and_two_ranks(run_output, tmp_path):
+    """dp3d-lmp voronoi under mpirun -np 2: the cells still tile the periodic box (the
+    particles' volumes over their densities add up to it, to 3e-6 on 1 and on 2 ranks),
+    and the densities are those of one rank to 1e-3 (LAMMPS's cells on the rank boundary
+    differ by up to ~1e-4, docs/contact_laws.md)."""
+    mpirun = BIN / "mpirun"
+    if not mpirun.exists():
+        pytest.skip("the mpich wheel's mpirun is missing")
+    last = sorted(p for p in run_output.glob("_coord*") if p.name[6:].isdigit())[-1]
+    c = read_coord(last)
+    r = np.array([p.radius for p in c.particles])
+    box = np.prod(np.array(c.box[3:]) - np.array(c.box[:3]))
+    got = {}
+    for ranks in (1, 2):
+        folder = tmp_path / f"r{ranks}"
+        folder.mkdir()
+        shutil.copy(last, folder / "p")
+        cmd = [str(BIN / "dp3d-lmp"), "voronoi", str(folder / "p")]
+        out = subprocess.run(([str(mpirun), "-np", "2"] if ranks == 2 else []) + cmd,
+                             capture_output=True, text=True, timeout=300)
+        assert out.returncode == 0, out.stdout + out.stderr
+        rows = (folder / "p_voronoi_dens").read_text().splitlines()[1:]
+        got[ranks] = np.array([float(x.split()[1]) for x in rows])
+        assert len(rows) == c.n_particles
+        assert (4 / 3 * np.pi * r ** 3 / got[ranks]).sum() == pytest.approx(box, rel=3e-6)
+    assert np.max(np.abs(got[2] / got[1] - 1.0)) < 1e-3
+
+
 def test_view_local_voronoi_density(run_output, tmp_path):
     """view -dens (vdp3D -dens, guide 3.1.10): each particle's volume over its radical
     Voronoi cell. The cells tile the periodic box (to 1e-6: LAMMPS's ghost cutoff is set
