@@ -191,7 +191,7 @@ def test_large_dens_translates_to_the_law_and_the_local_densities(tmp_path):
 
 
 def test_harthong_sigma_star_is_eq_16():
-    from dp3d_lmp.translators.large_dens import harthong_sigma_star
+    from dp3d_lmp.translators.strength import harthong_sigma_star
 
     m = 2.0
     assert harthong_sigma_star(1e8, 3e8, 1 / m) == pytest.approx(

@@ -23,7 +23,6 @@ from .input_dp3d import Case
 from .large_dens import (
     VORONOI_GHOST_DIAMETERS,
     check_large_dens,
-    harthong_sigma_star,
     large_dens_d1,
     local_density_commands,
     read_harthong,
@@ -46,6 +45,7 @@ from .reference_volume import (
     reference_commands,
     reference_path,
 )
+from .strength import harthong_sigma_star, sigma_star
 from .stress_ref import check_stress_ref, controller_gains, object_stress_control
 from .support import check_supported
 from .units import LENGTH_SCALES, RADIUS_WARN_RANGE_M, density_si
@@ -269,18 +269,6 @@ def _data_file(coord: CoordFile, scale: float, mass_scale: float,
         lines.append(f"{k} {p.material + 1} {2.0 * p.radius * scale:.16e} {rho:.16e} "
                      f"{p.x * scale:.16e} {p.y * scale:.16e} {p.z * scale:.16e}")
     return "\n".join(lines) + "\n"
-
-
-def sigma_star(s1: float, s2: float, hardening: float, mixing: str) -> float:
-    """The pair's Storakers strength: eq. (6) as printed, (1/s1 + 1/s2)^-1, or Storakers'
-    (s1^-m + s2^-m)^(-1/m), m = 1/M (notes 1), which tends to min(s1, s2) as M -> 0."""
-    if mixing == "printed":
-        return 1.0 / (1.0 / s1 + 1.0 / s2)
-    if hardening == 0.0:
-        return min(s1, s2)
-    m = 1.0 / hardening
-    lo = min(s1, s2)     # scaled to keep s^-m finite for the 1e33 'elastic' strengths
-    return lo * ((s1 / lo) ** -m + (s2 / lo) ** -m) ** (-1.0 / m)
 
 
 def contact_laws(case: Case, mats: dict[int, tuple[float, float, float]],

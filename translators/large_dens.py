@@ -73,15 +73,6 @@ def read_harthong(case: Case) -> dict[str, float]:
     return got
 
 
-def harthong_sigma_star(s1: float, s2: float, hardening: float) -> float:
-    """Eq. (16): sigma* = 2^(1/m) (s1^-m + s2^-m)^(-1/m), m = 1/M; min(s1, s2) at M = 0."""
-    lo, hi = min(s1, s2), max(s1, s2)
-    if hardening == 0.0:
-        return lo
-    m = 1.0 / hardening
-    return 2.0 ** hardening * lo * (1.0 + (lo / hi) ** m) ** (-hardening)
-
-
 def read_initial_densities(coord: CoordFile) -> str:
     """The text of the fix's density0 file: 'n density' rows from <coord>_voronoi_dens."""
     path = Path(f"{coord.path}_voronoi_dens")
