@@ -39,8 +39,8 @@ _THERMO_NAMES = {"step": "timestep", "time": "time", "dt": "dt", "c_dp3d_ke": "k
 def _light_variables(tr: Translation) -> dict[str, str]:
     """Record keys the driver reads after every chunk, and the equal-style variables that
     give them: what the schedules, the progress line and the health checks need. Reading
-    these few is ~20 times cheaper than the whole thermo line, which is read only when a
-    row is written."""
+    these few is much cheaper than the whole record, which is read only when a row is
+    written."""
     keys = {"timestep", "time", "density", "pressure", "atoms"}
     for name in ("writing output files", "writing coordinate files",
                  "writing contact history files"):
@@ -51,8 +51,6 @@ def _light_variables(tr: Translation) -> dict[str, str]:
     return {k: f"dp3d_{k}" for k in sorted(keys)}
 
 
-def _light_record(lmp, variables: dict[str, str]) -> dict[str, float]:
-    return {k: float(lmp.extract_variable(v)) for k, v in variables.items()}
 
 
 # the 'object' file (guide 4.5): per object, the vector of its fix dp3d/object
@@ -69,23 +67,25 @@ def record_variables(keywords: tuple[str, ...], extra_names: dict[str, str] | No
                      ) -> tuple[dict[str, str], list[str]]:
     """dp3D's quantity (timestep, density, sig_xx, ...) -> the equal-style variable that
     gives it, for each thermo keyword of a full record; and the commands that define the
-    variables of the keywords that are not variables already (step, ke, c_..., f_...)."""
+    variables of the keywords that are not variables already (step, c_..., f_...), named
+    dp3d_QUANTITY as the light variables of _light_variables read them."""
     names = {**_THERMO_NAMES, **(extra_names or {})}
     out: dict[str, str] = {}
     commands: list[str] = []
-    for k, key in enumerate(keywords):
+    for key in keywords:
         name = names.get(key, key.removeprefix("v_dp3d_"))
         if key.startswith("v_"):
             out[name] = key[2:]
         else:
-            out[name] = f"dp3d_rec{k}"
-            commands.append(f"variable dp3d_rec{k} equal {key}")
+            out[name] = f"dp3d_{name}"
+            commands.append(f"variable dp3d_{name} equal {key}")
     return out, commands
 
 
 def _record(lmp, variables: dict[str, str]) -> dict[str, float]:
-    """The full record at the end of a chunk (the computes are current there: LAMMPS
-    evaluates its thermo output, however short, at the last step of every run)."""
+    """The record of these variables at the end of a chunk (the computes are current
+    there: LAMMPS evaluates its thermo output, however short, at the last step of every
+    run)."""
     return {k: float(lmp.extract_variable(v)) for k, v in variables.items()}
 
 
@@ -144,9 +144,6 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
             lmp.command("thermo_style custom step")
             lmp.command("thermo_modify norm no")
             lmp.command(f"thermo {RUN_CHUNK}")
-            for name, formula in (("dp3d_timestep", "step"), ("dp3d_time", "time"),
-                                  ("dp3d_atoms", "atoms")):     # driver I/O only
-                lmp.command(f"variable {name} equal {formula}")
             if tr.meta.get("particle_stress") and not tr.meta.get("particle_virial_in_case"):
                 lmp.command("compute dp3d_pvirial all dp3d/particle_virial")  # _coord columns
             tracked = any(p.tagged or p.spied for p in tr.coord.particles)
@@ -187,7 +184,7 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
             stop = lmp.extract_variable("dp3d_stop") != 0.0
             if stop:  # fix halt ended the chunk early, before its thermo line
                 lmp.command("run 0 post no")
-            now = _light_record(lmp, light)
+            now = _record(lmp, light)
             _check_health(now, n_atoms)
             out_due, coord_due, histc_due = (out_sched.due(now), coord_sched.due(now),
                                              histc_sched.due(now))
