@@ -248,6 +248,21 @@ void FixDp3dObject::follow_displacement(double t, double *disp, double *disp_rat
   }
 }
 
+double FixDp3dObject::surface_size(double t) const
+{
+  if (kind != PLANE) return size_at(t);
+  double disp[3], disp_rate[3];    // a plane moves by its master's displacement (eq. 69)
+  follow_displacement(t, disp, disp_rate);
+  return size_at(t) + dp3d::dot3(vec, disp);
+}
+
+void FixDp3dObject::reduce_totals()
+{
+  if (reduced) return;
+  MPI_Allreduce(local, total, 5, MPI_DOUBLE, MPI_SUM, world);
+  reduced = 1;
+}
+
 double FixDp3dObject::radial_rate() const
 {
   return leader ? leader->rate[3] : rate[3];
@@ -283,7 +298,7 @@ void FixDp3dObject::post_force(int vflag)
   const double t = current_time();
   double disp[3], disp_rate[3];    // eq. (69): the master's displacement and its rate
   follow_displacement(t, disp, disp_rate);
-  const double size = size_at(t) + (kind == PLANE ? dp3d::dot3(vec, disp) : 0.0);
+  const double size = surface_size(t);
   const double vr = radial_rate();
   double centre[3], axis_point[3];
   for (int k = 0; k < 3; k++) {    // eqs. (68)-(69)
@@ -393,10 +408,7 @@ void FixDp3dObject::publish_rows()
 
 double FixDp3dObject::stress_now()
 {
-  if (!reduced) {
-    MPI_Allreduce(local, total, 5, MPI_DOUBLE, MPI_SUM, world);
-    reduced = 1;
-  }
+  reduce_totals();
   const double prd[3] = {domain->xprd, domain->yprd, domain->zprd};
   const double size = size_at(current_time());
   double area = 0.0;
@@ -409,16 +421,9 @@ double FixDp3dObject::stress_now()
 
 double FixDp3dObject::compute_vector(int n)
 {
-  if (!reduced) {
-    MPI_Allreduce(local, total, 5, MPI_DOUBLE, MPI_SUM, world);
-    reduced = 1;
-  }
+  reduce_totals();
   if (n < 3) return total[n];
-  if (n == 3) {    // a plane's R includes its master's displacement (eq. 69)
-    double disp[3], disp_rate[3];
-    follow_displacement(current_time(), disp, disp_rate);
-    return size_at(current_time()) + (kind == PLANE ? dp3d::dot3(vec, disp) : 0.0);
-  }
+  if (n == 3) return surface_size(current_time());
   if (n == 4) return stress_now();
   if (n == 5) return total[3];
   if (n == 6) return total[4];

@@ -64,6 +64,8 @@ class FixDp3dObject : public Fix {
   double growth_at(double t) const;  // size / size0: exp(VR (t - t0)), eq. (66), piecewise
                                      // where a stress controller changes VR
   double radial_rate() const;        // (1/R) dR/dt now
+  double surface_size(double t) const;    // size_at, and a plane's master's displacement
+  void reduce_totals();              // this step's totals over all ranks, once
   double stress_now();               // -N / area (dp3D's sign), 0 without an area
 
   // stress control (guide 4.5, stress_ref): VR follows the stress on this object

@@ -76,13 +76,9 @@ def plane_fixes(case: Case, coord: CoordFile, scale: float,
             raise Dp3dInputError(f"{name} is normal to {AXES[axis]}, which '# periodic "
                                  "conditions:' makes periodic: a wall needs a non-periodic axis "
                                  "(e.g. 1x1y0z for walls normal to z)", case.path)
-        # eq. (66): by default the strain rate of the plane's axis; a slave: its master's
-        vx, vy, vz, vr = 0.0, 0.0, 0.0, 0.0 if follow else rates[axis]
-        for m in o.motions:
-            if m.kind not in ("irate", "srate", "rate"):
-                raise NotSupportedYet(f"not supported yet: {name}: '{m.kind}' motion "
-                                      "(guide 4.4)", where)
-            vx, vy, vz, vr = m.values
+        # a slave moves by its master's displacement only (eq. 69)
+        vx, vy, vz, vr = (0.0, 0.0, 0.0, 0.0) if follow else _plane_rates(o, axis, rates,
+                                                                          name, where)
         r = o.params[3] * scale
         fid = f"dp3d_obj{number}"
         cmd = (f"fix {fid} all dp3d/object plane {o.params[0]:.1f} {o.params[1]:.1f} "
@@ -91,6 +87,19 @@ def plane_fixes(case: Case, coord: CoordFile, scale: float,
         out.append(ObjectFix(fid, number, axis, sign, cmd, "plane", r, o.stress_ref,
                              not o.motions and not follow))
     return out
+
+
+def _plane_rates(o: CoordObject, axis: int, rates: tuple[float, float, float], name: str,
+                 where: str) -> tuple[float, float, float, float]:
+    """A plane's (VX VY VZ VR): by default the strain rate of its axis (eq. 66), else its
+    irate/srate line (eqs. 66-67)."""
+    got = (0.0, 0.0, 0.0, rates[axis])
+    for m in o.motions:
+        if m.kind not in ("irate", "srate", "rate"):
+            raise NotSupportedYet(f"not supported yet: {name}: '{m.kind}' motion "
+                                  "(guide 4.4)", where)
+        got = m.values
+    return got
 
 
 def _motion(o: CoordObject, name: str, where: str, allowed: tuple[str, ...]
@@ -126,9 +135,8 @@ def _follow_master(case: Case, coord: CoordFile, o: CoordObject, name: str, wher
         b, w = tuple(v * scale for v in master.params[:3]), (vx, vy, vz)
     elif master.kind == "plane":
         ax = _axis_of(master)
-        vx, vy, vz, vr = 0.0, 0.0, 0.0, rates[ax[0]] if ax else 0.0
-        for m in master.motions:
-            vx, vy, vz, vr = m.values
+        vx, vy, vz, vr = (_plane_rates(master, ax[0], rates, name, where) if ax
+                          else (0.0, 0.0, 0.0, 0.0))
         if (vx, vy, vz) != (0.0, 0.0, 0.0):
             raise NotSupportedYet(f"not supported yet: {name}: a slave of the sliding plane "
                                   f"{o.slave_of} (its tangential displacement is not of the "

@@ -13,12 +13,12 @@ controlled plane moves with it.
 from __future__ import annotations
 
 import dataclasses
-from pathlib import Path
 
 from .coordfile import CoordFile
 from .errors import Dp3dInputError, NotSupportedYet
 from .input_dp3d import Case
 from .objects import AXES, ObjectFix, stress_references
+from .reference_volume import reference_path
 
 # PID_controller: dp3d-lmp's standard gains (P, I, D), which P_fact, I_fact, D_fact multiply,
 # and its time constant: the time the given strain rate takes to strain the box by 1e-3
@@ -50,7 +50,7 @@ def check_stress_ref(case: Case, coord: CoordFile) -> None:
         raise Dp3dInputError(f"object {marked[0]} is marked '. stress_ref' but '# general key "
                              "words:' of input_dp3D lacks 'stress_ref': give both (guide 4.5)",
                              where)
-    ref = Path(f"{coord.path}_ref") if coord.path else None
+    ref = reference_path(coord)
     if marked and ref is not None and ref.exists():
         raise Dp3dInputError(f"both a reference volume ({ref}) and objects marked '. "
                              "stress_ref': give one source of reference stresses (guide 4.5)",
