@@ -254,15 +254,14 @@ def test_sphere_object_motion_is_exact():
         lmp.close()
 
 
-def test_particles_inside_a_shrinking_cylinder(tmp_path):
-    """The gas inside a cylinder along z (periodic z), whose radius follows the common
-    strain rate of x and y (eq. 66 for a cylinder): the translation loads x and y through
-    the cylinder, measures the volume as pi RC^2 Lz, and runs."""
+def _cylinder_case(tmp_path, stress_ref: bool = False, edits=()):
+    """examples/elastic_compaction's gas inside a cylinder along z just clear of the
+    particles (periodic z, material 0), run for 3000 steps with the radius at the strain
+    rate of x and y; edits apply to input_dp3D after these. Returns the case and RC."""
     import dataclasses
     import shutil
-    import subprocess
 
-    from conftest import BIN, EXAMPLES, read_rows
+    from conftest import EXAMPLES
 
     from dp3d_lmp.translators.coordfile import CoordObject, read_coord, write_coord
 
@@ -271,17 +270,34 @@ def test_particles_inside_a_shrinking_cylinder(tmp_path):
                     ignore=shutil.ignore_patterns("output", "lammps"))
     c = read_coord(case / "gas200")
     rc = max(math.hypot(p.x, p.y) + p.radius for p in c.particles) * 1.001
-    cyl = CoordObject(0, "cylin", (0.0, 0.0, 1.0, rc), axis_point=(0.0, 0.0, 0.0))
+    cyl = CoordObject(0, "cylin", (0.0, 0.0, 1.0, rc), axis_point=(0.0, 0.0, 0.0),
+                      stress_ref=stress_ref)
     write_coord(dataclasses.replace(c, objects=(cyl,)), case / "gas200", overwrite=True)
     p = case / "input_dp3D"
     text = p.read_text()
     for a, b in (("density>=0.6700E+00", "timestep>=3000"), ("epszdot=-0.1000E-03", "epszdot=0."),
                  ("0x0y0z\n1x1y1z\n\n# loading", "0x0y0z\n0x0y1z\n\n# loading"),
                  ("E(1)=0.2000E+12", "E(0)=0.2000E+12\nE(1)=0.2000E+12"),
-                 ("poisson(1)=0.3000E+00", "poisson(0)=0.3000E+00\npoisson(1)=0.3000E+00")):
+                 ("poisson(1)=0.3000E+00", "poisson(0)=0.3000E+00\npoisson(1)=0.3000E+00"),
+                 *edits):
         assert a in text, a
         text = text.replace(a, b)
     p.write_text(text)
+    return case, rc
+
+
+def test_particles_inside_a_shrinking_cylinder(tmp_path):
+    """The gas inside a cylinder along z (periodic z), whose radius follows the common
+    strain rate of x and y (eq. 66 for a cylinder): the translation loads x and y through
+    the cylinder, measures the volume as pi RC^2 Lz, and runs."""
+    import subprocess
+
+    from conftest import BIN, EXAMPLES, read_rows
+
+    from dp3d_lmp.translators.coordfile import read_coord
+
+    case, rc = _cylinder_case(tmp_path)
+    c = read_coord(EXAMPLES / "elastic_compaction" / "gas200")
     out = subprocess.run([str(BIN / "dp3d-lmp"), str(case)], capture_output=True, text=True,
                          timeout=600)
     assert out.returncode == 0, out.stdout + out.stderr

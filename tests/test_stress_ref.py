@@ -133,28 +133,10 @@ def test_a_stress_ref_cylinder_controls_its_radius(tmp_path):
     stress is sig_xx and sig_yy of tstress, and its controller drives the radius. The gas
     inside carries no stress yet, so the controller asks for the largest rate, the axes'
     -1e-4: R(t) = R0 exp(-1e-4 t), and the volume is pi R^2 Lz."""
-    from conftest import EXAMPLES
+    from test_objects import _cylinder_case
 
-    from dp3d_lmp.translators.coordfile import CoordObject
-
-    case = tmp_path / "cyl"
-    shutil.copytree(EXAMPLES / "elastic_compaction", case,
-                    ignore=shutil.ignore_patterns("output", "lammps"))
-    c = read_coord(case / "gas200")
-    rc = max(math.hypot(p.x, p.y) + p.radius for p in c.particles) * 1.001
-    cyl = CoordObject(0, "cylin", (0.0, 0.0, 1.0, rc), axis_point=(0.0, 0.0, 0.0),
-                      stress_ref=True)
-    write_coord(dataclasses.replace(c, objects=(cyl,)), case / "gas200", overwrite=True)
-    p = case / "input_dp3D"
-    text = p.read_text()
-    for a, b in (GENERAL, ("density>=0.6700E+00", "timestep>=3000"),
-                 ("epszdot=-0.1000E-03", "epszdot=0.\nsigxx=-0.1000E+09\nsigyy=-0.1000E+09"),
-                 ("0x0y0z\n1x1y1z\n\n# loading", "0x0y0z\n0x0y1z\n\n# loading"),
-                 ("E(1)=0.2000E+12", "E(0)=0.2000E+12\nE(1)=0.2000E+12"),
-                 ("poisson(1)=0.3000E+00", "poisson(0)=0.3000E+00\npoisson(1)=0.3000E+00")):
-        assert a in text, a
-        text = text.replace(a, b)
-    p.write_text(text)
+    case, rc = _cylinder_case(tmp_path, stress_ref=True, edits=(
+        GENERAL, ("epszdot=0.", "epszdot=0.\nsigxx=-0.1000E+09\nsigyy=-0.1000E+09")))
     _run(case)
     lmp_in = (case / "output" / "lammps" / "case.lmp").read_text()
     assert "variable dp3d_area_201 equal 2.0*PI*f_dp3d_obj201[4]*lz" in lmp_in
