@@ -17,12 +17,14 @@ Scenes (small enough for a sweep on a laptop core):
 from __future__ import annotations
 
 import argparse
+import json
 import math
 import shutil
 import subprocess
 import sys
 import tempfile
 import time
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import numpy as np
@@ -46,7 +48,16 @@ VARIANTS = [
     ("damping 0.2", {"damping": 0.2}),
     ("kin_energy 1e-8", {"kin_energy": 1.0e-8}),
     ("kin_energy 1e-7", {"kin_energy": 1.0e-7}),
+    # the open question of docs/accuracy_cost.md: a three times slower loading with the
+    # masses held (the computed upscaling grows as 1/rate^2, upscale(1) takes it back)
+    ("rate /3, masses held", {"rate": 1.0e-4 / 3.0, "upscale": 1.0 / 9.0}),
 ]
+# above 400 spheres, left out unless --all: the kin_energy 1e-8 close die (55 times the
+# default's steps at 200 and 400 spheres: hours at 4000) and the kin_energy runs from a
+# gas, which stall at 1/ctrl_fact until their time limit at every size measured; and the
+# slower loading at held masses of the jamming (the open question is the close die's)
+LARGE_SKIP = {("closedie", "kin_energy 1e-8"), ("jamming", "kin_energy 1e-8"),
+              ("jamming", "kin_energy 1e-7"), ("jamming", "rate /3, masses held")}
 # --quick (for large packings): the cheaper knobs only, against a reference of half the
 # default's time step (2 times its steps, not 12), so its errors are lower bounds; the
 # kin_energy variants, which the smaller sweeps show to be slower (and to stall from a
@@ -110,22 +121,38 @@ def gas(n: int, path: Path, seed: int = 2) -> None:
     write_coord(CoordFile(box=(-h, -h, -h, h, h, h), particles=parts), str(path))
 
 
+def slug(name: str) -> str:
+    return "".join(c if c.isalnum() or c in "._" else "_" for c in name)
+
+
 def rate(k: dict[str, float]) -> str:
     return f"{-{**DEFAULTS, **k}['rate']:.4E}"
 
 
 def run(case: Path) -> tuple[float, int, Path]:
+    """Run a case on one core; a case that finished before (its done.json, under --keep)
+    is not run again."""
+    done = case / "done.json"
+    if done.exists():
+        d = json.loads(done.read_text())
+        return d["wall"], d["steps"], case / "output"
     t0 = time.perf_counter()
-    out = subprocess.run([str(BIN / "dp3d-lmp"), str(case)], capture_output=True, text=True)
+    out = subprocess.run([str(BIN / "dp3d-lmp"), str(case), "--overwrite"],
+                         capture_output=True, text=True)
     wall = time.perf_counter() - t0
     if out.returncode != 0:
         raise SystemExit(out.stdout + out.stderr)
     rows = (case / "output" / "tstress").read_text().splitlines()
-    return wall, int(float(rows[-1].split()[0])), case / "output"
+    steps = int(float(rows[-1].split()[0]))
+    done.write_text(json.dumps({"wall": wall, "steps": steps}))
+    return wall, steps, case / "output"
 
 
 def jamming_case(work: Path, name: str, k: dict[str, float], packing: Path | None) -> Path:
-    case = work / "jam" / name.replace(" ", "_")
+    case = work / "jam" / slug(name)
+    if (case / "done.json").exists():
+        return case
+    shutil.rmtree(case, ignore_errors=True)
     shutil.copytree(ROOT / "examples" / "elastic_compaction", case,
                     ignore=shutil.ignore_patterns("output", "lammps"))
     if packing is not None:
@@ -140,7 +167,10 @@ def jamming_case(work: Path, name: str, k: dict[str, float], packing: Path | Non
 
 
 def closedie_case(work: Path, name: str, k: dict[str, float], packing: Path) -> Path:
-    case = work / "closedie" / name.replace(" ", "_")
+    case = work / "closedie" / slug(name)
+    if (case / "done.json").exists():
+        return case
+    shutil.rmtree(case, ignore_errors=True)
     case.mkdir(parents=True)
     (case / "gas200").write_text(packing.read_text())
     text = (ROOT / "examples" / "elastic_compaction" / "input_dp3D").read_text()
@@ -211,34 +241,33 @@ def main() -> None:
     ap.add_argument("--particles", type=int, default=200)
     ap.add_argument("--quick", action="store_true",
                     help="the cheaper variants only, against a safe_dt 0.05 reference")
+    ap.add_argument("--all", action="store_true",
+                    help="above 400 spheres, also the variants of LARGE_SKIP")
+    ap.add_argument("--jobs", type=int, default=1,
+                    help="cases run at once, each on one core")
+    ap.add_argument("--keep", type=Path,
+                    help="work in this folder and keep it; finished cases are not rerun")
     ap.add_argument("--write-doc", action="store_true")
     args = ap.parse_args()
     n = args.particles
     variants = QUICK_VARIANTS if args.quick else VARIANTS
-    jam_rows, die_rows = [], []
+    skip = LARGE_SKIP if n > 400 and not args.all and not args.quick else set()
+    jam_variants = [(a, k) for a, k in variants if ("jamming", a) not in skip]
+    die_variants = [(a, k) for a, k in variants if ("closedie", a) not in skip]
     with tempfile.TemporaryDirectory() as tmp:
-        work = Path(tmp)
+        work = args.keep or Path(tmp)
+        work.mkdir(parents=True, exist_ok=True)
         start = None
         if n != 200:
             start = work / f"gas{n}"
-            gas(n, start)
-        outs = {}
-        for name, k in variants:
-            wall, steps, out = run(jamming_case(work, name, k, start))
-            outs[name] = out
-            jam_rows.append({"name": name, "wall": wall, "steps": steps})
-            print(f"jamming {name}: {wall:.1f} s", file=sys.stderr)
+            if not start.exists():
+                gas(n, start)
+        jam_rows, die_rows, outs, die_outs = sweep(work, jam_variants, die_variants, start,
+                                                   args.jobs)
         ref_phi, ref_z = final_state(outs["reference"])
         for r in jam_rows:
             phi, z = final_state(outs[r["name"]])
             r.update(phi=phi, z=z, err_phi=abs(phi - ref_phi), err_z=abs(z - ref_z))
-        packing = sorted(p for p in outs["default"].glob("_coord*") if p.name[6:].isdigit())[-1]
-        die_outs = {}
-        for name, k in variants:
-            wall, steps, out = run(closedie_case(work, name, k, packing))
-            die_outs[name] = out
-            die_rows.append({"name": name, "wall": wall, "steps": steps})
-            print(f"closedie {name}: {wall:.1f} s", file=sys.stderr)
         for r in die_rows:
             r["max"], r["rms"] = curve_error(die_outs[r["name"]], die_outs["reference"])
     docs = ROOT / "docs"
@@ -264,21 +293,56 @@ def main() -> None:
             + f"\n\n### Close-die compaction, {n} spheres\n\n" + "\n".join(die))
     print(text)
     if args.write_doc:
-        write_doc(docs / "accuracy_cost.md", n, text, args.quick)
+        command = ("python benchmarks/accuracy_cost.py"
+                   + (f" --particles {n}" if n != 200 else "") + (" --quick" if args.quick else "")
+                   + (f" --jobs {args.jobs}" if args.jobs > 1 else ""))
+        cores = "one core" if args.jobs == 1 else f"{args.jobs} cases at once, one core each"
+        write_doc(docs / "accuracy_cost.md", n, text, command, cores)
 
 
-def write_doc(doc: Path, n: int, text: str, quick: bool = False) -> None:
-    """Replace the measured section of n particles (between its two markers) in the doc."""
-    begin, end = f"<!-- measured {n} -->", f"<!-- end {n} -->"
+def sweep(work: Path, jam_variants: list, die_variants: list, start: Path | None,
+          jobs: int) -> tuple[list[dict], list[dict], dict, dict]:
+    """Run every case, jobs at a time; the close-die cases start from the default jamming
+    run's last packing, so they are queued once it has ended. Longest cases first."""
+    def timed(scene: str, name: str, case: Path) -> tuple[float, int, Path]:
+        wall, steps, out = run(case)
+        print(f"{scene} {name}: {wall:.1f} s, {steps} steps", file=sys.stderr, flush=True)
+        return wall, steps, out
+
+    def by_cost(v: list) -> list:
+        # steps grow as 1/safe_dt and 1/sqrt(upscale), the kin_energy runs' by far most
+        cost = {a: (1e3 if k.get("kin_energy") else 1.0) / k.get("safe_dt", 0.1)
+                / math.sqrt(k.get("upscale", 1.0)) for a, k in v}
+        return sorted(v, key=lambda x: (x[0] != "default", -cost[x[0]]))
+
+    with ThreadPoolExecutor(max_workers=jobs) as pool:
+        jam = {a: pool.submit(timed, "jamming", a, jamming_case(work, a, k, start))
+               for a, k in by_cost(jam_variants)}
+        default_out = jam["default"].result()[2]
+        packing = sorted(p for p in default_out.glob("_coord*") if p.name[6:].isdigit())[-1]
+        die = {a: pool.submit(timed, "closedie", a, closedie_case(work, a, k, packing))
+               for a, k in by_cost(die_variants)}
+        jam_res = {a: f.result() for a, f in jam.items()}
+        die_res = {a: f.result() for a, f in die.items()}
+    order = [a for a, _ in jam_variants]
+    jam_rows = [{"name": a, "wall": jam_res[a][0], "steps": jam_res[a][1]} for a in order]
+    order = [a for a, _ in die_variants]
+    die_rows = [{"name": a, "wall": die_res[a][0], "steps": die_res[a][1]} for a in order]
+    return (jam_rows, die_rows, {a: r[2] for a, r in jam_res.items()},
+            {a: r[2] for a, r in die_res.items()})
+
+
+def write_doc(doc: Path, key: str | int, text: str, command: str,
+              cores: str = "one core") -> None:
+    """Replace the measured section `key` (between its two markers) in the doc."""
+    begin, end = f"<!-- measured {key} -->", f"<!-- end {key} -->"
     old = doc.read_text()
     if begin not in old:
         raise SystemExit(f"{doc} has no '{begin}' marker")
     head, _, rest = old.partition(begin)
     _, _, tail = rest.partition(end)
-    command = ("python benchmarks/accuracy_cost.py" + (f" --particles {n}" if n != 200 else "")
-               + (" --quick" if quick else ""))
     doc.write_text(f"{head}{begin}\n\nMeasured {time.strftime('%Y-%m-%d')} by `{command} "
-                   f"--write-doc`, one core of: {describe()}.\n\n"
+                   f"--write-doc`, {cores} of: {describe()}.\n\n"
                    f"{text}\n\n{end}{tail}")
 
 
