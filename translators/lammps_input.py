@@ -179,6 +179,10 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
     notes.append("numerics: " + numerics.how)
     if numerics.warning:
         notes.append(numerics.warning)
+    if any("shear" in law for law in laws.values()):
+        notes.append("friction: shear (guide 6) never sticks, so its results depend on the "
+                     "time step by a few percent and do not converge as it falls; "
+                     "Hertz_Mindlin does (docs/accuracy_cost.md)")
 
     box = [v * scale for v in coord.box]
     data = _data_file(coord, scale, numerics.mass_scale, mats, max(present) + 1)
