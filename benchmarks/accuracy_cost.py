@@ -206,6 +206,11 @@ def curve_error(out: Path, ref: Path) -> tuple[float, float]:
     return float(rel.max()), float(math.sqrt(np.mean(rel ** 2)))
 
 
+def last_packing(out: Path) -> Path:
+    """The last _coordNNNN file a run wrote: the packing the next scene starts from."""
+    return sorted(p for p in out.glob("_coord*") if p.name[6:].isdigit())[-1]
+
+
 def final_state(out: Path) -> tuple[float, float]:
     z = table_of(out / "zave")
     return float(z["density"][-1]), float(z["z_mean"][-1])
@@ -319,7 +324,7 @@ def sweep(work: Path, jam_variants: list, die_variants: list, start: Path | None
         jam = {a: pool.submit(timed, "jamming", a, jamming_case(work, a, k, start))
                for a, k in by_cost(jam_variants)}
         default_out = jam["default"].result()[2]
-        packing = sorted(p for p in default_out.glob("_coord*") if p.name[6:].isdigit())[-1]
+        packing = last_packing(default_out)
         die = {a: pool.submit(timed, "closedie", a, closedie_case(work, a, k, packing))
                for a, k in by_cost(die_variants)}
         jam_res = {a: f.result() for a, f in jam.items()}

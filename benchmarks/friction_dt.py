@@ -73,8 +73,7 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         work = args.keep or Path(tmp)
         work.mkdir(parents=True, exist_ok=True)
-        jam = ac.run(ac.jamming_case(work, "default", {}, None))[2]
-        packing = sorted(p for p in jam.glob("_coord*") if p.name[6:].isdigit())[-1]
+        packing = ac.last_packing(ac.run(ac.jamming_case(work, "default", {}, None))[2])
         outs = {(law, sdt): ac.run(law_case(work, law, {"safe_dt": sdt}, packing))[2]
                 for law in LAWS for sdt in SAFE_DTS}
         runs = {"default": ac.run(law_case(work, "shear", {"safe_dt": 0.1}, packing)),
