@@ -27,7 +27,7 @@ def load_case(case_dir: str | Path) -> tuple[Case, CoordFile]:
     return case, read_coord(coord_path)
 
 
-def translate_case(case_dir: str | Path, length_unit: str = "m",
+def translate_case(case_dir: str | Path, length_unit: str | None = None,
                    plastic_options: dict[str, str] | None = None) -> Translation:
     case, coord = load_case(case_dir)
     return translate(case, coord, case_dir, length_unit, plastic_options)

@@ -65,16 +65,17 @@ def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="dp3d-lmp", description="Run dp3D cases on LAMMPS.",
                                 epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = p.add_subparsers(dest="command", required=True)
-    unit_help = ("length unit of the coordinate file: m (default; what the guide's examples "
-                 "use) or mm (what guide section 4 says); see docs/units.md")
-    plastic_help = ("alternatives of guide eq. (6) (notes 1): --plastic-prefactor printed "
-                    "(2^(1-M), default) or storakers (2^(1-M/2)); --sigma-mixing printed "
-                    "((1/s1+1/s2)^-1, default) or storakers")
+    unit_help = ("length unit of the coordinate file, for a file whose column header does not "
+                 "name it: mm (the default, guide section 4) or m; see docs/units.md")
+    plastic_help = ("the two readings of guide eq. (6): --plastic-prefactor storakers "
+                    "(2^(1-M/2), the default, what dp3D 3.6 computes) or printed (2^(1-M), the "
+                    "guide's text); --sigma-mixing storakers ((s1^-m + s2^-m)^(-1/m), the "
+                    "default, dp3D 3.6's) or printed ((1/s1+1/s2)^-1); docs/contact_laws.md")
 
     def translation_options(sp: argparse.ArgumentParser) -> None:
-        sp.add_argument("--length-unit", choices=("m", "mm"), default="m", help=unit_help)
+        sp.add_argument("--length-unit", choices=("m", "mm"), default=None, help=unit_help)
         for opt in ("--plastic-prefactor", "--sigma-mixing"):
-            sp.add_argument(opt, choices=("printed", "storakers"), default="printed",
+            sp.add_argument(opt, choices=("printed", "storakers"), default="storakers",
                             help=plastic_help)
 
     r = sub.add_parser("run", help="translate CASE_DIR and run it (the default command)",
@@ -183,7 +184,7 @@ def _parser() -> argparse.ArgumentParser:
                          "dp3d-lmp info examples/elastic_compaction/gas200",
                          **_example("info"))
     inf.add_argument("file", type=Path)
-    inf.add_argument("--length-unit", choices=("m", "mm"), default="m", help=unit_help)
+    inf.add_argument("--length-unit", choices=("m", "mm"), default=None, help=unit_help)
     return p
 
 

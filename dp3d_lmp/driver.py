@@ -11,7 +11,13 @@ import dataclasses
 import math
 from pathlib import Path
 
-from dp3d_lmp.translators.coordfile import CoordFile, Particle, format_coord
+from dp3d_lmp.translators.coordfile import (
+    DP3D_COORD_HEADER,
+    CoordFile,
+    Particle,
+    format_coord,
+)
+from dp3d_lmp.translators.fortran import format_e
 from dp3d_lmp.translators.histc import header as histc_header
 from dp3d_lmp.translators.lammps_input import CHUNK_KEYWORDS, RUN_CHUNK, Translation
 
@@ -383,10 +389,19 @@ def write_histc(lmp, tr: Translation, out_dir: Path, n_coord: int, world,
             f"lengths in {unit})")
 
 
+def _input_temperatures(coord: CoordFile) -> list[str]:
+    """Each particle's temperature as the input coordinate file gives it (0 degC without)."""
+    if "Temp_degC" in coord.columns:
+        k = coord.columns.index("Temp_degC") - 6
+        return [p.extra[k] for p in coord.particles]
+    return [format_e(0.0, 4)] * coord.n_particles
+
+
 def _write_coord(lmp, tr: Translation, out_dir: Path, number: int, rank: int,
                  rec: dict[str, float] | None = None) -> None:
     """Gather positions (collective) and write _coordNNNN on rank 0."""
     x = lmp.gather_atoms("x", 1, 3)
+    v = lmp.gather_atoms("v", 1, 3)
     rad = lmp.gather_atoms("radius", 1, 1)
     virial = lmp.gather("c_dp3d_pvirial", 1, 6) if tr.meta.get("particle_stress") else None
     if rank != 0:
@@ -395,13 +410,22 @@ def _write_coord(lmp, tr: Translation, out_dir: Path, number: int, rank: int,
     s = tr.meta["length_scale_to_m"]
     parts = []
     density = rec["density"] if rec and "density" in rec else None
+    temperature = _input_temperatures(tr.coord)
+    zero = format_e(0.0, 4)
     for k, p in enumerate(tr.coord.particles):
-        extra: tuple[str, ...] = ()
+        # dp3D 3.6's 25 columns (docs/outputs.md): Temp, velocity (mm/s), max_force_N and
+        # deltats (not filled: zeros), the nine stress components (MPa), density and eps (zeros)
+        sig = [0.0] * 6
         if virial is not None and density:
             # the particle's stress, eq. (63) over its volume of eq. (61),
             # V = (4/3) pi R^3 / rho (docs/outputs.md); dp3D's sign, tension positive
             volume = 4.0 / 3.0 * math.pi * rad[k] ** 3 / density
-            extra = tuple(f"{-virial[6 * k + c] / volume:.12e}" for c in range(6))
+            sig = [-virial[6 * k + c] / volume * 1e-6 for c in range(6)]
+        xx, yy, zz, xy, xz, yz = sig
+        vel = [v[3 * k + c] / s for c in range(3)]           # mm/s
+        extra = (temperature[k], *(format_e(u, 4) for u in vel), zero, zero,
+                 *(format_e(t + 0.0, 4) for t in (xx, yy, zz, xy, xz, xy, yz, xz, yz)),
+                 zero, zero, zero, zero)
         parts.append(Particle(p.material, p.label, x[3 * k] / s, x[3 * k + 1] / s,
                               x[3 * k + 2] / s, rad[k] / s, p.tagged, p.spied, p.marked,
                               extra))
@@ -432,6 +456,9 @@ def _write_coord(lmp, tr: Translation, out_dir: Path, number: int, rank: int,
             lo[axis] = -r / s
     # the bonds of the input coordinate file, particle-particle and particle-object, carried
     # as they are (their mechanics, 'bonds', are not supported yet)
-    c = CoordFile(box=(*lo, *hi), particles=tuple(parts), objects=tuple(objects),
-                  bonds=tr.coord.bonds, bond_type=tr.coord.bond_type)
+    c = CoordFile(box=(*lo, *hi), particles=tuple(parts),
+                  objects=tuple(dataclasses.replace(o, extra=o.extra or (format_e(0.0, 4),))
+                                for o in objects),
+                  bonds=tr.coord.bonds, bond_type=tr.coord.bond_type,
+                  column_header=DP3D_COORD_HEADER)
     (out_dir / f"_coord{number:04d}").write_text(format_coord(c))

@@ -7,7 +7,7 @@ from pathlib import Path
 from dp3d_lmp.translators.coordfile import read_coord
 from dp3d_lmp.translators.errors import Dp3dInputError
 from dp3d_lmp.translators.input_dp3d import parse_input_dp3d
-from dp3d_lmp.translators.units import LENGTH_SCALES
+from dp3d_lmp.translators.units import LENGTH_SCALES, resolve_length_unit
 
 from .packing import coordination, relative_density
 
@@ -26,9 +26,10 @@ def _periodicity(path: Path) -> tuple[tuple[bool, bool, bool], str]:
     return (True, True, True), "assumed (coordinate files do not store it)"
 
 
-def info_lines(path: str | Path, length_unit: str = "m") -> list[str]:
+def info_lines(path: str | Path, length_unit: str | None = None) -> list[str]:
     p = Path(path)
     c = read_coord(p)
+    length_unit, _ = resolve_length_unit(c, length_unit)
     periodic, origin = _periodicity(p)
     z = coordination(c, periodic)
     tagged = [k + 1 for k, q in enumerate(c.particles) if q.tagged]

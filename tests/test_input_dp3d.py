@@ -140,7 +140,7 @@ BASE = "# coordinate file:\nf\n# mode key word:\njamming\n# simulation terminati
     (BASE + "# periodic conditions:\n1x1y2z\n", "expects one of 1x1y1z"),
     (BASE + "# loading condition:\nepszdot=1.\n",
      "input_dp3D:7: unknown keyword class '# loading condition:'"),
-    (BASE + "# simulation termination:\ndensity<=0.6\n", "expected density>=value"),
+    (BASE + "# simulation termination:\nepsvdot>=0.6\n", "expected epsvdot<=value"),
     ("jamming\n", "'jamming' comes before any '# name:' line"),
     ("# mode key word:\njamming\n# simulation termination:\ndensity>=0.6\n",
      "required keyword class '# coordinate file:' is missing"),

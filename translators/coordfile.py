@@ -1,8 +1,11 @@
 """dp3D coordinate files (guide section 4, Fig. 29): reader and writer.
 
-Layout::
+Layout (dp3D 3.6 writes 'bonded_contacts:', 'mean_radius:', the column header line naming
+each column with its unit, indented option lines without the '.', a temperature after each
+object's parameters; the guide's Fig. 29 shows the older layout, which is read too)::
 
     particles: N objects: M bonded contacts: B mean radius: R
+    [mat type  xcenter_mm ycenter_mm zcenter_mm radius_mm Temp_degC ux_mmps ...]
     xlo ylo zlo xhi yhi zhi
     <mat> <label>[*^+] x y z R [extra columns]      (N lines)
     list of objects:
@@ -21,6 +24,7 @@ Layout::
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import re
 from dataclasses import dataclass, field
@@ -39,7 +43,7 @@ OBJECT_KINDS = ("plane", "cylin", "spher")
 _OBJECT_ALIASES = {"plane": "plane", "cylin": "cylin", "cyl": "cylin", "spher": "spher",
                    "sphere": "spher"}
 MOTION_KEYS = ("srate", "irate", "irota")
-BOND_TYPES = ("Coble", "geom")
+BOND_TYPES = ("Coble", "geom")   # the guide's; dp3D 3.6 files also say i_range
 
 
 @dataclass(frozen=True)
@@ -54,11 +58,13 @@ class Particle:
     spied: bool = False
     marked: bool = False
     extra: tuple[str, ...] = ()   # columns after R in _coord files, kept as written
+    flags_as_written: str = field(default="", compare=False)
 
     @property
     def flags(self) -> str:
-        return ("+" if self.marked else "") + ("^" if self.spied else "") + (
+        made = ("+" if self.marked else "") + ("^" if self.spied else "") + (
             "*" if self.tagged else "")
+        return self.flags_as_written if sorted(self.flags_as_written) == sorted(made) else made
 
 
 @dataclass(frozen=True)
@@ -76,6 +82,7 @@ class CoordObject:
     motions: tuple[Motion, ...] = ()
     slave_of: int | None = None        # number of the master object
     stress_ref: bool = False
+    extra: tuple[str, ...] = ()        # dp3D 3.6: the object's temperature, kept as written
 
 
 @dataclass(frozen=True)
@@ -87,6 +94,26 @@ class CoordFile:
     bond_type: str = "Coble"
     mean_radius: float | None = None   # as written in the header (information only)
     path: str | None = field(default=None, compare=False)
+    # dp3D 3.6's column header line (None in the older layout) and its column names
+    column_header: str | None = None
+    bond_rule_as_written: str | None = field(default=None, compare=False)  # ' geom', '  geom'
+
+    @property
+    def columns(self) -> tuple[str, ...]:
+        return tuple(self.column_header.split()) if self.column_header else ()
+
+    @property
+    def length_unit(self) -> str | None:
+        """The unit the column header names for the positions ('mm'), None without one."""
+        for name in self.columns:
+            if name.startswith("xcenter_"):
+                return name[len("xcenter_"):]
+        return None
+
+    def column(self, name: str) -> list[float]:
+        """The values of a column after the radius (e.g. 'ux_mmps'), one per particle."""
+        k = self.columns.index(name) - 6
+        return [parse_real(p.extra[k]) for p in self.particles]
 
     @property
     def n_particles(self) -> int:
@@ -97,7 +124,20 @@ class CoordFile:
 
 
 _HEADER = re.compile(
-    r"particles:\s*(\S+)\s+objects:\s*(\S+)\s+bonded\s+contacts:\s*(\S+)\s+mean\s+radius:\s*(\S+)")
+    r"particles:\s*(\S+)\s+objects:\s*(\S+)\s+bonded[_\s]+contacts:\s*(\S+)\s+"
+    r"mean[_\s]+radius:\s*(\S+)")
+# units a column header may give the positions and radii in, and the velocities in
+LENGTH_COLUMN_UNITS = ("mm",)   # dp3D reads every file in mm, whatever its header says
+POSITION_COLUMNS = ("mat", "type", "xcenter", "ycenter", "zcenter", "radius")
+# the column header of the _coord files dp3D 3.6 writes (its own spacing, copied from a run)
+DP3D_COORD_HEADER = (
+    "mat type  xcenter_mm          ycenter_mm          zcenter_mm          radius_mm           "
+    "Temp_degC   ux_mmps     uy_mmps     uz_mmps     max_force_N deltats     sigxx_MPa   "
+    "sigyy_MPa   sigzz_MPa   sigxy_MPa   sigxz_MPa   sigyx_MPa   sigyz_MPa   sigzx_MPa   "
+    "sigzy_MPa    density     epsxx       epsyy       epszz")
+# dp3D 3.6's layout: the separator between objects
+OBJECT_SEPARATOR_36 = ("** *****  ******************   ******************  ******************  "
+                       "*****************  **********")
 
 
 class _Reader:
@@ -168,6 +208,12 @@ def parse_coord_text(text: str, path: str = "coordinate file") -> CoordFile:
         if box[a + 3] <= box[a]:
             raise r.error(f"box line: upper bound {box[a + 3]} <= lower bound {box[a]} on axis "
                           f"{'xyz'[a]}")
+    column_header = None
+    toks = r.peek()
+    if toks is not None and toks[0] == "mat":
+        r.next("the column header")
+        column_header = r.lines[r.i - 1].rstrip()
+        _check_columns(r, toks)
 
     particles: list[Particle] = []
     while True:
@@ -176,6 +222,9 @@ def parse_coord_text(text: str, path: str = "coordinate file") -> CoordFile:
             break
         toks = r.next("a particle line")
         particles.append(_particle(r, toks, len(particles) + 1))
+        if column_header is not None and len(toks) != len(column_header.split()):
+            raise r.error(f"particle {len(particles)}: the column header names "
+                          f"{len(column_header.split())} columns, the line has {len(toks)}")
     if len(particles) != n_part:
         raise r.error(f"the header announces {n_part} particles but {len(particles)} particle "
                       "lines follow", 1)
@@ -190,17 +239,21 @@ def parse_coord_text(text: str, path: str = "coordinate file") -> CoordFile:
 
     bonds: list[tuple[int, int]] = []
     bond_type = "Coble"
+    rule_text = None
     toks = r.peek()
     if toks is not None:
         toks = r.next("'bonded contacts (i,j): B Coble|geom'")
         line = " ".join(toks)
         mb = re.match(r"bonded\s+contacts\s*\(i,j\):\s*(\S+)\s*(\S*)", line)
+        rule_text = re.sub(r"^\s*bonded\s+contacts\s*\(i,j\):\s*\S+", "",
+                           r.lines[r.i - 1].rstrip())
         if not mb:
             raise r.error(f"expected 'bonded contacts (i,j): B Coble|geom', found '{line}'")
         declared = r.int(mb.group(1), "number of bonded contacts")
         bond_type = mb.group(2) or "Coble"
-        if bond_type not in BOND_TYPES:
-            raise r.error(f"bond contact type: expected Coble or geom, found '{bond_type}'")
+        if not re.fullmatch(r"[A-Za-z_]+", bond_type):
+            raise r.error(f"bond contact type: expected a word such as {' or '.join(BOND_TYPES)}, "
+                          f"found '{bond_type}'")
         total = n_part + len(objects)
         while r.peek() is not None:
             bt = r.next("a bond line 'i j'")
@@ -220,7 +273,20 @@ def parse_coord_text(text: str, path: str = "coordinate file") -> CoordFile:
         raise r.error(f"the header announces {n_bond} bonded contacts but {len(bonds)} are "
                       "listed", 1)
     return CoordFile(box=box, particles=tuple(particles), objects=tuple(objects),
-                     bonds=tuple(bonds), bond_type=bond_type, mean_radius=mean_radius, path=path)
+                     bonds=tuple(bonds), bond_type=bond_type, mean_radius=mean_radius, path=path,
+                     column_header=column_header, bond_rule_as_written=rule_text)
+
+
+def _check_columns(r: _Reader, names: list[str]) -> None:
+    """dp3D 3.6's column header: mat type xcenter_U ycenter_U zcenter_U radius_U ..."""
+    stems = [n.rsplit("_", 1)[0] if "_" in n else n for n in names[:6]]
+    if stems != list(POSITION_COLUMNS):
+        raise r.error("column header: expected 'mat type xcenter_mm ycenter_mm zcenter_mm "
+                      f"radius_mm ...' (dp3D 3.6), found '{' '.join(names[:6])}'")
+    units = {n.rsplit("_", 1)[1] for n in names[2:6]}
+    if len(units) != 1 or not units <= set(LENGTH_COLUMN_UNITS):
+        raise r.error("column header: positions and radius must share one length unit, one of "
+                      f"{', '.join(LENGTH_COLUMN_UNITS)}; found '{' '.join(names[2:6])}'")
 
 
 def _particle(r: _Reader, toks: list[str], number: int) -> Particle:
@@ -233,14 +299,16 @@ def _particle(r: _Reader, toks: list[str], number: int) -> Particle:
     raw = toks[1]
     label = raw.rstrip("*^+")
     flags = raw[len(label):]
-    if label not in PARTICLE_LABELS:
+    # dp3D 3.6 files also number labels ('cu1', 'cu2' in the release's buckling bar)
+    if label not in PARTICLE_LABELS and not (label[:2] in PARTICLE_LABELS
+                                             and label[2:].isdigit()):
         raise r.error(f"particle {number}: unknown label '{raw}' (permitted: "
                       f"{' '.join(PARTICLE_LABELS)}, optionally followed by * ^ +)")
     x, y, z, rad = (r.real(t, f"particle {number} coordinates and radius") for t in toks[2:6])
     if rad <= 0.0:
         raise r.error(f"particle {number}: radius must be > 0, found {toks[5]}")
     return Particle(mat, label, x, y, z, rad, tagged="*" in flags, spied="^" in flags,
-                    marked="+" in flags, extra=tuple(toks[6:]))
+                    marked="+" in flags, extra=tuple(toks[6:]), flags_as_written=flags)
 
 
 def _objects(r: _Reader, n_part: int) -> list[CoordObject]:
@@ -255,7 +323,7 @@ def _objects(r: _Reader, n_part: int) -> list[CoordObject]:
                               "'C_cyl x y z' line", cur["line"])
             objects.append(CoordObject(cur["mat"], cur["kind"], cur["params"],
                                        cur["axis_point"], tuple(cur["motions"]),
-                                       cur["slave_of"], cur["stress_ref"]))
+                                       cur["slave_of"], cur["stress_ref"], cur["extra"]))
         cur = None
 
     while True:
@@ -267,6 +335,9 @@ def _objects(r: _Reader, n_part: int) -> list[CoordObject]:
         if set(head) <= {"*"}:               # '** *****' separators
             flush()
             continue
+        if head in MOTION_KEYS or head in ("rate", "slave", "stress_ref"):
+            toks = [".", *toks]              # dp3D 3.6 writes option lines without the '.'
+            head = "."
         if head == ".":
             if cur is None or len(toks) < 2:
                 raise r.error(f"option line '{' '.join(toks)}' does not follow an object")
@@ -293,9 +364,9 @@ def _objects(r: _Reader, n_part: int) -> list[CoordObject]:
                 raise r.error("'C_cyl': expected three coordinates")
             cur["axis_point"] = tuple(r.real(t, "C_cyl") for t in toks[1:4])
             continue
-        # an object line: mat kind p1 p2 p3 p4
-        if len(toks) != 6:
-            raise r.error(f"object line: expected 'material kind a b c d', found "
+        # an object line: mat kind p1 p2 p3 p4 [T] (dp3D 3.6 adds the temperature)
+        if len(toks) not in (6, 7):
+            raise r.error(f"object line: expected 'material kind a b c d [T]', found "
                           f"'{' '.join(toks)}'")
         flush()
         mat = r.int(toks[0], "object material index")
@@ -312,8 +383,10 @@ def _objects(r: _Reader, n_part: int) -> list[CoordObject]:
                               "(guide eq. 65)")
         if kind in ("cylin", "spher") and params[3] <= 0.0:
             raise r.error(f"{kind} radius must be > 0, found {toks[5]}")
+        if len(toks) == 7:
+            r.real(toks[6], f"{kind} temperature")
         cur = {"mat": mat, "kind": kind, "params": params, "axis_point": None, "motions": [],
-               "slave_of": None, "stress_ref": False, "line": r.i}
+               "slave_of": None, "stress_ref": False, "line": r.i, "extra": tuple(toks[6:])}
     flush()
     total = n_part + len(objects)
     for k, o in enumerate(objects, start=n_part + 1):
@@ -325,6 +398,8 @@ def _objects(r: _Reader, n_part: int) -> list[CoordObject]:
 
 def format_coord(c: CoordFile) -> str:
     """The coordinate file text; write(read(write(c))) gives the same bytes."""
+    if c.column_header is not None:
+        return _format_coord_36(c)
     mean = c.mean_radius if c.mean_radius is not None else c.computed_mean_radius()
     out = [
         f"particles: {len(c.particles):7d} objects: {len(c.objects):6d} bonded contacts: "
@@ -341,7 +416,7 @@ def format_coord(c: CoordFile) -> str:
         out.append("** *****")
         for o in c.objects:
             out.append(f"{o.material} {o.kind:<5s} " + " ".join(
-                f"{format_e(v):>19s}" for v in o.params))
+                f"{format_e(v):>19s}" for v in (*o.params, *map(parse_real, o.extra))))
             for mo in o.motions:
                 out.append(f". {mo.kind} " + " ".join(format_e(v) for v in mo.values))
             if o.slave_of is not None:
@@ -355,6 +430,78 @@ def format_coord(c: CoordFile) -> str:
         out.append(f"bonded contacts (i,j): {len(c.bonds):6d} {c.bond_type}")
         out += [f"{i:6d} {j:6d}" for i, j in c.bonds]
     return "\n".join(out) + "\n"
+
+
+def column_header_36(length_unit: str = "mm", extra: tuple[str, ...] = ()) -> str:
+    """dp3D 3.6's column header line for the given unit and the columns after ux uy uz."""
+    v = "mmps" if length_unit == "mm" else "mps"
+    names = [f"{a}_{length_unit}" for a in ("xcenter", "ycenter", "zcenter", "radius")]
+    rest = ["Temp_degC", f"ux_{v}", f"uy_{v}", f"uz_{v}", *extra]
+    return "mat type  " + "".join(f"{n:<20s}" for n in names) + "".join(
+        f"{n:<12s}" for n in rest).rstrip()
+
+
+def _format_coord_36(c: CoordFile) -> str:
+    """The layout dp3D 3.6 reads and writes (widths measured on its own files)."""
+    mean = c.mean_radius if c.mean_radius is not None else c.computed_mean_radius()
+    out = [
+        f"particles: {len(c.particles):8d} objects: {len(c.objects):8d} bonded_contacts: "
+        f"{len(c.bonds):10d}  mean_radius:   {format_e(mean)}",
+        "".join(f"{format_e(v):>20s}" for v in c.box),
+        c.column_header,
+    ]
+    for p in c.particles:
+        line = f"{p.material}  {p.label + p.flags:<5s} " + " ".join(
+            f"{format_e(v):>19s}" for v in (p.x, p.y, p.z, p.radius))
+        out.append(line + "".join(f"{x:>12s}" for x in p.extra))
+    out.append("  list of objects:")
+    for k, o in enumerate(c.objects):
+        if k == 0:
+            out.append(OBJECT_SEPARATOR_36)
+        out.append(f"{o.material}  {o.kind:<5s} " + " ".join(
+            f"{format_e(v):>19s}" for v in o.params) + "".join(f"{x:>12s}" for x in o.extra))
+        for mo in o.motions:
+            out.append(f"   {mo.kind}  " + " ".join(f"{format_e(v):>19s}" for v in mo.values))
+        if o.slave_of is not None:
+            out.append(f"   slave {o.slave_of}")
+        if o.stress_ref:
+            out.append("   stress_ref")
+        if o.axis_point is not None:
+            out.append("   C_cyl " + " ".join(f"{format_e(v):>19s}" for v in o.axis_point))
+        out.append(OBJECT_SEPARATOR_36)
+    rule = c.bond_rule_as_written
+    if rule is None or rule.split() != ([c.bond_type] if rule.split() else []):
+        rule = f" {c.bond_type}"
+    out.append(f"   bonded contacts (i,j): {len(c.bonds):9d}{rule}")
+    out += [f"{i:8d}{j:8d}" for i, j in c.bonds]
+    return "\n".join(out) + ("\n" if c.bonds else "\n\n")
+
+
+def in_millimetres(c: CoordFile, unit: str) -> CoordFile:
+    """The same packing in dp3D 3.6's layout and unit (mm, guide section 4), from metres or
+    millimetres: lengths scaled, each particle given its temperature 0 degC and velocity 0
+    unless it has those columns already, objects their temperature 0."""
+    from .units import LENGTH_SCALES  # units imports this module
+
+    k = LENGTH_SCALES[unit] / LENGTH_SCALES["mm"]
+    zero = format_e(0.0, 4)
+
+    def moved(o: CoordObject) -> CoordObject:
+        if o.kind == "spher":
+            params = tuple(v * k for v in o.params)
+        else:                               # a plane's or cylinder's normal stays
+            params = (*o.params[:3], o.params[3] * k)
+        axis = tuple(v * k for v in o.axis_point) if o.axis_point is not None else None
+        return dataclasses.replace(o, params=params, axis_point=axis, extra=o.extra or (zero,))
+
+    parts = tuple(dataclasses.replace(
+        p, x=p.x * k, y=p.y * k, z=p.z * k, radius=p.radius * k,
+        extra=p.extra if c.column_header is not None else (zero,) * 4) for p in c.particles)
+    return dataclasses.replace(
+        c, box=tuple(v * k for v in c.box), particles=parts,
+        objects=tuple(moved(o) for o in c.objects),
+        mean_radius=c.mean_radius * k if c.mean_radius is not None else None,
+        column_header=c.column_header or column_header_36("mm"))
 
 
 def write_coord(c: CoordFile, path: str | Path, overwrite: bool = False) -> None:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 import re
+from pathlib import Path
 
 # 0.1000E+12, 1.E-07, .3, 20.5E+33, 1810.E+09, -0., 7.89D-03, 10
 _REAL = re.compile(r"^[+-]?(\d+\.?\d*|\.\d+)([EeDd][+-]?\d+)?$")
@@ -28,6 +29,16 @@ def parse_int(text: str) -> int:
     return int(t)
 
 
+def parse_count(text: str) -> int:
+    """An integer keyword value as dp3D reads it: '3', '3.' or '1.2E+05' (an integral real)."""
+    if _INT.match(text.strip()):
+        return int(text.strip())
+    value = parse_real(text)
+    if value != int(value):
+        raise ValueError(f"'{text}' is not a whole number")
+    return int(value)
+
+
 def format_e(value: float, digits: int = 12) -> str:
     """Fortran E format with a leading '0.' mantissa, e.g. 0.209994526031E-04."""
     if value == 0.0:
@@ -37,3 +48,12 @@ def format_e(value: float, digits: int = 12) -> str:
     digits_str = mant.replace(".", "")
     sign = "-" if value < 0 else ""
     return f"{sign}0.{digits_str}E{exp10:+03d}"
+
+
+def read_dp3d_text(path: str | Path) -> str:
+    """A dp3D text file: ASCII, but comments of real files hold Latin-1 bytes (a 'µ')."""
+    data = Path(path).read_bytes()
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError:
+        return data.decode("latin-1")

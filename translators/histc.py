@@ -6,7 +6,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from .errors import Dp3dInputError
+from .errors import Dp3dInputError, NotSupportedYet
 from .fortran import parse_int, parse_real
 
 COLUMNS = ("i", "j", "delta", "a", "N", "h_x", "h_y", "h_z", "delta_max", "plastic")
@@ -28,13 +28,23 @@ def header(length_unit: str) -> str:
     return " ".join(f"{n:>8s}" if k < 2 else f"{n:>20s}" for k, n in enumerate(names))
 
 
-def read_histc(path: str | Path, n_particles: int, n_objects: int = 0) -> list[ContactHistory]:
-    """The contacts of a _histc file; j > n_particles is a contact with object j."""
+def read_histc(path: str | Path, n_particles: int, n_objects: int = 0,
+               length_unit: str | None = None) -> list[ContactHistory]:
+    """The contacts of a _histc file; j > n_particles is a contact with object j.
+    length_unit: the coordinate file's, which the header's 'delta(UNIT)' must name."""
     p = Path(path)
     lines = p.read_text().splitlines()
+    if len(lines) > 1 and lines[1].split()[:1] == ["C1_idpt"]:
+        raise NotSupportedYet("not supported yet: a restart from dp3D 3.6's own _histc layout "
+                              "(C1_idpt ... C31); dp3d-lmp reads the _histc files it writes "
+                              "(docs/outputs.md)", str(p), 2)
     if not lines or [w.split("(")[0] for w in lines[0].split()] != list(COLUMNS):
         raise Dp3dInputError("expected the _histc header line '" + " ".join(COLUMNS)
                              + "' (docs/outputs.md)", str(p), 1)
+    written = lines[0].split()[2].partition("(")[2].rstrip(")")
+    if length_unit is not None and written != length_unit:
+        raise Dp3dInputError(f"its lengths are in {written}, its coordinate file's in "
+                             f"{length_unit}: they must be the same", str(p), 1)
     out = []
     for k, line in enumerate(lines[1:], start=2):
         w = line.split()

@@ -9,7 +9,7 @@ from types import MappingProxyType
 from typing import Any
 
 from .errors import Dp3dInputError, did_you_mean
-from .fortran import parse_int, parse_real
+from .fortran import parse_count, parse_int, parse_real, read_dp3d_text
 from .keywords import (
     AXES,
     AXES_TOKENS,
@@ -31,6 +31,8 @@ from .keywords import (
 )
 
 _INDEXED = re.compile(r"^([A-Za-z_][A-Za-z0-9_]*)\(([^)]*)\)$")
+# dp3D 3.6 closes each class with a line of underscores
+_SEPARATOR = re.compile(r"^_{3,}$")
 
 
 @dataclass(frozen=True)
@@ -194,7 +196,7 @@ def _number(kw: Keyword, text: str, path: str, line: int, token: str) -> float |
             raise Dp3dInputError(f"keyword {token}: expected a name after '='", path, line)
         return text
     try:
-        return parse_int(text) if kw.type == INT else parse_real(text)
+        return parse_count(text) if kw.type == INT else parse_real(text)
     except ValueError as exc:
         expected = "an integer" if kw.type == INT else "a real number (e.g. 0.1000E+12)"
         raise Dp3dInputError(
@@ -218,8 +220,7 @@ def parse_input_dp3d(path: str | Path) -> Case:
     p = Path(path)
     if not p.is_file():
         raise Dp3dInputError("input_dp3D file not found", str(p))
-    text = p.read_text(errors="replace")
-    return parse_input_text(text, str(p))
+    return parse_input_text(read_dp3d_text(p), str(p))
 
 
 def parse_input_text(text: str, path: str = "input_dp3D",
@@ -253,10 +254,15 @@ def parse_input_text(text: str, path: str = "input_dp3D",
                 current = _Builder(path, cls, lineno)
             # other '#' lines are banners or the lists of allowed options: documentation
             continue
+        if _SEPARATOR.match(line):
+            close()
+            continue
+        line = line.split("#", 1)[0].strip()       # 'K_N(0)=902.4E+09  # wall'
         if current is None:
+            after = "the separator line before it" if blocks else "the file's start"
             raise Dp3dInputError(
-                f"'{line.split()[0]}' comes before any '# name:' line that says which keyword "
-                "class it belongs to", path, lineno)
+                f"'{line.split()[0]}' comes after {after} with no '# name:' line that says "
+                "which keyword class it belongs to", path, lineno)
         for token in _tokens(line):
             _add_token(current, token, lineno, path, warnings)
 
@@ -315,6 +321,9 @@ def _add_token(b: _Builder, token: str, lineno: int, path: str, warnings: list[s
         b.flags.clear()
         b.values.clear()
 
+    if kw.form == VALUE and op is None and index_text is None and kw.bare is not None:
+        b.values[kw.name] = Entry(kw.name, kw.bare, lineno)   # bare 'large_dens'
+        return
     if kw.form == FLAG:
         if op is not None or index_text is not None:
             raise Dp3dInputError(f"keyword '{kw.name}' takes no value, found '{token}'",
@@ -397,5 +406,5 @@ def _check_required(case: Case, path: str, classes: tuple[KeywordClass, ...]) ->
             b = case.block(c.key)
             if b is not None and not (b.flags or b.values or b.conditions):
                 raise Dp3dInputError(
-                    f"'# {c.key}:' (line {b.line}) is given no keyword; expected one of "
-                    + ", ".join(c.names()), path, b.line)
+                    f"'# {c.key}:' is given no keyword (dp3D 3.6 stops on such a file too); "
+                    "expected one of " + ", ".join(c.names()), path, b.line)

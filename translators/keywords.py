@@ -38,6 +38,7 @@ class Keyword:
     meaning: str = ""
     aliases: tuple[str, ...] = ()
     ops: tuple[str, ...] = (">=", "<=")  # for CONDITION
+    bare: object = None            # a VALUE keyword given without '=' takes this value
 
 
 @dataclass(frozen=True)
@@ -84,6 +85,7 @@ _SCHEDULE = (
     _k("sigxx", VALUE, unit="Pa", meaning="each increment of sigma_xx"),
     _k("sigyy", VALUE, unit="Pa", meaning="each increment of sigma_yy"),
     _k("sigzz", VALUE, unit="Pa", meaning="each increment of sigma_zz"),
+    _k("Temp", VALUE, unit="degC", meaning="each increment of temperature"),
     _k("none", FLAG, meaning="never"),
     _k("end", FLAG, meaning="only upon termination"),
 )
@@ -105,14 +107,23 @@ CLASSES: tuple[KeywordClass, ...] = (
     KeywordClass("general key words", "simulation conditions", "6", True, (
         _k("none", FLAG, meaning="no specific keyword"),
         _k("stress_ref", FLAG, meaning="a reference sphere, rectangle or object gives stresses"),
-        _k("large_dens", VALUE, unit="-",
-           meaning="large-density (visco)plastic models; value: density of incompressibility"),
+        _k("large_dens", VALUE, unit="-", bare=1.0,
+           meaning="large-density (visco)plastic models; value: density of incompressibility "
+                   "(bare: 1, dp3D 3.6's usual form)"),
         _k("no_rotation", FLAG, meaning="forbids rotations"),
         _k("rot_elast_only", FLAG, meaning="forbids rotations for non-elastic contacts"),
         _k("constant_velocity", FLAG, meaning="boundary velocity v = l0 * epsdot (not l * epsdot)"),
         _k("gravity", FLAG, meaning="gravity is accounted for"),
         _k("thermal", FLAG, meaning="solid thermal conduction"),
         _k("PID_controller", FLAG, meaning="PID stress controller instead of proportional (2.2)"),
+        # listed on dp3D 3.6's comment lines, not in the guide
+        _k("rot_aoR", VALUE, unit="-", meaning="rotations allowed below this contact size a/R"),
+        _k("use_init_velocities", FLAG,
+           meaning="particles start with the velocities of the coordinate file"),
+        _k("oriented", FLAG, meaning="crystal-orientation dependent properties"),
+        _k("Level_Set", FLAG, meaning="level-set particle shapes"),
+        _k("ellipsoids", FLAG, meaning="ellipsoidal particles"),
+        _k("no_Voronoi", FLAG, meaning="no Voronoi tessellation of the packing"),
     )),
     # ---------------------------------------------------------------- models
     KeywordClass("elasto_plasticity and jamming key words", "models", "6", False, (
@@ -120,7 +131,9 @@ CLASSES: tuple[KeywordClass, ...] = (
         _k("bonds", FLAG, meaning="bonds listed in the coordinate file are used"),
         _k("no_elasticity", FLAG, meaning="no Hertzian interaction, only plasticity"),
         _k("linear_elasticity", FLAG, meaning="linear elastic repulsion for non-bonded contacts"),
-    ), headers=("elasto-plasticity and jamming key words",)),
+    ), headers=("elasto-plasticity and jamming key words",
+                # dp3D 3.6's own spelling, in every example of its release
+                "elasto_plasticiy and jamming key words")),
     KeywordClass("bond key words", "models", "6", True, (
         _k("large_bonds_full", FLAG, meaning="standard bond model [7,24]"),
         _k("large_bonds", FLAG, meaning="older bond model [23,36]"),
@@ -139,6 +152,7 @@ CLASSES: tuple[KeywordClass, ...] = (
         _k("plast_stiff_ratio", VALUE, unit="-", meaning="listed in the examples' option lines"),
         _k("strength_deviation", VALUE, unit="Pa or J/m2",
            meaning="standard deviation of a Gaussian bond strength"),
+        _k("part_hydrostatic", FLAG, meaning="listed on dp3D 3.6's comment lines"),
     )),
     KeywordClass("viscoplastic model", "models", "6", False, (
         _k("standard", FLAG, meaning="sigma = sigma1 eps^M epsdot^N"),
@@ -149,6 +163,9 @@ CLASSES: tuple[KeywordClass, ...] = (
            aliases=("Parhami_McMeeking",)),
         _k("Bouvard_Pan", FLAG, meaning="Bouvard and Pan [15,28,29]"),
         _k("viscous", FLAG, meaning="viscous sintering model"),
+        _k("contact_Parhami", FLAG, meaning="listed on dp3D 3.6's comment lines"),
+        _k("P_small_eat_large", VALUE, unit="-", meaning="grain growth (dp3D 3.6 comment lines)"),
+        _k("gg_Surf_Migr", VALUE, unit="-", meaning="grain growth (dp3D 3.6 comment lines)"),
     )),
     KeywordClass("friction model", "models", "6", False, (
         _k("Hertz_Mindlin", FLAG, meaning="simplified Hertz-Mindlin, eq. (4)"),
@@ -161,7 +178,7 @@ CLASSES: tuple[KeywordClass, ...] = (
     )),
     # ---------------------------------------------------------------- outputs
     KeywordClass("simulation termination", "outputs", "6", True, (
-        _k("density", CONDITION, unit="-", meaning="relative density", ops=(">=",)),
+        _k("density", CONDITION, unit="-", meaning="relative density"),
         _k("epsilon", CONDITION, unit="-", meaning="|strain| on x, y or z", ops=(">=",)),
         _k("pressure", CONDITION, unit="Pa", meaning="pressure"),
         _k("epsvdot", CONDITION, unit="1/s", meaning="volumetric strain rate (jamming)",
@@ -173,6 +190,8 @@ CLASSES: tuple[KeywordClass, ...] = (
         _k("sigxx", CONDITION, unit="Pa", meaning="sigma_xx"),
         _k("sigyy", CONDITION, unit="Pa", meaning="sigma_yy"),
         _k("sigzz", CONDITION, unit="Pa", meaning="sigma_zz"),
+        _k("ferror", CONDITION, unit="-", meaning="force error", ops=("<=",)),
+        _k("Temp", CONDITION, unit="degC", meaning="temperature"),
         _k("fracture", VALUE, unit="-",
            meaning="stop when stress <= value * max stress (with another criterion)"),
     ), required=True),
@@ -224,6 +243,7 @@ CLASSES: tuple[KeywordClass, ...] = (
         _k("sigy", MATERIAL, default=1e33, unit="Pa", meaning="sigma_1 of sigma=sigma_1 eps^M"),
         _k("Mstrain", VALUE, default=0.0, unit="-", meaning="hardening exponent M"),
         _k("Nvisco", VALUE, default=0.0, unit="-", meaning="creep exponent N"),
+        _k("beta2", VALUE, unit="-", meaning="listed on dp3D 3.6's comment lines"),
     )),
     KeywordClass("friction parameters", "materials", "6", True,
                  (_k("frict", PAIR, default=0.0, unit="-", meaning="friction coefficient"),)),
@@ -236,9 +256,13 @@ CLASSES: tuple[KeywordClass, ...] = (
         _k("K_T", MATERIAL, default=0.0, unit="Pa", meaning="tangential bond stiffness"),
     )),
     KeywordClass("bond strength in tension", "materials", "6", True,
-                 (_k("sig_N", PAIR, default=0.0, unit="Pa", meaning="bond strength in tension"),)),
+                 (_k("sig_N", PAIR, default=0.0, unit="Pa", meaning="bond strength in tension"),
+                  _k("dev_sig_N", PAIR, default=0.0, unit="Pa",
+                     meaning="standard deviation of sig_N (dp3D 3.6)"))),
     KeywordClass("bond strength in shear", "materials", "2.7, 2.9", True,
-                 (_k("sig_T", PAIR, default=0.0, unit="Pa", meaning="bond strength in shear"),)),
+                 (_k("sig_T", PAIR, default=0.0, unit="Pa", meaning="bond strength in shear"),
+                  _k("dev_sig_T", PAIR, default=0.0, unit="Pa",
+                     meaning="standard deviation of sig_T (dp3D 3.6)"))),
     KeywordClass("sintering material", "materials", "6", True,
                  (_k("materials", MATERIALS, INT, meaning="indices of sintering materials"),),
                  headers=("sintering materials",)),
@@ -272,7 +296,9 @@ CLASSES: tuple[KeywordClass, ...] = (
                  (_k("dilate", MATERIAL, default=0.0, unit="1/s", meaning="(1/R) dR/dt"),)),
     KeywordClass("density", "materials", "6", True,
                  (_k("ro", MATERIAL, default=7.89e-3, unit="g/mm3", meaning="material density",
-                     aliases=("rho",)),)),
+                     aliases=("rho",)),
+                  _k("correct_fact", MATERIAL, default=1.0, unit="-",
+                     meaning="density correction factor (dp3D 3.6 comment lines)"))),
     KeywordClass("dissipation parameter", "materials", "6", True,
                  (_k("dissip", PAIR, default=0.0, unit="s", meaning="Poschel dissipation [38]"),)),
     KeywordClass("thermal expansion", "materials", "6", True,
@@ -283,7 +309,9 @@ CLASSES: tuple[KeywordClass, ...] = (
                      meaning="thermal diffusivity"),)),
     # ---------------------------------------------------------------- numerics
     KeywordClass("affine motion conditions", "numerics", "6", True,
-                 (_k("affine", AXES, STR, default="1x1y1z", meaning="axes with affine motion"),)),
+                 (_k("affine", AXES, STR, default="1x1y1z", meaning="axes with affine motion"),
+                  _k("rigid_motion", VALUE, unit="-",
+                     meaning="listed on dp3D 3.6's comment lines"))),
     KeywordClass("control of strain-rates for quasi-static conditions", "numerics", "6", True, (
         _k("none", FLAG, meaning="strain rates strictly as given"),
         _k("aoamean", VALUE, unit="-", meaning="divide rates when a bond of a/a_mean breaks"),
@@ -301,6 +329,7 @@ CLASSES: tuple[KeywordClass, ...] = (
         _k("damping", VALUE, default=0.05, unit="-", meaning="numerical (Cundall) damping",
            aliases=("dampng",)),
         _k("fixed_dt", VALUE, unit="s", meaning="imposed time step"),
+        _k("max_dt", VALUE, unit="s", meaning="largest time step (dp3D 3.6 comment lines)"),
         _k("random_seed", VALUE, INT, meaning="seed for random distributions"),
         _k("potential_contact", VALUE, unit="-", meaning="radius factor for potential contacts"),
         _k("aff_fact", VALUE, default=1.0, unit="-", meaning="multiplier of affine displacement"),

@@ -55,7 +55,7 @@ from .reference_volume import (
 from .strength import harthong_sigma_star, sigma_star
 from .stress_ref import check_stress_ref, controller_gains, object_stress_control
 from .support import check_supported
-from .units import LENGTH_SCALES, RADIUS_WARN_RANGE_M, density_si
+from .units import LENGTH_SCALES, RADIUS_WARN_RANGE_M, density_si, resolve_length_unit
 
 RUN_CHUNK = 100          # steps between two checks of the output schedule
 # Every chunk continues one long run: 'start 0 stop ...' keeps time-dependent fixes
@@ -123,10 +123,11 @@ print "dp3d: terminated at step $(step) time $(time) density $(v_dp3d_density)"
 
 
 def translate(case: Case, coord: CoordFile, case_dir: str | Path,
-              length_unit: str = "m", plastic_options: dict[str, str] | None = None
+              length_unit: str | None = None, plastic_options: dict[str, str] | None = None
               ) -> Translation:
-    """plastic_options: 'prefactor' (printed|storakers) and 'sigma_mixing'
-    (printed|storakers), the alternatives of guide eq. (6) (notes 1)."""
+    """plastic_options: 'prefactor' and 'sigma_mixing' of guide eq. (6), each 'storakers'
+    (the default: what dp3D 3.6 computes, measured in docs/contact_laws.md) or 'printed'
+    (the guide's text)."""
     plastic_options = dict(plastic_options or {})
     check_supported(case)
     check_stress_ref(case, coord)
@@ -138,6 +139,8 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
         notes.append(f"WARNING: {coord.path}: its {len(coord.bonds)} bonded contacts carry no "
                      "force without 'bonds' under '# elasto_plasticity and jamming key "
                      "words:' (guide 6); the _coord files list them unchanged")
+    length_unit, unit_how = resolve_length_unit(coord, length_unit)
+    notes.append(f"length unit of the coordinate file: {unit_how}")
     scale = LENGTH_SCALES[length_unit]
     radii = [p.radius * scale for p in coord.particles]
     lo, hi = RADIUS_WARN_RANGE_M
@@ -164,7 +167,7 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
 
     estar = {(i, j): effective_modulus(mats[i][0], mats[i][1], mats[j][0], mats[j][1])
              for i in present for j in present if i <= j}
-    laws = contact_laws(case, mats, present, plastic_options.get("sigma_mixing", "printed"),
+    laws = contact_laws(case, mats, present, plastic_options.get("sigma_mixing", "storakers"),
                         large_dens)
     rates = case.strain_rates
     planes = plane_fixes(case, coord, scale, rates)
@@ -185,15 +188,19 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
                      "Hertz_Mindlin does (docs/accuracy_cost.md)")
 
     box = [v * scale for v in coord.box]
-    data = _data_file(coord, scale, numerics.mass_scale, mats, max(present) + 1)
+    velocities = initial_velocities(case, coord)
+    if velocities is not None:
+        notes.append("initial velocities: the ux uy uz columns of the coordinate file "
+                     "(use_init_velocities)")
+    data = _data_file(coord, scale, numerics.mass_scale, mats, max(present) + 1, velocities)
     if large_dens is not None:
         notes.append("plasticity: large_dens, guide eqs. (14)-(23), with d1 = "
                      f"{large_dens[0]:g} and the Harthong coefficients of "
                      f"{Path(case.path).parent / 'harthong_coefficients'}: "
                      + ", ".join(f"{k}={v:g}" for k, v in large_dens[1].items()))
     elif case.mode == "elasto_plasticity":
-        pre = plastic_options.setdefault("prefactor", "printed")
-        mix = plastic_options.setdefault("sigma_mixing", "printed")
+        pre = plastic_options.setdefault("prefactor", "storakers")
+        mix = plastic_options.setdefault("sigma_mixing", "storakers")
         notes.append(f"plasticity: Storakers eq. (6) with the {pre} prefactor "
                      f"({'2^(1-M)' if pre == 'printed' else '2^(1-M/2)'}), c^2 = 1.43 "
                      f"exp(-0.97 M) (notes 1), sigma* mixing {mix}; Mesarovic-Johnson "
@@ -207,7 +214,7 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
                                   "(its contacts need N1, which _histc does not keep)",
                                   case.path)
     if histc is not None and histc.exists():
-        rows = read_histc(histc, coord.n_particles, len(coord.objects))
+        rows = read_histc(histc, coord.n_particles, len(coord.objects), length_unit)
         friction = (case.flags("friction model") or ("Hertz_Mindlin",))[-1]
         coulomb = friction == "Coulomb"
         pair_rows = [r for r in rows if r.j <= coord.n_particles]
@@ -262,8 +269,24 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
     return Translation(case, coord, length_unit, numerics, data, lmp, meta, notes, extra_files)
 
 
+def initial_velocities(case: Case, coord: CoordFile) -> list[tuple[float, ...]] | None:
+    """use_init_velocities: each particle's ux uy uz of dp3D 3.6's coordinate file, in m/s."""
+    if "use_init_velocities" not in case.flags("general key words"):
+        return None
+    names = [n for n in coord.columns if n.split("_")[0] in ("ux", "uy", "uz")]
+    if [n.split("_")[0] for n in names] != ["ux", "uy", "uz"] or any(
+            not n.endswith("_mmps") for n in names):
+        raise Dp3dInputError("use_init_velocities: the coordinate file needs the columns "
+                             "ux_mmps uy_mmps uz_mmps of dp3D 3.6's layout (guide 4; found "
+                             f"{' '.join(coord.columns) or 'no column header'})",
+                             coord.path or case.path, 3)
+    ux, uy, uz = (coord.column(n) for n in names)
+    return [(a * 1e-3, b * 1e-3, c * 1e-3) for a, b, c in zip(ux, uy, uz, strict=True)]
+
+
 def _data_file(coord: CoordFile, scale: float, mass_scale: float,
-               mats: dict[int, tuple[float, float, float]], ntypes: int) -> str:
+               mats: dict[int, tuple[float, float, float]], ntypes: int,
+               velocities: list[tuple[float, ...]] | None = None) -> str:
     b = [v * scale for v in coord.box]
     lines = [
         "LAMMPS data file written by dp3d-lmp (atom_style sphere: id type diameter density x y z)",
@@ -282,11 +305,15 @@ def _data_file(coord: CoordFile, scale: float, mass_scale: float,
         rho = mats[p.material][2] * mass_scale
         lines.append(f"{k} {p.material + 1} {2.0 * p.radius * scale:.16e} {rho:.16e} "
                      f"{p.x * scale:.16e} {p.y * scale:.16e} {p.z * scale:.16e}")
+    if velocities is not None:       # id vx vy vz wx wy wz (atom_style sphere)
+        lines += ["", "Velocities", ""]
+        lines += [f"{k} {v[0]:.16e} {v[1]:.16e} {v[2]:.16e} 0 0 0"
+                  for k, v in enumerate(velocities, start=1)]
     return "\n".join(lines) + "\n"
 
 
 def contact_laws(case: Case, mats: dict[int, tuple[float, float, float]],
-                 present: list[int], mixing: str = "printed",
+                 present: list[int], mixing: str = "storakers",
                  large_dens: tuple[float, dict[str, float]] | None = None
                  ) -> dict[tuple[int, int], str]:
     """The pair_coeff law words of each material pair beyond 'hertz E*' (guide 2.2).
@@ -658,7 +685,7 @@ def box_loading(case: Case, rates: tuple[float, float, float],
 def _plastic_style(case: Case, options: dict[str, str]) -> str:
     if case.mode != "elasto_plasticity":
         return ""    # rot_elast_only changes nothing where every contact is elastic
-    out = " prefactor " + options.get("prefactor", "printed")
+    out = " prefactor " + options.get("prefactor", "storakers")
     if "no_elasticity" in case.flags("elasto_plasticity and jamming key words"):
         out += " no_elasticity yes"
     if "rot_elast_only" in case.flags("general key words"):

@@ -7,6 +7,8 @@ never silence.
 
 from __future__ import annotations
 
+import re
+
 from .errors import NotSupportedYet
 from .input_dp3d import Case
 from .keywords import BY_KEY, Keyword, KeywordClass
@@ -27,6 +29,8 @@ SUPPORTED: dict[tuple[str, str], str] = {
         "objects marked '. stress_ref' give their axes' stresses and take their stress "
         "control (fix dp3d/object control); a FILE_ref volume gives the stress and drives the box",
     ("general key words", "constant_velocity"): "fix dp3d/box velocity constant",
+    ("general key words", "use_init_velocities"):
+        "the ux uy uz columns of the coordinate file (mm/s) as initial velocities",
     ("elasto_plasticity and jamming key words", "none"): "Hertz normal law, eq. (1)",
     ("friction model", "Hertz_Mindlin"): "pair dp3d mindlin (guide eq. 4)",
     ("friction model", "Coulomb"): "pair dp3d coulomb (guide eq. 4)",
@@ -122,7 +126,9 @@ def support_note(cls: KeywordClass, kw: Keyword) -> str:
     got = SUPPORTED.get((cls.key, kw.name))
     if got:
         return got
-    return f"not supported yet ({LATER.get(cls.key, 'guide ' + cls.section)})"
+    why = REASONS.get((cls.key, kw.name))
+    return (f"not supported yet ({LATER.get(cls.key, 'guide ' + cls.section)})"
+            + (f": {why}" if why else ""))
 
 
 # Why some keywords wait, when the reason is more than "later".
@@ -133,12 +139,24 @@ REASONS: dict[tuple[str, str], str] = {
     (_RATE_CONTROL, "ferror"): "the guide does not define the force error it controls",
     (_RATE_CONTROL, "vmax"): "the guide does not say how the velocity is made dimensionless",
 }
+_UNDEFINED = "not defined by the guide (it appears only on dp3D 3.6's comment lines)"
+for _key in (("general key words", "rot_aoR"), ("general key words", "no_Voronoi"),
+             ("plastic parameters", "beta2"), ("numerical parameters", "max_dt"),
+             ("affine motion conditions", "rigid_motion"), ("bond key words", "part_hydrostatic"),
+             ("sintering model", "contact_Parhami"), ("sintering model", "P_small_eat_large"),
+             ("sintering model", "gg_Surf_Migr")):
+    REASONS[_key] = _UNDEFINED
+REASONS[("general key words", "oriented")] = "crystal orientations are not modelled yet"
+REASONS[("general key words", "Level_Set")] = "dp3d-lmp models spheres only"
+REASONS[("general key words", "ellipsoids")] = "dp3d-lmp models spheres only"
+REASONS[("simulation termination", "Temp")] = "temperatures are not modelled yet"
+REASONS[("simulation termination", "ferror")] = "the guide does not define the force error"
 
 
 def _unsupported(case: Case, cls_key: str, token: str, line: int, why: str = "") -> None:
     cls = BY_KEY[cls_key]
     sec = LATER.get(cls_key, "guide " + cls.section)
-    why = why or REASONS.get((cls_key, token.split("=")[0]), "")
+    why = why or REASONS.get((cls_key, re.split(r"[<>=(]", token)[0]), "")
     extra = f": {why}" if why else ""
     raise NotSupportedYet(f"not supported yet: {token} in '# {cls_key}:' ({sec}){extra}",
                           case.path, line)

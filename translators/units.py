@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+from .coordfile import CoordFile
+from .errors import Dp3dInputError
+
 LENGTH_SCALES = {"m": 1.0, "mm": 1.0e-3}   # coordinate-file length unit -> metres
 G_PER_MM3_TO_KG_PER_M3 = 1.0e6             # ro(i): 1 g/mm3 = 1e-3 kg / 1e-9 m3
 KJ_PER_MOL_TO_J_PER_MOL = 1.0e3            # Qb, Qmob, Qs
@@ -19,3 +22,21 @@ def celsius_to_kelvin(t: float) -> float:
 
 def kj_per_mol_to_si(q: float) -> float:
     return q * KJ_PER_MOL_TO_J_PER_MOL
+
+
+def resolve_length_unit(coord: CoordFile, requested: str | None) -> tuple[str, str]:
+    """The coordinate file's length unit and how it was chosen (for the log).
+
+    dp3D 3.6's column header names it (xcenter_mm ...); a file without one is in mm, as
+    guide section 4 says; --length-unit is for the exception and may not contradict a header.
+    """
+    written = coord.length_unit
+    where = coord.path or "the coordinate file"
+    if requested is not None:
+        if written is not None and written != requested:
+            raise Dp3dInputError(f"--length-unit {requested} contradicts the column header, "
+                                 f"which gives the positions in {written}", where, 3)
+        return requested, f"{requested} (--length-unit)"
+    if written is not None:
+        return written, f"{written} (the column header of {where})"
+    return "mm", f"mm (no column header in {where}: guide section 4)"

@@ -1,0 +1,250 @@
+"""dp3D and dp3d-lmp side by side on the examples of dp3D's public release.
+
+    python benchmarks/compare_dp3d.py EXAMPLES_DIR DP3D_DIR [--examples closedie_compact ...]
+        [--end-density 0.66] [--noise] [--work DIR] [--write-doc]
+
+EXAMPLES_DIR is the release's dp3D_examples folder, DP3D_DIR its dp3D folder (dp3D_seq).
+Each example is copied into WORK/NAME/ (the release is never written to); with
+--end-density its termination becomes density>=VALUE in the copy. dp3D_seq runs in
+WORK/NAME/dp3d, `dp3d-lmp` (one core) on WORK/NAME/case into WORK/NAME/lmp, each timed.
+Both tstress files are read by column name; p, sigma_xx and sigma_zz are compared over a
+density grid as relative differences to dp3D's (RMS and largest), and Z from the zave files.
+--noise also runs dp3D at half its safe_dt: dp3D against itself, the noise floor.
+--write-doc writes docs/dp3d_comparison.md and docs/dp3d_comparison_NAME.png.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parent
+DEFAULT_EXAMPLES = ("closedie_compact",)
+QUANTITIES = ("pressure", "sig_xx", "sig_zz")
+
+
+def set_in_class(text: str, header: str, lines: list[str]) -> str:
+    """input_dp3D text with the keywords of the class '# HEADER:' replaced by LINES."""
+    out, skipping = [], False
+    for raw in text.splitlines():
+        s = raw.strip()
+        if skipping:
+            if s.startswith("#") or not s or s.startswith("___"):
+                if s.startswith("#") and not s.endswith(":"):
+                    out.append(raw)          # the class's comment lines
+                    continue
+                skipping = False
+            else:
+                continue
+        out.append(raw)
+        if s == f"# {header}:":
+            skipping = True
+            out.extend(lines)
+    return "\n".join(out) + "\n"
+
+
+def prepare(example: Path, work: Path, end_density: float | None,
+            safe_dt_factor: float = 1.0) -> Path:
+    if work.exists():
+        shutil.rmtree(work)
+    shutil.copytree(example, work)
+    inp = work / "input_dp3D"
+    text = inp.read_bytes().decode("latin-1")
+    if end_density is not None:
+        text = set_in_class(text, "simulation termination", [f"density>={end_density}"])
+    if safe_dt_factor != 1.0:
+        m = re.search(r"^safe_dt=(\S+)", text, re.M)
+        value = float(m.group(1)) * safe_dt_factor
+        text = text[:m.start(1)] + f"{value:.4E}" + text[m.end(1):]
+    inp.write_bytes(text.encode("latin-1"))
+    return work
+
+
+def run_dp3d(folder: Path, dp3d_dir: Path) -> float:
+    (folder / "log").write_text("start\n")        # dp3D appends to an existing log
+    t0 = time.perf_counter()
+    subprocess.run(f"ulimit -s unlimited; exec {dp3d_dir / 'dp3D_seq'} > dp3d_screen.txt 2>&1",
+                   shell=True, cwd=folder, check=True)
+    return time.perf_counter() - t0
+
+
+def run_lmp(case: Path, out: Path) -> float:
+    exe = Path(sys.executable).parent / "dp3d-lmp"
+    t0 = time.perf_counter()
+    env = dict(os.environ, OMP_NUM_THREADS="1")
+    subprocess.run([str(exe), str(case), "--out", str(out), "--overwrite"], check=True,
+                   env=env, stdout=subprocess.DEVNULL)
+    return time.perf_counter() - t0
+
+
+def read_table(path: Path) -> dict[str, np.ndarray]:
+    """A whitespace table with one header line; dp3D's 'C9pmean' becomes 'pmean'."""
+    lines = [ln for ln in path.read_text(errors="replace").splitlines() if ln.strip()]
+    names = [re.sub(r"^C\d+_?", "", n) for n in lines[0].split()]
+    rows = []
+    for ln in lines[1:]:
+        try:
+            rows.append([float(v) for v in ln.split()[:len(names)]])
+        except ValueError:
+            continue
+    data = np.array(rows)
+    return {n: data[:, k] for k, n in enumerate(names)}
+
+
+def dp3d_curves(folder: Path) -> dict[str, np.ndarray]:
+    """dp3D's tstress in MPa, compression negative, p positive in compression."""
+    t = read_table(folder / "tstress")
+    z = read_table(folder / "zave")
+    return {"density": t["rou"], "pressure": t["pmean"], "sig_xx": t["sigxx"],
+            "sig_zz": t["sigzz"], "z_density": z["rou"], "z": z["zaver"]}
+
+
+def lmp_curves(folder: Path) -> dict[str, np.ndarray]:
+    """dp3d-lmp's tstress (Pa) in the same units as dp3D's (MPa)."""
+    t = read_table(folder / "tstress")
+    z = read_table(folder / "zave")
+    return {"density": t["density"], "pressure": t["pressure"] * 1e-6,
+            "sig_xx": t["sig_xx"] * 1e-6, "sig_zz": t["sig_zz"] * 1e-6,
+            "z_density": z["density"], "z": z["z_mean"]}
+
+
+def on_grid(curve: dict[str, np.ndarray], key: str, grid: np.ndarray,
+            density_key: str = "density") -> np.ndarray:
+    rho, y = curve[density_key], curve[key]
+    order = np.argsort(rho, kind="stable")
+    return np.interp(grid, rho[order], y[order])
+
+
+def differences(ref: dict, other: dict, grid: np.ndarray) -> dict[str, tuple[float, float]]:
+    """Relative RMS and largest difference of each quantity to the reference's, and Z's
+    absolute ones."""
+    out = {}
+    for q in QUANTITIES:
+        a, b = on_grid(ref, q, grid), on_grid(other, q, grid)
+        rel = (b - a) / np.maximum(np.abs(a), 1e-12)
+        out[q] = (float(np.sqrt(np.mean(rel ** 2))), float(np.max(np.abs(rel))))
+    a, b = on_grid(ref, "z", grid, "z_density"), on_grid(other, "z", grid, "z_density")
+    out["Z"] = (float(np.sqrt(np.mean((b - a) ** 2))), float(np.max(np.abs(b - a))))
+    return out
+
+
+def common_grid(*curves: dict, points: int = 60) -> np.ndarray:
+    lo = max(float(c["density"].min()) for c in curves)
+    hi = min(float(c["density"].max()) for c in curves)
+    lo += 0.02 * (hi - lo)           # past the first rows, where p is near zero
+    return np.linspace(lo, hi, points)
+
+
+def plot(name: str, dp3d: dict, lmp: dict, target: Path) -> None:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6.4, 4.6))
+    for q, colour in zip(QUANTITIES, ("k", "tab:blue", "tab:red"), strict=True):
+        sign = 1.0 if q == "pressure" else -1.0
+        label = "p" if q == "pressure" else f"-{q.replace('sig_', 'sigma_')}"
+        ax.plot(dp3d["density"], sign * dp3d[q], "-", color=colour, lw=2.2, alpha=0.45,
+                label=f"{label} dp3D 3.6")
+        ax.plot(lmp["density"], sign * lmp[q], "--", color=colour, lw=1.2,
+                label=f"{label} dp3d-lmp")
+    ax.set_xlabel("relative density")
+    ax.set_ylabel("stress (MPa, compression positive)")
+    ax.set_title(f"{name}: dp3D 3.6 (thick) and dp3d-lmp (dashed)")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(target, dpi=110)
+    plt.close(fig)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("examples_dir", type=Path)
+    ap.add_argument("dp3d_dir", type=Path)
+    ap.add_argument("--examples", nargs="+", default=list(DEFAULT_EXAMPLES))
+    ap.add_argument("--end-density", type=float, default=None)
+    ap.add_argument("--noise", action="store_true", help="also dp3D at half its safe_dt")
+    ap.add_argument("--work", type=Path, default=Path("compare_dp3d_work"))
+    ap.add_argument("--write-doc", action="store_true")
+    args = ap.parse_args()
+    sys.path.insert(0, str(HERE))
+    from machine import describe
+
+    rows, times = [], []
+    for name in args.examples:
+        example = args.examples_dir / name
+        base = args.work.resolve() / name
+        dp3d_case = prepare(example, base / "dp3d", args.end_density)
+        lmp_case = prepare(example, base / "case", args.end_density)
+        t_dp3d = run_dp3d(dp3d_case, args.dp3d_dir)
+        t_lmp = run_lmp(lmp_case, base / "lmp")
+        ref, ours = dp3d_curves(dp3d_case), lmp_curves(base / "lmp")
+        curves = [ref, ours]
+        noise = None
+        if args.noise:
+            half = prepare(example, base / "dp3d_half_dt", args.end_density, 0.5)
+            run_dp3d(half, args.dp3d_dir)
+            noise = dp3d_curves(half)
+            curves.append(noise)
+        grid = common_grid(*curves)
+        diff = differences(ref, ours, grid)
+        floor = differences(ref, noise, grid) if noise is not None else None
+        rows.append((name, grid, diff, floor))
+        times.append((name, t_dp3d, t_lmp))
+        if args.write_doc:
+            plot(name, ref, ours, ROOT / "docs" / f"dp3d_comparison_{name}.png")
+        for q, (rms, worst) in diff.items():
+            extra = f"   noise floor {floor[q][0]:.4f} / {floor[q][1]:.4f}" if floor else ""
+            print(f"{name:18s} {q:9s} RMS {rms:.4f}  max {worst:.4f}{extra}")
+        print(f"{name:18s} wall time: dp3D_seq {t_dp3d:.1f} s, dp3d-lmp {t_lmp:.1f} s "
+              f"(ratio {t_dp3d / t_lmp:.2f})")
+    if args.write_doc:
+        write_doc(rows, times, args, describe())
+
+
+def write_doc(rows, times, args, machine: str) -> None:
+    end = f"density>={args.end_density}" if args.end_density else "the example's own end"
+    out = [
+        "# dp3D 3.6 and dp3d-lmp side by side",
+        "",
+        f"Written by `python benchmarks/compare_dp3d.py EXAMPLES_DIR DP3D_DIR --examples "
+        f"{' '.join(args.examples)}" + (f" --end-density {args.end_density}"
+                                        if args.end_density else "")
+        + (" --noise" if args.noise else "") + " --write-doc` on "
+        f"{time.strftime('%Y-%m-%d')} ({machine}). Each example of dp3D's public release "
+        f"(dp3D 3.6) runs unchanged from a copy of its folder, to {end}, in `dp3D_seq` and in "
+        "`dp3d-lmp` with its defaults. Differences are relative to dp3D's value at the same "
+        "density (RMS and largest over a grid of 60 densities between the first few rows "
+        "and the end); Z is the mean coordination (absolute difference).",
+        "",
+        "| example | quantity | RMS | largest | dp3D at half its time step: RMS | largest |",
+        "|---|---|---|---|---|---|",
+    ]
+    for name, grid, diff, floor in rows:
+        for q, (rms, worst) in diff.items():
+            f = floor[q] if floor else None
+            fmt = "{:.4f}" if q == "Z" else "{:.2%}"
+            out.append(f"| {name} ({grid[0]:.4f}-{grid[-1]:.4f}) | {q} | {fmt.format(rms)} | "
+                       f"{fmt.format(worst)} | "
+                       + (f"{fmt.format(f[0])} | {fmt.format(f[1])} |" if f else "- | - |"))
+    out += ["", "## Wall time (one core each)", "",
+            "| example | dp3D_seq (s) | dp3d-lmp (s) | dp3D / dp3d-lmp |", "|---|---|---|---|"]
+    for name, a, b in times:
+        out.append(f"| {name} | {a:.1f} | {b:.1f} | {a / b:.2f} |")
+    out += [""] + [f"![{name}](dp3d_comparison_{name}.png)" for name, *_ in rows] + [""]
+    (ROOT / "docs" / "dp3d_comparison.md").write_text("\n".join(out))
+
+
+if __name__ == "__main__":
+    main()

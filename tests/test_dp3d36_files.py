@@ -1,0 +1,259 @@
+"""dp3D 3.6's own file layouts, on files this test writes in that layout (the release's
+files are not copied: it has no licence). What the layouts look like was read off the
+release's examples and off the files dp3D_seq 3.6 writes (docs/outputs.md)."""
+
+from pathlib import Path
+
+import pytest
+
+from dp3d_lmp.case_io import translate_case
+from dp3d_lmp.translators.coordfile import (
+    CoordFile,
+    CoordObject,
+    Particle,
+    format_coord,
+    in_millimetres,
+    parse_coord_text,
+    read_coord,
+)
+from dp3d_lmp.translators.errors import Dp3dInputError, NotSupportedYet
+from dp3d_lmp.translators.input_dp3d import parse_input_dp3d
+from dp3d_lmp.translators.strength import sigma_star
+
+SEP = "_" * 70
+BANNER = "#" * 70
+
+
+def input_36(termination: str = "density>=0.6400E+00", general: str = "none",
+             mode: str = "elasto_plasticity", extra_numerics: str = "") -> str:
+    """An input_dp3D in dp3D 3.6's layout: banners, separators, comment lines listing more
+    keywords, dp3D's own class spelling, Fortran numbers, a Latin-1 byte in a comment."""
+    return f"""{BANNER}
+#                   simulation conditions                            #
+{BANNER}
+# coordinate file:
+pack36
+{SEP}
+# mode key word:
+# jamming elasto_plasticity viscoplasticity sintering
+{mode}
+{SEP}
+# general key words:
+# none stress_ref large_dens no_rotation rot_aoR= constant_velocity
+# gravity PID_controller thermal use_init_velocities oriented
+{general}
+{SEP}
+{BANNER}
+#                           models                                   #
+{BANNER}
+# elasto_plasticiy and jamming key words:
+# none bonds no_elasticity
+none
+{SEP}
+# friction model:
+# Hertz_Mindlin Coulomb shear
+Hertz_Mindlin
+{SEP}
+# adhesion model:
+# DMT JKR
+JKR
+{SEP}
+# simulation termination:
+# density<= density>= epsilon>= pressure<= pressure>= epsvdot<= aoR>=
+{termination}
+{SEP}
+# writing coordinate files:
+# density= epsilon= pressure= aoR= time= timestep= sigxx= sigyy=
+none
+{SEP}
+# writing output files:
+# sigzz= Temp= none end (>= or <=)
+timestep=1.E+02
+{SEP}
+# writing contact history files:
+none
+{SEP}
+# periodic conditions:
+# 1x1y1z 1x1y0z 1x0y0z 1x0y1z 0x1y1z 0x1y0z 0x0y1z 0x0y0z
+1x1y1z
+{SEP}
+# loading conditions (Pa for stress):
+# epsxdot= epsydot= epszdot= sigxx= sigyy= sigzz= equal_stress=
+epsxdot=-0.
+epsydot=0.
+epszdot=-0.1000E-05
+{SEP}
+{BANNER}
+#                         materials (from 0,1,2, ... to 9)           #
+{BANNER}
+# elastic parameters (Pa for stress):
+# E(1)= poisson(1)= delta_c(1)= fact_mult(1)=
+E(1)=100.E+09  # a comment after the value, as dp3D's thermal_dilatation example has
+poisson(1)=.3
+{SEP}
+# plastic parameters (Pa for stress):
+# sigy(1)= Mstrain= Nvisco= beta2=
+sigy(1)=0.4000E+09
+Mstrain=0.
+Nvisco=0.0000E+00
+{SEP}
+# friction parameters:
+frict(1,1)=.3
+{SEP}
+# work of adhesion parameters (J.m-2):
+adhes(1,1)=0.
+{SEP}
+# density (g.mm-3):
+# ro(1)= correct_fact(1)=
+ro(1)=0.8706E-02
+correct_fact(1)=1.
+{SEP}
+# affine motion conditions:
+# rigid_motion=
+1x1y1z
+{SEP}
+# control of strain-rates for quasi-static conditions:
+none
+{SEP}
+# numerical parameters (particle sizes in \xb5m):
+# upscale(1)= safe_dt= damping= fixed_dt= max_dt= random_seed=
+safe_dt=0.1000E+00
+upscale(1)=0.1000E+01
+damping=0.5000E-01
+random_seed=3.
+{extra_numerics}{SEP}
+"""
+
+
+def packing_36(radius_mm: float = 0.1, n: int = 8) -> CoordFile:
+    """A simple cubic packing of touching spheres, written the way dp3D 3.6 writes one."""
+    side = 2 * radius_mm * 0.999
+    parts = []
+    for k in range(n):
+        i, j, m = k % 2, (k // 2) % 2, k // 4
+        parts.append(Particle(1, "cu", (i - 0.5) * side, (j - 0.5) * side, (m - 0.5) * side,
+                              radius_mm))
+    c = CoordFile(box=(-side, -side, -side, side, side, side), particles=tuple(parts))
+    return in_millimetres(c, "mm")
+
+
+def write_case(tmp_path: Path, text: str, coord: CoordFile | None = None) -> Path:
+    (tmp_path / "input_dp3D").write_bytes(text.encode("latin-1"))
+    (tmp_path / "pack36").write_text(format_coord(coord or packing_36()))
+    return tmp_path
+
+
+def test_input_in_the_36_layout_is_read(tmp_path):
+    case = parse_input_dp3d(write_case(tmp_path, input_36(general="large_dens\nno_rotation"))
+                            / "input_dp3D")
+    assert case.coordinate_file == "pack36"
+    assert case.value("general key words", "large_dens") == 1.0     # bare: d1 = 1
+    assert "no_rotation" in case.flags("general key words")
+    assert case.flags("elasto_plasticity and jamming key words") == ("none",)
+    assert case.material_values("elastic parameters", "E") == {1: 100e9}
+    assert case.material_values("elastic parameters", "poisson") == {1: 0.3}
+    assert case.strain_rates == (0.0, 0.0, -1e-6)
+    assert case.value("numerical parameters", "random_seed") == 3
+    assert case.schedule("writing output files") == ("timestep", 100)
+
+
+def test_an_empty_class_is_dp3ds_error_too(tmp_path):
+    with pytest.raises(Dp3dInputError, match="simulation termination:' is given no keyword "
+                       r"\(dp3D 3.6 stops on such a file too\)"):
+        parse_input_dp3d(write_case(tmp_path, input_36(termination="# sig_T(1,1)="))
+                         / "input_dp3D")
+
+
+def test_a_misspelt_class_is_still_an_error(tmp_path):
+    text = input_36().replace("# friction model:", "# frictoin model:")
+    with pytest.raises(Dp3dInputError, match="unknown keyword class '# frictoin model:'"):
+        parse_input_dp3d(write_case(tmp_path, text) / "input_dp3D")
+
+
+def test_keywords_of_the_36_comment_lines_are_refused_with_their_reason(tmp_path):
+    from dp3d_lmp.translators.support import check_supported
+
+    case = parse_input_dp3d(write_case(tmp_path, input_36(extra_numerics="max_dt=1.E-03\n"))
+                            / "input_dp3D")
+    with pytest.raises(NotSupportedYet, match="max_dt.*not defined by the guide"):
+        check_supported(case)
+    case = parse_input_dp3d(write_case(tmp_path, input_36(termination="Temp>=500."))
+                            / "input_dp3D")
+    with pytest.raises(NotSupportedYet, match="Temp>=500.0.*temperatures are not modelled"):
+        check_supported(case)
+
+
+def test_coordinate_file_36_round_trips_byte_for_byte():
+    c = in_millimetres(CoordFile(
+        box=(-1e-3, -1e-3, -2e-3, 1e-3, 1e-3, 2e-3),
+        particles=(Particle(1, "cu", 1e-4, 0.0, 0.0, 1e-4, tagged=True, spied=True),
+                   Particle(1, "cu", -1e-4, 0.0, 0.0, 1e-4)),
+        objects=(CoordObject(0, "cylin", (0.0, 0.0, 1.0, 1e-3), (0.0, 0.0, 0.0),
+                             stress_ref=True),
+                 CoordObject(0, "plane", (0.0, 0.0, 1.0, 2e-3))),
+        bonds=((1, 2),), bond_type="geom"), "m")
+    text = format_coord(c)
+    lines = text.splitlines()
+    assert lines[0].startswith("particles:        2 objects:        2 bonded_contacts:")
+    assert lines[2].split()[:6] == ["mat", "type", "xcenter_mm", "ycenter_mm", "zcenter_mm",
+                                    "radius_mm"]
+    assert "   stress_ref" in lines and "** *****" in text
+    again = parse_coord_text(text)
+    assert format_coord(again) == text and parse_coord_text(format_coord(again)) == again
+    assert again.particles == c.particles and again.objects == c.objects
+    assert again.length_unit == "mm"
+    assert again.particles[0].radius == pytest.approx(0.1)          # 1e-4 m is 0.1 mm
+    assert again.objects[0].params[3] == pytest.approx(1.0) and again.objects[0].stress_ref
+
+
+def test_the_older_header_with_dotted_options_is_still_read():
+    text = ("particles: 1 objects: 1 bonded contacts: 0 mean radius: 0.1\n"
+            "-1. -1. -1. 1. 1. 1.\n1 cu* 0. 0. 0. 0.1\nlist of objects:\n*****\n"
+            "0 plane 0. 0. 1. 0.5\n. irate 0. 0. 0. -0.1E-04\n*****\n")
+    c = parse_coord_text(text)
+    assert c.length_unit is None and c.objects[0].motions[0].kind == "irate"
+
+
+def test_length_unit_from_the_header_mm_without_one(tmp_path):
+    case_dir = write_case(tmp_path, input_36())
+    tr = translate_case(case_dir)
+    assert tr.length_unit == "mm"
+    assert any("the column header" in n for n in tr.notes)
+    first_atom = tr.data.split("Atoms # sphere")[1].split()[0:3]
+    assert float(first_atom[2]) == pytest.approx(2e-4)            # diameter 0.2 mm in m
+    headerless = "\n".join(ln for k, ln in enumerate(format_coord(packing_36()).splitlines())
+                           if k != 2)
+    headerless = headerless.replace("bonded_contacts:", "bonded contacts:").replace(
+        "mean_radius:", "mean radius:")
+    (tmp_path / "pack36").write_text(headerless)
+    tr = translate_case(case_dir)
+    assert tr.length_unit == "mm" and any("guide section 4" in n for n in tr.notes)
+    assert float(tr.data.split("Atoms # sphere")[1].split()[2]) == pytest.approx(2e-4)
+    assert translate_case(case_dir, "m").length_unit == "m"
+
+
+def test_a_length_unit_against_the_header_is_an_error(tmp_path):
+    with pytest.raises(Dp3dInputError, match="--length-unit m contradicts the column header"):
+        translate_case(write_case(tmp_path, input_36()), "m")
+
+
+def test_use_init_velocities_takes_the_ux_uy_uz_columns(tmp_path):
+    c = packing_36()
+    parts = list(c.particles)
+    parts[0] = Particle(1, "cu", parts[0].x, parts[0].y, parts[0].z, parts[0].radius,
+                        extra=("0.0000E+00", "0.1500E+02", "-0.2000E+01", "0.0000E+00"))
+    c = CoordFile(box=c.box, particles=tuple(parts), column_header=c.column_header)
+    tr = translate_case(write_case(tmp_path, input_36(general="use_init_velocities"), c))
+    first = tr.data.split("Velocities")[1].split("\n")[2].split()
+    assert first[0] == "1"
+    assert [float(v) for v in first[1:4]] == pytest.approx([15e-3, -2e-3, 0.0], rel=1e-15)
+
+
+def test_eq6_defaults_are_dp3ds(tmp_path):
+    """dp3D 3.6 computes eq. (6) with 2^(1-M/2) and sigma* = (s1^-m + s2^-m)^(-1/m)
+    (measured on a 4-sphere chain: docs/contact_laws.md); those are the defaults."""
+    tr = translate_case(write_case(tmp_path, input_36()))
+    assert " prefactor storakers" in tr.case_lmp
+    assert any("storakers prefactor" in n and "mixing storakers" in n for n in tr.notes)
+    assert sigma_star(4e8, 4e8, 0.0, "storakers") == 4e8          # min at M = 0
+    assert sigma_star(4e8, 4e8, 0.0, "printed") == 2e8
