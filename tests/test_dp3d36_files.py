@@ -14,7 +14,6 @@ from dp3d_lmp.translators.coordfile import (
     format_coord,
     in_millimetres,
     parse_coord_text,
-    read_coord,
 )
 from dp3d_lmp.translators.errors import Dp3dInputError, NotSupportedYet
 from dp3d_lmp.translators.input_dp3d import parse_input_dp3d
