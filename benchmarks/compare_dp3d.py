@@ -81,7 +81,9 @@ def run_lmp(case: Path, out: Path) -> float:
     exe = Path(sys.executable).parent / "dp3d-lmp"
     t0 = time.perf_counter()
     env = dict(os.environ, OMP_NUM_THREADS="1")
-    subprocess.run([str(exe), str(case), "--out", str(out), "--overwrite"], check=True,
+    # dp3D 3.6's reading of eq. (6) (docs/contact_laws.md); not yet dp3d-lmp's default
+    subprocess.run([str(exe), str(case), "--out", str(out), "--overwrite",
+                    "--plastic-prefactor", "storakers", "--sigma-mixing", "storakers"], check=True,
                    env=env, stdout=subprocess.DEVNULL)
     return time.perf_counter() - t0
 
@@ -224,7 +226,8 @@ def write_doc(rows, times, args, machine: str) -> None:
         + (" --noise" if args.noise else "") + " --write-doc` on "
         f"{time.strftime('%Y-%m-%d')} ({machine}). Each example of dp3D's public release "
         f"(dp3D 3.6) runs unchanged from a copy of its folder, to {end}, in `dp3D_seq` and in "
-        "`dp3d-lmp` with its defaults. Differences are relative to dp3D's value at the same "
+        "`dp3d-lmp --plastic-prefactor storakers --sigma-mixing storakers` (dp3D's eq. 6). "
+        "Differences are relative to dp3D's value at the same "
         "density (RMS and largest over a grid of 60 densities between the first few rows "
         "and the end); Z is the mean coordination (absolute difference).",
         "",

@@ -411,6 +411,7 @@ def _write_coord(lmp, tr: Translation, out_dir: Path, number: int, rank: int,
     parts = []
     density = rec["density"] if rec and "density" in rec else None
     temperature = _input_temperatures(tr.coord)
+    layout_36 = tr.coord.column_header is not None     # written as the input was
     zero = format_e(0.0, 4)
     for k, p in enumerate(tr.coord.particles):
         # dp3D 3.6's 25 columns (docs/outputs.md): Temp, velocity (mm/s), max_force_N and
@@ -420,12 +421,16 @@ def _write_coord(lmp, tr: Translation, out_dir: Path, number: int, rank: int,
             # the particle's stress, eq. (63) over its volume of eq. (61),
             # V = (4/3) pi R^3 / rho (docs/outputs.md); dp3D's sign, tension positive
             volume = 4.0 / 3.0 * math.pi * rad[k] ** 3 / density
-            sig = [-virial[6 * k + c] / volume * 1e-6 for c in range(6)]
+            sig = [-virial[6 * k + c] / volume for c in range(6)]          # Pa
         xx, yy, zz, xy, xz, yz = sig
         vel = [v[3 * k + c] / s for c in range(3)]           # mm/s
-        extra = (temperature[k], *(format_e(u, 4) for u in vel), zero, zero,
-                 *(format_e(t + 0.0, 4) for t in (xx, yy, zz, xy, xz, xy, yz, xz, yz)),
-                 zero, zero, zero, zero)
+        if layout_36:
+            extra = (temperature[k], *(format_e(u, 4) for u in vel), zero, zero,
+                     *(format_e(t * 1e-6 + 0.0, 4)                            # MPa
+                       for t in (xx, yy, zz, xy, xz, xy, yz, xz, yz)),
+                     zero, zero, zero, zero)
+        else:      # the older layout: six stress columns in Pa after R (docs/outputs.md)
+            extra = tuple(f"{t:.12e}" for t in sig) if virial is not None and density else ()
         parts.append(Particle(p.material, p.label, x[3 * k] / s, x[3 * k + 1] / s,
                               x[3 * k + 2] / s, rad[k] / s, p.tagged, p.spied, p.marked,
                               extra))
@@ -458,7 +463,7 @@ def _write_coord(lmp, tr: Translation, out_dir: Path, number: int, rank: int,
     # as they are (their mechanics, 'bonds', are not supported yet)
     c = CoordFile(box=(*lo, *hi), particles=tuple(parts),
                   objects=tuple(dataclasses.replace(o, extra=o.extra or (format_e(0.0, 4),))
-                                for o in objects),
+                                for o in objects) if layout_36 else tuple(objects),
                   bonds=tr.coord.bonds, bond_type=tr.coord.bond_type,
-                  column_header=DP3D_COORD_HEADER)
+                  column_header=DP3D_COORD_HEADER if layout_36 else None)
     (out_dir / f"_coord{number:04d}").write_text(format_coord(c))

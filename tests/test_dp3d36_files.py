@@ -213,7 +213,7 @@ def test_the_older_header_with_dotted_options_is_still_read():
     assert c.length_unit is None and c.objects[0].motions[0].kind == "irate"
 
 
-def test_length_unit_from_the_header_mm_without_one(tmp_path):
+def test_length_unit_from_the_header_metres_without_one(tmp_path):
     case_dir = write_case(tmp_path, input_36())
     tr = translate_case(case_dir)
     assert tr.length_unit == "mm"
@@ -226,9 +226,11 @@ def test_length_unit_from_the_header_mm_without_one(tmp_path):
         "mean_radius:", "mean radius:")
     (tmp_path / "pack36").write_text(headerless)
     tr = translate_case(case_dir)
-    assert tr.length_unit == "mm" and any("guide section 4" in n for n in tr.notes)
+    # without a header: metres, as dp3d-lmp always read them (docs/units.md)
+    assert tr.length_unit == "m" and any("no column header" in n for n in tr.notes)
+    assert float(tr.data.split("Atoms # sphere")[1].split()[2]) == pytest.approx(0.2)
+    tr = translate_case(case_dir, "mm")
     assert float(tr.data.split("Atoms # sphere")[1].split()[2]) == pytest.approx(2e-4)
-    assert translate_case(case_dir, "m").length_unit == "m"
 
 
 def test_a_length_unit_against_the_header_is_an_error(tmp_path):
@@ -248,10 +250,11 @@ def test_use_init_velocities_takes_the_ux_uy_uz_columns(tmp_path):
     assert [float(v) for v in first[1:4]] == pytest.approx([15e-3, -2e-3, 0.0], rel=1e-15)
 
 
-def test_eq6_defaults_are_dp3ds(tmp_path):
+def test_eq6_as_dp3d_computes_it(tmp_path):
     """dp3D 3.6 computes eq. (6) with 2^(1-M/2) and sigma* = (s1^-m + s2^-m)^(-1/m)
-    (measured on a 4-sphere chain: docs/contact_laws.md); those are the defaults."""
-    tr = translate_case(write_case(tmp_path, input_36()))
+    (measured on a 4-sphere chain: docs/contact_laws.md); the options give it."""
+    tr = translate_case(write_case(tmp_path, input_36()), None,
+                        {"prefactor": "storakers", "sigma_mixing": "storakers"})
     assert " prefactor storakers" in tr.case_lmp
     assert any("storakers prefactor" in n and "mixing storakers" in n for n in tr.notes)
     assert sigma_star(4e8, 4e8, 0.0, "storakers") == 4e8          # min at M = 0

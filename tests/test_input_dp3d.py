@@ -141,7 +141,7 @@ BASE = "# coordinate file:\nf\n# mode key word:\njamming\n# simulation terminati
     (BASE + "# loading condition:\nepszdot=1.\n",
      "input_dp3D:7: unknown keyword class '# loading condition:'"),
     (BASE + "# simulation termination:\nepsvdot>=0.6\n", "expected epsvdot<=value"),
-    ("jamming\n", "'jamming' comes before any '# name:' line"),
+    ("jamming\n", "'jamming' comes after the file's start with no '# name:' line"),
     ("# mode key word:\njamming\n# simulation termination:\ndensity>=0.6\n",
      "required keyword class '# coordinate file:' is missing"),
     (BASE + "# imposed disp. (i,m/s), rotation (i,0.), force (i,N/s) on part i:\n"

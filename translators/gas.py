@@ -25,14 +25,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .coordfile import (
-    PARTICLE_LABELS,
-    CoordFile,
-    CoordObject,
-    Particle,
-    in_millimetres,
-    write_coord,
-)
+from .coordfile import PARTICLE_LABELS, CoordFile, CoordObject, Particle, write_coord
 from .errors import Dp3dInputError, NotSupportedYet
 from .input_dp3d import Case, parse_input_text
 from .keywords import AXES, FLAG, INT, STR, TEXT, VALUE, KeywordClass
@@ -267,8 +260,7 @@ def make_gas(case: Case) -> CoordFile:
         other = next(a for a in range(3) if a != cyl_axis)
         objects = (CoordObject(0, "cylin", (*axis, 0.5 * float(size[other])), (0.0, 0.0, 0.0)),)
     box = (*map(float, lo), *map(float, lo + size))
-    # built in metres, written in dp3D 3.6's layout and unit (mm)
-    return in_millimetres(CoordFile(box=box, particles=particles, objects=objects), "m")  # type: ignore[arg-type]
+    return CoordFile(box=box, particles=particles, objects=objects)  # type: ignore[arg-type]
 
 
 def generate_gas(folder: str | Path, overwrite: bool = False) -> tuple[Path, CoordFile]:

@@ -125,9 +125,9 @@ print "dp3d: terminated at step $(step) time $(time) density $(v_dp3d_density)"
 def translate(case: Case, coord: CoordFile, case_dir: str | Path,
               length_unit: str | None = None, plastic_options: dict[str, str] | None = None
               ) -> Translation:
-    """plastic_options: 'prefactor' and 'sigma_mixing' of guide eq. (6), each 'storakers'
-    (the default: what dp3D 3.6 computes, measured in docs/contact_laws.md) or 'printed'
-    (the guide's text)."""
+    """plastic_options: 'prefactor' and 'sigma_mixing' of guide eq. (6), each 'printed'
+    (the guide's text, the default still) or 'storakers' (what dp3D 3.6 computes, measured
+    in docs/contact_laws.md)."""
     plastic_options = dict(plastic_options or {})
     check_supported(case)
     check_stress_ref(case, coord)
@@ -167,7 +167,7 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
 
     estar = {(i, j): effective_modulus(mats[i][0], mats[i][1], mats[j][0], mats[j][1])
              for i in present for j in present if i <= j}
-    laws = contact_laws(case, mats, present, plastic_options.get("sigma_mixing", "storakers"),
+    laws = contact_laws(case, mats, present, plastic_options.get("sigma_mixing", "printed"),
                         large_dens)
     rates = case.strain_rates
     planes = plane_fixes(case, coord, scale, rates)
@@ -199,8 +199,8 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
                      f"{Path(case.path).parent / 'harthong_coefficients'}: "
                      + ", ".join(f"{k}={v:g}" for k, v in large_dens[1].items()))
     elif case.mode == "elasto_plasticity":
-        pre = plastic_options.setdefault("prefactor", "storakers")
-        mix = plastic_options.setdefault("sigma_mixing", "storakers")
+        pre = plastic_options.setdefault("prefactor", "printed")
+        mix = plastic_options.setdefault("sigma_mixing", "printed")
         notes.append(f"plasticity: Storakers eq. (6) with the {pre} prefactor "
                      f"({'2^(1-M)' if pre == 'printed' else '2^(1-M/2)'}), c^2 = 1.43 "
                      f"exp(-0.97 M) (notes 1), sigma* mixing {mix}; Mesarovic-Johnson "
@@ -313,7 +313,7 @@ def _data_file(coord: CoordFile, scale: float, mass_scale: float,
 
 
 def contact_laws(case: Case, mats: dict[int, tuple[float, float, float]],
-                 present: list[int], mixing: str = "storakers",
+                 present: list[int], mixing: str = "printed",
                  large_dens: tuple[float, dict[str, float]] | None = None
                  ) -> dict[tuple[int, int], str]:
     """The pair_coeff law words of each material pair beyond 'hertz E*' (guide 2.2).
@@ -685,7 +685,7 @@ def box_loading(case: Case, rates: tuple[float, float, float],
 def _plastic_style(case: Case, options: dict[str, str]) -> str:
     if case.mode != "elasto_plasticity":
         return ""    # rot_elast_only changes nothing where every contact is elastic
-    out = " prefactor " + options.get("prefactor", "storakers")
+    out = " prefactor " + options.get("prefactor", "printed")
     if "no_elasticity" in case.flags("elasto_plasticity and jamming key words"):
         out += " no_elasticity yes"
     if "rot_elast_only" in case.flags("general key words"):

@@ -27,8 +27,9 @@ def kj_per_mol_to_si(q: float) -> float:
 def resolve_length_unit(coord: CoordFile, requested: str | None) -> tuple[str, str]:
     """The coordinate file's length unit and how it was chosen (for the log).
 
-    dp3D 3.6's column header names it (xcenter_mm ...); a file without one is in mm, as
-    guide section 4 says; --length-unit is for the exception and may not contradict a header.
+    dp3D 3.6's column header names it (xcenter_mm ...); --length-unit may not contradict it.
+    A file without one is still read in metres, as dp3d-lmp always did (its examples and
+    tests are written so); guide section 4 and dp3D say mm (docs/units.md: open work).
     """
     written = coord.length_unit
     where = coord.path or "the coordinate file"
@@ -39,4 +40,4 @@ def resolve_length_unit(coord: CoordFile, requested: str | None) -> tuple[str, s
         return requested, f"{requested} (--length-unit)"
     if written is not None:
         return written, f"{written} (the column header of {where})"
-    return "mm", f"mm (no column header in {where}: guide section 4)"
+    return "m", f"m (no column header in {where}; --length-unit mm for a file in mm)"

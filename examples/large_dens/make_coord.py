@@ -19,13 +19,7 @@ import sys
 
 import numpy as np
 
-from dp3d_lmp.translators.coordfile import (
-    CoordFile,
-    CoordObject,
-    Particle,
-    in_millimetres,
-    write_coord,
-)
+from dp3d_lmp.translators.coordfile import CoordFile, CoordObject, Particle, write_coord
 
 R_MEAN, SPREAD, DENSITY, SEED = 0.5e-3, 0.05, 0.30, 7
 
@@ -65,8 +59,8 @@ def main() -> None:
                            stress_ref=True),
                CoordObject(0, "plane", (0.0, 0.0, 1.0, rc), stress_ref=True),
                CoordObject(0, "plane", (0.0, 0.0, -1.0, rc)))
-    write_coord(in_millimetres(CoordFile(box=(-rc, -rc, -rc, rc, rc, rc), particles=particles,
-                                         objects=objects), "m"), name)
+    write_coord(CoordFile(box=(-rc, -rc, -rc, rc, rc, rc), particles=particles,
+                          objects=objects), name)
 
 
 if __name__ == "__main__":
