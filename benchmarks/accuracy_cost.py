@@ -101,7 +101,7 @@ def gas(n: int, path: Path, seed: int = 2) -> None:
     examples/elastic_compaction/make_coord.py (random sequential placement in a periodic
     cube, radius 50 microm +-5 %)."""
     sys.path.insert(0, str(ROOT))
-    from dp3d_lmp.translators.coordfile import CoordFile, Particle, write_coord
+    from dp3d_lmp.translators.coordfile import CoordFile, Particle, in_millimetres, write_coord
 
     rng = np.random.default_rng(seed)
     radii = np.sort(50.0e-6 * (1.0 + 0.05 * (2.0 * rng.random(n) - 1.0)))[::-1]
@@ -118,7 +118,8 @@ def gas(n: int, path: Path, seed: int = 2) -> None:
     parts = tuple(Particle(1, "cu", *map(float, xs[k]), float(radii[k]), tagged=(k < 2))
                   for k in range(n))
     h = side / 2.0
-    write_coord(CoordFile(box=(-h, -h, -h, h, h, h), particles=parts), str(path))
+    packing = CoordFile(box=(-h, -h, -h, h, h, h), particles=parts)
+    write_coord(in_millimetres(packing, "m"), str(path))          # dp3D 3.6's layout, mm
 
 
 def slug(name: str) -> str:

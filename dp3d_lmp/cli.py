@@ -65,17 +65,18 @@ def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="dp3d-lmp", description="Run dp3D cases on LAMMPS.",
                                 epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = p.add_subparsers(dest="command", required=True)
-    unit_help = ("length unit of a coordinate file without dp3D 3.6's column header: m "
-                 "(default) or mm; a 3.6 file's header names its unit (mm); docs/units.md")
-    plastic_help = ("the two readings of guide eq. (6): --plastic-prefactor printed "
-                    "(2^(1-M), the guide's text, default) or storakers (2^(1-M/2), what dp3D "
-                    "3.6 computes); --sigma-mixing printed ((1/s1+1/s2)^-1, default) or "
-                    "storakers ((s1^-m + s2^-m)^(-1/m), dp3D 3.6's); docs/contact_laws.md")
+    unit_help = ("length unit of a coordinate file without dp3D 3.6's column header: mm "
+                 "(default, as dp3D reads it) or m; a 3.6 file's header names its unit (mm); "
+                 "docs/units.md")
+    plastic_help = ("the two readings of guide eq. (6): --plastic-prefactor storakers "
+                    "(2^(1-M/2), what dp3D 3.6 computes, default) or printed (2^(1-M), the "
+                    "guide's text); --sigma-mixing storakers ((s1^-m + s2^-m)^(-1/m), dp3D "
+                    "3.6's, default) or printed ((1/s1+1/s2)^-1); docs/contact_laws.md")
 
     def translation_options(sp: argparse.ArgumentParser) -> None:
         sp.add_argument("--length-unit", choices=("m", "mm"), default=None, help=unit_help)
         for opt in ("--plastic-prefactor", "--sigma-mixing"):
-            sp.add_argument(opt, choices=("printed", "storakers"), default="printed",
+            sp.add_argument(opt, choices=("printed", "storakers"), default="storakers",
                             help=plastic_help)
 
     r = sub.add_parser("run", help="translate CASE_DIR and run it (the default command)",
@@ -242,7 +243,7 @@ def main(argv: list[str] | None = None) -> int:
 
             path, coord = generate_gas(args.folder, args.overwrite)
             _say(f"wrote {path}: {coord.n_particles} particles, mean radius "
-                 f"{coord.computed_mean_radius() * 1e6:.4g} microm")
+                 f"{coord.computed_mean_radius() * 1e3:.4g} microm")  # mm -> microm
             return 0
         if args.command == "plot":
             from .plot import run as plot_run

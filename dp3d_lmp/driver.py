@@ -411,7 +411,7 @@ def _write_coord(lmp, tr: Translation, out_dir: Path, number: int, rank: int,
     parts = []
     density = rec["density"] if rec and "density" in rec else None
     temperature = _input_temperatures(tr.coord)
-    layout_36 = tr.coord.column_header is not None     # written as the input was
+    layout_36 = tr.length_unit == "mm"   # dp3D 3.6's layout; a run in metres keeps the old one
     zero = format_e(0.0, 4)
     for k, p in enumerate(tr.coord.particles):
         # dp3D 3.6's 25 columns (docs/outputs.md): Temp, velocity (mm/s), max_force_N and

@@ -12,8 +12,15 @@ import json
 from dataclasses import dataclass
 from pathlib import Path
 
-from dp3d_lmp.translators.coordfile import CoordFile, Particle, format_coord, read_coord
+from dp3d_lmp.translators.coordfile import (
+    CoordFile,
+    Particle,
+    format_coord,
+    in_millimetres,
+    read_coord,
+)
 from dp3d_lmp.translators.errors import Dp3dInputError
+from dp3d_lmp.translators.units import LENGTH_SCALES
 
 
 @dataclass(frozen=True)
@@ -81,9 +88,10 @@ def frame_to_coord(frame: DumpFrame, original: CoordFile, scale: float) -> Coord
         parts.append(Particle(p.material, p.label, frame.columns["x"][k] / scale,
                               frame.columns["y"][k] / scale, frame.columns["z"][k] / scale,
                               frame.columns["radius"][k] / scale, p.tagged, p.spied, p.marked))
-    return CoordFile(box=tuple(v / scale for v in frame.box), particles=tuple(parts),
-                     objects=original.objects, bonds=original.bonds,
-                     bond_type=original.bond_type)
+    c = CoordFile(box=tuple(v / scale for v in frame.box), particles=tuple(parts),
+                  objects=original.objects, bonds=original.bonds, bond_type=original.bond_type)
+    # in mm, dp3D 3.6's layout (as the run's _coord files); in metres, the older one
+    return in_millimetres(c, "mm") if scale == LENGTH_SCALES["mm"] else c
 
 
 def dumps_to_coords(dumps: list[Path], out_dir: Path, overwrite: bool = False) -> list[Path]:

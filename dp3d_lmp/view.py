@@ -140,18 +140,12 @@ def write_voronoi_densities(path: Path, overwrite: bool = False) -> Path:
 
 def _particle_stress(path: Path, c: CoordFile, name: str) -> tuple[np.ndarray, str]:
     """A stress component (Pa) or the pressure of each particle, from the _coord file."""
-    if "sigxx_MPa" in c.columns:              # dp3D 3.6's _coord files, and ours
-        names = [f"{n}_MPa" for n in STRESS]
-        sig = np.array([[float(p.extra[c.columns.index(n) - 6]) * 1e6 for n in names]
-                        for p in c.particles])
-        if name == "press":
-            return -sig[:, :3].mean(axis=1), "pressure"
-        return sig[:, STRESS.index(name)], f"sig_{name[3:]}"
-    if any(len(p.extra) < 6 for p in c.particles):
+    stresses = c.particle_stresses()
+    if stresses is None:
         raise Dp3dInputError(f"-{name}: this coordinate file has no per-particle stress "
-                             "columns (dp3d-lmp writes six after R in the _coord files of a "
-                             "run)", str(path))
-    sig = np.array([[float(v) for v in p.extra[:6]] for p in c.particles])
+                             "columns (the _coord files of a run have them: sigxx_MPa ...)",
+                             str(path))
+    sig = np.array(stresses)
     if name == "press":
         return -sig[:, :3].mean(axis=1), "pressure"
     return sig[:, STRESS.index(name)], f"sig_{name[3:]}"

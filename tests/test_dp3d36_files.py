@@ -213,7 +213,7 @@ def test_the_older_header_with_dotted_options_is_still_read():
     assert c.length_unit is None and c.objects[0].motions[0].kind == "irate"
 
 
-def test_length_unit_from_the_header_metres_without_one(tmp_path):
+def test_length_unit_from_the_header_millimetres_without_one(tmp_path):
     case_dir = write_case(tmp_path, input_36())
     tr = translate_case(case_dir)
     assert tr.length_unit == "mm"
@@ -226,11 +226,18 @@ def test_length_unit_from_the_header_metres_without_one(tmp_path):
         "mean_radius:", "mean radius:")
     (tmp_path / "pack36").write_text(headerless)
     tr = translate_case(case_dir)
-    # without a header: metres, as dp3d-lmp always read them (docs/units.md)
-    assert tr.length_unit == "m" and any("no column header" in n for n in tr.notes)
-    assert float(tr.data.split("Atoms # sphere")[1].split()[2]) == pytest.approx(0.2)
-    tr = translate_case(case_dir, "mm")
+    # without a header: mm too, as guide section 4 says and dp3D reads it (docs/units.md)
+    assert tr.length_unit == "mm" and any("no column header" in n for n in tr.notes)
     assert float(tr.data.split("Atoms # sphere")[1].split()[2]) == pytest.approx(2e-4)
+    assert not any("below 1 microm" in n for n in tr.notes)
+    tr = translate_case(case_dir, "m")      # an older dp3d-lmp file, in metres
+    assert float(tr.data.split("Atoms # sphere")[1].split()[2]) == pytest.approx(0.2)
+    # a metre file read in mm, dp3D's unit: every radius below 1 microm is warned of
+    metres = "\n".join(ln for k, ln in enumerate(format_coord(packing_36(1e-4)).splitlines())
+                       if k != 2)
+    (tmp_path / "pack36").write_text(metres)
+    notes = translate_case(case_dir).notes
+    assert any("below 1 microm" in n and "--length-unit m" in n for n in notes)
 
 
 def test_a_length_unit_against_the_header_is_an_error(tmp_path):

@@ -32,7 +32,7 @@ def closedie(jammed: Path, case: Path, sigy: str, friction: str = "shear"
     out = subprocess.run([str(BIN / "dp3d-lmp"), str(case)], capture_output=True, text=True,
                          timeout=900)
     assert out.returncode == 0, out.stdout + out.stderr
-    assert "plasticity: Storakers eq. (6) with the printed prefactor" in (
+    assert "plasticity: Storakers eq. (6) with the storakers prefactor" in (
         case / "output" / "log").read_text()
     return read_rows(case / "output" / "tstress")
 

@@ -5,6 +5,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 ROOT = Path(__file__).resolve().parents[1]
 BIN = Path(sys.executable).parent
 
@@ -56,14 +58,14 @@ def _rows(path):
 
 def test_unl_rel(tmp_path):
     """Guide 2.5 on the packing and _histc of closedie_compact at 0.85 (README), stopped at
-    100 MPa instead of 1 MPa. The unloading starts from the compacted state (191 MPa, the
-    axial stress the largest, as the close die left it), reads the contact history, and
-    unloads the plastified contacts elastically."""
+    100 MPa instead of 1 MPa. The unloading starts from the compacted state (380.55 MPa at
+    the end of that compaction, the axial stress the largest, as the close die left it),
+    reads the contact history, and unloads the plastified contacts elastically."""
     o = _run_example(tmp_path, "unl_rel", [("pressure<=1.E+06", "pressure<=1.E+08")])
-    assert "contact history: 1894 contacts from" in (o / "log").read_text()
+    assert "contact history: 1915 contacts from" in (o / "log").read_text()
     rows = _rows(o / "tstress")
     first, last = rows[0], rows[-1]
-    assert 1.85e8 < first["pressure"] < 1.95e8
+    assert first["pressure"] == pytest.approx(380.55e6, rel=1e-3)
     assert first["sig_zz"] < first["sig_yy"] < 0 and first["sig_zz"] < first["sig_xx"] < 0
     assert last["pressure"] <= 1.0e8 and last["density"] < first["density"]
     status = _rows(o / "cstatus")[-1]

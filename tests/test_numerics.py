@@ -20,8 +20,9 @@ def test_time_step_is_safe_dt_times_rayleigh_time():
     case, coord = load_case(ROOT / "examples" / "elastic_compaction")
     tr = translate(case, coord, ROOT / "examples" / "elastic_compaction")
     e, nu, rho = 2.0e11, 0.3, 7.89e-3 * 1e6
-    r_min = min(p.radius for p in coord.particles)
-    d_mean = 2.0 * sum(p.radius for p in coord.particles) / coord.n_particles
+    mm = 1e-3                 # the example's coordinate file is in mm (docs/units.md)
+    r_min = min(p.radius for p in coord.particles) * mm
+    d_mean = 2.0 * sum(p.radius for p in coord.particles) / coord.n_particles * mm
     # computed upscaling: inertial number 1e-3 at the reference stress 1e-4 E*
     p_ref = 1e-4 * effective_modulus(e, nu, e, nu)
     s = (INERTIAL_NUMBER_TARGET / (1e-4 * d_mean)) ** 2 * p_ref / rho

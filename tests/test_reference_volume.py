@@ -34,8 +34,8 @@ def test_reference_sphere_density_and_stress(tmp_path):
     format): at the end of the compaction, tstress's density and stress are those of the
     particles whose centre lies in the sphere, moved and scaled with the box, recomputed
     here from the last _coord file (its per-particle stresses, eq. 61, times their
-    volumes), to 1e-9; the density inside is within 5 % of the box's (a homogeneous
-    compaction)."""
+    volumes), to the 5 digits of its columns; the density inside is within 5 % of the
+    box's (a homogeneous compaction)."""
     c = read_coord(EXAMPLES / "elastic_compaction" / "gas200")
     lo, hi = c.box[:3], c.box[3:]
     mid0 = [0.5 * (lo[k] + hi[k]) for k in range(3)]
@@ -53,11 +53,13 @@ def test_reference_sphere_density_and_stress(tmp_path):
     length = [fhi[k] - flo[k] for k in range(3)]
     centre = [0.5 * (flo[k] + fhi[k]) for k in range(3)]     # mid0 moved affinely
     r = r0 * (math.prod(length) / math.prod(len0)) ** (1 / 3)
-    inside = [p for p in final.particles
+    stresses = final.particle_stresses()
+    inside = [k for k, p in enumerate(final.particles)
               if math.dist((p.x, p.y, p.z), centre) < r]
     assert 10 < len(inside) < 150
+    r3 = {k: final.particles[k].radius ** 3 for k in inside}
     v_ref = 4 / 3 * math.pi * r ** 3
-    solid = sum(4 / 3 * math.pi * p.radius ** 3 for p in inside)
+    solid = sum(4 / 3 * math.pi * r3[k] for k in inside)
     assert last["density"] == pytest.approx(solid / v_ref, rel=1e-9)
     box_density = sum(4 / 3 * math.pi * p.radius ** 3 for p in final.particles) / math.prod(
         length)
@@ -65,10 +67,11 @@ def test_reference_sphere_density_and_stress(tmp_path):
     # the stress of the sphere: sum of the particles' sigma_i V_i over V_ref, with
     # V_i = (4/3) pi R^3 / rho the volume of eq. (61) the _coord columns use
     for k, name in enumerate(("sig_xx", "sig_yy", "sig_zz", "sig_xy", "sig_xz", "sig_yz")):
-        total = sum(float(p.extra[k]) * (4 / 3 * math.pi * p.radius ** 3 / last["density"])
-                    for p in inside)
+        total = sum(stresses[q][k] * (4 / 3 * math.pi * r3[q] / last["density"])
+                    for q in inside)
+        written = 5e-5 * sum(abs(stresses[q][k]) * r3[q] for q in inside) / sum(r3.values())
         scale = max(abs(last[n]) for n in ("sig_xx", "sig_yy", "sig_zz"))
-        assert abs(last[name] - total / v_ref) <= 1e-9 * scale, name
+        assert abs(last[name] - total / v_ref) <= written + 1e-9 * scale, name   # 5 digits
     assert last["sig_zz"] < 0 and last["pressure"] > 0
 
 
@@ -122,8 +125,8 @@ def test_pressure_control_from_a_reference_slice(tmp_path):
     length = [final.box[k + 3] - final.box[k] for k in range(3)]
     # sum of sigma_i V_i over the box volume: Love's pressure of the whole packing
     vol_i = [4 / 3 * math.pi * p.radius ** 3 / rows[-1]["density"] for p in final.particles]
-    love = -sum(sum(float(p.extra[k]) for k in range(3)) / 3 * v
-                for p, v in zip(final.particles, vol_i, strict=True)) / math.prod(length)
+    love = -sum(sum(sig[:3]) / 3 * v for sig, v in
+                zip(final.particle_stresses(), vol_i, strict=True)) / math.prod(length)
     assert love == pytest.approx(1.0e6, rel=0.25)
 
 

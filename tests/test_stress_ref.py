@@ -11,6 +11,8 @@ from conftest import BIN, read_rows
 
 from dp3d_lmp.translators.coordfile import read_coord, write_coord
 
+MM = 1e-3    # the coordinate files are in mm; the object file in m
+
 
 def _run(case):
     out = subprocess.run([str(BIN / "dp3d-lmp"), str(case)], capture_output=True, text=True,
@@ -23,7 +25,8 @@ def _run(case):
 def dense_walled(tmp_path_factory):
     """The walled compaction of test_objects (200 frictionless spheres between two planes
     normal to z, periodic x and y) run to a relative density of 0.66, where the planes
-    carry about -470 MPa: its last _coord file is the start of the cases below."""
+    carry -350 to -470 MPa (so close to jamming, rounding changes it by tens of %): its
+    last _coord file is the start of the cases below."""
     from test_objects import _walled_case
 
     tmp = tmp_path_factory.mktemp("stress_ref")
@@ -59,7 +62,7 @@ GENERAL = ("# constant_velocity gravity thermal\nnone", "# constant_velocity gra
 
 
 def test_a_stress_controlled_plane_reaches_and_holds_its_target(dense_walled, tmp_path):
-    """sigzz=-300 MPa with the top plane as stress_ref, from -470 MPa: the controller
+    """sigzz=-300 MPa with the top plane as stress_ref, from -350 MPa or more: the controller
     (law of the box controller, P_fact=4) moves the top plane back, the bottom plane with
     it (the same R(t)/R(0)); the plane's stress comes within 0.5 % of the target in about
     ten time constants and holds it over the last third of the run; tstress's sig_zz is
@@ -77,14 +80,14 @@ def test_a_stress_controlled_plane_reaches_and_holds_its_target(dense_walled, tm
     assert "control -3.0000000000e+08" in lmp_in and "scale_with dp3d_obj201" in lmp_in
     assert "fix dp3d_box" not in lmp_in        # the box does not move: the walls load z
     rows, objs = read_rows(o / "tstress"), read_rows(o / "object")
-    assert objs[0]["sig_201"] < 1.5 * target          # it starts well above the target
+    assert objs[0]["sig_201"] < 1.1 * target          # it starts beyond the target
     late = objs[2 * len(objs) // 3:]
     assert all(r["sig_201"] == pytest.approx(target, rel=5e-3) for r in late)
     assert rows[-1]["sig_zz"] == pytest.approx(objs[-1]["sig_201"], rel=1e-12)
     # the planes moved apart (unloading), the bottom one by the same factor
     start = read_coord(case / "gas200").objects
-    g_top = objs[-1]["r_201"] / start[0].params[3]
-    g_bottom = objs[-1]["r_202"] / start[1].params[3]
+    g_top = objs[-1]["r_201"] / (start[0].params[3] * MM)
+    g_bottom = objs[-1]["r_202"] / (start[1].params[3] * MM)
     assert g_top > 1.0 and g_bottom == pytest.approx(g_top, rel=1e-12)
     assert objs[-1]["sig_202"] == pytest.approx(target, rel=0.02)
     assert rows[-1]["density"] < rows[0]["density"]
@@ -104,7 +107,7 @@ def test_a_stress_ref_plane_sets_the_stop_condition(dense_walled, tmp_path):
     assert rows[-1]["sig_zz"] <= -6.0e8 and rows[-2]["sig_zz"] > -6.0e8
     # R follows eq. (66) at the axis's strain rate: no controller
     t = objs[-1]["time"]
-    r0 = read_coord(case / "gas200").objects[0].params[3]
+    r0 = read_coord(case / "gas200").objects[0].params[3] * MM
     assert objs[-1]["r_201"] == pytest.approx(r0 * math.exp(-1e-4 * t), rel=1e-12)
 
 
@@ -145,7 +148,7 @@ def test_a_stress_ref_cylinder_controls_its_radius(tmp_path):
     assert "variable dp3d_sig_yy equal f_dp3d_obj201[5]" in lmp_in
     rows, objs = read_rows(case / "output" / "tstress"), read_rows(case / "output" / "object")
     assert rows[-1]["sig_xx"] == objs[-1]["sig_201"] == rows[-1]["sig_yy"]
-    assert objs[-1]["r_201"] == pytest.approx(rc * math.exp(-1e-4 * objs[-1]["time"]),
+    assert objs[-1]["r_201"] == pytest.approx(rc * MM * math.exp(-1e-4 * objs[-1]["time"]),
                                               rel=1e-12)
 
 
@@ -155,7 +158,7 @@ def test_a_reference_sphere_between_planes_with_a_stress_ref_plane(dense_walled,
     sig_yy are the sphere's, which deforms with the packing the planes bound (centre
     half-way between them, scaled with their distance and the periodic box lengths),
     recomputed from the last _coord (its particle stresses times their volumes, eq. 61)
-    to 1e-9."""
+    to the 5 digits of its columns."""
     case = _restart(dense_walled, tmp_path, (
         GENERAL, ("density>=0.6600E+00", "sigzz<=-0.6000E+09"),
         ("\ndensity=0.2000E-02", "\ntime=0.2000E+02")))
@@ -174,18 +177,22 @@ def test_a_reference_sphere_between_planes_with_a_stress_ref_plane(dense_walled,
     assert last["sig_zz"] == pytest.approx(objs[-1]["sig_201"], rel=1e-12)
     final = read_coord(sorted(q for q in o.glob("_coord*") if q.name[6:].isdigit())[-1])
     flo, fhi = final.box[:3], final.box[3:]              # z: the planes where they are
-    assert fhi[2] == pytest.approx(objs[-1]["r_201"], rel=1e-12)
+    assert fhi[2] * MM == pytest.approx(objs[-1]["r_201"], rel=1e-12)
     length = [fhi[k] - flo[k] for k in range(3)]
     centre = [0.5 * (flo[k] + fhi[k]) for k in range(3)]   # mid0 moved with the packing
     r = r0 * (math.prod(length) / math.prod(len0)) ** (1 / 3)
-    inside = [p for p in final.particles if math.dist((p.x, p.y, p.z), centre) < r]
+    stresses = final.particle_stresses()
+    inside = [k for k, p in enumerate(final.particles)
+              if math.dist((p.x, p.y, p.z), centre) < r]
     assert 10 < len(inside) < 150, len(inside)
     v_ref = 4 / 3 * math.pi * r ** 3
-    solid = sum(4 / 3 * math.pi * p.radius ** 3 for p in inside)
+    solid = sum(4 / 3 * math.pi * final.particles[k].radius ** 3 for k in inside)
     assert last["density"] == pytest.approx(solid / v_ref, rel=1e-9)
     scale = abs(last["sig_zz"])
     for k, name in enumerate(("sig_xx", "sig_yy")):
-        total = sum(float(p.extra[k]) * (4 / 3 * math.pi * p.radius ** 3 / last["density"])
-                    for p in inside)
-        assert abs(last[name] - total / v_ref) <= 1e-9 * scale, name
+        total = sum(stresses[q][k] * (4 / 3 * math.pi * final.particles[q].radius ** 3
+                                      / last["density"]) for q in inside)
+        written = 5e-5 * sum(abs(stresses[q][k]) * final.particles[q].radius ** 3
+                             for q in inside) / sum(final.particles[q].radius ** 3 for q in inside)
+        assert abs(last[name] - total / v_ref) <= written + 1e-9 * scale, name   # 5 digits
     assert last["sig_xx"] < 0.0

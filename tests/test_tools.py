@@ -142,9 +142,10 @@ def test_view_force_and_displacement(run_output, tmp_path):
     force, _ = particle_property(last, "force")
     # independent reference: eq. (1) on every overlapping pair of the file
     c = read_coord(last)
-    x = np.array([[p.x, p.y, p.z] for p in c.particles])
-    r = np.array([p.radius for p in c.particles])
-    size = np.array(c.box[3:]) - np.array(c.box[:3])
+    mm = 1e-3                                    # the _coord files are in mm
+    x = np.array([[p.x, p.y, p.z] for p in c.particles]) * mm
+    r = np.array([p.radius for p in c.particles]) * mm
+    size = (np.array(c.box[3:]) - np.array(c.box[:3])) * mm
     d = x[:, None] - x[None]
     d -= size * np.round(d / size)
     delta = r[:, None] + r[None] - np.linalg.norm(d, axis=2)
@@ -251,19 +252,22 @@ def test_tag_and_spy_plots(tmp_path):
 
 
 def test_particle_stresses_of_the_coord_files(run_output, tmp_path):
-    """The six stress columns after R (eq. 61: V_p = 4/3 pi R^3 / rho): the particles'
+    """The particles' stress columns (eq. 61: V_p = 4/3 pi R^3 / rho): the particles'
     stresses, weighted by their volumes, add up to the packing's Love stress of the same
     step (eq. 63) -- the last _coord file and the last tstress row are both written at
-    the stop; and view -sigzz shows that column."""
+    the stop -- to the precision of dp3D 3.6's columns (sigxx_MPa ..., 5 digits: each value
+    within 5e-5 of itself); and view -sigzz shows that column."""
     last = sorted(p for p in run_output.glob("_coord*") if p.name[6:].isdigit())[-1]
     c = read_coord(last)
+    assert "sigxx_MPa" in c.columns
+    stresses = np.array(c.particle_stresses())
     tstress = read_table(run_output / "tstress")
     r3 = np.array([p.radius ** 3 for p in c.particles])
     for k, col in enumerate(("sig_xx", "sig_yy", "sig_zz", "sig_xy", "sig_xz", "sig_yz")):
-        sig = np.array([float(p.extra[k]) for p in c.particles])
+        sig = stresses[:, k]
+        written = 5e-5 * (np.abs(sig) * r3).sum() / r3.sum()      # the rounding's bound
         total = tstress[col][-1]
-        assert (sig * r3).sum() / r3.sum() == pytest.approx(total, rel=1e-9,
-                                                             abs=1e-9 * abs(tstress["sig_zz"][-1]))
+        assert abs((sig * r3).sum() / r3.sum() - total) <= written + 1e-9 * abs(total)
     shutil.copy(last, tmp_path / last.name)
     out = subprocess.run([str(BIN / "dp3d-lmp"), "view", "-sigzz", str(tmp_path / last.name)],
                          capture_output=True, text=True, timeout=300)
@@ -271,7 +275,7 @@ def test_particle_stresses_of_the_coord_files(run_output, tmp_path):
     xyz = (tmp_path / f"{last.name}_sigzz.xyz").read_text().splitlines()
     assert "sig_zz:R:1" in xyz[1]
     values = [float(line.split()[-1]) for line in xyz[2:]]
-    assert values == pytest.approx([float(p.extra[2]) for p in c.particles], rel=1e-12)
+    assert values == pytest.approx(list(stresses[:, 2]), rel=1e-12)
 
 
 def test_voronoi_densities_on_one_and_two_ranks(run_output, tmp_path):

@@ -115,6 +115,18 @@ class CoordFile:
         k = self.columns.index(name) - 6
         return [parse_real(p.extra[k]) for p in self.particles]
 
+    def particle_stresses(self) -> list[tuple[float, ...]] | None:
+        """Each particle's stress (Pa, tension positive: xx yy zz xy xz yz) from the columns
+        a run writes (docs/outputs.md): dp3D 3.6's sigxx_MPa ..., or the older layout's six
+        columns in Pa after R; None where the file has neither."""
+        if "sigxx_MPa" in self.columns:
+            cols = [self.column(f"sig{c}_MPa") for c in ("xx", "yy", "zz", "xy", "xz", "yz")]
+            return [tuple(v[k] * 1.0e6 for v in cols) for k in range(self.n_particles)]
+        if self.column_header is None and self.particles and \
+                all(len(p.extra) >= 6 for p in self.particles):
+            return [tuple(parse_real(v) for v in p.extra[:6]) for p in self.particles]
+        return None
+
     @property
     def n_particles(self) -> int:
         return len(self.particles)
@@ -459,7 +471,8 @@ def _format_coord_36(c: CoordFile) -> str:
         if k == 0:
             out.append(OBJECT_SEPARATOR_36)
         out.append(f"{o.material}  {o.kind:<5s} " + " ".join(
-            f"{format_e(v):>19s}" for v in o.params) + "".join(f"{x:>12s}" for x in o.extra))
+            f"{format_e(v):>19s}" for v in o.params)
+            + "".join(f"{x:>12s}" for x in o.extra or (format_e(0.0, 4),)))   # its Temp, degC
         for mo in o.motions:
             out.append(f"   {mo.kind}  " + " ".join(f"{format_e(v):>19s}" for v in mo.values))
         if o.slave_of is not None:

@@ -25,7 +25,14 @@ from pathlib import Path
 
 import numpy as np
 
-from .coordfile import PARTICLE_LABELS, CoordFile, CoordObject, Particle, write_coord
+from .coordfile import (
+    PARTICLE_LABELS,
+    CoordFile,
+    CoordObject,
+    Particle,
+    in_millimetres,
+    write_coord,
+)
 from .errors import Dp3dInputError, NotSupportedYet
 from .input_dp3d import Case, parse_input_text
 from .keywords import AXES, FLAG, INT, STR, TEXT, VALUE, KeywordClass
@@ -266,7 +273,7 @@ def make_gas(case: Case) -> CoordFile:
 def generate_gas(folder: str | Path, overwrite: bool = False) -> tuple[Path, CoordFile]:
     d = Path(folder)
     case = parse_input_gas(d / "input_gas")
-    coord = make_gas(case)
+    coord = in_millimetres(make_gas(case), "m")     # written as dp3D 3.6 writes it (mm)
     target = d / case.coordinate_file
     write_coord(coord, target, overwrite=overwrite)
     return target, coord

@@ -52,7 +52,7 @@ from .reference_volume import (
     reference_commands,
     reference_path,
 )
-from .strength import harthong_sigma_star, sigma_star
+from .strength import EQ6_DEFAULTS, harthong_sigma_star, sigma_star
 from .stress_ref import check_stress_ref, controller_gains, object_stress_control
 from .support import check_supported
 from .units import LENGTH_SCALES, RADIUS_WARN_RANGE_M, density_si, resolve_length_unit
@@ -125,9 +125,9 @@ print "dp3d: terminated at step $(step) time $(time) density $(v_dp3d_density)"
 def translate(case: Case, coord: CoordFile, case_dir: str | Path,
               length_unit: str | None = None, plastic_options: dict[str, str] | None = None
               ) -> Translation:
-    """plastic_options: 'prefactor' and 'sigma_mixing' of guide eq. (6), each 'printed'
-    (the guide's text, the default still) or 'storakers' (what dp3D 3.6 computes, measured
-    in docs/contact_laws.md)."""
+    """plastic_options: 'prefactor' and 'sigma_mixing' of guide eq. (6), each 'storakers'
+    (what dp3D 3.6 computes, measured in docs/contact_laws.md: the default) or 'printed'
+    (the guide's text)."""
     plastic_options = dict(plastic_options or {})
     check_supported(case)
     check_stress_ref(case, coord)
@@ -148,6 +148,10 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
         notes.append(f"WARNING: radii from {min(radii):.3g} to {max(radii):.3g} m fall outside "
                      f"[{lo:g} m, {hi:g} m]: check the length unit (--length-unit, "
                      "docs/units.md)")
+    elif coord.column_header is None and length_unit == "mm" and max(radii) < 1.0e-6:
+        notes.append(f"WARNING: every radius is below 1 microm ({max(radii):.3g} m at most) "
+                     "when read in mm, dp3D's unit; a coordinate file written in metres (by "
+                     "dp3d-lmp before 2026-12-15) needs --length-unit m (docs/units.md)")
 
     # the materials of the particles and of the objects (guide 4.3: usually 0)
     present = sorted({p.material for p in coord.particles} | {o.material for o in coord.objects})
@@ -167,8 +171,8 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
 
     estar = {(i, j): effective_modulus(mats[i][0], mats[i][1], mats[j][0], mats[j][1])
              for i in present for j in present if i <= j}
-    laws = contact_laws(case, mats, present, plastic_options.get("sigma_mixing", "printed"),
-                        large_dens)
+    mixing = plastic_options.get("sigma_mixing", EQ6_DEFAULTS["sigma_mixing"])
+    laws = contact_laws(case, mats, present, mixing, large_dens)
     rates = case.strain_rates
     planes = plane_fixes(case, coord, scale, rates)
     rate_max = max(abs(r) for r in rates)
@@ -199,8 +203,8 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
                      f"{Path(case.path).parent / 'harthong_coefficients'}: "
                      + ", ".join(f"{k}={v:g}" for k, v in large_dens[1].items()))
     elif case.mode == "elasto_plasticity":
-        pre = plastic_options.setdefault("prefactor", "printed")
-        mix = plastic_options.setdefault("sigma_mixing", "printed")
+        pre = plastic_options.setdefault("prefactor", EQ6_DEFAULTS["prefactor"])
+        mix = plastic_options.setdefault("sigma_mixing", EQ6_DEFAULTS["sigma_mixing"])
         notes.append(f"plasticity: Storakers eq. (6) with the {pre} prefactor "
                      f"({'2^(1-M)' if pre == 'printed' else '2^(1-M/2)'}), c^2 = 1.43 "
                      f"exp(-0.97 M) (notes 1), sigma* mixing {mix}; Mesarovic-Johnson "
@@ -313,7 +317,7 @@ def _data_file(coord: CoordFile, scale: float, mass_scale: float,
 
 
 def contact_laws(case: Case, mats: dict[int, tuple[float, float, float]],
-                 present: list[int], mixing: str = "printed",
+                 present: list[int], mixing: str = EQ6_DEFAULTS["sigma_mixing"],
                  large_dens: tuple[float, dict[str, float]] | None = None
                  ) -> dict[tuple[int, int], str]:
     """The pair_coeff law words of each material pair beyond 'hertz E*' (guide 2.2).
@@ -685,7 +689,7 @@ def box_loading(case: Case, rates: tuple[float, float, float],
 def _plastic_style(case: Case, options: dict[str, str]) -> str:
     if case.mode != "elasto_plasticity":
         return ""    # rot_elast_only changes nothing where every contact is elastic
-    out = " prefactor " + options.get("prefactor", "printed")
+    out = " prefactor " + options.get("prefactor", EQ6_DEFAULTS["prefactor"])
     if "no_elasticity" in case.flags("elasto_plasticity and jamming key words"):
         out += " no_elasticity yes"
     if "rot_elast_only" in case.flags("general key words"):

@@ -3,6 +3,10 @@ and (16) (notes 1)."""
 
 from __future__ import annotations
 
+# dp3D 3.6's readings of eq. (6), measured (notes/dp3d_release.md): prefactor 2^(1-M/2) and
+# Storakers' mixing; "printed" (2^(1-M), (1/s1+1/s2)^-1) is the guide's text, an option
+EQ6_DEFAULTS = {"prefactor": "storakers", "sigma_mixing": "storakers"}
+
 
 def sigma_star(s1: float, s2: float, hardening: float, mixing: str) -> float:
     """The pair's Storakers strength: eq. (6) as printed, (1/s1 + 1/s2)^-1, or Storakers'

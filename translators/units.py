@@ -28,8 +28,8 @@ def resolve_length_unit(coord: CoordFile, requested: str | None) -> tuple[str, s
     """The coordinate file's length unit and how it was chosen (for the log).
 
     dp3D 3.6's column header names it (xcenter_mm ...); --length-unit may not contradict it.
-    A file without one is still read in metres, as dp3d-lmp always did (its examples and
-    tests are written so); guide section 4 and dp3D say mm (docs/units.md: open work).
+    A file without one is in mm, as guide section 4 says and dp3D reads it; --length-unit m
+    reads an older dp3d-lmp file written in metres.
     """
     written = coord.length_unit
     where = coord.path or "the coordinate file"
@@ -40,4 +40,5 @@ def resolve_length_unit(coord: CoordFile, requested: str | None) -> tuple[str, s
         return requested, f"{requested} (--length-unit)"
     if written is not None:
         return written, f"{written} (the column header of {where})"
-    return "m", f"m (no column header in {where}; --length-unit mm for a file in mm)"
+    return "mm", f"mm (no column header in {where}, as dp3D reads it; --length-unit m for " \
+        "a file in metres)"

@@ -15,7 +15,13 @@ import math
 
 import numpy as np
 
-from dp3d_lmp.translators.coordfile import CoordFile, CoordObject, Particle, write_coord
+from dp3d_lmp.translators.coordfile import (
+    CoordFile,
+    CoordObject,
+    Particle,
+    in_millimetres,
+    write_coord,
+)
 
 N, R_MEAN, SPREAD, DENSITY, SEED = 400, 1.0e-3, 0.05, 0.25, 4
 R_OUT, R_IN = 8.47e-3, 2.5e-3
@@ -48,5 +54,6 @@ particles = tuple(Particle(1, "cu", float(x[0]), float(x[1]), float(x[2]), float
 walls = (CoordObject(0, "cylin", (0.0, 0.0, 1.0, R_OUT), axis_point=(0.0, 0.0, 0.0)),
          CoordObject(0, "cylin", (0.0, 0.0, 1.0, R_IN), axis_point=(0.0, 0.0, 0.0)))
 h = length / 2.0
-write_coord(CoordFile(box=(-R_OUT, -R_OUT, -h, R_OUT, R_OUT, h), particles=particles,
-                      objects=walls), "cyl_p51")
+packing = CoordFile(box=(-R_OUT, -R_OUT, -h, R_OUT, R_OUT, h), particles=particles,
+                    objects=walls)
+write_coord(in_millimetres(packing, "m"), "cyl_p51")     # dp3D 3.6's layout, in mm

@@ -9,7 +9,7 @@ import math
 
 import numpy as np
 
-from dp3d_lmp.translators.coordfile import CoordFile, Particle, write_coord
+from dp3d_lmp.translators.coordfile import CoordFile, Particle, in_millimetres, write_coord
 
 N, R_MEAN, SPREAD, DENSITY, SEED = 200, 50.0e-6, 0.05, 0.30, 2
 
@@ -35,4 +35,5 @@ particles = tuple(
     for k, (x, r) in enumerate(placed)
 )
 h = side / 2.0
-write_coord(CoordFile(box=(-h, -h, -h, h, h, h), particles=particles), "gas200")
+packing = CoordFile(box=(-h, -h, -h, h, h, h), particles=particles)
+write_coord(in_millimetres(packing, "m"), "gas200")     # dp3D 3.6's layout, in mm

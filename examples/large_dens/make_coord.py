@@ -19,7 +19,13 @@ import sys
 
 import numpy as np
 
-from dp3d_lmp.translators.coordfile import CoordFile, CoordObject, Particle, write_coord
+from dp3d_lmp.translators.coordfile import (
+    CoordFile,
+    CoordObject,
+    Particle,
+    in_millimetres,
+    write_coord,
+)
 
 R_MEAN, SPREAD, DENSITY, SEED = 0.5e-3, 0.05, 0.30, 7
 
@@ -59,8 +65,8 @@ def main() -> None:
                            stress_ref=True),
                CoordObject(0, "plane", (0.0, 0.0, 1.0, rc), stress_ref=True),
                CoordObject(0, "plane", (0.0, 0.0, -1.0, rc)))
-    write_coord(CoordFile(box=(-rc, -rc, -rc, rc, rc, rc), particles=particles,
-                          objects=objects), name)
+    packing = CoordFile(box=(-rc, -rc, -rc, rc, rc, rc), particles=particles, objects=objects)
+    write_coord(in_millimetres(packing, "m"), name)     # dp3D 3.6's layout, in mm
 
 
 if __name__ == "__main__":
