@@ -81,7 +81,7 @@ def run_lmp(case: Path, out: Path) -> float:
     exe = Path(sys.executable).parent / "dp3d-lmp"
     t0 = time.perf_counter()
     env = dict(os.environ, OMP_NUM_THREADS="1")
-    # dp3D 3.6's reading of eq. (6) (docs/contact_laws.md); not yet dp3d-lmp's default
+    # dp3D 3.6's reading of eq. (6) (docs/contact_laws.md), dp3d-lmp's default, made explicit
     subprocess.run([str(exe), str(case), "--out", str(out), "--overwrite",
                     "--plastic-prefactor", "storakers", "--sigma-mixing", "storakers"], check=True,
                    env=env, stdout=subprocess.DEVNULL)
@@ -246,6 +246,8 @@ def write_doc(rows, times, args, machine: str) -> None:
     for name, a, b in times:
         out.append(f"| {name} | {a:.1f} | {b:.1f} | {a / b:.2f} |")
     out += [""] + [f"![{name}](dp3d_comparison_{name}.png)" for name, *_ in rows] + [""]
+    out += ["The contact laws one by one, on a chain of four spheres: "
+            "docs/dp3d_laws_side_by_side.md (benchmarks/compare_dp3d_chain.py).", ""]
     (ROOT / "docs" / "dp3d_comparison.md").write_text("\n".join(out))
 
 

@@ -78,6 +78,10 @@ def _parser() -> argparse.ArgumentParser:
         for opt in ("--plastic-prefactor", "--sigma-mixing"):
             sp.add_argument(opt, choices=("printed", "storakers"), default="storakers",
                             help=plastic_help)
+        sp.add_argument("--large-dens-slope", choices=("dp3d", "paper"), default="dp3d",
+                        help="large_dens's loading slope, guide eq. (14): dp3d (2 S, as "
+                             "printed and as dp3D 3.6 computes it, default) or paper (S, "
+                             "Harthong et al. 2009's dF = S dh); docs/contact_laws.md")
 
     r = sub.add_parser("run", help="translate CASE_DIR and run it (the default command)",
                        **_example("run"))
@@ -190,7 +194,8 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def _plastic(args: argparse.Namespace) -> dict[str, str]:
-    return {"prefactor": args.plastic_prefactor, "sigma_mixing": args.sigma_mixing}
+    return {"prefactor": args.plastic_prefactor, "sigma_mixing": args.sigma_mixing,
+            "large_dens_slope": args.large_dens_slope}
 
 
 def _rank() -> int:

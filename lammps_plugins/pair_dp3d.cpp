@@ -45,7 +45,7 @@ static constexpr int NLARGE_DENS = 3;
 PairDp3d::PairDp3d(LAMMPS *lmp) :
     Pair(lmp), estar(nullptr), work(nullptr), gstar(nullptr), mu(nullptr), sigma_star(nullptr),
     hardening(nullptr), plastic_c2(nullptr), plastic_prefactor(nullptr), estar_coated(nullptr), gstar_coated(nullptr), coat_fraction(nullptr),
-    hd_alpha1(nullptr), hd_beta1(nullptr), hd_gamma1(nullptr), hd_delta1(nullptr), hd_alpha2(nullptr), hd_d1(nullptr), hd_sigma_n(nullptr), rho_index(-1), rho0_index(-1),
+    hd_alpha1(nullptr), hd_beta1(nullptr), hd_gamma1(nullptr), hd_delta1(nullptr), hd_alpha2(nullptr), hd_d1(nullptr), hd_sigma_n(nullptr), hd_slope(nullptr), hd_nu_factor(nullptr), rho_index(-1), rho0_index(-1),
     normal_of(nullptr),
     tangential_of(nullptr), maxrad(nullptr), normal(HERTZ), tangential(NO_FRICTION), affine(0),
     no_elasticity(0), prefactor_storakers(0), rot_elast_only(0), material_stress(0), particle_stress(0), nmax_particle(0),
@@ -87,6 +87,8 @@ PairDp3d::~PairDp3d()
     memory->destroy(hd_alpha2);
     memory->destroy(hd_d1);
     memory->destroy(hd_sigma_n);
+    memory->destroy(hd_slope);
+    memory->destroy(hd_nu_factor);
     memory->destroy(normal_of);
     memory->destroy(tangential_of);
   }
@@ -118,6 +120,8 @@ void PairDp3d::allocate()
   memory->create(hd_alpha2, n + 1, n + 1, "pair:hd_alpha2");
   memory->create(hd_d1, n + 1, n + 1, "pair:hd_d1");
   memory->create(hd_sigma_n, n + 1, n + 1, "pair:hd_sigma_n");
+  memory->create(hd_slope, n + 1, n + 1, "pair:hd_slope");
+  memory->create(hd_nu_factor, n + 1, n + 1, "pair:hd_nu_factor");
   memory->create(normal_of, n + 1, n + 1, "pair:normal_of");
   memory->create(tangential_of, n + 1, n + 1, "pair:tangential_of");
   for (int i = 0; i <= n; i++)
@@ -128,6 +132,7 @@ void PairDp3d::allocate()
       plastic_c2[i][j] = plastic_prefactor[i][j] = 0.0;
       estar_coated[i][j] = gstar_coated[i][j] = coat_fraction[i][j] = 0.0;
       hd_alpha1[i][j] = hd_beta1[i][j] = hd_gamma1[i][j] = hd_delta1[i][j] = hd_alpha2[i][j] = hd_d1[i][j] = hd_sigma_n[i][j] = 0.0;
+      hd_slope[i][j] = hd_nu_factor[i][j] = 0.0;
       normal_of[i][j] = HERTZ;
       tangential_of[i][j] = NO_FRICTION;
     }
@@ -180,7 +185,7 @@ void PairDp3d::settings(int narg, char **arg)
 
 // pair_coeff I J hertz Estar [linear | dmt w | jkr w | plastic sigma* M]
 //     [coated E2* G2* delta_c_I delta_c_J]
-//     [large_dens sigma* M alpha1 beta1 gamma1 delta1 alpha2 d1 sigma_N]
+//     [large_dens sigma* M alpha1 beta1 gamma1 delta1 alpha2 d1 sigma_N k nu_factor]
 //     [mindlin Gstar mu | coulomb mu | shear mu]
 void PairDp3d::coeff(int narg, char **arg)
 {
@@ -193,7 +198,7 @@ void PairDp3d::coeff(int narg, char **arg)
 
   double es = -1.0, w = 0.0, gs = 0.0, m = 0.0, sig = 0.0, hard = 0.0;
   double es2 = 0.0, gs2 = 0.0, coat_i = 0.0, coat_j = 0.0;
-  double hd[7] = {0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0};    // large_dens, in the order of HD
+  double hd[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 2.0, 1.0};    // large_dens, in order
   bool plastic_seen = false;
   int nlaw = HERTZ, tlaw = NO_FRICTION;
   auto value = [&](int k, const char *what) {
@@ -229,13 +234,17 @@ void PairDp3d::coeff(int narg, char **arg)
       for (int k = 0; k < 5; k++) {
         if (iarg + 3 + k >= narg)
           error->all(FLERR, "pair_coeff dp3d: large_dens needs sigma* M alpha1 beta1 gamma1 "
-                     "delta1 alpha2 d1 sigma_N");
+                     "delta1 alpha2 d1 sigma_N k nu_factor");
         hd[k] = utils::numeric(FLERR, arg[iarg + 3 + k], false, lmp);
       }
       hd[5] = value(iarg + 8, "large_dens d1");
       hd[6] = value(iarg + 9, "large_dens sigma_N");
       if (hd[5] <= 0.0) error->all(FLERR, "pair_coeff dp3d: large_dens d1 must be > 0");
-      iarg += 10;
+      // k: the slope k S of eq. (14), 2 as printed and in dp3D, 1 as in Harthong et al.
+      hd[7] = value(iarg + 10, "large_dens k");
+      hd[8] = value(iarg + 11, "large_dens nu_factor");
+      if (hd[7] <= 0.0) error->all(FLERR, "pair_coeff dp3d: large_dens k must be > 0");
+      iarg += 12;
     } else if (strcmp(kw, "coated") == 0) {
       if (nlaw != HERTZ) error->all(FLERR, "pair_coeff dp3d: 'coated' combines with hertz only");
       nlaw = COATED;
@@ -295,6 +304,8 @@ void PairDp3d::coeff(int narg, char **arg)
       hd_alpha2[i][j] = hd[4];
       hd_d1[i][j] = hd[5];
       hd_sigma_n[i][j] = hd[6];
+      hd_slope[i][j] = hd[7];
+      hd_nu_factor[i][j] = hd[8];
       normal_of[i][j] = nlaw;
       tangential_of[i][j] = tlaw;
       setflag[i][j] = 1;
@@ -383,6 +394,8 @@ double PairDp3d::init_one(int i, int j)
   hd_alpha2[j][i] = hd_alpha2[i][j];
   hd_d1[j][i] = hd_d1[i][j];
   hd_sigma_n[j][i] = hd_sigma_n[i][j];
+  hd_slope[j][i] = hd_slope[i][j];
+  hd_nu_factor[j][i] = hd_nu_factor[i][j];
   gstar_coated[j][i] = gstar_coated[i][j];    // coat_fraction is not symmetric
   normal_of[j][i] = normal_of[i][j];
   tangential_of[j][i] = tangential_of[i][j];
@@ -527,19 +540,19 @@ double PairDp3d::normal_force(int itype, int jtype, double rstar, double delta,
     return n_repulsive;
   }
   if (NORMAL == LARGE_DENS) {    // guide 2.7, eqs. (14)-(23)
-    const double c2 = plastic_c2[itype][jtype];
     double &delta_1 = hist[NTANGENTIAL];
     double &bond = hist[NTANGENTIAL + 1];
     double &n_1 = hist[NTANGENTIAL + 2];
-    if (delta >= delta_1) {    // plastic loading, eq. (14): dN = 2 S d(delta)
+    const double nu_factor = hd_nu_factor[itype][jtype];
+    if (delta >= delta_1) {    // plastic loading, eq. (14): dN = min(k S, K) d(delta)
       const dp3d::HarthongCoefficients hc = {hd_alpha1[itype][jtype], hd_beta1[itype][jtype],
                                              hd_gamma1[itype][jtype], hd_delta1[itype][jtype],
                                              hd_alpha2[itype][jtype]};
-      a = dp3d::bond_radius(c2, rstar, delta);
-      const double s = dp3d::harthong_stiffness(hc, sigma_star[itype][jtype], rstar, delta, rho,
-                                                rho0, hd_d1[itype][jtype],
-                                                dp3d::bond_stiffness(es, a));
-      const double n = n_1 + 2.0 * s * (delta - delta_1);
+      a = dp3d::large_dens_radius(rstar, delta);
+      const double slope = dp3d::large_dens_slope(
+          hc, sigma_star[itype][jtype], rstar, delta, rho, rho0, hd_d1[itype][jtype],
+          hd_slope[itype][jtype], dp3d::bond_stiffness(es, rstar, a, nu_factor));
+      const double n = n_1 + slope * (delta - delta_1);
       if (update) {
         n_1 = n;
         delta_1 = delta;
@@ -551,8 +564,8 @@ double PairDp3d::normal_force(int itype, int jtype, double rstar, double delta,
     }
     // below delta_1: the elastic branch of the bond, eq. (19), which breaks in tension at
     // N_max (eq. 21); a broken bond pushes only, up to delta_snap (eq. 23)
-    a = dp3d::bond_radius(c2, rstar, delta_1);
-    const double k = dp3d::bond_stiffness(es, a);
+    a = dp3d::large_dens_radius(rstar, delta_1);
+    const double k = dp3d::bond_stiffness(es, rstar, a, nu_factor);
     double n = dp3d::bond_unloading_force(n_1, k, delta_1, delta, bond == 2.0);
     if (bond != 2.0 && n < -dp3d::bond_strength(hd_sigma_n[itype][jtype], a)) {
       if (update) bond = 2.0;

@@ -65,6 +65,7 @@ class PairDp3d : public Pair {
   // large_dens (guide 2.7): Harthong coefficients of eqs. (17)-(18), d1 of eq. (18) and the
   // bond strength sigma_N of eq. (21), per type pair
   double **hd_alpha1, **hd_beta1, **hd_gamma1, **hd_delta1, **hd_alpha2, **hd_d1, **hd_sigma_n;
+  double **hd_slope, **hd_nu_factor;    // large_dens: k of eq. (14), dp3D's f(nu)
   int rho_index, rho0_index;    // atom->dvector of the local densities (fix property/atom)
   double contact_density(int i, int j) const;     // rho_ij: the mean of the two particles'
   double contact_density0(int i, int j) const;

@@ -1,5 +1,6 @@
 """The guide's examples that the supported physics covers, end to end."""
 
+import math
 import shutil
 import subprocess
 import sys
@@ -76,8 +77,9 @@ def test_unl_rel(tmp_path):
 def test_composite(tmp_path):
     """Guide 2.4 stopped at 10 MPa instead of 200 MPa: isostatic compaction of the 20 %
     composite (make_coord.py); the per-material stresses add up to the total (eq. 64), and
-    the three tagged contacts behave as their materials say: the 1-1 contact yields,
-    the 2-2 contact (sigy(2) = 0.2E+12) stays Hertzian."""
+    the three tagged contacts behave as their materials say: the 1-1 and 1-2 contacts
+    yield and load along eq. (7) with sigma* = sigy(1) (eq. 6 as dp3D 3.6 mixes it: the
+    weaker yield stress at M = 0), the 2-2 contact (sigy(2) = 0.2E+12) stays Hertzian."""
     o = _run_example(tmp_path, "composite", [("pressure>=200.E+06", "pressure>=10.E+06")])
     last = _rows(o / "tstress")[-1]
     assert last["pressure"] >= 1.0e7
@@ -88,16 +90,29 @@ def test_composite(tmp_path):
     assert {"_tag000075_000319", "_tag000241_000317", "_tag000103_000364"} <= set(tags)
     assert tags["_tag000075_000319"][-1]["status"] == 1.0       # 1-1: plastic
     assert all(r["status"] == 0.0 for r in tags["_tag000103_000364"])   # 2-2: hertzian
+    from dp3d_lmp.translators.coordfile import read_coord
+
+    radius = [q.radius * 1e-3 for q in read_coord(ROOT / "examples" / "composite" /
+                                                   "p400p6365pct20_tag").particles]   # m
+    for name in ("_tag000075_000319", "_tag000241_000317"):            # 1-1 and 1-2
+        i, j = int(name[4:10]) - 1, int(name[11:17]) - 1
+        rstar = radius[i] * radius[j] / (radius[i] + radius[j])
+        plastic = [r for r in tags[name] if r["status"] == 1.0]
+        assert plastic
+        for r in plastic:      # eq. (7) at M = 0: N = 6 pi c^2 sigma* R* delta, c^2 = 1.43
+            n = 6 * math.pi * 1.43 * 0.2e9 * rstar * r["indentation"] * 1e-3
+            assert r["force_n"] == pytest.approx(n, rel=1e-6), name
 
 
 def test_large_dens_example(tmp_path):
-    """Guide 2.7 on a 300-particle version of the example's packing (make_coord.py 300):
-    as transcribed, the case stops with the error that names the missing Harthong
-    coefficients; without_large_dens/ (the same listing without large_dens and sig_N, and
-    safe_dt for the guide's fixed_dt) compacts the particles in the cylinder between the
-    pistons, the stresses being those of the stress_ref objects (guide 4.5): the axial
-    stress of the top piston is more compressive than the radial stress of the cylinder
-    (a die), and both are the object file's."""
+    """Guide 2.7 on a 300-particle version of the example's packing (make_coord.py 300),
+    to 0.55 with safe_dt for the listing's fixed_dt (far from quasi-static with dp3d-lmp's
+    mass upscaling: README): with large_dens (Harthong et al.'s coefficients for
+    Mstrain = 0, named in the log) and in without_large_dens/ (the same listing without
+    large_dens and sig_N) the particles compact in the cylinder between the pistons, the
+    stresses being those of the stress_ref objects (guide 4.5): the axial stress of the
+    top piston is more compressive than the radial stress of the cylinder (a die), and
+    both are the object file's."""
     case = tmp_path / "large_dens"
     shutil.copytree(ROOT / "examples" / "large_dens", case,
                     ignore=shutil.ignore_patterns("output", "lammps", "*.png", "p4kpartp5*"))
@@ -106,9 +121,18 @@ def test_large_dens_example(tmp_path):
     assert made.returncode == 0, made.stderr
     subprocess.run([str(BIN / "dp3d-lmp"), "voronoi", str(case / "p4kpartp5")], check=True,
                    capture_output=True)
-    out = subprocess.run([str(BIN / "dp3d-lmp"), str(case)], capture_output=True, text=True)
-    assert out.returncode == 2 and "Traceback" not in out.stderr
-    assert "alpha1(m), beta1(m), gamma1(m), delta1 and alpha2(m)" in out.stderr + out.stdout
+    p = case / "input_dp3D"
+    p.write_text(p.read_text().replace("density>=0.95", "density>=0.55")
+                 .replace("fixed_dt=0.05", "safe_dt=0.1000E+00"))
+    out = subprocess.run([str(BIN / "dp3d-lmp"), str(case)], capture_output=True, text=True,
+                         timeout=900)
+    assert out.returncode == 0, out.stdout + out.stderr
+    assert "Harthong et al. (2009) for n = Mstrain = 0" in (case / "output" / "log").read_text()
+    last = _rows(case / "output" / "tstress")[-1]
+    obj = _rows(case / "output" / "object")[-1]
+    assert last["density"] >= 0.55
+    assert last["sig_zz"] == obj["sig_302"] and last["sig_xx"] == obj["sig_301"]
+    assert last["sig_zz"] < last["sig_xx"] < 0
     plain = case / "without_large_dens"
     p = plain / "input_dp3D"
     p.write_text(p.read_text().replace("density>=0.95", "density>=0.55"))

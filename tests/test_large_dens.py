@@ -3,8 +3,10 @@ Voronoi cells are each half the box (the two equal spheres are images of each ot
 the inversion through their midpoint): the local density is rho = (4/3) pi R^3 / (V/2),
 set by the box size alone.
 
-The Harthong coefficients here are test values, chosen to exercise each term: the
-published ones are not known (notes 3), so dp3d-lmp has no defaults."""
+The Harthong coefficients of most tests here are test values, chosen to exercise each term;
+the published ones (notes 3), dp3d-lmp's defaults, are checked against the paper's values.
+The law is dp3D 3.6's (notes dp3d_release.md): slope min(k S, K), K = 2 E* f a,
+a = sqrt(2 R* delta)."""
 
 import math
 
@@ -17,7 +19,10 @@ R = 1.0e-4
 RSTAR = R / 2
 ESTAR = 1.0e11
 SIGMA = 1.0e8            # sigma* of eq. (16)
-C2 = 1.43                # c^2 at M = 0 (notes 1)
+NU_FACTOR = 1.0          # dp3D's f(a/R, nu) at nu = 0.34
+# dp3D 3.6's f(a/R) at nu = 0.34, measured (notes dp3d_release.md)
+F_POINTS = ((0.0, 1.0), (0.071, 1.035), (0.142, 1.075), (0.224, 1.129), (0.316, 1.200),
+            (0.447, 1.320), (0.547, 1.470))
 A1, B1, G1, D1C, A2 = 1.0, 2.0, 0.5, 3.0, 10.0     # alpha1 beta1 gamma1 delta1 alpha2
 D1 = 0.5                 # large_dens=0.5: incompressible at a local density of 0.5
 SIGMA_N = 5.0e8
@@ -37,13 +42,22 @@ def s2(rho):             # eq. (18)
     return A2 * max(0.0, rho - RHO0) ** 2 / (D1 - rho)
 
 
-def bond_stiffness(delta_1):     # eqs. (19)-(20), (22), f_N = 1
-    return 2.0 * ESTAR * math.sqrt(2.0 * C2 * RSTAR * delta_1)
+def dp3d_f(x, nu_factor=NU_FACTOR):
+    """dp3D's f at a/R = x: linear between the measured points, the last slope beyond."""
+    k = next((k for k in range(1, len(F_POINTS)) if x <= F_POINTS[k][0]), len(F_POINTS) - 1)
+    (x0, f0), (x1, f1) = F_POINTS[k - 1], F_POINTS[k]
+    return 1.0 + nu_factor * (f0 + (x - x0) / (x1 - x0) * (f1 - f0) - 1.0)
 
 
-def two_particles(tmp_path, ly=2.2 * R):
+def bond_stiffness(delta_1, estar=ESTAR):     # eq. (20) as dp3D: 2 E* f a, a = sqrt(2R*d)
+    a = math.sqrt(2.0 * RSTAR * delta_1)
+    return 2.0 * estar * dp3d_f(a / R) * a
+
+
+def two_particles(tmp_path, ly=2.2 * R, estar=ESTAR, coefficients=(A1, B1, G1, D1C, A2),
+                  d1=D1, rho0=RHO0, slope=2.0, nu_factor=NU_FACTOR, every=1):
     dens = tmp_path / "p_voronoi_dens"
-    dens.write_text(f"# test\n1 {RHO0}\n2 {RHO0}\n")
+    dens.write_text(f"# test\n1 {rho0}\n2 {rho0}\n")
     lmp = lammps.lammps(cmdargs=["-screen", "none", "-log", "none"])
     for c in ("units si", "atom_style sphere", "atom_modify map array", "newton on",
               "boundary p p p", "comm_modify cutoff 0.0008",
@@ -53,10 +67,11 @@ def two_particles(tmp_path, ly=2.2 * R):
               f"set group all diameter {2 * R!r}", "set group all density 7800",
               "fix dens all property/atom d_dp3d_rho d_dp3d_rho0 ghost yes",
               "variable r atom radius", "compute voro all voronoi/atom radius v_r",
-              f"fix local all dp3d/local_density voro every 1 density0_file {dens}",
+              f"fix local all dp3d/local_density voro every {every} density0_file {dens}",
               "pair_style dp3d",
-              f"pair_coeff * * hertz {ESTAR!r} large_dens {SIGMA!r} 0 {A1!r} {B1!r} {G1!r} "
-              f"{D1C!r} {A2!r} {D1!r} {SIGMA_N!r}",
+              f"pair_coeff * * hertz {estar!r} large_dens {SIGMA!r} 0 "
+              + " ".join(f"{c!r}" for c in coefficients)
+              + f" {d1!r} {SIGMA_N!r} {slope!r} {nu_factor!r}",
               "timestep 1e-12", "run 0"):
         lmp.command(c)
     return lmp
@@ -77,15 +92,15 @@ def test_the_voronoi_density_of_two_particles(tmp_path):
 
 
 def test_plastic_loading_stiffness_follows_eqs_14_to_18(tmp_path):
-    """dN = 2 S d(delta), S = 2 sigma* R* (S1 + S2) while below the bond stiffness: the
-    increments of N match eq. (14) with S at the new overlap, to 1e-6."""
+    """dN = 2 S d(delta), S = 2 sigma* R* (S1 + S2) while 2 S is below the bond stiffness:
+    the increments of N match eq. (14) with S at the new overlap, to 1e-6."""
     lmp = two_particles(tmp_path)
     rho = local_density(2.2 * R)
     n_prev, d_prev = 0.0, 0.0
     for delta in (1e-7, 2e-7, 4e-7, 8e-7):
         n = force_at(lmp, delta)
         s = 2 * SIGMA * RSTAR * (s1(delta) + s2(rho))
-        assert s < bond_stiffness(delta)            # the cap of eq. (20) is not reached
+        assert 2 * s < bond_stiffness(delta)        # the cap of eq. (20) is not reached
         assert n - n_prev == pytest.approx(2 * s * (delta - d_prev), rel=1e-6)
         n_prev, d_prev = n, delta
     lmp.close()
@@ -93,8 +108,8 @@ def test_plastic_loading_stiffness_follows_eqs_14_to_18(tmp_path):
 
 def test_stiffness_rises_without_bound_towards_d1_then_the_bond_caps_it(tmp_path):
     """Shrinking the box raises the local density towards d1 = 0.5: the loading stiffness
-    follows S2 ~ 1/(d1 - rho) (eq. 18), growing without bound, until eq. (20) caps it at
-    the bond's elastic stiffness; at rho >= d1 the contact loads at that cap."""
+    follows S2 ~ 1/(d1 - rho) (eq. 18), growing without bound, until the bond's elastic
+    stiffness K (eq. 20) caps the slope 2 S, as dp3D does; at rho >= d1 it loads at K."""
     stiff = []
     for ly in (2.2 * R, 2.1 * R, 2.06 * R, 2.055 * R, 2.0 * R):
         lmp = two_particles(tmp_path, ly)
@@ -104,25 +119,26 @@ def test_stiffness_rises_without_bound_towards_d1_then_the_bond_caps_it(tmp_path
         k = (n2 - n1) / 1e-10
         s = 2 * SIGMA * RSTAR * (s1(4.001e-7) + (s2(rho) if rho < D1 else math.inf))
         cap = bond_stiffness(4.001e-7)
-        assert k == pytest.approx(2 * min(s, cap), rel=1e-5), (ly, rho)
-        stiff.append((rho, k, s < cap))
+        assert k == pytest.approx(min(2 * s, cap), rel=1e-5), (ly, rho)
+        stiff.append((rho, k, 2 * s < cap))
         lmp.close()
     assert [r for r, _, _ in stiff] == sorted(r for r, _, _ in stiff)
-    assert all(b[1] > a[1] for a, b in zip(stiff, stiff[1:], strict=False))  # stiffer
+    assert all(b[1] >= a[1] for a, b in zip(stiff, stiff[1:], strict=False))  # stiffer,
+    assert all(b[1] > a[1] for a, b in zip(stiff, stiff[1:], strict=False) if b[2])  # S2
     assert stiff[0][2] and not stiff[-1][2] and stiff[-1][0] >= D1   # the cap at the end
 
 
 def test_unloading_tension_break_and_snap_follow_eqs_19_to_23(tmp_path):
     """Below delta_1 the bond unloads elastically, N = N1 - K (delta_1 - delta) (eq. 19),
-    K = 2 E* a_b and a_b^2 = 2 c^2 R* delta_1 (eq. 22); it holds tension down to
-    -sigma_N pi a_b^2 (eq. 21), then breaks: N = 0 there, and later only compression,
+    K = 2 E* f a_b with dp3D's a_b^2 = 2 R* delta_1 and f(a_b/R); it holds tension down
+    to -sigma_N pi a_b^2 (eq. 21), then breaks: N = 0 there, and later only compression,
     which returns for delta_1 - delta < delta_snap = N1/K (eq. 23)."""
     lmp = two_particles(tmp_path)
     d1 = 8e-7
     for delta in (2e-7, 4e-7, d1):
         n1 = force_at(lmp, delta)
     k = bond_stiffness(d1)
-    a_b = math.sqrt(2 * C2 * RSTAR * d1)
+    a_b = math.sqrt(2 * RSTAR * d1)
     d_snap = n1 / k
     assert force_at(lmp, d1 - 0.5 * d_snap) == pytest.approx(n1 - k * 0.5 * d_snap, rel=1e-9)
     n_max = SIGMA_N * math.pi * a_b ** 2
@@ -139,7 +155,68 @@ def test_unloading_tension_break_and_snap_follow_eqs_19_to_23(tmp_path):
     lmp.close()
 
 
-# --- the translation of large_dens=d1 (input_dp3D) -------------------------------------
+def test_the_published_coefficients_give_the_papers_check_values():
+    """Harthong et al. (2009), notes 3: at n = 0.24 the coefficients are 0.8308, 1.96,
+    4.7209, 8, 13.2, and the integrated law F/(K2 R^2) is 0.417, 0.557, 1.285 and 3.175 at
+    h/R = 0.10, 0.15, 0.5 and 1.0 (the paper's check values, to their 3 decimals)."""
+    from dp3d_lmp.translators.large_dens import harthong_force, published_harthong_coefficients
+
+    c = published_harthong_coefficients(0.24)
+    assert [c[k] for k in ("alpha1", "beta1", "gamma1", "delta1", "alpha2")] == pytest.approx(
+        [0.8308, 1.96, 4.7209, 8.0, 13.2], abs=5e-5)
+    for x, f in ((0.10, 0.417), (0.15, 0.557), (0.5, 1.285), (1.0, 3.175)):
+        assert harthong_force(c, x) == pytest.approx(f, abs=6e-4)
+
+
+@pytest.mark.parametrize("n", [0.0, 0.24, 0.5])
+def test_two_spheres_follow_the_papers_law_and_dp3d_twice_it(tmp_path, n):
+    """Two equal spheres loaded from contact to h/R = 1 with the published coefficients
+    for n, S2 = 0 (rho0 above rho) and a bond stiffness too large to cap: with k = 1 (the
+    paper's dF = S dh) the force is the sum of S(h_i) dh over the 20 loading increments to
+    1e-9 (the plugin's own quadrature), which tends to K2 R^2 times the paper's integral
+    (0.2 % at 1000 increments); with k = 2 (eq. 14 as printed, dp3D 3.6's) it is twice
+    that."""
+    from dp3d_lmp.translators.large_dens import harthong_force, published_harthong_coefficients
+
+    c = published_harthong_coefficients(n)
+    coeffs = tuple(c[k] for k in ("alpha1", "beta1", "gamma1", "delta1", "alpha2"))
+
+    def quadrature(count):
+        return sum(SIGMA * R * (c["alpha1"] * math.exp(c["beta1"] * (k + 1) / count)
+                                + c["gamma1"] * math.exp(-c["delta1"] * (k + 1) / count))
+                   * R / count for k in range(count))
+
+    assert quadrature(1000) / (SIGMA * R * R) == pytest.approx(harthong_force(c, 1.0),
+                                                               rel=2e-3)
+    forces = {}
+    for slope in (1.0, 2.0):
+        lmp = two_particles(tmp_path, estar=1e18, coefficients=coeffs, d1=1.0, rho0=0.99,
+                            slope=slope, every=10000)     # rho is set by the box alone
+        for k in range(20):
+            last = force_at(lmp, R * (k + 1) / 20)
+        forces[slope] = last
+        lmp.close()
+    assert forces[1.0] == pytest.approx(quadrature(20), rel=1e-9)
+    assert forces[2.0] == pytest.approx(2.0 * forces[1.0], rel=1e-12)
+
+
+@pytest.mark.parametrize("nu_factor", [1.0, 1.115])
+def test_the_bond_stiffness_is_dp3ds_2_estar_f_a(tmp_path, nu_factor):
+    """K = 2 E* f a at a = sqrt(2 R* delta_1), f dp3D's measured f(a/R): loaded to
+    a/R = 0.316 (f = 1.200 at nu = 0.34), the unloading slope is 2 E* 1.2 a; at
+    nu = 0.2 f - 1 is 1.115 times larger (f = 1.223, measured)."""
+    lmp = two_particles(tmp_path, nu_factor=nu_factor)
+    a = 0.316 * R
+    d1 = a * a / (2 * RSTAR)
+    for k in range(1, 21):
+        n1 = force_at(lmp, d1 * k / 20)
+    dd = 1e-6 * d1
+    slope = (n1 - force_at(lmp, d1 - dd)) / dd
+    assert slope == pytest.approx(2 * ESTAR * (1 + nu_factor * 0.2) * a, rel=1e-6)
+    lmp.close()
+
+
+# --- the translation of large_dens (input_dp3D) ----------------------------------------
 
 def _large_dens_case(tmp_path, coefficients: str | None, densities: bool = True,
                      extra: tuple[tuple[str, str], ...] = ()):
@@ -155,7 +232,7 @@ def _large_dens_case(tmp_path, coefficients: str | None, densities: bool = True,
     text = p.read_text()
     for a, b in (("\njamming\n", "\nelasto_plasticity\n"),
                  ("# constant_velocity gravity thermal\nnone",
-                  "# constant_velocity gravity thermal\nlarge_dens=0.9"),
+                  "# constant_velocity gravity thermal\nlarge_dens"),
                  ("# friction parameters:", "# plastic parameters (Pa for stress):\n"
                   "sigy(1)=0.1000E+09\nMstrain=0.5\n\n# bond strength in tension (Pa):\n"
                   "sig_N(1,1)=0.5000E+09\n\n# friction parameters:"), *extra):
@@ -179,10 +256,13 @@ def test_large_dens_translates_to_the_law_and_the_local_densities(tmp_path):
     out = _large_dens_case(tmp_path, TEST_COEFFICIENTS)
     assert out.returncode == 0, out.stdout + out.stderr
     lmp = (tmp_path / "t" / "case.lmp").read_text()
-    # eq. (16) for identical particles: sigma* = 2^(1/m) (2 sigma^-m)^(-1/m) = sigma
+    # eq. (16) for identical particles: sigma* = 2^(1/m) (2 sigma^-m)^(-1/m) = sigma; the
+    # bare keyword: d1 = 1; k = 2 (eq. 14); f - 1 scaled by 1 + 0.82 (0.34 - 0.3) at nu = 0.3
+    nu_factor = 1 + (0.223 / 0.2 - 1) / 0.14 * (0.34 - 0.3)
     assert ("large_dens 1.0000000000e+08 5.0000000000e-01 1.5000000000e+00 2.0000000000e+00 "
-            "5.0000000000e-01 3.0000000000e+00 1.0000000000e+01 9.0000000000e-01 "
-            "5.0000000000e+08") in lmp
+            "5.0000000000e-01 3.0000000000e+00 1.0000000000e+01 1.0000000000e+00 "
+            f"5.0000000000e+08 2 {nu_factor:.10e}") in lmp
+    assert "harthong_coefficients" in out.stdout       # the log names their source
     assert "fix dp3d_rho all property/atom d_dp3d_rho d_dp3d_rho0 ghost yes" in lmp
     assert "compute dp3d_voronoi all voronoi/atom radius v_dp3d_radius" in lmp
     assert "dp3d/local_density dp3d_voronoi every" in lmp and "comm_modify cutoff" in lmp
@@ -199,8 +279,28 @@ def test_harthong_sigma_star_is_eq_16():
     assert harthong_sigma_star(1e8, 2e34, 0.0) == 1e8          # M = 0: the weaker one
 
 
+def test_without_a_file_the_published_coefficients_are_used(tmp_path):
+    """No harthong_coefficients: Harthong et al.'s for n = Mstrain = 0.5 (alpha1 = 0.68,
+    beta1 = 2.1875, gamma1 = 2, delta1 = 8, alpha2 = 11.25), named in the log;
+    --large-dens-slope paper gives k = 1."""
+    out = _large_dens_case(tmp_path, None)
+    assert out.returncode == 0, out.stdout + out.stderr
+    assert "Harthong et al. (2009) for n = Mstrain = 0.5" in out.stdout
+    lmp = (tmp_path / "t" / "case.lmp").read_text()
+    assert ("6.8000000000e-01 2.1875000000e+00 2.0000000000e+00 8.0000000000e+00 "
+            "1.1250000000e+01 1.0000000000e+00 5.0000000000e+08 2 ") in lmp
+    import subprocess
+
+    from conftest import BIN
+    out = subprocess.run([str(BIN / "dp3d-lmp"), "translate", str(tmp_path / "ld"), "-o",
+                          str(tmp_path / "t1"), "--large-dens-slope", "paper"],
+                         capture_output=True, text=True)
+    assert out.returncode == 0, out.stdout + out.stderr
+    assert "1.1250000000e+01 1.0000000000e+00 5.0000000000e+08 1 " in (
+        tmp_path / "t1" / "case.lmp").read_text()
+
+
 @pytest.mark.parametrize("coefficients, densities, message", [
-    (None, True, "alpha1(m), beta1(m), gamma1(m), delta1 and alpha2(m) of Harthong"),
     ("alpha1=1.\nbeta1=2.\ngamma1=0.\n", True, "missing delta1, alpha2"),
     ("alpha1=1.\nbeta1=x\n", True, "beta1: expected a number, found 'x'"),
     (TEST_COEFFICIENTS, False, "make it with 'dp3d-lmp voronoi"),
@@ -213,7 +313,21 @@ def test_large_dens_without_its_inputs_is_a_clear_error(tmp_path, coefficients, 
     assert "Traceback" not in out.stderr
 
 
+def test_a_d1_other_than_1_is_refused_as_dp3d_does(tmp_path):
+    out = _large_dens_case(tmp_path, TEST_COEFFICIENTS, extra=(
+        ("\nlarge_dens\n", "\nlarge_dens=0.9\n"),))
+    assert out.returncode == 2 and "Traceback" not in out.stderr
+    assert "large_dens=0.9: dp3D 3.6 accepts only 'large_dens'" in out.stdout + out.stderr
+
+
+def test_large_dens_without_a_bond_strength_is_refused_as_dp3d_does(tmp_path):
+    out = _large_dens_case(tmp_path, TEST_COEFFICIENTS, extra=(
+        ("sig_N(1,1)=0.5000E+09", "sig_N(1,1)=0."),))
+    assert out.returncode == 2 and "Traceback" not in out.stderr
+    assert "non-zero strength sig_N(i,j)" in out.stdout + out.stderr
+
+
 def test_sig_n_without_large_dens_is_not_supported_yet(tmp_path):
     out = _large_dens_case(tmp_path, TEST_COEFFICIENTS, extra=(
-        ("large_dens=0.9", "none"),))
+        ("\nlarge_dens\n", "\nnone\n"),))
     assert out.returncode != 0 and "sig_N (bond strength in tension)" in out.stderr + out.stdout

@@ -97,9 +97,10 @@ def test_large_dens_on_one_and_two_ranks(tmp_path, alpha2, tolerance):
     text = text.replace("\npressure=0.1000E+07", "")
     for a, b in (("\njamming\n", "\nelasto_plasticity\n"),
                  ("# constant_velocity gravity thermal\nnone",
-                  "# constant_velocity gravity thermal\nlarge_dens=0.8"),
+                  "# constant_velocity gravity thermal\nlarge_dens"),
                  ("# friction parameters:", "# plastic parameters (Pa for stress):\n"
-                  "sigy(1)=0.1000E+09\nMstrain=0.\n\n# friction parameters:")):
+                  "sigy(1)=0.1000E+09\nMstrain=0.\n\n# bond strength in tension (Pa):\n"
+                  "sig_N(1,1)=0.5000E+09\n\n# friction parameters:")):
         assert a in text, a
         text = text.replace(a, b)
     (case / "input_dp3D").write_text(text)

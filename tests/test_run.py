@@ -304,7 +304,7 @@ def test_large_dens_in_the_jamming_mode_is_refused(example_copy, tmp_path):
     lines = text.splitlines()
     k = next(i for i, line in enumerate(lines) if line.startswith("# general key words:"))
     j = next(i for i in range(k + 1, len(lines)) if not lines[i].startswith("#"))
-    lines[j] = "large_dens=0.9"
+    lines[j] = "large_dens"
     p.write_text("\n".join(lines) + "\n")
     rc, text = run([str(BIN / "dp3d-lmp"), "translate", str(example_copy), "-o",
                     str(tmp_path / "t")])

@@ -213,15 +213,15 @@ def test_strong_adhesion_with_snap_off_on_unloading(tmp_path):
 
 def test_large_dens_compaction_to_095(tmp_path):
     """large_dens (guide 2.7, d1 = 1) from the gas to a relative density of 0.95, with
-    test Harthong coefficients (the published ones are not known, notes 3) whose eq. (18)
-    term hardens the packing as the local densities approach 1: the compaction reaches
+    Harthong et al.'s coefficients for n = Mstrain = 0 (the defaults, notes 3), whose eq.
+    (18) term hardens the packing as the local densities approach 1: the compaction reaches
     0.95 bounded, its pressure rising all the way and faster at the end (the density
     hardening), with the local densities refreshed along the run."""
     def edit(text):
         return replace(
             ("\njamming\n", "\nelasto_plasticity\n"),
             ("# constant_velocity gravity thermal\nnone",
-             "# constant_velocity gravity thermal\nlarge_dens=1."),
+             "# constant_velocity gravity thermal\nlarge_dens"),
             ("density>=0.6700E+00", "density>=0.9500E+00"),
             ("E(1)=0.2000E+12", "E(1)=0.1200E+12"), ("poisson(1)=0.3000E+00",
                                                       "poisson(1)=0.3400E+00"),
@@ -233,9 +233,6 @@ def test_large_dens_compaction_to_095(tmp_path):
     shutil.copytree(EXAMPLES / "elastic_compaction", case,
                     ignore=shutil.ignore_patterns("output", "lammps"))
     (case / "input_dp3D").write_text(edit((case / "input_dp3D").read_text()))
-    (case / "harthong_coefficients").write_text(
-        "# test values, not Harthong et al.'s\nalpha1=6.7\nbeta1=0.\ngamma1=0.\ndelta1=0.\n"
-        "alpha2=20.\n")
     out = subprocess.run([str(BIN / "dp3d-lmp"), "voronoi", str(case / "gas200")],
                          capture_output=True, text=True)
     assert out.returncode == 0, out.stderr

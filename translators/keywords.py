@@ -109,7 +109,7 @@ CLASSES: tuple[KeywordClass, ...] = (
         _k("stress_ref", FLAG, meaning="a reference sphere, rectangle or object gives stresses"),
         _k("large_dens", VALUE, unit="-", bare=1.0,
            meaning="large-density (visco)plastic models; value: density of incompressibility "
-                   "(bare: 1, dp3D 3.6's usual form)"),
+                   "(bare: 1, dp3D 3.6's usual form; dp3D refuses other values)"),
         _k("no_rotation", FLAG, meaning="forbids rotations"),
         _k("rot_elast_only", FLAG, meaning="forbids rotations for non-elastic contacts"),
         _k("constant_velocity", FLAG, meaning="boundary velocity v = l0 * epsdot (not l * epsdot)"),

@@ -21,11 +21,13 @@ from .errors import Dp3dInputError, NotSupportedYet
 from .histc import read_histc, si_history_text, si_object_history_text
 from .input_dp3d import Case
 from .large_dens import (
+    HARTHONG_NAMES,
     VORONOI_GHOST_DIAMETERS,
+    LargeDensLaw,
     check_large_dens,
-    large_dens_d1,
+    f_nu_factor,
+    large_dens_law,
     local_density_commands,
-    read_harthong,
     read_initial_densities,
     refresh_steps,
 )
@@ -131,9 +133,8 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
     plastic_options = dict(plastic_options or {})
     check_supported(case)
     check_stress_ref(case, coord)
-    d1 = large_dens_d1(case)
-    check_large_dens(case, d1)
-    large_dens = (d1, read_harthong(case)) if d1 is not None else None
+    large_dens = large_dens_law(case, plastic_options.get("large_dens_slope", "dp3d"))
+    check_large_dens(case, large_dens.d1 if large_dens else None)
     notes = list(case.warnings)
     if coord.bonds:    # 'bonds' itself is refused by check_supported until bonds work
         notes.append(f"WARNING: {coord.path}: its {len(coord.bonds)} bonded contacts carry no "
@@ -198,10 +199,12 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
                      "(use_init_velocities)")
     data = _data_file(coord, scale, numerics.mass_scale, mats, max(present) + 1, velocities)
     if large_dens is not None:
-        notes.append("plasticity: large_dens, guide eqs. (14)-(23), with d1 = "
-                     f"{large_dens[0]:g} and the Harthong coefficients of "
-                     f"{Path(case.path).parent / 'harthong_coefficients'}: "
-                     + ", ".join(f"{k}={v:g}" for k, v in large_dens[1].items()))
+        notes.append("plasticity: large_dens, guide eqs. (14)-(23) as dp3D 3.6 computes them: "
+                     f"slope min({large_dens.slope:g} S, K) (eq. 14), K = 2 E* f a, a = "
+                     f"sqrt(2 R* delta), d1 = {large_dens.d1:g}, the coefficients of "
+                     f"{large_dens.source}: "
+                     + ", ".join(f"{k}={large_dens.coefficients[k]:.6g}"
+                                 for k in HARTHONG_NAMES))
     elif case.mode == "elasto_plasticity":
         pre = plastic_options.setdefault("prefactor", EQ6_DEFAULTS["prefactor"])
         mix = plastic_options.setdefault("sigma_mixing", EQ6_DEFAULTS["sigma_mixing"])
@@ -318,7 +321,7 @@ def _data_file(coord: CoordFile, scale: float, mass_scale: float,
 
 def contact_laws(case: Case, mats: dict[int, tuple[float, float, float]],
                  present: list[int], mixing: str = EQ6_DEFAULTS["sigma_mixing"],
-                 large_dens: tuple[float, dict[str, float]] | None = None
+                 large_dens: LargeDensLaw | None = None
                  ) -> dict[tuple[int, int], str]:
     """The pair_coeff law words of each material pair beyond 'hertz E*' (guide 2.2).
 
@@ -357,12 +360,14 @@ def contact_laws(case: Case, mats: dict[int, tuple[float, float, float]],
                 continue
             words = ["linear"] if linear else []
             if large_dens is not None:     # guide 2.7: eqs. (15)-(22)
-                d1, hc = large_dens
+                hc = large_dens.coefficients
                 s1, s2 = sigy.get(i, 1e33), sigy.get(j, 1e33)
                 sig_n = case.pair_values("bond strength in tension", "sig_N").get((i, j), 0.0)
                 words.append(f"large_dens {harthong_sigma_star(s1, s2, hardening):.10e} "
-                             f"{hardening:.10e} " + " ".join(f"{hc[k]:.10e}" for k in hc)
-                             + f" {d1:.10e} {sig_n:.10e}")
+                             f"{hardening:.10e} "
+                             + " ".join(f"{hc[k]:.10e}" for k in HARTHONG_NAMES)
+                             + f" {large_dens.d1:.10e} {sig_n:.10e} {large_dens.slope:g} "
+                             f"{f_nu_factor(mats[i][1], mats[j][1]):.10e}")
             elif plastic:
                 s1, s2 = sigy.get(i, 1e33), sigy.get(j, 1e33)
                 words.append(f"plastic {sigma_star(s1, s2, hardening, mixing):.10e} "

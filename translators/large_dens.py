@@ -1,10 +1,14 @@
 """large_dens (guide 2.7, eqs. 13-23): the inputs of the high-density contact law.
 
-The Harthong et al. (2009) coefficients alpha1(m), beta1(m), gamma1(m), delta1 and
-alpha2(m) of eqs. (17)-(18) are in neither the guide nor the project's notes (notes 3):
-they are read from the file 'harthong_coefficients' beside input_dp3D, one 'name=value'
-per line, for the scene's hardening exponent m = 1/Mstrain. There are no defaults: a
-missing file or value is a clear error that names what is missing.
+The coefficients alpha1, beta1, gamma1, delta1 and alpha2 of eqs. (17)-(18) are those of
+Harthong et al. (2009), eqs. (10)-(11), for the hardening exponent n = Mstrain (notes 3):
+published_harthong_coefficients(). A file 'harthong_coefficients' beside input_dp3D, one
+'name=value' per line, overrides them (the log says which were used).
+
+The law as dp3D 3.6 computes it (notes dp3d_release.md, measured): the loading slope
+dN/d(delta) = min(2 S, K) of eq. (14) (k = 2; k = 1, the paper's dF = S dh, is the option
+'--large-dens-slope paper'), K = 2 E* f a with the geometric a = sqrt(2 R* delta) and dp3D's
+f(a/R, nu) (laws/large_dens.h), d1 = 1 (dp3D accepts only the bare keyword or 1).
 
 Each particle's initial local density comes from '<coordinate file>_voronoi_dens'
 (docs/outputs.md; 'dp3d-lmp voronoi FILE' writes it), its current one from the radical
@@ -14,6 +18,8 @@ packing by REFRESH_STRAIN (fix dp3d/local_density).
 
 from __future__ import annotations
 
+import math
+from dataclasses import dataclass
 from pathlib import Path
 
 from .coordfile import CoordFile
@@ -22,6 +28,11 @@ from .input_dp3d import Case
 
 HARTHONG_FILE = "harthong_coefficients"
 HARTHONG_NAMES = ("alpha1", "beta1", "gamma1", "delta1", "alpha2")
+# the slope k S of eq. (14): dp3D 3.6 and the guide as printed (2), Harthong et al. (1)
+LARGE_DENS_SLOPES = {"dp3d": 2.0, "paper": 1.0}
+# dp3D's f(a/R, nu) - 1 at nu = 0.2 over its value at nu = 0.34 (a/R = 0.316: 1.223 and
+# 1.200, notes dp3d_release.md): f - 1 scales linearly in nu through these two points
+F_NU_SLOPE = (0.223 / 0.200 - 1.0) / (0.34 - 0.20)
 # strain between two tessellations: the local densities change by about this fraction
 # (benchmarks/large_dens_refresh.py measures what it costs in accuracy and time)
 REFRESH_STRAIN = 1.0e-3
@@ -30,28 +41,71 @@ MAX_REFRESH_STEPS = 10000
 VORONOI_GHOST_DIAMETERS = 3.0
 
 
+@dataclass(frozen=True)
+class LargeDensLaw:
+    d1: float                           # eq. (18)
+    coefficients: dict[str, float]      # alpha1 ... alpha2 of eqs. (17)-(18)
+    source: str                         # where the coefficients come from (for the log)
+    slope: float                        # k of the slope k S, eq. (14)
+
+
+def published_harthong_coefficients(n: float) -> dict[str, float]:
+    """Harthong et al. (2009) eqs. (10)-(11) for the hardening exponent n (notes 3)."""
+    return {"alpha1": 0.97 - 0.58 * n, "beta1": 1.75 * (1.0 + n / 2.0),
+            "gamma1": 15.0 / (1.0 + 3.0 * n) - 4.0, "delta1": 8.0,
+            "alpha2": 15.0 * (1.0 - n / 2.0)}
+
+
+def harthong_force(coefficients: dict[str, float], x: float) -> float:
+    """F/(K2 R^2) of the paper's law integrated at h/R = x without S2 (notes 3):
+    (alpha1/beta1)(exp(beta1 x) - 1) + (gamma1/delta1)(1 - exp(-delta1 x))."""
+    c = coefficients
+    return (c["alpha1"] / c["beta1"] * math.expm1(c["beta1"] * x)
+            - c["gamma1"] / c["delta1"] * math.expm1(-c["delta1"] * x))
+
+
+def f_nu_factor(nu1: float, nu2: float) -> float:
+    """The scale of dp3D's f - 1 at the pair's mean Poisson ratio (1 at nu = 0.34)."""
+    return 1.0 + F_NU_SLOPE * (0.34 - 0.5 * (nu1 + nu2))
+
+
+def large_dens_law(case: Case, slope: str = "dp3d") -> LargeDensLaw | None:
+    """large_dens's inputs, or None without the keyword."""
+    d1 = large_dens_d1(case)
+    if d1 is None:
+        return None
+    n = case.value("plastic parameters", "Mstrain", 0.0)
+    given = read_harthong(case)
+    if given is None:
+        source = f"Harthong et al. (2009) for n = Mstrain = {n:g}"
+        coefficients = published_harthong_coefficients(n)
+    else:
+        source = str(Path(case.path).parent / HARTHONG_FILE)
+        coefficients = given
+    return LargeDensLaw(d1, coefficients, source, LARGE_DENS_SLOPES[slope])
+
+
 def large_dens_d1(case: Case) -> float | None:
-    """d1 of eq. (18) (large_dens=d1), or None without large_dens."""
+    """d1 of eq. (18) (large_dens=d1; the bare keyword is 1), or None without large_dens.
+    dp3D 3.6 refuses any other value than 1 (measured: notes dp3d_release.md)."""
     d1 = case.value("general key words", "large_dens")
     if d1 is None:
         return None
-    if not 0.0 < d1 <= 1.0:
-        raise Dp3dInputError(f"large_dens={d1}: expected the relative density at which the "
-                             "material becomes incompressible, in (0, 1] (guide 2.7, eq. 18)",
-                             case.path)
+    if d1 != 1.0:
+        b = case.block("general key words")
+        raise Dp3dInputError(f"large_dens={d1:g}: dp3D 3.6 accepts only 'large_dens' (or "
+                             "large_dens=1., the relative density d1 of eq. (18) at which the "
+                             "material becomes incompressible) and refuses other values",
+                             case.path, b.line if b else None)
     return d1
 
 
-def read_harthong(case: Case) -> dict[str, float]:
-    """The coefficients of eqs. (17)-(18) from CASE/harthong_coefficients."""
+def read_harthong(case: Case) -> dict[str, float] | None:
+    """Coefficients of eqs. (17)-(18) from CASE/harthong_coefficients, None without it."""
     path = Path(case.path).parent / HARTHONG_FILE
     needed = ", ".join(HARTHONG_NAMES)
-    why = ("large_dens (guide 2.7) needs the coefficients alpha1(m), beta1(m), gamma1(m), "
-           "delta1 and alpha2(m) of Harthong et al. (2009), eqs. (17)-(18), which neither the "
-           "guide nor dp3d-lmp gives")
     if not path.is_file():
-        raise Dp3dInputError(f"{why}: write them in {path}, one per line ({needed}, e.g. "
-                             "'alpha1=...'; docs/contact_laws.md)", case.path)
+        return None
     got: dict[str, float] = {}
     for n, raw in enumerate(path.read_text().splitlines(), start=1):
         line = raw.split("#", 1)[0].strip()
@@ -69,7 +123,9 @@ def read_harthong(case: Case) -> dict[str, float]:
                                  str(path), n) from None
     missing = [k for k in HARTHONG_NAMES if k not in got]
     if missing:
-        raise Dp3dInputError(f"{why}: missing {', '.join(missing)}", str(path))
+        raise Dp3dInputError(f"missing {', '.join(missing)}: the file overrides all five "
+                             f"coefficients of eqs. (17)-(18) ({needed}); remove it to use "
+                             "Harthong et al.'s", str(path))
     return got
 
 
@@ -113,6 +169,12 @@ def check_large_dens(case: Case, d1: float | None) -> None:
     if case.mode != "elasto_plasticity":
         raise Dp3dInputError("large_dens acts in the elasto_plasticity mode (guide 2.7)",
                              case.path)
+    if not any(v > 0.0 for v in sig_n.values()):
+        b = case.block("bond strength in tension")
+        raise Dp3dInputError("large_dens makes bond-like contacts (eqs. 19-23): give them a "
+                             "non-zero strength sig_N(i,j) under '# bond strength in tension "
+                             "(Pa):' (dp3D 3.6 stops on such a file too)", case.path,
+                             b.line if b else None)
     if case.value("plastic parameters", "Nvisco", 0.0):
         raise NotSupportedYet("not supported yet: large_dens with Nvisco (eq. 13 is rate "
                               "independent)", case.path)

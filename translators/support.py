@@ -22,8 +22,9 @@ SUPPORTED: dict[tuple[str, str], str] = {
     ("general key words", "none"): "yes",
     ("general key words", "no_rotation"): "fix nve instead of nve/sphere",
     ("general key words", "large_dens"):
-        "pair dp3d large_dens + fix dp3d/local_density (Voronoi); the Harthong coefficients "
-        "from CASE/harthong_coefficients (no defaults: docs/contact_laws.md)",
+        "pair dp3d large_dens + fix dp3d/local_density (Voronoi), as dp3D 3.6 computes it; "
+        "Harthong et al.'s coefficients for n = Mstrain, or CASE/harthong_coefficients; d1 = "
+        "1 only, and a non-zero sig_N, as dp3D requires (docs/contact_laws.md)",
     ("bond strength in tension", "sig_N"): "large_dens only: eq. (21) (bonds: not yet)",
     ("general key words", "stress_ref"):
         "objects marked '. stress_ref' give their axes' stresses and take their stress "

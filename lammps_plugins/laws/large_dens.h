@@ -1,7 +1,10 @@
 // large_dens: the high-density elasto-plastic contact of guide 2.7, eqs. (13)-(23), after
-// Harthong et al. (2009). The coefficients alpha1(m), beta1(m), gamma1(m), delta1 and
-// alpha2(m) of eqs. (17)-(18) are inputs: neither the guide nor the notes give them
-// (notes 3). Forces are repulsive positive here (the guide's eq. 14 is tension positive).
+// Harthong et al. (2009), as dp3D 3.6 computes it (notes dp3d_release.md, measured): the
+// loading slope dN/d(delta) = min(k S, K) with k = 2 (eq. 14; k = 1 is the paper's
+// dF = S dh), K = 2 E* f a the bond stiffness of eq. (20) at the geometric contact radius
+// a = sqrt(2 R* delta) and dp3D's f(a/R, nu). The coefficients alpha1 ... alpha2 of eqs.
+// (17)-(18) are inputs (their published values: translators/large_dens.py). Forces are
+// repulsive positive here (the guide's eq. 14 is tension positive).
 #ifndef DP3D_LAW_LARGE_DENS_H
 #define DP3D_LAW_LARGE_DENS_H
 
@@ -30,28 +33,45 @@ inline double harthong_s2(const HarthongCoefficients &c, double rho, double rho0
   return c.alpha2 * excess * excess / (d1 - rho);
 }
 
-// Eq. (22): bond radius a_b = sqrt(2 c^2 R* delta_1).
-inline double bond_radius(double c2, double rstar, double delta_1)
+// The contact (and bond) radius of large_dens in dp3D 3.6: geometric, a = sqrt(2 R* delta)
+// (measured; eq. (22) prints 2 c^2 R* delta).
+inline double large_dens_radius(double rstar, double delta)
 {
-  return std::sqrt(2.0 * c2 * rstar * std::max(0.0, delta_1));
+  return std::sqrt(2.0 * rstar * std::max(0.0, delta));
 }
 
-// Eqs. (19)-(20): the elastic stiffness of the bond, E/(1 - nu^2) f_N a_b; for two
-// materials E/(1 - nu^2) is 2 E*, and f_N = 1, its small-bond limit (notes 4: no closed
-// form of f_N was found).
-inline double bond_stiffness(double estar, double a_b)
+// dp3D 3.6's stiffness factor f(a/R, nu) of K = 2 E* f a (the f_N of eqs. 19-20): its
+// values measured at nu = 0.34 on a chain of equal spheres (notes dp3d_release.md),
+// linear between them from f(0) = 1, the last slope beyond the last point; another nu
+// scales f - 1 by nu_factor (1 at nu = 0.34; translators/large_dens.py).
+inline double large_dens_f(double a_over_r, double nu_factor)
 {
-  return 2.0 * estar * a_b;
+  static const double x[] = {0.0, 0.071, 0.142, 0.224, 0.316, 0.447, 0.547};
+  static const double f[] = {1.0, 1.035, 1.075, 1.129, 1.200, 1.320, 1.470};
+  const int n = 7;
+  int k = 1;
+  while (k < n - 1 && a_over_r > x[k]) k++;
+  const double t = (a_over_r - x[k - 1]) / (x[k] - x[k - 1]);
+  const double f34 = f[k - 1] + t * (f[k] - f[k - 1]);
+  return 1.0 + nu_factor * (f34 - 1.0);
 }
 
-// Eq. (15) capped by eq. (20): S = min(2 sigma* R* (S1 + S2), bond stiffness at delta).
-inline double harthong_stiffness(const HarthongCoefficients &c, double sigma_star,
-                                 double rstar, double delta, double rho, double rho0,
-                                 double d1, double unloading_stiffness)
+// Eq. (20): the elastic stiffness of the bond, E/(1 - nu^2) f a; for two materials
+// E/(1 - nu^2) is 2 E*. R of a/R is 2 R* (the radius of equal spheres; for an object, twice
+// the particle's radius).
+inline double bond_stiffness(double estar, double rstar, double a, double nu_factor)
+{
+  return 2.0 * estar * large_dens_f(a / (2.0 * rstar), nu_factor) * a;
+}
+
+// Eqs. (14)-(15) capped by eq. (20): the loading slope min(k 2 sigma* R* (S1 + S2), K).
+inline double large_dens_slope(const HarthongCoefficients &c, double sigma_star,
+                               double rstar, double delta, double rho, double rho0,
+                               double d1, double k, double bond_k)
 {
   const double s = 2.0 * sigma_star * rstar * (harthong_s1(c, delta, rstar) +
                                                harthong_s2(c, rho, rho0, d1));
-  return std::min(s, unloading_stiffness);
+  return std::min(k * s, bond_k);
 }
 
 // Eq. (21): the tensile strength of the bond, N_max = sigma_N pi a_b^2.

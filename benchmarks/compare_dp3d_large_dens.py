@@ -1,0 +1,116 @@
+"""Both halves of the guide's Fig. 10 (2.7, large_dens) in dp3D 3.6 and in dp3d-lmp.
+
+    python benchmarks/compare_dp3d_large_dens.py RELEASE [--particles 300]
+        [--end-density 0.90] [--work DIR] [--png FILE]
+
+RELEASE is a checkout of dp3D's public release (its dp3D/ and dp3D_examples/ folders). The
+release's large_dens input_dp3D is copied (never written to) and edited in the copy: our
+packing (examples/large_dens/make_coord.py with --particles spheres, and its Voronoi
+densities), the termination density>=END (the release's termination class is empty, which
+dp3D refuses), an output row every 0.005 of density, and safe_dt=0.1 for fixed_dt=0.05 in
+both codes (dp3d-lmp's mass upscaling makes 0.05 s far from quasi-static). "without" is the
+same case without large_dens (and sig_N = 0). Each case runs in dp3D_seq and in dp3d-lmp
+(its defaults); prints the RMS and largest relative differences of sigma_zz (the top
+piston's) and sigma_xx (the cylinder's) over a density grid, the wall times, and writes a
+PNG of the four curves.
+"""
+
+from __future__ import annotations
+
+import argparse
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parent
+sys.path.insert(0, str(HERE))
+from compare_dp3d import (  # noqa: E402
+    common_grid,
+    dp3d_curves,
+    lmp_curves,
+    on_grid,
+    run_dp3d,
+    run_lmp,
+    set_in_class,
+)
+
+
+def make_case(folder: Path, release: Path, particles: int, end: float, large_dens: bool) -> None:
+    folder.mkdir(parents=True)
+    subprocess.run([sys.executable, str(ROOT / "examples" / "large_dens" / "make_coord.py"),
+                    str(particles), "pack"], cwd=folder, check=True, capture_output=True)
+    subprocess.run([str(Path(sys.executable).parent / "dp3d-lmp"), "voronoi",
+                    str(folder / "pack")], check=True, capture_output=True)
+    dens = folder / "pack_voronoi_dens"     # dp3D's layout: no header line
+    dens.write_text("".join(ln + "\n" for ln in dens.read_text().splitlines()
+                            if not ln.startswith("#")))
+    text = (release / "dp3D_examples" / "large_dens" / "input_dp3D").read_bytes().decode("latin-1")
+    text = set_in_class(text, "coordinate file", ["pack"])
+    text = set_in_class(text, "simulation termination", [f"density>={end}"])
+    text = set_in_class(text, "writing output files", ["density=0.005"])
+    text = text.replace("fixed_dt=0.05", "safe_dt=0.1000E+00")
+    if not large_dens:
+        text = "\n".join(ln for ln in text.splitlines() if ln.strip() != "large_dens") + "\n"
+        text = text.replace("sig_N(1,1)=5.E+09", "sig_N(1,1)=0.")
+    (folder / "input_dp3D").write_bytes(text.encode("latin-1"))
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("release", type=Path)
+    ap.add_argument("--particles", type=int, default=300)
+    ap.add_argument("--end-density", type=float, default=0.90)
+    ap.add_argument("--work", type=Path, default=Path("/tmp/compare_dp3d_large_dens"))
+    ap.add_argument("--png", type=Path)
+    a = ap.parse_args()
+    import shutil
+
+    if a.work.exists():
+        shutil.rmtree(a.work)
+    curves = {}
+    for case, with_ld in (("with", True), ("without", False)):
+        src = a.work / case / "src"
+        make_case(src, a.release, a.particles, a.end_density, with_ld)
+        shutil.copytree(src, a.work / case / "dp3d")
+        t_dp3d = run_dp3d(a.work / case / "dp3d", a.release / "dp3D")
+        t_lmp = run_lmp(src, a.work / case / "lmp")
+        ref, ours = dp3d_curves(a.work / case / "dp3d"), lmp_curves(a.work / case / "lmp")
+        curves[case] = (ref, ours)
+        grid = common_grid(ref, ours)
+        grid = grid[grid > grid[0] + 0.25 * (grid[-1] - grid[0])]   # past the loose gas
+        for q in ("sig_zz", "sig_xx"):
+            x, y = on_grid(ref, q, grid), on_grid(ours, q, grid)
+            rel = (y - x) / np.maximum(np.abs(x), 1e-12)
+            print(f"{case:8s} {q}: {grid[0]:.3f}-{grid[-1]:.3f}: RMS {np.sqrt(np.mean(rel ** 2)):.2%}"
+                  f", largest {np.max(np.abs(rel)):.2%}; at {grid[-1]:.3f}: dp3D {x[-1]:.1f} MPa,"
+                  f" dp3d-lmp {y[-1]:.1f} MPa")
+        print(f"{case:8s} wall time: dp3D_seq {t_dp3d:.1f} s, dp3d-lmp {t_lmp:.1f} s")
+    if a.png:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+
+        fig, ax = plt.subplots(figsize=(6.4, 4.6))
+        for case, colour in (("with", "tab:red"), ("without", "tab:blue")):
+            ref, ours = curves[case]
+            for q, style in (("sig_zz", "-"), ("sig_xx", ":")):
+                ax.plot(ref["density"], -ref[q], style, color=colour, lw=2.4, alpha=0.4,
+                        label=f"-{q} {case} large_dens, dp3D 3.6")
+                ax.plot(ours["density"], -ours[q], style, color=colour, lw=1.1,
+                        label=f"-{q} {case} large_dens, dp3d-lmp")
+        ax.set_xlabel("relative density")
+        ax.set_ylabel("stress (MPa, compression positive)")
+        ax.set_title(f"guide Fig. 10, {a.particles} particles: dp3D 3.6 (thick), dp3d-lmp (thin)")
+        ax.legend(fontsize=7)
+        ax.grid(alpha=0.3)
+        fig.tight_layout()
+        fig.savefig(a.png, dpi=110)
+        print(f"wrote {a.png}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
