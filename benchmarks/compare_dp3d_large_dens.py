@@ -84,9 +84,10 @@ def main() -> int:
         for q in ("sig_zz", "sig_xx"):
             x, y = on_grid(ref, q, grid), on_grid(ours, q, grid)
             rel = (y - x) / np.maximum(np.abs(x), 1e-12)
-            print(f"{case:8s} {q}: {grid[0]:.3f}-{grid[-1]:.3f}: RMS {np.sqrt(np.mean(rel ** 2)):.2%}"
-                  f", largest {np.max(np.abs(rel)):.2%}; at {grid[-1]:.3f}: dp3D {x[-1]:.1f} MPa,"
-                  f" dp3d-lmp {y[-1]:.1f} MPa")
+            rms = float(np.sqrt(np.mean(rel ** 2)))
+            print(f"{case:8s} {q}: {grid[0]:.3f}-{grid[-1]:.3f}: RMS {rms:.2%}, largest "
+                  f"{np.max(np.abs(rel)):.2%}; at {grid[-1]:.3f}: dp3D {x[-1]:.1f} MPa, "
+                  f"dp3d-lmp {y[-1]:.1f} MPa")
         print(f"{case:8s} wall time: dp3D_seq {t_dp3d:.1f} s, dp3d-lmp {t_lmp:.1f} s")
     if a.png:
         import matplotlib
