@@ -72,8 +72,10 @@ def prepare(example: Path, work: Path, end_density: float | None,
 def run_dp3d(folder: Path, dp3d_dir: Path) -> float:
     (folder / "log").write_text("start\n")        # dp3D appends to an existing log
     t0 = time.perf_counter()
+    # large_dens calls the voro++ of dp3D's folder
+    env = dict(os.environ, PATH=f"{dp3d_dir}:{os.environ.get('PATH', '')}")
     subprocess.run(f"ulimit -s unlimited; exec {dp3d_dir / 'dp3D_seq'} > dp3d_screen.txt 2>&1",
-                   shell=True, cwd=folder, check=True)
+                   shell=True, cwd=folder, check=True, env=env)
     return time.perf_counter() - t0
 
 
