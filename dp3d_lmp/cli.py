@@ -93,6 +93,8 @@ def _parser() -> argparse.ArgumentParser:
                        **_example("translate"))
     t.add_argument("case_dir", type=Path)
     t.add_argument("-o", "--out", type=Path, help="folder (default CASE_DIR/lammps)")
+    t.add_argument("--overwrite", action="store_true",
+                   help="replace an in.dp3d that differs from the one this writes")
     translation_options(t)
     c = sub.add_parser("coord", help="convert LAMMPS dumps of our inputs to _coordNNNN files",
                        **_example("coord"))
@@ -235,8 +237,14 @@ def main(argv: list[str] | None = None) -> int:
             from .case_io import translate_case
 
             tr = translate_case(args.case_dir, args.length_unit, _plastic(args))
-            out = args.out or args.case_dir / "lammps"
-            _no_space(Path(out).resolve())
+            out = Path(args.out or args.case_dir / "lammps").resolve()
+            _no_space(out)
+            earlier = out / "in.dp3d"
+            if earlier.is_file() and earlier.read_text() != tr.in_dp3d(out) and \
+                    not args.overwrite:
+                raise Dp3dInputError("differs from the in.dp3d this translation writes (edited "
+                                     "by hand?): use --overwrite to replace it, or -o another "
+                                     "folder", str(earlier))
             if _rank() == 0:
                 out = tr.write(out)
             for n in tr.notes:
@@ -332,6 +340,7 @@ def _run(args: argparse.Namespace) -> int:
 
     from .case_io import translate_case
     from .driver import RunFailed, run_translation
+    from .output_folder import case_inputs, check_output_folder, clear_earlier_run
 
     comm = MPI.COMM_WORLD
     out = (args.out or args.case_dir / "output").resolve()
@@ -341,6 +350,14 @@ def _run(args: argparse.Namespace) -> int:
         return 2
     comm.Barrier()
     tr = translate_case(args.case_dir, args.length_unit, _plastic(args))
+    # never write where the case's inputs are; --overwrite clears an earlier run's files only
+    check_output_folder(out, case_inputs(Path(args.case_dir), tr.case.coordinate_file))
+    if out.exists() and comm.Get_rank() == 0:
+        removed = clear_earlier_run(out)
+        if removed:
+            _say(f"--overwrite: removed {len(removed)} outputs of an earlier run from {out} ("
+                 + ", ".join(removed[:6]) + (", ..." if len(removed) > 6 else "") + ")")
+    comm.Barrier()
     lammps_dir = out / "lammps"
     if comm.Get_rank() == 0:
         tr.write(lammps_dir)

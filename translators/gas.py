@@ -273,7 +273,10 @@ def make_gas(case: Case) -> CoordFile:
 def generate_gas(folder: str | Path, overwrite: bool = False) -> tuple[Path, CoordFile]:
     d = Path(folder)
     case = parse_input_gas(d / "input_gas")
-    coord = in_millimetres(make_gas(case), "m")     # written as dp3D 3.6 writes it (mm)
     target = d / case.coordinate_file
+    if target.resolve() == (d / "input_gas").resolve():
+        raise Dp3dInputError("the coordinate file to write is input_gas itself: name another "
+                             "file under '# coordinate file:'", case.path)
+    coord = in_millimetres(make_gas(case), "m")     # written as dp3D 3.6 writes it (mm)
     write_coord(coord, target, overwrite=overwrite)
     return target, coord
