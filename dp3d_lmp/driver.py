@@ -462,8 +462,7 @@ def _write_coord(lmp, tr: Translation, out_dir: Path, number: int, rank: int,
     # the bonds of the input coordinate file, particle-particle and particle-object, carried
     # as they are (their mechanics, 'bonds', are not supported yet)
     c = CoordFile(box=(*lo, *hi), particles=tuple(parts),
-                  objects=tuple(dataclasses.replace(o, extra=o.extra or (format_e(0.0, 4),))
-                                for o in objects) if layout_36 else tuple(objects),
+                  objects=tuple(objects),     # the 3.6 layout writes Temp 0 where none is given
                   bonds=tr.coord.bonds, bond_type=tr.coord.bond_type,
                   column_header=DP3D_COORD_HEADER if layout_36 else None)
     (out_dir / f"_coord{number:04d}").write_text(format_coord(c))

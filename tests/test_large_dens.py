@@ -155,11 +155,18 @@ def test_unloading_tension_break_and_snap_follow_eqs_19_to_23(tmp_path):
     lmp.close()
 
 
+def harthong_force(c, x):
+    """F/(K2 R^2) of the paper's law integrated at h/R = x without S2 (notes 3):
+    (alpha1/beta1)(exp(beta1 x) - 1) + (gamma1/delta1)(1 - exp(-delta1 x))."""
+    return (c["alpha1"] / c["beta1"] * math.expm1(c["beta1"] * x)
+            - c["gamma1"] / c["delta1"] * math.expm1(-c["delta1"] * x))
+
+
 def test_the_published_coefficients_give_the_papers_check_values():
     """Harthong et al. (2009), notes 3: at n = 0.24 the coefficients are 0.8308, 1.96,
     4.7209, 8, 13.2, and the integrated law F/(K2 R^2) is 0.417, 0.557, 1.285 and 3.175 at
     h/R = 0.10, 0.15, 0.5 and 1.0 (the paper's check values, to their 3 decimals)."""
-    from dp3d_lmp.translators.large_dens import harthong_force, published_harthong_coefficients
+    from dp3d_lmp.translators.large_dens import published_harthong_coefficients
 
     c = published_harthong_coefficients(0.24)
     assert [c[k] for k in ("alpha1", "beta1", "gamma1", "delta1", "alpha2")] == pytest.approx(
@@ -176,7 +183,7 @@ def test_two_spheres_follow_the_papers_law_and_dp3d_twice_it(tmp_path, n):
     1e-9 (the plugin's own quadrature), which tends to K2 R^2 times the paper's integral
     (0.2 % at 1000 increments); with k = 2 (eq. 14 as printed, dp3D 3.6's) it is twice
     that."""
-    from dp3d_lmp.translators.large_dens import harthong_force, published_harthong_coefficients
+    from dp3d_lmp.translators.large_dens import published_harthong_coefficients
 
     c = published_harthong_coefficients(n)
     coeffs = tuple(c[k] for k in ("alpha1", "beta1", "gamma1", "delta1", "alpha2"))

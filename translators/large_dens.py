@@ -18,7 +18,6 @@ packing by REFRESH_STRAIN (fix dp3d/local_density).
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -54,14 +53,6 @@ def published_harthong_coefficients(n: float) -> dict[str, float]:
     return {"alpha1": 0.97 - 0.58 * n, "beta1": 1.75 * (1.0 + n / 2.0),
             "gamma1": 15.0 / (1.0 + 3.0 * n) - 4.0, "delta1": 8.0,
             "alpha2": 15.0 * (1.0 - n / 2.0)}
-
-
-def harthong_force(coefficients: dict[str, float], x: float) -> float:
-    """F/(K2 R^2) of the paper's law integrated at h/R = x without S2 (notes 3):
-    (alpha1/beta1)(exp(beta1 x) - 1) + (gamma1/delta1)(1 - exp(-delta1 x))."""
-    c = coefficients
-    return (c["alpha1"] / c["beta1"] * math.expm1(c["beta1"] * x)
-            - c["gamma1"] / c["delta1"] * math.expm1(-c["delta1"] * x))
 
 
 def f_nu_factor(nu1: float, nu2: float) -> float:
