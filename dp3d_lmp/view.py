@@ -11,7 +11,7 @@ contact law from the run's input, next to the output folder); -radius; -sigxx ..
 and -press the particle's stress (tension positive) and pressure, from the six stress
 columns that dp3d-lmp writes after R in its _coord files (eq. 61, guide 3.1.30); -dens the
 local density of each particle, its volume over that of its cell in the radical Voronoi
-tessellation (LAMMPS compute voronoi/atom, guide 3.1.10).
+tessellation bounded by the objects (compute dp3d/radical_cell, guide 3.1.10).
 """
 
 from __future__ import annotations
@@ -25,6 +25,7 @@ import numpy as np
 
 from dp3d_lmp.translators.coordfile import CoordFile, read_coord
 from dp3d_lmp.translators.errors import Dp3dInputError
+from dp3d_lmp.translators.large_dens import object_bounded_axes, static_cell_walls
 
 from .packing import box_size, coordination
 
@@ -82,10 +83,10 @@ def particle_property(path: Path, name: str) -> tuple[np.ndarray, str]:
 
 def voronoi_density(path: Path, c: CoordFile) -> np.ndarray:
     """Each particle's volume over its cell's in the radical Voronoi tessellation of the
-    packing (weights = radii), computed by LAMMPS's compute voronoi/atom. The ghost cutoff
-    is set to 3 largest diameters: with LAMMPS's default the cells come out wrong without
-    a warning (notes, lammps_22Jul2025 section 6). Periodicity from an input_dp3D beside
-    the file, else periodic."""
+    packing (weights = radii), bounded by the file's objects as dp3D 3.6's is (compute
+    dp3d/radical_cell; the box bounds the non-periodic axes no object bounds). Neighbours
+    up to 3 largest diameters cut a cell. Periodicity from an input_dp3D beside the file,
+    else periodic."""
     from mpi4py import MPI  # noqa: F401  (before lammps)
 
     import lammps
@@ -93,6 +94,8 @@ def voronoi_density(path: Path, c: CoordFile) -> np.ndarray:
     from .info import _periodicity
 
     periodic, _ = _periodicity(path)
+    # what objects bound is not periodic (a cylinder needs the two axes across it free)
+    periodic = tuple(f and k not in object_bounded_axes(c) for k, f in enumerate(periodic))
     r = np.array([p.radius for p in c.particles])
     lmp = lammps.lammps(cmdargs=["-screen", "none", "-log", "none"])
     try:
@@ -101,7 +104,7 @@ def voronoi_density(path: Path, c: CoordFile) -> np.ndarray:
                     "boundary " + " ".join("p" if f else "f" for f in periodic),
                     "region box block " + " ".join(
                         f"{float(lo[k]):.17g} {float(hi[k]):.17g}" for k in range(3)),
-                    "create_box 1 box", f"comm_modify cutoff {6.0 * float(r.max()):.17g}",
+                    "create_box 1 box", f"comm_modify cutoff {6.3 * float(r.max()):.17g}",
                     # no pair interaction is needed: a skin of the particle size, not
                     # LAMMPS's 1 mm default for SI units
                     f"neighbor {0.1 * float(r.max()):.17g} bin"):
@@ -109,13 +112,13 @@ def voronoi_density(path: Path, c: CoordFile) -> np.ndarray:
         for k, p in enumerate(c.particles):
             lmp.command(f"create_atoms 1 single {p.x:.17g} {p.y:.17g} {p.z:.17g} units box")
             lmp.command(f"set atom {k + 1} diameter {2.0 * p.radius:.17g}")
-        lmp.command("variable dp3d_r atom radius")
-        lmp.command("compute dp3d_vor all voronoi/atom radius v_dp3d_r")
+        lmp.command(f"compute dp3d_vor all dp3d/radical_cell cutoff {6.0 * float(r.max()):.17g} "
+                    + static_cell_walls(c, tuple(periodic)))
         lmp.command("pair_style zero 1e-30")
         lmp.command("pair_coeff * *")
         lmp.command("run 0 post no")
         # every rank gets all cells, in atom-id order (mpirun -np N dp3d-lmp voronoi ...)
-        volume = np.array(lmp.gather("c_dp3d_vor", 1, 2)).reshape(-1, 2)[:, 0]
+        volume = np.array(lmp.gather("c_dp3d_vor", 1, 1))
     finally:
         lmp.close()
     return 4.0 / 3.0 * np.pi * r ** 3 / volume

@@ -5,6 +5,7 @@
 #include "compute_dp3d_contacts.h"
 #include "compute_dp3d_material_stress.h"
 #include "compute_dp3d_particle_virial.h"
+#include "compute_dp3d_radical_cell.h"
 #include "compute_dp3d_state.h"
 #include "fix_dp3d_box.h"
 #include "fix_dp3d_object.h"
@@ -53,6 +54,11 @@ static void *compute_dp3d_material_stress_creator(void *lmp, int argc, char **ar
 static void *compute_dp3d_particle_virial_creator(void *lmp, int argc, char **argv)
 {
   return (void *) new ComputeDp3dParticleVirial((LAMMPS *) lmp, argc, argv);
+}
+
+static void *compute_dp3d_radical_cell_creator(void *lmp, int argc, char **argv)
+{
+  return (void *) new ComputeDp3dRadicalCell((LAMMPS *) lmp, argc, argv);
 }
 
 static void *compute_dp3d_contacts_creator(void *lmp, int argc, char **argv)
@@ -121,5 +127,10 @@ extern "C" void lammpsplugin_init(void *lmpptr, void *handle, void *regfunc)
   plugin.name = "dp3d/particle_virial";
   plugin.info = "each particle's share of the contact virial, guide eqs. (61)-(64)";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_dp3d_particle_virial_creator;
+  reg(&plugin, lmp);
+
+  plugin.name = "dp3d/radical_cell";
+  plugin.info = "radical Voronoi cell volumes bounded by the objects (large_dens, eq. 18)";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_dp3d_radical_cell_creator;
   reg(&plugin, lmp);
 }

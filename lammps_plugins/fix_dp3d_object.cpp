@@ -285,6 +285,25 @@ void FixDp3dObject::follow_displacement(double t, double *disp, double *disp_rat
   }
 }
 
+dp3d::CellWall FixDp3dObject::cell_wall() const
+{
+  const double t = current_time();
+  double disp[3], disp_rate[3], centre[3], axis_point[3];
+  follow_displacement(t, disp, disp_rate);
+  place_at(t, disp, centre, axis_point);
+  dp3d::CellWall w;
+  w.shape = kind == PLANE ? dp3d::CellWall::PLANE
+      : kind == SPHERE    ? dp3d::CellWall::SPHERE
+                          : dp3d::CellWall::CYLINDER;
+  w.size = surface_size(t);
+  w.inside = inside != 0;
+  for (int k = 0; k < 3; k++) {
+    w.vec[k] = vec[k];
+    w.point[k] = kind == SPHERE ? centre[k] : axis_point[k];
+  }
+  return w;
+}
+
 double FixDp3dObject::surface_size(double t) const
 {
   if (kind != PLANE) return size_at(t);

@@ -6,6 +6,7 @@
 
 #include "fix.h"
 #include "laws/box_control.h"
+#include "laws/radical_cell.h"
 
 #include <string>
 #include <vector>
@@ -22,6 +23,8 @@ class FixDp3dObject : public Fix {
   void post_force(int) override;
   void end_of_step() override;
   double compute_vector(int) override;
+  // where the object is now, as a wall of the particles' Voronoi cells (large_dens)
+  dp3d::CellWall cell_wall() const;
 
   double memory_usage() override;
   void grow_arrays(int) override;

@@ -271,7 +271,10 @@ def test_large_dens_translates_to_the_law_and_the_local_densities(tmp_path):
             f"5.0000000000e+08 2 {nu_factor:.10e}") in lmp
     assert "harthong_coefficients" in out.stdout       # the log names their source
     assert "fix dp3d_rho all property/atom d_dp3d_rho d_dp3d_rho0 ghost yes" in lmp
-    assert "compute dp3d_voronoi all voronoi/atom radius v_dp3d_radius" in lmp
+    # a periodic packing: no wall, no box face bounds the cells
+    assert "compute dp3d_voronoi all dp3d/radical_cell cutoff " in lmp
+    cells = next(ln for ln in lmp.splitlines() if ln.startswith("compute dp3d_voronoi"))
+    assert cells.endswith(" box none")
     assert "dp3d/local_density dp3d_voronoi every" in lmp and "comm_modify cutoff" in lmp
     rows = (tmp_path / "t" / "initial_density.si").read_text().split("\n")
     assert len([r for r in rows if r]) == 200

@@ -67,17 +67,16 @@ def test_one_and_two_ranks_agree(tmp_path):
             assert abs(float(a) - float(b)) <= 1e-9 * scale
 
 
-@pytest.mark.parametrize("alpha2, tolerance", [(0.0, 1e-9), (100.0, 1e-5)])
-def test_large_dens_on_one_and_two_ranks(tmp_path, alpha2, tolerance):
+@pytest.mark.parametrize("alpha2", [0.0, 100.0])
+def test_large_dens_on_one_and_two_ranks(tmp_path, alpha2):
     """large_dens from a jammed packing, 5000 steps with four tessellations: the local
     densities of the particles near the rank boundary reach the other rank's contacts as
     ghosts (fix dp3d/local_density's forward communication).
 
-    Without the density term of eq. (18) (alpha2 = 0) the stresses agree to 1e-9, the
-    tolerance of the test above. With it they agree to 1e-5 only: LAMMPS's compute
-    voronoi/atom gives about ten of these 200 cells a volume that differs between 1 and 2
-    ranks by up to 3e-4 relative (measured; the cells on the rank boundary), and the run
-    carries that difference (measured: 1.3e-7 on the stresses; docs/contact_laws.md)."""
+    With and without the density term of eq. (18) (alpha2 = 100, 0) the stresses agree to
+    1e-9, the tolerance of the test above: compute dp3d/radical_cell cuts each cell by the
+    same neighbours in the same order on any number of ranks (LAMMPS's voronoi/atom, used
+    before, gave ten of these 200 cells volumes that differed by up to 3e-4 on 2 ranks)."""
     mpirun = BIN / "mpirun"
     if not mpirun.exists():
         pytest.skip("the mpich wheel's mpirun is missing")
@@ -119,7 +118,7 @@ def test_large_dens_on_one_and_two_ranks(tmp_path, alpha2, tolerance):
     assert one["pressure"] > 1e6
     scale = max(abs(one[k]) for k in ("sig_xx", "sig_yy", "sig_zz"))
     for k in ("sig_xx", "sig_yy", "sig_zz", "sig_xy", "sig_xz", "sig_yz", "pressure"):
-        assert abs(two[k] - one[k]) <= tolerance * scale, k
+        assert abs(two[k] - one[k]) <= 1e-9 * scale, k
 
 
 def test_kin_energy_control_on_one_and_two_ranks(tmp_path):

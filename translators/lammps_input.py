@@ -24,6 +24,7 @@ from .large_dens import (
     HARTHONG_NAMES,
     VORONOI_GHOST_DIAMETERS,
     LargeDensLaw,
+    box_axes_arg,
     check_large_dens,
     f_nu_factor,
     large_dens_law,
@@ -465,7 +466,11 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
            or _reference_stress(case, reference) else ""),
     ]
     if large_dens_every:
-        out += local_density_commands(large_dens_every)
+        objects = planes or []
+        container = (f"box {box_axes_arg(case.periodic, set(bounded_axes(objects)))}"
+                     + "".join(f" object {o.fix_id}" for o in objects))
+        out += local_density_commands(large_dens_every,
+                                      VORONOI_GHOST_DIAMETERS * 2.0 * max(radii), container)
     es_any = max(estar.values())
     filler = next(iter(laws.values()))    # same laws (dp3D: one per scene), never used
     for i in range(ntypes):

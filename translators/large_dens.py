@@ -13,7 +13,11 @@ f(a/R, nu) (laws/large_dens.h), d1 = 1 (dp3D accepts only the bare keyword or 1)
 Each particle's initial local density comes from '<coordinate file>_voronoi_dens'
 (docs/outputs.md; 'dp3d-lmp voronoi FILE' writes it), its current one from the radical
 Voronoi tessellation, refreshed every time the largest strain rate has strained the
-packing by REFRESH_STRAIN (fix dp3d/local_density).
+packing by REFRESH_STRAIN (fix dp3d/local_density). The tessellation's container is what
+dp3D 3.6's is (measured: the cells of a packing in a cylinder between two pistons agree
+with dp3D's to the 5 digits of its positions): the objects where they are now, each a
+wall of voro++'s kind (compute dp3d/radical_cell, laws/radical_cell.h); the box bounds
+only the non-periodic axes that no object bounds.
 """
 
 from __future__ import annotations
@@ -21,7 +25,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from .coordfile import CoordFile
+from .coordfile import CoordFile, CoordObject
 from .errors import Dp3dInputError, NotSupportedYet
 from .input_dp3d import Case
 
@@ -185,14 +189,69 @@ def refresh_steps(strain_rate: float, dt: float) -> int:
     return max(1, min(MAX_REFRESH_STEPS, round(REFRESH_STRAIN / (strain_rate * dt))))
 
 
-def local_density_commands(every: int) -> list[str]:
+def box_axes_arg(periodic: tuple[bool, ...], bounded: set[int]) -> str:
+    """compute dp3d/radical_cell's 'box' axes: the non-periodic axes no object bounds."""
+    axes = "".join("xyz"[k] for k in range(3) if not periodic[k] and k not in bounded)
+    return axes or "none"
+
+
+def object_bounded_axes(coord: CoordFile) -> set[int]:
+    """Axes the coordinate file's objects bound: between two opposite planes, across a
+    cylinder that holds the particles."""
+    bounded: set[int] = set()
+    sides: dict[int, set[float]] = {}
+    for o in coord.objects:
+        n = o.params[:3]
+        axis = next((a for a in range(3) if abs(abs(n[a]) - 1.0) < 1e-9
+                     and all(abs(n[b]) < 1e-9 for b in range(3) if b != a)), None)
+        if axis is None:
+            continue
+        if o.kind == "plane":
+            sides.setdefault(axis, set()).add(n[axis])
+        elif o.kind == "cylin" and cylinder_holds_particles(coord, o):
+            bounded.update(a for a in range(3) if a != axis)
+    bounded.update(a for a, s in sides.items() if len(s) == 2)
+    return bounded
+
+
+def cylinder_holds_particles(coord: CoordFile, o: CoordObject) -> bool:
+    """Most particle centres lie inside the cylinder (as translators.objects decides)."""
+    p0 = o.axis_point or (0.0, 0.0, 0.0)
+    axis = max(range(3), key=lambda a: abs(o.params[a]))
+    others = [a for a in range(3) if a != axis]
+    votes = sum(1 if sum(((p.x, p.y, p.z)[a] - p0[a]) ** 2 for a in others) < o.params[3] ** 2
+                else -1 for p in coord.particles)
+    return votes >= 0
+
+
+def static_cell_walls(coord: CoordFile, periodic: tuple[bool, ...]) -> str:
+    """compute dp3d/radical_cell's container for the coordinate file as written: its
+    objects as fixed walls (in the file's length unit), the box for the other axes."""
+    words: list[str] = []
+    for o in coord.objects:
+        a, b, c, r = o.params
+        if o.kind == "plane":
+            words.append(f"plane {a:.17g} {b:.17g} {c:.17g} {r:.17g}")
+        elif o.kind == "spher":
+            words.append(f"sphere {a:.17g} {b:.17g} {c:.17g} {r:.17g}")
+        elif o.kind == "cylin":
+            p = o.axis_point or (0.0, 0.0, 0.0)
+            side = "inside" if cylinder_holds_particles(coord, o) else "outside"
+            words.append(f"cylinder {p[0]:.17g} {p[1]:.17g} {p[2]:.17g} {a:.17g} {b:.17g} "
+                         f"{c:.17g} {r:.17g} {side}")
+    box = box_axes_arg(periodic, object_bounded_axes(coord))
+    return " ".join([f"box {box}", *words])
+
+
+def local_density_commands(every: int, cutoff: float, container: str) -> list[str]:
+    """container: the walls of compute dp3d/radical_cell ('box AXES object FIX_ID ...')."""
     return [
         "# large_dens (guide 2.7): each particle's local density, its volume over its radical",
         "# Voronoi cell, refreshed every REFRESH_STRAIN of strain; its initial value from",
-        "# <coordinate file>_voronoi_dens (eq. 18)",
+        "# <coordinate file>_voronoi_dens (eq. 18). The cells are bounded by the objects where",
+        "# they are now (voro++'s walls, as dp3D 3.6), the box only where no object bounds",
         "fix dp3d_rho all property/atom d_dp3d_rho d_dp3d_rho0 ghost yes",
-        "variable dp3d_radius atom radius",
-        "compute dp3d_voronoi all voronoi/atom radius v_dp3d_radius",
+        f"compute dp3d_voronoi all dp3d/radical_cell cutoff {cutoff:.10e} {container}",
         f"fix dp3d_local_density all dp3d/local_density dp3d_voronoi every {every} "
         "density0_file ${dp3d_dir}/initial_density.si",
     ]

@@ -1,0 +1,228 @@
+#include "compute_dp3d_radical_cell.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix_dp3d_object.h"
+#include "memory.h"
+#include "modify.h"
+#include "update.h"
+#include "utils.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <mpi.h>
+#include <utility>
+
+using namespace LAMMPS_NS;
+
+// compute ID group dp3d/radical_cell cutoff RC [box AXES|none] [object FIX_ID]...
+//     [plane NX NY NZ C] [cylinder PX PY PZ AX AY AZ R inside|outside] [sphere CX CY CZ R]
+//   cutoff RC: neighbours within RC cut a particle's cell (at most the ghost cutoff);
+//   box AXES: the box faces normal to these axes (e.g. 'z', 'xyz') bound the cells
+//     (default: the non-periodic axes; 'none');
+//   object FIX_ID: a fix dp3d/object, a wall where it is at each call;
+//   plane / cylinder / sphere: a fixed wall (laws/radical_cell.h: CellWall).
+// Per-atom vector: the volume of each particle's cell (0 outside the group). The cell is
+// the power cell of the particle (weights r^2) cut by each wall's half-space
+// (laws/radical_cell.h); a cell that still reaches the cutoff is counted (open_cells()).
+ComputeDp3dRadicalCell::ComputeDp3dRadicalCell(LAMMPS *lmp, int narg, char **arg) :
+    Compute(lmp, narg, arg), cutoff(0.0), nmax(0), volume(nullptr), last_open(0)
+{
+  for (int k = 0; k < 3; k++) box_axes[k] = domain->periodicity[k] ? 0 : 1;
+  int iarg = 3;
+  auto number = [&](int k) { return utils::numeric(FLERR, arg[k], false, lmp); };
+  while (iarg < narg) {
+    const std::string key = arg[iarg];
+    if (key == "cutoff" && iarg + 1 < narg) {
+      cutoff = number(iarg + 1);
+      iarg += 2;
+    } else if (key == "box" && iarg + 1 < narg) {
+      const std::string axes = arg[iarg + 1];
+      for (int k = 0; k < 3; k++) box_axes[k] = 0;
+      if (axes != "none")
+        for (char ch : axes) {
+          if (ch < 'x' || ch > 'z')
+            error->all(FLERR, "compute dp3d/radical_cell: box '{}': expected axes x, y, z or "
+                       "'none'", axes);
+          box_axes[ch - 'x'] = 1;
+        }
+      iarg += 2;
+    } else if (key == "object" && iarg + 1 < narg) {
+      object_ids.emplace_back(arg[iarg + 1]);
+      iarg += 2;
+    } else if (key == "plane" && iarg + 4 < narg) {
+      dp3d::CellWall w;
+      w.shape = dp3d::CellWall::PLANE;
+      for (int k = 0; k < 3; k++) w.vec[k] = number(iarg + 1 + k);
+      const double len = std::sqrt(w.vec[0] * w.vec[0] + w.vec[1] * w.vec[1] + w.vec[2] * w.vec[2]);
+      if (len <= 0.0) error->all(FLERR, "compute dp3d/radical_cell: plane normal is zero");
+      for (int k = 0; k < 3; k++) w.vec[k] /= len;
+      w.size = number(iarg + 4) / len;
+      fixed_walls.push_back(w);
+      iarg += 5;
+    } else if (key == "cylinder" && iarg + 8 < narg) {
+      dp3d::CellWall w;
+      w.shape = dp3d::CellWall::CYLINDER;
+      for (int k = 0; k < 3; k++) w.point[k] = number(iarg + 1 + k);
+      for (int k = 0; k < 3; k++) w.vec[k] = number(iarg + 4 + k);
+      const double len = std::sqrt(w.vec[0] * w.vec[0] + w.vec[1] * w.vec[1] + w.vec[2] * w.vec[2]);
+      if (len <= 0.0) error->all(FLERR, "compute dp3d/radical_cell: cylinder axis is zero");
+      for (int k = 0; k < 3; k++) w.vec[k] /= len;
+      w.size = number(iarg + 7);
+      const std::string side = arg[iarg + 8];
+      if (side != "inside" && side != "outside")
+        error->all(FLERR, "compute dp3d/radical_cell cylinder: expected inside or outside, "
+                   "found '{}'", side);
+      w.inside = side == "inside";
+      fixed_walls.push_back(w);
+      iarg += 9;
+    } else if (key == "sphere" && iarg + 4 < narg) {
+      dp3d::CellWall w;
+      w.shape = dp3d::CellWall::SPHERE;
+      for (int k = 0; k < 3; k++) w.point[k] = number(iarg + 1 + k);
+      w.size = number(iarg + 4);
+      fixed_walls.push_back(w);
+      iarg += 5;
+    } else {
+      error->all(FLERR, "compute dp3d/radical_cell: unknown or incomplete keyword '{}'", key);
+    }
+  }
+  if (cutoff <= 0.0) error->all(FLERR, "compute dp3d/radical_cell: 'cutoff RC' with RC > 0 is required");
+  peratom_flag = 1;
+  size_peratom_cols = 0;
+}
+
+ComputeDp3dRadicalCell::~ComputeDp3dRadicalCell()
+{
+  memory->destroy(volume);
+}
+
+void ComputeDp3dRadicalCell::init()
+{
+  if (!atom->radius_flag) error->all(FLERR, "compute dp3d/radical_cell needs atom radii");
+  const double ghost = comm->get_comm_cutoff();
+  if (cutoff > ghost)
+    error->all(FLERR, "compute dp3d/radical_cell: cutoff {} exceeds the ghost cutoff {}: "
+               "raise it with comm_modify cutoff", cutoff, ghost);
+  objects.clear();
+  for (const auto &id : object_ids) {
+    Fix *f = modify->get_fix_by_id(id);
+    if (!f || strcmp(f->style, "dp3d/object") != 0)
+      error->all(FLERR, "compute dp3d/radical_cell: '{}' is not a fix dp3d/object", id);
+    objects.push_back(dynamic_cast<FixDp3dObject *>(f));
+  }
+}
+
+// Owned and ghost particles in cubic bins of side 'cutoff' (the shipped headers give no
+// neighbour list with a cutoff of our own): the candidates of a cell are in its 27 bins.
+void ComputeDp3dRadicalCell::bin_particles()
+{
+  double **x = atom->x;
+  const int nall = atom->nlocal + atom->nghost;
+  for (int k = 0; k < 3; k++) {
+    origin[k] = HUGE_VAL;
+    double top = -HUGE_VAL;
+    for (int i = 0; i < nall; i++) {
+      origin[k] = std::min(origin[k], x[i][k]);
+      top = std::max(top, x[i][k]);
+    }
+    nbins[k] = nall ? std::max(1, (int) std::floor((top - origin[k]) / cutoff) + 1) : 1;
+  }
+  bin_head.assign((std::size_t) nbins[0] * nbins[1] * nbins[2], -1);
+  bin_next.assign(nall, -1);
+  for (int i = 0; i < nall; i++) {
+    const long b = bin_of(x[i]);
+    bin_next[i] = bin_head[b];
+    bin_head[b] = i;
+  }
+}
+
+long ComputeDp3dRadicalCell::bin_of(const double *xi) const
+{
+  int c[3];
+  for (int k = 0; k < 3; k++)
+    c[k] = std::min(nbins[k] - 1, std::max(0, (int) std::floor((xi[k] - origin[k]) / cutoff)));
+  return ((long) c[2] * nbins[1] + c[1]) * nbins[0] + c[0];
+}
+
+void ComputeDp3dRadicalCell::compute_peratom()
+{
+  invoked_peratom = update->ntimestep;
+  if (atom->nmax > nmax) {
+    memory->destroy(volume);
+    nmax = atom->nmax;
+    memory->create(volume, nmax, "dp3d/radical_cell:volume");
+    vector_atom = volume;
+  }
+  bin_particles();
+  double **x = atom->x;
+  const double *radius = atom->radius;
+  const int *mask = atom->mask;
+  const int nall = atom->nlocal + atom->nghost;
+  double rmax_local = 0.0, rmax_all;
+  for (int i = 0; i < nall; i++) rmax_local = std::max(rmax_local, radius[i]);
+  MPI_Allreduce(&rmax_local, &rmax_all, 1, MPI_DOUBLE, MPI_MAX, world);
+  std::vector<dp3d::CellWall> walls = fixed_walls;
+  for (auto *o : objects) walls.push_back(o->cell_wall());
+
+  dp3d::RadicalCell cell;
+  std::vector<std::pair<double, int>> near;
+  int open = 0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    volume[i] = 0.0;
+    if (!(mask[i] & groupbit)) continue;
+    double lo[3], hi[3];
+    for (int k = 0; k < 3; k++) {
+      lo[k] = -cutoff;
+      hi[k] = cutoff;
+      if (box_axes[k]) {
+        lo[k] = std::max(lo[k], domain->boxlo[k] - x[i][k]);
+        hi[k] = std::min(hi[k], domain->boxhi[k] - x[i][k]);
+      }
+    }
+    cell.reset(lo, hi);
+    double n[3], c;
+    for (const auto &w : walls)
+      if (w.halfspace(x[i], n, c)) cell.cut(n, c);
+    near.clear();
+    int home[3];
+    for (int k = 0; k < 3; k++)
+      home[k] = std::min(nbins[k] - 1, std::max(0, (int) std::floor((x[i][k] - origin[k]) / cutoff)));
+    for (int bz = std::max(0, home[2] - 1); bz <= std::min(nbins[2] - 1, home[2] + 1); bz++)
+      for (int by = std::max(0, home[1] - 1); by <= std::min(nbins[1] - 1, home[1] + 1); by++)
+        for (int bx = std::max(0, home[0] - 1); bx <= std::min(nbins[0] - 1, home[0] + 1); bx++)
+          for (int j = bin_head[((long) bz * nbins[1] + by) * nbins[0] + bx]; j >= 0;
+               j = bin_next[j]) {
+            const double d2 = (x[j][0] - x[i][0]) * (x[j][0] - x[i][0]) +
+                (x[j][1] - x[i][1]) * (x[j][1] - x[i][1]) +
+                (x[j][2] - x[i][2]) * (x[j][2] - x[i][2]);
+            if (d2 < cutoff * cutoff && d2 > 0.0) near.emplace_back(d2, j);
+          }
+    std::sort(near.begin(), near.end());
+    const double ri2 = radius[i] * radius[i];
+    double reach2 = cell.max_vertex_sq();
+    for (const auto &e : near) {
+      const double d = std::sqrt(e.first);
+      // no farther neighbour's radical plane comes closer than this
+      if ((e.first + ri2 - rmax_all * rmax_all) / (2.0 * d) > std::sqrt(reach2)) break;
+      const int j = e.second;
+      const double dj[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
+      cell.cut(dj, 0.5 * (e.first + ri2 - radius[j] * radius[j]));
+      reach2 = cell.max_vertex_sq();
+      if (cell.empty()) break;
+    }
+    // a particle beyond the cutoff might still cut the cell
+    if ((cutoff * cutoff + ri2 - rmax_all * rmax_all) / (2.0 * cutoff) < std::sqrt(reach2))
+      open++;
+    volume[i] = cell.empty() ? 0.0 : cell.volume();
+  }
+  MPI_Allreduce(&open, &last_open, 1, MPI_INT, MPI_SUM, world);
+}
+
+double ComputeDp3dRadicalCell::memory_usage()
+{
+  return (double) nmax * sizeof(double);
+}

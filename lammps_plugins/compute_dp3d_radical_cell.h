@@ -1,0 +1,41 @@
+// compute dp3d/radical_cell: each particle's cell volume in the radical Voronoi
+// tessellation bounded by the objects, as dp3D 3.6 computes large_dens's local density.
+#ifndef DP3D_COMPUTE_DP3D_RADICAL_CELL_H
+#define DP3D_COMPUTE_DP3D_RADICAL_CELL_H
+
+#include "compute.h"
+#include "laws/radical_cell.h"
+
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class ComputeDp3dRadicalCell : public Compute {
+ public:
+  ComputeDp3dRadicalCell(class LAMMPS *, int, char **);
+  ~ComputeDp3dRadicalCell() override;
+  void init() override;
+  void compute_peratom() override;
+  double memory_usage() override;
+  int open_cells() const { return last_open; }
+
+ protected:
+  double cutoff;                           // neighbours this far cut a cell
+  int box_axes[3];                         // axes whose box faces bound the cells
+  std::vector<std::string> object_ids;     // fix dp3d/object walls, where they are now
+  std::vector<class FixDp3dObject *> objects;
+  std::vector<dp3d::CellWall> fixed_walls; // walls given in the command
+  double origin[3];    // the bins of bin_particles()
+  int nbins[3];
+  std::vector<int> bin_head, bin_next;
+  void bin_particles();
+  long bin_of(const double *xi) const;
+  int nmax;
+  double *volume;
+  int last_open;    // cells that reached the cutoff at the last call (all ranks)
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
