@@ -188,9 +188,9 @@ def driver_overhead(work: Path, rep: int = 1, steps: int = 0,
         clock("cmd_driver", subprocess.run, [str(BIN / "dp3d-lmp"), str(case), "--out",
                                              str(work / f"o{k}")], check=True,
               capture_output=True)
-        clock("cmd_lmp", subprocess.run, [str(BIN / "lmp"), "-in", str(work / "tr2" / "in.dp3d"),
+        clock("cmd_lmp", subprocess.run, [str(BIN / "lmp"), "-in", "in.dp3d",
                                           "-log", str(work / f"l{k}.log"), "-screen", "none"],
-              check=True, capture_output=True)
+              check=True, capture_output=True, cwd=work / "tr2")
         shutil.rmtree(work / "tr2" / "dumps", ignore_errors=True)
         tr = translate_case(case)
         folder = tr.write(work / f"in{k}")

@@ -65,10 +65,11 @@ def read_dump(path: str | Path) -> list[DumpFrame]:
 
 
 def find_case_meta(dump: Path) -> dict:
+    """The run folder's dp3d_case.json, with 'run_folder' (where it lies) added."""
     for d in (dump.parent, dump.parent.parent):
         f = d / "dp3d_case.json"
         if f.is_file():
-            return json.loads(f.read_text())
+            return {**json.loads(f.read_text()), "run_folder": str(d)}
     raise Dp3dInputError("no dp3d_case.json beside the dump or one folder up: convert dumps "
                          "from a folder written by 'dp3d-lmp translate'", str(dump))
 
@@ -104,7 +105,10 @@ def dumps_to_coords(dumps: list[Path], out_dir: Path, overwrite: bool = False) -
     frames.sort(key=lambda fm: fm[0].timestep)
     originals: dict[str, CoordFile] = {}
     for n, (frame, meta) in enumerate(frames, start=1):
-        src = meta["coordinate_file"]
+        # the copy in the run folder (it travels with it), else the case's own file
+        copy = meta.get("coordinate_copy")
+        src = (str(Path(meta["run_folder"]) / copy) if copy
+               and (Path(meta["run_folder"]) / copy).is_file() else meta["coordinate_file"])
         if src not in originals:
             originals[src] = read_coord(src)
         c = frame_to_coord(frame, originals[src], meta["length_scale_to_m"])

@@ -148,9 +148,9 @@ def test_lmp_in_follows_the_same_controlled_trajectory(tmp_path):
     out = subprocess.run([str(BIN / "dp3d-lmp"), "translate", str(case), "-o",
                           str(tmp_path / "t")], capture_output=True, text=True)
     assert out.returncode == 0, out.stdout + out.stderr
-    out = subprocess.run([str(BIN / "lmp"), "-in", str(tmp_path / "t" / "in.dp3d"), "-log",
+    out = subprocess.run([str(BIN / "lmp"), "-in", "in.dp3d", "-log",
                           str(tmp_path / "lmp.log")], capture_output=True, text=True,
-                         timeout=600, cwd="/")
+                         timeout=600, cwd=tmp_path / "t")
     assert out.returncode == 0, out.stdout + out.stderr
     line = [x for x in (tmp_path / "lmp.log").read_text().splitlines()
             if x.startswith("dp3d: terminated at step")][-1]

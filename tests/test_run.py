@@ -64,32 +64,43 @@ def test_end_to_end(example_copy, tmp_path):
 
 
 def test_lmp_in_follows_the_same_trajectory(example_copy, tmp_path):
+    """The translated folder travels: moved elsewhere after translation, with the case's
+    own files gone, 'lmp -in in.dp3d' run inside it ends where dp3d-lmp does, and its
+    dumps become _coord files with the case's labels and flags (from the folder's copy of
+    the coordinate file)."""
     rc, text = run([str(BIN / "dp3d-lmp"), str(example_copy), "--out", str(tmp_path / "o")])
     assert rc == 0, text
     final_driver = table(tmp_path / "o" / "tstress")[-1]
     rc, text = run([str(BIN / "dp3d-lmp"), "translate", str(example_copy), "-o",
                     str(tmp_path / "t")])
     assert rc == 0, text
-    rc, text = run([str(BIN / "lmp"), "-in", str(tmp_path / "t" / "in.dp3d"), "-log",
-                    str(tmp_path / "lmp.log")], cwd="/")
+    original = read_coord(example_copy / "gas200")
+    moved = tmp_path / "elsewhere" / "run"
+    moved.parent.mkdir()
+    shutil.move(tmp_path / "t", moved)
+    shutil.rmtree(example_copy)
+    rc, text = run([str(BIN / "lmp"), "-in", "in.dp3d", "-log", str(tmp_path / "lmp.log")],
+                   cwd=moved)
     assert rc == 0, text
     log = (tmp_path / "lmp.log").read_text()
     line = [x for x in log.splitlines() if x.startswith("dp3d: terminated at step")][-1]
     assert int(line.split()[4]) == int(final_driver["timestep"])
+    # one run and one summary, not a block per chunk of the driver's
+    assert log.count("Loop time") == 3 and log.count("MPI task timing breakdown") == 1
     assert float(line.split()[-1]) == pytest.approx(final_driver["density"], rel=1e-12)
     # dumps back to _coord files: positions and radii to the printed precision
-    dumps = sorted((tmp_path / "t" / "dumps").glob("coord.*.lammpstrj"))
+    dumps = sorted((moved / "dumps").glob("coord.*.lammpstrj"))
     written = dumps_to_coords(dumps, tmp_path / "coords")
     assert len(written) == len(dumps)
-    frame = read_dump(tmp_path / "t" / "dumps" / "coord.0.lammpstrj")[0]
+    frame = read_dump(moved / "dumps" / "coord.0.lammpstrj")[0]
     first = read_coord(written[0])
-    original = read_coord(example_copy / "gas200")
     ids = [int(v) for v in frame.columns["id"]]
     for k, i in enumerate(ids):
         p, q = first.particles[i - 1], original.particles[i - 1]
         assert p.x * 1e-3 == pytest.approx(frame.columns["x"][k], rel=1e-11, abs=1e-18)  # mm
         assert p.radius == pytest.approx(q.radius, rel=1e-11)
         assert p.tagged == q.tagged and p.label == q.label
+    assert any(q.tagged for q in original.particles)      # the flags were there to lose
 
 
 def test_two_mpi_ranks(example_copy, tmp_path):
@@ -103,9 +114,10 @@ def test_two_mpi_ranks(example_copy, tmp_path):
     rows = table(tmp_path / "o2" / "tstress")
     assert rows[-1]["density"] >= TARGET_DENSITY
     assert "MPI ranks: 2" in (tmp_path / "o2" / "log").read_text()
-    rc, text = run([str(mpirun), "-np", "2", str(BIN / "lmp"), "-in",
-                    str(tmp_path / "o2" / "lammps" / "in.dp3d"), "-log",
-                    str(tmp_path / "lmp2.log")])
+    # from another folder, naming the run folder with -var dp3d_dir (the input's comment)
+    rc, text = run([str(mpirun), "-np", "2", str(BIN / "lmp"), "-var", "dp3d_dir", "o2/lammps",
+                    "-in", "o2/lammps/in.dp3d", "-log", str(tmp_path / "lmp2.log")],
+                   cwd=tmp_path)
     assert rc == 0, text
     assert "with 2 MPI tasks" in (tmp_path / "lmp2.log").read_text()
 
