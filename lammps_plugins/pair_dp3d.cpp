@@ -522,7 +522,8 @@ void PairDp3d::transfer_history(double *source, double *target, int, int)
 template <int NORMAL>
 double PairDp3d::normal_force(int itype, int jtype, double rstar, double delta,
                               double delta_coat, double *hist, bool update, double &a,
-                              double &n_repulsive, int &status, double rho, double rho0) const
+                              double &n_repulsive, int &status, double rho, double rho0,
+                              bool object) const
 {
   const double es = estar[itype][jtype];
   status = HERTZIAN;
@@ -549,9 +550,13 @@ double PairDp3d::normal_force(int itype, int jtype, double rstar, double delta,
                                              hd_gamma1[itype][jtype], hd_delta1[itype][jtype],
                                              hd_alpha2[itype][jtype]};
       a = dp3d::large_dens_radius(rstar, delta);
-      const double slope = dp3d::large_dens_slope(
-          hc, sigma_star[itype][jtype], rstar, delta, rho, rho0, hd_d1[itype][jtype],
-          hd_slope[itype][jtype], dp3d::bond_stiffness(es, rstar, a, nu_factor));
+      const double bond_k = dp3d::bond_stiffness(es, rstar, a, nu_factor);
+      // against an object: the mirror image's pair (laws/large_dens.h)
+      const double slope = object
+          ? dp3d::large_dens_object_slope(hc, sigma_star[itype][jtype], rstar, delta, rho, rho0,
+                                          hd_d1[itype][jtype], hd_slope[itype][jtype], bond_k)
+          : dp3d::large_dens_slope(hc, sigma_star[itype][jtype], rstar, delta, rho, rho0,
+                                   hd_d1[itype][jtype], hd_slope[itype][jtype], bond_k);
       const double n = n_1 + slope * (delta - delta_1);
       if (update) {
         n_1 = n;
@@ -790,7 +795,7 @@ double PairDp3d::object_contact_law(int i, int jtype, const double *n, double de
   const double rho = NORMAL == LARGE_DENS ? contact_density(i, -1) : 0.0;
   const double rho0 = NORMAL == LARGE_DENS ? contact_density0(i, -1) : 0.0;
   const double fn = normal_force<NORMAL>(itype, jtype, rstar, delta, delta_coat, hist, true, a,
-                                         n_rep, status, rho, rho0);
+                                         n_rep, status, rho, rho0, true);
   for (int k = 0; k < 3; k++) {
     force[k] = fn * n[k];
     torque_i[k] = 0.0;

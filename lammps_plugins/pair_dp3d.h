@@ -101,7 +101,8 @@ class PairDp3d : public Pair {
   template <int NORMAL>
   double normal_force(int itype, int jtype, double rstar, double delta, double delta_coat,
                       double *hist, bool update, double &a, double &n_repulsive,
-                      int &status, double rho = 0.0, double rho0 = 0.0) const;
+                      int &status, double rho = 0.0, double rho0 = 0.0,
+                      bool object = false) const;
   template <int NORMAL, int TANGENTIAL, int AFFINE, int STATS> void eval(int, int);
   template <int NORMAL, int TANGENTIAL, int AFFINE> void eval_stats(int, int);
   template <int NORMAL, int TANGENTIAL> void eval_affine(int, int);

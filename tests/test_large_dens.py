@@ -33,13 +33,13 @@ def local_density(ly: float) -> float:
     return (4.0 / 3.0) * math.pi * R ** 3 / (4.0 * R * ly * ly / 2.0)
 
 
-def s1(delta):           # eq. (17)
-    x = delta / (2 * RSTAR)
+def s1(delta, rstar=RSTAR):      # eq. (17)
+    x = delta / (2 * rstar)
     return A1 * math.exp(B1 * x) + G1 * math.exp(-D1C * x)
 
 
-def s2(rho):             # eq. (18)
-    return A2 * max(0.0, rho - RHO0) ** 2 / (D1 - rho)
+def s2(rho, rho0=RHO0):          # eq. (18)
+    return A2 * max(0.0, rho - rho0) ** 2 / (D1 - rho)
 
 
 def dp3d_f(x, nu_factor=NU_FACTOR):
@@ -126,6 +126,50 @@ def test_stiffness_rises_without_bound_towards_d1_then_the_bond_caps_it(tmp_path
     assert all(b[1] >= a[1] for a, b in zip(stiff, stiff[1:], strict=False))  # stiffer,
     assert all(b[1] > a[1] for a, b in zip(stiff, stiff[1:], strict=False) if b[2])  # S2
     assert stiff[0][2] and not stiff[-1][2] and stiff[-1][0] >= D1   # the cap at the end
+
+
+def test_against_a_plane_the_particle_meets_its_mirror_image(tmp_path):
+    """dp3D 3.6 against a plane (measured: a sphere pressed between two planes, its axial
+    stress against the overlap, benchmarks/compare_dp3d_column.py): the loading slope is
+    2 S with S = sigma* R (S1(2 delta/R) + S2), the pair law of the particle and its mirror
+    image (overlap 2 delta, R*/2), half the sphere-plane reading S = 2 sigma* R S1(delta/2R)
+    used before. One particle in a periodic x-y square of side 3R below a fixed plane
+    (normal +z at z = 2R), the box face z = -2R below it: its cell is the square times 4R,
+    whatever its height, so rho is fixed."""
+    side, rho0 = 3 * R, 0.05
+    dens = tmp_path / "p_voronoi_dens"
+    dens.write_text(f"# test\n1 {rho0}\n")
+    lmp = lammps.lammps(cmdargs=["-screen", "none", "-log", "none"])
+    for c in ("units si", "atom_style sphere", "atom_modify map array", "newton on",
+              "boundary p p f", "comm_modify cutoff 0.0008",
+              f"region b block {-side / 2!r} {side / 2!r} {-side / 2!r} {side / 2!r} "
+              f"{-2 * R!r} {2 * R!r}", "create_box 2 b",
+              f"create_atoms 2 single 0 0 {R!r}", f"set atom 1 diameter {2 * R!r}",
+              "set atom 1 density 7800",
+              "fix dens all property/atom d_dp3d_rho d_dp3d_rho0 ghost yes",
+              "pair_style dp3d",
+              f"pair_coeff * * hertz {ESTAR!r} large_dens {SIGMA!r} 0 "
+              + " ".join(f"{c!r}" for c in (A1, B1, G1, D1C, A2))
+              + f" {D1!r} {SIGMA_N!r} 2 {NU_FACTOR!r}",
+              "fix wall all dp3d/object plane 0 0 1 2e-4 1",
+              "compute cells all dp3d/radical_cell cutoff 0.0007 box z object wall",
+              f"fix local all dp3d/local_density cells every 1 density0_file {dens}",
+              "timestep 1e-12", "run 0"):
+        lmp.command(c)
+    rho = (4.0 / 3.0) * math.pi * R ** 3 / (side * side * 4 * R)
+    assert rho > rho0                                  # S2 of eq. (18) takes part
+    assert lmp.extract_fix("local", 0, 1, 0) == pytest.approx(rho, rel=1e-12)
+    n_prev, d_prev = 0.0, 0.0
+    try:
+        for delta in (1e-7, 2e-7, 4e-7, 8e-7, 1.6e-6):
+            lmp.command(f"set atom 1 z {2 * R - R + delta:.17g}")
+            lmp.command("run 1")
+            n = -lmp.numpy.extract_atom("f")[0][2]
+            s = SIGMA * R * (s1(2 * delta, rstar=R / 2) + s2(rho, rho0))
+            assert n - n_prev == pytest.approx(2 * s * (delta - d_prev), rel=1e-6), delta
+            n_prev, d_prev = n, delta
+    finally:
+        lmp.close()
 
 
 def test_unloading_tension_break_and_snap_follow_eqs_19_to_23(tmp_path):

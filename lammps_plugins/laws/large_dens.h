@@ -74,6 +74,18 @@ inline double large_dens_slope(const HarthongCoefficients &c, double sigma_star,
   return std::min(k * s, bond_k);
 }
 
+// Against an object (measured on a sphere pressed between two planes, dp3D 3.6): the
+// particle meets its mirror image, as if the object were a second particle, so the
+// stiffness S of eq. (15) is that of the pair with overlap 2 delta and R*/2 (R* of the
+// sphere-object contact, R for a plane): S = sigma* R* (S1(2 delta / R*) + S2), half the
+// particle pair's at delta/R*, its S1 at twice the argument. The slope is k S per delta.
+inline double large_dens_object_slope(const HarthongCoefficients &c, double sigma_star,
+                                      double rstar, double delta, double rho, double rho0,
+                                      double d1, double k, double bond_k)
+{
+  return large_dens_slope(c, sigma_star, 0.5 * rstar, 2.0 * delta, rho, rho0, d1, k, bond_k);
+}
+
 // Eq. (21): the tensile strength of the bond, N_max = sigma_N pi a_b^2.
 inline double bond_strength(double sigma_n, double a_b)
 {
