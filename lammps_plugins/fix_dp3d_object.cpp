@@ -406,10 +406,10 @@ void FixDp3dObject::post_force(int vflag)
         for (int k = 0; k < 3; k++)
           v_obj[k] = wxr[k] + vr * size * radial[k] / rho + disp_rate[k];
       }
-      // sphere against a cylinder: principal radii rp and (1/rp +- 1/RC)^-1 of the relative
-      // curvature; Hertz with their geometric mean (docs/contact_laws.md)
-      const double r2 = 1.0 / (1.0 / rp + (inside ? -1.0 : 1.0) / size);
-      rstar = std::sqrt(rp * r2);
+      // sphere against a cylinder: dp3D 3.6 takes R* = (1/rp -+ 1/RC)^-1, the cylinder as a
+      // sphere of its radius (measured: three spheres in a shrinking cylinder, Storakers's
+      // law, docs/contact_laws.md)
+      rstar = 1.0 / (1.0 / rp + (inside ? -1.0 : 1.0) / size);
     }
     if (delta <= 0.0) {
       for (int k = 0; k < nhistory; k++) history[i][k] = 0.0;

@@ -221,8 +221,8 @@ def test_hertz_against_a_sphere_object():
 @pytest.mark.parametrize("inside", [True, False])
 def test_hertz_against_a_cylinder_from_inside_and_outside(inside):
     """cylin along z (guide 4.3, 2.6's concentric cylinders): a particle inside is pushed
-    towards the axis, one outside away from it; Hertz with the geometric mean of the
-    principal relative radii R and (1/R -+ 1/RC)^-1 (docs/contact_laws.md)."""
+    towards the axis, one outside away from it; Hertz with R* = (1/R -+ 1/RC)^-1, the
+    cylinder taken as a sphere of its radius, as dp3D 3.6 does (docs/contact_laws.md)."""
     rc, delta = 1.0e-3, 2.0e-6
     x = rc - R + delta if inside else rc + R - delta
     side = "inside" if inside else "outside"
@@ -230,7 +230,7 @@ def test_hertz_against_a_cylinder_from_inside_and_outside(inside):
     try:
         lmp.command("run 1")
         r2 = 1.0 / (1.0 / R + (-1.0 if inside else 1.0) / rc)
-        n = 4.0 / 3.0 * ESTAR * math.sqrt(math.sqrt(R * r2)) * delta ** 1.5
+        n = 4.0 / 3.0 * ESTAR * math.sqrt(r2) * delta ** 1.5
         fx = lmp.numpy.extract_atom("f")[0][0]
         assert fx == pytest.approx(-n if inside else n, rel=1e-10)
     finally:
@@ -451,7 +451,7 @@ def test_a_spinning_cylinder_drags_the_particles_at_its_surface_velocity():
     f, _ = _tangential_force_after_one_step(
         f"dp3d/object cylinder 0 0 1 {rc!r} 0 0 0 1 inside rate 0 0 0 0 spin 0 0 {w!r}",
         (rc - R + delta, 0.0, 0.0), dt)
-    rstar = math.sqrt(R / (1.0 / R - 1.0 / rc))        # sqrt(R r2), r2 = (1/R - 1/Rc)^-1
+    rstar = 1.0 / (1.0 / R - 1.0 / rc)       # the cylinder as a sphere of radius Rc (dp3D)
     a = math.sqrt(rstar * delta)
     assert f[1] == pytest.approx(8.0 * GSTAR * a * w * rc * dt, rel=1e-9)
     assert f[2] == 0.0
@@ -468,7 +468,7 @@ def test_wall_friction_sees_the_affine_motion_of_the_particles():
         f"dp3d/object cylinder 0 0 1 {rc!r} 0 0 0 1 inside", (rc - R + delta, 0.0, z0), dt,
         box_fix=f"dp3d/box z rate {rate!r} affine 0 0 1")
     z = x[2]
-    rstar = math.sqrt(R / (1.0 / R - 1.0 / rc))
+    rstar = 1.0 / (1.0 / R - 1.0 / rc)
     a = math.sqrt(rstar * delta)
     # z moved by epsdot dt during the step: 1e-5
     assert f[2] == pytest.approx(-8.0 * GSTAR * a * rate * z * dt, rel=1e-5)
