@@ -326,6 +326,32 @@ def main(argv: list[str] | None = None) -> int:
     except FileExistsError as exc:
         _say(f"dp3d-lmp: error: {exc}")
         return 2
+    except OSError as exc:       # a file-system condition, on one rank or all
+        return _fail(f"dp3d-lmp: error: {exc}", EXIT_OS_ERROR)
+    except Exception:            # a bug: its traceback, and no rank left waiting
+        import traceback
+
+        return _fail("dp3d-lmp: internal error (please report):\n" + traceback.format_exc(),
+                     EXIT_INTERNAL)
+
+
+EXIT_OS_ERROR = 4      # a file or folder could not be read or written (docs/architecture.md)
+EXIT_INTERNAL = 5
+
+
+def _fail(message: str, code: int) -> int:
+    """An error that may have struck one MPI rank alone: that rank says it (naming itself
+    when it is not rank 0) and, under MPI, aborts every rank, so that none waits forever in
+    a collective call for the one that failed."""
+    from mpi4py import MPI
+
+    world = MPI.COMM_WORLD
+    rank = world.Get_rank()
+    where = f" (MPI rank {rank} of {world.Get_size()})" if world.Get_size() > 1 else ""
+    print(message.replace("dp3d-lmp: ", f"dp3d-lmp{where}: ", 1), file=sys.stderr, flush=True)
+    if world.Get_size() > 1:
+        world.Abort(code)
+    return code
 
 
 def _no_space(folder: Path) -> None:

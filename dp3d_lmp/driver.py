@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import os
 from pathlib import Path
 
 from dp3d_lmp.translators.coordfile import (
@@ -30,6 +31,11 @@ THERMO = ("step", "time", "dt", "v_dp3d_density", "v_dp3d_density_geom", "v_dp3d
           "v_dp3d_sig_yy", "v_dp3d_sig_zz", "v_dp3d_sig_xy", "v_dp3d_sig_xz", "v_dp3d_sig_yz",
           "v_dp3d_pressure", "c_dp3d_ke", "v_dp3d_ekin_norm", "v_dp3d_z", "v_dp3d_aoR",
           "c_dp3d_state[1]", "c_dp3d_state[5]", "c_dp3d_state[6]", "atoms")
+
+
+# tests only: the MPI rank named here fails (OSError) after the first chunk, as a rank whose
+# output folder vanished would (tests/test_mpi.py: no rank may hang on the others)
+FAULT_RANK_ENV = "DP3D_LMP_FAULT_RANK"
 
 
 class RunFailed(Exception):
@@ -195,6 +201,8 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
                             "(check safe_dt, fixed_dt and upscale(1))")
                 raise RunFailed(f"LAMMPS stopped after step {int(rec['timestep'])}: "
                                 f"{str(exc).strip()}{hint}") from None
+            if os.environ.get(FAULT_RANK_ENV) == str(rank):
+                raise OSError(f"injected fault on MPI rank {rank} ({FAULT_RANK_ENV})")
             stop = lmp.extract_variable("dp3d_stop") != 0.0
             if stop:  # fix halt ended the chunk early, before its thermo line
                 lmp.command("run 0 post no")

@@ -8,6 +8,7 @@ The density depends only on the box, which both runs move identically: it must a
 to 1e-14.
 """
 
+import os
 import shutil
 import subprocess
 import sys
@@ -146,3 +147,24 @@ def test_kin_energy_control_on_one_and_two_ranks(tmp_path):
     assert one["rate_factor"] != 1.0                      # the control acted
     for k in ("rate_factor", "sig_zz", "density"):
         assert two[k] == pytest.approx(one[k], rel=5e-3), k
+
+
+@pytest.mark.parametrize("rank", [0, 1])
+def test_a_fault_on_one_rank_ends_every_rank(tmp_path, rank):
+    """An error on one MPI rank alone (here an OSError injected on that rank after the first
+    chunk, as when rank 0's output folder vanishes) ends both ranks at once with exit code
+    4, the message printed once, naming the rank, and no traceback; none hangs."""
+    mpirun = BIN / "mpirun"
+    if not mpirun.exists():
+        pytest.skip("the mpich wheel's mpirun is missing")
+    case = tmp_path / "case"
+    shutil.copytree(ROOT / "examples" / "elastic_compaction", case,
+                    ignore=shutil.ignore_patterns("output", "lammps"))
+    env = dict(os.environ, DP3D_LMP_FAULT_RANK=str(rank))
+    out = subprocess.run([str(mpirun), "-np", "2", str(BIN / "dp3d-lmp"), str(case), "--out",
+                          str(tmp_path / "o")], capture_output=True, text=True, timeout=300,
+                         env=env)
+    text = out.stdout + out.stderr
+    assert out.returncode == 4, text
+    assert text.count("injected fault") == 1, text
+    assert f"(MPI rank {rank} of 2)" in text and "Traceback" not in text
