@@ -9,7 +9,8 @@ from pathlib import Path
 from dp3d_lmp.translators.errors import Dp3dInputError
 
 SUBCOMMANDS = ("run", "translate", "coord", "gas", "plot", "info", "view", "tag", "spy",
-               "mixture", "rmobj", "bc", "cut_cyl", "voronoi", "ref_sphere", "ref_rect")
+               "mixture", "rmobj", "bc", "cut_cyl", "voronoi", "ref_sphere", "ref_rect",
+               "signal")
 
 EPILOG = """examples:
   dp3d-lmp examples/elastic_compaction             translate and run; outputs in CASE/output/
@@ -29,6 +30,7 @@ EPILOG = """examples:
   dp3d-lmp voronoi p4kpartp5                       p4kpartp5_voronoi_dens (vdp3D -dens)
   dp3d-lmp ref_sphere p400 12 57                   p400_ref: a reference sphere (-ref_sphere)
   dp3d-lmp ref_rect p400 12 57 --normal z          p400_ref: a reference slice (-ref_rect)
+  dp3d-lmp signal CASE/output clean_stop           ask a running case to stop cleanly
 """
 
 
@@ -49,6 +51,7 @@ EXAMPLES = {
     "cut_cyl": "dp3d-lmp cut_cyl p4000 --radius 8e-3 --inner 2e-3   (writes p4000_rm; "
                "cdp3D -cut_cyl)",
     "voronoi": "dp3d-lmp voronoi p4kpartp5   (writes p4kpartp5_voronoi_dens; vdp3D -dens)",
+    "signal": "dp3d-lmp signal CASE/output write_coord   (dp3D's -write_coord, guide 7.2)",
     "ref_sphere": "dp3d-lmp ref_sphere p400 12 57   (writes p400_ref: centre particle 12, "
                   "through particle 57; vdp3D -ref_sphere)",
     "ref_rect": "dp3d-lmp ref_rect p400 12 57 --normal z   (writes p400_ref: corners at "
@@ -169,6 +172,12 @@ def _parser() -> argparse.ArgumentParser:
     cc.add_argument("--axis", default="z", help="x, y or z (default z)")
     cc.add_argument("--material", type=int, default=0, help="the cylinders' material")
     cc.add_argument("--overwrite", action="store_true")
+    sg = sub.add_parser("signal", help="ask a running case, by its output folder, to write its "
+                        "result rows (write_log), a _coord with its _histc (write_coord), or "
+                        "both and stop (clean_stop), like dp3D's -write_log, -write_coord, "
+                        "-clean_stop (guide 7.2)", **_example("signal"))
+    sg.add_argument("out", type=Path, help="the running case's output folder")
+    sg.add_argument("request", choices=("write_log", "write_coord", "clean_stop"))
     vo = sub.add_parser("voronoi", help="FILE_voronoi_dens: each particle's local density in "
                         "the radical Voronoi tessellation, like vdp3D -dens",
                         **_example("voronoi"))
@@ -269,6 +278,12 @@ def main(argv: list[str] | None = None) -> int:
             target = flag_particles(args.file, args.numbers, args.command, args.overwrite)
             _say(f"wrote {target}")
             return 0
+        if args.command == "signal":
+            from .interrupts import write_request
+
+            _say(f"wrote {write_request(args.out, args.request)}: the case reads it within "
+                 "a few hundred steps")
+            return 0
         if args.command == "voronoi":
             from .view import write_voronoi_densities
 
@@ -326,6 +341,9 @@ def main(argv: list[str] | None = None) -> int:
     except FileExistsError as exc:
         _say(f"dp3d-lmp: error: {exc}")
         return 2
+    except KeyboardInterrupt:    # before the run's loop, which stops cleanly by itself
+        _say("dp3d-lmp: interrupted before the run started; nothing was written")
+        return 128 + 2
     except OSError as exc:       # a file-system condition, on one rank or all
         return _fail(f"dp3d-lmp: error: {exc}", EXIT_OS_ERROR)
     except Exception:            # a bug: its traceback, and no rank left waiting
@@ -397,6 +415,13 @@ def _run(args: argparse.Namespace) -> int:
     except RunFailed as exc:
         _say(f"dp3d-lmp: run failed: {exc}\n(see {out / 'log'})")
         return 3
+    if rec.get("stopped_by"):
+        from .interrupts import SIGNAL_EXIT
+
+        _say(f"stopped by {rec['stopped_by']} at step {int(rec['timestep'])}: density "
+             f"{rec['density']:.4f}; the last _coordNNNN and its _NNNN_histc in {out} are "
+             "the state to restart from")
+        return SIGNAL_EXIT.get(str(rec["stopped_by"]), 0)
     _say(f"done at step {int(rec['timestep'])}: density {rec['density']:.4f}, pressure "
          f"{rec['pressure']:.4e} Pa")
     _say(f"dp3D outputs (log, tstress, zave, _coordNNNN) are in {out}")

@@ -22,6 +22,7 @@ from dp3d_lmp.translators.fortran import format_e
 from dp3d_lmp.translators.histc import header as histc_header
 from dp3d_lmp.translators.lammps_input import CHUNK_KEYWORDS, RUN_CHUNK, Translation
 
+from .interrupts import RunControl
 from .progress import RECORD_KEY, Progress
 from .schedule import QUANTITY, Schedule
 from .writers import CSTATUS_COLUMNS, TSTRESS_COLUMNS, ZAVE_COLUMNS, ColumnFile, LogFile
@@ -167,8 +168,8 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
             if tr.meta.get("particle_stress") and not tr.meta.get("particle_virial_in_case"):
                 lmp.command("compute dp3d_pvirial all dp3d/particle_virial")  # _coord columns
             tracked = any(p.tagged or p.spied for p in tr.coord.particles)
-            if tr.case.schedule("writing contact history files")[0] != "none" or tracked:
-                lmp.command("compute dp3d_contacts all dp3d/contacts")
+            # the contacts' _histc: on its schedule, and at a clean stop (runtime control)
+            lmp.command("compute dp3d_contacts all dp3d/contacts")
             lmp.command("run 0")
         except Exception as exc:  # LAMMPS reports a bad generated input this way
             raise RunFailed(f"LAMMPS refused the generated input: {exc}") from None
@@ -190,6 +191,8 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
         n_atoms = rec["atoms"]
         progress_line = Progress(tr.case.termination, rec)
         light = _light_variables(tr)
+        control = RunControl(out_dir, world)     # signals and 'dp3d-lmp signal' requests
+        stopped_by = ""
         while True:
             try:
                 lmp.command(f"run {RUN_CHUNK} {CHUNK_KEYWORDS}")
@@ -210,6 +213,14 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
             _check_health(now, n_atoms)
             out_due, coord_due, histc_due = (out_sched.due(now), coord_sched.due(now),
                                              histc_sched.due(now))
+            asked = control.check()
+            if "clean_stop" in asked and not stop:   # a _coord, its _histc, the rows; stop
+                stopped_by = control.caught or "a clean_stop request"
+                stop = True
+                out_due = coord_due = histc_due = True
+            out_due = out_due or "write_log" in asked
+            if "write_coord" in asked:
+                coord_due = histc_due = True
             if out_due or coord_due or histc_due or stop:
                 rec = _record(lmp, full)
             else:
@@ -235,11 +246,14 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
                 break
             if rank == 0 and int(rec["timestep"]) % (100 * RUN_CHUNK) == 0:
                 progress(progress_line.line(rec))
+        control.restore()
         if log:
             log.line("")
-            log.line(f"simulation terminated at step {int(rec['timestep'])}, time "
+            how = f"stopped by {stopped_by}" if stopped_by else "terminated"
+            log.line(f"simulation {how} at step {int(rec['timestep'])}, time "
                      f"{rec['time']:.6e} s: density {rec['density']:.5f}, "
                      f"pressure {rec['pressure']:.5e} Pa")
+        rec["stopped_by"] = stopped_by      # type: ignore[assignment]
         return rec
     except RunFailed as exc:
         if log:

@@ -10,7 +10,7 @@ from pathlib import Path
 from dp3d_lmp.translators.errors import Dp3dInputError
 
 # what a run writes into its output folder (docs/outputs.md)
-RUN_FILES = ("log", "tstress", "zave", "cstatus", "object", "warnings")
+RUN_FILES = ("log", "tstress", "zave", "cstatus", "object", "warnings", "dp3d_request")
 RUN_PATTERNS = (re.compile(r"_coord\d{4}"), re.compile(r"_\d{4}_histc"),
                 re.compile(r"_tag\d{6}_\d{6}"), re.compile(r"_spy\d{6}"))
 RUN_FOLDERS = ("lammps",)

@@ -1,0 +1,95 @@
+"""Runtime control (guide 7.2): SIGINT or SIGTERM stops a run cleanly on every rank (a
+final _coord with its _histc, the rows, a log line saying why, exit 128 + the signal, no
+traceback), and the stopped run restarts from its files; 'dp3d-lmp signal OUT
+write_coord' makes a running case write a _coord and its _histc and go on."""
+
+import re
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from dp3d_lmp.translators.coordfile import read_coord
+
+ROOT = Path(__file__).resolve().parents[1]
+BIN = Path(sys.executable).parent
+
+
+def _case(tmp_path: Path) -> Path:
+    case = tmp_path / "case"
+    shutil.copytree(ROOT / "examples" / "elastic_compaction", case,
+                    ignore=shutil.ignore_patterns("output", "lammps"))
+    return case
+
+
+def _start(cmd: list[str]) -> subprocess.Popen:
+    return subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+
+
+def _wait_for_rows(out: Path, rows: int, proc: subprocess.Popen, timeout: float = 120.0):
+    """Until the run's tstress has this many rows (the loop is running)."""
+    t0 = time.time()
+    while time.time() - t0 < timeout:
+        t = out / "tstress"
+        if t.exists() and len(t.read_text().splitlines()) > rows:
+            return
+        assert proc.poll() is None, proc.communicate()[0]
+        time.sleep(0.05)
+    raise AssertionError("the run wrote no rows")
+
+
+@pytest.mark.parametrize("ranks, sig", [(1, signal.SIGINT), (1, signal.SIGTERM),
+                                        (2, signal.SIGINT)])
+def test_a_signal_stops_the_run_cleanly_and_it_restarts(tmp_path, ranks, sig):
+    mpirun = BIN / "mpirun"
+    if ranks > 1 and not mpirun.exists():
+        pytest.skip("the mpich wheel's mpirun is missing")
+    case, out = _case(tmp_path), tmp_path / "o"
+    cmd = [str(BIN / "dp3d-lmp"), str(case), "--out", str(out)]
+    proc = _start([str(mpirun), "-np", str(ranks), *cmd] if ranks > 1 else cmd)
+    _wait_for_rows(out, 2, proc)
+    proc.send_signal(sig)                      # mpiexec passes it on to every rank
+    text = proc.communicate(timeout=120)[0]
+    assert proc.returncode == 128 + sig, text
+    assert "Traceback" not in text and text.count(f"stopped by {sig.name}") == 1, text
+    log = (out / "log").read_text()
+    assert re.search(rf"simulation stopped by {sig.name} at step \d+", log), log[-500:]
+    coords = sorted(p for p in out.glob("_coord*") if p.name[6:].isdigit())
+    last = coords[-1]
+    histc = out / f"_{last.name[6:]}_histc"
+    assert histc.exists() and f"wrote {histc.name}" in log
+    step = int(re.search(r"stopped by \w+ at step (\d+)", log).group(1))
+    assert f"wrote {last.name} at step {step}" in log
+    assert int(float((out / "tstress").read_text().splitlines()[-1].split()[0])) == step
+    # the restart: the last _coord and its _histc as a new case's coordinate file
+    again = tmp_path / "again"
+    again.mkdir()
+    shutil.copy(last, again / "restart")
+    shutil.copy(histc, again / "restart_histc")
+    text = (case / "input_dp3D").read_text().replace("\ngas200\n", "\nrestart\n")
+    assert "\nrestart\n" in text
+    (again / "input_dp3D").write_text(text)
+    done = subprocess.run([str(BIN / "dp3d-lmp"), "translate", str(again)], capture_output=True,
+                          text=True, timeout=120)
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert (again / "lammps" / "contact_history.si").exists()
+    assert read_coord(again / "restart").n_particles == read_coord(case / "gas200").n_particles
+
+
+def test_signal_write_coord_asks_a_running_case_for_a_coord(tmp_path):
+    case, out = _case(tmp_path), tmp_path / "o"
+    proc = _start([str(BIN / "dp3d-lmp"), str(case), "--out", str(out)])
+    _wait_for_rows(out, 2, proc)
+    asked = subprocess.run([str(BIN / "dp3d-lmp"), "signal", str(out), "write_coord"],
+                           capture_output=True, text=True, timeout=60)
+    assert asked.returncode == 0, asked.stdout + asked.stderr
+    text = proc.communicate(timeout=300)[0]
+    assert proc.returncode == 0, text                     # the run went on to its end
+    log = (out / "log").read_text()
+    # a _histc beside a _coord written off the schedule (the example writes none itself)
+    assert re.search(r"wrote _\d{4}_histc", log), log[-800:]
+    assert not (out / "dp3d_request").exists()
