@@ -331,7 +331,7 @@ def main(argv: list[str] | None = None) -> int:
         if args.command == "coord":
             from .dumps import dumps_to_coords
 
-            written = dumps_to_coords(args.dumps, args.out, args.overwrite)
+            written = dumps_to_coords(args.dumps, args.out, args.overwrite, report=_say)
             _say(f"wrote {len(written)} _coord files in {args.out}")
             return 0
         return _run(args)

@@ -8,6 +8,7 @@ a dozen lines to read, and it keeps a heavy dependency out of the install
 
 from __future__ import annotations
 
+import gzip
 import json
 from dataclasses import dataclass
 from pathlib import Path
@@ -30,15 +31,51 @@ class DumpFrame:
     columns: dict[str, list[float]]
 
 
+def _dump_lines(p: Path) -> list[str]:
+    try:
+        if p.suffix == ".gz":
+            with gzip.open(p, "rt") as fh:
+                return fh.read().splitlines()
+        return p.read_text().splitlines()
+    except (UnicodeDecodeError, OSError, EOFError) as exc:
+        raise Dp3dInputError(f"not a LAMMPS text dump (plain or .gz): {exc}", str(p)) from None
+
+
+# positions a dump may hold: plain, unwrapped (image flags applied) or scaled (0..1)
+_POSITIONS = (("x", "y", "z"), ("xu", "yu", "zu"), ("xs", "ys", "zs"))
+
+
+def _positions(cols: dict[str, list[float]], box: tuple[float, ...]) -> None:
+    """x, y, z in box units from whichever kind the dump holds, inside the box (unwrapped
+    positions are wrapped back, as dp3D's coordinate files hold them)."""
+    for kind in _POSITIONS:
+        if all(k in cols for k in kind):
+            break
+    else:
+        return
+    for a, name in enumerate(kind):
+        lo, hi = box[a], box[a + 3]
+        vals = cols[name]
+        if name.endswith("s"):
+            vals = [lo + v * (hi - lo) for v in vals]
+        elif name.endswith("u"):
+            vals = [lo + (v - lo) % (hi - lo) for v in vals]
+        cols["xyz"[a]] = vals
+
+
 def read_dump(path: str | Path) -> list[DumpFrame]:
     p = Path(path)
     if not p.is_file():
         raise Dp3dInputError("dump file not found", str(p))
-    lines = p.read_text().splitlines()
+    lines = _dump_lines(p)
     frames: list[DumpFrame] = []
     i = 0
     try:
         while i < len(lines):
+            # 'dump_modify units yes / time yes' put these items before the step
+            while lines[i].startswith(("ITEM: UNITS", "ITEM: TIME")) and \
+                    not lines[i].startswith("ITEM: TIMESTEP"):
+                i += 2
             if not lines[i].startswith("ITEM: TIMESTEP"):
                 raise ValueError(f"line {i + 1}: expected 'ITEM: TIMESTEP'")
             step = int(lines[i + 1])
@@ -56,6 +93,7 @@ def read_dump(path: str | Path) -> list[DumpFrame]:
                     cols[k].append(float(v))
             box = (bounds[0][0], bounds[1][0], bounds[2][0], bounds[0][1], bounds[1][1],
                    bounds[2][1])
+            _positions(cols, box)
             frames.append(DumpFrame(step, box, cols))
             i += 9 + n
     except (ValueError, IndexError) as exc:
@@ -95,13 +133,22 @@ def frame_to_coord(frame: DumpFrame, original: CoordFile, scale: float) -> Coord
     return in_millimetres(c, "mm") if scale == LENGTH_SCALES["mm"] else c
 
 
-def dumps_to_coords(dumps: list[Path], out_dir: Path, overwrite: bool = False) -> list[Path]:
+def dumps_to_coords(dumps: list[Path], out_dir: Path, overwrite: bool = False,
+                    report=None) -> list[Path]:
+    """_coordNNNN files from the dumps' frames in step order; report (if given) is told
+    which step and dump each came from."""
     written: list[Path] = []
     out_dir.mkdir(parents=True, exist_ok=True)
     frames: list[tuple[DumpFrame, dict]] = []
+    seen: dict[int, Path] = {}
     for d in dumps:
         meta = find_case_meta(d)
-        frames += [(f, meta) for f in read_dump(d)]
+        for f in read_dump(d):
+            if f.timestep in seen:     # two dumps of one step: which one is meant?
+                raise Dp3dInputError(f"step {f.timestep} is also in {seen[f.timestep]}: give "
+                                     "each step once", str(d))
+            seen[f.timestep] = d
+            frames.append((f, meta))
     frames.sort(key=lambda fm: fm[0].timestep)
     originals: dict[str, CoordFile] = {}
     for n, (frame, meta) in enumerate(frames, start=1):
@@ -118,4 +165,6 @@ def dumps_to_coords(dumps: list[Path], out_dir: Path, overwrite: bool = False) -
                                  str(target))
         target.write_text(format_coord(c))
         written.append(target)
+        if report:
+            report(f"{target.name}: step {frame.timestep} of {seen[frame.timestep].name}")
     return written

@@ -93,6 +93,8 @@ def test_lmp_in_follows_the_same_trajectory(example_copy, tmp_path):
     written = dumps_to_coords(dumps, tmp_path / "coords")
     assert len(written) == len(dumps)
     frame = read_dump(moved / "dumps" / "coord.0.lammpstrj")[0]
+    # the dump names each particle's dp3D material (LAMMPS type = material + 1)
+    assert frame.columns["material"] == [t - 1 for t in frame.columns["type"]]
     first = read_coord(written[0])
     ids = [int(v) for v in frame.columns["id"]]
     for k, i in enumerate(ids):

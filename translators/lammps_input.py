@@ -106,16 +106,21 @@ thermo_style custom step time dt v_dp3d_density v_dp3d_pressure v_dp3d_z v_dp3d_
 thermo_modify norm no
 thermo {dump_every}
 shell mkdir ${{dp3d_dir}}/dumps
-dump dp3d_coord all custom {dump_every} ${{dp3d_dir}}/dumps/coord.*.lammpstrj id type x y z radius
-dump_modify dp3d_coord sort id format float %20.12e
+# 'material' is the dp3D material number (LAMMPS type = material + 1: type 1 is material 0,
+# the objects')
+variable dp3d_material atom type-1
+dump dp3d_coord all custom {dump_every} ${{dp3d_dir}}/dumps/coord.*.lammpstrj &
+  id type v_dp3d_material x y z radius
+dump_modify dp3d_coord sort id format float %20.12e format 3 %.0f colname v_dp3d_material material
 
 run 0 post no
 # one run, which fix dp3d_halt ends at the step the termination conditions are met
 # (dp3d-lmp runs the same steps in chunks of {RUN_CHUNK}, writing dp3D's files between them)
 run {LMP_MAX_STEPS} {LMP_RUN_KEYWORDS}
 run 0 post no
-write_dump all custom ${{dp3d_dir}}/dumps/coord.final.lammpstrj id type x y z radius &
-  modify sort id format float %20.12e
+write_dump all custom ${{dp3d_dir}}/dumps/coord.final.lammpstrj &
+  id type v_dp3d_material x y z radius &
+  modify sort id format float %20.12e format 3 %.0f colname v_dp3d_material material
 print "dp3d: terminated at step $(step) time $(time) density $(v_dp3d_density)"
 """
 
