@@ -7,8 +7,8 @@ DP3D_DIR holds dp3D 3.6's executables (dp3D_seq), from its public release. The c
 written here (never taken from the release): four spheres of R = 0.1 mm along x, touching,
 in a periodic box 0.8 x 0.3 x 0.3 mm, compressed along x at a constant strain rate with
 affine motion, so that the chain stays in equilibrium and every contact carries the same
-normal force N = -sigma_xx Ly Lz (Love's stress of the four contacts: the notes'
-dp3d_release.md method). Each code's overlap comes from its own box: delta = 2R - Lx/4,
+normal force N = -sigma_xx Ly Lz (Love's stress of the four contacts: the method of
+docs/dp3d_laws_side_by_side.md). Each code's overlap comes from its own box: delta = 2R - Lx/4,
 Lx from the box line of its _coordNNNN files, written with tstress on the same schedule.
 Prints N(delta/R) of both codes on dp3D's outputs, their ratio, and its RMS and largest
 deviation from 1. A low --young makes large_dens's cap K = 2 E* f a act.

@@ -1,7 +1,7 @@
 // Our own declaration of the LAMMPS plugin registration record.
 // The wheel does not ship lammpsplugin.h; the member order below is the
 // one checked against the pinned 22 Jul 2025 build
-// (../shared/notes/lammps_22Jul2025.md, section 11).
+// (docs/references.md section 4).
 #ifndef DP3D_LAMMPSPLUGIN_ABI_H
 #define DP3D_LAMMPSPLUGIN_ABI_H
 

@@ -57,7 +57,7 @@ class PairDp3d : public Pair {
   double **mu;        // friction coefficient
   double **sigma_star;    // Storakers strength sigma* of the pair (Pa), eq. (6)
   double **hardening;     // M = 1/m, eq. (5)
-  double **plastic_c2;          // c(M)^2 of the pair (notes 1), set by init_one
+  double **plastic_c2;          // c(M)^2 of the pair (docs/references.md section 1), set by init_one
   double **plastic_prefactor;   // K of eq. (6), N = K R*^(1-M/2) delta^(1+M/2)
   double **estar_coated;     // E* with both moduli multiplied by fact_mult, Fig. 30
   double **gstar_coated;     // G* likewise, for Mindlin friction on branch 2
@@ -74,7 +74,7 @@ class PairDp3d : public Pair {
   int normal, tangential;    // the laws, the same for every type pair
   int affine;                // add the affine velocity of the box to the contact slip
   int no_elasticity;         // plastic from the first contact (no_elasticity keyword)
-  int prefactor_storakers;   // eq. (6) prefactor 2^(1-M/2) (notes 1) instead of 2^(1-M)
+  int prefactor_storakers;   // eq. (6) prefactor 2^(1-M/2) (docs/references.md section 1) instead of 2^(1-M)
   int rot_elast_only;        // non-elastic contacts neither see nor drive rotations
   int material_stress;       // tally the per-material stress of eq. (64) on energy steps
   int particle_stress;       // tally each particle's branch virial on energy steps

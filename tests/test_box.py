@@ -62,7 +62,7 @@ def test_constant_velocity():
 def test_affine_slip_of_a_sheared_contact():
     """A pair at 45 degrees under pure shear (x extends, y shortens) slides tangentially at
     epsdot * r; with the affine correction the Mindlin force grows as 8 G* a epsdot r t
-    (notes section 4), although the particles have no velocity."""
+    (docs/references.md section 4), although the particles have no velocity."""
     d, delta, rate, dt, steps = 1e-4, 1e-7, 1e-2, 1e-6, 50
     r = d - delta
     c = r / math.sqrt(2.0) / 2.0
@@ -105,7 +105,8 @@ def coordination_without_rattlers(coord) -> float:
 
 def test_pressure_control_jams_a_frictionless_packing(tmp_path):
     """pressure=1 MPa: the proportional controller reaches and holds the pressure; the
-    frictionless packing jams near phi_J = 0.64 with isostatic Z = 6 (notes section 7)."""
+    frictionless packing jams near phi_J = 0.64 with isostatic Z = 6 (docs/references.md
+    section 6)."""
     case, rows = _run_case(tmp_path, lambda s: s.replace(
         "density>=0.6700E+00", "epsvdot<=0.1000E-07\ntime>=0.2000E+05").replace(
         "epszdot=-0.1000E-03", "epszdot=-0.1000E-03\npressure=0.1000E+07"))
@@ -150,7 +151,7 @@ def test_equal_stress_is_refused_with_its_reason(tmp_path):
 
 def test_jamming_of_400_frictionless_monodisperse_spheres(tmp_path):
     """Frictionless monodisperse jamming: phi in [0.62, 0.65], Z in [5.7, 6.3] without
-    rattlers (O'Hern et al. 2003; notes section 7)."""
+    rattlers (O'Hern et al. 2003; docs/references.md section 6)."""
     from dp3d_lmp.translators.gas import generate_gas
 
     case = tmp_path / "jam"

@@ -68,7 +68,8 @@ def test_dp3d_jkr(delta, r2):
 
 
 def test_dp3d_jkr_reference_value():
-    """The notes' table: dp3D-JKR with w = 1 at R = 1, 2 mm, delta = 10 um is 0.511467 N."""
+    """dp3D's JKR (docs/references.md section 2) with w = 1 at R = 1, 2 mm, delta = 10 um
+    is 0.511467 N."""
     lmp = pair_lmp("jkr 1.0")
     f, _ = forces(lmp)
     assert f[1][0] == pytest.approx(0.511467, rel=1e-6)

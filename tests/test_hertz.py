@@ -42,7 +42,7 @@ def test_hertz_force_matches_eq1(newton):
     estar = effective_modulus(E, NU, E, NU)
     f, _, _ = two_particles(R1, R2, DELTA, estar, newton)
     expected = hertz_reference(estar, R1, R2, DELTA)
-    # the team's reference value for these numbers (notes/lammps_22Jul2025.md, section 1)
+    # Hertz's force (docs/references.md section 5) for these numbers, computed once
     assert expected == pytest.approx(0.598166, rel=1e-6)
     assert -f[0][0] == pytest.approx(expected, rel=1e-12)   # repulsive: particle 1 pushed -x
     assert f[1][0] == pytest.approx(expected, rel=1e-12)

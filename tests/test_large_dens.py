@@ -4,8 +4,9 @@ the inversion through their midpoint): the local density is rho = (4/3) pi R^3 /
 set by the box size alone.
 
 The Harthong coefficients of most tests here are test values, chosen to exercise each term;
-the published ones (notes 3), dp3d-lmp's defaults, are checked against the paper's values.
-The law is dp3D 3.6's (notes dp3d_release.md): slope min(k S, K), K = 2 E* f a,
+the published ones (docs/references.md section 3), dp3d-lmp's defaults, are checked
+against the paper's values.
+The law is dp3D 3.6's (docs/references.md section 8): slope min(k S, K), K = 2 E* f a,
 a = sqrt(2 R* delta)."""
 
 import math
@@ -20,7 +21,7 @@ RSTAR = R / 2
 ESTAR = 1.0e11
 SIGMA = 1.0e8            # sigma* of eq. (16)
 NU_FACTOR = 1.0          # dp3D's f(a/R, nu) at nu = 0.34
-# dp3D 3.6's f(a/R) at nu = 0.34, measured (notes dp3d_release.md)
+# dp3D 3.6's f(a/R) at nu = 0.34, measured (docs/references.md section 8)
 F_POINTS = ((0.0, 1.0), (0.071, 1.035), (0.142, 1.075), (0.224, 1.129), (0.316, 1.200),
             (0.447, 1.320), (0.547, 1.470))
 A1, B1, G1, D1C, A2 = 1.0, 2.0, 0.5, 3.0, 10.0     # alpha1 beta1 gamma1 delta1 alpha2
@@ -200,14 +201,15 @@ def test_unloading_tension_break_and_snap_follow_eqs_19_to_23(tmp_path):
 
 
 def harthong_force(c, x):
-    """F/(K2 R^2) of the paper's law integrated at h/R = x without S2 (notes 3):
+    """F/(K2 R^2) of the paper's law integrated at h/R = x without S2 (references.md sec. 3):
     (alpha1/beta1)(exp(beta1 x) - 1) + (gamma1/delta1)(1 - exp(-delta1 x))."""
     return (c["alpha1"] / c["beta1"] * math.expm1(c["beta1"] * x)
             - c["gamma1"] / c["delta1"] * math.expm1(-c["delta1"] * x))
 
 
 def test_the_published_coefficients_give_the_papers_check_values():
-    """Harthong et al. (2009), notes 3: at n = 0.24 the coefficients are 0.8308, 1.96,
+    """Harthong et al. (2009), docs/references.md section 3: at n = 0.24 the coefficients
+    are 0.8308, 1.96,
     4.7209, 8, 13.2, and the integrated law F/(K2 R^2) is 0.417, 0.557, 1.285 and 3.175 at
     h/R = 0.10, 0.15, 0.5 and 1.0 (the paper's check values, to their 3 decimals)."""
     from dp3d_lmp.translators.large_dens import published_harthong_coefficients

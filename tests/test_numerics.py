@@ -34,7 +34,8 @@ def test_time_step_is_safe_dt_times_rayleigh_time():
 
 
 def test_cundall_damping():
-    """fix damping/cundall: F_k <- F_k - gamma |F_k| sign(F_k v_k) (notes 7); a component
+    """fix damping/cundall: F_k <- F_k - gamma |F_k| sign(F_k v_k) (docs/references.md
+    section 4); a component
     with v_k = 0 is reduced too in this LAMMPS (sign(0) = +1)."""
     gamma = 0.05
     lmp = lammps.lammps(cmdargs=["-screen", "none", "-log", "none"])

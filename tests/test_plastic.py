@@ -1,5 +1,5 @@
 """Storakers plastic loading (guide eqs. 5-9) and Mesarovic-Johnson unloading (eq. 10),
-on two particles, against references written here from the notes (sections 1-2)."""
+on two particles, against references written here from docs/references.md (sections 1-2)."""
 
 import math
 
@@ -16,7 +16,7 @@ SIGMA_STAR = 1.0 / (1.0 / SIGY + 1.0 / SIGY)       # eq. (6) as printed
 
 
 def c2(m):
-    return 1.43 * math.exp(-0.97 * m)              # notes 1
+    return 1.43 * math.exp(-0.97 * m)              # docs/references.md section 1
 
 
 def n_plast(delta, m=0.0, prefactor="printed"):
@@ -30,12 +30,13 @@ def n_hertz(delta):
 
 
 def delta_yield():
-    """Perfectly plastic switch, eq. (9): (81 pi^2 / 4) c^4 sigma*^2 R* / E*^2 (notes 1)."""
+    """Perfectly plastic switch, eq. (9): (81 pi^2 / 4) c^4 sigma*^2 R* / E*^2
+    (docs/references.md section 1)."""
     return 81 * math.pi ** 2 / 4 * c2(0.0) ** 2 * SIGMA_STAR ** 2 * RSTAR / ESTAR ** 2
 
 
 def mj(delta, delta_max, m=0.0):
-    """Eq. (10) without adhesion, x from the overlap (notes 2)."""
+    """Eq. (10) without adhesion, x from the overlap (docs/references.md section 2)."""
     nmax = n_plast(delta_max, m)
     a0 = math.sqrt(2 * c2(m) * RSTAR * delta_max)
     p0 = nmax / (math.pi * a0 * a0)
@@ -73,7 +74,8 @@ def test_elastic_then_plastic_loading():
     p = Pair()
     assert p.force_at(0.5 * dy) == pytest.approx(n_hertz(0.5 * dy), rel=1e-12)
     assert p.force_at(2.0 * dy) == pytest.approx(n_plast(2.0 * dy), rel=1e-12)
-    # eq. (7): 6 pi sigma* c^2 R* delta; mean pressure N / (pi a^2) = 3 sigma* (notes 1)
+    # eq. (7): 6 pi sigma* c^2 R* delta; mean pressure N / (pi a^2) = 3 sigma*
+    # (docs/references.md section 1)
     d = 3.0 * dy
     f = p.force_at(d)
     assert f == pytest.approx(6 * math.pi * SIGMA_STAR * c2(0) * RSTAR * d, rel=1e-12)

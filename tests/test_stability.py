@@ -213,7 +213,8 @@ def test_strong_adhesion_with_snap_off_on_unloading(tmp_path):
 
 def test_large_dens_compaction_to_095(tmp_path):
     """large_dens (guide 2.7, d1 = 1) from the gas to a relative density of 0.95, with
-    Harthong et al.'s coefficients for n = Mstrain = 0 (the defaults, notes 3), whose eq.
+    Harthong et al.'s coefficients for n = Mstrain = 0 (the defaults, docs/references.md
+    section 3), whose eq.
     (18) term hardens the packing as the local densities approach 1: the compaction reaches
     0.95 bounded, its pressure rising all the way and faster at the end (the density
     hardening), with the local densities refreshed along the run."""

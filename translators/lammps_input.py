@@ -224,8 +224,8 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
         mix = plastic_options.setdefault("sigma_mixing", EQ6_DEFAULTS["sigma_mixing"])
         notes.append(f"plasticity: Storakers eq. (6) with the {pre} prefactor "
                      f"({'2^(1-M)' if pre == 'printed' else '2^(1-M/2)'}), c^2 = 1.43 "
-                     f"exp(-0.97 M) (notes 1), sigma* mixing {mix}; Mesarovic-Johnson "
-                     "unloading, eq. (10)")
+                     f"exp(-0.97 M) (docs/references.md section 1), sigma* mixing {mix}; "
+                     "Mesarovic-Johnson unloading, eq. (10)")
     extra_files: dict[str, str] = {}
     histc = Path(coord.path + "_histc") if coord.path else None
     if large_dens is not None:
@@ -469,7 +469,8 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         "# Contact laws of guide 2.2: Hertz normal law, eq. (1), with E* of each material",
         "# pair; adhesion (eq. 2) and friction (eq. 4) only where w or mu is non-zero",
         "# affine yes: the slip of a contact includes the affine velocity of the deforming",
-        "# box, which 'fix deform remap x' leaves out of the particle velocities (notes 4)",
+        "# box, which 'fix deform remap x' leaves out of the particle velocities",
+        "# (docs/references.md section 4)",
         "pair_style dp3d" + (" affine yes" if any(rates) and _has_friction(laws) else "")
         + _plastic_style(case, plastic_options)
         + (" history_file ${dp3d_dir}/contact_history.si" if restart_history else "")
@@ -527,7 +528,7 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
                 *[p.command + (f" area dp3d_area_{p.number}" if p.fix_id in areas else "")
                   for p in planes]]
     if damping:
-        out += ["# Cundall local non-viscous damping (notes section 7)",
+        out += ["# Cundall local non-viscous damping (docs/references.md section 4)",
                 f"fix dp3d_damping all damping/cundall {damping:.10e} {damping:.10e}"]
     ref_lines, ref_formulas = ([], {}) if reference is None else reference_commands(
         reference, scale, packing, _reference_stress(case, reference))

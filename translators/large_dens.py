@@ -1,11 +1,12 @@
 """large_dens (guide 2.7, eqs. 13-23): the inputs of the high-density contact law.
 
 The coefficients alpha1, beta1, gamma1, delta1 and alpha2 of eqs. (17)-(18) are those of
-Harthong et al. (2009), eqs. (10)-(11), for the hardening exponent n = Mstrain (notes 3):
+Harthong et al. (2009), eqs. (10)-(11), for the hardening exponent n = Mstrain
+(docs/references.md section 3):
 published_harthong_coefficients(). A file 'harthong_coefficients' beside input_dp3D, one
 'name=value' per line, overrides them (the log says which were used).
 
-The law as dp3D 3.6 computes it (notes dp3d_release.md, measured): the loading slope
+The law as dp3D 3.6 computes it (docs/references.md section 8, measured): the loading slope
 dN/d(delta) = min(2 S, K) of eq. (14) (k = 2; k = 1, the paper's dF = S dh, is the option
 '--large-dens-slope paper'), K = 2 E* f a with the geometric a = sqrt(2 R* delta) and dp3D's
 f(a/R, nu) (laws/large_dens.h), d1 = 1 (dp3D accepts only the bare keyword or 1).
@@ -34,13 +35,13 @@ HARTHONG_NAMES = ("alpha1", "beta1", "gamma1", "delta1", "alpha2")
 # the slope k S of eq. (14): dp3D 3.6 and the guide as printed (2), Harthong et al. (1)
 LARGE_DENS_SLOPES = {"dp3d": 2.0, "paper": 1.0}
 # dp3D's f(a/R, nu) - 1 at nu = 0.2 over its value at nu = 0.34 (a/R = 0.316: 1.223 and
-# 1.200, notes dp3d_release.md): f - 1 scales linearly in nu through these two points
+# 1.200, docs/references.md section 8): f - 1 scales linearly in nu through these two points
 F_NU_SLOPE = (0.223 / 0.200 - 1.0) / (0.34 - 0.20)
 # strain between two tessellations: the local densities change by about this fraction
 # (benchmarks/large_dens_refresh.py measures what it costs in accuracy and time)
 REFRESH_STRAIN = 1.0e-3
 MAX_REFRESH_STEPS = 10000
-# ghost cutoff of the tessellation, in largest diameters (notes: lammps_22Jul2025 section 6)
+# ghost cutoff of the tessellation, in largest diameters (docs/references.md section 4)
 VORONOI_GHOST_DIAMETERS = 3.0
 
 
@@ -53,7 +54,8 @@ class LargeDensLaw:
 
 
 def published_harthong_coefficients(n: float) -> dict[str, float]:
-    """Harthong et al. (2009) eqs. (10)-(11) for the hardening exponent n (notes 3)."""
+    """Harthong et al. (2009) eqs. (10)-(11) for the hardening exponent n
+    (docs/references.md section 3)."""
     return {"alpha1": 0.97 - 0.58 * n, "beta1": 1.75 * (1.0 + n / 2.0),
             "gamma1": 15.0 / (1.0 + 3.0 * n) - 4.0, "delta1": 8.0,
             "alpha2": 15.0 * (1.0 - n / 2.0)}
@@ -82,7 +84,7 @@ def large_dens_law(case: Case, slope: str = "dp3d") -> LargeDensLaw | None:
 
 def large_dens_d1(case: Case) -> float | None:
     """d1 of eq. (18) (large_dens=d1; the bare keyword is 1), or None without large_dens.
-    dp3D 3.6 refuses any other value than 1 (measured: notes dp3d_release.md)."""
+    dp3D 3.6 refuses any other value than 1 (measured: docs/references.md section 8)."""
     d1 = case.value("general key words", "large_dens")
     if d1 is None:
         return None

@@ -5,7 +5,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-# Target inertial number I = epsdot d sqrt(s rho/P) of the upscaled run (notes section 8:
+# Target inertial number I = epsdot d sqrt(s rho/P) of the upscaled run (docs/references.md
+# section 7:
 # quasi-static below 1e-3). The normalised kinetic energy of guide eq. (24) scales as I^2
 # (both go as s rho epsdot^2 d^2 / P), so I = 10^-3.5 aims at the guide's quasi-static
 # range 1e-8 - 1e-7 for eq. (24) (docs/numerics.md).
@@ -13,7 +14,7 @@ INERTIAL_NUMBER_TARGET = 10 ** -3.5
 # Reference stress of the computed upscaling under strain control: the mean stress of
 # Hertzian packings at contact indentations delta/R of order 1e-3 is about 1e-4 E*.
 REFERENCE_STRESS_FRACTION_OF_ESTAR = 1.0e-4
-# Above this inertial number a compaction is not quasi-static (notes section 8).
+# Above this inertial number a compaction is not quasi-static (docs/references.md section 7).
 QUASI_STATIC_INERTIAL_NUMBER = 1.0e-3
 
 
@@ -24,7 +25,7 @@ def effective_modulus(e1: float, nu1: float, e2: float, nu2: float) -> float:
 
 def effective_shear_modulus(e1: float, nu1: float, e2: float, nu2: float) -> float:
     """G* of guide eq. (4): 1/G* = (2-nu1)/G1 + (2-nu2)/G2, G = E / (2 (1 + nu)); the
-    tangential stiffness is 8 G* a (notes section 7)."""
+    tangential stiffness is 8 G* a (docs/references.md section 5)."""
     g1, g2 = e1 / (2.0 * (1.0 + nu1)), e2 / (2.0 * (1.0 + nu2))
     return 1.0 / ((2.0 - nu1) / g1 + (2.0 - nu2) / g2)
 

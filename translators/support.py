@@ -36,7 +36,7 @@ SUPPORTED: dict[tuple[str, str], str] = {
     ("friction model", "Hertz_Mindlin"): "pair dp3d mindlin (guide eq. 4)",
     ("friction model", "Coulomb"): "pair dp3d coulomb (guide eq. 4)",
     ("friction model", "shear"): "pair dp3d shear (guide eq. 4)",
-    ("adhesion model", "JKR"): "pair dp3d jkr: dp3D's JKR, eq. (2) (notes section 2)",
+    ("adhesion model", "JKR"): "pair dp3d jkr: dp3D's JKR, eq. (2) (docs/references.md section 2)",
     ("adhesion model", "DMT"): "pair dp3d dmt, eq. (2)",
     ("simulation termination", "density"): "fix halt",
     ("simulation termination", "epsilon"): "fix halt",

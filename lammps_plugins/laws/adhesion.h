@@ -12,7 +12,7 @@ inline double dmt_adhesive_force(double w, double rstar)
   return 2.0 * M_PI * w * rstar;
 }
 
-// dp3D's JKR, eq. (2) with the exponent repaired (notes section 2): the adhesive term is
+// dp3D's JKR, eq. (2) with the exponent repaired (docs/references.md section 2): the adhesive term is
 // 2 sqrt(2 pi w E*) a^(3/2) with the Hertzian contact radius a = sqrt(R* delta), eq. (3).
 inline double jkr_dp3d_adhesive_force(double w, double estar, double a)
 {

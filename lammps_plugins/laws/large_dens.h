@@ -1,5 +1,5 @@
 // large_dens: the high-density elasto-plastic contact of guide 2.7, eqs. (13)-(23), after
-// Harthong et al. (2009), as dp3D 3.6 computes it (notes dp3d_release.md, measured): the
+// Harthong et al. (2009), as dp3D 3.6 computes it (docs/references.md section 8, measured): the
 // loading slope dN/d(delta) = min(k S, K) with k = 2 (eq. 14; k = 1 is the paper's
 // dF = S dh), K = 2 E* f a the bond stiffness of eq. (20) at the geometric contact radius
 // a = sqrt(2 R* delta) and dp3D's f(a/R, nu). The coefficients alpha1 ... alpha2 of eqs.
@@ -41,7 +41,7 @@ inline double large_dens_radius(double rstar, double delta)
 }
 
 // dp3D 3.6's stiffness factor f(a/R, nu) of K = 2 E* f a (the f_N of eqs. 19-20): its
-// values measured at nu = 0.34 on a chain of equal spheres (notes dp3d_release.md),
+// values measured at nu = 0.34 on a chain of equal spheres (docs/references.md section 8),
 // linear between them from f(0) = 1, the last slope beyond the last point; another nu
 // scales f - 1 by nu_factor (1 at nu = 0.34; translators/large_dens.py).
 inline double large_dens_f(double a_over_r, double nu_factor)

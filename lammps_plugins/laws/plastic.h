@@ -1,5 +1,5 @@
 // Storakers plastic loading, guide eqs. (5)-(9), and Mesarovic-Johnson elastic unloading,
-// eq. (10) (notes/contact_law_references.md, sections 1-2).
+// eq. (10) (docs/references.md section 1-2).
 #ifndef DP3D_LAW_PLASTIC_H
 #define DP3D_LAW_PLASTIC_H
 
@@ -7,14 +7,14 @@
 
 namespace dp3d {
 
-// c(m)^2 = 1.43 exp(-0.97 M), M = 1/m (notes 1; the printed "1.43 exp(m)" is OCR damage).
+// c(m)^2 = 1.43 exp(-0.97 M), M = 1/m (docs/references.md section 1; the printed "1.43 exp(m)" is OCR damage).
 inline double storakers_c2(double M)
 {
   return 1.43 * std::exp(-0.97 * M);
 }
 
 // Eq. (6) as printed: N = K R*^(1-M/2) delta^(1+M/2), with the prefactor
-// K = 2^(1-M) 3^(1-M) pi sigma* c^(2+M); with prefactor_storakers the notes' 2^(1-M/2)
+// K = 2^(1-M) 3^(1-M) pi sigma* c^(2+M); with prefactor_storakers Storakers's 2^(1-M/2) (docs/references.md section 1)
 // replaces 2^(1-M). K depends on the material pair only: computed once per pair.
 inline double storakers_prefactor(double sigma_star, double c2, double M,
                                   bool prefactor_storakers)
@@ -37,7 +37,7 @@ inline double plastic_contact_radius(double c2, double rstar, double delta)
 }
 
 // Eq. (10) without adhesion: elastic unloading from (delta_max, N_max, a0).
-// p0 = N_max / (pi a0^2); x = a/a0 = sqrt(1 - [E* (delta_max - delta) / (2 p0 a0)]^2) (notes 2);
+// p0 = N_max / (pi a0^2); x = a/a0 = sqrt(1 - [E* (delta_max - delta) / (2 p0 a0)]^2) (docs/references.md section 2);
 // N = 2 p0 a0^2 (asin x - x sqrt(1 - x^2)). Returns N and sets a = x a0.
 inline double mj_unloading_force(double estar, double nmax, double a0, double delta_max,
                                  double delta, double &a)
