@@ -140,7 +140,7 @@ BASE = "# coordinate file:\nf\n# mode key word:\njamming\n# simulation terminati
     (BASE + "# periodic conditions:\n1x1y2z\n", "expects one of 1x1y1z"),
     (BASE + "# loading condition:\nepszdot=1.\n",
      "input_dp3D:7: unknown keyword class '# loading condition:'"),
-    (BASE + "# simulation termination:\nepsvdot>=0.6\n", "expected epsvdot<=value"),
+    (BASE.replace("density>=0.6", "epsvdot>=0.6"), "expected epsvdot<=value"),
     ("jamming\n", "'jamming' comes after the file's start with no '# name:' line"),
     ("# mode key word:\njamming\n# simulation termination:\ndensity>=0.6\n",
      "required keyword class '# coordinate file:' is missing"),
@@ -165,3 +165,25 @@ def test_case_is_immutable():
         c.path = "x"  # type: ignore[misc]
     with pytest.raises(TypeError):
         c.block("numerical parameters").values["safe_dt"] = 1  # type: ignore[index]
+
+
+@pytest.mark.parametrize("edit, message", [
+    # a value given twice: the last used to win silently (epszdot 500x the first)
+    (("epszdot=-0.1000E-03", "epszdot=-0.1000E-03\nepszdot=-0.5000E-01"),
+     r"input_dp3D:63: 'epszdot=-0.5000E-01': epszdot is already given in "
+     r"'# loading conditions:' on line 62; give it once"),
+    (("E(1)=0.2000E+12", "E(1)=0.2000E+12 E(1)=0.1000E+12"),
+     r"E is already given .* on line 69; give it once"),
+    # a pair is one pair whichever way round
+    (("frict(1,1)=0.", "frict(1,2)=0.3\nfrict(2,1)=0.5"),
+     r"'frict\(2,1\)=0.5': frict is already given .* on line 74"),
+    (("# friction model:", "# friction parameters:\nfrict(1,1)=0.\n___\n# friction model:"),
+     r"class '# friction parameters:' is given twice \(lines 23 and \d+\)"),
+])
+def test_a_keyword_or_class_given_twice_is_an_error(tmp_path, edit, message):
+    text = (EXAMPLES / "elastic_compaction" / "input_dp3D").read_text()
+    assert edit[0] in text
+    p = tmp_path / "input_dp3D"
+    p.write_text(text.replace(edit[0], edit[1], 1))
+    with pytest.raises(Dp3dInputError, match=message):
+        parse_input_dp3d(p)

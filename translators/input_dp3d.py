@@ -251,6 +251,13 @@ def parse_input_text(text: str, path: str = "input_dp3D",
                         f"unknown keyword class '# {body}'" + did_you_mean(key, known_headers),
                         path, lineno)
                 close()
+                earlier = next((b for b in blocks if b.key == cls.key), None)
+                # dp3D's own files repeat only a class made of repeated blocks (one per
+                # sintering stage, one per class of particles in input_gas)
+                if earlier is not None and not cls.repeated_blocks:
+                    raise Dp3dInputError(
+                        f"class '# {cls.key}:' is given twice (lines {earlier.line} and "
+                        f"{lineno}): give it once, with all its keywords", path, lineno)
                 current = _Builder(path, cls, lineno)
             # other '#' lines are banners or the lists of allowed options: documentation
             continue
@@ -350,6 +357,7 @@ def _add_token(b: _Builder, token: str, lineno: int, path: str, warnings: list[s
             b.conditions.append(Condition(kw.name, "=", float(_number(kw, rhs, path, lineno,
                                                                       where)), lineno))
             return
+        _once(b.values.get(kw.name), token, cls.key, path, lineno)
         b.values[kw.name] = Entry(kw.name, _number(kw, rhs, path, lineno, where), lineno)
         return
     if kw.form == MATERIAL:
@@ -357,6 +365,7 @@ def _add_token(b: _Builder, token: str, lineno: int, path: str, warnings: list[s
             raise Dp3dInputError(f"'{token}': expected {kw.name}(i)=value with i in 0-9",
                                  path, lineno)
         i = _material_index(index_text, path, lineno, token)
+        _once(b.materials.get(kw.name, {}).get(i), token, cls.key, path, lineno)
         b.materials.setdefault(kw.name, {})[i] = Entry(
             kw.name, _number(kw, rhs, path, lineno, where), lineno)
         return
@@ -366,6 +375,8 @@ def _add_token(b: _Builder, token: str, lineno: int, path: str, warnings: list[s
             raise Dp3dInputError(f"'{token}': expected {kw.name}(i,j)=value with i, j in 0-9",
                                  path, lineno)
         i, j = (_material_index(t, path, lineno, token) for t in parts)
+        _once(b.pairs.get(kw.name, {}).get((min(i, j), max(i, j))), token, cls.key, path,
+              lineno)
         b.pairs.setdefault(kw.name, {})[(min(i, j), max(i, j))] = Entry(
             kw.name, _number(kw, rhs, path, lineno, where), lineno)
         return
@@ -385,6 +396,13 @@ def _add_token(b: _Builder, token: str, lineno: int, path: str, warnings: list[s
                             lineno))
         return
     raise AssertionError(kw.form)
+
+
+def _once(earlier: Entry | None, token: str, key: str, path: str, lineno: int) -> None:
+    """A keyword (of one material, or pair) given twice: which value is meant?"""
+    if earlier is not None:
+        raise Dp3dInputError(f"'{token}': {earlier.keyword} is already given in '# {key}:' on "
+                             f"line {earlier.line}; give it once", path, lineno)
 
 
 def _split(token: str) -> tuple[str, str | None, str]:

@@ -387,7 +387,8 @@ def keywords_markdown() -> str:
         "Each `# name:` line of `input_dp3D` opens a class; the lines after it give its "
         "keywords. `(i)` is a material index 0-9, `(i,j)` a material pair (same as `(j,i)`), "
         "`i,v` a particle number and a value. The last column says what dp3d-lmp does with it "
-        "today.",
+        "today. A keyword given twice in its class (for the same material or pair), or a "
+        "class given twice unless it has repeated blocks, is an error naming both lines.",
         "",
     ]
     group = None
