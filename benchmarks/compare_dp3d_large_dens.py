@@ -13,6 +13,12 @@ same case without large_dens (and sig_N = 0). Each case runs in dp3D_seq and in 
 (its defaults); prints the RMS and largest relative differences of sigma_zz (the top
 piston's) and sigma_xx (the cylinder's) over a density grid, the wall times, and writes a
 PNG of the four curves.
+
+dp3D 3.6's tstress holds Love's stress of the particles (its log: "stress calculated from
+BC as x: particle y: particle z: plane"), not the stress_ref objects' stresses, which it
+writes to its `object` file; dp3d-lmp's tstress holds the objects' (guide 4.5). So the
+walls are compared with the walls: dp3D's top piston (object 2, 2sigz) and cylinder
+(object 1, 1sigrr) from its `object` file; dp3D's Love's stress is printed beside them.
 """
 
 from __future__ import annotations
@@ -36,6 +42,16 @@ from compare_dp3d import (  # noqa: E402
     run_lmp,
     set_in_class,
 )
+
+
+def dp3d_wall_curves(folder: Path) -> dict[str, np.ndarray]:
+    """The top piston's axial and the cylinder's radial stress from dp3D's object file
+    (MPa, compression positive there), in tstress's sign (tension positive)."""
+    lines = (folder / "object").read_text().splitlines()
+    head = lines[0].split()
+    rows = np.array([[float(v) for v in ln.split()] for ln in lines[1:] if ln.strip()])
+    return {"density": rows[:, head.index("rou")], "sig_zz": -rows[:, head.index("2sigz(MPa)")],
+            "sig_xx": -rows[:, head.index("1sigrrMPa)")]}
 
 
 def make_case(folder: Path, release: Path, particles: int, end: float, large_dens: bool) -> None:
@@ -77,7 +93,8 @@ def main() -> int:
         shutil.copytree(src, a.work / case / "dp3d")
         t_dp3d = run_dp3d(a.work / case / "dp3d", a.release / "dp3D")
         t_lmp = run_lmp(src, a.work / case / "lmp")
-        ref, ours = dp3d_curves(a.work / case / "dp3d"), lmp_curves(a.work / case / "lmp")
+        love = dp3d_curves(a.work / case / "dp3d")
+        ref, ours = dp3d_wall_curves(a.work / case / "dp3d"), lmp_curves(a.work / case / "lmp")
         curves[case] = (ref, ours)
         grid = common_grid(ref, ours)
         grid = grid[grid > grid[0] + 0.25 * (grid[-1] - grid[0])]   # past the loose gas
@@ -87,7 +104,8 @@ def main() -> int:
             rms = float(np.sqrt(np.mean(rel ** 2)))
             print(f"{case:8s} {q}: {grid[0]:.3f}-{grid[-1]:.3f}: RMS {rms:.2%}, largest "
                   f"{np.max(np.abs(rel)):.2%}; at {grid[-1]:.3f}: dp3D {x[-1]:.1f} MPa, "
-                  f"dp3d-lmp {y[-1]:.1f} MPa")
+                  f"dp3d-lmp {y[-1]:.1f} MPa (dp3D's Love's stress "
+                  f"{on_grid(love, q, grid)[-1]:.1f} MPa)")
         print(f"{case:8s} wall time: dp3D_seq {t_dp3d:.1f} s, dp3d-lmp {t_lmp:.1f} s")
     if a.png:
         import matplotlib
