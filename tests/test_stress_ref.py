@@ -119,8 +119,6 @@ def test_a_stress_ref_plane_sets_the_stop_condition(dense_walled, tmp_path):
     # stress control of a walled axis without a stress_ref object
     (((  "epszdot=-0.1000E-03", "epszdot=-0.1000E-03\nsigzz=-0.3000E+09"),), (),
      "mark the object to control with '. stress_ref'"),
-    # two references for one axis
-    ((GENERAL,), (0, 1), "are both '. stress_ref' for axis z"),
 ])
 def test_stress_ref_mistakes_get_clear_errors(dense_walled, tmp_path, edit, marked, message):
     case = _restart(dense_walled, tmp_path, edit, mark=marked)
@@ -129,6 +127,18 @@ def test_stress_ref_mistakes_get_clear_errors(dense_walled, tmp_path, edit, mark
     assert out.returncode != 0
     assert message in out.stderr + out.stdout
     assert "Traceback" not in out.stderr
+
+
+def test_two_stress_ref_pistons_the_first_gives_the_axis_stress(dense_walled, tmp_path):
+    """Both pistons marked '. stress_ref', as the release's large_dens packing has them
+    (dp3D 3.6 runs it): the first gives sigma_zz, the log says so."""
+    case = _restart(dense_walled, tmp_path, (GENERAL,), mark=(0, 1))
+    out = subprocess.run([str(BIN / "dp3d-lmp"), "translate", str(case)], capture_output=True,
+                         text=True, timeout=120)
+    assert out.returncode == 0, out.stdout + out.stderr
+    assert "are all '. stress_ref' for axis z; the first, 201, gives its stress" in out.stdout
+    lmp = (case / "lammps" / "case.lmp").read_text()
+    assert "variable dp3d_sig_zz equal f_dp3d_obj201[5]" in lmp
 
 
 def test_a_stress_ref_cylinder_controls_its_radius(tmp_path):

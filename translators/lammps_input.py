@@ -39,6 +39,7 @@ from .objects import (
     bounded_axes,
     packing_frame,
     plane_fixes,
+    shared_references,
     stress_references,
 )
 from .quasi_static import (
@@ -190,6 +191,7 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
     laws = contact_laws(case, mats, present, mixing, large_dens)
     rates = case.strain_rates
     planes = plane_fixes(case, coord, scale, rates)
+    shared_refs = shared_references(planes)
     rate_max = max(abs(r) for r in rates)
     upscale = case.material_values("numerical parameters", "upscale").get(1, 1.0)
     fixed_dt = case.value("numerical parameters", "fixed_dt")
@@ -199,6 +201,7 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
         safe_dt=case.value("numerical parameters", "safe_dt", 5e-3), upscale=upscale,
         fixed_dt=fixed_dt)
     notes.append("numerics: " + numerics.how)
+    notes += shared_refs
     if numerics.warning:
         notes.append(numerics.warning)
     if any("shear" in law for law in laws.values()):

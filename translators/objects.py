@@ -315,11 +315,22 @@ def stress_references(objects: list[ObjectFix]) -> dict[int, ObjectFix]:
             continue
         axes = [o.axis] if o.kind == "plane" else [k for k in range(3) if k != o.axis]
         for k in axes:
-            if k in refs:
-                raise Dp3dInputError(f"objects {refs[k].number} and {o.number} are both "
-                                     f"'. stress_ref' for axis {AXES[k]}: give one (guide 4.5)")
-            refs[k] = o
+            refs.setdefault(k, o)    # the first, as dp3D 3.6 accepts several (below)
     return refs
+
+
+def shared_references(objects: list[ObjectFix]) -> list[str]:
+    """The axes that more than one '. stress_ref' object loads (the release's large_dens
+    marks both pistons; dp3D 3.6 runs it): the first gives the axis's stress, the others
+    follow it; said in the log."""
+    seen: dict[int, list[int]] = {}
+    for o in objects:
+        if o.stress_ref:
+            for k in ([o.axis] if o.kind == "plane" else [a for a in range(3) if a != o.axis]):
+                seen.setdefault(k, []).append(o.number)
+    return [f"stress_ref: objects {', '.join(map(str, n))} are all '. stress_ref' for axis "
+            f"{AXES[k]}; the first, {n[0]}, gives its stress (guide 4.5), the others follow it"
+            for k, n in sorted(seen.items()) if len(n) > 1]
 
 
 def area_formulas(objects: list[ObjectFix], length: list[str], volume: str) -> dict[str, str]:
