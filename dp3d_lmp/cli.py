@@ -220,6 +220,12 @@ def _say(text: str) -> None:
         print(text, flush=True)
 
 
+def _err(text: str) -> None:
+    """An error, on stderr, once (rank 0: the error is every rank's)."""
+    if _rank() == 0:
+        print(text, file=sys.stderr, flush=True)
+
+
 def main(argv: list[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     if argv and argv[0] not in SUBCOMMANDS and not argv[0].startswith("-"):
@@ -336,13 +342,13 @@ def main(argv: list[str] | None = None) -> int:
             return 0
         return _run(args)
     except Dp3dInputError as exc:
-        _say(f"dp3d-lmp: error: {exc}")
+        _err(f"dp3d-lmp: error: {exc}")
         return 2
     except FileExistsError as exc:
-        _say(f"dp3d-lmp: error: {exc}")
+        _err(f"dp3d-lmp: error: {exc}")
         return 2
     except KeyboardInterrupt:    # before the run's loop, which stops cleanly by itself
-        _say("dp3d-lmp: interrupted before the run started; nothing was written")
+        _err("dp3d-lmp: interrupted before the run started; nothing was written")
         return 128 + 2
     except OSError as exc:       # a file-system condition, on one rank or all
         return _fail(f"dp3d-lmp: error: {exc}", EXIT_OS_ERROR)
@@ -390,7 +396,7 @@ def _run(args: argparse.Namespace) -> int:
     out = (args.out or args.case_dir / "output").resolve()
     _no_space(out)
     if out.exists() and any(out.iterdir()) and not args.overwrite:
-        _say(f"dp3d-lmp: error: output folder {out} is not empty; use --overwrite or --out")
+        _err(f"dp3d-lmp: error: output folder {out} is not empty; use --overwrite or --out")
         return 2
     comm.Barrier()
     tr = translate_case(args.case_dir, args.length_unit, _plastic(args))
@@ -413,7 +419,7 @@ def _run(args: argparse.Namespace) -> int:
     try:
         rec = run_translation(tr, lammps_dir, out, comm, progress=_say)
     except RunFailed as exc:
-        _say(f"dp3d-lmp: run failed: {exc}\n(see {out / 'log'})")
+        _err(f"dp3d-lmp: run failed: {exc}\n(see {out / 'log'})")
         return 3
     if rec.get("stopped_by"):
         from .interrupts import SIGNAL_EXIT

@@ -75,7 +75,7 @@ def test_cli_lists_labels_and_writes_a_png(run_output, tmp_path):
     img = mpimg.imread(png)
     assert img.shape[0] > 400 and img.shape[1] > 600 and img.std() > 0.01   # not blank
     out = ddp3d("-dens", "-sigzz", "-sigxx", "-o", str(png))
-    assert out.returncode == 2 and "refusing to overwrite" in out.stdout
+    assert out.returncode == 2 and "refusing to overwrite" in out.stderr
 
 
 def test_histogram_of_coordination(run_output):
@@ -214,9 +214,9 @@ def test_tag_spy_and_mixture_editing(tmp_path):
         (q.x, q.radius) for q in read_coord(src).particles]
     assert src.read_bytes() == before                       # the input is never written to
     out = cli("tag", str(src), "999")
-    assert out.returncode == 2 and "particle numbers must be 1..200" in out.stdout
+    assert out.returncode == 2 and "particle numbers must be 1..200" in out.stderr
     out = cli("tag", str(src), "5")
-    assert out.returncode == 2 and "refusing to overwrite" in out.stdout
+    assert out.returncode == 2 and "refusing to overwrite" in out.stderr
 
 
 def test_tag_and_spy_plots(tmp_path):
