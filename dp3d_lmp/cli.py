@@ -67,6 +67,15 @@ def _example(command: str) -> dict:
 def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="dp3d-lmp", description="Run dp3D cases on LAMMPS.",
                                 epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
+    from importlib.metadata import PackageNotFoundError, version
+
+    from dp3d_lmp.translators.lammps_input import VERSION
+
+    try:
+        wheel = f"lammps {version('lammps')}"
+    except PackageNotFoundError:
+        wheel = "lammps not installed"
+    p.add_argument("--version", action="version", version=f"dp3d-lmp {VERSION} ({wheel})")
     sub = p.add_subparsers(dest="command", required=True)
     unit_help = ("length unit of a coordinate file without dp3D 3.6's column header: mm "
                  "(default, as dp3D reads it) or m; a 3.6 file's header names its unit (mm); "

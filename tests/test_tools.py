@@ -394,3 +394,12 @@ def test_cut_cyl_bc_and_rmobj(tmp_path):
     assert out.returncode == 0, out.stderr
     assert read_coord(tmp_path / "p400_rm_bc_rm").objects == ()
     assert f.read_text() == before
+
+
+def test_version_names_dp3d_lmp_and_the_lammps_wheel():
+    from importlib.metadata import version
+
+    out = subprocess.run([str(BIN / "dp3d-lmp"), "--version"], capture_output=True, text=True,
+                         timeout=60)
+    assert out.returncode == 0
+    assert out.stdout.strip() == f"dp3d-lmp 0.1.0 (lammps {version('lammps')})"
