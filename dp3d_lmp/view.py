@@ -16,6 +16,7 @@ tessellation bounded by the objects (compute dp3d/radical_cell, guide 3.1.10).
 
 from __future__ import annotations
 
+import ctypes
 import json
 import math
 import re
@@ -105,13 +106,16 @@ def voronoi_density(path: Path, c: CoordFile) -> np.ndarray:
                     "region box block " + " ".join(
                         f"{float(lo[k]):.17g} {float(hi[k]):.17g}" for k in range(3)),
                     "create_box 1 box", f"comm_modify cutoff {6.3 * float(r.max()):.17g}",
-                    # no pair interaction is needed: a skin of the particle size, not
-                    # LAMMPS's 1 mm default for SI units
-                    f"neighbor {0.1 * float(r.max()):.17g} bin"):
+                    # no pair interaction is needed: a skin of a particle diameter, not
+                    # LAMMPS's 1 mm default for SI units (and bins not much finer: a
+                    # tenth of a radius made 10^8 bins of a 4000-particle cylinder)
+                    f"neighbor {2.0 * float(r.max()):.17g} bin"):
             lmp.command(cmd)
-        for k, p in enumerate(c.particles):
-            lmp.command(f"create_atoms 1 single {p.x:.17g} {p.y:.17g} {p.z:.17g} units box")
-            lmp.command(f"set atom {k + 1} diameter {2.0 * p.radius:.17g}")
+        # all particles in one library call (a create_atoms command each costs ~1 ms)
+        n = len(c.particles)
+        xyz = [v for p in c.particles for v in (p.x, p.y, p.z)]
+        lmp.create_atoms(n, list(range(1, n + 1)), [1] * n, xyz)
+        lmp.scatter_atoms("radius", 1, 1, (ctypes.c_double * n)(*r.tolist()))
         lmp.command(f"compute dp3d_vor all dp3d/radical_cell cutoff {6.0 * float(r.max()):.17g} "
                     + static_cell_walls(c, tuple(periodic)))
         lmp.command("pair_style zero 1e-30")
