@@ -50,15 +50,21 @@ def cells(positions, radii, box, boundary, container, cutoff, extra=()):
 
 
 def test_periodic_cells_are_lammps_voro_plus_plus_cells():
-    """300 spheres of radii 0.4-0.6 mm at random (overlaps allowed) in a periodic cube:
-    each cell equals voro++'s (compute voronoi/atom radius) to 1e-12, and they fill the box
-    (a small sphere deep in a large one may have no cell at all: 0 in both)."""
+    """150 spheres of radii 0.4-0.6 mm placed at random without overlap in a periodic cube
+    (each cell then holds its sphere's centre): each cell equals voro++'s (compute
+    voronoi/atom radius) to 1e-12, and they fill the box. (With overlaps allowed, a sphere
+    deep inside a larger one has no power cell; voro++ then, on some runs, gives it a
+    volume larger than the box: measured, 1 run in 4.)"""
     rng = np.random.default_rng(7)
     side = 6e-3
-    x = rng.uniform(0.0, side, (300, 3))
-    r = rng.uniform(0.4e-3, 0.6e-3, 300)
+    x, r = np.empty((0, 3)), np.empty(0)
+    while len(x) < 150:
+        p, rad = rng.uniform(0.0, side, 3), rng.uniform(0.4e-3, 0.6e-3)
+        d = np.linalg.norm((p - x + side / 2) % side - side / 2, axis=1)   # nearest image
+        if np.all(d > rad + r):
+            x, r = np.vstack([x, p]), np.append(r, rad)
     ours, voro = cells(x, r, [0, 0, 0, side, side, side], "p p p", "", 6 * r.max())
-    np.testing.assert_allclose(ours, voro, rtol=1e-12, atol=1e-12 * side ** 3 / 300)
+    np.testing.assert_allclose(ours, voro, rtol=1e-12)
     assert ours.sum() == pytest.approx(side ** 3, rel=1e-12)
 
 
