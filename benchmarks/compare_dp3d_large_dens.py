@@ -1,18 +1,19 @@
 """Both halves of the guide's Fig. 10 (2.7, large_dens) in dp3D 3.6 and in dp3d-lmp.
 
-    python benchmarks/compare_dp3d_large_dens.py RELEASE [--particles 300]
+    python benchmarks/compare_dp3d_large_dens.py RELEASE [--particles 300 | --release-packing]
         [--end-density 0.90] [--work DIR] [--png FILE]
 
 RELEASE is a checkout of dp3D's public release (its dp3D/ and dp3D_examples/ folders). The
 release's large_dens input_dp3D is copied (never written to) and edited in the copy: our
 packing (examples/large_dens/make_coord.py with --particles spheres, and its Voronoi
-densities), the termination density>=END (the release's termination class is empty, which
-dp3D refuses), an output row every 0.005 of density, and safe_dt=0.1 for fixed_dt=0.05 in
-both codes (dp3d-lmp's mass upscaling makes 0.05 s far from quasi-static). "without" is the
-same case without large_dens (and sig_N = 0). Each case runs in dp3D_seq and in dp3d-lmp
-(its defaults); prints the RMS and largest relative differences of sigma_zz (the top
-piston's) and sigma_xx (the cylinder's) over a density grid, the wall times, and writes a
-PNG of the four curves.
+densities; with --release-packing the release's own p4kpartp5, 4000 spheres, and its
+p4kpartp5_voronoi_dens), the termination density>=END (the release's termination class is
+empty, which dp3D refuses), an output row every 0.005 of density, and safe_dt=0.1 for
+fixed_dt=0.05 in both codes (dp3d-lmp's mass upscaling makes 0.05 s far from quasi-static).
+"without" is the same case without large_dens (and sig_N = 0). Each case runs in dp3D_seq
+and in dp3d-lmp (its defaults); prints the RMS and largest relative differences of sigma_zz
+(the top piston's) and sigma_xx (the cylinder's) over a density grid, the wall times, and
+writes a PNG of the four curves.
 
 dp3D 3.6's tstress holds Love's stress of the particles (its log: "stress calculated from
 BC as x: particle y: particle z: plane"), not the stress_ref objects' stresses, which it
@@ -24,6 +25,7 @@ walls are compared with the walls: dp3D's top piston (object 2, 2sigz) and cylin
 from __future__ import annotations
 
 import argparse
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -54,16 +56,22 @@ def dp3d_wall_curves(folder: Path) -> dict[str, np.ndarray]:
             "sig_xx": -rows[:, head.index("1sigrrMPa)")]}
 
 
-def make_case(folder: Path, release: Path, particles: int, end: float, large_dens: bool) -> None:
+def make_case(folder: Path, release: Path, particles: int, end: float, large_dens: bool,
+              release_packing: bool = False) -> None:
     folder.mkdir(parents=True)
-    subprocess.run([sys.executable, str(ROOT / "examples" / "large_dens" / "make_coord.py"),
-                    str(particles), "pack"], cwd=folder, check=True, capture_output=True)
-    subprocess.run([str(Path(sys.executable).parent / "dp3d-lmp"), "voronoi",
-                    str(folder / "pack")], check=True, capture_output=True)
-    dens = folder / "pack_voronoi_dens"     # dp3D's layout: no header line
-    dens.write_text("".join(ln + "\n" for ln in dens.read_text().splitlines()
-                            if not ln.startswith("#")))
-    text = (release / "dp3D_examples" / "large_dens" / "input_dp3D").read_bytes().decode("latin-1")
+    example = release / "dp3D_examples" / "large_dens"
+    if release_packing:      # the release's own packing and its densities (copies)
+        shutil.copy(example / "p4kpartp5", folder / "pack")
+        shutil.copy(example / "p4kpartp5_voronoi_dens", folder / "pack_voronoi_dens")
+    else:
+        subprocess.run([sys.executable, str(ROOT / "examples" / "large_dens" / "make_coord.py"),
+                        str(particles), "pack"], cwd=folder, check=True, capture_output=True)
+        subprocess.run([str(Path(sys.executable).parent / "dp3d-lmp"), "voronoi",
+                        str(folder / "pack")], check=True, capture_output=True)
+        dens = folder / "pack_voronoi_dens"     # dp3D's layout: no header line
+        dens.write_text("".join(ln + "\n" for ln in dens.read_text().splitlines()
+                                if not ln.startswith("#")))
+    text = (example / "input_dp3D").read_bytes().decode("latin-1")
     text = set_in_class(text, "coordinate file", ["pack"])
     text = set_in_class(text, "simulation termination", [f"density>={end}"])
     text = set_in_class(text, "writing output files", ["density=0.005"])
@@ -78,18 +86,18 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("release", type=Path)
     ap.add_argument("--particles", type=int, default=300)
+    ap.add_argument("--release-packing", action="store_true",
+                    help="the release's own 4000-particle p4kpartp5 instead of ours")
     ap.add_argument("--end-density", type=float, default=0.90)
     ap.add_argument("--work", type=Path, default=Path("/tmp/compare_dp3d_large_dens"))
     ap.add_argument("--png", type=Path)
     a = ap.parse_args()
-    import shutil
-
     if a.work.exists():
         shutil.rmtree(a.work)
     curves = {}
     for case, with_ld in (("with", True), ("without", False)):
         src = a.work / case / "src"
-        make_case(src, a.release, a.particles, a.end_density, with_ld)
+        make_case(src, a.release, a.particles, a.end_density, with_ld, a.release_packing)
         shutil.copytree(src, a.work / case / "dp3d")
         t_dp3d = run_dp3d(a.work / case / "dp3d", a.release / "dp3D")
         t_lmp = run_lmp(src, a.work / case / "lmp")
@@ -122,7 +130,8 @@ def main() -> int:
                         label=f"-{q} {case} large_dens, dp3d-lmp")
         ax.set_xlabel("relative density")
         ax.set_ylabel("stress (MPa, compression positive)")
-        ax.set_title(f"guide Fig. 10, {a.particles} particles: dp3D 3.6 (thick), dp3d-lmp (thin)")
+        n = 4000 if a.release_packing else a.particles
+        ax.set_title(f"guide Fig. 10, {n} particles: dp3D 3.6 (thick), dp3d-lmp (thin)")
         ax.legend(fontsize=7)
         ax.grid(alpha=0.3)
         fig.tight_layout()
