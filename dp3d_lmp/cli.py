@@ -10,7 +10,7 @@ from dp3d_lmp.translators.errors import Dp3dInputError
 
 SUBCOMMANDS = ("run", "translate", "coord", "gas", "plot", "info", "view", "tag", "spy",
                "mixture", "rmobj", "bc", "cut_cyl", "voronoi", "ref_sphere", "ref_rect",
-               "signal")
+               "signal", "jobs")
 
 EPILOG = """examples:
   dp3d-lmp examples/elastic_compaction             translate and run; outputs in CASE/output/
@@ -31,6 +31,7 @@ EPILOG = """examples:
   dp3d-lmp ref_sphere p400 12 57                   p400_ref: a reference sphere (-ref_sphere)
   dp3d-lmp ref_rect p400 12 57 --normal z          p400_ref: a reference slice (-ref_rect)
   dp3d-lmp signal CASE/output clean_stop           ask a running case to stop cleanly
+  dp3d-lmp jobs                                    the cases running, and those of the last day
 """
 
 
@@ -52,6 +53,7 @@ EXAMPLES = {
                "cdp3D -cut_cyl)",
     "voronoi": "dp3d-lmp voronoi p4kpartp5   (writes p4kpartp5_voronoi_dens; vdp3D -dens)",
     "signal": "dp3d-lmp signal CASE/output write_coord   (dp3D's -write_coord, guide 7.2)",
+    "jobs": "dp3d-lmp jobs --hours 48   (dp3D's mydp3D and lastdp3D, guide 7.2)",
     "ref_sphere": "dp3d-lmp ref_sphere p400 12 57   (writes p400_ref: centre particle 12, "
                   "through particle 57; vdp3D -ref_sphere)",
     "ref_rect": "dp3d-lmp ref_rect p400 12 57 --normal z   (writes p400_ref: corners at "
@@ -187,6 +189,10 @@ def _parser() -> argparse.ArgumentParser:
                         "-clean_stop (guide 7.2)", **_example("signal"))
     sg.add_argument("out", type=Path, help="the running case's output folder")
     sg.add_argument("request", choices=("write_log", "write_coord", "clean_stop"))
+    jb = sub.add_parser("jobs", help="the cases running and those that ended lately, like "
+                        "dp3D's mydp3D and lastdp3D (guide 7.2)", **_example("jobs"))
+    jb.add_argument("--hours", type=float, default=24.0,
+                    help="list the runs that ended in the last HOURS (default 24)")
     vo = sub.add_parser("voronoi", help="FILE_voronoi_dens: each particle's local density in "
                         "the radical Voronoi tessellation, like vdp3D -dens",
                         **_example("voronoi"))
@@ -292,6 +298,12 @@ def main(argv: list[str] | None = None) -> int:
 
             target = flag_particles(args.file, args.numbers, args.command, args.overwrite)
             _say(f"wrote {target}")
+            return 0
+        if args.command == "jobs":
+            from .jobs import job_lines
+
+            for line in job_lines(args.hours):
+                _say(line)
             return 0
         if args.command == "signal":
             from .interrupts import write_request
@@ -425,11 +437,20 @@ def _run(args: argparse.Namespace) -> int:
         _say(n)
     _say(f"running {args.case_dir} on {comm.Get_size()} MPI rank(s); LAMMPS input in "
          f"{lammps_dir}")
+    from . import jobs
+
+    if comm.Get_rank() == 0:
+        jobs.record_start(args.case_dir, out, comm.Get_size())   # for 'dp3d-lmp jobs'
+    status = "failed"
     try:
         rec = run_translation(tr, lammps_dir, out, comm, progress=_say)
+        status = f"stopped by {rec['stopped_by']}" if rec.get("stopped_by") else "done"
     except RunFailed as exc:
         _err(f"dp3d-lmp: run failed: {exc}\n(see {out / 'log'})")
         return 3
+    finally:
+        if comm.Get_rank() == 0:
+            jobs.record_end(status)
     if rec.get("stopped_by"):
         from .interrupts import SIGNAL_EXIT
 

@@ -93,3 +93,28 @@ def test_signal_write_coord_asks_a_running_case_for_a_coord(tmp_path):
     # a _histc beside a _coord written off the schedule (the example writes none itself)
     assert re.search(r"wrote _\d{4}_histc", log), log[-800:]
     assert not (out / "dp3d_request").exists()
+
+
+def test_jobs_lists_a_running_case_then_how_it_ended(tmp_path):
+    """'dp3d-lmp jobs' (dp3D's mydp3D, lastdp3D): the case while it runs, then its end and
+    how it ended, from the journal DP3D_LMP_JOBS_FILE names."""
+    import os
+
+    env = dict(os.environ, DP3D_LMP_JOBS_FILE=str(tmp_path / "jobs.jsonl"))
+    case, out = _case(tmp_path), tmp_path / "o"
+    proc = subprocess.Popen([str(BIN / "dp3d-lmp"), str(case), "--out", str(out)], env=env,
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    _wait_for_rows(out, 2, proc)
+
+    def jobs() -> str:
+        done = subprocess.run([str(BIN / "dp3d-lmp"), "jobs"], capture_output=True, text=True,
+                              timeout=60, env=env)
+        assert done.returncode == 0, done.stderr
+        return done.stdout
+
+    assert "running since" in jobs() and str(case) in jobs()
+    proc.send_signal(signal.SIGINT)
+    proc.communicate(timeout=120)
+    listed = jobs()
+    assert "running since" not in listed
+    assert "stopped by SIGINT after" in listed and str(out) in listed
