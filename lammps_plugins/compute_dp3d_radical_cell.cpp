@@ -27,13 +27,22 @@ using namespace LAMMPS_NS;
 //   plane / cylinder / sphere: a fixed wall (laws/radical_cell.h: CellWall).
 // Per-atom vector: the volume of each particle's cell (0 outside the group). The cell is
 // the power cell of the particle (weights r^2) cut by each wall's half-space
-// (laws/radical_cell.h); a cell that still reaches the cutoff is counted (open_cells()).
+// (laws/radical_cell.h); cells that still reach the cutoff are reported once (a warning).
 ComputeDp3dRadicalCell::ComputeDp3dRadicalCell(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), cutoff(0.0), nmax(0), volume(nullptr), last_open(0)
+    Compute(lmp, narg, arg), cutoff(0.0), nmax(0), volume(nullptr), warned(0)
 {
   for (int k = 0; k < 3; k++) box_axes[k] = domain->periodicity[k] ? 0 : 1;
   int iarg = 3;
   auto number = [&](int k) { return utils::numeric(FLERR, arg[k], false, lmp); };
+  // three numbers from arg[k] on, made a unit vector (a plane's normal, a cylinder's axis);
+  // returns their length
+  auto unit_vector = [&](int k, double *v, const char *what) {
+    for (int a = 0; a < 3; a++) v[a] = number(k + a);
+    const double len = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    if (len <= 0.0) error->all(FLERR, "compute dp3d/radical_cell: {} is zero", what);
+    for (int a = 0; a < 3; a++) v[a] /= len;
+    return len;
+  };
   while (iarg < narg) {
     const std::string key = arg[iarg];
     if (key == "cutoff" && iarg + 1 < narg) {
@@ -56,21 +65,14 @@ ComputeDp3dRadicalCell::ComputeDp3dRadicalCell(LAMMPS *lmp, int narg, char **arg
     } else if (key == "plane" && iarg + 4 < narg) {
       dp3d::CellWall w;
       w.shape = dp3d::CellWall::PLANE;
-      for (int k = 0; k < 3; k++) w.vec[k] = number(iarg + 1 + k);
-      const double len = std::sqrt(w.vec[0] * w.vec[0] + w.vec[1] * w.vec[1] + w.vec[2] * w.vec[2]);
-      if (len <= 0.0) error->all(FLERR, "compute dp3d/radical_cell: plane normal is zero");
-      for (int k = 0; k < 3; k++) w.vec[k] /= len;
-      w.size = number(iarg + 4) / len;
+      w.size = number(iarg + 4) / unit_vector(iarg + 1, w.vec, "the plane's normal");
       fixed_walls.push_back(w);
       iarg += 5;
     } else if (key == "cylinder" && iarg + 8 < narg) {
       dp3d::CellWall w;
       w.shape = dp3d::CellWall::CYLINDER;
       for (int k = 0; k < 3; k++) w.point[k] = number(iarg + 1 + k);
-      for (int k = 0; k < 3; k++) w.vec[k] = number(iarg + 4 + k);
-      const double len = std::sqrt(w.vec[0] * w.vec[0] + w.vec[1] * w.vec[1] + w.vec[2] * w.vec[2]);
-      if (len <= 0.0) error->all(FLERR, "compute dp3d/radical_cell: cylinder axis is zero");
-      for (int k = 0; k < 3; k++) w.vec[k] /= len;
+      unit_vector(iarg + 4, w.vec, "the cylinder's axis");
       w.size = number(iarg + 7);
       const std::string side = arg[iarg + 8];
       if (side != "inside" && side != "outside")
@@ -219,7 +221,14 @@ void ComputeDp3dRadicalCell::compute_peratom()
       open++;
     volume[i] = cell.empty() ? 0.0 : cell.volume();
   }
-  MPI_Allreduce(&open, &last_open, 1, MPI_INT, MPI_SUM, world);
+  int open_cells = 0;
+  MPI_Allreduce(&open, &open_cells, 1, MPI_INT, MPI_SUM, world);
+  if (open_cells && !warned && comm->me == 0) {    // their volumes are bounded by the cutoff
+    error->warning(FLERR, "compute dp3d/radical_cell: {} cells reach the cutoff {}: raise it "
+                   "(and the ghost cutoff), or bound them by walls or the box", open_cells,
+                   cutoff);
+    warned = 1;
+  }
 }
 
 double ComputeDp3dRadicalCell::memory_usage()

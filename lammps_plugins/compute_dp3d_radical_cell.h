@@ -18,7 +18,6 @@ class ComputeDp3dRadicalCell : public Compute {
   void init() override;
   void compute_peratom() override;
   double memory_usage() override;
-  int open_cells() const { return last_open; }
 
  protected:
   double cutoff;                           // neighbours this far cut a cell
@@ -33,7 +32,7 @@ class ComputeDp3dRadicalCell : public Compute {
   long bin_of(const double *xi) const;
   int nmax;
   double *volume;
-  int last_open;    // cells that reached the cutoff at the last call (all ranks)
+  int warned;       // cells reaching the cutoff were reported
 };
 
 }    // namespace LAMMPS_NS

@@ -17,8 +17,7 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 // fix ID group dp3d/local_density VORONOI_ID every N density0_file PATH
-//   VORONOI_ID: a 'compute dp3d/radical_cell' (the cells bounded by the objects, as dp3D's)
-//     or a 'compute voronoi/atom radius v_r' (its column 1: cells bounded by the box);
+//   VORONOI_ID: a 'compute dp3d/radical_cell' (the cells bounded by the objects, as dp3D's);
 //   every N: steps between two tessellations (the densities hold in between);
 //   density0_file: each particle's initial local density (FILE_voronoi_dens).
 // Writes the per-atom properties d_dp3d_rho (now) and d_dp3d_rho0 (initial) of a 'fix
@@ -61,11 +60,9 @@ int FixDp3dLocalDensity::setmask()
 void FixDp3dLocalDensity::init()
 {
   voronoi = modify->get_compute_by_id(compute_id);
-  own_cells = voronoi && strcmp(voronoi->style, "dp3d/radical_cell") == 0;
-  if (!voronoi || !(own_cells || strcmp(voronoi->style, "voronoi/atom") == 0) ||
-      !voronoi->peratom_flag || (!own_cells && voronoi->size_peratom_cols < 1))
-    error->all(FLERR, "fix dp3d/local_density: '{}' is not a compute dp3d/radical_cell or "
-               "voronoi/atom", compute_id);
+  if (!voronoi || strcmp(voronoi->style, "dp3d/radical_cell") != 0)
+    error->all(FLERR, "fix dp3d/local_density: '{}' is not a compute dp3d/radical_cell",
+               compute_id);
   int flag, cols;
   rho_index = atom->find_custom("dp3d_rho", flag, cols);
   rho0_index = atom->find_custom("dp3d_rho0", flag, cols);
@@ -121,7 +118,7 @@ void FixDp3dLocalDensity::refresh()
   double *rho = atom->dvector[rho_index];
   double *radius = atom->radius;
   for (int i = 0; i < atom->nlocal; i++) {
-    const double v = own_cells ? voronoi->vector_atom[i] : voronoi->array_atom[i][0];
+    const double v = voronoi->vector_atom[i];
     rho[i] = v > 0.0 ? (4.0 / 3.0) * M_PI * radius[i] * radius[i] * radius[i] / v : 0.0;
   }
   comm->forward_comm(this);

@@ -22,9 +22,8 @@ class FixDp3dLocalDensity : public Fix {
   void unpack_forward_comm(int, int, double *) override;
 
  protected:
-  std::string compute_id;     // compute dp3d/radical_cell, or voronoi/atom radius
+  std::string compute_id;     // compute dp3d/radical_cell
   class Compute *voronoi;
-  bool own_cells = false;     // dp3d/radical_cell: a per-atom vector
   std::string density0_file;  // rows "n density" (FILE_voronoi_dens, docs/outputs.md)
   int rho_index, rho0_index;  // atom->dvector of fix property/atom d_dp3d_rho d_dp3d_rho0
   int loaded;

@@ -15,15 +15,7 @@ import pytest
 
 from dp3d_lmp.translators.coordfile import read_coord
 
-ROOT = Path(__file__).resolve().parents[1]
 BIN = Path(sys.executable).parent
-
-
-def _case(tmp_path: Path) -> Path:
-    case = tmp_path / "case"
-    shutil.copytree(ROOT / "examples" / "elastic_compaction", case,
-                    ignore=shutil.ignore_patterns("output", "lammps"))
-    return case
 
 
 def _start(cmd: list[str]) -> subprocess.Popen:
@@ -44,11 +36,11 @@ def _wait_for_rows(out: Path, rows: int, proc: subprocess.Popen, timeout: float 
 
 @pytest.mark.parametrize("ranks, sig", [(1, signal.SIGINT), (1, signal.SIGTERM),
                                         (2, signal.SIGINT)])
-def test_a_signal_stops_the_run_cleanly_and_it_restarts(tmp_path, ranks, sig):
+def test_a_signal_stops_the_run_cleanly_and_it_restarts(example_copy, tmp_path, ranks, sig):
     mpirun = BIN / "mpirun"
     if ranks > 1 and not mpirun.exists():
         pytest.skip("the mpich wheel's mpirun is missing")
-    case, out = _case(tmp_path), tmp_path / "o"
+    case, out = example_copy, tmp_path / "o"
     cmd = [str(BIN / "dp3d-lmp"), str(case), "--out", str(out)]
     proc = _start([str(mpirun), "-np", str(ranks), *cmd] if ranks > 1 else cmd)
     _wait_for_rows(out, 2, proc)
@@ -80,8 +72,8 @@ def test_a_signal_stops_the_run_cleanly_and_it_restarts(tmp_path, ranks, sig):
     assert read_coord(again / "restart").n_particles == read_coord(case / "gas200").n_particles
 
 
-def test_signal_write_coord_asks_a_running_case_for_a_coord(tmp_path):
-    case, out = _case(tmp_path), tmp_path / "o"
+def test_signal_write_coord_asks_a_running_case_for_a_coord(example_copy, tmp_path):
+    case, out = example_copy, tmp_path / "o"
     proc = _start([str(BIN / "dp3d-lmp"), str(case), "--out", str(out)])
     _wait_for_rows(out, 2, proc)
     asked = subprocess.run([str(BIN / "dp3d-lmp"), "signal", str(out), "write_coord"],
@@ -95,13 +87,13 @@ def test_signal_write_coord_asks_a_running_case_for_a_coord(tmp_path):
     assert not (out / "dp3d_request").exists()
 
 
-def test_jobs_lists_a_running_case_then_how_it_ended(tmp_path):
+def test_jobs_lists_a_running_case_then_how_it_ended(example_copy, tmp_path):
     """'dp3d-lmp jobs' (dp3D's mydp3D, lastdp3D): the case while it runs, then its end and
     how it ended, from the journal DP3D_LMP_JOBS_FILE names."""
     import os
 
     env = dict(os.environ, DP3D_LMP_JOBS_FILE=str(tmp_path / "jobs.jsonl"))
-    case, out = _case(tmp_path), tmp_path / "o"
+    case, out = example_copy, tmp_path / "o"
     proc = subprocess.Popen([str(BIN / "dp3d-lmp"), str(case), "--out", str(out)], env=env,
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     _wait_for_rows(out, 2, proc)

@@ -67,7 +67,7 @@ def two_particles(tmp_path, ly=2.2 * R, estar=ESTAR, coefficients=(A1, B1, G1, D
               f"create_atoms 1 single {-R!r} 0 0", f"create_atoms 1 single {R!r} 0 0",
               f"set group all diameter {2 * R!r}", "set group all density 7800",
               "fix dens all property/atom d_dp3d_rho d_dp3d_rho0 ghost yes",
-              "variable r atom radius", "compute voro all voronoi/atom radius v_r",
+              "compute voro all dp3d/radical_cell cutoff 0.0007 box none",
               f"fix local all dp3d/local_density voro every {every} density0_file {dens}",
               "pair_style dp3d",
               f"pair_coeff * * hertz {estar!r} large_dens {SIGMA!r} 0 "

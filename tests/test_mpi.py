@@ -150,18 +150,16 @@ def test_kin_energy_control_on_one_and_two_ranks(tmp_path):
 
 
 @pytest.mark.parametrize("rank", [0, 1])
-def test_a_fault_on_one_rank_ends_every_rank(tmp_path, rank):
+def test_a_fault_on_one_rank_ends_every_rank(example_copy, tmp_path, rank):
     """An error on one MPI rank alone (here an OSError injected on that rank after the first
     chunk, as when rank 0's output folder vanishes) ends both ranks at once with exit code
     4, the message printed once, naming the rank, and no traceback; none hangs."""
     mpirun = BIN / "mpirun"
     if not mpirun.exists():
         pytest.skip("the mpich wheel's mpirun is missing")
-    case = tmp_path / "case"
-    shutil.copytree(ROOT / "examples" / "elastic_compaction", case,
-                    ignore=shutil.ignore_patterns("output", "lammps"))
     env = dict(os.environ, DP3D_LMP_FAULT_RANK=str(rank))
-    out = subprocess.run([str(mpirun), "-np", "2", str(BIN / "dp3d-lmp"), str(case), "--out",
+    out = subprocess.run([str(mpirun), "-np", "2", str(BIN / "dp3d-lmp"), str(example_copy),
+                          "--out",
                           str(tmp_path / "o")], capture_output=True, text=True, timeout=300,
                          env=env)
     text = out.stdout + out.stderr

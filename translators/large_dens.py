@@ -26,9 +26,10 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from .coordfile import CoordFile, CoordObject
+from .coordfile import CoordFile
 from .errors import Dp3dInputError, NotSupportedYet
 from .input_dp3d import Case
+from .objects import axis_of, cylinder_holds_particles
 
 HARTHONG_FILE = "harthong_coefficients"
 HARTHONG_NAMES = ("alpha1", "beta1", "gamma1", "delta1", "alpha2")
@@ -203,27 +204,16 @@ def object_bounded_axes(coord: CoordFile) -> set[int]:
     bounded: set[int] = set()
     sides: dict[int, set[float]] = {}
     for o in coord.objects:
-        n = o.params[:3]
-        axis = next((a for a in range(3) if abs(abs(n[a]) - 1.0) < 1e-9
-                     and all(abs(n[b]) < 1e-9 for b in range(3) if b != a)), None)
-        if axis is None:
+        ax = axis_of(o)
+        if ax is None:
             continue
+        axis, sign = ax
         if o.kind == "plane":
-            sides.setdefault(axis, set()).add(n[axis])
+            sides.setdefault(axis, set()).add(sign)
         elif o.kind == "cylin" and cylinder_holds_particles(coord, o):
             bounded.update(a for a in range(3) if a != axis)
     bounded.update(a for a, s in sides.items() if len(s) == 2)
     return bounded
-
-
-def cylinder_holds_particles(coord: CoordFile, o: CoordObject) -> bool:
-    """Most particle centres lie inside the cylinder (as translators.objects decides)."""
-    p0 = o.axis_point or (0.0, 0.0, 0.0)
-    axis = max(range(3), key=lambda a: abs(o.params[a]))
-    others = [a for a in range(3) if a != axis]
-    votes = sum(1 if sum(((p.x, p.y, p.z)[a] - p0[a]) ** 2 for a in others) < o.params[3] ** 2
-                else -1 for p in coord.particles)
-    return votes >= 0
 
 
 def static_cell_walls(coord: CoordFile, periodic: tuple[bool, ...]) -> str:

@@ -53,13 +53,24 @@ class Packing:
     vol0: float
 
 
-def _axis_of(o: CoordObject) -> tuple[int, int] | None:
+def axis_of(o: CoordObject) -> tuple[int, int] | None:
     n = o.params[:3]
     for k in range(3):
         others = [abs(n[j]) for j in range(3) if j != k]
         if abs(abs(n[k]) - 1.0) < 1e-9 and max(others) < 1e-9:
             return k, 1 if n[k] > 0 else -1
     return None
+
+
+def cylinder_holds_particles(coord: CoordFile, o: CoordObject) -> bool:
+    """A cylinder holds the particles when most of their centres lie inside it (the
+    concentric cylinders of guide 2.6: inside the outer one, outside the inner one)."""
+    p0 = o.axis_point or (0.0, 0.0, 0.0)
+    axis = max(range(3), key=lambda a: abs(o.params[a]))
+    others = [a for a in range(3) if a != axis]
+    votes = sum(1 if sum(((p.x, p.y, p.z)[a] - p0[a]) ** 2 for a in others) < o.params[3] ** 2
+                else -1 for p in coord.particles)
+    return votes >= 0
 
 
 def plane_fixes(case: Case, coord: CoordFile, scale: float,
@@ -84,7 +95,7 @@ def plane_fixes(case: Case, coord: CoordFile, scale: float,
         if o.kind == "cylin":
             out.append(_cylinder(case, coord, o, number, name, where, scale, rates, follow))
             continue
-        ax = _axis_of(o)
+        ax = axis_of(o)
         if ax is None:
             raise NotSupportedYet(f"not supported yet: {name}: a plane whose normal is not x, y "
                                   f"or z (normal {o.params[:3]})", where)
@@ -152,7 +163,7 @@ def _follow_master(case: Case, coord: CoordFile, o: CoordObject, name: str, wher
         w = _motion(master, name, where, ("irate",)).get("irate", (0.0, 0.0, 0.0, 0.0))[:3]
         v = tuple(wk * c * scale for wk, c in zip(w, master.params[:3], strict=True))
     elif master.kind == "plane":
-        ax = _axis_of(master)
+        ax = axis_of(master)
         slide_x, slide_y, slide_z, vr = (_plane_rates(master, ax[0], rates, name, where)
                                          if ax else (0.0, 0.0, 0.0, 0.0))
         r0 = master.params[3] * scale
@@ -200,7 +211,7 @@ def _sphere(o: CoordObject, number: int, name: str, where: str, scale: float,
 def _cylinder(case: Case, coord: CoordFile, o: CoordObject, number: int, name: str,
               where: str, scale: float, rates: tuple[float, float, float],
               follow: str = "") -> ObjectFix:
-    ax = _axis_of(o)
+    ax = axis_of(o)
     if ax is None:
         raise NotSupportedYet(f"not supported yet: {name}: a cylinder whose axis is not x, y "
                               f"or z (axis {o.params[:3]})", where)
@@ -210,10 +221,7 @@ def _cylinder(case: Case, coord: CoordFile, o: CoordObject, number: int, name: s
         raise Dp3dInputError(f"{name} runs along {AXES[axis]}: the two other axes must not be "
                              "periodic ('# periodic conditions:')", case.path)
     p0 = o.axis_point or (0.0, 0.0, 0.0)
-    inside = 0
-    for p in coord.particles:
-        d = [(p.x, p.y, p.z)[k] - p0[k] for k in others]
-        inside += 1 if d[0] ** 2 + d[1] ** 2 < o.params[3] ** 2 else -1
+    inside = 1 if cylinder_holds_particles(coord, o) else -1
     motion = _motion(o, name, where, ("irate", "irota"))
     r_other = {rates[k] for k in others}
     if follow:
