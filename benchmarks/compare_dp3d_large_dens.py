@@ -91,11 +91,23 @@ def main() -> int:
     ap.add_argument("--end-density", type=float, default=0.90)
     ap.add_argument("--work", type=Path, default=Path("/tmp/compare_dp3d_large_dens"))
     ap.add_argument("--png", type=Path)
+    ap.add_argument("--cases", default="with,without",
+                    help="which halves to run (comma-separated); the PNG also shows a half "
+                         "run earlier in the same --work folder")
     a = ap.parse_args()
-    if a.work.exists():
-        shutil.rmtree(a.work)
+    cases = [c for c in a.cases.split(",") if c]
+    if not set(cases) <= {"with", "without"}:
+        ap.error(f"--cases takes with and/or without, not {a.cases!r}")
+    for case in cases:
+        if (a.work / case).exists():
+            shutil.rmtree(a.work / case)
     curves = {}
     for case, with_ld in (("with", True), ("without", False)):
+        if case not in cases:
+            if (a.work / case / "lmp" / "tstress").exists():   # an earlier run's half
+                curves[case] = (dp3d_wall_curves(a.work / case / "dp3d"),
+                                lmp_curves(a.work / case / "lmp"))
+            continue
         src = a.work / case / "src"
         make_case(src, a.release, a.particles, a.end_density, with_ld, a.release_packing)
         shutil.copytree(src, a.work / case / "dp3d")
@@ -122,6 +134,8 @@ def main() -> int:
 
         fig, ax = plt.subplots(figsize=(6.4, 4.6))
         for case, colour in (("with", "tab:red"), ("without", "tab:blue")):
+            if case not in curves:
+                continue
             ref, ours = curves[case]
             for q, style in (("sig_zz", "-"), ("sig_xx", ":")):
                 ax.plot(ref["density"], -ref[q], style, color=colour, lw=2.4, alpha=0.4,

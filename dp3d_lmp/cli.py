@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from pathlib import Path
 
@@ -224,10 +225,19 @@ def _plastic(args: argparse.Namespace) -> dict[str, str]:
             "large_dens_slope": args.large_dens_slope}
 
 
-def _rank() -> int:
-    from mpi4py import MPI
+# the rank variables of the MPI launchers (MPICH/Hydra, Open MPI, PMIx)
+LAUNCHER_RANK = ("PMI_RANK", "OMPI_COMM_WORLD_RANK", "PMIX_RANK")
 
-    return MPI.COMM_WORLD.Get_rank()
+
+def _rank() -> int:
+    """This process's MPI rank, without starting MPI for the commands that never run LAMMPS
+    (info, plot, ...): MPI's own once a command has started it, else the launcher's."""
+    if "mpi4py.MPI" in sys.modules:
+        return sys.modules["mpi4py.MPI"].COMM_WORLD.Get_rank()
+    for name in LAUNCHER_RANK:
+        if os.environ.get(name, "").isdigit():
+            return int(os.environ[name])
+    return 0
 
 
 def _say(text: str) -> None:
@@ -364,10 +374,10 @@ def main(argv: list[str] | None = None) -> int:
         return _run(args)
     except Dp3dInputError as exc:
         _err(f"dp3d-lmp: error: {exc}")
-        return 2
+        return EXIT_INPUT_ERROR
     except FileExistsError as exc:
         _err(f"dp3d-lmp: error: {exc}")
-        return 2
+        return EXIT_INPUT_ERROR
     except KeyboardInterrupt:    # before the run's loop, which stops cleanly by itself
         _err("dp3d-lmp: interrupted before the run started; nothing was written")
         return 128 + 2
@@ -380,6 +390,7 @@ def main(argv: list[str] | None = None) -> int:
                      EXIT_INTERNAL)
 
 
+EXIT_INPUT_ERROR = 1    # the user's input: a file, line and keyword, or a folder refused
 EXIT_OS_ERROR = 4      # a file or folder could not be read or written (docs/architecture.md)
 EXIT_INTERNAL = 5
 
@@ -388,9 +399,10 @@ def _fail(message: str, code: int) -> int:
     """An error that may have struck one MPI rank alone: that rank says it (naming itself
     when it is not rank 0) and, under MPI, aborts every rank, so that none waits forever in
     a collective call for the one that failed."""
-    from mpi4py import MPI
-
-    world = MPI.COMM_WORLD
+    if "mpi4py.MPI" not in sys.modules:    # a command that never started MPI
+        print(message, file=sys.stderr, flush=True)
+        return code
+    world = sys.modules["mpi4py.MPI"].COMM_WORLD
     rank = world.Get_rank()
     where = f" (MPI rank {rank} of {world.Get_size()})" if world.Get_size() > 1 else ""
     print(message.replace("dp3d-lmp: ", f"dp3d-lmp{where}: ", 1), file=sys.stderr, flush=True)
@@ -418,7 +430,7 @@ def _run(args: argparse.Namespace) -> int:
     _no_space(out)
     if out.exists() and any(out.iterdir()) and not args.overwrite:
         _err(f"dp3d-lmp: error: output folder {out} is not empty; use --overwrite or --out")
-        return 2
+        return EXIT_INPUT_ERROR
     comm.Barrier()
     tr = translate_case(args.case_dir, args.length_unit, _plastic(args))
     # never write where the case's inputs are; --overwrite clears an earlier run's files only

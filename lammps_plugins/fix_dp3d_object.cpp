@@ -326,18 +326,23 @@ double FixDp3dObject::radial_rate() const
 
 void FixDp3dObject::apply_history_file()
 {
+  if (pair->history_size() > PairDp3d::HISTORY_FILE_VALUES)
+    error->all(FLERR, "fix dp3d/object: history_file rows hold h_x h_y h_z delta_max flag; the "
+               "pair's law keeps {} values per contact (large_dens also needs N_1): not "
+               "supported yet", pair->history_size());
   FILE *fp = fopen(history_file.c_str(), "r");
   if (!fp) error->one(FLERR, "fix dp3d/object: cannot open contact history file {}",
                       history_file);
   char line[1024];
   while (fgets(line, sizeof(line), fp)) {
     long tag;
-    double v[5];
-    if (sscanf(line, "%ld %lg %lg %lg %lg %lg", &tag, &v[0], &v[1], &v[2], &v[3], &v[4]) != 6)
+    double v[PairDp3d::HISTORY_FILE_VALUES];
+    if (sscanf(line, "%ld %lg %lg %lg %lg %lg", &tag, &v[0], &v[1], &v[2], &v[3], &v[4]) !=
+        1 + PairDp3d::HISTORY_FILE_VALUES)
       continue;    // the header line
     const int i = atom->map((tagint) tag);
     if (i < 0 || i >= atom->nlocal) continue;    // another rank's particle
-    for (int k = 0; k < 5 && k < nhistory; k++) history[i][k] = v[k];
+    for (int k = 0; k < PairDp3d::HISTORY_FILE_VALUES && k < nhistory; k++) history[i][k] = v[k];
   }
   fclose(fp);
   history_file.clear();

@@ -428,6 +428,10 @@ void PairDp3d::setup()
 {
   if (history_pending && !fix_history)
     error->all(FLERR, "pair dp3d: history_file needs a law with contact history");
+  if (history_pending && nhistory > HISTORY_FILE_VALUES)
+    error->all(FLERR, "pair dp3d: history_file rows hold h_x h_y h_z delta_max flag; this "
+               "law keeps {} values per contact (large_dens also needs N_1): not supported yet",
+               nhistory);
 }
 
 void PairDp3d::apply_history_file()
@@ -439,11 +443,11 @@ void PairDp3d::apply_history_file()
   char line[1024];
   while (fgets(line, sizeof(line), fp)) {
     long ti, tj;
-    double v[5];
+    double v[HISTORY_FILE_VALUES];
     if (sscanf(line, "%ld %ld %lg %lg %lg %lg %lg", &ti, &tj, &v[0], &v[1], &v[2], &v[3],
-               &v[4]) != 7)
+               &v[4]) != 2 + HISTORY_FILE_VALUES)
       continue;    // the header line
-    rows.push_back({{(tagint) ti, (tagint) tj}, std::vector<double>(v, v + 5)});
+    rows.push_back({{(tagint) ti, (tagint) tj}, std::vector<double>(v, v + HISTORY_FILE_VALUES)});
   }
   fclose(fp);
   std::sort(rows.begin(), rows.end());
@@ -462,6 +466,8 @@ void PairDp3d::apply_history_file()
       if (it == rows.end() || it->first != key) continue;
       double *h = &view->firstvalue[i][nhistory * jj];
       for (int k = 0; k < NTANGENTIAL; k++) h[k] = swap ? -it->second[k] : it->second[k];
+      // a scene without plasticity keeps the 3 tangential values only (setup() refused more
+      // than the file holds)
       for (int k = NTANGENTIAL; k < nhistory; k++) h[k] = it->second[k];
       view->firstflag[i][jj] = 1;
     }
@@ -585,6 +591,12 @@ double PairDp3d::normal_force(int itype, int jtype, double rstar, double delta,
     const double c2 = plastic_c2[itype][jtype], k = plastic_prefactor[itype][jtype];
     double &delta_max = hist[NTANGENTIAL];
     double &plastic = hist[NTANGENTIAL + 1];
+    if (plastic == 2.0) {    // snapped off (eqs. 11-12): as dp3D 3.6, the contact is gone
+      a = 0.0;               // (N = 0) while the spheres still overlap (docs/contact_laws.md)
+      n_repulsive = 0.0;
+      status = PLASTIC_UNLOADING;
+      return 0.0;
+    }
     if (delta >= delta_max) {    // loading: elastic until N_plast <= N_Hertz, eq. (9)
       const double n_plast = dp3d::storakers_force(k, M, rstar, delta);
       if (update) delta_max = delta;
@@ -601,10 +613,11 @@ double PairDp3d::normal_force(int itype, int jtype, double rstar, double delta,
         a = a_hertz;
         n_repulsive = n_hertz;
       }
-      // JKR adhesion on loading too (docs/contact_laws.md: no force jump when unloading
-      // starts); none once the contact has snapped (plastic == 2)
+      // JKR adhesion on elastic loading only: dp3D 3.6's plastic loading carries none, so
+      // the force jumps up at the switch of eq. (9) (docs/contact_laws.md)
       const double w = work[itype][jtype];
-      if (w > 0.0 && plastic != 2.0) return n_repulsive - dp3d::jkr_dp3d_adhesive_force(w, es, a);
+      if (w > 0.0 && status == HERTZIAN)
+        return n_repulsive - dp3d::jkr_dp3d_adhesive_force(w, es, a);
     } else if (plastic != 0.0) {    // elastic unloading and reloading, eq. (10)
       const double a0 = dp3d::plastic_contact_radius(c2, rstar, delta_max);
       const double nmax = dp3d::storakers_force(k, M, rstar, delta_max);
@@ -624,8 +637,11 @@ double PairDp3d::normal_force(int itype, int jtype, double rstar, double delta,
                          "this adhesive plastic contact is not purely elastic, eq. (10) may not "
                          "hold", chi);
         }
-        if (a < x_snap * a0) {
-          if (update) plastic = 2.0;    // snapped: the adhesion is gone for good
+        if (a < x_snap * a0) {    // snapped: the contact is gone for good
+          if (update) plastic = 2.0;
+          a = 0.0;
+          n_repulsive = 0.0;
+          return 0.0;
         } else {
           return n_repulsive - dp3d::jkr_dp3d_adhesive_force(w, es, a);
         }

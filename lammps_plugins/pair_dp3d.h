@@ -49,6 +49,8 @@ class PairDp3d : public Pair {
                         const double *v_obj, double *hist, double dt_history, double *force,
                         double *torque_i, int &status, double &a);
   int history_size() const { return nhistory; }
+  // values per contact in a history_file row after the tags: h_x h_y h_z delta_max flag
+  static constexpr int HISTORY_FILE_VALUES = 5;
 
  protected:
   double **estar;     // effective modulus E* (Pa), guide eq. (1)

@@ -140,5 +140,5 @@ def test_coating_with_plasticity_is_not_supported_yet(tmp_path):
     p.write_text(_coated(p.read_text(), "elasto_plasticity"))
     out = subprocess.run([str(BIN / "dp3d-lmp"), "translate", str(case)], capture_output=True,
                          text=True)
-    assert out.returncode == 2 and "Traceback" not in out.stderr + out.stdout
+    assert out.returncode == 1 and "Traceback" not in out.stderr + out.stdout
     assert "not supported yet: coated particles" in out.stderr + out.stdout

@@ -123,7 +123,7 @@ def test_cli_writes_and_refuses_to_overwrite(tmp_path):
     assert out.returncode == 0, out.stdout + out.stderr
     assert read_coord(tmp_path / "gas").n_particles == 50
     out = subprocess.run(run, capture_output=True, text=True, timeout=120)
-    assert out.returncode == 2 and "refusing to overwrite" in out.stderr
+    assert out.returncode == 1 and "refusing to overwrite" in out.stderr
 
 
 def test_guide_examples_input_gas_parse():

@@ -56,7 +56,7 @@ def bond_stiffness(delta_1, estar=ESTAR):     # eq. (20) as dp3D: 2 E* f a, a = 
 
 
 def two_particles(tmp_path, ly=2.2 * R, estar=ESTAR, coefficients=(A1, B1, G1, D1C, A2),
-                  d1=D1, rho0=RHO0, slope=2.0, nu_factor=NU_FACTOR, every=1):
+                  d1=D1, rho0=RHO0, slope=2.0, nu_factor=NU_FACTOR, every=1, style=""):
     dens = tmp_path / "p_voronoi_dens"
     dens.write_text(f"# test\n1 {rho0}\n2 {rho0}\n")
     lmp = lammps.lammps(cmdargs=["-screen", "none", "-log", "none"])
@@ -69,7 +69,7 @@ def two_particles(tmp_path, ly=2.2 * R, estar=ESTAR, coefficients=(A1, B1, G1, D
               "fix dens all property/atom d_dp3d_rho d_dp3d_rho0 ghost yes",
               "compute voro all dp3d/radical_cell cutoff 0.0007 box none",
               f"fix local all dp3d/local_density voro every {every} density0_file {dens}",
-              "pair_style dp3d",
+              f"pair_style dp3d {style}",
               f"pair_coeff * * hertz {estar!r} large_dens {SIGMA!r} 0 "
               + " ".join(f"{c!r}" for c in coefficients)
               + f" {d1!r} {SIGMA_N!r} {slope!r} {nu_factor!r}",
@@ -372,14 +372,14 @@ def test_large_dens_without_its_inputs_is_a_clear_error(tmp_path, coefficients, 
 def test_a_d1_other_than_1_is_refused_as_dp3d_does(tmp_path):
     out = _large_dens_case(tmp_path, TEST_COEFFICIENTS, extra=(
         ("\nlarge_dens\n", "\nlarge_dens=0.9\n"),))
-    assert out.returncode == 2 and "Traceback" not in out.stderr
+    assert out.returncode == 1 and "Traceback" not in out.stderr
     assert "large_dens=0.9: dp3D 3.6 accepts only 'large_dens'" in out.stdout + out.stderr
 
 
 def test_large_dens_without_a_bond_strength_is_refused_as_dp3d_does(tmp_path):
     out = _large_dens_case(tmp_path, TEST_COEFFICIENTS, extra=(
         ("sig_N(1,1)=0.5000E+09", "sig_N(1,1)=0."),))
-    assert out.returncode == 2 and "Traceback" not in out.stderr
+    assert out.returncode == 1 and "Traceback" not in out.stderr
     assert "non-zero strength sig_N(i,j)" in out.stdout + out.stderr
 
 
@@ -387,3 +387,13 @@ def test_sig_n_without_large_dens_is_not_supported_yet(tmp_path):
     out = _large_dens_case(tmp_path, TEST_COEFFICIENTS, extra=(
         ("\nlarge_dens\n", "\nnone\n"),))
     assert out.returncode != 0 and "sig_N (bond strength in tension)" in out.stderr + out.stdout
+
+
+def test_history_file_without_n1_is_refused_under_large_dens(tmp_path):
+    """The pair's history_file rows (from _histc) hold h_x h_y h_z delta_max flag: a
+    large_dens contact also needs N_1, so the pair refuses the file instead of reading past
+    the row (issue 15)."""
+    rows = tmp_path / "history.si"
+    rows.write_text(f"# test\n1 2 0 0 0 {1e-6!r} 1\n")
+    with pytest.raises(Exception, match="large_dens also needs N_1"):
+        two_particles(tmp_path, style=f"history_file {rows}")

@@ -543,7 +543,7 @@ def test_slaves_of_a_spinning_cylinder_translate(tmp_path):
     assert list(map(float, orbit)) == [0.0, 0.0, 0.0, 0.0, 0.0, 3.0]
     out = translate_with(CoordObject(0, "cylin", (1.0, 0.0, 0.0, 1e-3), slave_of=n + 2,
                                      axis_point=(0.0, 0.0, 0.0)))
-    assert out.returncode == 2 and "whose axis is not along the spin" in out.stderr
+    assert out.returncode == 1 and "whose axis is not along the spin" in out.stderr
 
 
 def test_coord_files_carry_moving_spheres_and_bonds(tmp_path):
@@ -630,7 +630,7 @@ def test_slave_and_master_spheres_translate(tmp_path):
     assert "rate 0.0000000000e+00 0.0000000000e+00 0.0000000000e+00 0.0000000000e+00 follow" \
         in lmp.split("dp3d_obj201")[1]
     out = with_objects(5)
-    assert out.returncode == 2 and "is slave of 5, which is not an object" in out.stderr
+    assert out.returncode == 1 and "is slave of 5, which is not an object" in out.stderr
 
 
 def test_tagged_particles_against_the_walls_have_tag_files(tmp_path):

@@ -24,7 +24,7 @@ def test_an_output_folder_holding_the_inputs_is_refused(example_copy):
     p.write_text(p.read_text().replace("gas200\n", "_coord0001\n", 1))
     before = {q.name: q.read_bytes() for q in example_copy.iterdir()}
     rc, text = run(example_copy, "--out", example_copy, "--overwrite")
-    assert rc == 2 and "Traceback" not in text
+    assert rc == 1 and "Traceback" not in text
     assert "holds the case's inputs (input_dp3D, _coord0001)" in text
     assert {q.name: q.read_bytes() for q in example_copy.iterdir()} == before
 
@@ -51,7 +51,7 @@ def test_translate_keeps_a_hand_edited_input_unless_asked(example_copy, tmp_path
     edited = (t / "in.dp3d").read_text() + "# my edit\n"
     (t / "in.dp3d").write_text(edited)
     rc, text = run("translate", example_copy, "-o", t)
-    assert rc == 2 and "differs from the in.dp3d this translation writes" in text
+    assert rc == 1 and "differs from the in.dp3d this translation writes" in text
     assert (t / "in.dp3d").read_text() == edited
     rc, text = run("translate", example_copy, "-o", t, "--overwrite")
     assert rc == 0 and "# my edit" not in (t / "in.dp3d").read_text()
@@ -65,5 +65,5 @@ def test_gas_never_writes_over_its_input_gas(tmp_path):
                                        "# coordinate file:\ninput_gas", 1))
     before = p.read_bytes()
     rc, text = run("gas", d, "--overwrite")
-    assert rc == 2 and "Traceback" not in text
+    assert rc == 1 and "Traceback" not in text
     assert "is input_gas itself" in text and p.read_bytes() == before

@@ -135,27 +135,95 @@ def adhesive(w, a):
     return 2 * math.sqrt(2 * math.pi * w * ESTAR) * a ** 1.5       # eq. (10), second term
 
 
-def test_adhesive_unloading_and_snap_off():
-    """Eq. (10) with adhesion until a/a0 falls below (a/a0)_snap of eqs. (11)-(12)."""
+def snap_case():
+    """A plastified contact at 5 delta_y whose (a/a0)_snap is 0.5 (eqs. 11-12)."""
     dmax = 5.0 * delta_yield()
     a0 = math.sqrt(2 * c2(0) * RSTAR * dmax)
     x_snap = 0.5
     chi = x_snap ** 3 * 4 / (9 * (math.pi - 2))
     w = chi * 9 * SIGMA_STAR ** 2 * a0 * (2 * math.pi - 4) / (math.pi * ESTAR)
+    recovery = 2 * (n_plast(dmax) / (math.pi * a0 * a0)) * a0 / ESTAR   # 2 p0 a0 / E*
+    return dmax, a0, w, recovery
+
+
+def test_adhesive_unloading_and_snap_off():
+    """dp3D 3.6 (docs/contact_laws.md, measured): plastic loading carries no adhesion; eq.
+    (10) unloading carries -2 sqrt(2 pi w E*) (x a0)^3/2 until a/a0 falls below (a/a0)_snap of
+    eqs. (11)-(12); then N = 0 for good, though the spheres still overlap."""
+    dmax, a0, w, recovery = snap_case()
     p = Pair()
     p.lmp.command(f"pair_coeff 1 1 hertz {ESTAR!r} jkr {w!r} plastic {SIGMA_STAR!r} 0.0")
-    f = p.force_at(dmax)
-    assert f == pytest.approx(n_plast(dmax) - adhesive(w, a0), rel=1e-12)   # loading
-    nmax = n_plast(dmax)
-    recovery = 2 * (nmax / (math.pi * a0 * a0)) * a0 / ESTAR
+    assert p.force_at(dmax) == pytest.approx(n_plast(dmax), rel=1e-12)   # loading
     for x in (0.9, 0.6):                                   # above the snap radius
         d = dmax - recovery * math.sqrt(1 - x * x)
         assert p.force_at(d) == pytest.approx(mj(d, dmax) - adhesive(w, x * a0), rel=1e-9)
-    d = dmax - recovery * math.sqrt(1 - 0.4 ** 2)          # below: snapped, no adhesion
-    assert p.force_at(d) == pytest.approx(mj(d, dmax), rel=1e-9)
+    d = dmax - recovery * math.sqrt(1 - 0.4 ** 2)          # below: snapped, the contact gone
+    assert mj(d, dmax) > 0.0
+    assert p.force_at(d) == 0.0
     d = dmax - recovery * math.sqrt(1 - 0.9 ** 2)          # and for good
-    assert p.force_at(d) == pytest.approx(mj(d, dmax), rel=1e-9)
+    assert p.force_at(d) == 0.0
     p.close()
+
+
+def test_jkr_force_jumps_up_at_the_plastic_switch():
+    """dp3D 3.6 (docs/contact_laws.md, measured with w = 10 J/m2): elastic loading is
+    Hertz - 2 sqrt(2 pi w E*) a^3/2 with a^2 = R* delta; plastic loading carries no adhesion,
+    so at the switch of eq. (9) (N_plast = N_Hertz) the force jumps up by the adhesive term.
+    The guide's sentence that eq. (9) keeps the force continuous is not what dp3D does."""
+    dy, w = delta_yield(), 0.1
+    p = Pair()
+    p.lmp.command(f"pair_coeff 1 1 hertz {ESTAR!r} jkr {w!r} plastic {SIGMA_STAR!r} 0.0")
+    below, above = (1 - 1e-5) * dy, (1 + 1e-5) * dy
+    f_below, f_above = p.force_at(below), p.force_at(above)
+    assert f_below == pytest.approx(n_hertz(below) - adhesive(w, math.sqrt(RSTAR * below)),
+                                    rel=1e-9)
+    assert f_above == pytest.approx(n_plast(above), rel=1e-12)
+    jump = adhesive(w, math.sqrt(RSTAR * dy))
+    assert f_above - f_below == pytest.approx(jump, rel=1e-3)   # the 2e-5 step in delta
+    assert jump > 0.04 * f_above                               # 4 % of N here
+    p.close()
+
+
+@pytest.mark.parametrize("flag", [1, 2])
+def test_snapped_flag_survives_a_histc_restart(tmp_path, flag):
+    """A _histc row's plastic flag 2 (snapped off) restarts snapped: N = 0, no adhesion back;
+    flag 1 restarts adhesive (eq. 10). Through the _histc reader and the pair's file."""
+    from dp3d_lmp.translators.histc import header, read_histc, si_history_text
+
+    dmax, a0, w, recovery = snap_case()
+    d = dmax - recovery * math.sqrt(1 - 0.9 ** 2)
+    mm = 1e3
+    histc = tmp_path / "p_histc"
+    histc.write_text(header("mm") + "\n" + f"{1:8d} {2:8d} " + " ".join(
+        f"{v:20.12e}" for v in (d * mm, 0.0, 0.0, 0.0, 0.0, 0.0, dmax * mm)) + f" {flag:20d}\n")
+    rows = read_histc(histc, 2, 0, "mm")
+    assert rows[0].plastic == flag
+    si = tmp_path / "history.si"
+    si.write_text(si_history_text(rows, 1e-3, False))
+    lmp = lammps.lammps(cmdargs=["-screen", "none", "-log", "none"])
+    for c in ("units si", "atom_style sphere", "atom_modify map array", "newton on",
+              "boundary f f f", "comm_modify vel yes",
+              "region b block -0.01 0.01 -0.01 0.01 -0.01 0.01", "create_box 1 b",
+              "create_atoms 1 single 0 0 0", f"create_atoms 1 single {2 * R1 - d!r} 0 0",
+              f"set group all diameter {2 * R1!r}", f"pair_style dp3d history_file {si}",
+              f"pair_coeff 1 1 hertz {ESTAR!r} jkr {w!r} plastic {SIGMA_STAR!r} 0.0",
+              "timestep 1e-9", "run 0"):
+        lmp.command(c)
+    f = lmp.numpy.extract_atom("f")[1][0]
+    expected = 0.0 if flag == 2 else mj(d, dmax) - adhesive(w, 0.9 * a0)
+    assert f == pytest.approx(expected, rel=1e-6, abs=1e-12)
+    lmp.close()
+
+
+def test_histc_plastic_flag_outside_0_1_2_is_refused(tmp_path):
+    from dp3d_lmp.translators.errors import Dp3dInputError
+    from dp3d_lmp.translators.histc import header, read_histc
+
+    histc = tmp_path / "p_histc"
+    histc.write_text(header("mm") + "\n" + f"{1:8d} {2:8d} " + " ".join(
+        f"{v:20.12e}" for v in (1e-3, 0.0, 0.0, 0.0, 0.0, 0.0, 1e-3)) + f" {3:20d}\n")
+    with pytest.raises(Dp3dInputError, match="plastic flag 0, 1 or 2"):
+        read_histc(histc, 2, 0, "mm")
 
 
 def test_too_much_adhesion_stops_the_run():

@@ -60,7 +60,7 @@ def test_end_to_end(example_copy, tmp_path):
     assert {p.name: p.read_bytes() for p in example_copy.iterdir() if p.name != "output"} == before
     # an existing output is refused without --overwrite
     rc, text = run([str(BIN / "dp3d-lmp"), str(example_copy)])
-    assert rc == 2 and "is not empty; use --overwrite" in text and "Traceback" not in text
+    assert rc == 1 and "is not empty; use --overwrite" in text and "Traceback" not in text
 
 
 def test_lmp_in_follows_the_same_trajectory(example_copy, tmp_path):
@@ -131,7 +131,7 @@ def test_not_supported_yet_is_said(tmp_path):
     shutil.copy(Path(__file__).resolve().parents[1] / "examples" / "elastic_compaction" /
                 "gas200", case / "p400p6365R6p75")
     rc, text = run([str(BIN / "dp3d-lmp"), "translate", str(case)])
-    assert rc == 2 and "Traceback" not in text
+    assert rc == 1 and "Traceback" not in text
     assert "not supported yet: sintering in '# mode key word:'" in text
     assert "input_dp3D:9:" in text
 
@@ -141,7 +141,7 @@ def test_missing_coordinate_file(tmp_path):
     shutil.copytree(src, tmp_path / "g")
     (tmp_path / "g" / "lognorm_400init").unlink()
     rc, text = run([str(BIN / "dp3d-lmp"), str(tmp_path / "g")])
-    assert rc == 2 and "Traceback" not in text
+    assert rc == 1 and "Traceback" not in text
     assert "coordinate file 'lognorm_400init' named under '# coordinate file:' not found" in text
 
 
@@ -305,7 +305,7 @@ def test_tag_and_spy_files(example_copy, tmp_path):
 def test_output_path_with_a_space_is_refused(example_copy, tmp_path):
     out = tmp_path / "my runs" / "o"
     rc, text = run([str(BIN / "dp3d-lmp"), str(example_copy), "--out", str(out)])
-    assert rc == 2 and "Traceback" not in text
+    assert rc == 1 and "Traceback" not in text
     assert "has a space in its path" in text and not out.exists()
 
 
@@ -322,5 +322,5 @@ def test_large_dens_in_the_jamming_mode_is_refused(example_copy, tmp_path):
     p.write_text("\n".join(lines) + "\n")
     rc, text = run([str(BIN / "dp3d-lmp"), "translate", str(example_copy), "-o",
                     str(tmp_path / "t")])
-    assert rc == 2 and "Traceback" not in text
+    assert rc == 1 and "Traceback" not in text
     assert "large_dens acts in the elasto_plasticity mode (guide 2.7)" in text

@@ -75,7 +75,7 @@ def test_cli_lists_labels_and_writes_a_png(run_output, tmp_path):
     img = mpimg.imread(png)
     assert img.shape[0] > 400 and img.shape[1] > 600 and img.std() > 0.01   # not blank
     out = ddp3d("-dens", "-sigzz", "-sigxx", "-o", str(png))
-    assert out.returncode == 2 and "refusing to overwrite" in out.stderr
+    assert out.returncode == 1 and "refusing to overwrite" in out.stderr
 
 
 def test_histogram_of_coordination(run_output):
@@ -214,9 +214,9 @@ def test_tag_spy_and_mixture_editing(tmp_path):
         (q.x, q.radius) for q in read_coord(src).particles]
     assert src.read_bytes() == before                       # the input is never written to
     out = cli("tag", str(src), "999")
-    assert out.returncode == 2 and "particle numbers must be 1..200" in out.stderr
+    assert out.returncode == 1 and "particle numbers must be 1..200" in out.stderr
     out = cli("tag", str(src), "5")
-    assert out.returncode == 2 and "refusing to overwrite" in out.stderr
+    assert out.returncode == 1 and "refusing to overwrite" in out.stderr
 
 
 def test_tag_and_spy_plots(tmp_path):
@@ -403,3 +403,24 @@ def test_version_names_dp3d_lmp_and_the_lammps_wheel():
                          timeout=60)
     assert out.returncode == 0
     assert out.stdout.strip() == f"dp3d-lmp 0.1.0 (lammps {version('lammps')})"
+
+
+@pytest.mark.parametrize("command", ["info", "plot"])
+def test_commands_without_lammps_do_not_start_mpi(run_output, command):
+    """info and plot never run LAMMPS: they must not initialise MPI (issue 15); a user
+    error exits with 1, a usage error with argparse's 2 (docs/architecture.md)."""
+    args = ([str(run_output / "_coord0001")] if command == "info"
+            else ["dens", "p", "--dir", str(run_output), "-o", "fig.png", "--overwrite"])
+    code = ("import sys; from dp3d_lmp.cli import main; rc = main(sys.argv[1:]); "
+            "print('MPI started' if 'mpi4py.MPI' in sys.modules else 'MPI not started'); "
+            "sys.exit(rc)")
+    out = subprocess.run([sys.executable, "-c", code, command, *args], capture_output=True,
+                         text=True, cwd=run_output.parent, timeout=120)
+    assert out.returncode == 0, out.stdout + out.stderr
+    assert out.stdout.strip().endswith("MPI not started"), out.stdout
+    bad = subprocess.run([str(BIN / "dp3d-lmp"), "info", str(run_output / "no_such_file")],
+                         capture_output=True, text=True, timeout=120)
+    usage = subprocess.run([str(BIN / "dp3d-lmp"), "info", "--no-such-option"],
+                           capture_output=True, text=True, timeout=120)
+    assert usage.returncode == 2 and "usage" in usage.stderr
+    assert bad.returncode == 1 and "coordinate file not found" in bad.stderr

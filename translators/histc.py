@@ -18,7 +18,7 @@ class ContactHistory:
     j: int
     h: tuple[float, float, float]     # tangential history on particle i
     delta_max: float
-    plastic: bool
+    plastic: int      # 0 elastic, 1 plastic, 2 adhesive plastic contact that snapped off
 
 
 def header(length_unit: str) -> str:
@@ -61,7 +61,10 @@ def read_histc(path: str | Path, n_particles: int, n_objects: int = 0,
             raise Dp3dInputError(f"contact {i}-{j}: expected 1 <= i < j <= "
                                  f"{n_particles + n_objects} and i <= {n_particles} (particles "
                                  "first, then objects)", str(p), k)
-        out.append(ContactHistory(i, j, (v[3], v[4], v[5]), v[6], v[7] != 0.0))
+        if v[7] not in (0.0, 1.0, 2.0):
+            raise Dp3dInputError(f"contact {i}-{j}: expected the plastic flag 0, 1 or 2 "
+                                 f"(2: snapped off), found {w[9]}", str(p), k)
+        out.append(ContactHistory(i, j, (v[3], v[4], v[5]), v[6], int(v[7])))
     return out
 
 
@@ -70,7 +73,7 @@ def _si_rows(rows: list[ContactHistory], length_scale: float, tangential_is_leng
     hs = length_scale if tangential_is_length else 1.0
     return [f"{r.i}" + (f" {r.j}" if with_j else "")
             + f" {r.h[0] * hs:.16e} {r.h[1] * hs:.16e} {r.h[2] * hs:.16e} "
-              f"{r.delta_max * length_scale:.16e} {1 if r.plastic else 0}" for r in rows]
+              f"{r.delta_max * length_scale:.16e} {r.plastic}" for r in rows]
 
 
 def si_object_history_text(rows: list[ContactHistory], length_scale: float,
