@@ -10,10 +10,11 @@ import math
 
 from mpi4py import MPI  # noqa: F401
 
-import lammps
 import pytest
 
 from dp3d_lmp.translators.numerics import effective_modulus
+
+from scenes import sphere_scene
 
 E1, E2, NU = 2.0e9, 7.0e10, 0.3          # moduli of the two particles' materials
 R1, R2 = 1.0e-4, 0.6e-4
@@ -35,18 +36,12 @@ def branch2(delta):
 
 class CoatedPair:
     def __init__(self):
-        self.lmp = lammps.lammps(cmdargs=["-screen", "none", "-log", "none"])
-        for c in ("units si", "atom_style sphere", "atom_modify map array", "newton on",
-                  "boundary f f f", "comm_modify vel yes",
-                  "region b block -0.01 0.01 -0.01 0.01 -0.01 0.01", "create_box 2 b",
-                  "create_atoms 1 single 0 0 0", f"create_atoms 2 single {R1 + R2!r} 0 0",
-                  f"set atom 1 diameter {2 * R1!r}", f"set atom 2 diameter {2 * R2!r}",
-                  "pair_style dp3d",
-                  f"pair_coeff 1 1 hertz {ESTAR!r} coated {ESTAR2!r} 0 {C1!r} {C1!r}",
-                  f"pair_coeff 2 2 hertz {ESTAR!r} coated {ESTAR2!r} 0 {C2!r} {C2!r}",
-                  f"pair_coeff 1 2 hertz {ESTAR!r} coated {ESTAR2!r} 0 {C1!r} {C2!r}",
-                  "timestep 1e-9", "run 0"):
-            self.lmp.command(c)
+        self.lmp = sphere_scene(
+            [(1, 0.0, 0.0, 0.0, 2 * R1), (2, R1 + R2, 0.0, 0.0, 2 * R2)],
+            [f"pair_coeff 1 1 hertz {ESTAR!r} coated {ESTAR2!r} 0 {C1!r} {C1!r}",
+             f"pair_coeff 2 2 hertz {ESTAR!r} coated {ESTAR2!r} 0 {C2!r} {C2!r}",
+             f"pair_coeff 1 2 hertz {ESTAR!r} coated {ESTAR2!r} 0 {C1!r} {C2!r}"],
+            types=2, after=["timestep 1e-9"])
 
     def force_at(self, delta):
         self.lmp.command(f"set atom 2 x {float(R1 + R2 - delta):.17g}")

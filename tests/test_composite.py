@@ -11,11 +11,12 @@ import subprocess
 
 from mpi4py import MPI  # noqa: F401
 
-import lammps
 import pytest
 from conftest import BIN, EXAMPLES, read_rows
 
 from dp3d_lmp.translators.numerics import effective_modulus
+
+from scenes import sphere_scene
 
 E1, E2, NU = 1.0e10, 1.0e11, 0.3
 R1, R2 = 1.0e-4, 0.5e-4
@@ -25,19 +26,14 @@ L = 1.0e-3     # box edge
 def test_two_particles_share_the_stress_by_their_branch_vectors():
     es = effective_modulus(E1, NU, E2, NU)
     delta = 2.0e-6
-    lmp = lammps.lammps(cmdargs=["-screen", "none", "-log", "none"])
+    lmp = sphere_scene([(1, 4e-4, 5e-4, 5e-4, 2 * R1),
+                        (2, 4e-4 + R1 + R2 - delta, 5e-4, 5e-4, 2 * R2)],
+                       [f"pair_coeff * * hertz {es!r}"], pair_style="dp3d material_stress yes",
+                       types=2, region=(0.0, L, 0.0, L, 0.0, L), boundary="p p p",
+                       after=["compute p all pressure NULL virial",
+                              "compute m all dp3d/material_stress",
+                              "thermo_style custom step c_p[1] c_m[1] c_m[7] c_m[2]"])
     try:
-        for c in ("units si", "atom_style sphere", "atom_modify map array", "newton on",
-                  "boundary p p p", "comm_modify vel yes",
-                  f"region b block 0 {L!r} 0 {L!r} 0 {L!r}", "create_box 2 b",
-                  "create_atoms 1 single 4e-4 5e-4 5e-4",
-                  f"create_atoms 2 single {4e-4 + R1 + R2 - delta!r} 5e-4 5e-4",
-                  f"set atom 1 diameter {2 * R1!r}", f"set atom 2 diameter {2 * R2!r}",
-                  "pair_style dp3d material_stress yes",
-                  f"pair_coeff * * hertz {es!r}",
-                  "compute p all pressure NULL virial", "compute m all dp3d/material_stress",
-                  "thermo_style custom step c_p[1] c_m[1] c_m[7] c_m[2]", "run 0"):
-            lmp.command(c)
         n = 4.0 / 3.0 * es * math.sqrt(R1 * R2 / (R1 + R2)) * delta ** 1.5   # eq. (1)
         v = L ** 3
         thermo = lmp.last_thermo()

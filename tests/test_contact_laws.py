@@ -11,6 +11,8 @@ import pytest
 
 from dp3d_lmp.translators.numerics import effective_modulus
 
+from scenes import sphere_scene
+
 E, NU, R1, R2 = 1.0e9, 0.3, 1.0e-3, 2.0e-3
 ESTAR = effective_modulus(E, NU, E, NU)
 GSTAR = E / (4.0 * (2.0 - NU) * (1.0 + NU))   # 1/G* = (2-nu)/G + (2-nu)/G, G = E/(2(1+nu))
@@ -22,18 +24,11 @@ def rstar(r1, r2):
 
 def pair_lmp(coeff, r1=R1, r2=R2, delta=10e-6, vt=0.0, dt=1e-7):
     """Particle 2 at +x from particle 1; particle 1 slides along +y at vt."""
-    lmp = lammps.lammps(cmdargs=["-screen", "none", "-log", "none"])
     d = r1 + r2 - delta
-    for c in ("units si", "atom_style sphere", "atom_modify map array", "newton on",
-              "boundary f f f", "comm_modify vel yes",
-              "region b block -0.01 0.01 -0.01 0.01 -0.01 0.01", "create_box 1 b",
-              "create_atoms 1 single 0 0 0", f"create_atoms 1 single {d!r} 0 0",
-              f"set atom 1 diameter {2 * r1!r}", f"set atom 2 diameter {2 * r2!r}",
-              "pair_style dp3d", f"pair_coeff 1 1 hertz {ESTAR!r} {coeff}",
-              f"timestep {dt!r}", "velocity all set 0 0 0", f"set atom 1 vy {vt!r}",
-              "run 0"):
-        lmp.command(c)
-    return lmp
+    return sphere_scene([(1, 0.0, 0.0, 0.0, 2 * r1), (1, d, 0.0, 0.0, 2 * r2)],
+                        [f"pair_coeff 1 1 hertz {ESTAR!r} {coeff}"],
+                        after=[f"timestep {dt!r}", "velocity all set 0 0 0",
+                               f"set atom 1 vy {vt!r}"])
 
 
 def forces(lmp):

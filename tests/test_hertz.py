@@ -2,12 +2,11 @@
 
 import math
 
-from mpi4py import MPI  # noqa: F401
-
-import lammps
 import pytest
 
 from dp3d_lmp.translators.numerics import effective_modulus
+
+from scenes import sphere_scene
 
 E, NU, R1, R2, DELTA = 1.0e9, 0.3, 1.0e-3, 2.0e-3, 10.0e-6
 
@@ -19,17 +18,11 @@ def hertz_reference(estar, r1, r2, delta):
 
 
 def two_particles(r1, r2, delta, estar, newton="on"):
-    lmp = lammps.lammps(cmdargs=["-screen", "none", "-log", "none"])
     d = r1 + r2 - delta
-    for c in ("units si", "atom_style sphere", "atom_modify map array", f"newton {newton}",
-              "boundary f f f", "comm_modify vel yes", "region b block -0.01 0.01 -0.01 0.01 "
-              "-0.01 0.01", "create_box 1 b",
-              "create_atoms 1 single 0 0 0", f"create_atoms 1 single {d!r} 0 0",
-              f"set atom 1 diameter {2 * r1!r}", f"set atom 2 diameter {2 * r2!r}",
-              "pair_style dp3d", f"pair_coeff 1 1 hertz {estar!r}",
-              "compute p all pressure NULL virial", "thermo_style custom step c_p[1] vol",
-              "run 0"):
-        lmp.command(c)
+    lmp = sphere_scene([(1, 0.0, 0.0, 0.0, 2 * r1), (1, d, 0.0, 0.0, 2 * r2)],
+                       [f"pair_coeff 1 1 hertz {estar!r}"], newton=newton,
+                       after=["compute p all pressure NULL virial",
+                              "thermo_style custom step c_p[1] vol"])
     f = lmp.numpy.extract_atom("f")[:2].copy()
     thermo = lmp.last_thermo()
     pxx, vol = thermo["c_p[1]"], thermo["Volume"]

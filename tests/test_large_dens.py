@@ -13,8 +13,9 @@ import math
 
 from mpi4py import MPI  # noqa: F401
 
-import lammps
 import pytest
+
+from scenes import sphere_scene
 
 R = 1.0e-4
 RSTAR = R / 2
@@ -59,23 +60,19 @@ def two_particles(tmp_path, ly=2.2 * R, estar=ESTAR, coefficients=(A1, B1, G1, D
                   d1=D1, rho0=RHO0, slope=2.0, nu_factor=NU_FACTOR, every=1, style=""):
     dens = tmp_path / "p_voronoi_dens"
     dens.write_text(f"# test\n1 {rho0}\n2 {rho0}\n")
-    lmp = lammps.lammps(cmdargs=["-screen", "none", "-log", "none"])
-    for c in ("units si", "atom_style sphere", "atom_modify map array", "newton on",
-              "boundary p p p", "comm_modify cutoff 0.0008",
-              f"region b block {-2 * R!r} {2 * R!r} {-ly / 2!r} {ly / 2!r} {-ly / 2!r} "
-              f"{ly / 2!r}", "create_box 1 b",
-              f"create_atoms 1 single {-R!r} 0 0", f"create_atoms 1 single {R!r} 0 0",
-              f"set group all diameter {2 * R!r}", "set group all density 7800",
-              "fix dens all property/atom d_dp3d_rho d_dp3d_rho0 ghost yes",
-              "compute voro all dp3d/radical_cell cutoff 0.0007 box none",
-              f"fix local all dp3d/local_density voro every {every} density0_file {dens}",
-              f"pair_style dp3d {style}",
-              f"pair_coeff * * hertz {estar!r} large_dens {SIGMA!r} 0 "
-              + " ".join(f"{c!r}" for c in coefficients)
-              + f" {d1!r} {SIGMA_N!r} {slope!r} {nu_factor!r}",
-              "timestep 1e-12", "run 0"):
-        lmp.command(c)
-    return lmp
+    return sphere_scene(
+        [(1, -R, 0.0, 0.0, 2 * R), (1, R, 0.0, 0.0, 2 * R)],
+        [f"pair_coeff * * hertz {estar!r} large_dens {SIGMA!r} 0 "
+         + " ".join(f"{c!r}" for c in coefficients)
+         + f" {d1!r} {SIGMA_N!r} {slope!r} {nu_factor!r}"],
+        pair_style=f"dp3d {style}", boundary="p p p",
+        region=(-2 * R, 2 * R, -ly / 2, ly / 2, -ly / 2, ly / 2),
+        before_pair=["comm_modify cutoff 0.0008", "set group all density 7800",
+                     "fix dens all property/atom d_dp3d_rho d_dp3d_rho0 ghost yes",
+                     "compute voro all dp3d/radical_cell cutoff 0.0007 box none",
+                     f"fix local all dp3d/local_density voro every {every} "
+                     f"density0_file {dens}"],
+        after=["timestep 1e-12"])
 
 
 def force_at(lmp, delta):
@@ -140,23 +137,19 @@ def test_against_a_plane_the_particle_meets_its_mirror_image(tmp_path):
     side, rho0 = 3 * R, 0.05
     dens = tmp_path / "p_voronoi_dens"
     dens.write_text(f"# test\n1 {rho0}\n")
-    lmp = lammps.lammps(cmdargs=["-screen", "none", "-log", "none"])
-    for c in ("units si", "atom_style sphere", "atom_modify map array", "newton on",
-              "boundary p p f", "comm_modify cutoff 0.0008",
-              f"region b block {-side / 2!r} {side / 2!r} {-side / 2!r} {side / 2!r} "
-              f"{-2 * R!r} {2 * R!r}", "create_box 2 b",
-              f"create_atoms 2 single 0 0 {R!r}", f"set atom 1 diameter {2 * R!r}",
-              "set atom 1 density 7800",
-              "fix dens all property/atom d_dp3d_rho d_dp3d_rho0 ghost yes",
-              "pair_style dp3d",
-              f"pair_coeff * * hertz {ESTAR!r} large_dens {SIGMA!r} 0 "
-              + " ".join(f"{c!r}" for c in (A1, B1, G1, D1C, A2))
-              + f" {D1!r} {SIGMA_N!r} 2 {NU_FACTOR!r}",
-              "fix wall all dp3d/object plane 0 0 1 2e-4 1",
-              "compute cells all dp3d/radical_cell cutoff 0.0007 box z object wall",
-              f"fix local all dp3d/local_density cells every 1 density0_file {dens}",
-              "timestep 1e-12", "run 0"):
-        lmp.command(c)
+    lmp = sphere_scene(
+        [(2, 0.0, 0.0, R, 2 * R)],
+        [f"pair_coeff * * hertz {ESTAR!r} large_dens {SIGMA!r} 0 "
+         + " ".join(f"{c!r}" for c in (A1, B1, G1, D1C, A2))
+         + f" {D1!r} {SIGMA_N!r} 2 {NU_FACTOR!r}"],
+        types=2, boundary="p p f",
+        region=(-side / 2, side / 2, -side / 2, side / 2, -2 * R, 2 * R),
+        before_pair=["comm_modify cutoff 0.0008", "set atom 1 density 7800",
+                     "fix dens all property/atom d_dp3d_rho d_dp3d_rho0 ghost yes"],
+        after=["fix wall all dp3d/object plane 0 0 1 2e-4 1",
+               "compute cells all dp3d/radical_cell cutoff 0.0007 box z object wall",
+               f"fix local all dp3d/local_density cells every 1 density0_file {dens}",
+               "timestep 1e-12"])
     rho = (4.0 / 3.0) * math.pi * R ** 3 / (side * side * 4 * R)
     assert rho > rho0                                  # S2 of eq. (18) takes part
     assert lmp.extract_fix("local", 0, 1, 0) == pytest.approx(rho, rel=1e-12)

@@ -6,10 +6,11 @@ import math
 
 from mpi4py import MPI  # noqa: F401
 
-import lammps
 import pytest
 
 from dp3d_lmp.translators.numerics import effective_modulus
+
+from scenes import sphere_scene
 
 R = 1.0e-4
 E1, NU1, E0, NU0 = 1.2e11, 0.34, 2.1e11, 0.3       # particle (type 2) and plane (type 1)
@@ -18,17 +19,10 @@ MM = 1e-3    # the examples' coordinate files are in mm; LAMMPS and the object f
 
 
 def sphere_and_plane(law: str = "", plane_r: float = 0.0, extra: str = ""):
-    lmp = lammps.lammps(cmdargs=["-screen", "none", "-log", "none"])
-    for c in ("units si", "atom_style sphere", "atom_modify map array", "newton on",
-              "boundary f f f", "comm_modify vel yes",
-              "region b block -0.01 0.01 -0.01 0.01 -0.01 0.01", "create_box 2 b",
-              f"create_atoms 2 single 0 0 {-3 * R!r}", f"set atom 1 diameter {2 * R!r}",
-              "pair_style dp3d", f"pair_coeff * * hertz {ESTAR!r}{law}",
-              # z = plane_r, normal +z: the particle lies below it
-              f"fix wall all dp3d/object plane 0 0 1 {plane_r!r} 1{extra}",
-              "timestep 1e-9", "run 0"):
-        lmp.command(c)
-    return lmp
+    # z = plane_r, normal +z: the particle lies below it
+    return sphere_scene([(2, 0.0, 0.0, -3 * R, 2 * R)], [f"pair_coeff * * hertz {ESTAR!r}{law}"],
+                        types=2, after=[f"fix wall all dp3d/object plane 0 0 1 {plane_r!r} "
+                                        f"1{extra}", "timestep 1e-9"])
 
 
 def force_at(lmp, delta):
@@ -193,15 +187,8 @@ def test_planes_on_two_mpi_ranks(tmp_path):
 
 
 def _one_particle_and(fix: str, x: float, y: float = 0.0, z: float = 0.0):
-    lmp = lammps.lammps(cmdargs=["-screen", "none", "-log", "none"])
-    for c in ("units si", "atom_style sphere", "atom_modify map array", "newton on",
-              "boundary f f f", "comm_modify vel yes",
-              "region b block -0.01 0.01 -0.01 0.01 -0.01 0.01", "create_box 2 b",
-              f"create_atoms 2 single {x!r} {y!r} {z!r}", f"set atom 1 diameter {2 * R!r}",
-              "pair_style dp3d", f"pair_coeff * * hertz {ESTAR!r}", f"fix obj all {fix}",
-              "timestep 1e-9", "run 0"):
-        lmp.command(c)
-    return lmp
+    return sphere_scene([(2, x, y, z, 2 * R)], [f"pair_coeff * * hertz {ESTAR!r}"], types=2,
+                        after=[f"fix obj all {fix}", "timestep 1e-9"])
 
 
 def test_hertz_against_a_sphere_object():
@@ -426,18 +413,14 @@ def _tangential_force_after_one_step(fix: str, xyz, dt: float = 1e-6, box_fix: s
     """The force on a particle at rest at xyz against an object with Hertz-Mindlin friction
     (mu = 1, so the first step sticks), after one step of dt: 8 G* a |v_obj| dt; and the
     particle's position. box_fix: a fix dp3d/box along a periodic z (affine slip)."""
-    lmp = lammps.lammps(cmdargs=["-screen", "none", "-log", "none"])
+    lmp = sphere_scene([(2, *map(float, xyz), 2 * R)],
+                       [f"pair_coeff * * hertz {ESTAR!r} mindlin {GSTAR!r} 1.0"], types=2,
+                       boundary=f"f f {'p' if box_fix else 'f'}",
+                       pair_style="dp3d" + (" affine yes" if box_fix else ""),
+                       after=[*([f"fix box all {box_fix}"] if box_fix else []),
+                              f"fix obj all {fix}", f"timestep {dt!r}"])
     try:
-        for c in ("units si", "atom_style sphere", "atom_modify map array", "newton on",
-                  f"boundary f f {'p' if box_fix else 'f'}", "comm_modify vel yes",
-                  "region b block -0.01 0.01 -0.01 0.01 -0.01 0.01", "create_box 2 b",
-                  f"create_atoms 2 single {xyz[0]!r} {xyz[1]!r} {xyz[2]!r}",
-                  f"set atom 1 diameter {2 * R!r}",
-                  "pair_style dp3d" + (" affine yes" if box_fix else ""),
-                  f"pair_coeff * * hertz {ESTAR!r} mindlin {GSTAR!r} 1.0",
-                  *([f"fix box all {box_fix}"] if box_fix else []), f"fix obj all {fix}",
-                  f"timestep {dt!r}", "run 0", "run 1"):
-            lmp.command(c)
+        lmp.command("run 1")
         return lmp.numpy.extract_atom("f")[0].copy(), lmp.numpy.extract_atom("x")[0].copy()
     finally:
         lmp.close()

@@ -5,8 +5,9 @@ import math
 
 from mpi4py import MPI  # noqa: F401
 
-import lammps
 import pytest
+
+from scenes import sphere_scene
 
 E, NU, SIGY = 1.2e11, 0.34, 4.0e8
 ESTAR = 1.0 / (2 * (1 - NU * NU) / E)
@@ -49,15 +50,10 @@ def mj(delta, delta_max, m=0.0):
 
 class Pair:
     def __init__(self, m=0.0, style=""):
-        self.lmp = lammps.lammps(cmdargs=["-screen", "none", "-log", "none"])
-        for c in ("units si", "atom_style sphere", "atom_modify map array", "newton on",
-                  "boundary f f f", "comm_modify vel yes",
-                  "region b block -0.01 0.01 -0.01 0.01 -0.01 0.01", "create_box 1 b",
-                  "create_atoms 1 single 0 0 0", f"create_atoms 1 single {2 * R1!r} 0 0",
-                  f"set group all diameter {2 * R1!r}", f"pair_style dp3d {style}",
-                  f"pair_coeff 1 1 hertz {ESTAR!r} plastic {SIGMA_STAR!r} {m!r}",
-                  "timestep 1e-9", "run 0"):
-            self.lmp.command(c)
+        self.lmp = sphere_scene(
+            [(1, 0.0, 0.0, 0.0, 2 * R1), (1, 2 * R1, 0.0, 0.0, 2 * R1)],
+            [f"pair_coeff 1 1 hertz {ESTAR!r} plastic {SIGMA_STAR!r} {m!r}"],
+            pair_style=f"dp3d {style}", after=["timestep 1e-9"])
 
     def force_at(self, delta):
         self.lmp.command(f"set atom 2 x {float(R1 + R2 - delta):.17g}")
@@ -200,15 +196,9 @@ def test_snapped_flag_survives_a_histc_restart(tmp_path, flag):
     assert rows[0].plastic == flag
     si = tmp_path / "history.si"
     si.write_text(si_history_text(rows, 1e-3, False))
-    lmp = lammps.lammps(cmdargs=["-screen", "none", "-log", "none"])
-    for c in ("units si", "atom_style sphere", "atom_modify map array", "newton on",
-              "boundary f f f", "comm_modify vel yes",
-              "region b block -0.01 0.01 -0.01 0.01 -0.01 0.01", "create_box 1 b",
-              "create_atoms 1 single 0 0 0", f"create_atoms 1 single {2 * R1 - d!r} 0 0",
-              f"set group all diameter {2 * R1!r}", f"pair_style dp3d history_file {si}",
-              f"pair_coeff 1 1 hertz {ESTAR!r} jkr {w!r} plastic {SIGMA_STAR!r} 0.0",
-              "timestep 1e-9", "run 0"):
-        lmp.command(c)
+    lmp = sphere_scene([(1, 0.0, 0.0, 0.0, 2 * R1), (1, 2 * R1 - d, 0.0, 0.0, 2 * R1)],
+                       [f"pair_coeff 1 1 hertz {ESTAR!r} jkr {w!r} plastic {SIGMA_STAR!r} 0.0"],
+                       pair_style=f"dp3d history_file {si}", after=["timestep 1e-9"])
     f = lmp.numpy.extract_atom("f")[1][0]
     expected = 0.0 if flag == 2 else mj(d, dmax) - adhesive(w, 0.9 * a0)
     assert f == pytest.approx(expected, rel=1e-6, abs=1e-12)
