@@ -8,31 +8,24 @@ from pathlib import Path
 
 from mpi4py import MPI  # noqa: F401
 
-import lammps
 import numpy as np
 import pytest
 from conftest import read_rows, run_edited_example
 
 from dp3d_lmp.translators.coordfile import read_coord
 
+from scenes import sphere_scene
+
 ROOT = Path(__file__).resolve().parents[1]
 BIN = Path(sys.executable).parent
 
 
 def box_lmp(fix_args, positions, dt=1e-3, diameter=1e-4, pair="pair_coeff * * hertz 1e9"):
-    lmp = lammps.lammps(cmdargs=["-screen", "none", "-log", "none"])
-    for c in ("units si", "atom_style sphere", "atom_modify map array", "boundary p p p",
-              "comm_modify vel yes", "region b block -0.01 0.01 -0.01 0.01 -0.01 0.01",
-              "create_box 1 b"):
-        lmp.command(c)
-    for p in positions:
-        lmp.command(f"create_atoms 1 single {p[0]!r} {p[1]!r} {p[2]!r}")
-    for c in (f"set group all diameter {diameter!r}", "pair_style dp3d" + (
-              " affine yes" if "mindlin" in pair else ""), pair,
-              "compute s all pressure NULL virial", f"timestep {dt!r}",
-              f"fix b all dp3d/box {fix_args}"):
-        lmp.command(c)
-    return lmp
+    return sphere_scene([(1, *map(float, p), diameter) for p in positions], [pair],
+                        pair_style="dp3d" + (" affine yes" if "mindlin" in pair else ""),
+                        boundary="p p p", run0=False,
+                        after=["compute s all pressure NULL virial", f"timestep {dt!r}",
+                               f"fix b all dp3d/box {fix_args}"])
 
 
 def test_true_strain_rate_and_affine_axes():

@@ -13,6 +13,8 @@ from dp3d_lmp.case_io import load_case
 from dp3d_lmp.translators.lammps_input import translate
 from dp3d_lmp.translators.numerics import INERTIAL_NUMBER_TARGET, effective_modulus
 
+from scenes import sphere_scene
+
 ROOT = Path(__file__).resolve().parents[1]
 
 
@@ -55,18 +57,11 @@ def test_love_stress_of_three_particles():
     """sigma_ij V = -sum over contacts of f_i l_j (tension positive), hand computed."""
     estar, r = 1.0e10, 1.0e-3
     pos = np.array([[0.0, 0.0, 0.0], [1.99e-3, 0.0, 0.0], [0.5e-3, 1.9e-3, 0.3e-3]])
-    lmp = lammps.lammps(cmdargs=["-screen", "none", "-log", "none"])
-    for c in ("units si", "atom_style sphere", "atom_modify map array", "boundary p p p",
-              "comm_modify vel yes", "region b block -4e-3 4e-3 -4e-3 4e-3 -4e-3 4e-3",
-              "create_box 1 b"):
-        lmp.command(c)
-    for p in pos:
-        lmp.command(f"create_atoms 1 single {p[0]:.17g} {p[1]:.17g} {p[2]:.17g}")
-    for c in (f"set group all diameter {2 * r!r}", "pair_style dp3d",
-              f"pair_coeff 1 1 hertz {estar!r}", "compute s all pressure NULL virial",
-              "variable sxy equal -c_s[4]", "thermo_style custom step c_s[1] c_s[2] c_s[3] "
-              "c_s[4] c_s[5] c_s[6] vol", "run 0"):
-        lmp.command(c)
+    lmp = sphere_scene([(1, *map(float, p), 2 * r) for p in pos],
+                       [f"pair_coeff 1 1 hertz {estar!r}"], boundary="p p p", half_edge=4e-3,
+                       after=["compute s all pressure NULL virial", "variable sxy equal -c_s[4]",
+                              "thermo_style custom step c_s[1] c_s[2] c_s[3] c_s[4] c_s[5] "
+                              "c_s[6] vol"])
     th = lmp.last_thermo()
     lmp.close()
     sigma = np.zeros((3, 3))
@@ -91,14 +86,10 @@ def test_love_stress_of_three_particles():
 def test_geometric_density_counts_each_overlap_once():
     """c_dp3d_state[4] is the lens volume of the overlaps: two spherical caps."""
     r1, r2, d = 1.0e-3, 1.5e-3, 2.3e-3
-    lmp = lammps.lammps(cmdargs=["-screen", "none", "-log", "none"])
-    for c in ("units si", "atom_style sphere", "atom_modify map array", "boundary p p p",
-              "comm_modify vel yes", "region b block -4e-3 4e-3 -4e-3 4e-3 -4e-3 4e-3",
-              "create_box 1 b", "create_atoms 1 single 0 0 0", f"create_atoms 1 single {d} 0 0",
-              f"set atom 1 diameter {2 * r1}", f"set atom 2 diameter {2 * r2}",
-              "pair_style dp3d", "pair_coeff 1 1 hertz 1e9", "compute st all dp3d/state",
-              "thermo_style custom step c_st[1] c_st[4]", "run 0"):
-        lmp.command(c)
+    lmp = sphere_scene([(1, 0.0, 0.0, 0.0, 2 * r1), (1, d, 0.0, 0.0, 2 * r2)],
+                       ["pair_coeff 1 1 hertz 1e9"], boundary="p p p", half_edge=4e-3,
+                       after=["compute st all dp3d/state",
+                              "thermo_style custom step c_st[1] c_st[4]"])
     th = lmp.last_thermo()
     lmp.close()
     x = (d * d + r1 * r1 - r2 * r2) / (2 * d)        # plane of the intersection circle
