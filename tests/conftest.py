@@ -38,3 +38,11 @@ def run_edited_example(tmp_path: Path, edit) -> Path:
                          timeout=600)
     assert out.returncode == 0, out.stdout + out.stderr
     return case
+
+
+def assert_halted_at(rows: list[dict[str, float]], target: float, key: str = "density") -> None:
+    """The run stopped where its termination 'KEY>=TARGET' says: its last row (written at
+    the halt) has reached the target and the row before it has not, so it neither stopped
+    early (another reason) nor ran on past the target."""
+    assert len(rows) >= 2, rows
+    assert rows[-1][key] >= target > rows[-2][key], (rows[-2][key], rows[-1][key], target)

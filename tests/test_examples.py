@@ -7,6 +7,7 @@ import sys
 from pathlib import Path
 
 import pytest
+from conftest import assert_halted_at
 
 ROOT = Path(__file__).resolve().parents[1]
 BIN = Path(sys.executable).parent
@@ -130,7 +131,7 @@ def test_large_dens_example(tmp_path):
     assert "Harthong et al. (2009) for n = Mstrain = 0" in (case / "output" / "log").read_text()
     last = _rows(case / "output" / "tstress")[-1]
     obj = _rows(case / "output" / "object")[-1]
-    assert last["density"] >= 0.55
+    assert_halted_at(_rows(case / "output" / "tstress"), 0.55)
     assert last["sig_zz"] == obj["sig_302"] and last["sig_xx"] == obj["sig_301"]
     assert last["sig_zz"] < last["sig_xx"] < 0
     plain = case / "without_large_dens"
@@ -141,6 +142,6 @@ def test_large_dens_example(tmp_path):
     assert out.returncode == 0, out.stdout + out.stderr
     last = _rows(plain / "output" / "tstress")[-1]
     obj = _rows(plain / "output" / "object")[-1]
-    assert last["density"] >= 0.55
+    assert_halted_at(_rows(plain / "output" / "tstress"), 0.55)
     assert last["sig_zz"] == obj["sig_302"] and last["sig_xx"] == obj["sig_301"]
     assert last["sig_zz"] < last["sig_xx"] < 0

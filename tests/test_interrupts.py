@@ -12,6 +12,7 @@ import time
 from pathlib import Path
 
 import pytest
+from conftest import read_rows
 
 from dp3d_lmp.translators.coordfile import read_coord
 
@@ -63,13 +64,22 @@ def test_a_signal_stops_the_run_cleanly_and_it_restarts(example_copy, tmp_path, 
     shutil.copy(last, again / "restart")
     shutil.copy(histc, again / "restart_histc")
     text = (case / "input_dp3D").read_text().replace("\ngas200\n", "\nrestart\n")
-    assert "\nrestart\n" in text
-    (again / "input_dp3D").write_text(text)
-    done = subprocess.run([str(BIN / "dp3d-lmp"), "translate", str(again)], capture_output=True,
-                          text=True, timeout=120)
+    (again / "input_dp3D").write_text(text.replace("density>=0.6700E+00", "timestep>=10"))
+    done = subprocess.run([str(BIN / "dp3d-lmp"), str(again)], capture_output=True,
+                          text=True, timeout=300)
     assert done.returncode == 0, done.stdout + done.stderr
-    assert (again / "lammps" / "contact_history.si").exists()
+    # the example is frictionless and elastic: its _histc is read (checked) but not needed
+    assert "restart_histc is not needed, this scene's laws keep none" in (
+        again / "output" / "log").read_text()
     assert read_coord(again / "restart").n_particles == read_coord(case / "gas200").n_particles
+    # the restart starts from the state the signal stopped: its first row is the stopped
+    # run's last (positions of 12 digits: 1e-9, as tests/test_elastoplastic_scene.py states)
+    stopped = read_rows(out / "tstress")[-1]
+    restarted = read_rows(again / "output" / "tstress")[0]
+    assert restarted["density"] == pytest.approx(stopped["density"], rel=1e-9)
+    for k in ("sig_xx", "sig_yy", "sig_zz"):
+        assert restarted[k] == pytest.approx(stopped[k], rel=1e-8,
+                                             abs=1e-9 * abs(stopped["sig_zz"])), k
 
 
 def test_signal_write_coord_asks_a_running_case_for_a_coord(example_copy, tmp_path):

@@ -126,7 +126,7 @@ def test_compaction_between_two_planes(tmp_path):
     stress itself changing by 2.5x); the _coord files carry the moved planes."""
     import subprocess
 
-    from conftest import BIN, read_rows
+    from conftest import BIN, assert_halted_at, read_rows
 
     from dp3d_lmp.translators.coordfile import read_coord
 
@@ -140,7 +140,7 @@ def test_compaction_between_two_planes(tmp_path):
     rows = read_rows(o / "tstress")
     objs = read_rows(o / "object")
     last, wall = rows[-1], objs[-1]
-    assert last["density"] >= 0.60
+    assert_halted_at(rows, 0.60)
     n = 200   # particles: the planes are objects 201 and 202
     t = wall["time"]
     assert wall["r_201"] == pytest.approx(top * math.exp(-1e-4 * t), rel=1e-12)
@@ -170,7 +170,7 @@ def test_planes_on_two_mpi_ranks(tmp_path):
     checked at 5 %: at these low stresses the run is a little less quasi-static."""
     import subprocess
 
-    from conftest import BIN, read_rows
+    from conftest import BIN, assert_halted_at, read_rows
 
     if not (BIN / "mpirun").exists():
         pytest.skip("the mpich wheel's mpirun is missing")
@@ -183,7 +183,7 @@ def test_planes_on_two_mpi_ranks(tmp_path):
     assert "MPI ranks: 2" in (case / "output" / "log").read_text()
     assert wall["r_201"] == pytest.approx(top * math.exp(-1e-4 * wall["time"]), rel=1e-12)
     assert wall["sig_201"] == pytest.approx(last["sig_zz"], rel=0.05)
-    assert last["density"] >= 0.60
+    assert_halted_at(read_rows(case / "output" / "tstress"), 0.60)
 
 
 def _one_particle_and(fix: str, x: float, y: float = 0.0, z: float = 0.0):

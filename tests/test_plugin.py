@@ -1,5 +1,6 @@
 """The dp3d plugin is found by lammps.lammps() and by lmp, and checks the LAMMPS version."""
 
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -40,13 +41,20 @@ def test_loads_from_lmp(tmp_path):
 
 
 def test_every_style_name_starts_with_dp3d():
+    """The styles LAMMPS itself reports as loaded from our plugin (not read from our
+    source): each named dp3d..., each usable, and each style the translator writes among
+    them."""
     lmp = lammps.lammps(cmdargs=["-screen", "none", "-log", "none"])
-    n = lmp.plugin_count() if hasattr(lmp, "plugin_count") else None
+    _box(lmp)
+    loaded = [(kind, name) for kind, name in lmp.available_plugins()]
+    usable = all(lmp.has_style(kind, name) for kind, name in loaded)
     lmp.close()
-    src = (ROOT / "lammps_plugins" / "dp3d_plugin.cpp").read_text()
-    names = [line.split('"')[1] for line in src.splitlines() if "plugin.name =" in line]
-    assert names and all(nm.startswith("dp3d") for nm in names)
-    assert n is None or n >= len(names)
+    assert loaded and all(name.startswith("dp3d") for _, name in loaded), loaded
+    assert usable
+    names = {name for _, name in loaded}
+    used = {w for path in (ROOT / "translators").glob("*.py")
+            for w in re.findall(r"\b(dp3d/[a-z_]+)\b", path.read_text())}
+    assert len(used) >= 4 and used <= names, sorted(used - names)
 
 
 def test_refuses_other_lammps_version(tmp_path):

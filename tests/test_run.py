@@ -6,6 +6,7 @@ import sys
 from pathlib import Path
 
 import pytest
+from conftest import assert_halted_at
 
 from dp3d_lmp.dumps import dumps_to_coords, read_dump
 from dp3d_lmp.translators.coordfile import read_coord
@@ -114,7 +115,7 @@ def test_two_mpi_ranks(example_copy, tmp_path):
     assert rc == 0, text
     assert text.count("done at step") == 1                       # rank 0 alone speaks
     rows = table(tmp_path / "o2" / "tstress")
-    assert rows[-1]["density"] >= TARGET_DENSITY
+    assert_halted_at(rows, TARGET_DENSITY)
     assert "MPI ranks: 2" in (tmp_path / "o2" / "log").read_text()
     # from another folder, naming the run folder with -var dp3d_dir (the input's comment)
     rc, text = run([str(mpirun), "-np", "2", str(BIN / "lmp"), "-var", "dp3d_dir", "o2/lammps",
@@ -216,7 +217,7 @@ def test_warnings_cstatus_and_length_unit(example_copy, tmp_path):
     assert "(length unit m)" in (out / "log").read_text()
     zave, cstatus = table(out / "zave"), table(out / "cstatus")
     assert [r["hertzian"] for r in cstatus] == [r["n_contacts"] for r in zave]
-    assert table(out / "tstress")[-1]["density"] >= TARGET_DENSITY
+    assert_halted_at(table(out / "tstress"), TARGET_DENSITY)
     first = read_coord(sorted(out.glob("_coord*"))[0])
     assert first.column_header is None                                  # the older layout
     assert first.computed_mean_radius() == pytest.approx(50e-6, rel=0.01)   # in metres

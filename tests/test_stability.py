@@ -17,7 +17,7 @@ import subprocess
 
 import numpy as np
 import pytest
-from conftest import BIN, EXAMPLES, read_rows
+from conftest import BIN, EXAMPLES, assert_halted_at, read_rows
 
 from dp3d_lmp.translators.coordfile import read_coord, write_coord
 
@@ -71,7 +71,7 @@ def test_stiffness_contrast_of_1000(tmp_path):
         ("ro(1)=0.7890E-02", "ro(1)=0.7890E-02\nro(2)=0.7890E-02")), coord)
     assert rc == 0, text
     rows = assert_bounded(case)
-    assert rows[-1]["density"] >= 0.67
+    assert_halted_at(rows, 0.67)
     last = rows[-1]
     assert last["sig_zz_mat_1"] < 0.0 and last["sig_zz_mat_2"] < 0.0
     assert last["sig_zz_mat_1"] + last["sig_zz_mat_2"] == pytest.approx(last["sig_zz"],
@@ -87,7 +87,7 @@ def test_purely_elastic_plastic_material_to_high_density(tmp_path):
          "Mstrain=0.\n\n# friction parameters:")))
     assert rc == 0, text
     rows = assert_bounded(case)
-    assert rows[-1]["density"] >= 0.75
+    assert_halted_at(rows, 0.75)
     status = read_rows(case / "output" / "cstatus")
     assert all(r["plastic"] == 0 and r["plast_unl"] == 0 for r in status)
 
@@ -112,7 +112,7 @@ def test_very_small_particles_in_si_units(tmp_path):
     rc, text, ref = run_case(tmp_path / "ref", lambda s: s)
     assert rc == 0, text
     reference = read_rows(ref / "output" / "tstress")
-    assert rows[-1]["density"] >= 0.67
+    assert_halted_at(rows, 0.67)
     assert rows[-1]["sig_zz"] == pytest.approx(reference[-1]["sig_zz"], rel=0.5)
 
     def jamming_density(folder):
@@ -135,7 +135,7 @@ def test_strain_rate_far_too_fast_warns_and_stays_bounded(tmp_path):
     assert "WARNING: not quasi-static" in warnings and "inertial number" in warnings
     rows = read_rows(case / "output" / "tstress")
     assert all(math.isfinite(v) for r in rows for v in r.values())
-    assert rows[-1]["density"] >= 0.67
+    assert_halted_at(rows, 0.67)
 
 
 def test_polydisperse_packing_with_size_ratio_10(tmp_path):
@@ -152,7 +152,7 @@ def test_polydisperse_packing_with_size_ratio_10(tmp_path):
                               bidisperse)
     assert rc == 0, text
     rows = assert_bounded(case)
-    assert rows[-1]["density"] >= 0.60
+    assert_halted_at(rows, 0.60)
     radii = np.array([p.radius for p in read_coord(case / "gas200").particles])
     assert radii.max() / radii.min() > 9.0
 
@@ -241,7 +241,7 @@ def test_large_dens_compaction_to_095(tmp_path):
                          timeout=900)
     assert out.returncode == 0, out.stdout + out.stderr
     rows = assert_bounded(case)
-    assert rows[-1]["density"] >= 0.95
+    assert_halted_at(rows, 0.95)
     dense = [r for r in rows if r["density"] > 0.75]
     p = [r["pressure"] for r in dense]
     assert all(b > a for a, b in zip(p, p[1:], strict=False))

@@ -237,7 +237,12 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
             raise NotSupportedYet(f"not supported yet: a restart from {histc} under large_dens "
                                   "(its contacts need N1, which _histc does not keep)",
                                   case.path)
-    if histc is not None and histc.exists():
+    if histc is not None and histc.exists() and not _keeps_contact_history(laws):
+        read_histc(histc, coord.n_particles, len(coord.objects), length_unit)   # still checked
+        notes.append(f"contact history: {histc} is not needed, this scene's laws keep none "
+                     "(no Mindlin or Coulomb friction, no plasticity): contacts restart from "
+                     "the positions alone")
+    elif histc is not None and histc.exists():
         rows = read_histc(histc, coord.n_particles, len(coord.objects), length_unit)
         friction = (case.flags("friction model") or ("Hertz_Mindlin",))[-1]
         coulomb = friction == "Coulomb"
@@ -740,6 +745,13 @@ def material_stress_columns(coord: CoordFile) -> list[str]:
     if len(present) < 2:
         return []
     return [f"sig_{c}_mat_{m}" for m in present for c in ("xx", "yy", "zz", "xy", "xz", "yz")]
+
+
+def _keeps_contact_history(laws: dict[tuple[int, int], str]) -> bool:
+    """Whether pair dp3d keeps a history per contact with these laws (its init_style: Mindlin
+    or Coulomb friction, or a plastic, coated or large_dens normal law)."""
+    words = ("mindlin", "coulomb", "plastic", "coated", "large_dens")
+    return any(w in law.split() for law in laws.values() for w in words)
 
 
 def _has_friction(laws: dict[tuple[int, int], str]) -> bool:
