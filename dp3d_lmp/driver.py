@@ -23,7 +23,7 @@ from dp3d_lmp.translators.histc import header as histc_header
 from dp3d_lmp.translators.lammps_input import CHUNK_KEYWORDS, RUN_CHUNK, Translation
 
 from .interrupts import RunControl
-from .progress import RECORD_KEY, Progress
+from .progress import RECORD_KEY, Progress, StallWatch
 from .schedule import QUANTITY, Schedule
 from .writers import CSTATUS_COLUMNS, TSTRESS_COLUMNS, ZAVE_COLUMNS, ColumnFile, LogFile
 
@@ -190,6 +190,7 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
                 log.line(f"  wrote _coord{n_coord:04d} at step {int(rec['timestep'])}")
         n_atoms = rec["atoms"]
         progress_line = Progress(tr.case.termination, rec)
+        stall = StallWatch(tr.case.termination, rec)
         light = _light_variables(tr)
         control = RunControl(out_dir, world)     # signals and 'dp3d-lmp signal' requests
         stopped_by = ""
@@ -201,7 +202,7 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
                 if "Lost atoms" in str(exc):
                     hint = ("\ndiagnosis: particles moved further than the neighbour skin in "
                             "one step: the time step is too large for the contact stiffness "
-                            "(check safe_dt, fixed_dt and upscale(1))")
+                            f"({time_step_advice(tr)})")
                 raise RunFailed(f"LAMMPS stopped after step {int(rec['timestep'])}: "
                                 f"{str(exc).strip()}{hint}") from None
             if os.environ.get(FAULT_RANK_ENV) == str(rank):
@@ -210,7 +211,10 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
             if stop:  # fix halt ended the chunk early, before its thermo line
                 lmp.command("run 0 post no")
             now = _record(lmp, light)
-            _check_health(now, n_atoms)
+            _check_health(now, n_atoms, time_step_advice(tr))
+            stalled = None if stop else stall.check(now)
+            if stalled:
+                raise RunFailed(f"stopped at step {int(now['timestep'])}: {stalled}")
             out_due, coord_due, histc_due = (out_sched.due(now), coord_sched.due(now),
                                              histc_sched.due(now))
             asked = control.check()
@@ -267,15 +271,25 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
         lmp.close()
 
 
-def _check_health(rec: dict[str, float], n_atoms: float) -> None:
+def time_step_advice(tr: Translation) -> str:
+    """What sets the time step of this case, for a blow-up's diagnosis: fixed_dt when the
+    input imposes it, else safe_dt and the mass upscaling."""
+    fixed = tr.case.value("numerical parameters", "fixed_dt")
+    if fixed is not None:
+        return (f"check fixed_dt={fixed:g} s in '# numerical parameters:', which imposes the "
+                "time step here (safe_dt does not act)")
+    return "check safe_dt and upscale(1) in '# numerical parameters:'"
+
+
+def _check_health(rec: dict[str, float], n_atoms: float, advice: str) -> None:
     if rec["atoms"] != n_atoms:
         raise RunFailed(f"atoms were lost at step {int(rec['timestep'])}: {int(rec['atoms'])} "
                         f"of {int(n_atoms)} left; the time step is too large or the packing "
-                        "exploded (check safe_dt and upscale(1))")
+                        f"exploded ({advice})")
     for k in ("pressure", "kin_energy", "density"):
         if k in rec and not math.isfinite(rec[k]):
             raise RunFailed(f"{k} became {rec[k]} at step {int(rec['timestep'])}: the run "
-                            "blew up numerically (check safe_dt, fixed_dt and upscale(1))")
+                            f"blew up numerically ({advice})")
 
 
 def _write_rows(files: dict, rec: dict[str, float]) -> None:

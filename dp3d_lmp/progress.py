@@ -32,3 +32,48 @@ class Progress:
                 shown += f" ({100 * max(0.0, min(1.0, frac)):.0f} %)"
             parts.append(shown)
         return "  ".join(parts)
+
+
+# a run whose terminations have all stopped approaching for this many steps, and for as many
+# steps as it took to get where they are, is stopped with a diagnosis (docs/architecture.md)
+STALL_MIN_STEPS = 200_000
+
+
+class StallWatch:
+    """Says when no termination condition has come closer to its target for a long time:
+    the loading cannot reach them (guide 6 would run forever). Inactive when a time or
+    timestep condition ends the run anyway."""
+
+    def __init__(self, conditions: tuple[Condition, ...], start: dict[str, float]):
+        watched = [c for c in conditions if c.name != "fracture"]
+        self.conditions = [c for c in watched if c.name in RECORD_KEY]
+        self.active = bool(self.conditions) and len(self.conditions) == len(watched) and not any(
+            c.name in ("time", "timestep") for c in self.conditions)
+        self.start_step = int(start["timestep"])
+        self.best = {id(c): self._distance(c, start) for c in self.conditions}
+        self.improved_at = self.start_step
+
+    @staticmethod
+    def _distance(c: Condition, rec: dict[str, float]) -> float:
+        v = Progress._value(c, rec)
+        return max(0.0, c.value - v) if c.op == ">=" else max(0.0, v - c.value)
+
+    def check(self, rec: dict[str, float]) -> str | None:
+        """None while some condition approaches; else the diagnosis."""
+        if not self.active:
+            return None
+        step = int(rec["timestep"])
+        for c in self.conditions:
+            d = self._distance(c, rec)
+            if d < self.best[id(c)] * (1.0 - 1e-9):
+                self.best[id(c)] = d
+                self.improved_at = step
+        still = step - self.improved_at
+        if still <= max(STALL_MIN_STEPS, self.improved_at - self.start_step):
+            return None
+        now = ", ".join(f"{c.name} {Progress._value(c, rec):.6g} (target {c.op}{c.value:g}, "
+                        f"closest {self.best[id(c)]:.4g} away)" for c in self.conditions)
+        return (f"no termination condition came closer to its target during the last {still} "
+                f"steps (since step {self.improved_at}): {now}. The loading cannot reach "
+                "them: check the strain rates, the stress targets and '# simulation "
+                "termination:' (guide 6)")

@@ -188,6 +188,8 @@ def test_blow_up_stops_with_a_diagnosis(example_copy, tmp_path):
     rc, text = run([str(BIN / "dp3d-lmp"), str(example_copy), "--out", str(tmp_path / "o")])
     assert rc == 3 and "Traceback" not in text
     assert "Lost atoms" in text and "time step is too large" in text
+    # the diagnosis names what set the time step: fixed_dt here, not safe_dt
+    assert "check fixed_dt=5 s" in text and "safe_dt does not act" in text
     assert "RUN FAILED" in (tmp_path / "o" / "log").read_text()
 
 

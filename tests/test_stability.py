@@ -162,7 +162,8 @@ def test_time_step_above_the_stable_limit_stops_with_advice(tmp_path):
     names the time step, and leave no non-finite number in its output files."""
     rc, text, case = run_case(tmp_path, replace(("safe_dt=0.1000E+00", "safe_dt=0.3000E+01")))
     assert rc == 3 and "Traceback" not in text
-    assert "time step" in text and ("safe_dt" in text or "fixed_dt" in text)
+    assert "time step" in text and "check safe_dt and upscale(1)" in text
+    assert "fixed_dt" not in text           # the input imposes no fixed_dt
     out = case / "output"
     assert "RUN FAILED" in (out / "log").read_text()
     for name in ("tstress", "zave", "cstatus"):

@@ -28,6 +28,8 @@ from .keywords import (
     KeywordClass,
     canonical_header,
     find_class,
+    in_range,
+    range_text,
 )
 
 _INDEXED = re.compile(r"^([A-Za-z_][A-Za-z0-9_]*)\(([^)]*)\)$")
@@ -98,6 +100,14 @@ class Case:
             for i, e in b.materials.get(name, {}).items():
                 out[i] = e.value
         return out
+
+    def material_line(self, key: str, name: str, material: int) -> int | None:
+        """The line that gives name(material) in class key (else that class's header line)."""
+        for b in reversed(self.all_blocks(key)):
+            if material in b.materials.get(name, {}):
+                return b.materials[name][material].line
+        blocks = self.all_blocks(key)
+        return blocks[-1].line if blocks else None
 
     def pair_values(self, key: str, name: str) -> dict[tuple[int, int], float]:
         out: dict[tuple[int, int], float] = {}
@@ -196,12 +206,16 @@ def _number(kw: Keyword, text: str, path: str, line: int, token: str) -> float |
             raise Dp3dInputError(f"keyword {token}: expected a name after '='", path, line)
         return text
     try:
-        return parse_count(text) if kw.type == INT else parse_real(text)
+        value = parse_count(text) if kw.type == INT else parse_real(text)
     except ValueError as exc:
         expected = "an integer" if kw.type == INT else "a real number (e.g. 0.1000E+12)"
         raise Dp3dInputError(
             f"keyword {token}: expected {expected}, found '{text}' ({exc})", path, line,
         ) from None
+    if not in_range(kw.valid, value):
+        raise Dp3dInputError(f"keyword {token}: expected a value {range_text(kw.valid)}, found "
+                             f"'{text}'", path, line)
+    return value
 
 
 def _material_index(text: str, path: str, line: int, token: str) -> int:

@@ -19,6 +19,7 @@ follow give its keywords. Keyword forms:
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 
 FLAG, VALUE, MATERIAL, PAIR, PARTICLE, CONDITION, TEXT, MATERIALS, AXES = (
@@ -39,6 +40,33 @@ class Keyword:
     aliases: tuple[str, ...] = ()
     ops: tuple[str, ...] = (">=", "<=")  # for CONDITION
     bare: object = None            # a VALUE keyword given without '=' takes this value
+    valid: str = ""                # the values it takes: '> 0', '>= 0', '!= 0', '[0, 1)', ...
+
+
+def in_range(valid: str, value: float) -> bool:
+    """Whether value lies in a Keyword.valid range ('' takes any value)."""
+    v = valid.replace(" ", "")
+    if not v:
+        return True
+    for op, test in ((">=", lambda a, b: a >= b), ("<=", lambda a, b: a <= b),
+                     ("!=", lambda a, b: a != b), (">", lambda a, b: a > b),
+                     ("<", lambda a, b: a < b)):
+        if v.startswith(op):
+            return test(value, float(v[len(op):]))
+    lo, hi = v[1:-1].split(",")
+    above = value >= float(lo) if v[0] == "[" else value > float(lo)
+    below = value <= float(hi) if v[-1] == "]" else value < float(hi)
+    return above and below
+
+
+def range_text(valid: str) -> str:
+    """A Keyword.valid range as error messages and docs/keywords.md say it: '> 0', 'in [0, 1)'."""
+    v = valid.replace(" ", "")
+    if v == "!=0":
+        return "other than 0"
+    if v[:1] in "[(":
+        return f"in {v[0]}{v[1:-1].replace(',', ', ')}{v[-1]}"
+    return re.sub(r"^(>=|<=|>|<)", r"\1 ", v)
 
 
 @dataclass(frozen=True)
@@ -76,16 +104,17 @@ _k = spec
 
 
 _SCHEDULE = (
-    _k("density", VALUE, unit="-", meaning="each increment of relative density"),
-    _k("epsilon", VALUE, unit="-", meaning="each increment of strain"),
-    _k("pressure", VALUE, unit="Pa", meaning="each increment of pressure"),
-    _k("aoR", VALUE, unit="-", meaning="each increment of mean contact size a/R", aliases=("aor",)),
-    _k("time", VALUE, unit="s", meaning="each increment of time"),
-    _k("timestep", VALUE, INT, unit="steps", meaning="each increment of time steps"),
-    _k("sigxx", VALUE, unit="Pa", meaning="each increment of sigma_xx"),
-    _k("sigyy", VALUE, unit="Pa", meaning="each increment of sigma_yy"),
-    _k("sigzz", VALUE, unit="Pa", meaning="each increment of sigma_zz"),
-    _k("Temp", VALUE, unit="degC", meaning="each increment of temperature"),
+    _k("density", VALUE, unit="-", meaning="each increment of relative density", valid="> 0"),
+    _k("epsilon", VALUE, unit="-", meaning="each increment of strain", valid="> 0"),
+    _k("pressure", VALUE, unit="Pa", meaning="each increment of pressure", valid="!= 0"),
+    _k("aoR", VALUE, unit="-", meaning="each increment of mean contact size a/R", aliases=("aor",),
+       valid="> 0"),
+    _k("time", VALUE, unit="s", meaning="each increment of time", valid="> 0"),
+    _k("timestep", VALUE, INT, unit="steps", meaning="each increment of time steps", valid="> 0"),
+    _k("sigxx", VALUE, unit="Pa", meaning="each increment of sigma_xx", valid="!= 0"),
+    _k("sigyy", VALUE, unit="Pa", meaning="each increment of sigma_yy", valid="!= 0"),
+    _k("sigzz", VALUE, unit="Pa", meaning="each increment of sigma_zz", valid="!= 0"),
+    _k("Temp", VALUE, unit="degC", meaning="each increment of temperature", valid="!= 0"),
     _k("none", FLAG, meaning="never"),
     _k("end", FLAG, meaning="only upon termination"),
 )
@@ -109,7 +138,7 @@ CLASSES: tuple[KeywordClass, ...] = (
         _k("stress_ref", FLAG, meaning="a reference sphere, rectangle or object gives stresses"),
         _k("large_dens", VALUE, unit="-", bare=1.0,
            meaning="large-density (visco)plastic models; value: density of incompressibility "
-                   "(bare: 1, dp3D 3.6's usual form; dp3D refuses other values)"),
+                   "(bare: 1, dp3D 3.6's usual form; dp3D refuses other values)", valid="(0, 1]"),
         _k("no_rotation", FLAG, meaning="forbids rotations"),
         _k("rot_elast_only", FLAG, meaning="forbids rotations for non-elastic contacts"),
         _k("constant_velocity", FLAG, meaning="boundary velocity v = l0 * epsdot (not l * epsdot)"),
@@ -117,7 +146,8 @@ CLASSES: tuple[KeywordClass, ...] = (
         _k("thermal", FLAG, meaning="solid thermal conduction"),
         _k("PID_controller", FLAG, meaning="PID stress controller instead of proportional (2.2)"),
         # listed on dp3D 3.6's comment lines, not in the guide
-        _k("rot_aoR", VALUE, unit="-", meaning="rotations allowed below this contact size a/R"),
+        _k("rot_aoR", VALUE, unit="-", meaning="rotations allowed below this contact size a/R",
+           valid=">= 0"),
         _k("use_init_velocities", FLAG,
            meaning="particles start with the velocities of the coordinate file"),
         _k("oriented", FLAG, meaning="crystal-orientation dependent properties"),
@@ -146,12 +176,14 @@ CLASSES: tuple[KeywordClass, ...] = (
         _k("beam", FLAG, meaning="resisting moments enter the bond stress [24]"),
         _k("stiffness", FLAG, meaning="bond stiffness from K_N, K_T"),
         _k("Rankine", FLAG, meaning="Rankine criterion for bond failure [26]"),
-        _k("iso_bonds", VALUE, unit="-", meaning="all bonds get the same a/R"),
+        _k("iso_bonds", VALUE, unit="-", meaning="all bonds get the same a/R", valid="> 0"),
         _k("psi_bar", VALUE, unit="-", meaning="fixed Psi-bar of eq. (A5) of [7]"),
-        _k("unload_stiff_ratio", VALUE, unit="-", meaning="unloading/loading bond stiffness"),
-        _k("plast_stiff_ratio", VALUE, unit="-", meaning="listed in the examples' option lines"),
+        _k("unload_stiff_ratio", VALUE, unit="-", meaning="unloading/loading bond stiffness",
+           valid="> 0"),
+        _k("plast_stiff_ratio", VALUE, unit="-", meaning="listed in the examples' option lines",
+           valid="> 0"),
         _k("strength_deviation", VALUE, unit="Pa or J/m2",
-           meaning="standard deviation of a Gaussian bond strength"),
+           meaning="standard deviation of a Gaussian bond strength", valid=">= 0"),
         _k("part_hydrostatic", FLAG, meaning="listed on dp3D 3.6's comment lines"),
     )),
     KeywordClass("viscoplastic model", "models", "6", False, (
@@ -178,22 +210,25 @@ CLASSES: tuple[KeywordClass, ...] = (
     )),
     # ---------------------------------------------------------------- outputs
     KeywordClass("simulation termination", "outputs", "6", True, (
-        _k("density", CONDITION, unit="-", meaning="relative density"),
-        _k("epsilon", CONDITION, unit="-", meaning="|strain| on x, y or z", ops=(">=",)),
+        _k("density", CONDITION, unit="-", meaning="relative density", valid="> 0"),
+        _k("epsilon", CONDITION, unit="-", meaning="|strain| on x, y or z", ops=(">=",),
+           valid="> 0"),
         _k("pressure", CONDITION, unit="Pa", meaning="pressure"),
         _k("epsvdot", CONDITION, unit="1/s", meaning="volumetric strain rate (jamming)",
-           ops=("<=",)),
+           ops=("<=",), valid=">= 0"),
         _k("aoR", CONDITION, unit="-", meaning="mean contact size a/R", ops=(">=",),
-           aliases=("aor",)),
-        _k("time", CONDITION, unit="s", meaning="time", ops=(">=",)),
-        _k("timestep", CONDITION, INT, unit="steps", meaning="time step count", ops=(">=",)),
+           aliases=("aor",), valid="> 0"),
+        _k("time", CONDITION, unit="s", meaning="time", ops=(">=",), valid="> 0"),
+        _k("timestep", CONDITION, INT, unit="steps", meaning="time step count", ops=(">=",),
+           valid="> 0"),
         _k("sigxx", CONDITION, unit="Pa", meaning="sigma_xx"),
         _k("sigyy", CONDITION, unit="Pa", meaning="sigma_yy"),
         _k("sigzz", CONDITION, unit="Pa", meaning="sigma_zz"),
-        _k("ferror", CONDITION, unit="-", meaning="force error", ops=("<=",)),
+        _k("ferror", CONDITION, unit="-", meaning="force error", ops=("<=",), valid="> 0"),
         _k("Temp", CONDITION, unit="degC", meaning="temperature"),
         _k("fracture", VALUE, unit="-",
-           meaning="stop when stress <= value * max stress (with another criterion)"),
+           meaning="stop when stress <= value * max stress (with another criterion)",
+              valid="(0, 1)"),
     ), required=True),
     KeywordClass("writing coordinate files", "outputs", "6", False, _SCHEDULE),
     KeywordClass("writing output files", "outputs", "6", False, _SCHEDULE),
@@ -226,7 +261,7 @@ CLASSES: tuple[KeywordClass, ...] = (
         _k("none", FLAG, meaning="no imposed temperature"),
         _k("T_init", VALUE, default=0.0, unit="degC", meaning="initial temperature of stage"),
         _k("T_final", VALUE, default=0.0, unit="degC", meaning="final temperature of stage"),
-        _k("time", VALUE, default=0.0, unit="s", meaning="duration (0: unlimited)"),
+        _k("time", VALUE, default=0.0, unit="s", meaning="duration (0: unlimited)", valid=">= 0"),
     ), repeated_blocks=True),
     KeywordClass("properties of marked particles", "loadings", "6", True, (
         _k("fixed_Temp", VALUE, unit="degC", meaning="marked particles have a fixed temperature"),
@@ -234,79 +269,97 @@ CLASSES: tuple[KeywordClass, ...] = (
     )),
     # ---------------------------------------------------------------- materials
     KeywordClass("elastic parameters", "materials", "6", True, (
-        _k("E", MATERIAL, default=0.0, unit="Pa", meaning="Young's modulus"),
-        _k("poisson", MATERIAL, default=0.0, unit="-", meaning="Poisson's ratio"),
-        _k("delta_c", MATERIAL, default=0.0, unit="-", meaning="coating indentation / R (Fig. 30)"),
-        _k("fact_mult", MATERIAL, default=1.0, unit="-", meaning="modulus factor (Fig. 30)"),
+        _k("E", MATERIAL, default=0.0, unit="Pa", meaning="Young's modulus", valid=">= 0"),
+        _k("poisson", MATERIAL, default=0.0, unit="-", meaning="Poisson's ratio",
+           valid="(-1, 0.5)"),
+        _k("delta_c", MATERIAL, default=0.0, unit="-", meaning="coating indentation / R (Fig. 30)",
+           valid=">= 0"),
+        _k("fact_mult", MATERIAL, default=1.0, unit="-", meaning="modulus factor (Fig. 30)",
+           valid="> 0"),
     )),
     KeywordClass("plastic parameters", "materials", "6", True, (
-        _k("sigy", MATERIAL, default=1e33, unit="Pa", meaning="sigma_1 of sigma=sigma_1 eps^M"),
-        _k("Mstrain", VALUE, default=0.0, unit="-", meaning="hardening exponent M"),
-        _k("Nvisco", VALUE, default=0.0, unit="-", meaning="creep exponent N"),
+        _k("sigy", MATERIAL, default=1e33, unit="Pa", meaning="sigma_1 of sigma=sigma_1 eps^M",
+           valid="> 0"),
+        _k("Mstrain", VALUE, default=0.0, unit="-", meaning="hardening exponent M", valid="[0, 1]"),
+        _k("Nvisco", VALUE, default=0.0, unit="-", meaning="creep exponent N", valid=">= 0"),
         _k("beta2", VALUE, unit="-", meaning="listed on dp3D 3.6's comment lines"),
     )),
     KeywordClass("friction parameters", "materials", "6", True,
-                 (_k("frict", PAIR, default=0.0, unit="-", meaning="friction coefficient"),)),
+                 (_k("frict", PAIR, default=0.0, unit="-", meaning="friction coefficient",
+                     valid=">= 0"),)),
     KeywordClass("work of adhesion parameters", "materials", "6", True,
-                 (_k("adhes", PAIR, default=0.0, unit="J/m2", meaning="work of adhesion w"),)),
+                 (_k("adhes", PAIR, default=0.0, unit="J/m2", meaning="work of adhesion w",
+                     valid=">= 0"),)),
     KeywordClass("bond toughness parameters", "materials", "6", True,
-                 (_k("toughness", PAIR, default=0.0, unit="J/m2", meaning="bond toughness"),)),
+                 (_k("toughness", PAIR, default=0.0, unit="J/m2", meaning="bond toughness",
+                     valid=">= 0"),)),
     KeywordClass("bond stiffnesses", "materials", "6", True, (
-        _k("K_N", MATERIAL, default=0.0, unit="Pa", meaning="normal bond stiffness"),
-        _k("K_T", MATERIAL, default=0.0, unit="Pa", meaning="tangential bond stiffness"),
+        _k("K_N", MATERIAL, default=0.0, unit="Pa", meaning="normal bond stiffness", valid=">= 0"),
+        _k("K_T", MATERIAL, default=0.0, unit="Pa", meaning="tangential bond stiffness",
+           valid=">= 0"),
     )),
     KeywordClass("bond strength in tension", "materials", "6", True,
-                 (_k("sig_N", PAIR, default=0.0, unit="Pa", meaning="bond strength in tension"),
+                 (_k("sig_N", PAIR, default=0.0, unit="Pa", meaning="bond strength in tension",
+                     valid=">= 0"),
                   _k("dev_sig_N", PAIR, default=0.0, unit="Pa",
-                     meaning="standard deviation of sig_N (dp3D 3.6)"))),
+                     meaning="standard deviation of sig_N (dp3D 3.6)", valid=">= 0"))),
     KeywordClass("bond strength in shear", "materials", "2.7, 2.9", True,
-                 (_k("sig_T", PAIR, default=0.0, unit="Pa", meaning="bond strength in shear"),
+                 (_k("sig_T", PAIR, default=0.0, unit="Pa", meaning="bond strength in shear",
+                     valid=">= 0"),
                   _k("dev_sig_T", PAIR, default=0.0, unit="Pa",
-                     meaning="standard deviation of sig_T (dp3D 3.6)"))),
+                     meaning="standard deviation of sig_T (dp3D 3.6)", valid=">= 0"))),
     KeywordClass("sintering material", "materials", "6", True,
                  (_k("materials", MATERIALS, INT, meaning="indices of sintering materials"),),
                  headers=("sintering materials",)),
     KeywordClass("surface energy parameters for sintering", "materials", "6", True,
-                 (_k("gamma_s", PAIR, default=0.0, unit="J/m2", meaning="surface energy"),)),
+                 (_k("gamma_s", PAIR, default=0.0, unit="J/m2", meaning="surface energy",
+                     valid=">= 0"),)),
     KeywordClass("diffusion parameter", "materials", "6", True, (
-        _k("DeltabD0b", PAIR, default=0.0, unit="m3/s", meaning="grain-boundary diffusion"),
-        _k("Qb", PAIR, default=0.0, unit="kJ/mol", meaning="activation energy"),
+        _k("DeltabD0b", PAIR, default=0.0, unit="m3/s", meaning="grain-boundary diffusion",
+           valid=">= 0"),
+        _k("Qb", PAIR, default=0.0, unit="kJ/mol", meaning="activation energy", valid=">= 0"),
     ), headers=("diffusion parameter activation energy",)),
     KeywordClass("pre-exponential viscosity coefficient", "materials", "6", True,
-                 (_k("eta_0", PAIR, default=0.0, unit="Pa.s", meaning="viscosity prefactor"),)),
+                 (_k("eta_0", PAIR, default=0.0, unit="Pa.s", meaning="viscosity prefactor",
+                     valid=">= 0"),)),
     KeywordClass("activation energy", "materials", "6", True,
-                 (_k("Qb", PAIR, default=0.0, unit="kJ/mol", meaning="activation energy"),)),
+                 (_k("Qb", PAIR, default=0.0, unit="kJ/mol", meaning="activation energy",
+                     valid=">= 0"),)),
     KeywordClass("dihedral angle", "materials", "6", True,
-                 (_k("chi", PAIR, default=180.0, unit="deg", meaning="dihedral angle"),)),
+                 (_k("chi", PAIR, default=180.0, unit="deg", meaning="dihedral angle",
+                     valid="(0, 180]"),)),
     KeywordClass("atomic volume and coarsening parameter", "materials", "6", True, (
-        _k("omega", MATERIAL, default=0.0, unit="m3", meaning="atomic volume"),
-        _k("coarsen", MATERIAL, default=0.0, unit="-", meaning="coarsening parameter"),
+        _k("omega", MATERIAL, default=0.0, unit="m3", meaning="atomic volume", valid=">= 0"),
+        _k("coarsen", MATERIAL, default=0.0, unit="-", meaning="coarsening parameter",
+           valid=">= 0"),
     ), headers=("atom vol", "atomic volume")),
     KeywordClass("alpha parameter for sintering", "materials", "2.17", True,
                  (_k("alpha", PAIR, default=0.0, unit="-", meaning="alpha of eq. (44)"),)),
     KeywordClass("mobility activation energy", "materials", "2.18", True, (
-        _k("Mob0", MATERIAL, default=0.0, unit="m3/(N.s)", meaning="grain-boundary mobility"),
-        _k("Qmob", MATERIAL, default=0.0, unit="kJ/mol", meaning="activation energy"),
+        _k("Mob0", MATERIAL, default=0.0, unit="m3/(N.s)", meaning="grain-boundary mobility",
+           valid=">= 0"),
+        _k("Qmob", MATERIAL, default=0.0, unit="kJ/mol", meaning="activation energy", valid=">= 0"),
     ), headers=("mobility",)),
     KeywordClass("surface diffusion activation energy", "materials", "2.18", True, (
-        _k("D0s", MATERIAL, default=0.0, unit="m2/s", meaning="surface diffusion"),
-        _k("Qs", MATERIAL, default=0.0, unit="kJ/mol", meaning="activation energy"),
+        _k("D0s", MATERIAL, default=0.0, unit="m2/s", meaning="surface diffusion", valid=">= 0"),
+        _k("Qs", MATERIAL, default=0.0, unit="kJ/mol", meaning="activation energy", valid=">= 0"),
     ), headers=("surface diffusion",)),
     KeywordClass("dilatation parameter", "materials", "6", True,
                  (_k("dilate", MATERIAL, default=0.0, unit="1/s", meaning="(1/R) dR/dt"),)),
     KeywordClass("density", "materials", "6", True,
                  (_k("ro", MATERIAL, default=7.89e-3, unit="g/mm3", meaning="material density",
-                     aliases=("rho",)),
+                     aliases=("rho",), valid=">= 0"),
                   _k("correct_fact", MATERIAL, default=1.0, unit="-",
-                     meaning="density correction factor (dp3D 3.6 comment lines)"))),
+                     meaning="density correction factor (dp3D 3.6 comment lines)", valid="> 0"))),
     KeywordClass("dissipation parameter", "materials", "6", True,
-                 (_k("dissip", PAIR, default=0.0, unit="s", meaning="Poschel dissipation [38]"),)),
+                 (_k("dissip", PAIR, default=0.0, unit="s", meaning="Poschel dissipation [38]",
+                     valid=">= 0"),)),
     KeywordClass("thermal expansion", "materials", "6", True,
                  (_k("T_thermal", MATERIAL, default=0.0, unit="1/K",
                      meaning="linear thermal expansion", aliases=("T_expansion",)),)),
     KeywordClass("thermal diffusivity", "materials", "2.14", True,
                  (_k("T_diffusivity", MATERIAL, default=0.0, unit="m2/s",
-                     meaning="thermal diffusivity"),)),
+                     meaning="thermal diffusivity", valid=">= 0"),)),
     # ---------------------------------------------------------------- numerics
     KeywordClass("affine motion conditions", "numerics", "6", True,
                  (_k("affine", AXES, STR, default="1x1y1z", meaning="axes with affine motion"),
@@ -314,28 +367,34 @@ CLASSES: tuple[KeywordClass, ...] = (
                      meaning="listed on dp3D 3.6's comment lines"))),
     KeywordClass("control of strain-rates for quasi-static conditions", "numerics", "6", True, (
         _k("none", FLAG, meaning="strain rates strictly as given"),
-        _k("aoamean", VALUE, unit="-", meaning="divide rates when a bond of a/a_mean breaks"),
-        _k("break", VALUE, unit="-", meaning="divide rates near bond strength"),
-        _k("epsilon", VALUE, unit="-", meaning="divide rates past a strain"),
-        _k("ferror", VALUE, unit="-", meaning="proportional control on force error"),
-        _k("kin_energy", VALUE, unit="-", meaning="proportional control on kinetic energy"),
-        _k("vmax", VALUE, unit="m/s", meaning="proportional control on max velocity"),
-        _k("ctrl_fact", VALUE, unit="-", meaning="bound of the rate multiplier"),
+        _k("aoamean", VALUE, unit="-", meaning="divide rates when a bond of a/a_mean breaks",
+           valid="> 0"),
+        _k("break", VALUE, unit="-", meaning="divide rates near bond strength", valid="> 0"),
+        _k("epsilon", VALUE, unit="-", meaning="divide rates past a strain", valid="> 0"),
+        _k("ferror", VALUE, unit="-", meaning="proportional control on force error", valid="> 0"),
+        _k("kin_energy", VALUE, unit="-", meaning="proportional control on kinetic energy",
+           valid="> 0"),
+        _k("vmax", VALUE, unit="m/s", meaning="proportional control on max velocity", valid="> 0"),
+        _k("ctrl_fact", VALUE, unit="-", meaning="bound of the rate multiplier", valid="> 0"),
     )),
     KeywordClass("numerical parameters", "numerics", "6", True, (
-        _k("safe_dt", VALUE, default=5e-3, unit="-", meaning="factor on the critical time step"),
+        _k("safe_dt", VALUE, default=5e-3, unit="-", meaning="factor on the critical time step",
+           valid="> 0"),
         _k("upscale", MATERIAL, default=1.0, unit="-",
-           meaning="mass upscaling: 1 computed, 0 none, else a multiplier"),
+           meaning="mass upscaling: 1 computed, 0 none, else a multiplier", valid=">= 0"),
         _k("damping", VALUE, default=0.05, unit="-", meaning="numerical (Cundall) damping",
-           aliases=("dampng",)),
-        _k("fixed_dt", VALUE, unit="s", meaning="imposed time step"),
-        _k("max_dt", VALUE, unit="s", meaning="largest time step (dp3D 3.6 comment lines)"),
+           aliases=("dampng",), valid="[0, 1)"),
+        _k("fixed_dt", VALUE, unit="s", meaning="imposed time step", valid="> 0"),
+        _k("max_dt", VALUE, unit="s", meaning="largest time step (dp3D 3.6 comment lines)",
+           valid="> 0"),
         _k("random_seed", VALUE, INT, meaning="seed for random distributions"),
-        _k("potential_contact", VALUE, unit="-", meaning="radius factor for potential contacts"),
-        _k("aff_fact", VALUE, default=1.0, unit="-", meaning="multiplier of affine displacement"),
-        _k("P_fact", VALUE, default=1.0, unit="-", meaning="PID proportional factor"),
-        _k("I_fact", VALUE, default=1.0, unit="-", meaning="PID integral factor"),
-        _k("D_fact", VALUE, default=1.0, unit="-", meaning="PID derivative factor"),
+        _k("potential_contact", VALUE, unit="-", meaning="radius factor for potential contacts",
+           valid="> 0"),
+        _k("aff_fact", VALUE, default=1.0, unit="-", meaning="multiplier of affine displacement",
+           valid=">= 0"),
+        _k("P_fact", VALUE, default=1.0, unit="-", meaning="PID proportional factor", valid=">= 0"),
+        _k("I_fact", VALUE, default=1.0, unit="-", meaning="PID integral factor", valid=">= 0"),
+        _k("D_fact", VALUE, default=1.0, unit="-", meaning="PID derivative factor", valid=">= 0"),
     )),
 )
 
@@ -388,7 +447,8 @@ def keywords_markdown() -> str:
         "keywords. `(i)` is a material index 0-9, `(i,j)` a material pair (same as `(j,i)`), "
         "`i,v` a particle number and a value. The last column says what dp3d-lmp does with it "
         "today. A keyword given twice in its class (for the same material or pair), or a "
-        "class given twice unless it has repeated blocks, is an error naming both lines.",
+        "class given twice unless it has repeated blocks, is an error naming both lines. A "
+        "value outside the `values` column is an error naming its line and that range.",
         "",
     ]
     group = None
@@ -400,8 +460,8 @@ def keywords_markdown() -> str:
         blocks = ", repeated blocks" if c.repeated_blocks else ""
         req = ", required" if c.required else ""
         out += [f"### `# {c.key}:` ({mult}{blocks}{req}; guide section {c.section})", ""]
-        out += ["| keyword | form | type | default | unit | meaning | dp3d-lmp |",
-                "|---|---|---|---|---|---|---|"]
+        out += ["| keyword | form | type | default | values | unit | meaning | dp3d-lmp |",
+                "|---|---|---|---|---|---|---|---|"]
         for k in c.keywords:
             shown = {
                 FLAG: k.name, VALUE: f"{k.name}=", MATERIAL: f"{k.name}(i)=",
@@ -413,7 +473,8 @@ def keywords_markdown() -> str:
                 shown += " (also " + ", ".join(k.aliases) + ")"
             default = "" if k.default is None else str(k.default)
             typ = "-" if k.form == FLAG else k.type
-            out.append(f"| `{shown}` | {k.form} | {typ} | {default} | {k.unit} | "
+            values = range_text(k.valid) if k.valid else ""
+            out.append(f"| `{shown}` | {k.form} | {typ} | {default} | {values} | {k.unit} | "
                        f"{k.meaning} | {support_note(c, k)} |")
         out.append("")
     return "\n".join(out) + "\n"

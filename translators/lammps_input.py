@@ -59,6 +59,7 @@ from .reference_volume import (
 from .strength import EQ6_DEFAULTS, harthong_sigma_star, sigma_star
 from .stress_ref import check_stress_ref, controller_gains, object_stress_control
 from .support import check_supported
+from .termination import termination_warnings
 from .units import LENGTH_SCALES, RADIUS_WARN_RANGE_M, density_si, resolve_length_unit
 
 RUN_CHUNK = 100          # steps between two checks of the output schedule
@@ -175,15 +176,17 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
     poisson = case.material_values("elastic parameters", "poisson")
     ro = case.material_values("density", "ro")
     mats: dict[int, tuple[float, float, float]] = {}
+    particle_materials = {p.material for p in coord.particles}
     for m in present:
         if young.get(m, 0.0) <= 0.0:
             raise Dp3dInputError(f"E({m}) must be defined and > 0: particles of material {m} "
                                  "are in the coordinate file (guide 6, elastic parameters)",
-                                 case.path)
-        nu = poisson.get(m, 0.0)
-        if not -1.0 < nu < 0.5:
-            raise Dp3dInputError(f"poisson({m})={nu}: expected a value in (-1, 0.5)", case.path)
-        mats[m] = (young[m], nu, density_si(ro.get(m, 7.89e-3)))
+                                 case.path, case.material_line("elastic parameters", "E", m))
+        if m in particle_materials and ro.get(m, 7.89e-3) <= 0.0:
+            raise Dp3dInputError(f"ro({m}) must be > 0: particles of material {m} are in the "
+                                 "coordinate file and need a mass (guide 6, density)",
+                                 case.path, case.material_line("density", "ro", m))
+        mats[m] = (young[m], poisson.get(m, 0.0), density_si(ro.get(m, 7.89e-3)))
 
     estar = {(i, j): effective_modulus(mats[i][0], mats[i][1], mats[j][0], mats[j][1])
              for i in present for j in present if i <= j}
@@ -210,6 +213,10 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
                      "Hertz_Mindlin does (docs/accuracy_cost.md)")
 
     box = [v * scale for v in coord.box]
+    box_volume = (box[1] - box[0]) * (box[3] - box[2]) * (box[5] - box[4])
+    density0 = (sum(4.0 / 3.0 * math.pi * r ** 3 for r in radii) / box_volume
+                if not coord.objects and box_volume > 0.0 else None)
+    notes += termination_warnings(case, rates, bool(coord.objects), density0)
     velocities = initial_velocities(case, coord)
     if velocities is not None:
         notes.append("initial velocities: the ux uy uz columns of the coordinate file "

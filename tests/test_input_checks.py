@@ -1,0 +1,131 @@
+"""Bad values and unreachable terminations are said before a run, with the file, the line,
+the keyword and what it takes (issue 17 d.4); a run whose terminations stop approaching
+ends with a diagnosis."""
+
+import re
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from dp3d_lmp.translators.errors import Dp3dInputError
+from dp3d_lmp.translators.input_dp3d import parse_input_dp3d, parse_input_text
+from dp3d_lmp.translators.keywords import CLASSES, in_range, range_text
+from dp3d_lmp.translators.termination import termination_warnings
+
+ROOT = Path(__file__).resolve().parents[1]
+EXAMPLE = ROOT / "examples" / "elastic_compaction"
+BIN = Path(sys.executable).parent
+
+
+def example_text() -> str:
+    return (EXAMPLE / "input_dp3D").read_text()
+
+
+def line_of(text: str, token: str) -> int:
+    return next(k for k, ln in enumerate(text.splitlines(), start=1) if ln.strip() == token)
+
+
+@pytest.mark.parametrize("valid, inside, outside", [
+    ("> 0", [1e-30, 5.0], [0.0, -1.0]),
+    (">= 0", [0.0, 3.0], [-1e-30]),
+    ("!= 0", [-2.0, 2.0], [0.0]),
+    ("[0, 1)", [0.0, 0.999], [1.0, -0.1]),
+    ("(-1, 0.5)", [-0.99, 0.0, 0.499], [-1.0, 0.5]),
+    ("(0, 180]", [180.0, 1.0], [0.0, 181.0]),
+])
+def test_ranges(valid, inside, outside):
+    assert all(in_range(valid, v) for v in inside)
+    assert not any(in_range(valid, v) for v in outside)
+    assert in_range("", -1e300)
+
+
+@pytest.mark.parametrize("old, new, message", [
+    ("ro(1)=0.7890E-02", "ro(1)=-1.", "expected a value >= 0, found '-1.'"),
+    ("safe_dt=0.1000E+00", "safe_dt=0.", "expected a value > 0, found '0.'"),
+    ("safe_dt=0.1000E+00", "safe_dt=-0.1", "expected a value > 0"),
+    ("upscale(1)=0.1000E+01", "upscale(1)=-1.", "expected a value >= 0"),
+    ("frict(1,1)=0.", "frict(1,1)=-0.3", "'frict' in '# friction parameters:'"),
+    ("adhes(1,1)=0.", "adhes(1,1)=-0.3", "expected a value >= 0"),
+    ("damping=0.5000E-01", "damping=1.5", "expected a value in [0, 1), found '1.5'"),
+    ("damping=0.5000E-01", "damping=-0.1", "expected a value in [0, 1)"),
+    ("poisson(1)=0.3000E+00", "poisson(1)=0.6", "expected a value in (-1, 0.5)"),
+    ("density=0.5000E-01", "timestep=0", "'timestep' in '# writing coordinate files:'"),
+    ("density=0.2000E-02", "density=-0.002", "expected a value > 0"),
+])
+def test_a_value_out_of_range_names_its_line_keyword_and_range(old, new, message):
+    text = example_text().replace(old, new, 1)
+    with pytest.raises(Dp3dInputError) as err:
+        parse_input_text(text, "input_dp3D")
+    assert err.value.line == line_of(text, new)
+    assert message in str(err.value)
+
+
+def test_every_release_shaped_value_of_the_examples_is_in_range():
+    """The bundled examples (dp3D 3.6 files) parse with the ranges on."""
+    for path in sorted(ROOT.glob("examples/*/input_dp3D")):
+        parse_input_dp3d(path)
+
+
+def test_every_numeric_keyword_says_its_range_in_the_docs():
+    doc = (ROOT / "docs" / "keywords.md").read_text()
+    for c in CLASSES:
+        for k in c.keywords:
+            if k.valid:
+                assert range_text(k.valid) in doc, (c.key, k.name)
+
+
+def test_a_material_in_use_needs_a_density_and_a_modulus(tmp_path):
+    """ro(1)=0 and E(1)=0 are in range (materials not used may give 0) but the particles of
+    material 1 need them: the error names the keyword's line."""
+    case = tmp_path / "c"
+    shutil.copytree(EXAMPLE, case, ignore=shutil.ignore_patterns("output", "lammps"))
+    p = case / "input_dp3D"
+    for old, new, said in (("ro(1)=0.7890E-02", "ro(1)=0.", "ro(1) must be > 0"),
+                           ("E(1)=0.2000E+12", "E(1)=0.", "E(1) must be defined and > 0")):
+        text = example_text().replace(old, new)
+        p.write_text(text)
+        out = subprocess.run([str(BIN / "dp3d-lmp"), "translate", str(case)],
+                             capture_output=True, text=True, timeout=120)
+        assert out.returncode == 1 and "Traceback" not in out.stderr
+        assert f"input_dp3D:{line_of(text, new)}: {said}" in out.stderr, out.stderr
+
+
+def test_unreachable_terminations_are_warned():
+    text = example_text()
+    case = parse_input_text(text.replace("density>=0.6700E+00", "density>=1.5"))
+    (w,) = termination_warnings(case, (-1e-4, -1e-4, -1e-4), False, 0.30)
+    assert "density>=1.5 lies above 1" in w and w.startswith("WARNING: input_dp3D:37:")
+    case = parse_input_text(text)
+    (w,) = termination_warnings(case, (1e-4, 1e-4, 0.0), False, 0.30)
+    assert "can never be reached: the box does not shrink" in w
+    assert termination_warnings(case, (1e-4, 1e-4, 0.0), True, None) == []   # objects load
+    assert termination_warnings(case, (-1e-4, 1e-4, 0.0), False, 0.30) == []
+    (w,) = termination_warnings(case, (-1e-4, -1e-4, -1e-4), False, 0.70)
+    assert "holds at the start (relative density 0.7000)" in w
+    held = parse_input_text(text.replace("epszdot=-0.1000E-03", "epszdot=-0.1000E-03\n"
+                                         "sigzz=-0.1000E+07"))
+    assert termination_warnings(held, (1e-4, 1e-4, 0.0), False, 0.30) == []   # controlled
+    shrink = parse_input_text(text.replace("density>=0.6700E+00", "density<=0.2"))
+    (w,) = termination_warnings(shrink, (-1e-4, -1e-4, -1e-4), False, 0.30)
+    assert "density<=0.2 can never be reached: the box only shrinks" in w
+
+
+@pytest.mark.scene
+def test_a_run_that_cannot_reach_its_termination_stops_with_a_diagnosis(tmp_path):
+    """An expanding box with density>=0.67: warned before the run, and stopped once no
+    condition has come closer for 200000 steps (exit 3, the log says why)."""
+    case = tmp_path / "c"
+    shutil.copytree(EXAMPLE, case, ignore=shutil.ignore_patterns("output", "lammps"))
+    text = re.sub(r"eps(.)dot=-0.1000E-03", r"eps\1dot=0.1000E-03", example_text())
+    (case / "input_dp3D").write_text(text)
+    out = subprocess.run([str(BIN / "dp3d-lmp"), str(case)], capture_output=True, text=True,
+                         timeout=300)
+    said = out.stdout + out.stderr
+    assert out.returncode == 3 and "Traceback" not in said
+    assert "density>=0.67 can never be reached" in (case / "output" / "warnings").read_text()
+    log = (case / "output" / "log").read_text()
+    assert re.search(r"RUN FAILED: stopped at step 2\d{5}: no termination condition came "
+                     r"closer to its target during the last 2\d{5} steps", log), log[-600:]
