@@ -113,6 +113,18 @@ def test_unreachable_terminations_are_warned():
     assert "density<=0.2 can never be reached: the box only shrinks" in w
 
 
+def test_a_termination_that_holds_at_the_start_is_warned_by_translate(tmp_path):
+    """The translator measures the packing's starting density (0.30 here) itself."""
+    case = tmp_path / "c"
+    shutil.copytree(EXAMPLE, case, ignore=shutil.ignore_patterns("output", "lammps"))
+    (case / "input_dp3D").write_text(example_text().replace("density>=0.6700E+00",
+                                                            "density>=0.2500E+00"))
+    out = subprocess.run([str(BIN / "dp3d-lmp"), "translate", str(case)],
+                         capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0, out.stderr
+    assert "density>=0.25 holds at the start (relative density 0.3000)" in out.stdout + out.stderr
+
+
 @pytest.mark.scene
 def test_a_run_that_cannot_reach_its_termination_stops_with_a_diagnosis(tmp_path):
     """An expanding box with density>=0.67: warned before the run, and stopped once no

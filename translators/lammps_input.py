@@ -213,9 +213,11 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
                      "Hertz_Mindlin does (docs/accuracy_cost.md)")
 
     box = [v * scale for v in coord.box]
-    box_volume = (box[1] - box[0]) * (box[3] - box[2]) * (box[5] - box[4])
+    box_volume = (box[3] - box[0]) * (box[4] - box[1]) * (box[5] - box[2])
+    ref_file = reference_path(coord)
+    box_density = not coord.objects and (ref_file is None or not ref_file.exists())
     density0 = (sum(4.0 / 3.0 * math.pi * r ** 3 for r in radii) / box_volume
-                if not coord.objects and box_volume > 0.0 else None)
+                if box_density else None)     # the relative density the run starts from
     notes += termination_warnings(case, rates, bool(coord.objects), density0)
     velocities = initial_velocities(case, coord)
     if velocities is not None:
