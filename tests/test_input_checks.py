@@ -141,3 +141,63 @@ def test_a_run_that_cannot_reach_its_termination_stops_with_a_diagnosis(tmp_path
     log = (case / "output" / "log").read_text()
     assert re.search(r"RUN FAILED: stopped at step 2\d{5}: no termination condition came "
                      r"closer to its target during the last 2\d{5} steps", log), log[-600:]
+
+
+def packing(centres, radius=0.05, objects=(), header=True):
+    from dp3d_lmp.translators.coordfile import CoordFile, Particle
+
+    parts = tuple(Particle(1, "cu", *c, radius) for c in centres)
+    return CoordFile(box=(-0.5, -0.5, -0.5, 0.5, 0.5, 0.5), particles=parts,
+                     objects=tuple(objects), path="pack",
+                     column_header="mat type xcenter_mm" if header else None)
+
+
+def test_coincident_centres_are_an_error_naming_both_lines():
+    from dp3d_lmp.translators.packing_checks import check_coincident_centres
+
+    check_coincident_centres(packing([(0, 0, 0), (0.1, 0, 0), (0.1, 0.1, 0)]))
+    with pytest.raises(Dp3dInputError, match=r"particles 1 \(line 4\) and 3 \(line 6\) have "
+                                             "the same centre"):
+        check_coincident_centres(packing([(0.2, 0, 0), (0.1, 0, 0), (0.2, 0, 0)]))
+    # a lattice: many equal x, none coincident
+    lattice = [(x * 0.1, y * 0.1, z * 0.1) for x in range(4) for y in range(4) for z in range(4)]
+    check_coincident_centres(packing(lattice))
+
+
+def test_an_object_through_the_packing_is_an_error_and_a_deep_overlap_a_warning():
+    from dp3d_lmp.translators.coordfile import CoordObject
+    from dp3d_lmp.translators.packing_checks import check_objects
+
+    top = CoordObject(0, "plane", (0.0, 0.0, 1.0, 0.3))       # z = 0.3, particles below
+    assert check_objects(packing([(0, 0, 0), (0, 0, 0.2)], objects=[top])) == []
+    (w,) = check_objects(packing([(0, 0, 0), (0, 0, 0.28)], objects=[top]))
+    assert "overlap object 3 (plane) by more than 0.5 of their radius (particle 2, line 5" in w
+    with pytest.raises(Dp3dInputError, match=r"particle 2 \(line 5\) has its centre beyond "
+                                             r"object 3 \(plane"):
+        check_objects(packing([(0, 0, 0), (0, 0, 0.35)], objects=[top]))
+    wall = CoordObject(0, "cylin", (0.0, 0.0, 1.0, 0.3), axis_point=(0.0, 0.0, 0.0))
+    inside = [(0.1 * k, 0, 0) for k in range(-2, 3)]
+    assert check_objects(packing(inside, objects=[wall])) == []
+    with pytest.raises(Dp3dInputError, match="beyond object 7 \\(cylin"):
+        check_objects(packing([*inside, (0.4, 0, 0)], objects=[wall]))
+
+
+def test_a_centre_outside_the_periodic_box_is_warned():
+    from dp3d_lmp.translators.packing_checks import outside_periodic_box
+
+    assert outside_periodic_box(packing([(0.6, 0, 0)]), (False, True, True)) == []
+    (w,) = outside_periodic_box(packing([(0, 0, 0), (0.6, 0, 0)]), (True, True, True))
+    assert "outside the periodic box on x (particle 2, line 5: x = 0.6" in w
+
+
+def test_a_histc_of_another_packing_is_refused(tmp_path):
+    from dp3d_lmp.translators.histc import ContactHistory
+    from dp3d_lmp.translators.packing_checks import check_history_overlaps
+
+    p = packing([(0, 0, 0), (0.099, 0, 0), (0.45, 0, 0), (-0.45, 0, 0)])
+    touching = ContactHistory(1, 2, (0.0, 0.0, 0.0), 0.001, 0, 0.001)
+    across = ContactHistory(3, 4, (0.0, 0.0, 0.0), 0.0, 0, 0.0)        # periodic image
+    check_history_overlaps(p, [touching, across], (True, True, True), "p_histc")
+    with pytest.raises(Dp3dInputError, match=r"contact 3-4 has the overlap 0 there, but the "
+                                             r"coordinate file pack gives -0\.8"):
+        check_history_overlaps(p, [touching, across], (False, True, True), "p_histc")

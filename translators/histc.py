@@ -19,6 +19,7 @@ class ContactHistory:
     h: tuple[float, float, float]     # tangential history on particle i
     delta_max: float
     plastic: int      # 0 elastic, 1 plastic, 2 adhesive plastic contact that snapped off
+    delta: float = 0.0    # the overlap when it was written (the file's length unit)
 
 
 def header(length_unit: str) -> str:
@@ -64,7 +65,7 @@ def read_histc(path: str | Path, n_particles: int, n_objects: int = 0,
         if v[7] not in (0.0, 1.0, 2.0):
             raise Dp3dInputError(f"contact {i}-{j}: expected the plastic flag 0, 1 or 2 "
                                  f"(2: snapped off), found {w[9]}", str(p), k)
-        out.append(ContactHistory(i, j, (v[3], v[4], v[5]), v[6], int(v[7])))
+        out.append(ContactHistory(i, j, (v[3], v[4], v[5]), v[6], int(v[7]), v[0]))
     return out
 
 

@@ -42,6 +42,12 @@ from .objects import (
     shared_references,
     stress_references,
 )
+from .packing_checks import (
+    check_coincident_centres,
+    check_history_overlaps,
+    check_objects,
+    outside_periodic_box,
+)
 from .quasi_static import (
     KIN_ENERGY_VARIABLE,
     kin_energy_every,
@@ -219,6 +225,8 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
     density0 = (sum(4.0 / 3.0 * math.pi * r ** 3 for r in radii) / box_volume
                 if box_density else None)     # the relative density the run starts from
     notes += termination_warnings(case, rates, bool(coord.objects), density0)
+    check_coincident_centres(coord)            # the packing's sanity (packing_checks.py)
+    notes += check_objects(coord) + outside_periodic_box(coord, case.periodic)
     velocities = initial_velocities(case, coord)
     if velocities is not None:
         notes.append("initial velocities: the ux uy uz columns of the coordinate file "
@@ -253,6 +261,7 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
                      "the positions alone")
     elif histc is not None and histc.exists():
         rows = read_histc(histc, coord.n_particles, len(coord.objects), length_unit)
+        check_history_overlaps(coord, rows, case.periodic, str(histc))
         friction = (case.flags("friction model") or ("Hertz_Mindlin",))[-1]
         coulomb = friction == "Coulomb"
         pair_rows = [r for r in rows if r.j <= coord.n_particles]
