@@ -278,7 +278,7 @@ def main(argv: list[str] | None = None) -> int:
 
             tr = translate_case(args.case_dir, args.length_unit, _plastic(args))
             out = Path(args.out or args.case_dir / "lammps").resolve()
-            _no_space(out)
+            _usable_folder(out)
             earlier = out / "in.dp3d"
             if earlier.is_file() and earlier.read_text() != tr.in_dp3d(out) and \
                     not args.overwrite:
@@ -411,7 +411,10 @@ def _fail(message: str, code: int) -> int:
     return code
 
 
-def _no_space(folder: Path) -> None:
+def _usable_folder(folder: Path) -> None:
+    if folder.exists() and not folder.is_dir():
+        raise Dp3dInputError(f"the output folder '{folder}' is a file, not a folder: give "
+                             "--out (or -o) a folder")
     if any(ch.isspace() for ch in str(folder)):
         raise Dp3dInputError(f"the output folder '{folder}' has a space in its path, which "
                              "LAMMPS's input commands (include, read_data) cannot take; give "
@@ -427,7 +430,7 @@ def _run(args: argparse.Namespace) -> int:
 
     comm = MPI.COMM_WORLD
     out = (args.out or args.case_dir / "output").resolve()
-    _no_space(out)
+    _usable_folder(out)
     if out.exists() and any(out.iterdir()) and not args.overwrite:
         _err(f"dp3d-lmp: error: output folder {out} is not empty; use --overwrite or --out")
         return EXIT_INPUT_ERROR

@@ -49,6 +49,29 @@ _THERMO_NAMES = {"step": "timestep", "time": "time", "dt": "dt", "c_dp3d_ke": "k
                  "c_dp3d_state[5]": "plastic", "c_dp3d_state[6]": "plast_unl"}
 
 
+def ascii_path(folder: Path) -> Path:
+    """folder itself when its path is ASCII; else a link to it, named in ASCII in the
+    temporary folder (the same name on every rank), for the paths LAMMPS's input commands
+    read (include, log, dumps): LAMMPS fails on the other characters of a path."""
+    if str(folder).isascii():
+        return folder
+    import hashlib
+    import tempfile
+
+    digest = hashlib.sha1(str(folder.resolve()).encode()).hexdigest()[:16]
+    link = Path(tempfile.gettempdir()) / f"dp3d-lmp-{digest}"
+    if not str(link).isascii():
+        raise OSError(f"the run folder {folder} has non-ASCII characters, which LAMMPS "
+                      "cannot read, and the temporary folder too: set TMPDIR to an ASCII path")
+    try:
+        link.symlink_to(folder.resolve(), target_is_directory=True)
+    except FileExistsError:
+        if link.resolve() != folder.resolve():
+            link.unlink()
+            link.symlink_to(folder.resolve(), target_is_directory=True)
+    return link
+
+
 def _light_variables(tr: Translation) -> dict[str, str]:
     """Record keys the driver reads after every chunk, and the equal-style variables that
     give them: what the schedules, the progress line and the health checks need. Reading
@@ -119,9 +142,9 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
 
     world = comm if comm is not None else MPI.COMM_WORLD
     rank = world.Get_rank()
-    lmp = lammps.lammps(comm=world, cmdargs=["-log", str(lammps_dir / "log.lammps"),
-                                             "-screen", "none", "-var", "dp3d_dir",
-                                             str(lammps_dir)])
+    seen = ascii_path(lammps_dir)     # LAMMPS's input lines take ASCII paths only
+    lmp = lammps.lammps(comm=world, cmdargs=["-log", str(seen / "log.lammps"),
+                                             "-screen", "none", "-var", "dp3d_dir", str(seen)])
     files: dict[str, object] = {}
     log: LogFile | None = None
     extra_columns = tr.meta.get("tstress_extra_columns", [])   # eq. (64), rate_factor
@@ -154,7 +177,7 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
             if warnings:
                 (out_dir / "warnings").write_text("\n".join(warnings) + "\n")
         try:
-            lmp.command(f"include {lammps_dir / 'case.lmp'}")
+            lmp.command(f"include {seen / 'case.lmp'}")
             # the record is read from variables; the thermo line only marks the chunk ends
             # (one column, so that LAMMPS does not evaluate the whole record twice a chunk)
             full, defs = record_variables(

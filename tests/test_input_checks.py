@@ -201,3 +201,78 @@ def test_a_histc_of_another_packing_is_refused(tmp_path):
     with pytest.raises(Dp3dInputError, match=r"contact 3-4 has the overlap 0 there, but the "
                                              r"coordinate file pack gives -0\.8"):
         check_history_overlaps(p, [touching, across], (False, True, True), "p_histc")
+
+
+def test_invisible_characters_are_shown_and_long_tokens_cut():
+    """Issue 17 d.5: a byte-order mark, a zero-width space or a control character is shown
+    as its escape; a 200 kB token is cut, its length said."""
+    with pytest.raises(Dp3dInputError) as err:
+        parse_input_text("\ufeff" + example_text())
+    assert "'\\ufeff'" in str(err.value) and err.value.line == 1
+    text = example_text().replace("Hertz_Mindlin\n", "Hertz\u200b_Mindlin\n", 1)
+    with pytest.raises(Dp3dInputError, match=r"unknown keyword 'Hertz\\u200b_Mindlin'"):
+        parse_input_text(text)
+    text = example_text().replace("Hertz_Mindlin\n", "Hertz\x07Mindlin\n", 1)
+    with pytest.raises(Dp3dInputError, match=r"'Hertz\\x07Mindlin'"):
+        parse_input_text(text)
+    text = example_text().replace("Hertz_Mindlin\n", "H" * 200_000 + "\n", 1)
+    with pytest.raises(Dp3dInputError) as err:
+        parse_input_text(text)
+    assert re.search(r"\.\.\.\[20000\d characters\]\.\.\.", str(err.value))  # its quotes too
+    assert len(str(err.value)) < 600
+
+
+def test_binary_files_and_a_file_for_a_folder_are_refused(tmp_path):
+    case = tmp_path / "c"
+    shutil.copytree(EXAMPLE, case, ignore=shutil.ignore_patterns("output", "lammps"))
+    noise = bytes(range(256)) * 8
+
+    def translate(*extra):
+        return subprocess.run([str(BIN / "dp3d-lmp"), "translate", str(case), *extra],
+                              capture_output=True, text=True, timeout=120)
+
+    (case / "gas200_histc").write_bytes(noise)
+    out = translate()
+    assert out.returncode == 1 and "Traceback" not in out.stderr
+    assert "gas200_histc:1: not a text file: it holds binary data" in out.stderr
+    (case / "gas200_histc").unlink()
+    (tmp_path / "a_file").write_text("")
+    out = translate("-o", str(tmp_path / "a_file"))
+    assert out.returncode == 1 and "is a file, not a folder" in out.stderr
+    (case / "gas200").write_bytes(noise)
+    out = translate()
+    assert out.returncode == 1 and "gas200:1: not a text file" in out.stderr
+
+
+def test_a_wall_on_a_periodic_axis_names_its_line(tmp_path):
+    from dp3d_lmp.translators.coordfile import CoordObject, read_coord, write_coord
+
+    case = tmp_path / "c"
+    shutil.copytree(EXAMPLE, case, ignore=shutil.ignore_patterns("output", "lammps"))
+    coord = read_coord(case / "gas200")
+    top = CoordObject(1, "plane", (0.0, 0.0, 1.0, 0.34))
+    import dataclasses
+
+    (case / "gas200").unlink()
+    write_coord(dataclasses.replace(coord, objects=(top,)), case / "gas200")
+    line = next(k for k, ln in enumerate((case / "gas200").read_text().splitlines(), start=1)
+                if ln.split()[1:2] == ["plane"])
+    out = subprocess.run([str(BIN / "dp3d-lmp"), "translate", str(case)], capture_output=True,
+                         text=True, timeout=120)
+    assert out.returncode == 1, out.stdout + out.stderr
+    assert f"gas200:{line}: object 201 (plane) is normal to z, which '# periodic " \
+           "conditions:' (" in out.stderr, out.stderr
+
+
+@pytest.mark.scene
+def test_a_run_folder_with_non_ascii_characters_runs(tmp_path):
+    """LAMMPS cannot read a non-ASCII path: it is given an ASCII link to the folder."""
+    case = tmp_path / "cas_é"
+    shutil.copytree(EXAMPLE, case, ignore=shutil.ignore_patterns("output", "lammps"))
+    (case / "input_dp3D").write_text(example_text().replace("density>=0.6700E+00",
+                                                            "density>=0.3100E+00"))
+    out = subprocess.run([str(BIN / "dp3d-lmp"), str(case), "--out", str(tmp_path / "résultat")],
+                         capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stdout + out.stderr
+    rows = (tmp_path / "résultat" / "tstress").read_text().splitlines()
+    assert len(rows) > 2 and (tmp_path / "résultat" / "_coord0001").exists()

@@ -31,7 +31,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from .errors import Dp3dInputError
-from .fortran import format_e, parse_int, parse_real
+from .fortran import format_e, parse_int, parse_real, read_dp3d_text
 
 PARTICLE_LABELS = (
     "ac", "al", "ag", "am", "ar", "at", "au", "ba", "be", "bi", "bk", "br", "cd", "cu", "fe",
@@ -83,6 +83,7 @@ class CoordObject:
     slave_of: int | None = None        # number of the master object
     stress_ref: bool = False
     extra: tuple[str, ...] = ()        # dp3D 3.6: the object's temperature, kept as written
+    line: int = field(default=0, compare=False)   # its first line in the coordinate file
 
 
 @dataclass(frozen=True)
@@ -196,7 +197,7 @@ def read_coord(path: str | Path) -> CoordFile:
     p = Path(path)
     if not p.is_file():
         raise Dp3dInputError("coordinate file not found", str(p))
-    return parse_coord_text(p.read_text(errors="replace"), str(p))
+    return parse_coord_text(read_dp3d_text(p), str(p))
 
 
 def parse_coord_text(text: str, path: str = "coordinate file") -> CoordFile:
@@ -335,7 +336,8 @@ def _objects(r: _Reader, n_part: int) -> list[CoordObject]:
                               "'C_cyl x y z' line", cur["line"])
             objects.append(CoordObject(cur["mat"], cur["kind"], cur["params"],
                                        cur["axis_point"], tuple(cur["motions"]),
-                                       cur["slave_of"], cur["stress_ref"], cur["extra"]))
+                                       cur["slave_of"], cur["stress_ref"], cur["extra"],
+                                       cur["line"]))
         cur = None
 
     while True:

@@ -51,8 +51,16 @@ def format_e(value: float, digits: int = 12) -> str:
 
 
 def read_dp3d_text(path: str | Path) -> str:
-    """A dp3D text file: ASCII, but comments of real files hold Latin-1 bytes (a 'µ')."""
+    """A dp3D text file: ASCII, but comments of real files hold Latin-1 bytes (a 'µ'). A
+    file with NUL bytes is binary data, not a dp3D file: refused with where the first is."""
+    from .errors import Dp3dInputError
+
     data = Path(path).read_bytes()
+    nul = data.find(b"\x00")
+    if nul >= 0:
+        line = data.count(b"\n", 0, nul) + 1
+        raise Dp3dInputError(f"not a text file: it holds binary data (a NUL byte at byte "
+                             f"{nul}, line {line})", str(path), line)
     try:
         return data.decode("utf-8")
     except UnicodeDecodeError:

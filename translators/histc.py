@@ -7,7 +7,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from .errors import Dp3dInputError, NotSupportedYet
-from .fortran import parse_int, parse_real
+from .fortran import parse_int, parse_real, read_dp3d_text
 
 COLUMNS = ("i", "j", "delta", "a", "N", "h_x", "h_y", "h_z", "delta_max", "plastic")
 
@@ -34,7 +34,7 @@ def read_histc(path: str | Path, n_particles: int, n_objects: int = 0,
     """The contacts of a _histc file; j > n_particles is a contact with object j.
     length_unit: the coordinate file's, which the header's 'delta(UNIT)' must name."""
     p = Path(path)
-    lines = p.read_text().splitlines()
+    lines = read_dp3d_text(p).splitlines()
     if len(lines) > 1 and lines[1].split()[:1] == ["C1_idpt"]:
         raise NotSupportedYet("not supported yet: a restart from dp3D 3.6's own _histc layout "
                               "(C1_idpt ... C31); dp3d-lmp reads the _histc files it writes "

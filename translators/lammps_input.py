@@ -185,8 +185,9 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
     particle_materials = {p.material for p in coord.particles}
     for m in present:
         if young.get(m, 0.0) <= 0.0:
-            raise Dp3dInputError(f"E({m}) must be defined and > 0: particles of material {m} "
-                                 "are in the coordinate file (guide 6, elastic parameters)",
+            raise Dp3dInputError(f"E({m}) must be defined and > 0: particles or objects of "
+                                 f"material {m} are in the coordinate file (guide 6, elastic "
+                                 "parameters)",
                                  case.path, case.material_line("elastic parameters", "E", m))
         if m in particle_materials and ro.get(m, 7.89e-3) <= 0.0:
             raise Dp3dInputError(f"ro({m}) must be > 0: particles of material {m} are in the "

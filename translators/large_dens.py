@@ -28,6 +28,7 @@ from pathlib import Path
 
 from .coordfile import CoordFile
 from .errors import Dp3dInputError, NotSupportedYet
+from .fortran import read_dp3d_text
 from .input_dp3d import Case
 from .objects import axis_of, cylinder_holds_particles
 
@@ -105,7 +106,7 @@ def read_harthong(case: Case) -> dict[str, float] | None:
     if not path.is_file():
         return None
     got: dict[str, float] = {}
-    for n, raw in enumerate(path.read_text().splitlines(), start=1):
+    for n, raw in enumerate(read_dp3d_text(path).splitlines(), start=1):
         line = raw.split("#", 1)[0].strip()
         if not line:
             continue
@@ -135,7 +136,7 @@ def read_initial_densities(coord: CoordFile) -> str:
                              f"(guide 2.7): make it with 'dp3d-lmp voronoi {coord.path}'",
                              coord.path)
     rows: dict[int, float] = {}
-    for n, raw in enumerate(path.read_text().splitlines(), start=1):
+    for n, raw in enumerate(read_dp3d_text(path).splitlines(), start=1):
         if not raw.strip() or raw.lstrip().startswith("#"):
             continue
         parts = raw.split()

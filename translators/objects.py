@@ -77,8 +77,9 @@ def plane_fixes(case: Case, coord: CoordFile, scale: float,
                 rates: tuple[float, float, float]) -> list[ObjectFix]:
     """The fixes of the coordinate file's objects; NotSupportedYet for what is not yet."""
     out: list[ObjectFix] = []
-    where = coord.path or "coordinate file"
     for k, o in enumerate(coord.objects):
+        # errors name the object's own line of the coordinate file
+        where = f"{coord.path or 'coordinate file'}" + (f":{o.line}" if o.line else "")
         number = coord.n_particles + k + 1
         name = f"object {number} ({o.kind})"
         if o.stress_ref and o.kind == "spher":
@@ -101,9 +102,11 @@ def plane_fixes(case: Case, coord: CoordFile, scale: float,
                                   f"or z (normal {o.params[:3]})", where)
         axis, sign = ax
         if case.periodic[axis]:
+            block = case.block("periodic conditions")
+            said = f" ({case.path}:{block.line})" if block is not None else ""
             raise Dp3dInputError(f"{name} is normal to {AXES[axis]}, which '# periodic "
-                                 "conditions:' makes periodic: a wall needs a non-periodic axis "
-                                 "(e.g. 1x1y0z for walls normal to z)", case.path)
+                                 f"conditions:'{said} makes periodic: a wall needs a "
+                                 "non-periodic axis (e.g. 1x1y0z for walls normal to z)", where)
         # a slave moves by its master's displacement only (eq. 69)
         vx, vy, vz, vr = (0.0, 0.0, 0.0, 0.0) if follow else _plane_rates(o, axis, rates,
                                                                           name, where)

@@ -27,6 +27,7 @@ from pathlib import Path
 
 from .coordfile import CoordFile
 from .errors import Dp3dInputError
+from .fortran import read_dp3d_text
 from .objects import Packing
 
 AXES = "xyz"
@@ -51,7 +52,7 @@ def reference_path(coord: CoordFile) -> Path | None:
 
 def read_reference(path: Path) -> ReferenceVolume:
     lines = [(n, raw.split("#", 1)[0].split()) for n, raw in
-             enumerate(path.read_text().splitlines(), start=1)]
+             enumerate(read_dp3d_text(path).splitlines(), start=1)]
     lines = [(n, w) for n, w in lines if w]
     if len(lines) != 1:
         raise Dp3dInputError("expected one line, 'sphere CX CY CZ R' or 'slice X1 Y1 Z1 X2 Y2 "
