@@ -9,6 +9,19 @@ EXAMPLES = ROOT / "examples"
 BIN = Path(sys.executable).parent
 
 
+# fixtures that run a case: the tests that use them are in the scene tier
+CASE_FIXTURES = ("run_output", "dense_walled")
+
+
+def pytest_collection_modifyitems(config, items):
+    """Tiers (pyproject.toml markers): 'scene' marks the tests that run a case or a
+    multi-step LAMMPS scene, by hand or through a fixture that runs one; the unit tier,
+    pytest -m 'not scene', runs in seconds."""
+    for item in items:
+        if any(f in getattr(item, "fixturenames", ()) for f in CASE_FIXTURES):
+            item.add_marker(pytest.mark.scene)
+
+
 @pytest.fixture
 def example_copy(tmp_path):
     """A copy of examples/elastic_compaction that a test may write into."""

@@ -96,6 +96,7 @@ def coordination_without_rattlers(coord) -> float:
     return float(z[keep].mean())
 
 
+@pytest.mark.scene
 def test_pressure_control_jams_a_frictionless_packing(tmp_path):
     """pressure=1 MPa: the proportional controller reaches and holds the pressure; the
     frictionless packing jams near phi_J = 0.64 with isostatic Z = 6 (docs/references.md
@@ -112,6 +113,7 @@ def test_pressure_control_jams_a_frictionless_packing(tmp_path):
     assert 5.7 <= z <= 6.3
 
 
+@pytest.mark.scene
 def test_axis_stress_control(tmp_path):
     """sigzz=-1 MPa (tension positive) on z, the other axes held: sigma_zz reaches it."""
     case, rows = _run_case(tmp_path, lambda s: s.replace(
@@ -123,6 +125,7 @@ def test_axis_stress_control(tmp_path):
     assert last["eps_xx"] == 0.0 and last["eps_zz"] < 0.0
 
 
+@pytest.mark.scene
 def test_pid_controller_reaches_and_holds_the_pressure(tmp_path):
     case, rows = _run_case(tmp_path, lambda s: s.replace(
         "density>=0.6700E+00", "time>=0.4000E+04").replace(
@@ -142,6 +145,7 @@ def test_equal_stress_is_refused_with_its_reason(tmp_path):
                                                 "epszdot=-0.1000E-03\nequal_stress=1"))
 
 
+@pytest.mark.scene
 def test_jamming_of_400_frictionless_monodisperse_spheres(tmp_path):
     """Frictionless monodisperse jamming: phi in [0.62, 0.65], Z in [5.7, 6.3] without
     rattlers (O'Hern et al. 2003; docs/references.md section 6)."""

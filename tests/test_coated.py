@@ -108,6 +108,7 @@ def _coated(text: str, mode: str = "jamming") -> str:
     return text
 
 
+@pytest.mark.scene
 def test_coated_scene_translates_and_compacts_stiffer(tmp_path):
     from conftest import read_rows, run_edited_example
 

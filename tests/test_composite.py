@@ -47,6 +47,7 @@ def test_two_particles_share_the_stress_by_their_branch_vectors():
         lmp.close()
 
 
+@pytest.mark.scene
 def test_material_columns_of_a_composite_compaction_add_up(tmp_path):
     def composite(text: str) -> str:
         for a, b in (("gas200\n", "gas200_mixt\n"),

@@ -155,6 +155,7 @@ def _run_scene(data, dt, pair_lines, steps):
     return out
 
 
+@pytest.mark.scene
 def test_mindlin_equals_native_granular(tmp_path):
     """Our Hertz-Mindlin equals native hertz/material + mindlin/force (zero damping)."""
     data, dt = _packing(tmp_path)
@@ -206,6 +207,7 @@ if MPI.COMM_WORLD.Get_rank() == 0:
 """
 
 
+@pytest.mark.scene
 def test_history_survives_rebuilds_wrapping_and_migration(tmp_path):
     """On 2 ranks with a small skin (many neighbour rebuilds, particles crossing periodic
     and sub-domain boundaries) our Mindlin history equals native granular's to 1e-10."""

@@ -37,6 +37,7 @@ def closedie(jammed: Path, case: Path, sigy: str, friction: str = "shear"
     return read_rows(case / "output" / "tstress")
 
 
+@pytest.mark.scene
 def test_closedie_compaction_of_plastic_particles(tmp_path):
     jam = run_edited_example(tmp_path / "jam", lambda s: s.replace(
         "density>=0.6700E+00", "epsvdot<=0.1000E-07\ntime>=0.2000E+05").replace(
@@ -66,6 +67,7 @@ def test_closedie_compaction_of_plastic_particles(tmp_path):
     assert math.isfinite(last["pressure"]) and last["pressure"] > 0
 
 
+@pytest.mark.scene
 def test_restart_from_the_contact_history(tmp_path):
     """An unloading restarted from the last _coord and its _histc starts from the stress the
     compaction ended with (guide 2.5); without the _histc it does not (the guide's

@@ -13,6 +13,7 @@ ROOT = Path(__file__).resolve().parents[1]
 BIN = Path(sys.executable).parent
 
 
+@pytest.mark.scene
 def test_gaz_to_pack(tmp_path):
     """Guide 2.2 as transcribed, but stopped at density 0.55 instead of epsvdot<=1e-10
     (documented in examples/gaz_to_pack/README.md) to keep the suite short."""
@@ -58,6 +59,7 @@ def _rows(path):
     return [dict(zip(head, map(float, x.split()), strict=True)) for x in lines[1:]]
 
 
+@pytest.mark.scene
 def test_unl_rel(tmp_path):
     """Guide 2.5 on the packing and _histc of closedie_compact at 0.85 (README), stopped at
     100 MPa instead of 1 MPa. The unloading starts from the compacted state (380.55 MPa at
@@ -75,6 +77,7 @@ def test_unl_rel(tmp_path):
         status["plast_unl"] + status["hertzian"])
 
 
+@pytest.mark.scene
 def test_composite(tmp_path):
     """Guide 2.4 stopped at 10 MPa instead of 200 MPa: isostatic compaction of the 20 %
     composite (make_coord.py); the per-material stresses add up to the total (eq. 64), and
@@ -105,6 +108,7 @@ def test_composite(tmp_path):
             assert r["force_n"] == pytest.approx(n, rel=1e-6), name
 
 
+@pytest.mark.scene
 def test_large_dens_example(tmp_path):
     """Guide 2.7 on a 300-particle version of the example's packing (make_coord.py 300),
     to 0.55 with safe_dt for the listing's fixed_dt (far from quasi-static with dp3d-lmp's

@@ -95,6 +95,7 @@ def test_size_distributions(dist, dev, std):
     assert d.std() / d.mean() == pytest.approx(std, rel=0.05)
 
 
+@pytest.mark.scene
 def test_impossible_density_stops_with_the_density_reached():
     with pytest.raises(Dp3dInputError) as err:
         gas(gas_text(number=200, density=0.80, dev=0.0))

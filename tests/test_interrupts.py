@@ -35,6 +35,7 @@ def _wait_for_rows(out: Path, rows: int, proc: subprocess.Popen, timeout: float 
     raise AssertionError("the run wrote no rows")
 
 
+@pytest.mark.scene
 @pytest.mark.parametrize("ranks, sig", [(1, signal.SIGINT), (1, signal.SIGTERM),
                                         (2, signal.SIGINT)])
 def test_a_signal_stops_the_run_cleanly_and_it_restarts(example_copy, tmp_path, ranks, sig):
@@ -82,6 +83,7 @@ def test_a_signal_stops_the_run_cleanly_and_it_restarts(example_copy, tmp_path, 
                                              abs=1e-9 * abs(stopped["sig_zz"])), k
 
 
+@pytest.mark.scene
 def test_signal_write_coord_asks_a_running_case_for_a_coord(example_copy, tmp_path):
     case, out = example_copy, tmp_path / "o"
     proc = _start([str(BIN / "dp3d-lmp"), str(case), "--out", str(out)])
@@ -97,6 +99,7 @@ def test_signal_write_coord_asks_a_running_case_for_a_coord(example_copy, tmp_pa
     assert not (out / "dp3d_request").exists()
 
 
+@pytest.mark.scene
 def test_jobs_lists_a_running_case_then_how_it_ended(example_copy, tmp_path):
     """'dp3d-lmp jobs' (dp3D's mydp3D, lastdp3D): the case while it runs, then its end and
     how it ended, from the journal DP3D_LMP_JOBS_FILE names."""

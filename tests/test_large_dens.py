@@ -298,6 +298,7 @@ def _large_dens_case(tmp_path, coefficients: str | None, densities: bool = True,
 TEST_COEFFICIENTS = "# test values\nalpha1=1.5\nbeta1=2.\ngamma1=0.5\ndelta1=3.\nalpha2=10.\n"
 
 
+@pytest.mark.scene
 def test_large_dens_translates_to_the_law_and_the_local_densities(tmp_path):
     out = _large_dens_case(tmp_path, TEST_COEFFICIENTS)
     assert out.returncode == 0, out.stdout + out.stderr
@@ -328,6 +329,7 @@ def test_harthong_sigma_star_is_eq_16():
     assert harthong_sigma_star(1e8, 2e34, 0.0) == 1e8          # M = 0: the weaker one
 
 
+@pytest.mark.scene
 def test_without_a_file_the_published_coefficients_are_used(tmp_path):
     """No harthong_coefficients: Harthong et al.'s for n = Mstrain = 0.5 (alpha1 = 0.68,
     beta1 = 2.1875, gamma1 = 2, delta1 = 8, alpha2 = 11.25), named in the log;
@@ -349,6 +351,7 @@ def test_without_a_file_the_published_coefficients_are_used(tmp_path):
         tmp_path / "t1" / "case.lmp").read_text()
 
 
+@pytest.mark.scene
 @pytest.mark.parametrize("coefficients, densities, message", [
     ("alpha1=1.\nbeta1=2.\ngamma1=0.\n", True, "missing delta1, alpha2"),
     ("alpha1=1.\nbeta1=x\n", True, "beta1: expected a number, found 'x'"),
@@ -369,6 +372,7 @@ def test_a_d1_other_than_1_is_refused_as_dp3d_does(tmp_path):
     assert "large_dens=0.9: dp3D 3.6 accepts only 'large_dens'" in out.stdout + out.stderr
 
 
+@pytest.mark.scene
 def test_large_dens_without_a_bond_strength_is_refused_as_dp3d_does(tmp_path):
     out = _large_dens_case(tmp_path, TEST_COEFFICIENTS, extra=(
         ("sig_N(1,1)=0.5000E+09", "sig_N(1,1)=0."),))

@@ -32,6 +32,7 @@ def last_row(path):
     return dict(zip(lines[0].split(), map(float, lines[-1].split()), strict=True))
 
 
+@pytest.mark.scene
 def test_one_and_two_ranks_agree(tmp_path):
     mpirun = BIN / "mpirun"
     if not mpirun.exists():
@@ -68,6 +69,7 @@ def test_one_and_two_ranks_agree(tmp_path):
             assert abs(float(a) - float(b)) <= 1e-9 * scale
 
 
+@pytest.mark.scene
 @pytest.mark.parametrize("alpha2", [0.0, 100.0])
 def test_large_dens_on_one_and_two_ranks(tmp_path, alpha2):
     """large_dens from a jammed packing, 5000 steps with four tessellations: the local
@@ -122,6 +124,7 @@ def test_large_dens_on_one_and_two_ranks(tmp_path, alpha2):
         assert abs(two[k] - one[k]) <= 1e-9 * scale, k
 
 
+@pytest.mark.scene
 def test_kin_energy_control_on_one_and_two_ranks(tmp_path):
     """kin_energy= (guide 2.9): every rank reads the same global eq. (24), so the ranks
     share one multiplier. The control feeds the packing's kinetic energy, which amplifies

@@ -115,6 +115,7 @@ def _walled_case(tmp_path):
     return case, top * MM, bottom * MM
 
 
+@pytest.mark.scene
 def test_compaction_between_two_planes(tmp_path):
     """Uniaxial compaction between walls (guide 4.3-4.4): the planes move at the axis's
     strain rate (eq. 66), exactly; the forces on the two planes balance; the stress on the
@@ -162,6 +163,7 @@ def test_compaction_between_two_planes(tmp_path):
     assert ax.lines[0].get_ydata()[-1] == pytest.approx(wall["sig_201"] * 1e-6, rel=1e-12)
 
 
+@pytest.mark.scene
 def test_planes_on_two_mpi_ranks(tmp_path):
     """The walled compaction on 2 ranks: particles and their wall histories migrate
     between ranks; the planes follow the same exact motion and carry the same load level
@@ -616,6 +618,7 @@ def test_slave_and_master_spheres_translate(tmp_path):
     assert out.returncode == 1 and "is slave of 5, which is not an object" in out.stderr
 
 
+@pytest.mark.scene
 def test_tagged_particles_against_the_walls_have_tag_files(tmp_path):
     """_tagNNNNNN_MMMMMM for a tagged particle touching an object (guide 5.12: objects are
     all tagged), M the object's number: the walled compaction's tagged particles that reach
@@ -645,6 +648,7 @@ def test_tagged_particles_against_the_walls_have_tag_files(tmp_path):
                 assert row["force_n"] == pytest.approx(n, rel=1e-9)
 
 
+@pytest.mark.scene
 def test_restart_keeps_the_contact_history_with_the_walls(tmp_path):
     """A walled compaction of plastic particles, then a restart from its last _coord and
     _histc (guide 2.5): the _histc carries the particle-wall contacts too (j = the object's

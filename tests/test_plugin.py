@@ -57,6 +57,7 @@ def test_every_style_name_starts_with_dp3d():
     assert len(used) >= 4 and used <= names, sorted(used - names)
 
 
+@pytest.mark.scene
 def test_refuses_other_lammps_version(tmp_path):
     """A plugin built for another version logs a clear refusal and registers nothing."""
     cxx = "g++"

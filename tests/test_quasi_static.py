@@ -45,6 +45,7 @@ def run(case: Path) -> list[dict[str, float]]:
     return read_rows(case / "output" / "tstress")
 
 
+@pytest.mark.scene
 def test_kin_energy_holds_the_normalised_kinetic_energy(tmp_path):
     """kin_energy=1e-7, ctrl_fact=100: once the die compaction is under way (above a
     density of 0.635), eq. (24) stays within 15 % of the target at every output row, with
@@ -62,6 +63,7 @@ def test_kin_energy_holds_the_normalised_kinetic_energy(tmp_path):
     assert 0.01 < min(r["rate_factor"] for r in held) < max(r["rate_factor"] for r in held) < 100
 
 
+@pytest.mark.scene
 def test_ctrl_fact_1_is_the_uncontrolled_run(tmp_path):
     """With ctrl_fact=1 the multiplier is held at 1: the trajectory is the one of 'none',
     step for step."""
@@ -75,6 +77,7 @@ def test_ctrl_fact_1_is_the_uncontrolled_run(tmp_path):
                                                                  a["kin_energy"])
 
 
+@pytest.mark.scene
 @pytest.mark.parametrize("target, factor", [(1.0e-2, 4.0), (1.0e-14, 0.25)])
 def test_the_multiplier_stops_at_ctrl_fact(tmp_path, target, factor):
     """A target far above what the packing reaches drives the multiplier to ctrl_fact, one
@@ -87,6 +90,7 @@ def test_the_multiplier_stops_at_ctrl_fact(tmp_path, target, factor):
     assert last["epsvdot"] == pytest.approx(RATE * factor, rel=1e-9)
 
 
+@pytest.mark.scene
 def test_epsilon_divides_the_rates_past_a_strain(tmp_path):
     """epsilon=0.002 with ctrl_fact=2 (guide 6: strain rates are divided by ctrl_fact when
     any strain is greater than epsilon): epszdot = -1e-6 up to |eps_zz| = 0.002, -5e-7
@@ -122,10 +126,10 @@ def test_kin_energy_input_errors(tmp_path):
     assert "give kin_energy=" in str(err)
     err, _ = _translate_error(tmp_path / "c", "closedie_compact",
                               "kin_energy=-1.\nctrl_fact=100.")
-    assert "expected a positive" in str(err)
+    assert "expected a value > 0, found '-1.'" in str(err) and err.line is not None
     err, _ = _translate_error(tmp_path / "d", "closedie_compact",
                               "kin_energy=1.E-07\nctrl_fact=0.5")
-    assert "expected a factor >= 1" in str(err)
+    assert "expected a value >= 1, found '0.5'" in str(err)
     err, _ = _translate_error(tmp_path / "e", "closedie_compact",
                               "kin_energy=1.E-07\nctrl_fact=100.",
                               lambda s: s.replace("epszdot=-0.1000E-05", "epszdot=0.0"))
@@ -139,6 +143,7 @@ def test_kin_energy_input_errors(tmp_path):
     assert "epsilon= needs ctrl_fact=" in str(err)
 
 
+@pytest.mark.scene
 def test_lmp_in_follows_the_same_controlled_trajectory(tmp_path):
     """The control is in the generated input (fix dp3d/box): lmp -in in.dp3d ends where
     dp3d-lmp does, to the printed digits of the density, which the multiplied rates set."""

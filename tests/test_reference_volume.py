@@ -29,6 +29,7 @@ def _case(tmp_path, ref_text: str | None, general: str = "stress_ref",
     return case
 
 
+@pytest.mark.scene
 def test_reference_sphere_density_and_stress(tmp_path):
     """A sphere of 0.3 box lengths at the box centre (written by dp3d-lmp ref_sphere's
     format): at the end of the compaction, tstress's density and stress are those of the
@@ -94,6 +95,7 @@ def test_reference_slice_gives_the_density_only_without_stress_ref(tmp_path):
     assert "dp3d_ref_w" not in lmp and "particle_virial" not in lmp
 
 
+@pytest.mark.scene
 def test_pressure_control_from_a_reference_slice(tmp_path):
     """pressure=1 MPa with stress_ref and a reference slice (the middle 90 % of the box
     along each axis, some 150 particles): the box controller reads the slice's stress
@@ -130,6 +132,7 @@ def test_pressure_control_from_a_reference_slice(tmp_path):
     assert love == pytest.approx(1.0e6, rel=0.25)
 
 
+@pytest.mark.scene
 def test_ref_tools_write_the_file(tmp_path):
     """dp3d-lmp ref_sphere FILE I J: centre particle I, radius the distance to J; ref_rect:
     the corners at I and J with the given normal; neither overwrites."""

@@ -26,6 +26,7 @@ def table(path):
     return [dict(zip(head, map(float, row.split()), strict=True)) for row in lines[1:]]
 
 
+@pytest.mark.scene
 def test_end_to_end(example_copy, tmp_path):
     before = {p.name: p.read_bytes() for p in example_copy.iterdir()}
     rc, text = run([str(BIN / "dp3d-lmp"), str(example_copy)])
@@ -64,6 +65,7 @@ def test_end_to_end(example_copy, tmp_path):
     assert rc == 1 and "is not empty; use --overwrite" in text and "Traceback" not in text
 
 
+@pytest.mark.scene
 def test_lmp_in_follows_the_same_trajectory(example_copy, tmp_path):
     """The translated folder travels: moved elsewhere after translation, with the case's
     own files gone, 'lmp -in in.dp3d' run inside it ends where dp3d-lmp does, and its
@@ -106,6 +108,7 @@ def test_lmp_in_follows_the_same_trajectory(example_copy, tmp_path):
     assert any(q.tagged for q in original.particles)      # the flags were there to lose
 
 
+@pytest.mark.scene
 def test_two_mpi_ranks(example_copy, tmp_path):
     mpirun = BIN / "mpirun"
     if not mpirun.exists():
@@ -171,6 +174,7 @@ def test_frictionless_scene_pays_for_no_friction(example_copy, tmp_path):
         assert all(word not in line for line in code), word
 
 
+@pytest.mark.scene
 def test_dp3d_stress_signs(example_copy, tmp_path):
     """In compaction dp3D's stresses are negative (tension positive), pressure positive."""
     rc, text = run([str(BIN / "dp3d-lmp"), str(example_copy), "--out", str(tmp_path / "o")])
@@ -193,6 +197,7 @@ def test_blow_up_stops_with_a_diagnosis(example_copy, tmp_path):
     assert "RUN FAILED" in (tmp_path / "o" / "log").read_text()
 
 
+@pytest.mark.scene
 def test_warnings_cstatus_and_length_unit(example_copy, tmp_path):
     """A packing written in metres without a column header (dp3d-lmp's older files) runs
     with --length-unit m as the same powder: the same density path, and its _coord files
@@ -229,6 +234,7 @@ def test_warnings_cstatus_and_length_unit(example_copy, tmp_path):
     assert rc == 0 and "below 1 microm" in text and "--length-unit m" in text
 
 
+@pytest.mark.scene
 def test_contact_history_file(example_copy, tmp_path):
     """'end' under '# writing contact history files:' writes _NNNN_histc (guide 5.10):
     every contact once, with N and the Mindlin force within mu N_Hertz."""
@@ -267,6 +273,7 @@ def test_contact_history_file(example_copy, tmp_path):
                                                              ).read_text()
 
 
+@pytest.mark.scene
 def test_tag_and_spy_files(example_copy, tmp_path):
     """_tagNNNNNN_MMMMMM for contacts between tagged particles, _spyNNNNNN for spied ones
     (guide 5.12-5.13), written at the output increments."""

@@ -56,6 +56,7 @@ def assert_bounded(case):
     return rows
 
 
+@pytest.mark.scene
 def test_stiffness_contrast_of_1000(tmp_path):
     """A composite whose material 2 is 1000 times stiffer than material 1: the time step
     follows the stiffer material, and the compaction ends at its target like the
@@ -78,6 +79,7 @@ def test_stiffness_contrast_of_1000(tmp_path):
                                                                          rel=1e-9)
 
 
+@pytest.mark.scene
 def test_purely_elastic_plastic_material_to_high_density(tmp_path):
     """sigy = 1e33 in the elasto_plasticity mode (the guide's exercise) compacted to 0.75:
     no contact yields, and the Hertzian packing stays bounded at large overlaps."""
@@ -92,6 +94,7 @@ def test_purely_elastic_plastic_material_to_high_density(tmp_path):
     assert all(r["plastic"] == 0 and r["plast_unl"] == 0 for r in status)
 
 
+@pytest.mark.scene
 def test_very_small_particles_in_si_units(tmp_path):
     """R = 1e-7 m: the same packing 500 times smaller. Quasi-static Hertzian stresses
     depend on delta/R only, and with the computed upscaling the step sequence is the same:
@@ -122,6 +125,7 @@ def test_very_small_particles_in_si_units(tmp_path):
     assert jamming_density(case) == pytest.approx(jamming_density(ref), abs=0.01)
 
 
+@pytest.mark.scene
 def test_strain_rate_far_too_fast_warns_and_stays_bounded(tmp_path):
     """epsdot = 1000 /s with real masses (upscale(1)=0): the inertial number is far above
     the quasi-static limit 1e-3; the run says so in its warnings and does not blow up."""
@@ -138,6 +142,7 @@ def test_strain_rate_far_too_fast_warns_and_stays_bounded(tmp_path):
     assert_halted_at(rows, 0.67)
 
 
+@pytest.mark.scene
 def test_polydisperse_packing_with_size_ratio_10(tmp_path):
     """Nine particles in ten of the example's gas shrink tenfold, so that radii span a
     ratio of 10 (the gas stays free of overlaps). The neighbour lists follow the large
@@ -171,6 +176,7 @@ def test_time_step_above_the_stable_limit_stops_with_advice(tmp_path):
             assert all(math.isfinite(v) for v in r.values()), (name, r)
 
 
+@pytest.mark.scene
 def test_strong_adhesion_with_snap_off_on_unloading(tmp_path):
     """Plastic particles compacted in a close die, then unloaded from the last _coord and
     _histc with a strong work of adhesion switched on (w = 2 J/m2, JKR; chi ~ 0.06 here,
@@ -212,6 +218,7 @@ def test_strong_adhesion_with_snap_off_on_unloading(tmp_path):
     assert zave[-1]["n_contacts"] < 0.9 * zave[0]["n_contacts"]   # snapped and opened
 
 
+@pytest.mark.scene
 def test_large_dens_compaction_to_095(tmp_path):
     """large_dens (guide 2.7, d1 = 1) from the gas to a relative density of 0.95, with
     Harthong et al.'s coefficients for n = Mstrain = 0 (the defaults, docs/references.md

@@ -61,6 +61,7 @@ GENERAL = ("# constant_velocity gravity thermal\nnone", "# constant_velocity gra
            "stress_ref")
 
 
+@pytest.mark.scene
 def test_a_stress_controlled_plane_reaches_and_holds_its_target(dense_walled, tmp_path):
     """sigzz=-300 MPa with the top plane as stress_ref, from -350 MPa or more: the controller
     (law of the box controller, P_fact=4) moves the top plane back, the bottom plane with
@@ -93,6 +94,7 @@ def test_a_stress_controlled_plane_reaches_and_holds_its_target(dense_walled, tm
     assert rows[-1]["density"] < rows[0]["density"]
 
 
+@pytest.mark.scene
 def test_a_stress_ref_plane_sets_the_stop_condition(dense_walled, tmp_path):
     """Without stress control, stress_ref only makes the plane's stress the reference:
     tstress's sig_zz is the plane's, and sigzz<= stops the compaction when the plane
@@ -162,6 +164,7 @@ def test_a_stress_ref_cylinder_controls_its_radius(tmp_path):
                                               rel=1e-12)
 
 
+@pytest.mark.scene
 def test_a_reference_sphere_between_planes_with_a_stress_ref_plane(dense_walled, tmp_path):
     """A reference sphere (FILE_ref) in the walled packing, with the top plane marked
     '. stress_ref': sig_zz is the plane's stress (guide 4.5); the density and sig_xx,

@@ -26,6 +26,7 @@ def run_with(tmp_path, condition):
     ("sigzz<=-0.1000E+06", "sig_zz", "tstress", "<=", -1e5),
     ("aoR>=0.2000E-01", "aoR", "zave", ">=", 0.02),
 ])
+@pytest.mark.scene
 def test_condition_stops_the_run(tmp_path, condition, column, file, op, value):
     tstress, zave = run_with(tmp_path, condition)
     rows = tstress if file == "tstress" else zave
@@ -50,6 +51,7 @@ def test_any_of_several_conditions(tmp_path):
     assert tstress[-1]["timestep"] == 3000
 
 
+@pytest.mark.scene
 def test_fracture_after_a_stress_maximum(tmp_path):
     """fracture=0.5 with epsilon>=: unloading a compact stops once |sigma_zz| has fallen to
     half its maximum (guide 2.9)."""

@@ -29,6 +29,7 @@ def run_output(tmp_path_factory):
     return case / "output"
 
 
+@pytest.mark.scene
 def test_plotted_data_are_the_file_columns(run_output):
     fig = curves(run_output, ["dens", "sigzz", "p"])
     tstress = read_table(run_output / "tstress")
@@ -58,6 +59,7 @@ def test_unknown_labels_list_the_valid_ones(run_output):
         curves(run_output, ["foo", "sigzz"])
 
 
+@pytest.mark.scene
 def test_cli_lists_labels_and_writes_a_png(run_output, tmp_path):
     def ddp3d(*args):
         return subprocess.run([str(BIN / "ddp3d"), *args], capture_output=True, text=True,
@@ -166,6 +168,7 @@ def test_view_force_and_displacement(run_output, tmp_path):
         particle_property(last, "foo")
 
 
+@pytest.mark.scene
 def test_view_anim_makes_a_gif(run_output, tmp_path):
     folder = tmp_path / "out"
     shutil.copytree(run_output, folder)
@@ -191,6 +194,7 @@ def test_every_command_documents_itself(command):
     assert f"dp3d-lmp {command}" in top or command == "run"      # an example for each
 
 
+@pytest.mark.scene
 def test_tag_spy_and_mixture_editing(tmp_path):
     src = tmp_path / "p"
     shutil.copy(ROOT / "examples" / "elastic_compaction" / "gas200", src)
@@ -219,6 +223,7 @@ def test_tag_spy_and_mixture_editing(tmp_path):
     assert out.returncode == 1 and "refusing to overwrite" in out.stderr
 
 
+@pytest.mark.scene
 def test_tag_and_spy_plots(tmp_path):
     import dataclasses
 
@@ -278,6 +283,7 @@ def test_particle_stresses_of_the_coord_files(run_output, tmp_path):
     assert values == pytest.approx(list(stresses[:, 2]), rel=1e-12)
 
 
+@pytest.mark.scene
 def test_voronoi_densities_on_one_and_two_ranks(run_output, tmp_path):
     """dp3d-lmp voronoi under mpirun -np 2: the cells still tile the periodic box (the
     particles' volumes over their densities add up to it, to 3e-6 on 1 and on 2 ranks),
@@ -306,6 +312,7 @@ def test_voronoi_densities_on_one_and_two_ranks(run_output, tmp_path):
     assert np.max(np.abs(got[2] / got[1] - 1.0)) < 1e-3
 
 
+@pytest.mark.scene
 def test_view_local_voronoi_density(run_output, tmp_path):
     """view -dens (vdp3D -dens, guide 3.1.10): each particle's volume over its radical
     Voronoi cell. The cells tile the periodic box (to 1e-6: LAMMPS's ghost cutoff is set
@@ -336,6 +343,7 @@ def test_view_local_voronoi_density(run_output, tmp_path):
     assert [float(r.split()[1]) for r in rows] == pytest.approx(list(dens), rel=1e-10)
 
 
+@pytest.mark.scene
 def test_plot_anim_follows_the_coord_files(run_output, tmp_path):
     """ddp3D's anim (guide 3.5): a GIF with one frame per _coord file, each with a point on
     the curve at the time step the log gives for that file."""

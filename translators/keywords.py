@@ -375,7 +375,7 @@ CLASSES: tuple[KeywordClass, ...] = (
         _k("kin_energy", VALUE, unit="-", meaning="proportional control on kinetic energy",
            valid="> 0"),
         _k("vmax", VALUE, unit="m/s", meaning="proportional control on max velocity", valid="> 0"),
-        _k("ctrl_fact", VALUE, unit="-", meaning="bound of the rate multiplier", valid="> 0"),
+        _k("ctrl_fact", VALUE, unit="-", meaning="bound of the rate multiplier", valid=">= 1"),
     )),
     KeywordClass("numerical parameters", "numerics", "6", True, (
         _k("safe_dt", VALUE, default=5e-3, unit="-", meaning="factor on the critical time step",
