@@ -125,6 +125,18 @@ def test_a_termination_that_holds_at_the_start_is_warned_by_translate(tmp_path):
     assert "density>=0.25 holds at the start (relative density 0.3000)" in out.stdout + out.stderr
 
 
+def test_a_stress_target_opposite_to_its_rate_is_said():
+    from dp3d_lmp.translators.termination import opposed_stress_targets
+
+    text = example_text().replace("epszdot=-0.1000E-03", "epszdot=-0.1000E-03\nsigzz=0.1000E+07")
+    case = parse_input_text(text)
+    (w,) = opposed_stress_targets(case, case.strain_rates)
+    assert w.startswith(f"WARNING: input_dp3D:{line_of(text, 'sigzz=0.1000E+07')}: sigzz=1e+06 "
+                        "asks for tension while epszdot=-0.0001 compresses")
+    same = parse_input_text(text.replace("sigzz=0.1000E+07", "sigzz=-0.1000E+07"))
+    assert opposed_stress_targets(same, same.strain_rates) == []
+
+
 @pytest.mark.scene
 def test_a_run_that_cannot_reach_its_termination_stops_with_a_diagnosis(tmp_path):
     """An expanding box with density>=0.67: warned before the run, and stopped once no
@@ -276,3 +288,16 @@ def test_a_run_folder_with_non_ascii_characters_runs(tmp_path):
     assert out.returncode == 0, out.stdout + out.stderr
     rows = (tmp_path / "résultat" / "tstress").read_text().splitlines()
     assert len(rows) > 2 and (tmp_path / "résultat" / "_coord0001").exists()
+
+
+def test_an_output_folder_that_cannot_be_made_is_said_without_a_traceback(tmp_path):
+    """A file-system condition (here a file where a folder of the path should be; a
+    read-only folder gives the same path, exit 4): the reason, no traceback."""
+    case = tmp_path / "c"
+    shutil.copytree(EXAMPLE, case, ignore=shutil.ignore_patterns("output", "lammps"))
+    (tmp_path / "a_file").write_text("")
+    out = subprocess.run([str(BIN / "dp3d-lmp"), str(case), "--out",
+                          str(tmp_path / "a_file" / "sub")], capture_output=True, text=True,
+                         timeout=120)
+    assert out.returncode == 4 and "Traceback" not in out.stdout + out.stderr
+    assert "Not a directory" in out.stderr

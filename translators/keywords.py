@@ -473,7 +473,8 @@ def keywords_markdown() -> str:
                 shown += " (also " + ", ".join(k.aliases) + ")"
             default = "" if k.default is None else str(k.default)
             typ = "-" if k.form == FLAG else k.type
-            values = range_text(k.valid) if k.valid else ""
+            numeric = k.form in (VALUE, MATERIAL, PAIR, PARTICLE, CONDITION) and k.type != STR
+            values = range_text(k.valid) if k.valid else ("any" if numeric else "")
             out.append(f"| `{shown}` | {k.form} | {typ} | {default} | {values} | {k.unit} | "
                        f"{k.meaning} | {support_note(c, k)} |")
         out.append("")

@@ -65,7 +65,7 @@ from .reference_volume import (
 from .strength import EQ6_DEFAULTS, harthong_sigma_star, sigma_star
 from .stress_ref import check_stress_ref, controller_gains, object_stress_control
 from .support import check_supported
-from .termination import termination_warnings
+from .termination import opposed_stress_targets, termination_warnings
 from .units import LENGTH_SCALES, RADIUS_WARN_RANGE_M, density_si, resolve_length_unit
 
 RUN_CHUNK = 100          # steps between two checks of the output schedule
@@ -226,6 +226,7 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
     density0 = (sum(4.0 / 3.0 * math.pi * r ** 3 for r in radii) / box_volume
                 if box_density else None)     # the relative density the run starts from
     notes += termination_warnings(case, rates, bool(coord.objects), density0)
+    notes += opposed_stress_targets(case, rates)
     check_coincident_centres(coord)            # the packing's sanity (packing_checks.py)
     notes += check_objects(coord) + outside_periodic_box(coord, case.periodic)
     velocities = initial_velocities(case, coord)

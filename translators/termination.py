@@ -41,3 +41,26 @@ def termination_warnings(case: Case, rates: tuple[float, float, float], has_obje
             out.append(f"{where} can never be reached: every strain rate is 0 and nothing "
                        "else loads the packing")
     return ["WARNING: " + w for w in out]
+
+
+def opposed_stress_targets(case: Case, rates: tuple[float, float, float]) -> list[str]:
+    """A stress target whose sign is opposite to its axis's strain rate (sigzz= tension with
+    epszdot= compressing, or the reverse): said, since the rate's sign does not act (its
+    magnitude only bounds the controller, which strains the axis either way)."""
+    loading = case.block("loading conditions")
+    if loading is None:
+        return []
+    out = []
+    for k, a in enumerate("xyz"):
+        entry = loading.values.get(f"sig{a}{a}")
+        if entry is None or entry.value == 0.0 or rates[k] == 0.0:
+            continue
+        if (entry.value > 0.0) == (rates[k] > 0.0):
+            continue
+        pull = "tension" if entry.value > 0.0 else "compression"
+        move = "stretches" if rates[k] > 0.0 else "compresses"
+        out.append(f"WARNING: {case.path}:{entry.line}: sig{a}{a}={entry.value:g} asks for "
+                   f"{pull} while eps{a}dot={rates[k]:g} {move}: under stress control only "
+                   "the rate's magnitude acts (the largest rate of the controller, which "
+                   "strains the axis either way to reach the target)")
+    return out
