@@ -425,11 +425,13 @@ def write_histc(lmp, tr: Translation, out_dir: Path, n_coord: int, world,
         return None
     s = tr.meta["length_scale_to_m"]
     friction = (tr.case.flags("friction model") or ("Hertz_Mindlin",))[-1]
-    h_unit = s if friction == "Coulomb" else 1.0
+    # Hertz_Mindlin and Coulomb keep the accumulated tangential displacement (eq. 4)
+    displacement = friction in ("Coulomb", "Hertz_Mindlin")
+    h_unit = s if displacement else 1.0
     name = f"_{n_coord:04d}_histc"
     unit = tr.length_unit
     with (out_dir / name).open("w") as fh:
-        fh.write(histc_header(unit) + "\n")
+        fh.write(histc_header(unit, unit if displacement else "") + "\n")
         for c in contacts:
             vals = (c[2] / s, c[3] / s, c[4], c[5] / h_unit + 0.0, c[6] / h_unit + 0.0,
                     c[7] / h_unit + 0.0, c[8] / s)

@@ -474,13 +474,20 @@ void PairDp3d::apply_history_file()
   }
 }
 
-// |T| of a contact as the last force computation gave it: the stored Mindlin force, mu N
-// for Coulomb, and for shear mu N when the contact slides (its slip velocity is not 0).
+// |T| of a contact as the last force computation gave it: eq. (4) from the stored
+// tangential displacement for Mindlin (a: the contact radius; hist: the contact's history),
+// mu N for Coulomb, and for shear mu N when the contact slides (its slip velocity is not 0).
 double PairDp3d::tangential_force_magnitude(int i, int j, const double *del, double n_rep,
-                                            const double *h) const
+                                            const double *h, double a,
+                                            const double *hist) const
 {
-  const double m = mu[atom->type[i]][atom->type[j]];
-  if (tangential == MINDLIN) return dp3d::len3(h);
+  const int ti = atom->type[i], tj = atom->type[j];
+  const double m = mu[ti][tj];
+  if (tangential == MINDLIN) {
+    const bool coated_branch2 = normal == COATED && hist && hist[NTANGENTIAL + 1] != 0.0;
+    const double gs = coated_branch2 ? gstar_coated[ti][tj] : gstar[ti][tj];
+    return dp3d::mindlin_magnitude(8.0 * gs * a, dp3d::len3(h), m * n_rep);
+  }
   if (tangential == COULOMB) return m * n_rep;
   if (tangential != SHEAR) return 0.0;
   double **v = atom->v, **omega = atom->omega;
@@ -740,7 +747,7 @@ int PairDp3d::contact_list(std::vector<double> &out)
       out.push_back(extra ? hist[NTANGENTIAL] : 0.0);
       out.push_back(extra ? hist[NTANGENTIAL + 1] : 0.0);
       out.push_back((double) st);
-      out.push_back(tangential_force_magnitude(i, j, del, n_rep, h));
+      out.push_back(tangential_force_magnitude(i, j, del, n_rep, h, a, hist));
       count++;
     }
   }

@@ -89,7 +89,7 @@ class PairDp3d : public Pair {
   mutable bool chi_warned;   // the chi >= 0.1 warning of eq. (12) is given once
   void apply_history_file();
   double tangential_force_magnitude(int i, int j, const double *del, double n_rep,
-                                    const double *h) const;
+                                    const double *h, double a, const double *hist) const;
   // Contact statistics of this rank, tallied on energy steps only (compute dp3d/state):
   // number of contacts, sum of contact radii a, max over contacts of |N| R, sum of the
   // lens volumes of the overlaps, contacts loading plastically, plastic contacts unloading.

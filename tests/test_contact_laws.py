@@ -1,6 +1,5 @@
-"""Pair dp3d laws on two particles against guide eqs. (1)-(4), and against native
-pair granular hertz/material + mindlin/force on a dense packing."""
-
+"""Pair dp3d laws on two particles against guide eqs. (1)-(4), against native pair granular
+hertz/material + mindlin on two spheres, and the Mindlin history on 1 and 2 MPI ranks."""
 import math
 
 from mpi4py import MPI  # noqa: F401
@@ -99,6 +98,30 @@ def test_mindlin_stick_then_slip():
     lmp.command(f"run {nslip}")
     f, _ = forces(lmp)
     assert -f[0][1] == pytest.approx(limit, rel=1e-12)
+    # eq. (4) as printed and as dp3D 3.6 does it: delta_t accumulates on while sliding, so a
+    # short reversal of the slip leaves |T| = mu N (an incremental law would unload at once)
+    lmp.command(f"set atom 1 vy {-vt!r}")
+    lmp.command("run 5")
+    f, _ = forces(lmp)
+    assert -f[0][1] == pytest.approx(limit, rel=1e-12)
+    lmp.close()
+
+
+def test_mindlin_force_follows_the_contact_radius():
+    """Eq. (4) is secant, T = -8 G* a delta_t with the current a (dp3D 3.6, measured: a
+    packing sheared by its box gives T = 8 G* a delta_t to 1e-3, docs/contact_laws.md): a
+    stuck contact pressed further, delta_t unchanged, carries T in proportion to a."""
+    mu, d1, d2, vt, dt = 5.0, 4e-6, 9e-6, 1e-3, 1e-8
+    lmp = pair_lmp(f"mindlin {GSTAR!r} {mu}", delta=d1, vt=vt, dt=dt)
+    lmp.command("run 5")
+    t1 = -forces(lmp)[0][0][1]
+    lmp.command("set atom 1 vy 0.0")
+    lmp.command(f"set atom 2 x {R1 + R2 - d2!r}")
+    lmp.command("run 1")
+    t2 = -forces(lmp)[0][0][1]
+    ut = vt * dt * 5
+    assert t1 == pytest.approx(8.0 * GSTAR * math.sqrt(rstar(R1, R2) * d1) * ut, rel=1e-6)
+    assert t2 / t1 == pytest.approx(math.sqrt(d2 / d1), rel=1e-9)
     lmp.close()
 
 
@@ -136,42 +159,39 @@ def _packing(tmp_path):
     return tmp_path / "packed.data", tr.numerics.timestep
 
 
-def _run_scene(data, dt, pair_lines, steps):
-    lmp = lammps.lammps(cmdargs=["-screen", "none", "-log", "none"])
-    for c in ("units si", "atom_style sphere", "atom_modify map array", "boundary p p p",
-              "newton on", "comm_modify vel yes", f"read_data {data}",
-              "neighbor 1e-5 bin", "neigh_modify delay 0 every 1 check yes", *pair_lines,
-              f"timestep {dt!r}", "variable rv atom 1e-7*(random(-1,1,4321))",
-              "variable rw atom 1e-3*(random(-1,1,8765))",
-              "set group all vx v_rv vy v_rv vz v_rv omega v_rw v_rw v_rw",
-              "fix i all nve/sphere", f"run {steps}"):
-        lmp.command(c)
-    f, t = lmp.numpy.extract_atom("f"), lmp.numpy.extract_atom("torque")
-    n = lmp.extract_global("nlocal")
-    ids = lmp.numpy.extract_atom("id")[:n]
-    order = np.argsort(ids)
-    out = f[:n][order].copy(), t[:n][order].copy()
-    lmp.close()
-    return out
+def test_mindlin_equals_native_granular():
+    """Our Hertz-Mindlin equals native hertz/material + tangential mindlin (zero damping),
+    whose history is the tangential displacement too, on two spheres pressed together while
+    sliding past each other (the normal turns, a grows), as long as the contact sticks
+    (mu = 10 here): sliding, LAMMPS cuts the displacement back where eq. (4) lets it
+    accumulate. (On a packing the two cannot be compared: new contacts slide at once, and a
+    large mu also raises LAMMPS's threshold for turning the history into the tangent plane.)"""
+    from scenes import sphere_scene
 
-
-@pytest.mark.scene
-def test_mindlin_equals_native_granular(tmp_path):
-    """Our Hertz-Mindlin equals native hertz/material + mindlin/force (zero damping)."""
-    data, dt = _packing(tmp_path)
-    e, nu, mu = 2.0e11, 0.3, 0.5
+    e, nu, r = 2.0e11, 0.3, 1.0e-3
     es = effective_modulus(e, nu, e, nu)
     gs = e / (4.0 * (2.0 - nu) * (1.0 + nu))
-    ours = _run_scene(data, dt, ["pair_style dp3d",
-                                 f"pair_coeff * * hertz {es!r} mindlin {gs!r} {mu}"], 300)
-    native = _run_scene(data, dt, ["pair_style granular",
-                                   f"pair_coeff * * hertz/material {e!r} 0.0 {nu!r} "
-                                   f"tangential mindlin/force NULL 0.0 {mu} damping velocity"],
-                        300)
-    for a, b in zip(ours, native, strict=True):
-        scale = np.abs(b).max()
-        assert scale > 0
-        assert np.abs(a - b).max() <= 1e-10 * scale
+
+    def run(style, coeff, steps):
+        lmp = sphere_scene([(1, 0.0, 0.0, 0.0, 2 * r), (1, 2 * r - 1e-6, 0.0, 0.0, 2 * r)],
+                           [f"pair_coeff * * {coeff}"], pair_style=style,
+                           after=["timestep 1e-7", "velocity all set 0 0 0",
+                                  "set atom 1 vy 1e-3", "set atom 2 vx -1e-3",
+                                  "set atom 2 vz 5e-4", "fix i all nve/sphere"])
+        lmp.command(f"run {steps}")
+        out = forces(lmp)
+        lmp.close()
+        return out
+
+    for steps in (10, 2000):
+        ours = run("dp3d", f"hertz {es!r} mindlin {gs!r} 10.0", steps)
+        native = run("granular", f"hertz/material {e!r} 0.0 {nu!r} tangential mindlin NULL "
+                                 "0.0 10.0 damping velocity", steps)
+        for a, b in zip(ours, native, strict=True):
+            scale = np.abs(b).max()
+            assert scale > 0
+            assert np.abs(a - b).max() <= 1e-9 * scale, steps
+        assert np.abs(ours[0][0][1]) > 1e-3 * np.abs(ours[0][0][0])     # a real T
 
 
 @pytest.mark.parametrize("delta", [1e-7, 1e-5])
@@ -195,8 +215,9 @@ for c in ("units si", "atom_style sphere", "atom_modify map array", "boundary p 
           "newton on", "comm_modify vel yes", f"read_data {data}", "neighbor 2e-7 bin",
           "neigh_modify delay 0 every 1 check yes", f"pair_style {pair_style}",
           f"pair_coeff {pair_coeff}", f"timestep {dt}",
-          "variable rv atom 3e-6*(random(-1,1,4321))",
-          "variable rw atom 3e-2*(random(-1,1,8765))",
+          # velocities from the positions (the same on any rank count; random() is not)
+          "variable rv atom 3e-6*sin(4.1e4*x+2.3e4*y+1.7e4*z)",
+          "variable rw atom 3e-2*cos(1.9e4*x+3.7e4*y+2.9e4*z)",
           "set group all vx v_rv vy v_rv vz v_rv omega v_rw v_rw v_rw",
           "fix i all nve/sphere", "run 400"):
     lmp.command(c)
@@ -210,7 +231,8 @@ if MPI.COMM_WORLD.Get_rank() == 0:
 @pytest.mark.scene
 def test_history_survives_rebuilds_wrapping_and_migration(tmp_path):
     """On 2 ranks with a small skin (many neighbour rebuilds, particles crossing periodic
-    and sub-domain boundaries) our Mindlin history equals native granular's to 1e-10."""
+    and sub-domain boundaries) the Mindlin history follows its contacts: the forces and
+    torques after 300 steps are those of one rank to 1e-10."""
     import subprocess
     import sys
     from pathlib import Path
@@ -224,17 +246,15 @@ def test_history_survives_rebuilds_wrapping_and_migration(tmp_path):
     e, nu, mu = 2.0e11, 0.3, 0.5
     es = effective_modulus(e, nu, e, nu)
     gs = e / (4.0 * (2.0 - nu) * (1.0 + nu))
-    runs = {"dp3d": ("dp3d", f"* * hertz {es!r} mindlin {gs!r} {mu}"),
-            "native": ("granular", f"* * hertz/material {e!r} 0.0 {nu!r} tangential "
-                                   f"mindlin/force NULL 0.0 {mu} damping velocity")}
+    coeff = f"* * hertz {es!r} mindlin {gs!r} {mu}"
     res = {}
-    for name, (style, coeff) in runs.items():
-        out = tmp_path / f"{name}.npy"
-        p = subprocess.run([str(mpirun), "-np", "2", sys.executable, str(script), str(data),
-                            repr(dt), style, coeff, str(out)], capture_output=True, text=True,
-                           timeout=600)
+    for ranks in (1, 2):
+        out = tmp_path / f"np{ranks}.npy"
+        p = subprocess.run([str(mpirun), "-np", str(ranks), sys.executable, str(script),
+                            str(data), repr(dt), "dp3d", coeff, str(out)], capture_output=True,
+                           text=True, timeout=600)
         assert p.returncode == 0, p.stdout + p.stderr
-        res[name] = np.load(out)
-    scale = np.abs(res["native"]).max()
+        res[ranks] = np.load(out)
+    scale = np.abs(res[1]).max()
     assert scale > 0
-    assert np.abs(res["dp3d"] - res["native"]).max() <= 1e-10 * scale
+    assert np.abs(res[2] - res[1]).max() <= 1e-10 * scale

@@ -237,7 +237,8 @@ def test_warnings_cstatus_and_length_unit(example_copy, tmp_path):
 @pytest.mark.scene
 def test_contact_history_file(example_copy, tmp_path):
     """'end' under '# writing contact history files:' writes _NNNN_histc (guide 5.10):
-    every contact once, with N and the Mindlin force within mu N_Hertz."""
+    every contact once, with N, and the accumulated tangential displacement of eq. (4)
+    (mm) as its Mindlin history."""
     p = example_copy / "input_dp3D"
     p.write_text(p.read_text().replace("frict(1,1)=0.", "frict(1,1)=0.3")
                  .replace("# density= epsilon= pressure= aoR= time= timestep= none end\nnone",
@@ -249,6 +250,7 @@ def test_contact_history_file(example_copy, tmp_path):
     histc = out / f"_{last_coord[-4:]}_histc"
     lines = histc.read_text().splitlines()
     assert lines[0].split()[:2] == ["i", "j"]
+    assert lines[0].split()[5:8] == ["h_x(mm)", "h_y(mm)", "h_z(mm)"]
     rows = [list(map(float, x.split())) for x in lines[1:]]
     n = len(rows)
     assert n == table(out / "zave")[-1]["n_contacts"] > 0
@@ -263,14 +265,25 @@ def test_contact_history_file(example_copy, tmp_path):
         assert delta > 0 and force > 0
         assert a == pytest.approx((ri * rj / (ri + rj) * delta) ** 0.5, rel=1e-9)   # eq. (3)
         h = (r[5] ** 2 + r[6] ** 2 + r[7] ** 2) ** 0.5
-        assert h <= 0.3 * force * (1 + 1e-9)                   # |T| <= mu N_Hertz
-    # a _histc beside the coordinate file is read back (guide 2.5)
-    (example_copy / "gas200_histc").write_text(histc.read_text())
+        assert h < 0.1 * (ri + rj)                 # a slip, not a length of the packing
+    assert any(r[5] or r[6] or r[7] for r in rows)     # the contacts have slipped
+    # a _histc beside the coordinate file of the same step is read back (guide 2.5)...
+    (example_copy / "restart").write_text((out / last_coord).read_text())
+    (example_copy / "restart_histc").write_text(histc.read_text())
+    p.write_text(p.read_text().replace("\ngas200\n", "\nrestart\n"))
     rc, text = run([str(BIN / "dp3d-lmp"), "translate", str(example_copy), "-o",
                     str(tmp_path / "t")])
     assert rc == 0 and f"contact history: {n} contacts from" in text
-    assert "history_file ${dp3d_dir}/contact_history.si" in (tmp_path / "t" / "case.lmp"
-                                                             ).read_text()
+    lmp_in = (tmp_path / "t" / "case.lmp").read_text()
+    assert "history_file ${dp3d_dir}/contact_history.si" in lmp_in
+    si = (tmp_path / "t" / "contact_history.si").read_text().splitlines()[1:]
+    assert float(si[0].split()[2]) == pytest.approx(rows[0][5] * 1e-3, rel=1e-11)   # h in m
+    # ...and one beside another step's coordinate file is refused
+    (example_copy / "gas200_histc").write_text(histc.read_text())
+    p.write_text(p.read_text().replace("\nrestart\n", "\ngas200\n"))
+    rc, text = run([str(BIN / "dp3d-lmp"), "translate", str(example_copy), "-o",
+                    str(tmp_path / "t2")])
+    assert rc == 1 and "this _histc was not written with this packing" in text
 
 
 @pytest.mark.scene

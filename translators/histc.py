@@ -20,13 +20,24 @@ class ContactHistory:
     delta_max: float
     plastic: int      # 0 elastic, 1 plastic, 2 adhesive plastic contact that snapped off
     delta: float = 0.0    # the overlap when it was written (the file's length unit)
+    a: float = 0.0        # the contact radius when it was written (the same unit)
 
 
-def header(length_unit: str) -> str:
-    u = length_unit
-    names = ("i", "j", f"delta({u})", f"a({u})", "N(N)", "h_x", "h_y", "h_z",
+def header(length_unit: str, tangential_unit: str = "") -> str:
+    """The first line; tangential_unit: that of h (the length unit for Hertz_Mindlin and
+    Coulomb, whose history is the accumulated tangential displacement; '' without one)."""
+    u, t = length_unit, f"({tangential_unit})" if tangential_unit else ""
+    names = ("i", "j", f"delta({u})", f"a({u})", "N(N)", f"h_x{t}", f"h_y{t}", f"h_z{t}",
              f"delta_max({u})", "plastic")
     return " ".join(f"{n:>8s}" if k < 2 else f"{n:>20s}" for k, n in enumerate(names))
+
+
+def tangential_unit(path: str | Path) -> str:
+    """The unit the header gives h ('mm'); '' in files written before 2026-12-15, whose h
+    was the Mindlin force (N) for Hertz_Mindlin and the displacement for Coulomb."""
+    head = read_dp3d_text(path).splitlines()[:1]
+    words = head[0].split() if head else []
+    return words[5].partition("(")[2].rstrip(")") if len(words) > 5 else ""
 
 
 def read_histc(path: str | Path, n_particles: int, n_objects: int = 0,
@@ -65,7 +76,7 @@ def read_histc(path: str | Path, n_particles: int, n_objects: int = 0,
         if v[7] not in (0.0, 1.0, 2.0):
             raise Dp3dInputError(f"contact {i}-{j}: expected the plastic flag 0, 1 or 2 "
                                  f"(2: snapped off), found {w[9]}", str(p), k)
-        out.append(ContactHistory(i, j, (v[3], v[4], v[5]), v[6], int(v[7]), v[0]))
+        out.append(ContactHistory(i, j, (v[3], v[4], v[5]), v[6], int(v[7]), v[0], v[1]))
     return out
 
 
@@ -89,3 +100,26 @@ def si_history_text(rows: list[ContactHistory], length_scale: float,
     """The file pair dp3d reads: tag_i tag_j h_x h_y h_z delta_max plastic, in SI."""
     out = ["# tag_i tag_j h_x h_y h_z delta_max plastic (SI; from a _histc file)"]
     return "\n".join(out + _si_rows(rows, length_scale, tangential_is_length, True)) + "\n"
+
+
+def mindlin_displacements(rows: list[ContactHistory], friction: str, h_unit: str,
+                          coord, mats: dict[int, tuple[float, float, float]],
+                          scale: float) -> list[ContactHistory]:
+    """Rows whose h is the accumulated tangential displacement. A _histc written before
+    2026-12-15 (no unit on h) with Hertz_Mindlin holds the tangential force T (N): eq. (4),
+    T = -8 G* a delta_t, gives delta_t = T / (8 G* a) with the row's own a (its file unit)."""
+    from dataclasses import replace
+
+    from .numerics import effective_shear_modulus
+
+    if friction != "Hertz_Mindlin" or h_unit:
+        return rows
+    n = coord.n_particles
+    out = []
+    for r in rows:
+        mi = coord.particles[r.i - 1].material
+        mj = coord.particles[r.j - 1].material if r.j <= n else coord.objects[r.j - n - 1].material
+        gs = effective_shear_modulus(mats[mi][0], mats[mi][1], mats[mj][0], mats[mj][1])
+        k = 8.0 * gs * r.a * scale * scale      # N per file length unit of delta_t
+        out.append(replace(r, h=tuple(v / k if k > 0.0 else 0.0 for v in r.h)))
+    return out

@@ -18,7 +18,13 @@ from pathlib import Path
 
 from .coordfile import CoordFile
 from .errors import Dp3dInputError, NotSupportedYet
-from .histc import read_histc, si_history_text, si_object_history_text
+from .histc import (
+    mindlin_displacements,
+    read_histc,
+    si_history_text,
+    si_object_history_text,
+    tangential_unit,
+)
 from .input_dp3d import Case
 from .large_dens import (
     HARTHONG_NAMES,
@@ -265,14 +271,16 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
         rows = read_histc(histc, coord.n_particles, len(coord.objects), length_unit)
         check_history_overlaps(coord, rows, case.periodic, str(histc))
         friction = (case.flags("friction model") or ("Hertz_Mindlin",))[-1]
-        coulomb = friction == "Coulomb"
+        rows = mindlin_displacements(rows, friction, tangential_unit(histc), coord, mats,
+                                     scale)
+        displacement = friction in ("Coulomb", "Hertz_Mindlin")
         pair_rows = [r for r in rows if r.j <= coord.n_particles]
-        extra_files["contact_history.si"] = si_history_text(pair_rows, scale, coulomb)
+        extra_files["contact_history.si"] = si_history_text(pair_rows, scale, displacement)
         for k, fix in enumerate(planes):     # contacts with objects restart in their fixes
             mine = [r for r in rows if r.j == fix.number]
             if mine:
                 name = f"object_history_{fix.number}.si"
-                extra_files[name] = si_object_history_text(mine, scale, coulomb)
+                extra_files[name] = si_object_history_text(mine, scale, displacement)
                 planes[k] = dataclasses.replace(
                     fix, command=fix.command + f" history_file ${{dp3d_dir}}/{name}")
         notes.append(f"contact history: {len(rows)} contacts from {histc} (guide 2.5)")

@@ -22,20 +22,25 @@ inline void rotate_into_tangent_plane(double *h, const double *n, double scale)
   }
 }
 
-// Hertz_Mindlin, eq. (4), in incremental form: the stored tangential force grows by
-// -8 G* a v_t dt; |T| is limited to mu N_Hertz (Coulomb slip). h: stored force (in/out),
-// ft: tangential force on i (out).
+// Hertz_Mindlin, eq. (4), as printed and as dp3D 3.6 does it (docs/contact_laws.md,
+// measured): T = -8 G* a delta_t with delta_t the accumulated tangential displacement and a
+// the current contact radius; T = -mu N_Hertz delta_t/|delta_t| once 8 G* a |delta_t|
+// reaches mu N_Hertz, delta_t accumulating on (it is not cut back while sliding).
+// h: delta_t (in/out, metres), kt_a: 8 G* a, ft: tangential force on i (out).
 inline void mindlin_force(double *h, const double *n, const double *vtr, double kt_a,
                           double dt, double fs_crit, double *ft)
 {
-  rotate_into_tangent_plane(h, n, fs_crit);
-  for (int k = 0; k < 3; k++) h[k] -= kt_a * dt * vtr[k];
+  rotate_into_tangent_plane(h, n, len3(h) + 1.0e-300);
+  for (int k = 0; k < 3; k++) h[k] += dt * vtr[k];
   const double mag = len3(h);
-  if (mag > fs_crit) {
-    const double s = fs_crit / mag;
-    for (int k = 0; k < 3; k++) h[k] *= s;
-  }
-  for (int k = 0; k < 3; k++) ft[k] = h[k];
+  const double s = kt_a * mag < fs_crit ? -kt_a : (mag > 0.0 ? -fs_crit / mag : 0.0);
+  for (int k = 0; k < 3; k++) ft[k] = s * h[k];
+}
+
+// |T| of eq. (4) for a stored delta_t of length ut: the lesser of 8 G* a ut and mu N_Hertz.
+inline double mindlin_magnitude(double kt_a, double ut, double fs_crit)
+{
+  return kt_a * ut < fs_crit ? kt_a * ut : fs_crit;
 }
 
 // Coulomb: always sliding, |T| = mu N_Hertz, opposite to the accumulated tangential
