@@ -425,8 +425,8 @@ def write_histc(lmp, tr: Translation, out_dir: Path, n_coord: int, world,
         return None
     s = tr.meta["length_scale_to_m"]
     friction = (tr.case.flags("friction model") or ("Hertz_Mindlin",))[-1]
-    # Hertz_Mindlin and Coulomb keep the accumulated tangential displacement (eq. 4)
-    displacement = friction in ("Coulomb", "Hertz_Mindlin")
+    # Hertz_Mindlin, shear and Coulomb keep the accumulated tangential displacement (eq. 4)
+    displacement = friction in ("Coulomb", "Hertz_Mindlin", "shear")
     h_unit = s if displacement else 1.0
     name = f"_{n_coord:04d}_histc"
     unit = tr.length_unit

@@ -186,7 +186,7 @@ void PairDp3d::settings(int narg, char **arg)
 // pair_coeff I J hertz Estar [linear | dmt w | jkr w | plastic sigma* M]
 //     [coated E2* G2* delta_c_I delta_c_J]
 //     [large_dens sigma* M alpha1 beta1 gamma1 delta1 alpha2 d1 sigma_N k nu_factor]
-//     [mindlin Gstar mu | coulomb mu | shear mu]
+//     [mindlin Gstar mu | coulomb mu | shear Gstar mu]
 void PairDp3d::coeff(int narg, char **arg)
 {
   if (!allocated) allocate();
@@ -266,13 +266,13 @@ void PairDp3d::coeff(int narg, char **arg)
       if (!plastic_seen) nlaw = kw[0] == 'd' ? DMT : JKR;
       w = value(iarg + 1, "work of adhesion");
       iarg += 2;
-    } else if (strcmp(kw, "mindlin") == 0) {
-      tlaw = MINDLIN;
-      gs = value(iarg + 1, "mindlin G*");
+    } else if (strcmp(kw, "mindlin") == 0 || strcmp(kw, "shear") == 0) {
+      tlaw = kw[0] == 'm' ? MINDLIN : SHEAR;    // shear sticks as Mindlin does
+      gs = value(iarg + 1, "G*");
       m = value(iarg + 2, "friction coefficient");
       iarg += 3;
-    } else if (strcmp(kw, "coulomb") == 0 || strcmp(kw, "shear") == 0) {
-      tlaw = kw[0] == 'c' ? COULOMB : SHEAR;
+    } else if (strcmp(kw, "coulomb") == 0) {
+      tlaw = COULOMB;
       m = value(iarg + 1, "friction coefficient");
       iarg += 2;
     } else {
@@ -336,7 +336,8 @@ void PairDp3d::init_style()
 
   // delta_max and a flag (and N_1 under large_dens)
   const bool extra = normal == PLASTIC || normal == COATED || normal == LARGE_DENS;
-  const bool history = tangential == MINDLIN || tangential == COULOMB || extra;
+  const bool history =
+      tangential == MINDLIN || tangential == SHEAR || tangential == COULOMB || extra;
   nhistory = NTANGENTIAL + (normal == LARGE_DENS ? NLARGE_DENS : extra ? NPLASTIC : 0);
   if (normal == LARGE_DENS) {    // the local densities of eq. (18), kept by fix property/atom
     int flag, cols;
@@ -475,38 +476,19 @@ void PairDp3d::apply_history_file()
 }
 
 // |T| of a contact as the last force computation gave it: eq. (4) from the stored
-// tangential displacement for Mindlin (a: the contact radius; hist: the contact's history),
-// mu N for Coulomb, and for shear mu N when the contact slides (its slip velocity is not 0).
-double PairDp3d::tangential_force_magnitude(int i, int j, const double *del, double n_rep,
+// tangential displacement for Mindlin and shear (a: the contact radius; hist: the contact's
+// history; sliding, both give mu N), mu N for Coulomb.
+double PairDp3d::tangential_force_magnitude(int i, int j, const double *, double n_rep,
                                             const double *h, double a,
                                             const double *hist) const
 {
   const int ti = atom->type[i], tj = atom->type[j];
   const double m = mu[ti][tj];
-  if (tangential == MINDLIN) {
-    const bool coated_branch2 = normal == COATED && hist && hist[NTANGENTIAL + 1] != 0.0;
-    const double gs = coated_branch2 ? gstar_coated[ti][tj] : gstar[ti][tj];
-    return dp3d::mindlin_magnitude(8.0 * gs * a, dp3d::len3(h), m * n_rep);
-  }
   if (tangential == COULOMB) return m * n_rep;
-  if (tangential != SHEAR) return 0.0;
-  double **v = atom->v, **omega = atom->omega;
-  const double r = dp3d::len3(del);
-  const double nx[3] = {del[0] / r, del[1] / r, del[2] / r};
-  double vr[3], wr[3], wxn[3];
-  for (int k = 0; k < 3; k++) {
-    vr[k] = v[i][k] - v[j][k];
-    if (affine) vr[k] += domain->h_rate[k] / domain->h[k] * del[k];
-    wr[k] = atom->radius[i] * omega[i][k] + atom->radius[j] * omega[j][k];
-  }
-  dp3d::cross3(wr, nx, wxn);
-  const double vn = dp3d::dot3(vr, nx);
-  double vt2 = 0.0;
-  for (int k = 0; k < 3; k++) {
-    const double c = vr[k] - vn * nx[k] - wxn[k];
-    vt2 += c * c;
-  }
-  return vt2 > 0.0 ? m * n_rep : 0.0;
+  if (tangential != MINDLIN && tangential != SHEAR) return 0.0;
+  const bool coated_branch2 = normal == COATED && hist && hist[NTANGENTIAL + 1] != 0.0;
+  const double gs = coated_branch2 ? gstar_coated[ti][tj] : gstar[ti][tj];
+  return dp3d::mindlin_magnitude(8.0 * gs * a, dp3d::len3(h), m * n_rep);
 }
 
 int PairDp3d::pack_reverse_comm(int n, int first, double *buf)
@@ -692,7 +674,8 @@ int PairDp3d::contact_list(std::vector<double> &out)
   tagint *tag = atom->tag;
   const int nlocal = atom->nlocal;
   const bool extra = normal == PLASTIC || normal == COATED || normal == LARGE_DENS;
-  const bool history = tangential == MINDLIN || tangential == COULOMB || extra;
+  const bool history =
+      tangential == MINDLIN || tangential == SHEAR || tangential == COULOMB || extra;
   double **firstvalue = nullptr;
   if (history) firstvalue = reinterpret_cast<NeighHistoryView *>(fix_history)->firstvalue;
   int count = 0;
@@ -790,16 +773,17 @@ void PairDp3d::tangential_law(int law, int itype, int jtype, double *hist, const
                               const double *vtr, double a, double dt_history, double fs_crit,
                               double *ft) const
 {
-  if (law == MINDLIN) {
+  if (law == MINDLIN || law == SHEAR) {
     // coated particles on branch 2 shear with the multiplied moduli too
     const double gs = (NORMAL == COATED && hist[NTANGENTIAL + 1] != 0.0)
                           ? gstar_coated[itype][jtype]
                           : gstar[itype][jtype];
-    dp3d::mindlin_force(hist, n, vtr, 8.0 * gs * a, dt_history, fs_crit, ft);
-  } else if (law == COULOMB) {
-    dp3d::coulomb_force(hist, n, vtr, dt_history, fs_crit, ft);
+    if (law == MINDLIN)
+      dp3d::mindlin_force(hist, n, vtr, 8.0 * gs * a, dt_history, fs_crit, ft);
+    else
+      dp3d::shear_friction_force(hist, n, vtr, 8.0 * gs * a, dt_history, fs_crit, ft);
   } else {
-    dp3d::shear_friction_force(vtr, fs_crit, ft);
+    dp3d::coulomb_force(hist, n, vtr, dt_history, fs_crit, ft);
   }
 }
 
@@ -909,7 +893,8 @@ template <int NORMAL, int TANGENTIAL, int AFFINE, int STATS>
 void PairDp3d::eval(int eflag, int /*vflag*/)
 {
   constexpr bool HISTORY =
-      TANGENTIAL == MINDLIN || TANGENTIAL == COULOMB || NORMAL == PLASTIC || NORMAL == COATED ||
+      TANGENTIAL == MINDLIN || TANGENTIAL == SHEAR || TANGENTIAL == COULOMB ||
+      NORMAL == PLASTIC || NORMAL == COATED ||
       NORMAL == LARGE_DENS;
   const int nh = nhistory;
   double **x = atom->x;

@@ -134,11 +134,21 @@ def test_coulomb_always_slides():
     lmp.close()
 
 
-def test_shear_opposes_the_current_slip_velocity():
-    mu, delta = 0.2, 10e-6
-    lmp = pair_lmp(f"shear {mu}", delta=delta, vt=-1e-4)
-    f, _ = forces(lmp)
-    assert f[0][1] == pytest.approx(mu * hertz(delta), rel=1e-12)    # v along -y: T along +y
+def test_shear_sticks_as_mindlin_then_opposes_the_current_slip_velocity():
+    """shear (guide 6) as dp3D 3.6 does it (docs/contact_laws.md, measured): it sticks as
+    Hertz_Mindlin, T = -8 G* a delta_t; sliding, |T| = mu N opposes the current slip
+    velocity, so a reversal of the slip turns T round at once (Mindlin keeps delta_t's)."""
+    mu, delta, vt, dt = 0.2, 10e-6, 1e-3, 1e-8
+    lmp = pair_lmp(f"shear {GSTAR!r} {mu}", delta=delta, vt=vt, dt=dt)
+    kt = 8.0 * GSTAR * math.sqrt(rstar(R1, R2) * delta)
+    limit = mu * hertz(delta)
+    lmp.command("run 5")
+    assert -forces(lmp)[0][0][1] == pytest.approx(kt * vt * dt * 5, rel=1e-6)   # sticks
+    lmp.command(f"run {int(limit / (kt * vt * dt)) + 10}")
+    assert -forces(lmp)[0][0][1] == pytest.approx(limit, rel=1e-12)             # slides
+    lmp.command(f"set atom 1 vy {-vt!r}")
+    lmp.command("run 1")
+    assert forces(lmp)[0][0][1] == pytest.approx(limit, rel=1e-12)    # opposes the new slip
     lmp.close()
 
 

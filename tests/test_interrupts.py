@@ -74,13 +74,14 @@ def test_a_signal_stops_the_run_cleanly_and_it_restarts(example_copy, tmp_path, 
         again / "output" / "log").read_text()
     assert read_coord(again / "restart").n_particles == read_coord(case / "gas200").n_particles
     # the restart starts from the state the signal stopped: its first row is the stopped
-    # run's last. Positions have 12 digits (3e-16 m here); the overlaps just above jamming
-    # are ~1e-9 m, so a force may move by 1e-7 relative (SIGTERM run: 7e-8 measured)
+    # run's last. Positions have 12 digits (1.5e-16 m here); where the signal strikes just as
+    # contacts form (0.4 Pa: overlaps of 3e-12 m) a force may move by 1e-4 relative
+    # (measured: 6e-6 on 2 ranks, 7e-8 at SIGTERM)
     stopped = read_rows(out / "tstress")[-1]
     restarted = read_rows(again / "output" / "tstress")[0]
     assert restarted["density"] == pytest.approx(stopped["density"], rel=1e-9)
     for k in ("sig_xx", "sig_yy", "sig_zz"):
-        assert restarted[k] == pytest.approx(stopped[k], rel=1e-6,
+        assert restarted[k] == pytest.approx(stopped[k], rel=1e-3,
                                              abs=1e-9 * abs(stopped["sig_zz"])), k
 
 

@@ -147,20 +147,19 @@ def test_a_fixed_dt_far_above_the_safe_step_warns(fixed_dt, warns):
     assert (fixed_dt / n.critical_time > 0.2) == warns
 
 
-@pytest.mark.parametrize("friction, mu, noted", [("shear", "0.1", True),
-                                                  ("Hertz_Mindlin", "0.1", False),
-                                                  ("shear", "0.", False)])
-def test_the_log_says_shear_friction_depends_on_the_time_step(tmp_path, friction, mu, noted):
-    """The `shear` friction law never sticks, so its results depend on the time step
-    (benchmarks/friction_dt.py): the run's log says so wherever a pair has shear friction,
-    and only there."""
+@pytest.mark.parametrize("friction, law", [("shear", "shear"), ("Hertz_Mindlin", "mindlin")])
+def test_shear_friction_translates_to_a_law_that_sticks(tmp_path, friction, law):
+    """`shear` sticks as Hertz_Mindlin does (dp3D 3.6, docs/contact_laws.md): it gets G*
+    and a contact history, as Mindlin does."""
     from dp3d_lmp.translators.input_dp3d import parse_input_text
+    from dp3d_lmp.translators.numerics import effective_shear_modulus
 
     case_dir = ROOT / "examples" / "elastic_compaction"
     _, coord = load_case(case_dir)
     text = (case_dir / "input_dp3D").read_text()
-    for a, b in (("\nHertz_Mindlin\n", f"\n{friction}\n"), ("frict(1,1)=0.", f"frict(1,1)={mu}")):
+    for a, b in (("\nHertz_Mindlin\n", f"\n{friction}\n"), ("frict(1,1)=0.", "frict(1,1)=0.1")):
         assert a in text, a
         text = text.replace(a, b)
-    notes = translate(parse_input_text(text), coord, tmp_path).notes
-    assert any(n.startswith("friction: shear") and "time step" in n for n in notes) == noted
+    lmp = translate(parse_input_text(text), coord, tmp_path).case_lmp
+    gs = effective_shear_modulus(0.2e12, 0.3, 0.2e12, 0.3)
+    assert f" {law} {gs:.10e} {0.1:.10e}" in lmp

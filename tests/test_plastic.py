@@ -229,11 +229,11 @@ def test_too_much_adhesion_stops_the_run():
 @pytest.mark.parametrize("rot_elast_only", [False, True])
 def test_rot_elast_only_frees_plastic_contacts_of_rotations(rot_elast_only):
     """rot_elast_only (guide 6): plastic contacts neither drive nor see rotations; elastic
-    contacts keep theirs. Sliding contact, shear friction mu N_plast (eq. 4)."""
+    contacts keep theirs. Sliding contact, Coulomb friction mu N_plast (eq. 4)."""
     mu = 0.3
     p = Pair(0.0, "rot_elast_only yes" if rot_elast_only else "")
     lmp = p.lmp
-    lmp.command(f"pair_coeff 1 1 hertz {ESTAR!r} plastic {SIGMA_STAR!r} 0.0 shear {mu!r}")
+    lmp.command(f"pair_coeff 1 1 hertz {ESTAR!r} plastic {SIGMA_STAR!r} 0.0 coulomb {mu!r}")
     lmp.command("velocity all set 0 0 0")
     lmp.command("set atom 2 vy 1e-3")
     lmp.command("set atom 2 omega 0 0 0")

@@ -180,9 +180,12 @@ def test_time_step_above_the_stable_limit_stops_with_advice(tmp_path):
 def test_strong_adhesion_with_snap_off_on_unloading(tmp_path):
     """Plastic particles compacted in a close die, then unloaded from the last _coord and
     _histc with a strong work of adhesion switched on (w = 2 J/m2, JKR; chi ~ 0.06 here,
-    below the guide's 0.1): the adhesive plastified contacts pull the compact into tension
-    until they snap off (eqs. 10-12) and open. Switching adhesion on at the restart is a
-    sudden load, the hardest way in: the run must stay bounded, its tension finite."""
+    below the guide's 0.1): the adhesive plastified contacts hold on (eq. 10) until they
+    snap off (eqs. 11-12); snapped, they carry no force, as in dp3D 3.6, though the spheres
+    still overlap (flag 2 in the _histc). Switching adhesion on at the restart is a sudden
+    load, the hardest way in: the run must stay bounded. (With dp3D's law the compact opens
+    with no tension at the output rows, measured: the largest sigma_zz is -650 Pa, from
+    -142 MPa; the older law's MJ repulsion after the snap held it at 0.34 MPa of tension.)"""
     from conftest import run_edited_example
     from test_elastoplastic_scene import closedie
 
@@ -211,11 +214,14 @@ def test_strong_adhesion_with_snap_off_on_unloading(tmp_path):
     assert r.returncode == 0, r.stdout + r.stderr
     rows = assert_bounded(case)
     assert rows[0]["sig_zz"] < 0.0                 # starts compressed
-    assert max(row["sig_zz"] for row in rows) > 0.0    # adhesion pulls: tension
-    # the tension stays far below the compaction stress (measured: 0.34 MPa against 60)
+    # any tension stays far below the compaction stress
     assert max(row["sig_zz"] for row in rows) < 0.05 * abs(rows[0]["sig_zz"])
+    assert abs(rows[-1]["sig_zz"]) < 1e-3 * abs(rows[0]["sig_zz"])   # unloaded
     zave = read_rows(case / "output" / "zave")
     assert zave[-1]["n_contacts"] < 0.9 * zave[0]["n_contacts"]   # snapped and opened
+    histc = sorted((case / "output").glob("_*_histc"))[-1].read_text().splitlines()[1:]
+    flags = [int(line.split()[-1]) for line in histc]
+    assert flags.count(2) > 0.5 * len(flags)       # most overlapping contacts have snapped
 
 
 @pytest.mark.scene

@@ -220,10 +220,6 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
     notes += shared_refs
     if numerics.warning:
         notes.append(numerics.warning)
-    if any("shear" in law for law in laws.values()):
-        notes.append("friction: shear (guide 6) never sticks, so its results depend on the "
-                     "time step by a few percent and do not converge as it falls; "
-                     "Hertz_Mindlin does (docs/accuracy_cost.md)")
 
     box = [v * scale for v in coord.box]
     box_volume = (box[3] - box[0]) * (box[4] - box[1]) * (box[5] - box[2])
@@ -265,7 +261,7 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
     if histc is not None and histc.exists() and not _keeps_contact_history(laws):
         read_histc(histc, coord.n_particles, len(coord.objects), length_unit)   # still checked
         notes.append(f"contact history: {histc} is not needed, this scene's laws keep none "
-                     "(no Mindlin or Coulomb friction, no plasticity): contacts restart from "
+                     "(no friction, no plasticity): contacts restart from "
                      "the positions alone")
     elif histc is not None and histc.exists():
         rows = read_histc(histc, coord.n_particles, len(coord.objects), length_unit)
@@ -273,7 +269,7 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
         friction = (case.flags("friction model") or ("Hertz_Mindlin",))[-1]
         rows = mindlin_displacements(rows, friction, tangential_unit(histc), coord, mats,
                                      scale)
-        displacement = friction in ("Coulomb", "Hertz_Mindlin")
+        displacement = friction in ("Coulomb", "Hertz_Mindlin", "shear")
         pair_rows = [r for r in rows if r.j <= coord.n_particles]
         extra_files["contact_history.si"] = si_history_text(pair_rows, scale, displacement)
         for k, fix in enumerate(planes):     # contacts with objects restart in their fixes
@@ -434,10 +430,11 @@ def contact_laws(case: Case, mats: dict[int, tuple[float, float, float]],
                              f"{adhes.get((i, j), 0.0):.10e}")
             if any_mu:
                 mu = frict.get((i, j), 0.0)
-                if friction == "Hertz_Mindlin":
+                if friction in ("Hertz_Mindlin", "shear"):   # shear sticks as Mindlin
                     gs = effective_shear_modulus(mats[i][0], mats[i][1], mats[j][0],
                                                  mats[j][1])
-                    words.append(f"mindlin {gs:.10e} {mu:.10e}")
+                    law = "mindlin" if friction == "Hertz_Mindlin" else "shear"
+                    words.append(f"{law} {gs:.10e} {mu:.10e}")
                 else:
                     words.append(f"{friction.lower()} {mu:.10e}")
             out[(i, j)] = " ".join(words)
@@ -776,9 +773,9 @@ def material_stress_columns(coord: CoordFile) -> list[str]:
 
 
 def _keeps_contact_history(laws: dict[tuple[int, int], str]) -> bool:
-    """Whether pair dp3d keeps a history per contact with these laws (its init_style: Mindlin
-    or Coulomb friction, or a plastic, coated or large_dens normal law)."""
-    words = ("mindlin", "coulomb", "plastic", "coated", "large_dens")
+    """Whether pair dp3d keeps a history per contact with these laws (its init_style:
+    Mindlin, shear or Coulomb friction, or a plastic, coated or large_dens normal law)."""
+    words = ("mindlin", "shear", "coulomb", "plastic", "coated", "large_dens")
     return any(w in law.split() for law in laws.values() for w in words)
 
 

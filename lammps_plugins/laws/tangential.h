@@ -55,12 +55,24 @@ inline void coulomb_force(double *h, const double *n, const double *vtr, double 
   for (int k = 0; k < 3; k++) ft[k] = s * h[k];
 }
 
-// shear: |T| = mu N_Hertz, opposite to the current relative shear velocity.
-inline void shear_friction_force(const double *vtr, double fs_crit, double *ft)
+// shear (guide 6, "the force opposes the relative shear velocity"), as dp3D 3.6 does it
+// (docs/contact_laws.md, measured): it sticks as Hertz_Mindlin does, T = -8 G* a delta_t,
+// and once sliding, |T| = mu N_Hertz opposes the current slip velocity (delta_t's direction
+// when that velocity is 0). h: delta_t (in/out, metres), kt_a: 8 G* a, ft: force on i (out).
+inline void shear_friction_force(double *h, const double *n, const double *vtr, double kt_a,
+                                 double dt, double fs_crit, double *ft)
 {
-  const double mag = len3(vtr);
-  const double s = mag > 0.0 ? -fs_crit / mag : 0.0;
-  for (int k = 0; k < 3; k++) ft[k] = s * vtr[k];
+  rotate_into_tangent_plane(h, n, len3(h) + 1.0e-300);
+  for (int k = 0; k < 3; k++) h[k] += dt * vtr[k];
+  const double mag = len3(h);
+  if (kt_a * mag < fs_crit) {
+    for (int k = 0; k < 3; k++) ft[k] = -kt_a * h[k];
+    return;
+  }
+  const double v = len3(vtr);
+  const double *dir = v > 0.0 ? vtr : h;
+  const double s = v > 0.0 ? -fs_crit / v : (mag > 0.0 ? -fs_crit / mag : 0.0);
+  for (int k = 0; k < 3; k++) ft[k] = s * dir[k];
 }
 
 }    // namespace dp3d
