@@ -301,3 +301,16 @@ def test_an_output_folder_that_cannot_be_made_is_said_without_a_traceback(tmp_pa
                          timeout=120)
     assert out.returncode == 4 and "Traceback" not in out.stdout + out.stderr
     assert "Not a directory" in out.stderr
+
+
+def test_input_gas_values_name_their_line():
+    """input_gas (guide 2.1) has ranges too: a box ratio of 0 names its line."""
+    from test_gas import gas_text
+
+    from dp3d_lmp.translators.gas import GAS_CLASSES
+
+    text = gas_text(ratios=(1.0, 0.0, 1.0))
+    with pytest.raises(Dp3dInputError) as err:
+        parse_input_text(text, "input_gas", GAS_CLASSES)
+    assert "expected a value > 0, found '0.0'" in str(err.value)
+    assert err.value.line == line_of(text, "y=0.0")

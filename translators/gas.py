@@ -47,7 +47,8 @@ GAS_CLASSES: tuple[KeywordClass, ...] = (
                  (_k("file", TEXT, STR, meaning="name of the coordinate file to write"),),
                  required=True),
     KeywordClass("packing density to reach", "general conditions", "2.1", True, (
-        _k("packing_density", VALUE, unit="-", meaning="relative density of the gas"),
+        _k("packing_density", VALUE, unit="-", meaning="relative density of the gas",
+           valid="(0, 1)"),
         _k("relative_overlap", VALUE, default=0.0, unit="-", meaning="allowed overlap"),
     ), required=True),
     KeywordClass("boundary conditions", "general conditions", "2.1", True, (
@@ -57,7 +58,8 @@ GAS_CLASSES: tuple[KeywordClass, ...] = (
         _k("cyl_z", FLAG, meaning="cylindrical box along z"),
     )),
     KeywordClass("simulation box size ratios", "general conditions", "2.1", True, (
-        _k("x", VALUE, default=1.0), _k("y", VALUE, default=1.0), _k("z", VALUE, default=1.0),
+        _k("x", VALUE, default=1.0, valid="> 0"), _k("y", VALUE, default=1.0, valid="> 0"),
+        _k("z", VALUE, default=1.0, valid="> 0"),
     )),
     KeywordClass("size distribution", "general conditions", "2.1", False, (
         _k("plus_minus", FLAG), _k("normal", FLAG), _k("lognormal", FLAG),
@@ -66,11 +68,11 @@ GAS_CLASSES: tuple[KeywordClass, ...] = (
         _k("none", FLAG), _k("initial_file", VALUE, STR), _k("attach", VALUE, STR),
     )),
     KeywordClass("prop. of class", "classes", "2.1, 3.4", True, (
-        _k("number", VALUE, INT, meaning="number of particles"),
+        _k("number", VALUE, INT, meaning="number of particles", valid="> 0"),
         _k("mat", VALUE, INT, default=1, meaning="material index 0-9"),
         _k("name", VALUE, STR, default="cu", meaning="particle label"),
-        _k("particle_size", VALUE, unit="microm", meaning="mean diameter"),
-        _k("deviation", VALUE, default=0.0, meaning="size deviation"),
+        _k("particle_size", VALUE, unit="microm", meaning="mean diameter", valid="> 0"),
+        _k("deviation", VALUE, default=0.0, meaning="size deviation", valid=">= 0"),
         _k("Temp", VALUE, meaning="temperature of the class"),
         _k("motif", VALUE, STR, meaning="bonded motif (3.4)"),
         _k("max_angle", VALUE, meaning="motif angle (3.4)"),
