@@ -326,10 +326,10 @@ def _write_rows(files: dict, rec: dict[str, float]) -> None:
         files["object"].row(rec)
 
 
-CONTACT_COLUMNS = 12   # compute dp3d/contacts: i j delta a N h(3) delta_max plastic status |T|
+CONTACT_COLUMNS = 13   # compute dp3d/contacts: i j delta a N h(3) delta_max plastic status |T| N1
 
 
-OBJECT_CONTACT_COLUMNS = 11  # fix dp3d/object: tag delta a N |T| status h(3) delta_max flag
+OBJECT_CONTACT_COLUMNS = 12  # fix dp3d/object: tag delta a N |T| status h(3) delta_max flag N1
 
 
 def gather_rows(lmp, world, fix_id: str, ncols: int):
@@ -431,19 +431,25 @@ def write_histc(lmp, tr: Translation, out_dir: Path, n_coord: int, world,
     name = f"_{n_coord:04d}_histc"
     unit = tr.length_unit
     with (out_dir / name).open("w") as fh:
-        fh.write(histc_header(unit, unit if displacement else "") + "\n")
+        large_dens = tr.meta.get("large_dens", False)
+        fh.write(histc_header(unit, unit if displacement else "", large_dens) + "\n")
+
+        def n1(value: float) -> str:     # large_dens: N_1 (N), the last column
+            return f" {value:20.12e}" if large_dens else ""
+
         for c in contacts:
             vals = (c[2] / s, c[3] / s, c[4], c[5] / h_unit + 0.0, c[6] / h_unit + 0.0,
                     c[7] / h_unit + 0.0, c[8] / s)
             fh.write(f"{int(c[0]):8d} {int(c[1]):8d} " + " ".join(f"{v:20.12e}" for v in vals)
-                     + f" {int(c[9]):20d}\n")
+                     + f" {int(c[9]):20d}{n1(c[12])}\n")
         n_obj = 0
         for number, rows in objects:       # contacts with objects: j is the object's number
             for c in rows:
                 vals = (c[1] / s, c[2] / s, c[3], c[6] / h_unit + 0.0, c[7] / h_unit + 0.0,
                         c[8] / h_unit + 0.0, c[9] / s)
                 fh.write(f"{int(c[0]):8d} {number:8d} "
-                         + " ".join(f"{v:20.12e}" for v in vals) + f" {int(c[10]):20d}\n")
+                         + " ".join(f"{v:20.12e}" for v in vals)
+                         + f" {int(c[10]):20d}{n1(c[11])}\n")
                 n_obj += 1
     with_objects = f" and {n_obj} with objects" if objects else ""
     return (f"{name} ({len(contacts)} contacts{with_objects}, friction model {friction}, "

@@ -62,8 +62,8 @@ static constexpr int HISTORY_CAPACITY = 6;
 // Local array, one row per contact of this rank at the last force computation: particle
 // tag, overlap, contact radius a, normal force N (repulsive > 0), |T|, contact status (the
 // _tag files of contacts between a tagged particle and an object, guide 5.12), then the
-// contact history: tangential (3, on the particle), delta_max, flag (the _histc files).
-// 'history_file PATH' (rows "tag h_x h_y h_z delta_max flag", SI) restores the history of
+// contact history: tangential (3, on the particle), delta_max, flag, N_1 (the _histc files).
+// 'history_file PATH' (rows "tag h_x h_y h_z delta_max flag [N_1]", SI) restores the history of
 // the contacts it lists at the first force computation (a restart from _histc).
 FixDp3dObject::FixDp3dObject(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), kind(PLANE), size0(0.0), inside(0), t0(0.0), object_type(0), axis(-1),
@@ -326,20 +326,23 @@ double FixDp3dObject::radial_rate() const
 
 void FixDp3dObject::apply_history_file()
 {
-  if (pair->history_size() > PairDp3d::HISTORY_FILE_VALUES)
-    error->all(FLERR, "fix dp3d/object: history_file rows hold h_x h_y h_z delta_max flag; the "
-               "pair's law keeps {} values per contact (large_dens also needs N_1): not "
-               "supported yet", pair->history_size());
   FILE *fp = fopen(history_file.c_str(), "r");
   if (!fp) error->one(FLERR, "fix dp3d/object: cannot open contact history file {}",
                       history_file);
   char line[1024];
   while (fgets(line, sizeof(line), fp)) {
     long tag;
-    double v[PairDp3d::HISTORY_FILE_VALUES];
-    if (sscanf(line, "%ld %lg %lg %lg %lg %lg", &tag, &v[0], &v[1], &v[2], &v[3], &v[4]) !=
-        1 + PairDp3d::HISTORY_FILE_VALUES)
-      continue;    // the header line
+    double v[PairDp3d::HISTORY_FILE_VALUES] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    const int got = sscanf(line, "%ld %lg %lg %lg %lg %lg %lg", &tag, &v[0], &v[1], &v[2],
+                           &v[3], &v[4], &v[5]) - 1;
+    if (line[0] == '#' || utils::trim(line).empty()) continue;    // the header line
+    if (got < PairDp3d::HISTORY_FILE_VALUES - 1)
+      error->one(FLERR, "fix dp3d/object: history_file row '{}': expected tag h_x h_y h_z "
+                 "delta_max flag [N_1]", utils::trim(line));
+    if (got < pair->history_size())
+      error->one(FLERR, "fix dp3d/object: history_file row '{}' holds {} values; large_dens "
+                 "keeps {} (h_x h_y h_z delta_1 flag N_1)", utils::trim(line), got,
+                 pair->history_size());
     const int i = atom->map((tagint) tag);
     if (i < 0 || i >= atom->nlocal) continue;    // another rank's particle
     for (int k = 0; k < PairDp3d::HISTORY_FILE_VALUES && k < nhistory; k++) history[i][k] = v[k];
@@ -434,7 +437,8 @@ void FixDp3dObject::post_force(int vflag)
     for (int k = 0; k < 3; k++) ft[k] = fc[k] - fn * n_in[k];
     const double *h = history[i];
     const double row[LOCAL_COLUMNS] = {(double) atom->tag[i], delta, a, fn, dp3d::len3(ft),
-                                       (double) status, h[0], h[1], h[2], h[3], h[4]};
+                                       (double) status, h[0], h[1], h[2], h[3], h[4],
+                                       h[5]};    // h[5]: N_1 under large_dens, else 0
     rows.insert(rows.end(), row, row + LOCAL_COLUMNS);
     for (int k = 0; k < 3; k++) {
       f[i][k] += fc[k];

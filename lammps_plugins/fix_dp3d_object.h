@@ -61,7 +61,7 @@ class FixDp3dObject : public Fix {
   int reduced;
   int maxlocal;          // rows of array_local allocated
 
-  static constexpr int LOCAL_COLUMNS = 11;
+  static constexpr int LOCAL_COLUMNS = 12;
   std::vector<double> rows;    // this step's contacts, LOCAL_COLUMNS values each
   void publish_rows();
   std::string history_file;    // contact history to start from (a _histc, SI)

@@ -429,10 +429,6 @@ void PairDp3d::setup()
 {
   if (history_pending && !fix_history)
     error->all(FLERR, "pair dp3d: history_file needs a law with contact history");
-  if (history_pending && nhistory > HISTORY_FILE_VALUES)
-    error->all(FLERR, "pair dp3d: history_file rows hold h_x h_y h_z delta_max flag; this "
-               "law keeps {} values per contact (large_dens also needs N_1): not supported yet",
-               nhistory);
 }
 
 void PairDp3d::apply_history_file()
@@ -444,10 +440,16 @@ void PairDp3d::apply_history_file()
   char line[1024];
   while (fgets(line, sizeof(line), fp)) {
     long ti, tj;
-    double v[HISTORY_FILE_VALUES];
-    if (sscanf(line, "%ld %ld %lg %lg %lg %lg %lg", &ti, &tj, &v[0], &v[1], &v[2], &v[3],
-               &v[4]) != 2 + HISTORY_FILE_VALUES)
-      continue;    // the header line
+    double v[HISTORY_FILE_VALUES] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    const int got = sscanf(line, "%ld %ld %lg %lg %lg %lg %lg %lg", &ti, &tj, &v[0], &v[1],
+                           &v[2], &v[3], &v[4], &v[5]) - 2;
+    if (line[0] == '#' || utils::trim(line).empty()) continue;    // the header line
+    if (got < HISTORY_FILE_VALUES - 1)
+      error->one(FLERR, "pair dp3d: history_file row '{}': expected tag_i tag_j h_x h_y h_z "
+                 "delta_max flag [N_1]", utils::trim(line));
+    if (got < nhistory)
+      error->one(FLERR, "pair dp3d: history_file row '{}' holds {} values; large_dens keeps {} "
+                 "(h_x h_y h_z delta_1 flag N_1)", utils::trim(line), got, nhistory);
     rows.push_back({{(tagint) ti, (tagint) tj}, std::vector<double>(v, v + HISTORY_FILE_VALUES)});
   }
   fclose(fp);
@@ -467,8 +469,7 @@ void PairDp3d::apply_history_file()
       if (it == rows.end() || it->first != key) continue;
       double *h = &view->firstvalue[i][nhistory * jj];
       for (int k = 0; k < NTANGENTIAL; k++) h[k] = swap ? -it->second[k] : it->second[k];
-      // a scene without plasticity keeps the 3 tangential values only (setup() refused more
-      // than the file holds)
+      // a scene without plasticity keeps the 3 tangential values only; large_dens all 6
       for (int k = NTANGENTIAL; k < nhistory; k++) h[k] = it->second[k];
       view->firstflag[i][jj] = 1;
     }
@@ -731,6 +732,7 @@ int PairDp3d::contact_list(std::vector<double> &out)
       out.push_back(extra ? hist[NTANGENTIAL + 1] : 0.0);
       out.push_back((double) st);
       out.push_back(tangential_force_magnitude(i, j, del, n_rep, h, a, hist));
+      out.push_back(normal == LARGE_DENS ? hist[NTANGENTIAL + 2] : 0.0);    // N_1
       count++;
     }
   }

@@ -33,9 +33,9 @@ class PairDp3d : public Pair {
   // Contacts owned by this rank, each once over all ranks: for each, CONTACT_COLUMNS
   // values: tag i < tag j, overlap, contact radius a, normal force N (repulsive > 0),
   // the three tangential history values (on i), delta_max, the plastic flag, the contact
-  // status (Status) and the magnitude of the tangential force, appended to out. Returns
-  // the count.
-  static constexpr int CONTACT_COLUMNS = 12;
+  // status (Status), the magnitude of the tangential force, and N_1 (large_dens, else 0),
+  // appended to out. Returns the count.
+  static constexpr int CONTACT_COLUMNS = 13;
   int contact_list(std::vector<double> &out);
 
   // A particle against a rigid object of type jtype (guide 4.3): the same normal and
@@ -49,8 +49,9 @@ class PairDp3d : public Pair {
                         const double *v_obj, double *hist, double dt_history, double *force,
                         double *torque_i, int &status, double &a);
   int history_size() const { return nhistory; }
-  // values per contact in a history_file row after the tags: h_x h_y h_z delta_max flag
-  static constexpr int HISTORY_FILE_VALUES = 5;
+  // values per contact in a history_file row after the tags: h_x h_y h_z delta_max flag N_1
+  // (N_1: large_dens only; rows written before 2026-12-15 stop at flag)
+  static constexpr int HISTORY_FILE_VALUES = 6;
 
  protected:
   double **estar;     // effective modulus E* (Pa), guide eq. (1)

@@ -34,8 +34,10 @@ def sphere_scene(spheres: Sequence[Sphere], coeffs: Iterable[str], *, pair_style
                 f"boundary {boundary}", "comm_modify vel yes",
                 "region b block " + " ".join(f"{v!r}" for v in lo_hi),
                 f"create_box {types} b"]
-    commands += [f"create_atoms {t} single {x!r} {y!r} {z!r}" for t, x, y, z, _ in spheres]
-    commands += [f"set atom {k} diameter {d!r}" for k, (*_, d) in enumerate(spheres, start=1)]
+    commands += [f"create_atoms {t} single {float(x)!r} {float(y)!r} {float(z)!r}"
+                 for t, x, y, z, _ in spheres]
+    commands += [f"set atom {k} diameter {float(d)!r}"
+                 for k, (*_, d) in enumerate(spheres, start=1)]
     commands += [*before_pair, f"pair_style {pair_style}", *coeffs, *after]
     if run0:
         commands.append("run 0")

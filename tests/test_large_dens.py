@@ -57,11 +57,12 @@ def bond_stiffness(delta_1, estar=ESTAR):     # eq. (20) as dp3D: 2 E* f a, a = 
 
 
 def two_particles(tmp_path, ly=2.2 * R, estar=ESTAR, coefficients=(A1, B1, G1, D1C, A2),
-                  d1=D1, rho0=RHO0, slope=2.0, nu_factor=NU_FACTOR, every=1, style=""):
+                  d1=D1, rho0=RHO0, slope=2.0, nu_factor=NU_FACTOR, every=1, style="",
+                  delta=0.0):
     dens = tmp_path / "p_voronoi_dens"
     dens.write_text(f"# test\n1 {rho0}\n2 {rho0}\n")
     return sphere_scene(
-        [(1, -R, 0.0, 0.0, 2 * R), (1, R, 0.0, 0.0, 2 * R)],
+        [(1, -R + delta / 2, 0.0, 0.0, 2 * R), (1, R - delta / 2, 0.0, 0.0, 2 * R)],
         [f"pair_coeff * * hertz {estar!r} large_dens {SIGMA!r} 0 "
          + " ".join(f"{c!r}" for c in coefficients)
          + f" {d1!r} {SIGMA_N!r} {slope!r} {nu_factor!r}"],
@@ -386,11 +387,73 @@ def test_sig_n_without_large_dens_is_not_supported_yet(tmp_path):
     assert out.returncode != 0 and "sig_N (bond strength in tension)" in out.stderr + out.stdout
 
 
-def test_history_file_without_n1_is_refused_under_large_dens(tmp_path):
-    """The pair's history_file rows (from _histc) hold h_x h_y h_z delta_max flag: a
-    large_dens contact also needs N_1, so the pair refuses the file instead of reading past
-    the row (issue 15)."""
+def test_a_restart_carries_delta_1_and_n1(tmp_path):
+    """A large_dens contact restarts on its unloading branch (eq. 19) from the delta_1, bond
+    flag and N_1 that compute dp3d/contacts gives (the _histc columns, issue 16): the
+    restarted pair's force equals the one that was never stopped. A history file without
+    N_1 is refused rather than read past its rows."""
+    lmp = two_particles(tmp_path)
+    lmp.command("compute contacts all dp3d/contacts")
+    for delta in (2e-7, 4e-7, 6e-7):
+        force_at(lmp, delta)
+    lmp.command("run 0")
+    (row,) = lmp.numpy.extract_compute("contacts", 2, 2)
+    d1, bond, n1 = (float(v) for v in (row[8], row[9], row[12]))
+    assert d1 == pytest.approx(6e-7, rel=1e-9) and bond == 1.0 and n1 > 0.0
+    back = d1 - 0.3 * n1 / bond_stiffness(d1)
+    continued = force_at(lmp, back)
+    lmp.close()
     rows = tmp_path / "history.si"
-    rows.write_text(f"# test\n1 2 0 0 0 {1e-6!r} 1\n")
-    with pytest.raises(Exception, match="large_dens also needs N_1"):
-        two_particles(tmp_path, style=f"history_file {rows}")
+    rows.write_text(f"# test\n1 2 0 0 0 {d1!r} {bond!r} {n1!r}\n")
+    # the restart's packing holds the contact where the run stopped
+    again = two_particles(tmp_path, style=f"history_file {rows}", delta=back)
+    assert force_at(again, back) == pytest.approx(continued, rel=1e-12)
+    again.close()
+    rows.write_text(f"# test\n1 2 0 0 0 {d1!r} {bond!r}\n")          # no N_1
+    with pytest.raises(Exception, match="large_dens keeps 6"):
+        two_particles(tmp_path, style=f"history_file {rows}", delta=back)
+
+
+@pytest.mark.scene
+def test_a_large_dens_run_restarts_from_its_histc(tmp_path):
+    """The _histc of a large_dens run carries N1 (its last column): the run restarted from
+    its last _coordNNNN and _NNNN_histc (guide 2.5) starts from the stress it ended with; a
+    _histc without N1 is refused, naming why."""
+    import shutil
+    import subprocess
+
+    from conftest import BIN, read_rows
+
+    _large_dens_case(tmp_path, None, extra=(
+        ("density>=0.6700E+00", "density>=0.6600E+00"),
+        ("# density= epsilon= pressure= aoR= time= timestep= none end\nnone",
+         "# density= epsilon= pressure= aoR= time= timestep= none end\nend")))
+    case = tmp_path / "ld"
+    run = subprocess.run([str(BIN / "dp3d-lmp"), str(case)], capture_output=True, text=True,
+                         timeout=900)
+    assert run.returncode == 0, run.stdout + run.stderr
+    out = case / "output"
+    last = sorted(p for p in out.glob("_coord*") if p.name[6:].isdigit())[-1]
+    histc = out / f"_{last.name[6:]}_histc"
+    head = histc.read_text().splitlines()[0].split()
+    assert head[-1] == "N1(N)"
+    again = tmp_path / "again"
+    again.mkdir()
+    shutil.copy(last, again / "restart")
+    shutil.copy(histc, again / "restart_histc")
+    shutil.copy(case / "gas200_voronoi_dens", again / "restart_voronoi_dens")   # rho0
+    text = (case / "input_dp3D").read_text().replace("\ngas200\n", "\nrestart\n")
+    (again / "input_dp3D").write_text(text.replace("density>=0.6600E+00", "timestep>=10"))
+    rerun = subprocess.run([str(BIN / "dp3d-lmp"), str(again)], capture_output=True,
+                           text=True, timeout=900)
+    assert rerun.returncode == 0, rerun.stdout + rerun.stderr
+    end, start = read_rows(out / "tstress")[-1], read_rows(again / "output" / "tstress")[0]
+    for k in ("sig_xx", "sig_yy", "sig_zz"):     # positions of 12 digits
+        assert start[k] == pytest.approx(end[k], rel=1e-6, abs=1e-9 * abs(end["sig_zz"])), k
+    # without N1 (a _histc of a run without large_dens, or an older one): refused
+    lines = histc.read_text().splitlines()
+    (again / "restart_histc").write_text("\n".join(
+        " ".join(ln.split()[:-1]) for ln in lines) + "\n")
+    refused = subprocess.run([str(BIN / "dp3d-lmp"), "translate", str(again)],
+                             capture_output=True, text=True, timeout=120)
+    assert refused.returncode == 1 and "has no N1(N) column" in refused.stderr

@@ -21,14 +21,16 @@ class ContactHistory:
     plastic: int      # 0 elastic, 1 plastic, 2 adhesive plastic contact that snapped off
     delta: float = 0.0    # the overlap when it was written (the file's length unit)
     a: float = 0.0        # the contact radius when it was written (the same unit)
+    n1: float | None = None   # large_dens: N_1 of eqs. (14)-(19) (N); None if not written
 
 
-def header(length_unit: str, tangential_unit: str = "") -> str:
-    """The first line; tangential_unit: that of h (the length unit for Hertz_Mindlin and
-    Coulomb, whose history is the accumulated tangential displacement; '' without one)."""
+def header(length_unit: str, tangential_unit: str = "", large_dens: bool = False) -> str:
+    """The first line; tangential_unit: that of h (the length unit for Hertz_Mindlin, shear
+    and Coulomb, whose history is the accumulated tangential displacement; '' without one).
+    large_dens adds the N1(N) column (its delta_max is delta_1 and its flag the bond's)."""
     u, t = length_unit, f"({tangential_unit})" if tangential_unit else ""
     names = ("i", "j", f"delta({u})", f"a({u})", "N(N)", f"h_x{t}", f"h_y{t}", f"h_z{t}",
-             f"delta_max({u})", "plastic")
+             f"delta_max({u})", "plastic") + (("N1(N)",) if large_dens else ())
     return " ".join(f"{n:>8s}" if k < 2 else f"{n:>20s}" for k, n in enumerate(names))
 
 
@@ -50,9 +52,11 @@ def read_histc(path: str | Path, n_particles: int, n_objects: int = 0,
         raise NotSupportedYet("not supported yet: a restart from dp3D 3.6's own _histc layout "
                               "(C1_idpt ... C31); dp3d-lmp reads the _histc files it writes "
                               "(docs/outputs.md)", str(p), 2)
-    if not lines or [w.split("(")[0] for w in lines[0].split()] != list(COLUMNS):
+    names = [w.split("(")[0] for w in lines[0].split()] if lines else []
+    if names not in (list(COLUMNS), [*COLUMNS, "N1"]):
         raise Dp3dInputError("expected the _histc header line '" + " ".join(COLUMNS)
-                             + "' (docs/outputs.md)", str(p), 1)
+                             + " [N1]' (docs/outputs.md)", str(p), 1)
+    ncols = len(names)
     written = lines[0].split()[2].partition("(")[2].rstrip(")")
     if length_unit is not None and written != length_unit:
         raise Dp3dInputError(f"its lengths are in {written}, its coordinate file's in "
@@ -62,8 +66,8 @@ def read_histc(path: str | Path, n_particles: int, n_objects: int = 0,
         w = line.split()
         if not w:
             continue
-        if len(w) != len(COLUMNS):
-            raise Dp3dInputError(f"expected {len(COLUMNS)} columns, found {len(w)}", str(p), k)
+        if len(w) != ncols:
+            raise Dp3dInputError(f"expected {ncols} columns, found {len(w)}", str(p), k)
         try:
             i, j = parse_int(w[0]), parse_int(w[1])
             v = [parse_real(x) for x in w[2:]]
@@ -76,7 +80,8 @@ def read_histc(path: str | Path, n_particles: int, n_objects: int = 0,
         if v[7] not in (0.0, 1.0, 2.0):
             raise Dp3dInputError(f"contact {i}-{j}: expected the plastic flag 0, 1 or 2 "
                                  f"(2: snapped off), found {w[9]}", str(p), k)
-        out.append(ContactHistory(i, j, (v[3], v[4], v[5]), v[6], int(v[7]), v[0], v[1]))
+        out.append(ContactHistory(i, j, (v[3], v[4], v[5]), v[6], int(v[7]), v[0], v[1],
+                                  v[8] if ncols > len(COLUMNS) else None))
     return out
 
 
@@ -85,20 +90,21 @@ def _si_rows(rows: list[ContactHistory], length_scale: float, tangential_is_leng
     hs = length_scale if tangential_is_length else 1.0
     return [f"{r.i}" + (f" {r.j}" if with_j else "")
             + f" {r.h[0] * hs:.16e} {r.h[1] * hs:.16e} {r.h[2] * hs:.16e} "
-              f"{r.delta_max * length_scale:.16e} {r.plastic}" for r in rows]
+              f"{r.delta_max * length_scale:.16e} {r.plastic} {r.n1 or 0.0:.16e}" for r in rows]
 
 
 def si_object_history_text(rows: list[ContactHistory], length_scale: float,
                            tangential_is_length: bool) -> str:
     """The file fix dp3d/object reads: tag h_x h_y h_z delta_max plastic, in SI."""
-    out = ["# tag h_x h_y h_z delta_max plastic (SI; contacts with this object, from _histc)"]
+    out = ["# tag h_x h_y h_z delta_max plastic N1 (SI; contacts with this object, from "
+           "_histc)"]
     return "\n".join(out + _si_rows(rows, length_scale, tangential_is_length, False)) + "\n"
 
 
 def si_history_text(rows: list[ContactHistory], length_scale: float,
                     tangential_is_length: bool) -> str:
     """The file pair dp3d reads: tag_i tag_j h_x h_y h_z delta_max plastic, in SI."""
-    out = ["# tag_i tag_j h_x h_y h_z delta_max plastic (SI; from a _histc file)"]
+    out = ["# tag_i tag_j h_x h_y h_z delta_max plastic N1 (SI; from a _histc file)"]
     return "\n".join(out + _si_rows(rows, length_scale, tangential_is_length, True)) + "\n"
 
 

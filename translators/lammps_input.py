@@ -254,10 +254,6 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
     histc = Path(coord.path + "_histc") if coord.path else None
     if large_dens is not None:
         extra_files["initial_density.si"] = read_initial_densities(coord)
-        if histc is not None and histc.exists():
-            raise NotSupportedYet(f"not supported yet: a restart from {histc} under large_dens "
-                                  "(its contacts need N1, which _histc does not keep)",
-                                  case.path)
     if histc is not None and histc.exists() and not _keeps_contact_history(laws):
         read_histc(histc, coord.n_particles, len(coord.objects), length_unit)   # still checked
         notes.append(f"contact history: {histc} is not needed, this scene's laws keep none "
@@ -266,6 +262,10 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
     elif histc is not None and histc.exists():
         rows = read_histc(histc, coord.n_particles, len(coord.objects), length_unit)
         check_history_overlaps(coord, rows, case.periodic, str(histc))
+        if large_dens is not None and rows and rows[0].n1 is None:
+            raise Dp3dInputError("large_dens contacts restart from delta_1 and N1 (eqs. "
+                                 "14-19): this _histc has no N1(N) column (written without "
+                                 "large_dens, or before 2026-12-15)", str(histc), 1)
         friction = (case.flags("friction model") or ("Hertz_Mindlin",))[-1]
         rows = mindlin_displacements(rows, friction, tangential_unit(histc), coord, mats,
                                      scale)
@@ -305,6 +305,7 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
         "mass_scale": numerics.mass_scale,
         "timestep": numerics.timestep,
         "solid_volume_m3": vsolid,
+        "large_dens": large_dens is not None,      # the _histc carries N1
         # tstress columns after dp3D's: eq. (64) per material, the kin_energy multiplier
         "tstress_extra_columns": material_stress_columns(coord)
         + (["rate_factor"] if rate_control(case) else []),
