@@ -266,3 +266,37 @@ def test_eq6_as_dp3d_computes_it(tmp_path):
     assert any("storakers prefactor" in n and "mixing storakers" in n for n in tr.notes)
     assert sigma_star(4e8, 4e8, 0.0, "storakers") == 4e8          # min at M = 0
     assert sigma_star(4e8, 4e8, 0.0, "printed") == 2e8
+
+
+def test_a_dp3d_histc_is_read_for_a_restart(tmp_path):
+    """dp3D 3.6's own _histc (its layout, written here with made-up values): the touching
+    contacts come back with delta_t from C7-C9_deltax, delta_max from C5_h1, the flag from
+    cstatus and C3_snap, and N1 from C31_N1 (uN, compression negative); neighbours that do
+    not touch (C4_indent = 0) are left out. Measured with dp3D_seq on a chain of four
+    spheres: dp3d-lmp restarted from dp3D's last _coord and _histc starts at 0.99998 of
+    dp3D's last sigma_xx under large_dens, 0.554 without the _histc
+    (benchmarks/restart_from_dp3d.py)."""
+    from dp3d_lmp.translators.histc import read_histc, si_history_text, tangential_unit
+
+    names = ("C1_idpt C2_jdpt C3_snap C4_indent C5_h1 C6_hsnap C7_deltax_x C8_deltax_y "
+             "C9_deltax_z C21_Ncon C31_N1 C41cstatus")
+    rows = ["1 2 0 0.1907E-01 0.1907E-01 0.3307E-03 0.2E-03 0.0000E+00 -0.1E-03 "
+            "-0.2588E+07 -0.2588E+07 plastic_ld",
+            "1 3 0 0.1000E-01 0.1500E-01 0.1000E-03 0.0E+00 0.0000E+00 0.0E+00 "
+            "-0.1000E+07 -0.2000E+07 unload_ld",
+            "2 3 2 0.0000E+00 0.1000E-01 0.0000E+00 0.0E+00 0.0000E+00 0.0E+00 "
+            "0.0000E+00 0.0000E+00 unknown",
+            "2 4 0 0.5000E-02 0.0000E+00 0.0000E+00 0.3E-04 0.1000E-04 0.0E+00 "
+            "-0.5000E+05 0.0000E+00 hertzian"]
+    p = tmp_path / "pack_histc"
+    p.write_text("           4           0           0 3.2 \n" + names + "\n"
+                 + "\n".join(rows) + "\n")
+    got = read_histc(p, 4, 0, "mm")
+    assert [(r.i, r.j) for r in got] == [(1, 2), (1, 3), (2, 4)]
+    assert got[0].h == (0.2e-3, 0.0, -0.1e-3) and got[0].delta_max == 0.1907e-1
+    assert [r.plastic for r in got] == [1, 1, 0]
+    assert got[0].n1 == pytest.approx(2.588) and got[1].n1 == pytest.approx(2.0)
+    assert got[0].delta == 0.1907e-1
+    assert tangential_unit(p) == "dp3D"
+    si = si_history_text(got, 1e-3, True).splitlines()[1].split()
+    assert [float(v) for v in si[2:]] == pytest.approx([2e-7, 0.0, -1e-7, 1.907e-5, 1, 2.588])

@@ -3,10 +3,11 @@ and reads back to restart a case with its contact history (guide 2.5)."""
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 from pathlib import Path
 
-from .errors import Dp3dInputError, NotSupportedYet
+from .errors import Dp3dInputError
 from .fortran import parse_int, parse_real, read_dp3d_text
 
 COLUMNS = ("i", "j", "delta", "a", "N", "h_x", "h_y", "h_z", "delta_max", "plastic")
@@ -36,8 +37,11 @@ def header(length_unit: str, tangential_unit: str = "", large_dens: bool = False
 
 def tangential_unit(path: str | Path) -> str:
     """The unit the header gives h ('mm'); '' in files written before 2026-12-15, whose h
-    was the Mindlin force (N) for Hertz_Mindlin and the displacement for Coulomb."""
-    head = read_dp3d_text(path).splitlines()[:1]
+    was the Mindlin force (N) for Hertz_Mindlin and the displacement for Coulomb; 'dp3D'
+    for dp3D 3.6's own layout (a displacement)."""
+    head = read_dp3d_text(path).splitlines()[:2]
+    if len(head) > 1 and head[1].split()[:1] == ["C1_idpt"]:
+        return "dp3D"         # dp3D 3.6's deltax: the displacement, in the file's unit
     words = head[0].split() if head else []
     return words[5].partition("(")[2].rstrip(")") if len(words) > 5 else ""
 
@@ -49,9 +53,7 @@ def read_histc(path: str | Path, n_particles: int, n_objects: int = 0,
     p = Path(path)
     lines = read_dp3d_text(p).splitlines()
     if len(lines) > 1 and lines[1].split()[:1] == ["C1_idpt"]:
-        raise NotSupportedYet("not supported yet: a restart from dp3D 3.6's own _histc layout "
-                              "(C1_idpt ... C31); dp3d-lmp reads the _histc files it writes "
-                              "(docs/outputs.md)", str(p), 2)
+        return read_dp3d_histc(p, lines, n_particles, n_objects)
     names = [w.split("(")[0] for w in lines[0].split()] if lines else []
     if names not in (list(COLUMNS), [*COLUMNS, "N1"]):
         raise Dp3dInputError("expected the _histc header line '" + " ".join(COLUMNS)
@@ -128,4 +130,55 @@ def mindlin_displacements(rows: list[ContactHistory], friction: str, h_unit: str
         gs = effective_shear_modulus(mats[mi][0], mats[mi][1], mats[mj][0], mats[mj][1])
         k = 8.0 * gs * r.a * scale * scale      # N per file length unit of delta_t
         out.append(replace(r, h=tuple(v / k if k > 0.0 else 0.0 for v in r.h)))
+    return out
+
+
+# dp3D 3.6's own _histc (docs/outputs.md, measured 2026-12-15 with dp3D_seq): a first line
+# 'N 0 0 version', then named columns C1_idpt C2_jdpt C3_snap C4_indent C5_h1 ... whose
+# numbers vary with the case; lengths in the coordinate file's unit, forces in uN with
+# compression negative. The names without their 'Cnn_' prefix are what is read.
+DP3D_PLASTIC_STATUSES = ("plastic", "plast_unl", "plastic_ld", "unload_ld")
+
+
+def _dp3d_name(column: str) -> str:
+    return re.sub(r"^C\d+_?", "", column)
+
+
+def read_dp3d_histc(p: Path, lines: list[str], n_particles: int,
+                    n_objects: int) -> list[ContactHistory]:
+    """The touching contacts of a dp3D 3.6 _histc (C4_indent > 0): delta_t from
+    C7-C9_deltax (eq. 4), delta_max from C5_h1 (the largest indentation; delta_1 under
+    large_dens), the flag from C41cstatus (plastic, plast_unl, plastic_ld, unload_ld: 1) and
+    C3_snap (2: a broken large_dens bond), N1 from C31_N1 (uN, compression negative)."""
+    names = [_dp3d_name(c) for c in lines[1].split()]
+    need = ("idpt", "jdpt", "snap", "indent", "h1", "deltax_x", "deltax_y", "deltax_z",
+            "cstatus")
+    missing = [n for n in need if n not in names]
+    if missing:
+        raise Dp3dInputError("a dp3D 3.6 _histc without the column(s) " + ", ".join(missing)
+                             + " (expected C1_idpt C2_jdpt C3_snap C4_indent C5_h1 "
+                             "C7_deltax_x ... cstatus)", str(p), 2)
+    col = {n: k for k, n in enumerate(names)}
+    out = []
+    for k, line in enumerate(lines[2:], start=3):
+        w = line.split()
+        if not w:
+            continue
+        if len(w) != len(names):
+            raise Dp3dInputError(f"expected {len(names)} columns, found {len(w)}", str(p), k)
+        try:
+            i, j = parse_int(w[col["idpt"]]), parse_int(w[col["jdpt"]])
+            indent = parse_real(w[col["indent"]])
+            if indent <= 0.0:           # a neighbour that does not touch now
+                continue
+            h = tuple(parse_real(w[col[f"deltax_{c}"]]) for c in "xyz")
+            h1, snap = parse_real(w[col["h1"]]), parse_int(w[col["snap"]])
+            n1 = -parse_real(w[col["N1"]]) * 1e-6 if "N1" in col else None
+        except ValueError as exc:
+            raise Dp3dInputError(f"not a number: {exc}", str(p), k) from None
+        if not (1 <= i <= n_particles and i < j <= n_particles + n_objects):
+            raise Dp3dInputError(f"contact {i}-{j}: expected 1 <= i < j <= "
+                                 f"{n_particles + n_objects}", str(p), k)
+        flag = 2 if snap == 2 else 1 if w[col["cstatus"]] in DP3D_PLASTIC_STATUSES else 0
+        out.append(ContactHistory(i, j, h, h1, flag, indent, 0.0, n1))
     return out
