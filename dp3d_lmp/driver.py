@@ -129,8 +129,19 @@ def record_variables(keywords: tuple[str, ...], extra_names: dict[str, str] | No
 def _record(lmp, variables: dict[str, str]) -> dict[str, float]:
     """The record of these variables at the end of a chunk (the computes are current
     there: LAMMPS evaluates its thermo output, however short, at the last step of every
-    run)."""
-    return {k: float(lmp.extract_variable(v)) for k, v in variables.items()}
+    run). A quantity LAMMPS cannot evaluate any more (a NaN made it non-numeric) is a
+    blow-up: RunFailed, the caller adds the step and the advice."""
+    out = {}
+    for k, v in variables.items():
+        try:
+            out[k] = float(lmp.extract_variable(v))
+        except Exception as exc:     # LAMMPS: "Non-numeric variable value in variable formula"
+            raise BlowUp(f"{k} could not be evaluated ({str(exc).strip()})") from None
+    return out
+
+
+class BlowUp(Exception):
+    """A record quantity became non-numeric: the run blew up numerically."""
 
 
 def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
@@ -233,7 +244,12 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
             stop = lmp.extract_variable("dp3d_stop") != 0.0
             if stop:  # fix halt ended the chunk early, before its thermo line
                 lmp.command("run 0 post no")
-            now = _record(lmp, light)
+            try:
+                now = _record(lmp, light)
+            except BlowUp as exc:
+                step = lmp.get_thermo("step")
+                raise RunFailed(f"{exc} at step {int(step)}: the run blew up numerically "
+                                f"({time_step_advice(tr)})") from None
             _check_health(now, n_atoms, time_step_advice(tr))
             stalled = None if stop else stall.check(now)
             if stalled:

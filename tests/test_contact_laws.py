@@ -98,12 +98,11 @@ def test_mindlin_stick_then_slip():
     lmp.command(f"run {nslip}")
     f, _ = forces(lmp)
     assert -f[0][1] == pytest.approx(limit, rel=1e-12)
-    # eq. (4) as printed and as dp3D 3.6 does it: delta_t accumulates on while sliding, so a
-    # short reversal of the slip leaves |T| = mu N (an incremental law would unload at once)
+    # sliding cuts delta_t back to mu N / (8 G* a): a reversal of the slip unloads at once
     lmp.command(f"set atom 1 vy {-vt!r}")
     lmp.command("run 5")
     f, _ = forces(lmp)
-    assert -f[0][1] == pytest.approx(limit, rel=1e-12)
+    assert -f[0][1] == pytest.approx(limit - kt * vt * dt * 5, rel=1e-9)
     lmp.close()
 
 
@@ -137,7 +136,8 @@ def test_coulomb_always_slides():
 def test_shear_sticks_as_mindlin_then_opposes_the_current_slip_velocity():
     """shear (guide 6) as dp3D 3.6 does it (docs/contact_laws.md, measured): it sticks as
     Hertz_Mindlin, T = -8 G* a delta_t; sliding, |T| = mu N opposes the current slip
-    velocity, so a reversal of the slip turns T round at once (Mindlin keeps delta_t's)."""
+    velocity, so a slip that turns while sliding turns T at once (Mindlin's T follows
+    delta_t, which turns slowly)."""
     mu, delta, vt, dt = 0.2, 10e-6, 1e-3, 1e-8
     lmp = pair_lmp(f"shear {GSTAR!r} {mu}", delta=delta, vt=vt, dt=dt)
     kt = 8.0 * GSTAR * math.sqrt(rstar(R1, R2) * delta)
@@ -146,9 +146,11 @@ def test_shear_sticks_as_mindlin_then_opposes_the_current_slip_velocity():
     assert -forces(lmp)[0][0][1] == pytest.approx(kt * vt * dt * 5, rel=1e-6)   # sticks
     lmp.command(f"run {int(limit / (kt * vt * dt)) + 10}")
     assert -forces(lmp)[0][0][1] == pytest.approx(limit, rel=1e-12)             # slides
-    lmp.command(f"set atom 1 vy {-vt!r}")
+    lmp.command("set atom 1 vy 0.0")
+    lmp.command(f"set atom 1 vz {vt!r}")          # the slip turns from y to z, still sliding
     lmp.command("run 1")
-    assert forces(lmp)[0][0][1] == pytest.approx(limit, rel=1e-12)    # opposes the new slip
+    f = forces(lmp)[0][0]
+    assert -f[2] == pytest.approx(limit, rel=1e-12) and f[1] == 0.0   # opposes the new slip
     lmp.close()
 
 
@@ -171,11 +173,9 @@ def _packing(tmp_path):
 
 def test_mindlin_equals_native_granular():
     """Our Hertz-Mindlin equals native hertz/material + tangential mindlin (zero damping),
-    whose history is the tangential displacement too, on two spheres pressed together while
-    sliding past each other (the normal turns, a grows), as long as the contact sticks
-    (mu = 10 here): sliding, LAMMPS cuts the displacement back where eq. (4) lets it
-    accumulate. (On a packing the two cannot be compared: new contacts slide at once, and a
-    large mu also raises LAMMPS's threshold for turning the history into the tangent plane.)"""
+    whose history is the tangential displacement too, cut back when sliding, on two spheres
+    pressed together while sliding past each other (the normal turns, a grows): sticking
+    (mu = 10) and sliding (mu = 0.05)."""
     from scenes import sphere_scene
 
     e, nu, r = 2.0e11, 0.3, 1.0e-3
@@ -193,10 +193,10 @@ def test_mindlin_equals_native_granular():
         lmp.close()
         return out
 
-    for steps in (10, 2000):
-        ours = run("dp3d", f"hertz {es!r} mindlin {gs!r} 10.0", steps)
+    for steps, mu in ((10, 10.0), (2000, 10.0), (2000, 0.05)):
+        ours = run("dp3d", f"hertz {es!r} mindlin {gs!r} {mu}", steps)
         native = run("granular", f"hertz/material {e!r} 0.0 {nu!r} tangential mindlin NULL "
-                                 "0.0 10.0 damping velocity", steps)
+                                 f"0.0 {mu} damping velocity", steps)
         for a, b in zip(ours, native, strict=True):
             scale = np.abs(b).max()
             assert scale > 0

@@ -22,19 +22,26 @@ inline void rotate_into_tangent_plane(double *h, const double *n, double scale)
   }
 }
 
-// Hertz_Mindlin, eq. (4), as printed and as dp3D 3.6 does it (docs/contact_laws.md,
-// measured): T = -8 G* a delta_t with delta_t the accumulated tangential displacement and a
-// the current contact radius; T = -mu N_Hertz delta_t/|delta_t| once 8 G* a |delta_t|
-// reaches mu N_Hertz, delta_t accumulating on (it is not cut back while sliding).
-// h: delta_t (in/out, metres), kt_a: 8 G* a, ft: tangential force on i (out).
+// Hertz_Mindlin, eq. (4): T = -8 G* a delta_t with delta_t the accumulated tangential
+// displacement and a the current contact radius (secant, as printed and as dp3D 3.6 does it
+// while the contact sticks: docs/contact_laws.md, measured). Sliding, |T| = mu N_Hertz and
+// delta_t is cut back to mu N_Hertz / (8 G* a) along itself (the elastic part of the slip;
+// the Fig. 10 scene needs it, docs/contact_laws.md). h: delta_t (in/out, metres), kt_a:
+// 8 G* a, ft: tangential force on i (out).
 inline void mindlin_force(double *h, const double *n, const double *vtr, double kt_a,
                           double dt, double fs_crit, double *ft)
 {
   rotate_into_tangent_plane(h, n, len3(h) + 1.0e-300);
   for (int k = 0; k < 3; k++) h[k] += dt * vtr[k];
   const double mag = len3(h);
-  const double s = kt_a * mag < fs_crit ? -kt_a : (mag > 0.0 ? -fs_crit / mag : 0.0);
-  for (int k = 0; k < 3; k++) ft[k] = s * h[k];
+  if (kt_a * mag <= fs_crit || mag == 0.0) {
+    for (int k = 0; k < 3; k++) ft[k] = -kt_a * h[k];
+    return;
+  }
+  const double s = fs_crit / mag;
+  for (int k = 0; k < 3; k++) ft[k] = -s * h[k];
+  const double cut = kt_a > 0.0 ? fs_crit / (kt_a * mag) : 0.0;
+  for (int k = 0; k < 3; k++) h[k] *= cut;
 }
 
 // |T| of eq. (4) for a stored delta_t of length ut: the lesser of 8 G* a ut and mu N_Hertz.
@@ -58,21 +65,24 @@ inline void coulomb_force(double *h, const double *n, const double *vtr, double 
 // shear (guide 6, "the force opposes the relative shear velocity"), as dp3D 3.6 does it
 // (docs/contact_laws.md, measured): it sticks as Hertz_Mindlin does, T = -8 G* a delta_t,
 // and once sliding, |T| = mu N_Hertz opposes the current slip velocity (delta_t's direction
-// when that velocity is 0). h: delta_t (in/out, metres), kt_a: 8 G* a, ft: force on i (out).
+// when that velocity is 0), delta_t cut back as Mindlin's. h: delta_t (in/out, metres),
+// kt_a: 8 G* a, ft: force on i (out).
 inline void shear_friction_force(double *h, const double *n, const double *vtr, double kt_a,
                                  double dt, double fs_crit, double *ft)
 {
   rotate_into_tangent_plane(h, n, len3(h) + 1.0e-300);
   for (int k = 0; k < 3; k++) h[k] += dt * vtr[k];
   const double mag = len3(h);
-  if (kt_a * mag < fs_crit) {
+  if (kt_a * mag <= fs_crit || mag == 0.0) {
     for (int k = 0; k < 3; k++) ft[k] = -kt_a * h[k];
     return;
   }
   const double v = len3(vtr);
   const double *dir = v > 0.0 ? vtr : h;
-  const double s = v > 0.0 ? -fs_crit / v : (mag > 0.0 ? -fs_crit / mag : 0.0);
+  const double s = v > 0.0 ? -fs_crit / v : -fs_crit / mag;
   for (int k = 0; k < 3; k++) ft[k] = s * dir[k];
+  const double cut = kt_a > 0.0 ? fs_crit / (kt_a * mag) : 0.0;    // as Mindlin's
+  for (int k = 0; k < 3; k++) h[k] *= cut;
 }
 
 }    // namespace dp3d
