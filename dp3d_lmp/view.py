@@ -167,6 +167,8 @@ def _max_normal_force(path: Path, c: CoordFile) -> np.ndarray:
     import lammps
     from lammps import LMP_STYLE_LOCAL, LMP_TYPE_ARRAY
 
+    from .driver import CONTACT_COLUMNS
+
     folder = path.parent / "lammps"
     meta = folder / "dp3d_case.json"
     if not meta.is_file():
@@ -186,7 +188,8 @@ def _max_normal_force(path: Path, c: CoordFile) -> np.ndarray:
         lmp.command("compute dp3d_view all dp3d/contacts")
         lmp.command("run 0 post no")
         rows = lmp.numpy.extract_compute("dp3d_view", LMP_STYLE_LOCAL, LMP_TYPE_ARRAY)
-        rows = np.zeros((0, 12)) if rows is None else np.array(rows).reshape(-1, 12)
+        n = CONTACT_COLUMNS          # compute dp3d/contacts' columns (driver.py)
+        rows = np.zeros((0, n)) if rows is None else np.array(rows).reshape(-1, n)
     finally:
         lmp.close()
     out = np.zeros(c.n_particles)

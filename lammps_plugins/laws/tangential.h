@@ -22,26 +22,37 @@ inline void rotate_into_tangent_plane(double *h, const double *n, double scale)
   }
 }
 
-// Hertz_Mindlin, eq. (4): T = -8 G* a delta_t with delta_t the accumulated tangential
-// displacement and a the current contact radius (secant, as printed and as dp3D 3.6 does it
-// while the contact sticks: docs/contact_laws.md, measured). Sliding, |T| = mu N_Hertz and
-// delta_t is cut back to mu N_Hertz / (8 G* a) along itself (the elastic part of the slip;
-// the Fig. 10 scene needs it, docs/contact_laws.md). h: delta_t (in/out, metres), kt_a:
-// 8 G* a, ft: tangential force on i (out).
-inline void mindlin_force(double *h, const double *n, const double *vtr, double kt_a,
-                          double dt, double fs_crit, double *ft)
+// The accumulated tangential displacement delta_t of eq. (4) (h, metres), turned into the
+// current tangent plane with its length kept and advanced by the slip vtr dt; returns
+// |delta_t|.
+inline double accumulate_slip(double *h, const double *n, const double *vtr, double dt)
 {
   rotate_into_tangent_plane(h, n, len3(h) + 1.0e-300);
   for (int k = 0; k < 3; k++) h[k] += dt * vtr[k];
-  const double mag = len3(h);
+  return len3(h);
+}
+
+// Sliding (8 G* a |delta_t| > mu N_Hertz): delta_t is cut back to mu N_Hertz / (8 G* a)
+// along itself, the elastic part of the slip (docs/contact_laws.md: Fig. 10's scene needs it).
+inline void cut_back_slip(double *h, double kt_a, double fs_crit, double mag)
+{
+  const double cut = kt_a > 0.0 ? fs_crit / (kt_a * mag) : 0.0;
+  for (int k = 0; k < 3; k++) h[k] *= cut;
+}
+
+// Hertz_Mindlin, eq. (4): T = -8 G* a delta_t with a the current contact radius (secant, as
+// printed and as dp3D 3.6 does it while the contact sticks: docs/contact_laws.md, measured);
+// sliding, |T| = mu N_Hertz along -delta_t. kt_a: 8 G* a, ft: tangential force on i (out).
+inline void mindlin_force(double *h, const double *n, const double *vtr, double kt_a,
+                          double dt, double fs_crit, double *ft)
+{
+  const double mag = accumulate_slip(h, n, vtr, dt);
   if (kt_a * mag <= fs_crit || mag == 0.0) {
     for (int k = 0; k < 3; k++) ft[k] = -kt_a * h[k];
     return;
   }
-  const double s = fs_crit / mag;
-  for (int k = 0; k < 3; k++) ft[k] = -s * h[k];
-  const double cut = kt_a > 0.0 ? fs_crit / (kt_a * mag) : 0.0;
-  for (int k = 0; k < 3; k++) h[k] *= cut;
+  for (int k = 0; k < 3; k++) ft[k] = -fs_crit / mag * h[k];
+  cut_back_slip(h, kt_a, fs_crit, mag);
 }
 
 // |T| of eq. (4) for a stored delta_t of length ut: the lesser of 8 G* a ut and mu N_Hertz.
@@ -55,9 +66,7 @@ inline double mindlin_magnitude(double kt_a, double ut, double fs_crit)
 inline void coulomb_force(double *h, const double *n, const double *vtr, double dt,
                           double fs_crit, double *ft)
 {
-  rotate_into_tangent_plane(h, n, len3(h) + 1.0e-300);
-  for (int k = 0; k < 3; k++) h[k] += dt * vtr[k];
-  const double mag = len3(h);
+  const double mag = accumulate_slip(h, n, vtr, dt);
   const double s = mag > 0.0 ? -fs_crit / mag : 0.0;
   for (int k = 0; k < 3; k++) ft[k] = s * h[k];
 }
@@ -70,10 +79,8 @@ inline void coulomb_force(double *h, const double *n, const double *vtr, double 
 inline void shear_friction_force(double *h, const double *n, const double *vtr, double kt_a,
                                  double dt, double fs_crit, double *ft)
 {
-  rotate_into_tangent_plane(h, n, len3(h) + 1.0e-300);
-  for (int k = 0; k < 3; k++) h[k] += dt * vtr[k];
-  const double mag = len3(h);
-  if (kt_a * mag <= fs_crit || mag == 0.0) {
+  const double mag = accumulate_slip(h, n, vtr, dt);
+  if (kt_a * mag <= fs_crit || mag == 0.0) {    // sticks: Mindlin's T
     for (int k = 0; k < 3; k++) ft[k] = -kt_a * h[k];
     return;
   }
@@ -81,8 +88,7 @@ inline void shear_friction_force(double *h, const double *n, const double *vtr, 
   const double *dir = v > 0.0 ? vtr : h;
   const double s = v > 0.0 ? -fs_crit / v : -fs_crit / mag;
   for (int k = 0; k < 3; k++) ft[k] = s * dir[k];
-  const double cut = kt_a > 0.0 ? fs_crit / (kt_a * mag) : 0.0;    // as Mindlin's
-  for (int k = 0; k < 3; k++) h[k] *= cut;
+  cut_back_slip(h, kt_a, fs_crit, mag);
 }
 
 }    // namespace dp3d
