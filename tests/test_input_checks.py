@@ -314,3 +314,22 @@ def test_input_gas_values_name_their_line():
         parse_input_text(text, "input_gas", GAS_CLASSES)
     assert "expected a value > 0, found '0.0'" in str(err.value)
     assert err.value.line == line_of(text, "y=0.0")
+
+
+def test_linear_elasticity_warns_that_dp3d_refuses_it(tmp_path):
+    """dp3D 3.6 refuses linear_elasticity as obsolete and writes nothing (measured): the
+    translation keeps it and says so."""
+    from dp3d_lmp.case_io import load_case
+    from dp3d_lmp.translators.lammps_input import translate
+
+    _, coord = load_case(EXAMPLE)
+    text = example_text()
+    old = "# elasto_plasticity and jamming key words:"
+    if old not in text:
+        old = next(ln for ln in text.splitlines() if "jamming key words" in ln)
+    lines = text.splitlines()
+    k = lines.index(old)
+    lines[k + 2 if lines[k + 1].startswith("#") else k + 1] = "linear_elasticity"
+    notes = translate(parse_input_text("\n".join(lines) + "\n"), coord, tmp_path).notes
+    assert any(n.startswith("WARNING") and "dp3D 3.6 refuses it as obsolete" in n
+               for n in notes)

@@ -205,6 +205,10 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
              for i in present for j in present if i <= j}
     mixing = plastic_options.get("sigma_mixing", EQ6_DEFAULTS["sigma_mixing"])
     laws = contact_laws(case, mats, present, mixing, large_dens)
+    if "linear_elasticity" in case.flags("elasto_plasticity and jamming key words"):
+        notes.append(f"WARNING: {case.path}: linear_elasticity runs here (laws/linear.h), but "
+                     "dp3D 3.6 refuses it as obsolete (\"correct key words are none, bonds, "
+                     "no_elasticity\") and writes nothing: this input will not run in dp3D")
     rates = case.strain_rates
     planes = plane_fixes(case, coord, scale, rates)
     shared_refs = shared_references(planes)
