@@ -19,6 +19,7 @@ from dp3d_lmp.translators.coordfile import (
     format_coord,
 )
 from dp3d_lmp.translators.fortran import format_e
+from dp3d_lmp.translators.histc import DISPLACEMENT_HISTORY
 from dp3d_lmp.translators.histc import header as histc_header
 from dp3d_lmp.translators.lammps_input import CHUNK_KEYWORDS, RUN_CHUNK, Translation
 
@@ -225,6 +226,7 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
         n_atoms = rec["atoms"]
         progress_line = Progress(tr.case.termination, rec)
         stall = StallWatch(tr.case.termination, rec)
+        advice = time_step_advice(tr)      # for the diagnosis of a blow-up
         light = _light_variables(tr)
         control = RunControl(out_dir, world)     # signals and 'dp3d-lmp signal' requests
         stopped_by = ""
@@ -236,7 +238,7 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
                 if "Lost atoms" in str(exc):
                     hint = ("\ndiagnosis: particles moved further than the neighbour skin in "
                             "one step: the time step is too large for the contact stiffness "
-                            f"({time_step_advice(tr)})")
+                            f"({advice})")
                 raise RunFailed(f"LAMMPS stopped after step {int(rec['timestep'])}: "
                                 f"{str(exc).strip()}{hint}") from None
             if os.environ.get(FAULT_RANK_ENV) == str(rank):
@@ -249,8 +251,8 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
             except BlowUp as exc:
                 step = lmp.get_thermo("step")
                 raise RunFailed(f"{exc} at step {int(step)}: the run blew up numerically "
-                                f"({time_step_advice(tr)})") from None
-            _check_health(now, n_atoms, time_step_advice(tr))
+                                f"({advice})") from None
+            _check_health(now, n_atoms, advice)
             stalled = None if stop else stall.check(now)
             if stalled:
                 raise RunFailed(f"stopped at step {int(now['timestep'])}: {stalled}")
@@ -441,8 +443,7 @@ def write_histc(lmp, tr: Translation, out_dir: Path, n_coord: int, world,
         return None
     s = tr.meta["length_scale_to_m"]
     friction = (tr.case.flags("friction model") or ("Hertz_Mindlin",))[-1]
-    # Hertz_Mindlin, shear and Coulomb keep the accumulated tangential displacement (eq. 4)
-    displacement = friction in ("Coulomb", "Hertz_Mindlin", "shear")
+    displacement = friction in DISPLACEMENT_HISTORY
     h_unit = s if displacement else 1.0
     name = f"_{n_coord:04d}_histc"
     unit = tr.length_unit

@@ -336,8 +336,7 @@ void PairDp3d::init_style()
 
   // delta_max and a flag (and N_1 under large_dens)
   const bool extra = normal == PLASTIC || normal == COATED || normal == LARGE_DENS;
-  const bool history =
-      tangential == MINDLIN || tangential == SHEAR || tangential == COULOMB || extra;
+  const bool history = keeps_history();
   nhistory = NTANGENTIAL + (normal == LARGE_DENS ? NLARGE_DENS : extra ? NPLASTIC : 0);
   if (normal == LARGE_DENS) {    // the local densities of eq. (18), kept by fix property/atom
     int flag, cols;
@@ -479,17 +478,32 @@ void PairDp3d::apply_history_file()
 // |T| of a contact as the last force computation gave it: eq. (4) from the stored
 // tangential displacement for Mindlin and shear (a: the contact radius; hist: the contact's
 // history; sliding, both give mu N), mu N for Coulomb.
-double PairDp3d::tangential_force_magnitude(int i, int j, const double *, double n_rep,
-                                            const double *h, double a,
-                                            const double *hist) const
+double PairDp3d::tangential_force_magnitude(int i, int j, double n_rep, const double *h,
+                                            double a, const double *hist) const
 {
   const int ti = atom->type[i], tj = atom->type[j];
   const double m = mu[ti][tj];
   if (tangential == COULOMB) return m * n_rep;
   if (tangential != MINDLIN && tangential != SHEAR) return 0.0;
-  const bool coated_branch2 = normal == COATED && hist && hist[NTANGENTIAL + 1] != 0.0;
-  const double gs = coated_branch2 ? gstar_coated[ti][tj] : gstar[ti][tj];
+  const double gs = contact_gstar(ti, tj, normal == COATED ? hist : nullptr);
   return dp3d::mindlin_magnitude(8.0 * gs * a, dp3d::len3(h), m * n_rep);
+}
+
+// Whether the scene's laws keep a history per contact: the tangential displacement of
+// Mindlin, shear and Coulomb, delta_max and a flag of plastic, coated and large_dens (the
+// eval kernel's HISTORY says the same at compile time)
+bool PairDp3d::keeps_history() const
+{
+  return tangential == MINDLIN || tangential == SHEAR || tangential == COULOMB ||
+      normal == PLASTIC || normal == COATED || normal == LARGE_DENS;
+}
+
+// G* of Mindlin's stiffness 8 G* a (eq. 4): coated particles on branch 2 (Fig. 30, their
+// flag in coated_hist) shear with the multiplied moduli too
+double PairDp3d::contact_gstar(int itype, int jtype, const double *coated_hist) const
+{
+  return coated_hist && coated_hist[NTANGENTIAL + 1] != 0.0 ? gstar_coated[itype][jtype]
+                                                            : gstar[itype][jtype];
 }
 
 int PairDp3d::pack_reverse_comm(int n, int first, double *buf)
@@ -675,8 +689,7 @@ int PairDp3d::contact_list(std::vector<double> &out)
   tagint *tag = atom->tag;
   const int nlocal = atom->nlocal;
   const bool extra = normal == PLASTIC || normal == COATED || normal == LARGE_DENS;
-  const bool history =
-      tangential == MINDLIN || tangential == SHEAR || tangential == COULOMB || extra;
+  const bool history = keeps_history();
   double **firstvalue = nullptr;
   if (history) firstvalue = reinterpret_cast<NeighHistoryView *>(fix_history)->firstvalue;
   int count = 0;
@@ -731,7 +744,7 @@ int PairDp3d::contact_list(std::vector<double> &out)
       out.push_back(extra ? hist[NTANGENTIAL] : 0.0);
       out.push_back(extra ? hist[NTANGENTIAL + 1] : 0.0);
       out.push_back((double) st);
-      out.push_back(tangential_force_magnitude(i, j, del, n_rep, h, a, hist));
+      out.push_back(tangential_force_magnitude(i, j, n_rep, h, a, hist));
       out.push_back(normal == LARGE_DENS ? hist[NTANGENTIAL + 2] : 0.0);    // N_1
       count++;
     }
@@ -776,10 +789,7 @@ void PairDp3d::tangential_law(int law, int itype, int jtype, double *hist, const
                               double *ft) const
 {
   if (law == MINDLIN || law == SHEAR) {
-    // coated particles on branch 2 shear with the multiplied moduli too
-    const double gs = (NORMAL == COATED && hist[NTANGENTIAL + 1] != 0.0)
-                          ? gstar_coated[itype][jtype]
-                          : gstar[itype][jtype];
+    const double gs = contact_gstar(itype, jtype, NORMAL == COATED ? hist : nullptr);
     if (law == MINDLIN)
       dp3d::mindlin_force(hist, n, vtr, 8.0 * gs * a, dt_history, fs_crit, ft);
     else

@@ -89,8 +89,10 @@ class PairDp3d : public Pair {
   bool history_pending;      // not yet applied to the contacts
   mutable bool chi_warned;   // the chi >= 0.1 warning of eq. (12) is given once
   void apply_history_file();
-  double tangential_force_magnitude(int i, int j, const double *del, double n_rep,
-                                    const double *h, double a, const double *hist) const;
+  double tangential_force_magnitude(int i, int j, double n_rep, const double *h, double a,
+                                    const double *hist) const;
+  double contact_gstar(int itype, int jtype, const double *coated_hist) const;
+  bool keeps_history() const;
   // Contact statistics of this rank, tallied on energy steps only (compute dp3d/state):
   // number of contacts, sum of contact radii a, max over contacts of |N| R, sum of the
   // lens volumes of the overlaps, contacts loading plastically, plastic contacts unloading.

@@ -11,6 +11,8 @@ from .errors import Dp3dInputError
 from .fortran import parse_int, parse_real, read_dp3d_text
 
 COLUMNS = ("i", "j", "delta", "a", "N", "h_x", "h_y", "h_z", "delta_max", "plastic")
+# the friction models whose history h is the accumulated tangential displacement (eq. 4)
+DISPLACEMENT_HISTORY = ("Hertz_Mindlin", "shear", "Coulomb")
 
 
 @dataclass(frozen=True)

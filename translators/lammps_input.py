@@ -19,6 +19,7 @@ from pathlib import Path
 from .coordfile import CoordFile
 from .errors import Dp3dInputError, NotSupportedYet
 from .histc import (
+    DISPLACEMENT_HISTORY,
     mindlin_displacements,
     read_histc,
     si_history_text,
@@ -226,11 +227,11 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
         notes.append(numerics.warning)
 
     box = [v * scale for v in coord.box]
+    vsolid = sum(4.0 / 3.0 * math.pi * r ** 3 for r in radii)
     box_volume = (box[3] - box[0]) * (box[4] - box[1]) * (box[5] - box[2])
     ref_file = reference_path(coord)
     box_density = not coord.objects and (ref_file is None or not ref_file.exists())
-    density0 = (sum(4.0 / 3.0 * math.pi * r ** 3 for r in radii) / box_volume
-                if box_density else None)     # the relative density the run starts from
+    density0 = vsolid / box_volume if box_density else None   # where the run starts from
     notes += termination_warnings(case, rates, bool(coord.objects), density0)
     notes += opposed_stress_targets(case, rates)
     check_coincident_centres(coord)            # the packing's sanity (packing_checks.py)
@@ -273,7 +274,7 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
         friction = (case.flags("friction model") or ("Hertz_Mindlin",))[-1]
         rows = mindlin_displacements(rows, friction, tangential_unit(histc), coord, mats,
                                      scale)
-        displacement = friction in ("Coulomb", "Hertz_Mindlin", "shear")
+        displacement = friction in DISPLACEMENT_HISTORY
         pair_rows = [r for r in rows if r.j <= coord.n_particles]
         extra_files["contact_history.si"] = si_history_text(pair_rows, scale, displacement)
         for k, fix in enumerate(planes):     # contacts with objects restart in their fixes
@@ -296,7 +297,6 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
     lmp = _case_lmp(case, coord, box, radii, estar, laws, max(present) + 1, numerics, rates,
                     plastic_options, "contact_history.si" in extra_files, planes, every,
                     reference, scale)
-    vsolid = sum(4.0 / 3.0 * math.pi * r ** 3 for r in radii)
     meta = {
         "dp3d_lmp_version": VERSION,
         "case_dir": str(Path(case_dir).resolve()),
