@@ -258,7 +258,7 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
                 raise RunFailed(f"stopped at step {int(now['timestep'])}: {stalled}")
             out_due, coord_due, histc_due = (out_sched.due(now), coord_sched.due(now),
                                              histc_sched.due(now))
-            asked = control.check()
+            asked = control.check(last=stop)
             if "clean_stop" in asked and not stop:   # a _coord, its _histc, the rows; stop
                 stopped_by = control.caught or "a clean_stop request"
                 stop = True

@@ -8,6 +8,7 @@ so that all ranks stop, or write, at the same step."""
 
 from __future__ import annotations
 
+import os
 import signal
 from pathlib import Path
 
@@ -36,13 +37,15 @@ class RunControl:
     def _catch(self, signum, _frame) -> None:
         self.caught = signal.Signals(signum).name
 
-    def check(self) -> set[str]:
-        """The requests every rank agrees on now: a subset of REQUESTS."""
+    def check(self, last: bool = False) -> set[str]:
+        """The requests every rank agrees on now: a subset of REQUESTS. At the run's last
+        chunk (last=True) the request file is read whatever the count, so that a request
+        made just before the end is honoured, not left behind."""
         self.calls += 1
         mine = 0
         if self.caught:
             mine |= 4
-        if self.world.Get_rank() == 0 and self.calls % CHECK_EVERY == 0:
+        if self.world.Get_rank() == 0 and (last or self.calls % CHECK_EVERY == 0):
             mine |= self._read_request_file()
         if self.world.Get_size() > 1:
             from mpi4py import MPI
@@ -72,5 +75,9 @@ def write_request(out_dir: Path, request: str) -> Path:
         raise FileNotFoundError(f"{out_dir} holds no run's log: give the output folder of "
                                 "the running case")
     target = out_dir / REQUEST_FILE
-    target.write_text(request + "\n")
+    # written aside and renamed: the running case never reads a half-written (empty) file,
+    # which it would take for no request and delete
+    aside = out_dir / f".{REQUEST_FILE}.{os.getpid()}"
+    aside.write_text(request + "\n")
+    os.replace(aside, target)
     return target

@@ -125,3 +125,30 @@ def test_jobs_lists_a_running_case_then_how_it_ended(example_copy, tmp_path):
     listed = jobs()
     assert "running since" not in listed
     assert "stopped by SIGINT after" in listed and str(out) in listed
+
+
+class _OneRank:
+    def Get_rank(self) -> int:
+        return 0
+
+    def Get_size(self) -> int:
+        return 1
+
+
+def test_a_request_is_read_whole_and_at_the_last_chunk_at_once(tmp_path):
+    """The request file appears whole (written aside, renamed: a case that read it while it
+    was still empty took it for no request and deleted it, a CI failure), and the run's last
+    chunk reads it without waiting for CHECK_EVERY chunks."""
+    from dp3d_lmp.interrupts import CHECK_EVERY, REQUEST_FILE, RunControl, write_request
+
+    (tmp_path / "log").write_text("a run's log\n")
+    control = RunControl(tmp_path, _OneRank())
+    control.restore()
+    write_request(tmp_path, "write_coord")
+    assert sorted(p.name for p in tmp_path.iterdir()) == [REQUEST_FILE, "log"]
+    assert control.check() == set()                    # not yet CHECK_EVERY chunks
+    assert control.check(last=True) == {"write_coord"}
+    assert not (tmp_path / REQUEST_FILE).exists()
+    write_request(tmp_path, "write_log")
+    seen = [control.check() for _ in range(CHECK_EVERY)]
+    assert seen.count({"write_log"}) == 1 and seen.count(set()) == CHECK_EVERY - 1
