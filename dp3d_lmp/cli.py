@@ -17,7 +17,7 @@ EPILOG = """examples:
   dp3d-lmp examples/elastic_compaction             translate and run; outputs in CASE/output/
   mpirun -np 2 dp3d-lmp examples/elastic_compaction --out /tmp/run2
   dp3d-lmp translate examples/elastic_compaction   write CASE/lammps/in.dp3d for 'lmp -in'
-  dp3d-lmp coord CASE/lammps/dumps/coord.*.lammpstrj -o coords/
+  dp3d-lmp coord CASE/lammps/dumps/coord.*.lammpsdump -o coords/
   dp3d-lmp gas examples/generate_gas_particles     write the gas of DIR/input_gas (cdp3D -gas)
   dp3d-lmp plot --dir CASE/output -dens -sigzz -sigxx   PNG of curves (ddp3D); also: ddp3d
   dp3d-lmp info CASE/gas200                        what cdp3D -info tells
@@ -41,7 +41,7 @@ EXAMPLES = {
     "run": "dp3d-lmp run examples/elastic_compaction --out /tmp/run1   (same as dp3d-lmp CASE)",
     "translate": "dp3d-lmp translate examples/elastic_compaction -o /tmp/lmp; "
                  "lmp -in /tmp/lmp/in.dp3d",
-    "coord": "dp3d-lmp coord CASE/lammps/dumps/coord.*.lammpstrj -o coords/",
+    "coord": "dp3d-lmp coord CASE/lammps/dumps/coord.*.lammpsdump -o coords/",
     "gas": "dp3d-lmp gas examples/generate_gas_particles",
     "tag": "dp3d-lmp tag p400 20 33 213      (writes p400_tag; cdp3D -tag p400 20 33 213)",
     "spy": "dp3d-lmp spy fiber20 20          (writes fiber20_spy; cdp3D -spy fiber20 20)",

@@ -1,9 +1,8 @@
 """LAMMPS dump files written by our inputs -> dp3D _coordNNNN files.
 
-Our inputs write ``dump custom`` text with the columns ``id type x y z radius``.
-We read that format ourselves rather than through MDAnalysis: it is ours, it is
-a dozen lines to read, and it keeps a heavy dependency out of the install
-(docs/architecture.md).
+Our inputs write ``dump custom`` text with the columns ``id type element material x y z
+radius``. We read that format ourselves rather than through MDAnalysis (docs/architecture.md
+says why, with the measurement).
 """
 
 from __future__ import annotations
@@ -41,6 +40,8 @@ def _dump_lines(p: Path) -> list[str]:
         raise Dp3dInputError(f"not a LAMMPS text dump (plain or .gz): {exc}", str(p)) from None
 
 
+# columns of names, not numbers: our dumps' 'element' (material_N, for OVITO's type names)
+TEXT_COLUMNS = ("element",)
 # positions a dump may hold: plain, unwrapped (image flags applied) or scaled (0..1)
 _POSITIONS = (("x", "y", "z"), ("xu", "yu", "zu"), ("xs", "ys", "zs"))
 
@@ -87,10 +88,11 @@ def read_dump(path: str | Path) -> list[DumpFrame]:
             if head[:2] != ["ITEM:", "ATOMS"]:
                 raise ValueError(f"line {i + 9}: expected 'ITEM: ATOMS'")
             names = head[2:]
-            cols: dict[str, list[float]] = {k: [] for k in names}
+            cols: dict[str, list[float]] = {k: [] for k in names if k not in TEXT_COLUMNS}
             for row in lines[i + 9:i + 9 + n]:
                 for k, v in zip(names, row.split(), strict=True):
-                    cols[k].append(float(v))
+                    if k not in TEXT_COLUMNS:
+                        cols[k].append(float(v))
             box = (bounds[0][0], bounds[1][0], bounds[2][0], bounds[0][1], bounds[1][1],
                    bounds[2][1])
             _positions(cols, box)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 from dp3d_lmp.translators.coordfile import read_coord
@@ -12,9 +13,18 @@ from dp3d_lmp.translators.units import LENGTH_SCALES, resolve_length_unit
 from .packing import coordination, relative_density
 
 
-def _periodicity(path: Path) -> tuple[tuple[bool, bool, bool], str]:
-    """Coordinate files do not store periodicity: take it from an input_dp3D beside the file
-    that names it, else assume periodic axes."""
+def periodicity(path: Path) -> tuple[tuple[bool, bool, bool], str]:
+    """Coordinate files do not store periodicity: take it from the run's
+    lammps/dp3d_case.json beside a _coord file, else from an input_dp3D beside the file that
+    names it, else assume periodic axes."""
+    meta = path.parent / "lammps" / "dp3d_case.json"
+    if meta.is_file():
+        try:
+            flags = json.loads(meta.read_text()).get("periodic")
+        except (OSError, ValueError):
+            flags = None
+        if isinstance(flags, list) and len(flags) == 3:
+            return (bool(flags[0]), bool(flags[1]), bool(flags[2])), f"from {meta}"
     inp = path.parent / "input_dp3D"
     if inp.is_file():
         try:
@@ -30,7 +40,7 @@ def info_lines(path: str | Path, length_unit: str | None = None) -> list[str]:
     p = Path(path)
     c = read_coord(p)
     length_unit, _ = resolve_length_unit(c, length_unit)
-    periodic, origin = _periodicity(p)
+    periodic, origin = periodicity(p)
     z = coordination(c, periodic)
     tagged = [k + 1 for k, q in enumerate(c.particles) if q.tagged]
     spied = [k + 1 for k, q in enumerate(c.particles) if q.spied]

@@ -269,13 +269,13 @@ def histogram(coord_file: Path, label: str):
 
     from dp3d_lmp.translators.coordfile import read_coord
 
-    from .info import _periodicity
+    from .info import periodicity
     from .packing import coordination
 
     if label != "z":
         raise Dp3dInputError(f"unknown histogram label -{label}; valid: -z")
     c = read_coord(coord_file)
-    z = coordination(c, _periodicity(coord_file)[0])
+    z = coordination(c, periodicity(coord_file)[0])
     fig, ax = plt.subplots(figsize=(8, 5.5), dpi=110)
     ax.hist(z, bins=np.arange(z.max() + 2) - 0.5,
             label=f"file {coord_file.name}: mean {z.mean():.3f}")

@@ -28,15 +28,18 @@ from dp3d_lmp.translators.coordfile import CoordFile, read_coord
 from dp3d_lmp.translators.errors import Dp3dInputError
 from dp3d_lmp.translators.large_dens import object_bounded_axes, static_cell_walls
 
+from .info import periodicity
+from .outlines import object_outlines, view_cell
 from .packing import box_size, coordination
 
 STRESS = ("sigxx", "sigyy", "sigzz", "sigxy", "sigxz", "sigyz")
 PROPERTIES = ("z", "disp", "dispx", "dispy", "dispz", "force", "radius", *STRESS, "press",
               "dens")
-UNITS = {"max_normal_force": "max normal force (N)", "displacement": "displacement",
-         "radius": "radius", "coordination": "coordination", "pressure": "pressure (Pa)",
-         "voronoi_density": "local (Voronoi) relative density",
+UNITS = {"max_normal_force": "max normal force (N)",
+         "coordination": "coordination (contacts)", "pressure": "pressure (Pa)",
+         "voronoi_density": "local (Voronoi) relative density (-)",
          **{f"sig_{c}": f"sigma_{c} (Pa)" for c in ("xx", "yy", "zz", "xy", "xz", "yz")}}
+LENGTHS = ("displacement", "displacement_x", "displacement_y", "displacement_z", "radius")
 LATER = {"class": "cluster ids (bonds work)", "Temp": "temperatures (thermal work)",
          "sigvor": "per-particle stress over the Voronoi volume, eq. (62)"}
 
@@ -53,8 +56,9 @@ def _first_coord(path: Path) -> Path:
 
 def particle_property(path: Path, name: str) -> tuple[np.ndarray, str]:
     c = read_coord(path)
+    periodic, _ = periodicity(path)
     if name == "z":
-        return coordination(c), "coordination"
+        return coordination(c, periodic), "coordination"
     if name == "radius":
         return np.array([p.radius for p in c.particles]), "radius"
     if name.startswith("disp"):
@@ -65,7 +69,8 @@ def particle_property(path: Path, name: str) -> tuple[np.ndarray, str]:
         x0 = np.array([[p.x, p.y, p.z] for p in ref.particles])
         d = x - x0
         size = box_size(c)
-        d -= size * np.round(d / size)          # periodic jumps are not displacements
+        jumps = size * np.round(d / size)       # periodic jumps are not displacements
+        d -= jumps * np.array(periodic)
         if name == "disp":
             return np.linalg.norm(d, axis=1), "displacement"
         k = "xyz".index(name[-1])
@@ -92,9 +97,7 @@ def voronoi_density(path: Path, c: CoordFile) -> np.ndarray:
 
     import lammps
 
-    from .info import _periodicity
-
-    periodic, _ = _periodicity(path)
+    periodic, _ = periodicity(path)
     # what objects bound is not periodic (a cylinder needs the two axes across it free)
     periodic = tuple(f and k not in object_bounded_axes(c) for k, f in enumerate(periodic))
     r = np.array([p.radius for p in c.particles])
@@ -199,13 +202,26 @@ def _max_normal_force(path: Path, c: CoordFile) -> np.ndarray:
     return out
 
 
-def write_xyz(c: CoordFile, values: np.ndarray, name: str, target: Path) -> None:
-    lo, size = np.array(c.box[:3]), box_size(c)
+def colour_bar_label(c: CoordFile, label: str) -> str:
+    """The property with its unit; lengths in the coordinate file's own unit (its column
+    header's, mm without one, as guide section 4 says)."""
+    if label in LENGTHS:
+        return f"{label.replace('_', ' ')} ({c.length_unit or 'mm'})"
+    return UNITS.get(label, label)
+
+
+def write_xyz(c: CoordFile, values: np.ndarray, name: str, target: Path,
+              periodic: tuple[bool, bool, bool] = (True, True, True)) -> None:
+    """Extended XYZ: the cell is the periodic box along periodic axes (pbc T), the
+    container (the objects' walls) or the particles' extent along the others (pbc F)."""
+    lo, hi = view_cell(c, periodic)
+    size = hi - lo
     kind = "I" if values.dtype.kind in "iu" else "R"
+    pbc = " ".join("T" if f else "F" for f in periodic)
     lines = [str(c.n_particles),
              f'Lattice="{size[0]:.12e} 0 0 0 {size[1]:.12e} 0 0 0 {size[2]:.12e}" '
              f'Origin="{lo[0]:.12e} {lo[1]:.12e} {lo[2]:.12e}" '
-             f"Properties=species:S:1:pos:R:3:radius:R:1:{name}:{kind}:1 pbc=\"T T T\""]
+             f"Properties=species:S:1:pos:R:3:radius:R:1:{name}:{kind}:1 pbc=\"{pbc}\""]
     for p, v in zip(c.particles, values, strict=True):
         val = f"{int(v)}" if kind == "I" else f"{v:.12e}"
         lines.append(f"{p.label} {p.x:.12e} {p.y:.12e} {p.z:.12e} {p.radius:.12e} {val}")
@@ -213,8 +229,10 @@ def write_xyz(c: CoordFile, values: np.ndarray, name: str, target: Path) -> None
 
 
 def render(c: CoordFile, values: np.ndarray, label: str, title: str, target: Path,
-           pixels: tuple[int, int] = (900, 800)) -> None:
-    """Spheres in an oblique orthographic view, painted back to front."""
+           pixels: tuple[int, int] = (900, 800),
+           periodic: tuple[bool, bool, bool] = (True, True, True)) -> None:
+    """Spheres in an oblique orthographic view, painted back to front, in their cell
+    (grey), the objects drawn over them (red, dashed)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -236,20 +254,26 @@ def render(c: CoordFile, values: np.ndarray, label: str, title: str, target: Pat
     coll = PatchCollection(patches, cmap="viridis", edgecolor="k", linewidth=0.3)
     coll.set_array(np.asarray(values, float)[order])
     ax.add_collection(coll)
-    pad = r.max()
-    ax.set_xlim(u.min() - pad, u.max() + pad)
-    ax.set_ylim(v.min() - pad, v.max() + pad)
+    lo, hi = view_cell(c, periodic)
+    outlines = object_outlines(c, lo, hi)
+    corners = np.array([[(lo, hi)[(k >> a) & 1][a] for a in range(3)] for k in range(8)])
+    shown = np.vstack([x - r[:, None], x + r[:, None], corners, *outlines])
+    su, sv = shown @ right, shown @ up
+    pad = 0.02 * max(su.max() - su.min(), sv.max() - sv.min())
+    ax.set_xlim(su.min() - pad, su.max() + pad)
+    ax.set_ylim(sv.min() - pad, sv.max() + pad)
     ax.set_aspect("equal")
     ax.set_axis_off()
+    for line in outlines:
+        ax.plot(line @ right, line @ up, color="tab:red", linewidth=0.9, linestyle="--",
+                zorder=3)
     # the edges of the cell, for orientation
-    lo, hi = np.array(c.box[:3]), np.array(c.box[3:])
-    corners = np.array([[(lo, hi)[(k >> a) & 1][a] for a in range(3)] for k in range(8)])
     for a_ in range(8):
         for b_ in range(a_ + 1, 8):
             if bin(a_ ^ b_).count("1") == 1:
                 seg = corners[[a_, b_]]
                 ax.plot(seg @ right, seg @ up, color="0.5", linewidth=0.6, zorder=0)
-    fig.colorbar(coll, ax=ax, label=UNITS.get(label, label), shrink=0.8)
+    fig.colorbar(coll, ax=ax, label=colour_bar_label(c, label), shrink=0.8)
     ax.set_title(title, fontsize=11)
     fig.savefig(target, dpi=dpi)
     plt.close(fig)
@@ -265,8 +289,9 @@ def view(path: Path, prop: str, out_dir: Path | None = None, overwrite: bool = F
     for t in (xyz, png):
         if t.exists() and not overwrite:
             raise Dp3dInputError("exists; refusing to overwrite it (use --overwrite)", str(t))
-    write_xyz(c, values, name, xyz)
-    render(c, values, name, f"{path.name}: {name}", png)
+    periodic, _ = periodicity(path)
+    write_xyz(c, values, name, xyz, periodic)
+    render(c, values, name, f"{path.name}: {name}", png, periodic=periodic)
     return [xyz, png]
 
 
@@ -298,7 +323,18 @@ def run(args: list[str], overwrite: bool) -> str:
                              + " ".join("-" + p for p in PROPERTIES))
     written = animate(files[0], props[0], overwrite) if anim else view(files[0], props[0],
                                                                         None, overwrite)
-    return "wrote " + " ".join(str(w) for w in written)
+    said = "wrote " + " ".join(str(w) for w in written)
+    alone = None if anim else displacement_without_reference(files[0], props[0])
+    return f"{alone}\n{said}" if alone else said
+
+
+def displacement_without_reference(path: Path, prop: str) -> str | None:
+    """-disp of a _coord that is the first (or only) one of its folder: all zeros."""
+    if prop.startswith("disp") and _first_coord(path).resolve() == path.resolve():
+        return (f"warning: -{prop}: {path.name} is the first _coord file of its folder, "
+                "so every displacement is zero (displacements are measured from the "
+                "folder's first _coordNNNN file)")
+    return None
 
 
 def vdp3d_main(argv: list[str] | None = None) -> int:

@@ -92,12 +92,20 @@ def test_lmp_in_follows_the_same_trajectory(example_copy, tmp_path):
     assert log.count("Loop time") == 3 and log.count("MPI task timing breakdown") == 1
     assert float(line.split()[-1]) == pytest.approx(final_driver["density"], rel=1e-12)
     # dumps back to _coord files: positions and radii to the printed precision
-    dumps = sorted((moved / "dumps").glob("coord.*.lammpstrj"))
+    dumps = sorted((moved / "dumps").glob("coord.*.lammpsdump"))
+    # one numbered sequence for OVITO's wildcard, the last step's dump in it
+    assert (moved / "dumps" / f"coord.{int(final_driver['timestep'])}.lammpsdump") in dumps
     written = dumps_to_coords(dumps, tmp_path / "coords")
     assert len(written) == len(dumps)
-    frame = read_dump(moved / "dumps" / "coord.0.lammpstrj")[0]
-    # the dump names each particle's dp3D material (LAMMPS type = material + 1)
+    frame = read_dump(moved / "dumps" / "coord.0.lammpsdump")[0]
+    # the dump names each particle's dp3D material (LAMMPS type = material + 1), in a
+    # number column and as the element name OVITO gives the type
     assert frame.columns["material"] == [t - 1 for t in frame.columns["type"]]
+    rows = (moved / "dumps" / "coord.0.lammpsdump").read_text().splitlines()
+    assert rows[8].split()[2:] == ["id", "type", "element", "material", "x", "y", "z",
+                                   "radius"]
+    assert {r.split()[2] for r in rows[9:]} == {f"material_{int(m)}"
+                                                for m in frame.columns["material"]}
     first = read_coord(written[0])
     ids = [int(v) for v in frame.columns["id"]]
     for k, i in enumerate(ids):
