@@ -19,6 +19,8 @@ import numpy as np
 
 from dp3d_lmp.translators.errors import Dp3dInputError
 
+from .own_files import PNG_METADATA, check_replaceable, mark_gif
+
 DATA_FILES = ("tstress", "zave", "cstatus", "object")
 # dp3D spelling -> (column, factor, axis label)
 ALIASES = {
@@ -37,7 +39,7 @@ ALIASES = {
 X_LABELS = ("dens", "dgeom", "epsx", "epsy", "epsz", "time_s", "time_h", "time_y", "timestep",
             "p")
 UNITS = {"sig": "Pa", "pressure": "Pa", "time": "s", "dt": "s", "epsvdot": "1/s",
-         "kin_energy": "J", "force": "N"}
+         "kin_energy": "J", "force": "N", "fx_": "N", "fy_": "N", "fz_": "N"}
 
 
 @dataclass
@@ -272,9 +274,11 @@ def histogram(coord_file: Path, label: str):
     from .info import periodicity
     from .packing import coordination
 
-    if label != "z":
-        raise Dp3dInputError(f"unknown histogram label -{label}; valid: -z")
+    if label not in ("z", "a"):
+        raise Dp3dInputError(f"unknown histogram label -{label}; valid: -z -a")
     c = read_coord(coord_file)
+    if label == "a":
+        return _contact_size_histogram(coord_file, c, plt)
     z = coordination(c, periodicity(coord_file)[0])
     fig, ax = plt.subplots(figsize=(8, 5.5), dpi=110)
     ax.hist(z, bins=np.arange(z.max() + 2) - 0.5,
@@ -284,6 +288,71 @@ def histogram(coord_file: Path, label: str):
     ax.legend(fontsize=11)
     fig.tight_layout()
     return fig
+
+
+def expand_groups(labels: list[str], tables: dict[str, dict[str, np.ndarray]]) -> list[str]:
+    """ddp3D's group labels (dp3D 3.6's ddp3D script): -sig is -sigxx -sigyy -sigzz, and
+    -forcex (-forcey, -forcez) the x force on each object of the object file."""
+    out: list[str] = []
+    for k, name in enumerate(labels):
+        if k and name == "sig":
+            out += ["sigxx", "sigyy", "sigzz"]
+        elif k and re.fullmatch(r"force[xyz]", name):
+            columns = [c for c in tables.get("object", {}) if re.fullmatch(
+                rf"f{name[-1]}_\d+", c)]
+            if not columns:
+                raise Dp3dInputError(f"-{name}: the forces on the objects come from the "
+                                     "object file, which a run writes when its packing has "
+                                     "objects; this run has none")
+            out += [dp3d_label(c) for c in columns]
+        else:
+            out.append(name)
+    return out
+
+
+def ddp3d_help(folder: Path) -> str:
+    """ddp3D -help (guide 3.5): the synopsis, the x labels and the data types."""
+    try:
+        xs = valid_x_labels(load_run(folder))
+        where = f"in {folder.resolve()}"
+    except Dp3dInputError:
+        xs, where = list(X_LABELS), "(no run output here: every x label ddp3d knows)"
+    return "\n".join([
+        "usage: ddp3d [-tag|-spy|-histo] -X -Y1 -Y2 ... [xrange/min:max/] [yrange/min:max/] "
+        "[anim]   (guide 3.5; in a run's output folder, or --dir FOLDER)",
+        f"valid x labels {where}: " + " ".join("-" + n for n in xs),
+        "ddp3d -X lists the y labels; ddp3d -tag, ddp3d -spy list the labels of the _tag and "
+        "_spy files; ddp3d -histo -z FILE and -histo -a FILE draw histograms of a _coord file",
+        "group labels: -sig (-sigxx -sigyy -sigzz), -forcex|y|z (the object file's forces)"])
+
+
+def _contact_size_histogram(coord_file: Path, c, plt):
+    """ddp3D -histo -a (guide 2.3, Fig. 5b): the contacts' radii a over the particles' mean
+    radius, from the run's contact law on this configuration."""
+    from .view import contact_rows
+
+    rows = contact_rows(coord_file, c, "-histo -a")
+    if not len(rows):
+        raise Dp3dInputError("no contact in this packing: no contact size to plot",
+                             str(coord_file))
+    s = read_length_scale(coord_file)
+    ratio = rows[:, 3] / (s * c.computed_mean_radius())
+    fig, ax = plt.subplots(figsize=(8, 5.5), dpi=110)
+    ax.hist(ratio, bins=30, label=f"file {coord_file.name}: {len(rows)} contacts, mean "
+            f"{ratio.mean():.4f}")
+    ax.set_xlabel("contact radius a / mean particle radius (-)", fontsize=12)
+    ax.set_ylabel("number of contacts", fontsize=12)
+    ax.legend(fontsize=11)
+    fig.tight_layout()
+    return fig
+
+
+def read_length_scale(coord_file: Path) -> float:
+    """Metres per length unit of the run's files (its lammps/dp3d_case.json)."""
+    import json
+
+    meta = coord_file.parent / "lammps" / "dp3d_case.json"
+    return float(json.loads(meta.read_text())["length_scale_to_m"])
 
 
 def run(args: list[str], folder: Path, out: Path | None, overwrite: bool) -> str:
@@ -302,9 +371,17 @@ def run(args: list[str], folder: Path, out: Path | None, overwrite: bool) -> str
             yr = _range(a)
         else:
             files.append(a)
+    if labels[:1] == ["help"]:
+        return ddp3d_help(folder)
+    from .guide_tools import refusal
+
+    for name in labels:
+        refused = refusal("ddp3D", name)
+        if refused:
+            raise refused
     if labels and labels[0] == "histo":
         if len(labels) != 2 or len(files) != 1:
-            raise Dp3dInputError("expected: -histo -z COORDFILE")
+            raise Dp3dInputError("expected: -histo -z COORDFILE or -histo -a COORDFILE")
         fig = histogram(Path(files[0]), labels[1])
         target = out or Path(files[0]).with_name(f"histo_{labels[1]}_{Path(files[0]).name}.png")
     elif labels and labels[0] in ("tag", "spy"):
@@ -327,18 +404,17 @@ def run(args: list[str], folder: Path, out: Path | None, overwrite: bool) -> str
                 "-" + n for n in valid_y_labels(tables))
         if files:
             raise Dp3dInputError(f"unexpected argument '{files[0]}'")
+        labels = expand_groups(labels, tables)
         fig = curves(folder, labels, xr, yr)
         target = out or folder / ("plot_" + "_".join(labels) + ".png")
         if anim:
             target = target.with_suffix(".gif")
-            if target.exists() and not overwrite:
-                raise Dp3dInputError("exists; refusing to overwrite it (use --overwrite)",
-                                     str(target))
+            check_replaceable(target, overwrite)
             frames = animate(fig, folder, labels, target)
+            mark_gif(target)
             return f"wrote {target} ({frames} frames, one per _coord file)"
-    if target.exists() and not overwrite:
-        raise Dp3dInputError("exists; refusing to overwrite it (use --overwrite)", str(target))
-    fig.savefig(target)
+    check_replaceable(target, overwrite)
+    fig.savefig(target, metadata=PNG_METADATA)
     return f"wrote {target}"
 
 

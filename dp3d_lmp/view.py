@@ -30,12 +30,13 @@ from dp3d_lmp.translators.large_dens import object_bounded_axes, static_cell_wal
 
 from .info import periodicity
 from .outlines import object_outlines, view_cell
+from .own_files import MARK, PNG_METADATA, XYZ_MARK, check_replaceable
 from .packing import box_size, coordination
 
 STRESS = ("sigxx", "sigyy", "sigzz", "sigxy", "sigxz", "sigyz")
-PROPERTIES = ("z", "disp", "dispx", "dispy", "dispz", "force", "radius", *STRESS, "press",
-              "dens")
-UNITS = {"max_normal_force": "max normal force (N)",
+PROPERTIES = ("i", "object", "z", "disp", "dispx", "dispy", "dispz", "force", "radius", *STRESS,
+              "press", "dens")
+UNITS = {"max_normal_force": "max normal force (N)", "material": "material",
          "coordination": "coordination (contacts)", "pressure": "pressure (Pa)",
          "voronoi_density": "local (Voronoi) relative density (-)",
          **{f"sig_{c}": f"sigma_{c} (Pa)" for c in ("xx", "yy", "zz", "xy", "xz", "yz")}}
@@ -61,6 +62,8 @@ def particle_property(path: Path, name: str) -> tuple[np.ndarray, str]:
         return coordination(c, periodic), "coordination"
     if name == "radius":
         return np.array([p.radius for p in c.particles]), "radius"
+    if name in ("i", "object"):     # vdp3D -i: the packing; -object: with its objects
+        return np.array([p.material for p in c.particles], dtype=int), "material"
     if name.startswith("disp"):
         ref = read_coord(_first_coord(path))
         if ref.n_particles != c.n_particles:
@@ -142,10 +145,14 @@ def write_voronoi_densities(path: Path, overwrite: bool = False) -> Path:
 
     if MPI.COMM_WORLD.Get_rank() != 0:
         return target                    # rank 0 writes
+    target.write_text(voronoi_dens_text(path, dens))
+    return target
+
+
+def voronoi_dens_text(path: Path, dens: np.ndarray) -> str:
     lines = [f"# local relative density (radical Voronoi cells) of the particles of {path.name}"]
     lines += [f"{k + 1:8d} {d:.12e}" for k, d in enumerate(dens)]
-    target.write_text("\n".join(lines) + "\n")
-    return target
+    return "\n".join(lines) + "\n"
 
 
 def _particle_stress(path: Path, c: CoordFile, name: str) -> tuple[np.ndarray, str]:
@@ -162,9 +169,20 @@ def _particle_stress(path: Path, c: CoordFile, name: str) -> tuple[np.ndarray, s
 
 
 def _max_normal_force(path: Path, c: CoordFile) -> np.ndarray:
-    """The run's own contact law, evaluated by LAMMPS and pair dp3d on this configuration
-    (no second copy of the laws here). Plastified contacts count as loading: a _coord
-    file has no contact history."""
+    """The largest normal force on each particle (vdp3D -force)."""
+    rows = contact_rows(path, c, "-force")
+    out = np.zeros(c.n_particles)
+    for row in rows:
+        for t in (int(row[0]), int(row[1])):
+            out[t - 1] = max(out[t - 1], row[4])
+    return out
+
+
+def contact_rows(path: Path, c: CoordFile, asked: str) -> np.ndarray:
+    """compute dp3d/contacts' rows (i j delta a N ..., SI units) for this configuration:
+    the run's own contact law, evaluated by LAMMPS and pair dp3d (no second copy of the
+    laws here). Plastified contacts count as loading: a _coord file has no contact
+    history."""
     from mpi4py import MPI  # noqa: F401  (before lammps)
 
     import lammps
@@ -175,7 +193,7 @@ def _max_normal_force(path: Path, c: CoordFile) -> np.ndarray:
     folder = path.parent / "lammps"
     meta = folder / "dp3d_case.json"
     if not meta.is_file():
-        raise Dp3dInputError("-force needs the run's output folder (lammps/dp3d_case.json "
+        raise Dp3dInputError(f"{asked} needs the run's output folder (lammps/dp3d_case.json "
                              "beside the _coord file) to know the contact law", str(path))
     s = json.loads(meta.read_text())["length_scale_to_m"]
     lmp = lammps.lammps(cmdargs=["-screen", "none", "-log", "none", "-var", "dp3d_dir",
@@ -195,11 +213,7 @@ def _max_normal_force(path: Path, c: CoordFile) -> np.ndarray:
         rows = np.zeros((0, n)) if rows is None else np.array(rows).reshape(-1, n)
     finally:
         lmp.close()
-    out = np.zeros(c.n_particles)
-    for row in rows:
-        for t in (int(row[0]), int(row[1])):
-            out[t - 1] = max(out[t - 1], row[4])
-    return out
+    return rows
 
 
 def colour_bar_label(c: CoordFile, label: str) -> str:
@@ -221,7 +235,8 @@ def write_xyz(c: CoordFile, values: np.ndarray, name: str, target: Path,
     lines = [str(c.n_particles),
              f'Lattice="{size[0]:.12e} 0 0 0 {size[1]:.12e} 0 0 0 {size[2]:.12e}" '
              f'Origin="{lo[0]:.12e} {lo[1]:.12e} {lo[2]:.12e}" '
-             f"Properties=species:S:1:pos:R:3:radius:R:1:{name}:{kind}:1 pbc=\"{pbc}\""]
+             f"Properties=species:S:1:pos:R:3:radius:R:1:{name}:{kind}:1 pbc=\"{pbc}\" "
+             f"{XYZ_MARK}"]
     for p, v in zip(c.particles, values, strict=True):
         val = f"{int(v)}" if kind == "I" else f"{v:.12e}"
         lines.append(f"{p.label} {p.x:.12e} {p.y:.12e} {p.z:.12e} {p.radius:.12e} {val}")
@@ -275,7 +290,7 @@ def render(c: CoordFile, values: np.ndarray, label: str, title: str, target: Pat
                 ax.plot(seg @ right, seg @ up, color="0.5", linewidth=0.6, zorder=0)
     fig.colorbar(coll, ax=ax, label=colour_bar_label(c, label), shrink=0.8)
     ax.set_title(title, fontsize=11)
-    fig.savefig(target, dpi=dpi)
+    fig.savefig(target, dpi=dpi, metadata=PNG_METADATA)
     plt.close(fig)
 
 
@@ -287,12 +302,17 @@ def view(path: Path, prop: str, out_dir: Path | None = None, overwrite: bool = F
     xyz = folder / f"{path.name}_{prop}.xyz"
     png = folder / f"{path.name}_{prop}.png"
     for t in (xyz, png):
-        if t.exists() and not overwrite:
-            raise Dp3dInputError("exists; refusing to overwrite it (use --overwrite)", str(t))
+        check_replaceable(t, overwrite)
     periodic, _ = periodicity(path)
     write_xyz(c, values, name, xyz, periodic)
     render(c, values, name, f"{path.name}: {name}", png, periodic=periodic)
-    return [xyz, png]
+    written = [xyz, png]
+    dens_file = path.with_name(f"{path.name}_voronoi_dens")
+    if prop == "dens" and out_dir is None and not dens_file.exists():
+        # as vdp3D -dens (guide 3.1.10): the file large_dens reads beside its packing
+        dens_file.write_text(voronoi_dens_text(path, values))
+        written.append(dens_file)
+    return written
 
 
 def animate(folder: Path, prop: str, overwrite: bool = False) -> list[Path]:
@@ -304,10 +324,10 @@ def animate(folder: Path, prop: str, overwrite: bool = False) -> list[Path]:
         raise Dp3dInputError("no _coordNNNN file", str(folder))
     pngs = [view(c, prop, folder, overwrite)[1] for c in coords]
     gif = folder / f"anim_{prop}.gif"
-    if gif.exists() and not overwrite:
-        raise Dp3dInputError("exists; refusing to overwrite it (use --overwrite)", str(gif))
+    check_replaceable(gif, overwrite)
     frames = [Image.open(p).convert("P") for p in pngs]
-    frames[0].save(gif, save_all=True, append_images=frames[1:], duration=500, loop=0)
+    frames[0].save(gif, save_all=True, append_images=frames[1:], duration=500, loop=0,
+                   comment=MARK.encode())
     return [*pngs, gif]
 
 
@@ -317,6 +337,19 @@ def run(args: list[str], overwrite: bool) -> str:
     args = [a for a in args if a != "-anim"]
     props = [a[1:] for a in args if a.startswith("-")]
     files = [Path(a) for a in args if not a.startswith("-")]
+    from .guide_tools import refusal
+
+    for prop in props:
+        refused = refusal("vdp3D", prop)
+        if refused:
+            raise refused
+    if props in (["help"], ["h"]) or not args:
+        return ("usage: vdp3d [-anim] -PROPERTY FILE (a _coord file, or with -anim a run's "
+                "output folder, the current one by default); properties: "
+                + " ".join("-" + p for p in PROPERTIES))
+    if anim:                 # vdp3D -anim: the _coord files of the current folder, as -i
+        props = props or ["i"]
+        files = files or [Path(".")]
     if len(props) != 1 or len(files) != 1:
         raise Dp3dInputError("expected: [-anim] -PROPERTY FILE (a _coord file, or with -anim "
                              "a run's output folder); properties: "

@@ -76,6 +76,9 @@ def test_cli_lists_labels_and_writes_a_png(run_output, tmp_path):
 
     img = mpimg.imread(png)
     assert img.shape[0] > 400 and img.shape[1] > 600 and img.std() > 0.01   # not blank
+    out = ddp3d("-dens", "-sigzz", "-sigxx", "-o", str(png))      # our own PNG: replaced
+    assert out.returncode == 0, out.stdout + out.stderr
+    png.write_bytes(b"not ours")
     out = ddp3d("-dens", "-sigzz", "-sigxx", "-o", str(png))
     assert out.returncode == 1 and "refusing to overwrite" in out.stderr
 
@@ -164,7 +167,7 @@ def test_view_force_and_displacement(run_output, tmp_path):
     assert np.all(first == 0)                              # from the first _coord itself
     with pytest.raises(Dp3dInputError, match="not supported yet: -class"):
         particle_property(last, "class")
-    with pytest.raises(Dp3dInputError, match="unknown property -foo; valid: -z"):
+    with pytest.raises(Dp3dInputError, match="unknown property -foo; valid: -i -object -z"):
         particle_property(last, "foo")
 
 
@@ -334,13 +337,16 @@ def test_view_local_voronoi_density(run_output, tmp_path):
     assert out.returncode == 0, out.stdout + out.stderr
     xyz = (tmp_path / f"{last.name}_dens.xyz").read_text().splitlines()
     assert "voronoi_density:R:1" in xyz[1]
-    # dp3d-lmp voronoi writes the same densities into FILE_voronoi_dens
-    out = subprocess.run([str(BIN / "dp3d-lmp"), "voronoi", str(tmp_path / last.name)],
-                         capture_output=True, text=True, timeout=300)
-    assert out.returncode == 0, out.stdout + out.stderr
-    rows = (tmp_path / f"{last.name}_voronoi_dens").read_text().splitlines()[1:]
-    assert [int(r.split()[0]) for r in rows] == list(range(1, c.n_particles + 1))
-    assert [float(r.split()[1]) for r in rows] == pytest.approx(list(dens), rel=1e-10)
+    # view -dens writes FILE_voronoi_dens too (vdp3D -dens, guide 3.1.10), and dp3d-lmp
+    # voronoi the same densities
+    for cmd in (None, ["voronoi", "--overwrite"]):
+        if cmd:
+            out = subprocess.run([str(BIN / "dp3d-lmp"), *cmd, str(tmp_path / last.name)],
+                                 capture_output=True, text=True, timeout=300)
+            assert out.returncode == 0, out.stdout + out.stderr
+        rows = (tmp_path / f"{last.name}_voronoi_dens").read_text().splitlines()[1:]
+        assert [int(r.split()[0]) for r in rows] == list(range(1, c.n_particles + 1))
+        assert [float(r.split()[1]) for r in rows] == pytest.approx(list(dens), rel=1e-10)
 
 
 @pytest.mark.scene
@@ -432,3 +438,47 @@ def test_commands_without_lammps_do_not_start_mpi(run_output, command):
                            capture_output=True, text=True, timeout=120)
     assert usage.returncode == 2 and "usage" in usage.stderr
     assert bad.returncode == 1 and "coordinate file not found" in bad.stderr
+
+
+def test_histo_a_is_the_hertz_contact_radius_over_the_mean_radius(run_output, tmp_path):
+    """ddp3D -histo -a (guide 2.3, Fig. 5b): each contact's radius from the run's law, here
+    Hertz's a = sqrt(R* delta) (guide eq. 2), independently recomputed from the overlaps."""
+    from dp3d_lmp.plot import run as plot_run
+    from dp3d_lmp.view import contact_rows
+
+    last = sorted(p for p in run_output.glob("_coord*") if p.name[6:].isdigit())[-1]
+    c = read_coord(last)
+    rows = contact_rows(last, c, "-histo -a")
+    mm = 1e-3
+    x = np.array([[p.x, p.y, p.z] for p in c.particles]) * mm
+    r = np.array([p.radius for p in c.particles]) * mm
+    size = (np.array(c.box[3:]) - np.array(c.box[:3])) * mm
+    i, j = rows[:, 0].astype(int) - 1, rows[:, 1].astype(int) - 1
+    d = x[i] - x[j]
+    d -= size * np.round(d / size)
+    delta = r[i] + r[j] - np.linalg.norm(d, axis=1)
+    rstar = r[i] * r[j] / (r[i] + r[j])
+    assert len(rows) > 100 and np.all(delta > 0)
+    assert np.allclose(rows[:, 3], np.sqrt(rstar * delta), rtol=1e-9, atol=0)
+    shutil.copy(last, tmp_path / last.name)
+    shutil.copytree(run_output / "lammps", tmp_path / "lammps")
+    said = plot_run(["-histo", "-a", str(tmp_path / last.name)], tmp_path, None, False)
+    assert said.startswith("wrote") and said.endswith(".png")
+
+
+def test_replotting_replaces_our_own_picture_only(run_output, tmp_path):
+    """ddp3D run twice writes its PNG again without --overwrite (the picture is ours: its
+    PNG says so); a file of the same name that we did not write is still refused."""
+    from dp3d_lmp.own_files import is_ours
+    from dp3d_lmp.plot import run as plot_run
+
+    folder = tmp_path / "out"
+    shutil.copytree(run_output, folder)
+    first = plot_run(["-dens", "-sig"], folder, None, False)
+    target = folder / "plot_dens_sigxx_sigyy_sigzz.png"     # -sig is the three (dp3D's)
+    assert first == f"wrote {target}" and is_ours(target)
+    assert plot_run(["-dens", "-sig"], folder, None, False) == first
+    target.write_bytes(b"someone's picture")
+    with pytest.raises(Dp3dInputError, match="not written by dp3d-lmp"):
+        plot_run(["-dens", "-sig"], folder, None, False)
+    assert plot_run(["-dens", "-sig"], folder, None, True) == first
