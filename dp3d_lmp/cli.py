@@ -83,16 +83,19 @@ def _parser() -> argparse.ArgumentParser:
     unit_help = ("length unit of a coordinate file without dp3D 3.6's column header: mm "
                  "(default, as dp3D reads it) or m; a 3.6 file's header names its unit (mm); "
                  "docs/units.md")
-    plastic_help = ("the two readings of guide eq. (6): --plastic-prefactor storakers "
-                    "(2^(1-M/2), what dp3D 3.6 computes, default) or printed (2^(1-M), the "
-                    "guide's text); --sigma-mixing storakers ((s1^-m + s2^-m)^(-1/m), dp3D "
-                    "3.6's, default) or printed ((1/s1+1/s2)^-1); docs/contact_laws.md")
+    plastic_help = {
+        "--plastic-prefactor": "guide eq. (6)'s prefactor: storakers (2^(1-M/2), what dp3D "
+                               "3.6 computes, default) or printed (2^(1-M), the guide's "
+                               "text); docs/contact_laws.md",
+        "--sigma-mixing": "guide eq. (6)'s sigma* of two materials: storakers ((s1^-m + "
+                          "s2^-m)^(-1/m), dp3D 3.6's, default) or printed ((1/s1+1/s2)^-1); "
+                          "docs/contact_laws.md"}
 
     def translation_options(sp: argparse.ArgumentParser) -> None:
         sp.add_argument("--length-unit", choices=("m", "mm"), default=None, help=unit_help)
-        for opt in ("--plastic-prefactor", "--sigma-mixing"):
+        for opt, text in plastic_help.items():
             sp.add_argument(opt, choices=("printed", "storakers"), default="storakers",
-                            help=plastic_help)
+                            help=text)
         sp.add_argument("--large-dens-slope", choices=("dp3d", "paper"), default="dp3d",
                         help="large_dens's loading slope, guide eq. (14): dp3d (2 S, as "
                              "printed and as dp3D 3.6 computes it, default) or paper (S, "
@@ -100,26 +103,31 @@ def _parser() -> argparse.ArgumentParser:
 
     r = sub.add_parser("run", help="translate CASE_DIR and run it (the default command)",
                        **_example("run"))
-    r.add_argument("case_dir", type=Path)
+    r.add_argument("case_dir", type=Path,
+                   help="the case's folder: its input_dp3D and the coordinate file it names")
     r.add_argument("--out", type=Path, help="output folder (default CASE_DIR/output)")
     r.add_argument("--overwrite", action="store_true", help="reuse a non-empty output folder")
     translation_options(r)
     t = sub.add_parser("translate", help="write the LAMMPS input of CASE_DIR",
                        **_example("translate"))
-    t.add_argument("case_dir", type=Path)
+    t.add_argument("case_dir", type=Path,
+                   help="the case's folder: its input_dp3D and the coordinate file it names")
     t.add_argument("-o", "--out", type=Path, help="folder (default CASE_DIR/lammps)")
     t.add_argument("--overwrite", action="store_true",
                    help="replace an in.dp3d that differs from the one this writes")
     translation_options(t)
     c = sub.add_parser("coord", help="convert LAMMPS dumps of our inputs to _coordNNNN files",
                        **_example("coord"))
-    c.add_argument("dumps", type=Path, nargs="+")
+    c.add_argument("dumps", type=Path, nargs="+",
+                   help="dump files of a translated folder (lammps/dumps/coord.*.lammpsdump)")
     c.add_argument("-o", "--out", type=Path, default=Path("."), help="folder for _coord files")
-    c.add_argument("--overwrite", action="store_true")
+    c.add_argument("--overwrite", action="store_true",
+                   help="replace _coordNNNN files already in the folder")
     g = sub.add_parser("gas", help="make the gas of particles of DIR/input_gas, like cdp3D -gas "
                        "(guide 2.1); e.g. dp3d-lmp gas examples/generate_gas_particles",
                        **_example("gas"))
-    g.add_argument("folder", type=Path, nargs="?", default=Path("."))
+    g.add_argument("folder", type=Path, nargs="?", default=Path("."),
+                   help="the folder of the input_gas file (default: the current folder)")
     g.add_argument("--overwrite", action="store_true", help="replace an existing file")
     pl = sub.add_parser(
         "plot", formatter_class=argparse.RawDescriptionHelpFormatter,
@@ -133,63 +141,69 @@ def _parser() -> argparse.ArgumentParser:
                "folder)")
     pl.add_argument("--dir", type=Path, default=Path("."), help="the run's output folder")
     pl.add_argument("-o", "--out", dest="png", type=Path, help="PNG file to write")
-    pl.add_argument("--overwrite", action="store_true", help="replace an existing PNG")
+    pl.add_argument("--overwrite", action="store_true",
+                    help="replace a file of that name that dp3d-lmp did not write (our own "
+                    "earlier pictures are replaced anyway)")
     pl.add_argument("labels", nargs=argparse.REMAINDER, help="-x -y1 -y2 ... [xrange/a:b/]")
     vw = sub.add_parser(
         "view", formatter_class=argparse.RawDescriptionHelpFormatter,
         help="picture and OVITO file of a _coord file coloured by a property, like vdp3D",
         description="Write FILE_PROP.xyz (extended XYZ for OVITO) and FILE_PROP.png. "
-                    "Properties: -z -disp -dispx -dispy -dispz -force -radius -sigxx -sigyy "
-                    "-sigzz -sigxy -sigxz -sigyz -press -dens.",
+                    "Properties: -i -object -z -disp -dispx -dispy -dispz -force -radius "
+                    "-sigxx -sigyy -sigzz -sigxy -sigxz -sigyz -press -dens.",
         epilog="examples:\n  dp3d-lmp view -z out/_coord0009\n"
                "  dp3d-lmp view -dispz out/_coord0009\n"
                "  dp3d-lmp view -anim -z out      (every _coord of the run, and a GIF)\n"
                "  vdp3d -force out/_coord0009")
-    vw.add_argument("--overwrite", action="store_true", help="replace existing pictures")
+    vw.add_argument("--overwrite", action="store_true",
+                    help="replace files of those names that dp3d-lmp did not write (our own "
+                    "earlier pictures are replaced anyway)")
     vw.add_argument("items", nargs=argparse.REMAINDER, help="[-anim] -PROPERTY FILE")
     for flag, verb in (("tag", "tagged"), ("spy", "spied")):
         fp = sub.add_parser(flag, help=f"FILE_{flag} with particles nn mm ... {verb}, like "
                             f"cdp3D -{flag}; e.g. dp3d-lmp {flag} p400 20 33",
                             **_example(flag))
-        fp.add_argument("file", type=Path)
+        fp.add_argument("file", type=Path, help="the coordinate file (never written to)")
         fp.add_argument("numbers", type=int, nargs="+", help="particle numbers (1-based)")
-        fp.add_argument("--overwrite", action="store_true")
+        fp.add_argument("--overwrite", action="store_true", help=f"replace an existing FILE_{flag}")
     mx = sub.add_parser("mixture", help="FILE_mixt: a random fraction of the particles made "
                         "of another material, like cdp3D -mixture (homogeneous); e.g. dp3d-lmp "
                         "mixture p400 --fraction 0.2 --material 2 --label ni",
                         **_example("mixture"))
-    mx.add_argument("file", type=Path)
+    mx.add_argument("file", type=Path, help="the coordinate file (never written to)")
     mx.add_argument("--fraction", type=float, required=True, help="number fraction, e.g. 0.2")
     mx.add_argument("--material", type=int, required=True, help="material index 0-9")
     mx.add_argument("--label", default="ni", help="particle label (guide 4.2), default ni")
     mx.add_argument("--seed", type=int, default=1, help="random seed, default 1")
-    mx.add_argument("--overwrite", action="store_true")
+    mx.add_argument("--overwrite", action="store_true", help="replace an existing FILE_mixt")
     rm = sub.add_parser("rmobj", help="FILE_rm without the objects, like cdp3D -rmobj",
                         **_example("rmobj"))
-    rm.add_argument("file", type=Path)
-    rm.add_argument("--overwrite", action="store_true")
+    rm.add_argument("file", type=Path, help="the coordinate file (never written to)")
+    rm.add_argument("--overwrite", action="store_true", help="replace an existing FILE_rm")
     bc = sub.add_parser("bc", help="FILE_bc: two planes normal to an axis, tangent to the "
                         "furthest particles, like cdp3D -bc", **_example("bc"))
-    bc.add_argument("file", type=Path)
+    bc.add_argument("file", type=Path, help="the coordinate file (never written to)")
     bc.add_argument("--axis", default="z", help="x, y or z (default z)")
     bc.add_argument("--gap", type=float, default=0.0, help="extra distance to the particles")
     bc.add_argument("--material", type=int, default=0, help="the planes' material, default 0")
-    bc.add_argument("--overwrite", action="store_true")
+    bc.add_argument("--overwrite", action="store_true", help="replace an existing FILE_bc")
     cc = sub.add_parser("cut_cyl", help="FILE_rm: the particles inside a cylinder (and outside "
                         "an inner one), with the cylinders as objects, like cdp3D -cut_cyl",
                         **_example("cut_cyl"))
-    cc.add_argument("file", type=Path)
+    cc.add_argument("file", type=Path, help="the coordinate file (never written to)")
     cc.add_argument("--radius", type=float, required=True, help="outer radius (file's unit)")
     cc.add_argument("--inner", type=float, default=0.0, help="inner radius, 0 for none")
     cc.add_argument("--axis", default="z", help="x, y or z (default z)")
     cc.add_argument("--material", type=int, default=0, help="the cylinders' material")
-    cc.add_argument("--overwrite", action="store_true")
+    cc.add_argument("--overwrite", action="store_true", help="replace an existing FILE_rm")
     sg = sub.add_parser("signal", help="ask a running case, by its output folder, to write its "
                         "result rows (write_log), a _coord with its _histc (write_coord), or "
                         "both and stop (clean_stop), like dp3D's -write_log, -write_coord, "
                         "-clean_stop (guide 7.2)", **_example("signal"))
     sg.add_argument("out", type=Path, help="the running case's output folder")
-    sg.add_argument("request", choices=("write_log", "write_coord", "clean_stop"))
+    sg.add_argument("request", choices=("write_log", "write_coord", "clean_stop"),
+                    help="write_log: the result rows now; write_coord: a _coord and its "
+                    "_histc now; clean_stop: both, then stop")
     jb = sub.add_parser("jobs", help="the cases running and those that ended lately, like "
                         "dp3D's mydp3D and lastdp3D (guide 7.2)", **_example("jobs"))
     jb.add_argument("--hours", type=float, default=24.0,
@@ -197,25 +211,27 @@ def _parser() -> argparse.ArgumentParser:
     vo = sub.add_parser("voronoi", help="FILE_voronoi_dens: each particle's local density in "
                         "the radical Voronoi tessellation, like vdp3D -dens",
                         **_example("voronoi"))
-    vo.add_argument("file", type=Path)
-    vo.add_argument("--overwrite", action="store_true")
+    vo.add_argument("file", type=Path, help="the coordinate file (never written to)")
+    vo.add_argument("--overwrite", action="store_true",
+                    help="replace an existing FILE_voronoi_dens")
     rs = sub.add_parser("ref_sphere", help="FILE_ref: a reference sphere centred on particle I "
                         "through particle J, like vdp3D -ref_sphere (docs/outputs.md)",
                         **_example("ref_sphere"))
     rr = sub.add_parser("ref_rect", help="FILE_ref: a reference slice with corners at particles "
                         "I and J, like vdp3D -ref_rect (docs/outputs.md)",
                         **_example("ref_rect"))
-    for q in (rs, rr):
-        q.add_argument("file", type=Path)
-        q.add_argument("i", type=int, help="particle number (1-based)")
-        q.add_argument("j", type=int, help="particle number (1-based)")
-        q.add_argument("--overwrite", action="store_true")
+    for q, i_is, j_is in ((rs, "the sphere's centre", "on the sphere"),
+                          (rr, "a corner of the slice", "at the opposite corner")):
+        q.add_argument("file", type=Path, help="the coordinate file (never written to)")
+        q.add_argument("i", type=int, help=f"the particle at {i_is} (number, 1-based)")
+        q.add_argument("j", type=int, help=f"the particle {j_is} (number, 1-based)")
+        q.add_argument("--overwrite", action="store_true", help="replace an existing FILE_ref")
     rr.add_argument("--normal", choices=("x", "y", "z"), required=True,
                     help="the axis normal to the slice")
     inf = sub.add_parser("info", help="numbers of a coordinate file, like cdp3D -info; e.g. "
                          "dp3d-lmp info examples/elastic_compaction/gas200",
                          **_example("info"))
-    inf.add_argument("file", type=Path)
+    inf.add_argument("file", type=Path, help="the coordinate file")
     inf.add_argument("--length-unit", choices=("m", "mm"), default=None, help=unit_help)
     return p
 

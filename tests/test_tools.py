@@ -482,3 +482,23 @@ def test_replotting_replaces_our_own_picture_only(run_output, tmp_path):
     with pytest.raises(Dp3dInputError, match="not written by dp3d-lmp"):
         plot_run(["-dens", "-sig"], folder, None, False)
     assert plot_run(["-dens", "-sig"], folder, None, True) == first
+
+
+def test_every_argument_has_its_own_help():
+    """--help describes each positional argument and option of every command, each with
+    its own text (two options shared one paragraph)."""
+    import argparse
+
+    from dp3d_lmp.cli import _parser
+
+    top = _parser()
+    sub = next(a for a in top._actions if isinstance(a, argparse._SubParsersAction))
+    assert set(sub.choices) >= {"run", "translate", "coord", "plot", "view", "signal"}
+    for name, parser in sub.choices.items():
+        helps = []
+        for action in parser._actions:
+            if isinstance(action, argparse._HelpAction):
+                continue
+            assert action.help, f"dp3d-lmp {name}: {action.dest} has no help"
+            helps.append(action.help)
+        assert len(helps) == len(set(helps)), f"dp3d-lmp {name}: a help text used twice"
