@@ -144,7 +144,7 @@ def run(case: Path) -> tuple[float, int, Path]:
     if out.returncode != 0:
         raise SystemExit(out.stdout + out.stderr)
     rows = (case / "output" / "tstress").read_text().splitlines()
-    steps = int(float(rows[-1].split()[0]))
+    steps = int(float(rows[-1].split()[rows[0].split().index("timestep")]))
     done.write_text(json.dumps({"wall": wall, "steps": steps}))
     return wall, steps, case / "output"
 

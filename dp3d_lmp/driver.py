@@ -23,13 +23,15 @@ from dp3d_lmp.translators.histc import DISPLACEMENT_HISTORY
 from dp3d_lmp.translators.histc import header as histc_header
 from dp3d_lmp.translators.lammps_input import CHUNK_KEYWORDS, RUN_CHUNK, Translation
 
+from . import dp3d_tables
 from .interrupts import RunControl
 from .progress import RECORD_KEY, Progress, StallWatch
 from .schedule import QUANTITY, Schedule
 from .writers import CSTATUS_COLUMNS, TSTRESS_COLUMNS, ZAVE_COLUMNS, ColumnFile, LogFile
 
 THERMO = ("step", "time", "dt", "v_dp3d_density", "v_dp3d_density_geom", "v_dp3d_eps_xx",
-          "v_dp3d_eps_yy", "v_dp3d_eps_zz", "v_dp3d_epsmax", "v_dp3d_epsvdot", "v_dp3d_sig_xx",
+          "v_dp3d_eps_yy", "v_dp3d_eps_zz", "v_dp3d_epsmax", "v_dp3d_epsvdot",
+          "v_dp3d_epsxdot", "v_dp3d_epsydot", "v_dp3d_epszdot", "v_dp3d_sig_xx",
           "v_dp3d_sig_yy", "v_dp3d_sig_zz", "v_dp3d_sig_xy", "v_dp3d_sig_xz", "v_dp3d_sig_yz",
           "v_dp3d_pressure", "c_dp3d_ke", "v_dp3d_ekin_norm", "v_dp3d_z", "v_dp3d_aoR",
           "c_dp3d_state[1]", "c_dp3d_state[5]", "c_dp3d_state[6]", "atoms")
@@ -127,6 +129,16 @@ def record_variables(keywords: tuple[str, ...], extra_names: dict[str, str] | No
     return out, commands
 
 
+def packing_constants(tr: Translation) -> dp3d_tables.PackingConstants:
+    """The radii (in microns, dp3D's C30rp(mic)) and counts the dp3D rows need."""
+    um = tr.meta["length_scale_to_m"] * 1.0e6
+    radii = [p.radius * um for p in tr.coord.particles]
+    mean = sum(radii) / len(radii)
+    deviation = math.sqrt(sum((r - mean) ** 2 for r in radii) / len(radii))
+    return dp3d_tables.PackingConstants(mean, deviation, len(radii),
+                                        len({p.material for p in tr.coord.particles}) == 1)
+
+
 def _record(lmp, variables: dict[str, str]) -> dict[str, float]:
     """The record of these variables at the end of a chunk (the computes are current
     there: LAMMPS evaluates its thermo output, however short, at the last step of every
@@ -178,10 +190,17 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
                 if cmd.startswith(("pair_", "fix ", "timestep", "boundary")):
                     log.line(f"  {cmd}")
             log.line("")
+            # dp3D 3.6's columns first (dp3d_tables.py), then ours
+            k = packing_constants(tr)
             files["tstress"] = ColumnFile(out_dir / "tstress",
-                                          TSTRESS_COLUMNS + tuple(extra_columns))
-            files["zave"] = ColumnFile(out_dir / "zave", ZAVE_COLUMNS)
-            files["cstatus"] = ColumnFile(out_dir / "cstatus", CSTATUS_COLUMNS)
+                                          TSTRESS_COLUMNS + tuple(extra_columns),
+                                          dp3d_tables.TSTRESS,
+                                          lambda r: dp3d_tables.tstress_values(r, k))
+            files["zave"] = ColumnFile(out_dir / "zave", ZAVE_COLUMNS, dp3d_tables.ZAVE,
+                                       lambda r: dp3d_tables.zave_values(r, k))
+            files["cstatus"] = ColumnFile(out_dir / "cstatus", CSTATUS_COLUMNS,
+                                          dp3d_tables.CSTATUS,
+                                          lambda r: dp3d_tables.cstatus_values(r, k))
             if objects:
                 files["object"] = ColumnFile(out_dir / "object", ("timestep", "time", "density",
                                                                   *objects.values()))

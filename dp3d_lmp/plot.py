@@ -36,6 +36,12 @@ ALIASES = {
     "p": ("pressure", 1.0e-6, "pressure (MPa)"),
     "z": ("z_mean", 1.0, "mean coordination"),
 }
+# the same quantities in dp3D 3.6's own columns (dp3d_tables.py), for dp3D's own files
+DP3D_ALIASES = {"dens": ("C1rou", 1.0), "dgeom": ("C23dgeom", 1.0), "epsx": ("C2epsx", 1.0),
+                "epsy": ("C3epsy", 1.0), "epsz": ("C4epsz", 1.0), "time_s": ("C6time(s)", 1.0),
+                "time_h": ("C7time(h)", 1.0), "timestep": ("C5istep", 1.0),
+                "p": ("C9pmean", 1.0), "z": ("C5zaver", 1.0)}
+DP3D_COLUMN = re.compile(r"C\d+(.*?)(\((.*)\))?")
 X_LABELS = ("dens", "dgeom", "epsx", "epsy", "epsz", "time_s", "time_h", "time_y", "timestep",
             "p")
 UNITS = {"sig": "Pa", "pressure": "Pa", "time": "s", "dt": "s", "epsvdot": "1/s",
@@ -69,6 +75,13 @@ def load_run(folder: Path) -> dict[str, dict[str, np.ndarray]]:
 
 def _column_series(col: str) -> Series:
     """A column as plotted: stresses in MPa (readable), the rest in the file's unit."""
+    m = DP3D_COLUMN.fullmatch(col)
+    if m:                 # dp3D's own columns are in dp3D's units: MPa, s, h, mJ, microns
+        name, unit = m.group(1), m.group(3) or ""
+        if name.startswith(("sig", "pmean", "q")):
+            unit = "MPa"
+        unit = {"mic": "microns"}.get(unit, unit)
+        return Series(col, 1.0, f"{name} ({unit})" if unit else name)
     unit = next((u for k, u in UNITS.items() if col.startswith(k)), "")
     if unit == "Pa":
         return Series(col, 1.0e-6, f"{col} (MPa)")
@@ -78,8 +91,19 @@ def _column_series(col: str) -> Series:
 def dp3d_label(col: str) -> str:
     """ddp3D's label of a column: underscores dropped, except in the composites' columns,
     which dp3D spells -sigzz_mat_1 (guide 3.6)."""
+    dp3d = DP3D_COLUMN.fullmatch(col)
+    if dp3d:              # dp3D's own: C13sigzz is -sigzz, C6time(s) is -time
+        return dp3d.group(1)
     m = re.fullmatch(r"sig_(\w\w)_mat_(\d+)", col)
     return f"sig{m.group(1)}_mat_{m.group(2)}" if m else col.replace("_", "")
+
+
+def _ours_first(columns: set[str]) -> list[str]:
+    """Our columns (SI, named) before dp3D's numbered ones, which repeat them in dp3D's
+    units: a label both have is ours."""
+    return sorted(c for c in columns if not DP3D_COLUMN.fullmatch(c)) + sorted(
+        (c for c in columns if DP3D_COLUMN.fullmatch(c)),
+        key=lambda c: (int(re.match(r"C(\d+)", c).group(1)), c))
 
 
 def series_for(name: str, tables: dict[str, dict[str, np.ndarray]]) -> Series:
@@ -87,33 +111,56 @@ def series_for(name: str, tables: dict[str, dict[str, np.ndarray]]) -> Series:
     if name in ALIASES and ALIASES[name][0] in columns:
         col, f, label = ALIASES[name]
         return Series(col, f, label)
-    for col in sorted(columns):
+    if name in DP3D_ALIASES and DP3D_ALIASES[name][0] in columns:    # dp3D's own file
+        col, f = DP3D_ALIASES[name]
+        unit = "MPa" if name == "p" else ""
+        label = ALIASES[name][2].split(" (")[0] + (f" ({unit})" if unit else "")
+        if name in ("time_s", "time_h"):
+            label = ALIASES[name][2]
+        return Series(col, f, label)
+    for col in _ours_first(columns):
         if dp3d_label(col) == name or col == name:
             return _column_series(col)
     raise Dp3dInputError(f"unknown label -{name}; valid labels: " + " ".join(
         "-" + n for n in valid_y_labels(tables)))
 
 
+def _has(name: str, columns: set[str]) -> bool:
+    return ALIASES[name][0] in columns or (name in DP3D_ALIASES
+                                          and DP3D_ALIASES[name][0] in columns)
+
+
 def valid_x_labels(tables: dict[str, dict[str, np.ndarray]]) -> list[str]:
     columns = {c for t in tables.values() for c in t}
-    return [n for n in X_LABELS if ALIASES[n][0] in columns]
+    return [n for n in X_LABELS if _has(n, columns)]
 
 
 def valid_y_labels(tables: dict[str, dict[str, np.ndarray]]) -> list[str]:
-    out = [n for n, (c, _, _) in ALIASES.items() if n not in X_LABELS or n == "p"]
-    out = [n for n in out if any(ALIASES[n][0] in t for t in tables.values())]
-    for t in tables.values():
-        for c in t:
-            lab = dp3d_label(c)
-            if lab not in out and c != "timestep":
-                out.append(lab)
+    columns = {c for t in tables.values() for c in t}
+    out = [n for n in ALIASES if (n not in X_LABELS or n == "p") and _has(n, columns)]
+    for c in _ours_first(columns):
+        lab = dp3d_label(c)
+        if lab not in out and c not in ("timestep", "C5istep"):
+            out.append(lab)
     return out
 
 
+def row_keys(tables: list[dict[str, np.ndarray]]) -> list[np.ndarray]:
+    """What joins the rows of several files: the time step where every file has it (ours),
+    else the row number (dp3D's own zave and cstatus have no step column; their rows are
+    tstress's, one per output)."""
+    if all("timestep" in t for t in tables):
+        return [t["timestep"] for t in tables]
+    if all("C5istep" in t for t in tables):
+        return [t["C5istep"] for t in tables]
+    return [np.arange(len(next(iter(t.values())))) for t in tables]
+
+
 def _values(s: Series, tables: dict[str, dict[str, np.ndarray]], steps: np.ndarray) -> np.ndarray:
-    for t in tables.values():
+    listed = list(tables.values())
+    for t, keys in zip(listed, row_keys(listed), strict=True):
         if s.column in t:
-            index = {int(v): k for k, v in enumerate(t["timestep"])}
+            index = {int(v): k for k, v in enumerate(keys)}
             return np.array([t[s.column][index[int(v)]] for v in steps]) * s.factor
     raise AssertionError(s.column)
 
@@ -144,9 +191,11 @@ def curves(folder: Path, labels: list[str], xrange: tuple[float, float] | None =
     ys = [series_for(n, tables) for n in labels[1:]]
     # the rows that every needed file shares (tstress, zave and cstatus share time steps)
     needed = [t for t in tables.values() if any(s.column in t for s in (xs, *ys))]
-    steps = needed[0]["timestep"]
-    for t in needed[1:]:
-        steps = np.intersect1d(steps, t["timestep"])
+    keys = row_keys(needed)
+    steps = keys[0]
+    for k in keys[1:]:
+        steps = np.intersect1d(steps, k)
+    tables = {str(i): t for i, t in enumerate(needed)}
     x = _values(xs, tables, steps)
     fig, ax = plt.subplots(figsize=(8, 5.5), dpi=110)
     for s in ys:

@@ -3,8 +3,11 @@
 from __future__ import annotations
 
 import datetime
+from collections.abc import Callable
 from pathlib import Path
 from typing import TextIO
+
+from .dp3d_tables import dp3d_header, dp3d_row
 
 TSTRESS_COLUMNS = ("timestep", "time", "dt", "density", "density_geom", "eps_xx", "eps_yy",
                    "eps_zz", "sig_xx", "sig_yy", "sig_zz", "sig_xy", "sig_xz", "sig_yz",
@@ -16,12 +19,18 @@ CSTATUS_COLUMNS = ("timestep", "time", *CONTACT_STATUSES)
 
 
 class ColumnFile:
-    """A dp3D-style table: one header line of labels, then one row per output increment."""
+    """A dp3D-style table: one header line of labels, then one row per output increment.
+    With dp3d_columns (dp3d_tables.py), dp3D 3.6's own columns come first on each line,
+    their values from dp3d_values(record), then ours."""
 
-    def __init__(self, path: Path, columns: tuple[str, ...]):
+    def __init__(self, path: Path, columns: tuple[str, ...],
+                 dp3d_columns: tuple[str, ...] = (),
+                 dp3d_values: Callable[[dict[str, float]], dict[str, float]] | None = None):
         self.columns = columns
+        self.dp3d_columns, self.dp3d_values = dp3d_columns, dp3d_values
         self.fh: TextIO = path.open("w")
-        self.fh.write(" ".join(f"{c:>20s}" for c in columns) + "\n")
+        lead = dp3d_header(dp3d_columns) + " " if dp3d_columns else ""
+        self.fh.write(lead + " ".join(f"{c:>20s}" for c in columns) + "\n")
 
     def row(self, values: dict[str, float]) -> None:
         cells = []
@@ -29,7 +38,10 @@ class ColumnFile:
             v = values[c]
             integer = c in INTEGER_COLUMNS or c in CONTACT_STATUSES
             cells.append(f"{int(v):20d}" if integer else f"{v:20.12e}")
-        self.fh.write(" ".join(cells) + "\n")
+        lead = ""
+        if self.dp3d_columns and self.dp3d_values is not None:
+            lead = dp3d_row(self.dp3d_columns, self.dp3d_values(values)) + " "
+        self.fh.write(lead + " ".join(cells) + "\n")
         self.fh.flush()
 
     def close(self) -> None:

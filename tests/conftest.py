@@ -59,3 +59,18 @@ def assert_halted_at(rows: list[dict[str, float]], target: float, key: str = "de
     early (another reason) nor ran on past the target."""
     assert len(rows) >= 2, rows
     assert rows[-1][key] >= target > rows[-2][key], (rows[-2][key], rows[-1][key], target)
+
+
+@pytest.fixture(scope="session")
+def run_output(tmp_path_factory):
+    """examples/elastic_compaction run once by dp3d-lmp: its output folder (tests may add
+    files to it, never change the run's own)."""
+    import subprocess
+
+    case = tmp_path_factory.mktemp("run") / "case"
+    shutil.copytree(EXAMPLES / "elastic_compaction", case,
+                    ignore=shutil.ignore_patterns("output", "lammps"))
+    out = subprocess.run([str(BIN / "dp3d-lmp"), str(case)], capture_output=True, text=True,
+                         timeout=600)
+    assert out.returncode == 0, out.stdout + out.stderr
+    return case / "output"

@@ -58,7 +58,7 @@ def test_a_signal_stops_the_run_cleanly_and_it_restarts(example_copy, tmp_path, 
     assert histc.exists() and f"wrote {histc.name}" in log
     step = int(re.search(r"stopped by \w+ at step (\d+)", log).group(1))
     assert f"wrote {last.name} at step {step}" in log
-    assert int(float((out / "tstress").read_text().splitlines()[-1].split()[0])) == step
+    assert int(read_rows(out / "tstress")[-1]["timestep"]) == step
     # the restart: the last _coord and its _histc as a new case's coordinate file
     again = tmp_path / "again"
     again.mkdir()

@@ -18,17 +18,6 @@ ROOT = Path(__file__).resolve().parents[1]
 BIN = Path(sys.executable).parent
 
 
-@pytest.fixture(scope="module")
-def run_output(tmp_path_factory):
-    case = tmp_path_factory.mktemp("run") / "case"
-    shutil.copytree(ROOT / "examples" / "elastic_compaction", case,
-                    ignore=shutil.ignore_patterns("output", "lammps"))
-    out = subprocess.run([str(BIN / "dp3d-lmp"), str(case)], capture_output=True, text=True,
-                         timeout=600)
-    assert out.returncode == 0, out.stdout + out.stderr
-    return case / "output"
-
-
 @pytest.mark.scene
 def test_plotted_data_are_the_file_columns(run_output):
     fig = curves(run_output, ["dens", "sigzz", "p"])

@@ -594,6 +594,9 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         "variable dp3d_epsmax equal ternary(v_dp3d_epsmax_xy>abs(v_dp3d_eps_zz),v_dp3d_epsmax_xy,"
         "abs(v_dp3d_eps_zz))",
         "variable dp3d_epsvdot equal " + ("f_dp3d_box[4]" if loading else "0.0"),
+        # the strain rates as applied (tstress's C20epsxdot ...)
+        *[f"variable dp3d_eps{a}dot equal " + (f"f_dp3d_box[{k + 1}]" if loading else "0.0")
+          for k, a in enumerate("xyz")],
     ]
     refs = stress_references(planes) if "stress_ref" in case.flags("general key words") else {}
     for name, k in _SIGMA.items():

@@ -1,0 +1,138 @@
+"""dp3D 3.6's own columns of tstress, zave and cstatus (guide section 5; the layout read
+off dp3D 3.6's files, docs/outputs.md): numbered names, dp3D's order and units (stresses
+in MPa, compression negative, the mean pressure positive; times in s and h; energies in
+mJ; radii in microns), Fortran E formats. dp3d-lmp's own columns (SI units, named) follow
+them on the same line, so that a dp3D user's scripts, which count columns, read dp3D's,
+and dp3d-lmp's tools and tests read theirs by name.
+
+What dp3d-lmp cannot fill yet is written as dp3D writes an unused column, zero
+(UNFILLED, listed in docs/outputs.md)."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from dp3d_lmp.translators.fortran import format_e
+
+TSTRESS = ("C1rou", "C2epsx", "C3epsy", "C4epsz", "C5istep", "C6time(s)", "C7time(h)",
+           "C8elast_energy(mJ)", "C9pmean", "C10q(Mises)", "C11sigxx", "C12sigyy",
+           "C13sigzz", "C14sigxy", "C15sigxz", "C16sigyx", "C17sigyz", "C18sigzx",
+           "C19sigzy", "C20epsxdot", "C21epsydot", "C22epszdot", "C23epsvdot", "C24Ddot",
+           "C25kin_n", "C26kin_mJ", "C27dt(s)", "C28ferror", "C29Temp(C)", "C30rp(mic)",
+           "C31sigxx_0", "C32sigyy_0", "C33sigzz_0", "C34sigxx_1", "C35sigyy_1",
+           "C36sigzz_1", "C37sigxx_2", "C38sigyy_2", "C39sigzz_2")
+ZAVE = ("C1rou", "C2epsx", "C3epsy", "C4epsz", "C5zaver", "C6z11", "C7z12", "C8z21", "C9z22",
+        "C10zclumps", "C11ameanoR", "C12%kelastu", "C13%ktensile", "C14ksnap", "C15%stick",
+        "C16ao2rpeq", "C17ao2rpeqcl0", "C18Npart", "C19ho2rpeq", "C20hmeanoR", "C21rp_mic",
+        "C22sigma_rp", "C23dgeom")
+CSTATUS = ("C1rou", "C2epsx", "C3epsy", "C4epsz", "C5kn1", "C06hertzian", "C07failed_hertz",
+           "C08linear_elast", "C09unl_st_r_<h1", "C10unl_st_r_<h0", "C11layer_b_1",
+           "C12layer_b_2", "C13layer_b_f", "C14bondplastshe", "C15bondplastcom",
+           "C16bondplastens", "C17bonded", "C18brok_b_plast", "C19broken_bond",
+           "C20brk_bd_<h1", "C21brk_bd_<h0", "C22bonded_Hertz", "C23brok_b_Hertz",
+           "C24plastic", "C25plast_unl", "C26plastic_ld", "C27unload_ld", "C28snap_pl_ld",
+           "C29sinter", "C30small_sinter", "C31sinter_equil", "C32sinter_bm",
+           "C33viscoplast")
+# columns dp3D writes as whole numbers
+INTEGERS = {"C5istep", "C14ksnap", "C18Npart", "C5kn1", *CSTATUS[5:]}
+# what dp3d-lmp writes as zero for now, and why (docs/outputs.md)
+UNFILLED = {
+    "C8elast_energy(mJ)": "the stored elastic energy is not computed yet",
+    "C28ferror": "the force-equilibrium error is not defined by the guide",
+    "C29Temp(C)": "no thermal mode yet",
+    "C34sigxx_1": "no bonds yet", "C35sigyy_1": "no bonds yet", "C36sigzz_1": "no bonds yet",
+    "C37sigxx_2": "no bonds yet", "C38sigyy_2": "no bonds yet", "C39sigzz_2": "no bonds yet",
+    "C7z12": "per material pair coordinations are not computed yet (C6z11 is filled for "
+             "one material)", "C8z21": "as C7z12", "C9z22": "as C7z12",
+    "C10zclumps": "no clumps yet", "C12%kelastu": "its definition is not in the guide",
+    "C13%ktensile": "no bonds yet", "C14ksnap": "snap-offs are not counted yet",
+    "C15%stick": "sticking contacts are not counted yet",
+    "C16ao2rpeq": "its equivalent radius is not defined by the guide",
+    "C17ao2rpeqcl0": "as C16ao2rpeq", "C19ho2rpeq": "as C16ao2rpeq",
+    "C20hmeanoR": "the mean indentation is not computed yet",
+    **{c: "no bonds, sintering or viscoplasticity yet" for c in CSTATUS[6:]
+       if c not in ("C24plastic", "C25plast_unl")},
+}
+MPA = 1.0e-6
+
+
+@dataclass(frozen=True)
+class PackingConstants:
+    """What the rows need that does not change during a run (no grain growth yet)."""
+    mean_radius_um: float
+    radius_deviation_um: float
+    n_particles: int
+    one_material: bool
+
+
+def mises(rec: dict[str, float]) -> float:
+    """von Mises' equivalent stress q of the packing's stress tensor (Pa)."""
+    xx, yy, zz = rec["sig_xx"], rec["sig_yy"], rec["sig_zz"]
+    shear = rec["sig_xy"] ** 2 + rec["sig_xz"] ** 2 + rec["sig_yz"] ** 2
+    return math.sqrt(0.5 * ((xx - yy) ** 2 + (yy - zz) ** 2 + (zz - xx) ** 2) + 3.0 * shear)
+
+
+def tstress_values(rec: dict[str, float], k: PackingConstants) -> dict[str, float]:
+    sig = {c: rec[f"sig_{c}"] * MPA for c in ("xx", "yy", "zz", "xy", "xz", "yz")}
+    rates = [rec.get(f"eps{a}dot", 0.0) for a in "xyz"]
+    return {
+        "C1rou": rec["density"], "C2epsx": rec["eps_xx"], "C3epsy": rec["eps_yy"],
+        "C4epsz": rec["eps_zz"], "C5istep": rec["timestep"], "C6time(s)": rec["time"],
+        "C7time(h)": rec["time"] / 3600.0, "C9pmean": rec["pressure"] * MPA,
+        "C10q(Mises)": mises(rec) * MPA,
+        "C11sigxx": sig["xx"], "C12sigyy": sig["yy"], "C13sigzz": sig["zz"],
+        "C14sigxy": sig["xy"], "C15sigxz": sig["xz"], "C16sigyx": sig["xy"],
+        "C17sigyz": sig["yz"], "C18sigzx": sig["xz"], "C19sigzy": sig["yz"],
+        "C20epsxdot": rates[0], "C21epsydot": rates[1], "C22epszdot": rates[2],
+        "C23epsvdot": rec["epsvdot"],
+        # the densification rate: the solid volume is constant, so d(rho)/dt = -rho epsvdot
+        "C24Ddot": -rec["density"] * rec["epsvdot"],
+        "C25kin_n": rec["ekin_norm"], "C26kin_mJ": rec["kin_energy"] * 1.0e3,
+        "C27dt(s)": rec["dt"], "C30rp(mic)": k.mean_radius_um,
+        # the stress of the non-bonded contacts (status 0) is all of it, with no bonds
+        "C31sigxx_0": sig["xx"], "C32sigyy_0": sig["yy"], "C33sigzz_0": sig["zz"],
+    }
+
+
+def zave_values(rec: dict[str, float], k: PackingConstants) -> dict[str, float]:
+    return {
+        "C1rou": rec["density"], "C2epsx": rec["eps_xx"], "C3epsy": rec["eps_yy"],
+        "C4epsz": rec["eps_zz"], "C5zaver": rec["z_mean"],
+        "C6z11": rec["z_mean"] if k.one_material else 0.0,
+        "C11ameanoR": rec["aoR"], "C18Npart": k.n_particles, "C21rp_mic": k.mean_radius_um,
+        "C22sigma_rp": k.radius_deviation_um, "C23dgeom": rec["density_geom"],
+    }
+
+
+def cstatus_values(rec: dict[str, float], k: PackingConstants) -> dict[str, float]:
+    return {
+        "C1rou": rec["density"], "C2epsx": rec["eps_xx"], "C3epsy": rec["eps_yy"],
+        "C4epsz": rec["eps_zz"], "C5kn1": rec["n_contacts"],
+        "C06hertzian": rec["n_contacts"] - rec["plastic"] - rec["plast_unl"],
+        "C24plastic": rec["plastic"], "C25plast_unl": rec["plast_unl"],
+    }
+
+
+def dp3d_cell(name: str, value: float) -> str:
+    """One of dp3D's cells: the density as F8.6, whole numbers as integers, the rest in
+    Fortran E format with four digits, each right-aligned in 15 characters."""
+    if name == "C1rou":
+        return f"{value:9.6f}"
+    if name in INTEGERS:
+        return f"{int(round(value)):15d}"
+    return f"{format_e(value + 0.0, 4):>15s}"
+
+
+def dp3d_header(names: tuple[str, ...]) -> str:
+    """The names, each ending above the end of its cell, or one space after the name
+    before where it is too long for that (C8elast_energy(mJ))."""
+    line = f"{names[0]:>9s}"
+    for k, name in enumerate(names[1:], start=1):
+        end = 9 + 15 * k
+        line += " " * max(1, end - len(line) - len(name)) + name
+    return line
+
+
+def dp3d_row(names: tuple[str, ...], values: dict[str, float]) -> str:
+    return "".join(dp3d_cell(n, values.get(n, 0.0)) for n in names)

@@ -1,0 +1,103 @@
+"""tstress, zave and cstatus in dp3D 3.6's layout (issue 14 d.3): dp3D's numbered columns
+first, in its order and units (MPa, h, mJ, microns), then ours (SI, named); each dp3D
+column is the same quantity as ours, and ddp3d reads a file with dp3D's columns alone, as
+dp3D writes it."""
+
+import math
+
+import numpy as np
+import pytest
+from conftest import read_rows
+
+from dp3d_lmp import dp3d_tables as t
+from dp3d_lmp.plot import curves
+from dp3d_lmp.translators.coordfile import read_coord
+
+RECORD = {"timestep": 37, "time": 0.2074, "dt": 5.289e-9, "density": 0.349838,
+          "density_geom": 0.35, "eps_xx": -2.074e-4, "eps_yy": 0.0, "eps_zz": 0.0,
+          "sig_xx": -1.392e6, "sig_yy": 0.0, "sig_zz": -0.8212e6, "sig_xy": 0.0,
+          "sig_xz": 2.0e5, "sig_yz": 0.0, "pressure": 0.7377e6, "epsvdot": -1.0e-3,
+          "epsxdot": -1.0e-3, "epsydot": 0.0, "epszdot": 0.0, "kin_energy": 8.665e-6,
+          "ekin_norm": 9.914e-4, "z_mean": 4.0, "aoR": 0.03322, "n_contacts": 16,
+          "plastic": 3, "plast_unl": 2}
+K = t.PackingConstants(100.0, 1.5, 8, True)
+
+
+def test_the_columns_are_dp3d_s_in_its_order():
+    assert len(t.TSTRESS) == 39 and len(t.ZAVE) == 23 and len(t.CSTATUS) == 33
+    for names in (t.TSTRESS, t.ZAVE, t.CSTATUS):
+        numbers = [int(n[1:3].rstrip("abcdefghijklmnopqrstuvwxyz%")) for n in names]
+        assert numbers == list(range(1, len(names) + 1))
+    assert set(t.UNFILLED) <= set(t.TSTRESS) | set(t.ZAVE) | set(t.CSTATUS)
+
+
+def test_tstress_values_in_dp3d_units():
+    v = t.tstress_values(RECORD, K)
+    assert v["C11sigxx"] == pytest.approx(-1.392) and v["C9pmean"] == pytest.approx(0.7377)
+    assert v["C15sigxz"] == v["C18sigzx"] == pytest.approx(0.2)             # symmetric, MPa
+    # von Mises: sqrt(((sxx-syy)^2 + (syy-szz)^2 + (szz-sxx)^2)/2 + 3 sxz^2)
+    q = math.sqrt(0.5 * (1.392 ** 2 + 0.8212 ** 2 + (1.392 - 0.8212) ** 2) + 3 * 0.2 ** 2)
+    assert v["C10q(Mises)"] == pytest.approx(q, rel=1e-12)
+    assert v["C7time(h)"] == pytest.approx(0.2074 / 3600)
+    assert v["C24Ddot"] == pytest.approx(0.349838e-3)    # d(rho)/dt = -rho epsvdot
+    assert v["C26kin_mJ"] == pytest.approx(8.665e-3) and v["C30rp(mic)"] == 100.0
+    assert v["C31sigxx_0"] == v["C11sigxx"] and "C34sigxx_1" not in v    # no bonds: 0
+
+
+def test_cells_are_fortran_e_and_the_header_lines_up():
+    row = t.dp3d_row(t.TSTRESS, t.tstress_values(RECORD, K))
+    cells = row.split()
+    assert len(cells) == 39 and cells[0] == "0.349838" and cells[4] == "37"
+    assert cells[10] == "-0.1392E+01" and cells[1] == "-0.2074E-03"
+    header = t.dp3d_header(t.TSTRESS)
+    assert header.split() == list(t.TSTRESS)
+    # each name ends above its cell (right-aligned, 15 characters each after the first),
+    # but for the one too long for it (C8elast_energy(mJ): the next one catches up)
+    for k in (1, 4, 6, 10, 38):
+        end = 9 + 15 * k
+        assert header[:end].split()[-1] == t.TSTRESS[k] and row[:end].split()[-1] == cells[k]
+    zave = t.dp3d_row(t.ZAVE, t.zave_values(RECORD, K)).split()
+    assert zave[4] == "0.4000E+01" and zave[17] == "8" and zave[13] == "0"
+    status = t.dp3d_row(t.CSTATUS, t.cstatus_values(RECORD, K)).split()
+    assert status[4:6] == ["16", "11"] and status[23:25] == ["3", "2"]
+
+
+def test_a_run_writes_dp3d_s_columns_then_ours(run_output):
+    rows = read_rows(run_output / "tstress")
+    head = (run_output / "tstress").read_text().split("\n", 1)[0].split()
+    assert head[:39] == list(t.TSTRESS) and head[39:42] == ["timestep", "time", "dt"]
+    mean_um = read_coord(run_output.parent / "gas200").computed_mean_radius() * 1e3   # mm
+    for r in rows[1:]:
+        assert r["C1rou"] == pytest.approx(r["density"], abs=5e-7)
+        assert r["C5istep"] == r["timestep"]
+        for dp3d, ours in (("C13sigzz", "sig_zz"), ("C11sigxx", "sig_xx"),
+                           ("C9pmean", "pressure"), ("C2epsx", "eps_xx")):
+            scale = 1e-6 if ours.startswith(("sig", "pressure")) else 1.0
+            # four digits of mantissa 0.1 to 1: within 5e-4 of the value
+            assert r[dp3d] == pytest.approx(r[ours] * scale, rel=5e-4, abs=1e-30), dp3d
+        assert r["C20epsxdot"] == pytest.approx(-1.0e-4)   # the example's epsxdot
+        assert r["C30rp(mic)"] == pytest.approx(mean_um, rel=5e-4)
+    zave = read_rows(run_output / "zave")
+    assert all(z["C5zaver"] == pytest.approx(z["z_mean"], rel=5e-4, abs=1e-30) for z in zave)
+    assert all(z["C18Npart"] == 200 for z in zave)
+    status = read_rows(run_output / "cstatus")
+    assert all(s["C5kn1"] == s["C06hertzian"] + s["C24plastic"] + s["C25plast_unl"]
+               for s in status)
+    assert status[-1]["C5kn1"] > 500
+
+
+def test_ddp3d_reads_dp3d_s_own_files(tmp_path):
+    """A tstress and zave with dp3D's columns alone (as dp3D writes them: no step column in
+    zave, rows one per output): -dens -sigzz and -dens -z draw those columns."""
+    recs = [dict(RECORD, density=0.35 + 0.01 * k, sig_zz=-1e6 * k, z_mean=4.0 + k,
+                 timestep=10 * k) for k in range(5)]
+    for name, cols, values in (("tstress", t.TSTRESS, t.tstress_values),
+                               ("zave", t.ZAVE, t.zave_values)):
+        lines = [t.dp3d_header(cols)] + [t.dp3d_row(cols, values(r, K)) for r in recs]
+        (tmp_path / name).write_text("\n".join(lines) + "\n")
+    fig = curves(tmp_path, ["dens", "sigzz", "z"])
+    (ax,) = fig.axes
+    assert np.allclose(ax.lines[0].get_xdata(), [r["density"] for r in recs])
+    assert np.allclose(ax.lines[0].get_ydata(), [r["sig_zz"] * 1e-6 for r in recs])
+    assert np.allclose(ax.lines[1].get_ydata(), [r["z_mean"] for r in recs])
+    assert "MPa" in ax.lines[0].get_label()
