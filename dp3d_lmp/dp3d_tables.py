@@ -136,3 +136,59 @@ def dp3d_header(names: tuple[str, ...]) -> str:
 
 def dp3d_row(names: tuple[str, ...], values: dict[str, float]) -> str:
     return "".join(dp3d_cell(n, values.get(n, 0.0)) for n in names)
+
+
+def object_columns(objects: list[dict]) -> tuple[str, ...]:
+    """dp3D 3.6's object file: rou epsx epsy epsz, then eleven columns per object, numbered
+    from 1 in the coordinate file's order; a plane's stresses along x, y, z, a cylinder's
+    (and a sphere's, by the same reading) radial ones, in dp3D's own spelling."""
+    names = ["rou", "epsx", "epsy", "epsz"]
+    for i, o in enumerate(objects, start=1):
+        if o.get("kind", "plane") == "plane":
+            s = ("sigx(MPa)", "sigy(MPa)", "sigz(MPa)")
+        else:
+            s = ("sigrrMPa)", "sigrrMPa)", "sigtrMPa)")
+        names += [f"{i}bonds", f"{i}{s[0]}", f"{i}forcex(N)", f"{i}{s[1]}", f"{i}forcey(N)",
+                  f"{i}{s[2]}", f"{i}forcez(N)", f"{i}lastx(mm)f", f"{i}lasty(mm)f",
+                  f"{i}lastz(mm)f", f"{i}kn1_obj"]
+    return tuple(names)
+
+
+def object_values(rec: dict[str, float], objects: list[dict]) -> list[float]:
+    """The values of object_columns, in order (names repeat: a list, not a dict). A
+    plane's sigx = F_x / A with A the area our sig_N = -N/A divides by (dp3D: the force of
+    the particles on the object over it, signed along x: the top piston positive, the
+    bottom one negative); a cylinder's sigrr = N/A, compression positive; sigtr, the
+    bonds and the last* columns are not filled (zeros)."""
+    out = [rec["density"], rec["eps_xx"], rec["eps_yy"], rec["eps_zz"]]
+    for o in objects:
+        n = o["number"]
+        f = [rec[f"f{a}_{n}"] for a in "xyz"]
+        sig = rec[f"sig_{n}"]
+        # the normal force: along a plane's axis (its normal), all of it otherwise
+        axis = o.get("axis", -1) if o.get("kind", "plane") == "plane" else -1
+        normal = abs(f[axis]) if axis >= 0 else math.sqrt(sum(c * c for c in f))
+        per_area = abs(sig) / normal if normal > 0.0 else 0.0          # 1/A
+        if o.get("kind", "plane") == "plane":
+            stresses = [c * per_area * MPA for c in f]
+        else:
+            stresses = [-sig * MPA, -sig * MPA, 0.0]
+        out += [0, stresses[0], f[0], stresses[1], f[1], stresses[2], f[2], 0.0, 0.0, 0.0,
+                rec[f"contacts_{n}"]]
+    return out
+
+
+def object_header(names: tuple[str, ...]) -> str:
+    return " ".join(names)
+
+
+def object_row(names: tuple[str, ...], values: list[float]) -> str:
+    cells = []
+    for name, v in zip(names, values, strict=True):
+        if name == "rou":
+            cells.append(f"{v:9.6f}")
+        elif name.endswith(("bonds", "kn1_obj")):
+            cells.append(f"{int(round(v)):10d}")
+        else:
+            cells.append(f"{format_e(v + 0.0, 4):>15s}")
+    return "".join(cells)

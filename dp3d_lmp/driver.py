@@ -202,8 +202,12 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
                                           dp3d_tables.CSTATUS,
                                           lambda r: dp3d_tables.cstatus_values(r, k))
             if objects:
-                files["object"] = ColumnFile(out_dir / "object", ("timestep", "time", "density",
-                                                                  *objects.values()))
+                listed = tr.meta["objects"]
+                names = dp3d_tables.object_columns(listed)
+                files["object"] = ColumnFile(
+                    out_dir / "object", ("timestep", "time", "density", *objects.values()),
+                    dp3d_lead=(dp3d_tables.object_header(names), lambda r: dp3d_tables.object_row(
+                        names, dp3d_tables.object_values(r, listed))))
             warnings = [n for n in tr.notes if n.startswith("WARNING")] + list(tr.case.warnings)
             if warnings:
                 (out_dir / "warnings").write_text("\n".join(warnings) + "\n")

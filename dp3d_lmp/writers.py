@@ -25,11 +25,18 @@ class ColumnFile:
 
     def __init__(self, path: Path, columns: tuple[str, ...],
                  dp3d_columns: tuple[str, ...] = (),
-                 dp3d_values: Callable[[dict[str, float]], dict[str, float]] | None = None):
+                 dp3d_values: Callable[[dict[str, float]], dict[str, float]] | None = None,
+                 dp3d_lead: tuple[str, Callable[[dict[str, float]], str]] | None = None):
+        """dp3d_columns and dp3d_values: dp3D's columns by name; dp3d_lead: (header,
+        row maker) where names repeat (the object file)."""
         self.columns = columns
-        self.dp3d_columns, self.dp3d_values = dp3d_columns, dp3d_values
+        if dp3d_columns and dp3d_values is not None:
+            values = dp3d_values
+            dp3d_lead = (dp3d_header(dp3d_columns),
+                         lambda rec: dp3d_row(dp3d_columns, values(rec)))
+        self.lead = dp3d_lead
         self.fh: TextIO = path.open("w")
-        lead = dp3d_header(dp3d_columns) + " " if dp3d_columns else ""
+        lead = dp3d_lead[0] + " " if dp3d_lead else ""
         self.fh.write(lead + " ".join(f"{c:>20s}" for c in columns) + "\n")
 
     def row(self, values: dict[str, float]) -> None:
@@ -38,9 +45,7 @@ class ColumnFile:
             v = values[c]
             integer = c in INTEGER_COLUMNS or c in CONTACT_STATUSES
             cells.append(f"{int(v):20d}" if integer else f"{v:20.12e}")
-        lead = ""
-        if self.dp3d_columns and self.dp3d_values is not None:
-            lead = dp3d_row(self.dp3d_columns, self.dp3d_values(values)) + " "
+        lead = self.lead[1](values) + " " if self.lead else ""
         self.fh.write(lead + " ".join(cells) + "\n")
         self.fh.flush()
 

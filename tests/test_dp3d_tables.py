@@ -101,3 +101,29 @@ def test_ddp3d_reads_dp3d_s_own_files(tmp_path):
     assert np.allclose(ax.lines[0].get_ydata(), [r["sig_zz"] * 1e-6 for r in recs])
     assert np.allclose(ax.lines[1].get_ydata(), [r["z_mean"] for r in recs])
     assert "MPa" in ax.lines[0].get_label()
+
+
+def test_object_file_columns_as_dp3d_writes_them():
+    """dp3D 3.6's object file (read off its run of a cylinder between two pistons): per
+    object 'Nbonds Nsigx(MPa) Nforcex(N) ... Nkn1_obj'; a piston's sigz is its force over
+    its area, signed along z (top +660 MPa, bottom -654 MPa there), a cylinder's sigrr its
+    radial stress, compression positive (188 MPa there)."""
+    objects = [{"number": 9, "kind": "cylin", "axis": 2}, {"number": 10, "kind": "plane",
+                                                           "axis": 2},
+               {"number": 11, "kind": "plane", "axis": 2}]
+    area = 60.09e-6                                                    # m^2
+    rec = {"density": 0.9, "eps_xx": 0.04, "eps_yy": 0.04, "eps_zz": -2.2,
+           "fx_9": -795.6, "fy_9": -454.7, "fz_9": -263.3, "sig_9": -188.0e6, "contacts_9": 89,
+           "fx_10": 18.9, "fy_10": 154.6, "fz_10": 3.967e4, "sig_10": -3.967e4 / area,
+           "contacts_10": 58,
+           "fx_11": 126.9, "fy_11": -2.2, "fz_11": -3.929e4, "sig_11": -3.929e4 / area,
+           "contacts_11": 60}
+    names = t.object_columns(objects)
+    values = dict(zip(names, t.object_values(rec, objects), strict=True))
+    assert len(names) == 4 + 3 * 11 and names[4:7] == ("1bonds", "1sigrrMPa)", "1forcex(N)")
+    assert values["1sigrrMPa)"] == pytest.approx(188.0) and values["1kn1_obj"] == 89
+    assert values["2sigz(MPa)"] == pytest.approx(660.2, rel=1e-3)
+    assert values["3sigz(MPa)"] == pytest.approx(-653.9, rel=1e-3)
+    assert values["2sigx(MPa)"] == pytest.approx(18.9 / area * 1e-6)
+    row = t.object_row(names, t.object_values(rec, objects)).split()
+    assert len(row) == len(names) and row[0] == "0.900000" and row[-1] == "60"

@@ -322,7 +322,8 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
         "particle_stress": writes_coordinates(case),
         # compute dp3d_pvirial is in case.lmp (the reference volume's stress needs it)
         "particle_virial_in_case": _reference_stress(case, reference),
-        "objects": [{"fix": p.fix_id, "number": p.number, "kind": p.kind} for p in planes],
+        "objects": [{"fix": p.fix_id, "number": p.number, "kind": p.kind, "axis": p.axis}
+                    for p in planes],
         "run_chunk": RUN_CHUNK,
         "atom_types": max(present) + 1,           # type = material + 1
         "dump_every": _dump_every(case, numerics.timestep, rates, box, vsolid),
