@@ -460,11 +460,20 @@ def run(args: list[str], folder: Path, out: Path | None, overwrite: bool) -> str
             target = target.with_suffix(".gif")
             check_replaceable(target, overwrite)
             frames = animate(fig, folder, labels, target)
+            _close(fig)
             mark_gif(target)
             return f"wrote {target} ({frames} frames, one per _coord file)"
     check_replaceable(target, overwrite)
     fig.savefig(target, metadata=PNG_METADATA)
+    _close(fig)
     return f"wrote {target}"
+
+
+def _close(fig) -> None:
+    """A figure written is let go (pyplot keeps every figure it made until closed)."""
+    import matplotlib.pyplot as plt
+
+    plt.close(fig)
 
 
 def ddp3d_main(argv: list[str] | None = None) -> int:
