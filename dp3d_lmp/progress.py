@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 from dp3d_lmp.translators.input_dp3d import Condition
 
 # termination quantity -> key of the macroscopic record
@@ -50,8 +52,14 @@ class StallWatch:
         self.active = bool(self.conditions) and len(self.conditions) == len(watched) and not any(
             c.name in ("time", "timestep") for c in self.conditions)
         self.start_step = int(start["timestep"])
-        self.best = {id(c): self._distance(c, start) for c in self.conditions}
+        # not the start's distances: a rate is 0 before the loading starts, which would
+        # count as epsvdot<= met (gaz_to_pack was stopped as stalled: it never came closer
+        # than that 0)
+        self.best = {id(c): math.inf for c in self.conditions}
         self.improved_at = self.start_step
+        # a rate target (epsvdot<=) is only approached once the packing jams: until then a
+        # density still rising is the run's progress (the gas phase of gaz_to_pack)
+        self.densest = -math.inf if any(c.name == "epsvdot" for c in self.conditions) else None
 
     @staticmethod
     def _distance(c: Condition, rec: dict[str, float]) -> float:
@@ -68,6 +76,9 @@ class StallWatch:
             if d < self.best[id(c)] * (1.0 - 1e-9):
                 self.best[id(c)] = d
                 self.improved_at = step
+        if self.densest is not None and rec.get("density", -math.inf) > self.densest + 1e-9:
+            self.densest = rec["density"]
+            self.improved_at = step
         still = step - self.improved_at
         if still <= max(STALL_MIN_STEPS, self.improved_at - self.start_step):
             return None

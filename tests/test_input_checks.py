@@ -333,3 +333,29 @@ def test_linear_elasticity_warns_that_dp3d_refuses_it(tmp_path):
     notes = translate(parse_input_text("\n".join(lines) + "\n"), coord, tmp_path).notes
     assert any(n.startswith("WARNING") and "dp3D 3.6 refuses it as obsolete" in n
                for n in notes)
+
+
+def test_a_rate_of_zero_before_the_loading_is_not_the_target_met():
+    """epsvdot<=1e-10 (guide 2.2's gaz_to_pack): the first record's rate is 0, before the
+    loading starts; the watch must follow the rate that then falls towards the target, not
+    call the run stalled because it never came closer than that 0 (it did so, at step
+    200100 of the example), and the density rising in the gas at the full rate is progress
+    too (the rate only falls once the packing jams)."""
+    from dp3d_lmp.progress import STALL_MIN_STEPS, StallWatch
+    from dp3d_lmp.translators.input_dp3d import Condition
+
+    cond = (Condition("epsvdot", "<=", 1e-10, 1),)
+    watch = StallWatch(cond, {"timestep": 0, "epsvdot": 0.0, "density": 0.3})
+    rate, density = 3e-4, 0.3
+    for step in range(100, 4 * STALL_MIN_STEPS, 100):
+        if step > 2 * STALL_MIN_STEPS:
+            rate *= 0.9995                                  # the packing jams, slowly
+        else:
+            density += 1e-4                                 # the gas compacts at full rate
+        assert watch.check({"timestep": step, "epsvdot": -rate, "density": density}) is None
+    # and a rate that stops falling is still caught, after as long again as it fell
+    stuck = 4 * STALL_MIN_STEPS
+    said = None
+    for step in range(stuck, stuck + 5 * STALL_MIN_STEPS, 100):
+        said = said or watch.check({"timestep": step, "epsvdot": -rate, "density": density})
+    assert said and "no termination condition came closer" in said
