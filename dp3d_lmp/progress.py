@@ -57,9 +57,10 @@ class StallWatch:
         # than that 0)
         self.best = {id(c): math.inf for c in self.conditions}
         self.improved_at = self.start_step
-        # a rate target (epsvdot<=) is only approached once the packing jams: until then a
-        # density still rising is the run's progress (the gas phase of gaz_to_pack)
-        self.densest = -math.inf if any(c.name == "epsvdot" for c in self.conditions) else None
+        # a rate or stress target (epsvdot<=, pressure>=) is only approached once the
+        # packing jams: until then a density still rising is the run's progress (the gas
+        # phases of gaz_to_pack and composite)
+        self.densest = -math.inf
 
     @staticmethod
     def _distance(c: Condition, rec: dict[str, float]) -> float:
@@ -76,7 +77,7 @@ class StallWatch:
             if d < self.best[id(c)] * (1.0 - 1e-9):
                 self.best[id(c)] = d
                 self.improved_at = step
-        if self.densest is not None and rec.get("density", -math.inf) > self.densest + 1e-9:
+        if rec.get("density", -math.inf) > self.densest + 1e-9:
             self.densest = rec["density"]
             self.improved_at = step
         still = step - self.improved_at

@@ -359,3 +359,9 @@ def test_a_rate_of_zero_before_the_loading_is_not_the_target_met():
     for step in range(stuck, stuck + 5 * STALL_MIN_STEPS, 100):
         said = said or watch.check({"timestep": step, "epsvdot": -rate, "density": density})
     assert said and "no termination condition came closer" in said
+    # pressure>= in a gas: the pressure stays 0 while the density rises
+    watch = StallWatch((Condition("pressure", ">=", 2e8, 1),),
+                       {"timestep": 0, "pressure": 0.0, "density": 0.3})
+    for step in range(100, 5 * STALL_MIN_STEPS, 100):
+        rec = {"timestep": step, "pressure": 0.0, "density": 0.3 + 1e-7 * step}
+        assert watch.check(rec) is None, step
