@@ -1,7 +1,7 @@
 """dp3D and dp3d-lmp side by side on the examples of dp3D's public release.
 
     python benchmarks/compare_dp3d.py EXAMPLES_DIR DP3D_DIR [--examples closedie_compact ...]
-        [--end-density 0.66] [--noise] [--work DIR] [--write-doc]
+        [--end-density 0.66] [--noise] [--cores 2] [--work DIR] [--write-doc]
 
 EXAMPLES_DIR is the release's dp3D_examples folder, DP3D_DIR its dp3D folder (dp3D_seq).
 Each example is copied into WORK/NAME/ (the release is never written to); with
@@ -10,6 +10,7 @@ WORK/NAME/dp3d, `dp3d-lmp` (one core) on WORK/NAME/case into WORK/NAME/lmp, each
 Both tstress files are read by column name; p, sigma_xx and sigma_zz are compared over a
 density grid as relative differences to dp3D's (RMS and largest), and Z from the zave files.
 --noise also runs dp3D at half its safe_dt: dp3D against itself, the noise floor.
+--cores n also times dp3D_openMPn against mpirun -np n dp3d-lmp on the same copies.
 --write-doc writes docs/dp3d_comparison.md and docs/dp3d_comparison_NAME.png.
 """
 
@@ -69,22 +70,31 @@ def prepare(example: Path, work: Path, end_density: float | None,
     return work
 
 
-def run_dp3d(folder: Path, dp3d_dir: Path) -> float:
+def dp3d_executable(cores: int) -> str:
+    """dp3D_seq on one core; dp3D_openMPn (n OpenMP threads) on n."""
+    return "dp3D_seq" if cores == 1 else f"dp3D_openMP{cores}"
+
+
+def run_dp3d(folder: Path, dp3d_dir: Path, cores: int = 1) -> float:
     (folder / "log").write_text("start\n")        # dp3D appends to an existing log
     t0 = time.perf_counter()
     # large_dens calls the voro++ of dp3D's folder
-    env = dict(os.environ, PATH=f"{dp3d_dir}:{os.environ.get('PATH', '')}")
-    subprocess.run(f"ulimit -s unlimited; exec {dp3d_dir / 'dp3D_seq'} > dp3d_screen.txt 2>&1",
+    env = dict(os.environ, PATH=f"{dp3d_dir}:{os.environ.get('PATH', '')}",
+               OMP_NUM_THREADS=str(cores))
+    exe = dp3d_dir / dp3d_executable(cores)
+    subprocess.run(f"ulimit -s unlimited; exec {exe} > dp3d_screen.txt 2>&1",
                    shell=True, cwd=folder, check=True, env=env)
     return time.perf_counter() - t0
 
 
-def run_lmp(case: Path, out: Path) -> float:
+def run_lmp(case: Path, out: Path, cores: int = 1) -> float:
     exe = Path(sys.executable).parent / "dp3d-lmp"
     t0 = time.perf_counter()
     env = dict(os.environ, OMP_NUM_THREADS="1")
+    launch = [] if cores == 1 else [str(Path(sys.executable).parent / "mpirun"), "-np",
+                                    str(cores)]
     # dp3D 3.6's reading of eq. (6) (docs/contact_laws.md), dp3d-lmp's default, made explicit
-    subprocess.run([str(exe), str(case), "--out", str(out), "--overwrite",
+    subprocess.run([*launch, str(exe), str(case), "--out", str(out), "--overwrite",
                     "--plastic-prefactor", "storakers", "--sigma-mixing", "storakers"], check=True,
                    env=env, stdout=subprocess.DEVNULL)
     return time.perf_counter() - t0
@@ -181,11 +191,13 @@ def main() -> None:
     ap.add_argument("--noise", action="store_true", help="also dp3D at half its safe_dt")
     ap.add_argument("--work", type=Path, default=Path("compare_dp3d_work"))
     ap.add_argument("--write-doc", action="store_true")
+    ap.add_argument("--cores", type=int, default=1,
+                    help="also time dp3D_openMPn against mpirun -np n dp3d-lmp (n > 1)")
     args = ap.parse_args()
     sys.path.insert(0, str(HERE))
     from machine import describe
 
-    rows, times = [], []
+    rows, times, parallel = [], [], []
     for name in args.examples:
         example = args.examples_dir / name
         base = args.work.resolve() / name
@@ -206,6 +218,15 @@ def main() -> None:
         floor = differences(ref, noise, grid) if noise is not None else None
         rows.append((name, grid, diff, floor))
         times.append((name, t_dp3d, t_lmp))
+        if args.cores > 1:     # the same runs on n cores, timed only (results in WORK)
+            n = args.cores
+            t_dp3d_n = run_dp3d(prepare(example, base / f"dp3d_{n}", args.end_density),
+                                args.dp3d_dir, n)
+            t_lmp_n = run_lmp(prepare(example, base / f"case_{n}", args.end_density),
+                              base / f"lmp_{n}", n)
+            parallel.append((name, n, t_dp3d_n, t_lmp_n))
+            print(f"{name:18s} wall time on {n} cores: {dp3d_executable(n)} {t_dp3d_n:.1f} s, "
+                  f"mpirun -np {n} dp3d-lmp {t_lmp_n:.1f} s (ratio {t_dp3d_n / t_lmp_n:.2f})")
         if args.write_doc:
             plot(name, ref, ours, ROOT / "docs" / f"dp3d_comparison_{name}.png")
         for q, (rms, worst) in diff.items():
@@ -214,10 +235,10 @@ def main() -> None:
         print(f"{name:18s} wall time: dp3D_seq {t_dp3d:.1f} s, dp3d-lmp {t_lmp:.1f} s "
               f"(ratio {t_dp3d / t_lmp:.2f})")
     if args.write_doc:
-        write_doc(rows, times, args, describe())
+        write_doc(rows, times, args, describe(), parallel)
 
 
-def write_doc(rows, times, args, machine: str) -> None:
+def write_doc(rows, times, args, machine: str, parallel=()) -> None:
     end = f"density>={args.end_density}" if args.end_density else "the example's own end"
     out = [
         "# dp3D 3.6 and dp3d-lmp side by side",
@@ -247,6 +268,15 @@ def write_doc(rows, times, args, machine: str) -> None:
             "| example | dp3D_seq (s) | dp3d-lmp (s) | dp3D / dp3d-lmp |", "|---|---|---|---|"]
     for name, a, b in times:
         out.append(f"| {name} | {a:.1f} | {b:.1f} | {a / b:.2f} |")
+    if parallel:
+        out += ["", "## Wall time on several cores", "",
+                "| example | cores | dp3D_openMPn (s) | mpirun -np n dp3d-lmp (s) | dp3D / "
+                "dp3d-lmp | dp3D's speed-up | dp3d-lmp's speed-up |",
+                "|---|---|---|---|---|---|---|"]
+        one = {name: (a, b) for name, a, b in times}
+        for name, n, a, b in parallel:
+            out.append(f"| {name} | {n} | {a:.1f} | {b:.1f} | {a / b:.2f} | "
+                       f"{one[name][0] / a:.2f} | {one[name][1] / b:.2f} |")
     out += [""] + [f"![{name}](dp3d_comparison_{name}.png)" for name, *_ in rows] + [""]
     out += ["The contact laws one by one, on a chain of four spheres: "
             "docs/dp3d_laws_side_by_side.md (benchmarks/compare_dp3d_chain.py).", ""]

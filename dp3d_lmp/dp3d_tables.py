@@ -192,3 +192,124 @@ def object_row(names: tuple[str, ...], values: list[float]) -> str:
         else:
             cells.append(f"{format_e(v + 0.0, 4):>15s}")
     return "".join(cells)
+
+
+# dp3D 3.6's _tag files (read off its runs): one row per output of a tagged contact. The
+# 'µ' of C14 is written as dp3D writes it, one Latin-1 byte
+TAG = ("C1rou", "C2epsx", "C3epsy", "C4epsz", "C5istep", "C6cstatus", "C7clust",
+       "C8forceN(N)", "C9sigN(MPa)", "C10sigT", "C11sigN_b(MPa)", "C12sigT_b(MPa)",
+       "C13|rmom|(N.m)", "C14rn(\u00b5ms-1)", "C15a/2Rstar", "C16h/2Rstar", "C17h1/2Rstar",
+       "C18indent/2Rstar", "C19free", "C20ncoi", "C21ncoj", "C22uT/2Rstar", "C23N_rep(N)",
+       "C24slide", "C25tworpeq/Rmean", "C26a2/Rmean2", "C27hinit/2Rstar", "C28time(s)")
+TAG_WORDS = {0: "hertzian", 1: "plastic", 2: "plast_unl"}     # dp3D's status names
+TAG_INTEGERS = {"C5istep", "C7clust", "C20ncoi", "C21ncoj", "C24slide"}
+TAG_UNFILLED = {
+    "C7clust": "no bonds yet", "C11sigN_b(MPa)": "no bonds yet",
+    "C12sigT_b(MPa)": "no bonds yet", "C13|rmom|(N.m)": "rolling moments are not computed",
+    "C14rn(\u00b5ms-1)": "its definition is not in the guide", "C19free": "not in the guide",
+    "C24slide": "sliding is not flagged per contact yet",
+    "C27hinit/2Rstar": "no bonds yet (the indentation at bonding)",
+}
+
+
+@dataclass(frozen=True)
+class TaggedContact:
+    """What a _tag row needs of one contact (SI units; N repulsive positive)."""
+    status: int
+    indentation: float
+    delta_max: float
+    contact_radius: float
+    normal_force: float
+    tangential_force: float
+    tangential_displacement: float      # |delta_t| where the law keeps it, else 0
+    rstar: float                        # R* (R_i against an object)
+    coordination_i: int
+    coordination_j: int
+
+
+def tag_row(rec: dict[str, float], c: TaggedContact, mean_radius: float) -> str:
+    """One row of a _tag file, in dp3D's columns: forces compression negative (N), the
+    contact stresses over pi a^2 (MPa), lengths over 2R* (C25 2R*/Rmean, C26 (a/Rmean)^2,
+    as dp3D's own rows are related)."""
+    two_rstar = 2.0 * c.rstar
+    area = math.pi * c.contact_radius ** 2
+    force = -c.normal_force
+    values = {
+        "C1rou": rec["density"], "C2epsx": rec["eps_xx"], "C3epsy": rec["eps_yy"],
+        "C4epsz": rec["eps_zz"], "C5istep": rec["timestep"], "C8forceN(N)": force,
+        "C9sigN(MPa)": force / area * MPA if area > 0.0 else 0.0,
+        "C10sigT": c.tangential_force / area * MPA if area > 0.0 else 0.0,
+        "C15a/2Rstar": c.contact_radius / two_rstar, "C16h/2Rstar": c.indentation / two_rstar,
+        # the largest indentation so far: at least today's (elastic laws keep no maximum)
+        "C17h1/2Rstar": max(c.delta_max, c.indentation) / two_rstar,
+        "C18indent/2Rstar": c.indentation / two_rstar,
+        "C20ncoi": c.coordination_i, "C21ncoj": c.coordination_j,
+        "C22uT/2Rstar": c.tangential_displacement / two_rstar, "C23N_rep(N)": force,
+        "C25tworpeq/Rmean": two_rstar / mean_radius,
+        "C26a2/Rmean2": (c.contact_radius / mean_radius) ** 2, "C28time(s)": rec["time"],
+    }
+    cells = []
+    for name in TAG:
+        if name == "C6cstatus":
+            cells.append(f"  {TAG_WORDS.get(c.status, 'hertzian'):<10s}")
+        elif name == "C1rou":
+            cells.append(f"{values[name]:9.6f}")
+        elif name in TAG_INTEGERS:
+            cells.append(f"{int(round(values.get(name, 0))):8d}")
+        else:
+            cells.append(f"{format_e(values.get(name, 0.0) + 0.0, 4):>15s}")
+    return "".join(cells)
+
+
+# dp3D 3.6's _spy files (read off its run of a spied particle). Its header writes
+# 'theta (rad)' with a space, one name more than there are values: written here as one
+# name, so that the header's names and the values line up
+SPY = ("rou", "epsx", "epsy", "epsz", "istep", "x(micron)", "y(micron)", "z(micron)",
+       "ux(micron.s-1)", "uy", "uz", "u", "uinterx", "uintery", "uinterz", "uinter", "accx",
+       "accy", "accz", "acc(micron.s-2)", "fx(N)", "fy(N)", "fz(N)", "f(N)", "f/Nmax", "Nmax",
+       "nco", "rp(micron)", "theta(rad)", "Temp(deg.C)", "Voro_dens", "sigxx(MPa)",
+       "sigyy(MPa)", "sigzz(MPa)", "time(s)", "epsxx_loc", "epsyy_loc", "epszz_loc")
+SPY_UNFILLED = {
+    "uinterx": "its definition is not in the guide", "uintery": "as uinterx",
+    "uinterz": "as uinterx", "uinter": "as uinterx", "theta(rad)": "rotations are not kept",
+    "Temp(deg.C)": "no thermal mode yet", "Voro_dens": "written by large_dens runs only, "
+    "not yet in _spy", "sigxx(MPa)": "the particle stress is in the _coord files",
+    "sigyy(MPa)": "as sigxx", "sigzz(MPa)": "as sigxx", "epsxx_loc": "not in the guide",
+    "epsyy_loc": "as epsxx_loc", "epszz_loc": "as epsxx_loc"}
+
+
+@dataclass(frozen=True)
+class SpiedParticle:
+    """What a _spy row needs of one particle (SI units)."""
+    position: tuple[float, float, float]
+    velocity: tuple[float, float, float]
+    force: tuple[float, float, float]
+    mass: float
+    radius: float
+    largest_normal_force: float
+    coordination: int
+
+
+def spy_row(rec: dict[str, float], p: SpiedParticle) -> str:
+    """One row of a _spy file in dp3D's columns: microns, microns/s, N."""
+    um = 1.0e6
+    u = [v * um for v in p.velocity]
+    acc = [f / p.mass * um for f in p.force]
+    f_abs = math.sqrt(sum(f * f for f in p.force))
+    values = [rec["density"], rec["eps_xx"], rec["eps_yy"], rec["eps_zz"], rec["timestep"],
+              *(x * um for x in p.position), *u, math.sqrt(sum(v * v for v in u)),
+              0.0, 0.0, 0.0, 0.0, *acc, math.sqrt(sum(a * a for a in acc)), *p.force, f_abs,
+              f_abs / p.largest_normal_force if p.largest_normal_force > 0.0 else 0.0,
+              p.largest_normal_force, p.coordination, p.radius * um, 0.0, 0.0, 0.0,
+              0.0, 0.0, 0.0, rec["time"], 0.0, 0.0, 0.0]
+    cells = []
+    for name, v in zip(SPY, values, strict=True):
+        if name == "rou":
+            cells.append(f"{v:9.6f}")
+        elif name in ("istep", "nco"):
+            cells.append(f"{int(round(v)):8d}")
+        elif name in ("x(micron)", "y(micron)", "z(micron)"):
+            cells.append(f"{format_e(v + 0.0, 12):>20s}")
+        else:
+            cells.append(f"{format_e(v + 0.0, 4):>12s}")
+    return "".join(cells)

@@ -413,6 +413,8 @@ def write_tags_and_spies(lmp, tr: Translation, out_dir: Path, world, rec: dict[s
                          files: dict) -> None:
     """Rows of the _tagNNNNNN_MMMMMM (contacts between tagged particles) and _spyNNNNNN
     (spied particles) files, guide 5.12-5.13. Collective: every rank calls it."""
+    import numpy as np
+
     tagged = {k + 1 for k, p in enumerate(tr.coord.particles) if p.tagged}
     spied = [k + 1 for k, p in enumerate(tr.coord.particles) if p.spied]
     contacts = gather_contacts(lmp, world)
@@ -422,35 +424,67 @@ def write_tags_and_spies(lmp, tr: Translation, out_dir: Path, world, rec: dict[s
     x = lmp.gather_atoms("x", 1, 3) if spied else None
     v = lmp.gather_atoms("v", 1, 3) if spied else None
     f = lmp.gather_atoms("f", 1, 3) if spied else None
+    mass = lmp.gather_atoms("rmass", 1, 1) if spied else None
+    rad = lmp.gather_atoms("radius", 1, 1) if spied else None
     if contacts is None:
         return
     s = tr.meta["length_scale_to_m"]
+    radius = [p.radius * s for p in tr.coord.particles]
+    mean_radius = sum(radius) / len(radius)
+    # the tangential history is Mindlin's displacement for these laws (else a force)
+    displacement = (tr.case.flags("friction model") or ("Hertz_Mindlin",))[-1] \
+        in DISPLACEMENT_HISTORY
+    if tagged:
+        z = np.bincount(contacts[:, :2].astype(int).ravel(), minlength=len(radius) + 1)
+
+    def tag_file(name: str) -> ColumnFile:
+        # dp3D 3.6's name (seven digits) and columns, then ours (dp3d_tables.TAG)
+        if name not in files:
+            files[name] = ColumnFile(
+                out_dir / name, TAG_COLUMNS, encoding="latin-1",
+                dp3d_lead=(dp3d_tables.dp3d_header(dp3d_tables.TAG),
+                           lambda r: dp3d_tables.tag_row(r, r["tagged"], mean_radius)))
+        return files[name]
+
     for c in contacts:
         i, j = int(c[0]), int(c[1])
         if i in tagged and j in tagged:
-            name = f"_tag{i:06d}_{j:06d}"
-            if name not in files:
-                files[name] = ColumnFile(out_dir / name, TAG_COLUMNS)
-            files[name].row({**rec, "indentation": c[2] / s, "contact_radius": c[3] / s,
-                             "force_n": c[4], "force_t": c[11], "status": c[10]})
+            ri, rj = radius[i - 1], radius[j - 1]
+            contact = dp3d_tables.TaggedContact(
+                int(c[10]), c[2], c[8], c[3], c[4], c[11],
+                float(np.linalg.norm(c[5:8])) if displacement else 0.0, ri * rj / (ri + rj),
+                int(z[i]), int(z[j]))
+            tag_file(f"_tag{i:07d}_{j:07d}").row(
+                {**rec, "indentation": c[2] / s, "contact_radius": c[3] / s, "force_n": c[4],
+                 "force_t": c[11], "status": c[10], "tagged": contact})
     for number, rows in with_objects:
         for c in rows if rows is not None else ():
-            if int(c[0]) not in tagged:
+            i = int(c[0])
+            if i not in tagged:
                 continue
-            name = f"_tag{int(c[0]):06d}_{number:06d}"
-            if name not in files:
-                files[name] = ColumnFile(out_dir / name, TAG_COLUMNS)
-            files[name].row({**rec, "indentation": c[1] / s, "contact_radius": c[2] / s,
-                             "force_n": c[3], "force_t": c[4], "status": c[5]})
+            contact = dp3d_tables.TaggedContact(
+                int(c[5]), c[1], c[9], c[2], c[3], c[4],
+                float(np.linalg.norm(c[6:9])) if displacement else 0.0, radius[i - 1],
+                int(z[i]), int(len(rows)))
+            tag_file(f"_tag{i:07d}_{number:07d}").row(
+                {**rec, "indentation": c[1] / s, "contact_radius": c[2] / s, "force_n": c[3],
+                 "force_t": c[4], "status": c[5], "tagged": contact})
     for pid in spied:
-        name = f"_spy{pid:06d}"
+        name = f"_spy{pid:07d}"               # dp3D 3.6's name, then its columns and ours
         if name not in files:
-            files[name] = ColumnFile(out_dir / name, SPY_COLUMNS)
+            files[name] = ColumnFile(out_dir / name, SPY_COLUMNS, encoding="latin-1",
+                                     dp3d_lead=(" ".join(dp3d_tables.SPY),
+                                                lambda r: dp3d_tables.spy_row(r, r["spied"])))
         k = 3 * (pid - 1)
-        z = int(((contacts[:, 0] == pid) | (contacts[:, 1] == pid)).sum())
+        mine = (contacts[:, 0] == pid) | (contacts[:, 1] == pid)
+        z = int(mine.sum())
+        spied_particle = dp3d_tables.SpiedParticle(
+            (x[k], x[k + 1], x[k + 2]), (v[k], v[k + 1], v[k + 2]), (f[k], f[k + 1], f[k + 2]),
+            mass[pid - 1], rad[pid - 1], float(contacts[mine, 4].max()) if z else 0.0, z)
         files[name].row({**rec, "x": x[k] / s, "y": x[k + 1] / s, "z": x[k + 2] / s,
                          "vx": v[k] / s, "vy": v[k + 1] / s, "vz": v[k + 2] / s,
-                         "fx": f[k], "fy": f[k + 1], "fz": f[k + 2], "coordination": z})
+                         "fx": f[k], "fy": f[k + 1], "fz": f[k + 2], "coordination": z,
+                         "spied": spied_particle})
 
 
 def write_histc(lmp, tr: Translation, out_dir: Path, n_coord: int, world,

@@ -12,7 +12,7 @@ from dp3d_lmp.translators.errors import Dp3dInputError
 # what a run writes into its output folder (docs/outputs.md)
 RUN_FILES = ("log", "tstress", "zave", "cstatus", "object", "warnings", "dp3d_request")
 RUN_PATTERNS = (re.compile(r"_coord\d{4}"), re.compile(r"_\d{4}_histc"),
-                re.compile(r"_tag\d{6}_\d{6}"), re.compile(r"_spy\d{6}"))
+                re.compile(r"_tag\d{6,7}_\d{6,7}"), re.compile(r"_spy\d{6,7}"))
 RUN_FOLDERS = ("lammps",)
 # files beside the coordinate file that a case reads (guide 4-5, docs/outputs.md)
 COORD_COMPANIONS = ("_histc", "_voronoi_dens", "_ref")

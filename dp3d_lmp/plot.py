@@ -56,13 +56,22 @@ class Series:
 
 
 def read_table(path: Path) -> dict[str, np.ndarray]:
-    lines = path.read_text().splitlines()
+    """A column file (ours or dp3D's: Latin-1 bytes in a header, a status word in a
+    _tag column): its numeric columns by name; a column of words is left out."""
+    from dp3d_lmp.translators.fortran import read_dp3d_text
+
+    lines = read_dp3d_text(path).splitlines()
     if not lines:
         raise Dp3dInputError("empty file", str(path))
     head = lines[0].split()
-    rows = np.array([list(map(float, x.split())) for x in lines[1:] if x.strip()])
-    rows = rows.reshape(-1, len(head))
-    return {h: rows[:, k] for k, h in enumerate(head)}
+    cells = [x.split() for x in lines[1:] if x.strip()]
+    out: dict[str, np.ndarray] = {}
+    for k, h in enumerate(head):
+        try:
+            out[h] = np.array([float(row[k]) for row in cells])
+        except (ValueError, IndexError):
+            continue                  # dp3D's C6cstatus: hertzian, plastic, ...
+    return out
 
 
 def load_run(folder: Path) -> dict[str, dict[str, np.ndarray]]:

@@ -26,7 +26,8 @@ class ColumnFile:
     def __init__(self, path: Path, columns: tuple[str, ...],
                  dp3d_columns: tuple[str, ...] = (),
                  dp3d_values: Callable[[dict[str, float]], dict[str, float]] | None = None,
-                 dp3d_lead: tuple[str, Callable[[dict[str, float]], str]] | None = None):
+                 dp3d_lead: tuple[str, Callable[[dict[str, float]], str]] | None = None,
+                 encoding: str = "utf-8"):
         """dp3d_columns and dp3d_values: dp3D's columns by name; dp3d_lead: (header,
         row maker) where names repeat (the object file)."""
         self.columns = columns
@@ -35,7 +36,7 @@ class ColumnFile:
             dp3d_lead = (dp3d_header(dp3d_columns),
                          lambda rec: dp3d_row(dp3d_columns, values(rec)))
         self.lead = dp3d_lead
-        self.fh: TextIO = path.open("w")
+        self.fh: TextIO = path.open("w", encoding=encoding)
         lead = dp3d_lead[0] + " " if dp3d_lead else ""
         self.fh.write(lead + " ".join(f"{c:>20s}" for c in columns) + "\n")
 

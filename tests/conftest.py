@@ -32,10 +32,19 @@ def example_copy(tmp_path):
 
 
 def read_rows(path: Path) -> list[dict[str, float]]:
-    """A dp3D column file (tstress, zave, cstatus) as one dict per row."""
-    lines = path.read_text().splitlines()
+    """A dp3D column file (tstress, zave, cstatus, _tag, ...) as one dict per row; a word
+    (dp3D's C6cstatus of a _tag file) stays a string; Latin-1 headers are read."""
+    from dp3d_lmp.translators.fortran import read_dp3d_text
+
+    def value(text: str):
+        try:
+            return float(text)
+        except ValueError:
+            return text
+
+    lines = read_dp3d_text(path).splitlines()
     head = lines[0].split()
-    return [dict(zip(head, map(float, x.split()), strict=True)) for x in lines[1:]]
+    return [dict(zip(head, map(value, x.split()), strict=True)) for x in lines[1:]]
 
 
 def run_edited_example(tmp_path: Path, edit) -> Path:

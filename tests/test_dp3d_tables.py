@@ -127,3 +127,41 @@ def test_object_file_columns_as_dp3d_writes_them():
     assert values["2sigx(MPa)"] == pytest.approx(18.9 / area * 1e-6)
     row = t.object_row(names, t.object_values(rec, objects)).split()
     assert len(row) == len(names) and row[0] == "0.900000" and row[-1] == "60"
+
+
+def test_tag_rows_relate_their_columns_as_dp3d_s_do():
+    """A _tag row of dp3D 3.6 (read off its run: forceN -155.1 N, sigN -300 MPa, a/2R*
+    0.5729, 2R*/Rmean 1.966, (a/Rmean)^2 1.268) is rebuilt from the contact it describes."""
+    a = math.sqrt(155.1 / (300e6 * math.pi))                    # sigN = N / (pi a^2)
+    two_rstar = a / 0.5729
+    rmean = two_rstar / 1.966
+    contact = t.TaggedContact(1, 0.2295 * two_rstar, 0.2295 * two_rstar, a, 155.1, 0.52, 0.0,
+                              two_rstar / 2, 7, 156)
+    rec = dict(RECORD, density=0.900057, timestep=14301, time=5878.0)
+    row = t.tag_row(rec, contact, rmean).split()
+    values = dict(zip(t.TAG, row, strict=True))
+    assert values["C6cstatus"] == "plastic" and values["C5istep"] == "14301"
+    assert values["C8forceN(N)"] == "-0.1551E+03" and values["C9sigN(MPa)"] == "-0.3000E+03"
+    assert values["C15a/2Rstar"] == "0.5729E+00" and values["C18indent/2Rstar"] == "0.2295E+00"
+    assert values["C25tworpeq/Rmean"] == "0.1966E+01"
+    assert float(values["C26a2/Rmean2"]) == pytest.approx(1.268, rel=2e-3)
+    assert values["C20ncoi"] == "7" and values["C21ncoj"] == "156"
+    assert t.dp3d_header(t.TAG).split() == list(t.TAG)
+
+
+def test_spy_rows_relate_their_columns_as_dp3d_s_do():
+    """A _spy row of dp3D 3.6 (read off its run of a spied particle: f 0.1090E-09 N, Nmax
+    0.1223E+00 N, f/Nmax 0.8909E-09; fx 0.1022E-09 N, accx 0.9633E-10 micron/s^2) rebuilt
+    from the particle: f/Nmax is |f| over the largest normal force, acc is f/m."""
+    fx, fz = 0.1022e-9, 0.3791e-10
+    mass = fx / (0.9633e-10 * 1e-6)                                  # kg (upscaled)
+    p = t.SpiedParticle((-211.703e-6, 0.0, -211.92e-6), (0.2117e-6, 0.0, 0.0), (fx, 0.0, fz),
+                        mass, 100e-6, 0.1223, 4)
+    row = dict(zip(t.SPY, t.spy_row(dict(RECORD, timestep=75), p).split(), strict=True))
+    assert row["x(micron)"] == "-0.211703000000E+03" and row["ux(micron.s-1)"] == "0.2117E+00"
+    assert row["accx"] == "0.9633E-10" and row["f(N)"] == "0.1090E-09"
+    # dp3D's Nmax is printed to four digits: f/Nmax agrees to that rounding
+    assert float(row["f/Nmax"]) == pytest.approx(0.8909e-9, rel=6e-4)
+    assert row["nco"] == "4" and row["istep"] == "75"
+    assert row["rp(micron)"] == "0.1000E+03"
+    assert len(t.SPY) == 38

@@ -7,7 +7,7 @@ import sys
 from pathlib import Path
 
 import pytest
-from conftest import assert_halted_at
+from conftest import assert_halted_at, read_rows
 
 ROOT = Path(__file__).resolve().parents[1]
 BIN = Path(sys.executable).parent
@@ -54,9 +54,7 @@ def _run_example(tmp_path, name, edits):
 
 
 def _rows(path):
-    lines = path.read_text().splitlines()
-    head = lines[0].split()
-    return [dict(zip(head, map(float, x.split()), strict=True)) for x in lines[1:]]
+    return read_rows(path)
 
 
 @pytest.mark.scene
@@ -91,15 +89,15 @@ def test_composite(tmp_path):
         assert abs(last[f"sig_{c}_mat_1"] + last[f"sig_{c}_mat_2"] - last[f"sig_{c}"]) <= \
             1e-9 * abs(last[f"sig_{c}"])
     tags = {p.name: _rows(p) for p in o.glob("_tag*")}
-    assert {"_tag000075_000319", "_tag000241_000317", "_tag000103_000364"} <= set(tags)
-    assert tags["_tag000075_000319"][-1]["status"] == 1.0       # 1-1: plastic
-    assert all(r["status"] == 0.0 for r in tags["_tag000103_000364"])   # 2-2: hertzian
+    assert {"_tag0000075_0000319", "_tag0000241_0000317", "_tag0000103_0000364"} <= set(tags)
+    assert tags["_tag0000075_0000319"][-1]["status"] == 1.0       # 1-1: plastic
+    assert all(r["status"] == 0.0 for r in tags["_tag0000103_0000364"])   # 2-2: hertzian
     from dp3d_lmp.translators.coordfile import read_coord
 
     radius = [q.radius * 1e-3 for q in read_coord(ROOT / "examples" / "composite" /
                                                    "p400p6365pct20_tag").particles]   # m
-    for name in ("_tag000075_000319", "_tag000241_000317"):            # 1-1 and 1-2
-        i, j = int(name[4:10]) - 1, int(name[11:17]) - 1
+    for name in ("_tag0000075_0000319", "_tag0000241_0000317"):            # 1-1 and 1-2
+        i, j = (int(n) - 1 for n in name[4:].split("_"))
         rstar = radius[i] * radius[j] / (radius[i] + radius[j])
         plastic = [r for r in tags[name] if r["status"] == 1.0]
         assert plastic

@@ -34,7 +34,7 @@ def test_overwrite_removes_only_an_earlier_runs_files(tmp_path):
     (out / "lammps").mkdir(parents=True)
     (out / "lammps" / "in.dp3d").write_text("x")
     mine = ("log", "tstress", "zave", "cstatus", "object", "warnings", "_coord0001",
-            "_coord0042", "_0042_histc", "_tag000001_000002", "_spy000003")
+            "_coord0042", "_0042_histc", "_tag0000001_0000002", "_spy0000003")
     theirs = ("notes.txt", "_coord0001_voronoi_dens", "input_dp3D", "_coord12", "tstress.png")
     for name in mine + theirs:
         (out / name).write_text(name)

@@ -6,7 +6,7 @@ import sys
 from pathlib import Path
 
 import pytest
-from conftest import assert_halted_at
+from conftest import assert_halted_at, read_rows
 
 from dp3d_lmp.dumps import dumps_to_coords, read_dump
 from dp3d_lmp.translators.coordfile import read_coord
@@ -21,9 +21,7 @@ def run(args, cwd=None, timeout=600):
 
 
 def table(path):
-    lines = path.read_text().splitlines()
-    head = lines[0].split()
-    return [dict(zip(head, map(float, row.split()), strict=True)) for row in lines[1:]]
+    return read_rows(path)
 
 
 @pytest.mark.scene
@@ -317,7 +315,7 @@ def test_tag_and_spy_files(example_copy, tmp_path):
     radius = [p.radius * mm for p in parts]
     estar = 2.0e11 / (2 * (1 - 0.3 ** 2))
     for f in tags:
-        i, j = int(f.name[4:10]), int(f.name[11:17])
+        i, j = map(int, f.name[4:].split("_"))      # dp3D 3.6's _tag0000012_0000034
         assert i < j <= 40
         row = table(f)[-1]
         rstar = radius[i - 1] * radius[j - 1] / (radius[i - 1] + radius[j - 1])
@@ -326,7 +324,7 @@ def test_tag_and_spy_files(example_copy, tmp_path):
                                                rel=1e-9)             # eq. (1)
         assert row["contact_radius"] * mm == pytest.approx(math.sqrt(rstar * d), rel=1e-9)
         assert row["status"] == 0                                     # hertzian
-    spy = table(out / "_spy000003")
+    spy = table(out / "_spy0000003")
     last = read_coord(sorted(out.glob("_coord*"))[-1])
     assert spy[-1]["x"] == pytest.approx(last.particles[2].x, rel=1e-9)
     assert spy[-1]["coordination"] == coordination(last)[2]

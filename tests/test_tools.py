@@ -242,7 +242,7 @@ def test_tag_and_spy_plots(tmp_path):
     assert np.array_equal(line.get_ydata(), t["force_n"])
     fig = tracked_curves(o, "spy", "time_s", ["coordination"])
     assert np.array_equal(fig.axes[0].lines[0].get_ydata(),
-                          read_table(o / "_spy000003")["coordination"])
+                          read_table(o / "_spy0000003")["coordination"])
     with pytest.raises(Dp3dInputError, match="unknown label -foo for -tag; valid labels: "
                                              "-indent"):
         tracked_curves(o, "tag", "indent", ["foo"])
