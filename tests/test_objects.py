@@ -620,7 +620,7 @@ def test_slave_and_master_spheres_translate(tmp_path):
 
 @pytest.mark.scene
 def test_tagged_particles_against_the_walls_have_tag_files(tmp_path):
-    """_tagNNNNNN_MMMMMM for a tagged particle touching an object (guide 5.12: objects are
+    """_tagNNNNNNN_MMMMMMM for a tagged particle touching an object (guide 5.12: objects are
     all tagged), M the object's number: the walled compaction's tagged particles that reach
     a plane get one, with the force of eq. (1) for their indentation (R* = R)."""
     import subprocess
@@ -635,12 +635,12 @@ def test_tagged_particles_against_the_walls_have_tag_files(tmp_path):
     out = subprocess.run([str(BIN / "dp3d-lmp"), str(case)], capture_output=True, text=True,
                          timeout=600)
     assert out.returncode == 0, out.stdout + out.stderr
-    walls = sorted(p for p in (case / "output").glob("_tag*_00020[12]"))   # objects 201, 202
+    walls = sorted(p for p in (case / "output").glob("_tag*_000020[12]"))  # objects 201, 202
     assert walls, "no _tag file of a particle against a plane"
     c = read_coord(case / "gas200")
     estar = effective_modulus(2e11, 0.3, 2e11, 0.3)
     for f in walls[:5]:
-        pid = int(f.name[4:10])
+        pid = int(f.name[4:].split("_")[0])
         r = c.particles[pid - 1].radius * MM
         for row in read_rows(f):
             if row["status"] == 0 and row["indentation"] > 0:
