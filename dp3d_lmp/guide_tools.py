@@ -104,7 +104,6 @@ DDP3D_NOT_YET: dict[str, str] = {
     "epszdot": "tstress has no per-axis strain-rate columns yet",
     "rp": SINTERING, "sigma_rp": SINTERING, "Npart": SINTERING, "size": SINTERING,
     "Surf": SINTERING, "Mob": SINTERING, "Temp": THERMAL, "temperature": THERMAL,
-    "sigN": "the _tag files have no contact-stress column yet",
     "sigN_b": BONDS, "bonds": BONDS, "Nrupt": BONDS, "Trupt": BONDS, "Nc": BONDS,
     "class": BONDS, "elastic_en": BONDS, "crack_length": BONDS,
     "Mises": "tstress has no Mises stress column yet",

@@ -268,13 +268,24 @@ def animate(fig, folder: Path, labels: list[str], target: Path) -> int:
 TRACK_ALIASES = {"indent": "indentation", "forceN": "force_n", "forceT": "force_t",
                  "a": "contact_radius", "dens": "density", "time_s": "time",
                  "timestep": "timestep"}
+# the same in dp3D 3.6's own _tag columns (dp3D's files, which have no column of ours),
+# and what only dp3D's columns hold: sigN, the normal contact stress N/(pi a^2)
+DP3D_TRACK_ALIASES = {"indent": "C18indent/2Rstar", "forceN": "C8forceN(N)",
+                      "a": "C15a/2Rstar", "dens": "C1rou", "time_s": "C28time(s)",
+                      "timestep": "C5istep", "sigN": "C9sigN(MPa)", "sigT": "C10sigT",
+                      "epsx": "C2epsx", "epsy": "C3epsy", "epsz": "C4epsz"}
 
 
 def track_labels(table: dict[str, np.ndarray]) -> list[str]:
     """dp3D's spellings for the columns present, then the other columns."""
     out = [a for a, c in TRACK_ALIASES.items() if c in table]
     taken = {TRACK_ALIASES[a] for a in out}
-    return out + [c.replace("_", "") for c in table if c not in taken]
+    for a, c in DP3D_TRACK_ALIASES.items():
+        if c in table and a not in out:
+            out.append(a)
+            taken.add(c)
+    return out + [c.replace("_", "") for c in table
+                  if c not in taken and not DP3D_COLUMN.fullmatch(c)]
 
 
 def tracked_curves(folder: Path, kind: str, xlabel: str, ylabels: list[str],
@@ -291,10 +302,10 @@ def tracked_curves(folder: Path, kind: str, xlabel: str, ylabels: list[str],
         raise Dp3dInputError(f"no _{kind} file", str(folder))
 
     def column(name: str, table: dict[str, np.ndarray]) -> str:
-        col = TRACK_ALIASES.get(name, name)
-        for c in table:
-            if c == col or c.replace("_", "") == name:
-                return c
+        for col in (TRACK_ALIASES.get(name, name), DP3D_TRACK_ALIASES.get(name, name)):
+            for c in table:
+                if c == col or c.replace("_", "") == name:
+                    return c
         raise Dp3dInputError(f"unknown label -{name} for -{kind}; valid labels: " + " ".join(
             "-" + n for n in track_labels(table)))
 
