@@ -10,7 +10,9 @@ WORK/NAME/dp3d, `dp3d-lmp` (one core) on WORK/NAME/case into WORK/NAME/lmp, each
 Both tstress files are read by column name; p, sigma_xx and sigma_zz are compared over a
 density grid as relative differences to dp3D's (RMS and largest), and Z from the zave files.
 --noise also runs dp3D at half its safe_dt: dp3D against itself, the noise floor.
---cores n also times dp3D_openMPn against mpirun -np n dp3d-lmp on the same copies.
+--cores n also times dp3D_openMPn against mpirun -np n dp3d-lmp on the same copies; the
+OpenMP executables need Intel's libiomp5.so, which the release does not ship: `pip install
+intel-openmp` into a side environment and run with LD_LIBRARY_PATH=<env>/lib.
 --write-doc writes docs/dp3d_comparison.md and docs/dp3d_comparison_NAME.png.
 """
 
