@@ -411,7 +411,7 @@ SPY_COLUMNS = ("timestep", "time", "x", "y", "z", "vx", "vy", "vz", "fx", "fy", 
 
 def write_tags_and_spies(lmp, tr: Translation, out_dir: Path, world, rec: dict[str, float],
                          files: dict) -> None:
-    """Rows of the _tagNNNNNN_MMMMMM (contacts between tagged particles) and _spyNNNNNN
+    """Rows of the _tagNNNNNNN_MMMMMMM (contacts between tagged particles) and _spyNNNNNNN
     (spied particles) files, guide 5.12-5.13. Collective: every rank calls it."""
     import numpy as np
 
