@@ -97,16 +97,10 @@ VDP3D_NOT_YET: dict[str, str] = {
 
 # ddp3D labels (guide 3.5, dp3D 3.6's ddp3D_valid_y_labels) -> why not yet
 DDP3D_NOT_YET: dict[str, str] = {
-    "epsdot": "tstress has no per-axis strain-rate columns yet (dp3D's epsxdot, epsydot, "
-              "epszdot)",
-    "epsxdot": "tstress has no per-axis strain-rate columns yet",
-    "epsydot": "tstress has no per-axis strain-rate columns yet",
-    "epszdot": "tstress has no per-axis strain-rate columns yet",
     "rp": SINTERING, "sigma_rp": SINTERING, "Npart": SINTERING, "size": SINTERING,
     "Surf": SINTERING, "Mob": SINTERING, "Temp": THERMAL, "temperature": THERMAL,
     "sigN_b": BONDS, "bonds": BONDS, "Nrupt": BONDS, "Trupt": BONDS, "Nc": BONDS,
     "class": BONDS, "elastic_en": BONDS, "crack_length": BONDS,
-    "Mises": "tstress has no Mises stress column yet",
     "pressure_n": "tstress has no normalised pressure column yet",
     "ferror": "tstress has no force-equilibrium error column yet",
 }

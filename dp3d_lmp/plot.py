@@ -41,6 +41,8 @@ DP3D_ALIASES = {"dens": ("C1rou", 1.0), "dgeom": ("C23dgeom", 1.0), "epsx": ("C2
                 "epsy": ("C3epsy", 1.0), "epsz": ("C4epsz", 1.0), "time_s": ("C6time(s)", 1.0),
                 "time_h": ("C7time(h)", 1.0), "timestep": ("C5istep", 1.0),
                 "p": ("C9pmean", 1.0), "z": ("C5zaver", 1.0)}
+# ddp3D's y labels for dp3D's columns whose names differ (dp3D 3.6's ddp3D_valid_y_labels)
+DP3D_Y_ALIASES = {"Mises": "C10q(Mises)", "kin_n": "C25kin_n", "Ddot": "C24Ddot"}
 DP3D_COLUMN = re.compile(r"C\d+(.*?)(\((.*)\))?")
 X_LABELS = ("dens", "dgeom", "epsx", "epsy", "epsz", "time_s", "time_h", "time_y", "timestep",
             "p")
@@ -89,6 +91,8 @@ def _column_series(col: str) -> Series:
         name, unit = m.group(1), m.group(3) or ""
         if name.startswith(("sig", "pmean", "q")):
             unit = "MPa"
+        elif name.endswith("dot"):             # the strain rates, Ddot
+            unit = "1/s"
         unit = {"mic": "microns"}.get(unit, unit)
         return Series(col, 1.0, f"{name} ({unit})" if unit else name)
     unit = next((u for k, u in UNITS.items() if col.startswith(k)), "")
@@ -127,6 +131,8 @@ def series_for(name: str, tables: dict[str, dict[str, np.ndarray]]) -> Series:
         if name in ("time_s", "time_h"):
             label = ALIASES[name][2]
         return Series(col, f, label)
+    if name in DP3D_Y_ALIASES and DP3D_Y_ALIASES[name] in columns:
+        return _column_series(DP3D_Y_ALIASES[name])
     for col in _ours_first(columns):
         if dp3d_label(col) == name or col == name:
             return _column_series(col)
@@ -360,12 +366,15 @@ def histogram(coord_file: Path, label: str):
 
 
 def expand_groups(labels: list[str], tables: dict[str, dict[str, np.ndarray]]) -> list[str]:
-    """ddp3D's group labels (dp3D 3.6's ddp3D script): -sig is -sigxx -sigyy -sigzz, and
-    -forcex (-forcey, -forcez) the x force on each object of the object file."""
+    """ddp3D's group labels (dp3D 3.6's ddp3D script): -sig is -sigxx -sigyy -sigzz,
+    -epsdot -epsxdot -epsydot -epszdot, and -forcex (-forcey, -forcez) the x force on each
+    object of the object file."""
     out: list[str] = []
     for k, name in enumerate(labels):
         if k and name == "sig":
             out += ["sigxx", "sigyy", "sigzz"]
+        elif k and name == "epsdot":       # dp3D's C20epsxdot C21epsydot C22epszdot
+            out += ["epsxdot", "epsydot", "epszdot"]
         elif k and re.fullmatch(r"force[xyz]", name):
             columns = [c for c in tables.get("object", {}) if re.fullmatch(
                 rf"f{name[-1]}_\d+", c)]
@@ -392,7 +401,8 @@ def ddp3d_help(folder: Path) -> str:
         f"valid x labels {where}: " + " ".join("-" + n for n in xs),
         "ddp3d -X lists the y labels; ddp3d -tag, ddp3d -spy list the labels of the _tag and "
         "_spy files; ddp3d -histo -z FILE and -histo -a FILE draw histograms of a _coord file",
-        "group labels: -sig (-sigxx -sigyy -sigzz), -forcex|y|z (the object file's forces)"])
+        "group labels: -sig (-sigxx -sigyy -sigzz), -epsdot (-epsxdot -epsydot -epszdot), "
+        "-forcex|y|z (the object file's forces)"])
 
 
 def _contact_size_histogram(coord_file: Path, c, plt):

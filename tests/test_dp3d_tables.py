@@ -101,6 +101,17 @@ def test_ddp3d_reads_dp3d_s_own_files(tmp_path):
     assert np.allclose(ax.lines[0].get_ydata(), [r["sig_zz"] * 1e-6 for r in recs])
     assert np.allclose(ax.lines[1].get_ydata(), [r["z_mean"] for r in recs])
     assert "MPa" in ax.lines[0].get_label()
+    # ddp3D's group -epsdot (guide 2.16) is dp3D's C20epsxdot C21epsydot C22epszdot
+    from dp3d_lmp.plot import run
+
+    said = run(["-dens", "-epsdot"], tmp_path, tmp_path / "rates.png", False)
+    assert said == f"wrote {tmp_path / 'rates.png'}"
+    fig = curves(tmp_path, ["dens", "epsxdot", "Mises"])
+    rates = fig.axes[0].lines[0].get_ydata()
+    assert np.allclose(rates, [r["epsxdot"] for r in recs]) and "1/s" in fig.axes[0].lines[
+        0].get_label()
+    q = [t.tstress_values(r, K)["C10q(Mises)"] for r in recs]
+    assert np.allclose(fig.axes[0].lines[1].get_ydata(), q, rtol=5e-4)
 
 
 def test_object_file_columns_as_dp3d_writes_them():
