@@ -11,6 +11,7 @@ What dp3d-lmp cannot fill yet is written as dp3D writes an unused column, zero
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 from dp3d_lmp.translators.fortran import format_e
@@ -114,14 +115,20 @@ def cstatus_values(rec: dict[str, float], k: PackingConstants) -> dict[str, floa
     }
 
 
-def dp3d_cell(name: str, value: float) -> str:
-    """One of dp3D's cells: the density as F8.6, whole numbers as integers, the rest in
-    Fortran E format with four digits, each right-aligned in 15 characters."""
-    if name == "C1rou":
+def fortran_cell(value: float, kind: str = "e", width: int = 15, digits: int = 4) -> str:
+    """One cell as dp3D writes it: the density (kind 'rou') as F8.6 after a space, a whole
+    number ('int') or a Fortran E number of `digits` digits ('e'), right-aligned in width."""
+    if kind == "rou":
         return f"{value:9.6f}"
-    if name in INTEGERS:
-        return f"{int(round(value)):15d}"
-    return f"{format_e(value + 0.0, 4):>15s}"
+    if kind == "int":
+        return f"{int(round(value)):{width}d}"
+    return f"{format_e(value + 0.0, digits):>{width}s}"
+
+
+def dp3d_cell(name: str, value: float) -> str:
+    """A cell of tstress, zave or cstatus (15 characters after the density)."""
+    kind = "rou" if name == "C1rou" else "int" if name in INTEGERS else "e"
+    return fortran_cell(value, kind)
 
 
 def dp3d_header(names: tuple[str, ...]) -> str:
@@ -136,6 +143,13 @@ def dp3d_header(names: tuple[str, ...]) -> str:
 
 def dp3d_row(names: tuple[str, ...], values: dict[str, float]) -> str:
     return "".join(dp3d_cell(n, values.get(n, 0.0)) for n in names)
+
+
+def named_lead(names: tuple[str, ...], values: Callable[[dict[str, float]], dict[str, float]]
+               ) -> tuple[str, Callable[[dict[str, float]], str]]:
+    """ColumnFile's dp3d_lead for tstress, zave, cstatus: the header, and each row from the
+    record by values(record)."""
+    return dp3d_header(names), lambda rec: dp3d_row(names, values(rec))
 
 
 def object_columns(objects: list[dict]) -> tuple[str, ...]:
@@ -185,12 +199,9 @@ def object_header(names: tuple[str, ...]) -> str:
 def object_row(names: tuple[str, ...], values: list[float]) -> str:
     cells = []
     for name, v in zip(names, values, strict=True):
-        if name == "rou":
-            cells.append(f"{v:9.6f}")
-        elif name.endswith(("bonds", "kn1_obj")):
-            cells.append(f"{int(round(v)):10d}")
-        else:
-            cells.append(f"{format_e(v + 0.0, 4):>15s}")
+        kind = "rou" if name == "rou" else "int" if name.endswith(("bonds", "kn1_obj")) \
+            else "e"
+        cells.append(fortran_cell(v, kind, 10 if kind == "int" else 15))
     return "".join(cells)
 
 
@@ -252,12 +263,9 @@ def tag_row(rec: dict[str, float], c: TaggedContact, mean_radius: float) -> str:
     for name in TAG:
         if name == "C6cstatus":
             cells.append(f"  {TAG_WORDS.get(c.status, 'hertzian'):<10s}")
-        elif name == "C1rou":
-            cells.append(f"{values[name]:9.6f}")
-        elif name in TAG_INTEGERS:
-            cells.append(f"{int(round(values.get(name, 0))):8d}")
         else:
-            cells.append(f"{format_e(values.get(name, 0.0) + 0.0, 4):>15s}")
+            kind = "rou" if name == "C1rou" else "int" if name in TAG_INTEGERS else "e"
+            cells.append(fortran_cell(values.get(name, 0.0), kind, 8 if kind == "int" else 15))
     return "".join(cells)
 
 
@@ -304,12 +312,9 @@ def spy_row(rec: dict[str, float], p: SpiedParticle) -> str:
               0.0, 0.0, 0.0, rec["time"], 0.0, 0.0, 0.0]
     cells = []
     for name, v in zip(SPY, values, strict=True):
-        if name == "rou":
-            cells.append(f"{v:9.6f}")
-        elif name in ("istep", "nco"):
-            cells.append(f"{int(round(v)):8d}")
-        elif name in ("x(micron)", "y(micron)", "z(micron)"):
-            cells.append(f"{format_e(v + 0.0, 12):>20s}")
+        if name in ("x(micron)", "y(micron)", "z(micron)"):       # positions: 12 digits
+            cells.append(fortran_cell(v, "e", 20, 12))
         else:
-            cells.append(f"{format_e(v + 0.0, 4):>12s}")
+            kind = "rou" if name == "rou" else "int" if name in ("istep", "nco") else "e"
+            cells.append(fortran_cell(v, kind, 8 if kind == "int" else 12))
     return "".join(cells)

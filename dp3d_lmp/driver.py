@@ -132,10 +132,10 @@ def record_variables(keywords: tuple[str, ...], extra_names: dict[str, str] | No
 def packing_constants(tr: Translation) -> dp3d_tables.PackingConstants:
     """The radii (in microns, dp3D's C30rp(mic)) and counts the dp3D rows need."""
     um = tr.meta["length_scale_to_m"] * 1.0e6
-    radii = [p.radius * um for p in tr.coord.particles]
-    mean = sum(radii) / len(radii)
-    deviation = math.sqrt(sum((r - mean) ** 2 for r in radii) / len(radii))
-    return dp3d_tables.PackingConstants(mean, deviation, len(radii),
+    mean = tr.coord.computed_mean_radius() * um
+    deviation = math.sqrt(sum((p.radius * um - mean) ** 2 for p in tr.coord.particles)
+                          / tr.coord.n_particles)
+    return dp3d_tables.PackingConstants(mean, deviation, tr.coord.n_particles,
                                         len({p.material for p in tr.coord.particles}) == 1)
 
 
@@ -192,15 +192,15 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
             log.line("")
             # dp3D 3.6's columns first (dp3d_tables.py), then ours
             k = packing_constants(tr)
-            files["tstress"] = ColumnFile(out_dir / "tstress",
-                                          TSTRESS_COLUMNS + tuple(extra_columns),
-                                          dp3d_tables.TSTRESS,
-                                          lambda r: dp3d_tables.tstress_values(r, k))
-            files["zave"] = ColumnFile(out_dir / "zave", ZAVE_COLUMNS, dp3d_tables.ZAVE,
-                                       lambda r: dp3d_tables.zave_values(r, k))
-            files["cstatus"] = ColumnFile(out_dir / "cstatus", CSTATUS_COLUMNS,
-                                          dp3d_tables.CSTATUS,
-                                          lambda r: dp3d_tables.cstatus_values(r, k))
+            t = dp3d_tables
+            files["tstress"] = ColumnFile(
+                out_dir / "tstress", TSTRESS_COLUMNS + tuple(extra_columns),
+                t.named_lead(t.TSTRESS, lambda r: t.tstress_values(r, k)))
+            files["zave"] = ColumnFile(out_dir / "zave", ZAVE_COLUMNS,
+                                       t.named_lead(t.ZAVE, lambda r: t.zave_values(r, k)))
+            files["cstatus"] = ColumnFile(
+                out_dir / "cstatus", CSTATUS_COLUMNS,
+                t.named_lead(t.CSTATUS, lambda r: t.cstatus_values(r, k)))
             if objects:
                 listed = tr.meta["objects"]
                 names = dp3d_tables.object_columns(listed)
@@ -430,7 +430,7 @@ def write_tags_and_spies(lmp, tr: Translation, out_dir: Path, world, rec: dict[s
         return
     s = tr.meta["length_scale_to_m"]
     radius = [p.radius * s for p in tr.coord.particles]
-    mean_radius = sum(radius) / len(radius)
+    mean_radius = tr.coord.computed_mean_radius() * s
     # the tangential history is Mindlin's displacement for these laws (else a force)
     displacement = (tr.case.flags("friction model") or ("Hertz_Mindlin",))[-1] \
         in DISPLACEMENT_HISTORY

@@ -12,19 +12,27 @@ from dp3d_lmp.translators.units import LENGTH_SCALES, resolve_length_unit
 
 from .packing import coordination, relative_density
 
+RUN_METADATA = Path("lammps") / "dp3d_case.json"    # beside a run's _coord files
+
+
+def run_metadata(path: Path) -> dict | None:
+    """The translation's record (dp3d_case.json) of the run a _coord file belongs to, or
+    None for a coordinate file outside a run's output folder."""
+    meta = path.parent / RUN_METADATA
+    try:
+        return json.loads(meta.read_text()) if meta.is_file() else None
+    except (OSError, ValueError):
+        return None
+
 
 def periodicity(path: Path) -> tuple[tuple[bool, bool, bool], str]:
     """Coordinate files do not store periodicity: take it from the run's
     lammps/dp3d_case.json beside a _coord file, else from an input_dp3D beside the file that
     names it, else assume periodic axes."""
-    meta = path.parent / "lammps" / "dp3d_case.json"
-    if meta.is_file():
-        try:
-            flags = json.loads(meta.read_text()).get("periodic")
-        except (OSError, ValueError):
-            flags = None
-        if isinstance(flags, list) and len(flags) == 3:
-            return (bool(flags[0]), bool(flags[1]), bool(flags[2])), f"from {meta}"
+    flags = (run_metadata(path) or {}).get("periodic")
+    if isinstance(flags, list) and len(flags) == 3:
+        return (bool(flags[0]), bool(flags[1]), bool(flags[2])), \
+            f"from {path.parent / RUN_METADATA}"
     inp = path.parent / "input_dp3D"
     if inp.is_file():
         try:

@@ -37,10 +37,10 @@ ALIASES = {
     "z": ("z_mean", 1.0, "mean coordination"),
 }
 # the same quantities in dp3D 3.6's own columns (dp3d_tables.py), for dp3D's own files
-DP3D_ALIASES = {"dens": ("C1rou", 1.0), "dgeom": ("C23dgeom", 1.0), "epsx": ("C2epsx", 1.0),
-                "epsy": ("C3epsy", 1.0), "epsz": ("C4epsz", 1.0), "time_s": ("C6time(s)", 1.0),
-                "time_h": ("C7time(h)", 1.0), "timestep": ("C5istep", 1.0),
-                "p": ("C9pmean", 1.0), "z": ("C5zaver", 1.0)}
+# (in the units of ALIASES' labels: MPa, h, ...)
+DP3D_ALIASES = {"dens": "C1rou", "dgeom": "C23dgeom", "epsx": "C2epsx", "epsy": "C3epsy",
+                "epsz": "C4epsz", "time_s": "C6time(s)", "time_h": "C7time(h)",
+                "timestep": "C5istep", "p": "C9pmean", "z": "C5zaver"}
 # ddp3D's y labels for dp3D's columns whose names differ (dp3D 3.6's ddp3D_valid_y_labels)
 DP3D_Y_ALIASES = {"Mises": "C10q(Mises)", "kin_n": "C25kin_n", "Ddot": "C24Ddot"}
 DP3D_COLUMN = re.compile(r"C\d+(.*?)(\((.*)\))?")
@@ -124,13 +124,8 @@ def series_for(name: str, tables: dict[str, dict[str, np.ndarray]]) -> Series:
     if name in ALIASES and ALIASES[name][0] in columns:
         col, f, label = ALIASES[name]
         return Series(col, f, label)
-    if name in DP3D_ALIASES and DP3D_ALIASES[name][0] in columns:    # dp3D's own file
-        col, f = DP3D_ALIASES[name]
-        unit = "MPa" if name == "p" else ""
-        label = ALIASES[name][2].split(" (")[0] + (f" ({unit})" if unit else "")
-        if name in ("time_s", "time_h"):
-            label = ALIASES[name][2]
-        return Series(col, f, label)
+    if name in DP3D_ALIASES and DP3D_ALIASES[name] in columns:       # dp3D's own file
+        return Series(DP3D_ALIASES[name], 1.0, ALIASES[name][2])
     if name in DP3D_Y_ALIASES and DP3D_Y_ALIASES[name] in columns:
         return _column_series(DP3D_Y_ALIASES[name])
     for col in _ours_first(columns):
@@ -141,8 +136,7 @@ def series_for(name: str, tables: dict[str, dict[str, np.ndarray]]) -> Series:
 
 
 def _has(name: str, columns: set[str]) -> bool:
-    return ALIASES[name][0] in columns or (name in DP3D_ALIASES
-                                          and DP3D_ALIASES[name][0] in columns)
+    return ALIASES[name][0] in columns or DP3D_ALIASES.get(name) in columns
 
 
 def valid_x_labels(tables: dict[str, dict[str, np.ndarray]]) -> list[str]:
@@ -414,7 +408,9 @@ def _contact_size_histogram(coord_file: Path, c, plt):
     if not len(rows):
         raise Dp3dInputError("no contact in this packing: no contact size to plot",
                              str(coord_file))
-    s = read_length_scale(coord_file)
+    from .info import run_metadata
+
+    s = run_metadata(coord_file)["length_scale_to_m"]      # contact_rows needed it too
     ratio = rows[:, 3] / (s * c.computed_mean_radius())
     fig, ax = plt.subplots(figsize=(8, 5.5), dpi=110)
     ax.hist(ratio, bins=30, label=f"file {coord_file.name}: {len(rows)} contacts, mean "
@@ -424,14 +420,6 @@ def _contact_size_histogram(coord_file: Path, c, plt):
     ax.legend(fontsize=11)
     fig.tight_layout()
     return fig
-
-
-def read_length_scale(coord_file: Path) -> float:
-    """Metres per length unit of the run's files (its lammps/dp3d_case.json)."""
-    import json
-
-    meta = coord_file.parent / "lammps" / "dp3d_case.json"
-    return float(json.loads(meta.read_text())["length_scale_to_m"])
 
 
 def run(args: list[str], folder: Path, out: Path | None, overwrite: bool) -> str:

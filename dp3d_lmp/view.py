@@ -17,7 +17,6 @@ tessellation bounded by the objects (compute dp3d/radical_cell, guide 3.1.10).
 from __future__ import annotations
 
 import ctypes
-import json
 import math
 import re
 from pathlib import Path
@@ -28,7 +27,7 @@ from dp3d_lmp.translators.coordfile import CoordFile, read_coord
 from dp3d_lmp.translators.errors import Dp3dInputError
 from dp3d_lmp.translators.large_dens import object_bounded_axes, static_cell_walls
 
-from .info import periodicity
+from .info import periodicity, run_metadata
 from .outlines import object_outlines, view_cell
 from .own_files import MARK, PNG_METADATA, XYZ_MARK, check_replaceable
 from .packing import box_size, coordination
@@ -191,11 +190,11 @@ def contact_rows(path: Path, c: CoordFile, asked: str) -> np.ndarray:
     from .driver import CONTACT_COLUMNS
 
     folder = path.parent / "lammps"
-    meta = folder / "dp3d_case.json"
-    if not meta.is_file():
+    meta = run_metadata(path)
+    if meta is None:
         raise Dp3dInputError(f"{asked} needs the run's output folder (lammps/dp3d_case.json "
                              "beside the _coord file) to know the contact law", str(path))
-    s = json.loads(meta.read_text())["length_scale_to_m"]
+    s = meta["length_scale_to_m"]
     lmp = lammps.lammps(cmdargs=["-screen", "none", "-log", "none", "-var", "dp3d_dir",
                                  str(folder)])
     try:

@@ -7,8 +7,6 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import TextIO
 
-from .dp3d_tables import dp3d_header, dp3d_row
-
 TSTRESS_COLUMNS = ("timestep", "time", "dt", "density", "density_geom", "eps_xx", "eps_yy",
                    "eps_zz", "sig_xx", "sig_yy", "sig_zz", "sig_xy", "sig_xz", "sig_yz",
                    "pressure", "epsvdot", "kin_energy", "ekin_norm")
@@ -20,21 +18,14 @@ CSTATUS_COLUMNS = ("timestep", "time", *CONTACT_STATUSES)
 
 class ColumnFile:
     """A dp3D-style table: one header line of labels, then one row per output increment.
-    With dp3d_columns (dp3d_tables.py), dp3D 3.6's own columns come first on each line,
-    their values from dp3d_values(record), then ours."""
+    With dp3d_lead (dp3d_tables.py), dp3D 3.6's own columns come first on each line, then
+    ours."""
 
     def __init__(self, path: Path, columns: tuple[str, ...],
-                 dp3d_columns: tuple[str, ...] = (),
-                 dp3d_values: Callable[[dict[str, float]], dict[str, float]] | None = None,
                  dp3d_lead: tuple[str, Callable[[dict[str, float]], str]] | None = None,
                  encoding: str = "utf-8"):
-        """dp3d_columns and dp3d_values: dp3D's columns by name; dp3d_lead: (header,
-        row maker) where names repeat (the object file)."""
+        """dp3d_lead: dp3D's columns as (their header, the row maker of a record)."""
         self.columns = columns
-        if dp3d_columns and dp3d_values is not None:
-            values = dp3d_values
-            dp3d_lead = (dp3d_header(dp3d_columns),
-                         lambda rec: dp3d_row(dp3d_columns, values(rec)))
         self.lead = dp3d_lead
         self.fh: TextIO = path.open("w", encoding=encoding)
         lead = dp3d_lead[0] + " " if dp3d_lead else ""

@@ -29,6 +29,7 @@ def test_the_columns_are_dp3d_s_in_its_order():
         numbers = [int(n[1:3].rstrip("abcdefghijklmnopqrstuvwxyz%")) for n in names]
         assert numbers == list(range(1, len(names) + 1))
     assert set(t.UNFILLED) <= set(t.TSTRESS) | set(t.ZAVE) | set(t.CSTATUS)
+    assert set(t.TAG_UNFILLED) <= set(t.TAG) and set(t.SPY_UNFILLED) <= set(t.SPY)
 
 
 def test_tstress_values_in_dp3d_units():
