@@ -120,7 +120,8 @@ def refusal(tool: str, option: str) -> NotSupportedYet | None:
     return None if why is None else NotSupportedYet(f"not supported yet: {tool} -{name}: {why}")
 
 
-CDP3D_DONE = {"gas": "gas", "info": "info", "tag": "tag", "spy": "spy", "rmobj": "rmobj"}
+# cdp3D's options that are dp3d-lmp subcommands of the same name
+CDP3D_DONE = ("gas", "info", "tag", "spy", "rmobj")
 
 
 def cdp3d_arguments(argv: list[str]) -> list[str]:
@@ -149,7 +150,7 @@ def cdp3d_arguments(argv: list[str]) -> list[str]:
         return ["gas", *(rest or ["."])]
     if not rest:
         raise Dp3dInputError(f"cdp3D -{name} needs a coordinate file: cdp3d -{name} FILE")
-    return [CDP3D_DONE[name], *rest]
+    return [name, *rest]
 
 
 def _cut_cylinder(diameters: float, rest: list[str]) -> list[str]:
