@@ -19,15 +19,27 @@ from dp3d_lmp.translators.coordfile import (
     format_coord,
 )
 from dp3d_lmp.translators.fortran import format_e
-from dp3d_lmp.translators.histc import DISPLACEMENT_HISTORY
-from dp3d_lmp.translators.histc import header as histc_header
+from dp3d_lmp.translators.histc import (
+    DISPLACEMENT_HISTORY,
+    ContactHistory,
+    WrittenContact,
+    dp3d_histc_text,
+)
 from dp3d_lmp.translators.lammps_input import CHUNK_KEYWORDS, RUN_CHUNK, Translation
 
 from . import dp3d_tables
 from .interrupts import RunControl
 from .progress import RECORD_KEY, Progress, StallWatch
 from .schedule import QUANTITY, Schedule
-from .writers import CSTATUS_COLUMNS, TSTRESS_COLUMNS, ZAVE_COLUMNS, ColumnFile, LogFile
+from .writers import (
+    CONTACT_STATUSES,
+    CSTATUS_COLUMNS,
+    LARGE_DENS_STATUSES,
+    TSTRESS_COLUMNS,
+    ZAVE_COLUMNS,
+    ColumnFile,
+    LogFile,
+)
 
 THERMO = ("step", "time", "dt", "v_dp3d_density", "v_dp3d_density_geom", "v_dp3d_eps_xx",
           "v_dp3d_eps_yy", "v_dp3d_eps_zz", "v_dp3d_epsmax", "v_dp3d_epsvdot",
@@ -489,45 +501,63 @@ def write_tags_and_spies(lmp, tr: Translation, out_dir: Path, world, rec: dict[s
 
 def write_histc(lmp, tr: Translation, out_dir: Path, n_coord: int, world,
                 rec: dict[str, float]) -> str | None:
-    """Gather the contacts of every rank and write _NNNN_histc on rank 0 (guide 5.10).
-
-    NNNN is the number of the last _coord file. Format: docs/outputs.md.
-    """
+    """Gather the contacts of every rank and write _NNNN_histc on rank 0 (guide 5.10), in
+    dp3D 3.6's layout with our columns after (docs/outputs.md), so that dp3D and dp3d-lmp
+    both restart from it (guide 2.5). NNNN is the number of the last _coord file."""
     contacts = gather_contacts(lmp, world)
     objects = [(o["number"], gather_rows(lmp, world, o["fix"], OBJECT_CONTACT_COLUMNS))
                for o in tr.meta.get("objects", [])]
+    x = lmp.gather_atoms("x", 1, 3)
+    rad = lmp.gather_atoms("radius", 1, 1)
     if contacts is None:
         return None
+    boxlo, boxhi, *_ = lmp.extract_box()
     s = tr.meta["length_scale_to_m"]
     friction = (tr.case.flags("friction model") or ("Hertz_Mindlin",))[-1]
-    displacement = friction in DISPLACEMENT_HISTORY
-    h_unit = s if displacement else 1.0
+    h_unit = s if friction in DISPLACEMENT_HISTORY else 1.0
+    large_dens = tr.meta.get("large_dens", False)
+    words = LARGE_DENS_STATUSES if large_dens else CONTACT_STATUSES
+    mats = [p.material for p in tr.coord.particles]
+    periodic = tr.case.periodic
+    rows = []
+
+    def tangential(h: tuple[float, float, float], magnitude: float) -> tuple[float, ...]:
+        norm = math.sqrt(sum(c * c for c in h))      # T on i opposes its slip (eq. 4)
+        return tuple(-magnitude * c / norm for c in h) if norm > 0.0 else (0.0, 0.0, 0.0)
+
+    for c in contacts:
+        i, j = int(c[0]), int(c[1])
+        d = [x[3 * (j - 1) + k] - x[3 * (i - 1) + k] for k in range(3)]
+        for k in range(3):            # the nearest image across a periodic axis
+            if periodic[k]:
+                length = boxhi[k] - boxlo[k]
+                d[k] -= length * round(d[k] / length)
+        dist = math.sqrt(sum(v * v for v in d)) or 1.0
+        ri, rj = rad[i - 1], rad[j - 1]
+        h = (c[5] / h_unit + 0.0, c[6] / h_unit + 0.0, c[7] / h_unit + 0.0)
+        rows.append(WrittenContact(
+            ContactHistory(i, j, h, c[8] / s, int(c[9]), c[2] / s, c[3] / s,
+                           c[12] if large_dens else None),
+            c[4], tangential(h, c[11]), tuple(v / dist for v in d), (mats[i - 1], mats[j - 1]),
+            ri * rj / (ri + rj) / s, words[int(c[10])]))
+    n_part = len(mats)
+    for number, found in objects:       # contacts with objects: j is the object's number
+        for c in found:
+            i = int(c[0])
+            h = (c[6] / h_unit + 0.0, c[7] / h_unit + 0.0, c[8] / h_unit + 0.0)
+            rows.append(WrittenContact(
+                ContactHistory(i, number, h, c[9] / s, int(c[10]), c[1] / s, c[2] / s,
+                               c[11] if large_dens else None),
+                c[3], tangential(h, c[4]), (0.0, 0.0, 0.0),
+                (mats[i - 1], tr.coord.objects[number - n_part - 1].material),
+                rad[i - 1] / s, words[int(c[5])]))
     name = f"_{n_coord:04d}_histc"
     unit = tr.length_unit
-    with (out_dir / name).open("w") as fh:
-        large_dens = tr.meta.get("large_dens", False)
-        fh.write(histc_header(unit, unit if displacement else "", large_dens) + "\n")
-
-        def n1(value: float) -> str:     # large_dens: N_1 (N), the last column
-            return f" {value:20.12e}" if large_dens else ""
-
-        for c in contacts:
-            vals = (c[2] / s, c[3] / s, c[4], c[5] / h_unit + 0.0, c[6] / h_unit + 0.0,
-                    c[7] / h_unit + 0.0, c[8] / s)
-            fh.write(f"{int(c[0]):8d} {int(c[1]):8d} " + " ".join(f"{v:20.12e}" for v in vals)
-                     + f" {int(c[9]):20d}{n1(c[12])}\n")
-        n_obj = 0
-        for number, rows in objects:       # contacts with objects: j is the object's number
-            for c in rows:
-                vals = (c[1] / s, c[2] / s, c[3], c[6] / h_unit + 0.0, c[7] / h_unit + 0.0,
-                        c[8] / h_unit + 0.0, c[9] / s)
-                fh.write(f"{int(c[0]):8d} {number:8d} "
-                         + " ".join(f"{v:20.12e}" for v in vals)
-                         + f" {int(c[10]):20d}{n1(c[11])}\n")
-                n_obj += 1
+    (out_dir / name).write_text(dp3d_histc_text(rows, unit, large_dens), encoding="latin-1")
+    n_obj = len(rows) - len(contacts)
     with_objects = f" and {n_obj} with objects" if objects else ""
     return (f"{name} ({len(contacts)} contacts{with_objects}, friction model {friction}, "
-            f"lengths in {unit})")
+            f"lengths in {unit}, dp3D 3.6's layout)")
 
 
 def _input_temperatures(coord: CoordFile) -> list[str]:

@@ -13,6 +13,7 @@ TSTRESS_COLUMNS = ("timestep", "time", "dt", "density", "density_geom", "eps_xx"
 ZAVE_COLUMNS = ("timestep", "time", "density", "z_mean", "aoR", "n_contacts")
 INTEGER_COLUMNS = ("timestep", "n_contacts", "status", "coordination")
 CONTACT_STATUSES = ("hertzian", "plastic", "plast_unl")   # dp3D status names (guide 5.8)
+LARGE_DENS_STATUSES = ("hertzian", "plastic_ld", "unload_ld")  # the same under large_dens
 CSTATUS_COLUMNS = ("timestep", "time", *CONTACT_STATUSES)
 
 

@@ -36,13 +36,26 @@ def read_rows(path: Path) -> list[dict[str, float]]:
     (dp3D's C6cstatus of a _tag file) stays a string; Latin-1 headers are read."""
     from dp3d_lmp.translators.fortran import read_dp3d_text
 
+    return read_rows_text(read_dp3d_text(path).splitlines())
+
+
+def read_histc_rows(path: Path) -> list[dict[str, float]]:
+    """A _NNNN_histc as dp3d-lmp writes it (dp3D 3.6's layout: a count line, then dp3D's 41
+    named columns and ours): one dict per contact, by the header's names; the count line's
+    first number is checked against the rows."""
+    lines = path.read_text(encoding="latin-1").splitlines()
+    rows = read_rows_text(lines[1:])
+    assert int(lines[0].split()[0]) == len(rows)
+    return rows
+
+
+def read_rows_text(lines: list[str]) -> list[dict[str, float]]:
     def value(text: str):
         try:
             return float(text)
         except ValueError:
             return text
 
-    lines = read_dp3d_text(path).splitlines()
     head = lines[0].split()
     return [dict(zip(head, map(value, x.split()), strict=True)) for x in lines[1:]]
 

@@ -300,3 +300,102 @@ def test_a_dp3d_histc_is_read_for_a_restart(tmp_path):
     assert tangential_unit(p) == "dp3D"
     si = si_history_text(got, 1e-3, True).splitlines()[1].split()
     assert [float(v) for v in si[2:]] == pytest.approx([2e-7, 0.0, -1e-7, 1.907e-5, 1, 2.588])
+
+
+# Where each of the first 40 cells of a row of dp3D 3.6's own _histc ends (the character
+# count from the line's start), and where its status word (C41) starts, measured on the
+# _0045_histc that dp3D_seq wrote for the lattice of benchmarks/compare_dp3d_mindlin.py
+# (2026-12-15). dp3D reads its _histc back with a fixed format: a row of the same values
+# with other widths stops it ('input conversion error, unit 99'), so ours must end each
+# cell where dp3D's do.
+DP3D_HISTC_CELL_ENDS = (
+    8, 16, 24, 39, 54, 69, 84, 99, 114, 129, 144, 159, 174, 189, 199, 214, 220, 226, 246,
+    261, 276, 291, 306, 321, 336, 351, 366, 376, 400, 415, 430, 435, 444, 471, 491, 511,
+    531, 551, 571, 591)
+DP3D_HISTC_STATUS_START = 598
+
+
+def _written_contacts():
+    from dp3d_lmp.translators.histc import ContactHistory, WrittenContact
+
+    return [
+        WrittenContact(ContactHistory(1, 2, (1.25e-4, 0.0, -3.5e-5), 2.1e-2, 2, 1.9e-2,
+                                      5.2e-2), 2.56, (-0.7, 0.0, 0.2), (1.0, 0.0, 0.0),
+                       (1, 2), 0.05, "plast_unl"),
+        WrittenContact(ContactHistory(1, 3, (0.0, 0.0, 0.0), 1.1e-3, 0, 1.1e-3, 7.4e-3),
+                       0.83, (0.0, 0.0, 0.0), (0.0, 0.6, 0.8), (1, 1), 0.05, "hertzian"),
+        WrittenContact(ContactHistory(2, 5, (0.0, 2.0e-6, 0.0), 4.0e-3, 1, 4.0e-3, 1.4e-2),
+                       1.5, (0.0, -0.1, 0.0), (0.0, 0.0, 0.0), (2, 3), 0.1, "plastic")]
+
+
+def test_our_histc_has_dp3d_columns_where_dp3d_reads_them(tmp_path):
+    """Our _histc in dp3D 3.6's layout: the count line, dp3D's 41 names, each cell ending
+    where dp3D's own end (measured, above), dp3D's units (uN, compression negative) and
+    conventions (C5_h1 = 0 on a contact that never yielded, C3_snap = 2 once snapped), and
+    our named columns after them. With it, dp3D_seq restarts where dp3d-lmp stopped: a
+    plastic chain unloaded below its largest overlap, 1.000000 of our sigma_xx (large_dens
+    0.99963; sticking Hertz_Mindlin lattice 1.000000 on sigma_xx and sigma_zz), where
+    dp3D's own 4-digit _histc gives 1.0044, 1.015 and 1.13 (benchmarks/restart_in_dp3d.py,
+    docs/outputs.md)."""
+    from dp3d_lmp.translators.histc import DP3D_HISTC_FIELDS, dp3d_histc_text
+
+    text = dp3d_histc_text(_written_contacts(), "mm", large_dens=False)
+    lines = text.splitlines()
+    assert lines[0] == "           3           0           0 3.2 "
+    names = lines[1].split()
+    assert names[:41] == [n for n, _, _ in DP3D_HISTC_FIELDS]
+    assert names[3] == "C4_indent" and names[30] == "C31_N1" and names[40] == "C41cstatus"
+    for line in lines[2:]:
+        starts, pos = [], 0
+        for word in line.split():
+            starts.append(line.index(word, pos))
+            pos = starts[-1] + len(word)
+        ends = [b + len(w) for b, w in zip(starts, line.split(), strict=True)]
+        assert tuple(ends[:40]) == DP3D_HISTC_CELL_ENDS
+        assert starts[40] == DP3D_HISTC_STATUS_START     # left-aligned, as dp3D's A12
+        assert len(line.split()) == 41 + 8
+    first = lines[2].split()
+    assert first[2] == "2" and float(first[3]) == 1.9e-2 and float(first[4]) == 2.1e-2
+    assert float(first[20]) == -2.56e6 and float(first[21]) == -0.7e6   # N, T on i (uN)
+    assert first[40] == "plast_unl"
+    assert float(lines[3].split()[4]) == 0.0           # a hertzian contact: h1 = 0
+
+
+def test_our_dp3d_layout_histc_round_trips(tmp_path):
+    """What we write is what we read: our own columns at full precision; a _histc without
+    them (dp3D's columns alone, 7 digits) gives the same contacts to 1e-6."""
+    from dp3d_lmp.translators.histc import dp3d_histc_text, read_histc, tangential_unit
+
+    written = _written_contacts()
+    p = tmp_path / "pack_histc"
+    p.write_text(dp3d_histc_text(written, "mm", large_dens=False))
+    assert read_histc(p, 4, 1, "mm") == [c.history for c in written]
+    assert tangential_unit(p) == "dp3D"
+    with pytest.raises(Dp3dInputError, match="lengths are in mm"):
+        read_histc(p, 4, 1, "m")
+    lines = p.read_text().splitlines()
+    dp3d_only = tmp_path / "dp3d_histc"
+    dp3d_only.write_text("\n".join([lines[0]] + [" ".join(x.split()[:41]) for x in lines[1:]]))
+    for ours, theirs in zip(read_histc(p, 4, 1), read_histc(dp3d_only, 4, 1), strict=True):
+        assert (theirs.i, theirs.j, theirs.plastic) == (ours.i, ours.j, ours.plastic)
+        assert theirs.h == pytest.approx(ours.h, rel=1e-6)
+        assert theirs.delta == pytest.approx(ours.delta, rel=1e-6)
+        assert theirs.delta_max == (pytest.approx(ours.delta_max, rel=1e-6) if ours.plastic
+                                    else 0.0)
+
+
+def test_our_large_dens_histc_carries_n1(tmp_path):
+    """Under large_dens C5_h1 is delta_1 on every contact, C31_N1 is -N1 in uN (as dp3D
+    writes them) and our N1(N) comes last; both read back to N1."""
+    from dataclasses import replace
+
+    from dp3d_lmp.translators.histc import dp3d_histc_text, read_histc
+
+    written = [replace(c, history=replace(c.history, n1=1.25)) for c in _written_contacts()]
+    p = tmp_path / "pack_histc"
+    p.write_text(dp3d_histc_text(written, "mm", large_dens=True))
+    lines = p.read_text().splitlines()
+    assert lines[1].split()[-1] == "N1(N)"
+    row = lines[3].split()
+    assert float(row[4]) == 1.1e-3 and float(row[30]) == -1.25e6
+    assert [r.n1 for r in read_histc(p, 4, 1, "mm")] == [1.25] * 3

@@ -435,8 +435,8 @@ def test_a_large_dens_run_restarts_from_its_histc(tmp_path):
     out = case / "output"
     last = sorted(p for p in out.glob("_coord*") if p.name[6:].isdigit())[-1]
     histc = out / f"_{last.name[6:]}_histc"
-    head = histc.read_text().splitlines()[0].split()
-    assert head[-1] == "N1(N)"
+    head = histc.read_text().splitlines()[1].split()      # dp3D's columns, then ours
+    assert head[-1] == "N1(N)" and "C31_N1" in head
     again = tmp_path / "again"
     again.mkdir()
     shutil.copy(last, again / "restart")

@@ -657,7 +657,7 @@ def test_restart_keeps_the_contact_history_with_the_walls(tmp_path):
     import shutil
     import subprocess
 
-    from conftest import BIN, read_rows
+    from conftest import BIN, read_histc_rows, read_rows
 
     case, _, _ = _walled_case(tmp_path)
     p = case / "input_dp3D"
@@ -676,8 +676,8 @@ def test_restart_keeps_the_contact_history_with_the_walls(tmp_path):
     end = read_rows(o / "object")[-1]
     last = sorted(q for q in o.glob("_coord*") if q.name[6:].isdigit())[-1]
     histc = o / f"_{last.name[6:]}_histc"
-    rows = [line.split() for line in histc.read_text().splitlines()[1:]]
-    assert any(int(r[1]) in (201, 202) for r in rows)          # wall contacts are there
+    rows = read_histc_rows(histc)
+    assert any(int(r["C2_jdpt"]) in (201, 202) for r in rows)  # wall contacts are there
 
     def restart(name, with_history):
         d = tmp_path / name

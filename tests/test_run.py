@@ -6,7 +6,7 @@ import sys
 from pathlib import Path
 
 import pytest
-from conftest import assert_halted_at, read_rows
+from conftest import assert_halted_at, read_histc_rows, read_rows
 
 from dp3d_lmp.dumps import dumps_to_coords, read_dump
 from dp3d_lmp.translators.coordfile import read_coord
@@ -254,10 +254,18 @@ def test_contact_history_file(example_copy, tmp_path):
     out = tmp_path / "o"
     last_coord = sorted(out.glob("_coord*"))[-1].name
     histc = out / f"_{last_coord[-4:]}_histc"
-    lines = histc.read_text().splitlines()
-    assert lines[0].split()[:2] == ["i", "j"]
-    assert lines[0].split()[5:8] == ["h_x(mm)", "h_y(mm)", "h_z(mm)"]
-    rows = [list(map(float, x.split())) for x in lines[1:]]
+    # dp3D 3.6's layout (its 41 columns, forces in uN, compression negative), then ours
+    named = read_histc_rows(histc)
+    head = list(named[0])
+    assert head[:3] == ["C1_idpt", "C2_jdpt", "C3_snap"] and head[40] == "C41cstatus"
+    assert head[41:] == ["delta(mm)", "a(mm)", "N(N)", "h_x(mm)", "h_y(mm)", "h_z(mm)",
+                         "delta_max(mm)", "plastic"]
+    for r in named:
+        assert r["C4_indent"] == pytest.approx(r["delta(mm)"], rel=1e-6)
+        assert r["C21_Ncon"] == pytest.approx(-1e6 * r["N(N)"], rel=1e-6)
+        assert r["C7_deltax_x"] == pytest.approx(r["h_x(mm)"], rel=1e-6, abs=1e-12)
+        assert r["C41cstatus"] == "hertzian" and r["C5_h1"] == 0.0
+    rows = [[r["C1_idpt"], r["C2_jdpt"], *(r[k] for k in head[41:])] for r in named]
     n = len(rows)
     assert n == table(out / "zave")[-1]["n_contacts"] > 0
     assert f"{histc.name} ({n} contacts, friction model Hertz_Mindlin" in (

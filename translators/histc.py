@@ -8,7 +8,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from .errors import Dp3dInputError
-from .fortran import parse_int, parse_real, read_dp3d_text
+from .fortran import format_e, parse_int, parse_real, read_dp3d_text
 
 COLUMNS = ("i", "j", "delta", "a", "N", "h_x", "h_y", "h_z", "delta_max", "plastic")
 # the friction models whose history h is the accumulated tangential displacement (eq. 4)
@@ -55,7 +55,7 @@ def read_histc(path: str | Path, n_particles: int, n_objects: int = 0,
     p = Path(path)
     lines = read_dp3d_text(p).splitlines()
     if len(lines) > 1 and lines[1].split()[:1] == ["C1_idpt"]:
-        return read_dp3d_histc(p, lines, n_particles, n_objects)
+        return read_dp3d_histc(p, lines, n_particles, n_objects, length_unit)
     names = [w.split("(")[0] for w in lines[0].split()] if lines else []
     if names not in (list(COLUMNS), [*COLUMNS, "N1"]):
         raise Dp3dInputError("expected the _histc header line '" + " ".join(COLUMNS)
@@ -146,13 +146,36 @@ def _dp3d_name(column: str) -> str:
     return re.sub(r"^C\d+_?", "", column)
 
 
-def read_dp3d_histc(p: Path, lines: list[str], n_particles: int,
-                    n_objects: int) -> list[ContactHistory]:
+def _our_columns(header: list[str]) -> list[str] | None:
+    """Our named columns after dp3D's C41cstatus (COLUMNS without i j, [N1]), without their
+    units; None where the file has only dp3D's."""
+    names = [w.split("(")[0] for w in header]
+    if "C41cstatus" not in names:
+        return None
+    ours = names[names.index("C41cstatus") + 1:]
+    if ours in (list(COLUMNS[2:]), [*COLUMNS[2:], "N1"]):
+        return ours
+    return None if not ours else []
+
+
+def read_dp3d_histc(p: Path, lines: list[str], n_particles: int, n_objects: int,
+                    length_unit: str | None = None) -> list[ContactHistory]:
     """The touching contacts of a dp3D 3.6 _histc (C4_indent > 0): delta_t from
     C7-C9_deltax (eq. 4), delta_max from C5_h1 (the largest indentation; delta_1 under
     large_dens), the flag from C41cstatus (plastic, plast_unl, plastic_ld, unload_ld: 1) and
-    C3_snap (2: a broken large_dens bond), N1 from C31_N1 (uN, compression negative)."""
+    C3_snap (2: a broken large_dens bond), N1 from C31_N1 (uN, compression negative). A
+    _histc dp3d-lmp wrote in that layout is read from its own columns after C41cstatus."""
+    ours = _our_columns(lines[1].split())
+    if ours == []:
+        raise Dp3dInputError("unknown columns after C41cstatus (expected none, or dp3d-lmp's "
+                             + " ".join(COLUMNS[2:]) + " [N1], docs/outputs.md)", str(p), 2)
     names = [_dp3d_name(c) for c in lines[1].split()]
+    if ours:
+        names = names[:len(names) - len(ours)] + ours
+        written = lines[1].split()[len(names) - len(ours)].partition("(")[2].rstrip(")")
+        if length_unit is not None and written != length_unit:
+            raise Dp3dInputError(f"its lengths are in {written}, its coordinate file's in "
+                                 f"{length_unit}: they must be the same", str(p), 2)
     need = ("idpt", "jdpt", "snap", "indent", "h1", "deltax_x", "deltax_y", "deltax_z",
             "cstatus")
     missing = [n for n in need if n not in names]
@@ -170,6 +193,9 @@ def read_dp3d_histc(p: Path, lines: list[str], n_particles: int,
             raise Dp3dInputError(f"expected {len(names)} columns, found {len(w)}", str(p), k)
         try:
             i, j = parse_int(w[col["idpt"]]), parse_int(w[col["jdpt"]])
+            if ours:                    # dp3d-lmp's own: its columns, at full precision
+                out.append(_our_row(i, j, [parse_real(w[col[n]]) for n in ours], p, k))
+                continue
             indent = parse_real(w[col["indent"]])
             if indent <= 0.0:           # a neighbour that does not touch now
                 continue
@@ -183,4 +209,97 @@ def read_dp3d_histc(p: Path, lines: list[str], n_particles: int,
                                  f"{n_particles + n_objects}", str(p), k)
         flag = 2 if snap == 2 else 1 if w[col["cstatus"]] in DP3D_PLASTIC_STATUSES else 0
         out.append(ContactHistory(i, j, h, h1, flag, indent, 0.0, n1))
+    if ours:
+        _check_ends(out, n_particles, n_objects, p)
     return out
+
+
+def _our_row(i: int, j: int, v: list[float], p: Path, line: int) -> ContactHistory:
+    """A row from our columns delta a N h_x h_y h_z delta_max plastic [N1]."""
+    if v[7] not in (0.0, 1.0, 2.0):
+        raise Dp3dInputError(f"contact {i}-{j}: expected the plastic flag 0, 1 or 2 "
+                             f"(2: snapped off), found {v[7]:g}", str(p), line)
+    return ContactHistory(i, j, (v[3], v[4], v[5]), v[6], int(v[7]), v[0], v[1],
+                          v[8] if len(v) > 8 else None)
+
+
+def _check_ends(rows: list[ContactHistory], n_particles: int, n_objects: int,
+                p: Path) -> None:
+    for k, r in enumerate(rows, start=3):
+        if not (1 <= r.i <= n_particles and r.i < r.j <= n_particles + n_objects):
+            raise Dp3dInputError(f"contact {r.i}-{r.j}: expected 1 <= i < j <= "
+                                 f"{n_particles + n_objects}", str(p), k)
+
+
+# dp3D 3.6's 41 columns of its own _histc files, each a Fortran field of the width
+# measured on them (dp3D_seq's files of 2026-12-15; dp3D reads them back with a fixed
+# format: a row with other widths stops it with 'input conversion error'). Kinds: I
+# integer, E number (dp3D writes 4 digits; 7 here, which dp3D reads: it uses C5_h1,
+# C7-C9_deltax and C31_N1), G number with 12 digits, L logical, A the status word.
+DP3D_HISTC_FIELDS: tuple[tuple[str, str, int], ...] = (
+    ("C1_idpt", "I", 8), ("C2_jdpt", "I", 8), ("C3_snap", "I", 8),
+    *((name, "E", 15) for name in (
+        "C4_indent", "C5_h1", "C6_hsnap", "C7_deltax_x", "C8_deltax_y", "C9_deltax_z",
+        "C10_cxold_x", "C11_cxold_y", "C12_cxold_z", "C13_Surf", "C14_Migr")),
+    ("C15_s_eat_l", "L", 10), ("C16_clust", "I", 15), ("C17_f", "I", 6), ("C18_f", "I", 6),
+    ("C19_hinit", "G", 20),
+    *((name, "E", 15) for name in (
+        "C20_deltathetaN", "C21_Ncon", "C22_Tconx", "C23_Tcony", "C24_Tconz",
+        "C25_deltathetaT_x", "C26_deltathetaT_y", "C27_deltathetaT_z")),
+    ("C28_transmitf", "L", 10), ("C29_sigrbond(1)", "E", 24), ("C30_sigrbond(2)", "E", 15),
+    ("C31_N1", "E", 15), ("C32mati", "I", 5), ("C33matj", "I", 9), ("C34x0i", "G", 27),
+    *((name, "G", 20) for name in ("C35x0i", "C36x0i", "C37x0j", "C38x0j", "C39x0j",
+                                   "C40rpeq")),
+    ("C41cstatus", "A", 19))
+# what dp3D writes in the columns of bonds, sintering and clusters we do not have
+DP3D_HISTC_UNUSED = {"C15_s_eat_l": "F", "C28_transmitf": "T",
+                     **{f"C{k}x0{c}": 1.0e33 for k, c in zip(range(34, 40), "iiijjj", strict=True)}}
+
+
+@dataclass(frozen=True)
+class WrittenContact:
+    """A contact as a _histc row holds it: its history, and what dp3D's columns add."""
+    history: ContactHistory
+    normal_force: float                          # N (N), repulsive > 0
+    tangential_force: tuple[float, float, float]  # T on particle i (N)
+    normal: tuple[float, float, float]           # unit vector from i to j (0 for objects)
+    materials: tuple[int, int]
+    rstar: float                                 # R* (the file's length unit)
+    status: str                                  # dp3D's word: hertzian, plastic, ...
+
+
+def _dp3d_cell(kind: str, width: int, value: float | int | str) -> str:
+    if kind == "I":
+        return f"{int(value):{width}d}"
+    if kind in "LA":
+        return f"{value:>{width}s}" if kind == "L" else f"{'':7s}{value:<12s}"
+    return f"{format_e(float(value) + 0.0, 12 if kind == 'G' else 7):>{width}s}"
+
+
+def dp3d_histc_text(rows: list[WrittenContact], length_unit: str, large_dens: bool) -> str:
+    """A _histc in dp3D 3.6's layout (so that dp3D restarts from it: guide 2.5), then our
+    columns at full precision, which dp3d-lmp reads back (docs/outputs.md). dp3D's
+    lengths are in the coordinate file's unit, its forces in uN with compression negative;
+    h1 is 0 on a contact that never yielded, as in dp3D's files."""
+    ours = header(length_unit, length_unit, large_dens).split()[2:]
+    head = "".join(f"{n:>{w}s}" if len(n) < w else f" {n}" for n, _, w in DP3D_HISTC_FIELDS)
+    out = [f"{len(rows):12d}{0:12d}{0:12d} 3.2 ", head + "".join(f" {n:>20s}" for n in ours)]
+    for c in rows:
+        r = c.history
+        yielded = r.plastic > 0 or large_dens
+        tx, ty, tz = (1e6 * t for t in c.tangential_force)   # = -8G*a deltax (eq. 4)
+        v: dict[str, float | int | str] = {
+            "C1_idpt": r.i, "C2_jdpt": r.j, "C3_snap": 2 if r.plastic == 2 else 0,
+            "C4_indent": r.delta, "C5_h1": r.delta_max if yielded else 0.0,
+            "C7_deltax_x": r.h[0], "C8_deltax_y": r.h[1], "C9_deltax_z": r.h[2],
+            "C10_cxold_x": c.normal[0], "C11_cxold_y": c.normal[1], "C12_cxold_z": c.normal[2],
+            "C21_Ncon": -1e6 * c.normal_force, "C22_Tconx": tx, "C23_Tcony": ty,
+            "C24_Tconz": tz, "C31_N1": -1e6 * (r.n1 or 0.0), "C32mati": c.materials[0],
+            "C33matj": c.materials[1], "C40rpeq": c.rstar, "C41cstatus": c.status,
+            **DP3D_HISTC_UNUSED}
+        mine = [r.delta, r.a, c.normal_force, *r.h, r.delta_max, r.plastic] + (
+            [r.n1 or 0.0] if large_dens else [])
+        out.append("".join(_dp3d_cell(k, w, v.get(n, 0)) for n, k, w in DP3D_HISTC_FIELDS)
+                   + "".join(f" {x:20.12e}" if not isinstance(x, int) else f" {x:20d}"
+                             for x in mine))
+    return "\n".join(out) + "\n"
