@@ -10,6 +10,7 @@ from __future__ import annotations
 import dataclasses
 import math
 import os
+import time
 from pathlib import Path
 
 from dp3d_lmp.translators.coordfile import (
@@ -28,6 +29,7 @@ from dp3d_lmp.translators.histc import (
 from dp3d_lmp.translators.lammps_input import CHUNK_KEYWORDS, RUN_CHUNK, Translation
 
 from . import dp3d_tables
+from .dp3d_log import log_block, log_coord_notice
 from .interrupts import RunControl
 from .progress import RECORD_KEY, Progress, StallWatch
 from .schedule import QUANTITY, Schedule
@@ -185,6 +187,7 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
     log: LogFile | None = None
     extra_columns = tr.meta.get("tstress_extra_columns", [])   # eq. (64), rate_factor
     objects = object_thermo(tr)
+    started = time.monotonic()
     try:
         if rank == 0:
             out_dir.mkdir(parents=True, exist_ok=True)
@@ -253,11 +256,13 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
         histc_sched.first(rec)
         n_coord = 0
         _write_rows(files, rec)
+        if log:
+            _log_output(log, tr, rec, started)
         if coord_sched.what not in ("none", "end"):
             n_coord += 1
             _write_coord(lmp, tr, out_dir, n_coord, rank, rec)
             if log:
-                log.line(f"  wrote _coord{n_coord:04d} at step {int(rec['timestep'])}")
+                _log_coord(log, rec, n_coord)
         n_atoms = rec["atoms"]
         progress_line = Progress(tr.case.termination, rec)
         stall = StallWatch(tr.case.termination, rec)
@@ -310,14 +315,12 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
                 if tracked:
                     write_tags_and_spies(lmp, tr, out_dir, world, rec, files)
                 if log:
-                    log.line(f"step {int(rec['timestep']):10d}  time {rec['time']:.6e} s  "
-                             f"density {rec['density']:.5f}  pressure {rec['pressure']:.5e} Pa"
-                             f"  Z {rec['z_mean']:.3f}")
+                    _log_output(log, tr, rec, started)
             if coord_due or (stop and coord_sched.what != "none"):
                 n_coord += 1
                 _write_coord(lmp, tr, out_dir, n_coord, rank, rec)
                 if log:
-                    log.line(f"  wrote _coord{n_coord:04d} at step {int(rec['timestep'])}")
+                    _log_coord(log, rec, n_coord)
             if histc_due or (stop and histc_sched.what != "none"):
                 name = write_histc(lmp, tr, out_dir, n_coord, world, rec)
                 if log and name:
@@ -497,6 +500,19 @@ def write_tags_and_spies(lmp, tr: Translation, out_dir: Path, world, rec: dict[s
                          "vx": v[k] / s, "vy": v[k + 1] / s, "vz": v[k + 2] / s,
                          "fx": f[k], "fy": f[k + 1], "fz": f[k + 2], "coordination": z,
                          "spied": spied_particle})
+
+
+def _log_output(log: LogFile, tr: Translation, rec: dict[str, float], started: float) -> None:
+    """dp3D's block of the log at an output (docs/outputs.md)."""
+    with_objects = sum(int(rec.get(f"contacts_{o['number']}", 0))
+                       for o in tr.meta.get("objects", []))
+    log.line(log_block(rec, time.monotonic() - started, with_objects))
+
+
+def _log_coord(log: LogFile, rec: dict[str, float], number: int) -> None:
+    """dp3D's notice of a coordinate file, and ours with its step."""
+    log.line(log_coord_notice(rec["density"], f"_coord{number:04d}"))
+    log.line(f"  wrote _coord{number:04d} at step {int(rec['timestep'])}")
 
 
 def write_histc(lmp, tr: Translation, out_dir: Path, n_coord: int, world,

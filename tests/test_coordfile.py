@@ -88,3 +88,20 @@ def test_broken_coordinate_files(text, message):
         parse_coord_text(text, "coords")
     assert message in str(err.value)
     assert str(err.value).startswith("coords:")
+
+
+def test_bond_pairs_past_the_announced_count_are_ignored_as_dp3d_does():
+    """dp3D 3.6 reads as many bond pairs as 'bonded contacts (i,j): B' announces and ignores
+    the lines after them (measured 2026-12-15: the release's toughness example announces
+    32522 and lists 32893 distinct pairs; dp3D_seq's _coord0000 of it lists 32522 and its
+    log counts 'bonds 32522'). We read the same, count the rest and say so."""
+    text = (HEAD.format(n=3, m=0, b=1) + P1 * 3
+            + "bonded contacts (i,j): 1 Coble\n 1 2\n 2 3\n 1 3\n")
+    c = parse_coord_text(text, "coords")
+    assert c.bonds == ((1, 2),) and c.ignored_bond_lines == 2
+    assert format_coord(c).splitlines()[-2:] == ["bonded contacts (i,j):      1 Coble",
+                                                 "     1      2"]
+    # a shorter list than announced is still an error
+    with pytest.raises(Dp3dInputError, match="announces 3 bonds but 2 follow"):
+        parse_coord_text(HEAD.format(n=3, m=0, b=3) + P1 * 3
+                         + "bonded contacts (i,j): 3 Coble\n 1 2\n 2 3\n", "coords")

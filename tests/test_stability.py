@@ -17,7 +17,7 @@ import subprocess
 
 import numpy as np
 import pytest
-from conftest import BIN, EXAMPLES, assert_halted_at, read_rows
+from conftest import BIN, EXAMPLES, assert_halted_at, read_histc_rows, read_rows
 
 from dp3d_lmp.translators.coordfile import read_coord, write_coord
 
@@ -219,9 +219,10 @@ def test_strong_adhesion_with_snap_off_on_unloading(tmp_path):
     assert abs(rows[-1]["sig_zz"]) < 1e-3 * abs(rows[0]["sig_zz"])   # unloaded
     zave = read_rows(case / "output" / "zave")
     assert zave[-1]["n_contacts"] < 0.9 * zave[0]["n_contacts"]   # snapped and opened
-    histc = sorted((case / "output").glob("_*_histc"))[-1].read_text().splitlines()[1:]
-    flags = [int(line.split()[-1]) for line in histc]
+    histc = read_histc_rows(sorted((case / "output").glob("_*_histc"))[-1])
+    flags = [int(r["plastic"]) for r in histc]
     assert flags.count(2) > 0.1 * len(flags)       # snapped, still overlapping (138 of 586)
+    assert all((r["C3_snap"] == 2) == (r["plastic"] == 2) for r in histc)   # dp3D's C3_snap
 
 
 @pytest.mark.scene

@@ -98,6 +98,8 @@ class CoordFile:
     # dp3D 3.6's column header line (None in the older layout) and its column names
     column_header: str | None = None
     bond_rule_as_written: str | None = field(default=None, compare=False)  # ' geom', '  geom'
+    # lines after the announced bond pairs, which dp3D 3.6 ignores (the release's toughness)
+    ignored_bond_lines: int = field(default=0, compare=False)
 
     @property
     def columns(self) -> tuple[str, ...]:
@@ -251,6 +253,7 @@ def parse_coord_text(text: str, path: str = "coordinate file") -> CoordFile:
         raise r.error(f"the header announces {n_obj} objects but {len(objects)} are listed", 1)
 
     bonds: list[tuple[int, int]] = []
+    ignored = 0
     bond_type = "Coble"
     rule_text = None
     toks = r.peek()
@@ -269,6 +272,11 @@ def parse_coord_text(text: str, path: str = "coordinate file") -> CoordFile:
                           f"found '{bond_type}'")
         total = n_part + len(objects)
         while r.peek() is not None:
+            if len(bonds) == declared:    # dp3D 3.6 reads as many as announced (measured)
+                while r.peek() is not None:
+                    r.next("a bond line")
+                    ignored += 1
+                break
             bt = r.next("a bond line 'i j'")
             if len(bt) != 2:
                 raise r.error(f"bond line: expected two numbers 'i j', found '{' '.join(bt)}'")
@@ -287,7 +295,8 @@ def parse_coord_text(text: str, path: str = "coordinate file") -> CoordFile:
                       "listed", 1)
     return CoordFile(box=box, particles=tuple(particles), objects=tuple(objects),
                      bonds=tuple(bonds), bond_type=bond_type, mean_radius=mean_radius, path=path,
-                     column_header=column_header, bond_rule_as_written=rule_text)
+                     column_header=column_header, bond_rule_as_written=rule_text,
+                     ignored_bond_lines=ignored)
 
 
 def _check_columns(r: _Reader, names: list[str]) -> None:

@@ -174,6 +174,10 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
         notes.append(f"WARNING: {coord.path}: its {len(coord.bonds)} bonded contacts carry no "
                      "force without 'bonds' under '# elasto_plasticity and jamming key "
                      "words:' (guide 6); the _coord files list them unchanged")
+    if coord.ignored_bond_lines:
+        notes.append(f"WARNING: {coord.path}: {coord.ignored_bond_lines} lines after the "
+                     f"{len(coord.bonds)} bond pairs that 'bonded contacts (i,j):' announces "
+                     "are ignored, as dp3D 3.6 ignores them")
     length_unit, unit_how = resolve_length_unit(coord, length_unit)
     notes.append(f"length unit of the coordinate file: {unit_how}")
     scale = LENGTH_SCALES[length_unit]

@@ -1,0 +1,74 @@
+"""The blocks of dp3D 3.6's `log` file (guide 5.1), in its layout: one block at each output
+(the `writing output files` schedule) and a notice for each coordinate file, with dp3D's
+labels, units (MPa, /sec, sec), Fortran formats and tab separators, read off dp3D 3.6's own
+log files. What dp3d-lmp cannot fill yet is 0, as dp3D writes an unused count (LOG_UNFILLED,
+listed in docs/outputs.md). dp3d-lmp's own lines (the translation, the LAMMPS input, what
+was written and why the run ended) stay around them."""
+
+from __future__ import annotations
+
+from dp3d_lmp.translators.fortran import format_e
+
+RULE, DASHES = "_" * 70, "-" * 70
+BANG = " " + "!" * 30
+MPA = 1.0e-6
+# dp3D's labels we write as 0, and why
+LOG_UNFILLED = {
+    "ref": "the stresses of the reference objects are not separated from the packing's: "
+           "the line above them holds the stresses dp3d-lmp reports (those of the objects "
+           "marked stress_ref on their axes)",
+    "dtflag": "dp3D's time-step criterion has no counterpart (the time step is fixed)",
+    "ups(1) ups(2)": "dp3D's adimensional upscaling factors; the mass upscaling is in the "
+                     "log's header",
+    "ferror": "the force-equilibrium error is not defined by the guide",
+    "inertia": "not defined by the guide",
+    "closep nsearch potential": "dp3D's neighbour search; LAMMPS's is in lammps/log.lammps",
+    "kelastl kelastu": "Hertzian contacts are not split into loading and unloading yet",
+    "ktens": "no bonds yet",
+    "ksnap": "snap-offs are not counted yet",
+}
+
+
+def _e(value: float, width: int) -> str:
+    """A Fortran E number of 3 digits, right-aligned in width (dp3D's E<width>.3)."""
+    return f"{format_e(float(value) + 0.0, 3):>{width}s}"
+
+
+def log_block(rec: dict[str, float], clock_s: float, object_contacts: int) -> str:
+    """The block dp3D writes at an output (its last line is a blank one); clock_s: the wall
+    time since the run started; object_contacts: the contacts with objects."""
+    s = {a: rec[f"sig_{a}{a}"] * MPA for a in "xyz"}
+    rate = {a: rec.get(f"eps{a}dot", 0.0) for a in "xyz"}
+    eps = {a: rec[f"eps_{a}{a}"] for a in "xyz"}
+    step = int(rec["timestep"])
+    n = int(rec.get("n_contacts", 0))
+    lines = [
+        RULE,
+        f"istep{step:20d}",
+        f"dens{rec['density']:11.6f}\t\tzaver{rec['z_mean']:11.5f}\t"
+        f"amean/R{rec['aoR']:10.6f}",
+        f"sigxx{_e(s['x'], 11)} MPa\tsigyy{_e(s['y'], 11)} MPa\tsigzz{_e(s['z'], 11)} MPa",
+        f"sigxx{_e(0, 11)} MPa refsigyy{_e(0, 11)} MPa refsigzz{_e(0, 11)} MPa ref",
+        f"strnx{_e(rate['x'], 11)} /sec\tstrny{_e(rate['y'], 11)} /sec\t"
+        f"strnz{_e(rate['z'], 11)} /sec",
+        f"epsx{_e(eps['x'], 12)}\tepsy{_e(eps['y'], 12)}\tepsz{_e(eps['z'], 12)}",
+        DASHES,
+        f"dtflag{0:5d}\t\tdt{_e(rec['dt'], 15)} sec\tistep{step:12d}",
+        f"ups(1){_e(0, 11)}\tups(2){_e(0, 11)}\tpressure{_e(rec['pressure'] * MPA, 11)} MPa",
+        f"kin_n{_e(rec['ekin_norm'], 12)}\tferror{_e(0, 11)}\tinertia{_e(0, 12)}",
+        f"closep{0.0:10.6f}\tnsearch{0:11d}\tclock t{_e(clock_s, 12)} sec",
+        f"contacts{n:10d}\tpotential{0:10d}\tw objects{object_contacts:10d}",
+        DASHES,
+        f"kelastl{0:11d}\tkelastu{0:12d}\tktens{0:11d}",
+        f"kplastu{int(rec.get('plast_unl', 0)):11d}\tkplastlb{int(rec.get('plastic', 0)):11d}"
+        f"\tksnap{0:11d}",
+        RULE,
+        " ",
+    ]
+    return "\n".join(lines)
+
+
+def log_coord_notice(density: float, name: str) -> str:
+    """dp3D's notice that it wrote a coordinate file."""
+    return "\n".join([BANG, f"relative density={density:10.6f}",
+                      f" writing coord file  : {name:<30s}", BANG])

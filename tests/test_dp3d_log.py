@@ -1,0 +1,75 @@
+"""The log file in dp3D 3.6's layout (guide 5.1): its blocks against a block of dp3D's own
+log, and a run's blocks against the same run's tstress."""
+
+from __future__ import annotations
+
+import re
+
+import pytest
+from conftest import read_rows
+
+from dp3d_lmp.dp3d_log import LOG_UNFILLED, log_block, log_coord_notice
+
+# The block dp3D_seq wrote at step 108 of the release's large_dens example as its input
+# has it (run 2026-12-15, dp3D 3.6), with the values dp3d-lmp does not fill (dtflag,
+# ups, ferror, inertia, closep, nsearch, potential: LOG_UNFILLED) set to 0 here.
+DP3D_BLOCK_108 = """\
+______________________________________________________________________
+istep                 108
+dens   0.301038\t\tzaver    0.00667\tamean/R  0.003636
+sigxx -0.105E-06 MPa\tsigyy -0.922E-06 MPa\tsigzz -0.301E-05 MPa
+sigxx  0.000E+00 MPa refsigyy  0.000E+00 MPa refsigzz  0.000E+00 MPa ref
+strnx  0.000E+00 /sec\tstrny  0.000E+00 /sec\tstrnz -0.100E-03 /sec
+epsx   0.000E+00\tepsy   0.000E+00\tepsz  -0.956E-03
+----------------------------------------------------------------------
+dtflag    0\t\tdt      0.259E+00 sec\tistep         108
+ups(1)  0.000E+00\tups(2)  0.000E+00\tpressure  0.135E-05 MPa
+kin_n   0.871E-01\tferror  0.000E+00\tinertia   0.000E+00
+closep  0.000000\tnsearch          0\tclock t   0.486E-01 sec
+contacts         1\tpotential         0\tw objects         0
+----------------------------------------------------------------------
+kelastl          0\tkelastu           0\tktens          0
+kplastu          0\tkplastlb          1\tksnap          0
+______________________________________________________________________
+ """
+
+
+def test_a_log_block_is_dp3d_s():
+    """Labels, units (MPa, /sec, sec), formats and tabs of dp3D's own block."""
+    rec = {"timestep": 108, "density": 0.301038, "z_mean": 0.00667, "aoR": 0.003636,
+           "sig_xx": -0.105, "sig_yy": -0.922, "sig_zz": -3.01, "epsxdot": 0.0,
+           "epszdot": -1.0e-4, "eps_xx": 0.0, "eps_yy": 0.0, "eps_zz": -0.956e-3,
+           "dt": 0.259, "pressure": 1.35, "ekin_norm": 0.0871, "n_contacts": 1,
+           "plastic": 1, "plast_unl": 0}
+    assert log_block(rec, 0.0486, 0) == DP3D_BLOCK_108
+    # the contacts with objects, when there are
+    assert "w objects        12" in log_block(rec, 0.0486, 12)
+
+
+def test_a_coord_notice_is_dp3d_s():
+    assert log_coord_notice(0.300909, "_coord0000").splitlines() == [
+        " " + "!" * 30, "relative density=  0.300909",
+        " writing coord file  : _coord0000" + " " * 20, " " + "!" * 30]
+
+
+def test_a_run_s_log_blocks_are_its_tstress_rows(run_output):
+    """Each output of the run has its block, with the step, density and stresses of its
+    tstress row; each coordinate file its notice; the unfilled labels are documented."""
+    log = (run_output / "log").read_text()
+    rows = read_rows(run_output / "tstress")
+    steps = [int(m) for m in re.findall(r"^istep +(\d+)$", log, re.M)]
+    assert steps == [int(r["timestep"]) for r in rows]
+    dens = [float(m) for m in re.findall(r"^dens +([-.\d]+)\t", log, re.M)]
+    assert dens == pytest.approx([r["density"] for r in rows], abs=5e-7)
+    sigzz = [float(m) for m in re.findall(r"\tsigzz +(\S+) MPa$", log, re.M)]
+    assert sigzz == pytest.approx([r["sig_zz"] * 1e-6 for r in rows], rel=5e-3, abs=1e-30)
+    coords = sorted(p.name for p in run_output.glob("_coord*") if p.name[6:].isdigit())
+    assert re.findall(r"^ writing coord file  : (\S+)", log, re.M) == coords
+
+
+def test_the_unfilled_log_labels_are_in_the_docs():
+    from conftest import ROOT
+
+    text = (ROOT / "docs" / "outputs.md").read_text()
+    for label in LOG_UNFILLED:
+        assert f"`{label}`" in text, label
