@@ -43,7 +43,7 @@ static constexpr int NPLASTIC = 2;
 static constexpr int NLARGE_DENS = 3;
 
 PairDp3d::PairDp3d(LAMMPS *lmp) :
-    Pair(lmp), estar(nullptr), work(nullptr), gstar(nullptr), mu(nullptr), sigma_star(nullptr),
+    Pair(lmp), estar(nullptr), work(nullptr), plastic_dmt(nullptr), gstar(nullptr), mu(nullptr), sigma_star(nullptr),
     hardening(nullptr), plastic_c2(nullptr), plastic_prefactor(nullptr), estar_coated(nullptr), gstar_coated(nullptr), coat_fraction(nullptr),
     hd_alpha1(nullptr), hd_beta1(nullptr), hd_gamma1(nullptr), hd_delta1(nullptr), hd_alpha2(nullptr), hd_d1(nullptr), hd_sigma_n(nullptr), hd_slope(nullptr), hd_nu_factor(nullptr), rho_index(-1), rho0_index(-1),
     normal_of(nullptr),
@@ -71,6 +71,7 @@ PairDp3d::~PairDp3d()
     memory->destroy(cutsq);
     memory->destroy(estar);
     memory->destroy(work);
+    memory->destroy(plastic_dmt);
     memory->destroy(gstar);
     memory->destroy(mu);
     memory->destroy(sigma_star);
@@ -104,6 +105,7 @@ void PairDp3d::allocate()
   memory->create(cutsq, n + 1, n + 1, "pair:cutsq");
   memory->create(estar, n + 1, n + 1, "pair:estar");
   memory->create(work, n + 1, n + 1, "pair:work");
+  memory->create(plastic_dmt, n + 1, n + 1, "pair:plastic_dmt");
   memory->create(gstar, n + 1, n + 1, "pair:gstar");
   memory->create(mu, n + 1, n + 1, "pair:mu");
   memory->create(sigma_star, n + 1, n + 1, "pair:sigma_star");
@@ -128,6 +130,7 @@ void PairDp3d::allocate()
     for (int j = 0; j <= n; j++) {
       setflag[i][j] = 0;
       estar[i][j] = work[i][j] = gstar[i][j] = mu[i][j] = 0.0;
+      plastic_dmt[i][j] = 0;
       sigma_star[i][j] = hardening[i][j] = 0.0;
       plastic_c2[i][j] = plastic_prefactor[i][j] = 0.0;
       estar_coated[i][j] = gstar_coated[i][j] = coat_fraction[i][j] = 0.0;
@@ -183,7 +186,7 @@ void PairDp3d::settings(int narg, char **arg)
   }
 }
 
-// pair_coeff I J hertz Estar [linear | dmt w | jkr w | plastic sigma* M]
+// pair_coeff I J hertz Estar [linear | dmt w | jkr w] [plastic sigma* M]
 //     [coated E2* G2* delta_c_I delta_c_J]
 //     [large_dens sigma* M alpha1 beta1 gamma1 delta1 alpha2 d1 sigma_N k nu_factor]
 //     [mindlin Gstar mu | coulomb mu | shear Gstar mu]
@@ -199,7 +202,7 @@ void PairDp3d::coeff(int narg, char **arg)
   double es = -1.0, w = 0.0, gs = 0.0, m = 0.0, sig = 0.0, hard = 0.0;
   double es2 = 0.0, gs2 = 0.0, coat_i = 0.0, coat_j = 0.0;
   double hd[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 2.0, 1.0};    // large_dens, in order
-  bool plastic_seen = false;
+  bool plastic_seen = false, dmt_seen = false;
   int nlaw = HERTZ, tlaw = NO_FRICTION;
   auto value = [&](int k, const char *what) {
     if (k >= narg) error->all(FLERR, "pair_coeff dp3d: '{}' needs a value", what);
@@ -214,11 +217,11 @@ void PairDp3d::coeff(int narg, char **arg)
       es = value(iarg + 1, "hertz E*");
       iarg += 2;
     } else if (strcmp(kw, "plastic") == 0) {
-      if (nlaw != HERTZ && nlaw != JKR)
-        error->all(FLERR, "pair_coeff dp3d: 'plastic' combines with 'jkr' only");
+      if (nlaw != HERTZ && nlaw != JKR && nlaw != DMT)
+        error->all(FLERR, "pair_coeff dp3d: 'plastic' combines with 'jkr' or 'dmt' only");
       if (nlaw == COATED) error->all(FLERR, "pair_coeff dp3d: 'coated' combines with hertz only");
       plastic_seen = true;
-      nlaw = PLASTIC;    // its unloading carries the JKR-type adhesion of eq. (10)
+      nlaw = PLASTIC;    // with the adhesion of jkr or dmt, if given (eqs. 2, 10)
       sig = value(iarg + 1, "plastic sigma*");
       hard = value(iarg + 2, "plastic hardening M");
       if (sig <= 0.0) error->all(FLERR, "pair_coeff dp3d: plastic sigma* must be > 0");
@@ -261,9 +264,8 @@ void PairDp3d::coeff(int narg, char **arg)
     } else if (strcmp(kw, "dmt") == 0 || strcmp(kw, "jkr") == 0) {
       if (nlaw == COATED) error->all(FLERR, "pair_coeff dp3d: 'coated' combines with hertz only");
       if (nlaw == LINEAR) error->all(FLERR, "pair_coeff dp3d: 'linear' excludes dmt and jkr");
-      if (plastic_seen && kw[0] == 'd')
-        error->all(FLERR, "pair_coeff dp3d: 'plastic' combines with 'jkr' only");
-      if (!plastic_seen) nlaw = kw[0] == 'd' ? DMT : JKR;
+      dmt_seen = kw[0] == 'd';
+      if (!plastic_seen) nlaw = dmt_seen ? DMT : JKR;
       w = value(iarg + 1, "work of adhesion");
       iarg += 2;
     } else if (strcmp(kw, "mindlin") == 0 || strcmp(kw, "shear") == 0) {
@@ -289,6 +291,7 @@ void PairDp3d::coeff(int narg, char **arg)
     for (int j = MAX(jlo, i); j <= jhi; j++) {
       estar[i][j] = es;
       work[i][j] = w;
+      plastic_dmt[i][j] = nlaw == PLASTIC && dmt_seen ? 1 : 0;
       gstar[i][j] = gs;
       mu[i][j] = m;
       sigma_star[i][j] = sig;
@@ -379,6 +382,7 @@ double PairDp3d::init_one(int i, int j)
     error->all(FLERR, "pair_coeff dp3d: no coefficients for types {} {}", i, j);
   estar[j][i] = estar[i][j];
   work[j][i] = work[i][j];
+  plastic_dmt[j][i] = plastic_dmt[i][j];
   gstar[j][i] = gstar[i][j];
   mu[j][i] = mu[i][j];
   sigma_star[j][i] = sigma_star[i][j];
@@ -617,17 +621,30 @@ double PairDp3d::normal_force(int itype, int jtype, double rstar, double delta,
         a = a_hertz;
         n_repulsive = n_hertz;
       }
-      // JKR adhesion on elastic loading only: dp3D 3.6's plastic loading carries none, so
-      // the force jumps up at the switch of eq. (9) (docs/contact_laws.md)
+      // JKR or DMT adhesion on elastic loading only: dp3D 3.6's plastic loading carries
+      // none, so the force jumps up at the switch of eq. (9) (docs/contact_laws.md)
       const double w = work[itype][jtype];
       if (w > 0.0 && status == HERTZIAN)
-        return n_repulsive - dp3d::jkr_dp3d_adhesive_force(w, es, a);
+        return n_repulsive - (plastic_dmt[itype][jtype]
+                                  ? dp3d::dmt_adhesive_force(w, rstar)
+                                  : dp3d::jkr_dp3d_adhesive_force(w, es, a));
     } else if (plastic != 0.0) {    // elastic unloading and reloading, eq. (10)
       const double a0 = dp3d::plastic_contact_radius(c2, rstar, delta_max);
       const double nmax = dp3d::storakers_force(k, M, rstar, delta_max);
       n_repulsive = dp3d::mj_unloading_force(es, nmax, a0, delta_max, delta, a);
       status = PLASTIC_UNLOADING;
       const double w = work[itype][jtype];
+      if (w > 0.0 && plastic == 1.0 && plastic_dmt[itype][jtype]) {
+        // DMT: eq. (2)'s constant attraction while the contact surface lasts; once eq. (10)
+        // has opened it (a = 0), the contact is gone as after a JKR snap-off (not measured
+        // in dp3D: docs/contact_laws.md)
+        if (a <= 0.0) {
+          if (update) plastic = 2.0;
+          n_repulsive = 0.0;
+          return 0.0;
+        }
+        return n_repulsive - dp3d::dmt_adhesive_force(w, rstar);
+      }
       if (w > 0.0 && plastic == 1.0) {    // adhesive and not snapped yet: eqs. (10)-(12)
         const double chi = dp3d::snap_chi(w, es, sig, a0);
         const double x_snap = dp3d::snap_radius_ratio(chi);
@@ -651,11 +668,14 @@ double PairDp3d::normal_force(int itype, int jtype, double rstar, double delta,
         }
       }
       return n_repulsive;
-    } else {    // a contact that never yielded unloads along Hertz (JKR adhesion)
+    } else {    // a contact that never yielded unloads along Hertz (with its adhesion)
       a = dp3d::hertz_contact_radius(rstar, delta);
       n_repulsive = (4.0 / 3.0) * es * a * delta;
       const double w = work[itype][jtype];
-      if (w > 0.0) return n_repulsive - dp3d::jkr_dp3d_adhesive_force(w, es, a);
+      if (w > 0.0)
+        return n_repulsive - (plastic_dmt[itype][jtype]
+                                  ? dp3d::dmt_adhesive_force(w, rstar)
+                                  : dp3d::jkr_dp3d_adhesive_force(w, es, a));
     }
     return n_repulsive;
   }

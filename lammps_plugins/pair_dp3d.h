@@ -56,6 +56,7 @@ class PairDp3d : public Pair {
  protected:
   double **estar;     // effective modulus E* (Pa), guide eq. (1)
   double **work;      // work of adhesion w (J/m2), eq. (2)
+  int **plastic_dmt;   // 1: a plastic pair's adhesion is DMT's, 0: JKR's (eqs. 2, 9-10)
   double **gstar;     // effective shear modulus G* (Pa): stiffness 8 G* a, eq. (4)
   double **mu;        // friction coefficient
   double **sigma_star;    // Storakers strength sigma* of the pair (Pa), eq. (6)

@@ -302,6 +302,33 @@ def test_a_dp3d_histc_is_read_for_a_restart(tmp_path):
     assert [float(v) for v in si[2:]] == pytest.approx([2e-7, 0.0, -1e-7, 1.907e-5, 1, 2.588])
 
 
+def test_an_older_dp3d_histc_is_read_by_h1(tmp_path):
+    """The release's unl_rel example restarts from a dp3D 1.22 _histc: 31 columns (C13-C15
+    Tcon, C28_N1, C31cstatus), every status 'unknown'. dp3D knows a yielded contact by its
+    C5_h1 > 0, not by the word: so do we (a contact below its h1 unloads along eq. 10, not
+    Hertz). Measured 2026-12-15 on a copy of unl_rel: dp3d-lmp's first pressure 404.6 MPa,
+    dp3D's 404.6 (1510 when the word decided)."""
+    from dp3d_lmp.translators.histc import read_histc
+
+    names = ("C1_idpt C2_jdpt C3_snap C4_indent C5_h1 C6_hsnap C7_deltax_x C8_deltax_y "
+             "C9_deltax_z C10_cxold_x C11_cxold_y C12_cxold_z C13_Tconx C14_Tcony C15_Tconz "
+             "C16_clust C17_f C18_f C19_hinit C20_deltathetaN C21_Ncon C22_deltathetaT_x "
+             "C23_deltathetaT_y C24_deltathetaT_z C25_transmitf C26_sigrbond(1) "
+             "C27_sigrbond(2) C28_N1 C29mati C30matj C31cstatus")
+    rest = (" 0.1E+01 0.0E+00 0.0E+00 0.0E+00 0.0E+00 0.0E+00 0 0 0 0.0E+00 0.0E+00 "
+            "-0.13E+08 0.0E+00 0.0E+00 0.0E+00 T 0.0E+00 0.0E+00 0.0E+00 1 1 unknown")
+    rows = ["1 2 0 0.1650E-01 0.1650E-01 0.0E+00 -0.1E-03 0.0E+00 0.3E-03" + rest,
+            "1 3 0 0.1200E-01 0.1500E-01 0.0E+00 0.0E+00 0.0E+00 0.0E+00" + rest,
+            "2 3 0 0.1000E-02 0.0000E+00 0.0E+00 0.0E+00 0.0E+00 0.0E+00" + rest]
+    p = tmp_path / "pack_histc"
+    p.write_text("        3           0           0 1.22\n" + names + "\n"
+                 + "\n".join(rows) + "\n")
+    got = read_histc(p, 3, 0, "mm")
+    assert [r.plastic for r in got] == [1, 1, 0]
+    assert [r.delta_max for r in got] == [0.0165, 0.015, 0.0]
+    assert got[0].h == (-0.1e-3, 0.0, 0.3e-3)
+
+
 # Where each of the first 40 cells of a row of dp3D 3.6's own _histc ends (the character
 # count from the line's start), and where its status word (C41) starts, measured on the
 # _0045_histc that dp3D_seq wrote for the lattice of benchmarks/compare_dp3d_mindlin.py
@@ -399,3 +426,12 @@ def test_our_large_dens_histc_carries_n1(tmp_path):
     row = lines[3].split()
     assert float(row[4]) == 1.1e-3 and float(row[30]) == -1.25e6
     assert [r.n1 for r in read_histc(p, 4, 1, "mm")] == [1.25] * 3
+
+
+def test_dmt_with_plasticity_translates(tmp_path):
+    """DMT adhesion in elasto_plasticity runs in dp3D 3.6 (docs/contact_laws.md): it is no
+    longer refused; the pair gets both laws (tests/test_plastic.py checks the forces)."""
+    text = input_36().replace("\nJKR\n", "\nDMT\n").replace("adhes(1,1)=0.", "adhes(1,1)=0.1")
+    tr = translate_case(write_case(tmp_path, text), None, {})
+    coeffs = [ln for ln in tr.case_lmp.splitlines() if ln.startswith("pair_coeff")]
+    assert coeffs and all(" plastic " in c and " dmt 1.0000000000e-01" in c for c in coeffs)

@@ -279,3 +279,37 @@ def test_hardening_contact_through_load_unload_reload():
         assert p.force_at(1.5 * dmax) == pytest.approx(n_plast(1.5 * dmax, m), rel=1e-12)
     finally:
         p.close()
+
+
+def test_dmt_with_plasticity_as_dp3d_loads():
+    """DMT with plasticity (dp3D 3.6 runs it; measured 2026-12-15 on the chain of four
+    spheres of benchmarks/compare_dp3d_chain.py, w = 10 J/m2, docs/contact_laws.md): elastic
+    loading is Hertz - 2 pi w R* (eq. 2) up to the switch of eq. (9), N_plast = N_Hertz;
+    plastic loading carries no adhesion, as with JKR. Unloading (not measurable in dp3D,
+    whose own restart of such a contact does not start from its force): eq. (10) minus the
+    same 2 pi w R* while the contact surface lasts; once eq. (10) has opened it, N = 0 for
+    good, as after a JKR snap-off."""
+    dy, w = delta_yield(), 0.1
+    dmt = 2 * math.pi * w * RSTAR
+    p = Pair()
+    p.lmp.command(f"pair_coeff 1 1 hertz {ESTAR!r} plastic {SIGMA_STAR!r} 0.0 dmt {w!r}")
+    below, above = (1 - 1e-5) * dy, (1 + 1e-5) * dy
+    assert p.force_at(0.5 * dy) == pytest.approx(n_hertz(0.5 * dy) - dmt, rel=1e-9)
+    assert p.force_at(below) == pytest.approx(n_hertz(below) - dmt, rel=1e-9)
+    dmax = 20 * dy
+    assert p.force_at(above) == pytest.approx(n_plast(above), rel=1e-12)
+    assert p.force_at(dmax) == pytest.approx(n_plast(dmax), rel=1e-12)
+    a0 = math.sqrt(2 * c2(0.0) * RSTAR * dmax)
+    recovery = 2 * (n_plast(dmax) / (math.pi * a0 * a0)) * a0 / ESTAR   # 2 p0 a0 / E*
+    for x in (0.9, 0.3):
+        d = dmax - recovery * math.sqrt(1 - x * x)
+        assert p.force_at(d) == pytest.approx(mj(d, dmax) - dmt, rel=1e-9)
+    assert p.force_at(dmax - 1.01 * recovery) == 0.0        # opened: the contact is gone
+    assert p.force_at(dmax - 0.5 * recovery) == 0.0         # for good
+    p.close()
+    # a contact that never yielded unloads along Hertz - 2 pi w R*
+    q = Pair()
+    q.lmp.command(f"pair_coeff 1 1 hertz {ESTAR!r} dmt {w!r} plastic {SIGMA_STAR!r} 0.0")
+    q.force_at(0.8 * dy)
+    assert q.force_at(0.4 * dy) == pytest.approx(n_hertz(0.4 * dy) - dmt, rel=1e-9)
+    q.close()

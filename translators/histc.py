@@ -135,11 +135,11 @@ def mindlin_displacements(rows: list[ContactHistory], friction: str, h_unit: str
     return out
 
 
-# dp3D 3.6's own _histc (docs/outputs.md, measured 2026-12-15 with dp3D_seq): a first line
+# dp3D's own _histc (docs/outputs.md, measured 2026-12-15 with dp3D_seq): a first line
 # 'N 0 0 version', then named columns C1_idpt C2_jdpt C3_snap C4_indent C5_h1 ... whose
-# numbers vary with the case; lengths in the coordinate file's unit, forces in uN with
-# compression negative. The names without their 'Cnn_' prefix are what is read.
-DP3D_PLASTIC_STATUSES = ("plastic", "plast_unl", "plastic_ld", "unload_ld")
+# numbers vary with the version (3.2: 41 columns; the release's unl_rel example has a 1.22
+# file of 31); lengths in the coordinate file's unit, forces in uN with compression
+# negative. The names without their 'Cnn_' prefix are what is read.
 
 
 def _dp3d_name(column: str) -> str:
@@ -160,10 +160,10 @@ def _our_columns(header: list[str]) -> list[str] | None:
 
 def read_dp3d_histc(p: Path, lines: list[str], n_particles: int, n_objects: int,
                     length_unit: str | None = None) -> list[ContactHistory]:
-    """The touching contacts of a dp3D 3.6 _histc (C4_indent > 0): delta_t from
-    C7-C9_deltax (eq. 4), delta_max from C5_h1 (the largest indentation; delta_1 under
-    large_dens), the flag from C41cstatus (plastic, plast_unl, plastic_ld, unload_ld: 1) and
-    C3_snap (2: a broken large_dens bond), N1 from C31_N1 (uN, compression negative). A
+    """The touching contacts of a dp3D _histc (C4_indent > 0): delta_t from C7-C9_deltax
+    (eq. 4), delta_max from C5_h1 (the largest indentation; delta_1 under large_dens), the
+    flag from C5_h1 > 0 (1: yielded, as dp3D reads it) and C3_snap (2: snapped, a broken
+    large_dens bond), N1 from C31_N1 (uN, compression negative). A
     _histc dp3d-lmp wrote in that layout is read from its own columns after C41cstatus."""
     ours = _our_columns(lines[1].split())
     if ours == []:
@@ -207,7 +207,9 @@ def read_dp3d_histc(p: Path, lines: list[str], n_particles: int, n_objects: int,
         if not (1 <= i <= n_particles and i < j <= n_particles + n_objects):
             raise Dp3dInputError(f"contact {i}-{j}: expected 1 <= i < j <= "
                                  f"{n_particles + n_objects}", str(p), k)
-        flag = 2 if snap == 2 else 1 if w[col["cstatus"]] in DP3D_PLASTIC_STATUSES else 0
+        # yielded: dp3D reads C5_h1 (0 on a contact that never yielded), not the status
+        # word, which its older files (version 1.22) write as 'unknown' throughout
+        flag = 2 if snap == 2 else 1 if h1 > 0.0 else 0
         out.append(ContactHistory(i, j, h, h1, flag, indent, 0.0, n1))
     if ours:
         _check_ends(out, n_particles, n_objects, p)

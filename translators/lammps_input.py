@@ -409,11 +409,6 @@ def contact_laws(case: Case, mats: dict[int, tuple[float, float, float]],
         b = case.block("elasto_plasticity and jamming key words")
         raise Dp3dInputError("no_elasticity acts only in the elasto_plasticity mode (guide 6)",
                              case.path, b.line if b else None)
-    if plastic and any_w and adhesion == "DMT":
-        b = case.block("adhesion model")
-        raise NotSupportedYet("not supported yet: DMT adhesion in elasto_plasticity: the "
-                              "unloading of plastified contacts, eq. (10), is JKR-type",
-                              case.path, b.line if b else None)
     sigy = case.material_values("plastic parameters", "sigy")
     hardening = case.value("plastic parameters", "Mstrain", 0.0)
     coat = coating(case, present, plastic, linear or any_w)
