@@ -8,13 +8,12 @@
 
 namespace dp3d {
 
-// Bring a stored tangential vector into the current tangent plane, keeping its length.
-// The frame is updated only when the out-of-plane part exceeds eps * scale.
-inline void rotate_into_tangent_plane(double *h, const double *n, double scale)
+// Bring a stored tangential vector into the current tangent plane, keeping its length mag
+// (= |h|). The frame is updated only when the out-of-plane part exceeds eps * scale.
+inline void rotate_into_tangent_plane(double *h, const double *n, double scale, double mag)
 {
   const double rsht = dot3(h, n);
   if (std::fabs(rsht) > 1.0e-10 * scale) {
-    const double mag = len3(h);
     for (int k = 0; k < 3; k++) h[k] -= rsht * n[k];
     const double prj = len3(h);
     const double s = prj > 0.0 ? mag / prj : 0.0;
@@ -27,7 +26,8 @@ inline void rotate_into_tangent_plane(double *h, const double *n, double scale)
 // |delta_t|.
 inline double accumulate_slip(double *h, const double *n, const double *vtr, double dt)
 {
-  rotate_into_tangent_plane(h, n, len3(h) + 1.0e-300);
+  const double mag = len3(h);
+  rotate_into_tangent_plane(h, n, mag + 1.0e-300, mag);
   for (int k = 0; k < 3; k++) h[k] += dt * vtr[k];
   return len3(h);
 }
