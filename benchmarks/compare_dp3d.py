@@ -140,13 +140,20 @@ def on_grid(curve: dict[str, np.ndarray], key: str, grid: np.ndarray,
     return np.interp(grid, rho[order], y[order])
 
 
+def unloads(curve: dict) -> bool:
+    """An unloading (unl_rel): the density falls over the run."""
+    return bool(curve["density"][-1] < curve["density"][0])
+
+
 def differences(ref: dict, other: dict, grid: np.ndarray) -> dict[str, tuple[float, float]]:
     """Relative RMS and largest difference of each quantity to the reference's, and Z's
-    absolute ones."""
+    absolute ones. On an unloading, whose stresses fall to near zero, relative to the
+    reference's largest value on the grid (its start), not to the value there."""
     out = {}
     for q in QUANTITIES:
         a, b = on_grid(ref, q, grid), on_grid(other, q, grid)
-        rel = (b - a) / np.maximum(np.abs(a), 1e-12)
+        scale = np.full_like(a, np.abs(a).max()) if unloads(ref) else np.abs(a)
+        rel = (b - a) / np.maximum(scale, 1e-12)
         out[q] = (float(np.sqrt(np.mean(rel ** 2))), float(np.max(np.abs(rel))))
     a, b = on_grid(ref, "z", grid, "z_density"), on_grid(other, "z", grid, "z_density")
     out["Z"] = (float(np.sqrt(np.mean((b - a) ** 2))), float(np.max(np.abs(b - a))))

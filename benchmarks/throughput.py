@@ -74,7 +74,7 @@ def packed_data(rep: int, work: Path) -> Path:
     lmp = lammps.lammps(cmdargs=["-screen", "none", "-log", "none", "-var", "dp3d_dir",
                                  str(folder)])
     lmp.command(f"include {folder}/case.lmp")
-    lmp.command("run 5000000")      # fix halt of case.lmp ends it at density 0.67
+    lmp.command("run 5000000")      # fix dp3d/halt of case.lmp ends it at density 0.67
     lmp.command(f"replicate {rep} {rep} {rep}")
     lmp.command(f"write_data {work}/packed.data")
     lmp.close()

@@ -8,6 +8,7 @@
 #include "compute_dp3d_radical_cell.h"
 #include "compute_dp3d_state.h"
 #include "fix_dp3d_box.h"
+#include "fix_dp3d_halt.h"
 #include "fix_dp3d_object.h"
 #include "fix_dp3d_local_density.h"
 #include "pair_dp3d.h"
@@ -29,6 +30,11 @@ static void *pair_dp3d_creator(void *lmp)
 static void *fix_dp3d_box_creator(void *lmp, int argc, char **argv)
 {
   return (void *) new FixDp3dBox((LAMMPS *) lmp, argc, argv);
+}
+
+static void *fix_dp3d_halt_creator(void *lmp, int argc, char **argv)
+{
+  return (void *) new FixDp3dHalt((LAMMPS *) lmp, argc, argv);
 }
 
 static void *fix_dp3d_object_creator(void *lmp, int argc, char **argv)
@@ -96,6 +102,11 @@ extern "C" void lammpsplugin_init(void *lmpptr, void *handle, void *regfunc)
   plugin.name = "dp3d/box";
   plugin.info = "dp3D box loading: strain rates, stress and pressure control, affine axes";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_dp3d_box_creator;
+  reg(&plugin, lmp);
+
+  plugin.name = "dp3d/halt";
+  plugin.info = "ends the run when a variable is non-zero, asking only for its own computes";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_dp3d_halt_creator;
   reg(&plugin, lmp);
 
   plugin.name = "dp3d/object";

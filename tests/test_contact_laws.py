@@ -165,7 +165,7 @@ def _packing(tmp_path):
     lmp = lammps.lammps(cmdargs=["-screen", "none", "-log", "none", "-var", "dp3d_dir",
                                  str(folder)])
     lmp.command(f"include {folder}/case.lmp")
-    lmp.command("run 5000000")   # fix halt of case.lmp ends it at density 0.67
+    lmp.command("run 5000000")   # fix dp3d/halt of case.lmp ends it at density 0.67
     lmp.command(f"write_data {tmp_path}/packed.data")
     lmp.close()
     return tmp_path / "packed.data", tr.numerics.timestep

@@ -1,4 +1,4 @@
-"""Every '# simulation termination:' condition stops the run inside LAMMPS (fix halt)."""
+"""Every '# simulation termination:' condition stops the run inside LAMMPS (fix dp3d/halt)."""
 
 import shutil
 import subprocess
@@ -76,3 +76,43 @@ def test_fracture_after_a_stress_maximum(tmp_path):
     peak = max(abs(r["sig_zz"]) for r in rows)
     assert abs(rows[-1]["sig_zz"]) <= 0.5 * peak < abs(rows[-2]["sig_zz"])
     assert rows[-1]["eps_zz"] < 0.5                      # stopped by fracture=, not epsilon
+
+
+def _pressed_pair(condition: str):
+    """Two Hertz spheres pressed together (velocity towards each other), fix dp3d/halt on
+    condition, thermo only at the run's ends."""
+    from scenes import sphere_scene
+
+    r = 1.0e-4
+    return sphere_scene(
+        [(1, 0.0, 0.0, 0.0, 2 * r), (1, 1.999 * r, 0.0, 0.0, 2 * r)],
+        ["pair_coeff 1 1 hertz 6.7e10"],
+        after=["fix nve all nve/sphere", "timestep 1e-9", "velocity all set 0 0 0",
+               "set atom 2 vx -1e-3", "compute pr all pressure NULL virial",
+               "compute st all dp3d/state", "thermo_style custom step", "thermo 1000",
+               f'variable stop equal "{condition}"', "fix h all dp3d/halt v_stop"])
+
+
+def test_dp3d_halt_stops_at_the_step_and_asks_only_for_its_computes():
+    """fix dp3d/halt ends the run at the first step its variable is non-zero, as fix halt
+    does, and the next run goes on; unlike fix halt it does not ask every compute for every
+    step (LAMMPS's fix halt does: pair dp3d then tallied its statistics and the virial on
+    every step, a third of closedie_compact's time, docs/performance.md), only those its
+    variable uses: a condition on the step leaves compute dp3d/state untallied at step
+    7, and one on the pressure keeps the pressure current at every step."""
+    lmp = _pressed_pair("step >= 7")
+    lmp.command("run 20 pre no post no")
+    assert lmp.get_thermo("step") == 7                       # halted at the step
+    with pytest.raises(Exception, match="not tallied on this time step"):
+        lmp.command("variable z equal c_st[1]")
+        lmp.extract_variable("z")
+    lmp.command("variable stop equal 0")
+    lmp.command("run 5 pre no post no")                   # the next run goes on
+    assert lmp.get_thermo("step") == 12
+    lmp.close()
+    lmp = _pressed_pair("c_pr > 1e30")                     # never met: runs to its end
+    lmp.command("run 9 pre no post no")
+    assert lmp.get_thermo("step") == 9
+    lmp.command("variable p equal c_pr")                    # current at step 9
+    assert lmp.extract_variable("p") != 0.0
+    lmp.close()

@@ -658,7 +658,7 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         "",
         "# Simulation termination (input_dp3D '# simulation termination:')",
         f'variable dp3d_stop equal "{" || ".join(conds)}"',
-        "fix dp3d_halt all halt 1 v_dp3d_stop != 0 error continue message no",
+        "fix dp3d_halt all dp3d/halt v_dp3d_stop",
         "",
     ]
     return "\n".join(out)
