@@ -25,7 +25,6 @@ LOG_UNFILLED = {
     "closep nsearch potential": "dp3D's neighbour search; LAMMPS's is in lammps/log.lammps",
     "kelastl kelastu": "Hertzian contacts are not split into loading and unloading yet",
     "ktens": "no bonds yet",
-    "ksnap": "snap-offs are not counted yet",
 }
 
 
@@ -61,7 +60,7 @@ def log_block(rec: dict[str, float], clock_s: float, object_contacts: int) -> st
         DASHES,
         f"kelastl{0:11d}\tkelastu{0:12d}\tktens{0:11d}",
         f"kplastu{int(rec.get('plast_unl', 0)):11d}\tkplastlb{int(rec.get('plastic', 0)):11d}"
-        f"\tksnap{0:11d}",
+        f"\tksnap{int(rec.get('ksnap', 0)):11d}",
         RULE,
         " ",
     ]

@@ -47,7 +47,7 @@ UNFILLED = {
     "C7z12": "per material pair coordinations are not computed yet (C6z11 is filled for "
              "one material)", "C8z21": "as C7z12", "C9z22": "as C7z12",
     "C10zclumps": "no clumps yet", "C12%kelastu": "its definition is not in the guide",
-    "C13%ktensile": "no bonds yet", "C14ksnap": "snap-offs are not counted yet",
+    "C13%ktensile": "no bonds yet",
     "C15%stick": "sticking contacts are not counted yet",
     "C16ao2rpeq": "its equivalent radius is not defined by the guide",
     "C17ao2rpeqcl0": "as C16ao2rpeq", "C19ho2rpeq": "as C16ao2rpeq",
@@ -101,7 +101,8 @@ def zave_values(rec: dict[str, float], k: PackingConstants) -> dict[str, float]:
         "C1rou": rec["density"], "C2epsx": rec["eps_xx"], "C3epsy": rec["eps_yy"],
         "C4epsz": rec["eps_zz"], "C5zaver": rec["z_mean"],
         "C6z11": rec["z_mean"] if k.one_material else 0.0,
-        "C11ameanoR": rec["aoR"], "C18Npart": k.n_particles, "C21rp_mic": k.mean_radius_um,
+        "C11ameanoR": rec["aoR"], "C14ksnap": rec.get("ksnap", 0),
+        "C18Npart": k.n_particles, "C21rp_mic": k.mean_radius_um,
         "C22sigma_rp": k.radius_deviation_um, "C23dgeom": rec["density_geom"],
     }
 

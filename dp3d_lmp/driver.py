@@ -48,7 +48,8 @@ THERMO = ("step", "time", "dt", "v_dp3d_density", "v_dp3d_density_geom", "v_dp3d
           "v_dp3d_epsxdot", "v_dp3d_epsydot", "v_dp3d_epszdot", "v_dp3d_sig_xx",
           "v_dp3d_sig_yy", "v_dp3d_sig_zz", "v_dp3d_sig_xy", "v_dp3d_sig_xz", "v_dp3d_sig_yz",
           "v_dp3d_pressure", "c_dp3d_ke", "v_dp3d_ekin_norm", "v_dp3d_z", "v_dp3d_aoR",
-          "c_dp3d_state[1]", "c_dp3d_state[5]", "c_dp3d_state[6]", "atoms")
+          "c_dp3d_state[1]", "c_dp3d_state[5]", "c_dp3d_state[6]", "c_dp3d_state[7]",
+          "atoms")
 
 
 # tests only: the MPI rank named here fails (OSError) after the first chunk, as a rank whose
@@ -63,7 +64,8 @@ class RunFailed(Exception):
 # thermo keyword -> dp3D's quantity (the others: v_dp3d_NAME -> NAME)
 _THERMO_NAMES = {"step": "timestep", "time": "time", "dt": "dt", "c_dp3d_ke": "kin_energy",
                  "atoms": "atoms", "c_dp3d_state[1]": "n_contacts", "v_dp3d_z": "z_mean",
-                 "c_dp3d_state[5]": "plastic", "c_dp3d_state[6]": "plast_unl"}
+                 "c_dp3d_state[5]": "plastic", "c_dp3d_state[6]": "plast_unl",
+                 "c_dp3d_state[7]": "ksnap"}
 
 
 def ascii_path(folder: Path) -> Path:

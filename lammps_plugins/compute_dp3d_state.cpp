@@ -10,19 +10,20 @@
 using namespace LAMMPS_NS;
 
 // compute ID all dp3d/state
-//   [1] number of contacts   [2] mean contact radius a (m)   [3] max |N| R (N m)
-//   [4] summed lens volume of the overlaps (m3)
+//   [1] number of contacts (with a contact surface, a > 0)   [2] their mean contact
+//   radius a (m)   [3] max |N| R (N m)   [4] summed lens volume of the overlaps (m3)
 //   [5] contacts loading plastically   [6] plastic contacts unloading elastically
+//   [7] overlaps without a contact surface: opened by eq. (10) or snapped (dp3D's ksnap)
 ComputeDp3dState::ComputeDp3dState(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), stats(nullptr)
 {
   if (narg != 3) error->all(FLERR, "compute dp3d/state takes no arguments");
   vector_flag = 1;
-  size_vector = 6;
+  size_vector = 7;
   extvector = 0;
   peflag = 1;      // the pair tallies contact statistics on energy steps only
   timeflag = 1;
-  vector = new double[6];
+  vector = new double[7];
 }
 
 ComputeDp3dState::~ComputeDp3dState()
@@ -44,8 +45,8 @@ void ComputeDp3dState::compute_vector()
   invoked_vector = update->ntimestep;
   if (update->eflag_global != invoked_vector)
     error->all(FLERR, "compute dp3d/state: contacts were not tallied on this time step");
-  double sums[5] = {stats[0], stats[1], stats[3], stats[4], stats[5]}, all[5];
-  MPI_Allreduce(sums, all, 5, MPI_DOUBLE, MPI_SUM, world);
+  double sums[6] = {stats[0], stats[1], stats[3], stats[4], stats[5], stats[6]}, all[6];
+  MPI_Allreduce(sums, all, 6, MPI_DOUBLE, MPI_SUM, world);
   double nrmax;
   MPI_Allreduce(&stats[2], &nrmax, 1, MPI_DOUBLE, MPI_MAX, world);
   vector[0] = all[0];
@@ -54,4 +55,5 @@ void ComputeDp3dState::compute_vector()
   vector[3] = all[2];
   vector[4] = all[3];
   vector[5] = all[4];
+  vector[6] = all[5];
 }

@@ -1,5 +1,7 @@
 #include "fix_dp3d_box.h"
 
+#include "invoked_computes.h"
+
 #include "atom.h"
 #include "compute.h"
 #include "domain.h"
@@ -262,7 +264,8 @@ bool FixDp3dBox::read_stress(double *sigma, double &pressure)
     for (int k = 0; k < 3; k++) sigma[k] = input->variable->compute_equal(stress_ivar[k]);
   }
   pressure = -(sigma[0] + sigma[1] + sigma[2]) / 3.0;
-  modify->addstep_compute(update->ntimestep + 1);
+  if (stress) stress->addstep(update->ntimestep + 1);    // called directly: not flagged
+  else dp3d::addstep_invoked_computes(modify, update->ntimestep + 1);
   return true;
 }
 
@@ -274,7 +277,7 @@ void FixDp3dBox::update_rate_factor()
   const double measured = input->variable->compute_equal(ke_ivar);
   rate_factor = dp3d::kinetic_rate_factor(rate_factor, ke_target, measured, ctrl_fact,
                                           ke_exponent);
-  modify->addstep_compute_all(update->ntimestep + ke_every);
+  dp3d::addstep_invoked_computes(modify, update->ntimestep + ke_every);
 }
 
 void FixDp3dBox::post_integrate()

@@ -1,7 +1,7 @@
 #include "fix_dp3d_halt.h"
 
-#include "compute.h"
 #include "error.h"
+#include "invoked_computes.h"
 #include "input.h"
 #include "modify.h"
 #include "timer.h"
@@ -46,10 +46,7 @@ void FixDp3dHalt::end_of_step()
   modify->clearstep_compute();
   const double stop = input->variable->compute_equal(ivar);
   // the computes this evaluation invoked, and only those, are needed at the next step
-  // (Modify::addstep_compute registers every compute in this LAMMPS)
-  for (Compute *c : modify->get_compute_list())
-    if (c->timeflag && c->invoked_flag != Compute::INVOKED_NONE)
-      c->addstep(update->ntimestep + 1);
+  dp3d::addstep_invoked_computes(modify, update->ntimestep + 1);
   if (stop != 0.0) {
     halted = true;
     timer->force_timeout();    // Verlet ends the run after this step

@@ -1048,12 +1048,19 @@ void PairDp3d::eval(int eflag, int /*vflag*/)
       if (STATS) {
         // with newton off a contact with a ghost is seen by two ranks: half each
         const double w = (newton_pair || j < nlocal) ? 1.0 : 0.5;
-        contact_stats[0] += w;
-        contact_stats[1] += w * a;
+        // a contact while it has a contact surface, as dp3D counts them (its zaver and
+        // contacts, measured on the release's unl_rel); an overlap that eq. (10) has opened,
+        // or a snapped adhesive one, is dp3D's ksnap
+        if (a > 0.0) {
+          contact_stats[0] += w;
+          contact_stats[1] += w * a;
+          if (status == PLASTIC_LOADING) contact_stats[4] += w;
+          if (status == PLASTIC_UNLOADING) contact_stats[5] += w;
+        } else {
+          contact_stats[6] += w;
+        }
         contact_stats[2] = MAX(contact_stats[2], std::fabs(fn) * MAX(radi, radj));
         contact_stats[3] += w * dp3d::lens_volume(radi, radj, r);
-        if (status == PLASTIC_LOADING) contact_stats[4] += w;
-        if (status == PLASTIC_UNLOADING) contact_stats[5] += w;
         if (material_stress || particle_stress) {
           // eq. (64): each particle's share is its branch vector (R - delta/2) n to the
           // contact point; the two shares add up to the contact's term of eq. (63)

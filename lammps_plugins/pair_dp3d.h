@@ -97,7 +97,7 @@ class PairDp3d : public Pair {
   // Contact statistics of this rank, tallied on energy steps only (compute dp3d/state):
   // number of contacts, sum of contact radii a, max over contacts of |N| R, sum of the
   // lens volumes of the overlaps, contacts loading plastically, plastic contacts unloading.
-  double contact_stats[6];
+  double contact_stats[7];
   // Per type t, [6 t .. 6 t + 5]: this rank's sum over contacts of the branch vector from
   // the centre of the type-t particle to the contact point times the contact force, eq.
   // (64), in LAMMPS's virial order xx yy zz xy xz yz (compute dp3d/material_stress).

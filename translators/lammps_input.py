@@ -627,7 +627,10 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         "compute dp3d_state all dp3d/state",
         "compute dp3d_erot all erotate/sphere",
         "compute dp3d_ke all ke",
-        "variable dp3d_z equal 2.0*c_dp3d_state[1]/atoms",
+        # dp3D's zaver: each particle's contacts, those with objects included (its log:
+        # zaver = (2 particle pairs + contacts with objects) / particles, measured)
+        "variable dp3d_z equal (2.0*c_dp3d_state[1]"
+        + "".join(f"+f_{p.fix_id}[6]" for p in planes) + ")/atoms",
         f"variable dp3d_aoR equal c_dp3d_state[2]/{r_mean:.16e}",
         "# relative density counting each overlap lens once (docs/outputs.md)",
         "variable dp3d_density_geom equal (v_dp3d_vsolid-c_dp3d_state[4])/v_dp3d_volume",
