@@ -435,3 +435,17 @@ def test_dmt_with_plasticity_translates(tmp_path):
     tr = translate_case(write_case(tmp_path, text), None, {})
     coeffs = [ln for ln in tr.case_lmp.splitlines() if ln.startswith("pair_coeff")]
     assert coeffs and all(" plastic " in c and " dmt 1.0000000000e-01" in c for c in coeffs)
+
+
+def test_bond_lines_past_the_announced_count_are_said(tmp_path):
+    """A coordinate file listing more bond pairs than it announces (the release's
+    toughness) translates, as dp3D reads it, with a warning naming how many were left out."""
+    import dataclasses
+
+    coord = dataclasses.replace(packing_36(), bonds=((1, 2),))
+    case = write_case(tmp_path, input_36(), coord)
+    pack = case / "pack36"
+    pack.write_text(pack.read_text() + "     3      4\n     5      6\n")
+    tr = translate_case(case, None, {})
+    assert any("2 lines after the 1 bond pairs that 'bonded contacts (i,j):' announces are "
+               "ignored, as dp3D 3.6 ignores them" in n for n in tr.notes), tr.notes
