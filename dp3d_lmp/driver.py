@@ -27,6 +27,7 @@ from dp3d_lmp.translators.histc import (
     dp3d_histc_text,
 )
 from dp3d_lmp.translators.lammps_input import CHUNK_KEYWORDS, RUN_CHUNK, Translation
+from dp3d_lmp.translators.periodic import nearest_image
 
 from . import dp3d_tables
 from .dp3d_log import log_block, log_coord_notice
@@ -522,6 +523,8 @@ def write_histc(lmp, tr: Translation, out_dir: Path, n_coord: int, world,
     """Gather the contacts of every rank and write _NNNN_histc on rank 0 (guide 5.10), in
     dp3D 3.6's layout with our columns after (docs/outputs.md), so that dp3D and dp3d-lmp
     both restart from it (guide 2.5). NNNN is the number of the last _coord file."""
+    import numpy as np
+
     contacts = gather_contacts(lmp, world)
     objects = [(o["number"], gather_rows(lmp, world, o["fix"], OBJECT_CONTACT_COLUMNS))
                for o in tr.meta.get("objects", [])]
@@ -536,28 +539,27 @@ def write_histc(lmp, tr: Translation, out_dir: Path, n_coord: int, world,
     large_dens = tr.meta.get("large_dens", False)
     words = LARGE_DENS_STATUSES if large_dens else CONTACT_STATUSES
     mats = [p.material for p in tr.coord.particles]
-    periodic = tr.case.periodic
     rows = []
 
     def tangential(h: tuple[float, float, float], magnitude: float) -> tuple[float, ...]:
         norm = math.sqrt(sum(c * c for c in h))      # T on i opposes its slip (eq. 4)
         return tuple(-magnitude * c / norm for c in h) if norm > 0.0 else (0.0, 0.0, 0.0)
 
-    for c in contacts:
+    # each contact's unit normal from i to j, across periodic axes to the nearest image
+    centres = np.asarray(x).reshape(-1, 3)
+    ij = contacts[:, :2].astype(int) - 1
+    d = nearest_image(centres[ij[:, 1]] - centres[ij[:, 0]],
+                      [hi - lo for lo, hi in zip(boxlo, boxhi, strict=True)], tr.case.periodic)
+    normals = d / np.maximum(np.linalg.norm(d, axis=1), 1e-300)[:, None]
+    for c, normal in zip(contacts, normals, strict=True):
         i, j = int(c[0]), int(c[1])
-        d = [x[3 * (j - 1) + k] - x[3 * (i - 1) + k] for k in range(3)]
-        for k in range(3):            # the nearest image across a periodic axis
-            if periodic[k]:
-                length = boxhi[k] - boxlo[k]
-                d[k] -= length * round(d[k] / length)
-        dist = math.sqrt(sum(v * v for v in d)) or 1.0
         ri, rj = rad[i - 1], rad[j - 1]
         h = (c[5] / h_unit + 0.0, c[6] / h_unit + 0.0, c[7] / h_unit + 0.0)
         rows.append(WrittenContact(
             ContactHistory(i, j, h, c[8] / s, int(c[9]), c[2] / s, c[3] / s,
                            c[12] if large_dens else None),
-            c[4], tangential(h, c[11]), tuple(v / dist for v in d), (mats[i - 1], mats[j - 1]),
-            ri * rj / (ri + rj) / s, words[int(c[10])]))
+            c[4], tangential(h, c[11]), tuple(float(v) for v in normal),
+            (mats[i - 1], mats[j - 1]), ri * rj / (ri + rj) / s, words[int(c[10])]))
     n_part = len(mats)
     for number, found in objects:       # contacts with objects: j is the object's number
         for c in found:

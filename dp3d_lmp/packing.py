@@ -7,6 +7,7 @@ import math
 import numpy as np
 
 from dp3d_lmp.translators.coordfile import CoordFile
+from dp3d_lmp.translators.periodic import nearest_image
 
 
 def box_size(c: CoordFile) -> np.ndarray:
@@ -52,10 +53,7 @@ def contact_pairs(c: CoordFile, periodic: tuple[bool, bool, bool] = (True, True,
                 near.update(cells.get(tuple(nb), ()))
         cand = np.array(sorted(near))
         for i in members:
-            d = x[cand] - x[i]
-            for ax in range(3):
-                if periodic[ax]:
-                    d[:, ax] -= size[ax] * np.round(d[:, ax] / size[ax])
+            d = nearest_image(x[cand] - x[i], size, periodic)
             touch = np.einsum("ij,ij->i", d, d) < (r[cand] + r[i]) ** 2
             for j in cand[touch]:
                 if j != i:

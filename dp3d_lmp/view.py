@@ -26,6 +26,7 @@ import numpy as np
 from dp3d_lmp.translators.coordfile import CoordFile, read_coord
 from dp3d_lmp.translators.errors import Dp3dInputError
 from dp3d_lmp.translators.large_dens import object_bounded_axes, static_cell_walls
+from dp3d_lmp.translators.periodic import nearest_image
 
 from .info import periodicity, run_metadata
 from .outlines import object_outlines, view_cell
@@ -69,10 +70,7 @@ def particle_property(path: Path, name: str) -> tuple[np.ndarray, str]:
             raise Dp3dInputError(f"{_first_coord(path).name} has another particle count")
         x = np.array([[p.x, p.y, p.z] for p in c.particles])
         x0 = np.array([[p.x, p.y, p.z] for p in ref.particles])
-        d = x - x0
-        size = box_size(c)
-        jumps = size * np.round(d / size)       # periodic jumps are not displacements
-        d -= jumps * np.array(periodic)
+        d = nearest_image(x - x0, box_size(c), periodic)   # periodic jumps are not moves
         if name == "disp":
             return np.linalg.norm(d, axis=1), "displacement"
         k = "xyz".index(name[-1])

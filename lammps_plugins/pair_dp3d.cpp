@@ -599,6 +599,12 @@ double PairDp3d::normal_force(int itype, int jtype, double rstar, double delta,
     const double c2 = plastic_c2[itype][jtype], k = plastic_prefactor[itype][jtype];
     double &delta_max = hist[NTANGENTIAL];
     double &plastic = hist[NTANGENTIAL + 1];
+    const bool dmt = plastic_dmt[itype][jtype];
+    // eq. (2)'s adhesive term of an elastic (Hertzian) contact of radius a_now
+    auto elastic_adhesion = [&](double w, double a_now) {
+      return dmt ? dp3d::dmt_adhesive_force(w, rstar)
+                 : dp3d::jkr_dp3d_adhesive_force(w, es, a_now);
+    };
     if (plastic == 2.0) {    // snapped off (eqs. 11-12): as dp3D 3.6, the contact is gone
       a = 0.0;               // (N = 0) while the spheres still overlap (docs/contact_laws.md)
       n_repulsive = 0.0;
@@ -625,16 +631,14 @@ double PairDp3d::normal_force(int itype, int jtype, double rstar, double delta,
       // none, so the force jumps up at the switch of eq. (9) (docs/contact_laws.md)
       const double w = work[itype][jtype];
       if (w > 0.0 && status == HERTZIAN)
-        return n_repulsive - (plastic_dmt[itype][jtype]
-                                  ? dp3d::dmt_adhesive_force(w, rstar)
-                                  : dp3d::jkr_dp3d_adhesive_force(w, es, a));
+        return n_repulsive - elastic_adhesion(w, a);
     } else if (plastic != 0.0) {    // elastic unloading and reloading, eq. (10)
       const double a0 = dp3d::plastic_contact_radius(c2, rstar, delta_max);
       const double nmax = dp3d::storakers_force(k, M, rstar, delta_max);
       n_repulsive = dp3d::mj_unloading_force(es, nmax, a0, delta_max, delta, a);
       status = PLASTIC_UNLOADING;
       const double w = work[itype][jtype];
-      if (w > 0.0 && plastic == 1.0 && plastic_dmt[itype][jtype]) {
+      if (w > 0.0 && plastic == 1.0 && dmt) {
         // DMT: eq. (2)'s constant attraction while the contact surface lasts; once eq. (10)
         // has opened it (a = 0), the contact is gone as after a JKR snap-off (not measured
         // in dp3D: docs/contact_laws.md)
@@ -673,9 +677,7 @@ double PairDp3d::normal_force(int itype, int jtype, double rstar, double delta,
       n_repulsive = (4.0 / 3.0) * es * a * delta;
       const double w = work[itype][jtype];
       if (w > 0.0)
-        return n_repulsive - (plastic_dmt[itype][jtype]
-                                  ? dp3d::dmt_adhesive_force(w, rstar)
-                                  : dp3d::jkr_dp3d_adhesive_force(w, es, a));
+        return n_repulsive - elastic_adhesion(w, a);
     }
     return n_repulsive;
   }

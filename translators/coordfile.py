@@ -272,12 +272,10 @@ def parse_coord_text(text: str, path: str = "coordinate file") -> CoordFile:
                           f"found '{bond_type}'")
         total = n_part + len(objects)
         while r.peek() is not None:
-            if len(bonds) == declared:    # dp3D 3.6 reads as many as announced (measured)
-                while r.peek() is not None:
-                    r.next("a bond line")
-                    ignored += 1
-                break
             bt = r.next("a bond line 'i j'")
+            if len(bonds) == declared:    # dp3D 3.6 reads as many as announced (measured)
+                ignored += 1
+                continue
             if len(bt) != 2:
                 raise r.error(f"bond line: expected two numbers 'i j', found '{' '.join(bt)}'")
             i, j = (r.int(t, "bond") for t in bt)

@@ -37,6 +37,7 @@ from .errors import Dp3dInputError, NotSupportedYet
 from .input_dp3d import Case, parse_input_text
 from .keywords import AXES, FLAG, INT, STR, TEXT, VALUE, KeywordClass
 from .keywords import spec as _k
+from .periodic import nearest_image
 
 MICRON = 1.0e-6
 MAX_TRIES = 20000           # random positions tried for one particle before giving up
@@ -241,10 +242,7 @@ def make_gas(case: Case) -> CoordFile:
                 else:
                     near = grid.near(x)
                     if near:
-                        dv = xs[near] - x
-                        for a in range(3):
-                            if periodic[a]:
-                                dv[:, a] -= size[a] * np.round(dv[:, a] / size[a])
+                        dv = nearest_image(xs[near] - x, size, periodic)
                         lim = (rs[near] + r) * (1.0 - overlap)
                         if np.any(np.einsum("ij,ij->i", dv, dv) < lim * lim):
                             continue

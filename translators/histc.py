@@ -77,15 +77,8 @@ def read_histc(path: str | Path, n_particles: int, n_objects: int = 0,
             v = [parse_real(x) for x in w[2:]]
         except ValueError as exc:
             raise Dp3dInputError(f"not a number: {exc}", str(p), k) from None
-        if not (1 <= i <= n_particles and i < j <= n_particles + n_objects):
-            raise Dp3dInputError(f"contact {i}-{j}: expected 1 <= i < j <= "
-                                 f"{n_particles + n_objects} and i <= {n_particles} (particles "
-                                 "first, then objects)", str(p), k)
-        if v[7] not in (0.0, 1.0, 2.0):
-            raise Dp3dInputError(f"contact {i}-{j}: expected the plastic flag 0, 1 or 2 "
-                                 f"(2: snapped off), found {w[9]}", str(p), k)
-        out.append(ContactHistory(i, j, (v[3], v[4], v[5]), v[6], int(v[7]), v[0], v[1],
-                                  v[8] if ncols > len(COLUMNS) else None))
+        _check_pair(i, j, n_particles, n_objects, p, k)
+        out.append(_our_row(i, j, v, p, k))
     return out
 
 
@@ -194,6 +187,7 @@ def read_dp3d_histc(p: Path, lines: list[str], n_particles: int, n_objects: int,
         try:
             i, j = parse_int(w[col["idpt"]]), parse_int(w[col["jdpt"]])
             if ours:                    # dp3d-lmp's own: its columns, at full precision
+                _check_pair(i, j, n_particles, n_objects, p, k)
                 out.append(_our_row(i, j, [parse_real(w[col[n]]) for n in ours], p, k))
                 continue
             indent = parse_real(w[col["indent"]])
@@ -204,20 +198,17 @@ def read_dp3d_histc(p: Path, lines: list[str], n_particles: int, n_objects: int,
             n1 = -parse_real(w[col["N1"]]) * 1e-6 if "N1" in col else None
         except ValueError as exc:
             raise Dp3dInputError(f"not a number: {exc}", str(p), k) from None
-        if not (1 <= i <= n_particles and i < j <= n_particles + n_objects):
-            raise Dp3dInputError(f"contact {i}-{j}: expected 1 <= i < j <= "
-                                 f"{n_particles + n_objects}", str(p), k)
+        _check_pair(i, j, n_particles, n_objects, p, k)
         # yielded: dp3D reads C5_h1 (0 on a contact that never yielded), not the status
         # word, which its older files (version 1.22) write as 'unknown' throughout
         flag = 2 if snap == 2 else 1 if h1 > 0.0 else 0
         out.append(ContactHistory(i, j, h, h1, flag, indent, 0.0, n1))
-    if ours:
-        _check_ends(out, n_particles, n_objects, p)
     return out
 
 
 def _our_row(i: int, j: int, v: list[float], p: Path, line: int) -> ContactHistory:
-    """A row from our columns delta a N h_x h_y h_z delta_max plastic [N1]."""
+    """A row from our columns delta a N h_x h_y h_z delta_max plastic [N1] (those of the
+    older layout after i j, and those after dp3D's C41cstatus)."""
     if v[7] not in (0.0, 1.0, 2.0):
         raise Dp3dInputError(f"contact {i}-{j}: expected the plastic flag 0, 1 or 2 "
                              f"(2: snapped off), found {v[7]:g}", str(p), line)
@@ -225,12 +216,12 @@ def _our_row(i: int, j: int, v: list[float], p: Path, line: int) -> ContactHisto
                           v[8] if len(v) > 8 else None)
 
 
-def _check_ends(rows: list[ContactHistory], n_particles: int, n_objects: int,
-                p: Path) -> None:
-    for k, r in enumerate(rows, start=3):
-        if not (1 <= r.i <= n_particles and r.i < r.j <= n_particles + n_objects):
-            raise Dp3dInputError(f"contact {r.i}-{r.j}: expected 1 <= i < j <= "
-                                 f"{n_particles + n_objects}", str(p), k)
+def _check_pair(i: int, j: int, n_particles: int, n_objects: int, p: Path,
+                line: int) -> None:
+    if not (1 <= i <= n_particles and i < j <= n_particles + n_objects):
+        raise Dp3dInputError(f"contact {i}-{j}: expected 1 <= i < j <= "
+                             f"{n_particles + n_objects} and i <= {n_particles} (particles "
+                             "first, then objects)", str(p), line)
 
 
 # dp3D 3.6's 41 columns of its own _histc files, each a Fortran field of the width

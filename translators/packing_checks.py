@@ -9,6 +9,7 @@ import numpy as np
 from .coordfile import CoordFile, CoordObject
 from .errors import Dp3dInputError
 from .objects import axis_of, cylinder_holds_particles
+from .periodic import nearest_image
 
 # centres closer than this fraction of the smaller radius are the same point: the contact
 # normal is undefined
@@ -131,10 +132,7 @@ def check_history_overlaps(coord: CoordFile, rows, periodic: tuple[bool, bool, b
     for r in rows:
         if r.j > coord.n_particles:
             continue
-        d = xyz[r.i - 1] - xyz[r.j - 1]
-        for a in range(3):
-            if periodic[a]:
-                d[a] -= box[a] * round(d[a] / box[a])
+        d = nearest_image(xyz[r.i - 1] - xyz[r.j - 1], box, periodic)
         overlap = radii[r.i - 1] + radii[r.j - 1] - float(np.linalg.norm(d))
         if abs(overlap - r.delta) > 1e-3 * min(radii[r.i - 1], radii[r.j - 1]):
             bad.append((r, overlap))
