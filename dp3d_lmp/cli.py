@@ -100,6 +100,12 @@ def _parser() -> argparse.ArgumentParser:
                         help="large_dens's loading slope, guide eq. (14): dp3d (2 S, as "
                              "printed and as dp3D 3.6 computes it, default) or paper (S, "
                              "Harthong et al. 2009's dF = S dh); docs/contact_laws.md")
+        sp.add_argument("--time-step", choices=("dp3d", "rayleigh"), default="dp3d",
+                        help="the time step: dp3d (dp3D's adaptive step, 4 pi safe_dt "
+                             "sqrt(m/(2 E* a)) with a the mean contact radius, at most 0.1 "
+                             "Rayleigh time: from safe_dt=0.1 on, the fixed step, default) "
+                             "or rayleigh (safe_dt x the Rayleigh time of the smallest "
+                             "particle, fixed); fixed_dt= overrides both; docs/numerics.md")
 
     r = sub.add_parser("run", help="translate CASE_DIR and run it (the default command)",
                        **_example("run"))
@@ -238,7 +244,7 @@ def _parser() -> argparse.ArgumentParser:
 
 def _plastic(args: argparse.Namespace) -> dict[str, str]:
     return {"prefactor": args.plastic_prefactor, "sigma_mixing": args.sigma_mixing,
-            "large_dens_slope": args.large_dens_slope}
+            "large_dens_slope": args.large_dens_slope, "time_step": args.time_step}
 
 
 # the rank variables of the MPI launchers (MPICH/Hydra, Open MPI, PMIx)

@@ -360,6 +360,9 @@ def time_step_advice(tr: Translation) -> str:
     if fixed is not None:
         return (f"check fixed_dt={fixed:g} s in '# numerical parameters:', which imposes the "
                 "time step here (safe_dt does not act)")
+    if tr.numerics.adaptive:
+        return ("check safe_dt and upscale(1) in '# numerical parameters:', or run with "
+                "--time-step rayleigh (a fixed step; docs/numerics.md)")
     return "check safe_dt and upscale(1) in '# numerical parameters:'"
 
 

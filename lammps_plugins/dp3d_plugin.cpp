@@ -9,6 +9,7 @@
 #include "compute_dp3d_state.h"
 #include "fix_dp3d_box.h"
 #include "fix_dp3d_halt.h"
+#include "fix_dp3d_timestep.h"
 #include "fix_dp3d_object.h"
 #include "fix_dp3d_local_density.h"
 #include "pair_dp3d.h"
@@ -35,6 +36,11 @@ static void *fix_dp3d_box_creator(void *lmp, int argc, char **argv)
 static void *fix_dp3d_halt_creator(void *lmp, int argc, char **argv)
 {
   return (void *) new FixDp3dHalt((LAMMPS *) lmp, argc, argv);
+}
+
+static void *fix_dp3d_timestep_creator(void *lmp, int argc, char **argv)
+{
+  return (void *) new FixDp3dTimestep((LAMMPS *) lmp, argc, argv);
 }
 
 static void *fix_dp3d_object_creator(void *lmp, int argc, char **argv)
@@ -107,6 +113,11 @@ extern "C" void lammpsplugin_init(void *lmpptr, void *handle, void *regfunc)
   plugin.name = "dp3d/halt";
   plugin.info = "ends the run when a variable is non-zero, asking only for its own computes";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_dp3d_halt_creator;
+  reg(&plugin, lmp);
+
+  plugin.name = "dp3d/timestep";
+  plugin.info = "dp3D's adaptive time step from the mean contact radius";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_dp3d_timestep_creator;
   reg(&plugin, lmp);
 
   plugin.name = "dp3d/object";

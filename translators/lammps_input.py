@@ -229,7 +229,7 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
         r_min=min(radii), d_mean=2.0 * sum(radii) / len(radii), materials=mats,
         estar_max=max(estar.values()), strain_rate=rate_max,
         safe_dt=case.value("numerical parameters", "safe_dt", 5e-3), upscale=upscale,
-        fixed_dt=fixed_dt)
+        fixed_dt=fixed_dt, time_step=plastic_options.get("time_step", "dp3d"))
     notes.append("numerics: " + numerics.how)
     notes += shared_refs
     if numerics.warning:
@@ -294,7 +294,8 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
                 planes[k] = dataclasses.replace(
                     fix, command=fix.command + f" history_file ${{dp3d_dir}}/{name}")
         notes.append(f"contact history: {len(rows)} contacts from {histc} (guide 2.5)")
-    every = (refresh_steps(rate_max, numerics.timestep) if large_dens is not None else 0)
+    every = (refresh_steps(rate_max, numerics.largest_timestep)
+             if large_dens is not None else 0)
     if every:
         notes.append(f"large_dens: local densities refreshed every {every} steps")
     ref_path = reference_path(coord)
@@ -638,6 +639,13 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         "variable dp3d_ekin_norm equal ternary(c_dp3d_state[3]>0.0,"
         "(c_dp3d_ke+c_dp3d_erot)/(atoms*c_dp3d_state[3]),0.0)",
     ]
+    if numerics.adaptive:
+        step = numerics.adaptive
+        out += ["# dp3D's adaptive time step (docs/numerics.md): dt = 4 pi safe_dt sqrt(m/(2 E* "
+                "a)),",
+                "# m the mean particle mass, a the mean contact radius, E* the largest",
+                f"fix dp3d_timestep all dp3d/timestep {step.every} {step.safe_dt:.10e} "
+                f"{max(estar.values()):.10e} {step.dt_max:.10e} dp3d_state"]
     if kin_energy_target(case):
         out += ["# what the kin_energy control of fix dp3d/box reads: eq. (24), -1 before any "
                 "contact",

@@ -37,13 +37,35 @@ def rayleigh_time(radius: float, density: float, young: float, poisson: float) -
     return math.pi * radius * math.sqrt(density / shear) / (0.1631 * poisson + 0.8766)
 
 
+# dp3D's adaptive step (docs/numerics.md, fix dp3d/timestep): updated every this many steps,
+# never above this fraction of the Rayleigh time (measured on the release's
+# cylinder: 0.1 of it follows the run at 0.01 of it to 0.1 % RMS, 0.25 of it to 0.2-0.35 %,
+# 0.5 of it is 4-11 % off; with radii spanning a ratio of 10, 0.2 of it leaves the
+# compaction's kinetic energy 8 times higher, tests/test_stability.py)
+ADAPTIVE_EVERY = 100
+ADAPTIVE_DT_MAX_FRACTION = 0.1
+
+
+@dataclass(frozen=True)
+class AdaptiveStep:
+    """dt = 4 pi safe_dt sqrt(m / (2 E* a)) every `every` steps, at most dt_max."""
+    safe_dt: float
+    dt_max: float            # s
+    every: int = ADAPTIVE_EVERY
+
+
 @dataclass(frozen=True)
 class Numerics:
     mass_scale: float        # factor on every particle density
-    timestep: float          # s
+    timestep: float          # s: the step, or the first one of an adaptive step
     critical_time: float     # Rayleigh time of the lightest, stiffest particle, scaled
     how: str                 # one line for the log
     warning: str = ""        # set when the loading cannot be quasi-static, or fixed_dt is large
+    adaptive: AdaptiveStep | None = None
+
+    @property
+    def largest_timestep(self) -> float:
+        return self.adaptive.dt_max if self.adaptive else self.timestep
 
 
 # a fixed_dt above this fraction of the Rayleigh time gets a warning (the examples use
@@ -54,8 +76,11 @@ FIXED_DT_WARN_FRACTION = 0.2
 def choose_numerics(*, r_min: float, d_mean: float, materials: dict[int, tuple[float, float,
                     float]], estar_max: float, strain_rate: float, safe_dt: float,
                     upscale: float, fixed_dt: float | None,
-                    reference_stress: float | None = None) -> Numerics:
-    """materials: index -> (E, poisson, density kg/m3) for the materials present."""
+                    reference_stress: float | None = None,
+                    time_step: str = "rayleigh") -> Numerics:
+    """materials: index -> (E, poisson, density kg/m3) for the materials present.
+    time_step: 'rayleigh' (safe_dt x the Rayleigh time) or 'dp3d' (dp3D's adaptive step,
+    starting from that one); fixed_dt= overrides both."""
     rho_max = max(m[2] for m in materials.values())
     p_ref = reference_stress or REFERENCE_STRESS_FRACTION_OF_ESTAR * estar_max
     if upscale == 0.0 or strain_rate == 0.0:
@@ -89,5 +114,15 @@ def choose_numerics(*, r_min: float, d_mean: float, materials: dict[int, tuple[f
                 f"run takes at most {FIXED_DT_WARN_FRACTION:g} of it; a dp3D fixed_dt assumes "
                 "dp3D's mass upscaling, so prefer safe_dt=")) if w)
         return Numerics(scale, fixed_dt, t_crit, how + f"; fixed_dt={fixed_dt:g} s", warning)
+    if time_step == "dp3d" and safe_dt < ADAPTIVE_DT_MAX_FRACTION:
+        # (from safe_dt = 0.1 on, dp3D's step, above 0.39 safe_dt Rayleigh time even where
+        # a = R, always exceeds the cap: the step stays safe_dt x Rayleigh time, no fix)
+        cap = ADAPTIVE_DT_MAX_FRACTION
+        adaptive = AdaptiveStep(safe_dt, cap * t_crit)
+        return Numerics(scale, safe_dt * t_crit, t_crit, how + (
+            f"; dt = dp3D's adaptive step 4 pi safe_dt sqrt(m/(2 E* a)), safe_dt {safe_dt:g}, "
+            f"a the mean contact radius, every {adaptive.every} steps, from safe_dt x "
+            f"Rayleigh time to at most {cap:g} x Rayleigh time {t_crit:.4g} s"), warning,
+            adaptive)
     return Numerics(scale, safe_dt * t_crit, t_crit,
                     how + f"; dt = safe_dt {safe_dt:g} x Rayleigh time {t_crit:.4g} s", warning)

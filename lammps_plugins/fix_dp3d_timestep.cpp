@@ -1,0 +1,95 @@
+#include "fix_dp3d_timestep.h"
+
+#include "atom.h"
+#include "compute.h"
+#include "error.h"
+#include "force.h"
+#include "laws/time_step.h"
+#include "modify.h"
+#include "output.h"
+#include "pair.h"
+#include "update.h"
+#include "utils.h"
+
+#include <mpi.h>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+// a step grows at most by this factor from one update to the next (it shrinks at once)
+static constexpr double GROWTH_LIMIT = 2.0;
+
+// fix ID group dp3d/timestep N safe_dt E* dt_max state_compute_id
+FixDp3dTimestep::FixDp3dTimestep(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), state(nullptr)
+{
+  if (narg != 8)
+    error->all(FLERR, "fix dp3d/timestep: expected 'fix ID group dp3d/timestep N safe_dt "
+                      "E* dt_max state_compute_id'");
+  nevery = utils::inumeric(FLERR, arg[3], false, lmp);
+  safe_dt = utils::numeric(FLERR, arg[4], false, lmp);
+  estar = utils::numeric(FLERR, arg[5], false, lmp);
+  dt_max = utils::numeric(FLERR, arg[6], false, lmp);
+  state_id = arg[7];
+  if (nevery <= 0 || safe_dt <= 0.0 || estar <= 0.0 || dt_max <= 0.0)
+    error->all(FLERR, "fix dp3d/timestep: N, safe_dt, E* and dt_max must be positive");
+  scalar_flag = 1;
+  extscalar = 0;
+  global_freq = 1;
+}
+
+int FixDp3dTimestep::setmask()
+{
+  return END_OF_STEP;
+}
+
+void FixDp3dTimestep::init()
+{
+  state = modify->get_compute_by_id(state_id);
+  if (!state || !utils::strmatch(state->style, "^dp3d/state"))
+    error->all(FLERR, "fix dp3d/timestep: {} is not a compute dp3d/state", state_id);
+  if (!atom->rmass_flag) error->all(FLERR, "fix dp3d/timestep needs per-particle masses");
+  if (utils::strmatch(update->integrate_style, "^respa"))
+    error->all(FLERR, "fix dp3d/timestep does not support run_style respa");
+}
+
+void FixDp3dTimestep::setup(int /*vflag*/)
+{
+  // the first update is at the next multiple of N: the pair tallies its contacts there
+  state->addstep((update->ntimestep / nevery + 1) * nevery);
+}
+
+double FixDp3dTimestep::mean_mass() const
+{
+  double local[2] = {0.0, (double) atom->nlocal}, all[2];
+  for (int i = 0; i < atom->nlocal; i++) local[0] += atom->rmass[i];
+  MPI_Allreduce(local, all, 2, MPI_DOUBLE, MPI_SUM, world);
+  return all[1] > 0.0 ? all[0] / all[1] : 0.0;
+}
+
+void FixDp3dTimestep::end_of_step()
+{
+  if (state->invoked_vector != update->ntimestep) state->compute_vector();
+  const double mean_a = state->vector[1];    // c_ID[2], the mean contact radius
+  set_timestep(dp3d::contact_time_step(safe_dt, mean_mass(), estar, mean_a, dt_max,
+                                       update->dt, GROWTH_LIMIT));
+  state->addstep(update->ntimestep + nevery);
+}
+
+// as LAMMPS's timestep command and fix dt/reset do it (r-RESPA, which needs more, is
+// refused in init())
+void FixDp3dTimestep::set_timestep(double dt)
+{
+  if (dt == update->dt) return;
+  update->update_time();
+  update->dt = dt;
+  update->dt_default = 0;
+  if (force->pair) force->pair->reset_dt();
+  for (auto &ifix : modify->get_fix_list()) ifix->reset_dt();
+  output->reset_dt();
+}
+
+double FixDp3dTimestep::compute_scalar()
+{
+  return update->dt;
+}
