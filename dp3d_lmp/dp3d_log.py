@@ -40,7 +40,7 @@ def log_block(rec: dict[str, float], clock_s: float, object_contacts: int) -> st
     rate = {a: rec.get(f"eps{a}dot", 0.0) for a in "xyz"}
     eps = {a: rec[f"eps_{a}{a}"] for a in "xyz"}
     step = int(rec["timestep"])
-    n = int(rec.get("n_contacts", 0))
+    n = int(rec.get("n_contacts", 0)) + object_contacts    # dp3D's 'contacts': all of them
     lines = [
         RULE,
         f"istep{step:20d}",

@@ -107,11 +107,21 @@ def zave_values(rec: dict[str, float], k: PackingConstants) -> dict[str, float]:
     }
 
 
+def object_contacts(rec: dict[str, float]) -> int:
+    """The contacts of the particles with the objects: the record's contacts_N, one per
+    object."""
+    return sum(int(v) for name, v in rec.items() if name.startswith("contacts_"))
+
+
 def cstatus_values(rec: dict[str, float], k: PackingConstants) -> dict[str, float]:
+    # dp3D's C5kn1 counts the contacts with objects too (the release's cylinder at its start:
+    # 1078 = 830 between particles + 248 with the cylinders, its log's 'w objects'); their
+    # statuses are not tallied here, so they count as hertzian
+    contacts = rec["n_contacts"] + object_contacts(rec)
     return {
         "C1rou": rec["density"], "C2epsx": rec["eps_xx"], "C3epsy": rec["eps_yy"],
-        "C4epsz": rec["eps_zz"], "C5kn1": rec["n_contacts"],
-        "C06hertzian": rec["n_contacts"] - rec["plastic"] - rec["plast_unl"],
+        "C4epsz": rec["eps_zz"], "C5kn1": contacts,
+        "C06hertzian": contacts - rec["plastic"] - rec["plast_unl"],
         "C24plastic": rec["plastic"], "C25plast_unl": rec["plast_unl"],
     }
 

@@ -510,8 +510,7 @@ def write_tags_and_spies(lmp, tr: Translation, out_dir: Path, world, rec: dict[s
 
 def _log_output(log: LogFile, tr: Translation, rec: dict[str, float], started: float) -> None:
     """dp3D's block of the log at an output (docs/outputs.md)."""
-    with_objects = sum(int(rec.get(f"contacts_{o['number']}", 0))
-                       for o in tr.meta.get("objects", []))
+    with_objects = dp3d_tables.object_contacts(rec)
     log.line(log_block(rec, time.monotonic() - started, with_objects))
 
 

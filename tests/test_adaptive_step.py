@@ -145,3 +145,18 @@ def test_the_adaptive_step_follows_the_fixed_one(tmp_path):
         a = np.interp(grid, [r["C1rou"] for r in fixed], [r[name] for r in fixed])
         b = np.interp(grid, [r["C1rou"] for r in adaptive], [r[name] for r in adaptive])
         assert np.sqrt(np.mean(((b - a) / a) ** 2)) < tolerance, (name, a, b)
+
+
+def test_the_strain_rate_control_keeps_the_fixed_step():
+    from dp3d_lmp.translators.input_dp3d import parse_input_text
+
+    case_dir = ROOT / "examples" / "closedie_compact"
+    case, coord = load_case(case_dir)
+    text = (case_dir / "input_dp3D").read_text()
+    start = text.index("# control of strain-rates")
+    k = text.index("\nnone", start)
+    controlled = parse_input_text(text[:k] + "\nkin_energy=1.E-07\nctrl_fact=10." +
+                                  text[k + 5:], str(case_dir / "input_dp3D"))
+    tr = translate(controlled, coord, case_dir)
+    assert tr.numerics.adaptive is None and "dp3d/timestep" not in tr.case_lmp
+    assert any("time step: fixed, under the strain-rate control" in n for n in tr.notes)

@@ -42,8 +42,11 @@ def test_a_log_block_is_dp3d_s():
            "dt": 0.259, "pressure": 1.35, "ekin_norm": 0.0871, "n_contacts": 1,
            "plastic": 1, "plast_unl": 0}
     assert log_block(rec, 0.0486, 0) == DP3D_BLOCK_108
-    # the contacts with objects, when there are
-    assert "w objects        12" in log_block(rec, 0.0486, 12)
+    # the contacts with objects, when there are; dp3D's 'contacts' counts them too (the
+    # release's cylinder at its start: contacts 1078, w objects 248, zaver 4.77 = (2 x 830
+    # + 248)/400)
+    block = log_block(rec, 0.0486, 12)
+    assert "w objects        12" in block and "contacts        13\t" in block
 
 
 def test_a_coord_notice_is_dp3d_s():

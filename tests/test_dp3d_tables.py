@@ -45,6 +45,16 @@ def test_tstress_values_in_dp3d_units():
     assert v["C31sigxx_0"] == v["C11sigxx"] and "C34sigxx_1" not in v    # no bonds: 0
 
 
+def test_cstatus_counts_the_contacts_with_objects_as_dp3d_does():
+    """dp3D's C5kn1 is every contact, those with objects included: the release's cylinder
+    at its start, 1078 = 830 between particles + 248 with its two cylinders (its log)."""
+    rec = {**RECORD, "n_contacts": 830, "plastic": 0, "plast_unl": 0, "contacts_401": 200,
+           "contacts_402": 48}
+    v = t.cstatus_values(rec, K)
+    assert v["C5kn1"] == 1078 and v["C06hertzian"] == 1078
+    assert t.cstatus_values({**rec, "contacts_401": 0, "contacts_402": 0}, K)["C5kn1"] == 830
+
+
 def test_cells_are_fortran_e_and_the_header_lines_up():
     row = t.dp3d_row(t.TSTRESS, t.tstress_values(RECORD, K))
     cells = row.split()

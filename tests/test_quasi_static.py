@@ -38,9 +38,9 @@ def closedie_case(tmp_path: Path, control: str, stop: str) -> Path:
     return case
 
 
-def run(case: Path) -> list[dict[str, float]]:
-    out = subprocess.run([str(BIN / "dp3d-lmp"), str(case)], capture_output=True, text=True,
-                         timeout=600)
+def run(case: Path, *options: str) -> list[dict[str, float]]:
+    out = subprocess.run([str(BIN / "dp3d-lmp"), str(case), *options], capture_output=True,
+                         text=True, timeout=600)
     assert out.returncode == 0, out.stdout + out.stderr
     return read_rows(case / "output" / "tstress")
 
@@ -66,8 +66,9 @@ def test_kin_energy_holds_the_normalised_kinetic_energy(tmp_path):
 @pytest.mark.scene
 def test_ctrl_fact_1_is_the_uncontrolled_run(tmp_path):
     """With ctrl_fact=1 the multiplier is held at 1: the trajectory is the one of 'none',
-    step for step."""
-    free = run(closedie_case(tmp_path / "a", "none", "density>=0.6300E+00"))
+    step for step (with the fixed time step, which the control keeps: docs/numerics.md)."""
+    free = run(closedie_case(tmp_path / "a", "none", "density>=0.6300E+00"), "--time-step",
+               "rayleigh")
     held = run(closedie_case(tmp_path / "b", "kin_energy=1.E-07\nctrl_fact=1.",
                              "density>=0.6300E+00"))
     assert len(free) == len(held) >= 2
