@@ -225,21 +225,18 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
     rate_max = max(abs(r) for r in rates)
     upscale = case.material_values("numerical parameters", "upscale").get(1, 1.0)
     fixed_dt = case.value("numerical parameters", "fixed_dt")
+    time_step = plastic_options.get("time_step", "dp3d")
+    if time_step == "dp3d" and rate_control(case):
+        # the control's interval (10 Rayleigh times, docs/numerics.md) and its tests were
+        # measured with the fixed step
+        time_step = "rayleigh"
+        notes.append("time step: fixed, under the strain-rate control of '# control of "
+                     "strain-rates for quasi-static conditions:' (docs/numerics.md)")
     numerics = choose_numerics(
         r_min=min(radii), d_mean=2.0 * sum(radii) / len(radii), materials=mats,
         estar_max=max(estar.values()), strain_rate=rate_max,
         safe_dt=case.value("numerical parameters", "safe_dt", 5e-3), upscale=upscale,
-        fixed_dt=fixed_dt, time_step=plastic_options.get("time_step", "dp3d"))
-    if numerics.adaptive and rate_control(case):
-        # the control's interval (10 Rayleigh times, docs/numerics.md) and its tests were
-        # measured with the fixed step
-        numerics = choose_numerics(
-            r_min=min(radii), d_mean=2.0 * sum(radii) / len(radii), materials=mats,
-            estar_max=max(estar.values()), strain_rate=rate_max,
-            safe_dt=case.value("numerical parameters", "safe_dt", 5e-3), upscale=upscale,
-            fixed_dt=fixed_dt, time_step="rayleigh")
-        notes.append("time step: fixed, under the strain-rate control of '# control of "
-                     "strain-rates for quasi-static conditions:' (docs/numerics.md)")
+        fixed_dt=fixed_dt, time_step=time_step)
     notes.append("numerics: " + numerics.how)
     notes += shared_refs
     if numerics.warning:
