@@ -138,10 +138,11 @@ def run(case: Path) -> tuple[float, int, Path]:
         d = json.loads(done.read_text())
         return d["wall"], d["steps"], case / "output"
     t0 = time.perf_counter()
-    # the fixed step: safe_dt is the knob swept (below 0.1 the default step is dp3D's
-    # adaptive one, docs/numerics.md)
+    # the fixed step and masses: safe_dt is the knob swept (below 0.1 the default step is
+    # dp3D's adaptive one, and the default masses follow the pressure, docs/numerics.md)
     out = subprocess.run([str(BIN / "dp3d-lmp"), str(case), "--overwrite", "--time-step",
-                          "rayleigh"], capture_output=True, text=True)
+                          "rayleigh", "--mass-scaling", "fixed"], capture_output=True,
+                         text=True)
     wall = time.perf_counter() - t0
     if out.returncode != 0:
         raise SystemExit(out.stdout + out.stderr)

@@ -2,7 +2,7 @@
 
     python benchmarks/compare_dp3d.py EXAMPLES_DIR DP3D_DIR [--examples closedie_compact ...]
         [--end-density 0.66] [--noise] [--cores 2] [--work DIR] [--write-doc]
-        [--time-step dp3d] [--reuse-dp3d]
+        [--time-step dp3d] [--mass-scaling pressure] [--reuse-dp3d]
 
 EXAMPLES_DIR is the release's dp3D_examples folder, DP3D_DIR its dp3D folder (dp3D_seq).
 Each example is copied into WORK/NAME/ (the release is never written to); with
@@ -15,7 +15,7 @@ density grid as relative differences to dp3D's (RMS and largest), and Z from the
 OpenMP executables need Intel's libiomp5.so, which the release does not ship: `pip install
 intel-openmp` into a side environment and run with LD_LIBRARY_PATH=<env>/lib.
 --write-doc writes docs/dp3d_comparison.md and docs/dp3d_comparison_NAME.png.
---time-step is dp3d-lmp's (rayleigh or dp3d, docs/numerics.md); --reuse-dp3d takes the dp3D
+--time-step and --mass-scaling are dp3d-lmp's (docs/numerics.md); --reuse-dp3d takes the dp3D
 runs that an earlier call left in the same WORK instead of running dp3D again.
 """
 
@@ -104,7 +104,8 @@ def run_dp3d_once(example: Path, folder: Path, dp3d_dir: Path, end_density: floa
     return seconds
 
 
-def run_lmp(case: Path, out: Path, cores: int = 1, time_step: str = "dp3d") -> float:
+def run_lmp(case: Path, out: Path, cores: int = 1, time_step: str = "dp3d",
+            mass_scaling: str = "pressure") -> float:
     exe = Path(sys.executable).parent / "dp3d-lmp"
     t0 = time.perf_counter()
     env = dict(os.environ, OMP_NUM_THREADS="1")
@@ -113,7 +114,7 @@ def run_lmp(case: Path, out: Path, cores: int = 1, time_step: str = "dp3d") -> f
     # dp3D 3.6's reading of eq. (6) (docs/contact_laws.md), dp3d-lmp's default, made explicit
     subprocess.run([*launch, str(exe), str(case), "--out", str(out), "--overwrite",
                     "--plastic-prefactor", "storakers", "--sigma-mixing", "storakers",
-                    "--time-step", time_step], check=True,
+                    "--time-step", time_step, "--mass-scaling", mass_scaling], check=True,
                    env=env, stdout=subprocess.DEVNULL)
     return time.perf_counter() - t0
 
@@ -220,6 +221,8 @@ def main() -> None:
                     help="also time dp3D_openMPn against mpirun -np n dp3d-lmp (n > 1)")
     ap.add_argument("--time-step", choices=("dp3d", "rayleigh"), default="dp3d",
                     help="dp3d-lmp's --time-step")
+    ap.add_argument("--mass-scaling", choices=("pressure", "fixed"), default="pressure",
+                    help="dp3d-lmp's --mass-scaling")
     ap.add_argument("--reuse-dp3d", action="store_true",
                     help="reuse the dp3D runs of an earlier call with the same WORK")
     args = ap.parse_args()
@@ -234,7 +237,8 @@ def main() -> None:
         t_dp3d = run_dp3d_once(example, dp3d_case, args.dp3d_dir, args.end_density,
                                args.reuse_dp3d)
         lmp_case = prepare(example, base / "case", args.end_density)
-        t_lmp = run_lmp(lmp_case, base / "lmp", time_step=args.time_step)
+        t_lmp = run_lmp(lmp_case, base / "lmp", time_step=args.time_step,
+                        mass_scaling=args.mass_scaling)
         ref, ours = dp3d_curves(dp3d_case), lmp_curves(base / "lmp")
         curves = [ref, ours]
         noise = None
@@ -253,7 +257,7 @@ def main() -> None:
             t_dp3d_n = run_dp3d(prepare(example, base / f"dp3d_{n}", args.end_density),
                                 args.dp3d_dir, n)
             t_lmp_n = run_lmp(prepare(example, base / f"case_{n}", args.end_density),
-                              base / f"lmp_{n}", n, args.time_step)
+                              base / f"lmp_{n}", n, args.time_step, args.mass_scaling)
             parallel.append((name, n, t_dp3d_n, t_lmp_n))
             print(f"{name:18s} wall time on {n} cores: {dp3d_executable(n)} {t_dp3d_n:.1f} s, "
                   f"mpirun -np {n} dp3d-lmp {t_lmp_n:.1f} s (ratio {t_dp3d_n / t_lmp_n:.2f})")

@@ -39,8 +39,11 @@ def with_fixed_dt(case: Path, fixed_dt: float) -> None:
 def run(case: Path, out: Path, time_step: str) -> tuple[float, int]:
     exe = Path(sys.executable).parent / "dp3d-lmp"
     t0 = time.perf_counter()
+    # the fixed masses: the time step alone is compared (the default masses follow the
+    # pressure, docs/numerics.md)
     subprocess.run([str(exe), str(case), "--out", str(out), "--overwrite", "--time-step",
-                    time_step], check=True, stdout=subprocess.DEVNULL)
+                    time_step, "--mass-scaling", "fixed"], check=True,
+                   stdout=subprocess.DEVNULL)
     seconds = time.perf_counter() - t0
     return seconds, int(read_table(out / "tstress")["timestep"][-1])
 

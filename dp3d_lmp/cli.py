@@ -106,6 +106,12 @@ def _parser() -> argparse.ArgumentParser:
                              "Rayleigh time: from safe_dt=0.1 on, the fixed step, default) "
                              "or rayleigh (safe_dt x the Rayleigh time of the smallest "
                              "particle, fixed); fixed_dt= overrides both; docs/numerics.md")
+        sp.add_argument("--mass-scaling", choices=("pressure", "fixed"), default="pressure",
+                        help="the mass upscaling: pressure (above the reference stress, 1e-4 "
+                             "E*, it follows the mean pressure, keeping the inertial number "
+                             "constant, as dp3D's follows it; the time step with it; default) "
+                             "or fixed (that of the reference stress throughout); "
+                             "docs/numerics.md")
 
     r = sub.add_parser("run", help="translate CASE_DIR and run it (the default command)",
                        **_example("run"))
@@ -244,7 +250,8 @@ def _parser() -> argparse.ArgumentParser:
 
 def _plastic(args: argparse.Namespace) -> dict[str, str]:
     return {"prefactor": args.plastic_prefactor, "sigma_mixing": args.sigma_mixing,
-            "large_dens_slope": args.large_dens_slope, "time_step": args.time_step}
+            "large_dens_slope": args.large_dens_slope, "time_step": args.time_step,
+            "mass_scaling": args.mass_scaling}
 
 
 # the rank variables of the MPI launchers (MPICH/Hydra, Open MPI, PMIx)

@@ -17,9 +17,8 @@ LOG_UNFILLED = {
     "ref": "the stresses of the reference objects are not separated from the packing's: "
            "the line above them holds the stresses dp3d-lmp reports (those of the objects "
            "marked stress_ref on their axes)",
-    "dtflag": "dp3D's time-step criterion has no counterpart (the time step is fixed)",
-    "ups(1) ups(2)": "dp3D's adimensional upscaling factors; the mass upscaling is in the "
-                     "log's header",
+    "dtflag": "dp3D's time-step criterion flag has no counterpart (dp3d-lmp's step: "
+              "docs/numerics.md)",
     "ferror": "the force-equilibrium error is not defined by the guide",
     "inertia": "not defined by the guide",
     "closep nsearch potential": "dp3D's neighbour search; LAMMPS's is in lammps/log.lammps",
@@ -41,6 +40,7 @@ def log_block(rec: dict[str, float], clock_s: float, object_contacts: int) -> st
     eps = {a: rec[f"eps_{a}{a}"] for a in "xyz"}
     step = int(rec["timestep"])
     n = int(rec.get("n_contacts", 0)) + object_contacts    # dp3D's 'contacts': all of them
+    ups = rec.get("ups", 0.0)      # the factor on every material's density (ups(1) = ups(2))
     lines = [
         RULE,
         f"istep{step:20d}",
@@ -53,7 +53,7 @@ def log_block(rec: dict[str, float], clock_s: float, object_contacts: int) -> st
         f"epsx{_e(eps['x'], 12)}\tepsy{_e(eps['y'], 12)}\tepsz{_e(eps['z'], 12)}",
         DASHES,
         f"dtflag{0:5d}\t\tdt{_e(rec['dt'], 15)} sec\tistep{step:12d}",
-        f"ups(1){_e(0, 11)}\tups(2){_e(0, 11)}\tpressure{_e(rec['pressure'] * MPA, 11)} MPa",
+        f"ups(1){_e(ups, 11)}\tups(2){_e(ups, 11)}\tpressure{_e(rec['pressure'] * MPA, 11)} MPa",
         f"kin_n{_e(rec['ekin_norm'], 12)}\tferror{_e(0, 11)}\tinertia{_e(0, 12)}",
         f"closep{0.0:10.6f}\tnsearch{0:11d}\tclock t{_e(clock_s, 12)} sec",
         f"contacts{n:10d}\tpotential{0:10d}\tw objects{object_contacts:10d}",

@@ -50,7 +50,7 @@ THERMO = ("step", "time", "dt", "v_dp3d_density", "v_dp3d_density_geom", "v_dp3d
           "v_dp3d_sig_yy", "v_dp3d_sig_zz", "v_dp3d_sig_xy", "v_dp3d_sig_xz", "v_dp3d_sig_yz",
           "v_dp3d_pressure", "c_dp3d_ke", "v_dp3d_ekin_norm", "v_dp3d_z", "v_dp3d_aoR",
           "c_dp3d_state[1]", "c_dp3d_state[5]", "c_dp3d_state[6]", "c_dp3d_state[7]",
-          "atoms")
+          "atoms", "v_dp3d_ups")
 
 
 # tests only: the MPI rank named here fails (OSError) after the first chunk, as a rank whose

@@ -8,9 +8,11 @@
 #include "modify.h"
 #include "output.h"
 #include "pair.h"
+#include "reset_timestep.h"
 #include "update.h"
 #include "utils.h"
 
+#include <cmath>
 #include <mpi.h>
 
 using namespace LAMMPS_NS;
@@ -76,17 +78,16 @@ void FixDp3dTimestep::end_of_step()
   state->addstep(update->ntimestep + nevery);
 }
 
-// as LAMMPS's timestep command and fix dt/reset do it (r-RESPA, which needs more, is
-// refused in init())
 void FixDp3dTimestep::set_timestep(double dt)
 {
-  if (dt == update->dt) return;
-  update->update_time();
-  update->dt = dt;
-  update->dt_default = 0;
-  if (force->pair) force->pair->reset_dt();
-  for (auto &ifix : modify->get_fix_list()) ifix->reset_dt();
-  output->reset_dt();
+  dp3d::reset_timestep(lmp, dt);
+}
+
+// the masses were multiplied by `ratio` (fix dp3d/mass_scale): the cap, a fraction of the
+// Rayleigh time, follows them
+void FixDp3dTimestep::scale_masses(double ratio)
+{
+  dt_max *= std::sqrt(ratio);
 }
 
 double FixDp3dTimestep::compute_scalar()

@@ -18,6 +18,7 @@ class FixDp3dTimestep : public Fix {
   void setup(int) override;
   void end_of_step() override;
   double compute_scalar() override;
+  void scale_masses(double ratio);
 
  protected:
   double safe_dt, estar, dt_max;

@@ -132,7 +132,8 @@ def test_the_adaptive_step_follows_the_fixed_one(tmp_path):
                         ignore=shutil.ignore_patterns("output", "lammps", "*.png"))
         p = case / "input_dp3D"
         p.write_text(p.read_text().replace("density>=0.8500E+00", "density>=0.6380E+00"))
-        out = subprocess.run([str(BIN / "dp3d-lmp"), str(case), "--time-step", mode],
+        out = subprocess.run([str(BIN / "dp3d-lmp"), str(case), "--time-step", mode,
+                              "--mass-scaling", "fixed"],
                              capture_output=True, text=True, timeout=600)
         assert out.returncode == 0, out.stdout + out.stderr
         rows[mode] = read_rows(case / "output" / "tstress")

@@ -12,7 +12,7 @@ from dp3d_lmp.dp3d_log import LOG_UNFILLED, log_block, log_coord_notice
 
 # The block dp3D_seq wrote at step 108 of the release's large_dens example as its input
 # has it (run 2026-12-15, dp3D 3.6), with the values dp3d-lmp does not fill (dtflag,
-# ups, ferror, inertia, closep, nsearch, potential: LOG_UNFILLED) set to 0 here.
+# ferror, inertia, closep, nsearch, potential: LOG_UNFILLED) and ups set to 0 here.
 DP3D_BLOCK_108 = """\
 ______________________________________________________________________
 istep                 108
@@ -47,6 +47,9 @@ def test_a_log_block_is_dp3d_s():
     # + 248)/400)
     block = log_block(rec, 0.0486, 12)
     assert "w objects        12" in block and "contacts        13\t" in block
+    # ups(1) and ups(2): the factor on the densities, one for every material
+    block = log_block({**rec, "ups": 3.48e19}, 0.0486, 0)
+    assert "ups(1)  0.348E+20\tups(2)  0.348E+20\tpressure" in block
 
 
 def test_a_coord_notice_is_dp3d_s():

@@ -24,7 +24,10 @@ def test_jamming_scene_without_adhesion_or_friction_is_minimal(tmp_path):
     assert all(c.split()[5:] == [] for c in code if c.startswith("pair_coeff"))
     # the fixes and computes, exactly
     fixes = sorted(c.split()[3] for c in code if c.startswith("fix "))
-    assert fixes == ["damping/cundall", "dp3d/box", "dp3d/halt", "nve/sphere"]
+    # (dp3d/mass_scale: the default masses follow the pressure, read every 1000 steps,
+    # docs/numerics.md)
+    assert fixes == ["damping/cundall", "dp3d/box", "dp3d/halt", "dp3d/mass_scale",
+                     "nve/sphere"]
     computes = sorted(c.split()[3] for c in code if c.startswith("compute "))
     assert computes == ["dp3d/state", "erotate/sphere", "ke", "pressure"]
     # no ghost velocities (only friction reads them), no history, no extra machinery

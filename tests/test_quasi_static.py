@@ -68,7 +68,7 @@ def test_ctrl_fact_1_is_the_uncontrolled_run(tmp_path):
     """With ctrl_fact=1 the multiplier is held at 1: the trajectory is the one of 'none',
     step for step (with the fixed time step, which the control keeps: docs/numerics.md)."""
     free = run(closedie_case(tmp_path / "a", "none", "density>=0.6300E+00"), "--time-step",
-               "rayleigh")
+               "rayleigh", "--mass-scaling", "fixed")
     held = run(closedie_case(tmp_path / "b", "kin_energy=1.E-07\nctrl_fact=1.",
                              "density>=0.6300E+00"))
     assert len(free) == len(held) >= 2

@@ -29,14 +29,22 @@ def _case(tmp_path, ref_text: str | None, general: str = "stress_ref",
     return case
 
 
+def _half_unit_mpa(stress_pa: float) -> float:
+    """Half a unit of the last digit of a stress written as 0.dddd E+ee MPa, in Pa."""
+    mpa = abs(stress_pa) * 1e-6
+    if mpa == 0.0:
+        return 0.0
+    return 0.5e-4 * 10.0 ** (math.floor(math.log10(mpa)) + 1) * 1e6
+
+
 @pytest.mark.scene
 def test_reference_sphere_density_and_stress(tmp_path):
     """A sphere of 0.3 box lengths at the box centre (written by dp3d-lmp ref_sphere's
     format): at the end of the compaction, tstress's density and stress are those of the
     particles whose centre lies in the sphere, moved and scaled with the box, recomputed
     here from the last _coord file (its per-particle stresses, eq. 61, times their
-    volumes), to the 5 digits of its columns; the density inside is within 5 % of the
-    box's (a homogeneous compaction)."""
+    volumes), to the rounding of its columns (4 digits); the density inside is within 5 %
+    of the box's (a homogeneous compaction)."""
     c = read_coord(EXAMPLES / "elastic_compaction" / "gas200")
     lo, hi = c.box[:3], c.box[3:]
     mid0 = [0.5 * (lo[k] + hi[k]) for k in range(3)]
@@ -70,9 +78,11 @@ def test_reference_sphere_density_and_stress(tmp_path):
     for k, name in enumerate(("sig_xx", "sig_yy", "sig_zz", "sig_xy", "sig_xz", "sig_yz")):
         total = sum(stresses[q][k] * (4 / 3 * math.pi * r3[q] / last["density"])
                     for q in inside)
-        written = 5e-5 * sum(abs(stresses[q][k]) * r3[q] for q in inside) / sum(r3.values())
+        # the columns' rounding: half a unit of the 4th digit of each 0.dddd E+ee (MPa)
+        written = sum(_half_unit_mpa(stresses[q][k]) * 4 / 3 * math.pi * r3[q]
+                      / last["density"] for q in inside) / v_ref
         scale = max(abs(last[n]) for n in ("sig_xx", "sig_yy", "sig_zz"))
-        assert abs(last[name] - total / v_ref) <= written + 1e-9 * scale, name   # 5 digits
+        assert abs(last[name] - total / v_ref) <= written + 1e-9 * scale, name
     assert last["sig_zz"] < 0 and last["pressure"] > 0
 
 

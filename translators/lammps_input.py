@@ -226,6 +226,13 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
     upscale = case.material_values("numerical parameters", "upscale").get(1, 1.0)
     fixed_dt = case.value("numerical parameters", "fixed_dt")
     time_step = plastic_options.get("time_step", "dp3d")
+    mass_scaling = plastic_options.get("mass_scaling", "pressure")
+    if mass_scaling == "pressure" and (rate_control(case) or large_dens is not None):
+        # the control's interval and large_dens's refresh interval are counted in steps of
+        # the starting masses
+        mass_scaling = "fixed"
+        notes.append("mass upscaling: fixed, under the strain-rate control or large_dens "
+                     "(docs/numerics.md)")
     if time_step == "dp3d" and rate_control(case):
         # the control's interval (10 Rayleigh times, docs/numerics.md) and its tests were
         # measured with the fixed step
@@ -236,7 +243,7 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
         r_min=min(radii), d_mean=2.0 * sum(radii) / len(radii), materials=mats,
         estar_max=max(estar.values()), strain_rate=rate_max,
         safe_dt=case.value("numerical parameters", "safe_dt", 5e-3), upscale=upscale,
-        fixed_dt=fixed_dt, time_step=time_step)
+        fixed_dt=fixed_dt, time_step=time_step, mass_scaling=mass_scaling)
     notes.append("numerics: " + numerics.how)
     notes += shared_refs
     if numerics.warning:
@@ -646,6 +653,18 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         "variable dp3d_ekin_norm equal ternary(c_dp3d_state[3]>0.0,"
         "(c_dp3d_ke+c_dp3d_erot)/(atoms*c_dp3d_state[3]),0.0)",
     ]
+    out += ["# the factor on every particle density now (the log's ups(1) and ups(2))",
+            "variable dp3d_ups equal " + ("f_dp3d_mass_scale" if numerics.mass_following
+                                          else f"{numerics.mass_scale:.10e}")]
+    if numerics.mass_following:
+        mf = numerics.mass_following
+        out += ["# the mass upscaling follows the mean pressure (docs/numerics.md): s = max(s_min, "
+                "s_per_pascal max(p, p_floor)),",
+                "# the time step and the adaptive step's cap with its square root (defined before "
+                "the adaptive step: it changes the masses before that one reads them)",
+                f"fix dp3d_mass_scale all dp3d/mass_scale {mf.every} v_dp3d_pressure "
+                f"{mf.s_per_pascal:.10e} {mf.p_floor:.10e} {mf.s_min:.10e} "
+                f"{numerics.mass_scale:.10e} {mf.change_limit:g}"]
     if numerics.adaptive:
         step = numerics.adaptive
         out += ["# dp3D's adaptive time step (docs/numerics.md): dt = 4 pi safe_dt sqrt(m/(2 E* "

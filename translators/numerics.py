@@ -54,6 +54,27 @@ class AdaptiveStep:
     every: int = ADAPTIVE_EVERY
 
 
+# The mass upscaling that follows the pressure (docs/numerics.md, fix dp3d/mass_scale): s keeps
+# I = INERTIAL_NUMBER_TARGET at the current mean pressure p, s = (I/(epsdot d))^2 max(p,
+# p_floor)/rho, updated every MASS_SCALE_EVERY steps by at most MASS_SCALE_CHANGE_LIMIT (or
+# its inverse). dp3D 3.6 does the same: its ups(1) is proportional to p, its printed inertia
+# constant (measured on the release's cylinder, composite and unl_rel). p_floor, a fraction
+# of E*, bounds how light the particles get at low pressure (in a gas p is 0).
+MASS_SCALE_EVERY = 1000
+MASS_SCALE_CHANGE_LIMIT = 2.0
+MASS_SCALE_PRESSURE_FLOOR_FRACTION_OF_ESTAR = 1.0e-4
+
+
+@dataclass(frozen=True)
+class MassFollowing:
+    """s = max(s_min, s_per_pascal max(p, p_floor)), every `every` steps."""
+    s_per_pascal: float      # 1/Pa
+    p_floor: float           # Pa
+    s_min: float
+    every: int = MASS_SCALE_EVERY
+    change_limit: float = MASS_SCALE_CHANGE_LIMIT
+
+
 @dataclass(frozen=True)
 class Numerics:
     mass_scale: float        # factor on every particle density
@@ -62,6 +83,7 @@ class Numerics:
     how: str                 # one line for the log
     warning: str = ""        # set when the loading cannot be quasi-static, or fixed_dt is large
     adaptive: AdaptiveStep | None = None
+    mass_following: MassFollowing | None = None
 
     @property
     def largest_timestep(self) -> float:
@@ -77,10 +99,12 @@ def choose_numerics(*, r_min: float, d_mean: float, materials: dict[int, tuple[f
                     float]], estar_max: float, strain_rate: float, safe_dt: float,
                     upscale: float, fixed_dt: float | None,
                     reference_stress: float | None = None,
-                    time_step: str = "rayleigh") -> Numerics:
+                    time_step: str = "rayleigh", mass_scaling: str = "fixed") -> Numerics:
     """materials: index -> (E, poisson, density kg/m3) for the materials present.
     time_step: 'rayleigh' (safe_dt x the Rayleigh time) or 'dp3d' (dp3D's adaptive step,
-    starting from that one); fixed_dt= overrides both."""
+    starting from that one); fixed_dt= overrides both. mass_scaling: 'fixed' (the masses of
+    the reference stress throughout) or 'pressure' (they follow the mean pressure, from the
+    fixed ones at the start; not with fixed_dt=)."""
     rho_max = max(m[2] for m in materials.values())
     p_ref = reference_stress or REFERENCE_STRESS_FRACTION_OF_ESTAR * estar_max
     if upscale == 0.0 or strain_rate == 0.0:
@@ -97,6 +121,15 @@ def choose_numerics(*, r_min: float, d_mean: float, materials: dict[int, tuple[f
                f"{INERTIAL_NUMBER_TARGET:g} at reference stress {p_ref:.4g} Pa)")
         if upscale != 1.0:
             how += f" x upscale(1)={upscale:g}"
+    following = None
+    if (mass_scaling == "pressure" and upscale != 0.0 and strain_rate != 0.0
+            and fixed_dt is None):
+        mult = 1.0 if upscale == 1.0 else upscale
+        s_per_pascal = (INERTIAL_NUMBER_TARGET / (strain_rate * d_mean)) ** 2 / rho_max * mult
+        following = MassFollowing(s_per_pascal, p_ref, mult)
+        how += (f"; the upscaling follows the mean pressure p: {s_per_pascal:.4g}/Pa x max(p, "
+                f"{p_ref:.4g} Pa), at least {mult:g}, every {following.every} steps, the "
+                "time step with it")
     inertial = strain_rate * d_mean * math.sqrt(scale * rho_max / p_ref)
     warning = ""
     if inertial > QUASI_STATIC_INERTIAL_NUMBER:
@@ -123,6 +156,7 @@ def choose_numerics(*, r_min: float, d_mean: float, materials: dict[int, tuple[f
             f"; dt = dp3D's adaptive step 4 pi safe_dt sqrt(m/(2 E* a)), safe_dt {safe_dt:g}, "
             f"a the mean contact radius, every {adaptive.every} steps, from safe_dt x "
             f"Rayleigh time to at most {cap:g} x Rayleigh time {t_crit:.4g} s"), warning,
-            adaptive)
+            adaptive, following)
     return Numerics(scale, safe_dt * t_crit, t_crit,
-                    how + f"; dt = safe_dt {safe_dt:g} x Rayleigh time {t_crit:.4g} s", warning)
+                    how + f"; dt = safe_dt {safe_dt:g} x Rayleigh time {t_crit:.4g} s", warning,
+                    None, following)
