@@ -145,3 +145,43 @@ def test_a_change_within_rounding_is_none():
         assert _masses(lmp) == pytest.approx([s_now * real] * 2, rel=1e-15)
     finally:
         lmp.close()
+
+
+@pytest.mark.scene
+def test_a_closed_die_with_the_masses_following_p_follows_the_fixed_masses(tmp_path):
+    """examples/closedie_compact (400 plastic spheres, shear friction) from 0.6288 to 0.66
+    twice: above the reference stress (from about 0.645) the masses grow with p (the log's
+    ups(1)), the run takes fewer steps, and the stresses stay those of the fixed masses.
+    Measured: 47 312 steps against 74 153, RMS differences 0.17 % on p, 0.24 % on sigma_xx,
+    0.38 % on sigma_zz; tolerances here: about three times those."""
+    import re
+    import shutil
+    import subprocess
+
+    import numpy as np
+    from conftest import BIN, EXAMPLES, read_rows
+
+    rows, logs = {}, {}
+    for mode in ("fixed", "pressure"):
+        case = tmp_path / mode
+        shutil.copytree(EXAMPLES / "closedie_compact", case,
+                        ignore=shutil.ignore_patterns("output", "lammps", "*.png"))
+        p = case / "input_dp3D"
+        p.write_text(p.read_text().replace("density>=0.8500E+00", "density>=0.6600E+00"))
+        out = subprocess.run([str(BIN / "dp3d-lmp"), str(case), "--mass-scaling", mode],
+                             capture_output=True, text=True, timeout=600)
+        assert out.returncode == 0, out.stdout + out.stderr
+        rows[mode] = read_rows(case / "output" / "tstress")
+        logs[mode] = [float(u) for u in re.findall(r"^ups\(1\) +(\S+)\t",
+                                                    (case / "output" / "log").read_text(),
+                                                    re.M)]
+    fixed, following = rows["fixed"], rows["pressure"]
+    assert len(set(logs["fixed"])) == 1                       # one scale throughout
+    assert logs["pressure"][0] == logs["fixed"][0]            # the same below P
+    assert logs["pressure"][-1] > 2.0 * logs["pressure"][0]   # and growing with p above it
+    assert following[-1]["C5istep"] < 0.8 * fixed[-1]["C5istep"]
+    grid = np.linspace(0.632, 0.66, 15)
+    for name, tolerance in (("C9pmean", 0.005), ("C11sigxx", 0.0075), ("C13sigzz", 0.012)):
+        a = np.interp(grid, [r["C1rou"] for r in fixed], [r[name] for r in fixed])
+        b = np.interp(grid, [r["C1rou"] for r in following], [r[name] for r in following])
+        assert np.sqrt(np.mean(((b - a) / a) ** 2)) < tolerance, (name, a, b)
