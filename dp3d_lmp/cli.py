@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import os
 import sys
+import time
 from pathlib import Path
 
 from dp3d_lmp.translators.errors import Dp3dInputError
@@ -107,10 +108,10 @@ def _parser() -> argparse.ArgumentParser:
                              "or rayleigh (safe_dt x the Rayleigh time of the smallest "
                              "particle, fixed); fixed_dt= overrides both; docs/numerics.md")
         sp.add_argument("--mass-scaling", choices=("pressure", "fixed"), default="pressure",
-                        help="the mass upscaling: pressure (above the reference stress, 1e-4 "
-                             "E*, it follows the mean pressure, keeping the inertial number "
-                             "constant, as dp3D's follows it; the time step with it; default) "
-                             "or fixed (that of the reference stress throughout); "
+                        help="the mass upscaling: pressure (from 10 times the reference "
+                             "stress 1e-4 E* on, it follows the mean pressure, keeping the "
+                             "inertial number at 1e-4, as dp3D's follows it; the time step with "
+                             "it; default) or fixed (that of the reference stress throughout); "
                              "docs/numerics.md")
 
     r = sub.add_parser("run", help="translate CASE_DIR and run it (the default command)",
@@ -422,6 +423,7 @@ def main(argv: list[str] | None = None) -> int:
 EXIT_INPUT_ERROR = 1    # the user's input: a file, line and keyword, or a folder refused
 EXIT_OS_ERROR = 4      # a file or folder could not be read or written (docs/architecture.md)
 EXIT_INTERNAL = 5
+ABORT_GRACE_S = 0.5     # s between a rank's error message and its MPI abort
 
 
 def _fail(message: str, code: int) -> int:
@@ -436,6 +438,9 @@ def _fail(message: str, code: int) -> int:
     where = f" (MPI rank {rank} of {world.Get_size()})" if world.Get_size() > 1 else ""
     print(message.replace("dp3d-lmp: ", f"dp3d-lmp{where}: ", 1), file=sys.stderr, flush=True)
     if world.Get_size() > 1:
+        # the launcher forwards a rank's output through a pipe, which an abort can cut before
+        # the message is through (measured: 1 run in 12 of tests/test_mpi.py's faults lost it)
+        time.sleep(ABORT_GRACE_S)
         world.Abort(code)
     return code
 

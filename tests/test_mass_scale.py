@@ -10,7 +10,11 @@ import pytest
 
 from dp3d_lmp.case_io import load_case
 from dp3d_lmp.translators.lammps_input import translate
-from dp3d_lmp.translators.numerics import REFERENCE_STRESS_FRACTION_OF_ESTAR
+from dp3d_lmp.translators.numerics import (
+    INERTIAL_NUMBER_TARGET,
+    MASS_SCALE_INERTIAL_NUMBER,
+    REFERENCE_STRESS_FRACTION_OF_ESTAR,
+)
 
 from scenes import sphere_scene
 
@@ -119,14 +123,17 @@ def test_the_translation_writes_the_fix_with_the_inertial_number_s_scale():
     assert (int(every), var, float(limit)) == (1000, "v_dp3d_pressure", 2.0)
     estar = max(float(x.split()[4]) for x in tr.case_lmp.splitlines()
                 if x.startswith("pair_coeff"))
-    # the same inertial number as the fixed upscaling, set at the reference stress 1e-4 E*:
-    # I = epsdot d sqrt(s rho / p) = I_target at every pressure
-    assert float(s_per_pascal) == pytest.approx(
-        tr.numerics.mass_scale / (REFERENCE_STRESS_FRACTION_OF_ESTAR * estar), rel=1e-9)
+    # I = epsdot d sqrt(s rho / p) = MASS_SCALE_INERTIAL_NUMBER at every pressure; the fixed
+    # upscaling has I_target at the reference stress P = 1e-4 E*
+    p_ref = REFERENCE_STRESS_FRACTION_OF_ESTAR * estar
+    ratio = (MASS_SCALE_INERTIAL_NUMBER / INERTIAL_NUMBER_TARGET) ** 2
+    assert float(s_per_pascal) == pytest.approx(tr.numerics.mass_scale * ratio / p_ref,
+                                                rel=1e-9)
     assert float(s_now) == pytest.approx(tr.numerics.mass_scale, rel=1e-9)
     assert float(s_min) == 1.0
-    # below the reference stress the masses are the fixed upscaling's
-    assert float(p_floor) == pytest.approx(REFERENCE_STRESS_FRACTION_OF_ESTAR * estar, rel=1e-9)
+    # below p_floor (10 P) the masses are the fixed upscaling's: s(p_floor) = s_fixed
+    assert float(p_floor) == pytest.approx(p_ref / ratio, rel=1e-9)
+    assert float(p_floor) * float(s_per_pascal) == pytest.approx(float(s_now), rel=1e-9)
     # defined before fix dp3d/timestep, which reads the masses it sets
     assert tr.case_lmp.index("fix dp3d_mass_scale") < tr.case_lmp.index("fix dp3d_timestep")
 
@@ -148,12 +155,14 @@ def test_a_change_within_rounding_is_none():
 
 
 @pytest.mark.scene
-def test_a_closed_die_with_the_masses_following_p_follows_the_fixed_masses(tmp_path):
-    """examples/closedie_compact (400 plastic spheres, shear friction) from 0.6288 to 0.66
-    twice: above the reference stress (from about 0.645) the masses grow with p (the log's
-    ups(1)), the run takes fewer steps, and the stresses stay those of the fixed masses.
-    Measured: 47 312 steps against 74 153, RMS differences 0.17 % on p, 0.24 % on sigma_xx,
-    0.38 % on sigma_zz; tolerances here: about three times those."""
+def test_an_unloading_with_the_masses_following_p_follows_the_fixed_masses(tmp_path):
+    """examples/unl_rel (400 plastic spheres unloaded from 0.85 and about 400 MPa to 1 MPa)
+    twice: with the masses following p they start 5.6 times heavier (the log's ups(1): p is
+    37 times the reference stress, and they follow from 10 times it), come back to the
+    fixed masses as the compact unloads, the run takes fewer steps, and the stresses stay
+    those of the fixed masses. Measured: 14 182 steps against 19 975; on this grid the RMS
+    difference on p is 0.52 % (1.3 % at 10 MPa, 0.1 % above 100 MPa); tolerance here
+    1 %, above the last MPa (where a relative difference is one of small numbers)."""
     import re
     import shutil
     import subprocess
@@ -161,27 +170,27 @@ def test_a_closed_die_with_the_masses_following_p_follows_the_fixed_masses(tmp_p
     import numpy as np
     from conftest import BIN, EXAMPLES, read_rows
 
-    rows, logs = {}, {}
+    rows, ups = {}, {}
     for mode in ("fixed", "pressure"):
         case = tmp_path / mode
-        shutil.copytree(EXAMPLES / "closedie_compact", case,
+        shutil.copytree(EXAMPLES / "unl_rel", case,
                         ignore=shutil.ignore_patterns("output", "lammps", "*.png"))
-        p = case / "input_dp3D"
-        p.write_text(p.read_text().replace("density>=0.8500E+00", "density>=0.6600E+00"))
         out = subprocess.run([str(BIN / "dp3d-lmp"), str(case), "--mass-scaling", mode],
                              capture_output=True, text=True, timeout=600)
         assert out.returncode == 0, out.stdout + out.stderr
         rows[mode] = read_rows(case / "output" / "tstress")
-        logs[mode] = [float(u) for u in re.findall(r"^ups\(1\) +(\S+)\t",
-                                                    (case / "output" / "log").read_text(),
-                                                    re.M)]
+        ups[mode] = [float(u) for u in re.findall(r"^ups\(1\) +(\S+)\t",
+                                                   (case / "output" / "log").read_text(),
+                                                   re.M)]
     fixed, following = rows["fixed"], rows["pressure"]
-    assert len(set(logs["fixed"])) == 1                       # one scale throughout
-    assert logs["pressure"][0] == logs["fixed"][0]            # the same below P
-    assert logs["pressure"][-1] > 2.0 * logs["pressure"][0]   # and growing with p above it
-    assert following[-1]["C5istep"] < 0.8 * fixed[-1]["C5istep"]
-    grid = np.linspace(0.632, 0.66, 15)
-    for name, tolerance in (("C9pmean", 0.005), ("C11sigxx", 0.0075), ("C13sigzz", 0.012)):
-        a = np.interp(grid, [r["C1rou"] for r in fixed], [r[name] for r in fixed])
-        b = np.interp(grid, [r["C1rou"] for r in following], [r[name] for r in following])
-        assert np.sqrt(np.mean(((b - a) / a) ** 2)) < tolerance, (name, a, b)
+    assert len(set(ups["fixed"])) == 1                        # one scale throughout
+    assert ups["pressure"][0] > 3.0 * ups["fixed"][0]         # heavier at 400 MPa
+    assert ups["pressure"][-1] == ups["fixed"][-1]            # the fixed ones at 1 MPa
+    assert following[-1]["C5istep"] < 0.85 * fixed[-1]["C5istep"]
+    lo = max(fixed[-1]["C1rou"], following[-1]["C1rou"])
+    grid = np.linspace(lo + 0.002, 0.849, 12)          # above the last MPa
+    for name in ("C9pmean", "C11sigxx", "C13sigzz"):
+        a = np.interp(grid, [r["C1rou"] for r in fixed][::-1], [r[name] for r in fixed][::-1])
+        b = np.interp(grid, [r["C1rou"] for r in following][::-1],
+                      [r[name] for r in following][::-1])
+        assert np.sqrt(np.mean(((b - a) / a) ** 2)) < 0.01, (name, a, b)
