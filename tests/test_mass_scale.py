@@ -194,3 +194,40 @@ def test_an_unloading_with_the_masses_following_p_follows_the_fixed_masses(tmp_p
         b = np.interp(grid, [r["C1rou"] for r in following][::-1],
                       [r[name] for r in following][::-1])
         assert np.sqrt(np.mean(((b - a) / a) ** 2)) < 0.01, (name, a, b)
+
+
+@pytest.mark.scene
+def test_the_following_masses_are_those_of_one_rank_on_two(tmp_path):
+    """examples/unl_rel on 1 and 2 MPI ranks: every rank reads the same global pressure, so
+    both take the same scales (the log's ups(1)) and end at the same state (measured: step
+    14 182 against 14 180, stresses within 0.04 %: the ranks only add forces in another
+    order)."""
+    import os
+    import re
+    import shutil
+    import subprocess
+
+    from conftest import BIN, EXAMPLES, read_rows
+
+    mpirun = BIN / "mpirun"
+    if not mpirun.exists():
+        pytest.skip("the mpich wheel's mpirun is missing")
+    runs = {}
+    for n in (1, 2):
+        case = tmp_path / f"np{n}"
+        shutil.copytree(EXAMPLES / "unl_rel", case,
+                        ignore=shutil.ignore_patterns("output", "lammps", "*.png"))
+        out = subprocess.run([str(mpirun), "-np", str(n), str(BIN / "dp3d-lmp"), str(case)],
+                             capture_output=True, text=True, timeout=600,
+                             env=dict(os.environ, OMP_NUM_THREADS="1"))
+        assert out.returncode == 0, out.stdout + out.stderr
+        ups = re.findall(r"^ups\(1\) +(\S+)\t", (case / "output" / "log").read_text(), re.M)
+        runs[n] = (ups, read_rows(case / "output" / "tstress"))
+    (ups1, rows1), (ups2, rows2) = runs[1], runs[2]
+    assert len(set(ups1)) > 3
+    k = min(len(ups1), len(ups2)) - 2             # the last rows may fall a step apart
+    assert ups1[:k] == ups2[:k]
+    assert rows2[-1]["C5istep"] == pytest.approx(rows1[-1]["C5istep"], abs=20)
+    for a, b in zip(rows1[:k], rows2[:k], strict=False):
+        for name in ("C9pmean", "C13sigzz"):
+            assert b[name] == pytest.approx(a[name], rel=2e-3), name
