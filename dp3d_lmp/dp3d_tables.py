@@ -44,8 +44,6 @@ UNFILLED = {
     "C29Temp(C)": "no thermal mode yet",
     "C34sigxx_1": "no bonds yet", "C35sigyy_1": "no bonds yet", "C36sigzz_1": "no bonds yet",
     "C37sigxx_2": "no bonds yet", "C38sigyy_2": "no bonds yet", "C39sigzz_2": "no bonds yet",
-    "C7z12": "per material pair coordinations are not computed yet (C6z11 is filled for "
-             "one material)", "C8z21": "as C7z12", "C9z22": "as C7z12",
     "C10zclumps": "no clumps yet", "C12%kelastu": "its definition is not in the guide",
     "C13%ktensile": "no bonds yet",
     "C15%stick": "sticking contacts are not counted yet",
@@ -65,6 +63,7 @@ class PackingConstants:
     radius_deviation_um: float
     n_particles: int
     one_material: bool
+    material_one: bool = False      # every particle is of material 1
 
 
 def mises(rec: dict[str, float]) -> float:
@@ -100,7 +99,12 @@ def zave_values(rec: dict[str, float], k: PackingConstants) -> dict[str, float]:
     return {
         "C1rou": rec["density"], "C2epsx": rec["eps_xx"], "C3epsy": rec["eps_yy"],
         "C4epsz": rec["eps_zz"], "C5zaver": rec["z_mean"],
-        "C6z11": rec["z_mean"] if k.one_material else 0.0,
+        # z_ij (dp3d_lmp/pair_coordination.py); with only material 1, from the record
+        "C6z11": rec.get("z11", 2.0 * rec.get("n_contacts", 0) / k.n_particles
+                         if k.material_one else 0.0),
+        "C7z12": rec.get("z12", object_contacts(rec) / k.n_particles if k.material_one
+                         else 0.0),
+        "C8z21": rec.get("z21", 0.0), "C9z22": rec.get("z22", 0.0),
         "C11ameanoR": rec["aoR"], "C14ksnap": rec.get("ksnap", 0),
         "C18Npart": k.n_particles, "C21rp_mic": k.mean_radius_um,
         "C22sigma_rp": k.radius_deviation_um, "C23dgeom": rec["density_geom"],

@@ -32,6 +32,7 @@ from dp3d_lmp.translators.periodic import nearest_image
 from . import dp3d_tables
 from .dp3d_log import log_block, log_coord_notice
 from .interrupts import RunControl
+from .pair_coordination import pair_coordinations
 from .progress import RECORD_KEY, Progress, StallWatch
 from .schedule import QUANTITY, Schedule
 from .writers import (
@@ -152,8 +153,9 @@ def packing_constants(tr: Translation) -> dp3d_tables.PackingConstants:
     mean = tr.coord.computed_mean_radius() * um
     deviation = math.sqrt(sum((p.radius * um - mean) ** 2 for p in tr.coord.particles)
                           / tr.coord.n_particles)
+    materials = {p.material for p in tr.coord.particles}
     return dp3d_tables.PackingConstants(mean, deviation, tr.coord.n_particles,
-                                        len({p.material for p in tr.coord.particles}) == 1)
+                                        len(materials) == 1, materials == {1})
 
 
 def _record(lmp, variables: dict[str, str]) -> dict[str, float]:
@@ -254,6 +256,7 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
         coord_sched = Schedule(*tr.case.schedule("writing coordinate files"))
         histc_sched = Schedule(*tr.case.schedule("writing contact history files"))
         rec = _record(lmp, full)
+        rec.update(_pair_z(lmp, tr, world))
         out_sched.first(rec)
         coord_sched.first(rec)
         histc_sched.first(rec)
@@ -314,6 +317,7 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
             else:
                 rec = now
             if out_due or stop:
+                rec.update(_pair_z(lmp, tr, world))
                 _write_rows(files, rec)
                 if tracked:
                     write_tags_and_spies(lmp, tr, out_dir, world, rec, files)
@@ -407,6 +411,21 @@ def gather_rows(lmp, world, fix_id: str, ncols: int):
         return None
     allrows = np.concatenate(parts)
     return allrows[np.lexsort(allrows.T[::-1])] if len(allrows) else allrows
+
+
+def _pair_z(lmp, tr: Translation, world) -> dict[str, float]:
+    """zave's z11 z12 z21 z22 (dp3d_lmp/pair_coordination.py); with one particle material
+    they come from the record (no gathering): z11 = z_mean, the objects' share in z12.
+    Collective: every rank calls it."""
+    materials = [p.material for p in tr.coord.particles]
+    if all(m == materials[0] for m in materials) and materials and materials[0] == 1:
+        return {}
+    contacts = gather_contacts(lmp, world)
+    objects = [gather_rows(lmp, world, o["fix"], OBJECT_CONTACT_COLUMNS)
+               for o in tr.meta.get("objects", [])]
+    if contacts is None:                   # not rank 0: it writes no rows
+        return {}
+    return pair_coordinations(materials, contacts, [r for rows in objects for r in rows])
 
 
 def gather_contacts(lmp, world):
