@@ -62,8 +62,7 @@ class PackingConstants:
     mean_radius_um: float
     radius_deviation_um: float
     n_particles: int
-    one_material: bool
-    material_one: bool = False      # every particle is of material 1
+    material_one: bool              # every particle is of material 1
 
 
 def mises(rec: dict[str, float]) -> float:

@@ -153,9 +153,13 @@ def packing_constants(tr: Translation) -> dp3d_tables.PackingConstants:
     mean = tr.coord.computed_mean_radius() * um
     deviation = math.sqrt(sum((p.radius * um - mean) ** 2 for p in tr.coord.particles)
                           / tr.coord.n_particles)
-    materials = {p.material for p in tr.coord.particles}
     return dp3d_tables.PackingConstants(mean, deviation, tr.coord.n_particles,
-                                        len(materials) == 1, materials == {1})
+                                        _material_one(tr))
+
+
+def _material_one(tr: Translation) -> bool:
+    """Every particle is of material 1: zave's z_ij come from the record."""
+    return {p.material for p in tr.coord.particles} == {1}
 
 
 def _record(lmp, variables: dict[str, str]) -> dict[str, float]:
@@ -414,12 +418,12 @@ def gather_rows(lmp, world, fix_id: str, ncols: int):
 
 
 def _pair_z(lmp, tr: Translation, world) -> dict[str, float]:
-    """zave's z11 z12 z21 z22 (dp3d_lmp/pair_coordination.py); with one particle material
-    they come from the record (no gathering): z11 = z_mean, the objects' share in z12.
-    Collective: every rank calls it."""
-    materials = [p.material for p in tr.coord.particles]
-    if all(m == materials[0] for m in materials) and materials and materials[0] == 1:
+    """zave's z11 z12 z21 z22 (dp3d_lmp/pair_coordination.py); with material 1 alone they
+    come from the record (dp3d_tables.zave_values), without gathering. Collective: every rank
+    calls it."""
+    if _material_one(tr):
         return {}
+    materials = [p.material for p in tr.coord.particles]
     contacts = gather_contacts(lmp, world)
     objects = [gather_rows(lmp, world, o["fix"], OBJECT_CONTACT_COLUMNS)
                for o in tr.meta.get("objects", [])]

@@ -73,7 +73,7 @@ def test_with_material_1_alone_they_come_from_the_record():
     1, 830 contacts between them and 248 with its two cylinders: z11 4.150, z12 0.620."""
     from dp3d_lmp import dp3d_tables as t
 
-    k = t.PackingConstants(1.0, 0.0, 400, True, True)
+    k = t.PackingConstants(1.0, 0.0, 400, True)
     rec = {"density": 0.51, "eps_xx": 0.0, "eps_yy": 0.0, "eps_zz": 0.0, "z_mean": 4.77,
            "aoR": 0.008, "density_geom": 0.51, "n_contacts": 830, "contacts_401": 200,
            "contacts_402": 48}

@@ -1,8 +1,8 @@
-// Mass upscaling that follows the pressure (docs/numerics.md): the density factor s keeps the
-// inertial number I = epsdot d sqrt(s rho / p) of the imposed deformation at its target as
-// the mean pressure p grows, as dp3D 3.6 does (its log's ups(1) is proportional to p, its
-// printed inertia constant): s = max(s_min, s_per_pascal max(p, p_floor)), changed by at
-// most change_limit (or 1/change_limit) from one update to the next.
+// Mass upscaling that follows the pressure (docs/numerics.md): above p_floor the density factor
+// s keeps the inertial number I = epsdot d sqrt(s rho / p) of the imposed deformation at its
+// target as the mean pressure p grows (dp3D 3.6 too scales its masses with p: its log's ups(1)
+// is proportional to it): s = max(s_min, s_per_pascal max(p, p_floor)), changed by at most
+// change_limit (or 1/change_limit) from one update to the next.
 #ifndef DP3D_LAWS_MASS_SCALE_H
 #define DP3D_LAWS_MASS_SCALE_H
 
