@@ -43,17 +43,25 @@ def unloading_case(src: Path, state: Path, folder: Path, stop: str) -> None:
     (folder / "input_dp3D").write_bytes(text.encode("latin-1"))
 
 
+# dp3D 3.6 prints C4epsz as (1 + the cylinders along z) times the strain (docs/outputs.md,
+# "Strains"), dp3d-lmp too: this case has one cylinder
+PRINTED_PER_STRAIN = 2.0
+
+
 def curve(folder: Path, dp3d: bool) -> list[tuple[float, float]]:
+    """(axial strain, sigma_zz in MPa) per row: the strain from the printed C4epsz of
+    either code, the stress of the top piston."""
     lines = (folder / "tstress").read_text().splitlines()
     head = lines[0].split()
     rows = [[float(v) for v in ln.split()] for ln in lines[1:] if ln.strip()]
+    eps = [r[head.index("C4epsz")] / PRINTED_PER_STRAIN for r in rows]
     if dp3d:     # the piston's stress, from dp3D's object file (walls against walls)
         obj = (folder / "object").read_text().splitlines()
         oh = obj[0].split()
         orows = [[float(v) for v in ln.split()] for ln in obj[1:] if ln.strip()]
-        eps = [r[head.index("C4epsz")] for r in rows]
-        return [(e, -o[oh.index("2sigz(MPa)")]) for e, o in zip(eps, orows, strict=False)]
-    return [(r[head.index("eps_zz")], r[head.index("sig_zz")] * 1e-6) for r in rows]
+        assert len(orows) == len(rows)      # one object row per tstress row
+        return [(e, -o[oh.index("2sigz(MPa)")]) for e, o in zip(eps, orows, strict=True)]
+    return [(e, r[head.index("sig_zz")] * 1e-6) for e, r in zip(eps, rows, strict=True)]
 
 
 def main() -> int:

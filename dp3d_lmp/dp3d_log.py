@@ -37,7 +37,7 @@ def log_block(rec: dict[str, float], clock_s: float, object_contacts: int) -> st
     time since the run started; object_contacts: the contacts with objects."""
     s = {a: rec[f"sig_{a}{a}"] * MPA for a in "xyz"}
     rate = {a: rec.get(f"eps{a}dot", 0.0) for a in "xyz"}
-    eps = {a: rec[f"eps_{a}{a}"] for a in "xyz"}
+    eps = {a: rec[f"eps{a}"] for a in "xyz"}      # as dp3D prints them (printed_strain.py)
     step = int(rec["timestep"])
     n = int(rec.get("n_contacts", 0)) + object_contacts    # dp3D's 'contacts': all of them
     ups = rec.get("ups", 0.0)      # the factor on every material's density (ups(1) = ups(2))

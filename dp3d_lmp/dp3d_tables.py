@@ -76,8 +76,8 @@ def tstress_values(rec: dict[str, float], k: PackingConstants) -> dict[str, floa
     sig = {c: rec[f"sig_{c}"] * MPA for c in ("xx", "yy", "zz", "xy", "xz", "yz")}
     rates = [rec.get(f"eps{a}dot", 0.0) for a in "xyz"]
     return {
-        "C1rou": rec["density"], "C2epsx": rec["eps_xx"], "C3epsy": rec["eps_yy"],
-        "C4epsz": rec["eps_zz"], "C5istep": rec["timestep"], "C6time(s)": rec["time"],
+        "C1rou": rec["density"], "C2epsx": rec["epsx"], "C3epsy": rec["epsy"],
+        "C4epsz": rec["epsz"], "C5istep": rec["timestep"], "C6time(s)": rec["time"],
         "C7time(h)": rec["time"] / 3600.0, "C9pmean": rec["pressure"] * MPA,
         "C10q(Mises)": mises(rec) * MPA,
         "C11sigxx": sig["xx"], "C12sigyy": sig["yy"], "C13sigzz": sig["zz"],
@@ -96,8 +96,8 @@ def tstress_values(rec: dict[str, float], k: PackingConstants) -> dict[str, floa
 
 def zave_values(rec: dict[str, float], k: PackingConstants) -> dict[str, float]:
     return {
-        "C1rou": rec["density"], "C2epsx": rec["eps_xx"], "C3epsy": rec["eps_yy"],
-        "C4epsz": rec["eps_zz"], "C5zaver": rec["z_mean"],
+        "C1rou": rec["density"], "C2epsx": rec["epsx"], "C3epsy": rec["epsy"],
+        "C4epsz": rec["epsz"], "C5zaver": rec["z_mean"],
         # z_ij (dp3d_lmp/pair_coordination.py); with only material 1, from the record
         "C6z11": rec.get("z11", 2.0 * rec.get("n_contacts", 0) / k.n_particles
                          if k.material_one else 0.0),
@@ -122,8 +122,8 @@ def cstatus_values(rec: dict[str, float], k: PackingConstants) -> dict[str, floa
     # statuses are not tallied here, so they count as hertzian
     contacts = rec["n_contacts"] + object_contacts(rec)
     return {
-        "C1rou": rec["density"], "C2epsx": rec["eps_xx"], "C3epsy": rec["eps_yy"],
-        "C4epsz": rec["eps_zz"], "C5kn1": contacts,
+        "C1rou": rec["density"], "C2epsx": rec["epsx"], "C3epsy": rec["epsy"],
+        "C4epsz": rec["epsz"], "C5kn1": contacts,
         "C06hertzian": contacts - rec["plastic"] - rec["plast_unl"],
         "C24plastic": rec["plastic"], "C25plast_unl": rec["plast_unl"],
     }
@@ -188,7 +188,7 @@ def object_values(rec: dict[str, float], objects: list[dict]) -> list[float]:
     the particles on the object over it, signed along x: the top piston positive, the
     bottom one negative); a cylinder's sigrr = N/A, compression positive; sigtr, the
     bonds and the last* columns are not filled (zeros)."""
-    out = [rec["density"], rec["eps_xx"], rec["eps_yy"], rec["eps_zz"]]
+    out = [rec["density"], rec["epsx"], rec["epsy"], rec["epsz"]]
     for o in objects:
         n = o["number"]
         f = [rec[f"f{a}_{n}"] for a in "xyz"]
@@ -260,8 +260,8 @@ def tag_row(rec: dict[str, float], c: TaggedContact, mean_radius: float) -> str:
     area = math.pi * c.contact_radius ** 2
     force = -c.normal_force
     values = {
-        "C1rou": rec["density"], "C2epsx": rec["eps_xx"], "C3epsy": rec["eps_yy"],
-        "C4epsz": rec["eps_zz"], "C5istep": rec["timestep"], "C8forceN(N)": force,
+        "C1rou": rec["density"], "C2epsx": rec["epsx"], "C3epsy": rec["epsy"],
+        "C4epsz": rec["epsz"], "C5istep": rec["timestep"], "C8forceN(N)": force,
         "C9sigN(MPa)": force / area * MPA if area > 0.0 else 0.0,
         "C10sigT": c.tangential_force / area * MPA if area > 0.0 else 0.0,
         "C15a/2Rstar": c.contact_radius / two_rstar, "C16h/2Rstar": c.indentation / two_rstar,
@@ -318,7 +318,7 @@ def spy_row(rec: dict[str, float], p: SpiedParticle) -> str:
     u = [v * um for v in p.velocity]
     acc = [f / p.mass * um for f in p.force]
     f_abs = math.sqrt(sum(f * f for f in p.force))
-    values = [rec["density"], rec["eps_xx"], rec["eps_yy"], rec["eps_zz"], rec["timestep"],
+    values = [rec["density"], rec["epsx"], rec["epsy"], rec["epsz"], rec["timestep"],
               *(x * um for x in p.position), *u, math.sqrt(sum(v * v for v in u)),
               0.0, 0.0, 0.0, 0.0, *acc, math.sqrt(sum(a * a for a in acc)), *p.force, f_abs,
               f_abs / p.largest_normal_force if p.largest_normal_force > 0.0 else 0.0,

@@ -46,7 +46,8 @@ from .writers import (
 )
 
 THERMO = ("step", "time", "dt", "v_dp3d_density", "v_dp3d_density_geom", "v_dp3d_eps_xx",
-          "v_dp3d_eps_yy", "v_dp3d_eps_zz", "v_dp3d_epsmax", "v_dp3d_epsvdot",
+          "v_dp3d_eps_yy", "v_dp3d_eps_zz", "v_dp3d_epsx", "v_dp3d_epsy", "v_dp3d_epsz",
+          "v_dp3d_epsmax", "v_dp3d_epsvdot",
           "v_dp3d_epsxdot", "v_dp3d_epsydot", "v_dp3d_epszdot", "v_dp3d_sig_xx",
           "v_dp3d_sig_yy", "v_dp3d_sig_zz", "v_dp3d_sig_xy", "v_dp3d_sig_xz", "v_dp3d_sig_yz",
           "v_dp3d_pressure", "c_dp3d_ke", "v_dp3d_ekin_norm", "v_dp3d_z", "v_dp3d_aoR",

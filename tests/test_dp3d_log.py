@@ -38,7 +38,8 @@ def test_a_log_block_is_dp3d_s():
     """Labels, units (MPa, /sec, sec), formats and tabs of dp3D's own block."""
     rec = {"timestep": 108, "density": 0.301038, "z_mean": 0.00667, "aoR": 0.003636,
            "sig_xx": -0.105, "sig_yy": -0.922, "sig_zz": -3.01, "epsxdot": 0.0,
-           "epszdot": -1.0e-4, "eps_xx": 0.0, "eps_yy": 0.0, "eps_zz": -0.956e-3,
+           "epszdot": -1.0e-4, "eps_xx": 0.0, "eps_yy": 0.0, "eps_zz": -0.478e-3,
+           "epsx": 0.0, "epsy": 0.0, "epsz": -0.956e-3,
            "dt": 0.259, "pressure": 1.35, "ekin_norm": 0.0871, "n_contacts": 1,
            "plastic": 1, "plast_unl": 0}
     assert log_block(rec, 0.0486, 0) == DP3D_BLOCK_108

@@ -15,6 +15,7 @@ from dp3d_lmp.translators.coordfile import read_coord
 
 RECORD = {"timestep": 37, "time": 0.2074, "dt": 5.289e-9, "density": 0.349838,
           "density_geom": 0.35, "eps_xx": -2.074e-4, "eps_yy": 0.0, "eps_zz": 0.0,
+          "epsx": -2.074e-4, "epsy": 0.0, "epsz": 0.0,
           "sig_xx": -1.392e6, "sig_yy": 0.0, "sig_zz": -0.8212e6, "sig_xy": 0.0,
           "sig_xz": 2.0e5, "sig_yz": 0.0, "pressure": 0.7377e6, "epsvdot": -1.0e-3,
           "epsxdot": -1.0e-3, "epsydot": 0.0, "epszdot": 0.0, "kin_energy": 8.665e-6,
@@ -83,6 +84,7 @@ def test_a_run_writes_dp3d_s_columns_then_ours(run_output):
         assert r["C5istep"] == r["timestep"]
         for dp3d, ours in (("C13sigzz", "sig_zz"), ("C11sigxx", "sig_xx"),
                            ("C9pmean", "pressure"), ("C2epsx", "eps_xx")):
+            # no cylinder: dp3D's printed strain is the box's (printed_strain.py)
             scale = 1e-6 if ours.startswith(("sig", "pressure")) else 1.0
             # four digits of mantissa 0.1 to 1: within 5e-4 of the value
             assert r[dp3d] == pytest.approx(r[ours] * scale, rel=5e-4, abs=1e-30), dp3d
@@ -134,7 +136,8 @@ def test_object_file_columns_as_dp3d_writes_them():
                                                            "axis": 2},
                {"number": 11, "kind": "plane", "axis": 2}]
     area = 60.09e-6                                                    # m^2
-    rec = {"density": 0.9, "eps_xx": 0.04, "eps_yy": 0.04, "eps_zz": -2.2,
+    rec = {"density": 0.9, "eps_xx": 0.04, "eps_yy": 0.04, "eps_zz": -1.1,
+           "epsx": 0.04, "epsy": 0.04, "epsz": -2.2,
            "fx_9": -795.6, "fy_9": -454.7, "fz_9": -263.3, "sig_9": -188.0e6, "contacts_9": 89,
            "fx_10": 18.9, "fy_10": 154.6, "fz_10": 3.967e4, "sig_10": -3.967e4 / area,
            "contacts_10": 58,

@@ -296,12 +296,19 @@ def test_particles_inside_a_shrinking_cylinder(tmp_path):
     assert out.returncode == 0, out.stdout + out.stderr
     lmp_in = (case / "output" / "lammps" / "case.lmp").read_text()
     assert "dp3d/object cylinder 0.0 0.0 1.0" in lmp_in and " inside rate 0 0 0 -1.0" in lmp_in
-    assert "variable dp3d_volume equal (PI*f_dp3d_obj201[4]^2)*lz" in lmp_in
+    # the smaller of RC and the particles' radial extent (dp3D 3.6, docs/outputs.md)
+    assert ("variable dp3d_volume equal (PI*ternary(f_dp3d_obj201[4]<c_dp3d_radial_extent201,"
+            "f_dp3d_obj201[4],c_dp3d_radial_extent201)^2)*lz") in lmp_in
     assert "fix dp3d_box" not in lmp_in            # x and y are the cylinder's
     rows = read_rows(case / "output" / "tstress")
     vsolid = sum(4 / 3 * math.pi * q.radius ** 3 for q in c.particles)
     lz = c.box[5] - c.box[2]
-    assert rows[0]["density"] == pytest.approx(vsolid / (math.pi * rc * rc * lz), rel=1e-9)
+    extent = rc / 1.001                            # the gas is still: its extent stays
+    assert rows[0]["density"] == pytest.approx(vsolid / (math.pi * extent ** 2 * lz), rel=1e-9)
+    # the radius shrinks towards the still gas: dp3D prints the cylinder's strain as epsx
+    last = rows[-1]
+    assert last["C2epsx"] == pytest.approx(-1e-4 * last["time"], rel=5e-4)
+    assert last["C3epsy"] == last["C2epsx"] and last["C4epsz"] == 0.0
     obj = read_rows(case / "output" / "object")[-1]
     assert obj["r_201"] == pytest.approx(rc * MM * math.exp(-1e-4 * obj["time"]), rel=1e-12)
 

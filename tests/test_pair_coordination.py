@@ -75,6 +75,7 @@ def test_with_material_1_alone_they_come_from_the_record():
 
     k = t.PackingConstants(1.0, 0.0, 400, True)
     rec = {"density": 0.51, "eps_xx": 0.0, "eps_yy": 0.0, "eps_zz": 0.0, "z_mean": 4.77,
+           "epsx": 0.0, "epsy": 0.0, "epsz": 0.0,
            "aoR": 0.008, "density_geom": 0.51, "n_contacts": 830, "contacts_401": 200,
            "contacts_402": 48}
     z = t.zave_values(rec, k)

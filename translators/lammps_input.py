@@ -55,6 +55,7 @@ from .packing_checks import (
     check_objects,
     outside_periodic_box,
 )
+from .printed_strain import printed_strain_commands
 from .quasi_static import (
     KIN_ENERGY_VARIABLE,
     kin_energy_every,
@@ -577,7 +578,9 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
     out += loading
     vsolid = sum(4.0 / 3.0 * math.pi * r ** 3 for r in radii)
     # the length of each axis, and the volume: the box, or what the objects bound
-    packing = packing_frame(planes, box)
+    spheres = [(p.x * scale, p.y * scale, p.z * scale, r) for p, r in zip(coord.particles, radii,
+                                                                         strict=True)]
+    packing = packing_frame(planes, box, spheres)
     length, start, volume = list(packing.lengths), list(packing.len0), packing.volume
     if planes:
         areas = area_formulas(planes, length, volume)
@@ -597,6 +600,7 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         "",
         "# Macroscopic measures (dp3D signs: stress tension positive, pressure compression "
         "positive; docs/units.md)",
+        *packing.commands,
         f"variable dp3d_vsolid equal {vsolid:.16e}",
         f"variable dp3d_volume equal {volume}",
         "variable dp3d_density equal " + ("v_dp3d_vsolid/v_dp3d_volume" if reference is None
@@ -604,10 +608,7 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         f"variable dp3d_eps_xx equal ln({length[0]}/{start[0]:.16e})",
         f"variable dp3d_eps_yy equal ln({length[1]}/{start[1]:.16e})",
         f"variable dp3d_eps_zz equal ln({length[2]}/{start[2]:.16e})",
-        "variable dp3d_epsmax_xy equal ternary(abs(v_dp3d_eps_xx)>abs(v_dp3d_eps_yy),"
-        "abs(v_dp3d_eps_xx),abs(v_dp3d_eps_yy))",
-        "variable dp3d_epsmax equal ternary(v_dp3d_epsmax_xy>abs(v_dp3d_eps_zz),v_dp3d_epsmax_xy,"
-        "abs(v_dp3d_eps_zz))",
+        *printed_strain_commands(planes, rates, object_controlled, spheres),
         "variable dp3d_epsvdot equal " + ("f_dp3d_box[4]" if loading else "0.0"),
         # the strain rates as applied (tstress's C20epsxdot ...)
         *[f"variable dp3d_eps{a}dot equal " + (f"f_dp3d_box[{k + 1}]" if loading else "0.0")

@@ -14,6 +14,7 @@ R(+n) + R(-n), for the relative density and the stresses (docs/outputs.md).
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 from .coordfile import CoordFile, CoordObject
@@ -51,6 +52,7 @@ class Packing:
     len0: tuple[float, float, float]
     volume: str
     vol0: float
+    commands: tuple[str, ...] = ()    # what the formulas read (the particles' radial extent)
 
 
 def axis_of(o: CoordObject) -> tuple[int, int] | None:
@@ -269,12 +271,16 @@ def walled_lengths(planes: list[ObjectFix]) -> dict[int, str]:
     return lengths
 
 
-def packing_frame(objects: list[ObjectFix], box: list[float]) -> Packing:
-    """The packing's mid-points, lengths and volume (box: xlo ylo zlo xhi yhi zhi, m). An
-    axis between two planes: half-way between them (the upper at +R_up, the lower at
-    -R_down), their distance. The two axes across a cylinder that holds the particles: its
-    axis, its diameter; the volume is then its cross-section (less that of coaxial
-    cylinders the particles surround) times the length along it. Otherwise: the box."""
+def packing_frame(objects: list[ObjectFix], box: list[float],
+                  spheres: Sequence[tuple[float, float, float, float]] = ()) -> Packing:
+    """The packing's mid-points, lengths and volume (box: xlo ylo zlo xhi yhi zhi, m;
+    spheres: the particles' x y z R at the start, m). An axis between two planes: half-way
+    between them (the upper at +R_up, the lower at -R_down), their distance. The two axes
+    across a cylinder that holds the particles: its axis, and twice the smaller of its
+    radius and the particles' radial extent max(r + R) (what dp3D 3.6 divides by, measured:
+    docs/outputs.md, "Strains"); the volume is then that cross-section (less that of
+    coaxial cylinders the particles surround) times the length along it. Otherwise: the
+    box."""
     mids = [f"(0.5*({lo}+{hi}))" for lo, hi in (("xlo", "xhi"), ("ylo", "yhi"),
                                                   ("zlo", "zhi"))]
     mid0 = [0.5 * (box[k] + box[k + 3]) for k in range(3)]
@@ -292,20 +298,33 @@ def packing_frame(objects: list[ObjectFix], box: list[float]) -> Packing:
     holders = [p for p in objects if p.kind == "cylinder" and p.sign > 0]
     if len(holders) > 1:
         raise NotSupportedYet("not supported yet: several cylinders holding the particles")
+    commands: list[str] = []
     if holders:
         c = holders[0]
         cores = [p for p in objects if p.kind == "cylinder" and p.sign < 0 and p.axis == c.axis]
-        for k in range(3):
-            if k != c.axis:
-                mids[k] = f"f_{c.fix_id}[{9 + k}]"
-                mid0[k] = c.point[k]
-                lengths[k] = f"(2.0*f_{c.fix_id}[4])"
-                len0[k] = 2.0 * c.size0
-        section = f"PI*f_{c.fix_id}[4]^2" + "".join(f"-PI*f_{p.fix_id}[4]^2" for p in cores)
+        a, b = (k for k in range(3) if k != c.axis)
+        radial = f"dp3d_radial_extent{c.number}"
+        axis = [f"{radial}_{AXES[k]}" for k in (a, b)]
+        commands = [*(f"variable {v} equal f_{c.fix_id}[{9 + k}]"
+                      for v, k in zip(axis, (a, b), strict=True)),
+                    f"variable {radial} atom sqrt(({AXES[a]}-v_{axis[0]})^2+"
+                    f"({AXES[b]}-v_{axis[1]})^2)+radius",
+                    f"compute {radial} all reduce max v_{radial}"]
+        radius = (f"ternary(f_{c.fix_id}[4]<c_{radial},f_{c.fix_id}[4],c_{radial})")
+        extent0 = max((math.hypot(s[a] - c.point[a], s[b] - c.point[b]) + s[3]
+                       for s in spheres), default=c.size0)
+        r0 = min(c.size0, extent0)
+        for k in (a, b):
+            mids[k] = f"f_{c.fix_id}[{9 + k}]"
+            mid0[k] = c.point[k]
+            lengths[k] = f"(2.0*{radius})"
+            len0[k] = 2.0 * r0
+        section = f"PI*{radius}^2" + "".join(f"-PI*f_{p.fix_id}[4]^2" for p in cores)
         volume = f"({section})*{lengths[c.axis]}"
-        vol0 = (math.pi * c.size0 ** 2 - sum(math.pi * p.size0 ** 2 for p in cores)) \
+        vol0 = (math.pi * r0 ** 2 - sum(math.pi * p.size0 ** 2 for p in cores)) \
             * len0[c.axis]
-    return Packing(tuple(mids), tuple(mid0), tuple(lengths), tuple(len0), volume, vol0)
+    return Packing(tuple(mids), tuple(mid0), tuple(lengths), tuple(len0), volume, vol0,
+                   tuple(commands))
 
 
 def bounded_axes(objects: list[ObjectFix]) -> tuple[int, ...]:
