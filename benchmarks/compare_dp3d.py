@@ -105,7 +105,7 @@ def run_dp3d_once(example: Path, folder: Path, dp3d_dir: Path, end_density: floa
 
 
 def run_lmp(case: Path, out: Path, cores: int = 1, time_step: str = "dp3d",
-            mass_scaling: str = "pressure") -> float:
+            mass_scaling: str = "pressure", tangential_slip: str = "elastic") -> float:
     exe = Path(sys.executable).parent / "dp3d-lmp"
     t0 = time.perf_counter()
     env = dict(os.environ, OMP_NUM_THREADS="1")
@@ -114,7 +114,8 @@ def run_lmp(case: Path, out: Path, cores: int = 1, time_step: str = "dp3d",
     # dp3D 3.6's reading of eq. (6) (docs/contact_laws.md), dp3d-lmp's default, made explicit
     subprocess.run([*launch, str(exe), str(case), "--out", str(out), "--overwrite",
                     "--plastic-prefactor", "storakers", "--sigma-mixing", "storakers",
-                    "--time-step", time_step, "--mass-scaling", mass_scaling], check=True,
+                    "--time-step", time_step, "--mass-scaling", mass_scaling,
+                    "--tangential-slip", tangential_slip], check=True,
                    env=env, stdout=subprocess.DEVNULL)
     return time.perf_counter() - t0
 
@@ -223,6 +224,8 @@ def main() -> None:
                     help="dp3d-lmp's --time-step")
     ap.add_argument("--mass-scaling", choices=("pressure", "fixed"), default="pressure",
                     help="dp3d-lmp's --mass-scaling")
+    ap.add_argument("--tangential-slip", default="elastic",
+                    help="dp3d-lmp's --tangential-slip")
     ap.add_argument("--reuse-dp3d", action="store_true",
                     help="reuse the dp3D runs of an earlier call with the same WORK")
     args = ap.parse_args()
@@ -238,7 +241,7 @@ def main() -> None:
                                args.reuse_dp3d)
         lmp_case = prepare(example, base / "case", args.end_density)
         t_lmp = run_lmp(lmp_case, base / "lmp", time_step=args.time_step,
-                        mass_scaling=args.mass_scaling)
+                        mass_scaling=args.mass_scaling, tangential_slip=args.tangential_slip)
         ref, ours = dp3d_curves(dp3d_case), lmp_curves(base / "lmp")
         curves = [ref, ours]
         noise = None
@@ -257,7 +260,8 @@ def main() -> None:
             t_dp3d_n = run_dp3d(prepare(example, base / f"dp3d_{n}", args.end_density),
                                 args.dp3d_dir, n)
             t_lmp_n = run_lmp(prepare(example, base / f"case_{n}", args.end_density),
-                              base / f"lmp_{n}", n, args.time_step, args.mass_scaling)
+                              base / f"lmp_{n}", n, args.time_step, args.mass_scaling,
+                              args.tangential_slip)
             parallel.append((name, n, t_dp3d_n, t_lmp_n))
             print(f"{name:18s} wall time on {n} cores: {dp3d_executable(n)} {t_dp3d_n:.1f} s, "
                   f"mpirun -np {n} dp3d-lmp {t_lmp_n:.1f} s (ratio {t_dp3d_n / t_lmp_n:.2f})")

@@ -107,6 +107,15 @@ def _parser() -> argparse.ArgumentParser:
                              "Rayleigh time: from safe_dt=0.1 on, the fixed step, default) "
                              "or rayleigh (safe_dt x the Rayleigh time of the smallest "
                              "particle, fixed); fixed_dt= overrides both; docs/numerics.md")
+        sp.add_argument("--tangential-slip", choices=("elastic", "whole"), default="elastic",
+                        help="what delta_t keeps while a contact slides (Hertz_Mindlin, "
+                             "shear): elastic (cut back to mu N/(8 G* a), default) or whole "
+                             "(the whole slip, as dp3D 3.6); docs/contact_laws.md")
+        sp.add_argument("--wall-affine", choices=("yes", "no"), default="no",
+                        help="the particles' affine motion along an affine axis between two "
+                             "planes: yes (as dp3D 3.6 moves them, measured) or no (the "
+                             "planes push them, default until compared on a whole case); "
+                             "docs/contact_laws.md")
         sp.add_argument("--mass-scaling", choices=("pressure", "fixed"), default="pressure",
                         help="the mass upscaling: pressure (from 10 times the reference "
                              "stress 1e-4 E* on, it follows the mean pressure, keeping the "
@@ -252,7 +261,8 @@ def _parser() -> argparse.ArgumentParser:
 def _plastic(args: argparse.Namespace) -> dict[str, str]:
     return {"prefactor": args.plastic_prefactor, "sigma_mixing": args.sigma_mixing,
             "large_dens_slope": args.large_dens_slope, "time_step": args.time_step,
-            "mass_scaling": args.mass_scaling}
+            "mass_scaling": args.mass_scaling, "tangential_slip": args.tangential_slip,
+            "wall_affine": args.wall_affine}
 
 
 # the rank variables of the MPI launchers (MPICH/Hydra, Open MPI, PMIx)

@@ -51,7 +51,7 @@ UNFILLED = {
     "C17ao2rpeqcl0": "as C16ao2rpeq", "C19ho2rpeq": "as C16ao2rpeq",
     "C20hmeanoR": "the mean indentation is not computed yet",
     **{c: "no bonds, sintering or viscoplasticity yet" for c in CSTATUS[6:]
-       if c not in ("C24plastic", "C25plast_unl")},
+       if c not in ("C24plastic", "C25plast_unl", "C26plastic_ld", "C27unload_ld")},
 }
 MPA = 1.0e-6
 
@@ -63,6 +63,7 @@ class PackingConstants:
     radius_deviation_um: float
     n_particles: int
     material_one: bool              # every particle is of material 1
+    large_dens: bool = False        # cstatus's plastic_ld and unload_ld columns
 
 
 def mises(rec: dict[str, float]) -> float:
@@ -113,20 +114,32 @@ def zave_values(rec: dict[str, float], k: PackingConstants) -> dict[str, float]:
 def object_contacts(rec: dict[str, float]) -> int:
     """The contacts of the particles with the objects: the record's contacts_N, one per
     object."""
-    return sum(int(v) for name, v in rec.items() if name.startswith("contacts_"))
+    return _object_sum(rec, "contacts_")
 
 
 def cstatus_values(rec: dict[str, float], k: PackingConstants) -> dict[str, float]:
     # dp3D's C5kn1 counts the contacts with objects too (the release's cylinder at its start:
-    # 1078 = 830 between particles + 248 with the cylinders, its log's 'w objects'); their
-    # statuses are not tallied here, so they count as hertzian
+    # 1078 = 830 between particles + 248 with the cylinders, its log's 'w objects'), and
+    # their statuses with the particles' (its large_dens unloading: all 1163 contacts, 208
+    # of them with the walls, plastic_ld or unload_ld, none hertzian). Under large_dens the
+    # two statuses are its C26plastic_ld and C27unload_ld
     contacts = rec["n_contacts"] + object_contacts(rec)
+    plastic = rec["plastic"] + _object_sum(rec, "plastic_")
+    unloading = rec["plast_unl"] + _object_sum(rec, "plast_unl_")
+    loading_name, unloading_name = (("C26plastic_ld", "C27unload_ld") if k.large_dens
+                                    else ("C24plastic", "C25plast_unl"))
     return {
         "C1rou": rec["density"], "C2epsx": rec["epsx"], "C3epsy": rec["epsy"],
         "C4epsz": rec["epsz"], "C5kn1": contacts,
-        "C06hertzian": contacts - rec["plastic"] - rec["plast_unl"],
-        "C24plastic": rec["plastic"], "C25plast_unl": rec["plast_unl"],
+        "C06hertzian": contacts - plastic - unloading,
+        loading_name: plastic, unloading_name: unloading,
     }
+
+
+def _object_sum(rec: dict[str, float], prefix: str) -> int:
+    """The sum of the record's PREFIX_N, one per object."""
+    return sum(int(v) for name, v in rec.items()
+               if name.startswith(prefix) and name[len(prefix):].isdigit())
 
 
 def fortran_cell(value: float, kind: str = "e", width: int = 15, digits: int = 4) -> str:

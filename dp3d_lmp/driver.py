@@ -115,6 +115,7 @@ def _light_variables(tr: Translation) -> dict[str, str]:
 # centre and a cylinder's axis point too (elements 9-11), where the _coord files put them
 OBJECT_VALUES = ("fx", "fy", "fz", "r", "sig", "contacts")
 OBJECT_PLACE = {"cx": 9, "cy": 10, "cz": 11}
+OBJECT_STATUSES = {"plastic": 12, "plast_unl": 13}    # in the record (cstatus), not the file
 
 
 def object_thermo(tr: Translation) -> dict[str, str]:
@@ -127,6 +128,13 @@ def object_thermo(tr: Translation) -> dict[str, str]:
             for name, k in OBJECT_PLACE.items():
                 out[f"f_{o['fix']}[{k}]"] = f"{name}_{o['number']}"
     return out
+
+
+def object_status_thermo(tr: Translation) -> dict[str, str]:
+    """Thermo keywords of the objects' contacts loading and unloading plastically -> their
+    record names (plastic_N, plast_unl_N), which cstatus tallies as dp3D does."""
+    return {f"f_{o['fix']}[{k}]": f"{name}_{o['number']}"
+            for o in tr.meta.get("objects", []) for name, k in OBJECT_STATUSES.items()}
 
 
 def record_variables(keywords: tuple[str, ...], extra_names: dict[str, str] | None = None
@@ -155,7 +163,7 @@ def packing_constants(tr: Translation) -> dp3d_tables.PackingConstants:
     deviation = math.sqrt(sum((p.radius * um - mean) ** 2 for p in tr.coord.particles)
                           / tr.coord.n_particles)
     return dp3d_tables.PackingConstants(mean, deviation, tr.coord.n_particles,
-                                        _material_one(tr))
+                                        _material_one(tr), tr.meta.get("large_dens", False))
 
 
 def _material_one(tr: Translation) -> bool:
@@ -240,9 +248,10 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
             lmp.command(f"include {seen / 'case.lmp'}")
             # the record is read from variables; the thermo line only marks the chunk ends
             # (one column, so that LAMMPS does not evaluate the whole record twice a chunk)
+            statuses = object_status_thermo(tr)
             full, defs = record_variables(
-                THERMO + tuple(f"v_dp3d_{c}" for c in extra_columns) + tuple(objects),
-                objects)
+                THERMO + tuple(f"v_dp3d_{c}" for c in extra_columns) + tuple(objects)
+                + tuple(statuses), {**objects, **statuses})
             for cmd in defs:
                 lmp.command(cmd)
             lmp.command("thermo_style custom step")

@@ -11,6 +11,7 @@
 #include "fix_dp3d_halt.h"
 #include "fix_dp3d_timestep.h"
 #include "fix_dp3d_mass_scale.h"
+#include "fix_dp3d_wall_affine.h"
 #include "fix_dp3d_object.h"
 #include "fix_dp3d_local_density.h"
 #include "pair_dp3d.h"
@@ -47,6 +48,11 @@ static void *fix_dp3d_timestep_creator(void *lmp, int argc, char **argv)
 static void *fix_dp3d_mass_scale_creator(void *lmp, int argc, char **argv)
 {
   return (void *) new FixDp3dMassScale((LAMMPS *) lmp, argc, argv);
+}
+
+static void *fix_dp3d_wall_affine_creator(void *lmp, int argc, char **argv)
+{
+  return (void *) new FixDp3dWallAffine((LAMMPS *) lmp, argc, argv);
 }
 
 static void *fix_dp3d_object_creator(void *lmp, int argc, char **argv)
@@ -129,6 +135,11 @@ extern "C" void lammpsplugin_init(void *lmpptr, void *handle, void *regfunc)
   plugin.name = "dp3d/mass_scale";
   plugin.info = "mass upscaling that follows the mean pressure (a constant inertial number)";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_dp3d_mass_scale_creator;
+  reg(&plugin, lmp);
+
+  plugin.name = "dp3d/wall_affine";
+  plugin.info = "affine motion of the particles between two planes, as dp3D moves them";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_dp3d_wall_affine_creator;
   reg(&plugin, lmp);
 
   plugin.name = "dp3d/object";

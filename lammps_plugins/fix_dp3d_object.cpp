@@ -58,7 +58,8 @@ static constexpr int HISTORY_CAPACITY = 6;
 // the normal forces on it and A the cross-section of the box (plane normal to x, y or z),
 // the side 2 pi RC L of a cylinder along a box axis (L the box length), or 4 pi RS^2;
 // 0 where A is not defined; [6] number of contacts; [7] N (repulsive > 0), [8] VR now;
-// [9-11] a sphere's centre or a cylinder's axis point now (m), 0 for a plane.
+// [9-11] a sphere's centre or a cylinder's axis point now (m), 0 for a plane; [12] and
+// [13] the contacts loading and unloading plastically (cstatus, guide 5.8).
 // Local array, one row per contact of this rank at the last force computation: particle
 // tag, overlap, contact radius a, normal force N (repulsive > 0), |T|, contact status (the
 // _tag files of contacts between a tagged particle and an object, guide 5.12), then the
@@ -164,7 +165,7 @@ FixDp3dObject::FixDp3dObject(LAMMPS *lmp, int narg, char **arg) :
     error->all(FLERR, "fix dp3d/object: 'control' of a cylinder needs the particles inside");
   rate0 = rate[3];
   vector_flag = 1;
-  size_vector = 11;
+  size_vector = 13;
   global_freq = 1;
   extvector = 0;
   // the object contacts enter Love's stress, eq. (63), with the branch vector from the
@@ -175,7 +176,7 @@ FixDp3dObject::FixDp3dObject(LAMMPS *lmp, int narg, char **arg) :
   size_local_cols = LOCAL_COLUMNS;
   size_local_rows = 0;
   array_local = nullptr;
-  for (int k = 0; k < 5; k++) local[k] = total[k] = 0.0;
+  for (int k = 0; k < NTOTALS; k++) local[k] = total[k] = 0.0;
   t0 = t_ref = current_time();
   // per-particle contact history travels with the particles between ranks
   maxexchange = HISTORY_CAPACITY;
@@ -315,7 +316,7 @@ double FixDp3dObject::surface_size(double t) const
 void FixDp3dObject::reduce_totals()
 {
   if (reduced) return;
-  MPI_Allreduce(local, total, 5, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(local, total, NTOTALS, MPI_DOUBLE, MPI_SUM, world);
   reduced = 1;
 }
 
@@ -367,7 +368,7 @@ void FixDp3dObject::post_force(int vflag)
   double centre[3], axis_point[3];
   place_at(t, disp, centre, axis_point);
   const double dt_history = update->setupflag ? 0.0 : update->dt;
-  for (int k = 0; k < 5; k++) local[k] = 0.0;
+  for (int k = 0; k < NTOTALS; k++) local[k] = 0.0;
   reduced = 0;
   rows.clear();
   for (int i = 0; i < nlocal; i++) {
@@ -447,6 +448,8 @@ void FixDp3dObject::post_force(int vflag)
     }
     local[3] += 1.0;
     local[4] += dp3d::dot3(fc, n_in);
+    if (status == PairDp3d::PLASTIC_LOADING) local[5] += 1.0;
+    if (status == PairDp3d::PLASTIC_UNLOADING) local[6] += 1.0;
     if (vflag_global) {
       const double arm = rp - 0.5 * delta;
       const double del[3] = {arm * n_in[0], arm * n_in[1], arm * n_in[2]};
@@ -496,6 +499,8 @@ double FixDp3dObject::compute_vector(int n)
   if (n == 5) return total[3];
   if (n == 6) return total[4];
   if (n == 7) return radial_rate();
+  if (n == 11) return total[5];
+  if (n == 12) return total[6];
   // [9]-[11]: a sphere's centre, a cylinder's axis point, 0 for a plane (m)
   if (kind == PLANE) return 0.0;
   const double t = current_time();

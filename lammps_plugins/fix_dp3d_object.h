@@ -25,6 +25,8 @@ class FixDp3dObject : public Fix {
   double compute_vector(int) override;
   // where the object is now, as a wall of the particles' Voronoi cells (large_dens)
   dp3d::CellWall cell_wall() const;
+  double current_time() const;
+  double surface_size(double t) const;    // size_at, and a plane's master's displacement
 
   double memory_usage() override;
   void grow_arrays(int) override;
@@ -56,8 +58,11 @@ class FixDp3dObject : public Fix {
   int nhistory;
   double **history;      // per particle: the contact history with this object
   int nmax_history;
-  double local[5];       // this rank's force on the object (3), contacts, normal push
-  double total[5];
+  // this rank's force on the object (3), contacts, normal push, contacts loading and
+  // unloading plastically
+  static constexpr int NTOTALS = 7;
+  double local[NTOTALS];
+  double total[NTOTALS];
   int reduced;
   int maxlocal;          // rows of array_local allocated
 
@@ -66,12 +71,11 @@ class FixDp3dObject : public Fix {
   void publish_rows();
   std::string history_file;    // contact history to start from (a _histc, SI)
   void apply_history_file();
-  double current_time() const;
   double size_at(double t) const;    // size0 x growth since t0 (its own, or its leader's)
   double growth_at(double t) const;  // size / size0: exp(VR (t - t0)), eq. (66), piecewise
                                      // where a stress controller changes VR
   double radial_rate() const;        // (1/R) dR/dt now
-  double surface_size(double t) const;    // size_at, and a plane's master's displacement
+
   void reduce_totals();              // this step's totals over all ranks, once
   double stress_now();               // -N / area (dp3D's sign), 0 without an area
 

@@ -145,10 +145,11 @@ void PairDp3d::allocate()
 
 // pair_style dp3d [affine yes|no] [no_elasticity yes|no] [prefactor printed|storakers]
 //     [history_file PATH] [rot_elast_only yes|no] [material_stress yes|no]
-//     [particle_stress yes|no]
+//     [particle_stress yes|no] [slip whole|elastic]
 void PairDp3d::settings(int narg, char **arg)
 {
   affine = no_elasticity = prefactor_storakers = rot_elast_only = material_stress = 0;
+  whole_slip = 0;
   particle_stress = 0;
   int iarg = 0;
   while (iarg < narg) {
@@ -168,6 +169,14 @@ void PairDp3d::settings(int narg, char **arg)
     } else if (strcmp(arg[iarg], "material_stress") == 0 && iarg + 1 < narg) {
       material_stress = utils::logical(FLERR, arg[iarg + 1], false, lmp);
       iarg += 2;
+    } else if (strcmp(arg[iarg], "slip") == 0 && iarg + 1 < narg) {
+      // what delta_t keeps while sliding (laws/tangential.h): the whole slip, as dp3D 3.6
+      // (measured), or its elastic part (the default)
+      whole_slip = strcmp(arg[iarg + 1], "whole") == 0;
+      if (!whole_slip && strcmp(arg[iarg + 1], "elastic") != 0)
+        error->all(FLERR, "pair_style dp3d: slip must be whole or elastic, found '{}'",
+                   arg[iarg + 1]);
+      iarg += 2;
     } else if (strcmp(arg[iarg], "history_file") == 0 && iarg + 1 < narg) {
       history_file = arg[iarg + 1];
       history_pending = true;
@@ -180,7 +189,8 @@ void PairDp3d::settings(int narg, char **arg)
     } else {
       error->all(FLERR, "pair_style dp3d: unknown argument '{}' (expected: affine yes|no, "
                  "no_elasticity yes|no, prefactor printed|storakers, history_file PATH, "
-                 "rot_elast_only yes|no, material_stress yes|no, particle_stress yes|no)",
+                 "rot_elast_only yes|no, material_stress yes|no, particle_stress yes|no, "
+                 "slip whole|elastic)",
                  arg[iarg]);
     }
   }
@@ -813,9 +823,10 @@ void PairDp3d::tangential_law(int law, int itype, int jtype, double *hist, const
   if (law == MINDLIN || law == SHEAR) {
     const double gs = contact_gstar(itype, jtype, NORMAL == COATED ? hist : nullptr);
     if (law == MINDLIN)
-      dp3d::mindlin_force(hist, n, vtr, 8.0 * gs * a, dt_history, fs_crit, ft);
+      dp3d::mindlin_force(hist, n, vtr, 8.0 * gs * a, dt_history, fs_crit, ft, whole_slip);
     else
-      dp3d::shear_friction_force(hist, n, vtr, 8.0 * gs * a, dt_history, fs_crit, ft);
+      dp3d::shear_friction_force(hist, n, vtr, 8.0 * gs * a, dt_history, fs_crit, ft,
+                                 whole_slip);
   } else {
     dp3d::coulomb_force(hist, n, vtr, dt_history, fs_crit, ft);
   }

@@ -80,6 +80,8 @@ class PairDp3d : public Pair {
   int no_elasticity;         // plastic from the first contact (no_elasticity keyword)
   int prefactor_storakers;   // eq. (6) prefactor 2^(1-M/2) (docs/references.md section 1) instead of 2^(1-M)
   int rot_elast_only;        // non-elastic contacts neither see nor drive rotations
+  int whole_slip;            // sliding keeps the whole slip in delta_t (dp3D 3.6), or cuts it
+                             // back (laws/tangential.h)
   int material_stress;       // tally the per-material stress of eq. (64) on energy steps
   int particle_stress;       // tally each particle's branch virial on energy steps
   int nmax_particle;         // rows of particle_virial

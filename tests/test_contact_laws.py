@@ -106,6 +106,34 @@ def test_mindlin_stick_then_slip():
     lmp.close()
 
 
+def test_with_the_whole_slip_a_reversed_contact_pushes_on_until_its_slip_has_come_back():
+    """pair_style dp3d slip whole (dp3D 3.6's delta_t, measured on a sheared lattice:
+    docs/contact_laws.md): sliding keeps the whole slip, so after a reversal |T| stays
+    mu N the old way until delta_t is back to mu N/(8 G* a), then unloads along 8 G* a."""
+    mu, delta, vt, dt = 0.3, 10e-6, 1e-3, 1e-8
+    d = R1 + R2 - delta
+    lmp = sphere_scene([(1, 0.0, 0.0, 0.0, 2 * R1), (1, d, 0.0, 0.0, 2 * R2)],
+                       [f"pair_coeff 1 1 hertz {ESTAR!r} mindlin {GSTAR!r} {mu}"],
+                       pair_style="dp3d slip whole",
+                       after=[f"timestep {dt!r}", "velocity all set 0 0 0",
+                              f"set atom 1 vy {vt!r}"])
+    kt = 8.0 * GSTAR * math.sqrt(rstar(R1, R2) * delta)
+    limit = mu * hertz(delta)
+    step = vt * dt                                 # the slip of one step
+    stick = int(limit / (kt * step))               # steps to reach the limit
+    lmp.command(f"run {stick + 60}")               # then 60 or so steps of sliding
+    excess = (stick + 60) * step - limit / kt      # the slip beyond the elastic part
+    assert -forces(lmp)[0][0][1] == pytest.approx(limit, rel=1e-12)
+    lmp.command(f"set atom 1 vy {-vt!r}")
+    lmp.command("run 40")                          # back by 40 steps: still beyond it
+    assert -forces(lmp)[0][0][1] == pytest.approx(limit, rel=1e-12)
+    back = int(excess / step) + 21 - 40            # past the elastic part by m steps
+    m = 40 + back - excess / step
+    lmp.command(f"run {back}")
+    assert -forces(lmp)[0][0][1] == pytest.approx(limit - kt * step * m, rel=1e-6)
+    lmp.close()
+
+
 def test_mindlin_force_follows_the_contact_radius():
     """Eq. (4) is secant, T = -8 G* a delta_t with the current a (dp3D 3.6, measured: a
     packing sheared by its box gives T = 8 G* a delta_t to 1e-3, docs/contact_laws.md): a

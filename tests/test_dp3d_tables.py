@@ -56,6 +56,26 @@ def test_cstatus_counts_the_contacts_with_objects_as_dp3d_does():
     assert t.cstatus_values({**rec, "contacts_401": 0, "contacts_402": 0}, K)["C5kn1"] == 830
 
 
+def test_under_large_dens_cstatus_tallies_every_contact_as_plastic_ld_or_unload_ld():
+    """dp3D's large_dens unloading of the guide's exercise (2.7), its first row: 1163
+    contacts, 208 of them with the three walls, 0 hertzian, all in C26plastic_ld and
+    C27unload_ld (here the split of dp3d-lmp's state, 296 + 660 between particles)."""
+    import dataclasses
+
+    ld = dataclasses.replace(K, large_dens=True)
+    rec = {**RECORD, "n_contacts": 956, "plastic": 296, "plast_unl": 660,
+           "contacts_301": 89, "contacts_302": 58, "contacts_303": 61,
+           "plastic_301": 10, "plast_unl_301": 79, "plastic_302": 0, "plast_unl_302": 58,
+           "plastic_303": 1, "plast_unl_303": 60}
+    v = t.cstatus_values(rec, ld)
+    assert v["C5kn1"] == 1164 and v["C06hertzian"] == 0
+    assert (v["C26plastic_ld"], v["C27unload_ld"]) == (307, 857)
+    assert "C24plastic" not in v and "C25plast_unl" not in v
+    # without large_dens the same counts go to dp3D's C24plastic and C25plast_unl
+    w = t.cstatus_values(rec, K)
+    assert (w["C24plastic"], w["C25plast_unl"], w["C06hertzian"]) == (307, 857, 0)
+
+
 def test_cells_are_fortran_e_and_the_header_lines_up():
     row = t.dp3d_row(t.TSTRESS, t.tstress_values(RECORD, K))
     cells = row.split()

@@ -209,7 +209,11 @@ def test_a_histc_of_another_packing_is_refused(tmp_path):
     p = packing([(0, 0, 0), (0.099, 0, 0), (0.45, 0, 0), (-0.45, 0, 0)])
     touching = ContactHistory(1, 2, (0.0, 0.0, 0.0), 0.001, 0, 0.001)
     across = ContactHistory(3, 4, (0.0, 0.0, 0.0), 0.0, 0, 0.0)        # periodic image
-    check_history_overlaps(p, [touching, across], (True, True, True), "p_histc")
+    assert check_history_overlaps(p, [touching, across], (True, True, True), "p_histc") == []
+    # one contact in a hundred a step apart (dp3D writes a few so): a warning
+    many = [touching] * 99 + [across]
+    (w,) = check_history_overlaps(p, many, (False, True, True), "p_histc")
+    assert "1 of 100 contacts have another overlap" in w and "contact 3-4" in w
     with pytest.raises(Dp3dInputError, match=r"contact 3-4 has the overlap 0 there, but the "
                                              r"coordinate file pack gives -0\.8"):
         check_history_overlaps(p, [touching, across], (False, True, True), "p_histc")

@@ -16,47 +16,15 @@ import subprocess
 
 import pytest
 from conftest import BIN, read_rows
+from dp3d_cases import write_case
 
-from dp3d_lmp.translators.coordfile import (
-    CoordFile,
-    CoordObject,
-    Particle,
-    format_coord,
-    read_coord,
-)
+from dp3d_lmp.translators.coordfile import CoordFile, CoordObject, Particle, read_coord
 from dp3d_lmp.translators.objects import ObjectFix
 from dp3d_lmp.translators.printed_strain import printed_strain_commands
 
 R = 0.1                      # mm
 OFFSET = 0.06                # mm, the centres' distance from the axis
 DP3D_FIRST_DENSITY = 0.289352
-SEP = "_" * 70
-BLOCKS = (
-    ("# coordinate file:", "pair"),
-    ("# mode key word:", "elasto_plasticity"),
-    ("# general key words:", "no_rotation\nstress_ref"),
-    ("# elasto_plasticiy and jamming key words:", "none"),
-    ("# friction model:", "Hertz_Mindlin"),
-    ("# adhesion model:", "JKR"),
-    ("# simulation termination:", "epsilon>=0.2000E-01"),
-    ("# writing coordinate files:", "end"),
-    ("# writing output files:", "epsilon=0.2000E-02"),
-    ("# writing contact history files:", "none"),
-    ("# periodic conditions:", "0x0y0z"),
-    ("# loading conditions (Pa for stress):",
-     "epsxdot=0.0000E+00\nepsydot=0.0000E+00\nepszdot=-0.1000E-02"),
-    ("# elastic parameters (Pa for stress):",
-     "E(1)=1.2000E+11\npoisson(1)=0.3400E+00\nE(0)=2.0000E+11\npoisson(0)=0.3400E+00"),
-    ("# plastic parameters (Pa for stress):",
-     "sigy(1)=1.0000E+08\nsigy(0)=20.5E+33\nMstrain=0.0000E+00\nNvisco=0.0000E+00"),
-    ("# friction parameters:", "frict(1,1)=0.0000E+00\nfrict(0,1)=0.0000E+00"),
-    ("# work of adhesion parameters (J.m-2):", "adhes(1,1)=0.0000E+00"),
-    ("# density (g.mm-3):", "ro(1)=0.8706E-02\nro(0)=0.8706E-02"),
-    ("# affine motion conditions:", "1x1y1z"),
-    ("# control of strain-rates for quasi-static conditions:", "none"),
-    ("# numerical parameters:", "safe_dt=0.1000E-01\nupscale(1)=0.1000E+01\n"
-                                "damping=0.5000E-01"),
-)
 
 
 def diagonal_pair(folder):
@@ -69,9 +37,7 @@ def diagonal_pair(folder):
                                CoordObject(0, "plane", (0.0, 0.0, -1.0, 0.18)),
                                CoordObject(0, "cylin", (0.0, 0.0, 1.0, 0.3),
                                            axis_point=(0.0, 0.0, 0.0))))
-    folder.mkdir()
-    (folder / "pair").write_text(format_coord(coord))
-    (folder / "input_dp3D").write_text("".join(f"{h}\n{b}\n{SEP}\n" for h, b in BLOCKS))
+    write_case(folder, coord, name="pair")
 
 
 def _cylinder(number: int, radius: float, inside: bool = True,

@@ -48,6 +48,7 @@ from .objects import (
     plane_fixes,
     shared_references,
     stress_references,
+    wall_affine_commands,
 )
 from .packing_checks import (
     check_coincident_centres,
@@ -290,7 +291,7 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
                      "the positions alone")
     elif histc is not None and histc.exists():
         rows = read_histc(histc, coord.n_particles, len(coord.objects), length_unit)
-        check_history_overlaps(coord, rows, case.periodic, str(histc))
+        notes += check_history_overlaps(coord, rows, case.periodic, str(histc))
         if large_dens is not None and rows and rows[0].n1 is None:
             raise Dp3dInputError("large_dens contacts restart from delta_1 and N1 (eqs. "
                                  "14-19): this _histc has no N1(N) column (written without "
@@ -534,6 +535,7 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         "# (docs/references.md section 4)",
         "pair_style dp3d" + (" affine yes" if any(rates) and _has_friction(laws) else "")
         + _plastic_style(case, plastic_options)
+        + _slip_style(laws, plastic_options.get("tangential_slip", "elastic"))
         + (" history_file ${dp3d_dir}/contact_history.si" if restart_history else "")
         + (" material_stress yes" if len(material_stress_columns(coord)) else "")
         # the per-particle stress columns of the _coord files (guide 3.1.30, eq. 61), and
@@ -590,6 +592,11 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
                   if p.fix_id in areas],
                 *[p.command + (f" area dp3d_area_{p.number}" if p.fix_id in areas else "")
                   for p in planes]]
+        if plastic_options.get("wall_affine", "no") == "yes":
+            wall_affine = wall_affine_commands(planes, case.affine, object_controlled)
+            if wall_affine:
+                out += ["# the particles move affinely between the planes (guide 6, as dp3D "
+                        "3.6 moves them)", *wall_affine]
     if damping:
         out += ["# Cundall local non-viscous damping (docs/references.md section 4)",
                 f"fix dp3d_damping all damping/cundall {damping:.10e} {damping:.10e}"]
@@ -806,6 +813,11 @@ def _plastic_style(case: Case, options: dict[str, str]) -> str:
     if "rot_elast_only" in case.flags("general key words"):
         out += " rot_elast_only yes"
     return out
+
+
+def _slip_style(laws: dict[tuple[int, int], str], slip: str) -> str:
+    """pair_style dp3d's slip words: what delta_t keeps while a contact slides."""
+    return " slip whole" if slip == "whole" and _has_friction(laws) else ""
 
 
 def _reference_stress(case: Case, reference: ReferenceVolume | None) -> bool:

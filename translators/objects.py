@@ -327,6 +327,25 @@ def packing_frame(objects: list[ObjectFix], box: list[float],
                    tuple(commands))
 
 
+def wall_affine_commands(planes: list[ObjectFix], affine: tuple[bool, bool, bool],
+                         controlled: set[int]) -> list[str]:
+    """The particles' affine motion along each affine axis between two planes that move at
+    the axis's strain rate (guide 6), as dp3D 3.6 moves them with the planes (measured:
+    docs/contact_laws.md). Planes under stress control or with a motion line of their own
+    are not measured: the particles are left to their push there."""
+    out = []
+    for axis in walled_lengths(planes):
+        if not affine[axis] or axis in controlled:
+            continue
+        up = next(p for p in planes if p.kind == "plane" and p.axis == axis and p.sign > 0)
+        down = next(p for p in planes if p.kind == "plane" and p.axis == axis and p.sign < 0)
+        if not (up.default_motion and down.default_motion):
+            continue
+        out.append(f"fix dp3d_wall_affine_{AXES[axis]} all dp3d/wall_affine {up.fix_id} "
+                   f"{down.fix_id} {AXES[axis]}")
+    return out
+
+
 def bounded_axes(objects: list[ObjectFix]) -> tuple[int, ...]:
     """Axes that objects load instead of the box: between two planes, across a cylinder."""
     axes = set(walled_lengths(objects))

@@ -122,10 +122,17 @@ def outside_periodic_box(coord: CoordFile, periodic: tuple[bool, bool, bool]) ->
     return out
 
 
+# the share of contacts whose overlap may differ from the positions' in a _histc of the
+# same step: dp3D 3.6 writes a few a step apart (its frictionless large_dens compaction of
+# 300 particles to 0.90: 2 of 1332, by up to 1.4e-3 R)
+HISTORY_OVERLAP_SLACK = 0.01
+
+
 def check_history_overlaps(coord: CoordFile, rows, periodic: tuple[bool, bool, bool],
-                           histc_path: str) -> None:
+                           histc_path: str) -> list[str]:
     """A _histc written with this coordinate file gives each particle pair the overlap its
-    positions give (to the digits both files keep); one that does not is another packing's."""
+    positions give (to the digits both files keep); one where more than 1 % of them differ
+    is another packing's (an error), a few that differ get a warning (returned)."""
     xyz, radii = _centres(coord)
     box = np.array(coord.box[3:]) - np.array(coord.box[:3])
     bad = []
@@ -136,10 +143,15 @@ def check_history_overlaps(coord: CoordFile, rows, periodic: tuple[bool, bool, b
         overlap = radii[r.i - 1] + radii[r.j - 1] - float(np.linalg.norm(d))
         if abs(overlap - r.delta) > 1e-3 * min(radii[r.i - 1], radii[r.j - 1]):
             bad.append((r, overlap))
-    if bad:
-        r, overlap = bad[0]
-        raise Dp3dInputError(
-            f"contact {r.i}-{r.j} has the overlap {r.delta:.6g} there, but the coordinate file "
-            f"{coord.path} gives {overlap:.6g} ({len(bad)} of {len(rows)} contacts differ): this "
-            "_histc was not written with this packing; restart from a _coordNNNN and the "
-            "_NNNN_histc of the same step (guide 2.5)", histc_path)
+    if not bad:
+        return []
+    r, overlap = bad[0]
+    if len(bad) <= HISTORY_OVERLAP_SLACK * len(rows):
+        return [f"WARNING: {histc_path}: {len(bad)} of {len(rows)} contacts have another "
+                f"overlap than the coordinate file's (contact {r.i}-{r.j}: {r.delta:.6g} "
+                f"there, {overlap:.6g} from the positions): the positions are used"]
+    raise Dp3dInputError(
+        f"contact {r.i}-{r.j} has the overlap {r.delta:.6g} there, but the coordinate file "
+        f"{coord.path} gives {overlap:.6g} ({len(bad)} of {len(rows)} contacts differ): this "
+        "_histc was not written with this packing; restart from a _coordNNNN and the "
+        "_NNNN_histc of the same step (guide 2.5)", histc_path)

@@ -43,8 +43,11 @@ inline void cut_back_slip(double *h, double kt_a, double fs_crit, double mag)
 // Hertz_Mindlin, eq. (4): T = -8 G* a delta_t with a the current contact radius (secant, as
 // printed and as dp3D 3.6 does it while the contact sticks: docs/contact_laws.md, measured);
 // sliding, |T| = mu N_Hertz along -delta_t. kt_a: 8 G* a, ft: tangential force on i (out).
+// whole_slip: delta_t keeps the whole slip while sliding, as dp3D 3.6 keeps it (a sliding
+// contact whose slip reverses goes on pushing mu N the old way until delta_t has come back
+// to mu N / (8 G* a): measured, docs/contact_laws.md); else it is cut back.
 inline void mindlin_force(double *h, const double *n, const double *vtr, double kt_a,
-                          double dt, double fs_crit, double *ft)
+                          double dt, double fs_crit, double *ft, bool whole_slip = false)
 {
   const double mag = accumulate_slip(h, n, vtr, dt);
   if (kt_a * mag <= fs_crit || mag == 0.0) {
@@ -52,7 +55,7 @@ inline void mindlin_force(double *h, const double *n, const double *vtr, double 
     return;
   }
   for (int k = 0; k < 3; k++) ft[k] = -fs_crit / mag * h[k];
-  cut_back_slip(h, kt_a, fs_crit, mag);
+  if (!whole_slip) cut_back_slip(h, kt_a, fs_crit, mag);
 }
 
 // |T| of eq. (4) for a stored delta_t of length ut: the lesser of 8 G* a ut and mu N_Hertz.
@@ -77,7 +80,7 @@ inline void coulomb_force(double *h, const double *n, const double *vtr, double 
 // when that velocity is 0), delta_t cut back as Mindlin's. h: delta_t (in/out, metres),
 // kt_a: 8 G* a, ft: force on i (out).
 inline void shear_friction_force(double *h, const double *n, const double *vtr, double kt_a,
-                                 double dt, double fs_crit, double *ft)
+                                 double dt, double fs_crit, double *ft, bool whole_slip = false)
 {
   const double mag = accumulate_slip(h, n, vtr, dt);
   if (kt_a * mag <= fs_crit || mag == 0.0) {    // sticks: Mindlin's T
@@ -88,7 +91,7 @@ inline void shear_friction_force(double *h, const double *n, const double *vtr, 
   const double *dir = v > 0.0 ? vtr : h;
   const double s = v > 0.0 ? -fs_crit / v : -fs_crit / mag;
   for (int k = 0; k < 3; k++) ft[k] = s * dir[k];
-  cut_back_slip(h, kt_a, fs_crit, mag);
+  if (!whole_slip) cut_back_slip(h, kt_a, fs_crit, mag);
 }
 
 }    // namespace dp3d

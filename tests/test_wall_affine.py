@@ -1,0 +1,62 @@
+"""Affine motion between two planes (guide 6, '# affine motion conditions:'), as dp3D 3.6
+does it: measured with dp3D_seq on the scene below (two spheres of R = 0.1 mm at z = +-1.5 R,
+not touching, between planes at z = +-4 R closing at epszdot = -1e-3, affine 1x1y1z), whose
+_coord files put the spheres at 0.375 times the planes' position at every output
+(0.148504502711 with the planes at 0.396012007228): the particles follow the planes'
+strain, about their mid-plane, without touching anything."""
+
+from __future__ import annotations
+
+import subprocess
+
+import pytest
+from conftest import BIN
+from dp3d_cases import write_case
+
+from dp3d_lmp.translators.coordfile import CoordFile, CoordObject, Particle, read_coord
+
+R = 0.1     # mm
+
+
+def two_free_spheres(folder, affine: str = "1x1y1z"):
+    coord = CoordFile(box=(-0.15, -0.15, -4 * R, 0.15, 0.15, 4 * R),
+                      particles=(Particle(1, "cu", 0.0, 0.0, -1.5 * R, R),
+                                 Particle(1, "cu", 0.0, 0.0, 1.5 * R, R)),
+                      objects=(CoordObject(0, "plane", (0.0, 0.0, 1.0, 4 * R), stress_ref=True),
+                               CoordObject(0, "plane", (0.0, 0.0, -1.0, 4 * R))))
+    write_case(folder, coord, {"# periodic conditions:": "1x1y0z",
+                               "# simulation termination:": "epsilon>=0.2000E-01",
+                               "# writing coordinate files:": "epsilon=0.5000E-02",
+                               "# affine motion conditions:": affine})
+
+
+def _run(case, *options):
+    out = subprocess.run([str(BIN / "dp3d-lmp"), str(case), *options], capture_output=True,
+                         text=True, timeout=600)
+    assert out.returncode == 0, out.stdout + out.stderr
+    return sorted((case / "output").glob("_coord[0-9]*"))
+
+
+@pytest.mark.scene
+def test_free_spheres_follow_the_closing_planes_as_dp3d_moves_them(tmp_path):
+    two_free_spheres(tmp_path / "pair")
+    coords = _run(tmp_path / "pair", "--wall-affine", "yes")
+    assert len(coords) >= 4
+    lmp_in = (tmp_path / "pair" / "output" / "lammps" / "case.lmp").read_text()
+    assert "fix dp3d_wall_affine_z all dp3d/wall_affine dp3d_obj3 dp3d_obj4 z" in lmp_in
+    for path in coords[1:]:
+        c = read_coord(path)
+        top = c.box[5]                        # the planes are the box of a walled axis
+        assert top < 4 * R                    # they have closed in
+        for p, z0 in zip(c.particles, (-1.5 * R, 1.5 * R), strict=True):
+            assert p.z == pytest.approx(z0 / (4 * R) * top, rel=1e-9)   # 0.375 of the plane's
+
+
+@pytest.mark.scene
+def test_without_affine_motion_on_z_or_by_default_they_stay(tmp_path):
+    for name, affine, options in (("no_z", "1x1y0z", ("--wall-affine", "yes")),
+                                  ("default", "1x1y1z", ())):
+        two_free_spheres(tmp_path / name, affine)
+        last = read_coord(_run(tmp_path / name, *options)[-1])
+        assert last.box[5] < 4 * R
+        assert [p.z for p in last.particles] == pytest.approx([-1.5 * R, 1.5 * R], rel=1e-12)
