@@ -1,6 +1,7 @@
 """The unloading exercise of guide 2.7 in dp3D 3.6 and in dp3d-lmp, from a large_dens run.
 
     python benchmarks/unload_large_dens.py WORK [--dp3d-dir DIR] [--stop -50.E+06]
+        [--reload-to 0.95] [--png FILE]
 
 WORK is the folder of `benchmarks/compare_dp3d_large_dens.py` (its with/dp3d and with/lmp
 runs of the release's large_dens case to 0.90, each with its last _coordNNNN and
@@ -10,7 +11,9 @@ tensile strain rate epszdot=0.1000E-04 until sigzz>=-50.E+06; the contact histor
 with it (`cloud_histc`; dp3D reads it as dp3d-lmp does). Three unloadings run: dp3D from
 its own state, dp3d-lmp from its own, and dp3d-lmp from dp3D's (its dp3D 3.6 _histc). Prints
 sigma_zz against the axial strain for each: an elastic unloading is a straight line whose
-slope is the compact's unloading modulus, and the run stops at -50 MPa.
+slope is the compact's unloading modulus, and the run stops at -50 MPa. Then the
+guide's second exercise: each unloaded state is reloaded at epszdot=-0.1000E-04 to
+density>=0.95 (--reload-to), and --png draws both stages.
 """
 
 from __future__ import annotations
@@ -27,8 +30,10 @@ sys.path.insert(0, str(HERE))
 from compare_dp3d import set_in_class  # noqa: E402
 
 
-def unloading_case(src: Path, state: Path, folder: Path, stop: str) -> None:
-    """folder: the exercise's case from the run in state (its last _coord and _histc)."""
+def restart_case(src: Path, state: Path, folder: Path, stop: str, rate: str) -> None:
+    """folder: a case from the last _coord and _histc of the run in state (its output
+    folder), the packing's initial densities, and the source input with the termination
+    stop and the axial strain rate rate."""
     coords = sorted(p for p in state.glob("_coord*") if p.name[6:].isdigit())
     last = coords[-1]
     folder.mkdir(parents=True)
@@ -37,10 +42,23 @@ def unloading_case(src: Path, state: Path, folder: Path, stop: str) -> None:
     shutil.copy(src / "pack_voronoi_dens", folder / "cloud_voronoi_dens")
     text = (src / "input_dp3D").read_bytes().decode("latin-1")
     text = set_in_class(text, "coordinate file", ["cloud"])
-    text = set_in_class(text, "simulation termination", [f"sigzz>={stop}"])
+    text = set_in_class(text, "simulation termination", [stop])
     text = set_in_class(text, "writing output files", ["epsilon=0.5000E-03"])
-    text = text.replace("epszdot=-0.1000E-03", "epszdot=0.1000E-04")
+    text = text.replace("epszdot=-0.1000E-03", f"epszdot={rate}")
     (folder / "input_dp3D").write_bytes(text.encode("latin-1"))
+
+
+def run_case(case: Path, is_dp3d: bool, dp3d_dir: Path) -> Path:
+    """Runs the case in its code; returns the folder of its outputs."""
+    if is_dp3d:
+        (case / "log").write_text("start\n")
+        env = dict(os.environ, PATH=f"{dp3d_dir}:{os.environ.get('PATH', '')}")
+        subprocess.run(f"ulimit -s unlimited; {dp3d_dir / 'dp3D_seq'} > out.txt 2>&1",
+                       shell=True, cwd=case, check=True, env=env)
+        return case
+    subprocess.run([str(Path(sys.executable).parent / "dp3d-lmp"), str(case)],
+                   check=True, capture_output=True)
+    return case / "output"
 
 
 # dp3D 3.6 prints C4epsz as (1 + the cylinders along z) times the strain (docs/outputs.md,
@@ -69,6 +87,8 @@ def main() -> int:
     ap.add_argument("work", type=Path)
     ap.add_argument("--dp3d-dir", type=Path, default=Path("/work/dp3d_release/dp3D"))
     ap.add_argument("--stop", default="-50.E+06")
+    ap.add_argument("--reload-to", default="0.95", help="the reloading's end density")
+    ap.add_argument("--png", type=Path)
     a = ap.parse_args()
     src, out = a.work / "with" / "src", a.work / "unload"
     if out.exists():
@@ -79,21 +99,40 @@ def main() -> int:
     curves = {}
     for name, (state, is_dp3d) in runs.items():
         case = out / name.replace(" ", "_")
-        unloading_case(src, state, case, a.stop)
-        if is_dp3d:
-            (case / "log").write_text("start\n")
-            env = dict(os.environ, PATH=f"{a.dp3d_dir}:{os.environ.get('PATH', '')}")
-            subprocess.run(f"ulimit -s unlimited; {a.dp3d_dir / 'dp3D_seq'} > out.txt 2>&1",
-                           shell=True, cwd=case, check=True, env=env)
-            curves[name] = curve(case, True)
-        else:
-            subprocess.run([str(Path(sys.executable).parent / "dp3d-lmp"), str(case)],
-                           check=True, capture_output=True)
-            curves[name] = curve(case / "output", False)
-    for name, pts in curves.items():
-        (e0, s0), (e1, s1) = pts[0], pts[-1]
-        print(f"{name:24s} sigma_zz {s0:9.2f} -> {s1:8.2f} MPa over eps_zz {e0:.5f} -> "
-              f"{e1:.5f}: slope {(s1 - s0) / (e1 - e0) / 1e3:8.2f} GPa, {len(pts)} rows")
+        restart_case(src, state, case, f"sigzz>={a.stop}", "0.1000E-04")
+        unloaded = run_case(case, is_dp3d, a.dp3d_dir)
+        # guide 2.7's second exercise: reload from the unloading's last state
+        again = case / "reload"
+        restart_case(src, unloaded, again, f"density>={a.reload_to}", "-0.1000E-04")
+        reloaded = run_case(again, is_dp3d, a.dp3d_dir)
+        unload, reload = curve(unloaded, is_dp3d), curve(reloaded, is_dp3d)
+        end = unload[-1][0]
+        curves[name] = (unload, [(end + e, sig) for e, sig in reload])
+    for name, (unload, reload) in curves.items():
+        (e0, s0), (e1, s1) = unload[0], unload[-1]
+        print(f"{name:24s} unloading: sigma_zz {s0:9.2f} -> {s1:8.2f} MPa over eps_zz "
+              f"{e0:.5f} -> {e1:.5f}: slope {(s1 - s0) / (e1 - e0) / 1e3:8.2f} GPa")
+        (e2, s2), (e3, s3) = reload[0], reload[-1]
+        print(f"{'':24s} reloading: sigma_zz {s2:9.2f} -> {s3:8.2f} MPa over eps_zz "
+              f"{e2:.5f} -> {e3:.5f}; back at the start's stress at eps_zz "
+              f"{next((e for e, sig in reload if sig <= s0), float('nan')):.5f}")
+    if a.png:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots(figsize=(7, 4.5))
+        for (name, (unload, reload)), color in zip(curves.items(), ("k", "C0", "C1"),
+                                                   strict=True):
+            ax.plot([e for e, _ in unload], [-s for _, s in unload], color=color, label=name)
+            ax.plot([e for e, _ in reload], [-s for _, s in reload], color=color, ls="--")
+        ax.set_xlabel("axial strain from the state at 0.90 (true, tension positive)")
+        ax.set_ylabel("axial stress, compression (MPa)")
+        ax.set_title("guide 2.7: unloading to 50 MPa (solid), reloading to "
+                     f"{a.reload_to} (dashed)")
+        ax.legend(fontsize=8)
+        ax.grid(alpha=0.3)
+        fig.tight_layout()
+        fig.savefig(a.png, dpi=110)
     return 0
 
 
