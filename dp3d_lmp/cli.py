@@ -111,6 +111,11 @@ def _parser() -> argparse.ArgumentParser:
                         help="what delta_t keeps while a contact slides (Hertz_Mindlin, "
                              "shear): elastic (cut back to mu N/(8 G* a), default) or whole "
                              "(the whole slip, as dp3D 3.6); docs/contact_laws.md")
+        sp.add_argument("--object-slip", choices=("particle", "affine"), default="particle",
+                        help="the slip of a particle against an object (friction): particle "
+                             "(its velocity and the affine field's, default) or affine (the "
+                             "affine field's alone, as dp3D 3.6 measured); "
+                             "docs/contact_laws.md")
         sp.add_argument("--wall-affine", choices=("yes", "no"), default="no",
                         help="the particles' affine motion along an affine axis between two "
                              "planes: yes (as dp3D 3.6 moves them, measured) or no (the "
@@ -262,7 +267,7 @@ def _plastic(args: argparse.Namespace) -> dict[str, str]:
     return {"prefactor": args.plastic_prefactor, "sigma_mixing": args.sigma_mixing,
             "large_dens_slope": args.large_dens_slope, "time_step": args.time_step,
             "mass_scaling": args.mass_scaling, "tangential_slip": args.tangential_slip,
-            "wall_affine": args.wall_affine}
+            "wall_affine": args.wall_affine, "object_slip": args.object_slip}
 
 
 # the rank variables of the MPI launchers (MPICH/Hydra, Open MPI, PMIx)

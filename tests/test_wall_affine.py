@@ -60,3 +60,4 @@ def test_without_affine_motion_on_z_or_by_default_they_stay(tmp_path):
         last = read_coord(_run(tmp_path / name, *options)[-1])
         assert last.box[5] < 4 * R
         assert [p.z for p in last.particles] == pytest.approx([-1.5 * R, 1.5 * R], rel=1e-12)
+
