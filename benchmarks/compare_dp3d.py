@@ -105,7 +105,8 @@ def run_dp3d_once(example: Path, folder: Path, dp3d_dir: Path, end_density: floa
 
 
 def run_lmp(case: Path, out: Path, cores: int = 1, time_step: str = "dp3d",
-            mass_scaling: str = "pressure", tangential_slip: str = "elastic") -> float:
+            mass_scaling: str = "pressure", tangential_slip: str = "elastic",
+            object_slip: str = "particle", wall_affine: str = "no") -> float:
     exe = Path(sys.executable).parent / "dp3d-lmp"
     t0 = time.perf_counter()
     env = dict(os.environ, OMP_NUM_THREADS="1")
@@ -115,7 +116,8 @@ def run_lmp(case: Path, out: Path, cores: int = 1, time_step: str = "dp3d",
     subprocess.run([*launch, str(exe), str(case), "--out", str(out), "--overwrite",
                     "--plastic-prefactor", "storakers", "--sigma-mixing", "storakers",
                     "--time-step", time_step, "--mass-scaling", mass_scaling,
-                    "--tangential-slip", tangential_slip], check=True,
+                    "--tangential-slip", tangential_slip, "--object-slip", object_slip,
+                    "--wall-affine", wall_affine], check=True,
                    env=env, stdout=subprocess.DEVNULL)
     return time.perf_counter() - t0
 
@@ -226,6 +228,8 @@ def main() -> None:
                     help="dp3d-lmp's --mass-scaling")
     ap.add_argument("--tangential-slip", default="elastic",
                     help="dp3d-lmp's --tangential-slip")
+    ap.add_argument("--object-slip", default="particle", help="dp3d-lmp's --object-slip")
+    ap.add_argument("--wall-affine", default="no", help="dp3d-lmp's --wall-affine")
     ap.add_argument("--reuse-dp3d", action="store_true",
                     help="reuse the dp3D runs of an earlier call with the same WORK")
     args = ap.parse_args()
@@ -241,7 +245,8 @@ def main() -> None:
                                args.reuse_dp3d)
         lmp_case = prepare(example, base / "case", args.end_density)
         t_lmp = run_lmp(lmp_case, base / "lmp", time_step=args.time_step,
-                        mass_scaling=args.mass_scaling, tangential_slip=args.tangential_slip)
+                        mass_scaling=args.mass_scaling, tangential_slip=args.tangential_slip,
+                        object_slip=args.object_slip, wall_affine=args.wall_affine)
         ref, ours = dp3d_curves(dp3d_case), lmp_curves(base / "lmp")
         curves = [ref, ours]
         noise = None
@@ -261,7 +266,7 @@ def main() -> None:
                                 args.dp3d_dir, n)
             t_lmp_n = run_lmp(prepare(example, base / f"case_{n}", args.end_density),
                               base / f"lmp_{n}", n, args.time_step, args.mass_scaling,
-                              args.tangential_slip)
+                              args.tangential_slip, args.object_slip, args.wall_affine)
             parallel.append((name, n, t_dp3d_n, t_lmp_n))
             print(f"{name:18s} wall time on {n} cores: {dp3d_executable(n)} {t_dp3d_n:.1f} s, "
                   f"mpirun -np {n} dp3d-lmp {t_lmp_n:.1f} s (ratio {t_dp3d_n / t_lmp_n:.2f})")

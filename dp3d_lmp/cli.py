@@ -111,11 +111,12 @@ def _parser() -> argparse.ArgumentParser:
                         help="what delta_t keeps while a contact slides (Hertz_Mindlin, "
                              "shear): elastic (cut back to mu N/(8 G* a), default) or whole "
                              "(the whole slip, as dp3D 3.6); docs/contact_laws.md")
-        sp.add_argument("--object-slip", choices=("particle", "affine"), default="particle",
+        sp.add_argument("--object-slip", choices=("particle", "affine", "affine-planes"),
+                        default="particle",
                         help="the slip of a particle against an object (friction): particle "
-                             "(its velocity and the affine field's, default) or affine (the "
-                             "affine field's alone, as dp3D 3.6 measured); "
-                             "docs/contact_laws.md")
+                             "(its velocity and the affine field's, default), affine (the "
+                             "affine field's alone, as dp3D 3.6 against planes, measured) or "
+                             "affine-planes (that against planes only); docs/contact_laws.md")
         sp.add_argument("--wall-affine", choices=("yes", "no"), default="no",
                         help="the particles' affine motion along an affine axis between two "
                              "planes: yes (as dp3D 3.6 moves them, measured) or no (the "

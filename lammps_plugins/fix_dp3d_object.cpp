@@ -47,6 +47,10 @@ static constexpr int HISTORY_CAPACITY = 6;
 //     cylinder parallel to W) rotate about that axis by |W| t, a plane normal to W keeps
 //     its place; the surface moves at W x (x - P).
 //   Every motion is integrated exactly: X(t) = X(t0) exp(rate (t - t0)).
+// 'slip particle|affine': the slip of a particle against the object counts its velocity
+//   (particle, the default) or leaves its own tangential velocity out, keeping the affine
+//   field's and the surface's (affine, as dp3D 3.6 does against planes, measured:
+//   docs/contact_laws.md).
 // 'area NAME': the equal-style variable v_NAME is the area A of the stress below (the
 //   translator gives the packing's cross-section, or a cylinder's side).
 // 'control S SREF G [pid KI KD TAU]' (guide 4.5, stress_ref): after each step VR is set so
@@ -70,7 +74,8 @@ FixDp3dObject::FixDp3dObject(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), kind(PLANE), size0(0.0), inside(0), t0(0.0), object_type(0), axis(-1),
     pair(nullptr), nhistory(HISTORY_CAPACITY), history(nullptr), nmax_history(0), reduced(0),
     maxlocal(0), area_ivar(-1), controlled(0), target(0.0), sref(1.0), gain(1.0), rate0(0.0),
-    pid(0), ki(0.0), kd(0.0), tau(1.0), t_ref(0.0), growth_ref(1.0), control_started(0), leader(nullptr)
+    pid(0), ki(0.0), kd(0.0), tau(1.0), t_ref(0.0), growth_ref(1.0), control_started(0), leader(nullptr),
+    slip_affine(0)
 {
   if (narg < 9) error->all(FLERR, "fix dp3d/object: expected 'plane|sphere|cylinder ...'");
   for (int k = 0; k < 3; k++) vec[k] = point[k] = spin[k] = follow_velocity[k] = follow_rate[k] = 0.0;
@@ -118,6 +123,12 @@ FixDp3dObject::FixDp3dObject(LAMMPS *lmp, int narg, char **arg) :
     if (strcmp(arg[iarg], "rate") == 0) {
       for (int k = 0; k < 4; k++) rate[k] = num(iarg + 1 + k);
       iarg += 5;
+    } else if (strcmp(arg[iarg], "slip") == 0 && iarg + 1 < narg) {
+      slip_affine = strcmp(arg[iarg + 1], "affine") == 0;
+      if (!slip_affine && strcmp(arg[iarg + 1], "particle") != 0)
+        error->all(FLERR, "fix dp3d/object: slip must be particle or affine, found '{}'",
+                   arg[iarg + 1]);
+      iarg += 2;
     } else if (strcmp(arg[iarg], "history_file") == 0 && iarg + 1 < narg) {
       history_file = arg[iarg + 1];
       iarg += 2;
@@ -429,6 +440,10 @@ void FixDp3dObject::post_force(int vflag)
       for (int k = 0; k < 3; k++) xs[k] = x[i][k] - n_in[k] * (rp - delta);
       orbit_velocity(xs, w);
       for (int k = 0; k < 3; k++) v_obj[k] += w[k];
+    }
+    if (slip_affine) {    // the particle's own tangential velocity left out of the slip
+      const double vn = dp3d::dot3(atom->v[i], n_in);
+      for (int k = 0; k < 3; k++) v_obj[k] += atom->v[i][k] - vn * n_in[k];
     }
     double fc[3], tq[3], a;
     int status;

@@ -60,6 +60,7 @@ class FixDp3dObject : public Fix {
   int nmax_history;
   // this rank's force on the object (3), contacts, normal push, contacts loading and
   // unloading plastically
+  int slip_affine;    // 'slip affine': the slip leaves the particle's own velocity out
   static constexpr int NTOTALS = 7;
   double local[NTOTALS];
   double total[NTOTALS];

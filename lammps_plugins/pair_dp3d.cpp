@@ -145,11 +145,11 @@ void PairDp3d::allocate()
 
 // pair_style dp3d [affine yes|no] [no_elasticity yes|no] [prefactor printed|storakers]
 //     [history_file PATH] [rot_elast_only yes|no] [material_stress yes|no]
-//     [particle_stress yes|no] [slip whole|elastic] [object_slip particle|affine]
+//     [particle_stress yes|no] [slip whole|elastic]
 void PairDp3d::settings(int narg, char **arg)
 {
   affine = no_elasticity = prefactor_storakers = rot_elast_only = material_stress = 0;
-  whole_slip = object_slip_affine = 0;
+  whole_slip = 0;
   particle_stress = 0;
   int iarg = 0;
   while (iarg < narg) {
@@ -177,14 +177,6 @@ void PairDp3d::settings(int narg, char **arg)
         error->all(FLERR, "pair_style dp3d: slip must be whole or elastic, found '{}'",
                    arg[iarg + 1]);
       iarg += 2;
-    } else if (strcmp(arg[iarg], "object_slip") == 0 && iarg + 1 < narg) {
-      // the slip of a particle against an object: its velocity with the affine field's
-      // (particle, the default), or the affine field's alone (affine, as dp3D 3.6)
-      object_slip_affine = strcmp(arg[iarg + 1], "affine") == 0;
-      if (!object_slip_affine && strcmp(arg[iarg + 1], "particle") != 0)
-        error->all(FLERR, "pair_style dp3d: object_slip must be particle or affine, found '{}'",
-                   arg[iarg + 1]);
-      iarg += 2;
     } else if (strcmp(arg[iarg], "history_file") == 0 && iarg + 1 < narg) {
       history_file = arg[iarg + 1];
       history_pending = true;
@@ -198,7 +190,7 @@ void PairDp3d::settings(int narg, char **arg)
       error->all(FLERR, "pair_style dp3d: unknown argument '{}' (expected: affine yes|no, "
                  "no_elasticity yes|no, prefactor printed|storakers, history_file PATH, "
                  "rot_elast_only yes|no, material_stress yes|no, particle_stress yes|no, "
-                 "slip whole|elastic, object_slip particle|affine)",
+                 "slip whole|elastic)",
                  arg[iarg]);
     }
   }
@@ -864,9 +856,7 @@ double PairDp3d::object_contact_law(int i, int jtype, const double *n, double de
   double **v = atom->v, **omega = atom->omega;
   double vr[3], wr[3], wxn[3] = {0.0, 0.0, 0.0};
   for (int k = 0; k < 3; k++) {
-    // object_slip affine: the particle's own velocity is left out (dp3D 3.6, measured:
-    // docs/contact_laws.md), only the affine field's below and the object's surface move
-    vr[k] = (object_slip_affine ? 0.0 : v[i][k]) - v_obj[k];
+    vr[k] = v[i][k] - v_obj[k];
     // the particle also moves with the box's affine field about its centre (fix dp3d/box
     // remaps positions, not velocities): the wall sees that slip too
     if (affine)

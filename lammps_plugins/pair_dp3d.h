@@ -82,7 +82,6 @@ class PairDp3d : public Pair {
   int rot_elast_only;        // non-elastic contacts neither see nor drive rotations
   int whole_slip;            // sliding keeps the whole slip in delta_t (dp3D 3.6), or cuts it
                              // back (laws/tangential.h)
-  int object_slip_affine;    // the slip against objects leaves the particle's velocity out
   int material_stress;       // tally the per-material stress of eq. (64) on energy steps
   int particle_stress;       // tally each particle's branch virial on energy steps
   int nmax_particle;         // rows of particle_virial

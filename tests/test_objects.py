@@ -50,15 +50,15 @@ def test_hertz_against_a_plane():
 @pytest.mark.parametrize("object_slip", ["particle", "affine"])
 def test_a_particle_sliding_along_a_plane_with_or_without_its_own_velocity(object_slip):
     """Mindlin against a plane, the particle moving along it at v (no integrator: only the
-    contact history evolves). pair_style dp3d object_slip particle (default): the slip is
-    v dt per step, T = 8 G* a v dt n. object_slip affine (dp3D 3.6, measured: two spheres
+    contact history evolves). fix dp3d/object slip particle (default): the slip is
+    v dt per step, T = 8 G* a v dt n. slip affine (dp3D 3.6, measured: two spheres
     that slid 1.1e-3 mm along a plane left its _histc's delta_t at 3.5e-7 mm) leaves the
     particle's own velocity out: no slip, T = 0 (the plane moves along its normal only)."""
     gs, mu, delta, v, dt, n = 3.0e10, 0.3, 1e-6, 1e-3, 1e-9, 7
     lmp = sphere_scene([(2, 0.0, 0.0, delta - R, 2 * R)],
                        [f"pair_coeff * * hertz {ESTAR!r} mindlin {gs!r} {mu!r}"],
-                       types=2, pair_style=f"dp3d object_slip {object_slip}",
-                       after=["fix wall all dp3d/object plane 0 0 1 0.0 1",
+                       types=2,
+                       after=[f"fix wall all dp3d/object plane 0 0 1 0.0 1 slip {object_slip}",
                               f"timestep {dt!r}", "velocity all set 0 0 0",
                               f"set atom 1 vx {v!r}"])
     try:

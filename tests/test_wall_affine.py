@@ -61,3 +61,28 @@ def test_without_affine_motion_on_z_or_by_default_they_stay(tmp_path):
         assert last.box[5] < 4 * R
         assert [p.z for p in last.particles] == pytest.approx([-1.5 * R, 1.5 * R], rel=1e-12)
 
+
+
+def test_object_slip_words_go_to_the_objects_it_names(tmp_path):
+    """--object-slip affine: 'slip affine' on every object's fix; affine-planes: on the
+    planes only (the cylinder keeps the particle's velocity); with friction only."""
+    from dp3d_lmp.translators.coordfile import read_coord as read
+    from dp3d_lmp.translators.input_dp3d import parse_input_dp3d
+    from dp3d_lmp.translators.lammps_input import translate
+
+    coord = CoordFile(box=(-0.3, -0.3, -0.18, 0.3, 0.3, 0.18),
+                      particles=(Particle(1, "cu", 0.0, 0.0, -0.08, R),
+                                 Particle(1, "cu", 0.0, 0.0, 0.08, R)),
+                      objects=(CoordObject(0, "plane", (0.0, 0.0, 1.0, 0.18), stress_ref=True),
+                               CoordObject(0, "plane", (0.0, 0.0, -1.0, 0.18)),
+                               CoordObject(0, "cylin", (0.0, 0.0, 1.0, 0.3),
+                                           axis_point=(0.0, 0.0, 0.0))))
+    for mu, slip, expected in (("0.3", "affine", 3), ("0.3", "affine-planes", 2),
+                               ("0.3", "particle", 0), ("0.", "affine", 0)):
+        case = write_case(tmp_path / f"{slip}_{mu}", coord, {
+            "# friction parameters:": f"frict(1,1)={mu}\nfrict(0,1)={mu}"}, name="pair")
+        tr = translate(parse_input_dp3d(case / "input_dp3D"), read(case / "pair"), case,
+                       plastic_options={"object_slip": slip})
+        fixes = [ln for ln in tr.case_lmp.splitlines() if "dp3d/object" in ln]
+        assert sum(ln.endswith(" slip affine") or " slip affine " in ln
+                   for ln in fixes) == expected, (slip, mu)

@@ -536,8 +536,7 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         "pair_style dp3d" + (" affine yes" if any(rates) and _has_friction(laws) else "")
         + _plastic_style(case, plastic_options)
         + _slip_style(laws, plastic_options.get("tangential_slip", "elastic"))
-        + (" object_slip affine" if plastic_options.get("object_slip") == "affine"
-           and planes and _has_friction(laws) else "")
+
         + (" history_file ${dp3d_dir}/contact_history.si" if restart_history else "")
         + (" material_stress yes" if len(material_stress_columns(coord)) else "")
         # the per-particle stress columns of the _coord files (guide 3.1.30, eq. 61), and
@@ -593,6 +592,7 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
                 *[f"variable dp3d_area_{p.number} equal {areas[p.fix_id]}" for p in planes
                   if p.fix_id in areas],
                 *[p.command + (f" area dp3d_area_{p.number}" if p.fix_id in areas else "")
+                  + _object_slip(p, plastic_options.get("object_slip", "particle"), laws)
                   for p in planes]]
         if plastic_options.get("wall_affine", "no") == "yes":
             wall_affine = wall_affine_commands(planes, case.affine, object_controlled)
@@ -820,6 +820,13 @@ def _plastic_style(case: Case, options: dict[str, str]) -> str:
 def _slip_style(laws: dict[tuple[int, int], str], slip: str) -> str:
     """pair_style dp3d's slip words: what delta_t keeps while a contact slides."""
     return " slip whole" if slip == "whole" and _has_friction(laws) else ""
+
+
+def _object_slip(o: ObjectFix, slip: str, laws: dict[tuple[int, int], str]) -> str:
+    """fix dp3d/object's slip words (--object-slip): affine leaves the particle's own
+    velocity out of its slip against every object, affine-planes against the planes."""
+    affine = slip == "affine" or (slip == "affine-planes" and o.kind == "plane")
+    return " slip affine" if affine and _has_friction(laws) else ""
 
 
 def _reference_stress(case: Case, reference: ReferenceVolume | None) -> bool:
