@@ -1,7 +1,8 @@
 """Both halves of the guide's Fig. 10 (2.7, large_dens) in dp3D 3.6 and in dp3d-lmp.
 
     python benchmarks/compare_dp3d_large_dens.py RELEASE [--particles 300 | --release-packing]
-        [--end-density 0.90] [--work DIR] [--png FILE]
+        [--end-density 0.90] [--work DIR] [--png FILE] [--object-slip particle]
+        [--wall-affine no]
 
 RELEASE is a checkout of dp3D's public release (its dp3D/ and dp3D_examples/ folders). The
 release's large_dens input_dp3D is copied (never written to) and edited in the copy: our
@@ -94,6 +95,8 @@ def main() -> int:
     ap.add_argument("--cases", default="with,without",
                     help="which halves to run (comma-separated); the PNG also shows a half "
                          "run earlier in the same --work folder")
+    ap.add_argument("--object-slip", default="particle", help="dp3d-lmp's --object-slip")
+    ap.add_argument("--wall-affine", default="no", help="dp3d-lmp's --wall-affine")
     a = ap.parse_args()
     cases = [c for c in a.cases.split(",") if c]
     if not set(cases) <= {"with", "without"}:
@@ -112,7 +115,8 @@ def main() -> int:
         make_case(src, a.release, a.particles, a.end_density, with_ld, a.release_packing)
         shutil.copytree(src, a.work / case / "dp3d")
         t_dp3d = run_dp3d(a.work / case / "dp3d", a.release / "dp3D")
-        t_lmp = run_lmp(src, a.work / case / "lmp")
+        t_lmp = run_lmp(src, a.work / case / "lmp", object_slip=a.object_slip,
+                        wall_affine=a.wall_affine)
         love = dp3d_curves(a.work / case / "dp3d")
         ref, ours = dp3d_wall_curves(a.work / case / "dp3d"), lmp_curves(a.work / case / "lmp")
         curves[case] = (ref, ours)
