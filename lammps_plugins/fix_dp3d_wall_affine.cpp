@@ -54,10 +54,10 @@ void FixDp3dWallAffine::gap_at(double t, double &mid, double &gap) const
 void FixDp3dWallAffine::set_affine_rate(double t)
 {
   const double dt = update->dt;
-  double mid0, gap0, mid1, gap1;
-  gap_at(t, mid0, gap0);
-  gap_at(t + dt, mid1, gap1);
-  domain->h_rate[axis] = (gap1 / gap0 - 1.0) / dt * domain->h[axis];
+  double mid, gap_now, gap_next;
+  gap_at(t, mid, gap_now);
+  gap_at(t + dt, mid, gap_next);
+  domain->h_rate[axis] = (gap_next / gap_now - 1.0) / dt * domain->h[axis];
   domain->h_ratelo[axis] = -0.5 * domain->h_rate[axis];
 }
 

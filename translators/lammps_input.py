@@ -536,7 +536,6 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         "pair_style dp3d" + (" affine yes" if any(rates) and _has_friction(laws) else "")
         + _plastic_style(case, plastic_options)
         + _slip_style(laws, plastic_options.get("tangential_slip", "elastic"))
-
         + (" history_file ${dp3d_dir}/contact_history.si" if restart_history else "")
         + (" material_stress yes" if len(material_stress_columns(coord)) else "")
         # the per-particle stress columns of the _coord files (guide 3.1.30, eq. 61), and

@@ -271,6 +271,11 @@ def walled_lengths(planes: list[ObjectFix]) -> dict[int, str]:
     return lengths
 
 
+def holder_cylinders(objects: Sequence[ObjectFix]) -> list[ObjectFix]:
+    """The cylinders that hold the particles (inside them)."""
+    return [c for c in objects if c.kind == "cylinder" and c.sign > 0]
+
+
 def packing_frame(objects: list[ObjectFix], box: list[float],
                   spheres: Sequence[tuple[float, float, float, float]] = ()) -> Packing:
     """The packing's mid-points, lengths and volume (box: xlo ylo zlo xhi yhi zhi, m;
@@ -295,7 +300,7 @@ def packing_frame(objects: list[ObjectFix], box: list[float],
         len0[axis] = up.size0 + down.size0
     volume = "*".join(lengths)
     vol0 = len0[0] * len0[1] * len0[2]
-    holders = [p for p in objects if p.kind == "cylinder" and p.sign > 0]
+    holders = holder_cylinders(objects)
     if len(holders) > 1:
         raise NotSupportedYet("not supported yet: several cylinders holding the particles")
     commands: list[str] = []
@@ -349,9 +354,8 @@ def wall_affine_commands(planes: list[ObjectFix], affine: tuple[bool, bool, bool
 def bounded_axes(objects: list[ObjectFix]) -> tuple[int, ...]:
     """Axes that objects load instead of the box: between two planes, across a cylinder."""
     axes = set(walled_lengths(objects))
-    for c in objects:
-        if c.kind == "cylinder" and c.sign > 0:
-            axes.update(k for k in range(3) if k != c.axis)
+    for c in holder_cylinders(objects):
+        axes.update(k for k in range(3) if k != c.axis)
     return tuple(sorted(axes))
 
 

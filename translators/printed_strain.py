@@ -19,13 +19,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-from .objects import ObjectFix
-
-AXES = "xyz"
-
-
-def holder_cylinders(objects: Sequence[ObjectFix]) -> list[ObjectFix]:
-    return [c for c in objects if c.kind == "cylinder" and c.sign > 0]
+from .objects import AXES, ObjectFix, holder_cylinders
 
 
 def is_fixed(c: ObjectFix, rates: Sequence[float], controlled: set[int]) -> bool:
