@@ -21,9 +21,8 @@
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
-// room for the longest contact history of pair dp3d: 3 tangential + delta_max + flag,
-// + N_1 under large_dens
-static constexpr int HISTORY_CAPACITY = 6;
+// room for the longest contact history of pair dp3d: every value of laws/contact_state.h
+static constexpr int HISTORY_CAPACITY = dp3d::HISTORY_CAPACITY;
 
 // fix ID group dp3d/object plane NX NY NZ R TYPE [rate VX VY VZ VR]
 // fix ID group dp3d/object sphere CX CY CZ RS TYPE [rate VX VY VZ VR]
@@ -74,9 +73,9 @@ FixDp3dObject::FixDp3dObject(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), kind(PLANE), size0(0.0), inside(0), t0(0.0), object_type(0), axis(-1),
     pair(nullptr), nhistory(HISTORY_CAPACITY), history(nullptr), nmax_history(0), reduced(0),
     maxlocal(0), area_ivar(-1), controlled(0), target(0.0), sref(1.0), gain(1.0), rate0(0.0),
-    pid(0), ki(0.0), kd(0.0), tau(1.0), t_ref(0.0), growth_ref(1.0), control_started(0), leader(nullptr),
-    slip_affine(0)
+    pid(0), ki(0.0), kd(0.0), tau(1.0), t_ref(0.0), growth_ref(1.0), control_started(0), leader(nullptr)
 {
+  slip_affine = 0;
   if (narg < 9) error->all(FLERR, "fix dp3d/object: expected 'plane|sphere|cylinder ...'");
   for (int k = 0; k < 3; k++) vec[k] = point[k] = spin[k] = follow_velocity[k] = follow_rate[k] = 0.0;
   orbiting = 0;
@@ -351,13 +350,14 @@ void FixDp3dObject::apply_history_file()
     if (got < PairDp3d::HISTORY_FILE_VALUES - 1)
       error->one(FLERR, "fix dp3d/object: history_file row '{}': expected tag h_x h_y h_z "
                  "delta_max flag [N_1]", utils::trim(line));
-    if (got < pair->history_size())
+    const dp3d::HistoryLayout &layout = pair->history_layout();
+    if (layout.has(dp3d::BOND_FORCE) && got < PairDp3d::HISTORY_FILE_VALUES)
       error->one(FLERR, "fix dp3d/object: history_file row '{}' holds {} values; large_dens "
                  "keeps {} (h_x h_y h_z delta_1 flag N_1)", utils::trim(line), got,
-                 pair->history_size());
+                 PairDp3d::HISTORY_FILE_VALUES);
     const int i = atom->map((tagint) tag);
     if (i < 0 || i >= atom->nlocal) continue;    // another rank's particle
-    for (int k = 0; k < PairDp3d::HISTORY_FILE_VALUES && k < nhistory; k++) history[i][k] = v[k];
+    layout.from_file_row(v, PairDp3d::HISTORY_FILE_VALUES, false, history[i]);
   }
   fclose(fp);
   history_file.clear();
@@ -385,7 +385,7 @@ void FixDp3dObject::post_force(int vflag)
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const double rp = radius[i];
-    double n_in[3];          // unit normal from the object to the particle centre
+    double n_in[3] = {0.0, 0.0, 0.0};    // unit normal from the object to the particle centre
     double delta, rstar, v_obj[3];
     if (kind == PLANE) {
       const double gap = size - dp3d::dot3(vec, x[i]);
@@ -447,14 +447,21 @@ void FixDp3dObject::post_force(int vflag)
     }
     double fc[3], tq[3], a;
     int status;
-    const double fn = pair->object_contact(i, object_type, n_in, delta, rstar, v_obj, history[i],
-                                           dt_history, fc, tq, status, a);
+    const dp3d::Contact c = dp3d::object_contact(n_in, delta, rstar, rp);
+    const double fn = pair->object_contact(i, object_type, c, v_obj, history[i], dt_history, fc,
+                                           tq, status, a);
     double ft[3];
     for (int k = 0; k < 3; k++) ft[k] = fc[k] - fn * n_in[k];
     const double *h = history[i];
+    const dp3d::HistoryLayout &hl = pair->history_layout();
     const double row[LOCAL_COLUMNS] = {(double) atom->tag[i], delta, a, fn, dp3d::len3(ft),
-                                       (double) status, h[0], h[1], h[2], h[3], h[4],
-                                       h[5]};    // h[5]: N_1 under large_dens, else 0
+                                       (double) status,
+                                       hl.get(h, dp3d::TANGENTIAL_SLIP, 0),
+                                       hl.get(h, dp3d::TANGENTIAL_SLIP, 1),
+                                       hl.get(h, dp3d::TANGENTIAL_SLIP, 2),
+                                       hl.get(h, dp3d::LARGEST_OVERLAP),
+                                       hl.get(h, dp3d::CONTACT_FLAG),
+                                       hl.get(h, dp3d::BOND_FORCE)};
     rows.insert(rows.end(), row, row + LOCAL_COLUMNS);
     for (int k = 0; k < 3; k++) {
       f[i][k] += fc[k];
@@ -466,8 +473,7 @@ void FixDp3dObject::post_force(int vflag)
     if (status == PairDp3d::PLASTIC_LOADING) local[5] += 1.0;
     if (status == PairDp3d::PLASTIC_UNLOADING) local[6] += 1.0;
     if (vflag_global) {
-      const double arm = rp - 0.5 * delta;
-      const double del[3] = {arm * n_in[0], arm * n_in[1], arm * n_in[2]};
+      const double del[3] = {c.arm_i * n_in[0], c.arm_i * n_in[1], c.arm_i * n_in[2]};
       virial[0] += del[0] * fc[0];
       virial[1] += del[1] * fc[1];
       virial[2] += del[2] * fc[2];

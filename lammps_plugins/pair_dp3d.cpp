@@ -2,6 +2,7 @@
 
 #include "laws/adhesion.h"
 #include "laws/coated.h"
+#include "laws/contact.h"
 #include "laws/geometry.h"
 #include "laws/hertz.h"
 #include "laws/linear.h"
@@ -33,23 +34,20 @@ using namespace LAMMPS_NS;
 
 static const char HISTORY_ID[] = "NEIGH_HISTORY_DP3D";
 static const char DUMMY_ID[] = "NEIGH_HISTORY_DP3D_DUMMY";
-// History per contact: [0..2] tangential force (Mindlin) or displacement (Coulomb);
-// with plasticity also [3] delta_max, [4] 1 once the contact is plastic (2 once snapped);
-// for coated particles [3] delta_max, [4] 1 once the contact is on branch 2 (Fig. 30);
-// under large_dens [3] delta_1 (the largest overlap), [4] 1 once bonded, 2 once the bond
-// has broken, [5] N_1, the force reached at delta_1 (eqs. 14, 19).
-static constexpr int NTANGENTIAL = 3;
-static constexpr int NPLASTIC = 2;
-static constexpr int NLARGE_DENS = 3;
+// The history per contact is what the scene's laws declare (laws/contact_state.h): the
+// tangential slip delta_t of Mindlin, shear and Coulomb; delta_max and the flag of plastic
+// contacts (1 plastic, 2 snapped off) and coated ones (1 on branch 2, Fig. 30); large_dens's
+// delta_1, bond flag (1 bonded, 2 broken) and N_1 (eqs. 14, 19).
+using dp3d::TANGENTIAL_SLIP;
+using dp3d::LARGEST_OVERLAP;
+using dp3d::CONTACT_FLAG;
+using dp3d::BOND_FORCE;
 
 PairDp3d::PairDp3d(LAMMPS *lmp) :
-    Pair(lmp), estar(nullptr), work(nullptr), plastic_dmt(nullptr), gstar(nullptr), mu(nullptr), sigma_star(nullptr),
-    hardening(nullptr), plastic_c2(nullptr), plastic_prefactor(nullptr), estar_coated(nullptr), gstar_coated(nullptr), coat_fraction(nullptr),
-    hd_alpha1(nullptr), hd_beta1(nullptr), hd_gamma1(nullptr), hd_delta1(nullptr), hd_alpha2(nullptr), hd_d1(nullptr), hd_sigma_n(nullptr), hd_slope(nullptr), hd_nu_factor(nullptr), rho_index(-1), rho0_index(-1),
-    normal_of(nullptr),
-    tangential_of(nullptr), maxrad(nullptr), normal(HERTZ), tangential(NO_FRICTION), affine(0),
+    Pair(lmp), model_stride(0), rho_index(-1), rho0_index(-1),
+    maxrad(nullptr), normal(HERTZ), tangential(NO_FRICTION), affine(0),
     no_elasticity(0), prefactor_storakers(0), rot_elast_only(0), material_stress(0), particle_stress(0), nmax_particle(0),
-    particle_virial(nullptr), nhistory(NTANGENTIAL), fix_history(nullptr),
+    particle_virial(nullptr), nhistory(0), fix_history(nullptr),
     history_pending(false), chi_warned(false)
 {
   for (double &v : contact_stats) v = 0.0;
@@ -69,29 +67,6 @@ PairDp3d::~PairDp3d()
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
-    memory->destroy(estar);
-    memory->destroy(work);
-    memory->destroy(plastic_dmt);
-    memory->destroy(gstar);
-    memory->destroy(mu);
-    memory->destroy(sigma_star);
-    memory->destroy(hardening);
-    memory->destroy(plastic_c2);
-    memory->destroy(plastic_prefactor);
-    memory->destroy(estar_coated);
-    memory->destroy(gstar_coated);
-    memory->destroy(coat_fraction);
-    memory->destroy(hd_alpha1);
-    memory->destroy(hd_beta1);
-    memory->destroy(hd_gamma1);
-    memory->destroy(hd_delta1);
-    memory->destroy(hd_alpha2);
-    memory->destroy(hd_d1);
-    memory->destroy(hd_sigma_n);
-    memory->destroy(hd_slope);
-    memory->destroy(hd_nu_factor);
-    memory->destroy(normal_of);
-    memory->destroy(tangential_of);
   }
   delete[] maxrad;
   memory->destroy(particle_virial);
@@ -103,42 +78,10 @@ void PairDp3d::allocate()
   const int n = atom->ntypes;
   memory->create(setflag, n + 1, n + 1, "pair:setflag");
   memory->create(cutsq, n + 1, n + 1, "pair:cutsq");
-  memory->create(estar, n + 1, n + 1, "pair:estar");
-  memory->create(work, n + 1, n + 1, "pair:work");
-  memory->create(plastic_dmt, n + 1, n + 1, "pair:plastic_dmt");
-  memory->create(gstar, n + 1, n + 1, "pair:gstar");
-  memory->create(mu, n + 1, n + 1, "pair:mu");
-  memory->create(sigma_star, n + 1, n + 1, "pair:sigma_star");
-  memory->create(hardening, n + 1, n + 1, "pair:hardening");
-  memory->create(plastic_c2, n + 1, n + 1, "pair:plastic_c2");
-  memory->create(plastic_prefactor, n + 1, n + 1, "pair:plastic_prefactor");
-  memory->create(estar_coated, n + 1, n + 1, "pair:estar_coated");
-  memory->create(gstar_coated, n + 1, n + 1, "pair:gstar_coated");
-  memory->create(coat_fraction, n + 1, n + 1, "pair:coat_fraction");
-  memory->create(hd_alpha1, n + 1, n + 1, "pair:hd_alpha1");
-  memory->create(hd_beta1, n + 1, n + 1, "pair:hd_beta1");
-  memory->create(hd_gamma1, n + 1, n + 1, "pair:hd_gamma1");
-  memory->create(hd_delta1, n + 1, n + 1, "pair:hd_delta1");
-  memory->create(hd_alpha2, n + 1, n + 1, "pair:hd_alpha2");
-  memory->create(hd_d1, n + 1, n + 1, "pair:hd_d1");
-  memory->create(hd_sigma_n, n + 1, n + 1, "pair:hd_sigma_n");
-  memory->create(hd_slope, n + 1, n + 1, "pair:hd_slope");
-  memory->create(hd_nu_factor, n + 1, n + 1, "pair:hd_nu_factor");
-  memory->create(normal_of, n + 1, n + 1, "pair:normal_of");
-  memory->create(tangential_of, n + 1, n + 1, "pair:tangential_of");
   for (int i = 0; i <= n; i++)
-    for (int j = 0; j <= n; j++) {
-      setflag[i][j] = 0;
-      estar[i][j] = work[i][j] = gstar[i][j] = mu[i][j] = 0.0;
-      plastic_dmt[i][j] = 0;
-      sigma_star[i][j] = hardening[i][j] = 0.0;
-      plastic_c2[i][j] = plastic_prefactor[i][j] = 0.0;
-      estar_coated[i][j] = gstar_coated[i][j] = coat_fraction[i][j] = 0.0;
-      hd_alpha1[i][j] = hd_beta1[i][j] = hd_gamma1[i][j] = hd_delta1[i][j] = hd_alpha2[i][j] = hd_d1[i][j] = hd_sigma_n[i][j] = 0.0;
-      hd_slope[i][j] = hd_nu_factor[i][j] = 0.0;
-      normal_of[i][j] = HERTZ;
-      tangential_of[i][j] = NO_FRICTION;
-    }
+    for (int j = 0; j <= n; j++) setflag[i][j] = 0;
+  models.assign((n + 1) * (n + 1), PairModel());
+  model_stride = n + 1;
   maxrad = new double[n + 1];
   material_virial.assign(6 * (n + 1), 0.0);
 }
@@ -209,7 +152,7 @@ void PairDp3d::coeff(int narg, char **arg)
   utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
   utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
 
-  double es = -1.0, w = 0.0, gs = 0.0, m = 0.0, sig = 0.0, hard = 0.0;
+  double es = -1.0, w = 0.0, gs = 0.0, m_coef = 0.0, sig = 0.0, hard = 0.0;
   double es2 = 0.0, gs2 = 0.0, coat_i = 0.0, coat_j = 0.0;
   double hd[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 2.0, 1.0};    // large_dens, in order
   bool plastic_seen = false, dmt_seen = false;
@@ -281,11 +224,11 @@ void PairDp3d::coeff(int narg, char **arg)
     } else if (strcmp(kw, "mindlin") == 0 || strcmp(kw, "shear") == 0) {
       tlaw = kw[0] == 'm' ? MINDLIN : SHEAR;    // shear sticks as Mindlin does
       gs = value(iarg + 1, "G*");
-      m = value(iarg + 2, "friction coefficient");
+      m_coef = value(iarg + 2, "friction coefficient");
       iarg += 3;
     } else if (strcmp(kw, "coulomb") == 0) {
       tlaw = COULOMB;
-      m = value(iarg + 1, "friction coefficient");
+      m_coef = value(iarg + 1, "friction coefficient");
       iarg += 2;
     } else {
       error->all(FLERR,
@@ -299,28 +242,26 @@ void PairDp3d::coeff(int narg, char **arg)
   int count = 0;
   for (int i = ilo; i <= ihi; i++)
     for (int j = MAX(jlo, i); j <= jhi; j++) {
-      estar[i][j] = es;
-      work[i][j] = w;
-      plastic_dmt[i][j] = nlaw == PLASTIC && dmt_seen ? 1 : 0;
-      gstar[i][j] = gs;
-      mu[i][j] = m;
-      sigma_star[i][j] = sig;
-      hardening[i][j] = hard;
-      estar_coated[i][j] = es2;
-      gstar_coated[i][j] = gs2;
-      coat_fraction[i][j] = coat_i;    // I's share of delta_c; J's is kept in [j][i]
-      coat_fraction[j][i] = i == j ? coat_i : coat_j;
-      hd_alpha1[i][j] = hd[0];
-      hd_beta1[i][j] = hd[1];
-      hd_gamma1[i][j] = hd[2];
-      hd_delta1[i][j] = hd[3];
-      hd_alpha2[i][j] = hd[4];
-      hd_d1[i][j] = hd[5];
-      hd_sigma_n[i][j] = hd[6];
-      hd_slope[i][j] = hd[7];
-      hd_nu_factor[i][j] = hd[8];
-      normal_of[i][j] = nlaw;
-      tangential_of[i][j] = tlaw;
+      PairModel &m = models[i * model_stride + j];
+      m.normal = nlaw;
+      m.tangential = tlaw;
+      m.hertz.estar = es;
+      m.adhesion.w = w;
+      m.adhesion.dmt = nlaw == PLASTIC && dmt_seen ? 1 : 0;
+      m.friction.gstar = gs;
+      m.friction.mu = m_coef;
+      // c^2 and K of eq. (6) follow in init_one, once the prefactor setting is known
+      m.plastic.sigma_star = sig;
+      m.plastic.hardening = hard;
+      // I's share of delta_c, and J's (the same type: I's, as given first)
+      m.coated = {es2, gs2, coat_i, i == j ? coat_i : coat_j};
+      m.large_dens.sigma_star = sig;
+      m.large_dens.hardening = hard;
+      m.large_dens.hc = {hd[0], hd[1], hd[2], hd[3], hd[4]};
+      m.large_dens.d1 = hd[5];
+      m.large_dens.sigma_n = hd[6];
+      m.large_dens.slope = hd[7];
+      m.large_dens.nu_factor = hd[8];
       setflag[i][j] = 1;
       count++;
     }
@@ -334,11 +275,11 @@ void PairDp3d::init_style()
 
   // dp3D chooses one normal and one tangential law for the whole scene.
   const int n = atom->ntypes;
-  normal = normal_of[1][1];
-  tangential = tangential_of[1][1];
+  normal = model(1, 1).normal;
+  tangential = model(1, 1).tangential;
   for (int i = 1; i <= n; i++)
     for (int j = i; j <= n; j++)
-      if (normal_of[i][j] != normal || tangential_of[i][j] != tangential)
+      if (model(i, j).normal != normal || model(i, j).tangential != tangential)
         error->all(FLERR, "pair_coeff dp3d: types {} {} use other laws than types 1 1; dp3D "
                    "uses one friction and one adhesion model per scene", i, j);
   // only friction reads the velocities of ghost particles: a frictionless scene need not
@@ -347,10 +288,15 @@ void PairDp3d::init_style()
     error->all(FLERR, "pair_style dp3d with friction requires ghost velocities: use "
                "'comm_modify vel yes'");
 
-  // delta_max and a flag (and N_1 under large_dens)
-  const bool extra = normal == PLASTIC || normal == COATED || normal == LARGE_DENS;
+  // the contact history the laws declare
+  layout.clear();
+  if (tangential == MINDLIN || tangential == SHEAR || tangential == COULOMB)
+    dp3d::declare_slip_history(layout);
+  if (normal == PLASTIC) dp3d::declare_plastic_history(layout);
+  if (normal == COATED) dp3d::declare_coated_history(layout);
+  if (normal == LARGE_DENS) dp3d::declare_large_dens_history(layout);
   const bool history = keeps_history();
-  nhistory = NTANGENTIAL + (normal == LARGE_DENS ? NLARGE_DENS : extra ? NPLASTIC : 0);
+  nhistory = layout.size();
   if (normal == LARGE_DENS) {    // the local densities of eq. (18), kept by fix property/atom
     int flag, cols;
     rho_index = atom->find_custom("dp3d_rho", flag, cols);
@@ -360,7 +306,7 @@ void PairDp3d::init_style()
                  "ghost yes' and fix dp3d/local_density");
   }
   // delta_max and the flag are the same seen from both particles: not negated on transfer
-  nondefault_history_transfer = extra ? 1 : 0;
+  nondefault_history_transfer = layout.copies_on_swap() ? 1 : 0;
   if (history) {
     neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_HISTORY);
     if (!fix_history) {
@@ -390,29 +336,12 @@ double PairDp3d::init_one(int i, int j)
 {
   if (setflag[i][j] == 0)
     error->all(FLERR, "pair_coeff dp3d: no coefficients for types {} {}", i, j);
-  estar[j][i] = estar[i][j];
-  work[j][i] = work[i][j];
-  plastic_dmt[j][i] = plastic_dmt[i][j];
-  gstar[j][i] = gstar[i][j];
-  mu[j][i] = mu[i][j];
-  sigma_star[j][i] = sigma_star[i][j];
-  hardening[j][i] = hardening[i][j];
-  plastic_c2[i][j] = plastic_c2[j][i] = dp3d::storakers_c2(hardening[i][j]);
-  plastic_prefactor[i][j] = plastic_prefactor[j][i] = dp3d::storakers_prefactor(
-      sigma_star[i][j], plastic_c2[i][j], hardening[i][j], prefactor_storakers);
-  estar_coated[j][i] = estar_coated[i][j];
-  hd_alpha1[j][i] = hd_alpha1[i][j];
-  hd_beta1[j][i] = hd_beta1[i][j];
-  hd_gamma1[j][i] = hd_gamma1[i][j];
-  hd_delta1[j][i] = hd_delta1[i][j];
-  hd_alpha2[j][i] = hd_alpha2[i][j];
-  hd_d1[j][i] = hd_d1[i][j];
-  hd_sigma_n[j][i] = hd_sigma_n[i][j];
-  hd_slope[j][i] = hd_slope[i][j];
-  hd_nu_factor[j][i] = hd_nu_factor[i][j];
-  gstar_coated[j][i] = gstar_coated[i][j];    // coat_fraction is not symmetric
-  normal_of[j][i] = normal_of[i][j];
-  tangential_of[j][i] = tangential_of[i][j];
+  PairModel &m = models[i * model_stride + j];
+  m.plastic = dp3d::plastic_params(m.plastic.sigma_star, m.plastic.hardening, prefactor_storakers);
+  PairModel &seen_from_j = models[j * model_stride + i];
+  seen_from_j = m;
+  seen_from_j.coated.fraction_i = m.coated.fraction_j;
+  seen_from_j.coated.fraction_j = m.coated.fraction_i;
   return maxrad[i] + maxrad[j];
 }
 
@@ -460,14 +389,14 @@ void PairDp3d::apply_history_file()
     if (got < HISTORY_FILE_VALUES - 1)
       error->one(FLERR, "pair dp3d: history_file row '{}': expected tag_i tag_j h_x h_y h_z "
                  "delta_max flag [N_1]", utils::trim(line));
-    if (got < nhistory)
+    if (layout.has(BOND_FORCE) && got < HISTORY_FILE_VALUES)
       error->one(FLERR, "pair dp3d: history_file row '{}' holds {} values; large_dens keeps {} "
-                 "(h_x h_y h_z delta_1 flag N_1)", utils::trim(line), got, nhistory);
+                 "(h_x h_y h_z delta_1 flag N_1)", utils::trim(line), got, HISTORY_FILE_VALUES);
     rows.push_back({{(tagint) ti, (tagint) tj}, std::vector<double>(v, v + HISTORY_FILE_VALUES)});
   }
   fclose(fp);
   std::sort(rows.begin(), rows.end());
-  auto *view = reinterpret_cast<NeighHistoryView *>(fix_history);
+  const ContactHistoryTable table = history_table();
   tagint *tag = atom->tag;
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
@@ -480,11 +409,8 @@ void PairDp3d::apply_history_file()
       auto it = std::lower_bound(rows.begin(), rows.end(),
                                  std::make_pair(key, std::vector<double>()));
       if (it == rows.end() || it->first != key) continue;
-      double *h = &view->firstvalue[i][nhistory * jj];
-      for (int k = 0; k < NTANGENTIAL; k++) h[k] = swap ? -it->second[k] : it->second[k];
-      // a scene without plasticity keeps the 3 tangential values only; large_dens all 6
-      for (int k = NTANGENTIAL; k < nhistory; k++) h[k] = it->second[k];
-      view->firstflag[i][jj] = 1;
+      layout.from_file_row(it->second.data(), HISTORY_FILE_VALUES, swap, table.of(i, jj));
+      table.touched[i][jj] = 1;
     }
   }
 }
@@ -496,10 +422,11 @@ double PairDp3d::tangential_force_magnitude(int i, int j, double n_rep, const do
                                             double a, const double *hist) const
 {
   const int ti = atom->type[i], tj = atom->type[j];
-  const double m = mu[ti][tj];
+  const PairModel &pm = model(ti, tj);
+  const double m = pm.friction.mu;
   if (tangential == COULOMB) return m * n_rep;
   if (tangential != MINDLIN && tangential != SHEAR) return 0.0;
-  const double gs = contact_gstar(ti, tj, normal == COATED ? hist : nullptr);
+  const double gs = contact_gstar(pm, normal == COATED ? hist : nullptr);
   return dp3d::mindlin_magnitude(8.0 * gs * a, dp3d::len3(h), m * n_rep);
 }
 
@@ -512,12 +439,26 @@ bool PairDp3d::keeps_history() const
       normal == PLASTIC || normal == COATED || normal == LARGE_DENS;
 }
 
+// LAMMPS's NEIGH_HISTORY fix, seen through its view: the only access to it
+PairDp3d::ContactHistoryTable PairDp3d::history_table() const
+{
+  auto *view = reinterpret_cast<NeighHistoryView *>(fix_history);
+  return {view->firstflag, view->firstvalue, nhistory, view->nall_neigh};
+}
+
 // G* of Mindlin's stiffness 8 G* a (eq. 4): coated particles on branch 2 (Fig. 30, their
 // flag in coated_hist) shear with the multiplied moduli too
-double PairDp3d::contact_gstar(int itype, int jtype, const double *coated_hist) const
+double PairDp3d::contact_gstar(const PairModel &m, const double *coated_hist) const
 {
-  return coated_hist && coated_hist[NTANGENTIAL + 1] != 0.0 ? gstar_coated[itype][jtype]
-                                                            : gstar[itype][jtype];
+  return coated_hist && coated_hist[layout.offset(CONTACT_FLAG)] != 0.0 ? m.coated.gstar2
+                                                                        : m.friction.gstar;
+}
+
+// rot_elast_only: a non-elastic contact (plastic or large_dens, loading or unloading) neither
+// sees nor drives rotations
+template <int NORMAL> bool PairDp3d::sees_rotation(int status) const
+{
+  return !((NORMAL == PLASTIC || NORMAL == LARGE_DENS) && rot_elast_only && status != HERTZIAN);
 }
 
 int PairDp3d::pack_reverse_comm(int n, int first, double *buf)
@@ -537,50 +478,48 @@ void PairDp3d::unpack_reverse_comm(int n, int *list, double *buf)
 
 void PairDp3d::transfer_history(double *source, double *target, int, int)
 {
-  for (int k = 0; k < NTANGENTIAL; k++) target[k] = -source[k];    // vectors change sign
-  for (int k = NTANGENTIAL; k < nhistory; k++) target[k] = source[k];
+  layout.transfer(source, target);
 }
 
 // Normal force of a contact: returns N (adhesion included), sets the contact radius a and
 // the repulsive part that limits friction (N_Hertz of eq. 4, or the plastic force).
 template <int NORMAL>
-double PairDp3d::normal_force(int itype, int jtype, double rstar, double delta,
+double PairDp3d::normal_force(const PairModel &m, double rstar, double delta,
                               double delta_coat, double *hist, bool update, double &a,
                               double &n_repulsive, int &status, double rho, double rho0,
                               bool object) const
 {
-  const double es = estar[itype][jtype];
+  const double es = m.hertz.estar;
   status = HERTZIAN;
   if (NORMAL == COATED) {    // Fig. 30: branch 2 for good once delta has reached delta_c
-    double &delta_max = hist[NTANGENTIAL];
+    double &delta_max = hist[layout.offset(LARGEST_OVERLAP)];
     if (update && delta > delta_max) delta_max = delta;
     a = dp3d::hertz_contact_radius(rstar, delta);
     if (MAX(delta, delta_max) >= delta_coat) {
-      if (update) hist[NTANGENTIAL + 1] = 1.0;
+      if (update) hist[layout.offset(CONTACT_FLAG)] = 1.0;
       n_repulsive =
-          dp3d::coated_branch2_force(es, estar_coated[itype][jtype], rstar, delta, delta_coat);
+          dp3d::coated_branch2_force(es, m.coated.estar2, rstar, delta, delta_coat);
     } else {
       n_repulsive = (4.0 / 3.0) * es * a * delta;    // eq. (1)
     }
     return n_repulsive;
   }
   if (NORMAL == LARGE_DENS) {    // guide 2.7, eqs. (14)-(23)
-    double &delta_1 = hist[NTANGENTIAL];
-    double &bond = hist[NTANGENTIAL + 1];
-    double &n_1 = hist[NTANGENTIAL + 2];
-    const double nu_factor = hd_nu_factor[itype][jtype];
+    double &delta_1 = hist[layout.offset(LARGEST_OVERLAP)];
+    double &bond = hist[layout.offset(CONTACT_FLAG)];
+    double &n_1 = hist[layout.offset(BOND_FORCE)];
+    const dp3d::LargeDensParams &ld = m.large_dens;
+    const double nu_factor = ld.nu_factor;
     if (delta >= delta_1) {    // plastic loading, eq. (14): dN = min(k S, K) d(delta)
-      const dp3d::HarthongCoefficients hc = {hd_alpha1[itype][jtype], hd_beta1[itype][jtype],
-                                             hd_gamma1[itype][jtype], hd_delta1[itype][jtype],
-                                             hd_alpha2[itype][jtype]};
+      const dp3d::HarthongCoefficients &hc = ld.hc;
       a = dp3d::large_dens_radius(rstar, delta);
       const double bond_k = dp3d::bond_stiffness(es, rstar, a, nu_factor);
       // against an object: the mirror image's pair (laws/large_dens.h)
       const double slope = object
-          ? dp3d::large_dens_object_slope(hc, sigma_star[itype][jtype], rstar, delta, rho, rho0,
-                                          hd_d1[itype][jtype], hd_slope[itype][jtype], bond_k)
-          : dp3d::large_dens_slope(hc, sigma_star[itype][jtype], rstar, delta, rho, rho0,
-                                   hd_d1[itype][jtype], hd_slope[itype][jtype], bond_k);
+          ? dp3d::large_dens_object_slope(hc, ld.sigma_star, rstar, delta, rho, rho0, ld.d1,
+                                          ld.slope, bond_k)
+          : dp3d::large_dens_slope(hc, ld.sigma_star, rstar, delta, rho, rho0, ld.d1, ld.slope,
+                                   bond_k);
       const double n = n_1 + slope * (delta - delta_1);
       if (update) {
         n_1 = n;
@@ -596,7 +535,7 @@ double PairDp3d::normal_force(int itype, int jtype, double rstar, double delta,
     a = dp3d::large_dens_radius(rstar, delta_1);
     const double k = dp3d::bond_stiffness(es, rstar, a, nu_factor);
     double n = dp3d::bond_unloading_force(n_1, k, delta_1, delta, bond == 2.0);
-    if (bond != 2.0 && n < -dp3d::bond_strength(hd_sigma_n[itype][jtype], a)) {
+    if (bond != 2.0 && n < -dp3d::bond_strength(ld.sigma_n, a)) {
       if (update) bond = 2.0;
       n = 0.0;
     }
@@ -605,11 +544,11 @@ double PairDp3d::normal_force(int itype, int jtype, double rstar, double delta,
     return n;
   }
   if (NORMAL == PLASTIC) {
-    const double sig = sigma_star[itype][jtype], M = hardening[itype][jtype];
-    const double c2 = plastic_c2[itype][jtype], k = plastic_prefactor[itype][jtype];
-    double &delta_max = hist[NTANGENTIAL];
-    double &plastic = hist[NTANGENTIAL + 1];
-    const bool dmt = plastic_dmt[itype][jtype];
+    const double sig = m.plastic.sigma_star, M = m.plastic.hardening;
+    const double c2 = m.plastic.c2, k = m.plastic.prefactor;
+    double &delta_max = hist[layout.offset(LARGEST_OVERLAP)];
+    double &plastic = hist[layout.offset(CONTACT_FLAG)];
+    const bool dmt = m.adhesion.dmt;
     // eq. (2)'s adhesive term of an elastic (Hertzian) contact of radius a_now
     auto elastic_adhesion = [&](double w, double a_now) {
       return dmt ? dp3d::dmt_adhesive_force(w, rstar)
@@ -639,7 +578,7 @@ double PairDp3d::normal_force(int itype, int jtype, double rstar, double delta,
       }
       // JKR or DMT adhesion on elastic loading only: dp3D 3.6's plastic loading carries
       // none, so the force jumps up at the switch of eq. (9) (docs/contact_laws.md)
-      const double w = work[itype][jtype];
+      const double w = m.adhesion.w;
       if (w > 0.0 && status == HERTZIAN)
         return n_repulsive - elastic_adhesion(w, a);
     } else if (plastic != 0.0) {    // elastic unloading and reloading, eq. (10)
@@ -647,7 +586,7 @@ double PairDp3d::normal_force(int itype, int jtype, double rstar, double delta,
       const double nmax = dp3d::storakers_force(k, M, rstar, delta_max);
       n_repulsive = dp3d::mj_unloading_force(es, nmax, a0, delta_max, delta, a);
       status = PLASTIC_UNLOADING;
-      const double w = work[itype][jtype];
+      const double w = m.adhesion.w;
       if (w > 0.0 && plastic == 1.0 && dmt) {
         // DMT: eq. (2)'s constant attraction while the contact surface lasts; once eq. (10)
         // has opened it (a = 0), the contact is gone as after a JKR snap-off (not measured
@@ -685,7 +624,7 @@ double PairDp3d::normal_force(int itype, int jtype, double rstar, double delta,
     } else {    // a contact that never yielded unloads along Hertz (with its adhesion)
       a = dp3d::hertz_contact_radius(rstar, delta);
       n_repulsive = (4.0 / 3.0) * es * a * delta;
-      const double w = work[itype][jtype];
+      const double w = m.adhesion.w;
       if (w > 0.0)
         return n_repulsive - elastic_adhesion(w, a);
     }
@@ -696,8 +635,8 @@ double PairDp3d::normal_force(int itype, int jtype, double rstar, double delta,
   n_repulsive = NORMAL == LINEAR ? dp3d::linear_force(es, rstar, delta)
                                  : (4.0 / 3.0) * es * a * delta;
   double fn = n_repulsive;
-  if (NORMAL == DMT) fn -= dp3d::dmt_adhesive_force(work[itype][jtype], rstar);
-  if (NORMAL == JKR) fn -= dp3d::jkr_dp3d_adhesive_force(work[itype][jtype], es, a);
+  if (NORMAL == DMT) fn -= dp3d::dmt_adhesive_force(m.adhesion.w, rstar);
+  if (NORMAL == JKR) fn -= dp3d::jkr_dp3d_adhesive_force(m.adhesion.w, es, a);
   return fn;
 }
 
@@ -720,10 +659,9 @@ int PairDp3d::contact_list(std::vector<double> &out)
   int *type = atom->type;
   tagint *tag = atom->tag;
   const int nlocal = atom->nlocal;
-  const bool extra = normal == PLASTIC || normal == COATED || normal == LARGE_DENS;
   const bool history = keeps_history();
-  double **firstvalue = nullptr;
-  if (history) firstvalue = reinterpret_cast<NeighHistoryView *>(fix_history)->firstvalue;
+  ContactHistoryTable table = {nullptr, nullptr, 0, 0};
+  if (history) table = history_table();
   int count = 0;
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
@@ -736,36 +674,36 @@ int PairDp3d::contact_list(std::vector<double> &out)
       const double rsq = dp3d::dot3(del, del);
       const double radsum = radius[i] + radius[j];
       if (rsq >= radsum * radsum || rsq == 0.0) continue;
-      const double delta = radsum - std::sqrt(rsq);
-      const double rstar = radius[i] * radius[j] / radsum;
+      const dp3d::Contact c = dp3d::pair_contact(del, rsq, radius[i], radius[j]);
+      const double delta = c.delta, rstar = c.rstar;
       double a, n_rep, fn;
       int st;
-      double *hist = history ? &firstvalue[i][nhistory * jj] : nullptr;
+      double *hist = history ? table.of(i, jj) : nullptr;
       const int ti = type[i], tj = type[j];
-      const double dc = coat_fraction[ti][tj] * radius[i] + coat_fraction[tj][ti] * radius[j];
+      const PairModel &pm = model(ti, tj);
+      const double dc = pm.coated.fraction_i * radius[i] + pm.coated.fraction_j * radius[j];
       switch (normal) {
-        case DMT: fn = normal_force<DMT>(ti, tj, rstar, delta, dc, hist, false, a, n_rep, st);
+        case DMT: fn = normal_force<DMT>(pm, rstar, delta, dc, hist, false, a, n_rep, st);
           break;
-        case JKR: fn = normal_force<JKR>(ti, tj, rstar, delta, dc, hist, false, a, n_rep, st);
+        case JKR: fn = normal_force<JKR>(pm, rstar, delta, dc, hist, false, a, n_rep, st);
           break;
         case LINEAR:
-          fn = normal_force<LINEAR>(ti, tj, rstar, delta, dc, hist, false, a, n_rep, st);
+          fn = normal_force<LINEAR>(pm, rstar, delta, dc, hist, false, a, n_rep, st);
           break;
         case PLASTIC:
-          fn = normal_force<PLASTIC>(ti, tj, rstar, delta, dc, hist, false, a, n_rep, st);
+          fn = normal_force<PLASTIC>(pm, rstar, delta, dc, hist, false, a, n_rep, st);
           break;
         case COATED:
-          fn = normal_force<COATED>(ti, tj, rstar, delta, dc, hist, false, a, n_rep, st);
+          fn = normal_force<COATED>(pm, rstar, delta, dc, hist, false, a, n_rep, st);
           break;
         case LARGE_DENS:
-          fn = normal_force<LARGE_DENS>(ti, tj, rstar, delta, dc, hist, false, a, n_rep, st,
+          fn = normal_force<LARGE_DENS>(pm, rstar, delta, dc, hist, false, a, n_rep, st,
                                         contact_density(i, j), contact_density0(i, j));
           break;
-        default: fn = normal_force<HERTZ>(ti, tj, rstar, delta, dc, hist, false, a, n_rep, st);
+        default: fn = normal_force<HERTZ>(pm, rstar, delta, dc, hist, false, a, n_rep, st);
       }
-      double h[3] = {0.0, 0.0, 0.0};
-      if (history)
-        for (int k = 0; k < 3; k++) h[k] = firstvalue[i][nhistory * jj + k];
+      double h[3];
+      for (int k = 0; k < 3; k++) h[k] = layout.get(hist, TANGENTIAL_SLIP, k);
       const bool swap = tag[i] > tag[j];    // rows are written from the lower tag
       out.push_back((double) (swap ? tag[j] : tag[i]));
       out.push_back((double) (swap ? tag[i] : tag[j]));
@@ -773,42 +711,42 @@ int PairDp3d::contact_list(std::vector<double> &out)
       out.push_back(a);
       out.push_back(fn);
       for (int k = 0; k < 3; k++) out.push_back(swap ? -h[k] : h[k]);
-      out.push_back(extra ? hist[NTANGENTIAL] : 0.0);
-      out.push_back(extra ? hist[NTANGENTIAL + 1] : 0.0);
+      out.push_back(layout.get(hist, LARGEST_OVERLAP));
+      out.push_back(layout.get(hist, CONTACT_FLAG));
       out.push_back((double) st);
       out.push_back(tangential_force_magnitude(i, j, n_rep, h, a, hist));
-      out.push_back(normal == LARGE_DENS ? hist[NTANGENTIAL + 2] : 0.0);    // N_1
+      out.push_back(layout.get(hist, BOND_FORCE));    // N_1 (large_dens)
       count++;
     }
   }
   return count;
 }
 
-double PairDp3d::object_contact(int i, int jtype, const double *n, double delta, double rstar,
-                                const double *v_obj, double *hist, double dt_history,
+double PairDp3d::object_contact(int i, int jtype, const dp3d::Contact &c, const double *v_obj,
+                                double *hist, double dt_history,
                                 double *force, double *torque_i, int &status, double &a)
 {
   switch (normal) {
     case DMT:
-      return object_contact_law<DMT>(i, jtype, n, delta, rstar, v_obj, hist, dt_history, force,
+      return object_contact_law<DMT>(i, jtype, c, v_obj, hist, dt_history, force,
                                      torque_i, status, a);
     case JKR:
-      return object_contact_law<JKR>(i, jtype, n, delta, rstar, v_obj, hist, dt_history, force,
+      return object_contact_law<JKR>(i, jtype, c, v_obj, hist, dt_history, force,
                                      torque_i, status, a);
     case LINEAR:
-      return object_contact_law<LINEAR>(i, jtype, n, delta, rstar, v_obj, hist, dt_history, force,
+      return object_contact_law<LINEAR>(i, jtype, c, v_obj, hist, dt_history, force,
                                         torque_i, status, a);
     case PLASTIC:
-      return object_contact_law<PLASTIC>(i, jtype, n, delta, rstar, v_obj, hist, dt_history, force,
+      return object_contact_law<PLASTIC>(i, jtype, c, v_obj, hist, dt_history, force,
                                          torque_i, status, a);
     case COATED:
-      return object_contact_law<COATED>(i, jtype, n, delta, rstar, v_obj, hist, dt_history, force,
+      return object_contact_law<COATED>(i, jtype, c, v_obj, hist, dt_history, force,
                                         torque_i, status, a);
     case LARGE_DENS:
-      return object_contact_law<LARGE_DENS>(i, jtype, n, delta, rstar, v_obj, hist, dt_history,
+      return object_contact_law<LARGE_DENS>(i, jtype, c, v_obj, hist, dt_history,
                                             force, torque_i, status, a);
     default:
-      return object_contact_law<HERTZ>(i, jtype, n, delta, rstar, v_obj, hist, dt_history, force,
+      return object_contact_law<HERTZ>(i, jtype, c, v_obj, hist, dt_history, force,
                                        torque_i, status, a);
   }
 }
@@ -816,45 +754,47 @@ double PairDp3d::object_contact(int i, int jtype, const double *n, double delta,
 // The tangential force of a contact, eq. (4) and section 6, for particle pairs and objects
 // alike; law is a compile-time constant in the pair kernels, so the branch folds away there.
 template <int NORMAL>
-void PairDp3d::tangential_law(int law, int itype, int jtype, double *hist, const double *n,
+void PairDp3d::tangential_law(int law, const PairModel &m, double *hist, const double *n,
                               const double *vtr, double a, double dt_history, double fs_crit,
                               double *ft) const
 {
+  double *slip = hist + layout.offset(TANGENTIAL_SLIP);    // delta_t
   if (law == MINDLIN || law == SHEAR) {
-    const double gs = contact_gstar(itype, jtype, NORMAL == COATED ? hist : nullptr);
+    const double gs = contact_gstar(m, NORMAL == COATED ? hist : nullptr);
     if (law == MINDLIN)
-      dp3d::mindlin_force(hist, n, vtr, 8.0 * gs * a, dt_history, fs_crit, ft, whole_slip);
+      dp3d::mindlin_force(slip, n, vtr, 8.0 * gs * a, dt_history, fs_crit, ft, whole_slip);
     else
-      dp3d::shear_friction_force(hist, n, vtr, 8.0 * gs * a, dt_history, fs_crit, ft,
+      dp3d::shear_friction_force(slip, n, vtr, 8.0 * gs * a, dt_history, fs_crit, ft,
                                  whole_slip);
   } else {
-    dp3d::coulomb_force(hist, n, vtr, dt_history, fs_crit, ft);
+    dp3d::coulomb_force(slip, n, vtr, dt_history, fs_crit, ft);
   }
 }
 
 template <int NORMAL>
-double PairDp3d::object_contact_law(int i, int jtype, const double *n, double delta,
-                                    double rstar, const double *v_obj, double *hist,
+double PairDp3d::object_contact_law(int i, int jtype, const dp3d::Contact &c,
+                                    const double *v_obj, double *hist,
                                     double dt_history,
                                     double *force, double *torque_i, int &status, double &a)
 {
   const int itype = atom->type[i];
   const double radi = atom->radius[i];
   // the object's coating, if any, is not counted: t = delta_c R is that of the particle
-  const double delta_coat = NORMAL == COATED ? coat_fraction[itype][jtype] * radi : 0.0;
+  const PairModel &m = model(itype, jtype);
+  const double delta_coat = NORMAL == COATED ? m.coated.fraction_i * radi : 0.0;
   double n_rep;
   // large_dens against an object: the particle's own local density
   const double rho = NORMAL == LARGE_DENS ? contact_density(i, -1) : 0.0;
   const double rho0 = NORMAL == LARGE_DENS ? contact_density0(i, -1) : 0.0;
-  const double fn = normal_force<NORMAL>(itype, jtype, rstar, delta, delta_coat, hist, true, a,
-                                         n_rep, status, rho, rho0, true);
+  const double fn = normal_force<NORMAL>(m, c.rstar, c.delta, delta_coat, hist, true,
+                                         a, n_rep, status, rho, rho0, true);
   for (int k = 0; k < 3; k++) {
-    force[k] = fn * n[k];
+    force[k] = fn * c.n[k];
     torque_i[k] = 0.0;
   }
   if (tangential == NO_FRICTION) return fn;
   double **v = atom->v, **omega = atom->omega;
-  double vr[3], wr[3], wxn[3] = {0.0, 0.0, 0.0};
+  double vr[3], wr[3];
   for (int k = 0; k < 3; k++) {
     vr[k] = v[i][k] - v_obj[k];
     // the particle also moves with the box's affine field about its centre (fix dp3d/box
@@ -864,19 +804,16 @@ double PairDp3d::object_contact_law(int i, int jtype, const double *n, double de
           (atom->x[i][k] - 0.5 * (domain->boxlo[k] + domain->boxhi[k]));
     wr[k] = radi * omega[i][k];
   }
-  const bool rolling =
-      !((NORMAL == PLASTIC || NORMAL == LARGE_DENS) && rot_elast_only && status != HERTZIAN);
-  if (rolling) dp3d::cross3(wr, n, wxn);
-  const double vn = dp3d::dot3(vr, n);
+  const bool rolling = sees_rotation<NORMAL>(status);
   double vtr[3], ft[3];
-  for (int k = 0; k < 3; k++) vtr[k] = vr[k] - vn * n[k] - wxn[k];
-  const double fs_crit = mu[itype][jtype] * n_rep;    // eq. (4)
-  tangential_law<NORMAL>(tangential, itype, jtype, hist, n, vtr, a, dt_history, fs_crit, ft);
+  dp3d::slip_velocity(c, vr, wr, rolling, vtr);
+  const double fs_crit = m.friction.mu * n_rep;    // eq. (4)
+  tangential_law<NORMAL>(tangential, m, hist, c.n, vtr, a, dt_history, fs_crit, ft);
   for (int k = 0; k < 3; k++) force[k] += ft[k];
   if (rolling) {
     double nxft[3];
-    dp3d::cross3(n, ft, nxft);
-    for (int k = 0; k < 3; k++) torque_i[k] = -(radi - 0.5 * delta) * nxft[k];
+    dp3d::cross3(c.n, ft, nxft);
+    for (int k = 0; k < 3; k++) torque_i[k] = -c.arm_i * nxft[k];
   }
   return fn;
 }
@@ -963,14 +900,11 @@ void PairDp3d::eval(int eflag, int /*vflag*/)
     grad[2] = domain->h_rate[2] / domain->h[2];
   }
 
-  int **firstflag = nullptr;
-  double **firstvalue = nullptr;
+  ContactHistoryTable table = {nullptr, nullptr, 0, 0};
   if (HISTORY) {
-    auto *view = reinterpret_cast<NeighHistoryView *>(fix_history);
-    if (view->nall_neigh != nlocal + atom->nghost)
+    table = history_table();
+    if (table.nall != nlocal + atom->nghost)
       error->one(FLERR, "pair dp3d: contact history out of step with the neighbor list");
-    firstflag = view->firstflag;
-    firstvalue = view->firstvalue;
   }
 
   const int inum = list->inum;
@@ -984,8 +918,8 @@ void PairDp3d::eval(int eflag, int /*vflag*/)
     const int itype = type[i];
     int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
-    int *touch = HISTORY ? firstflag[i] : nullptr;
-    double *allhist = HISTORY ? firstvalue[i] : nullptr;
+    int *touch = HISTORY ? table.touched[i] : nullptr;
+    double *allhist = HISTORY ? table.values[i] : nullptr;
 
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
@@ -1002,56 +936,46 @@ void PairDp3d::eval(int eflag, int /*vflag*/)
         continue;
       }
       const int jtype = type[j];
-      const double r = std::sqrt(rsq);
-      const double rinv = 1.0 / r;
-      const double nx[3] = {del[0] * rinv, del[1] * rinv, del[2] * rinv};
-      const double delta = radsum - r;
-      const double rstar = radi * radj / radsum;
+      const PairModel &m = model(itype, jtype);
+      const dp3d::Contact c = dp3d::pair_contact(del, rsq, radi, radj);
       double *hist = HISTORY ? &allhist[nh * jj] : nullptr;
       if (HISTORY) touch[jj] = 1;
       // coated particles: delta_c = t_i + t_j, t = delta_c(material) R (Fig. 30)
       const double delta_coat =
-          NORMAL == COATED ? coat_fraction[itype][jtype] * radi + coat_fraction[jtype][itype] * radj
-                           : 0.0;
+          NORMAL == COATED ? m.coated.fraction_i * radi + m.coated.fraction_j * radj : 0.0;
       double a, fn_hertz;    // contact radius; repulsive part that limits friction
       int status;
       const double rho = NORMAL == LARGE_DENS ? contact_density(i, j) : 0.0;
       const double rho0 = NORMAL == LARGE_DENS ? contact_density0(i, j) : 0.0;
-      const double fn = normal_force<NORMAL>(itype, jtype, rstar, delta, delta_coat, hist, true, a,
-                                             fn_hertz, status, rho, rho0);
-      // rot_elast_only: a non-elastic contact neither sees nor drives rotations
-      const bool rolling =
-      !((NORMAL == PLASTIC || NORMAL == LARGE_DENS) && rot_elast_only && status != HERTZIAN);
+      const double fn = normal_force<NORMAL>(m, c.rstar, c.delta, delta_coat, hist,
+                                             true, a, fn_hertz, status, rho, rho0);
+      const bool rolling = sees_rotation<NORMAL>(status);
 
-      double fsum[3] = {fn * nx[0], fn * nx[1], fn * nx[2]};
+      double fsum[3] = {fn * c.n[0], fn * c.n[1], fn * c.n[2]};
 
       if (TANGENTIAL != NO_FRICTION) {
         // relative velocity of the contact point of i with respect to j
         double vr[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
         if (AFFINE)
           for (int k = 0; k < 3; k++) vr[k] += grad[k] * del[k];
-        const double vn = dp3d::dot3(vr, nx);
-        double wr[3], wxn[3] = {0.0, 0.0, 0.0};
+        double wr[3], vtr[3];
         for (int k = 0; k < 3; k++) wr[k] = radi * omega[i][k] + radj * omega[j][k];
-        if (rolling) dp3d::cross3(wr, nx, wxn);
-        double vtr[3];
-        for (int k = 0; k < 3; k++) vtr[k] = vr[k] - vn * nx[k] - wxn[k];
+        dp3d::slip_velocity(c, vr, wr, rolling, vtr);
 
         // |T| <= mu N_Hertz, eq. (4); mu times the plastic force on plastic contacts
-        const double fs_crit = mu[itype][jtype] * fn_hertz;
+        const double fs_crit = m.friction.mu * fn_hertz;
         double ft[3];
-        tangential_law<NORMAL>(TANGENTIAL, itype, jtype, hist, nx, vtr, a, dt_history, fs_crit,
+        tangential_law<NORMAL>(TANGENTIAL, m, hist, c.n, vtr, a, dt_history, fs_crit,
                                ft);
         for (int k = 0; k < 3; k++) fsum[k] += ft[k];
 
         // torques: lever arm from each centre to the contact plane
         if (rolling) {
           double nxft[3];
-          dp3d::cross3(nx, ft, nxft);
-          const double di = radi - 0.5 * delta, dj = radj - 0.5 * delta;
-          for (int k = 0; k < 3; k++) torque[i][k] -= di * nxft[k];
+          dp3d::cross3(c.n, ft, nxft);
+          for (int k = 0; k < 3; k++) torque[i][k] -= c.arm_i * nxft[k];
           if (newton_pair || j < nlocal)
-            for (int k = 0; k < 3; k++) torque[j][k] -= dj * nxft[k];
+            for (int k = 0; k < 3; k++) torque[j][k] -= c.arm_j * nxft[k];
         }
       }
 
@@ -1073,13 +997,13 @@ void PairDp3d::eval(int eflag, int /*vflag*/)
           contact_stats[6] += w;
         }
         contact_stats[2] = MAX(contact_stats[2], std::fabs(fn) * MAX(radi, radj));
-        contact_stats[3] += w * dp3d::lens_volume(radi, radj, r);
+        contact_stats[3] += w * dp3d::lens_volume(radi, radj, c.r);
         if (material_stress || particle_stress) {
           // eq. (64): each particle's share is its branch vector (R - delta/2) n to the
           // contact point; the two shares add up to the contact's term of eq. (63)
           const double vir[6] = {del[0] * fsum[0], del[1] * fsum[1], del[2] * fsum[2],
                                  del[0] * fsum[1], del[0] * fsum[2], del[1] * fsum[2]};
-          const double ci = (radi - 0.5 * delta) * rinv, cj = (radj - 0.5 * delta) * rinv;
+          const double ci = c.arm_i * c.rinv, cj = c.arm_j * c.rinv;
           if (particle_stress) {
             // i owns its share; j's goes to j here when this rank holds the pair for both
             // (newton on: reverse-communicated from ghosts), else the rank owning j adds it
@@ -1103,7 +1027,7 @@ void PairDp3d::eval(int eflag, int /*vflag*/)
         const double ecoef =
             NORMAL == LINEAR ? 0.5
             : ((NORMAL == PLASTIC || NORMAL == COATED || NORMAL == LARGE_DENS) ? 0.0 : 0.4);
-        const double evdwl = eflag ? ecoef * fn_hertz * delta : 0.0;
+        const double evdwl = eflag ? ecoef * fn_hertz * c.delta : 0.0;
         ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fsum[0], fsum[1], fsum[2], del[0],
                      del[1], del[2]);
       }

@@ -5,6 +5,15 @@
 
 #include "pair.h"
 
+#include "laws/contact.h"
+#include "laws/contact_state.h"
+#include "laws/adhesion.h"
+#include "laws/coated.h"
+#include "laws/hertz.h"
+#include "laws/large_dens.h"
+#include "laws/plastic.h"
+#include "laws/tangential.h"
+
 #include <string>
 #include <vector>
 
@@ -39,41 +48,43 @@ class PairDp3d : public Pair {
   int contact_list(std::vector<double> &out);
 
   // A particle against a rigid object of type jtype (guide 4.3): the same normal and
-  // tangential laws as between particles, with the contact's effective radius rstar (R of
-  // the particle against a plane). n: unit normal from the object to the particle centre;
-  // delta: overlap;
+  // tangential laws as between particles, on the contact c of dp3d::object_contact (its
+  // R* is R of the particle against a plane, n from the object to the particle centre);
   // v_obj: velocity of the object's surface at the contact; hist: this contact's history
   // (history_size() values); dt_history: 0 when the history must not advance. Sets the
   // force and torque on the particle; returns the normal force N (repulsive > 0).
-  double object_contact(int i, int jtype, const double *n, double delta, double rstar,
-                        const double *v_obj, double *hist, double dt_history, double *force,
-                        double *torque_i, int &status, double &a);
+  double object_contact(int i, int jtype, const dp3d::Contact &c, const double *v_obj,
+                        double *hist, double dt_history, double *force, double *torque_i,
+                        int &status, double &a);
   int history_size() const { return nhistory; }
+  // which values a contact's history holds, where (laws/contact_state.h)
+  const dp3d::HistoryLayout &history_layout() const { return layout; }
   // values per contact in a history_file row after the tags: h_x h_y h_z delta_max flag N_1
   // (N_1: large_dens only; rows written before 2026-12-15 stop at flag)
   static constexpr int HISTORY_FILE_VALUES = 6;
 
  protected:
-  double **estar;     // effective modulus E* (Pa), guide eq. (1)
-  double **work;      // work of adhesion w (J/m2), eq. (2)
-  int **plastic_dmt;   // 1: a plastic pair's adhesion is DMT's, 0: JKR's (eqs. 2, 9-10)
-  double **gstar;     // effective shear modulus G* (Pa): stiffness 8 G* a, eq. (4)
-  double **mu;        // friction coefficient
-  double **sigma_star;    // Storakers strength sigma* of the pair (Pa), eq. (6)
-  double **hardening;     // M = 1/m, eq. (5)
-  double **plastic_c2;          // c(M)^2 of the pair (docs/references.md section 1), set by init_one
-  double **plastic_prefactor;   // K of eq. (6), N = K R*^(1-M/2) delta^(1+M/2)
-  double **estar_coated;     // E* with both moduli multiplied by fact_mult, Fig. 30
-  double **gstar_coated;     // G* likewise, for Mindlin friction on branch 2
-  double **coat_fraction;    // [i][j]: delta_c of type i's material: t_i = delta_c R_i
-  // large_dens (guide 2.7): Harthong coefficients of eqs. (17)-(18), d1 of eq. (18) and the
-  // bond strength sigma_N of eq. (21), per type pair
-  double **hd_alpha1, **hd_beta1, **hd_gamma1, **hd_delta1, **hd_alpha2, **hd_d1, **hd_sigma_n;
-  double **hd_slope, **hd_nu_factor;    // large_dens: k of eq. (14), dp3D's f(nu)
+  // The contact model of one type pair: its laws and one parameter struct per law
+  // (laws/*.h), set by pair_coeff; model(j, i) is model(i, j) seen from type j (init_one)
+  struct PairModel {
+    int normal = HERTZ;
+    int tangential = NO_FRICTION;
+    dp3d::HertzParams hertz;
+    dp3d::AdhesionParams adhesion;
+    dp3d::PlasticParams plastic;
+    dp3d::CoatedParams coated;
+    dp3d::LargeDensParams large_dens;
+    dp3d::FrictionParams friction;
+  };
+  std::vector<PairModel> models;    // (ntypes + 1)^2, row i, column j
+  int model_stride;                 // ntypes + 1
+  const PairModel &model(int itype, int jtype) const
+  {
+    return models[itype * model_stride + jtype];
+  }
   int rho_index, rho0_index;    // atom->dvector of the local densities (fix property/atom)
   double contact_density(int i, int j) const;     // rho_ij: the mean of the two particles'
   double contact_density0(int i, int j) const;
-  int **normal_of, **tangential_of;
   double *maxrad;     // largest radius of each type, for the neighbor cutoff
   int normal, tangential;    // the laws, the same for every type pair
   int affine;                // add the affine velocity of the box to the contact slip
@@ -86,7 +97,8 @@ class PairDp3d : public Pair {
   int particle_stress;       // tally each particle's branch virial on energy steps
   int nmax_particle;         // rows of particle_virial
   double **particle_virial;  // per particle: sum over its contacts of (R - delta/2) n_a F_b
-  int nhistory;              // history values per contact: 3 tangential, + delta_max, plastic
+  dp3d::HistoryLayout layout;    // the contact history the scene's laws declare
+  int nhistory;              // history values per contact: layout.size()
   class Fix *fix_history;    // LAMMPS's NEIGH_HISTORY fix, seen through a view
   std::string history_file;  // contact history to start from (a _histc converted to SI)
   bool history_pending;      // not yet applied to the contacts
@@ -94,8 +106,19 @@ class PairDp3d : public Pair {
   void apply_history_file();
   double tangential_force_magnitude(int i, int j, double n_rep, const double *h, double a,
                                     const double *hist) const;
-  double contact_gstar(int itype, int jtype, const double *coated_hist) const;
+  double contact_gstar(const PairModel &m, const double *coated_hist) const;
   bool keeps_history() const;
+  // the contacts' history in LAMMPS's NEIGH_HISTORY fix: per local particle i and neighbour
+  // jj, touched[i][jj] (1 while in contact) and the nvalues values at of(i, jj)
+  struct ContactHistoryTable {
+    int **touched;
+    double **values;
+    int nvalues;
+    int nall;    // particles (local + ghost) the fix's lists were built for
+    double *of(int i, int jj) const { return &values[i][nvalues * jj]; }
+  };
+  ContactHistoryTable history_table() const;
+  template <int NORMAL> bool sees_rotation(int status) const;
   // Contact statistics of this rank, tallied on energy steps only (compute dp3d/state):
   // number of contacts, sum of contact radii a, max over contacts of |N| R, sum of the
   // lens volumes of the overlaps, contacts loading plastically, plastic contacts unloading.
@@ -107,7 +130,7 @@ class PairDp3d : public Pair {
 
   void allocate();
   template <int NORMAL>
-  double normal_force(int itype, int jtype, double rstar, double delta, double delta_coat,
+  double normal_force(const PairModel &m, double rstar, double delta, double delta_coat,
                       double *hist, bool update, double &a, double &n_repulsive,
                       int &status, double rho = 0.0, double rho0 = 0.0,
                       bool object = false) const;
@@ -116,12 +139,12 @@ class PairDp3d : public Pair {
   template <int NORMAL, int TANGENTIAL> void eval_affine(int, int);
   template <int NORMAL> void eval_tangential(int, int);
   template <int NORMAL>
-  void tangential_law(int law, int itype, int jtype, double *hist, const double *n,
+  void tangential_law(int law, const PairModel &m, double *hist, const double *n,
                       const double *vtr, double a, double dt_history, double fs_crit,
                       double *ft) const;
   template <int NORMAL>
-  double object_contact_law(int i, int jtype, const double *n, double delta, double rstar,
-                            const double *v_obj, double *hist, double dt_history,
+  double object_contact_law(int i, int jtype, const dp3d::Contact &c, const double *v_obj,
+                            double *hist, double dt_history,
                             double *force, double *torque_i, int &status, double &a);
 };
 

@@ -6,6 +6,13 @@
 
 namespace dp3d {
 
+// pair_coeff ... dmt w | jkr w: the work of adhesion of eq. (2) (J/m2); dmt: a plastic
+// pair's adhesion is DMT's (1) or JKR's (0) (eqs. 9-10)
+struct AdhesionParams {
+  double w = 0.0;
+  int dmt = 0;
+};
+
 // DMT, eq. (2): N = N_Hertz - 2 pi w R*; w is the work of adhesion (J/m2).
 inline double dmt_adhesive_force(double w, double rstar)
 {

@@ -12,8 +12,23 @@
 #define DP3D_LAW_COATED_H
 
 #include <cmath>
+#include "contact_state.h"
 
 namespace dp3d {
+
+// pair_coeff ... coated E2* G2* delta_c_I delta_c_J: E* and G* with both moduli multiplied by
+// fact_mult, and each particle's share of delta_c, t = delta_c R (fraction_i: this pair's
+// first particle's, fraction_j: the other's)
+struct CoatedParams {
+  double estar2 = 0.0, gstar2 = 0.0, fraction_i = 0.0, fraction_j = 0.0;
+};
+
+// a coated contact keeps delta_max and its flag: 1 once on branch 2 (for good)
+inline void declare_coated_history(HistoryLayout &layout)
+{
+  layout.declare(LARGEST_OVERLAP);
+  layout.declare(CONTACT_FLAG);
+}
 
 // Normal force on branch 2 (>= 0: zero once the contact has failed).
 inline double coated_branch2_force(double estar, double estar2, double rstar, double delta,

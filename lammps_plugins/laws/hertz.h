@@ -6,6 +6,11 @@
 
 namespace dp3d {
 
+// pair_coeff ... hertz E*: the effective modulus of eq. (1) (Hertz, and linear_elasticity)
+struct HertzParams {
+  double estar = 0.0;
+};
+
 // Contact radius of a Hertzian contact, eq. (3): a^2 = R* delta.
 inline double hertz_contact_radius(double rstar, double delta)
 {

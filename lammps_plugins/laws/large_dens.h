@@ -11,11 +11,31 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include "contact_state.h"
 
 namespace dp3d {
 
+// a large_dens contact keeps delta_1 (its largest overlap), its bond flag (1 bonded, 2
+// broken) and N_1, the force reached at delta_1 (eqs. 14, 19)
+inline void declare_large_dens_history(HistoryLayout &layout)
+{
+  layout.declare(LARGEST_OVERLAP);
+  layout.declare(CONTACT_FLAG);
+  layout.declare(BOND_FORCE);
+}
+
 struct HarthongCoefficients {
   double alpha1, beta1, gamma1, delta1, alpha2;
+};
+
+// pair_coeff ... large_dens sigma* M alpha1 beta1 gamma1 delta1 alpha2 d1 sigma_N k nu_factor:
+// sigma* of eq. (16) and M (from which the coefficients were computed), the coefficients of
+// eqs. (17)-(18), d1 of eq. (18), the bond strength sigma_N of eq. (21), the slope k S of
+// eq. (14) (2 as printed and in dp3D, 1 as in Harthong et al.) and dp3D's f(nu) factor
+struct LargeDensParams {
+  double sigma_star = 0.0, hardening = 0.0;
+  HarthongCoefficients hc = {0.0, 0.0, 0.0, 0.0, 0.0};
+  double d1 = 1.0, sigma_n = 0.0, slope = 2.0, nu_factor = 1.0;
 };
 
 // Eq. (17): S1 = alpha1 exp(beta1 delta/(2R*)) + gamma1 exp(-delta1 delta/(2R*)).

@@ -5,7 +5,23 @@
 
 #include <cmath>
 
+#include "contact_state.h"
+
 namespace dp3d {
+
+// pair_coeff ... plastic sigma* M: Storakers's strength sigma* and hardening M = 1/m of eq.
+// (5), with c(M)^2 and the prefactor K of eq. (6) that follow from them (plastic_params)
+struct PlasticParams {
+  double sigma_star = 0.0, hardening = 0.0, c2 = 0.0, prefactor = 0.0;
+};
+
+// a plastic contact keeps delta_max (eq. 10) and its flag: 1 once plastic, 2 once an
+// adhesive one has snapped off (eqs. 11-12)
+inline void declare_plastic_history(HistoryLayout &layout)
+{
+  layout.declare(LARGEST_OVERLAP);
+  layout.declare(CONTACT_FLAG);
+}
 
 // c(m)^2 = 1.43 exp(-0.97 M), M = 1/m (docs/references.md section 1; the printed "1.43 exp(m)" is OCR damage).
 inline double storakers_c2(double M)
@@ -21,6 +37,17 @@ inline double storakers_prefactor(double sigma_star, double c2, double M,
 {
   const double two = prefactor_storakers ? std::pow(2.0, 1.0 - 0.5 * M) : std::pow(2.0, 1.0 - M);
   return two * std::pow(3.0, 1.0 - M) * M_PI * sigma_star * std::pow(c2, 1.0 + 0.5 * M);
+}
+
+// The parameters of a plastic pair: c^2 and K from sigma* and M
+inline PlasticParams plastic_params(double sigma_star, double M, bool prefactor_storakers)
+{
+  PlasticParams p;
+  p.sigma_star = sigma_star;
+  p.hardening = M;
+  p.c2 = storakers_c2(M);
+  p.prefactor = storakers_prefactor(sigma_star, p.c2, M, prefactor_storakers);
+  return p;
 }
 
 // N of eq. (6) from its prefactor K; M = 0 (perfect plasticity) is eq. (7), N = K R* delta.

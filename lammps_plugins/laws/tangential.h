@@ -5,8 +5,21 @@
 #define DP3D_LAW_TANGENTIAL_H
 
 #include "vec3.h"
+#include "contact_state.h"
 
 namespace dp3d {
+
+// Mindlin, shear and Coulomb keep the accumulated tangential slip delta_t of eq. (4)
+inline void declare_slip_history(HistoryLayout &layout)
+{
+  layout.declare(TANGENTIAL_SLIP);
+}
+
+// pair_coeff ... mindlin G* mu | shear G* mu | coulomb mu: the effective shear modulus of
+// Mindlin's stiffness 8 G* a and the friction coefficient of eq. (4)
+struct FrictionParams {
+  double gstar = 0.0, mu = 0.0;
+};
 
 // Bring a stored tangential vector into the current tangent plane, keeping its length mag
 // (= |h|). The frame is updated only when the out-of-plane part exceeds eps * scale.
