@@ -42,7 +42,10 @@ def build(src: Path) -> tuple[dict[str, float], int]:
         for name in sources(src):
             obj = Path(tmp) / (name + ".o")
             t0 = time.perf_counter()
-            subprocess.run(["c++", *flags, "-c", str(src / name), "-o", str(obj)], check=True)
+            r = subprocess.run(["c++", *flags, "-c", str(src / name), "-o", str(obj)],
+                               capture_output=True, text=True)
+            if r.returncode != 0:
+                raise SystemExit(r.stderr)
             times[name] = time.perf_counter() - t0
             objects.append(str(obj))
         so = Path(tmp) / "dp3dplugin.so"

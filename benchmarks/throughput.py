@@ -62,6 +62,43 @@ ALL_ON = ("dp3d all on: mindlin + jkr + material stress, statistics every step",
            "thermo_style custom step press c_st[1] c_ms[3] c_erot", "thermo 1"])
 
 
+# laws without a kernel of their own (issue 15): the release's closedie_compact uses the
+# first; with the hot paths of PATHS, timed with 'kernel generic' too
+GENERIC_PATHS = [
+    ("dp3d plastic + shear (affine slip)", ["comm_modify vel yes"],
+     ["pair_style dp3d affine yes", f"pair_coeff * * hertz {ESTAR!r} plastic {SIGY / 2!r} 0.0 "
+      f"shear {GSTAR!r} {MU}"]),
+    ("dp3d hertz + jkr + mindlin (affine slip)", ["comm_modify vel yes"],
+     ["pair_style dp3d affine yes",
+      f"pair_coeff * * hertz {ESTAR!r} jkr 0.01 mindlin {GSTAR!r} {MU}"]),
+]
+
+
+def generic(pair: list[str]) -> list[str]:
+    return [p + " kernel generic" if p.startswith("pair_style dp3d") else p for p in pair]
+
+
+def kernel_rows(data: Path, work: Path, steps: int, n: int,
+                baseline: Path | None) -> list[list[str]]:
+    """particle-steps/s of each dp3d path with the kernel it runs, with the generic kernel,
+    and with the baseline install's plugin."""
+    rows = []
+    for k, (name, setup, pair) in enumerate([*PATHS[1::2], *GENERIC_PATHS]):
+        script = work / f"k{k}.in"
+        script.write_text(bench_input(data, setup, pair, steps))
+        own = n * steps / run_lmp(script)[0]
+        script.write_text(bench_input(data, setup, generic(pair), steps))
+        gen = n * steps / run_lmp(script)[0]
+        row = [name, "generic" if k >= len(PATHS) // 2 else "its own", f"{own:.3e}",
+               f"{gen / own:.2f}"]
+        if baseline is not None:
+            script.write_text(bench_input(data, setup, pair, steps))
+            base = n * steps / run_lmp(script, bin_dir=baseline)[0]
+            row.append(f"{own / base:.2f}")
+        rows.append(row)
+    return rows
+
+
 def packed_data(rep: int, work: Path) -> Path:
     from mpi4py import MPI  # noqa: F401
 
@@ -94,10 +131,11 @@ def bench_input(data: Path, setup: list[str], pair: list[str], steps: int) -> st
     return "\n".join(lines) + "\n"
 
 
-def run_lmp(script: Path, ranks: int = 1) -> tuple[float, float, float]:
-    """(seconds of the timed run, avg MB per rank of LAMMPS's allocations, pressure)."""
+def run_lmp(script: Path, ranks: int = 1, bin_dir: Path = BIN) -> tuple[float, float, float]:
+    """(seconds of the timed run, avg MB per rank of LAMMPS's allocations, pressure);
+    bin_dir: the folder of the lmp to run (another install's, for --baseline)."""
     log = script.with_suffix(".log")
-    cmd = [str(BIN / "lmp"), "-in", str(script), "-log", str(log), "-screen", "none"]
+    cmd = [str(bin_dir / "lmp"), "-in", str(script), "-log", str(log), "-screen", "none"]
     if ranks > 1:
         cmd = [str(BIN / "mpirun"), "-np", str(ranks), *cmd]
     env = dict(os.environ, OMP_NUM_THREADS="1")
@@ -180,7 +218,8 @@ def driver_overhead(work: Path, rep: int = 1, steps: int = 0,
         best[key] = min(best[key], time.perf_counter() - t0)
 
     def plain_lmp(folder):
-        lmp = lammps.lammps(cmdargs=["-screen", "none", "-log", "none"])
+        lmp = lammps.lammps(cmdargs=["-screen", "none", "-log", "none", "-var", "dp3d_dir",
+                                     str(folder)])
         lmp.file(str(folder / "in.dp3d"))
         lmp.close()
 
@@ -245,6 +284,9 @@ def main() -> None:
     ap.add_argument("--steps", type=int, default=1000)
     ap.add_argument("--write-doc", action="store_true")
     ap.add_argument("--profile", action="store_true")
+    ap.add_argument("--baseline", type=Path, default=None,
+                    help="bin folder of another install (its lmp and plugin), e.g. the "
+                         "build before a change, to time the dp3d paths against")
     args = ap.parse_args()
     sections = []
     with tempfile.TemporaryDirectory() as tmp:
@@ -269,6 +311,11 @@ def main() -> None:
             ["translation", "particle-steps/s", "ratio"],
             [[minimal + " (the jamming scene's own)", f"{rates[minimal]:.3e}", "1.00"],
              [allon, f"{rates[allon]:.3e}", f"{rates[allon] / rates[minimal]:.2f}"]])))
+        header = ["path", "kernel", "particle-steps/s", "generic kernel / this"]
+        if args.baseline is not None:
+            header.append(f"this / {args.baseline}")
+        sections.append((f"Kernels by work, not by law ({n} spheres, {args.steps} steps)",
+                         table(header, kernel_rows(data, work, args.steps, n, args.baseline))))
         sections.append(("Memory per particle (LAMMPS's count: atoms, neighbour lists, "
                          "contact history)", table(
             ["path", "MB per rank", "bytes per particle"],

@@ -88,11 +88,12 @@ void PairDp3d::allocate()
 
 // pair_style dp3d [affine yes|no] [no_elasticity yes|no] [prefactor printed|storakers]
 //     [history_file PATH] [rot_elast_only yes|no] [material_stress yes|no]
-//     [particle_stress yes|no] [slip whole|elastic]
+//     [particle_stress yes|no] [slip whole|elastic] [kernel specialised|generic]
 void PairDp3d::settings(int narg, char **arg)
 {
   affine = no_elasticity = prefactor_storakers = rot_elast_only = material_stress = 0;
   whole_slip = 0;
+  generic_kernel = 0;
   particle_stress = 0;
   int iarg = 0;
   while (iarg < narg) {
@@ -120,6 +121,14 @@ void PairDp3d::settings(int narg, char **arg)
         error->all(FLERR, "pair_style dp3d: slip must be whole or elastic, found '{}'",
                    arg[iarg + 1]);
       iarg += 2;
+    } else if (strcmp(arg[iarg], "kernel") == 0 && iarg + 1 < narg) {
+      // generic: the kernel that chooses the normal law per contact, also for the hot paths
+      // that have their own (to compare them: tests/test_contact_laws.py)
+      generic_kernel = strcmp(arg[iarg + 1], "generic") == 0;
+      if (!generic_kernel && strcmp(arg[iarg + 1], "specialised") != 0)
+        error->all(FLERR, "pair_style dp3d: kernel must be specialised or generic, found '{}'",
+                   arg[iarg + 1]);
+      iarg += 2;
     } else if (strcmp(arg[iarg], "history_file") == 0 && iarg + 1 < narg) {
       history_file = arg[iarg + 1];
       history_pending = true;
@@ -133,7 +142,7 @@ void PairDp3d::settings(int narg, char **arg)
       error->all(FLERR, "pair_style dp3d: unknown argument '{}' (expected: affine yes|no, "
                  "no_elasticity yes|no, prefactor printed|storakers, history_file PATH, "
                  "rot_elast_only yes|no, material_stress yes|no, particle_stress yes|no, "
-                 "slip whole|elastic)",
+                 "slip whole|elastic, kernel specialised|generic)",
                  arg[iarg]);
     }
   }
@@ -297,13 +306,13 @@ void PairDp3d::init_style()
   if (normal == LARGE_DENS) dp3d::declare_large_dens_history(layout);
   const bool history = keeps_history();
   nhistory = layout.size();
-  if (normal == LARGE_DENS) {    // the local densities of eq. (18), kept by fix property/atom
+  if (normal == LARGE_DENS) {    // the local densities of eq. (18), fix dp3d/local_density's
     int flag, cols;
     rho_index = atom->find_custom("dp3d_rho", flag, cols);
     rho0_index = atom->find_custom("dp3d_rho0", flag, cols);
     if (rho_index < 0 || rho0_index < 0)
-      error->all(FLERR, "pair dp3d large_dens needs 'fix property/atom d_dp3d_rho d_dp3d_rho0 "
-                 "ghost yes' and fix dp3d/local_density");
+      error->all(FLERR, "pair dp3d large_dens needs fix dp3d/local_density (the local "
+                 "densities d_dp3d_rho d_dp3d_rho0 of eq. 18)");
   }
   // delta_max and the flag are the same seen from both particles: not negated on transfer
   nondefault_history_transfer = layout.copies_on_swap() ? 1 : 0;
@@ -322,6 +331,9 @@ void PairDp3d::init_style()
   } else {
     neighbor->add_request(this, NeighConst::REQ_SIZE);
   }
+  if (comm->me == 0)
+    utils::logmesg(lmp, "pair dp3d: {}\n", uses_specialised_kernel()
+                   ? "a specialised kernel" : "the generic kernel (normal law chosen per contact)");
 
   // Largest radius of each type, over all ranks, sets the neighbor cutoff.
   double *local = new double[n + 1];
@@ -458,7 +470,8 @@ double PairDp3d::contact_gstar(const PairModel &m, const double *coated_hist) co
 // sees nor drives rotations
 template <int NORMAL> bool PairDp3d::sees_rotation(int status) const
 {
-  return !((NORMAL == PLASTIC || NORMAL == LARGE_DENS) && rot_elast_only && status != HERTZIAN);
+  return !((law_is<NORMAL>(PLASTIC) || law_is<NORMAL>(LARGE_DENS)) && rot_elast_only &&
+           status != HERTZIAN);
 }
 
 int PairDp3d::pack_reverse_comm(int n, int first, double *buf)
@@ -489,6 +502,31 @@ double PairDp3d::normal_force(const PairModel &m, double rstar, double delta,
                               double &n_repulsive, int &status, double rho, double rho0,
                               bool object) const
 {
+  if constexpr (NORMAL == ANY_NORMAL) {    // the generic kernel: the scene's law, chosen here
+    switch (normal) {
+      case DMT:
+        return normal_force<DMT>(m, rstar, delta, delta_coat, hist, update, a, n_repulsive,
+                                 status, rho, rho0, object);
+      case JKR:
+        return normal_force<JKR>(m, rstar, delta, delta_coat, hist, update, a, n_repulsive,
+                                 status, rho, rho0, object);
+      case LINEAR:
+        return normal_force<LINEAR>(m, rstar, delta, delta_coat, hist, update, a, n_repulsive,
+                                    status, rho, rho0, object);
+      case PLASTIC:
+        return normal_force<PLASTIC>(m, rstar, delta, delta_coat, hist, update, a,
+                                     n_repulsive, status, rho, rho0, object);
+      case COATED:
+        return normal_force<COATED>(m, rstar, delta, delta_coat, hist, update, a, n_repulsive,
+                                    status, rho, rho0, object);
+      case LARGE_DENS:
+        return normal_force<LARGE_DENS>(m, rstar, delta, delta_coat, hist, update, a,
+                                        n_repulsive, status, rho, rho0, object);
+      default:
+        return normal_force<HERTZ>(m, rstar, delta, delta_coat, hist, update, a, n_repulsive,
+                                   status, rho, rho0, object);
+    }
+  }
   const double es = m.hertz.estar;
   status = HERTZIAN;
   if (NORMAL == COATED) {    // Fig. 30: branch 2 for good once delta has reached delta_c
@@ -682,26 +720,9 @@ int PairDp3d::contact_list(std::vector<double> &out)
       const int ti = type[i], tj = type[j];
       const PairModel &pm = model(ti, tj);
       const double dc = pm.coated.fraction_i * radius[i] + pm.coated.fraction_j * radius[j];
-      switch (normal) {
-        case DMT: fn = normal_force<DMT>(pm, rstar, delta, dc, hist, false, a, n_rep, st);
-          break;
-        case JKR: fn = normal_force<JKR>(pm, rstar, delta, dc, hist, false, a, n_rep, st);
-          break;
-        case LINEAR:
-          fn = normal_force<LINEAR>(pm, rstar, delta, dc, hist, false, a, n_rep, st);
-          break;
-        case PLASTIC:
-          fn = normal_force<PLASTIC>(pm, rstar, delta, dc, hist, false, a, n_rep, st);
-          break;
-        case COATED:
-          fn = normal_force<COATED>(pm, rstar, delta, dc, hist, false, a, n_rep, st);
-          break;
-        case LARGE_DENS:
-          fn = normal_force<LARGE_DENS>(pm, rstar, delta, dc, hist, false, a, n_rep, st,
-                                        contact_density(i, j), contact_density0(i, j));
-          break;
-        default: fn = normal_force<HERTZ>(pm, rstar, delta, dc, hist, false, a, n_rep, st);
-      }
+      fn = normal_force<ANY_NORMAL>(pm, rstar, delta, dc, hist, false, a, n_rep, st,
+                                    normal == LARGE_DENS ? contact_density(i, j) : 0.0,
+                                    normal == LARGE_DENS ? contact_density0(i, j) : 0.0);
       double h[3];
       for (int k = 0; k < 3; k++) h[k] = layout.get(hist, TANGENTIAL_SLIP, k);
       const bool swap = tag[i] > tag[j];    // rows are written from the lower tag
@@ -726,29 +747,8 @@ double PairDp3d::object_contact(int i, int jtype, const dp3d::Contact &c, const 
                                 double *hist, double dt_history,
                                 double *force, double *torque_i, int &status, double &a)
 {
-  switch (normal) {
-    case DMT:
-      return object_contact_law<DMT>(i, jtype, c, v_obj, hist, dt_history, force,
-                                     torque_i, status, a);
-    case JKR:
-      return object_contact_law<JKR>(i, jtype, c, v_obj, hist, dt_history, force,
-                                     torque_i, status, a);
-    case LINEAR:
-      return object_contact_law<LINEAR>(i, jtype, c, v_obj, hist, dt_history, force,
-                                        torque_i, status, a);
-    case PLASTIC:
-      return object_contact_law<PLASTIC>(i, jtype, c, v_obj, hist, dt_history, force,
-                                         torque_i, status, a);
-    case COATED:
-      return object_contact_law<COATED>(i, jtype, c, v_obj, hist, dt_history, force,
-                                        torque_i, status, a);
-    case LARGE_DENS:
-      return object_contact_law<LARGE_DENS>(i, jtype, c, v_obj, hist, dt_history,
-                                            force, torque_i, status, a);
-    default:
-      return object_contact_law<HERTZ>(i, jtype, c, v_obj, hist, dt_history, force,
-                                       torque_i, status, a);
-  }
+  return object_contact_law<ANY_NORMAL>(i, jtype, c, v_obj, hist, dt_history, force, torque_i,
+                                        status, a);
 }
 
 // The tangential force of a contact, eq. (4) and section 6, for particle pairs and objects
@@ -760,7 +760,7 @@ void PairDp3d::tangential_law(int law, const PairModel &m, double *hist, const d
 {
   double *slip = hist + layout.offset(TANGENTIAL_SLIP);    // delta_t
   if (law == MINDLIN || law == SHEAR) {
-    const double gs = contact_gstar(m, NORMAL == COATED ? hist : nullptr);
+    const double gs = contact_gstar(m, law_is<NORMAL>(COATED) ? hist : nullptr);
     if (law == MINDLIN)
       dp3d::mindlin_force(slip, n, vtr, 8.0 * gs * a, dt_history, fs_crit, ft, whole_slip);
     else
@@ -781,11 +781,11 @@ double PairDp3d::object_contact_law(int i, int jtype, const dp3d::Contact &c,
   const double radi = atom->radius[i];
   // the object's coating, if any, is not counted: t = delta_c R is that of the particle
   const PairModel &m = model(itype, jtype);
-  const double delta_coat = NORMAL == COATED ? m.coated.fraction_i * radi : 0.0;
+  const double delta_coat = law_is<NORMAL>(COATED) ? m.coated.fraction_i * radi : 0.0;
   double n_rep;
   // large_dens against an object: the particle's own local density
-  const double rho = NORMAL == LARGE_DENS ? contact_density(i, -1) : 0.0;
-  const double rho0 = NORMAL == LARGE_DENS ? contact_density0(i, -1) : 0.0;
+  const double rho = law_is<NORMAL>(LARGE_DENS) ? contact_density(i, -1) : 0.0;
+  const double rho0 = law_is<NORMAL>(LARGE_DENS) ? contact_density0(i, -1) : 0.0;
   const double fn = normal_force<NORMAL>(m, c.rstar, c.delta, delta_coat, hist, true,
                                          a, n_rep, status, rho, rho0, true);
   for (int k = 0; k < 3; k++) {
@@ -822,16 +822,27 @@ void PairDp3d::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   if (history_pending) apply_history_file();
-  // One kernel specialised to the scene's laws: no per-contact branch on the law.
-  switch (normal) {
-    case DMT: eval_tangential<DMT>(eflag, vflag); break;
-    case JKR: eval_tangential<JKR>(eflag, vflag); break;
-    case LINEAR: eval_tangential<LINEAR>(eflag, vflag); break;
-    case PLASTIC: eval_tangential<PLASTIC>(eflag, vflag); break;
-    case COATED: eval_tangential<COATED>(eflag, vflag); break;
-    case LARGE_DENS: eval_tangential<LARGE_DENS>(eflag, vflag); break;
-    default: eval_tangential<HERTZ>(eflag, vflag);
-  }
+  // Kernels by the work they do (friction, affine slip, statistics), the normal law chosen
+  // per contact by a switch; the benchmarked hot paths keep kernels compiled for their
+  // laws (docs/performance.md), which give the same forces bit for bit (tested)
+  const bool specialised = uses_specialised_kernel();
+  if (specialised && normal == HERTZ && tangential == NO_FRICTION)
+    eval_affine<HERTZ, NO_FRICTION>(eflag, vflag);
+  else if (specialised && normal == HERTZ)
+    eval_affine<HERTZ, MINDLIN>(eflag, vflag);
+  else if (specialised)
+    eval_affine<PLASTIC, MINDLIN>(eflag, vflag);
+  else
+    eval_tangential<ANY_NORMAL>(eflag, vflag);
+}
+
+// the benchmarked hot paths, which have kernels of their own: frictionless Hertz,
+// Hertz-Mindlin, plastic + Mindlin
+bool PairDp3d::uses_specialised_kernel() const
+{
+  if (generic_kernel) return false;
+  return (normal == HERTZ && (tangential == NO_FRICTION || tangential == MINDLIN)) ||
+      (normal == PLASTIC && tangential == MINDLIN);
 }
 
 template <int NORMAL> void PairDp3d::eval_tangential(int eflag, int vflag)
@@ -874,10 +885,9 @@ template <int NORMAL, int TANGENTIAL, int AFFINE> void PairDp3d::eval_stats(int 
 template <int NORMAL, int TANGENTIAL, int AFFINE, int STATS>
 void PairDp3d::eval(int eflag, int /*vflag*/)
 {
-  constexpr bool HISTORY =
-      TANGENTIAL == MINDLIN || TANGENTIAL == SHEAR || TANGENTIAL == COULOMB ||
-      NORMAL == PLASTIC || NORMAL == COATED ||
-      NORMAL == LARGE_DENS;
+  // a constant in the specialised kernels
+  const bool HISTORY = TANGENTIAL == MINDLIN || TANGENTIAL == SHEAR || TANGENTIAL == COULOMB ||
+      law_is<NORMAL>(PLASTIC) || law_is<NORMAL>(COATED) || law_is<NORMAL>(LARGE_DENS);
   const int nh = nhistory;
   double **x = atom->x;
   double **v = atom->v;
@@ -942,11 +952,11 @@ void PairDp3d::eval(int eflag, int /*vflag*/)
       if (HISTORY) touch[jj] = 1;
       // coated particles: delta_c = t_i + t_j, t = delta_c(material) R (Fig. 30)
       const double delta_coat =
-          NORMAL == COATED ? m.coated.fraction_i * radi + m.coated.fraction_j * radj : 0.0;
+          law_is<NORMAL>(COATED) ? m.coated.fraction_i * radi + m.coated.fraction_j * radj : 0.0;
       double a, fn_hertz;    // contact radius; repulsive part that limits friction
       int status;
-      const double rho = NORMAL == LARGE_DENS ? contact_density(i, j) : 0.0;
-      const double rho0 = NORMAL == LARGE_DENS ? contact_density0(i, j) : 0.0;
+      const double rho = law_is<NORMAL>(LARGE_DENS) ? contact_density(i, j) : 0.0;
+      const double rho0 = law_is<NORMAL>(LARGE_DENS) ? contact_density0(i, j) : 0.0;
       const double fn = normal_force<NORMAL>(m, c.rstar, c.delta, delta_coat, hist,
                                              true, a, fn_hertz, status, rho, rho0);
       const bool rolling = sees_rotation<NORMAL>(status);
@@ -1025,8 +1035,9 @@ void PairDp3d::eval(int eflag, int /*vflag*/)
         // plastic contacts, whose work is dissipated
         // (nor for coated ones, whose branch 2 is not a Hertz energy)
         const double ecoef =
-            NORMAL == LINEAR ? 0.5
-            : ((NORMAL == PLASTIC || NORMAL == COATED || NORMAL == LARGE_DENS) ? 0.0 : 0.4);
+            law_is<NORMAL>(LINEAR) ? 0.5
+            : ((law_is<NORMAL>(PLASTIC) || law_is<NORMAL>(COATED) || law_is<NORMAL>(LARGE_DENS))
+                   ? 0.0 : 0.4);
         const double evdwl = eflag ? ecoef * fn_hertz * c.delta : 0.0;
         ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fsum[0], fsum[1], fsum[2], del[0],
                      del[1], del[2]);

@@ -23,6 +23,8 @@ class PairDp3d : public Pair {
  public:
   enum Normal { HERTZ = 0, DMT = 1, JKR = 2, LINEAR = 3, PLASTIC = 4, COATED = 5, LARGE_DENS = 6 };
   enum Tangential { NO_FRICTION = 0, MINDLIN = 1, COULOMB = 2, SHEAR = 3 };
+  // the template argument of the generic kernel, which takes the scene's normal law at run time
+  static constexpr int ANY_NORMAL = -1;
   enum Status { HERTZIAN = 0, PLASTIC_LOADING = 1, PLASTIC_UNLOADING = 2 };    // guide 5.8
 
   PairDp3d(class LAMMPS *);
@@ -91,6 +93,7 @@ class PairDp3d : public Pair {
   int no_elasticity;         // plastic from the first contact (no_elasticity keyword)
   int prefactor_storakers;   // eq. (6) prefactor 2^(1-M/2) (docs/references.md section 1) instead of 2^(1-M)
   int rot_elast_only;        // non-elastic contacts neither see nor drive rotations
+  int generic_kernel;        // 'kernel generic': no specialised kernel, also for the hot paths
   int whole_slip;            // sliding keeps the whole slip in delta_t (dp3D 3.6), or cuts it
                              // back (laws/tangential.h)
   int material_stress;       // tally the per-material stress of eq. (64) on energy steps
@@ -119,6 +122,12 @@ class PairDp3d : public Pair {
   };
   ContactHistoryTable history_table() const;
   template <int NORMAL> bool sees_rotation(int status) const;
+  bool uses_specialised_kernel() const;
+  // whether the contact's normal law is law: a constant in a specialised kernel
+  template <int NORMAL> bool law_is(int law) const
+  {
+    return NORMAL == ANY_NORMAL ? normal == law : NORMAL == law;
+  }
   // Contact statistics of this rank, tallied on energy steps only (compute dp3d/state):
   // number of contacts, sum of contact radii a, max over contacts of |N| R, sum of the
   // lens volumes of the overlaps, contacts loading plastically, plastic contacts unloading.

@@ -296,3 +296,41 @@ def test_history_survives_rebuilds_wrapping_and_migration(tmp_path):
     scale = np.abs(res[1]).max()
     assert scale > 0
     assert np.abs(res[2] - res[1]).max() <= 1e-10 * scale
+
+
+def _cluster(pair_style: str, coeff: str, log) -> lammps.lammps:
+    """27 spheres of three radii on a jittered lattice, overlapping, moving and spinning."""
+    rng = np.random.default_rng(7)
+    spheres = []
+    for k in range(27):
+        ix, iy, iz = k % 3, (k // 3) % 3, k // 9
+        d = 2 * R1 * (1.0 + 0.01 * (k % 3))
+        spheres.append((1, *(2 * R1 * np.array([ix, iy, iz]) + 5e-6 * rng.standard_normal(3)),
+                        d))
+    spin = [f"set atom {k} omega {' '.join(repr(float(w)) for w in 20 * rng.standard_normal(3))}"
+            for k in range(1, 28)]
+    return sphere_scene(spheres, [f"pair_coeff 1 1 hertz {ESTAR!r} {coeff}"],
+                        pair_style=pair_style,
+                        after=[f"log {log}", "set group all density 7800",
+                               "velocity all create 1e16 3 loop geom", *spin,
+                               "fix move all nve/sphere", "timestep 1e-8"])
+
+
+@pytest.mark.parametrize("coeff", ["", f"mindlin {GSTAR!r} 0.3",
+                                   f"plastic 1e7 0.2 mindlin {GSTAR!r} 0.3"])
+def test_the_hot_paths_kernels_equal_the_generic_kernel_bit_for_bit(coeff, tmp_path):
+    """The kernels compiled for frictionless Hertz, Hertz-Mindlin and plastic + Mindlin
+    (docs/performance.md) give the forces, torques and positions of the generic kernel, which
+    takes the normal law at run time, to the last bit: 27 overlapping spheres, 200 steps."""
+    out = []
+    for kernel in ("specialised", "generic"):
+        log = tmp_path / f"log.{kernel}"
+        lmp = _cluster(f"dp3d kernel {kernel}", coeff, log)
+        lmp.command("run 200")
+        out.append([lmp.numpy.extract_atom(name)[:27].copy() for name in ("x", "f", "torque")])
+        lmp.close()
+        said = "a specialised" if kernel == "specialised" else "the generic"
+        assert f"pair dp3d: {said} kernel" in log.read_text()
+    (x1, f1, t1), (x2, f2, t2) = out
+    assert np.abs(f1).max() > 0.0
+    assert np.array_equal(x1, x2) and np.array_equal(f1, f2) and np.array_equal(t1, t2)
