@@ -187,3 +187,23 @@ def test_a_keyword_or_class_given_twice_is_an_error(tmp_path, edit, message):
     p.write_text(text.replace(edit[0], edit[1], 1))
     with pytest.raises(Dp3dInputError, match=message):
         parse_input_dp3d(p)
+
+
+def test_a_value_not_given_takes_the_keyword_tables_default():
+    """Case.value reads defaults from the keyword table, not from its callers: gaz_to_pack
+    gives no P_fact=, the table's default is 1 (guide 6)."""
+    from dp3d_lmp.translators.keywords import BY_KEY
+
+    c = ex("gaz_to_pack")
+    table = {k.name: k.default for k in BY_KEY["numerical parameters"].keywords}
+    assert "P_fact" not in c.block("numerical parameters").values
+    assert c.value("numerical parameters", "P_fact") == table["P_fact"] == 1.0
+    assert c.value("loading conditions", "pressure") == 2.0e4        # given: the file's
+
+
+def test_a_keyword_the_table_lacks_is_a_programming_error_not_a_default():
+    c = ex("gaz_to_pack")
+    with pytest.raises(KeyError, match="no keyword 'dampin'"):
+        c.value("numerical parameters", "dampin")
+    with pytest.raises(KeyError, match="no class 'numerical parameter'"):
+        c.value("numerical parameter", "damping")

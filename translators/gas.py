@@ -192,17 +192,17 @@ class _Grid:
 def make_gas(case: Case) -> CoordFile:
     classes = gas_classes(_check(case))
     distribution = (case.flags("size distribution") or ("plus_minus",))[-1]
-    seed = int(case.value("random seed", "random_seed", 0))
+    seed = int(case.value("random seed", "random_seed"))
     rng = np.random.default_rng(seed & 0xFFFFFFFF)
     target = case.value("packing density to reach", "packing_density")
     if target is None or not 0.0 < target < 1.0:
         raise Dp3dInputError(f"packing_density={target}: expected a value in (0, 1)", case.path)
-    overlap = float(case.value("packing density to reach", "relative_overlap", 0.0))
+    overlap = float(case.value("packing density to reach", "relative_overlap"))
     flags = case.flags("boundary conditions")
     cyl_axis = next(("xyz".index(f[-1]) for f in flags if f.startswith("cyl_")), None)
-    per_token = case.value("boundary conditions", "periodicity", "1x1y1z")
+    per_token = case.value("boundary conditions", "periodicity")
     periodic = tuple(per_token[2 * a] == "1" for a in range(3))
-    ratios = np.array([float(case.value("simulation box size ratios", a, 1.0)) for a in "xyz"])
+    ratios = np.array([float(case.value("simulation box size ratios", a)) for a in "xyz"])
     if (ratios <= 0).any():
         raise Dp3dInputError("box size ratios must be > 0", case.path)
 

@@ -75,6 +75,7 @@ class Case:
     path: str
     blocks: tuple[ClassBlock, ...]
     warnings: tuple[str, ...] = ()
+    classes: tuple[KeywordClass, ...] = CLASSES    # the keyword table it was read with
 
     # --- generic access -------------------------------------------------
     def block(self, key: str) -> ClassBlock | None:
@@ -88,7 +89,20 @@ class Case:
     def flags(self, key: str) -> tuple[str, ...]:
         return tuple(e.keyword for b in self.all_blocks(key) for e in b.flags)
 
-    def value(self, key: str, name: str, default: Any = None) -> Any:
+    def keyword(self, key: str, name: str) -> Keyword:
+        """The table's entry of keyword name in class key; a name the table does not have
+        is a programming error (KeyError), not a user's."""
+        for c in self.classes:
+            if c.key == key:
+                for k in c.keywords:
+                    if k.name == name:
+                        return k
+                raise KeyError(f"class '{key}' has no keyword '{name}' in the keyword table")
+        raise KeyError(f"no class '{key}' in the keyword table")
+
+    def value(self, key: str, name: str) -> Any:
+        """The value given last in class key, else the keyword table's default."""
+        default = self.keyword(key, name).default
         for b in reversed(self.all_blocks(key)):
             if name in b.values:
                 return b.values[name].value
@@ -128,16 +142,16 @@ class Case:
 
     @property
     def periodic(self) -> tuple[bool, bool, bool]:
-        return axes_flags(self.value("periodic conditions", "periodicity", "1x1y1z"))
+        return axes_flags(self.value("periodic conditions", "periodicity"))
 
     @property
     def affine(self) -> tuple[bool, bool, bool]:
-        return axes_flags(self.value("affine motion conditions", "affine", "1x1y1z"))
+        return axes_flags(self.value("affine motion conditions", "affine"))
 
     @property
     def strain_rates(self) -> tuple[float, float, float]:
         return tuple(  # type: ignore[return-value]
-            float(self.value("loading conditions", f"eps{a}dot", 0.0)) for a in "xyz"
+            float(self.value("loading conditions", f"eps{a}dot")) for a in "xyz"
         )
 
     @property
@@ -288,7 +302,7 @@ def parse_input_text(text: str, path: str = "input_dp3D",
             _add_token(current, token, lineno, path, warnings)
 
     close()
-    case = Case(path=path, blocks=tuple(blocks), warnings=tuple(warnings))
+    case = Case(path=path, blocks=tuple(blocks), warnings=tuple(warnings), classes=classes)
     _check_required(case, path, classes)
     return case
 

@@ -244,7 +244,7 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
     numerics = choose_numerics(
         r_min=min(radii), d_mean=2.0 * sum(radii) / len(radii), materials=mats,
         estar_max=max(estar.values()), strain_rate=rate_max,
-        safe_dt=case.value("numerical parameters", "safe_dt", 5e-3), upscale=upscale,
+        safe_dt=case.value("numerical parameters", "safe_dt"), upscale=upscale,
         fixed_dt=fixed_dt, time_step=time_step, mass_scaling=mass_scaling)
     notes.append("numerics: " + numerics.how)
     notes += shared_refs
@@ -427,7 +427,7 @@ def contact_laws(case: Case, mats: dict[int, tuple[float, float, float]],
         raise Dp3dInputError("no_elasticity acts only in the elasto_plasticity mode (guide 6)",
                              case.path, b.line if b else None)
     sigy = case.material_values("plastic parameters", "sigy")
-    hardening = case.value("plastic parameters", "Mstrain", 0.0)
+    hardening = case.value("plastic parameters", "Mstrain")
     coat = coating(case, present, plastic, linear or any_w)
     out: dict[tuple[int, int], str] = {}
     for i in present:
@@ -509,7 +509,7 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
     else:
         skin = DEFAULT_SKIN_FACTOR * 2.0 * r_mean
     no_rotation = "no_rotation" in case.flags("general key words")
-    damping = case.value("numerical parameters", "damping", 0.05)
+    damping = case.value("numerical parameters", "damping")
 
     out = [
         f"# Physics of {case.path}, translated by dp3d-lmp {VERSION}.",
@@ -723,7 +723,7 @@ def box_loading(case: Case, rates: tuple[float, float, float],
     """
     b = case.block("loading conditions")
     line = b.line if b else None
-    equal = case.value("loading conditions", "equal_stress", 0)
+    equal = case.value("loading conditions", "equal_stress")
     if equal:
         raise NotSupportedYet(f"not supported yet: equal_stress={equal} ('# loading "
                               "conditions:'): the guide only points to dp3D's source "

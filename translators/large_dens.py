@@ -73,7 +73,7 @@ def large_dens_law(case: Case, slope: str = "dp3d") -> LargeDensLaw | None:
     d1 = large_dens_d1(case)
     if d1 is None:
         return None
-    n = case.value("plastic parameters", "Mstrain", 0.0)
+    n = case.value("plastic parameters", "Mstrain")
     given = read_harthong(case)
     if given is None:
         source = f"Harthong et al. (2009) for n = Mstrain = {n:g}"
@@ -174,7 +174,7 @@ def check_large_dens(case: Case, d1: float | None) -> None:
                              "non-zero strength sig_N(i,j) under '# bond strength in tension "
                              "(Pa):' (dp3D 3.6 stops on such a file too)", case.path,
                              b.line if b else None)
-    if case.value("plastic parameters", "Nvisco", 0.0):
+    if case.value("plastic parameters", "Nvisco"):
         raise NotSupportedYet("not supported yet: large_dens with Nvisco (eq. 13 is rate "
                               "independent)", case.path)
     if any(v > 0.0 for v in case.pair_values("work of adhesion parameters", "adhes").values()):

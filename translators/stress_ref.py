@@ -29,15 +29,15 @@ PID_STRAIN_SCALE = 1.0e-3
 
 def controller_gains(case: Case, r0: float) -> tuple[float, str]:
     """The proportional gain, and ' pid KI KD TAU' under PID_controller (else '')."""
-    gain = PID_STANDARD_GAINS[0] * case.value("numerical parameters", "P_fact", 1.0)
+    gain = PID_STANDARD_GAINS[0] * case.value("numerical parameters", "P_fact")
     if "PID_controller" not in case.flags("general key words"):
         for name in ("I_fact", "D_fact"):
-            if case.value("numerical parameters", name, 1.0) != 1.0:
+            if case.value("numerical parameters", name) != 1.0:
                 raise Dp3dInputError(f"{name}= acts only with PID_controller under "
                                      "'# general key words:' (guide 6)", case.path)
         return gain, ""
-    ki = PID_STANDARD_GAINS[1] * case.value("numerical parameters", "I_fact", 1.0)
-    kd = PID_STANDARD_GAINS[2] * case.value("numerical parameters", "D_fact", 1.0)
+    ki = PID_STANDARD_GAINS[1] * case.value("numerical parameters", "I_fact")
+    kd = PID_STANDARD_GAINS[2] * case.value("numerical parameters", "D_fact")
     return gain, f" pid {ki:.10e} {kd:.10e} {PID_STRAIN_SCALE / r0:.10e}"
 
 
