@@ -20,9 +20,9 @@ using namespace FixConst;
 //   VORONOI_ID: a 'compute dp3d/radical_cell' (the cells bounded by the objects, as dp3D's);
 //   every N: steps between two tessellations (the densities hold in between);
 //   density0_file: each particle's initial local density (FILE_voronoi_dens).
-// Writes the per-atom properties d_dp3d_rho (now) and d_dp3d_rho0 (initial) of a 'fix
-// property/atom d_dp3d_rho d_dp3d_rho0 ghost yes', owned and ghost atoms, that pair dp3d's
-// large_dens law reads. Global vector: [1] mean, [2] largest local density at the last
+// Owns the per-atom properties d_dp3d_rho (now) and d_dp3d_rho0 (initial) that pair dp3d's
+// large_dens law reads: it creates them (fix ID_STATE property/atom ... ghost yes, unless
+// the input declares them) and writes them on owned and ghost atoms. Global vector: [1] mean, [2] largest local density at the last
 // tessellation, [3] the step of that tessellation.
 FixDp3dLocalDensity::FixDp3dLocalDensity(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), voronoi(nullptr), rho_index(-1), rho0_index(-1), loaded(0),
@@ -52,6 +52,18 @@ FixDp3dLocalDensity::FixDp3dLocalDensity(LAMMPS *lmp, int narg, char **arg) :
   extvector = 0;
 }
 
+void FixDp3dLocalDensity::post_constructor()
+{
+  int flag, cols;
+  const bool rho = atom->find_custom("dp3d_rho", flag, cols) >= 0;
+  const bool rho0 = atom->find_custom("dp3d_rho0", flag, cols) >= 0;
+  if (rho != rho0)
+    error->all(FLERR, "fix dp3d/local_density: the input declares one of d_dp3d_rho and "
+               "d_dp3d_rho0 only");
+  if (!rho)
+    modify->add_fix(std::string(id) + "_STATE all property/atom d_dp3d_rho d_dp3d_rho0 ghost yes");
+}
+
 int FixDp3dLocalDensity::setmask()
 {
   return PRE_FORCE;
@@ -67,8 +79,7 @@ void FixDp3dLocalDensity::init()
   rho_index = atom->find_custom("dp3d_rho", flag, cols);
   rho0_index = atom->find_custom("dp3d_rho0", flag, cols);
   if (rho_index < 0 || rho0_index < 0)
-    error->all(FLERR, "fix dp3d/local_density needs 'fix property/atom d_dp3d_rho d_dp3d_rho0 "
-               "ghost yes'");
+    error->all(FLERR, "fix dp3d/local_density: its d_dp3d_rho d_dp3d_rho0 are gone");
 }
 
 void FixDp3dLocalDensity::read_density0()

@@ -13,6 +13,7 @@ namespace LAMMPS_NS {
 class FixDp3dLocalDensity : public Fix {
  public:
   FixDp3dLocalDensity(class LAMMPS *, int, char **);
+  void post_constructor() override;
   int setmask() override;
   void init() override;
   void setup_pre_force(int) override;
@@ -25,7 +26,9 @@ class FixDp3dLocalDensity : public Fix {
   std::string compute_id;     // compute dp3d/radical_cell
   class Compute *voronoi;
   std::string density0_file;  // rows "n density" (FILE_voronoi_dens, docs/outputs.md)
-  int rho_index, rho0_index;  // atom->dvector of fix property/atom d_dp3d_rho d_dp3d_rho0
+  // atom->dvector of the per-particle d_dp3d_rho d_dp3d_rho0, which this fix owns: it
+  // creates them (a fix property/atom ID_STATE, ghost yes) unless the input already has
+  int rho_index, rho0_index;
   int loaded;
   bigint last_refresh;
   void refresh();

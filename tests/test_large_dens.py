@@ -69,7 +69,6 @@ def two_particles(tmp_path, ly=2.2 * R, estar=ESTAR, coefficients=(A1, B1, G1, D
         pair_style=f"dp3d {style}", boundary="p p p",
         region=(-2 * R, 2 * R, -ly / 2, ly / 2, -ly / 2, ly / 2),
         before_pair=["comm_modify cutoff 0.0008", "set group all density 7800",
-                     "fix dens all property/atom d_dp3d_rho d_dp3d_rho0 ghost yes",
                      "compute voro all dp3d/radical_cell cutoff 0.0007 box none",
                      f"fix local all dp3d/local_density voro every {every} "
                      f"density0_file {dens}"],
@@ -311,7 +310,7 @@ def test_large_dens_translates_to_the_law_and_the_local_densities(tmp_path):
             "5.0000000000e-01 3.0000000000e+00 1.0000000000e+01 1.0000000000e+00 "
             f"5.0000000000e+08 2 {nu_factor:.10e}") in lmp
     assert "harthong_coefficients" in out.stdout       # the log names their source
-    assert "fix dp3d_rho all property/atom d_dp3d_rho d_dp3d_rho0 ghost yes" in lmp
+    assert "property/atom" not in lmp      # fix dp3d/local_density owns the densities
     # a periodic packing: no wall, no box face bounds the cells
     assert "compute dp3d_voronoi all dp3d/radical_cell cutoff " in lmp
     cells = next(ln for ln in lmp.splitlines() if ln.startswith("compute dp3d_voronoi"))

@@ -242,8 +242,8 @@ def local_density_commands(every: int, cutoff: float, container: str) -> list[st
         "# large_dens (guide 2.7): each particle's local density, its volume over its radical",
         "# Voronoi cell, refreshed every REFRESH_STRAIN of strain; its initial value from",
         "# <coordinate file>_voronoi_dens (eq. 18). The cells are bounded by the objects where",
-        "# they are now (voro++'s walls, as dp3D 3.6), the box only where no object bounds",
-        "fix dp3d_rho all property/atom d_dp3d_rho d_dp3d_rho0 ghost yes",
+        "# they are now (voro++'s walls, as dp3D 3.6), the box only where no object bounds;",
+        "# fix dp3d/local_density owns the per-particle densities d_dp3d_rho d_dp3d_rho0",
         f"compute dp3d_voronoi all dp3d/radical_cell cutoff {cutoff:.10e} {container}",
         f"fix dp3d_local_density all dp3d/local_density dp3d_voronoi every {every} "
         "density0_file ${dp3d_dir}/initial_density.si",
