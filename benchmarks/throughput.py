@@ -99,6 +99,39 @@ def kernel_rows(data: Path, work: Path, steps: int, n: int,
     return rows
 
 
+def run_instructions(script: Path, work: Path, bin_dir: Path = BIN) -> int:
+    """Instructions (callgrind) inside LAMMPS's time integration of a run of script."""
+    out_dir = Path(tempfile.mkdtemp(dir=work))
+    env = dict(os.environ, OMP_NUM_THREADS="1")
+    subprocess.run(["valgrind", "--tool=callgrind", "--trace-children=yes",
+                    f"--callgrind-out-file={out_dir}/callgrind.%p.out",
+                    "--toggle-collect=LAMMPS_NS::Verlet::run*", str(bin_dir / "lmp"), "-in",
+                    str(script), "-log", "none", "-screen", "none"], check=True, env=env,
+                   capture_output=True)
+    out = max(out_dir.glob("callgrind.*.out"), key=lambda f: f.stat().st_size)
+    totals = re.findall(r"^(?:summary|totals): ([0-9]+)", out.read_text(), re.M)
+    return int(totals[-1])
+
+
+def kernel_instruction_rows(data: Path, work: Path, steps: int, n: int,
+                            baseline: Path | None) -> list[list[str]]:
+    """Instructions per particle-step of each dp3d path (callgrind, which the machine's
+    noise does not touch): its own kernel, the generic one, the baseline build."""
+    rows = []
+    for k, (name, setup, pair) in enumerate([*PATHS[1::2], *GENERIC_PATHS]):
+        script = work / f"ki{k}.in"
+        script.write_text(bench_input(data, setup, pair, steps))
+        own = run_instructions(script, work) / (n * steps)
+        row = [name, "generic" if k >= len(PATHS) // 2 else "its own", f"{own:.0f}"]
+        script.write_text(bench_input(data, setup, generic(pair), steps))
+        row.append(f"{run_instructions(script, work) / (n * steps) / own:.3f}")
+        if baseline is not None:
+            script.write_text(bench_input(data, setup, pair, steps))
+            row.append(f"{run_instructions(script, work, baseline) / (n * steps) / own:.3f}")
+        rows.append(row)
+    return rows
+
+
 def packed_data(rep: int, work: Path) -> Path:
     from mpi4py import MPI  # noqa: F401
 
@@ -287,7 +320,21 @@ def main() -> None:
     ap.add_argument("--baseline", type=Path, default=None,
                     help="bin folder of another install (its lmp and plugin), e.g. the "
                          "build before a change, to time the dp3d paths against")
+    ap.add_argument("--kernel-instructions", action="store_true",
+                    help="only the kernels table, in instructions (callgrind; needs valgrind)")
     args = ap.parse_args()
+    if args.kernel_instructions:
+        with tempfile.TemporaryDirectory() as tmp:
+            data = packed_data(args.rep, Path(tmp))
+            n = natoms(data)
+            header = ["path", "kernel", "instructions per particle-step",
+                      "generic kernel / this"]
+            if args.baseline is not None:
+                header.append(f"{args.baseline} / this")
+            print(f"### Kernels in instructions ({n} spheres, {args.steps} steps)\n")
+            print(table(header, kernel_instruction_rows(data, Path(tmp), args.steps, n,
+                                                        args.baseline)))
+        return
     sections = []
     with tempfile.TemporaryDirectory() as tmp:
         work = Path(tmp)
