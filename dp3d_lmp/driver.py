@@ -28,6 +28,14 @@ from dp3d_lmp.translators.histc import (
 )
 from dp3d_lmp.translators.lammps_input import CHUNK_KEYWORDS, RUN_CHUNK, Translation
 from dp3d_lmp.translators.periodic import nearest_image
+from dp3d_lmp.translators.plugin_columns import CONTACT_COLUMNS as CONTACT_NAMES
+from dp3d_lmp.translators.plugin_columns import OBJECT_CONTACT_COLUMNS as OBJECT_CONTACT_NAMES
+from dp3d_lmp.translators.plugin_columns import (
+    OBJECT_VECTOR,
+    STATE_VECTOR,
+    index,
+    ref,
+)
 
 from . import dp3d_tables
 from .dp3d_log import log_block, log_coord_notice
@@ -51,7 +59,8 @@ THERMO = ("step", "time", "dt", "v_dp3d_density", "v_dp3d_density_geom", "v_dp3d
           "v_dp3d_epsxdot", "v_dp3d_epsydot", "v_dp3d_epszdot", "v_dp3d_sig_xx",
           "v_dp3d_sig_yy", "v_dp3d_sig_zz", "v_dp3d_sig_xy", "v_dp3d_sig_xz", "v_dp3d_sig_yz",
           "v_dp3d_pressure", "c_dp3d_ke", "v_dp3d_ekin_norm", "v_dp3d_z", "v_dp3d_aoR",
-          "c_dp3d_state[1]", "c_dp3d_state[5]", "c_dp3d_state[6]", "c_dp3d_state[7]",
+          *(ref("c_dp3d_state", STATE_VECTOR, n) for n in ("contacts", "plastic_loading",
+                                                          "plastic_unloading", "ksnap")),
           "atoms", "v_dp3d_ups")
 
 
@@ -66,9 +75,10 @@ class RunFailed(Exception):
 
 # thermo keyword -> dp3D's quantity (the others: v_dp3d_NAME -> NAME)
 _THERMO_NAMES = {"step": "timestep", "time": "time", "dt": "dt", "c_dp3d_ke": "kin_energy",
-                 "atoms": "atoms", "c_dp3d_state[1]": "n_contacts", "v_dp3d_z": "z_mean",
-                 "c_dp3d_state[5]": "plastic", "c_dp3d_state[6]": "plast_unl",
-                 "c_dp3d_state[7]": "ksnap"}
+                 "atoms": "atoms", "v_dp3d_z": "z_mean",
+                 **{ref("c_dp3d_state", STATE_VECTOR, n): name for n, name in (
+                     ("contacts", "n_contacts"), ("plastic_loading", "plastic"),
+                     ("plastic_unloading", "plast_unl"), ("ksnap", "ksnap"))}}
 
 
 def ascii_path(folder: Path) -> Path:
@@ -113,28 +123,30 @@ def _light_variables(tr: Translation) -> dict[str, str]:
 
 # the 'object' file (guide 4.5): per object, the vector of its fix dp3d/object; a sphere's
 # centre and a cylinder's axis point too (elements 9-11), where the _coord files put them
-OBJECT_VALUES = ("fx", "fy", "fz", "r", "sig", "contacts")
-OBJECT_PLACE = {"cx": 9, "cy": 10, "cz": 11}
-OBJECT_STATUSES = {"plastic": 12, "plast_unl": 13}    # in the record (cstatus), not the file
+# the object file's name of each element of fix dp3d/object's vector (plugin_columns.py)
+OBJECT_VALUES = {"fx": "fx", "fy": "fy", "fz": "fz", "r": "r", "sig": "stress",
+                 "contacts": "contacts"}
+OBJECT_PLACE = {"cx": "centre_x", "cy": "centre_y", "cz": "centre_z"}
+OBJECT_STATUSES = {"plastic": "plastic_loading", "plast_unl": "plastic_unloading"}   # cstatus
 
 
 def object_thermo(tr: Translation) -> dict[str, str]:
     """Thermo keywords of the objects' fixes -> their 'object' file columns."""
     out = {}
     for o in tr.meta.get("objects", []):
-        for k, name in enumerate(OBJECT_VALUES):
-            out[f"f_{o['fix']}[{k + 1}]"] = f"{name}_{o['number']}"
+        for name, element in OBJECT_VALUES.items():
+            out[ref(f"f_{o['fix']}", OBJECT_VECTOR, element)] = f"{name}_{o['number']}"
         if o.get("kind", "plane") != "plane":
-            for name, k in OBJECT_PLACE.items():
-                out[f"f_{o['fix']}[{k}]"] = f"{name}_{o['number']}"
+            for name, element in OBJECT_PLACE.items():
+                out[ref(f"f_{o['fix']}", OBJECT_VECTOR, element)] = f"{name}_{o['number']}"
     return out
 
 
 def object_status_thermo(tr: Translation) -> dict[str, str]:
     """Thermo keywords of the objects' contacts loading and unloading plastically -> their
     record names (plastic_N, plast_unl_N), which cstatus tallies as dp3D does."""
-    return {f"f_{o['fix']}[{k}]": f"{name}_{o['number']}"
-            for o in tr.meta.get("objects", []) for name, k in OBJECT_STATUSES.items()}
+    return {ref(f"f_{o['fix']}", OBJECT_VECTOR, element): f"{name}_{o['number']}"
+            for o in tr.meta.get("objects", []) for name, element in OBJECT_STATUSES.items()}
 
 
 def record_variables(keywords: tuple[str, ...], extra_names: dict[str, str] | None = None
@@ -406,10 +418,11 @@ def _write_rows(files: dict, rec: dict[str, float]) -> None:
         files["object"].row(rec)
 
 
-CONTACT_COLUMNS = 13   # compute dp3d/contacts: i j delta a N h(3) delta_max plastic status |T| N1
-
-
-OBJECT_CONTACT_COLUMNS = 12  # fix dp3d/object: tag delta a N |T| status h(3) delta_max flag N1
+# the columns of compute dp3d/contacts and of fix dp3d/object's rows (plugin_columns.py)
+CONTACT_COLUMNS = len(CONTACT_NAMES)
+OBJECT_CONTACT_COLUMNS = len(OBJECT_CONTACT_NAMES)
+C = index(CONTACT_NAMES)
+O = index(OBJECT_CONTACT_NAMES)  # noqa: E741
 
 
 def gather_rows(lmp, world, fix_id: str, ncols: int):
@@ -505,24 +518,28 @@ def write_tags_and_spies(lmp, tr: Translation, out_dir: Path, world, rec: dict[s
         if i in tagged and j in tagged:
             ri, rj = radius[i - 1], radius[j - 1]
             contact = dp3d_tables.TaggedContact(
-                int(c[10]), c[2], c[8], c[3], c[4], c[11],
-                float(np.linalg.norm(c[5:8])) if displacement else 0.0, ri * rj / (ri + rj),
-                int(z[i]), int(z[j]))
+                int(c[C["status"]]), c[C["delta"]], c[C["delta_max"]], c[C["a"]], c[C["n"]],
+                c[C["t"]],
+                float(np.linalg.norm(c[C["h_x"]:C["h_z"] + 1])) if displacement else 0.0,
+                ri * rj / (ri + rj), int(z[i]), int(z[j]))
             tag_file(f"_tag{i:07d}_{j:07d}").row(
-                {**rec, "indentation": c[2] / s, "contact_radius": c[3] / s, "force_n": c[4],
-                 "force_t": c[11], "status": c[10], "tagged": contact})
+                {**rec, "indentation": c[C["delta"]] / s, "contact_radius": c[C["a"]] / s,
+                 "force_n": c[C["n"]], "force_t": c[C["t"]], "status": c[C["status"]],
+                 "tagged": contact})
     for number, rows in with_objects:
         for c in rows if rows is not None else ():
             i = int(c[0])
             if i not in tagged:
                 continue
             contact = dp3d_tables.TaggedContact(
-                int(c[5]), c[1], c[9], c[2], c[3], c[4],
-                float(np.linalg.norm(c[6:9])) if displacement else 0.0, radius[i - 1],
-                int(z[i]), int(len(rows)))
+                int(c[O["status"]]), c[O["delta"]], c[O["delta_max"]], c[O["a"]], c[O["n"]],
+                c[O["t"]],
+                float(np.linalg.norm(c[O["h_x"]:O["h_z"] + 1])) if displacement else 0.0,
+                radius[i - 1], int(z[i]), int(len(rows)))
             tag_file(f"_tag{i:07d}_{number:07d}").row(
-                {**rec, "indentation": c[1] / s, "contact_radius": c[2] / s, "force_n": c[3],
-                 "force_t": c[4], "status": c[5], "tagged": contact})
+                {**rec, "indentation": c[O["delta"]] / s, "contact_radius": c[O["a"]] / s,
+                 "force_n": c[O["n"]], "force_t": c[O["t"]], "status": c[O["status"]],
+                 "tagged": contact})
     for pid in spied:
         name = f"_spy{pid:07d}"               # dp3D 3.6's name, then its columns and ours
         if name not in files:
@@ -589,23 +606,24 @@ def write_histc(lmp, tr: Translation, out_dir: Path, n_coord: int, world,
     for c, normal in zip(contacts, normals, strict=True):
         i, j = int(c[0]), int(c[1])
         ri, rj = rad[i - 1], rad[j - 1]
-        h = (c[5] / h_unit + 0.0, c[6] / h_unit + 0.0, c[7] / h_unit + 0.0)
+        h = tuple(c[C[k]] / h_unit + 0.0 for k in ("h_x", "h_y", "h_z"))
         rows.append(WrittenContact(
-            ContactHistory(i, j, h, c[8] / s, int(c[9]), c[2] / s, c[3] / s,
-                           c[12] if large_dens else None),
-            c[4], tangential(h, c[11]), tuple(float(v) for v in normal),
-            (mats[i - 1], mats[j - 1]), ri * rj / (ri + rj) / s, words[int(c[10])]))
+            ContactHistory(i, j, h, c[C["delta_max"]] / s, int(c[C["flag"]]),
+                           c[C["delta"]] / s, c[C["a"]] / s, c[C["n1"]] if large_dens else None),
+            c[C["n"]], tangential(h, c[C["t"]]), tuple(float(v) for v in normal),
+            (mats[i - 1], mats[j - 1]), ri * rj / (ri + rj) / s, words[int(c[C["status"]])]))
     n_part = len(mats)
     for number, found in objects:       # contacts with objects: j is the object's number
         for c in found:
             i = int(c[0])
-            h = (c[6] / h_unit + 0.0, c[7] / h_unit + 0.0, c[8] / h_unit + 0.0)
+            h = tuple(c[O[k]] / h_unit + 0.0 for k in ("h_x", "h_y", "h_z"))
             rows.append(WrittenContact(
-                ContactHistory(i, number, h, c[9] / s, int(c[10]), c[1] / s, c[2] / s,
-                               c[11] if large_dens else None),
-                c[3], tangential(h, c[4]), (0.0, 0.0, 0.0),
+                ContactHistory(i, number, h, c[O["delta_max"]] / s, int(c[O["flag"]]),
+                               c[O["delta"]] / s, c[O["a"]] / s,
+                               c[O["n1"]] if large_dens else None),
+                c[O["n"]], tangential(h, c[O["t"]]), (0.0, 0.0, 0.0),
                 (mats[i - 1], tr.coord.objects[number - n_part - 1].material),
-                rad[i - 1] / s, words[int(c[5])]))
+                rad[i - 1] / s, words[int(c[O["status"]])]))
     name = f"_{n_coord:04d}_histc"
     unit = tr.length_unit
     (out_dir / name).write_text(dp3d_histc_text(rows, unit, large_dens), encoding="latin-1")

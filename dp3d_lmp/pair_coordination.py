@@ -10,9 +10,12 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
 
+from dp3d_lmp.translators.plugin_columns import CONTACT_COLUMNS, OBJECT_CONTACT_COLUMNS
+
 # columns of compute dp3d/contacts (i j delta a ...) and of fix dp3d/object (tag delta a ...)
-PAIR_TAGS, PAIR_RADIUS = (0, 1), 3
-OBJECT_TAG, OBJECT_RADIUS = 0, 2
+PAIR_TAGS = (CONTACT_COLUMNS.index("i"), CONTACT_COLUMNS.index("j"))
+PAIR_RADIUS = CONTACT_COLUMNS.index("a")
+OBJECT_TAG, OBJECT_RADIUS = OBJECT_CONTACT_COLUMNS.index("tag"), OBJECT_CONTACT_COLUMNS.index("a")
 
 
 def pair_coordinations(materials: Sequence[int], pairs: Iterable[Sequence[float]],

@@ -411,7 +411,9 @@ def _contact_size_histogram(coord_file: Path, c, plt):
     from .info import run_metadata
 
     s = run_metadata(coord_file)["length_scale_to_m"]      # contact_rows needed it too
-    ratio = rows[:, 3] / (s * c.computed_mean_radius())
+    from dp3d_lmp.translators.plugin_columns import CONTACT_COLUMNS
+
+    ratio = rows[:, CONTACT_COLUMNS.index("a")] / (s * c.computed_mean_radius())
     fig, ax = plt.subplots(figsize=(8, 5.5), dpi=110)
     ax.hist(ratio, bins=30, label=f"file {coord_file.name}: {len(rows)} contacts, mean "
             f"{ratio.mean():.4f}")

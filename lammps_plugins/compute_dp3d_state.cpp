@@ -1,5 +1,7 @@
 #include "compute_dp3d_state.h"
 
+#include "plugin_columns.h"
+
 #include "error.h"
 #include "force.h"
 #include "pair.h"
@@ -19,7 +21,7 @@ ComputeDp3dState::ComputeDp3dState(LAMMPS *lmp, int narg, char **arg) :
 {
   if (narg != 3) error->all(FLERR, "compute dp3d/state takes no arguments");
   vector_flag = 1;
-  size_vector = 7;
+  size_vector = dp3d::columns::state::COUNT;
   extvector = 0;
   peflag = 1;      // the pair tallies contact statistics on energy steps only
   timeflag = 1;
@@ -49,11 +51,12 @@ void ComputeDp3dState::compute_vector()
   MPI_Allreduce(sums, all, 6, MPI_DOUBLE, MPI_SUM, world);
   double nrmax;
   MPI_Allreduce(&stats[2], &nrmax, 1, MPI_DOUBLE, MPI_MAX, world);
-  vector[0] = all[0];
-  vector[1] = all[0] > 0.0 ? all[1] / all[0] : 0.0;
-  vector[2] = nrmax;
-  vector[3] = all[2];
-  vector[4] = all[3];
-  vector[5] = all[4];
-  vector[6] = all[5];
+  namespace col = dp3d::columns::state;
+  vector[col::CONTACTS] = all[0];
+  vector[col::MEAN_A] = all[0] > 0.0 ? all[1] / all[0] : 0.0;
+  vector[col::MAX_NR] = nrmax;
+  vector[col::LENS_VOLUME] = all[2];
+  vector[col::PLASTIC_LOADING] = all[3];
+  vector[col::PLASTIC_UNLOADING] = all[4];
+  vector[col::KSNAP] = all[5];
 }

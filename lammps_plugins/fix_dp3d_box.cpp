@@ -1,6 +1,7 @@
 #include "fix_dp3d_box.h"
 
 #include "invoked_computes.h"
+#include "plugin_columns.h"
 
 #include "atom.h"
 #include "compute.h"
@@ -153,7 +154,7 @@ FixDp3dBox::FixDp3dBox(LAMMPS *lmp, int narg, char **arg) :
   // epsdot x y z, volumetric epsdot, true strain x y z, max |sigma| and |sigma| of the
   // fracture axis (fracture= criterion)
   // [10] the rate multiplier of the kin_energy control (1 without it)
-  size_vector = 10;
+  size_vector = dp3d::columns::box::COUNT;
   global_freq = 1;
   extvector = 0;
 }
@@ -310,10 +311,11 @@ void FixDp3dBox::post_integrate()
 
 double FixDp3dBox::compute_vector(int n)
 {
-  if (n < 3) return epsdot[n];
-  if (n == 3) return epsdot[0] + epsdot[1] + epsdot[2];
-  if (n == 7) return sigma_abs_max;
-  if (n == 8) return sigma_abs;
-  if (n == 9) return rate_factor;
-  return std::log(domain->prd[n - 4] / length0[n - 4]);
+  namespace col = dp3d::columns::box;
+  if (n <= col::EPSZDOT) return epsdot[n];
+  if (n == col::EPSVDOT) return epsdot[0] + epsdot[1] + epsdot[2];
+  if (n == col::SIGMA_ABS_MAX) return sigma_abs_max;
+  if (n == col::SIGMA_ABS) return sigma_abs;
+  if (n == col::RATE_FACTOR) return rate_factor;
+  return std::log(domain->prd[n - col::STRAIN_X] / length0[n - col::STRAIN_X]);    // STRAIN_*
 }

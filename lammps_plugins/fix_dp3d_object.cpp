@@ -175,7 +175,7 @@ FixDp3dObject::FixDp3dObject(LAMMPS *lmp, int narg, char **arg) :
     error->all(FLERR, "fix dp3d/object: 'control' of a cylinder needs the particles inside");
   rate0 = rate[3];
   vector_flag = 1;
-  size_vector = 13;
+  size_vector = dp3d::columns::object::COUNT;
   global_freq = 1;
   extvector = 0;
   // the object contacts enter Love's stress, eq. (63), with the branch vector from the
@@ -454,14 +454,18 @@ void FixDp3dObject::post_force(int vflag)
     for (int k = 0; k < 3; k++) ft[k] = fc[k] - fn * n_in[k];
     const double *h = history[i];
     const dp3d::HistoryLayout &hl = pair->history_layout();
-    const double row[LOCAL_COLUMNS] = {(double) atom->tag[i], delta, a, fn, dp3d::len3(ft),
-                                       (double) status,
-                                       hl.get(h, dp3d::TANGENTIAL_SLIP, 0),
-                                       hl.get(h, dp3d::TANGENTIAL_SLIP, 1),
-                                       hl.get(h, dp3d::TANGENTIAL_SLIP, 2),
-                                       hl.get(h, dp3d::LARGEST_OVERLAP),
-                                       hl.get(h, dp3d::CONTACT_FLAG),
-                                       hl.get(h, dp3d::BOND_FORCE)};
+    namespace col = dp3d::columns::object_contact;
+    double row[LOCAL_COLUMNS];
+    row[col::TAG] = (double) atom->tag[i];
+    row[col::DELTA] = delta;
+    row[col::A] = a;
+    row[col::N] = fn;
+    row[col::T] = dp3d::len3(ft);
+    row[col::STATUS] = (double) status;
+    for (int k = 0; k < 3; k++) row[col::H_X + k] = hl.get(h, dp3d::TANGENTIAL_SLIP, k);
+    row[col::DELTA_MAX] = hl.get(h, dp3d::LARGEST_OVERLAP);
+    row[col::FLAG] = hl.get(h, dp3d::CONTACT_FLAG);
+    row[col::N1] = hl.get(h, dp3d::BOND_FORCE);
     rows.insert(rows.end(), row, row + LOCAL_COLUMNS);
     for (int k = 0; k < 3; k++) {
       f[i][k] += fc[k];
@@ -513,22 +517,23 @@ double FixDp3dObject::stress_now()
 
 double FixDp3dObject::compute_vector(int n)
 {
+  namespace col = dp3d::columns::object;
   reduce_totals();
-  if (n < 3) return total[n];
-  if (n == 3) return surface_size(current_time());
-  if (n == 4) return stress_now();
-  if (n == 5) return total[3];
-  if (n == 6) return total[4];
-  if (n == 7) return radial_rate();
-  if (n == 11) return total[5];
-  if (n == 12) return total[6];
-  // [9]-[11]: a sphere's centre, a cylinder's axis point, 0 for a plane (m)
+  if (n <= col::FZ) return total[n];
+  if (n == col::R) return surface_size(current_time());
+  if (n == col::STRESS) return stress_now();
+  if (n == col::CONTACTS) return total[3];
+  if (n == col::NORMAL_FORCE) return total[4];
+  if (n == col::RADIAL_RATE) return radial_rate();
+  if (n == col::PLASTIC_LOADING) return total[5];
+  if (n == col::PLASTIC_UNLOADING) return total[6];
+  // a sphere's centre, a cylinder's axis point, 0 for a plane (m)
   if (kind == PLANE) return 0.0;
   const double t = current_time();
   double disp[3], disp_rate[3], centre[3], axis_point[3];
   follow_displacement(t, disp, disp_rate);
   place_at(t, disp, centre, axis_point);
-  return kind == SPHERE ? centre[n - 8] : axis_point[n - 8];
+  return kind == SPHERE ? centre[n - col::CENTRE_X] : axis_point[n - col::CENTRE_X];
 }
 
 double FixDp3dObject::memory_usage()

@@ -7,6 +7,7 @@
 #include "fix.h"
 #include "laws/box_control.h"
 #include "laws/radical_cell.h"
+#include "plugin_columns.h"
 
 #include <string>
 #include <vector>
@@ -67,7 +68,7 @@ class FixDp3dObject : public Fix {
   int reduced;
   int maxlocal;          // rows of array_local allocated
 
-  static constexpr int LOCAL_COLUMNS = 12;
+  static constexpr int LOCAL_COLUMNS = dp3d::columns::object_contact::COUNT;
   std::vector<double> rows;    // this step's contacts, LOCAL_COLUMNS values each
   void publish_rows();
   std::string history_file;    // contact history to start from (a _histc, SI)

@@ -726,17 +726,20 @@ int PairDp3d::contact_list(std::vector<double> &out)
       double h[3];
       for (int k = 0; k < 3; k++) h[k] = layout.get(hist, TANGENTIAL_SLIP, k);
       const bool swap = tag[i] > tag[j];    // rows are written from the lower tag
-      out.push_back((double) (swap ? tag[j] : tag[i]));
-      out.push_back((double) (swap ? tag[i] : tag[j]));
-      out.push_back(delta);
-      out.push_back(a);
-      out.push_back(fn);
-      for (int k = 0; k < 3; k++) out.push_back(swap ? -h[k] : h[k]);
-      out.push_back(layout.get(hist, LARGEST_OVERLAP));
-      out.push_back(layout.get(hist, CONTACT_FLAG));
-      out.push_back((double) st);
-      out.push_back(tangential_force_magnitude(i, j, n_rep, h, a, hist));
-      out.push_back(layout.get(hist, BOND_FORCE));    // N_1 (large_dens)
+      namespace col = dp3d::columns::contact;
+      double row[col::COUNT];
+      row[col::I] = (double) (swap ? tag[j] : tag[i]);
+      row[col::J] = (double) (swap ? tag[i] : tag[j]);
+      row[col::DELTA] = delta;
+      row[col::A] = a;
+      row[col::N] = fn;
+      for (int k = 0; k < 3; k++) row[col::H_X + k] = swap ? -h[k] : h[k];
+      row[col::DELTA_MAX] = layout.get(hist, LARGEST_OVERLAP);
+      row[col::FLAG] = layout.get(hist, CONTACT_FLAG);
+      row[col::STATUS] = (double) st;
+      row[col::T] = tangential_force_magnitude(i, j, n_rep, h, a, hist);
+      row[col::N1] = layout.get(hist, BOND_FORCE);    // N_1 (large_dens)
+      out.insert(out.end(), row, row + col::COUNT);
       count++;
     }
   }

@@ -6,6 +6,7 @@
 #include "pair.h"
 
 #include "laws/contact.h"
+#include "plugin_columns.h"
 #include "laws/contact_state.h"
 #include "laws/adhesion.h"
 #include "laws/coated.h"
@@ -46,7 +47,7 @@ class PairDp3d : public Pair {
   // the three tangential history values (on i), delta_max, the plastic flag, the contact
   // status (Status), the magnitude of the tangential force, and N_1 (large_dens, else 0),
   // appended to out. Returns the count.
-  static constexpr int CONTACT_COLUMNS = 13;
+  static constexpr int CONTACT_COLUMNS = dp3d::columns::contact::COUNT;
   int contact_list(std::vector<double> &out);
 
   // A particle against a rigid object of type jtype (guide 4.3): the same normal and

@@ -435,7 +435,7 @@ def find_class(header_key: str,
 
 def keywords_markdown() -> str:
     """docs/keywords.md, generated from the table."""
-    from dp3d_lmp.translators.support import support_note
+    from .support import support_note
 
     out = [
         "# input_dp3D keywords",

@@ -44,6 +44,7 @@ from .objects import (
     ObjectFix,
     area_formulas,
     bounded_axes,
+    object_ref,
     packing_frame,
     plane_fixes,
     shared_references,
@@ -56,6 +57,7 @@ from .packing_checks import (
     check_objects,
     outside_periodic_box,
 )
+from .plugin_columns import BOX_VECTOR, STATE_VECTOR, ref
 from .printed_strain import printed_strain_commands
 from .quasi_static import (
     KIN_ENERGY_VARIABLE,
@@ -93,6 +95,16 @@ COORDINATE_COPY = "case_coordinates"
 # compressive") and pressure compression positive (2.4: "pressure>=200.E+06"):
 # sigma_ij = -P_ij of LAMMPS's virial pressure tensor, pressure = P (docs/units.md).
 _SIGMA = {"sigxx": 1, "sigyy": 2, "sigzz": 3, "sigxy": 4, "sigxz": 5, "sigyz": 6}
+
+
+def _box(name: str) -> str:
+    """fix dp3d_box's vector element (plugin_columns.py)."""
+    return ref("f_dp3d_box", BOX_VECTOR, name)
+
+
+def _state(name: str) -> str:
+    """compute dp3d_state's vector element (plugin_columns.py)."""
+    return ref("c_dp3d_state", STATE_VECTOR, name)
 
 
 @dataclass
@@ -617,15 +629,16 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         f"variable dp3d_eps_yy equal ln({length[1]}/{start[1]:.16e})",
         f"variable dp3d_eps_zz equal ln({length[2]}/{start[2]:.16e})",
         *printed_strain_commands(planes, rates, object_controlled, spheres),
-        "variable dp3d_epsvdot equal " + ("f_dp3d_box[4]" if loading else "0.0"),
+        "variable dp3d_epsvdot equal " + (_box("epsvdot") if loading else "0.0"),
         # the strain rates as applied (tstress's C20epsxdot ...)
-        *[f"variable dp3d_eps{a}dot equal " + (f"f_dp3d_box[{k + 1}]" if loading else "0.0")
-          for k, a in enumerate("xyz")],
+        *[f"variable dp3d_eps{a}dot equal " + (_box(f"eps{a}dot") if loading else "0.0")
+          for a in "xyz"],
     ]
     refs = stress_references(planes) if "stress_ref" in case.flags("general key words") else {}
     for name, k in _SIGMA.items():
         if k - 1 in refs:    # guide 4.5: the stress on the stress_ref object
-            out.append(f"variable dp3d_sig_{name[3:]} equal f_{refs[k - 1].fix_id}[5]")
+            out.append(f"variable dp3d_sig_{name[3:]} equal "
+                       + object_ref(refs[k - 1].fix_id, "stress"))
             continue
         if f"sig_{name[3:]}" in ref_formulas:    # the reference volume's (guide 3.1.27)
             out.append(f"variable dp3d_sig_{name[3:]} equal {ref_formulas[f'sig_{name[3:]}']}")
@@ -653,14 +666,15 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         "compute dp3d_ke all ke",
         # dp3D's zaver: each particle's contacts, those with objects included (its log:
         # zaver = (2 particle pairs + contacts with objects) / particles, measured)
-        "variable dp3d_z equal (2.0*c_dp3d_state[1]"
-        + "".join(f"+f_{p.fix_id}[6]" for p in planes) + ")/atoms",
-        f"variable dp3d_aoR equal c_dp3d_state[2]/{r_mean:.16e}",
+        f"variable dp3d_z equal (2.0*{_state('contacts')}"
+        + "".join(f"+{object_ref(p.fix_id, 'contacts')}" for p in planes) + ")/atoms",
+        f"variable dp3d_aoR equal {_state('mean_a')}/{r_mean:.16e}",
         "# relative density counting each overlap lens once (docs/outputs.md)",
-        "variable dp3d_density_geom equal (v_dp3d_vsolid-c_dp3d_state[4])/v_dp3d_volume",
+        f"variable dp3d_density_geom equal (v_dp3d_vsolid-{_state('lens_volume')})"
+        "/v_dp3d_volume",
         "# normalised kinetic energy, guide eq. (24): (Ec translation + rotation)/(n max(NR))",
-        "variable dp3d_ekin_norm equal ternary(c_dp3d_state[3]>0.0,"
-        "(c_dp3d_ke+c_dp3d_erot)/(atoms*c_dp3d_state[3]),0.0)",
+        f"variable dp3d_ekin_norm equal ternary({_state('max_nr')}>0.0,"
+        f"(c_dp3d_ke+c_dp3d_erot)/(atoms*{_state('max_nr')}),0.0)",
     ]
     out += ["# the factor on every particle density now (the log's ups(1) and ups(2))",
             "variable dp3d_ups equal " + ("f_dp3d_mass_scale" if numerics.mass_following
@@ -684,16 +698,16 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
     if kin_energy_target(case):
         out += ["# what the kin_energy control of fix dp3d/box reads: eq. (24), -1 before any "
                 "contact",
-                f"variable {KIN_ENERGY_VARIABLE} equal ternary(c_dp3d_state[3]>0.0,"
+                f"variable {KIN_ENERGY_VARIABLE} equal ternary({_state('max_nr')}>0.0,"
                 "v_dp3d_ekin_norm,-1.0)"]
     if rate_control(case):
         out += ["# tstress column rate_factor: the multiplier of the loading rates",
-                "variable dp3d_rate_factor equal f_dp3d_box[10]"]
+                f"variable dp3d_rate_factor equal {_box('rate_factor')}"]
     conds = []
     for c in case.termination:
         if c.name == "fracture":   # a maximum was reached, and the stress fell below f of it
-            conds.append(f"((f_dp3d_box[8] > 0.0) && (f_dp3d_box[9] <= {c.value:.10e}*"
-                         "f_dp3d_box[8]))")
+            top, now = _box("sigma_abs_max"), _box("sigma_abs")
+            conds.append(f"(({top} > 0.0) && ({now} <= {c.value:.10e}*{top}))")
             continue
         var = {"density": "v_dp3d_density", "epsilon": "v_dp3d_epsmax",
                "pressure": "v_dp3d_pressure", "time": "time", "timestep": "step",

@@ -20,6 +20,14 @@ from dataclasses import dataclass
 from .coordfile import CoordFile, CoordObject
 from .errors import Dp3dInputError, NotSupportedYet
 from .input_dp3d import Case
+from .plugin_columns import OBJECT_VECTOR, ref
+
+CENTRE = ("centre_x", "centre_y", "centre_z")
+
+
+def object_ref(fix_id: str, name: str) -> str:
+    """A LAMMPS reference to one element of fix dp3d/object's vector (plugin_columns.py)."""
+    return ref(f"f_{fix_id}", OBJECT_VECTOR, name)
 
 AXES = "xyz"
 
@@ -263,7 +271,8 @@ def walled_lengths(planes: list[ObjectFix]) -> dict[int, str]:
         up = [p for p in planes if p.axis == axis and p.sign > 0]
         down = [p for p in planes if p.axis == axis and p.sign < 0]
         if up and down:
-            lengths[axis] = f"(f_{up[0].fix_id}[4]+f_{down[0].fix_id}[4])"
+            lengths[axis] = (f"({object_ref(up[0].fix_id, 'r')}+"
+                             f"{object_ref(down[0].fix_id, 'r')})")
         elif up or down:
             raise NotSupportedYet(f"not supported yet: a single plane normal to {AXES[axis]}: "
                                   "the volume of the packing needs two opposite planes (or a "
@@ -294,7 +303,8 @@ def packing_frame(objects: list[ObjectFix], box: list[float],
     for axis, gap in walled_lengths(objects).items():
         up = next(p for p in objects if p.kind == "plane" and p.axis == axis and p.sign > 0)
         down = next(p for p in objects if p.kind == "plane" and p.axis == axis and p.sign < 0)
-        mids[axis] = f"(0.5*(f_{up.fix_id}[4]-f_{down.fix_id}[4]))"
+        mids[axis] = (f"(0.5*({object_ref(up.fix_id, 'r')}-"
+                      f"{object_ref(down.fix_id, 'r')}))")
         mid0[axis] = 0.5 * (up.size0 - down.size0)
         lengths[axis] = gap
         len0[axis] = up.size0 + down.size0
@@ -310,21 +320,23 @@ def packing_frame(objects: list[ObjectFix], box: list[float],
         a, b = (k for k in range(3) if k != c.axis)
         radial = f"dp3d_radial_extent{c.number}"
         axis = [f"{radial}_{AXES[k]}" for k in (a, b)]
-        commands = [*(f"variable {v} equal f_{c.fix_id}[{9 + k}]"
+        commands = [*(f"variable {v} equal {object_ref(c.fix_id, CENTRE[k])}"
                       for v, k in zip(axis, (a, b), strict=True)),
                     f"variable {radial} atom sqrt(({AXES[a]}-v_{axis[0]})^2+"
                     f"({AXES[b]}-v_{axis[1]})^2)+radius",
                     f"compute {radial} all reduce max v_{radial}"]
-        radius = (f"ternary(f_{c.fix_id}[4]<c_{radial},f_{c.fix_id}[4],c_{radial})")
+        size = object_ref(c.fix_id, "r")
+        radius = f"ternary({size}<c_{radial},{size},c_{radial})"
         extent0 = max((math.hypot(s[a] - c.point[a], s[b] - c.point[b]) + s[3]
                        for s in spheres), default=c.size0)
         r0 = min(c.size0, extent0)
         for k in (a, b):
-            mids[k] = f"f_{c.fix_id}[{9 + k}]"
+            mids[k] = object_ref(c.fix_id, CENTRE[k])
             mid0[k] = c.point[k]
             lengths[k] = f"(2.0*{radius})"
             len0[k] = 2.0 * r0
-        section = f"PI*{radius}^2" + "".join(f"-PI*f_{p.fix_id}[4]^2" for p in cores)
+        section = f"PI*{radius}^2" + "".join(f"-PI*{object_ref(p.fix_id, 'r')}^2"
+                                             for p in cores)
         volume = f"({section})*{lengths[c.axis]}"
         vol0 = (math.pi * r0 ** 2 - sum(math.pi * p.size0 ** 2 for p in cores)) \
             * len0[c.axis]
@@ -395,5 +407,5 @@ def area_formulas(objects: list[ObjectFix], length: list[str], volume: str) -> d
         if o.kind == "plane":
             out[o.fix_id] = f"({volume})/{length[o.axis]}"
         elif o.kind == "cylinder":
-            out[o.fix_id] = f"2.0*PI*f_{o.fix_id}[4]*{length[o.axis]}"
+            out[o.fix_id] = f"2.0*PI*{object_ref(o.fix_id, 'r')}*{length[o.axis]}"
     return out

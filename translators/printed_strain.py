@@ -19,7 +19,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-from .objects import AXES, ObjectFix, holder_cylinders
+from .objects import AXES, ObjectFix, holder_cylinders, object_ref
 
 
 def is_fixed(c: ObjectFix, rates: Sequence[float], controlled: set[int]) -> bool:
@@ -56,7 +56,7 @@ def printed_strain_commands(objects: Sequence[ObjectFix], rates: Sequence[float]
             formula = f"ln((c_dp3d_extent_hi[{n}]-c_dp3d_extent_lo[{n}])/{start:.16e})"
         elif k in across:
             c = across[k]
-            formula = f"ln(f_{c.fix_id}[4]/{c.size0:.16e})"
+            formula = f"ln({object_ref(c.fix_id, 'r')}/{c.size0:.16e})"
         else:
             along = sum(1 for o in objects if o.kind == "cylinder" and o.axis == k)
             formula = (f"{1 + along}*" if along else "") + f"v_dp3d_eps_{a}{a}"

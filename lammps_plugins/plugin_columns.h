@@ -1,0 +1,47 @@
+// The columns of the plugin's outputs, 0-based here (LAMMPS's references count from 1;
+// COUNT: how many), in the order of translators/plugin_columns.py, the schema the
+// translator and the driver read them by; tests/test_plugin_columns.py checks that both
+// list the same names in the same order.
+#ifndef DP3D_PLUGIN_COLUMNS_H
+#define DP3D_PLUGIN_COLUMNS_H
+
+namespace dp3d {
+namespace columns {
+
+// fix dp3d/box, global vector
+namespace box {
+enum {
+  EPSXDOT, EPSYDOT, EPSZDOT, EPSVDOT, STRAIN_X, STRAIN_Y, STRAIN_Z, SIGMA_ABS_MAX, SIGMA_ABS,
+  RATE_FACTOR, COUNT
+};
+}
+
+// compute dp3d/state, global vector
+namespace state {
+enum {
+  CONTACTS, MEAN_A, MAX_NR, LENS_VOLUME, PLASTIC_LOADING, PLASTIC_UNLOADING, KSNAP, COUNT
+};
+}
+
+// fix dp3d/object, global vector
+namespace object {
+enum {
+  FX, FY, FZ, R, STRESS, CONTACTS, NORMAL_FORCE, RADIAL_RATE, CENTRE_X, CENTRE_Y,
+  CENTRE_Z, PLASTIC_LOADING, PLASTIC_UNLOADING, COUNT
+};
+}
+
+// compute dp3d/contacts (pair dp3d's contact list), local array
+namespace contact {
+enum { I, J, DELTA, A, N, H_X, H_Y, H_Z, DELTA_MAX, FLAG, STATUS, T, N1, COUNT };
+}
+
+// fix dp3d/object, local array
+namespace object_contact {
+enum { TAG, DELTA, A, N, T, STATUS, H_X, H_Y, H_Z, DELTA_MAX, FLAG, N1, COUNT };
+}
+
+}    // namespace columns
+}    // namespace dp3d
+
+#endif

@@ -1,0 +1,38 @@
+"""The columns of the plugin's outputs, by name: the one schema that the translator's
+variables and the driver's readers use. lammps_plugins/plugin_columns.h numbers the same
+names in the same order for the C++ side; tests/test_plugin_columns.py checks the two
+agree, so a column is added or moved in both or the tests fail."""
+
+from __future__ import annotations
+
+# fix dp3d/box, global vector: the strain rates, their sum, the logarithmic strains of the
+# box, the largest and the current |sigma| of the stress-controlled axes, the rate factor
+BOX_VECTOR = ("epsxdot", "epsydot", "epszdot", "epsvdot", "strain_x", "strain_y", "strain_z",
+              "sigma_abs_max", "sigma_abs", "rate_factor")
+# compute dp3d/state, global vector: contacts, mean contact radius, max |N| R, the overlaps'
+# lens volume, contacts loading and unloading plastically, snapped overlaps (dp3D's ksnap)
+STATE_VECTOR = ("contacts", "mean_a", "max_nr", "lens_volume", "plastic_loading",
+                "plastic_unloading", "ksnap")
+# fix dp3d/object, global vector: the particles' force on it, its R (r: a plane's position,
+# a sphere's or cylinder's radius), its normal stress, its
+# contacts and their normal push, VR, a sphere's centre or a cylinder's axis point, contacts
+# loading and unloading plastically
+OBJECT_VECTOR = ("fx", "fy", "fz", "r", "stress", "contacts", "normal_force", "radial_rate",
+                 "centre_x", "centre_y", "centre_z", "plastic_loading", "plastic_unloading")
+# compute dp3d/contacts (pair dp3d's contact list), local array, one row per contact
+CONTACT_COLUMNS = ("i", "j", "delta", "a", "n", "h_x", "h_y", "h_z", "delta_max", "flag",
+                   "status", "t", "n1")
+# fix dp3d/object, local array, one row per contact with the object
+OBJECT_CONTACT_COLUMNS = ("tag", "delta", "a", "n", "t", "status", "h_x", "h_y", "h_z",
+                          "delta_max", "flag", "n1")
+
+
+def index(columns: tuple[str, ...]) -> dict[str, int]:
+    """Name -> 0-based column, for reading a gathered row."""
+    return {name: k for k, name in enumerate(columns)}
+
+
+def ref(style: str, columns: tuple[str, ...], name: str) -> str:
+    """A LAMMPS reference to one element: ref('f_dp3d_box', BOX_VECTOR, 'epsvdot') is
+    'f_dp3d_box[4]' (LAMMPS counts from 1)."""
+    return f"{style}[{columns.index(name) + 1}]"
