@@ -99,16 +99,22 @@ def kernel_rows(data: Path, work: Path, steps: int, n: int,
     return rows
 
 
-def run_instructions(script: Path, work: Path, bin_dir: Path = BIN) -> int:
-    """Instructions (callgrind) inside LAMMPS's time integration of a run of script."""
-    out_dir = Path(tempfile.mkdtemp(dir=work))
+def callgrind(script: Path, out_dir: Path, bin_dir: Path = BIN) -> Path:
+    """The callgrind profile of a run of script, counted inside LAMMPS's time integration
+    only (not start-up and setup). The wheel's lmp starts the LAMMPS binary as a child
+    process: children are traced, and the largest profile is LAMMPS's."""
     env = dict(os.environ, OMP_NUM_THREADS="1")
     subprocess.run(["valgrind", "--tool=callgrind", "--trace-children=yes",
                     f"--callgrind-out-file={out_dir}/callgrind.%p.out",
                     "--toggle-collect=LAMMPS_NS::Verlet::run*", str(bin_dir / "lmp"), "-in",
                     str(script), "-log", "none", "-screen", "none"], check=True, env=env,
                    capture_output=True)
-    out = max(out_dir.glob("callgrind.*.out"), key=lambda f: f.stat().st_size)
+    return max(out_dir.glob("callgrind.*.out"), key=lambda f: f.stat().st_size)
+
+
+def run_instructions(script: Path, work: Path, bin_dir: Path = BIN) -> int:
+    """Instructions (callgrind) inside LAMMPS's time integration of a run of script."""
+    out = callgrind(script, Path(tempfile.mkdtemp(dir=work)), bin_dir)
     totals = re.findall(r"^(?:summary|totals): ([0-9]+)", out.read_text(), re.M)
     return int(totals[-1])
 
@@ -282,15 +288,7 @@ def profile(data_small: Path, work: Path, steps: int) -> list[tuple[float, str]]
     name, setup, pair = PATHS[3]
     script = work / "profile.in"
     script.write_text(bench_input(data_small, setup, pair, steps))
-    env = dict(os.environ, OMP_NUM_THREADS="1")
-    # the wheel's lmp starts the LAMMPS binary as a child process: trace children, and
-    # count instructions inside LAMMPS's time integration only (not start-up and setup)
-    subprocess.run(["valgrind", "--tool=callgrind", "--trace-children=yes",
-                    f"--callgrind-out-file={work}/callgrind.%p.out",
-                    "--toggle-collect=LAMMPS_NS::Verlet::run*", str(BIN / "lmp"), "-in",
-                    str(script), "-log", "none", "-screen", "none"], check=True, env=env,
-                   capture_output=True)
-    out = max(work.glob("callgrind.*.out"), key=lambda f: f.stat().st_size)
+    out = callgrind(script, Path(tempfile.mkdtemp(dir=work)))
     text = subprocess.run(["callgrind_annotate", "--inclusive=no", str(out)], check=True,
                           capture_output=True, text=True).stdout
     rows = []
