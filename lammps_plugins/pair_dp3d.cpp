@@ -45,7 +45,7 @@ using dp3d::BOND_FORCE;
 
 PairDp3d::PairDp3d(LAMMPS *lmp) :
     Pair(lmp), model_stride(0), rho_index(-1), rho0_index(-1),
-    maxrad(nullptr), normal(HERTZ), tangential(NO_FRICTION), affine(0),
+    maxrad(nullptr), scene_normal(HERTZ), scene_tangential(NO_FRICTION), affine(0),
     no_elasticity(0), prefactor_storakers(0), rot_elast_only(0), material_stress(0), particle_stress(0), nmax_particle(0),
     particle_virial(nullptr), nhistory(0), fix_history(nullptr),
     history_pending(false), chi_warned(false)
@@ -254,6 +254,7 @@ void PairDp3d::coeff(int narg, char **arg)
       PairModel &m = models[i * model_stride + j];
       m.normal = nlaw;
       m.tangential = tlaw;
+      set_phases(m);
       m.hertz.estar = es;
       m.adhesion.w = w;
       m.adhesion.dmt = nlaw == PLASTIC && dmt_seen ? 1 : 0;
@@ -282,31 +283,35 @@ void PairDp3d::init_style()
   if (!atom->radius_flag || !atom->rmass_flag)
     error->all(FLERR, "pair_style dp3d requires atom_style sphere (radius and mass)");
 
-  // dp3D chooses one normal and one tangential law for the whole scene.
+  // Each type pair has its laws (dp3D's scenes have one normal and one tangential law,
+  // the sintering of listed materials and bonds will not); a scene whose pairs all use the
+  // same laws may run a kernel compiled for them.
   const int n = atom->ntypes;
-  normal = model(1, 1).normal;
-  tangential = model(1, 1).tangential;
+  scene_normal = model(1, 1).normal;
+  scene_tangential = model(1, 1).tangential;
   for (int i = 1; i <= n; i++)
-    for (int j = i; j <= n; j++)
-      if (model(i, j).normal != normal || model(i, j).tangential != tangential)
-        error->all(FLERR, "pair_coeff dp3d: types {} {} use other laws than types 1 1; dp3D "
-                   "uses one friction and one adhesion model per scene", i, j);
+    for (int j = i; j <= n; j++) {
+      if (!setflag[i][j]) continue;    // init_one says which
+      if (model(i, j).normal != scene_normal) scene_normal = ANY_NORMAL;
+      if (model(i, j).tangential != scene_tangential) scene_tangential = ANY_TANGENTIAL;
+    }
+  const bool friction = any_pair_uses(-1, MINDLIN) || any_pair_uses(-1, SHEAR) ||
+      any_pair_uses(-1, COULOMB);
   // only friction reads the velocities of ghost particles: a frictionless scene need not
   // communicate them
-  if (tangential != NO_FRICTION && comm->ghost_velocity == 0)
+  if (friction && comm->ghost_velocity == 0)
     error->all(FLERR, "pair_style dp3d with friction requires ghost velocities: use "
                "'comm_modify vel yes'");
 
-  // the contact history the laws declare
+  // the contact history the laws of all type pairs declare, each value once
   layout.clear();
-  if (tangential == MINDLIN || tangential == SHEAR || tangential == COULOMB)
-    dp3d::declare_slip_history(layout);
-  if (normal == PLASTIC) dp3d::declare_plastic_history(layout);
-  if (normal == COATED) dp3d::declare_coated_history(layout);
-  if (normal == LARGE_DENS) dp3d::declare_large_dens_history(layout);
+  if (friction) dp3d::declare_slip_history(layout);
+  if (any_pair_uses(PLASTIC, -1)) dp3d::declare_plastic_history(layout);
+  if (any_pair_uses(COATED, -1)) dp3d::declare_coated_history(layout);
+  if (any_pair_uses(LARGE_DENS, -1)) dp3d::declare_large_dens_history(layout);
   const bool history = keeps_history();
   nhistory = layout.size();
-  if (normal == LARGE_DENS) {    // the local densities of eq. (18), fix dp3d/local_density's
+  if (any_pair_uses(LARGE_DENS, -1)) {    // the local densities of eq. (18), fix dp3d/local_density's
     int flag, cols;
     rho_index = atom->find_custom("dp3d_rho", flag, cols);
     rho0_index = atom->find_custom("dp3d_rho0", flag, cols);
@@ -436,19 +441,44 @@ double PairDp3d::tangential_force_magnitude(int i, int j, double n_rep, const do
   const int ti = atom->type[i], tj = atom->type[j];
   const PairModel &pm = model(ti, tj);
   const double m = pm.friction.mu;
-  if (tangential == COULOMB) return m * n_rep;
-  if (tangential != MINDLIN && tangential != SHEAR) return 0.0;
-  const double gs = contact_gstar(pm, normal == COATED ? hist : nullptr);
+  if (pm.tangential == COULOMB) return m * n_rep;
+  if (pm.tangential != MINDLIN && pm.tangential != SHEAR) return 0.0;
+  const double gs = contact_gstar(pm, pm.normal == COATED ? hist : nullptr);
   return dp3d::mindlin_magnitude(8.0 * gs * a, dp3d::len3(h), m * n_rep);
 }
 
-// Whether the scene's laws keep a history per contact: the tangential displacement of
-// Mindlin, shear and Coulomb, delta_max and a flag of plastic, coated and large_dens (the
-// eval kernel's HISTORY says the same at compile time)
+// Whether the laws of the scene's type pairs keep a history per contact: the tangential
+// displacement of Mindlin, shear and Coulomb, delta_max and a flag of plastic, coated and
+// large_dens (the eval kernel's HISTORY says the same at compile time)
 bool PairDp3d::keeps_history() const
 {
-  return tangential == MINDLIN || tangential == SHEAR || tangential == COULOMB ||
-      normal == PLASTIC || normal == COATED || normal == LARGE_DENS;
+  return layout.size() > 0;
+}
+
+// whether a type pair has the normal law normal_law (-1: any) and the tangential law
+// tangential_law (-1: any)
+bool PairDp3d::any_pair_uses(int normal_law, int tangential_law) const
+{
+  const int n = atom->ntypes;
+  for (int i = 1; i <= n; i++)
+    for (int j = i; j <= n; j++) {
+      if (!setflag[i][j]) continue;
+      const PairModel &m = model(i, j);
+      if ((normal_law < 0 || m.normal == normal_law) &&
+          (tangential_law < 0 || m.tangential == tangential_law))
+        return true;
+    }
+  return false;
+}
+
+// The normal law of each phase of a contact: its pair_coeff law, but for an adhesive
+// plastic contact that has snapped off, which is gone (SEPARATED) while the spheres still
+// overlap; a broken large_dens bond stays in its law, which pushes only (eq. 23)
+void PairDp3d::set_phases(PairModel &m)
+{
+  m.normal_in_phase[TOUCHING] = m.normal;
+  m.normal_in_phase[BONDED] = m.normal;
+  m.normal_in_phase[BROKEN] = m.normal == PLASTIC ? SEPARATED : m.normal;
 }
 
 // LAMMPS's NEIGH_HISTORY fix, seen through its view: the only access to it
@@ -468,9 +498,9 @@ double PairDp3d::contact_gstar(const PairModel &m, const double *coated_hist) co
 
 // rot_elast_only: a non-elastic contact (plastic or large_dens, loading or unloading) neither
 // sees nor drives rotations
-template <int NORMAL> bool PairDp3d::sees_rotation(int status) const
+template <int NORMAL> bool PairDp3d::sees_rotation(const PairModel &m, int status) const
 {
-  return !((law_is<NORMAL>(PLASTIC) || law_is<NORMAL>(LARGE_DENS)) && rot_elast_only &&
+  return !((law_is<NORMAL>(m, PLASTIC) || law_is<NORMAL>(m, LARGE_DENS)) && rot_elast_only &&
            status != HERTZIAN);
 }
 
@@ -502,8 +532,9 @@ double PairDp3d::normal_force(const PairModel &m, double rstar, double delta,
                               double &n_repulsive, int &status, double rho, double rho0,
                               bool object) const
 {
-  if constexpr (NORMAL == ANY_NORMAL) {    // the generic kernel: the scene's law, chosen here
-    switch (normal) {
+  if constexpr (NORMAL == ANY_NORMAL) {
+    // the generic kernel: the law of the contact's type pair in the contact's phase
+    switch (m.normal_in_phase[contact_phase(hist)]) {
       case DMT:
         return normal_force<DMT>(m, rstar, delta, delta_coat, hist, update, a, n_repulsive,
                                  status, rho, rho0, object);
@@ -522,10 +553,19 @@ double PairDp3d::normal_force(const PairModel &m, double rstar, double delta,
       case LARGE_DENS:
         return normal_force<LARGE_DENS>(m, rstar, delta, delta_coat, hist, update, a,
                                         n_repulsive, status, rho, rho0, object);
+      case SEPARATED:
+        return normal_force<SEPARATED>(m, rstar, delta, delta_coat, hist, update, a,
+                                       n_repulsive, status, rho, rho0, object);
       default:
         return normal_force<HERTZ>(m, rstar, delta, delta_coat, hist, update, a, n_repulsive,
                                    status, rho, rho0, object);
     }
+  }
+  if (NORMAL == SEPARATED) {    // snapped off (eqs. 11-12): as dp3D 3.6, the contact is gone
+    a = 0.0;                    // (N = 0) while the spheres still overlap (docs/contact_laws.md)
+    n_repulsive = 0.0;
+    status = PLASTIC_UNLOADING;
+    return 0.0;
   }
   const double es = m.hertz.estar;
   status = HERTZIAN;
@@ -592,12 +632,9 @@ double PairDp3d::normal_force(const PairModel &m, double rstar, double delta,
       return dmt ? dp3d::dmt_adhesive_force(w, rstar)
                  : dp3d::jkr_dp3d_adhesive_force(w, es, a_now);
     };
-    if (plastic == 2.0) {    // snapped off (eqs. 11-12): as dp3D 3.6, the contact is gone
-      a = 0.0;               // (N = 0) while the spheres still overlap (docs/contact_laws.md)
-      n_repulsive = 0.0;
-      status = PLASTIC_UNLOADING;
-      return 0.0;
-    }
+    if (plastic == 2.0)    // its BROKEN phase, in the kernel compiled for plastic contacts
+      return normal_force<SEPARATED>(m, rstar, delta, delta_coat, hist, update, a,
+                                     n_repulsive, status, rho, rho0, object);
     if (delta >= delta_max) {    // loading: elastic until N_plast <= N_Hertz, eq. (9)
       const double n_plast = dp3d::storakers_force(k, M, rstar, delta);
       if (update) delta_max = delta;
@@ -721,8 +758,8 @@ int PairDp3d::contact_list(std::vector<double> &out)
       const PairModel &pm = model(ti, tj);
       const double dc = pm.coated.fraction_i * radius[i] + pm.coated.fraction_j * radius[j];
       fn = normal_force<ANY_NORMAL>(pm, rstar, delta, dc, hist, false, a, n_rep, st,
-                                    normal == LARGE_DENS ? contact_density(i, j) : 0.0,
-                                    normal == LARGE_DENS ? contact_density0(i, j) : 0.0);
+                                    pm.normal == LARGE_DENS ? contact_density(i, j) : 0.0,
+                                    pm.normal == LARGE_DENS ? contact_density0(i, j) : 0.0);
       double h[3];
       for (int k = 0; k < 3; k++) h[k] = layout.get(hist, TANGENTIAL_SLIP, k);
       const bool swap = tag[i] > tag[j];    // rows are written from the lower tag
@@ -763,7 +800,7 @@ void PairDp3d::tangential_law(int law, const PairModel &m, double *hist, const d
 {
   double *slip = hist + layout.offset(TANGENTIAL_SLIP);    // delta_t
   if (law == MINDLIN || law == SHEAR) {
-    const double gs = contact_gstar(m, law_is<NORMAL>(COATED) ? hist : nullptr);
+    const double gs = contact_gstar(m, law_is<NORMAL>(m, COATED) ? hist : nullptr);
     if (law == MINDLIN)
       dp3d::mindlin_force(slip, n, vtr, 8.0 * gs * a, dt_history, fs_crit, ft, whole_slip);
     else
@@ -784,18 +821,18 @@ double PairDp3d::object_contact_law(int i, int jtype, const dp3d::Contact &c,
   const double radi = atom->radius[i];
   // the object's coating, if any, is not counted: t = delta_c R is that of the particle
   const PairModel &m = model(itype, jtype);
-  const double delta_coat = law_is<NORMAL>(COATED) ? m.coated.fraction_i * radi : 0.0;
+  const double delta_coat = law_is<NORMAL>(m, COATED) ? m.coated.fraction_i * radi : 0.0;
   double n_rep;
   // large_dens against an object: the particle's own local density
-  const double rho = law_is<NORMAL>(LARGE_DENS) ? contact_density(i, -1) : 0.0;
-  const double rho0 = law_is<NORMAL>(LARGE_DENS) ? contact_density0(i, -1) : 0.0;
+  const double rho = law_is<NORMAL>(m, LARGE_DENS) ? contact_density(i, -1) : 0.0;
+  const double rho0 = law_is<NORMAL>(m, LARGE_DENS) ? contact_density0(i, -1) : 0.0;
   const double fn = normal_force<NORMAL>(m, c.rstar, c.delta, delta_coat, hist, true,
                                          a, n_rep, status, rho, rho0, true);
   for (int k = 0; k < 3; k++) {
     force[k] = fn * c.n[k];
     torque_i[k] = 0.0;
   }
-  if (tangential == NO_FRICTION) return fn;
+  if (m.tangential == NO_FRICTION) return fn;
   double **v = atom->v, **omega = atom->omega;
   double vr[3], wr[3];
   for (int k = 0; k < 3; k++) {
@@ -807,11 +844,11 @@ double PairDp3d::object_contact_law(int i, int jtype, const dp3d::Contact &c,
           (atom->x[i][k] - 0.5 * (domain->boxlo[k] + domain->boxhi[k]));
     wr[k] = radi * omega[i][k];
   }
-  const bool rolling = sees_rotation<NORMAL>(status);
+  const bool rolling = sees_rotation<NORMAL>(m, status);
   double vtr[3], ft[3];
   dp3d::slip_velocity(c, vr, wr, rolling, vtr);
   const double fs_crit = m.friction.mu * n_rep;    // eq. (4)
-  tangential_law<NORMAL>(tangential, m, hist, c.n, vtr, a, dt_history, fs_crit, ft);
+  tangential_law<NORMAL>(m.tangential, m, hist, c.n, vtr, a, dt_history, fs_crit, ft);
   for (int k = 0; k < 3; k++) force[k] += ft[k];
   if (rolling) {
     double nxft[3];
@@ -829,9 +866,9 @@ void PairDp3d::compute(int eflag, int vflag)
   // per contact by a switch; the benchmarked hot paths keep kernels compiled for their
   // laws (docs/performance.md), which give the same forces bit for bit (tested)
   const bool specialised = uses_specialised_kernel();
-  if (specialised && normal == HERTZ && tangential == NO_FRICTION)
+  if (specialised && scene_normal == HERTZ && scene_tangential == NO_FRICTION)
     eval_affine<HERTZ, NO_FRICTION>(eflag, vflag);
-  else if (specialised && normal == HERTZ)
+  else if (specialised && scene_normal == HERTZ)
     eval_affine<HERTZ, MINDLIN>(eflag, vflag);
   else if (specialised)
     eval_affine<PLASTIC, MINDLIN>(eflag, vflag);
@@ -844,13 +881,16 @@ void PairDp3d::compute(int eflag, int vflag)
 bool PairDp3d::uses_specialised_kernel() const
 {
   if (generic_kernel) return false;
-  return (normal == HERTZ && (tangential == NO_FRICTION || tangential == MINDLIN)) ||
-      (normal == PLASTIC && tangential == MINDLIN);
+  return (scene_normal == HERTZ &&
+          (scene_tangential == NO_FRICTION || scene_tangential == MINDLIN)) ||
+      (scene_normal == PLASTIC && scene_tangential == MINDLIN);
 }
 
 template <int NORMAL> void PairDp3d::eval_tangential(int eflag, int vflag)
 {
-  switch (tangential) {
+  // type pairs with different tangential laws: the law per contact
+  switch (scene_tangential) {
+    case ANY_TANGENTIAL: eval_affine<NORMAL, ANY_TANGENTIAL>(eflag, vflag); break;
     case MINDLIN: eval_affine<NORMAL, MINDLIN>(eflag, vflag); break;
     case COULOMB: eval_affine<NORMAL, COULOMB>(eflag, vflag); break;
     case SHEAR: eval_affine<NORMAL, SHEAR>(eflag, vflag); break;
@@ -888,9 +928,11 @@ template <int NORMAL, int TANGENTIAL, int AFFINE> void PairDp3d::eval_stats(int 
 template <int NORMAL, int TANGENTIAL, int AFFINE, int STATS>
 void PairDp3d::eval(int eflag, int /*vflag*/)
 {
-  // a constant in the specialised kernels
-  const bool HISTORY = TANGENTIAL == MINDLIN || TANGENTIAL == SHEAR || TANGENTIAL == COULOMB ||
-      law_is<NORMAL>(PLASTIC) || law_is<NORMAL>(COATED) || law_is<NORMAL>(LARGE_DENS);
+  // a constant in the specialised kernels; in the generic one, whether any law keeps one
+  const bool HISTORY = (NORMAL == ANY_NORMAL || TANGENTIAL == ANY_TANGENTIAL)
+      ? nhistory > 0
+      : (TANGENTIAL == MINDLIN || TANGENTIAL == SHEAR || TANGENTIAL == COULOMB ||
+         NORMAL == PLASTIC || NORMAL == COATED || NORMAL == LARGE_DENS);
   const int nh = nhistory;
   double **x = atom->x;
   double **v = atom->v;
@@ -955,18 +997,20 @@ void PairDp3d::eval(int eflag, int /*vflag*/)
       if (HISTORY) touch[jj] = 1;
       // coated particles: delta_c = t_i + t_j, t = delta_c(material) R (Fig. 30)
       const double delta_coat =
-          law_is<NORMAL>(COATED) ? m.coated.fraction_i * radi + m.coated.fraction_j * radj : 0.0;
+          law_is<NORMAL>(m, COATED) ? m.coated.fraction_i * radi + m.coated.fraction_j * radj
+                                    : 0.0;
       double a, fn_hertz;    // contact radius; repulsive part that limits friction
       int status;
-      const double rho = law_is<NORMAL>(LARGE_DENS) ? contact_density(i, j) : 0.0;
-      const double rho0 = law_is<NORMAL>(LARGE_DENS) ? contact_density0(i, j) : 0.0;
+      const double rho = law_is<NORMAL>(m, LARGE_DENS) ? contact_density(i, j) : 0.0;
+      const double rho0 = law_is<NORMAL>(m, LARGE_DENS) ? contact_density0(i, j) : 0.0;
       const double fn = normal_force<NORMAL>(m, c.rstar, c.delta, delta_coat, hist,
                                              true, a, fn_hertz, status, rho, rho0);
-      const bool rolling = sees_rotation<NORMAL>(status);
+      const bool rolling = sees_rotation<NORMAL>(m, status);
 
       double fsum[3] = {fn * c.n[0], fn * c.n[1], fn * c.n[2]};
 
-      if (TANGENTIAL != NO_FRICTION) {
+      const int friction = friction_of<TANGENTIAL>(m);
+      if (friction != NO_FRICTION) {
         // relative velocity of the contact point of i with respect to j
         double vr[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
         if (AFFINE)
@@ -978,8 +1022,7 @@ void PairDp3d::eval(int eflag, int /*vflag*/)
         // |T| <= mu N_Hertz, eq. (4); mu times the plastic force on plastic contacts
         const double fs_crit = m.friction.mu * fn_hertz;
         double ft[3];
-        tangential_law<NORMAL>(TANGENTIAL, m, hist, c.n, vtr, a, dt_history, fs_crit,
-                               ft);
+        tangential_law<NORMAL>(friction, m, hist, c.n, vtr, a, dt_history, fs_crit, ft);
         for (int k = 0; k < 3; k++) fsum[k] += ft[k];
 
         // torques: lever arm from each centre to the contact plane
@@ -1037,10 +1080,9 @@ void PairDp3d::eval(int eflag, int /*vflag*/)
         // elastic energy: 2/5 N delta (Hertz), 1/2 N delta (linear); not tallied (0) for
         // plastic contacts, whose work is dissipated
         // (nor for coated ones, whose branch 2 is not a Hertz energy)
-        const double ecoef =
-            law_is<NORMAL>(LINEAR) ? 0.5
-            : ((law_is<NORMAL>(PLASTIC) || law_is<NORMAL>(COATED) || law_is<NORMAL>(LARGE_DENS))
-                   ? 0.0 : 0.4);
+        const double ecoef = law_is<NORMAL>(m, LINEAR) ? 0.5
+            : ((law_is<NORMAL>(m, PLASTIC) || law_is<NORMAL>(m, COATED) ||
+                law_is<NORMAL>(m, LARGE_DENS)) ? 0.0 : 0.4);
         const double evdwl = eflag ? ecoef * fn_hertz * c.delta : 0.0;
         ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fsum[0], fsum[1], fsum[2], del[0],
                      del[1], del[2]);

@@ -22,10 +22,21 @@ namespace LAMMPS_NS {
 
 class PairDp3d : public Pair {
  public:
-  enum Normal { HERTZ = 0, DMT = 1, JKR = 2, LINEAR = 3, PLASTIC = 4, COATED = 5, LARGE_DENS = 6 };
+  // SEPARATED: no pair_coeff keyword; the law of a snapped-off adhesive plastic contact
+  // (its BROKEN phase): gone while the spheres still overlap (eqs. 11-12, dp3D 3.6)
+  enum Normal {
+    HERTZ = 0, DMT = 1, JKR = 2, LINEAR = 3, PLASTIC = 4, COATED = 5, LARGE_DENS = 6,
+    SEPARATED = 7
+  };
   enum Tangential { NO_FRICTION = 0, MINDLIN = 1, COULOMB = 2, SHEAR = 3 };
-  // the template argument of the generic kernel, which takes the scene's normal law at run time
+  // template arguments of the generic kernel, which takes each contact's laws at run time
+  // from its type pair's model (and its phase)
   static constexpr int ANY_NORMAL = -1;
+  static constexpr int ANY_TANGENTIAL = -1;
+  // The phase of a contact, its CONTACT_FLAG: touching (0); bonded (1: a yielded plastic
+  // contact, a coated one on branch 2 of Fig. 30, a large_dens bond of eq. 19); broken (2:
+  // an adhesive plastic contact snapped off, eq. 11; a large_dens bond broken, eq. 21)
+  enum Phase { TOUCHING = 0, BONDED = 1, BROKEN = 2, NPHASES = 3 };
   enum Status { HERTZIAN = 0, PLASTIC_LOADING = 1, PLASTIC_UNLOADING = 2 };    // guide 5.8
 
   PairDp3d(class LAMMPS *);
@@ -70,8 +81,10 @@ class PairDp3d : public Pair {
   // The contact model of one type pair: its laws and one parameter struct per law
   // (laws/*.h), set by pair_coeff; model(j, i) is model(i, j) seen from type j (init_one)
   struct PairModel {
-    int normal = HERTZ;
+    int normal = HERTZ;              // the law of pair_coeff
     int tangential = NO_FRICTION;
+    // the normal law that a contact of this pair follows in each phase (set_phases)
+    int normal_in_phase[NPHASES] = {HERTZ, HERTZ, HERTZ};
     dp3d::HertzParams hertz;
     dp3d::AdhesionParams adhesion;
     dp3d::PlasticParams plastic;
@@ -89,7 +102,8 @@ class PairDp3d : public Pair {
   double contact_density(int i, int j) const;     // rho_ij: the mean of the two particles'
   double contact_density0(int i, int j) const;
   double *maxrad;     // largest radius of each type, for the neighbor cutoff
-  int normal, tangential;    // the laws, the same for every type pair
+  // the scene's laws when every type pair has the same, else ANY_NORMAL or ANY_TANGENTIAL
+  int scene_normal, scene_tangential;
   int affine;                // add the affine velocity of the box to the contact slip
   int no_elasticity;         // plastic from the first contact (no_elasticity keyword)
   int prefactor_storakers;   // eq. (6) prefactor 2^(1-M/2) (docs/references.md section 1) instead of 2^(1-M)
@@ -122,12 +136,23 @@ class PairDp3d : public Pair {
     double *of(int i, int jj) const { return &values[i][nvalues * jj]; }
   };
   ContactHistoryTable history_table() const;
-  template <int NORMAL> bool sees_rotation(int status) const;
+  template <int NORMAL> bool sees_rotation(const PairModel &m, int status) const;
   bool uses_specialised_kernel() const;
-  // whether the contact's normal law is law: a constant in a specialised kernel
-  template <int NORMAL> bool law_is(int law) const
+  bool any_pair_uses(int normal_law, int tangential_law) const;
+  // whether the normal law of a contact of model m is law: a constant in a specialised kernel
+  template <int NORMAL> static bool law_is(const PairModel &m, int law)
   {
-    return NORMAL == ANY_NORMAL ? normal == law : NORMAL == law;
+    return NORMAL == ANY_NORMAL ? m.normal == law : NORMAL == law;
+  }
+  // the tangential law of a contact of model m: a constant in all but the mixed kernel
+  template <int TANGENTIAL> static int friction_of(const PairModel &m)
+  {
+    return TANGENTIAL == ANY_TANGENTIAL ? m.tangential : TANGENTIAL;
+  }
+  static void set_phases(PairModel &m);
+  int contact_phase(const double *hist) const
+  {
+    return (int) layout.get(hist, dp3d::CONTACT_FLAG);
   }
   // Contact statistics of this rank, tallied on energy steps only (compute dp3d/state):
   // number of contacts, sum of contact radii a, max over contacts of |N| R, sum of the

@@ -1,0 +1,129 @@
+"""Laws per type pair (issue 15, item 1): in one scene, each pair of materials follows its
+own normal and tangential law, as on its own; a contact's phase chooses its law (a snapped
+adhesive plastic contact is gone, eqs. 11-12).
+
+Three pairs of spheres far apart: A of types 1 1 (JKR + Mindlin), B of types 2 2 (plastic,
+no friction), C of types 1 2 (Hertz with its own E*, Coulomb)."""
+import math
+
+from mpi4py import MPI  # noqa: F401
+
+import numpy as np
+import pytest
+
+from dp3d_lmp.translators.numerics import effective_modulus
+
+from scenes import sphere_scene
+
+E, NU, R = 1.0e9, 0.3, 1.0e-3
+ESTAR = effective_modulus(E, NU, E, NU)
+ESTAR_C = 2.0 * ESTAR
+GSTAR = E / (4.0 * (2.0 - NU) * (1.0 + NU))
+W, SIGMA_STAR, MU = 0.5, 1.0e6, 0.3
+DELTA = 10e-6
+RSTAR = R / 2
+LAWS = {
+    "A": (1, 1, f"hertz {ESTAR!r} jkr {W!r} mindlin {GSTAR!r} {MU!r}"),
+    "B": (2, 2, f"hertz {ESTAR!r} plastic {SIGMA_STAR!r} 0.0"),
+    "C": (1, 2, f"hertz {ESTAR_C!r} coulomb {MU!r}"),
+}
+# each pair along x, 4 mm apart along y
+OFFSET = {"A": 0.0, "B": 4e-3, "C": -4e-3}
+
+
+def spheres(names):
+    out = []
+    for name in names:
+        ti, tj, _ = LAWS[name]
+        y = OFFSET[name]
+        out += [(ti, 0.0, y, 0.0, 2 * R), (tj, 2 * R - DELTA, y, 0.0, 2 * R)]
+    return out
+
+
+def scene(names, coeffs, log, style="dp3d", history=None):
+    """The pairs names; their spheres moving, sliding and spinning; coeffs: pair_coeff lines."""
+    n = 2 * len(names)
+    motion = []
+    for k in range(1, n + 1, 2):
+        motion += [f"set atom {k} vx 0.3", f"set atom {k} vy 0.2", f"set atom {k + 1} omega 0 0 50"]
+    if history is not None:
+        style += f" history_file {history}"
+    return sphere_scene(spheres(names), coeffs, pair_style=style, types=2,
+                        after=[f"log {log}", "set group all density 7800",
+                               "velocity all set 0 0 0", *motion,
+                               "fix move all nve/sphere", "timestep 1e-8"])
+
+
+def by_tag(lmp, name):
+    """Per-atom values name in tag order (LAMMPS sorts its atoms in space)."""
+    n = lmp.get_natoms()
+    order = np.argsort(lmp.numpy.extract_atom("id")[:n])
+    return lmp.numpy.extract_atom(name)[:n][order].copy()
+
+
+def mixed_coeffs():
+    return [f"pair_coeff {ti} {tj} {law}" for ti, tj, law in LAWS.values()]
+
+
+def alone_coeffs(name):
+    """Every type pair with the law of pair name: the scene of that law alone."""
+    law = LAWS[name][2]
+    return [f"pair_coeff {ti} {tj} {law}" for ti, tj in ((1, 1), (2, 2), (1, 2))]
+
+
+def test_each_type_pair_follows_its_own_normal_law(tmp_path):
+    log = tmp_path / "log"
+    lmp = scene(["A", "B", "C"], mixed_coeffs(), log)
+    f = by_tag(lmp, "f")[:, 0]
+    lmp.close()
+    a = math.sqrt(RSTAR * DELTA)                                           # eq. (3)
+    hertz = 4.0 / 3.0 * ESTAR * a * DELTA                                  # eq. (1)
+    jkr = hertz - 2.0 * math.sqrt(2.0 * math.pi * W * ESTAR) * a ** 1.5   # eq. (3)
+    # eq. (6) with M = 0, the printed prefactor 2^(1-M), c^2 = 1.43 (docs/references.md 1)
+    storakers = 2.0 * 3.0 * math.pi * SIGMA_STAR * 1.43 * RSTAR * DELTA
+    assert storakers < hertz    # yielded: eq. (9)
+    assert f[1] == pytest.approx(jkr, rel=1e-12)
+    assert f[3] == pytest.approx(storakers, rel=1e-12)
+    assert f[5] == pytest.approx(2.0 * hertz, rel=1e-12)
+    assert "pair dp3d: the generic kernel" in log.read_text()
+
+
+def test_a_mixed_scene_moves_each_pair_as_its_law_alone_bit_for_bit(tmp_path):
+    """200 steps of sliding, rolling and loading: each pair's positions, forces and torques in
+    the mixed scene are those of a scene where every type pair has its law."""
+    lmp = scene(["A", "B", "C"], mixed_coeffs(), tmp_path / "log")
+    lmp.command("run 200")
+    mixed = [by_tag(lmp, q) for q in ("x", "f", "torque")]
+    lmp.close()
+    for k, name in enumerate(("A", "B", "C")):
+        alone = scene([name], alone_coeffs(name), tmp_path / f"log.{name}")
+        alone.command("run 200")
+        got = [by_tag(alone, q) for q in ("x", "f", "torque")]
+        alone.close()
+        for q, (m, g) in enumerate(zip(mixed, got)):
+            assert np.array_equal(m[2 * k:2 * k + 2], g), (name, ("x", "f", "torque")[q])
+    # friction acted on A and C (torques), none on B
+    assert np.abs(mixed[2][[0, 1, 4, 5]]).max() > 0.0
+    assert np.abs(mixed[2][[2, 3]]).max() == 0.0
+
+
+def test_a_snapped_adhesive_plastic_pair_is_gone_beside_pairs_of_other_laws(tmp_path):
+    """Pair B's contact restarts snapped off (flag 2, its broken phase): N = 0 while its
+    spheres overlap, the pairs of other laws unchanged."""
+    laws = dict(LAWS)
+    LAWS["B"] = (2, 2, f"hertz {ESTAR!r} jkr {W!r} plastic {SIGMA_STAR!r} 0.0")
+    try:
+        history = tmp_path / "history.si"
+        # tag_i tag_j h_x h_y h_z delta_max flag (SI)
+        history.write_text(f"3 4 0 0 0 {2 * DELTA!r} 2\n")
+        forces = []
+        for hist in (history, None):
+            lmp = scene(["A", "B", "C"], mixed_coeffs(), tmp_path / "log", history=hist)
+            forces.append(by_tag(lmp, "f")[:, 0])
+            lmp.close()
+    finally:
+        LAWS.update(laws)
+    snapped, fresh = forces
+    assert snapped[2] == 0.0 and snapped[3] == 0.0
+    assert fresh[3] > 0.0
+    assert np.array_equal(snapped[[0, 1, 4, 5]], fresh[[0, 1, 4, 5]])
