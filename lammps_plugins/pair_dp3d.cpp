@@ -161,117 +161,89 @@ void PairDp3d::coeff(int narg, char **arg)
   utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
   utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
 
-  double es = -1.0, w = 0.0, gs = 0.0, m_coef = 0.0, sig = 0.0, hard = 0.0;
-  double es2 = 0.0, gs2 = 0.0, coat_i = 0.0, coat_j = 0.0;
-  double hd[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 2.0, 1.0};    // large_dens, in order
-  bool plastic_seen = false, dmt_seen = false;
+  // the model of these type pairs: each law parses the numbers after its keyword (laws/*.h,
+  // parse_NAME); which laws combine into which normal law is decided here
+  PairModel proto;
+  bool hertz_seen = false, plastic_seen = false, dmt_seen = false;
   int nlaw = HERTZ, tlaw = NO_FRICTION;
-  auto value = [&](int k, const char *what) {
-    if (k >= narg) error->all(FLERR, "pair_coeff dp3d: '{}' needs a value", what);
-    const double v = utils::numeric(FLERR, arg[k], false, lmp);
-    if (v < 0.0) error->all(FLERR, "pair_coeff dp3d: {} must be >= 0, found {}", what, v);
-    return v;
+  std::vector<double> numbers;
+  // the n numbers after the keyword at arg[k]
+  auto values = [&](int k, int n) -> const double * {
+    if (k + n >= narg)
+      error->all(FLERR, "pair_coeff dp3d: '{}' needs {} value{}", arg[k], n, n > 1 ? "s" : "");
+    numbers.resize(n);
+    for (int q = 0; q < n; q++) numbers[q] = utils::numeric(FLERR, arg[k + 1 + q], false, lmp);
+    return numbers.data();
   };
   int iarg = 2;
-  while (iarg < narg) {
-    const char *kw = arg[iarg];
-    if (strcmp(kw, "hertz") == 0) {
-      es = value(iarg + 1, "hertz E*");
-      iarg += 2;
-    } else if (strcmp(kw, "plastic") == 0) {
-      if (nlaw != HERTZ && nlaw != JKR && nlaw != DMT)
-        error->all(FLERR, "pair_coeff dp3d: 'plastic' combines with 'jkr' or 'dmt' only");
-      if (nlaw == COATED) error->all(FLERR, "pair_coeff dp3d: 'coated' combines with hertz only");
-      plastic_seen = true;
-      nlaw = PLASTIC;    // with the adhesion of jkr or dmt, if given (eqs. 2, 10)
-      sig = value(iarg + 1, "plastic sigma*");
-      hard = value(iarg + 2, "plastic hardening M");
-      if (sig <= 0.0) error->all(FLERR, "pair_coeff dp3d: plastic sigma* must be > 0");
-      iarg += 3;
-    } else if (strcmp(kw, "large_dens") == 0) {
-      if (nlaw != HERTZ)
-        error->all(FLERR, "pair_coeff dp3d: 'large_dens' combines with hertz and friction only");
-      nlaw = LARGE_DENS;
-      sig = value(iarg + 1, "large_dens sigma*");
-      hard = value(iarg + 2, "large_dens hardening M");
-      if (sig <= 0.0) error->all(FLERR, "pair_coeff dp3d: large_dens sigma* must be > 0");
-      // alpha1, beta1, gamma1, delta1, alpha2 (eqs. 17-18) may be of any sign
-      for (int k = 0; k < 5; k++) {
-        if (iarg + 3 + k >= narg)
-          error->all(FLERR, "pair_coeff dp3d: large_dens needs sigma* M alpha1 beta1 gamma1 "
-                     "delta1 alpha2 d1 sigma_N k nu_factor");
-        hd[k] = utils::numeric(FLERR, arg[iarg + 3 + k], false, lmp);
+  try {
+    while (iarg < narg) {
+      const char *kw = arg[iarg];
+      if (strcmp(kw, "hertz") == 0) {
+        proto.hertz = dp3d::parse_hertz(values(iarg, dp3d::HERTZ_VALUES));
+        hertz_seen = true;
+        iarg += 1 + dp3d::HERTZ_VALUES;
+      } else if (strcmp(kw, "plastic") == 0) {
+        if (nlaw != HERTZ && nlaw != JKR && nlaw != DMT)
+          error->all(FLERR, "pair_coeff dp3d: 'plastic' combines with 'jkr' or 'dmt' only");
+        plastic_seen = true;
+        nlaw = PLASTIC;    // with the adhesion of jkr or dmt, if given (eqs. 2, 10)
+        proto.plastic = dp3d::parse_plastic(values(iarg, dp3d::PLASTIC_VALUES));
+        iarg += 1 + dp3d::PLASTIC_VALUES;
+      } else if (strcmp(kw, "large_dens") == 0) {
+        if (nlaw != HERTZ)
+          error->all(FLERR, "pair_coeff dp3d: 'large_dens' combines with hertz and friction only");
+        nlaw = LARGE_DENS;
+        proto.large_dens = dp3d::parse_large_dens(values(iarg, dp3d::LARGE_DENS_VALUES));
+        iarg += 1 + dp3d::LARGE_DENS_VALUES;
+      } else if (strcmp(kw, "coated") == 0) {
+        if (nlaw != HERTZ) error->all(FLERR, "pair_coeff dp3d: 'coated' combines with hertz only");
+        nlaw = COATED;
+        proto.coated = dp3d::parse_coated(values(iarg, dp3d::COATED_VALUES));
+        iarg += 1 + dp3d::COATED_VALUES;
+      } else if (strcmp(kw, "linear") == 0) {
+        if (nlaw != HERTZ) error->all(FLERR, "pair_coeff dp3d: 'linear' excludes dmt and jkr");
+        nlaw = LINEAR;
+        iarg += 1;
+      } else if (strcmp(kw, "dmt") == 0 || strcmp(kw, "jkr") == 0) {
+        if (nlaw == COATED) error->all(FLERR, "pair_coeff dp3d: 'coated' combines with hertz only");
+        if (nlaw == LINEAR) error->all(FLERR, "pair_coeff dp3d: 'linear' excludes dmt and jkr");
+        dmt_seen = kw[0] == 'd';
+        if (!plastic_seen) nlaw = dmt_seen ? DMT : JKR;
+        proto.adhesion = dp3d::parse_adhesion(values(iarg, dp3d::ADHESION_VALUES));
+        iarg += 1 + dp3d::ADHESION_VALUES;
+      } else if (strcmp(kw, "mindlin") == 0 || strcmp(kw, "shear") == 0) {
+        tlaw = kw[0] == 'm' ? MINDLIN : SHEAR;    // shear sticks as Mindlin does
+        proto.friction = dp3d::parse_mindlin(values(iarg, dp3d::MINDLIN_VALUES));
+        iarg += 1 + dp3d::MINDLIN_VALUES;
+      } else if (strcmp(kw, "coulomb") == 0) {
+        tlaw = COULOMB;
+        proto.friction = dp3d::parse_coulomb(values(iarg, dp3d::COULOMB_VALUES));
+        iarg += 1 + dp3d::COULOMB_VALUES;
+      } else {
+        error->all(FLERR,
+                   "pair_coeff dp3d: unknown keyword '{}' (known: hertz linear dmt jkr plastic "
+                   "large_dens coated mindlin coulomb shear)",
+                   kw);
       }
-      hd[5] = value(iarg + 8, "large_dens d1");
-      hd[6] = value(iarg + 9, "large_dens sigma_N");
-      if (hd[5] <= 0.0) error->all(FLERR, "pair_coeff dp3d: large_dens d1 must be > 0");
-      // k: the slope k S of eq. (14), 2 as printed and in dp3D, 1 as in Harthong et al.
-      hd[7] = value(iarg + 10, "large_dens k");
-      hd[8] = value(iarg + 11, "large_dens nu_factor");
-      if (hd[7] <= 0.0) error->all(FLERR, "pair_coeff dp3d: large_dens k must be > 0");
-      iarg += 12;
-    } else if (strcmp(kw, "coated") == 0) {
-      if (nlaw != HERTZ) error->all(FLERR, "pair_coeff dp3d: 'coated' combines with hertz only");
-      nlaw = COATED;
-      es2 = value(iarg + 1, "coated E2*");
-      gs2 = value(iarg + 2, "coated G2*");
-      coat_i = value(iarg + 3, "coated delta_c of type I");
-      coat_j = value(iarg + 4, "coated delta_c of type J");
-      if (es2 <= 0.0) error->all(FLERR, "pair_coeff dp3d: coated E2* must be > 0");
-      iarg += 5;
-    } else if (strcmp(kw, "linear") == 0) {
-      if (nlaw != HERTZ) error->all(FLERR, "pair_coeff dp3d: 'linear' excludes dmt and jkr");
-      nlaw = LINEAR;
-      iarg += 1;
-    } else if (strcmp(kw, "dmt") == 0 || strcmp(kw, "jkr") == 0) {
-      if (nlaw == COATED) error->all(FLERR, "pair_coeff dp3d: 'coated' combines with hertz only");
-      if (nlaw == LINEAR) error->all(FLERR, "pair_coeff dp3d: 'linear' excludes dmt and jkr");
-      dmt_seen = kw[0] == 'd';
-      if (!plastic_seen) nlaw = dmt_seen ? DMT : JKR;
-      w = value(iarg + 1, "work of adhesion");
-      iarg += 2;
-    } else if (strcmp(kw, "mindlin") == 0 || strcmp(kw, "shear") == 0) {
-      tlaw = kw[0] == 'm' ? MINDLIN : SHEAR;    // shear sticks as Mindlin does
-      gs = value(iarg + 1, "G*");
-      m_coef = value(iarg + 2, "friction coefficient");
-      iarg += 3;
-    } else if (strcmp(kw, "coulomb") == 0) {
-      tlaw = COULOMB;
-      m_coef = value(iarg + 1, "friction coefficient");
-      iarg += 2;
-    } else {
-      error->all(FLERR,
-                 "pair_coeff dp3d: unknown keyword '{}' (known: hertz linear dmt jkr plastic "
-                 "coated mindlin coulomb shear)",
-                 kw);
     }
+  } catch (const dp3d::LawWordsError &e) {
+    error->all(FLERR, "pair_coeff dp3d: {}", e.what());
   }
-  if (es <= 0.0) error->all(FLERR, "pair_coeff dp3d: 'hertz E*' with E* > 0 is required");
+  if (!hertz_seen) error->all(FLERR, "pair_coeff dp3d: 'hertz E*' with E* > 0 is required");
+  proto.normal = nlaw;
+  proto.tangential = tlaw;
+  // a plastic law's adhesion is DMT's or JKR's (eqs. 2, 10); the elastic laws DMT and JKR are it
+  proto.adhesion.dmt = nlaw == PLASTIC && dmt_seen ? 1 : 0;
+  set_phases(proto);
 
   int count = 0;
   for (int i = ilo; i <= ihi; i++)
     for (int j = MAX(jlo, i); j <= jhi; j++) {
       PairModel &m = models[i * model_stride + j];
-      m.normal = nlaw;
-      m.tangential = tlaw;
-      set_phases(m);
-      m.hertz.estar = es;
-      m.adhesion.w = w;
-      m.adhesion.dmt = nlaw == PLASTIC && dmt_seen ? 1 : 0;
-      m.friction.gstar = gs;
-      m.friction.mu = m_coef;
-      // c^2 and K of eq. (6) follow in init_one, once the prefactor setting is known
-      m.plastic.sigma_star = sig;
-      m.plastic.hardening = hard;
+      m = proto;
       // I's share of delta_c, and J's (the same type: I's, as given first)
-      m.coated = {es2, gs2, coat_i, i == j ? coat_i : coat_j};
-      m.large_dens.sigma_star = sig;
-      m.large_dens.hardening = hard;
-      m.large_dens.hc = {hd[0], hd[1], hd[2], hd[3], hd[4]};
-      m.large_dens.d1 = hd[5];
-      m.large_dens.sigma_n = hd[6];
-      m.large_dens.slope = hd[7];
-      m.large_dens.nu_factor = hd[8];
+      if (i == j) m.coated.fraction_j = m.coated.fraction_i;
       setflag[i][j] = 1;
       count++;
     }

@@ -100,7 +100,7 @@ def test_a_mixed_scene_moves_each_pair_as_its_law_alone_bit_for_bit(tmp_path):
         alone.command("run 200")
         got = [by_tag(alone, q) for q in ("x", "f", "torque")]
         alone.close()
-        for q, (m, g) in enumerate(zip(mixed, got)):
+        for q, (m, g) in enumerate(zip(mixed, got, strict=True)):
             assert np.array_equal(m[2 * k:2 * k + 2], g), (name, ("x", "f", "torque")[q])
     # friction acted on A and C (torques), none on B
     assert np.abs(mixed[2][[0, 1, 4, 5]]).max() > 0.0
@@ -127,3 +127,23 @@ def test_a_snapped_adhesive_plastic_pair_is_gone_beside_pairs_of_other_laws(tmp_
     assert snapped[2] == 0.0 and snapped[3] == 0.0
     assert fresh[3] > 0.0
     assert np.array_equal(snapped[[0, 1, 4, 5]], fresh[[0, 1, 4, 5]])
+
+
+@pytest.mark.parametrize("words, said", [
+    ("hertz 0.0", "hertz E\\* must be > 0, found 0"),
+    (f"hertz {ESTAR!r} plastic -1e6 0.0", "plastic sigma\\* must be > 0, found -1e\\+06"),
+    (f"hertz {ESTAR!r} plastic 1e6 -0.5", "plastic hardening M must be >= 0, found -0.5"),
+    (f"hertz {ESTAR!r} jkr -0.1", "work of adhesion must be >= 0"),
+    (f"hertz {ESTAR!r} mindlin {GSTAR!r}", "'mindlin' needs 2 values"),
+    (f"hertz {ESTAR!r} coulomb -0.3", "friction coefficient must be >= 0"),
+    (f"hertz {ESTAR!r} coated 0 1e9 0.1 0.1", "coated E2\\* must be > 0"),
+    (f"hertz {ESTAR!r} large_dens 1e6 0.2 1 2 3 4 5", "'large_dens' needs 11 values"),
+    (f"hertz {ESTAR!r} large_dens 1e6 0.2 -1 -2 -3 -4 -5 0 0 2 1", "large_dens d1 must be > 0"),
+    (f"hertz {ESTAR!r} coated 1e9 1e9 0.1 0.1 jkr 0.1", "'coated' combines with hertz only"),
+    (f"hertz {ESTAR!r} plastic 1e6 0 mindlin", "'mindlin' needs 2 values"),
+])
+def test_each_law_checks_its_pair_coeff_words(words, said):
+    """The words after each law's keyword are read and checked by the law (laws/*.h)."""
+    with pytest.raises(Exception, match=f"pair_coeff dp3d: {said}"):
+        sphere_scene([(1, 0.0, 0.0, 0.0, 2 * R)], [f"pair_coeff 1 1 {words}"])
+

@@ -3,6 +3,7 @@
 #define DP3D_LAW_ADHESION_H
 
 #include <cmath>
+#include "law_words.h"
 
 namespace dp3d {
 
@@ -12,6 +13,13 @@ struct AdhesionParams {
   double w = 0.0;
   int dmt = 0;
 };
+
+// pair_coeff words 'dmt w' and 'jkr w' (eqs. 2-3), the work of adhesion in J/m2
+constexpr int ADHESION_VALUES = 1;
+inline AdhesionParams parse_adhesion(const double *v)
+{
+  return {checked(v[0], "work of adhesion"), 0};
+}
 
 // DMT, eq. (2): N = N_Hertz - 2 pi w R*; w is the work of adhesion (J/m2).
 inline double dmt_adhesive_force(double w, double rstar)

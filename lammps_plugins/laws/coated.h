@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include "contact_state.h"
+#include "law_words.h"
 
 namespace dp3d {
 
@@ -22,6 +23,15 @@ namespace dp3d {
 struct CoatedParams {
   double estar2 = 0.0, gstar2 = 0.0, fraction_i = 0.0, fraction_j = 0.0;
 };
+
+// pair_coeff words 'coated E2* G2* delta_c_I delta_c_J' (Fig. 30): the multiplied moduli
+// and each type's coating as a fraction of its radius
+constexpr int COATED_VALUES = 4;
+inline CoatedParams parse_coated(const double *v)
+{
+  return {checked(v[0], "coated E2*", true), checked(v[1], "coated G2*"),
+          checked(v[2], "coated delta_c of type I"), checked(v[3], "coated delta_c of type J")};
+}
 
 // a coated contact keeps delta_max and its flag: 1 once on branch 2 (for good)
 inline void declare_coated_history(HistoryLayout &layout)

@@ -3,6 +3,7 @@
 #define DP3D_LAW_HERTZ_H
 
 #include <cmath>
+#include "law_words.h"
 
 namespace dp3d {
 
@@ -10,6 +11,13 @@ namespace dp3d {
 struct HertzParams {
   double estar = 0.0;
 };
+
+// pair_coeff words 'hertz E*' (eq. 1)
+constexpr int HERTZ_VALUES = 1;
+inline HertzParams parse_hertz(const double *v)
+{
+  return {checked(v[0], "hertz E*", true)};
+}
 
 // Contact radius of a Hertzian contact, eq. (3): a^2 = R* delta.
 inline double hertz_contact_radius(double rstar, double delta)

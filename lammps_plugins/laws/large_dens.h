@@ -12,6 +12,7 @@
 #include <cmath>
 #include <limits>
 #include "contact_state.h"
+#include "law_words.h"
 
 namespace dp3d {
 
@@ -37,6 +38,23 @@ struct LargeDensParams {
   HarthongCoefficients hc = {0.0, 0.0, 0.0, 0.0, 0.0};
   double d1 = 1.0, sigma_n = 0.0, slope = 2.0, nu_factor = 1.0;
 };
+
+// pair_coeff words 'large_dens sigma* M alpha1 beta1 gamma1 delta1 alpha2 d1 sigma_N k
+// nu_factor' (eqs. 14-23); alpha1 ... alpha2 (eqs. 17-18) may be of any sign; k is the
+// slope k S of eq. (14), 2 as printed and in dp3D, 1 as in Harthong et al.
+constexpr int LARGE_DENS_VALUES = 11;
+inline LargeDensParams parse_large_dens(const double *v)
+{
+  LargeDensParams p;
+  p.sigma_star = checked(v[0], "large_dens sigma*", true);
+  p.hardening = checked(v[1], "large_dens hardening M");
+  p.hc = {v[2], v[3], v[4], v[5], v[6]};
+  p.d1 = checked(v[7], "large_dens d1", true);
+  p.sigma_n = checked(v[8], "large_dens sigma_N");
+  p.slope = checked(v[9], "large_dens k", true);
+  p.nu_factor = checked(v[10], "large_dens nu_factor");
+  return p;
+}
 
 // Eq. (17): S1 = alpha1 exp(beta1 delta/(2R*)) + gamma1 exp(-delta1 delta/(2R*)).
 inline double harthong_s1(const HarthongCoefficients &c, double delta, double rstar)

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "contact_state.h"
+#include "law_words.h"
 
 namespace dp3d {
 
@@ -14,6 +15,17 @@ namespace dp3d {
 struct PlasticParams {
   double sigma_star = 0.0, hardening = 0.0, c2 = 0.0, prefactor = 0.0;
 };
+
+// pair_coeff words 'plastic sigma* M' (eqs. 5-6); c^2 and K follow once the prefactor
+// setting is known (plastic_params)
+constexpr int PLASTIC_VALUES = 2;
+inline PlasticParams parse_plastic(const double *v)
+{
+  PlasticParams p;
+  p.sigma_star = checked(v[0], "plastic sigma*", true);
+  p.hardening = checked(v[1], "plastic hardening M");
+  return p;
+}
 
 // a plastic contact keeps delta_max (eq. 10) and its flag: 1 once plastic, 2 once an
 // adhesive one has snapped off (eqs. 11-12)

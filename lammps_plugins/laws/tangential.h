@@ -6,6 +6,7 @@
 
 #include "vec3.h"
 #include "contact_state.h"
+#include "law_words.h"
 
 namespace dp3d {
 
@@ -20,6 +21,17 @@ inline void declare_slip_history(HistoryLayout &layout)
 struct FrictionParams {
   double gstar = 0.0, mu = 0.0;
 };
+
+// pair_coeff words 'mindlin G* mu' and 'shear G* mu' (eq. 4), 'coulomb mu'
+constexpr int MINDLIN_VALUES = 2, COULOMB_VALUES = 1;
+inline FrictionParams parse_mindlin(const double *v)
+{
+  return {checked(v[0], "G*"), checked(v[1], "friction coefficient")};
+}
+inline FrictionParams parse_coulomb(const double *v)
+{
+  return {0.0, checked(v[0], "friction coefficient")};
+}
 
 // Bring a stored tangential vector into the current tangent plane, keeping its length mag
 // (= |h|). The frame is updated only when the out-of-plane part exceeds eps * scale.
