@@ -282,7 +282,6 @@ void PairDp3d::init_style()
   if (any_pair_uses(COATED, -1)) dp3d::declare_coated_history(layout);
   if (any_pair_uses(LARGE_DENS, -1)) dp3d::declare_large_dens_history(layout);
   const bool history = keeps_history();
-  nhistory = layout.size();
   if (any_pair_uses(LARGE_DENS, -1)) {    // the local densities of eq. (18), fix dp3d/local_density's
     int flag, cols;
     rho_index = atom->find_custom("dp3d_rho", flag, cols);
@@ -295,7 +294,12 @@ void PairDp3d::init_style()
   nondefault_history_transfer = layout.copies_on_swap() ? 1 : 0;
   if (history) {
     neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_HISTORY);
+    if (fix_history && layout.size() != nhistory)
+      error->all(FLERR, "pair dp3d: the laws of this run keep {} history values per contact, "
+                 "those of the runs before kept {}: the contact history cannot change its "
+                 "layout between runs (start a new LAMMPS input)", layout.size(), nhistory);
     if (!fix_history) {
+      nhistory = layout.size();
       fix_history = modify->replace_fix(DUMMY_ID, std::string(HISTORY_ID) + " all NEIGH_HISTORY " +
                                         std::to_string(nhistory), 1);
       auto *view = reinterpret_cast<NeighHistoryView *>(fix_history);
@@ -902,7 +906,7 @@ void PairDp3d::eval(int eflag, int /*vflag*/)
 {
   // a constant in the specialised kernels; in the generic one, whether any law keeps one
   const bool HISTORY = (NORMAL == ANY_NORMAL || TANGENTIAL == ANY_TANGENTIAL)
-      ? nhistory > 0
+      ? layout.size() > 0
       : (TANGENTIAL == MINDLIN || TANGENTIAL == SHEAR || TANGENTIAL == COULOMB ||
          NORMAL == PLASTIC || NORMAL == COATED || NORMAL == LARGE_DENS);
   const int nh = nhistory;

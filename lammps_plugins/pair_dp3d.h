@@ -70,7 +70,7 @@ class PairDp3d : public Pair {
   double object_contact(int i, int jtype, const dp3d::Contact &c, const double *v_obj,
                         double *hist, double dt_history, double *force, double *torque_i,
                         int &status, double &a);
-  int history_size() const { return nhistory; }
+  int history_size() const { return layout.size(); }
   // which values a contact's history holds, where (laws/contact_state.h)
   const dp3d::HistoryLayout &history_layout() const { return layout; }
   // values per contact in a history_file row after the tags: h_x h_y h_z delta_max flag N_1
@@ -116,7 +116,7 @@ class PairDp3d : public Pair {
   int nmax_particle;         // rows of particle_virial
   double **particle_virial;  // per particle: sum over its contacts of (R - delta/2) n_a F_b
   dp3d::HistoryLayout layout;    // the contact history the scene's laws declare
-  int nhistory;              // history values per contact: layout.size()
+  int nhistory;              // values per contact of the NEIGH_HISTORY fix, as created
   class Fix *fix_history;    // LAMMPS's NEIGH_HISTORY fix, seen through a view
   std::string history_file;  // contact history to start from (a _histc converted to SI)
   bool history_pending;      // not yet applied to the contacts

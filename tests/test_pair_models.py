@@ -147,3 +147,18 @@ def test_each_law_checks_its_pair_coeff_words(words, said):
     with pytest.raises(Exception, match=f"pair_coeff dp3d: {said}"):
         sphere_scene([(1, 0.0, 0.0, 0.0, 2 * R)], [f"pair_coeff 1 1 {words}"])
 
+
+
+def test_a_contact_history_that_changes_its_layout_between_runs_is_refused():
+    """LAMMPS keeps the contacts' history between runs in a NEIGH_HISTORY fix of the size
+    the first run's laws declared: a later run whose laws keep more is stopped, not run on
+    history values read at the wrong places."""
+    lmp = sphere_scene([(1, 0.0, 0.0, 0.0, 2 * R), (1, 2 * R - DELTA, 0.0, 0.0, 2 * R)],
+                       [f"pair_coeff 1 1 {LAWS['A'][2]}"])    # Mindlin: 3 values
+    lmp.command(f"pair_coeff 1 1 hertz {ESTAR!r} jkr {W!r} mindlin {GSTAR!r} 0.1")
+    lmp.command("run 0")    # the same layout: runs
+    lmp.command(f"pair_coeff 1 1 hertz {ESTAR!r} plastic {SIGMA_STAR!r} 0 mindlin {GSTAR!r} 0.1")
+    with pytest.raises(Exception, match="keep 5 history values per contact, those of the "
+                                        "runs before kept 3"):
+        lmp.command("run 0")
+    lmp.close()
