@@ -49,10 +49,10 @@ def mj(delta, delta_max, m=0.0):
 
 
 class Pair:
-    def __init__(self, m=0.0, style=""):
+    def __init__(self, m=0.0, style="", friction=""):
         self.lmp = sphere_scene(
             [(1, 0.0, 0.0, 0.0, 2 * R1), (1, 2 * R1, 0.0, 0.0, 2 * R1)],
-            [f"pair_coeff 1 1 hertz {ESTAR!r} plastic {SIGMA_STAR!r} {m!r}"],
+            [f"pair_coeff 1 1 hertz {ESTAR!r} plastic {SIGMA_STAR!r} {m!r} {friction}"],
             pair_style=f"dp3d {style}", after=["timestep 1e-9"])
 
     def force_at(self, delta):
@@ -231,9 +231,8 @@ def test_rot_elast_only_frees_plastic_contacts_of_rotations(rot_elast_only):
     """rot_elast_only (guide 6): plastic contacts neither drive nor see rotations; elastic
     contacts keep theirs. Sliding contact, Coulomb friction mu N_plast (eq. 4)."""
     mu = 0.3
-    p = Pair(0.0, "rot_elast_only yes" if rot_elast_only else "")
+    p = Pair(0.0, "rot_elast_only yes" if rot_elast_only else "", f"coulomb {mu!r}")
     lmp = p.lmp
-    lmp.command(f"pair_coeff 1 1 hertz {ESTAR!r} plastic {SIGMA_STAR!r} 0.0 coulomb {mu!r}")
     lmp.command("velocity all set 0 0 0")
     lmp.command("set atom 2 vy 1e-3")
     lmp.command("set atom 2 omega 0 0 0")
