@@ -838,6 +838,7 @@ void PairDp3d::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   if (history_pending) apply_history_file();
+  if (neighbor->ago == 0) check_radii();
   // Kernels by the work they do (friction, affine slip, statistics), the normal law chosen
   // per contact by a switch; the benchmarked hot paths keep kernels compiled for their
   // laws (docs/performance.md), which give the same forces bit for bit (tested)
@@ -850,6 +851,22 @@ void PairDp3d::compute(int eflag, int vflag)
     eval_affine<PLASTIC, MINDLIN>(eflag, vflag);
   else
     eval_tangential<ANY_NORMAL>(eflag, vflag);
+}
+
+// The neighbor cutoff comes from each type's largest radius, taken when a run starts
+// (init_style): a radius that has grown past it since (a law or fix that changes radii)
+// could miss contacts. Checked on the steps that rebuild the neighbor lists, on this rank's
+// particles: no communication.
+void PairDp3d::check_radii() const
+{
+  const double *radius = atom->radius;
+  const int *type = atom->type;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (radius[i] > maxrad[type[i]])
+      error->one(FLERR, "pair dp3d: particle {} has grown to radius {:.6g} m, past {:.6g} m, "
+                 "the largest of its type when the run started, from which the neighbor "
+                 "cutoff was set: start a new run (the cutoff is refreshed at each run)",
+                 atom->tag[i], radius[i], maxrad[type[i]]);
 }
 
 // the benchmarked hot paths, which have kernels of their own: frictionless Hertz,

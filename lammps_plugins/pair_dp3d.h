@@ -138,6 +138,7 @@ class PairDp3d : public Pair {
   ContactHistoryTable history_table() const;
   template <int NORMAL> bool sees_rotation(const PairModel &m, int status) const;
   bool uses_specialised_kernel() const;
+  void check_radii() const;
   bool any_pair_uses(int normal_law, int tangential_law) const;
   // whether the normal law of a contact of model m is law: a constant in a specialised kernel
   template <int NORMAL> static bool law_is(const PairModel &m, int law)

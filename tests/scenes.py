@@ -23,14 +23,17 @@ def sphere_scene(spheres: Sequence[Sphere], coeffs: Iterable[str], *, pair_style
                  types: int = 1, half_edge: float = 0.01,
                  region: tuple[float, float, float, float, float, float] | None = None,
                  boundary: str = "f f f", newton: str = "on", before_pair: Iterable[str] = (),
-                 after: Iterable[str] = (), run0: bool = True, comm=None) -> lammps.lammps:
+                 after: Iterable[str] = (), run0: bool = True, comm=None,
+                 dynamic_radius: bool = False) -> lammps.lammps:
     """A LAMMPS instance holding the spheres; region (xlo xhi ylo yhi zlo zhi) or a cube of
     half_edge about the origin; before_pair: commands between the atoms and pair_style
-    (fix property/atom, computes the pair needs)."""
+    (fix property/atom, computes the pair needs); dynamic_radius: atom_style sphere 1, whose
+    radii a fix may change during a run."""
     kwargs = {"comm": comm} if comm is not None else {}
     lmp = lammps.lammps(cmdargs=["-screen", "none", "-log", "none"], **kwargs)
     lo_hi = region if region is not None else (-half_edge, half_edge) * 3
-    commands = ["units si", "atom_style sphere", "atom_modify map array", f"newton {newton}",
+    commands = ["units si", f"atom_style sphere{' 1' if dynamic_radius else ''}",
+                "atom_modify map array", f"newton {newton}",
                 f"boundary {boundary}", "comm_modify vel yes",
                 "region b block " + " ".join(f"{v!r}" for v in lo_hi),
                 f"create_box {types} b"]

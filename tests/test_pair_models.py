@@ -162,3 +162,34 @@ def test_a_contact_history_that_changes_its_layout_between_runs_is_refused():
                                         "runs before kept 3"):
         lmp.command("run 0")
     lmp.close()
+
+
+def test_radii_grown_between_runs_set_the_next_runs_cutoff():
+    """Each run takes the types' largest radii for its neighbor cutoff (init_style): two
+    spheres 20 um apart touch once grown by 30 um between runs, with eq. (1)'s force."""
+    gap = 20e-6
+    lmp = sphere_scene([(1, 0.0, 0.0, 0.0, 2 * R), (1, 2 * R + gap, 0.0, 0.0, 2 * R)],
+                       [f"pair_coeff 1 1 hertz {ESTAR!r}"], after=["timestep 1e-9"])
+    assert np.abs(by_tag(lmp, "f")).max() == 0.0
+    grown = R + 15e-6
+    lmp.command(f"set atom * diameter {2 * grown!r}")
+    lmp.command("run 0")
+    delta = 2 * grown - (2 * R + gap)
+    expected = 4.0 / 3.0 * ESTAR * math.sqrt(grown / 2 * delta) * delta     # eq. (1)
+    assert by_tag(lmp, "f")[1, 0] == pytest.approx(expected, rel=1e-12)
+    lmp.close()
+
+
+def test_a_radius_that_grows_past_the_cutoff_during_a_run_stops_it():
+    """A fix that changes radii (fix adapt here; grain growth later) may not let them grow
+    past the largest radius the run's neighbor cutoff was set from: the run stops, naming
+    the particle, instead of missing its contacts."""
+    lmp = sphere_scene([(1, 0.0, 0.0, 0.0, 2 * R), (1, 4 * R, 0.0, 0.0, 2 * R)],
+                       [f"pair_coeff 1 1 hertz {ESTAR!r}"], run0=False, dynamic_radius=True,
+                       after=["timestep 1e-9", "neigh_modify every 1 delay 0 check no",
+                              f"variable d equal {2 * R!r}*(1+0.01*step)",
+                              "fix grow all adapt 1 atom diameter v_d"])
+    with pytest.raises(Exception, match="particle 1 has grown to radius .* past .* the "
+                                        "largest of its type when the run started"):
+        lmp.command("run 10")
+    lmp.close()
