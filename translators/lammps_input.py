@@ -16,6 +16,19 @@ import math
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from .contact_model import (
+    Adhesion,
+    Coated,
+    ContactModel,
+    Coulomb,
+    Hertz,
+    LargeDens,
+    Law,
+    LinearElasticity,
+    Mindlin,
+    PairLaws,
+    Plastic,
+)
 from .coordfile import CoordFile
 from .errors import Dp3dInputError, NotSupportedYet
 from .histc import (
@@ -296,7 +309,7 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
     histc = Path(coord.path + "_histc") if coord.path else None
     if large_dens is not None:
         extra_files["initial_density.si"] = read_initial_densities(coord)
-    if histc is not None and histc.exists() and not _keeps_contact_history(laws):
+    if histc is not None and histc.exists() and not laws.keeps_history:
         read_histc(histc, coord.n_particles, len(coord.objects), length_unit)   # still checked
         notes.append(f"contact history: {histc} is not needed, this scene's laws keep none "
                      "(no friction, no plasticity): contacts restart from "
@@ -414,9 +427,8 @@ def _data_file(coord: CoordFile, scale: float, mass_scale: float,
 
 def contact_laws(case: Case, mats: dict[int, tuple[float, float, float]],
                  present: list[int], mixing: str = EQ6_DEFAULTS["sigma_mixing"],
-                 large_dens: LargeDensLaw | None = None
-                 ) -> dict[tuple[int, int], str]:
-    """The pair_coeff law words of each material pair beyond 'hertz E*' (guide 2.2).
+                 large_dens: LargeDensLaw | None = None) -> ContactModel:
+    """The laws of each material pair (guide 2.2), typed (contact_model.py).
 
     Adhesion and friction enter only when some pair has a non-zero w or mu: a scene
     without them pays nothing (no history, no adhesive term).
@@ -441,45 +453,38 @@ def contact_laws(case: Case, mats: dict[int, tuple[float, float, float]],
     sigy = case.material_values("plastic parameters", "sigy")
     hardening = case.value("plastic parameters", "Mstrain")
     coat = coating(case, present, plastic, linear or any_w)
-    out: dict[tuple[int, int], str] = {}
+    pairs: dict[tuple[int, int], PairLaws] = {}
     for i in present:
         for j in present:
             if i > j:
                 continue
-            words = ["linear"] if linear else []
+            (ei, ni, _), (ej, nj, _) = mats[i], mats[j]
+            laws: list[Law] = [LinearElasticity()] if linear else []
+            s1, s2 = sigy.get(i, 1e33), sigy.get(j, 1e33)
             if large_dens is not None:     # guide 2.7: eqs. (15)-(22)
                 hc = large_dens.coefficients
-                s1, s2 = sigy.get(i, 1e33), sigy.get(j, 1e33)
                 sig_n = case.pair_values("bond strength in tension", "sig_N").get((i, j), 0.0)
-                words.append(f"large_dens {harthong_sigma_star(s1, s2, hardening):.10e} "
-                             f"{hardening:.10e} "
-                             + " ".join(f"{hc[k]:.10e}" for k in HARTHONG_NAMES)
-                             + f" {large_dens.d1:.10e} {sig_n:.10e} {large_dens.slope:g} "
-                             f"{f_nu_factor(mats[i][1], mats[j][1]):.10e}")
+                laws.append(LargeDens(harthong_sigma_star(s1, s2, hardening), hardening,
+                                      tuple(hc[k] for k in HARTHONG_NAMES), large_dens.d1,
+                                      sig_n, large_dens.slope, f_nu_factor(ni, nj)))
             elif plastic:
-                s1, s2 = sigy.get(i, 1e33), sigy.get(j, 1e33)
-                words.append(f"plastic {sigma_star(s1, s2, hardening, mixing):.10e} "
-                             f"{hardening:.10e}")
+                laws.append(Plastic(sigma_star(s1, s2, hardening, mixing), hardening))
             if coat:
-                (ei, ni, _), (ej, nj, _) = mats[i], mats[j]
                 fi, fj = coat[i][1], coat[j][1]
-                words.append(f"coated {effective_modulus(fi * ei, ni, fj * ej, nj):.10e} "
-                             f"{effective_shear_modulus(fi * ei, ni, fj * ej, nj):.10e} "
-                             f"{coat[i][0]:.10e} {coat[j][0]:.10e}")
+                laws.append(Coated(effective_modulus(fi * ei, ni, fj * ej, nj),
+                                   effective_shear_modulus(fi * ei, ni, fj * ej, nj),
+                                   coat[i][0], coat[j][0]))
             if any_w:
-                words.append(f"{'dmt' if adhesion == 'DMT' else 'jkr'} "
-                             f"{adhes.get((i, j), 0.0):.10e}")
+                laws.append(Adhesion(adhesion == "DMT", adhes.get((i, j), 0.0)))
             if any_mu:
                 mu = frict.get((i, j), 0.0)
                 if friction in ("Hertz_Mindlin", "shear"):   # shear sticks as Mindlin
-                    gs = effective_shear_modulus(mats[i][0], mats[i][1], mats[j][0],
-                                                 mats[j][1])
-                    law = "mindlin" if friction == "Hertz_Mindlin" else "shear"
-                    words.append(f"{law} {gs:.10e} {mu:.10e}")
+                    laws.append(Mindlin(effective_shear_modulus(ei, ni, ej, nj), mu,
+                                        shear=friction == "shear"))
                 else:
-                    words.append(f"{friction.lower()} {mu:.10e}")
-            out[(i, j)] = " ".join(words)
-    return out
+                    laws.append(Coulomb(mu))
+            pairs[(i, j)] = PairLaws(Hertz(effective_modulus(ei, ni, ej, nj)), tuple(laws))
+    return ContactModel(pairs)
 
 
 def coating(case: Case, present: list[int], plastic: bool, other_normal_law: bool
@@ -506,7 +511,7 @@ def coating(case: Case, present: list[int], plastic: bool, other_normal_law: boo
 
 
 def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float],
-              estar: dict[tuple[int, int], float], laws: dict[tuple[int, int], str],
+              estar: dict[tuple[int, int], float], laws: ContactModel,
               ntypes: int, numerics: Numerics, rates: tuple[float, float, float],
               plastic_options: dict[str, str], restart_history: bool = False,
               planes: list[ObjectFix] | None = None, large_dens_every: int = 0,
@@ -533,7 +538,7 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         "boundary " + " ".join("p" if p else "s" for p in case.periodic),
         "newton on",
         *(["comm_modify vel yes  # friction reads the velocities of ghost particles"]
-          if _has_friction(laws) else []),
+          if laws.has_friction else []),
         *([f"comm_modify cutoff {VORONOI_GHOST_DIAMETERS * 2.0 * max(radii):.10e}  # the "
            "Voronoi cells of large_dens need ghosts this far"] if large_dens_every else []),
         "read_data ${dp3d_dir}/case.data",
@@ -545,7 +550,7 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         "# affine yes: the slip of a contact includes the affine velocity of the deforming",
         "# box, which 'fix deform remap x' leaves out of the particle velocities",
         "# (docs/references.md section 4)",
-        "pair_style dp3d" + (" affine yes" if any(rates) and _has_friction(laws) else "")
+        "pair_style dp3d" + (" affine yes" if any(rates) and laws.has_friction else "")
         + _plastic_style(case, plastic_options)
         + _slip_style(laws, plastic_options.get("tangential_slip", "elastic"))
         + (" history_file ${dp3d_dir}/contact_history.si" if restart_history else "")
@@ -561,16 +566,16 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
                      + "".join(f" object {o.fix_id}" for o in objects))
         out += local_density_commands(large_dens_every,
                                       VORONOI_GHOST_DIAMETERS * 2.0 * max(radii), container)
-    es_any = max(estar.values())
-    filler = next(iter(laws.values()))    # same laws (dp3D: one per scene), never used
+    # a material pair no particle has: the largest E* and the laws of the first pair (dp3D
+    # has one law per scene), never used but keeping the same contact history
+    filler = dataclasses.replace(next(iter(laws.pairs.values())),
+                                 hertz=Hertz(max(estar.values())))
     for i in range(ntypes):
         for j in range(i, ntypes):
-            if (i, j) in estar:
-                law = f" {laws[(i, j)]}" if laws[(i, j)] else ""
-                out.append(f"pair_coeff {i + 1} {j + 1} hertz {estar[(i, j)]:.10e}{law}")
+            if (i, j) in laws.pairs:
+                out.append(f"pair_coeff {i + 1} {j + 1} {laws[(i, j)].words()}")
             else:
-                law = f" {filler}" if filler else ""
-                out.append(f"pair_coeff {i + 1} {j + 1} hertz {es_any:.10e}{law}  "
+                out.append(f"pair_coeff {i + 1} {j + 1} {filler.words()}  "
                            "# no particle of this material pair")
     out += [
         "",
@@ -830,16 +835,16 @@ def _plastic_style(case: Case, options: dict[str, str]) -> str:
     return out
 
 
-def _slip_style(laws: dict[tuple[int, int], str], slip: str) -> str:
+def _slip_style(laws: ContactModel, slip: str) -> str:
     """pair_style dp3d's slip words: what delta_t keeps while a contact slides."""
-    return " slip whole" if slip == "whole" and _has_friction(laws) else ""
+    return " slip whole" if slip == "whole" and laws.has_friction else ""
 
 
-def _object_slip(o: ObjectFix, slip: str, laws: dict[tuple[int, int], str]) -> str:
+def _object_slip(o: ObjectFix, slip: str, laws: ContactModel) -> str:
     """fix dp3d/object's slip words (--object-slip): affine leaves the particle's own
     velocity out of its slip against every object, affine-planes against the planes."""
     affine = slip == "affine" or (slip == "affine-planes" and o.kind == "plane")
-    return " slip affine" if affine and _has_friction(laws) else ""
+    return " slip affine" if affine and laws.has_friction else ""
 
 
 def _reference_stress(case: Case, reference: ReferenceVolume | None) -> bool:
@@ -857,17 +862,6 @@ def material_stress_columns(coord: CoordFile) -> list[str]:
     if len(present) < 2:
         return []
     return [f"sig_{c}_mat_{m}" for m in present for c in ("xx", "yy", "zz", "xy", "xz", "yz")]
-
-
-def _keeps_contact_history(laws: dict[tuple[int, int], str]) -> bool:
-    """Whether pair dp3d keeps a history per contact with these laws (its init_style:
-    Mindlin, shear or Coulomb friction, or a plastic, coated or large_dens normal law)."""
-    words = ("mindlin", "shear", "coulomb", "plastic", "coated", "large_dens")
-    return any(w in law.split() for law in laws.values() for w in words)
-
-
-def _has_friction(laws: dict[tuple[int, int], str]) -> bool:
-    return any(w in law for law in laws.values() for w in ("mindlin", "coulomb", "shear"))
 
 
 def _dump_every(case: Case, dt: float, rates: tuple[float, float, float], box: list[float],

@@ -1,0 +1,163 @@
+"""The contact model of a scene, typed: per material pair, the laws of pair dp3d (guide 2.2,
+2.7, Fig. 30), each a small object that knows its pair_coeff words and what it asks of the
+plugin (a history per contact, the velocities of ghost particles).
+
+The words are those that pair dp3d's laws parse (lammps_plugins/laws/*.h, parse_NAME), in
+SI; lammps_input.py writes them into the pair_coeff lines.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class Law:
+    """One law of a material pair."""
+
+    keeps_history = False       # pair dp3d keeps values per contact for it (laws/contact_state.h)
+    is_friction = False         # reads the velocities of ghost particles
+
+    def words(self) -> str:
+        raise NotImplementedError
+
+
+@dataclass(frozen=True)
+class Hertz(Law):
+    """Eq. (1): the elastic normal law every pair has, with its E*."""
+
+    estar: float
+
+    def words(self) -> str:
+        return f"hertz {self.estar:.10e}"
+
+
+@dataclass(frozen=True)
+class LinearElasticity(Law):
+    """linear_elasticity: k_n = 0.2 E* R* in place of Hertz (laws/linear.h)."""
+
+    def words(self) -> str:
+        return "linear"
+
+
+@dataclass(frozen=True)
+class Plastic(Law):
+    """Storakers plastic loading, eqs. (5)-(9), Mesarovic-Johnson unloading, eq. (10)."""
+
+    sigma_star: float
+    hardening: float
+    keeps_history = True
+
+    def words(self) -> str:
+        return f"plastic {self.sigma_star:.10e} {self.hardening:.10e}"
+
+
+@dataclass(frozen=True)
+class LargeDens(Law):
+    """Harthong's law of large densities, eqs. (14)-(23)."""
+
+    sigma_star: float
+    hardening: float
+    coefficients: tuple[float, float, float, float, float]    # alpha1 beta1 gamma1 delta1 alpha2
+    d1: float
+    sigma_n: float
+    slope: float            # k of the slope k S, eq. (14)
+    nu_factor: float
+    keeps_history = True
+
+    def words(self) -> str:
+        return (f"large_dens {self.sigma_star:.10e} {self.hardening:.10e} "
+                + " ".join(f"{c:.10e}" for c in self.coefficients)
+                + f" {self.d1:.10e} {self.sigma_n:.10e} {self.slope:g} {self.nu_factor:.10e}")
+
+
+@dataclass(frozen=True)
+class Coated(Law):
+    """Coated particles, Fig. 30: the multiplied moduli and each material's delta_c."""
+
+    estar2: float
+    gstar2: float
+    delta_c_i: float
+    delta_c_j: float
+    keeps_history = True
+
+    def words(self) -> str:
+        return (f"coated {self.estar2:.10e} {self.gstar2:.10e} {self.delta_c_i:.10e} "
+                f"{self.delta_c_j:.10e}")
+
+
+@dataclass(frozen=True)
+class Adhesion(Law):
+    """DMT, eq. (2), or dp3D's JKR, eq. (3), with the work of adhesion w (J/m2)."""
+
+    dmt: bool
+    w: float
+
+    def words(self) -> str:
+        return f"{'dmt' if self.dmt else 'jkr'} {self.w:.10e}"
+
+
+@dataclass(frozen=True)
+class Mindlin(Law):
+    """Eq. (4): Mindlin's stiffness 8 G* a up to mu N; shear sticks the same way and differs
+    once sliding (docs/contact_laws.md)."""
+
+    gstar: float
+    mu: float
+    shear: bool = False
+    keeps_history = True
+    is_friction = True
+
+    def words(self) -> str:
+        return f"{'shear' if self.shear else 'mindlin'} {self.gstar:.10e} {self.mu:.10e}"
+
+
+@dataclass(frozen=True)
+class Coulomb(Law):
+    """Coulomb friction: T = mu N, always sliding."""
+
+    mu: float
+    keeps_history = True
+    is_friction = True
+
+    def words(self) -> str:
+        return f"coulomb {self.mu:.10e}"
+
+
+@dataclass(frozen=True)
+class PairLaws:
+    """The laws of one material pair: Hertz and, in pair_coeff's order, the others."""
+
+    hertz: Hertz
+    others: tuple[Law, ...] = ()
+
+    def words(self) -> str:
+        return " ".join(law.words() for law in (self.hertz, *self.others))
+
+    @property
+    def keeps_history(self) -> bool:
+        return any(law.keeps_history for law in self.others)
+
+    @property
+    def has_friction(self) -> bool:
+        return any(law.is_friction for law in self.others)
+
+
+@dataclass(frozen=True)
+class ContactModel:
+    """The laws of every material pair (i <= j, dp3D's material numbers) of the scene."""
+
+    pairs: dict[tuple[int, int], PairLaws]
+
+    def __getitem__(self, pair: tuple[int, int]) -> PairLaws:
+        return self.pairs[pair]
+
+    @property
+    def keeps_history(self) -> bool:
+        """Whether pair dp3d keeps a history per contact (its init_style says the same)."""
+        return any(p.keeps_history for p in self.pairs.values())
+
+    @property
+    def has_friction(self) -> bool:
+        """Whether some pair has friction: the ghosts' velocities are then communicated."""
+        return any(p.has_friction for p in self.pairs.values())
