@@ -39,6 +39,7 @@ from dp3d_lmp.translators.plugin_columns import (
 
 from . import dp3d_tables
 from .dp3d_log import log_block, log_coord_notice
+from .gathered import gather_particles
 from .interrupts import RunControl
 from .pair_coordination import pair_coordinations
 from .progress import RECORD_KEY, Progress, StallWatch
@@ -292,7 +293,7 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
             _log_output(log, tr, rec, started)
         if coord_sched.what not in ("none", "end"):
             n_coord += 1
-            _write_coord(lmp, tr, out_dir, n_coord, rank, rec)
+            _write_coord(lmp, tr, out_dir, n_coord, world, rec)
             if log:
                 _log_coord(log, rec, n_coord)
         n_atoms = rec["atoms"]
@@ -351,7 +352,7 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
                     _log_output(log, tr, rec, started)
             if coord_due or (stop and coord_sched.what != "none"):
                 n_coord += 1
-                _write_coord(lmp, tr, out_dir, n_coord, rank, rec)
+                _write_coord(lmp, tr, out_dir, n_coord, world, rec)
                 if log:
                     _log_coord(log, rec, n_coord)
             if histc_due or (stop and histc_sched.what != "none"):
@@ -488,21 +489,22 @@ def write_tags_and_spies(lmp, tr: Translation, out_dir: Path, world, rec: dict[s
     # contacts of tagged particles with objects (all objects are tagged, guide 4.3)
     with_objects = [(o["number"], gather_rows(lmp, world, o["fix"], OBJECT_CONTACT_COLUMNS))
                     for o in tr.meta.get("objects", [])] if tagged else []
-    x = lmp.gather_atoms("x", 1, 3) if spied else None
-    v = lmp.gather_atoms("v", 1, 3) if spied else None
-    f = lmp.gather_atoms("f", 1, 3) if spied else None
-    mass = lmp.gather_atoms("rmass", 1, 1) if spied else None
-    rad = lmp.gather_atoms("radius", 1, 1) if spied else None
+    # the particles as they are now, by id (dp3d_lmp/gathered.py)
+    now = gather_particles(lmp, world, ("x", "v", "f", "rmass", "radius") if spied
+                           else ("radius",))
     if contacts is None:
         return
     s = tr.meta["length_scale_to_m"]
-    radius = [p.radius * s for p in tr.coord.particles]
     mean_radius = tr.coord.computed_mean_radius() * s
+
+    def radius(pid: int) -> float:
+        return float(now["radius"][now.row(pid)])
     # the tangential history is Mindlin's displacement for these laws (else a force)
     displacement = (tr.case.flags("friction model") or ("Hertz_Mindlin",))[-1] \
         in DISPLACEMENT_HISTORY
     if tagged:
-        z = np.bincount(contacts[:, :2].astype(int).ravel(), minlength=len(radius) + 1)
+        z = np.bincount(contacts[:, :2].astype(int).ravel(),
+                        minlength=int(now.ids.max(initial=0)) + 1)
 
     def tag_file(name: str) -> ColumnFile:
         # dp3D 3.6's name (seven digits) and columns, then ours (dp3d_tables.TAG)
@@ -516,7 +518,7 @@ def write_tags_and_spies(lmp, tr: Translation, out_dir: Path, world, rec: dict[s
     for c in contacts:
         i, j = int(c[0]), int(c[1])
         if i in tagged and j in tagged:
-            ri, rj = radius[i - 1], radius[j - 1]
+            ri, rj = radius(i), radius(j)
             contact = dp3d_tables.TaggedContact(
                 int(c[C["status"]]), c[C["delta"]], c[C["delta_max"]], c[C["a"]], c[C["n"]],
                 c[C["t"]],
@@ -535,7 +537,7 @@ def write_tags_and_spies(lmp, tr: Translation, out_dir: Path, world, rec: dict[s
                 int(c[O["status"]]), c[O["delta"]], c[O["delta_max"]], c[O["a"]], c[O["n"]],
                 c[O["t"]],
                 float(np.linalg.norm(c[O["h_x"]:O["h_z"] + 1])) if displacement else 0.0,
-                radius[i - 1], int(z[i]), int(len(rows)))
+                radius(i), int(z[i]), int(len(rows)))
             tag_file(f"_tag{i:07d}_{number:07d}").row(
                 {**rec, "indentation": c[O["delta"]] / s, "contact_radius": c[O["a"]] / s,
                  "force_n": c[O["n"]], "force_t": c[O["t"]], "status": c[O["status"]],
@@ -546,15 +548,18 @@ def write_tags_and_spies(lmp, tr: Translation, out_dir: Path, world, rec: dict[s
             files[name] = ColumnFile(out_dir / name, SPY_COLUMNS, encoding="latin-1",
                                      dp3d_lead=(" ".join(dp3d_tables.SPY),
                                                 lambda r: dp3d_tables.spy_row(r, r["spied"])))
-        k = 3 * (pid - 1)
+        if pid not in set(now.ids.tolist()):
+            continue                          # it has left the run
+        k = now.row(pid)
+        x, v, f = (tuple(float(c) for c in now[q][k]) for q in ("x", "v", "f"))
         mine = (contacts[:, 0] == pid) | (contacts[:, 1] == pid)
         z = int(mine.sum())
         spied_particle = dp3d_tables.SpiedParticle(
-            (x[k], x[k + 1], x[k + 2]), (v[k], v[k + 1], v[k + 2]), (f[k], f[k + 1], f[k + 2]),
-            mass[pid - 1], rad[pid - 1], float(contacts[mine, 4].max()) if z else 0.0, z)
-        files[name].row({**rec, "x": x[k] / s, "y": x[k + 1] / s, "z": x[k + 2] / s,
-                         "vx": v[k] / s, "vy": v[k + 1] / s, "vz": v[k + 2] / s,
-                         "fx": f[k], "fy": f[k + 1], "fz": f[k + 2], "coordination": z,
+            x, v, f, float(now["rmass"][k]), float(now["radius"][k]),
+            float(contacts[mine, 4].max()) if z else 0.0, z)
+        files[name].row({**rec, "x": x[0] / s, "y": x[1] / s, "z": x[2] / s,
+                         "vx": v[0] / s, "vy": v[1] / s, "vz": v[2] / s,
+                         "fx": f[0], "fy": f[1], "fz": f[2], "coordination": z,
                          "spied": spied_particle})
 
 
@@ -580,8 +585,7 @@ def write_histc(lmp, tr: Translation, out_dir: Path, n_coord: int, world,
     contacts = gather_contacts(lmp, world)
     objects = [(o["number"], gather_rows(lmp, world, o["fix"], OBJECT_CONTACT_COLUMNS))
                for o in tr.meta.get("objects", [])]
-    x = lmp.gather_atoms("x", 1, 3)
-    rad = lmp.gather_atoms("radius", 1, 1)
+    now = gather_particles(lmp, world, ("x", "radius"))
     if contacts is None:
         return None
     boxlo, boxhi, *_ = lmp.extract_box()
@@ -598,14 +602,15 @@ def write_histc(lmp, tr: Translation, out_dir: Path, n_coord: int, world,
         return tuple(-magnitude * c / norm for c in h) if norm > 0.0 else (0.0, 0.0, 0.0)
 
     # each contact's unit normal from i to j, across periodic axes to the nearest image
-    centres = np.asarray(x).reshape(-1, 3)
-    ij = contacts[:, :2].astype(int) - 1
+    centres = now["x"].reshape(-1, 3)
+    ij = now.rows(contacts[:, :2].astype(int)).reshape(-1, 2)
+    rad = now["radius"]
     d = nearest_image(centres[ij[:, 1]] - centres[ij[:, 0]],
                       [hi - lo for lo, hi in zip(boxlo, boxhi, strict=True)], tr.case.periodic)
     normals = d / np.maximum(np.linalg.norm(d, axis=1), 1e-300)[:, None]
-    for c, normal in zip(contacts, normals, strict=True):
+    for c, normal, (ri_row, rj_row) in zip(contacts, normals, ij, strict=True):
         i, j = int(c[0]), int(c[1])
-        ri, rj = rad[i - 1], rad[j - 1]
+        ri, rj = rad[ri_row], rad[rj_row]
         h = tuple(c[C[k]] / h_unit + 0.0 for k in ("h_x", "h_y", "h_z"))
         rows.append(WrittenContact(
             ContactHistory(i, j, h, c[C["delta_max"]] / s, int(c[C["flag"]]),
@@ -623,7 +628,7 @@ def write_histc(lmp, tr: Translation, out_dir: Path, n_coord: int, world,
                                c[O["n1"]] if large_dens else None),
                 c[O["n"]], tangential(h, c[O["t"]]), (0.0, 0.0, 0.0),
                 (mats[i - 1], tr.coord.objects[number - n_part - 1].material),
-                rad[i - 1] / s, words[int(c[O["status"]])]))
+                rad[now.row(i)] / s, words[int(c[O["status"]])]))
     name = f"_{n_coord:04d}_histc"
     unit = tr.length_unit
     (out_dir / name).write_text(dp3d_histc_text(rows, unit, large_dens), encoding="latin-1")
@@ -641,14 +646,14 @@ def _input_temperatures(coord: CoordFile) -> list[str]:
     return [format_e(0.0, 4)] * coord.n_particles
 
 
-def _write_coord(lmp, tr: Translation, out_dir: Path, number: int, rank: int,
+def _write_coord(lmp, tr: Translation, out_dir: Path, number: int, world,
                  rec: dict[str, float] | None = None) -> None:
-    """Gather positions (collective) and write _coordNNNN on rank 0."""
-    x = lmp.gather_atoms("x", 1, 3)
-    v = lmp.gather_atoms("v", 1, 3)
-    rad = lmp.gather_atoms("radius", 1, 1)
-    virial = lmp.gather("c_dp3d_pvirial", 1, 6) if tr.meta.get("particle_stress") else None
-    if rank != 0:
+    """Gather the particles (collective) and write _coordNNNN on rank 0: those in the run
+    now, in id order, each with what the input file said of it (material, label, marks)."""
+    with_virial = bool(tr.meta.get("particle_stress"))
+    now = gather_particles(lmp, world,
+                           ("x", "v", "radius", *(("c_dp3d_pvirial",) if with_virial else ())))
+    if now is None:      # not rank 0
         return
     boxlo, boxhi, *_ = lmp.extract_box()
     s = tr.meta["length_scale_to_m"]
@@ -657,27 +662,28 @@ def _write_coord(lmp, tr: Translation, out_dir: Path, number: int, rank: int,
     temperature = _input_temperatures(tr.coord)
     layout_36 = tr.length_unit == "mm"   # dp3D 3.6's layout; a run in metres keeps the old one
     zero = format_e(0.0, 4)
-    for k, p in enumerate(tr.coord.particles):
+    for k, pid in enumerate(now.ids.tolist()):
+        p = tr.coord.particles[pid - 1]       # the id is the particle's line in the input
+        x, v, rad = now["x"][k], now["v"][k], float(now["radius"][k])
         # dp3D 3.6's 25 columns (docs/outputs.md): Temp, velocity (mm/s), max_force_N and
         # deltats (not filled: zeros), the nine stress components (MPa), density and eps (zeros)
         sig = [0.0] * 6
-        if virial is not None and density:
+        if with_virial and density:
             # the particle's stress, eq. (63) over its volume of eq. (61),
             # V = (4/3) pi R^3 / rho (docs/outputs.md); dp3D's sign, tension positive
-            volume = 4.0 / 3.0 * math.pi * rad[k] ** 3 / density
-            sig = [-virial[6 * k + c] / volume for c in range(6)]          # Pa
+            volume = 4.0 / 3.0 * math.pi * rad ** 3 / density
+            sig = [-float(now["c_dp3d_pvirial"][k][c]) / volume for c in range(6)]    # Pa
         xx, yy, zz, xy, xz, yz = sig
-        vel = [v[3 * k + c] / s for c in range(3)]           # mm/s
+        vel = [float(v[c]) / s for c in range(3)]           # mm/s
         if layout_36:
-            extra = (temperature[k], *(format_e(u, 4) for u in vel), zero, zero,
+            extra = (temperature[pid - 1], *(format_e(u, 4) for u in vel), zero, zero,
                      *(format_e(t * 1e-6 + 0.0, 4)                            # MPa
                        for t in (xx, yy, zz, xy, xz, xy, yz, xz, yz)),
                      zero, zero, zero, zero)
         else:      # the older layout: six stress columns in Pa after R (docs/outputs.md)
-            extra = tuple(f"{t:.12e}" for t in sig) if virial is not None and density else ()
-        parts.append(Particle(p.material, p.label, x[3 * k] / s, x[3 * k + 1] / s,
-                              x[3 * k + 2] / s, rad[k] / s, p.tagged, p.spied, p.marked,
-                              extra))
+            extra = tuple(f"{t:.12e}" for t in sig) if with_virial and density else ()
+        parts.append(Particle(p.material, p.label, float(x[0]) / s, float(x[1]) / s,
+                              float(x[2]) / s, rad / s, p.tagged, p.spied, p.marked, extra))
     lo = [boxlo[k] / s for k in range(3)]
     hi = [boxhi[k] / s for k in range(3)]
     objects = []
