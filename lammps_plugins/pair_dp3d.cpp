@@ -509,8 +509,9 @@ double PairDp3d::normal_force(const PairModel &m, double rstar, double delta,
                               bool object) const
 {
   if constexpr (NORMAL == ANY_NORMAL) {
-    // the generic kernel: the law of the contact's type pair in the contact's phase
-    switch (m.normal_in_phase[contact_phase(hist)]) {
+    // the generic kernel: the law of the contact's type pair in the contact's phase; in a
+    // scene of one law, that law, which handles its own phases (a loop invariant)
+    switch (scene_normal != ANY_NORMAL ? scene_normal : m.normal_in_phase[contact_phase(hist)]) {
       case DMT:
         return normal_force<DMT>(m, rstar, delta, delta_coat, hist, update, a, n_repulsive,
                                  status, rho, rho0, object);
@@ -530,18 +531,11 @@ double PairDp3d::normal_force(const PairModel &m, double rstar, double delta,
         return normal_force<LARGE_DENS>(m, rstar, delta, delta_coat, hist, update, a,
                                         n_repulsive, status, rho, rho0, object);
       case SEPARATED:
-        return normal_force<SEPARATED>(m, rstar, delta, delta_coat, hist, update, a,
-                                       n_repulsive, status, rho, rho0, object);
+        return separated_contact(a, n_repulsive, status);
       default:
         return normal_force<HERTZ>(m, rstar, delta, delta_coat, hist, update, a, n_repulsive,
                                    status, rho, rho0, object);
     }
-  }
-  if (NORMAL == SEPARATED) {    // snapped off (eqs. 11-12): as dp3D 3.6, the contact is gone
-    a = 0.0;                    // (N = 0) while the spheres still overlap (docs/contact_laws.md)
-    n_repulsive = 0.0;
-    status = PLASTIC_UNLOADING;
-    return 0.0;
   }
   const double es = m.hertz.estar;
   status = HERTZIAN;
@@ -609,8 +603,7 @@ double PairDp3d::normal_force(const PairModel &m, double rstar, double delta,
                  : dp3d::jkr_dp3d_adhesive_force(w, es, a_now);
     };
     if (plastic == 2.0)    // its BROKEN phase, in the kernel compiled for plastic contacts
-      return normal_force<SEPARATED>(m, rstar, delta, delta_coat, hist, update, a,
-                                     n_repulsive, status, rho, rho0, object);
+      return separated_contact(a, n_repulsive, status);
     if (delta >= delta_max) {    // loading: elastic until N_plast <= N_Hertz, eq. (9)
       const double n_plast = dp3d::storakers_force(k, M, rstar, delta);
       if (update) delta_max = delta;
@@ -768,11 +761,19 @@ double PairDp3d::object_contact(int i, int jtype, const dp3d::Contact &c, const 
 }
 
 // The tangential force of a contact, eq. (4) and section 6, for particle pairs and objects
-// alike; law is a compile-time constant in the pair kernels, so the branch folds away there.
+// alike; law is a compile-time constant in all but the mixed-friction kernels, so the branch
+// folds away there once inlined (GCC left it out of line when the mixed kernels called it
+// too, which cost the generic kernel 8 % more instructions: forced inline)
+#if defined(__GNUC__)
+#define DP3D_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define DP3D_ALWAYS_INLINE inline
+#endif
 template <int NORMAL>
-void PairDp3d::tangential_law(int law, const PairModel &m, double *hist, const double *n,
-                              const double *vtr, double a, double dt_history, double fs_crit,
-                              double *ft) const
+DP3D_ALWAYS_INLINE void PairDp3d::tangential_law(int law, const PairModel &m, double *hist,
+                                                 const double *n, const double *vtr, double a,
+                                                 double dt_history, double fs_crit,
+                                                 double *ft) const
 {
   double *slip = hist + layout.offset(TANGENTIAL_SLIP);    // delta_t
   if (law == MINDLIN || law == SHEAR) {
@@ -861,12 +862,19 @@ void PairDp3d::check_radii() const
 {
   const double *radius = atom->radius;
   const int *type = atom->type;
-  for (int i = 0; i < atom->nlocal; i++)
-    if (radius[i] > maxrad[type[i]])
-      error->one(FLERR, "pair dp3d: particle {} has grown to radius {:.6g} m, past {:.6g} m, "
-                 "the largest of its type when the run started, from which the neighbor "
-                 "cutoff was set: start a new run (the cutoff is refreshed at each run)",
-                 atom->tag[i], radius[i], maxrad[type[i]]);
+  const double *largest = maxrad;
+  const int nlocal = atom->nlocal;
+  int grown = -1;
+  for (int i = 0; i < nlocal; i++)
+    if (radius[i] > largest[type[i]]) {
+      grown = i;
+      break;
+    }
+  if (grown >= 0)
+    error->one(FLERR, "pair dp3d: particle {} has grown to radius {:.6g} m, past {:.6g} m, "
+               "the largest of its type when the run started, from which the neighbor "
+               "cutoff was set: start a new run (the cutoff is refreshed at each run)",
+               atom->tag[grown], radius[grown], maxrad[type[grown]]);
 }
 
 // the benchmarked hot paths, which have kernels of their own: frictionless Hertz,
@@ -921,11 +929,11 @@ template <int NORMAL, int TANGENTIAL, int AFFINE> void PairDp3d::eval_stats(int 
 template <int NORMAL, int TANGENTIAL, int AFFINE, int STATS>
 void PairDp3d::eval(int eflag, int /*vflag*/)
 {
-  // a constant in the specialised kernels; in the generic one, whether any law keeps one
-  const bool HISTORY = (NORMAL == ANY_NORMAL || TANGENTIAL == ANY_TANGENTIAL)
-      ? layout.size() > 0
-      : (TANGENTIAL == MINDLIN || TANGENTIAL == SHEAR || TANGENTIAL == COULOMB ||
-         NORMAL == PLASTIC || NORMAL == COATED || NORMAL == LARGE_DENS);
+  // a constant where the kernel's laws say it (a friction law keeps the slip), else whether
+  // the laws of the scene's pairs keep one
+  const bool HISTORY = TANGENTIAL == MINDLIN || TANGENTIAL == SHEAR || TANGENTIAL == COULOMB ||
+      NORMAL == PLASTIC || NORMAL == COATED || NORMAL == LARGE_DENS ||
+      ((NORMAL == ANY_NORMAL || TANGENTIAL == ANY_TANGENTIAL) && layout.size() > 0);
   const int nh = nhistory;
   double **x = atom->x;
   double **v = atom->v;

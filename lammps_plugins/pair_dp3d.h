@@ -140,10 +140,16 @@ class PairDp3d : public Pair {
   bool uses_specialised_kernel() const;
   void check_radii() const;
   bool any_pair_uses(int normal_law, int tangential_law) const;
-  // whether the normal law of a contact of model m is law: a constant in a specialised kernel
-  template <int NORMAL> static bool law_is(const PairModel &m, int law)
+  // the normal law of model m's contacts: the scene's when every pair has it (a loop
+  // invariant, which the compiler takes out of the kernel's loops), else the pair's
+  int law_of(const PairModel &m) const
   {
-    return NORMAL == ANY_NORMAL ? m.normal == law : NORMAL == law;
+    return scene_normal != ANY_NORMAL ? scene_normal : m.normal;
+  }
+  // whether the normal law of a contact of model m is law: a constant in a specialised kernel
+  template <int NORMAL> bool law_is(const PairModel &m, int law) const
+  {
+    return NORMAL == ANY_NORMAL ? law_of(m) == law : NORMAL == law;
   }
   // the tangential law of a contact of model m: a constant in all but the mixed kernel
   template <int TANGENTIAL> static int friction_of(const PairModel &m)
@@ -151,6 +157,15 @@ class PairDp3d : public Pair {
     return TANGENTIAL == ANY_TANGENTIAL ? m.tangential : TANGENTIAL;
   }
   static void set_phases(PairModel &m);
+  // the law SEPARATED: a snapped-off contact (eqs. 11-12) is gone, as dp3D 3.6 has it (N = 0
+  // while the spheres still overlap, docs/contact_laws.md)
+  static double separated_contact(double &a, double &n_repulsive, int &status)
+  {
+    a = 0.0;
+    n_repulsive = 0.0;
+    status = PLASTIC_UNLOADING;
+    return 0.0;
+  }
   int contact_phase(const double *hist) const
   {
     return (int) layout.get(hist, dp3d::CONTACT_FLAG);
