@@ -29,6 +29,8 @@ from pathlib import Path
 
 import numpy as np
 
+from dp3d_lmp.translators.coordfile import ObjectKind
+
 ROOT = Path(__file__).resolve().parents[1]
 R_MM, SIDE = 0.1, 0.3       # mm
 SEP = "_" * 70
@@ -86,7 +88,7 @@ def write_case(folder: Path, large_dens: bool, strain: float, ring: bool) -> Non
                       particles=tuple(Particle(1, "cu", d * math.cos(2 * math.pi * k / 3),
                                                d * math.sin(2 * math.pi * k / 3), 0.0, R_MM)
                                       for k in range(3)),
-                      objects=(CoordObject(0, "cylin", (0.0, 0.0, 1.0, rc),
+                      objects=(CoordObject(0, ObjectKind.CYLINDER, (0.0, 0.0, 1.0, rc),
                                            axis_point=(0.0, 0.0, 0.0), stress_ref=True),))
         # each cell: a third of the cylinder section (tangent-plane cut) times SIDE, about
         rho = (4.0 / 3.0) * math.pi * R_MM ** 3 / (math.pi * rc * rc * SIDE / 3)

@@ -9,7 +9,7 @@ import dataclasses
 import math
 from pathlib import Path
 
-from dp3d_lmp.translators.coordfile import CoordObject, read_coord, write_coord
+from dp3d_lmp.translators.coordfile import CoordObject, ObjectKind, read_coord, write_coord
 from dp3d_lmp.translators.errors import Dp3dInputError
 
 AXES = "xyz"
@@ -74,9 +74,10 @@ def cut_cylinder(path: Path, radius: float, inner: float = 0.0, axis: str = "z",
     a = [0.0, 0.0, 0.0]
     a[k] = 1.0
     point = (centre[0], centre[1], centre[2])
-    objects = [CoordObject(material, "cylin", (a[0], a[1], a[2], radius), axis_point=point)]
+    objects = [CoordObject(material, ObjectKind.CYLINDER, (a[0], a[1], a[2], radius),
+                           axis_point=point)]
     if inner > 0.0:
-        objects.append(CoordObject(material, "cylin", (a[0], a[1], a[2], inner),
+        objects.append(CoordObject(material, ObjectKind.CYLINDER, (a[0], a[1], a[2], inner),
                                    axis_point=point))
     box = list(c.box)
     for j in others:

@@ -16,6 +16,7 @@ from pathlib import Path
 from dp3d_lmp.translators.coordfile import (
     DP3D_COORD_HEADER,
     CoordFile,
+    ObjectKind,
     Particle,
     format_coord,
 )
@@ -695,14 +696,14 @@ def _write_coord(lmp, tr: Translation, out_dir: Path, number: int, world,
             continue
         place = tuple(rec[f"{c}_{obj}"] / s for c in OBJECT_PLACE) \
             if f"cx_{obj}" in rec else None
-        if o.kind == "spher" and place:
+        if o.kind == ObjectKind.SPHERE and place:
             objects.append(dataclasses.replace(o, params=(*place, r / s)))
-        elif o.kind == "cylin" and place:
+        elif o.kind == ObjectKind.CYLINDER and place:
             objects.append(dataclasses.replace(o, params=(*o.params[:3], r / s),
                                                axis_point=place))
         else:
             objects.append(dataclasses.replace(o, params=(*o.params[:3], r / s)))
-        if o.kind != "plane":
+        if o.kind != ObjectKind.PLANE:
             continue
         axis = next(a for a in range(3) if abs(o.params[a]) > 0.5)
         if o.params[axis] > 0:            # the box of a walled axis is its planes

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from dp3d_lmp.translators.coordfile import CoordFile, CoordObject
+from dp3d_lmp.translators.coordfile import CoordFile, CoordObject, ObjectKind
 from dp3d_lmp.translators.objects import axis_of, cylinder_holds_particles
 
 CIRCLE_POINTS = 72
@@ -26,9 +26,9 @@ def view_cell(c: CoordFile, periodic: tuple[bool, bool, bool]
         low, high = [], []
         for o in c.objects:
             ax = axis_of(o)
-            if o.kind == "plane" and ax is not None and ax[0] == a:
+            if o.kind == ObjectKind.PLANE and ax is not None and ax[0] == a:
                 (high if ax[1] > 0 else low).append(ax[1] * o.params[3])
-            elif o.kind == "cylin" and cylinder_holds_particles(c, o):
+            elif o.kind == ObjectKind.CYLINDER and cylinder_holds_particles(c, o):
                 along = int(np.argmax(np.abs(o.params[:3])))
                 if along != a:
                     centre = (o.axis_point or (0.0, 0.0, 0.0))[a]
@@ -67,9 +67,9 @@ def object_outlines(c: CoordFile, lo: np.ndarray, hi: np.ndarray) -> list[np.nda
     """Each object as polylines (arrays of 3-D points) inside the cell (lo, hi)."""
     lines: list[np.ndarray] = []
     for o in c.objects:
-        if o.kind == "plane":
+        if o.kind == ObjectKind.PLANE:
             lines += _plane_outline(o, lo, hi)
-        elif o.kind == "cylin":
+        elif o.kind == ObjectKind.CYLINDER:
             along = int(np.argmax(np.abs(o.params[:3])))
             p0 = np.array(o.axis_point or (0.0, 0.0, 0.0), float)
             ends = []
@@ -80,7 +80,7 @@ def object_outlines(c: CoordFile, lo: np.ndarray, hi: np.ndarray) -> list[np.nda
             lines += ends
             for k in range(0, CIRCLE_POINTS, CIRCLE_POINTS // 4):   # four generatrices
                 lines.append(np.array([ends[0][k], ends[1][k]]))
-        elif o.kind == "spher":
+        elif o.kind == ObjectKind.SPHERE:
             centre = np.array(o.params[:3], float)
             lines += [_circle(centre, a, o.params[3]) for a in range(3)]
     return lines

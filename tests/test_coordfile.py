@@ -4,7 +4,7 @@ from pathlib import Path
 
 import pytest
 
-from dp3d_lmp.translators.coordfile import format_coord, parse_coord_text, read_coord
+from dp3d_lmp.translators.coordfile import ObjectKind, format_coord, parse_coord_text, read_coord
 from dp3d_lmp.translators.errors import Dp3dInputError
 
 FIG29 = Path(__file__).parent / "data" / "fig29_coord.txt"
@@ -18,9 +18,9 @@ def test_fig29_content():
     assert c.particles[8].tagged and c.particles[8].spied      # 'cu^*'
     assert c.particles[7].spied and not c.particles[7].tagged  # 'cu^'
     plane, plane2, cyl = c.objects
-    assert plane.kind == "plane" and plane.params == (0.0, 0.0, 1.0, 0.167772889903e-03)
+    assert plane.kind == ObjectKind.PLANE and plane.params == (0.0, 0.0, 1.0, 0.167772889903e-03)
     assert plane2.params[2] == -1.0
-    assert cyl.kind == "cylin" and cyl.axis_point == (0.0, 0.0, 0.0)
+    assert cyl.kind == ObjectKind.CYLINDER and cyl.axis_point == (0.0, 0.0, 0.0)
     assert (5, 12) in c.bonds               # particle 5 bonded to object 12
     assert c.bond_type == "Coble"
 
@@ -55,7 +55,7 @@ bonded contacts (i,j): 1 geom
     assert c.particles[0].marked and c.particles[0].extra == ("7", "0.25E+00")
     plane, sphere = c.objects
     assert [m.kind for m in plane.motions] == ["srate", "irate"]
-    assert plane.stress_ref and sphere.kind == "spher" and sphere.slave_of == 3
+    assert plane.stress_ref and sphere.kind == ObjectKind.SPHERE and sphere.slave_of == 3
     assert c.bond_type == "geom"
     out = format_coord(c)
     assert parse_coord_text(out) == c and format_coord(parse_coord_text(out)) == out

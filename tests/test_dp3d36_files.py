@@ -10,6 +10,7 @@ from dp3d_lmp.case_io import translate_case
 from dp3d_lmp.translators.coordfile import (
     CoordFile,
     CoordObject,
+    ObjectKind,
     Particle,
     format_coord,
     in_millimetres,
@@ -187,7 +188,7 @@ def test_coordinate_file_36_round_trips_byte_for_byte():
         box=(-1e-3, -1e-3, -2e-3, 1e-3, 1e-3, 2e-3),
         particles=(Particle(1, "cu", 1e-4, 0.0, 0.0, 1e-4, tagged=True, spied=True),
                    Particle(1, "cu", -1e-4, 0.0, 0.0, 1e-4)),
-        objects=(CoordObject(0, "cylin", (0.0, 0.0, 1.0, 1e-3), (0.0, 0.0, 0.0),
+        objects=(CoordObject(0, ObjectKind.CYLINDER, (0.0, 0.0, 1.0, 1e-3), (0.0, 0.0, 0.0),
                              stress_ref=True),
                  CoordObject(0, "plane", (0.0, 0.0, 1.0, 2e-3))),
         bonds=((1, 2),), bond_type="geom"), "m")

@@ -11,7 +11,7 @@ from conftest import read_rows
 
 from dp3d_lmp import dp3d_tables as t
 from dp3d_lmp.plot import curves
-from dp3d_lmp.translators.coordfile import read_coord
+from dp3d_lmp.translators.coordfile import ObjectKind, read_coord
 
 RECORD = {"timestep": 37, "time": 0.2074, "dt": 5.289e-9, "density": 0.349838,
           "density_geom": 0.35, "eps_xx": -2.074e-4, "eps_yy": 0.0, "eps_zz": 0.0,
@@ -152,8 +152,8 @@ def test_object_file_columns_as_dp3d_writes_them():
     object 'Nbonds Nsigx(MPa) Nforcex(N) ... Nkn1_obj'; a piston's sigz is its force over
     its area, signed along z (top +660 MPa, bottom -654 MPa there), a cylinder's sigrr its
     radial stress, compression positive (188 MPa there)."""
-    objects = [{"number": 9, "kind": "cylin", "axis": 2}, {"number": 10, "kind": "plane",
-                                                           "axis": 2},
+    objects = [{"number": 9, "kind": ObjectKind.CYLINDER, "axis": 2},
+               {"number": 10, "kind": "plane", "axis": 2},
                {"number": 11, "kind": "plane", "axis": 2}]
     area = 60.09e-6                                                    # m^2
     rec = {"density": 0.9, "eps_xx": 0.04, "eps_yy": 0.04, "eps_zz": -1.1,

@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from dp3d_lmp.translators.coordfile import read_coord
+from dp3d_lmp.translators.coordfile import ObjectKind, read_coord
 from dp3d_lmp.translators.errors import Dp3dInputError, NotSupportedYet
 from dp3d_lmp.translators.gas import GAS_CLASSES, draw_diameters, gas_classes, make_gas
 from dp3d_lmp.translators.input_dp3d import parse_input_text
@@ -107,7 +107,7 @@ def test_impossible_density_stops_with_the_density_reached():
 def test_cylinder_box():
     c = gas(gas_text(number=100, density=0.2, bc="0x0y1z\ncyl_z", ratios=(1.0, 1.0, 2.0)))
     (cyl,) = c.objects
-    assert cyl.kind == "cylin" and cyl.params[:3] == (0.0, 0.0, 1.0)
+    assert cyl.kind == ObjectKind.CYLINDER and cyl.params[:3] == (0.0, 0.0, 1.0)
     for p in c.particles:
         assert math.hypot(p.x, p.y) + p.radius <= cyl.params[3] * (1 + 1e-12)
 

@@ -10,6 +10,7 @@ from pathlib import Path
 
 import pytest
 
+from dp3d_lmp.translators.coordfile import ObjectKind
 from dp3d_lmp.translators.errors import Dp3dInputError
 from dp3d_lmp.translators.input_dp3d import parse_input_dp3d, parse_input_text
 from dp3d_lmp.translators.keywords import CLASSES, in_range, range_text
@@ -187,7 +188,7 @@ def test_an_object_through_the_packing_is_an_error_and_a_deep_overlap_a_warning(
     with pytest.raises(Dp3dInputError, match=r"particle 2 \(line 5\) has its centre beyond "
                                              r"object 3 \(plane"):
         check_objects(packing([(0, 0, 0), (0, 0, 0.35)], objects=[top]))
-    wall = CoordObject(0, "cylin", (0.0, 0.0, 1.0, 0.3), axis_point=(0.0, 0.0, 0.0))
+    wall = CoordObject(0, ObjectKind.CYLINDER, (0.0, 0.0, 1.0, 0.3), axis_point=(0.0, 0.0, 0.0))
     inside = [(0.1 * k, 0, 0) for k in range(-2, 3)]
     assert check_objects(packing(inside, objects=[wall])) == []
     with pytest.raises(Dp3dInputError, match="beyond object 7 \\(cylin"):

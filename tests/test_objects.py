@@ -8,6 +8,7 @@ from mpi4py import MPI  # noqa: F401
 
 import pytest
 
+from dp3d_lmp.translators.coordfile import ObjectKind
 from dp3d_lmp.translators.numerics import effective_modulus
 
 from scenes import sphere_scene
@@ -287,7 +288,7 @@ def _cylinder_case(tmp_path, stress_ref: bool = False, edits=()):
                     ignore=shutil.ignore_patterns("output", "lammps"))
     c = read_coord(case / "gas200")
     rc = max(math.hypot(p.x, p.y) + p.radius for p in c.particles) * 1.001
-    cyl = CoordObject(0, "cylin", (0.0, 0.0, 1.0, rc), axis_point=(0.0, 0.0, 0.0),
+    cyl = CoordObject(0, ObjectKind.CYLINDER, (0.0, 0.0, 1.0, rc), axis_point=(0.0, 0.0, 0.0),
                       stress_ref=stress_ref)
     write_coord(dataclasses.replace(c, objects=(cyl,)), case / "gas200", overwrite=True)
     p = case / "input_dp3D"
@@ -424,7 +425,7 @@ def test_a_slave_of_a_sliding_plane_translates(tmp_path):
                  .replace("0x0y1z 0x0y0z\n1x1y1z", "0x0y1z 0x0y0z\n1x1y0z"))
     c = read_coord(case / "gas200")
     rm = c.box[5] + 0.1                                   # mm
-    objs = (CoordObject(0, "spher", (0.0, 0.0, 0.0, 0.05), slave_of=202),
+    objs = (CoordObject(0, ObjectKind.SPHERE, (0.0, 0.0, 0.0, 0.05), slave_of=202),
             CoordObject(0, "plane", (0.0, 0.0, 1.0, rm),
                         motions=(Motion("irate", (0.0, 3e-5, 0.0, -1e-5)),)),
             CoordObject(0, "plane", (0.0, 0.0, -1.0, -c.box[2] + 0.1)))
@@ -552,12 +553,13 @@ def test_slaves_of_a_spinning_cylinder_translate(tmp_path):
                                str(tmp_path / "t")], capture_output=True, text=True)
 
     n = c.n_particles
-    out = translate_with(CoordObject(0, "spher", (3.0e-3, 0.0, 0.0, 2e-4), slave_of=n + 2))
+    out = translate_with(CoordObject(0, ObjectKind.SPHERE, (3.0e-3, 0.0, 0.0, 2e-4),
+                                     slave_of=n + 2))
     assert out.returncode == 0, out.stdout + out.stderr
     lmp = (tmp_path / "t" / "case.lmp").read_text()
     orbit = lmp.split(f"dp3d_obj{n + 3}")[1].split(" orbit ")[1].split("\n")[0].split()
     assert list(map(float, orbit)) == [0.0, 0.0, 0.0, 0.0, 0.0, 3.0]
-    out = translate_with(CoordObject(0, "cylin", (1.0, 0.0, 0.0, 1e-3), slave_of=n + 2,
+    out = translate_with(CoordObject(0, ObjectKind.CYLINDER, (1.0, 0.0, 0.0, 1e-3), slave_of=n + 2,
                                      axis_point=(0.0, 0.0, 0.0)))
     assert out.returncode == 1 and "whose axis is not along the spin" in out.stderr
 
@@ -587,7 +589,7 @@ def test_coord_files_carry_moving_spheres_and_bonds(tmp_path):
     c = read_coord(case / "gas200")
     dt = translate_case(case).meta["timestep"]
     v, y0 = 0.05 / (2000 * dt), 1.0e-4
-    objs = (CoordObject(0, "spher", (0.0, y0, 0.0, 2e-5),
+    objs = (CoordObject(0, ObjectKind.SPHERE, (0.0, y0, 0.0, 2e-5),
                         motions=(Motion("irate", (0.0, v, 0.0, 0.0)),)),)
     bonds = ((1, 2), (3, 201))
     write_coord(dataclasses.replace(c, objects=objs, bonds=bonds), case / "gas200",
@@ -629,8 +631,8 @@ def test_slave_and_master_spheres_translate(tmp_path):
     c = read_coord(case / "gas200")
 
     def with_objects(slave_of):
-        objs = (CoordObject(0, "spher", (0.0, 1.0, 0.0, 0.05), slave_of=slave_of),   # mm
-                CoordObject(0, "spher", (0.0, 2.0, 0.0, 0.05),
+        objs = (CoordObject(0, ObjectKind.SPHERE, (0.0, 1.0, 0.0, 0.05), slave_of=slave_of),   # mm
+                CoordObject(0, ObjectKind.SPHERE, (0.0, 2.0, 0.0, 0.05),
                             motions=(Motion("irate", (0.0, -1e-5, 0.0, 0.0)),)))
         write_coord(dataclasses.replace(c, objects=objs), case / "gas200", overwrite=True)
         return subprocess.run([str(BIN / "dp3d-lmp"), "translate", str(case), "-o",

@@ -18,7 +18,7 @@ import pytest
 from conftest import BIN, read_rows
 from dp3d_cases import write_case
 
-from dp3d_lmp.translators.coordfile import CoordFile, CoordObject, Particle, read_coord
+from dp3d_lmp.translators.coordfile import CoordFile, CoordObject, ObjectKind, Particle, read_coord
 from dp3d_lmp.translators.objects import ObjectFix
 from dp3d_lmp.translators.printed_strain import printed_strain_commands
 
@@ -35,7 +35,7 @@ def diagonal_pair(folder):
                                  Particle(1, "cu", c, c, 0.08, R)),
                       objects=(CoordObject(0, "plane", (0.0, 0.0, 1.0, 0.18), stress_ref=True),
                                CoordObject(0, "plane", (0.0, 0.0, -1.0, 0.18)),
-                               CoordObject(0, "cylin", (0.0, 0.0, 1.0, 0.3),
+                               CoordObject(0, ObjectKind.CYLINDER, (0.0, 0.0, 1.0, 0.3),
                                            axis_point=(0.0, 0.0, 0.0))))
     write_case(folder, coord, name="pair")
 

@@ -15,7 +15,7 @@ import lammps
 import numpy as np
 import pytest
 
-from dp3d_lmp.translators.coordfile import CoordFile, CoordObject, Particle, write_coord
+from dp3d_lmp.translators.coordfile import CoordFile, CoordObject, ObjectKind, Particle, write_coord
 
 BIN = Path(sys.executable).parent
 
@@ -128,7 +128,7 @@ def test_dp3d_lmp_voronoi_bounds_the_cells_by_the_files_objects(tmp_path):
     rc, h, rho, r = 3.0, 1.0, 2.0, 0.5
     particles = tuple(Particle(1, "cu", rho * math.cos(k * math.pi / 3),
                                rho * math.sin(k * math.pi / 3), 0.3, r) for k in range(6))
-    objects = (CoordObject(0, "cylin", (0.0, 0.0, 1.0, rc), axis_point=(0.0, 0.0, 0.0)),
+    objects = (CoordObject(0, ObjectKind.CYLINDER, (0.0, 0.0, 1.0, rc), axis_point=(0.0, 0.0, 0.0)),
                CoordObject(0, "plane", (0.0, 0.0, 1.0, h)),
                CoordObject(0, "plane", (0.0, 0.0, -1.0, h)))
     write_coord(CoordFile((-rc, -rc, -h, rc, rc, h), particles, objects), tmp_path / "ring")

@@ -11,7 +11,7 @@ import pytest
 from dp3d_lmp.info import info_lines
 from dp3d_lmp.packing import coordination
 from dp3d_lmp.plot import curves, histogram, read_table
-from dp3d_lmp.translators.coordfile import read_coord
+from dp3d_lmp.translators.coordfile import ObjectKind, read_coord
 from dp3d_lmp.translators.errors import Dp3dInputError
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -383,7 +383,7 @@ def test_cut_cyl_bc_and_rmobj(tmp_path):
     expected = [p for p in c.particles
                 if rho(p) + p.radius <= 0.9 * half and rho(p) - p.radius >= 0.3 * half]
     assert len(cut.particles) == len(expected) > 0
-    assert [o.kind for o in cut.objects] == ["cylin", "cylin"]
+    assert [o.kind for o in cut.objects] == [ObjectKind.CYLINDER, ObjectKind.CYLINDER]
     assert cut.objects[0].params[3] == pytest.approx(0.9 * half)
     out = subprocess.run([*run, "bc", str(tmp_path / "p400_rm"), "--axis", "z"],
                          capture_output=True, text=True)

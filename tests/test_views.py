@@ -11,7 +11,13 @@ import pytest
 
 from dp3d_lmp.info import periodicity
 from dp3d_lmp.outlines import object_outlines, view_cell
-from dp3d_lmp.translators.coordfile import CoordFile, CoordObject, Particle, format_coord
+from dp3d_lmp.translators.coordfile import (
+    CoordFile,
+    CoordObject,
+    ObjectKind,
+    Particle,
+    format_coord,
+)
 from dp3d_lmp.view import colour_bar_label, displacement_without_reference, view
 
 R_OUT, R_IN, HALF_Z = 5.0, 1.5, 2.0          # mm
@@ -30,7 +36,8 @@ def _walled_packing() -> CoordFile:
     xs = [p.x for p in parts]
     ys = [p.y for p in parts]
     box = (min(xs) - 0.4, min(ys) - 0.4, -HALF_Z, max(xs) + 0.4, max(ys) + 0.4, HALF_Z)
-    cyl = [CoordObject(0, "cylin", (0.0, 0.0, 1.0, r), (0.0, 0.0, 0.0)) for r in (R_OUT, R_IN)]
+    cyl = [CoordObject(0, ObjectKind.CYLINDER, (0.0, 0.0, 1.0, r), (0.0, 0.0, 0.0))
+           for r in (R_OUT, R_IN)]
     return CoordFile(box=box, particles=tuple(parts), objects=tuple(cyl))
 
 

@@ -13,7 +13,7 @@ import pytest
 from conftest import BIN
 from dp3d_cases import write_case
 
-from dp3d_lmp.translators.coordfile import CoordFile, CoordObject, Particle, read_coord
+from dp3d_lmp.translators.coordfile import CoordFile, CoordObject, ObjectKind, Particle, read_coord
 
 R = 0.1     # mm
 
@@ -75,7 +75,7 @@ def test_object_slip_words_go_to_the_objects_it_names(tmp_path):
                                  Particle(1, "cu", 0.0, 0.0, 0.08, R)),
                       objects=(CoordObject(0, "plane", (0.0, 0.0, 1.0, 0.18), stress_ref=True),
                                CoordObject(0, "plane", (0.0, 0.0, -1.0, 0.18)),
-                               CoordObject(0, "cylin", (0.0, 0.0, 1.0, 0.3),
+                               CoordObject(0, ObjectKind.CYLINDER, (0.0, 0.0, 1.0, 0.3),
                                            axis_point=(0.0, 0.0, 0.0))))
     for mu, slip, expected in (("0.3", "affine", 3), ("0.3", "affine-planes", 2),
                                ("0.3", "particle", 0), ("0.", "affine", 0)):

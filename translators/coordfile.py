@@ -28,6 +28,7 @@ import dataclasses
 import math
 import re
 from dataclasses import dataclass, field
+from enum import StrEnum
 from pathlib import Path
 
 from .errors import Dp3dInputError
@@ -38,10 +39,25 @@ PARTICLE_LABELS = (
     "fr", "ge", "in", "li", "mg", "ni", "nb", "os", "pd", "po", "pt", "pu", "ra", "sn", "ti",
     "tm", "xi", "zn", "zr",
 )
-OBJECT_KINDS = ("plane", "cylin", "spher")
-# spellings seen in the guide for the same objects
-_OBJECT_ALIASES = {"plane": "plane", "cylin": "cylin", "cyl": "cylin", "spher": "spher",
-                   "sphere": "spher"}
+
+
+class ObjectKind(StrEnum):
+    """The one vocabulary of object kinds in dp3d-lmp (guide 4.3); only the coordinate file
+    spells them its own way (FILE_WORDS)."""
+
+    PLANE = "plane"
+    CYLINDER = "cylinder"
+    SPHERE = "sphere"
+
+
+OBJECT_KINDS = tuple(ObjectKind)
+# the words of the coordinate file, as dp3D writes them
+FILE_WORDS = {ObjectKind.PLANE: "plane", ObjectKind.CYLINDER: "cylin",
+              ObjectKind.SPHERE: "spher"}
+# the spellings read, those of the guide for the same objects
+_OBJECT_ALIASES = {"plane": ObjectKind.PLANE, "cylin": ObjectKind.CYLINDER,
+                   "cyl": ObjectKind.CYLINDER, "spher": ObjectKind.SPHERE,
+                   "sphere": ObjectKind.SPHERE}
 MOTION_KEYS = ("srate", "irate", "irota")
 BOND_TYPES = ("Coble", "geom")   # the guide's; dp3D 3.6 files also say i_range
 
@@ -76,7 +92,7 @@ class Motion:
 @dataclass(frozen=True)
 class CoordObject:
     material: int
-    kind: str                          # plane, cylin or spher
+    kind: ObjectKind
     params: tuple[float, float, float, float]
     axis_point: tuple[float, float, float] | None = None   # C_cyl of a cylinder
     motions: tuple[Motion, ...] = ()
@@ -338,7 +354,7 @@ def _objects(r: _Reader, n_part: int) -> list[CoordObject]:
     def flush() -> None:
         nonlocal cur
         if cur is not None:
-            if cur["kind"] == "cylin" and cur["axis_point"] is None:
+            if cur["kind"] == ObjectKind.CYLINDER and cur["axis_point"] is None:
                 raise r.error(f"object {n_part + len(objects) + 1} (cylin): missing its "
                               "'C_cyl x y z' line", cur["line"])
             objects.append(CoordObject(cur["mat"], cur["kind"], cur["params"],
@@ -379,7 +395,7 @@ def _objects(r: _Reader, n_part: int) -> list[CoordObject]:
                               "slave or stress_ref)")
             continue
         if head == "C_cyl":
-            if cur is None or cur["kind"] != "cylin":
+            if cur is None or cur["kind"] != ObjectKind.CYLINDER:
                 raise r.error("'C_cyl' line does not follow a cylin object")
             if len(toks) != 4:
                 raise r.error("'C_cyl': expected three coordinates")
@@ -396,16 +412,17 @@ def _objects(r: _Reader, n_part: int) -> list[CoordObject]:
         kind = _OBJECT_ALIASES.get(toks[1])
         if kind is None:
             raise r.error(f"unknown object label '{toks[1]}' (expected plane, cylin or spher)")
-        params = tuple(r.real(t, f"{kind} parameters") for t in toks[2:6])
+        word = FILE_WORDS[kind]          # the file's word, in its messages
+        params = tuple(r.real(t, f"{word} parameters") for t in toks[2:6])
         if kind == "plane":
             norm = math.sqrt(sum(v * v for v in params[:3]))
             if abs(norm - 1.0) > 1e-6:
                 raise r.error(f"plane normal ({', '.join(toks[2:5])}) is not a unit vector "
                               "(guide eq. 65)")
-        if kind in ("cylin", "spher") and params[3] <= 0.0:
-            raise r.error(f"{kind} radius must be > 0, found {toks[5]}")
+        if kind in (ObjectKind.CYLINDER, ObjectKind.SPHERE) and params[3] <= 0.0:
+            raise r.error(f"{word} radius must be > 0, found {toks[5]}")
         if len(toks) == 7:
-            r.real(toks[6], f"{kind} temperature")
+            r.real(toks[6], f"{word} temperature")
         cur = {"mat": mat, "kind": kind, "params": params, "axis_point": None, "motions": [],
                "slave_of": None, "stress_ref": False, "line": r.i, "extra": tuple(toks[6:])}
     flush()
@@ -436,7 +453,7 @@ def format_coord(c: CoordFile) -> str:
         out.append("list of objects:")
         out.append("** *****")
         for o in c.objects:
-            out.append(f"{o.material} {o.kind:<5s} " + " ".join(
+            out.append(f"{o.material} {FILE_WORDS[o.kind]:<5s} " + " ".join(
                 f"{format_e(v):>19s}" for v in (*o.params, *map(parse_real, o.extra))))
             for mo in o.motions:
                 out.append(f". {mo.kind} " + " ".join(format_e(v) for v in mo.values))
@@ -479,7 +496,7 @@ def _format_coord_36(c: CoordFile) -> str:
     for k, o in enumerate(c.objects):
         if k == 0:
             out.append(OBJECT_SEPARATOR_36)
-        out.append(f"{o.material}  {o.kind:<5s} " + " ".join(
+        out.append(f"{o.material}  {FILE_WORDS[o.kind]:<5s} " + " ".join(
             f"{format_e(v):>19s}" for v in o.params)
             + "".join(f"{x:>12s}" for x in o.extra or (format_e(0.0, 4),)))   # its Temp, degC
         for mo in o.motions:
@@ -509,7 +526,7 @@ def in_millimetres(c: CoordFile, unit: str) -> CoordFile:
     zero = format_e(0.0, 4)
 
     def moved(o: CoordObject) -> CoordObject:
-        if o.kind == "spher":
+        if o.kind == ObjectKind.SPHERE:
             params = tuple(v * k for v in o.params)
         else:                               # a plane's or cylinder's normal stays
             params = (*o.params[:3], o.params[3] * k)

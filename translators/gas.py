@@ -29,6 +29,7 @@ from .coordfile import (
     PARTICLE_LABELS,
     CoordFile,
     CoordObject,
+    ObjectKind,
     Particle,
     in_millimetres,
     write_coord,
@@ -265,7 +266,8 @@ def make_gas(case: Case) -> CoordFile:
     if cyl_axis is not None:
         axis = tuple(1.0 if a == cyl_axis else 0.0 for a in range(3))
         other = next(a for a in range(3) if a != cyl_axis)
-        objects = (CoordObject(0, "cylin", (*axis, 0.5 * float(size[other])), (0.0, 0.0, 0.0)),)
+        objects = (CoordObject(0, ObjectKind.CYLINDER, (*axis, 0.5 * float(size[other])),
+                               (0.0, 0.0, 0.0)),)
     box = (*map(float, lo), *map(float, lo + size))
     return CoordFile(box=box, particles=particles, objects=objects)  # type: ignore[arg-type]
 

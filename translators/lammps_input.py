@@ -29,7 +29,7 @@ from .contact_model import (
     PairLaws,
     Plastic,
 )
-from .coordfile import CoordFile
+from .coordfile import CoordFile, ObjectKind
 from .errors import Dp3dInputError, NotSupportedYet
 from .histc import (
     DISPLACEMENT_HISTORY,
@@ -843,7 +843,7 @@ def _slip_style(laws: ContactModel, slip: str) -> str:
 def _object_slip(o: ObjectFix, slip: str, laws: ContactModel) -> str:
     """fix dp3d/object's slip words (--object-slip): affine leaves the particle's own
     velocity out of its slip against every object, affine-planes against the planes."""
-    affine = slip == "affine" or (slip == "affine-planes" and o.kind == "plane")
+    affine = slip == "affine" or (slip == "affine-planes" and o.kind == ObjectKind.PLANE)
     return " slip affine" if affine and laws.has_friction else ""
 
 

@@ -26,7 +26,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from .coordfile import CoordFile
+from .coordfile import CoordFile, ObjectKind
 from .errors import Dp3dInputError, NotSupportedYet
 from .fortran import read_dp3d_text
 from .input_dp3d import Case
@@ -209,9 +209,9 @@ def object_bounded_axes(coord: CoordFile) -> set[int]:
         if ax is None:
             continue
         axis, sign = ax
-        if o.kind == "plane":
+        if o.kind == ObjectKind.PLANE:
             sides.setdefault(axis, set()).add(sign)
-        elif o.kind == "cylin" and cylinder_holds_particles(coord, o):
+        elif o.kind == ObjectKind.CYLINDER and cylinder_holds_particles(coord, o):
             bounded.update(a for a in range(3) if a != axis)
     bounded.update(a for a, s in sides.items() if len(s) == 2)
     return bounded
@@ -223,11 +223,11 @@ def static_cell_walls(coord: CoordFile, periodic: tuple[bool, ...]) -> str:
     words: list[str] = []
     for o in coord.objects:
         a, b, c, r = o.params
-        if o.kind == "plane":
+        if o.kind == ObjectKind.PLANE:
             words.append(f"plane {a:.17g} {b:.17g} {c:.17g} {r:.17g}")
-        elif o.kind == "spher":
+        elif o.kind == ObjectKind.SPHERE:
             words.append(f"sphere {a:.17g} {b:.17g} {c:.17g} {r:.17g}")
-        elif o.kind == "cylin":
+        elif o.kind == ObjectKind.CYLINDER:
             p = o.axis_point or (0.0, 0.0, 0.0)
             side = "inside" if cylinder_holds_particles(coord, o) else "outside"
             words.append(f"cylinder {p[0]:.17g} {p[1]:.17g} {p[2]:.17g} {a:.17g} {b:.17g} "

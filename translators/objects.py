@@ -17,7 +17,7 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from .coordfile import CoordFile, CoordObject
+from .coordfile import CoordFile, CoordObject, ObjectKind
 from .errors import Dp3dInputError, NotSupportedYet
 from .input_dp3d import Case
 from .plugin_columns import OBJECT_VECTOR, ref
@@ -40,7 +40,7 @@ class ObjectFix:
     sign: int              # plane: +1 normal +axis (upper wall), -1 lower wall; cylinder:
                            # +1 particles inside, -1 outside; sphere: 0
     command: str
-    kind: str = "plane"
+    kind: ObjectKind = ObjectKind.PLANE
     size0: float = 0.0     # R of a plane, radius of a sphere or cylinder, at the start (m)
     stress_ref: bool = False       # '. stress_ref': its stress is the axis's reference
     default_motion: bool = True    # R follows its axis's strain rate (no motion line)
@@ -92,7 +92,7 @@ def plane_fixes(case: Case, coord: CoordFile, scale: float,
         where = f"{coord.path or 'coordinate file'}" + (f":{o.line}" if o.line else "")
         number = coord.n_particles + k + 1
         name = f"object {number} ({o.kind})"
-        if o.stress_ref and o.kind == "spher":
+        if o.stress_ref and o.kind == ObjectKind.SPHERE:
             raise Dp3dInputError(f"{name}: '. stress_ref' is for planes normal to x, y or z and "
                                  "cylinders (guide 4.5), not spheres", where)
         if o.slave_of is not None and o.motions:
@@ -100,10 +100,10 @@ def plane_fixes(case: Case, coord: CoordFile, scale: float,
                                  "master only, so it takes no motion line of its own", where)
         follow = (_follow_master(case, coord, o, name, where, scale, rates)
                   if o.slave_of is not None else "")
-        if o.kind == "spher":
+        if o.kind == ObjectKind.SPHERE:
             out.append(_sphere(o, number, name, where, scale, follow))
             continue
-        if o.kind == "cylin":
+        if o.kind == ObjectKind.CYLINDER:
             out.append(_cylinder(case, coord, o, number, name, where, scale, rates, follow))
             continue
         ax = axis_of(o)
@@ -125,7 +125,7 @@ def plane_fixes(case: Case, coord: CoordFile, scale: float,
         cmd = (f"fix {fid} all dp3d/object plane {o.params[0]:.1f} {o.params[1]:.1f} "
                f"{o.params[2]:.1f} {r:.16e} {o.material + 1} rate {vx:.10e} {vy:.10e} "
                f"{vz:.10e} {vr:.10e}{follow}")
-        out.append(ObjectFix(fid, number, axis, sign, cmd, "plane", r, o.stress_ref,
+        out.append(ObjectFix(fid, number, axis, sign, cmd, ObjectKind.PLANE, r, o.stress_ref,
                              not o.motions and not follow))
     return out
 
@@ -172,10 +172,10 @@ def _follow_master(case: Case, coord: CoordFile, o: CoordObject, name: str, wher
         raise NotSupportedYet(f"not supported yet: {name}: a slave of the stress_ref object "
                               f"{o.slave_of}, whose controlled motion is not a fixed rate", where)
     v, w = (0.0, 0.0, 0.0), (0.0, 0.0, 0.0)
-    if master.kind == "spher":
+    if master.kind == ObjectKind.SPHERE:
         w = _motion(master, name, where, ("irate",)).get("irate", (0.0, 0.0, 0.0, 0.0))[:3]
         v = tuple(wk * c * scale for wk, c in zip(w, master.params[:3], strict=True))
-    elif master.kind == "plane":
+    elif master.kind == ObjectKind.PLANE:
         ax = axis_of(master)
         slide_x, slide_y, slide_z, vr = (_plane_rates(master, ax[0], rates, name, where)
                                          if ax else (0.0, 0.0, 0.0, 0.0))
@@ -195,12 +195,12 @@ def _orbit_master(master: CoordObject, o: CoordObject, name: str, where: str,
     rigidly with the cylinder about its axis. A plane must be normal to the axis and a
     cylinder parallel to it (both keep their shape as they turn)."""
     spin = _motion(master, name, where, ("irate", "irota"))["irota"][:3]
-    if o.kind in ("plane", "cylin"):
+    if o.kind in (ObjectKind.PLANE, ObjectKind.CYLINDER):
         d = o.params[:3]
         norm = math.sqrt(sum(x * x for x in d)) * math.sqrt(sum(x * x for x in spin))
         if norm == 0.0 or abs(abs(sum(a * b for a, b in zip(d, spin, strict=True))) - norm) \
                 > 1e-9 * norm:
-            what = "normal" if o.kind == "plane" else "axis"
+            what = "normal" if o.kind == ObjectKind.PLANE else "axis"
             raise NotSupportedYet(f"not supported yet: {name}: a {o.kind} slave of the spinning "
                                   f"cylinder {o.slave_of} whose {what} is not along the spin "
                                   f"{tuple(spin)} (it would turn out of the x, y, z axes)",
@@ -218,7 +218,7 @@ def _sphere(o: CoordObject, number: int, name: str, where: str, scale: float,
     cmd = (f"fix {fid} all dp3d/object sphere {c[0]:.16e} {c[1]:.16e} {c[2]:.16e} "
            f"{o.params[3] * scale:.16e} {o.material + 1} rate {vx:.10e} {vy:.10e} {vz:.10e} "
            f"{vr:.10e}{follow}")
-    return ObjectFix(fid, number, -1, 0, cmd, "sphere", o.params[3] * scale)
+    return ObjectFix(fid, number, -1, 0, cmd, ObjectKind.SPHERE, o.params[3] * scale)
 
 
 def _cylinder(case: Case, coord: CoordFile, o: CoordObject, number: int, name: str,
@@ -258,7 +258,7 @@ def _cylinder(case: Case, coord: CoordFile, o: CoordObject, number: int, name: s
         raise Dp3dInputError(f"{name}: '. stress_ref' on a cylinder the particles surround: "
                              "its radial stress is that of the cylinder holding them "
                              "(guide 4.5)", where)
-    return ObjectFix(fid, number, axis, 1 if inside >= 0 else -1, cmd, "cylinder",
+    return ObjectFix(fid, number, axis, 1 if inside >= 0 else -1, cmd, ObjectKind.CYLINDER,
                      o.params[3] * scale, o.stress_ref, "irate" not in motion and not follow,
                      (p0[0] * scale, p0[1] * scale, p0[2] * scale))
 
@@ -266,7 +266,7 @@ def _cylinder(case: Case, coord: CoordFile, o: CoordObject, number: int, name: s
 def walled_lengths(planes: list[ObjectFix]) -> dict[int, str]:
     """Axis -> LAMMPS formula of its length between two opposite planes."""
     lengths: dict[int, str] = {}
-    planes = [p for p in planes if p.kind == "plane"]
+    planes = [p for p in planes if p.kind == ObjectKind.PLANE]
     for axis in range(3):
         up = [p for p in planes if p.axis == axis and p.sign > 0]
         down = [p for p in planes if p.axis == axis and p.sign < 0]
@@ -282,7 +282,7 @@ def walled_lengths(planes: list[ObjectFix]) -> dict[int, str]:
 
 def holder_cylinders(objects: Sequence[ObjectFix]) -> list[ObjectFix]:
     """The cylinders that hold the particles (inside them)."""
-    return [c for c in objects if c.kind == "cylinder" and c.sign > 0]
+    return [c for c in objects if c.kind == ObjectKind.CYLINDER and c.sign > 0]
 
 
 def packing_frame(objects: list[ObjectFix], box: list[float],
@@ -301,8 +301,9 @@ def packing_frame(objects: list[ObjectFix], box: list[float],
     lengths = ["lx", "ly", "lz"]
     len0 = [box[k + 3] - box[k] for k in range(3)]
     for axis, gap in walled_lengths(objects).items():
-        up = next(p for p in objects if p.kind == "plane" and p.axis == axis and p.sign > 0)
-        down = next(p for p in objects if p.kind == "plane" and p.axis == axis and p.sign < 0)
+        walls = [p for p in objects if p.kind == ObjectKind.PLANE and p.axis == axis]
+        up = next(p for p in walls if p.sign > 0)
+        down = next(p for p in walls if p.sign < 0)
         mids[axis] = (f"(0.5*({object_ref(up.fix_id, 'r')}-"
                       f"{object_ref(down.fix_id, 'r')}))")
         mid0[axis] = 0.5 * (up.size0 - down.size0)
@@ -316,7 +317,8 @@ def packing_frame(objects: list[ObjectFix], box: list[float],
     commands: list[str] = []
     if holders:
         c = holders[0]
-        cores = [p for p in objects if p.kind == "cylinder" and p.sign < 0 and p.axis == c.axis]
+        cores = [p for p in objects
+                 if p.kind == ObjectKind.CYLINDER and p.sign < 0 and p.axis == c.axis]
         a, b = (k for k in range(3) if k != c.axis)
         radial = f"dp3d_radial_extent{c.number}"
         axis = [f"{radial}_{AXES[k]}" for k in (a, b)]
@@ -354,8 +356,9 @@ def wall_affine_commands(planes: list[ObjectFix], affine: tuple[bool, bool, bool
     for axis in walled_lengths(planes):
         if not affine[axis] or axis in controlled:
             continue
-        up = next(p for p in planes if p.kind == "plane" and p.axis == axis and p.sign > 0)
-        down = next(p for p in planes if p.kind == "plane" and p.axis == axis and p.sign < 0)
+        walls = [p for p in planes if p.kind == ObjectKind.PLANE and p.axis == axis]
+        up = next(p for p in walls if p.sign > 0)
+        down = next(p for p in walls if p.sign < 0)
         if not (up.default_motion and down.default_motion):
             continue
         out.append(f"fix dp3d_wall_affine_{AXES[axis]} all dp3d/wall_affine {up.fix_id} "
@@ -378,7 +381,7 @@ def stress_references(objects: list[ObjectFix]) -> dict[int, ObjectFix]:
     for o in objects:
         if not o.stress_ref:
             continue
-        axes = [o.axis] if o.kind == "plane" else [k for k in range(3) if k != o.axis]
+        axes = [o.axis] if o.kind == ObjectKind.PLANE else [k for k in range(3) if k != o.axis]
         for k in axes:
             refs.setdefault(k, o)    # the first, as dp3D 3.6 accepts several (below)
     return refs
@@ -391,7 +394,8 @@ def shared_references(objects: list[ObjectFix]) -> list[str]:
     seen: dict[int, list[int]] = {}
     for o in objects:
         if o.stress_ref:
-            for k in ([o.axis] if o.kind == "plane" else [a for a in range(3) if a != o.axis]):
+            across = [a for a in range(3) if a != o.axis]
+            for k in ([o.axis] if o.kind == ObjectKind.PLANE else across):
                 seen.setdefault(k, []).append(o.number)
     return [f"stress_ref: objects {', '.join(map(str, n))} are all '. stress_ref' for axis "
             f"{AXES[k]}; the first, {n[0]}, gives its stress (guide 4.5), the others follow it"
@@ -404,8 +408,8 @@ def area_formulas(objects: list[ObjectFix], length: list[str], volume: str) -> d
     cylinder, its side 2 pi Rc L."""
     out: dict[str, str] = {}
     for o in objects:
-        if o.kind == "plane":
+        if o.kind == ObjectKind.PLANE:
             out[o.fix_id] = f"({volume})/{length[o.axis]}"
-        elif o.kind == "cylinder":
+        elif o.kind == ObjectKind.CYLINDER:
             out[o.fix_id] = f"2.0*PI*{object_ref(o.fix_id, 'r')}*{length[o.axis]}"
     return out

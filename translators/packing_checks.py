@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .coordfile import CoordFile, CoordObject
+from .coordfile import CoordFile, CoordObject, ObjectKind
 from .errors import Dp3dInputError
 from .objects import axis_of, cylinder_holds_particles
 from .periodic import nearest_image
@@ -56,15 +56,15 @@ def _signed_gaps(coord: CoordFile, o: CoordObject, xyz: np.ndarray) -> np.ndarra
     """Each centre's distance to the object's surface, positive on the particles' side;
     None for an object whose side is not known here."""
     n = np.array(o.params[:3], dtype=float)
-    if o.kind == "plane" and axis_of(o) is not None:
+    if o.kind == ObjectKind.PLANE and axis_of(o) is not None:
         return o.params[3] - xyz @ n          # particles lie on the side opposite the normal
-    if o.kind == "cylin":
+    if o.kind == ObjectKind.CYLINDER:
         axis = int(np.argmax(np.abs(n)))
         others = [a for a in range(3) if a != axis]
         p0 = np.array(o.axis_point or (0.0, 0.0, 0.0))
         r = np.linalg.norm(xyz[:, others] - p0[others], axis=1)
         return o.params[3] - r if cylinder_holds_particles(coord, o) else r - o.params[3]
-    if o.kind == "spher":
+    if o.kind == ObjectKind.SPHERE:
         r = np.linalg.norm(xyz - n, axis=1)
         inside = np.sum(r < o.params[3]) * 2 >= len(r)
         return o.params[3] - r if inside else r - o.params[3]

@@ -19,6 +19,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
+from .coordfile import ObjectKind
 from .objects import AXES, ObjectFix, holder_cylinders, object_ref
 
 
@@ -58,7 +59,7 @@ def printed_strain_commands(objects: Sequence[ObjectFix], rates: Sequence[float]
             c = across[k]
             formula = f"ln({object_ref(c.fix_id, 'r')}/{c.size0:.16e})"
         else:
-            along = sum(1 for o in objects if o.kind == "cylinder" and o.axis == k)
+            along = sum(1 for o in objects if o.kind == ObjectKind.CYLINDER and o.axis == k)
             formula = (f"{1 + along}*" if along else "") + f"v_dp3d_eps_{a}{a}"
         out.append(f"variable dp3d_eps{a} equal {formula}")
     out += ["variable dp3d_epsmax_xy equal ternary(abs(v_dp3d_epsx)>abs(v_dp3d_epsy),"

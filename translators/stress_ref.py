@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import dataclasses
 
-from .coordfile import CoordFile
+from .coordfile import CoordFile, ObjectKind
 from .errors import Dp3dInputError, NotSupportedYet
 from .input_dp3d import Case
 from .objects import AXES, ObjectFix, stress_references
@@ -97,8 +97,9 @@ def object_stress_control(case: Case, objects: list[ObjectFix], rates: tuple[flo
         gain, pid = controller_gains(case, r0)
         commands[ref.fix_id] += f" control {target:.10e} {abs(target):.10e} {gain:.10e}{pid}"
         controlled.update(axes)
-        if ref.kind == "plane":
+        if ref.kind == ObjectKind.PLANE:
             for o in objects:      # the opposite plane moves with the controlled one
-                if o.kind == "plane" and o.axis == ref.axis and o is not ref and o.default_motion:
+                if (o.kind == ObjectKind.PLANE and o.axis == ref.axis and o is not ref
+                        and o.default_motion):
                     commands[o.fix_id] += f" scale_with {ref.fix_id}"
     return [dataclasses.replace(o, command=commands[o.fix_id]) for o in objects], controlled
