@@ -12,6 +12,7 @@ import pytest
 from dp3d_lmp.case_io import load_case
 from dp3d_lmp.translators.lammps_input import translate
 from dp3d_lmp.translators.numerics import INERTIAL_NUMBER_TARGET, effective_modulus
+from dp3d_lmp.translators.scene import Material
 
 from scenes import sphere_scene
 
@@ -139,7 +140,7 @@ def test_a_fixed_dt_far_above_the_safe_step_warns(fixed_dt, warns):
     safe_dt (above 0.2 of it); a tenth of that step passes silently."""
     from dp3d_lmp.translators.numerics import choose_numerics
 
-    n = choose_numerics(r_min=4.75e-4, d_mean=1e-3, materials={1: (1e11, 0.34, 7890.0)},
+    n = choose_numerics(r_min=4.75e-4, d_mean=1e-3, materials={1: Material(1e11, 0.34, 7890.0)},
                         estar_max=5.65e10, strain_rate=1e-4, safe_dt=0.1, upscale=1.0,
                         fixed_dt=fixed_dt)
     assert n.timestep == fixed_dt

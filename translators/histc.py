@@ -9,6 +9,7 @@ from pathlib import Path
 
 from .errors import Dp3dInputError
 from .fortran import format_e, parse_int, parse_real, read_dp3d_text
+from .scene import Material
 
 COLUMNS = ("i", "j", "delta", "a", "N", "h_x", "h_y", "h_z", "delta_max", "plastic")
 # the friction models whose history h is the accumulated tangential displacement (eq. 4)
@@ -106,7 +107,7 @@ def si_history_text(rows: list[ContactHistory], length_scale: float,
 
 
 def mindlin_displacements(rows: list[ContactHistory], friction: str, h_unit: str,
-                          coord, mats: dict[int, tuple[float, float, float]],
+                          coord, mats: dict[int, Material],
                           scale: float) -> list[ContactHistory]:
     """Rows whose h is the accumulated tangential displacement. A _histc written before
     2026-12-15 (no unit on h) with Hertz_Mindlin holds the tangential force T (N): eq. (4),
@@ -122,7 +123,8 @@ def mindlin_displacements(rows: list[ContactHistory], friction: str, h_unit: str
     for r in rows:
         mi = coord.particles[r.i - 1].material
         mj = coord.particles[r.j - 1].material if r.j <= n else coord.objects[r.j - n - 1].material
-        gs = effective_shear_modulus(mats[mi][0], mats[mi][1], mats[mj][0], mats[mj][1])
+        gs = effective_shear_modulus(mats[mi].young, mats[mi].poisson, mats[mj].young,
+                                     mats[mj].poisson)
         k = 8.0 * gs * r.a * scale * scale      # N per file length unit of delta_t
         out.append(replace(r, h=tuple(v / k if k > 0.0 else 0.0 for v in r.h)))
     return out

@@ -86,6 +86,7 @@ from .reference_volume import (
     reference_commands,
     reference_path,
 )
+from .scene import Material
 from .strength import EQ6_DEFAULTS, harthong_sigma_star, sigma_star
 from .stress_ref import check_stress_ref, controller_gains, object_stress_control
 from .support import check_supported
@@ -224,7 +225,7 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
     young = case.material_values("elastic parameters", "E")
     poisson = case.material_values("elastic parameters", "poisson")
     ro = case.material_values("density", "ro")
-    mats: dict[int, tuple[float, float, float]] = {}
+    mats: dict[int, Material] = {}
     particle_materials = {p.material for p in coord.particles}
     for m in present:
         if young.get(m, 0.0) <= 0.0:
@@ -236,9 +237,10 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
             raise Dp3dInputError(f"ro({m}) must be > 0: particles of material {m} are in the "
                                  "coordinate file and need a mass (guide 6, density)",
                                  case.path, case.material_line("density", "ro", m))
-        mats[m] = (young[m], poisson.get(m, 0.0), density_si(ro.get(m, 7.89e-3)))
+        mats[m] = Material(young[m], poisson.get(m, 0.0), density_si(ro.get(m, 7.89e-3)))
 
-    estar = {(i, j): effective_modulus(mats[i][0], mats[i][1], mats[j][0], mats[j][1])
+    estar = {(i, j): effective_modulus(mats[i].young, mats[i].poisson, mats[j].young,
+                                       mats[j].poisson)
              for i in present for j in present if i <= j}
     mixing = plastic_options.get("sigma_mixing", EQ6_DEFAULTS["sigma_mixing"])
     laws = contact_laws(case, mats, present, mixing, large_dens)
@@ -398,7 +400,7 @@ def initial_velocities(case: Case, coord: CoordFile) -> list[tuple[float, ...]] 
 
 
 def _data_file(coord: CoordFile, scale: float, mass_scale: float,
-               mats: dict[int, tuple[float, float, float]], ntypes: int,
+               mats: dict[int, Material], ntypes: int,
                velocities: list[tuple[float, ...]] | None = None) -> str:
     b = [v * scale for v in coord.box]
     lines = [
@@ -415,7 +417,7 @@ def _data_file(coord: CoordFile, scale: float, mass_scale: float,
         "",
     ]
     for k, p in enumerate(coord.particles, start=1):
-        rho = mats[p.material][2] * mass_scale
+        rho = mats[p.material].density * mass_scale
         lines.append(f"{k} {p.material + 1} {2.0 * p.radius * scale:.16e} {rho:.16e} "
                      f"{p.x * scale:.16e} {p.y * scale:.16e} {p.z * scale:.16e}")
     if velocities is not None:       # id vx vy vz wx wy wz (atom_style sphere)
@@ -425,7 +427,7 @@ def _data_file(coord: CoordFile, scale: float, mass_scale: float,
     return "\n".join(lines) + "\n"
 
 
-def contact_laws(case: Case, mats: dict[int, tuple[float, float, float]],
+def contact_laws(case: Case, mats: dict[int, Material],
                  present: list[int], mixing: str = EQ6_DEFAULTS["sigma_mixing"],
                  large_dens: LargeDensLaw | None = None) -> ContactModel:
     """The laws of each material pair (guide 2.2), typed (contact_model.py).

@@ -5,6 +5,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from .scene import Material
+
 # Target inertial number I = epsdot d sqrt(s rho/P) of the upscaled run (docs/references.md
 # section 7:
 # quasi-static below 1e-3). The normalised kinetic energy of guide eq. (24) scales as I^2
@@ -101,17 +103,17 @@ class Numerics:
 FIXED_DT_WARN_FRACTION = 0.2
 
 
-def choose_numerics(*, r_min: float, d_mean: float, materials: dict[int, tuple[float, float,
-                    float]], estar_max: float, strain_rate: float, safe_dt: float,
+def choose_numerics(*, r_min: float, d_mean: float, materials: dict[int, Material],
+                    estar_max: float, strain_rate: float, safe_dt: float,
                     upscale: float, fixed_dt: float | None,
                     reference_stress: float | None = None,
                     time_step: str = "rayleigh", mass_scaling: str = "fixed") -> Numerics:
-    """materials: index -> (E, poisson, density kg/m3) for the materials present.
+    """materials: index -> Material (E, poisson, density kg/m3) for the materials present.
     time_step: 'rayleigh' (safe_dt x the Rayleigh time) or 'dp3d' (dp3D's adaptive step,
     starting from that one); fixed_dt= overrides both. mass_scaling: 'fixed' (the masses of
     the reference stress throughout) or 'pressure' (they follow the mean pressure, from the
     fixed ones at the start; not with fixed_dt=)."""
-    rho_max = max(m[2] for m in materials.values())
+    rho_max = max(m.density for m in materials.values())
     p_ref = reference_stress or REFERENCE_STRESS_FRACTION_OF_ESTAR * estar_max
     if upscale == 0.0 or strain_rate == 0.0:
         scale = 1.0
