@@ -4,7 +4,13 @@ from pathlib import Path
 
 import pytest
 
-from dp3d_lmp.translators.coordfile import ObjectKind, format_coord, parse_coord_text, read_coord
+from dp3d_lmp.translators.coordfile import (
+    CoordObject,
+    ObjectKind,
+    format_coord,
+    parse_coord_text,
+    read_coord,
+)
 from dp3d_lmp.translators.errors import Dp3dInputError
 
 FIG29 = Path(__file__).parent / "data" / "fig29_coord.txt"
@@ -105,3 +111,15 @@ def test_bond_pairs_past_the_announced_count_are_ignored_as_dp3d_does():
     with pytest.raises(Dp3dInputError, match="announces 3 bonds but 2 follow"):
         parse_coord_text(HEAD.format(n=3, m=0, b=3) + P1 * 3
                          + "bonded contacts (i,j): 3 Coble\n 1 2\n 2 3\n", "coords")
+
+
+def test_an_object_made_in_the_files_words_is_of_the_one_vocabulary():
+    """Scripts build objects as the coordinate file spells them (examples/*/make_coord.py):
+    CoordObject takes 'cylin' and 'spher' and holds ObjectKind, which the writers spell back
+    as the file does."""
+    cyl = CoordObject(0, "cylin", (0.0, 0.0, 1.0, 0.3), axis_point=(0.0, 0.0, 0.0))
+    assert cyl.kind is ObjectKind.CYLINDER and cyl == CoordObject(
+        0, ObjectKind.CYLINDER, (0.0, 0.0, 1.0, 0.3), axis_point=(0.0, 0.0, 0.0))
+    assert CoordObject(0, "sphere", (0.0, 0.0, 0.0, 1.0)).kind is ObjectKind.SPHERE
+    with pytest.raises(ValueError, match="object kind 'cube'"):
+        CoordObject(0, "cube", (0.0, 0.0, 0.0, 1.0))

@@ -193,3 +193,64 @@ def test_a_radius_that_grows_past_the_cutoff_during_a_run_stops_it():
                                         "largest of its type when the run started"):
         lmp.command("run 10")
     lmp.close()
+
+
+MIXED_INPUT = """units si
+atom_style sphere
+atom_modify map array
+newton on
+boundary f f f
+comm_modify vel yes
+region b block -0.01 0.01 -0.01 0.01 -0.01 0.01
+create_box 2 b
+{atoms}
+pair_style dp3d
+{coeffs}
+set group all density 7800
+velocity all set 0 0 0
+{motion}
+fix move all nve/sphere
+timestep 1e-8
+run 300
+write_dump all custom {dump} id x y z vx vy vz fx fy fz tqx tqy tqz &
+    modify sort id format float %.17g
+"""
+
+
+@pytest.mark.scene
+def test_a_mixed_scene_on_two_ranks_moves_as_on_one(tmp_path):
+    """The three pairs of other laws, each straddling the boundary between the two ranks'
+    halves (x = 0): the contacts with ghosts, their history moving between ranks, give the
+    positions, velocities, forces and torques of one rank bit for bit (each particle has one
+    contact, so no sum can change order)."""
+    import shutil
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    bin_dir = Path(sys.executable).parent
+    mpirun = bin_dir / "mpirun"
+    if not mpirun.exists() or shutil.which(str(bin_dir / "lmp")) is None:
+        pytest.skip("the mpich wheel's mpirun or the lammps wheel's lmp is missing")
+    atoms = []
+    for k, (t, x, y, z, d) in enumerate(spheres(["A", "B", "C"]), start=1):
+        x -= R    # each pair across x = 0
+        atoms += [f"create_atoms {t} single {x!r} {y!r} {z!r}", f"set atom {k} diameter {d!r}"]
+    motion = []
+    for k in range(1, 7, 2):
+        motion += [f"set atom {k} vx 0.3", f"set atom {k} vy 0.2", f"set atom {k + 1} omega 0 0 50"]
+    dumps = []
+    for ranks in (1, 2):
+        dump = tmp_path / f"final.{ranks}"
+        script = tmp_path / f"in.{ranks}"
+        script.write_text(MIXED_INPUT.format(atoms="\n".join(atoms),
+                                             coeffs="\n".join(mixed_coeffs()),
+                                             motion="\n".join(motion), dump=dump))
+        cmd = [str(bin_dir / "lmp"), "-in", str(script), "-log", "none", "-screen", "none"]
+        if ranks == 2:
+            cmd = [str(mpirun), "-np", "2", *cmd]
+        out = subprocess.run(cmd, capture_output=True, text=True, timeout=300, cwd=tmp_path)
+        assert out.returncode == 0, out.stdout + out.stderr
+        dumps.append(dump.read_text().splitlines()[9:])    # the rows after the header
+    assert len(dumps[0]) == 6
+    assert dumps[0] == dumps[1]

@@ -101,6 +101,15 @@ class CoordObject:
     extra: tuple[str, ...] = ()        # dp3D 3.6: the object's temperature, kept as written
     line: int = field(default=0, compare=False)   # its first line in the coordinate file
 
+    def __post_init__(self) -> None:
+        # a kind given in the file's words (CoordObject(0, "cylin", ...)) is one of ours
+        kind = _OBJECT_ALIASES.get(self.kind, self.kind) if isinstance(self.kind, str) \
+            else self.kind
+        if kind not in OBJECT_KINDS:
+            raise ValueError(f"object kind {self.kind!r}: expected plane, cylinder or sphere "
+                             "(or the coordinate file's cylin, spher)")
+        object.__setattr__(self, "kind", ObjectKind(kind))
+
 
 @dataclass(frozen=True)
 class CoordFile:

@@ -18,6 +18,7 @@ import numpy as np
 from dp3d_lmp.translators.coordfile import (
     CoordFile,
     CoordObject,
+    ObjectKind,
     Particle,
     in_millimetres,
     write_coord,
@@ -51,8 +52,8 @@ for r in sorted(radii, reverse=True):
         raise SystemExit(f"random addition stalled after {len(placed)} particles")
 particles = tuple(Particle(1, "cu", float(x[0]), float(x[1]), float(x[2]), float(r))
                   for x, r in placed)
-walls = (CoordObject(0, "cylin", (0.0, 0.0, 1.0, R_OUT), axis_point=(0.0, 0.0, 0.0)),
-         CoordObject(0, "cylin", (0.0, 0.0, 1.0, R_IN), axis_point=(0.0, 0.0, 0.0)))
+walls = (CoordObject(0, ObjectKind.CYLINDER, (0.0, 0.0, 1.0, R_OUT), axis_point=(0.0, 0.0, 0.0)),
+         CoordObject(0, ObjectKind.CYLINDER, (0.0, 0.0, 1.0, R_IN), axis_point=(0.0, 0.0, 0.0)))
 h = length / 2.0
 packing = CoordFile(box=(-R_OUT, -R_OUT, -h, R_OUT, R_OUT, h), particles=particles,
                     objects=walls)

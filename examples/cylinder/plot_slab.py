@@ -15,7 +15,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.collections import PatchCollection  # noqa: E402
 from matplotlib.patches import Circle  # noqa: E402
 
-from dp3d_lmp.translators.coordfile import read_coord  # noqa: E402
+from dp3d_lmp.translators.coordfile import ObjectKind, read_coord  # noqa: E402
 from dp3d_lmp.view import particle_property  # noqa: E402
 
 
@@ -31,7 +31,7 @@ def main(path: Path) -> Path:
     discs.set_array(force[slab])
     ax.add_collection(discs)
     for o in c.objects:
-        if o.kind == "cylin":
+        if o.kind == ObjectKind.CYLINDER:
             centre = (o.axis_point or (0.0, 0.0, 0.0))[:2]
             ax.add_patch(Circle((centre[0] * 1e3, centre[1] * 1e3), o.params[3] * 1e3,
                                 fill=False, color="tab:red", linewidth=1.5))

@@ -22,6 +22,7 @@ import numpy as np
 from dp3d_lmp.translators.coordfile import (
     CoordFile,
     CoordObject,
+    ObjectKind,
     Particle,
     in_millimetres,
     write_coord,
@@ -61,7 +62,7 @@ def main() -> None:
     placed, rc = place(n, np.random.default_rng(SEED))
     particles = tuple(Particle(1, "cu", float(x[0]), float(x[1]), float(x[2]), float(r))
                       for x, r in placed)
-    objects = (CoordObject(0, "cylin", (0.0, 0.0, 1.0, rc), axis_point=(0.0, 0.0, 0.0),
+    objects = (CoordObject(0, ObjectKind.CYLINDER, (0.0, 0.0, 1.0, rc), axis_point=(0.0, 0.0, 0.0),
                            stress_ref=True),
                CoordObject(0, "plane", (0.0, 0.0, 1.0, rc), stress_ref=True),
                CoordObject(0, "plane", (0.0, 0.0, -1.0, rc)))
