@@ -1,7 +1,9 @@
 """The one table of input_dp3D keywords (guide section 6 and the section 2 examples).
 
-It drives the parser (translators/input_dp3d.py), its error messages, and
-docs/keywords.md (``python -m dp3d_lmp.translators.keywords`` regenerates it).
+It drives the parser (translators/input_dp3d.py), its error messages, what this version
+translates (each keyword's ``support``, or ``not_yet`` and its class's ``later``: read by
+translators/support.py), and docs/keywords.md (``python -m dp3d_lmp.translators.keywords``
+regenerates it).
 
 A *class* is what a ``# name:`` line of input_dp3D opens; the lines that
 follow give its keywords. Keyword forms:
