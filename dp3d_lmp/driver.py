@@ -543,13 +543,14 @@ def write_tags_and_spies(lmp, tr: Translation, out_dir: Path, world, rec: dict[s
                 {**rec, "indentation": c[O["delta"]] / s, "contact_radius": c[O["a"]] / s,
                  "force_n": c[O["n"]], "force_t": c[O["t"]], "status": c[O["status"]],
                  "tagged": contact})
+    present = set(now.ids.tolist()) if spied else set()
     for pid in spied:
         name = f"_spy{pid:07d}"               # dp3D 3.6's name, then its columns and ours
         if name not in files:
             files[name] = ColumnFile(out_dir / name, SPY_COLUMNS, encoding="latin-1",
                                      dp3d_lead=(" ".join(dp3d_tables.SPY),
                                                 lambda r: dp3d_tables.spy_row(r, r["spied"])))
-        if pid not in set(now.ids.tolist()):
+        if pid not in present:
             continue                          # it has left the run
         k = now.row(pid)
         x, v, f = (tuple(float(c) for c in now[q][k]) for q in ("x", "v", "f"))

@@ -8,18 +8,20 @@ SI; lammps_input.py writes them into the pair_coeff lines.
 
 from __future__ import annotations
 
+from abc import ABC, abstractmethod
 from dataclasses import dataclass
 
 
 @dataclass(frozen=True)
-class Law:
+class Law(ABC):
     """One law of a material pair."""
 
     keeps_history = False       # pair dp3d keeps values per contact for it (laws/contact_state.h)
     is_friction = False         # reads the velocities of ghost particles
 
+    @abstractmethod
     def words(self) -> str:
-        raise NotImplementedError
+        """Its pair_coeff words."""
 
 
 @dataclass(frozen=True)

@@ -103,8 +103,7 @@ class CoordObject:
 
     def __post_init__(self) -> None:
         # a kind given in the file's words (CoordObject(0, "cylin", ...)) is one of ours
-        kind = _OBJECT_ALIASES.get(self.kind, self.kind) if isinstance(self.kind, str) \
-            else self.kind
+        kind = _OBJECT_ALIASES.get(self.kind, self.kind)
         if kind not in OBJECT_KINDS:
             raise ValueError(f"object kind {self.kind!r}: expected plane, cylinder or sphere "
                              "(or the coordinate file's cylin, spher)")
