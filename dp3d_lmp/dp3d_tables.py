@@ -54,14 +54,14 @@ UNFILLED = {
        if c not in ("C24plastic", "C25plast_unl", "C26plastic_ld", "C27unload_ld")},
 }
 MPA = 1.0e-6
+MICRON = 1.0e6     # m -> microm, dp3D's unit of radii in its tables
 
 
 @dataclass(frozen=True)
 class PackingConstants:
-    """What the rows need that does not change during a run (no grain growth yet)."""
-    mean_radius_um: float
-    radius_deviation_um: float
-    n_particles: int
+    """What the rows need that does not change during a run. The particles' number and radii
+    are measured in LAMMPS (compute dp3d/solid): the record's atoms, mean_radius and
+    radius_deviation (m)."""
     material_one: bool              # every particle is of material 1
     large_dens: bool = False        # cstatus's plastic_ld and unload_ld columns
 
@@ -89,7 +89,7 @@ def tstress_values(rec: dict[str, float], k: PackingConstants) -> dict[str, floa
         # the densification rate: the solid volume is constant, so d(rho)/dt = -rho epsvdot
         "C24Ddot": -rec["density"] * rec["epsvdot"],
         "C25kin_n": rec["ekin_norm"], "C26kin_mJ": rec["kin_energy"] * 1.0e3,
-        "C27dt(s)": rec["dt"], "C30rp(mic)": k.mean_radius_um,
+        "C27dt(s)": rec["dt"], "C30rp(mic)": rec["mean_radius"] * MICRON,
         # the stress of the non-bonded contacts (status 0) is all of it, with no bonds
         "C31sigxx_0": sig["xx"], "C32sigyy_0": sig["yy"], "C33sigzz_0": sig["zz"],
     }
@@ -100,14 +100,14 @@ def zave_values(rec: dict[str, float], k: PackingConstants) -> dict[str, float]:
         "C1rou": rec["density"], "C2epsx": rec["epsx"], "C3epsy": rec["epsy"],
         "C4epsz": rec["epsz"], "C5zaver": rec["z_mean"],
         # z_ij (dp3d_lmp/pair_coordination.py); with only material 1, from the record
-        "C6z11": rec.get("z11", 2.0 * rec.get("n_contacts", 0) / k.n_particles
+        "C6z11": rec.get("z11", 2.0 * rec.get("n_contacts", 0) / rec["atoms"]
                          if k.material_one else 0.0),
-        "C7z12": rec.get("z12", object_contacts(rec) / k.n_particles if k.material_one
+        "C7z12": rec.get("z12", object_contacts(rec) / rec["atoms"] if k.material_one
                          else 0.0),
         "C8z21": rec.get("z21", 0.0), "C9z22": rec.get("z22", 0.0),
         "C11ameanoR": rec["aoR"], "C14ksnap": rec.get("ksnap", 0),
-        "C18Npart": k.n_particles, "C21rp_mic": k.mean_radius_um,
-        "C22sigma_rp": k.radius_deviation_um, "C23dgeom": rec["density_geom"],
+        "C18Npart": rec["atoms"], "C21rp_mic": rec["mean_radius"] * MICRON,
+        "C22sigma_rp": rec["radius_deviation"] * MICRON, "C23dgeom": rec["density_geom"],
     }
 
 
@@ -265,10 +265,11 @@ class TaggedContact:
     coordination_j: int
 
 
-def tag_row(rec: dict[str, float], c: TaggedContact, mean_radius: float) -> str:
+def tag_row(rec: dict[str, float], c: TaggedContact) -> str:
     """One row of a _tag file, in dp3D's columns: forces compression negative (N), the
     contact stresses over pi a^2 (MPa), lengths over 2R* (C25 2R*/Rmean, C26 (a/Rmean)^2,
-    as dp3D's own rows are related)."""
+    as dp3D's own rows are related; Rmean the record's mean radius)."""
+    mean_radius = rec["mean_radius"]
     two_rstar = 2.0 * c.rstar
     area = math.pi * c.contact_radius ** 2
     force = -c.normal_force

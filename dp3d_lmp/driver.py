@@ -63,7 +63,7 @@ THERMO = ("step", "time", "dt", "v_dp3d_density", "v_dp3d_density_geom", "v_dp3d
           "v_dp3d_pressure", "c_dp3d_ke", "v_dp3d_ekin_norm", "v_dp3d_z", "v_dp3d_aoR",
           *(ref("c_dp3d_state", STATE_VECTOR, n) for n in ("contacts", "plastic_loading",
                                                           "plastic_unloading", "ksnap")),
-          "atoms", "v_dp3d_ups")
+          "atoms", "v_dp3d_mean_radius", "v_dp3d_radius_deviation", "v_dp3d_ups")
 
 
 # tests only: the MPI rank named here fails (OSError) after the first chunk, as a rank whose
@@ -171,13 +171,8 @@ def record_variables(keywords: tuple[str, ...], extra_names: dict[str, str] | No
 
 
 def packing_constants(tr: Translation) -> dp3d_tables.PackingConstants:
-    """The radii (in microns, dp3D's C30rp(mic)) and counts the dp3D rows need."""
-    um = tr.meta["length_scale_to_m"] * 1.0e6
-    mean = tr.coord.computed_mean_radius() * um
-    deviation = math.sqrt(sum((p.radius * um - mean) ** 2 for p in tr.coord.particles)
-                          / tr.coord.n_particles)
-    return dp3d_tables.PackingConstants(mean, deviation, tr.coord.n_particles,
-                                        _material_one(tr), tr.meta.get("large_dens", False))
+    """What the dp3D rows need besides the record."""
+    return dp3d_tables.PackingConstants(_material_one(tr), tr.meta.get("large_dens", False))
 
 
 def _material_one(tr: Translation) -> bool:
@@ -496,7 +491,6 @@ def write_tags_and_spies(lmp, tr: Translation, out_dir: Path, world, rec: dict[s
     if contacts is None:
         return
     s = tr.meta["length_scale_to_m"]
-    mean_radius = tr.coord.computed_mean_radius() * s
 
     def radius(pid: int) -> float:
         return float(now["radius"][now.row(pid)])
@@ -513,7 +507,7 @@ def write_tags_and_spies(lmp, tr: Translation, out_dir: Path, world, rec: dict[s
             files[name] = ColumnFile(
                 out_dir / name, TAG_COLUMNS, encoding="latin-1",
                 dp3d_lead=(dp3d_tables.dp3d_header(dp3d_tables.TAG),
-                           lambda r: dp3d_tables.tag_row(r, r["tagged"], mean_radius)))
+                           lambda r: dp3d_tables.tag_row(r, r["tagged"])))
         return files[name]
 
     for c in contacts:

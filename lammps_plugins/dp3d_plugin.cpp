@@ -7,6 +7,7 @@
 #include "compute_dp3d_particle_virial.h"
 #include "compute_dp3d_radical_cell.h"
 #include "compute_dp3d_state.h"
+#include "compute_dp3d_solid.h"
 #include "fix_dp3d_box.h"
 #include "fix_dp3d_halt.h"
 #include "fix_dp3d_timestep.h"
@@ -68,6 +69,11 @@ static void *fix_dp3d_local_density_creator(void *lmp, int argc, char **argv)
 static void *compute_dp3d_state_creator(void *lmp, int argc, char **argv)
 {
   return (void *) new ComputeDp3dState((LAMMPS *) lmp, argc, argv);
+}
+
+static void *compute_dp3d_solid_creator(void *lmp, int argc, char **argv)
+{
+  return (void *) new ComputeDp3dSolid((LAMMPS *) lmp, argc, argv);
 }
 
 static void *compute_dp3d_material_stress_creator(void *lmp, int argc, char **argv)
@@ -156,6 +162,11 @@ extern "C" void lammpsplugin_init(void *lmpptr, void *handle, void *regfunc)
   plugin.name = "dp3d/state";
   plugin.info = "contact statistics of pair dp3d: contacts, mean a, max N R";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_dp3d_state_creator;
+  reg(&plugin, lmp);
+
+  plugin.name = "dp3d/solid";
+  plugin.info = "the packing's particles: number, solid volume, mean radius, deviation";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_dp3d_solid_creator;
   reg(&plugin, lmp);
 
   plugin.name = "dp3d/contacts";

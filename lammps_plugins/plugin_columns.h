@@ -23,6 +23,11 @@ enum {
 };
 }
 
+// compute dp3d/solid, global vector
+namespace solid {
+enum { PARTICLES, SOLID_VOLUME, MEAN_RADIUS, RADIUS_DEVIATION, COUNT };
+}
+
 // fix dp3d/object, global vector
 namespace object {
 enum {

@@ -20,8 +20,9 @@ RECORD = {"timestep": 37, "time": 0.2074, "dt": 5.289e-9, "density": 0.349838,
           "sig_xz": 2.0e5, "sig_yz": 0.0, "pressure": 0.7377e6, "epsvdot": -1.0e-3,
           "epsxdot": -1.0e-3, "epsydot": 0.0, "epszdot": 0.0, "kin_energy": 8.665e-6,
           "ekin_norm": 9.914e-4, "z_mean": 4.0, "aoR": 0.03322, "n_contacts": 16,
-          "plastic": 3, "plast_unl": 2}
-K = t.PackingConstants(100.0, 1.5, 8, True)
+          "plastic": 3, "plast_unl": 2, "atoms": 8, "mean_radius": 100.0e-6,
+          "radius_deviation": 1.5e-6}
+K = t.PackingConstants(True)
 
 
 def test_the_columns_are_dp3d_s_in_its_order():
@@ -42,7 +43,8 @@ def test_tstress_values_in_dp3d_units():
     assert v["C10q(Mises)"] == pytest.approx(q, rel=1e-12)
     assert v["C7time(h)"] == pytest.approx(0.2074 / 3600)
     assert v["C24Ddot"] == pytest.approx(0.349838e-3)    # d(rho)/dt = -rho epsvdot
-    assert v["C26kin_mJ"] == pytest.approx(8.665e-3) and v["C30rp(mic)"] == 100.0
+    assert v["C26kin_mJ"] == pytest.approx(8.665e-3)
+    assert v["C30rp(mic)"] == pytest.approx(100.0, rel=1e-15)      # the record's, in microm
     assert v["C31sigxx_0"] == v["C11sigxx"] and "C34sigxx_1" not in v    # no bonds: 0
 
 
@@ -98,7 +100,10 @@ def test_a_run_writes_dp3d_s_columns_then_ours(run_output):
     rows = read_rows(run_output / "tstress")
     head = (run_output / "tstress").read_text().split("\n", 1)[0].split()
     assert head[:39] == list(t.TSTRESS) and head[39:42] == ["timestep", "time", "dt"]
-    mean_um = read_coord(run_output.parent / "gas200").computed_mean_radius() * 1e3   # mm
+    packing = read_coord(run_output.parent / "gas200")
+    mean_um = packing.computed_mean_radius() * 1e3   # mm
+    deviation_um = math.sqrt(sum((p.radius * 1e3 - mean_um) ** 2 for p in packing.particles)
+                             / packing.n_particles)
     for r in rows[1:]:
         assert r["C1rou"] == pytest.approx(r["density"], abs=5e-7)
         assert r["C5istep"] == r["timestep"]
@@ -113,6 +118,9 @@ def test_a_run_writes_dp3d_s_columns_then_ours(run_output):
     zave = read_rows(run_output / "zave")
     assert all(z["C5zaver"] == pytest.approx(z["z_mean"], rel=5e-4, abs=1e-30) for z in zave)
     assert all(z["C18Npart"] == 200 for z in zave)
+    # the radii as compute dp3d/solid measures them, against the coordinate file's
+    assert all(z["C21rp_mic"] == pytest.approx(mean_um, rel=5e-4) for z in zave)
+    assert all(z["C22sigma_rp"] == pytest.approx(deviation_um, rel=5e-4) for z in zave)
     status = read_rows(run_output / "cstatus")
     assert all(s["C5kn1"] == s["C06hertzian"] + s["C24plastic"] + s["C25plast_unl"]
                for s in status)
@@ -182,8 +190,8 @@ def test_tag_rows_relate_their_columns_as_dp3d_s_do():
     rmean = two_rstar / 1.966
     contact = t.TaggedContact(1, 0.2295 * two_rstar, 0.2295 * two_rstar, a, 155.1, 0.52, 0.0,
                               two_rstar / 2, 7, 156)
-    rec = dict(RECORD, density=0.900057, timestep=14301, time=5878.0)
-    row = t.tag_row(rec, contact, rmean).split()
+    rec = dict(RECORD, density=0.900057, timestep=14301, time=5878.0, mean_radius=rmean)
+    row = t.tag_row(rec, contact).split()
     values = dict(zip(t.TAG, row, strict=True))
     assert values["C6cstatus"] == "plastic" and values["C5istep"] == "14301"
     assert values["C8forceN(N)"] == "-0.1551E+03" and values["C9sigN(MPa)"] == "-0.3000E+03"

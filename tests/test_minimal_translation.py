@@ -29,7 +29,8 @@ def test_jamming_scene_without_adhesion_or_friction_is_minimal(tmp_path):
     assert fixes == ["damping/cundall", "dp3d/box", "dp3d/halt", "dp3d/mass_scale",
                      "nve/sphere"]
     computes = sorted(c.split()[3] for c in code if c.startswith("compute "))
-    assert computes == ["dp3d/state", "erotate/sphere", "ke", "pressure"]
+    # (dp3d/solid: the solid volume and radii, measured at neighbor-list builds only)
+    assert computes == ["dp3d/solid", "dp3d/state", "erotate/sphere", "ke", "pressure"]
     # no ghost velocities (only friction reads them), no history, no extra machinery
     words = " ".join(code)
     for absent in ("comm_modify", "dmt", "jkr", "mindlin", "coulomb", "shear", "plastic",

@@ -73,11 +73,11 @@ def test_with_material_1_alone_they_come_from_the_record():
     1, 830 contacts between them and 248 with its two cylinders: z11 4.150, z12 0.620."""
     from dp3d_lmp import dp3d_tables as t
 
-    k = t.PackingConstants(1.0, 0.0, 400, True)
+    k = t.PackingConstants(True)
     rec = {"density": 0.51, "eps_xx": 0.0, "eps_yy": 0.0, "eps_zz": 0.0, "z_mean": 4.77,
            "epsx": 0.0, "epsy": 0.0, "epsz": 0.0,
            "aoR": 0.008, "density_geom": 0.51, "n_contacts": 830, "contacts_401": 200,
-           "contacts_402": 48}
+           "contacts_402": 48, "atoms": 400, "mean_radius": 1e-6, "radius_deviation": 0.0}
     z = t.zave_values(rec, k)
     assert (z["C6z11"], z["C7z12"], z["C8z21"], z["C9z22"]) == pytest.approx(
         (4.15, 0.62, 0.0, 0.0))

@@ -16,7 +16,7 @@ from dp3d_lmp.translators import plugin_columns as schema
 from scenes import sphere_scene
 
 HEADER = Path(__file__).resolve().parents[1] / "lammps_plugins" / "plugin_columns.h"
-TABLES = {"box": schema.BOX_VECTOR, "state": schema.STATE_VECTOR,
+TABLES = {"box": schema.BOX_VECTOR, "state": schema.STATE_VECTOR, "solid": schema.SOLID_VECTOR,
           "object": schema.OBJECT_VECTOR, "contact": schema.CONTACT_COLUMNS,
           "object_contact": schema.OBJECT_CONTACT_COLUMNS}
 

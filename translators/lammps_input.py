@@ -70,7 +70,7 @@ from .packing_checks import (
     check_objects,
     outside_periodic_box,
 )
-from .plugin_columns import BOX_VECTOR, STATE_VECTOR, ref
+from .plugin_columns import BOX_VECTOR, SOLID_VECTOR, STATE_VECTOR, ref
 from .printed_strain import printed_strain_commands
 from .quasi_static import (
     KIN_ENERGY_VARIABLE,
@@ -114,6 +114,11 @@ _SIGMA = {"sigxx": 1, "sigyy": 2, "sigzz": 3, "sigxy": 4, "sigxz": 5, "sigyz": 6
 def _box(name: str) -> str:
     """fix dp3d_box's vector element (plugin_columns.py)."""
     return ref("f_dp3d_box", BOX_VECTOR, name)
+
+
+def _solid(name: str) -> str:
+    """compute dp3d_solid's vector element (plugin_columns.py)."""
+    return ref("c_dp3d_solid", SOLID_VECTOR, name)
 
 
 def _state(name: str) -> str:
@@ -362,7 +367,6 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
         "periodic": list(case.periodic),         # the views' cell (a _coord does not say)
         "mass_scale": numerics.mass_scale,
         "timestep": numerics.timestep,
-        "solid_volume_m3": vsolid,
         "large_dens": large_dens is not None,      # the _histc carries N1
         # tstress columns after dp3D's: eq. (64) per material, the kin_energy multiplier
         "tstress_extra_columns": material_stress_columns(coord)
@@ -597,7 +601,6 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
                           _reference_stress(case, reference), bool(planes),
                           kin_energy_every(numerics.critical_time, numerics.timestep))
     out += loading
-    vsolid = sum(4.0 / 3.0 * math.pi * r ** 3 for r in radii)
     # the length of each axis, and the volume: the box, or what the objects bound
     spheres = [(p.x * scale, p.y * scale, p.z * scale, r) for p, r in zip(coord.particles, radii,
                                                                          strict=True)]
@@ -628,7 +631,12 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         "# Macroscopic measures (dp3D signs: stress tension positive, pressure compression "
         "positive; docs/units.md)",
         *packing.commands,
-        f"variable dp3d_vsolid equal {vsolid:.16e}",
+        "# the particles as LAMMPS holds them now: their solid volume, mean radius and",
+        "# the deviation of their radii, measured at each neighbor-list build (docs/outputs.md)",
+        "compute dp3d_solid all dp3d/solid",
+        f"variable dp3d_vsolid equal {_solid('solid_volume')}",
+        f"variable dp3d_mean_radius equal {_solid('mean_radius')}",
+        f"variable dp3d_radius_deviation equal {_solid('radius_deviation')}",
         f"variable dp3d_volume equal {volume}",
         "variable dp3d_density equal " + ("v_dp3d_vsolid/v_dp3d_volume" if reference is None
                                           else ref_formulas["density"]),
@@ -675,7 +683,7 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         # zaver = (2 particle pairs + contacts with objects) / particles, measured)
         f"variable dp3d_z equal (2.0*{_state('contacts')}"
         + "".join(f"+{object_ref(p.fix_id, 'contacts')}" for p in planes) + ")/atoms",
-        f"variable dp3d_aoR equal {_state('mean_a')}/{r_mean:.16e}",
+        f"variable dp3d_aoR equal {_state('mean_a')}/v_dp3d_mean_radius",
         "# relative density counting each overlap lens once (docs/outputs.md)",
         f"variable dp3d_density_geom equal (v_dp3d_vsolid-{_state('lens_volume')})"
         "/v_dp3d_volume",

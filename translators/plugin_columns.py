@@ -13,6 +13,9 @@ BOX_VECTOR = ("epsxdot", "epsydot", "epszdot", "epsvdot", "strain_x", "strain_y"
 # lens volume, contacts loading and unloading plastically, snapped overlaps (dp3D's ksnap)
 STATE_VECTOR = ("contacts", "mean_a", "max_nr", "lens_volume", "plastic_loading",
                 "plastic_unloading", "ksnap")
+# compute dp3d/solid, global vector: the particles held now, their solid volume, mean radius
+# and the standard deviation of their radii
+SOLID_VECTOR = ("particles", "solid_volume", "mean_radius", "radius_deviation")
 # fix dp3d/object, global vector: the particles' force on it, its R (r: a plane's position,
 # a sphere's or cylinder's radius), its normal stress, its
 # contacts and their normal push, VR, a sphere's centre or a cylinder's axis point, contacts
