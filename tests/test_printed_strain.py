@@ -42,7 +42,7 @@ def diagonal_pair(folder):
 
 def _cylinder(number: int, radius: float, inside: bool = True,
               default_motion: bool = True) -> ObjectFix:
-    return ObjectFix(f"dp3d_obj{number}", number, 2, 1 if inside else -1, "", "cylinder",
+    return ObjectFix(f"dp3d_obj{number}", number, 2, 1 if inside else -1, (), "cylinder",
                      radius, False, default_motion)
 
 

@@ -11,6 +11,8 @@ from __future__ import annotations
 from abc import ABC, abstractmethod
 from dataclasses import dataclass
 
+from .lammps_syntax import rounded
+
 
 @dataclass(frozen=True)
 class Law(ABC):
@@ -31,7 +33,7 @@ class Hertz(Law):
     estar: float
 
     def words(self) -> str:
-        return f"hertz {self.estar:.10e}"
+        return f"hertz {rounded(self.estar)}"
 
 
 @dataclass(frozen=True)
@@ -51,7 +53,7 @@ class Plastic(Law):
     keeps_history = True
 
     def words(self) -> str:
-        return f"plastic {self.sigma_star:.10e} {self.hardening:.10e}"
+        return f"plastic {rounded(self.sigma_star)} {rounded(self.hardening)}"
 
 
 @dataclass(frozen=True)
@@ -68,9 +70,9 @@ class LargeDens(Law):
     keeps_history = True
 
     def words(self) -> str:
-        return (f"large_dens {self.sigma_star:.10e} {self.hardening:.10e} "
-                + " ".join(f"{c:.10e}" for c in self.coefficients)
-                + f" {self.d1:.10e} {self.sigma_n:.10e} {self.slope:g} {self.nu_factor:.10e}")
+        return " ".join(("large_dens", rounded(self.sigma_star), rounded(self.hardening),
+                         *map(rounded, self.coefficients), rounded(self.d1),
+                         rounded(self.sigma_n), f"{self.slope:g}", rounded(self.nu_factor)))
 
 
 @dataclass(frozen=True)
@@ -84,8 +86,8 @@ class Coated(Law):
     keeps_history = True
 
     def words(self) -> str:
-        return (f"coated {self.estar2:.10e} {self.gstar2:.10e} {self.delta_c_i:.10e} "
-                f"{self.delta_c_j:.10e}")
+        return (f"coated {rounded(self.estar2)} {rounded(self.gstar2)} {rounded(self.delta_c_i)} "
+                f"{rounded(self.delta_c_j)}")
 
 
 @dataclass(frozen=True)
@@ -96,7 +98,7 @@ class Adhesion(Law):
     w: float
 
     def words(self) -> str:
-        return f"{'dmt' if self.dmt else 'jkr'} {self.w:.10e}"
+        return f"{'dmt' if self.dmt else 'jkr'} {rounded(self.w)}"
 
 
 @dataclass(frozen=True)
@@ -111,7 +113,7 @@ class Mindlin(Law):
     is_friction = True
 
     def words(self) -> str:
-        return f"{'shear' if self.shear else 'mindlin'} {self.gstar:.10e} {self.mu:.10e}"
+        return f"{'shear' if self.shear else 'mindlin'} {rounded(self.gstar)} {rounded(self.mu)}"
 
 
 @dataclass(frozen=True)
@@ -123,7 +125,7 @@ class Coulomb(Law):
     is_friction = True
 
     def words(self) -> str:
-        return f"coulomb {self.mu:.10e}"
+        return f"coulomb {rounded(self.mu)}"
 
 
 @dataclass(frozen=True)

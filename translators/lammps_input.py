@@ -40,6 +40,7 @@ from .histc import (
     tangential_unit,
 )
 from .input_dp3d import Case
+from .lammps_syntax import compute, equal, exact, fix, pair_coeff, rounded
 from .large_dens import (
     HARTHONG_NAMES,
     VORONOI_GHOST_DIAMETERS,
@@ -334,13 +335,12 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
         displacement = friction in DISPLACEMENT_HISTORY
         pair_rows = [r for r in rows if r.j <= coord.n_particles]
         extra_files["contact_history.si"] = si_history_text(pair_rows, scale, displacement)
-        for k, fix in enumerate(planes):     # contacts with objects restart in their fixes
-            mine = [r for r in rows if r.j == fix.number]
+        for k, obj in enumerate(planes):     # contacts with objects restart in their fixes
+            mine = [r for r in rows if r.j == obj.number]
             if mine:
-                name = f"object_history_{fix.number}.si"
+                name = f"object_history_{obj.number}.si"
                 extra_files[name] = si_object_history_text(mine, scale, displacement)
-                planes[k] = dataclasses.replace(
-                    fix, command=fix.command + f" history_file ${{dp3d_dir}}/{name}")
+                planes[k] = obj.with_keyword("history_file", f"${{dp3d_dir}}/{name}")
         notes.append(f"contact history: {len(rows)} contacts from {histc} (guide 2.5)")
     every = (refresh_steps(rate_max, numerics.largest_timestep)
              if large_dens is not None else 0)
@@ -545,10 +545,10 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         "newton on",
         *(["comm_modify vel yes  # friction reads the velocities of ghost particles"]
           if laws.has_friction else []),
-        *([f"comm_modify cutoff {VORONOI_GHOST_DIAMETERS * 2.0 * max(radii):.10e}  # the "
+        *([f"comm_modify cutoff {rounded(VORONOI_GHOST_DIAMETERS * 2.0 * max(radii))}  # the "
            "Voronoi cells of large_dens need ghosts this far"] if large_dens_every else []),
         "read_data ${dp3d_dir}/case.data",
-        f"neighbor {skin:.10e} bin",
+        f"neighbor {rounded(skin)} bin",
         "neigh_modify delay 0 every 1 check yes",
         "",
         "# Contact laws of guide 2.2: Hertz normal law, eq. (1), with E* of each material",
@@ -579,17 +579,17 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
     for i in range(ntypes):
         for j in range(i, ntypes):
             if (i, j) in laws.pairs:
-                out.append(f"pair_coeff {i + 1} {j + 1} {laws[(i, j)].words()}")
+                out.append(pair_coeff(i + 1, j + 1, laws[(i, j)].words()))
             else:
-                out.append(f"pair_coeff {i + 1} {j + 1} {filler.words()}  "
-                           "# no particle of this material pair")
+                out.append(pair_coeff(i + 1, j + 1, filler.words())
+                           + "  # no particle of this material pair")
     out += [
         "",
         f"# {numerics.how}",
-        f"timestep {numerics.timestep:.10e}",
-        "fix dp3d_integrate all " + ("nve" if no_rotation else "nve/sphere"),
+        f"timestep {rounded(numerics.timestep)}",
+        fix("dp3d_integrate", "nve" if no_rotation else "nve/sphere"),
     ]
-    out += ["compute dp3d_stress all pressure NULL virial"]
+    out += [compute("dp3d_stress", "pressure", ("NULL", "virial"))]
     planes = planes or []
     bounded = bounded_axes(planes)
     walls = bool(bounded)
@@ -610,10 +610,11 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         areas = area_formulas(planes, length, volume)
         out += ["# Objects of the coordinate file (guide 4.3-4.5), through the laws of pair dp3d",
                 "# with the object's material; the area each one's stress divides by",
-                *[f"variable dp3d_area_{p.number} equal {areas[p.fix_id]}" for p in planes
+                *[equal(f"dp3d_area_{p.number}", areas[p.fix_id]) for p in planes
                   if p.fix_id in areas],
-                *[p.command + (f" area dp3d_area_{p.number}" if p.fix_id in areas else "")
-                  + _object_slip(p, plastic_options.get("object_slip", "particle"), laws)
+                *[_object_slip(p.with_keyword("area", f"dp3d_area_{p.number}")
+                               if p.fix_id in areas else p,
+                               plastic_options.get("object_slip", "particle"), laws).command()
                   for p in planes]]
         if plastic_options.get("wall_affine", "no") == "yes":
             wall_affine = wall_affine_commands(planes, case.affine, object_controlled)
@@ -622,7 +623,7 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
                         "3.6 moves them)", *wall_affine]
     if damping:
         out += ["# Cundall local non-viscous damping (docs/references.md section 4)",
-                f"fix dp3d_damping all damping/cundall {damping:.10e} {damping:.10e}"]
+                fix("dp3d_damping", "damping/cundall", (rounded(damping), rounded(damping)))]
     ref_lines, ref_formulas = ([], {}) if reference is None else reference_commands(
         reference, scale, packing, _reference_stress(case, reference))
     out += ref_lines
@@ -633,107 +634,104 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         *packing.commands,
         "# the particles as LAMMPS holds them now: their solid volume, mean radius and",
         "# the deviation of their radii, measured at each neighbor-list build (docs/outputs.md)",
-        "compute dp3d_solid all dp3d/solid",
-        f"variable dp3d_vsolid equal {_solid('solid_volume')}",
-        f"variable dp3d_mean_radius equal {_solid('mean_radius')}",
-        f"variable dp3d_radius_deviation equal {_solid('radius_deviation')}",
-        f"variable dp3d_volume equal {volume}",
-        "variable dp3d_density equal " + ("v_dp3d_vsolid/v_dp3d_volume" if reference is None
-                                          else ref_formulas["density"]),
-        f"variable dp3d_eps_xx equal ln({length[0]}/{start[0]:.16e})",
-        f"variable dp3d_eps_yy equal ln({length[1]}/{start[1]:.16e})",
-        f"variable dp3d_eps_zz equal ln({length[2]}/{start[2]:.16e})",
+        compute("dp3d_solid", "dp3d/solid"),
+        equal("dp3d_vsolid", _solid("solid_volume")),
+        equal("dp3d_mean_radius", _solid("mean_radius")),
+        equal("dp3d_radius_deviation", _solid("radius_deviation")),
+        equal("dp3d_volume", volume),
+        equal("dp3d_density", "v_dp3d_vsolid/v_dp3d_volume" if reference is None
+              else ref_formulas["density"]),
+        *[equal(f"dp3d_eps_{a}{a}", f"ln({length[k]}/{exact(start[k])})")
+          for k, a in enumerate("xyz")],
         *printed_strain_commands(planes, rates, object_controlled, spheres),
-        "variable dp3d_epsvdot equal " + (_box("epsvdot") if loading else "0.0"),
+        equal("dp3d_epsvdot", _box("epsvdot") if loading else "0.0"),
         # the strain rates as applied (tstress's C20epsxdot ...)
-        *[f"variable dp3d_eps{a}dot equal " + (_box(f"eps{a}dot") if loading else "0.0")
-          for a in "xyz"],
+        *[equal(f"dp3d_eps{a}dot", _box(f"eps{a}dot") if loading else "0.0") for a in "xyz"],
     ]
     refs = stress_references(planes) if "stress_ref" in case.flags("general key words") else {}
     for name, k in _SIGMA.items():
         if k - 1 in refs:    # guide 4.5: the stress on the stress_ref object
-            out.append(f"variable dp3d_sig_{name[3:]} equal "
-                       + object_ref(refs[k - 1].fix_id, "stress"))
+            out.append(equal(f"dp3d_sig_{name[3:]}", object_ref(refs[k - 1].fix_id, "stress")))
             continue
         if f"sig_{name[3:]}" in ref_formulas:    # the reference volume's (guide 3.1.27)
-            out.append(f"variable dp3d_sig_{name[3:]} equal {ref_formulas[f'sig_{name[3:]}']}")
+            out.append(equal(f"dp3d_sig_{name[3:]}", ref_formulas[f"sig_{name[3:]}"]))
             continue
         # eq. (63) over the packing's volume (LAMMPS's pressure divides by the box's)
-        out.append(f"variable dp3d_sig_{name[3:]} equal -c_dp3d_stress[{k}]*vol/v_dp3d_volume"
-                   if walls else f"variable dp3d_sig_{name[3:]} equal -c_dp3d_stress[{k}]")
-    out.append("variable dp3d_pressure equal "
-               + ("-(v_dp3d_sig_xx+v_dp3d_sig_yy+v_dp3d_sig_zz)/3.0"
-                  if refs or "sig_xx" in ref_formulas
-                  else "c_dp3d_stress*vol/v_dp3d_volume" if walls else "c_dp3d_stress"))
+        out.append(equal(f"dp3d_sig_{name[3:]}", f"-c_dp3d_stress[{k}]"
+                         + ("*vol/v_dp3d_volume" if walls else "")))
+    out.append(equal("dp3d_pressure", "-(v_dp3d_sig_xx+v_dp3d_sig_yy+v_dp3d_sig_zz)/3.0"
+                     if refs or "sig_xx" in ref_formulas
+                     else "c_dp3d_stress*vol/v_dp3d_volume" if walls else "c_dp3d_stress"))
     if material_stress_columns(coord):
         out += ["# composite: stress partition per material, guide eq. (64); the materials'",
                 "# contributions add up to the stress of eq. (63)",
-                "compute dp3d_matstress all dp3d/material_stress"]
+                compute("dp3d_matstress", "dp3d/material_stress")]
         for col in material_stress_columns(coord):
             comp, mat = col[4:6], int(col.rsplit("_", 1)[1])
             k = 6 * mat + 1 + ["xx", "yy", "zz", "xy", "xz", "yz"].index(comp)   # type mat + 1
-            out.append(f"variable dp3d_{col} equal -c_dp3d_matstress[{k}]"
-                       + ("*vol/v_dp3d_volume" if walls else ""))
+            out.append(equal(f"dp3d_{col}", f"-c_dp3d_matstress[{k}]"
+                             + ("*vol/v_dp3d_volume" if walls else "")))
     out += [
         "# contacts of pair dp3d, tallied only on the steps that use them",
-        "compute dp3d_state all dp3d/state",
-        "compute dp3d_erot all erotate/sphere",
-        "compute dp3d_ke all ke",
+        compute("dp3d_state", "dp3d/state"),
+        compute("dp3d_erot", "erotate/sphere"),
+        compute("dp3d_ke", "ke"),
         # dp3D's zaver: each particle's contacts, those with objects included (its log:
         # zaver = (2 particle pairs + contacts with objects) / particles, measured)
-        f"variable dp3d_z equal (2.0*{_state('contacts')}"
-        + "".join(f"+{object_ref(p.fix_id, 'contacts')}" for p in planes) + ")/atoms",
-        f"variable dp3d_aoR equal {_state('mean_a')}/v_dp3d_mean_radius",
+        equal("dp3d_z", f"(2.0*{_state('contacts')}"
+              + "".join(f"+{object_ref(p.fix_id, 'contacts')}" for p in planes) + ")/atoms"),
+        equal("dp3d_aoR", f"{_state('mean_a')}/v_dp3d_mean_radius"),
         "# relative density counting each overlap lens once (docs/outputs.md)",
-        f"variable dp3d_density_geom equal (v_dp3d_vsolid-{_state('lens_volume')})"
-        "/v_dp3d_volume",
+        equal("dp3d_density_geom", f"(v_dp3d_vsolid-{_state('lens_volume')})/v_dp3d_volume"),
         "# normalised kinetic energy, guide eq. (24): (Ec translation + rotation)/(n max(NR))",
-        f"variable dp3d_ekin_norm equal ternary({_state('max_nr')}>0.0,"
-        f"(c_dp3d_ke+c_dp3d_erot)/(atoms*{_state('max_nr')}),0.0)",
+        equal("dp3d_ekin_norm", f"ternary({_state('max_nr')}>0.0,"
+              f"(c_dp3d_ke+c_dp3d_erot)/(atoms*{_state('max_nr')}),0.0)"),
     ]
     out += ["# the factor on every particle density now (the log's ups(1) and ups(2))",
-            "variable dp3d_ups equal " + ("f_dp3d_mass_scale" if numerics.mass_following
-                                          else f"{numerics.mass_scale:.10e}")]
+            equal("dp3d_ups", "f_dp3d_mass_scale" if numerics.mass_following
+                  else rounded(numerics.mass_scale))]
     if numerics.mass_following:
         mf = numerics.mass_following
         out += ["# the mass upscaling follows the mean pressure (docs/numerics.md): s = max(s_min, "
                 "s_per_pascal max(p, p_floor)),",
                 "# the time step and the adaptive step's cap with its square root (defined before "
                 "the adaptive step: it changes the masses before that one reads them)",
-                f"fix dp3d_mass_scale all dp3d/mass_scale {mf.every} v_dp3d_pressure "
-                f"{mf.s_per_pascal:.10e} {mf.p_floor:.10e} {mf.s_min:.10e} "
-                f"{numerics.mass_scale:.10e} {mf.change_limit:g}"]
+                fix("dp3d_mass_scale", "dp3d/mass_scale",
+                    (str(mf.every), "v_dp3d_pressure",
+                     *map(rounded, (mf.s_per_pascal, mf.p_floor, mf.s_min, numerics.mass_scale)),
+                     f"{mf.change_limit:g}"))]
     if numerics.adaptive:
         step = numerics.adaptive
         out += ["# dp3D's adaptive time step (docs/numerics.md): dt = 4 pi safe_dt sqrt(m/(2 E* "
                 "a)),",
                 "# m the mean particle mass, a the mean contact radius, E* the largest",
-                f"fix dp3d_timestep all dp3d/timestep {step.every} {step.safe_dt:.10e} "
-                f"{max(estar.values()):.10e} {step.dt_max:.10e} dp3d_state"]
+                fix("dp3d_timestep", "dp3d/timestep",
+                    (str(step.every), *map(rounded, (step.safe_dt, max(estar.values()),
+                                                     step.dt_max)), "dp3d_state"))]
     if kin_energy_target(case):
         out += ["# what the kin_energy control of fix dp3d/box reads: eq. (24), -1 before any "
                 "contact",
-                f"variable {KIN_ENERGY_VARIABLE} equal ternary({_state('max_nr')}>0.0,"
-                "v_dp3d_ekin_norm,-1.0)"]
+                equal(KIN_ENERGY_VARIABLE,
+                      f"ternary({_state('max_nr')}>0.0,v_dp3d_ekin_norm,-1.0)")]
     if rate_control(case):
         out += ["# tstress column rate_factor: the multiplier of the loading rates",
-                f"variable dp3d_rate_factor equal {_box('rate_factor')}"]
+                equal("dp3d_rate_factor", _box("rate_factor"))]
     conds = []
     for c in case.termination:
         if c.name == "fracture":   # a maximum was reached, and the stress fell below f of it
             top, now = _box("sigma_abs_max"), _box("sigma_abs")
-            conds.append(f"(({top} > 0.0) && ({now} <= {c.value:.10e}*{top}))")
+            conds.append(f"(({top} > 0.0) && ({now} <= {rounded(c.value)}*{top}))")
             continue
         var = {"density": "v_dp3d_density", "epsilon": "v_dp3d_epsmax",
                "pressure": "v_dp3d_pressure", "time": "time", "timestep": "step",
                "sigxx": "v_dp3d_sig_xx", "sigyy": "v_dp3d_sig_yy", "sigzz": "v_dp3d_sig_zz",
                "epsvdot": "abs(v_dp3d_epsvdot)", "aoR": "v_dp3d_aoR"}[c.name]
-        conds.append(f"({var} {c.op} {c.value:.10e})")
+        conds.append(f"({var} {c.op} {rounded(c.value)})")
     out += [
         "",
         "# Simulation termination (input_dp3D '# simulation termination:')",
-        f'variable dp3d_stop equal "{" || ".join(conds)}"',
-        "fix dp3d_halt all dp3d/halt v_dp3d_stop",
+        equal("dp3d_stop", f'"{" || ".join(conds)}"'),
+        fix("dp3d_halt", "dp3d/halt", ("v_dp3d_stop",)),
         "",
     ]
     return "\n".join(out)
@@ -786,9 +784,9 @@ def box_loading(case: Case, rates: tuple[float, float, float],
             if rates[k] == 0.0:
                 raise Dp3dInputError(f"sig{a}{a}= needs eps{a}dot= to set the strain rate of "
                                      "its controller (guide 6)", case.path, line)
-            args.append(f"{a} stress {sig[a]:.10e} {rates[k]:.10e} {abs(sig[a]):.10e}")
+            args += [a, "stress", *map(rounded, (sig[a], rates[k], abs(sig[a])))]
         elif rates[k] != 0.0 and pressure is None:
-            args.append(f"{a} rate {rates[k]:.10e}")
+            args += [a, "rate", rounded(rates[k])]
     if pressure is not None:
         if pressure <= 0.0:
             raise Dp3dInputError(f"pressure={pressure}: expected a positive pressure (Pa)",
@@ -797,7 +795,7 @@ def box_loading(case: Case, rates: tuple[float, float, float],
         if r0 == 0.0:
             raise Dp3dInputError("pressure= needs strain rates epsxdot= ... to set the rate of "
                                  "its controller (guide 6)", case.path, line)
-        args.append(f"pressure {pressure:.10e} {r0:.10e}")
+        args += ["pressure", rounded(pressure), rounded(r0)]
     fracture = [c for c in case.termination if c.name == "fracture"]
     if fracture and len(case.termination) == 1:
         raise Dp3dInputError("fracture= must be combined with another termination criterion "
@@ -816,7 +814,7 @@ def box_loading(case: Case, rates: tuple[float, float, float],
     vel = "constant" if "constant_velocity" in case.flags("general key words") else "current"
     control = pressure is not None or any(v is not None for v in sig.values())
     gain, pid_args = controller_gains(case, max(abs(r) for r in rates) or 1.0)
-    extra = f" gain {gain:.10e}" if control else ""
+    extra = f" gain {rounded(gain)}" if control else ""
     if fracture:     # the stress of the most strained axis (guide 2.9)
         axis = "xyz"[max(range(3), key=lambda k: abs(rates[k]))]
         extra += f" fracture_axis {axis}"
@@ -830,7 +828,7 @@ def box_loading(case: Case, rates: tuple[float, float, float],
         "# box loading (guide 6): strain rates per axis, stress or pressure control; "
         f"velocity {vel}:",
         "#   current: v = l epsdot (L = L0 exp(epsdot t)); constant: v = l0 epsdot",
-        f"fix dp3d_box all dp3d/box {' '.join(args)} affine {aff} velocity {vel}{extra}",
+        fix("dp3d_box", "dp3d/box", (*args, "affine", aff, "velocity", vel + extra)),
     ]
 
 
@@ -850,11 +848,12 @@ def _slip_style(laws: ContactModel, slip: str) -> str:
     return " slip whole" if slip == "whole" and laws.has_friction else ""
 
 
-def _object_slip(o: ObjectFix, slip: str, laws: ContactModel) -> str:
-    """fix dp3d/object's slip words (--object-slip): affine leaves the particle's own
-    velocity out of its slip against every object, affine-planes against the planes."""
+def _object_slip(o: ObjectFix, slip: str, laws: ContactModel) -> ObjectFix:
+    """The object with fix dp3d/object's slip words (--object-slip): affine leaves the
+    particle's own velocity out of its slip against every object, affine-planes against the
+    planes."""
     affine = slip == "affine" or (slip == "affine-planes" and o.kind == ObjectKind.PLANE)
-    return " slip affine" if affine and laws.has_friction else ""
+    return o.with_keyword("slip", "affine") if affine and laws.has_friction else o
 
 
 def _reference_stress(case: Case, reference: ReferenceVolume | None) -> bool:

@@ -30,6 +30,7 @@ from .coordfile import CoordFile, ObjectKind
 from .errors import Dp3dInputError, NotSupportedYet
 from .fortran import read_dp3d_text
 from .input_dp3d import Case
+from .lammps_syntax import compute, fix, rounded
 from .objects import axis_of, cylinder_holds_particles
 
 HARTHONG_FILE = "harthong_coefficients"
@@ -244,7 +245,8 @@ def local_density_commands(every: int, cutoff: float, container: str) -> list[st
         "# <coordinate file>_voronoi_dens (eq. 18). The cells are bounded by the objects where",
         "# they are now (voro++'s walls, as dp3D 3.6), the box only where no object bounds;",
         "# fix dp3d/local_density owns the per-particle densities d_dp3d_rho d_dp3d_rho0",
-        f"compute dp3d_voronoi all dp3d/radical_cell cutoff {cutoff:.10e} {container}",
-        f"fix dp3d_local_density all dp3d/local_density dp3d_voronoi every {every} "
-        "density0_file ${dp3d_dir}/initial_density.si",
+        compute("dp3d_voronoi", "dp3d/radical_cell", ("cutoff", rounded(cutoff), container)),
+        fix("dp3d_local_density", "dp3d/local_density",
+            ("dp3d_voronoi", "every", str(every), "density0_file",
+             "${dp3d_dir}/initial_density.si")),
     ]

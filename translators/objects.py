@@ -13,6 +13,7 @@ R(+n) + R(-n), for the relative density and the stresses (docs/outputs.md).
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -20,6 +21,7 @@ from dataclasses import dataclass
 from .coordfile import CoordFile, CoordObject, ObjectKind
 from .errors import Dp3dInputError, NotSupportedYet
 from .input_dp3d import Case
+from .lammps_syntax import equal, exact, fix, per_atom, reduce, rounded
 from .plugin_columns import OBJECT_VECTOR, ref
 
 CENTRE = ("centre_x", "centre_y", "centre_z")
@@ -39,12 +41,20 @@ class ObjectFix:
     axis: int              # the box axis of a plane's normal or a cylinder's axis; -1: none
     sign: int              # plane: +1 normal +axis (upper wall), -1 lower wall; cylinder:
                            # +1 particles inside, -1 outside; sphere: 0
-    command: str
+    args: tuple[str, ...]  # fix dp3d/object's arguments: kind, geometry, material, motion
     kind: ObjectKind = ObjectKind.PLANE
     size0: float = 0.0     # R of a plane, radius of a sphere or cylinder, at the start (m)
     stress_ref: bool = False       # '. stress_ref': its stress is the axis's reference
     default_motion: bool = True    # R follows its axis's strain rate (no motion line)
     point: tuple[float, float, float] = (0.0, 0.0, 0.0)   # a cylinder's axis point (m)
+    keywords: tuple[str, ...] = ()   # its optional keywords, each with its values
+
+    def with_keyword(self, *words: str) -> ObjectFix:
+        """The fix with one more optional keyword (follow, control, history_file, ...)."""
+        return dataclasses.replace(self, keywords=(*self.keywords, " ".join(words)))
+
+    def command(self) -> str:
+        return fix(self.fix_id, "dp3d/object", (*self.args, *self.keywords))
 
 
 @dataclass(frozen=True)
@@ -121,13 +131,21 @@ def plane_fixes(case: Case, coord: CoordFile, scale: float,
         vx, vy, vz, vr = (0.0, 0.0, 0.0, 0.0) if follow else _plane_rates(o, axis, rates,
                                                                           name, where)
         r = o.params[3] * scale
-        fid = f"dp3d_obj{number}"
-        cmd = (f"fix {fid} all dp3d/object plane {o.params[0]:.1f} {o.params[1]:.1f} "
-               f"{o.params[2]:.1f} {r:.16e} {o.material + 1} rate {vx:.10e} {vy:.10e} "
-               f"{vz:.10e} {vr:.10e}{follow}")
-        out.append(ObjectFix(fid, number, axis, sign, cmd, ObjectKind.PLANE, r, o.stress_ref,
-                             not o.motions and not follow))
+        args = ("plane", *_direction(o), exact(r), str(o.material + 1), "rate",
+                *map(rounded, (vx, vy, vz, vr)))
+        out.append(ObjectFix(f"dp3d_obj{number}", number, axis, sign, args, ObjectKind.PLANE,
+                             r, o.stress_ref, not o.motions and not follow,
+                             keywords=_keywords(follow)))
     return out
+
+
+def _direction(o: CoordObject) -> tuple[str, ...]:
+    """A plane's normal or a cylinder's axis, x, y or z (checked by axis_of)."""
+    return tuple(f"{v:.1f}" for v in o.params[:3])
+
+
+def _keywords(follow: str) -> tuple[str, ...]:
+    return (follow,) if follow else ()
 
 
 def _plane_rates(o: CoordObject, axis: int, rates: tuple[float, float, float], name: str,
@@ -157,7 +175,7 @@ def _motion(o: CoordObject, name: str, where: str, allowed: tuple[str, ...]
 
 def _follow_master(case: Case, coord: CoordFile, o: CoordObject, name: str, where: str,
                    scale: float, rates: tuple[float, float, float]) -> str:
-    """' follow VX VY VZ WX WY WZ' of a slave (eq. 69): it moves at its master's velocity
+    """'follow VX VY VZ WX WY WZ' of a slave (eq. 69): it moves at its master's velocity
     V exp(W t), per component. A master sphere translates at its irate rates (eq. 68):
     V = rates x centre, W = rates; a master plane along its normal at its VR (eq. 66) and
     across it at (VX, VY, VZ) R (eq. 67): V = R (VR n + (VX, VY, VZ)), W = VR; a cylinder
@@ -185,13 +203,12 @@ def _follow_master(case: Case, coord: CoordFile, o: CoordObject, name: str, wher
         w = (vr, vr, vr)
     elif any(m.kind == "irota" for m in master.motions):
         return _orbit_master(master, o, name, where, scale)
-    return " follow " + " ".join(f"{x:.16e}" for x in v) + " " + " ".join(
-        f"{x:.10e}" for x in w)
+    return " ".join(("follow", *map(exact, v), *map(rounded, w)))
 
 
 def _orbit_master(master: CoordObject, o: CoordObject, name: str, where: str,
                   scale: float) -> str:
-    """' orbit PX PY PZ WX WY WZ' of a slave of a spinning cylinder (eqs. 69-70): it turns
+    """'orbit PX PY PZ WX WY WZ' of a slave of a spinning cylinder (eqs. 69-70): it turns
     rigidly with the cylinder about its axis. A plane must be normal to the axis and a
     cylinder parallel to it (both keep their shape as they turn)."""
     spin = _motion(master, name, where, ("irate", "irota"))["irota"][:3]
@@ -206,19 +223,17 @@ def _orbit_master(master: CoordObject, o: CoordObject, name: str, where: str,
                                   f"{tuple(spin)} (it would turn out of the x, y, z axes)",
                                   where)
     p0 = tuple(x * scale for x in (master.axis_point or (0.0, 0.0, 0.0)))
-    return " orbit " + " ".join(f"{x:.16e}" for x in p0) + " " + " ".join(
-        f"{x:.10e}" for x in spin)
+    return " ".join(("orbit", *map(exact, p0), *map(rounded, spin)))
 
 
 def _sphere(o: CoordObject, number: int, name: str, where: str, scale: float,
             follow: str = "") -> ObjectFix:
     vx, vy, vz, vr = _motion(o, name, where, ("irate",)).get("irate", (0.0, 0.0, 0.0, 0.0))
     c = [v * scale for v in o.params[:3]]
-    fid = f"dp3d_obj{number}"
-    cmd = (f"fix {fid} all dp3d/object sphere {c[0]:.16e} {c[1]:.16e} {c[2]:.16e} "
-           f"{o.params[3] * scale:.16e} {o.material + 1} rate {vx:.10e} {vy:.10e} {vz:.10e} "
-           f"{vr:.10e}{follow}")
-    return ObjectFix(fid, number, -1, 0, cmd, ObjectKind.SPHERE, o.params[3] * scale)
+    args = ("sphere", *map(exact, c), exact(o.params[3] * scale), str(o.material + 1), "rate",
+            *map(rounded, (vx, vy, vz, vr)))
+    return ObjectFix(f"dp3d_obj{number}", number, -1, 0, args, ObjectKind.SPHERE,
+                     o.params[3] * scale, keywords=_keywords(follow))
 
 
 def _cylinder(case: Case, coord: CoordFile, o: CoordObject, number: int, name: str,
@@ -248,19 +263,18 @@ def _cylinder(case: Case, coord: CoordFile, o: CoordObject, number: int, name: s
                               f"{AXES[others[0]]} and {AXES[others[1]]} differ, so the radius "
                               "has no single rate; give it an irate line", where)
     spin = motion.get("irota", (0.0, 0.0, 0.0, 0.0))[:3]
-    fid = f"dp3d_obj{number}"
-    cmd = (f"fix {fid} all dp3d/object cylinder {o.params[0]:.1f} {o.params[1]:.1f} "
-           f"{o.params[2]:.1f} {o.params[3] * scale:.16e} {p0[0] * scale:.16e} "
-           f"{p0[1] * scale:.16e} {p0[2] * scale:.16e} {o.material + 1} "
-           f"{'inside' if inside >= 0 else 'outside'} rate 0 0 0 {vr:.10e} "
-           f"spin {spin[0]:.10e} {spin[1]:.10e} {spin[2]:.10e}{follow}")
+    args = ("cylinder", *_direction(o), exact(o.params[3] * scale),
+            *(exact(x * scale) for x in p0), str(o.material + 1),
+            "inside" if inside >= 0 else "outside", "rate", "0", "0", "0", rounded(vr),
+            "spin", *map(rounded, spin))
     if o.stress_ref and inside < 0:
         raise Dp3dInputError(f"{name}: '. stress_ref' on a cylinder the particles surround: "
                              "its radial stress is that of the cylinder holding them "
                              "(guide 4.5)", where)
-    return ObjectFix(fid, number, axis, 1 if inside >= 0 else -1, cmd, ObjectKind.CYLINDER,
-                     o.params[3] * scale, o.stress_ref, "irate" not in motion and not follow,
-                     (p0[0] * scale, p0[1] * scale, p0[2] * scale))
+    return ObjectFix(f"dp3d_obj{number}", number, axis, 1 if inside >= 0 else -1, args,
+                     ObjectKind.CYLINDER, o.params[3] * scale, o.stress_ref,
+                     "irate" not in motion and not follow,
+                     (p0[0] * scale, p0[1] * scale, p0[2] * scale), _keywords(follow))
 
 
 def walled_lengths(planes: list[ObjectFix]) -> dict[int, str]:
@@ -322,11 +336,11 @@ def packing_frame(objects: list[ObjectFix], box: list[float],
         a, b = (k for k in range(3) if k != c.axis)
         radial = f"dp3d_radial_extent{c.number}"
         axis = [f"{radial}_{AXES[k]}" for k in (a, b)]
-        commands = [*(f"variable {v} equal {object_ref(c.fix_id, CENTRE[k])}"
+        commands = [*(equal(v, object_ref(c.fix_id, CENTRE[k]))
                       for v, k in zip(axis, (a, b), strict=True)),
-                    f"variable {radial} atom sqrt(({AXES[a]}-v_{axis[0]})^2+"
-                    f"({AXES[b]}-v_{axis[1]})^2)+radius",
-                    f"compute {radial} all reduce max v_{radial}"]
+                    per_atom(radial, f"sqrt(({AXES[a]}-v_{axis[0]})^2+"
+                                     f"({AXES[b]}-v_{axis[1]})^2)+radius"),
+                    reduce(radial, "max", [f"v_{radial}"])]
         size = object_ref(c.fix_id, "r")
         radius = f"ternary({size}<c_{radial},{size},c_{radial})"
         extent0 = max((math.hypot(s[a] - c.point[a], s[b] - c.point[b]) + s[3]
@@ -361,8 +375,8 @@ def wall_affine_commands(planes: list[ObjectFix], affine: tuple[bool, bool, bool
         down = next(p for p in walls if p.sign < 0)
         if not (up.default_motion and down.default_motion):
             continue
-        out.append(f"fix dp3d_wall_affine_{AXES[axis]} all dp3d/wall_affine {up.fix_id} "
-                   f"{down.fix_id} {AXES[axis]}")
+        out.append(fix(f"dp3d_wall_affine_{AXES[axis]}", "dp3d/wall_affine",
+                       (up.fix_id, down.fix_id, AXES[axis])))
     return out
 
 

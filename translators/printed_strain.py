@@ -20,6 +20,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 from .coordfile import ObjectKind
+from .lammps_syntax import equal, exact, per_atom, reduce
 from .objects import AXES, ObjectFix, holder_cylinders, object_ref
 
 
@@ -44,26 +45,25 @@ def printed_strain_commands(objects: Sequence[ObjectFix], rates: Sequence[float]
     out = ["# the strains dp3D 3.6 prints and stops on (translators/printed_strain.py)"]
     if extent:
         out.append("# across a fixed cylinder: the particles' extent max(x+R)-min(x-R)")
-        out += [f"variable dp3d_{s}_{AXES[k]} atom {AXES[k]}{op}radius"
+        out += [per_atom(f"dp3d_{s}_{AXES[k]}", f"{AXES[k]}{op}radius")
                 for k in extent for s, op in (("hi", "+"), ("lo", "-"))]
-        out += [f"compute dp3d_extent_{s} all reduce {m} "
-                + " ".join(f"v_dp3d_{s}_{AXES[k]}" for k in extent)
+        out += [reduce(f"dp3d_extent_{s}", m, [f"v_dp3d_{s}_{AXES[k]}" for k in extent])
                 for s, m in (("hi", "max"), ("lo", "min"))]
     for k in range(3):
         a = AXES[k]
         if k in extent:
             n = extent.index(k) + 1
             start = max(s[k] + s[3] for s in spheres) - min(s[k] - s[3] for s in spheres)
-            formula = f"ln((c_dp3d_extent_hi[{n}]-c_dp3d_extent_lo[{n}])/{start:.16e})"
+            formula = f"ln((c_dp3d_extent_hi[{n}]-c_dp3d_extent_lo[{n}])/{exact(start)})"
         elif k in across:
             c = across[k]
-            formula = f"ln({object_ref(c.fix_id, 'r')}/{c.size0:.16e})"
+            formula = f"ln({object_ref(c.fix_id, 'r')}/{exact(c.size0)})"
         else:
             along = sum(1 for o in objects if o.kind == ObjectKind.CYLINDER and o.axis == k)
             formula = (f"{1 + along}*" if along else "") + f"v_dp3d_eps_{a}{a}"
-        out.append(f"variable dp3d_eps{a} equal {formula}")
-    out += ["variable dp3d_epsmax_xy equal ternary(abs(v_dp3d_epsx)>abs(v_dp3d_epsy),"
-            "abs(v_dp3d_epsx),abs(v_dp3d_epsy))",
-            "variable dp3d_epsmax equal ternary(v_dp3d_epsmax_xy>abs(v_dp3d_epsz),"
-            "v_dp3d_epsmax_xy,abs(v_dp3d_epsz))"]
+        out.append(equal(f"dp3d_eps{a}", formula))
+    out += [equal("dp3d_epsmax_xy", "ternary(abs(v_dp3d_epsx)>abs(v_dp3d_epsy),"
+                                    "abs(v_dp3d_epsx),abs(v_dp3d_epsy))"),
+            equal("dp3d_epsmax", "ternary(v_dp3d_epsmax_xy>abs(v_dp3d_epsz),"
+                                 "v_dp3d_epsmax_xy,abs(v_dp3d_epsz))")]
     return out

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from .errors import Dp3dInputError, NotSupportedYet
 from .input_dp3d import Case
+from .lammps_syntax import rounded
 
 CONTROL = "control of strain-rates for quasi-static conditions"
 
@@ -85,8 +86,8 @@ def rate_control_args(case: Case, has_objects: bool, every: int) -> str:
                               "file (guide 4.3): their prescribed motion does not follow the "
                               "rate multiplier yet", case.path, _line(case, name))
     if name == "epsilon":
-        return f" strain_limit {value:.10e} {ctrl:.10e}"
-    return (f" kin_energy {value:.10e} {ctrl:.10e} {every} {KIN_ENERGY_EXPONENT} "
+        return f" strain_limit {rounded(value)} {rounded(ctrl)}"
+    return (f" kin_energy {rounded(value)} {rounded(ctrl)} {every} {KIN_ENERGY_EXPONENT} "
             f"{KIN_ENERGY_VARIABLE}")
 
 

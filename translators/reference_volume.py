@@ -28,6 +28,7 @@ from pathlib import Path
 from .coordfile import CoordFile
 from .errors import Dp3dInputError
 from .fortran import read_dp3d_text
+from .lammps_syntax import compute, equal, exact, per_atom, reduce, region
 from .objects import Packing
 
 AXES = "xyz"
@@ -109,36 +110,37 @@ def reference_commands(ref: ReferenceVolume, scale: float, frame: Packing, stres
     mid0, len0 = frame.mid0, frame.len0
 
     def affine(k: int, x0: float) -> str:      # a point that moves with the packing
-        return (f"{frame.mids[k]}+({x0 * scale - mid0[k]:.16e})*{frame.lengths[k]}/"
-                f"{len0[k]:.16e}")
+        return (f"{frame.mids[k]}+({exact(x0 * scale - mid0[k])})*{frame.lengths[k]}/"
+                f"{exact(len0[k])}")
 
     out = ["# reference volume of guide 3.1.27-28 (" + Path(ref.path).name + "), deforming with "
            "the box: the density", "# (and the stress) of the particles whose centre is inside"]
     if ref.kind == "sphere":
         for k in range(3):
-            out.append(f"variable dp3d_ref_c{AXES[k]} equal {affine(k, ref.values[k])}")
-        out += [f"variable dp3d_ref_r equal {ref.values[3] * scale:.16e}*(({frame.volume})/"
-                f"{frame.vol0:.16e})^(1.0/3.0)",
-                "variable dp3d_ref_volume equal 4.0/3.0*PI*v_dp3d_ref_r^3",
-                "region dp3d_ref sphere v_dp3d_ref_cx v_dp3d_ref_cy v_dp3d_ref_cz v_dp3d_ref_r"]
+            out.append(equal(f"dp3d_ref_c{AXES[k]}", affine(k, ref.values[k])))
+        out += [equal("dp3d_ref_r", f"{exact(ref.values[3] * scale)}*(({frame.volume})/"
+                                    f"{exact(frame.vol0)})^(1.0/3.0)"),
+                equal("dp3d_ref_volume", "4.0/3.0*PI*v_dp3d_ref_r^3"),
+                region("dp3d_ref", "sphere", ("v_dp3d_ref_cx", "v_dp3d_ref_cy",
+                                              "v_dp3d_ref_cz", "v_dp3d_ref_r"))]
     else:
         a, b = ref.values[:3], ref.values[3:6]
         bounds = []
         for k in range(3):
             x1, x2 = sorted((a[k], b[k]))
-            out.append(f"variable dp3d_ref_{AXES[k]}1 equal {affine(k, x1)}")
-            out.append(f"variable dp3d_ref_{AXES[k]}2 equal {affine(k, x2)}")
+            out.append(equal(f"dp3d_ref_{AXES[k]}1", affine(k, x1)))
+            out.append(equal(f"dp3d_ref_{AXES[k]}2", affine(k, x2)))
             bounds += [f"v_dp3d_ref_{AXES[k]}1", f"v_dp3d_ref_{AXES[k]}2"]
-        out += ["variable dp3d_ref_volume equal (v_dp3d_ref_x2-v_dp3d_ref_x1)*"
-                "(v_dp3d_ref_y2-v_dp3d_ref_y1)*(v_dp3d_ref_z2-v_dp3d_ref_z1)",
-                "region dp3d_ref block " + " ".join(bounds) + " units box"]
-    out += ["variable dp3d_pvol atom 4.0/3.0*PI*radius^3",
-            "compute dp3d_ref_solid all reduce/region dp3d_ref sum v_dp3d_pvol"]
+        out += [equal("dp3d_ref_volume", "(v_dp3d_ref_x2-v_dp3d_ref_x1)*"
+                                         "(v_dp3d_ref_y2-v_dp3d_ref_y1)*(v_dp3d_ref_z2-v_dp3d_ref_z1)"),
+                region("dp3d_ref", "block", (*bounds, "units", "box"))]
+    out += [per_atom("dp3d_pvol", "4.0/3.0*PI*radius^3"),
+            reduce("dp3d_ref_solid", "sum", ["v_dp3d_pvol"], region="dp3d_ref")]
     formulas = {"density": "c_dp3d_ref_solid/v_dp3d_ref_volume"}
     if stress:
-        out += ["compute dp3d_pvirial all dp3d/particle_virial",
-                "compute dp3d_ref_w all reduce/region dp3d_ref sum "
-                + " ".join(f"c_dp3d_pvirial[{k}]" for k in range(1, 7))]
+        out += [compute("dp3d_pvirial", "dp3d/particle_virial"),
+                reduce("dp3d_ref_w", "sum", [f"c_dp3d_pvirial[{k}]" for k in range(1, 7)],
+                       region="dp3d_ref")]
         for k, c in enumerate(("xx", "yy", "zz", "xy", "xz", "yz"), start=1):
             formulas[f"sig_{c}"] = f"-c_dp3d_ref_w[{k}]/v_dp3d_ref_volume"
     return out, formulas

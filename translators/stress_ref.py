@@ -12,11 +12,10 @@ controlled plane moves with it.
 
 from __future__ import annotations
 
-import dataclasses
-
 from .coordfile import CoordFile, ObjectKind
 from .errors import Dp3dInputError, NotSupportedYet
 from .input_dp3d import Case
+from .lammps_syntax import rounded
 from .objects import AXES, ObjectFix, stress_references
 from .reference_volume import reference_path
 
@@ -38,7 +37,7 @@ def controller_gains(case: Case, r0: float) -> tuple[float, str]:
         return gain, ""
     ki = PID_STANDARD_GAINS[1] * case.value("numerical parameters", "I_fact")
     kd = PID_STANDARD_GAINS[2] * case.value("numerical parameters", "D_fact")
-    return gain, f" pid {ki:.10e} {kd:.10e} {PID_STRAIN_SCALE / r0:.10e}"
+    return gain, " " + " ".join(("pid", rounded(ki), rounded(kd), rounded(PID_STRAIN_SCALE / r0)))
 
 
 def check_stress_ref(case: Case, coord: CoordFile) -> None:
@@ -71,7 +70,7 @@ def object_stress_control(case: Case, objects: list[ObjectFix], rates: tuple[flo
     if pressure is not None and refs:
         raise NotSupportedYet("not supported yet: pressure= with stress_ref objects; give "
                               "sigxx= ... for the axes they load (guide 4.5)", case.path, line)
-    commands = {o.fix_id: o.command for o in objects}
+    fixes = {o.fix_id: o for o in objects}
     controlled: set[int] = set()
     for ref in {o.fix_id: o for o in refs.values()}.values():
         axes = [k for k, o in refs.items() if o is ref and sig[k] is not None]
@@ -95,11 +94,12 @@ def object_stress_control(case: Case, objects: list[ObjectFix], rates: tuple[flo
                                  "irate line on it, to set the rate of its controller "
                                  "(guide 4.5, 6)", case.path, line)
         gain, pid = controller_gains(case, r0)
-        commands[ref.fix_id] += f" control {target:.10e} {abs(target):.10e} {gain:.10e}{pid}"
+        fixes[ref.fix_id] = fixes[ref.fix_id].with_keyword(
+            "control", rounded(target), rounded(abs(target)), rounded(gain), *pid.split())
         controlled.update(axes)
         if ref.kind == ObjectKind.PLANE:
             for o in objects:      # the opposite plane moves with the controlled one
                 if (o.kind == ObjectKind.PLANE and o.axis == ref.axis and o is not ref
                         and o.default_motion):
-                    commands[o.fix_id] += f" scale_with {ref.fix_id}"
-    return [dataclasses.replace(o, command=commands[o.fix_id]) for o in objects], controlled
+                    fixes[o.fix_id] = fixes[o.fix_id].with_keyword("scale_with", ref.fix_id)
+    return [fixes[o.fix_id] for o in objects], controlled
