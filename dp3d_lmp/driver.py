@@ -495,8 +495,7 @@ def write_tags_and_spies(lmp, tr: Translation, out_dir: Path, world, rec: dict[s
     def radius(pid: int) -> float:
         return float(now["radius"][now.row(pid)])
     # the tangential history is Mindlin's displacement for these laws (else a force)
-    displacement = (tr.case.flags("friction model") or ("Hertz_Mindlin",))[-1] \
-        in DISPLACEMENT_HISTORY
+    displacement = tr.case.choice("friction model") in DISPLACEMENT_HISTORY
     if tagged:
         z = np.bincount(contacts[:, :2].astype(int).ravel(),
                         minlength=int(now.ids.max(initial=0)) + 1)
@@ -586,7 +585,7 @@ def write_histc(lmp, tr: Translation, out_dir: Path, n_coord: int, world,
         return None
     boxlo, boxhi, *_ = lmp.extract_box()
     s = tr.meta["length_scale_to_m"]
-    friction = (tr.case.flags("friction model") or ("Hertz_Mindlin",))[-1]
+    friction = tr.case.choice("friction model")
     h_unit = s if friction in DISPLACEMENT_HISTORY else 1.0
     large_dens = tr.meta.get("large_dens", False)
     words = LARGE_DENS_STATUSES if large_dens else CONTACT_STATUSES

@@ -201,6 +201,29 @@ def test_a_value_not_given_takes_the_keyword_tables_default():
     assert c.value("loading conditions", "pressure") == 2.0e4        # given: the file's
 
 
+def test_materials_and_models_not_given_take_the_tables_defaults_too():
+    """material_value and choice read the keyword table as value does: a material without
+    ro(i)= has the table's ro, a case without '# adhesion model:' the table's JKR; what the
+    file gives wins."""
+    from dp3d_lmp.translators.keywords import BY_KEY
+
+    c = ex("closedie_compact")
+    ro = {k.name: k.default for k in BY_KEY["density"].keywords}["ro"]
+    assert 7 not in c.material_values("density", "ro")
+    assert c.material_value("density", "ro", 7) == ro
+    given = c.material_values("elastic parameters", "E")
+    m = next(iter(given))
+    assert c.material_value("elastic parameters", "E", m) == given[m]
+    text = (EXAMPLES / "closedie_compact" / "input_dp3D").read_text()
+    block = "# adhesion model:\n# DMT JKR\nJKR\n"
+    assert block in text
+    bare = parse_input_text(text.replace(block, ""))
+    assert not bare.flags("adhesion model")
+    assert bare.choice("adhesion model") == BY_KEY["adhesion model"].default_flag == "JKR"
+    dmt = parse_input_text(text.replace(block, block.replace("\nJKR\n", "\nDMT\n")))
+    assert dmt.choice("adhesion model") == "DMT"
+
+
 def test_a_keyword_the_table_lacks_is_a_programming_error_not_a_default():
     c = ex("gaz_to_pack")
     with pytest.raises(KeyError, match="no keyword 'dampin'"):

@@ -65,7 +65,7 @@ GAS_CLASSES: tuple[KeywordClass, ...] = (
     )),
     KeywordClass("size distribution", "general conditions", "2.1", False, (
         _k("plus_minus", FLAG), _k("normal", FLAG), _k("lognormal", FLAG),
-    )),
+    ), default_flag="plus_minus"),
     KeywordClass("options", "general conditions", "2.1", True, (
         _k("none", FLAG), _k("initial_file", VALUE, STR), _k("attach", VALUE, STR),
     )),
@@ -122,9 +122,8 @@ def _check(case: Case) -> Case:
 def gas_classes(case: Case) -> list[GasClass]:
     out = []
     for b in case.all_blocks("prop. of class"):
-        v = {k: e.value for k, e in b.values.items()}
-        number, mat = int(v["number"]), int(v.get("mat", 1))
-        label = str(v.get("name", "cu"))
+        number, mat = int(case.block_value(b, "number")), int(case.block_value(b, "mat"))
+        label = str(case.block_value(b, "name"))
         if number < 1:
             raise Dp3dInputError(f"number={number}: expected at least 1 particle", case.path,
                                  b.line)
@@ -133,10 +132,11 @@ def gas_classes(case: Case) -> list[GasClass]:
         if label not in PARTICLE_LABELS:
             raise Dp3dInputError(f"name={label}: not a permitted label (guide 4.2)", case.path,
                                  b.line)
-        if v["particle_size"] <= 0:
+        size = case.block_value(b, "particle_size")
+        if size <= 0:
             raise Dp3dInputError("particle_size must be > 0", case.path, b.line)
-        out.append(GasClass(number, mat, label, float(v["particle_size"]) * MICRON,
-                            float(v.get("deviation", 0.0))))
+        out.append(GasClass(number, mat, label, float(size) * MICRON,
+                            float(case.block_value(b, "deviation"))))
     if not out:
         raise Dp3dInputError("no '# prop. of class N:' block", case.path)
     return out
@@ -192,7 +192,7 @@ class _Grid:
 
 def make_gas(case: Case) -> CoordFile:
     classes = gas_classes(_check(case))
-    distribution = (case.flags("size distribution") or ("plus_minus",))[-1]
+    distribution = case.choice("size distribution")
     seed = int(case.value("random seed", "random_seed"))
     rng = np.random.default_rng(seed & 0xFFFFFFFF)
     target = case.value("packing density to reach", "packing_density")

@@ -92,13 +92,10 @@ class Case:
     def keyword(self, key: str, name: str) -> Keyword:
         """The table's entry of keyword name in class key; a name the table does not have
         is a programming error (KeyError), not a user's."""
-        for c in self.classes:
-            if c.key == key:
-                for k in c.keywords:
-                    if k.name == name:
-                        return k
-                raise KeyError(f"class '{key}' has no keyword '{name}' in the keyword table")
-        raise KeyError(f"no class '{key}' in the keyword table")
+        for k in self.keyword_class(key).keywords:
+            if k.name == name:
+                return k
+        raise KeyError(f"class '{key}' has no keyword '{name}' in the keyword table")
 
     def value(self, key: str, name: str) -> Any:
         """The value given last in class key, else the keyword table's default."""
@@ -108,7 +105,37 @@ class Case:
                 return b.values[name].value
         return default
 
+    def keyword_class(self, key: str) -> KeywordClass:
+        """The table's class key; a key the table does not have is a programming error."""
+        for c in self.classes:
+            if c.key == key:
+                return c
+        raise KeyError(f"no class '{key}' in the keyword table")
+
+    def choice(self, key: str) -> str:
+        """The flag given last in a one-keyword class (friction model, adhesion model, ...),
+        else the table's default_flag of the class."""
+        given = self.flags(key)
+        if given:
+            return given[-1]
+        default = self.keyword_class(key).default_flag
+        if not default:
+            raise KeyError(f"class '{key}' has no default_flag in the keyword table")
+        return default
+
+    def block_value(self, block: ClassBlock, name: str) -> Any:
+        """name as given in this block of a class with repeated blocks, else the table's
+        default."""
+        if name in block.values:
+            return block.values[name].value
+        return self.keyword(block.key, name).default
+
+    def material_value(self, key: str, name: str, material: int) -> Any:
+        """name(material) as given last in class key, else the keyword table's default."""
+        return self.material_values(key, name).get(material, self.keyword(key, name).default)
+
     def material_values(self, key: str, name: str) -> dict[int, float]:
+        """The materials for which name(i) is given, and their values (no defaults)."""
         out: dict[int, float] = {}
         for b in self.all_blocks(key):
             for i, e in b.materials.get(name, {}).items():

@@ -86,6 +86,7 @@ class KeywordClass:
     repeated_blocks: bool = False  # e.g. one block per temperature stage
     meaning: str = ""
     later: str = ""                # the guide sections a "not supported yet" cites
+    default_flag: str = ""         # one-keyword flag classes: the flag when none is given
 
     def names(self) -> list[str]:
         out = []
@@ -246,12 +247,12 @@ CLASSES: tuple[KeywordClass, ...] = (
            support="pair dp3d coulomb (guide eq. 4)"),
         _k("shear", FLAG, meaning="force opposes the relative shear velocity",
            support="pair dp3d shear (guide eq. 4)"),
-    )),
+    ), default_flag="Hertz_Mindlin"),
     KeywordClass("adhesion model", "models", "6", False, (
         _k("JKR", FLAG, meaning="JKR adhesion, eq. (2)",
            support="pair dp3d jkr: dp3D's JKR, eq. (2) (docs/references.md section 2)"),
         _k("DMT", FLAG, meaning="DMT adhesion, eq. (2)", support="pair dp3d dmt, eq. (2)"),
-    )),
+    ), default_flag="JKR"),
     # ---------------------------------------------------------------- outputs
     KeywordClass("simulation termination", "outputs", "6", True, (
         _k("density", CONDITION, unit="-", meaning="relative density", valid="> 0",
@@ -539,7 +540,9 @@ def keywords_markdown() -> str:
         mult = "several keywords" if c.multiple else "one keyword"
         blocks = ", repeated blocks" if c.repeated_blocks else ""
         req = ", required" if c.required else ""
-        out += [f"### `# {c.key}:` ({mult}{blocks}{req}; guide section {c.section})", ""]
+        default = f"; default {c.default_flag}" if c.default_flag else ""
+        out += [f"### `# {c.key}:` ({mult}{blocks}{req}; guide section {c.section}{default})",
+                ""]
         out += ["| keyword | form | type | default | values | unit | meaning | dp3d-lmp |",
                 "|---|---|---|---|---|---|---|---|"]
         for k in c.keywords:

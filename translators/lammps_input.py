@@ -229,21 +229,21 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
     # the materials of the particles and of the objects (guide 4.3: usually 0)
     present = sorted({p.material for p in coord.particles} | {o.material for o in coord.objects})
     young = case.material_values("elastic parameters", "E")
-    poisson = case.material_values("elastic parameters", "poisson")
-    ro = case.material_values("density", "ro")
     mats: dict[int, Material] = {}
     particle_materials = {p.material for p in coord.particles}
     for m in present:
-        if young.get(m, 0.0) <= 0.0:
+        ro = case.material_value("density", "ro", m)
+        if young.get(m, 0.0) <= 0.0:      # E has no default: it must be given
             raise Dp3dInputError(f"E({m}) must be defined and > 0: particles or objects of "
                                  f"material {m} are in the coordinate file (guide 6, elastic "
                                  "parameters)",
                                  case.path, case.material_line("elastic parameters", "E", m))
-        if m in particle_materials and ro.get(m, 7.89e-3) <= 0.0:
+        if m in particle_materials and ro <= 0.0:
             raise Dp3dInputError(f"ro({m}) must be > 0: particles of material {m} are in the "
                                  "coordinate file and need a mass (guide 6, density)",
                                  case.path, case.material_line("density", "ro", m))
-        mats[m] = Material(young[m], poisson.get(m, 0.0), density_si(ro.get(m, 7.89e-3)))
+        mats[m] = Material(young[m], case.material_value("elastic parameters", "poisson", m),
+                           density_si(ro))
 
     estar = {(i, j): effective_modulus(mats[i].young, mats[i].poisson, mats[j].young,
                                        mats[j].poisson)
@@ -258,7 +258,7 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
     planes = plane_fixes(case, coord, scale, rates)
     shared_refs = shared_references(planes)
     rate_max = max(abs(r) for r in rates)
-    upscale = case.material_values("numerical parameters", "upscale").get(1, 1.0)
+    upscale = case.material_value("numerical parameters", "upscale", 1)
     fixed_dt = case.value("numerical parameters", "fixed_dt")
     time_step = plastic_options.get("time_step", "dp3d")
     mass_scaling = plastic_options.get("mass_scaling", "pressure")
@@ -329,7 +329,7 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
             raise Dp3dInputError("large_dens contacts restart from delta_1 and N1 (eqs. "
                                  "14-19): this _histc has no N1(N) column (written without "
                                  "large_dens, or before 2026-12-15)", str(histc), 1)
-        friction = (case.flags("friction model") or ("Hertz_Mindlin",))[-1]
+        friction = case.choice("friction model")
         rows = mindlin_displacements(rows, friction, tangential_unit(histc), coord, mats,
                                      scale)
         displacement = friction in DISPLACEMENT_HISTORY
@@ -441,8 +441,8 @@ def contact_laws(case: Case, mats: dict[int, Material],
     """
     adhes = case.pair_values("work of adhesion parameters", "adhes")
     frict = case.pair_values("friction parameters", "frict")
-    adhesion = (case.flags("adhesion model") or ("JKR",))[-1]
-    friction = (case.flags("friction model") or ("Hertz_Mindlin",))[-1]
+    adhesion = case.choice("adhesion model")
+    friction = case.choice("friction model")
     any_w = any(v > 0.0 for v in adhes.values())
     any_mu = any(v > 0.0 for v in frict.values())
     linear = "linear_elasticity" in case.flags("elasto_plasticity and jamming key words")
@@ -456,7 +456,6 @@ def contact_laws(case: Case, mats: dict[int, Material],
         b = case.block("elasto_plasticity and jamming key words")
         raise Dp3dInputError("no_elasticity acts only in the elasto_plasticity mode (guide 6)",
                              case.path, b.line if b else None)
-    sigy = case.material_values("plastic parameters", "sigy")
     hardening = case.value("plastic parameters", "Mstrain")
     coat = coating(case, present, plastic, linear or any_w)
     pairs: dict[tuple[int, int], PairLaws] = {}
@@ -466,7 +465,7 @@ def contact_laws(case: Case, mats: dict[int, Material],
                 continue
             (ei, ni, _), (ej, nj, _) = mats[i], mats[j]
             laws: list[Law] = [LinearElasticity()] if linear else []
-            s1, s2 = sigy.get(i, 1e33), sigy.get(j, 1e33)
+            s1, s2 = (case.material_value("plastic parameters", "sigy", m) for m in (i, j))
             if large_dens is not None:     # guide 2.7: eqs. (15)-(22)
                 hc = large_dens.coefficients
                 sig_n = case.pair_values("bond strength in tension", "sig_N").get((i, j), 0.0)
@@ -497,9 +496,8 @@ def coating(case: Case, present: list[int], plastic: bool, other_normal_law: boo
             ) -> dict[int, tuple[float, float]]:
     """(delta_c, fact_mult) of each present material when some particle is coated (guide
     Fig. 30), else {}. The guide defines the coating for elastic Hertzian particles."""
-    delta_c = case.material_values("elastic parameters", "delta_c")
-    fact = case.material_values("elastic parameters", "fact_mult")
-    coat = {m: (delta_c.get(m, 0.0), fact.get(m, 1.0)) for m in present}
+    coat = {m: (case.material_value("elastic parameters", "delta_c", m),
+                case.material_value("elastic parameters", "fact_mult", m)) for m in present}
     if all(c == (0.0, 1.0) for c in coat.values()):
         return {}
     b = case.block("elastic parameters")
