@@ -40,7 +40,7 @@ from .histc import (
     tangential_unit,
 )
 from .input_dp3d import Case
-from .lammps_syntax import compute, equal, exact, fix, pair_coeff, rounded
+from .lammps_syntax import box_fix, compute, equal, exact, fix, pair_coeff, rounded
 from .large_dens import (
     HARTHONG_NAMES,
     VORONOI_GHOST_DIAMETERS,
@@ -75,10 +75,10 @@ from .plugin_columns import BOX_VECTOR, SOLID_VECTOR, STATE_VECTOR, ref
 from .printed_strain import printed_strain_commands
 from .quasi_static import (
     KIN_ENERGY_VARIABLE,
+    box_rate_control,
     kin_energy_every,
     kin_energy_target,
     rate_control,
-    rate_control_args,
 )
 from .reference_volume import (
     ReferenceVolume,
@@ -87,9 +87,9 @@ from .reference_volume import (
     reference_commands,
     reference_path,
 )
-from .scene import Material
+from .scene import AxisLoad, BoxLoading, Material, Outputs
 from .strength import EQ6_DEFAULTS, harthong_sigma_star, sigma_star
-from .stress_ref import check_stress_ref, controller_gains, object_stress_control
+from .stress_ref import check_stress_ref, controller, object_stress_control
 from .support import check_supported
 from .termination import opposed_stress_targets, termination_warnings
 from .units import LENGTH_SCALES, RADIUS_WARN_RANGE_M, density_si, resolve_length_unit
@@ -138,6 +138,7 @@ class Translation:
     meta: dict
     notes: list[str] = field(default_factory=list)
     extra_files: dict[str, str] = field(default_factory=dict)
+    outputs: Outputs | None = None
 
     def in_dp3d(self, folder: Path) -> str:
         dump_every = self.meta["dump_every"]
@@ -352,9 +353,14 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
         check_inside(reference, coord)
         notes.append(f"reference volume: the {reference.kind} of {ref_path} gives the density"
                      + (" and the stress" if _reference_stress(case, reference) else ""))
+    outputs = Outputs(
+        case.schedule("writing coordinate files"), case.schedule("writing output files"),
+        _dump_every(case, numerics.timestep, rates, box, vsolid), writes_coordinates(case),
+        _reference_stress(case, reference),
+        tuple(material_stress_columns(coord)) + (("rate_factor",) if rate_control(case) else ()))
     lmp = _case_lmp(case, coord, box, radii, estar, laws, max(present) + 1, numerics, rates,
                     plastic_options, "contact_history.si" in extra_files, planes, every,
-                    reference, scale)
+                    reference, scale, outputs=outputs)
     meta = {
         "dp3d_lmp_version": VERSION,
         "case_dir": str(Path(case_dir).resolve()),
@@ -369,23 +375,23 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
         "timestep": numerics.timestep,
         "large_dens": large_dens is not None,      # the _histc carries N1
         # tstress columns after dp3D's: eq. (64) per material, the kin_energy multiplier
-        "tstress_extra_columns": material_stress_columns(coord)
-        + (["rate_factor"] if rate_control(case) else []),
-        "particle_stress": writes_coordinates(case),
+        "tstress_extra_columns": list(outputs.tstress_extra_columns),
+        "particle_stress": outputs.particle_stress,
         # compute dp3d_pvirial is in case.lmp (the reference volume's stress needs it)
-        "particle_virial_in_case": _reference_stress(case, reference),
+        "particle_virial_in_case": outputs.reference_stress,
         "objects": [{"fix": p.fix_id, "number": p.number, "kind": p.kind, "axis": p.axis}
                     for p in planes],
         "run_chunk": RUN_CHUNK,
         "atom_types": max(present) + 1,           # type = material + 1
-        "dump_every": _dump_every(case, numerics.timestep, rates, box, vsolid),
+        "dump_every": outputs.dump_every,
         "schedules": {
-            "coordinate": list(case.schedule("writing coordinate files")),
-            "output": list(case.schedule("writing output files")),
+            "coordinate": list(outputs.coordinate_schedule),
+            "output": list(outputs.output_schedule),
         },
         "notes": notes,
     }
-    return Translation(case, coord, length_unit, numerics, data, lmp, meta, notes, extra_files)
+    return Translation(case, coord, length_unit, numerics, data, lmp, meta, notes, extra_files,
+                       outputs)
 
 
 def initial_velocities(case: Case, coord: CoordFile) -> list[tuple[float, ...]] | None:
@@ -519,7 +525,8 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
               ntypes: int, numerics: Numerics, rates: tuple[float, float, float],
               plastic_options: dict[str, str], restart_history: bool = False,
               planes: list[ObjectFix] | None = None, large_dens_every: int = 0,
-              reference: ReferenceVolume | None = None, scale: float = 1.0) -> str:
+              reference: ReferenceVolume | None = None, scale: float = 1.0, *,
+              outputs: Outputs) -> str:
     r_mean = sum(radii) / len(radii)
     pc = case.value("numerical parameters", "potential_contact")
     if pc is not None:
@@ -561,8 +568,8 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         + (" material_stress yes" if len(material_stress_columns(coord)) else "")
         # the per-particle stress columns of the _coord files (guide 3.1.30, eq. 61), and
         # the stress of a reference volume
-        + (" particle_stress yes" if writes_coordinates(case)
-           or _reference_stress(case, reference) else ""),
+        + (" particle_stress yes" if outputs.particle_stress or outputs.reference_stress
+           else ""),
     ]
     if large_dens_every:
         objects = planes or []
@@ -596,9 +603,9 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
                  0.0 if 2 in bounded else rates[2])
     planes, object_controlled = object_stress_control(case, planes, rates)
     loading = box_loading(case, box_rates, bounded, object_controlled,
-                          _reference_stress(case, reference), bool(planes),
+                          outputs.reference_stress, bool(planes),
                           kin_energy_every(numerics.critical_time, numerics.timestep))
-    out += loading
+    out += box_loading_commands(loading)
     # the length of each axis, and the volume: the box, or what the objects bound
     spheres = [(p.x * scale, p.y * scale, p.z * scale, r) for p, r in zip(coord.particles, radii,
                                                                          strict=True)]
@@ -623,7 +630,7 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         out += ["# Cundall local non-viscous damping (docs/references.md section 4)",
                 fix("dp3d_damping", "damping/cundall", (rounded(damping), rounded(damping)))]
     ref_lines, ref_formulas = ([], {}) if reference is None else reference_commands(
-        reference, scale, packing, _reference_stress(case, reference))
+        reference, scale, packing, outputs.reference_stress)
     out += ref_lines
     out += [
         "",
@@ -738,8 +745,9 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
 def box_loading(case: Case, rates: tuple[float, float, float],
                 walled: tuple[int, ...] = (), object_controlled: set[int] | None = None,
                 reference_stress: bool = False, has_objects: bool = False,
-                kin_energy_steps: int = 1) -> list[str]:
-    """fix dp3d/box from '# loading conditions:' and '# affine motion conditions:'.
+                kin_energy_steps: int = 1) -> BoxLoading | None:
+    """fix dp3d/box's loading from '# loading conditions:' and '# affine motion
+    conditions:', or None when the box is not loaded.
 
     Strain rates are imposed per axis; sigxx= ... control the axis stress (tension
     positive) and pressure= the pressure, with the axis strain rates as the largest rate
@@ -748,12 +756,12 @@ def box_loading(case: Case, rates: tuple[float, float, float],
     """
     b = case.block("loading conditions")
     line = b.line if b else None
-    equal = case.value("loading conditions", "equal_stress")
-    if equal:
-        raise NotSupportedYet(f"not supported yet: equal_stress={equal} ('# loading "
+    equal_stress = case.value("loading conditions", "equal_stress")
+    if equal_stress:
+        raise NotSupportedYet(f"not supported yet: equal_stress={equal_stress} ('# loading "
                               "conditions:'): the guide only points to dp3D's source "
                               "(compute_strnx_nstrn.f90) for what it does", case.path, line)
-    args: list[str] = []
+    axes: list[AxisLoad] = []
     pressure = case.value("loading conditions", "pressure")
     sig = {a: case.value("loading conditions", f"sig{a}{a}") for a in "xyz"}
     if pressure is not None and any(v is not None for v in sig.values()):
@@ -782,9 +790,9 @@ def box_loading(case: Case, rates: tuple[float, float, float],
             if rates[k] == 0.0:
                 raise Dp3dInputError(f"sig{a}{a}= needs eps{a}dot= to set the strain rate of "
                                      "its controller (guide 6)", case.path, line)
-            args += [a, "stress", *map(rounded, (sig[a], rates[k], abs(sig[a])))]
+            axes.append(AxisLoad(k, rates[k], sig[a]))
         elif rates[k] != 0.0 and pressure is None:
-            args += [a, "rate", rounded(rates[k])]
+            axes.append(AxisLoad(k, rates[k]))
     if pressure is not None:
         if pressure <= 0.0:
             raise Dp3dInputError(f"pressure={pressure}: expected a positive pressure (Pa)",
@@ -793,40 +801,39 @@ def box_loading(case: Case, rates: tuple[float, float, float],
         if r0 == 0.0:
             raise Dp3dInputError("pressure= needs strain rates epsxdot= ... to set the rate of "
                                  "its controller (guide 6)", case.path, line)
-        args += ["pressure", rounded(pressure), rounded(r0)]
+    target = (pressure, max(abs(r) for r in rates)) if pressure is not None else None
     fracture = [c for c in case.termination if c.name == "fracture"]
     if fracture and len(case.termination) == 1:
         raise Dp3dInputError("fracture= must be combined with another termination criterion "
                              "(guide 6)", case.path, fracture[0].line)
-    rate_args = rate_control_args(case, has_objects, kin_energy_steps)
-    if not args:
-        if rate_args:
+    rate_control = box_rate_control(case, has_objects, kin_energy_steps)
+    if not axes and target is None:
+        if rate_control is not None:
             raise Dp3dInputError("the control of strain-rates scales the loading rates, and this "
                                  "case has none: give a strain rate or a stress control under "
                                  "'# loading conditions:'", case.path, line)
         if fracture:
             raise Dp3dInputError("fracture= needs a loaded axis (a strain rate or a stress)",
                                  case.path, fracture[0].line)
-        return []
-    aff = " ".join("1" if f else "0" for f in case.affine)
+        return None
     vel = "constant" if "constant_velocity" in case.flags("general key words") else "current"
     control = pressure is not None or any(v is not None for v in sig.values())
-    gain, pid_args = controller_gains(case, max(abs(r) for r in rates) or 1.0)
-    extra = f" gain {rounded(gain)}" if control else ""
-    if fracture:     # the stress of the most strained axis (guide 2.9)
-        axis = "xyz"[max(range(3), key=lambda k: abs(rates[k]))]
-        extra += f" fracture_axis {axis}"
-    if control or fracture:    # the stress of the reference volume, or Love's of the box
-        extra += (" stress_variables dp3d_sig_xx dp3d_sig_yy dp3d_sig_zz" if reference_stress
-                  else " stress_compute dp3d_stress")
-    if control:
-        extra += pid_args
-    extra += rate_args
+    gains = controller(case, max(abs(r) for r in rates) or 1.0)
+    # fracture=: the stress of the most strained axis (guide 2.9); the stress read is the
+    # reference volume's, or Love's of the box
+    return BoxLoading(tuple(axes), target, case.affine, vel, gains if control else None,
+                      max(range(3), key=lambda k: abs(rates[k])) if fracture else None,
+                      reference_stress, rate_control)
+
+
+def box_loading_commands(loading: BoxLoading | None) -> list[str]:
+    if loading is None:
+        return []
     return [
         "# box loading (guide 6): strain rates per axis, stress or pressure control; "
-        f"velocity {vel}:",
+        f"velocity {loading.velocity}:",
         "#   current: v = l epsdot (L = L0 exp(epsdot t)); constant: v = l0 epsdot",
-        fix("dp3d_box", "dp3d/box", (*args, "affine", aff, "velocity", vel + extra)),
+        box_fix(loading),
     ]
 
 

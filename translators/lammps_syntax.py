@@ -14,6 +14,10 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 
+from .scene import BoxLoading, Controller, RateControl
+
+AXES = "xyz"
+
 
 def exact(x: float) -> str:
     """x to 17 significant digits: LAMMPS reads back the same double."""
@@ -61,3 +65,50 @@ def region(region_id: str, shape: str, args: Iterable[str]) -> str:
 def pair_coeff(type_i: int, type_j: int, words: str) -> str:
     """pair_coeff of LAMMPS atom types (material + 1) with pair dp3d's law words."""
     return f"pair_coeff {type_i} {type_j} {words}"
+
+
+def pid_words(c: Controller) -> tuple[str, ...]:
+    """'pid KI KD TAU' of a PID controller, else nothing."""
+    return ("pid", *map(rounded, c.pid)) if c.pid else ()
+
+
+def object_control_words(target: float, c: Controller) -> tuple[str, ...]:
+    """fix dp3d/object's 'control TARGET SCALE GAIN [pid ...]' (stress_ref, guide 4.5)."""
+    return ("control", rounded(target), rounded(abs(target)), rounded(c.gain), *pid_words(c))
+
+
+def rate_control_words(r: RateControl) -> tuple[str, ...]:
+    """fix dp3d/box's 'strain_limit STRAIN CTRL' or 'kin_energy TARGET CTRL EVERY EXPONENT
+    VARIABLE' (guide 2.9)."""
+    if r.criterion == "epsilon":
+        return ("strain_limit", rounded(r.value), rounded(r.ctrl_fact))
+    return ("kin_energy", rounded(r.value), rounded(r.ctrl_fact), str(r.every), str(r.exponent),
+            r.variable)
+
+
+def box_fix(loading: BoxLoading) -> str:
+    """fix dp3d_box all dp3d/box: per axis 'A rate R' or 'A stress TARGET RATE SCALE', a
+    pressure target, then the affine axes, the velocity rule and the controls."""
+    args: list[str] = []
+    for a in loading.axes:
+        if a.stress is not None:
+            args += [AXES[a.axis], "stress", *map(rounded, (a.stress, a.rate, abs(a.stress)))]
+        else:
+            args += [AXES[a.axis], "rate", rounded(a.rate)]
+    if loading.pressure is not None:
+        args += ["pressure", *map(rounded, loading.pressure)]
+    args += ["affine", " ".join("1" if f else "0" for f in loading.affine),
+             "velocity", loading.velocity]
+    c = loading.controller
+    if c is not None:
+        args += ["gain", rounded(c.gain)]
+    if loading.fracture_axis is not None:
+        args += ["fracture_axis", AXES[loading.fracture_axis]]
+    if c is not None or loading.fracture_axis is not None:
+        args += (["stress_variables", "dp3d_sig_xx", "dp3d_sig_yy", "dp3d_sig_zz"]
+                 if loading.reference_stress else ["stress_compute", "dp3d_stress"])
+    if c is not None:
+        args += pid_words(c)
+    if loading.rate_control is not None:
+        args += rate_control_words(loading.rate_control)
+    return fix("dp3d_box", "dp3d/box", args)

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from .errors import Dp3dInputError, NotSupportedYet
 from .input_dp3d import Case
-from .lammps_syntax import rounded
+from .scene import RateControl
 
 CONTROL = "control of strain-rates for quasi-static conditions"
 
@@ -75,20 +75,20 @@ def kin_energy_every(critical_time: float, timestep: float) -> int:
     return max(1, round(KIN_ENERGY_RAYLEIGH_TIMES * critical_time / timestep))
 
 
-def rate_control_args(case: Case, has_objects: bool, every: int) -> str:
-    """The 'kin_energy ...' or 'strain_limit ...' arguments of fix dp3d/box, or ''."""
+def box_rate_control(case: Case, has_objects: bool, every: int) -> RateControl | None:
+    """The strain-rate control fix dp3d/box applies (its 'strain_limit' or 'kin_energy'),
+    or None; every: steps between two updates of the kin_energy multiplier."""
     control = rate_control(case)
     if control is None:
-        return ""
+        return None
     name, value, ctrl = control
     if has_objects:
         raise NotSupportedYet(f"not supported yet: {name}= with objects in the coordinate "
                               "file (guide 4.3): their prescribed motion does not follow the "
                               "rate multiplier yet", case.path, _line(case, name))
     if name == "epsilon":
-        return f" strain_limit {rounded(value)} {rounded(ctrl)}"
-    return (f" kin_energy {rounded(value)} {rounded(ctrl)} {every} {KIN_ENERGY_EXPONENT} "
-            f"{KIN_ENERGY_VARIABLE}")
+        return RateControl(name, value, ctrl)
+    return RateControl(name, value, ctrl, every, KIN_ENERGY_EXPONENT, KIN_ENERGY_VARIABLE)
 
 
 def _line(case: Case, name: str) -> int | None:

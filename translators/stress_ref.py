@@ -15,9 +15,10 @@ from __future__ import annotations
 from .coordfile import CoordFile, ObjectKind
 from .errors import Dp3dInputError, NotSupportedYet
 from .input_dp3d import Case
-from .lammps_syntax import rounded
+from .lammps_syntax import object_control_words
 from .objects import AXES, ObjectFix, stress_references
 from .reference_volume import reference_path
+from .scene import Controller
 
 # PID_controller: dp3d-lmp's standard gains (P, I, D), which P_fact, I_fact, D_fact multiply,
 # and its time constant: the time the given strain rate takes to strain the box by 1e-3
@@ -26,18 +27,19 @@ PID_STANDARD_GAINS = (1.0, 1.0, 0.1)
 PID_STRAIN_SCALE = 1.0e-3
 
 
-def controller_gains(case: Case, r0: float) -> tuple[float, str]:
-    """The proportional gain, and ' pid KI KD TAU' under PID_controller (else '')."""
+def controller(case: Case, r0: float) -> Controller:
+    """The stress controller: its proportional gain, and under PID_controller its integral
+    and derivative gains and its time constant (the time r0 takes to strain by 1e-3)."""
     gain = PID_STANDARD_GAINS[0] * case.value("numerical parameters", "P_fact")
     if "PID_controller" not in case.flags("general key words"):
         for name in ("I_fact", "D_fact"):
             if case.value("numerical parameters", name) != 1.0:
                 raise Dp3dInputError(f"{name}= acts only with PID_controller under "
                                      "'# general key words:' (guide 6)", case.path)
-        return gain, ""
+        return Controller(gain)
     ki = PID_STANDARD_GAINS[1] * case.value("numerical parameters", "I_fact")
     kd = PID_STANDARD_GAINS[2] * case.value("numerical parameters", "D_fact")
-    return gain, " " + " ".join(("pid", rounded(ki), rounded(kd), rounded(PID_STRAIN_SCALE / r0)))
+    return Controller(gain, (ki, kd, PID_STRAIN_SCALE / r0))
 
 
 def check_stress_ref(case: Case, coord: CoordFile) -> None:
@@ -93,9 +95,8 @@ def object_stress_control(case: Case, objects: list[ObjectFix], rates: tuple[flo
                                  f"strain rate eps{AXES[axes[0]]}dot= of its axis, and no "
                                  "irate line on it, to set the rate of its controller "
                                  "(guide 4.5, 6)", case.path, line)
-        gain, pid = controller_gains(case, r0)
         fixes[ref.fix_id] = fixes[ref.fix_id].with_keyword(
-            "control", rounded(target), rounded(abs(target)), rounded(gain), *pid.split())
+            *object_control_words(target, controller(case, r0)))
         controlled.update(axes)
         if ref.kind == ObjectKind.PLANE:
             for o in objects:      # the opposite plane moves with the controlled one
