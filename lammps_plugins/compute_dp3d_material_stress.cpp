@@ -7,6 +7,8 @@
 #include "pair.h"
 #include "update.h"
 
+#include "plugin_columns.h"
+
 #include <mpi.h>
 
 using namespace LAMMPS_NS;
@@ -23,7 +25,7 @@ ComputeDp3dMaterialStress::ComputeDp3dMaterialStress(LAMMPS *lmp, int narg, char
 {
   if (narg != 3) error->all(FLERR, "compute dp3d/material_stress takes no arguments");
   vector_flag = 1;
-  size_vector = 6 * atom->ntypes;
+  size_vector = dp3d::columns::tensor::COUNT * atom->ntypes;
   extvector = 0;
   peflag = 1;
   timeflag = 1;
@@ -52,7 +54,8 @@ void ComputeDp3dMaterialStress::compute_vector()
   if (update->eflag_global != invoked_vector)
     error->all(FLERR, "compute dp3d/material_stress: contacts were not tallied on this step");
   // the pair keeps types 0..ntypes; type 0 is unused
-  MPI_Allreduce(virial + 6, vector, size_vector, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(virial + dp3d::columns::tensor::COUNT, vector, size_vector, MPI_DOUBLE,
+                MPI_SUM, world);
   const double volume = domain->xprd * domain->yprd * domain->zprd;
   for (int k = 0; k < size_vector; k++) vector[k] /= volume;
 }

@@ -1,5 +1,7 @@
 #include "compute_dp3d_particle_virial.h"
 
+#include "plugin_columns.h"
+
 #include "atom.h"
 #include "error.h"
 #include "force.h"
@@ -20,7 +22,7 @@ ComputeDp3dParticleVirial::ComputeDp3dParticleVirial(LAMMPS *lmp, int narg, char
 {
   if (narg != 3) error->all(FLERR, "compute dp3d/particle_virial takes no arguments");
   peratom_flag = 1;
-  size_peratom_cols = 6;
+  size_peratom_cols = dp3d::columns::tensor::COUNT;
   peflag = 1;
   timeflag = 1;
   array_atom = nullptr;
@@ -49,8 +51,9 @@ void ComputeDp3dParticleVirial::compute_peratom()
   if (atom->nmax > nmax) {
     nmax = atom->nmax;
     memory->destroy(array_atom);
-    memory->create(array_atom, nmax, 6, "dp3d/particle_virial:array_atom");
+    memory->create(array_atom, nmax, dp3d::columns::tensor::COUNT,
+                   "dp3d/particle_virial:array_atom");
   }
   for (int i = 0; i < atom->nlocal; i++)
-    for (int k = 0; k < 6; k++) array_atom[i][k] = virial ? virial[i][k] : 0.0;
+    for (int k = 0; k < dp3d::columns::tensor::COUNT; k++) array_atom[i][k] = virial ? virial[i][k] : 0.0;
 }

@@ -36,6 +36,12 @@ enum {
 };
 }
 
+// a symmetric tensor's six components, in LAMMPS's order: compute dp3d/particle_virial's
+// per-atom columns, and each atom type's block of compute dp3d/material_stress's vector
+namespace tensor {
+enum { XX, YY, ZZ, XY, XZ, YZ, COUNT };
+}
+
 // compute dp3d/contacts (pair dp3d's contact list), local array
 namespace contact {
 enum { I, J, DELTA, A, N, H_X, H_Y, H_Z, DELTA_MAX, FLAG, STATUS, T, N1, COUNT };

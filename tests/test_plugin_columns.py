@@ -18,6 +18,7 @@ from scenes import sphere_scene
 HEADER = Path(__file__).resolve().parents[1] / "lammps_plugins" / "plugin_columns.h"
 TABLES = {"box": schema.BOX_VECTOR, "state": schema.STATE_VECTOR, "solid": schema.SOLID_VECTOR,
           "object": schema.OBJECT_VECTOR, "contact": schema.CONTACT_COLUMNS,
+          "tensor": schema.TENSOR_COMPONENTS,
           "object_contact": schema.OBJECT_CONTACT_COLUMNS}
 
 

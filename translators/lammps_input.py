@@ -71,7 +71,7 @@ from .packing_checks import (
     check_objects,
     outside_periodic_box,
 )
-from .plugin_columns import BOX_VECTOR, SOLID_VECTOR, STATE_VECTOR, ref
+from .plugin_columns import BOX_VECTOR, SOLID_VECTOR, STATE_VECTOR, ref, tensor_ref
 from .printed_strain import printed_strain_commands
 from .quasi_static import (
     KIN_ENERGY_VARIABLE,
@@ -673,8 +673,8 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
                 compute("dp3d_matstress", "dp3d/material_stress")]
         for col in material_stress_columns(coord):
             comp, mat = col[4:6], int(col.rsplit("_", 1)[1])
-            k = 6 * mat + 1 + ["xx", "yy", "zz", "xy", "xz", "yz"].index(comp)   # type mat + 1
-            out.append(equal(f"dp3d_{col}", f"-c_dp3d_matstress[{k}]"
+            # material mat is atom type mat + 1, whose block counts from 0 for type 1
+            out.append(equal(f"dp3d_{col}", "-" + tensor_ref("c_dp3d_matstress", comp, mat)
                              + ("*vol/v_dp3d_volume" if walls else "")))
     out += [
         "# contacts of pair dp3d, tallied only on the steps that use them",

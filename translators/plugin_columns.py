@@ -22,6 +22,9 @@ SOLID_VECTOR = ("particles", "solid_volume", "mean_radius", "radius_deviation")
 # loading and unloading plastically
 OBJECT_VECTOR = ("fx", "fy", "fz", "r", "stress", "contacts", "normal_force", "radial_rate",
                  "centre_x", "centre_y", "centre_z", "plastic_loading", "plastic_unloading")
+# a symmetric tensor's six components in LAMMPS's order: compute dp3d/particle_virial's
+# per-atom columns, and each atom type's block of compute dp3d/material_stress's vector
+TENSOR_COMPONENTS = ("xx", "yy", "zz", "xy", "xz", "yz")
 # compute dp3d/contacts (pair dp3d's contact list), local array, one row per contact
 CONTACT_COLUMNS = ("i", "j", "delta", "a", "n", "h_x", "h_y", "h_z", "delta_max", "flag",
                    "status", "t", "n1")
@@ -39,3 +42,10 @@ def ref(style: str, columns: tuple[str, ...], name: str) -> str:
     """A LAMMPS reference to one element: ref('f_dp3d_box', BOX_VECTOR, 'epsvdot') is
     'f_dp3d_box[4]' (LAMMPS counts from 1)."""
     return f"{style}[{columns.index(name) + 1}]"
+
+
+def tensor_ref(style: str, component: str, block: int = 0) -> str:
+    """A LAMMPS reference to one tensor component: tensor_ref('c_dp3d_pvirial', 'xy') is
+    'c_dp3d_pvirial[4]'; block: the atom type's block of compute dp3d/material_stress,
+    counted from 0 for type 1 (material 0)."""
+    return f"{style}[{len(TENSOR_COMPONENTS) * block + TENSOR_COMPONENTS.index(component) + 1}]"

@@ -30,6 +30,7 @@ from .errors import Dp3dInputError
 from .fortran import read_dp3d_text
 from .lammps_syntax import compute, equal, exact, per_atom, reduce, region
 from .objects import Packing
+from .plugin_columns import TENSOR_COMPONENTS, tensor_ref
 
 AXES = "xyz"
 
@@ -139,10 +140,11 @@ def reference_commands(ref: ReferenceVolume, scale: float, frame: Packing, stres
     formulas = {"density": "c_dp3d_ref_solid/v_dp3d_ref_volume"}
     if stress:
         out += [compute("dp3d_pvirial", "dp3d/particle_virial"),
-                reduce("dp3d_ref_w", "sum", [f"c_dp3d_pvirial[{k}]" for k in range(1, 7)],
+                reduce("dp3d_ref_w", "sum",
+                       [tensor_ref("c_dp3d_pvirial", c) for c in TENSOR_COMPONENTS],
                        region="dp3d_ref")]
-        for k, c in enumerate(("xx", "yy", "zz", "xy", "xz", "yz"), start=1):
-            formulas[f"sig_{c}"] = f"-c_dp3d_ref_w[{k}]/v_dp3d_ref_volume"
+        for c in TENSOR_COMPONENTS:    # compute reduce keeps its inputs' order
+            formulas[f"sig_{c}"] = f"-{tensor_ref('c_dp3d_ref_w', c)}/v_dp3d_ref_volume"
     return out, formulas
 
 
