@@ -28,6 +28,7 @@ from dp3d_lmp.translators.histc import (
     dp3d_histc_text,
 )
 from dp3d_lmp.translators.lammps_input import CHUNK_KEYWORDS, RUN_CHUNK, Translation
+from dp3d_lmp.translators.lammps_syntax import compute, equal
 from dp3d_lmp.translators.periodic import nearest_image
 from dp3d_lmp.translators.plugin_columns import CONTACT_COLUMNS as CONTACT_NAMES
 from dp3d_lmp.translators.plugin_columns import OBJECT_CONTACT_COLUMNS as OBJECT_CONTACT_NAMES
@@ -166,7 +167,7 @@ def record_variables(keywords: tuple[str, ...], extra_names: dict[str, str] | No
             out[name] = key[2:]
         else:
             out[name] = f"dp3d_{name}"
-            commands.append(f"variable dp3d_{name} equal {key}")
+            commands.append(equal(f"dp3d_{name}", key))
     return out, commands
 
 
@@ -267,10 +268,10 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
             lmp.command("thermo_modify norm no")
             lmp.command(f"thermo {RUN_CHUNK}")
             if tr.meta.get("particle_stress") and not tr.meta.get("particle_virial_in_case"):
-                lmp.command("compute dp3d_pvirial all dp3d/particle_virial")  # _coord columns
+                lmp.command(compute("dp3d_pvirial", "dp3d/particle_virial"))  # _coord columns
             tracked = any(p.tagged or p.spied for p in tr.coord.particles)
             # the contacts' _histc: on its schedule, and at a clean stop (runtime control)
-            lmp.command("compute dp3d_contacts all dp3d/contacts")
+            lmp.command(compute("dp3d_contacts", "dp3d/contacts"))
             lmp.command("run 0")
         except Exception as exc:  # LAMMPS reports a bad generated input this way
             raise RunFailed(f"LAMMPS refused the generated input: {exc}") from None

@@ -25,6 +25,7 @@ import numpy as np
 
 from dp3d_lmp.translators.coordfile import CoordFile, read_coord
 from dp3d_lmp.translators.errors import Dp3dInputError
+from dp3d_lmp.translators.lammps_syntax import compute, exact
 from dp3d_lmp.translators.large_dens import object_bounded_axes, static_cell_walls
 from dp3d_lmp.translators.periodic import nearest_image
 
@@ -119,8 +120,9 @@ def voronoi_density(path: Path, c: CoordFile) -> np.ndarray:
         xyz = [v for p in c.particles for v in (p.x, p.y, p.z)]
         lmp.create_atoms(n, list(range(1, n + 1)), [1] * n, xyz)
         lmp.scatter_atoms("radius", 1, 1, (ctypes.c_double * n)(*r.tolist()))
-        lmp.command(f"compute dp3d_vor all dp3d/radical_cell cutoff {6.0 * float(r.max()):.17g} "
-                    + static_cell_walls(c, tuple(periodic)))
+        lmp.command(compute("dp3d_vor", "dp3d/radical_cell",
+                            ("cutoff", exact(6.0 * float(r.max())),
+                             static_cell_walls(c, tuple(periodic)))))
         lmp.command("pair_style zero 1e-30")
         lmp.command("pair_coeff * *")
         lmp.command("run 0 post no")
@@ -203,7 +205,7 @@ def contact_rows(path: Path, c: CoordFile, asked: str) -> np.ndarray:
             + " units box")
         x = (np.array([[p.x, p.y, p.z] for p in c.particles]) * s).ravel()
         lmp.scatter_atoms("x", 1, 3, (len(x) * lammps.c_double)(*x))
-        lmp.command("compute dp3d_view all dp3d/contacts")
+        lmp.command(compute("dp3d_view", "dp3d/contacts"))
         lmp.command("run 0 post no")
         rows = lmp.numpy.extract_compute("dp3d_view", LMP_STYLE_LOCAL, LMP_TYPE_ARRAY)
         n = CONTACT_COLUMNS          # compute dp3d/contacts' columns (driver.py)
