@@ -370,3 +370,26 @@ def test_a_rate_of_zero_before_the_loading_is_not_the_target_met():
     for step in range(100, 5 * STALL_MIN_STEPS, 100):
         rec = {"timestep": step, "pressure": 0.0, "density": 0.3 + 1e-7 * step}
         assert watch.check(rec) is None, step
+
+
+@pytest.mark.parametrize("example", ["closedie_compact", "large_dens"])
+def test_nvisco_outside_the_viscoplastic_mode_changes_nothing_as_in_dp3d(example, tmp_path):
+    """dp3D 3.6 gives byte-identical tstress with Nvisco=0. and 0.3 in the elasto_plasticity
+    mode, large_dens included (docs/contact_laws.md): the translation is the same, with a
+    warning that says so."""
+    from dp3d_lmp.case_io import translate_case
+
+    out = {}
+    for nvisco in ("0.0000E+00", "0.3000E+00"):
+        case = tmp_path / f"n{nvisco}"
+        shutil.copytree(ROOT / "examples" / example, case)
+        text = (case / "input_dp3D").read_text()
+        old = next(ln for ln in text.splitlines() if ln.startswith("Nvisco="))
+        (case / "input_dp3D").write_text(text.replace(old, f"Nvisco={nvisco}", 1))
+        tr = translate_case(case)
+        out[nvisco] = (tr.case_lmp.replace(str(case), "CASE"), tr.data, tr.extra_files,
+                       [n for n in tr.notes if "Nvisco" in n])
+    same, changed = out["0.0000E+00"], out["0.3000E+00"]
+    assert changed[:3] == same[:3]
+    assert same[3] == [] and len(changed[3]) == 1
+    assert "Nvisco=0.3 acts only in the viscoplasticity mode" in changed[3][0]

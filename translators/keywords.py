@@ -344,7 +344,9 @@ CLASSES: tuple[KeywordClass, ...] = (
            valid="> 0", support="sigma_1 of eq. (5) (ignored in jamming mode, 2.2)"),
         _k("Mstrain", VALUE, default=0.0, unit="-", meaning="hardening exponent M", valid="[0, 1]",
            support="M of eq. (5) (ignored in jamming mode, 2.2)"),
-        _k("Nvisco", VALUE, default=0.0, unit="-", meaning="creep exponent N", valid=">= 0"),
+        _k("Nvisco", VALUE, default=0.0, unit="-", meaning="creep exponent N", valid=">= 0",
+           support="no effect outside the viscoplasticity mode, as in dp3D 3.6 (measured: the "
+                   "same tstress with Nvisco 0 and 0.3, docs/contact_laws.md)"),
         _k("beta2", VALUE, unit="-", meaning="listed on dp3D 3.6's comment lines",
            not_yet="not defined by the guide (it appears only on dp3D 3.6's comment lines)"),
     )),

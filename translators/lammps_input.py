@@ -251,6 +251,11 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
              for i in present for j in present if i <= j}
     mixing = plastic_options.get("sigma_mixing", EQ6_DEFAULTS["sigma_mixing"])
     laws = contact_laws(case, mats, present, mixing, large_dens)
+    nvisco = case.value("plastic parameters", "Nvisco")
+    if nvisco:     # the viscoplasticity mode, which reads it, is refused (check_supported)
+        notes.append(f"WARNING: {case.path}: Nvisco={nvisco:g} acts only in the "
+                     f"viscoplasticity mode; in the {case.mode} mode it changes nothing, as in "
+                     "dp3D 3.6 (measured, docs/contact_laws.md)")
     if "linear_elasticity" in case.flags("elasto_plasticity and jamming key words"):
         notes.append(f"WARNING: {case.path}: linear_elasticity runs here (laws/linear.h), but "
                      "dp3D 3.6 refuses it as obsolete (\"correct key words are none, bonds, "
