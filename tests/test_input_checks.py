@@ -393,3 +393,24 @@ def test_nvisco_outside_the_viscoplastic_mode_changes_nothing_as_in_dp3d(example
     assert changed[:3] == same[:3]
     assert same[3] == [] and len(changed[3]) == 1
     assert "Nvisco=0.3 acts only in the viscoplasticity mode" in changed[3][0]
+
+
+def test_adhesion_under_large_dens_changes_nothing_as_in_dp3d(tmp_path):
+    """dp3D 3.6 gives byte-identical tstress and cstatus with adhes(1,1)=0. and 0.5 on the
+    release's large_dens case, over 1500 steps of loading and 1500 of unloading into tension
+    (docs/contact_laws.md): the translation is the same, with a warning."""
+    from dp3d_lmp.case_io import translate_case
+
+    out = {}
+    for w in ("0.0000E+00", "0.5000E+00"):
+        case = tmp_path / f"w{w}"
+        shutil.copytree(ROOT / "examples" / "large_dens", case)
+        text = (case / "input_dp3D").read_text()
+        old = next(ln for ln in text.splitlines() if ln.startswith("adhes(1,1)="))
+        (case / "input_dp3D").write_text(text.replace(old, f"adhes(1,1)={w}", 1))
+        tr = translate_case(case)
+        out[w] = (tr.case_lmp.replace(str(case), "CASE"), tr.data, tr.extra_files,
+                  [n for n in tr.notes if "work of adhesion" in n])
+    same, changed = out["0.0000E+00"], out["0.5000E+00"]
+    assert changed[:3] == same[:3]
+    assert same[3] == [] and len(changed[3]) == 1 and "under large_dens" in changed[3][0]

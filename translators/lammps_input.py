@@ -251,6 +251,11 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
              for i in present for j in present if i <= j}
     mixing = plastic_options.get("sigma_mixing", EQ6_DEFAULTS["sigma_mixing"])
     laws = contact_laws(case, mats, present, mixing, large_dens)
+    if large_dens is not None and any(
+            v > 0.0 for v in case.pair_values("work of adhesion parameters", "adhes").values()):
+        notes.append(f"WARNING: {case.path}: the work of adhesion (adhes > 0) changes nothing "
+                     "under large_dens, whose bonds hold tension up to sig_N (eqs. 19-23), as in "
+                     "dp3D 3.6 (measured, docs/contact_laws.md)")
     nvisco = case.value("plastic parameters", "Nvisco")
     if nvisco:     # the viscoplasticity mode, which reads it, is refused (check_supported)
         notes.append(f"WARNING: {case.path}: Nvisco={nvisco:g} acts only in the "
@@ -490,7 +495,7 @@ def contact_laws(case: Case, mats: dict[int, Material],
                 laws.append(Coated(effective_modulus(fi * ei, ni, fj * ej, nj),
                                    effective_shear_modulus(fi * ei, ni, fj * ej, nj),
                                    coat[i][0], coat[j][0]))
-            if any_w:
+            if any_w and large_dens is None:   # dp3D 3.6 ignores w under large_dens
                 laws.append(Adhesion(adhesion == "DMT", adhes.get((i, j), 0.0)))
             if any_mu:
                 mu = frict.get((i, j), 0.0)

@@ -175,9 +175,6 @@ def check_large_dens(case: Case, d1: float | None) -> None:
                              "non-zero strength sig_N(i,j) under '# bond strength in tension "
                              "(Pa):' (dp3D 3.6 stops on such a file too)", case.path,
                              b.line if b else None)
-    if any(v > 0.0 for v in case.pair_values("work of adhesion parameters", "adhes").values()):
-        raise NotSupportedYet("not supported yet: adhesion (adhes > 0) with large_dens: its "
-                              "bonds hold tension up to sig_N instead (eqs. 19-23)", case.path)
     if case.flags("elasto_plasticity and jamming key words") not in ((), ("none",)):
         raise NotSupportedYet("not supported yet: large_dens with "
                               f"{' '.join(case.flags('elasto_plasticity and jamming key words'))}",
