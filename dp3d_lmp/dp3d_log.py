@@ -14,9 +14,8 @@ BANG = " " + "!" * 30
 MPA = 1.0e-6
 # dp3D's labels we write as 0, and why
 LOG_UNFILLED = {
-    "ref": "the stresses of the reference objects are not separated from the packing's: "
-           "the line above them holds the stresses dp3d-lmp reports (those of the objects "
-           "marked stress_ref on their axes)",
+    "ref": "without stress_ref objects there are no reference stresses (with them the line "
+           "holds their stresses, the line above Love's stress of the packing)",
     "dtflag": "dp3D's time-step criterion flag has no counterpart (dp3d-lmp's step: "
               "docs/numerics.md)",
     "ferror": "the force-equilibrium error is not defined by the guide",
@@ -35,7 +34,11 @@ def _e(value: float, width: int) -> str:
 def log_block(rec: dict[str, float], clock_s: float, object_contacts: int) -> str:
     """The block dp3D writes at an output (its last line is a blank one); clock_s: the wall
     time since the run started; object_contacts: the contacts with objects."""
-    s = {a: rec[f"sig_{a}{a}"] * MPA for a in "xyz"}
+    # Love's stress of the packing, and under stress_ref the reference stresses on the line
+    # after it (docs/outputs.md); without stress_ref that line is dp3D's unused zeros
+    love = "love_sig_xx" in rec
+    s = {a: rec[f"{'love_sig' if love else 'sig'}_{a}{a}"] * MPA for a in "xyz"}
+    r = {a: rec[f"sig_{a}{a}"] * MPA if love else 0.0 for a in "xyz"}
     rate = {a: rec.get(f"eps{a}dot", 0.0) for a in "xyz"}
     eps = {a: rec[f"eps{a}"] for a in "xyz"}      # as dp3D prints them (printed_strain.py)
     step = int(rec["timestep"])
@@ -47,13 +50,14 @@ def log_block(rec: dict[str, float], clock_s: float, object_contacts: int) -> st
         f"dens{rec['density']:11.6f}\t\tzaver{rec['z_mean']:11.5f}\t"
         f"amean/R{rec['aoR']:10.6f}",
         f"sigxx{_e(s['x'], 11)} MPa\tsigyy{_e(s['y'], 11)} MPa\tsigzz{_e(s['z'], 11)} MPa",
-        f"sigxx{_e(0, 11)} MPa refsigyy{_e(0, 11)} MPa refsigzz{_e(0, 11)} MPa ref",
+        f"sigxx{_e(r['x'], 11)} MPa refsigyy{_e(r['y'], 11)} MPa refsigzz{_e(r['z'], 11)} MPa ref",
         f"strnx{_e(rate['x'], 11)} /sec\tstrny{_e(rate['y'], 11)} /sec\t"
         f"strnz{_e(rate['z'], 11)} /sec",
         f"epsx{_e(eps['x'], 12)}\tepsy{_e(eps['y'], 12)}\tepsz{_e(eps['z'], 12)}",
         DASHES,
         f"dtflag{0:5d}\t\tdt{_e(rec['dt'], 15)} sec\tistep{step:12d}",
-        f"ups(1){_e(ups, 11)}\tups(2){_e(ups, 11)}\tpressure{_e(rec['pressure'] * MPA, 11)} MPa",
+        f"ups(1){_e(ups, 11)}\tups(2){_e(ups, 11)}\t"
+        f"pressure{_e(rec['love_pressure' if love else 'pressure'] * MPA, 11)} MPa",
         f"kin_n{_e(rec['ekin_norm'], 12)}\tferror{_e(0, 11)}\tinertia{_e(0, 12)}",
         f"closep{0.0:10.6f}\tnsearch{0:11d}\tclock t{_e(clock_s, 12)} sec",
         f"contacts{n:10d}\tpotential{0:10d}\tw objects{object_contacts:10d}",

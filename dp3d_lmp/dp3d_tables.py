@@ -66,21 +66,30 @@ class PackingConstants:
     large_dens: bool = False        # cstatus's plastic_ld and unload_ld columns
 
 
-def mises(rec: dict[str, float]) -> float:
+def dp3d_stress(rec: dict[str, float]) -> str:
+    """The prefix of the record's stresses that dp3D's tstress shows: Love's stress of the
+    whole packing ('love_sig') where stress_ref objects give the reference stresses
+    ('sig', docs/outputs.md), else 'sig'."""
+    return "love_sig" if "love_sig_xx" in rec else "sig"
+
+
+def mises(rec: dict[str, float], prefix: str = "sig") -> float:
     """von Mises' equivalent stress q of the packing's stress tensor (Pa)."""
-    xx, yy, zz = rec["sig_xx"], rec["sig_yy"], rec["sig_zz"]
-    shear = rec["sig_xy"] ** 2 + rec["sig_xz"] ** 2 + rec["sig_yz"] ** 2
+    xx, yy, zz = rec[f"{prefix}_xx"], rec[f"{prefix}_yy"], rec[f"{prefix}_zz"]
+    shear = rec[f"{prefix}_xy"] ** 2 + rec[f"{prefix}_xz"] ** 2 + rec[f"{prefix}_yz"] ** 2
     return math.sqrt(0.5 * ((xx - yy) ** 2 + (yy - zz) ** 2 + (zz - xx) ** 2) + 3.0 * shear)
 
 
 def tstress_values(rec: dict[str, float], k: PackingConstants) -> dict[str, float]:
-    sig = {c: rec[f"sig_{c}"] * MPA for c in ("xx", "yy", "zz", "xy", "xz", "yz")}
+    shown = dp3d_stress(rec)
+    sig = {c: rec[f"{shown}_{c}"] * MPA for c in ("xx", "yy", "zz", "xy", "xz", "yz")}
+    pressure = rec["love_pressure" if shown == "love_sig" else "pressure"]
     rates = [rec.get(f"eps{a}dot", 0.0) for a in "xyz"]
     return {
         "C1rou": rec["density"], "C2epsx": rec["epsx"], "C3epsy": rec["epsy"],
         "C4epsz": rec["epsz"], "C5istep": rec["timestep"], "C6time(s)": rec["time"],
-        "C7time(h)": rec["time"] / 3600.0, "C9pmean": rec["pressure"] * MPA,
-        "C10q(Mises)": mises(rec) * MPA,
+        "C7time(h)": rec["time"] / 3600.0, "C9pmean": pressure * MPA,
+        "C10q(Mises)": mises(rec, shown) * MPA,
         "C11sigxx": sig["xx"], "C12sigyy": sig["yy"], "C13sigzz": sig["zz"],
         "C14sigxy": sig["xy"], "C15sigxz": sig["xz"], "C16sigyx": sig["xy"],
         "C17sigyz": sig["yz"], "C18sigzx": sig["xz"], "C19sigzy": sig["yz"],

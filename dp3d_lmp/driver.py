@@ -65,6 +65,9 @@ THERMO = ("step", "time", "dt", "v_dp3d_density", "v_dp3d_density_geom", "v_dp3d
           *(ref("c_dp3d_state", STATE_VECTOR, n) for n in ("contacts", "plastic_loading",
                                                           "plastic_unloading", "ksnap")),
           "atoms", "v_dp3d_mean_radius", "v_dp3d_radius_deviation", "v_dp3d_ups")
+# with stress_ref objects: Love's stress of the whole packing, what dp3D's tstress shows
+LOVE_THERMO = (*(f"v_dp3d_love_sig_{c}" for c in ("xx", "yy", "zz", "xy", "xz", "yz")),
+               "v_dp3d_love_pressure")
 
 
 # tests only: the MPI rank named here fails (OSError) after the first chunk, as a rank whose
@@ -260,7 +263,8 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
             # (one column, so that LAMMPS does not evaluate the whole record twice a chunk)
             statuses = object_status_thermo(tr)
             full, defs = record_variables(
-                THERMO + tuple(f"v_dp3d_{c}" for c in extra_columns) + tuple(objects)
+                THERMO + (LOVE_THERMO if tr.meta.get("love_stress") else ())
+                + tuple(f"v_dp3d_{c}" for c in extra_columns) + tuple(objects)
                 + tuple(statuses), {**objects, **statuses})
             for cmd in defs:
                 lmp.command(cmd)

@@ -107,6 +107,18 @@ def test_a_stress_ref_plane_sets_the_stop_condition(dense_walled, tmp_path):
     rows, objs = read_rows(o / "tstress"), read_rows(o / "object")
     assert rows[-1]["sig_zz"] == pytest.approx(objs[-1]["sig_201"], rel=1e-12)
     assert rows[-1]["sig_zz"] <= -6.0e8 and rows[-2]["sig_zz"] > -6.0e8
+    # dp3D's columns hold Love's stress of the packing, the planes' contacts included
+    # (docs/outputs.md, measured on dp3D 3.6): between two planes at rest, it is the
+    # mean of the planes' stresses (branch vectors adding up to the planes' distance),
+    # to the compaction's dynamics; the log's ref line holds the reference stress
+    love = [r["C13sigzz"] * 1e6 for r in rows[1:]]
+    walls = [0.5 * (b["sig_201"] + b["sig_202"]) for b in objs[1:]]
+    assert love[-1] == pytest.approx(walls[-1], rel=0.05)
+    assert abs(love[-1] - rows[-1]["sig_zz"]) > 1e-3 * abs(love[-1])
+    log = (o / "log").read_text(encoding="latin-1").splitlines()
+    ref = [ln for ln in log if ln.endswith("MPa ref")][-1]
+    assert float(ref.split("refsigzz")[1].split()[0]) == pytest.approx(
+        rows[-1]["sig_zz"] * 1e-6, rel=1e-3)
     # R follows eq. (66) at the axis's strain rate: no controller
     t = objs[-1]["time"]
     r0 = read_coord(case / "gas200").objects[0].params[3] * MM

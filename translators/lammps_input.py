@@ -71,7 +71,14 @@ from .packing_checks import (
     check_objects,
     outside_periodic_box,
 )
-from .plugin_columns import BOX_VECTOR, SOLID_VECTOR, STATE_VECTOR, ref, tensor_ref
+from .plugin_columns import (
+    BOX_VECTOR,
+    SOLID_VECTOR,
+    STATE_VECTOR,
+    TENSOR_COMPONENTS,
+    ref,
+    tensor_ref,
+)
 from .printed_strain import printed_strain_commands
 from .quasi_static import (
     KIN_ENERGY_VARIABLE,
@@ -367,7 +374,9 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
         case.schedule("writing coordinate files"), case.schedule("writing output files"),
         _dump_every(case, numerics.timestep, rates, box, vsolid), writes_coordinates(case),
         _reference_stress(case, reference),
-        tuple(material_stress_columns(coord)) + (("rate_factor",) if rate_control(case) else ()))
+        tuple(material_stress_columns(coord)) + (("rate_factor",) if rate_control(case) else ()),
+        love_stress=("stress_ref" in case.flags("general key words") and reference is None
+                     and bool(stress_references(planes))))
     lmp = _case_lmp(case, coord, box, radii, estar, laws, max(present) + 1, numerics, rates,
                     plastic_options, "contact_history.si" in extra_files, planes, every,
                     reference, scale, outputs=outputs)
@@ -398,6 +407,8 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
             "coordinate": list(outputs.coordinate_schedule),
             "output": list(outputs.output_schedule),
         },
+        # dp3D's tstress and log stresses are Love's, the reference stresses beside them
+        **({"love_stress": True} if outputs.love_stress else {}),
         "notes": notes,
     }
     return Translation(case, coord, length_unit, numerics, data, lmp, meta, notes, extra_files,
@@ -677,6 +688,14 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
     out.append(equal("dp3d_pressure", "-(v_dp3d_sig_xx+v_dp3d_sig_yy+v_dp3d_sig_zz)/3.0"
                      if refs or "sig_xx" in ref_formulas
                      else "c_dp3d_stress*vol/v_dp3d_volume" if walls else "c_dp3d_stress"))
+    if outputs.love_stress:
+        per_volume = "*vol/v_dp3d_volume" if walls else ""
+        out += ["# what dp3D 3.6's tstress and log show beside the reference stresses: Love's",
+                "# stress of the whole packing, eq. (63), the objects' contacts included",
+                "# (measured, docs/outputs.md)",
+                *[equal(f"dp3d_love_sig_{c}", f"-{tensor_ref('c_dp3d_stress', c)}{per_volume}")
+                  for c in TENSOR_COMPONENTS],
+                equal("dp3d_love_pressure", f"c_dp3d_stress{per_volume}")]
     if material_stress_columns(coord):
         out += ["# composite: stress partition per material, guide eq. (64); the materials'",
                 "# contributions add up to the stress of eq. (63)",

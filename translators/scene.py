@@ -85,3 +85,4 @@ class Outputs:
     particle_stress: bool
     reference_stress: bool
     tstress_extra_columns: tuple[str, ...]
+    love_stress: bool = False   # stress_ref objects: dp3D's tstress shows Love's stress
