@@ -143,16 +143,18 @@ def test_stress_ref_mistakes_get_clear_errors(dense_walled, tmp_path, edit, mark
     assert "Traceback" not in out.stderr
 
 
-def test_two_stress_ref_pistons_the_first_gives_the_axis_stress(dense_walled, tmp_path):
+def test_two_stress_ref_pistons_give_the_axis_their_mean_stress(dense_walled, tmp_path):
     """Both pistons marked '. stress_ref', as the release's large_dens packing has them
-    (dp3D 3.6 runs it): the first gives sigma_zz, the log says so."""
+    (dp3D 3.6 runs it): sigma_zz is the mean of their stresses, as dp3D's log's refsigzz
+    is (docs/outputs.md); the log says so."""
     case = _restart(dense_walled, tmp_path, (GENERAL,), mark=(0, 1))
     out = subprocess.run([str(BIN / "dp3d-lmp"), "translate", str(case)], capture_output=True,
                          text=True, timeout=120)
     assert out.returncode == 0, out.stdout + out.stderr
-    assert "are all '. stress_ref' for axis z; the first, 201, gives its stress" in out.stdout
+    assert "are all '. stress_ref' for axis z: its reference stress (guide 4.5) is their " \
+        "mean" in out.stdout
     lmp = (case / "lammps" / "case.lmp").read_text()
-    assert "variable dp3d_sig_zz equal f_dp3d_obj201[5]" in lmp
+    assert "variable dp3d_sig_zz equal (f_dp3d_obj201[5]+f_dp3d_obj202[5])/2" in lmp
 
 
 def test_a_stress_ref_cylinder_controls_its_radius(tmp_path):

@@ -61,6 +61,7 @@ from .objects import (
     object_ref,
     packing_frame,
     plane_fixes,
+    reference_stress_formula,
     shared_references,
     stress_references,
     wall_affine_commands,
@@ -677,7 +678,8 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
     refs = stress_references(planes) if "stress_ref" in case.flags("general key words") else {}
     for name, k in _SIGMA.items():
         if k - 1 in refs:    # guide 4.5: the stress on the stress_ref object
-            out.append(equal(f"dp3d_sig_{name[3:]}", object_ref(refs[k - 1].fix_id, "stress")))
+            out.append(equal(f"dp3d_sig_{name[3:]}",
+                             reference_stress_formula(k - 1, planes, object_controlled)))
             continue
         if f"sig_{name[3:]}" in ref_formulas:    # the reference volume's (guide 3.1.27)
             out.append(equal(f"dp3d_sig_{name[3:]}", ref_formulas[f"sig_{name[3:]}"]))

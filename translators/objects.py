@@ -401,6 +401,21 @@ def stress_references(objects: list[ObjectFix]) -> dict[int, ObjectFix]:
     return refs
 
 
+def reference_stress_formula(axis: int, objects: list[ObjectFix], controlled: set[int]
+                             ) -> str:
+    """The LAMMPS formula of an axis's reference stress (guide 4.5): the mean of the
+    stresses of every '. stress_ref' object that loads it, as dp3D 3.6's log shows it
+    (measured on the release's large_dens case: its 'refsigzz' is the mean of its two
+    pistons' stresses to 4 digits, docs/outputs.md); the first object's where an object
+    controls the axis's stress (the others follow it)."""
+    refs = [o for o in objects if o.stress_ref
+            and axis in ([o.axis] if o.kind == ObjectKind.PLANE
+                         else [k for k in range(3) if k != o.axis])]
+    if axis in controlled or len(refs) == 1:
+        return object_ref(refs[0].fix_id, "stress")
+    return "(" + "+".join(object_ref(o.fix_id, "stress") for o in refs) + f")/{len(refs)}"
+
+
 def shared_references(objects: list[ObjectFix]) -> list[str]:
     """The axes that more than one '. stress_ref' object loads (the release's large_dens
     marks both pistons; dp3D 3.6 runs it): the first gives the axis's stress, the others
@@ -412,7 +427,8 @@ def shared_references(objects: list[ObjectFix]) -> list[str]:
             for k in ([o.axis] if o.kind == ObjectKind.PLANE else across):
                 seen.setdefault(k, []).append(o.number)
     return [f"stress_ref: objects {', '.join(map(str, n))} are all '. stress_ref' for axis "
-            f"{AXES[k]}; the first, {n[0]}, gives its stress (guide 4.5), the others follow it"
+            f"{AXES[k]}: its reference stress (guide 4.5) is their mean, as dp3D 3.6's; under "
+            f"a stress control the first, {n[0]}, gives it and the others follow it"
             for k, n in sorted(seen.items()) if len(n) > 1]
 
 
