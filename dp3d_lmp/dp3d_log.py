@@ -9,6 +9,8 @@ from __future__ import annotations
 
 from dp3d_lmp.translators.fortran import format_e
 
+from .dp3d_tables import dp3d_stress
+
 RULE, DASHES = "_" * 70, "-" * 70
 BANG = " " + "!" * 30
 MPA = 1.0e-6
@@ -36,8 +38,9 @@ def log_block(rec: dict[str, float], clock_s: float, object_contacts: int) -> st
     time since the run started; object_contacts: the contacts with objects."""
     # Love's stress of the packing, and under stress_ref the reference stresses on the line
     # after it (docs/outputs.md); without stress_ref that line is dp3D's unused zeros
-    love = "love_sig_xx" in rec
-    s = {a: rec[f"{'love_sig' if love else 'sig'}_{a}{a}"] * MPA for a in "xyz"}
+    shown = dp3d_stress(rec)
+    love = shown == "love_sig"
+    s = {a: rec[f"{shown}_{a}{a}"] * MPA for a in "xyz"}
     r = {a: rec[f"sig_{a}{a}"] * MPA if love else 0.0 for a in "xyz"}
     rate = {a: rec.get(f"eps{a}dot", 0.0) for a in "xyz"}
     eps = {a: rec[f"eps{a}"] for a in "xyz"}      # as dp3D prints them (printed_strain.py)

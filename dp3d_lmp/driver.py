@@ -35,6 +35,7 @@ from dp3d_lmp.translators.plugin_columns import OBJECT_CONTACT_COLUMNS as OBJECT
 from dp3d_lmp.translators.plugin_columns import (
     OBJECT_VECTOR,
     STATE_VECTOR,
+    TENSOR_COMPONENTS,
     index,
     ref,
 )
@@ -66,8 +67,7 @@ THERMO = ("step", "time", "dt", "v_dp3d_density", "v_dp3d_density_geom", "v_dp3d
                                                           "plastic_unloading", "ksnap")),
           "atoms", "v_dp3d_mean_radius", "v_dp3d_radius_deviation", "v_dp3d_ups")
 # with stress_ref objects: Love's stress of the whole packing, what dp3D's tstress shows
-LOVE_THERMO = (*(f"v_dp3d_love_sig_{c}" for c in ("xx", "yy", "zz", "xy", "xz", "yz")),
-               "v_dp3d_love_pressure")
+LOVE_THERMO = (*(f"v_dp3d_love_sig_{c}" for c in TENSOR_COMPONENTS), "v_dp3d_love_pressure")
 
 
 # tests only: the MPI rank named here fails (OSError) after the first chunk, as a rank whose

@@ -372,45 +372,32 @@ def test_a_rate_of_zero_before_the_loading_is_not_the_target_met():
         assert watch.check(rec) is None, step
 
 
-@pytest.mark.parametrize("example", ["closedie_compact", "large_dens"])
-def test_nvisco_outside_the_viscoplastic_mode_changes_nothing_as_in_dp3d(example, tmp_path):
-    """dp3D 3.6 gives byte-identical tstress with Nvisco=0. and 0.3 in the elasto_plasticity
-    mode, large_dens included (docs/contact_laws.md): the translation is the same, with a
+@pytest.mark.parametrize("example, keyword, given, said", [
+    # dp3D 3.6 gives byte-identical tstress with Nvisco=0. and 0.3 in the elasto_plasticity
+    # mode, large_dens included (docs/contact_laws.md)
+    ("closedie_compact", "Nvisco=", "0.3000E+00", "Nvisco=0.3 acts only in the viscoplasticity"),
+    ("large_dens", "Nvisco=", "0.3000E+00", "Nvisco=0.3 acts only in the viscoplasticity"),
+    # and byte-identical tstress and cstatus with adhes(1,1)=0. and 0.5 on the release's
+    # large_dens case, over 1500 steps of loading and 1500 of unloading into tension
+    ("large_dens", "adhes(1,1)=", "0.5000E+00", "work of adhesion (adhes > 0) changes nothing "
+                                                "under large_dens"),
+])
+def test_what_changes_nothing_in_dp3d_changes_nothing_here(example, keyword, given, said,
+                                                           tmp_path):
+    """A keyword dp3D 3.6 ignores in this case: the same translation as without it, with a
     warning that says so."""
     from dp3d_lmp.case_io import translate_case
 
     out = {}
-    for nvisco in ("0.0000E+00", "0.3000E+00"):
-        case = tmp_path / f"n{nvisco}"
+    for value in ("0.0000E+00", given):
+        case = tmp_path / f"v{value}"
         shutil.copytree(ROOT / "examples" / example, case)
         text = (case / "input_dp3D").read_text()
-        old = next(ln for ln in text.splitlines() if ln.startswith("Nvisco="))
-        (case / "input_dp3D").write_text(text.replace(old, f"Nvisco={nvisco}", 1))
+        old = next(ln for ln in text.splitlines() if ln.startswith(keyword))
+        (case / "input_dp3D").write_text(text.replace(old, f"{keyword}{value}", 1))
         tr = translate_case(case)
-        out[nvisco] = (tr.case_lmp.replace(str(case), "CASE"), tr.data, tr.extra_files,
-                       [n for n in tr.notes if "Nvisco" in n])
-    same, changed = out["0.0000E+00"], out["0.3000E+00"]
+        out[value] = (tr.case_lmp.replace(str(case), "CASE"), tr.data, tr.extra_files,
+                      [n for n in tr.notes if said in n])
+    same, changed = out["0.0000E+00"], out[given]
     assert changed[:3] == same[:3]
     assert same[3] == [] and len(changed[3]) == 1
-    assert "Nvisco=0.3 acts only in the viscoplasticity mode" in changed[3][0]
-
-
-def test_adhesion_under_large_dens_changes_nothing_as_in_dp3d(tmp_path):
-    """dp3D 3.6 gives byte-identical tstress and cstatus with adhes(1,1)=0. and 0.5 on the
-    release's large_dens case, over 1500 steps of loading and 1500 of unloading into tension
-    (docs/contact_laws.md): the translation is the same, with a warning."""
-    from dp3d_lmp.case_io import translate_case
-
-    out = {}
-    for w in ("0.0000E+00", "0.5000E+00"):
-        case = tmp_path / f"w{w}"
-        shutil.copytree(ROOT / "examples" / "large_dens", case)
-        text = (case / "input_dp3D").read_text()
-        old = next(ln for ln in text.splitlines() if ln.startswith("adhes(1,1)="))
-        (case / "input_dp3D").write_text(text.replace(old, f"adhes(1,1)={w}", 1))
-        tr = translate_case(case)
-        out[w] = (tr.case_lmp.replace(str(case), "CASE"), tr.data, tr.extra_files,
-                  [n for n in tr.notes if "work of adhesion" in n])
-    same, changed = out["0.0000E+00"], out["0.5000E+00"]
-    assert changed[:3] == same[:3]
-    assert same[3] == [] and len(changed[3]) == 1 and "under large_dens" in changed[3][0]

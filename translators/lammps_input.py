@@ -114,12 +114,6 @@ VERSION = "0.1.0"
 # the case's coordinate file, copied into the run folder ('dp3d-lmp coord' reads it there)
 COORDINATE_COPY = "case_coordinates"
 
-# dp3D signs stresses tension positive (guide 2.7: "sigzz>=-50.E+06 ... 50 MPa
-# compressive") and pressure compression positive (2.4: "pressure>=200.E+06"):
-# sigma_ij = -P_ij of LAMMPS's virial pressure tensor, pressure = P (docs/units.md).
-_SIGMA = {"sigxx": 1, "sigyy": 2, "sigzz": 3, "sigxy": 4, "sigxz": 5, "sigyz": 6}
-
-
 def _box(name: str) -> str:
     """fix dp3d_box's vector element (plugin_columns.py)."""
     return ref("f_dp3d_box", BOX_VECTOR, name)
@@ -146,7 +140,6 @@ class Translation:
     meta: dict
     notes: list[str] = field(default_factory=list)
     extra_files: dict[str, str] = field(default_factory=dict)
-    outputs: Outputs | None = None
 
     def in_dp3d(self, folder: Path) -> str:
         dump_every = self.meta["dump_every"]
@@ -412,8 +405,7 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
         **({"love_stress": True} if outputs.love_stress else {}),
         "notes": notes,
     }
-    return Translation(case, coord, length_unit, numerics, data, lmp, meta, notes, extra_files,
-                       outputs)
+    return Translation(case, coord, length_unit, numerics, data, lmp, meta, notes, extra_files)
 
 
 def initial_velocities(case: Case, coord: CoordFile) -> list[tuple[float, ...]] | None:
@@ -676,27 +668,28 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         *[equal(f"dp3d_eps{a}dot", _box(f"eps{a}dot") if loading else "0.0") for a in "xyz"],
     ]
     refs = stress_references(planes) if "stress_ref" in case.flags("general key words") else {}
-    for name, k in _SIGMA.items():
-        if k - 1 in refs:    # guide 4.5: the stress on the stress_ref object
-            out.append(equal(f"dp3d_sig_{name[3:]}",
-                             reference_stress_formula(k - 1, planes, object_controlled)))
-            continue
-        if f"sig_{name[3:]}" in ref_formulas:    # the reference volume's (guide 3.1.27)
-            out.append(equal(f"dp3d_sig_{name[3:]}", ref_formulas[f"sig_{name[3:]}"]))
-            continue
-        # eq. (63) over the packing's volume (LAMMPS's pressure divides by the box's)
-        out.append(equal(f"dp3d_sig_{name[3:]}", f"-c_dp3d_stress[{k}]"
-                         + ("*vol/v_dp3d_volume" if walls else "")))
+    # eq. (63) over the packing's volume (LAMMPS's pressure divides by the box's). dp3D signs
+    # stresses tension positive (guide 2.7: "sigzz>=-50.E+06 ... 50 MPa compressive") and
+    # pressure compression positive (2.4: "pressure>=200.E+06"): sigma_ij = -P_ij of
+    # LAMMPS's virial pressure tensor, pressure = P (docs/units.md)
+    per_volume = "*vol/v_dp3d_volume" if walls else ""
+    love = {c: f"-{tensor_ref('c_dp3d_stress', c)}{per_volume}" for c in TENSOR_COMPONENTS}
+    for k, c in enumerate(TENSOR_COMPONENTS):
+        if k in refs:    # guide 4.5: the stress on the stress_ref objects (k < 3: an axis)
+            out.append(equal(f"dp3d_sig_{c}", reference_stress_formula(k, planes,
+                                                                      object_controlled)))
+        elif f"sig_{c}" in ref_formulas:    # the reference volume's (guide 3.1.27)
+            out.append(equal(f"dp3d_sig_{c}", ref_formulas[f"sig_{c}"]))
+        else:
+            out.append(equal(f"dp3d_sig_{c}", love[c]))
     out.append(equal("dp3d_pressure", "-(v_dp3d_sig_xx+v_dp3d_sig_yy+v_dp3d_sig_zz)/3.0"
                      if refs or "sig_xx" in ref_formulas
                      else "c_dp3d_stress*vol/v_dp3d_volume" if walls else "c_dp3d_stress"))
     if outputs.love_stress:
-        per_volume = "*vol/v_dp3d_volume" if walls else ""
         out += ["# what dp3D 3.6's tstress and log show beside the reference stresses: Love's",
                 "# stress of the whole packing, eq. (63), the objects' contacts included",
                 "# (measured, docs/outputs.md)",
-                *[equal(f"dp3d_love_sig_{c}", f"-{tensor_ref('c_dp3d_stress', c)}{per_volume}")
-                  for c in TENSOR_COMPONENTS],
+                *[equal(f"dp3d_love_sig_{c}", love[c]) for c in TENSOR_COMPONENTS],
                 equal("dp3d_love_pressure", f"c_dp3d_stress{per_volume}")]
     if material_stress_columns(coord):
         out += ["# composite: stress partition per material, guide eq. (64); the materials'",

@@ -388,17 +388,23 @@ def bounded_axes(objects: list[ObjectFix]) -> tuple[int, ...]:
     return tuple(sorted(axes))
 
 
-def stress_references(objects: list[ObjectFix]) -> dict[int, ObjectFix]:
-    """Axis -> the object whose stress is that axis's reference stress (guide 4.5,
-    stress_ref): a plane for its normal's axis, a cylinder for the two axes across it."""
-    refs: dict[int, ObjectFix] = {}
+def stress_ref_objects(objects: list[ObjectFix]) -> dict[int, list[ObjectFix]]:
+    """Axis -> the '. stress_ref' objects that load it, in the file's order (guide 4.5): a
+    plane its normal's axis, a cylinder the two axes across it."""
+    loaded: dict[int, list[ObjectFix]] = {}
     for o in objects:
-        if not o.stress_ref:
-            continue
-        axes = [o.axis] if o.kind == ObjectKind.PLANE else [k for k in range(3) if k != o.axis]
-        for k in axes:
-            refs.setdefault(k, o)    # the first, as dp3D 3.6 accepts several (below)
-    return refs
+        if o.stress_ref:
+            axes = [o.axis] if o.kind == ObjectKind.PLANE else [k for k in range(3)
+                                                                 if k != o.axis]
+            for k in axes:
+                loaded.setdefault(k, []).append(o)
+    return loaded
+
+
+def stress_references(objects: list[ObjectFix]) -> dict[int, ObjectFix]:
+    """Axis -> the first '. stress_ref' object that loads it: the one a stress control
+    drives (reference_stress_formula gives the axis's reference stress)."""
+    return {k: refs[0] for k, refs in stress_ref_objects(objects).items()}
 
 
 def reference_stress_formula(axis: int, objects: list[ObjectFix], controlled: set[int]
@@ -408,9 +414,7 @@ def reference_stress_formula(axis: int, objects: list[ObjectFix], controlled: se
     (measured on the release's large_dens case: its 'refsigzz' is the mean of its two
     pistons' stresses to 4 digits, docs/outputs.md); the first object's where an object
     controls the axis's stress (the others follow it)."""
-    refs = [o for o in objects if o.stress_ref
-            and axis in ([o.axis] if o.kind == ObjectKind.PLANE
-                         else [k for k in range(3) if k != o.axis])]
+    refs = stress_ref_objects(objects)[axis]
     if axis in controlled or len(refs) == 1:
         return object_ref(refs[0].fix_id, "stress")
     return "(" + "+".join(object_ref(o.fix_id, "stress") for o in refs) + f")/{len(refs)}"
@@ -418,18 +422,12 @@ def reference_stress_formula(axis: int, objects: list[ObjectFix], controlled: se
 
 def shared_references(objects: list[ObjectFix]) -> list[str]:
     """The axes that more than one '. stress_ref' object loads (the release's large_dens
-    marks both pistons; dp3D 3.6 runs it): the first gives the axis's stress, the others
-    follow it; said in the log."""
-    seen: dict[int, list[int]] = {}
-    for o in objects:
-        if o.stress_ref:
-            across = [a for a in range(3) if a != o.axis]
-            for k in ([o.axis] if o.kind == ObjectKind.PLANE else across):
-                seen.setdefault(k, []).append(o.number)
-    return [f"stress_ref: objects {', '.join(map(str, n))} are all '. stress_ref' for axis "
-            f"{AXES[k]}: its reference stress (guide 4.5) is their mean, as dp3D 3.6's; under "
-            f"a stress control the first, {n[0]}, gives it and the others follow it"
-            for k, n in sorted(seen.items()) if len(n) > 1]
+    marks both pistons; dp3D 3.6 runs it), said in the log."""
+    return [f"stress_ref: objects {', '.join(str(o.number) for o in refs)} are all "
+            f"'. stress_ref' for axis {AXES[k]}: its reference stress (guide 4.5) is their "
+            f"mean, as dp3D 3.6's; under a stress control the first, {refs[0].number}, gives "
+            "it and the others follow it"
+            for k, refs in sorted(stress_ref_objects(objects).items()) if len(refs) > 1]
 
 
 def area_formulas(objects: list[ObjectFix], length: list[str], volume: str) -> dict[str, str]:
