@@ -122,12 +122,15 @@ def _parser() -> argparse.ArgumentParser:
                              "planes: yes (as dp3D 3.6 moves them, measured) or no (the "
                              "planes push them, default until compared on a whole case); "
                              "docs/contact_laws.md")
-        sp.add_argument("--mass-scaling", choices=("pressure", "fixed"), default="pressure",
+        sp.add_argument("--mass-scaling", choices=("pressure", "fixed", "dp3d"),
+                        default="pressure",
                         help="the mass upscaling: pressure (from 10 times the reference "
                              "stress 1e-4 E* on, it follows the mean pressure, keeping the "
                              "inertial number at 1e-4, as dp3D's follows it; the time step with "
-                             "it; default) or fixed (that of the reference stress throughout); "
-                             "docs/numerics.md")
+                             "it; default), fixed (that of the reference stress throughout) or "
+                             "dp3d (dp3D 3.6's own masses, measured: density 2372 s^2 max(p, "
+                             "0.7 MPa)/L0^2, L0 the mean radius, and its inertia: I = 97 s x "
+                             "the strain rate); docs/numerics.md")
 
     r = sub.add_parser("run", help="translate CASE_DIR and run it (the default command)",
                        **_example("run"))

@@ -12,19 +12,26 @@
 #include "variable.h"
 
 #include <cmath>
+#include <cstring>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
 // fix ID group dp3d/mass_scale N v_pressure s_per_pascal p_floor s_min s_now change_limit
+//     [timestep follow|keep]
 //   s = max(s_min, s_per_pascal max(p, p_floor)); s_now: the scale the masses carry at the
-//   start; change_limit (> 1): the largest factor from one update to the next
+//   start; change_limit (> 1): the largest factor from one update to the next, 0 for none;
+//   timestep: the step goes as sqrt(s) (follow, the default) or stays (keep)
 FixDp3dMassScale::FixDp3dMassScale(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), pressure_ivar(-1), first_setup(true)
+    Fix(lmp, narg, arg), pressure_ivar(-1), first_setup(true), keep_timestep(false)
 {
-  if (narg != 10 || !utils::strmatch(arg[4], "^v_"))
+  const bool keyword = narg == 12 && strcmp(arg[10], "timestep") == 0 &&
+      (strcmp(arg[11], "keep") == 0 || strcmp(arg[11], "follow") == 0);
+  if ((narg != 10 && !keyword) || !utils::strmatch(arg[4], "^v_"))
     error->all(FLERR, "fix dp3d/mass_scale: expected 'fix ID group dp3d/mass_scale N "
-                      "v_pressure s_per_pascal p_floor s_min s_now change_limit'");
+                      "v_pressure s_per_pascal p_floor s_min s_now change_limit "
+                      "[timestep follow|keep]'");
+  keep_timestep = keyword && strcmp(arg[11], "keep") == 0;
   nevery = utils::inumeric(FLERR, arg[3], false, lmp);
   pressure_name = arg[4] + 2;
   s_per_pascal = utils::numeric(FLERR, arg[5], false, lmp);
@@ -33,9 +40,9 @@ FixDp3dMassScale::FixDp3dMassScale(LAMMPS *lmp, int narg, char **arg) :
   scale = utils::numeric(FLERR, arg[8], false, lmp);
   change_limit = utils::numeric(FLERR, arg[9], false, lmp);
   if (nevery <= 0 || s_per_pascal <= 0.0 || p_floor <= 0.0 || s_min <= 0.0 || scale <= 0.0 ||
-      change_limit <= 1.0)
+      (change_limit != 0.0 && change_limit <= 1.0))
     error->all(FLERR, "fix dp3d/mass_scale: N, s_per_pascal, p_floor, s_min and s_now must "
-                      "be positive, change_limit above 1");
+                      "be positive, change_limit above 1 or 0 (none)");
   scalar_flag = 1;
   extscalar = 0;
   global_freq = 1;
@@ -86,6 +93,7 @@ void FixDp3dMassScale::update_scale(double limit)
   double *rmass = atom->rmass;
   const int n = atom->nlocal + atom->nghost;
   for (int i = 0; i < n; i++) rmass[i] *= ratio;
+  if (keep_timestep) return;
   const double root = std::sqrt(ratio);
   dp3d::reset_timestep(lmp, update->dt * root);
   for (auto *f : modify->get_fix_by_style("^dp3d/timestep"))

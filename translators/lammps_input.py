@@ -274,6 +274,10 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
     fixed_dt = case.value("numerical parameters", "fixed_dt")
     time_step = plastic_options.get("time_step", "dp3d")
     mass_scaling = plastic_options.get("mass_scaling", "pressure")
+    # dp3D's masses (--mass-scaling dp3d): one density for every material, that of the
+    # densest times the factor s of numerics.dp3d_numerics
+    mass_mats = mats if mass_scaling != "dp3d" else {
+        m: v._replace(density=max(x.density for x in mats.values())) for m, v in mats.items()}
     if mass_scaling == "pressure" and (rate_control(case) or large_dens is not None):
         # the control's interval and large_dens's refresh interval are counted in steps of
         # the starting masses
@@ -287,7 +291,7 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
         notes.append("time step: fixed, under the strain-rate control of '# control of "
                      "strain-rates for quasi-static conditions:' (docs/numerics.md)")
     numerics = choose_numerics(
-        r_min=min(radii), d_mean=2.0 * sum(radii) / len(radii), materials=mats,
+        r_min=min(radii), d_mean=2.0 * sum(radii) / len(radii), materials=mass_mats,
         estar_max=max(estar.values()), strain_rate=rate_max,
         safe_dt=case.value("numerical parameters", "safe_dt"), upscale=upscale,
         fixed_dt=fixed_dt, time_step=time_step, mass_scaling=mass_scaling)
@@ -310,7 +314,8 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
     if velocities is not None:
         notes.append("initial velocities: the ux uy uz columns of the coordinate file "
                      "(use_init_velocities)")
-    data = _data_file(coord, scale, numerics.mass_scale, mats, max(present) + 1, velocities)
+    data = _data_file(coord, scale, numerics.mass_scale, mass_mats, max(present) + 1,
+                      velocities)
     if large_dens is not None:
         notes.append("plasticity: large_dens, guide eqs. (14)-(23) as dp3D 3.6 computes them: "
                      f"slope min({large_dens.slope:g} S, K) (eq. 14), K = 2 E* f a, a = "
@@ -723,12 +728,15 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         mf = numerics.mass_following
         out += ["# the mass upscaling follows the mean pressure (docs/numerics.md): s = max(s_min, "
                 "s_per_pascal max(p, p_floor)),",
+                "# dp3D 3.6's masses, at once every 1000 steps, the time step kept"
+                if mf.dp3d else
                 "# the time step and the adaptive step's cap with its square root (defined before "
                 "the adaptive step: it changes the masses before that one reads them)",
                 fix("dp3d_mass_scale", "dp3d/mass_scale",
-                    (str(mf.every), "v_dp3d_pressure",
+                    (str(mf.every), "v_dp3d_love_pressure" if mf.dp3d and outputs.love_stress
+                     else "v_dp3d_pressure",
                      *map(rounded, (mf.s_per_pascal, mf.p_floor, mf.s_min, numerics.mass_scale)),
-                     f"{mf.change_limit:g}"))]
+                     f"{mf.change_limit:g}", *(("timestep", "keep") if mf.dp3d else ())))]
     if numerics.adaptive:
         step = numerics.adaptive
         out += ["# dp3D's adaptive time step (docs/numerics.md): dt = 4 pi safe_dt sqrt(m/(2 E* "

@@ -80,7 +80,23 @@ class MassFollowing:
     p_floor: float           # Pa
     s_min: float
     every: int = MASS_SCALE_EVERY
-    change_limit: float = MASS_SCALE_CHANGE_LIMIT
+    change_limit: float = MASS_SCALE_CHANGE_LIMIT    # 0: none
+    # dp3D's masses: the step stays (else it goes as sqrt(s)), and p is dp3D's mean pressure
+    # (Love's of the whole packing under stress_ref, the reference stresses' otherwise)
+    dp3d: bool = False
+
+
+# dp3D 3.6's own masses (--mass-scaling dp3d, docs/numerics.md), measured from its motion
+# (benchmarks/dp3d_masses.py): every particle's density is K max(p, p_floor) / L0^2, the same
+# for every material, L0 the coordinate file's mean radius, p the mean pressure of its log
+# (Love's, of the whole packing), times upscale(1); it changes every 1000 steps, at once.
+# K = 2372 s^2 fits nine cases to 0.3 % (radii x10 and x0.1, E x2, density x2, upscale(1)
+# x2, the step x2, p below the floor, the mean radius changed by a free sphere). It is what
+# the log's ups(1) gives in dp3D's printed units: ups(1) rho = 5.25e24 kg/m3 p/E_min times
+# the stress, time and density units' S0 T0^2 / rho0 = 10^-4.5 E_min (1e6 s)^2 / 7e28 kg/m3.
+DP3D_MASS_CONSTANT = 2372.0      # s^2
+DP3D_MASS_PRESSURE_FLOOR = 0.7e6     # Pa: below it the masses stay at their value there
+DP3D_MASS_EVERY = 1000
 
 
 @dataclass(frozen=True)
@@ -111,8 +127,12 @@ def choose_numerics(*, r_min: float, d_mean: float, materials: dict[int, Materia
     """materials: index -> Material (E, poisson, density kg/m3) for the materials present.
     time_step: 'rayleigh' (safe_dt x the Rayleigh time) or 'dp3d' (dp3D's adaptive step,
     starting from that one); fixed_dt= overrides both. mass_scaling: 'fixed' (the masses of
-    the reference stress throughout) or 'pressure' (they follow the mean pressure, from the
-    fixed ones at the start; not with fixed_dt=)."""
+    the reference stress throughout), 'pressure' (they follow the mean pressure, from the
+    fixed ones at the start; not with fixed_dt=) or 'dp3d' (dp3D 3.6's, dp3d_numerics)."""
+    if mass_scaling == "dp3d" and upscale != 0.0:
+        return dp3d_numerics(r_min=r_min, d_mean=d_mean, materials=materials,
+                             strain_rate=strain_rate, safe_dt=safe_dt, upscale=upscale,
+                             fixed_dt=fixed_dt, time_step=time_step)
     rho_max = max(m.density for m in materials.values())
     p_ref = reference_stress or REFERENCE_STRESS_FRACTION_OF_ESTAR * estar_max
     if upscale == 0.0 or strain_rate == 0.0:
@@ -171,3 +191,50 @@ def choose_numerics(*, r_min: float, d_mean: float, materials: dict[int, Materia
     return Numerics(scale, safe_dt * t_crit, t_crit,
                     how + f"; dt = safe_dt {safe_dt:g} x Rayleigh time {t_crit:.4g} s", warning,
                     None, following)
+
+
+def dp3d_numerics(*, r_min: float, d_mean: float, materials: dict[int, Material],
+                  strain_rate: float, safe_dt: float, upscale: float, fixed_dt: float | None,
+                  time_step: str) -> Numerics:
+    """dp3D 3.6's masses (DP3D_MASS_CONSTANT): every particle's density K upscale(1)
+    max(p, p_floor) / L0^2, as the factor s on the densest material's density (the callers
+    give every material that density). The step is chosen at the floor's masses, the
+    lightest the run can have, and kept as the masses follow p (dp3D keeps its fixed_dt):
+    dp3D's adaptive step, where it runs, follows them itself."""
+    rho_max = max(m.density for m in materials.values())
+    mean_radius = d_mean / 2.0
+    s_per_pascal = DP3D_MASS_CONSTANT * upscale / (mean_radius ** 2 * rho_max)
+    scale = s_per_pascal * DP3D_MASS_PRESSURE_FLOOR
+    following = MassFollowing(s_per_pascal, DP3D_MASS_PRESSURE_FLOOR, scale,
+                              every=DP3D_MASS_EVERY, change_limit=0.0, dp3d=True)
+    how = (f"dp3D's masses: every particle's density {DP3D_MASS_CONSTANT:g} s^2 x "
+           f"max(p, {DP3D_MASS_PRESSURE_FLOOR:g} Pa) / L0^2, L0 = {mean_radius:.4g} m"
+           + (f", x upscale(1)={upscale:g}" if upscale != 1.0 else "")
+           + f", every {following.every} steps ({scale * rho_max:.4g} kg/m3 at the floor); "
+           "the time step is not changed with them")
+    # I = epsdot d sqrt(rho_eff / p) = 2 epsdot sqrt(K upscale): dp3D's own inertia
+    inertial = 2.0 * strain_rate * math.sqrt(DP3D_MASS_CONSTANT * upscale)
+    warning = ""
+    if inertial > QUASI_STATIC_INERTIAL_NUMBER:
+        warning = (f"WARNING: not quasi-static, as in dp3D 3.6: with dp3D's masses the strain "
+                   f"rate {strain_rate:g} 1/s gives an inertial number {inertial:.3g} > "
+                   f"{QUASI_STATIC_INERTIAL_NUMBER:g} at every pressure (docs/numerics.md)")
+    t_crit = min(rayleigh_time(r_min, rho * scale, e, nu) for e, nu, rho in materials.values())
+    if fixed_dt is not None:
+        if fixed_dt > FIXED_DT_WARN_FRACTION * t_crit:
+            warning = "\n".join(w for w in (warning, (
+                f"WARNING: fixed_dt={fixed_dt:g} s is {fixed_dt / t_crit:.2g} of the Rayleigh "
+                f"time {t_crit:.4g} s with dp3D's masses at the floor (docs/numerics.md): a "
+                f"quasi-static run takes at most {FIXED_DT_WARN_FRACTION:g} of it")) if w)
+        return Numerics(scale, fixed_dt, t_crit, how + f"; fixed_dt={fixed_dt:g} s", warning,
+                        None, following)
+    if time_step == "dp3d" and safe_dt < ADAPTIVE_DT_MAX_FRACTION:
+        adaptive = AdaptiveStep(safe_dt, ADAPTIVE_DT_MAX_FRACTION * t_crit)
+        return Numerics(scale, safe_dt * t_crit, t_crit, how + (
+            f"; dt = dp3D's adaptive step 4 pi safe_dt sqrt(m/(2 E* a)), safe_dt {safe_dt:g}, "
+            f"a the mean contact radius, every {adaptive.every} steps, from safe_dt x "
+            f"Rayleigh time to at most {ADAPTIVE_DT_MAX_FRACTION:g} x Rayleigh time "
+            f"{t_crit:.4g} s (at the floor's masses)"), warning, adaptive, following)
+    return Numerics(scale, safe_dt * t_crit, t_crit, how + (
+        f"; dt = safe_dt {safe_dt:g} x Rayleigh time {t_crit:.4g} s (at the floor's masses)"),
+        warning, None, following)
