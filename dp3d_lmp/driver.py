@@ -270,7 +270,8 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
                 lmp.command(cmd)
             lmp.command("thermo_style custom step")
             lmp.command("thermo_modify norm no")
-            lmp.command(f"thermo {RUN_CHUNK}")
+            chunk = int(tr.meta["run_chunk"])
+            lmp.command(f"thermo {chunk}")
             if tr.meta.get("particle_stress") and not tr.meta.get("particle_virial_in_case"):
                 lmp.command(compute("dp3d_pvirial", "dp3d/particle_virial"))  # _coord columns
             tracked = any(p.tagged or p.spied for p in tr.coord.particles)
@@ -304,9 +305,10 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
         light = _light_variables(tr)
         control = RunControl(out_dir, world)     # signals and 'dp3d-lmp signal' requests
         stopped_by = ""
+        progress_due = int(rec["timestep"]) + 100 * RUN_CHUNK    # a line every 10 000 steps
         while True:
             try:
-                lmp.command(f"run {RUN_CHUNK} {CHUNK_KEYWORDS}")
+                lmp.command(f"run {chunk} {CHUNK_KEYWORDS}")
             except Exception as exc:
                 hint = ""
                 if "Lost atoms" in str(exc):
@@ -362,8 +364,9 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
                     log.line(f"  wrote {name}")
             if stop:
                 break
-            if rank == 0 and int(rec["timestep"]) % (100 * RUN_CHUNK) == 0:
+            if rank == 0 and int(rec["timestep"]) >= progress_due:
                 progress(progress_line.line(rec))
+                progress_due += 100 * RUN_CHUNK
         control.restore()
         if log:
             log.line("")

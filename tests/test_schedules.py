@@ -1,0 +1,63 @@
+"""The output schedules of guide section 6 under 'timestep=N': dp3D writes its rows and files
+every N steps, and so does dp3d-lmp, which checks its schedules every run_chunk steps."""
+
+import importlib.util
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+from conftest import read_rows
+
+from dp3d_lmp.case_io import load_case
+from dp3d_lmp.translators.lammps_input import RUN_CHUNK, run_chunk
+
+ROOT = Path(__file__).resolve().parents[1]
+BIN = Path(sys.executable).parent
+
+
+def _with_schedules(case_dir: Path, coordinates: str, outputs: str) -> Path:
+    p = case_dir / "input_dp3D"
+    text = p.read_text()
+    text = text.replace("timestep= none end\ndensity=0.5000E-01",
+                        f"timestep= none end\n{coordinates}")
+    text = text.replace("timestep= none end\ndensity=0.2000E-02",
+                        f"timestep= none end\n{outputs}")
+    p.write_text(text)
+    return case_dir
+
+
+@pytest.mark.parametrize(("coordinates", "outputs", "chunk"), [
+    ("density=0.5000E-01", "density=0.2000E-02", RUN_CHUNK),   # no step schedule
+    ("density=0.5000E-01", "timestep=10", 10),
+    ("timestep=40", "timestep=30", 10),                       # both: their common divisor
+    ("timestep=150", "density=0.2000E-02", 75),               # a divisor up to RUN_CHUNK
+    ("timestep=1000", "timestep=37", 1),
+])
+def test_the_chunk_divides_every_step_schedule(example_copy, coordinates, outputs, chunk):
+    case, _ = load_case(_with_schedules(example_copy, coordinates, outputs))
+    assert run_chunk(case) == chunk
+
+
+@pytest.mark.scene
+def test_rows_and_coordinate_files_every_ten_steps(tmp_path):
+    """benchmarks/dp3d_masses.py's chain of four spheres (dp3D writes a row and a _coord
+    every 10 steps there, from step 2: its first step is numbered 2), 40 steps: a row and a
+    file every 10 steps, from step 0."""
+    spec = importlib.util.spec_from_file_location("dp3d_masses",
+                                                  ROOT / "benchmarks" / "dp3d_masses.py")
+    bench = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(bench)
+    case = tmp_path / "chain"
+    bench.write_case(case)
+    text = (case / "input_dp3D").read_text()
+    (case / "input_dp3D").write_text(text.replace("jamming\n", "elasto_plasticity\n", 1)
+                                     .replace("\npressure=1.E+03", "")
+                                     .replace("sigy(1)=100.E+06", "sigy(1)=100.E+09"))
+    out = subprocess.run([str(BIN / "dp3d-lmp"), str(case), "--mass-scaling", "dp3d"],
+                         capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stdout + out.stderr
+    rows = read_rows(case / "output" / "tstress")
+    assert [int(r["C5istep"]) for r in rows] == [0, 10, 20, 30, 40]
+    coords = sorted(p.name for p in (case / "output").glob("_coord*") if p.name[6:].isdigit())
+    assert coords == [f"_coord{k:04d}" for k in range(1, 6)]
