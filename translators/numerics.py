@@ -169,15 +169,28 @@ def choose_numerics(*, r_min: float, d_mean: float, materials: dict[int, Materia
                    f"reference stress {p_ref:.4g} Pa with these masses (docs/numerics.md): "
                    "lower the strain rate, or leave upscale(1)=1 to let dp3d-lmp choose the "
                    "mass upscaling")
+    return _with_step(scale, how, warning, following, materials=materials, r_min=r_min,
+                      safe_dt=safe_dt, fixed_dt=fixed_dt, time_step=time_step,
+                      masses="these masses", fixed_dt_advice="; a dp3D fixed_dt assumes "
+                      "dp3D's mass upscaling, so prefer safe_dt=")
+
+
+def _with_step(scale: float, how: str, warning: str, following: MassFollowing | None, *,
+               materials: dict[int, Material], r_min: float, safe_dt: float,
+               fixed_dt: float | None, time_step: str, masses: str, fixed_dt_advice: str = "",
+               at_masses: str = "") -> Numerics:
+    """The time step for the masses of the factor scale: fixed_dt= (a warning above
+    FIXED_DT_WARN_FRACTION of the Rayleigh time), dp3D's adaptive step, or safe_dt Rayleigh
+    times."""
     t_crit = min(rayleigh_time(r_min, rho * scale, e, nu) for e, nu, rho in materials.values())
     if fixed_dt is not None:
         if fixed_dt > FIXED_DT_WARN_FRACTION * t_crit:
             warning = "\n".join(w for w in (warning, (
                 f"WARNING: fixed_dt={fixed_dt:g} s is {fixed_dt / t_crit:.2g} of the Rayleigh "
-                f"time {t_crit:.4g} s with these masses (docs/numerics.md): a quasi-static "
-                f"run takes at most {FIXED_DT_WARN_FRACTION:g} of it; a dp3D fixed_dt assumes "
-                "dp3D's mass upscaling, so prefer safe_dt=")) if w)
-        return Numerics(scale, fixed_dt, t_crit, how + f"; fixed_dt={fixed_dt:g} s", warning)
+                f"time {t_crit:.4g} s with {masses} (docs/numerics.md): a quasi-static "
+                f"run takes at most {FIXED_DT_WARN_FRACTION:g} of it{fixed_dt_advice}")) if w)
+        return Numerics(scale, fixed_dt, t_crit, how + f"; fixed_dt={fixed_dt:g} s", warning,
+                        None, following)
     if time_step == "dp3d" and safe_dt < ADAPTIVE_DT_MAX_FRACTION:
         # (from safe_dt = 0.1 on, dp3D's step, above 0.39 safe_dt Rayleigh time even where
         # a = R, always exceeds the cap: the step stays safe_dt x Rayleigh time, no fix)
@@ -186,11 +199,11 @@ def choose_numerics(*, r_min: float, d_mean: float, materials: dict[int, Materia
         return Numerics(scale, safe_dt * t_crit, t_crit, how + (
             f"; dt = dp3D's adaptive step 4 pi safe_dt sqrt(m/(2 E* a)), safe_dt {safe_dt:g}, "
             f"a the mean contact radius, every {adaptive.every} steps, from safe_dt x "
-            f"Rayleigh time to at most {cap:g} x Rayleigh time {t_crit:.4g} s"), warning,
-            adaptive, following)
-    return Numerics(scale, safe_dt * t_crit, t_crit,
-                    how + f"; dt = safe_dt {safe_dt:g} x Rayleigh time {t_crit:.4g} s", warning,
-                    None, following)
+            f"Rayleigh time to at most {cap:g} x Rayleigh time {t_crit:.4g} s{at_masses}"),
+            warning, adaptive, following)
+    return Numerics(scale, safe_dt * t_crit, t_crit, how + (
+        f"; dt = safe_dt {safe_dt:g} x Rayleigh time {t_crit:.4g} s{at_masses}"), warning,
+        None, following)
 
 
 def dp3d_numerics(*, r_min: float, d_mean: float, materials: dict[int, Material],
@@ -219,22 +232,6 @@ def dp3d_numerics(*, r_min: float, d_mean: float, materials: dict[int, Material]
         warning = (f"WARNING: not quasi-static, as in dp3D 3.6: with dp3D's masses the strain "
                    f"rate {strain_rate:g} 1/s gives an inertial number {inertial:.3g} > "
                    f"{QUASI_STATIC_INERTIAL_NUMBER:g} at every pressure (docs/numerics.md)")
-    t_crit = min(rayleigh_time(r_min, rho * scale, e, nu) for e, nu, rho in materials.values())
-    if fixed_dt is not None:
-        if fixed_dt > FIXED_DT_WARN_FRACTION * t_crit:
-            warning = "\n".join(w for w in (warning, (
-                f"WARNING: fixed_dt={fixed_dt:g} s is {fixed_dt / t_crit:.2g} of the Rayleigh "
-                f"time {t_crit:.4g} s with dp3D's masses at the floor (docs/numerics.md): a "
-                f"quasi-static run takes at most {FIXED_DT_WARN_FRACTION:g} of it")) if w)
-        return Numerics(scale, fixed_dt, t_crit, how + f"; fixed_dt={fixed_dt:g} s", warning,
-                        None, following)
-    if time_step == "dp3d" and safe_dt < ADAPTIVE_DT_MAX_FRACTION:
-        adaptive = AdaptiveStep(safe_dt, ADAPTIVE_DT_MAX_FRACTION * t_crit)
-        return Numerics(scale, safe_dt * t_crit, t_crit, how + (
-            f"; dt = dp3D's adaptive step 4 pi safe_dt sqrt(m/(2 E* a)), safe_dt {safe_dt:g}, "
-            f"a the mean contact radius, every {adaptive.every} steps, from safe_dt x "
-            f"Rayleigh time to at most {ADAPTIVE_DT_MAX_FRACTION:g} x Rayleigh time "
-            f"{t_crit:.4g} s (at the floor's masses)"), warning, adaptive, following)
-    return Numerics(scale, safe_dt * t_crit, t_crit, how + (
-        f"; dt = safe_dt {safe_dt:g} x Rayleigh time {t_crit:.4g} s (at the floor's masses)"),
-        warning, None, following)
+    return _with_step(scale, how, warning, following, materials=materials, r_min=r_min,
+                      safe_dt=safe_dt, fixed_dt=fixed_dt, time_step=time_step,
+                      masses="dp3D's masses at the floor", at_masses=" (at the floor's masses)")
