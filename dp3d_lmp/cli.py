@@ -101,6 +101,11 @@ def _parser() -> argparse.ArgumentParser:
                         help="large_dens's loading slope, guide eq. (14): dp3d (2 S, as "
                              "printed and as dp3D 3.6 computes it, default) or paper (S, "
                              "Harthong et al. 2009's dF = S dh); docs/contact_laws.md")
+        sp.add_argument("--large-dens-friction", choices=("n1", "n"), default="n1",
+                        help="what limits the friction of a large_dens bond below its largest "
+                             "overlap: n1 (mu N1, its largest plastic force, in tension too, "
+                             "as dp3D 3.6, measured; default) or n (mu N, eq. 4); "
+                             "docs/contact_laws.md")
         sp.add_argument("--time-step", choices=("dp3d", "rayleigh"), default="dp3d",
                         help="the time step: dp3d (dp3D's adaptive step, 4 pi safe_dt "
                              "sqrt(m/(2 E* a)) with a the mean contact radius, at most 0.1 "
@@ -269,7 +274,8 @@ def _parser() -> argparse.ArgumentParser:
 
 def _plastic(args: argparse.Namespace) -> dict[str, str]:
     return {"prefactor": args.plastic_prefactor, "sigma_mixing": args.sigma_mixing,
-            "large_dens_slope": args.large_dens_slope, "time_step": args.time_step,
+            "large_dens_slope": args.large_dens_slope,
+            "large_dens_friction": args.large_dens_friction, "time_step": args.time_step,
             "mass_scaling": args.mass_scaling, "tangential_slip": args.tangential_slip,
             "wall_affine": args.wall_affine, "object_slip": args.object_slip}
 

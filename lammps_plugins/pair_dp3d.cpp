@@ -93,6 +93,7 @@ void PairDp3d::settings(int narg, char **arg)
 {
   affine = no_elasticity = prefactor_storakers = rot_elast_only = material_stress = 0;
   whole_slip = 0;
+  bond_friction_limit = 1;
   generic_kernel = 0;
   particle_stress = 0;
   int iarg = 0;
@@ -119,6 +120,14 @@ void PairDp3d::settings(int narg, char **arg)
       whole_slip = strcmp(arg[iarg + 1], "whole") == 0;
       if (!whole_slip && strcmp(arg[iarg + 1], "elastic") != 0)
         error->all(FLERR, "pair_style dp3d: slip must be whole or elastic, found '{}'",
+                   arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "large_dens_friction") == 0 && iarg + 1 < narg) {
+      // the Coulomb limit of an unbroken large_dens bond below delta_1: mu N1, the largest
+      // plastic force, as dp3D 3.6 (measured: docs/contact_laws.md), or mu N (eq. 4)
+      bond_friction_limit = strcmp(arg[iarg + 1], "n1") == 0;
+      if (!bond_friction_limit && strcmp(arg[iarg + 1], "n") != 0)
+        error->all(FLERR, "pair_style dp3d: large_dens_friction must be n1 or n, found '{}'",
                    arg[iarg + 1]);
       iarg += 2;
     } else if (strcmp(arg[iarg], "kernel") == 0 && iarg + 1 < narg) {
@@ -588,7 +597,8 @@ double PairDp3d::normal_force(const PairModel &m, double rstar, double delta,
       n = 0.0;
     }
     status = PLASTIC_UNLOADING;
-    n_repulsive = MAX(n, 0.0);
+    // what limits friction: mu N1 on an unbroken bond, in tension too, as dp3D 3.6
+    n_repulsive = bond_friction_limit && bond != 2.0 ? n_1 : MAX(n, 0.0);
     return n;
   }
   if (NORMAL == PLASTIC) {

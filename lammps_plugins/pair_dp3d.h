@@ -109,6 +109,7 @@ class PairDp3d : public Pair {
   int prefactor_storakers;   // eq. (6) prefactor 2^(1-M/2) (docs/references.md section 1) instead of 2^(1-M)
   int rot_elast_only;        // non-elastic contacts neither see nor drive rotations
   int generic_kernel;        // 'kernel generic': no specialised kernel, also for the hot paths
+  int bond_friction_limit;   // large_dens bonds: |T| <= mu N1 (dp3D 3.6), or mu N (0)
   int whole_slip;            // sliding keeps the whole slip in delta_t (dp3D 3.6), or cuts it
                              // back (laws/tangential.h)
   int material_stress;       // tally the per-material stress of eq. (64) on energy steps

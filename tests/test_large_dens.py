@@ -58,14 +58,14 @@ def bond_stiffness(delta_1, estar=ESTAR):     # eq. (20) as dp3D: 2 E* f a, a = 
 
 def two_particles(tmp_path, ly=2.2 * R, estar=ESTAR, coefficients=(A1, B1, G1, D1C, A2),
                   d1=D1, rho0=RHO0, slope=2.0, nu_factor=NU_FACTOR, every=1, style="",
-                  delta=0.0):
+                  delta=0.0, friction=""):
     dens = tmp_path / "p_voronoi_dens"
     dens.write_text(f"# test\n1 {rho0}\n2 {rho0}\n")
     return sphere_scene(
         [(1, -R + delta / 2, 0.0, 0.0, 2 * R), (1, R - delta / 2, 0.0, 0.0, 2 * R)],
         [f"pair_coeff * * hertz {estar!r} large_dens {SIGMA!r} 0 "
          + " ".join(f"{c!r}" for c in coefficients)
-         + f" {d1!r} {SIGMA_N!r} {slope!r} {nu_factor!r}"],
+         + f" {d1!r} {SIGMA_N!r} {slope!r} {nu_factor!r}{friction}"],
         pair_style=f"dp3d {style}", boundary="p p p",
         region=(-2 * R, 2 * R, -ly / 2, ly / 2, -ly / 2, ly / 2),
         before_pair=["comm_modify cutoff 0.0008", "set group all density 7800",
@@ -456,3 +456,50 @@ def test_a_large_dens_run_restarts_from_its_histc(tmp_path):
     refused = subprocess.run([str(BIN / "dp3d-lmp"), "translate", str(again)],
                              capture_output=True, text=True, timeout=120)
     assert refused.returncode == 1 and "has no N1(N) column" in refused.stderr
+
+
+@pytest.mark.parametrize("limit", ["n1", "n"])
+def test_an_unloading_bond_slides_at_mu_n1_as_dp3d_does(tmp_path, limit):
+    """Below delta_1 an unbroken bond's friction is limited by mu N1, its largest plastic
+    force, in compression and in tension alike (dp3D 3.6, measured on the release's
+    large_dens case: every contact's |T| <= 0.300 |N1| to 4 digits, most above mu |N|,
+    docs/contact_laws.md); 'large_dens_friction n' keeps eq. (4)'s mu N. Coulomb friction
+    (always sliding): particle 2 slides along y, |T| is the limit itself."""
+    mu = 0.3
+    style = "" if limit == "n1" else "large_dens_friction n"
+    lmp = two_particles(tmp_path, style=style, friction=f" coulomb {mu!r}")
+    d1 = 8e-7
+    for delta in (2e-7, 4e-7, d1):
+        n1 = force_at(lmp, delta)
+    k = bond_stiffness(d1)
+    lmp.command("velocity all set 0 0 0")
+    lmp.command("set atom 2 vy 1e-3")
+    for delta, n in ((d1 - 0.5 * n1 / k, 0.5 * n1), (d1 - 1.5 * n1 / k, -0.5 * n1)):
+        assert force_at(lmp, delta) == pytest.approx(n, rel=1e-6)   # eq. (19)
+        t = abs(lmp.numpy.extract_atom("f")[0][1])
+        assert t == pytest.approx(mu * (n1 if limit == "n1" else max(n, 0.0)), rel=1e-6,
+                                  abs=1e-12 * n1)
+    lmp.close()
+
+
+@pytest.mark.scene
+def test_the_friction_limit_option_reaches_the_pair_style(tmp_path):
+    """--large-dens-friction n writes 'large_dens_friction n'; the default (dp3D's mu N1)
+    writes nothing: it is the pair's own default."""
+    import subprocess
+
+    from conftest import BIN
+
+    out = _large_dens_case(tmp_path, TEST_COEFFICIENTS,
+                           extra=(("frict(1,1)=0.", "frict(1,1)=0.3"),))
+    assert out.returncode == 0, out.stdout + out.stderr
+    style = next(x for x in (tmp_path / "t" / "case.lmp").read_text().splitlines()
+                 if x.startswith("pair_style"))
+    assert "large_dens_friction" not in style
+    again = subprocess.run([str(BIN / "dp3d-lmp"), "translate", str(tmp_path / "ld"), "-o",
+                            str(tmp_path / "n"), "--large-dens-friction", "n"],
+                           capture_output=True, text=True)
+    assert again.returncode == 0, again.stdout + again.stderr
+    style = next(x for x in (tmp_path / "n" / "case.lmp").read_text().splitlines()
+                 if x.startswith("pair_style"))
+    assert " large_dens_friction n" in style

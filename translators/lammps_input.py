@@ -585,6 +585,8 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         "pair_style dp3d" + (" affine yes" if any(rates) and laws.has_friction else "")
         + _plastic_style(case, plastic_options)
         + _slip_style(laws, plastic_options.get("tangential_slip", "elastic"))
+        + (" large_dens_friction n" if large_dens_every and laws.has_friction
+           and plastic_options.get("large_dens_friction", "n1") == "n" else "")
         + (" history_file ${dp3d_dir}/contact_history.si" if restart_history else "")
         + (" material_stress yes" if len(material_stress_columns(coord)) else "")
         # the per-particle stress columns of the _coord files (guide 3.1.30, eq. 61), and
