@@ -105,7 +105,7 @@ def run_dp3d_once(example: Path, folder: Path, dp3d_dir: Path, end_density: floa
 
 
 def run_lmp(case: Path, out: Path, cores: int = 1, time_step: str = "dp3d",
-            mass_scaling: str = "pressure", tangential_slip: str = "elastic",
+            mass_scaling: str = "pressure", tangential_slip: str | None = None,
             object_slip: str = "particle", wall_affine: str = "no") -> float:
     exe = Path(sys.executable).parent / "dp3d-lmp"
     t0 = time.perf_counter()
@@ -116,8 +116,8 @@ def run_lmp(case: Path, out: Path, cores: int = 1, time_step: str = "dp3d",
     subprocess.run([*launch, str(exe), str(case), "--out", str(out), "--overwrite",
                     "--plastic-prefactor", "storakers", "--sigma-mixing", "storakers",
                     "--time-step", time_step, "--mass-scaling", mass_scaling,
-                    "--tangential-slip", tangential_slip, "--object-slip", object_slip,
-                    "--wall-affine", wall_affine], check=True,
+                    *(("--tangential-slip", tangential_slip) if tangential_slip else ()),
+                    "--object-slip", object_slip, "--wall-affine", wall_affine], check=True,
                    env=env, stdout=subprocess.DEVNULL)
     return time.perf_counter() - t0
 
@@ -226,8 +226,8 @@ def main() -> None:
                     help="dp3d-lmp's --time-step")
     ap.add_argument("--mass-scaling", choices=("pressure", "fixed"), default="pressure",
                     help="dp3d-lmp's --mass-scaling")
-    ap.add_argument("--tangential-slip", default="elastic",
-                    help="dp3d-lmp's --tangential-slip")
+    ap.add_argument("--tangential-slip", default=None,
+                    help="dp3d-lmp's --tangential-slip (its default if not given)")
     ap.add_argument("--object-slip", default="particle", help="dp3d-lmp's --object-slip")
     ap.add_argument("--wall-affine", default="no", help="dp3d-lmp's --wall-affine")
     ap.add_argument("--reuse-dp3d", action="store_true",

@@ -1,7 +1,7 @@
 """The unloading exercise of guide 2.7 in dp3D 3.6 and in dp3d-lmp, from a large_dens run.
 
     python benchmarks/unload_large_dens.py WORK [--dp3d-dir DIR] [--stop -50.E+06]
-        [--reload-to 0.95] [--png FILE]
+        [--reload-to 0.95] [--png FILE] [--lmp-options '--tangential-slip whole']
 
 WORK is the folder of `benchmarks/compare_dp3d_large_dens.py` (its with/dp3d and with/lmp
 runs of the release's large_dens case to 0.90, each with its last _coordNNNN and
@@ -48,15 +48,16 @@ def restart_case(src: Path, state: Path, folder: Path, stop: str, rate: str) -> 
     (folder / "input_dp3D").write_bytes(text.encode("latin-1"))
 
 
-def run_case(case: Path, is_dp3d: bool, dp3d_dir: Path) -> Path:
-    """Runs the case in its code; returns the folder of its outputs."""
+def run_case(case: Path, is_dp3d: bool, dp3d_dir: Path, options: tuple[str, ...] = ()
+             ) -> Path:
+    """Runs the case in its code (dp3d-lmp with options); returns its outputs' folder."""
     if is_dp3d:
         (case / "log").write_text("start\n")
         env = dict(os.environ, PATH=f"{dp3d_dir}:{os.environ.get('PATH', '')}")
         subprocess.run(f"ulimit -s unlimited; {dp3d_dir / 'dp3D_seq'} > out.txt 2>&1",
                        shell=True, cwd=case, check=True, env=env)
         return case
-    subprocess.run([str(Path(sys.executable).parent / "dp3d-lmp"), str(case)],
+    subprocess.run([str(Path(sys.executable).parent / "dp3d-lmp"), str(case), *options],
                    check=True, capture_output=True)
     return case / "output"
 
@@ -89,7 +90,10 @@ def main() -> int:
     ap.add_argument("--stop", default="-50.E+06")
     ap.add_argument("--reload-to", default="0.95", help="the reloading's end density")
     ap.add_argument("--png", type=Path)
+    ap.add_argument("--lmp-options", default="",
+                    help="dp3d-lmp's options, e.g. '--tangential-slip whole'")
     a = ap.parse_args()
+    options = tuple(a.lmp_options.split())
     src, out = a.work / "with" / "src", a.work / "unload"
     if out.exists():
         shutil.rmtree(out)
@@ -100,11 +104,11 @@ def main() -> int:
     for name, (state, is_dp3d) in runs.items():
         case = out / name.replace(" ", "_")
         restart_case(src, state, case, f"sigzz>={a.stop}", "0.1000E-04")
-        unloaded = run_case(case, is_dp3d, a.dp3d_dir)
+        unloaded = run_case(case, is_dp3d, a.dp3d_dir, options)
         # guide 2.7's second exercise: reload from the unloading's last state
         again = case / "reload"
         restart_case(src, unloaded, again, f"density>={a.reload_to}", "-0.1000E-04")
-        reloaded = run_case(again, is_dp3d, a.dp3d_dir)
+        reloaded = run_case(again, is_dp3d, a.dp3d_dir, options)
         unload, reload = curve(unloaded, is_dp3d), curve(reloaded, is_dp3d)
         end = unload[-1][0]
         curves[name] = (unload, [(end + e, sig) for e, sig in reload])

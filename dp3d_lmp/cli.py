@@ -112,10 +112,11 @@ def _parser() -> argparse.ArgumentParser:
                              "Rayleigh time: from safe_dt=0.1 on, the fixed step, default) "
                              "or rayleigh (safe_dt x the Rayleigh time of the smallest "
                              "particle, fixed); fixed_dt= overrides both; docs/numerics.md")
-        sp.add_argument("--tangential-slip", choices=("elastic", "whole"), default="elastic",
+        sp.add_argument("--tangential-slip", choices=("elastic", "whole"), default=None,
                         help="what delta_t keeps while a contact slides (Hertz_Mindlin, "
-                             "shear): elastic (cut back to mu N/(8 G* a), default) or whole "
-                             "(the whole slip, as dp3D 3.6); docs/contact_laws.md")
+                             "shear): elastic (cut back to mu N/(8 G* a), the default) or "
+                             "whole (the whole slip, as dp3D 3.6; the default under "
+                             "large_dens); docs/contact_laws.md")
         sp.add_argument("--object-slip", choices=("particle", "affine", "affine-planes"),
                         default="particle",
                         help="the slip of a particle against an object (friction): particle "

@@ -503,3 +503,28 @@ def test_the_friction_limit_option_reaches_the_pair_style(tmp_path):
     style = next(x for x in (tmp_path / "n" / "case.lmp").read_text().splitlines()
                  if x.startswith("pair_style"))
     assert " large_dens_friction n" in style
+
+
+@pytest.mark.scene
+def test_under_large_dens_the_slip_is_whole_by_default(tmp_path):
+    """Under large_dens delta_t keeps the whole slip by default, as dp3D 3.6 (with the bonds'
+    mu N1, guide 2.7's unloading and reloading follow dp3D's: docs/dp3d_laws_side_by_side.md);
+    --tangential-slip elastic cuts it back."""
+    import subprocess
+
+    from conftest import BIN
+
+    out = _large_dens_case(tmp_path, TEST_COEFFICIENTS,
+                           extra=(("frict(1,1)=0.", "frict(1,1)=0.3"),))
+    assert out.returncode == 0, out.stdout + out.stderr
+    assert "the whole slip in delta_t under large_dens" in out.stdout
+    style = next(x for x in (tmp_path / "t" / "case.lmp").read_text().splitlines()
+                 if x.startswith("pair_style"))
+    assert " slip whole" in style
+    again = subprocess.run([str(BIN / "dp3d-lmp"), "translate", str(tmp_path / "ld"), "-o",
+                            str(tmp_path / "e"), "--tangential-slip", "elastic"],
+                           capture_output=True, text=True)
+    assert again.returncode == 0, again.stdout + again.stderr
+    style = next(x for x in (tmp_path / "e" / "case.lmp").read_text().splitlines()
+                 if x.startswith("pair_style"))
+    assert " slip " not in style

@@ -254,6 +254,14 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
              for i in present for j in present if i <= j}
     mixing = plastic_options.get("sigma_mixing", EQ6_DEFAULTS["sigma_mixing"])
     laws = contact_laws(case, mats, present, mixing, large_dens)
+    if plastic_options.get("tangential_slip") is None:
+        # what delta_t keeps while a contact slides: the whole slip under large_dens, as dp3D
+        # 3.6 (measured with its friction limit mu N1: guide 2.7's unloading and reloading
+        # follow dp3D's, docs/dp3d_laws_side_by_side.md); elsewhere its elastic part
+        plastic_options["tangential_slip"] = "whole" if large_dens is not None else "elastic"
+        if large_dens is not None and laws.has_friction:
+            notes.append("friction: the whole slip in delta_t under large_dens, as dp3D 3.6 "
+                         "(docs/contact_laws.md; --tangential-slip elastic cuts it back)")
     if large_dens is not None and any(
             v > 0.0 for v in case.pair_values("work of adhesion parameters", "adhes").values()):
         notes.append(f"WARNING: {case.path}: the work of adhesion (adhes > 0) changes nothing "
