@@ -482,27 +482,30 @@ def test_an_unloading_bond_slides_at_mu_n1_as_dp3d_does(tmp_path, limit):
     lmp.close()
 
 
-@pytest.mark.scene
-def test_the_friction_limit_option_reaches_the_pair_style(tmp_path):
-    """--large-dens-friction n writes 'large_dens_friction n'; the default (dp3D's mu N1)
-    writes nothing: it is the pair's own default."""
+def _pair_style(tmp_path, name: str = "t", *options: str) -> str:
+    """The pair_style line of _large_dens_case's translation (name 't'), or of the same case
+    translated again into tmp_path/name with dp3d-lmp's options."""
     import subprocess
 
     from conftest import BIN
 
+    if options:
+        out = subprocess.run([str(BIN / "dp3d-lmp"), "translate", str(tmp_path / "ld"), "-o",
+                              str(tmp_path / name), *options], capture_output=True, text=True)
+        assert out.returncode == 0, out.stdout + out.stderr
+    return next(x for x in (tmp_path / name / "case.lmp").read_text().splitlines()
+                if x.startswith("pair_style"))
+
+
+@pytest.mark.scene
+def test_the_friction_limit_option_reaches_the_pair_style(tmp_path):
+    """--large-dens-friction n writes 'large_dens_friction n'; the default (dp3D's mu N1)
+    writes nothing: it is the pair's own default."""
     out = _large_dens_case(tmp_path, TEST_COEFFICIENTS,
                            extra=(("frict(1,1)=0.", "frict(1,1)=0.3"),))
     assert out.returncode == 0, out.stdout + out.stderr
-    style = next(x for x in (tmp_path / "t" / "case.lmp").read_text().splitlines()
-                 if x.startswith("pair_style"))
-    assert "large_dens_friction" not in style
-    again = subprocess.run([str(BIN / "dp3d-lmp"), "translate", str(tmp_path / "ld"), "-o",
-                            str(tmp_path / "n"), "--large-dens-friction", "n"],
-                           capture_output=True, text=True)
-    assert again.returncode == 0, again.stdout + again.stderr
-    style = next(x for x in (tmp_path / "n" / "case.lmp").read_text().splitlines()
-                 if x.startswith("pair_style"))
-    assert " large_dens_friction n" in style
+    assert "large_dens_friction" not in _pair_style(tmp_path)
+    assert " large_dens_friction n" in _pair_style(tmp_path, "n", "--large-dens-friction", "n")
 
 
 @pytest.mark.scene
@@ -510,21 +513,9 @@ def test_under_large_dens_the_slip_is_whole_by_default(tmp_path):
     """Under large_dens delta_t keeps the whole slip by default, as dp3D 3.6 (with the bonds'
     mu N1, guide 2.7's unloading and reloading follow dp3D's: docs/dp3d_laws_side_by_side.md);
     --tangential-slip elastic cuts it back."""
-    import subprocess
-
-    from conftest import BIN
-
     out = _large_dens_case(tmp_path, TEST_COEFFICIENTS,
                            extra=(("frict(1,1)=0.", "frict(1,1)=0.3"),))
     assert out.returncode == 0, out.stdout + out.stderr
     assert "the whole slip in delta_t under large_dens" in out.stdout
-    style = next(x for x in (tmp_path / "t" / "case.lmp").read_text().splitlines()
-                 if x.startswith("pair_style"))
-    assert " slip whole" in style
-    again = subprocess.run([str(BIN / "dp3d-lmp"), "translate", str(tmp_path / "ld"), "-o",
-                            str(tmp_path / "e"), "--tangential-slip", "elastic"],
-                           capture_output=True, text=True)
-    assert again.returncode == 0, again.stdout + again.stderr
-    style = next(x for x in (tmp_path / "e" / "case.lmp").read_text().splitlines()
-                 if x.startswith("pair_style"))
-    assert " slip " not in style
+    assert " slip whole" in _pair_style(tmp_path)
+    assert " slip " not in _pair_style(tmp_path, "e", "--tangential-slip", "elastic")
