@@ -5,7 +5,8 @@
 DP3D_DIR holds dp3D 3.6's dp3D_seq (its public release). The cases are written here, never
 taken from the release: a periodic chain of four equal spheres along x (R = 0.1 mm, E = 120
 GPa, nu = 0.34, elastic), every contact overlapping by 0.02 R, the third sphere moved by 0.002
-R along x, all at rest, in the jamming mode with a fixed box. Over the first ten steps that
+R along x, all at rest, in the elasto_plasticity mode with the box at rest and sigma_y far
+above the contacts' stresses (dp3d-lmp runs the same case). Over the first ten steps that
 sphere starts from rest under the net force of its two Hertz contacts, F = N(d34) - N(d23)
 (N = 4/3 E* sqrt(R*) d^3/2, E* = E/(2(1 - nu^2)): dp3D's Hertz, docs/dp3d_laws_side_by_side.md),
 so its displacement is F t^2/(2m): its _coord files give the mass dp3D moves it with. One
@@ -66,7 +67,7 @@ def write_case(folder: Path, scale: float = 1.0, young: float = 120.0e9,
     (folder / "chain4").write_text(format_coord(in_millimetres(coord, "mm")))
     blocks = [
         ("# coordinate file:", "chain4"),
-        ("# mode key word:", "jamming"),
+        ("# mode key word:", "elasto_plasticity"),
         ("# general key words:", "no_rotation"),
         ("# elasto_plasticiy and jamming key words:", "none"),
         ("# friction model:", "Hertz_Mindlin"),
@@ -77,9 +78,9 @@ def write_case(folder: Path, scale: float = 1.0, young: float = 120.0e9,
         ("# writing contact history files:", "none"),
         ("# periodic conditions:", "1x1y1z"),
         ("# loading conditions (Pa for stress):",
-         "epsxdot=0.\nepsydot=0.\nepszdot=0.\npressure=1.E+03"),
+         "epsxdot=0.\nepsydot=0.\nepszdot=0."),
         ("# elastic parameters (Pa for stress):", f"E(1)={young:.4E}\npoisson(1)={NU}"),
-        ("# plastic parameters (Pa for stress):", "sigy(1)=100.E+06\nMstrain=0.\nNvisco=0."),
+        ("# plastic parameters (Pa for stress):", "sigy(1)=100.E+09\nMstrain=0.\nNvisco=0."),
         ("# friction parameters:", "frict(1,1)=0."),
         ("# work of adhesion parameters (J.m-2):", "adhes(1,1)=0."),
         ("# density (g.mm-3):", f"ro(1)={density:.4E}"),

@@ -31,6 +31,16 @@ def example_copy(tmp_path):
     return dst
 
 
+def load_benchmark(name: str):
+    """A script of benchmarks/ as a module (its case writers serve tests too)."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location(name, ROOT / "benchmarks" / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
 def read_rows(path: Path) -> list[dict[str, float]]:
     """A dp3D column file (tstress, zave, cstatus, _tag, ...) as one dict per row; a word
     (dp3D's C6cstatus of a _tag file) stays a string; Latin-1 headers are read."""

@@ -3,12 +3,12 @@ every particle's density is K max(p, 0.7 MPa) / L0^2 (K = 2372 s^2, L0 the mean 
 times upscale(1)), the same for every material, following p every 1000 steps with the
 time step kept."""
 
-import importlib.util
 import subprocess
 import sys
 from pathlib import Path
 
 import pytest
+from conftest import load_benchmark
 
 from dp3d_lmp.case_io import load_case
 from dp3d_lmp.translators.lammps_input import translate
@@ -27,14 +27,6 @@ BIN = Path(sys.executable).parent
 # displacement over its first 10 steps: 6.666e6 kg (the law's K = 2372 s^2 fits it and eight
 # variations of the case to 0.3 %).
 DP3D_MEASURED_MASS = 6.666e6      # kg
-
-
-def _benchmark():
-    spec = importlib.util.spec_from_file_location("dp3d_masses",
-                                                  ROOT / "benchmarks" / "dp3d_masses.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
 
 
 def test_the_density_is_k_max_p_floor_over_the_mean_radius_squared_whatever_the_rate():
@@ -87,18 +79,11 @@ def test_a_sphere_moves_with_the_mass_dp3d_moves_it_with(tmp_path):
     (measured: DP3D_MEASURED_MASS) to 1 %, and with twice it at upscale(1)=2 (dp3D: 1.333e7
     kg). (The default masses, without a strain rate to scale them, are the real ones, 1e14
     times lighter: dp3D's fixed_dt=0.01 s blows them up.)"""
-    bench = _benchmark()
+    bench = load_benchmark("dp3d_masses")
     masses = {}
     for upscale in (1.0, 2.0):
         case = tmp_path / f"upscale{upscale:g}"
         bench.write_case(case, upscale=upscale)
-        # the elasto_plasticity mode with the box at rest (dp3d-lmp's jamming mode needs a
-        # rate for its pressure controller); sigma_y far above the contacts' stresses
-        text = (case / "input_dp3D").read_text()
-        text = text.replace("jamming\n", "elasto_plasticity\n", 1).replace(
-            "\npressure=1.E+03", "").replace("sigy(1)=100.E+06", "sigy(1)=100.E+09").replace(
-            "timestep>=40", "timestep>=10")
-        (case / "input_dp3D").write_text(text)
         out = subprocess.run([str(BIN / "dp3d-lmp"), str(case), "--mass-scaling", "dp3d"],
                              capture_output=True, text=True, timeout=300)
         assert out.returncode == 0, out.stdout + out.stderr

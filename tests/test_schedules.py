@@ -1,13 +1,12 @@
 """The output schedules of guide section 6 under 'timestep=N': dp3D writes its rows and files
 every N steps, and so does dp3d-lmp, which checks its schedules every run_chunk steps."""
 
-import importlib.util
 import subprocess
 import sys
 from pathlib import Path
 
 import pytest
-from conftest import read_rows
+from conftest import load_benchmark, read_rows
 
 from dp3d_lmp.case_io import load_case
 from dp3d_lmp.translators.lammps_input import RUN_CHUNK, run_chunk
@@ -44,16 +43,8 @@ def test_rows_and_coordinate_files_every_ten_steps(tmp_path):
     """benchmarks/dp3d_masses.py's chain of four spheres (dp3D writes a row and a _coord
     every 10 steps there, from step 2: its first step is numbered 2), 40 steps: a row and a
     file every 10 steps, from step 0."""
-    spec = importlib.util.spec_from_file_location("dp3d_masses",
-                                                  ROOT / "benchmarks" / "dp3d_masses.py")
-    bench = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(bench)
     case = tmp_path / "chain"
-    bench.write_case(case)
-    text = (case / "input_dp3D").read_text()
-    (case / "input_dp3D").write_text(text.replace("jamming\n", "elasto_plasticity\n", 1)
-                                     .replace("\npressure=1.E+03", "")
-                                     .replace("sigy(1)=100.E+06", "sigy(1)=100.E+09"))
+    load_benchmark("dp3d_masses").write_case(case)
     out = subprocess.run([str(BIN / "dp3d-lmp"), str(case), "--mass-scaling", "dp3d"],
                          capture_output=True, text=True, timeout=300)
     assert out.returncode == 0, out.stdout + out.stderr
