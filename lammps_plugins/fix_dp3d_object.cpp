@@ -2,6 +2,7 @@
 
 #include "laws/vec3.h"
 #include "pair_dp3d.h"
+#include "style_words.h"
 
 #include "atom.h"
 #include "domain.h"
@@ -123,10 +124,8 @@ FixDp3dObject::FixDp3dObject(LAMMPS *lmp, int narg, char **arg) :
       for (int k = 0; k < 4; k++) rate[k] = num(iarg + 1 + k);
       iarg += 5;
     } else if (strcmp(arg[iarg], "slip") == 0 && iarg + 1 < narg) {
-      slip_affine = strcmp(arg[iarg + 1], "affine") == 0;
-      if (!slip_affine && strcmp(arg[iarg + 1], "particle") != 0)
-        error->all(FLERR, "fix dp3d/object: slip must be particle or affine, found '{}'",
-                   arg[iarg + 1]);
+      slip_affine = dp3d::one_of_two(error, "fix dp3d/object", "slip", arg[iarg + 1], "affine",
+                                     "particle");
       iarg += 2;
     } else if (strcmp(arg[iarg], "history_file") == 0 && iarg + 1 < narg) {
       history_file = arg[iarg + 1];

@@ -9,6 +9,7 @@
 #include "laws/plastic.h"
 #include "laws/large_dens.h"
 #include "laws/tangential.h"
+#include "style_words.h"
 #include "laws/vec3.h"
 #include "neigh_history_view.h"
 
@@ -117,26 +118,20 @@ void PairDp3d::settings(int narg, char **arg)
     } else if (strcmp(arg[iarg], "slip") == 0 && iarg + 1 < narg) {
       // what delta_t keeps while sliding (laws/tangential.h): the whole slip, as dp3D 3.6
       // (measured), or its elastic part (the default)
-      whole_slip = strcmp(arg[iarg + 1], "whole") == 0;
-      if (!whole_slip && strcmp(arg[iarg + 1], "elastic") != 0)
-        error->all(FLERR, "pair_style dp3d: slip must be whole or elastic, found '{}'",
-                   arg[iarg + 1]);
+      whole_slip = dp3d::one_of_two(error, "pair_style dp3d", "slip", arg[iarg + 1], "whole",
+                                    "elastic");
       iarg += 2;
     } else if (strcmp(arg[iarg], "large_dens_friction") == 0 && iarg + 1 < narg) {
       // the Coulomb limit of an unbroken large_dens bond below delta_1: mu N1, the largest
       // plastic force, as dp3D 3.6 (measured: docs/contact_laws.md), or mu N (eq. 4)
-      bond_friction_limit = strcmp(arg[iarg + 1], "n1") == 0;
-      if (!bond_friction_limit && strcmp(arg[iarg + 1], "n") != 0)
-        error->all(FLERR, "pair_style dp3d: large_dens_friction must be n1 or n, found '{}'",
-                   arg[iarg + 1]);
+      bond_friction_limit = dp3d::one_of_two(error, "pair_style dp3d", "large_dens_friction",
+                                             arg[iarg + 1], "n1", "n");
       iarg += 2;
     } else if (strcmp(arg[iarg], "kernel") == 0 && iarg + 1 < narg) {
       // generic: the kernel that chooses the normal law per contact, also for the hot paths
       // that have their own (to compare them: tests/test_contact_laws.py)
-      generic_kernel = strcmp(arg[iarg + 1], "generic") == 0;
-      if (!generic_kernel && strcmp(arg[iarg + 1], "specialised") != 0)
-        error->all(FLERR, "pair_style dp3d: kernel must be specialised or generic, found '{}'",
-                   arg[iarg + 1]);
+      generic_kernel = dp3d::one_of_two(error, "pair_style dp3d", "kernel", arg[iarg + 1],
+                                        "generic", "specialised");
       iarg += 2;
     } else if (strcmp(arg[iarg], "history_file") == 0 && iarg + 1 < narg) {
       history_file = arg[iarg + 1];
