@@ -2,7 +2,7 @@
 
     python benchmarks/compare_dp3d.py EXAMPLES_DIR DP3D_DIR [--examples closedie_compact ...]
         [--end-density 0.66] [--noise] [--cores 2] [--work DIR] [--write-doc]
-        [--time-step dp3d] [--mass-scaling pressure] [--reuse-dp3d]
+        [--time-step dp3d] [--mass-scaling pressure] [--damping cundall] [--reuse-dp3d]
 
 EXAMPLES_DIR is the release's dp3D_examples folder, DP3D_DIR its dp3D folder (dp3D_seq).
 Each example is copied into WORK/NAME/ (the release is never written to); with
@@ -15,8 +15,9 @@ density grid as relative differences to dp3D's (RMS and largest), and Z from the
 OpenMP executables need Intel's libiomp5.so, which the release does not ship: `pip install
 intel-openmp` into a side environment and run with LD_LIBRARY_PATH=<env>/lib.
 --write-doc writes docs/dp3d_comparison.md and docs/dp3d_comparison_NAME.png.
---time-step and --mass-scaling are dp3d-lmp's (docs/numerics.md); --reuse-dp3d takes the dp3D
-runs that an earlier call left in the same WORK instead of running dp3D again.
+--time-step, --mass-scaling, --damping and the slips are dp3d-lmp's (docs/numerics.md);
+--reuse-dp3d takes the dp3D runs that an earlier call left in the same WORK instead of
+running dp3D again.
 """
 
 from __future__ import annotations
@@ -106,7 +107,8 @@ def run_dp3d_once(example: Path, folder: Path, dp3d_dir: Path, end_density: floa
 
 def run_lmp(case: Path, out: Path, cores: int = 1, time_step: str = "dp3d",
             mass_scaling: str = "pressure", tangential_slip: str | None = None,
-            object_slip: str = "particle", wall_affine: str = "no") -> float:
+            object_slip: str = "particle", wall_affine: str = "no",
+            damping: str = "cundall") -> float:
     exe = Path(sys.executable).parent / "dp3d-lmp"
     t0 = time.perf_counter()
     env = dict(os.environ, OMP_NUM_THREADS="1")
@@ -117,7 +119,8 @@ def run_lmp(case: Path, out: Path, cores: int = 1, time_step: str = "dp3d",
                     "--plastic-prefactor", "storakers", "--sigma-mixing", "storakers",
                     "--time-step", time_step, "--mass-scaling", mass_scaling,
                     *(("--tangential-slip", tangential_slip) if tangential_slip else ()),
-                    "--object-slip", object_slip, "--wall-affine", wall_affine], check=True,
+                    "--object-slip", object_slip, "--wall-affine", wall_affine,
+                    "--damping", damping], check=True,
                    env=env, stdout=subprocess.DEVNULL)
     return time.perf_counter() - t0
 
@@ -224,12 +227,14 @@ def main() -> None:
                     help="also time dp3D_openMPn against mpirun -np n dp3d-lmp (n > 1)")
     ap.add_argument("--time-step", choices=("dp3d", "rayleigh"), default="dp3d",
                     help="dp3d-lmp's --time-step")
-    ap.add_argument("--mass-scaling", choices=("pressure", "fixed"), default="pressure",
+    ap.add_argument("--mass-scaling", choices=("pressure", "fixed", "dp3d"), default="pressure",
                     help="dp3d-lmp's --mass-scaling")
     ap.add_argument("--tangential-slip", default=None,
                     help="dp3d-lmp's --tangential-slip (its default if not given)")
     ap.add_argument("--object-slip", default="particle", help="dp3d-lmp's --object-slip")
     ap.add_argument("--wall-affine", default="no", help="dp3d-lmp's --wall-affine")
+    ap.add_argument("--damping", choices=("cundall", "dp3d"), default="cundall",
+                    help="dp3d-lmp's --damping")
     ap.add_argument("--reuse-dp3d", action="store_true",
                     help="reuse the dp3D runs of an earlier call with the same WORK")
     args = ap.parse_args()
@@ -246,7 +251,8 @@ def main() -> None:
         lmp_case = prepare(example, base / "case", args.end_density)
         t_lmp = run_lmp(lmp_case, base / "lmp", time_step=args.time_step,
                         mass_scaling=args.mass_scaling, tangential_slip=args.tangential_slip,
-                        object_slip=args.object_slip, wall_affine=args.wall_affine)
+                        object_slip=args.object_slip, wall_affine=args.wall_affine,
+                        damping=args.damping)
         ref, ours = dp3d_curves(dp3d_case), lmp_curves(base / "lmp")
         curves = [ref, ours]
         noise = None
@@ -266,7 +272,8 @@ def main() -> None:
                                 args.dp3d_dir, n)
             t_lmp_n = run_lmp(prepare(example, base / f"case_{n}", args.end_density),
                               base / f"lmp_{n}", n, args.time_step, args.mass_scaling,
-                              args.tangential_slip, args.object_slip, args.wall_affine)
+                              args.tangential_slip, args.object_slip, args.wall_affine,
+                              args.damping)
             parallel.append((name, n, t_dp3d_n, t_lmp_n))
             print(f"{name:18s} wall time on {n} cores: {dp3d_executable(n)} {t_dp3d_n:.1f} s, "
                   f"mpirun -np {n} dp3d-lmp {t_lmp_n:.1f} s (ratio {t_dp3d_n / t_lmp_n:.2f})")

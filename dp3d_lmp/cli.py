@@ -128,6 +128,11 @@ def _parser() -> argparse.ArgumentParser:
                              "planes: yes (as dp3D 3.6 moves them, measured) or no (the "
                              "planes push them, default until compared on a whole case); "
                              "docs/contact_laws.md")
+        sp.add_argument("--damping", choices=("cundall", "dp3d"), default="cundall",
+                        help="what damping= does: cundall (LAMMPS's fix damping/cundall, "
+                             "default) or dp3d (dp3D 3.6's scheme, measured: each particle's "
+                             "velocity set to zero where the force on it stops pushing it "
+                             "along, at any damping=; docs/numerics.md)")
         sp.add_argument("--mass-scaling", choices=("pressure", "fixed", "dp3d"),
                         default="pressure",
                         help="the mass upscaling: pressure (from 10 times the reference "
@@ -278,7 +283,8 @@ def _plastic(args: argparse.Namespace) -> dict[str, str]:
             "large_dens_slope": args.large_dens_slope,
             "large_dens_friction": args.large_dens_friction, "time_step": args.time_step,
             "mass_scaling": args.mass_scaling, "tangential_slip": args.tangential_slip,
-            "wall_affine": args.wall_affine, "object_slip": args.object_slip}
+            "wall_affine": args.wall_affine, "object_slip": args.object_slip,
+            "damping": args.damping}
 
 
 # the rank variables of the MPI launchers (MPICH/Hydra, Open MPI, PMIx)

@@ -444,11 +444,11 @@ void FixDp3dObject::post_force(int vflag)
       const double vn = dp3d::dot3(atom->v[i], n_in);
       for (int k = 0; k < 3; k++) v_obj[k] += atom->v[i][k] - vn * n_in[k];
     }
-    double fc[3], tq[3], a;
+    double fc[3], tq[3], fdamp[3], a;
     int status;
     const dp3d::Contact c = dp3d::object_contact(n_in, delta, rstar, rp);
     const double fn = pair->object_contact(i, object_type, c, v_obj, history[i], dt_history, fc,
-                                           tq, status, a);
+                                           tq, status, a, fdamp);
     double ft[3];
     for (int k = 0; k < 3; k++) ft[k] = fc[k] - fn * n_in[k];
     const double *h = history[i];
@@ -467,7 +467,7 @@ void FixDp3dObject::post_force(int vflag)
     row[col::N1] = hl.get(h, dp3d::BOND_FORCE);
     rows.insert(rows.end(), row, row + LOCAL_COLUMNS);
     for (int k = 0; k < 3; k++) {
-      f[i][k] += fc[k];
+      f[i][k] += fc[k] + fdamp[k];    // the viscous normal damping is not in the stress
       torque[i][k] += tq[k];
       local[k] -= fc[k];
     }

@@ -29,6 +29,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <mpi.h>
 
 using namespace LAMMPS_NS;
@@ -54,6 +55,7 @@ PairDp3d::PairDp3d(LAMMPS *lmp) :
   for (double &v : contact_stats) v = 0.0;
   single_enable = 0;
   finitecutflag = 1;
+  damping_safe_dt = 0.0;
   no_virial_fdotr_compute = 1;    // the virial is tallied per contact (ev_tally_xyz)
   // Placeholder that keeps the history fix at the place of the pair in the fix list;
   // replaced by NEIGH_HISTORY in init_style() when a tangential law needs history.
@@ -90,10 +92,12 @@ void PairDp3d::allocate()
 // pair_style dp3d [affine yes|no] [no_elasticity yes|no] [prefactor printed|storakers]
 //     [history_file PATH] [rot_elast_only yes|no] [material_stress yes|no]
 //     [particle_stress yes|no] [slip whole|elastic] [kernel specialised|generic]
+//     [viscous_damping D]
 void PairDp3d::settings(int narg, char **arg)
 {
   affine = no_elasticity = prefactor_storakers = rot_elast_only = material_stress = 0;
   whole_slip = 0;
+  damping_safe_dt = 0.0;
   bond_friction_limit = 1;
   generic_kernel = 0;
   particle_stress = 0;
@@ -133,6 +137,13 @@ void PairDp3d::settings(int narg, char **arg)
       generic_kernel = dp3d::one_of_two(error, "pair_style dp3d", "kernel", arg[iarg + 1],
                                         "generic", "specialised");
       iarg += 2;
+    } else if (strcmp(arg[iarg], "viscous_damping") == 0 && iarg + 1 < narg) {
+      // dp3D's viscous contact damping, D = damping x safe_dt (laws/viscous_damping.h)
+      damping_safe_dt = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (damping_safe_dt < 0.0)
+        error->all(FLERR, "pair_style dp3d: viscous_damping must be >= 0, not {}",
+                   arg[iarg + 1]);
+      iarg += 2;
     } else if (strcmp(arg[iarg], "history_file") == 0 && iarg + 1 < narg) {
       history_file = arg[iarg + 1];
       history_pending = true;
@@ -146,7 +157,7 @@ void PairDp3d::settings(int narg, char **arg)
       error->all(FLERR, "pair_style dp3d: unknown argument '{}' (expected: affine yes|no, "
                  "no_elasticity yes|no, prefactor printed|storakers, history_file PATH, "
                  "rot_elast_only yes|no, material_stress yes|no, particle_stress yes|no, "
-                 "slip whole|elastic, kernel specialised|generic)",
+                 "slip whole|elastic, kernel specialised|generic, viscous_damping D)",
                  arg[iarg]);
     }
   }
@@ -759,10 +770,11 @@ int PairDp3d::contact_list(std::vector<double> &out)
 
 double PairDp3d::object_contact(int i, int jtype, const dp3d::Contact &c, const double *v_obj,
                                 double *hist, double dt_history,
-                                double *force, double *torque_i, int &status, double &a)
+                                double *force, double *torque_i, int &status, double &a,
+                                double *normal_damping)
 {
   return object_contact_law<ANY_NORMAL>(i, jtype, c, v_obj, hist, dt_history, force, torque_i,
-                                        status, a);
+                                        status, a, normal_damping);
 }
 
 // The tangential force of a contact, eq. (4) and section 6, for particle pairs and objects
@@ -797,7 +809,8 @@ template <int NORMAL>
 double PairDp3d::object_contact_law(int i, int jtype, const dp3d::Contact &c,
                                     const double *v_obj, double *hist,
                                     double dt_history,
-                                    double *force, double *torque_i, int &status, double &a)
+                                    double *force, double *torque_i, int &status, double &a,
+                                    double *normal_damping)
 {
   const int itype = atom->type[i];
   const double radi = atom->radius[i];
@@ -813,8 +826,10 @@ double PairDp3d::object_contact_law(int i, int jtype, const dp3d::Contact &c,
   for (int k = 0; k < 3; k++) {
     force[k] = fn * c.n[k];
     torque_i[k] = 0.0;
+    normal_damping[k] = 0.0;
   }
-  if (m.tangential == NO_FRICTION) return fn;
+  const bool damped = damping_safe_dt > 0.0;
+  if (m.tangential == NO_FRICTION && !damped) return fn;
   double **v = atom->v, **omega = atom->omega;
   double vr[3], wr[3];
   for (int k = 0; k < 3; k++) {
@@ -826,11 +841,18 @@ double PairDp3d::object_contact_law(int i, int jtype, const dp3d::Contact &c,
           (atom->x[i][k] - 0.5 * (domain->boxlo[k] + domain->boxhi[k]));
     wr[k] = radi * omega[i][k];
   }
+  if (damped) {    // dp3D's viscous normal damping, as between particles
+    const double vn = dp3d::dot3(vr, c.n);
+    for (int k = 0; k < 3; k++) normal_damping[k] = -viscous.normal * vn * c.n[k];
+  }
+  if (m.tangential == NO_FRICTION) return fn;
   const bool rolling = sees_rotation<NORMAL>(m, status);
   double vtr[3], ft[3];
   dp3d::slip_velocity(c, vr, wr, rolling, vtr);
   const double fs_crit = m.friction.mu * n_rep;    // eq. (4)
   tangential_law<NORMAL>(m.tangential, m, hist, c.n, vtr, a, dt_history, fs_crit, ft);
+  if (damped)
+    for (int k = 0; k < 3; k++) ft[k] -= viscous.tangential * vtr[k];
   for (int k = 0; k < 3; k++) force[k] += ft[k];
   if (rolling) {
     double nxft[3];
@@ -848,6 +870,11 @@ void PairDp3d::compute(int eflag, int vflag)
   // Kernels by the work they do (friction, affine slip, statistics), the normal law chosen
   // per contact by a switch; the benchmarked hot paths keep kernels compiled for their
   // laws (docs/performance.md), which give the same forces bit for bit (tested)
+  if (damping_safe_dt > 0.0) {
+    update_viscous_damping();
+    eval_affine<ANY_NORMAL, ANY_TANGENTIAL, 1>(eflag, vflag);
+    return;
+  }
   const bool specialised = uses_specialised_kernel();
   if (specialised && scene_normal == HERTZ && scene_tangential == NO_FRICTION)
     eval_affine<HERTZ, NO_FRICTION>(eflag, vflag);
@@ -857,6 +884,19 @@ void PairDp3d::compute(int eflag, int vflag)
     eval_affine<PLASTIC, MINDLIN>(eflag, vflag);
   else
     eval_tangential<ANY_NORMAL>(eflag, vflag);
+}
+
+// c_n and c_t of this step from the lightest particle's mass (the masses change with the
+// mass scaling, the step with the adaptive step): one reduction per step, only with damping
+void PairDp3d::update_viscous_damping()
+{
+  const double *rmass = atom->rmass;
+  double lightest = std::numeric_limits<double>::max();
+  for (int i = 0; i < atom->nlocal; i++)
+    lightest = MIN(lightest, rmass ? rmass[i] : atom->mass[atom->type[i]]);
+  double all = lightest;
+  MPI_Allreduce(&lightest, &all, 1, MPI_DOUBLE, MPI_MIN, world);
+  viscous = dp3d::viscous_damping(damping_safe_dt, all, update->dt);
 }
 
 // The neighbor cutoff comes from each type's largest radius, taken when a run starts
@@ -904,13 +944,15 @@ template <int NORMAL> void PairDp3d::eval_tangential(int eflag, int vflag)
   }
 }
 
-template <int NORMAL, int TANGENTIAL> void PairDp3d::eval_affine(int eflag, int vflag)
+template <int NORMAL, int TANGENTIAL, int DAMPED>
+void PairDp3d::eval_affine(int eflag, int vflag)
 {
-  if (affine) eval_stats<NORMAL, TANGENTIAL, 1>(eflag, vflag);
-  else eval_stats<NORMAL, TANGENTIAL, 0>(eflag, vflag);
+  if (affine) eval_stats<NORMAL, TANGENTIAL, 1, DAMPED>(eflag, vflag);
+  else eval_stats<NORMAL, TANGENTIAL, 0, DAMPED>(eflag, vflag);
 }
 
-template <int NORMAL, int TANGENTIAL, int AFFINE> void PairDp3d::eval_stats(int eflag, int vflag)
+template <int NORMAL, int TANGENTIAL, int AFFINE, int DAMPED>
+void PairDp3d::eval_stats(int eflag, int vflag)
 {
   for (double &v : contact_stats) v = 0.0;
   if (eflag_global && material_stress)
@@ -925,13 +967,13 @@ template <int NORMAL, int TANGENTIAL, int AFFINE> void PairDp3d::eval_stats(int 
     for (int i = 0; i < nall; i++)
       for (int k = 0; k < 6; k++) particle_virial[i][k] = 0.0;
   }
-  if (eflag_global) eval<NORMAL, TANGENTIAL, AFFINE, 1>(eflag, vflag);
-  else eval<NORMAL, TANGENTIAL, AFFINE, 0>(eflag, vflag);
+  if (eflag_global) eval<NORMAL, TANGENTIAL, AFFINE, 1, DAMPED>(eflag, vflag);
+  else eval<NORMAL, TANGENTIAL, AFFINE, 0, DAMPED>(eflag, vflag);
   // the shares tallied on ghost particles go back to their owners
   if (eflag_global && particle_stress && force->newton_pair) comm->reverse_comm(this);
 }
 
-template <int NORMAL, int TANGENTIAL, int AFFINE, int STATS>
+template <int NORMAL, int TANGENTIAL, int AFFINE, int STATS, int DAMPED>
 void PairDp3d::eval(int eflag, int /*vflag*/)
 {
   // a constant where the kernel's laws say it (a friction law keeps the slip), else whether
@@ -1016,11 +1058,20 @@ void PairDp3d::eval(int eflag, int /*vflag*/)
       double fsum[3] = {fn * c.n[0], fn * c.n[1], fn * c.n[2]};
 
       const int friction = friction_of<TANGENTIAL>(m);
-      if (friction != NO_FRICTION) {
-        // relative velocity of the contact point of i with respect to j
-        double vr[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
+      // relative velocity of the contact point of i with respect to j
+      double vr[3] = {0.0, 0.0, 0.0};
+      if (DAMPED || friction != NO_FRICTION) {
+        for (int k = 0; k < 3; k++) vr[k] = v[i][k] - v[j][k];
         if (AFFINE)
           for (int k = 0; k < 3; k++) vr[k] += grad[k] * del[k];
+      }
+      // dp3D's viscous normal damping acts on the particles, not in the stress
+      double fdamp[3] = {0.0, 0.0, 0.0};
+      if (DAMPED) {
+        const double vn = dp3d::dot3(vr, c.n);
+        for (int k = 0; k < 3; k++) fdamp[k] = -viscous.normal * vn * c.n[k];
+      }
+      if (friction != NO_FRICTION) {
         double wr[3], vtr[3];
         for (int k = 0; k < 3; k++) wr[k] = radi * omega[i][k] + radj * omega[j][k];
         dp3d::slip_velocity(c, vr, wr, rolling, vtr);
@@ -1029,6 +1080,9 @@ void PairDp3d::eval(int eflag, int /*vflag*/)
         const double fs_crit = m.friction.mu * fn_hertz;
         double ft[3];
         tangential_law<NORMAL>(friction, m, hist, c.n, vtr, a, dt_history, fs_crit, ft);
+        // dp3D's viscous tangential damping: in the stress, outside the Coulomb limit
+        if (DAMPED)
+          for (int k = 0; k < 3; k++) ft[k] -= viscous.tangential * vtr[k];
         for (int k = 0; k < 3; k++) fsum[k] += ft[k];
 
         // torques: lever arm from each centre to the contact plane
@@ -1041,9 +1095,9 @@ void PairDp3d::eval(int eflag, int /*vflag*/)
         }
       }
 
-      for (int k = 0; k < 3; k++) f[i][k] += fsum[k];
+      for (int k = 0; k < 3; k++) f[i][k] += fsum[k] + fdamp[k];
       if (newton_pair || j < nlocal)
-        for (int k = 0; k < 3; k++) f[j][k] -= fsum[k];
+        for (int k = 0; k < 3; k++) f[j][k] -= fsum[k] + fdamp[k];
       if (STATS) {
         // with newton off a contact with a ghost is seen by two ranks: half each
         const double w = (newton_pair || j < nlocal) ? 1.0 : 0.5;

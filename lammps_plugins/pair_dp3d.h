@@ -14,6 +14,7 @@
 #include "laws/large_dens.h"
 #include "laws/plastic.h"
 #include "laws/tangential.h"
+#include "laws/viscous_damping.h"
 
 #include <string>
 #include <vector>
@@ -67,9 +68,11 @@ class PairDp3d : public Pair {
   // v_obj: velocity of the object's surface at the contact; hist: this contact's history
   // (history_size() values); dt_history: 0 when the history must not advance. Sets the
   // force and torque on the particle; returns the normal force N (repulsive > 0).
+  // normal_damping: the viscous normal force of pair_style dp3d viscous_damping on the
+  // particle, which dp3D leaves out of the stress (zero without it)
   double object_contact(int i, int jtype, const dp3d::Contact &c, const double *v_obj,
                         double *hist, double dt_history, double *force, double *torque_i,
-                        int &status, double &a);
+                        int &status, double &a, double *normal_damping);
   int history_size() const { return layout.size(); }
   // which values a contact's history holds, where (laws/contact_state.h)
   const dp3d::HistoryLayout &history_layout() const { return layout; }
@@ -110,6 +113,9 @@ class PairDp3d : public Pair {
   int rot_elast_only;        // non-elastic contacts neither see nor drive rotations
   int generic_kernel;        // 'kernel generic': no specialised kernel, also for the hot paths
   int bond_friction_limit;   // large_dens bonds: |T| <= mu N1 (dp3D 3.6), or mu N (0)
+  double damping_safe_dt;    // 'viscous_damping D': dp3D's damping x safe_dt, or 0
+  dp3d::ViscousDamping viscous;    // this step's coefficients (laws/viscous_damping.h)
+  void update_viscous_damping();
   int whole_slip;            // sliding keeps the whole slip in delta_t (dp3D 3.6), or cuts it
                              // back (laws/tangential.h)
   int material_stress;       // tally the per-material stress of eq. (64) on energy steps
@@ -186,9 +192,10 @@ class PairDp3d : public Pair {
                       double *hist, bool update, double &a, double &n_repulsive,
                       int &status, double rho = 0.0, double rho0 = 0.0,
                       bool object = false) const;
-  template <int NORMAL, int TANGENTIAL, int AFFINE, int STATS> void eval(int, int);
-  template <int NORMAL, int TANGENTIAL, int AFFINE> void eval_stats(int, int);
-  template <int NORMAL, int TANGENTIAL> void eval_affine(int, int);
+  // DAMPED: the viscous damping, only in the generic kernel (a scene without it pays nothing)
+  template <int NORMAL, int TANGENTIAL, int AFFINE, int STATS, int DAMPED> void eval(int, int);
+  template <int NORMAL, int TANGENTIAL, int AFFINE, int DAMPED> void eval_stats(int, int);
+  template <int NORMAL, int TANGENTIAL, int DAMPED = 0> void eval_affine(int, int);
   template <int NORMAL> void eval_tangential(int, int);
   template <int NORMAL>
   void tangential_law(int law, const PairModel &m, double *hist, const double *n,
@@ -197,7 +204,8 @@ class PairDp3d : public Pair {
   template <int NORMAL>
   double object_contact_law(int i, int jtype, const dp3d::Contact &c, const double *v_obj,
                             double *hist, double dt_history,
-                            double *force, double *torque_i, int &status, double &a);
+                            double *force, double *torque_i, int &status, double &a,
+                            double *normal_damping);
 };
 
 }    // namespace LAMMPS_NS

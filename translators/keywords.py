@@ -459,8 +459,11 @@ CLASSES: tuple[KeywordClass, ...] = (
         _k("upscale", MATERIAL, default=1.0, unit="-",
            meaning="mass upscaling: 1 computed, 0 none, else a multiplier", valid=">= 0",
            support="upscale(1): mass upscaling, docs/numerics.md"),
-        _k("damping", VALUE, default=0.05, unit="-", meaning="numerical (Cundall) damping",
-           aliases=("dampng",), valid="[0, 1)", support="fix damping/cundall"),
+        _k("damping", VALUE, default=0.05, unit="-", meaning="numerical damping",
+           aliases=("dampng",), valid="[0, 1)",
+           support="fix damping/cundall; with --damping dp3d, dp3D 3.6's viscous contact "
+                   "damping (pair_style dp3d viscous_damping) and velocity reset, "
+                   "docs/numerics.md"),
         _k("fixed_dt", VALUE, unit="s", meaning="imposed time step", valid="> 0",
            support="timestep"),
         _k("max_dt", VALUE, unit="s", meaning="largest time step (dp3D 3.6 comment lines)",

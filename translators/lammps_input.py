@@ -595,6 +595,9 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         + _slip_style(laws, plastic_options.get("tangential_slip", "elastic"))
         + (" large_dens_friction n" if large_dens_every and laws.has_friction
            and plastic_options.get("large_dens_friction", "n1") == "n" else "")
+        # dp3D's viscous contact damping under --damping dp3d (docs/numerics.md, Damping)
+        + (f" viscous_damping {rounded(damping * case.value('numerical parameters', 'safe_dt'))}"
+           if damping and plastic_options.get("damping", "cundall") == "dp3d" else "")
         + (" history_file ${dp3d_dir}/contact_history.si" if restart_history else "")
         + (" material_stress yes" if len(material_stress_columns(coord)) else "")
         # the per-particle stress columns of the _coord files (guide 3.1.30, eq. 61), and
@@ -657,7 +660,11 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
             if wall_affine:
                 out += ["# the particles move affinely between the planes (guide 6, as dp3D "
                         "3.6 moves them)", *wall_affine]
-    if damping:
+    if plastic_options.get("damping", "cundall") == "dp3d":
+        # after the objects' forces: it sees the whole force on each particle
+        out += ["# dp3D 3.6's velocity reset, at any damping= (docs/numerics.md, Damping)",
+                fix("dp3d_velocity_reset", "dp3d/velocity_reset")]
+    elif damping:
         out += ["# Cundall local non-viscous damping (docs/references.md section 4)",
                 fix("dp3d_damping", "damping/cundall", (rounded(damping), rounded(damping)))]
     ref_lines, ref_formulas = ([], {}) if reference is None else reference_commands(
