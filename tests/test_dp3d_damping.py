@@ -141,3 +141,33 @@ def test_the_option_writes_the_reset_after_the_objects_and_the_viscous_damping()
     assert value == pytest.approx(damping * safe_dt, rel=1e-9)
     default = translate(case, coord, case_dir).case_lmp
     assert "dp3d/velocity_reset" not in default and "viscous_damping" not in default
+
+
+@pytest.mark.scene
+def test_one_and_two_ranks_move_the_chain_alike(tmp_path):
+    """The reset is per particle and the damping reads the ghosts' velocities (a frictionless
+    scene gets comm_modify vel yes for it): on 2 ranks, which split the chain between them,
+    the spheres end where they do on 1, to 1e-9 of the motion."""
+    import subprocess
+    import sys
+
+    from dp3d_lmp.translators.coordfile import read_coord
+
+    mpirun = Path(sys.executable).parent / "mpirun"
+    if not mpirun.exists():
+        pytest.skip("the mpich wheel's mpirun is missing")
+    ends = []
+    for ranks in (1, 2):
+        case = tmp_path / f"np{ranks}"
+        bench.write_chain(case, steps=150, **bench.CHAINS["damping 0.2"])
+        launch = [str(mpirun), "-np", "2"] if ranks == 2 else []
+        subprocess.run([*launch, str(Path(sys.executable).parent / "dp3d-lmp"), str(case),
+                        "--mass-scaling", "dp3d", "--damping", "dp3d"], check=True,
+                       capture_output=True, timeout=300)
+        coords = sorted(p for p in (case / "output").glob("_coord*") if p.name[6:].isdigit())
+        assert "comm_modify vel yes" in (case / "output" / "lammps" / "case.lmp").read_text()
+        ends.append([p.x for p in read_coord(coords[-1]).particles])
+    start = [p.x for p in read_coord(tmp_path / "np1" / "chain3").particles]
+    motion = max(abs(a - b) for a, b in zip(ends[0], start, strict=True))
+    for a, b in zip(*ends, strict=True):
+        assert abs(a - b) <= 1e-9 * motion

@@ -578,7 +578,9 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         "boundary " + " ".join("p" if p else "s" for p in case.periodic),
         "newton on",
         *(["comm_modify vel yes  # friction reads the velocities of ghost particles"]
-          if laws.has_friction else []),
+          if laws.has_friction else
+          ["comm_modify vel yes  # dp3D's viscous damping reads the velocities of ghost "
+           "particles"] if damping and plastic_options.get("damping") == "dp3d" else []),
         *([f"comm_modify cutoff {rounded(VORONOI_GHOST_DIAMETERS * 2.0 * max(radii))}  # the "
            "Voronoi cells of large_dens need ghosts this far"] if large_dens_every else []),
         "read_data ${dp3d_dir}/case.data",
