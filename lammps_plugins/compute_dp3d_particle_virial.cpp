@@ -1,11 +1,13 @@
 #include "compute_dp3d_particle_virial.h"
 
+#include "fix_dp3d_object.h"
 #include "plugin_columns.h"
 
 #include "atom.h"
 #include "error.h"
 #include "force.h"
 #include "memory.h"
+#include "modify.h"
 #include "pair.h"
 #include "update.h"
 
@@ -15,8 +17,11 @@ using namespace LAMMPS_NS;
 // A per-atom array of 6 columns, xx yy zz xy xz yz: the sum over the particle's contacts
 // of (R - delta/2) n_a F_b (N m), the particle's share of Love's sum, eq. (63), as eq. (64)
 // shares it between the two particles of a contact; LAMMPS's pressure sign (compressive
-// positive). Divided by the particle's volume of eq. (61) it is its stress. Needs
-// 'pair_style dp3d particle_stress yes'; tallied on energy steps, like compute dp3d/state.
+// positive). Divided by the particle's volume of eq. (61) it is its stress. Its contacts
+// with the objects (fix dp3d/object) count, the whole term of each being the particle's:
+// dp3D 3.6's _coord stresses hold them (measured on the release's cylinder: the particles
+// against the walls). Needs 'pair_style dp3d particle_stress yes'; tallied on energy
+// steps, like compute dp3d/state.
 ComputeDp3dParticleVirial::ComputeDp3dParticleVirial(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), pair(nullptr), nmax(0)
 {
@@ -56,4 +61,11 @@ void ComputeDp3dParticleVirial::compute_peratom()
   }
   for (int i = 0; i < atom->nlocal; i++)
     for (int k = 0; k < dp3d::columns::tensor::COUNT; k++) array_atom[i][k] = virial ? virial[i][k] : 0.0;
+  for (const auto &fix : modify->get_fix_by_style("^dp3d/object$")) {
+    const auto *object = dynamic_cast<FixDp3dObject *>(fix);
+    const double *const *share = object ? object->particle_virial() : nullptr;
+    if (!share) continue;
+    for (int i = 0; i < atom->nlocal; i++)
+      for (int k = 0; k < dp3d::columns::tensor::COUNT; k++) array_atom[i][k] += share[i][k];
+  }
 }

@@ -189,6 +189,9 @@ FixDp3dObject::FixDp3dObject(LAMMPS *lmp, int narg, char **arg) :
   t0 = t_ref = current_time();
   // per-particle contact history travels with the particles between ranks
   maxexchange = HISTORY_CAPACITY;
+  object_virial = nullptr;
+  nmax_virial = 0;
+  virial_step = -1;
   grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
 }
@@ -197,6 +200,7 @@ FixDp3dObject::~FixDp3dObject()
 {
   atom->delete_callback(id, Atom::GROW);
   memory->destroy(history);
+  memory->destroy(object_virial);
   memory->destroy(array_local);
 }
 
@@ -381,6 +385,21 @@ void FixDp3dObject::post_force(int vflag)
   for (int k = 0; k < NTOTALS; k++) local[k] = 0.0;
   reduced = 0;
   rows.clear();
+  // the particles' shares of the stress, on the steps the pair tallies its own
+  int dim = 0;
+  const bool shares = update->eflag_global == update->ntimestep &&
+      pair->extract("dp3d_particle_virial", dim) != nullptr;
+  virial_step = -1;
+  if (shares) {
+    if (atom->nmax > nmax_virial) {
+      nmax_virial = atom->nmax;
+      memory->destroy(object_virial);
+      memory->create(object_virial, nmax_virial, 6, "dp3d/object:object_virial");
+    }
+    for (int i = 0; i < nlocal; i++)
+      for (int k = 0; k < 6; k++) object_virial[i][k] = 0.0;
+    virial_step = update->ntimestep;
+  }
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const double rp = radius[i];
@@ -475,17 +494,20 @@ void FixDp3dObject::post_force(int vflag)
     local[4] += dp3d::dot3(fc, n_in);
     if (status == PairDp3d::PLASTIC_LOADING) local[5] += 1.0;
     if (status == PairDp3d::PLASTIC_UNLOADING) local[6] += 1.0;
-    if (vflag_global) {
-      const double del[3] = {c.arm_i * n_in[0], c.arm_i * n_in[1], c.arm_i * n_in[2]};
-      virial[0] += del[0] * fc[0];
-      virial[1] += del[1] * fc[1];
-      virial[2] += del[2] * fc[2];
-      virial[3] += del[0] * fc[1];
-      virial[4] += del[0] * fc[2];
-      virial[5] += del[1] * fc[2];
-    }
+    const double del[3] = {c.arm_i * n_in[0], c.arm_i * n_in[1], c.arm_i * n_in[2]};
+    const double vir[6] = {del[0] * fc[0], del[1] * fc[1], del[2] * fc[2],
+                           del[0] * fc[1], del[0] * fc[2], del[1] * fc[2]};
+    if (vflag_global)
+      for (int k = 0; k < 6; k++) virial[k] += vir[k];
+    if (shares)    // the particle is the contact's only body: the whole term is its share
+      for (int k = 0; k < 6; k++) object_virial[i][k] += vir[k];
   }
   publish_rows();
+}
+
+const double *const *FixDp3dObject::particle_virial() const
+{
+  return virial_step == update->ntimestep ? object_virial : nullptr;
 }
 
 void FixDp3dObject::publish_rows()

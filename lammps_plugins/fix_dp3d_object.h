@@ -29,6 +29,11 @@ class FixDp3dObject : public Fix {
   double current_time() const;
   double surface_size(double t) const;    // size_at, and a plane's master's displacement
 
+  // each local particle's share of Love's sum, eq. (64), from its contact with this object
+  // (the pair's particle_virial convention), filled on the energy steps of a pair with
+  // 'particle_stress yes'; nullptr unless it holds this step's (compute dp3d/particle_virial)
+  const double *const *particle_virial() const;
+
   double memory_usage() override;
   void grow_arrays(int) override;
   void copy_arrays(int, int, int) override;
@@ -62,6 +67,9 @@ class FixDp3dObject : public Fix {
   // this rank's force on the object (3), contacts, normal push, contacts loading and
   // unloading plastically
   int slip_affine;    // 'slip affine': the slip leaves the particle's own velocity out
+  double **object_virial;    // per local particle: see particle_virial()
+  int nmax_virial;
+  bigint virial_step;        // the step object_virial holds, or -1
   static constexpr int NTOTALS = 7;
   double local[NTOTALS];
   double total[NTOTALS];

@@ -181,6 +181,14 @@ def test_compaction_between_two_planes(tmp_path):
     assert wall["fz_201"] == pytest.approx(-wall["fz_202"], rel=0.15)
     assert wall["sig_201"] < 0 and wall["sig_201"] == pytest.approx(last["sig_zz"], rel=0.10)
     assert last["sig_zz"] < last["sig_xx"] < 0
+    # the _coord particle stresses hold their contacts with the planes, as dp3D 3.6's do
+    # (docs/outputs.md): their mean weighted by volume is Love's stress with the wall
+    # contacts, to their 4 printed digits (without them it is 29 % lower)
+    stresses = coord.particle_stresses()
+    weights = [q.radius ** 3 for q in coord.particles]
+    for k, name in ((0, "sig_xx"), (2, "sig_zz")):
+        mean = sum(w * st[k] for w, st in zip(weights, stresses, strict=True)) / sum(weights)
+        assert mean == pytest.approx(last[name], rel=1e-3), name
     # ddp3d -dens -sig201: the object file's columns are plot labels too
     from dp3d_lmp.plot import curves
 
