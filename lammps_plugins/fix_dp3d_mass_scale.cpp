@@ -21,7 +21,8 @@ using namespace FixConst;
 //     [timestep follow|keep]
 //   s = max(s_min, s_per_pascal max(p, p_floor)); s_now: the scale the masses carry at the
 //   start; change_limit (> 1): the largest factor from one update to the next, 0 for none;
-//   timestep: the step goes as sqrt(s) (follow, the default) or stays (keep)
+//   timestep: the step goes as sqrt(s) (follow, the default) or stays (keep), until the
+//   adaptive step (fix dp3d/timestep, whose cap follows s) changes it
 FixDp3dMassScale::FixDp3dMassScale(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), pressure_ivar(-1), first_setup(true), keep_timestep(false)
 {
@@ -93,11 +94,13 @@ void FixDp3dMassScale::update_scale(double limit)
   double *rmass = atom->rmass;
   const int n = atom->nlocal + atom->nghost;
   for (int i = 0; i < n; i++) rmass[i] *= ratio;
-  if (keep_timestep) return;
-  const double root = std::sqrt(ratio);
-  dp3d::reset_timestep(lmp, update->dt * root);
+  // the adaptive step's cap, a fraction of the Rayleigh time, follows the masses either
+  // way: with 'keep' the step itself is left to the adaptive step's next update (dp3D's
+  // own step follows its masses), or stays where there is none (a fixed_dt)
   for (auto *f : modify->get_fix_by_style("^dp3d/timestep"))
     static_cast<FixDp3dTimestep *>(f)->scale_masses(ratio);
+  if (keep_timestep) return;
+  dp3d::reset_timestep(lmp, update->dt * std::sqrt(ratio));
 }
 
 double FixDp3dMassScale::compute_scalar()

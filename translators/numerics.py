@@ -224,7 +224,7 @@ def dp3d_numerics(*, r_min: float, d_mean: float, materials: dict[int, Material]
            f"max(p, {DP3D_MASS_PRESSURE_FLOOR:g} Pa) / L0^2, L0 = {mean_radius:.4g} m"
            + (f", x upscale(1)={upscale:g}" if upscale != 1.0 else "")
            + f", every {following.every} steps ({scale * rho_max:.4g} kg/m3 at the floor); "
-           "the time step is not changed with them")
+           "the time step is not rescaled with them (an adaptive step's cap follows them)")
     # I = epsdot d sqrt(rho_eff / p) = 2 epsdot sqrt(K upscale): dp3D's own inertia
     inertial = 2.0 * strain_rate * math.sqrt(DP3D_MASS_CONSTANT * upscale)
     warning = ""
