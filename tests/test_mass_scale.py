@@ -31,14 +31,16 @@ def _masses(lmp) -> list[float]:
     return [float(m) for m in rmass[:lmp.extract_global("nlocal")]]
 
 
-def _pair(pressure: float, s_now: float, extra: tuple[str, ...] = ()):
-    """Two spheres apart (no force, no integrator), the pressure a variable set by hand."""
+def _pair(pressure: float, s_now: float, extra: tuple[str, ...] = (), keep: bool = False):
+    """Two spheres apart (no force, no integrator), the pressure a variable set by hand;
+    keep: 'timestep keep' (--mass-scaling dp3d)."""
     return sphere_scene([(1, 0.0, 0.0, 0.0, 2 * R), (1, 3 * R, 0.0, 0.0, 2 * R)],
                         ["pair_coeff 1 1 hertz 1e9"],
                         after=[f"set group all density {DENSITY * s_now!r}",
                                f"timestep {DT0!r}", f"variable p equal {pressure!r}", *extra,
                                f"fix ms all dp3d/mass_scale 10 v_p {S_PER_PASCAL!r} "
-                               f"{P_FLOOR!r} 1.0 {s_now!r} 2"],
+                               f"{P_FLOOR!r} 1.0 {s_now!r} 2"
+                               + (" timestep keep" if keep else "")],
                         run0=False)
 
 
@@ -70,10 +72,12 @@ def test_the_masses_take_the_pressure_s_scale_at_the_start_then_follow_it_twofol
         lmp.close()
 
 
-def test_dp3d_timestep_s_cap_follows_the_masses():
+@pytest.mark.parametrize("keep", [False, True])
+def test_dp3d_timestep_s_cap_follows_the_masses(keep):
     """The adaptive step's cap is a fraction of the Rayleigh time, which goes as sqrt(m):
-    without contacts the step is the cap, and a fourfold mass doubles it."""
-    lmp = _pair(4.0e3, s_now=1.0, extra=("compute st all dp3d/state",))
+    without contacts the step is the cap, and a fourfold mass doubles it; also where the
+    mass scaling keeps the step (--mass-scaling dp3d), which the adaptive step then sets."""
+    lmp = _pair(4.0e3, s_now=1.0, extra=("compute st all dp3d/state",), keep=keep)
     lmp.command("fix ts all dp3d/timestep 5 0.01 1e9 1.5e-6 st")
     try:
         lmp.command("run 10")                     # s = 4 from the start: the cap is 3e-6
