@@ -2,7 +2,7 @@
 
     python benchmarks/compare_dp3d_large_dens.py RELEASE [--particles 300 | --release-packing]
         [--end-density 0.90] [--work DIR] [--png FILE] [--object-slip particle]
-        [--wall-affine no] [--tangential-slip whole]
+        [--wall-affine no] [--tangential-slip whole] [--damping dp3d] [--mass-scaling dp3d]
 
 RELEASE is a checkout of dp3D's public release (its dp3D/ and dp3D_examples/ folders). The
 release's large_dens input_dp3D is copied (never written to) and edited in the copy: our
@@ -99,6 +99,8 @@ def main() -> int:
     ap.add_argument("--wall-affine", default="no", help="dp3d-lmp's --wall-affine")
     ap.add_argument("--tangential-slip", default=None,
                     help="dp3d-lmp's --tangential-slip (its default if not given)")
+    ap.add_argument("--damping", default="cundall", help="dp3d-lmp's --damping")
+    ap.add_argument("--mass-scaling", default="pressure", help="dp3d-lmp's --mass-scaling")
     a = ap.parse_args()
     cases = [c for c in a.cases.split(",") if c]
     if not set(cases) <= {"with", "without"}:
@@ -118,7 +120,8 @@ def main() -> int:
         shutil.copytree(src, a.work / case / "dp3d")
         t_dp3d = run_dp3d(a.work / case / "dp3d", a.release / "dp3D")
         t_lmp = run_lmp(src, a.work / case / "lmp", object_slip=a.object_slip,
-                        wall_affine=a.wall_affine, tangential_slip=a.tangential_slip)
+                        wall_affine=a.wall_affine, tangential_slip=a.tangential_slip,
+                        damping=a.damping, mass_scaling=a.mass_scaling)
         love = dp3d_curves(a.work / case / "dp3d")
         ref, ours = dp3d_wall_curves(a.work / case / "dp3d"), lmp_curves(a.work / case / "lmp")
         curves[case] = (ref, ours)

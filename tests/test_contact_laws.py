@@ -21,11 +21,11 @@ def rstar(r1, r2):
     return r1 * r2 / (r1 + r2)
 
 
-def pair_lmp(coeff, r1=R1, r2=R2, delta=10e-6, vt=0.0, dt=1e-7):
+def pair_lmp(coeff, r1=R1, r2=R2, delta=10e-6, vt=0.0, dt=1e-7, style="dp3d"):
     """Particle 2 at +x from particle 1; particle 1 slides along +y at vt."""
     d = r1 + r2 - delta
     return sphere_scene([(1, 0.0, 0.0, 0.0, 2 * r1), (1, d, 0.0, 0.0, 2 * r2)],
-                        [f"pair_coeff 1 1 hertz {ESTAR!r} {coeff}"],
+                        [f"pair_coeff 1 1 hertz {ESTAR!r} {coeff}"], pair_style=style,
                         after=[f"timestep {dt!r}", "velocity all set 0 0 0",
                                f"set atom 1 vy {vt!r}"])
 
@@ -161,25 +161,35 @@ def test_coulomb_always_slides():
     lmp.close()
 
 
-def test_shear_sticks_as_mindlin_then_opposes_the_current_slip_velocity():
-    """shear (guide 6) as dp3D 3.6 does it (docs/contact_laws.md, measured): it sticks as
-    Hertz_Mindlin, T = -8 G* a delta_t; sliding, |T| = mu N opposes the current slip
-    velocity, so a slip that turns while sliding turns T at once (Mindlin's T follows
-    delta_t, which turns slowly)."""
+@pytest.mark.parametrize("slip", ["elastic", "whole"])
+def test_shear_is_hertz_mindlin_sticking_sliding_turning_and_reversed(slip):
+    """shear (guide 6) as dp3D 3.6 does it (docs/contact_laws.md, measured 2026-12-15 and
+    2026-12-24): its stresses are Hertz_Mindlin's to every printed digit, sticking, sliding,
+    and on a sheared lattice whose shear is reversed while it slides (T keeps pushing the
+    old way). So its forces are Mindlin's here at every stage, with either slip rule: it
+    sticks (T = -8 G* a delta_t), slides (|T| = mu N), and follows delta_t when the slip
+    turns from y to z and then reverses."""
     mu, delta, vt, dt = 0.2, 10e-6, 1e-3, 1e-8
-    lmp = pair_lmp(f"shear {GSTAR!r} {mu}", delta=delta, vt=vt, dt=dt)
     kt = 8.0 * GSTAR * math.sqrt(rstar(R1, R2) * delta)
     limit = mu * hertz(delta)
-    lmp.command("run 5")
-    assert -forces(lmp)[0][0][1] == pytest.approx(kt * vt * dt * 5, rel=1e-6)   # sticks
-    lmp.command(f"run {int(limit / (kt * vt * dt)) + 10}")
-    assert -forces(lmp)[0][0][1] == pytest.approx(limit, rel=1e-12)             # slides
-    lmp.command("set atom 1 vy 0.0")
-    lmp.command(f"set atom 1 vz {vt!r}")          # the slip turns from y to z, still sliding
-    lmp.command("run 1")
-    f = forces(lmp)[0][0]
-    assert -f[2] == pytest.approx(limit, rel=1e-12) and f[1] == 0.0   # opposes the new slip
-    lmp.close()
+    sticking = int(limit / (kt * vt * dt))
+    stages = [("run 5", None), (f"run {sticking + 10}", None),
+              ("run 1", (0.0, vt)), ("run 3", (0.0, -vt)), (f"run {2 * sticking}", (0.0, -vt))]
+    seen = {}
+    for law in ("shear", "mindlin"):
+        lmp = pair_lmp(f"{law} {GSTAR!r} {mu}", delta=delta, vt=vt, dt=dt,
+                       style=f"dp3d slip {slip}")
+        seen[law] = []
+        for command, turn in stages:
+            if turn is not None:
+                lmp.command(f"set atom 1 vy {turn[0]!r} vz {turn[1]!r}")
+            lmp.command(command)
+            seen[law].append(list(forces(lmp)[0][0]))
+        lmp.close()
+    assert -seen["shear"][0][1] == pytest.approx(kt * vt * dt * 5, rel=1e-6)    # sticks
+    assert -seen["shear"][1][1] == pytest.approx(limit, rel=1e-12)              # slides
+    for a, b in zip(seen["shear"], seen["mindlin"], strict=True):
+        assert a == b
 
 
 def _packing(tmp_path):
