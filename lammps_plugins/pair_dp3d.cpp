@@ -790,12 +790,13 @@ template <int NORMAL>
 DP3D_ALWAYS_INLINE void PairDp3d::tangential_law(int law, const PairModel &m, double *hist,
                                                  const double *n, const double *vtr, double a,
                                                  double dt_history, double fs_crit,
-                                                 double *ft) const
+                                                 double *ft, bool plastic) const
 {
   double *slip = hist + layout.offset(TANGENTIAL_SLIP);    // delta_t
   if (law == MINDLIN || law == SHEAR) {
     const double gs = contact_gstar(m, law_is<NORMAL>(m, COATED) ? hist : nullptr);
-    if (law == MINDLIN)
+    // shear is Hertz_Mindlin's law on an elastic contact (laws/tangential.h, measured)
+    if (law == MINDLIN || !plastic)
       dp3d::mindlin_force(slip, n, vtr, 8.0 * gs * a, dt_history, fs_crit, ft, whole_slip);
     else
       dp3d::shear_friction_force(slip, n, vtr, 8.0 * gs * a, dt_history, fs_crit, ft,
@@ -850,7 +851,8 @@ double PairDp3d::object_contact_law(int i, int jtype, const dp3d::Contact &c,
   double vtr[3], ft[3];
   dp3d::slip_velocity(c, vr, wr, rolling, vtr);
   const double fs_crit = m.friction.mu * n_rep;    // eq. (4)
-  tangential_law<NORMAL>(m.tangential, m, hist, c.n, vtr, a, dt_history, fs_crit, ft);
+  tangential_law<NORMAL>(m.tangential, m, hist, c.n, vtr, a, dt_history, fs_crit, ft,
+                         status == PLASTIC_LOADING || status == PLASTIC_UNLOADING);
   if (damped)
     for (int k = 0; k < 3; k++) ft[k] -= viscous.tangential * vtr[k];
   for (int k = 0; k < 3; k++) force[k] += ft[k];
@@ -1079,7 +1081,8 @@ void PairDp3d::eval(int eflag, int /*vflag*/)
         // |T| <= mu N_Hertz, eq. (4); mu times the plastic force on plastic contacts
         const double fs_crit = m.friction.mu * fn_hertz;
         double ft[3];
-        tangential_law<NORMAL>(friction, m, hist, c.n, vtr, a, dt_history, fs_crit, ft);
+        tangential_law<NORMAL>(friction, m, hist, c.n, vtr, a, dt_history, fs_crit, ft,
+                               status == PLASTIC_LOADING || status == PLASTIC_UNLOADING);
         // dp3D's viscous tangential damping: in the stress, outside the Coulomb limit
         if (DAMPED)
           for (int k = 0; k < 3; k++) ft[k] -= viscous.tangential * vtr[k];

@@ -198,9 +198,10 @@ class PairDp3d : public Pair {
   template <int NORMAL, int TANGENTIAL, int DAMPED = 0> void eval_affine(int, int);
   template <int NORMAL> void eval_tangential(int, int);
   template <int NORMAL>
+  // plastic: the contact is loading or unloading plastically (shear's rule depends on it)
   void tangential_law(int law, const PairModel &m, double *hist, const double *n,
                       const double *vtr, double a, double dt_history, double fs_crit,
-                      double *ft) const;
+                      double *ft, bool plastic) const;
   template <int NORMAL>
   double object_contact_law(int i, int jtype, const dp3d::Contact &c, const double *v_obj,
                             double *hist, double dt_history,

@@ -162,13 +162,13 @@ def test_coulomb_always_slides():
 
 
 @pytest.mark.parametrize("slip", ["elastic", "whole"])
-def test_shear_is_hertz_mindlin_sticking_sliding_turning_and_reversed(slip):
-    """shear (guide 6) as dp3D 3.6 does it (docs/contact_laws.md, measured 2026-12-15 and
-    2026-12-24): its stresses are Hertz_Mindlin's to every printed digit, sticking, sliding,
-    and on a sheared lattice whose shear is reversed while it slides (T keeps pushing the
-    old way). So its forces are Mindlin's here at every stage, with either slip rule: it
-    sticks (T = -8 G* a delta_t), slides (|T| = mu N), and follows delta_t when the slip
-    turns from y to z and then reverses."""
+def test_shear_on_an_elastic_contact_is_hertz_mindlin_turning_and_reversed(slip):
+    """shear (guide 6) as dp3D 3.6 does it on elastic contacts (docs/contact_laws.md,
+    measured 2026-12-15 and 2026-12-24): its stresses are Hertz_Mindlin's to every printed
+    digit, sticking, sliding, and on a sheared lattice whose shear is reversed while it
+    slides (T keeps pushing the old way). So its forces are Mindlin's here at every stage,
+    with either slip rule: it sticks (T = -8 G* a delta_t), slides (|T| = mu N), and follows
+    delta_t when the slip turns from y to z and then reverses."""
     mu, delta, vt, dt = 0.2, 10e-6, 1e-3, 1e-8
     kt = 8.0 * GSTAR * math.sqrt(rstar(R1, R2) * delta)
     limit = mu * hertz(delta)
@@ -190,6 +190,33 @@ def test_shear_is_hertz_mindlin_sticking_sliding_turning_and_reversed(slip):
     assert -seen["shear"][1][1] == pytest.approx(limit, rel=1e-12)              # slides
     for a, b in zip(seen["shear"], seen["mindlin"], strict=True):
         assert a == b
+
+
+def test_shear_on_a_plastic_contact_turns_t_against_the_new_slip_velocity():
+    """On a plastic contact dp3D 3.6's shear differs from its Hertz_Mindlin once sliding:
+    the sheared lattice reversed while it slides (plastic contacts, sigma_y = 1e8 Pa) turns
+    T at once with shear, not with Hertz_Mindlin (2026-12-24). Here both laws give the same
+    forces while the contact sticks and slides; when the slip turns from y to z, shear's
+    |T| = mu N opposes the new slip at once, Mindlin's still points along delta_t (y)."""
+    mu, delta, vt, dt = 0.2, 10e-6, 1e-3, 1e-8
+    seen = {}
+    for law in ("shear", "mindlin"):
+        lmp = pair_lmp(f"plastic 1e5 0.0 {law} {GSTAR!r} {mu}", delta=delta, vt=vt, dt=dt)
+        seen[law] = []
+        for command in ("run 5", "run 20000"):
+            lmp.command(command)
+            seen[law].append(list(forces(lmp)[0][0]))
+        lmp.command(f"set atom 1 vy 0.0 vz {vt!r}")
+        lmp.command("run 1")
+        seen[law].append(list(forces(lmp)[0][0]))
+        lmp.close()
+    for k in (0, 1):
+        assert seen["shear"][k] == seen["mindlin"][k]
+    sliding = -seen["shear"][1][1]
+    assert 0.0 < sliding < 0.5 * hertz(delta) * mu         # mu times the plastic force
+    shear, mindlin = seen["shear"][2], seen["mindlin"][2]
+    assert -shear[2] == pytest.approx(sliding, rel=1e-6) and shear[1] == 0.0
+    assert -mindlin[1] > 10 * abs(mindlin[2])
 
 
 def _packing(tmp_path):

@@ -100,14 +100,26 @@ inline void coulomb_force(double *h, const double *n, const double *vtr, double 
 }
 
 // shear (guide 6, "the force opposes the relative shear velocity"), as dp3D 3.6 does it
-// (docs/contact_laws.md, measured): Hertz_Mindlin's law. It sticks as Hertz_Mindlin does,
-// and sliding, T follows delta_t as Mindlin's does: on the sheared lattice whose shear is
-// reversed while it slides, dp3D's shear keeps pushing mu N the old way, with the same
-// stresses as its Hertz_Mindlin to every printed digit (2026-12-24).
+// (docs/contact_laws.md, measured): on an elastic (Hertzian) contact it is Hertz_Mindlin's
+// law (mindlin_force). On a plastic one it sticks as Hertz_Mindlin does, T = -8 G* a
+// delta_t, and once sliding |T| = mu N opposes the current slip velocity (delta_t's
+// direction when that velocity is 0), delta_t cut back as Mindlin's or whole: on the sheared
+// lattice whose shear is reversed while it slides, dp3D's shear turns T at once on plastic
+// contacts and keeps pushing the old way on elastic ones, as its Hertz_Mindlin does on both
+// (2026-12-24). h: delta_t (in/out, metres), kt_a: 8 G* a, ft: force on i (out).
 inline void shear_friction_force(double *h, const double *n, const double *vtr, double kt_a,
                                  double dt, double fs_crit, double *ft, bool whole_slip = false)
 {
-  mindlin_force(h, n, vtr, kt_a, dt, fs_crit, ft, whole_slip);
+  const double mag = accumulate_slip(h, n, vtr, dt);
+  if (kt_a * mag <= fs_crit || mag == 0.0) {    // sticks: Mindlin's T
+    for (int k = 0; k < 3; k++) ft[k] = -kt_a * h[k];
+    return;
+  }
+  const double v = len3(vtr);
+  const double *dir = v > 0.0 ? vtr : h;
+  const double s = v > 0.0 ? -fs_crit / v : -fs_crit / mag;
+  for (int k = 0; k < 3; k++) ft[k] = s * dir[k];
+  if (!whole_slip) cut_back_slip(h, kt_a, fs_crit, mag);
 }
 
 }    // namespace dp3d
