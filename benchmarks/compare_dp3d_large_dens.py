@@ -3,6 +3,7 @@
     python benchmarks/compare_dp3d_large_dens.py RELEASE [--particles 300 | --release-packing]
         [--end-density 0.90] [--work DIR] [--png FILE] [--object-slip particle]
         [--wall-affine no] [--tangential-slip whole] [--damping dp3d] [--mass-scaling dp3d]
+        [--reuse-dp3d]
 
 RELEASE is a checkout of dp3D's public release (its dp3D/ and dp3D_examples/ folders). The
 release's large_dens input_dp3D is copied (never written to) and edited in the copy: our
@@ -101,12 +102,20 @@ def main() -> int:
                     help="dp3d-lmp's --tangential-slip (its default if not given)")
     ap.add_argument("--damping", default="cundall", help="dp3d-lmp's --damping")
     ap.add_argument("--mass-scaling", default="pressure", help="dp3d-lmp's --mass-scaling")
+    ap.add_argument("--reuse-dp3d", action="store_true",
+                    help="keep the dp3D runs (and cases) an earlier call left in WORK; rerun "
+                         "dp3d-lmp only")
     a = ap.parse_args()
     cases = [c for c in a.cases.split(",") if c]
     if not set(cases) <= {"with", "without"}:
         ap.error(f"--cases takes with and/or without, not {a.cases!r}")
+    def reused(case: str) -> bool:
+        return a.reuse_dp3d and (a.work / case / "dp3d" / "object").exists()
+
     for case in cases:
-        if (a.work / case).exists():
+        if reused(case):
+            shutil.rmtree(a.work / case / "lmp", ignore_errors=True)
+        elif (a.work / case).exists():
             shutil.rmtree(a.work / case)
     curves = {}
     for case, with_ld in (("with", True), ("without", False)):
@@ -116,9 +125,14 @@ def main() -> int:
                                 lmp_curves(a.work / case / "lmp"))
             continue
         src = a.work / case / "src"
-        make_case(src, a.release, a.particles, a.end_density, with_ld, a.release_packing)
-        shutil.copytree(src, a.work / case / "dp3d")
-        t_dp3d = run_dp3d(a.work / case / "dp3d", a.release / "dp3D")
+        stamp = a.work / case / "dp3d_seconds.txt"
+        if reused(case):
+            t_dp3d = float(stamp.read_text()) if stamp.exists() else float("nan")
+        else:
+            make_case(src, a.release, a.particles, a.end_density, with_ld, a.release_packing)
+            shutil.copytree(src, a.work / case / "dp3d")
+            t_dp3d = run_dp3d(a.work / case / "dp3d", a.release / "dp3D")
+            stamp.write_text(f"{t_dp3d:.3f}\n")
         t_lmp = run_lmp(src, a.work / case / "lmp", object_slip=a.object_slip,
                         wall_affine=a.wall_affine, tangential_slip=a.tangential_slip,
                         damping=a.damping, mass_scaling=a.mass_scaling)
