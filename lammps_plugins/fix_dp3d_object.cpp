@@ -1,5 +1,7 @@
 #include "fix_dp3d_object.h"
 
+#include "per_atom_rows.h"
+
 #include "laws/vec3.h"
 #include "pair_dp3d.h"
 #include "style_words.h"
@@ -391,13 +393,8 @@ void FixDp3dObject::post_force(int vflag)
       pair->extract("dp3d_particle_virial", dim) != nullptr;
   virial_step = -1;
   if (shares) {
-    if (atom->nmax > nmax_virial) {
-      nmax_virial = atom->nmax;
-      memory->destroy(object_virial);
-      memory->create(object_virial, nmax_virial, 6, "dp3d/object:object_virial");
-    }
-    for (int i = 0; i < nlocal; i++)
-      for (int k = 0; k < 6; k++) object_virial[i][k] = 0.0;
+    dp3d::zeroed_rows(memory, object_virial, nmax_virial, atom->nmax, nlocal, 6,
+                      "dp3d/object:object_virial");
     virial_step = update->ntimestep;
   }
   for (int i = 0; i < nlocal; i++) {

@@ -12,6 +12,7 @@
 #include "style_words.h"
 #include "laws/vec3.h"
 #include "neigh_history_view.h"
+#include "per_atom_rows.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -959,16 +960,9 @@ void PairDp3d::eval_stats(int eflag, int vflag)
   for (double &v : contact_stats) v = 0.0;
   if (eflag_global && material_stress)
     std::fill(material_virial.begin(), material_virial.end(), 0.0);
-  if (eflag_global && particle_stress) {
-    const int nall = atom->nlocal + atom->nghost;
-    if (atom->nmax > nmax_particle) {
-      nmax_particle = atom->nmax;
-      memory->destroy(particle_virial);
-      memory->create(particle_virial, nmax_particle, 6, "pair:particle_virial");
-    }
-    for (int i = 0; i < nall; i++)
-      for (int k = 0; k < 6; k++) particle_virial[i][k] = 0.0;
-  }
+  if (eflag_global && particle_stress)
+    dp3d::zeroed_rows(memory, particle_virial, nmax_particle, atom->nmax,
+                      atom->nlocal + atom->nghost, 6, "pair:particle_virial");
   if (eflag_global) eval<NORMAL, TANGENTIAL, AFFINE, 1, DAMPED>(eflag, vflag);
   else eval<NORMAL, TANGENTIAL, AFFINE, 0, DAMPED>(eflag, vflag);
   // the shares tallied on ghost particles go back to their owners
