@@ -24,7 +24,6 @@ from __future__ import annotations
 
 import argparse
 import math
-import os
 import shutil
 import subprocess
 import sys
@@ -130,10 +129,9 @@ def run_lmp(case: Path) -> Path:
 
 
 def run_dp3d(case: Path, dp3d_dir: Path) -> Path:
-    (case / "log").write_text("start\n")
-    env = dict(os.environ, PATH=f"{dp3d_dir}:{os.environ['PATH']}")
-    subprocess.run(f"ulimit -s unlimited; {dp3d_dir / 'dp3D_seq'}", shell=True, cwd=case,
-                   env=env, check=True, capture_output=True)
+    from compare_dp3d import run_dp3d as run_in
+
+    run_in(case, dp3d_dir)
     return case
 
 
