@@ -567,6 +567,9 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         skin = DEFAULT_SKIN_FACTOR * 2.0 * r_mean
     no_rotation = "no_rotation" in case.flags("general key words")
     damping = case.value("numerical parameters", "damping")
+    # --damping dp3d: dp3D's velocity reset, and its viscous contact damping where damping > 0
+    dp3d_damping = plastic_options.get("damping", "cundall") == "dp3d"
+    viscous = damping * case.value("numerical parameters", "safe_dt") if dp3d_damping else 0.0
 
     out = [
         f"# Physics of {case.path}, translated by dp3d-lmp {VERSION}.",
@@ -580,7 +583,7 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         *(["comm_modify vel yes  # friction reads the velocities of ghost particles"]
           if laws.has_friction else
           ["comm_modify vel yes  # dp3D's viscous damping reads the velocities of ghost "
-           "particles"] if damping and plastic_options.get("damping") == "dp3d" else []),
+           "particles"] if viscous else []),
         *([f"comm_modify cutoff {rounded(VORONOI_GHOST_DIAMETERS * 2.0 * max(radii))}  # the "
            "Voronoi cells of large_dens need ghosts this far"] if large_dens_every else []),
         "read_data ${dp3d_dir}/case.data",
@@ -598,8 +601,7 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         + (" large_dens_friction n" if large_dens_every and laws.has_friction
            and plastic_options.get("large_dens_friction", "n1") == "n" else "")
         # dp3D's viscous contact damping under --damping dp3d (docs/numerics.md, Damping)
-        + (f" viscous_damping {rounded(damping * case.value('numerical parameters', 'safe_dt'))}"
-           if damping and plastic_options.get("damping", "cundall") == "dp3d" else "")
+        + (f" viscous_damping {rounded(viscous)}" if viscous else "")
         + (" history_file ${dp3d_dir}/contact_history.si" if restart_history else "")
         + (" material_stress yes" if len(material_stress_columns(coord)) else "")
         # the per-particle stress columns of the _coord files (guide 3.1.30, eq. 61), and
@@ -662,7 +664,7 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
             if wall_affine:
                 out += ["# the particles move affinely between the planes (guide 6, as dp3D "
                         "3.6 moves them)", *wall_affine]
-    if plastic_options.get("damping", "cundall") == "dp3d":
+    if dp3d_damping:
         # after the objects' forces: it sees the whole force on each particle
         out += ["# dp3D 3.6's velocity reset, at any damping= (docs/numerics.md, Damping)",
                 fix("dp3d_velocity_reset", "dp3d/velocity_reset")]
