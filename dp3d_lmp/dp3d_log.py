@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from dp3d_lmp.translators.fortran import format_e
 
-from .dp3d_tables import dp3d_stress
+from .dp3d_tables import contact_totals, dp3d_stress
 
 RULE, DASHES = "_" * 70, "-" * 70
 BANG = " " + "!" * 30
@@ -23,8 +23,6 @@ LOG_UNFILLED = {
     "ferror": "the force-equilibrium error is not defined by the guide",
     "inertia": "not defined by the guide",
     "closep nsearch potential": "dp3D's neighbour search; LAMMPS's is in lammps/log.lammps",
-    "kelastl kelastu": "Hertzian contacts are not split into loading and unloading yet",
-    "ktens": "no bonds yet",
 }
 
 
@@ -47,6 +45,11 @@ def log_block(rec: dict[str, float], clock_s: float, object_contacts: int) -> st
     step = int(rec["timestep"])
     n = int(rec.get("n_contacts", 0)) + object_contacts    # dp3D's 'contacts': all of them
     ups = rec.get("ups", 0.0)      # the factor on every material's density (ups(1) = ups(2))
+    # the contacts by status, the objects' included: kelastl + kelastu the Hertzian ones,
+    # kelastu those whose overlap decreases, ktens those in tension (measured, docs/outputs.md)
+    c = {k: int(round(v)) for k, v in contact_totals(rec).items()}
+    kelastu = c["elastic_unloading"]
+    kelastl = c["contacts"] - c["plastic"] - c["plast_unl"] - kelastu
     lines = [
         RULE,
         f"istep{step:20d}",
@@ -65,8 +68,8 @@ def log_block(rec: dict[str, float], clock_s: float, object_contacts: int) -> st
         f"closep{0.0:10.6f}\tnsearch{0:11d}\tclock t{_e(clock_s, 12)} sec",
         f"contacts{n:10d}\tpotential{0:10d}\tw objects{object_contacts:10d}",
         DASHES,
-        f"kelastl{0:11d}\tkelastu{0:12d}\tktens{0:11d}",
-        f"kplastu{int(rec.get('plast_unl', 0)):11d}\tkplastlb{int(rec.get('plastic', 0)):11d}"
+        f"kelastl{kelastl:11d}\tkelastu{kelastu:12d}\tktens{c['tensile']:11d}",
+        f"kplastu{c['plast_unl']:11d}\tkplastlb{c['plastic']:11d}"
         f"\tksnap{int(rec.get('ksnap', 0)):11d}",
         RULE,
         " ",

@@ -39,17 +39,13 @@ CSTATUS = ("C1rou", "C2epsx", "C3epsy", "C4epsz", "C5kn1", "C06hertzian", "C07fa
 INTEGERS = {"C5istep", "C14ksnap", "C18Npart", "C5kn1", *CSTATUS[5:]}
 # what dp3d-lmp writes as zero for now, and why (docs/outputs.md)
 UNFILLED = {
-    "C8elast_energy(mJ)": "the stored elastic energy is not computed yet",
+    "C8elast_energy(mJ)": "dp3D 3.6 writes 0 in it too (every run measured, an elastic "
+                          "lattice included)",
     "C28ferror": "the force-equilibrium error is not defined by the guide",
     "C29Temp(C)": "no thermal mode yet",
     "C34sigxx_1": "no bonds yet", "C35sigyy_1": "no bonds yet", "C36sigzz_1": "no bonds yet",
     "C37sigxx_2": "no bonds yet", "C38sigyy_2": "no bonds yet", "C39sigzz_2": "no bonds yet",
-    "C10zclumps": "no clumps yet", "C12%kelastu": "its definition is not in the guide",
-    "C13%ktensile": "no bonds yet",
-    "C15%stick": "sticking contacts are not counted yet",
-    "C16ao2rpeq": "its equivalent radius is not defined by the guide",
-    "C17ao2rpeqcl0": "as C16ao2rpeq", "C19ho2rpeq": "as C16ao2rpeq",
-    "C20hmeanoR": "the mean indentation is not computed yet",
+    "C10zclumps": "no clumps yet",
     **{c: "no bonds, sintering or viscoplasticity yet" for c in CSTATUS[6:]
        if c not in ("C24plastic", "C25plast_unl", "C26plastic_ld", "C27unload_ld")},
 }
@@ -104,6 +100,37 @@ def tstress_values(rec: dict[str, float], k: PackingConstants) -> dict[str, floa
     }
 
 
+def contact_totals(rec: dict[str, float]) -> dict[str, float]:
+    """The record's contact tallies, the particle pairs' and the objects' together, as dp3D
+    counts its contacts (lammps_plugins/contact_tally.h): contacts, plastic, plast_unl,
+    elastic_unloading, tensile, sliding and the sums sum_a_2rstar, sum_delta_2rstar,
+    sum_delta."""
+    out = {"contacts": rec.get("n_contacts", 0) + object_contacts(rec)}
+    for name in ("plastic", "plast_unl", "elastic_unloading", "tensile", "sliding",
+                 "sum_a_2rstar", "sum_delta_2rstar", "sum_delta"):
+        out[name] = rec.get(name, 0.0) + _object_sum(rec, f"{name}_", float)
+    return out
+
+
+def contact_means(rec: dict[str, float]) -> dict[str, float]:
+    """zave's percentages and means over every contact, as dp3D 3.6 writes them (measured,
+    docs/outputs.md): C12%kelastu the Hertzian contacts unloading, C13%ktensile those in
+    tension, C15%stick those not sliding (100 without contacts), C16ao2rpeq the mean of
+    a/(2 R*) (C17ao2rpeqcl0 the same: no clumps), C19ho2rpeq of delta/(2 R*), C20hmeanoR the
+    mean delta over the mean radius."""
+    c = contact_totals(rec)
+    n = c["contacts"]
+    if n <= 0:
+        return {"C15%stick": 100.0}
+    a_2rstar = c["sum_a_2rstar"] / n
+    return {"C12%kelastu": 100.0 * c["elastic_unloading"] / n,
+            "C13%ktensile": 100.0 * c["tensile"] / n,
+            "C15%stick": 100.0 * (1.0 - c["sliding"] / n),
+            "C16ao2rpeq": a_2rstar, "C17ao2rpeqcl0": a_2rstar,
+            "C19ho2rpeq": c["sum_delta_2rstar"] / n,
+            "C20hmeanoR": c["sum_delta"] / n / rec["mean_radius"]}
+
+
 def zave_values(rec: dict[str, float], k: PackingConstants) -> dict[str, float]:
     return {
         "C1rou": rec["density"], "C2epsx": rec["epsx"], "C3epsy": rec["epsy"],
@@ -117,6 +144,7 @@ def zave_values(rec: dict[str, float], k: PackingConstants) -> dict[str, float]:
         "C11ameanoR": rec["aoR"], "C14ksnap": rec.get("ksnap", 0),
         "C18Npart": rec["atoms"], "C21rp_mic": rec["mean_radius"] * MICRON,
         "C22sigma_rp": rec["radius_deviation"] * MICRON, "C23dgeom": rec["density_geom"],
+        **contact_means(rec),
     }
 
 
@@ -132,9 +160,9 @@ def cstatus_values(rec: dict[str, float], k: PackingConstants) -> dict[str, floa
     # their statuses with the particles' (its large_dens unloading: all 1163 contacts, 208
     # of them with the walls, plastic_ld or unload_ld, none hertzian). Under large_dens the
     # two statuses are its C26plastic_ld and C27unload_ld
-    contacts = rec["n_contacts"] + object_contacts(rec)
-    plastic = rec["plastic"] + _object_sum(rec, "plastic_")
-    unloading = rec["plast_unl"] + _object_sum(rec, "plast_unl_")
+    totals = contact_totals(rec)
+    contacts, plastic, unloading = (int(round(totals[n]))
+                                    for n in ("contacts", "plastic", "plast_unl"))
     loading_name, unloading_name = (("C26plastic_ld", "C27unload_ld") if k.large_dens
                                     else ("C24plastic", "C25plast_unl"))
     return {
@@ -145,9 +173,10 @@ def cstatus_values(rec: dict[str, float], k: PackingConstants) -> dict[str, floa
     }
 
 
-def _object_sum(rec: dict[str, float], prefix: str) -> int:
-    """The sum of the record's PREFIX_N, one per object."""
-    return sum(int(v) for name, v in rec.items()
+def _object_sum(rec: dict[str, float], prefix: str, kind: type = int) -> float:
+    """The sum of the record's PREFIX_N, one per object (whole numbers unless kind is
+    float)."""
+    return sum(kind(v) for name, v in rec.items()
                if name.startswith(prefix) and name[len(prefix):].isdigit())
 
 

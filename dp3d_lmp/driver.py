@@ -31,14 +31,15 @@ from dp3d_lmp.translators.lammps_input import CHUNK_KEYWORDS, RUN_CHUNK, Transla
 from dp3d_lmp.translators.lammps_syntax import compute, equal
 from dp3d_lmp.translators.periodic import nearest_image
 from dp3d_lmp.translators.plugin_columns import CONTACT_COLUMNS as CONTACT_NAMES
-from dp3d_lmp.translators.plugin_columns import OBJECT_CONTACT_COLUMNS as OBJECT_CONTACT_NAMES
 from dp3d_lmp.translators.plugin_columns import (
+    CONTACT_SUMS,
     OBJECT_VECTOR,
     STATE_VECTOR,
     TENSOR_COMPONENTS,
     index,
     ref,
 )
+from dp3d_lmp.translators.plugin_columns import OBJECT_CONTACT_COLUMNS as OBJECT_CONTACT_NAMES
 
 from . import dp3d_tables
 from .dp3d_log import log_block, log_coord_notice
@@ -63,8 +64,10 @@ THERMO = ("step", "time", "dt", "v_dp3d_density", "v_dp3d_density_geom", "v_dp3d
           "v_dp3d_epsxdot", "v_dp3d_epsydot", "v_dp3d_epszdot", "v_dp3d_sig_xx",
           "v_dp3d_sig_yy", "v_dp3d_sig_zz", "v_dp3d_sig_xy", "v_dp3d_sig_xz", "v_dp3d_sig_yz",
           "v_dp3d_pressure", "c_dp3d_ke", "v_dp3d_ekin_norm", "v_dp3d_z", "v_dp3d_aoR",
-          *(ref("c_dp3d_state", STATE_VECTOR, n) for n in ("contacts", "plastic_loading",
-                                                          "plastic_unloading", "ksnap")),
+          *(ref("c_dp3d_state", STATE_VECTOR, n) for n in ("contacts", "mean_a",
+                                                          "plastic_loading",
+                                                          "plastic_unloading", "ksnap",
+                                                          *CONTACT_SUMS)),
           "atoms", "v_dp3d_mean_radius", "v_dp3d_radius_deviation", "v_dp3d_ups")
 # with stress_ref objects: Love's stress of the whole packing, what dp3D's tstress shows
 LOVE_THERMO = (*(f"v_dp3d_love_sig_{c}" for c in TENSOR_COMPONENTS), "v_dp3d_love_pressure")
@@ -83,8 +86,9 @@ class RunFailed(Exception):
 _THERMO_NAMES = {"step": "timestep", "time": "time", "dt": "dt", "c_dp3d_ke": "kin_energy",
                  "atoms": "atoms", "v_dp3d_z": "z_mean",
                  **{ref("c_dp3d_state", STATE_VECTOR, n): name for n, name in (
-                     ("contacts", "n_contacts"), ("plastic_loading", "plastic"),
-                     ("plastic_unloading", "plast_unl"), ("ksnap", "ksnap"))}}
+                     ("contacts", "n_contacts"), ("mean_a", "mean_a"),
+                     ("plastic_loading", "plastic"), ("plastic_unloading", "plast_unl"),
+                     ("ksnap", "ksnap"), *((s, s) for s in CONTACT_SUMS))}}
 
 
 def ascii_path(folder: Path) -> Path:
@@ -133,7 +137,10 @@ def _light_variables(tr: Translation) -> dict[str, str]:
 OBJECT_VALUES = {"fx": "fx", "fy": "fy", "fz": "fz", "r": "r", "sig": "stress",
                  "contacts": "contacts"}
 OBJECT_PLACE = {"cx": "centre_x", "cy": "centre_y", "cz": "centre_z"}
-OBJECT_STATUSES = {"plastic": "plastic_loading", "plast_unl": "plastic_unloading"}   # cstatus
+# the tallies of the objects' contacts that cstatus, zave and the log add to the pairs' (their
+# statuses, the sums of contact_tally.h)
+OBJECT_STATUSES = {"plastic": "plastic_loading", "plast_unl": "plastic_unloading",
+                   "sum_a": "sum_a", **{s: s for s in CONTACT_SUMS}}
 
 
 def object_thermo(tr: Translation) -> dict[str, str]:
@@ -149,8 +156,9 @@ def object_thermo(tr: Translation) -> dict[str, str]:
 
 
 def object_status_thermo(tr: Translation) -> dict[str, str]:
-    """Thermo keywords of the objects' contacts loading and unloading plastically -> their
-    record names (plastic_N, plast_unl_N), which cstatus tallies as dp3D does."""
+    """Thermo keywords of the tallies of the objects' contacts -> their record names
+    (plastic_N, plast_unl_N, sliding_N, ...), which cstatus, zave and the log add to the
+    particle pairs' as dp3D does."""
     return {ref(f"f_{o['fix']}", OBJECT_VECTOR, element): f"{name}_{o['number']}"
             for o in tr.meta.get("objects", []) for name, element in OBJECT_STATUSES.items()}
 

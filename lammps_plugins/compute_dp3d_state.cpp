@@ -1,5 +1,6 @@
 #include "compute_dp3d_state.h"
 
+#include "contact_tally.h"
 #include "plugin_columns.h"
 
 #include "error.h"
@@ -16,6 +17,8 @@ using namespace LAMMPS_NS;
 //   radius a (m)   [3] max |N| R (N m)   [4] summed lens volume of the overlaps (m3)
 //   [5] contacts loading plastically   [6] plastic contacts unloading elastically
 //   [7] overlaps without a contact surface: opened by eq. (10) or snapped (dp3D's ksnap)
+//   [8] Hertzian contacts unloading   [9] contacts in tension   [10] contacts sliding
+//   [11] sum of a / (2 R*)   [12] sum of delta / (2 R*)   [13] sum of delta (m)
 ComputeDp3dState::ComputeDp3dState(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), stats(nullptr)
 {
@@ -25,7 +28,7 @@ ComputeDp3dState::ComputeDp3dState(LAMMPS *lmp, int narg, char **arg) :
   extvector = 0;
   peflag = 1;      // the pair tallies contact statistics on energy steps only
   timeflag = 1;
-  vector = new double[7];
+  vector = new double[size_vector];
 }
 
 ComputeDp3dState::~ComputeDp3dState()
@@ -47,16 +50,23 @@ void ComputeDp3dState::compute_vector()
   invoked_vector = update->ntimestep;
   if (update->eflag_global != invoked_vector)
     error->all(FLERR, "compute dp3d/state: contacts were not tallied on this time step");
-  double sums[6] = {stats[0], stats[1], stats[3], stats[4], stats[5], stats[6]}, all[6];
-  MPI_Allreduce(sums, all, 6, MPI_DOUBLE, MPI_SUM, world);
-  double nrmax;
-  MPI_Allreduce(&stats[2], &nrmax, 1, MPI_DOUBLE, MPI_MAX, world);
+  double all[dp3d::NSTATS];
+  MPI_Allreduce(stats, all, dp3d::NSTATS, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(&stats[dp3d::STAT_MAX_NR], &all[dp3d::STAT_MAX_NR], 1, MPI_DOUBLE, MPI_MAX,
+                world);
   namespace col = dp3d::columns::state;
-  vector[col::CONTACTS] = all[0];
-  vector[col::MEAN_A] = all[0] > 0.0 ? all[1] / all[0] : 0.0;
-  vector[col::MAX_NR] = nrmax;
-  vector[col::LENS_VOLUME] = all[2];
-  vector[col::PLASTIC_LOADING] = all[3];
-  vector[col::PLASTIC_UNLOADING] = all[4];
-  vector[col::KSNAP] = all[5];
+  const double contacts = all[dp3d::STAT_CONTACTS];
+  vector[col::CONTACTS] = contacts;
+  vector[col::MEAN_A] = contacts > 0.0 ? all[dp3d::STAT_SUM_A] / contacts : 0.0;
+  vector[col::MAX_NR] = all[dp3d::STAT_MAX_NR];
+  vector[col::LENS_VOLUME] = all[dp3d::STAT_LENS_VOLUME];
+  vector[col::PLASTIC_LOADING] = all[dp3d::STAT_PLASTIC_LOADING];
+  vector[col::PLASTIC_UNLOADING] = all[dp3d::STAT_PLASTIC_UNLOADING];
+  vector[col::KSNAP] = all[dp3d::STAT_KSNAP];
+  vector[col::ELASTIC_UNLOADING] = all[dp3d::STAT_ELASTIC_UNLOADING];
+  vector[col::TENSILE] = all[dp3d::STAT_TENSILE];
+  vector[col::SLIDING] = all[dp3d::STAT_SLIDING];
+  vector[col::SUM_A_2RSTAR] = all[dp3d::STAT_SUM_A_2RSTAR];
+  vector[col::SUM_DELTA_2RSTAR] = all[dp3d::STAT_SUM_DELTA_2RSTAR];
+  vector[col::SUM_DELTA] = all[dp3d::STAT_SUM_DELTA];
 }

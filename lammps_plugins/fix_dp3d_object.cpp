@@ -462,9 +462,10 @@ void FixDp3dObject::post_force(int vflag)
     }
     double fc[3], tq[3], fdamp[3], a;
     int status;
+    dp3d::ContactMotion motion;
     const dp3d::Contact c = dp3d::object_contact(n_in, delta, rstar, rp);
     const double fn = pair->object_contact(i, object_type, c, v_obj, history[i], dt_history, fc,
-                                           tq, status, a, fdamp);
+                                           tq, status, a, fdamp, motion);
     double ft[3];
     for (int k = 0; k < 3; k++) ft[k] = fc[k] - fn * n_in[k];
     const double *h = history[i];
@@ -487,10 +488,9 @@ void FixDp3dObject::post_force(int vflag)
       torque[i][k] += tq[k];
       local[k] -= fc[k];
     }
-    local[3] += 1.0;
-    local[4] += dp3d::dot3(fc, n_in);
-    if (status == PairDp3d::PLASTIC_LOADING) local[5] += 1.0;
-    if (status == PairDp3d::PLASTIC_UNLOADING) local[6] += 1.0;
+    local[TOTAL_NORMAL_FORCE] += dp3d::dot3(fc, n_in);
+    dp3d::tally_contact(local + TOTAL_TALLY, 1.0, c, a, fn, status == PairDp3d::PLASTIC_LOADING,
+                        status == PairDp3d::PLASTIC_UNLOADING, motion);
     const double del[3] = {c.arm_i * n_in[0], c.arm_i * n_in[1], c.arm_i * n_in[2]};
     const double vir[6] = {del[0] * fc[0], del[1] * fc[1], del[2] * fc[2],
                            del[0] * fc[1], del[0] * fc[2], del[1] * fc[2]};
@@ -530,7 +530,7 @@ double FixDp3dObject::stress_now()
   else if (kind == PLANE && axis >= 0) area = prd[(axis + 1) % 3] * prd[(axis + 2) % 3];
   else if (kind == CYLINDER && axis >= 0) area = 2.0 * M_PI * size * prd[axis];
   else if (kind == SPHERE) area = 4.0 * M_PI * size * size;
-  return area > 0.0 ? -total[4] / area : 0.0;
+  return area > 0.0 ? -total[TOTAL_NORMAL_FORCE] / area : 0.0;
 }
 
 double FixDp3dObject::compute_vector(int n)
@@ -540,11 +540,19 @@ double FixDp3dObject::compute_vector(int n)
   if (n <= col::FZ) return total[n];
   if (n == col::R) return surface_size(current_time());
   if (n == col::STRESS) return stress_now();
-  if (n == col::CONTACTS) return total[3];
-  if (n == col::NORMAL_FORCE) return total[4];
+  const double *tally = total + TOTAL_TALLY;
+  if (n == col::CONTACTS) return tally[dp3d::STAT_CONTACTS];
+  if (n == col::NORMAL_FORCE) return total[TOTAL_NORMAL_FORCE];
   if (n == col::RADIAL_RATE) return radial_rate();
-  if (n == col::PLASTIC_LOADING) return total[5];
-  if (n == col::PLASTIC_UNLOADING) return total[6];
+  if (n == col::PLASTIC_LOADING) return tally[dp3d::STAT_PLASTIC_LOADING];
+  if (n == col::PLASTIC_UNLOADING) return tally[dp3d::STAT_PLASTIC_UNLOADING];
+  if (n == col::SUM_A) return tally[dp3d::STAT_SUM_A];
+  if (n == col::ELASTIC_UNLOADING) return tally[dp3d::STAT_ELASTIC_UNLOADING];
+  if (n == col::TENSILE) return tally[dp3d::STAT_TENSILE];
+  if (n == col::SLIDING) return tally[dp3d::STAT_SLIDING];
+  if (n == col::SUM_A_2RSTAR) return tally[dp3d::STAT_SUM_A_2RSTAR];
+  if (n == col::SUM_DELTA_2RSTAR) return tally[dp3d::STAT_SUM_DELTA_2RSTAR];
+  if (n == col::SUM_DELTA) return tally[dp3d::STAT_SUM_DELTA];
   // a sphere's centre, a cylinder's axis point, 0 for a plane (m)
   if (kind == PLANE) return 0.0;
   const double t = current_time();

@@ -5,6 +5,7 @@
 #define DP3D_FIX_DP3D_OBJECT_H
 
 #include "fix.h"
+#include "contact_tally.h"
 #include "laws/box_control.h"
 #include "laws/radical_cell.h"
 #include "plugin_columns.h"
@@ -64,13 +65,14 @@ class FixDp3dObject : public Fix {
   int nhistory;
   double **history;      // per particle: the contact history with this object
   int nmax_history;
-  // this rank's force on the object (3), contacts, normal push, contacts loading and
-  // unloading plastically
   int slip_affine;    // 'slip affine': the slip leaves the particle's own velocity out
   double **object_virial;    // per local particle: see particle_virial()
   int nmax_virial;
   bigint virial_step;        // the step object_virial holds, or -1
-  static constexpr int NTOTALS = 7;
+  // this rank's force on the object (3), normal push, and from TOTAL_TALLY on the tally of
+  // its contacts (contact_tally.h: their number, plastic statuses, a, ...)
+  static constexpr int TOTAL_NORMAL_FORCE = 3, TOTAL_TALLY = 4;
+  static constexpr int NTOTALS = TOTAL_TALLY + dp3d::NSTATS;
   double local[NTOTALS];
   double total[NTOTALS];
   int reduced;

@@ -772,10 +772,10 @@ int PairDp3d::contact_list(std::vector<double> &out)
 double PairDp3d::object_contact(int i, int jtype, const dp3d::Contact &c, const double *v_obj,
                                 double *hist, double dt_history,
                                 double *force, double *torque_i, int &status, double &a,
-                                double *normal_damping)
+                                double *normal_damping, dp3d::ContactMotion &motion)
 {
   return object_contact_law<ANY_NORMAL>(i, jtype, c, v_obj, hist, dt_history, force, torque_i,
-                                        status, a, normal_damping);
+                                        status, a, normal_damping, motion);
 }
 
 // The tangential force of a contact, eq. (4) and section 6, for particle pairs and objects
@@ -788,7 +788,7 @@ double PairDp3d::object_contact(int i, int jtype, const dp3d::Contact &c, const 
 #define DP3D_ALWAYS_INLINE inline
 #endif
 template <int NORMAL>
-DP3D_ALWAYS_INLINE void PairDp3d::tangential_law(int law, const PairModel &m, double *hist,
+DP3D_ALWAYS_INLINE bool PairDp3d::tangential_law(int law, const PairModel &m, double *hist,
                                                  const double *n, const double *vtr, double a,
                                                  double dt_history, double fs_crit,
                                                  double *ft, bool plastic) const
@@ -798,13 +798,12 @@ DP3D_ALWAYS_INLINE void PairDp3d::tangential_law(int law, const PairModel &m, do
     const double gs = contact_gstar(m, law_is<NORMAL>(m, COATED) ? hist : nullptr);
     // shear is Hertz_Mindlin's law on an elastic contact (laws/tangential.h, measured)
     if (law == MINDLIN || !plastic)
-      dp3d::mindlin_force(slip, n, vtr, 8.0 * gs * a, dt_history, fs_crit, ft, whole_slip);
-    else
-      dp3d::shear_friction_force(slip, n, vtr, 8.0 * gs * a, dt_history, fs_crit, ft,
+      return dp3d::mindlin_force(slip, n, vtr, 8.0 * gs * a, dt_history, fs_crit, ft,
                                  whole_slip);
-  } else {
-    dp3d::coulomb_force(slip, n, vtr, dt_history, fs_crit, ft);
+    return dp3d::shear_friction_force(slip, n, vtr, 8.0 * gs * a, dt_history, fs_crit, ft,
+                                      whole_slip);
   }
+  return dp3d::coulomb_force(slip, n, vtr, dt_history, fs_crit, ft);
 }
 
 template <int NORMAL>
@@ -812,7 +811,7 @@ double PairDp3d::object_contact_law(int i, int jtype, const dp3d::Contact &c,
                                     const double *v_obj, double *hist,
                                     double dt_history,
                                     double *force, double *torque_i, int &status, double &a,
-                                    double *normal_damping)
+                                    double *normal_damping, dp3d::ContactMotion &motion)
 {
   const int itype = atom->type[i];
   const double radi = atom->radius[i];
@@ -831,7 +830,6 @@ double PairDp3d::object_contact_law(int i, int jtype, const dp3d::Contact &c,
     normal_damping[k] = 0.0;
   }
   const bool damped = damping_safe_dt > 0.0;
-  if (m.tangential == NO_FRICTION && !damped) return fn;
   double **v = atom->v, **omega = atom->omega;
   double vr[3], wr[3];
   for (int k = 0; k < 3; k++) {
@@ -843,17 +841,23 @@ double PairDp3d::object_contact_law(int i, int jtype, const dp3d::Contact &c,
           (atom->x[i][k] - 0.5 * (domain->boxlo[k] + domain->boxhi[k]));
     wr[k] = radi * omega[i][k];
   }
-  if (damped) {    // dp3D's viscous normal damping, as between particles
-    const double vn = dp3d::dot3(vr, c.n);
+  const double vn = dp3d::dot3(vr, c.n);
+  motion.closing_rate = -vn;    // n points from the object to the particle
+  if (!affine)    // the particle's position moves with the box's affine field all the same
+    for (int k = 0; k < 3; k++)
+      motion.closing_rate -= domain->h_rate[k] / domain->h[k] * c.n[k] *
+          (atom->x[i][k] - 0.5 * (domain->boxlo[k] + domain->boxhi[k]));
+  motion.slides = true;         // without friction a contact slides
+  if (damped)    // dp3D's viscous normal damping, as between particles
     for (int k = 0; k < 3; k++) normal_damping[k] = -viscous.normal * vn * c.n[k];
-  }
   if (m.tangential == NO_FRICTION) return fn;
   const bool rolling = sees_rotation<NORMAL>(m, status);
   double vtr[3], ft[3];
   dp3d::slip_velocity(c, vr, wr, rolling, vtr);
   const double fs_crit = m.friction.mu * n_rep;    // eq. (4)
-  tangential_law<NORMAL>(m.tangential, m, hist, c.n, vtr, a, dt_history, fs_crit, ft,
-                         status == PLASTIC_LOADING || status == PLASTIC_UNLOADING);
+  motion.slides = tangential_law<NORMAL>(m.tangential, m, hist, c.n, vtr, a, dt_history,
+                                         fs_crit, ft,
+                                         status == PLASTIC_LOADING || status == PLASTIC_UNLOADING);
   if (damped)
     for (int k = 0; k < 3; k++) ft[k] -= viscous.tangential * vtr[k];
   for (int k = 0; k < 3; k++) force[k] += ft[k];
@@ -993,7 +997,7 @@ void PairDp3d::eval(int eflag, int /*vflag*/)
 
   // affine velocity gradient of a deforming orthogonal box: v_aff = L_dot/L * x
   double grad[3] = {0.0, 0.0, 0.0};
-  if (AFFINE) {
+  if (AFFINE || STATS) {
     grad[0] = domain->h_rate[0] / domain->h[0];
     grad[1] = domain->h_rate[1] / domain->h[1];
     grad[2] = domain->h_rate[2] / domain->h[2];
@@ -1056,7 +1060,7 @@ void PairDp3d::eval(int eflag, int /*vflag*/)
       const int friction = friction_of<TANGENTIAL>(m);
       // relative velocity of the contact point of i with respect to j
       double vr[3] = {0.0, 0.0, 0.0};
-      if (DAMPED || friction != NO_FRICTION) {
+      if (STATS || DAMPED || friction != NO_FRICTION) {
         for (int k = 0; k < 3; k++) vr[k] = v[i][k] - v[j][k];
         if (AFFINE)
           for (int k = 0; k < 3; k++) vr[k] += grad[k] * del[k];
@@ -1067,6 +1071,7 @@ void PairDp3d::eval(int eflag, int /*vflag*/)
         const double vn = dp3d::dot3(vr, c.n);
         for (int k = 0; k < 3; k++) fdamp[k] = -viscous.normal * vn * c.n[k];
       }
+      bool slides = true;    // without friction a contact slides (zave's %stick: 0)
       if (friction != NO_FRICTION) {
         double wr[3], vtr[3];
         for (int k = 0; k < 3; k++) wr[k] = radi * omega[i][k] + radj * omega[j][k];
@@ -1075,8 +1080,9 @@ void PairDp3d::eval(int eflag, int /*vflag*/)
         // |T| <= mu N_Hertz, eq. (4); mu times the plastic force on plastic contacts
         const double fs_crit = m.friction.mu * fn_hertz;
         double ft[3];
-        tangential_law<NORMAL>(friction, m, hist, c.n, vtr, a, dt_history, fs_crit, ft,
-                               status == PLASTIC_LOADING || status == PLASTIC_UNLOADING);
+        slides = tangential_law<NORMAL>(friction, m, hist, c.n, vtr, a, dt_history, fs_crit,
+                                        ft, status == PLASTIC_LOADING ||
+                                                status == PLASTIC_UNLOADING);
         // dp3D's viscous tangential damping: in the stress, outside the Coulomb limit
         if (DAMPED)
           for (int k = 0; k < 3; k++) ft[k] -= viscous.tangential * vtr[k];
@@ -1102,15 +1108,21 @@ void PairDp3d::eval(int eflag, int /*vflag*/)
         // contacts, measured on the release's unl_rel); an overlap that eq. (10) has opened,
         // or a snapped adhesive one, is dp3D's ksnap
         if (a > 0.0) {
-          contact_stats[0] += w;
-          contact_stats[1] += w * a;
-          if (status == PLASTIC_LOADING) contact_stats[4] += w;
-          if (status == PLASTIC_UNLOADING) contact_stats[5] += w;
+          dp3d::ContactMotion motion;
+          motion.slides = slides;
+          // d(delta)/dt, n from j to i; the positions move with the box's affine field
+          // whether or not the slip counts it
+          motion.closing_rate = -dp3d::dot3(vr, c.n);
+          if (!AFFINE)
+            for (int k = 0; k < 3; k++) motion.closing_rate -= grad[k] * del[k] * c.n[k];
+          dp3d::tally_contact(contact_stats, w, c, a, fn, status == PLASTIC_LOADING,
+                              status == PLASTIC_UNLOADING, motion);
         } else {
-          contact_stats[6] += w;
+          contact_stats[dp3d::STAT_KSNAP] += w;
         }
-        contact_stats[2] = MAX(contact_stats[2], std::fabs(fn) * MAX(radi, radj));
-        contact_stats[3] += w * dp3d::lens_volume(radi, radj, c.r);
+        contact_stats[dp3d::STAT_MAX_NR] = MAX(contact_stats[dp3d::STAT_MAX_NR],
+                                               std::fabs(fn) * MAX(radi, radj));
+        contact_stats[dp3d::STAT_LENS_VOLUME] += w * dp3d::lens_volume(radi, radj, c.r);
         if (material_stress || particle_stress) {
           // eq. (64): each particle's share is its branch vector (R - delta/2) n to the
           // contact point; the two shares add up to the contact's term of eq. (63)

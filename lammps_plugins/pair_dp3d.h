@@ -5,6 +5,7 @@
 
 #include "pair.h"
 
+#include "contact_tally.h"
 #include "laws/contact.h"
 #include "plugin_columns.h"
 #include "laws/contact_state.h"
@@ -69,10 +70,12 @@ class PairDp3d : public Pair {
   // (history_size() values); dt_history: 0 when the history must not advance. Sets the
   // force and torque on the particle; returns the normal force N (repulsive > 0).
   // normal_damping: the viscous normal force of pair_style dp3d viscous_damping on the
-  // particle, which dp3D leaves out of the stress (zero without it)
+  // particle, which dp3D leaves out of the stress (zero without it); motion: whether the
+  // contact slides and how fast its overlap grows (the zave statistics)
   double object_contact(int i, int jtype, const dp3d::Contact &c, const double *v_obj,
                         double *hist, double dt_history, double *force, double *torque_i,
-                        int &status, double &a, double *normal_damping);
+                        int &status, double &a, double *normal_damping,
+                        dp3d::ContactMotion &motion);
   int history_size() const { return layout.size(); }
   // which values a contact's history holds, where (laws/contact_state.h)
   const dp3d::HistoryLayout &history_layout() const { return layout; }
@@ -177,10 +180,9 @@ class PairDp3d : public Pair {
   {
     return (int) layout.get(hist, dp3d::CONTACT_FLAG);
   }
-  // Contact statistics of this rank, tallied on energy steps only (compute dp3d/state):
-  // number of contacts, sum of contact radii a, max over contacts of |N| R, sum of the
-  // lens volumes of the overlaps, contacts loading plastically, plastic contacts unloading.
-  double contact_stats[7];
+  // Contact statistics of this rank, tallied on energy steps only (compute dp3d/state), in
+  // the layout of contact_tally.h
+  double contact_stats[dp3d::NSTATS];
   // Per type t, [6 t .. 6 t + 5]: this rank's sum over contacts of the branch vector from
   // the centre of the type-t particle to the contact point times the contact force, eq.
   // (64), in LAMMPS's virial order xx yy zz xy xz yz (compute dp3d/material_stress).
@@ -199,14 +201,15 @@ class PairDp3d : public Pair {
   template <int NORMAL> void eval_tangential(int, int);
   template <int NORMAL>
   // plastic: the contact is loading or unloading plastically (shear's rule depends on it)
-  void tangential_law(int law, const PairModel &m, double *hist, const double *n,
+  // returns whether the contact slides
+  bool tangential_law(int law, const PairModel &m, double *hist, const double *n,
                       const double *vtr, double a, double dt_history, double fs_crit,
                       double *ft, bool plastic) const;
   template <int NORMAL>
   double object_contact_law(int i, int jtype, const dp3d::Contact &c, const double *v_obj,
                             double *hist, double dt_history,
                             double *force, double *torque_i, int &status, double &a,
-                            double *normal_damping);
+                            double *normal_damping, dp3d::ContactMotion &motion);
 };
 
 }    // namespace LAMMPS_NS

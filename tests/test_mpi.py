@@ -60,6 +60,13 @@ def test_one_and_two_ranks_agree(tmp_path):
     scale = max(abs(one[k]) for k in ("sig_xx", "sig_yy", "sig_zz"))
     for k in ("sig_xx", "sig_yy", "sig_zz", "sig_xy", "sig_xz", "sig_yz", "pressure"):
         assert abs(two[k] - one[k]) <= 1e-9 * scale, k
+    # zave's contact statistics (C11-C20): each contact tallied once over the ranks
+    z1, z2 = (_last_dp3d_row(tmp_path / d / "zave") for d in ("one", "two"))
+    assert z1["C5zaver"] > 0.0 and z1["C11ameanoR"] > 0.0
+    for k in ("C5zaver", "C12%kelastu", "C13%ktensile", "C15%stick", "C14ksnap"):
+        assert z2[k] == z1[k], k
+    for k in ("C11ameanoR", "C16ao2rpeq", "C19ho2rpeq", "C20hmeanoR"):
+        assert z2[k] == pytest.approx(z1[k], rel=1e-9), k
     # the particles' stresses of the last _coord (eq. 61): each rank tallies its particles'
     # shares, the ghosts' go back to their owners; the same to 1e-9 as on one rank
     last = sorted(p for p in (tmp_path / "one").glob("_coord*") if p.name[6:].isdigit())[-1]
@@ -67,6 +74,12 @@ def test_one_and_two_ranks_agree(tmp_path):
     for p1, p2 in zip(c1.particles, c2.particles, strict=True):
         for a, b in zip(p1.extra, p2.extra, strict=True):
             assert abs(float(a) - float(b)) <= 1e-9 * scale
+
+
+def _last_dp3d_row(path) -> dict[str, float]:
+    """The last row of a dp3D-layout table (tstress, zave, cstatus) by its column names."""
+    lines = [line for line in path.read_text().splitlines() if line.strip()]
+    return dict(zip(lines[0].split(), map(float, lines[-1].split()), strict=True))
 
 
 @pytest.mark.scene

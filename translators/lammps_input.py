@@ -131,6 +131,19 @@ def _state(name: str) -> str:
     return ref("c_dp3d_state", STATE_VECTOR, name)
 
 
+def mean_contact_radius(objects: list[ObjectFix]) -> list[str]:
+    """The variables of dp3D's amean/R: the contacts' radii a summed and counted over the
+    particle pairs and the objects' contacts, over the mean particle radius."""
+    total_a = "+".join([f"{_state('mean_a')}*{_state('contacts')}",
+                        *(object_ref(o.fix_id, "sum_a") for o in objects)])
+    count = "+".join([_state("contacts"), *(object_ref(o.fix_id, "contacts") for o in objects)])
+    if not objects:
+        return [equal("dp3d_aoR", f"{_state('mean_a')}/v_dp3d_mean_radius")]
+    return [equal("dp3d_all_contacts", count),
+            equal("dp3d_aoR", f"ternary(v_dp3d_all_contacts>0,({total_a})/v_dp3d_all_contacts"
+                  "/v_dp3d_mean_radius,0.0)")]
+
+
 @dataclass
 class Translation:
     case: Case
@@ -737,7 +750,9 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         # zaver = (2 particle pairs + contacts with objects) / particles, measured)
         equal("dp3d_z", f"(2.0*{_state('contacts')}"
               + "".join(f"+{object_ref(p.fix_id, 'contacts')}" for p in planes) + ")/atoms"),
-        equal("dp3d_aoR", f"{_state('mean_a')}/v_dp3d_mean_radius"),
+        # dp3D's amean/R: the mean contact radius over every contact, those with objects
+        # included (measured: the release's cylinder, 0.1329 with its 254 wall contacts)
+        *mean_contact_radius(planes),
         "# relative density counting each overlap lens once (docs/outputs.md)",
         equal("dp3d_density_geom", f"(v_dp3d_vsolid-{_state('lens_volume')})/v_dp3d_volume"),
         "# normalised kinetic energy, guide eq. (24): (Ec translation + rotation)/(n max(NR))",

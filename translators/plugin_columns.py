@@ -10,18 +10,24 @@ from __future__ import annotations
 BOX_VECTOR = ("epsxdot", "epsydot", "epszdot", "epsvdot", "strain_x", "strain_y", "strain_z",
               "sigma_abs_max", "sigma_abs", "rate_factor")
 # compute dp3d/state, global vector: contacts, mean contact radius, max |N| R, the overlaps'
-# lens volume, contacts loading and unloading plastically, snapped overlaps (dp3D's ksnap)
+# lens volume, contacts loading and unloading plastically, snapped overlaps (dp3D's ksnap);
+# then the sums that zave's percentages and means come from (lammps_plugins/contact_tally.h):
+# Hertzian contacts unloading, contacts in tension, contacts sliding, a/(2R*), delta/(2R*),
+# delta
+CONTACT_SUMS = ("elastic_unloading", "tensile", "sliding", "sum_a_2rstar", "sum_delta_2rstar",
+                "sum_delta")
 STATE_VECTOR = ("contacts", "mean_a", "max_nr", "lens_volume", "plastic_loading",
-                "plastic_unloading", "ksnap")
+                "plastic_unloading", "ksnap", *CONTACT_SUMS)
 # compute dp3d/solid, global vector: the particles held now, their solid volume, mean radius
 # and the standard deviation of their radii
 SOLID_VECTOR = ("particles", "solid_volume", "mean_radius", "radius_deviation")
 # fix dp3d/object, global vector: the particles' force on it, its R (r: a plane's position,
 # a sphere's or cylinder's radius), its normal stress, its
 # contacts and their normal push, VR, a sphere's centre or a cylinder's axis point, contacts
-# loading and unloading plastically
+# loading and unloading plastically, the contacts' radii a summed, and the state's sums
 OBJECT_VECTOR = ("fx", "fy", "fz", "r", "stress", "contacts", "normal_force", "radial_rate",
-                 "centre_x", "centre_y", "centre_z", "plastic_loading", "plastic_unloading")
+                 "centre_x", "centre_y", "centre_z", "plastic_loading", "plastic_unloading",
+                 "sum_a", *CONTACT_SUMS)
 # a symmetric tensor's six components in LAMMPS's order: compute dp3d/particle_virial's
 # per-atom columns, and each atom type's block of compute dp3d/material_stress's vector
 TENSOR_COMPONENTS = ("xx", "yy", "zz", "xy", "xz", "yz")

@@ -70,17 +70,19 @@ inline void cut_back_slip(double *h, double kt_a, double fs_crit, double mag)
 // sliding, |T| = mu N_Hertz along -delta_t. kt_a: 8 G* a, ft: tangential force on i (out).
 // whole_slip: delta_t keeps the whole slip while sliding, as dp3D 3.6 keeps it (a sliding
 // contact whose slip reverses goes on pushing mu N the old way until delta_t has come back
-// to mu N / (8 G* a): measured, docs/contact_laws.md); else it is cut back.
-inline void mindlin_force(double *h, const double *n, const double *vtr, double kt_a,
+// to mu N / (8 G* a): measured, docs/contact_laws.md); else it is cut back. Returns whether
+// the contact slides (zave's %stick counts the others).
+inline bool mindlin_force(double *h, const double *n, const double *vtr, double kt_a,
                           double dt, double fs_crit, double *ft, bool whole_slip = false)
 {
   const double mag = accumulate_slip(h, n, vtr, dt);
   if (kt_a * mag <= fs_crit || mag == 0.0) {
     for (int k = 0; k < 3; k++) ft[k] = -kt_a * h[k];
-    return;
+    return false;
   }
   for (int k = 0; k < 3; k++) ft[k] = -fs_crit / mag * h[k];
   if (!whole_slip) cut_back_slip(h, kt_a, fs_crit, mag);
+  return true;
 }
 
 // |T| of eq. (4) for a stored delta_t of length ut: the lesser of 8 G* a ut and mu N_Hertz.
@@ -90,13 +92,14 @@ inline double mindlin_magnitude(double kt_a, double ut, double fs_crit)
 }
 
 // Coulomb: always sliding, |T| = mu N_Hertz, opposite to the accumulated tangential
-// relative displacement h (in/out, metres).
-inline void coulomb_force(double *h, const double *n, const double *vtr, double dt,
+// relative displacement h (in/out, metres). Returns true: the contact slides.
+inline bool coulomb_force(double *h, const double *n, const double *vtr, double dt,
                           double fs_crit, double *ft)
 {
   const double mag = accumulate_slip(h, n, vtr, dt);
   const double s = mag > 0.0 ? -fs_crit / mag : 0.0;
   for (int k = 0; k < 3; k++) ft[k] = s * h[k];
+  return true;
 }
 
 // shear (guide 6, "the force opposes the relative shear velocity"), as dp3D 3.6 does it
@@ -106,20 +109,22 @@ inline void coulomb_force(double *h, const double *n, const double *vtr, double 
 // direction when that velocity is 0), delta_t cut back as Mindlin's or whole: on the sheared
 // lattice whose shear is reversed while it slides, dp3D's shear turns T at once on plastic
 // contacts and keeps pushing the old way on elastic ones, as its Hertz_Mindlin does on both
-// (2026-12-24). h: delta_t (in/out, metres), kt_a: 8 G* a, ft: force on i (out).
-inline void shear_friction_force(double *h, const double *n, const double *vtr, double kt_a,
+// (2026-12-24). h: delta_t (in/out, metres), kt_a: 8 G* a, ft: force on i (out). Returns
+// whether the contact slides.
+inline bool shear_friction_force(double *h, const double *n, const double *vtr, double kt_a,
                                  double dt, double fs_crit, double *ft, bool whole_slip = false)
 {
   const double mag = accumulate_slip(h, n, vtr, dt);
   if (kt_a * mag <= fs_crit || mag == 0.0) {    // sticks: Mindlin's T
     for (int k = 0; k < 3; k++) ft[k] = -kt_a * h[k];
-    return;
+    return false;
   }
   const double v = len3(vtr);
   const double *dir = v > 0.0 ? vtr : h;
   const double s = v > 0.0 ? -fs_crit / v : -fs_crit / mag;
   for (int k = 0; k < 3; k++) ft[k] = s * dir[k];
   if (!whole_slip) cut_back_slip(h, kt_a, fs_crit, mag);
+  return true;
 }
 
 }    // namespace dp3d

@@ -1,0 +1,57 @@
+// The statistics of a step's contacts that dp3D 3.6's zave, cstatus and log report, tallied
+// by pair dp3d for the particle pairs (compute dp3d/state) and by each fix dp3d/object for
+// its own contacts, in one layout. Each is a sum over the contacts (or a maximum, MAX_NR);
+// the writers turn them into dp3D's means and percentages (docs/outputs.md).
+#ifndef DP3D_CONTACT_TALLY_H
+#define DP3D_CONTACT_TALLY_H
+
+#include "laws/contact.h"
+
+namespace dp3d {
+
+enum ContactStat {
+  STAT_CONTACTS,            // contacts with a contact surface, a > 0
+  STAT_SUM_A,               // their contact radii a (m)
+  STAT_MAX_NR,              // the largest |N| R over the overlaps (N m)
+  STAT_LENS_VOLUME,         // the overlaps' lens volumes (m3)
+  STAT_PLASTIC_LOADING,     // contacts loading plastically
+  STAT_PLASTIC_UNLOADING,   // plastic contacts unloading elastically
+  STAT_KSNAP,               // overlaps without a contact surface (dp3D's ksnap)
+  STAT_ELASTIC_UNLOADING,   // Hertzian contacts whose overlap decreases (dp3D's kelastu)
+  STAT_TENSILE,             // contacts pulling, N < 0 (dp3D's ktens)
+  STAT_SLIDING,             // contacts sliding, |T| at the friction limit, or frictionless
+  STAT_SUM_A_2RSTAR,        // a / (2 R*)
+  STAT_SUM_DELTA_2RSTAR,    // delta / (2 R*)
+  STAT_SUM_DELTA,           // delta (m)
+  NSTATS
+};
+
+// what a contact's motion says this step: whether it slides, and d(delta)/dt (m/s)
+struct ContactMotion {
+  bool slides = true;
+  double closing_rate = 0.0;
+};
+
+// one contact with a contact surface, of weight w (1, or 1/2 for a pair seen by two ranks);
+// elastic: its status is Hertzian (neither loading nor unloading plastically)
+inline void tally_contact(double *stats, double w, const Contact &c, double a, double fn,
+                          bool plastic_loading, bool plastic_unloading,
+                          const ContactMotion &motion)
+{
+  stats[STAT_CONTACTS] += w;
+  stats[STAT_SUM_A] += w * a;
+  if (plastic_loading) stats[STAT_PLASTIC_LOADING] += w;
+  if (plastic_unloading) stats[STAT_PLASTIC_UNLOADING] += w;
+  if (!plastic_loading && !plastic_unloading && motion.closing_rate < 0.0)
+    stats[STAT_ELASTIC_UNLOADING] += w;
+  if (fn < 0.0) stats[STAT_TENSILE] += w;
+  if (motion.slides) stats[STAT_SLIDING] += w;
+  const double per_2rstar = 0.5 / c.rstar;
+  stats[STAT_SUM_A_2RSTAR] += w * a * per_2rstar;
+  stats[STAT_SUM_DELTA_2RSTAR] += w * c.delta * per_2rstar;
+  stats[STAT_SUM_DELTA] += w * c.delta;
+}
+
+}    // namespace dp3d
+
+#endif
