@@ -798,10 +798,10 @@ DP3D_ALWAYS_INLINE bool PairDp3d::tangential_law(int law, const PairModel &m, do
     const double gs = contact_gstar(m, law_is<NORMAL>(m, COATED) ? hist : nullptr);
     // shear is Hertz_Mindlin's law on an elastic contact (laws/tangential.h, measured)
     if (law == MINDLIN || !plastic)
-      return dp3d::mindlin_force(slip, n, vtr, 8.0 * gs * a, dt_history, fs_crit, ft,
+      return dp3d::mindlin_force(slip, n, vtr, 8.0 * gs * a, a, dt_history, fs_crit, ft,
                                  whole_slip);
-    return dp3d::shear_friction_force(slip, n, vtr, 8.0 * gs * a, dt_history, fs_crit, ft,
-                                      whole_slip);
+    return dp3d::shear_friction_force(slip, n, vtr, 8.0 * gs * a, a, dt_history, fs_crit,
+                                      ft, whole_slip);
   }
   return dp3d::coulomb_force(slip, n, vtr, dt_history, fs_crit, ft);
 }

@@ -134,6 +134,29 @@ def test_with_the_whole_slip_a_reversed_contact_pushes_on_until_its_slip_has_com
     lmp.close()
 
 
+@pytest.mark.parametrize("law", ["mindlin", "shear"])
+def test_the_whole_slip_is_kept_at_most_the_contact_radius(law):
+    """dp3D 3.6 keeps |delta_t| <= a (its _histc on the release's cylinder at 0.55: |delta_t|
+    / a is 1.000 on a tenth of the contacts, never more; docs/contact_laws.md). A contact
+    that slides far beyond a, then reverses, pushes mu N the old way only until delta_t has
+    come back from a to mu N / (8 G* a): (a - mu N/(8 G* a)) / step steps, not the whole
+    way back."""
+    mu, delta, vt, dt = 0.3, 10e-6, 10.0, 1e-8
+    lmp = pair_lmp(f"{law} {GSTAR!r} {mu}", delta=delta, vt=vt, dt=dt, style="dp3d slip whole")
+    a = math.sqrt(rstar(R1, R2) * delta)
+    kt, limit, step = 8.0 * GSTAR * a, mu * hertz(delta), vt * dt
+    lmp.command(f"run {int(3 * a / step)}")          # three times a of slip
+    assert -forces(lmp)[0][0][1] == pytest.approx(limit, rel=1e-12)
+    lmp.command(f"set atom 1 vy {-vt!r}")
+    back = (a - limit / kt) / step                   # steps until delta_t is mu N/(8 G* a)
+    lmp.command(f"run {int(back) - 5}")
+    assert -forces(lmp)[0][0][1] == pytest.approx(limit, rel=1e-12)
+    lmp.command("run 25")
+    m = int(back) + 20 - back
+    assert -forces(lmp)[0][0][1] == pytest.approx(limit - kt * step * m, rel=1e-6)
+    lmp.close()
+
+
 def test_mindlin_force_follows_the_contact_radius():
     """Eq. (4) is secant, T = -8 G* a delta_t with the current a (dp3D 3.6, measured: a
     packing sheared by its box gives T = 8 G* a delta_t to 1e-3, docs/contact_laws.md): a

@@ -57,6 +57,17 @@ inline double accumulate_slip(double *h, const double *n, const double *vtr, dou
   return len3(h);
 }
 
+// dp3D 3.6 keeps |delta_t| at most the contact radius a (its _histc on the release's
+// cylinder example at 0.55: |delta_t| / a reaches 1.000 on a tenth of the contacts, particle
+// pairs and walls alike, and never more; docs/contact_laws.md). Returns |delta_t|.
+inline double cap_slip_at_contact_radius(double *h, double mag, double a)
+{
+  if (mag <= a) return mag;
+  const double s = a / mag;
+  for (int k = 0; k < 3; k++) h[k] *= s;
+  return a;
+}
+
 // Sliding (8 G* a |delta_t| > mu N_Hertz): delta_t is cut back to mu N_Hertz / (8 G* a)
 // along itself, the elastic part of the slip (docs/contact_laws.md: Fig. 10's scene needs it).
 inline void cut_back_slip(double *h, double kt_a, double fs_crit, double mag)
@@ -70,12 +81,14 @@ inline void cut_back_slip(double *h, double kt_a, double fs_crit, double mag)
 // sliding, |T| = mu N_Hertz along -delta_t. kt_a: 8 G* a, ft: tangential force on i (out).
 // whole_slip: delta_t keeps the whole slip while sliding, as dp3D 3.6 keeps it (a sliding
 // contact whose slip reverses goes on pushing mu N the old way until delta_t has come back
-// to mu N / (8 G* a): measured, docs/contact_laws.md); else it is cut back. Returns whether
-// the contact slides (zave's %stick counts the others).
+// to mu N / (8 G* a): measured, docs/contact_laws.md); else it is cut back. Either way
+// |delta_t| <= a, the contact radius. Returns whether the contact slides (zave's %stick
+// counts the others).
 inline bool mindlin_force(double *h, const double *n, const double *vtr, double kt_a,
-                          double dt, double fs_crit, double *ft, bool whole_slip = false)
+                          double a, double dt, double fs_crit, double *ft,
+                          bool whole_slip = false)
 {
-  const double mag = accumulate_slip(h, n, vtr, dt);
+  const double mag = cap_slip_at_contact_radius(h, accumulate_slip(h, n, vtr, dt), a);
   if (kt_a * mag <= fs_crit || mag == 0.0) {
     for (int k = 0; k < 3; k++) ft[k] = -kt_a * h[k];
     return false;
@@ -109,12 +122,13 @@ inline bool coulomb_force(double *h, const double *n, const double *vtr, double 
 // direction when that velocity is 0), delta_t cut back as Mindlin's or whole: on the sheared
 // lattice whose shear is reversed while it slides, dp3D's shear turns T at once on plastic
 // contacts and keeps pushing the old way on elastic ones, as its Hertz_Mindlin does on both
-// (2026-12-24). h: delta_t (in/out, metres), kt_a: 8 G* a, ft: force on i (out). Returns
-// whether the contact slides.
+// (2026-12-24). h: delta_t (in/out, metres, at most a), kt_a: 8 G* a, ft: force on i
+// (out). Returns whether the contact slides.
 inline bool shear_friction_force(double *h, const double *n, const double *vtr, double kt_a,
-                                 double dt, double fs_crit, double *ft, bool whole_slip = false)
+                                 double a, double dt, double fs_crit, double *ft,
+                                 bool whole_slip = false)
 {
-  const double mag = accumulate_slip(h, n, vtr, dt);
+  const double mag = cap_slip_at_contact_radius(h, accumulate_slip(h, n, vtr, dt), a);
   if (kt_a * mag <= fs_crit || mag == 0.0) {    // sticks: Mindlin's T
     for (int k = 0; k < 3; k++) ft[k] = -kt_a * h[k];
     return false;
