@@ -115,8 +115,8 @@ def _parser() -> argparse.ArgumentParser:
         sp.add_argument("--tangential-slip", choices=("elastic", "whole"), default=None,
                         help="what delta_t keeps while a contact slides (Hertz_Mindlin, "
                              "shear): elastic (cut back to mu N/(8 G* a), the default) or "
-                             "whole (the whole slip, as dp3D 3.6; the default under "
-                             "large_dens); docs/contact_laws.md")
+                             "whole (the whole slip up to the contact radius a, as dp3D "
+                             "3.6; the default under large_dens); docs/contact_laws.md")
         sp.add_argument("--object-slip", choices=("particle", "affine", "affine-planes"),
                         default="particle",
                         help="the slip of a particle against an object (friction): particle "
