@@ -128,20 +128,27 @@ def _parser() -> argparse.ArgumentParser:
                              "planes: yes (as dp3D 3.6 moves them, measured) or no (the "
                              "planes push them, default until compared on a whole case); "
                              "docs/contact_laws.md")
-        sp.add_argument("--damping", choices=("cundall", "dp3d"), default="cundall",
+        sp.add_argument("--damping", choices=("cundall", "dp3d"), default=None,
                         help="what damping= does: cundall (LAMMPS's fix damping/cundall, "
                              "default) or dp3d (dp3D 3.6's scheme, measured: each particle's "
                              "velocity set to zero where the force on it stops pushing it "
                              "along, at any damping=; docs/numerics.md)")
         sp.add_argument("--mass-scaling", choices=("pressure", "fixed", "dp3d"),
-                        default="pressure",
+                        default=None,
                         help="the mass upscaling: pressure (from 10 times the reference "
                              "stress 1e-4 E* on, it follows the mean pressure, keeping the "
                              "inertial number at 1e-4, as dp3D's follows it; the time step with "
                              "it; default), fixed (that of the reference stress throughout) or "
                              "dp3d (dp3D 3.6's own masses, measured: density 2372 s^2 max(p, "
                              "0.7 MPa)/L0^2, L0 the mean radius, and its inertia: I = 97 s x "
-                             "the strain rate); docs/numerics.md")
+                             "the strain rate, and its time step, 1.94 safe_dt sqrt(m/(2 E* "
+                             "a))); docs/numerics.md")
+        sp.add_argument("--dp3d-dynamics", action="store_true",
+                        help="dp3D 3.6's dynamics: its damping, masses, time step and slip "
+                             "(--damping dp3d --mass-scaling dp3d --tangential-slip whole): "
+                             "follows a dp3D run within its own noise, at 1-3 times dp3D_seq's "
+                             "speed where the defaults run 20-30 times faster within 0.5-4 %; "
+                             "docs/dp3d_comparison.md")
 
     r = sub.add_parser("run", help="translate CASE_DIR and run it (the default command)",
                        **_example("run"))
@@ -278,13 +285,31 @@ def _parser() -> argparse.ArgumentParser:
     return p
 
 
+# --dp3d-dynamics: the options it stands for, and their values
+DP3D_DYNAMICS = {"damping": "dp3d", "mass_scaling": "dp3d", "tangential_slip": "whole"}
+DYNAMICS_DEFAULTS = {"damping": "cundall", "mass_scaling": "pressure", "tangential_slip": None}
+
+
+def _dynamics(args: argparse.Namespace) -> dict[str, str | None]:
+    """--damping, --mass-scaling and --tangential-slip as given, their defaults, or
+    --dp3d-dynamics's values (a given value that differs from those is an error)."""
+    given = {k: getattr(args, k) for k in DP3D_DYNAMICS}
+    if not getattr(args, "dp3d_dynamics", False):
+        return {k: DYNAMICS_DEFAULTS[k] if v is None else v for k, v in given.items()}
+    for k, v in given.items():
+        if v is not None and v != DP3D_DYNAMICS[k]:
+            option = "--" + k.replace("_", "-")
+            raise Dp3dInputError(f"--dp3d-dynamics takes {option} {DP3D_DYNAMICS[k]}, and "
+                                 f"{option} {v} was given: leave one of them out")
+    return dict(DP3D_DYNAMICS)
+
+
 def _plastic(args: argparse.Namespace) -> dict[str, str]:
     return {"prefactor": args.plastic_prefactor, "sigma_mixing": args.sigma_mixing,
             "large_dens_slope": args.large_dens_slope,
             "large_dens_friction": args.large_dens_friction, "time_step": args.time_step,
-            "mass_scaling": args.mass_scaling, "tangential_slip": args.tangential_slip,
             "wall_affine": args.wall_affine, "object_slip": args.object_slip,
-            "damping": args.damping}
+            **_dynamics(args)}
 
 
 # the rank variables of the MPI launchers (MPICH/Hydra, Open MPI, PMIx)

@@ -10,6 +10,7 @@
 #include "utils.h"
 
 #include <cmath>
+#include <cstring>
 #include <mpi.h>
 
 using namespace LAMMPS_NS;
@@ -18,20 +19,22 @@ using namespace FixConst;
 // a step grows at most by this factor from one update to the next (it shrinks at once)
 static constexpr double GROWTH_LIMIT = 2.0;
 
-// fix ID group dp3d/timestep N safe_dt E* dt_max state_compute_id
+// fix ID group dp3d/timestep N safe_dt E* dt_max state_compute_id [period P]
+//   dt = P safe_dt sqrt(m / (2 E* a)), P = 4 pi unless given (laws/time_step.h)
 FixDp3dTimestep::FixDp3dTimestep(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), state(nullptr)
+    Fix(lmp, narg, arg), period(dp3d::DP3D_LMP_STEP_PERIOD), state(nullptr)
 {
-  if (narg != 8)
+  if (narg != 8 && !(narg == 10 && strcmp(arg[8], "period") == 0))
     error->all(FLERR, "fix dp3d/timestep: expected 'fix ID group dp3d/timestep N safe_dt "
-                      "E* dt_max state_compute_id'");
+                      "E* dt_max state_compute_id [period P]'");
   nevery = utils::inumeric(FLERR, arg[3], false, lmp);
   safe_dt = utils::numeric(FLERR, arg[4], false, lmp);
   estar = utils::numeric(FLERR, arg[5], false, lmp);
   dt_max = utils::numeric(FLERR, arg[6], false, lmp);
   state_id = arg[7];
-  if (nevery <= 0 || safe_dt <= 0.0 || estar <= 0.0 || dt_max <= 0.0)
-    error->all(FLERR, "fix dp3d/timestep: N, safe_dt, E* and dt_max must be positive");
+  if (narg == 10) period = utils::numeric(FLERR, arg[9], false, lmp);
+  if (nevery <= 0 || safe_dt <= 0.0 || estar <= 0.0 || dt_max <= 0.0 || period <= 0.0)
+    error->all(FLERR, "fix dp3d/timestep: N, safe_dt, E*, dt_max and P must be positive");
   scalar_flag = 1;
   extscalar = 0;
   global_freq = 1;
@@ -71,7 +74,7 @@ void FixDp3dTimestep::end_of_step()
   if (state->invoked_vector != update->ntimestep) state->compute_vector();
   const double mean_a = state->vector[1];    // c_ID[2], the mean contact radius
   set_timestep(dp3d::contact_time_step(safe_dt, mean_mass(), estar, mean_a, dt_max,
-                                       update->dt, GROWTH_LIMIT));
+                                       update->dt, GROWTH_LIMIT, period));
   state->addstep(update->ntimestep + nevery);
 }
 

@@ -21,7 +21,7 @@ class FixDp3dTimestep : public Fix {
   void scale_masses(double ratio);
 
  protected:
-  double safe_dt, estar, dt_max;
+  double safe_dt, estar, dt_max, period;
   std::string state_id;
   class Compute *state;
   double mean_mass() const;

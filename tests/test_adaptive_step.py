@@ -18,21 +18,40 @@ R = 1.0e-3
 DENSITY = 2000.0
 
 
-def _pressed_pair(overlap: float, dt0: float, dt_max: float, every: int = 10):
+def _pressed_pair(overlap: float, dt0: float, dt_max: float, every: int = 10, period: str = ""):
     """Two equal spheres held at a fixed overlap (no integrator: they do not move)."""
     lmp = sphere_scene([(1, 0.0, 0.0, 0.0, 2 * R), (1, 2 * R - overlap, 0.0, 0.0, 2 * R)],
                        [f"pair_coeff 1 1 hertz {ESTAR!r}"],
                        after=[f"set group all density {DENSITY!r}", f"timestep {dt0!r}",
                               "compute st all dp3d/state",
-                              f"fix ts all dp3d/timestep {every} 0.01 {ESTAR!r} {dt_max!r} st"],
+                              f"fix ts all dp3d/timestep {every} 0.01 {ESTAR!r} {dt_max!r} st"
+                              f" {period}"],
                        run0=False)
     return lmp
 
 
-def _expected(overlap: float) -> float:
+def _expected(overlap: float, period: float = 4.0 * math.pi) -> float:
     mass = DENSITY * 4.0 / 3.0 * math.pi * R ** 3
     a = math.sqrt(R / 2.0 * overlap)                      # Hertz: a^2 = R* delta
-    return 4.0 * math.pi * 0.01 * math.sqrt(mass / (2.0 * ESTAR * a))
+    return period * 0.01 * math.sqrt(mass / (2.0 * ESTAR * a))
+
+
+def test_the_step_of_dp3ds_masses_has_its_own_period():
+    """fix dp3d/timestep ... period P: dt = P safe_dt sqrt(m / (2 E* a)); with dp3D's masses
+    the translation writes P = 1.94, dp3D's step measured on its closedie_compact log."""
+    expected = _expected(1e-5, 1.94)
+    lmp = _pressed_pair(1e-5, dt0=0.9 * expected, dt_max=1.0, period="period 1.94")
+    try:
+        lmp.command("run 10")
+        assert lmp.extract_global("dt") == pytest.approx(expected, rel=1e-12)
+    finally:
+        lmp.close()
+    case_dir = ROOT / "examples" / "closedie_compact"
+    case, coord = load_case(case_dir)
+    for masses, written in (("dp3d", ["period", "1.9400000000e+00"]), ("pressure", [])):
+        tr = translate(case, coord, case_dir, plastic_options={"mass_scaling": masses})
+        line = next(x for x in tr.case_lmp.splitlines() if "dp3d/timestep" in x)
+        assert line.split()[9:] == written, line
 
 
 def test_the_step_follows_the_mean_contact():

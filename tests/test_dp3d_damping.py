@@ -171,3 +171,34 @@ def test_one_and_two_ranks_move_the_chain_alike(tmp_path):
     motion = max(abs(a - b) for a, b in zip(ends[0], start, strict=True))
     for a, b in zip(*ends, strict=True):
         assert abs(a - b) <= 1e-9 * motion
+
+
+def test_dp3d_dynamics_stands_for_dp3ds_damping_masses_step_and_slip(tmp_path, capsys):
+    """--dp3d-dynamics: --damping dp3d --mass-scaling dp3d --tangential-slip whole, whose
+    step is dp3D's, 1.94 safe_dt sqrt(m/(2 E* a)) (docs/dp3d_comparison.md: with them
+    dp3d-lmp follows dp3D's closedie_compact to 0.1 % RMS on p); the same translation as the
+    three options, and a clear error where one of them is given another value."""
+    import shutil
+
+    from conftest import EXAMPLES
+
+    from dp3d_lmp.cli import main
+
+    case = tmp_path / "case"
+    shutil.copytree(EXAMPLES / "closedie_compact", case,
+                    ignore=shutil.ignore_patterns("output", "lammps", "*.png"))
+    inputs = {}
+    for name, options in (("preset", ["--dp3d-dynamics"]),
+                          ("options", ["--damping", "dp3d", "--mass-scaling", "dp3d",
+                                       "--tangential-slip", "whole"])):
+        assert main(["translate", str(case), "-o", str(tmp_path / name), *options]) == 0
+        inputs[name] = (tmp_path / name / "case.lmp").read_text()
+    assert inputs["preset"] == inputs["options"]
+    lmp = inputs["preset"]
+    assert "dp3d/velocity_reset" in lmp and "slip whole" in lmp
+    assert "period 1.9400000000e+00" in lmp and "dp3d/mass_scale" in lmp
+    capsys.readouterr()
+    assert main(["translate", str(case), "-o", str(tmp_path / "bad"), "--dp3d-dynamics",
+                 "--damping", "cundall"]) != 0
+    err = capsys.readouterr().err
+    assert "--dp3d-dynamics takes --damping dp3d, and --damping cundall was given" in err

@@ -204,8 +204,9 @@ def test_an_unloading_with_the_masses_following_p_follows_the_fixed_masses(tmp_p
 def test_the_following_masses_are_those_of_one_rank_on_two(tmp_path):
     """examples/unl_rel on 1 and 2 MPI ranks: every rank reads the same global pressure, so
     both take the same scales (the log's ups(1)) and end at the same state (measured: step
-    14 182 against 14 180, stresses within 0.04 %: the ranks only add forces in another
-    order)."""
+    14 182 against 14 178, stresses within 1e-4 of the start's: the ranks only add forces in
+    another order, and the unloading's last rows, a few MPa of the start's 380, part by up to
+    0.5 % of themselves since the slip is capped at the contact radius, 2026-12-24)."""
     import os
     import re
     import shutil
@@ -232,6 +233,7 @@ def test_the_following_masses_are_those_of_one_rank_on_two(tmp_path):
     k = min(len(ups1), len(ups2)) - 2             # the last rows may fall a step apart
     assert ups1[:k] == ups2[:k]
     assert rows2[-1]["C5istep"] == pytest.approx(rows1[-1]["C5istep"], abs=20)
-    for a, b in zip(rows1[:k], rows2[:k], strict=False):
-        for name in ("C9pmean", "C13sigzz"):
-            assert b[name] == pytest.approx(a[name], rel=2e-3), name
+    for name in ("C9pmean", "C13sigzz"):
+        scale = abs(rows1[0][name])        # an unloading: relative to its start, as compared
+        for a, b in zip(rows1[:k], rows2[:k], strict=False):
+            assert b[name] == pytest.approx(a[name], abs=2e-3 * scale), name

@@ -53,7 +53,13 @@ from .large_dens import (
     read_initial_densities,
     refresh_steps,
 )
-from .numerics import Numerics, choose_numerics, effective_modulus, effective_shear_modulus
+from .numerics import (
+    STEP_PERIOD,
+    Numerics,
+    choose_numerics,
+    effective_modulus,
+    effective_shear_modulus,
+)
 from .objects import (
     ObjectFix,
     area_formulas,
@@ -777,12 +783,13 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
                      f"{mf.change_limit:g}", *(("timestep", "keep") if mf.dp3d else ())))]
     if numerics.adaptive:
         step = numerics.adaptive
-        out += ["# dp3D's adaptive time step (docs/numerics.md): dt = 4 pi safe_dt sqrt(m/(2 E* "
-                "a)),",
+        out += ["# dp3D's adaptive time step (docs/numerics.md): dt = P safe_dt sqrt(m/(2 E* "
+                "a)), P 4 pi (dp3D's masses: 1.94),",
                 "# m the mean particle mass, a the mean contact radius, E* the largest",
                 fix("dp3d_timestep", "dp3d/timestep",
                     (str(step.every), *map(rounded, (step.safe_dt, max(estar.values()),
-                                                     step.dt_max)), "dp3d_state"))]
+                                                     step.dt_max)), "dp3d_state",
+                     *(() if step.period == STEP_PERIOD else ("period", rounded(step.period)))))]
     if kin_energy_target(case):
         out += ["# what the kin_energy control of fix dp3d/box reads: eq. (24), -1 before any "
                 "contact",

@@ -46,14 +46,20 @@ def rayleigh_time(radius: float, density: float, young: float, poisson: float) -
 # compaction's kinetic energy 8 times higher, tests/test_stability.py)
 ADAPTIVE_EVERY = 100
 ADAPTIVE_DT_MAX_FRACTION = 0.1
+# dt = period safe_dt sqrt(m / (2 E* a)): 4 pi with dp3d-lmp's masses (read off the release
+# cylinder's log with its ups(1)); with dp3D's own masses (--mass-scaling dp3d) dp3D's step is
+# 1.94 safe_dt sqrt(m / (2 E* a)) (its closedie_compact log from 0.65 on, docs/numerics.md)
+STEP_PERIOD = 4.0 * math.pi
+DP3D_MASSES_STEP_PERIOD = 1.94
 
 
 @dataclass(frozen=True)
 class AdaptiveStep:
-    """dt = 4 pi safe_dt sqrt(m / (2 E* a)) every `every` steps, at most dt_max."""
+    """dt = period safe_dt sqrt(m / (2 E* a)) every `every` steps, at most dt_max."""
     safe_dt: float
     dt_max: float            # s
     every: int = ADAPTIVE_EVERY
+    period: float = STEP_PERIOD
 
 
 # The mass upscaling that follows the pressure (docs/numerics.md, fix dp3d/mass_scale): s keeps
@@ -178,7 +184,7 @@ def choose_numerics(*, r_min: float, d_mean: float, materials: dict[int, Materia
 def _with_step(scale: float, how: str, warning: str, following: MassFollowing | None, *,
                materials: dict[int, Material], r_min: float, safe_dt: float,
                fixed_dt: float | None, time_step: str, masses: str, fixed_dt_advice: str = "",
-               at_masses: str = "") -> Numerics:
+               at_masses: str = "", step_period: float = STEP_PERIOD) -> Numerics:
     """The time step for the masses of the factor scale: fixed_dt= (a warning above
     FIXED_DT_WARN_FRACTION of the Rayleigh time), dp3D's adaptive step, or safe_dt Rayleigh
     times."""
@@ -195,9 +201,10 @@ def _with_step(scale: float, how: str, warning: str, following: MassFollowing | 
         # (from safe_dt = 0.1 on, dp3D's step, above 0.39 safe_dt Rayleigh time even where
         # a = R, always exceeds the cap: the step stays safe_dt x Rayleigh time, no fix)
         cap = ADAPTIVE_DT_MAX_FRACTION
-        adaptive = AdaptiveStep(safe_dt, cap * t_crit)
+        adaptive = AdaptiveStep(safe_dt, cap * t_crit, period=step_period)
+        factor = "4 pi" if step_period == STEP_PERIOD else f"{step_period:g}"
         return Numerics(scale, safe_dt * t_crit, t_crit, how + (
-            f"; dt = dp3D's adaptive step 4 pi safe_dt sqrt(m/(2 E* a)), safe_dt {safe_dt:g}, "
+            f"; dt = dp3D's adaptive step {factor} safe_dt sqrt(m/(2 E* a)), safe_dt {safe_dt:g}, "
             f"a the mean contact radius, every {adaptive.every} steps, from safe_dt x "
             f"Rayleigh time to at most {cap:g} x Rayleigh time {t_crit:.4g} s{at_masses}"),
             warning, adaptive, following)
@@ -234,4 +241,5 @@ def dp3d_numerics(*, r_min: float, d_mean: float, materials: dict[int, Material]
                    f"{QUASI_STATIC_INERTIAL_NUMBER:g} at every pressure (docs/numerics.md)")
     return _with_step(scale, how, warning, following, materials=materials, r_min=r_min,
                       safe_dt=safe_dt, fixed_dt=fixed_dt, time_step=time_step,
-                      masses="dp3D's masses at the floor", at_masses=" (at the floor's masses)")
+                      masses="dp3D's masses at the floor", at_masses=" (at the floor's masses)",
+                      step_period=DP3D_MASSES_STEP_PERIOD)

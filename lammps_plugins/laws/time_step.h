@@ -10,16 +10,20 @@
 
 namespace dp3d {
 
-// The contact-based step, bounded by dt_max (taken as well when there is no contact) and
-// by growth_limit times the previous step.
+// With dp3D's own masses (--mass-scaling dp3d) its step is 1.94 safe_dt sqrt(m / (2 E* a))
+// instead (its closedie_compact log from 0.65 on, docs/numerics.md): `period` is that factor.
+constexpr double DP3D_LMP_STEP_PERIOD = 4.0 * M_PI;
+
+// The contact-based step, period safe_dt sqrt(m / (2 E* a)), bounded by dt_max (taken as
+// well when there is no contact) and by growth_limit times the previous step.
 inline double contact_time_step(double safe_dt, double mean_mass, double estar,
                                 double mean_contact_radius, double dt_max, double dt_previous,
-                                double growth_limit)
+                                double growth_limit, double period = DP3D_LMP_STEP_PERIOD)
 {
   double dt = dt_max;
   if (mean_contact_radius > 0.0) {
     const double stiffness = 2.0 * estar * mean_contact_radius;    // dN/d delta of Hertz
-    dt = std::min(dt, 4.0 * M_PI * safe_dt * std::sqrt(mean_mass / stiffness));
+    dt = std::min(dt, period * safe_dt * std::sqrt(mean_mass / stiffness));
   }
   return std::min(dt, growth_limit * dt_previous);
 }
