@@ -147,7 +147,7 @@ def _parser() -> argparse.ArgumentParser:
                         help="dp3D 3.6's dynamics: its damping, masses, time step and slip "
                              "(--damping dp3d --mass-scaling dp3d --tangential-slip whole): "
                              "follows a dp3D run within its own noise, at 1-3 times dp3D_seq's "
-                             "speed where the defaults run 20-30 times faster within 0.5-4 %; "
+                             "speed where the defaults run 20-30 times faster within 0.5-4 %%; "
                              "docs/dp3d_comparison.md")
 
     r = sub.add_parser("run", help="translate CASE_DIR and run it (the default command)",
