@@ -139,7 +139,7 @@ OBJECT_VALUES = {"fx": "fx", "fy": "fy", "fz": "fz", "r": "r", "sig": "stress",
 OBJECT_PLACE = {"cx": "centre_x", "cy": "centre_y", "cz": "centre_z"}
 # the tallies of the objects' contacts that cstatus, zave and the log add to the pairs' (their
 # statuses, the sums of contact_tally.h)
-OBJECT_STATUSES = {"plastic": "plastic_loading", "plast_unl": "plastic_unloading",
+OBJECT_TALLIES = {"plastic": "plastic_loading", "plast_unl": "plastic_unloading",
                    "sum_a": "sum_a", **{s: s for s in CONTACT_SUMS}}
 
 
@@ -155,12 +155,12 @@ def object_thermo(tr: Translation) -> dict[str, str]:
     return out
 
 
-def object_status_thermo(tr: Translation) -> dict[str, str]:
+def object_tally_thermo(tr: Translation) -> dict[str, str]:
     """Thermo keywords of the tallies of the objects' contacts -> their record names
     (plastic_N, plast_unl_N, sliding_N, ...), which cstatus, zave and the log add to the
     particle pairs' as dp3D does."""
     return {ref(f"f_{o['fix']}", OBJECT_VECTOR, element): f"{name}_{o['number']}"
-            for o in tr.meta.get("objects", []) for name, element in OBJECT_STATUSES.items()}
+            for o in tr.meta.get("objects", []) for name, element in OBJECT_TALLIES.items()}
 
 
 def record_variables(keywords: tuple[str, ...], extra_names: dict[str, str] | None = None
@@ -269,11 +269,11 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
             lmp.command(f"include {seen / 'case.lmp'}")
             # the record is read from variables; the thermo line only marks the chunk ends
             # (one column, so that LAMMPS does not evaluate the whole record twice a chunk)
-            statuses = object_status_thermo(tr)
+            tallies = object_tally_thermo(tr)
             full, defs = record_variables(
                 THERMO + (LOVE_THERMO if tr.meta.get("love_stress") else ())
                 + tuple(f"v_dp3d_{c}" for c in extra_columns) + tuple(objects)
-                + tuple(statuses), {**objects, **statuses})
+                + tuple(tallies), {**objects, **tallies})
             for cmd in defs:
                 lmp.command(cmd)
             lmp.command("thermo_style custom step")

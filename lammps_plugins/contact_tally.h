@@ -33,7 +33,7 @@ struct ContactMotion {
 };
 
 // one contact with a contact surface, of weight w (1, or 1/2 for a pair seen by two ranks);
-// elastic: its status is Hertzian (neither loading nor unloading plastically)
+// a contact neither loading nor unloading plastically is Hertzian (kelastl or kelastu)
 inline void tally_contact(double *stats, double w, const Contact &c, double a, double fn,
                           bool plastic_loading, bool plastic_unloading,
                           const ContactMotion &motion)
