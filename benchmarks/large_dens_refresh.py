@@ -1,7 +1,8 @@
 """What the refresh interval of the local densities costs under large_dens (guide 2.7):
 the 200-sphere compaction of tests/test_stability.py (examples/elastic_compaction's gas,
 isostatic, d1 = 1, test Harthong coefficients) to a relative density of 0.90, with the
-tessellation redone every REFRESH_STRAIN of strain. Records the wall time, the number of
+tessellation redone each time the volume has changed by REFRESH_STRAIN in |ln(V/V_last)|
+(dp3D 3.6's rule, with its 5e-3). Records the wall time, the number of
 tessellations, and the deviation of the pressure-density curve from the run that
 refreshes most often; regenerates docs/large_dens_refresh.md.
 
@@ -23,7 +24,7 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 BIN = Path(sys.executable).parent
-STRAINS = (1e-4, 3e-4, 1e-3, 3e-3, 1e-2)     # the first is the reference
+STRAINS = (3e-4, 1e-3, 3e-3, 5e-3, 1e-2)     # the first is the reference
 TARGET = 0.90
 COEFFICIENTS = ("# test values, not Harthong et al.'s\nalpha1=6.7\nbeta1=0.\ngamma1=0.\n"
                 "delta1=0.\nalpha2=20.\n")
@@ -62,12 +63,11 @@ def run(case: Path, strain: float) -> tuple[float, int, np.ndarray, np.ndarray]:
     subprocess.run([sys.executable, "-c", code], check=True, capture_output=True)
     wall = time.perf_counter() - t0
     log = (case / "output" / "log").read_text()
-    every = int(log.split("refreshed every ")[1].split()[0])
+    calls = int(log.split("Number of calls to get_density_voronoi: ")[1].split()[0])
     rows = np.loadtxt(case / "output" / "tstress", skiprows=1)
     head = (case / "output" / "tstress").read_text().split("\n", 1)[0].split()
     dens, press = rows[:, head.index("density")], rows[:, head.index("pressure")]
-    steps = int(rows[-1, head.index("timestep")])
-    return wall, steps // every, dens, press
+    return wall, calls, dens, press
 
 
 def main() -> None:
@@ -96,15 +96,18 @@ def main() -> None:
             "Written by `python benchmarks/large_dens_refresh.py --write-doc`: the 200-sphere\n"
             "compaction of `tests/test_stability.py` (isostatic, from the gas, d1 = 1, test\n"
             f"Harthong coefficients: the published ones are not known) to ρ = {TARGET}, the\n"
-            "tessellation redone every *refresh strain* of strain at the largest strain rate.\n"
+            "tessellation redone each time the volume has changed by *refresh strain* in\n"
+            "|ln(V/V_last)| (isostatic: three times the strain of each axis).\n"
             "Deviations: of the pressure at the same relative density, 0.70 to 0.895, from the\n"
             "run that refreshes most often (the first row). One run each, on one core of\n"
             f"this machine ({platform.processor() or platform.machine()}, "
             f"{platform.system()}), LAMMPS {lammps.__version__}.\n\n"
             f"{table}\n\n"
-            "The default, `REFRESH_STRAIN = 1e-3` in `translators/large_dens.py`, is chosen from\n"
-            "this table: docs/contact_laws.md (large_dens) says what it buys. The wall times\n"
-            "are of one run each on a shared 2-core machine: read them as rough ratios.\n")
+            "The default, `REFRESH_STRAIN = 5e-3` in `translators/large_dens.py`, is dp3D 3.6's\n"
+            "rule, measured on dp3D's own count of its calls to voro++ (docs/contact_laws.md,\n"
+            "large_dens); this table says what it costs against refreshing more often. The\n"
+            "wall times are of one run each on a shared 2-core machine: read them as rough\n"
+            "ratios.\n")
         print(f"wrote {doc}")
 
 

@@ -29,6 +29,7 @@ from dp3d_lmp.translators.histc import (
 )
 from dp3d_lmp.translators.lammps_input import CHUNK_KEYWORDS, RUN_CHUNK, Translation
 from dp3d_lmp.translators.lammps_syntax import compute, equal
+from dp3d_lmp.translators.large_dens import format_voronoi_dens
 from dp3d_lmp.translators.periodic import nearest_image
 from dp3d_lmp.translators.plugin_columns import CONTACT_COLUMNS as CONTACT_NAMES
 from dp3d_lmp.translators.plugin_columns import (
@@ -366,6 +367,10 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
                 _write_coord(lmp, tr, out_dir, n_coord, world, rec)
                 if log:
                     _log_coord(log, rec, n_coord)
+                if stop and tr.meta.get("large_dens"):
+                    name = _write_voronoi_dens(lmp, out_dir, n_coord, world)
+                    if log:
+                        log.line(f"  wrote {name}")
             if histc_due or (stop and histc_sched.what != "none"):
                 name = write_histc(lmp, tr, out_dir, n_coord, world, rec)
                 if log and name:
@@ -382,6 +387,9 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
             log.line(f"simulation {how} at step {int(rec['timestep'])}, time "
                      f"{rec['time']:.6e} s: density {rec['density']:.5f}, "
                      f"pressure {rec['pressure']:.5e} Pa")
+            if tr.meta.get("large_dens"):     # as dp3D counts its calls to voro++
+                calls = lmp.extract_fix("dp3d_local_density", 0, 1, 3)
+                log.line(f"Number of calls to get_density_voronoi: {int(calls)}")
         rec["stopped_by"] = stopped_by      # type: ignore[assignment]
         return rec
     except RunFailed as exc:
@@ -657,13 +665,26 @@ def _input_temperatures(coord: CoordFile) -> list[str]:
     return [format_e(0.0, 4)] * coord.n_particles
 
 
+def _write_voronoi_dens(lmp, out_dir: Path, number: int, world) -> str:
+    """_coordNNNN_voronoi_dens beside the run's last _coord, as dp3D 3.6 writes it: the
+    local densities of the tessellation made at the end (the last 'run 0' redoes it), which
+    a restart from that _coord reads as its initial ones (collective; rank 0 writes)."""
+    name = f"_coord{number:04d}_voronoi_dens"
+    now = gather_particles(lmp, world, ("d_dp3d_rho",))
+    if now is not None:
+        (out_dir / name).write_text(format_voronoi_dens(now["d_dp3d_rho"]))
+    return name
+
+
 def _write_coord(lmp, tr: Translation, out_dir: Path, number: int, world,
                  rec: dict[str, float] | None = None) -> None:
     """Gather the particles (collective) and write _coordNNNN on rank 0: those in the run
     now, in id order, each with what the input file said of it (material, label, marks)."""
     with_virial = bool(tr.meta.get("particle_stress"))
-    now = gather_particles(lmp, world,
-                           ("x", "v", "radius", *(("c_dp3d_pvirial",) if with_virial else ())))
+    # large_dens: each particle's local density of the last tessellation (dp3D's 'density')
+    local = ("d_dp3d_rho",) if tr.meta.get("large_dens") else ()
+    now = gather_particles(lmp, world, ("x", "v", "radius", *local,
+                                        *(("c_dp3d_pvirial",) if with_virial else ())))
     if now is None:      # not rank 0
         return
     boxlo, boxhi, *_ = lmp.extract_box()
@@ -677,7 +698,8 @@ def _write_coord(lmp, tr: Translation, out_dir: Path, number: int, world,
         p = tr.coord.particles[pid - 1]       # the id is the particle's line in the input
         x, v, rad = now["x"][k], now["v"][k], float(now["radius"][k])
         # dp3D 3.6's 25 columns (docs/outputs.md): Temp, velocity (mm/s), max_force_N and
-        # deltats (not filled: zeros), the nine stress components (MPa), density and eps (zeros)
+        # deltats (not filled: zeros), the nine stress components (MPa), the local density
+        # (large_dens; else a zero) and eps (zeros)
         sig = [0.0] * 6
         if with_virial and density:
             # the particle's stress, eq. (63) over its volume of eq. (61),
@@ -690,7 +712,8 @@ def _write_coord(lmp, tr: Translation, out_dir: Path, number: int, world,
             extra = (temperature[pid - 1], *(format_e(u, 4) for u in vel), zero, zero,
                      *(format_e(t * 1e-6 + 0.0, 4)                            # MPa
                        for t in (xx, yy, zz, xy, xz, xy, yz, xz, yz)),
-                     zero, zero, zero, zero)
+                     format_e(float(now["d_dp3d_rho"][k]), 4) if local else zero,
+                     zero, zero, zero)
         else:      # the older layout: six stress columns in Pa after R (docs/outputs.md)
             extra = tuple(f"{t:.12e}" for t in sig) if with_virial and density else ()
         parts.append(Particle(p.material, p.label, float(x[0]) / s, float(x[1]) / s,

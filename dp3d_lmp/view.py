@@ -26,7 +26,11 @@ import numpy as np
 from dp3d_lmp.translators.coordfile import CoordFile, read_coord
 from dp3d_lmp.translators.errors import Dp3dInputError
 from dp3d_lmp.translators.lammps_syntax import compute, exact
-from dp3d_lmp.translators.large_dens import object_bounded_axes, static_cell_walls
+from dp3d_lmp.translators.large_dens import (
+    format_voronoi_dens,
+    object_bounded_axes,
+    static_cell_walls,
+)
 from dp3d_lmp.translators.periodic import nearest_image
 
 from .info import periodicity, run_metadata
@@ -134,8 +138,8 @@ def voronoi_density(path: Path, c: CoordFile) -> np.ndarray:
 
 
 def write_voronoi_densities(path: Path, overwrite: bool = False) -> Path:
-    """FILE_voronoi_dens (docs/outputs.md): a header line, then 'n density' for each
-    particle n = 1..N, its local relative density in the radical Voronoi tessellation."""
+    """FILE_voronoi_dens (docs/outputs.md): 'n density' for each particle n = 1..N, its
+    local relative density in the radical Voronoi tessellation, as dp3D 3.6 writes it."""
     target = path.with_name(f"{path.name}_voronoi_dens")
     if target.exists() and not overwrite:
         raise FileExistsError(f"{target} exists; refusing to overwrite it")
@@ -144,14 +148,8 @@ def write_voronoi_densities(path: Path, overwrite: bool = False) -> Path:
 
     if MPI.COMM_WORLD.Get_rank() != 0:
         return target                    # rank 0 writes
-    target.write_text(voronoi_dens_text(path, dens))
+    target.write_text(format_voronoi_dens(dens))
     return target
-
-
-def voronoi_dens_text(path: Path, dens: np.ndarray) -> str:
-    lines = [f"# local relative density (radical Voronoi cells) of the particles of {path.name}"]
-    lines += [f"{k + 1:8d} {d:.12e}" for k, d in enumerate(dens)]
-    return "\n".join(lines) + "\n"
 
 
 def _particle_stress(path: Path, c: CoordFile, name: str) -> tuple[np.ndarray, str]:
@@ -309,7 +307,7 @@ def view(path: Path, prop: str, out_dir: Path | None = None, overwrite: bool = F
     dens_file = path.with_name(f"{path.name}_voronoi_dens")
     if prop == "dens" and out_dir is None and not dens_file.exists():
         # as vdp3D -dens (guide 3.1.10): the file large_dens reads beside its packing
-        dens_file.write_text(voronoi_dens_text(path, values))
+        dens_file.write_text(format_voronoi_dens(values))
         written.append(dens_file)
     return written
 

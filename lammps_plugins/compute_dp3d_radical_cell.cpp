@@ -12,17 +12,21 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstring>
 #include <mpi.h>
 #include <utility>
 
 using namespace LAMMPS_NS;
 
-// compute ID group dp3d/radical_cell cutoff RC [box AXES|none] [object FIX_ID]...
-//     [plane NX NY NZ C] [cylinder PX PY PZ AX AY AZ R inside|outside] [sphere CX CY CZ R]
+// compute ID group dp3d/radical_cell cutoff RC [extent AXES|none] [box AXES|none]
+//     [object FIX_ID]... [plane NX NY NZ C] [cylinder PX PY PZ AX AY AZ R inside|outside]
+//     [sphere CX CY CZ R]
 //   cutoff RC: neighbours within RC cut a particle's cell (at most the ghost cutoff);
-//   box AXES: the box faces normal to these axes (e.g. 'z', 'xyz') bound the cells
-//     (default: the non-periodic axes; 'none');
+//   extent AXES: along these axes (e.g. 'xy') the cells are bounded by the group's
+//     extent at each call, min(x - r) and max(x + r): dp3D 3.6's voro++ container
+//     (measured, docs/contact_laws.md; default: the non-periodic axes; 'none');
+//   box AXES: the box faces normal to these axes bound the cells (default 'none');
 //   object FIX_ID: a fix dp3d/object, a wall where it is at each call;
 //   plane / cylinder / sphere: a fixed wall (laws/radical_cell.h: CellWall).
 // Per-atom vector: the volume of each particle's cell (0 outside the group). The cell is
@@ -31,7 +35,10 @@ using namespace LAMMPS_NS;
 ComputeDp3dRadicalCell::ComputeDp3dRadicalCell(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), cutoff(0.0), nmax(0), volume(nullptr), warned(0)
 {
-  for (int k = 0; k < 3; k++) box_axes[k] = domain->periodicity[k] ? 0 : 1;
+  for (int k = 0; k < 3; k++) {
+    extent_axes[k] = domain->periodicity[k] ? 0 : 1;
+    box_axes[k] = 0;
+  }
   int iarg = 3;
   auto number = [&](int k) { return utils::numeric(FLERR, arg[k], false, lmp); };
   // three numbers from arg[k] on, made a unit vector (a plane's normal, a cylinder's axis);
@@ -48,15 +55,16 @@ ComputeDp3dRadicalCell::ComputeDp3dRadicalCell(LAMMPS *lmp, int narg, char **arg
     if (key == "cutoff" && iarg + 1 < narg) {
       cutoff = number(iarg + 1);
       iarg += 2;
-    } else if (key == "box" && iarg + 1 < narg) {
+    } else if ((key == "box" || key == "extent") && iarg + 1 < narg) {
       const std::string axes = arg[iarg + 1];
-      for (int k = 0; k < 3; k++) box_axes[k] = 0;
+      int *which = key == "box" ? box_axes : extent_axes;
+      for (int k = 0; k < 3; k++) which[k] = 0;
       if (axes != "none")
         for (char ch : axes) {
           if (ch < 'x' || ch > 'z')
-            error->all(FLERR, "compute dp3d/radical_cell: box '{}': expected axes x, y, z or "
-                       "'none'", axes);
-          box_axes[ch - 'x'] = 1;
+            error->all(FLERR, "compute dp3d/radical_cell: {} '{}': expected axes x, y, z or "
+                       "'none'", key, axes);
+          which[ch - 'x'] = 1;
         }
       iarg += 2;
     } else if (key == "object" && iarg + 1 < narg) {
@@ -169,6 +177,17 @@ void ComputeDp3dRadicalCell::compute_peratom()
   MPI_Allreduce(&rmax_local, &rmax_all, 1, MPI_DOUBLE, MPI_MAX, world);
   std::vector<dp3d::CellWall> walls = fixed_walls;
   for (auto *o : objects) walls.push_back(o->cell_wall());
+  // the group's extent: -min(x - r) and max(x + r) on each axis, reduced together
+  double extent_local[6], extent[6];
+  for (int k = 0; k < 6; k++) extent_local[k] = -std::numeric_limits<double>::max();
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    for (int k = 0; k < 3; k++) {
+      extent_local[k] = std::max(extent_local[k], radius[i] - x[i][k]);
+      extent_local[3 + k] = std::max(extent_local[3 + k], x[i][k] + radius[i]);
+    }
+  }
+  MPI_Allreduce(extent_local, extent, 6, MPI_DOUBLE, MPI_MAX, world);
 
   dp3d::RadicalCell cell;
   std::vector<std::pair<double, int>> near;
@@ -183,6 +202,10 @@ void ComputeDp3dRadicalCell::compute_peratom()
       if (box_axes[k]) {
         lo[k] = std::max(lo[k], domain->boxlo[k] - x[i][k]);
         hi[k] = std::min(hi[k], domain->boxhi[k] - x[i][k]);
+      }
+      if (extent_axes[k]) {
+        lo[k] = std::max(lo[k], -extent[k] - x[i][k]);
+        hi[k] = std::min(hi[k], extent[3 + k] - x[i][k]);
       }
     }
     cell.reset(lo, hi);

@@ -22,6 +22,7 @@ class ComputeDp3dRadicalCell : public Compute {
  protected:
   double cutoff;                           // neighbours this far cut a cell
   int box_axes[3];                         // axes whose box faces bound the cells
+  int extent_axes[3];                      // axes the group's extent bounds (dp3D's)
   std::vector<std::string> object_ids;     // fix dp3d/object walls, where they are now
   std::vector<class FixDp3dObject *> objects;
   std::vector<dp3d::CellWall> fixed_walls; // walls given in the command

@@ -1,6 +1,6 @@
 // fix dp3d/local_density: each particle's local relative density for large_dens (guide
 // 2.7, eq. 18): its volume over its cell of the radical Voronoi tessellation, refreshed
-// every N steps, and its initial value read from a FILE_voronoi_dens.
+// every N steps or as the volume changes, and its initial value read from a FILE_voronoi_dens.
 #ifndef DP3D_FIX_DP3D_LOCAL_DENSITY_H
 #define DP3D_FIX_DP3D_LOCAL_DENSITY_H
 
@@ -31,6 +31,12 @@ class FixDp3dLocalDensity : public Fix {
   int rho_index, rho0_index;
   int loaded;
   bigint last_refresh;
+  std::string volume_name;    // volume NAME strain S: the equal-style variable V
+  int volume_var;
+  double refresh_strain;      // S, in |ln(V/V_last)|
+  double volume_last;         // V at the last tessellation
+  bigint tessellations;
+  double volume_now();
   void refresh();
   void read_density0();
 };

@@ -10,6 +10,7 @@ The law is dp3D 3.6's (docs/references.md section 8): slope min(k S, K), K = 2 E
 a = sqrt(2 R* delta)."""
 
 import math
+import re
 
 from mpi4py import MPI  # noqa: F401
 
@@ -58,7 +59,7 @@ def bond_stiffness(delta_1, estar=ESTAR):     # eq. (20) as dp3D: 2 E* f a, a = 
 
 def two_particles(tmp_path, ly=2.2 * R, estar=ESTAR, coefficients=(A1, B1, G1, D1C, A2),
                   d1=D1, rho0=RHO0, slope=2.0, nu_factor=NU_FACTOR, every=1, style="",
-                  delta=0.0, friction=""):
+                  delta=0.0, friction="", refresh=None, variables=()):
     dens = tmp_path / "p_voronoi_dens"
     dens.write_text(f"# test\n1 {rho0}\n2 {rho0}\n")
     return sphere_scene(
@@ -70,7 +71,8 @@ def two_particles(tmp_path, ly=2.2 * R, estar=ESTAR, coefficients=(A1, B1, G1, D
         region=(-2 * R, 2 * R, -ly / 2, ly / 2, -ly / 2, ly / 2),
         before_pair=["comm_modify cutoff 0.0008", "set group all density 7800",
                      "compute voro all dp3d/radical_cell cutoff 0.0007 box none",
-                     f"fix local all dp3d/local_density voro every {every} "
+                     *variables,
+                     f"fix local all dp3d/local_density voro {refresh or f'every {every}'} "
                      f"density0_file {dens}"],
         after=["timestep 1e-12"])
 
@@ -86,6 +88,41 @@ def force_at(lmp, delta):
 def test_the_voronoi_density_of_two_particles(tmp_path):
     lmp = two_particles(tmp_path)
     assert lmp.extract_fix("local", 0, 1, 0) == pytest.approx(local_density(2.2 * R), rel=1e-9)
+    lmp.close()
+
+
+def test_the_densities_are_redone_each_time_the_volume_has_changed_by_the_strain(tmp_path):
+    """dp3D 3.6 calls voro++ each time the packing's volume has changed by 0.005 (its count
+    of calls on uniaxial, isostatic and cylinder compactions, docs/contact_laws.md): 'volume
+    NAME strain S'. The box shrinks along y by 1e-4 a step (fix deform erate, which moves
+    the box at the end of a step, so that step m's forces see V(m - 1)): the tessellations
+    come at the first steps whose volume has changed by S since the last one, after the
+    one at the start, and each gives the densities of the box then."""
+    rate, dt, steps, strain = -1e8, 1e-12, 260, 0.005
+    lmp = two_particles(tmp_path, refresh=f"volume v_vol strain {strain}",
+                        variables=["variable vol equal vol"])
+    for cmd in (f"fix shrink all deform 1 y erate {rate!r}",
+                "fix record all vector 1 f_local[3] f_local[1] f_local[4]",
+                f"run {steps} post no"):
+        lmp.command(cmd)
+    # a row for each step, from the run's first, step 0
+    rows = [[lmp.extract_fix("record", 0, 2, k, c) for c in range(3)] for k in range(steps + 1)]
+
+    def side(k):             # the box along y after step k
+        return 2.2 * R * (1.0 + rate * dt * k)
+
+    expected, last = [], 0
+    for m in range(1, steps + 1):
+        if abs(math.log(side(m - 1) / side(last))) >= strain:
+            expected.append(m)
+            last = m - 1
+    assert len(expected) == 5
+    assert sorted({int(r[0]) for r in rows} - {0}) == expected      # the steps of each
+    for m in expected:
+        rho = (4.0 / 3.0) * math.pi * R ** 3 / (4.0 * R * side(m - 1) * 2.2 * R / 2.0)
+        assert rows[m][1] == pytest.approx(rho, rel=1e-9)           # the box then
+        assert rows[m - 1][1] != pytest.approx(rho, rel=1e-6)       # and not before
+    assert rows[-1][2] == 1 + len(expected)              # the start's, then these
     lmp.close()
 
 
@@ -147,7 +184,7 @@ def test_against_a_plane_the_particle_meets_its_mirror_image(tmp_path):
         before_pair=["comm_modify cutoff 0.0008", "set atom 1 density 7800",
                      "fix dens all property/atom d_dp3d_rho d_dp3d_rho0 ghost yes"],
         after=["fix wall all dp3d/object plane 0 0 1 2e-4 1",
-               "compute cells all dp3d/radical_cell cutoff 0.0007 box z object wall",
+               "compute cells all dp3d/radical_cell cutoff 0.0007 extent none box z object wall",
                f"fix local all dp3d/local_density cells every 1 density0_file {dens}",
                "timestep 1e-12"])
     rho = (4.0 / 3.0) * math.pi * R ** 3 / (side * side * 4 * R)
@@ -311,11 +348,13 @@ def test_large_dens_translates_to_the_law_and_the_local_densities(tmp_path):
             f"5.0000000000e+08 2 {nu_factor:.10e}") in lmp
     assert "harthong_coefficients" in out.stdout       # the log names their source
     assert "property/atom" not in lmp      # fix dp3d/local_density owns the densities
-    # a periodic packing: no wall, no box face bounds the cells
+    # a periodic packing: no wall, no extent bounds the cells
     assert "compute dp3d_voronoi all dp3d/radical_cell cutoff " in lmp
     cells = next(ln for ln in lmp.splitlines() if ln.startswith("compute dp3d_voronoi"))
-    assert cells.endswith(" box none")
-    assert "dp3d/local_density dp3d_voronoi every" in lmp and "comm_modify cutoff" in lmp
+    assert cells.endswith(" extent none")
+    # redone as dp3D 3.6 does, each time the volume has changed by 0.005
+    assert ("dp3d/local_density dp3d_voronoi volume dp3d_volume strain 5.0000000000e-03"
+            in lmp and "comm_modify cutoff" in lmp)
     rows = (tmp_path / "t" / "initial_density.si").read_text().split("\n")
     assert len([r for r in rows if r]) == 200
 
@@ -363,6 +402,29 @@ def test_large_dens_without_its_inputs_is_a_clear_error(tmp_path, coefficients, 
     assert out.returncode != 0
     assert message in out.stderr + out.stdout
     assert "Traceback" not in out.stderr
+
+
+def test_a_voronoi_dens_as_dp3d_writes_it_is_read_past_1(tmp_path):
+    """dp3D's own _coord0004_voronoi_dens of the release's large_dens run holds 1.0005 (its
+    overlaps): such a file, in dp3D's layout, is read; a density above 2 is a clear error
+    naming the file, the line and what was expected."""
+    from dp3d_lmp.translators.coordfile import CoordFile, Particle, read_coord, write_coord
+    from dp3d_lmp.translators.errors import Dp3dInputError
+    from dp3d_lmp.translators.large_dens import format_voronoi_dens, read_initial_densities
+
+    particles = tuple(Particle(1, "cu", x, 0.0, 0.0, 0.5) for x in (-0.5, 0.5))
+    write_coord(CoordFile((-1.0, -1.0, -1.0, 1.0, 1.0, 1.0), particles, ()), tmp_path / "p")
+    coord = read_coord(tmp_path / "p")
+    dens = tmp_path / "p_voronoi_dens"
+    dens.write_text(format_voronoi_dens([0.826135055392, 1.00050045337]))
+    assert dens.read_text() == ("       1  0.826135055392E+00\n"
+                                "       2  0.100050045337E+01\n")      # dp3D's bytes
+    assert read_initial_densities(coord).split() == ["1", "8.261350553920e-01",
+                                                     "2", "1.000500453370e+00"]
+    dens.write_text(format_voronoi_dens([0.8, 2.5]))
+    with pytest.raises(Dp3dInputError, match=r"density 2.5: expected .* \(0, 2\]") as err:
+        read_initial_densities(coord)
+    assert "p_voronoi_dens:2:" in str(err.value)          # the file and the line
 
 
 def test_a_d1_other_than_1_is_refused_as_dp3d_does(tmp_path):
@@ -417,7 +479,10 @@ def test_a_restart_carries_delta_1_and_n1(tmp_path):
 def test_a_large_dens_run_restarts_from_its_histc(tmp_path):
     """The _histc of a large_dens run carries N1 (its last column): the run restarted from
     its last _coordNNNN and _NNNN_histc (guide 2.5) starts from the stress it ended with; a
-    _histc without N1 is refused, naming why."""
+    _histc without N1 is refused, naming why. As dp3D 3.6, the run also writes
+    _coordNNNN_voronoi_dens beside its last _coord, the densities of that _coord's packing
+    (those of 'dp3d-lmp voronoi' on it, to its 12 digits), its _coord files hold the local
+    densities (their 'density' column), and its log counts the tessellations."""
     import shutil
     import subprocess
 
@@ -436,6 +501,25 @@ def test_a_large_dens_run_restarts_from_its_histc(tmp_path):
     histc = out / f"_{last.name[6:]}_histc"
     head = histc.read_text().splitlines()[1].split()      # dp3D's columns, then ours
     assert head[-1] == "N1(N)" and "C31_N1" in head
+    written = (out / f"{last.name}_voronoi_dens").read_text()
+    rows = written.splitlines()
+    assert all(re.fullmatch(r" *\d+  0\.\d{12}E[+-]\d\d", r) for r in rows)   # dp3D's layout
+    check = tmp_path / "check"
+    check.mkdir()
+    shutil.copy(last, check / last.name)
+    shutil.copy(case / "input_dp3D", check / "input_dp3D")      # its periodicity
+    subprocess.run([str(BIN / "dp3d-lmp"), "voronoi", str(check / last.name)], check=True,
+                   capture_output=True)
+    ours = [float(r.split()[1]) for r in rows]
+    fresh = [float(r.split()[1]) for r in
+             (check / f"{last.name}_voronoi_dens").read_text().splitlines()]
+    assert ours == pytest.approx(fresh, rel=1e-8)
+    coord_rows = last.read_text().splitlines()
+    column = coord_rows[2].split().index("density")
+    listed = [float(r.split()[column]) for r in coord_rows[3:3 + len(ours)]]
+    assert listed == pytest.approx(ours, abs=5e-5)          # its 4 digits
+    log = (out / "log").read_text()
+    assert int(log.split("Number of calls to get_density_voronoi: ")[1].split()[0]) >= 2
     again = tmp_path / "again"
     again.mkdir()
     shutil.copy(last, again / "restart")

@@ -85,7 +85,7 @@ def _last_dp3d_row(path) -> dict[str, float]:
 @pytest.mark.scene
 @pytest.mark.parametrize("alpha2", [0.0, 100.0])
 def test_large_dens_on_one_and_two_ranks(tmp_path, alpha2):
-    """large_dens from a jammed packing, 5000 steps with four tessellations: the local
+    """large_dens from a jammed packing, 5000 steps with three tessellations: the local
     densities of the particles near the rank boundary reach the other rank's contacts as
     ghosts (fix dp3d/local_density's forward communication).
 
@@ -126,9 +126,10 @@ def test_large_dens_on_one_and_two_ranks(tmp_path, alpha2):
     run([str(BIN / "dp3d-lmp"), str(case), "--out", str(tmp_path / "one")])
     run([str(mpirun), "-np", "2", str(BIN / "dp3d-lmp"), str(case), "--out",
          str(tmp_path / "two")])
-    log = (tmp_path / "one" / "log").read_text()
-    every = int(log.split("refreshed every ")[1].split()[0])
-    assert 5000 // every >= 3                            # several tessellations
+    calls = {ranks: int((tmp_path / ranks / "log").read_text()
+                        .split("Number of calls to get_density_voronoi: ")[1].split()[0])
+             for ranks in ("one", "two")}
+    assert calls["one"] == calls["two"] >= 3, calls     # the start's, on the way, the end's
     one, two = last_row(tmp_path / "one" / "tstress"), last_row(tmp_path / "two" / "tstress")
     assert one["timestep"] == two["timestep"] == 5000
     assert one["pressure"] > 1e6

@@ -75,7 +75,7 @@ def test_two_unequal_spheres_between_six_planes_meet_at_their_radical_plane():
     walls = " ".join(f"plane {a} {b} {c} {side!r}" for a, b, c in
                      ((1, 0, 0), (-1, 0, 0), (0, 1, 0), (0, -1, 0), (0, 0, 1), (0, 0, -1)))
     ours, _ = cells([(-d / 2, 0, 0), (d / 2, 0, 0)], [r1, r2], [-big] * 3 + [big] * 3,
-                    "f f f", f"box none {walls}", 0.02)
+                    "f f f", f"extent none {walls}", 0.02)
     x_r = -d / 2 + (d * d + r1 * r1 - r2 * r2) / (2 * d)
     area = (2 * side) ** 2
     assert ours == pytest.approx([area * (x_r + side), area * (side - x_r)], rel=1e-12)
@@ -83,29 +83,51 @@ def test_two_unequal_spheres_between_six_planes_meet_at_their_radical_plane():
 
 def test_a_ring_in_a_cylinder_has_the_cells_of_its_tangent_planes():
     """Six equal spheres at radius rho < Rc, 60 degrees apart, in a cylinder of radius Rc
-    along z between planes at z = -h, +h (boundary f, box none): each cell is the wedge of
+    along z between planes at z = -h, +h (boundary f, extent none): each cell is the wedge of
     60 degrees cut by the plane tangent to the cylinder, of volume Rc^2 tan(30 deg) 2h
     (voro++'s cylinder wall: 2 sqrt(3) Rc^2 2h in all, 10 % above pi Rc^2 2h)."""
     rc, h, rho, r = 3e-3, 1e-3, 2e-3, 0.5e-3
     x = [(rho * math.cos(k * math.pi / 3), rho * math.sin(k * math.pi / 3), 0.3e-3)
          for k in range(6)]
     ours, _ = cells(x, [r] * 6, [-0.01] * 3 + [0.01] * 3, "f f f",
-                    f"box none cylinder 0 0 0 0 0 1 {rc!r} inside plane 0 0 1 {h!r} "
+                    f"extent none cylinder 0 0 0 0 0 1 {rc!r} inside plane 0 0 1 {h!r} "
                     f"plane 0 0 -1 {h!r}", 0.02)
     assert ours == pytest.approx([rc * rc * math.tan(math.pi / 6) * 2 * h] * 6, rel=1e-12)
 
 
 def test_box_faces_bound_the_axes_they_are_asked_to():
     """One sphere, the box faces normal to x and y and two planes in z: the cell is the box
-    section times the distance between the planes; without 'box' it is the cutoff's cube."""
+    section times the distance between the planes; with neither box nor extent it is the
+    cutoff's cube."""
     half, cut = 2e-3, 0.01
     planes = "plane 0 0 1 1e-3 plane 0 0 -1 3e-3"
     ours, _ = cells([(0.5e-3, 0, 0)], [0.5e-3], [-half] * 3 + [half] * 3, "f f f",
-                    f"box xy {planes}", cut)
+                    f"extent none box xy {planes}", cut)
     assert ours[0] == pytest.approx((2 * half) ** 2 * 4e-3, rel=1e-12)
     ours, _ = cells([(0.5e-3, 0, 0)], [0.5e-3], [-half] * 3 + [half] * 3, "f f f",
-                    f"box none {planes}", cut)
+                    f"extent none box none {planes}", cut)
     assert ours[0] == pytest.approx((2 * cut) ** 2 * 4e-3, rel=1e-12)
+
+
+def test_the_particles_extent_bounds_the_cells_by_default():
+    """dp3D 3.6's voro++ container (measured on its p4kpartp5_voronoi_dens): on each
+    non-periodic axis the particles' extent, min(x - r) to max(x + r). Two spheres of
+    radii r1 > r2 on the x axis, planes farther away in z: the cells meet at the radical
+    plane and end at -d/2 - r1 and d/2 + r2 in x, at +-r1 in y and z; 'extent z' alone
+    leaves x and y to the cutoff."""
+    d, r1, r2, cut = 1.5e-3, 0.6e-3, 0.4e-3, 0.01
+    walls = "plane 0 0 1 2e-3 plane 0 0 -1 2e-3"
+    ours, _ = cells([(-d / 2, 0, 0), (d / 2, 0, 0)], [r1, r2], [-cut] * 3 + [cut] * 3,
+                    "f f f", walls, cut)
+    x_r = -d / 2 + (d * d + r1 * r1 - r2 * r2) / (2 * d)
+    section = (2 * r1) ** 2          # y and z from -r1 to r1
+    assert ours == pytest.approx([section * (x_r + d / 2 + r1), section * (d / 2 + r2 - x_r)],
+                                 rel=1e-12)
+    ours, _ = cells([(-d / 2, 0, 0), (d / 2, 0, 0)], [r1, r2], [-cut] * 3 + [cut] * 3,
+                    "f f f", f"extent z {walls}", cut)
+    section = 2 * cut * 2 * r1
+    assert ours == pytest.approx([section * (x_r + d / 2 + cut), section * (d / 2 + cut - x_r)],
+                                 rel=1e-12)
 
 
 def test_an_object_bounds_the_cells_where_it_is_now():
@@ -113,7 +135,7 @@ def test_an_object_bounds_the_cells_where_it_is_now():
     that it never touches: after 500 steps the cell reaches R(t), not R0."""
     r0, vr, dt, half = 4e-3, -0.2, 1e-3, 2e-3
     ours, _ = cells([(0, 0, 0)], [0.5e-3], [-half] * 3 + [half] * 3, "f f f",
-                    "box xy plane 0 0 -1 1e-3 object top", 0.01,
+                    "extent none box xy plane 0 0 -1 1e-3 object top", 0.01,
                     extra=("pair_style dp3d", "pair_coeff * * hertz 1e11", "set atom 1 mass 1",
                            f"fix top all dp3d/object plane 0 0 1 {r0!r} 1 rate 0 0 0 {vr!r}",
                            f"timestep {dt!r}", "run 500 post no"))
@@ -122,19 +144,22 @@ def test_an_object_bounds_the_cells_where_it_is_now():
 
 
 def test_dp3d_lmp_voronoi_bounds_the_cells_by_the_files_objects(tmp_path):
-    """'dp3d-lmp voronoi' on a dp3D file holding the ring of six spheres, its cylinder and
-    two pistons (mm, no input_dp3D beside it: the objects make x, y, z non-periodic): each
-    density is the sphere's volume over the wedge cell of the test above."""
+    """'dp3d-lmp voronoi' on a dp3D file holding a ring of four spheres, its cylinder and two
+    pistons (mm, no input_dp3D beside it: the objects make x, y, z non-periodic), written
+    as dp3D 3.6 writes the file (no header, 'n 0.xxxxxxxxxxxxE+00'). The cells are bounded
+    as dp3D's: by the objects and by the particles' extent. Each cell is the wedge of 90
+    degrees cut at the extent rho + r (inside the cylinder's tangent plane at Rc), area
+    (rho + r)^2, and in z the extent 2r (inside the pistons at -h, h)."""
     rc, h, rho, r = 3.0, 1.0, 2.0, 0.5
-    particles = tuple(Particle(1, "cu", rho * math.cos(k * math.pi / 3),
-                               rho * math.sin(k * math.pi / 3), 0.3, r) for k in range(6))
+    particles = tuple(Particle(1, "cu", rho * math.cos(k * math.pi / 2),
+                               rho * math.sin(k * math.pi / 2), 0.3, r) for k in range(4))
     objects = (CoordObject(0, ObjectKind.CYLINDER, (0.0, 0.0, 1.0, rc), axis_point=(0.0, 0.0, 0.0)),
                CoordObject(0, "plane", (0.0, 0.0, 1.0, h)),
                CoordObject(0, "plane", (0.0, 0.0, -1.0, h)))
     write_coord(CoordFile((-rc, -rc, -h, rc, rc, h), particles, objects), tmp_path / "ring")
     subprocess.run([str(BIN / "dp3d-lmp"), "voronoi", str(tmp_path / "ring")], check=True,
                    capture_output=True)
-    rows = [ln.split() for ln in (tmp_path / "ring_voronoi_dens").read_text().splitlines()
-            if ln.strip() and not ln.startswith("#")]
-    expected = 4 / 3 * math.pi * r ** 3 / (rc * rc * math.tan(math.pi / 6) * 2 * h)
-    assert [float(v) for _, v in rows] == pytest.approx([expected] * 6, rel=1e-9)
+    lines = (tmp_path / "ring_voronoi_dens").read_text().splitlines()
+    expected = 4 / 3 * math.pi * r ** 3 / ((rho + r) ** 2 * 2 * r)
+    assert expected == pytest.approx(0.0837758, rel=1e-6)     # 0.08..., E-01 as dp3D writes it
+    assert lines == [f"{k:8d}  0.{round(expected * 1e13):012d}E-01" for k in range(1, 5)]

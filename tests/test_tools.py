@@ -297,7 +297,7 @@ def test_voronoi_densities_on_one_and_two_ranks(run_output, tmp_path):
         out = subprocess.run(([str(mpirun), "-np", "2"] if ranks == 2 else []) + cmd,
                              capture_output=True, text=True, timeout=300)
         assert out.returncode == 0, out.stdout + out.stderr
-        rows = (folder / "p_voronoi_dens").read_text().splitlines()[1:]
+        rows = (folder / "p_voronoi_dens").read_text().splitlines()
         got[ranks] = np.array([float(x.split()[1]) for x in rows])
         assert len(rows) == c.n_particles
         assert (4 / 3 * np.pi * r ** 3 / got[ranks]).sum() == pytest.approx(box, rel=3e-6)
@@ -333,7 +333,7 @@ def test_view_local_voronoi_density(run_output, tmp_path):
             out = subprocess.run([str(BIN / "dp3d-lmp"), *cmd, str(tmp_path / last.name)],
                                  capture_output=True, text=True, timeout=300)
             assert out.returncode == 0, out.stdout + out.stderr
-        rows = (tmp_path / f"{last.name}_voronoi_dens").read_text().splitlines()[1:]
+        rows = (tmp_path / f"{last.name}_voronoi_dens").read_text().splitlines()
         assert [int(r.split()[0]) for r in rows] == list(range(1, c.n_particles + 1))
         assert [float(r.split()[1]) for r in rows] == pytest.approx(list(dens), rel=1e-10)
 

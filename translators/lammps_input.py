@@ -43,15 +43,15 @@ from .input_dp3d import Case
 from .lammps_syntax import box_fix, compute, equal, exact, fix, pair_coeff, rounded
 from .large_dens import (
     HARTHONG_NAMES,
+    REFRESH_STRAIN,
     VORONOI_GHOST_DIAMETERS,
     LargeDensLaw,
-    box_axes_arg,
     check_large_dens,
+    extent_axes_arg,
     f_nu_factor,
     large_dens_law,
     local_density_commands,
     read_initial_densities,
-    refresh_steps,
 )
 from .numerics import (
     STEP_PERIOD,
@@ -388,10 +388,9 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
                 extra_files[name] = si_object_history_text(mine, scale, displacement)
                 planes[k] = obj.with_keyword("history_file", f"${{dp3d_dir}}/{name}")
         notes.append(f"contact history: {len(rows)} contacts from {histc} (guide 2.5)")
-    every = (refresh_steps(rate_max, numerics.largest_timestep)
-             if large_dens is not None else 0)
-    if every:
-        notes.append(f"large_dens: local densities refreshed every {every} steps")
+    if large_dens is not None:
+        notes.append("large_dens: the local densities are redone each time the volume has "
+                     f"changed by {REFRESH_STRAIN:g} (dp3D 3.6's rule)")
     ref_path = reference_path(coord)
     reference = read_reference(ref_path) if ref_path is not None and ref_path.exists() else None
     if reference is not None:
@@ -406,8 +405,8 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
         love_stress=("stress_ref" in case.flags("general key words") and reference is None
                      and bool(stress_references(planes))))
     lmp = _case_lmp(case, coord, box, radii, estar, laws, max(present) + 1, numerics, rates,
-                    plastic_options, "contact_history.si" in extra_files, planes, every,
-                    reference, scale, outputs=outputs)
+                    plastic_options, "contact_history.si" in extra_files, planes,
+                    large_dens is not None, reference, scale, outputs=outputs)
     meta = {
         "dp3d_lmp_version": VERSION,
         "case_dir": str(Path(case_dir).resolve()),
@@ -572,7 +571,7 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
               estar: dict[tuple[int, int], float], laws: ContactModel,
               ntypes: int, numerics: Numerics, rates: tuple[float, float, float],
               plastic_options: dict[str, str], restart_history: bool = False,
-              planes: list[ObjectFix] | None = None, large_dens_every: int = 0,
+              planes: list[ObjectFix] | None = None, large_dens: bool = False,
               reference: ReferenceVolume | None = None, scale: float = 1.0, *,
               outputs: Outputs) -> str:
     r_mean = sum(radii) / len(radii)
@@ -604,7 +603,7 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
           ["comm_modify vel yes  # dp3D's viscous damping reads the velocities of ghost "
            "particles"] if viscous else []),
         *([f"comm_modify cutoff {rounded(VORONOI_GHOST_DIAMETERS * 2.0 * max(radii))}  # the "
-           "Voronoi cells of large_dens need ghosts this far"] if large_dens_every else []),
+           "Voronoi cells of large_dens need ghosts this far"] if large_dens else []),
         "read_data ${dp3d_dir}/case.data",
         f"neighbor {rounded(skin)} bin",
         "neigh_modify delay 0 every 1 check yes",
@@ -617,7 +616,7 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         "pair_style dp3d" + (" affine yes" if any(rates) and laws.has_friction else "")
         + _plastic_style(case, plastic_options)
         + _slip_style(laws, plastic_options.get("tangential_slip", "elastic"))
-        + (" large_dens_friction n" if large_dens_every and laws.has_friction
+        + (" large_dens_friction n" if large_dens and laws.has_friction
            and plastic_options.get("large_dens_friction", "n1") == "n" else "")
         # dp3D's viscous contact damping under --damping dp3d (docs/numerics.md, Damping)
         + (f" viscous_damping {rounded(viscous)}" if viscous else "")
@@ -628,12 +627,11 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         + (" particle_stress yes" if outputs.particle_stress or outputs.reference_stress
            else ""),
     ]
-    if large_dens_every:
+    if large_dens:
         objects = planes or []
-        container = (f"box {box_axes_arg(case.periodic, set(bounded_axes(objects)))}"
+        container = (f"extent {extent_axes_arg(case.periodic, set(bounded_axes(objects)))}"
                      + "".join(f" object {o.fix_id}" for o in objects))
-        out += local_density_commands(large_dens_every,
-                                      VORONOI_GHOST_DIAMETERS * 2.0 * max(radii), container)
+        out += local_density_commands(VORONOI_GHOST_DIAMETERS * 2.0 * max(radii), container)
     # a material pair no particle has: the largest E* and the laws of the first pair (dp3D
     # has one law per scene), never used but keeping the same contact history
     filler = dataclasses.replace(next(iter(laws.pairs.values())),

@@ -13,22 +13,24 @@ f(a/R, nu) (laws/large_dens.h), d1 = 1 (dp3D accepts only the bare keyword or 1)
 
 Each particle's initial local density comes from '<coordinate file>_voronoi_dens'
 (docs/outputs.md; 'dp3d-lmp voronoi FILE' writes it), its current one from the radical
-Voronoi tessellation, refreshed every time the largest strain rate has strained the
-packing by REFRESH_STRAIN (fix dp3d/local_density). The tessellation's container is what
+Voronoi tessellation, redone each time the packing's volume has changed by
+REFRESH_STRAIN in |ln(V/V_last)| since the last one, as dp3D 3.6 does (fix
+dp3d/local_density). The tessellation's container is what
 dp3D 3.6's is (measured: the cells of a packing in a cylinder between two pistons agree
 with dp3D's to the 5 digits of its positions): the objects where they are now, each a
-wall of voro++'s kind (compute dp3d/radical_cell, laws/radical_cell.h); the box bounds
-only the non-periodic axes that no object bounds.
+wall of voro++'s kind (compute dp3d/radical_cell, laws/radical_cell.h), and on the
+non-periodic axes the particles' extent, min(x - R) to max(x + R).
 """
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
 from .coordfile import CoordFile, ObjectKind
 from .errors import Dp3dInputError, NotSupportedYet
-from .fortran import read_dp3d_text
+from .fortran import format_e, read_dp3d_text
 from .input_dp3d import Case
 from .lammps_syntax import compute, fix, rounded
 from .objects import axis_of, cylinder_holds_particles
@@ -40,10 +42,12 @@ LARGE_DENS_SLOPES = {"dp3d": 2.0, "paper": 1.0}
 # dp3D's f(a/R, nu) - 1 at nu = 0.2 over its value at nu = 0.34 (a/R = 0.316: 1.223 and
 # 1.200, docs/references.md section 8): f - 1 scales linearly in nu through these two points
 F_NU_SLOPE = (0.223 / 0.200 - 1.0) / (0.34 - 0.20)
-# strain between two tessellations: the local densities change by about this fraction
-# (benchmarks/large_dens_refresh.py measures what it costs in accuracy and time)
-REFRESH_STRAIN = 1.0e-3
-MAX_REFRESH_STEPS = 10000
+# volumetric strain |ln(V/V_last)| between two tessellations: dp3D 3.6's (measured: its
+# count of calls to voro++ on uniaxial, isostatic and cylinder compactions at several
+# rates, docs/contact_laws.md); benchmarks/large_dens_refresh.py measures what it costs
+REFRESH_STRAIN = 5.0e-3
+# the largest local density a _voronoi_dens may hold (a cell half its sphere's volume)
+MAX_LOCAL_DENSITY = 2.0
 # ghost cutoff of the tessellation, in largest diameters (docs/references.md section 4)
 VORONOI_GHOST_DIAMETERS = 3.0
 
@@ -129,6 +133,13 @@ def read_harthong(case: Case) -> dict[str, float] | None:
     return got
 
 
+def format_voronoi_dens(densities: Sequence[float]) -> str:
+    """A FILE_voronoi_dens as dp3D 3.6 writes it (and reads it: it stops on a header line):
+    for each particle its number in 8 characters, two spaces, its local density in Fortran
+    E with 12 digits."""
+    return "".join(f"{k + 1:8d}  {format_e(float(d), 12)}\n" for k, d in enumerate(densities))
+
+
 def read_initial_densities(coord: CoordFile) -> str:
     """The text of the fix's density0 file: 'n density' rows from <coord>_voronoi_dens."""
     path = Path(f"{coord.path}_voronoi_dens")
@@ -146,9 +157,11 @@ def read_initial_densities(coord: CoordFile) -> str:
         except (ValueError, IndexError):
             raise Dp3dInputError(f"expected 'n density', found '{raw.strip()}'", str(path),
                                  n) from None
-        if not 0.0 < d <= 1.0 or not 1 <= k <= coord.n_particles:
+        # overlaps take a local density above 1: dp3D's own _coord0004_voronoi_dens of the
+        # release's large_dens run at 0.90 holds 1.0005
+        if not 0.0 < d <= MAX_LOCAL_DENSITY or not 1 <= k <= coord.n_particles:
             raise Dp3dInputError(f"particle {k}, density {d}: expected n in 1..{coord.n_particles}"
-                                 " and a density in (0, 1]", str(path), n)
+                                 f" and a density in (0, {MAX_LOCAL_DENSITY:g}]", str(path), n)
         rows[k] = d
     if len(rows) != coord.n_particles:
         raise Dp3dInputError(f"{len(rows)} densities for {coord.n_particles} particles: "
@@ -181,16 +194,13 @@ def check_large_dens(case: Case, d1: float | None) -> None:
                               case.path)
 
 
-def refresh_steps(strain_rate: float, dt: float) -> int:
-    """Steps between two tessellations: REFRESH_STRAIN at the largest strain rate."""
-    if strain_rate <= 0.0:
-        return MAX_REFRESH_STEPS
-    return max(1, min(MAX_REFRESH_STEPS, round(REFRESH_STRAIN / (strain_rate * dt))))
-
-
-def box_axes_arg(periodic: tuple[bool, ...], bounded: set[int]) -> str:
-    """compute dp3d/radical_cell's 'box' axes: the non-periodic axes no object bounds."""
-    axes = "".join("xyz"[k] for k in range(3) if not periodic[k] and k not in bounded)
+def extent_axes_arg(periodic: tuple[bool, ...], bounded: set[int]) -> str:
+    """compute dp3d/radical_cell's 'extent' axes: those not periodic or bounded by objects,
+    along which dp3D 3.6's voro++ container is the particles' extent, min(x - R) to
+    max(x + R) (measured: with it the cells of the release's p4kpartp5 are its
+    p4kpartp5_voronoi_dens to 1e-5, all 4000 of them; without it 185 of them were up to
+    4e-3 off)."""
+    axes = "".join("xyz"[k] for k in range(3) if not periodic[k] or k in bounded)
     return axes or "none"
 
 
@@ -214,7 +224,7 @@ def object_bounded_axes(coord: CoordFile) -> set[int]:
 
 def static_cell_walls(coord: CoordFile, periodic: tuple[bool, ...]) -> str:
     """compute dp3d/radical_cell's container for the coordinate file as written: its
-    objects as fixed walls (in the file's length unit), the box for the other axes."""
+    objects as fixed walls (in the file's length unit) and the particles' extent."""
     words: list[str] = []
     for o in coord.objects:
         a, b, c, r = o.params
@@ -227,20 +237,24 @@ def static_cell_walls(coord: CoordFile, periodic: tuple[bool, ...]) -> str:
             side = "inside" if cylinder_holds_particles(coord, o) else "outside"
             words.append(f"cylinder {p[0]:.17g} {p[1]:.17g} {p[2]:.17g} {a:.17g} {b:.17g} "
                          f"{c:.17g} {r:.17g} {side}")
-    box = box_axes_arg(periodic, object_bounded_axes(coord))
-    return " ".join([f"box {box}", *words])
+    extent = extent_axes_arg(periodic, object_bounded_axes(coord))
+    return " ".join([f"extent {extent}", *words])
 
 
-def local_density_commands(every: int, cutoff: float, container: str) -> list[str]:
-    """container: the walls of compute dp3d/radical_cell ('box AXES object FIX_ID ...')."""
+def local_density_commands(cutoff: float, container: str, volume: str = "dp3d_volume"
+                           ) -> list[str]:
+    """container: the walls of compute dp3d/radical_cell ('box AXES object FIX_ID ...');
+    volume: the equal-style variable of the packing's volume."""
     return [
         "# large_dens (guide 2.7): each particle's local density, its volume over its radical",
-        "# Voronoi cell, refreshed every REFRESH_STRAIN of strain; its initial value from",
+        f"# Voronoi cell, redone each time the volume has changed by {REFRESH_STRAIN:g} (as",
+        "# dp3D 3.6); its initial value from",
         "# <coordinate file>_voronoi_dens (eq. 18). The cells are bounded by the objects where",
         "# they are now (voro++'s walls, as dp3D 3.6), the box only where no object bounds;",
         "# fix dp3d/local_density owns the per-particle densities d_dp3d_rho d_dp3d_rho0",
         compute("dp3d_voronoi", "dp3d/radical_cell", ("cutoff", rounded(cutoff), container)),
         fix("dp3d_local_density", "dp3d/local_density",
-            ("dp3d_voronoi", "every", str(every), "density0_file",
+            ("dp3d_voronoi", "volume", volume, "strain", rounded(REFRESH_STRAIN),
+             "density0_file",
              "${dp3d_dir}/initial_density.si")),
     ]
