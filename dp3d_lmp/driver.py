@@ -298,11 +298,11 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
         out_sched.first(rec)
         coord_sched.first(rec)
         histc_sched.first(rec)
-        n_coord = 0
+        n_coord = -1      # dp3D 3.6 numbers them from _coord0000, the start's
         _write_rows(files, rec)
         if log:
             _log_output(log, tr, rec, started)
-        if coord_sched.what not in ("none", "end"):
+        if coord_sched.what != "none":     # 'end' too: dp3D writes the start's and the end's
             n_coord += 1
             _write_coord(lmp, tr, out_dir, n_coord, world, rec)
             if log:
@@ -648,7 +648,7 @@ def write_histc(lmp, tr: Translation, out_dir: Path, n_coord: int, world,
                 c[O["n"]], tangential(h, c[O["t"]]), (0.0, 0.0, 0.0),
                 (mats[i - 1], tr.coord.objects[number - n_part - 1].material),
                 rad[now.row(i)] / s, words[int(c[O["status"]])]))
-    name = f"_{n_coord:04d}_histc"
+    name = f"_{max(n_coord, 0):04d}_histc"     # the last _coord's number
     unit = tr.length_unit
     (out_dir / name).write_text(dp3d_histc_text(rows, unit, large_dens), encoding="latin-1")
     n_obj = len(rows) - len(contacts)

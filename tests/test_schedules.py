@@ -22,6 +22,7 @@ def _with_schedules(case_dir: Path, coordinates: str, outputs: str) -> Path:
                         f"timestep= none end\n{coordinates}")
     text = text.replace("timestep= none end\ndensity=0.2000E-02",
                         f"timestep= none end\n{outputs}")
+    assert f"timestep= none end\n{coordinates}" in text and f"end\n{outputs}" in text
     p.write_text(text)
     return case_dir
 
@@ -42,7 +43,7 @@ def test_the_chunk_divides_every_step_schedule(example_copy, coordinates, output
 def test_rows_and_coordinate_files_every_ten_steps(tmp_path):
     """benchmarks/dp3d_masses.py's chain of four spheres (dp3D writes a row and a _coord
     every 10 steps there, from step 2: its first step is numbered 2), 40 steps: a row and a
-    file every 10 steps, from step 0."""
+    file every 10 steps, from step 0, the files numbered from _coord0000 as dp3D's are."""
     case = tmp_path / "chain"
     load_benchmark("dp3d_masses").write_case(case)
     out = subprocess.run([str(BIN / "dp3d-lmp"), str(case), "--mass-scaling", "dp3d"],
@@ -51,4 +52,21 @@ def test_rows_and_coordinate_files_every_ten_steps(tmp_path):
     rows = read_rows(case / "output" / "tstress")
     assert [int(r["C5istep"]) for r in rows] == [0, 10, 20, 30, 40]
     coords = sorted(p.name for p in (case / "output").glob("_coord*") if p.name[6:].isdigit())
-    assert coords == [f"_coord{k:04d}" for k in range(1, 6)]
+    assert coords == [f"_coord{k:04d}" for k in range(5)]
+
+
+@pytest.mark.scene
+@pytest.mark.parametrize(("coordinates", "written"), [
+    ("end", ["_coord0000", "_coord0001"]), ("none", [])])
+def test_coordinate_files_at_the_end_and_none_as_dp3d_writes_them(example_copy, coordinates,
+                                                                   written):
+    """dp3D 3.6 (measured on the closedie packing, 2026-12-24): 'end' writes _coord0000 at
+    the start and _coord0001 at the end; 'none' writes no _coord."""
+    case = _with_schedules(example_copy, coordinates, "density=0.2000E-02")
+    p = case / "input_dp3D"
+    p.write_text(p.read_text().replace("density>=0.6700E+00", "density>=0.3100E+00"))
+    out = subprocess.run([str(BIN / "dp3d-lmp"), str(case)], capture_output=True, text=True,
+                         timeout=300)
+    assert out.returncode == 0, out.stdout + out.stderr
+    coords = sorted(p.name for p in (case / "output").glob("_coord*") if p.name[6:].isdigit())
+    assert coords == written
