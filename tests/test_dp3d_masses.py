@@ -13,8 +13,11 @@ from conftest import load_benchmark
 from dp3d_lmp.case_io import load_case
 from dp3d_lmp.translators.lammps_input import translate
 from dp3d_lmp.translators.numerics import (
+    ADAPTIVE_DT_MAX_FRACTION,
     DP3D_MASS_CONSTANT,
     DP3D_MASS_PRESSURE_FLOOR,
+    DP3D_MASSES_DT_MAX_FRACTION,
+    DP3D_MASSES_STEP_PERIOD,
     choose_numerics,
 )
 from dp3d_lmp.translators.scene import Material
@@ -52,6 +55,25 @@ def test_the_density_is_k_max_p_floor_over_the_mean_radius_squared_whatever_the_
     assert twice.mass_scale == pytest.approx(2.0 * n.mass_scale, rel=1e-12)
     # the step is taken at the floor's masses, the lightest of the run
     assert n.timestep == pytest.approx(0.01 * n.critical_time, rel=1e-12)
+
+
+@pytest.mark.parametrize("safe_dt", [0.01, 0.1])
+def test_with_dp3d_masses_the_adaptive_step_runs_whatever_safe_dt(safe_dt):
+    """dp3D's step with its own masses (1.94 safe_dt sqrt(m/(2 E* a))) runs at safe_dt 0.1
+    too, as dp3D's does: on the release's large_dens case dp3D's step reaches 0.6-1.3 of the
+    Rayleigh time at the masses' floor, and the cap of dp3d-lmp's own masses (0.1 of it)
+    took ten times dp3D's steps. The cap is then the Rayleigh time itself; with dp3d-lmp's
+    masses safe_dt 0.1 keeps the fixed step of 0.1 Rayleigh time."""
+    mats = {1: Material(1.0e11, 0.34, 8706.0)}
+    kw = dict(r_min=3e-4, d_mean=7.2e-4, materials=mats, estar_max=5.65e10,
+              safe_dt=safe_dt, fixed_dt=None, time_step="dp3d", strain_rate=1e-4, upscale=1.0)
+    n = choose_numerics(mass_scaling="dp3d", **kw)
+    assert n.adaptive is not None and n.adaptive.period == DP3D_MASSES_STEP_PERIOD
+    assert n.adaptive.dt_max == pytest.approx(DP3D_MASSES_DT_MAX_FRACTION * n.critical_time,
+                                              rel=1e-12)
+    assert DP3D_MASSES_DT_MAX_FRACTION == 1.0
+    own = choose_numerics(mass_scaling="fixed", **kw)
+    assert (own.adaptive is None) == (safe_dt >= ADAPTIVE_DT_MAX_FRACTION)
 
 
 def test_every_material_gets_the_one_density_and_the_fix_keeps_the_step():

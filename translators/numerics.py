@@ -51,6 +51,12 @@ ADAPTIVE_DT_MAX_FRACTION = 0.1
 # 1.94 safe_dt sqrt(m / (2 E* a)) (its closedie_compact log from 0.65 on, docs/numerics.md)
 STEP_PERIOD = 4.0 * math.pi
 DP3D_MASSES_STEP_PERIOD = 1.94
+# with dp3D's masses the adaptive step runs whatever safe_dt, as dp3D's does, capped at this
+# fraction of the Rayleigh time (following the masses) only as a guard: on the release's
+# large_dens case (safe_dt 0.1) dp3D's step reaches 0.3-0.6 s, 0.6-1.3 of the Rayleigh time
+# at the masses' floor; the 0.1 of ADAPTIVE_DT_MAX_FRACTION took 10 times dp3D's steps and
+# put sigma_zz 30 % off dp3D's (docs/dp3d_comparison.md)
+DP3D_MASSES_DT_MAX_FRACTION = 1.0
 
 
 @dataclass(frozen=True)
@@ -197,10 +203,12 @@ def _with_step(scale: float, how: str, warning: str, following: MassFollowing | 
                 f"run takes at most {FIXED_DT_WARN_FRACTION:g} of it{fixed_dt_advice}")) if w)
         return Numerics(scale, fixed_dt, t_crit, how + f"; fixed_dt={fixed_dt:g} s", warning,
                         None, following)
-    if time_step == "dp3d" and safe_dt < ADAPTIVE_DT_MAX_FRACTION:
-        # (from safe_dt = 0.1 on, dp3D's step, above 0.39 safe_dt Rayleigh time even where
-        # a = R, always exceeds the cap: the step stays safe_dt x Rayleigh time, no fix)
-        cap = ADAPTIVE_DT_MAX_FRACTION
+    dp3d_masses = step_period == DP3D_MASSES_STEP_PERIOD
+    cap = DP3D_MASSES_DT_MAX_FRACTION if dp3d_masses else ADAPTIVE_DT_MAX_FRACTION
+    if time_step == "dp3d" and (dp3d_masses or safe_dt < cap):
+        # (with dp3d-lmp's masses from safe_dt = 0.1 on, dp3D's step, above 0.39 safe_dt
+        # Rayleigh time even where a = R, always exceeds the cap: the step stays safe_dt x
+        # Rayleigh time, no fix)
         adaptive = AdaptiveStep(safe_dt, cap * t_crit, period=step_period)
         factor = "4 pi" if step_period == STEP_PERIOD else f"{step_period:g}"
         return Numerics(scale, safe_dt * t_crit, t_crit, how + (
