@@ -180,7 +180,7 @@ FixDp3dObject::FixDp3dObject(LAMMPS *lmp, int narg, char **arg) :
   global_freq = 1;
   extvector = 0;
   // the object contacts enter Love's stress, eq. (63), with the branch vector from the
-  // particle centre to the contact point (docs/contact_laws.md)
+  // particle centre to the contact point on the object's surface (docs/contact_laws.md)
   virial_global_flag = 1;
   thermo_virial = 1;
   local_flag = 1;
@@ -491,7 +491,11 @@ void FixDp3dObject::post_force(int vflag)
     local[TOTAL_NORMAL_FORCE] += dp3d::dot3(fc, n_in);
     dp3d::tally_contact(local + TOTAL_TALLY, 1.0, c, a, fn, status == PairDp3d::PLASTIC_LOADING,
                         status == PairDp3d::PLASTIC_UNLOADING, motion);
-    const double del[3] = {c.arm_i * n_in[0], c.arm_i * n_in[1], c.arm_i * n_in[2]};
+    // Love's branch vector to the contact point on the object's surface, (R - delta) n, as
+    // dp3D 3.6's (measured: the release's large_dens run restarted from its own files,
+    // docs/contact_laws.md); the torque keeps c.arm_i
+    const double lever = rp - delta;
+    const double del[3] = {lever * n_in[0], lever * n_in[1], lever * n_in[2]};
     const double vir[6] = {del[0] * fc[0], del[1] * fc[1], del[2] * fc[2],
                            del[0] * fc[1], del[0] * fc[2], del[1] * fc[2]};
     if (vflag_global)

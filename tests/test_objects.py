@@ -48,6 +48,25 @@ def test_hertz_against_a_plane():
         lmp.close()
 
 
+def test_the_plane_contact_enters_loves_stress_at_the_planes_surface():
+    """Love's sum of eq. (63) takes an object contact with the branch vector from the
+    particle's centre to the contact point on the object's surface, (R - delta) n, as dp3D
+    3.6 does (measured on the release's large_dens run restarted from its own files: with
+    (R - delta/2) n the particles against its pistons carried 35 % more sigma_zz than
+    dp3D's, docs/contact_laws.md): the virial's zz term is N (R - delta), to 1e-12."""
+    lmp = sphere_and_plane()
+    try:
+        lmp.command("compute vir all pressure NULL virial")
+        lmp.command("variable w_zz equal c_vir[3]*vol")      # the virial's zz sum (N m)
+        for delta in (1e-6, 5e-6):
+            n = force_at(lmp, delta)
+            w_zz = lmp.extract_variable("w_zz")
+            assert abs(w_zz) == pytest.approx(n * (R - delta), rel=1e-12), delta
+            assert abs(w_zz) != pytest.approx(n * (R - delta / 2), rel=1e-4)
+    finally:
+        lmp.close()
+
+
 @pytest.mark.parametrize("object_slip", ["particle", "affine"])
 def test_a_particle_sliding_along_a_plane_with_or_without_its_own_velocity(object_slip):
     """Mindlin against a plane, the particle moving along it at v (no integrator: only the

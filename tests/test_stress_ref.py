@@ -113,8 +113,9 @@ def test_a_stress_ref_plane_sets_the_stop_condition(dense_walled, tmp_path):
     # to the compaction's dynamics; the log's ref line holds the reference stress
     love = [r["C13sigzz"] * 1e6 for r in rows[1:]]
     walls = [0.5 * (b["sig_201"] + b["sig_202"]) for b in objs[1:]]
-    assert love[-1] == pytest.approx(walls[-1], rel=0.05)
-    assert abs(love[-1] - rows[-1]["sig_zz"]) > 1e-3 * abs(love[-1])
+    # (the planes' contacts enter with their contact points on the planes, so the
+    # average-stress theorem holds to the compaction's dynamics: 2e-4 measured)
+    assert love[-1] == pytest.approx(walls[-1], rel=0.01)
     log = (o / "log").read_text(encoding="latin-1").splitlines()
     ref = [ln for ln in log if ln.endswith("MPa ref")][-1]
     assert float(ref.split("refsigzz")[1].split()[0]) == pytest.approx(
