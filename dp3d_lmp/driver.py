@@ -667,8 +667,9 @@ def _input_temperatures(coord: CoordFile) -> list[str]:
 
 def _write_voronoi_dens(lmp, out_dir: Path, number: int, world) -> str:
     """_coordNNNN_voronoi_dens beside the run's last _coord, as dp3D 3.6 writes it: the
-    local densities of the tessellation made at the end (the last 'run 0' redoes it), which
-    a restart from that _coord reads as its initial ones (collective; rank 0 writes)."""
+    local densities of the last tessellation (at termination the 'run 0' redoes it; a
+    clean_stop keeps the last one), which a restart from that _coord reads as its initial
+    ones (collective; rank 0 writes)."""
     name = f"_coord{number:04d}_voronoi_dens"
     now = gather_particles(lmp, world, ("d_dp3d_rho",))
     if now is not None:

@@ -94,8 +94,8 @@ def particle_property(path: Path, name: str) -> tuple[np.ndarray, str]:
 
 def voronoi_density(path: Path, c: CoordFile) -> np.ndarray:
     """Each particle's volume over its cell's in the radical Voronoi tessellation of the
-    packing (weights = radii), bounded by the file's objects as dp3D 3.6's is (compute
-    dp3d/radical_cell; the box bounds the non-periodic axes no object bounds). Neighbours
+    packing (weights = radii), bounded as dp3D 3.6's is: by the file's objects and, on
+    the non-periodic axes, by the particles' extent (compute dp3d/radical_cell). Neighbours
     up to 3 largest diameters cut a cell. Periodicity from an input_dp3D beside the file,
     else periodic."""
     from mpi4py import MPI  # noqa: F401  (before lammps)

@@ -195,8 +195,8 @@ def check_large_dens(case: Case, d1: float | None) -> None:
 
 
 def extent_axes_arg(periodic: tuple[bool, ...], bounded: set[int]) -> str:
-    """compute dp3d/radical_cell's 'extent' axes: those not periodic or bounded by objects,
-    along which dp3D 3.6's voro++ container is the particles' extent, min(x - R) to
+    """compute dp3d/radical_cell's 'extent' axes: those that are not periodic, or that
+    objects bound, along which dp3D 3.6's voro++ container is the particles' extent, min(x - R) to
     max(x + R) (measured: with it the cells of the release's p4kpartp5 are its
     p4kpartp5_voronoi_dens to 1e-5, all 4000 of them; without it 185 of them were up to
     4e-3 off)."""

@@ -190,7 +190,8 @@ def choose_numerics(*, r_min: float, d_mean: float, materials: dict[int, Materia
 def _with_step(scale: float, how: str, warning: str, following: MassFollowing | None, *,
                materials: dict[int, Material], r_min: float, safe_dt: float,
                fixed_dt: float | None, time_step: str, masses: str, fixed_dt_advice: str = "",
-               at_masses: str = "", step_period: float = STEP_PERIOD) -> Numerics:
+               at_masses: str = "", step_period: float = STEP_PERIOD,
+               dt_max_fraction: float = ADAPTIVE_DT_MAX_FRACTION) -> Numerics:
     """The time step for the masses of the factor scale: fixed_dt= (a warning above
     FIXED_DT_WARN_FRACTION of the Rayleigh time), dp3D's adaptive step, or safe_dt Rayleigh
     times."""
@@ -203,12 +204,11 @@ def _with_step(scale: float, how: str, warning: str, following: MassFollowing | 
                 f"run takes at most {FIXED_DT_WARN_FRACTION:g} of it{fixed_dt_advice}")) if w)
         return Numerics(scale, fixed_dt, t_crit, how + f"; fixed_dt={fixed_dt:g} s", warning,
                         None, following)
-    dp3d_masses = step_period == DP3D_MASSES_STEP_PERIOD
-    cap = DP3D_MASSES_DT_MAX_FRACTION if dp3d_masses else ADAPTIVE_DT_MAX_FRACTION
-    if time_step == "dp3d" and (dp3d_masses or safe_dt < cap):
+    cap = dt_max_fraction
+    if time_step == "dp3d" and safe_dt < cap:
         # (with dp3d-lmp's masses from safe_dt = 0.1 on, dp3D's step, above 0.39 safe_dt
         # Rayleigh time even where a = R, always exceeds the cap: the step stays safe_dt x
-        # Rayleigh time, no fix)
+        # Rayleigh time, no fix; with dp3D's, capped at the Rayleigh time, it runs)
         adaptive = AdaptiveStep(safe_dt, cap * t_crit, period=step_period)
         factor = "4 pi" if step_period == STEP_PERIOD else f"{step_period:g}"
         return Numerics(scale, safe_dt * t_crit, t_crit, how + (
@@ -250,4 +250,5 @@ def dp3d_numerics(*, r_min: float, d_mean: float, materials: dict[int, Material]
     return _with_step(scale, how, warning, following, materials=materials, r_min=r_min,
                       safe_dt=safe_dt, fixed_dt=fixed_dt, time_step=time_step,
                       masses="dp3D's masses at the floor", at_masses=" (at the floor's masses)",
-                      step_period=DP3D_MASSES_STEP_PERIOD)
+                      step_period=DP3D_MASSES_STEP_PERIOD,
+                      dt_max_fraction=DP3D_MASSES_DT_MAX_FRACTION)
