@@ -17,7 +17,9 @@
 #include "utils.h"
 #include "variable.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstring>
 #include <mpi.h>
 
@@ -557,6 +559,7 @@ double FixDp3dObject::compute_vector(int n)
   if (n == col::SUM_A_2RSTAR) return tally[dp3d::STAT_SUM_A_2RSTAR];
   if (n == col::SUM_DELTA_2RSTAR) return tally[dp3d::STAT_SUM_DELTA_2RSTAR];
   if (n == col::SUM_DELTA) return tally[dp3d::STAT_SUM_DELTA];
+  if (n == col::PARTICLES_RADIAL_EXTENT) return particles_radial_extent();
   // a sphere's centre, a cylinder's axis point, 0 for a plane (m)
   if (kind == PLANE) return 0.0;
   const double t = current_time();
@@ -564,6 +567,38 @@ double FixDp3dObject::compute_vector(int n)
   follow_displacement(t, disp, disp_rate);
   place_at(t, disp, centre, axis_point);
   return kind == SPHERE ? centre[n - col::CENTRE_X] : axis_point[n - col::CENTRE_X];
+}
+
+// A cylinder's particles reach this far from its axis: max(distance + radius) over the
+// group, all ranks (the packing's radius of dp3D's volume, translators/objects.py); 0 for
+// another shape. Evaluated at each call, as a compute reduce would be: the positions of now.
+double FixDp3dObject::particles_radial_extent()
+{
+  if (kind != CYLINDER) return 0.0;
+  const double t = current_time();
+  double disp[3], disp_rate[3], centre[3], axis_point[3];
+  follow_displacement(t, disp, disp_rate);
+  place_at(t, disp, centre, axis_point);
+  double **x = atom->x;
+  const double *radius = atom->radius;
+  const int *mask = atom->mask;
+  double reach = -std::numeric_limits<double>::max();
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    double d2 = 0.0;
+    if (axis >= 0) {    // along a box axis: the two other coordinates
+      for (int k = 0; k < 3; k++)
+        if (k != axis) d2 += (x[i][k] - axis_point[k]) * (x[i][k] - axis_point[k]);
+    } else {
+      double d[3] = {x[i][0] - axis_point[0], x[i][1] - axis_point[1], x[i][2] - axis_point[2]};
+      const double along = d[0] * vec[0] + d[1] * vec[1] + d[2] * vec[2];
+      for (int k = 0; k < 3; k++) d2 += (d[k] - along * vec[k]) * (d[k] - along * vec[k]);
+    }
+    reach = std::max(reach, std::sqrt(d2) + radius[i]);
+  }
+  double all = reach;
+  MPI_Allreduce(&reach, &all, 1, MPI_DOUBLE, MPI_MAX, world);
+  return all;
 }
 
 double FixDp3dObject::memory_usage()

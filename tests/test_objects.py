@@ -349,8 +349,9 @@ def test_particles_inside_a_shrinking_cylinder(tmp_path):
     lmp_in = (case / "output" / "lammps" / "case.lmp").read_text()
     assert "dp3d/object cylinder 0.0 0.0 1.0" in lmp_in and " inside rate 0 0 0 -1.0" in lmp_in
     # the smaller of RC and the particles' radial extent (dp3D 3.6, docs/outputs.md)
-    assert ("variable dp3d_volume equal (PI*ternary(f_dp3d_obj201[4]<c_dp3d_radial_extent201,"
-            "f_dp3d_obj201[4],c_dp3d_radial_extent201)^2)*lz") in lmp_in
+    # (the extent: fix dp3d/object's particles_radial_extent, its 21st element)
+    assert ("variable dp3d_volume equal (PI*ternary(f_dp3d_obj201[4]<f_dp3d_obj201[21],"
+            "f_dp3d_obj201[4],f_dp3d_obj201[21])^2)*lz") in lmp_in
     assert "fix dp3d_box" not in lmp_in            # x and y are the cylinder's
     rows = read_rows(case / "output" / "tstress")
     vsolid = sum(4 / 3 * math.pi * q.radius ** 3 for q in c.particles)

@@ -21,7 +21,7 @@ from dataclasses import dataclass
 from .coordfile import CoordFile, CoordObject, ObjectKind
 from .errors import Dp3dInputError, NotSupportedYet
 from .input_dp3d import Case
-from .lammps_syntax import equal, exact, fix, per_atom, reduce, rounded
+from .lammps_syntax import exact, fix, rounded
 from .plugin_columns import OBJECT_VECTOR, ref
 
 CENTRE = ("centre_x", "centre_y", "centre_z")
@@ -334,15 +334,12 @@ def packing_frame(objects: list[ObjectFix], box: list[float],
         cores = [p for p in objects
                  if p.kind == ObjectKind.CYLINDER and p.sign < 0 and p.axis == c.axis]
         a, b = (k for k in range(3) if k != c.axis)
-        radial = f"dp3d_radial_extent{c.number}"
-        axis = [f"{radial}_{AXES[k]}" for k in (a, b)]
-        commands = [*(equal(v, object_ref(c.fix_id, CENTRE[k]))
-                      for v, k in zip(axis, (a, b), strict=True)),
-                    per_atom(radial, f"sqrt(({AXES[a]}-v_{axis[0]})^2+"
-                                     f"({AXES[b]}-v_{axis[1]})^2)+radius"),
-                    reduce(radial, "max", [f"v_{radial}"])]
+        # the particles' reach from the axis, max(distance + R), reduced by the fix itself
+        # (an atom-style variable and compute reduce cost 10 % of a large_dens run, evaluated
+        # at every step for the termination and the tessellations' rule)
+        reach = object_ref(c.fix_id, "particles_radial_extent")
         size = object_ref(c.fix_id, "r")
-        radius = f"ternary({size}<c_{radial},{size},c_{radial})"
+        radius = f"ternary({size}<{reach},{size},{reach})"
         extent0 = max((math.hypot(s[a] - c.point[a], s[b] - c.point[b]) + s[3]
                        for s in spheres), default=c.size0)
         r0 = min(c.size0, extent0)

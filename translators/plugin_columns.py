@@ -24,10 +24,11 @@ SOLID_VECTOR = ("particles", "solid_volume", "mean_radius", "radius_deviation")
 # fix dp3d/object, global vector: the particles' force on it, its R (r: a plane's position,
 # a sphere's or cylinder's radius), its normal stress, its
 # contacts and their normal push, VR, a sphere's centre or a cylinder's axis point, contacts
-# loading and unloading plastically, the contacts' radii a summed, and the state's sums
+# loading and unloading plastically, the contacts' radii a summed, the state's sums, and
+# (a cylinder) the particles' extent from its axis, max(distance + radius)
 OBJECT_VECTOR = ("fx", "fy", "fz", "r", "stress", "contacts", "normal_force", "radial_rate",
                  "centre_x", "centre_y", "centre_z", "plastic_loading", "plastic_unloading",
-                 "sum_a", *CONTACT_SUMS)
+                 "sum_a", *CONTACT_SUMS, "particles_radial_extent")
 # a symmetric tensor's six components in LAMMPS's order: compute dp3d/particle_virial's
 # per-atom columns, and each atom type's block of compute dp3d/material_stress's vector
 TENSOR_COMPONENTS = ("xx", "yy", "zz", "xy", "xz", "yz")

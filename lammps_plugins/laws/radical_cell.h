@@ -14,6 +14,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
+#include <initializer_list>
+#include <utility>
 #include <vector>
 
 namespace dp3d {
@@ -25,104 +28,139 @@ class RadicalCell {
   // the box lo..hi, in coordinates relative to the particle (lo < 0 < hi)
   void reset(const double *lo, const double *hi)
   {
-    faces.clear();
+    verts.clear();
+    face_start.assign(1, 0);
     auto v = [&](int a, int b, int c) { return Point3{a ? hi[0] : lo[0], b ? hi[1] : lo[1],
                                                       c ? hi[2] : lo[2]}; };
     // each face counter-clockwise seen from outside
-    faces.push_back({v(0, 0, 0), v(0, 1, 0), v(1, 1, 0), v(1, 0, 0)});    // -z
-    faces.push_back({v(0, 0, 1), v(1, 0, 1), v(1, 1, 1), v(0, 1, 1)});    // +z
-    faces.push_back({v(0, 0, 0), v(1, 0, 0), v(1, 0, 1), v(0, 0, 1)});    // -y
-    faces.push_back({v(0, 1, 0), v(0, 1, 1), v(1, 1, 1), v(1, 1, 0)});    // +y
-    faces.push_back({v(0, 0, 0), v(0, 0, 1), v(0, 1, 1), v(0, 1, 0)});    // -x
-    faces.push_back({v(1, 0, 0), v(1, 1, 0), v(1, 1, 1), v(1, 0, 1)});    // +x
+    add_face(verts, face_start, {v(0, 0, 0), v(0, 1, 0), v(1, 1, 0), v(1, 0, 0)});    // -z
+    add_face(verts, face_start, {v(0, 0, 1), v(1, 0, 1), v(1, 1, 1), v(0, 1, 1)});    // +z
+    add_face(verts, face_start, {v(0, 0, 0), v(1, 0, 0), v(1, 0, 1), v(0, 0, 1)});    // -y
+    add_face(verts, face_start, {v(0, 1, 0), v(0, 1, 1), v(1, 1, 1), v(1, 1, 0)});    // +y
+    add_face(verts, face_start, {v(0, 0, 0), v(0, 0, 1), v(0, 1, 1), v(0, 1, 0)});    // -x
+    add_face(verts, face_start, {v(1, 0, 0), v(1, 1, 0), v(1, 1, 1), v(1, 0, 1)});    // +x
+    reach_sq = scan_max_vertex_sq();
   }
 
   // keep the points p with n.p <= c (n need not be a unit vector)
   void cut(const double *n, double c)
   {
-    const double size = std::sqrt(max_vertex_sq());
+    const double size = std::sqrt(reach_sq);
     const double tol = 1e-12 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]) * size;
-    std::vector<std::vector<Point3>> kept;
-    std::vector<Point3> cap;
-    bool changed = false;
-    for (const auto &f : faces) {
-      const std::size_t m = f.size();
-      std::vector<double> s(m);
+    // the signed distances (times |n|) of the vertices; no vertex beyond the plane: the
+    // cell is kept as it is
+    side.resize(verts.size());
+    double beyond = -HUGE_VAL;
+    for (std::size_t k = 0; k < verts.size(); k++) {
+      const Point3 &p = verts[k];
+      side[k] = n[0] * p[0] + n[1] * p[1] + n[2] * p[2] - c;
+      beyond = std::max(beyond, side[k]);
+    }
+    if (beyond <= tol) return;
+    kept_verts.clear();
+    kept_start.assign(1, 0);
+    cap.clear();
+    for (std::size_t f = 0; f + 1 < face_start.size(); f++) {
+      const std::size_t first = face_start[f], m = face_start[f + 1] - first;
+      const double *s = side.data() + first;
+      const Point3 *face = verts.data() + first;
       double smax = -HUGE_VAL, smin = HUGE_VAL;
       for (std::size_t k = 0; k < m; k++) {
-        s[k] = n[0] * f[k][0] + n[1] * f[k][1] + n[2] * f[k][2] - c;
         smax = std::max(smax, s[k]);
         smin = std::min(smin, s[k]);
       }
       if (smax <= tol) {    // no vertex beyond the plane: kept whole
-        kept.push_back(f);
-        for (std::size_t k = 0; k < m; k++)
-          if (s[k] >= -tol) cap.push_back(f[k]);    // a vertex on the plane
+        for (std::size_t k = 0; k < m; k++) {
+          kept_verts.push_back(face[k]);
+          if (s[k] >= -tol) cap.push_back(face[k]);    // a vertex on the plane
+        }
+        kept_start.push_back(kept_verts.size());
         continue;
       }
-      changed = true;
       if (smin >= -tol) {    // no vertex inside: cut away, its vertices on the plane kept
         for (std::size_t k = 0; k < m; k++)
-          if (s[k] <= tol) cap.push_back(f[k]);
+          if (s[k] <= tol) cap.push_back(face[k]);
         continue;
       }
-      std::vector<Point3> g;    // Sutherland-Hodgman: the part inside
+      const std::size_t g0 = kept_verts.size();    // Sutherland-Hodgman: the part inside
       for (std::size_t k = 0; k < m; k++) {
-        const Point3 &p = f[k], &q = f[(k + 1) % m];
+        const Point3 &p = face[k], &q = face[(k + 1) % m];
         const double sp = s[k], sq = s[(k + 1) % m];
-        if (sp <= tol) g.push_back(p);
+        if (sp <= tol) kept_verts.push_back(p);
         if (std::fabs(sp) <= tol) cap.push_back(p);
         if ((sp < -tol && sq > tol) || (sp > tol && sq < -tol)) {
           const double t = sp / (sp - sq);
           const Point3 x{p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1]),
                          p[2] + t * (q[2] - p[2])};
-          g.push_back(x);
+          kept_verts.push_back(x);
           cap.push_back(x);
         }
       }
-      if (g.size() >= 3) kept.push_back(g);
+      if (kept_verts.size() - g0 >= 3)
+        kept_start.push_back(kept_verts.size());
+      else
+        kept_verts.resize(g0);
     }
-    if (!changed) return;
-    faces.swap(kept);
-    std::vector<Point3> face = ordered_cap(cap, n, 1e-9 * size);
-    if (face.size() >= 3) faces.push_back(face);
+    ordered_cap(n, 1e-9 * size);
+    verts.swap(kept_verts);
+    face_start.swap(kept_start);
+    reach_sq = scan_max_vertex_sq();
   }
 
   // the polyhedron's volume: a fan of tetrahedra from the origin over each face
   double volume() const
   {
     double v = 0.0;
-    for (const auto &f : faces)
-      for (std::size_t k = 1; k + 1 < f.size(); k++) {
-        const Point3 &a = f[0], &b = f[k], &c = f[k + 1];
+    for (std::size_t f = 0; f + 1 < face_start.size(); f++) {
+      const Point3 *face = verts.data() + face_start[f];
+      const std::size_t m = face_start[f + 1] - face_start[f];
+      for (std::size_t k = 1; k + 1 < m; k++) {
+        const Point3 &a = face[0], &b = face[k], &c = face[k + 1];
         v += a[0] * (b[1] * c[2] - b[2] * c[1]) + a[1] * (b[2] * c[0] - b[0] * c[2]) +
             a[2] * (b[0] * c[1] - b[1] * c[0]);
       }
+    }
     return v / 6.0;
   }
 
   // the largest squared distance of a vertex from the particle's centre
-  double max_vertex_sq() const
+  double max_vertex_sq() const { return reach_sq; }
+
+  bool empty() const { return face_start.size() < 5; }    // fewer than 4 faces
+
+ private:
+  // the faces, flat: face f is verts[face_start[f] .. face_start[f + 1])
+  std::vector<Point3> verts;
+  std::vector<std::size_t> face_start{0};
+  double reach_sq = 0.0;
+  // scratch of cut(), kept between calls so that a tessellation allocates once
+  std::vector<Point3> kept_verts, cap;
+  std::vector<std::size_t> kept_start;
+  std::vector<double> side;
+  std::vector<std::pair<double, int>> by_angle;
+
+  static void add_face(std::vector<Point3> &v, std::vector<std::size_t> &start,
+                       std::initializer_list<Point3> face)
+  {
+    v.insert(v.end(), face);
+    start.push_back(v.size());
+  }
+
+  double scan_max_vertex_sq() const
   {
     double r2 = 0.0;
-    for (const auto &f : faces)
-      for (const auto &p : f) r2 = std::max(r2, p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    for (const auto &p : verts) r2 = std::max(r2, p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
     return r2;
   }
 
-  bool empty() const { return faces.size() < 4; }
-
- private:
-  std::vector<std::vector<Point3>> faces;
-
-  // the new face on the cutting plane: its points ordered counter-clockwise about the
-  // outward normal n
-  static std::vector<Point3> ordered_cap(const std::vector<Point3> &pts, const double *n,
-                                         double merge)
+  // the new face on the cutting plane, appended to the kept faces: the points of 'cap'
+  // ordered counter-clockwise about the outward normal n, each once
+  void ordered_cap(const double *n, double merge)
   {
+    if (cap.empty()) return;
     Point3 centre{0.0, 0.0, 0.0};
-    for (const auto &p : pts)
-      for (int k = 0; k < 3; k++) centre[k] += p[k] / (double) pts.size();
+    for (const auto &p : cap)
+      for (int k = 0; k < 3; k++) centre[k] += p[k] / (double) cap.size();
     // two axes u, w of the plane, u x w along n
     double u[3] = {0.0, 0.0, 0.0};
     const int a = std::fabs(n[0]) < std::fabs(n[1]) ?
@@ -133,25 +171,30 @@ class RadicalCell {
     for (int k = 0; k < 3; k++) u[k] -= un * n[k];
     const double w[3] = {n[1] * u[2] - n[2] * u[1], n[2] * u[0] - n[0] * u[2],
                          n[0] * u[1] - n[1] * u[0]};
-    std::vector<std::pair<double, Point3>> by_angle;
-    by_angle.reserve(pts.size());
-    for (const auto &p : pts) {
+    by_angle.clear();
+    for (std::size_t k = 0; k < cap.size(); k++) {
+      const Point3 &p = cap[k];
       const double d[3] = {p[0] - centre[0], p[1] - centre[1], p[2] - centre[2]};
       by_angle.emplace_back(std::atan2(d[0] * w[0] + d[1] * w[1] + d[2] * w[2],
-                                       d[0] * u[0] + d[1] * u[1] + d[2] * u[2]), p);
+                                       d[0] * u[0] + d[1] * u[1] + d[2] * u[2]), (int) k);
     }
-    std::sort(by_angle.begin(), by_angle.end(),
-              [](const auto &l, const auto &r) { return l.first < r.first; });
-    std::vector<Point3> out;    // each point once (a cut edge gives it from both its faces)
-    for (const auto &e : by_angle) {
-      const Point3 &p = e.second;
+    // by angle; equal angles in the order the points were found
+    std::stable_sort(by_angle.begin(), by_angle.end(),
+                     [](const auto &l, const auto &r) { return l.first < r.first; });
+    const std::size_t f0 = kept_verts.size();
+    for (const auto &e : by_angle) {    // a cut edge gives its point from both its faces
+      const Point3 &p = cap[e.second];
       bool seen = false;
-      for (const auto &b : out)
-        if (std::fabs(p[0] - b[0]) + std::fabs(p[1] - b[1]) + std::fabs(p[2] - b[2]) <= merge)
-          seen = true;
-      if (!seen) out.push_back(p);
+      for (std::size_t b = f0; b < kept_verts.size() && !seen; b++) {
+        const Point3 &q = kept_verts[b];
+        seen = std::fabs(p[0] - q[0]) + std::fabs(p[1] - q[1]) + std::fabs(p[2] - q[2]) <= merge;
+      }
+      if (!seen) kept_verts.push_back(p);
     }
-    return out;
+    if (kept_verts.size() - f0 >= 3)
+      kept_start.push_back(kept_verts.size());
+    else
+      kept_verts.resize(f0);
   }
 };
 
