@@ -307,12 +307,10 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
     # densest times the factor s of numerics.dp3d_numerics
     mass_mats = mats if mass_scaling != "dp3d" else {
         m: v._replace(density=max(x.density for x in mats.values())) for m, v in mats.items()}
-    if mass_scaling == "pressure" and (rate_control(case) or large_dens is not None):
-        # the control's interval and large_dens's refresh interval are counted in steps of
-        # the starting masses
+    if mass_scaling == "pressure" and rate_control(case):
+        # the control's interval is counted in steps of the starting masses
         mass_scaling = "fixed"
-        notes.append("mass upscaling: fixed, under the strain-rate control or large_dens "
-                     "(docs/numerics.md)")
+        notes.append("mass upscaling: fixed, under the strain-rate control (docs/numerics.md)")
     if time_step == "dp3d" and rate_control(case):
         # the control's interval (10 Rayleigh times, docs/numerics.md) and its tests were
         # measured with the fixed step
