@@ -3,7 +3,7 @@
     python benchmarks/compare_dp3d_large_dens.py RELEASE [--particles 300 | --release-packing]
         [--end-density 0.90] [--work DIR] [--png FILE] [--object-slip particle]
         [--wall-affine no] [--tangential-slip whole] [--damping dp3d] [--mass-scaling dp3d]
-        [--reuse-dp3d]
+        [--reuse-dp3d] [--noise] [--rate-noise]
 
 RELEASE is a checkout of dp3D's public release (its dp3D/ and dp3D_examples/ folders). The
 release's large_dens input_dp3D is copied (never written to) and edited in the copy: our
@@ -15,7 +15,9 @@ fixed_dt=0.05 in both codes (dp3d-lmp's mass upscaling makes 0.05 s far from qua
 "without" is the same case without large_dens (and sig_N = 0). Each case runs in dp3D_seq
 and in dp3d-lmp (its defaults); prints the RMS and largest relative differences of sigma_zz
 (the top piston's) and sigma_xx (the cylinder's) over a density grid, the wall times, and
-writes a PNG of the four curves.
+writes a PNG of the four curves. --noise also runs dp3D at half its safe_dt, --rate-noise at
+a tenth of its strain rates (ten times its steps), and prints their differences to dp3D's
+run on the same grid: dp3D's own noise floor, and how far its run is from quasi-static.
 
 dp3D 3.6's tstress holds Love's stress of the particles (its log: "stress calculated from
 BC as x: particle y: particle z: plane"), not the stress_ref objects' stresses, which it
@@ -27,6 +29,7 @@ walls are compared with the walls: dp3D's top piston (object 2, 2sigz) and cylin
 from __future__ import annotations
 
 import argparse
+import re
 import shutil
 import subprocess
 import sys
@@ -84,6 +87,34 @@ def make_case(folder: Path, release: Path, particles: int, end: float, large_den
     (folder / "input_dp3D").write_bytes(text.encode("latin-1"))
 
 
+def dp3d_variant(src: Path, folder: Path, safe_dt_factor: float = 1.0,
+                 rate_factor: float = 1.0) -> Path:
+    """A copy of the case SRC in FOLDER with safe_dt and the three strain rates scaled."""
+    shutil.copytree(src, folder)
+    path = folder / "input_dp3D"
+    text = path.read_bytes().decode("latin-1")
+
+    def scaled(factor: float):
+        return lambda m: f"{m.group(1)}{float(m.group(2)) * factor:.4E}"
+    text = re.sub(r"^(safe_dt=)(\S+)$", scaled(safe_dt_factor), text, flags=re.M)
+    text = re.sub(r"^(eps[xyz]dot=)(\S+)$", scaled(rate_factor), text, flags=re.M)
+    path.write_bytes(text.encode("latin-1"))
+    return folder
+
+
+def wall_differences(ref: dict[str, np.ndarray], other: dict[str, np.ndarray]) -> str:
+    """RMS and largest relative differences of the walls' sigma_zz and sigma_xx past the
+    loose gas (the grid of the comparison)."""
+    grid = common_grid(ref, other)
+    grid = grid[grid > grid[0] + 0.25 * (grid[-1] - grid[0])]
+    out = []
+    for q in ("sig_zz", "sig_xx"):
+        x, y = on_grid(ref, q, grid), on_grid(other, q, grid)
+        rel = (y - x) / np.maximum(np.abs(x), 1e-12)
+        out.append(f"{q} RMS {np.sqrt(np.mean(rel ** 2)):.2%}, largest {np.max(np.abs(rel)):.2%}")
+    return f"{grid[0]:.3f}-{grid[-1]:.3f}: " + "; ".join(out)
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("release", type=Path)
@@ -102,6 +133,10 @@ def main() -> int:
                     help="dp3d-lmp's --tangential-slip (its default if not given)")
     ap.add_argument("--damping", default="cundall", help="dp3d-lmp's --damping")
     ap.add_argument("--mass-scaling", default="pressure", help="dp3d-lmp's --mass-scaling")
+    ap.add_argument("--noise", action="store_true",
+                    help="also run dp3D at half its safe_dt: its own noise floor")
+    ap.add_argument("--rate-noise", action="store_true",
+                    help="also run dp3D at a tenth of its strain rates (ten times its steps)")
     ap.add_argument("--reuse-dp3d", action="store_true",
                     help="keep the dp3D runs (and cases) an earlier call left in WORK; rerun "
                          "dp3d-lmp only")
@@ -136,6 +171,17 @@ def main() -> int:
         t_lmp = run_lmp(src, a.work / case / "lmp", object_slip=a.object_slip,
                         wall_affine=a.wall_affine, tangential_slip=a.tangential_slip,
                         damping=a.damping, mass_scaling=a.mass_scaling)
+        variants = [("half_safe_dt", 0.5, 1.0)] if a.noise else []
+        variants += [("tenth_rate", 1.0, 0.1)] if a.rate_noise else []
+        for name, dt_factor, rate_factor in variants:
+            folder = a.work / case / f"dp3d_{name}"
+            if not (a.reuse_dp3d and (folder / "object").exists()):
+                shutil.rmtree(folder, ignore_errors=True)
+                run_dp3d(dp3d_variant(src, folder, dt_factor, rate_factor),
+                         a.release / "dp3D")
+            print(f"{case:8s} dp3D {name} against dp3D, "
+                  + wall_differences(dp3d_wall_curves(a.work / case / "dp3d"),
+                                     dp3d_wall_curves(folder)))
         love = dp3d_curves(a.work / case / "dp3d")
         ref, ours = dp3d_wall_curves(a.work / case / "dp3d"), lmp_curves(a.work / case / "lmp")
         curves[case] = (ref, ours)
