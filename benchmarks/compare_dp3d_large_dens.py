@@ -153,6 +153,7 @@ def main() -> int:
         elif (a.work / case).exists():
             shutil.rmtree(a.work / case)
     curves = {}
+    noise: dict[tuple[str, str], dict[str, np.ndarray]] = {}   # dp3D's own variants
     for case, with_ld in (("with", True), ("without", False)):
         if case not in cases:
             if (a.work / case / "lmp" / "tstress").exists():   # an earlier run's half
@@ -179,9 +180,10 @@ def main() -> int:
                 shutil.rmtree(folder, ignore_errors=True)
                 run_dp3d(dp3d_variant(src, folder, dt_factor, rate_factor),
                          a.release / "dp3D")
+            noise[(case, name)] = dp3d_wall_curves(folder)
             print(f"{case:8s} dp3D {name} against dp3D, "
                   + wall_differences(dp3d_wall_curves(a.work / case / "dp3d"),
-                                     dp3d_wall_curves(folder)))
+                                     noise[(case, name)]))
         love = dp3d_curves(a.work / case / "dp3d")
         ref, ours = dp3d_wall_curves(a.work / case / "dp3d"), lmp_curves(a.work / case / "lmp")
         curves[case] = (ref, ours)
@@ -211,6 +213,11 @@ def main() -> int:
                         label=f"-{q} {case} large_dens, dp3D 3.6")
                 ax.plot(ours["density"], -ours[q], style, color=colour, lw=1.1,
                         label=f"-{q} {case} large_dens, dp3d-lmp")
+                for (c, name), other in noise.items():
+                    if c == case:
+                        ax.plot(other["density"], -other[q], style, lw=0.9,
+                                color="tab:green" if name == "tenth_rate" else "tab:gray",
+                                label=f"-{q} {case} large_dens, dp3D at {name}")
         ax.set_xlabel("relative density")
         ax.set_ylabel("stress (MPa, compression positive)")
         n = 4000 if a.release_packing else a.particles
