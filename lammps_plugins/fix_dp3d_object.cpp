@@ -68,8 +68,8 @@ static constexpr int HISTORY_CAPACITY = dp3d::HISTORY_CAPACITY;
 // 0 where A is not defined; [6] number of contacts; [7] N (repulsive > 0), [8] VR now;
 // [9-11] a sphere's centre or a cylinder's axis point now (m), 0 for a plane; [12] and
 // [13] the contacts loading and unloading plastically (cstatus, guide 5.8); [14] the
-// contacts' a summed, [15-20] the sums of plugin_columns.h; [21] a cylinder's particle extent from its axis,
-// max(distance + radius) over the group now (m), 0 for another shape.
+// contacts' a summed, [15-20] the sums of plugin_columns.h; [21] a cylinder's particle
+// extent from its axis, max(distance + radius) over the group now (m), 0 for another shape.
 // Local array, one row per contact of this rank at the last force computation: particle
 // tag, overlap, contact radius a, normal force N (repulsive > 0), |T|, contact status (the
 // _tag files of contacts between a tagged particle and an object, guide 5.12), then the
