@@ -577,25 +577,17 @@ double FixDp3dObject::compute_vector(int n)
 double FixDp3dObject::particles_radial_extent()
 {
   if (kind != CYLINDER) return 0.0;
-  const double t = current_time();
-  double disp[3], disp_rate[3], centre[3], axis_point[3];
-  follow_displacement(t, disp, disp_rate);
-  place_at(t, disp, centre, axis_point);
+  const dp3d::CellWall w = cell_wall();    // the axis where it is now
   double **x = atom->x;
   const double *radius = atom->radius;
   const int *mask = atom->mask;
   double reach = -std::numeric_limits<double>::max();
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
+    const double d[3] = {x[i][0] - w.point[0], x[i][1] - w.point[1], x[i][2] - w.point[2]};
+    const double along = dp3d::dot3(d, w.vec);
     double d2 = 0.0;
-    if (axis >= 0) {    // along a box axis: the two other coordinates
-      for (int k = 0; k < 3; k++)
-        if (k != axis) d2 += (x[i][k] - axis_point[k]) * (x[i][k] - axis_point[k]);
-    } else {
-      double d[3] = {x[i][0] - axis_point[0], x[i][1] - axis_point[1], x[i][2] - axis_point[2]};
-      const double along = d[0] * vec[0] + d[1] * vec[1] + d[2] * vec[2];
-      for (int k = 0; k < 3; k++) d2 += (d[k] - along * vec[k]) * (d[k] - along * vec[k]);
-    }
+    for (int k = 0; k < 3; k++) d2 += (d[k] - along * w.vec[k]) * (d[k] - along * w.vec[k]);
     reach = std::max(reach, std::sqrt(d2) + radius[i]);
   }
   double all = reach;

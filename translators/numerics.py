@@ -204,17 +204,17 @@ def _with_step(scale: float, how: str, warning: str, following: MassFollowing | 
                 f"run takes at most {FIXED_DT_WARN_FRACTION:g} of it{fixed_dt_advice}")) if w)
         return Numerics(scale, fixed_dt, t_crit, how + f"; fixed_dt={fixed_dt:g} s", warning,
                         None, following)
-    cap = dt_max_fraction
-    if time_step == "dp3d" and safe_dt < cap:
+    if time_step == "dp3d" and safe_dt < dt_max_fraction:
         # (with dp3d-lmp's masses from safe_dt = 0.1 on, dp3D's step, above 0.39 safe_dt
         # Rayleigh time even where a = R, always exceeds the cap: the step stays safe_dt x
         # Rayleigh time, no fix; with dp3D's, capped at the Rayleigh time, it runs)
-        adaptive = AdaptiveStep(safe_dt, cap * t_crit, period=step_period)
+        adaptive = AdaptiveStep(safe_dt, dt_max_fraction * t_crit, period=step_period)
         factor = "4 pi" if step_period == STEP_PERIOD else f"{step_period:g}"
         return Numerics(scale, safe_dt * t_crit, t_crit, how + (
             f"; dt = dp3D's adaptive step {factor} safe_dt sqrt(m/(2 E* a)), safe_dt {safe_dt:g}, "
             f"a the mean contact radius, every {adaptive.every} steps, from safe_dt x "
-            f"Rayleigh time to at most {cap:g} x Rayleigh time {t_crit:.4g} s{at_masses}"),
+            f"Rayleigh time to at most {dt_max_fraction:g} x Rayleigh time {t_crit:.4g} s"
+            f"{at_masses}"),
             warning, adaptive, following)
     return Numerics(scale, safe_dt * t_crit, t_crit, how + (
         f"; dt = safe_dt {safe_dt:g} x Rayleigh time {t_crit:.4g} s{at_masses}"), warning,
