@@ -102,17 +102,26 @@ def dp3d_variant(src: Path, folder: Path, safe_dt_factor: float = 1.0,
     return folder
 
 
+def relative_differences(ref: dict[str, np.ndarray], other: dict[str, np.ndarray]
+                         ) -> tuple[np.ndarray, dict[str, np.ndarray]]:
+    """The density grid past the loose gas, and the relative differences of the walls'
+    sigma_zz and sigma_xx of OTHER to REF on it."""
+    grid = common_grid(ref, other)
+    grid = grid[grid > grid[0] + 0.25 * (grid[-1] - grid[0])]
+    rel = {}
+    for q in ("sig_zz", "sig_xx"):
+        x = on_grid(ref, q, grid)
+        rel[q] = (on_grid(other, q, grid) - x) / np.maximum(np.abs(x), 1e-12)
+    return grid, rel
+
+
 def wall_differences(ref: dict[str, np.ndarray], other: dict[str, np.ndarray]) -> str:
     """RMS and largest relative differences of the walls' sigma_zz and sigma_xx past the
     loose gas (the grid of the comparison)."""
-    grid = common_grid(ref, other)
-    grid = grid[grid > grid[0] + 0.25 * (grid[-1] - grid[0])]
-    out = []
-    for q in ("sig_zz", "sig_xx"):
-        x, y = on_grid(ref, q, grid), on_grid(other, q, grid)
-        rel = (y - x) / np.maximum(np.abs(x), 1e-12)
-        out.append(f"{q} RMS {np.sqrt(np.mean(rel ** 2)):.2%}, largest {np.max(np.abs(rel)):.2%}")
-    return f"{grid[0]:.3f}-{grid[-1]:.3f}: " + "; ".join(out)
+    grid, rel = relative_differences(ref, other)
+    return f"{grid[0]:.3f}-{grid[-1]:.3f}: " + "; ".join(
+        f"{q} RMS {np.sqrt(np.mean(r ** 2)):.2%}, largest {np.max(np.abs(r)):.2%}"
+        for q, r in rel.items())
 
 
 def main() -> int:
@@ -187,11 +196,9 @@ def main() -> int:
         love = dp3d_curves(a.work / case / "dp3d")
         ref, ours = dp3d_wall_curves(a.work / case / "dp3d"), lmp_curves(a.work / case / "lmp")
         curves[case] = (ref, ours)
-        grid = common_grid(ref, ours)
-        grid = grid[grid > grid[0] + 0.25 * (grid[-1] - grid[0])]   # past the loose gas
-        for q in ("sig_zz", "sig_xx"):
+        grid, rels = relative_differences(ref, ours)
+        for q, rel in rels.items():
             x, y = on_grid(ref, q, grid), on_grid(ours, q, grid)
-            rel = (y - x) / np.maximum(np.abs(x), 1e-12)
             rms = float(np.sqrt(np.mean(rel ** 2)))
             print(f"{case:8s} {q}: {grid[0]:.3f}-{grid[-1]:.3f}: RMS {rms:.2%}, largest "
                   f"{np.max(np.abs(rel)):.2%}; at {grid[-1]:.3f}: dp3D {x[-1]:.1f} MPa, "
