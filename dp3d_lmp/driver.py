@@ -20,7 +20,7 @@ from dp3d_lmp.translators.coordfile import (
     Particle,
     format_coord,
 )
-from dp3d_lmp.translators.fortran import format_e
+from dp3d_lmp.translators.fortran import format_e, format_e_column
 from dp3d_lmp.translators.histc import (
     DISPLACEMENT_HISTORY,
     ContactHistory,
@@ -476,14 +476,18 @@ def _pair_z(lmp, tr: Translation, world) -> dict[str, float]:
     return pair_coordinations(materials, contacts, [r for rows in objects for r in rows])
 
 
-def gather_contacts(lmp, world):
-    """Every contact of every rank (compute dp3d/contacts), sorted, on rank 0; else None."""
+def gather_contacts(lmp, world, touching=None):
+    """Every contact of every rank (compute dp3d/contacts), sorted, on rank 0; else None.
+    With touching (particle ids), only the contacts of those particles."""
     import numpy as np
     from lammps import LMP_STYLE_LOCAL, LMP_TYPE_ARRAY
 
     rows = lmp.numpy.extract_compute("dp3d_contacts", LMP_STYLE_LOCAL, LMP_TYPE_ARRAY)
     n = CONTACT_COLUMNS
-    mine = np.zeros((0, n)) if rows is None else np.array(rows, dtype=float).reshape(-1, n)
+    mine = np.zeros((0, n)) if rows is None else np.asarray(rows, dtype=float).reshape(-1, n)
+    if touching is not None:
+        mine = mine[np.isin(mine[:, 0], touching) | np.isin(mine[:, 1], touching)]
+    mine = np.array(mine)       # a copy: LAMMPS's own array changes with the next step
     parts = world.gather(mine, root=0)
     if world.Get_rank() != 0:
         return None
@@ -505,7 +509,9 @@ def write_tags_and_spies(lmp, tr: Translation, out_dir: Path, world, rec: dict[s
 
     tagged = {k + 1 for k, p in enumerate(tr.coord.particles) if p.tagged}
     spied = [k + 1 for k, p in enumerate(tr.coord.particles) if p.spied]
-    contacts = gather_contacts(lmp, world)
+    # the contacts of the tagged and spied particles: all that their rows and their
+    # coordinations need
+    contacts = gather_contacts(lmp, world, np.array(sorted(tagged.union(spied)), dtype=float))
     # contacts of tagged particles with objects (all objects are tagged, guide 4.3)
     with_objects = [(o["number"], gather_rows(lmp, world, o["fix"], OBJECT_CONTACT_COLUMNS))
                     for o in tr.meta.get("objects", [])] if tagged else []
@@ -533,24 +539,23 @@ def write_tags_and_spies(lmp, tr: Translation, out_dir: Path, world, rec: dict[s
                            lambda r: dp3d_tables.tag_row(r, r["tagged"])))
         return files[name]
 
-    for c in contacts:
+    tagged_ids = np.array(sorted(tagged), dtype=float)
+    between_tagged = np.isin(contacts[:, 0], tagged_ids) & np.isin(contacts[:, 1], tagged_ids)
+    for c in contacts[between_tagged]:
         i, j = int(c[0]), int(c[1])
-        if i in tagged and j in tagged:
-            ri, rj = radius(i), radius(j)
-            contact = dp3d_tables.TaggedContact(
-                int(c[C["status"]]), c[C["delta"]], c[C["delta_max"]], c[C["a"]], c[C["n"]],
-                c[C["t"]],
-                float(np.linalg.norm(c[C["h_x"]:C["h_z"] + 1])) if displacement else 0.0,
-                ri * rj / (ri + rj), int(z[i]), int(z[j]))
-            tag_file(f"_tag{i:07d}_{j:07d}").row(
-                {**rec, "indentation": c[C["delta"]] / s, "contact_radius": c[C["a"]] / s,
-                 "force_n": c[C["n"]], "force_t": c[C["t"]], "status": c[C["status"]],
-                 "tagged": contact})
+        ri, rj = radius(i), radius(j)
+        contact = dp3d_tables.TaggedContact(
+            int(c[C["status"]]), c[C["delta"]], c[C["delta_max"]], c[C["a"]], c[C["n"]],
+            c[C["t"]],
+            float(np.linalg.norm(c[C["h_x"]:C["h_z"] + 1])) if displacement else 0.0,
+            ri * rj / (ri + rj), int(z[i]), int(z[j]))
+        tag_file(f"_tag{i:07d}_{j:07d}").row(
+            {**rec, "indentation": c[C["delta"]] / s, "contact_radius": c[C["a"]] / s,
+             "force_n": c[C["n"]], "force_t": c[C["t"]], "status": c[C["status"]],
+             "tagged": contact})
     for number, rows in with_objects:
-        for c in rows if rows is not None else ():
+        for c in rows[np.isin(rows[:, 0], tagged_ids)] if rows is not None else ():
             i = int(c[0])
-            if i not in tagged:
-                continue
             contact = dp3d_tables.TaggedContact(
                 int(c[O["status"]]), c[O["delta"]], c[O["delta_max"]], c[O["a"]], c[O["n"]],
                 c[O["t"]],
@@ -681,6 +686,8 @@ def _write_coord(lmp, tr: Translation, out_dir: Path, number: int, world,
                  rec: dict[str, float] | None = None) -> None:
     """Gather the particles (collective) and write _coordNNNN on rank 0: those in the run
     now, in id order, each with what the input file said of it (material, label, marks)."""
+    import numpy as np
+
     with_virial = bool(tr.meta.get("particle_stress"))
     # large_dens: each particle's local density of the last tessellation (dp3D's 'density')
     local = ("d_dp3d_rho",) if tr.meta.get("large_dens") else ()
@@ -690,35 +697,43 @@ def _write_coord(lmp, tr: Translation, out_dir: Path, number: int, world,
         return
     boxlo, boxhi, *_ = lmp.extract_box()
     s = tr.meta["length_scale_to_m"]
-    parts = []
     density = rec["density"] if rec and "density" in rec else None
-    temperature = _input_temperatures(tr.coord)
     layout_36 = tr.length_unit == "mm"   # dp3D 3.6's layout; a run in metres keeps the old one
-    zero = format_e(0.0, 4)
-    for k, pid in enumerate(now.ids.tolist()):
-        p = tr.coord.particles[pid - 1]       # the id is the particle's line in the input
-        x, v, rad = now["x"][k], now["v"][k], float(now["radius"][k])
+    ids = now.ids.tolist()
+    n = len(ids)
+    centres = now["x"].reshape(n, 3) / s
+    rad = now["radius"]
+    sig = np.zeros((n, 6))
+    if with_virial and density:
+        # the particle's stress, eq. (63) over its volume of eq. (61),
+        # V = (4/3) pi R^3 / rho (docs/outputs.md); dp3D's sign, tension positive (Pa)
+        volume = 4.0 / 3.0 * math.pi * rad ** 3 / density
+        sig = -now["c_dp3d_pvirial"].reshape(n, 6) / volume[:, None]
+    if layout_36:
         # dp3D 3.6's 25 columns (docs/outputs.md): Temp, velocity (mm/s), max_force_N and
-        # deltats (not filled: zeros), the nine stress components (MPa), the local density
-        # (large_dens; else a zero) and eps (zeros)
-        sig = [0.0] * 6
-        if with_virial and density:
-            # the particle's stress, eq. (63) over its volume of eq. (61),
-            # V = (4/3) pi R^3 / rho (docs/outputs.md); dp3D's sign, tension positive
-            volume = 4.0 / 3.0 * math.pi * rad ** 3 / density
-            sig = [-float(now["c_dp3d_pvirial"][k][c]) / volume for c in range(6)]    # Pa
-        xx, yy, zz, xy, xz, yz = sig
-        vel = [float(v[c]) / s for c in range(3)]           # mm/s
-        if layout_36:
-            extra = (temperature[pid - 1], *(format_e(u, 4) for u in vel), zero, zero,
-                     *(format_e(t * 1e-6 + 0.0, 4)                            # MPa
-                       for t in (xx, yy, zz, xy, xz, xy, yz, xz, yz)),
-                     format_e(float(now["d_dp3d_rho"][k]), 4) if local else zero,
-                     zero, zero, zero)
-        else:      # the older layout: six stress columns in Pa after R (docs/outputs.md)
-            extra = tuple(f"{t:.12e}" for t in sig) if with_virial and density else ()
-        parts.append(Particle(p.material, p.label, float(x[0]) / s, float(x[1]) / s,
-                              float(x[2]) / s, rad / s, p.tagged, p.spied, p.marked, extra))
+        # deltats (not filled: zeros), the nine stress components (MPa: xx yy zz xy xz xy yz
+        # xz yz), the local density (large_dens; else a zero) and eps (zeros)
+        temperature = _input_temperatures(tr.coord)
+        zero = [format_e(0.0, 4)] * n
+
+        def column(values: np.ndarray) -> list[str]:
+            return [c.lstrip() for c in format_e_column(values, 4, 11)]
+        velocities = now["v"].reshape(n, 3) / s
+        stresses = [column(sig[:, c] * 1e-6 + 0.0) for c in (0, 1, 2, 3, 4, 3, 5, 4, 5)]
+        extras = list(zip([temperature[pid - 1] for pid in ids],
+                          *(column(velocities[:, c]) for c in range(3)), zero, zero,
+                          *stresses, column(now["d_dp3d_rho"]) if local else zero,
+                          zero, zero, zero, strict=True))
+    elif with_virial and density:    # the older layout: six stress columns in Pa after R
+        extras = [tuple(f"{t:.12e}" for t in row) for row in sig.tolist()]
+    else:
+        extras = [()] * n
+    parts = []
+    for pid, place, r, extra in zip(ids, centres.tolist(), (rad / s).tolist(), extras,
+                                    strict=True):
+        p = tr.coord.particles[pid - 1]       # the id is the particle's line in the input
+        parts.append(Particle(p.material, p.label, *place, r, p.tagged, p.spied, p.marked,
+                              extra))
     lo = [boxlo[k] / s for k in range(3)]
     hi = [boxhi[k] / s for k in range(3)]
     objects = []

@@ -32,7 +32,7 @@ from enum import StrEnum
 from pathlib import Path
 
 from .errors import Dp3dInputError
-from .fortran import format_e, parse_int, parse_real, read_dp3d_text
+from .fortran import format_e, format_e_column, parse_int, parse_real, read_dp3d_text
 
 PARTICLE_LABELS = (
     "ac", "al", "ag", "am", "ar", "at", "au", "ba", "be", "bi", "bk", "br", "cd", "cu", "fe",
@@ -442,6 +442,12 @@ def _objects(r: _Reader, n_part: int) -> list[CoordObject]:
     return objects
 
 
+def _centres_and_radii(c: CoordFile) -> list[list[str]]:
+    """The particles' x, y, z and R columns, format_e right-justified in 19."""
+    return [format_e_column([getattr(p, a) for p in c.particles], 12, 19)
+            for a in ("x", "y", "z", "radius")]
+
+
 def format_coord(c: CoordFile) -> str:
     """The coordinate file text; write(read(write(c))) gives the same bytes."""
     if c.column_header is not None:
@@ -452,11 +458,8 @@ def format_coord(c: CoordFile) -> str:
         f"{len(c.bonds):6d} mean radius:  {format_e(mean)}",
         " ".join(format_e(v) for v in c.box),
     ]
-    for p in c.particles:
-        cols = [f"{p.material}", f"{p.label + p.flags:<6s}"]
-        cols += [f"{format_e(v):>19s}" for v in (p.x, p.y, p.z, p.radius)]
-        cols += list(p.extra)
-        out.append(" ".join(cols))
+    for p, *place in zip(c.particles, *_centres_and_radii(c), strict=True):
+        out.append(" ".join([f"{p.material}", f"{p.label + p.flags:<6s}", *place, *p.extra]))
     if c.objects:
         out.append("list of objects:")
         out.append("** *****")
@@ -496,10 +499,9 @@ def _format_coord_36(c: CoordFile) -> str:
         "".join(f"{format_e(v):>20s}" for v in c.box),
         c.column_header,
     ]
-    for p in c.particles:
-        line = f"{p.material}  {p.label + p.flags:<5s} " + " ".join(
-            f"{format_e(v):>19s}" for v in (p.x, p.y, p.z, p.radius))
-        out.append(line + "".join(f"{x:>12s}" for x in p.extra))
+    for p, *place in zip(c.particles, *_centres_and_radii(c), strict=True):
+        out.append(f"{p.material}  {p.label + p.flags:<5s} " + " ".join(place)
+                   + "".join(f"{x:>12s}" for x in p.extra))
     out.append("  list of objects:")
     for k, o in enumerate(c.objects):
         if k == 0:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 import re
+from collections.abc import Sequence
 from pathlib import Path
 
 # 0.1000E+12, 1.E-07, .3, 20.5E+33, 1810.E+09, -0., 7.89D-03, 10
@@ -48,6 +49,44 @@ def format_e(value: float, digits: int = 12) -> str:
     digits_str = mant.replace(".", "")
     sign = "-" if value < 0 else ""
     return f"{sign}0.{digits_str}E{exp10:+03d}"
+
+
+def format_e_column(values: Sequence[float], digits: int, width: int) -> list[str]:
+    """format_e of each value, right-justified in WIDTH: the same strings, made by one
+    C-level printf of the whole column and a rearrangement of its bytes (the outputs'
+    columns of thousands of rows). A WIDTH with no room for a sign, values whose exponent
+    needs three digits, and values that are not finite take format_e itself."""
+    import numpy as np
+
+    v = np.asarray(values, dtype=float).ravel()
+    n = v.size
+    cell = digits + 7                              # -0.DDDDE+XX, a space for the sign
+    if n == 0:
+        return []
+    printed = (f"%+.{digits - 1}e" * n) % tuple(v.tolist())   # +D.DDDe+XX, correctly rounded
+    if (digits < 2 or width < cell or not np.isfinite(v).all()
+            or len(printed) != n * (digits + 6)):
+        return [f"{format_e(x, digits):>{width}s}" for x in v.tolist()]
+    b = np.frombuffer(printed.encode("ascii"), np.uint8).reshape(n, digits + 6)
+    exp10 = (b[:, -2].astype(int) - 48) * 10 + (b[:, -1] - 48)
+    exp10 = np.where(b[:, -3] == ord("-"), -exp10, exp10) + 1
+    exp10[v == 0.0] = 0                            # 0.000E+00, either sign
+    out = np.full((n, width), ord(" "), np.uint8)
+    c = width - cell                               # where the sign goes
+    out[:, c] = np.where((b[:, 0] == ord("-")) & (v != 0.0), ord("-"), ord(" "))
+    out[:, c + 1] = ord("0")
+    out[:, c + 2] = ord(".")
+    out[:, c + 3] = b[:, 1]                        # the first digit, then the others
+    out[:, c + 4:c + 3 + digits] = b[:, 3:2 + digits]
+    out[:, c + 3 + digits] = ord("E")
+    out[:, c + 4 + digits] = np.where(exp10 < 0, ord("-"), ord("+"))
+    out[:, c + 5 + digits] = 48 + np.abs(exp10) // 10
+    out[:, c + 6 + digits] = 48 + np.abs(exp10) % 10
+    text = out.tobytes().decode("ascii")
+    cells = [text[k:k + width] for k in range(0, n * width, width)]
+    for k in np.flatnonzero(np.abs(exp10) > 99).tolist():    # E+100: three digits
+        cells[k] = f"{format_e(v[k], digits):>{width}s}"
+    return cells
 
 
 def read_dp3d_text(path: str | Path) -> str:

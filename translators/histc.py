@@ -8,7 +8,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from .errors import Dp3dInputError
-from .fortran import format_e, parse_int, parse_real, read_dp3d_text
+from .fortran import format_e_column, parse_int, parse_real, read_dp3d_text
 from .scene import Material
 
 COLUMNS = ("i", "j", "delta", "a", "N", "h_x", "h_y", "h_z", "delta_max", "plastic")
@@ -263,12 +263,15 @@ class WrittenContact:
     status: str                                  # dp3D's word: hertzian, plastic, ...
 
 
-def _dp3d_cell(kind: str, width: int, value: float | int | str) -> str:
+def _dp3d_column(kind: str, width: int, values: list[float | int | str]) -> list[str]:
+    """The cells of one of dp3D's fields, for every row (numbers: a column at a time)."""
     if kind == "I":
-        return f"{int(value):{width}d}"
-    if kind in "LA":
-        return f"{value:>{width}s}" if kind == "L" else f"{'':7s}{value:<12s}"
-    return f"{format_e(float(value) + 0.0, 12 if kind == 'G' else 7):>{width}s}"
+        return [f"{int(v):{width}d}" for v in values]
+    if kind == "L":
+        return [f"{v:>{width}s}" for v in values]
+    if kind == "A":
+        return [f"{'':7s}{v:<12s}" for v in values]
+    return format_e_column([float(v) for v in values], 12 if kind == "G" else 7, width)
 
 
 def dp3d_histc_text(rows: list[WrittenContact], length_unit: str, large_dens: bool) -> str:
@@ -279,22 +282,28 @@ def dp3d_histc_text(rows: list[WrittenContact], length_unit: str, large_dens: bo
     ours = header(length_unit, length_unit, large_dens).split()[2:]
     head = "".join(f"{n:>{w}s}" if len(n) < w else f" {n}" for n, _, w in DP3D_HISTC_FIELDS)
     out = [f"{len(rows):12d}{0:12d}{0:12d} 3.2 ", head + "".join(f" {n:>20s}" for n in ours)]
-    for c in rows:
-        r = c.history
-        yielded = r.plastic > 0 or large_dens
-        tx, ty, tz = (1e6 * t for t in c.tangential_force)   # = -8G*a deltax (eq. 4)
-        v: dict[str, float | int | str] = {
-            "C1_idpt": r.i, "C2_jdpt": r.j, "C3_snap": 2 if r.plastic == 2 else 0,
-            "C4_indent": r.delta, "C5_h1": r.delta_max if yielded else 0.0,
-            "C7_deltax_x": r.h[0], "C8_deltax_y": r.h[1], "C9_deltax_z": r.h[2],
-            "C10_cxold_x": c.normal[0], "C11_cxold_y": c.normal[1], "C12_cxold_z": c.normal[2],
-            "C21_Ncon": -1e6 * c.normal_force, "C22_Tconx": tx, "C23_Tcony": ty,
-            "C24_Tconz": tz, "C31_N1": -1e6 * (r.n1 or 0.0), "C32mati": c.materials[0],
-            "C33matj": c.materials[1], "C40rpeq": c.rstar, "C41cstatus": c.status,
-            **DP3D_HISTC_UNUSED}
-        mine = [r.delta, r.a, c.normal_force, *r.h, r.delta_max, r.plastic] + (
-            [r.n1 or 0.0] if large_dens else [])
-        out.append("".join(_dp3d_cell(k, w, v.get(n, 0)) for n, k, w in DP3D_HISTC_FIELDS)
-                   + "".join(f" {x:20.12e}" if not isinstance(x, int) else f" {x:20d}"
-                             for x in mine))
+    hist = [c.history for c in rows]
+    # each of dp3D's columns over the rows (forces: tangential T = -8G*a deltax, eq. 4)
+    columns: dict[str, list[float | int | str]] = {
+        "C1_idpt": [r.i for r in hist], "C2_jdpt": [r.j for r in hist],
+        "C3_snap": [2 if r.plastic == 2 else 0 for r in hist],
+        "C4_indent": [r.delta for r in hist],
+        "C5_h1": [r.delta_max if r.plastic > 0 or large_dens else 0.0 for r in hist],
+        **{f"C{7 + k}_deltax_{x}": [r.h[k] for r in hist] for k, x in enumerate("xyz")},
+        **{f"C{10 + k}_cxold_{x}": [c.normal[k] for c in rows] for k, x in enumerate("xyz")},
+        "C21_Ncon": [-1e6 * c.normal_force for c in rows],
+        **{f"C{22 + k}_Tcon{x}": [1e6 * c.tangential_force[k] for c in rows]
+           for k, x in enumerate("xyz")},
+        "C31_N1": [-1e6 * (r.n1 or 0.0) for r in hist],
+        "C32mati": [c.materials[0] for c in rows], "C33matj": [c.materials[1] for c in rows],
+        "C40rpeq": [c.rstar for c in rows], "C41cstatus": [c.status for c in rows]}
+    # a column of one value (unused by us, or 0) is formatted once
+    cells = [_dp3d_column(k, w, columns[n]) if n in columns
+             else _dp3d_column(k, w, [DP3D_HISTC_UNUSED.get(n, 0)]) * len(rows)
+             for n, k, w in DP3D_HISTC_FIELDS]
+    ours_text = ["".join(f" {x:20.12e}" if not isinstance(x, int) else f" {x:20d}"
+                         for x in [r.delta, r.a, c.normal_force, *r.h, r.delta_max, r.plastic]
+                         + ([r.n1 or 0.0] if large_dens else []))
+                 for c, r in zip(rows, hist, strict=True)]
+    out += ["".join(row) + tail for *row, tail in zip(*cells, ours_text, strict=True)]
     return "\n".join(out) + "\n"
