@@ -126,12 +126,14 @@ void ComputeDp3dRadicalCell::init()
   }
 }
 
-// Owned and ghost particles in cubic bins of side 'cutoff' (the shipped headers give no
-// neighbour list with a cutoff of our own): the candidates of a cell are in its 27 bins.
+// Owned and ghost particles in cubic bins (the shipped headers give no neighbour list with
+// a cutoff of our own): a third of the cutoff on a side, so that the bins a cell scans hug
+// the sphere of the cutoff; coarser where so many bins would outnumber the particles.
 void ComputeDp3dRadicalCell::bin_particles()
 {
   double **x = atom->x;
   const int nall = atom->nlocal + atom->nghost;
+  double span[3];
   for (int k = 0; k < 3; k++) {
     origin[k] = HUGE_VAL;
     double top = -HUGE_VAL;
@@ -139,23 +141,29 @@ void ComputeDp3dRadicalCell::bin_particles()
       origin[k] = std::min(origin[k], x[i][k]);
       top = std::max(top, x[i][k]);
     }
-    nbins[k] = nall ? std::max(1, (int) std::floor((top - origin[k]) / cutoff) + 1) : 1;
+    span[k] = nall ? top - origin[k] : 0.0;
   }
+  for (reach = 3; reach >= 1; reach--) {
+    bin_side = cutoff / reach;
+    double total = 1.0;
+    for (int k = 0; k < 3; k++) total *= std::floor(span[k] / bin_side) + 1.0;
+    if (reach == 1 || total <= 8.0 * nall + 1000.0) break;
+  }
+  for (int k = 0; k < 3; k++)
+    nbins[k] = std::max(1, (int) std::floor(span[k] / bin_side) + 1);
   bin_head.assign((std::size_t) nbins[0] * nbins[1] * nbins[2], -1);
   bin_next.assign(nall, -1);
   for (int i = 0; i < nall; i++) {
-    const long b = bin_of(x[i]);
+    const long b = ((long) bin_coord(x[i], 2) * nbins[1] + bin_coord(x[i], 1)) * nbins[0] +
+        bin_coord(x[i], 0);
     bin_next[i] = bin_head[b];
     bin_head[b] = i;
   }
 }
 
-long ComputeDp3dRadicalCell::bin_of(const double *xi) const
+int ComputeDp3dRadicalCell::bin_coord(const double *xi, int k) const
 {
-  int c[3];
-  for (int k = 0; k < 3; k++)
-    c[k] = std::min(nbins[k] - 1, std::max(0, (int) std::floor((xi[k] - origin[k]) / cutoff)));
-  return ((long) c[2] * nbins[1] + c[1]) * nbins[0] + c[0];
+  return std::min(nbins[k] - 1, std::max(0, (int) std::floor((xi[k] - origin[k]) / bin_side)));
 }
 
 void ComputeDp3dRadicalCell::compute_peratom()
@@ -212,32 +220,71 @@ void ComputeDp3dRadicalCell::compute_peratom()
     double n[3], c;
     for (const auto &w : walls)
       if (w.halfspace(x[i], n, c)) cell.cut(n, c);
-    near.clear();
     int home[3];
-    for (int k = 0; k < 3; k++)
-      home[k] = std::min(nbins[k] - 1, std::max(0, (int) std::floor((x[i][k] - origin[k]) / cutoff)));
-    for (int bz = std::max(0, home[2] - 1); bz <= std::min(nbins[2] - 1, home[2] + 1); bz++)
-      for (int by = std::max(0, home[1] - 1); by <= std::min(nbins[1] - 1, home[1] + 1); by++)
-        for (int bx = std::max(0, home[0] - 1); bx <= std::min(nbins[0] - 1, home[0] + 1); bx++)
-          for (int j = bin_head[((long) bz * nbins[1] + by) * nbins[0] + bx]; j >= 0;
-               j = bin_next[j]) {
-            const double d2 = (x[j][0] - x[i][0]) * (x[j][0] - x[i][0]) +
-                (x[j][1] - x[i][1]) * (x[j][1] - x[i][1]) +
-                (x[j][2] - x[i][2]) * (x[j][2] - x[i][2]);
-            if (d2 < cutoff * cutoff && d2 > 0.0) near.emplace_back(d2, j);
+    for (int k = 0; k < 3; k++) home[k] = bin_coord(x[i], k);
+    // the squared distance from x_i to the nearest point of bin b's slab on axis k
+    auto gap2 = [&](int k, int b) {
+      const double lo = origin[k] + b * bin_side, hi = lo + bin_side;
+      const double g = x[i][k] < lo ? lo - x[i][k] : (x[i][k] > hi ? x[i][k] - hi : 0.0);
+      return g * g;
+    };
+    // the neighbours at lo2 <= d^2 < hi2 (hi2 at most the cutoff's), sorted by distance
+    auto gather = [&](double lo2, double hi2) {
+      near.clear();
+      for (int bz = std::max(0, home[2] - reach); bz <= std::min(nbins[2] - 1, home[2] + reach);
+           bz++) {
+        const double gz = gap2(2, bz);
+        for (int by = std::max(0, home[1] - reach);
+             by <= std::min(nbins[1] - 1, home[1] + reach); by++) {
+          const double gyz = gz + gap2(1, by);
+          if (gyz >= hi2) continue;
+          for (int bx = std::max(0, home[0] - reach);
+               bx <= std::min(nbins[0] - 1, home[0] + reach); bx++) {
+            if (gyz + gap2(0, bx) >= hi2) continue;    // the bin lies beyond hi
+            for (int j = bin_head[((long) bz * nbins[1] + by) * nbins[0] + bx]; j >= 0;
+                 j = bin_next[j]) {
+              const double d2 = (x[j][0] - x[i][0]) * (x[j][0] - x[i][0]) +
+                  (x[j][1] - x[i][1]) * (x[j][1] - x[i][1]) +
+                  (x[j][2] - x[i][2]) * (x[j][2] - x[i][2]);
+              if (d2 < hi2 && d2 >= lo2 && d2 > 0.0) near.emplace_back(d2, j);
+            }
           }
-    std::sort(near.begin(), near.end());
+        }
+      }
+      std::sort(near.begin(), near.end());
+    };
     const double ri2 = radius[i] * radius[i];
     double reach2 = cell.max_vertex_sq();
-    for (const auto &e : near) {
-      const double d = std::sqrt(e.first);
-      // no farther neighbour's radical plane comes closer than this
-      if ((e.first + ri2 - rmax_all * rmax_all) / (2.0 * d) > std::sqrt(reach2)) break;
-      const int j = e.second;
-      const double dj[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
-      cell.cut(dj, 0.5 * (e.first + ri2 - radius[j] * radius[j]));
-      reach2 = cell.max_vertex_sq();
-      if (cell.empty()) break;
+    // the neighbours cut nearest first, until one whose radical plane cannot reach the
+    // cell: no farther neighbour's comes closer than (d^2 + ri^2 - rmax^2) / 2d, which
+    // grows with d. Returns whether they all could.
+    auto cut_in_order = [&]() {
+      for (const auto &e : near) {
+        if ((e.first + ri2 - rmax_all * rmax_all) / (2.0 * std::sqrt(e.first)) >
+            std::sqrt(reach2))
+          return false;
+        const int j = e.second;
+        const double dj[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
+        cell.cut(dj, 0.5 * (e.first + ri2 - radius[j] * radius[j]));
+        reach2 = cell.max_vertex_sq();
+        if (cell.empty()) return false;
+      }
+      return true;
+    };
+    // first the neighbours within half the cutoff; then, if the cell may still reach
+    // farther, those out to where a plane can still cut it, d <= reach + sqrt(reach^2 +
+    // rmax^2 - ri^2) (within the cutoff): the same cuts in the same order as all the
+    // neighbours within the cutoff sorted, for a tenth of them in a dense packing
+    const double inner2 = 0.25 * cutoff * cutoff;
+    gather(0.0, inner2);
+    if (cut_in_order()) {
+      const double r = std::sqrt(reach2);
+      const double last = r + std::sqrt(std::max(0.0, reach2 + rmax_all * rmax_all - ri2));
+      const double outer2 = std::min(cutoff * cutoff, last * last * (1.0 + 1e-9));
+      if (outer2 > inner2) {
+        gather(inner2, outer2);
+        cut_in_order();
+      }
     }
     // a particle beyond the cutoff might still cut the cell
     if ((cutoff * cutoff + ri2 - rmax_all * rmax_all) / (2.0 * cutoff) < std::sqrt(reach2))

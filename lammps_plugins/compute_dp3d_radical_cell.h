@@ -26,11 +26,13 @@ class ComputeDp3dRadicalCell : public Compute {
   std::vector<std::string> object_ids;     // fix dp3d/object walls, where they are now
   std::vector<class FixDp3dObject *> objects;
   std::vector<dp3d::CellWall> fixed_walls; // walls given in the command
-  double origin[3];    // the bins of bin_particles()
-  int nbins[3];
+  double origin[3];    // the bins of bin_particles(): side bin_side, 'reach' bins of them
+  int nbins[3];        // span the cutoff
+  double bin_side;
+  int reach;
   std::vector<int> bin_head, bin_next;
   void bin_particles();
-  long bin_of(const double *xi) const;
+  int bin_coord(const double *xi, int k) const;
   int nmax;
   double *volume;
   int warned;       // cells reaching the cutoff were reported

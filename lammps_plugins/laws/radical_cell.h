@@ -153,6 +153,16 @@ class RadicalCell {
     return r2;
   }
 
+  // a monotonic stand-in for atan2(y, x), in (-2, 2] as atan2 is in (-pi, pi]: the same
+  // order about the centre, from the same start (the diamond angle, no trigonometry)
+  static double pseudo_angle(double y, double x)
+  {
+    const double l1 = std::fabs(x) + std::fabs(y);
+    if (l1 == 0.0) return 0.0;
+    const double t = 1.0 - x / l1;    // 0 on +x, 1 on +-y, 2 on -x
+    return std::signbit(y) ? -t : t;    // y = -0 and x < 0: -2, as atan2 gives -pi
+  }
+
   // the new face on the cutting plane, appended to the kept faces: the points of 'cap'
   // ordered counter-clockwise about the outward normal n, each once
   void ordered_cap(const double *n, double merge)
@@ -175,12 +185,17 @@ class RadicalCell {
     for (std::size_t k = 0; k < cap.size(); k++) {
       const Point3 &p = cap[k];
       const double d[3] = {p[0] - centre[0], p[1] - centre[1], p[2] - centre[2]};
-      by_angle.emplace_back(std::atan2(d[0] * w[0] + d[1] * w[1] + d[2] * w[2],
-                                       d[0] * u[0] + d[1] * u[1] + d[2] * u[2]), (int) k);
+      by_angle.emplace_back(pseudo_angle(d[0] * w[0] + d[1] * w[1] + d[2] * w[2],
+                                         d[0] * u[0] + d[1] * u[1] + d[2] * u[2]), (int) k);
     }
-    // by angle; equal angles in the order the points were found
-    std::stable_sort(by_angle.begin(), by_angle.end(),
-                     [](const auto &l, const auto &r) { return l.first < r.first; });
+    // by angle; equal angles in the order the points were found (an insertion sort: a
+    // face has a few points, and it allocates nothing)
+    for (std::size_t k = 1; k < by_angle.size(); k++) {
+      const auto e = by_angle[k];
+      std::size_t b = k;
+      for (; b > 0 && e.first < by_angle[b - 1].first; b--) by_angle[b] = by_angle[b - 1];
+      by_angle[b] = e;
+    }
     const std::size_t f0 = kept_verts.size();
     for (const auto &e : by_angle) {    // a cut edge gives its point from both its faces
       const Point3 &p = cap[e.second];
