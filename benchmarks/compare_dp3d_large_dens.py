@@ -3,7 +3,7 @@
     python benchmarks/compare_dp3d_large_dens.py RELEASE [--particles 300 | --release-packing]
         [--end-density 0.90] [--work DIR] [--png FILE] [--object-slip particle]
         [--wall-affine no] [--tangential-slip whole] [--damping dp3d] [--mass-scaling dp3d]
-        [--reuse-dp3d] [--noise] [--rate-noise]
+        [--reuse-dp3d] [--noise] [--quarter-step] [--rate-noise]
 
 RELEASE is a checkout of dp3D's public release (its dp3D/ and dp3D_examples/ folders). The
 release's large_dens input_dp3D is copied (never written to) and edited in the copy: our
@@ -18,6 +18,10 @@ and in dp3d-lmp (its defaults); prints the RMS and largest relative differences 
 writes a PNG of the four curves. --noise also runs dp3D at half its safe_dt, --rate-noise at
 a tenth of its strain rates (ten times its steps), and prints their differences to dp3D's
 run on the same grid: dp3D's own noise floor, and how far its run is from quasi-static.
+--quarter-step runs dp3D at a quarter of its safe_dt too. dp3D's error in its step is of
+the first order (benchmarks/large_dens_slopes.py), so with the half step it also prints
+Richardson's extrapolation to a zero step, 2 D(dt/2) - D(dt); dp3d-lmp is compared with
+each of these dp3D runs.
 
 dp3D 3.6's tstress holds Love's stress of the particles (its log: "stress calculated from
 BC as x: particle y: particle z: plane"), not the stress_ref objects' stresses, which it
@@ -144,6 +148,8 @@ def main() -> int:
     ap.add_argument("--mass-scaling", default="pressure", help="dp3d-lmp's --mass-scaling")
     ap.add_argument("--noise", action="store_true",
                     help="also run dp3D at half its safe_dt: its own noise floor")
+    ap.add_argument("--quarter-step", action="store_true",
+                    help="also run dp3D at a quarter of its safe_dt")
     ap.add_argument("--rate-noise", action="store_true",
                     help="also run dp3D at a tenth of its strain rates (ten times its steps)")
     ap.add_argument("--reuse-dp3d", action="store_true",
@@ -182,6 +188,7 @@ def main() -> int:
                         wall_affine=a.wall_affine, tangential_slip=a.tangential_slip,
                         damping=a.damping, mass_scaling=a.mass_scaling)
         variants = [("half_safe_dt", 0.5, 1.0)] if a.noise else []
+        variants += [("quarter_safe_dt", 0.25, 1.0)] if a.quarter_step else []
         variants += [("tenth_rate", 1.0, 0.1)] if a.rate_noise else []
         for name, dt_factor, rate_factor in variants:
             folder = a.work / case / f"dp3d_{name}"
@@ -195,6 +202,19 @@ def main() -> int:
                                      noise[(case, name)]))
         love = dp3d_curves(a.work / case / "dp3d")
         ref, ours = dp3d_wall_curves(a.work / case / "dp3d"), lmp_curves(a.work / case / "lmp")
+        if (case, "half_safe_dt") in noise:      # a first-order error: 2 D(dt/2) - D(dt)
+            half = noise[(case, "half_safe_dt")]
+            noise[(case, "zero_step")] = {"density": ref["density"], **{
+                q: 2.0 * np.interp(ref["density"], half["density"], half[q]) - ref[q]
+                for q in ("sig_zz", "sig_xx")}}
+        for (c, name), other in noise.items():
+            if c == case:
+                print(f"{case:8s} dp3d-lmp against dp3D {name}, "
+                      + wall_differences(other, ours))
+        if (case, "quarter_safe_dt") in noise and (case, "zero_step") in noise:
+            print(f"{case:8s} dp3D zero_step against dp3D quarter_safe_dt, "
+                  + wall_differences(noise[(case, "quarter_safe_dt")],
+                                     noise[(case, "zero_step")]))
         curves[case] = (ref, ours)
         grid, rels = relative_differences(ref, ours)
         for q, rel in rels.items():
@@ -223,7 +243,8 @@ def main() -> int:
                 for (c, name), other in noise.items():
                     if c == case:
                         ax.plot(other["density"], -other[q], style, lw=0.9,
-                                color="tab:green" if name == "tenth_rate" else "tab:gray",
+                                color={"tenth_rate": "tab:green", "quarter_safe_dt": "tab:purple",
+                                       "zero_step": "black"}.get(name, "tab:gray"),
                                 label=f"-{q} {case} large_dens, dp3D at {name}")
         ax.set_xlabel("relative density")
         ax.set_ylabel("stress (MPa, compression positive)")
