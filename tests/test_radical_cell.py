@@ -81,6 +81,25 @@ def test_two_unequal_spheres_between_six_planes_meet_at_their_radical_plane():
     assert ours == pytest.approx([area * (x_r + side), area * (side - x_r)], rel=1e-12)
 
 
+@pytest.mark.parametrize("apart", [0, 400, 600])
+def test_cells_bounded_by_the_cutoff_meet_at_the_radical_plane_however_the_bins(apart):
+    """Two pairs of spheres, APART cutoffs from each other along x, no walls: each cell is
+    the cube of half-side the cutoff c about its centre cut by the pair's radical plane,
+    (2c)^2 (c + x_r) and (2c)^2 (c + d - x_r). The far pair spreads the particles over so many
+    bins of a third of the cutoff that the compute takes half (400) or whole (600) cutoffs
+    for bins: the cells are the same."""
+    c, d, r1, r2 = 2e-3, 1.5e-3, 0.6e-3, 0.4e-3
+    x0 = apart * c
+    pairs = [(0.0, 0.0, 0.0), (d, 0.0, 0.0)] + ([(x0, 0.0, 0.0), (x0 + d, 0.0, 0.0)]
+                                               if apart else [])
+    radii = [r1, r2] * (2 if apart else 1)
+    ours, _ = cells(pairs, radii, [-0.01, -0.01, -0.01, x0 + 0.01, 0.01, 0.01], "f f f",
+                    "extent none", c)
+    x_r = (d * d + r1 * r1 - r2 * r2) / (2 * d)
+    expected = [4 * c * c * (c + x_r), 4 * c * c * (c + d - x_r)] * (2 if apart else 1)
+    assert ours == pytest.approx(expected, rel=1e-12)
+
+
 def test_a_ring_in_a_cylinder_has_the_cells_of_its_tangent_planes():
     """Six equal spheres at radius rho < Rc, 60 degrees apart, in a cylinder of radius Rc
     along z between planes at z = -h, +h (boundary f, extent none): each cell is the wedge of
