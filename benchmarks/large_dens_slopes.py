@@ -11,14 +11,14 @@ whose h1 grew by 5 % or more gives dp3D's slope dN1/d(h1) (C31 N1, compression n
 in uN; lengths in mm). The law's slope over the same h1 (the mean over the interval) is
 that of guide eq. (14), k S with S = 2 sigma* R* (S1 + S2) of eqs. (15)-(18), as dp3d-lmp
 computes it (lammps_plugins/laws/large_dens.h): R* the file's C40 rpeq, rho the mean local
-density of the two particles in the _coord at the interval's end (its 'density'
-column) and rho0 theirs in the packing's _voronoi_dens; against an object the particle
-meets its mirror image (R*/2 and 2 delta), with its own densities. The parameters are
-those of dp3d-lmp's translation of the same case (its pair_coeff lines). Only contacts
-that the bond stiffness K = 2 E* f a (f >= 1, eq. 20) cannot cap are kept (k S < 2 E* a),
-so that the law's slope is k S itself. Prints, per interval, dp3D's time step and the
-median (and quartiles) of dp3D's slope over the law's, for the cylinder, the two
-pistons and the particle pairs.
+density of the two particles over the interval (the mean of the `density` column of the
+_coord files at its two ends) and rho0 theirs in the packing's _voronoi_dens; against an
+object the particle meets its mirror image (R*/2 and 2 delta), with its own densities.
+The parameters are those of dp3d-lmp's translation of the same case (its pair_coeff
+lines). Only contacts that the bond stiffness K = 2 E* f a (f >= 1, eq. 20) cannot cap are
+kept (k S < 2 E* a), so that the law's slope is k S itself. Prints, per interval, dp3D's
+time step and the median (and quartiles) of dp3D's slope over the law's, for the
+cylinder, the two pistons and the particle pairs.
 """
 
 from __future__ import annotations
@@ -105,7 +105,10 @@ def slopes(folder: Path, params: dict, n_particles: int) -> list[tuple]:
     out = []
     for a, b in zip(files, files[1:], strict=False):
         before, after = read_histc(a), read_histc(b)
-        rho = local_densities(folder / f"_coord{b.name[1:5]}")
+        # the local densities over the interval: the mean of its two ends' (they change
+        # between two _histc files, most near the pistons)
+        rho = 0.5 * (local_densities(folder / f"_coord{a.name[1:5]}")
+                     + local_densities(folder / f"_coord{b.name[1:5]}"))
         ratios: dict[str, list[float]] = {"cylinder": [], "pistons": [], "pairs": []}
         capped = 0
         for key, (d_a, h_a, n1_a, _) in before.items():
