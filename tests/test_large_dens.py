@@ -359,6 +359,24 @@ def test_large_dens_translates_to_the_law_and_the_local_densities(tmp_path):
     assert len([r for r in rows if r]) == 200
 
 
+@pytest.mark.scene
+def test_the_log_points_a_large_dens_case_to_dp3ds_dynamics(tmp_path):
+    """Under large_dens with dp3d-lmp's own dynamics the log says what dp3D's cost and give
+    on the release's case; with --dp3d-dynamics it does not."""
+    import subprocess
+
+    from conftest import BIN
+
+    out = _large_dens_case(tmp_path, TEST_COEFFICIENTS)
+    assert out.returncode == 0, out.stdout + out.stderr
+    assert "--dp3d-dynamics --wall-affine yes --object-slip affine" in out.stdout
+    again = subprocess.run([str(BIN / "dp3d-lmp"), "translate", str(tmp_path / "ld"), "-o",
+                            str(tmp_path / "dyn"), "--dp3d-dynamics"], capture_output=True,
+                           text=True)
+    assert again.returncode == 0, again.stdout + again.stderr
+    assert "large_dens: dp3d-lmp's own dynamics" not in again.stdout
+
+
 def test_harthong_sigma_star_is_eq_16():
     from dp3d_lmp.translators.strength import harthong_sigma_star
 

@@ -389,6 +389,14 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
     if large_dens is not None:
         notes.append("large_dens: the local densities are redone each time the volume has "
                      f"changed by {REFRESH_STRAIN:g} (dp3D 3.6's rule)")
+        if plastic_options.get("damping", "cundall") != "dp3d":
+            # measured on the release's large_dens case (docs/dp3d_comparison.md)
+            notes.append("large_dens: dp3d-lmp's own dynamics keep the packing nearer "
+                         "quasi-static than dp3D's; on the release's large_dens case they "
+                         "took 76 times dp3D's steps, where --dp3d-dynamics --wall-affine "
+                         "yes --object-slip affine ran dp3D's dynamics at 2-3 times its "
+                         "speed, as close to dp3D at a quarter of its step "
+                         "(docs/dp3d_comparison.md)")
     ref_path = reference_path(coord)
     reference = read_reference(ref_path) if ref_path is not None and ref_path.exists() else None
     if reference is not None:
