@@ -9,8 +9,9 @@ of density, once for each factor of its safe_dt. Between two consecutive _histc 
 contact that was loading plastically in both (its overlap C4 at its largest, C5 h1) and
 whose h1 grew by 5 % or more gives dp3D's slope dN1/d(h1) (C31 N1, compression negative,
 in uN; lengths in mm). The law's slope over the same h1 (the mean over the interval) is
-that of guide eq. (14), k S with S = 2 sigma* R* (S1 + S2) of eqs. (15)-(18), as dp3d-lmp
-computes it (lammps_plugins/laws/large_dens.h): R* the file's C40 rpeq, rho the mean local
+that of guide eq. (14), k S with S = 2 sigma* R* (S1 + S2) of eqs. (15)-(18), written here
+from the guide's equations as dp3d-lmp reads them (an independent reading, as the tests'
+is: the plugin's is lammps_plugins/laws/large_dens.h): R* the file's C40 rpeq, rho the mean local
 density of the two particles over the interval (the mean of the `density` column of the
 _coord files at its two ends) and rho0 theirs in the packing's _voronoi_dens; against an
 object the particle meets its mirror image (R*/2 and 2 delta), with its own densities.
@@ -31,9 +32,12 @@ from pathlib import Path
 
 import numpy as np
 
+from dp3d_lmp.translators.coordfile import read_coord
+from dp3d_lmp.translators.histc import read_histc
+
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
-from compare_dp3d import run_dp3d, set_in_class  # noqa: E402
+from compare_dp3d import read_table, run_dp3d, set_in_class  # noqa: E402
 from compare_dp3d_large_dens import dp3d_variant, make_case  # noqa: E402
 
 
@@ -65,28 +69,28 @@ def law_slope(p: list[float], rstar: float, delta: float, rho: float, rho0: floa
     return k * 2.0 * sigma * r * (s1 + s2), 2.0 * p[0] * a
 
 
-def read_histc(path: Path) -> dict[tuple[int, int], tuple[float, ...]]:
-    """C4 indent, C5 h1, C31 N1 and C40 rpeq of each contact of a dp3D _histc."""
-    rows = {}
-    for line in path.read_text(encoding="latin-1").splitlines()[2:]:
-        t = line.split()       # one token per column: C1 is t[0]
-        rows[(int(t[0]), int(t[1]))] = (float(t[3]), float(t[4]), float(t[30]), float(t[39]))
-    return rows
+def loading_state(path: Path, n_particles: int, n_objects: int
+                  ) -> dict[tuple[int, int], tuple[float, ...]]:
+    """Each touching contact of a dp3D _histc: its overlap C4, h1 (C5), N1 (N, repulsive
+    positive; C31) as the project's reader gives them (lengths in mm), and dp3D's R*
+    (C40rpeq, mm), which that reader does not keep."""
+    rows = read_histc(path, n_particles, n_objects, "mm")
+    lines = path.read_text(encoding="latin-1").splitlines()
+    k = lines[1].split().index("C40rpeq")
+    rstar = {(int(t[0]), int(t[1])): float(t[k]) for t in map(str.split, lines[2:]) if t}
+    return {(r.i, r.j): (r.delta, r.delta_max, r.n1, rstar[(r.i, r.j)]) for r in rows}
 
 
 def local_densities(path: Path) -> np.ndarray:
     """The 'density' column of a dp3D 3.6 _coord (the last tessellation's)."""
-    lines = path.read_text(encoding="latin-1").splitlines()
-    k = lines[2].split().index("density")
-    return np.array([float(ln.split()[k]) for ln in lines[3:3 + int(lines[0].split()[1])]])
+    return np.array(read_coord(path).column("density"))
 
 
 def time_steps(folder: Path) -> dict[int, float]:
     """dp3D's step at each of its _coord files: tstress's C27dt(s) on the row nearest the
     density its log gives before the file's notice ('relative density=  0.510030')."""
-    rows = [ln.split() for ln in (folder / "tstress").read_text().splitlines()[1:]]
-    rho = np.array([float(r[0]) for r in rows])
-    dt = np.array([float(r[26]) for r in rows])
+    table = read_table(folder / "tstress")
+    rho, dt = table["rou"], table["dt(s)"]
     out, density = {}, float("nan")
     for line in (folder / "log").read_text(encoding="latin-1").splitlines():
         if line.strip().startswith("relative density="):
@@ -97,14 +101,15 @@ def time_steps(folder: Path) -> dict[int, float]:
     return out
 
 
-def slopes(folder: Path, params: dict, n_particles: int) -> list[tuple]:
+def slopes(folder: Path, params: dict, n_particles: int, n_objects: int) -> list[tuple]:
     rho0 = np.array([float(ln.split()[1]) for ln in
                      (folder / "pack_voronoi_dens").read_text().splitlines() if ln.strip()])
     cylinder = n_particles + 1
     files = sorted(folder.glob("_[0-9][0-9][0-9][0-9]_histc"))
     out = []
     for a, b in zip(files, files[1:], strict=False):
-        before, after = read_histc(a), read_histc(b)
+        before = loading_state(a, n_particles, n_objects)
+        after = loading_state(b, n_particles, n_objects)
         # the local densities over the interval: the mean of its two ends' (they change
         # between two _histc files, most near the pistons)
         rho = 0.5 * (local_densities(folder / f"_coord{a.name[1:5]}")
@@ -117,7 +122,7 @@ def slopes(folder: Path, params: dict, n_particles: int) -> list[tuple]:
             d_b, h_b, n1_b, rstar = after[key]
             if not (d_a >= h_a > 0.0 and d_b >= h_b and h_b > 1.05 * h_a):
                 continue
-            measured = -(n1_b - n1_a) * 1e-6 / ((h_b - h_a) * 1e-3)      # N/m
+            measured = (n1_b - n1_a) / ((h_b - h_a) * 1e-3)      # N/m
             i, j = key[0] - 1, key[1] - 1
             obj = key[1] > n_particles
             r, r0 = (rho[i], rho0[i]) if obj else (0.5 * (rho[i] + rho[j]),
@@ -157,8 +162,8 @@ def main() -> int:
             text = set_in_class(text, header, ["density=0.01"])
         path.write_bytes(text.encode("latin-1"))
     params = law_parameters(src)
-    n_particles = int(next(ln for ln in (src / "pack").read_text().splitlines()
-                           if ln.strip()).split()[1])
+    packing = read_coord(src / "pack")
+    n_particles, n_objects = packing.n_particles, len(packing.objects)
     for factor in args.safe_dt_factors:
         folder = args.work / f"dp3d_safe_dt_x{factor:g}"
         if not (args.reuse and (folder / "tstress").exists()):
@@ -171,7 +176,7 @@ def main() -> int:
               "median (quartiles), contacts loading in both files")
         print("_histc | dp3D's dt (s) | cylinder | pistons | particle pairs | left out "
               "(K may cap)")
-        for a, b, cells, capped in slopes(folder, params, n_particles):
+        for a, b, cells, capped in slopes(folder, params, n_particles, n_objects):
             print(f"{a}-{b} | {steps.get(int(b), float('nan')):.3f} | " + " | ".join(cells)
                   + f" | {capped}")
     return 0
