@@ -879,7 +879,10 @@ void PairDp3d::compute(int eflag, int vflag)
   // laws (docs/performance.md), which give the same forces bit for bit (tested)
   if (damping_safe_dt > 0.0) {
     update_viscous_damping();
-    eval_affine<ANY_NORMAL, ANY_TANGENTIAL, 1>(eflag, vflag);
+    if (uses_specialised_kernel())
+      eval_affine<LARGE_DENS, MINDLIN, 1>(eflag, vflag);
+    else
+      eval_affine<ANY_NORMAL, ANY_TANGENTIAL, 1>(eflag, vflag);
     return;
   }
   const bool specialised = uses_specialised_kernel();
@@ -930,10 +933,13 @@ void PairDp3d::check_radii() const
 }
 
 // the benchmarked hot paths, which have kernels of their own: frictionless Hertz,
-// Hertz-Mindlin, plastic + Mindlin
+// Hertz-Mindlin, plastic + Mindlin; under dp3D's viscous damping large_dens + Mindlin (the
+// release's large_dens case with --dp3d-dynamics: 13 % fewer instructions in the pair than
+// the generic kernel, docs/performance.md)
 bool PairDp3d::uses_specialised_kernel() const
 {
   if (generic_kernel) return false;
+  if (damping_safe_dt > 0.0) return scene_normal == LARGE_DENS && scene_tangential == MINDLIN;
   return (scene_normal == HERTZ &&
           (scene_tangential == NO_FRICTION || scene_tangential == MINDLIN)) ||
       (scene_normal == PLASTIC && scene_tangential == MINDLIN);

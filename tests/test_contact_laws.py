@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from dp3d_lmp.translators.numerics import effective_modulus
+from dp3d_lmp.translators.plugin_columns import STATE_VECTOR, ref
 
 from scenes import sphere_scene
 
@@ -358,7 +359,7 @@ def test_history_survives_rebuilds_wrapping_and_migration(tmp_path):
     assert np.abs(res[2] - res[1]).max() <= 1e-10 * scale
 
 
-def _cluster(pair_style: str, coeff: str, log) -> lammps.lammps:
+def _cluster(pair_style: str, coeff: str, log, before_pair=()) -> lammps.lammps:
     """27 spheres of three radii on a jittered lattice, overlapping, moving and spinning."""
     rng = np.random.default_rng(7)
     spheres = []
@@ -370,7 +371,7 @@ def _cluster(pair_style: str, coeff: str, log) -> lammps.lammps:
     spin = [f"set atom {k} omega {' '.join(repr(float(w)) for w in 20 * rng.standard_normal(3))}"
             for k in range(1, 28)]
     return sphere_scene(spheres, [f"pair_coeff 1 1 hertz {ESTAR!r} {coeff}"],
-                        pair_style=pair_style,
+                        pair_style=pair_style, before_pair=before_pair,
                         after=[f"log {log}", "set group all density 7800",
                                "velocity all create 1e16 3 loop geom", *spin,
                                "fix move all nve/sphere", "timestep 1e-8"])
@@ -393,4 +394,41 @@ def test_the_hot_paths_kernels_equal_the_generic_kernel_bit_for_bit(coeff, tmp_p
         assert f"pair dp3d: {said} kernel" in log.read_text()
     (x1, f1, t1), (x2, f2, t2) = out
     assert np.abs(f1).max() > 0.0
+    assert np.array_equal(x1, x2) and np.array_equal(f1, f2) and np.array_equal(t1, t2)
+
+
+def test_the_large_dens_kernel_with_dp3ds_damping_equals_the_generic_kernel_bit_for_bit(
+        tmp_path):
+    """large_dens with Mindlin friction under dp3D's viscous damping (the release's large_dens
+    case run with --dp3d-dynamics, docs/performance.md) has a kernel of its own: it gives the
+    generic kernel's forces, torques and positions to the last bit, and its contacts load,
+    unload and carry friction (27 overlapping spheres, 200 steps)."""
+    dens = tmp_path / "cluster_voronoi_dens"
+    dens.write_text("# test\n" + "".join(f"{k} 0.5\n" for k in range(1, 28)))
+    cells = ["comm_modify cutoff 0.008",
+             "compute voro all dp3d/radical_cell cutoff 0.007",
+             f"fix local all dp3d/local_density voro every 1 density0_file {dens}"]
+    # sigma* 1e8 Pa, M 0, eqs. (17)-(18)'s published alpha1 ... alpha2, d1 1, no bond strength
+    coeff = (f"large_dens 1e8 0 0.97 1.75 11 8 15 1 0 2 1 mindlin {GSTAR!r} 0.3")
+    out, counts = [], []
+    for kernel in ("specialised", "generic"):
+        log = tmp_path / f"log.{kernel}"
+        lmp = _cluster(f"dp3d kernel {kernel} viscous_damping 5e-11", coeff, log, cells)
+        phases = [ref("c_st", STATE_VECTOR, name) for name in
+                  ("contacts", "plastic_loading", "plastic_unloading", "sliding")]
+        lmp.command("compute st all dp3d/state")
+        lmp.command(f"thermo_style custom step {' '.join(phases)}")
+        for k, c in enumerate(phases):
+            lmp.command(f"variable phase{k} equal {c}")
+        lmp.command("run 200")
+        counts.append([lmp.extract_variable(f"phase{k}") for k in range(len(phases))])
+        out.append([lmp.numpy.extract_atom(name)[:27].copy() for name in ("x", "f", "torque")])
+        lmp.close()
+        said = "a specialised" if kernel == "specialised" else "the generic"
+        assert f"pair dp3d: {said} kernel" in log.read_text()
+    contacts, loading, unloading, sliding = counts[0]
+    assert counts[0] == counts[1] and loading > 0 and unloading > 0 and sliding > 0
+    assert contacts == loading + unloading
+    (x1, f1, t1), (x2, f2, t2) = out
+    assert np.abs(f1).max() > 0.0 and np.abs(t1).max() > 0.0
     assert np.array_equal(x1, x2) and np.array_equal(f1, f2) and np.array_equal(t1, t2)
