@@ -419,6 +419,12 @@ void FixDp3dObject::post_force(int vflag)
     } else if (kind == SPHERE) {
       double d[3];
       for (int k = 0; k < 3; k++) d[k] = x[i][k] - centre[k];
+      const double r2 = dp3d::dot3(d, d);
+      // far from the surface, by a margin far above rounding: no contact (no square root)
+      if (r2 > (rp + size) * (rp + size) * (1.0 + 1e-9)) {
+        for (int k = 0; k < nhistory; k++) history[i][k] = 0.0;
+        continue;
+      }
       const double r = dp3d::len3(d);
       delta = rp + size - r;
       if (delta > 0.0 && r > 0.0)
@@ -433,6 +439,14 @@ void FixDp3dObject::post_force(int vflag)
       const double along = dp3d::dot3(d, vec);
       double radial[3];
       for (int k = 0; k < 3; k++) radial[k] = d[k] - along * vec[k];
+      // far from the surface, by a margin far above rounding: no contact (no square root)
+      const double rho2 = dp3d::dot3(radial, radial);
+      const double clear = inside ? size - rp : rp + size;    // rho beyond which: no contact
+      if (clear > 0.0 && (inside ? rho2 < clear * clear * (1.0 - 1e-9)
+                                 : rho2 > clear * clear * (1.0 + 1e-9))) {
+        for (int k = 0; k < nhistory; k++) history[i][k] = 0.0;
+        continue;
+      }
       const double rho = dp3d::len3(radial);
       delta = inside ? rp + rho - size : rp + size - rho;
       if (delta > 0.0 && rho > 0.0) {
@@ -588,6 +602,9 @@ double FixDp3dObject::particles_radial_extent()
     const double along = dp3d::dot3(d, w.vec);
     double d2 = 0.0;
     for (int k = 0; k < 3; k++) d2 += (d[k] - along * w.vec[k]) * (d[k] - along * w.vec[k]);
+    // short of the farthest so far by a margin far above rounding: no square root
+    const double short_of = reach - radius[i];
+    if (short_of > 0.0 && d2 < short_of * short_of * (1.0 - 1e-9)) continue;
     reach = std::max(reach, std::sqrt(d2) + radius[i]);
   }
   double all = reach;
