@@ -29,6 +29,13 @@ using namespace FixConst;
 // room for the longest contact history of pair dp3d: every value of laws/contact_state.h
 static constexpr int HISTORY_CAPACITY = dp3d::HISTORY_CAPACITY;
 
+// a particle out of contact: no history (a loop of known length, which compiles to a few
+// stores instead of a call to memset for each particle and step)
+static inline void clear_history(double *h)
+{
+  for (int k = 0; k < HISTORY_CAPACITY; k++) h[k] = 0.0;
+}
+
 // fix ID group dp3d/object plane NX NY NZ R TYPE [rate VX VY VZ VR]
 // fix ID group dp3d/object sphere CX CY CZ RS TYPE [rate VX VY VZ VR]
 // fix ID group dp3d/object cylinder AX AY AZ RC PX PY PZ TYPE inside|outside
@@ -422,7 +429,7 @@ void FixDp3dObject::post_force(int vflag)
       const double r2 = dp3d::dot3(d, d);
       // far from the surface, by a margin far above rounding: no contact (no square root)
       if (r2 > (rp + size) * (rp + size) * (1.0 + 1e-9)) {
-        for (int k = 0; k < nhistory; k++) history[i][k] = 0.0;
+        clear_history(history[i]);
         continue;
       }
       const double r = dp3d::len3(d);
@@ -444,7 +451,7 @@ void FixDp3dObject::post_force(int vflag)
       const double clear = inside ? size - rp : rp + size;    // rho beyond which: no contact
       if (clear > 0.0 && (inside ? rho2 < clear * clear * (1.0 - 1e-9)
                                  : rho2 > clear * clear * (1.0 + 1e-9))) {
-        for (int k = 0; k < nhistory; k++) history[i][k] = 0.0;
+        clear_history(history[i]);
         continue;
       }
       const double rho = dp3d::len3(radial);
@@ -465,7 +472,7 @@ void FixDp3dObject::post_force(int vflag)
       rstar = 1.0 / (1.0 / rp + (inside ? -1.0 : 1.0) / size);
     }
     if (delta <= 0.0) {
-      for (int k = 0; k < nhistory; k++) history[i][k] = 0.0;
+      clear_history(history[i]);
       continue;
     }
     if (orbiting) {    // eqs. (69)-(70): the surface turns with the spinning master
