@@ -31,6 +31,13 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
+
+// forced inline: GCC leaves the laws out of line where several kernels call them
+#if defined(__GNUC__)
+#define DP3D_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define DP3D_ALWAYS_INLINE inline
+#endif
 #include <mpi.h>
 
 using namespace LAMMPS_NS;
@@ -518,6 +525,55 @@ void PairDp3d::transfer_history(double *source, double *target, int, int)
 
 // Normal force of a contact: returns N (adhesion included), sets the contact radius a and
 // the repulsive part that limits friction (N_Hertz of eq. 4, or the plastic force).
+// large_dens, guide 2.7, eqs. (14)-(23): normal_force's branch for it, and the large_dens
+// kernel's law, inlined there
+DP3D_ALWAYS_INLINE double PairDp3d::large_dens_force(const PairModel &m, double rstar,
+                                                     double delta, double *hist, bool update,
+                                                     double &a, double &n_repulsive,
+                                                     int &status, double rho, double rho0,
+                                                     bool object) const
+{
+  const double es = m.hertz.estar;
+  double &delta_1 = hist[layout.offset(LARGEST_OVERLAP)];
+  double &bond = hist[layout.offset(CONTACT_FLAG)];
+  double &n_1 = hist[layout.offset(BOND_FORCE)];
+  const dp3d::LargeDensParams &ld = m.large_dens;
+  const double nu_factor = ld.nu_factor;
+  if (delta >= delta_1) {    // plastic loading, eq. (14): dN = min(k S, K) d(delta)
+    const dp3d::HarthongCoefficients &hc = ld.hc;
+    a = dp3d::large_dens_radius(rstar, delta);
+    const double bond_k = dp3d::bond_stiffness(es, rstar, a, nu_factor);
+    // against an object: the mirror image's pair (laws/large_dens.h)
+    const double slope = object
+        ? dp3d::large_dens_object_slope(hc, ld.sigma_star, rstar, delta, rho, rho0, ld.d1,
+                                        ld.slope, bond_k)
+        : dp3d::large_dens_slope(hc, ld.sigma_star, rstar, delta, rho, rho0, ld.d1, ld.slope,
+                                 bond_k);
+    const double n = n_1 + slope * (delta - delta_1);
+    if (update) {
+      n_1 = n;
+      delta_1 = delta;
+      if (bond == 0.0) bond = 1.0;
+    }
+    status = PLASTIC_LOADING;
+    n_repulsive = n;
+    return n;
+  }
+  // below delta_1: the elastic branch of the bond, eq. (19), which breaks in tension at
+  // N_max (eq. 21); a broken bond pushes only, up to delta_snap (eq. 23)
+  a = dp3d::large_dens_radius(rstar, delta_1);
+  const double k = dp3d::bond_stiffness(es, rstar, a, nu_factor);
+  double n = dp3d::bond_unloading_force(n_1, k, delta_1, delta, bond == 2.0);
+  if (bond != 2.0 && n < -dp3d::bond_strength(ld.sigma_n, a)) {
+    if (update) bond = 2.0;
+    n = 0.0;
+  }
+  status = PLASTIC_UNLOADING;
+  // what limits friction: mu N1 on an unbroken bond, in tension too, as dp3D 3.6
+  n_repulsive = bond_friction_limit && bond != 2.0 ? n_1 : MAX(n, 0.0);
+  return n;
+}
+
 template <int NORMAL>
 double PairDp3d::normal_force(const PairModel &m, double rstar, double delta,
                               double delta_coat, double *hist, bool update, double &a,
@@ -568,46 +624,9 @@ double PairDp3d::normal_force(const PairModel &m, double rstar, double delta,
     }
     return n_repulsive;
   }
-  if (NORMAL == LARGE_DENS) {    // guide 2.7, eqs. (14)-(23)
-    double &delta_1 = hist[layout.offset(LARGEST_OVERLAP)];
-    double &bond = hist[layout.offset(CONTACT_FLAG)];
-    double &n_1 = hist[layout.offset(BOND_FORCE)];
-    const dp3d::LargeDensParams &ld = m.large_dens;
-    const double nu_factor = ld.nu_factor;
-    if (delta >= delta_1) {    // plastic loading, eq. (14): dN = min(k S, K) d(delta)
-      const dp3d::HarthongCoefficients &hc = ld.hc;
-      a = dp3d::large_dens_radius(rstar, delta);
-      const double bond_k = dp3d::bond_stiffness(es, rstar, a, nu_factor);
-      // against an object: the mirror image's pair (laws/large_dens.h)
-      const double slope = object
-          ? dp3d::large_dens_object_slope(hc, ld.sigma_star, rstar, delta, rho, rho0, ld.d1,
-                                          ld.slope, bond_k)
-          : dp3d::large_dens_slope(hc, ld.sigma_star, rstar, delta, rho, rho0, ld.d1, ld.slope,
-                                   bond_k);
-      const double n = n_1 + slope * (delta - delta_1);
-      if (update) {
-        n_1 = n;
-        delta_1 = delta;
-        if (bond == 0.0) bond = 1.0;
-      }
-      status = PLASTIC_LOADING;
-      n_repulsive = n;
-      return n;
-    }
-    // below delta_1: the elastic branch of the bond, eq. (19), which breaks in tension at
-    // N_max (eq. 21); a broken bond pushes only, up to delta_snap (eq. 23)
-    a = dp3d::large_dens_radius(rstar, delta_1);
-    const double k = dp3d::bond_stiffness(es, rstar, a, nu_factor);
-    double n = dp3d::bond_unloading_force(n_1, k, delta_1, delta, bond == 2.0);
-    if (bond != 2.0 && n < -dp3d::bond_strength(ld.sigma_n, a)) {
-      if (update) bond = 2.0;
-      n = 0.0;
-    }
-    status = PLASTIC_UNLOADING;
-    // what limits friction: mu N1 on an unbroken bond, in tension too, as dp3D 3.6
-    n_repulsive = bond_friction_limit && bond != 2.0 ? n_1 : MAX(n, 0.0);
-    return n;
-  }
+  if (NORMAL == LARGE_DENS)
+    return large_dens_force(m, rstar, delta, hist, update, a, n_repulsive, status, rho, rho0,
+                            object);
   if (NORMAL == PLASTIC) {
     const double sig = m.plastic.sigma_star, M = m.plastic.hardening;
     const double c2 = m.plastic.c2, k = m.plastic.prefactor;
@@ -782,11 +801,6 @@ double PairDp3d::object_contact(int i, int jtype, const dp3d::Contact &c, const 
 // alike; law is a compile-time constant in all but the mixed-friction kernels, so the branch
 // folds away there once inlined (GCC left it out of line when the mixed kernels called it
 // too, which cost the generic kernel 8 % more instructions: forced inline)
-#if defined(__GNUC__)
-#define DP3D_ALWAYS_INLINE inline __attribute__((always_inline))
-#else
-#define DP3D_ALWAYS_INLINE inline
-#endif
 template <int NORMAL>
 DP3D_ALWAYS_INLINE bool PairDp3d::tangential_law(int law, const PairModel &m, double *hist,
                                                  const double *n, const double *vtr, double a,
@@ -1016,6 +1030,10 @@ void PairDp3d::eval(int eflag, int /*vflag*/)
       error->one(FLERR, "pair dp3d: contact history out of step with the neighbor list");
   }
 
+  // large_dens's local densities, per particle (fix dp3d/local_density)
+  const double *rho_now = rho_index >= 0 ? atom->dvector[rho_index] : nullptr;
+  const double *rho_start = rho0_index >= 0 ? atom->dvector[rho0_index] : nullptr;
+
   const int inum = list->inum;
   int *ilist = list->ilist;
   int *numneigh = list->numneigh;
@@ -1055,10 +1073,15 @@ void PairDp3d::eval(int eflag, int /*vflag*/)
                                     : 0.0;
       double a, fn_hertz;    // contact radius; repulsive part that limits friction
       int status;
-      const double rho = law_is<NORMAL>(m, LARGE_DENS) ? contact_density(i, j) : 0.0;
-      const double rho0 = law_is<NORMAL>(m, LARGE_DENS) ? contact_density0(i, j) : 0.0;
-      const double fn = normal_force<NORMAL>(m, c.rstar, c.delta, delta_coat, hist,
-                                             true, a, fn_hertz, status, rho, rho0);
+      // the contact's local densities, the mean of its particles' (as contact_density)
+      const bool dense = law_is<NORMAL>(m, LARGE_DENS);
+      const double rho = dense ? 0.5 * (rho_now[i] + rho_now[j]) : 0.0;
+      const double rho0 = dense ? 0.5 * (rho_start[i] + rho_start[j]) : 0.0;
+      const double fn = NORMAL == LARGE_DENS
+          ? large_dens_force(m, c.rstar, c.delta, hist, true, a, fn_hertz, status, rho, rho0,
+                             false)
+          : normal_force<NORMAL>(m, c.rstar, c.delta, delta_coat, hist, true, a, fn_hertz,
+                                 status, rho, rho0);
       const bool rolling = sees_rotation<NORMAL>(m, status);
 
       double fsum[3] = {fn * c.n[0], fn * c.n[1], fn * c.n[2]};

@@ -194,6 +194,10 @@ class PairDp3d : public Pair {
                       double *hist, bool update, double &a, double &n_repulsive,
                       int &status, double rho = 0.0, double rho0 = 0.0,
                       bool object = false) const;
+  // large_dens's branch of normal_force, inlined into the large_dens kernel
+  double large_dens_force(const PairModel &m, double rstar, double delta, double *hist,
+                          bool update, double &a, double &n_repulsive, int &status,
+                          double rho, double rho0, bool object) const;
   // DAMPED: the viscous damping, only in the generic kernel (a scene without it pays nothing)
   template <int NORMAL, int TANGENTIAL, int AFFINE, int STATS, int DAMPED> void eval(int, int);
   template <int NORMAL, int TANGENTIAL, int AFFINE, int DAMPED> void eval_stats(int, int);
