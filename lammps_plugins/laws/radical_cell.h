@@ -89,6 +89,7 @@ class RadicalCell {
       return;
     }
     renumber.assign(nv, -1);
+    new_reach_sq = 0.0;    // the largest squared distance of the vertices made below
     for (std::size_t f = 0; f + 1 < face_start.size(); f++) {
       const int *face = face_verts.data() + face_start[f];
       const std::size_t m = face_start[f + 1] - face_start[f];
@@ -97,7 +98,7 @@ class RadicalCell {
       // where an edge crosses it (one per edge, shared by the edge's two faces)
       bool meets_plane = false;
       for (std::size_t k = 0; k < m; k++) {
-        const int p = face[k], q = face[(k + 1) % m];
+        const int p = face[k], q = face[k + 1 < m ? k + 1 : 0];
         const Side wp = where[p], wq = where[q];
         if (wp != BEYOND) new_face_verts.push_back(kept_vertex(p));
         if (wp != INSIDE) meets_plane = true;
@@ -113,7 +114,7 @@ class RadicalCell {
       if (!meets_plane) continue;    // all its vertices inside: no edge on the plane
       // the face's edges on the plane border the new face, run the other way round there
       for (std::size_t k = 0; k < kept; k++) {
-        const int u = new_face_verts[g0 + k], v = new_face_verts[g0 + (k + 1) % kept];
+        const int u = new_face_verts[g0 + k], v = new_face_verts[g0 + (k + 1 < kept ? k + 1 : 0)];
         if (on_plane[u] && on_plane[v]) cap_edges.emplace_back(v, u);
       }
     }
@@ -121,7 +122,7 @@ class RadicalCell {
     verts.swap(new_verts);
     face_verts.swap(new_face_verts);
     face_start.swap(new_start);
-    reach_sq = scan_max_vertex_sq();
+    reach_sq = new_reach_sq;
   }
 
   // the polyhedron's volume: a fan of tetrahedra from the origin over each face
@@ -153,7 +154,7 @@ class RadicalCell {
   std::vector<Point3> verts;
   std::vector<int> face_verts;
   std::vector<std::size_t> face_start{0};
-  double reach_sq = 0.0;
+  double reach_sq = 0.0, new_reach_sq = 0.0;
   // scratch of cut(), kept between calls so that a tessellation allocates once
   std::vector<Point3> new_verts;
   std::vector<int> new_face_verts, renumber;
@@ -172,8 +173,10 @@ class RadicalCell {
   {
     if (renumber[p] < 0) {
       renumber[p] = (int) new_verts.size();
-      new_verts.push_back(verts[p]);
+      const Point3 &x = verts[p];
+      new_verts.push_back(x);
       on_plane.push_back(where[p] == ON_PLANE);
+      new_reach_sq = std::max(new_reach_sq, x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
     }
     return renumber[p];
   }
@@ -187,8 +190,10 @@ class RadicalCell {
       if (e[0] == in && e[1] == out) return e[2];
     const double t = side[in] / (side[in] - side[out]);
     const Point3 &a = verts[in], &b = verts[out];
-    new_verts.push_back(Point3{a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]),
-                               a[2] + t * (b[2] - a[2])});
+    const Point3 x{a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]),
+                   a[2] + t * (b[2] - a[2])};
+    new_verts.push_back(x);
+    new_reach_sq = std::max(new_reach_sq, x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
     on_plane.push_back(1);
     const int id = (int) new_verts.size() - 1;
     crossings.push_back({in, out, id});
