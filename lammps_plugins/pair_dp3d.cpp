@@ -31,6 +31,7 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <mpi.h>
 
 // forced inline: GCC leaves the laws out of line where several kernels call them
 #if defined(__GNUC__)
@@ -38,7 +39,6 @@
 #else
 #define DP3D_ALWAYS_INLINE inline
 #endif
-#include <mpi.h>
 
 using namespace LAMMPS_NS;
 
@@ -523,8 +523,6 @@ void PairDp3d::transfer_history(double *source, double *target, int, int)
   layout.transfer(source, target);
 }
 
-// Normal force of a contact: returns N (adhesion included), sets the contact radius a and
-// the repulsive part that limits friction (N_Hertz of eq. 4, or the plastic force).
 // large_dens, guide 2.7, eqs. (14)-(23): normal_force's branch for it, and the large_dens
 // kernel's law, inlined there
 DP3D_ALWAYS_INLINE double PairDp3d::large_dens_force(const PairModel &m, double rstar,
@@ -574,6 +572,8 @@ DP3D_ALWAYS_INLINE double PairDp3d::large_dens_force(const PairModel &m, double 
   return n;
 }
 
+// Normal force of a contact: returns N (adhesion included), sets the contact radius a and
+// the repulsive part that limits friction (N_Hertz of eq. 4, or the plastic force).
 template <int NORMAL>
 double PairDp3d::normal_force(const PairModel &m, double rstar, double delta,
                               double delta_coat, double *hist, bool update, double &a,
@@ -948,8 +948,8 @@ void PairDp3d::check_radii() const
 
 // the benchmarked hot paths, which have kernels of their own: frictionless Hertz,
 // Hertz-Mindlin, plastic + Mindlin; under dp3D's viscous damping large_dens + Mindlin (the
-// release's large_dens case with --dp3d-dynamics: 13 % fewer instructions in the pair than
-// the generic kernel, docs/performance.md)
+// release's large_dens case with --dp3d-dynamics: with its law inlined, a fifth fewer
+// instructions in the pair than the generic kernel, docs/performance.md)
 bool PairDp3d::uses_specialised_kernel() const
 {
   if (generic_kernel) return false;
