@@ -720,16 +720,21 @@ double PairDp3d::normal_force(const PairModel &m, double rstar, double delta,
   return fn;
 }
 
+// a contact's local density from its particles' (large_dens): the mean of the two, the
+// particle's own against an object (j < 0)
+static inline double mean_density(const double *rho, int i, int j)
+{
+  return j < 0 ? rho[i] : 0.5 * (rho[i] + rho[j]);
+}
+
 double PairDp3d::contact_density(int i, int j) const
 {
-  const double *rho = atom->dvector[rho_index];
-  return j < 0 ? rho[i] : 0.5 * (rho[i] + rho[j]);
+  return mean_density(atom->dvector[rho_index], i, j);
 }
 
 double PairDp3d::contact_density0(int i, int j) const
 {
-  const double *rho0 = atom->dvector[rho0_index];
-  return j < 0 ? rho0[i] : 0.5 * (rho0[i] + rho0[j]);
+  return mean_density(atom->dvector[rho0_index], i, j);
 }
 
 int PairDp3d::contact_list(std::vector<double> &out)
@@ -1073,10 +1078,9 @@ void PairDp3d::eval(int eflag, int /*vflag*/)
                                     : 0.0;
       double a, fn_hertz;    // contact radius; repulsive part that limits friction
       int status;
-      // the contact's local densities, the mean of its particles' (as contact_density)
       const bool dense = law_is<NORMAL>(m, LARGE_DENS);
-      const double rho = dense ? 0.5 * (rho_now[i] + rho_now[j]) : 0.0;
-      const double rho0 = dense ? 0.5 * (rho_start[i] + rho_start[j]) : 0.0;
+      const double rho = dense ? mean_density(rho_now, i, j) : 0.0;
+      const double rho0 = dense ? mean_density(rho_start, i, j) : 0.0;
       const double fn = NORMAL == LARGE_DENS
           ? large_dens_force(m, c.rstar, c.delta, hist, true, a, fn_hertz, status, rho, rho0,
                              false)
