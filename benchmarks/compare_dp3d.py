@@ -106,22 +106,24 @@ def run_dp3d_once(example: Path, folder: Path, dp3d_dir: Path, end_density: floa
 
 
 def run_lmp(case: Path, out: Path, cores: int = 1, time_step: str = "dp3d",
-            mass_scaling: str = "pressure", tangential_slip: str | None = None,
-            object_slip: str = "particle", wall_affine: str = "no",
-            damping: str = "cundall") -> float:
+            mass_scaling: str | None = None, tangential_slip: str | None = None,
+            object_slip: str | None = None, wall_affine: str | None = None,
+            damping: str | None = None) -> float:
+    """dp3d-lmp on CASE; a dynamics option left None is dp3d-lmp's default (dp3D's dynamics
+    under large_dens, its own elsewhere: translators/dynamics.py)."""
     exe = Path(sys.executable).parent / "dp3d-lmp"
     t0 = time.perf_counter()
     env = dict(os.environ, OMP_NUM_THREADS="1")
     launch = [] if cores == 1 else [str(Path(sys.executable).parent / "mpirun"), "-np",
                                     str(cores)]
+    given = {"--mass-scaling": mass_scaling, "--tangential-slip": tangential_slip,
+             "--object-slip": object_slip, "--wall-affine": wall_affine, "--damping": damping}
     # dp3D 3.6's reading of eq. (6) (docs/contact_laws.md), dp3d-lmp's default, made explicit
     subprocess.run([*launch, str(exe), str(case), "--out", str(out), "--overwrite",
                     "--plastic-prefactor", "storakers", "--sigma-mixing", "storakers",
-                    "--time-step", time_step, "--mass-scaling", mass_scaling,
-                    *(("--tangential-slip", tangential_slip) if tangential_slip else ()),
-                    "--object-slip", object_slip, "--wall-affine", wall_affine,
-                    "--damping", damping], check=True,
-                   env=env, stdout=subprocess.DEVNULL)
+                    "--time-step", time_step,
+                    *(w for k, v in given.items() if v is not None for w in (k, v))],
+                   check=True, env=env, stdout=subprocess.DEVNULL)
     return time.perf_counter() - t0
 
 
@@ -227,14 +229,16 @@ def main() -> None:
                     help="also time dp3D_openMPn against mpirun -np n dp3d-lmp (n > 1)")
     ap.add_argument("--time-step", choices=("dp3d", "rayleigh"), default="dp3d",
                     help="dp3d-lmp's --time-step")
-    ap.add_argument("--mass-scaling", choices=("pressure", "fixed", "dp3d"), default="pressure",
-                    help="dp3d-lmp's --mass-scaling")
+    ap.add_argument("--mass-scaling", choices=("pressure", "fixed", "dp3d"), default=None,
+                    help="dp3d-lmp's --mass-scaling (its default if not given)")
     ap.add_argument("--tangential-slip", default=None,
                     help="dp3d-lmp's --tangential-slip (its default if not given)")
-    ap.add_argument("--object-slip", default="particle", help="dp3d-lmp's --object-slip")
-    ap.add_argument("--wall-affine", default="no", help="dp3d-lmp's --wall-affine")
-    ap.add_argument("--damping", choices=("cundall", "dp3d"), default="cundall",
-                    help="dp3d-lmp's --damping")
+    ap.add_argument("--object-slip", default=None,
+                    help="dp3d-lmp's --object-slip (its default if not given)")
+    ap.add_argument("--wall-affine", default=None,
+                    help="dp3d-lmp's --wall-affine (its default if not given)")
+    ap.add_argument("--damping", choices=("cundall", "dp3d"), default=None,
+                    help="dp3d-lmp's --damping (its default if not given)")
     ap.add_argument("--reuse-dp3d", action="store_true",
                     help="reuse the dp3D runs of an earlier call with the same WORK")
     args = ap.parse_args()

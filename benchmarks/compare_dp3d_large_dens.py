@@ -140,12 +140,16 @@ def main() -> int:
     ap.add_argument("--cases", default="with,without",
                     help="which halves to run (comma-separated); the PNG also shows a half "
                          "run earlier in the same --work folder")
-    ap.add_argument("--object-slip", default="particle", help="dp3d-lmp's --object-slip")
-    ap.add_argument("--wall-affine", default="no", help="dp3d-lmp's --wall-affine")
+    ap.add_argument("--object-slip", default=None,
+                    help="dp3d-lmp's --object-slip (its default if not given)")
+    ap.add_argument("--wall-affine", default=None,
+                    help="dp3d-lmp's --wall-affine (its default if not given)")
     ap.add_argument("--tangential-slip", default=None,
                     help="dp3d-lmp's --tangential-slip (its default if not given)")
-    ap.add_argument("--damping", default="cundall", help="dp3d-lmp's --damping")
-    ap.add_argument("--mass-scaling", default="pressure", help="dp3d-lmp's --mass-scaling")
+    ap.add_argument("--damping", default=None,
+                    help="dp3d-lmp's --damping (its default if not given)")
+    ap.add_argument("--mass-scaling", default=None,
+                    help="dp3d-lmp's --mass-scaling (its default if not given)")
     ap.add_argument("--noise", action="store_true",
                     help="also run dp3D at half its safe_dt: its own noise floor")
     ap.add_argument("--quarter-step", action="store_true",

@@ -118,21 +118,23 @@ def _parser() -> argparse.ArgumentParser:
                              "whole (the whole slip up to the contact radius a, as dp3D "
                              "3.6; the default under large_dens); docs/contact_laws.md")
         sp.add_argument("--object-slip", choices=("particle", "affine", "affine-planes"),
-                        default="particle",
+                        default=None,
                         help="the slip of a particle against an object (friction): particle "
                              "(its velocity and the affine field's, default), affine (the "
-                             "affine field's alone, as dp3D 3.6 against planes, measured) or "
-                             "affine-planes (that against planes only); docs/contact_laws.md")
-        sp.add_argument("--wall-affine", choices=("yes", "no"), default="no",
+                             "affine field's alone, as dp3D 3.6 against planes, measured; "
+                             "the default under large_dens) or affine-planes (that against "
+                             "planes only); docs/contact_laws.md")
+        sp.add_argument("--wall-affine", choices=("yes", "no"), default=None,
                         help="the particles' affine motion along an affine axis between two "
-                             "planes: yes (as dp3D 3.6 moves them, measured) or no (the "
-                             "planes push them, default until compared on a whole case); "
+                             "planes: yes (as dp3D 3.6 moves them, measured; the default "
+                             "under large_dens) or no (the planes push them, default); "
                              "docs/contact_laws.md")
         sp.add_argument("--damping", choices=("cundall", "dp3d"), default=None,
                         help="what damping= does: cundall (LAMMPS's fix damping/cundall, "
                              "default) or dp3d (dp3D 3.6's scheme, measured: each particle's "
                              "velocity set to zero where the force on it stops pushing it "
-                             "along, at any damping=; docs/numerics.md)")
+                             "along, at any damping=; the default under large_dens); "
+                             "docs/numerics.md")
         sp.add_argument("--mass-scaling", choices=("pressure", "fixed", "dp3d"),
                         default=None,
                         help="the mass upscaling: pressure (from 10 times the reference "
@@ -142,13 +144,14 @@ def _parser() -> argparse.ArgumentParser:
                              "dp3d (dp3D 3.6's own masses, measured: density 2372 s^2 max(p, "
                              "0.7 MPa)/L0^2, L0 the mean radius, and its inertia: I = 97 s x "
                              "the strain rate, and its time step, 1.94 safe_dt sqrt(m/(2 E* "
-                             "a))); docs/numerics.md")
+                             "a)); the default under large_dens); docs/numerics.md")
         sp.add_argument("--dp3d-dynamics", action="store_true",
                         help="dp3D 3.6's dynamics: its damping, masses, time step and slip "
                              "(--damping dp3d --mass-scaling dp3d --tangential-slip whole): "
                              "follows a dp3D run within its own noise, at 1-3 times dp3D_seq's "
                              "speed where the defaults run 20-30 times faster within 0.5-4 %%; "
-                             "docs/dp3d_comparison.md")
+                             "under large_dens the defaults are dp3D's dynamics and wall "
+                             "motions; docs/dp3d_comparison.md")
 
     r = sub.add_parser("run", help="translate CASE_DIR and run it (the default command)",
                        **_example("run"))
@@ -287,15 +290,15 @@ def _parser() -> argparse.ArgumentParser:
 
 # --dp3d-dynamics: the options it stands for, and their values
 DP3D_DYNAMICS = {"damping": "dp3d", "mass_scaling": "dp3d", "tangential_slip": "whole"}
-DYNAMICS_DEFAULTS = {"damping": "cundall", "mass_scaling": "pressure", "tangential_slip": None}
 
 
 def _dynamics(args: argparse.Namespace) -> dict[str, str | None]:
-    """--damping, --mass-scaling and --tangential-slip as given, their defaults, or
-    --dp3d-dynamics's values (a given value that differs from those is an error)."""
+    """--damping, --mass-scaling and --tangential-slip as given (None: left to the
+    translation, translators/dynamics.py), or --dp3d-dynamics's values (a given value that
+    differs from those is an error)."""
     given = {k: getattr(args, k) for k in DP3D_DYNAMICS}
     if not getattr(args, "dp3d_dynamics", False):
-        return {k: DYNAMICS_DEFAULTS[k] if v is None else v for k, v in given.items()}
+        return given
     for k, v in given.items():
         if v is not None and v != DP3D_DYNAMICS[k]:
             option = "--" + k.replace("_", "-")

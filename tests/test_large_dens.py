@@ -359,22 +359,58 @@ def test_large_dens_translates_to_the_law_and_the_local_densities(tmp_path):
     assert len([r for r in rows if r]) == 200
 
 
+def test_under_large_dens_dp3ds_dynamics_fill_what_the_options_leave_open():
+    """translators/dynamics.py: under large_dens every choice left open takes dp3D 3.6's
+    dynamics and wall motions, and the log names them with the options that give dp3d-lmp's
+    own; a choice given stays; elsewhere dp3d-lmp's own dynamics are the defaults."""
+    from translators.dynamics import LARGE_DENS_DYNAMICS, OWN_DYNAMICS, resolve_dynamics
+
+    options: dict[str, str | None] = {"damping": None}
+    notes = resolve_dynamics(options, large_dens=True)
+    assert options == {"damping": "dp3d", "mass_scaling": "dp3d", "tangential_slip": "whole",
+                       "wall_affine": "yes", "object_slip": "affine"} == LARGE_DENS_DYNAMICS
+    assert len(notes) == 1 and "--damping dp3d --mass-scaling dp3d" in notes[0]
+    assert "--damping cundall --mass-scaling pressure" in notes[0]
+    options = {"damping": "cundall", "wall_affine": "no"}
+    notes = resolve_dynamics(options, large_dens=True)
+    assert options["damping"] == "cundall" and options["wall_affine"] == "no"
+    assert options["mass_scaling"] == "dp3d" and "--damping" not in notes[0]
+    options = {"mass_scaling": "dp3d"}
+    assert resolve_dynamics(options, large_dens=False) == []
+    assert options == {**OWN_DYNAMICS, "mass_scaling": "dp3d"}
+
+
 @pytest.mark.scene
-def test_the_log_points_a_large_dens_case_to_dp3ds_dynamics(tmp_path):
-    """Under large_dens with dp3d-lmp's own dynamics the log says what dp3D's cost and give
-    on the release's case; with --dp3d-dynamics it does not."""
+def test_a_large_dens_case_runs_dp3ds_dynamics_by_default(tmp_path):
+    """The translation of a large_dens case without options has dp3D's velocity reset, its
+    masses and its time step (the same case.lmp as with those options given), and its log
+    says so; with dp3d-lmp's own dynamics asked for, the log says what dp3D's cost and give
+    on the release's case."""
     import subprocess
 
     from conftest import BIN
 
     out = _large_dens_case(tmp_path, TEST_COEFFICIENTS)
     assert out.returncode == 0, out.stdout + out.stderr
-    assert "--dp3d-dynamics --wall-affine yes --object-slip affine" in out.stdout
-    again = subprocess.run([str(BIN / "dp3d-lmp"), "translate", str(tmp_path / "ld"), "-o",
-                            str(tmp_path / "dyn"), "--dp3d-dynamics"], capture_output=True,
-                           text=True)
-    assert again.returncode == 0, again.stdout + again.stderr
-    assert "large_dens: dp3d-lmp's own dynamics" not in again.stdout
+    assert "large_dens: dp3D 3.6's dynamics and wall motions by default" in out.stdout
+    lmp = (tmp_path / "t" / "case.lmp").read_text()
+    assert "dp3d/velocity_reset" in lmp and "timestep keep" in lmp    # dp3D's masses
+    assert "damping/cundall" not in lmp
+
+    def translated(name: str, *options: str) -> subprocess.CompletedProcess:
+        run = subprocess.run([str(BIN / "dp3d-lmp"), "translate", str(tmp_path / "ld"), "-o",
+                              str(tmp_path / name), *options], capture_output=True, text=True)
+        assert run.returncode == 0, run.stdout + run.stderr
+        return run
+
+    translated("given", "--damping", "dp3d", "--mass-scaling", "dp3d", "--tangential-slip",
+               "whole", "--wall-affine", "yes", "--object-slip", "affine")
+    assert (tmp_path / "given" / "case.lmp").read_text() == lmp
+    own = translated("own", "--damping", "cundall", "--mass-scaling", "pressure")
+    assert "large_dens: dp3d-lmp's own dynamics, as asked" in own.stdout
+    own_lmp = (tmp_path / "own" / "case.lmp").read_text()
+    assert "damping/cundall" in own_lmp and "dp3d/velocity_reset" not in own_lmp
+    assert "timestep keep" not in own_lmp
 
 
 def test_harthong_sigma_star_is_eq_16():
@@ -618,6 +654,6 @@ def test_under_large_dens_the_slip_is_whole_by_default(tmp_path):
     out = _large_dens_case(tmp_path, TEST_COEFFICIENTS,
                            extra=(("frict(1,1)=0.", "frict(1,1)=0.3"),))
     assert out.returncode == 0, out.stdout + out.stderr
-    assert "the whole slip in delta_t under large_dens" in out.stdout
+    assert "by default (--damping dp3d --mass-scaling dp3d --tangential-slip whole" in out.stdout
     assert " slip whole" in _pair_style(tmp_path)
     assert " slip " not in _pair_style(tmp_path, "e", "--tangential-slip", "elastic")

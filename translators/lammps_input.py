@@ -30,6 +30,7 @@ from .contact_model import (
     Plastic,
 )
 from .coordfile import CoordFile, ObjectKind
+from .dynamics import resolve_dynamics
 from .errors import Dp3dInputError, NotSupportedYet
 from .histc import (
     DISPLACEMENT_HISTORY,
@@ -273,14 +274,9 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
              for i in present for j in present if i <= j}
     mixing = plastic_options.get("sigma_mixing", EQ6_DEFAULTS["sigma_mixing"])
     laws = contact_laws(case, mats, present, mixing, large_dens)
-    if plastic_options.get("tangential_slip") is None:
-        # what delta_t keeps while a contact slides: the whole slip under large_dens, as dp3D
-        # 3.6 (measured with its friction limit mu N1: guide 2.7's unloading and reloading
-        # follow dp3D's, docs/dp3d_laws_side_by_side.md); elsewhere its elastic part
-        plastic_options["tangential_slip"] = "whole" if large_dens is not None else "elastic"
-        if large_dens is not None and laws.has_friction:
-            notes.append("friction: the whole slip in delta_t under large_dens, as dp3D 3.6 "
-                         "(docs/contact_laws.md; --tangential-slip elastic cuts it back)")
+    # the dynamics the command line leaves open: dp3D's under large_dens (translators/
+    # dynamics.py), dp3d-lmp's own elsewhere
+    notes += resolve_dynamics(plastic_options, large_dens is not None)
     if large_dens is not None and any(
             v > 0.0 for v in case.pair_values("work of adhesion parameters", "adhes").values()):
         notes.append(f"WARNING: {case.path}: the work of adhesion (adhes > 0) changes nothing "
@@ -302,7 +298,7 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
     upscale = case.material_value("numerical parameters", "upscale", 1)
     fixed_dt = case.value("numerical parameters", "fixed_dt")
     time_step = plastic_options.get("time_step", "dp3d")
-    mass_scaling = plastic_options.get("mass_scaling", "pressure")
+    mass_scaling = plastic_options["mass_scaling"]
     # dp3D's masses (--mass-scaling dp3d): one density for every material, that of the
     # densest times the factor s of numerics.dp3d_numerics
     mass_mats = mats if mass_scaling != "dp3d" else {
@@ -389,12 +385,12 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
     if large_dens is not None:
         notes.append("large_dens: the local densities are redone each time the volume has "
                      f"changed by {REFRESH_STRAIN:g} (dp3D 3.6's rule)")
-        if plastic_options.get("damping", "cundall") != "dp3d":
+        if plastic_options["damping"] != "dp3d":
             # measured on the release's large_dens case (docs/dp3d_comparison.md)
-            notes.append("large_dens: dp3d-lmp's own dynamics keep the packing nearer "
-                         "quasi-static than dp3D's; on the release's large_dens case they "
-                         "took 76 times dp3D's steps, where --dp3d-dynamics --wall-affine "
-                         "yes --object-slip affine ran dp3D's dynamics at 2-3 times its "
+            notes.append("large_dens: dp3d-lmp's own dynamics, as asked, keep the packing "
+                         "nearer quasi-static than dp3D's; on the release's large_dens case "
+                         "they took 76 times dp3D's steps, where dp3D's dynamics and wall "
+                         "motions (the defaults under large_dens) ran at 2-3 times its "
                          "speed, as close to dp3D at a quarter of its step "
                          "(docs/dp3d_comparison.md)")
     ref_path = reference_path(coord)
@@ -592,7 +588,7 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
     no_rotation = "no_rotation" in case.flags("general key words")
     damping = case.value("numerical parameters", "damping")
     # --damping dp3d: dp3D's velocity reset, and its viscous contact damping where damping > 0
-    dp3d_damping = plastic_options.get("damping", "cundall") == "dp3d"
+    dp3d_damping = plastic_options["damping"] == "dp3d"
     viscous = damping * case.value("numerical parameters", "safe_dt") if dp3d_damping else 0.0
 
     out = [
@@ -621,7 +617,7 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         "# (docs/references.md section 4)",
         "pair_style dp3d" + (" affine yes" if any(rates) and laws.has_friction else "")
         + _plastic_style(case, plastic_options)
-        + _slip_style(laws, plastic_options.get("tangential_slip", "elastic"))
+        + _slip_style(laws, plastic_options["tangential_slip"])
         + (" large_dens_friction n" if large_dens and laws.has_friction
            and plastic_options.get("large_dens_friction", "n1") == "n" else "")
         # dp3D's viscous contact damping under --damping dp3d (docs/numerics.md, Damping)
@@ -680,9 +676,9 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
                   if p.fix_id in areas],
                 *[_object_slip(p.with_keyword("area", f"dp3d_area_{p.number}")
                                if p.fix_id in areas else p,
-                               plastic_options.get("object_slip", "particle"), laws).command()
+                               plastic_options["object_slip"], laws).command()
                   for p in planes]]
-        if plastic_options.get("wall_affine", "no") == "yes":
+        if plastic_options["wall_affine"] == "yes":
             wall_affine = wall_affine_commands(planes, case.affine, object_controlled)
             if wall_affine:
                 out += ["# the particles move affinely between the planes (guide 6, as dp3D "
