@@ -76,6 +76,16 @@ def mises(rec: dict[str, float], prefix: str = "sig") -> float:
     return math.sqrt(0.5 * ((xx - yy) ** 2 + (yy - zz) ** 2 + (zz - xx) ** 2) + 3.0 * shear)
 
 
+def dp3d_kinetic_energy(rec: dict[str, float]) -> float:
+    """tstress's C26kin_mJ as dp3D 3.6 writes it: the particles' mean kinetic energy, one
+    half m v^2 with m in kg and v in mm/s (so 10^6 times the mean in J), whatever its
+    header's 'mJ' says. Measured with dp3D_seq on pairs and chains of spheres pushing apart
+    (docs/outputs.md): its C26 is the same multiple of the sum of R^3 v^2 of its _coord files
+    over the particle count, with two particles or five (three of them at rest), and it
+    follows its masses (radii x2, upscale(1) x10, density x2, E x2, safe_dt x2)."""
+    return rec["kin_energy"] * 1.0e6 / rec["atoms"]
+
+
 def tstress_values(rec: dict[str, float], k: PackingConstants) -> dict[str, float]:
     shown = dp3d_stress(rec)
     sig = {c: rec[f"{shown}_{c}"] * MPA for c in ("xx", "yy", "zz", "xy", "xz", "yz")}
@@ -93,7 +103,7 @@ def tstress_values(rec: dict[str, float], k: PackingConstants) -> dict[str, floa
         "C23epsvdot": rec["epsvdot"],
         # the densification rate: the solid volume is constant, so d(rho)/dt = -rho epsvdot
         "C24Ddot": -rec["density"] * rec["epsvdot"],
-        "C25kin_n": rec["ekin_norm"], "C26kin_mJ": rec["kin_energy"] * 1.0e3,
+        "C25kin_n": rec["ekin_norm"], "C26kin_mJ": dp3d_kinetic_energy(rec),
         "C27dt(s)": rec["dt"], "C30rp(mic)": rec["mean_radius"] * MICRON,
         # the stress of the non-bonded contacts (status 0) is all of it, with no bonds
         "C31sigxx_0": sig["xx"], "C32sigyy_0": sig["yy"], "C33sigzz_0": sig["zz"],

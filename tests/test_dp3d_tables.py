@@ -43,9 +43,29 @@ def test_tstress_values_in_dp3d_units():
     assert v["C10q(Mises)"] == pytest.approx(q, rel=1e-12)
     assert v["C7time(h)"] == pytest.approx(0.2074 / 3600)
     assert v["C24Ddot"] == pytest.approx(0.349838e-3)    # d(rho)/dt = -rho epsvdot
-    assert v["C26kin_mJ"] == pytest.approx(8.665e-3)
+    assert v["C26kin_mJ"] == pytest.approx(8.665e-6 * 1e6 / 8)     # dp3D's: the next test
     assert v["C30rp(mic)"] == pytest.approx(100.0, rel=1e-15)      # the record's, in microm
     assert v["C31sigxx_0"] == v["C11sigxx"] and "C34sigxx_1" not in v    # no bonds: 0
+
+
+def test_the_kinetic_energy_column_is_dp3ds_mean_per_particle():
+    """dp3D 3.6's C26kin_mJ, measured (dp3D_seq, 2026-12-24): two spheres of R = 0.1 mm
+    overlapping by 2e-3 R push apart in a periodic box (frictionless, no_rotation, damping 0,
+    E = 120 GPa, ro 8.706e-3 g/mm3, safe_dt 0.01; its masses: the density 2372 s^2 x 0.7 MPa
+    / L0^2 of translators/numerics.py, L0 = R). At step 5 its _coord gives them u_x = -+6.001e-7
+    mm/s and its tstress C26kin_mJ = 0.1251E-06: one half m v^2 per particle with v in mm/s.
+    Its C26 is 1e6 / N times the kinetic energy in J, to the mass law's 0.3 %."""
+    from dp3d_lmp.translators.numerics import DP3D_MASS_CONSTANT, DP3D_MASS_PRESSURE_FLOOR
+
+    radius, speed = 1.0e-4, 6.001e-7 * 1.0e-3              # m, m/s
+    density = DP3D_MASS_CONSTANT * DP3D_MASS_PRESSURE_FLOOR / radius ** 2
+    mass = density * 4.0 / 3.0 * math.pi * radius ** 3
+    kinetic = 2 * 0.5 * mass * speed ** 2                    # J, both spheres
+    v = t.tstress_values({**RECORD, "kin_energy": kinetic, "atoms": 2}, K)
+    assert v["C26kin_mJ"] == pytest.approx(0.1251e-6, rel=3e-3)
+    # three more spheres at rest: the same energy over five
+    five = t.tstress_values({**RECORD, "kin_energy": kinetic, "atoms": 5}, K)
+    assert five["C26kin_mJ"] == pytest.approx(v["C26kin_mJ"] * 2 / 5, rel=1e-12)
 
 
 def test_cstatus_counts_the_contacts_with_objects_as_dp3d_does():
