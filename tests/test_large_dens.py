@@ -375,6 +375,9 @@ def test_under_large_dens_dp3ds_dynamics_fill_what_the_options_leave_open():
     notes = resolve_dynamics(options, large_dens=True)
     assert options["damping"] == "cundall" and options["wall_affine"] == "no"
     assert options["mass_scaling"] == "dp3d" and "--damping" not in notes[0]
+    assert notes[1].startswith("WARNING: large_dens: --damping cundall was given")
+    both = {"damping": "cundall", "mass_scaling": "pressure"}
+    assert not any(n.startswith("WARNING") for n in resolve_dynamics(both, large_dens=True))
     options = {"mass_scaling": "dp3d"}
     assert resolve_dynamics(options, large_dens=False) == []
     assert options == {**OWN_DYNAMICS, "mass_scaling": "dp3d"}

@@ -42,7 +42,14 @@ def resolve_dynamics(options: dict[str, str | None], large_dens: bool) -> list[s
         return []
     words = " ".join(f"{OPTION_WORDS[k]} {defaults[k]}" for k in chosen)
     own = " ".join(f"{OPTION_WORDS[k]} {OWN_DYNAMICS[k]}" for k in chosen)
-    return [f"large_dens: dp3D 3.6's dynamics and wall motions by default ({words}): on the "
-            "release's large_dens case they follow dp3D within its own noise in dp3D's "
-            "number of steps (docs/dp3d_comparison.md); dp3d-lmp's own dynamics, nearer "
-            f"quasi-static and some 40 times slower there: {own}"]
+    notes = [f"large_dens: dp3D 3.6's dynamics and wall motions by default ({words}): on the "
+             "release's large_dens case they follow dp3D within its own noise in dp3D's "
+             "number of steps (docs/dp3d_comparison.md); dp3d-lmp's own dynamics, nearer "
+             f"quasi-static and some 40 times slower there: {own}"]
+    pulled = [k for k in ("damping", "mass_scaling") if k in chosen]
+    if len(pulled) == 1 and (options["damping"] == "dp3d") != (options["mass_scaling"] == "dp3d"):
+        given = "mass_scaling" if pulled == ["damping"] else "damping"
+        notes.append(f"WARNING: large_dens: {OPTION_WORDS[given]} {options[given]} was given "
+                     "and the other of the damping and the masses is dp3D's by default: "
+                     "that mix is not measured (docs/dp3d_comparison.md); give both")
+    return notes
