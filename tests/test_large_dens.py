@@ -363,7 +363,7 @@ def test_under_large_dens_dp3ds_dynamics_fill_what_the_options_leave_open():
     """translators/dynamics.py: under large_dens every choice left open takes dp3D 3.6's
     dynamics and wall motions, and the log names them with the options that give dp3d-lmp's
     own; a choice given stays; elsewhere dp3d-lmp's own dynamics are the defaults."""
-    from translators.dynamics import LARGE_DENS_DYNAMICS, OWN_DYNAMICS, resolve_dynamics
+    from dp3d_lmp.translators.dynamics import LARGE_DENS_DYNAMICS, OWN_DYNAMICS, resolve_dynamics
 
     options: dict[str, str | None] = {"damping": None}
     notes = resolve_dynamics(options, large_dens=True)
