@@ -79,11 +79,14 @@ def mises(rec: dict[str, float], prefix: str = "sig") -> float:
 def dp3d_kinetic_energy(rec: dict[str, float]) -> float:
     """tstress's C26kin_mJ as dp3D 3.6 writes it: the particles' mean kinetic energy, one
     half m v^2 with m in kg and v in mm/s (so 10^6 times the mean in J), whatever its
-    header's 'mJ' says. Measured with dp3D_seq on pairs and chains of spheres pushing apart
-    (docs/outputs.md): its C26 is the same multiple of the sum of R^3 v^2 of its _coord files
-    over the particle count, with two particles or five (three of them at rest), and it
-    follows its masses (radii x2, upscale(1) x10, density x2, E x2, safe_dt x2)."""
-    return rec["kin_energy"] * 1.0e6 / rec["atoms"]
+    header's 'mJ' says, v holding the affine field of the strain rates (compute
+    dp3d/kinetic_energy, the record's kin_energy_dp3d). Measured with dp3D_seq on pairs and
+    chains of spheres pushing apart (docs/outputs.md): its C26 is the same multiple of the
+    sum of R^3 v^2 of its _coord files over the particle count, with two particles or five
+    (three of them at rest), and it follows its masses (radii x2, upscale(1) x10, density
+    x2, E x2, safe_dt x2); under strain rates v is that of its _coord files plus the affine
+    field about the box's centre."""
+    return rec["kin_energy_dp3d"] * 1.0e6 / rec["atoms"]
 
 
 def tstress_values(rec: dict[str, float], k: PackingConstants) -> dict[str, float]:

@@ -23,6 +23,9 @@ class FixDp3dWallAffine : public Fix {
   void init() override;
   void setup(int) override;
   void post_integrate() override;
+  // the axis and the mid-plane the positions are scaled about (compute dp3d/kinetic_energy)
+  int affine_axis() const { return axis; }
+  double affine_centre() const { return mid_prev; }
 
  protected:
   std::string id_upper, id_lower;    // the planes with normal +axis and -axis

@@ -72,6 +72,55 @@ def test_affine_slip_of_a_sheared_contact():
     lmp.close()
 
 
+def test_the_kinetic_energy_holds_the_affine_field_as_dp3ds():
+    """compute dp3d/kinetic_energy: 1/2 m |v + g (x - c)|^2, g the affine axes' rates (the
+    box's h_rate / h), c the box's centre; 0 on an axis that is not affine. Two spheres at
+    rest, apart, in a box strained on x (affine) and z (not): the energy is the affine
+    field's on x alone, whatever their own velocity there; and a velocity adds as it
+    should."""
+    rate, dt, d = -0.2, 1e-3, 1e-4
+    pos = [(0.004, 0.001, 0.003), (-0.002, -0.005, -0.006)]
+    lmp = box_lmp(f"x rate {rate} z rate {rate} affine 1 0 0", pos, dt, d,
+                  "pair_coeff * * hertz 1e9")
+    lmp.command("compute ke_dp3d all dp3d/kinetic_energy")
+    g = (math.exp(rate * dt) - 1.0) / dt    # the next step's h_rate / h of the true rate
+
+    def affine_energy(vz: float) -> float:
+        lmp.command("run 1")
+        mass = lmp.numpy.extract_atom("rmass")[:2]
+        x = lmp.numpy.extract_atom("x")[:2]
+        box = lmp.extract_box()
+        centre = 0.5 * (box[0][0] + box[1][0])
+        expected = sum(0.5 * m * ((g * (p[0] - centre)) ** 2 + vz ** 2)
+                       for m, p in zip(mass, x, strict=True))
+        assert expected > 0.0
+        return lmp.extract_compute("ke_dp3d", 0, 0) / expected
+
+    assert affine_energy(0.0) == pytest.approx(1.0, rel=1e-9)
+    lmp.command("velocity all set 0.0 0.0 1e-3")    # z: no affine field there
+    assert affine_energy(1e-3) == pytest.approx(1.0, rel=1e-9)
+    lmp.close()
+
+
+def test_dp3ds_kinetic_energy_column_holds_the_affine_field():
+    """dp3D 3.6 measured (dp3D_seq, 2026-12-24): two spheres of R = 0.1 mm overlapping by
+    2e-3 R along the diagonal of the x-z plane (centres at -+(R - 1e-3 R)/sqrt(2) on x and
+    z), in a periodic box strained at epsxdot = -1e-3 /s (affine 1x1y1z, its masses: the
+    density 2372 s^2 x 0.7 MPa / L0^2). Their own velocities are 1e-6 mm/s and less; its
+    first tstress row has C26kin_mJ = 0.1721E-02: the affine field's energy, epsxdot x, per
+    particle, with v in mm/s (0.7 % off at its first step, the spheres already moving)."""
+    from dp3d_lmp import dp3d_tables as t
+    from dp3d_lmp.translators.numerics import DP3D_MASS_CONSTANT, DP3D_MASS_PRESSURE_FLOOR
+
+    radius = 1.0e-4
+    x = (radius - 1e-3 * radius) / math.sqrt(2.0)
+    density = DP3D_MASS_CONSTANT * DP3D_MASS_PRESSURE_FLOOR / radius ** 2
+    mass = density * 4.0 / 3.0 * math.pi * radius ** 3
+    kinetic = 2 * 0.5 * mass * (1e-3 * x) ** 2
+    assert t.dp3d_kinetic_energy({"kin_energy_dp3d": kinetic, "atoms": 2}) == pytest.approx(
+        0.1721e-2, rel=1e-2)
+
+
 def _run_case(tmp_path, edit):
     case = run_edited_example(tmp_path, edit)
     return case, read_rows(case / "output" / "tstress")

@@ -18,7 +18,8 @@ RECORD = {"timestep": 37, "time": 0.2074, "dt": 5.289e-9, "density": 0.349838,
           "epsx": -2.074e-4, "epsy": 0.0, "epsz": 0.0,
           "sig_xx": -1.392e6, "sig_yy": 0.0, "sig_zz": -0.8212e6, "sig_xy": 0.0,
           "sig_xz": 2.0e5, "sig_yz": 0.0, "pressure": 0.7377e6, "epsvdot": -1.0e-3,
-          "epsxdot": -1.0e-3, "epsydot": 0.0, "epszdot": 0.0, "kin_energy": 8.665e-6,
+          "epsxdot": -1.0e-3, "epsydot": 0.0, "epszdot": 0.0, "kin_energy": 8.0e-6,
+          "kin_energy_dp3d": 8.665e-6,
           "ekin_norm": 9.914e-4, "z_mean": 4.0, "aoR": 0.03322, "n_contacts": 16,
           "plastic": 3, "plast_unl": 2, "atoms": 8, "mean_radius": 100.0e-6,
           "radius_deviation": 1.5e-6}
@@ -61,10 +62,10 @@ def test_the_kinetic_energy_column_is_dp3ds_mean_per_particle():
     density = DP3D_MASS_CONSTANT * DP3D_MASS_PRESSURE_FLOOR / radius ** 2
     mass = density * 4.0 / 3.0 * math.pi * radius ** 3
     kinetic = 2 * 0.5 * mass * speed ** 2                    # J, both spheres
-    v = t.tstress_values({**RECORD, "kin_energy": kinetic, "atoms": 2}, K)
+    v = t.tstress_values({**RECORD, "kin_energy_dp3d": kinetic, "atoms": 2}, K)
     assert v["C26kin_mJ"] == pytest.approx(0.1251e-6, rel=3e-3)
     # three more spheres at rest: the same energy over five
-    five = t.tstress_values({**RECORD, "kin_energy": kinetic, "atoms": 5}, K)
+    five = t.tstress_values({**RECORD, "kin_energy_dp3d": kinetic, "atoms": 5}, K)
     assert five["C26kin_mJ"] == pytest.approx(v["C26kin_mJ"] * 2 / 5, rel=1e-12)
 
 

@@ -7,10 +7,11 @@ strain, about their mid-plane, without touching anything."""
 
 from __future__ import annotations
 
+import math
 import subprocess
 
 import pytest
-from conftest import BIN
+from conftest import BIN, read_rows
 from dp3d_cases import write_case
 
 from dp3d_lmp.translators.coordfile import CoordFile, CoordObject, ObjectKind, Particle, read_coord
@@ -50,6 +51,14 @@ def test_free_spheres_follow_the_closing_planes_as_dp3d_moves_them(tmp_path):
         assert top < 4 * R                    # they have closed in
         for p, z0 in zip(c.particles, (-1.5 * R, 1.5 * R), strict=True):
             assert p.z == pytest.approx(z0 / (4 * R) * top, rel=1e-9)   # 0.375 of the plane's
+    # their kinetic energy as dp3D counts it, C26kin_mJ, is the affine field's, (epszdot z)^2
+    # about the mid-plane, though LAMMPS's velocities are 0: it goes with z^2, the planes'
+    rows = read_rows(tmp_path / "pair" / "output" / "tstress")[1:]
+    assert all(r["kin_energy"] == 0.0 and r["C26kin_mJ"] > 0.0 for r in rows)
+    first = rows[0]
+    for r in rows[1:]:
+        assert r["C26kin_mJ"] / first["C26kin_mJ"] == pytest.approx(
+            math.exp(2.0 * (r["C4epsz"] - first["C4epsz"])), rel=1.5e-3)    # 4 digits
 
 
 @pytest.mark.scene

@@ -752,6 +752,9 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         compute("dp3d_state", "dp3d/state"),
         compute("dp3d_erot", "erotate/sphere"),
         compute("dp3d_ke", "ke"),
+        "# the kinetic energy as dp3D counts it: the affine field of the strain rates included",
+        "# (tstress C26kin_mJ, eq. 24's E_c; docs/outputs.md)",
+        compute("dp3d_kinetic", "dp3d/kinetic_energy"),
         # dp3D's zaver: each particle's contacts, those with objects included (its log:
         # zaver = (2 particle pairs + contacts with objects) / particles, measured)
         equal("dp3d_z", f"(2.0*{_state('contacts')}"
@@ -761,9 +764,10 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         *mean_contact_radius(planes),
         "# relative density counting each overlap lens once (docs/outputs.md)",
         equal("dp3d_density_geom", f"(v_dp3d_vsolid-{_state('lens_volume')})/v_dp3d_volume"),
-        "# normalised kinetic energy, guide eq. (24): (Ec translation + rotation)/(n max(NR))",
+        "# normalised kinetic energy, guide eq. (24): (Ec translation + rotation)/(n max(NR)),",
+        "# Ec with the affine field as dp3D 3.6's (what its kin_energy= control holds)",
         equal("dp3d_ekin_norm", f"ternary({_state('max_nr')}>0.0,"
-              f"(c_dp3d_ke+c_dp3d_erot)/(atoms*{_state('max_nr')}),0.0)"),
+              f"(c_dp3d_kinetic+c_dp3d_erot)/(atoms*{_state('max_nr')}),0.0)"),
     ]
     out += ["# the factor on every particle density now (the log's ups(1) and ups(2))",
             equal("dp3d_ups", "f_dp3d_mass_scale" if numerics.mass_following
