@@ -55,6 +55,11 @@ def test_free_spheres_follow_the_closing_planes_as_dp3d_moves_them(tmp_path):
     # about the mid-plane, though LAMMPS's velocities are 0: it goes with z^2, the planes'
     rows = read_rows(tmp_path / "pair" / "output" / "tstress")[1:]
     assert all(r["kin_energy"] == 0.0 and r["C26kin_mJ"] > 0.0 for r in rows)
+    # the rates as dp3D writes them: the planes' (objects.walled_strain_rates), not the box's
+    for r in rows:
+        assert (r["C20epsxdot"], r["C21epsydot"]) == (0.0, 0.0)
+        assert r["C22epszdot"] == r["C23epsvdot"] == pytest.approx(-1e-3, rel=1e-3)
+        assert r["C24Ddot"] == pytest.approx(1e-3 * r["C1rou"], rel=1e-3)
     first = rows[0]
     for r in rows[1:]:
         assert r["C26kin_mJ"] / first["C26kin_mJ"] == pytest.approx(

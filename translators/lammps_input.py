@@ -72,6 +72,7 @@ from .objects import (
     shared_references,
     stress_references,
     wall_affine_commands,
+    walled_strain_rates,
 )
 from .packing_checks import (
     check_coincident_centres,
@@ -667,6 +668,7 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
     spheres = [(p.x * scale, p.y * scale, p.z * scale, r) for p, r in zip(coord.particles, radii,
                                                                          strict=True)]
     packing = packing_frame(planes, box, spheres)
+    walled_rates = walled_strain_rates(planes)
     length, start, volume = list(packing.lengths), list(packing.len0), packing.volume
     if planes:
         areas = area_formulas(planes, length, volume)
@@ -710,9 +712,12 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         *[equal(f"dp3d_eps_{a}{a}", f"ln({length[k]}/{exact(start[k])})")
           for k, a in enumerate("xyz")],
         *printed_strain_commands(planes, rates, object_controlled, spheres),
-        equal("dp3d_epsvdot", _box("epsvdot") if loading else "0.0"),
-        # the strain rates as applied (tstress's C20epsxdot ...)
-        *[equal(f"dp3d_eps{a}dot", _box(f"eps{a}dot") if loading else "0.0") for a in "xyz"],
+        # the strain rates as applied (tstress's C20epsxdot ...): the box's, or those the
+        # objects load their axes at (objects.walled_strain_rates), and their sum
+        *[equal(f"dp3d_eps{a}dot", walled_rates[k] if k in walled_rates
+                else (_box(f"eps{a}dot") if loading else "0.0")) for k, a in enumerate("xyz")],
+        equal("dp3d_epsvdot", "+".join([_box("epsvdot")] * bool(loading) + [
+            f"v_dp3d_eps{a}dot" for k, a in enumerate("xyz") if k in walled_rates]) or "0.0"),
     ]
     refs = stress_references(planes) if "stress_ref" in case.flags("general key words") else {}
     # eq. (63) over the packing's volume (LAMMPS's pressure divides by the box's). dp3D signs

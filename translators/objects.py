@@ -294,6 +294,28 @@ def walled_lengths(planes: list[ObjectFix]) -> dict[int, str]:
     return lengths
 
 
+def walled_strain_rates(objects: list[ObjectFix]) -> dict[int, str]:
+    """Axis -> LAMMPS formula of the strain rate the objects load it at, d ln L / dt, as
+    dp3D 3.6's tstress writes it (C20epsxdot ...: its loading rate on the release's large_dens
+    case, whose pistons move): between two planes at +R_up and -R_down, each R growing at
+    its VR R (R = R0 exp(VR t), eqs. 66-67), (VR_up R_up + VR_down R_down) / (R_up + R_down);
+    across a cylinder that holds the particles, its VR (a master's displacement, eq. 69, is
+    not counted)."""
+    rates: dict[int, str] = {}
+    planes = [p for p in objects if p.kind == ObjectKind.PLANE]
+    for axis in walled_lengths(objects):
+        up = next(p for p in planes if p.axis == axis and p.sign > 0)
+        down = next(p for p in planes if p.axis == axis and p.sign < 0)
+        r_up, r_down = object_ref(up.fix_id, "r"), object_ref(down.fix_id, "r")
+        rates[axis] = (f"(({object_ref(up.fix_id, 'radial_rate')}*{r_up}+"
+                       f"{object_ref(down.fix_id, 'radial_rate')}*{r_down})/({r_up}+{r_down}))")
+    for c in holder_cylinders(objects):
+        for k in range(3):
+            if k != c.axis and k not in rates:
+                rates[k] = object_ref(c.fix_id, "radial_rate")
+    return rates
+
+
 def holder_cylinders(objects: Sequence[ObjectFix]) -> list[ObjectFix]:
     """The cylinders that hold the particles (inside them)."""
     return [c for c in objects if c.kind == ObjectKind.CYLINDER and c.sign > 0]
