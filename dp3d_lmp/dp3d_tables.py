@@ -41,7 +41,6 @@ INTEGERS = {"C5istep", "C14ksnap", "C18Npart", "C5kn1", *CSTATUS[5:]}
 UNFILLED = {
     "C8elast_energy(mJ)": "dp3D 3.6 writes 0 in it too (every run measured, an elastic "
                           "lattice included)",
-    "C28ferror": "the force-equilibrium error is not defined by the guide",
     "C29Temp(C)": "no thermal mode yet",
     "C34sigxx_1": "no bonds yet", "C35sigyy_1": "no bonds yet", "C36sigzz_1": "no bonds yet",
     "C37sigxx_2": "no bonds yet", "C38sigyy_2": "no bonds yet", "C39sigzz_2": "no bonds yet",
@@ -107,7 +106,9 @@ def tstress_values(rec: dict[str, float], k: PackingConstants) -> dict[str, floa
         # the densification rate: the solid volume is constant, so d(rho)/dt = -rho epsvdot
         "C24Ddot": -rec["density"] * rec["epsvdot"],
         "C25kin_n": rec["ekin_norm"], "C26kin_mJ": dp3d_kinetic_energy(rec),
-        "C27dt(s)": rec["dt"], "C30rp(mic)": rec["mean_radius"] * MICRON,
+        "C27dt(s)": rec["dt"],
+        # dp3D's force error (compute dp3d/force_error, measured: docs/outputs.md)
+        "C28ferror": rec["ferror"], "C30rp(mic)": rec["mean_radius"] * MICRON,
         # the stress of the non-bonded contacts (status 0) is all of it, with no bonds
         "C31sigxx_0": sig["xx"], "C32sigyy_0": sig["yy"], "C33sigzz_0": sig["zz"],
     }

@@ -7,6 +7,7 @@
 #include "compute_dp3d_particle_virial.h"
 #include "compute_dp3d_radical_cell.h"
 #include "compute_dp3d_state.h"
+#include "compute_dp3d_force_error.h"
 #include "compute_dp3d_kinetic_energy.h"
 #include "compute_dp3d_solid.h"
 #include "fix_dp3d_box.h"
@@ -81,6 +82,11 @@ static void *compute_dp3d_state_creator(void *lmp, int argc, char **argv)
 static void *compute_dp3d_solid_creator(void *lmp, int argc, char **argv)
 {
   return (void *) new ComputeDp3dSolid((LAMMPS *) lmp, argc, argv);
+}
+
+static void *compute_dp3d_force_error_creator(void *lmp, int argc, char **argv)
+{
+  return (void *) new ComputeDp3dForceError((LAMMPS *) lmp, argc, argv);
 }
 
 static void *compute_dp3d_kinetic_energy_creator(void *lmp, int argc, char **argv)
@@ -189,6 +195,11 @@ extern "C" void lammpsplugin_init(void *lmpptr, void *handle, void *regfunc)
   plugin.name = "dp3d/kinetic_energy";
   plugin.info = "the particles' kinetic energy with the affine field, as dp3D counts it";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_dp3d_kinetic_energy_creator;
+  reg(&plugin, lmp);
+
+  plugin.name = "dp3d/force_error";
+  plugin.info = "dp3D's force error: the particles' mean |net contact force| / largest";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_dp3d_force_error_creator;
   reg(&plugin, lmp);
 
   plugin.name = "dp3d/contacts";

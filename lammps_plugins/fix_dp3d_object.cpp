@@ -404,8 +404,8 @@ void FixDp3dObject::post_force(int vflag)
       pair->extract("dp3d_particle_virial", dim) != nullptr;
   virial_step = -1;
   if (shares) {
-    dp3d::zeroed_rows(memory, object_virial, nmax_virial, atom->nmax, nlocal, 6,
-                      "dp3d/object:object_virial");
+    dp3d::zeroed_rows(memory, object_virial, nmax_virial, atom->nmax, nlocal,
+                      dp3d::particle_row::COUNT, "dp3d/object:object_virial");
     virial_step = update->ntimestep;
   }
   for (int i = 0; i < nlocal; i++) {
@@ -525,8 +525,13 @@ void FixDp3dObject::post_force(int vflag)
                            del[0] * fc[1], del[0] * fc[2], del[1] * fc[2]};
     if (vflag_global)
       for (int k = 0; k < 6; k++) virial[k] += vir[k];
-    if (shares)    // the particle is the contact's only body: the whole term is its share
-      for (int k = 0; k < 6; k++) object_virial[i][k] += vir[k];
+    if (shares) {    // the particle is the contact's only body: the whole term is its share
+      namespace row = dp3d::particle_row;
+      double *r = object_virial[i];
+      for (int k = 0; k < 6; k++) r[row::VIRIAL + k] += vir[k];
+      for (int k = 0; k < 3; k++) r[row::NET_FORCE + k] += fc[k];
+      r[row::LARGEST_FORCE] = std::max(r[row::LARGEST_FORCE], dp3d::len3(fc));
+    }
   }
   publish_rows();
 }

@@ -122,7 +122,7 @@ void PairDp3d::settings(int narg, char **arg)
       iarg += 2;
     } else if (strcmp(arg[iarg], "particle_stress") == 0 && iarg + 1 < narg) {
       particle_stress = utils::logical(FLERR, arg[iarg + 1], false, lmp);
-      comm_reverse = particle_stress ? 6 : 0;
+      comm_reverse = particle_stress ? dp3d::particle_row::COUNT : 0;
       iarg += 2;
     } else if (strcmp(arg[iarg], "material_stress") == 0 && iarg + 1 < narg) {
       material_stress = utils::logical(FLERR, arg[iarg + 1], false, lmp);
@@ -507,15 +507,20 @@ int PairDp3d::pack_reverse_comm(int n, int first, double *buf)
 {
   int m = 0;
   for (int i = first; i < first + n; i++)
-    for (int k = 0; k < 6; k++) buf[m++] = particle_virial[i][k];
+    for (int k = 0; k < dp3d::particle_row::COUNT; k++) buf[m++] = particle_virial[i][k];
   return m;
 }
 
 void PairDp3d::unpack_reverse_comm(int n, int *list, double *buf)
 {
   int m = 0;
-  for (int i = 0; i < n; i++)
-    for (int k = 0; k < 6; k++) particle_virial[list[i]][k] += buf[m++];
+  namespace row = dp3d::particle_row;
+  for (int i = 0; i < n; i++) {
+    double *r = particle_virial[list[i]];
+    for (int k = 0; k < row::LARGEST_FORCE; k++) r[k] += buf[m++];
+    r[row::LARGEST_FORCE] = std::max(r[row::LARGEST_FORCE], buf[m]);
+    m++;
+  }
 }
 
 void PairDp3d::transfer_history(double *source, double *target, int, int)
@@ -991,7 +996,8 @@ void PairDp3d::eval_stats(int eflag, int vflag)
     std::fill(material_virial.begin(), material_virial.end(), 0.0);
   if (eflag_global && particle_stress)
     dp3d::zeroed_rows(memory, particle_virial, nmax_particle, atom->nmax,
-                      atom->nlocal + atom->nghost, 6, "pair:particle_virial");
+                      atom->nlocal + atom->nghost, dp3d::particle_row::COUNT,
+                      "pair:particle_virial");
   if (eflag_global) eval<NORMAL, TANGENTIAL, AFFINE, 1, DAMPED>(eflag, vflag);
   else eval<NORMAL, TANGENTIAL, AFFINE, 0, DAMPED>(eflag, vflag);
   // the shares tallied on ghost particles go back to their owners
@@ -1164,10 +1170,20 @@ void PairDp3d::eval(int eflag, int /*vflag*/)
           const double ci = c.arm_i * c.rinv, cj = c.arm_j * c.rinv;
           if (particle_stress) {
             // i owns its share; j's goes to j here when this rank holds the pair for both
-            // (newton on: reverse-communicated from ghosts), else the rank owning j adds it
-            for (int k = 0; k < 6; k++) particle_virial[i][k] += ci * vir[k];
-            if (newton_pair || j < nlocal)
-              for (int k = 0; k < 6; k++) particle_virial[j][k] += cj * vir[k];
+            // (newton on: reverse-communicated from ghosts), else the rank owning j adds it;
+            // so do the contact's force on each and its magnitude (tstress C28ferror)
+            namespace row = dp3d::particle_row;
+            const double magnitude = std::sqrt(dp3d::dot3(fsum, fsum));
+            double *ri = particle_virial[i];
+            for (int k = 0; k < 6; k++) ri[row::VIRIAL + k] += ci * vir[k];
+            for (int k = 0; k < 3; k++) ri[row::NET_FORCE + k] += fsum[k];
+            ri[row::LARGEST_FORCE] = MAX(ri[row::LARGEST_FORCE], magnitude);
+            if (newton_pair || j < nlocal) {
+              double *rj = particle_virial[j];
+              for (int k = 0; k < 6; k++) rj[row::VIRIAL + k] += cj * vir[k];
+              for (int k = 0; k < 3; k++) rj[row::NET_FORCE + k] -= fsum[k];
+              rj[row::LARGEST_FORCE] = MAX(rj[row::LARGEST_FORCE], magnitude);
+            }
           }
           if (material_stress) {
             double *vi = &material_virial[6 * itype], *vj = &material_virial[6 * jtype];

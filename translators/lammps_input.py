@@ -625,10 +625,10 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         + (f" viscous_damping {rounded(viscous)}" if viscous else "")
         + (" history_file ${dp3d_dir}/contact_history.si" if restart_history else "")
         + (" material_stress yes" if len(material_stress_columns(coord)) else "")
-        # the per-particle stress columns of the _coord files (guide 3.1.30, eq. 61), and
-        # the stress of a reference volume
-        + (" particle_stress yes" if outputs.particle_stress or outputs.reference_stress
-           else ""),
+        # each particle's contacts tallied on output steps: the per-particle stress columns
+        # of the _coord files (guide 3.1.30, eq. 61), the stress of a reference volume, and
+        # tstress's C28ferror (compute dp3d/force_error)
+        + " particle_stress yes",
     ]
     if large_dens:
         objects = planes or []
@@ -760,6 +760,9 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         "# the kinetic energy as dp3D counts it: the affine field of the strain rates included",
         "# (tstress C26kin_mJ, eq. 24's E_c; docs/outputs.md)",
         compute("dp3d_kinetic", "dp3d/kinetic_energy"),
+        "# dp3D's force error, tstress C28ferror: the particles' mean |net contact force| over",
+        "# their largest contact force (docs/outputs.md)",
+        compute("dp3d_force_error", "dp3d/force_error"),
         # dp3D's zaver: each particle's contacts, those with objects included (its log:
         # zaver = (2 particle pairs + contacts with objects) / particles, measured)
         equal("dp3d_z", f"(2.0*{_state('contacts')}"

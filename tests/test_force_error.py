@@ -1,0 +1,39 @@
+"""compute dp3d/force_error, dp3D 3.6's tstress C28ferror (docs/outputs.md, measured with
+dp3D_seq: 1.0 on two spheres pushing apart, 0.4 with three more at rest, 0.9583 on a chain of
+three): the mean over the particles of |the net force of a particle's contacts| over |the
+largest of them|, 0 for a particle without contacts."""
+
+import pytest
+from scenes import sphere_scene
+
+R, ESTAR = 1.0e-4, 6.6e10
+
+
+def _force_error(spheres, newton="on"):
+    lmp = sphere_scene(spheres, [f"pair_coeff * * hertz {ESTAR!r}"],
+                       pair_style="dp3d particle_stress yes", newton=newton,
+                       after=["compute fe all dp3d/force_error", "thermo_style custom step c_fe",
+                              "timestep 1e-9"])
+    value = lmp.extract_compute("fe", 0, 0)
+    lmp.close()
+    return value
+
+
+@pytest.mark.parametrize("newton", ["on", "off"])
+def test_a_chain_of_three_and_a_free_sphere(newton):
+    """A-B overlapping by 2e-3 R, B-C by 5e-4 R: Hertz's forces are as (2e-3/5e-4)^1.5 = 8,
+    so B's net force is 7/8 of its largest; A and C have one contact each (1), a fourth sphere
+    none (0): (1 + 7/8 + 1 + 0) / 4; without it, dp3D's 0.9583 = (1 + 7/8 + 1) / 3."""
+    d = 2.0 * R
+    chain = [(1, -(d - 2e-3 * R), 0.0, 0.0, d), (1, 0.0, 0.0, 0.0, d),
+             (1, d - 5e-4 * R, 0.0, 0.0, d)]
+    assert _force_error(chain, newton) == pytest.approx((1 + 7 / 8 + 1) / 3, rel=1e-12)
+    free = [*chain, (1, 0.0, 5 * d, 0.0, d)]
+    assert _force_error(free, newton) == pytest.approx((1 + 7 / 8 + 1) / 4, rel=1e-12)
+
+
+def test_two_spheres_pushing_apart():
+    """dp3D's 1.0: each sphere's one contact is all of its force."""
+    d = 2.0 * R
+    pair = [(1, -0.5 * (d - 1e-3 * R), 0.0, 0.0, d), (1, 0.5 * (d - 1e-3 * R), 0.0, 0.0, d)]
+    assert _force_error(pair) == pytest.approx(1.0, rel=1e-12)
