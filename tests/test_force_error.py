@@ -4,6 +4,7 @@ three): the mean over the particles of |the net force of a particle's contacts| 
 largest of them|, 0 for a particle without contacts."""
 
 import pytest
+
 from scenes import sphere_scene
 
 R, ESTAR = 1.0e-4, 6.6e10
