@@ -20,7 +20,6 @@ LOG_UNFILLED = {
            "holds their stresses, the line above Love's stress of the packing)",
     "dtflag": "dp3D's time-step criterion flag has no counterpart (dp3d-lmp's step: "
               "docs/numerics.md)",
-    "ferror": "the force-equilibrium error is not defined by the guide",
     "inertia": "not defined by the guide",
     "closep nsearch potential": "dp3D's neighbour search; LAMMPS's is in lammps/log.lammps",
 }
@@ -64,7 +63,8 @@ def log_block(rec: dict[str, float], clock_s: float, object_contacts: int) -> st
         f"dtflag{0:5d}\t\tdt{_e(rec['dt'], 15)} sec\tistep{step:12d}",
         f"ups(1){_e(ups, 11)}\tups(2){_e(ups, 11)}\t"
         f"pressure{_e(rec['love_pressure' if love else 'pressure'] * MPA, 11)} MPa",
-        f"kin_n{_e(rec['ekin_norm'], 12)}\tferror{_e(0, 11)}\tinertia{_e(0, 12)}",
+        # ferror: tstress's C28ferror (the same figure in dp3D 3.6's log, measured)
+        f"kin_n{_e(rec['ekin_norm'], 12)}\tferror{_e(rec['ferror'], 11)}\tinertia{_e(0, 12)}",
         f"closep{0.0:10.6f}\tnsearch{0:11d}\tclock t{_e(clock_s, 12)} sec",
         f"contacts{n:10d}\tpotential{0:10d}\tw objects{object_contacts:10d}",
         DASHES,

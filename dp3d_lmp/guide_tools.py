@@ -102,7 +102,6 @@ DDP3D_NOT_YET: dict[str, str] = {
     "sigN_b": BONDS, "bonds": BONDS, "Nrupt": BONDS, "Trupt": BONDS, "Nc": BONDS,
     "class": BONDS, "elastic_en": BONDS, "crack_length": BONDS,
     "pressure_n": "tstress has no normalised pressure column yet",
-    "ferror": "tstress has no force-equilibrium error column yet",
 }
 # -sigzz_0 -sigzz_1 -sigzz_2: the stress of the non-bonded, bonded and broken contacts
 BOND_STATUS_STRESS = re.compile(r"sig[xyz][xyz]_[0-9]")

@@ -12,7 +12,7 @@ from dp3d_lmp.dp3d_log import LOG_UNFILLED, log_block, log_coord_notice
 
 # The block dp3D_seq wrote at step 108 of the release's large_dens example as its input
 # has it (run 2026-12-15, dp3D 3.6), with the values dp3d-lmp does not fill (dtflag,
-# ferror, inertia, closep, nsearch, potential: LOG_UNFILLED) and ups set to 0 here.
+# inertia, closep, nsearch, potential: LOG_UNFILLED), ferror and ups set to 0 here.
 DP3D_BLOCK_108 = """\
 ______________________________________________________________________
 istep                 108
@@ -41,8 +41,10 @@ def test_a_log_block_is_dp3d_s():
            "epszdot": -1.0e-4, "eps_xx": 0.0, "eps_yy": 0.0, "eps_zz": -0.478e-3,
            "epsx": 0.0, "epsy": 0.0, "epsz": -0.956e-3,
            "dt": 0.259, "pressure": 1.35, "ekin_norm": 0.0871, "n_contacts": 1,
-           "plastic": 1, "plast_unl": 0}
+           "plastic": 1, "plast_unl": 0, "ferror": 0.0}
     assert log_block(rec, 0.0486, 0) == DP3D_BLOCK_108
+    # ferror: tstress's C28ferror, which dp3D's log repeats (0.958E+00 on the chain of three)
+    assert "\tferror  0.958E+00\t" in log_block({**rec, "ferror": 0.9583}, 0.0486, 0)
     # the contacts with objects, when there are; dp3D's 'contacts' counts them too (the
     # release's cylinder at its start: contacts 1078, w objects 248, zaver 4.77 = (2 x 830
     # + 248)/400)

@@ -174,6 +174,9 @@ def test_ddp3d_reads_dp3d_s_own_files(tmp_path):
         0].get_label()
     q = [t.tstress_values(r, K)["C10q(Mises)"] for r in recs]
     assert np.allclose(fig.axes[0].lines[1].get_ydata(), q, rtol=5e-4)
+    # -ferror (ddp3D's label): C28ferror, which compute dp3d/force_error fills
+    fig = curves(tmp_path, ["dens", "ferror"])
+    assert np.allclose(fig.axes[0].lines[0].get_ydata(), [r["ferror"] for r in recs])
 
 
 def test_object_file_columns_as_dp3d_writes_them():
