@@ -8,6 +8,7 @@ import sys
 import time
 from pathlib import Path
 
+from dp3d_lmp.translators.dynamics import option_word
 from dp3d_lmp.translators.errors import Dp3dInputError
 
 SUBCOMMANDS = ("run", "translate", "coord", "gas", "plot", "info", "view", "tag", "spy",
@@ -301,7 +302,7 @@ def _dynamics(args: argparse.Namespace) -> dict[str, str | None]:
         return given
     for k, v in given.items():
         if v is not None and v != DP3D_DYNAMICS[k]:
-            option = "--" + k.replace("_", "-")
+            option = option_word(k)
             raise Dp3dInputError(f"--dp3d-dynamics takes {option} {DP3D_DYNAMICS[k]}, and "
                                  f"{option} {v} was given: leave one of them out")
     return dict(DP3D_DYNAMICS)

@@ -49,12 +49,7 @@ double ComputeDp3dForceError::compute_scalar()
   auto **rows = (double **) pair->extract("dp3d_particle_virial", dim);
   if (!rows && atom->nlocal > 0)
     error->all(FLERR, "compute dp3d/force_error needs 'pair_style dp3d particle_stress yes'");
-  std::vector<const double *const *> shares;
-  for (const auto &fix : modify->get_fix_by_style("^dp3d/object$")) {
-    const auto *object = dynamic_cast<FixDp3dObject *>(fix);
-    const double *const *share = object ? object->particle_virial() : nullptr;
-    if (share) shares.push_back(share);
-  }
+  const auto shares = FixDp3dObject::particle_rows_of_objects(modify);
   namespace row = dp3d::particle_row;
   const int *mask = atom->mask;
   std::vector<double> terms;

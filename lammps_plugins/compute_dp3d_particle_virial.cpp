@@ -61,11 +61,7 @@ void ComputeDp3dParticleVirial::compute_peratom()
   }
   for (int i = 0; i < atom->nlocal; i++)
     for (int k = 0; k < dp3d::columns::tensor::COUNT; k++) array_atom[i][k] = virial ? virial[i][k] : 0.0;
-  for (const auto &fix : modify->get_fix_by_style("^dp3d/object$")) {
-    const auto *object = dynamic_cast<FixDp3dObject *>(fix);
-    const double *const *share = object ? object->particle_virial() : nullptr;
-    if (!share) continue;
+  for (const auto *share : FixDp3dObject::particle_rows_of_objects(modify))
     for (int i = 0; i < atom->nlocal; i++)
       for (int k = 0; k < dp3d::columns::tensor::COUNT; k++) array_atom[i][k] += share[i][k];
-  }
 }

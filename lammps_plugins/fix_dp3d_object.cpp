@@ -541,6 +541,17 @@ const double *const *FixDp3dObject::particle_virial() const
   return virial_step == update->ntimestep ? object_virial : nullptr;
 }
 
+std::vector<const double *const *> FixDp3dObject::particle_rows_of_objects(Modify *modify)
+{
+  std::vector<const double *const *> all;
+  for (const auto &fix : modify->get_fix_by_style("^dp3d/object$")) {
+    const auto *object = dynamic_cast<FixDp3dObject *>(fix);
+    const double *const *rows = object ? object->particle_virial() : nullptr;
+    if (rows) all.push_back(rows);
+  }
+  return all;
+}
+
 void FixDp3dObject::publish_rows()
 {
   const int n = (int) rows.size() / LOCAL_COLUMNS;

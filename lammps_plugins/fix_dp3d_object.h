@@ -31,10 +31,13 @@ class FixDp3dObject : public Fix {
   double current_time() const;
   double surface_size(double t) const;    // size_at, and a plane's master's displacement
 
-  // each local particle's share of Love's sum, eq. (64), from its contact with this object
-  // (the pair's particle_virial convention), filled on the energy steps of a pair with
-  // 'particle_stress yes'; nullptr unless it holds this step's (compute dp3d/particle_virial)
+  // each local particle's share of Love's sum, eq. (64), from its contact with this object,
+  // its contact force and that force's magnitude (the pair's rows, per_atom_rows.h), filled
+  // on the energy steps of a pair with 'particle_stress yes'; nullptr unless it holds this
+  // step's (compute dp3d/particle_virial, compute dp3d/force_error)
   const double *const *particle_virial() const;
+  // those rows of every fix dp3d/object that holds this step's
+  static std::vector<const double *const *> particle_rows_of_objects(class Modify *modify);
 
   double memory_usage() override;
   void grow_arrays(int) override;

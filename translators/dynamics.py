@@ -26,9 +26,10 @@ OWN_DYNAMICS = {"damping": "cundall", "mass_scaling": "pressure", "tangential_sl
 LARGE_DENS_DYNAMICS = {"damping": "dp3d", "mass_scaling": "dp3d", "tangential_slip": "whole",
                        "wall_affine": "yes", "object_slip": "affine"}
 
-OPTION_WORDS = {"damping": "--damping", "mass_scaling": "--mass-scaling",
-                "tangential_slip": "--tangential-slip", "wall_affine": "--wall-affine",
-                "object_slip": "--object-slip"}
+
+def option_word(choice: str) -> str:
+    """The command line's option of a choice: mass_scaling -> --mass-scaling."""
+    return "--" + choice.replace("_", "-")
 
 
 def resolve_dynamics(options: dict[str, str | None], large_dens: bool) -> list[str]:
@@ -40,8 +41,8 @@ def resolve_dynamics(options: dict[str, str | None], large_dens: bool) -> list[s
         options[k] = defaults[k]
     if not (large_dens and chosen):
         return []
-    words = " ".join(f"{OPTION_WORDS[k]} {defaults[k]}" for k in chosen)
-    own = " ".join(f"{OPTION_WORDS[k]} {OWN_DYNAMICS[k]}" for k in chosen)
+    words = " ".join(f"{option_word(k)} {defaults[k]}" for k in chosen)
+    own = " ".join(f"{option_word(k)} {OWN_DYNAMICS[k]}" for k in chosen)
     notes = [f"large_dens: dp3D 3.6's dynamics and wall motions by default ({words}): on the "
              "release's large_dens case they follow dp3D within its own noise in dp3D's "
              "number of steps (docs/dp3d_comparison.md); dp3d-lmp's own dynamics, nearer "
@@ -49,7 +50,7 @@ def resolve_dynamics(options: dict[str, str | None], large_dens: bool) -> list[s
     pulled = [k for k in ("damping", "mass_scaling") if k in chosen]
     if len(pulled) == 1 and (options["damping"] == "dp3d") != (options["mass_scaling"] == "dp3d"):
         given = "mass_scaling" if pulled == ["damping"] else "damping"
-        notes.append(f"WARNING: large_dens: {OPTION_WORDS[given]} {options[given]} was given "
+        notes.append(f"WARNING: large_dens: {option_word(given)} {options[given]} was given "
                      "and the other of the damping and the masses is dp3D's by default: "
                      "that mix is not measured (docs/dp3d_comparison.md); give both")
     return notes

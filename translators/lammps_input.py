@@ -669,6 +669,9 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
                                                                          strict=True)]
     packing = packing_frame(planes, box, spheres)
     walled_rates = walled_strain_rates(planes)
+    # the volumetric rate: the box's and the objects' axes'
+    epsvdot_terms = ([_box("epsvdot")] if loading else []) + [
+        f"v_dp3d_eps{a}dot" for k, a in enumerate("xyz") if k in walled_rates]
     length, start, volume = list(packing.lengths), list(packing.len0), packing.volume
     if planes:
         areas = area_formulas(planes, length, volume)
@@ -716,8 +719,7 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         # objects load their axes at (objects.walled_strain_rates), and their sum
         *[equal(f"dp3d_eps{a}dot", walled_rates[k] if k in walled_rates
                 else (_box(f"eps{a}dot") if loading else "0.0")) for k, a in enumerate("xyz")],
-        equal("dp3d_epsvdot", "+".join([_box("epsvdot")] * bool(loading) + [
-            f"v_dp3d_eps{a}dot" for k, a in enumerate("xyz") if k in walled_rates]) or "0.0"),
+        equal("dp3d_epsvdot", "+".join(epsvdot_terms) or "0.0"),
     ]
     refs = stress_references(planes) if "stress_ref" in case.flags("general key words") else {}
     # eq. (63) over the packing's volume (LAMMPS's pressure divides by the box's). dp3D signs
