@@ -312,7 +312,7 @@ class TaggedContact:
     normal_force: float
     tangential_force: float
     tangential_displacement: float      # |delta_t| where the law keeps it, else 0
-    rstar: float                        # R* (R_i against an object)
+    rstar: float                        # R* (against an object: fix dp3d/object's)
     coordination_i: int
     coordination_j: int
 

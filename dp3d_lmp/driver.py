@@ -562,7 +562,7 @@ def write_tags_and_spies(lmp, tr: Translation, out_dir: Path, world, rec: dict[s
                 int(c[O["status"]]), c[O["delta"]], c[O["delta_max"]], c[O["a"]], c[O["n"]],
                 c[O["t"]],
                 float(np.linalg.norm(c[O["h_x"]:O["h_z"] + 1])) if displacement else 0.0,
-                radius(i), int(z[i]), int(len(rows)))
+                c[O["rstar"]], int(z[i]), int(len(rows)))
             tag_file(f"_tag{i:07d}_{number:07d}").row(
                 {**rec, "indentation": c[O["delta"]] / s, "contact_radius": c[O["a"]] / s,
                  "force_n": c[O["n"]], "force_t": c[O["t"]], "status": c[O["status"]],
@@ -652,9 +652,10 @@ def write_histc(lmp, tr: Translation, out_dir: Path, n_coord: int, world,
                 ContactHistory(i, number, h, c[O["delta_max"]] / s, int(c[O["flag"]]),
                                c[O["delta"]] / s, c[O["a"]] / s,
                                c[O["n1"]] if large_dens else None),
-                c[O["n"]], tangential(h, c[O["t"]]), (0.0, 0.0, 0.0),
+                c[O["n"]], tangential(h, c[O["t"]]),
+                tuple(float(c[O[k]]) for k in ("normal_x", "normal_y", "normal_z")),
                 (mats[i - 1], tr.coord.objects[number - n_part - 1].material),
-                rad[now.row(i)] / s, words[int(c[O["status"]])]))
+                c[O["rstar"]] / s, words[int(c[O["status"]])]))
     name = f"_{max(n_coord, 0):04d}_histc"     # the last _coord's number
     unit = tr.length_unit
     (out_dir / name).write_text(dp3d_histc_text(rows, unit, large_dens), encoding="latin-1")

@@ -507,6 +507,8 @@ void FixDp3dObject::post_force(int vflag)
     row[col::DELTA_MAX] = hl.get(h, dp3d::LARGEST_OVERLAP);
     row[col::FLAG] = hl.get(h, dp3d::CONTACT_FLAG);
     row[col::N1] = hl.get(h, dp3d::BOND_FORCE);
+    for (int k = 0; k < 3; k++) row[col::NORMAL_X + k] = -n_in[k];
+    row[col::RSTAR] = rstar;
     rows.insert(rows.end(), row, row + LOCAL_COLUMNS);
     for (int k = 0; k < 3; k++) {
       f[i][k] += fc[k] + fdamp[k];    // the viscous normal damping is not in the stress

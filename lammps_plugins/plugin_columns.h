@@ -49,9 +49,13 @@ namespace contact {
 enum { I, J, DELTA, A, N, H_X, H_Y, H_Z, DELTA_MAX, FLAG, STATUS, T, N1, COUNT };
 }
 
-// fix dp3d/object, local array
+// fix dp3d/object, local array (NORMAL_X..Z: the unit normal from the particle towards
+// the object, as dp3D 3.6's _histc gives it; RSTAR: the contact's R*)
 namespace object_contact {
-enum { TAG, DELTA, A, N, T, STATUS, H_X, H_Y, H_Z, DELTA_MAX, FLAG, N1, COUNT };
+enum {
+  TAG, DELTA, A, N, T, STATUS, H_X, H_Y, H_Z, DELTA_MAX, FLAG, N1, NORMAL_X, NORMAL_Y,
+  NORMAL_Z, RSTAR, COUNT
+};
 }
 
 }    // namespace columns

@@ -278,6 +278,34 @@ def test_hertz_against_a_cylinder_from_inside_and_outside(inside):
         lmp.close()
 
 
+@pytest.mark.parametrize("fix, x, normal, rstar", [
+    ("dp3d/object plane 1 0 0 2e-4 1", 2e-4 - R + 2e-6, (1.0, 0.0, 0.0), R),
+    ("dp3d/object sphere 0 0 0 3e-4 1", 3e-4 + R - 2e-6, (-1.0, 0.0, 0.0), R * 3e-4 / (R + 3e-4)),
+    ("dp3d/object cylinder 0 0 1 1e-3 0 0 0 1 inside", 1e-3 - R + 2e-6, (1.0, 0.0, 0.0),
+     1.0 / (1.0 / R - 1.0 / 1e-3)),
+    ("dp3d/object cylinder 0 0 1 1e-3 0 0 0 1 outside", 1e-3 + R - 2e-6, (-1.0, 0.0, 0.0),
+     1.0 / (1.0 / R + 1.0 / 1e-3))])
+def test_an_object_contacts_row_gives_its_normal_and_rstar(fix, x, normal, rstar):
+    """fix dp3d/object's row of a contact holds what dp3D 3.6's _histc writes of a wall
+    contact (measured on the release's large_dens run: C10-C12 from the particle towards
+    the wall, (0, 0, 1) on the upper piston, radial outwards on the holding cylinder; C40
+    the particle's R against a plane, (1/R - 1/RC)^-1 against the cylinder): the unit
+    normal from the particle towards the object, and the contact's R*."""
+    from dp3d_lmp.translators.plugin_columns import OBJECT_CONTACT_COLUMNS as cols
+
+    lmp = _one_particle_and(fix, x)
+    try:
+        lmp.command("run 1")
+        (row,) = lmp.numpy.extract_fix("obj", 2, 2)
+        got = [row[cols.index(f"normal_{k}")] for k in "xyz"]
+        assert got == pytest.approx(normal, abs=1e-12)
+        assert row[cols.index("rstar")] == pytest.approx(rstar, rel=1e-12)
+        # the force on the particle points against that normal
+        assert lmp.numpy.extract_atom("f")[0][0] * normal[0] < 0
+    finally:
+        lmp.close()
+
+
 def test_sphere_object_motion_is_exact():
     """irate of a sphere (eq. 68): dC/dt = V C per coordinate, C(t) = C0 exp(V t)."""
     c0, v, dt = 2.0e-3, -3.0e-2, 1.0e-3
@@ -364,6 +392,43 @@ def test_particles_inside_a_shrinking_cylinder(tmp_path):
     assert last["C3epsy"] == last["C2epsx"] and last["C4epsz"] == 0.0
     obj = read_rows(case / "output" / "object")[-1]
     assert obj["r_201"] == pytest.approx(rc * MM * math.exp(-1e-4 * obj["time"]), rel=1e-12)
+
+
+@pytest.mark.scene
+def test_a_tagged_particle_against_the_cylinder_takes_its_rstar(tmp_path):
+    """dp3D 3.6's _tag of a particle against the holding cylinder gives C25tworpeq/Rmean =
+    2 R*/R_mean with R* = (1/R - 1/RC)^-1, the cylinder's curvature counted (measured on
+    the release's large_dens case, particle 23 tagged: 2.113, where 2R/R_mean is 1.96), as
+    its _histc's C40 does: the gas in a cylinder that touches its outermost particle."""
+    import dataclasses
+    import subprocess
+
+    from conftest import BIN, read_rows
+
+    from dp3d_lmp.translators.coordfile import read_coord, write_coord
+
+    case, rc = _cylinder_case(tmp_path, edits=(
+        ("timestep>=3000", "timestep>=20"),
+        ("timestep= none end\ndensity=0.2000E-02", "timestep= none end\ntimestep=1")))
+    c = read_coord(case / "gas200")
+    rc = rc / 1.001 * 0.9998                   # the outermost particle overlaps the wall
+    outer = max(range(len(c.particles)),
+                key=lambda k: math.hypot(c.particles[k].x, c.particles[k].y)
+                + c.particles[k].radius)
+    parts = tuple(dataclasses.replace(p, tagged=k == outer) for k, p in enumerate(c.particles))
+    cyl = dataclasses.replace(c.objects[0], params=(0.0, 0.0, 1.0, rc))
+    write_coord(dataclasses.replace(c, particles=parts, objects=(cyl,)), case / "gas200",
+                overwrite=True)
+    out = subprocess.run([str(BIN / "dp3d-lmp"), str(case)], capture_output=True, text=True,
+                         timeout=600)
+    assert out.returncode == 0, out.stdout + out.stderr
+    rows = read_rows(case / "output" / f"_tag{outer + 1:07d}_0000201")
+    r = c.particles[outer].radius
+    rstar = 1.0 / (1.0 / r - 1.0 / rc)
+    assert rows and rstar > 1.1 * r              # R* = R would fail
+    for row in rows:
+        assert row["C25tworpeq/Rmean"] == pytest.approx(2 * rstar / c.computed_mean_radius(),
+                                                        rel=5e-4)
 
 
 def test_a_slave_sphere_follows_its_master():
@@ -720,6 +785,8 @@ def test_restart_keeps_the_contact_history_with_the_walls(tmp_path):
 
     from conftest import BIN, read_histc_rows, read_rows
 
+    from dp3d_lmp.translators.coordfile import read_coord
+
     case, _, _ = _walled_case(tmp_path)
     p = case / "input_dp3D"
     text = p.read_text()
@@ -739,6 +806,28 @@ def test_restart_keeps_the_contact_history_with_the_walls(tmp_path):
     histc = o / f"_{last.name[6:]}_histc"
     rows = read_histc_rows(histc)
     assert any(int(r["C2_jdpt"]) in (201, 202) for r in rows)  # wall contacts are there
+    # as dp3D 3.6 writes them: the normal from the particle towards the wall (the planes'
+    # own normals here) and R* = R against a plane; with them dp3D's tstress C28ferror is
+    # the mean over the particles of |sum of (Ncon n + Tcon)| / the largest |Ncon n + Tcon|
+    # (its release's large_dens run: to the printed digit at seven densities), so ours is
+    radius = {i + 1: q.radius for i, q in enumerate(read_coord(last).particles)}
+    net: dict[int, list[float]] = {i: [0.0, 0.0, 0.0] for i in radius}
+    largest = dict.fromkeys(radius, 0.0)
+    for r in rows:
+        i, j = int(r["C1_idpt"]), int(r["C2_jdpt"])
+        n = [r[f"C{10 + k}_cxold_{x}"] for k, x in enumerate("xyz")]
+        if j > 200:
+            assert n == [0.0, 0.0, 1.0 if j == 201 else -1.0]
+            assert r["C40rpeq"] == pytest.approx(radius[i], rel=1e-11)
+        force = [r["C21_Ncon"] * n[k] + r[f"C{22 + k}_Tcon{x}"] for k, x in enumerate("xyz")]
+        size = math.sqrt(sum(c * c for c in force))
+        for p, sign in ((i, 1.0), (j, -1.0)) if j <= 200 else ((i, 1.0),):
+            net[p] = [a + sign * b for a, b in zip(net[p], force, strict=True)]
+            largest[p] = max(largest[p], size)
+    ferror = sum(math.sqrt(sum(c * c for c in net[p])) / largest[p] if largest[p] else 0.0
+                 for p in radius) / len(radius)
+    assert ferror > 0.0
+    assert read_rows(o / "tstress")[-1]["C28ferror"] == pytest.approx(ferror, rel=1e-3)
 
     def restart(name, with_history):
         d = tmp_path / name

@@ -257,7 +257,7 @@ class WrittenContact:
     history: ContactHistory
     normal_force: float                          # N (N), repulsive > 0
     tangential_force: tuple[float, float, float]  # T on particle i (N)
-    normal: tuple[float, float, float]           # unit vector from i to j (0 for objects)
+    normal: tuple[float, float, float]           # unit vector from i to j (or the object)
     materials: tuple[int, int]
     rstar: float                                 # R* (the file's length unit)
     status: str                                  # dp3D's word: hertzian, plastic, ...

@@ -35,9 +35,11 @@ TENSOR_COMPONENTS = ("xx", "yy", "zz", "xy", "xz", "yz")
 # compute dp3d/contacts (pair dp3d's contact list), local array, one row per contact
 CONTACT_COLUMNS = ("i", "j", "delta", "a", "n", "h_x", "h_y", "h_z", "delta_max", "flag",
                    "status", "t", "n1")
-# fix dp3d/object, local array, one row per contact with the object
+# fix dp3d/object, local array, one row per contact with the object (normal_x..z: the unit
+# normal from the particle towards the object, as dp3D 3.6's _histc gives it; rstar: R*)
 OBJECT_CONTACT_COLUMNS = ("tag", "delta", "a", "n", "t", "status", "h_x", "h_y", "h_z",
-                          "delta_max", "flag", "n1")
+                          "delta_max", "flag", "n1", "normal_x", "normal_y", "normal_z",
+                          "rstar")
 
 
 def index(columns: tuple[str, ...]) -> dict[str, int]:
