@@ -84,8 +84,11 @@ def dp3d_kinetic_energy(rec: dict[str, float]) -> float:
     sum of R^3 v^2 of its _coord files over the particle count, with two particles or five
     (three of them at rest), and it follows its masses (radii x2, upscale(1) x10, density
     x2, E x2, safe_dt x2); under strain rates v is that of its _coord files plus the affine
-    field about the box's centre."""
-    return rec["kin_energy_dp3d"] * 1.0e6 / rec["atoms"]
+    field about the box's centre. It adds the rotations' energy, one half I w^2 with
+    I = 2/5 m R^2 (rot_energy, compute erotate/sphere): on a pair spinning up from a loaded
+    tangential spring, its C26 is the two energies' sum to the printed digit, the
+    rotations 0.61 of the translations (measured 2026-12-24, docs/outputs.md)."""
+    return (rec["kin_energy_dp3d"] + rec["rot_energy"]) * 1.0e6 / rec["atoms"]
 
 
 def tstress_values(rec: dict[str, float], k: PackingConstants) -> dict[str, float]:

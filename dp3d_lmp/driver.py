@@ -64,7 +64,7 @@ THERMO = ("step", "time", "dt", "v_dp3d_density", "v_dp3d_density_geom", "v_dp3d
           "v_dp3d_epsmax", "v_dp3d_epsvdot",
           "v_dp3d_epsxdot", "v_dp3d_epsydot", "v_dp3d_epszdot", "v_dp3d_sig_xx",
           "v_dp3d_sig_yy", "v_dp3d_sig_zz", "v_dp3d_sig_xy", "v_dp3d_sig_xz", "v_dp3d_sig_yz",
-          "v_dp3d_pressure", "c_dp3d_ke", "c_dp3d_kinetic", "c_dp3d_force_error",
+          "v_dp3d_pressure", "c_dp3d_ke", "c_dp3d_kinetic", "c_dp3d_erot", "c_dp3d_force_error",
           "v_dp3d_ekin_norm", "v_dp3d_z", "v_dp3d_aoR",
           *(ref("c_dp3d_state", STATE_VECTOR, n) for n in ("contacts", "mean_a",
                                                           "plastic_loading",
@@ -86,7 +86,8 @@ class RunFailed(Exception):
 
 # thermo keyword -> dp3D's quantity (the others: v_dp3d_NAME -> NAME)
 _THERMO_NAMES = {"step": "timestep", "time": "time", "dt": "dt", "c_dp3d_ke": "kin_energy",
-                 "c_dp3d_kinetic": "kin_energy_dp3d", "c_dp3d_force_error": "ferror",
+                 "c_dp3d_kinetic": "kin_energy_dp3d", "c_dp3d_erot": "rot_energy",
+                 "c_dp3d_force_error": "ferror",
                  "atoms": "atoms", "v_dp3d_z": "z_mean",
                  **{ref("c_dp3d_state", STATE_VECTOR, n): name for n, name in (
                      ("contacts", "n_contacts"), ("mean_a", "mean_a"),

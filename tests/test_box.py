@@ -117,7 +117,8 @@ def test_dp3ds_kinetic_energy_column_holds_the_affine_field():
     density = DP3D_MASS_CONSTANT * DP3D_MASS_PRESSURE_FLOOR / radius ** 2
     mass = density * 4.0 / 3.0 * math.pi * radius ** 3
     kinetic = 2 * 0.5 * mass * (1e-3 * x) ** 2
-    assert t.dp3d_kinetic_energy({"kin_energy_dp3d": kinetic, "atoms": 2}) == pytest.approx(
+    assert t.dp3d_kinetic_energy({"kin_energy_dp3d": kinetic, "rot_energy": 0.0,
+                                  "atoms": 2}) == pytest.approx(
         0.1721e-2, rel=1e-2)
 
 

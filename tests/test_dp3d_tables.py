@@ -19,7 +19,7 @@ RECORD = {"timestep": 37, "time": 0.2074, "dt": 5.289e-9, "density": 0.349838,
           "sig_xx": -1.392e6, "sig_yy": 0.0, "sig_zz": -0.8212e6, "sig_xy": 0.0,
           "sig_xz": 2.0e5, "sig_yz": 0.0, "pressure": 0.7377e6, "epsvdot": -1.0e-3,
           "epsxdot": -1.0e-3, "epsydot": 0.0, "epszdot": 0.0, "kin_energy": 8.0e-6,
-          "kin_energy_dp3d": 8.665e-6, "ferror": 0.25,
+          "kin_energy_dp3d": 8.665e-6, "rot_energy": 0.0, "ferror": 0.25,
           "ekin_norm": 9.914e-4, "z_mean": 4.0, "aoR": 0.03322, "n_contacts": 16,
           "plastic": 3, "plast_unl": 2, "atoms": 8, "mean_radius": 100.0e-6,
           "radius_deviation": 1.5e-6}
