@@ -94,6 +94,12 @@ def dp3d_kinetic_energy(rec: dict[str, float]) -> float:
 def tstress_values(rec: dict[str, float], k: PackingConstants) -> dict[str, float]:
     shown = dp3d_stress(rec)
     sig = {c: rec[f"{shown}_{c}"] * MPA for c in ("xx", "yy", "zz", "xy", "xz", "yz")}
+    # dp3D's sigma_ab = sum F_a l_b / V: LAMMPS's xy (l_x F_y) is its sigyx, and its sigxy
+    # is the other triangle, l_y F_x, where the record has it (Love's stress; a reference
+    # volume's is symmetric). Measured: a pair spinning up from a loaded tangential spring,
+    # C15sigxz ~ 0 and C18sigzx its spring's stress (benchmarks/dp3d_spinning_pair.py)
+    other = {c: rec.get(f"love_sig_{c[::-1]}", rec[f"{shown}_{c}"]) * MPA
+             for c in ("xy", "xz", "yz")}
     pressure = rec["love_pressure" if shown == "love_sig" else "pressure"]
     rates = [rec.get(f"eps{a}dot", 0.0) for a in "xyz"]
     return {
@@ -102,8 +108,8 @@ def tstress_values(rec: dict[str, float], k: PackingConstants) -> dict[str, floa
         "C7time(h)": rec["time"] / 3600.0, "C9pmean": pressure * MPA,
         "C10q(Mises)": mises(rec, shown) * MPA,
         "C11sigxx": sig["xx"], "C12sigyy": sig["yy"], "C13sigzz": sig["zz"],
-        "C14sigxy": sig["xy"], "C15sigxz": sig["xz"], "C16sigyx": sig["xy"],
-        "C17sigyz": sig["yz"], "C18sigzx": sig["xz"], "C19sigzy": sig["yz"],
+        "C14sigxy": other["xy"], "C15sigxz": other["xz"], "C16sigyx": sig["xy"],
+        "C17sigyz": other["yz"], "C18sigzx": sig["xz"], "C19sigzy": sig["yz"],
         "C20epsxdot": rates[0], "C21epsydot": rates[1], "C22epszdot": rates[2],
         "C23epsvdot": rec["epsvdot"],
         # the densification rate: the solid volume is constant, so d(rho)/dt = -rho epsvdot

@@ -35,6 +35,8 @@ from dp3d_lmp.translators.plugin_columns import CONTACT_COLUMNS as CONTACT_NAMES
 from dp3d_lmp.translators.plugin_columns import (
     CONTACT_SUMS,
     OBJECT_VECTOR,
+    PARTICLE_VIRIAL_COLUMNS,
+    PARTICLE_VIRIAL_VECTOR,
     STATE_VECTOR,
     TENSOR_COMPONENTS,
     index,
@@ -73,6 +75,8 @@ THERMO = ("step", "time", "dt", "v_dp3d_density", "v_dp3d_density_geom", "v_dp3d
           "atoms", "v_dp3d_mean_radius", "v_dp3d_radius_deviation", "v_dp3d_ups")
 # with stress_ref objects: Love's stress of the whole packing, what dp3D's tstress shows
 LOVE_THERMO = (*(f"v_dp3d_love_sig_{c}" for c in TENSOR_COMPONENTS), "v_dp3d_love_pressure")
+# Love's stress's other triangle, l_y F_x ... (dp3D's sigxy, sigxz, sigyz: tstress C14, C15, C17)
+TRANSPOSED_THERMO = tuple(f"v_dp3d_love_sig_{c}" for c in PARTICLE_VIRIAL_VECTOR)
 
 
 # tests only: the MPI rank named here fails (OSError) after the first chunk, as a rank whose
@@ -276,6 +280,7 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
             tallies = object_tally_thermo(tr)
             full, defs = record_variables(
                 THERMO + (LOVE_THERMO if tr.meta.get("love_stress") else ())
+                + (TRANSPOSED_THERMO if tr.meta.get("transposed_stress") else ())
                 + tuple(f"v_dp3d_{c}" for c in extra_columns) + tuple(objects)
                 + tuple(tallies), {**objects, **tallies})
             for cmd in defs:
@@ -284,8 +289,6 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
             lmp.command("thermo_modify norm no")
             chunk = int(tr.meta["run_chunk"])
             lmp.command(f"thermo {chunk}")
-            if tr.meta.get("particle_stress") and not tr.meta.get("particle_virial_in_case"):
-                lmp.command(compute("dp3d_pvirial", "dp3d/particle_virial"))  # _coord columns
             tracked = any(p.tagged or p.spied for p in tr.coord.particles)
             # the contacts' _histc: on its schedule, and at a clean stop (runtime control)
             lmp.command(compute("dp3d_contacts", "dp3d/contacts"))
@@ -707,29 +710,33 @@ def _write_coord(lmp, tr: Translation, out_dir: Path, number: int, world,
     n = len(ids)
     centres = now["x"].reshape(n, 3) / s
     rad = now["radius"]
-    sig = np.zeros((n, 6))
+    width = len(PARTICLE_VIRIAL_COLUMNS)
+    sig = np.zeros((n, width))
     if with_virial and density:
         # the particle's stress, eq. (63) over its volume of eq. (61),
         # V = (4/3) pi R^3 / rho (docs/outputs.md); dp3D's sign, tension positive (Pa)
         volume = 4.0 / 3.0 * math.pi * rad ** 3 / density
-        sig = -now["c_dp3d_pvirial"].reshape(n, 6) / volume[:, None]
+        sig = -now["c_dp3d_pvirial"].reshape(n, width) / volume[:, None]
     if layout_36:
         # dp3D 3.6's 25 columns (docs/outputs.md): Temp, velocity (mm/s), max_force_N and
-        # deltats (not filled: zeros), the nine stress components (MPa: xx yy zz xy xz xy yz
-        # xz yz), the local density (large_dens; else a zero) and eps (zeros)
+        # deltats (not filled: zeros), the nine stress components (MPa; dp3D's sigxy is
+        # sum F_x l_y, our yx column: xx yy zz yx zx xy zy xz yz of PARTICLE_VIRIAL_COLUMNS),
+        # the local density (large_dens; else a zero) and eps (zeros)
         temperature = _input_temperatures(tr.coord)
         zero = [format_e(0.0, 4)] * n
 
         def column(values: np.ndarray) -> list[str]:
             return [c.lstrip() for c in format_e_column(values, 4, 11)]
         velocities = now["v"].reshape(n, 3) / s
-        stresses = [column(sig[:, c] * 1e-6 + 0.0) for c in (0, 1, 2, 3, 4, 3, 5, 4, 5)]
+        order = ("xx", "yy", "zz", "yx", "zx", "xy", "zy", "xz", "yz")
+        stresses = [column(sig[:, PARTICLE_VIRIAL_COLUMNS.index(c)] * 1e-6 + 0.0)
+                    for c in order]
         extras = list(zip([temperature[pid - 1] for pid in ids],
                           *(column(velocities[:, c]) for c in range(3)), zero, zero,
                           *stresses, column(now["d_dp3d_rho"]) if local else zero,
                           zero, zero, zero, strict=True))
     elif with_virial and density:    # the older layout: six stress columns in Pa after R
-        extras = [tuple(f"{t:.12e}" for t in row) for row in sig.tolist()]
+        extras = [tuple(f"{t:.12e}" for t in row[:6]) for row in sig.tolist()]
     else:
         extras = [()] * n
     parts = []

@@ -530,7 +530,9 @@ void FixDp3dObject::post_force(int vflag)
     if (shares) {    // the particle is the contact's only body: the whole term is its share
       namespace row = dp3d::particle_row;
       double *r = object_virial[i];
+      const double vir_t[3] = {del[1] * fc[0], del[2] * fc[0], del[2] * fc[1]};
       for (int k = 0; k < 6; k++) r[row::VIRIAL + k] += vir[k];
+      for (int k = 0; k < 3; k++) r[row::VIRIAL_TRANSPOSED + k] += vir_t[k];
       for (int k = 0; k < 3; k++) r[row::NET_FORCE + k] += fc[k];
       r[row::LARGEST_FORCE] = std::max(r[row::LARGEST_FORCE], dp3d::len3(fc));
     }

@@ -517,9 +517,8 @@ void PairDp3d::unpack_reverse_comm(int n, int *list, double *buf)
   namespace row = dp3d::particle_row;
   for (int i = 0; i < n; i++) {
     double *r = particle_virial[list[i]];
-    for (int k = 0; k < row::LARGEST_FORCE; k++) r[k] += buf[m++];
-    r[row::LARGEST_FORCE] = std::max(r[row::LARGEST_FORCE], buf[m]);
-    m++;
+    for (int k = 0; k < row::COUNT; k++, m++)
+      r[k] = k == row::LARGEST_FORCE ? std::max(r[k], buf[m]) : r[k] + buf[m];
   }
 }
 
@@ -1175,12 +1174,16 @@ void PairDp3d::eval(int eflag, int /*vflag*/)
             namespace row = dp3d::particle_row;
             const double magnitude = std::sqrt(dp3d::dot3(fsum, fsum));
             double *ri = particle_virial[i];
+            // the virial's other triangle: l_y F_x, l_z F_x, l_z F_y
+            const double vir_t[3] = {del[1] * fsum[0], del[2] * fsum[0], del[2] * fsum[1]};
             for (int k = 0; k < 6; k++) ri[row::VIRIAL + k] += ci * vir[k];
+            for (int k = 0; k < 3; k++) ri[row::VIRIAL_TRANSPOSED + k] += ci * vir_t[k];
             for (int k = 0; k < 3; k++) ri[row::NET_FORCE + k] += fsum[k];
             ri[row::LARGEST_FORCE] = MAX(ri[row::LARGEST_FORCE], magnitude);
             if (newton_pair || j < nlocal) {
               double *rj = particle_virial[j];
               for (int k = 0; k < 6; k++) rj[row::VIRIAL + k] += cj * vir[k];
+              for (int k = 0; k < 3; k++) rj[row::VIRIAL_TRANSPOSED + k] += cj * vir_t[k];
               for (int k = 0; k < 3; k++) rj[row::NET_FORCE + k] -= fsum[k];
               rj[row::LARGEST_FORCE] = MAX(rj[row::LARGEST_FORCE], magnitude);
             }

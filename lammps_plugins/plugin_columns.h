@@ -44,6 +44,14 @@ namespace tensor {
 enum { XX, YY, ZZ, XY, XZ, YZ, COUNT };
 }
 
+// compute dp3d/particle_virial, per-atom array: the tensor's six components, then the
+// other triangle of a virial that is not symmetric (YX: l_y F_x ...); its global vector
+// holds the sums of YX ZX ZY over the particles
+namespace particle_virial {
+enum { XX, YY, ZZ, XY, XZ, YZ, YX, ZX, ZY, COUNT };
+constexpr int TRANSPOSED = YX, TRANSPOSED_COUNT = COUNT - YX;
+}
+
 // compute dp3d/contacts (pair dp3d's contact list), local array
 namespace contact {
 enum { I, J, DELTA, A, N, H_X, H_Y, H_Z, DELTA_MAX, FLAG, STATUS, T, N1, COUNT };

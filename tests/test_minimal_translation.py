@@ -31,9 +31,10 @@ def test_jamming_scene_without_adhesion_or_friction_is_minimal(tmp_path):
     computes = sorted(c.split()[3] for c in code if c.startswith("compute "))
     # (dp3d/solid: the solid volume and radii, measured at neighbor-list builds only;
     # dp3d/kinetic_energy and dp3d/force_error: tstress's C25, C26 and C28 as dp3D counts
-    # them, on output steps)
-    assert computes == ["dp3d/force_error", "dp3d/kinetic_energy", "dp3d/solid", "dp3d/state",
-                        "erotate/sphere", "ke", "pressure"]
+    # them, dp3d/particle_virial: the _coord stresses and tstress's C14, C15, C17, all on
+    # output steps)
+    assert computes == ["dp3d/force_error", "dp3d/kinetic_energy", "dp3d/particle_virial",
+                        "dp3d/solid", "dp3d/state", "erotate/sphere", "ke", "pressure"]
     # no ghost velocities (only friction reads them), no history, no extra machinery
     words = " ".join(code)
     for absent in ("comm_modify", "dmt", "jkr", "mindlin", "coulomb", "shear", "plastic",

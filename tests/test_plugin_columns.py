@@ -19,7 +19,8 @@ HEADER = Path(__file__).resolve().parents[1] / "lammps_plugins" / "plugin_column
 TABLES = {"box": schema.BOX_VECTOR, "state": schema.STATE_VECTOR, "solid": schema.SOLID_VECTOR,
           "object": schema.OBJECT_VECTOR, "contact": schema.CONTACT_COLUMNS,
           "tensor": schema.TENSOR_COMPONENTS,
-          "object_contact": schema.OBJECT_CONTACT_COLUMNS}
+          "object_contact": schema.OBJECT_CONTACT_COLUMNS,
+          "particle_virial": schema.PARTICLE_VIRIAL_COLUMNS}
 
 
 def header_enums() -> dict[str, list[str]]:

@@ -102,7 +102,7 @@ def test_reference_slice_gives_the_density_only_without_stress_ref(tmp_path):
     assert "region dp3d_ref block v_dp3d_ref_x1" in lmp
     assert "variable dp3d_density equal c_dp3d_ref_solid/v_dp3d_ref_volume" in lmp
     assert "variable dp3d_sig_zz equal -c_dp3d_stress[3]" in lmp
-    assert "dp3d_ref_w" not in lmp and "particle_virial" not in lmp
+    assert "dp3d_ref_w" not in lmp      # the particle virial serves the _coord files only
 
 
 @pytest.mark.scene

@@ -82,6 +82,7 @@ from .packing_checks import (
 )
 from .plugin_columns import (
     BOX_VECTOR,
+    PARTICLE_VIRIAL_VECTOR,
     SOLID_VECTOR,
     STATE_VECTOR,
     TENSOR_COMPONENTS,
@@ -426,8 +427,8 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
         # tstress columns after dp3D's: eq. (64) per material, the kin_energy multiplier
         "tstress_extra_columns": list(outputs.tstress_extra_columns),
         "particle_stress": outputs.particle_stress,
-        # compute dp3d_pvirial is in case.lmp (the reference volume's stress needs it)
-        "particle_virial_in_case": outputs.reference_stress,
+        # Love's stress's other triangle (v_dp3d_love_sig_yx ...): tstress C14, C15, C17
+        "transposed_stress": not outputs.reference_stress,
         "objects": [{"fix": p.fix_id, "number": p.number, "kind": p.kind, "axis": p.axis}
                     for p in planes],
         "run_chunk": run_chunk(case),
@@ -652,7 +653,10 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         f"timestep {rounded(numerics.timestep)}",
         fix("dp3d_integrate", "nve" if no_rotation else "nve/sphere"),
     ]
-    out += [compute("dp3d_stress", "pressure", ("NULL", "virial"))]
+    out += [compute("dp3d_stress", "pressure", ("NULL", "virial")),
+            "# each particle's share of Love's sum (the _coord stresses, a reference volume's),",
+            "# and the sums of the virial's other triangle, l_y F_x ... (tstress C14, C15, C17)",
+            compute("dp3d_pvirial", "dp3d/particle_virial")]
     planes = planes or []
     bounded = bounded_axes(planes)
     walls = bool(bounded)
@@ -736,6 +740,12 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
             out.append(equal(f"dp3d_sig_{c}", ref_formulas[f"sig_{c}"]))
         else:
             out.append(equal(f"dp3d_sig_{c}", love[c]))
+    if not outputs.reference_stress:
+        # dp3D 3.6's tensor sigma_ab = sum F_a l_b / V is not symmetric where the torques are
+        # not balanced; LAMMPS's xy is l_x F_y (dp3D's sigyx), the other triangle l_y F_x ...
+        out += [equal(f"dp3d_love_sig_{c}", f"-c_dp3d_pvirial[{k + 1}]/"
+                      + ("v_dp3d_volume" if walls else "vol"))
+                for k, c in enumerate(PARTICLE_VIRIAL_VECTOR)]
     out.append(equal("dp3d_pressure", "-(v_dp3d_sig_xx+v_dp3d_sig_yy+v_dp3d_sig_zz)/3.0"
                      if refs or "sig_xx" in ref_formulas
                      else "c_dp3d_stress*vol/v_dp3d_volume" if walls else "c_dp3d_stress"))

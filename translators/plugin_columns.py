@@ -32,6 +32,11 @@ OBJECT_VECTOR = ("fx", "fy", "fz", "r", "stress", "contacts", "normal_force", "r
 # a symmetric tensor's six components in LAMMPS's order: compute dp3d/particle_virial's
 # per-atom columns, and each atom type's block of compute dp3d/material_stress's vector
 TENSOR_COMPONENTS = ("xx", "yy", "zz", "xy", "xz", "yz")
+# compute dp3d/particle_virial, per-atom array: TENSOR_COMPONENTS, then the other triangle of
+# a virial that is not symmetric (yx: l_y F_x, l the branch vector, F the force); its
+# global vector: the sums of yx zx zy over the particles
+PARTICLE_VIRIAL_COLUMNS = (*TENSOR_COMPONENTS, "yx", "zx", "zy")
+PARTICLE_VIRIAL_VECTOR = ("yx", "zx", "zy")
 # compute dp3d/contacts (pair dp3d's contact list), local array, one row per contact
 CONTACT_COLUMNS = ("i", "j", "delta", "a", "n", "h_x", "h_y", "h_z", "delta_max", "flag",
                    "status", "t", "n1")

@@ -28,7 +28,7 @@ from pathlib import Path
 from .coordfile import CoordFile
 from .errors import Dp3dInputError
 from .fortran import read_dp3d_text
-from .lammps_syntax import compute, equal, exact, per_atom, reduce, region
+from .lammps_syntax import equal, exact, per_atom, reduce, region
 from .objects import Packing
 from .plugin_columns import TENSOR_COMPONENTS, tensor_ref
 
@@ -139,8 +139,8 @@ def reference_commands(ref: ReferenceVolume, scale: float, frame: Packing, stres
             reduce("dp3d_ref_solid", "sum", ["v_dp3d_pvol"], region="dp3d_ref")]
     formulas = {"density": "c_dp3d_ref_solid/v_dp3d_ref_volume"}
     if stress:
-        out += [compute("dp3d_pvirial", "dp3d/particle_virial"),
-                reduce("dp3d_ref_w", "sum",
+        # compute dp3d_pvirial: each particle's share of Love's sum (translators/lammps_input)
+        out += [reduce("dp3d_ref_w", "sum",
                        [tensor_ref("c_dp3d_pvirial", c) for c in TENSOR_COMPONENTS],
                        region="dp3d_ref")]
         for c in TENSOR_COMPONENTS:    # compute reduce keeps its inputs' order
