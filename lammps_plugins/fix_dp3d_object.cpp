@@ -533,8 +533,10 @@ void FixDp3dObject::post_force(int vflag)
       const double vir_t[3] = {del[1] * fc[0], del[2] * fc[0], del[2] * fc[1]};
       for (int k = 0; k < 6; k++) r[row::VIRIAL + k] += vir[k];
       for (int k = 0; k < 3; k++) r[row::VIRIAL_TRANSPOSED + k] += vir_t[k];
-      for (int k = 0; k < 3; k++) r[row::NET_FORCE + k] += fc[k];
-      r[row::LARGEST_FORCE] = std::max(r[row::LARGEST_FORCE], dp3d::len3(fc));
+      // the force error's (tstress C28): the viscous normal damping counts, as dp3D's does
+      const double fwhole[3] = {fc[0] + fdamp[0], fc[1] + fdamp[1], fc[2] + fdamp[2]};
+      for (int k = 0; k < 3; k++) r[row::NET_FORCE + k] += fwhole[k];
+      r[row::LARGEST_FORCE] = std::max(r[row::LARGEST_FORCE], dp3d::len3(fwhole));
     }
   }
   publish_rows();

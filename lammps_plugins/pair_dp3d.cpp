@@ -1170,21 +1170,24 @@ void PairDp3d::eval(int eflag, int /*vflag*/)
           if (particle_stress) {
             // i owns its share; j's goes to j here when this rank holds the pair for both
             // (newton on: reverse-communicated from ghosts), else the rank owning j adds it;
-            // so do the contact's force on each and its magnitude (tstress C28ferror)
+            // so do the contact's force on each and its magnitude (tstress C28ferror), the
+            // viscous normal damping included as dp3D 3.6 counts it there (measured: its
+            // chain of three at damping 0.2, C28 0.77 against 0.94 without it)
             namespace row = dp3d::particle_row;
-            const double magnitude = std::sqrt(dp3d::dot3(fsum, fsum));
+            const double fwhole[3] = {fsum[0] + fdamp[0], fsum[1] + fdamp[1], fsum[2] + fdamp[2]};
+            const double magnitude = std::sqrt(dp3d::dot3(fwhole, fwhole));
             double *ri = particle_virial[i];
             // the virial's other triangle: l_y F_x, l_z F_x, l_z F_y
             const double vir_t[3] = {del[1] * fsum[0], del[2] * fsum[0], del[2] * fsum[1]};
             for (int k = 0; k < 6; k++) ri[row::VIRIAL + k] += ci * vir[k];
             for (int k = 0; k < 3; k++) ri[row::VIRIAL_TRANSPOSED + k] += ci * vir_t[k];
-            for (int k = 0; k < 3; k++) ri[row::NET_FORCE + k] += fsum[k];
+            for (int k = 0; k < 3; k++) ri[row::NET_FORCE + k] += fwhole[k];
             ri[row::LARGEST_FORCE] = MAX(ri[row::LARGEST_FORCE], magnitude);
             if (newton_pair || j < nlocal) {
               double *rj = particle_virial[j];
               for (int k = 0; k < 6; k++) rj[row::VIRIAL + k] += cj * vir[k];
               for (int k = 0; k < 3; k++) rj[row::VIRIAL_TRANSPOSED + k] += cj * vir_t[k];
-              for (int k = 0; k < 3; k++) rj[row::NET_FORCE + k] -= fsum[k];
+              for (int k = 0; k < 3; k++) rj[row::NET_FORCE + k] -= fwhole[k];
               rj[row::LARGEST_FORCE] = MAX(rj[row::LARGEST_FORCE], magnitude);
             }
           }

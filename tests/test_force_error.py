@@ -38,3 +38,24 @@ def test_two_spheres_pushing_apart():
     d = 2.0 * R
     pair = [(1, -0.5 * (d - 1e-3 * R), 0.0, 0.0, d), (1, 0.5 * (d - 1e-3 * R), 0.0, 0.0, d)]
     assert _force_error(pair) == pytest.approx(1.0, rel=1e-12)
+
+
+# dp3D_seq 3.6 on benchmarks/dp3d_damping.py's chain of three at damping 0.2 (its viscous
+# normal damping on: --damping dp3d), measured on 2026-12-24: C28ferror at 0.2, 0.5 and
+# 0.8 s. At damping 0 its C28 is ours to 0.2 %; here the damping's normal force on the
+# moving middle sphere counts in it (without it ours would be 0.94-0.96)
+DP3D_DAMPED_CHAIN = ((0.2, 0.8860), (0.5, 0.7625), (0.8, 0.8533))
+
+
+@pytest.mark.scene
+def test_the_force_error_counts_the_viscous_normal_damping_as_dp3d_does(tmp_path):
+    """Within 1 % of dp3D's C28 on the damped chain of three."""
+    from conftest import load_benchmark, read_rows
+
+    bench = load_benchmark("dp3d_damping")
+    bench.write_chain(tmp_path / "case", damping=0.2, steps=100)
+    rows = read_rows(bench.run_lmp(tmp_path / "case") / "tstress")
+    for t, ferror in DP3D_DAMPED_CHAIN:
+        row = min(rows, key=lambda r: abs(r["C6time(s)"] - t))
+        assert row["C6time(s)"] == pytest.approx(t, abs=1e-9)
+        assert row["C28ferror"] == pytest.approx(ferror, rel=0.01)
