@@ -23,12 +23,15 @@ using namespace FixConst;
 // fix ID group dp3d/box [x|y|z rate R | x|y|z stress S R0 SREF] [pressure P R0]
 //     [affine AX AY AZ] [velocity current|constant] [gain G] [pid KI KD TAU]
 //     [fracture_axis x|y|z] [stress_compute ID | stress_variables VXX VYY VZZ]
-//     [kin_energy TARGET CTRL_FACT EVERY EXPONENT VAR] [strain_limit EPS CTRL_FACT]
+//     [kin_energy|proportional TARGET CTRL_FACT EVERY EXPONENT VAR]
+//     [strain_limit EPS CTRL_FACT]
 // stress_variables: equal-style variables that give the axis stresses directly, in
 // dp3D's sign (tension positive), e.g. those of a reference volume (guide 4.5).
 // kin_energy: every EVERY steps the equal-style variable VAR (the normalised kinetic
 // energy of eq. 24, negative where undefined) sets the multiplier of every imposed and
-// controller rate (laws/box_control.h, kinetic_rate_factor).
+// controller rate (laws/box_control.h, kinetic_rate_factor); proportional: the same on
+// another measure (guide 6's ferror=: dp3D's force error, tstress C28), VAR <= 0 leaving
+// the multiplier as it is.
 // strain_limit (guide 6, 'epsilon='): once any axis's true strain |ln(L/L0)| exceeds EPS,
 // every rate is divided by CTRL_FACT, for the rest of the run.
 FixDp3dBox::FixDp3dBox(LAMMPS *lmp, int narg, char **arg) :
@@ -106,15 +109,16 @@ FixDp3dBox::FixDp3dBox(LAMMPS *lmp, int narg, char **arg) :
     } else if (strcmp(kw, "stress_variables") == 0 && iarg + 3 < narg) {
       for (int k = 0; k < 3; k++) stress_variable_names[k] = arg[iarg + 1 + k];
       iarg += 4;
-    } else if (strcmp(kw, "kin_energy") == 0 && iarg + 5 < narg) {
+    } else if ((strcmp(kw, "kin_energy") == 0 || strcmp(kw, "proportional") == 0) &&
+               iarg + 5 < narg) {
       ke_target = num(iarg + 1);
       ctrl_fact = num(iarg + 2);
       ke_every = (int) num(iarg + 3);
       ke_exponent = num(iarg + 4);
       ke_variable_name = arg[iarg + 5];
-      if (ke_target <= 0.0) error->all(FLERR, "fix dp3d/box: kin_energy target must be > 0");
-      if (ke_every < 1) error->all(FLERR, "fix dp3d/box: kin_energy interval must be >= 1");
-      if (ke_exponent <= 0.0) error->all(FLERR, "fix dp3d/box: kin_energy exponent must be > 0");
+      if (ke_target <= 0.0) error->all(FLERR, "fix dp3d/box: {} target must be > 0", kw);
+      if (ke_every < 1) error->all(FLERR, "fix dp3d/box: {} interval must be >= 1", kw);
+      if (ke_exponent <= 0.0) error->all(FLERR, "fix dp3d/box: {} exponent must be > 0", kw);
       iarg += 6;
     } else if (strcmp(kw, "strain_limit") == 0) {
       strain_limit = num(iarg + 1);

@@ -64,6 +64,35 @@ def test_kin_energy_holds_the_normalised_kinetic_energy(tmp_path):
 
 
 @pytest.mark.scene
+def test_ferror_holds_the_force_error(tmp_path):
+    """ferror=0.03, ctrl_fact=10 (guide 6: the rates times ferror/ferror_actual, between
+    1/ctrl_fact and ctrl_fact): dp3D's force error (tstress C28, 0.39 at the start) is held
+    at the target, RMS of log10(C28/target) below 0.1 over rows every 4000 steps past the
+    start's transient (0.061 measured), while the multiplier swings inside its bounds, as
+    dp3D 3.6's does: on the release's closedie_compact with ferror=0.01 its rate swings
+    between its bounds while it holds its C28 at 0.0094 (median) to 0.638 (measured
+    2026-12-24, docs/numerics.md). The rates printed are the multiplied ones."""
+    import math
+
+    target = 0.03
+    case = closedie_case(tmp_path, f"ferror={target}\nctrl_fact=10.", "density>=0.6320E+00")
+    p = case / "input_dp3D"
+    p.write_text(p.read_text().replace("timestep=\ndensity=0.1000E-02",
+                                       "timestep=\ntimestep=4000"))
+    rows = [r for r in run(case) if r["timestep"] >= 10000]    # past the start's transient
+    assert len(rows) >= 10
+    logs = [math.log10(r["C28ferror"] / target) for r in rows]
+    assert math.sqrt(sum(x * x for x in logs) / len(logs)) < 0.1
+    for r in rows:
+        assert 0.1 <= r["rate_factor"] <= 10.0
+        assert r["epsvdot"] == pytest.approx(RATE * r["rate_factor"], rel=1e-9)
+    assert min(r["rate_factor"] for r in rows) < 0.5 and max(r["rate_factor"] for r in rows) > 2
+    lmp_in = (case / "output" / "lammps" / "case.lmp").read_text()
+    assert " proportional 3.0000000000e-02 1.0000000000e+01 10 1.0 dp3d_ferror_ctrl" in lmp_in
+    assert "variable dp3d_ferror_ctrl equal c_dp3d_force_error" in lmp_in
+
+
+@pytest.mark.scene
 def test_ctrl_fact_1_is_the_uncontrolled_run(tmp_path):
     """With ctrl_fact=1 the multiplier is held at 1: the trajectory is the one of 'none',
     step for step (with the fixed time step, which the control keeps: docs/numerics.md)."""

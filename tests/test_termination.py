@@ -116,3 +116,34 @@ def test_dp3d_halt_stops_at_the_step_and_asks_only_for_its_computes():
     lmp.command("variable p equal c_pr")                    # current at step 9
     assert lmp.extract_variable("p") != 0.0
     lmp.close()
+
+
+def test_ferror_stops_at_once_without_contacts(tmp_path):
+    """ferror<= reads dp3D's force error (tstress C28), 0 for a particle without contacts:
+    the gas of examples/elastic_compaction, whose particles do not touch yet, stops at its
+    first step, as dp3D 3.6 does (measured: the release's large_dens case with ferror<=0.04
+    stops at its first step, C28 = 0)."""
+    tstress, _ = run_with(tmp_path, "ferror<=0.4000E-01")
+    assert tstress[-1]["timestep"] == 1 and tstress[-1]["C28ferror"] == 0.0
+
+
+@pytest.mark.scene
+def test_ferror_stops_when_the_force_error_falls_to_it(tmp_path):
+    """The chain of three of benchmarks/dp3d_damping.py (damping 0): its C28 falls from
+    0.958 as the spheres part; with ferror<=0.95 dp3D 3.6 stops at 0.37 s (its last row
+    0.9490, the row before 0.9496: it tests the step before's value), dp3d-lmp at the
+    first row at or below 0.95, a step earlier; with ferror<=0.5 it runs to its end."""
+    from conftest import load_benchmark
+
+    bench = load_benchmark("dp3d_damping")
+    stops = {}
+    for limit in ("0.95", "0.5"):
+        case = tmp_path / limit
+        bench.write_chain(case, damping=0.0, steps=100)
+        p = case / "input_dp3D"
+        p.write_text(p.read_text().replace("timestep>=100", f"timestep>=100\nferror<={limit}"))
+        stops[limit] = read_rows(bench.run_lmp(case) / "tstress")
+    rows = stops["0.95"]
+    assert rows[-1]["C28ferror"] <= 0.95 < rows[-2]["C28ferror"]
+    assert rows[-1]["C6time(s)"] == pytest.approx(0.36, abs=1e-9)
+    assert stops["0.5"][-1]["timestep"] == 100

@@ -271,8 +271,9 @@ CLASSES: tuple[KeywordClass, ...] = (
         _k("sigxx", CONDITION, unit="Pa", meaning="sigma_xx", support="fix dp3d/halt"),
         _k("sigyy", CONDITION, unit="Pa", meaning="sigma_yy", support="fix dp3d/halt"),
         _k("sigzz", CONDITION, unit="Pa", meaning="sigma_zz", support="fix dp3d/halt"),
-        _k("ferror", CONDITION, unit="-", meaning="force error", ops=("<=",), valid="> 0",
-           not_yet="the guide does not define the force error"),
+        _k("ferror", CONDITION, unit="-", meaning="force error (tstress C28ferror)", ops=("<=",),
+           valid="> 0", support="fix dp3d/halt on compute dp3d/force_error, every step (dp3D "
+           "3.6's force error, measured: docs/outputs.md)"),
         _k("Temp", CONDITION, unit="degC", meaning="temperature",
            not_yet="temperatures are not modelled yet"),
         _k("fracture", VALUE, unit="-",
@@ -443,7 +444,8 @@ CLASSES: tuple[KeywordClass, ...] = (
         _k("epsilon", VALUE, unit="-", meaning="divide rates past a strain", valid="> 0",
            support="fix dp3d/box strain_limit: every rate divided by ctrl_fact past that strain"),
         _k("ferror", VALUE, unit="-", meaning="proportional control on force error", valid="> 0",
-           not_yet="the guide does not define the force error it controls"),
+           support=("fix dp3d/box proportional: every rate times a factor target/C28ferror "
+                    "each 0.1 Rayleigh time (docs/numerics.md)")),
         _k("kin_energy", VALUE, unit="-", meaning="proportional control on kinetic energy",
            valid="> 0",
            support=("fix dp3d/box kin_energy: every rate times a factor (target/eq. 24)^(1/2) "

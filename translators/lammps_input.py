@@ -91,8 +91,10 @@ from .plugin_columns import (
 )
 from .printed_strain import printed_strain_commands
 from .quasi_static import (
+    FERROR_VARIABLE,
     KIN_ENERGY_VARIABLE,
     box_rate_control,
+    ferror_target,
     kin_energy_every,
     kin_energy_target,
     rate_control,
@@ -819,6 +821,10 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
                 "contact",
                 equal(KIN_ENERGY_VARIABLE,
                       f"ternary({_state('max_nr')}>0.0,v_dp3d_ekin_norm,-1.0)")]
+    if ferror_target(case):
+        out += ["# what the ferror control of fix dp3d/box reads: dp3D's force error (tstress",
+                "# C28), 0 without contacts (the factor stays)",
+                equal(FERROR_VARIABLE, "c_dp3d_force_error")]
     if rate_control(case):
         out += ["# tstress column rate_factor: the multiplier of the loading rates",
                 equal("dp3d_rate_factor", _box("rate_factor"))]
@@ -831,7 +837,9 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         var = {"density": "v_dp3d_density", "epsilon": "v_dp3d_epsmax",
                "pressure": "v_dp3d_pressure", "time": "time", "timestep": "step",
                "sigxx": "v_dp3d_sig_xx", "sigyy": "v_dp3d_sig_yy", "sigzz": "v_dp3d_sig_zz",
-               "epsvdot": "abs(v_dp3d_epsvdot)", "aoR": "v_dp3d_aoR"}[c.name]
+               "epsvdot": "abs(v_dp3d_epsvdot)", "aoR": "v_dp3d_aoR",
+               # dp3D's force error, 0 without contacts (dp3D stops there too: measured)
+               "ferror": "c_dp3d_force_error"}[c.name]
         conds.append(f"({var} {c.op} {rounded(c.value)})")
     out += [
         "",

@@ -78,11 +78,12 @@ def object_control_words(target: float, c: Controller) -> tuple[str, ...]:
 
 
 def rate_control_words(r: RateControl) -> tuple[str, ...]:
-    """fix dp3d/box's 'strain_limit STRAIN CTRL' or 'kin_energy TARGET CTRL EVERY EXPONENT
-    VARIABLE' (guide 2.9)."""
+    """fix dp3d/box's 'strain_limit STRAIN CTRL', or 'kin_energy TARGET CTRL EVERY EXPONENT
+    VARIABLE' (guide 2.9), 'proportional ...' the same on another measure (ferror=)."""
     if r.criterion == "epsilon":
         return ("strain_limit", rounded(r.value), rounded(r.ctrl_fact))
-    return ("kin_energy", rounded(r.value), rounded(r.ctrl_fact), str(r.every), str(r.exponent),
+    word = "kin_energy" if r.criterion == "kin_energy" else "proportional"
+    return (word, rounded(r.value), rounded(r.ctrl_fact), str(r.every), str(r.exponent),
             r.variable)
 
 

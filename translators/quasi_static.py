@@ -1,8 +1,9 @@
 """'# control of strain-rates for quasi-static conditions:' (guide 2.9, section 6).
 
 kin_energy= is a proportional control of every loading rate on the normalised kinetic
-energy of eq. (24), the multiplier bounded by ctrl_fact; epsilon= divides every rate by
-ctrl_fact once a strain passes it. Both are done by fix dp3d/box (laws/box_control.h,
+energy of eq. (24), the multiplier bounded by ctrl_fact; ferror= the same on dp3D's force
+error (tstress C28ferror, compute dp3d/force_error); epsilon= divides every rate by
+ctrl_fact once a strain passes it. All are done by fix dp3d/box (laws/box_control.h,
 kinetic_rate_factor; 'strain_limit'); docs/numerics.md gives the update rule and its
 interval.
 """
@@ -25,19 +26,30 @@ KIN_ENERGY_RAYLEIGH_TIMES = 10.0
 KIN_ENERGY_EXPONENT = 0.5
 # equal-style variable the control reads: eq. (24), or -1 where it is undefined
 KIN_ENERGY_VARIABLE = "dp3d_ekin_ctrl"
+# ferror=: factor <- factor (target/measured)^FERROR_EXPONENT every FERROR_RAYLEIGH_TIMES;
+# 0 without contacts leaves the factor. The force error answers a rate change within a few
+# steps, and dp3D 3.6 updates at every step: measured on the close-die compaction, RMS of
+# log10(C28/target) 0.185 at 10 Rayleigh times, 0.118 at 0.1, 0.097 at every step (0.164
+# at 0.1 with the exponent 1/2); docs/numerics.md
+FERROR_EXPONENT = 1.0
+FERROR_RAYLEIGH_TIMES = 0.1
+FERROR_VARIABLE = "dp3d_ferror_ctrl"
+CRITERIA = ("kin_energy", "ferror", "epsilon")
 
 
 def _criterion(case: Case) -> str | None:
-    """'kin_energy' or 'epsilon', the one criterion given, or None; ctrl_fact= needs one."""
-    given = [n for n in ("kin_energy", "epsilon") if case.value(CONTROL, n) is not None]
+    """'kin_energy', 'ferror' or 'epsilon', the one criterion given, or None; ctrl_fact=
+    needs one."""
+    given = [n for n in CRITERIA if case.value(CONTROL, n) is not None]
     if len(given) > 1:
-        raise NotSupportedYet("not supported yet: kin_energy= and epsilon= together (guide 6 "
-                              "allows several criteria, but not how they combine)", case.path,
-                              _line(case, given[1]))
+        raise NotSupportedYet(f"not supported yet: {given[0]}= and {given[1]}= together "
+                              "(guide 6 allows several criteria, but not how they combine)",
+                              case.path, _line(case, given[1]))
     if not given:
         if case.value(CONTROL, "ctrl_fact") is not None:
             raise Dp3dInputError("ctrl_fact= bounds the multiplier of a strain-rate control: "
-                                 "give kin_energy= or epsilon= with it, or remove it (guide 6)",
+                                 "give kin_energy=, ferror= or epsilon= with it, or remove it "
+                                 "(guide 6)",
                                  case.path, _line(case, "ctrl_fact"))
         return None
     return given[0]
@@ -51,8 +63,10 @@ def rate_control(case: Case) -> tuple[str, float, float] | None:
     value, ctrl = case.value(CONTROL, name), case.value(CONTROL, "ctrl_fact")
     line = _line(case, name)
     if value <= 0.0:
-        what = ("a positive normalised kinetic energy, eq. (24) (the guide suggests 1e-8 to "
-                "1e-7)" if name == "kin_energy" else "a positive strain")
+        what = {"kin_energy": "a positive normalised kinetic energy, eq. (24) (the guide "
+                              "suggests 1e-8 to 1e-7)",
+                "ferror": "a positive force error (tstress C28ferror, between 0 and 1)",
+                "epsilon": "a positive strain"}[name]
         raise Dp3dInputError(f"{name}={value}: expected {what}", case.path, line)
     if ctrl is None:
         raise Dp3dInputError(f"{name}= needs ctrl_fact=, the largest factor by which the "
@@ -70,8 +84,14 @@ def kin_energy_target(case: Case) -> tuple[float, float] | None:
     return (control[1], control[2]) if control and control[0] == "kin_energy" else None
 
 
+def ferror_target(case: Case) -> tuple[float, float] | None:
+    """(target force error, ctrl_fact), or None without ferror=."""
+    control = rate_control(case)
+    return (control[1], control[2]) if control and control[0] == "ferror" else None
+
+
 def kin_energy_every(critical_time: float, timestep: float) -> int:
-    """Steps between two updates of the kin_energy multiplier."""
+    """Steps between two updates of the kin_energy or ferror multiplier."""
     return max(1, round(KIN_ENERGY_RAYLEIGH_TIMES * critical_time / timestep))
 
 
@@ -88,6 +108,9 @@ def box_rate_control(case: Case, has_objects: bool, every: int) -> RateControl |
                               "rate multiplier yet", case.path, _line(case, name))
     if name == "epsilon":
         return RateControl(name, value, ctrl)
+    if name == "ferror":
+        steps = max(1, round(every * FERROR_RAYLEIGH_TIMES / KIN_ENERGY_RAYLEIGH_TIMES))
+        return RateControl(name, value, ctrl, steps, FERROR_EXPONENT, FERROR_VARIABLE)
     return RateControl(name, value, ctrl, every, KIN_ENERGY_EXPONENT, KIN_ENERGY_VARIABLE)
 
 
