@@ -20,14 +20,13 @@ from __future__ import annotations
 import argparse
 import math
 import shutil
-import subprocess
 import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "benchmarks"))
 from compare_dp3d_chain import input_text  # noqa: E402
-from dp3d_damping import YOUNG, _numerics, rows  # noqa: E402
+from dp3d_damping import YOUNG, _numerics, rows, run_dp3d, run_lmp  # noqa: E402,F401
 
 R_MM, OVERLAP, SLIP_MM, MU = 0.1, 2e-4, 1e-5, 10.0
 COORD = "pair2"
@@ -63,13 +62,6 @@ def write_spinning_pair(folder: Path, steps: int = 100) -> None:
     (folder / "input_dp3D").write_text(_numerics(t, 0.0))
 
 
-def run_lmp(case: Path) -> Path:
-    exe = Path(sys.executable).parent / "dp3d-lmp"
-    subprocess.run([str(exe), str(case), "--mass-scaling", "dp3d", "--damping", "dp3d"],
-                   check=True, capture_output=True)
-    return case / "output"
-
-
 def energies_from_coord(folder: Path, k: int) -> tuple[float, float]:
     """dp3D's C26 from _coord k's velocities, without and with the rotations (above)."""
     from dp3d_lmp.translators.numerics import DP3D_MASS_CONSTANT, DP3D_MASS_PRESSURE_FLOOR
@@ -97,17 +89,11 @@ def main() -> int:
     a = ap.parse_args()
     if a.work.exists():
         shutil.rmtree(a.work)
-    from compare_dp3d import run_dp3d
-
     out = {}
-    for code in ("dp3D", "dp3d-lmp"):
+    for code in ("dp3D", "dp3d-lmp"):    # dp3d-lmp with dp3D's masses and damping
         case = a.work / code
         write_spinning_pair(case)
-        if code == "dp3D":
-            run_dp3d(case, a.dp3d_dir)
-            out[code] = case
-        else:
-            out[code] = run_lmp(case)
+        out[code] = run_dp3d(case, a.dp3d_dir) if code == "dp3D" else run_lmp(case)
     theirs, ours = rows(out["dp3D"] / "tstress"), rows(out["dp3d-lmp"] / "tstress")
     print("time (s) | dp3D C26, from its _coord: translations, + rotations | dp3d-lmp C26 | "
           "C18sigzx dp3D, ours (MPa) | C15sigxz dp3D, ours")
