@@ -139,12 +139,15 @@ def test_large_dens_on_one_and_two_ranks(tmp_path, alpha2):
 
 
 @pytest.mark.scene
-def test_kin_energy_control_on_one_and_two_ranks(tmp_path):
+@pytest.mark.parametrize("control", ["kin_energy=1.E-07\nctrl_fact=100.",
+                                     "ferror=0.03\nctrl_fact=10."])
+def test_kin_energy_control_on_one_and_two_ranks(tmp_path, control):
     """kin_energy= (guide 2.9): every rank reads the same global eq. (24), so the ranks
     share one multiplier. The control feeds the packing's kinetic energy, which amplifies
     the summation-order round-off faster than an uncontrolled run: measured, 1 and 2 ranks
     differ by 5e-4 on the multiplier and 8e-4 on sigma_zz after 20 000 steps of the close
-    die (3e-5 on sigma_zz without the control). Tolerance 5e-3."""
+    die (3e-5 on sigma_zz without the control). Tolerance 5e-3. ferror= reads dp3D's force
+    error, the same global mean on every rank (compute dp3d/force_error's exact sum)."""
     from test_quasi_static import with_control
 
     mpirun = BIN / "mpirun"
@@ -154,7 +157,7 @@ def test_kin_energy_control_on_one_and_two_ranks(tmp_path):
     shutil.copytree(ROOT / "examples" / "closedie_compact", case,
                     ignore=shutil.ignore_patterns("output", "lammps", "*.png"))
     p = case / "input_dp3D"
-    p.write_text(with_control(p.read_text(), "kin_energy=1.E-07\nctrl_fact=100.")
+    p.write_text(with_control(p.read_text(), control)
                  .replace("density>=0.8500E+00", "timestep>=20000"))
     run([str(BIN / "dp3d-lmp"), str(case), "--out", str(tmp_path / "one")])
     run([str(mpirun), "-np", "2", str(BIN / "dp3d-lmp"), str(case), "--out",
@@ -162,7 +165,7 @@ def test_kin_energy_control_on_one_and_two_ranks(tmp_path):
     one, two = last_row(tmp_path / "one" / "tstress"), last_row(tmp_path / "two" / "tstress")
     assert one["timestep"] == two["timestep"] == 20000
     assert one["rate_factor"] != 1.0                      # the control acted
-    for k in ("rate_factor", "sig_zz", "density"):
+    for k in ("rate_factor", "sig_zz", "density", "C28ferror"):
         assert two[k] == pytest.approx(one[k], rel=5e-3), k
 
 
