@@ -43,13 +43,9 @@ void ComputeDp3dForceError::init()
 double ComputeDp3dForceError::compute_scalar()
 {
   invoked_scalar = update->ntimestep;
-  if (update->eflag_global != invoked_scalar)
-    error->all(FLERR, "compute dp3d/force_error: contacts were not tallied on this step");
-  int dim = 0;
-  auto **rows = (double **) pair->extract("dp3d_particle_virial", dim);
-  if (!rows && atom->nlocal > 0)
-    error->all(FLERR, "compute dp3d/force_error needs 'pair_style dp3d particle_stress yes'");
-  const auto shares = FixDp3dObject::particle_rows_of_objects(modify);
+  const auto found = FixDp3dObject::contact_rows_of_this_step(lmp, pair, style);
+  double **rows = found.pair;
+  const auto &shares = found.objects;
   namespace row = dp3d::particle_row;
   const int *mask = atom->mask;
   std::vector<double> terms;

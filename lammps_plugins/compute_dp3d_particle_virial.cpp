@@ -61,19 +61,6 @@ void ComputeDp3dParticleVirial::init()
   if (!pair) error->all(FLERR, "compute dp3d/particle_virial needs pair_style dp3d");
 }
 
-// this step's rows of the pair and the objects, added (nullptr where the pair has none)
-void ComputeDp3dParticleVirial::row_sources(double **&pair_rows,
-                                            std::vector<const double *const *> &shares)
-{
-  if (update->eflag_global != update->ntimestep)
-    error->all(FLERR, "compute dp3d/particle_virial: contacts were not tallied on this step");
-  int dim = 0;
-  pair_rows = (double **) pair->extract("dp3d_particle_virial", dim);
-  if (!pair_rows && atom->nlocal > 0)
-    error->all(FLERR, "compute dp3d/particle_virial needs 'pair_style dp3d particle_stress yes'");
-  shares = FixDp3dObject::particle_rows_of_objects(modify);
-}
-
 // column k of the per-atom array: its place in the rows of per_atom_rows.h
 static int row_of(int k)
 {
@@ -84,9 +71,9 @@ static int row_of(int k)
 void ComputeDp3dParticleVirial::compute_peratom()
 {
   invoked_peratom = update->ntimestep;
-  double **rows = nullptr;
-  std::vector<const double *const *> shares;
-  row_sources(rows, shares);
+  const auto found = FixDp3dObject::contact_rows_of_this_step(lmp, pair, style);
+  double **rows = found.pair;
+  const auto &shares = found.objects;
   if (atom->nmax > nmax) {
     nmax = atom->nmax;
     memory->destroy(array_atom);
@@ -102,9 +89,9 @@ void ComputeDp3dParticleVirial::compute_peratom()
 void ComputeDp3dParticleVirial::compute_vector()
 {
   invoked_vector = update->ntimestep;
-  double **rows = nullptr;
-  std::vector<const double *const *> shares;
-  row_sources(rows, shares);
+  const auto found = FixDp3dObject::contact_rows_of_this_step(lmp, pair, style);
+  double **rows = found.pair;
+  const auto &shares = found.objects;
   for (int k = 0; k < col::TRANSPOSED_COUNT; k++) {
     const int r = row_of(col::TRANSPOSED + k);
     // signed terms: the positive and the negative parts summed apart, each exactly

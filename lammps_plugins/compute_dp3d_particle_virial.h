@@ -6,8 +6,6 @@
 
 #include "compute.h"
 
-#include <vector>
-
 namespace LAMMPS_NS {
 
 class ComputeDp3dParticleVirial : public Compute {
@@ -22,8 +20,6 @@ class ComputeDp3dParticleVirial : public Compute {
   class Pair *pair;
   int nmax;
   double transposed[3];
-
-  void row_sources(double **&pair_rows, std::vector<const double *const *> &shares);
 };
 
 }    // namespace LAMMPS_NS

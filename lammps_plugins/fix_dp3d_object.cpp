@@ -547,15 +547,22 @@ const double *const *FixDp3dObject::particle_virial() const
   return virial_step == update->ntimestep ? object_virial : nullptr;
 }
 
-std::vector<const double *const *> FixDp3dObject::particle_rows_of_objects(Modify *modify)
+FixDp3dObject::ContactRows FixDp3dObject::contact_rows_of_this_step(LAMMPS *lmp, Pair *pair,
+                                                                    const char *style)
 {
-  std::vector<const double *const *> all;
-  for (const auto &fix : modify->get_fix_by_style("^dp3d/object$")) {
+  if (lmp->update->eflag_global != lmp->update->ntimestep)
+    lmp->error->all(FLERR, "compute {}: contacts were not tallied on this step", style);
+  ContactRows out;
+  int dim = 0;
+  out.pair = (double **) pair->extract("dp3d_particle_virial", dim);
+  if (!out.pair && lmp->atom->nlocal > 0)
+    lmp->error->all(FLERR, "compute {} needs 'pair_style dp3d particle_stress yes'", style);
+  for (const auto &fix : lmp->modify->get_fix_by_style("^dp3d/object$")) {
     const auto *object = dynamic_cast<FixDp3dObject *>(fix);
     const double *const *rows = object ? object->particle_virial() : nullptr;
-    if (rows) all.push_back(rows);
+    if (rows) out.objects.push_back(rows);
   }
-  return all;
+  return out;
 }
 
 void FixDp3dObject::publish_rows()

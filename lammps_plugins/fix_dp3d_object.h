@@ -36,8 +36,16 @@ class FixDp3dObject : public Fix {
   // on the energy steps of a pair with 'particle_stress yes'; nullptr unless it holds this
   // step's (compute dp3d/particle_virial, compute dp3d/force_error)
   const double *const *particle_virial() const;
-  // those rows of every fix dp3d/object that holds this step's
-  static std::vector<const double *const *> particle_rows_of_objects(class Modify *modify);
+  // this step's per-particle contact rows (per_atom_rows.h): the pair's (nullptr where this
+  // rank holds no particle) and those of every fix dp3d/object; an error naming `style` (the
+  // compute that reads them) where the contacts were not tallied on this step or the pair
+  // keeps no rows (it needs 'particle_stress yes')
+  struct ContactRows {
+    double **pair;
+    std::vector<const double *const *> objects;
+  };
+  static ContactRows contact_rows_of_this_step(class LAMMPS *lmp, class Pair *pair,
+                                               const char *style);
 
   double memory_usage() override;
   void grow_arrays(int) override;

@@ -36,7 +36,7 @@ TENSOR_COMPONENTS = ("xx", "yy", "zz", "xy", "xz", "yz")
 # a virial that is not symmetric (yx: l_y F_x, l the branch vector, F the force); its
 # global vector: the sums of yx zx zy over the particles
 PARTICLE_VIRIAL_COLUMNS = (*TENSOR_COMPONENTS, "yx", "zx", "zy")
-PARTICLE_VIRIAL_VECTOR = ("yx", "zx", "zy")
+PARTICLE_VIRIAL_VECTOR = PARTICLE_VIRIAL_COLUMNS[len(TENSOR_COMPONENTS):]
 # compute dp3d/contacts (pair dp3d's contact list), local array, one row per contact
 CONTACT_COLUMNS = ("i", "j", "delta", "a", "n", "h_x", "h_y", "h_z", "delta_max", "flag",
                    "status", "t", "n1")
