@@ -46,6 +46,64 @@ def run(case: Path, *options: str) -> list[dict[str, float]]:
 
 
 @pytest.mark.scene
+def test_vmax_holds_the_largest_particle_speed(tmp_path):
+    """vmax=100, ctrl_fact=100 (guide 6: the rates times vmax/vmax_actual, between
+    1/ctrl_fact and ctrl_fact). dp3D 3.6's vmax_actual, measured on the release's
+    closedie_compact (2026-12-24, docs/numerics.md), is the largest particle speed |v| in its
+    units of velocity, the mean radius per its time unit of 1e6 s: its _coord files hold it
+    at 99 (geometric mean, vmax=100) and 49 (vmax=50). The tstress column vmax is that
+    speed: at the last step it is the largest |v| of the last _coord file over (R_mean /
+    1e6 s) to the file's four digits; the control holds it, RMS of log10(vmax/target)
+    below 0.12 past the start (0.053 measured), geometric mean within 10 % (0.998), with
+    a multiplier inside its bounds, not pinned at either."""
+    import math
+
+    from dp3d_lmp.translators.coordfile import read_coord
+
+    target = 100.0
+    case = closedie_case(tmp_path, f"vmax={target}\nctrl_fact=100.", "density>=0.6450E+00")
+    p = case / "input_dp3D"
+    p.write_text(p.read_text().replace("timestep=\ndensity=0.1000E-02",
+                                       "timestep=\ntimestep=500"))
+    all_rows = run(case)
+    rows = [r for r in all_rows if r["timestep"] >= 10000]    # past the start's transient
+    assert len(rows) >= 20
+    logs = [math.log10(r["vmax"] / target) for r in rows]
+    assert math.sqrt(sum(x * x for x in logs) / len(logs)) < 0.12
+    assert abs(sum(logs) / len(logs)) < math.log10(1.1)
+    for r in rows:
+        assert 0.01 < r["rate_factor"] < 100.0
+        assert r["epsvdot"] == pytest.approx(RATE * r["rate_factor"], rel=1e-9)
+    last = sorted((case / "output").glob("_coord*"))[-1]
+    coord = read_coord(last)
+    speeds = zip(*(coord.column(f"u{a}_mmps") for a in "xyz"))
+    largest = max(math.sqrt(x * x + y * y + z * z) for x, y, z in speeds)   # mm/s
+    assert largest * 1.0e6 / coord.computed_mean_radius() == \
+        pytest.approx(all_rows[-1]["vmax"], rel=2e-3)
+    lmp_in = (case / "output" / "lammps" / "case.lmp").read_text()
+    assert " proportional 1.0000000000e+02 1.0000000000e+02 1000 1.0 dp3d_vmax_ctrl" in lmp_in
+
+
+def test_vmax_speed_unit_without_upscaling(tmp_path):
+    """dp3D's time unit is 1e6 s with mass upscaling and 1e-6 s with upscale(1)=0 (its
+    log's 'time (sec)', measured): the speed unit is R_mean (0.145 mm) over it."""
+    units = {}
+    for upscale in ("0.1000E+01", "0.0000E+00"):
+        case = closedie_case(tmp_path / upscale, "vmax=100.\nctrl_fact=100.",
+                             "density>=0.6450E+00")
+        p = case / "input_dp3D"
+        p.write_text(p.read_text().replace("upscale(1)=0.1000E+01", f"upscale(1)={upscale}"))
+        out = subprocess.run([str(BIN / "dp3d-lmp"), "translate", str(case), "-o",
+                              str(tmp_path / upscale / "t")], capture_output=True, text=True)
+        assert out.returncode == 0, out.stdout + out.stderr
+        lmp = (tmp_path / upscale / "t" / "case.lmp").read_text()
+        line = next(x for x in lmp.splitlines() if x.startswith("variable dp3d_vmax_ctrl"))
+        units[upscale] = float(line.rsplit("/", 1)[1])
+    assert units["0.1000E+01"] == pytest.approx(0.145e-3 / 1.0e6, rel=1e-9)
+    assert units["0.0000E+00"] == pytest.approx(0.145e-3 / 1.0e-6, rel=1e-9)
+
+
+@pytest.mark.scene
 def test_kin_energy_holds_the_normalised_kinetic_energy(tmp_path):
     """kin_energy=1e-7, ctrl_fact=100: once the die compaction is under way (above a
     density of 0.635), eq. (24) stays within 15 % of the target at every output row, with
@@ -171,6 +229,10 @@ def test_kin_energy_input_errors(tmp_path):
     assert isinstance(err, NotSupportedYet) and "together" in str(err)
     err, _ = _translate_error(tmp_path / "h", "closedie_compact", "epsilon=0.01")
     assert "epsilon= needs ctrl_fact=" in str(err)
+    err, _ = _translate_error(tmp_path / "i", "closedie_compact", "vmax=100.")
+    assert "vmax= needs ctrl_fact=" in str(err) and err.line is not None
+    err, _ = _translate_error(tmp_path / "j", "cylinder", "vmax=100.\nctrl_fact=100.")
+    assert isinstance(err, NotSupportedYet) and "objects" in str(err)
 
 
 @pytest.mark.scene
@@ -195,7 +257,6 @@ def test_lmp_in_follows_the_same_controlled_trajectory(tmp_path):
 
 @pytest.mark.parametrize("control, reason", [
     ("break=0.0001\nctrl_fact=100.", "bonds are not supported yet"),
-    ("vmax=100.\nctrl_fact=100.", "dimensionless"),
 ])
 def test_other_rate_criteria_are_refused_with_their_reason(tmp_path, control, reason):
     err, _ = _translate_error(tmp_path, "closedie_compact", control)

@@ -450,10 +450,13 @@ CLASSES: tuple[KeywordClass, ...] = (
            valid="> 0",
            support=("fix dp3d/box kin_energy: every rate times a factor (target/eq. 24)^(1/2) "
                     "each 10 Rayleigh times (docs/numerics.md)")),
-        _k("vmax", VALUE, unit="m/s", meaning="proportional control on max velocity", valid="> 0",
-           not_yet="the guide does not say how the velocity is made dimensionless"),
+        _k("vmax", VALUE, unit="-", meaning="proportional control on max velocity", valid="> 0",
+           support=("fix dp3d/box proportional: every rate times a factor target/(largest "
+                    "|v| in mean radii per dp3D's time unit) each Rayleigh time "
+                    "(docs/numerics.md)")),
         _k("ctrl_fact", VALUE, unit="-", meaning="bound of the rate multiplier", valid=">= 1",
-           support="bound of the kin_energy multiplier; the divisor of epsilon="),
+           support="bound of the kin_energy, ferror and vmax multipliers; the divisor of "
+                   "epsilon="),
     ), later="guide 6"),
     KeywordClass("numerical parameters", "numerics", "6", True, (
         _k("safe_dt", VALUE, default=5e-3, unit="-", meaning="factor on the critical time step",

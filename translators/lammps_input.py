@@ -41,7 +41,17 @@ from .histc import (
     tangential_unit,
 )
 from .input_dp3d import Case
-from .lammps_syntax import box_fix, compute, equal, exact, fix, pair_coeff, rounded
+from .lammps_syntax import (
+    box_fix,
+    compute,
+    equal,
+    exact,
+    fix,
+    pair_coeff,
+    per_atom,
+    reduce,
+    rounded,
+)
 from .large_dens import (
     HARTHONG_NAMES,
     REFRESH_STRAIN,
@@ -93,11 +103,14 @@ from .printed_strain import printed_strain_commands
 from .quasi_static import (
     FERROR_VARIABLE,
     KIN_ENERGY_VARIABLE,
+    VMAX_VARIABLE,
     box_rate_control,
     ferror_target,
     kin_energy_every,
     kin_energy_target,
     rate_control,
+    vmax_target,
+    vmax_time_unit,
 )
 from .reference_volume import (
     ReferenceVolume,
@@ -407,7 +420,8 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
         case.schedule("writing coordinate files"), case.schedule("writing output files"),
         _dump_every(case, numerics.timestep, rates, box, vsolid), writes_coordinates(case),
         _reference_stress(case, reference),
-        tuple(material_stress_columns(coord)) + (("rate_factor",) if rate_control(case) else ()),
+        tuple(material_stress_columns(coord)) + (("rate_factor",) if rate_control(case) else ())
+        + (("vmax",) if vmax_target(case) else ()),
         love_stress=("stress_ref" in case.flags("general key words") and reference is None
                      and bool(stress_references(planes))))
     lmp = _case_lmp(case, coord, box, radii, estar, laws, max(present) + 1, numerics, rates,
@@ -825,6 +839,16 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         out += ["# what the ferror control of fix dp3d/box reads: dp3D's force error (tstress",
                 "# C28), 0 without contacts (the factor stays)",
                 equal(FERROR_VARIABLE, "c_dp3d_force_error")]
+    if vmax_target(case):
+        speed_unit = r_mean / vmax_time_unit(case)
+        out += ["# what the vmax control of fix dp3d/box reads: the largest particle speed in "
+                "dp3D's units,",
+                "# the mean radius per dp3D's time unit (its log's 'time (sec)'; "
+                "docs/numerics.md); tstress column vmax",
+                per_atom("dp3d_speed", "sqrt(vx*vx+vy*vy+vz*vz)"),
+                reduce("dp3d_speed_max", "max", ("v_dp3d_speed",)),
+                equal(VMAX_VARIABLE, f"c_dp3d_speed_max/{rounded(speed_unit)}"),
+                equal("dp3d_vmax", f"v_{VMAX_VARIABLE}")]
     if rate_control(case):
         out += ["# tstress column rate_factor: the multiplier of the loading rates",
                 equal("dp3d_rate_factor", _box("rate_factor"))]

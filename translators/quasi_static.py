@@ -2,8 +2,9 @@
 
 kin_energy= is a proportional control of every loading rate on the normalised kinetic
 energy of eq. (24), the multiplier bounded by ctrl_fact; ferror= the same on dp3D's force
-error (tstress C28ferror, compute dp3d/force_error); epsilon= divides every rate by
-ctrl_fact once a strain passes it. All are done by fix dp3d/box (laws/box_control.h,
+error (tstress C28ferror, compute dp3d/force_error); vmax= the same on the largest particle
+speed in dp3D's units (mean radius per time unit, measured); epsilon= divides every rate
+by ctrl_fact once a strain passes it. All are done by fix dp3d/box (laws/box_control.h,
 kinetic_rate_factor; 'strain_limit'); docs/numerics.md gives the update rule and its
 interval.
 """
@@ -34,12 +35,21 @@ KIN_ENERGY_VARIABLE = "dp3d_ekin_ctrl"
 FERROR_EXPONENT = 1.0
 FERROR_RAYLEIGH_TIMES = 0.1
 FERROR_VARIABLE = "dp3d_ferror_ctrl"
-CRITERIA = ("kin_energy", "ferror", "epsilon")
+# vmax=: factor <- factor (target/measured)^VMAX_EXPONENT every VMAX_RAYLEIGH_TIMES, the
+# measure the largest |v| of a particle in dp3D's units, mean radius / VMAX_TIME_UNIT
+# (docs/numerics.md): the particles' speeds grow as the rate, hence the exponent 1
+VMAX_EXPONENT = 1.0
+VMAX_RAYLEIGH_TIMES = 10.0
+VMAX_VARIABLE = "dp3d_vmax_ctrl"
+# dp3D 3.6's time unit, its log's "time (sec)": 1e6 s with mass upscaling whatever the
+# rates, materials, upscaling factor or step, 1e-6 s with upscale(1)=0 (measured)
+VMAX_TIME_UNIT = {True: 1.0e6, False: 1.0e-6}
+CRITERIA = ("kin_energy", "ferror", "vmax", "epsilon")
 
 
 def _criterion(case: Case) -> str | None:
-    """'kin_energy', 'ferror' or 'epsilon', the one criterion given, or None; ctrl_fact=
-    needs one."""
+    """'kin_energy', 'ferror', 'vmax' or 'epsilon', the one criterion given, or None;
+    ctrl_fact= needs one."""
     given = [n for n in CRITERIA if case.value(CONTROL, n) is not None]
     if len(given) > 1:
         raise NotSupportedYet(f"not supported yet: {given[0]}= and {given[1]}= together "
@@ -48,8 +58,8 @@ def _criterion(case: Case) -> str | None:
     if not given:
         if case.value(CONTROL, "ctrl_fact") is not None:
             raise Dp3dInputError("ctrl_fact= bounds the multiplier of a strain-rate control: "
-                                 "give kin_energy=, ferror= or epsilon= with it, or remove it "
-                                 "(guide 6)",
+                                 "give kin_energy=, ferror=, vmax= or epsilon= with it, or "
+                                 "remove it (guide 6)",
                                  case.path, _line(case, "ctrl_fact"))
         return None
     return given[0]
@@ -66,6 +76,8 @@ def rate_control(case: Case) -> tuple[str, float, float] | None:
         what = {"kin_energy": "a positive normalised kinetic energy, eq. (24) (the guide "
                               "suggests 1e-8 to 1e-7)",
                 "ferror": "a positive force error (tstress C28ferror, between 0 and 1)",
+                "vmax": "a positive particle speed in dp3D's units (mean radii per time "
+                        "unit; the guide suggests 50 to 200)",
                 "epsilon": "a positive strain"}[name]
         raise Dp3dInputError(f"{name}={value}: expected {what}", case.path, line)
     if ctrl is None:
@@ -90,6 +102,18 @@ def ferror_target(case: Case) -> tuple[float, float] | None:
     return (control[1], control[2]) if control and control[0] == "ferror" else None
 
 
+def vmax_target(case: Case) -> tuple[float, float] | None:
+    """(target largest particle speed in dp3D's units, ctrl_fact), or None without vmax=."""
+    control = rate_control(case)
+    return (control[1], control[2]) if control and control[0] == "vmax" else None
+
+
+def vmax_time_unit(case: Case) -> float:
+    """dp3D's unit of time (s), which with the mean radius makes vmax='s unit of speed."""
+    upscale = case.material_value("numerical parameters", "upscale", 1)
+    return VMAX_TIME_UNIT[upscale is None or upscale != 0.0]
+
+
 def kin_energy_every(critical_time: float, timestep: float) -> int:
     """Steps between two updates of the kin_energy or ferror multiplier."""
     return max(1, round(KIN_ENERGY_RAYLEIGH_TIMES * critical_time / timestep))
@@ -111,6 +135,9 @@ def box_rate_control(case: Case, has_objects: bool, every: int) -> RateControl |
     if name == "ferror":
         steps = max(1, round(every * FERROR_RAYLEIGH_TIMES / KIN_ENERGY_RAYLEIGH_TIMES))
         return RateControl(name, value, ctrl, steps, FERROR_EXPONENT, FERROR_VARIABLE)
+    if name == "vmax":
+        steps = max(1, round(every * VMAX_RAYLEIGH_TIMES / KIN_ENERGY_RAYLEIGH_TIMES))
+        return RateControl(name, value, ctrl, steps, VMAX_EXPONENT, VMAX_VARIABLE)
     return RateControl(name, value, ctrl, every, KIN_ENERGY_EXPONENT, KIN_ENERGY_VARIABLE)
 
 
