@@ -335,7 +335,12 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
             if os.environ.get(FAULT_RANK_ENV) == str(rank):
                 raise OSError(f"injected fault on MPI rank {rank} ({FAULT_RANK_ENV})")
             stop = lmp.extract_variable("dp3d_stop") != 0.0
-            if stop:  # fix halt ended the chunk early, before its thermo line
+            # fix dp3d/halt ended the chunk early, before its thermo line: its step is read
+            # as it is where it had its contacts tallied (a recomputation would not give that
+            # step's forces, docs/numerics.md), else after a 'run 0'; under large_dens always
+            # after one, which redoes the tessellation at the end as dp3D does
+            if stop and (tr.meta.get("large_dens")
+                         or lmp.extract_fix("dp3d_halt", 0, 0) != 1.0):
                 lmp.command("run 0 post no")
             try:
                 now = _record(lmp, light)

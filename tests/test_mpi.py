@@ -139,15 +139,20 @@ def test_large_dens_on_one_and_two_ranks(tmp_path, alpha2):
 
 
 @pytest.mark.scene
-@pytest.mark.parametrize("control", ["kin_energy=1.E-07\nctrl_fact=100.",
-                                     "ferror=0.03\nctrl_fact=10."])
-def test_kin_energy_control_on_one_and_two_ranks(tmp_path, control):
+@pytest.mark.parametrize("control, steps", [("kin_energy=1.E-07\nctrl_fact=100.", 20000),
+                                            ("ferror=0.03\nctrl_fact=10.", 20000),
+                                            ("vmax=100.\nctrl_fact=100.", 12000)])
+def test_kin_energy_control_on_one_and_two_ranks(tmp_path, control, steps):
     """kin_energy= (guide 2.9): every rank reads the same global eq. (24), so the ranks
     share one multiplier. The control feeds the packing's kinetic energy, which amplifies
     the summation-order round-off faster than an uncontrolled run: measured, 1 and 2 ranks
     differ by 5e-4 on the multiplier and 8e-4 on sigma_zz after 20 000 steps of the close
     die (3e-5 on sigma_zz without the control). Tolerance 5e-3. ferror= reads dp3D's force
-    error, the same global mean on every rank (compute dp3d/force_error's exact sum)."""
+    error, the same global mean on every rank (compute dp3d/force_error's exact sum); vmax=
+    the largest particle speed, a maximum over the ranks. That control, on one particle's
+    speed, amplifies the round-off faster: measured, 1 and 2 ranks differ by 3e-8 on the
+    multiplier at step 10 000, 6e-5 at 12 000 (C28 6e-4), 5e-3 at 20 000; compared at
+    12 000."""
     from test_quasi_static import with_control
 
     mpirun = BIN / "mpirun"
@@ -158,14 +163,15 @@ def test_kin_energy_control_on_one_and_two_ranks(tmp_path, control):
                     ignore=shutil.ignore_patterns("output", "lammps", "*.png"))
     p = case / "input_dp3D"
     p.write_text(with_control(p.read_text(), control)
-                 .replace("density>=0.8500E+00", "timestep>=20000"))
+                 .replace("density>=0.8500E+00", f"timestep>={steps}"))
     run([str(BIN / "dp3d-lmp"), str(case), "--out", str(tmp_path / "one")])
     run([str(mpirun), "-np", "2", str(BIN / "dp3d-lmp"), str(case), "--out",
          str(tmp_path / "two")])
     one, two = last_row(tmp_path / "one" / "tstress"), last_row(tmp_path / "two" / "tstress")
-    assert one["timestep"] == two["timestep"] == 20000
+    assert one["timestep"] == two["timestep"] == steps
     assert one["rate_factor"] != 1.0                      # the control acted
-    for k in ("rate_factor", "sig_zz", "density", "C28ferror"):
+    for k in ("rate_factor", "sig_zz", "density", "C28ferror") + \
+            (("vmax",) if "vmax" in control else ()):
         assert two[k] == pytest.approx(one[k], rel=5e-3), k
 
 

@@ -78,9 +78,9 @@ def test_fracture_after_a_stress_maximum(tmp_path):
     assert rows[-1]["eps_zz"] < 0.5                      # stopped by fracture=, not epsilon
 
 
-def _pressed_pair(condition: str):
+def _pressed_pair(condition: str, watch: str = ""):
     """Two Hertz spheres pressed together (velocity towards each other), fix dp3d/halt on
-    condition, thermo only at the run's ends."""
+    condition (and its watch words), thermo only at the run's ends."""
     from scenes import sphere_scene
 
     r = 1.0e-4
@@ -90,7 +90,8 @@ def _pressed_pair(condition: str):
         after=["fix nve all nve/sphere", "timestep 1e-9", "velocity all set 0 0 0",
                "set atom 2 vx -1e-3", "compute pr all pressure NULL virial",
                "compute st all dp3d/state", "thermo_style custom step", "thermo 1000",
-               f'variable stop equal "{condition}"', "fix h all dp3d/halt v_stop"])
+               f'variable stop equal "{condition}"', "variable q equal step",
+               f"fix h all dp3d/halt v_stop {watch}"])
 
 
 def test_dp3d_halt_stops_at_the_step_and_asks_only_for_its_computes():
@@ -115,6 +116,23 @@ def test_dp3d_halt_stops_at_the_step_and_asks_only_for_its_computes():
     assert lmp.get_thermo("step") == 9
     lmp.command("variable p equal c_pr")                    # current at step 9
     assert lmp.extract_variable("p") != 0.0
+    lmp.close()
+
+
+def test_dp3d_halt_has_the_step_it_ends_at_tallied_when_it_watches_the_quantity():
+    """With 'watch v_q >= 7' fix dp3d/halt has every compute tallied on the steps its
+    quantity, carried on two steps at its last change, reaches 7: the run ends at step 7 with
+    compute dp3d/state current there, and the fix's scalar says so (1; 0 without watch)."""
+    lmp = _pressed_pair("step >= 7", "watch v_q >= 7")
+    lmp.command("run 20 pre no post no")
+    assert lmp.get_thermo("step") == 7
+    assert lmp.extract_fix("h", 0, 0) == 1.0
+    lmp.command("variable z equal c_st[1]")
+    assert lmp.extract_variable("z") == 1.0                # the one contact, tallied
+    lmp.close()
+    lmp = _pressed_pair("step >= 7")
+    lmp.command("run 20 pre no post no")
+    assert lmp.extract_fix("h", 0, 0) == 0.0
     lmp.close()
 
 
@@ -147,3 +165,46 @@ def test_ferror_stops_when_the_force_error_falls_to_it(tmp_path):
     assert rows[-1]["C28ferror"] <= 0.95 < rows[-2]["C28ferror"]
     assert rows[-1]["C6time(s)"] == pytest.approx(0.36, abs=1e-9)
     assert stops["0.5"][-1]["timestep"] == 100
+
+
+def _closedie_until(tmp_path: Path, stop: str, rows: str | None = None) -> Path:
+    """examples/closedie_compact (400 plastic particles, shear friction) run until stop, its
+    tstress rows every `rows` (as the input writes a schedule) when given."""
+    case = tmp_path / "case"
+    shutil.copytree(ROOT / "examples" / "closedie_compact", case,
+                    ignore=shutil.ignore_patterns("output", "lammps", "*.png"))
+    p = case / "input_dp3D"
+    text = p.read_text().replace("density>=0.8500E+00", stop)
+    if rows is not None:
+        text = text.replace("timestep=\ndensity=0.1000E-02", f"timestep=\n{rows}")
+    p.write_text(text)
+    out = subprocess.run([str(BIN / "dp3d-lmp"), str(case)], capture_output=True, text=True,
+                         timeout=600)
+    assert out.returncode == 0, out.stdout + out.stderr
+    return case / "output"
+
+
+@pytest.mark.scene
+def test_the_last_rows_are_the_state_of_the_last_step(tmp_path):
+    """The step a run ends at is written as the run computed it, as any other output row.
+    A recomputation of its forces after the run would not give them: its velocities are a
+    half step on, which turns the shear friction of its sliding plastic contacts, its
+    plastic contacts read as unloading and its sliding ones as sticking (measured, before
+    fix dp3d/halt had that step tallied: at step 12 000 of this close die, C28 0.00544
+    against 0.00665, sigma_zz 3.5e-4 off, zave's %stick 90.2 against 57.6 and %kelastu
+    51.0 against 25.0). So the last rows of a run ended by timestep>=12000 are the rows of
+    step 12 000 of a longer run, in every column of tstress, zave and cstatus; and a run
+    ended by density>= at a step N ends on the rows a run ended by timestep>=N writes."""
+    longer = _closedie_until(tmp_path / "longer", "timestep>=12100", "timestep=1000")
+    ended = _closedie_until(tmp_path / "ended", "timestep>=12000")
+    for name in ("tstress", "zave", "cstatus"):
+        last = read_rows(ended / name)[-1]
+        same = [r for r in read_rows(longer / name) if r["timestep"] == 12000]
+        assert len(same) == 1 and last["timestep"] == 12000
+        assert last == same[0], name
+    by_density = _closedie_until(tmp_path / "density", "density>=0.6330E+00")
+    step = int(read_rows(by_density / "tstress")[-1]["timestep"])
+    assert step % 100 != 0                               # not a chunk end of the driver
+    by_step = _closedie_until(tmp_path / "step", f"timestep>={step}")
+    for name in ("tstress", "zave", "cstatus"):
+        assert read_rows(by_density / name)[-1] == read_rows(by_step / name)[-1], name

@@ -852,7 +852,8 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
     if rate_control(case):
         out += ["# tstress column rate_factor: the multiplier of the loading rates",
                 equal("dp3d_rate_factor", _box("rate_factor"))]
-    conds = []
+    conds: list[str] = []
+    watches: list[tuple[str, str, str]] = []   # each condition's quantity, op and value
     for c in case.termination:
         if c.name == "fracture":   # a maximum was reached, and the stress fell below f of it
             top, now = _box("sigma_abs_max"), _box("sigma_abs")
@@ -865,11 +866,16 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
                # dp3D's force error, 0 without contacts (dp3D stops there too: measured)
                "ferror": "c_dp3d_force_error"}[c.name]
         conds.append(f"({var} {c.op} {rounded(c.value)})")
+        watches.append((var, c.op, rounded(c.value)))
     out += [
         "",
         "# Simulation termination (input_dp3D '# simulation termination:')",
         equal("dp3d_stop", f'"{" || ".join(conds)}"'),
-        fix("dp3d_halt", "dp3d/halt", ("v_dp3d_stop",)),
+        "# each condition's quantity: fix dp3d/halt has the contacts tallied on the step",
+        "# the run may end at, which is a dp3D output step (docs/numerics.md)",
+        *(equal(f"dp3d_stop_q{k}", var) for k, (var, _, _) in enumerate(watches)),
+        fix("dp3d_halt", "dp3d/halt", ("v_dp3d_stop", *(
+            f"watch v_dp3d_stop_q{k} {op} {value}" for k, (_, op, value) in enumerate(watches)))),
         "",
     ]
     return "\n".join(out)
