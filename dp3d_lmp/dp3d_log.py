@@ -7,6 +7,8 @@ was written and why the run ended) stay around them."""
 
 from __future__ import annotations
 
+import math
+
 from dp3d_lmp.translators.fortran import format_e
 
 from .dp3d_tables import contact_totals, dp3d_stress
@@ -20,9 +22,25 @@ LOG_UNFILLED = {
            "holds their stresses, the line above Love's stress of the packing)",
     "dtflag": "dp3D's time-step criterion flag has no counterpart (dp3d-lmp's step: "
               "docs/numerics.md)",
-    "inertia": "not defined by the guide",
     "closep nsearch potential": "dp3D's neighbour search; LAMMPS's is in lammps/log.lammps",
 }
+
+
+# dp3D 3.6's log 'inertia', measured (docs/outputs.md): K |rate| sqrt(rho s E / p), rate the
+# largest of the block's strain rates, rho s the scaled density of the particles' first
+# material and E its Young's modulus, p the block's pressure. K (s m^1.5 kg^-0.5) from its
+# closedie_compact, unl_rel and composite blocks, to 0.2 %, whatever E, nu, mu, sigy, R,
+# rho, the rate or upscale(1); with objects (cylinder, large_dens) dp3D's is 3 % below.
+INERTIA_K = 3.3355e-11
+
+
+def dp3d_inertia(rate: float, density: float, young: float, ups: float,
+                 pressure: float) -> float:
+    """The log's inertia (0 without pressure): rate 1/s, density kg/m3, young and pressure
+    Pa, ups the factor on the density."""
+    if pressure <= 0.0 or ups <= 0.0:
+        return 0.0
+    return INERTIA_K * abs(rate) * math.sqrt(density * ups * young / pressure)
 
 
 def _e(value: float, width: int) -> str:
@@ -30,9 +48,11 @@ def _e(value: float, width: int) -> str:
     return f"{format_e(float(value) + 0.0, 3):>{width}s}"
 
 
-def log_block(rec: dict[str, float], clock_s: float, object_contacts: int) -> str:
+def log_block(rec: dict[str, float], clock_s: float, object_contacts: int,
+              material: tuple[float, float] = (0.0, 0.0)) -> str:
     """The block dp3D writes at an output (its last line is a blank one); clock_s: the wall
-    time since the run started; object_contacts: the contacts with objects."""
+    time since the run started; object_contacts: the contacts with objects; material: the
+    density (kg/m3, unscaled) and E (Pa) of the particles' first material (the inertia)."""
     # Love's stress of the packing, and under stress_ref the reference stresses on the line
     # after it (docs/outputs.md); without stress_ref that line is dp3D's unused zeros
     shown = dp3d_stress(rec)
@@ -44,6 +64,8 @@ def log_block(rec: dict[str, float], clock_s: float, object_contacts: int) -> st
     step = int(rec["timestep"])
     n = int(rec.get("n_contacts", 0)) + object_contacts    # dp3D's 'contacts': all of them
     ups = rec.get("ups", 0.0)      # the factor on every material's density (ups(1) = ups(2))
+    pressure = rec["love_pressure" if love else "pressure"]
+    inertia = dp3d_inertia(max(abs(v) for v in rate.values()), *material, ups, pressure)
     # the contacts by status, the objects' included: kelastl + kelastu the Hertzian ones,
     # kelastu those whose overlap decreases, ktens those in tension (measured, docs/outputs.md)
     c = {k: int(round(v)) for k, v in contact_totals(rec).items()}
@@ -62,9 +84,9 @@ def log_block(rec: dict[str, float], clock_s: float, object_contacts: int) -> st
         DASHES,
         f"dtflag{0:5d}\t\tdt{_e(rec['dt'], 15)} sec\tistep{step:12d}",
         f"ups(1){_e(ups, 11)}\tups(2){_e(ups, 11)}\t"
-        f"pressure{_e(rec['love_pressure' if love else 'pressure'] * MPA, 11)} MPa",
+        f"pressure{_e(pressure * MPA, 11)} MPa",
         # ferror: tstress's C28ferror (the same figure in dp3D 3.6's log, measured)
-        f"kin_n{_e(rec['ekin_norm'], 12)}\tferror{_e(rec['ferror'], 11)}\tinertia{_e(0, 12)}",
+        f"kin_n{_e(rec['ekin_norm'], 12)}\tferror{_e(rec['ferror'], 11)}\tinertia{_e(inertia, 12)}",
         f"closep{0.0:10.6f}\tnsearch{0:11d}\tclock t{_e(clock_s, 12)} sec",
         f"contacts{n:10d}\tpotential{0:10d}\tw objects{object_contacts:10d}",
         DASHES,

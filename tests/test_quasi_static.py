@@ -76,7 +76,7 @@ def test_vmax_holds_the_largest_particle_speed(tmp_path):
         assert r["epsvdot"] == pytest.approx(RATE * r["rate_factor"], rel=1e-9)
     last = sorted((case / "output").glob("_coord*"))[-1]
     coord = read_coord(last)
-    speeds = zip(*(coord.column(f"u{a}_mmps") for a in "xyz"))
+    speeds = zip(*(coord.column(f"u{a}_mmps") for a in "xyz"), strict=True)
     largest = max(math.sqrt(x * x + y * y + z * z) for x, y, z in speeds)   # mm/s
     assert largest * 1.0e6 / coord.computed_mean_radius() == \
         pytest.approx(all_rows[-1]["vmax"], rel=2e-3)
