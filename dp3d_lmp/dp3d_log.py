@@ -26,21 +26,22 @@ LOG_UNFILLED = {
 }
 
 
-# dp3D 3.6's log 'inertia', measured (docs/outputs.md): K |rate| sqrt(rho s E / p), rate the
-# largest of the block's strain rates, rho s the scaled density of the particles' first
-# material and E its Young's modulus, p the block's pressure. K (s m^1.5 kg^-0.5) from its
-# closedie_compact, unl_rel and composite blocks, to 0.2 %, whatever E, nu, mu, sigy, R,
-# rho, the rate or upscale(1); with objects (cylinder, large_dens) dp3D's is 3 % below.
-INERTIA_K = 3.3355e-11
+# dp3D 3.6's log 'inertia', measured (docs/outputs.md): F |rate| R sqrt(rho s / p), rate the
+# largest of the block's strain rates, R the mean radius (dp3D's length unit), rho s the
+# particles' scaled density (that of the first material), p the block's pressure. F from
+# dp3D's closedie_compact, unl_rel and composite blocks, its masses read off its printed
+# ups(1) with the units its log prints, to 0.2 %, whatever E, nu, mu, sigy, R, rho, the
+# rate or upscale(1); with objects (cylinder, large_dens) dp3D's is 3 % below.
+INERTIA_FACTOR = 1.569
 
 
-def dp3d_inertia(rate: float, density: float, young: float, ups: float,
+def dp3d_inertia(rate: float, mean_radius: float, scaled_density: float,
                  pressure: float) -> float:
-    """The log's inertia (0 without pressure): rate 1/s, density kg/m3, young and pressure
-    Pa, ups the factor on the density."""
-    if pressure <= 0.0 or ups <= 0.0:
+    """The log's inertia (0 without pressure): rate 1/s, mean_radius m, scaled_density (the
+    masses' density) kg/m3, pressure Pa."""
+    if pressure <= 0.0 or scaled_density <= 0.0:
         return 0.0
-    return INERTIA_K * abs(rate) * math.sqrt(density * ups * young / pressure)
+    return INERTIA_FACTOR * abs(rate) * mean_radius * math.sqrt(scaled_density / pressure)
 
 
 def _e(value: float, width: int) -> str:
@@ -49,10 +50,11 @@ def _e(value: float, width: int) -> str:
 
 
 def log_block(rec: dict[str, float], clock_s: float, object_contacts: int,
-              material: tuple[float, float] = (0.0, 0.0)) -> str:
+              packing: tuple[float, float] = (0.0, 0.0)) -> str:
     """The block dp3D writes at an output (its last line is a blank one); clock_s: the wall
-    time since the run started; object_contacts: the contacts with objects; material: the
-    density (kg/m3, unscaled) and E (Pa) of the particles' first material (the inertia)."""
+    time since the run started; object_contacts: the contacts with objects; packing: the
+    mean radius (m) and the density (kg/m3) the masses of the particles' first material
+    have before the factor ups (the inertia)."""
     # Love's stress of the packing, and under stress_ref the reference stresses on the line
     # after it (docs/outputs.md); without stress_ref that line is dp3D's unused zeros
     shown = dp3d_stress(rec)
@@ -65,7 +67,8 @@ def log_block(rec: dict[str, float], clock_s: float, object_contacts: int,
     n = int(rec.get("n_contacts", 0)) + object_contacts    # dp3D's 'contacts': all of them
     ups = rec.get("ups", 0.0)      # the factor on every material's density (ups(1) = ups(2))
     pressure = rec["love_pressure" if love else "pressure"]
-    inertia = dp3d_inertia(max(abs(v) for v in rate.values()), *material, ups, pressure)
+    inertia = dp3d_inertia(max(abs(v) for v in rate.values()), packing[0], packing[1] * ups,
+                           pressure)
     # the contacts by status, the objects' included: kelastl + kelastu the Hertzian ones,
     # kelastu those whose overlap decreases, ktens those in tension (measured, docs/outputs.md)
     c = {k: int(round(v)) for k, v in contact_totals(rec).items()}

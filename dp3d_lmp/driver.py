@@ -601,8 +601,8 @@ def write_tags_and_spies(lmp, tr: Translation, out_dir: Path, world, rec: dict[s
 def _log_output(log: LogFile, tr: Translation, rec: dict[str, float], started: float) -> None:
     """dp3D's block of the log at an output (docs/outputs.md)."""
     with_objects = dp3d_tables.object_contacts(rec)
-    first = tr.meta.get("inertia_material", (0.0, 0.0))
-    log.line(log_block(rec, time.monotonic() - started, with_objects, tuple(first)))
+    packing = tr.meta.get("inertia_packing", (0.0, 0.0))
+    log.line(log_block(rec, time.monotonic() - started, with_objects, tuple(packing)))
 
 
 def _log_coord(log: LogFile, rec: dict[str, float], number: int) -> None:

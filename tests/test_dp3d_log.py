@@ -55,34 +55,40 @@ def test_a_log_block_is_dp3d_s():
     assert "ups(1)  0.348E+20\tups(2)  0.348E+20\tpressure" in block
 
 
-# Blocks of dp3D 3.6's own logs (dp3D_seq, 2026-12-24): rate (1/s), ro (g/mm3), E (Pa),
-# ups(1), pressure (MPa) and the inertia it printed. The release's closedie_compact at its
-# block of step 6461; the same with E(1) ten times (ups(1) 0.101E+16, step 3, whose rate
-# was 0.105E-05); the release's composite at step 4719 (ro(1) 0.892E-02); unl_rel at step
-# 6831, unloading from 340 MPa.
+# Blocks of dp3D 3.6's own logs (dp3D_seq, 2026-12-24): rate (1/s), ro (g/mm3), ups(1),
+# pressure (MPa), the inertia it printed, and the units its log prints (length = the mean
+# radius, mm; stress, Pa; time 1e6 s and density 0.7E+23 g/mm3 in all). The release's
+# closedie_compact at its block of step 6461; the same with E(1) ten times (step 3, its
+# rate 0.105E-05); the release's composite at step 4719; unl_rel at step 6831, unloading
+# from 340 MPa.
 DP3D_INERTIA = [
-    (1.0e-6, 0.8706e-2, 0.12e12, 0.453e16, 0.100e1, 0.725e-4),
-    (1.05e-6, 0.8706e-2, 0.12e13, 0.101e16, 0.201e1, 0.801e-4),
-    (1.0e-6, 0.8920e-2, 0.20e12, 0.322e16, 0.112e1, 0.755e-4),
-    (1.0e-6, 0.8706e-2, 0.12e12, 0.201e19, 0.340e3, 0.828e-4),
+    (1.0e-6, 0.8706e-2, 0.453e16, 0.100e1, 0.725e-4, 0.1454, 0.3795e7),
+    (1.05e-6, 0.8706e-2, 0.101e16, 0.201e1, 0.801e-4, 0.1454, 0.3795e8),
+    (1.0e-6, 0.8920e-2, 0.322e16, 0.112e1, 0.755e-4, 0.1450, 0.6325e7),
+    (1.0e-6, 0.8706e-2, 0.201e19, 0.340e3, 0.828e-4, 0.1454, 0.3795e7),
 ]
 
 
-@pytest.mark.parametrize("rate, ro, young, ups, pressure, printed", DP3D_INERTIA)
-def test_the_inertia_is_dp3d_s(rate, ro, young, ups, pressure, printed):
-    """The log's inertia is dp3D's, K |rate| sqrt(rho ups E / p), on blocks of its own logs,
-    to its three printed digits (0.25 %)."""
+@pytest.mark.parametrize("rate, ro, ups, pressure, printed, length, stress", DP3D_INERTIA)
+def test_the_inertia_is_dp3d_s(rate, ro, ups, pressure, printed, length, stress):
+    """The log's inertia is dp3D's, F |rate| R sqrt(rho_s / p), on blocks of its own logs,
+    to its three printed digits (0.25 %). dp3D's ups(1) is not the factor on the real
+    density: its scaled density is ups(1) ro in its units, ups(1) ro / rho0 x S0 T0^2 / L0^2
+    (docs/numerics.md), which dp3d-lmp's ups, the factor on the real density, gives."""
     from dp3d_lmp.dp3d_log import dp3d_inertia
     from dp3d_lmp.translators.units import density_si
 
+    radius = length * 1e-3
+    scaled = ups * ro / 0.7e23 * stress * 1.0e12 / radius ** 2       # kg/m3
     rec = {"timestep": 1, "density": 0.64, "z_mean": 6.0, "aoR": 0.05, "sig_xx": -1.0,
            "sig_yy": -1.0, "sig_zz": -1.0, "epszdot": -rate, "epsx": 0.0, "epsy": 0.0,
            "epsz": 0.0, "dt": 0.01, "pressure": pressure * 1e6, "ekin_norm": 0.0,
-           "n_contacts": 1, "plastic": 0, "plast_unl": 0, "ferror": 0.0, "ups": ups}
-    block = log_block(rec, 0.0, 0, (density_si(ro), young))
+           "n_contacts": 1, "plastic": 0, "plast_unl": 0, "ferror": 0.0,
+           "ups": scaled / density_si(ro)}
+    block = log_block(rec, 0.0, 0, (radius, density_si(ro)))
     shown = float(re.search(r"\tinertia +(\S+)$", block, re.M).group(1))
     assert shown == pytest.approx(printed, rel=2.5e-3)
-    assert dp3d_inertia(rate, density_si(ro), young, ups, 0.0) == 0.0     # no pressure
+    assert dp3d_inertia(rate, radius, scaled, 0.0) == 0.0     # no pressure
 
 
 def test_a_coord_notice_is_dp3d_s():
@@ -105,14 +111,17 @@ def test_a_run_s_log_blocks_are_its_tstress_rows(run_output):
     coords = sorted(p.name for p in run_output.glob("_coord*") if p.name[6:].isdigit())
     assert re.findall(r"^ writing coord file  : (\S+)", log, re.M) == coords
     # the inertia of each block: dp3D's formula on that block's rate, ups and pressure,
-    # with the example's E(1) = 2e11 Pa and ro(1) = 0.7890E-02 g/mm3 (its rates are equal)
+    # with the example's ro(1) = 0.7890E-02 g/mm3 and mean radius (its rates are equal)
     from dp3d_lmp.dp3d_log import dp3d_inertia
+    from dp3d_lmp.translators.coordfile import read_coord
+
+    radius = read_coord(sorted(run_output.glob("_coord*"))[0]).computed_mean_radius() * 1e-3
 
     blocks = re.findall(r"\tstrnz +(\S+) /sec$.*?^ups\(1\) +(\S+)\t.*?pressure +(\S+) MPa$"
                         r".*?\tinertia +(\S+)$", log, re.M | re.S)
     assert len(blocks) == len(rows)
     for rate, ups, pressure, inertia in blocks:
-        expected = dp3d_inertia(float(rate), 7890.0, 2.0e11, float(ups), float(pressure) * 1e6)
+        expected = dp3d_inertia(float(rate), radius, 7890.0 * float(ups), float(pressure) * 1e6)
         assert float(inertia) == pytest.approx(expected, rel=1e-2, abs=1e-30)
     assert max(float(b[3]) for b in blocks) > 0.0
 

@@ -449,11 +449,11 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
                     for p in planes],
         "run_chunk": run_chunk(case),
         "atom_types": max(present) + 1,           # type = material + 1
-        # the log's inertia: the density the masses use and E of the particles' first
-        # material (dp3d_lmp/dp3d_log.py)
-        "inertia_material": [mass_mats[min(particle_materials)].density,
-                             mats[min(particle_materials)].young] if particle_materials
-        else [0.0, 0.0],
+        # the log's inertia: the mean radius (m) and the density the masses of the
+        # particles' first material use, before the factor ups (dp3d_lmp/dp3d_log.py)
+        "inertia_packing": [sum(radii) / len(radii),
+                            mass_mats[min(particle_materials)].density]
+        if particle_materials else [0.0, 0.0],
         "dump_every": outputs.dump_every,
         "schedules": {
             "coordinate": list(outputs.coordinate_schedule),
