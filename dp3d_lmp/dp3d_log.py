@@ -50,11 +50,13 @@ def _e(value: float, width: int) -> str:
 
 
 def log_block(rec: dict[str, float], clock_s: float, object_contacts: int,
-              packing: tuple[float, float] = (0.0, 0.0)) -> str:
+              packing: tuple[float, float] = (0.0, 0.0),
+              ups_factors: tuple[float, float] = (1.0, 1.0)) -> str:
     """The block dp3D writes at an output (its last line is a blank one); clock_s: the wall
     time since the run started; object_contacts: the contacts with objects; packing: the
     mean radius (m) and the density (kg/m3) the masses of the particles' first material
-    have before the factor ups (the inertia)."""
+    have before the factor ups (the inertia); ups_factors: dp3D's ups(1) and ups(2) over
+    that factor (its units, translators/units.py)."""
     # Love's stress of the packing, and under stress_ref the reference stresses on the line
     # after it (docs/outputs.md); without stress_ref that line is dp3D's unused zeros
     shown = dp3d_stress(rec)
@@ -65,7 +67,7 @@ def log_block(rec: dict[str, float], clock_s: float, object_contacts: int,
     eps = {a: rec[f"eps{a}"] for a in "xyz"}      # as dp3D prints them (printed_strain.py)
     step = int(rec["timestep"])
     n = int(rec.get("n_contacts", 0)) + object_contacts    # dp3D's 'contacts': all of them
-    ups = rec.get("ups", 0.0)      # the factor on every material's density (ups(1) = ups(2))
+    ups = rec.get("ups", 0.0)      # the factor on every material's density
     pressure = rec["love_pressure" if love else "pressure"]
     inertia = dp3d_inertia(max(abs(v) for v in rate.values()), packing[0], packing[1] * ups,
                            pressure)
@@ -86,7 +88,7 @@ def log_block(rec: dict[str, float], clock_s: float, object_contacts: int,
         f"epsx{_e(eps['x'], 12)}\tepsy{_e(eps['y'], 12)}\tepsz{_e(eps['z'], 12)}",
         DASHES,
         f"dtflag{0:5d}\t\tdt{_e(rec['dt'], 15)} sec\tistep{step:12d}",
-        f"ups(1){_e(ups, 11)}\tups(2){_e(ups, 11)}\t"
+        f"ups(1){_e(ups * ups_factors[0], 11)}\tups(2){_e(ups * ups_factors[1], 11)}\t"
         f"pressure{_e(pressure * MPA, 11)} MPa",
         # ferror: tstress's C28ferror (the same figure in dp3D 3.6's log, measured)
         f"kin_n{_e(rec['ekin_norm'], 12)}\tferror{_e(rec['ferror'], 11)}\tinertia{_e(inertia, 12)}",

@@ -602,7 +602,9 @@ def _log_output(log: LogFile, tr: Translation, rec: dict[str, float], started: f
     """dp3D's block of the log at an output (docs/outputs.md)."""
     with_objects = dp3d_tables.object_contacts(rec)
     packing = tr.meta.get("inertia_packing", (0.0, 0.0))
-    log.line(log_block(rec, time.monotonic() - started, with_objects, tuple(packing)))
+    factors = tr.meta.get("log_ups_factors", (1.0, 1.0))
+    log.line(log_block(rec, time.monotonic() - started, with_objects, tuple(packing),
+                       tuple(factors)))
 
 
 def _log_coord(log: LogFile, rec: dict[str, float], number: int) -> None:

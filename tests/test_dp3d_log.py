@@ -91,6 +91,38 @@ def test_the_inertia_is_dp3d_s(rate, ro, ups, pressure, printed, length, stress)
     assert dp3d_inertia(rate, radius, scaled, 0.0) == 0.0     # no pressure
 
 
+@pytest.mark.scene
+def test_the_log_s_ups_are_dp3d_s_with_dp3d_s_masses(tmp_path):
+    """ups(1) and ups(2) are written as dp3D writes them: each material's scaled density in
+    dp3D's units over its ro, not the factor on the real density. With dp3D's masses
+    (--mass-scaling dp3d), below their pressure floor, they are dp3D's own: its log gives
+    ups(1) 0.351E+16 and ups(2) 0.388E+16 there (dp3D_seq 2026-12-24, two spheres apart in
+    the release's closedie_compact input, E 1.2e11 Pa, ro(1) 0.8706E-02, ro(2) its default
+    0.7890E-02 g/mm3; the floor's masses do not depend on the radii)."""
+    import shutil
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    from conftest import EXAMPLES
+
+    case = tmp_path / "case"
+    shutil.copytree(EXAMPLES / "closedie_compact", case,
+                    ignore=shutil.ignore_patterns("output", "lammps", "*.png"))
+    p = case / "input_dp3D"
+    p.write_text(p.read_text().replace("density>=0.8500E+00", "timestep>=300"))
+    out = subprocess.run([str(Path(sys.executable).parent / "dp3d-lmp"), str(case),
+                          "--mass-scaling", "dp3d"], capture_output=True, text=True,
+                         timeout=600)
+    assert out.returncode == 0, out.stdout + out.stderr
+    log = (case / "output" / "log").read_text()
+    ups = re.findall(r"^ups\(1\) +(\S+)\tups\(2\) +(\S+)\tpressure +(\S+) MPa$", log, re.M)
+    assert ups and all(float(pr) < 0.7 for _, _, pr in ups)        # below the floor
+    for one, two, _ in ups:
+        assert float(one) == pytest.approx(0.351e16, rel=5e-3)
+        assert float(two) == pytest.approx(0.388e16, rel=5e-3)
+
+
 def test_a_coord_notice_is_dp3d_s():
     assert log_coord_notice(0.300909, "_coord0000").splitlines() == [
         " " + "!" * 30, "relative density=  0.300909",
@@ -112,16 +144,22 @@ def test_a_run_s_log_blocks_are_its_tstress_rows(run_output):
     assert re.findall(r"^ writing coord file  : (\S+)", log, re.M) == coords
     # the inertia of each block: dp3D's formula on that block's rate, ups and pressure,
     # with the example's ro(1) = 0.7890E-02 g/mm3 and mean radius (its rates are equal)
+    import json
+
     from dp3d_lmp.dp3d_log import dp3d_inertia
     from dp3d_lmp.translators.coordfile import read_coord
 
     radius = read_coord(sorted(run_output.glob("_coord*"))[0]).computed_mean_radius() * 1e-3
+    # the printed ups(1) is dp3D's number: the factor on the density is it over this one
+    per_density = json.loads((run_output / "lammps" / "dp3d_case.json").read_text())[
+        "log_ups_factors"][0]
 
     blocks = re.findall(r"\tstrnz +(\S+) /sec$.*?^ups\(1\) +(\S+)\t.*?pressure +(\S+) MPa$"
                         r".*?\tinertia +(\S+)$", log, re.M | re.S)
     assert len(blocks) == len(rows)
     for rate, ups, pressure, inertia in blocks:
-        expected = dp3d_inertia(float(rate), radius, 7890.0 * float(ups), float(pressure) * 1e6)
+        expected = dp3d_inertia(float(rate), radius, 7890.0 * float(ups) / per_density,
+                                float(pressure) * 1e6)
         assert float(inertia) == pytest.approx(expected, rel=1e-2, abs=1e-30)
     assert max(float(b[3]) for b in blocks) > 0.0
 

@@ -109,6 +109,7 @@ from .quasi_static import (
     kin_energy_every,
     kin_energy_target,
     rate_control,
+    upscaled,
     vmax_target,
     vmax_time_unit,
 )
@@ -124,7 +125,13 @@ from .strength import EQ6_DEFAULTS, harthong_sigma_star, sigma_star
 from .stress_ref import check_stress_ref, controller, object_stress_control
 from .support import check_supported
 from .termination import opposed_stress_targets, termination_warnings
-from .units import LENGTH_SCALES, RADIUS_WARN_RANGE_M, density_si, resolve_length_unit
+from .units import (
+    LENGTH_SCALES,
+    RADIUS_WARN_RANGE_M,
+    density_si,
+    dp3d_ups_per_density_factor,
+    resolve_length_unit,
+)
 
 RUN_CHUNK = 100          # steps between two checks of the output schedule (run_chunk)
 SCHEDULE_BLOCKS = ("writing output files", "writing coordinate files",
@@ -454,6 +461,9 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
         "inertia_packing": [sum(radii) / len(radii),
                             mass_mats[min(particle_materials)].density]
         if particle_materials else [0.0, 0.0],
+        # the log's ups(1) and ups(2) in dp3D's units: each times the factor on the densities
+        "log_ups_factors": _dp3d_ups_factors(case, mass_mats, sum(radii) / len(radii),
+                                             mass_mats is not mats),
         "dump_every": outputs.dump_every,
         "schedules": {
             "coordinate": list(outputs.coordinate_schedule),
@@ -464,6 +474,23 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
         "notes": notes,
     }
     return Translation(case, coord, length_unit, numerics, data, lmp, meta, notes, extra_files)
+
+
+def _dp3d_ups_factors(case: Case, mass_mats: dict[int, Material], mean_radius: float,
+                      one_density: bool) -> list[float]:
+    """dp3D's log ups(1) and ups(2) over the factor on the real densities: each material's
+    scaled density in dp3D's units over its ro (units.dp3d_ups_per_density_factor). A
+    material absent from the scene has its ro, or with dp3D's masses (one_density) the one
+    density every material has."""
+    per_density = dp3d_ups_per_density_factor(
+        mean_radius, min(m.young for m in mass_mats.values()), upscaled(case))
+    out = []
+    for m in (1, 2):
+        ro = density_si(case.material_value("density", "ro", m))
+        used = mass_mats[m].density if m in mass_mats else (
+            next(iter(mass_mats.values())).density if one_density else ro)
+        out.append(used / ro * per_density if ro > 0.0 else 0.0)
+    return out
 
 
 def initial_velocities(case: Case, coord: CoordFile) -> list[tuple[float, ...]] | None:

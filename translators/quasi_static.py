@@ -14,6 +14,7 @@ from __future__ import annotations
 from .errors import Dp3dInputError, NotSupportedYet
 from .input_dp3d import Case
 from .scene import RateControl
+from .units import DP3D_TIME_UNIT
 
 CONTROL = "control of strain-rates for quasi-static conditions"
 
@@ -36,14 +37,12 @@ FERROR_EXPONENT = 1.0
 FERROR_RAYLEIGH_TIMES = 0.1
 FERROR_VARIABLE = "dp3d_ferror_ctrl"
 # vmax=: factor <- factor (target/measured)^VMAX_EXPONENT every VMAX_RAYLEIGH_TIMES, the
-# measure the largest |v| of a particle in dp3D's units, mean radius / VMAX_TIME_UNIT
-# (docs/numerics.md): the particles' speeds grow as the rate, hence the exponent 1
+# measure the largest |v| of a particle in dp3D's units, the mean radius per its time unit
+# (units.DP3D_TIME_UNIT; docs/numerics.md): the particles' speeds grow as the rate, hence
+# the exponent 1
 VMAX_EXPONENT = 1.0
 VMAX_RAYLEIGH_TIMES = 10.0
 VMAX_VARIABLE = "dp3d_vmax_ctrl"
-# dp3D 3.6's time unit, its log's "time (sec)": 1e6 s with mass upscaling whatever the
-# rates, materials, upscaling factor or step, 1e-6 s with upscale(1)=0 (measured)
-VMAX_TIME_UNIT = {True: 1.0e6, False: 1.0e-6}
 CRITERIA = ("kin_energy", "ferror", "vmax", "epsilon")
 
 
@@ -110,8 +109,12 @@ def vmax_target(case: Case) -> tuple[float, float] | None:
 
 def vmax_time_unit(case: Case) -> float:
     """dp3D's unit of time (s), which with the mean radius makes vmax='s unit of speed."""
-    upscale = case.material_value("numerical parameters", "upscale", 1)
-    return VMAX_TIME_UNIT[upscale is None or upscale != 0.0]
+    return DP3D_TIME_UNIT[upscaled(case)]
+
+
+def upscaled(case: Case) -> bool:
+    """Whether dp3D upscales the masses (upscale(1) other than 0)."""
+    return case.material_value("numerical parameters", "upscale", 1) != 0.0
 
 
 def kin_energy_every(critical_time: float, timestep: float) -> int:

@@ -10,10 +10,24 @@ G_PER_MM3_TO_KG_PER_M3 = 1.0e6             # ro(i): 1 g/mm3 = 1e-3 kg / 1e-9 m3
 KJ_PER_MOL_TO_J_PER_MOL = 1.0e3            # Qb, Qmob, Qs
 CELSIUS_TO_KELVIN = 273.15                 # T_init, T_final, fixed_Temp, surface_Temp
 RADIUS_WARN_RANGE_M = (1.0e-8, 0.1)
+# dp3D 3.6's own units, its log's "adimensionalizing factors" (measured 2026-12-24): the
+# length is the mean radius; the time 1e6 s with mass upscaling, whatever the rates,
+# materials, upscaling factor or step, 1e-6 s with upscale(1)=0; the stress 10^-4.5 times
+# the smallest E of the scene's materials; the density 0.7E+23 g/mm3
+DP3D_TIME_UNIT = {True: 1.0e6, False: 1.0e-6}           # s, by whether masses are upscaled
+DP3D_STRESS_UNIT_PER_E = 10.0 ** -4.5
+DP3D_DENSITY_UNIT = 0.7e23 * G_PER_MM3_TO_KG_PER_M3    # kg/m3
 
 
 def density_si(ro_g_per_mm3: float) -> float:
     return ro_g_per_mm3 * G_PER_MM3_TO_KG_PER_M3
+
+
+def dp3d_ups_per_density_factor(mean_radius: float, e_min: float, upscaled: bool) -> float:
+    """dp3D's ups(m) over the factor on material m's real density (its log prints the
+    scaled density in its own units: ups(m) ro(m) = rho_s rho0 L0^2 / (S0 T0^2))."""
+    t0 = DP3D_TIME_UNIT[upscaled]
+    return DP3D_DENSITY_UNIT * mean_radius ** 2 / (DP3D_STRESS_UNIT_PER_E * e_min * t0 ** 2)
 
 
 def celsius_to_kelvin(t: float) -> float:
