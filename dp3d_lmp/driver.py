@@ -320,6 +320,7 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
         light = _light_variables(tr)
         control = RunControl(out_dir, world)     # signals and 'dp3d-lmp signal' requests
         stopped_by = ""
+        recomputed = False      # the last step's forces computed again after the run
         progress_due = int(rec["timestep"]) + 100 * RUN_CHUNK    # a line every 10 000 steps
         while True:
             try:
@@ -339,9 +340,11 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
             # as it is where it had its contacts tallied (a recomputation would not give that
             # step's forces, docs/numerics.md), else after a 'run 0'; under large_dens always
             # after one, which redoes the tessellation at the end as dp3D does
-            if stop and (tr.meta.get("large_dens")
-                         or lmp.extract_fix("dp3d_halt", 0, 0) != 1.0):
-                lmp.command("run 0 post no")
+            if stop:
+                recomputed = bool(tr.meta.get("large_dens")) or \
+                    lmp.extract_fix("dp3d_halt", 0, 0) != 1.0
+                if recomputed:
+                    lmp.command("run 0 post no")
             try:
                 now = _record(lmp, light)
             except BlowUp as exc:
@@ -398,6 +401,10 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
             log.line(f"simulation {how} at step {int(rec['timestep'])}, time "
                      f"{rec['time']:.6e} s: density {rec['density']:.5f}, "
                      f"pressure {rec['pressure']:.5e} Pa")
+            if not stopped_by:
+                log.line("its last rows: " + (
+                    "the step's forces computed again after the run (docs/numerics.md)"
+                    if recomputed else "the step as the run computed it"))
             if tr.meta.get("large_dens"):     # as dp3D counts its calls to voro++
                 calls = lmp.extract_fix("dp3d_local_density", 0, 1, 3)
                 log.line(f"Number of calls to get_density_voronoi: {int(calls)}")

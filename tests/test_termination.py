@@ -76,6 +76,9 @@ def test_fracture_after_a_stress_maximum(tmp_path):
     peak = max(abs(r["sig_zz"]) for r in rows)
     assert abs(rows[-1]["sig_zz"]) <= 0.5 * peak < abs(rows[-2]["sig_zz"])
     assert rows[-1]["eps_zz"] < 0.5                      # stopped by fracture=, not epsilon
+    # fix dp3d/halt watched the distance to the fracture: the last step was tallied
+    assert "its last rows: the step as the run computed it" in \
+        (case / "output" / "log").read_text()
 
 
 def _pressed_pair(condition: str, watch: str = ""):
@@ -208,3 +211,5 @@ def test_the_last_rows_are_the_state_of_the_last_step(tmp_path):
     by_step = _closedie_until(tmp_path / "step", f"timestep>={step}")
     for name in ("tstress", "zave", "cstatus"):
         assert read_rows(by_density / name)[-1] == read_rows(by_step / name)[-1], name
+    for out in (ended, by_density, by_step):
+        assert "its last rows: the step as the run computed it" in (out / "log").read_text()

@@ -890,6 +890,10 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         if c.name == "fracture":   # a maximum was reached, and the stress fell below f of it
             top, now = _box("sigma_abs_max"), _box("sigma_abs")
             conds.append(f"(({top} > 0.0) && ({now} <= {rounded(c.value)}*{top}))")
+            # its quantity: the stress's distance above f of the maximum, met at 0 (1 Pa
+            # before there is a maximum)
+            watches.append((f"ternary({top}>0.0,{now}-{rounded(c.value)}*{top},1.0)", "<=",
+                            rounded(0.0)))
             continue
         var = {"density": "v_dp3d_density", "epsilon": "v_dp3d_epsmax",
                "pressure": "v_dp3d_pressure", "time": "time", "timestep": "step",
