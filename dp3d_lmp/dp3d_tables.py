@@ -370,8 +370,8 @@ SPY_UNFILLED = {
     "uinterx": "its definition is not in the guide", "uintery": "as uinterx",
     "uinterz": "as uinterx", "uinter": "as uinterx", "theta(rad)": "rotations are not kept",
     "Temp(deg.C)": "no thermal mode yet", "Voro_dens": "written by large_dens runs only, "
-    "not yet in _spy", "sigxx(MPa)": "the particle stress is in the _coord files",
-    "sigyy(MPa)": "as sigxx", "sigzz(MPa)": "as sigxx", "epsxx_loc": "not in the guide",
+    "not yet in _spy (dp3D 3.6 writes an unset number there otherwise)",
+    "epsxx_loc": "not in the guide",
     "epsyy_loc": "as epsxx_loc", "epszz_loc": "as epsxx_loc"}
 
 
@@ -385,6 +385,8 @@ class SpiedParticle:
     radius: float
     largest_normal_force: float
     coordination: int
+    # its stress xx yy zz (Pa, tension positive), that of its _coord row (docs/outputs.md)
+    stress: tuple[float, float, float] = (0.0, 0.0, 0.0)
 
 
 def spy_row(rec: dict[str, float], p: SpiedParticle) -> str:
@@ -398,7 +400,7 @@ def spy_row(rec: dict[str, float], p: SpiedParticle) -> str:
               0.0, 0.0, 0.0, 0.0, *acc, math.sqrt(sum(a * a for a in acc)), *p.force, f_abs,
               f_abs / p.largest_normal_force if p.largest_normal_force > 0.0 else 0.0,
               p.largest_normal_force, p.coordination, p.radius * um, 0.0, 0.0, 0.0,
-              0.0, 0.0, 0.0, rec["time"], 0.0, 0.0, 0.0]
+              *(sig * 1.0e-6 for sig in p.stress), rec["time"], 0.0, 0.0, 0.0]
     cells = []
     for name, v in zip(SPY, values, strict=True):
         if name in ("x(micron)", "y(micron)", "z(micron)"):       # positions: 12 digits

@@ -534,8 +534,9 @@ def write_tags_and_spies(lmp, tr: Translation, out_dir: Path, world, rec: dict[s
     with_objects = [(o["number"], gather_rows(lmp, world, o["fix"], OBJECT_CONTACT_COLUMNS))
                     for o in tr.meta.get("objects", [])] if tagged else []
     # the particles as they are now, by id (dp3d_lmp/gathered.py)
-    now = gather_particles(lmp, world, ("x", "v", "f", "rmass", "radius") if spied
-                           else ("radius",))
+    with_virial = bool(tr.meta.get("particle_stress")) and "density" in rec
+    now = gather_particles(lmp, world, ("x", "v", "f", "rmass", "radius", *(
+        ("c_dp3d_pvirial",) if with_virial else ())) if spied else ("radius",))
     if contacts is None:
         return
     s = tr.meta["length_scale_to_m"]
@@ -596,9 +597,15 @@ def write_tags_and_spies(lmp, tr: Translation, out_dir: Path, world, rec: dict[s
         x, v, f = (tuple(float(c) for c in now[q][k]) for q in ("x", "v", "f"))
         mine = (contacts[:, 0] == pid) | (contacts[:, 1] == pid)
         z = int(mine.sum())
+        stress = (0.0, 0.0, 0.0)
+        if with_virial:       # as the _coord row's (dp3D's _spy and _coord agree: measured)
+            sig = particle_stresses(now["c_dp3d_pvirial"].reshape(len(now.ids), -1)[k:k + 1],
+                                    now["radius"][k:k + 1], rec["density"])[0]
+            stress = tuple(float(sig[PARTICLE_VIRIAL_COLUMNS.index(c)])
+                           for c in ("xx", "yy", "zz"))
         spied_particle = dp3d_tables.SpiedParticle(
             x, v, f, float(now["rmass"][k]), float(now["radius"][k]),
-            float(contacts[mine, 4].max()) if z else 0.0, z)
+            float(contacts[mine, 4].max()) if z else 0.0, z, stress)
         files[name].row({**rec, "x": x[0] / s, "y": x[1] / s, "z": x[2] / s,
                          "vx": v[0] / s, "vy": v[1] / s, "vz": v[2] / s,
                          "fx": f[0], "fy": f[1], "fz": f[2], "coordination": z,
@@ -704,6 +711,14 @@ def _write_voronoi_dens(lmp, out_dir: Path, number: int, world) -> str:
     return name
 
 
+def particle_stresses(virial, radii, density: float):
+    """Each particle's stress, eq. (63) over its volume of eq. (61), V = (4/3) pi R^3 / rho
+    (docs/outputs.md): its rows of compute dp3d/particle_virial over -V, dp3D's sign,
+    tension positive (Pa)."""
+    volume = 4.0 / 3.0 * math.pi * radii ** 3 / density
+    return -virial / volume[:, None]
+
+
 def _write_coord(lmp, tr: Translation, out_dir: Path, number: int, world,
                  rec: dict[str, float] | None = None) -> None:
     """Gather the particles (collective) and write _coordNNNN on rank 0: those in the run
@@ -728,10 +743,7 @@ def _write_coord(lmp, tr: Translation, out_dir: Path, number: int, world,
     width = len(PARTICLE_VIRIAL_COLUMNS)
     sig = np.zeros((n, width))
     if with_virial and density:
-        # the particle's stress, eq. (63) over its volume of eq. (61),
-        # V = (4/3) pi R^3 / rho (docs/outputs.md); dp3D's sign, tension positive (Pa)
-        volume = 4.0 / 3.0 * math.pi * rad ** 3 / density
-        sig = -now["c_dp3d_pvirial"].reshape(n, width) / volume[:, None]
+        sig = particle_stresses(now["c_dp3d_pvirial"].reshape(n, width), rad, density)
     if layout_36:
         # dp3D 3.6's 25 columns (docs/outputs.md): Temp, velocity (mm/s), max_force_N and
         # deltats (not filled: zeros), the nine stress components (MPa; dp3D's sigxy is

@@ -337,6 +337,13 @@ def test_tag_and_spy_files(example_copy, tmp_path):
     assert spy[-1]["x"] == pytest.approx(last.particles[2].x, rel=1e-9)
     assert spy[-1]["coordination"] == coordination(last)[2]
     assert spy[-1]["timestep"] == table(out / "tstress")[-1]["timestep"]
+    # its stress is its _coord row's, as dp3D 3.6 writes both (measured 2026-12-24: the
+    # release's closedie_compact with a spied particle, equal to the printed digits at four
+    # densities); here both at the last step, which has a _coord
+    for a in ("xx", "yy", "zz"):
+        assert spy[-1][f"sig{a}(MPa)"] == pytest.approx(last.column(f"sig{a}_MPa")[2],
+                                                         rel=1e-3, abs=1e-6)
+    assert spy[-1]["sigzz(MPa)"] < 0.0          # compressed
 
 
 def test_output_path_with_a_space_is_refused(example_copy, tmp_path):
