@@ -104,6 +104,19 @@ def log_block(rec: dict[str, float], clock_s: float, object_contacts: int,
     return "\n".join(lines)
 
 
+def log_units_block(units: dict[str, float]) -> str:
+    """dp3D's block of its units at the start of its log, its labels, widths and units
+    (sec, mm, Pa, g/mm3, microN); units in SI (translators/units.py dp3d_units)."""
+    return "\n".join([
+        " The adimensionalizing factors used in dp3D:",
+        f"time (sec):{format_e(units['time'], 4):>16s}",
+        f"length (mm):{format_e(units['length'] * 1e3, 4):>14s}",
+        f"stress (Pa):{format_e(units['stress'], 4):>14s}",
+        f"density (g.mm-3):{format_e(units['density'] * 1e-6, 4):>13s}",
+        f"force (microN):{format_e(units['force'] * 1e6, 4):>15s}",
+        " "])
+
+
 def log_coord_notice(density: float, name: str) -> str:
     """dp3D's notice that it wrote a coordinate file."""
     return "\n".join([BANG, f"relative density={density:10.6f}",

@@ -45,7 +45,7 @@ from dp3d_lmp.translators.plugin_columns import (
 from dp3d_lmp.translators.plugin_columns import OBJECT_CONTACT_COLUMNS as OBJECT_CONTACT_NAMES
 
 from . import dp3d_tables
-from .dp3d_log import log_block, log_coord_notice
+from .dp3d_log import log_block, log_coord_notice, log_units_block
 from .gathered import gather_particles
 from .interrupts import RunControl
 from .pair_coordination import pair_coordinations
@@ -246,6 +246,8 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
             log.line(f"particles: {tr.coord.n_particles}   MPI ranks: {world.Get_size()}")
             for note in tr.notes:
                 log.line(note)
+            if "dp3d_units" in tr.meta:      # which its ups(1) and ups(2) are written in
+                log.line(log_units_block(tr.meta["dp3d_units"]))
             log.line(f"LAMMPS input: {lammps_dir / 'in.dp3d'}")
             log.line("translated into (case.lmp):")
             for cmd in tr.case_lmp.splitlines():

@@ -123,6 +123,24 @@ def test_the_log_s_ups_are_dp3d_s_with_dp3d_s_masses(tmp_path):
         assert float(two) == pytest.approx(0.388e16, rel=5e-3)
 
 
+def test_the_units_block_is_dp3d_s():
+    """The block of dp3D's units its log starts with, for the release's closedie_compact
+    (mean radius 0.145394126326 mm, E 1.2e11 Pa, masses upscaled), as dp3D_seq wrote it
+    (2026-12-24): the units dp3d-lmp's ups(1) and ups(2) are written in."""
+    from dp3d_lmp.dp3d_log import log_units_block
+    from dp3d_lmp.translators.units import dp3d_units
+
+    assert log_units_block(dp3d_units(0.145394126326e-3, 0.12e12, True)) == "\n".join([
+        " The adimensionalizing factors used in dp3D:",
+        "time (sec):      0.1000E+07",
+        "length (mm):    0.1454E+00",
+        "stress (Pa):    0.3795E+07",
+        "density (g.mm-3):   0.7000E+23",
+        "force (microN):     0.8022E+05",
+        " "])
+    assert "time (sec):      0.1000E-05" in log_units_block(dp3d_units(1e-4, 1e11, False))
+
+
 def test_a_coord_notice_is_dp3d_s():
     assert log_coord_notice(0.300909, "_coord0000").splitlines() == [
         " " + "!" * 30, "relative density=  0.300909",

@@ -129,6 +129,7 @@ from .units import (
     LENGTH_SCALES,
     RADIUS_WARN_RANGE_M,
     density_si,
+    dp3d_units,
     dp3d_ups_per_density_factor,
     resolve_length_unit,
 )
@@ -464,6 +465,9 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
         # the log's ups(1) and ups(2) in dp3D's units: each times the factor on the densities
         "log_ups_factors": _dp3d_ups_factors(case, mass_mats, sum(radii) / len(radii),
                                              mass_mats is not mats),
+        # dp3D's units, which its log prints (translators/units.py)
+        "dp3d_units": dp3d_units(sum(radii) / len(radii), min(m.young for m in mats.values()),
+                                 upscaled(case)),
         "dump_every": outputs.dump_every,
         "schedules": {
             "coordinate": list(outputs.coordinate_schedule),

@@ -23,11 +23,19 @@ def density_si(ro_g_per_mm3: float) -> float:
     return ro_g_per_mm3 * G_PER_MM3_TO_KG_PER_M3
 
 
+def dp3d_units(mean_radius: float, e_min: float, upscaled: bool) -> dict[str, float]:
+    """dp3D's units in SI, as its log's "adimensionalizing factors" give them: time (s),
+    length (m, the mean radius), stress (Pa), density (kg/m3) and force (N)."""
+    stress = DP3D_STRESS_UNIT_PER_E * e_min
+    return {"time": DP3D_TIME_UNIT[upscaled], "length": mean_radius, "stress": stress,
+            "density": DP3D_DENSITY_UNIT, "force": stress * mean_radius ** 2}
+
+
 def dp3d_ups_per_density_factor(mean_radius: float, e_min: float, upscaled: bool) -> float:
     """dp3D's ups(m) over the factor on material m's real density (its log prints the
     scaled density in its own units: ups(m) ro(m) = rho_s rho0 L0^2 / (S0 T0^2))."""
-    t0 = DP3D_TIME_UNIT[upscaled]
-    return DP3D_DENSITY_UNIT * mean_radius ** 2 / (DP3D_STRESS_UNIT_PER_E * e_min * t0 ** 2)
+    u = dp3d_units(mean_radius, e_min, upscaled)
+    return u["density"] * u["length"] ** 2 / (u["stress"] * u["time"] ** 2)
 
 
 def celsius_to_kelvin(t: float) -> float:
