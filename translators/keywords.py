@@ -171,9 +171,9 @@ CLASSES: tuple[KeywordClass, ...] = (
         _k("constant_velocity", FLAG, meaning="boundary velocity v = l0 * epsdot (not l * epsdot)",
            support="fix dp3d/box velocity constant"),
         _k("gravity", FLAG, meaning="gravity is accounted for",
-           not_yet=("dp3D 3.6 accelerates a free sphere along -z as E / (upscale(1) R), "
-                    "not as g, whatever ro (measured, docs/numerics.md): its law is not "
-                    "pinned")),
+           not_yet=("dp3D 3.6 accelerates a free sphere along -z as E L0^2 / (upscale(1) "
+                    "R), L0 the mean radius, not as g, whatever ro (measured, "
+                    "docs/numerics.md): its law is not pinned")),
         _k("thermal", FLAG, meaning="solid thermal conduction"),
         _k("PID_controller", FLAG, meaning="PID stress controller instead of proportional (2.2)",
            support="fix dp3d/box pid (docs/contact_laws.md)"),
