@@ -24,14 +24,13 @@ from __future__ import annotations
 import argparse
 import math
 import re
-import shutil
 import sys
 from pathlib import Path
 
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from compare_dp3d import run_dp3d, set_in_class  # noqa: E402
+from compare_dp3d import prepare, run_dp3d, set_in_class  # noqa: E402
 
 T0 = 1.0e6                       # s, dp3D's time unit with mass upscaling
 RHO0 = 0.7e23                    # g/mm3, dp3D's density unit
@@ -41,12 +40,9 @@ def closedie(release: Path, folder: Path, control: str | None, edits: dict[str, 
              end: float, coords: str) -> Path:
     """The release's closedie_compact in FOLDER, with its control of the rates, keyword
     values replaced (name -> value), its end density and _coord schedule."""
-    if folder.exists():
-        shutil.rmtree(folder)
-    shutil.copytree(release / "dp3D_examples" / "closedie_compact", folder)
+    prepare(release / "dp3D_examples" / "closedie_compact", folder, end)
     p = folder / "input_dp3D"
     text = p.read_bytes().decode("latin-1")
-    text = set_in_class(text, "simulation termination", [f"density>={end}"])
     text = set_in_class(text, "writing coordinate files", [coords])
     if control:
         text = set_in_class(text, "control of strain-rates for quasi-static conditions",

@@ -455,7 +455,7 @@ CLASSES: tuple[KeywordClass, ...] = (
                     "each 10 Rayleigh times (docs/numerics.md)")),
         _k("vmax", VALUE, unit="-", meaning="proportional control on max velocity", valid="> 0",
            support=("fix dp3d/box proportional: every rate times a factor target/(largest "
-                    "|v| in mean radii per dp3D's time unit) each Rayleigh time "
+                    "|v| in mean radii per dp3D's time unit) each 10 Rayleigh times "
                     "(docs/numerics.md)")),
         _k("ctrl_fact", VALUE, unit="-", meaning="bound of the rate multiplier", valid=">= 1",
            support="bound of the kin_energy, ferror and vmax multipliers; the divisor of "

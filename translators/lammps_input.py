@@ -435,6 +435,9 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
     lmp = _case_lmp(case, coord, box, radii, estar, laws, max(present) + 1, numerics, rates,
                     plastic_options, "contact_history.si" in extra_files, planes,
                     large_dens is not None, reference, scale, outputs=outputs)
+    # dp3D's units (the mean radius, the smallest E of the scene's materials)
+    units = dp3d_units(sum(radii) / len(radii), min(m.young for m in mats.values()),
+                       upscaled(case))
     meta = {
         "dp3d_lmp_version": VERSION,
         "case_dir": str(Path(case_dir).resolve()),
@@ -459,15 +462,12 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
         "atom_types": max(present) + 1,           # type = material + 1
         # the log's inertia: the mean radius (m) and the density the masses of the
         # particles' first material use, before the factor ups (dp3d_lmp/dp3d_log.py)
-        "inertia_packing": [sum(radii) / len(radii),
-                            mass_mats[min(particle_materials)].density]
+        "inertia_packing": [units["length"], mass_mats[min(particle_materials)].density]
         if particle_materials else [0.0, 0.0],
         # the log's ups(1) and ups(2) in dp3D's units: each times the factor on the densities
-        "log_ups_factors": _dp3d_ups_factors(case, mass_mats, sum(radii) / len(radii),
-                                             mass_mats is not mats),
+        "log_ups_factors": _dp3d_ups_factors(case, mass_mats, units, mass_mats is not mats),
         # dp3D's units, which its log prints (translators/units.py)
-        "dp3d_units": dp3d_units(sum(radii) / len(radii), min(m.young for m in mats.values()),
-                                 upscaled(case)),
+        "dp3d_units": units,
         "dump_every": outputs.dump_every,
         "schedules": {
             "coordinate": list(outputs.coordinate_schedule),
@@ -480,14 +480,13 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
     return Translation(case, coord, length_unit, numerics, data, lmp, meta, notes, extra_files)
 
 
-def _dp3d_ups_factors(case: Case, mass_mats: dict[int, Material], mean_radius: float,
+def _dp3d_ups_factors(case: Case, mass_mats: dict[int, Material], units: dict[str, float],
                       one_density: bool) -> list[float]:
     """dp3D's log ups(1) and ups(2) over the factor on the real densities: each material's
     scaled density in dp3D's units over its ro (units.dp3d_ups_per_density_factor). A
     material absent from the scene has its ro, or with dp3D's masses (one_density) the one
     density every material has."""
-    per_density = dp3d_ups_per_density_factor(
-        mean_radius, min(m.young for m in mass_mats.values()), upscaled(case))
+    per_density = dp3d_ups_per_density_factor(units)
     out = []
     for m in (1, 2):
         ro = density_si(case.material_value("density", "ro", m))

@@ -31,11 +31,10 @@ def dp3d_units(mean_radius: float, e_min: float, upscaled: bool) -> dict[str, fl
             "density": DP3D_DENSITY_UNIT, "force": stress * mean_radius ** 2}
 
 
-def dp3d_ups_per_density_factor(mean_radius: float, e_min: float, upscaled: bool) -> float:
-    """dp3D's ups(m) over the factor on material m's real density (its log prints the
-    scaled density in its own units: ups(m) ro(m) = rho_s rho0 L0^2 / (S0 T0^2))."""
-    u = dp3d_units(mean_radius, e_min, upscaled)
-    return u["density"] * u["length"] ** 2 / (u["stress"] * u["time"] ** 2)
+def dp3d_ups_per_density_factor(units: dict[str, float]) -> float:
+    """dp3D's ups(m) over the factor on material m's real density, in its units (dp3d_units:
+    its log prints the scaled density in them, ups(m) ro(m) = rho_s rho0 L0^2 / (S0 T0^2))."""
+    return units["density"] * units["length"] ** 2 / (units["stress"] * units["time"] ** 2)
 
 
 def celsius_to_kelvin(t: float) -> float:
