@@ -46,7 +46,8 @@ UNFILLED = {
     "C37sigxx_2": "no bonds yet", "C38sigyy_2": "no bonds yet", "C39sigzz_2": "no bonds yet",
     "C10zclumps": "no clumps yet",
     **{c: "no bonds, sintering or viscoplasticity yet" for c in CSTATUS[6:]
-       if c not in ("C24plastic", "C25plast_unl", "C26plastic_ld", "C27unload_ld")},
+       if c not in ("C24plastic", "C25plast_unl", "C26plastic_ld", "C27unload_ld",
+                    "C33viscoplast")},
 }
 MPA = 1.0e-6
 MICRON = 1.0e6     # m -> microm, dp3D's unit of radii in its tables
@@ -59,6 +60,7 @@ class PackingConstants:
     radius_deviation (m)."""
     material_one: bool              # every particle is of material 1
     large_dens: bool = False        # cstatus's plastic_ld and unload_ld columns
+    viscoplastic: bool = False      # cstatus's viscoplast column
 
 
 def dp3d_stress(rec: dict[str, float]) -> str:
@@ -186,7 +188,10 @@ def cstatus_values(rec: dict[str, float], k: PackingConstants) -> dict[str, floa
     totals = contact_totals(rec)
     contacts, plastic, unloading = (int(round(totals[n]))
                                     for n in ("contacts", "plastic", "plast_unl"))
+    # the viscoplastic mode's contacts are all C33viscoplast (measured: the release's
+    # closedie_viscoplast packing, every contact), tallied as loading plastically
     loading_name, unloading_name = (("C26plastic_ld", "C27unload_ld") if k.large_dens
+                                    else ("C33viscoplast", "C25plast_unl") if k.viscoplastic
                                     else ("C24plastic", "C25plast_unl"))
     return {
         "C1rou": rec["density"], "C2epsx": rec["epsx"], "C3epsy": rec["epsy"],

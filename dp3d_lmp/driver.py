@@ -56,6 +56,7 @@ from .writers import (
     CSTATUS_COLUMNS,
     LARGE_DENS_STATUSES,
     TSTRESS_COLUMNS,
+    VISCOPLASTIC_STATUSES,
     ZAVE_COLUMNS,
     ColumnFile,
     LogFile,
@@ -192,7 +193,8 @@ def record_variables(keywords: tuple[str, ...], extra_names: dict[str, str] | No
 
 def packing_constants(tr: Translation) -> dp3d_tables.PackingConstants:
     """What the dp3D rows need besides the record."""
-    return dp3d_tables.PackingConstants(_material_one(tr), tr.meta.get("large_dens", False))
+    return dp3d_tables.PackingConstants(_material_one(tr), tr.meta.get("large_dens", False),
+                                        tr.meta.get("mode") == "viscoplasticity")
 
 
 def _material_one(tr: Translation) -> bool:
@@ -647,7 +649,8 @@ def write_histc(lmp, tr: Translation, out_dir: Path, n_coord: int, world,
     friction = tr.case.choice("friction model")
     h_unit = s if friction in DISPLACEMENT_HISTORY else 1.0
     large_dens = tr.meta.get("large_dens", False)
-    words = LARGE_DENS_STATUSES if large_dens else CONTACT_STATUSES
+    words = (LARGE_DENS_STATUSES if large_dens else VISCOPLASTIC_STATUSES
+             if tr.meta.get("mode") == "viscoplasticity" else CONTACT_STATUSES)
     mats = [p.material for p in tr.coord.particles]
     rows = []
 

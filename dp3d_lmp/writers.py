@@ -14,6 +14,9 @@ ZAVE_COLUMNS = ("timestep", "time", "density", "z_mean", "aoR", "n_contacts")
 INTEGER_COLUMNS = ("timestep", "n_contacts", "status", "coordination")
 CONTACT_STATUSES = ("hertzian", "plastic", "plast_unl")   # dp3D status names (guide 5.8)
 LARGE_DENS_STATUSES = ("hertzian", "plastic_ld", "unload_ld")  # the same under large_dens
+# the viscoplastic mode's, whose contacts are tallied as loading plastically (dp3D's _histc
+# word: viscoplast)
+VISCOPLASTIC_STATUSES = ("hertzian", "viscoplast", "viscoplast")
 CSTATUS_COLUMNS = ("timestep", "time", *CONTACT_STATUSES)
 
 

@@ -9,6 +9,7 @@
 #include "laws/plastic.h"
 #include "laws/large_dens.h"
 #include "laws/tangential.h"
+#include "laws/viscoplastic.h"
 #include "style_words.h"
 #include "laws/vec3.h"
 #include "neigh_history_view.h"
@@ -174,7 +175,8 @@ void PairDp3d::settings(int narg, char **arg)
 // pair_coeff I J hertz Estar [linear | dmt w | jkr w] [plastic sigma* M]
 //     [coated E2* G2* delta_c_I delta_c_J]
 //     [large_dens sigma* M alpha1 beta1 gamma1 delta1 alpha2 d1 sigma_N k nu_factor]
-//     [mindlin Gstar mu | coulomb mu | shear Gstar mu]
+//     [viscoplastic sigma0 N]
+//     [mindlin Gstar mu | coulomb mu | shear Gstar mu | viscous_shear sigma N mu]
 void PairDp3d::coeff(int narg, char **arg)
 {
   if (!allocated) allocate();
@@ -219,6 +221,17 @@ void PairDp3d::coeff(int narg, char **arg)
         nlaw = LARGE_DENS;
         proto.large_dens = dp3d::parse_large_dens(values(iarg, dp3d::LARGE_DENS_VALUES));
         iarg += 1 + dp3d::LARGE_DENS_VALUES;
+      } else if (strcmp(kw, "viscoplastic") == 0) {
+        // guide 2.19: no elasticity, the viscous law of eqs. (58)-(59) alone
+        if (nlaw != HERTZ)
+          error->all(FLERR, "pair_coeff dp3d: 'viscoplastic' combines with hertz and friction only");
+        nlaw = VISCOPLASTIC;
+        proto.viscoplastic = dp3d::parse_viscoplastic(values(iarg, dp3d::VISCOPLASTIC_VALUES));
+        iarg += 1 + dp3d::VISCOPLASTIC_VALUES;
+      } else if (strcmp(kw, "viscous_shear") == 0) {
+        tlaw = VISCOUS_SHEAR;
+        proto.viscous_shear = dp3d::parse_viscous_shear(values(iarg, dp3d::VISCOUS_SHEAR_VALUES));
+        iarg += 1 + dp3d::VISCOUS_SHEAR_VALUES;
       } else if (strcmp(kw, "coated") == 0) {
         if (nlaw != HERTZ) error->all(FLERR, "pair_coeff dp3d: 'coated' combines with hertz only");
         nlaw = COATED;
@@ -246,7 +259,7 @@ void PairDp3d::coeff(int narg, char **arg)
       } else {
         error->all(FLERR,
                    "pair_coeff dp3d: unknown keyword '{}' (known: hertz linear dmt jkr plastic "
-                   "large_dens coated mindlin coulomb shear)",
+                   "large_dens coated viscoplastic mindlin coulomb shear viscous_shear)",
                    kw);
       }
     }
@@ -254,6 +267,9 @@ void PairDp3d::coeff(int narg, char **arg)
     error->all(FLERR, "pair_coeff dp3d: {}", e.what());
   }
   if (!hertz_seen) error->all(FLERR, "pair_coeff dp3d: 'hertz E*' with E* > 0 is required");
+  if ((nlaw == VISCOPLASTIC) != (tlaw == VISCOUS_SHEAR) && tlaw != NO_FRICTION)
+    error->all(FLERR, "pair_coeff dp3d: 'viscous_shear' goes with 'viscoplastic', whose "
+               "contacts take no other friction law (guide 2.19)");
   proto.normal = nlaw;
   proto.tangential = tlaw;
   // a plastic law's adhesion is DMT's or JKR's (eqs. 2, 10); the elastic laws DMT and JKR are it
@@ -292,11 +308,12 @@ void PairDp3d::init_style()
     }
   const bool friction = any_pair_uses(-1, MINDLIN) || any_pair_uses(-1, SHEAR) ||
       any_pair_uses(-1, COULOMB);
-  // only friction reads the velocities of ghost particles: a frictionless scene need not
-  // communicate them
-  if (friction && comm->ghost_velocity == 0)
-    error->all(FLERR, "pair_style dp3d with friction requires ghost velocities: use "
-               "'comm_modify vel yes'");
+  // only friction and the viscoplastic laws read the velocities of ghost particles: a
+  // frictionless elastic or plastic scene need not communicate them
+  if ((friction || any_pair_uses(VISCOPLASTIC, -1) || any_pair_uses(-1, VISCOUS_SHEAR)) &&
+      comm->ghost_velocity == 0)
+    error->all(FLERR, "pair_style dp3d with friction or the viscoplastic law requires ghost "
+               "velocities: use 'comm_modify vel yes'");
 
   // the contact history the laws of all type pairs declare, each value once
   layout.clear();
@@ -582,7 +599,7 @@ template <int NORMAL>
 double PairDp3d::normal_force(const PairModel &m, double rstar, double delta,
                               double delta_coat, double *hist, bool update, double &a,
                               double &n_repulsive, int &status, double rho, double rho0,
-                              bool object) const
+                              bool object, double closing_rate) const
 {
   if constexpr (NORMAL == ANY_NORMAL) {
     // the generic kernel: the law of the contact's type pair in the contact's phase; in a
@@ -608,6 +625,9 @@ double PairDp3d::normal_force(const PairModel &m, double rstar, double delta,
                                         n_repulsive, status, rho, rho0, object);
       case SEPARATED:
         return separated_contact(a, n_repulsive, status);
+      case VISCOPLASTIC:
+        return normal_force<VISCOPLASTIC>(m, rstar, delta, delta_coat, hist, update, a,
+                                          n_repulsive, status, rho, rho0, object, closing_rate);
       default:
         return normal_force<HERTZ>(m, rstar, delta, delta_coat, hist, update, a, n_repulsive,
                                    status, rho, rho0, object);
@@ -615,6 +635,12 @@ double PairDp3d::normal_force(const PairModel &m, double rstar, double delta,
   }
   const double es = m.hertz.estar;
   status = HERTZIAN;
+  if (NORMAL == VISCOPLASTIC) {    // eqs. (58)-(59); counted with the plastic contacts
+    status = PLASTIC_LOADING;
+    a = dp3d::viscoplastic_contact_radius(m.viscoplastic, rstar, delta);
+    n_repulsive = dp3d::viscoplastic_force(m.viscoplastic, rstar, delta, closing_rate);
+    return n_repulsive;
+  }
   if (NORMAL == COATED) {    // Fig. 30: branch 2 for good once delta has reached delta_c
     double &delta_max = hist[layout.offset(LARGEST_OVERLAP)];
     if (update && delta > delta_max) delta_max = delta;
@@ -771,9 +797,24 @@ int PairDp3d::contact_list(std::vector<double> &out)
       const int ti = type[i], tj = type[j];
       const PairModel &pm = model(ti, tj);
       const double dc = pm.coated.fraction_i * radius[i] + pm.coated.fraction_j * radius[j];
+      // the viscoplastic laws follow the velocities, as in eval
+      const bool viscous_law = pm.normal == VISCOPLASTIC;
+      double closing_rate = 0.0, vtr[3] = {0.0, 0.0, 0.0};
+      if (viscous_law) {
+        double vr[3], wr[3];
+        for (int k = 0; k < 3; k++) {
+          const double affine_part = domain->h_rate[k] / domain->h[k] * del[k];
+          vr[k] = atom->v[i][k] - atom->v[j][k] + (affine ? affine_part : 0.0);
+          closing_rate -= (affine ? 0.0 : affine_part) * c.n[k];
+          wr[k] = radius[i] * atom->omega[i][k] + radius[j] * atom->omega[j][k];
+        }
+        closing_rate -= dp3d::dot3(vr, c.n);
+        dp3d::slip_velocity(c, vr, wr, true, vtr);
+      }
       fn = normal_force<ANY_NORMAL>(pm, rstar, delta, dc, hist, false, a, n_rep, st,
                                     pm.normal == LARGE_DENS ? contact_density(i, j) : 0.0,
-                                    pm.normal == LARGE_DENS ? contact_density0(i, j) : 0.0);
+                                    pm.normal == LARGE_DENS ? contact_density0(i, j) : 0.0,
+                                    false, closing_rate);
       double h[3];
       for (int k = 0; k < 3; k++) h[k] = layout.get(hist, TANGENTIAL_SLIP, k);
       const bool swap = tag[i] > tag[j];    // rows are written from the lower tag
@@ -788,7 +829,13 @@ int PairDp3d::contact_list(std::vector<double> &out)
       row[col::DELTA_MAX] = layout.get(hist, LARGEST_OVERLAP);
       row[col::FLAG] = layout.get(hist, CONTACT_FLAG);
       row[col::STATUS] = (double) st;
-      row[col::T] = tangential_force_magnitude(i, j, n_rep, h, a, hist);
+      if (pm.tangential == VISCOUS_SHEAR) {    // eq. (60)
+        double ft[3];
+        dp3d::viscous_shear_force(pm.viscous_shear, rstar, delta, c.r, vtr, ft);
+        row[col::T] = dp3d::len3(ft);
+      } else {
+        row[col::T] = tangential_force_magnitude(i, j, n_rep, h, a, hist);
+      }
       row[col::N1] = layout.get(hist, BOND_FORCE);    // N_1 (large_dens)
       out.insert(out.end(), row, row + col::COUNT);
       count++;
@@ -840,6 +887,9 @@ double PairDp3d::object_contact_law(int i, int jtype, const dp3d::Contact &c,
   const double radi = atom->radius[i];
   // the object's coating, if any, is not counted: t = delta_c R is that of the particle
   const PairModel &m = model(itype, jtype);
+  if (law_is<NORMAL>(m, VISCOPLASTIC) || m.tangential == VISCOUS_SHEAR)
+    error->one(FLERR, "pair dp3d: the viscoplastic laws (guide 2.19) do not act against "
+               "objects yet");
   const double delta_coat = law_is<NORMAL>(m, COATED) ? m.coated.fraction_i * radi : 0.0;
   double n_rep;
   // large_dens against an object: the particle's own local density
@@ -913,6 +963,8 @@ void PairDp3d::compute(int eflag, int vflag)
     eval_affine<HERTZ, NO_FRICTION>(eflag, vflag);
   else if (specialised && scene_normal == HERTZ)
     eval_affine<HERTZ, MINDLIN>(eflag, vflag);
+  else if (specialised && scene_normal == VISCOPLASTIC)
+    eval_tangential<VISCOPLASTIC>(eflag, vflag);
   else if (specialised)
     eval_affine<PLASTIC, MINDLIN>(eflag, vflag);
   else
@@ -965,7 +1017,9 @@ bool PairDp3d::uses_specialised_kernel() const
   if (damping_safe_dt > 0.0) return scene_normal == LARGE_DENS && scene_tangential == MINDLIN;
   return (scene_normal == HERTZ &&
           (scene_tangential == NO_FRICTION || scene_tangential == MINDLIN)) ||
-      (scene_normal == PLASTIC && scene_tangential == MINDLIN);
+      (scene_normal == PLASTIC && scene_tangential == MINDLIN) ||
+      (scene_normal == VISCOPLASTIC &&
+       (scene_tangential == NO_FRICTION || scene_tangential == VISCOUS_SHEAR));
 }
 
 template <int NORMAL> void PairDp3d::eval_tangential(int eflag, int vflag)
@@ -976,6 +1030,7 @@ template <int NORMAL> void PairDp3d::eval_tangential(int eflag, int vflag)
     case MINDLIN: eval_affine<NORMAL, MINDLIN>(eflag, vflag); break;
     case COULOMB: eval_affine<NORMAL, COULOMB>(eflag, vflag); break;
     case SHEAR: eval_affine<NORMAL, SHEAR>(eflag, vflag); break;
+    case VISCOUS_SHEAR: eval_affine<NORMAL, VISCOUS_SHEAR>(eflag, vflag); break;
     default: eval_affine<NORMAL, NO_FRICTION>(eflag, vflag);
   }
 }
@@ -1027,7 +1082,7 @@ void PairDp3d::eval(int eflag, int /*vflag*/)
 
   // affine velocity gradient of a deforming orthogonal box: v_aff = L_dot/L * x
   double grad[3] = {0.0, 0.0, 0.0};
-  if (AFFINE || STATS) {
+  if (AFFINE || STATS || NORMAL == VISCOPLASTIC || NORMAL == ANY_NORMAL) {
     grad[0] = domain->h_rate[0] / domain->h[0];
     grad[1] = domain->h_rate[1] / domain->h[1];
     grad[2] = domain->h_rate[2] / domain->h[2];
@@ -1086,41 +1141,56 @@ void PairDp3d::eval(int eflag, int /*vflag*/)
       const bool dense = law_is<NORMAL>(m, LARGE_DENS);
       const double rho = dense ? mean_density(rho_now, i, j) : 0.0;
       const double rho0 = dense ? mean_density(rho_start, i, j) : 0.0;
-      const double fn = NORMAL == LARGE_DENS
-          ? large_dens_force(m, c.rstar, c.delta, hist, true, a, fn_hertz, status, rho, rho0,
-                             false)
-          : normal_force<NORMAL>(m, c.rstar, c.delta, delta_coat, hist, true, a, fn_hertz,
-                                 status, rho, rho0);
-      const bool rolling = sees_rotation<NORMAL>(m, status);
-
-      double fsum[3] = {fn * c.n[0], fn * c.n[1], fn * c.n[2]};
-
+      const bool viscous_law = law_is<NORMAL>(m, VISCOPLASTIC);
       const int friction = friction_of<TANGENTIAL>(m);
       // relative velocity of the contact point of i with respect to j
       double vr[3] = {0.0, 0.0, 0.0};
-      if (STATS || DAMPED || friction != NO_FRICTION) {
+      if (STATS || DAMPED || friction != NO_FRICTION || viscous_law) {
         for (int k = 0; k < 3; k++) vr[k] = v[i][k] - v[j][k];
         if (AFFINE)
           for (int k = 0; k < 3; k++) vr[k] += grad[k] * del[k];
       }
+      // d(delta)/dt, n from j to i; the positions move with the box's affine field whether
+      // or not the slip counts it
+      double closing_rate = 0.0;
+      if (STATS || viscous_law) {
+        closing_rate = -dp3d::dot3(vr, c.n);
+        if (!AFFINE)
+          for (int k = 0; k < 3; k++) closing_rate -= grad[k] * del[k] * c.n[k];
+      }
+      const double fn = NORMAL == LARGE_DENS
+          ? large_dens_force(m, c.rstar, c.delta, hist, true, a, fn_hertz, status, rho, rho0,
+                             false)
+          : normal_force<NORMAL>(m, c.rstar, c.delta, delta_coat, hist, true, a, fn_hertz,
+                                 status, rho, rho0, false, closing_rate);
+      const bool rolling = sees_rotation<NORMAL>(m, status);
+
+      double fsum[3] = {fn * c.n[0], fn * c.n[1], fn * c.n[2]};
+
       // dp3D's viscous normal damping acts on the particles, not in the stress
       double fdamp[3] = {0.0, 0.0, 0.0};
       if (DAMPED) {
         const double vn = dp3d::dot3(vr, c.n);
         for (int k = 0; k < 3; k++) fdamp[k] = -viscous.normal * vn * c.n[k];
       }
-      bool slides = true;    // without friction a contact slides (zave's %stick: 0)
+      // without friction a contact slides (zave's %stick: 0); dp3D counts its viscoplastic
+      // contacts as sticking, friction or not (%stick 100, measured)
+      bool slides = !viscous_law;
       if (friction != NO_FRICTION) {
         double wr[3], vtr[3];
         for (int k = 0; k < 3; k++) wr[k] = radi * omega[i][k] + radj * omega[j][k];
         dp3d::slip_velocity(c, vr, wr, rolling, vtr);
 
-        // |T| <= mu N_Hertz, eq. (4); mu times the plastic force on plastic contacts
-        const double fs_crit = m.friction.mu * fn_hertz;
         double ft[3];
-        slides = tangential_law<NORMAL>(friction, m, hist, c.n, vtr, a, dt_history, fs_crit,
-                                        ft, status == PLASTIC_LOADING ||
-                                                status == PLASTIC_UNLOADING);
+        if (friction == VISCOUS_SHEAR) {    // eq. (60)
+          dp3d::viscous_shear_force(m.viscous_shear, c.rstar, c.delta, c.r, vtr, ft);
+        } else {
+          // |T| <= mu N_Hertz, eq. (4); mu times the plastic force on plastic contacts
+          const double fs_crit = m.friction.mu * fn_hertz;
+          slides = tangential_law<NORMAL>(friction, m, hist, c.n, vtr, a, dt_history, fs_crit,
+                                          ft, status == PLASTIC_LOADING ||
+                                                  status == PLASTIC_UNLOADING);
+        }
         // dp3D's viscous tangential damping: in the stress, outside the Coulomb limit
         if (DAMPED)
           for (int k = 0; k < 3; k++) ft[k] -= viscous.tangential * vtr[k];
@@ -1148,11 +1218,7 @@ void PairDp3d::eval(int eflag, int /*vflag*/)
         if (a > 0.0) {
           dp3d::ContactMotion motion;
           motion.slides = slides;
-          // d(delta)/dt, n from j to i; the positions move with the box's affine field
-          // whether or not the slip counts it
-          motion.closing_rate = -dp3d::dot3(vr, c.n);
-          if (!AFFINE)
-            for (int k = 0; k < 3; k++) motion.closing_rate -= grad[k] * del[k] * c.n[k];
+          motion.closing_rate = closing_rate;
           dp3d::tally_contact(contact_stats, w, c, a, fn, status == PLASTIC_LOADING,
                               status == PLASTIC_UNLOADING, motion);
         } else {
@@ -1206,7 +1272,7 @@ void PairDp3d::eval(int eflag, int /*vflag*/)
         // (nor for coated ones, whose branch 2 is not a Hertz energy)
         const double ecoef = law_is<NORMAL>(m, LINEAR) ? 0.5
             : ((law_is<NORMAL>(m, PLASTIC) || law_is<NORMAL>(m, COATED) ||
-                law_is<NORMAL>(m, LARGE_DENS)) ? 0.0 : 0.4);
+                law_is<NORMAL>(m, LARGE_DENS) || viscous_law) ? 0.0 : 0.4);
         const double evdwl = eflag ? ecoef * fn_hertz * c.delta : 0.0;
         ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fsum[0], fsum[1], fsum[2], del[0],
                      del[1], del[2]);

@@ -16,6 +16,7 @@
 #include "laws/plastic.h"
 #include "laws/tangential.h"
 #include "laws/viscous_damping.h"
+#include "laws/viscoplastic.h"
 
 #include <string>
 #include <vector>
@@ -26,11 +27,13 @@ class PairDp3d : public Pair {
  public:
   // SEPARATED: no pair_coeff keyword; the law of a snapped-off adhesive plastic contact
   // (its BROKEN phase): gone while the spheres still overlap (eqs. 11-12, dp3D 3.6)
+  // VISCOPLASTIC: eq. (58), whose force follows the contact's closing rate
   enum Normal {
     HERTZ = 0, DMT = 1, JKR = 2, LINEAR = 3, PLASTIC = 4, COATED = 5, LARGE_DENS = 6,
-    SEPARATED = 7
+    SEPARATED = 7, VISCOPLASTIC = 8
   };
-  enum Tangential { NO_FRICTION = 0, MINDLIN = 1, COULOMB = 2, SHEAR = 3 };
+  // VISCOUS_SHEAR: eq. (60), from the slip velocity alone (no history)
+  enum Tangential { NO_FRICTION = 0, MINDLIN = 1, COULOMB = 2, SHEAR = 3, VISCOUS_SHEAR = 4 };
   // template arguments of the generic kernel, which takes each contact's laws at run time
   // from its type pair's model (and its phase)
   static constexpr int ANY_NORMAL = -1;
@@ -97,6 +100,8 @@ class PairDp3d : public Pair {
     dp3d::CoatedParams coated;
     dp3d::LargeDensParams large_dens;
     dp3d::FrictionParams friction;
+    dp3d::ViscoplasticParams viscoplastic;
+    dp3d::ViscousShearParams viscous_shear;
   };
   std::vector<PairModel> models;    // (ntypes + 1)^2, row i, column j
   int model_stride;                 // ntypes + 1
@@ -193,7 +198,7 @@ class PairDp3d : public Pair {
   double normal_force(const PairModel &m, double rstar, double delta, double delta_coat,
                       double *hist, bool update, double &a, double &n_repulsive,
                       int &status, double rho = 0.0, double rho0 = 0.0,
-                      bool object = false) const;
+                      bool object = false, double closing_rate = 0.0) const;
   // large_dens's branch of normal_force, inlined into the large_dens kernel
   double large_dens_force(const PairModel &m, double rstar, double delta, double *hist,
                           bool update, double &a, double &n_repulsive, int &status,

@@ -76,6 +76,34 @@ class LargeDens(Law):
 
 
 @dataclass(frozen=True)
+class Viscoplastic(Law):
+    """The viscoplastic mode's normal law, eqs. (58)-(59) as dp3D 3.6 computes them
+    (laws/viscoplastic.h): the pair's strength sigma0 (Pa s^N) and the rate exponent N."""
+
+    sigma0: float
+    rate_exponent: float
+    is_friction = True          # its force follows the relative velocity, ghosts' included
+
+    def words(self) -> str:
+        return f"viscoplastic {rounded(self.sigma0)} {rounded(self.rate_exponent)}"
+
+
+@dataclass(frozen=True)
+class ViscousShear(Law):
+    """Eq. (60) as dp3D 3.6 computes it: sigma (material 1's sigma1), N and the viscous
+    parameter mu of frict(i,j)."""
+
+    sigma: float
+    rate_exponent: float
+    mu: float
+    is_friction = True
+
+    def words(self) -> str:
+        return (f"viscous_shear {rounded(self.sigma)} {rounded(self.rate_exponent)} "
+                f"{rounded(self.mu)}")
+
+
+@dataclass(frozen=True)
 class Coated(Law):
     """Coated particles, Fig. 30: the multiplied moduli and each material's delta_c."""
 

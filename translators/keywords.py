@@ -148,7 +148,9 @@ CLASSES: tuple[KeywordClass, ...] = (
         _k("elasto_plasticity", FLAG, meaning="elasto-plastic mode",
            aliases=("elasto-plasticity",),
            support="Storakers plasticity, MJ unloading (guide 2.3)"),
-        _k("viscoplasticity", FLAG, meaning="viscoplastic mode"),
+        _k("viscoplasticity", FLAG, meaning="viscoplastic mode",
+           support=("eqs. (58)-(60) as dp3D 3.6 computes them (docs/contact_laws.md), under "
+                    "imposed strain rates, without objects or large_dens")),
         _k("sintering", FLAG, meaning="sintering mode, forbids rotations"),
     ), required=True, later="guide 2.3, 2.16, 2.19"),
     KeywordClass("general key words", "simulation conditions", "6", True, (
@@ -228,7 +230,8 @@ CLASSES: tuple[KeywordClass, ...] = (
            not_yet="not defined by the guide (it appears only on dp3D 3.6's comment lines)"),
     ), later="guide 2.8-2.13"),
     KeywordClass("viscoplastic model", "models", "6", False, (
-        _k("standard", FLAG, meaning="sigma = sigma1 eps^M epsdot^N"),
+        _k("standard", FLAG, meaning="sigma = sigma1 eps^M epsdot^N",
+           support="pair dp3d viscoplastic, viscous_shear (eqs. 58-60)"),
         _k("oriented", FLAG, meaning="crystal-orientation dependent sigma1 (ice)"),
     ), later="guide 2.19"),
     KeywordClass("sintering model", "models", "6", False, (
@@ -345,18 +348,22 @@ CLASSES: tuple[KeywordClass, ...] = (
     )),
     KeywordClass("plastic parameters", "materials", "6", True, (
         _k("sigy", MATERIAL, default=1e33, unit="Pa", meaning="sigma_1 of sigma=sigma_1 eps^M",
-           valid="> 0", support="sigma_1 of eq. (5) (ignored in jamming mode, 2.2)"),
+           valid="> 0", support="sigma_1 of eq. (5) (ignored in jamming mode, 2.2); of eq. (57) "
+           "(Pa s^N) in the viscoplasticity mode"),
         _k("Mstrain", VALUE, default=0.0, unit="-", meaning="hardening exponent M", valid="[0, 1]",
-           support="M of eq. (5) (ignored in jamming mode, 2.2)"),
+           support="M of eq. (5) (ignored in jamming mode, 2.2, and, as in dp3D 3.6, in the "
+                   "viscoplasticity mode: measured, docs/contact_laws.md)"),
         _k("Nvisco", VALUE, default=0.0, unit="-", meaning="creep exponent N", valid=">= 0",
-           support="no effect outside the viscoplasticity mode, as in dp3D 3.6 (measured: the "
-                   "same tstress with Nvisco 0 and 0.3, docs/contact_laws.md)"),
+           support="N of eqs. (57)-(60) in the viscoplasticity mode; no effect outside it, as "
+                   "in dp3D 3.6 (measured: the same tstress with Nvisco 0 and 0.3, "
+                   "docs/contact_laws.md)"),
         _k("beta2", VALUE, unit="-", meaning="listed on dp3D 3.6's comment lines",
            not_yet="not defined by the guide (it appears only on dp3D 3.6's comment lines)"),
     )),
     KeywordClass("friction parameters", "materials", "6", True,
                  (_k("frict", PAIR, default=0.0, unit="-", meaning="friction coefficient",
-                     valid=">= 0", support="friction coefficient mu of eq. (4)"),)),
+                     valid=">= 0", support="friction coefficient mu of eq. (4); the viscous "
+                     "parameter mu of eq. (60) in the viscoplasticity mode"),)),
     KeywordClass("work of adhesion parameters", "materials", "6", True,
                  (_k("adhes", PAIR, default=0.0, unit="J/m2", meaning="work of adhesion w",
                      valid=">= 0", support="work of adhesion w of eq. (2)"),)),

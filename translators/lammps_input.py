@@ -28,6 +28,8 @@ from .contact_model import (
     Mindlin,
     PairLaws,
     Plastic,
+    Viscoplastic,
+    ViscousShear,
 )
 from .coordfile import CoordFile, ObjectKind
 from .dynamics import resolve_dynamics
@@ -70,6 +72,7 @@ from .numerics import (
     choose_numerics,
     effective_modulus,
     effective_shear_modulus,
+    viscoplastic_numerics,
 )
 from .objects import (
     ObjectFix,
@@ -308,7 +311,7 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
                      "under large_dens, whose bonds hold tension up to sig_N (eqs. 19-23), as in "
                      "dp3D 3.6 (measured, docs/contact_laws.md)")
     nvisco = case.value("plastic parameters", "Nvisco")
-    if nvisco:     # the viscoplasticity mode, which reads it, is refused (check_supported)
+    if nvisco and case.mode != "viscoplasticity":
         notes.append(f"WARNING: {case.path}: Nvisco={nvisco:g} acts only in the "
                      f"viscoplasticity mode; in the {case.mode} mode it changes nothing, as in "
                      "dp3D 3.6 (measured, docs/contact_laws.md)")
@@ -338,11 +341,22 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
         time_step = "rayleigh"
         notes.append("time step: fixed, under the strain-rate control of '# control of "
                      "strain-rates for quasi-static conditions:' (docs/numerics.md)")
-    numerics = choose_numerics(
-        r_min=min(radii), d_mean=2.0 * sum(radii) / len(radii), materials=mass_mats,
-        estar_max=max(estar.values()), strain_rate=rate_max,
-        safe_dt=case.value("numerical parameters", "safe_dt"), upscale=upscale,
-        fixed_dt=fixed_dt, time_step=time_step, mass_scaling=mass_scaling)
+    if case.mode == "viscoplasticity":
+        notes += check_viscoplastic(case, coord, large_dens is not None, planes)
+        numerics = viscoplastic_numerics(
+            mean_radius=sum(radii) / len(radii),
+            materials={m: mats[m] for m in particle_materials}, strain_rate=rate_max,
+            safe_dt=case.value("numerical parameters", "safe_dt"),
+            rate_exponent=case.value("plastic parameters", "Nvisco"),
+            sigma0=min(law.sigma0 for p in laws.pairs.values() for law in p.others
+                       if isinstance(law, Viscoplastic)),
+            density=packing_density(coord, radii, scale), fixed_dt=fixed_dt)
+    else:
+        numerics = choose_numerics(
+            r_min=min(radii), d_mean=2.0 * sum(radii) / len(radii), materials=mass_mats,
+            estar_max=max(estar.values()), strain_rate=rate_max,
+            safe_dt=case.value("numerical parameters", "safe_dt"), upscale=upscale,
+            fixed_dt=fixed_dt, time_step=time_step, mass_scaling=mass_scaling)
     notes.append("numerics: " + numerics.how)
     notes += shared_refs
     if numerics.warning:
@@ -564,6 +578,8 @@ def contact_laws(case: Case, mats: dict[int, Material],
         b = case.block("elasto_plasticity and jamming key words")
         raise Dp3dInputError("no_elasticity acts only in the elasto_plasticity mode (guide 6)",
                              case.path, b.line if b else None)
+    if case.mode == "viscoplasticity":
+        return viscoplastic_laws(case, mats, present)
     hardening = case.value("plastic parameters", "Mstrain")
     coat = coating(case, present, plastic, linear or any_w)
     pairs: dict[tuple[int, int], PairLaws] = {}
@@ -596,6 +612,82 @@ def contact_laws(case: Case, mats: dict[int, Material],
                                         shear=friction == "shear"))
                 else:
                     laws.append(Coulomb(mu))
+            pairs[(i, j)] = PairLaws(Hertz(effective_modulus(ei, ni, ej, nj)), tuple(laws))
+    return ContactModel(pairs)
+
+
+def check_viscoplastic(case: Case, coord: CoordFile, large_dens: bool, planes: list
+                       ) -> list[str]:
+    """What this version of the viscoplastic mode runs (guide 2.19): strain rates on a
+    periodic box, no objects, no large_dens, no strain-rate control; the warnings on what
+    dp3D 3.6 ignores in it (measured, docs/contact_laws.md)."""
+    def refuse(why: str, key: str) -> None:
+        b = case.block(key)
+        raise NotSupportedYet(f"not supported yet: the viscoplasticity mode {why} (guide 2.19)",
+                              case.path, b.line if b else None)
+    if large_dens:
+        refuse("with large_dens", "general key words")
+    if coord.objects or planes:
+        refuse("with objects: the viscoplastic laws act between particles only", "coordinate file")
+    sig = [case.value("loading conditions", f"sig{a}{a}") for a in "xyz"]
+    if case.value("loading conditions", "pressure") is not None or any(
+            v is not None for v in sig):
+        refuse("under a stress or pressure control: imposed strain rates only",
+               "loading conditions")
+    if not any(case.strain_rates):
+        refuse("without a strain rate: its time step follows the rate", "loading conditions")
+    if rate_control(case):
+        refuse("with the control of strain-rates for quasi-static conditions",
+               "control of strain-rates for quasi-static conditions")
+    notes = []
+    if any(v > 0.0 for v in case.pair_values("work of adhesion parameters", "adhes").values()):
+        notes.append(f"WARNING: {case.path}: the work of adhesion (adhes > 0) changes nothing in "
+                     "the viscoplasticity mode, as in dp3D 3.6 (measured, docs/contact_laws.md)")
+    if case.value("plastic parameters", "Mstrain"):
+        notes.append(f"WARNING: {case.path}: Mstrain changes nothing in the viscoplasticity "
+                     "mode, as in dp3D 3.6, whose eq. (59) takes M = 0 (measured, "
+                     "docs/contact_laws.md)")
+    notes.append("viscoplasticity: eqs. (58)-(59) with M = 0, c^2 = 1.43 exp(-0.97 N), "
+                 "sigma0 by Storakers's mixing; eq. (60) times 2/sqrt(3) with material 1's "
+                 "sigy, whatever the friction model, as dp3D 3.6 (measured, "
+                 "docs/contact_laws.md)")
+    return notes
+
+
+def packing_density(coord: CoordFile, radii: list[float], scale: float) -> float:
+    """The particles' volume over the box's (the box's relative density at the start)."""
+    box = [v * scale for v in coord.box]
+    volume = (box[3] - box[0]) * (box[4] - box[1]) * (box[5] - box[2])
+    return sum(4.0 / 3.0 * math.pi * r ** 3 for r in radii) / volume
+
+
+def viscoplastic_laws(case: Case, mats: dict[int, Material], present: list[int]
+                      ) -> ContactModel:
+    """The viscoplastic mode (guide 2.19) as dp3D 3.6 runs it (measured, docs/contact_laws.md):
+    eq. (58) with sigma0 from the pair's sigy by Storakers's mixing of exponent 1/N (eq. 59,
+    M = 0 whatever Mstrain), and, where frict(i,j) > 0, eq. (60) with material 1's sigy
+    whatever the pair and any friction model."""
+    rate_exponent = case.value("plastic parameters", "Nvisco")
+    frict = case.pair_values("friction parameters", "frict")
+    sigma_shear = case.material_value("plastic parameters", "sigy", 1)
+    pairs: dict[tuple[int, int], PairLaws] = {}
+    for i in present:
+        for j in present:
+            if i > j:
+                continue
+            s1, s2 = (case.material_value("plastic parameters", "sigy", m) for m in (i, j))
+            for m, s in ((i, s1), (j, s2)):
+                if s <= 0.0 or (m != 0 and s >= 1.0e30):
+                    b = case.block("plastic parameters")
+                    raise Dp3dInputError(f"sigy({m}) = {s:g}: the viscoplastic mode needs each "
+                                         "particle material's sigma1 of eq. (57) (Pa s^N), > 0",
+                                         case.path, b.line if b else None)
+            laws: list[Law] = [Viscoplastic(sigma_star(s1, s2, rate_exponent, "storakers"),
+                                            rate_exponent)]
+            mu = frict.get((i, j), 0.0)
+            if mu > 0.0:
+                laws.append(ViscousShear(sigma_shear, rate_exponent, mu))
+            (ei, ni, _), (ej, nj, _) = mats[i], mats[j]
             pairs[(i, j)] = PairLaws(Hertz(effective_modulus(ei, ni, ej, nj)), tuple(laws))
     return ContactModel(pairs)
 
@@ -849,13 +941,16 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
                 "s_per_pascal max(p, p_floor)),",
                 "# dp3D 3.6's masses, at once every 1000 steps, the time step kept"
                 if mf.dp3d else
+                "# the viscoplastic mode's masses, the time step kept (docs/numerics.md)"
+                if mf.keep_step else
                 "# the time step and the adaptive step's cap with its square root (defined before "
                 "the adaptive step: it changes the masses before that one reads them)",
                 fix("dp3d_mass_scale", "dp3d/mass_scale",
                     (str(mf.every), "v_dp3d_love_pressure" if mf.dp3d and outputs.love_stress
                      else "v_dp3d_pressure",
                      *map(rounded, (mf.s_per_pascal, mf.p_floor, mf.s_min, numerics.mass_scale)),
-                     f"{mf.change_limit:g}", *(("timestep", "keep") if mf.dp3d else ())))]
+                     f"{mf.change_limit:g}",
+                     *(("timestep", "keep") if mf.dp3d or mf.keep_step else ())))]
     if numerics.adaptive:
         step = numerics.adaptive
         out += ["# dp3D's adaptive time step (docs/numerics.md): dt = P safe_dt sqrt(m/(2 E* "

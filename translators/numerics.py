@@ -96,6 +96,8 @@ class MassFollowing:
     # dp3D's masses: the step stays (else it goes as sqrt(s)), and p is dp3D's mean pressure
     # (Love's of the whole packing under stress_ref, the reference stresses' otherwise)
     dp3d: bool = False
+    # the step stays as the masses change (dp3D's masses, and the viscoplastic mode's)
+    keep_step: bool = False
 
 
 # dp3D 3.6's own masses (--mass-scaling dp3d, docs/numerics.md), measured from its motion
@@ -252,3 +254,51 @@ def dp3d_numerics(*, r_min: float, d_mean: float, materials: dict[int, Material]
                       masses="dp3D's masses at the floor", at_masses=" (at the floor's masses)",
                       step_period=DP3D_MASSES_STEP_PERIOD,
                       dt_max_fraction=DP3D_MASSES_DT_MAX_FRACTION)
+
+
+# The viscoplastic mode (guide 2.19; docs/numerics.md "The viscoplastic mode"). No
+# elasticity, so no Rayleigh time: the step is dp3D 3.6's largest, dt = safe_dt x
+# VISCOPLASTIC_STEP_STRAIN / epsdot (a strain of 1e-5 a step at safe_dt 0.1; measured on a
+# periodic chain, where dp3D keeps it), and the masses keep that step stable: a contact's
+# force N_v of eq. (58) damps its relative motion with the coefficient c = dN_v/d(ddelta/dt)
+# = N N_v / (ddelta/dt). Quasi-statically a particle's Z contacts close at about 2 R epsdot
+# and carry N_v ~ 4 pi R^2 p / (rho Z), rho the relative density, so Z c ~ 2 pi N R p /
+# (rho epsdot); the explicit step is stable below 2 m / (Z c), and the masses put it at
+# VISCOPLASTIC_STEP_MARGIN of that: s rho_mat = 0.75 N_eff p dt / (margin rho epsdot R^2),
+# following p (MassFollowing, the step kept), with N_eff = max(N, VISCOPLASTIC_N_FLOOR) (at
+# N = 0 the law is rate-independent and c vanishes). The inertial number that follows,
+# I^2 = 3 N_eff strain-per-step / (margin rho), is of order 1e-5: inertia is 1e-5 of the
+# stress.
+VISCOPLASTIC_STEP_STRAIN = 1.0e-4
+VISCOPLASTIC_STEP_MARGIN = 0.01
+VISCOPLASTIC_N_FLOOR = 0.3
+VISCOPLASTIC_MASS_EVERY = 100
+# below this fraction of sigma0 epsdot^N, the masses stay at their value there
+VISCOPLASTIC_PRESSURE_FLOOR = 1.0e-3
+
+
+def viscoplastic_numerics(*, mean_radius: float, materials: dict[int, Material],
+                          strain_rate: float, safe_dt: float, rate_exponent: float,
+                          sigma0: float, density: float, fixed_dt: float | None) -> Numerics:
+    """The step and the masses of the viscoplastic mode (the constants above); materials:
+    those of the particles (each keeps its density ratio); density: the packing's relative
+    density at the start."""
+    if strain_rate <= 0.0:
+        raise ValueError("the viscoplastic mode needs a strain rate")
+    dt = fixed_dt if fixed_dt is not None else safe_dt * VISCOPLASTIC_STEP_STRAIN / strain_rate
+    rho_max = max(m.density for m in materials.values())
+    n_eff = max(rate_exponent, VISCOPLASTIC_N_FLOOR)
+    s_per_pascal = 0.75 * n_eff * dt / (VISCOPLASTIC_STEP_MARGIN * density * strain_rate
+                                       * mean_radius ** 2 * rho_max)
+    p_floor = VISCOPLASTIC_PRESSURE_FLOOR * sigma0 * strain_rate ** rate_exponent
+    scale = s_per_pascal * p_floor
+    following = MassFollowing(s_per_pascal, p_floor, scale, every=VISCOPLASTIC_MASS_EVERY,
+                              keep_step=True)
+    how = (f"viscoplastic mode: dt = {dt:.4g} s ("
+           + ("fixed_dt" if fixed_dt is not None else
+              f"safe_dt {safe_dt:g} x {VISCOPLASTIC_STEP_STRAIN:g} / epsdot {strain_rate:g} 1/s")
+           + f"); the masses follow the mean pressure p, every {following.every} steps: "
+           f"the density times {s_per_pascal:.4g}/Pa x max(p, {p_floor:.4g} Pa), which keeps "
+           f"the step at {VISCOPLASTIC_STEP_MARGIN:g} of the viscous contacts' stability limit "
+           "(docs/numerics.md)")
+    return Numerics(scale, dt, dt / safe_dt, how, "", None, following)
