@@ -39,11 +39,22 @@ ELASTO_PLASTIC = {
 }
 
 
+# the viscoplastic mode's classes in dp3D 3.6's order (the release's closedie_viscoplast):
+# the viscoplastic model in place of the elasto_plasticity key words, a periodic box
+VISCOPLASTIC = {
+    (k if k != "# elasto_plasticiy and jamming key words:" else "# viscoplastic model:"):
+    (v if k != "# elasto_plasticiy and jamming key words:" else "standard")
+    for k, v in ELASTO_PLASTIC.items()}
+VISCOPLASTIC.update({"# mode key word:": "viscoplasticity", "# general key words:": "none",
+                     "# periodic conditions:": "1x1y1z"})
+BASES = {"elasto_plastic": ELASTO_PLASTIC, "viscoplastic": VISCOPLASTIC}
+
+
 def write_case(folder: Path, coord: CoordFile, edits: dict[str, str] | None = None,
-               name: str = "pack") -> Path:
-    """folder/input_dp3D (ELASTO_PLASTIC with edits, the coordinate file named name) and
+               name: str = "pack", base: str = "elasto_plastic") -> Path:
+    """folder/input_dp3D (BASES[base] with edits, the coordinate file named name) and
     folder/name (coord in mm, dp3D 3.6's header)."""
-    blocks = {**ELASTO_PLASTIC, "# coordinate file:": name, **(edits or {})}
+    blocks = {**BASES[base], "# coordinate file:": name, **(edits or {})}
     folder.mkdir(parents=True)
     (folder / name).write_text(format_coord(in_millimetres(coord, "mm")))
     (folder / "input_dp3D").write_text(

@@ -381,6 +381,12 @@ def test_a_rate_of_zero_before_the_loading_is_not_the_target_met():
     # large_dens case, over 1500 steps of loading and 1500 of unloading into tension
     ("large_dens", "adhes(1,1)=", "0.5000E+00", "work of adhesion (adhes > 0) changes nothing "
                                                 "under large_dens"),
+    # in the viscoplasticity mode, the same tstress with adhes(1,1)=0. and 10., and with
+    # Mstrain 0., 0.5 and 1. (periodic chains of four, 2026-12-25, docs/contact_laws.md)
+    ("closedie_viscoplast", "adhes(1,1)=", "0.1000E+02", "(adhes > 0) changes nothing in "
+                                                         "the viscoplasticity mode"),
+    ("closedie_viscoplast", "Mstrain=", "0.5000E+00", "Mstrain changes nothing in the "
+                                                      "viscoplasticity mode"),
 ])
 def test_what_changes_nothing_in_dp3d_changes_nothing_here(example, keyword, given, said,
                                                            tmp_path):

@@ -367,4 +367,4 @@ def test_large_dens_in_the_jamming_mode_is_refused(example_copy, tmp_path):
     rc, text = run([str(BIN / "dp3d-lmp"), "translate", str(example_copy), "-o",
                     str(tmp_path / "t")])
     assert rc == 1 and "Traceback" not in text
-    assert "large_dens acts in the elasto_plasticity mode (guide 2.7)" in text
+    assert "large_dens acts in the elasto_plasticity or viscoplasticity mode" in text

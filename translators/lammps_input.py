@@ -937,6 +937,14 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
                   else rounded(numerics.mass_scale))]
     if numerics.mass_following:
         mf = numerics.mass_following
+        measure = ("v_dp3d_love_pressure" if mf.dp3d and outputs.love_stress
+                   else "v_dp3d_pressure")
+        if mf.measure == "stress_norm":
+            measure = "v_dp3d_stress_norm"
+            out += ["# the stress the viscoplastic masses follow: the root mean square of the "
+                    "three normal stresses",
+                    equal("dp3d_stress_norm", "sqrt((v_dp3d_sig_xx^2+v_dp3d_sig_yy^2+"
+                          "v_dp3d_sig_zz^2)/3.0)")]
         out += ["# the mass upscaling follows the mean pressure (docs/numerics.md): s = max(s_min, "
                 "s_per_pascal max(p, p_floor)),",
                 "# dp3D 3.6's masses, at once every 1000 steps, the time step kept"
@@ -946,8 +954,7 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
                 "# the time step and the adaptive step's cap with its square root (defined before "
                 "the adaptive step: it changes the masses before that one reads them)",
                 fix("dp3d_mass_scale", "dp3d/mass_scale",
-                    (str(mf.every), "v_dp3d_love_pressure" if mf.dp3d and outputs.love_stress
-                     else "v_dp3d_pressure",
+                    (str(mf.every), measure,
                      *map(rounded, (mf.s_per_pascal, mf.p_floor, mf.s_min, numerics.mass_scale)),
                      f"{mf.change_limit:g}",
                      *(("timestep", "keep") if mf.dp3d or mf.keep_step else ())))]

@@ -179,9 +179,14 @@ def check_large_dens(case: Case, d1: float | None) -> None:
                                   "with bonds (guide 2.9, not supported yet) or large_dens",
                                   case.path)
         return
+    if case.mode == "viscoplasticity":    # dp3D 3.6 runs it (the release's example)
+        b = case.block("general key words")
+        raise NotSupportedYet("not supported yet: the viscoplasticity mode with large_dens "
+                              "(guide 2.19): the viscoplastic laws run without it",
+                              case.path, b.line if b else None)
     if case.mode != "elasto_plasticity":
-        raise Dp3dInputError("large_dens acts in the elasto_plasticity mode (guide 2.7)",
-                             case.path)
+        raise Dp3dInputError("large_dens acts in the elasto_plasticity or viscoplasticity "
+                             "mode (guide 2.7, 2.19)", case.path)
     if not any(v > 0.0 for v in sig_n.values()):
         b = case.block("bond strength in tension")
         raise Dp3dInputError("large_dens makes bond-like contacts (eqs. 19-23): give them a "

@@ -98,6 +98,9 @@ class MassFollowing:
     dp3d: bool = False
     # the step stays as the masses change (dp3D's masses, and the viscoplastic mode's)
     keep_step: bool = False
+    # what p is: the mean pressure, or (stress_norm) the root mean square of the three
+    # normal stresses, which a packing pulled apart or sheared loads as much as one pushed
+    measure: str = "pressure"
 
 
 # dp3D 3.6's own masses (--mass-scaling dp3d, docs/numerics.md), measured from its motion
@@ -293,11 +296,12 @@ def viscoplastic_numerics(*, mean_radius: float, materials: dict[int, Material],
     p_floor = VISCOPLASTIC_PRESSURE_FLOOR * sigma0 * strain_rate ** rate_exponent
     scale = s_per_pascal * p_floor
     following = MassFollowing(s_per_pascal, p_floor, scale, every=VISCOPLASTIC_MASS_EVERY,
-                              keep_step=True)
+                              keep_step=True, measure="stress_norm")
     how = (f"viscoplastic mode: dt = {dt:.4g} s ("
            + ("fixed_dt" if fixed_dt is not None else
               f"safe_dt {safe_dt:g} x {VISCOPLASTIC_STEP_STRAIN:g} / epsdot {strain_rate:g} 1/s")
-           + f"); the masses follow the mean pressure p, every {following.every} steps: "
+           + f"); the masses follow the stress p (the root mean square of the three normal "
+           f"stresses), every {following.every} steps: "
            f"the density times {s_per_pascal:.4g}/Pa x max(p, {p_floor:.4g} Pa), which keeps "
            f"the step at {VISCOPLASTIC_STEP_MARGIN:g} of the viscous contacts' stability limit "
            "(docs/numerics.md)")

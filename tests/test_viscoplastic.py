@@ -1,0 +1,308 @@
+"""The viscoplastic mode (guide 2.19): eqs. (58)-(60) on two spheres and on periodic chains
+of four, against the equations as dp3D 3.6 computes them (measured on the same chains with
+dp3D_seq, docs/contact_laws.md "The viscoplastic mode"): eq. (59) with M = 0 whatever
+Mstrain, c^2 = 1.43 exp(-0.97 N), sigma0 by Storakers's mixing of exponent 1/N, and eq. (60)
+times 2/sqrt(3) with material 1's sigma1 whatever the pair. The reference functions below
+are written from those equations, not from the plugin."""
+
+import math
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+from mpi4py import MPI  # noqa: F401
+
+import pytest
+from conftest import read_rows
+from dp3d_cases import write_case
+
+from dp3d_lmp.translators.coordfile import CoordFile, Particle
+
+from scenes import sphere_scene
+
+BIN = Path(sys.executable).parent
+ROOT = Path(__file__).resolve().parents[1]
+R = 1.0e-4                                       # m
+SIGY, NVISCO = 4.0e8, 0.3                         # Pa s^N, -
+
+
+def c2(n: float) -> float:
+    return 1.43 * math.exp(-0.97 * n)            # c at M + N, M = 0 (docs/references.md 1)
+
+
+def sigma0(s1: float, s2: float, n: float) -> float:
+    """Eq. (59)'s mixing, sigma0^(-1/N) = s1^(-1/N) + s2^(-1/N), with M = 0 (the smaller
+    of the two at N = 0)."""
+    if n == 0.0:
+        return min(s1, s2)
+    return (s1 ** (-1.0 / n) + s2 ** (-1.0 / n)) ** (-n)
+
+
+def normal_force(delta: float, closing_rate: float, rstar: float, s0: float, n: float) -> float:
+    """Eqs. (58)-(59) with M = 0: N_v = eta delta^(1-N/2) |ddelta/dt|^N, opposing the motion."""
+    eta = (2 ** (1 - 1.5 * n) * 3 ** (1 - n) * (1 + 2 * n) * math.pi * c2(n) ** (1 + n / 2)
+           * s0 * rstar ** (1 - n / 2))
+    return math.copysign(eta * delta ** (1 - n / 2) * abs(closing_rate) ** n, closing_rate)
+
+
+def shear_force(delta: float, slip_speed: float, r: float, rstar: float, sigma1: float,
+                n: float, mu: float) -> float:
+    """|T| of eq. (60) times 2/sqrt(3), as dp3D 3.6: mu (4 pi/3) c^2 R* delta sigma1
+    (|v_t| / r)^N."""
+    return mu * 4 * math.pi / 3 * c2(n) * rstar * delta * sigma1 * (slip_speed / r) ** n
+
+
+def _pair(vx: float, vy: float, n: float = NVISCO, mu: float = 0.0):
+    """Two spheres of radius R, 1 % overlapped along x, the second moving at (vx, vy)."""
+    shear = f"viscous_shear {SIGY!r} {n!r} {mu!r}" if mu else ""
+    s0 = sigma0(SIGY, SIGY, n)
+    lmp = sphere_scene([(1, 0.0, 0.0, 0.0, 2 * R), (1, 1.99 * R, 0.0, 0.0, 2 * R)],
+                       [f"pair_coeff 1 1 hertz 1e11 viscoplastic {s0!r} {n!r} {shear}"],
+                       after=["timestep 1e-12", "velocity all set 0 0 0",
+                              f"set atom 2 vx {vx!r} vy {vy!r}"])
+    f = lmp.numpy.extract_atom("f")[0].copy()
+    lmp.close()
+    return f, s0
+
+
+@pytest.mark.parametrize("n", [0.0, 0.3, 0.5])
+@pytest.mark.parametrize("vx", [-1.0e-7, 2.0e-8])      # closing, opening (m/s)
+def test_normal_force_of_eq_58(n, vx):
+    """Closing, N_v pushes sphere 1 away (-x); opening, it pulls it along: the same law in
+    compression and in tension, eqs. (58)-(59) to 1e-12."""
+    f, s0 = _pair(vx, 0.0, n)
+    expected = normal_force(0.01 * R, -vx, R / 2, s0, n)    # d(delta)/dt = -vx
+    assert f[0] == pytest.approx(-expected, rel=1e-12)
+    assert f[1] == f[2] == 0.0
+
+
+def test_shear_force_of_eq_60():
+    """A tangential slip of 3e-8 m/s: T on sphere 1 along the slip of 2 relative to it, of
+    eq. (60)'s magnitude times 2/sqrt(3), its normal force unchanged."""
+    f, s0 = _pair(-1.0e-7, 3.0e-8, mu=0.7)
+    r = 1.99 * R
+    assert f[1] == pytest.approx(shear_force(0.01 * R, 3.0e-8, r, R / 2, SIGY, NVISCO, 0.7),
+                                 rel=1e-12)
+    assert f[0] == pytest.approx(-normal_force(0.01 * R, -1.0e-7 * -1, R / 2, s0, NVISCO),
+                                 rel=1e-12)
+
+
+def test_a_viscoplastic_pair_takes_no_other_friction():
+    with pytest.raises(Exception, match="goes with 'viscoplastic'"):
+        sphere_scene([(1, 0.0, 0.0, 0.0, 2 * R), (1, 1.99 * R, 0.0, 0.0, 2 * R)],
+                     ["pair_coeff 1 1 hertz 1e11 viscoplastic 1e8 0.3 mindlin 1e10 0.3"])
+
+
+# ---------------------------------------------------------------- chains through dp3d-lmp
+
+SEP = "_" * 70
+
+
+def viscoplastic_input(*, rate: float, strain: float, sigy: dict[int, float],
+                       frict: float = 0.0, mstrain: float = 0.5, general: str = "no_rotation",
+                       extra: dict[str, str] | None = None) -> dict[str, str]:
+    """write_case's classes for the viscoplastic mode: a periodic box compressed along x
+    with affine motion, the materials of sigy (1, 2, ...), every pair's frict."""
+    mats = sorted(sigy)
+    every = f"{strain / 10:.4E}"
+    pairs = [(i, j) for i in mats for j in mats if i <= j]
+    return {
+        "# mode key word:": "viscoplasticity",
+        "# general key words:": general,
+        "# viscoplastic model:": "standard",
+        "# friction model:": "shear",
+        "# adhesion model:": "JKR",
+        "# simulation termination:": f"epsilon>={strain:.4E}",
+        "# writing coordinate files:": f"epsilon={every}",
+        "# writing output files:": f"epsilon={every}",
+        "# writing contact history files:": "end",
+        "# periodic conditions:": "1x1y1z",
+        "# loading conditions (Pa for stress):":
+            f"epsxdot={rate:.4E}\nepsydot=0.0000E+00\nepszdot=0.0000E+00",
+        "# elastic parameters (Pa for stress):":
+            "\n".join(f"E({m})=2.0000E+11\npoisson({m})=0.3400E+00" for m in mats),
+        "# plastic parameters (Pa for stress):":
+            "\n".join(f"sigy({m})={s:.4E}" for m, s in sigy.items())
+            + f"\nMstrain={mstrain:.4E}\nNvisco={NVISCO:.4E}",
+        "# friction parameters:": "\n".join(f"frict({i},{j})={frict:.4E}" for i, j in pairs),
+        "# work of adhesion parameters (J.m-2):":
+            "\n".join(f"adhes({i},{j})=0.0000E+00" for i, j in pairs),
+        "# density (g.mm-3):": "\n".join(f"ro({m})=0.7890E-02" for m in mats),
+        "# numerical parameters:": "safe_dt=0.1000E+00\nupscale(1)=0.1000E+01\n"
+                                   "damping=0.0000E+00",
+        **(extra or {}),
+    }
+
+
+def run_chain(tmp_path: Path, spheres: list[tuple[int, float, float]], box: tuple[float, ...],
+              classes: dict[str, str], name: str = "chain") -> list[dict]:
+    """dp3d-lmp on spheres (material, x, y) of radius R in the box (mm); its tstress rows."""
+    coord = CoordFile(box=box, particles=tuple(Particle(m, "cu", x, y, 0.0, R * 1e3)
+                                               for m, x, y in spheres))
+    case = write_case(tmp_path / name, coord, classes, base="viscoplastic")
+    out = subprocess.run([str(BIN / "dp3d-lmp"), str(case)], capture_output=True, text=True,
+                         timeout=600)
+    assert out.returncode == 0, out.stdout + out.stderr
+    return read_rows(case / "output" / "tstress")[1:]
+
+
+@pytest.mark.scene
+@pytest.mark.parametrize("materials", [(1, 1), (1, 2)])
+def test_chain_of_four_follows_eq_58(tmp_path, materials):
+    """Four spheres along x, periodic, compressed at 1e-3 /s with affine motion: every
+    contact closes at |epsdot| r and carries N = -sigma_xx Ly Lz; it follows eqs.
+    (58)-(59) to 2e-3 from the first output on (dp3d-lmp followed dp3D_seq to 3e-4 on this
+    chain, docs/contact_laws.md). Materials 1 and 2 alternating (sigy 4e8 and 1.2e9) take
+    sigma0 from Storakers's mixing; Mstrain 0.5 changes nothing, as in dp3D 3.6."""
+    sigy = {1: SIGY, 2: 3 * SIGY}
+    lx, lyz = 0.8, 0.3
+    spheres = [(materials[k % 2], -0.3 + 0.2 * k, 0.0) for k in range(4)]
+    rows = run_chain(tmp_path, spheres, (-lx / 2, -lyz / 2, -lyz / 2, lx / 2, lyz / 2, lyz / 2),
+                     viscoplastic_input(rate=-1.0e-3, strain=0.05,
+                                        sigy={m: sigy[m] for m in sorted(set(materials))}))
+    s0 = sigma0(sigy[materials[0]], sigy[materials[1]], NVISCO)
+    assert len(rows) >= 9
+    for row in rows:
+        r = lx * 1e-3 * math.exp(row["eps_xx"]) / 4
+        n = -row["sig_xx"] * (lyz * 1e-3) ** 2
+        assert n == pytest.approx(normal_force(2 * R - r, 1.0e-3 * r, R / 2, s0, NVISCO),
+                                  rel=2e-3), row["eps_xx"]
+
+
+@pytest.mark.scene
+def test_chain_in_tension_pulls_with_eq_58(tmp_path):
+    """Spheres 0.19 mm apart (overlap 0.01 mm) pulled apart at 1e-3 /s: each contact pulls
+    with eq. (58)'s force of its opening rate, tensile, as its overlap goes (it is gone at a
+    strain of ln(0.2/0.19) = 0.051; dp3D 3.6 measured the same law up to there).
+
+    Checked to a strain of 0.046: a chain in tension is unstable (a contact that opens faster
+    pulls less, so neighbours pair up, at a rate (1 - N/2) r / (N delta) per unit strain,
+    which grows as the overlap goes); here its symmetry breaks in the last 0.005 of strain,
+    where dp3D's held, and two pairs are left touching."""
+    s, lyz = 0.19, 0.3
+    rows = run_chain(tmp_path, [(1, -1.5 * s + s * k, 0.0) for k in range(4)],
+                     (-2 * s, -lyz / 2, -lyz / 2, 2 * s, lyz / 2, lyz / 2),
+                     viscoplastic_input(rate=1.0e-3, strain=0.06, sigy={1: SIGY}))
+    opened = math.log(0.2 / 0.19)
+    s0 = sigma0(SIGY, SIGY, NVISCO)
+    checked = 0
+    for row in rows:
+        r = 4 * s * 1e-3 * math.exp(row["eps_xx"]) / 4
+        n = -row["sig_xx"] * (lyz * 1e-3) ** 2
+        if row["eps_xx"] < opened - 5e-3:
+            checked += 1
+            assert n == pytest.approx(normal_force(2 * R - r, -1.0e-3 * r, R / 2, s0, NVISCO),
+                                      rel=2e-3), row["eps_xx"]
+    assert checked >= 6
+
+
+@pytest.mark.scene
+def test_inclined_chain_shears_with_material_one(tmp_path):
+    """Four spheres along the box's xy diagonal, compressed along x without rotations: each
+    contact also slides, its slip the affine field's tangential part, and shears with eq.
+    (60) times 2/sqrt(3); its materials 2 and 3 shear with sigy(1) = 1e9, which no particle
+    has, as dp3D 3.6 does (measured: docs/contact_laws.md). N and T come from sigma_xx and
+    sigma_yy (each contact's F_x l_x and F_y l_y)."""
+    d = math.sqrt(2) * R * 1e3 * 0.999                # mm: the spheres overlap a little
+    side, lz = 4 * d, 0.3
+    spheres = [(2 + k % 2, -side / 2 + d * (k + 0.5), -side / 2 + d * (k + 0.5))
+               for k in range(4)]
+    sigy = {1: 1.0e9, 2: 3.0e8, 3: 1.0e8}
+    rows = run_chain(tmp_path, spheres, (-side / 2, -side / 2, -lz / 2, side / 2, side / 2, lz / 2),
+                     viscoplastic_input(rate=-1.0e-3, strain=0.03, sigy=sigy, frict=1.0))
+    s0 = sigma0(3.0e8, 1.0e8, NVISCO)
+    for row in rows:
+        lx, ly = d * 1e-3 * math.exp(row["eps_xx"]), d * 1e-3
+        volume = 16 * lx * ly * lz * 1e-3
+        fx, fy = -row["sig_xx"] * volume / (4 * lx), -row["sig_yy"] * volume / (4 * ly)
+        r = math.hypot(lx, ly)
+        nx, ny = lx / r, ly / r
+        normal = fx * nx + fy * ny
+        tangential = abs(-fx * ny + fy * nx)
+        vx = 1.0e-3 * lx                             # the closing of the affine field
+        closing, slip = vx * nx, vx * ny
+        assert normal == pytest.approx(normal_force(2 * R - r, closing, R / 2, s0, NVISCO),
+                                       rel=3e-3), row["eps_xx"]
+        assert tangential == pytest.approx(
+            shear_force(2 * R - r, slip, r, R / 2, 1.0e9, NVISCO, 1.0), rel=3e-3), row["eps_xx"]
+
+
+# dp3D_seq 3.6 on this packing (examples/closedie_viscoplast/p400p6365ur, the project's) with
+# the release's closedie_viscoplast input in dp3D 3.6's layout, 'none' in place of its
+# large_dens and density>=0.85 as termination (2026-12-25): p, sigma_xx, sigma_zz (MPa) of
+# its tstress, interpolated at these densities
+DP3D_VISCOPLAST = {0.64: (1.0867, -0.7862, -1.6111), 0.65: (1.9706, -1.3565, -3.0516),
+                   0.66: (2.8092, -1.8978, -4.4286), 0.68: (4.3903, -2.9305, -6.9647),
+                   0.70: (5.9480, -3.9197, -9.5454)}
+
+
+@pytest.mark.scene
+def test_closedie_viscoplast_against_dp3d(tmp_path):
+    """The guide's example 2.19 (examples/closedie_viscoplast) to 0.70: its stresses are
+    dp3D's within 1 % at each density (0.1-0.3 % RMS measured to 0.85,
+    docs/dp3d_comparison.md); every contact is counted in cstatus's C33viscoplast, and each
+    contact of the _histc has eq. (8)'s radius a^2 = 2 c^2 R* delta, as dp3D 3.6's zave says
+    (its a/(2 R*) follows c at N = 0, 0.1, 0.3 and 0.5)."""
+    import numpy as np
+    from conftest import read_histc_rows
+    from test_examples import _run_example
+
+    o = _run_example(tmp_path, "closedie_viscoplast",
+                     [("density>=0.8500E+00", "density>=0.7000E+00")])
+    rows = read_rows(o / "tstress")
+    rho = np.array([r["C1rou"] for r in rows])
+    for density, expected in DP3D_VISCOPLAST.items():
+        for name, value in zip(("C9pmean", "C11sigxx", "C13sigzz"), expected, strict=True):
+            ours = float(np.interp(density, rho, [r[name] for r in rows]))
+            assert ours == pytest.approx(value, rel=0.01), (density, name)
+    for status in read_rows(o / "cstatus"):
+        assert status["C33viscoplast"] == status["C5kn1"] > 1000
+        assert status["C24plastic"] == status["C06hertzian"] == 0
+    (histc,) = o.glob("_*_histc")
+    contacts = read_histc_rows(histc)
+    assert len(contacts) > 1000
+    for c in contacts:
+        assert c["C41cstatus"] == "viscoplast"
+        assert c["a(mm)"] == pytest.approx(
+            math.sqrt(2 * c2(NVISCO) * c["C40rpeq"] * c["delta(mm)"]), rel=1e-9)
+
+
+def _translated(tmp_path: Path, edits: list[tuple[str, str]], name: str = "case"):
+    from dp3d_lmp.case_io import translate_case
+
+    case = tmp_path / name
+    shutil.copytree(ROOT / "examples" / "closedie_viscoplast", case)
+    p = case / "input_dp3D"
+    text = p.read_text()
+    for a, b in edits:
+        assert a in text, a
+        text = text.replace(a, b)
+    p.write_text(text)
+    return translate_case(case)
+
+
+def test_the_friction_model_changes_nothing(tmp_path):
+    """dp3D 3.6 gives the same tstress with shear, Hertz_Mindlin and Coulomb in this mode
+    (the inclined chain, frict 1): eq. (60) whatever the model; the translation is the same."""
+    lmp = {model: _translated(tmp_path, [("\nshear\n", f"\n{model}\n")], model).case_lmp
+           .replace(str(tmp_path / model), "CASE")
+           for model in ("shear", "Hertz_Mindlin", "Coulomb")}
+    assert lmp["shear"] == lmp["Hertz_Mindlin"] == lmp["Coulomb"]
+    assert "viscous_shear" in lmp["shear"] and "mindlin" not in lmp["shear"]
+
+
+@pytest.mark.parametrize("edits, said", [
+    ([("rot_elast_only\nnone", "rot_elast_only\nlarge_dens")],
+     "the viscoplasticity mode with large_dens"),
+    ([("epszdot=-0.1000E-03", "epszdot=-0.1000E-03\nsigzz=-0.1000E+07")],
+     "under a stress or pressure control"),
+    ([("epszdot=-0.1000E-03", "epszdot=0.0000E+00")], "without a strain rate"),
+    ([("vmax= ctrl_fact=\nnone", "vmax= ctrl_fact=\nvmax=100.\nctrl_fact=100.")],
+     "with the control of strain-rates"),
+])
+def test_what_the_mode_does_not_run_yet_is_refused(tmp_path, edits, said):
+    from dp3d_lmp.translators.errors import NotSupportedYet
+
+    with pytest.raises(NotSupportedYet, match=said):
+        _translated(tmp_path, edits)
