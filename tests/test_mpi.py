@@ -192,3 +192,42 @@ def test_a_fault_on_one_rank_ends_every_rank(example_copy, tmp_path, rank):
     assert out.returncode == 4, text
     assert text.count("injected fault") == 1, text
     assert f"(MPI rank {rank} of 2)" in text and "Traceback" not in text
+
+
+@pytest.mark.scene
+def test_viscoplastic_on_one_and_two_ranks(tmp_path):
+    """The viscoplasticity mode (examples/closedie_viscoplast, 400 particles, eqs. 58-60 with
+    the viscous shear) over 3000 steps: its forces follow the ghosts' velocities (comm_modify
+    vel), and its masses the stress. The contact counts agree exactly; the stresses to 1e-9
+    over the first 1200 steps, as above, but this packing's motion amplifies the round-off
+    much faster than the elastic one's (measured on the example to 0.70: 1e-13 relative at
+    step 1400, 2e-4 by step 3000, then 1-3e-4 to the end; with 5 times heavier masses and 5
+    times shorter steps the same, 1.7e-4: the packing's, not the step's; docs/numerics.md),
+    so to 1e-3 after."""
+    from conftest import read_rows
+
+    mpirun = BIN / "mpirun"
+    if not mpirun.exists():
+        pytest.skip("the mpich wheel's mpirun is missing")
+    case = tmp_path / "case"
+    shutil.copytree(ROOT / "examples" / "closedie_viscoplast", case,
+                    ignore=shutil.ignore_patterns("output", "lammps"))
+    p = case / "input_dp3D"
+    p.write_text(p.read_text().replace("density>=0.8500E+00", "timestep>=3000"))
+    run([str(BIN / "dp3d-lmp"), str(case), "--out", str(tmp_path / "one")])
+    run([str(mpirun), "-np", "2", str(BIN / "dp3d-lmp"), str(case), "--out",
+         str(tmp_path / "two")])
+    one, two = (read_rows(tmp_path / d / "tstress") for d in ("one", "two"))
+    assert len(one) == len(two) > 10 and one[-1]["timestep"] == two[-1]["timestep"] == 3000
+    assert one[-1]["pressure"] > 5e5
+    early = 0
+    for r1, r2 in zip(one, two, strict=True):
+        assert r1["timestep"] == r2["timestep"]
+        scale = max(abs(r1[k]) for k in ("sig_xx", "sig_yy", "sig_zz"))
+        tolerance = 1e-9 if r1["timestep"] <= 1200 else 1e-3
+        early += r1["timestep"] <= 1200
+        for k in ("sig_xx", "sig_yy", "sig_zz", "sig_xy", "sig_xz", "sig_yz", "pressure"):
+            assert abs(r2[k] - r1[k]) <= tolerance * scale, (k, r1["timestep"])
+    assert early >= 5
+    s1, s2 = (_last_dp3d_row(tmp_path / d / "cstatus") for d in ("one", "two"))
+    assert s1["C33viscoplast"] == s2["C33viscoplast"] == s1["C5kn1"] > 1000
