@@ -3,6 +3,7 @@
     python benchmarks/compare_dp3d.py EXAMPLES_DIR DP3D_DIR [--examples closedie_compact ...]
         [--end-density 0.66] [--noise] [--cores 2] [--work DIR] [--write-doc]
         [--time-step dp3d] [--mass-scaling pressure] [--damping cundall] [--reuse-dp3d]
+        [--set 'CLASS=LINES' ...]
 
 EXAMPLES_DIR is the release's dp3D_examples folder, DP3D_DIR its dp3D folder (dp3D_seq).
 Each example is copied into WORK/NAME/ (the release is never written to); with
@@ -16,7 +17,9 @@ OpenMP executables need Intel's libiomp5.so, which the release does not ship: `p
 intel-openmp` into a side environment and run with LD_LIBRARY_PATH=<env>/lib.
 --write-doc writes docs/dp3d_comparison.md and docs/dp3d_comparison_NAME.png.
 --time-step, --mass-scaling, --damping and the slips are dp3d-lmp's (docs/numerics.md);
---reuse-dp3d takes the dp3D runs that an earlier call left in the same WORK instead of
+--set replaces a class's keywords in both copies (the release's closedie_viscoplast runs
+with --set 'general key words=none', dp3d-lmp's viscoplasticity mode being without
+large_dens). --reuse-dp3d takes the dp3D runs that an earlier call left in the same WORK instead of
 running dp3D again.
 """
 
@@ -40,27 +43,32 @@ QUANTITIES = ("pressure", "sig_xx", "sig_zz")
 
 
 def set_in_class(text: str, header: str, lines: list[str]) -> str:
-    """input_dp3D text with the keywords of the class '# HEADER:' replaced by LINES."""
-    out, skipping = [], False
+    """input_dp3D text with the keywords of the class '# HEADER:' replaced by LINES, which
+    go after the class's comment lines, where dp3D reads its keywords (an empty class, as
+    the release's closedie_viscoplast termination, gets them there too)."""
+    out, state = [], "outside"      # outside, comments (after the header), keywords
     for raw in text.splitlines():
         s = raw.strip()
-        if skipping:
+        if state == "comments" and not (s.startswith("#") and not s.endswith(":")):
+            out.extend(lines)
+            state = "keywords"
+        if state == "keywords":
             if s.startswith("#") or not s or s.startswith("___"):
-                if s.startswith("#") and not s.endswith(":"):
-                    out.append(raw)          # the class's comment lines
-                    continue
-                skipping = False
+                state = "outside"
             else:
                 continue
         out.append(raw)
         if s == f"# {header}:":
-            skipping = True
-            out.extend(lines)
+            state = "comments"
+    if state == "comments":
+        out.extend(lines)
     return "\n".join(out) + "\n"
 
 
 def prepare(example: Path, work: Path, end_density: float | None,
-            safe_dt_factor: float = 1.0) -> Path:
+            safe_dt_factor: float = 1.0, sets: tuple[tuple[str, list[str]], ...] = ()) -> Path:
+    """A copy of the example in WORK: its termination density>=END_DENSITY, safe_dt times
+    the factor, and the classes of SETS (header, lines) replaced."""
     if work.exists():
         shutil.rmtree(work)
     shutil.copytree(example, work)
@@ -68,6 +76,8 @@ def prepare(example: Path, work: Path, end_density: float | None,
     text = inp.read_bytes().decode("latin-1")
     if end_density is not None:
         text = set_in_class(text, "simulation termination", [f"density>={end_density}"])
+    for header, lines in sets:
+        text = set_in_class(text, header, lines)
     if safe_dt_factor != 1.0:
         m = re.search(r"^safe_dt=(\S+)", text, re.M)
         value = float(m.group(1)) * safe_dt_factor
@@ -94,13 +104,14 @@ def run_dp3d(folder: Path, dp3d_dir: Path, cores: int = 1) -> float:
 
 
 def run_dp3d_once(example: Path, folder: Path, dp3d_dir: Path, end_density: float | None,
-                  reuse: bool, safe_dt_factor: float = 1.0) -> float:
+                  reuse: bool, safe_dt_factor: float = 1.0,
+                  sets: tuple[tuple[str, list[str]], ...] = ()) -> float:
     """dp3D_seq on a fresh copy, or, with reuse, the earlier run of WORK (its time kept in
     dp3d_seconds.txt beside its tstress)."""
     stamp = folder / "dp3d_seconds.txt"
     if reuse and stamp.exists():
         return float(stamp.read_text())
-    seconds = run_dp3d(prepare(example, folder, end_density, safe_dt_factor), dp3d_dir)
+    seconds = run_dp3d(prepare(example, folder, end_density, safe_dt_factor, sets), dp3d_dir)
     stamp.write_text(f"{seconds:.3f}\n")
     return seconds
 
@@ -239,9 +250,13 @@ def main() -> None:
                     help="dp3d-lmp's --wall-affine (its default if not given)")
     ap.add_argument("--damping", choices=("cundall", "dp3d"), default=None,
                     help="dp3d-lmp's --damping (its default if not given)")
+    ap.add_argument("--set", action="append", default=[], metavar="CLASS=LINES",
+                    help="replace the keywords of '# CLASS:' in both copies by LINES (';' "
+                         "between lines), e.g. 'general key words=none'")
     ap.add_argument("--reuse-dp3d", action="store_true",
                     help="reuse the dp3D runs of an earlier call with the same WORK")
     args = ap.parse_args()
+    sets = tuple((c.split("=", 1)[0], c.split("=", 1)[1].split(";")) for c in args.set)
     sys.path.insert(0, str(HERE))
     from machine import describe
 
@@ -251,8 +266,8 @@ def main() -> None:
         base = args.work.resolve() / name
         dp3d_case = base / "dp3d"
         t_dp3d = run_dp3d_once(example, dp3d_case, args.dp3d_dir, args.end_density,
-                               args.reuse_dp3d)
-        lmp_case = prepare(example, base / "case", args.end_density)
+                               args.reuse_dp3d, sets=sets)
+        lmp_case = prepare(example, base / "case", args.end_density, sets=sets)
         t_lmp = run_lmp(lmp_case, base / "lmp", time_step=args.time_step,
                         mass_scaling=args.mass_scaling, tangential_slip=args.tangential_slip,
                         object_slip=args.object_slip, wall_affine=args.wall_affine,
@@ -262,7 +277,8 @@ def main() -> None:
         noise = None
         if args.noise:
             half = base / "dp3d_half_dt"
-            run_dp3d_once(example, half, args.dp3d_dir, args.end_density, args.reuse_dp3d, 0.5)
+            run_dp3d_once(example, half, args.dp3d_dir, args.end_density, args.reuse_dp3d, 0.5,
+                          sets)
             noise = dp3d_curves(half)
             curves.append(noise)
         grid = common_grid(*curves)
@@ -272,9 +288,9 @@ def main() -> None:
         times.append((name, t_dp3d, t_lmp))
         if args.cores > 1:     # the same runs on n cores, timed only (results in WORK)
             n = args.cores
-            t_dp3d_n = run_dp3d(prepare(example, base / f"dp3d_{n}", args.end_density),
-                                args.dp3d_dir, n)
-            t_lmp_n = run_lmp(prepare(example, base / f"case_{n}", args.end_density),
+            t_dp3d_n = run_dp3d(prepare(example, base / f"dp3d_{n}", args.end_density,
+                                        sets=sets), args.dp3d_dir, n)
+            t_lmp_n = run_lmp(prepare(example, base / f"case_{n}", args.end_density, sets=sets),
                               base / f"lmp_{n}", n, args.time_step, args.mass_scaling,
                               args.tangential_slip, args.object_slip, args.wall_affine,
                               args.damping)

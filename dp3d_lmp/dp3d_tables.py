@@ -329,6 +329,7 @@ class TaggedContact:
     rstar: float                        # R* (against an object: fix dp3d/object's)
     coordination_i: int
     coordination_j: int
+    viscoplastic: bool = False          # the viscoplasticity mode's contact (dp3D: viscoplast)
 
 
 def tag_row(rec: dict[str, float], c: TaggedContact) -> str:
@@ -356,7 +357,8 @@ def tag_row(rec: dict[str, float], c: TaggedContact) -> str:
     cells = []
     for name in TAG:
         if name == "C6cstatus":
-            cells.append(f"  {TAG_WORDS.get(c.status, 'hertzian'):<10s}")
+            word = "viscoplast" if c.viscoplastic else TAG_WORDS.get(c.status, "hertzian")
+            cells.append(f"  {word:<10s}")
         else:
             kind = "rou" if name == "C1rou" else "int" if name in TAG_INTEGERS else "e"
             cells.append(fortran_cell(values.get(name, 0.0), kind, 8 if kind == "int" else 15))

@@ -571,7 +571,8 @@ def write_tags_and_spies(lmp, tr: Translation, out_dir: Path, world, rec: dict[s
             int(c[C["status"]]), c[C["delta"]], c[C["delta_max"]], c[C["a"]], c[C["n"]],
             c[C["t"]],
             float(np.linalg.norm(c[C["h_x"]:C["h_z"] + 1])) if displacement else 0.0,
-            ri * rj / (ri + rj), int(z[i]), int(z[j]))
+            ri * rj / (ri + rj), int(z[i]), int(z[j]),
+            tr.meta.get("mode") == "viscoplasticity")
         tag_file(f"_tag{i:07d}_{j:07d}").row(
             {**rec, "indentation": c[C["delta"]] / s, "contact_radius": c[C["a"]] / s,
              "force_n": c[C["n"]], "force_t": c[C["t"]], "status": c[C["status"]],

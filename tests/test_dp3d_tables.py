@@ -3,6 +3,7 @@ first, in its order and units (MPa, h, mJ, microns), then ours (SI, named); each
 column is the same quantity as ours, and ddp3d reads a file with dp3D's columns alone, as
 dp3D writes it."""
 
+import dataclasses
 import math
 
 import numpy as np
@@ -224,6 +225,11 @@ def test_tag_rows_relate_their_columns_as_dp3d_s_do():
     assert float(values["C26a2/Rmean2"]) == pytest.approx(1.268, rel=2e-3)
     assert values["C20ncoi"] == "7" and values["C21ncoj"] == "156"
     assert t.dp3d_header(t.TAG).split() == list(t.TAG)
+    # the viscoplasticity mode's contacts: dp3D 3.6 writes 'viscoplast' (its run of the
+    # release's closedie_viscoplast packing without large_dens, 2026-12-25)
+    viscous = dataclasses.replace(contact, viscoplastic=True)
+    assert dict(zip(t.TAG, t.tag_row(rec, viscous).split(), strict=True))["C6cstatus"] == (
+        "viscoplast")
 
 
 def test_spy_rows_relate_their_columns_as_dp3d_s_do():

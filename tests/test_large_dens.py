@@ -499,10 +499,14 @@ def test_large_dens_without_a_bond_strength_is_refused_as_dp3d_does(tmp_path):
     assert "non-zero strength sig_N(i,j)" in out.stdout + out.stderr
 
 
-def test_sig_n_without_large_dens_is_not_supported_yet(tmp_path):
+def test_sig_n_without_large_dens_changes_nothing(tmp_path):
+    """dp3D 3.6 ignores sig_N without large_dens or bonds (the same tstress with and without
+    it on a plastic chain, docs/contact_laws.md): a warning says so, and the case translates."""
     out = _large_dens_case(tmp_path, TEST_COEFFICIENTS, extra=(
         ("\nlarge_dens\n", "\nnone\n"),))
-    assert out.returncode != 0 and "sig_N (bond strength in tension)" in out.stderr + out.stdout
+    assert out.returncode == 0, out.stdout + out.stderr
+    assert "sig_N (bond strength in tension) changes nothing without large_dens" in (
+        out.stdout + out.stderr)
 
 
 def test_a_restart_carries_delta_1_and_n1(tmp_path):

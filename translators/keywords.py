@@ -377,7 +377,8 @@ CLASSES: tuple[KeywordClass, ...] = (
     )),
     KeywordClass("bond strength in tension", "materials", "6", True,
                  (_k("sig_N", PAIR, default=0.0, unit="Pa", meaning="bond strength in tension",
-                     valid=">= 0", support="large_dens only: eq. (21) (bonds: not yet)"),
+                     valid=">= 0", support="large_dens only: eq. (21) (bonds: not yet); without "
+                     "large_dens it changes nothing, as in dp3D 3.6 (measured), with a warning"),
                   _k("dev_sig_N", PAIR, default=0.0, unit="Pa",
                      meaning="standard deviation of sig_N (dp3D 3.6)", valid=">= 0"))),
     KeywordClass("bond strength in shear", "materials", "2.7, 2.9", True,

@@ -254,8 +254,8 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
     check_supported(case)
     check_stress_ref(case, coord)
     large_dens = large_dens_law(case, plastic_options.get("large_dens_slope", "dp3d"))
-    check_large_dens(case, large_dens.d1 if large_dens else None)
     notes = list(case.warnings)
+    notes += check_large_dens(case, large_dens.d1 if large_dens else None)
     if coord.bonds:    # 'bonds' itself is refused by check_supported until bonds work
         notes.append(f"WARNING: {coord.path}: its {len(coord.bonds)} bonded contacts carry no "
                      "force without 'bonds' under '# elasto_plasticity and jamming key "

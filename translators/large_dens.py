@@ -169,16 +169,17 @@ def read_initial_densities(coord: CoordFile) -> str:
     return "".join(f"{k} {rows[k]:.12e}\n" for k in sorted(rows))
 
 
-def check_large_dens(case: Case, d1: float | None) -> None:
-    """sig_N acts only under large_dens (bonds are not supported yet); what large_dens
-    does not combine with yet."""
+def check_large_dens(case: Case, d1: float | None) -> list[str]:
+    """What large_dens does not combine with yet; the warnings: sig_N acts only under
+    large_dens (bonds are not supported yet) and dp3D 3.6 ignores it without (measured: the
+    same tstress with and without sig_N(1,1)=1e9 on a plastic chain, docs/contact_laws.md)."""
     sig_n = case.pair_values("bond strength in tension", "sig_N")
     if d1 is None:
         if any(v != 0.0 for v in sig_n.values()):
-            raise NotSupportedYet("not supported yet: sig_N (bond strength in tension) acts "
-                                  "with bonds (guide 2.9, not supported yet) or large_dens",
-                                  case.path)
-        return
+            return [f"WARNING: {case.path}: sig_N (bond strength in tension) changes nothing "
+                    "without large_dens or bonds, as in dp3D 3.6 (measured, "
+                    "docs/contact_laws.md)"]
+        return []
     if case.mode == "viscoplasticity":    # dp3D 3.6 runs it (the release's example)
         b = case.block("general key words")
         raise NotSupportedYet("not supported yet: the viscoplasticity mode with large_dens "
@@ -197,6 +198,7 @@ def check_large_dens(case: Case, d1: float | None) -> None:
         raise NotSupportedYet("not supported yet: large_dens with "
                               f"{' '.join(case.flags('elasto_plasticity and jamming key words'))}",
                               case.path)
+    return []
 
 
 def extent_axes_arg(periodic: tuple[bool, ...], bounded: set[int]) -> str:

@@ -1,0 +1,201 @@
+"""The viscoplastic mode's laws (guide 2.19, eqs. 58-60) in dp3D 3.6 and dp3d-lmp, on
+periodic chains of four spheres.
+
+    python benchmarks/dp3d_viscoplastic_laws.py DP3D_DIR [--work DIR]
+
+DP3D_DIR holds dp3D 3.6's executables (dp3D_seq), from its public release. Every case is
+written here (never taken from the release): four spheres of R = 0.1 mm, affine motion, no
+rotations, compressed along x at a constant rate, so that the chain stays in equilibrium
+and every contact carries the same force.
+- along x (box 0.8 x 0.3 x 0.3 mm): N = -sigma_xx Ly Lz, closing at |epsdot| r;
+- pulled apart from 0.19 mm spacing: N in tension;
+- along the box's xy diagonal: N and T from sigma_xx and sigma_yy (F_x l_x, F_y l_y), the
+  contact sliding at the affine field's tangential part.
+Each row prints each code's force over eqs. (58)-(59) with M = 0 (c^2 = 1.43 exp(-0.97 N),
+sigma0 of Storakers's mixing with exponent 1/N) and T over eq. (60) times 2/sqrt(3) with
+sigy(1), at the outputs of a run (first, middle, last), and the slope d ln N / d ln delta.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE.parent))
+sys.path.insert(0, str(HERE))
+
+from compare_dp3d import read_table  # noqa: E402
+
+from dp3d_lmp.translators.coordfile import (  # noqa: E402
+    CoordFile,
+    Particle,
+    format_coord,
+    in_millimetres,
+)
+
+R = 1.0e-4                 # m
+SEP = "_" * 70
+
+
+def c2(n: float) -> float:
+    return 1.43 * math.exp(-0.97 * n)
+
+
+def sigma0(s1: float, s2: float, n: float) -> float:
+    return min(s1, s2) if n == 0.0 else (s1 ** (-1 / n) + s2 ** (-1 / n)) ** (-n)
+
+
+def normal_law(delta: float, rate: float, s0: float, n: float) -> float:
+    eta = (2 ** (1 - 1.5 * n) * 3 ** (1 - n) * (1 + 2 * n) * math.pi * c2(n) ** (1 + n / 2)
+           * s0 * (R / 2) ** (1 - n / 2))
+    return eta * delta ** (1 - n / 2) * abs(rate) ** n
+
+
+def shear_law(delta: float, slip: float, r: float, sigma1: float, n: float, mu: float) -> float:
+    return mu * 4 * math.pi / 3 * c2(n) * (R / 2) * delta * sigma1 * (slip / r) ** n
+
+
+def input_text(case: dict) -> str:
+    mats = sorted(case["sigy"])
+    pairs = [(i, j) for i in mats for j in mats if i <= j]
+    every = f"{case['strain'] / 20:.4E}"
+    blocks = [
+        ("# coordinate file:", "chain4"),
+        ("# mode key word:", "viscoplasticity"),
+        ("# general key words:", "no_rotation"),
+        ("# viscoplastic model:", "standard"),
+        ("# friction model:", case.get("friction", "shear")),
+        ("# adhesion model:", "JKR"),
+        ("# simulation termination:", f"epsilon>={case['strain']:.4E}"),
+        ("# writing coordinate files:", f"epsilon={every}"),
+        ("# writing output files:", f"epsilon={every}"),
+        ("# writing contact history files:", "none"),
+        ("# periodic conditions:", "1x1y1z"),
+        ("# loading conditions (Pa for stress):",
+         f"epsxdot={case['rate']:.4E}\nepsydot=0.0000E+00\nepszdot=0.0000E+00"),
+        ("# elastic parameters (Pa for stress):",
+         "\n".join(f"E({m})=1.2000E+11\npoisson({m})=3.4000E-01" for m in mats)),
+        ("# plastic parameters (Pa for stress):",
+         "\n".join(f"sigy({m})={s:.4E}" for m, s in case["sigy"].items())
+         + f"\nMstrain={case.get('mstrain', 0.5):.4E}\nNvisco={case['n']:.4E}"),
+        ("# friction parameters:",
+         "\n".join(f"frict({i},{j})={case.get('mu', 0.0):.4E}" for i, j in pairs)),
+        ("# work of adhesion parameters (J.m-2):",
+         "\n".join(f"adhes({i},{j})=0.0000E+00" for i, j in pairs)),
+        ("# density (g.mm-3):", "\n".join(f"ro({m})=0.8706E-02" for m in mats)),
+        ("# affine motion conditions:", "1x1y1z"),
+        ("# control of strain-rates for quasi-static conditions:", "none"),
+        ("# numerical parameters:", "safe_dt=0.1000E-01\n"
+         + "\n".join(f"upscale({m})=0.1000E+01" for m in mats) + "\ndamping=0.0000E+00"),
+    ]
+    return "".join(f"{head}\n{body}\n{SEP}\n" for head, body in blocks)
+
+
+def geometry(case: dict) -> tuple[tuple[float, ...], list[tuple[int, float, float]], float]:
+    """The box (mm), the spheres (material, x, y) and the spacing d0 (mm) along the chain's
+    axis projected on x."""
+    mats = case.get("materials", (1, 1))
+    if case["shape"] == "diagonal":
+        d = math.sqrt(2) * R * 1e3 * 0.999
+        side = 4 * d
+        return ((-side / 2, -side / 2, -0.15, side / 2, side / 2, 0.15),
+                [(mats[k % 2], -side / 2 + d * (k + 0.5), -side / 2 + d * (k + 0.5))
+                 for k in range(4)], d)
+    s = 0.19 if case["shape"] == "tension" else 0.2
+    return ((-2 * s, -0.15, -0.15, 2 * s, 0.15, 0.15),
+            [(mats[k % 2], -1.5 * s + s * k, 0.0) for k in range(4)], s)
+
+
+def run_case(folder: Path, case: dict, dp3d_dir: Path | None) -> list[tuple[float, float, float]]:
+    """(strain, N/law, T/law) at each output of one code (dp3D if dp3d_dir, else dp3d-lmp)."""
+    box, spheres, d0 = geometry(case)
+    folder.mkdir(parents=True)
+    coord = CoordFile(box=box, particles=tuple(Particle(m, "cu", x, y, 0.0, R * 1e3)
+                                               for m, x, y in spheres))
+    (folder / "chain4").write_text(format_coord(in_millimetres(coord, "mm")))
+    (folder / "input_dp3D").write_text(input_text(case))
+    if dp3d_dir is not None:
+        (folder / "log").write_text("start\n")
+        subprocess.run(f"ulimit -s unlimited; {dp3d_dir / 'dp3D_seq'} > out.txt 2>&1",
+                       shell=True, cwd=folder, check=True)
+        table, strain, sxx, syy, unit = read_table(folder / "tstress"), "epsx", \
+            "sigxx", "sigyy", 1e6
+    else:
+        subprocess.run([str(Path(sys.executable).parent / "dp3d-lmp"), str(folder)],
+                       check=True, capture_output=True)
+        table, strain, sxx, syy, unit = read_table(folder / "output" / "tstress"), \
+            "eps_xx", "sig_xx", "sig_yy", 1.0
+    mats = sorted({m for m, _, _ in spheres})
+    s0 = sigma0(case["sigy"][mats[0]], case["sigy"][mats[-1]], case["n"])
+    out = []
+    for k in range(1, len(table[strain])):
+        eps = table[strain][k]
+        lx = d0 * 1e-3 * math.exp(eps)
+        if case["shape"] == "diagonal":
+            ly, lz = d0 * 1e-3, 0.3e-3
+            volume = 16 * lx * ly * lz
+            fx = -table[sxx][k] * unit * volume / (4 * lx)
+            fy = -table[syy][k] * unit * volume / (4 * ly)
+            r = math.hypot(lx, ly)
+            nx, ny = lx / r, ly / r
+            normal, tangential = fx * nx + fy * ny, abs(-fx * ny + fy * nx)
+            closing, slip = abs(case["rate"]) * lx * nx, abs(case["rate"]) * lx * ny
+        else:
+            r = lx
+            normal = abs(table[sxx][k]) * unit * 0.3e-3 * 0.3e-3
+            tangential, closing, slip = 0.0, abs(case["rate"]) * r, 0.0
+        delta = 2 * R - r
+        if delta <= 0.0:
+            break
+        law_t = shear_law(delta, slip, r, case["sigy"][1], case["n"], case.get("mu", 0.0))
+        out.append((eps, normal / normal_law(delta, closing, s0, case["n"]),
+                    tangential / law_t if law_t else float("nan"), delta, normal))
+    return out
+
+
+CASES = {
+    "N=0.3, M=0.5": dict(shape="x", n=0.3, mstrain=0.5, rate=-1e-3, strain=0.1, sigy={1: 1e8}),
+    "N=0.3, M=0": dict(shape="x", n=0.3, mstrain=0.0, rate=-1e-3, strain=0.1, sigy={1: 1e8}),
+    "N=0.3, M=1": dict(shape="x", n=0.3, mstrain=1.0, rate=-1e-3, strain=0.1, sigy={1: 1e8}),
+    "N=0": dict(shape="x", n=0.0, rate=-1e-3, strain=0.1, sigy={1: 1e8}),
+    "N=0.5": dict(shape="x", n=0.5, rate=-1e-3, strain=0.1, sigy={1: 1e8}),
+    "N=0.3, rate 1e-4": dict(shape="x", n=0.3, rate=-1e-4, strain=0.1, sigy={1: 1e8}),
+    "materials 1, 2": dict(shape="x", n=0.3, rate=-1e-3, strain=0.1, sigy={1: 1e8, 2: 3e8},
+                           materials=(1, 2)),
+    "tension": dict(shape="tension", n=0.3, rate=1e-3, strain=0.045, sigy={1: 1e8}),
+    "diagonal, mu 1": dict(shape="diagonal", n=0.3, rate=-1e-3, strain=0.05, sigy={1: 1e8},
+                           mu=1.0),
+    "diagonal, mu 0.5, N=0.5": dict(shape="diagonal", n=0.5, rate=-1e-3, strain=0.05,
+                                    sigy={1: 1e8}, mu=0.5),
+    "diagonal, materials 2, 3": dict(shape="diagonal", n=0.3, rate=-1e-3, strain=0.05,
+                                     sigy={1: 1e9, 2: 3e8, 3: 1e8}, materials=(2, 3), mu=1.0),
+}
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("dp3d_dir", type=Path)
+    ap.add_argument("--work", type=Path, default=Path("/tmp/dp3d_viscoplastic_laws"))
+    a = ap.parse_args()
+    if a.work.exists():
+        shutil.rmtree(a.work)
+    print(f"{'case':26s} {'code':9s} {'N/law first':>11s} {'middle':>8s} {'last':>8s} "
+          f"{'T/law last':>10s} {'slope':>6s}")
+    for k, (name, case) in enumerate(CASES.items()):
+        for code in ("dp3D", "dp3d-lmp"):
+            rows = run_case(a.work / f"{k}_{code}", case, a.dp3d_dir if code == "dp3D" else None)
+            first, mid, last = rows[0], rows[len(rows) // 2], rows[-1]
+            slope = (math.log(last[4] / first[4]) / math.log(last[3] / first[3])
+                     if case["shape"] == "x" else float("nan"))
+            print(f"{name:26s} {code:9s} {first[1]:11.4f} {mid[1]:8.4f} {last[1]:8.4f} "
+                  f"{last[2]:10.4f} {slope:6.3f}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
