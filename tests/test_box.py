@@ -222,3 +222,21 @@ def test_jamming_of_400_frictionless_monodisperse_spheres(tmp_path):
         np.array(coord.box[3:]) - np.array(coord.box[:3]))
     assert 0.62 <= phi <= 0.65
     assert 5.7 <= coordination_without_rattlers(coord) <= 6.3
+
+
+def test_an_axis_stress_without_a_rate_gets_dp3d_s(example_copy):
+    """sigzz= with no epszdot=: dp3D 3.6 gives its controller 1e-4 /s (its log's 'loading,
+    strnx,strny,strnz' line, a chain under sigxx= alone, 2026-12-25), and so does dp3d-lmp,
+    signed as the target, with a note; an axis without a target keeps its 0."""
+    from dp3d_lmp.case_io import translate_case
+
+    p = example_copy / "input_dp3D"
+    text = p.read_text()
+    old = "epsxdot=-0.1000E-03\nepsydot=-0.1000E-03\nepszdot=-0.1000E-03"
+    assert old in text
+    p.write_text(text.replace(old, "epsxdot=0.\nsigzz=-0.1000E+07"))
+    tr = translate_case(example_copy)
+    assert "dp3d/box z stress -1.0000000000e+06 -1.0000000000e-04" in tr.case_lmp
+    assert " x rate" not in tr.case_lmp and " y rate" not in tr.case_lmp
+    assert any("sigzz= without epszdot=: its controller's strain rate is 0.0001 /s" in n
+               for n in tr.notes)

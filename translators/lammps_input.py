@@ -319,7 +319,7 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
         notes.append(f"WARNING: {case.path}: linear_elasticity runs here (laws/linear.h), but "
                      "dp3D 3.6 refuses it as obsolete (\"correct key words are none, bonds, "
                      "no_elasticity\") and writes nothing: this input will not run in dp3D")
-    rates = case.strain_rates
+    rates = controller_rates(case, notes)
     planes = plane_fixes(case, coord, scale, rates)
     shared_refs = shared_references(planes)
     rate_max = max(abs(r) for r in rates)
@@ -616,6 +616,27 @@ def contact_laws(case: Case, mats: dict[int, Material],
     return ContactModel(pairs)
 
 
+# The strain rate dp3D 3.6 gives the controller of a periodic axis under sigxx= (sigyy=,
+# sigzz=) when the input gives that axis none (its log's 'loading,strnx,strny,strnz' line
+# says 1e-4 /s; a chain under sigxx= alone, and the release's
+# viscoplasticity_stress_control, measured 2026-12-25); an axis without a stress target
+# keeps 0.
+DEFAULT_CONTROLLER_RATE = 1.0e-4
+
+
+def controller_rates(case: Case, notes: list[str]) -> tuple[float, float, float]:
+    """The input's strain rates, with DEFAULT_CONTROLLER_RATE (signed as the target) on
+    each periodic stress-controlled axis that has none, as dp3D 3.6 runs it."""
+    rates = list(case.strain_rates)
+    for k, a in enumerate("xyz"):
+        target = case.value("loading conditions", f"sig{a}{a}")
+        if target and rates[k] == 0.0 and case.periodic[k]:
+            rates[k] = math.copysign(DEFAULT_CONTROLLER_RATE, target)
+            notes.append(f"loading: sig{a}{a}= without eps{a}dot=: its controller's strain rate "
+                         f"is {DEFAULT_CONTROLLER_RATE:g} /s, as dp3D 3.6 takes it")
+    return rates[0], rates[1], rates[2]
+
+
 def check_viscoplastic(case: Case, coord: CoordFile, large_dens: bool, planes: list
                        ) -> list[str]:
     """What this version of the viscoplastic mode runs (guide 2.19): strain rates on a
@@ -632,8 +653,12 @@ def check_viscoplastic(case: Case, coord: CoordFile, large_dens: bool, planes: l
     sig = [case.value("loading conditions", f"sig{a}{a}") for a in "xyz"]
     if case.value("loading conditions", "pressure") is not None or any(
             v is not None for v in sig):
-        refuse("under a stress or pressure control: imposed strain rates only",
-               "loading conditions")
+        # fix dp3d/box's controller, made for packings whose stress follows the strain, runs
+        # a viscous one (whose stress follows the strain rate at once) into a step-to-step
+        # oscillation between its rate bounds (measured on the release's
+        # viscoplasticity_stress_control, 2026-12-25)
+        refuse("under a stress or pressure control: imposed strain rates only (the stress "
+               "controller for a viscous packing is not written yet)", "loading conditions")
     if not any(case.strain_rates):
         refuse("without a strain rate: its time step follows the rate", "loading conditions")
     if rate_control(case):
