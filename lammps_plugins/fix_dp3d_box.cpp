@@ -24,7 +24,7 @@ using namespace FixConst;
 //     [affine AX AY AZ] [velocity current|constant] [gain G] [pid KI KD TAU]
 //     [fracture_axis x|y|z] [stress_compute ID | stress_variables VXX VYY VZZ]
 //     [kin_energy|proportional TARGET CTRL_FACT EVERY EXPONENT VAR]
-//     [strain_limit EPS CTRL_FACT]
+//     [strain_limit EPS CTRL_FACT] [viscous N GAIN LIMIT]
 // stress_variables: equal-style variables that give the axis stresses directly, in
 // dp3D's sign (tension positive), e.g. those of a reference volume (guide 4.5).
 // kin_energy: every EVERY steps the equal-style variable VAR (the normalised kinetic
@@ -34,11 +34,14 @@ using namespace FixConst;
 // the multiplier as it is.
 // strain_limit (guide 6, 'epsilon='): once any axis's true strain |ln(L/L0)| exceeds EPS,
 // every rate is divided by CTRL_FACT, for the rest of the run.
+// viscous: the stress targets of a viscous packing of rate exponent N (the viscoplasticity
+// mode) follow laws/box_control.h's viscous_strain_rate in place of the proportional law.
 FixDp3dBox::FixDp3dBox(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), gain(1.0), pid(0), ki(0.0), kd(0.0), tau(0.0), constant_velocity(0), fracture_axis(-1),
     sigma_abs(0.0), sigma_abs_max(0.0), started(0), id_stress(nullptr),
     stress(nullptr), ke_target(0.0), ctrl_fact(1.0), ke_exponent(1.0), rate_factor(1.0),
-    ke_every(0), ke_ivar(-1), strain_limit(0.0)
+    ke_every(0), ke_ivar(-1), strain_limit(0.0), viscous(0), viscous_n(0.0),
+    viscous_gain(0.0), viscous_limit(0.0)
 {
   for (int k = 0; k < 3; k++) {
     mode[k] = FREE;
@@ -125,6 +128,14 @@ FixDp3dBox::FixDp3dBox(LAMMPS *lmp, int narg, char **arg) :
       ctrl_fact = num(iarg + 2);
       if (strain_limit <= 0.0) error->all(FLERR, "fix dp3d/box: strain_limit must be > 0");
       iarg += 3;
+    } else if (strcmp(kw, "viscous") == 0) {
+      viscous = 1;
+      viscous_n = num(iarg + 1);
+      viscous_gain = num(iarg + 2);
+      viscous_limit = num(iarg + 3);
+      if (viscous_n < 0.0 || viscous_gain <= 0.0 || viscous_limit <= 1.0)
+        error->all(FLERR, "fix dp3d/box: viscous needs N >= 0, GAIN > 0 and LIMIT > 1");
+      iarg += 4;
     } else if (strcmp(kw, "stress_compute") == 0 && iarg + 1 < narg) {
       id_stress = utils::strdup(arg[iarg + 1]);
       iarg += 2;
@@ -244,9 +255,11 @@ void FixDp3dBox::end_of_step()
       // pressure P = -mean stress, its target the mean stress -P0
       const double tgt = mode[k] == STRESS ? target[k] : -target[k];
       const double sig = mode[k] == STRESS ? sigma[k] : -pressure;
-      epsdot[k] = pid ? dp3d::pid_strain_rate(tgt, sig, sref[k], r0, gain, ki, kd, tau, dt,
-                                              pid_state[k])
-                      : dp3d::proportional_strain_rate(tgt, sig, sref[k], r0, gain);
+      epsdot[k] = viscous ? dp3d::viscous_strain_rate(tgt, sig, sref[k], epsdot[k], r0,
+                                                      viscous_n, viscous_gain, viscous_limit)
+          : pid ? dp3d::pid_strain_rate(tgt, sig, sref[k], r0, gain, ki, kd, tau, dt,
+                                        pid_state[k])
+                : dp3d::proportional_strain_rate(tgt, sig, sref[k], r0, gain);
     } else epsdot[k] = 0.0;
     if (mode[k] == FREE) continue;
     const double l = domain->prd[k];

@@ -50,6 +50,8 @@ class FixDp3dBox : public Fix {
   std::string ke_variable_name;
   void update_rate_factor();
   double strain_limit;
+  int viscous;               // stress targets of a viscous packing (viscous_strain_rate)
+  double viscous_n, viscous_gain, viscous_limit;
   bool read_stress(double *sigma, double &pressure);
 };
 

@@ -295,8 +295,6 @@ def test_the_friction_model_changes_nothing(tmp_path):
 @pytest.mark.parametrize("edits, said", [
     ([("rot_elast_only\nnone", "rot_elast_only\nlarge_dens")],
      "the viscoplasticity mode with large_dens"),
-    ([("epszdot=-0.1000E-03", "epszdot=-0.1000E-03\nsigzz=-0.1000E+07")],
-     "under a stress or pressure control"),
     ([("epszdot=-0.1000E-03", "epszdot=0.0000E+00")], "without a strain rate"),
     ([("vmax= ctrl_fact=\nnone", "vmax= ctrl_fact=\nvmax=100.\nctrl_fact=100.")],
      "with the control of strain-rates"),
@@ -306,3 +304,28 @@ def test_what_the_mode_does_not_run_yet_is_refused(tmp_path, edits, said):
 
     with pytest.raises(NotSupportedYet, match=said):
         _translated(tmp_path, edits)
+
+
+@pytest.mark.scene
+def test_an_axis_stress_holds_while_the_packing_creeps(tmp_path):
+    """sigzz=-0.5 MPa without epszdot= on the example's packing (jammed at 0.629), x and y
+    held: compressed at dp3D's controller rate of 1e-4 /s until the stress is reached (about
+    500 steps), then fix dp3d/box's viscous control (the rate goes by the power 0.5/N of the
+    stress error each step) holds sigma_zz within 1 % while the packing creeps, ever more
+    slowly as it densifies; the log warns that the creep rate follows the masses, as in
+    dp3D."""
+    from test_examples import _run_example
+
+    o = _run_example(tmp_path, "closedie_viscoplast", [
+        ("density>=0.8500E+00", "timestep>=2000"),
+        ("epszdot=-0.1000E-03", "sigzz=-0.5000E+06"),
+        ("density=0.1000E-02", "timestep=100")])
+    assert "creep under a stress control depends on the particles' masses" in (
+        o / "log").read_text()
+    rows = [r for r in read_rows(o / "tstress") if r["timestep"] >= 800]
+    assert len(rows) >= 12
+    for r in rows:
+        assert r["sig_zz"] == pytest.approx(-0.5e6, rel=0.01), r["timestep"]
+        assert -1.0e-4 < r["C22epszdot"] < 0.0 and r["eps_xx"] == r["eps_yy"] == 0.0
+    assert rows[-1]["density"] > rows[0]["density"]
+    assert abs(rows[-1]["C22epszdot"]) < 0.8 * abs(rows[0]["C22epszdot"])

@@ -350,7 +350,9 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
             rate_exponent=case.value("plastic parameters", "Nvisco"),
             sigma0=min(law.sigma0 for p in laws.pairs.values() for law in p.others
                        if isinstance(law, Viscoplastic)),
-            density=packing_density(coord, radii, scale), fixed_dt=fixed_dt)
+            density=packing_density(coord, radii, scale), fixed_dt=fixed_dt,
+            stress_target=max([abs(case.value("loading conditions", k) or 0.0)
+                               for k in ("sigxx", "sigyy", "sigzz", "pressure")]))
     else:
         numerics = choose_numerics(
             r_min=min(radii), d_mean=2.0 * sum(radii) / len(radii), materials=mass_mats,
@@ -622,6 +624,10 @@ def contact_laws(case: Case, mats: dict[int, Material],
 # viscoplasticity_stress_control, measured 2026-12-25); an axis without a stress target
 # keeps 0.
 DEFAULT_CONTROLLER_RATE = 1.0e-4
+# fix dp3d/box viscous (laws/box_control.h): each step the controlled rate goes by the power
+# GAIN/N of the stress error, by a factor LIMIT at most (docs/numerics.md)
+VISCOUS_CONTROL_GAIN = 0.25
+VISCOUS_CONTROL_LIMIT = 2.0
 
 
 def controller_rates(case: Case, notes: list[str]) -> tuple[float, float, float]:
@@ -635,6 +641,15 @@ def controller_rates(case: Case, notes: list[str]) -> tuple[float, float, float]
             notes.append(f"loading: sig{a}{a}= without eps{a}dot=: its controller's strain rate "
                          f"is {DEFAULT_CONTROLLER_RATE:g} /s, as dp3D 3.6 takes it")
     return rates[0], rates[1], rates[2]
+
+
+def largest_of(name: str, terms: list[str]) -> str:
+    """An equal-style variable NAME, the largest of the terms (LAMMPS's max() is a special
+    function of computes, not of two numbers: nested ternaries)."""
+    expr = terms[0]
+    for t in terms[1:]:
+        expr = f"ternary({expr}>{t},{expr},{t})"
+    return equal(name, expr)
 
 
 def check_viscoplastic(case: Case, coord: CoordFile, large_dens: bool, planes: list
@@ -651,20 +666,24 @@ def check_viscoplastic(case: Case, coord: CoordFile, large_dens: bool, planes: l
     if coord.objects or planes:
         refuse("with objects: the viscoplastic laws act between particles only", "coordinate file")
     sig = [case.value("loading conditions", f"sig{a}{a}") for a in "xyz"]
-    if case.value("loading conditions", "pressure") is not None or any(
-            v is not None for v in sig):
-        # fix dp3d/box's controller, made for packings whose stress follows the strain, runs
-        # a viscous one (whose stress follows the strain rate at once) into a step-to-step
-        # oscillation between its rate bounds (measured on the release's
-        # viscoplasticity_stress_control, 2026-12-25)
-        refuse("under a stress or pressure control: imposed strain rates only (the stress "
-               "controller for a viscous packing is not written yet)", "loading conditions")
-    if not any(case.strain_rates):
-        refuse("without a strain rate: its time step follows the rate", "loading conditions")
+    pressure = case.value("loading conditions", "pressure")
+    if pressure is not None and not any(case.strain_rates):
+        b = case.block("loading conditions")
+        raise Dp3dInputError("pressure= needs strain rates epsxdot= ... to set the rate of its "
+                             "controller (guide 6)", case.path, b.line if b else None)
+    if not any(case.strain_rates) and not any(sig) and pressure is None:
+        refuse("without a strain rate or a stress: its time step follows the rate",
+               "loading conditions")
     if rate_control(case):
         refuse("with the control of strain-rates for quasi-static conditions",
                "control of strain-rates for quasi-static conditions")
     notes = []
+    if pressure is not None or any(sig):
+        notes.append("WARNING: the creep under a stress control depends on the particles' "
+                     "masses, in dp3D 3.6 as here (the release's viscoplasticity_stress_control "
+                     "at 14 s: dp3D's strain rate 9.6e-5, 9.1e-5, 7.0e-5 /s with upscale(1) 0.5, "
+                     "1, 4; dp3d-lmp's masses, some 30 times dp3D's there, 5.9e-5 /s, and 7.0e-5 "
+                     "/s at a quarter of safe_dt, whose masses are lighter: docs/numerics.md)")
     if any(v > 0.0 for v in case.pair_values("work of adhesion parameters", "adhes").values()):
         notes.append(f"WARNING: {case.path}: the work of adhesion (adhes > 0) changes nothing in "
                      "the viscoplasticity mode, as in dp3D 3.6 (measured, docs/contact_laws.md)")
@@ -966,10 +985,17 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
                    else "v_dp3d_pressure")
         if mf.measure == "stress_norm":
             measure = "v_dp3d_stress_norm"
-            out += ["# the stress the viscoplastic masses follow: the root mean square of the "
-                    "three normal stresses",
+            rate = max(abs(r) for r in rates)
+            out += ["# what the viscoplastic masses follow: the root mean square of the three "
+                    "normal stresses,",
+                    "# times the step's rate over the box's fastest one now (at most 100: a "
+                    "stress control's rate varies)",
+                    largest_of("dp3d_box_rate", ["abs(f_dp3d_box[1])",
+                                                         "abs(f_dp3d_box[2])",
+                                                         "abs(f_dp3d_box[3])",
+                                                         rounded(0.01 * rate)]),
                     equal("dp3d_stress_norm", "sqrt((v_dp3d_sig_xx^2+v_dp3d_sig_yy^2+"
-                          "v_dp3d_sig_zz^2)/3.0)")]
+                          f"v_dp3d_sig_zz^2)/3.0)*{rounded(rate)}/v_dp3d_box_rate")]
         out += ["# the mass upscaling follows the mean pressure (docs/numerics.md): s = max(s_min, "
                 "s_per_pascal max(p, p_floor)),",
                 "# dp3D 3.6's masses, at once every 1000 steps, the time step kept"
@@ -1126,9 +1152,12 @@ def box_loading(case: Case, rates: tuple[float, float, float],
     gains = controller(case, max(abs(r) for r in rates) or 1.0)
     # fracture=: the stress of the most strained axis (guide 2.9); the stress read is the
     # reference volume's, or Love's of the box
+    # a viscous packing's stress follows the rate at once: its own control law
+    viscous = ((case.value("plastic parameters", "Nvisco"), VISCOUS_CONTROL_GAIN,
+                VISCOUS_CONTROL_LIMIT) if case.mode == "viscoplasticity" else None)
     return BoxLoading(tuple(axes), target, case.affine, vel, gains if control else None,
                       max(range(3), key=lambda k: abs(rates[k])) if fracture else None,
-                      reference_stress, rate_control)
+                      reference_stress, rate_control, viscous)
 
 
 def box_loading_commands(loading: BoxLoading | None) -> list[str]:

@@ -112,4 +112,6 @@ def box_fix(loading: BoxLoading) -> str:
         args += pid_words(c)
     if loading.rate_control is not None:
         args += rate_control_words(loading.rate_control)
+    if loading.viscous is not None and c is not None:
+        args += ["viscous", *map(rounded, loading.viscous)]
     return fix("dp3d_box", "dp3d/box", args)

@@ -282,10 +282,12 @@ VISCOPLASTIC_PRESSURE_FLOOR = 1.0e-3
 
 def viscoplastic_numerics(*, mean_radius: float, materials: dict[int, Material],
                           strain_rate: float, safe_dt: float, rate_exponent: float,
-                          sigma0: float, density: float, fixed_dt: float | None) -> Numerics:
+                          sigma0: float, density: float, fixed_dt: float | None,
+                          stress_target: float = 0.0) -> Numerics:
     """The step and the masses of the viscoplastic mode (the constants above); materials:
     those of the particles (each keeps its density ratio); density: the packing's relative
-    density at the start."""
+    density at the start; stress_target: the largest |stress| a control aims at (Pa), whose
+    third is the masses' floor (a controlled run starts at rest, where the stress is 0)."""
     if strain_rate <= 0.0:
         raise ValueError("the viscoplastic mode needs a strain rate")
     dt = fixed_dt if fixed_dt is not None else safe_dt * VISCOPLASTIC_STEP_STRAIN / strain_rate
@@ -293,7 +295,8 @@ def viscoplastic_numerics(*, mean_radius: float, materials: dict[int, Material],
     n_eff = max(rate_exponent, VISCOPLASTIC_N_FLOOR)
     s_per_pascal = 0.75 * n_eff * dt / (VISCOPLASTIC_STEP_MARGIN * density * strain_rate
                                        * mean_radius ** 2 * rho_max)
-    p_floor = VISCOPLASTIC_PRESSURE_FLOOR * sigma0 * strain_rate ** rate_exponent
+    p_floor = max(VISCOPLASTIC_PRESSURE_FLOOR * sigma0 * strain_rate ** rate_exponent,
+                  stress_target / 3.0)
     scale = s_per_pascal * p_floor
     following = MassFollowing(s_per_pascal, p_floor, scale, every=VISCOPLASTIC_MASS_EVERY,
                               keep_step=True, measure="stress_norm")

@@ -68,6 +68,8 @@ class BoxLoading:
     fracture_axis: int | None
     reference_stress: bool
     rate_control: RateControl | None
+    # the viscoplasticity mode's stress control: (N, gain, limit) of fix dp3d/box viscous
+    viscous: tuple[float, float, float] | None = None
 
 
 @dataclass(frozen=True)

@@ -18,6 +18,24 @@ inline double proportional_strain_rate(double target, double sigma, double sref,
   return std::fabs(epsdot0) * std::max(-1.0, std::min(1.0, e));
 }
 
+// The stress control of a viscous packing (the viscoplasticity mode, eq. 58), whose stress
+// follows the strain rate at once, sigma ~ K |epsdot|^N: the rate is rescaled towards the
+// one that gives the target,
+//   epsdot <- epsdot (target / sigma)^(gain / N),  the factor within [1/limit, limit],
+// and kept within |epsdot0|; where sigma or epsdot does not have the target's sign (no stress
+// yet, or the wrong way) the proportional law takes over. N below 0.1 is taken as 0.1 (a
+// rate-independent packing's stress does not follow the rate). docs/numerics.md.
+inline double viscous_strain_rate(double target, double sigma, double sref, double epsdot,
+                                  double epsdot0, double n, double gain, double limit)
+{
+  const double bound = std::fabs(epsdot0);
+  if (!(sigma * target > 0.0) || !(epsdot * target > 0.0))
+    return proportional_strain_rate(target, sigma, sref, epsdot0, 1.0);
+  const double f = std::pow(target / sigma, gain / std::max(n, 0.1));
+  const double next = epsdot * std::max(1.0 / limit, std::min(limit, f));
+  return std::max(-bound, std::min(bound, next));
+}
+
 // PID_controller (guide 2.2; its law is not in the guide, dp3d-lmp's choice in
 // docs/contact_laws.md): on the normalised error e = (target - sigma) / sref,
 //   epsdot = |epsdot0| clamp(kp e + ki I / tau + kd tau de/dt, -1, 1),  I = integral of e dt,
