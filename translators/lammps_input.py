@@ -682,7 +682,7 @@ def check_viscoplastic(case: Case, coord: CoordFile, large_dens: bool, planes: l
         notes.append("WARNING: the creep under a stress control depends on the particles' "
                      "masses, in dp3D 3.6 as here (the release's viscoplasticity_stress_control "
                      "at 14 s: dp3D's strain rate 9.6e-5, 9.1e-5, 7.0e-5 /s with upscale(1) 0.5, "
-                     "1, 4; dp3d-lmp's masses, some 30 times dp3D's there, 5.9e-5 /s, and 7.0e-5 "
+                     "1, 4; dp3d-lmp's masses, some 30 times dp3D's there, 5.9e-5 /s, and 7.1e-5 "
                      "/s at a quarter of safe_dt, whose masses are lighter: docs/numerics.md)")
     if any(v > 0.0 for v in case.pair_values("work of adhesion parameters", "adhes").values()):
         notes.append(f"WARNING: {case.path}: the work of adhesion (adhes > 0) changes nothing in "
