@@ -298,6 +298,12 @@ def test_the_friction_model_changes_nothing(tmp_path):
     ([("epszdot=-0.1000E-03", "epszdot=0.0000E+00")], "without a strain rate"),
     ([("vmax= ctrl_fact=\nnone", "vmax= ctrl_fact=\nvmax=100.\nctrl_fact=100.")],
      "with the control of strain-rates"),
+    ([("rot_elast_only\nnone", "rot_elast_only\nrot_elast_only")], "with rot_elast_only"),
+    ([("# standard oriented\nstandard\n", "# standard oriented\nstandard\n\n"
+       "# elasto_plasticiy and jamming key words:\nlinear_elasticity\n")],
+     "with linear_elasticity: there is no elasticity"),
+    ([("poisson(1)=0.3400E+00", "poisson(1)=0.3400E+00\ndelta_c(1)=0.1")],
+     "with coated particles"),
 ])
 def test_what_the_mode_does_not_run_yet_is_refused(tmp_path, edits, said):
     from dp3d_lmp.translators.errors import NotSupportedYet

@@ -677,6 +677,18 @@ def check_viscoplastic(case: Case, coord: CoordFile, large_dens: bool, planes: l
     if rate_control(case):
         refuse("with the control of strain-rates for quasi-static conditions",
                "control of strain-rates for quasi-static conditions")
+    if "rot_elast_only" in case.flags("general key words"):
+        # dp3D 3.6 refuses the keyword in every mode (it lists rot_aoR= instead)
+        refuse("with rot_elast_only: every contact is viscoplastic, and dp3D 3.6 does not "
+               "know the keyword", "general key words")
+    elastic = [f for f in case.flags("elasto_plasticity and jamming key words") if f != "none"]
+    if elastic:
+        refuse(f"with {' '.join(elastic)}: there is no elasticity in this mode",
+               "elasto_plasticity and jamming key words")
+    coated = [m for m, v in case.material_values("elastic parameters", "delta_c").items() if v]
+    if coated:
+        refuse("with coated particles (delta_c): the guide defines the coating of elastic "
+               "particles (Fig. 30)", "elastic parameters")
     notes = []
     if pressure is not None or any(sig):
         notes.append("WARNING: the creep under a stress control depends on the particles' "
