@@ -407,3 +407,24 @@ def test_what_changes_nothing_in_dp3d_changes_nothing_here(example, keyword, giv
     same, changed = out["0.0000E+00"], out[given]
     assert changed[:3] == same[:3]
     assert same[3] == [] and len(changed[3]) == 1
+
+
+@pytest.mark.parametrize("keyword", ["rot_elast_only"])
+def test_a_guide_keyword_dp3d_refuses_runs_with_a_warning(keyword, tmp_path):
+    """dp3D 3.6 refuses rot_elast_only ("not correct or obsolete", in the elasto_plasticity
+    and viscoplasticity modes alike; measured 2026-12-25 on a chain of four): dp3d-lmp keeps
+    the guide's meaning and says that dp3D would not run the file."""
+    from dp3d_lmp.case_io import translate_case
+
+    case = tmp_path / "case"
+    shutil.copytree(ROOT / "examples" / "closedie_compact", case)
+    p = case / "input_dp3D"
+    text = p.read_text()
+    lines = text.splitlines()
+    k = next(i for i, ln in enumerate(lines) if ln.startswith("# general key words:"))
+    j = next(i for i in range(k + 1, len(lines)) if not lines[i].startswith("#"))
+    lines[j] = keyword
+    p.write_text("\n".join(lines) + "\n")
+    tr = translate_case(case)
+    assert any(f"{keyword} runs here" in n and "will not run in dp3D" in n for n in tr.notes)
+    assert f"{keyword} yes" in tr.case_lmp

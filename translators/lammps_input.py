@@ -319,6 +319,11 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
         notes.append(f"WARNING: {case.path}: linear_elasticity runs here (laws/linear.h), but "
                      "dp3D 3.6 refuses it as obsolete (\"correct key words are none, bonds, "
                      "no_elasticity\") and writes nothing: this input will not run in dp3D")
+    if "rot_elast_only" in case.flags("general key words") and case.mode != "viscoplasticity":
+        notes.append(f"WARNING: {case.path}: rot_elast_only runs here (guide 6, "
+                     "docs/contact_laws.md), but dp3D 3.6 refuses it (\"not correct or "
+                     "obsolete\"; its general key words list rot_aoR= instead) and writes "
+                     "nothing: this input will not run in dp3D")
     rates = controller_rates(case, notes)
     planes = plane_fixes(case, coord, scale, rates)
     shared_refs = shared_references(planes)
