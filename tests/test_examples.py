@@ -37,8 +37,10 @@ def test_gaz_to_pack(tmp_path):
     assert len(list(o.glob("_coord*"))) >= 25     # density=0.01 from 0.30 to 0.55
 
 
-def _run_example(tmp_path, name, edits):
-    case = tmp_path / name
+def edited_example(tmp_path, name, edits, folder=None):
+    """A copy of examples/NAME in tmp_path (or tmp_path/folder), its input_dp3D with each
+    (old, new) of edits replaced (old must be there)."""
+    case = tmp_path / (folder or name)
     shutil.copytree(ROOT / "examples" / name, case,
                     ignore=shutil.ignore_patterns("output", "lammps", "*.png"))
     p = case / "input_dp3D"
@@ -47,6 +49,11 @@ def _run_example(tmp_path, name, edits):
         assert a in text, a
         text = text.replace(a, b)
     p.write_text(text)
+    return case
+
+
+def _run_example(tmp_path, name, edits):
+    case = edited_example(tmp_path, name, edits)
     out = subprocess.run([str(BIN / "dp3d-lmp"), str(case)], capture_output=True, text=True,
                          timeout=600)
     assert out.returncode == 0, out.stdout + out.stderr

@@ -6,7 +6,6 @@ times 2/sqrt(3) with material 1's sigma1 whatever the pair. The reference functi
 are written from those equations, not from the plugin."""
 
 import math
-import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -269,17 +268,11 @@ def test_closedie_viscoplast_against_dp3d(tmp_path):
 
 
 def _translated(tmp_path: Path, edits: list[tuple[str, str]], name: str = "case"):
+    from test_examples import edited_example
+
     from dp3d_lmp.case_io import translate_case
 
-    case = tmp_path / name
-    shutil.copytree(ROOT / "examples" / "closedie_viscoplast", case)
-    p = case / "input_dp3D"
-    text = p.read_text()
-    for a, b in edits:
-        assert a in text, a
-        text = text.replace(a, b)
-    p.write_text(text)
-    return translate_case(case)
+    return translate_case(edited_example(tmp_path, "closedie_viscoplast", edits, name))
 
 
 def test_the_friction_model_changes_nothing(tmp_path):

@@ -14,6 +14,7 @@
 #define DP3D_LAW_VISCOPLASTIC_H
 
 #include <cmath>
+#include <string>
 
 #include "law_words.h"
 #include "plastic.h"
@@ -27,14 +28,20 @@ struct ViscoplasticParams {
   double sigma0 = 0.0, rate_exponent = 0.0, c2 = 0.0, prefactor = 0.0;
 };
 
+// the rate exponent N of eq. (57), in [0, 1)
+inline double checked_rate_exponent(double value, const char *name)
+{
+  checked(value, name);
+  if (value >= 1.0) throw LawWordsError(std::string(name) + " must be < 1");
+  return value;
+}
+
 constexpr int VISCOPLASTIC_VALUES = 2;
 inline ViscoplasticParams parse_viscoplastic(const double *v)
 {
   ViscoplasticParams p;
   p.sigma0 = checked(v[0], "viscoplastic sigma0", true);
-  p.rate_exponent = checked(v[1], "viscoplastic rate exponent N");
-  if (p.rate_exponent >= 1.0)
-    throw LawWordsError("viscoplastic rate exponent N must be < 1");
+  p.rate_exponent = checked_rate_exponent(v[1], "viscoplastic rate exponent N");
   const double N = p.rate_exponent;
   p.c2 = storakers_c2(N);    // c at M + N, M = 0
   p.prefactor = std::pow(2.0, 1.0 - 1.5 * N) * std::pow(3.0, 1.0 - N) * (1.0 + 2.0 * N) *
@@ -73,9 +80,7 @@ inline ViscousShearParams parse_viscous_shear(const double *v)
 {
   ViscousShearParams p;
   p.sigma = checked(v[0], "viscous_shear sigma", true);
-  p.rate_exponent = checked(v[1], "viscous_shear rate exponent N");
-  if (p.rate_exponent >= 1.0)
-    throw LawWordsError("viscous_shear rate exponent N must be < 1");
+  p.rate_exponent = checked_rate_exponent(v[1], "viscous_shear rate exponent N");
   p.mu = checked(v[2], "viscous_shear mu");
   p.c2 = storakers_c2(p.rate_exponent);
   return p;
