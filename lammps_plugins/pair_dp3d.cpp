@@ -175,8 +175,8 @@ void PairDp3d::settings(int narg, char **arg)
 // pair_coeff I J hertz Estar [linear | dmt w | jkr w] [plastic sigma* M]
 //     [coated E2* G2* delta_c_I delta_c_J]
 //     [large_dens sigma* M alpha1 beta1 gamma1 delta1 alpha2 d1 sigma_N k nu_factor]
-//     [viscoplastic sigma0 N]
-//     [mindlin Gstar mu | coulomb mu | shear Gstar mu | viscous_shear sigma N mu]
+//     [viscoplastic sigma0 N M]
+//     [mindlin Gstar mu | coulomb mu | shear Gstar mu | viscous_shear sigma N mu M]
 void PairDp3d::coeff(int narg, char **arg)
 {
   if (!allocated) allocate();

@@ -30,34 +30,38 @@ def c2(n: float) -> float:
     return 1.43 * math.exp(-0.97 * n)            # c at M + N, M = 0 (docs/references.md 1)
 
 
-def sigma0(s1: float, s2: float, n: float) -> float:
-    """Eq. (59)'s mixing, sigma0^(-1/N) = s1^(-1/N) + s2^(-1/N), with M = 0 (the smaller
-    of the two at N = 0)."""
-    if n == 0.0:
+def sigma0(s1: float, s2: float, n: float, m: float = 0.0) -> float:
+    """Eq. (59)'s mixing, sigma0^(-1/(M+N)) = s1^(-1/(M+N)) + s2^(-1/(M+N)) (the smaller of
+    the two at M + N = 0)."""
+    q = m + n
+    if q == 0.0:
         return min(s1, s2)
-    return (s1 ** (-1.0 / n) + s2 ** (-1.0 / n)) ** (-n)
+    return (s1 ** (-1.0 / q) + s2 ** (-1.0 / q)) ** (-q)
 
 
-def normal_force(delta: float, closing_rate: float, rstar: float, s0: float, n: float) -> float:
-    """Eqs. (58)-(59) with M = 0: N_v = eta delta^(1-N/2) |ddelta/dt|^N, opposing the motion."""
-    eta = (2 ** (1 - 1.5 * n) * 3 ** (1 - n) * (1 + 2 * n) * math.pi * c2(n) ** (1 + n / 2)
-           * s0 * rstar ** (1 - n / 2))
-    return math.copysign(eta * delta ** (1 - n / 2) * abs(closing_rate) ** n, closing_rate)
+def normal_force(delta: float, closing_rate: float, rstar: float, s0: float, n: float,
+                 m: float = 0.0) -> float:
+    """Eqs. (58)-(59) as printed: N_v = eta delta^(1+M/2-N/2) |ddelta/dt|^N, opposing the
+    motion, c at M + N (dp3D 3.6 without large_dens: M = 0)."""
+    eta = (2 ** (1 - m / 2 - 1.5 * n) * 3 ** (1 - m - n) * (1 + 2 * n) * math.pi
+           * c2(m + n) ** (1 + (m + n) / 2) * s0 * rstar ** (1 - m / 2 - n / 2))
+    return math.copysign(eta * delta ** (1 + m / 2 - n / 2) * abs(closing_rate) ** n,
+                         closing_rate)
 
 
 def shear_force(delta: float, slip_speed: float, r: float, rstar: float, sigma1: float,
-                n: float, mu: float) -> float:
+                n: float, mu: float, m: float = 0.0) -> float:
     """|T| of eq. (60) times 2/sqrt(3), as dp3D 3.6: mu (4 pi/3) c^2 R* delta sigma1
-    (|v_t| / r)^N."""
-    return mu * 4 * math.pi / 3 * c2(n) * rstar * delta * sigma1 * (slip_speed / r) ** n
+    (|v_t| / r)^N, c at M + N."""
+    return mu * 4 * math.pi / 3 * c2(m + n) * rstar * delta * sigma1 * (slip_speed / r) ** n
 
 
-def _pair(vx: float, vy: float, n: float = NVISCO, mu: float = 0.0):
+def _pair(vx: float, vy: float, n: float = NVISCO, mu: float = 0.0, m: float = 0.0):
     """Two spheres of radius R, 1 % overlapped along x, the second moving at (vx, vy)."""
-    shear = f"viscous_shear {SIGY!r} {n!r} {mu!r}" if mu else ""
-    s0 = sigma0(SIGY, SIGY, n)
+    shear = f"viscous_shear {SIGY!r} {n!r} {mu!r} {m!r}" if mu else ""
+    s0 = sigma0(SIGY, SIGY, n, m)
     lmp = sphere_scene([(1, 0.0, 0.0, 0.0, 2 * R), (1, 1.99 * R, 0.0, 0.0, 2 * R)],
-                       [f"pair_coeff 1 1 hertz 1e11 viscoplastic {s0!r} {n!r} {shear}"],
+                       [f"pair_coeff 1 1 hertz 1e11 viscoplastic {s0!r} {n!r} {m!r} {shear}"],
                        after=["timestep 1e-12", "velocity all set 0 0 0",
                               f"set atom 2 vx {vx!r} vy {vy!r}"])
     f = lmp.numpy.extract_atom("f")[0].copy()
@@ -65,32 +69,34 @@ def _pair(vx: float, vy: float, n: float = NVISCO, mu: float = 0.0):
     return f, s0
 
 
-@pytest.mark.parametrize("n", [0.0, 0.3, 0.5])
+@pytest.mark.parametrize("n, m", [(0.0, 0.0), (0.3, 0.0), (0.5, 0.0), (0.3, 0.5), (0.0, 1.0)])
 @pytest.mark.parametrize("vx", [-1.0e-7, 2.0e-8])      # closing, opening (m/s)
-def test_normal_force_of_eq_58(n, vx):
+def test_normal_force_of_eq_58(n, m, vx):
     """Closing, N_v pushes sphere 1 away (-x); opening, it pulls it along: the same law in
-    compression and in tension, eqs. (58)-(59) to 1e-12."""
-    f, s0 = _pair(vx, 0.0, n)
-    expected = normal_force(0.01 * R, -vx, R / 2, s0, n)    # d(delta)/dt = -vx
+    compression and in tension, eqs. (58)-(59) to 1e-12, with M as given (dp3D's large_dens
+    case) or 0."""
+    f, s0 = _pair(vx, 0.0, n, m=m)
+    expected = normal_force(0.01 * R, -vx, R / 2, s0, n, m)    # d(delta)/dt = -vx
     assert f[0] == pytest.approx(-expected, rel=1e-12)
     assert f[1] == f[2] == 0.0
 
 
-def test_shear_force_of_eq_60():
+@pytest.mark.parametrize("m", [0.0, 0.5])
+def test_shear_force_of_eq_60(m):
     """A tangential slip of 3e-8 m/s: T on sphere 1 along the slip of 2 relative to it, of
-    eq. (60)'s magnitude times 2/sqrt(3), its normal force unchanged."""
-    f, s0 = _pair(-1.0e-7, 3.0e-8, mu=0.7)
+    eq. (60)'s magnitude times 2/sqrt(3) (c at M + N), its normal force unchanged."""
+    f, s0 = _pair(-1.0e-7, 3.0e-8, mu=0.7, m=m)
     r = 1.99 * R
-    assert f[1] == pytest.approx(shear_force(0.01 * R, 3.0e-8, r, R / 2, SIGY, NVISCO, 0.7),
+    assert f[1] == pytest.approx(shear_force(0.01 * R, 3.0e-8, r, R / 2, SIGY, NVISCO, 0.7, m),
                                  rel=1e-12)
-    assert f[0] == pytest.approx(-normal_force(0.01 * R, -1.0e-7 * -1, R / 2, s0, NVISCO),
+    assert f[0] == pytest.approx(-normal_force(0.01 * R, 1.0e-7, R / 2, s0, NVISCO, m),
                                  rel=1e-12)
 
 
 def test_a_viscoplastic_pair_takes_no_other_friction():
     with pytest.raises(Exception, match="goes with 'viscoplastic'"):
         sphere_scene([(1, 0.0, 0.0, 0.0, 2 * R), (1, 1.99 * R, 0.0, 0.0, 2 * R)],
-                     ["pair_coeff 1 1 hertz 1e11 viscoplastic 1e8 0.3 mindlin 1e10 0.3"])
+                     ["pair_coeff 1 1 hertz 1e11 viscoplastic 1e8 0.3 0 mindlin 1e10 0.3"])
 
 
 # ---------------------------------------------------------------- chains through dp3d-lmp
@@ -146,26 +152,37 @@ def run_chain(tmp_path: Path, spheres: list[tuple[int, float, float]], box: tupl
     return read_rows(case / "output" / "tstress")[1:]
 
 
+BOND_CLASS = "# bond strength in tension (Pa):"
+
+
 @pytest.mark.scene
-@pytest.mark.parametrize("materials", [(1, 1), (1, 2)])
-def test_chain_of_four_follows_eq_58(tmp_path, materials):
+@pytest.mark.parametrize("materials, dense", [((1, 1), False), ((1, 2), False),
+                                              ((1, 1), True), ((1, 2), True)])
+def test_chain_of_four_follows_eq_58(tmp_path, materials, dense):
     """Four spheres along x, periodic, compressed at 1e-3 /s with affine motion: every
     contact closes at |epsdot| r and carries N = -sigma_xx Ly Lz; it follows eqs.
     (58)-(59) to 2e-3 from the first output on (dp3d-lmp followed dp3D_seq to 3e-4 on this
     chain, docs/contact_laws.md). Materials 1 and 2 alternating (sigy 4e8 and 1.2e9) take
-    sigma0 from Storakers's mixing; Mstrain 0.5 changes nothing, as in dp3D 3.6."""
+    sigma0 from Storakers's mixing. Without large_dens Mstrain 0.5 changes nothing (M = 0),
+    as in dp3D 3.6; with it, M = 0.5 and sigma0 2^-M times eq. (59)'s, as dp3D 3.6 (its sig_N
+    changes nothing)."""
     sigy = {1: SIGY, 2: 3 * SIGY}
     lx, lyz = 0.8, 0.3
     spheres = [(materials[k % 2], -0.3 + 0.2 * k, 0.0) for k in range(4)]
+    mats = sorted(set(materials))
+    extra = {"# general key words:": "no_rotation\nlarge_dens",
+             BOND_CLASS: "\n".join(f"sig_N({i},{j})=0.5000E+10" for i in mats for j in mats
+                                    if i <= j)} if dense else None
     rows = run_chain(tmp_path, spheres, (-lx / 2, -lyz / 2, -lyz / 2, lx / 2, lyz / 2, lyz / 2),
                      viscoplastic_input(rate=-1.0e-3, strain=0.05,
-                                        sigy={m: sigy[m] for m in sorted(set(materials))}))
-    s0 = sigma0(sigy[materials[0]], sigy[materials[1]], NVISCO)
+                                        sigy={m: sigy[m] for m in mats}, extra=extra))
+    m = 0.5 if dense else 0.0
+    s0 = sigma0(sigy[materials[0]], sigy[materials[1]], NVISCO, m) * 2.0 ** -m
     assert len(rows) >= 9
     for row in rows:
         r = lx * 1e-3 * math.exp(row["eps_xx"]) / 4
         n = -row["sig_xx"] * (lyz * 1e-3) ** 2
-        assert n == pytest.approx(normal_force(2 * R - r, 1.0e-3 * r, R / 2, s0, NVISCO),
+        assert n == pytest.approx(normal_force(2 * R - r, 1.0e-3 * r, R / 2, s0, NVISCO, m),
                                   rel=2e-3), row["eps_xx"]
 
 
@@ -197,20 +214,27 @@ def test_chain_in_tension_pulls_with_eq_58(tmp_path):
 
 
 @pytest.mark.scene
-def test_inclined_chain_shears_with_material_one(tmp_path):
+@pytest.mark.parametrize("dense", [False, True])
+def test_inclined_chain_shears_with_material_one(tmp_path, dense):
     """Four spheres along the box's xy diagonal, compressed along x without rotations: each
     contact also slides, its slip the affine field's tangential part, and shears with eq.
     (60) times 2/sqrt(3); its materials 2 and 3 shear with sigy(1) = 1e9, which no particle
     has, as dp3D 3.6 does (measured: docs/contact_laws.md). N and T come from sigma_xx and
-    sigma_yy (each contact's F_x l_x and F_y l_y)."""
+    sigma_yy (each contact's F_x l_x and F_y l_y). With large_dens, M = Mstrain = 0.5 in
+    both, c at M + N in eq. (60) (dp3D 3.6 measured the same on this chain)."""
     d = math.sqrt(2) * R * 1e3 * 0.999                # mm: the spheres overlap a little
     side, lz = 4 * d, 0.3
     spheres = [(2 + k % 2, -side / 2 + d * (k + 0.5), -side / 2 + d * (k + 0.5))
                for k in range(4)]
     sigy = {1: 1.0e9, 2: 3.0e8, 3: 1.0e8}
+    extra = {"# general key words:": "no_rotation\nlarge_dens",
+             BOND_CLASS: "\n".join(f"sig_N({i},{j})=0.5000E+10" for i in (1, 2, 3)
+                                    for j in (1, 2, 3) if i <= j)} if dense else None
     rows = run_chain(tmp_path, spheres, (-side / 2, -side / 2, -lz / 2, side / 2, side / 2, lz / 2),
-                     viscoplastic_input(rate=-1.0e-3, strain=0.03, sigy=sigy, frict=1.0))
-    s0 = sigma0(3.0e8, 1.0e8, NVISCO)
+                     viscoplastic_input(rate=-1.0e-3, strain=0.03, sigy=sigy, frict=1.0,
+                                        extra=extra))
+    m = 0.5 if dense else 0.0
+    s0 = sigma0(3.0e8, 1.0e8, NVISCO, m) * 2.0 ** -m
     for row in rows:
         lx, ly = d * 1e-3 * math.exp(row["eps_xx"]), d * 1e-3
         volume = 16 * lx * ly * lz * 1e-3
@@ -221,10 +245,11 @@ def test_inclined_chain_shears_with_material_one(tmp_path):
         tangential = abs(-fx * ny + fy * nx)
         vx = 1.0e-3 * lx                             # the closing of the affine field
         closing, slip = vx * nx, vx * ny
-        assert normal == pytest.approx(normal_force(2 * R - r, closing, R / 2, s0, NVISCO),
+        assert normal == pytest.approx(normal_force(2 * R - r, closing, R / 2, s0, NVISCO, m),
                                        rel=3e-3), row["eps_xx"]
         assert tangential == pytest.approx(
-            shear_force(2 * R - r, slip, r, R / 2, 1.0e9, NVISCO, 1.0), rel=3e-3), row["eps_xx"]
+            shear_force(2 * R - r, slip, r, R / 2, 1.0e9, NVISCO, 1.0, m), rel=3e-3), \
+            row["eps_xx"]
 
 
 # dp3D_seq 3.6 on this packing (examples/closedie_viscoplast/p400p6365ur, the project's) with
@@ -286,8 +311,6 @@ def test_the_friction_model_changes_nothing(tmp_path):
 
 
 @pytest.mark.parametrize("edits, said", [
-    ([("rot_elast_only\nnone", "rot_elast_only\nlarge_dens")],
-     "the viscoplasticity mode with large_dens"),
     ([("epszdot=-0.1000E-03", "epszdot=0.0000E+00")], "without a strain rate"),
     ([("vmax= ctrl_fact=\nnone", "vmax= ctrl_fact=\nvmax=100.\nctrl_fact=100.")],
      "with the control of strain-rates"),
@@ -328,3 +351,25 @@ def test_an_axis_stress_holds_while_the_packing_creeps(tmp_path):
         assert -1.0e-4 < r["C22epszdot"] < 0.0 and r["eps_xx"] == r["eps_yy"] == 0.0
     assert rows[-1]["density"] > rows[0]["density"]
     assert abs(rows[-1]["C22epszdot"]) < 0.8 * abs(rows[0]["C22epszdot"])
+
+
+def test_large_dens_gives_the_law_its_hardening(tmp_path):
+    """large_dens in this mode (the release's closedie_viscoplast): eq. (58)-(59) with M =
+    Mstrain = 0.5 and sigma0 2^-M times eq. (59)'s, c at M + N in eq. (60); dp3D 3.6 asks for
+    a sig_N, which then changes nothing, and refuses E/sigy >= 1000 (the guide's E = 2e21
+    here): warnings say both, and no local densities are computed (no density term)."""
+    tr = _translated(tmp_path, [
+        ("rot_elast_only\nnone", "rot_elast_only\nlarge_dens"),
+        ("# density (g.mm-3):", "# bond strength in tension (Pa):\nsig_N(1,1)=0.2000E+10\n\n"
+                                "# density (g.mm-3):")])
+    s0 = sigma0(SIGY, SIGY, NVISCO, 0.5) * 2 ** -0.5
+    coeff = next(ln for ln in tr.case_lmp.splitlines() if ln.startswith("pair_coeff 2 2"))
+    words = coeff.split()
+    k = words.index("viscoplastic")
+    assert float(words[k + 1]) == pytest.approx(s0, rel=1e-9)
+    assert words[k + 2:k + 4] == ["3.0000000000e-01", "5.0000000000e-01"]
+    assert words[words.index("viscous_shear") + 4] == "5.0000000000e-01"
+    assert "dp3d/local_density" not in tr.case_lmp
+    assert any("sig_N changes nothing in the viscoplasticity mode" in n for n in tr.notes)
+    assert any("E/sigy >= 1000" in n for n in tr.notes)
+    assert not any("Mstrain changes nothing" in n for n in tr.notes)

@@ -77,15 +77,18 @@ class LargeDens(Law):
 
 @dataclass(frozen=True)
 class Viscoplastic(Law):
-    """The viscoplastic mode's normal law, eqs. (58)-(59) as dp3D 3.6 computes them
-    (laws/viscoplastic.h): the pair's strength sigma0 (Pa s^N) and the rate exponent N."""
+    """The viscoplastic mode's normal law, eqs. (58)-(59) (laws/viscoplastic.h): the pair's
+    strength sigma0 (Pa s^N), the rate exponent N and the hardening exponent M (dp3D 3.6:
+    0 without large_dens)."""
 
     sigma0: float
     rate_exponent: float
+    hardening: float = 0.0
     is_friction = True          # its force follows the relative velocity, ghosts' included
 
     def words(self) -> str:
-        return f"viscoplastic {rounded(self.sigma0)} {rounded(self.rate_exponent)}"
+        return (f"viscoplastic {rounded(self.sigma0)} {rounded(self.rate_exponent)} "
+                f"{rounded(self.hardening)}")
 
 
 @dataclass(frozen=True)
@@ -96,11 +99,12 @@ class ViscousShear(Law):
     sigma: float
     rate_exponent: float
     mu: float
+    hardening: float = 0.0      # the M of its c, at M + N
     is_friction = True
 
     def words(self) -> str:
         return (f"viscous_shear {rounded(self.sigma)} {rounded(self.rate_exponent)} "
-                f"{rounded(self.mu)}")
+                f"{rounded(self.mu)} {rounded(self.hardening)}")
 
 
 @dataclass(frozen=True)

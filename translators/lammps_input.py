@@ -62,6 +62,7 @@ from .large_dens import (
     check_large_dens,
     extent_axes_arg,
     f_nu_factor,
+    large_dens_d1,
     large_dens_law,
     local_density_commands,
     read_initial_densities,
@@ -253,9 +254,12 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
     plastic_options = dict(plastic_options or {})
     check_supported(case)
     check_stress_ref(case, coord)
-    large_dens = large_dens_law(case, plastic_options.get("large_dens_slope", "dp3d"))
+    # large_dens in the viscoplasticity mode only changes the viscoplastic law (M =
+    # Mstrain: viscoplastic_laws), none of the elasto-plastic large_dens machinery
+    large_dens = (large_dens_law(case, plastic_options.get("large_dens_slope", "dp3d"))
+                  if case.mode != "viscoplasticity" else None)
     notes = list(case.warnings)
-    notes += check_large_dens(case, large_dens.d1 if large_dens else None)
+    notes += check_large_dens(case, large_dens_d1(case))
     if coord.bonds:    # 'bonds' itself is refused by check_supported until bonds work
         notes.append(f"WARNING: {coord.path}: its {len(coord.bonds)} bonded contacts carry no "
                      "force without 'bonds' under '# elasto_plasticity and jamming key "
@@ -347,7 +351,7 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
         notes.append("time step: fixed, under the strain-rate control of '# control of "
                      "strain-rates for quasi-static conditions:' (docs/numerics.md)")
     if case.mode == "viscoplasticity":
-        notes += check_viscoplastic(case, coord, large_dens is not None, planes)
+        notes += check_viscoplastic(case, coord, planes)
         numerics = viscoplastic_numerics(
             mean_radius=sum(radii) / len(radii),
             materials={m: mats[m] for m in particle_materials}, strain_rate=rate_max,
@@ -657,8 +661,7 @@ def largest_of(name: str, terms: list[str]) -> str:
     return equal(name, expr)
 
 
-def check_viscoplastic(case: Case, coord: CoordFile, large_dens: bool, planes: list
-                       ) -> list[str]:
+def check_viscoplastic(case: Case, coord: CoordFile, planes: list) -> list[str]:
     """What this version of the viscoplastic mode runs (guide 2.19): strain rates on a
     periodic box, no objects, no large_dens, no strain-rate control; the warnings on what
     dp3D 3.6 ignores in it (measured, docs/contact_laws.md)."""
@@ -666,8 +669,6 @@ def check_viscoplastic(case: Case, coord: CoordFile, large_dens: bool, planes: l
         b = case.block(key)
         raise NotSupportedYet(f"not supported yet: the viscoplasticity mode {why} (guide 2.19)",
                               case.path, b.line if b else None)
-    if large_dens:
-        refuse("with large_dens", "general key words")
     if coord.objects or planes:
         refuse("with objects: the viscoplastic laws act between particles only", "coordinate file")
     sig = [case.value("loading conditions", f"sig{a}{a}") for a in "xyz"]
@@ -704,11 +705,13 @@ def check_viscoplastic(case: Case, coord: CoordFile, large_dens: bool, planes: l
     if any(v > 0.0 for v in case.pair_values("work of adhesion parameters", "adhes").values()):
         notes.append(f"WARNING: {case.path}: the work of adhesion (adhes > 0) changes nothing in "
                      "the viscoplasticity mode, as in dp3D 3.6 (measured, docs/contact_laws.md)")
-    if case.value("plastic parameters", "Mstrain"):
+    dense = large_dens_d1(case) is not None
+    if case.value("plastic parameters", "Mstrain") and not dense:
         notes.append(f"WARNING: {case.path}: Mstrain changes nothing in the viscoplasticity "
-                     "mode, as in dp3D 3.6, whose eq. (59) takes M = 0 (measured, "
-                     "docs/contact_laws.md)")
-    notes.append("viscoplasticity: eqs. (58)-(59) with M = 0, c^2 = 1.43 exp(-0.97 N), "
+                     "mode without large_dens, as in dp3D 3.6, whose eq. (59) then takes M = 0 "
+                     "(measured, docs/contact_laws.md)")
+    m = "M = Mstrain and sigma0 2^-M times eq. (59)'s (large_dens)" if dense else "M = 0"
+    notes.append(f"viscoplasticity: eqs. (58)-(59) with {m}, c^2 = 1.43 exp(-0.97 (M + N)), "
                  "sigma0 by Storakers's mixing; eq. (60) times 2/sqrt(3) with material 1's "
                  "sigy, whatever the friction model, as dp3D 3.6 (measured, "
                  "docs/contact_laws.md)")
@@ -725,10 +728,13 @@ def packing_density(coord: CoordFile, radii: list[float], scale: float) -> float
 def viscoplastic_laws(case: Case, mats: dict[int, Material], present: list[int]
                       ) -> ContactModel:
     """The viscoplastic mode (guide 2.19) as dp3D 3.6 runs it (measured, docs/contact_laws.md):
-    eq. (58) with sigma0 from the pair's sigy by Storakers's mixing of exponent 1/N (eq. 59,
-    M = 0 whatever Mstrain), and, where frict(i,j) > 0, eq. (60) with material 1's sigy
-    whatever the pair and any friction model."""
+    eq. (58) with sigma0 from the pair's sigy by Storakers's mixing of exponent 1/(M + N)
+    (eq. 59), and, where frict(i,j) > 0, eq. (60) with material 1's sigy whatever the pair
+    and any friction model. Without large_dens M = 0 whatever Mstrain; with it M = Mstrain
+    and sigma0 is 2^-M times eq. (59)'s."""
     rate_exponent = case.value("plastic parameters", "Nvisco")
+    hardening = (case.value("plastic parameters", "Mstrain")
+                 if large_dens_d1(case) is not None else 0.0)
     frict = case.pair_values("friction parameters", "frict")
     sigma_shear = case.material_value("plastic parameters", "sigy", 1)
     pairs: dict[tuple[int, int], PairLaws] = {}
@@ -743,11 +749,12 @@ def viscoplastic_laws(case: Case, mats: dict[int, Material], present: list[int]
                     raise Dp3dInputError(f"sigy({m}) = {s:g}: the viscoplastic mode needs each "
                                          "particle material's sigma1 of eq. (57) (Pa s^N), > 0",
                                          case.path, b.line if b else None)
-            laws: list[Law] = [Viscoplastic(sigma_star(s1, s2, rate_exponent, "storakers"),
-                                            rate_exponent)]
+            sigma0 = sigma_star(s1, s2, hardening + rate_exponent, "storakers")
+            laws: list[Law] = [Viscoplastic(sigma0 * 2.0 ** -hardening, rate_exponent,
+                                            hardening)]
             mu = frict.get((i, j), 0.0)
             if mu > 0.0:
-                laws.append(ViscousShear(sigma_shear, rate_exponent, mu))
+                laws.append(ViscousShear(sigma_shear, rate_exponent, mu, hardening))
             (ei, ni, _), (ej, nj, _) = mats[i], mats[j]
             pairs[(i, j)] = PairLaws(Hertz(effective_modulus(ei, ni, ej, nj)), tuple(laws))
     return ContactModel(pairs)

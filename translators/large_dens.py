@@ -180,12 +180,7 @@ def check_large_dens(case: Case, d1: float | None) -> list[str]:
                     "without large_dens or bonds, as in dp3D 3.6 (measured, "
                     "docs/contact_laws.md)"]
         return []
-    if case.mode == "viscoplasticity":    # dp3D 3.6 runs it (the release's example)
-        b = case.block("general key words")
-        raise NotSupportedYet("not supported yet: the viscoplasticity mode with large_dens "
-                              "(guide 2.19): the viscoplastic laws run without it",
-                              case.path, b.line if b else None)
-    if case.mode != "elasto_plasticity":
+    if case.mode != "elasto_plasticity" and case.mode != "viscoplasticity":
         raise Dp3dInputError("large_dens acts in the elasto_plasticity or viscoplasticity "
                              "mode (guide 2.7, 2.19)", case.path)
     if not any(v > 0.0 for v in sig_n.values()):
@@ -194,11 +189,29 @@ def check_large_dens(case: Case, d1: float | None) -> list[str]:
                              "non-zero strength sig_N(i,j) under '# bond strength in tension "
                              "(Pa):' (dp3D 3.6 stops on such a file too)", case.path,
                              b.line if b else None)
+    notes = []
+    # dp3D 3.6 stops on such a file: "the emod(:)/sigy(:) ratio is too high: it should be
+    # <1000" (a large_dens chain at E = 1.2e11, sigy = 1e8 Pa, measured 2026-12-25)
+    young = case.material_values("elastic parameters", "E")
+    sigy = case.material_values("plastic parameters", "sigy")
+    high = sorted(m for m, e in young.items() if m in sigy and 0.0 < sigy[m] < 1.0e30
+                  and e / sigy[m] >= 1000.0)
+    if high:
+        notes.append(f"WARNING: {case.path}: E/sigy >= 1000 for material(s) "
+                     f"{', '.join(map(str, high))}: dp3D 3.6 refuses large_dens then (\"the "
+                     "emod/sigy ratio is too high: it should be <1000\"); this input will not "
+                     "run in dp3D")
+    if case.mode == "viscoplasticity":
+        # dp3D 3.6 asks for sig_N as above, and then its bonds change nothing (measured:
+        # a chain pulled apart with sig_N 1e5 and 5e9 Pa, the same tstress)
+        return notes + [f"WARNING: {case.path}: sig_N changes nothing in the viscoplasticity "
+                        "mode, large_dens's bonds neither hold nor break there, as in dp3D 3.6 "
+                        "(measured, docs/contact_laws.md)"]
     if case.flags("elasto_plasticity and jamming key words") not in ((), ("none",)):
         raise NotSupportedYet("not supported yet: large_dens with "
                               f"{' '.join(case.flags('elasto_plasticity and jamming key words'))}",
                               case.path)
-    return []
+    return notes
 
 
 def extent_axes_arg(periodic: tuple[bool, ...], bounded: set[int]) -> str:
