@@ -357,7 +357,9 @@ def test_large_dens_gives_the_law_its_hardening(tmp_path):
     """large_dens in this mode (the release's closedie_viscoplast): eq. (58)-(59) with M =
     Mstrain = 0.5 and sigma0 2^-M times eq. (59)'s, c at M + N in eq. (60); dp3D 3.6 asks for
     a sig_N, which then changes nothing, and refuses E/sigy >= 1000 (the guide's E = 2e21
-    here): warnings say both, and no local densities are computed (no density term)."""
+    here): warnings say both, and no local densities are computed (no density term); no
+    particle turns (dp3D's chain sliding along the box's diagonal gives the same tstress with
+    and without no_rotation)."""
     tr = _translated(tmp_path, [
         ("rot_elast_only\nnone", "rot_elast_only\nlarge_dens"),
         ("# density (g.mm-3):", "# bond strength in tension (Pa):\nsig_N(1,1)=0.2000E+10\n\n"
@@ -370,6 +372,9 @@ def test_large_dens_gives_the_law_its_hardening(tmp_path):
     assert words[k + 2:k + 4] == ["3.0000000000e-01", "5.0000000000e-01"]
     assert words[words.index("viscous_shear") + 4] == "5.0000000000e-01"
     assert "dp3d/local_density" not in tr.case_lmp
+    # dp3D turns no particle in this mode with large_dens (measured on the inclined chain)
+    assert "all nve\n" in tr.case_lmp + "\n" and "nve/sphere" not in tr.case_lmp
+    assert any("hardening at large densities" in n for n in tr.notes)
     assert any("sig_N changes nothing in the viscoplasticity mode" in n for n in tr.notes)
     assert any("E/sigy >= 1000" in n for n in tr.notes)
     assert not any("Mstrain changes nothing" in n for n in tr.notes)

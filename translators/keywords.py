@@ -150,7 +150,8 @@ CLASSES: tuple[KeywordClass, ...] = (
            support="Storakers plasticity, MJ unloading (guide 2.3)"),
         _k("viscoplasticity", FLAG, meaning="viscoplastic mode",
            support=("eqs. (58)-(60) as dp3D 3.6 computes them (docs/contact_laws.md), under "
-                    "strain rates or stress controls, without objects or large_dens")),
+                    "strain rates or stress controls, without objects; with large_dens as "
+                    "dp3D's chains give it")),
         _k("sintering", FLAG, meaning="sintering mode, forbids rotations"),
     ), required=True, later="guide 2.3, 2.16, 2.19"),
     KeywordClass("general key words", "simulation conditions", "6", True, (

@@ -706,11 +706,18 @@ def check_viscoplastic(case: Case, coord: CoordFile, planes: list) -> list[str]:
         notes.append(f"WARNING: {case.path}: the work of adhesion (adhes > 0) changes nothing in "
                      "the viscoplasticity mode, as in dp3D 3.6 (measured, docs/contact_laws.md)")
     dense = large_dens_d1(case) is not None
+    if dense:
+        notes.append("WARNING: viscoplasticity with large_dens follows dp3D 3.6 on chains to "
+                     "1e-4 and on the release's closedie_viscoplast to 1 % up to a density of "
+                     "0.70, then falls below its stresses (p 3 % at 0.75, 10 % at 0.83): a "
+                     "hardening at large densities that the chains do not show is missing "
+                     "(docs/dp3d_comparison.md)")
     if case.value("plastic parameters", "Mstrain") and not dense:
         notes.append(f"WARNING: {case.path}: Mstrain changes nothing in the viscoplasticity "
                      "mode without large_dens, as in dp3D 3.6, whose eq. (59) then takes M = 0 "
                      "(measured, docs/contact_laws.md)")
-    m = "M = Mstrain and sigma0 2^-M times eq. (59)'s (large_dens)" if dense else "M = 0"
+    m = ("M = Mstrain and sigma0 2^-M times eq. (59)'s, no rotation (large_dens)" if dense
+         else "M = 0")
     notes.append(f"viscoplasticity: eqs. (58)-(59) with {m}, c^2 = 1.43 exp(-0.97 (M + N)), "
                  "sigma0 by Storakers's mixing; eq. (60) times 2/sqrt(3) with material 1's "
                  "sigy, whatever the friction model, as dp3D 3.6 (measured, "
@@ -798,7 +805,10 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         skin = (pc - 1.0) * 2.0 * max(radii)
     else:
         skin = DEFAULT_SKIN_FACTOR * 2.0 * r_mean
-    no_rotation = "no_rotation" in case.flags("general key words")
+    # dp3D 3.6's viscoplastic mode with large_dens turns no particle (measured: a chain
+    # sliding along the box's diagonal gives the same tstress with and without no_rotation)
+    no_rotation = "no_rotation" in case.flags("general key words") or (
+        case.mode == "viscoplasticity" and large_dens_d1(case) is not None)
     damping = case.value("numerical parameters", "damping")
     # --damping dp3d: dp3D's velocity reset, and its viscous contact damping where damping > 0
     dp3d_damping = plastic_options["damping"] == "dp3d"
