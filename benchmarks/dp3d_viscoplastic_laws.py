@@ -13,13 +13,15 @@ and every contact carries the same force.
   contact sliding at the affine field's tangential part.
 Each row prints each code's force over eqs. (58)-(59) with M = 0 (c^2 = 1.43 exp(-0.97 N),
 sigma0 of Storakers's mixing with exponent 1/N) and T over eq. (60) times 2/sqrt(3) with
-sigy(1), at the outputs of a run (first, middle, last), and the slope d ln N / d ln delta.
+sigy(1), at the outputs of a run (first, middle, last), and the slope d ln N / d ln delta;
+with large_dens, eqs. (58)-(59) with M = Mstrain and sigma0 2^-M times eq. (59)'s, c at M + N.
 """
 
 from __future__ import annotations
 
 import argparse
 import math
+import os
 import shutil
 import subprocess
 import sys
@@ -50,14 +52,15 @@ def sigma0(s1: float, s2: float, n: float) -> float:
     return min(s1, s2) if n == 0.0 else (s1 ** (-1 / n) + s2 ** (-1 / n)) ** (-n)
 
 
-def normal_law(delta: float, rate: float, s0: float, n: float) -> float:
-    eta = (2 ** (1 - 1.5 * n) * 3 ** (1 - n) * (1 + 2 * n) * math.pi * c2(n) ** (1 + n / 2)
-           * s0 * (R / 2) ** (1 - n / 2))
-    return eta * delta ** (1 - n / 2) * abs(rate) ** n
+def normal_law(delta: float, rate: float, s0: float, n: float, m: float = 0.0) -> float:
+    eta = (2 ** (1 - m / 2 - 1.5 * n) * 3 ** (1 - m - n) * (1 + 2 * n) * math.pi
+           * c2(m + n) ** (1 + (m + n) / 2) * s0 * (R / 2) ** (1 - m / 2 - n / 2))
+    return eta * delta ** (1 + m / 2 - n / 2) * abs(rate) ** n
 
 
-def shear_law(delta: float, slip: float, r: float, sigma1: float, n: float, mu: float) -> float:
-    return mu * 4 * math.pi / 3 * c2(n) * (R / 2) * delta * sigma1 * (slip / r) ** n
+def shear_law(delta: float, slip: float, r: float, sigma1: float, n: float, mu: float,
+              m: float = 0.0) -> float:
+    return mu * 4 * math.pi / 3 * c2(m + n) * (R / 2) * delta * sigma1 * (slip / r) ** n
 
 
 def input_text(case: dict) -> str:
@@ -67,7 +70,8 @@ def input_text(case: dict) -> str:
     blocks = [
         ("# coordinate file:", "chain4"),
         ("# mode key word:", "viscoplasticity"),
-        ("# general key words:", "no_rotation"),
+        ("# general key words:", "no_rotation\nlarge_dens" if case.get("large_dens")
+         else "no_rotation"),
         ("# viscoplastic model:", "standard"),
         ("# friction model:", case.get("friction", "shear")),
         ("# adhesion model:", "JKR"),
@@ -79,7 +83,8 @@ def input_text(case: dict) -> str:
         ("# loading conditions (Pa for stress):",
          f"epsxdot={case['rate']:.4E}\nepsydot=0.0000E+00\nepszdot=0.0000E+00"),
         ("# elastic parameters (Pa for stress):",
-         "\n".join(f"E({m})=1.2000E+11\npoisson({m})=3.4000E-01" for m in mats)),
+         # dp3D refuses large_dens at E/sigy >= 1000
+         "\n".join(f"E({m})=5.0000E+10\npoisson({m})=3.4000E-01" for m in mats)),
         ("# plastic parameters (Pa for stress):",
          "\n".join(f"sigy({m})={s:.4E}" for m, s in case["sigy"].items())
          + f"\nMstrain={case.get('mstrain', 0.5):.4E}\nNvisco={case['n']:.4E}"),
@@ -87,6 +92,9 @@ def input_text(case: dict) -> str:
          "\n".join(f"frict({i},{j})={case.get('mu', 0.0):.4E}" for i, j in pairs)),
         ("# work of adhesion parameters (J.m-2):",
          "\n".join(f"adhes({i},{j})=0.0000E+00" for i, j in pairs)),
+        *((("# bond strength in tension (Pa):",
+            "\n".join(f"sig_N({i},{j})=0.5000E+10" for i, j in pairs)),)
+          if case.get("large_dens") else ()),
         ("# density (g.mm-3):", "\n".join(f"ro({m})=0.8706E-02" for m in mats)),
         ("# affine motion conditions:", "1x1y1z"),
         ("# control of strain-rates for quasi-static conditions:", "none"),
@@ -119,10 +127,16 @@ def run_case(folder: Path, case: dict, dp3d_dir: Path | None) -> list[tuple[floa
                                                for m, x, y in spheres))
     (folder / "chain4").write_text(format_coord(in_millimetres(coord, "mm")))
     (folder / "input_dp3D").write_text(input_text(case))
+    # large_dens reads each sphere's density: its radical Voronoi cell is a quarter of the box
+    volume = (box[3] - box[0]) * (box[4] - box[1]) * (box[5] - box[2])
+    rho = (4.0 / 3.0) * math.pi * (R * 1e3) ** 3 / (volume / 4)
+    (folder / "chain4_voronoi_dens").write_text("".join(f"{k + 1} {rho:.6f}\n" for k in range(4)))
     if dp3d_dir is not None:
         (folder / "log").write_text("start\n")
+        # large_dens calls the voro++ of dp3D's folder
+        env = dict(os.environ, PATH=f"{dp3d_dir}:{os.environ.get('PATH', '')}")
         subprocess.run(f"ulimit -s unlimited; {dp3d_dir / 'dp3D_seq'} > out.txt 2>&1",
-                       shell=True, cwd=folder, check=True)
+                       shell=True, cwd=folder, check=True, env=env)
         table, strain, sxx, syy, unit = read_table(folder / "tstress"), "epsx", \
             "sigxx", "sigyy", 1e6
     else:
@@ -131,7 +145,9 @@ def run_case(folder: Path, case: dict, dp3d_dir: Path | None) -> list[tuple[floa
         table, strain, sxx, syy, unit = read_table(folder / "output" / "tstress"), \
             "eps_xx", "sig_xx", "sig_yy", 1.0
     mats = sorted({m for m, _, _ in spheres})
-    s0 = sigma0(case["sigy"][mats[0]], case["sigy"][mats[-1]], case["n"])
+    # with large_dens dp3D takes M = Mstrain, and sigma0 2^-M times eq. (59)'s
+    m = case.get("mstrain", 0.5) if case.get("large_dens") else 0.0
+    s0 = sigma0(case["sigy"][mats[0]], case["sigy"][mats[-1]], case["n"] + m) * 2.0 ** -m
     out = []
     for k in range(1, len(table[strain])):
         eps = table[strain][k]
@@ -152,8 +168,8 @@ def run_case(folder: Path, case: dict, dp3d_dir: Path | None) -> list[tuple[floa
         delta = 2 * R - r
         if delta <= 0.0:
             break
-        law_t = shear_law(delta, slip, r, case["sigy"][1], case["n"], case.get("mu", 0.0))
-        out.append((eps, normal / normal_law(delta, closing, s0, case["n"]),
+        law_t = shear_law(delta, slip, r, case["sigy"][1], case["n"], case.get("mu", 0.0), m)
+        out.append((eps, normal / normal_law(delta, closing, s0, case["n"], m),
                     tangential / law_t if law_t else float("nan"), delta, normal))
     return out
 
@@ -174,6 +190,14 @@ CASES = {
                                     sigy={1: 1e8}, mu=0.5),
     "diagonal, materials 2, 3": dict(shape="diagonal", n=0.3, rate=-1e-3, strain=0.05,
                                      sigy={1: 1e9, 2: 3e8, 3: 1e8}, materials=(2, 3), mu=1.0),
+    # large_dens: M = Mstrain, sigma0 2^-M times eq. (59)'s, c at M + N, no rotation
+    "large_dens, M=0.5": dict(shape="x", n=0.3, mstrain=0.5, rate=-1e-3, strain=0.1,
+                              sigy={1: 1e8}, large_dens=True),
+    "large_dens, M=1, materials 1, 2": dict(shape="x", n=0.3, mstrain=1.0, rate=-1e-3,
+                                            strain=0.1, sigy={1: 1e8, 2: 3e8},
+                                            materials=(1, 2), large_dens=True),
+    "large_dens, diagonal, mu 1": dict(shape="diagonal", n=0.3, rate=-1e-3, strain=0.05,
+                                       sigy={1: 1e8}, mu=1.0, large_dens=True),
 }
 
 
