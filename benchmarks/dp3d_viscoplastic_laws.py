@@ -45,22 +45,33 @@ SEP = "_" * 70
 
 
 def c2(n: float) -> float:
-    return 1.43 * math.exp(-0.97 * n)
+    return 1.43 * math.exp(-0.97 * n)            # c^2 at n = M + N (docs/references.md 1)
 
 
-def sigma0(s1: float, s2: float, n: float) -> float:
-    return min(s1, s2) if n == 0.0 else (s1 ** (-1 / n) + s2 ** (-1 / n)) ** (-n)
+def sigma0(s1: float, s2: float, n: float, m: float = 0.0) -> float:
+    """Eq. (59)'s mixing, sigma0^(-1/(M+N)) = s1^(-1/(M+N)) + s2^(-1/(M+N)) (the smaller of
+    the two at M + N = 0)."""
+    q = m + n
+    if q == 0.0:
+        return min(s1, s2)
+    return (s1 ** (-1.0 / q) + s2 ** (-1.0 / q)) ** (-q)
 
 
-def normal_law(delta: float, rate: float, s0: float, n: float, m: float = 0.0) -> float:
+def normal_force(delta: float, closing_rate: float, rstar: float, s0: float, n: float,
+                 m: float = 0.0) -> float:
+    """Eqs. (58)-(59) as printed: N_v = eta delta^(1+M/2-N/2) |ddelta/dt|^N, opposing the
+    motion, c at M + N (dp3D 3.6 without large_dens: M = 0)."""
     eta = (2 ** (1 - m / 2 - 1.5 * n) * 3 ** (1 - m - n) * (1 + 2 * n) * math.pi
-           * c2(m + n) ** (1 + (m + n) / 2) * s0 * (R / 2) ** (1 - m / 2 - n / 2))
-    return eta * delta ** (1 + m / 2 - n / 2) * abs(rate) ** n
+           * c2(m + n) ** (1 + (m + n) / 2) * s0 * rstar ** (1 - m / 2 - n / 2))
+    return math.copysign(eta * delta ** (1 + m / 2 - n / 2) * abs(closing_rate) ** n,
+                         closing_rate)
 
 
-def shear_law(delta: float, slip: float, r: float, sigma1: float, n: float, mu: float,
-              m: float = 0.0) -> float:
-    return mu * 4 * math.pi / 3 * c2(m + n) * (R / 2) * delta * sigma1 * (slip / r) ** n
+def shear_force(delta: float, slip_speed: float, r: float, rstar: float, sigma1: float,
+                n: float, mu: float, m: float = 0.0) -> float:
+    """|T| of eq. (60) times 2/sqrt(3), as dp3D 3.6: mu (4 pi/3) c^2 R* delta sigma1
+    (|v_t| / r)^N, c at M + N."""
+    return mu * 4 * math.pi / 3 * c2(m + n) * rstar * delta * sigma1 * (slip_speed / r) ** n
 
 
 def input_text(case: dict) -> str:
@@ -147,7 +158,7 @@ def run_case(folder: Path, case: dict, dp3d_dir: Path | None) -> list[tuple[floa
     mats = sorted({m for m, _, _ in spheres})
     # with large_dens dp3D takes M = Mstrain, and sigma0 2^-M times eq. (59)'s
     m = case.get("mstrain", 0.5) if case.get("large_dens") else 0.0
-    s0 = sigma0(case["sigy"][mats[0]], case["sigy"][mats[-1]], case["n"] + m) * 2.0 ** -m
+    s0 = sigma0(case["sigy"][mats[0]], case["sigy"][mats[-1]], case["n"], m) * 2.0 ** -m
     out = []
     for k in range(1, len(table[strain])):
         eps = table[strain][k]
@@ -168,8 +179,9 @@ def run_case(folder: Path, case: dict, dp3d_dir: Path | None) -> list[tuple[floa
         delta = 2 * R - r
         if delta <= 0.0:
             break
-        law_t = shear_law(delta, slip, r, case["sigy"][1], case["n"], case.get("mu", 0.0), m)
-        out.append((eps, normal / normal_law(delta, closing, s0, case["n"], m),
+        law_t = shear_force(delta, slip, r, R / 2, case["sigy"][1], case["n"],
+                            case.get("mu", 0.0), m)
+        out.append((eps, normal / normal_force(delta, closing, R / 2, s0, case["n"], m),
                     tangential / law_t if law_t else float("nan"), delta, normal))
     return out
 

@@ -194,7 +194,12 @@ def record_variables(keywords: tuple[str, ...], extra_names: dict[str, str] | No
 def packing_constants(tr: Translation) -> dp3d_tables.PackingConstants:
     """What the dp3D rows need besides the record."""
     return dp3d_tables.PackingConstants(_material_one(tr), tr.meta.get("large_dens", False),
-                                        tr.meta.get("mode") == "viscoplasticity")
+                                        _viscoplastic(tr))
+
+
+def _viscoplastic(tr: Translation) -> bool:
+    """The case runs in the viscoplasticity mode (its statuses are dp3D's viscoplast)."""
+    return tr.meta.get("mode") == "viscoplasticity"
 
 
 def _material_one(tr: Translation) -> bool:
@@ -572,7 +577,7 @@ def write_tags_and_spies(lmp, tr: Translation, out_dir: Path, world, rec: dict[s
             c[C["t"]],
             float(np.linalg.norm(c[C["h_x"]:C["h_z"] + 1])) if displacement else 0.0,
             ri * rj / (ri + rj), int(z[i]), int(z[j]),
-            tr.meta.get("mode") == "viscoplasticity")
+            _viscoplastic(tr))
         tag_file(f"_tag{i:07d}_{j:07d}").row(
             {**rec, "indentation": c[C["delta"]] / s, "contact_radius": c[C["a"]] / s,
              "force_n": c[C["n"]], "force_t": c[C["t"]], "status": c[C["status"]],
@@ -651,7 +656,7 @@ def write_histc(lmp, tr: Translation, out_dir: Path, n_coord: int, world,
     h_unit = s if friction in DISPLACEMENT_HISTORY else 1.0
     large_dens = tr.meta.get("large_dens", False)
     words = (LARGE_DENS_STATUSES if large_dens else VISCOPLASTIC_STATUSES
-             if tr.meta.get("mode") == "viscoplasticity" else CONTACT_STATUSES)
+             if _viscoplastic(tr) else CONTACT_STATUSES)
     mats = [p.material for p in tr.coord.particles]
     rows = []
 

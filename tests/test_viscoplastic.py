@@ -2,8 +2,9 @@
 of four, against the equations as dp3D 3.6 computes them (measured on the same chains with
 dp3D_seq, docs/contact_laws.md "The viscoplastic mode"): eq. (59) with M = 0 whatever
 Mstrain, c^2 = 1.43 exp(-0.97 N), sigma0 by Storakers's mixing of exponent 1/N, and eq. (60)
-times 2/sqrt(3) with material 1's sigma1 whatever the pair. The reference functions below
-are written from those equations, not from the plugin."""
+times 2/sqrt(3) with material 1's sigma1 whatever the pair (with large_dens, M = Mstrain
+and sigma0 2^-M times eq. (59)'s). The reference functions (LAWS) are written from those
+equations, not from the plugin."""
 
 import math
 import subprocess
@@ -13,7 +14,7 @@ from pathlib import Path
 from mpi4py import MPI  # noqa: F401
 
 import pytest
-from conftest import read_rows
+from conftest import load_benchmark, read_rows
 from dp3d_cases import write_case
 
 from dp3d_lmp.translators.coordfile import CoordFile, Particle
@@ -26,34 +27,11 @@ R = 1.0e-4                                       # m
 SIGY, NVISCO = 4.0e8, 0.3                         # Pa s^N, -
 
 
-def c2(n: float) -> float:
-    return 1.43 * math.exp(-0.97 * n)            # c at M + N, M = 0 (docs/references.md 1)
-
-
-def sigma0(s1: float, s2: float, n: float, m: float = 0.0) -> float:
-    """Eq. (59)'s mixing, sigma0^(-1/(M+N)) = s1^(-1/(M+N)) + s2^(-1/(M+N)) (the smaller of
-    the two at M + N = 0)."""
-    q = m + n
-    if q == 0.0:
-        return min(s1, s2)
-    return (s1 ** (-1.0 / q) + s2 ** (-1.0 / q)) ** (-q)
-
-
-def normal_force(delta: float, closing_rate: float, rstar: float, s0: float, n: float,
-                 m: float = 0.0) -> float:
-    """Eqs. (58)-(59) as printed: N_v = eta delta^(1+M/2-N/2) |ddelta/dt|^N, opposing the
-    motion, c at M + N (dp3D 3.6 without large_dens: M = 0)."""
-    eta = (2 ** (1 - m / 2 - 1.5 * n) * 3 ** (1 - m - n) * (1 + 2 * n) * math.pi
-           * c2(m + n) ** (1 + (m + n) / 2) * s0 * rstar ** (1 - m / 2 - n / 2))
-    return math.copysign(eta * delta ** (1 + m / 2 - n / 2) * abs(closing_rate) ** n,
-                         closing_rate)
-
-
-def shear_force(delta: float, slip_speed: float, r: float, rstar: float, sigma1: float,
-                n: float, mu: float, m: float = 0.0) -> float:
-    """|T| of eq. (60) times 2/sqrt(3), as dp3D 3.6: mu (4 pi/3) c^2 R* delta sigma1
-    (|v_t| / r)^N, c at M + N."""
-    return mu * 4 * math.pi / 3 * c2(m + n) * rstar * delta * sigma1 * (slip_speed / r) ** n
+# the equations as dp3D 3.6 computes them, written once in Python, from the equations and
+# not from the plugin: the reference of these tests and of benchmarks/dp3d_viscoplastic_laws.py
+LAWS = load_benchmark("dp3d_viscoplastic_laws")
+c2, sigma0 = LAWS.c2, LAWS.sigma0
+normal_force, shear_force = LAWS.normal_force, LAWS.shear_force
 
 
 def _pair(vx: float, vy: float, n: float = NVISCO, mu: float = 0.0, m: float = 0.0):

@@ -49,6 +49,7 @@ from .lammps_syntax import (
     equal,
     exact,
     fix,
+    largest_of,
     pair_coeff,
     per_atom,
     reduce,
@@ -641,8 +642,13 @@ VISCOUS_CONTROL_LIMIT = 2.0
 
 def controller_rates(case: Case, notes: list[str]) -> tuple[float, float, float]:
     """The input's strain rates, with DEFAULT_CONTROLLER_RATE (signed as the target) on
-    each periodic stress-controlled axis that has none, as dp3D 3.6 runs it."""
+    each periodic stress-controlled axis that has none, as dp3D 3.6 runs it; a pressure=
+    target needs a rate."""
     rates = list(case.strain_rates)
+    if case.value("loading conditions", "pressure") is not None and not any(rates):
+        b = case.block("loading conditions")
+        raise Dp3dInputError("pressure= needs strain rates epsxdot= ... to set the rate of its "
+                             "controller (guide 6)", case.path, b.line if b else None)
     for k, a in enumerate("xyz"):
         target = case.value("loading conditions", f"sig{a}{a}")
         if target and rates[k] == 0.0 and case.periodic[k]:
@@ -652,19 +658,11 @@ def controller_rates(case: Case, notes: list[str]) -> tuple[float, float, float]
     return rates[0], rates[1], rates[2]
 
 
-def largest_of(name: str, terms: list[str]) -> str:
-    """An equal-style variable NAME, the largest of the terms (LAMMPS's max() is a special
-    function of computes, not of two numbers: nested ternaries)."""
-    expr = terms[0]
-    for t in terms[1:]:
-        expr = f"ternary({expr}>{t},{expr},{t})"
-    return equal(name, expr)
-
-
 def check_viscoplastic(case: Case, coord: CoordFile, planes: list) -> list[str]:
-    """What this version of the viscoplastic mode runs (guide 2.19): strain rates on a
-    periodic box, no objects, no large_dens, no strain-rate control; the warnings on what
-    dp3D 3.6 ignores in it (measured, docs/contact_laws.md)."""
+    """What this version of the viscoplastic mode runs (guide 2.19): strain rates or stress
+    controls on a periodic box, no objects, no strain-rate control, nothing of the elastic
+    modes; its notes: what dp3D 3.6 ignores in it, and where it is known to differ from
+    dp3D (measured, docs/contact_laws.md)."""
     def refuse(why: str, key: str) -> None:
         b = case.block(key)
         raise NotSupportedYet(f"not supported yet: the viscoplasticity mode {why} (guide 2.19)",
@@ -673,10 +671,6 @@ def check_viscoplastic(case: Case, coord: CoordFile, planes: list) -> list[str]:
         refuse("with objects: the viscoplastic laws act between particles only", "coordinate file")
     sig = [case.value("loading conditions", f"sig{a}{a}") for a in "xyz"]
     pressure = case.value("loading conditions", "pressure")
-    if pressure is not None and not any(case.strain_rates):
-        b = case.block("loading conditions")
-        raise Dp3dInputError("pressure= needs strain rates epsxdot= ... to set the rate of its "
-                             "controller (guide 6)", case.path, b.line if b else None)
     if not any(case.strain_rates) and not any(sig) and pressure is None:
         refuse("without a strain rate or a stress: its time step follows the rate",
                "loading conditions")
@@ -1042,7 +1036,7 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
                     (str(mf.every), measure,
                      *map(rounded, (mf.s_per_pascal, mf.p_floor, mf.s_min, numerics.mass_scale)),
                      f"{mf.change_limit:g}",
-                     *(("timestep", "keep") if mf.dp3d or mf.keep_step else ())))]
+                     *(("timestep", "keep") if mf.keep_step else ())))]
     if numerics.adaptive:
         step = numerics.adaptive
         out += ["# dp3D's adaptive time step (docs/numerics.md): dt = P safe_dt sqrt(m/(2 E* "
@@ -1162,10 +1156,6 @@ def box_loading(case: Case, rates: tuple[float, float, float],
         if pressure <= 0.0:
             raise Dp3dInputError(f"pressure={pressure}: expected a positive pressure (Pa)",
                                  case.path, line)
-        r0 = max(abs(r) for r in rates)
-        if r0 == 0.0:
-            raise Dp3dInputError("pressure= needs strain rates epsxdot= ... to set the rate of "
-                                 "its controller (guide 6)", case.path, line)
     target = (pressure, max(abs(r) for r in rates)) if pressure is not None else None
     fracture = [c for c in case.termination if c.name == "fracture"]
     if fracture and len(case.termination) == 1:

@@ -48,6 +48,15 @@ def reduce(compute_id: str, mode: str, inputs: Iterable[str], region: str | None
     return compute(compute_id, style, (mode, *inputs))
 
 
+def largest_of(name: str, terms: list[str]) -> str:
+    """An equal-style variable NAME, the largest of the terms (LAMMPS's max() is a special
+    function of computes, not of two numbers: nested ternaries)."""
+    expr = terms[0]
+    for t in terms[1:]:
+        expr = f"ternary({expr}>{t},{expr},{t})"
+    return equal(name, expr)
+
+
 def equal(name: str, formula: str) -> str:
     """A global variable, evaluated when read."""
     return f"variable {name} equal {formula}"

@@ -93,10 +93,11 @@ class MassFollowing:
     s_min: float
     every: int = MASS_SCALE_EVERY
     change_limit: float = MASS_SCALE_CHANGE_LIMIT    # 0: none
-    # dp3D's masses: the step stays (else it goes as sqrt(s)), and p is dp3D's mean pressure
-    # (Love's of the whole packing under stress_ref, the reference stresses' otherwise)
+    # dp3D's masses: p is dp3D's mean pressure (Love's of the whole packing under stress_ref,
+    # the reference stresses' otherwise)
     dp3d: bool = False
-    # the step stays as the masses change (dp3D's masses, and the viscoplastic mode's)
+    # the step stays as the masses change (dp3D's masses, and the viscoplastic mode's), else
+    # it goes as sqrt(s)
     keep_step: bool = False
     # what p is: the mean pressure, or (stress_norm) the root mean square of the three
     # normal stresses, which a packing pulled apart or sheared loads as much as one pushed
@@ -239,7 +240,8 @@ def dp3d_numerics(*, r_min: float, d_mean: float, materials: dict[int, Material]
     s_per_pascal = DP3D_MASS_CONSTANT * upscale / (mean_radius ** 2 * rho_max)
     scale = s_per_pascal * DP3D_MASS_PRESSURE_FLOOR
     following = MassFollowing(s_per_pascal, DP3D_MASS_PRESSURE_FLOOR, scale,
-                              every=DP3D_MASS_EVERY, change_limit=0.0, dp3d=True)
+                              every=DP3D_MASS_EVERY, change_limit=0.0, dp3d=True,
+                              keep_step=True)
     how = (f"dp3D's masses: every particle's density {DP3D_MASS_CONSTANT:g} s^2 x "
            f"max(p, {DP3D_MASS_PRESSURE_FLOOR:g} Pa) / L0^2, L0 = {mean_radius:.4g} m"
            + (f", x upscale(1)={upscale:g}" if upscale != 1.0 else "")
@@ -259,7 +261,8 @@ def dp3d_numerics(*, r_min: float, d_mean: float, materials: dict[int, Material]
                       dt_max_fraction=DP3D_MASSES_DT_MAX_FRACTION)
 
 
-# The viscoplastic mode (guide 2.19; docs/numerics.md "The viscoplastic mode"). No
+# The viscoplastic mode (guide 2.19; docs/numerics.md "The viscoplasticity mode's step and
+# masses"). No
 # elasticity, so no Rayleigh time: the step is dp3D 3.6's largest, dt = safe_dt x
 # VISCOPLASTIC_STEP_STRAIN / epsdot (a strain of 1e-5 a step at safe_dt 0.1; measured on a
 # periodic chain, where dp3D keeps it), and the masses keep that step stable: a contact's
@@ -270,8 +273,9 @@ def dp3d_numerics(*, r_min: float, d_mean: float, materials: dict[int, Material]
 # VISCOPLASTIC_STEP_MARGIN of that: s rho_mat = 0.75 N_eff p dt / (margin rho epsdot R^2),
 # following p (MassFollowing, the step kept), with N_eff = max(N, VISCOPLASTIC_N_FLOOR) (at
 # N = 0 the law is rate-independent and c vanishes). The inertial number that follows,
-# I^2 = 3 N_eff strain-per-step / (margin rho), is of order 1e-5: inertia is 1e-5 of the
-# stress.
+# I^2 = 3 N_eff strain-per-step / (margin rho), is of order 1e-3. The estimate of c is that
+# of a contact closing at the mean rate, and slower contacts damp more: measured, the step
+# is unstable from a margin of about 0.05 (docs/numerics.md).
 VISCOPLASTIC_STEP_STRAIN = 1.0e-4
 VISCOPLASTIC_STEP_MARGIN = 0.01
 VISCOPLASTIC_N_FLOOR = 0.3
@@ -306,6 +310,6 @@ def viscoplastic_numerics(*, mean_radius: float, materials: dict[int, Material],
            + f"); the masses follow the stress p (the root mean square of the three normal "
            f"stresses), every {following.every} steps: "
            f"the density times {s_per_pascal:.4g}/Pa x max(p, {p_floor:.4g} Pa), which keeps "
-           f"the step at {VISCOPLASTIC_STEP_MARGIN:g} of the viscous contacts' stability limit "
-           "(docs/numerics.md)")
+           f"the step at {VISCOPLASTIC_STEP_MARGIN:g} of the estimated stability limit of the "
+           "viscous contacts (docs/numerics.md)")
     return Numerics(scale, dt, dt / safe_dt, how, "", None, following)
