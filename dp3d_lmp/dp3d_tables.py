@@ -45,9 +45,9 @@ UNFILLED = {
     "C34sigxx_1": "no bonds yet", "C35sigyy_1": "no bonds yet", "C36sigzz_1": "no bonds yet",
     "C37sigxx_2": "no bonds yet", "C38sigyy_2": "no bonds yet", "C39sigzz_2": "no bonds yet",
     "C10zclumps": "no clumps yet",
-    **{c: "no bonds, sintering or viscoplasticity yet" for c in CSTATUS[6:]
+    **{c: "no bonds but the stiffness model's, no sintering yet" for c in CSTATUS[6:]
        if c not in ("C24plastic", "C25plast_unl", "C26plastic_ld", "C27unload_ld",
-                    "C33viscoplast")},
+                    "C33viscoplast", "C17bonded", "C19broken_bond")},
 }
 MPA = 1.0e-6
 MICRON = 1.0e6     # m -> microm, dp3D's unit of radii in its tables
@@ -193,11 +193,15 @@ def cstatus_values(rec: dict[str, float], k: PackingConstants) -> dict[str, floa
     loading_name, unloading_name = (("C26plastic_ld", "C27unload_ld") if k.large_dens
                                     else ("C33viscoplast", "C25plast_unl") if k.viscoplastic
                                     else ("C24plastic", "C25plast_unl"))
+    # stiffness bonds: those that hold (C17bonded) and the broken ones in contact
+    # (C19broken_bond), each counted in C5kn1 (measured: a chain of four bonds, one broken)
+    bonds, broken = (int(round(rec.get(n, 0.0))) for n in ("bonds", "broken_bonds"))
     return {
         "C1rou": rec["density"], "C2epsx": rec["epsx"], "C3epsy": rec["epsy"],
         "C4epsz": rec["epsz"], "C5kn1": contacts,
-        "C06hertzian": contacts - plastic - unloading,
+        "C06hertzian": contacts - plastic - unloading - bonds - broken,
         loading_name: plastic, unloading_name: unloading,
+        "C17bonded": bonds, "C19broken_bond": broken,
     }
 
 

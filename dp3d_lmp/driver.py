@@ -72,7 +72,8 @@ THERMO = ("step", "time", "dt", "v_dp3d_density", "v_dp3d_density_geom", "v_dp3d
           *(ref("c_dp3d_state", STATE_VECTOR, n) for n in ("contacts", "mean_a",
                                                           "plastic_loading",
                                                           "plastic_unloading", "ksnap",
-                                                          *CONTACT_SUMS)),
+                                                          *CONTACT_SUMS, "bonds",
+                                                          "broken_bonds")),
           "atoms", "v_dp3d_mean_radius", "v_dp3d_radius_deviation", "v_dp3d_ups")
 # with stress_ref objects: Love's stress of the whole packing, what dp3D's tstress shows
 LOVE_THERMO = (*(f"v_dp3d_love_sig_{c}" for c in TENSOR_COMPONENTS), "v_dp3d_love_pressure")
@@ -97,7 +98,8 @@ _THERMO_NAMES = {"step": "timestep", "time": "time", "dt": "dt", "c_dp3d_ke": "k
                  **{ref("c_dp3d_state", STATE_VECTOR, n): name for n, name in (
                      ("contacts", "n_contacts"), ("mean_a", "mean_a"),
                      ("plastic_loading", "plastic"), ("plastic_unloading", "plast_unl"),
-                     ("ksnap", "ksnap"), *((s, s) for s in CONTACT_SUMS))}}
+                     ("ksnap", "ksnap"), *((s, s) for s in CONTACT_SUMS),
+                     ("bonds", "bonds"), ("broken_bonds", "broken_bonds"))}}
 
 
 def ascii_path(folder: Path) -> Path:

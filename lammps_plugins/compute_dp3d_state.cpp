@@ -19,6 +19,7 @@ using namespace LAMMPS_NS;
 //   [7] overlaps without a contact surface: opened by eq. (10) or snapped (dp3D's ksnap)
 //   [8] Hertzian contacts unloading   [9] contacts in tension   [10] contacts sliding
 //   [11] sum of a / (2 R*)   [12] sum of delta / (2 R*)   [13] sum of delta (m)
+//   [14] stiffness bonds that hold   [15] broken bonds in contact
 ComputeDp3dState::ComputeDp3dState(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), stats(nullptr)
 {
@@ -69,4 +70,6 @@ void ComputeDp3dState::compute_vector()
   vector[col::SUM_A_2RSTAR] = all[dp3d::STAT_SUM_A_2RSTAR];
   vector[col::SUM_DELTA_2RSTAR] = all[dp3d::STAT_SUM_DELTA_2RSTAR];
   vector[col::SUM_DELTA] = all[dp3d::STAT_SUM_DELTA];
+  vector[col::BONDS] = all[dp3d::STAT_BONDS];
+  vector[col::BROKEN_BONDS] = all[dp3d::STAT_BROKEN_BONDS];
 }

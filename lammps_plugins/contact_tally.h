@@ -23,6 +23,8 @@ enum ContactStat {
   STAT_SUM_A_2RSTAR,        // a / (2 R*)
   STAT_SUM_DELTA_2RSTAR,    // delta / (2 R*)
   STAT_SUM_DELTA,           // delta (m)
+  STAT_BONDS,               // bonds that hold (cstatus's bonded)
+  STAT_BROKEN_BONDS,        // broken bonds in contact (cstatus's broken_bond)
   NSTATS
 };
 

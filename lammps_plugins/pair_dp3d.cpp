@@ -1,4 +1,5 @@
 #include "pair_dp3d.h"
+#include "pair_dp3d_shares.h"
 
 #include "laws/adhesion.h"
 #include "laws/coated.h"
@@ -34,12 +35,6 @@
 #include <limits>
 #include <mpi.h>
 
-// forced inline: GCC leaves the laws out of line where several kernels call them
-#if defined(__GNUC__)
-#define DP3D_ALWAYS_INLINE inline __attribute__((always_inline))
-#else
-#define DP3D_ALWAYS_INLINE inline
-#endif
 
 using namespace LAMMPS_NS;
 
@@ -101,7 +96,7 @@ void PairDp3d::allocate()
 // pair_style dp3d [affine yes|no] [no_elasticity yes|no] [prefactor printed|storakers]
 //     [history_file PATH] [rot_elast_only yes|no] [material_stress yes|no]
 //     [particle_stress yes|no] [slip whole|elastic] [kernel specialised|generic]
-//     [viscous_damping D]
+//     [viscous_damping D] [bond_reach F]
 void PairDp3d::settings(int narg, char **arg)
 {
   affine = no_elasticity = prefactor_storakers = rot_elast_only = material_stress = 0;
@@ -110,6 +105,7 @@ void PairDp3d::settings(int narg, char **arg)
   bond_friction_limit = 1;
   generic_kernel = 0;
   particle_stress = 0;
+  bond_reach = 0.1;
   int iarg = 0;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "affine") == 0 && iarg + 1 < narg) {
@@ -153,6 +149,12 @@ void PairDp3d::settings(int narg, char **arg)
         error->all(FLERR, "pair_style dp3d: viscous_damping must be >= 0, not {}",
                    arg[iarg + 1]);
       iarg += 2;
+    } else if (strcmp(arg[iarg], "bond_reach") == 0 && iarg + 1 < narg) {
+      // how far apart a bond may hold, as a fraction of R_i + R_j (the neighbor cutoff)
+      bond_reach = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (bond_reach < 0.0)
+        error->all(FLERR, "pair_style dp3d: bond_reach must be >= 0, not {}", arg[iarg + 1]);
+      iarg += 2;
     } else if (strcmp(arg[iarg], "history_file") == 0 && iarg + 1 < narg) {
       history_file = arg[iarg + 1];
       history_pending = true;
@@ -166,7 +168,8 @@ void PairDp3d::settings(int narg, char **arg)
       error->all(FLERR, "pair_style dp3d: unknown argument '{}' (expected: affine yes|no, "
                  "no_elasticity yes|no, prefactor printed|storakers, history_file PATH, "
                  "rot_elast_only yes|no, material_stress yes|no, particle_stress yes|no, "
-                 "slip whole|elastic, kernel specialised|generic, viscous_damping D)",
+                 "slip whole|elastic, kernel specialised|generic, viscous_damping D, "
+                 "bond_reach F)",
                  arg[iarg]);
     }
   }
@@ -177,6 +180,7 @@ void PairDp3d::settings(int narg, char **arg)
 //     [large_dens sigma* M alpha1 beta1 gamma1 delta1 alpha2 d1 sigma_N k nu_factor]
 //     [viscoplastic sigma0 N M]
 //     [mindlin Gstar mu | coulomb mu | shear Gstar mu | viscous_shear sigma N mu M]
+// pair_coeff I J stiffness K_N K_T sig_N sig_T mu rankine (the stiffness bond model alone)
 void PairDp3d::coeff(int narg, char **arg)
 {
   if (!allocated) allocate();
@@ -228,6 +232,14 @@ void PairDp3d::coeff(int narg, char **arg)
         nlaw = VISCOPLASTIC;
         proto.viscoplastic = dp3d::parse_viscoplastic(values(iarg, dp3d::VISCOPLASTIC_VALUES));
         iarg += 1 + dp3d::VISCOPLASTIC_VALUES;
+      } else if (strcmp(kw, "stiffness") == 0) {
+        // guide 2.12: the stiffness bond model, which is the pair's only law
+        if (iarg != 2 || narg != 3 + dp3d::STIFFNESS_BOND_VALUES)
+          error->all(FLERR, "pair_coeff dp3d: 'stiffness K_N K_T sig_N sig_T mu rankine' is "
+                     "the pair's only law");
+        nlaw = STIFFNESS;
+        proto.bond = dp3d::parse_stiffness_bond(values(iarg, dp3d::STIFFNESS_BOND_VALUES));
+        iarg += 1 + dp3d::STIFFNESS_BOND_VALUES;
       } else if (strcmp(kw, "viscous_shear") == 0) {
         tlaw = VISCOUS_SHEAR;
         proto.viscous_shear = dp3d::parse_viscous_shear(values(iarg, dp3d::VISCOUS_SHEAR_VALUES));
@@ -259,14 +271,16 @@ void PairDp3d::coeff(int narg, char **arg)
       } else {
         error->all(FLERR,
                    "pair_coeff dp3d: unknown keyword '{}' (known: hertz linear dmt jkr plastic "
-                   "large_dens coated viscoplastic mindlin coulomb shear viscous_shear)",
+                   "large_dens coated viscoplastic mindlin coulomb shear viscous_shear "
+                   "stiffness)",
                    kw);
       }
     }
   } catch (const dp3d::LawWordsError &e) {
     error->all(FLERR, "pair_coeff dp3d: {}", e.what());
   }
-  if (!hertz_seen) error->all(FLERR, "pair_coeff dp3d: 'hertz E*' with E* > 0 is required");
+  if (!hertz_seen && nlaw != STIFFNESS)
+    error->all(FLERR, "pair_coeff dp3d: 'hertz E*' with E* > 0 is required");
   if ((nlaw == VISCOPLASTIC) != (tlaw == VISCOUS_SHEAR) && tlaw != NO_FRICTION)
     error->all(FLERR, "pair_coeff dp3d: 'viscous_shear' goes with 'viscoplastic', whose "
                "contacts take no other friction law (guide 2.19)");
@@ -306,8 +320,14 @@ void PairDp3d::init_style()
       if (model(i, j).normal != scene_normal) scene_normal = ANY_NORMAL;
       if (model(i, j).tangential != scene_tangential) scene_tangential = ANY_TANGENTIAL;
     }
+  const bool bonds = any_pair_uses(STIFFNESS, -1);
+  if (bonds && scene_normal != STIFFNESS)
+    error->all(FLERR, "pair dp3d: the stiffness bond model is the law of every type pair "
+               "of its scene, or of none");
+  if (bonds && (!atom->omega_flag || !atom->torque_flag))
+    error->all(FLERR, "pair dp3d stiffness: its moments need atom_style sphere (omega, torque)");
   const bool friction = any_pair_uses(-1, MINDLIN) || any_pair_uses(-1, SHEAR) ||
-      any_pair_uses(-1, COULOMB);
+      any_pair_uses(-1, COULOMB) || bonds;
   // only friction and the viscoplastic laws read the velocities of ghost particles: a
   // frictionless elastic or plastic scene need not communicate them
   if ((friction || any_pair_uses(VISCOPLASTIC, -1) || any_pair_uses(-1, VISCOUS_SHEAR)) &&
@@ -318,6 +338,7 @@ void PairDp3d::init_style()
   // the contact history the laws of all type pairs declare, each value once
   layout.clear();
   if (friction) dp3d::declare_slip_history(layout);
+  if (bonds) dp3d::declare_bond_history(layout);
   if (any_pair_uses(PLASTIC, -1)) dp3d::declare_plastic_history(layout);
   if (any_pair_uses(COATED, -1)) dp3d::declare_coated_history(layout);
   if (any_pair_uses(LARGE_DENS, -1)) dp3d::declare_large_dens_history(layout);
@@ -375,7 +396,8 @@ double PairDp3d::init_one(int i, int j)
   seen_from_j = m;
   seen_from_j.coated.fraction_i = m.coated.fraction_j;
   seen_from_j.coated.fraction_j = m.coated.fraction_i;
-  return maxrad[i] + maxrad[j];
+  // a bond holds while its spheres are apart, up to bond_reach of R_i + R_j
+  return (maxrad[i] + maxrad[j]) * (m.normal == STIFFNESS ? 1.0 + bond_reach : 1.0);
 }
 
 void *PairDp3d::extract(const char *name, int &dim)
@@ -415,17 +437,23 @@ void PairDp3d::apply_history_file()
   char line[1024];
   while (fgets(line, sizeof(line), fp)) {
     long ti, tj;
-    double v[HISTORY_FILE_VALUES] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-    const int got = sscanf(line, "%ld %ld %lg %lg %lg %lg %lg %lg", &ti, &tj, &v[0], &v[1],
-                           &v[2], &v[3], &v[4], &v[5]) - 2;
+    double v[BOND_FILE_VALUES] = {0.0};
+    const int got = sscanf(line, "%ld %ld %lg %lg %lg %lg %lg %lg %lg %lg %lg %lg %lg", &ti,
+                           &tj, &v[0], &v[1], &v[2], &v[3], &v[4], &v[5], &v[6], &v[7], &v[8],
+                           &v[9], &v[10]) - 2;
     if (line[0] == '#' || utils::trim(line).empty()) continue;    // the header line
     if (got < HISTORY_FILE_VALUES - 1)
       error->one(FLERR, "pair dp3d: history_file row '{}': expected tag_i tag_j h_x h_y h_z "
-                 "delta_max flag [N_1]", utils::trim(line));
+                 "delta_max flag [N_1 [delta_0 theta_N theta_Tx theta_Ty theta_Tz]]",
+                 utils::trim(line));
     if (layout.has(BOND_FORCE) && got < HISTORY_FILE_VALUES)
       error->one(FLERR, "pair dp3d: history_file row '{}' holds {} values; large_dens keeps {} "
                  "(h_x h_y h_z delta_1 flag N_1)", utils::trim(line), got, HISTORY_FILE_VALUES);
-    rows.push_back({{(tagint) ti, (tagint) tj}, std::vector<double>(v, v + HISTORY_FILE_VALUES)});
+    if (layout.has(dp3d::BOND_REFERENCE) && got < BOND_FILE_VALUES)
+      error->one(FLERR, "pair dp3d: history_file row '{}' holds {} values; bonds keep {} "
+                 "(h_x h_y h_z delta_max flag N_1 delta_0 theta_N theta_Tx theta_Ty theta_Tz)",
+                 utils::trim(line), got, BOND_FILE_VALUES);
+    rows.push_back({{(tagint) ti, (tagint) tj}, std::vector<double>(v, v + BOND_FILE_VALUES)});
   }
   fclose(fp);
   std::sort(rows.begin(), rows.end());
@@ -442,7 +470,7 @@ void PairDp3d::apply_history_file()
       auto it = std::lower_bound(rows.begin(), rows.end(),
                                  std::make_pair(key, std::vector<double>()));
       if (it == rows.end() || it->first != key) continue;
-      layout.from_file_row(it->second.data(), HISTORY_FILE_VALUES, swap, table.of(i, jj));
+      layout.from_file_row(it->second.data(), BOND_FILE_VALUES, swap, table.of(i, jj));
       table.touched[i][jj] = 1;
     }
   }
@@ -788,12 +816,15 @@ int PairDp3d::contact_list(std::vector<double> &out)
       const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
       const double rsq = dp3d::dot3(del, del);
       const double radsum = radius[i] + radius[j];
-      if (rsq >= radsum * radsum || rsq == 0.0) continue;
+      double *hist = history ? table.of(i, jj) : nullptr;
+      const bool bonds = scene_normal == STIFFNESS;
+      // a bond holds while its spheres are apart (the kernel keeps it while within reach)
+      const bool held = bonds && table.touched[i][jj] && contact_phase(hist) == BONDED;
+      if ((rsq >= radsum * radsum && !held) || rsq == 0.0) continue;
       const dp3d::Contact c = dp3d::pair_contact(del, rsq, radius[i], radius[j]);
       const double delta = c.delta, rstar = c.rstar;
       double a, n_rep, fn;
       int st;
-      double *hist = history ? table.of(i, jj) : nullptr;
       const int ti = type[i], tj = type[j];
       const PairModel &pm = model(ti, tj);
       const double dc = pm.coated.fraction_i * radius[i] + pm.coated.fraction_j * radius[j];
@@ -811,6 +842,12 @@ int PairDp3d::contact_list(std::vector<double> &out)
         closing_rate -= dp3d::dot3(vr, c.n);
         dp3d::slip_velocity(c, vr, wr, true, vtr);
       }
+      double t_bond = 0.0;
+      if (bonds) {
+        bond_contact_values(c, pm, hist, fn, t_bond, a);
+        n_rep = fn;
+        st = HERTZIAN;
+      } else
       fn = normal_force<ANY_NORMAL>(pm, rstar, delta, dc, hist, false, a, n_rep, st,
                                     pm.normal == LARGE_DENS ? contact_density(i, j) : 0.0,
                                     pm.normal == LARGE_DENS ? contact_density0(i, j) : 0.0,
@@ -829,7 +866,9 @@ int PairDp3d::contact_list(std::vector<double> &out)
       row[col::DELTA_MAX] = layout.get(hist, LARGEST_OVERLAP);
       row[col::FLAG] = layout.get(hist, CONTACT_FLAG);
       row[col::STATUS] = (double) st;
-      if (pm.tangential == VISCOUS_SHEAR) {    // eq. (60)
+      if (bonds) {
+        row[col::T] = t_bond;
+      } else if (pm.tangential == VISCOUS_SHEAR) {    // eq. (60)
         double ft[3];
         dp3d::viscous_shear_force(pm.viscous_shear, rstar, delta, c.r, vtr, ft);
         row[col::T] = dp3d::len3(ft);
@@ -837,6 +876,11 @@ int PairDp3d::contact_list(std::vector<double> &out)
         row[col::T] = tangential_force_magnitude(i, j, n_rep, h, a, hist);
       }
       row[col::N1] = layout.get(hist, BOND_FORCE);    // N_1 (large_dens)
+      // the stiffness bonds' delta_0 and relative rotations (of tag i relative to tag j)
+      row[col::DELTA_0] = layout.get(hist, dp3d::BOND_REFERENCE);
+      row[col::THETA_N] = (swap ? -1.0 : 1.0) * layout.get(hist, dp3d::BOND_TWIST);
+      for (int k = 0; k < 3; k++)
+        row[col::THETA_TX + k] = (swap ? -1.0 : 1.0) * layout.get(hist, dp3d::BOND_BENDING, k);
       out.insert(out.end(), row, row + col::COUNT);
       count++;
     }
@@ -950,6 +994,10 @@ void PairDp3d::compute(int eflag, int vflag)
   // Kernels by the work they do (friction, affine slip, statistics), the normal law chosen
   // per contact by a switch; the benchmarked hot paths keep kernels compiled for their
   // laws (docs/performance.md), which give the same forces bit for bit (tested)
+  if (scene_normal == STIFFNESS) {
+    eval_bonds_stats(eflag, vflag);
+    return;
+  }
   if (damping_safe_dt > 0.0) {
     update_viscous_damping();
     if (uses_specialised_kernel())
@@ -1227,44 +1275,8 @@ void PairDp3d::eval(int eflag, int /*vflag*/)
         contact_stats[dp3d::STAT_MAX_NR] = MAX(contact_stats[dp3d::STAT_MAX_NR],
                                                std::fabs(fn) * MAX(radi, radj));
         contact_stats[dp3d::STAT_LENS_VOLUME] += w * dp3d::lens_volume(radi, radj, c.r);
-        if (material_stress || particle_stress) {
-          // eq. (64): each particle's share is its branch vector (R - delta/2) n to the
-          // contact point; the two shares add up to the contact's term of eq. (63)
-          const double vir[6] = {del[0] * fsum[0], del[1] * fsum[1], del[2] * fsum[2],
-                                 del[0] * fsum[1], del[0] * fsum[2], del[1] * fsum[2]};
-          const double ci = c.arm_i * c.rinv, cj = c.arm_j * c.rinv;
-          if (particle_stress) {
-            // i owns its share; j's goes to j here when this rank holds the pair for both
-            // (newton on: reverse-communicated from ghosts), else the rank owning j adds it;
-            // so do the contact's force on each and its magnitude (tstress C28ferror), the
-            // viscous normal damping included as dp3D 3.6 counts it there (measured: its
-            // chain of three at damping 0.2, C28 0.77 against 0.94 without it)
-            namespace row = dp3d::particle_row;
-            const double fwhole[3] = {fsum[0] + fdamp[0], fsum[1] + fdamp[1], fsum[2] + fdamp[2]};
-            const double magnitude = std::sqrt(dp3d::dot3(fwhole, fwhole));
-            double *ri = particle_virial[i];
-            // the virial's other triangle: l_y F_x, l_z F_x, l_z F_y
-            const double vir_t[3] = {del[1] * fsum[0], del[2] * fsum[0], del[2] * fsum[1]};
-            for (int k = 0; k < 6; k++) ri[row::VIRIAL + k] += ci * vir[k];
-            for (int k = 0; k < 3; k++) ri[row::VIRIAL_TRANSPOSED + k] += ci * vir_t[k];
-            for (int k = 0; k < 3; k++) ri[row::NET_FORCE + k] += fwhole[k];
-            ri[row::LARGEST_FORCE] = MAX(ri[row::LARGEST_FORCE], magnitude);
-            if (newton_pair || j < nlocal) {
-              double *rj = particle_virial[j];
-              for (int k = 0; k < 6; k++) rj[row::VIRIAL + k] += cj * vir[k];
-              for (int k = 0; k < 3; k++) rj[row::VIRIAL_TRANSPOSED + k] += cj * vir_t[k];
-              for (int k = 0; k < 3; k++) rj[row::NET_FORCE + k] -= fwhole[k];
-              rj[row::LARGEST_FORCE] = MAX(rj[row::LARGEST_FORCE], magnitude);
-            }
-          }
-          if (material_stress) {
-            double *vi = &material_virial[6 * itype], *vj = &material_virial[6 * jtype];
-            for (int k = 0; k < 6; k++) {
-              vi[k] += w * ci * vir[k];
-              vj[k] += w * cj * vir[k];
-            }
-          }
-        }
+        if (material_stress || particle_stress)
+          tally_branch_shares(i, j, itype, jtype, nlocal, newton_pair, w, c, del, fsum, fdamp);
       }
       if (evflag) {
         // elastic energy: 2/5 N delta (Hertz), 1/2 N delta (linear); not tallied (0) for

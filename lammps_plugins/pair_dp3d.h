@@ -10,6 +10,7 @@
 #include "plugin_columns.h"
 #include "laws/contact_state.h"
 #include "laws/adhesion.h"
+#include "laws/bond_stiffness.h"
 #include "laws/coated.h"
 #include "laws/hertz.h"
 #include "laws/large_dens.h"
@@ -28,9 +29,11 @@ class PairDp3d : public Pair {
   // SEPARATED: no pair_coeff keyword; the law of a snapped-off adhesive plastic contact
   // (its BROKEN phase): gone while the spheres still overlap (eqs. 11-12, dp3D 3.6)
   // VISCOPLASTIC: eq. (58), whose force follows the contact's closing rate
+  // STIFFNESS: the stiffness bond model, eqs. (35)-(37), with its own kernel (bonds,
+  // broken bonds and unbonded contacts; pair_dp3d_bonds.cpp)
   enum Normal {
     HERTZ = 0, DMT = 1, JKR = 2, LINEAR = 3, PLASTIC = 4, COATED = 5, LARGE_DENS = 6,
-    SEPARATED = 7, VISCOPLASTIC = 8
+    SEPARATED = 7, VISCOPLASTIC = 8, STIFFNESS = 9
   };
   // VISCOUS_SHEAR: eq. (60), from the slip velocity alone (no history)
   enum Tangential { NO_FRICTION = 0, MINDLIN = 1, COULOMB = 2, SHEAR = 3, VISCOUS_SHEAR = 4 };
@@ -83,8 +86,10 @@ class PairDp3d : public Pair {
   // which values a contact's history holds, where (laws/contact_state.h)
   const dp3d::HistoryLayout &history_layout() const { return layout; }
   // values per contact in a history_file row after the tags: h_x h_y h_z delta_max flag N_1
-  // (N_1: large_dens only; rows written before 2026-12-15 stop at flag)
+  // (N_1: large_dens only; rows written before 2026-12-15 stop at flag), then, for bonds,
+  // delta_0 theta_N theta_Tx theta_Ty theta_Tz (BOND_FILE_VALUES in all)
   static constexpr int HISTORY_FILE_VALUES = 6;
+  static constexpr int BOND_FILE_VALUES = 11;
 
  protected:
   // The contact model of one type pair: its laws and one parameter struct per law
@@ -102,6 +107,7 @@ class PairDp3d : public Pair {
     dp3d::FrictionParams friction;
     dp3d::ViscoplasticParams viscoplastic;
     dp3d::ViscousShearParams viscous_shear;
+    dp3d::StiffnessBondParams bond;
   };
   std::vector<PairModel> models;    // (ntypes + 1)^2, row i, column j
   int model_stride;                 // ntypes + 1
@@ -124,6 +130,8 @@ class PairDp3d : public Pair {
   double damping_safe_dt;    // 'viscous_damping D': dp3D's damping x safe_dt, or 0
   dp3d::ViscousDamping viscous;    // this step's coefficients (laws/viscous_damping.h)
   void update_viscous_damping();
+  double bond_reach;         // a bond holds up to (R_i + R_j)(1 + bond_reach) apart: the
+                             // neighbor cutoff of a scene with bonds
   int whole_slip;            // sliding keeps the whole slip in delta_t (dp3D 3.6), or cuts it
                              // back (laws/tangential.h)
   int material_stress;       // tally the per-material stress of eq. (64) on energy steps
@@ -194,6 +202,15 @@ class PairDp3d : public Pair {
   std::vector<double> material_virial;
 
   void allocate();
+  // eq. (64)'s shares of a contact, on energy steps (pair_dp3d_shares.h)
+  void tally_branch_shares(int i, int j, int itype, int jtype, int nlocal, int newton_pair,
+                           double w, const dp3d::Contact &c, const double *del,
+                           const double *fsum, const double *fdamp);
+  // the kernel of the stiffness bond model (pair_dp3d_bonds.cpp)
+  template <int AFFINE, int STATS> void eval_bonds(int, int);
+  void eval_bonds_stats(int, int);
+  void bond_contact_values(const dp3d::Contact &c, const PairModel &m, const double *hist,
+                           double &fn, double &t, double &a) const;
   template <int NORMAL>
   double normal_force(const PairModel &m, double rstar, double delta, double delta_coat,
                       double *hist, bool update, double &a, double &n_repulsive,

@@ -20,7 +20,8 @@ enum {
 namespace state {
 enum {
   CONTACTS, MEAN_A, MAX_NR, LENS_VOLUME, PLASTIC_LOADING, PLASTIC_UNLOADING, KSNAP,
-  ELASTIC_UNLOADING, TENSILE, SLIDING, SUM_A_2RSTAR, SUM_DELTA_2RSTAR, SUM_DELTA, COUNT
+  ELASTIC_UNLOADING, TENSILE, SLIDING, SUM_A_2RSTAR, SUM_DELTA_2RSTAR, SUM_DELTA, BONDS,
+  BROKEN_BONDS, COUNT
 };
 }
 
@@ -54,7 +55,10 @@ constexpr int TRANSPOSED = YX, TRANSPOSED_COUNT = COUNT - YX;
 
 // compute dp3d/contacts (pair dp3d's contact list), local array
 namespace contact {
-enum { I, J, DELTA, A, N, H_X, H_Y, H_Z, DELTA_MAX, FLAG, STATUS, T, N1, COUNT };
+enum {
+  I, J, DELTA, A, N, H_X, H_Y, H_Z, DELTA_MAX, FLAG, STATUS, T, N1, DELTA_0, THETA_N, THETA_TX,
+  THETA_TY, THETA_TZ, COUNT
+};
 }
 
 // fix dp3d/object, local array (NORMAL_X..Z: the unit normal from the particle towards

@@ -161,14 +161,36 @@ class Coulomb(Law):
 
 
 @dataclass(frozen=True)
-class PairLaws:
-    """The laws of one material pair: Hertz and, in pair_coeff's order, the others."""
+class StiffnessBond(Law):
+    """The stiffness bond model, eqs. (35)-(37) (laws/bond_stiffness.h): the pair's mixed
+    K_N and K_T, its strengths sig_N and sig_T (eq. 30, or Rankine's eq. 42 on sig_N), and
+    the friction coefficient of its broken and unbonded contacts; the pair's only law."""
 
-    hertz: Hertz
+    kn: float
+    kt: float
+    sig_n: float
+    sig_t: float
+    mu: float
+    rankine: bool
+    keeps_history = True
+    is_friction = True          # its tangential springs and moments read the velocities
+
+    def words(self) -> str:
+        return (f"stiffness {rounded(self.kn)} {rounded(self.kt)} {rounded(self.sig_n)} "
+                f"{rounded(self.sig_t)} {rounded(self.mu)} {int(self.rankine)}")
+
+
+@dataclass(frozen=True)
+class PairLaws:
+    """The laws of one material pair: Hertz (none with the stiffness bond model) and, in
+    pair_coeff's order, the others."""
+
+    hertz: Hertz | None
     others: tuple[Law, ...] = ()
 
     def words(self) -> str:
-        return " ".join(law.words() for law in (self.hertz, *self.others))
+        laws = (self.hertz, *self.others) if self.hertz is not None else self.others
+        return " ".join(law.words() for law in laws)
 
     @property
     def keeps_history(self) -> bool:

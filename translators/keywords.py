@@ -199,7 +199,9 @@ CLASSES: tuple[KeywordClass, ...] = (
     # ---------------------------------------------------------------- models
     KeywordClass("elasto_plasticity and jamming key words", "models", "6", False, (
         _k("none", FLAG, meaning="no specific keyword", support="Hertz normal law, eq. (1)"),
-        _k("bonds", FLAG, meaning="bonds listed in the coordinate file are used"),
+        _k("bonds", FLAG, meaning="bonds listed in the coordinate file are used",
+           support="the coordinate file's bonds, with the stiffness bond model (pair dp3d "
+           "stiffness, eqs. 35-37; docs/contact_laws.md)"),
         _k("no_elasticity", FLAG, meaning="no Hertzian interaction, only plasticity",
            support="plastic from first contact"),
         _k("linear_elasticity", FLAG, meaning="linear elastic repulsion for non-bonded contacts",
@@ -217,8 +219,10 @@ CLASSES: tuple[KeywordClass, ...] = (
         _k("only_bonds", FLAG, meaning="non-bonded particles transmit no force"),
         _k("clump_cluster", FLAG, meaning="bonded particles are clumped together"),
         _k("beam", FLAG, meaning="resisting moments enter the bond stress [24]"),
-        _k("stiffness", FLAG, meaning="bond stiffness from K_N, K_T"),
-        _k("Rankine", FLAG, meaning="Rankine criterion for bond failure [26]"),
+        _k("stiffness", FLAG, meaning="bond stiffness from K_N, K_T",
+           support="eqs. (35)-(37), K = 2 K1 K2 / (K1 + K2) (dp3D 3.6, measured)"),
+        _k("Rankine", FLAG, meaning="Rankine criterion for bond failure [26]",
+           support="eq. (42) on sig_N, over the section pi (2 R*)^2 (stiffness bonds)"),
         _k("iso_bonds", VALUE, unit="-", meaning="all bonds get the same a/R", valid="> 0"),
         _k("psi_bar", VALUE, unit="-", meaning="fixed Psi-bar of eq. (A5) of [7]"),
         _k("unload_stiff_ratio", VALUE, unit="-", meaning="unloading/loading bond stiffness",
@@ -372,19 +376,21 @@ CLASSES: tuple[KeywordClass, ...] = (
                  (_k("toughness", PAIR, default=0.0, unit="J/m2", meaning="bond toughness",
                      valid=">= 0"),)),
     KeywordClass("bond stiffnesses", "materials", "6", True, (
-        _k("K_N", MATERIAL, default=0.0, unit="Pa", meaning="normal bond stiffness", valid=">= 0"),
+        _k("K_N", MATERIAL, default=0.0, unit="Pa", meaning="normal bond stiffness", valid=">= 0",
+           support="K_N of eqs. (35), (37) (stiffness bonds)"),
         _k("K_T", MATERIAL, default=0.0, unit="Pa", meaning="tangential bond stiffness",
-           valid=">= 0"),
+           valid=">= 0", support="K_T of eqs. (35), (36) (stiffness bonds)"),
     )),
     KeywordClass("bond strength in tension", "materials", "6", True,
                  (_k("sig_N", PAIR, default=0.0, unit="Pa", meaning="bond strength in tension",
-                     valid=">= 0", support="large_dens only: eq. (21) (bonds: not yet); without "
-                     "large_dens it changes nothing, as in dp3D 3.6 (measured), with a warning"),
+                     valid=">= 0", support="stiffness bonds: eq. (30) or (42) over pi (2 R*)^2; "
+                     "large_dens: eq. (21); with neither it changes nothing, as in dp3D 3.6 "
+                     "(measured), with a warning"),
                   _k("dev_sig_N", PAIR, default=0.0, unit="Pa",
                      meaning="standard deviation of sig_N (dp3D 3.6)", valid=">= 0"))),
     KeywordClass("bond strength in shear", "materials", "2.7, 2.9", True,
                  (_k("sig_T", PAIR, default=0.0, unit="Pa", meaning="bond strength in shear",
-                     valid=">= 0"),
+                     valid=">= 0", support="stiffness bonds: eq. (30) over pi (2 R*)^2"),
                   _k("dev_sig_T", PAIR, default=0.0, unit="Pa",
                      meaning="standard deviation of sig_T (dp3D 3.6)", valid=">= 0"))),
     KeywordClass("sintering material", "materials", "6", True,

@@ -16,6 +16,17 @@ import math
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from .bonds import (
+    BOND_KEYS,
+    BOND_REACH,
+    BONDS_CLASS,
+    bond_history_text,
+    bonded_material_pairs,
+    check_bonds,
+    equivalent_materials,
+    stiffness_laws,
+    uses_bonds,
+)
 from .contact_model import (
     Adhesion,
     Coated,
@@ -71,6 +82,7 @@ from .large_dens import (
 from .numerics import (
     STEP_PERIOD,
     Numerics,
+    bond_step,
     choose_numerics,
     effective_modulus,
     effective_shear_modulus,
@@ -261,7 +273,16 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
                   if case.mode != "viscoplasticity" else None)
     notes = list(case.warnings)
     notes += check_large_dens(case, large_dens_d1(case))
-    if coord.bonds:    # 'bonds' itself is refused by check_supported until bonds work
+    bonded = uses_bonds(case)
+    if bonded:
+        if case.mode != "elasto_plasticity":
+            b = case.block(BONDS_CLASS)
+            raise NotSupportedYet(f"not supported yet: bonds in the {case.mode} mode (dp3D's "
+                                  "stiffness bonds are measured in the elasto_plasticity "
+                                  "mode; guide 2.12)", case.path, b.line if b else None)
+        check_bonds(case, coord, bool(coord.objects),
+                    bool(coord.path) and Path(coord.path + "_histc").exists())
+    elif coord.bonds:
         notes.append(f"WARNING: {coord.path}: its {len(coord.bonds)} bonded contacts carry no "
                      "force without 'bonds' under '# elasto_plasticity and jamming key "
                      "words:' (guide 6); the _coord files list them unchanged")
@@ -290,7 +311,9 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
     particle_materials = {p.material for p in coord.particles}
     for m in present:
         ro = case.material_value("density", "ro", m)
-        if young.get(m, 0.0) <= 0.0:      # E has no default: it must be given
+        if bonded:    # K_N and K_T in place of E (checked by stiffness_laws)
+            mats[m] = Material(0.0, 0.0, density_si(ro))
+        elif young.get(m, 0.0) <= 0.0:      # E has no default: it must be given
             raise Dp3dInputError(f"E({m}) must be defined and > 0: particles or objects of "
                                  f"material {m} are in the coordinate file (guide 6, elastic "
                                  "parameters)",
@@ -299,14 +322,19 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
             raise Dp3dInputError(f"ro({m}) must be > 0: particles of material {m} are in the "
                                  "coordinate file and need a mass (guide 6, density)",
                                  case.path, case.material_line("density", "ro", m))
-        mats[m] = Material(young[m], case.material_value("elastic parameters", "poisson", m),
-                           density_si(ro))
+        if not bonded:
+            mats[m] = Material(young[m], case.material_value("elastic parameters", "poisson", m),
+                               density_si(ro))
+    if bonded:    # the numerics see the equivalent E of eq. (38), no law does
+        laws = stiffness_laws(case, present, bonded_material_pairs(coord))
+        mats = equivalent_materials(case, present, {m: v.density for m, v in mats.items()})
 
     estar = {(i, j): effective_modulus(mats[i].young, mats[i].poisson, mats[j].young,
                                        mats[j].poisson)
              for i in present for j in present if i <= j}
     mixing = plastic_options.get("sigma_mixing", EQ6_DEFAULTS["sigma_mixing"])
-    laws = contact_laws(case, mats, present, mixing, large_dens)
+    if not bonded:
+        laws = contact_laws(case, mats, present, mixing, large_dens)
     # the dynamics the command line leaves open: dp3D's under large_dens (translators/
     # dynamics.py), dp3d-lmp's own elsewhere
     notes += resolve_dynamics(plastic_options, large_dens is not None)
@@ -368,7 +396,14 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
             r_min=min(radii), d_mean=2.0 * sum(radii) / len(radii), materials=mass_mats,
             estar_max=max(estar.values()), strain_rate=rate_max,
             safe_dt=case.value("numerical parameters", "safe_dt"), upscale=upscale,
-            fixed_dt=fixed_dt, time_step=time_step, mass_scaling=mass_scaling)
+            fixed_dt=fixed_dt, time_step="rayleigh" if bonded else time_step,
+            mass_scaling=mass_scaling)
+        if bonded:
+            numerics = bond_step(numerics, r_min=min(radii), materials=mass_mats,
+                                 stiffness_max=max(max(law.kn, law.kt) for p in laws.pairs.values()
+                                                   for law in p.others),
+                                 safe_dt=case.value("numerical parameters", "safe_dt"),
+                                 fixed_dt=fixed_dt)
     notes.append("numerics: " + numerics.how)
     notes += shared_refs
     if numerics.warning:
@@ -397,6 +432,15 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
                      f"{large_dens.source}: "
                      + ", ".join(f"{k}={large_dens.coefficients[k]:.6g}"
                                  for k in HARTHONG_NAMES))
+    elif bonded:
+        notes.append("bonds: the stiffness model as dp3D 3.6 computes it, eq. (35) with K = "
+                     "2 K1 K2 / (K1 + K2) from the overlap when bonded, moments of eqs. "
+                     "(36)-(37), fracture by "
+                     + ("Rankine's eq. (42)" if "Rankine" in case.flags(BOND_KEYS)
+                        else "eq. (30) without the moment terms")
+                     + " over the section pi (2 R*)^2; unbonded contacts are the same spring "
+                     "from zero overlap (docs/contact_laws.md)")
+        extra_files_bonds = bond_history_text(coord, case.periodic, scale)
     elif case.mode == "elasto_plasticity":
         pre = plastic_options.setdefault("prefactor", EQ6_DEFAULTS["prefactor"])
         mix = plastic_options.setdefault("sigma_mixing", EQ6_DEFAULTS["sigma_mixing"])
@@ -405,7 +449,10 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
                      f"exp(-0.97 M) (docs/references.md section 1), sigma* mixing {mix}; "
                      "Mesarovic-Johnson unloading, eq. (10)")
     extra_files: dict[str, str] = {}
-    histc = Path(coord.path + "_histc") if coord.path else None
+    if bonded:    # the bonds' starting history: bonded at their overlap now
+        extra_files["contact_history.si"] = extra_files_bonds
+        notes.append(f"bonds: {len(coord.bonds)} bonded contacts from {coord.path}")
+    histc = Path(coord.path + "_histc") if coord.path and not bonded else None
     if large_dens is not None:
         extra_files["initial_density.si"] = read_initial_densities(coord)
     if histc is not None and histc.exists() and not laws.keeps_history:
@@ -840,6 +887,7 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         # dp3D's viscous contact damping under --damping dp3d (docs/numerics.md, Damping)
         + (f" viscous_damping {rounded(viscous)}" if viscous else "")
         + (" history_file ${dp3d_dir}/contact_history.si" if restart_history else "")
+        + (f" bond_reach {BOND_REACH:g}" if uses_bonds(case) else "")
         + (" material_stress yes" if len(material_stress_columns(coord)) else "")
         # each particle's contacts tallied on output steps: the per-particle stress columns
         # of the _coord files (guide 3.1.30, eq. 61), the stress of a reference volume, and
@@ -853,8 +901,9 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         out += local_density_commands(VORONOI_GHOST_DIAMETERS * 2.0 * max(radii), container)
     # a material pair no particle has: the largest E* and the laws of the first pair (dp3D
     # has one law per scene), never used but keeping the same contact history
-    filler = dataclasses.replace(next(iter(laws.pairs.values())),
-                                 hertz=Hertz(max(estar.values())))
+    first = next(iter(laws.pairs.values()))
+    filler = (first if first.hertz is None
+              else dataclasses.replace(first, hertz=Hertz(max(estar.values()))))
     for i in range(ntypes):
         for j in range(i, ntypes):
             if (i, j) in laws.pairs:

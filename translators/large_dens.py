@@ -171,11 +171,12 @@ def read_initial_densities(coord: CoordFile) -> str:
 
 def check_large_dens(case: Case, d1: float | None) -> list[str]:
     """What large_dens does not combine with yet; the warnings: sig_N acts only under
-    large_dens (bonds are not supported yet) and dp3D 3.6 ignores it without (measured: the
-    same tstress with and without sig_N(1,1)=1e9 on a plastic chain, docs/contact_laws.md)."""
+    large_dens or with bonds, and dp3D 3.6 ignores it without (measured: the same tstress
+    with and without sig_N(1,1)=1e9 on a plastic chain, docs/contact_laws.md)."""
     sig_n = case.pair_values("bond strength in tension", "sig_N")
     if d1 is None:
-        if any(v != 0.0 for v in sig_n.values()):
+        bonds = "bonds" in case.flags("elasto_plasticity and jamming key words")
+        if any(v != 0.0 for v in sig_n.values()) and not bonds:
             return [f"WARNING: {case.path}: sig_N (bond strength in tension) changes nothing "
                     "without large_dens or bonds, as in dp3D 3.6 (measured, "
                     "docs/contact_laws.md)"]

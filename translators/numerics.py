@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 
@@ -313,3 +314,29 @@ def viscoplastic_numerics(*, mean_radius: float, materials: dict[int, Material],
            f"the step at {VISCOPLASTIC_STEP_MARGIN:g} of the estimated stability limit of the "
            "viscous contacts (docs/numerics.md)")
     return Numerics(scale, dt, dt / safe_dt, how, "", None, following)
+
+
+# The stiffness bond model (laws/bond_stiffness.h): dt = BOND_STEP_FACTOR safe_dt t_b with
+# t_b = sqrt(m / (K R)), the time of one bond spring 2 K R* between spheres of the smallest
+# radius R and mass m (R* = R/2), K the largest K_N or K_T. At safe_dt 0.1 that is 0.35 of
+# the translational stability limit of a sphere with 12 such bonds, 2 sqrt(m / (12 K R)),
+# and 0.55 of its rotational one, where the tangential springs act through the lever arm R
+BOND_STEP_FACTOR = 2.0
+
+
+def bond_step(numerics: Numerics, *, r_min: float, materials: dict[int, Material],
+              stiffness_max: float, safe_dt: float, fixed_dt: float | None) -> Numerics:
+    """The step of a bonded scene, from its springs in place of a Rayleigh time (the
+    masses, and their following the pressure, as choose_numerics set them)."""
+    density = min(m.density for m in materials.values()) * numerics.mass_scale
+    mass = 4.0 / 3.0 * math.pi * r_min ** 3 * density
+    t_bond = math.sqrt(mass / (stiffness_max * r_min))
+    how = numerics.how.split("; dt = ")[0].split("; fixed_dt=")[0]
+    if fixed_dt is not None:
+        return dataclasses.replace(
+            numerics, critical_time=t_bond, warning="",
+            how=how + f"; fixed_dt={fixed_dt:g} s (bond time {t_bond:.4g} s)")
+    return dataclasses.replace(
+        numerics, timestep=BOND_STEP_FACTOR * safe_dt * t_bond, critical_time=t_bond,
+        how=how + f"; dt = {BOND_STEP_FACTOR:g} safe_dt {safe_dt:g} x the bond time "
+        f"sqrt(m / (K R)) {t_bond:.4g} s")

@@ -13,11 +13,11 @@ BOX_VECTOR = ("epsxdot", "epsydot", "epszdot", "epsvdot", "strain_x", "strain_y"
 # lens volume, contacts loading and unloading plastically, snapped overlaps (dp3D's ksnap);
 # then the sums that zave's percentages and means come from (lammps_plugins/contact_tally.h):
 # Hertzian contacts unloading, contacts in tension, contacts sliding, a/(2R*), delta/(2R*),
-# delta
+# delta; the stiffness bonds that hold, and the broken ones in contact
 CONTACT_SUMS = ("elastic_unloading", "tensile", "sliding", "sum_a_2rstar", "sum_delta_2rstar",
                 "sum_delta")
 STATE_VECTOR = ("contacts", "mean_a", "max_nr", "lens_volume", "plastic_loading",
-                "plastic_unloading", "ksnap", *CONTACT_SUMS)
+                "plastic_unloading", "ksnap", *CONTACT_SUMS, "bonds", "broken_bonds")
 # compute dp3d/solid, global vector: the particles held now, their solid volume, mean radius
 # and the standard deviation of their radii
 SOLID_VECTOR = ("particles", "solid_volume", "mean_radius", "radius_deviation")
@@ -39,7 +39,7 @@ PARTICLE_VIRIAL_COLUMNS = (*TENSOR_COMPONENTS, "yx", "zx", "zy")
 PARTICLE_VIRIAL_VECTOR = PARTICLE_VIRIAL_COLUMNS[len(TENSOR_COMPONENTS):]
 # compute dp3d/contacts (pair dp3d's contact list), local array, one row per contact
 CONTACT_COLUMNS = ("i", "j", "delta", "a", "n", "h_x", "h_y", "h_z", "delta_max", "flag",
-                   "status", "t", "n1")
+                   "status", "t", "n1", "delta_0", "theta_n", "theta_tx", "theta_ty", "theta_tz")
 # fix dp3d/object, local array, one row per contact with the object (normal_x..z: the unit
 # normal from the particle towards the object, as dp3D 3.6's _histc gives it; rstar: R*)
 OBJECT_CONTACT_COLUMNS = ("tag", "delta", "a", "n", "t", "status", "h_x", "h_y", "h_z",

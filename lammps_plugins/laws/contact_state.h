@@ -13,29 +13,33 @@ enum HistoryValue {
   LARGEST_OVERLAP,        // delta_max (plastic, eq. 10; coated, Fig. 30) or delta_1 (eq. 14)
   CONTACT_FLAG,           // 1 plastic / on branch 2 / bonded, 2 snapped off or bond broken
   BOND_FORCE,             // N_1 of eqs. (14)-(19), large_dens
+  BOND_REFERENCE,         // delta_0 of eq. (35): the overlap when the bond was made
+  BOND_TWIST,             // theta_N of eq. (36): the relative rotation about n
+  BOND_BENDING,           // theta_T of eq. (37), 3 values on particle i
   NHISTORY_VALUES
 };
 
 inline int history_value_size(HistoryValue v)
 {
-  return v == TANGENTIAL_SLIP ? 3 : 1;
+  return v == TANGENTIAL_SLIP || v == BOND_BENDING ? 3 : 1;
 }
 
 // the most a contact can keep: every value declared
-constexpr int HISTORY_CAPACITY = 3 + 1 + 1 + 1;
+constexpr int HISTORY_CAPACITY = 3 + 1 + 1 + 1 + 1 + 1 + 3;
 
-// a vector on particle i changes sign when the contact is seen from j; the rest is the
-// same from both particles
+// a vector on particle i, and the rotation of i relative to j, change sign when the
+// contact is seen from j; the rest is the same from both particles
 inline bool negated_on_swap(HistoryValue v)
 {
-  return v == TANGENTIAL_SLIP;
+  return v == TANGENTIAL_SLIP || v == BOND_TWIST || v == BOND_BENDING;
 }
 
 // the first column of each value in a history file row after the tags (h_x h_y h_z
-// delta_max flag N_1): the file's layout, whatever the scene keeps
+// delta_max flag N_1 delta_0 theta_N theta_Tx theta_Ty theta_Tz): the file's layout,
+// whatever the scene keeps
 inline int history_file_column(HistoryValue v)
 {
-  static const int column[NHISTORY_VALUES] = {0, 3, 4, 5};
+  static const int column[NHISTORY_VALUES] = {0, 3, 4, 5, 6, 7, 8};
   return column[v];
 }
 

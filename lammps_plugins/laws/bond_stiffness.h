@@ -1,0 +1,135 @@
+// Bonds of the 'stiffness' bond model (guide 2.12-2.14, eqs. 35-37 and 42), as dp3D 3.6
+// computes them (measured on periodic chains of four spheres, docs/contact_laws.md "Bonds:
+// the stiffness model"):
+// - a bonded contact: N = 2 K_N R* u_n, T = 2 K_T R* u_t (eq. 35), both signs, no Coulomb
+//   limit, u_n = delta - delta_0, delta_0 the overlap when the bond was made (the
+//   coordinate file's: the _histc's hinit); K of a pair of materials 2 K1 K2 / (K1 + K2);
+// - resisting moments M_N = -4 K_T R*^3 theta_N, M_T = -2 K_N R*^3 theta_T (eqs. 36-37,
+//   as printed: not measured);
+// - it breaks when sigma_N = N_tension / (pi (2 R*)^2) reaches sig_N, or sigma_T =
+//   |T| / (pi (2 R*)^2) reaches sig_T (the bond radius is 2 R*, measured); with Rankine,
+//   when (sigma_N + sqrt(sigma_N^2 + 4 sigma_T^2)) / 2 reaches sig_N (eq. 42, sigma_N
+//   positive in tension);
+// - a broken bond pushes only, N = 2 K_N R* u_n for u_n > 0, its tangential spring starts
+//   again from zero, up to mu N (measured: both);
+// - a contact that was never bonded is the same spring from delta_0 = 0:
+//   N = 2 K_N R* delta, T = 2 K_T R* u_t up to mu N (measured; the friction limit not).
+#ifndef DP3D_LAW_BOND_STIFFNESS_H
+#define DP3D_LAW_BOND_STIFFNESS_H
+
+#include <cmath>
+#include <string>
+
+#include "contact_state.h"
+#include "law_words.h"
+#include "tangential.h"
+#include "vec3.h"
+
+namespace dp3d {
+
+// pair_coeff ... stiffness K_N K_T sig_N sig_T mu rankine: the pair's K_N and K_T (Pa,
+// already mixed), its strengths sig_N and sig_T (Pa), the friction coefficient of its
+// broken and unbonded contacts, and the criterion (1: Rankine's eq. 42, 0: eq. 30)
+struct StiffnessBondParams {
+  double kn = 0.0, kt = 0.0, sig_n = 0.0, sig_t = 0.0, mu = 0.0;
+  int rankine = 0;
+};
+
+constexpr int STIFFNESS_BOND_VALUES = 6;
+inline StiffnessBondParams parse_stiffness_bond(const double *v)
+{
+  StiffnessBondParams p;
+  p.kn = checked(v[0], "stiffness K_N", true);
+  p.kt = checked(v[1], "stiffness K_T", true);
+  p.sig_n = checked(v[2], "stiffness sig_N");
+  p.sig_t = checked(v[3], "stiffness sig_T");
+  p.mu = checked(v[4], "stiffness friction coefficient");
+  if (v[5] != 0.0 && v[5] != 1.0) throw LawWordsError("stiffness rankine must be 0 or 1");
+  p.rankine = (int) v[5];
+  return p;
+}
+
+// a pair of materials: the two K in series, 2 K1 K2 / (K1 + K2) (dp3D 3.6, measured)
+inline double mixed_bond_stiffness(double k1, double k2)
+{
+  return k1 + k2 > 0.0 ? 2.0 * k1 * k2 / (k1 + k2) : 0.0;
+}
+
+// the bond's values: its overlap when it was made, and the relative rotations it resists
+inline void declare_bond_history(HistoryLayout &layout)
+{
+  layout.declare(TANGENTIAL_SLIP);
+  layout.declare(CONTACT_FLAG);
+  layout.declare(BOND_REFERENCE);
+  layout.declare(BOND_TWIST);
+  layout.declare(BOND_BENDING);
+}
+
+// eq. (35): the normal force, repulsive > 0, of relative indentation u_n = delta - delta_0
+inline double bond_normal_force(const StiffnessBondParams &p, double rstar, double u_n)
+{
+  return 2.0 * p.kn * rstar * u_n;
+}
+
+// eq. (35): the tangential stiffness 2 K_T R* (T = -2 K_T R* u_t on i)
+inline double bond_tangential_stiffness(const StiffnessBondParams &p, double rstar)
+{
+  return 2.0 * p.kt * rstar;
+}
+
+// eqs. (36)-(37): the stiffnesses of the twisting moment M_N = -4 K_T R*^3 theta_N and of
+// the bending moment M_T = -2 K_N R*^3 theta_T
+inline double bond_twist_stiffness(const StiffnessBondParams &p, double rstar)
+{
+  return 4.0 * p.kt * rstar * rstar * rstar;
+}
+inline double bond_bending_stiffness(const StiffnessBondParams &p, double rstar)
+{
+  return 2.0 * p.kn * rstar * rstar * rstar;
+}
+
+enum BondFracture { BOND_HOLDS = 0, BOND_BREAKS_IN_TENSION = 1, BOND_BREAKS_IN_SHEAR = 2 };
+
+// Eq. (30) on the stresses of eq. (29) without the moment terms (dp3D 3.6 without 'beam'),
+// or Rankine's eq. (42), over the bond's section pi (2 R*)^2; n_tension: the normal force,
+// positive in tension; t: |T|
+inline int bond_fracture(const StiffnessBondParams &p, double rstar, double n_tension,
+                         double t)
+{
+  const double section = M_PI * 4.0 * rstar * rstar;
+  const double sigma_n = n_tension / section, sigma_t = t / section;
+  if (p.rankine) {
+    const double rankine = 0.5 * (sigma_n + std::sqrt(sigma_n * sigma_n + 4.0 * sigma_t * sigma_t));
+    if (rankine < p.sig_n) return BOND_HOLDS;
+    return sigma_n >= sigma_t ? BOND_BREAKS_IN_TENSION : BOND_BREAKS_IN_SHEAR;
+  }
+  if (sigma_n >= p.sig_n) return BOND_BREAKS_IN_TENSION;
+  if (sigma_t >= p.sig_t) return BOND_BREAKS_IN_SHEAR;
+  return BOND_HOLDS;
+}
+
+// The relative rotation a bond resists, theta = integral of (omega_i - omega_j) dt, kept as
+// its twist theta_N about n and its bending theta_T in the tangent plane (turned into the
+// current one, its length kept), advanced by dtheta = (omega_i - omega_j) dt
+inline void accumulate_rotation(double &twist, double *bending, const double *n,
+                                const double *dtheta)
+{
+  const double mag = len3(bending);
+  rotate_into_tangent_plane(bending, n, mag + 1.0e-300, mag);
+  const double dn = dot3(dtheta, n);
+  twist += dn;
+  for (int k = 0; k < 3; k++) bending[k] += dtheta[k] - dn * n[k];
+}
+
+// The resisting moment on i (eqs. 36-37); j takes its opposite
+inline void bond_moment(const StiffnessBondParams &p, double rstar, double twist,
+                        const double *bending, const double *n, bool twisting, double *m_i)
+{
+  const double kb = bond_bending_stiffness(p, rstar);
+  const double kw = twisting ? bond_twist_stiffness(p, rstar) : 0.0;
+  for (int k = 0; k < 3; k++) m_i[k] = -kb * bending[k] - kw * twist * n[k];
+}
+
+}    // namespace dp3d
+
+#endif
