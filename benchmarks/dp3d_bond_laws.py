@@ -1,0 +1,228 @@
+"""The stiffness bond model (guide 2.12-2.14, eqs. 35, 30 and 42) in dp3D 3.6 and
+dp3d-lmp, on periodic chains of four spheres.
+
+    python benchmarks/dp3d_bond_laws.py [DP3D_DIR] [--work DIR]
+
+DP3D_DIR holds dp3D 3.6's executables (dp3D_seq), from its public release; without it only
+dp3d-lmp runs. Every case is written here (never taken from the release): four spheres of
+R = 0.1 mm in the elasto_plasticity mode with 'bonds' and 'stiffness', the three inner
+contacts bonded at an overlap of 0.01 mm, the fourth (across the periodic boundary) just
+touching and never bonded, compressed at a constant rate with affine motion and no
+rotations. Every contact then takes the same relative displacement, the affine one, and
+carries the same force: eq. (35) from the overlap when bonded, the same spring from zero
+overlap on the unbonded contact. (A bond across the periodic boundary is left out: dp3D 3.6
+gives such a bond a second, unbonded contact of the same pair, whose spring starts from
+the whole overlap, measured on the same chain bonded all round.)
+- along x (box 0.77 x 0.3 x 0.3 mm): sigma_xx = -N / (L_y L_z), N = 2 K R* u;
+- along the box's xy diagonal: N and T, sigma_xx and sigma_yy from both; with sig_T, or
+  Rankine's eq. (42) on sig_N, the three bonds break at the same strain.
+Prints, for each code, the stresses over those of the equations at the outputs of a run
+(first, middle, last), and the strain at which the bonds broke (cstatus's C17bonded).
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE.parent))
+sys.path.insert(0, str(HERE))
+
+from compare_dp3d import read_table  # noqa: E402
+
+from dp3d_lmp.translators.coordfile import (  # noqa: E402
+    CoordFile,
+    Particle,
+    format_coord,
+    in_millimetres,
+)
+
+R = 0.1                    # mm
+BONDED, TOUCHING = 0.19, 0.2    # mm: the centre spacing of the bonded contacts, the fourth's
+THICKNESS = 0.3            # mm: the box across the chain
+SEP = "_" * 70
+
+
+def geometry(case: dict) -> tuple[tuple[float, ...], list[tuple[int, float, float]]]:
+    """The box (mm) and the spheres (material, x, y): three bonded spacings and one touching
+    across the boundary, along x or along the xy diagonal."""
+    mats = case.get("materials", (1, 1))
+    diagonal = case["shape"] == "diagonal"
+    s, t = (BONDED / math.sqrt(2), TOUCHING / math.sqrt(2)) if diagonal else (BONDED, TOUCHING)
+    side = 3 * s + t
+    spheres = [(mats[k % 2], -side / 2 + t / 2 + k * s,
+                (-side / 2 + t / 2 + k * s) if diagonal else 0.0) for k in range(4)]
+    across = side if diagonal else THICKNESS
+    return (-side / 2, -across / 2, -THICKNESS / 2, side / 2, across / 2, THICKNESS / 2), spheres
+
+
+def input_text(case: dict) -> str:
+    mats = sorted(set(case.get("materials", (1, 1))))
+    pairs = [(i, j) for i in mats for j in mats if i <= j]
+    every = f"{abs(case['strain']) / case.get('outputs', 20):.4E}"
+    kn, kt = case["kn"], case["kt"]
+    blocks = [
+        ("# coordinate file:", "chain4"),
+        ("# mode key word:", "elasto_plasticity"),
+        ("# general key words:", "no_rotation" if case.get("no_rotation", True) else "none"),
+        # dp3D 3.6's own spelling of the class
+        ("# elasto_plasticiy and jamming key words:", "bonds"),
+        ("# bond key words:", "stiffness" + ("\nRankine" if case.get("rankine") else "")),
+        ("# friction model:", "Hertz_Mindlin"),
+        ("# adhesion model:", "DMT"),
+        ("# simulation termination:", f"epsilon>={abs(case['strain']):.4E}"),
+        ("# writing coordinate files:", f"epsilon={every}"),
+        ("# writing output files:", f"epsilon={every}"),
+        ("# writing contact history files:", "none"),
+        ("# periodic conditions:", "1x1y1z"),
+        ("# loading conditions (Pa for stress):",
+         f"epsxdot={case['rate']:.4E}\nepsydot=0.0000E+00\nepszdot=0.0000E+00"),
+        ("# bond stiffnesses (tension and shear) (Pa):",
+         "\n".join(f"K_N({m})={kn[m]:.4E}\nK_T({m})={kt[m]:.4E}" for m in mats)),
+        ("# plastic parameters (Pa for stress):",
+         "\n".join(f"sigy({m})=0.1000E+31" for m in mats) + "\nMstrain=0.0000E+00"),
+        ("# friction parameters:", "\n".join(f"frict({i},{j})=1.0000E+00" for i, j in pairs)),
+        ("# work of adhesion parameters (J.m-2):",
+         "\n".join(f"adhes({i},{j})=0.0000E+00" for i, j in pairs)),
+        ("# bond strength in tension (Pa):",
+         "\n".join(f"sig_N({i},{j})={case.get('sig_n', 1e30):.4E}" for i, j in pairs)),
+        ("# bond strength in shear (Pa):",
+         "\n".join(f"sig_T({i},{j})={case.get('sig_t', 1e30):.4E}" for i, j in pairs)),
+        ("# density (g.mm-3):", "\n".join(f"ro({m})=0.8706E-02" for m in mats)),
+        ("# affine motion conditions:", "1x1y1z"),
+        ("# control of strain-rates for quasi-static conditions:", "none"),
+        ("# numerical parameters:", "safe_dt=0.1000E+00\n"
+         + (f"fixed_dt={case['fixed_dt']:.4E}\n" if "fixed_dt" in case else "")
+         + "\n".join(f"upscale({m})=0.1000E+01" for m in mats) + "\ndamping=0.0000E+00"),
+    ]
+    return "".join(f"{head}\n{body}\n{SEP}\n" for head, body in blocks)
+
+
+def law_stresses(case: dict, strain: float, broken: bool = False) -> tuple[float, float]:
+    """sigma_xx, sigma_yy (Pa, tension positive) of eq. (35) at the log strain `strain`:
+    every contact displaced by the affine field, N = 2 K_N R* u_n and T = 2 K_T R* u_t, u
+    from the start (from the break for T, on broken bonds: all but the unbonded contact)."""
+    box, spheres = geometry(case)
+    mats = case.get("materials", (1, 1))
+    kn = 2 * case["kn"][mats[0]] * case["kn"][mats[1]] / (case["kn"][mats[0]] + case["kn"][mats[1]])
+    kt = 2 * case["kt"][mats[0]] * case["kt"][mats[1]] / (case["kt"][mats[0]] + case["kt"][mats[1]])
+    rstar = R * 1e-3 / 2
+    lengths = [(box[3 + k] - box[k]) * 1e-3 for k in range(3)]
+    volume = lengths[0] * lengths[1] * lengths[2] * math.exp(strain)
+    diagonal = case["shape"] == "diagonal"
+    spacings = ([BONDED / math.sqrt(2)] * 3 + [TOUCHING / math.sqrt(2)] if diagonal
+                else [BONDED] * 3 + [TOUCHING])
+    sigma = np.zeros((3, 3))
+    for k, s in enumerate(spacings):
+        l0 = np.array([s, s if diagonal else 0.0, 0.0]) * 1e-3     # branch, from i to j
+        l = l0 * np.array([math.exp(strain), 1.0, 1.0])
+        n = l / np.linalg.norm(l)
+        d = l - l0                                                  # j relative to i
+        u_n = -float(d @ n)                                         # closing: > 0
+        u_t = d - (d @ n) * n
+        t = 2 * kt * rstar * -u_t if not (broken and k < 3) else np.zeros(3)   # on j
+        f_j = 2 * kn * rstar * u_n * n + t                          # on j, pushed along n
+        sigma -= np.outer(f_j, l) / volume
+    return sigma[0, 0], sigma[1, 1]
+
+
+def run_case(folder: Path, case: dict, dp3d_dir: Path | None) -> dict:
+    box, spheres = geometry(case)
+    folder.mkdir(parents=True)
+    coord = CoordFile(box=box, particles=tuple(Particle(m, "cu", x, y, 0.0, R)
+                                               for m, x, y in spheres),
+                      bonds=((1, 2), (2, 3), (3, 4)), bond_type="geom")
+    (folder / "chain4").write_text(format_coord(in_millimetres(coord, "mm")))
+    (folder / "input_dp3D").write_text(input_text(case))
+    if dp3d_dir is not None:
+        (folder / "log").write_text("start\n")
+        subprocess.run(f"ulimit -s unlimited; {dp3d_dir / 'dp3D_seq'} > out.txt 2>&1",
+                       shell=True, cwd=folder, check=True)
+        out = folder
+    else:
+        subprocess.run([str(Path(sys.executable).parent / "dp3d-lmp"), str(folder)],
+                       check=True, capture_output=True)
+        out = folder / "output"
+    return {"tstress": read_table(out / "tstress"), "cstatus": read_table(out / "cstatus")}
+
+
+CASES = {
+    "x, K_N 1e9 K_T 5e8": dict(shape="x", kn={1: 1e9}, kt={1: 5e8}, rate=-1e-3, strain=-2e-3),
+    "x, materials 1 2": dict(shape="x", kn={1: 1e9, 2: 2e9}, kt={1: 5e8, 2: 1e9},
+                             materials=(1, 2), rate=-1e-3, strain=-2e-3),
+    "diagonal": dict(shape="diagonal", kn={1: 1e9}, kt={1: 5e8}, rate=-1e-3, strain=-2e-3),
+    # dp3D breaks its bonds a step or two late at its own step (7e-6 of strain here): both
+    # codes at fixed_dt = 5e-4 s, and an output every 5e-6 of strain
+    "diagonal, sig_T 0.05 MPa": dict(shape="diagonal", kn={1: 1e9}, kt={1: 5e8}, rate=-1e-3,
+                                     strain=-1e-3, sig_t=0.05e6, fixed_dt=5e-4, outputs=200),
+    "diagonal, Rankine 0.02 MPa": dict(shape="diagonal", kn={1: 1e9}, kt={1: 5e8}, rate=-1e-3,
+                                       strain=-1e-3, sig_n=0.02e6, rankine=True, fixed_dt=5e-4,
+                                       outputs=200),
+}
+
+
+def law_break_strain(case: dict) -> float | None:
+    """The strain at which eq. (30)'s sigma_T = |T| / (pi (2 R*)^2) reaches sig_T, or
+    Rankine's eq. (42) reaches sig_N (sigma_N tension positive), on the diagonal's bonds."""
+    if "sig_t" not in case and "sig_n" not in case:
+        return None
+    section = math.pi * (R * 1e-3) ** 2            # pi (2 R*)^2, R* = R/2
+    s = BONDED / math.sqrt(2) * 1e-3
+    kn, kt = case["kn"][1], case["kt"][1]
+    rstar = R * 1e-3 / 2
+    # per unit of |strain|: u_n = u_t = s |eps| / sqrt(2) (small strains)
+    n, t = 2 * kn * rstar * s / math.sqrt(2), 2 * kt * rstar * s / math.sqrt(2)
+    if case.get("rankine"):
+        sn, st = -n / section, t / section
+        return -case["sig_n"] / (0.5 * (sn + math.sqrt(sn * sn + 4 * st * st)))
+    return -case["sig_t"] / (t / section)
+
+
+def break_strain(run: dict) -> float | None:
+    """The first output strain at which cstatus counts fewer bonds than at the start."""
+    c = run["cstatus"]
+    bonds = c["bonded"]
+    for k in range(1, len(bonds)):
+        if bonds[k] < bonds[0]:
+            return c["epsx"][k]
+    return None
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("dp3d_dir", type=Path, nargs="?")
+    ap.add_argument("--work", type=Path, default=Path("/tmp/dp3d_bond_laws"))
+    a = ap.parse_args()
+    if a.work.exists():
+        shutil.rmtree(a.work)
+    codes = ("dp3D", "dp3d-lmp") if a.dp3d_dir else ("dp3d-lmp",)
+    print(f"{'case':28s} {'code':9s} {'sxx/law first':>13s} {'middle':>8s} {'last':>8s} "
+          f"{'syy/law last':>12s} {'broken at':>10s} {'eq. 30/42':>10s}")
+    for k, (name, case) in enumerate(CASES.items()):
+        for code in codes:
+            run = run_case(a.work / f"{k}_{code}", case, a.dp3d_dir if code == "dp3D" else None)
+            t = run["tstress"]
+            strains, sxx, syy = t["epsx"], t["sigxx"], t["sigyy"]
+            broke = break_strain(run)
+            rows = [r for r in range(1, len(strains))
+                    if broke is None or abs(strains[r]) < abs(broke)]
+            ratios = [sxx[r] * 1e6 / law_stresses(case, strains[r])[0] for r in rows]
+            last = rows[-1]
+            syy_law = law_stresses(case, strains[last])[1]
+            syy_ratio = syy[last] * 1e6 / syy_law if syy_law else float("nan")
+            print(f"{name:28s} {code:9s} {ratios[0]:13.4f} {ratios[len(ratios) // 2]:8.4f} "
+                  f"{ratios[-1]:8.4f} {syy_ratio:12.4f} "
+                  f"{broke if broke is not None else float('nan'):10.3e} "
+                  f"{law_break_strain(case) or float('nan'):10.3e}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
