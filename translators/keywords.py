@@ -109,6 +109,10 @@ def spec(*args, **kw) -> Keyword:
 
 _k = spec
 
+# why the bond models other than 'stiffness' wait
+_BOND_MODELS_LATER = ("their f_N and f_T of eqs. (25)-(28) are not measured in dp3D yet; the "
+                      "stiffness bond model runs (guide 2.12)")
+
 
 _SCHEDULE = (
     _k("density", VALUE, unit="-", meaning="each increment of relative density", valid="> 0"),
@@ -210,9 +214,11 @@ CLASSES: tuple[KeywordClass, ...] = (
                 # dp3D 3.6's own spelling, in every example of its release
                 "elasto_plasticiy and jamming key words"), later="guide 2.2, 2.8"),
     KeywordClass("bond key words", "models", "6", True, (
-        _k("large_bonds_full", FLAG, meaning="standard bond model [7,24]"),
-        _k("large_bonds", FLAG, meaning="older bond model [23,36]"),
-        _k("small_bonds", FLAG, meaning="small bond model (listed in examples 2.10, 2.11)"),
+        _k("large_bonds_full", FLAG, meaning="standard bond model [7,24]",
+           not_yet=_BOND_MODELS_LATER),
+        _k("large_bonds", FLAG, meaning="older bond model [23,36]", not_yet=_BOND_MODELS_LATER),
+        _k("small_bonds", FLAG, meaning="small bond model (listed in examples 2.10, 2.11)",
+           not_yet=_BOND_MODELS_LATER),
         _k("geom", FLAG, meaning="contact size from the geometric intersection"),
         _k("toughness", FLAG, meaning="toughness model for bond fracture [14]"),
         _k("impinge", FLAG, meaning="listed in the examples' option lines"),

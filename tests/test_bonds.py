@@ -1,0 +1,279 @@
+"""The stiffness bond model (guide 2.12-2.14, eqs. 35-37, 30 and 42; laws/bond_stiffness.h)
+on two spheres against the equations, and on the periodic chains of
+benchmarks/dp3d_bond_laws.py through dp3d-lmp against the equations and the figures dp3D
+3.6 gave on the same chains (dp3D_seq of the public release, 2026-12-25, kept here as data).
+"""
+
+import math
+from pathlib import Path
+
+from mpi4py import MPI  # noqa: F401
+
+import numpy as np
+import pytest
+from conftest import load_benchmark, read_rows
+
+from dp3d_lmp.translators.bonds import mixed_stiffness
+
+from scenes import sphere_scene
+
+R = 1.0e-4                  # m
+RSTAR = R / 2
+KN, KT = 1.0e9, 5.0e8       # Pa
+DELTA0 = 0.01 * R           # the overlap when bonded
+SECTION = math.pi * (2 * RSTAR) ** 2
+CHAINS = load_benchmark("dp3d_bond_laws")
+
+
+def _bonded_pair(tmp_path: Path, x2: float, coeff: str = f"{KN!r} {KT!r} 1e30 1e30 0.5 0",
+                 fixes: tuple[str, ...] = (), bonded: bool = True, flag: int = 1):
+    """Two spheres of radius R, the second at x2, bonded (flag 1) at the overlap DELTA0, or
+    broken (flag 2), or not bonded; the pair's forces set ('run 0')."""
+    history = tmp_path / "bond.si"
+    history.write_text(f"1 2 0 0 0 0 {flag} 0 {DELTA0!r} 0 0 0 0\n" if bonded else "")
+    return sphere_scene([(1, 0.0, 0.0, 0.0, 2 * R), (1, x2, 0.0, 0.0, 2 * R)],
+                        [f"pair_coeff 1 1 stiffness {coeff}"],
+                        pair_style=f"dp3d bond_reach 0.1 history_file {history}",
+                        after=["timestep 1e-6", "compute s all dp3d/state", *fixes,
+                               "thermo_style custom step c_s[14]"])
+
+
+@pytest.mark.parametrize("gap", [-0.004 * R, 0.003 * R, 0.05 * R])    # pulled, pushed, apart
+def test_bond_normal_force_of_eq_35(tmp_path, gap):
+    """N = 2 K_N R* (delta - delta_0), pulling as well as pushing, also once the spheres are
+    apart (within bond_reach): to 1e-12."""
+    x2 = 2 * R - DELTA0 - gap
+    lmp = _bonded_pair(tmp_path, x2)
+    f = lmp.numpy.extract_atom("f")[:2].copy()
+    lmp.close()
+    n_repulsive = 2 * KN * RSTAR * (2 * R - x2 - DELTA0)
+    assert f[0][0] == pytest.approx(-n_repulsive, rel=1e-12)    # on 1, along -x when pushed
+    assert f[1][0] == pytest.approx(n_repulsive, rel=1e-12)
+
+
+def test_unbonded_and_broken_contacts_push_only(tmp_path):
+    """A contact never bonded is the same spring from zero overlap; a broken bond pushes
+    from delta_0 and pulls never (dp3D 3.6, measured on chains)."""
+    x2 = 2 * R - 0.5 * DELTA0
+    lmp = _bonded_pair(tmp_path, x2, bonded=False)
+    assert lmp.numpy.extract_atom("f")[0][0] == pytest.approx(-2 * KN * RSTAR * 0.5 * DELTA0,
+                                                              rel=1e-12)
+    lmp.close()
+    for x2, expected in ((2 * R - 1.5 * DELTA0, 2 * KN * RSTAR * 0.5 * DELTA0),
+                         (2 * R - 0.5 * DELTA0, 0.0)):
+        lmp = _bonded_pair(tmp_path, x2, flag=2)
+        assert lmp.numpy.extract_atom("f")[0][0] == pytest.approx(-expected, rel=1e-12,
+                                                                  abs=1e-30)
+        lmp.close()
+
+
+def _moving(tmp_path: Path, v: tuple[float, float, float], w: tuple[float, float, float],
+            steps: int, coeff: str = f"{KN!r} {KT!r} 1e30 1e30 0.5 0", x2: float = 2 * R - DELTA0):
+    """Sphere 1 held, sphere 2 moved at velocity v and turned at angular velocity w about
+    its own centre for `steps` steps of 1e-6 s; returns the force and torque on 1."""
+    lmp = _bonded_pair(tmp_path, x2, coeff, fixes=(
+        "group one id 1", "group two id 2",
+        "fix hold one move linear 0 0 0",
+        f"fix drive two move linear {v[0]!r} {v[1]!r} {v[2]!r}",
+        f"velocity two set 0 0 0", "run 0", f"set atom 2 omega {w[0]!r} {w[1]!r} {w[2]!r}",
+        "fix spin two setforce 0 0 0"))
+    # fix move holds the velocity; the angular velocity stays as set: no torque is integrated
+    lmp.command(f"run {steps}")
+    f = lmp.numpy.extract_atom("f")[0].copy()
+    t = lmp.numpy.extract_atom("torque")[0].copy()
+    bonds = lmp.numpy.extract_compute("s", 0, 1)[13]     # [14]: the bonds that hold
+    x = lmp.numpy.extract_atom("x")[:2].copy()
+    lmp.close()
+    n = (x[0] - x[1]) / np.linalg.norm(x[0] - x[1])
+    tangential = f - (f @ n) * n
+    return f, t, bonds, tangential
+
+
+def test_tangential_spring_of_eq_35(tmp_path):
+    """Sphere 2 slid along y by u_t: T on 1 = 2 K_T R* u_t along +y, with no Coulomb limit
+    on a bond (its N is 0 here), and the torque of T about z on 1: (R - delta/2) T."""
+    v, steps, dt = 1.0e-3, 100, 1.0e-6
+    f, t, bonds, _ = _moving(tmp_path, (0.0, v, 0.0), (0.0, 0.0, 0.0), steps)
+    u_t = v * steps * dt
+    # the tangent plane turns a little as 2 moves: T to 1e-6 of eq. (35)
+    assert f[1] == pytest.approx(2 * KT * RSTAR * u_t, rel=1e-5)
+    assert t[2] == pytest.approx((R - DELTA0 / 2) * f[1], rel=1e-3)
+    assert bonds == 1
+
+
+def test_twisting_moment_of_eq_36(tmp_path):
+    """Sphere 2 turned about the bond's axis by theta_N: M_N = 4 K_T R*^3 theta_N on 1 (eq.
+    36 opposes the relative rotation theta = omega_1 - omega_2), no force."""
+    w, steps, dt = 10.0, 100, 1.0e-6
+    f, t, _, _ = _moving(tmp_path, (0.0, 0.0, 0.0), (w, 0.0, 0.0), steps)
+    theta = w * steps * dt
+    assert t[0] == pytest.approx(4 * KT * RSTAR ** 3 * theta, rel=1e-9)
+    assert abs(f[1]) < 1e-12 and abs(f[2]) < 1e-12
+
+
+def test_bending_moment_of_eq_37(tmp_path):
+    """Sphere 2 turned about z by theta_T, with K_T negligible (no tangential spring): M_T =
+    2 K_N R*^3 theta_T on 1 about z."""
+    w, steps, dt = 10.0, 100, 1.0e-6
+    f, t, _, _ = _moving(tmp_path, (0.0, 0.0, 0.0), (0.0, 0.0, w), steps,
+                      coeff=f"{KN!r} 1e-6 1e30 1e30 0.5 0")
+    theta = w * steps * dt
+    assert t[2] == pytest.approx(2 * KN * RSTAR ** 3 * theta, rel=1e-6)
+
+
+@pytest.mark.parametrize("rankine", [0, 1])
+def test_bond_breaks_in_tension_at_sig_n(tmp_path, rankine):
+    """Pulled apart at 1 mm/s: the bond holds while N / (pi (2 R*)^2) < sig_N (eq. 30, and
+    Rankine's eq. 42 without shear), breaks after; broken and apart, no force."""
+    sig_n, v, dt = 1.0e6, 1.0e-3, 1.0e-6
+    u_break = sig_n * SECTION / (2 * KN * RSTAR)       # the stretch at sig_N
+    steps_break = u_break / (v * dt)
+    coeff = f"{KN!r} {KT!r} {sig_n!r} 1e30 0.5 {rankine}"
+    for steps, held in ((int(steps_break) - 1, 1), (int(steps_break) + 2, 0)):
+        f, _, bonds, _ = _moving(tmp_path, (v, 0.0, 0.0), (0.0, 0.0, 0.0), steps, coeff)
+        assert bonds == held
+        if not held:
+            assert f[0] == 0.0
+
+
+def test_bond_breaks_in_shear_at_sig_t(tmp_path):
+    """Slid sideways: it breaks once |T| / (pi (2 R*)^2) reaches sig_T (eq. 30); then T
+    starts again from zero, up to mu N (dp3D 3.6: the broken bonds of the chain)."""
+    sig_t, v, dt = 1.0e6, 1.0e-3, 1.0e-6
+    steps_break = sig_t * SECTION / (2 * KT * RSTAR) / (v * dt)
+    coeff = f"{KN!r} {KT!r} 1e30 {sig_t!r} 0.5 0"
+    x2 = 2 * R - 2 * DELTA0       # pushed by DELTA0 past delta_0: N = 2 K_N R* DELTA0
+    for steps, held in ((int(steps_break) - 1, 1), (int(steps_break) + 3, 0)):
+        _, _, bonds, tangential = _moving(tmp_path, (0.0, v, 0.0), (0.0, 0.0, 0.0), steps,
+                                          coeff, x2=x2)
+        assert bonds == held
+    # broken a few steps ago: T from the slip since the break alone, far below mu N
+    assert 0.0 < np.linalg.norm(tangential) <= 2 * KT * RSTAR * 4 * v * dt
+    assert np.linalg.norm(tangential) < 0.01 * 0.5 * 2 * KN * RSTAR * DELTA0
+
+
+def test_rankine_breaks_at_eq_42_under_compression_and_shear(tmp_path):
+    """Pushed and slid: Rankine's (sigma_N + sqrt(sigma_N^2 + 4 sigma_T^2)) / 2, sigma_N < 0
+    in compression, reaches sig_N before sigma_T reaches sig_T (eq. 42 as dp3D 3.6 signs
+    it: its diagonal chain breaks at eq. 42's strain to 2e-3, benchmarks/dp3d_bond_laws.py)."""
+    sig_n, v, dt = 0.5e6, 1.0e-3, 1.0e-6
+    n = 2 * KN * RSTAR * DELTA0
+    sn = -n / SECTION
+    st = math.sqrt(sig_n ** 2 - sig_n * sn)        # eq. (42) = sig_N
+    steps_break = st * SECTION / (2 * KT * RSTAR) / (v * dt)
+    coeff = f"{KN!r} {KT!r} {sig_n!r} 1e30 0.5 1"
+    for steps, held in ((int(steps_break) - 1, 1), (int(steps_break) + 2, 0)):
+        _, _, bonds, _ = _moving(tmp_path, (0.0, v, 0.0), (0.0, 0.0, 0.0), steps, coeff,
+                              x2=2 * R - 2 * DELTA0)
+        assert bonds == held
+
+
+def test_pair_stiffness_in_series():
+    """K of materials 1 and 2, 2 K1 K2 / (K1 + K2): dp3D 3.6's chain of materials 1 and 2
+    (K_N 1e9 and 2e9) pulled, N over 2 (1e9) R* u_n = 1.33324 on its _histc (four digits)."""
+    assert mixed_stiffness(1e9, 2e9) / 1e9 == pytest.approx(1.33324, rel=1e-4)
+
+
+# ---------------------------------------------------------------- chains through dp3d-lmp
+# dp3D 3.6's stresses over eq. (35)'s on the same chains (first, middle, last output), and
+# the strain at which their bonds broke (fract_bonds, at fixed_dt = 5e-4 s): dp3D_seq,
+# benchmarks/dp3d_bond_laws.py, 2026-12-25
+DP3D_CHAINS = {
+    "x, K_N 1e9 K_T 5e8": (1.0000, 0.9997, 1.0000),
+    "x, materials 1 2": (1.0001, 1.0001, 0.9999),
+    "diagonal": (1.0003, 1.0000, 0.9999),
+}
+DP3D_BREAK_STRAIN = {"diagonal, sig_T 0.05 MPa": -3.310e-4, "diagonal, Rankine 0.02 MPa": -3.195e-4}
+
+
+@pytest.mark.parametrize("name", [*DP3D_CHAINS, *DP3D_BREAK_STRAIN])
+def test_chain_follows_eq_35_as_dp3d(tmp_path, name):
+    """The chain's sigma_xx (and sigma_yy on the diagonal) over eq. (35)'s at every output
+    before the bonds break, to 1e-3 (dp3D: DP3D_CHAINS, within 3e-4); the bonds break within
+    one output (5e-5 of strain) after eq. (30) or (42) says, where dp3D broke them (1e-5)."""
+    case = CHAINS.CASES[name]
+    run = CHAINS.run_case(tmp_path / "chain", case, None)
+    t = run["tstress"]
+    broke = CHAINS.break_strain(run)
+    rows = [r for r in range(1, len(t["epsx"])) if broke is None or t["epsx"][r] > broke]
+    assert len(rows) >= 5
+    for r in rows:
+        sxx, syy = CHAINS.law_stresses(case, t["epsx"][r])
+        assert t["sigxx"][r] * 1e6 == pytest.approx(sxx, rel=1e-3)
+        if case["shape"] == "diagonal":
+            assert t["sigyy"][r] * 1e6 == pytest.approx(syy, rel=2e-3)
+    if name in DP3D_BREAK_STRAIN:
+        law = CHAINS.law_break_strain(case)
+        assert DP3D_BREAK_STRAIN[name] == pytest.approx(law, rel=1e-2)
+        assert law - 5.0e-5 <= broke <= law
+        cstatus = read_rows(tmp_path / "chain" / "output" / "cstatus")
+        assert cstatus[0]["C17bonded"] == 3 and cstatus[-1]["C17bonded"] == 0
+        assert cstatus[-1]["C19broken_bond"] == 3     # still pushed: in contact
+
+
+# ---------------------------------------------------------------- what this version runs
+def _chain_case(tmp_path: Path, edits: list[tuple[str, str]] = (), name: str = "case",
+                objects: bool = False):
+    """The x chain of benchmarks/dp3d_bond_laws.py, its input_dp3D edited (old, new)."""
+    from dp3d_lmp.case_io import translate_case
+    from dp3d_lmp.translators.coordfile import CoordObject, ObjectKind
+
+    case = CHAINS.CASES["x, K_N 1e9 K_T 5e8"]
+    folder = tmp_path / name
+    box, spheres = CHAINS.geometry(case)
+    folder.mkdir(parents=True)
+    coord = CHAINS.CoordFile(box=box, particles=tuple(CHAINS.Particle(m, "cu", x, y, 0.0,
+                                                                      CHAINS.R)
+                                                      for m, x, y in spheres),
+                             bonds=((1, 2), (2, 3), (3, 4)), bond_type="geom",
+                             objects=(CoordObject(0, ObjectKind.PLANE, (0.0, 0.0, 1.0, 0.15)),)
+                             if objects else ())
+    (folder / "chain4").write_text(CHAINS.format_coord(CHAINS.in_millimetres(coord, "mm")))
+    text = CHAINS.input_text(case)
+    for old, new in edits:
+        assert old in text, old
+        text = text.replace(old, new)
+    (folder / "input_dp3D").write_text(text)
+    return translate_case(folder)
+
+
+def test_a_bonded_chain_translates_to_the_stiffness_law(tmp_path):
+    t = _chain_case(tmp_path)
+    # material 1 is atom type 2
+    assert ("pair_coeff 2 2 stiffness 1.0000000000e+09 5.0000000000e+08 1.0000000000e+30 "
+            "1.0000000000e+30 1.0000000000e+00 0\n") in t.case_lmp
+    assert "bond_reach 0.1" in t.case_lmp and "history_file" in t.case_lmp
+    rows = [r.split() for r in t.extra_files["contact_history.si"].splitlines()[1:]]
+    assert [(int(r[0]), int(r[1]), r[6]) for r in rows] == [(1, 2, "1"), (2, 3, "1"),
+                                                             (3, 4, "1")]
+    # delta_0: the overlap of the coordinate file, 0.01 mm
+    assert [float(r[8]) for r in rows] == pytest.approx([1.0e-5] * 3, rel=1e-9)
+
+
+@pytest.mark.parametrize("edits, error, said", [
+    ([("\nstiffness\n", "\nlarge_bonds_full\n")], "NotSupportedYet",
+     "large_bonds_full .*f_N and f_T"),
+    ([("# bond key words:\nstiffness\n", "")], "NotSupportedYet", "bonds without 'stiffness'"),
+    ([("\nstiffness\n", "\nstiffness\nbeam\n")], "NotSupportedYet", "beam"),
+    ([("elasto_plasticity\n", "jamming\n")], "NotSupportedYet",
+     "bonds in the jamming mode"),
+    ([("K_T(1)=5.0000E+08", "K_T(1)=5.0000E+08\n"
+       "______________________________________________________________________\n"
+       "# elastic parameters (Pa for stress):\nE(1)=1.0E+11")], "Dp3dInputError",
+     "refuses a material with both K_N and E"),
+    ([("K_T(1)=5.0000E+08", "K_T(1)=0.0")], "Dp3dInputError", r"K_T\(1\) must be > 0"),
+    ([("sig_T(1,1)=1.0000E+30", "")], "Dp3dInputError", r"sig_T\(1,1\) is needed"),
+    ([("adhes(1,1)=0.0000E+00", "adhes(1,1)=0.1")], "NotSupportedYet", "adhesion"),
+])
+def test_what_bonds_do_not_run_yet_is_refused(tmp_path, edits, error, said):
+    from dp3d_lmp.translators import errors
+
+    with pytest.raises(getattr(errors, error), match=said):
+        _chain_case(tmp_path, edits)
+
+
+def test_bonds_with_objects_are_refused(tmp_path):
+    from dp3d_lmp.translators.errors import NotSupportedYet
+
+    with pytest.raises(NotSupportedYet, match="objects with the stiffness bond model"):
+        _chain_case(tmp_path, objects=True)
