@@ -122,14 +122,14 @@ def law_stresses(case: dict, strain: float, broken: bool = False) -> tuple[float
     sigma = np.zeros((3, 3))
     for k, s in enumerate(spacings):
         l0 = np.array([s, s if diagonal else 0.0, 0.0]) * 1e-3     # branch, from i to j
-        l = l0 * np.array([math.exp(strain), 1.0, 1.0])
-        n = l / np.linalg.norm(l)
-        d = l - l0                                                  # j relative to i
+        branch = l0 * np.array([math.exp(strain), 1.0, 1.0])
+        n = branch / np.linalg.norm(branch)
+        d = branch - l0                                             # j relative to i
         u_n = -float(d @ n)                                         # closing: > 0
         u_t = d - (d @ n) * n
         t = 2 * kt * rstar * -u_t if not (broken and k < 3) else np.zeros(3)   # on j
         f_j = 2 * kn * rstar * u_n * n + t                          # on j, pushed along n
-        sigma -= np.outer(f_j, l) / volume
+        sigma -= np.outer(f_j, branch) / volume
     return sigma[0, 0], sigma[1, 1]
 
 

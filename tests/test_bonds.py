@@ -75,8 +75,7 @@ def _moving(tmp_path: Path, v: tuple[float, float, float], w: tuple[float, float
         "group one id 1", "group two id 2",
         "fix hold one move linear 0 0 0",
         f"fix drive two move linear {v[0]!r} {v[1]!r} {v[2]!r}",
-        f"velocity two set 0 0 0", "run 0", f"set atom 2 omega {w[0]!r} {w[1]!r} {w[2]!r}",
-        "fix spin two setforce 0 0 0"))
+        "velocity two set 0 0 0", "run 0", f"set atom 2 omega {w[0]!r} {w[1]!r} {w[2]!r}"))
     # fix move holds the velocity; the angular velocity stays as set: no torque is integrated
     lmp.command(f"run {steps}")
     f = lmp.numpy.extract_atom("f")[0].copy()
