@@ -18,6 +18,10 @@ the whole overlap, measured on the same chain bonded all round.)
   Rankine's eq. (42) on sig_N, the three bonds break at the same strain.
 Prints, for each code, the stresses over those of the equations at the outputs of a run
 (first, middle, last), and the strain at which the bonds broke (cstatus's C17bonded).
+Then two bonded spheres between two planes normal to x, the planes of material 0 (K_N 1e9
+or 3e9, the spheres' 1e9): each contact's N over eq. (35)'s in the last _histc, the
+bond's 2 K R* u_n and the walls' 2 K R delta, K = 2 K0 K1 / (K0 + K1) (unbonded springs
+from zero overlap, R* = R against a plane); and zave's a/(2R*) (1 on every contact).
 """
 
 from __future__ import annotations
@@ -39,6 +43,8 @@ from compare_dp3d import read_table  # noqa: E402
 
 from dp3d_lmp.translators.coordfile import (  # noqa: E402
     CoordFile,
+    CoordObject,
+    ObjectKind,
     Particle,
     format_coord,
     in_millimetres,
@@ -195,6 +201,44 @@ def break_strain(run: dict) -> float | None:
     return None
 
 
+def write_walls(folder: Path, k_wall: float) -> None:
+    """Two spheres bonded at an overlap of 0.01 mm along x, each 0.001 mm into a plane of
+    material 0 (K_N k_wall, K_T half of it), the planes closing at 1e-3 /s; dp3D's _histc
+    every 5e-4 of strain."""
+    folder.mkdir(parents=True)
+    coord = CoordFile(box=(-0.3, -0.2, -0.2, 0.3, 0.2, 0.2),
+                      particles=(Particle(1, "cu", -0.095, 0.0, 0.0, R),
+                                 Particle(1, "cu", 0.095, 0.0, 0.0, R)),
+                      objects=(CoordObject(0, ObjectKind.PLANE, (1.0, 0.0, 0.0, 0.194)),
+                               CoordObject(0, ObjectKind.PLANE, (-1.0, 0.0, 0.0, 0.194))),
+                      bonds=((1, 2),), bond_type="geom")
+    (folder / "chain4").write_text(format_coord(in_millimetres(coord, "mm")))
+    text = input_text(dict(shape="x", kn={1: 1e9}, kt={1: 5e8}, rate=-1e-3, strain=-2e-3))
+    for old, new in (("K_N(1)=", f"K_N(0)={k_wall:.4E}\nK_T(0)={k_wall / 2:.4E}\nK_N(1)="),
+                     ("# periodic conditions:\n1x1y1z", "# periodic conditions:\n0x1y1z"),
+                     ("ro(1)=", "ro(0)=0.8706E-02\nro(1)="),
+                     ("frict(1,1)=1.0000E+00", "frict(1,1)=1.0000E+00\nfrict(0,1)=1.0000E+00"),
+                     ("sigy(1)=0.1000E+31", "sigy(1)=0.1000E+31\nsigy(0)=0.1000E+31"),
+                     ("# writing contact history files:\nnone",
+                      "# writing contact history files:\nepsilon=5.0000E-04")):
+        assert old in text, old
+        text = text.replace(old, new, 1)
+    (folder / "input_dp3D").write_text(text)
+
+
+def walls_ratios(folder: Path, k_wall: float) -> tuple[list[float], float]:
+    """Each contact's N over eq. (35)'s in the last _histc (bond first), and zave's last
+    C16ao2rpeq."""
+    histc = sorted(folder.glob("_*_histc"))[-1]
+    rows = [ln.split() for ln in histc.read_text().splitlines()[2:]]
+    ratios = []
+    for w in sorted(rows, key=lambda w: w[40] != "bonded"):
+        k = 1e9 if w[40] == "bonded" else 2 * k_wall * 1e9 / (k_wall + 1e9)
+        n = -float(w[20]) * 1e-6                       # C21_Ncon, uN, compression negative
+        ratios.append(n / (2 * k * float(w[39]) * 1e-3 * float(w[3]) * 1e-3))
+    return ratios, read_table(folder / "zave")["ao2rpeq"][-1]
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("dp3d_dir", type=Path, nargs="?")
@@ -221,6 +265,24 @@ def main() -> int:
                   f"{ratios[-1]:8.4f} {syy_ratio:12.4f} "
                   f"{broke if broke is not None else float('nan'):10.3e} "
                   f"{law_break_strain(case) or float('nan'):10.3e}")
+    print(f"\n{'two spheres between planes':28s} {'code':9s} {'bond N/law':>10s} "
+          f"{'walls N/law':>12s} {'a/(2R*)':>8s}")
+    for k_wall in (1e9, 3e9):
+        for code in codes:
+            folder = a.work / f"walls_{k_wall:g}_{code}"
+            write_walls(folder, k_wall)
+            if code == "dp3D":
+                (folder / "log").write_text("start\n")
+                subprocess.run(f"ulimit -s unlimited; {a.dp3d_dir / 'dp3D_seq'} > out.txt 2>&1",
+                               shell=True, cwd=folder, check=True)
+                out = folder
+            else:
+                subprocess.run([str(Path(sys.executable).parent / "dp3d-lmp"), str(folder),
+                                "--damping", "dp3d"], check=True, capture_output=True)
+                out = folder / "output"
+            ratios, a_ratio = walls_ratios(out, k_wall)
+            print(f"{'K_N(0) ' + format(k_wall, 'g'):28s} {code:9s} {ratios[0]:10.4f} "
+                  f"{' '.join(f'{r:.4f}' for r in ratios[1:]):>12s} {a_ratio:8.4f}")
     return 0
 
 

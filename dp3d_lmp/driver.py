@@ -22,6 +22,7 @@ from dp3d_lmp.translators.coordfile import (
 )
 from dp3d_lmp.translators.fortran import format_e, format_e_column
 from dp3d_lmp.translators.histc import (
+    BOND_STATUSES,
     DISPLACEMENT_HISTORY,
     ContactHistory,
     WrittenContact,
@@ -661,6 +662,12 @@ def write_histc(lmp, tr: Translation, out_dir: Path, n_coord: int, world,
              if _viscoplastic(tr) else CONTACT_STATUSES)
     mats = [p.material for p in tr.coord.particles]
     rows = []
+    bonds = tr.meta.get("bonds", False)
+    if bonds:
+        words = BOND_STATUSES
+        strengths = {tuple(int(m) for m in k.split(",")): tuple(v)
+                     for k, v in tr.meta["bond_strengths"].items()}
+        cluster = bond_clusters(contacts, C, len(mats))
 
     def tangential(h: tuple[float, float, float], magnitude: float) -> tuple[float, ...]:
         norm = math.sqrt(sum(c * c for c in h))      # T on i opposes its slip (eq. 4)
@@ -677,11 +684,19 @@ def write_histc(lmp, tr: Translation, out_dir: Path, n_coord: int, world,
         i, j = int(c[0]), int(c[1])
         ri, rj = rad[ri_row], rad[rj_row]
         h = tuple(c[C[k]] / h_unit + 0.0 for k in ("h_x", "h_y", "h_z"))
+        flag = int(c[C["flag"]])
+        pair = tuple(sorted((mats[i - 1], mats[j - 1])))
         rows.append(WrittenContact(
-            ContactHistory(i, j, h, c[C["delta_max"]] / s, int(c[C["flag"]]),
-                           c[C["delta"]] / s, c[C["a"]] / s, c[C["n1"]] if large_dens else None),
+            ContactHistory(i, j, h, c[C["delta_max"]] / s, flag,
+                           c[C["delta"]] / s, c[C["a"]] / s, c[C["n1"]] if large_dens else None,
+                           c[C["delta_0"]] / s if bonds else None,
+                           tuple(float(c[C[k]]) for k in ("theta_n", "theta_tx", "theta_ty",
+                                                          "theta_tz")) if bonds else None),
             c[C["n"]], tangential(h, c[C["t"]]), tuple(float(v) for v in normal),
-            (mats[i - 1], mats[j - 1]), ri * rj / (ri + rj) / s, words[int(c[C["status"]])]))
+            (mats[i - 1], mats[j - 1]), ri * rj / (ri + rj) / s,
+            words[flag] if bonds else words[int(c[C["status"]])],
+            strengths.get(pair, (0.0, 0.0)) if bonds and flag else (0.0, 0.0),
+            cluster[i - 1] if bonds and flag == 1 else 0))
     n_part = len(mats)
     for number, found in objects:       # contacts with objects: j is the object's number
         for c in found:
@@ -690,7 +705,8 @@ def write_histc(lmp, tr: Translation, out_dir: Path, n_coord: int, world,
             rows.append(WrittenContact(
                 ContactHistory(i, number, h, c[O["delta_max"]] / s, int(c[O["flag"]]),
                                c[O["delta"]] / s, c[O["a"]] / s,
-                               c[O["n1"]] if large_dens else None),
+                               c[O["n1"]] if large_dens else None,
+                               0.0 if bonds else None, (0.0,) * 4 if bonds else None),
                 c[O["n"]], tangential(h, c[O["t"]]),
                 tuple(float(c[O[k]]) for k in ("normal_x", "normal_y", "normal_z")),
                 (mats[i - 1], tr.coord.objects[number - n_part - 1].material),
@@ -702,6 +718,35 @@ def write_histc(lmp, tr: Translation, out_dir: Path, n_coord: int, world,
     with_objects = f" and {n_obj} with objects" if objects else ""
     return (f"{name} ({len(contacts)} contacts{with_objects}, friction model {friction}, "
             f"lengths in {unit}, dp3D 3.6's layout)")
+
+
+def bond_clusters(contacts, columns: dict[str, int], n_particles: int) -> list[int]:
+    """Each particle's cluster, the class of its bonds that hold (guide 2.9: bonded i-j and
+    i-k put i, j, k in one cluster), numbered 1, 2, ... in the order of their lowest
+    particle; 0 for a particle without bonds (dp3D 3.6's C16_clust of a chain in one
+    cluster is 1; its numbering of several is not measured)."""
+    parent = list(range(n_particles + 1))
+
+    def root(k: int) -> int:
+        while parent[k] != k:
+            parent[k] = parent[parent[k]]
+            k = parent[k]
+        return k
+
+    bonded = set()
+    for c in contacts:
+        if int(c[columns["flag"]]) == 1:
+            i, j = int(c[0]), int(c[1])
+            bonded.update((i, j))
+            parent[root(max(i, j))] = root(min(i, j))
+    number: dict[int, int] = {}
+    out = []
+    for k in range(1, n_particles + 1):
+        if k not in bonded:
+            out.append(0)
+            continue
+        out.append(number.setdefault(root(k), len(number) + 1))
+    return out
 
 
 def _input_temperatures(coord: CoordFile) -> list[str]:

@@ -36,7 +36,7 @@ struct BondForces {
   double ft[3] = {0.0, 0.0, 0.0};        // tangential force
   double moment[3] = {0.0, 0.0, 0.0};    // resisting moment (eqs. 36-37)
   double t = 0.0;                        // |T|
-  double a = 0.0;                        // contact radius (2 R* for a bond)
+  double a = 0.0;                        // contact radius: 2 R*, as dp3D 3.6 counts it
   bool slides = false;
   int fracture = dp3d::BOND_HOLDS;
 };
@@ -159,7 +159,7 @@ template <int AFFINE, int STATS> void PairDp3d::eval_bonds(int eflag, int /*vfla
         }
       } else if (u_n > 0.0) {
         // a broken bond, or a contact never bonded: the spring pushes, T up to mu N
-        out.a = flag == BROKEN ? 2.0 * c.rstar : std::sqrt(c.rstar * c.delta);
+        out.a = 2.0 * c.rstar;
         out.fn = dp3d::bond_normal_force(p, c.rstar, u_n);
         out.slides = dp3d::mindlin_force(h, c.n, vtr, kt, no_cap, dt_history, p.mu * out.fn,
                                          out.ft, whole_slip);
@@ -238,6 +238,6 @@ void PairDp3d::bond_contact_values(const dp3d::Contact &c, const PairModel &m,
   } else if (u_n > 0.0) {
     fn = dp3d::bond_normal_force(p, c.rstar, u_n);
     t = dp3d::mindlin_magnitude(kt, dp3d::len3(h), p.mu * fn);
-    a = flag == BROKEN ? 2.0 * c.rstar : std::sqrt(c.rstar * c.delta);
+    a = 2.0 * c.rstar;
   }
 }

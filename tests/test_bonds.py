@@ -271,8 +271,49 @@ def test_what_bonds_do_not_run_yet_is_refused(tmp_path, edits, error, said):
         _chain_case(tmp_path, edits)
 
 
-def test_bonds_with_objects_are_refused(tmp_path):
-    from dp3d_lmp.translators.errors import NotSupportedYet
+def test_an_object_needs_its_bond_stiffness(tmp_path):
+    """A plane of material 0 pushes with the stiffness model too: it needs K_N(0), K_T(0)."""
+    from dp3d_lmp.translators.errors import Dp3dInputError
 
-    with pytest.raises(NotSupportedYet, match="objects with the stiffness bond model"):
+    with pytest.raises(Dp3dInputError, match=r"K_N\(0\) must be > 0"):
         _chain_case(tmp_path, objects=True)
+
+
+def test_coble_bonds_are_refused_as_dp3d_refuses_them(tmp_path):
+    """dp3D 3.6 stops on stiffness bonds not marked geom in the coordinate file ("geom
+    option in input_dp3D but Coble bonds in coordinate file", measured): so do we."""
+    from dp3d_lmp.translators.errors import Dp3dInputError
+
+    folder = tmp_path / "coble"
+    _chain_case(tmp_path, name="coble")
+    coord = folder / "chain4"
+    coord.write_text(coord.read_text().replace(" geom", " Coble"))
+    from dp3d_lmp.case_io import translate_case
+
+    with pytest.raises(Dp3dInputError, match="takes 'geom' bonds"):
+        translate_case(folder)
+
+
+@pytest.mark.parametrize("k_wall", [1e9, 3e9])
+def test_bonded_spheres_between_planes(tmp_path, k_wall):
+    """Two bonded spheres pressed by two planes: the bond's N = 2 K R* u_n and the walls'
+    unbonded springs 2 K R delta, K = 2 K0 K1 / (K0 + K1) (dp3D 3.6 on the same case: 1.0000
+    on every contact, and 1.5001 for K0 = 3 K1), to 1e-6 in the _histc; zave's a/(2R*) is 1
+    and cstatus counts one bond and two hertzian contacts, as dp3D's."""
+    import subprocess
+    import sys
+
+    folder = tmp_path / "walls"
+    CHAINS.write_walls(folder, k_wall)
+    subprocess.run([str(Path(sys.executable).parent / "dp3d-lmp"), str(folder), "--damping",
+                    "dp3d"], check=True, capture_output=True)
+    ratios, a_ratio = CHAINS.walls_ratios(folder / "output", k_wall)
+    assert ratios == pytest.approx([1.0, 1.0, 1.0], rel=1e-6)
+    assert a_ratio == pytest.approx(1.0, rel=1e-4)
+    last = read_rows(folder / "output" / "cstatus")[-1]
+    assert (last["C5kn1"], last["C06hertzian"], last["C17bonded"]) == (3, 2, 1)
+    histc = sorted((folder / "output").glob("_*_histc"))[-1].read_text().splitlines()
+    bond = next(w.split() for w in histc[2:] if "bonded" in w)
+    assert float(bond[18]) == pytest.approx(0.01, rel=1e-9)       # C19_hinit (mm)
+    assert bond[15] == "1"                                         # C16_clust
+    assert float(bond[28]) == pytest.approx(1e30, rel=1e-6)        # C29: sig_N (Pa)

@@ -34,9 +34,10 @@ def uses_bonds(case: Case) -> bool:
     return "bonds" in case.flags(BONDS_CLASS)
 
 
-def check_bonds(case: Case, coord: CoordFile, has_objects: bool, restart_histc: bool) -> None:
+def check_bonds(case: Case, coord: CoordFile, restart_histc: bool) -> None:
     """What this version runs with 'bonds': the stiffness model (K_N, K_T), eq. (30) or
-    Rankine's eq. (42), between particles only, from the coordinate file's bonds."""
+    Rankine's eq. (42), from the coordinate file's bonds (between particles), whose bond
+    rule must be geom, as dp3D 3.6 has it."""
     b = case.block(BOND_KEYS)
     line = b.line if b else case.block(BONDS_CLASS).line
     keys = case.flags(BOND_KEYS)
@@ -45,6 +46,17 @@ def check_bonds(case: Case, coord: CoordFile, has_objects: bool, restart_histc: 
                               "words:' (large_bonds_full, large_bonds, small_bonds: their "
                               "f_N and f_T of eqs. 25-28 are not measured yet; guide 2.9-2.11)",
                               case.path, line)
+    if coord.bond_type != "geom":
+        raise Dp3dInputError(f"{coord.path}: its bonds are '{coord.bond_type}', and the stiffness "
+                             "bond model takes 'geom' bonds (dp3D 3.6 stops: \"geom option in "
+                             "input_dp3D but Coble bonds in coordinate file\"); write 'geom' "
+                             "after the count of 'bonded contacts (i,j):'", coord.path or
+                             case.path, 1)
+    if not coord.bonds:
+        raise Dp3dInputError(f"{coord.path}: the stiffness bond model needs bonds in the "
+                             "coordinate file (dp3D 3.6 stops without: \"Stiffness model and "
+                             "... felast_mean=0. are not compatible\")", coord.path or
+                             case.path, 1)
     other = [k for k in keys if k not in STIFFNESS_KEYS]
     if other:
         raise NotSupportedYet(f"not supported yet: {' '.join(other)} with the stiffness bond "
@@ -53,10 +65,6 @@ def check_bonds(case: Case, coord: CoordFile, has_objects: bool, restart_histc: 
     for key in b.values if b else {}:
         raise NotSupportedYet(f"not supported yet: {key}= under '# bond key words:' with the "
                               "stiffness bond model (guide 2.8-2.14)", case.path, line)
-    if has_objects:
-        raise NotSupportedYet("not supported yet: objects with the stiffness bond model (their "
-                              "contacts with bonded particles are not measured yet; guide "
-                              "2.12)", coord.path or case.path, 1)
     if restart_histc:
         raise NotSupportedYet("not supported yet: restarting bonds from a _histc (its hinit "
                               "and deltatheta columns are not read yet)", coord.path or

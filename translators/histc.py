@@ -26,15 +26,23 @@ class ContactHistory:
     delta: float = 0.0    # the overlap when it was written (the file's length unit)
     a: float = 0.0        # the contact radius when it was written (the same unit)
     n1: float | None = None   # large_dens: N_1 of eqs. (14)-(19) (N); None if not written
+    # stiffness bonds: delta_0 of eq. (35) (the file's length unit), and theta_N, theta_T
+    # (3) of eqs. (36)-(37), of i relative to j (rad); None without bonds
+    delta0: float | None = None
+    theta: tuple[float, float, float, float] | None = None
 
 
-def header(length_unit: str, tangential_unit: str = "", large_dens: bool = False) -> str:
+def header(length_unit: str, tangential_unit: str = "", large_dens: bool = False,
+           bonds: bool = False) -> str:
     """The first line; tangential_unit: that of h (the length unit for Hertz_Mindlin, shear
     and Coulomb, whose history is the accumulated tangential displacement; '' without one).
-    large_dens adds the N1(N) column (its delta_max is delta_1 and its flag the bond's)."""
+    large_dens adds the N1(N) column (its delta_max is delta_1 and its flag the bond's);
+    bonds (the stiffness model, whose flag is 1 bonded, 2 broken) delta_0 and the relative
+    rotations theta_N theta_Tx theta_Ty theta_Tz (rad)."""
     u, t = length_unit, f"({tangential_unit})" if tangential_unit else ""
     names = ("i", "j", f"delta({u})", f"a({u})", "N(N)", f"h_x{t}", f"h_y{t}", f"h_z{t}",
-             f"delta_max({u})", "plastic") + (("N1(N)",) if large_dens else ())
+             f"delta_max({u})", "plastic") + (("N1(N)",) if large_dens else ()) + (
+        (f"delta_0({u})", "theta_N", "theta_Tx", "theta_Ty", "theta_Tz") if bonds else ())
     return " ".join(f"{n:>8s}" if k < 2 else f"{n:>20s}" for k, n in enumerate(names))
 
 
@@ -261,6 +269,13 @@ class WrittenContact:
     materials: tuple[int, int]
     rstar: float                                 # R* (the file's length unit)
     status: str                                  # dp3D's word: hertzian, plastic, ...
+    strengths: tuple[float, float] = (0.0, 0.0)  # a bond's sig_N, sig_T (Pa)
+    cluster: int = 0                             # a bond's cluster (0: not bonded)
+
+
+# the stiffness bond model's status words, by the contact's flag (dp3D 3.6's _histc: a chain
+# of four spheres, bonded, broken and never bonded)
+BOND_STATUSES = ("hertzian", "bonded", "broken_bond")
 
 
 def _dp3d_column(kind: str, width: int, values: list[float | int | str]) -> list[str]:
@@ -279,15 +294,17 @@ def dp3d_histc_text(rows: list[WrittenContact], length_unit: str, large_dens: bo
     columns at full precision, which dp3d-lmp reads back (docs/outputs.md). dp3D's
     lengths are in the coordinate file's unit, its forces in uN with compression negative;
     h1 is 0 on a contact that never yielded, as in dp3D's files."""
-    ours = header(length_unit, length_unit, large_dens).split()[2:]
+    bonds = any(c.history.delta0 is not None for c in rows)
+    ours = header(length_unit, length_unit, large_dens, bonds).split()[2:]
     head = "".join(f"{n:>{w}s}" if len(n) < w else f" {n}" for n, _, w in DP3D_HISTC_FIELDS)
     out = [f"{len(rows):12d}{0:12d}{0:12d} 3.2 ", head + "".join(f" {n:>20s}" for n in ours)]
     hist = [c.history for c in rows]
     # each of dp3D's columns over the rows (forces: tangential T = -8G*a deltax, eq. 4)
     columns: dict[str, list[float | int | str]] = {
         "C1_idpt": [r.i for r in hist], "C2_jdpt": [r.j for r in hist],
-        "C3_snap": [2 if r.plastic == 2 else 0 for r in hist],
-        "C4_indent": [r.delta for r in hist],
+        "C3_snap": [2 if r.plastic == 2 and not bonds else 0 for r in hist],
+        # a bond's indent is u_n = delta - delta_0 of eq. (35), as dp3D 3.6 writes it
+        "C4_indent": [r.delta - (r.delta0 if bonds and r.plastic else 0.0) for r in hist],
         "C5_h1": [r.delta_max if r.plastic > 0 or large_dens else 0.0 for r in hist],
         **{f"C{7 + k}_deltax_{x}": [r.h[k] for r in hist] for k, x in enumerate("xyz")},
         **{f"C{10 + k}_cxold_{x}": [c.normal[k] for c in rows] for k, x in enumerate("xyz")},
@@ -297,13 +314,25 @@ def dp3d_histc_text(rows: list[WrittenContact], length_unit: str, large_dens: bo
         "C31_N1": [-1e6 * (r.n1 or 0.0) for r in hist],
         "C32mati": [c.materials[0] for c in rows], "C33matj": [c.materials[1] for c in rows],
         "C40rpeq": [c.rstar for c in rows], "C41cstatus": [c.status for c in rows]}
+    if bonds:    # the stiffness bonds' columns, as dp3D 3.6 fills them
+        theta = [r.theta or (0.0, 0.0, 0.0, 0.0) for r in hist]
+        columns.update({
+            "C5_h1": [0.0] * len(rows),
+            "C16_clust": [c.cluster for c in rows],
+            "C19_hinit": [r.delta0 if r.plastic else 0.0 for r in hist],
+            "C20_deltathetaN": [t[0] for t in theta],
+            **{f"C{25 + k}_deltathetaT_{x}": [t[1 + k] for t in theta]
+               for k, x in enumerate("xyz")},
+            "C29_sigrbond(1)": [c.strengths[0] for c in rows],
+            "C30_sigrbond(2)": [c.strengths[1] for c in rows]})
     # a column of one value (unused by us, or 0) is formatted once
     cells = [_dp3d_column(k, w, columns[n]) if n in columns
              else _dp3d_column(k, w, [DP3D_HISTC_UNUSED.get(n, 0)]) * len(rows)
              for n, k, w in DP3D_HISTC_FIELDS]
     ours_text = ["".join(f" {x:20.12e}" if not isinstance(x, int) else f" {x:20d}"
                          for x in [r.delta, r.a, c.normal_force, *r.h, r.delta_max, r.plastic]
-                         + ([r.n1 or 0.0] if large_dens else []))
+                         + ([r.n1 or 0.0] if large_dens else [])
+                         + ([r.delta0 or 0.0, *(r.theta or (0.0,) * 4)] if bonds else []))
                  for c, r in zip(rows, hist, strict=True)]
     out += ["".join(row) + tail for *row, tail in zip(*cells, ours_text, strict=True)]
     return "\n".join(out) + "\n"

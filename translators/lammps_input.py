@@ -280,8 +280,7 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
             raise NotSupportedYet(f"not supported yet: bonds in the {case.mode} mode (dp3D's "
                                   "stiffness bonds are measured in the elasto_plasticity "
                                   "mode; guide 2.12)", case.path, b.line if b else None)
-        check_bonds(case, coord, bool(coord.objects),
-                    bool(coord.path) and Path(coord.path + "_histc").exists())
+        check_bonds(case, coord, bool(coord.path) and Path(coord.path + "_histc").exists())
     elif coord.bonds:
         notes.append(f"WARNING: {coord.path}: its {len(coord.bonds)} bonded contacts carry no "
                      "force without 'bonds' under '# elasto_plasticity and jamming key "
@@ -524,6 +523,11 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
         "mass_scale": numerics.mass_scale,
         "timestep": numerics.timestep,
         "large_dens": large_dens is not None,      # the _histc carries N1
+        # stiffness bonds: the _histc carries delta_0 and the rotations, and each bonded
+        # material pair's sig_N, sig_T ("i,j": Pa)
+        **({"bonds": True, "bond_strengths": {
+            f"{i},{j}": [law.sig_n, law.sig_t] for (i, j), p in laws.pairs.items()
+            for law in p.others}} if bonded else {}),
         # tstress columns after dp3D's: eq. (64) per material, the kin_energy multiplier
         "tstress_extra_columns": list(outputs.tstress_extra_columns),
         "particle_stress": outputs.particle_stress,

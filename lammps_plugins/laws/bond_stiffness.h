@@ -13,7 +13,10 @@
 // - a broken bond pushes only, N = 2 K_N R* u_n for u_n > 0, its tangential spring starts
 //   again from zero, up to mu N (measured: both);
 // - a contact that was never bonded is the same spring from delta_0 = 0:
-//   N = 2 K_N R* delta, T = 2 K_T R* u_t up to mu N (measured; the friction limit not).
+//   N = 2 K_N R* delta, T = 2 K_T R* u_t up to mu N (measured; the friction limit not);
+//   against an object the same, R* = R against a plane, the object's K mixed in;
+// - every contact's radius is 2 R* (dp3D 3.6's zave: a/(2 R*) = 1, bonds, unbonded
+//   contacts and walls alike).
 #ifndef DP3D_LAW_BOND_STIFFNESS_H
 #define DP3D_LAW_BOND_STIFFNESS_H
 
