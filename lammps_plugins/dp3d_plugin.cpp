@@ -17,6 +17,7 @@
 #include "fix_dp3d_wall_affine.h"
 #include "fix_dp3d_object.h"
 #include "fix_dp3d_velocity_reset.h"
+#include "fix_dp3d_imposed.h"
 #include "fix_dp3d_local_density.h"
 #include "pair_dp3d.h"
 #include "utils.h"
@@ -62,6 +63,11 @@ static void *fix_dp3d_wall_affine_creator(void *lmp, int argc, char **argv)
 static void *fix_dp3d_velocity_reset_creator(void *lmp, int argc, char **argv)
 {
   return (void *) new FixDp3dVelocityReset((LAMMPS *) lmp, argc, argv);
+}
+
+static void *fix_dp3d_imposed_creator(void *lmp, int argc, char **argv)
+{
+  return (void *) new FixDp3dImposed((LAMMPS *) lmp, argc, argv);
 }
 
 static void *fix_dp3d_object_creator(void *lmp, int argc, char **argv)
@@ -174,6 +180,11 @@ extern "C" void lammpsplugin_init(void *lmpptr, void *handle, void *regfunc)
   plugin.name = "dp3d/velocity_reset";
   plugin.info = "dp3D's velocity reset: each particle stops where its force stops pushing it";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_dp3d_velocity_reset_creator;
+  reg(&plugin, lmp);
+
+  plugin.name = "dp3d/imposed";
+  plugin.info = "dp3D's imposed particle motions and force rates (deltax= deltar= deltaFz=)";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_dp3d_imposed_creator;
   reg(&plugin, lmp);
 
   plugin.name = "dp3d/local_density";

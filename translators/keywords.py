@@ -328,13 +328,13 @@ CLASSES: tuple[KeywordClass, ...] = (
     ), later="guide 2.2, 6"),
     KeywordClass("imposed disp. rotation force on part i", "loadings", "6", True, (
         _k("none", FLAG, meaning="no imposed displacement or force", support="yes"),
-        _k("deltax", PARTICLE, unit="m/s", meaning="imposed displacement rate on x"),
-        _k("deltay", PARTICLE, unit="m/s", meaning="imposed displacement rate on y"),
-        _k("deltaz", PARTICLE, unit="m/s", meaning="imposed displacement rate on z"),
-        _k("deltar", PARTICLE, unit="rad/s", meaning="imposed rotation"),
-        _k("deltaFx", PARTICLE, unit="N/s", meaning="imposed force rate on x"),
-        _k("deltaFy", PARTICLE, unit="N/s", meaning="imposed force rate on y"),
-        _k("deltaFz", PARTICLE, unit="N/s", meaning="imposed force rate on z"),
+        *(_k(f"delta{a}", PARTICLE, unit="m/s", meaning=f"imposed displacement rate on {a}",
+             support=f"fix dp3d/imposed: d{a} = value dt, its force along {a} zero (m/s, "
+             "measured in dp3D 3.6)") for a in "xyz"),
+        _k("deltar", PARTICLE, unit="rad/s", meaning="imposed rotation",
+           support="fix dp3d/imposed: no rotation (the guide allows 0 only)"),
+        *(_k(f"deltaF{a}", PARTICLE, unit="N/s", meaning=f"imposed force rate on {a}",
+             support="fix dp3d/imposed: a force of value x time") for a in "xyz"),
     ), later="guide 2.12, 2.13"),
     KeywordClass("temperatures and duration for stage", "loadings", "6", True, (
         _k("none", FLAG, meaning="no imposed temperature", support="yes"),

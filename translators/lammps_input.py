@@ -53,6 +53,7 @@ from .histc import (
     si_object_history_text,
     tangential_unit,
 )
+from .imposed import imposed_commands, imposed_words
 from .input_dp3d import Case
 from .lammps_syntax import (
     box_fix,
@@ -557,6 +558,19 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
     return Translation(case, coord, length_unit, numerics, data, lmp, meta, notes, extra_files)
 
 
+def _boundary_styles(periodic: tuple[bool, ...], coord: CoordFile, scale: float,
+                     r_max: float) -> list[str]:
+    """LAMMPS's boundary style of each axis: p (periodic), s (shrink-wrapped), or m
+    (shrink-wrapped within the coordinate file's box) where the centres span less than
+    four of the largest radii."""
+    out = []
+    for a in range(3):
+        centres = [(p.x, p.y, p.z)[a] * scale for p in coord.particles]
+        span = max(centres) - min(centres) if centres else 0.0
+        out.append("p" if periodic[a] else "m" if span < 4.0 * r_max else "s")
+    return out
+
+
 def _dp3d_ups_factors(case: Case, mass_mats: dict[int, Material], units: dict[str, float],
                       one_density: bool) -> list[float]:
     """dp3D's log ups(1) and ups(2) over the factor on the real densities: each material's
@@ -866,7 +880,10 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         "atom_style sphere",
         "atom_modify map array",
         "dimension 3",
-        "boundary " + " ".join("p" if p else "s" for p in case.periodic),
+        # a non-periodic axis shrink-wraps the particles; one they barely span (a fiber
+        # along y: every centre at x = 0) keeps the coordinate file's box as its least
+        # extent ('m'), which LAMMPS's neighbour bins need
+        "boundary " + " ".join(_boundary_styles(case.periodic, coord, scale, max(radii))),
         "newton on",
         *(["comm_modify vel yes  # friction reads the velocities of ghost particles"]
           if laws.has_friction else
@@ -967,6 +984,7 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
     elif damping:
         out += ["# Cundall local non-viscous damping (docs/references.md section 4)",
                 fix("dp3d_damping", "damping/cundall", (rounded(damping), rounded(damping)))]
+    out += imposed_commands(imposed_words(case, coord, box_rates))
     ref_lines, ref_formulas = ([], {}) if reference is None else reference_commands(
         reference, scale, packing, outputs.reference_stress)
     out += ref_lines

@@ -322,6 +322,8 @@ def viscoplastic_numerics(*, mean_radius: float, materials: dict[int, Material],
 # the translational stability limit of a sphere with 12 such bonds, 2 sqrt(m / (12 K R)),
 # and 0.55 of its rotational one, where the tangential springs act through the lever arm R
 BOND_STEP_FACTOR = 2.0
+# with fixed_dt= the masses are raised to make it the step of this safe_dt
+BOND_FIXED_DT_SAFE = 0.1
 
 
 def bond_step(numerics: Numerics, *, r_min: float, materials: dict[int, Material],
@@ -333,9 +335,18 @@ def bond_step(numerics: Numerics, *, r_min: float, materials: dict[int, Material
     t_bond = math.sqrt(mass / (stiffness_max * r_min))
     how = numerics.how.split("; dt = ")[0].split("; fixed_dt=")[0]
     if fixed_dt is not None:
+        # the masses rise until fixed_dt is the step safe_dt = BOND_FIXED_DT_SAFE would give
+        # (never lighter): dp3D's fixed_dt assumes its own upscaled masses (guide 2.13's
+        # fiber: 0.1 s, where its real masses' bond time is 1e-8 s)
+        needed = fixed_dt / (BOND_STEP_FACTOR * BOND_FIXED_DT_SAFE * t_bond)
+        scale = numerics.mass_scale * max(1.0, needed * needed)
+        t_scaled = t_bond * max(1.0, needed)
+        more = (f"; the masses x {needed * needed:.4g} for fixed_dt={fixed_dt:g} s to be "
+                f"{BOND_STEP_FACTOR * BOND_FIXED_DT_SAFE:g} of the bond time" if needed > 1.0
+                else f"; fixed_dt={fixed_dt:g} s")
         return dataclasses.replace(
-            numerics, critical_time=t_bond, warning="",
-            how=how + f"; fixed_dt={fixed_dt:g} s (bond time {t_bond:.4g} s)")
+            numerics, mass_scale=scale, critical_time=t_scaled, warning="",
+            how=how + more + f" (bond time sqrt(m / (K R)) {t_scaled:.4g} s)")
     return dataclasses.replace(
         numerics, timestep=BOND_STEP_FACTOR * safe_dt * t_bond, critical_time=t_bond,
         how=how + f"; dt = {BOND_STEP_FACTOR:g} safe_dt {safe_dt:g} x the bond time "

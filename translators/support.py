@@ -72,7 +72,8 @@ def check_supported(case: Case) -> None:
                     continue
                 _unsupported(case, b.key, f"{name}({i},{j})={e.value}", e.line)
         for name, pid, val, line in b.particles:
-            _unsupported(case, b.key, f"{name}={pid},{val}", line)
+            if not supported(b.key, name):
+                _unsupported(case, b.key, f"{name}={pid},{val}", line)
     ups = case.material_values("numerical parameters", "upscale")
     for i, v in ups.items():
         if i != 1 and v != 1.0:
