@@ -28,7 +28,7 @@ import numpy as np
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 
-from compare_dp3d import read_table, set_in_class  # noqa: E402
+from compare_dp3d import set_in_class  # noqa: E402
 
 # the guide's plot_fiber: K_N, R, L - r = 2 (20 - 1) R, E = 2 K_N / pi (eq. 38), I = pi R^4 / 4
 KN, R, PARTICLES = 3.1416e9, 10.0e-6, 20
@@ -53,9 +53,13 @@ def prepare(examples: Path, folder: Path, load: float) -> None:
 def curve(spy: Path) -> tuple[np.ndarray, np.ndarray]:
     """The normalised load F (L-r)^2/(EI) and deflection z/(L-r) of a _spy file (z in
     microns, F = deltaFz time)."""
-    t = read_table(spy)
-    load = FORCE_RATE * t["istep"] * DT * LENGTH ** 2 / EI
-    return load, t["z(micron)"] * 1e-6 / LENGTH
+    # dp3D's header writes 'theta (rad)' with a space, one name more than its values: the
+    # columns are taken by their place, before it
+    lines = [ln.split() for ln in spy.read_text(errors="replace").splitlines() if ln.strip()]
+    step, z = lines[0].index("istep"), lines[0].index("z(micron)")
+    rows = np.array([[float(w[step]), float(w[z])] for w in lines[1:]])
+    load = FORCE_RATE * rows[:, 0] * DT * LENGTH ** 2 / EI
+    return load, rows[:, 1] * 1e-6 / LENGTH
 
 
 def main() -> int:

@@ -212,7 +212,8 @@ def test_chain_follows_eq_35_as_dp3d(tmp_path, name):
 
 # ---------------------------------------------------------------- what this version runs
 def _chain_case(tmp_path: Path, edits: list[tuple[str, str]] = (), name: str = "case",
-                objects: bool = False):
+                objects: bool = False, bonds: tuple[tuple[int, int], ...] = ((1, 2), (2, 3),
+                                                                             (3, 4))):
     """The x chain of benchmarks/dp3d_bond_laws.py, its input_dp3D edited (old, new)."""
     from dp3d_lmp.case_io import translate_case
     from dp3d_lmp.translators.coordfile import CoordObject, ObjectKind
@@ -224,7 +225,7 @@ def _chain_case(tmp_path: Path, edits: list[tuple[str, str]] = (), name: str = "
     coord = CHAINS.CoordFile(box=box, particles=tuple(CHAINS.Particle(m, "cu", x, y, 0.0,
                                                                       CHAINS.R)
                                                       for m, x, y in spheres),
-                             bonds=((1, 2), (2, 3), (3, 4)), bond_type="geom",
+                             bonds=bonds, bond_type="geom",
                              objects=(CoordObject(0, ObjectKind.PLANE, (0.0, 0.0, 1.0, 0.15)),)
                              if objects else ())
     (folder / "chain4").write_text(CHAINS.format_coord(CHAINS.in_millimetres(coord, "mm")))
@@ -277,6 +278,15 @@ def test_an_object_needs_its_bond_stiffness(tmp_path):
 
     with pytest.raises(Dp3dInputError, match=r"K_N\(0\) must be > 0"):
         _chain_case(tmp_path, objects=True)
+
+
+def test_bonds_with_objects_are_refused(tmp_path):
+    """dp3D's bonds may join a particle to an object (j > the particles: the release's
+    buckling bar glues its ends to its planes); not yet here."""
+    from dp3d_lmp.translators.errors import NotSupportedYet
+
+    with pytest.raises(NotSupportedYet, match="bonds with objects .1 of the 4 bonds"):
+        _chain_case(tmp_path, objects=True, bonds=((1, 2), (2, 3), (3, 4), (4, 5)))
 
 
 def test_coble_bonds_are_refused_as_dp3d_refuses_them(tmp_path):

@@ -231,3 +231,77 @@ def test_viscoplastic_on_one_and_two_ranks(tmp_path):
     assert early >= 5
     s1, s2 = (_last_dp3d_row(tmp_path / d / "cstatus") for d in ("one", "two"))
     assert s1["C33viscoplast"] == s2["C33viscoplast"] == s1["C5kn1"] > 1000
+
+
+def write_bonded_lattice(folder: Path) -> None:
+    """64 spheres of R = 0.1 mm on a jittered cubic lattice of 0.19 mm in a periodic box,
+    each bonded to its six neighbours (the stiffness model, K_N 1e9 Pa, sig_N 1 MPa, sig_T
+    0.5 MPa, free rotations), pulled along x at 1e-3 /s until about half the bonds along x
+    have broken (the strain of eq. 30's sig_N: 1.6e-3)."""
+    import random
+
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    import dp3d_bond_laws as chains
+
+    from dp3d_lmp.translators.coordfile import CoordFile, Particle, in_millimetres
+
+    rng = random.Random(7)
+    n, s = 4, 0.19
+    index = {}
+    particles = []
+    for a in range(n):
+        for b in range(n):
+            for c in range(n):
+                index[(a, b, c)] = len(particles) + 1
+                particles.append(Particle(1, "cu", *(s * (k - (n - 1) / 2)
+                                                     + rng.uniform(-0.002, 0.002)
+                                                     for k in (a, b, c)), 0.1))
+    def neighbour(site: tuple[int, int, int], axis: int) -> int:
+        return index[tuple((q + (k == axis)) % n for k, q in enumerate(site))]
+
+    bonds = sorted({tuple(sorted((index[site], neighbour(site, d))))
+                    for site in index for d in range(3)})
+    half = n * s / 2
+    coord = CoordFile(box=(-half, -half, -half, half, half, half), particles=tuple(particles),
+                      bonds=tuple(bonds), bond_type="geom")
+    folder.mkdir(parents=True)
+    (folder / "chain4").write_text(format_coord(in_millimetres(coord, "mm")))
+    text = chains.input_text(dict(shape="x", kn={1: 1e9}, kt={1: 5e8}, rate=1e-3,
+                                  strain=2.6e-3, sig_n=1e6, sig_t=0.5e6, no_rotation=False))
+    (folder / "input_dp3D").write_text(text.replace("damping=0.0000E+00", "damping=0.5000E-01"))
+
+
+@pytest.mark.scene
+def test_bonds_on_one_and_two_ranks(tmp_path):
+    """Stiffness bonds (their history rides with LAMMPS's contact history across ranks, and
+    each pair is computed once with newton on): 1 and 2 ranks give the same bonds that hold
+    at every output, exactly (192, then 161 and 148 as a plane of them breaks), and the same
+    stresses to 1e-9 while every bond holds. Once the lattice has come apart its free pieces
+    turn and collide, which amplifies the round-off of the summation order (measured: 1e-10
+    of the stress before the breaks, 4e-10 at the first, then 1e-5 of the peak stress by the
+    end, while the stress falls to 2e-3 of the peak): to 1e-4 of the peak there."""
+    from conftest import read_rows
+
+    mpirun = BIN / "mpirun"
+    if not mpirun.exists():
+        pytest.skip("the mpich wheel's mpirun is missing")
+    case = tmp_path / "case"
+    write_bonded_lattice(case)
+    run([str(BIN / "dp3d-lmp"), str(case), "--out", str(tmp_path / "one")])
+    run([str(mpirun), "-np", "2", str(BIN / "dp3d-lmp"), str(case), "--out",
+         str(tmp_path / "two")])
+    c1, c2 = (read_rows(tmp_path / d / "cstatus") for d in ("one", "two"))
+    assert [r["C17bonded"] for r in c1] == [r["C17bonded"] for r in c2]
+    assert c1[0]["C17bonded"] == 192 and c1[-1]["C17bonded"] < 160
+    one, two = (read_rows(tmp_path / d / "tstress") for d in ("one", "two"))
+    assert len(one) == len(two) > 10
+    names = ("sig_xx", "sig_yy", "sig_zz", "sig_xy", "sig_xz", "sig_yz")
+    peak = max(abs(r[k]) for r in one for k in names)
+    held = 0
+    for r1, r2, c in zip(one, two, c1, strict=True):
+        whole = c["C17bonded"] == 192
+        held += whole
+        scale = max(abs(r1[k]) for k in ("sig_xx", "sig_yy", "sig_zz")) if whole else peak
+        for k in names:
+            assert abs(r2[k] - r1[k]) <= (1e-9 if whole else 1e-4) * scale, (k, r1["timestep"])
+    assert held >= 5

@@ -57,6 +57,13 @@ def check_bonds(case: Case, coord: CoordFile, restart_histc: bool) -> None:
                              "coordinate file (dp3D 3.6 stops without: \"Stiffness model and "
                              "... felast_mean=0. are not compatible\")", coord.path or
                              case.path, 1)
+    with_objects = [(i, j) for i, j in coord.bonds if max(i, j) > coord.n_particles]
+    if with_objects:
+        i, j = with_objects[0]
+        raise NotSupportedYet(f"not supported yet: bonds with objects ({len(with_objects)} of "
+                              f"the {len(coord.bonds)} bonds of {coord.path} join a particle "
+                              f"to an object, the first {i}-{j}; guide 2.8, 2.12)",
+                              coord.path or case.path, 1)
     other = [k for k in keys if k not in STIFFNESS_KEYS]
     if other:
         raise NotSupportedYet(f"not supported yet: {' '.join(other)} with the stiffness bond "
