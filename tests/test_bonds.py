@@ -327,3 +327,47 @@ def test_bonded_spheres_between_planes(tmp_path, k_wall):
     assert float(bond[18]) == pytest.approx(0.01, rel=1e-9)       # C19_hinit (mm)
     assert bond[15] == "1"                                         # C16_clust
     assert float(bond[28]) == pytest.approx(1e30, rel=1e-6)        # C29: sig_N (Pa)
+
+
+@pytest.mark.parametrize("name", ["diagonal", "diagonal, sig_T 0.05 MPa"])
+def test_bonds_restart_from_their_coord_and_histc(tmp_path, name):
+    """A chain run to 1e-3 of strain, then restarted from its last _coord and _histc (guide
+    2.5): the restart's first stresses are those it stopped at, to 1e-6, its bonds held or
+    broken as they were (the broken ones pushing from their delta_0), and it goes on along
+    eq. (35)."""
+    import shutil
+    import subprocess
+    import sys
+
+    case = dict(CHAINS.CASES[name], strain=-1e-3)
+    first = tmp_path / "first"
+    CHAINS.run_case(first, case, None)    # writes first/, runs dp3d-lmp
+    text = (first / "input_dp3D").read_text()
+    text = text.replace("# writing contact history files:\nnone",
+                        "# writing contact history files:\nend")
+    (first / "input_dp3D").write_text(text)
+    subprocess.run([str(Path(sys.executable).parent / "dp3d-lmp"), str(first), "--overwrite"],
+                   check=True, capture_output=True)
+    out = first / "output"
+    coord = sorted(out.glob("_coord[0-9][0-9][0-9][0-9]"))[-1]
+    histc = out / f"_{coord.name[6:]}_histc"
+    second = tmp_path / "second"
+    second.mkdir()
+    shutil.copy(coord, second / "restart")
+    shutil.copy(histc, second / "restart_histc")
+    (second / "input_dp3D").write_text(
+        text.replace("# coordinate file:\nchain4", "# coordinate file:\nrestart")
+        .replace("epsilon>=1.0000E-03", "epsilon>=2.0000E-04"))
+    subprocess.run([str(Path(sys.executable).parent / "dp3d-lmp"), str(second)], check=True,
+                   capture_output=True)
+    before = read_rows(out / "tstress")[-1]
+    after = read_rows(second / "output" / "tstress")
+    for k in ("sig_xx", "sig_yy", "sig_xy"):
+        assert after[0][k] == pytest.approx(before[k], rel=1e-6, abs=1e-6 * abs(before["sig_xx"]))
+    c_before = read_rows(out / "cstatus")[-1]
+    c_after = read_rows(second / "output" / "cstatus")[0]
+    for k in ("C17bonded", "C19broken_bond", "C06hertzian"):
+        assert c_after[k] == c_before[k]
+    assert c_before["C17bonded"] == (0 if "sig_T" in name else 3)
+    # compressed on: the stress keeps growing
+    assert abs(after[-1]["sig_xx"]) > abs(after[0]["sig_xx"])

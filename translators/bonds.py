@@ -34,7 +34,7 @@ def uses_bonds(case: Case) -> bool:
     return "bonds" in case.flags(BONDS_CLASS)
 
 
-def check_bonds(case: Case, coord: CoordFile, restart_histc: bool) -> None:
+def check_bonds(case: Case, coord: CoordFile) -> None:
     """What this version runs with 'bonds': the stiffness model (K_N, K_T), eq. (30) or
     Rankine's eq. (42), from the coordinate file's bonds (between particles), whose bond
     rule must be geom, as dp3D 3.6 has it."""
@@ -53,10 +53,10 @@ def check_bonds(case: Case, coord: CoordFile, restart_histc: bool) -> None:
                              "after the count of 'bonded contacts (i,j):'", coord.path or
                              case.path, 1)
     if not coord.bonds:
-        raise Dp3dInputError(f"{coord.path}: the stiffness bond model needs bonds in the "
-                             "coordinate file (dp3D 3.6 stops without: \"Stiffness model and "
-                             "... felast_mean=0. are not compatible\")", coord.path or
-                             case.path, 1)
+        raise Dp3dInputError(f"{coord.path}: the stiffness bond model needs bonds that hold "
+                             "in the coordinate file (dp3D 3.6 stops without, also when a "
+                             "_histc restarts broken ones: \"Stiffness model and ... "
+                             "felast_mean=0. are not compatible\")", coord.path or case.path, 1)
     with_objects = [(i, j) for i, j in coord.bonds if max(i, j) > coord.n_particles]
     if with_objects:
         i, j = with_objects[0]
@@ -72,10 +72,6 @@ def check_bonds(case: Case, coord: CoordFile, restart_histc: bool) -> None:
     for key in b.values if b else {}:
         raise NotSupportedYet(f"not supported yet: {key}= under '# bond key words:' with the "
                               "stiffness bond model (guide 2.8-2.14)", case.path, line)
-    if restart_histc:
-        raise NotSupportedYet("not supported yet: restarting bonds from a _histc (its hinit "
-                              "and deltatheta columns are not read yet)", coord.path or
-                              case.path, 1)
     adhes = case.pair_values("work of adhesion parameters", "adhes")
     if any(v > 0.0 for v in adhes.values()):
         ab = case.block("work of adhesion parameters")

@@ -12,6 +12,8 @@ from .fortran import format_e_column, parse_int, parse_real, read_dp3d_text
 from .scene import Material
 
 COLUMNS = ("i", "j", "delta", "a", "N", "h_x", "h_y", "h_z", "delta_max", "plastic")
+# the stiffness bonds' columns after those (docs/outputs.md)
+BOND_COLUMNS = ("delta_0", "theta_N", "theta_Tx", "theta_Ty", "theta_Tz")
 # the friction models whose history h is the accumulated tangential displacement (eq. 4)
 DISPLACEMENT_HISTORY = ("Hertz_Mindlin", "shear", "Coulomb")
 
@@ -94,9 +96,17 @@ def read_histc(path: str | Path, n_particles: int, n_objects: int = 0,
 def _si_rows(rows: list[ContactHistory], length_scale: float, tangential_is_length: bool,
              with_j: bool) -> list[str]:
     hs = length_scale if tangential_is_length else 1.0
+    bonds = any(r.delta0 is not None for r in rows)
+
+    def bond_values(r: ContactHistory) -> str:     # delta_0 and the rotations (stiffness)
+        theta = r.theta or (0.0, 0.0, 0.0, 0.0)
+        return (f" {(r.delta0 or 0.0) * length_scale:.16e} "
+                + " ".join(f"{t:.16e}" for t in theta))
+
     return [f"{r.i}" + (f" {r.j}" if with_j else "")
             + f" {r.h[0] * hs:.16e} {r.h[1] * hs:.16e} {r.h[2] * hs:.16e} "
-              f"{r.delta_max * length_scale:.16e} {r.plastic} {r.n1 or 0.0:.16e}" for r in rows]
+              f"{r.delta_max * length_scale:.16e} {r.plastic} {r.n1 or 0.0:.16e}"
+            + (bond_values(r) if bonds else "") for r in rows]
 
 
 def si_object_history_text(rows: list[ContactHistory], length_scale: float,
@@ -156,7 +166,7 @@ def _our_columns(header: list[str]) -> list[str] | None:
     if "C41cstatus" not in names:
         return None
     ours = names[names.index("C41cstatus") + 1:]
-    if ours in (list(COLUMNS[2:]), [*COLUMNS[2:], "N1"]):
+    if ours in (list(COLUMNS[2:]), [*COLUMNS[2:], "N1"], [*COLUMNS[2:], *BOND_COLUMNS]):
         return ours
     return None if not ours else []
 
@@ -201,6 +211,14 @@ def read_dp3d_histc(p: Path, lines: list[str], n_particles: int, n_objects: int,
                 out.append(_our_row(i, j, [parse_real(w[col[n]]) for n in ours], p, k))
                 continue
             indent = parse_real(w[col["indent"]])
+            status = w[col["cstatus"]]
+            hinit = parse_real(w[col["hinit"]]) if "hinit" in col else 0.0
+            if status in DP3D_BOND_WORDS or (status == "unknown" and hinit > 0.0):
+                # a stiffness bond (dp3D 3.6: its indent is u_n = delta - hinit), held or
+                # broken; a broken one dp3D no longer sees ('unknown') pushes again from hinit
+                out.append(_dp3d_bond_row(i, j, w, col, indent, hinit, status, p, k,
+                                          n_particles, n_objects))
+                continue
             if indent <= 0.0:           # a neighbour that does not touch now
                 continue
             h = tuple(parse_real(w[col[f"deltax_{c}"]]) for c in "xyz")
@@ -216,12 +234,33 @@ def read_dp3d_histc(p: Path, lines: list[str], n_particles: int, n_objects: int,
     return out
 
 
+# dp3D 3.6's status words of the stiffness bonds (its _histc of a chain of four spheres)
+DP3D_BOND_WORDS = ("bonded", "broken_bond")
+
+
+def _dp3d_bond_row(i: int, j: int, w: list[str], col: dict[str, int], indent: float,
+                   hinit: float, status: str, p: Path, line: int, n_particles: int,
+                   n_objects: int) -> ContactHistory:
+    """A stiffness bond of dp3D's _histc: flag 1 held (bonded), 2 broken; delta_0 = hinit
+    (C19), delta = indent + hinit, delta_t from C7-C9, theta_N and theta_T from C20 and
+    C25-C27 (dp3D's signs taken as its deltax's: on i; not measured, the chains do not turn)."""
+    _check_pair(i, j, n_particles, n_objects, p, line)
+    h = tuple(parse_real(w[col[f"deltax_{c}"]]) for c in "xyz")
+    names = ("deltathetaN", "deltathetaT_x", "deltathetaT_y", "deltathetaT_z")
+    theta = tuple(parse_real(w[col[n]]) if n in col else 0.0 for n in names)
+    flag = 1 if status == "bonded" else 2
+    return ContactHistory(i, j, h, 0.0, flag, indent + hinit, 0.0, None, hinit, theta)
+
+
 def _our_row(i: int, j: int, v: list[float], p: Path, line: int) -> ContactHistory:
     """A row from our columns delta a N h_x h_y h_z delta_max plastic [N1] (those of the
     older layout after i j, and those after dp3D's C41cstatus)."""
     if v[7] not in (0.0, 1.0, 2.0):
         raise Dp3dInputError(f"contact {i}-{j}: expected the plastic flag 0, 1 or 2 "
                              f"(2: snapped off), found {v[7]:g}", str(p), line)
+    if len(v) == 8 + len(BOND_COLUMNS):      # the stiffness bonds' delta_0 and rotations
+        return ContactHistory(i, j, (v[3], v[4], v[5]), v[6], int(v[7]), v[0], v[1], None,
+                              v[8], (v[9], v[10], v[11], v[12]))
     return ContactHistory(i, j, (v[3], v[4], v[5]), v[6], int(v[7]), v[0], v[1],
                           v[8] if len(v) > 8 else None)
 

@@ -281,7 +281,7 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
             raise NotSupportedYet(f"not supported yet: bonds in the {case.mode} mode (dp3D's "
                                   "stiffness bonds are measured in the elasto_plasticity "
                                   "mode; guide 2.12)", case.path, b.line if b else None)
-        check_bonds(case, coord, bool(coord.path) and Path(coord.path + "_histc").exists())
+        check_bonds(case, coord)
     elif coord.bonds:
         notes.append(f"WARNING: {coord.path}: its {len(coord.bonds)} bonded contacts carry no "
                      "force without 'bonds' under '# elasto_plasticity and jamming key "
@@ -449,10 +449,12 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
                      f"exp(-0.97 M) (docs/references.md section 1), sigma* mixing {mix}; "
                      "Mesarovic-Johnson unloading, eq. (10)")
     extra_files: dict[str, str] = {}
-    if bonded:    # the bonds' starting history: bonded at their overlap now
+    histc = Path(coord.path + "_histc") if coord.path else None
+    if bonded and (histc is None or not histc.exists()):
+        # the bonds' starting history: bonded at their overlap now (a _histc, where there is
+        # one, gives each bond's state instead, as dp3D 3.6 reads it: below)
         extra_files["contact_history.si"] = extra_files_bonds
         notes.append(f"bonds: {len(coord.bonds)} bonded contacts from {coord.path}")
-    histc = Path(coord.path + "_histc") if coord.path and not bonded else None
     if large_dens is not None:
         extra_files["initial_density.si"] = read_initial_densities(coord)
     if histc is not None and histc.exists() and not laws.keeps_history:
@@ -480,6 +482,11 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
                 extra_files[name] = si_object_history_text(mine, scale, displacement)
                 planes[k] = obj.with_keyword("history_file", f"${{dp3d_dir}}/{name}")
         notes.append(f"contact history: {len(rows)} contacts from {histc} (guide 2.5)")
+        if bonded:
+            held = sum(r.plastic == 1 for r in rows)
+            notes.append(f"bonds: {held} that hold and {sum(r.plastic == 2 for r in rows)} "
+                         f"broken, from {histc}, as dp3D 3.6 restarts them (the coordinate "
+                         f"file lists {len(coord.bonds)})")
     if large_dens is not None:
         notes.append("large_dens: the local densities are redone each time the volume has "
                      f"changed by {REFRESH_STRAIN:g} (dp3D 3.6's rule)")
