@@ -35,8 +35,15 @@ CSTATUS = ("C1rou", "C2epsx", "C3epsy", "C4epsz", "C5kn1", "C06hertzian", "C07fa
            "C24plastic", "C25plast_unl", "C26plastic_ld", "C27unload_ld", "C28snap_pl_ld",
            "C29sinter", "C30small_sinter", "C31sinter_equil", "C32sinter_bm",
            "C33viscoplast")
+# dp3D 3.6's rupt, written in a run with bonds: one row per output, its bonds that hold,
+# those broken since the start in tension and in shear, the clusters of bonded particles
+# (a particle without bonds is one), the two largest, and the particles per cluster
+# (measured: chains of four spheres, bonded, breaking; C12-C14 dp3D writes 'na' there)
+RUPT = ("C1rou", "C2epsx", "C3epsy", "C4epsz", "C5bonds", "C6Nrupt", "C7Trupt", "C8nclust",
+        "C9nmax1", "C10nmax2", "C11npercluster", "C12sigN_bmin", "C13sigN_bmax",
+        "C14sigT_bmax")
 # columns dp3D writes as whole numbers
-INTEGERS = {"C5istep", "C14ksnap", "C18Npart", "C5kn1", *CSTATUS[5:]}
+INTEGERS = {"C5istep", "C14ksnap", "C18Npart", "C5kn1", *CSTATUS[5:], *RUPT[4:10]}
 # what dp3d-lmp writes as zero for now, and why (docs/outputs.md)
 UNFILLED = {
     "C8elast_energy(mJ)": "dp3D 3.6 writes 0 in it too (every run measured, an elastic "
@@ -205,6 +212,18 @@ def cstatus_values(rec: dict[str, float], k: PackingConstants) -> dict[str, floa
     }
 
 
+def rupt_values(rec: dict[str, float]) -> dict[str, float | str]:
+    """A row of dp3D's rupt from the record (the bond clusters of dp3d_lmp/driver.py)."""
+    clusters = rec.get("clusters", 0)
+    return {"C1rou": rec["density"], "C2epsx": rec["epsx"], "C3epsy": rec["epsy"],
+            "C4epsz": rec["epsz"], "C5bonds": rec.get("bonds", 0),
+            "C6Nrupt": rec.get("breaks_tension", 0), "C7Trupt": rec.get("breaks_shear", 0),
+            "C8nclust": clusters, "C9nmax1": rec.get("cluster_max1", 0),
+            "C10nmax2": rec.get("cluster_max2", 0),
+            "C11npercluster": rec["atoms"] / clusters if clusters else 0.0,
+            "C12sigN_bmin": "na", "C13sigN_bmax": "na", "C14sigT_bmax": "na"}
+
+
 def _object_sum(rec: dict[str, float], prefix: str, kind: type = int) -> float:
     """The sum of the record's PREFIX_N, one per object (whole numbers unless kind is
     float)."""
@@ -222,8 +241,11 @@ def fortran_cell(value: float, kind: str = "e", width: int = 15, digits: int = 4
     return f"{format_e(value + 0.0, digits):>{width}s}"
 
 
-def dp3d_cell(name: str, value: float) -> str:
-    """A cell of tstress, zave or cstatus (15 characters after the density)."""
+def dp3d_cell(name: str, value: float | str) -> str:
+    """A cell of tstress, zave or cstatus (15 characters after the density); a word (rupt's
+    'na') right-aligned in it."""
+    if isinstance(value, str):
+        return f"{value:>15s}"
     kind = "rou" if name == "C1rou" else "int" if name in INTEGERS else "e"
     return fortran_cell(value, kind)
 

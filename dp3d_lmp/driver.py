@@ -74,7 +74,8 @@ THERMO = ("step", "time", "dt", "v_dp3d_density", "v_dp3d_density_geom", "v_dp3d
                                                           "plastic_loading",
                                                           "plastic_unloading", "ksnap",
                                                           *CONTACT_SUMS, "bonds",
-                                                          "broken_bonds")),
+                                                          "broken_bonds", "breaks_tension",
+                                                          "breaks_shear")),
           "atoms", "v_dp3d_mean_radius", "v_dp3d_radius_deviation", "v_dp3d_ups")
 # with stress_ref objects: Love's stress of the whole packing, what dp3D's tstress shows
 LOVE_THERMO = (*(f"v_dp3d_love_sig_{c}" for c in TENSOR_COMPONENTS), "v_dp3d_love_pressure")
@@ -100,7 +101,8 @@ _THERMO_NAMES = {"step": "timestep", "time": "time", "dt": "dt", "c_dp3d_ke": "k
                      ("contacts", "n_contacts"), ("mean_a", "mean_a"),
                      ("plastic_loading", "plastic"), ("plastic_unloading", "plast_unl"),
                      ("ksnap", "ksnap"), *((s, s) for s in CONTACT_SUMS),
-                     ("bonds", "bonds"), ("broken_bonds", "broken_bonds"))}}
+                     ("bonds", "bonds"), ("broken_bonds", "broken_bonds"),
+                     ("breaks_tension", "breaks_tension"), ("breaks_shear", "breaks_shear"))}}
 
 
 def ascii_path(folder: Path) -> Path:
@@ -275,6 +277,10 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
             files["cstatus"] = ColumnFile(
                 out_dir / "cstatus", CSTATUS_COLUMNS,
                 t.named_lead(t.CSTATUS, lambda r: t.cstatus_values(r, k)))
+            if tr.meta.get("bonds"):
+                files["rupt"] = ColumnFile(out_dir / "rupt", (), (
+                    dp3d_tables.dp3d_header(dp3d_tables.RUPT),
+                    lambda r: dp3d_tables.dp3d_row(dp3d_tables.RUPT, dp3d_tables.rupt_values(r))))
             if objects:
                 listed = tr.meta["objects"]
                 names = dp3d_tables.object_columns(listed)
@@ -313,6 +319,7 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
         histc_sched = Schedule(*tr.case.schedule("writing contact history files"))
         rec = _record(lmp, full)
         rec.update(_pair_z(lmp, tr, world))
+        rec.update(_bond_record(lmp, tr, world))
         out_sched.first(rec)
         coord_sched.first(rec)
         histc_sched.first(rec)
@@ -383,6 +390,7 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
                 rec = now
             if out_due or stop:
                 rec.update(_pair_z(lmp, tr, world))
+                rec.update(_bond_record(lmp, tr, world))
                 _write_rows(files, rec)
                 if tracked:
                     write_tags_and_spies(lmp, tr, out_dir, world, rec, files)
@@ -467,6 +475,8 @@ def _write_rows(files: dict, rec: dict[str, float]) -> None:
         files["cstatus"].row({**rec, "hertzian": hertzian})
     if "object" in files:
         files["object"].row(rec)
+    if "rupt" in files:
+        files["rupt"].row(rec)
 
 
 # the columns of compute dp3d/contacts and of fix dp3d/object's rows (plugin_columns.py)
@@ -504,6 +514,25 @@ def _pair_z(lmp, tr: Translation, world) -> dict[str, float]:
     if contacts is None:                   # not rank 0: it writes no rows
         return {}
     return pair_coordinations(materials, contacts, [r for rows in objects for r in rows])
+
+
+def _bond_record(lmp, tr: Translation, world) -> dict[str, float]:
+    """rupt's clusters with stiffness bonds: their number (a particle without bonds is one),
+    the two largest, from the bonds that hold (bond_clusters). Collective."""
+    if not tr.meta.get("bonds"):
+        return {}
+    contacts = gather_contacts(lmp, world)
+    if contacts is None:
+        return {}
+    cluster = bond_clusters(contacts, C, tr.coord.n_particles)
+    sizes: dict[int, int] = {}
+    for c in cluster:
+        if c:
+            sizes[c] = sizes.get(c, 0) + 1
+    loose = cluster.count(0)
+    ordered = sorted(sizes.values(), reverse=True) + [1] * loose
+    return {"clusters": len(sizes) + loose, "cluster_max1": ordered[0] if ordered else 0,
+            "cluster_max2": ordered[1] if len(ordered) > 1 else 0}
 
 
 def gather_contacts(lmp, world, touching=None):

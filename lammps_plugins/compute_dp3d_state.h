@@ -14,7 +14,8 @@ class ComputeDp3dState : public Compute {
   void compute_vector() override;
 
  protected:
-  double *stats;    // the pair's per-rank tallies
+  double *stats;          // the pair's per-rank tallies
+  double *bond_breaks;    // the pair's per-rank counts of broken bonds
 };
 
 }    // namespace LAMMPS_NS

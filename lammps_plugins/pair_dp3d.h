@@ -196,6 +196,9 @@ class PairDp3d : public Pair {
   // Contact statistics of this rank, tallied on energy steps only (compute dp3d/state), in
   // the layout of contact_tally.h
   double contact_stats[dp3d::NSTATS];
+  // the stiffness bonds broken on this rank since the run began, in tension and in shear
+  // (dp3D's rupt Nrupt, Trupt), each pair counted once (newton on)
+  double bond_breaks[2];
   // Per type t, [6 t .. 6 t + 5]: this rank's sum over contacts of the branch vector from
   // the centre of the type-t particle to the contact point times the contact force, eq.
   // (64), in LAMMPS's virial order xx yy zz xy xz yz (compute dp3d/material_stress).

@@ -145,6 +145,8 @@ template <int AFFINE, int STATS> void PairDp3d::eval_bonds(int eflag, int /*vfla
         if (out.fracture != dp3d::BOND_HOLDS) {
           // broken: it pushes only, its tangential spring starts again from zero
           flag = BROKEN;
+          bond_breaks[out.fracture == dp3d::BOND_BREAKS_IN_TENSION ? 0 : 1] +=
+              (newton_pair || j < nlocal) ? 1.0 : 0.5;
           for (int k = 0; k < 3; k++) h[k] = out.ft[k] = 0.0;
           hist[twist_at] = 0.0;
           for (int k = 0; k < 3; k++) hist[bending_at + k] = 0.0;

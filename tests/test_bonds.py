@@ -208,6 +208,15 @@ def test_chain_follows_eq_35_as_dp3d(tmp_path, name):
         cstatus = read_rows(tmp_path / "chain" / "output" / "cstatus")
         assert cstatus[0]["C17bonded"] == 3 and cstatus[-1]["C17bonded"] == 0
         assert cstatus[-1]["C19broken_bond"] == 3     # still pushed: in contact
+        # rupt: the breaks by mode (Rankine's counted in tension, as dp3D's fract_bonds
+        # says), and four clusters of one sphere left
+        rupt = read_rows(tmp_path / "chain" / "output" / "rupt")
+        assert (rupt[0]["C5bonds"], rupt[0]["C8nclust"], rupt[0]["C9nmax1"]) == (3, 1, 4)
+        tension, shear = (3, 0) if case.get("rankine") else (0, 3)
+        assert (rupt[-1]["C5bonds"], rupt[-1]["C6Nrupt"], rupt[-1]["C7Trupt"]) == (0, tension,
+                                                                                  shear)
+        assert (rupt[-1]["C8nclust"], rupt[-1]["C9nmax1"], rupt[-1]["C10nmax2"]) == (4, 1, 1)
+        assert rupt[-1]["C11npercluster"] == 1.0
 
 
 # ---------------------------------------------------------------- what this version runs

@@ -13,11 +13,13 @@ BOX_VECTOR = ("epsxdot", "epsydot", "epszdot", "epsvdot", "strain_x", "strain_y"
 # lens volume, contacts loading and unloading plastically, snapped overlaps (dp3D's ksnap);
 # then the sums that zave's percentages and means come from (lammps_plugins/contact_tally.h):
 # Hertzian contacts unloading, contacts in tension, contacts sliding, a/(2R*), delta/(2R*),
-# delta; the stiffness bonds that hold, and the broken ones in contact
+# delta; the stiffness bonds that hold, the broken ones in contact, and the bonds broken
+# since the run began in tension and in shear
 CONTACT_SUMS = ("elastic_unloading", "tensile", "sliding", "sum_a_2rstar", "sum_delta_2rstar",
                 "sum_delta")
 STATE_VECTOR = ("contacts", "mean_a", "max_nr", "lens_volume", "plastic_loading",
-                "plastic_unloading", "ksnap", *CONTACT_SUMS, "bonds", "broken_bonds")
+                "plastic_unloading", "ksnap", *CONTACT_SUMS, "bonds", "broken_bonds",
+                "breaks_tension", "breaks_shear")
 # compute dp3d/solid, global vector: the particles held now, their solid volume, mean radius
 # and the standard deviation of their radii
 SOLID_VECTOR = ("particles", "solid_volume", "mean_radius", "radius_deviation")

@@ -101,10 +101,9 @@ inline int bond_fracture(const StiffnessBondParams &p, double rstar, double n_te
 {
   const double section = M_PI * 4.0 * rstar * rstar;
   const double sigma_n = n_tension / section, sigma_t = t / section;
-  if (p.rankine) {
+  if (p.rankine) {    // a break at sig_N, which dp3D 3.6 counts in tension (its fract_bonds)
     const double rankine = 0.5 * (sigma_n + std::sqrt(sigma_n * sigma_n + 4.0 * sigma_t * sigma_t));
-    if (rankine < p.sig_n) return BOND_HOLDS;
-    return sigma_n >= sigma_t ? BOND_BREAKS_IN_TENSION : BOND_BREAKS_IN_SHEAR;
+    return rankine < p.sig_n ? BOND_HOLDS : BOND_BREAKS_IN_TENSION;
   }
   if (sigma_n >= p.sig_n) return BOND_BREAKS_IN_TENSION;
   if (sigma_t >= p.sig_t) return BOND_BREAKS_IN_SHEAR;
