@@ -174,9 +174,20 @@ CASES = {
 }
 
 
+def equilibrium_factor() -> float:
+    """The ring's equal-force equilibrium over the affine field, on the bonded contacts:
+    the ring of three spacings s and one t shortens by the same amount at each contact,
+    (3 s + t) / (4 s) times the affine s |eps| (dp3d-lmp's chains relax to it; dp3D's stay
+    on the affine field at its masses: its stresses 1.0000 of the affine law's, ours 0.9995,
+    the ratio (3 s + t)^2 / (4 (3 s^2 + t^2)))."""
+    return (3 * BONDED + TOUCHING) / (4 * BONDED)
+
+
 def law_break_strain(case: dict) -> float | None:
     """The strain at which eq. (30)'s sigma_T = |T| / (pi (2 R*)^2) reaches sig_T, or
-    Rankine's eq. (42) reaches sig_N (sigma_N tension positive), on the diagonal's bonds."""
+    Rankine's eq. (42) reaches sig_N (sigma_N tension positive), on the diagonal's bonds
+    moved with the affine field (dp3D's chain); at the equal-force equilibrium (ours) it is
+    this over equilibrium_factor()."""
     if "sig_t" not in case and "sig_n" not in case:
         return None
     section = math.pi * (R * 1e-3) ** 2            # pi (2 R*)^2, R* = R/2

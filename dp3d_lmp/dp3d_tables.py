@@ -42,8 +42,13 @@ CSTATUS = ("C1rou", "C2epsx", "C3epsy", "C4epsz", "C5kn1", "C06hertzian", "C07fa
 RUPT = ("C1rou", "C2epsx", "C3epsy", "C4epsz", "C5bonds", "C6Nrupt", "C7Trupt", "C8nclust",
         "C9nmax1", "C10nmax2", "C11npercluster", "C12sigN_bmin", "C13sigN_bmax",
         "C14sigT_bmax")
+# dp3D 3.6's fract_bonds: one row per bond broken (its chains of four spheres, measured)
+FRACT_BONDS = ("C1rou", "C2epsx", "C3epsy", "C4epsz", "C5istep", "C6i", "C7j", "C8mode",
+               "C9aoRpmean", "C10sigrbond(MPa)", "C11_coord", "c12_mati", "c13_matj",
+               "C14e_en(mJ)", "C15ijrm", "C16xrm_micron", "C17yrm_micron", "C18zrm_micron")
 # columns dp3D writes as whole numbers
-INTEGERS = {"C5istep", "C14ksnap", "C18Npart", "C5kn1", *CSTATUS[5:], *RUPT[4:10]}
+INTEGERS = {"C5istep", "C14ksnap", "C18Npart", "C5kn1", *CSTATUS[5:], *RUPT[4:10], "C6i",
+            "C7j", "c12_mati", "c13_matj", "C15ijrm"}
 # what dp3d-lmp writes as zero for now, and why (docs/outputs.md)
 UNFILLED = {
     "C8elast_energy(mJ)": "dp3D 3.6 writes 0 in it too (every run measured, an elastic "
@@ -222,6 +227,27 @@ def rupt_values(rec: dict[str, float]) -> dict[str, float | str]:
             "C10nmax2": rec.get("cluster_max2", 0),
             "C11npercluster": rec["atoms"] / clusters if clusters else 0.0,
             "C12sigN_bmin": "na", "C13sigN_bmax": "na", "C14sigT_bmax": "na"}
+
+
+def fract_bonds_row(rec: dict[str, float], event: list[float], mats: list[int],
+                    radii: list[float], mean_radius: float,
+                    strengths: dict[tuple[int, int], list[float]], coord_name: str) -> str:
+    """A row of dp3D's fract_bonds for one break (compute dp3d/bond_breaks: step i j mode N
+    |T|): the density and strains of the output that reports it (dp3D's: of the step of
+    the break), the step, the pair, the mode (tension, shear: Rankine's are tension, as
+    dp3D's), the bond radius 2 R* over the mean radius, the strength it reached (MPa),
+    the last _coord written, the materials; C14e_en and C15-C18 written as zeros."""
+    step, i, j, mode = (int(v) for v in event[:4])
+    mi, mj = mats[i - 1], mats[j - 1]
+    ri, rj = radii[i - 1], radii[j - 1]
+    sig_n, sig_t = strengths.get(tuple(sorted((mi, mj))), (0.0, 0.0))
+    values = {"C1rou": rec["density"], "C2epsx": rec["epsx"], "C3epsy": rec["epsy"],
+              "C4epsz": rec["epsz"], "C5istep": step, "C6i": i, "C7j": j,
+              "C8mode": "tension" if mode == 1 else "shear",
+              "C9aoRpmean": 2.0 * ri * rj / (ri + rj) / mean_radius,
+              "C10sigrbond(MPa)": (sig_n if mode == 1 else sig_t) * MPA,
+              "C11_coord": coord_name, "c12_mati": mi, "c13_matj": mj}
+    return dp3d_row(FRACT_BONDS, values)
 
 
 def _object_sum(rec: dict[str, float], prefix: str, kind: type = int) -> float:

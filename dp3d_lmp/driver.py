@@ -32,8 +32,8 @@ from dp3d_lmp.translators.lammps_input import CHUNK_KEYWORDS, RUN_CHUNK, Transla
 from dp3d_lmp.translators.lammps_syntax import compute, equal
 from dp3d_lmp.translators.large_dens import format_voronoi_dens
 from dp3d_lmp.translators.periodic import nearest_image
-from dp3d_lmp.translators.plugin_columns import CONTACT_COLUMNS as CONTACT_NAMES
 from dp3d_lmp.translators.plugin_columns import (
+    BOND_BREAK_COLUMNS,
     CONTACT_SUMS,
     OBJECT_VECTOR,
     PARTICLE_VIRIAL_COLUMNS,
@@ -43,6 +43,7 @@ from dp3d_lmp.translators.plugin_columns import (
     index,
     ref,
 )
+from dp3d_lmp.translators.plugin_columns import CONTACT_COLUMNS as CONTACT_NAMES
 from dp3d_lmp.translators.plugin_columns import OBJECT_CONTACT_COLUMNS as OBJECT_CONTACT_NAMES
 
 from . import dp3d_tables
@@ -281,6 +282,8 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
                 files["rupt"] = ColumnFile(out_dir / "rupt", (), (
                     dp3d_tables.dp3d_header(dp3d_tables.RUPT),
                     lambda r: dp3d_tables.dp3d_row(dp3d_tables.RUPT, dp3d_tables.rupt_values(r))))
+                files["fract_bonds"] = ColumnFile(out_dir / "fract_bonds", (), (
+                    dp3d_tables.dp3d_header(dp3d_tables.FRACT_BONDS), lambda r: ""))
             if objects:
                 listed = tr.meta["objects"]
                 names = dp3d_tables.object_columns(listed)
@@ -310,6 +313,8 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
             tracked = any(p.tagged or p.spied for p in tr.coord.particles)
             # the contacts' _histc: on its schedule, and at a clean stop (runtime control)
             lmp.command(compute("dp3d_contacts", "dp3d/contacts"))
+            if tr.meta.get("bonds"):     # the bonds broken between outputs (fract_bonds)
+                lmp.command(compute("dp3d_bond_breaks", "dp3d/bond_breaks"))
             lmp.command("run 0")
         except Exception as exc:  # LAMMPS reports a bad generated input this way
             raise RunFailed(f"LAMMPS refused the generated input: {exc}") from None
@@ -391,6 +396,7 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
             if out_due or stop:
                 rec.update(_pair_z(lmp, tr, world))
                 rec.update(_bond_record(lmp, tr, world))
+                _write_bond_breaks(lmp, tr, world, files, rec, n_coord)
                 _write_rows(files, rec)
                 if tracked:
                     write_tags_and_spies(lmp, tr, out_dir, world, rec, files)
@@ -486,12 +492,14 @@ C = index(CONTACT_NAMES)
 O = index(OBJECT_CONTACT_NAMES)  # noqa: E741
 
 
-def gather_rows(lmp, world, fix_id: str, ncols: int):
-    """The local array of fix fix_id from every rank, sorted, on rank 0; else None."""
+def gather_rows(lmp, world, fix_id: str, ncols: int, compute: bool = False):
+    """The local array of fix fix_id (or of compute fix_id) from every rank, sorted, on
+    rank 0; else None."""
     import numpy as np
     from lammps import LMP_STYLE_LOCAL, LMP_TYPE_ARRAY
 
-    rows = lmp.numpy.extract_fix(fix_id, LMP_STYLE_LOCAL, LMP_TYPE_ARRAY)   # its rows only
+    extract = lmp.numpy.extract_compute if compute else lmp.numpy.extract_fix
+    rows = extract(fix_id, LMP_STYLE_LOCAL, LMP_TYPE_ARRAY)   # its rows only
     mine = np.zeros((0, ncols)) if rows is None else np.array(rows, dtype=float)
     mine = mine.reshape(-1, ncols)
     parts = world.gather(mine, root=0)
@@ -533,6 +541,27 @@ def _bond_record(lmp, tr: Translation, world) -> dict[str, float]:
     ordered = sorted(sizes.values(), reverse=True) + [1] * loose
     return {"clusters": len(sizes) + loose, "cluster_max1": ordered[0] if ordered else 0,
             "cluster_max2": ordered[1] if len(ordered) > 1 else 0}
+
+
+def _write_bond_breaks(lmp, tr: Translation, world, files: dict, rec: dict[str, float],
+                       n_coord: int) -> None:
+    """dp3D's fract_bonds rows of the bonds broken since the last output (compute
+    dp3d/bond_breaks, gathered on rank 0). Collective."""
+    if not tr.meta.get("bonds"):
+        return
+    found = gather_rows(lmp, world, "dp3d_bond_breaks", len(BOND_BREAK_COLUMNS), compute=True)
+    if found is None or "fract_bonds" not in files:
+        return
+    strengths = {tuple(int(m) for m in k.split(",")): v
+                 for k, v in tr.meta["bond_strengths"].items()}
+    mats = [p.material for p in tr.coord.particles]
+    radii = [p.radius for p in tr.coord.particles]
+    mean_radius = sum(radii) / len(radii)
+    fh = files["fract_bonds"].fh
+    for row in sorted(found.tolist()):
+        fh.write(dp3d_tables.fract_bonds_row(rec, row, mats, radii, mean_radius, strengths,
+                                             f"_coord{max(n_coord, 0):04d}") + "\n")
+    fh.flush()
 
 
 def gather_contacts(lmp, world, touching=None):

@@ -3,6 +3,7 @@
 
 #include "lammps.h"
 #include "compute_dp3d_contacts.h"
+#include "compute_dp3d_bond_breaks.h"
 #include "compute_dp3d_material_stress.h"
 #include "compute_dp3d_particle_virial.h"
 #include "compute_dp3d_radical_cell.h"
@@ -115,6 +116,11 @@ static void *compute_dp3d_radical_cell_creator(void *lmp, int argc, char **argv)
   return (void *) new ComputeDp3dRadicalCell((LAMMPS *) lmp, argc, argv);
 }
 
+static void *compute_dp3d_bond_breaks_creator(void *lmp, int argc, char **argv)
+{
+  return (void *) new ComputeDp3dBondBreaks((LAMMPS *) lmp, argc, argv);
+}
+
 static void *compute_dp3d_contacts_creator(void *lmp, int argc, char **argv)
 {
   return (void *) new ComputeDp3dContacts((LAMMPS *) lmp, argc, argv);
@@ -216,6 +222,11 @@ extern "C" void lammpsplugin_init(void *lmpptr, void *handle, void *regfunc)
   plugin.name = "dp3d/contacts";
   plugin.info = "contacts of pair dp3d as a local array: tags, overlap, a, N, history";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_dp3d_contacts_creator;
+  reg(&plugin, lmp);
+
+  plugin.name = "dp3d/bond_breaks";
+  plugin.info = "the stiffness bonds pair dp3d broke since the last call (dp3D's fract_bonds)";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_dp3d_bond_breaks_creator;
   reg(&plugin, lmp);
 
   plugin.name = "dp3d/material_stress";

@@ -68,6 +68,13 @@ class PairDp3d : public Pair {
   // appended to out. Returns the count.
   static constexpr int CONTACT_COLUMNS = dp3d::columns::contact::COUNT;
   int contact_list(std::vector<double> &out);
+  // the stiffness bonds broken on this rank since the last call (plugin_columns.h,
+  // bond_break), moved into out
+  void take_bond_breaks(std::vector<double> &out)
+  {
+    out.swap(bond_break_rows);
+    bond_break_rows.clear();
+  }
 
   // A particle against a rigid object of type jtype (guide 4.3): the same normal and
   // tangential laws as between particles, on the contact c of dp3d::object_contact (its
@@ -199,6 +206,7 @@ class PairDp3d : public Pair {
   // the stiffness bonds broken on this rank since the run began, in tension and in shear
   // (dp3D's rupt Nrupt, Trupt), each pair counted once (newton on)
   double bond_breaks[2];
+  std::vector<double> bond_break_rows;    // take_bond_breaks's rows
   // Per type t, [6 t .. 6 t + 5]: this rank's sum over contacts of the branch vector from
   // the centre of the type-t particle to the contact point times the contact force, eq.
   // (64), in LAMMPS's virial order xx yy zz xy xz yz (compute dp3d/material_stress).

@@ -12,6 +12,7 @@
 #include "laws/tangential.h"
 #include "laws/vec3.h"
 #include "per_atom_rows.h"
+#include "plugin_columns.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -147,6 +148,14 @@ template <int AFFINE, int STATS> void PairDp3d::eval_bonds(int eflag, int /*vfla
           flag = BROKEN;
           bond_breaks[out.fracture == dp3d::BOND_BREAKS_IN_TENSION ? 0 : 1] +=
               (newton_pair || j < nlocal) ? 1.0 : 0.5;
+          if (newton_pair || j < nlocal || tag[i] < tag[j]) {    // each break once
+            const tagint lo = MIN(tag[i], tag[j]), hi = MAX(tag[i], tag[j]);
+            const double row[dp3d::columns::bond_break::COUNT] = {
+                (double) update->ntimestep, (double) lo, (double) hi, (double) out.fracture,
+                out.fn, out.t};
+            bond_break_rows.insert(bond_break_rows.end(), row,
+                                   row + dp3d::columns::bond_break::COUNT);
+          }
           for (int k = 0; k < 3; k++) h[k] = out.ft[k] = 0.0;
           hist[twist_at] = 0.0;
           for (int k = 0; k < 3; k++) hist[bending_at + k] = 0.0;

@@ -61,6 +61,12 @@ enum {
 };
 }
 
+// compute dp3d/bond_breaks, local array: the stiffness bonds broken since its last call
+// (tag i < tag j), their mode (1 tension, 2 shear) and N, |T| when they broke
+namespace bond_break {
+enum { STEP, I, J, MODE, N, T, COUNT };
+}
+
 // fix dp3d/object, local array (NORMAL_X..Z: the unit normal from the particle towards
 // the object, as dp3D 3.6's _histc gives it; RSTAR: the contact's R*)
 namespace object_contact {

@@ -188,8 +188,9 @@ DP3D_BREAK_STRAIN = {"diagonal, sig_T 0.05 MPa": -3.310e-4, "diagonal, Rankine 0
 @pytest.mark.parametrize("name", [*DP3D_CHAINS, *DP3D_BREAK_STRAIN])
 def test_chain_follows_eq_35_as_dp3d(tmp_path, name):
     """The chain's sigma_xx (and sigma_yy on the diagonal) over eq. (35)'s at every output
-    before the bonds break, to 1e-3 (dp3D: DP3D_CHAINS, within 3e-4); the bonds break within
-    one output (5e-5 of strain) after eq. (30) or (42) says, where dp3D broke them (1e-5)."""
+    before the bonds break, to 1e-3 (dp3D: DP3D_CHAINS, within 3e-4; ours at its equal-force
+    equilibrium, 0.9995 of the affine field's); the bonds break where eq. (30) or (42) says
+    (dp3D's to 1e-3 of the affine field's strain)."""
     case = CHAINS.CASES[name]
     run = CHAINS.run_case(tmp_path / "chain", case, None)
     t = run["tstress"]
@@ -202,8 +203,12 @@ def test_chain_follows_eq_35_as_dp3d(tmp_path, name):
         if case["shape"] == "diagonal":
             assert t["sigyy"][r] * 1e6 == pytest.approx(syy, rel=2e-3)
     if name in DP3D_BREAK_STRAIN:
-        law = CHAINS.law_break_strain(case)
-        assert DP3D_BREAK_STRAIN[name] == pytest.approx(law, rel=1e-2)
+        # dp3D's chain stays on the affine field and breaks where eq. (30) or (42) says for
+        # it; ours relaxes to the equal-force equilibrium, whose bonds shorten faster by
+        # (3 s + t) / (4 s) = 1.013, and breaks within the output (5e-5) after that strain
+        affine = CHAINS.law_break_strain(case)
+        assert DP3D_BREAK_STRAIN[name] == pytest.approx(affine, rel=1e-3)
+        law = affine / CHAINS.equilibrium_factor()
         assert law - 5.0e-5 <= broke <= law
         cstatus = read_rows(tmp_path / "chain" / "output" / "cstatus")
         assert cstatus[0]["C17bonded"] == 3 and cstatus[-1]["C17bonded"] == 0
@@ -217,6 +222,16 @@ def test_chain_follows_eq_35_as_dp3d(tmp_path, name):
                                                                                   shear)
         assert (rupt[-1]["C8nclust"], rupt[-1]["C9nmax1"], rupt[-1]["C10nmax2"]) == (4, 1, 1)
         assert rupt[-1]["C11npercluster"] == 1.0
+        # fract_bonds: one row per bond, its mode and the strength it reached (MPa), at a
+        # step where the strain is eq. (30)'s or (42)'s (dt 5e-4 s at 1e-3 /s: 5e-7 a step)
+        breaks = read_rows(tmp_path / "chain" / "output" / "fract_bonds")
+        assert [(int(b["C6i"]), int(b["C7j"])) for b in breaks] == [(1, 2), (2, 3), (3, 4)]
+        strength = case["sig_n"] if case.get("rankine") else case["sig_t"]
+        for b in breaks:
+            assert b["C8mode"] == ("tension" if case.get("rankine") else "shear")
+            assert b["C10sigrbond(MPa)"] == pytest.approx(strength * 1e-6, rel=1e-9)
+            assert b["C5istep"] * 5.0e-7 == pytest.approx(-law, rel=3e-3)
+            assert b["C9aoRpmean"] == pytest.approx(1.0)
 
 
 # ---------------------------------------------------------------- what this version runs

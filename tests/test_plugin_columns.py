@@ -20,7 +20,8 @@ TABLES = {"box": schema.BOX_VECTOR, "state": schema.STATE_VECTOR, "solid": schem
           "object": schema.OBJECT_VECTOR, "contact": schema.CONTACT_COLUMNS,
           "tensor": schema.TENSOR_COMPONENTS,
           "object_contact": schema.OBJECT_CONTACT_COLUMNS,
-          "particle_virial": schema.PARTICLE_VIRIAL_COLUMNS}
+          "particle_virial": schema.PARTICLE_VIRIAL_COLUMNS,
+          "bond_break": schema.BOND_BREAK_COLUMNS}
 
 
 def header_enums() -> dict[str, list[str]]:

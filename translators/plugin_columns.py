@@ -42,6 +42,9 @@ PARTICLE_VIRIAL_VECTOR = PARTICLE_VIRIAL_COLUMNS[len(TENSOR_COMPONENTS):]
 # compute dp3d/contacts (pair dp3d's contact list), local array, one row per contact
 CONTACT_COLUMNS = ("i", "j", "delta", "a", "n", "h_x", "h_y", "h_z", "delta_max", "flag",
                    "status", "t", "n1", "delta_0", "theta_n", "theta_tx", "theta_ty", "theta_tz")
+# compute dp3d/bond_breaks, local array, one row per stiffness bond broken since its last
+# call: the step, tag i < tag j, the mode (1 tension, 2 shear), N and |T| when it broke (N)
+BOND_BREAK_COLUMNS = ("step", "i", "j", "mode", "n", "t")
 # fix dp3d/object, local array, one row per contact with the object (normal_x..z: the unit
 # normal from the particle towards the object, as dp3D 3.6's _histc gives it; rstar: R*)
 OBJECT_CONTACT_COLUMNS = ("tag", "delta", "a", "n", "t", "status", "h_x", "h_y", "h_z",
