@@ -212,29 +212,47 @@ def break_strain(run: dict) -> float | None:
     return None
 
 
-def write_walls(folder: Path, k_wall: float) -> None:
+def write_walls(folder: Path, k_wall: float, glued: bool = False) -> None:
     """Two spheres bonded at an overlap of 0.01 mm along x, each 0.001 mm into a plane of
     material 0 (K_N k_wall, K_T half of it), the planes closing at 1e-3 /s; dp3D's _histc
-    every 5e-4 of strain."""
+    every 5e-4 of strain. glued: each sphere bonded to its plane too (bonds i-j with j the
+    plane's number), and the planes pulled apart."""
     folder.mkdir(parents=True)
     coord = CoordFile(box=(-0.3, -0.2, -0.2, 0.3, 0.2, 0.2),
                       particles=(Particle(1, "cu", -0.095, 0.0, 0.0, R),
                                  Particle(1, "cu", 0.095, 0.0, 0.0, R)),
                       objects=(CoordObject(0, ObjectKind.PLANE, (1.0, 0.0, 0.0, 0.194)),
                                CoordObject(0, ObjectKind.PLANE, (-1.0, 0.0, 0.0, 0.194))),
-                      bonds=((1, 2),), bond_type="geom")
+                      # sorted by i, as cdp3D writes them: dp3D 3.6 doubles the contact of a
+                      # bond listed out of that order with an unbonded one (measured)
+                      bonds=((1, 2), (1, 4), (2, 3)) if glued else ((1, 2),), bond_type="geom")
     (folder / "chain4").write_text(format_coord(in_millimetres(coord, "mm")))
-    text = input_text(dict(shape="x", kn={1: 1e9}, kt={1: 5e8}, rate=-1e-3, strain=-2e-3))
+    text = input_text(dict(shape="x", kn={1: 1e9}, kt={1: 5e8}, rate=1e-3 if glued else -1e-3,
+                           strain=2e-3 if glued else -2e-3))
     for old, new in (("K_N(1)=", f"K_N(0)={k_wall:.4E}\nK_T(0)={k_wall / 2:.4E}\nK_N(1)="),
                      ("# periodic conditions:\n1x1y1z", "# periodic conditions:\n0x1y1z"),
                      ("ro(1)=", "ro(0)=0.8706E-02\nro(1)="),
                      ("frict(1,1)=1.0000E+00", "frict(1,1)=1.0000E+00\nfrict(0,1)=1.0000E+00"),
                      ("sigy(1)=0.1000E+31", "sigy(1)=0.1000E+31\nsigy(0)=0.1000E+31"),
                      ("# writing contact history files:\nnone",
-                      "# writing contact history files:\nepsilon=5.0000E-04")):
+                      "# writing contact history files:\nepsilon=5.0000E-04"),
+                     # the bonds with the planes need their strengths, in dp3D too
+                     ("sig_N(1,1)=1.0000E+30", "sig_N(1,1)=1.0000E+30\nsig_N(0,1)=1.0000E+30"),
+                     ("sig_T(1,1)=1.0000E+30", "sig_T(1,1)=1.0000E+30\nsig_T(0,1)=1.0000E+30")):
         assert old in text, old
         text = text.replace(old, new, 1)
     (folder / "input_dp3D").write_text(text)
+
+
+def glued_force(k_wall: float, strain: float) -> float:
+    """The tension (N) of the glued chain in equilibrium: plane, bond with the plane,
+    sphere, bond, sphere, bond with the plane, plane, in series; each plane moved out by
+    0.194 mm x strain (the planes follow the box's rate about its centre), the springs
+    2 K R (walls, K mixed with the plane's) and 2 K R/2 (the bond)."""
+    k = 2 * k_wall * 1e9 / (k_wall + 1e9)
+    k_w, k_b = 2 * k * R * 1e-3, 2 * 1e9 * R * 1e-3 / 2
+    opening = 2 * 0.194e-3 * (math.exp(strain) - 1.0)
+    return opening / (2 / k_w + 1 / k_b)
 
 
 def walls_ratios(folder: Path, k_wall: float) -> tuple[list[float], float]:
@@ -294,6 +312,34 @@ def main() -> int:
             ratios, a_ratio = walls_ratios(out, k_wall)
             print(f"{'K_N(0) ' + format(k_wall, 'g'):28s} {code:9s} {ratios[0]:10.4f} "
                   f"{' '.join(f'{r:.4f}' for r in ratios[1:]):>12s} {a_ratio:8.4f}")
+    # dp3D's spheres stay on the affine field at its masses (the force 1.24 of the series
+    # equilibrium's, each of its wall bonds at eq. 35's N for its own u_n); ours relax to it
+    print(f"\n{'bonded to both planes, pulled':30s} {'code':9s} {'plane force / series':>20s} "
+          "wall bonds N / eq. (35)")
+    for code in codes:
+        folder = a.work / f"glued_{code}"
+        write_walls(folder, 3e9, glued=True)
+        if code == "dp3D":
+            (folder / "log").write_text("start\n")
+            subprocess.run(f"ulimit -s unlimited; {a.dp3d_dir / 'dp3D_seq'} > out.txt 2>&1",
+                           shell=True, cwd=folder, check=True)
+            out = folder
+        else:
+            subprocess.run([str(Path(sys.executable).parent / "dp3d-lmp"), str(folder),
+                            "--damping", "dp3d"], check=True, capture_output=True)
+            out = folder / "output"
+        t = read_table(out / "object")
+        ratios = [-t["1forcex(N)"][k] / glued_force(3e9, t["epsx"][k])
+                  for k in (len(t["epsx"]) // 2, len(t["epsx"]) - 1)]
+        law = ""
+        if code == "dp3D":      # its bonds with the planes against eq. (35), from its _histc
+            rows = [ln.split() for ln in sorted(out.glob("_*_histc"))[-1].read_text()
+                    .splitlines()[2:]]
+            k = 2 * 3e9 * 1e9 / (3e9 + 1e9)
+            law = " ".join(f"{-float(w[20]) * 1e-6 / (2 * k * float(w[39]) * 1e-3 * float(w[3]) * 1e-3):.4f}"
+                           for w in rows if w[40] == "bonded" and int(w[1]) > 2)
+        print(f"{'K_N(0) 3e9':30s} {code:9s} {' '.join(f'{r:.4f}' for r in ratios):>20s} "
+              f"{law}")
     return 0
 
 

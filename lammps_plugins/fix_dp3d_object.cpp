@@ -229,6 +229,10 @@ void FixDp3dObject::init()
   if (pair->history_size() > HISTORY_CAPACITY)
     error->all(FLERR, "fix dp3d/object: pair dp3d keeps {} history values per contact, more "
                "than the {} of this fix", pair->history_size(), HISTORY_CAPACITY);
+  const dp3d::HistoryLayout &layout = pair->history_layout();
+  bonds_to_planes = layout.has(dp3d::BOND_REFERENCE);
+  bond_flag_offset = bonds_to_planes ? layout.offset(dp3d::CONTACT_FLAG) : 0;
+  bond_reach = pair->bond_reach_fraction();
   if (!area_variable.empty()) {
     area_ivar = input->variable->find(area_variable.c_str());
     if (area_ivar < 0)
@@ -359,9 +363,10 @@ void FixDp3dObject::apply_history_file()
   char line[1024];
   while (fgets(line, sizeof(line), fp)) {
     long tag;
-    double v[PairDp3d::HISTORY_FILE_VALUES] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-    const int got = sscanf(line, "%ld %lg %lg %lg %lg %lg %lg", &tag, &v[0], &v[1], &v[2],
-                           &v[3], &v[4], &v[5]) - 1;
+    double v[PairDp3d::BOND_FILE_VALUES] = {0.0};
+    const int got = sscanf(line, "%ld %lg %lg %lg %lg %lg %lg %lg %lg %lg %lg %lg", &tag,
+                           &v[0], &v[1], &v[2], &v[3], &v[4], &v[5], &v[6], &v[7], &v[8],
+                           &v[9], &v[10]) - 1;
     if (line[0] == '#' || utils::trim(line).empty()) continue;    // the header line
     if (got < PairDp3d::HISTORY_FILE_VALUES - 1)
       error->one(FLERR, "fix dp3d/object: history_file row '{}': expected tag h_x h_y h_z "
@@ -373,7 +378,8 @@ void FixDp3dObject::apply_history_file()
                  PairDp3d::HISTORY_FILE_VALUES);
     const int i = atom->map((tagint) tag);
     if (i < 0 || i >= atom->nlocal) continue;    // another rank's particle
-    layout.from_file_row(v, PairDp3d::HISTORY_FILE_VALUES, false, history[i]);
+    // a stiffness bond with the plane: delta_0 and its rotation after N_1 (BOND_FILE_VALUES)
+    layout.from_file_row(v, PairDp3d::BOND_FILE_VALUES, false, history[i]);
   }
   fclose(fp);
   history_file.clear();
@@ -413,10 +419,13 @@ void FixDp3dObject::post_force(int vflag)
     const double rp = radius[i];
     double n_in[3] = {0.0, 0.0, 0.0};    // unit normal from the object to the particle centre
     double delta, rstar, v_obj[3];
+    // a stiffness bond with a plane holds while the gap is within the pair's bond reach
+    const bool bonded = bonds_to_planes && kind == PLANE &&
+        history[i][bond_flag_offset] == PairDp3d::BONDED;
     if (kind == PLANE) {
       const double gap = size - dp3d::dot3(vec, x[i]);
       delta = rp - gap;
-      if (delta > 0.0)
+      if (delta > 0.0 || bonded)
         for (int k = 0; k < 3; k++) {
           n_in[k] = -vec[k];
           // eqs. (66)-(67): sliding at (VX, VY, VZ) R, moving along the normal at VR R
@@ -471,10 +480,14 @@ void FixDp3dObject::post_force(int vflag)
       // law, docs/contact_laws.md)
       rstar = 1.0 / (1.0 / rp + (inside ? -1.0 : 1.0) / size);
     }
-    if (delta <= 0.0) {
+    if (delta <= 0.0 && !bonded) {
       clear_history(history[i]);
       continue;
     }
+    if (bonded && delta <= -bond_reach * rp)
+      error->one(FLERR, "fix dp3d/object: the bond of particle {} with object {} has opened "
+                 "by {:.6g} m, past bond_reach R = {:.6g} m, without breaking (sig_N)",
+                 atom->tag[i], id, -delta, bond_reach * rp);
     if (orbiting) {    // eqs. (69)-(70): the surface turns with the spinning master
       double xs[3], w[3];    // the contact point on the object's surface
       for (int k = 0; k < 3; k++) xs[k] = x[i][k] - n_in[k] * (rp - delta);

@@ -76,6 +76,11 @@ class FixDp3dObject : public Fix {
   class PairDp3d *pair;
   int nhistory;
   double **history;      // per particle: the contact history with this object
+  // stiffness bonds with this plane (pair dp3d's stiffness model): where a contact's flag
+  // is kept, and how far a bond holds (the pair's bond_reach, times R)
+  bool bonds_to_planes = false;
+  int bond_flag_offset = 0;
+  double bond_reach = 0.0;
   int nmax_history;
   int slip_affine;    // 'slip affine': the slip leaves the particle's own velocity out
   double **object_virial;    // per local particle: see particle_virial()

@@ -945,17 +945,12 @@ double PairDp3d::object_contact_law(int i, int jtype, const dp3d::Contact &c,
   // large_dens against an object: the particle's own local density
   const double rho = law_is<NORMAL>(m, LARGE_DENS) ? contact_density(i, -1) : 0.0;
   const double rho0 = law_is<NORMAL>(m, LARGE_DENS) ? contact_density0(i, -1) : 0.0;
-  // the stiffness model: an unbonded spring, 2 K R* delta with the object's K mixed in and
-  // R* = R against a plane (dp3D 3.6, measured: docs/contact_laws.md)
-  const bool springs = law_is<NORMAL>(m, STIFFNESS);
-  if (springs) {
-    n_rep = dp3d::bond_normal_force(m.bond, c.rstar, c.delta);
-    a = 2.0 * c.rstar;    // zave's a/(2 R*) is 1 on every contact of this model (measured)
-    status = HERTZIAN;
-  }
-  const double fn = springs ? n_rep
-                            : normal_force<NORMAL>(m, c.rstar, c.delta, delta_coat, hist, true,
-                                                   a, n_rep, status, rho, rho0, true);
+  // the stiffness model: its springs and bonds (pair_dp3d_bonds.cpp)
+  if (law_is<NORMAL>(m, STIFFNESS))
+    return stiffness_object_contact(i, m, c, v_obj, hist, dt_history, force, torque_i, status,
+                                    a, normal_damping, motion);
+  const double fn = normal_force<NORMAL>(m, c.rstar, c.delta, delta_coat, hist, true, a, n_rep,
+                                         status, rho, rho0, true);
   for (int k = 0; k < 3; k++) {
     force[k] = fn * c.n[k];
     torque_i[k] = 0.0;
@@ -982,22 +977,14 @@ double PairDp3d::object_contact_law(int i, int jtype, const dp3d::Contact &c,
   motion.slides = true;         // without friction a contact slides
   if (damped)    // dp3D's viscous normal damping, as between particles
     for (int k = 0; k < 3; k++) normal_damping[k] = -viscous.normal * vn * c.n[k];
-  if (m.tangential == NO_FRICTION && !springs) return fn;
+  if (m.tangential == NO_FRICTION) return fn;
   const bool rolling = sees_rotation<NORMAL>(m, status);
   double vtr[3], ft[3];
   dp3d::slip_velocity(c, vr, wr, rolling, vtr);
-  if (springs) {    // its tangential spring 2 K_T R* u_t, up to mu N
-    motion.slides = dp3d::mindlin_force(
-        &hist[layout.offset(TANGENTIAL_SLIP)], c.n, vtr,
-        dp3d::bond_tangential_stiffness(m.bond, c.rstar), std::numeric_limits<double>::max(),
-        dt_history, m.bond.mu * n_rep, ft, whole_slip);
-  } else {
-    const double fs_crit = m.friction.mu * n_rep;    // eq. (4)
-    motion.slides = tangential_law<NORMAL>(m.tangential, m, hist, c.n, vtr, a, dt_history,
-                                           fs_crit, ft,
-                                           status == PLASTIC_LOADING ||
-                                               status == PLASTIC_UNLOADING);
-  }
+  const double fs_crit = m.friction.mu * n_rep;    // eq. (4)
+  motion.slides = tangential_law<NORMAL>(m.tangential, m, hist, c.n, vtr, a, dt_history,
+                                         fs_crit, ft,
+                                         status == PLASTIC_LOADING || status == PLASTIC_UNLOADING);
   if (damped)
     for (int k = 0; k < 3; k++) ft[k] -= viscous.tangential * vtr[k];
   for (int k = 0; k < 3; k++) force[k] += ft[k];

@@ -90,6 +90,8 @@ class PairDp3d : public Pair {
                         int &status, double &a, double *normal_damping,
                         dp3d::ContactMotion &motion);
   int history_size() const { return layout.size(); }
+  // how far a bond holds, as a fraction of R_i + R_j (pair_style dp3d bond_reach)
+  double bond_reach_fraction() const { return bond_reach; }
   // which values a contact's history holds, where (laws/contact_state.h)
   const dp3d::HistoryLayout &history_layout() const { return layout; }
   // values per contact in a history_file row after the tags: h_x h_y h_z delta_max flag N_1
@@ -222,6 +224,11 @@ class PairDp3d : public Pair {
   void eval_bonds_stats(int, int);
   void bond_contact_values(const dp3d::Contact &c, const PairModel &m, const double *hist,
                            double &fn, double &t, double &a) const;
+  // object_contact for the stiffness model: an unbonded spring, or a bond with the object
+  double stiffness_object_contact(int i, const PairModel &m, const dp3d::Contact &c,
+                                  const double *v_obj, double *hist, double dt_history,
+                                  double *force, double *torque_i, int &status, double &a,
+                                  double *normal_damping, dp3d::ContactMotion &motion);
   template <int NORMAL>
   double normal_force(const PairModel &m, double rstar, double delta, double delta_coat,
                       double *hist, bool update, double &a, double &n_repulsive,

@@ -252,3 +252,74 @@ void PairDp3d::bond_contact_values(const dp3d::Contact &c, const PairModel &m,
     a = 2.0 * c.rstar;
   }
 }
+
+// A particle against an object in the stiffness model (dp3D 3.6, measured against planes:
+// docs/contact_laws.md): an unbonded spring 2 K R* delta, T = 2 K_T R* u_t up to mu N, R* = R
+// against a plane and the object's K mixed in; a bond with the object (flag BONDED, made from
+// the coordinate file's bond i-j, j the object) pulls and pushes from delta_0, resists the
+// particle's rotation (the object turns not) and breaks as a bond between particles does;
+// broken, it pushes only from delta_0. force, torque_i: on the particle; returns N.
+double PairDp3d::stiffness_object_contact(int i, const PairModel &m, const dp3d::Contact &c,
+                                          const double *v_obj, double *hist, double dt_history,
+                                          double *force, double *torque_i, int &status,
+                                          double &a, double *normal_damping,
+                                          dp3d::ContactMotion &motion)
+{
+  const dp3d::StiffnessBondParams &p = m.bond;
+  double &flag = hist[layout.offset(CONTACT_FLAG)];
+  double *h = &hist[layout.offset(TANGENTIAL_SLIP)];
+  double *bending = &hist[layout.offset(dp3d::BOND_BENDING)];
+  double &twist = hist[layout.offset(dp3d::BOND_TWIST)];
+  const double u_n = c.delta - (flag != TOUCHING ? hist[layout.offset(dp3d::BOND_REFERENCE)] : 0.0);
+  double **v = atom->v, **omega = atom->omega;
+  const double radi = atom->radius[i];
+  double vr[3], wr[3], vtr[3];
+  for (int k = 0; k < 3; k++) {
+    vr[k] = v[i][k] - v_obj[k];
+    if (affine)
+      vr[k] += domain->h_rate[k] / domain->h[k] *
+          (atom->x[i][k] - 0.5 * (domain->boxlo[k] + domain->boxhi[k]));
+    wr[k] = radi * omega[i][k];
+  }
+  motion.closing_rate = -dp3d::dot3(vr, c.n);
+  motion.slides = false;
+  dp3d::slip_velocity(c, vr, wr, true, vtr);
+  const double kt = dp3d::bond_tangential_stiffness(p, c.rstar);
+  double fn = 0.0, ft[3] = {0.0, 0.0, 0.0}, moment[3] = {0.0, 0.0, 0.0};
+  status = HERTZIAN;
+  a = 2.0 * c.rstar;    // zave's a/(2 R*) is 1 on every contact of this model (measured)
+  if (flag == BONDED) {
+    fn = dp3d::bond_normal_force(p, c.rstar, u_n);
+    const double ut = dp3d::accumulate_slip(h, c.n, vtr, dt_history);
+    for (int k = 0; k < 3; k++) ft[k] = -kt * h[k];
+    const int fracture = dt_history > 0.0 ? dp3d::bond_fracture(p, c.rstar, -fn, kt * ut)
+                                          : dp3d::BOND_HOLDS;
+    if (fracture != dp3d::BOND_HOLDS) {
+      flag = BROKEN;
+      bond_breaks[fracture == dp3d::BOND_BREAKS_IN_TENSION ? 0 : 1] += 1.0;
+      for (int k = 0; k < 3; k++) h[k] = ft[k] = bending[k] = 0.0;
+      twist = 0.0;
+      fn = fn > 0.0 ? fn : 0.0;
+    } else {
+      double dtheta[3];
+      for (int k = 0; k < 3; k++) dtheta[k] = omega[i][k] * dt_history;
+      dp3d::accumulate_rotation(twist, bending, c.n, dtheta);
+      dp3d::bond_moment(p, c.rstar, twist, bending, c.n, true, moment);
+    }
+  } else if (u_n > 0.0) {
+    fn = dp3d::bond_normal_force(p, c.rstar, u_n);
+    motion.slides = dp3d::mindlin_force(h, c.n, vtr, kt, std::numeric_limits<double>::max(),
+                                        dt_history, p.mu * fn, ft, whole_slip);
+  } else {
+    a = 0.0;
+    for (int k = 0; k < 3; k++) h[k] = 0.0;
+  }
+  double nxft[3];
+  dp3d::cross3(c.n, ft, nxft);
+  for (int k = 0; k < 3; k++) {
+    force[k] = fn * c.n[k] + ft[k];
+    torque_i[k] = -c.arm_i * nxft[k] + moment[k];
+    normal_damping[k] = 0.0;
+  }
+  return fn;
+}

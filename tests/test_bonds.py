@@ -304,13 +304,26 @@ def test_an_object_needs_its_bond_stiffness(tmp_path):
         _chain_case(tmp_path, objects=True)
 
 
-def test_bonds_with_objects_are_refused(tmp_path):
-    """dp3D's bonds may join a particle to an object (j > the particles: the release's
-    buckling bar glues its ends to its planes); not yet here."""
-    from dp3d_lmp.translators.errors import NotSupportedYet
+def test_bonds_with_planes_pull_as_springs_in_series(tmp_path):
+    """Two bonded spheres, each bonded to a plane too (bonds i-j with j the plane's number,
+    as the release's buckling bar has them), the planes pulled apart: in equilibrium the
+    planes' force is that of the three springs in series (walls 2 K R from their delta_0,
+    K mixed with the plane's; the bond 2 K R/2), to 3e-3 (dp3D 3.6's wall bonds follow eq.
+    35 to its four digits, benchmarks/dp3d_bond_laws.py; its spheres stay on the affine
+    field, ours relax to equilibrium)."""
+    import subprocess
+    import sys
 
-    with pytest.raises(NotSupportedYet, match="bonds with objects .1 of the 4 bonds"):
-        _chain_case(tmp_path, objects=True, bonds=((1, 2), (2, 3), (3, 4), (4, 5)))
+    folder = tmp_path / "glued"
+    CHAINS.write_walls(folder, 3e9, glued=True)
+    subprocess.run([str(Path(sys.executable).parent / "dp3d-lmp"), str(folder), "--damping",
+                    "dp3d"], check=True, capture_output=True)
+    rows = read_rows(folder / "output" / "object")
+    assert len(rows) > 10
+    for r in rows[len(rows) // 2:]:
+        assert -r["1forcex(N)"] == pytest.approx(CHAINS.glued_force(3e9, r["epsx"]), rel=3e-3)
+        assert r["2forcex(N)"] == pytest.approx(-r["1forcex(N)"], rel=1e-6)
+    assert rows[-1]["1forcex(N)"] < 0.0       # pulled: the planes hold the spheres
 
 
 def test_coble_bonds_are_refused_as_dp3d_refuses_them(tmp_path):

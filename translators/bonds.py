@@ -7,11 +7,12 @@ starting history (their overlap when made, delta_0) and the materials the numeri
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import numpy as np
 
 from .contact_model import ContactModel, PairLaws, StiffnessBond
-from .coordfile import CoordFile
+from .coordfile import CoordFile, ObjectKind
 from .errors import Dp3dInputError, NotSupportedYet
 from .input_dp3d import Case
 from .periodic import nearest_image
@@ -34,10 +35,11 @@ def uses_bonds(case: Case) -> bool:
     return "bonds" in case.flags(BONDS_CLASS)
 
 
-def check_bonds(case: Case, coord: CoordFile) -> None:
+def check_bonds(case: Case, coord: CoordFile) -> list[str]:
     """What this version runs with 'bonds': the stiffness model (K_N, K_T), eq. (30) or
-    Rankine's eq. (42), from the coordinate file's bonds (between particles), whose bond
-    rule must be geom, as dp3D 3.6 has it."""
+    Rankine's eq. (42), from the coordinate file's bonds (between particles, and with
+    planes), whose bond rule must be geom, as dp3D 3.6 has it. Returns its warnings."""
+    notes: list[str] = []
     b = case.block(BOND_KEYS)
     line = b.line if b else case.block(BONDS_CLASS).line
     keys = case.flags(BOND_KEYS)
@@ -58,13 +60,24 @@ def check_bonds(case: Case, coord: CoordFile) -> None:
                              "_histc restarts broken ones: \"Stiffness model and ... "
                              "felast_mean=0. are not compatible\")", coord.path or case.path, 1)
     with_objects = [(i, j) for i, j in coord.bonds if max(i, j) > coord.n_particles]
-    if with_objects:
-        i, j = with_objects[0]
-        raise NotSupportedYet(f"not supported yet: bonds with objects ({len(with_objects)} of "
-                              f"the {len(coord.bonds)} bonds of {coord.path} join a particle "
-                              f"to an object, the first {i}-{j}; guide 2.8, 2.12)",
+    kinds = {coord.objects[max(i, j) - coord.n_particles - 1].kind for i, j in with_objects}
+    if kinds - {ObjectKind.PLANE}:
+        i, j = next((i, j) for i, j in with_objects
+                    if coord.objects[max(i, j) - coord.n_particles - 1].kind != ObjectKind.PLANE)
+        raise NotSupportedYet(f"not supported yet: bonds with spheres or cylinders (bond {i}-{j} "
+                              f"of {coord.path}); bonds with planes run (guide 2.12)",
                               coord.path or case.path, 1)
+    if with_objects and coord.path and Path(coord.path + "_histc").exists():
+        raise NotSupportedYet("not supported yet: restarting bonds with objects from a _histc "
+                              "(their delta_0 is not in its object rows yet)", coord.path, 1)
     other = [k for k in keys if k not in STIFFNESS_KEYS]
+    order = [min(i, j) for i, j in coord.bonds]
+    if order != sorted(order):
+        k = next(k for k in range(1, len(order)) if order[k] < order[k - 1])
+        notes.append(f"WARNING: {coord.path}: its bond {coord.bonds[k][0]}-{coord.bonds[k][1]} "
+                     "comes after bonds of higher particle numbers: dp3D 3.6, which reads "
+                     "the list sorted (as cdp3D writes it), would add an unbonded contact to "
+                     "such a bond's pair (measured); dp3d-lmp bonds it once")
     if other:
         raise NotSupportedYet(f"not supported yet: {' '.join(other)} with the stiffness bond "
                               "model (guide 2.9-2.14): 'beam' adds the moments of eq. (29), "
@@ -84,6 +97,7 @@ def check_bonds(case: Case, coord: CoordFile) -> None:
             raise Dp3dInputError(f"E({m})={e:g}: the stiffness bond model takes K_N and K_T, "
                                  "and dp3D 3.6 refuses a material with both K_N and E non-zero",
                                  case.path, case.material_line("elastic parameters", "E", m))
+    return notes
 
 
 def stiffness_laws(case: Case, present: list[int], bonded_pairs: set[tuple[int, int]]
@@ -132,8 +146,29 @@ def mixed_stiffness(k1: float, k2: float) -> float:
 
 
 def bonded_material_pairs(coord: CoordFile) -> set[tuple[int, int]]:
-    mat = [p.material for p in coord.particles]
+    """The material pairs the coordinate file's bonds join (objects' materials included)."""
+    mat = [p.material for p in coord.particles] + [o.material for o in coord.objects]
     return {tuple(sorted((mat[i - 1], mat[j - 1]))) for i, j in coord.bonds}
+
+
+def object_bond_texts(coord: CoordFile, scale: float) -> dict[int, str]:
+    """fix dp3d/object's history_file rows of the bonds with each plane (object number ->
+    text): tag h_x h_y h_z delta_max flag N_1 delta_0 theta_N theta_Tx theta_Ty theta_Tz
+    (SI), each bonded (flag 1) at its overlap with the plane now, R - (d - n . x)."""
+    n = coord.n_particles
+    out: dict[int, list[str]] = {}
+    for i, j in coord.bonds:
+        p_id, o_id = min(i, j), max(i, j)
+        if o_id <= n:
+            continue
+        obj = coord.objects[o_id - n - 1]
+        p = coord.particles[p_id - 1]
+        nx, ny, nz, d = obj.params
+        delta0 = (p.radius - (d - (nx * p.x + ny * p.y + nz * p.z))) * scale
+        out.setdefault(o_id, ["# tag h_x h_y h_z delta_max flag N_1 delta_0 theta_N theta_Tx "
+                              "theta_Ty theta_Tz (SI): the coordinate file's bonds with this "
+                              "plane"]).append(f"{p_id} 0 0 0 0 1 0 {delta0!r} 0 0 0 0")
+    return {o: "\n".join(rows) + "\n" for o, rows in out.items()}
 
 
 def equivalent_materials(case: Case, present: list[int], density: dict[int, float]
@@ -155,6 +190,8 @@ def bond_history_text(coord: CoordFile, periodic: tuple[bool, ...], scale: float
     rows = ["# tag_i tag_j h_x h_y h_z delta_max flag N_1 delta_0 theta_N theta_Tx theta_Ty "
             "theta_Tz (SI): the coordinate file's bonds"]
     for i, j in coord.bonds:
+        if max(i, j) > coord.n_particles:     # a bond with an object: its fix's file
+            continue
         a, b = coord.particles[i - 1], coord.particles[j - 1]
         d = nearest_image(np.array([a.x - b.x, a.y - b.y, a.z - b.z]) * scale, lengths, periodic)
         delta0 = (a.radius + b.radius) * scale - float(np.linalg.norm(d))

@@ -24,6 +24,7 @@ from .bonds import (
     bonded_material_pairs,
     check_bonds,
     equivalent_materials,
+    object_bond_texts,
     stiffness_laws,
     uses_bonds,
 )
@@ -281,7 +282,7 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
             raise NotSupportedYet(f"not supported yet: bonds in the {case.mode} mode (dp3D's "
                                   "stiffness bonds are measured in the elasto_plasticity "
                                   "mode; guide 2.12)", case.path, b.line if b else None)
-        check_bonds(case, coord)
+        notes += check_bonds(case, coord)
     elif coord.bonds:
         notes.append(f"WARNING: {coord.path}: its {len(coord.bonds)} bonded contacts carry no "
                      "force without 'bonds' under '# elasto_plasticity and jamming key "
@@ -455,6 +456,12 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
         # one, gives each bond's state instead, as dp3D 3.6 reads it: below)
         extra_files["contact_history.si"] = extra_files_bonds
         notes.append(f"bonds: {len(coord.bonds)} bonded contacts from {coord.path}")
+        for number, text in object_bond_texts(coord, scale).items():    # bonds with planes
+            name = f"object_bonds_{number}.si"
+            extra_files[name] = text
+            k = next(k for k, o in enumerate(planes) if o.number == number)
+            planes[k] = planes[k].with_keyword("history_file", f"${{dp3d_dir}}/{name}")
+            notes.append(f"bonds: {text.count(chr(10)) - 1} with object {number}")
     if large_dens is not None:
         extra_files["initial_density.si"] = read_initial_densities(coord)
     if histc is not None and histc.exists() and not laws.keeps_history:
