@@ -336,8 +336,10 @@ def main() -> int:
             rows = [ln.split() for ln in sorted(out.glob("_*_histc"))[-1].read_text()
                     .splitlines()[2:]]
             k = 2 * 3e9 * 1e9 / (3e9 + 1e9)
-            law = " ".join(f"{-float(w[20]) * 1e-6 / (2 * k * float(w[39]) * 1e-3 * float(w[3]) * 1e-3):.4f}"
-                           for w in rows if w[40] == "bonded" and int(w[1]) > 2)
+            # C21_Ncon (uN, compression negative) over 2 K R* u_n (C40 R*, C4 u_n, mm)
+            law = " ".join(
+                f"{-float(w[20]) / (2 * k * float(w[39]) * float(w[3])):.4f}"
+                for w in rows if w[40] == "bonded" and int(w[1]) > 2)
         print(f"{'K_N(0) 3e9':30s} {code:9s} {' '.join(f'{r:.4f}' for r in ratios):>20s} "
               f"{law}")
     return 0
