@@ -139,6 +139,19 @@ def law_stresses(case: dict, strain: float, broken: bool = False) -> tuple[float
     return sigma[0, 0], sigma[1, 1]
 
 
+def run_code(folder: Path, dp3d_dir: Path | None, *options: str) -> Path:
+    """Run the case of folder in dp3D_seq (dp3d_dir given) or dp3d-lmp (with options);
+    returns the folder of its outputs."""
+    if dp3d_dir is not None:
+        (folder / "log").write_text("start\n")
+        subprocess.run(f"ulimit -s unlimited; {dp3d_dir / 'dp3D_seq'} > out.txt 2>&1",
+                       shell=True, cwd=folder, check=True)
+        return folder
+    subprocess.run([str(Path(sys.executable).parent / "dp3d-lmp"), str(folder), *options],
+                   check=True, capture_output=True)
+    return folder / "output"
+
+
 def run_case(folder: Path, case: dict, dp3d_dir: Path | None) -> dict:
     box, spheres = geometry(case)
     folder.mkdir(parents=True)
@@ -147,15 +160,7 @@ def run_case(folder: Path, case: dict, dp3d_dir: Path | None) -> dict:
                       bonds=((1, 2), (2, 3), (3, 4)), bond_type="geom")
     (folder / "chain4").write_text(format_coord(in_millimetres(coord, "mm")))
     (folder / "input_dp3D").write_text(input_text(case))
-    if dp3d_dir is not None:
-        (folder / "log").write_text("start\n")
-        subprocess.run(f"ulimit -s unlimited; {dp3d_dir / 'dp3D_seq'} > out.txt 2>&1",
-                       shell=True, cwd=folder, check=True)
-        out = folder
-    else:
-        subprocess.run([str(Path(sys.executable).parent / "dp3d-lmp"), str(folder)],
-                       check=True, capture_output=True)
-        out = folder / "output"
+    out = run_code(folder, dp3d_dir)
     return {"tstress": read_table(out / "tstress"), "cstatus": read_table(out / "cstatus")}
 
 
@@ -300,15 +305,7 @@ def main() -> int:
         for code in codes:
             folder = a.work / f"walls_{k_wall:g}_{code}"
             write_walls(folder, k_wall)
-            if code == "dp3D":
-                (folder / "log").write_text("start\n")
-                subprocess.run(f"ulimit -s unlimited; {a.dp3d_dir / 'dp3D_seq'} > out.txt 2>&1",
-                               shell=True, cwd=folder, check=True)
-                out = folder
-            else:
-                subprocess.run([str(Path(sys.executable).parent / "dp3d-lmp"), str(folder),
-                                "--damping", "dp3d"], check=True, capture_output=True)
-                out = folder / "output"
+            out = run_code(folder, a.dp3d_dir if code == "dp3D" else None, "--damping", "dp3d")
             ratios, a_ratio = walls_ratios(out, k_wall)
             print(f"{'K_N(0) ' + format(k_wall, 'g'):28s} {code:9s} {ratios[0]:10.4f} "
                   f"{' '.join(f'{r:.4f}' for r in ratios[1:]):>12s} {a_ratio:8.4f}")
@@ -319,15 +316,7 @@ def main() -> int:
     for code in codes:
         folder = a.work / f"glued_{code}"
         write_walls(folder, 3e9, glued=True)
-        if code == "dp3D":
-            (folder / "log").write_text("start\n")
-            subprocess.run(f"ulimit -s unlimited; {a.dp3d_dir / 'dp3D_seq'} > out.txt 2>&1",
-                           shell=True, cwd=folder, check=True)
-            out = folder
-        else:
-            subprocess.run([str(Path(sys.executable).parent / "dp3d-lmp"), str(folder),
-                            "--damping", "dp3d"], check=True, capture_output=True)
-            out = folder / "output"
+        out = run_code(folder, a.dp3d_dir if code == "dp3D" else None, "--damping", "dp3d")
         t = read_table(out / "object")
         ratios = [-t["1forcex(N)"][k] / glued_force(3e9, t["epsx"][k])
                   for k in (len(t["epsx"]) // 2, len(t["epsx"]) - 1)]

@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import argparse
 import shutil
-import subprocess
 import sys
 from pathlib import Path
 
@@ -25,8 +24,6 @@ sys.path.insert(0, str(HERE))
 
 import dp3d_bond_laws as chains  # noqa: E402
 from compare_dp3d import read_table  # noqa: E402
-
-LMP = Path(sys.executable).parent / "dp3d-lmp"
 
 
 def input_text(case: dict, coordinate_file: str, strain: float) -> str:
@@ -37,13 +34,7 @@ def input_text(case: dict, coordinate_file: str, strain: float) -> str:
 
 
 def run(code: str, folder: Path, dp3d_dir: Path) -> Path:
-    if code == "dp3D":
-        (folder / "log").write_text("start\n")
-        subprocess.run(f"ulimit -s unlimited; {dp3d_dir / 'dp3D_seq'} > out.txt 2>&1",
-                       shell=True, cwd=folder, check=True)
-        return folder
-    subprocess.run([str(LMP), str(folder)], check=True, capture_output=True)
-    return folder / "output"
+    return chains.run_code(folder, dp3d_dir if code == "dp3D" else None)
 
 
 def last_files(out: Path) -> tuple[Path, Path]:

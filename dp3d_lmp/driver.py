@@ -543,6 +543,20 @@ def _bond_record(lmp, tr: Translation, world) -> dict[str, float]:
             "cluster_max2": ordered[1] if len(ordered) > 1 else 0}
 
 
+def _intact_bonds(lmp, tr: Translation, world) -> list[tuple[int, int]]:
+    """The stiffness bonds that hold now, particle pairs and with objects, sorted as cdp3D
+    writes them (on rank 0; [] elsewhere). Collective."""
+    contacts = gather_contacts(lmp, world)
+    objects = [(o["number"], gather_rows(lmp, world, o["fix"], OBJECT_CONTACT_COLUMNS))
+               for o in tr.meta.get("objects", [])]
+    if contacts is None:
+        return []
+    held = [(int(c[0]), int(c[1])) for c in contacts if int(c[C["flag"]]) == 1]
+    held += [(int(r[O["tag"]]), number) for number, rows in objects for r in rows
+             if int(r[O["flag"]]) == 1]
+    return sorted(held)
+
+
 def _write_bond_breaks(lmp, tr: Translation, world, files: dict, rec: dict[str, float],
                        n_coord: int) -> None:
     """dp3D's fract_bonds rows of the bonds broken since the last output (compute
@@ -844,6 +858,7 @@ def _write_coord(lmp, tr: Translation, out_dir: Path, number: int, world,
     with_virial = bool(tr.meta.get("particle_stress"))
     # large_dens: each particle's local density of the last tessellation (dp3D's 'density')
     local = ("d_dp3d_rho",) if tr.meta.get("large_dens") else ()
+    bonds = _intact_bonds(lmp, tr, world) if tr.meta.get("bonds") else tr.coord.bonds
     now = gather_particles(lmp, world, ("x", "v", "radius", *local,
                                         *(("c_dp3d_pvirial",) if with_virial else ())))
     if now is None:      # not rank 0
@@ -913,10 +928,11 @@ def _write_coord(lmp, tr: Translation, out_dir: Path, number: int, world,
             hi[axis] = r / s
         else:
             lo[axis] = -r / s
-    # the bonds of the input coordinate file, particle-particle and particle-object, carried
-    # as they are (their mechanics, 'bonds', are not supported yet)
+    # the bonds: with 'bonds', those that hold now, as dp3D 3.6 lists them (its _coord after
+    # a break lists the others only; the _histc keeps the broken ones); else the input
+    # coordinate file's, carried as they are
     c = CoordFile(box=(*lo, *hi), particles=tuple(parts),
                   objects=tuple(objects),     # the 3.6 layout writes Temp 0 where none is given
-                  bonds=tr.coord.bonds, bond_type=tr.coord.bond_type,
+                  bonds=tuple(bonds), bond_type=tr.coord.bond_type,
                   column_header=DP3D_COORD_HEADER if layout_36 else None)
     (out_dir / f"_coord{number:04d}").write_text(format_coord(c))

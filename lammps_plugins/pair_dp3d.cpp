@@ -1100,8 +1100,8 @@ void PairDp3d::eval_affine(int eflag, int vflag)
   else eval_stats<NORMAL, TANGENTIAL, 0, DAMPED>(eflag, vflag);
 }
 
-template <int NORMAL, int TANGENTIAL, int AFFINE, int DAMPED>
-void PairDp3d::eval_stats(int eflag, int vflag)
+// the tallies of a step start from zero (those of energy steps only, where the kernels add)
+void PairDp3d::clear_tallies()
 {
   for (double &v : contact_stats) v = 0.0;
   if (eflag_global && material_stress)
@@ -1110,6 +1110,12 @@ void PairDp3d::eval_stats(int eflag, int vflag)
     dp3d::zeroed_rows(memory, particle_virial, nmax_particle, atom->nmax,
                       atom->nlocal + atom->nghost, dp3d::particle_row::COUNT,
                       "pair:particle_virial");
+}
+
+template <int NORMAL, int TANGENTIAL, int AFFINE, int DAMPED>
+void PairDp3d::eval_stats(int eflag, int vflag)
+{
+  clear_tallies();
   if (eflag_global) eval<NORMAL, TANGENTIAL, AFFINE, 1, DAMPED>(eflag, vflag);
   else eval<NORMAL, TANGENTIAL, AFFINE, 0, DAMPED>(eflag, vflag);
   // the shares tallied on ghost particles go back to their owners

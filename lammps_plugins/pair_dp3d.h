@@ -219,6 +219,7 @@ class PairDp3d : public Pair {
   void tally_branch_shares(int i, int j, int itype, int jtype, int nlocal, int newton_pair,
                            double w, const dp3d::Contact &c, const double *del,
                            const double *fsum, const double *fdamp);
+  void clear_tallies();
   // the kernel of the stiffness bond model (pair_dp3d_bonds.cpp)
   template <int AFFINE, int STATS> void eval_bonds(int, int);
   void eval_bonds_stats(int, int);

@@ -46,13 +46,7 @@ struct BondForces {
 
 void PairDp3d::eval_bonds_stats(int eflag, int vflag)
 {
-  for (double &v : contact_stats) v = 0.0;
-  if (eflag_global && material_stress)
-    std::fill(material_virial.begin(), material_virial.end(), 0.0);
-  if (eflag_global && particle_stress)
-    dp3d::zeroed_rows(memory, particle_virial, nmax_particle, atom->nmax,
-                      atom->nlocal + atom->nghost, dp3d::particle_row::COUNT,
-                      "pair:particle_virial");
+  clear_tallies();
   if (affine) {
     if (eflag_global) eval_bonds<1, 1>(eflag, vflag);
     else eval_bonds<1, 0>(eflag, vflag);

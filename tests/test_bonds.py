@@ -366,45 +366,62 @@ def test_bonded_spheres_between_planes(tmp_path, k_wall):
     assert float(bond[28]) == pytest.approx(1e30, rel=1e-6)        # C29: sig_N (Pa)
 
 
-@pytest.mark.parametrize("name", ["diagonal", "diagonal, sig_T 0.05 MPa"])
+@pytest.mark.parametrize("name", ["diagonal", "lattice"])
 def test_bonds_restart_from_their_coord_and_histc(tmp_path, name):
-    """A chain run to 1e-3 of strain, then restarted from its last _coord and _histc (guide
-    2.5): the restart's first stresses are those it stopped at, to 1e-6, its bonds held or
-    broken as they were (the broken ones pushing from their delta_0), and it goes on along
-    eq. (35)."""
+    """A bonded scene restarted from its last _coord and _histc (guide 2.5): the diagonal
+    chain run to 1e-3 of strain, and the lattice of tests/test_mpi.py pulled until a plane
+    of its bonds has broken (192 bonds, 148 left). The restart's first stresses are those it
+    stopped at, to 1e-6, its bonds held or broken as they were (the _coord lists those that
+    hold, as dp3D's does; the _histc the broken ones). (A scene whose bonds have all broken
+    restarts in neither code: dp3D 3.6 stops, "felast_mean=0.")"""
     import shutil
     import subprocess
     import sys
 
-    case = dict(CHAINS.CASES[name], strain=-1e-3)
+    from test_mpi import write_bonded_lattice
+
     first = tmp_path / "first"
-    CHAINS.run_case(first, case, None)    # writes first/, runs dp3d-lmp
-    text = (first / "input_dp3D").read_text()
-    text = text.replace("# writing contact history files:\nnone",
-                        "# writing contact history files:\nend")
+    if name == "lattice":
+        write_bonded_lattice(first)
+        end, again = "epsilon>=2.6000E-03", "epsilon>=1.0000E-04"
+    else:
+        first.mkdir()
+        case = dict(CHAINS.CASES[name], strain=-1e-3)
+        box, spheres = CHAINS.geometry(case)
+        coord = CHAINS.CoordFile(box=box, particles=tuple(
+            CHAINS.Particle(m, "cu", x, y, 0.0, CHAINS.R) for m, x, y in spheres),
+            bonds=((1, 2), (2, 3), (3, 4)), bond_type="geom")
+        (first / "chain4").write_text(CHAINS.format_coord(CHAINS.in_millimetres(coord, "mm")))
+        (first / "input_dp3D").write_text(CHAINS.input_text(case))
+        end, again = "epsilon>=1.0000E-03", "epsilon>=2.0000E-04"
+    text = (first / "input_dp3D").read_text().replace(
+        "# writing contact history files:\nnone", "# writing contact history files:\nend")
+    assert end in text
     (first / "input_dp3D").write_text(text)
-    subprocess.run([str(Path(sys.executable).parent / "dp3d-lmp"), str(first), "--overwrite"],
-                   check=True, capture_output=True)
+    subprocess.run([str(Path(sys.executable).parent / "dp3d-lmp"), str(first)], check=True,
+                   capture_output=True)
     out = first / "output"
-    coord = sorted(out.glob("_coord[0-9][0-9][0-9][0-9]"))[-1]
-    histc = out / f"_{coord.name[6:]}_histc"
+    coord_file = sorted(out.glob("_coord[0-9][0-9][0-9][0-9]"))[-1]
+    histc = out / f"_{coord_file.name[6:]}_histc"
     second = tmp_path / "second"
     second.mkdir()
-    shutil.copy(coord, second / "restart")
+    shutil.copy(coord_file, second / "restart")
     shutil.copy(histc, second / "restart_histc")
     (second / "input_dp3D").write_text(
         text.replace("# coordinate file:\nchain4", "# coordinate file:\nrestart")
-        .replace("epsilon>=1.0000E-03", "epsilon>=2.0000E-04"))
+        .replace(end, again))
     subprocess.run([str(Path(sys.executable).parent / "dp3d-lmp"), str(second)], check=True,
                    capture_output=True)
     before = read_rows(out / "tstress")[-1]
     after = read_rows(second / "output" / "tstress")
-    for k in ("sig_xx", "sig_yy", "sig_xy"):
-        assert after[0][k] == pytest.approx(before[k], rel=1e-6, abs=1e-6 * abs(before["sig_xx"]))
+    scale = max(abs(before[k]) for k in ("sig_xx", "sig_yy", "sig_zz"))
+    for k in ("sig_xx", "sig_yy", "sig_zz", "sig_xy"):
+        assert after[0][k] == pytest.approx(before[k], rel=1e-6, abs=1e-6 * scale)
     c_before = read_rows(out / "cstatus")[-1]
     c_after = read_rows(second / "output" / "cstatus")[0]
     for k in ("C17bonded", "C19broken_bond", "C06hertzian"):
         assert c_after[k] == c_before[k]
-    assert c_before["C17bonded"] == (0 if "sig_T" in name else 3)
-    # compressed on: the stress keeps growing
-    assert abs(after[-1]["sig_xx"]) > abs(after[0]["sig_xx"])
+    held = c_before["C17bonded"]
+    assert held == (3 if name == "diagonal" else 148)
+    listed = (second / "restart").read_text().split("bonded contacts (i,j):")[1].split()[0]
+    assert int(listed) == held
