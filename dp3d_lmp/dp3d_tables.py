@@ -54,8 +54,8 @@ UNFILLED = {
     "C8elast_energy(mJ)": "dp3D 3.6 writes 0 in it too (every run measured, an elastic "
                           "lattice included)",
     "C29Temp(C)": "no thermal mode yet",
-    "C34sigxx_1": "no bonds yet", "C35sigyy_1": "no bonds yet", "C36sigzz_1": "no bonds yet",
-    "C37sigxx_2": "no bonds yet", "C38sigyy_2": "no bonds yet", "C39sigzz_2": "no bonds yet",
+    **{c: "no bonds in the run (filled with the stiffness bonds)" for c in (
+        "C34sigxx_1", "C35sigyy_1", "C36sigzz_1", "C37sigxx_2", "C38sigyy_2", "C39sigzz_2")},
     "C10zclumps": "no clumps yet",
     **{c: "no bonds but the stiffness model's, no sintering yet" for c in CSTATUS[6:]
        if c not in ("C24plastic", "C25plast_unl", "C26plastic_ld", "C27unload_ld",
@@ -132,8 +132,12 @@ def tstress_values(rec: dict[str, float], k: PackingConstants) -> dict[str, floa
         "C27dt(s)": rec["dt"],
         # dp3D's force error (compute dp3d/force_error, measured: docs/outputs.md)
         "C28ferror": rec["ferror"], "C30rp(mic)": rec["mean_radius"] * MICRON,
-        # the stress of the non-bonded contacts (status 0) is all of it, with no bonds
-        "C31sigxx_0": sig["xx"], "C32sigyy_0": sig["yy"], "C33sigzz_0": sig["zz"],
+        # the stress of the non-bonded contacts (status 0) is all of it, with no bonds; with
+        # the stiffness bonds dp3D 3.6 splits it: unbonded (_0), bonds (_1), broken (_2)
+        # (measured: a chain with one of each, the three adding up to C11-C13)
+        **({f"C{31 + 3 * part + k}sig{c}{c}_{part}": rec[f"bond_sig_{c}{c}_{part}"] * MPA
+            for part in range(3) for k, c in enumerate("xyz")} if "bond_sig_xx_0" in rec else
+           {"C31sigxx_0": sig["xx"], "C32sigyy_0": sig["yy"], "C33sigzz_0": sig["zz"]}),
     }
 
 

@@ -80,6 +80,8 @@ THERMO = ("step", "time", "dt", "v_dp3d_density", "v_dp3d_density_geom", "v_dp3d
           "atoms", "v_dp3d_mean_radius", "v_dp3d_radius_deviation", "v_dp3d_ups")
 # with stress_ref objects: Love's stress of the whole packing, what dp3D's tstress shows
 LOVE_THERMO = (*(f"v_dp3d_love_sig_{c}" for c in TENSOR_COMPONENTS), "v_dp3d_love_pressure")
+# the stiffness bonds' split of the stress (tstress C31-C39)
+BOND_STRESS_THERMO = tuple(f"v_dp3d_bond_sig_{c}{c}_{part}" for part in range(3) for c in "xyz")
 # Love's stress's other triangle, l_y F_x ... (dp3D's sigxy, sigxz, sigyz: tstress C14, C15, C17)
 TRANSPOSED_THERMO = tuple(f"v_dp3d_love_sig_{c}" for c in PARTICLE_VIRIAL_VECTOR)
 
@@ -301,6 +303,7 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
             tallies = object_tally_thermo(tr)
             full, defs = record_variables(
                 THERMO + (LOVE_THERMO if tr.meta.get("love_stress") else ())
+                + (BOND_STRESS_THERMO if tr.meta.get("bonds") else ())
                 + (TRANSPOSED_THERMO if tr.meta.get("transposed_stress") else ())
                 + tuple(f"v_dp3d_{c}" for c in extra_columns) + tuple(objects)
                 + tuple(tallies), {**objects, **tallies})

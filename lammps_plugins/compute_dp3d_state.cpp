@@ -20,7 +20,8 @@ using namespace LAMMPS_NS;
 //   [8] Hertzian contacts unloading   [9] contacts in tension   [10] contacts sliding
 //   [11] sum of a / (2 R*)   [12] sum of delta / (2 R*)   [13] sum of delta (m)
 //   [14] stiffness bonds that hold   [15] broken bonds in contact   [16] [17] bonds broken
-//   since the run began, in tension and in shear
+//   since the run began, in tension and in shear   [18-26] the stiffness model's sums
+//   sum l_a F_a (xx yy zz) of its unbonded contacts, bonds and broken bonds
 ComputeDp3dState::ComputeDp3dState(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), stats(nullptr), bond_breaks(nullptr)
 {
@@ -79,4 +80,5 @@ void ComputeDp3dState::compute_vector()
   if (bond_breaks) MPI_Allreduce(bond_breaks, breaks, 2, MPI_DOUBLE, MPI_SUM, world);
   vector[col::BREAKS_TENSION] = breaks[0];
   vector[col::BREAKS_SHEAR] = breaks[1];
+  for (int k = 0; k < 9; k++) vector[col::VIRIAL_XX_0 + k] = all[dp3d::STAT_BOND_VIRIAL + k];
 }

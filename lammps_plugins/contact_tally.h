@@ -25,7 +25,11 @@ enum ContactStat {
   STAT_SUM_DELTA,           // delta (m)
   STAT_BONDS,               // bonds that hold (cstatus's bonded)
   STAT_BROKEN_BONDS,        // broken bonds in contact (cstatus's broken_bond)
-  NSTATS
+  // the stiffness model's Love sums sum l_a F_a (a = x, y, z) of its unbonded contacts, its
+  // bonds and its broken bonds (tstress C31-C39), walls included (fix dp3d/object adds its
+  // own to the pair's on the steps it tallies)
+  STAT_BOND_VIRIAL,
+  NSTATS = STAT_BOND_VIRIAL + 9
 };
 
 // what a contact's motion says this step: whether it slides, and d(delta)/dt (m/s)

@@ -233,6 +233,8 @@ void FixDp3dObject::init()
   bonds_to_planes = layout.has(dp3d::BOND_REFERENCE);
   bond_flag_offset = bonds_to_planes ? layout.offset(dp3d::CONTACT_FLAG) : 0;
   bond_reach = pair->bond_reach_fraction();
+  int dim = 0;
+  pair_stats = (double *) pair->extract("dp3d_contact_stats", dim);
   if (!area_variable.empty()) {
     area_ivar = input->variable->find(area_variable.c_str());
     if (area_ivar < 0)
@@ -540,6 +542,11 @@ void FixDp3dObject::post_force(int vflag)
                            del[0] * fc[1], del[0] * fc[2], del[1] * fc[2]};
     if (vflag_global)
       for (int k = 0; k < 6; k++) virial[k] += vir[k];
+    if (bonds_to_planes && shares) {    // the stiffness model's split of the stress
+      const double flag = history[i][bond_flag_offset];
+      const int part = flag == PairDp3d::BONDED ? 1 : flag == PairDp3d::BROKEN ? 2 : 0;
+      for (int k = 0; k < 3; k++) pair_stats[dp3d::STAT_BOND_VIRIAL + 3 * part + k] += vir[k];
+    }
     if (shares) {    // the particle is the contact's only body: the whole term is its share
       namespace row = dp3d::particle_row;
       double *r = object_virial[i];

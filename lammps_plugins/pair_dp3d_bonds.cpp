@@ -203,6 +203,10 @@ template <int AFFINE, int STATS> void PairDp3d::eval_bonds(int eflag, int /*vfla
                                                std::fabs(out.fn) * MAX(radi, radius[j]));
         if (c.delta > 0.0)
           contact_stats[dp3d::STAT_LENS_VOLUME] += w * dp3d::lens_volume(radi, radius[j], c.r);
+        // tstress's split: unbonded (0), bonded (1), broken (2), as dp3D 3.6's C31-C39
+        const int part = (bonded && out.fracture == dp3d::BOND_HOLDS) ? 1 : flag == BROKEN ? 2 : 0;
+        for (int k = 0; k < 3; k++)
+          contact_stats[dp3d::STAT_BOND_VIRIAL + 3 * part + k] += w * del[k] * fsum[k];
         if (material_stress || particle_stress) {
           const double no_damping[3] = {0.0, 0.0, 0.0};
           tally_branch_shares(i, j, itype, jtype, nlocal, newton_pair, w, c, del, fsum,

@@ -202,6 +202,20 @@ def test_chain_follows_eq_35_as_dp3d(tmp_path, name):
         assert t["sigxx"][r] * 1e6 == pytest.approx(sxx, rel=1e-3)
         if case["shape"] == "diagonal":
             assert t["sigyy"][r] * 1e6 == pytest.approx(syy, rel=2e-3)
+    # tstress C31-C39: the unbonded contact's, the bonds' and the broken bonds' parts of the
+    # stress, as dp3D 3.6 splits it, adding up to C11 (at the equal-force equilibrium the
+    # unbonded contact's share is its branch over the ring's, t / (3 s + t); dp3D's chain,
+    # affine: 0.2689, t^2 / (3 s^2 + t^2))
+    rows = read_rows(tmp_path / "chain" / "output" / "tstress")
+    for r in rows[1:]:
+        parts = (r["C31sigxx_0"], r["C34sigxx_1"], r["C37sigxx_2"])
+        assert sum(parts) == pytest.approx(r["C11sigxx"], rel=2e-3)
+    if name == "x, K_N 1e9 K_T 5e8":
+        share = CHAINS.TOUCHING / (3 * CHAINS.BONDED + CHAINS.TOUCHING)
+        assert rows[-1]["C31sigxx_0"] / rows[-1]["C11sigxx"] == pytest.approx(share, rel=2e-3)
+        assert rows[-1]["C37sigxx_2"] == 0.0
+    if name in DP3D_BREAK_STRAIN:        # all broken, still pushed: their part is _2
+        assert rows[-1]["C34sigxx_1"] == 0.0 and rows[-1]["C37sigxx_2"] < 0.0
     if name in DP3D_BREAK_STRAIN:
         # dp3D's chain stays on the affine field and breaks where eq. (30) or (42) says for
         # it; ours relaxes to the equal-force equilibrium, whose bonds shorten faster by

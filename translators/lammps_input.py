@@ -1064,6 +1064,12 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
             # material mat is atom type mat + 1, whose block counts from 0 for type 1
             out.append(equal(f"dp3d_{col}", "-" + tensor_ref("c_dp3d_matstress", comp, mat)
                              + ("*vol/v_dp3d_volume" if walls else "")))
+    if uses_bonds(case):
+        # tstress C31-C39: the stress of the unbonded contacts, the bonds and the broken
+        # bonds, walls included, as dp3D 3.6 splits it (docs/outputs.md)
+        out += [equal(f"dp3d_bond_sig_{c}{c}_{part}",
+                      f"-{_state(f'virial_{c}{c}_{part}')}/v_dp3d_volume")
+                for part in range(3) for c in "xyz"]
     out += [
         "# contacts of pair dp3d, tallied only on the steps that use them",
         compute("dp3d_state", "dp3d/state"),
