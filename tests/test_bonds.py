@@ -439,3 +439,12 @@ def test_bonds_restart_from_their_coord_and_histc(tmp_path, name):
     assert held == (3 if name == "diagonal" else 148)
     listed = (second / "restart").read_text().split("bonded contacts (i,j):")[1].split()[0]
     assert int(listed) == held
+
+
+def test_geom_changes_nothing_with_the_stiffness_model(tmp_path):
+    """dp3D 3.6 gives byte-identical tstress and fract_bonds with and without geom under the
+    stiffness model (the diagonal chains, intact and breaking; measured): the translation is
+    the same."""
+    plain = _chain_case(tmp_path, name="plain").case_lmp.replace(str(tmp_path / "plain"), "C")
+    geom = _chain_case(tmp_path, [("\nstiffness\n", "\nstiffness\ngeom\n")], name="geom")
+    assert geom.case_lmp.replace(str(tmp_path / "geom"), "C") == plain

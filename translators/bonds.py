@@ -21,7 +21,7 @@ from .scene import Material
 BONDS_CLASS = "elasto_plasticity and jamming key words"
 BOND_KEYS = "bond key words"
 # the bond key words this version runs; every other one is refused with its reason
-STIFFNESS_KEYS = ("stiffness", "Rankine")
+STIFFNESS_KEYS = ("stiffness", "Rankine", "geom")   # geom changes nothing there (measured)
 # a bond holds while its spheres are at most (R_i + R_j)(1 + BOND_REACH) apart (pair_style
 # dp3d bond_reach): the neighbour cutoff of a bonded scene. The stiffness bonds break, or
 # hold, far below it (their strains are ~1e-3); a bond stretched past it stops the run.

@@ -219,7 +219,9 @@ CLASSES: tuple[KeywordClass, ...] = (
         _k("large_bonds", FLAG, meaning="older bond model [23,36]", not_yet=_BOND_MODELS_LATER),
         _k("small_bonds", FLAG, meaning="small bond model (listed in examples 2.10, 2.11)",
            not_yet=_BOND_MODELS_LATER),
-        _k("geom", FLAG, meaning="contact size from the geometric intersection"),
+        _k("geom", FLAG, meaning="contact size from the geometric intersection",
+           support="with the stiffness model it changes nothing, as in dp3D 3.6 (measured: "
+           "byte-identical tstress and fract_bonds on chains)"),
         _k("toughness", FLAG, meaning="toughness model for bond fracture [14]"),
         _k("impinge", FLAG, meaning="listed in the examples' option lines"),
         _k("only_bonds", FLAG, meaning="non-bonded particles transmit no force"),
