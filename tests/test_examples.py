@@ -154,3 +154,27 @@ def test_large_dens_example(tmp_path):
     assert_halted_at(_rows(plain / "output" / "tstress"), 0.55)
     assert last["sig_zz"] == obj["sig_302"] and last["sig_xx"] == obj["sig_301"]
     assert last["sig_zz"] < last["sig_xx"] < 0
+
+
+@pytest.mark.scene
+def test_fiber_bends_as_dp3d(tmp_path):
+    """examples/fiber (guide 2.13, the project's files): the free end's deflection z/(L-r)
+    at normalised loads F (L-r)^2/(EI) of 1 and 2 against dp3D 3.6's on the release's fiber
+    (the same spheres, bonds and laws: 0.2784 and 0.4633, benchmarks/compare_dp3d_fiber.py,
+    2026-12-25), to 1 %: large deformations, a third below the small-deformation theory."""
+    import numpy as np
+
+    case = tmp_path / "fiber"
+    shutil.copytree(ROOT / "examples" / "fiber", case,
+                    ignore=shutil.ignore_patterns("output", "lammps"))
+    out = subprocess.run([str(BIN / "dp3d-lmp"), str(case)], capture_output=True, text=True,
+                         timeout=600)
+    assert out.returncode == 0, out.stdout + out.stderr
+    rows = read_rows(case / "output" / "_spy0000020")
+    ei = 2.0 * 3.1416e9 / math.pi * math.pi / 4.0 * 1.0e-5 ** 4
+    length = 2 * 19 * 1.0e-5
+    load = np.array([1.25e-9 * r["time(s)"] * length ** 2 / ei for r in rows])
+    z = np.array([r["z(micron)"] * 1e-6 / length for r in rows])
+    assert load[-1] >= 1.99
+    for at, dp3d in ((1.0, 0.2784), (2.0, 0.4633)):
+        assert float(np.interp(at, load, z)) == pytest.approx(dp3d, rel=1e-2)
