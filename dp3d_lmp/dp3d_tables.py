@@ -51,7 +51,8 @@ INTEGERS = {"C5istep", "C14ksnap", "C18Npart", "C5kn1", *CSTATUS[5:], *RUPT[4:10
             "C7j", "c12_mati", "c13_matj", "C15ijrm"}
 # what dp3d-lmp writes as zero for now, and why (docs/outputs.md)
 UNFILLED = {
-    "C8elast_energy(mJ)": "dp3D 3.6 writes 0 in it too (every run measured, an elastic "
+    "C8elast_energy(mJ)": "filled with the stiffness bonds; else dp3D 3.6 writes 0 in it too "
+                          "(every run measured, an elastic "
                           "lattice included)",
     "C29Temp(C)": "no thermal mode yet",
     **{c: "no bonds in the run (filled with the stiffness bonds)" for c in (
@@ -130,6 +131,9 @@ def tstress_values(rec: dict[str, float], k: PackingConstants) -> dict[str, floa
         "C24Ddot": -rec["density"] * rec["epsvdot"],
         "C25kin_n": rec["ekin_norm"], "C26kin_mJ": dp3d_kinetic_energy(rec),
         "C27dt(s)": rec["dt"],
+        # with the stiffness bonds, dp3D 3.6's elastic energy in 1e-6 J (its 'mJ'; measured
+        # on chains: 1/2 k u^2 of the normal springs, of the bonds' tangential ones); 0 else
+        "C8elast_energy(mJ)": rec.get("elastic_energy", 0.0) * 1.0e6,
         # dp3D's force error (compute dp3d/force_error, measured: docs/outputs.md)
         "C28ferror": rec["ferror"], "C30rp(mic)": rec["mean_radius"] * MICRON,
         # the stress of the non-bonded contacts (status 0) is all of it, with no bonds; with

@@ -81,7 +81,8 @@ THERMO = ("step", "time", "dt", "v_dp3d_density", "v_dp3d_density_geom", "v_dp3d
 # with stress_ref objects: Love's stress of the whole packing, what dp3D's tstress shows
 LOVE_THERMO = (*(f"v_dp3d_love_sig_{c}" for c in TENSOR_COMPONENTS), "v_dp3d_love_pressure")
 # the stiffness bonds' split of the stress (tstress C31-C39)
-BOND_STRESS_THERMO = tuple(f"v_dp3d_bond_sig_{c}{c}_{part}" for part in range(3) for c in "xyz")
+BOND_STRESS_THERMO = (*(f"v_dp3d_bond_sig_{c}{c}_{part}" for part in range(3) for c in "xyz"),
+                      "v_dp3d_elastic_energy")
 # Love's stress's other triangle, l_y F_x ... (dp3D's sigxy, sigxz, sigyz: tstress C14, C15, C17)
 TRANSPOSED_THERMO = tuple(f"v_dp3d_love_sig_{c}" for c in PARTICLE_VIRIAL_VECTOR)
 

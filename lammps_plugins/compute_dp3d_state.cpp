@@ -21,7 +21,8 @@ using namespace LAMMPS_NS;
 //   [11] sum of a / (2 R*)   [12] sum of delta / (2 R*)   [13] sum of delta (m)
 //   [14] stiffness bonds that hold   [15] broken bonds in contact   [16] [17] bonds broken
 //   since the run began, in tension and in shear   [18-26] the stiffness model's sums
-//   sum l_a F_a (xx yy zz) of its unbonded contacts, bonds and broken bonds
+//   sum l_a F_a (xx yy zz) of its unbonded contacts, bonds and broken bonds   [27] its
+//   elastic energy (J)
 ComputeDp3dState::ComputeDp3dState(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), stats(nullptr), bond_breaks(nullptr)
 {
@@ -81,4 +82,5 @@ void ComputeDp3dState::compute_vector()
   vector[col::BREAKS_TENSION] = breaks[0];
   vector[col::BREAKS_SHEAR] = breaks[1];
   for (int k = 0; k < 9; k++) vector[col::VIRIAL_XX_0 + k] = all[dp3d::STAT_BOND_VIRIAL + k];
+  vector[col::ELASTIC_ENERGY] = all[dp3d::STAT_ELASTIC_ENERGY];
 }

@@ -29,7 +29,10 @@ enum ContactStat {
   // bonds and its broken bonds (tstress C31-C39), walls included (fix dp3d/object adds its
   // own to the pair's on the steps it tallies)
   STAT_BOND_VIRIAL,
-  NSTATS = STAT_BOND_VIRIAL + 9
+  // the stiffness model's elastic energy (J): 1/2 k_n u_n^2 of every contact that carries
+  // a normal force, walls included, and 1/2 k_t u_t^2 of the bonds (tstress C8, as dp3D 3.6)
+  STAT_ELASTIC_ENERGY = STAT_BOND_VIRIAL + 9,
+  NSTATS
 };
 
 // what a contact's motion says this step: whether it slides, and d(delta)/dt (m/s)

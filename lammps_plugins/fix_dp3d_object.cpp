@@ -546,6 +546,10 @@ void FixDp3dObject::post_force(int vflag)
       const double flag = history[i][bond_flag_offset];
       const int part = flag == PairDp3d::BONDED ? 1 : flag == PairDp3d::BROKEN ? 2 : 0;
       for (int k = 0; k < 3; k++) pair_stats[dp3d::STAT_BOND_VIRIAL + 3 * part + k] += vir[k];
+      pair_stats[dp3d::STAT_ELASTIC_ENERGY] += pair->stiffness_object_energy(fn, row[col::T],
+                                                                             rstar, object_type,
+                                                                             atom->type[i],
+                                                                             flag);
     }
     if (shares) {    // the particle is the contact's only body: the whole term is its share
       namespace row = dp3d::particle_row;

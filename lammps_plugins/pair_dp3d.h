@@ -92,6 +92,15 @@ class PairDp3d : public Pair {
   int history_size() const { return layout.size(); }
   // how far a bond holds, as a fraction of R_i + R_j (pair_style dp3d bond_reach)
   double bond_reach_fraction() const { return bond_reach; }
+  // the elastic energy (J) of a stiffness contact with an object of normal force fn and
+  // tangential force t: 1/2 fn^2 / k_n, and 1/2 t^2 / k_t on a bond (dp3D 3.6's C8)
+  double stiffness_object_energy(double fn, double t, double rstar, int jtype, int itype,
+                                 double flag) const
+  {
+    const dp3d::StiffnessBondParams &p = model(itype, jtype).bond;
+    const double kn = 2.0 * p.kn * rstar, kt = dp3d::bond_tangential_stiffness(p, rstar);
+    return 0.5 * fn * fn / kn + (flag == BONDED ? 0.5 * t * t / kt : 0.0);
+  }
   // which values a contact's history holds, where (laws/contact_state.h)
   const dp3d::HistoryLayout &history_layout() const { return layout; }
   // values per contact in a history_file row after the tags: h_x h_y h_z delta_max flag N_1

@@ -207,6 +207,10 @@ template <int AFFINE, int STATS> void PairDp3d::eval_bonds(int eflag, int /*vfla
         const int part = (bonded && out.fracture == dp3d::BOND_HOLDS) ? 1 : flag == BROKEN ? 2 : 0;
         for (int k = 0; k < 3; k++)
           contact_stats[dp3d::STAT_BOND_VIRIAL + 3 * part + k] += w * del[k] * fsum[k];
+        // dp3D 3.6's elastic energy: the normal springs of every contact, the tangential
+        // ones of the bonds (measured: chains, along x, along the diagonal, with walls)
+        contact_stats[dp3d::STAT_ELASTIC_ENERGY] += w * (0.5 * out.fn * u_n +
+            (part == 1 ? 0.5 * out.t * out.t / kt : 0.0));
         if (material_stress || particle_stress) {
           const double no_damping[3] = {0.0, 0.0, 0.0};
           tally_branch_shares(i, j, itype, jtype, nlocal, newton_pair, w, c, del, fsum,

@@ -211,6 +211,12 @@ def test_chain_follows_eq_35_as_dp3d(tmp_path, name):
         parts = (r["C31sigxx_0"], r["C34sigxx_1"], r["C37sigxx_2"])
         assert sum(parts) == pytest.approx(r["C11sigxx"], rel=2e-3)
     if name == "x, K_N 1e9 K_T 5e8":
+        # C8elast_energy: dp3D 3.6's sum of 1/2 k u^2 (its 'mJ' is 1e-6 J: its chain, 0.02987
+        # at 2.009e-3), here at the equilibrium each contact's u = Delta L / 4
+        last = rows[-1]
+        shortening = (3 * CHAINS.BONDED + CHAINS.TOUCHING) * 1e-3 * (1 - math.exp(last["C2epsx"]))
+        energy = 4 * 0.5 * (2 * KN * RSTAR) * (shortening / 4) ** 2
+        assert last["C8elast_energy(mJ)"] * 1e-6 == pytest.approx(energy, rel=3e-3)
         share = CHAINS.TOUCHING / (3 * CHAINS.BONDED + CHAINS.TOUCHING)
         assert rows[-1]["C31sigxx_0"] / rows[-1]["C11sigxx"] == pytest.approx(share, rel=2e-3)
         assert rows[-1]["C37sigxx_2"] == 0.0
@@ -338,6 +344,13 @@ def test_bonds_with_planes_pull_as_springs_in_series(tmp_path):
         assert -r["1forcex(N)"] == pytest.approx(CHAINS.glued_force(3e9, r["epsx"]), rel=3e-3)
         assert r["2forcex(N)"] == pytest.approx(-r["1forcex(N)"], rel=1e-6)
     assert rows[-1]["1forcex(N)"] < 0.0       # pulled: the planes hold the spheres
+    # the elastic energy (tstress C8, 1e-6 J as dp3D 3.6 writes it, walls included: dp3D's
+    # 0.01940 is the sum of its three springs'): here 1/2 F^2 (2 / k_wall + 1 / k_bond)
+    last = read_rows(folder / "output" / "tstress")[-1]
+    force = CHAINS.glued_force(3e9, last["C2epsx"])
+    k_wall, k_bond = 2 * 1.5e9 * R, 2 * KN * RSTAR
+    energy = 0.5 * force ** 2 * (2 / k_wall + 1 / k_bond)
+    assert last["C8elast_energy(mJ)"] * 1e-6 == pytest.approx(energy, rel=3e-3)
 
 
 def test_coble_bonds_are_refused_as_dp3d_refuses_them(tmp_path):

@@ -1070,6 +1070,8 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         out += [equal(f"dp3d_bond_sig_{c}{c}_{part}",
                       f"-{_state(f'virial_{c}{c}_{part}')}/v_dp3d_volume")
                 for part in range(3) for c in "xyz"]
+        # tstress C8: the springs' elastic energy, as dp3D 3.6 counts it (docs/outputs.md)
+        out.append(equal("dp3d_elastic_energy", _state("elastic_energy")))
     out += [
         "# contacts of pair dp3d, tallied only on the steps that use them",
         compute("dp3d_state", "dp3d/state"),

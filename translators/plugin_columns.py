@@ -15,13 +15,15 @@ BOX_VECTOR = ("epsxdot", "epsydot", "epszdot", "epsvdot", "strain_x", "strain_y"
 # Hertzian contacts unloading, contacts in tension, contacts sliding, a/(2R*), delta/(2R*),
 # delta; the stiffness bonds that hold, the broken ones in contact, and the bonds broken
 # since the run began in tension and in shear, and the stiffness model's sums of l_a F_a
-# (xx yy zz) of its unbonded contacts (0), bonds (1) and broken bonds (2)
+# (xx yy zz) of its unbonded contacts (0), bonds (1) and broken bonds (2), and its elastic
+# energy (J)
 CONTACT_SUMS = ("elastic_unloading", "tensile", "sliding", "sum_a_2rstar", "sum_delta_2rstar",
                 "sum_delta")
 STATE_VECTOR = ("contacts", "mean_a", "max_nr", "lens_volume", "plastic_loading",
                 "plastic_unloading", "ksnap", *CONTACT_SUMS, "bonds", "broken_bonds",
                 "breaks_tension", "breaks_shear",
-                *(f"virial_{c}_{part}" for part in range(3) for c in ("xx", "yy", "zz")))
+                *(f"virial_{c}_{part}" for part in range(3) for c in ("xx", "yy", "zz")),
+                "elastic_energy")
 # compute dp3d/solid, global vector: the particles held now, their solid volume, mean radius
 # and the standard deviation of their radii
 SOLID_VECTOR = ("particles", "solid_volume", "mean_radius", "radius_deviation")
