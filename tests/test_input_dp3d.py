@@ -13,7 +13,9 @@ GUIDE_EXAMPLES = sorted(p.parent.name for p in EXAMPLES.glob("*/input_dp3D")
 
 
 def test_all_guide_examples_are_transcribed():
-    assert len(GUIDE_EXAMPLES) == 16
+    # sixteen transcribed from the guide's listings, and fiber (2.13), whose input the guide
+    # describes without listing it, written from that description (examples/fiber/README.md)
+    assert len(GUIDE_EXAMPLES) == 17 and "fiber" in GUIDE_EXAMPLES
 
 
 @pytest.mark.parametrize("name", GUIDE_EXAMPLES)
