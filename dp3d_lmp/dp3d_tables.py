@@ -240,19 +240,21 @@ def rupt_values(rec: dict[str, float]) -> dict[str, float | str]:
 def fract_bonds_row(rec: dict[str, float], event: list[float], mats: list[int],
                     radii: list[float], mean_radius: float,
                     strengths: dict[tuple[int, int], list[float]], coord_name: str) -> str:
-    """A row of dp3D's fract_bonds for one break (compute dp3d/bond_breaks: step i j mode N
-    |T|): the density and strains of the output that reports it (dp3D's: of the step of
-    the break), the step, the pair, the mode (tension, shear: Rankine's are tension, as
-    dp3D's), the bond radius 2 R* over the mean radius, the strength it reached (MPa),
-    the last _coord written, the materials; C14e_en and C15-C18 written as zeros."""
+    """A row of dp3D's fract_bonds for one break (compute dp3d/bond_breaks: step i j mode,
+    j an object's number for a bond with it): the density and strains of the output that
+    reports it (dp3D's: of the step of the break), the step, the pair, the mode (tension,
+    shear: Rankine's are tension, as dp3D's), the bond radius 2 R* over the mean radius,
+    the strength it reached (MPa), the last _coord written, the materials; C14e_en and
+    C15-C18 written as zeros."""
     step, i, j, mode = (int(v) for v in event[:4])
-    mi, mj = mats[i - 1], mats[j - 1]
-    ri, rj = radii[i - 1], radii[j - 1]
+    mi, mj = mats[i - 1], mats[j - 1]    # mats: the particles', then the objects'
+    ri = radii[i - 1]
+    rstar = ri * radii[j - 1] / (ri + radii[j - 1]) if j <= len(radii) else ri    # a plane
     sig_n, sig_t = strengths.get(tuple(sorted((mi, mj))), (0.0, 0.0))
     values = {"C1rou": rec["density"], "C2epsx": rec["epsx"], "C3epsy": rec["epsy"],
               "C4epsz": rec["epsz"], "C5istep": step, "C6i": i, "C7j": j,
               "C8mode": "tension" if mode == 1 else "shear",
-              "C9aoRpmean": 2.0 * ri * rj / (ri + rj) / mean_radius,
+              "C9aoRpmean": 2.0 * rstar / mean_radius,
               "C10sigrbond(MPa)": (sig_n if mode == 1 else sig_t) * MPA,
               "C11_coord": coord_name, "c12_mati": mi, "c13_matj": mj}
     return dp3d_row(FRACT_BONDS, values)

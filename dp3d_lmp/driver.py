@@ -75,8 +75,7 @@ THERMO = ("step", "time", "dt", "v_dp3d_density", "v_dp3d_density_geom", "v_dp3d
                                                           "plastic_loading",
                                                           "plastic_unloading", "ksnap",
                                                           *CONTACT_SUMS, "bonds",
-                                                          "broken_bonds", "breaks_tension",
-                                                          "breaks_shear")),
+                                                          "broken_bonds")),
           "atoms", "v_dp3d_mean_radius", "v_dp3d_radius_deviation", "v_dp3d_ups")
 # with stress_ref objects: Love's stress of the whole packing, what dp3D's tstress shows
 LOVE_THERMO = (*(f"v_dp3d_love_sig_{c}" for c in TENSOR_COMPONENTS), "v_dp3d_love_pressure")
@@ -105,8 +104,7 @@ _THERMO_NAMES = {"step": "timestep", "time": "time", "dt": "dt", "c_dp3d_ke": "k
                      ("contacts", "n_contacts"), ("mean_a", "mean_a"),
                      ("plastic_loading", "plastic"), ("plastic_unloading", "plast_unl"),
                      ("ksnap", "ksnap"), *((s, s) for s in CONTACT_SUMS),
-                     ("bonds", "bonds"), ("broken_bonds", "broken_bonds"),
-                     ("breaks_tension", "breaks_tension"), ("breaks_shear", "breaks_shear"))}}
+                     ("bonds", "bonds"), ("broken_bonds", "broken_bonds"))}}
 
 
 def ascii_path(folder: Path) -> Path:
@@ -329,6 +327,9 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
         rec = _record(lmp, full)
         rec.update(_pair_z(lmp, tr, world))
         rec.update(_bond_record(lmp, tr, world))
+        # rupt's bonds broken since the start, by mode, counted from fract_bonds's rows
+        breaks = {"breaks_tension": 0, "breaks_shear": 0}
+        rec.update(breaks)
         out_sched.first(rec)
         coord_sched.first(rec)
         histc_sched.first(rec)
@@ -400,7 +401,8 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
             if out_due or stop:
                 rec.update(_pair_z(lmp, tr, world))
                 rec.update(_bond_record(lmp, tr, world))
-                _write_bond_breaks(lmp, tr, world, files, rec, n_coord)
+                _write_bond_breaks(lmp, tr, world, files, rec, n_coord, breaks)
+                rec.update(breaks)
                 _write_rows(files, rec)
                 if tracked:
                     write_tags_and_spies(lmp, tr, out_dir, world, rec, files)
@@ -562,17 +564,20 @@ def _intact_bonds(lmp, tr: Translation, world) -> list[tuple[int, int]]:
 
 
 def _write_bond_breaks(lmp, tr: Translation, world, files: dict, rec: dict[str, float],
-                       n_coord: int) -> None:
+                       n_coord: int, breaks: dict[str, int]) -> None:
     """dp3D's fract_bonds rows of the bonds broken since the last output (compute
-    dp3d/bond_breaks, gathered on rank 0). Collective."""
+    dp3d/bond_breaks, gathered on rank 0), counted into breaks by mode. Collective."""
     if not tr.meta.get("bonds"):
         return
     found = gather_rows(lmp, world, "dp3d_bond_breaks", len(BOND_BREAK_COLUMNS), compute=True)
     if found is None or "fract_bonds" not in files:
         return
+    for mode in found[:, BOND_BREAK_COLUMNS.index("mode")].astype(int).tolist():
+        breaks["breaks_tension" if mode == 1 else "breaks_shear"] += 1
     strengths = {tuple(int(m) for m in k.split(",")): v
                  for k, v in tr.meta["bond_strengths"].items()}
-    mats = [p.material for p in tr.coord.particles]
+    # the particles' materials, then the objects' (a bond with one has j its number)
+    mats = [p.material for p in tr.coord.particles] + [o.material for o in tr.coord.objects]
     radii = [p.radius for p in tr.coord.particles]
     mean_radius = sum(radii) / len(radii)
     fh = files["fract_bonds"].fh

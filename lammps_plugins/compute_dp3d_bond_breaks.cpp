@@ -13,8 +13,9 @@
 using namespace LAMMPS_NS;
 
 // compute ID all dp3d/bond_breaks
-//   local array, one row per stiffness bond this rank's pair broke since the last call:
-//   step tag_i tag_j mode N |T| (mode 1 tension, 2 shear; N repulsive > 0, at the break)
+//   local array, one row per stiffness bond broken on this rank since the last call:
+//   step tag_i tag_j mode (mode 1 tension, 2 shear; tag_j an object's dp3D number for a
+//   bond with it)
 ComputeDp3dBondBreaks::ComputeDp3dBondBreaks(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), pair(nullptr), nmax(0)
 {

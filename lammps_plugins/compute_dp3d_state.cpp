@@ -19,12 +19,11 @@ using namespace LAMMPS_NS;
 //   [7] overlaps without a contact surface: opened by eq. (10) or snapped (dp3D's ksnap)
 //   [8] Hertzian contacts unloading   [9] contacts in tension   [10] contacts sliding
 //   [11] sum of a / (2 R*)   [12] sum of delta / (2 R*)   [13] sum of delta (m)
-//   [14] stiffness bonds that hold   [15] broken bonds in contact   [16] [17] bonds broken
-//   since the run began, in tension and in shear   [18-26] the stiffness model's sums
-//   sum l_a F_a (xx yy zz) of its unbonded contacts, bonds and broken bonds   [27] its
+//   [14] stiffness bonds that hold   [15] broken bonds in contact   [16-24] the stiffness model's sums
+//   sum l_a F_a (xx yy zz) of its unbonded contacts, bonds and broken bonds   [25] its
 //   elastic energy (J)
 ComputeDp3dState::ComputeDp3dState(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), stats(nullptr), bond_breaks(nullptr)
+    Compute(lmp, narg, arg), stats(nullptr)
 {
   if (narg != 3) error->all(FLERR, "compute dp3d/state takes no arguments");
   vector_flag = 1;
@@ -46,7 +45,6 @@ void ComputeDp3dState::init()
   if (!pair) error->all(FLERR, "compute dp3d/state needs pair_style dp3d");
   int dim = 0;
   stats = (double *) pair->extract("dp3d_contact_stats", dim);
-  bond_breaks = (double *) pair->extract("dp3d_bond_breaks", dim);
   if (!stats) error->all(FLERR, "pair dp3d does not provide contact statistics");
 }
 
@@ -76,11 +74,6 @@ void ComputeDp3dState::compute_vector()
   vector[col::SUM_DELTA] = all[dp3d::STAT_SUM_DELTA];
   vector[col::BONDS] = all[dp3d::STAT_BONDS];
   vector[col::BROKEN_BONDS] = all[dp3d::STAT_BROKEN_BONDS];
-  // the stiffness bonds broken since the run began, in tension and in shear
-  double breaks[2] = {0.0, 0.0};
-  if (bond_breaks) MPI_Allreduce(bond_breaks, breaks, 2, MPI_DOUBLE, MPI_SUM, world);
-  vector[col::BREAKS_TENSION] = breaks[0];
-  vector[col::BREAKS_SHEAR] = breaks[1];
   for (int k = 0; k < 9; k++) vector[col::VIRIAL_XX_0 + k] = all[dp3d::STAT_BOND_VIRIAL + k];
   vector[col::ELASTIC_ENERGY] = all[dp3d::STAT_ELASTIC_ENERGY];
 }

@@ -14,8 +14,7 @@ class ComputeDp3dState : public Compute {
   void compute_vector() override;
 
  protected:
-  double *stats;          // the pair's per-rank tallies
-  double *bond_breaks;    // the pair's per-rank counts of broken bonds
+  double *stats;    // the pair's per-rank tallies
 };
 
 }    // namespace LAMMPS_NS

@@ -39,6 +39,7 @@ enum ContactStat {
 struct ContactMotion {
   bool slides = true;
   double closing_rate = 0.0;
+  int bond_fracture = 0;    // a stiffness bond broken this step: its BondFracture mode
 };
 
 // one contact with a contact surface, of weight w (1, or 1/2 for a pair seen by two ranks);

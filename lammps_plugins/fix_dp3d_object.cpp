@@ -62,6 +62,8 @@ static inline void clear_history(double *h)
 //   (particle, the default) or leaves its own tangential velocity out, keeping the affine
 //   field's and the surface's (affine, as dp3D 3.6 does against planes, measured:
 //   docs/contact_laws.md).
+// 'number N': dp3D's number of the object (after the particles), with which the breaks of
+// its stiffness bonds are reported (compute dp3d/bond_breaks).
 // 'area NAME': the equal-style variable v_NAME is the area A of the stress below (the
 //   translator gives the packing's cross-section, or a cylinder's side).
 // 'control S SREF G [pid KI KD TAU]' (guide 4.5, stress_ref): after each step VR is set so
@@ -152,6 +154,10 @@ FixDp3dObject::FixDp3dObject(LAMMPS *lmp, int narg, char **arg) :
       for (int k = 0; k < 3; k++) orbit_point[k] = num(iarg + 1 + k);
       for (int k = 0; k < 3; k++) orbit_spin[k] = num(iarg + 4 + k);
       iarg += 7;
+    } else if (strcmp(arg[iarg], "number") == 0 && iarg + 1 < narg) {
+      // dp3D's number of the object (after the particles), in its bonds' break rows
+      dp3d_number = utils::tnumeric(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
     } else if (strcmp(arg[iarg], "area") == 0 && iarg + 1 < narg) {
       area_variable = arg[iarg + 1];
       iarg += 2;
@@ -506,6 +512,12 @@ void FixDp3dObject::post_force(int vflag)
     const dp3d::Contact c = dp3d::object_contact(n_in, delta, rstar, rp);
     const double fn = pair->object_contact(i, object_type, c, v_obj, history[i], dt_history, fc,
                                            tq, status, a, fdamp, motion);
+    if (motion.bond_fracture) {    // a bond with this object broke (fract_bonds)
+      if (dp3d_number <= 0)
+        error->one(FLERR, "fix dp3d/object: a bond with it broke; give its dp3D number "
+                   "('number N') to report it");
+      pair->record_bond_break(atom->tag[i], dp3d_number, motion.bond_fracture);
+    }
     double ft[3];
     for (int k = 0; k < 3; k++) ft[k] = fc[k] - fn * n_in[k];
     const double *h = history[i];

@@ -82,6 +82,7 @@ class FixDp3dObject : public Fix {
   int bond_flag_offset = 0;
   double bond_reach = 0.0;
   double *pair_stats = nullptr;    // pair dp3d's contact tallies, where the split adds up
+  tagint dp3d_number = 0;          // 'number N': dp3D's number of the object, or 0
   int nmax_history;
   int slip_affine;    // 'slip affine': the slip leaves the particle's own velocity out
   double **object_virial;    // per local particle: see particle_virial()

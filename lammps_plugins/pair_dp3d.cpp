@@ -57,7 +57,6 @@ PairDp3d::PairDp3d(LAMMPS *lmp) :
     history_pending(false), chi_warned(false)
 {
   for (double &v : contact_stats) v = 0.0;
-  bond_breaks[0] = bond_breaks[1] = 0.0;
   bond_reach = 0.1;
   single_enable = 0;
   finitecutflag = 1;
@@ -406,10 +405,6 @@ void *PairDp3d::extract(const char *name, int &dim)
 {
   dim = 0;
   if (strcmp(name, "history") == 0) return (void *) fix_history;
-  if (strcmp(name, "dp3d_bond_breaks") == 0) {    // this rank's, since the run began
-    dim = 1;
-    return (void *) bond_breaks;
-  }
   if (strcmp(name, "dp3d_contact_stats") == 0) {
     dim = 1;
     return (void *) contact_stats;

@@ -75,6 +75,9 @@ class PairDp3d : public Pair {
     out.swap(bond_break_rows);
     bond_break_rows.clear();
   }
+  // a stiffness bond broken this step, between particles tag_i < tag_j, or a particle and
+  // the object of dp3D's number tag_j (fix dp3d/object's); mode: dp3d::BondFracture
+  void record_bond_break(tagint tag_i, tagint tag_j, int mode);
 
   // A particle against a rigid object of type jtype (guide 4.3): the same normal and
   // tangential laws as between particles, on the contact c of dp3d::object_contact (its
@@ -214,9 +217,6 @@ class PairDp3d : public Pair {
   // Contact statistics of this rank, tallied on energy steps only (compute dp3d/state), in
   // the layout of contact_tally.h
   double contact_stats[dp3d::NSTATS];
-  // the stiffness bonds broken on this rank since the run began, in tension and in shear
-  // (dp3D's rupt Nrupt, Trupt), each pair counted once (newton on)
-  double bond_breaks[2];
   std::vector<double> bond_break_rows;    // take_bond_breaks's rows
   // Per type t, [6 t .. 6 t + 5]: this rank's sum over contacts of the branch vector from
   // the centre of the type-t particle to the contact point times the contact force, eq.

@@ -140,16 +140,8 @@ template <int AFFINE, int STATS> void PairDp3d::eval_bonds(int eflag, int /*vfla
         if (out.fracture != dp3d::BOND_HOLDS) {
           // broken: it pushes only, its tangential spring starts again from zero
           flag = BROKEN;
-          bond_breaks[out.fracture == dp3d::BOND_BREAKS_IN_TENSION ? 0 : 1] +=
-              (newton_pair || j < nlocal) ? 1.0 : 0.5;
-          if (newton_pair || j < nlocal || tag[i] < tag[j]) {    // each break once
-            const tagint lo = MIN(tag[i], tag[j]), hi = MAX(tag[i], tag[j]);
-            const double row[dp3d::columns::bond_break::COUNT] = {
-                (double) update->ntimestep, (double) lo, (double) hi, (double) out.fracture,
-                out.fn, out.t};
-            bond_break_rows.insert(bond_break_rows.end(), row,
-                                   row + dp3d::columns::bond_break::COUNT);
-          }
+          if (newton_pair || j < nlocal || tag[i] < tag[j])    // each break once
+            record_bond_break(MIN(tag[i], tag[j]), MAX(tag[i], tag[j]), out.fracture);
           for (int k = 0; k < 3; k++) h[k] = out.ft[k] = 0.0;
           hist[twist_at] = 0.0;
           for (int k = 0; k < 3; k++) hist[bending_at + k] = 0.0;
@@ -227,6 +219,13 @@ template <int AFFINE, int STATS> void PairDp3d::eval_bonds(int eflag, int /*vfla
   }
 }
 
+void PairDp3d::record_bond_break(tagint tag_i, tagint tag_j, int mode)
+{
+  const double row[dp3d::columns::bond_break::COUNT] = {
+      (double) update->ntimestep, (double) tag_i, (double) tag_j, (double) mode};
+  bond_break_rows.insert(bond_break_rows.end(), row, row + dp3d::columns::bond_break::COUNT);
+}
+
 template void PairDp3d::eval_bonds<0, 0>(int, int);
 template void PairDp3d::eval_bonds<0, 1>(int, int);
 template void PairDp3d::eval_bonds<1, 0>(int, int);
@@ -298,7 +297,7 @@ double PairDp3d::stiffness_object_contact(int i, const PairModel &m, const dp3d:
                                           : dp3d::BOND_HOLDS;
     if (fracture != dp3d::BOND_HOLDS) {
       flag = BROKEN;
-      bond_breaks[fracture == dp3d::BOND_BREAKS_IN_TENSION ? 0 : 1] += 1.0;
+      motion.bond_fracture = fracture;    // fix dp3d/object records it
       for (int k = 0; k < 3; k++) h[k] = ft[k] = bending[k] = 0.0;
       twist = 0.0;
       fn = fn > 0.0 ? fn : 0.0;

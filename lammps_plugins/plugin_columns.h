@@ -21,7 +21,7 @@ namespace state {
 enum {
   CONTACTS, MEAN_A, MAX_NR, LENS_VOLUME, PLASTIC_LOADING, PLASTIC_UNLOADING, KSNAP,
   ELASTIC_UNLOADING, TENSILE, SLIDING, SUM_A_2RSTAR, SUM_DELTA_2RSTAR, SUM_DELTA, BONDS,
-  BROKEN_BONDS, BREAKS_TENSION, BREAKS_SHEAR, VIRIAL_XX_0, VIRIAL_YY_0, VIRIAL_ZZ_0,
+  BROKEN_BONDS, VIRIAL_XX_0, VIRIAL_YY_0, VIRIAL_ZZ_0,
   VIRIAL_XX_1, VIRIAL_YY_1, VIRIAL_ZZ_1, VIRIAL_XX_2, VIRIAL_YY_2, VIRIAL_ZZ_2,
   ELASTIC_ENERGY, COUNT
 };
@@ -64,9 +64,10 @@ enum {
 }
 
 // compute dp3d/bond_breaks, local array: the stiffness bonds broken since its last call
-// (tag i < tag j), their mode (1 tension, 2 shear) and N, |T| when they broke
+// (tag i < tag j, or a particle and dp3D's number of an object), their mode (1 tension,
+// 2 shear)
 namespace bond_break {
-enum { STEP, I, J, MODE, N, T, COUNT };
+enum { STEP, I, J, MODE, COUNT };
 }
 
 // fix dp3d/object, local array (NORMAL_X..Z: the unit normal from the particle towards

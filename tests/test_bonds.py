@@ -461,3 +461,24 @@ def test_geom_changes_nothing_with_the_stiffness_model(tmp_path):
     plain = _chain_case(tmp_path, name="plain").case_lmp.replace(str(tmp_path / "plain"), "C")
     geom = _chain_case(tmp_path, [("\nstiffness\n", "\nstiffness\ngeom\n")], name="geom")
     assert geom.case_lmp.replace(str(tmp_path / "geom"), "C") == plain
+
+
+def test_a_bond_with_a_plane_breaks_into_fract_bonds(tmp_path):
+    """The glued spheres with weak bonds to their planes (sig_N(0,1) 0.1 MPa): both break in
+    tension, and fract_bonds names each with the plane's dp3D number (3 and 4), rupt counts
+    them."""
+    import subprocess
+    import sys
+
+    folder = tmp_path / "glued"
+    CHAINS.write_walls(folder, 3e9, glued=True)
+    p = folder / "input_dp3D"
+    p.write_text(p.read_text().replace("sig_N(0,1)=1.0000E+30", "sig_N(0,1)=1.0000E+05"))
+    subprocess.run([str(Path(sys.executable).parent / "dp3d-lmp"), str(folder), "--damping",
+                    "dp3d"], check=True, capture_output=True)
+    breaks = read_rows(folder / "output" / "fract_bonds")
+    assert sorted((int(b["C6i"]), int(b["C7j"])) for b in breaks) == [(1, 4), (2, 3)]
+    assert {b["C8mode"] for b in breaks} == {"tension"}
+    assert {b["c13_matj"] for b in breaks} == {0}
+    rupt = read_rows(folder / "output" / "rupt")
+    assert (rupt[-1]["C5bonds"], rupt[-1]["C6Nrupt"]) == (1, 2)

@@ -360,6 +360,8 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
                      "nothing: this input will not run in dp3D")
     rates = controller_rates(case, notes)
     planes = plane_fixes(case, coord, scale, rates)
+    if bonded:    # each object's dp3D number, with which its bonds' breaks are reported
+        planes = [o.with_keyword("number", str(o.number)) for o in planes]
     shared_refs = shared_references(planes)
     rate_max = max(abs(r) for r in rates)
     upscale = case.material_value("numerical parameters", "upscale", 1)

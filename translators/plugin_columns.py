@@ -13,15 +13,13 @@ BOX_VECTOR = ("epsxdot", "epsydot", "epszdot", "epsvdot", "strain_x", "strain_y"
 # lens volume, contacts loading and unloading plastically, snapped overlaps (dp3D's ksnap);
 # then the sums that zave's percentages and means come from (lammps_plugins/contact_tally.h):
 # Hertzian contacts unloading, contacts in tension, contacts sliding, a/(2R*), delta/(2R*),
-# delta; the stiffness bonds that hold, the broken ones in contact, and the bonds broken
-# since the run began in tension and in shear, and the stiffness model's sums of l_a F_a
-# (xx yy zz) of its unbonded contacts (0), bonds (1) and broken bonds (2), and its elastic
-# energy (J)
+# delta; the stiffness bonds that hold, the broken ones in contact, the stiffness model's
+# sums of l_a F_a (xx yy zz) of its unbonded contacts (0), bonds (1) and broken bonds (2),
+# and its elastic energy (J)
 CONTACT_SUMS = ("elastic_unloading", "tensile", "sliding", "sum_a_2rstar", "sum_delta_2rstar",
                 "sum_delta")
 STATE_VECTOR = ("contacts", "mean_a", "max_nr", "lens_volume", "plastic_loading",
                 "plastic_unloading", "ksnap", *CONTACT_SUMS, "bonds", "broken_bonds",
-                "breaks_tension", "breaks_shear",
                 *(f"virial_{c}_{part}" for part in range(3) for c in ("xx", "yy", "zz")),
                 "elastic_energy")
 # compute dp3d/solid, global vector: the particles held now, their solid volume, mean radius
@@ -47,8 +45,9 @@ PARTICLE_VIRIAL_VECTOR = PARTICLE_VIRIAL_COLUMNS[len(TENSOR_COMPONENTS):]
 CONTACT_COLUMNS = ("i", "j", "delta", "a", "n", "h_x", "h_y", "h_z", "delta_max", "flag",
                    "status", "t", "n1", "delta_0", "theta_n", "theta_tx", "theta_ty", "theta_tz")
 # compute dp3d/bond_breaks, local array, one row per stiffness bond broken since its last
-# call: the step, tag i < tag j, the mode (1 tension, 2 shear), N and |T| when it broke (N)
-BOND_BREAK_COLUMNS = ("step", "i", "j", "mode", "n", "t")
+# call: the step, tag i < tag j (j an object's dp3D number for a bond with it), the mode (1
+# tension, 2 shear)
+BOND_BREAK_COLUMNS = ("step", "i", "j", "mode")
 # fix dp3d/object, local array, one row per contact with the object (normal_x..z: the unit
 # normal from the particle towards the object, as dp3D 3.6's _histc gives it; rstar: R*)
 OBJECT_CONTACT_COLUMNS = ("tag", "delta", "a", "n", "t", "status", "h_x", "h_y", "h_z",
