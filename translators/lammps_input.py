@@ -443,7 +443,6 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
                         else "eq. (30) without the moment terms")
                      + " over the section pi (2 R*)^2; unbonded contacts are the same spring "
                      "from zero overlap (docs/contact_laws.md)")
-        extra_files_bonds = bond_history_text(coord, case.periodic, scale)
     elif case.mode == "elasto_plasticity":
         pre = plastic_options.setdefault("prefactor", EQ6_DEFAULTS["prefactor"])
         mix = plastic_options.setdefault("sigma_mixing", EQ6_DEFAULTS["sigma_mixing"])
@@ -456,7 +455,7 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
     if bonded and (histc is None or not histc.exists()):
         # the bonds' starting history: bonded at their overlap now (a _histc, where there is
         # one, gives each bond's state instead, as dp3D 3.6 reads it: below)
-        extra_files["contact_history.si"] = extra_files_bonds
+        extra_files["contact_history.si"] = bond_history_text(coord, case.periodic, scale)
         notes.append(f"bonds: {len(coord.bonds)} bonded contacts from {coord.path}")
         for number, text in object_bond_texts(coord, scale).items():    # bonds with planes
             name = f"object_bonds_{number}.si"

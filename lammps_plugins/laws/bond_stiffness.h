@@ -31,8 +31,9 @@
 namespace dp3d {
 
 // pair_coeff ... stiffness K_N K_T sig_N sig_T mu rankine: the pair's K_N and K_T (Pa,
-// already mixed), its strengths sig_N and sig_T (Pa), the friction coefficient of its
-// broken and unbonded contacts, and the criterion (1: Rankine's eq. 42, 0: eq. 30)
+// already mixed by the translator, 2 K1 K2 / (K1 + K2): translators/bonds.py), its
+// strengths sig_N and sig_T (Pa), the friction coefficient of its broken and unbonded
+// contacts, and the criterion (1: Rankine's eq. 42, 0: eq. 30)
 struct StiffnessBondParams {
   double kn = 0.0, kt = 0.0, sig_n = 0.0, sig_t = 0.0, mu = 0.0;
   int rankine = 0;
@@ -50,12 +51,6 @@ inline StiffnessBondParams parse_stiffness_bond(const double *v)
   if (v[5] != 0.0 && v[5] != 1.0) throw LawWordsError("stiffness rankine must be 0 or 1");
   p.rankine = (int) v[5];
   return p;
-}
-
-// a pair of materials: the two K in series, 2 K1 K2 / (K1 + K2) (dp3D 3.6, measured)
-inline double mixed_bond_stiffness(double k1, double k2)
-{
-  return k1 + k2 > 0.0 ? 2.0 * k1 * k2 / (k1 + k2) : 0.0;
 }
 
 // the bond's values: its overlap when it was made, and the relative rotations it resists
