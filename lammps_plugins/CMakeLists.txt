@@ -6,7 +6,8 @@ add_library(dp3dplugin MODULE dp3d_plugin.cpp pair_dp3d.cpp fix_dp3d_box.cpp fix
             compute_dp3d_state.cpp compute_dp3d_solid.cpp compute_dp3d_contacts.cpp
             compute_dp3d_kinetic_energy.cpp compute_dp3d_force_error.cpp
             compute_dp3d_material_stress.cpp compute_dp3d_particle_virial.cpp
-            compute_dp3d_radical_cell.cpp pair_dp3d_bonds.cpp
+            compute_dp3d_radical_cell.cpp pair_dp3d_bonds.cpp pair_dp3d_sinter.cpp
+            fix_dp3d_viscous_solve.cpp
             compute_dp3d_bond_breaks.cpp)
 set_target_properties(dp3dplugin PROPERTIES PREFIX "" SUFFIX ".so"
                       CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_VISIBILITY_PRESET default)

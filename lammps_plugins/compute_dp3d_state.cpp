@@ -76,4 +76,6 @@ void ComputeDp3dState::compute_vector()
   vector[col::BROKEN_BONDS] = all[dp3d::STAT_BROKEN_BONDS];
   for (int k = 0; k < 9; k++) vector[col::VIRIAL_XX_0 + k] = all[dp3d::STAT_BOND_VIRIAL + k];
   vector[col::ELASTIC_ENERGY] = all[dp3d::STAT_ELASTIC_ENERGY];
+  vector[col::SMALL_SINTER] = all[dp3d::STAT_SMALL_SINTER];
+  vector[col::SINTER_EQUIL] = all[dp3d::STAT_SINTER_EQUIL];
 }

@@ -32,6 +32,10 @@ enum ContactStat {
   // the stiffness model's elastic energy (J): 1/2 k_n u_n^2 of every contact that carries
   // a normal force, walls included, and 1/2 k_t u_t^2 of the bonds (tstress C8, as dp3D 3.6)
   STAT_ELASTIC_ENERGY = STAT_BOND_VIRIAL + 9,
+  // the sintering mode's necks below a = 0.1 (2 R*) (cstatus's small_sinter), and at their
+  // equilibrium size a_eq of eq. (49) (sinter_equil); the others are its sinter
+  STAT_SMALL_SINTER,
+  STAT_SINTER_EQUIL,
   NSTATS
 };
 

@@ -14,6 +14,7 @@
 #include "fix_dp3d_box.h"
 #include "fix_dp3d_halt.h"
 #include "fix_dp3d_timestep.h"
+#include "fix_dp3d_viscous_solve.h"
 #include "fix_dp3d_mass_scale.h"
 #include "fix_dp3d_wall_affine.h"
 #include "fix_dp3d_object.h"
@@ -49,6 +50,11 @@ static void *fix_dp3d_halt_creator(void *lmp, int argc, char **argv)
 static void *fix_dp3d_timestep_creator(void *lmp, int argc, char **argv)
 {
   return (void *) new FixDp3dTimestep((LAMMPS *) lmp, argc, argv);
+}
+
+static void *fix_dp3d_viscous_solve_creator(void *lmp, int argc, char **argv)
+{
+  return (void *) new FixDp3dViscousSolve((LAMMPS *) lmp, argc, argv);
 }
 
 static void *fix_dp3d_mass_scale_creator(void *lmp, int argc, char **argv)
@@ -166,6 +172,11 @@ extern "C" void lammpsplugin_init(void *lmpptr, void *handle, void *regfunc)
   plugin.name = "dp3d/timestep";
   plugin.info = "dp3D's adaptive time step from the mean contact radius";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_dp3d_timestep_creator;
+  reg(&plugin, lmp);
+
+  plugin.name = "dp3d/viscous_solve";
+  plugin.info = "quasi-static velocities and box rates of a packing of viscous necks (sintering)";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_dp3d_viscous_solve_creator;
   reg(&plugin, lmp);
 
   plugin.name = "dp3d/mass_scale";

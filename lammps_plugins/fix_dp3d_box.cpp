@@ -1,6 +1,7 @@
 #include "fix_dp3d_box.h"
 
 #include "invoked_computes.h"
+#include "fix_dp3d_viscous_solve.h"
 #include "plugin_columns.h"
 
 #include "atom.h"
@@ -16,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <mpi.h>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -24,7 +26,7 @@ using namespace FixConst;
 //     [affine AX AY AZ] [velocity current|constant] [gain G] [pid KI KD TAU]
 //     [fracture_axis x|y|z] [stress_compute ID | stress_variables VXX VYY VZZ]
 //     [kin_energy|proportional TARGET CTRL_FACT EVERY EXPONENT VAR]
-//     [strain_limit EPS CTRL_FACT] [viscous N GAIN LIMIT]
+//     [strain_limit EPS CTRL_FACT] [viscous N GAIN LIMIT] [sinter SOLVE_ID]
 // stress_variables: equal-style variables that give the axis stresses directly, in
 // dp3D's sign (tension positive), e.g. those of a reference volume (guide 4.5).
 // kin_energy: every EVERY steps the equal-style variable VAR (the normalised kinetic
@@ -36,12 +38,15 @@ using namespace FixConst;
 // every rate is divided by CTRL_FACT, for the rest of the run.
 // viscous: the stress targets of a viscous packing of rate exponent N (the viscoplasticity
 // mode) follow laws/box_control.h's viscous_strain_rate in place of the proportional law.
+// sinter: the stress targets of the sintering mode: the rates of the stress-controlled axes
+// are those that fix dp3d/viscous_solve SOLVE_ID solved for with the particles' velocities
+// (its targets), within |R0| when R0 > 0.
 FixDp3dBox::FixDp3dBox(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), gain(1.0), pid(0), ki(0.0), kd(0.0), tau(0.0), constant_velocity(0), fracture_axis(-1),
     sigma_abs(0.0), sigma_abs_max(0.0), started(0), id_stress(nullptr),
     stress(nullptr), ke_target(0.0), ctrl_fact(1.0), ke_exponent(1.0), rate_factor(1.0),
     ke_every(0), ke_ivar(-1), strain_limit(0.0), viscous(0), viscous_n(0.0),
-    viscous_gain(0.0), viscous_limit(0.0)
+    viscous_gain(0.0), viscous_limit(0.0), solver(nullptr)
 {
   for (int k = 0; k < 3; k++) {
     mode[k] = FREE;
@@ -136,6 +141,9 @@ FixDp3dBox::FixDp3dBox(LAMMPS *lmp, int narg, char **arg) :
       if (viscous_n < 0.0 || viscous_gain <= 0.0 || viscous_limit <= 1.0)
         error->all(FLERR, "fix dp3d/box: viscous needs N >= 0, GAIN > 0 and LIMIT > 1");
       iarg += 4;
+    } else if (strcmp(kw, "sinter") == 0 && iarg + 1 < narg) {
+      sinter_id = arg[iarg + 1];
+      iarg += 2;
     } else if (strcmp(kw, "stress_compute") == 0 && iarg + 1 < narg) {
       id_stress = utils::strdup(arg[iarg + 1]);
       iarg += 2;
@@ -201,6 +209,11 @@ void FixDp3dBox::init()
       error->all(FLERR, "fix dp3d/box: '{}' is not an equal-style variable",
                  stress_variable_names[k]);
   }
+  if (!sinter_id.empty()) {
+    solver = dynamic_cast<FixDp3dViscousSolve *>(modify->get_fix_by_id(sinter_id));
+    if (!solver) error->all(FLERR, "fix dp3d/box: sinter {} is not a fix dp3d/viscous_solve",
+                            sinter_id);
+  }
   if (ke_every > 0) {
     ke_ivar = input->variable->find(ke_variable_name.c_str());
     if (ke_ivar < 0 || !input->variable->equalstyle(ke_ivar))
@@ -223,6 +236,8 @@ void FixDp3dBox::setup(int /*vflag*/)
   const double dt = update->dt;
   for (int k = 0; k < 3; k++) {
     if (mode[k] == RATE) epsdot[k] = rate_factor * rate0[k];
+    // the sintering mode: the rates its solve found at its setup (defined before this fix)
+    if (solver && mode[k] == STRESS) epsdot[k] = solver->box_rate(k);
     if (mode[k] == FREE || !affine[k]) continue;
     const double l = domain->prd[k];
     const double lnew = dp3d::next_length(l, length0[k], epsdot[k], dt, constant_velocity);
@@ -251,7 +266,10 @@ void FixDp3dBox::end_of_step()
   for (int k = 0; k < 3; k++) {
     const double r0 = rate_factor * rate0[k];
     if (mode[k] == RATE) epsdot[k] = r0;
-    else if (mode[k] == STRESS || mode[k] == PRESSURE) {
+    else if (solver && (mode[k] == STRESS || mode[k] == PRESSURE)) {
+      epsdot[k] = solver->box_rate(k);
+      if (r0 != 0.0) epsdot[k] = std::max(-std::fabs(r0), std::min(std::fabs(r0), epsdot[k]));
+    } else if (mode[k] == STRESS || mode[k] == PRESSURE) {
       // pressure P = -mean stress, its target the mean stress -P0
       const double tgt = mode[k] == STRESS ? target[k] : -target[k];
       const double sig = mode[k] == STRESS ? sigma[k] : -pressure;

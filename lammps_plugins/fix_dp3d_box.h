@@ -21,6 +21,12 @@ class FixDp3dBox : public Fix {
   void post_integrate() override;
   void end_of_step() override;
   double compute_vector(int) override;
+  // what fix dp3d/viscous_solve reads: whether axis k has a stress target, the target
+  // (Pa, tension positive), and the axis's strain rate now (1/s)
+  bool stress_axis(int k) const { return mode[k] == STRESS; }
+  bool pressure_target() const { return mode[0] == PRESSURE; }
+  double stress_target(int k) const { return target[k]; }
+  double strain_rate(int k) const { return epsdot[k]; }
 
  protected:
   enum Mode { FREE = 0, RATE = 1, STRESS = 2, PRESSURE = 3 };
@@ -52,6 +58,8 @@ class FixDp3dBox : public Fix {
   double strain_limit;
   int viscous;               // stress targets of a viscous packing (viscous_strain_rate)
   double viscous_n, viscous_gain, viscous_limit;
+  std::string sinter_id;     // the sintering mode's quasi-static solve, which sets the rates
+  class FixDp3dViscousSolve *solver;
   bool read_stress(double *sigma, double &pressure);
 };
 

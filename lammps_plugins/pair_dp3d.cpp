@@ -21,12 +21,14 @@
 #include "domain.h"
 #include "error.h"
 #include "force.h"
+#include "input.h"
 #include "memory.h"
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "update.h"
 #include "utils.h"
+#include "variable.h"
 
 #include <algorithm>
 #include <cmath>
@@ -54,7 +56,7 @@ PairDp3d::PairDp3d(LAMMPS *lmp) :
     maxrad(nullptr), scene_normal(HERTZ), scene_tangential(NO_FRICTION), affine(0),
     no_elasticity(0), prefactor_storakers(0), rot_elast_only(0), material_stress(0), particle_stress(0), nmax_particle(0),
     particle_virial(nullptr), nhistory(0), fix_history(nullptr),
-    history_pending(false), chi_warned(false)
+    history_pending(false), chi_warned(false), temperature_ivar(-1), temperature_now(0.0)
 {
   for (double &v : contact_stats) v = 0.0;
   bond_reach = 0.1;
@@ -97,7 +99,7 @@ void PairDp3d::allocate()
 // pair_style dp3d [affine yes|no] [no_elasticity yes|no] [prefactor printed|storakers]
 //     [history_file PATH] [rot_elast_only yes|no] [material_stress yes|no]
 //     [particle_stress yes|no] [slip whole|elastic] [kernel specialised|generic]
-//     [viscous_damping D] [bond_reach F]
+//     [viscous_damping D] [bond_reach F] [temperature v_NAME]
 void PairDp3d::settings(int narg, char **arg)
 {
   affine = no_elasticity = prefactor_storakers = rot_elast_only = material_stress = 0;
@@ -156,6 +158,12 @@ void PairDp3d::settings(int narg, char **arg)
       if (bond_reach < 0.0)
         error->all(FLERR, "pair_style dp3d: bond_reach must be >= 0, not {}", arg[iarg + 1]);
       iarg += 2;
+    } else if (strcmp(arg[iarg], "temperature") == 0 && iarg + 1 < narg) {
+      // the sintering laws' temperature (K): an equal-style variable, read every step
+      if (strncmp(arg[iarg + 1], "v_", 2) != 0)
+        error->all(FLERR, "pair_style dp3d: temperature takes v_NAME, not '{}'", arg[iarg + 1]);
+      temperature_variable = arg[iarg + 1] + 2;
+      iarg += 2;
     } else if (strcmp(arg[iarg], "history_file") == 0 && iarg + 1 < narg) {
       history_file = arg[iarg + 1];
       history_pending = true;
@@ -170,7 +178,7 @@ void PairDp3d::settings(int narg, char **arg)
                  "no_elasticity yes|no, prefactor printed|storakers, history_file PATH, "
                  "rot_elast_only yes|no, material_stress yes|no, particle_stress yes|no, "
                  "slip whole|elastic, kernel specialised|generic, viscous_damping D, "
-                 "bond_reach F)",
+                 "bond_reach F, temperature v_NAME)",
                  arg[iarg]);
     }
   }
@@ -182,6 +190,7 @@ void PairDp3d::settings(int narg, char **arg)
 //     [viscoplastic sigma0 N M]
 //     [mindlin Gstar mu | coulomb mu | shear Gstar mu | viscous_shear sigma N mu M]
 // pair_coeff I J stiffness K_N K_T sig_N sig_T mu rankine (the stiffness bond model alone)
+// pair_coeff I J sinter MODEL gamma_s psi alpha A Q_R c2 mu (the sintering mode alone)
 void PairDp3d::coeff(int narg, char **arg)
 {
   if (!allocated) allocate();
@@ -241,6 +250,14 @@ void PairDp3d::coeff(int narg, char **arg)
         nlaw = STIFFNESS;
         proto.bond = dp3d::parse_stiffness_bond(values(iarg, dp3d::STIFFNESS_BOND_VALUES));
         iarg += 1 + dp3d::STIFFNESS_BOND_VALUES;
+      } else if (strcmp(kw, "sinter") == 0) {
+        // guide 2.16: the sintering necks of eqs. (43)-(44) and (50), the pair's only law
+        if (iarg != 2 || narg != 3 + dp3d::SINTER_VALUES)
+          error->all(FLERR, "pair_coeff dp3d: 'sinter MODEL gamma_s psi alpha A Q_R c2 mu' is "
+                     "the pair's only law");
+        nlaw = SINTER;
+        proto.sinter = dp3d::parse_sinter(values(iarg, dp3d::SINTER_VALUES));
+        iarg += 1 + dp3d::SINTER_VALUES;
       } else if (strcmp(kw, "viscous_shear") == 0) {
         tlaw = VISCOUS_SHEAR;
         proto.viscous_shear = dp3d::parse_viscous_shear(values(iarg, dp3d::VISCOUS_SHEAR_VALUES));
@@ -273,14 +290,14 @@ void PairDp3d::coeff(int narg, char **arg)
         error->all(FLERR,
                    "pair_coeff dp3d: unknown keyword '{}' (known: hertz linear dmt jkr plastic "
                    "large_dens coated viscoplastic mindlin coulomb shear viscous_shear "
-                   "stiffness)",
+                   "stiffness sinter)",
                    kw);
       }
     }
   } catch (const dp3d::LawWordsError &e) {
     error->all(FLERR, "pair_coeff dp3d: {}", e.what());
   }
-  if (!hertz_seen && nlaw != STIFFNESS)
+  if (!hertz_seen && nlaw != STIFFNESS && nlaw != SINTER)
     error->all(FLERR, "pair_coeff dp3d: 'hertz E*' with E* > 0 is required");
   if ((nlaw == VISCOPLASTIC) != (tlaw == VISCOUS_SHEAR) && tlaw != NO_FRICTION)
     error->all(FLERR, "pair_coeff dp3d: 'viscous_shear' goes with 'viscoplastic', whose "
@@ -327,11 +344,23 @@ void PairDp3d::init_style()
                "of its scene, or of none");
   if (bonds && (!atom->omega_flag || !atom->torque_flag))
     error->all(FLERR, "pair dp3d stiffness: its moments need atom_style sphere (omega, torque)");
+  const bool sintering = any_pair_uses(SINTER, -1);
+  if (sintering && scene_normal != SINTER)
+    error->all(FLERR, "pair dp3d: the sintering law is the law of every type pair of its "
+               "scene, or of none");
+  if (sintering) {
+    temperature_ivar = input->variable->find(temperature_variable.c_str());
+    if (temperature_variable.empty() || temperature_ivar < 0 ||
+        !input->variable->equalstyle(temperature_ivar))
+      error->all(FLERR, "pair dp3d sinter: the temperature needs pair_style dp3d temperature "
+                 "v_NAME, NAME an equal-style variable (K)");
+  }
   const bool friction = any_pair_uses(-1, MINDLIN) || any_pair_uses(-1, SHEAR) ||
       any_pair_uses(-1, COULOMB) || bonds;
   // only friction and the viscoplastic laws read the velocities of ghost particles: a
   // frictionless elastic or plastic scene need not communicate them
-  if ((friction || any_pair_uses(VISCOPLASTIC, -1) || any_pair_uses(-1, VISCOUS_SHEAR)) &&
+  if ((friction || sintering || any_pair_uses(VISCOPLASTIC, -1) ||
+       any_pair_uses(-1, VISCOUS_SHEAR)) &&
       comm->ghost_velocity == 0)
     error->all(FLERR, "pair_style dp3d with friction or the viscoplastic law requires ghost "
                "velocities: use 'comm_modify vel yes'");
@@ -340,6 +369,7 @@ void PairDp3d::init_style()
   layout.clear();
   if (friction) dp3d::declare_slip_history(layout);
   if (bonds) dp3d::declare_bond_history(layout);
+  if (sintering) dp3d::declare_sinter_history(layout);
   if (any_pair_uses(PLASTIC, -1)) dp3d::declare_plastic_history(layout);
   if (any_pair_uses(COATED, -1)) dp3d::declare_coated_history(layout);
   if (any_pair_uses(LARGE_DENS, -1)) dp3d::declare_large_dens_history(layout);
@@ -405,6 +435,7 @@ void *PairDp3d::extract(const char *name, int &dim)
 {
   dim = 0;
   if (strcmp(name, "history") == 0) return (void *) fix_history;
+  if (strcmp(name, "dp3d_sinter_temperature") == 0) return (void *) &temperature_now;
   if (strcmp(name, "dp3d_contact_stats") == 0) {
     dim = 1;
     return (void *) contact_stats;
@@ -830,7 +861,7 @@ int PairDp3d::contact_list(std::vector<double> &out)
       const PairModel &pm = model(ti, tj);
       const double dc = pm.coated.fraction_i * radius[i] + pm.coated.fraction_j * radius[j];
       // the viscoplastic laws follow the velocities, as in eval
-      const bool viscous_law = pm.normal == VISCOPLASTIC;
+      const bool viscous_law = pm.normal == VISCOPLASTIC || pm.normal == SINTER;
       double closing_rate = 0.0, vtr[3] = {0.0, 0.0, 0.0};
       if (viscous_law) {
         double vr[3], wr[3];
@@ -846,6 +877,10 @@ int PairDp3d::contact_list(std::vector<double> &out)
       double t_bond = 0.0;
       if (bonds) {
         bond_contact_values(c, pm, hist, fn, t_bond, a);
+        n_rep = fn;
+        st = HERTZIAN;
+      } else if (pm.normal == SINTER) {
+        sinter_contact_values(c, pm, hist, closing_rate, vtr, fn, t_bond, a);
         n_rep = fn;
         st = HERTZIAN;
       } else
@@ -867,7 +902,7 @@ int PairDp3d::contact_list(std::vector<double> &out)
       row[col::DELTA_MAX] = layout.get(hist, LARGEST_OVERLAP);
       row[col::FLAG] = layout.get(hist, CONTACT_FLAG);
       row[col::STATUS] = (double) st;
-      if (bonds) {
+      if (bonds || pm.normal == SINTER) {
         row[col::T] = t_bond;
       } else if (pm.tangential == VISCOUS_SHEAR) {    // eq. (60)
         double ft[3];
@@ -1001,6 +1036,10 @@ void PairDp3d::compute(int eflag, int vflag)
   // laws (docs/performance.md), which give the same forces bit for bit (tested)
   if (scene_normal == STIFFNESS) {
     eval_bonds_stats(eflag, vflag);
+    return;
+  }
+  if (scene_normal == SINTER) {
+    eval_sinter_all(eflag, vflag);
     return;
   }
   if (damping_safe_dt > 0.0) {

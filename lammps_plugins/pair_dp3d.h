@@ -15,6 +15,7 @@
 #include "laws/hertz.h"
 #include "laws/large_dens.h"
 #include "laws/plastic.h"
+#include "laws/sintering.h"
 #include "laws/tangential.h"
 #include "laws/viscous_damping.h"
 #include "laws/viscoplastic.h"
@@ -31,9 +32,11 @@ class PairDp3d : public Pair {
   // VISCOPLASTIC: eq. (58), whose force follows the contact's closing rate
   // STIFFNESS: the stiffness bond model, eqs. (35)-(37), with its own kernel (bonds,
   // broken bonds and unbonded contacts; pair_dp3d_bonds.cpp)
+  // SINTER: the sintering mode's viscous necks, eqs. (43)-(44) and (50), with their own
+  // kernel (pair_dp3d_sinter.cpp)
   enum Normal {
     HERTZ = 0, DMT = 1, JKR = 2, LINEAR = 3, PLASTIC = 4, COATED = 5, LARGE_DENS = 6,
-    SEPARATED = 7, VISCOPLASTIC = 8, STIFFNESS = 9
+    SEPARATED = 7, VISCOPLASTIC = 8, STIFFNESS = 9, SINTER = 10
   };
   // VISCOUS_SHEAR: eq. (60), from the slip velocity alone (no history)
   enum Tangential { NO_FRICTION = 0, MINDLIN = 1, COULOMB = 2, SHEAR = 3, VISCOUS_SHEAR = 4 };
@@ -93,6 +96,12 @@ class PairDp3d : public Pair {
                         int &status, double &a, double *normal_damping,
                         dp3d::ContactMotion &motion);
   int history_size() const { return layout.size(); }
+  // The sintering kernel's contacts of the step, for fix dp3d/viscous_solve: each pair once
+  // (its j a ghost where the pair crosses ranks), laws/sintering.h's SinterContact
+  const std::vector<dp3d::SinterContact> &sinter_contacts() const { return sinter_list; }
+  bool sintering() const { return scene_normal == SINTER; }
+  // the temperature (K) of this step's sintering laws (pair_style dp3d temperature v_NAME)
+  double sinter_temperature() const { return temperature_now; }
   // how far a bond holds, as a fraction of R_i + R_j (pair_style dp3d bond_reach)
   double bond_reach_fraction() const { return bond_reach; }
   // the elastic energy (J) of a stiffness contact with an object of normal force fn and
@@ -129,6 +138,7 @@ class PairDp3d : public Pair {
     dp3d::ViscoplasticParams viscoplastic;
     dp3d::ViscousShearParams viscous_shear;
     dp3d::StiffnessBondParams bond;
+    dp3d::SinterParams sinter;
   };
   std::vector<PairModel> models;    // (ntypes + 1)^2, row i, column j
   int model_stride;                 // ntypes + 1
@@ -234,6 +244,18 @@ class PairDp3d : public Pair {
   void eval_bonds_stats(int, int);
   void bond_contact_values(const dp3d::Contact &c, const PairModel &m, const double *hist,
                            double &fn, double &t, double &a) const;
+  // the kernel of the sintering mode (pair_dp3d_sinter.cpp)
+  template <int AFFINE, int STATS> void eval_sinter(int, int);
+  void eval_sinter_all(int, int);
+  void sinter_contact_values(const dp3d::Contact &c, const PairModel &m, const double *hist,
+                             double closing_rate, const double *vtr, double &fn, double &t,
+                             double &a) const;
+  void update_sinter_temperature();
+  std::string temperature_variable;    // pair_style dp3d temperature v_NAME, in K
+  int temperature_ivar;
+  double temperature_now;
+  std::vector<double> sinter_mobility;    // Delta_b of each type pair at temperature_now
+  std::vector<dp3d::SinterContact> sinter_list;
   // object_contact for the stiffness model: an unbonded spring, or a bond with the object
   double stiffness_object_contact(int i, const PairModel &m, const dp3d::Contact &c,
                                   const double *v_obj, double *hist, double dt_history,

@@ -181,6 +181,30 @@ class StiffnessBond(Law):
 
 
 @dataclass(frozen=True)
+class Sinter(Law):
+    """The sintering mode's necks, eqs. (43)-(44) and (50) (laws/sintering.h): the model
+    (1 Parhami_Mc_Meeking, 2 Bouvard_Pan), gamma_s (J/m^2), the dihedral angle psi (deg),
+    alpha, A = Omega delta_b D_0b / k (m^5 K / (J s)), Q_b / R (K), the c^2 of the first
+    neck and mu of eq. (50); the pair's only law."""
+
+    model: int
+    gamma: float
+    psi: float
+    alpha: float
+    mobility: float
+    activation: float
+    c2: float
+    mu: float
+    keeps_history = True
+    is_friction = True          # its viscous forces read the velocities
+
+    def words(self) -> str:
+        return (f"sinter {self.model} {rounded(self.gamma)} {rounded(self.psi)} "
+                f"{rounded(self.alpha)} {rounded(self.mobility)} {rounded(self.activation)} "
+                f"{rounded(self.c2)} {rounded(self.mu)}")
+
+
+@dataclass(frozen=True)
 class PairLaws:
     """The laws of one material pair: Hertz (none with the stiffness bond model) and, in
     pair_coeff's order, the others."""

@@ -156,7 +156,10 @@ CLASSES: tuple[KeywordClass, ...] = (
            support=("eqs. (58)-(60) as dp3D 3.6 computes them (docs/contact_laws.md), under "
                     "strain rates or stress controls, without objects; with large_dens as "
                     "dp3D's chains give it")),
-        _k("sintering", FLAG, meaning="sintering mode, forbids rotations"),
+        _k("sintering", FLAG, meaning="sintering mode, forbids rotations",
+           support=("eqs. (43)-(44), (46)-(47), (49)-(50) as dp3D 3.6 computes them "
+                    "(docs/contact_laws.md), a periodic box under stress targets, without "
+                    "objects, grain growth or inclusions")),
     ), required=True, later="guide 2.3, 2.16, 2.19"),
     KeywordClass("general key words", "simulation conditions", "6", True, (
         _k("none", FLAG, meaning="no specific keyword", support="yes"),
@@ -249,9 +252,11 @@ CLASSES: tuple[KeywordClass, ...] = (
     ), later="guide 2.19"),
     KeywordClass("sintering model", "models", "6", False, (
         _k("Parhami_Mc_Meeking", FLAG, meaning="Parhami and McMeeking [8,9]",
-           aliases=("Parhami_McMeeking",)),
-        _k("Bouvard_Pan", FLAG, meaning="Bouvard and Pan [15,28,29]"),
-        _k("viscous", FLAG, meaning="viscous sintering model"),
+           aliases=("Parhami_McMeeking",), support="pair dp3d sinter 1 (eq. 43)"),
+        _k("Bouvard_Pan", FLAG, meaning="Bouvard and Pan [15,28,29]",
+           support="pair dp3d sinter 2 (eq. 44)"),
+        _k("viscous", FLAG, meaning="viscous sintering model",
+           not_yet="eq. (45) and its eta_0 are not measured in dp3D"),
         _k("contact_Parhami", FLAG, meaning="listed on dp3D 3.6's comment lines",
            not_yet="not defined by the guide (it appears only on dp3D 3.6's comment lines)"),
         _k("P_small_eat_large", VALUE, unit="-", meaning="grain growth (dp3D 3.6 comment lines)",
@@ -340,9 +345,12 @@ CLASSES: tuple[KeywordClass, ...] = (
     ), later="guide 2.12, 2.13"),
     KeywordClass("temperatures and duration for stage", "loadings", "6", True, (
         _k("none", FLAG, meaning="no imposed temperature", support="yes"),
-        _k("T_init", VALUE, default=0.0, unit="degC", meaning="initial temperature of stage"),
-        _k("T_final", VALUE, default=0.0, unit="degC", meaning="final temperature of stage"),
-        _k("time", VALUE, default=0.0, unit="s", meaning="duration (0: unlimited)", valid=">= 0"),
+        _k("T_init", VALUE, default=0.0, unit="degC", meaning="initial temperature of stage",
+           support="the sintering mode: the temperature variable (linear over the stage)"),
+        _k("T_final", VALUE, default=0.0, unit="degC", meaning="final temperature of stage",
+           support="the sintering mode: the temperature variable (linear over the stage)"),
+        _k("time", VALUE, default=0.0, unit="s", meaning="duration (0: unlimited)", valid=">= 0",
+           support="the sintering mode: the stage's duration"),
     ), repeated_blocks=True, later="guide 2.16, 2.17"),
     KeywordClass("properties of marked particles", "loadings", "6", True, (
         _k("fixed_Temp", VALUE, unit="degC", meaning="marked particles have a fixed temperature"),
@@ -402,15 +410,18 @@ CLASSES: tuple[KeywordClass, ...] = (
                   _k("dev_sig_T", PAIR, default=0.0, unit="Pa",
                      meaning="standard deviation of sig_T (dp3D 3.6)", valid=">= 0"))),
     KeywordClass("sintering material", "materials", "6", True,
-                 (_k("materials", MATERIALS, INT, meaning="indices of sintering materials"),),
+                 (_k("materials", MATERIALS, INT, meaning="indices of sintering materials",
+                     support="the sintering mode: every particle's material (no inclusions "
+                     "yet)"),),
                  headers=("sintering materials",)),
     KeywordClass("surface energy parameters for sintering", "materials", "6", True,
                  (_k("gamma_s", PAIR, default=0.0, unit="J/m2", meaning="surface energy",
-                     valid=">= 0"),)),
+                     valid=">= 0", support="the sintering mode: F_s of eqs. (43)-(44)"),)),
     KeywordClass("diffusion parameter", "materials", "6", True, (
         _k("DeltabD0b", PAIR, default=0.0, unit="m3/s", meaning="grain-boundary diffusion",
-           valid=">= 0"),
-        _k("Qb", PAIR, default=0.0, unit="kJ/mol", meaning="activation energy", valid=">= 0"),
+           valid=">= 0", support="the sintering mode: Delta_b of eqs. (46)-(47)"),
+        _k("Qb", PAIR, default=0.0, unit="kJ/mol", meaning="activation energy", valid=">= 0",
+           support="the sintering mode: eq. (47), with R = 8.314 J/(mol K) as dp3D 3.6"),
     ), headers=("diffusion parameter activation energy",)),
     KeywordClass("pre-exponential viscosity coefficient", "materials", "6", True,
                  (_k("eta_0", PAIR, default=0.0, unit="Pa.s", meaning="viscosity prefactor",
@@ -420,14 +431,16 @@ CLASSES: tuple[KeywordClass, ...] = (
                      valid=">= 0"),)),
     KeywordClass("dihedral angle", "materials", "6", True,
                  (_k("chi", PAIR, default=180.0, unit="deg", meaning="dihedral angle",
-                     valid="(0, 180]"),)),
+                     valid="(0, 180]", support="the sintering mode: eqs. (43), (49)"),)),
     KeywordClass("atomic volume and coarsening parameter", "materials", "6", True, (
-        _k("omega", MATERIAL, default=0.0, unit="m3", meaning="atomic volume", valid=">= 0"),
+        _k("omega", MATERIAL, default=0.0, unit="m3", meaning="atomic volume", valid=">= 0",
+           support="the sintering mode: Delta_b of eq. (46)"),
         _k("coarsen", MATERIAL, default=0.0, unit="-", meaning="coarsening parameter",
-           valid=">= 0"),
+           valid=">= 0", not_yet="grain growth (guide 2.18)"),
     ), headers=("atom vol", "atomic volume")),
     KeywordClass("alpha parameter for sintering", "materials", "2.17", True,
-                 (_k("alpha", PAIR, default=0.0, unit="-", meaning="alpha of eq. (44)"),)),
+                 (_k("alpha", PAIR, default=0.0, unit="-", meaning="alpha of eq. (44)",
+                     support="the sintering mode: F_s of eq. (44)"),)),
     KeywordClass("mobility activation energy", "materials", "2.18", True, (
         _k("Mob0", MATERIAL, default=0.0, unit="m3/(N.s)", meaning="grain-boundary mobility",
            valid=">= 0"),

@@ -84,6 +84,7 @@ from .large_dens import (
 from .numerics import (
     STEP_PERIOD,
     Numerics,
+    ViscousSolve,
     bond_step,
     choose_numerics,
     effective_modulus,
@@ -140,6 +141,22 @@ from .reference_volume import (
     reference_path,
 )
 from .scene import AxisLoad, BoxLoading, Material, Outputs
+from .sintering import (
+    DT_MIN,
+    DT_START,
+    SINTER_RUN_CHUNK,
+    SOLVE_ITERATIONS,
+    SOLVE_TOLERANCE,
+    STRAIN_PER_SAFE_DT,
+    check_sintering,
+    largest_step,
+    mobility_note,
+    outside_sintering,
+    sintering_laws,
+    stress_targets,
+    temperature_formula,
+    temperature_stages,
+)
 from .strength import EQ6_DEFAULTS, harthong_sigma_star, sigma_star
 from .stress_ref import check_stress_ref, controller, object_stress_control
 from .support import check_supported
@@ -358,12 +375,20 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
                      "docs/contact_laws.md), but dp3D 3.6 refuses it (\"not correct or "
                      "obsolete\"; its general key words list rot_aoR= instead) and writes "
                      "nothing: this input will not run in dp3D")
-    rates = controller_rates(case, notes)
+    sintering = case.mode == "sintering"
+    # the sintering mode's box follows its stress targets alone (dp3D 3.6: measured)
+    rates = (0.0, 0.0, 0.0) if sintering else controller_rates(case, notes)
     planes = plane_fixes(case, coord, scale, rates)
     if bonded:    # each object's dp3D number, with which its bonds' breaks are reported
         planes = [o.with_keyword("number", str(o.number)) for o in planes]
     shared_refs = shared_references(planes)
     rate_max = max(abs(r) for r in rates)
+    if sintering:
+        notes += check_sintering(case, coord, present)
+        note = stress_targets(case, sum(radii) / len(radii))[1]
+        notes += [note] if note else []
+    else:
+        notes += outside_sintering(case)
     upscale = case.material_value("numerical parameters", "upscale", 1)
     fixed_dt = case.value("numerical parameters", "fixed_dt")
     time_step = plastic_options.get("time_step", "dp3d")
@@ -382,7 +407,21 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
         time_step = "rayleigh"
         notes.append("time step: fixed, under the strain-rate control of '# control of "
                      "strain-rates for quasi-static conditions:' (docs/numerics.md)")
-    if case.mode == "viscoplasticity":
+    if sintering:
+        stages = temperature_stages(case)
+        solve = ViscousSolve(SOLVE_TOLERANCE, SOLVE_ITERATIONS,
+                             STRAIN_PER_SAFE_DT * case.value("numerical parameters", "safe_dt"),
+                             DT_MIN, largest_step(stages, case))
+        numerics = Numerics(
+            1.0, DT_START, DT_START,
+            "sintering mode: each step the velocities and the box's rates at which every "
+            "particle's necks balance and the stresses reach their targets (to "
+            f"{SOLVE_TOLERANCE:g}), "
+            f"the step from {DT_START:g} s, straining the necks by {solve.strain:.3g} a step "
+            f"(root mean square), at most {solve.dt_max:.4g} s (docs/numerics.md)",
+            viscous_solve=solve)
+        notes.append(mobility_note(laws, stages))
+    elif case.mode == "viscoplasticity":
         notes += check_viscoplastic(case, coord, planes)
         numerics = viscoplastic_numerics(
             mean_radius=sum(radii) / len(radii),
@@ -672,6 +711,8 @@ def contact_laws(case: Case, mats: dict[int, Material],
                              case.path, b.line if b else None)
     if case.mode == "viscoplasticity":
         return viscoplastic_laws(case, mats, present)
+    if case.mode == "sintering":
+        return sintering_laws(case, present)
     hardening = case.value("plastic parameters", "Mstrain")
     coat = coating(case, present, plastic, linear or any_w)
     pairs: dict[tuple[int, int], PairLaws] = {}
@@ -881,7 +922,9 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         skin = DEFAULT_SKIN_FACTOR * 2.0 * r_mean
     # dp3D 3.6's viscoplastic mode with large_dens turns no particle (measured: a chain
     # sliding along the box's diagonal gives the same tstress with and without no_rotation)
-    no_rotation = "no_rotation" in case.flags("general key words") or (
+    sintering = case.mode == "sintering"
+    # the sintering mode forbids rotations (guide 2.16)
+    no_rotation = "no_rotation" in case.flags("general key words") or sintering or (
         case.mode == "viscoplasticity" and large_dens_d1(case) is not None)
     damping = case.value("numerical parameters", "damping")
     # --damping dp3d: dp3D's velocity reset, and its viscous contact damping where damping > 0
@@ -915,7 +958,17 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         "# affine yes: the slip of a contact includes the affine velocity of the deforming",
         "# box, which 'fix deform remap x' leaves out of the particle velocities",
         "# (docs/references.md section 4)",
-        "pair_style dp3d" + (" affine yes" if any(rates) and laws.has_friction else "")
+    ]
+    if sintering:
+        out += ["# the sintering laws' temperature (K): the stages of '# temperatures (deg C) "
+                "and duration (s)',",
+                "# each from T_init to T_final over its time, T(K) = T(degC) + 273 as dp3D 3.6",
+                equal("dp3d_temperature", temperature_formula(temperature_stages(case))),
+                equal("dp3d_temperature_c", "v_dp3d_temperature-273.0")]
+    out += [
+        "pair_style dp3d" + (" affine yes" if (any(rates) and laws.has_friction) or sintering
+                             else "")
+        + (" temperature v_dp3d_temperature" if sintering else "")
         + _plastic_style(case, plastic_options)
         + _slip_style(laws, plastic_options["tangential_slip"])
         + (" large_dens_friction n" if large_dens and laws.has_friction
@@ -951,8 +1004,17 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         "",
         f"# {numerics.how}",
         f"timestep {rounded(numerics.timestep)}",
-        fix("dp3d_integrate", "nve" if no_rotation else "nve/sphere"),
     ]
+    if numerics.viscous_solve:
+        vs = numerics.viscous_solve
+        out += ["# the sintering mode's particles have no inertia: each step they move at the",
+                "# velocities at which their necks balance, the box at the rates that hold its",
+                "# stress targets, solved together (docs/numerics.md); the step follows the rates",
+                fix("dp3d_viscous_solve", "dp3d/viscous_solve",
+                    ("dp3d_box", rounded(vs.tol), str(vs.maxiter),
+                     *map(rounded, (vs.strain, vs.dt_min, vs.dt_max))))]
+    else:
+        out.append(fix("dp3d_integrate", "nve" if no_rotation else "nve/sphere"))
     out += [compute("dp3d_stress", "pressure", ("NULL", "virial")),
             "# each particle's share of Love's sum (the _coord stresses, a reference volume's),",
             "# and the sums of the virial's other triangle, l_y F_x ... (tstress C14, C15, C17)",
@@ -964,9 +1026,15 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
     box_rates = (0.0 if 0 in bounded else rates[0], 0.0 if 1 in bounded else rates[1],
                  0.0 if 2 in bounded else rates[2])
     planes, object_controlled = object_stress_control(case, planes, rates)
-    loading = box_loading(case, box_rates, bounded, object_controlled,
-                          outputs.reference_stress, bool(planes),
-                          kin_energy_every(numerics.critical_time, numerics.timestep))
+    if sintering:
+        targets, _ = stress_targets(case, r_mean)
+        loading = BoxLoading(tuple(AxisLoad(k, 0.0, targets[k]) for k in range(3)), None,
+                             case.affine, "current", None, None, False, None,
+                             sinter="dp3d_viscous_solve")
+    else:
+        loading = box_loading(case, box_rates, bounded, object_controlled,
+                              outputs.reference_stress, bool(planes),
+                              kin_energy_every(numerics.critical_time, numerics.timestep))
     out += box_loading_commands(loading)
     # the length of each axis, and the volume: the box, or what the objects bound
     spheres = [(p.x * scale, p.y * scale, p.z * scale, r) for p, r in zip(coord.particles, radii,
@@ -1334,12 +1402,15 @@ def run_chunk(case: Case) -> int:
     """Steps between two checks of the output schedules: RUN_CHUNK, or, under 'timestep=N'
     schedules, the largest divisor of their N's that is at most RUN_CHUNK, so that their
     rows and files come every N steps, as dp3D writes them."""
+    # the sintering mode's steps are few and long (its quasi-static solve): its schedules are
+    # checked every SINTER_RUN_CHUNK steps
+    limit = SINTER_RUN_CHUNK if case.mode == "sintering" else RUN_CHUNK
     steps = [round(inc) for what, inc in map(case.schedule, SCHEDULE_BLOCKS)
              if what == "timestep" and inc is not None and round(inc) >= 1]
     if not steps:
-        return RUN_CHUNK
+        return limit
     common = math.gcd(*steps)
-    return next(d for d in range(min(common, RUN_CHUNK), 0, -1) if common % d == 0)
+    return next(d for d in range(min(common, limit), 0, -1) if common % d == 0)
 
 
 def _dump_every(case: Case, dt: float, rates: tuple[float, float, float], box: list[float],

@@ -119,6 +119,18 @@ DP3D_MASS_EVERY = 1000
 
 
 @dataclass(frozen=True)
+class ViscousSolve:
+    """fix dp3d/viscous_solve (the sintering mode): the quasi-static velocities and box
+    rates, solved to the relative residual tol in at most maxiter iterations each step, and
+    the step that strains the necks by `strain` a step, within [dt_min, dt_max]."""
+    tol: float
+    maxiter: int
+    strain: float
+    dt_min: float
+    dt_max: float
+
+
+@dataclass(frozen=True)
 class Numerics:
     mass_scale: float        # factor on every particle density
     timestep: float          # s: the step, or the first one of an adaptive step
@@ -127,6 +139,7 @@ class Numerics:
     warning: str = ""        # set when the loading cannot be quasi-static, or fixed_dt is large
     adaptive: AdaptiveStep | None = None
     mass_following: MassFollowing | None = None
+    viscous_solve: ViscousSolve | None = None
 
     @property
     def largest_timestep(self) -> float:

@@ -21,7 +21,7 @@ CONTACT_SUMS = ("elastic_unloading", "tensile", "sliding", "sum_a_2rstar", "sum_
 STATE_VECTOR = ("contacts", "mean_a", "max_nr", "lens_volume", "plastic_loading",
                 "plastic_unloading", "ksnap", *CONTACT_SUMS, "bonds", "broken_bonds",
                 *(f"virial_{c}_{part}" for part in range(3) for c in ("xx", "yy", "zz")),
-                "elastic_energy")
+                "elastic_energy", "small_sinter", "sinter_equil")
 # compute dp3d/solid, global vector: the particles held now, their solid volume, mean radius
 # and the standard deviation of their radii
 SOLID_VECTOR = ("particles", "solid_volume", "mean_radius", "radius_deviation")

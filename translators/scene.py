@@ -70,6 +70,8 @@ class BoxLoading:
     rate_control: RateControl | None
     # the viscoplasticity mode's stress control: (N, gain, limit) of fix dp3d/box viscous
     viscous: tuple[float, float, float] | None = None
+    # the sintering mode's stress control: the fix dp3d/viscous_solve that solves the rates
+    sinter: str | None = None
 
 
 @dataclass(frozen=True)

@@ -16,6 +16,7 @@ enum HistoryValue {
   BOND_REFERENCE,         // delta_0 of eq. (35): the overlap when the bond was made
   BOND_TWIST,             // theta_N of eq. (36): the relative rotation about n
   BOND_BENDING,           // theta_T of eq. (37), 3 values on particle i
+  SINTER_NECK,            // a^2 - 4 R* delta of a sintering neck (laws/sintering.h)
   NHISTORY_VALUES
 };
 
@@ -25,7 +26,7 @@ inline int history_value_size(HistoryValue v)
 }
 
 // the most a contact can keep: every value declared
-constexpr int HISTORY_CAPACITY = 3 + 1 + 1 + 1 + 1 + 1 + 3;
+constexpr int HISTORY_CAPACITY = 3 + 1 + 1 + 1 + 1 + 1 + 3 + 1;
 
 // a vector on particle i, and the rotation of i relative to j, change sign when the
 // contact is seen from j; the rest is the same from both particles
@@ -35,11 +36,11 @@ inline bool negated_on_swap(HistoryValue v)
 }
 
 // the first column of each value in a history file row after the tags (h_x h_y h_z
-// delta_max flag N_1 delta_0 theta_N theta_Tx theta_Ty theta_Tz): the file's layout,
+// delta_max flag N_1 delta_0 theta_N theta_Tx theta_Ty theta_Tz neck): the file's layout,
 // whatever the scene keeps
 inline int history_file_column(HistoryValue v)
 {
-  static const int column[NHISTORY_VALUES] = {0, 3, 4, 5, 6, 7, 8};
+  static const int column[NHISTORY_VALUES] = {0, 3, 4, 5, 6, 7, 8, 11};
   return column[v];
 }
 
