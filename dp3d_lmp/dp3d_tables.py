@@ -54,13 +54,15 @@ UNFILLED = {
     "C8elast_energy(mJ)": "filled with the stiffness bonds; else dp3D 3.6 writes 0 in it too "
                           "(every run measured, an elastic "
                           "lattice included)",
-    "C29Temp(C)": "no thermal mode yet",
+    "C29Temp(C)": "filled in the sintering mode (its temperature); no thermal mode yet",
     **{c: "no bonds in the run (filled with the stiffness bonds)" for c in (
         "C34sigxx_1", "C35sigyy_1", "C36sigzz_1", "C37sigxx_2", "C38sigyy_2", "C39sigzz_2")},
     "C10zclumps": "no clumps yet",
-    **{c: "no bonds but the stiffness model's, no sintering yet" for c in CSTATUS[6:]
+    **{c: "no bonds but the stiffness model's, no grain growth (sinter_bm) yet"
+       for c in CSTATUS[6:]
        if c not in ("C24plastic", "C25plast_unl", "C26plastic_ld", "C27unload_ld",
-                    "C33viscoplast", "C17bonded", "C19broken_bond")},
+                    "C33viscoplast", "C17bonded", "C19broken_bond", "C29sinter",
+                    "C30small_sinter", "C31sinter_equil")},
 }
 MPA = 1.0e-6
 MICRON = 1.0e6     # m -> microm, dp3D's unit of radii in its tables
@@ -74,6 +76,7 @@ class PackingConstants:
     material_one: bool              # every particle is of material 1
     large_dens: bool = False        # cstatus's plastic_ld and unload_ld columns
     viscoplastic: bool = False      # cstatus's viscoplast column
+    sintering: bool = False         # cstatus's sinter, small_sinter and sinter_equil columns
 
 
 def dp3d_stress(rec: dict[str, float]) -> str:
@@ -136,6 +139,8 @@ def tstress_values(rec: dict[str, float], k: PackingConstants) -> dict[str, floa
         "C8elast_energy(mJ)": rec.get("elastic_energy", 0.0) * 1.0e6,
         # dp3D's force error (compute dp3d/force_error, measured: docs/outputs.md)
         "C28ferror": rec["ferror"], "C30rp(mic)": rec["mean_radius"] * MICRON,
+        # the sintering mode's temperature (degC); 0 in the other modes, as dp3D writes it
+        "C29Temp(C)": rec.get("temperature_c", 0.0),
         # the stress of the non-bonded contacts (status 0) is all of it, with no bonds; with
         # the stiffness bonds dp3D 3.6 splits it: unbonded (_0), bonds (_1), broken (_2)
         # (measured: a chain with one of each, the three adding up to C11-C13)
@@ -216,6 +221,13 @@ def cstatus_values(rec: dict[str, float], k: PackingConstants) -> dict[str, floa
     # stiffness bonds: those that hold (C17bonded) and the broken ones in contact
     # (C19broken_bond), each counted in C5kn1 (measured: a chain of four bonds, one broken)
     bonds, broken = (int(round(rec.get(n, 0.0))) for n in ("bonds", "broken_bonds"))
+    if k.sintering:
+        # every neck is sinter, small_sinter below a = 0.1 (2 R*), or sinter_equil at a_eq
+        # (measured: the release's sinter_velocity, 1240 small_sinter at its start; chains)
+        small, equil = (int(round(rec.get(n, 0.0))) for n in ("small_sinter", "sinter_equil"))
+        return {"C1rou": rec["density"], "C2epsx": rec["epsx"], "C3epsy": rec["epsy"],
+                "C4epsz": rec["epsz"], "C5kn1": contacts, "C29sinter": contacts - small - equil,
+                "C30small_sinter": small, "C31sinter_equil": equil}
     return {
         "C1rou": rec["density"], "C2epsx": rec["epsx"], "C3epsy": rec["epsy"],
         "C4epsz": rec["epsz"], "C5kn1": contacts,

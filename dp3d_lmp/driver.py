@@ -82,6 +82,9 @@ LOVE_THERMO = (*(f"v_dp3d_love_sig_{c}" for c in TENSOR_COMPONENTS), "v_dp3d_lov
 # the stiffness bonds' split of the stress (tstress C31-C39)
 BOND_STRESS_THERMO = (*(f"v_dp3d_bond_sig_{c}{c}_{part}" for part in range(3) for c in "xyz"),
                       "v_dp3d_elastic_energy")
+# the sintering mode: its temperature (tstress C29) and its necks' statuses (cstatus C30, C31)
+SINTER_THERMO = ("v_dp3d_temperature_c", ref("c_dp3d_state", STATE_VECTOR, "small_sinter"),
+                 ref("c_dp3d_state", STATE_VECTOR, "sinter_equil"))
 # Love's stress's other triangle, l_y F_x ... (dp3D's sigxy, sigxz, sigyz: tstress C14, C15, C17)
 TRANSPOSED_THERMO = tuple(f"v_dp3d_love_sig_{c}" for c in PARTICLE_VIRIAL_VECTOR)
 
@@ -104,7 +107,8 @@ _THERMO_NAMES = {"step": "timestep", "time": "time", "dt": "dt", "c_dp3d_ke": "k
                      ("contacts", "n_contacts"), ("mean_a", "mean_a"),
                      ("plastic_loading", "plastic"), ("plastic_unloading", "plast_unl"),
                      ("ksnap", "ksnap"), *((s, s) for s in CONTACT_SUMS),
-                     ("bonds", "bonds"), ("broken_bonds", "broken_bonds"))}}
+                     ("bonds", "bonds"), ("broken_bonds", "broken_bonds"),
+                     ("small_sinter", "small_sinter"), ("sinter_equil", "sinter_equil"))}}
 
 
 def ascii_path(folder: Path) -> Path:
@@ -201,7 +205,13 @@ def record_variables(keywords: tuple[str, ...], extra_names: dict[str, str] | No
 def packing_constants(tr: Translation) -> dp3d_tables.PackingConstants:
     """What the dp3D rows need besides the record."""
     return dp3d_tables.PackingConstants(_material_one(tr), tr.meta.get("large_dens", False),
-                                        _viscoplastic(tr))
+                                        _viscoplastic(tr), _sintering(tr))
+
+
+def _sintering(tr: Translation) -> bool:
+    """The case runs in the sintering mode (its statuses are dp3D's sinter, small_sinter and
+    sinter_equil; it writes no _histc, as dp3D 3.6)."""
+    return tr.meta.get("mode") == "sintering"
 
 
 def _viscoplastic(tr: Translation) -> bool:
@@ -303,6 +313,7 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
             full, defs = record_variables(
                 THERMO + (LOVE_THERMO if tr.meta.get("love_stress") else ())
                 + (BOND_STRESS_THERMO if tr.meta.get("bonds") else ())
+                + (SINTER_THERMO if _sintering(tr) else ())
                 + (TRANSPOSED_THERMO if tr.meta.get("transposed_stress") else ())
                 + tuple(f"v_dp3d_{c}" for c in extra_columns) + tuple(objects)
                 + tuple(tallies), {**objects, **tallies})
@@ -417,7 +428,8 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
                     name = _write_voronoi_dens(lmp, out_dir, n_coord, world)
                     if log:
                         log.line(f"  wrote {name}")
-            if histc_due or (stop and histc_sched.what != "none"):
+            # dp3D writes no _histc in the sintering mode (guide 5.10)
+            if (histc_due or (stop and histc_sched.what != "none")) and not _sintering(tr):
                 name = write_histc(lmp, tr, out_dir, n_coord, world, rec)
                 if log and name:
                     log.line(f"  wrote {name}")
