@@ -135,15 +135,15 @@ def test_two_mpi_ranks(example_copy, tmp_path):
 
 
 def test_not_supported_yet_is_said(tmp_path):
-    src = Path(__file__).resolve().parents[1] / "examples" / "sinter_velocity"
+    src = Path(__file__).resolve().parents[1] / "examples" / "sinter_grain_growth"
     case = tmp_path / "c"
     shutil.copytree(src, case)
     shutil.copy(Path(__file__).resolve().parents[1] / "examples" / "elastic_compaction" /
-                "gas200", case / "p400p6365R6p75")
+                "gas200", case / "p4000dens59R021n035")
     rc, text = run([str(BIN / "dp3d-lmp"), "translate", str(case)])
     assert rc == 1 and "Traceback" not in text
-    assert "not supported yet: sintering in '# mode key word:'" in text
-    assert "input_dp3D:9:" in text
+    assert "not supported yet: Mob0(1)=0.01 in '# mobility activation energy:'" in text
+    assert "input_dp3D:120:" in text
 
 
 def test_missing_coordinate_file(tmp_path):
