@@ -270,11 +270,22 @@ void FixDp3dViscousSolve::solve()
   comm->reverse_comm(this);
   double sums_e[6];
   MPI_Allreduce(local_e, sums_e, 6, MPI_DOUBLE, MPI_SUM, world);
-  double rhs_e[3];
+  double rhs_e[3], stress_scale[3];
   for (int k = 0; k < 3; k++) {
     rhs_e[k] = controlled[k] ? volume * box->stress_target(k) + sums_e[k] : 0.0;
     box_diagonal[k] = sums_e[3 + k];
+    // the stresses in play on the axis (times V): the necks' driving one and the target's
+    stress_scale[k] = std::fabs(sums_e[k]) + volume * std::fabs(box->stress_target(k));
   }
+  // converged: the relative residual below TOL, and each controlled stress within TOL of
+  // the stresses in play on its axis
+  auto converged = [&](const double *r) {
+    if (residual > tol) return false;
+    for (int k = 0; k < 3; k++)
+      if (controlled[k] && box_diagonal[k] > 0.0 && std::fabs(r[k]) > tol * stress_scale[k])
+        return false;
+    return true;
+  };
   // invert each particle's block (symmetric 3x3, with its drag)
   for (int i = 0; i < nlocal; i++) {
     double *b = block[i];
@@ -321,7 +332,7 @@ void FixDp3dViscousSolve::solve()
   double rz = dot(res, r_e, prec, z_e);
   iterations = 0;
   residual = rhs_norm > 0.0 ? std::sqrt(std::max(0.0, rz)) / rhs_norm : 0.0;
-  while (iterations < maxiter && residual > tol) {
+  while (iterations < maxiter && !converged(r_e)) {
     apply(dir, p_e, image, q_e);
     const double pq = dot(dir, p_e, image, q_e);
     if (!(pq > 0.0)) break;

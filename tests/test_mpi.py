@@ -305,3 +305,42 @@ def test_bonds_on_one_and_two_ranks(tmp_path):
         for k in names:
             assert abs(r2[k] - r1[k]) <= (1e-9 if whole else 1e-4) * scale, (k, r1["timestep"])
     assert held >= 5
+
+
+@pytest.mark.scene
+def test_sintering_on_one_and_two_ranks(tmp_path):
+    """The sintering mode (examples/sinter_velocity, 400 particles) to 0.66: each step's
+    quasi-static solve (fix dp3d/viscous_solve) sums its conjugate-gradient products over the
+    ranks, whose order differs, and stops at its tolerance (1e-6 of the residual and of the
+    stresses in play); in the first steps, where new necks close fast and the necks'
+    viscosities span a million, it stops at its 1000 iterations short of it. The two runs then
+    differ by 3e-3 in the time of a step in the first hundred, by 5e-4 later (measured): the
+    densities at equal steps agree to 2e-5, the stresses hold the target to 2e-3 from step
+    100 (1e-2 before), and the time at 0.66 agrees to 1e-3."""
+    from conftest import read_rows
+
+    mpirun = BIN / "mpirun"
+    if not mpirun.exists():
+        pytest.skip("the mpich wheel's mpirun is missing")
+    case = tmp_path / "case"
+    shutil.copytree(ROOT / "examples" / "sinter_velocity", case,
+                    ignore=shutil.ignore_patterns("output", "lammps"))
+    p = case / "input_dp3D"
+    p.write_text(p.read_text().replace("density>=0.9000E+00", "density>=0.6600E+00"))
+    run([str(BIN / "dp3d-lmp"), str(case), "--out", str(tmp_path / "one")])
+    run([str(mpirun), "-np", "2", str(BIN / "dp3d-lmp"), str(case), "--out",
+         str(tmp_path / "two")])
+    one, two = (read_rows(tmp_path / d / "tstress") for d in ("one", "two"))
+    assert len(one) > 100
+    target = -4e-3 * 1.72 / 6.75e-6
+    for r1, r2 in zip(one, two, strict=False):     # the rows of the shorter run
+        if r1["timestep"] != r2["timestep"]:
+            continue
+        assert abs(r1["density"] - r2["density"]) <= 2e-5, r1["timestep"]
+        if r1["timestep"] > 0:      # the first steps' solves stop at their iterations
+            for r in (r1, r2):
+                assert r["sig_xx"] == pytest.approx(
+                    target, rel=2e-3 if r["timestep"] > 100 else 1e-2), r["timestep"]
+    assert one[-1]["time"] == pytest.approx(two[-1]["time"], rel=1e-3)
+    s1, s2 = (_last_dp3d_row(tmp_path / d / "cstatus") for d in ("one", "two"))
+    assert abs(s1["C5kn1"] - s2["C5kn1"]) <= 2 and s1["C29sinter"] > 1000
