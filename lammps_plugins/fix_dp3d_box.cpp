@@ -237,7 +237,7 @@ void FixDp3dBox::setup(int /*vflag*/)
   for (int k = 0; k < 3; k++) {
     if (mode[k] == RATE) epsdot[k] = rate_factor * rate0[k];
     // the sintering mode: the rates its solve found at its setup (defined before this fix)
-    if (solver && mode[k] == STRESS) epsdot[k] = solver->box_rate(k);
+    if (solver && (mode[k] == STRESS || mode[k] == PRESSURE)) epsdot[k] = solver->box_rate(k);
     if (mode[k] == FREE || !affine[k]) continue;
     const double l = domain->prd[k];
     const double lnew = dp3d::next_length(l, length0[k], epsdot[k], dt, constant_velocity);

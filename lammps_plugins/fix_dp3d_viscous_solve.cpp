@@ -53,6 +53,7 @@ FixDp3dViscousSolve::FixDp3dViscousSolve(LAMMPS *lmp, int narg, char **arg) :
   for (int k = 0; k < 3; k++) {
     rate[k] = 0.0;
     controlled[k] = false;
+    unknown_of[k] = -1;
     box_diagonal[k] = 0.0;
   }
   comm_forward = 3;
@@ -87,9 +88,12 @@ void FixDp3dViscousSolve::init()
     error->all(FLERR, "fix dp3d/viscous_solve needs pair_style dp3d with the sinter law");
   box = dynamic_cast<FixDp3dBox *>(modify->get_fix_by_id(box_id));
   if (!box) error->all(FLERR, "fix dp3d/viscous_solve: {} is not a fix dp3d/box", box_id);
-  if (box->pressure_target())
-    error->all(FLERR, "fix dp3d/viscous_solve: a pressure target is not supported yet");
-  for (int k = 0; k < 3; k++) controlled[k] = box->stress_axis(k);
+  // the box's unknowns: one rate per stress-controlled axis, or one for the three axes of a
+  // pressure target (the mean stress); unknown_of[k]: the unknown that sets axis k's rate
+  for (int k = 0; k < 3; k++) {
+    controlled[k] = box->pressure_target() ? k == 0 : box->stress_axis(k);
+    unknown_of[k] = box->pressure_target() ? 0 : controlled[k] ? k : -1;
+  }
   if (force->newton_pair == 0)
     error->all(FLERR, "fix dp3d/viscous_solve needs newton on");
   if (utils::strmatch(update->integrate_style, "^respa"))
@@ -156,14 +160,14 @@ void FixDp3dViscousSolve::apply(double **p, const double *pe, double **out, doub
     const double cn = normal_viscosity[q];
     double w[3];
     for (int k = 0; k < 3; k++)
-      w[k] = p[c.i][k] - p[c.j][k] + (controlled[k] ? pe[k] * c.l[k] : 0.0);
+      w[k] = p[c.i][k] - p[c.j][k] + (unknown_of[k] >= 0 ? pe[unknown_of[k]] * c.l[k] : 0.0);
     const double wn = w[0] * c.n[0] + w[1] * c.n[1] + w[2] * c.n[2];
     double g[3];
     for (int k = 0; k < 3; k++) g[k] = cn * wn * c.n[k] + c.ct * (w[k] - wn * c.n[k]);
     for (int k = 0; k < 3; k++) {
       out[c.i][k] += g[k];
       out[c.j][k] -= g[k];
-      if (controlled[k]) local_e[k] += g[k] * c.l[k];
+      if (unknown_of[k] >= 0) local_e[unknown_of[k]] += g[k] * c.l[k];
     }
   }
   comm_array = out;
@@ -217,7 +221,7 @@ void FixDp3dViscousSolve::solve()
   const auto &necks = pair->sinter_contacts();
   const double volume = domain->prd[0] * domain->prd[1] * domain->prd[2];
   double fixed[3];
-  for (int k = 0; k < 3; k++) fixed[k] = controlled[k] ? 0.0 : box->strain_rate(k);
+  for (int k = 0; k < 3; k++) fixed[k] = unknown_of[k] >= 0 ? 0.0 : box->strain_rate(k);
 
   // the right-hand side: the driving forces F_s, and the fixed axes' affine field, on the
   // particles; V target_k - sum F_s n_k l_k (less the fixed field's) on the controlled
@@ -246,12 +250,14 @@ void FixDp3dViscousSolve::solve()
     for (int k = 0; k < 3; k++) {
       image[c.i][k] -= g[k];
       image[c.j][k] += g[k];
-      if (controlled[k]) {
-        local_e[k] -= g[k] * c.l[k];
-        // the axis's diagonal term: d(g_k l_k)/d(rate_k)
-        local_e[3 + k] += (cn * c.n[k] * c.n[k] + c.ct * (1.0 - c.n[k] * c.n[k])) *
-            c.l[k] * c.l[k];
-      }
+      const int u = unknown_of[k];
+      if (u < 0) continue;
+      local_e[u] -= g[k] * c.l[k];
+      // the unknown's diagonal term: d(sum g_k l_k)/d(rate), over the axes it sets
+      for (int m = 0; m < 3; m++)
+        if (unknown_of[m] == u)
+          local_e[3 + u] += (cn * c.n[k] * c.n[m] + c.ct * ((k == m) - c.n[k] * c.n[m])) *
+              c.l[k] * c.l[m];
     }
     const double d = cn - c.ct;
     const double b[6] = {d * c.n[0] * c.n[0] + c.ct, d * c.n[1] * c.n[1] + c.ct,
@@ -272,10 +278,14 @@ void FixDp3dViscousSolve::solve()
   MPI_Allreduce(local_e, sums_e, 6, MPI_DOUBLE, MPI_SUM, world);
   double rhs_e[3], stress_scale[3];
   for (int k = 0; k < 3; k++) {
-    rhs_e[k] = controlled[k] ? volume * box->stress_target(k) + sums_e[k] : 0.0;
+    // the target of each unknown (times V): its axis's stress, or under a pressure target
+    // P the three stresses' sum, -3 P
+    const double target = box->pressure_target() ? -3.0 * box->stress_target(0)
+                                                 : box->stress_target(k);
+    rhs_e[k] = controlled[k] ? volume * target + sums_e[k] : 0.0;
     box_diagonal[k] = sums_e[3 + k];
     // the stresses in play on the axis (times V): the necks' driving one and the target's
-    stress_scale[k] = std::fabs(sums_e[k]) + volume * std::fabs(box->stress_target(k));
+    stress_scale[k] = std::fabs(sums_e[k]) + volume * std::fabs(target);
   }
   // converged: the relative residual below TOL, and each controlled stress within TOL of
   // the stresses in play on its axis
@@ -316,7 +326,7 @@ void FixDp3dViscousSolve::solve()
   for (int i = 0; i < nlocal; i++)
     for (int k = 0; k < 3; k++) solution[i][k] = (mask[i] & groupbit) ? v[i][k] : 0.0;
   double x_e[3], r_e[3], z_e[3], p_e[3], q_e[3];
-  for (int k = 0; k < 3; k++) x_e[k] = controlled[k] ? rate[k] : 0.0;
+  for (int k = 0; k < 3; k++) x_e[k] = controlled[k] ? rate[k] : 0.0;    // rate[0]: pressure's
   const double rhs_norm = std::sqrt(std::max(0.0, [&] {
     precondition(res, rhs_e, prec, z_e);
     return dot(res, rhs_e, prec, z_e);
@@ -367,7 +377,8 @@ void FixDp3dViscousSolve::solve()
   for (int i = 0; i < nlocal; i++)
     if (mask[i] & groupbit)
       for (int k = 0; k < 3; k++) v[i][k] = solution[i][k] - (mean[3] > 0.0 ? mean[k] / mean[3] : 0.0);
-  for (int k = 0; k < 3; k++) rate[k] = controlled[k] ? x_e[k] : box->strain_rate(k);
+  for (int k = 0; k < 3; k++)
+    rate[k] = unknown_of[k] >= 0 ? x_e[unknown_of[k]] : box->strain_rate(k);
 
   // the stress is that of the solved motion: the pair's virial of this step (computed with
   // the last step's velocities) is replaced by the necks' at the solution

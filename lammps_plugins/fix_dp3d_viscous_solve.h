@@ -46,7 +46,8 @@ class FixDp3dViscousSolve : public Fix {
   double tol, strain_per_step, dt_min, dt_max;
   int maxiter;
   double rate[3];           // the box's strain rates: solved on the controlled axes
-  bool controlled[3];
+  bool controlled[3];       // the box's unknowns in use (k: an axis's, or 0: the pressure's)
+  int unknown_of[3];        // the unknown that sets axis k's rate, -1 for a fixed rate
   double contact_rate;      // root mean square of the necks' strain rates, last solve
   int iterations;           // of the last solve
   double residual;          // its relative residual

@@ -213,12 +213,32 @@ def test_the_translation_writes_the_solve_and_the_temperature(tmp_path):
 @pytest.mark.parametrize("edits, said", [
     ({"Bouvard_Pan\n": "viscous\n"}, "viscous"),
     ({"1x1y1z\n______": "1x1y0z\n______"}, "periodic conditions on every axis"),
-    ({"sigxx=0.0": "pressure=1.0E+03"}, "pressure= in the sintering mode"),
     ({"omega(1)=1.18e-29": "omega(1)=1.18e-29\ncoarsen(1)=1."}, "grain growth"),
 ])
 def test_what_the_mode_does_not_run_yet_is_refused(tmp_path, edits, said):
     with pytest.raises(NotSupportedYet, match=said):
         _translate(_case(tmp_path, edits))
+
+
+@pytest.mark.scene
+def test_a_pressure_target_presses_the_chain_as_the_law(tmp_path):
+    """pressure=1e5 Pa: the three rates alike and the mean stress at -1e5 Pa (the chain
+    along x carries it all: sigma_xx = -3e5 Pa), the chain shrinking as one neck of the law
+    under that force, to 0.5 %; dp3D 3.6 refuses pressure= outside the jamming mode, which
+    the log says."""
+    folder = _case(tmp_path, {"sigxx=0.0\nsigyy=0.0\nsigzz=0.0": "pressure=1.0E+05"})
+    assert any("dp3D 3.6 refuses it outside the jamming mode" in n
+               for n in _translate(folder).notes)
+    out = subprocess.run([str(BIN / "dp3d-lmp"), str(folder)], capture_output=True, text=True,
+                         timeout=600)
+    assert out.returncode == 0, out.stdout + out.stderr
+    t = read_rows(folder / "output" / "tstress")
+    assert t[-1]["sig_xx"] == pytest.approx(-3.0e5, rel=1e-4)
+    assert t[-1]["pressure"] == pytest.approx(1.0e5, rel=1e-4)
+    rows = {"time": [r["time"] for r in t], "eps": [r["C2epsx"] for r in t],
+            "sigma": [r["sig_xx"] for r in t]}
+    for r in LAWS.law_ratios(LAWS.CASES["Bouvard_Pan"], rows, False):
+        assert r == pytest.approx(1.0, abs=5e-3)
 
 
 def test_an_inclusion_that_does_not_sinter_is_refused(tmp_path):

@@ -1028,7 +1028,9 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
     planes, object_controlled = object_stress_control(case, planes, rates)
     if sintering:
         targets, _ = stress_targets(case, r_mean)
-        loading = BoxLoading(tuple(AxisLoad(k, 0.0, targets[k]) for k in range(3)), None,
+        axes = () if isinstance(targets, float) else tuple(AxisLoad(k, 0.0, targets[k])
+                                                            for k in range(3))
+        loading = BoxLoading(axes, (targets, 0.0) if isinstance(targets, float) else None,
                              case.affine, "current", None, None, False, None,
                              sinter="dp3d_viscous_solve")
     else:

@@ -105,6 +105,11 @@ def check_sintering(case: Case, coord: CoordFile, present: list[int]) -> list[st
         notes.append(f"WARNING: {case.path}: the strain rates eps?dot= change nothing in the "
                      "sintering mode: its box follows the stress targets, as in dp3D 3.6 "
                      "(measured: a chain given epsxdot=-1e-4 holds dp3D's small pressure)")
+    if case.value("loading conditions", "pressure") is not None:
+        notes.append(f"WARNING: {case.path}: pressure= runs here (the three rates alike, the "
+                     "mean stress at -P), but dp3D 3.6 refuses it outside the jamming mode "
+                     "(\"The keyword pressure can only be used in the jamming mode\", "
+                     "measured): this input will not run in dp3D")
     if any(v > 0.0 for v in case.pair_values("work of adhesion parameters", "adhes").values()):
         notes.append(f"WARNING: {case.path}: the work of adhesion (adhes) is not part of the "
                      "sintering laws (eqs. 43-44); dp3d-lmp leaves it out")
@@ -230,26 +235,31 @@ def largest_step(stages: list[tuple[float, float, float]], case: Case) -> float:
     return cap
 
 
-def stress_targets(case: Case, mean_radius: float) -> tuple[dict[int, float], str | None]:
-    """The axes' stress targets (Pa, tension positive): a zero target is dp3D's small
-    pressure 4e-3 gamma_s / R; the note that says so."""
+def stress_targets(case: Case, mean_radius: float
+                   ) -> tuple[dict[int, float] | float, str | None]:
+    """The axes' stress targets (Pa, tension positive), or under pressure= the pressure
+    (Pa, compression positive): a zero target is dp3D's small pressure 4e-3 gamma_s / R;
+    the note that says so."""
     gamma = max(case.pair_values("surface energy parameters for sintering", "gamma_s").values(),
                 default=0.0)
     small = SMALL_PRESSURE_FACTOR * gamma / mean_radius
+    note = (f"sintering: a zero stress target is {small / 1e6:.4g} MPa of compression "
+            "(4e-3 gamma_s / R), as dp3D 3.6 takes it")
+    pressure = case.value("loading conditions", "pressure")
+    if pressure is not None:
+        if pressure < 0.0:
+            raise Dp3dInputError(f"pressure={pressure}: expected a pressure >= 0 (Pa, "
+                                 "compression positive)", case.path,
+                                 _line(case, "loading conditions"))
+        return (pressure, None) if pressure > 0.0 else (small, note)
     targets, zero = {}, False
-    if case.value("loading conditions", "pressure") is not None:
-        raise NotSupportedYet("not supported yet: pressure= in the sintering mode (give "
-                              "sigxx= sigyy= sigzz=; guide 2.16)", case.path,
-                              _line(case, "loading conditions"))
     for k, a in enumerate("xyz"):
         s = case.value("loading conditions", f"sig{a}{a}")
         if s is None or s == 0.0:
             zero = True
             s = -small
         targets[k] = s
-    note = (f"sintering: a zero stress target is {small / 1e6:.4g} MPa of compression "
-            "(4e-3 gamma_s / R), as dp3D 3.6 takes it" if zero else None)
-    return targets, note
+    return targets, note if zero else None
 
 
 def mobility_note(laws: ContactModel, stages: list[tuple[float, float, float]]) -> str:
