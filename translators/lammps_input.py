@@ -370,6 +370,11 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
         notes.append(f"WARNING: {case.path}: linear_elasticity runs here (laws/linear.h), but "
                      "dp3D 3.6 refuses it as obsolete (\"correct key words are none, bonds, "
                      "no_elasticity\") and writes nothing: this input will not run in dp3D")
+    if case.value("loading conditions", "pressure") is not None and case.mode != "jamming":
+        notes.append(f"WARNING: {case.path}: pressure= runs here, but dp3D 3.6 refuses it "
+                     "outside the jamming mode (\"The keyword pressure can only be used in the "
+                     "jamming mode\", measured in the elasto_plasticity and sintering modes): "
+                     "this input will not run in dp3D")
     if "rot_elast_only" in case.flags("general key words") and case.mode != "viscoplasticity":
         notes.append(f"WARNING: {case.path}: rot_elast_only runs here (guide 6, "
                      "docs/contact_laws.md), but dp3D 3.6 refuses it (\"not correct or "

@@ -105,11 +105,6 @@ def check_sintering(case: Case, coord: CoordFile, present: list[int]) -> list[st
         notes.append(f"WARNING: {case.path}: the strain rates eps?dot= change nothing in the "
                      "sintering mode: its box follows the stress targets, as in dp3D 3.6 "
                      "(measured: a chain given epsxdot=-1e-4 holds dp3D's small pressure)")
-    if case.value("loading conditions", "pressure") is not None:
-        notes.append(f"WARNING: {case.path}: pressure= runs here (the three rates alike, the "
-                     "mean stress at -P), but dp3D 3.6 refuses it outside the jamming mode "
-                     "(\"The keyword pressure can only be used in the jamming mode\", "
-                     "measured): this input will not run in dp3D")
     if any(v > 0.0 for v in case.pair_values("work of adhesion parameters", "adhes").values()):
         notes.append(f"WARNING: {case.path}: the work of adhesion (adhes) is not part of the "
                      "sintering laws (eqs. 43-44); dp3d-lmp leaves it out")
