@@ -150,6 +150,7 @@ from .sintering import (
     STRAIN_PER_SAFE_DT,
     check_sintering,
     largest_step,
+    log_units,
     mobility_note,
     outside_sintering,
     sintering_laws,
@@ -568,8 +569,9 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
                     plastic_options, "contact_history.si" in extra_files, planes,
                     large_dens is not None, reference, scale, outputs=outputs)
     # dp3D's units (the mean radius, the smallest E of the scene's materials)
-    units = dp3d_units(sum(radii) / len(radii), min(m.young for m in mats.values()),
-                       upscaled(case))
+    units = (log_units(laws, temperature_stages(case), sum(radii) / len(radii)) if sintering
+             else dp3d_units(sum(radii) / len(radii), min(m.young for m in mats.values()),
+                             upscaled(case)))
     meta = {
         "dp3d_lmp_version": VERSION,
         "case_dir": str(Path(case_dir).resolve()),

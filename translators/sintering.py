@@ -17,6 +17,7 @@ from .contact_model import ContactModel, PairLaws, Sinter
 from .coordfile import CoordFile
 from .errors import Dp3dInputError, NotSupportedYet
 from .input_dp3d import Case
+from .units import sintering_units
 
 # dp3D 3.6's constants (measured: a chain at Q_b x 10 follows them to 4e-4, and not those of
 # CODATA, 8.314462618 J/(mol K) and 273.15 K, which give 1.2 % less)
@@ -255,6 +256,17 @@ def stress_targets(case: Case, mean_radius: float
             s = -small
         targets[k] = s
     return targets, note if zero else None
+
+
+def log_units(laws: ContactModel, stages: list[tuple[float, float, float]],
+              mean_radius: float) -> dict[str, float]:
+    """dp3D's units of the mode for the log (units.sintering_units): gamma_s and Delta_b of
+    the first material pair, Delta_b at the stages' highest temperature."""
+    law = next(iter(laws.pairs.values())).others[0]
+    assert isinstance(law, Sinter)
+    t = max(max(t0, t1) for t0, t1, _ in stages) + KELVIN_OFFSET
+    return sintering_units(mean_radius, law.gamma,
+                           law.mobility * math.exp(-law.activation / t) / t)
 
 
 def mobility_note(laws: ContactModel, stages: list[tuple[float, float, float]]) -> str:

@@ -31,6 +31,16 @@ def dp3d_units(mean_radius: float, e_min: float, upscaled: bool) -> dict[str, fl
             "density": DP3D_DENSITY_UNIT, "force": stress * mean_radius ** 2}
 
 
+def sintering_units(mean_radius: float, gamma: float, delta_b: float) -> dict[str, float]:
+    """dp3D's units in the sintering mode, as its log gives them (measured: the release's
+    sinter_velocity and sinter_ramp_temperature, and chains): the mean radius R, the stress
+    gamma_s / R, the force gamma_s R, the time R^4 / (Delta_b gamma_s) with Delta_b at the
+    stages' highest temperature (eqs. 46-47), the density as in the other modes."""
+    return {"time": mean_radius ** 4 / (delta_b * gamma), "length": mean_radius,
+            "stress": gamma / mean_radius, "density": DP3D_DENSITY_UNIT,
+            "force": gamma * mean_radius}
+
+
 def dp3d_ups_per_density_factor(units: dict[str, float]) -> float:
     """dp3D's ups(m) over the factor on material m's real density, in its units (dp3d_units:
     its log prints the scaled density in them, ups(m) ro(m) = rho_s rho0 L0^2 / (S0 T0^2))."""
