@@ -15,7 +15,6 @@ from __future__ import annotations
 
 import argparse
 import shutil
-import subprocess
 import sys
 import time
 from pathlib import Path
@@ -26,6 +25,7 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 
 from compare_dp3d import read_table  # noqa: E402
+from dp3d_bond_laws import run_code  # noqa: E402
 
 CASES = {
     "sinter_velocity": dict(termination="density>=0.70", densities=(0.645, 0.66, 0.68, 0.69,
@@ -48,15 +48,7 @@ def prepare(src: Path, folder: Path, termination: str) -> Path:
 
 def run(folder: Path, dp3d_dir: Path | None) -> tuple[dict, float]:
     start = time.perf_counter()
-    if dp3d_dir is not None:
-        (folder / "log").write_text("start\n")
-        subprocess.run(f"ulimit -s unlimited; {dp3d_dir / 'dp3D_seq'} > out.txt 2>&1",
-                       shell=True, cwd=folder, check=True)
-        table = read_table(folder / "tstress")
-    else:
-        subprocess.run([str(Path(sys.executable).parent / "dp3d-lmp"), str(folder)],
-                       check=True, capture_output=True)
-        table = read_table(folder / "output" / "tstress")
+    table = read_table(run_code(folder, dp3d_dir) / "tstress")
     return table, time.perf_counter() - start
 
 

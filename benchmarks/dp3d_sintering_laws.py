@@ -24,7 +24,6 @@ from __future__ import annotations
 import argparse
 import math
 import shutil
-import subprocess
 import sys
 from pathlib import Path
 
@@ -33,6 +32,7 @@ sys.path.insert(0, str(HERE.parent))
 sys.path.insert(0, str(HERE))
 
 from compare_dp3d import read_table  # noqa: E402
+from dp3d_bond_laws import run_code  # noqa: E402
 
 from dp3d_lmp.translators.coordfile import (  # noqa: E402
     CoordFile,
@@ -186,15 +186,7 @@ def run_case(folder: Path, case: dict, dp3d_dir: Path | None) -> dict:
     """The chain's table of one code: times (s), strains eps_x, sigma_xx (Pa, tension
     positive), the temperatures (degC)."""
     write_chain(folder, case)
-    if dp3d_dir is not None:
-        (folder / "log").write_text("start\n")
-        subprocess.run(f"ulimit -s unlimited; {dp3d_dir / 'dp3D_seq'} > out.txt 2>&1",
-                       shell=True, cwd=folder, check=True)
-        table = read_table(folder / "tstress")
-    else:
-        subprocess.run([str(Path(sys.executable).parent / "dp3d-lmp"), str(folder)],
-                       check=True, capture_output=True)
-        table = read_table(folder / "output" / "tstress")
+    table = read_table(run_code(folder, dp3d_dir) / "tstress")
     return {"time": table["time(s)"], "eps": table["epsx"],
             "sigma": [s * 1e6 for s in table["sigxx"]], "temp": table["Temp(C)"]}
 

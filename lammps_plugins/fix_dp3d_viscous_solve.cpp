@@ -67,12 +67,12 @@ FixDp3dViscousSolve::FixDp3dViscousSolve(LAMMPS *lmp, int narg, char **arg) :
 
 FixDp3dViscousSolve::~FixDp3dViscousSolve()
 {
-  memory->destroy(solution);
-  memory->destroy(res);
-  memory->destroy(prec);
-  memory->destroy(dir);
-  memory->destroy(image);
-  memory->destroy(block);
+  free_arrays();
+}
+
+void FixDp3dViscousSolve::free_arrays()
+{
+  for (double ***a : {&solution, &res, &prec, &dir, &image, &block}) memory->destroy(*a);
   memory->destroy(drag);
 }
 
@@ -104,13 +104,7 @@ void FixDp3dViscousSolve::grow()
 {
   if (atom->nmax <= nmax) return;
   nmax = atom->nmax;
-  memory->destroy(solution);
-  memory->destroy(res);
-  memory->destroy(prec);
-  memory->destroy(dir);
-  memory->destroy(image);
-  memory->destroy(block);
-  memory->destroy(drag);
+  free_arrays();
   memory->create(drag, nmax, "viscous_solve:drag");
   memory->create(solution, nmax, 3, "viscous_solve:solution");
   memory->create(res, nmax, 3, "viscous_solve:res");

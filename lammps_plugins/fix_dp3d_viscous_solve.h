@@ -60,6 +60,7 @@ class FixDp3dViscousSolve : public Fix {
   double **comm_array;      // what forward and reverse communication carry now
   int comm_width;
   void grow();
+  void free_arrays();
   void solve();
   void apply(double **p, const double *pe, double **out, double *oute);
   double dot(double **a, const double *ae, double **b, const double *be) const;
