@@ -901,7 +901,10 @@ def _write_coord(lmp, tr: Translation, out_dir: Path, number: int, world,
         # deltats (not filled: zeros), the nine stress components (MPa; dp3D's sigxy is
         # sum F_x l_y, our yx column: xx yy zz yx zx xy zy xz yz of PARTICLE_VIRIAL_COLUMNS),
         # the local density (large_dens; else a zero) and eps (zeros)
-        temperature = _input_temperatures(tr.coord)
+        # the sintering mode's particles are at its temperature (dp3D 3.6's _coord files)
+        temperature = ([format_e((rec or {}).get("temperature_c", 0.0), 4)]
+                       * tr.coord.n_particles if _sintering(tr)
+                       else _input_temperatures(tr.coord))
         zero = [format_e(0.0, 4)] * n
 
         def column(values: np.ndarray) -> list[str]:

@@ -9,7 +9,7 @@ from dp3d_lmp.translators.input_dp3d import Condition
 # termination quantity -> key of the macroscopic record
 RECORD_KEY = {"density": "density", "epsilon": "epsmax", "pressure": "pressure",
               "time": "time", "timestep": "timestep", "sigxx": "sig_xx", "sigyy": "sig_yy",
-              "sigzz": "sig_zz", "epsvdot": "epsvdot", "aoR": "aoR"}
+              "sigzz": "sig_zz", "epsvdot": "epsvdot", "aoR": "aoR", "Temp": "temperature_c"}
 
 
 class Progress:

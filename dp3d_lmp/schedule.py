@@ -7,7 +7,7 @@ from dataclasses import dataclass
 # schedule quantity -> key of the macroscopic record
 QUANTITY = {"density": "density", "epsilon": "epsmax", "pressure": "pressure", "time": "time",
             "timestep": "timestep", "sigxx": "sig_xx", "sigyy": "sig_yy", "sigzz": "sig_zz",
-            "aoR": "aoR"}
+            "aoR": "aoR", "Temp": "temperature_c"}
 
 
 @dataclass

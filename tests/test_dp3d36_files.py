@@ -177,10 +177,14 @@ def test_keywords_of_the_36_comment_lines_are_refused_with_their_reason(tmp_path
                             / "input_dp3D")
     with pytest.raises(NotSupportedYet, match="max_dt.*not defined by the guide"):
         check_supported(case)
+    # Temp>= is the sintering mode's temperature: refused in the others, with its reason
+    from dp3d_lmp.translators.sintering import outside_sintering
+
     case = parse_input_dp3d(write_case(tmp_path, input_36(termination="Temp>=500."))
                             / "input_dp3D")
-    with pytest.raises(NotSupportedYet, match="Temp>=500.0.*temperatures are not modelled"):
-        check_supported(case)
+    check_supported(case)
+    with pytest.raises(NotSupportedYet, match=f"Temp in the {case.mode} mode"):
+        outside_sintering(case)
 
 
 def test_coordinate_file_36_round_trips_byte_for_byte():

@@ -166,6 +166,39 @@ def test_a_temperature_ramp_drives_the_chain_as_dp3ds(tmp_path):
         assert _at(rows, "eps", t) == pytest.approx(eps, rel=tol)
 
 
+@pytest.mark.scene
+def test_temperature_schedules_and_termination(tmp_path):
+    """Outputs every 20 degC (Temp=20. for both writing classes) and a stop at Temp<=950 on the
+    ramp's descending stage (1100 -> 900 degC from 5 to 10 s): the run stops at 8.75 s, its
+    rows about 20 degC apart, and its _coord files give each particle the temperature."""
+    case = LAWS.CASES["ramp 1000-1100 C, then 1100-900 C"]
+    folder = _case(tmp_path, {"time>=1.5000E+01": "Temp<=950.", "time=1.0000E+00": "Temp=20."},
+                   case=case)
+    out = subprocess.run([str(BIN / "dp3d-lmp"), str(folder)], capture_output=True, text=True,
+                         timeout=600)
+    assert out.returncode == 0, out.stdout + out.stderr
+    rows = read_rows(folder / "output" / "tstress")
+    temps = [r["C29Temp(C)"] for r in rows]
+    assert temps[-1] <= 950.0 and temps[-1] > 945.0
+    assert rows[-1]["time"] == pytest.approx(8.75, abs=0.05)
+    steps = [abs(b - a) for a, b in zip(temps, temps[1:], strict=False)]
+    assert len(rows) >= 10 and all(15.0 < d < 25.0 for d in steps[1:-1])
+    coords = sorted((folder / "output").glob("_coord*"))
+    last = coords[-1].read_text().splitlines()[3].split()
+    assert float(last[6]) == pytest.approx(temps[-1], abs=0.1)
+
+
+def test_temp_outside_the_sintering_mode_is_refused(tmp_path):
+    folder = _case(tmp_path, {"# mode key word:\nsintering": "# mode key word:\nelasto_plasticity",
+                              "time>=1.0000E+01": "Temp>=950."})
+    text = (folder / "input_dp3D").read_text()
+    i = text.index("# temperatures (deg C)")
+    j = text.index("# elastic parameters")
+    (folder / "input_dp3D").write_text(text[:i] + text[j:])
+    with pytest.raises(NotSupportedYet, match="Temp in the elasto_plasticity mode"):
+        _translate(folder)
+
+
 def test_the_temperature_stages_as_a_formula():
     """T(K) of the stages, evaluated as LAMMPS would (ternary as Python's conditional)."""
     f = temperature_formula([(300.0, 1100.0, 600.0), (1100.0, 1100.0, 600.0),

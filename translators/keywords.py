@@ -133,9 +133,11 @@ _SCHEDULE = (
 
 
 def _scheduled(support: str) -> tuple[Keyword, ...]:
-    """The schedule keywords, with what dp3d-lmp does with them (Temp: not yet)."""
-    return tuple(k if k.name == "Temp" else dataclasses.replace(k, support=support)
-                 for k in _SCHEDULE)
+    """The schedule keywords, with what dp3d-lmp does with them (Temp: the sintering
+    mode's temperature only)."""
+    return tuple(dataclasses.replace(k, support=(
+        "the sintering mode's temperature (tstress C29)" if k.name == "Temp" else support))
+        for k in _SCHEDULE)
 
 
 _E = "0.D0"
@@ -299,7 +301,7 @@ CLASSES: tuple[KeywordClass, ...] = (
            valid="> 0", support="fix dp3d/halt on compute dp3d/force_error, every step (dp3D "
            "3.6's force error, measured: docs/outputs.md)"),
         _k("Temp", CONDITION, unit="degC", meaning="temperature",
-           not_yet="temperatures are not modelled yet"),
+           support="the sintering mode's temperature (fix dp3d/halt on its variable)"),
         _k("fracture", VALUE, unit="-",
            meaning="stop when stress <= value * max stress (with another criterion)",
               valid="(0, 1)", support="fix dp3d/halt on fix dp3d/box's max stress"),

@@ -1255,7 +1255,8 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
                "sigxx": "v_dp3d_sig_xx", "sigyy": "v_dp3d_sig_yy", "sigzz": "v_dp3d_sig_zz",
                "epsvdot": "abs(v_dp3d_epsvdot)", "aoR": "v_dp3d_aoR",
                # dp3D's force error, 0 without contacts (dp3D stops there too: measured)
-               "ferror": "c_dp3d_force_error"}[c.name]
+               "ferror": "c_dp3d_force_error",
+               "Temp": "v_dp3d_temperature_c"}[c.name]
         conds.append(f"({var} {c.op} {rounded(c.value)})")
         watches.append((var, c.op, rounded(c.value)))
     out += [

@@ -120,6 +120,14 @@ def outside_sintering(case: Case) -> list[str]:
             raise NotSupportedYet(f"not supported yet: temperature stages in the {case.mode} "
                                   "mode (they act in the sintering mode; elsewhere they are "
                                   "the thermal mode's, guide 2.14)", case.path, b.line)
+    uses = [c.line for c in case.termination if c.name == "Temp"]
+    uses += [case.block(k).line for k in ("writing coordinate files", "writing output files",
+                                          "writing contact history files")
+             if case.schedule(k)[0] == "Temp"]
+    if uses:
+        raise NotSupportedYet(f"not supported yet: Temp in the {case.mode} mode (the "
+                              "temperature is the sintering mode's; elsewhere the thermal "
+                              "mode's, guide 2.14)", case.path, uses[0])
     given = [name for key, name in (("surface energy parameters for sintering", "gamma_s"),
                                     ("diffusion parameter", "DeltabD0b"),
                                     ("alpha parameter for sintering", "alpha"))
