@@ -17,7 +17,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <mpi.h>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -40,7 +39,7 @@ using namespace FixConst;
 // mode) follow laws/box_control.h's viscous_strain_rate in place of the proportional law.
 // sinter: the stress targets of the sintering mode: the rates of the stress-controlled axes
 // are those that fix dp3d/viscous_solve SOLVE_ID solved for with the particles' velocities
-// (its targets), within |R0| when R0 > 0.
+// (its targets), within |R0| when R0 > 0; no stress source is needed (none is read).
 FixDp3dBox::FixDp3dBox(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), gain(1.0), pid(0), ki(0.0), kd(0.0), tau(0.0), constant_velocity(0), fracture_axis(-1),
     sigma_abs(0.0), sigma_abs_max(0.0), started(0), id_stress(nullptr),
@@ -165,7 +164,8 @@ FixDp3dBox::FixDp3dBox(LAMMPS *lmp, int narg, char **arg) :
     error->all(FLERR, "fix dp3d/box: fracture_axis needs 'stress_compute ID'");
   for (int k = 0; k < 3; k++) {
     stress_ivar[k] = -1;
-    if ((mode[k] == STRESS || mode[k] == PRESSURE) && !source)
+    // the sintering mode's solve meets its targets itself: it needs no stress read back
+    if ((mode[k] == STRESS || mode[k] == PRESSURE) && !source && sinter_id.empty())
       error->all(FLERR, "fix dp3d/box: stress control needs 'stress_compute ID'");
   }
 

@@ -435,7 +435,6 @@ void *PairDp3d::extract(const char *name, int &dim)
 {
   dim = 0;
   if (strcmp(name, "history") == 0) return (void *) fix_history;
-  if (strcmp(name, "dp3d_sinter_temperature") == 0) return (void *) &temperature_now;
   if (strcmp(name, "dp3d_contact_stats") == 0) {
     dim = 1;
     return (void *) contact_stats;

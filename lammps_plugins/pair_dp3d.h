@@ -100,8 +100,6 @@ class PairDp3d : public Pair {
   // (its j a ghost where the pair crosses ranks), laws/sintering.h's SinterContact
   const std::vector<dp3d::SinterContact> &sinter_contacts() const { return sinter_list; }
   bool sintering() const { return scene_normal == SINTER; }
-  // the temperature (K) of this step's sintering laws (pair_style dp3d temperature v_NAME)
-  double sinter_temperature() const { return temperature_now; }
   // how far a bond holds, as a fraction of R_i + R_j (pair_style dp3d bond_reach)
   double bond_reach_fraction() const { return bond_reach; }
   // the elastic energy (J) of a stiffness contact with an object of normal force fn and

@@ -58,7 +58,7 @@ void PairDp3d::eval_sinter_all(int eflag, int vflag)
   if (eflag_global && particle_stress && force->newton_pair) comm->reverse_comm(this);
 }
 
-template <int AFFINE, int STATS> void PairDp3d::eval_sinter(int eflag, int /*vflag*/)
+template <int AFFINE, int STATS> void PairDp3d::eval_sinter(int /*eflag*/, int /*vflag*/)
 {
   const int nh = nhistory;
   double **x = atom->x;
@@ -151,7 +151,6 @@ template <int AFFINE, int STATS> void PairDp3d::eval_sinter(int eflag, int /*vfl
                      del[1], del[2]);
     }
   }
-  (void) eflag;
 }
 
 template void PairDp3d::eval_sinter<0, 0>(int, int);

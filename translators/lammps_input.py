@@ -144,6 +144,7 @@ from .scene import AxisLoad, BoxLoading, Material, Outputs
 from .sintering import (
     DT_MIN,
     DT_START,
+    KELVIN_OFFSET,
     SINTER_RUN_CHUNK,
     SOLVE_ITERATIONS,
     SOLVE_TOLERANCE,
@@ -971,7 +972,7 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
                 "and duration (s)',",
                 "# each from T_init to T_final over its time, T(K) = T(degC) + 273 as dp3D 3.6",
                 equal("dp3d_temperature", temperature_formula(temperature_stages(case))),
-                equal("dp3d_temperature_c", "v_dp3d_temperature-273.0")]
+                equal("dp3d_temperature_c", f"v_dp3d_temperature-{KELVIN_OFFSET!r}")]
     out += [
         "pair_style dp3d" + (" affine yes" if (any(rates) and laws.has_friction) or sintering
                              else "")

@@ -114,7 +114,7 @@ def box_fix(loading: BoxLoading) -> str:
         args += ["gain", rounded(c.gain)]
     if loading.fracture_axis is not None:
         args += ["fracture_axis", AXES[loading.fracture_axis]]
-    if c is not None or loading.fracture_axis is not None or loading.sinter is not None:
+    if c is not None or loading.fracture_axis is not None:
         args += (["stress_variables", "dp3d_sig_xx", "dp3d_sig_yy", "dp3d_sig_zz"]
                  if loading.reference_stress else ["stress_compute", "dp3d_stress"])
     if c is not None:

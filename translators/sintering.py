@@ -266,23 +266,33 @@ def stress_targets(case: Case, mean_radius: float
     return targets, note if zero else None
 
 
+def _first_law(laws: ContactModel) -> Sinter:
+    """The sinter law of the first material pair (the log's figures)."""
+    law = next(iter(laws.pairs.values())).others[0]
+    assert isinstance(law, Sinter)
+    return law
+
+
+def _delta_b(law: Sinter, temperature: float) -> float:
+    """Delta_b of eqs. (46)-(47) at temperature (K), for the log (the plugin's law is
+    laws/sintering.h's grain_boundary_mobility)."""
+    return law.mobility * math.exp(-law.activation / temperature) / temperature
+
+
 def log_units(laws: ContactModel, stages: list[tuple[float, float, float]],
               mean_radius: float) -> dict[str, float]:
     """dp3D's units of the mode for the log (units.sintering_units): gamma_s and Delta_b of
     the first material pair, Delta_b at the stages' highest temperature."""
-    law = next(iter(laws.pairs.values())).others[0]
-    assert isinstance(law, Sinter)
+    law = _first_law(laws)
     t = max(max(t0, t1) for t0, t1, _ in stages) + KELVIN_OFFSET
-    return sintering_units(mean_radius, law.gamma,
-                           law.mobility * math.exp(-law.activation / t) / t)
+    return sintering_units(mean_radius, law.gamma, _delta_b(law, t))
 
 
 def mobility_note(laws: ContactModel, stages: list[tuple[float, float, float]]) -> str:
     """The log's line on the laws: Delta_b at the first temperature."""
-    law = next(iter(laws.pairs.values())).others[0]
-    assert isinstance(law, Sinter)
+    law = _first_law(laws)
     t = stages[0][0] + KELVIN_OFFSET
-    delta_b = law.mobility * math.exp(-law.activation / t) / t
+    delta_b = _delta_b(law, t)
     name = "Parhami_Mc_Meeking, eq. (43)" if law.model == 1 else "Bouvard_Pan, eq. (44)"
     return (f"sintering: {name}, with R = 2 R*, a^2 = 2 c^2 R* delta when first seen then "
             f"d(a^2) = 4 R* d(delta), Delta_b = {delta_b:.4g} m^5/(J s) at {t:g} K (eqs. "
