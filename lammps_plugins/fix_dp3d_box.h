@@ -27,6 +27,8 @@ class FixDp3dBox : public Fix {
   bool pressure_target() const { return mode[0] == PRESSURE; }
   double stress_target(int k) const { return target[k]; }
   double strain_rate(int k) const { return epsdot[k]; }
+  // the multiplier of every rate (kin_energy=, ferror=, vmax=, epsilon=), 1 without one
+  double rate_multiplier() const { return rate_factor; }
 
  protected:
   enum Mode { FREE = 0, RATE = 1, STRESS = 2, PRESSURE = 3 };

@@ -1,4 +1,5 @@
 #include "fix_dp3d_object.h"
+#include "fix_dp3d_box.h"
 
 #include "per_atom_rows.h"
 
@@ -70,6 +71,10 @@ static inline void clear_history(double *h)
 //   that the stress [5] goes to S, with the law of fix dp3d/box and the VR of 'rate' as the
 //   largest rate; R(t) then integrates the piecewise constant VR exactly.
 // 'scale_with ID': R grows as that of fix ID (a plane opposite a controlled one).
+// 'rate_factor ID': VR is the VR of 'rate' times the rate multiplier of fix dp3d/box ID
+//   (its kin_energy=, ferror=, vmax= or epsilon= control, guide 6), read after each step
+//   (ID must be defined before this fix); dp3D 3.6 scales the planes' motion so (measured:
+//   the release's crushing, tstress C20epsxdot). Only for an object whose one motion is VR.
 // Global vector: [1-3] force of the particles on the object (N), [4] its R (plane) or
 // radius (m), [5] normal stress -N/A (Pa, dp3D's sign, compression negative), N the sum of
 // the normal forces on it and A the cross-section of the box (plane normal to x, y or z),
@@ -175,6 +180,9 @@ FixDp3dObject::FixDp3dObject(LAMMPS *lmp, int narg, char **arg) :
       tau = num(iarg + 3);
       if (tau <= 0.0) error->all(FLERR, "fix dp3d/object: pid time constant must be > 0");
       iarg += 4;
+    } else if (strcmp(arg[iarg], "rate_factor") == 0 && iarg + 1 < narg) {
+      factor_box_id = arg[iarg + 1];
+      iarg += 2;
     } else if (strcmp(arg[iarg], "scale_with") == 0 && iarg + 1 < narg) {
       leader_id = arg[iarg + 1];
       iarg += 2;
@@ -191,6 +199,15 @@ FixDp3dObject::FixDp3dObject(LAMMPS *lmp, int narg, char **arg) :
     error->all(FLERR, "fix dp3d/object: 'control' and 'scale_with' exclude each other");
   if (controlled && kind == CYLINDER && !inside)
     error->all(FLERR, "fix dp3d/object: 'control' of a cylinder needs the particles inside");
+  if (!factor_box_id.empty()) {
+    if (controlled || !leader_id.empty() || orbiting)
+      error->all(FLERR, "fix dp3d/object: 'rate_factor' excludes 'control', 'scale_with' and "
+                 "'orbit'");
+    for (int k = 0; k < 3; k++)
+      if (rate[k] != 0.0 || spin[k] != 0.0 || follow_velocity[k] != 0.0 || follow_rate[k] != 0.0)
+        error->all(FLERR, "fix dp3d/object: 'rate_factor' scales VR only: the object must "
+                   "have no other motion");
+  }
   rate0 = rate[3];
   vector_flag = 1;
   size_vector = dp3d::columns::object::COUNT;
@@ -225,7 +242,7 @@ FixDp3dObject::~FixDp3dObject()
 
 int FixDp3dObject::setmask()
 {
-  return controlled ? (POST_FORCE | END_OF_STEP) : POST_FORCE;
+  return (controlled || !factor_box_id.empty()) ? (POST_FORCE | END_OF_STEP) : POST_FORCE;
 }
 
 void FixDp3dObject::init()
@@ -248,6 +265,21 @@ void FixDp3dObject::init()
     if (!input->variable->equalstyle(area_ivar))
       error->all(FLERR, "fix dp3d/object: variable '{}' is not equal-style", area_variable);
   }
+  if (!factor_box_id.empty()) {
+    int box_index = -1, my_index = -1, k = 0;
+    for (const auto &fix : modify->get_fix_list()) {
+      if (fix->id == factor_box_id) box_index = k;
+      if (fix == this) my_index = k;
+      k++;
+    }
+    factor_box = box_index < 0 ? nullptr
+                               : dynamic_cast<FixDp3dBox *>(modify->get_fix_list()[box_index]);
+    if (!factor_box)
+      error->all(FLERR, "fix dp3d/object: 'rate_factor {}' names no fix dp3d/box", factor_box_id);
+    if (box_index > my_index)
+      error->all(FLERR, "fix dp3d/object: 'rate_factor {}' must be defined before this fix",
+                 factor_box_id);
+  }
   if (!leader_id.empty()) {
     leader = dynamic_cast<FixDp3dObject *>(modify->get_fix_by_id(leader_id));
     if (!leader) error->all(FLERR, "fix dp3d/object: 'scale_with {}' names no fix dp3d/object",
@@ -260,12 +292,19 @@ void FixDp3dObject::setup(int vflag)
   post_force(vflag);
   // the first step already moves under control; later runs (the driver's chunks) go on
   // from the rate of the last step, so that chunks do not change the trajectory
-  if (controlled && !control_started) end_of_step();
+  if ((controlled || factor_box) && !control_started) end_of_step();
   control_started = 1;
 }
 
 void FixDp3dObject::end_of_step()
 {
+  if (factor_box) {    // the box's rate multiplier, after its own end_of_step
+    const double t = current_time();
+    growth_ref = growth_at(t);
+    t_ref = t;
+    rate[3] = rate0 * factor_box->rate_multiplier();
+    return;
+  }
   // guide 4.5: the stress on this object drives its strain rate (fix dp3d/box's law)
   const double t = current_time();
   const double sigma = stress_now();

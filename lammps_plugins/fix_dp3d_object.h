@@ -120,6 +120,8 @@ class FixDp3dObject : public Fix {
   dp3d::PidState pid_state;
   double t_ref, growth_ref;    // growth_at(t) = growth_ref exp(VR (t - t_ref))
   int control_started;
+  std::string factor_box_id;   // 'rate_factor ID': VR follows that box's rate multiplier
+  class FixDp3dBox *factor_box = nullptr;
   std::string leader_id;       // 'scale_with ID': R scales as the leader's (a plane opposite a
   FixDp3dObject *leader;       // stress-controlled one)
 };

@@ -222,8 +222,6 @@ def test_kin_energy_input_errors(tmp_path):
                               "kin_energy=1.E-07\nctrl_fact=100.",
                               lambda s: s.replace("epszdot=-0.1000E-05", "epszdot=0.0"))
     assert "has none" in str(err)
-    err, _ = _translate_error(tmp_path / "f", "cylinder", "kin_energy=1.E-07\nctrl_fact=100.")
-    assert isinstance(err, NotSupportedYet) and "objects" in str(err)
     err, _ = _translate_error(tmp_path / "g", "closedie_compact",
                               "kin_energy=1.E-07\nepsilon=0.01\nctrl_fact=100.")
     assert isinstance(err, NotSupportedYet) and "together" in str(err)
@@ -231,8 +229,6 @@ def test_kin_energy_input_errors(tmp_path):
     assert "epsilon= needs ctrl_fact=" in str(err)
     err, _ = _translate_error(tmp_path / "i", "closedie_compact", "vmax=100.")
     assert "vmax= needs ctrl_fact=" in str(err) and err.line is not None
-    err, _ = _translate_error(tmp_path / "j", "cylinder", "vmax=100.\nctrl_fact=100.")
-    assert isinstance(err, NotSupportedYet) and "objects" in str(err)
 
 
 @pytest.mark.scene
@@ -261,3 +257,77 @@ def test_lmp_in_follows_the_same_controlled_trajectory(tmp_path):
 def test_other_rate_criteria_are_refused_with_their_reason(tmp_path, control, reason):
     err, _ = _translate_error(tmp_path, "closedie_compact", control)
     assert isinstance(err, NotSupportedYet) and reason in str(err)
+
+
+def column_between_planes(folder: Path, control: str, top_motion: tuple = ()) -> Path:
+    """Four elastic spheres (R = 0.1 mm, frictionless, no yield) in a column along z,
+    every contact overlapped by 1e-3 mm, between two planes normal to z that close at
+    epszdot = -1e-3 (x and y periodic, the box wide enough for no lateral contact)."""
+    from dp3d_cases import write_case
+
+    from dp3d_lmp.translators.coordfile import CoordFile, CoordObject, Particle
+
+    r, gap = 0.1, 0.199
+    zs = [(-1.5 + k) * gap for k in range(4)]
+    top = zs[-1] + r - 0.0005
+    coord = CoordFile(box=(-0.15, -0.15, -top, 0.15, 0.15, top),
+                      particles=tuple(Particle(1, "cu", 0.0, 0.0, z, r) for z in zs),
+                      objects=(CoordObject(0, "plane", (0.0, 0.0, 1.0, top), motions=top_motion),
+                               CoordObject(0, "plane", (0.0, 0.0, -1.0, top))))
+    return write_case(folder, coord, {
+        "# periodic conditions:": "1x1y0z",
+        "# general key words:": "no_rotation",
+        "# simulation termination:": "epsilon>=0.2000E-02",
+        "# writing output files:": "epsilon=0.1000E-03",
+        "# plastic parameters (Pa for stress):":
+            "sigy(1)=1.0000E+13\nsigy(0)=20.5E+33\nMstrain=0.0000E+00\nNvisco=0.0000E+00",
+        "# loading conditions (Pa for stress):":
+            "epsxdot=0.0000E+00\nepsydot=0.0000E+00\nepszdot=-0.1000E-02",
+        "# control of strain-rates for quasi-static conditions:": control})
+
+
+@pytest.mark.scene
+def test_kin_energy_moves_the_planes_at_the_multiplied_rate(tmp_path):
+    """kin_energy=1e-8, ctrl_fact=100 with the loading done by two planes (guide 2.9: the
+    release's crushing and buckling): dp3D 3.6 moves its planes at the multiplied rate
+    (measured on the release's crushing: tstress C20epsxdot goes from epsxdot/100 to
+    100 epsxdot's bound). Every row's printed rate, which the planes' own rate gives
+    (objects.walled_strain_rates), is epszdot times the multiplier; the multiplier moves
+    inside its bounds; the control holds eq. (24) near its target: geometric mean over the
+    rows within a factor 4 (1.6 measured), where the same column without the control runs
+    at more than 10 times it (44 measured); both end at the same stress, that of the
+    elastic column at the same strain (printed digits)."""
+    import math
+
+    rows = run(column_between_planes(tmp_path / "ke", "kin_energy=1.E-08\nctrl_fact=100."))
+    lmp_in = (tmp_path / "ke" / "output" / "lammps" / "case.lmp").read_text()
+    assert lmp_in.count("rate_factor dp3d_box") == 2
+    held = rows[1:]
+    assert len(held) >= 15
+    for r in held:
+        assert r["C22epszdot"] == pytest.approx(-1.0e-3 * r["rate_factor"], rel=1e-3)  # 4 digits
+        assert 0.01 <= r["rate_factor"] <= 100.0
+    factors = sorted({round(r["rate_factor"], 6) for r in held})
+    assert len(factors) >= 5 and 0.01 < factors[len(factors) // 2] < 100.0
+    mean = math.exp(sum(math.log(r["ekin_norm"]) for r in held) / len(held))
+    assert 1.0e-8 / 4 < mean < 4 * 1.0e-8
+    free = run(column_between_planes(tmp_path / "free", "none"))
+    assert math.exp(sum(math.log(r["ekin_norm"]) for r in free[1:]) / len(free[1:])) > 1.0e-7
+    assert free[-1]["C13sigzz"] == pytest.approx(rows[-1]["C13sigzz"], rel=1e-3)
+    assert free[-1]["time"] < rows[-1]["time"] / 2     # the control slowed the loading
+
+
+def test_kin_energy_refuses_objects_with_their_own_motion(tmp_path):
+    """A plane with an irate line of its own (guide 4.4): whether dp3D 3.6 scales it with
+    the strain rates is not measured, so the control is refused there, naming the object."""
+    from dp3d_lmp.translators.coordfile import Motion
+
+    case = column_between_planes(tmp_path / "c", "kin_energy=1.E-08\nctrl_fact=100.",
+                                 (Motion("irate", (0.0, 0.0, 0.0, -1.0e-3)),))
+    with pytest.raises(NotSupportedYet) as err:
+        translate_case(case)
+    assert "object 5 has a motion line" in str(err.value) and err.value.line is not None
+    case = column_between_planes(tmp_path / "e", "epsilon=0.001\nctrl_fact=100.")
+    with pytest.raises(NotSupportedYet) as err:
+        translate_case(case)
+    assert "epsilon= with objects" in str(err.value)

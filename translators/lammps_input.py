@@ -95,9 +95,11 @@ from .objects import (
     ObjectFix,
     area_formulas,
     bounded_axes,
+    follow_rate_factor,
     object_ref,
     packing_frame,
     plane_fixes,
+    rate_factor_refusal,
     reference_stress_formula,
     shared_references,
     stress_references,
@@ -1044,7 +1046,12 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
     else:
         loading = box_loading(case, box_rates, bounded, object_controlled,
                               outputs.reference_stress, bool(planes),
-                              kin_energy_every(numerics.critical_time, numerics.timestep))
+                              kin_energy_every(numerics.critical_time, numerics.timestep),
+                              any(rates[k] != 0.0 for k in bounded),
+                              next((r for p in planes if (r := rate_factor_refusal(p))), None))
+        if loading is not None and loading.rate_control is not None:
+            # the objects' motion follows the box's rate multiplier, as dp3D 3.6's planes do
+            planes = [follow_rate_factor(p, "dp3d_box") for p in planes]
     out += box_loading_commands(loading)
     # the length of each axis, and the volume: the box, or what the objects bound
     spheres = [(p.x * scale, p.y * scale, p.z * scale, r) for p, r in zip(coord.particles, radii,
@@ -1277,14 +1284,18 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
 def box_loading(case: Case, rates: tuple[float, float, float],
                 walled: tuple[int, ...] = (), object_controlled: set[int] | None = None,
                 reference_stress: bool = False, has_objects: bool = False,
-                kin_energy_steps: int = 1) -> BoxLoading | None:
+                kin_energy_steps: int = 1, objects_load: bool = False,
+                objects_refusal: str | None = None) -> BoxLoading | None:
     """fix dp3d/box's loading from '# loading conditions:' and '# affine motion
     conditions:', or None when the box is not loaded.
 
     Strain rates are imposed per axis; sigxx= ... control the axis stress (tension
     positive) and pressure= the pressure, with the axis strain rates as the largest rate
     the controller may use (guide section 6: "strain-rates still must be given to help
-    the controller").
+    the controller"). objects_load: objects move the walled axes at their strain rates, so
+    a strain-rate control has rates to scale even without a loaded box axis (the fix then
+    only holds the multiplier the objects read); objects_refusal: why an object's motion
+    cannot follow that multiplier.
     """
     b = case.block("loading conditions")
     line = b.line if b else None
@@ -1334,8 +1345,8 @@ def box_loading(case: Case, rates: tuple[float, float, float],
     if fracture and len(case.termination) == 1:
         raise Dp3dInputError("fracture= must be combined with another termination criterion "
                              "(guide 6)", case.path, fracture[0].line)
-    rate_control = box_rate_control(case, has_objects, kin_energy_steps)
-    if not axes and target is None:
+    rate_control = box_rate_control(case, objects_refusal, kin_energy_steps, has_objects)
+    if not axes and target is None and not (objects_load and rate_control is not None):
         if rate_control is not None:
             raise Dp3dInputError("the control of strain-rates scales the loading rates, and this "
                                  "case has none: give a strain rate or a stress control under "

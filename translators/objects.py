@@ -233,7 +233,8 @@ def _sphere(o: CoordObject, number: int, name: str, where: str, scale: float,
     args = ("sphere", *map(exact, c), exact(o.params[3] * scale), str(o.material + 1), "rate",
             *map(rounded, (vx, vy, vz, vr)))
     return ObjectFix(f"dp3d_obj{number}", number, -1, 0, args, ObjectKind.SPHERE,
-                     o.params[3] * scale, keywords=_keywords(follow))
+                     o.params[3] * scale, default_motion=not o.motions and not follow,
+                     keywords=_keywords(follow))
 
 
 def _cylinder(case: Case, coord: CoordFile, o: CoordObject, number: int, name: str,
@@ -275,6 +276,37 @@ def _cylinder(case: Case, coord: CoordFile, o: CoordObject, number: int, name: s
                      ObjectKind.CYLINDER, o.params[3] * scale, o.stress_ref,
                      "irate" not in motion and not follow,
                      (p0[0] * scale, p0[1] * scale, p0[2] * scale), _keywords(follow))
+
+
+def _rates(o: ObjectFix) -> tuple[float, float, float, float]:
+    """The (VX VY VZ VR) of fix dp3d/object's 'rate' words."""
+    k = o.args.index("rate")
+    return tuple(float(v) for v in o.args[k + 1:k + 5])    # type: ignore[return-value]
+
+
+def rate_factor_refusal(o: ObjectFix) -> str | None:
+    """Why this object's motion cannot follow a strain-rate control's multiplier (guide 6:
+    kin_energy=, ferror=, vmax=), or None. dp3D 3.6 scales the planes whose R follows their
+    axis's strain rate (measured: the release's crushing, whose planes move at its
+    tstress C20epsxdot); what it does with a motion line of the coordinate file (guide 4.4),
+    a slave or a stress-controlled object is not measured."""
+    name = f"object {o.number}"
+    if o.stress_ref or any(w.split()[0] in ("control", "scale_with") for w in o.keywords):
+        return f"{name} is stress-controlled (stress_ref, guide 4.5)"
+    if any(w.split()[0] in ("follow", "orbit") for w in o.keywords):
+        return f"{name} is a slave (guide 4.4, eq. 69)"
+    vx, vy, vz, vr = _rates(o)
+    spin = o.args[o.args.index("spin") + 1:o.args.index("spin") + 4] if "spin" in o.args else ()
+    if vx or vy or vz or any(float(w) for w in spin) or (vr and not o.default_motion):
+        return (f"{name} has a motion line of its own, which dp3D 3.6 is not measured to scale "
+                "with the strain rates")
+    return None
+
+
+def follow_rate_factor(o: ObjectFix, box_fix: str) -> ObjectFix:
+    """The object with fix dp3d/object's 'rate_factor BOX': its VR times the box's rate
+    multiplier (an object at rest is left as it is)."""
+    return o.with_keyword("rate_factor", box_fix) if _rates(o)[3] else o
 
 
 def walled_lengths(planes: list[ObjectFix]) -> dict[int, str]:

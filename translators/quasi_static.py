@@ -122,17 +122,23 @@ def kin_energy_every(critical_time: float, timestep: float) -> int:
     return max(1, round(KIN_ENERGY_RAYLEIGH_TIMES * critical_time / timestep))
 
 
-def box_rate_control(case: Case, has_objects: bool, every: int) -> RateControl | None:
+def box_rate_control(case: Case, objects_refusal: str | None, every: int,
+                     has_objects: bool = False) -> RateControl | None:
     """The strain-rate control fix dp3d/box applies (its 'strain_limit' or 'kin_energy'),
-    or None; every: steps between two updates of the kin_energy multiplier."""
+    or None; every: steps between two updates of the kin_energy multiplier. With objects,
+    their motion follows the multiplier (fix dp3d/object rate_factor) unless
+    objects_refusal says why one cannot."""
     control = rate_control(case)
     if control is None:
         return None
     name, value, ctrl = control
-    if has_objects:
-        raise NotSupportedYet(f"not supported yet: {name}= with objects in the coordinate "
-                              "file (guide 4.3): their prescribed motion does not follow the "
-                              "rate multiplier yet", case.path, _line(case, name))
+    if has_objects and name == "epsilon":
+        raise NotSupportedYet("not supported yet: epsilon= with objects in the coordinate file "
+                              "(guide 4.3): its strain is the periodic box's, and the objects "
+                              "bound the loaded axes", case.path, _line(case, name))
+    if objects_refusal:
+        raise NotSupportedYet(f"not supported yet: {name}= with this coordinate file's objects "
+                              f"(guide 4.3-4.4): {objects_refusal}", case.path, _line(case, name))
     if name == "epsilon":
         return RateControl(name, value, ctrl)
     if name == "ferror":
