@@ -82,8 +82,11 @@ static inline void clear_history(double *h)
 // 0 where A is not defined; [6] number of contacts; [7] N (repulsive > 0), [8] VR now;
 // [9-11] a sphere's centre or a cylinder's axis point now (m), 0 for a plane; [12] and
 // [13] the contacts loading and unloading plastically (cstatus, guide 5.8); [14] the
-// contacts' a summed, [15-20] the sums of plugin_columns.h; [21] a cylinder's particle
-// extent from its axis, max(distance + radius) over the group now (m), 0 for another shape.
+// contacts' a summed, [15-20] the sums of plugin_columns.h; [21] the particles' reach
+// towards the object over the group now (m): a cylinder's max(distance + radius) from its
+// axis; a plane's max(n.x + radius) along its normal n (away from the particles), so that
+// the reaches of two opposite planes add up to the particles' extent between them; 0 for
+// a sphere.
 // Local array, one row per contact of this rank at the last force computation: particle
 // tag, overlap, contact radius a, normal force N (repulsive > 0), |T|, contact status (the
 // _tag files of contacts between a tagged particle and an object, guide 5.12), then the
@@ -686,7 +689,7 @@ double FixDp3dObject::compute_vector(int n)
   if (n == col::SUM_A_2RSTAR) return tally[dp3d::STAT_SUM_A_2RSTAR];
   if (n == col::SUM_DELTA_2RSTAR) return tally[dp3d::STAT_SUM_DELTA_2RSTAR];
   if (n == col::SUM_DELTA) return tally[dp3d::STAT_SUM_DELTA];
-  if (n == col::PARTICLES_RADIAL_EXTENT) return particles_radial_extent();
+  if (n == col::PARTICLES_REACH) return particles_reach();
   // a sphere's centre, a cylinder's axis point, 0 for a plane (m)
   if (kind == PLANE) return 0.0;
   const double t = current_time();
@@ -699,24 +702,29 @@ double FixDp3dObject::compute_vector(int n)
 // A cylinder's particles reach this far from its axis: max(distance + radius) over the
 // group, all ranks (the packing's radius of dp3D's volume, translators/objects.py); 0 for
 // another shape. Evaluated at each call, as a compute reduce would be: the positions of now.
-double FixDp3dObject::particles_radial_extent()
+double FixDp3dObject::particles_reach()
 {
-  if (kind != CYLINDER) return 0.0;
-  const dp3d::CellWall w = cell_wall();    // the axis where it is now
+  if (kind == SPHERE) return 0.0;
   double **x = atom->x;
   const double *radius = atom->radius;
   const int *mask = atom->mask;
   double reach = -std::numeric_limits<double>::max();
-  for (int i = 0; i < atom->nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    const double d[3] = {x[i][0] - w.point[0], x[i][1] - w.point[1], x[i][2] - w.point[2]};
-    const double along = dp3d::dot3(d, w.vec);
-    double d2 = 0.0;
-    for (int k = 0; k < 3; k++) d2 += (d[k] - along * w.vec[k]) * (d[k] - along * w.vec[k]);
-    // short of the farthest so far by a margin far above rounding: no square root
-    const double short_of = reach - radius[i];
-    if (short_of > 0.0 && d2 < short_of * short_of * (1.0 - 1e-9)) continue;
-    reach = std::max(reach, std::sqrt(d2) + radius[i]);
+  if (kind == PLANE) {
+    for (int i = 0; i < atom->nlocal; i++)
+      if (mask[i] & groupbit) reach = std::max(reach, dp3d::dot3(x[i], vec) + radius[i]);
+  } else {
+    const dp3d::CellWall w = cell_wall();    // the axis where it is now
+    for (int i = 0; i < atom->nlocal; i++) {
+      if (!(mask[i] & groupbit)) continue;
+      const double d[3] = {x[i][0] - w.point[0], x[i][1] - w.point[1], x[i][2] - w.point[2]};
+      const double along = dp3d::dot3(d, w.vec);
+      double d2 = 0.0;
+      for (int k = 0; k < 3; k++) d2 += (d[k] - along * w.vec[k]) * (d[k] - along * w.vec[k]);
+      // short of the farthest so far by a margin far above rounding: no square root
+      const double short_of = reach - radius[i];
+      if (short_of > 0.0 && d2 < short_of * short_of * (1.0 - 1e-9)) continue;
+      reach = std::max(reach, std::sqrt(d2) + radius[i]);
+    }
   }
   double all = reach;
   MPI_Allreduce(&reach, &all, 1, MPI_DOUBLE, MPI_MAX, world);

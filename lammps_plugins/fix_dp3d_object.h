@@ -25,7 +25,7 @@ class FixDp3dObject : public Fix {
   void post_force(int) override;
   void end_of_step() override;
   double compute_vector(int) override;
-  double particles_radial_extent();
+  double particles_reach();
   // where the object is now, as a wall of the particles' Voronoi cells (large_dens)
   dp3d::CellWall cell_wall() const;
   double current_time() const;

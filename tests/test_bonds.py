@@ -296,7 +296,7 @@ def test_a_bonded_chain_translates_to_the_stiffness_law(tmp_path):
 
 @pytest.mark.parametrize("edits, error, said", [
     ([("\nstiffness\n", "\nlarge_bonds_full\n")], "NotSupportedYet",
-     "large_bonds_full .*f_N and f_T"),
+     "large_bonds_full .*f_N of eq. \\(25\\).*f_T"),
     ([("# bond key words:\nstiffness\n", "")], "NotSupportedYet", "bonds without 'stiffness'"),
     ([("\nstiffness\n", "\nstiffness\nbeam\n")], "NotSupportedYet", "beam"),
     ([("elasto_plasticity\n", "jamming\n")], "NotSupportedYet",

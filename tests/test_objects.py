@@ -377,7 +377,7 @@ def test_particles_inside_a_shrinking_cylinder(tmp_path):
     lmp_in = (case / "output" / "lammps" / "case.lmp").read_text()
     assert "dp3d/object cylinder 0.0 0.0 1.0" in lmp_in and " inside rate 0 0 0 -1.0" in lmp_in
     # the smaller of RC and the particles' radial extent (dp3D 3.6, docs/outputs.md)
-    # (the extent: fix dp3d/object's particles_radial_extent, its 21st element)
+    # (the extent: fix dp3d/object's particles_reach, its 21st element)
     assert ("variable dp3d_volume equal (PI*ternary(f_dp3d_obj201[4]<f_dp3d_obj201[21],"
             "f_dp3d_obj201[4],f_dp3d_obj201[21])^2)*lz") in lmp_in
     assert "fix dp3d_box" not in lmp_in            # x and y are the cylinder's
@@ -847,3 +847,53 @@ def test_restart_keeps_the_contact_history_with_the_walls(tmp_path):
         assert first[k] == pytest.approx(end[k], rel=1e-8)
     blind = restart("without", False)
     assert abs(blind["fz_201"] - end["fz_201"]) > 1e-3 * abs(end["fz_201"])
+
+
+@pytest.mark.scene
+def test_the_volume_between_planes_is_the_smaller_of_their_gap_and_the_particles_extent(
+        tmp_path):
+    """dp3D 3.6 divides by the smaller of two planes' gap and the particles' extent between
+    them, max(x + R) - min(x - R): the release's crushing (400 particles between planes
+    tangent to them in x, planes 13.68 um apart in y around 8.68 um of particles, z
+    periodic) starts at C1rou 0.477359, solid / (gap_x extent_y L_z) = 0.4773594 (the gaps
+    give 0.3029, the extents in z 0.4096); its buckling bar's stresses follow its lateral
+    extent (sigma_zz within 0.2 % of dp3D's, docs/dp3d_comparison.md). Two spheres of
+    R = 0.1 mm side by side in x, touching each other and the planes normal to x, which
+    close at epsxdot = -1e-3, between planes normal to y 2 mm apart: the first density is
+    the two spheres over gap_x (2 R)(L_z); C3epsy stays 0 (the planes normal to y do not
+    move: the particles' extent) while C2epsx is the closing planes' strain."""
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    sys.path.insert(0, str(Path(__file__).parent))
+    from conftest import BIN, read_rows
+    from dp3d_cases import write_case
+
+    from dp3d_lmp.translators.coordfile import CoordFile, CoordObject, Particle
+
+    r = 0.1
+    coord = CoordFile(box=(-2 * r, -1.0, -0.15, 2 * r, 1.0, 0.15),
+                      particles=(Particle(1, "cu", -r, 0.0, 0.0, r),
+                                 Particle(1, "cu", r, 0.0, 0.0, r)),
+                      objects=(CoordObject(0, "plane", (1.0, 0.0, 0.0, 2 * r)),
+                               CoordObject(0, "plane", (-1.0, 0.0, 0.0, 2 * r)),
+                               CoordObject(0, "plane", (0.0, 1.0, 0.0, 1.0)),
+                               CoordObject(0, "plane", (0.0, -1.0, 0.0, 1.0))))
+    case = write_case(tmp_path / "pair", coord, {
+        "# periodic conditions:": "0x0y1z",
+        "# general key words:": "no_rotation",
+        "# simulation termination:": "epsilon>=0.2000E-02",
+        "# writing output files:": "epsilon=0.5000E-03",
+        "# loading conditions (Pa for stress):":
+            "epsxdot=-0.1000E-02\nepsydot=0.0000E+00\nepszdot=0.0000E+00"})
+    out = subprocess.run([str(BIN / "dp3d-lmp"), str(case)], capture_output=True, text=True,
+                         timeout=600)
+    assert out.returncode == 0, out.stdout + out.stderr
+    rows = read_rows(case / "output" / "tstress")
+    solid = 2 * 4.0 / 3.0 * math.pi * r ** 3
+    assert rows[0]["C1rou"] == pytest.approx(solid / (4 * r * 2 * r * 0.3), abs=5e-7)
+    assert len(rows) >= 4
+    for row in rows[1:]:
+        assert row["C3epsy"] == 0.0
+        assert row["C2epsx"] == pytest.approx(-1e-3 * row["time"], rel=1e-3)

@@ -96,9 +96,11 @@ def test_two_spheres_in_a_fixed_cylinder_print_and_stop_as_dp3d(tmp_path):
     assert rows[0]["density"] == pytest.approx(
         2 * 4 / 3 * math.pi * R ** 3 / (math.pi * (OFFSET + R) ** 2 * 0.36), rel=1e-9)
     for r in rows[1:]:
-        # one cylinder along z: twice the planes' strain (4 digits in dp3D's column)
-        assert r["C4epsz"] == pytest.approx(2.0 * r["eps_zz"], rel=5e-4)
-        assert r["eps_zz"] == pytest.approx(-1e-3 * r["time"], rel=1e-6)
+        # one cylinder along z: twice the planes' strain -1e-3 t (4 digits in dp3D's
+        # column), the planes moving (our eps_zz: the length the volume divides by, the
+        # smaller of their gap and the particles' extent)
+        assert r["C4epsz"] == pytest.approx(2.0 * -1e-3 * r["time"], rel=5e-4)
+        assert r["eps_zz"] <= -1e-3 * r["time"] * (1.0 - 1e-6)
     # across the fixed cylinder: the particles' extent, here from the last _coord file,
     # written at the end with the last row
     last = rows[-1]

@@ -153,11 +153,12 @@ def test_ferror_holds_the_force_error(tmp_path):
 @pytest.mark.scene
 def test_ctrl_fact_1_is_the_uncontrolled_run(tmp_path):
     """With ctrl_fact=1 the multiplier is held at 1: the trajectory is the one of 'none',
-    step for step (with the fixed time step, which the control keeps: docs/numerics.md)."""
+    step for step (with the fixed time step, which the control keeps: docs/numerics.md, and
+    the same masses: kin_energy= takes dp3D's by default, translators/dynamics.py)."""
     free = run(closedie_case(tmp_path / "a", "none", "density>=0.6300E+00"), "--time-step",
                "rayleigh", "--mass-scaling", "fixed")
     held = run(closedie_case(tmp_path / "b", "kin_energy=1.E-07\nctrl_fact=1.",
-                             "density>=0.6300E+00"))
+                             "density>=0.6300E+00"), "--mass-scaling", "fixed")
     assert len(free) == len(held) >= 2
     for a, b in zip(free, held, strict=True):
         assert b["rate_factor"] == 1.0
@@ -259,7 +260,8 @@ def test_other_rate_criteria_are_refused_with_their_reason(tmp_path, control, re
     assert isinstance(err, NotSupportedYet) and reason in str(err)
 
 
-def column_between_planes(folder: Path, control: str, top_motion: tuple = ()) -> Path:
+def column_between_planes(folder: Path, control: str, top_motion: tuple = (),
+                          rate: str = "-0.1000E-02") -> Path:
     """Four elastic spheres (R = 0.1 mm, frictionless, no yield) in a column along z,
     every contact overlapped by 1e-3 mm, between two planes normal to z that close at
     epszdot = -1e-3 (x and y periodic, the box wide enough for no lateral contact)."""
@@ -282,39 +284,46 @@ def column_between_planes(folder: Path, control: str, top_motion: tuple = ()) ->
         "# plastic parameters (Pa for stress):":
             "sigy(1)=1.0000E+13\nsigy(0)=20.5E+33\nMstrain=0.0000E+00\nNvisco=0.0000E+00",
         "# loading conditions (Pa for stress):":
-            "epsxdot=0.0000E+00\nepsydot=0.0000E+00\nepszdot=-0.1000E-02",
+            f"epsxdot=0.0000E+00\nepsydot=0.0000E+00\nepszdot={rate}",
         "# control of strain-rates for quasi-static conditions:": control})
 
 
 @pytest.mark.scene
 def test_kin_energy_moves_the_planes_at_the_multiplied_rate(tmp_path):
     """kin_energy=1e-8, ctrl_fact=100 with the loading done by two planes (guide 2.9: the
-    release's crushing and buckling): dp3D 3.6 moves its planes at the multiplied rate
-    (measured on the release's crushing: tstress C20epsxdot goes from epsxdot/100 to
-    100 epsxdot's bound). Every row's printed rate, which the planes' own rate gives
-    (objects.walled_strain_rates), is epszdot times the multiplier; the multiplier moves
-    inside its bounds; the control holds eq. (24) near its target: geometric mean over the
-    rows within a factor 4 (1.6 measured), where the same column without the control runs
-    at more than 10 times it (44 measured); both end at the same stress, that of the
-    elastic column at the same strain (printed digits)."""
+    release's crushing and buckling), closing at epszdot = -1e-5: dp3D 3.6 moves its planes
+    at the multiplied rate (measured on the release's crushing: tstress C20epsxdot goes
+    from epsxdot/100 to its bound of 100 epsxdot). Every row's printed rate, which the
+    planes' own rate gives (objects.walled_strain_rates), is epszdot times the multiplier;
+    the multiplier moves inside its bounds; with dp3D's masses (kin_energy='s default) the
+    control holds eq. (24) near its target: the geometric mean over the rows within a
+    factor 5 of it (2.8 measured), where the same column with the same masses and step but
+    no control runs at more than 10 times the controlled mean (59 measured); both end at
+    the same stress, the elastic column's at that strain (4 digits)."""
     import math
 
-    rows = run(column_between_planes(tmp_path / "ke", "kin_energy=1.E-08\nctrl_fact=100."))
+    rate = -1.0e-5
+    rows = run(column_between_planes(tmp_path / "ke", "kin_energy=1.E-08\nctrl_fact=100.",
+                                     rate="-0.1000E-04"))
     lmp_in = (tmp_path / "ke" / "output" / "lammps" / "case.lmp").read_text()
     assert lmp_in.count("rate_factor dp3d_box") == 2
     held = rows[1:]
     assert len(held) >= 15
     for r in held:
-        assert r["C22epszdot"] == pytest.approx(-1.0e-3 * r["rate_factor"], rel=1e-3)  # 4 digits
+        assert r["C22epszdot"] == pytest.approx(rate * r["rate_factor"], rel=1e-3)  # 4 digits
         assert 0.01 <= r["rate_factor"] <= 100.0
     factors = sorted({round(r["rate_factor"], 6) for r in held})
-    assert len(factors) >= 5 and 0.01 < factors[len(factors) // 2] < 100.0
-    mean = math.exp(sum(math.log(r["ekin_norm"]) for r in held) / len(held))
-    assert 1.0e-8 / 4 < mean < 4 * 1.0e-8
-    free = run(column_between_planes(tmp_path / "free", "none"))
-    assert math.exp(sum(math.log(r["ekin_norm"]) for r in free[1:]) / len(free[1:])) > 1.0e-7
+    assert len(factors) >= 5 and 0.01 < factors[0] < factors[-1] < 100.0
+
+    def geometric_mean(rows: list[dict[str, float]]) -> float:
+        return math.exp(sum(math.log(r["ekin_norm"]) for r in rows) / len(rows))
+
+    mean = geometric_mean(held)
+    assert 1.0e-8 / 5 < mean < 5 * 1.0e-8
+    free = run(column_between_planes(tmp_path / "free", "none", rate="-0.1000E-04"),
+               "--mass-scaling", "dp3d", "--time-step", "rayleigh")
+    assert geometric_mean(free[1:]) > 10 * mean
     assert free[-1]["C13sigzz"] == pytest.approx(rows[-1]["C13sigzz"], rel=1e-3)
-    assert free[-1]["time"] < rows[-1]["time"] / 2     # the control slowed the loading
 
 
 def test_kin_energy_refuses_objects_with_their_own_motion(tmp_path):

@@ -178,3 +178,85 @@ def test_reference_volume_mistakes(tmp_path, ref_text, general, extra, message):
                           str(tmp_path / "t")], capture_output=True, text=True)
     assert out.returncode != 0
     assert message in out.stderr + out.stdout and "Traceback" not in out.stderr
+
+
+# --- dp3D 3.6's reference sphere marked on two particles (reference_volume.MARKED_*) ---
+
+def _lens_by_grid(centre, big, sphere, r, n=60) -> float:
+    """The volume of a particle (centre `sphere`, radius r) inside the sphere (centre, big),
+    by counting the points of an n^3 grid over the particle's cube (independent of the
+    closed form the run uses)."""
+    h = 2.0 * r / n
+    inside = 0
+    for i in range(n):
+        x = sphere[0] - r + (i + 0.5) * h
+        for j in range(n):
+            y = sphere[1] - r + (j + 0.5) * h
+            for k in range(n):
+                z = sphere[2] - r + (k + 0.5) * h
+                if ((x - sphere[0]) ** 2 + (y - sphere[1]) ** 2 + (z - sphere[2]) ** 2 <= r * r
+                        and (x - centre[0]) ** 2 + (y - centre[1]) ** 2
+                        + (z - centre[2]) ** 2 <= big * big):
+                    inside += 1
+    return inside * h ** 3
+
+
+def _marked_case(folder, labels, periodic="0x0y0z", general="no_rotation"):
+    """Five spheres (R = 0.1 mm) between two planes normal to z, none touching: a centre
+    one, one fully inside the marked sphere, one across its surface, one outside, and the
+    one on its surface that marks its radius; labels: the five particles' labels."""
+    from dp3d_cases import write_case
+
+    from dp3d_lmp.translators.coordfile import CoordFile, CoordObject, Particle
+
+    spots = ((0.0, 0.0, 0.0), (0.25, 0.0, 0.0), (0.0, 0.52, 0.0), (0.0, -1.2, 0.0),
+             (0.0, 0.0, 0.6))
+    coord = CoordFile(box=(-1.5, -1.5, -0.8, 1.5, 1.5, 0.8),
+                      particles=tuple(Particle(1, lab, *xyz, 0.1)
+                                      for lab, xyz in zip(labels, spots, strict=True)),
+                      objects=(CoordObject(0, "plane", (0.0, 0.0, 1.0, 0.8)),
+                               CoordObject(0, "plane", (0.0, 0.0, -1.0, 0.8))))
+    return write_case(folder, coord, {"# periodic conditions:": periodic,
+                                      "# general key words:": general,
+                                      "# simulation termination:": "timestep>=10",
+                                      "# writing output files:": "timestep=5"}), spots
+
+
+@pytest.mark.scene
+def test_marked_reference_sphere_counts_each_particles_lens(tmp_path):
+    """Particles labelled cu1 (the centre) and cu2 (on the surface) mark the sphere dp3D 3.6
+    measures the density in (the release's buckling bar: its first density 0.752831 is the
+    sphere centred on cu1 through cu2's centre, each particle counted by its lens with the
+    sphere, 0.7528313). On five spheres, R = 0.1 mm, the sphere of radius 0.6 mm: the first
+    density is the lenses' volume over the sphere's, the lenses summed by counting grid
+    points (1e-3 relative at 60^3 points a particle); the log says where it comes from."""
+    case, spots = _marked_case(tmp_path / "m", ("cu1", "cu", "cu", "cu", "cu2"))
+    out = subprocess.run([str(BIN / "dp3d-lmp"), str(case)], capture_output=True, text=True,
+                         timeout=600)
+    assert out.returncode == 0, out.stdout + out.stderr
+    big = 0.6
+    lenses = sum(_lens_by_grid(spots[0], big, s, 0.1) for s in spots)
+    expected = lenses / (4.0 / 3.0 * math.pi * big ** 3)
+    first = read_rows(case / "output" / "tstress")[0]
+    assert first["C1rou"] == pytest.approx(expected, rel=2e-3)
+    assert first["density"] == pytest.approx(first["C1rou"], abs=5e-7)
+    # centres inside would count three whole spheres and the surface one: a larger density
+    assert first["density"] < 4 * (0.1 / big) ** 3 * 0.99
+    log = (case / "output" / "log").read_text()
+    assert "sphere centred on particle 1 through particle 5" in log
+
+
+@pytest.mark.parametrize("labels, periodic, general, message", [
+    (("cu1", "cu", "cu", "cu", "cu1"), "0x0y0z", "no_rotation", "found '1' on particle(s) 1 5"),
+    (("cu1", "cu", "cu3", "cu", "cu2"), "0x0y0z", "no_rotation", "'3' on particle(s) 3"),
+    (("cu1", "cu", "cu", "cu", "cu2"), "1x1y0z", "no_rotation", "periodic"),
+    (("cu1", "cu", "cu", "cu", "cu2"), "0x0y0z", "no_rotation\nstress_ref", "stress_ref"),
+])
+def test_marked_reference_sphere_mistakes(tmp_path, labels, periodic, general, message):
+    from dp3d_lmp.case_io import translate_case
+    from dp3d_lmp.translators.errors import Dp3dInputError
+
+    case, _ = _marked_case(tmp_path / "m", labels, periodic, general)
+    with pytest.raises(Dp3dInputError) as err:
+        translate_case(case)
+    assert message in str(err.value) and "pack" in str(err.value)

@@ -64,6 +64,15 @@ def test_free_spheres_follow_the_closing_planes_as_dp3d_moves_them(tmp_path):
     for r in rows[1:]:
         assert r["C26kin_mJ"] / first["C26kin_mJ"] == pytest.approx(
             math.exp(2.0 * (r["C4epsz"] - first["C4epsz"])), rel=1.5e-3)    # 4 digits
+    # the volume: the spheres' extent in z, 2 (1.5 R exp(eps) + R), not the planes' gap,
+    # whose strain C4epsz is (dp3D_seq on this scene, 2026-12-25: C1rou 0.186168, the
+    # extent's, at the start and 0.186392 at C4epsz -2.001E-03, where the gap gives 0.1164)
+    rows = read_rows(tmp_path / "pair" / "output" / "tstress")
+    assert rows[0]["C1rou"] == pytest.approx(0.186168, abs=5e-7)
+    solid = 2 * 4.0 / 3.0 * math.pi * R ** 3
+    for r in rows:
+        extent = 2 * (1.5 * R * math.exp(r["C4epsz"]) + R)
+        assert r["C1rou"] == pytest.approx(solid / (0.3 * 0.3 * extent), abs=1e-6)
 
 
 @pytest.mark.scene

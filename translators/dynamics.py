@@ -32,13 +32,27 @@ def option_word(choice: str) -> str:
     return "--" + choice.replace("_", "-")
 
 
-def resolve_dynamics(options: dict[str, str | None], large_dens: bool) -> list[str]:
+# kin_energy= holds eq. (24)'s Ec/(n max(NR)), which goes with the masses: its targets
+# (guide 2.9: 1e-8 to 1e-7) are for dp3D's. On the release's buckling bar dp3d-lmp's own
+# masses (3.9e24 times, against dp3D's 1.7e16) pin the multiplier at 1/ctrl_fact with Ec
+# at 1e3 times the target; dp3D's hold it, and sigma_zz(eps_zz) is dp3D's within 0.2 %
+# (docs/dp3d_comparison.md).
+KIN_ENERGY_MASSES = "dp3d"
+
+
+def resolve_dynamics(options: dict[str, str | None], large_dens: bool,
+                     kin_energy: bool = False) -> list[str]:
     """Fill the dynamics that OPTIONS leaves open (absent or None) with the scene's defaults,
-    in place; returns the log's note on those it chose under large_dens (none elsewhere)."""
+    in place; returns the log's note on those it chose under large_dens or for kin_energy=
+    (none elsewhere)."""
     defaults = LARGE_DENS_DYNAMICS if large_dens else OWN_DYNAMICS
     chosen = [k for k in defaults if options.get(k) is None]
     for k in chosen:
         options[k] = defaults[k]
+    if kin_energy and not large_dens and "mass_scaling" in chosen:
+        options["mass_scaling"] = KIN_ENERGY_MASSES
+        return [f"kin_energy=: dp3D 3.6's masses by default ({option_word('mass_scaling')} "
+                f"{KIN_ENERGY_MASSES}), for which its target is set (guide 2.9, eq. 24)"]
     if not (large_dens and chosen):
         return []
     words = " ".join(f"{option_word(k)} {defaults[k]}" for k in chosen)

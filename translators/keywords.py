@@ -110,7 +110,9 @@ def spec(*args, **kw) -> Keyword:
 _k = spec
 
 # why the bond models other than 'stiffness' wait
-_BOND_MODELS_LATER = ("their f_N and f_T of eqs. (25)-(28) are not measured in dp3D yet; the "
+_BOND_MODELS_LATER = ("dp3D 3.6's f_N of eq. (25), measured on bonded pairs "
+                      "(benchmarks/dp3d_large_bonds.py), depends on the two radii in a way not "
+                      "identified yet, and f_T, the moments and psi_bar are not measured; the "
                       "stiffness bond model runs (guide 2.12)")
 
 
@@ -490,7 +492,8 @@ CLASSES: tuple[KeywordClass, ...] = (
         _k("kin_energy", VALUE, unit="-", meaning="proportional control on kinetic energy",
            valid="> 0",
            support=("fix dp3d/box kin_energy: every rate times a factor (target/eq. 24)^(1/2) "
-                    "each 10 Rayleigh times (docs/numerics.md)")),
+                    "each 10 Rayleigh times, the planes' too (fix dp3d/object rate_factor), "
+                    "with dp3D's masses by default (docs/numerics.md)")),
         _k("vmax", VALUE, unit="-", meaning="proportional control on max velocity", valid="> 0",
            support=("fix dp3d/box proportional: every rate times a factor target/(largest "
                     "|v| in mean radii per dp3D's time unit) each 10 Rayleigh times "

@@ -138,6 +138,8 @@ from .quasi_static import (
 from .reference_volume import (
     ReferenceVolume,
     check_inside,
+    check_marked,
+    marked_reference,
     read_reference,
     reference_commands,
     reference_path,
@@ -359,7 +361,8 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
         laws = contact_laws(case, mats, present, mixing, large_dens)
     # the dynamics the command line leaves open: dp3D's under large_dens (translators/
     # dynamics.py), dp3d-lmp's own elsewhere
-    notes += resolve_dynamics(plastic_options, large_dens is not None)
+    notes += resolve_dynamics(plastic_options, large_dens is not None,
+                              kin_energy_target(case) is not None)
     if large_dens is not None and any(
             v > 0.0 for v in case.pair_values("work of adhesion parameters", "adhes").values()):
         notes.append(f"WARNING: {case.path}: the work of adhesion (adhes > 0) changes nothing "
@@ -464,7 +467,8 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
     vsolid = sum(4.0 / 3.0 * math.pi * r ** 3 for r in radii)
     box_volume = (box[3] - box[0]) * (box[4] - box[1]) * (box[5] - box[2])
     ref_file = reference_path(coord)
-    box_density = not coord.objects and (ref_file is None or not ref_file.exists())
+    box_density = (not coord.objects and (ref_file is None or not ref_file.exists())
+                   and marked_reference(coord) is None)
     density0 = vsolid / box_volume if box_density else None   # where the run starts from
     notes += termination_warnings(case, rates, bool(coord.objects), density0)
     notes += opposed_stress_targets(case, rates)
@@ -560,6 +564,17 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
         check_inside(reference, coord)
         notes.append(f"reference volume: the {reference.kind} of {ref_path} gives the density"
                      + (" and the stress" if _reference_stress(case, reference) else ""))
+    marked = marked_reference(coord)
+    if marked is not None:
+        if reference is not None:
+            raise Dp3dInputError(f"two reference volumes: {ref_path} and the particles marked "
+                                 f"{marked.values[0]:g} and {marked.values[1]:g}; keep one",
+                                 coord.path)
+        check_marked(marked, case.periodic, "stress_ref" in case.flags("general key words"))
+        reference = marked
+        notes.append(f"reference volume: the sphere centred on particle {marked.values[0]:g} "
+                     f"through particle {marked.values[1]:g} (their labels' 1 and 2) gives the "
+                     "density, as dp3D 3.6's")
     outputs = Outputs(
         case.schedule("writing coordinate files"), case.schedule("writing output files"),
         _dump_every(case, numerics.timestep, rates, box, vsolid), writes_coordinates(case),

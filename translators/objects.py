@@ -357,7 +357,8 @@ def packing_frame(objects: list[ObjectFix], box: list[float],
                   spheres: Sequence[tuple[float, float, float, float]] = ()) -> Packing:
     """The packing's mid-points, lengths and volume (box: xlo ylo zlo xhi yhi zhi, m;
     spheres: the particles' x y z R at the start, m). An axis between two planes: half-way
-    between them (the upper at +R_up, the lower at -R_down), their distance. The two axes
+    between them (the upper at +R_up, the lower at -R_down), the smaller of their distance
+    and the particles' extent between them, max(x + R) - min(x - R). The two axes
     across a cylinder that holds the particles: its axis, and twice the smaller of its
     radius and the particles' radial extent max(r + R) (what dp3D 3.6 divides by, measured:
     docs/outputs.md, "Strains"); the volume is then that cross-section (less that of
@@ -375,8 +376,14 @@ def packing_frame(objects: list[ObjectFix], box: list[float],
         mids[axis] = (f"(0.5*({object_ref(up.fix_id, 'r')}-"
                       f"{object_ref(down.fix_id, 'r')}))")
         mid0[axis] = 0.5 * (up.size0 - down.size0)
-        lengths[axis] = gap
-        len0[axis] = up.size0 + down.size0
+        # the smaller of the planes' gap and the particles' extent between them (what dp3D
+        # 3.6 divides by: the release's crushing and buckling, docs/outputs.md "Strains")
+        extent = (f"({object_ref(up.fix_id, 'particles_reach')}+"
+                  f"{object_ref(down.fix_id, 'particles_reach')})")
+        lengths[axis] = f"ternary({gap}<{extent},{gap},{extent})"
+        extent0 = (max((s[axis] + s[3] for s in spheres), default=up.size0)
+                   + max((s[3] - s[axis] for s in spheres), default=down.size0))
+        len0[axis] = min(up.size0 + down.size0, extent0)
     volume = "*".join(lengths)
     vol0 = len0[0] * len0[1] * len0[2]
     holders = holder_cylinders(objects)
@@ -391,7 +398,7 @@ def packing_frame(objects: list[ObjectFix], box: list[float],
         # the particles' reach from the axis, max(distance + R), reduced by the fix itself
         # (an atom-style variable and compute reduce cost 10 % of a large_dens run, evaluated
         # at every step for the termination and the tessellations' rule)
-        reach = object_ref(c.fix_id, "particles_radial_extent")
+        reach = object_ref(c.fix_id, "particles_reach")
         size = object_ref(c.fix_id, "r")
         radius = f"ternary({size}<{reach},{size},{reach})"
         extent0 = max((math.hypot(s[a] - c.point[a], s[b] - c.point[b]) + s[3]

@@ -10,7 +10,12 @@ the `epsilon=` output schedules. Measured on dp3D_seq (docs/outputs.md, "Strains
   particles' extent, max(x + R) - min(x - R), over its value at the start (the release's
   large_dens unloading, to 4 digits);
 - an axis across a cylinder that moves: ln(Rc/Rc0), the cylinder's strain (also where the
-  particles' extent is smaller than its diameter and sets the volume).
+  particles' extent is smaller than its diameter and sets the volume);
+- an axis between two planes that move: the planes' strain ln(gap/gap0) (the column above,
+  the spheres between planes of tests/test_wall_affine.py), whatever the particles' extent;
+  between two planes at rest: that of the smaller of the gap and the particles' extent,
+  which the volume divides by (the release's buckling bar, whose planes stand away from it:
+  its C2epsx C3epsy follow the bar's lateral extent).
 
 Our named columns eps_xx eps_yy eps_zz keep the packing's own strain, that of the lengths
 the density divides by."""
@@ -21,7 +26,7 @@ from collections.abc import Sequence
 
 from .coordfile import ObjectKind
 from .lammps_syntax import equal, exact, per_atom, reduce
-from .objects import AXES, ObjectFix, holder_cylinders, object_ref
+from .objects import AXES, ObjectFix, holder_cylinders, object_ref, walled_lengths
 
 
 def is_fixed(c: ObjectFix, rates: Sequence[float], controlled: set[int]) -> bool:
@@ -42,6 +47,10 @@ def printed_strain_commands(objects: Sequence[ObjectFix], rates: Sequence[float]
     for c in holder_cylinders(objects):
         across.update({k: c for k in range(3) if k != c.axis})
     extent = sorted(k for k, c in across.items() if is_fixed(c, rates, controlled))
+    planes = [o for o in objects if o.kind == ObjectKind.PLANE]
+    moving_planes = {k: gap for k, gap in walled_lengths(planes).items()
+                     if rates[k] != 0.0 or k in controlled
+                     or not all(p.default_motion for p in planes if p.axis == k)}
     out = ["# the strains dp3D 3.6 prints and stops on (translators/printed_strain.py)"]
     if extent:
         out.append("# across a fixed cylinder: the particles' extent max(x+R)-min(x-R)")
@@ -60,7 +69,11 @@ def printed_strain_commands(objects: Sequence[ObjectFix], rates: Sequence[float]
             formula = f"ln({object_ref(c.fix_id, 'r')}/{exact(c.size0)})"
         else:
             along = sum(1 for o in objects if o.kind == ObjectKind.CYLINDER and o.axis == k)
-            formula = (f"{1 + along}*" if along else "") + f"v_dp3d_eps_{a}{a}"
+            strain = f"v_dp3d_eps_{a}{a}"
+            if k in moving_planes:
+                gap0 = sum(p.size0 for p in planes if p.axis == k)
+                strain = f"ln({moving_planes[k]}/{exact(gap0)})"
+            formula = (f"{1 + along}*" if along else "") + strain
         out.append(equal(f"dp3d_eps{a}", formula))
     out += [equal("dp3d_epsmax_xy", "ternary(abs(v_dp3d_epsx)>abs(v_dp3d_epsy),"
                                     "abs(v_dp3d_epsx),abs(v_dp3d_epsy))"),

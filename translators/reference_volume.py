@@ -26,7 +26,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from .coordfile import CoordFile
-from .errors import Dp3dInputError
+from .errors import Dp3dInputError, NotSupportedYet
 from .fortran import read_dp3d_text
 from .lammps_syntax import equal, exact, per_atom, reduce, region
 from .objects import Packing
@@ -37,8 +37,8 @@ AXES = "xyz"
 
 @dataclass(frozen=True)
 class ReferenceVolume:
-    kind: str                   # sphere | slice
-    values: tuple[float, ...]   # coordinate-file unit
+    kind: str                   # sphere | slice | marked (the sphere of two marked particles)
+    values: tuple[float, ...]   # coordinate-file unit; marked: the two particles' numbers
     path: str
 
     def volume(self) -> float:
@@ -83,6 +83,70 @@ def read_reference(path: Path) -> ReferenceVolume:
     return ref
 
 
+# dp3D 3.6's reference sphere marked on two particles of the coordinate file: the labels
+# with a 1 and a 2 appended ('cu1', 'cu2' in the release's buckling bar and sinter_cylinder).
+# dp3D's log: "Particle 13936 used as reference for volume" for both, "Type of ref: sphere".
+# Measured on the release's buckling bar (16550 particles, 2026-12-25): its first density,
+# 0.752831, is the sphere centred on the '1' particle through the '2' particle's centre,
+# each particle counted by the volume of its intersection with that sphere (0.7528313;
+# counting the particles whose centre is inside gives 0.7724, the other centre 0.7472).
+MARKED_CENTRE, MARKED_EDGE = "1", "2"
+
+
+def marked_reference(coord: CoordFile) -> ReferenceVolume | None:
+    """The reference sphere marked on two particles, or None where no label is numbered."""
+    marks: dict[str, list[int]] = {}
+    for n, p in enumerate(coord.particles, start=1):
+        if p.label[-1:].isdigit():
+            marks.setdefault(p.label[2:], []).append(n)
+    if not marks:
+        return None
+    if sorted(marks) != [MARKED_CENTRE, MARKED_EDGE] or any(len(v) != 1 for v in marks.values()):
+        found = ", ".join(f"'{m}' on particle(s) {' '.join(map(str, v))}"
+                          for m, v in sorted(marks.items()))
+        raise Dp3dInputError("a reference sphere is marked by one particle labelled with a 1 "
+                             "(its centre) and one with a 2 (on its surface), e.g. cu1 and cu2; "
+                             f"found {found}", coord.path)
+    return ReferenceVolume("marked", (marks[MARKED_CENTRE][0], marks[MARKED_EDGE][0]),
+                           str(coord.path))
+
+
+def check_marked(ref: ReferenceVolume, periodic: tuple[bool, bool, bool],
+                 stress: bool) -> None:
+    if any(periodic):
+        raise NotSupportedYet("not supported yet: a reference sphere marked on particles in a "
+                              "periodic box: its periodic images are not measured in dp3D",
+                              ref.path)
+    if stress:
+        raise NotSupportedYet("not supported yet: stress_ref with a reference sphere marked on "
+                              "particles: which particles' stress dp3D 3.6 sums in it is not "
+                              "measured", ref.path)
+
+
+def marked_commands(ref: ReferenceVolume) -> tuple[list[str], dict[str, str]]:
+    """The density in the sphere centred on particle i through particle j, both where they
+    are now, each particle counted by the volume of its lens with the sphere."""
+    i, j = (int(v) for v in ref.values)
+    d = "sqrt((x-v_dp3d_ref_cx)^2+(y-v_dp3d_ref_cy)^2+(z-v_dp3d_ref_cz)^2)"
+    big, r = "v_dp3d_ref_r", "radius"
+    # the lens of two spheres of radii R and r at distance d < R + r (d >= |R - r|)
+    lens = (f"PI*({big}+{r}-v_dp3d_ref_d)^2*(v_dp3d_ref_d^2+2*v_dp3d_ref_d*{r}-3*{r}^2"
+            f"+2*v_dp3d_ref_d*{big}+6*{r}*{big}-3*{big}^2)/(12*(v_dp3d_ref_d+1.0e-300))")
+    out = [f"# the reference sphere marked on particles {i} (centre) and {j} (surface), as dp3D",
+           "# 3.6 has it: its density counts each particle's lens with the sphere",
+           equal("dp3d_ref_cx", f"x[{i}]"), equal("dp3d_ref_cy", f"y[{i}]"),
+           equal("dp3d_ref_cz", f"z[{i}]"),
+           equal("dp3d_ref_r", f"sqrt((x[{j}]-x[{i}])^2+(y[{j}]-y[{i}])^2+(z[{j}]-z[{i}])^2)"),
+           equal("dp3d_ref_volume", "4.0/3.0*PI*v_dp3d_ref_r^3"),
+           per_atom("dp3d_ref_d", d),
+           per_atom("dp3d_ref_lens",
+                    f"ternary(v_dp3d_ref_d>={big}+{r},0.0,ternary(v_dp3d_ref_d<={big}-{r},"
+                    f"4.0/3.0*PI*{r}^3,ternary(v_dp3d_ref_d<={r}-{big},4.0/3.0*PI*{big}^3,"
+                    f"{lens})))"),
+           reduce("dp3d_ref_solid", "sum", ["v_dp3d_ref_lens"])]
+    return out, {"density": "c_dp3d_ref_solid/v_dp3d_ref_volume"}
+
+
 def format_reference(ref: ReferenceVolume) -> str:
     head = "# dp3d-lmp reference volume (guide 3.1.27-28): lengths in the coordinate file's unit"
     return f"{head}\n{ref.kind} " + " ".join(f"{v:.12e}" for v in ref.values) + "\n"
@@ -108,6 +172,8 @@ def reference_commands(ref: ReferenceVolume, scale: float, frame: Packing, stres
                        ) -> tuple[list[str], dict[str, str]]:
     """LAMMPS commands of the reference volume, and the formulas they define: 'density',
     and with stress the six components 'sig_xx' ... (dp3D's sign, tension positive)."""
+    if ref.kind == "marked":
+        return marked_commands(ref)
     mid0, len0 = frame.mid0, frame.len0
 
     def affine(k: int, x0: float) -> str:      # a point that moves with the packing

@@ -1,0 +1,82 @@
+"""The release's buckling bar (guide 2.12) side by side in dp3D 3.6 and dp3d-lmp, on the
+start of its loading.
+
+    python benchmarks/compare_dp3d_buckling.py EXAMPLES_DIR DP3D_DIR [--strain S] [--work DIR]
+
+EXAMPLES_DIR is the release's dp3D_examples folder. Its buckling case (16550 particles,
+58587 stiffness bonds, its ends bonded to two planes that close at epszdot = -5e-8 under
+kin_energy=1e-8, ctrl_fact=100, the density measured in the sphere marked on particles cu1
+and cu2) runs as released but for its end: epsilon>=S (7e-5 by default) in place of 0.03,
+which dp3D 3.6 would take tens of millions of steps to reach at the rates its control
+holds (70 000 steps for 7e-5). Both codes run on one core; the script prints, at the strains
+dp3D wrote its rows at, each code's sigma_zz (interpolated in eps_z), its lateral strains,
+the rate and the normalised kinetic energy, then the steps and wall times.
+"""
+
+from __future__ import annotations
+
+import argparse
+import shutil
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+
+from compare_dp3d import read_table  # noqa: E402
+from dp3d_bond_laws import run_code  # noqa: E402
+
+RELEASED_END = "epsilon>=.03"
+
+
+def prepare(src: Path, folder: Path, strain: float) -> Path:
+    shutil.copytree(src, folder)
+    p = folder / "input_dp3D"
+    text = p.read_text(errors="replace")
+    if RELEASED_END not in text:
+        raise SystemExit(f"{p}: no '{RELEASED_END}' termination to shorten")
+    p.write_text(text.replace(RELEASED_END, f"epsilon>={strain:.4E}", 1))
+    return folder
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("examples", type=Path)
+    ap.add_argument("dp3d_dir", type=Path)
+    ap.add_argument("--strain", type=float, default=7.0e-5)
+    ap.add_argument("--work", type=Path, default=Path("/tmp/compare_dp3d_buckling"))
+    args = ap.parse_args()
+    shutil.rmtree(args.work, ignore_errors=True)
+    tables, walls = {}, {}
+    for code, dp3d_dir in (("dp3D", args.dp3d_dir), ("dp3d-lmp", None)):
+        folder = prepare(args.examples / "buckling", args.work / code, args.strain)
+        start = time.perf_counter()
+        tables[code] = read_table(run_code(folder, dp3d_dir) / "tstress")
+        walls[code] = time.perf_counter() - start
+    ref, ours = tables["dp3D"], tables["dp3d-lmp"]
+    order = np.argsort(-ours["epsz"])        # eps_z decreases: interpolate on -eps_z
+    print("| eps_z | sigma_zz dp3D (MPa) | dp3d-lmp | ratio | eps_x dp3D | dp3d-lmp "
+          "| epszdot dp3D | dp3d-lmp | kin_n dp3D | dp3d-lmp |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    for k in range(1, len(ref["epsz"])):
+        e = ref["epsz"][k]
+        if -e > -ours["epsz"].min():
+            break
+        at = {n: float(np.interp(-e, -ours["epsz"][order], ours[n][order]))
+              for n in ("sigzz", "epsx", "epszdot", "kin_n")}
+        print(f"| {e:.4e} | {ref['sigzz'][k]:.4e} | {at['sigzz']:.4e} | "
+              f"{at['sigzz'] / ref['sigzz'][k]:.4f} | {ref['epsx'][k]:.3e} | {at['epsx']:.3e} | "
+              f"{ref['epszdot'][k]:.3e} | {at['epszdot']:.3e} | {ref['kin_n'][k]:.2e} | "
+              f"{at['kin_n']:.2e} |")
+    print(f"\ndensity at the start: dp3D {ref['rou'][0]:.6f}, dp3d-lmp {ours['rou'][0]:.6f}")
+    print(f"steps: dp3D {ref['istep'][-1]:.0f}, dp3d-lmp {ours['istep'][-1]:.0f}; wall time: "
+          f"dp3D {walls['dp3D']:.1f} s, dp3d-lmp {walls['dp3d-lmp']:.1f} s "
+          f"({walls['dp3D'] / walls['dp3d-lmp']:.2f} times)")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
