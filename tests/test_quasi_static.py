@@ -326,16 +326,24 @@ def test_kin_energy_moves_the_planes_at_the_multiplied_rate(tmp_path):
     assert free[-1]["C13sigzz"] == pytest.approx(rows[-1]["C13sigzz"], rel=1e-3)
 
 
-def test_kin_energy_refuses_objects_with_their_own_motion(tmp_path):
-    """A plane with an irate line of its own (guide 4.4): whether dp3D 3.6 scales it with
-    the strain rates is not measured, so the control is refused there, naming the object."""
+def test_kin_energy_leaves_an_objects_own_motion_line_as_it_is(tmp_path):
+    """A plane with an irate line of its own (guide 4.4) keeps its rate under the control,
+    as dp3D 3.6 does (measured on this column, its top plane at 'irate 0 0 0 -1e-5' and
+    epszdot=-1e-5, kin_energy=1e-8: its multiplier at 1/100, the gap closes at -0.505e-5
+    /s, C4epsz -0.1001E-03 at 20.23 s: the top plane at its own rate, the other at the
+    multiplied one); only the other plane reads the multiplier. epsilon= with objects is
+    refused: its strain is the box's."""
     from dp3d_lmp.translators.coordfile import Motion
 
     case = column_between_planes(tmp_path / "c", "kin_energy=1.E-08\nctrl_fact=100.",
-                                 (Motion("irate", (0.0, 0.0, 0.0, -1.0e-3)),))
-    with pytest.raises(NotSupportedYet) as err:
-        translate_case(case)
-    assert "object 5 has a motion line" in str(err.value) and err.value.line is not None
+                                 (Motion("irate", (0.0, 0.0, 0.0, -1.0e-5)),), rate="-0.1000E-04")
+    out = subprocess.run([str(BIN / "dp3d-lmp"), "translate", str(case), "-o",
+                          str(tmp_path / "t")], capture_output=True, text=True)
+    assert out.returncode == 0, out.stdout + out.stderr
+    fixes = [ln for ln in (tmp_path / "t" / "case.lmp").read_text().splitlines()
+             if " dp3d/object plane" in ln]
+    assert len(fixes) == 2
+    assert "rate_factor" not in fixes[0] and " rate_factor dp3d_box" in fixes[1]
     case = column_between_planes(tmp_path / "e", "epsilon=0.001\nctrl_fact=100.")
     with pytest.raises(NotSupportedYet) as err:
         translate_case(case)

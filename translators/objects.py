@@ -285,28 +285,26 @@ def _rates(o: ObjectFix) -> tuple[float, float, float, float]:
 
 
 def rate_factor_refusal(o: ObjectFix) -> str | None:
-    """Why this object's motion cannot follow a strain-rate control's multiplier (guide 6:
-    kin_energy=, ferror=, vmax=), or None. dp3D 3.6 scales the planes whose R follows their
-    axis's strain rate (measured: the release's crushing, whose planes move at its
-    tstress C20epsxdot); what it does with a motion line of the coordinate file (guide 4.4),
-    a slave or a stress-controlled object is not measured."""
+    """Why this object's motion cannot go with a strain-rate control's multiplier (guide 6:
+    kin_energy=, ferror=, vmax=), or None. dp3D 3.6 scales the objects whose motion is
+    their axis's strain rate (measured: the release's crushing, whose planes move at its
+    tstress C20epsxdot) and leaves a motion line of the coordinate file (guide 4.4) as it is
+    (measured: a plane with 'irate ... -1e-5' beside a default one under kin_energy=, its
+    multiplier at 1/100: the gap closes at -0.505e-5 /s, the irate plane's half and the
+    other's); what it does with a slave or a stress-controlled object is not measured."""
     name = f"object {o.number}"
     if o.stress_ref or any(w.split()[0] in ("control", "scale_with") for w in o.keywords):
         return f"{name} is stress-controlled (stress_ref, guide 4.5)"
     if any(w.split()[0] in ("follow", "orbit") for w in o.keywords):
         return f"{name} is a slave (guide 4.4, eq. 69)"
-    vx, vy, vz, vr = _rates(o)
-    spin = o.args[o.args.index("spin") + 1:o.args.index("spin") + 4] if "spin" in o.args else ()
-    if vx or vy or vz or any(float(w) for w in spin) or (vr and not o.default_motion):
-        return (f"{name} has a motion line of its own, which dp3D 3.6 is not measured to scale "
-                "with the strain rates")
     return None
 
 
 def follow_rate_factor(o: ObjectFix, box_fix: str) -> ObjectFix:
-    """The object with fix dp3d/object's 'rate_factor BOX': its VR times the box's rate
-    multiplier (an object at rest is left as it is)."""
-    return o.with_keyword("rate_factor", box_fix) if _rates(o)[3] else o
+    """The object with fix dp3d/object's 'rate_factor BOX', its VR times the box's rate
+    multiplier, where its motion is its axis's strain rate; an object at rest or with a
+    motion line of its own is left as it is (rate_factor_refusal)."""
+    return o.with_keyword("rate_factor", box_fix) if o.default_motion and _rates(o)[3] else o
 
 
 def walled_lengths(planes: list[ObjectFix]) -> dict[int, str]:
