@@ -482,3 +482,38 @@ def test_a_bond_with_a_plane_breaks_into_fract_bonds(tmp_path):
     assert {b["c13_matj"] for b in breaks} == {0}
     rupt = read_rows(folder / "output" / "rupt")
     assert (rupt[-1]["C5bonds"], rupt[-1]["C6Nrupt"]) == (1, 2)
+
+
+@pytest.mark.scene
+def test_fracture_between_planes_stops_after_the_bond_breaks(tmp_path):
+    """fracture= with the loading done by planes (the release's crushing: fracture=0.05,
+    dp3D's output 'Starting to look for macroscopic fracture ! on axis 1', 'sample
+    fractured, nfailure axis 1'): the glued pair pulled apart, its middle bond at sig_N =
+    0.5 MPa, which eq. (30) reaches at a strain of 6.7e-4 (the force of the three springs in
+    series over pi (2 R*)^2); once it breaks the load falls to nothing and the run stops
+    there, long before epsilon>=2e-3, on the stress of x, the axis the planes load."""
+    import subprocess
+    import sys
+
+    folder = tmp_path / "glued"
+    CHAINS.write_walls(folder, 3e9, glued=True)
+    p = folder / "input_dp3D"
+    text = p.read_text()
+    for old, new in (("sig_N(1,1)=1.0000E+30", "sig_N(1,1)=5.0000E+05"),
+                     ("epsilon>=2.0000E-03", "epsilon>=2.0000E-03\nfracture=0.05")):
+        assert old in text, old
+        text = text.replace(old, new, 1)
+    p.write_text(text)
+    out = subprocess.run([str(Path(sys.executable).parent / "dp3d-lmp"), str(folder),
+                          "--damping", "dp3d"], capture_output=True, text=True, timeout=600)
+    assert out.returncode == 0, out.stdout + out.stderr
+    lmp_in = (folder / "output" / "lammps" / "case.lmp").read_text()
+    assert "fracture_axis x stress_variables dp3d_sig_xx" in lmp_in
+    rows = read_rows(folder / "output" / "tstress")
+    peak = max(abs(r["C11sigxx"]) for r in rows)
+    # eq. (30): the series force reaches sig_N pi (2 R*)^2 at this strain (to first order)
+    break_strain = 5.0e5 * math.pi * (2 * RSTAR) ** 2 / (
+        CHAINS.glued_force(3e9, 1e-6) / 1e-6)
+    assert break_strain == pytest.approx(6.75e-4, rel=1e-2)
+    assert break_strain < rows[-1]["C2epsx"] < 1.5 * break_strain
+    assert abs(rows[-1]["C11sigxx"]) <= 0.05 * peak

@@ -306,7 +306,8 @@ CLASSES: tuple[KeywordClass, ...] = (
            support="the sintering mode's temperature (fix dp3d/halt on its variable)"),
         _k("fracture", VALUE, unit="-",
            meaning="stop when stress <= value * max stress (with another criterion)",
-              valid="(0, 1)", support="fix dp3d/halt on fix dp3d/box's max stress"),
+              valid="(0, 1)", support="fix dp3d/halt on fix dp3d/box's max stress, that of "
+                                       "the axis loaded the fastest (by the box or by planes)"),
     ), required=True, later="guide 6"),
     KeywordClass("writing coordinate files", "outputs", "6", False,
                  _scheduled("dp3d-lmp driver schedule"), later="guide 6"),

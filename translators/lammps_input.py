@@ -1361,7 +1361,10 @@ def box_loading(case: Case, rates: tuple[float, float, float],
         raise Dp3dInputError("fracture= must be combined with another termination criterion "
                              "(guide 6)", case.path, fracture[0].line)
     rate_control = box_rate_control(case, objects_refusal, kin_energy_steps, has_objects)
-    if not axes and target is None and not (objects_load and rate_control is not None):
+    # objects that load their axes leave the box fix the multiplier of a rate control, and
+    # the watch of fracture= on the stress of the axis they load the fastest
+    object_only = objects_load and (rate_control is not None or bool(fracture))
+    if not axes and target is None and not object_only:
         if rate_control is not None:
             raise Dp3dInputError("the control of strain-rates scales the loading rates, and this "
                                  "case has none: give a strain rate or a stress control under "
@@ -1378,9 +1381,12 @@ def box_loading(case: Case, rates: tuple[float, float, float],
     # a viscous packing's stress follows the rate at once: its own control law
     viscous = ((case.value("plastic parameters", "Nvisco"), VISCOUS_CONTROL_GAIN,
                 VISCOUS_CONTROL_LIMIT) if case.mode == "viscoplasticity" else None)
+    loaded = case.strain_rates if not axes and target is None else rates
     return BoxLoading(tuple(axes), target, case.affine, vel, gains if control else None,
-                      max(range(3), key=lambda k: abs(rates[k])) if fracture else None,
-                      reference_stress, rate_control, viscous)
+                      max(range(3), key=lambda k: abs(loaded[k])) if fracture else None,
+                      # the packing's Love stress (the objects' volume), where only objects load
+                      reference_stress or (not axes and target is None), rate_control,
+                      viscous)
 
 
 def box_loading_commands(loading: BoxLoading | None) -> list[str]:
