@@ -71,6 +71,8 @@ static inline void clear_history(double *h)
 //   that the stress [5] goes to S, with the law of fix dp3d/box and the VR of 'rate' as the
 //   largest rate; R(t) then integrates the piecewise constant VR exactly.
 // 'scale_with ID': R grows as that of fix ID (a plane opposite a controlled one).
+// 'opposite ID' (a plane): fix ID is the plane across the packing; [22] is then the length
+//   the packing's volume divides by along their normal (below).
 // 'rate_factor ID': VR is the VR of 'rate' times the rate multiplier of fix dp3d/box ID
 //   (its kin_energy=, ferror=, vmax= or epsilon= control, guide 6), read after each step
 //   (ID must be defined before this fix); dp3D 3.6 scales the planes' motion so (measured:
@@ -86,7 +88,8 @@ static inline void clear_history(double *h)
 // towards the object over the group now (m): a cylinder's max(distance + radius) from its
 // axis; a plane's max(n.x + radius) along its normal n (away from the particles), so that
 // the reaches of two opposite planes add up to the particles' extent between them; 0 for
-// a sphere.
+// a sphere; [22] with 'opposite ID' (a plane), the smaller of the two planes' gap and the
+// particles' extent between them, [4] + [4] of ID or [21] + [21] of ID (m), 0 without.
 // Local array, one row per contact of this rank at the last force computation: particle
 // tag, overlap, contact radius a, normal force N (repulsive > 0), |T|, contact status (the
 // _tag files of contacts between a tagged particle and an object, guide 5.12), then the
@@ -183,6 +186,9 @@ FixDp3dObject::FixDp3dObject(LAMMPS *lmp, int narg, char **arg) :
       tau = num(iarg + 3);
       if (tau <= 0.0) error->all(FLERR, "fix dp3d/object: pid time constant must be > 0");
       iarg += 4;
+    } else if (strcmp(arg[iarg], "opposite") == 0 && iarg + 1 < narg && kind == PLANE) {
+      opposite_id = arg[iarg + 1];
+      iarg += 2;
     } else if (strcmp(arg[iarg], "rate_factor") == 0 && iarg + 1 < narg) {
       factor_box_id = arg[iarg + 1];
       iarg += 2;
@@ -283,6 +289,12 @@ void FixDp3dObject::init()
       error->all(FLERR, "fix dp3d/object: 'rate_factor {}' must be defined before this fix",
                  factor_box_id);
   }
+  if (!opposite_id.empty()) {
+    opposite = dynamic_cast<FixDp3dObject *>(modify->get_fix_by_id(opposite_id));
+    if (!opposite || opposite->kind != PLANE)
+      error->all(FLERR, "fix dp3d/object: 'opposite {}' names no plane of fix dp3d/object",
+                 opposite_id);
+  }
   if (!leader_id.empty()) {
     leader = dynamic_cast<FixDp3dObject *>(modify->get_fix_by_id(leader_id));
     if (!leader) error->all(FLERR, "fix dp3d/object: 'scale_with {}' names no fix dp3d/object",
@@ -292,6 +304,7 @@ void FixDp3dObject::init()
 
 void FixDp3dObject::setup(int vflag)
 {
+  reach_step = -1;    // a run may start from a reset step number
   post_force(vflag);
   // the first step already moves under control; later runs (the driver's chunks) go on
   // from the rate of the last step, so that chunks do not change the trajectory
@@ -675,6 +688,7 @@ double FixDp3dObject::compute_vector(int n)
   reduce_totals();
   if (n <= col::FZ) return total[n];
   if (n == col::R) return surface_size(current_time());
+  if (n == col::SPAN) return span();
   if (n == col::STRESS) return stress_now();
   const double *tally = total + TOTAL_TALLY;
   if (n == col::CONTACTS) return tally[dp3d::STAT_CONTACTS];
@@ -705,6 +719,8 @@ double FixDp3dObject::compute_vector(int n)
 double FixDp3dObject::particles_reach()
 {
   if (kind == SPHERE) return 0.0;
+  // once per step: the volume's variables read it several times a step, each a reduction
+  if (reach_step == update->ntimestep) return reach_now;
   double **x = atom->x;
   const double *radius = atom->radius;
   const int *mask = atom->mask;
@@ -728,7 +744,20 @@ double FixDp3dObject::particles_reach()
   }
   double all = reach;
   MPI_Allreduce(&reach, &all, 1, MPI_DOUBLE, MPI_MAX, world);
+  reach_step = update->ntimestep;
+  reach_now = all;
   return all;
+}
+
+// The length between this plane and its opposite one that the volume divides by: the
+// smaller of their gap and the particles' extent between them, the two reaches added.
+double FixDp3dObject::span()
+{
+  if (!opposite) return 0.0;
+  const double t = current_time();
+  const double gap = surface_size(t) + opposite->surface_size(t);
+  const double extent = particles_reach() + opposite->particles_reach();
+  return std::min(gap, extent);
 }
 
 double FixDp3dObject::memory_usage()

@@ -25,7 +25,12 @@ class FixDp3dObject : public Fix {
   void post_force(int) override;
   void end_of_step() override;
   double compute_vector(int) override;
-  double particles_reach();
+  double particles_reach();    // [21], computed once per step
+  double span();               // [22]
+  std::string opposite_id;     // 'opposite ID': the plane across the packing from this one
+  FixDp3dObject *opposite = nullptr;
+  bigint reach_step = -1;
+  double reach_now = 0.0;
   // where the object is now, as a wall of the particles' Voronoi cells (large_dens)
   dp3d::CellWall cell_wall() const;
   double current_time() const;

@@ -105,6 +105,7 @@ from .objects import (
     stress_references,
     wall_affine_commands,
     walled_strain_rates,
+    with_opposites,
 )
 from .packing_checks import (
     check_coincident_centres,
@@ -1071,6 +1072,7 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
     # the length of each axis, and the volume: the box, or what the objects bound
     spheres = [(p.x * scale, p.y * scale, p.z * scale, r) for p, r in zip(coord.particles, radii,
                                                                          strict=True)]
+    planes = with_opposites(planes)
     packing = packing_frame(planes, box, spheres)
     walled_rates = walled_strain_rates(planes)
     # the volumetric rate: the box's and the objects' axes'

@@ -351,6 +351,19 @@ def holder_cylinders(objects: Sequence[ObjectFix]) -> list[ObjectFix]:
     return [c for c in objects if c.kind == ObjectKind.CYLINDER and c.sign > 0]
 
 
+def with_opposites(objects: list[ObjectFix]) -> list[ObjectFix]:
+    """The objects, the upper plane of each walled axis with fix dp3d/object's 'opposite
+    ID' naming the lower one (its span is the axis's length, packing_frame)."""
+    uppers = {}
+    for axis in walled_lengths(objects):
+        walls = [p for p in objects if p.kind == ObjectKind.PLANE and p.axis == axis]
+        up = next(p for p in walls if p.sign > 0)
+        down = next(p for p in walls if p.sign < 0)
+        uppers[up.fix_id] = down.fix_id
+    return [o.with_keyword("opposite", uppers[o.fix_id]) if o.fix_id in uppers else o
+            for o in objects]
+
+
 def packing_frame(objects: list[ObjectFix], box: list[float],
                   spheres: Sequence[tuple[float, float, float, float]] = ()) -> Packing:
     """The packing's mid-points, lengths and volume (box: xlo ylo zlo xhi yhi zhi, m;
@@ -367,18 +380,20 @@ def packing_frame(objects: list[ObjectFix], box: list[float],
     mid0 = [0.5 * (box[k] + box[k + 3]) for k in range(3)]
     lengths = ["lx", "ly", "lz"]
     len0 = [box[k + 3] - box[k] for k in range(3)]
-    for axis, gap in walled_lengths(objects).items():
+    for axis in walled_lengths(objects):
         walls = [p for p in objects if p.kind == ObjectKind.PLANE and p.axis == axis]
         up = next(p for p in walls if p.sign > 0)
         down = next(p for p in walls if p.sign < 0)
+        if f"opposite {down.fix_id}" not in up.keywords:
+            raise ValueError(f"{up.fix_id}: packing_frame needs with_opposites' planes")
         mids[axis] = (f"(0.5*({object_ref(up.fix_id, 'r')}-"
                       f"{object_ref(down.fix_id, 'r')}))")
         mid0[axis] = 0.5 * (up.size0 - down.size0)
         # the smaller of the planes' gap and the particles' extent between them (what dp3D
         # 3.6 divides by: the release's crushing and buckling, docs/outputs.md "Strains")
-        extent = (f"({object_ref(up.fix_id, 'particles_reach')}+"
-                  f"{object_ref(down.fix_id, 'particles_reach')})")
-        lengths[axis] = f"ternary({gap}<{extent},{gap},{extent})"
+        # fix dp3d/object's span, with 'opposite' (with_opposites): one reference a
+        # formula, which LAMMPS parses at each evaluation (every step for a termination)
+        lengths[axis] = object_ref(up.fix_id, "span")
         extent0 = (max((s[axis] + s[3] for s in spheres), default=up.size0)
                    + max((s[3] - s[axis] for s in spheres), default=down.size0))
         len0[axis] = min(up.size0 + down.size0, extent0)

@@ -32,7 +32,7 @@ SOLID_VECTOR = ("particles", "solid_volume", "mean_radius", "radius_deviation")
 # (a cylinder) the particles' extent from its axis, max(distance + radius)
 OBJECT_VECTOR = ("fx", "fy", "fz", "r", "stress", "contacts", "normal_force", "radial_rate",
                  "centre_x", "centre_y", "centre_z", "plastic_loading", "plastic_unloading",
-                 "sum_a", *CONTACT_SUMS, "particles_reach")
+                 "sum_a", *CONTACT_SUMS, "particles_reach", "span")
 # a symmetric tensor's six components in LAMMPS's order: compute dp3d/particle_virial's
 # per-atom columns, and each atom type's block of compute dp3d/material_stress's vector
 TENSOR_COMPONENTS = ("xx", "yy", "zz", "xy", "xz", "yz")
