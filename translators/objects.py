@@ -390,9 +390,9 @@ def packing_frame(objects: list[ObjectFix], box: list[float],
                       f"{object_ref(down.fix_id, 'r')}))")
         mid0[axis] = 0.5 * (up.size0 - down.size0)
         # the smaller of the planes' gap and the particles' extent between them (what dp3D
-        # 3.6 divides by: the release's crushing and buckling, docs/outputs.md "Strains")
-        # fix dp3d/object's span, with 'opposite' (with_opposites): one reference a
-        # formula, which LAMMPS parses at each evaluation (every step for a termination)
+        # 3.6 divides by: the release's crushing and buckling, docs/outputs.md "Strains"),
+        # as fix dp3d/object's span (with 'opposite', with_opposites): a single reference,
+        # since LAMMPS parses a formula at each evaluation (every step for a termination)
         lengths[axis] = object_ref(up.fix_id, "span")
         extent0 = (max((s[axis] + s[3] for s in spheres), default=up.size0)
                    + max((s[3] - s[axis] for s in spheres), default=down.size0))
