@@ -713,13 +713,13 @@ double FixDp3dObject::compute_vector(int n)
   return kind == SPHERE ? centre[n - col::CENTRE_X] : axis_point[n - col::CENTRE_X];
 }
 
-// A cylinder's particles reach this far from its axis: max(distance + radius) over the
-// group, all ranks (the packing's radius of dp3D's volume, translators/objects.py); 0 for
-// another shape. Evaluated at each call, as a compute reduce would be: the positions of now.
+// The particles reach this far towards the object, over the group, all ranks: a cylinder's
+// max(distance + radius) from its axis, a plane's max(n.x + radius) along its normal (the
+// packing's extent of dp3D's volume, translators/objects.py); 0 for a sphere. Computed
+// once a step from the positions of now (the volume's variables read it several times).
 double FixDp3dObject::particles_reach()
 {
   if (kind == SPHERE) return 0.0;
-  // once per step: the volume's variables read it several times a step, each a reduction
   if (reach_step == update->ntimestep) return reach_now;
   double **x = atom->x;
   const double *radius = atom->radius;

@@ -307,21 +307,26 @@ def follow_rate_factor(o: ObjectFix, box_fix: str) -> ObjectFix:
     return o.with_keyword("rate_factor", box_fix) if o.default_motion and _rates(o)[3] else o
 
 
-def walled_lengths(planes: list[ObjectFix]) -> dict[int, str]:
-    """Axis -> LAMMPS formula of its length between two opposite planes."""
-    lengths: dict[int, str] = {}
-    planes = [p for p in planes if p.kind == ObjectKind.PLANE]
+def opposite_planes(objects: Sequence[ObjectFix]) -> dict[int, tuple[ObjectFix, ObjectFix]]:
+    """Axis -> its two opposite planes (the upper at +R_up, the lower at -R_down)."""
+    pairs: dict[int, tuple[ObjectFix, ObjectFix]] = {}
+    planes = [p for p in objects if p.kind == ObjectKind.PLANE]
     for axis in range(3):
         up = [p for p in planes if p.axis == axis and p.sign > 0]
         down = [p for p in planes if p.axis == axis and p.sign < 0]
         if up and down:
-            lengths[axis] = (f"({object_ref(up[0].fix_id, 'r')}+"
-                             f"{object_ref(down[0].fix_id, 'r')})")
+            pairs[axis] = (up[0], down[0])
         elif up or down:
             raise NotSupportedYet(f"not supported yet: a single plane normal to {AXES[axis]}: "
                                   "the volume of the packing needs two opposite planes (or a "
                                   "stress_ref volume, guide 4.5)")
-    return lengths
+    return pairs
+
+
+def walled_lengths(planes: Sequence[ObjectFix]) -> dict[int, str]:
+    """Axis -> LAMMPS formula of the gap between its two opposite planes."""
+    return {axis: f"({object_ref(up.fix_id, 'r')}+{object_ref(down.fix_id, 'r')})"
+            for axis, (up, down) in opposite_planes(planes).items()}
 
 
 def walled_strain_rates(objects: list[ObjectFix]) -> dict[int, str]:
@@ -354,12 +359,7 @@ def holder_cylinders(objects: Sequence[ObjectFix]) -> list[ObjectFix]:
 def with_opposites(objects: list[ObjectFix]) -> list[ObjectFix]:
     """The objects, the upper plane of each walled axis with fix dp3d/object's 'opposite
     ID' naming the lower one (its span is the axis's length, packing_frame)."""
-    uppers = {}
-    for axis in walled_lengths(objects):
-        walls = [p for p in objects if p.kind == ObjectKind.PLANE and p.axis == axis]
-        up = next(p for p in walls if p.sign > 0)
-        down = next(p for p in walls if p.sign < 0)
-        uppers[up.fix_id] = down.fix_id
+    uppers = {up.fix_id: down.fix_id for up, down in opposite_planes(objects).values()}
     return [o.with_keyword("opposite", uppers[o.fix_id]) if o.fix_id in uppers else o
             for o in objects]
 
@@ -380,10 +380,7 @@ def packing_frame(objects: list[ObjectFix], box: list[float],
     mid0 = [0.5 * (box[k] + box[k + 3]) for k in range(3)]
     lengths = ["lx", "ly", "lz"]
     len0 = [box[k + 3] - box[k] for k in range(3)]
-    for axis in walled_lengths(objects):
-        walls = [p for p in objects if p.kind == ObjectKind.PLANE and p.axis == axis]
-        up = next(p for p in walls if p.sign > 0)
-        down = next(p for p in walls if p.sign < 0)
+    for axis, (up, down) in opposite_planes(objects).items():
         if f"opposite {down.fix_id}" not in up.keywords:
             raise ValueError(f"{up.fix_id}: packing_frame needs with_opposites' planes")
         mids[axis] = (f"(0.5*({object_ref(up.fix_id, 'r')}-"
