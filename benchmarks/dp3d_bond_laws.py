@@ -22,6 +22,8 @@ Then two bonded spheres between two planes normal to x, the planes of material 0
 or 3e9, the spheres' 1e9): each contact's N over eq. (35)'s in the last _histc, the
 bond's 2 K R* u_n and the walls' 2 K R delta, K = 2 K0 K1 / (K0 + K1) (unbonded springs
 from zero overlap, R* = R against a plane); and zave's a/(2R*) (1 on every contact).
+Last, part_hydrostatic with only_bonds on a ring of four bonded spheres pulled along x
+(write_ring): the step at which the bonds break against ring_break_strain's law.
 """
 
 from __future__ import annotations
@@ -273,6 +275,59 @@ def walls_ratios(folder: Path, k_wall: float) -> tuple[list[float], float]:
     return ratios, read_table(folder / "zave")["ao2rpeq"][-1]
 
 
+RING_RATE, RING_DT = 1e-3, 5e-4      # 1/s, s: the ring's tension rate and fixed_dt
+
+
+def write_ring(folder: Path, r2: float = R, strain: float = 6e-3, outputs: int = 30) -> None:
+    """part_hydrostatic on a ring: four spheres along x, radii R, r2, R, r2, every contact
+    bonded at an overlap of 0.01 mm (the fourth across the periodic boundary: dp3D 3.6 adds
+    an unbonded contact to such a bond, which only_bonds silences), pulled at RING_RATE.
+    Every bond then carries the same tension, and each particle's hydrostatic stress is
+    known: ring_break_strain."""
+    folder.mkdir(parents=True)
+    s = R + r2 - 0.01
+    side = 4 * s
+    radii = (R, r2, R, r2)
+    coord = CoordFile(box=(-side / 2, -THICKNESS / 2, -THICKNESS / 2, side / 2,
+                           THICKNESS / 2, THICKNESS / 2),
+                      particles=tuple(Particle(1, "cu", -side / 2 + s / 2 + k * s, 0.0, 0.0, r)
+                                      for k, r in enumerate(radii)),
+                      bonds=((1, 2), (1, 4), (2, 3), (3, 4)), bond_type="geom")
+    (folder / "chain4").write_text(format_coord(in_millimetres(coord, "mm")))
+    text = input_text(dict(shape="x", kn={1: 1e9}, kt={1: 5e8}, rate=RING_RATE, strain=strain,
+                           sig_n=0.3e6, outputs=outputs, fixed_dt=RING_DT))
+    for old, new in (("# bond key words:\nstiffness",
+                      "# bond key words:\nstiffness\npart_hydrostatic\nonly_bonds"),
+                     ("sig_T(1,1)=1.0000E+30", "sig_T(1,1)=0.0000E+00")):
+        assert old in text, old
+        text = text.replace(old, new, 1)
+    (folder / "input_dp3D").write_text(text)
+
+
+def ring_break_strain(r2: float = R, sig_n: float = 0.3e6) -> float:
+    """The strain at which the ring's smaller particles reach sig_N: p = 2 N_t (r - delta/2)
+    / (3 V), V = 4/3 pi r^3 / rho (laws/bond_stiffness.h), N_t = 2 K R* s (e^eps - 1)."""
+    s0 = (R + r2 - 0.01) * 1e-3
+    r, r_big = min(R, r2) * 1e-3, max(R, r2) * 1e-3
+    rstar = r * r_big / (r + r_big)
+    volume0 = 4 * s0 * (THICKNESS * 1e-3) ** 2
+    solid = 2 * 4 / 3 * math.pi * (r ** 3 + r_big ** 3)
+
+    def excess(eps: float) -> float:
+        s = s0 * math.exp(eps)
+        tension = 2 * 1e9 * rstar * (s - s0)
+        delta = r + r_big - s
+        rho = solid / (volume0 * math.exp(eps))
+        share = 4 / 3 * math.pi * r ** 3 / rho
+        return 2 * tension * (r - delta / 2) / (3 * share) - sig_n
+
+    lo, hi = 0.0, 0.05
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if excess(mid) < 0.0 else (lo, mid)
+    return lo
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("dp3d_dir", type=Path, nargs="?")
@@ -331,7 +386,24 @@ def main() -> int:
                 for w in rows if w[40] == "bonded" and int(w[1]) > 2)
         print(f"{'K_N(0) 3e9':30s} {code:9s} {' '.join(f'{r:.4f}' for r in ratios):>20s} "
               f"{law}")
+    print(f"\n{'part_hydrostatic ring':30s} {'code':9s} {'break step':>10s} {'strain':>10s} "
+          f"{'law':>10s} {'bonds broken':>12s}")
+    for r2 in (R, 0.06):
+        for code in codes:
+            folder = a.work / f"ring_{r2:g}_{code}"
+            write_ring(folder, r2)
+            out = run_code(folder, a.dp3d_dir if code == "dp3D" else None)
+            steps = ring_break_steps(out)
+            print(f"{'radii 0.1 ' + format(r2, 'g') + ' mm':30s} {code:9s} {steps[0]:10d} "
+                  f"{RING_RATE * RING_DT * steps[0]:10.4e} {ring_break_strain(r2):10.4e} "
+                  f"{len(steps):12d}")
     return 0
+
+
+def ring_break_steps(out: Path) -> list[int]:
+    """The steps of fract_bonds's rows (C5istep)."""
+    return [int(ln.split()[4]) for ln in (out / "fract_bonds").read_text().splitlines()[1:]
+            if ln.strip()]
 
 
 if __name__ == "__main__":

@@ -56,7 +56,8 @@ PairDp3d::PairDp3d(LAMMPS *lmp) :
     maxrad(nullptr), scene_normal(HERTZ), scene_tangential(NO_FRICTION), affine(0),
     no_elasticity(0), prefactor_storakers(0), rot_elast_only(0), material_stress(0), particle_stress(0), nmax_particle(0),
     particle_virial(nullptr), nhistory(0), fix_history(nullptr),
-    history_pending(false), chi_warned(false), temperature_ivar(-1), temperature_now(0.0)
+    history_pending(false), chi_warned(false), temperature_ivar(-1), temperature_now(0.0),
+    only_bonds(0), particle_strength_ivar(-1), comm_mode(COMM_PARTICLE_ROWS)
 {
   for (double &v : contact_stats) v = 0.0;
   bond_reach = 0.1;
@@ -99,9 +100,12 @@ void PairDp3d::allocate()
 // pair_style dp3d [affine yes|no] [no_elasticity yes|no] [prefactor printed|storakers]
 //     [history_file PATH] [rot_elast_only yes|no] [material_stress yes|no]
 //     [particle_stress yes|no] [slip whole|elastic] [kernel specialised|generic]
-//     [viscous_damping D] [bond_reach F] [temperature v_NAME]
+//     [viscous_damping D] [bond_reach F] [temperature v_NAME] [only_bonds yes|no]
+//     [particle_strength v_NAME]
 void PairDp3d::settings(int narg, char **arg)
 {
+  only_bonds = 0;
+  particle_strength_variable.clear();
   affine = no_elasticity = prefactor_storakers = rot_elast_only = material_stress = 0;
   whole_slip = 0;
   damping_safe_dt = 0.0;
@@ -123,6 +127,16 @@ void PairDp3d::settings(int narg, char **arg)
     } else if (strcmp(arg[iarg], "particle_stress") == 0 && iarg + 1 < narg) {
       particle_stress = utils::logical(FLERR, arg[iarg + 1], false, lmp);
       comm_reverse = particle_stress ? dp3d::particle_row::COUNT : 0;
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "only_bonds") == 0 && iarg + 1 < narg) {
+      only_bonds = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "particle_strength") == 0 && iarg + 1 < narg) {
+      // part_hydrostatic: the relative density, an equal-style variable read every step
+      if (strncmp(arg[iarg + 1], "v_", 2) != 0)
+        error->all(FLERR, "pair_style dp3d: particle_strength takes v_NAME, not '{}'",
+                   arg[iarg + 1]);
+      particle_strength_variable = arg[iarg + 1] + 2;
       iarg += 2;
     } else if (strcmp(arg[iarg], "material_stress") == 0 && iarg + 1 < narg) {
       material_stress = utils::logical(FLERR, arg[iarg + 1], false, lmp);
@@ -178,7 +192,8 @@ void PairDp3d::settings(int narg, char **arg)
                  "no_elasticity yes|no, prefactor printed|storakers, history_file PATH, "
                  "rot_elast_only yes|no, material_stress yes|no, particle_stress yes|no, "
                  "slip whole|elastic, kernel specialised|generic, viscous_damping D, "
-                 "bond_reach F, temperature v_NAME)",
+                 "bond_reach F, temperature v_NAME, only_bonds yes|no, "
+                 "particle_strength v_NAME)",
                  arg[iarg]);
     }
   }
@@ -344,6 +359,18 @@ void PairDp3d::init_style()
                "of its scene, or of none");
   if (bonds && (!atom->omega_flag || !atom->torque_flag))
     error->all(FLERR, "pair dp3d stiffness: its moments need atom_style sphere (omega, torque)");
+  if ((only_bonds || !particle_strength_variable.empty()) && !bonds)
+    error->all(FLERR, "pair dp3d: only_bonds and particle_strength belong to the stiffness "
+               "bond model");
+  if (!particle_strength_variable.empty()) {
+    particle_strength_ivar = input->variable->find(particle_strength_variable.c_str());
+    if (particle_strength_ivar < 0 || !input->variable->equalstyle(particle_strength_ivar))
+      error->all(FLERR, "pair dp3d: particle_strength needs v_NAME, NAME an equal-style "
+                 "variable (the relative density), not '{}'", particle_strength_variable);
+    // the shares summed on the owners, then whether each breaks to the ghosts
+    comm_reverse = MAX(comm_reverse, 1);
+    comm_forward = MAX(comm_forward, 1);
+  }
   const bool sintering = any_pair_uses(SINTER, -1);
   if (sintering && scene_normal != SINTER)
     error->all(FLERR, "pair dp3d: the sintering law is the law of every type pair of its "
@@ -582,6 +609,10 @@ template <int NORMAL> bool PairDp3d::sees_rotation(const PairModel &m, int statu
 int PairDp3d::pack_reverse_comm(int n, int first, double *buf)
 {
   int m = 0;
+  if (comm_mode == COMM_HYDROSTATIC) {
+    for (int i = first; i < first + n; i++) buf[m++] = hydrostatic_sum[i];
+    return m;
+  }
   for (int i = first; i < first + n; i++)
     for (int k = 0; k < dp3d::particle_row::COUNT; k++) buf[m++] = particle_virial[i][k];
   return m;
@@ -590,12 +621,27 @@ int PairDp3d::pack_reverse_comm(int n, int first, double *buf)
 void PairDp3d::unpack_reverse_comm(int n, int *list, double *buf)
 {
   int m = 0;
+  if (comm_mode == COMM_HYDROSTATIC) {
+    for (int i = 0; i < n; i++) hydrostatic_sum[list[i]] += buf[m++];
+    return;
+  }
   namespace row = dp3d::particle_row;
   for (int i = 0; i < n; i++) {
     double *r = particle_virial[list[i]];
     for (int k = 0; k < row::COUNT; k++, m++)
       r[k] = k == row::LARGEST_FORCE ? std::max(r[k], buf[m]) : r[k] + buf[m];
   }
+}
+
+int PairDp3d::pack_forward_comm(int n, int *list, double *buf, int, int *)
+{
+  for (int i = 0; i < n; i++) buf[i] = particle_breaking[list[i]];
+  return n;
+}
+
+void PairDp3d::unpack_forward_comm(int n, int first, double *buf)
+{
+  for (int i = 0; i < n; i++) particle_breaking[first + i] = buf[i];
 }
 
 void PairDp3d::transfer_history(double *source, double *target, int, int)

@@ -63,6 +63,8 @@ class PairDp3d : public Pair {
   void transfer_history(double *, double *, int, int) override;
   int pack_reverse_comm(int, int, double *) override;
   void unpack_reverse_comm(int, int *, double *) override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
 
   // Contacts owned by this rank, each once over all ranks: for each, CONTACT_COLUMNS
   // values: tag i < tag j, overlap, contact radius a, normal force N (repulsive > 0),
@@ -249,6 +251,20 @@ class PairDp3d : public Pair {
                              double closing_rate, const double *vtr, double &fn, double &t,
                              double &a) const;
   void update_sinter_temperature();
+  // only_bonds (guide 6): a contact never bonded carries no force, against a particle or an
+  // object; a broken bond still pushes (dp3D 3.6, measured)
+  int only_bonds;
+  // part_hydrostatic (laws/bond_stiffness.h): pair_style dp3d particle_strength v_NAME, the
+  // packing's relative density; each particle's sum of hydrostatic shares this step, and
+  // whether its bonds break (ghosts included)
+  std::string particle_strength_variable;
+  int particle_strength_ivar;
+  std::vector<double> hydrostatic_sum;
+  std::vector<double> particle_breaking;
+  void flag_breaking_particles();
+  // what the next reverse or forward communication carries
+  enum CommMode { COMM_PARTICLE_ROWS = 0, COMM_HYDROSTATIC = 1, COMM_BREAKING = 2 };
+  int comm_mode;
   std::string temperature_variable;    // pair_style dp3d temperature v_NAME, in K
   int temperature_ivar;
   double temperature_now;

@@ -19,8 +19,10 @@
 #include "domain.h"
 #include "error.h"
 #include "force.h"
+#include "input.h"
 #include "neigh_list.h"
 #include "update.h"
+#include "variable.h"
 
 #include <cmath>
 #include <limits>
@@ -44,9 +46,65 @@ struct BondForces {
 
 }    // namespace
 
+// part_hydrostatic: each particle's hydrostatic stress from the normal forces of its
+// contacts with particles (laws/bond_stiffness.h; those with objects not measured, left
+// out), summed on its owner, and whether its bonds break this step,
+// known to the ghosts too; nothing breaks while a run sets up
+void PairDp3d::flag_breaking_particles()
+{
+  double **x = atom->x;
+  double *radius = atom->radius;
+  int *type = atom->type;
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  hydrostatic_sum.assign(nall, 0.0);
+  particle_breaking.assign(nall, 0.0);
+  if (update->setupflag) return;
+  const int flag_at = layout.offset(CONTACT_FLAG);
+  const int reference = layout.offset(dp3d::BOND_REFERENCE);
+  const int nh = nhistory;
+  const ContactHistoryTable table = history_table();
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int *jlist = list->firstneigh[i];
+    const double *allhist = table.values[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const double *hist = &allhist[nh * jj];
+      const double flag = hist[flag_at];
+      const int j = jlist[jj] & NEIGHMASK;
+      const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+      const double rsq = dp3d::dot3(del, del);
+      const double radsum = radius[i] + radius[j];
+      if (rsq == 0.0 || (flag != BONDED && rsq >= radsum * radsum)) continue;
+      const dp3d::Contact c = dp3d::pair_contact(del, rsq, radius[i], radius[j]);
+      const double tension = -dp3d::stiffness_normal_force(
+          model(type[i], type[j]).bond, c.rstar, c.delta, flag == BONDED, flag == BROKEN,
+          hist[reference], only_bonds);
+      hydrostatic_sum[i] += dp3d::hydrostatic_share(tension, radius[i], c.delta);
+      if (force->newton_pair || j < nlocal)
+        hydrostatic_sum[j] += dp3d::hydrostatic_share(tension, radius[j], c.delta);
+    }
+  }
+  if (force->newton_pair) {
+    comm_mode = COMM_HYDROSTATIC;
+    comm->reverse_comm(this);
+  }
+  const double density = input->variable->compute_equal(particle_strength_ivar);
+  if (!(density > 0.0))
+    error->all(FLERR, "pair dp3d particle_strength: the relative density (variable {}) is "
+               "{}, not > 0", particle_strength_variable, density);
+  for (int i = 0; i < nlocal; i++)
+    if (dp3d::particle_hydrostatic_stress(hydrostatic_sum[i], radius[i], density) >=
+        model(type[i], type[i]).bond.sig_n)
+      particle_breaking[i] = 1.0;
+  comm_mode = COMM_BREAKING;
+  comm->forward_comm(this);
+  comm_mode = COMM_PARTICLE_ROWS;
+}
+
 void PairDp3d::eval_bonds_stats(int eflag, int vflag)
 {
   clear_tallies();
+  if (particle_strength_ivar >= 0) flag_breaking_particles();
   if (affine) {
     if (eflag_global) eval_bonds<1, 1>(eflag, vflag);
     else eval_bonds<1, 0>(eflag, vflag);
@@ -136,7 +194,10 @@ template <int AFFINE, int STATS> void PairDp3d::eval_bonds(int eflag, int /*vfla
         for (int k = 0; k < 3; k++) out.ft[k] = -kt * h[k];
         out.t = kt * ut;
         if (dt_history > 0.0)
-          out.fracture = dp3d::bond_fracture(p, c.rstar, -out.fn, out.t);
+          out.fracture = particle_strength_ivar < 0
+              ? dp3d::bond_fracture(p, c.rstar, -out.fn, out.t)
+              : particle_breaking[i] != 0.0 || particle_breaking[j] != 0.0
+              ? dp3d::BOND_BREAKS_IN_TENSION : dp3d::BOND_HOLDS;
         if (out.fracture != dp3d::BOND_HOLDS) {
           // broken: it pushes only, its tangential spring starts again from zero
           flag = BROKEN;
@@ -154,7 +215,7 @@ template <int AFFINE, int STATS> void PairDp3d::eval_bonds(int eflag, int /*vfla
           dp3d::bond_moment(p, c.rstar, hist[twist_at], &hist[bending_at], c.n, true,
                             out.moment);
         }
-      } else if (u_n > 0.0) {
+      } else if (u_n > 0.0 && (flag == BROKEN || !only_bonds)) {
         // a broken bond, or a contact never bonded: the spring pushes, T up to mu N
         out.a = 2.0 * c.rstar;
         out.fn = dp3d::bond_normal_force(p, c.rstar, u_n);
@@ -162,7 +223,8 @@ template <int AFFINE, int STATS> void PairDp3d::eval_bonds(int eflag, int /*vfla
                                          out.ft, whole_slip);
         out.t = dp3d::len3(out.ft);
       } else {
-        // a broken bond pulled past its overlap when made: no force
+        // a broken bond pulled past its overlap when made, or with only_bonds a contact
+        // never bonded: no force
         for (int k = 0; k < 3; k++) h[k] = 0.0;
       }
 
@@ -247,7 +309,7 @@ void PairDp3d::bond_contact_values(const dp3d::Contact &c, const PairModel &m,
     fn = dp3d::bond_normal_force(p, c.rstar, u_n);
     t = kt * dp3d::len3(h);
     a = 2.0 * c.rstar;
-  } else if (u_n > 0.0) {
+  } else if (u_n > 0.0 && (flag == BROKEN || !only_bonds)) {
     fn = dp3d::bond_normal_force(p, c.rstar, u_n);
     t = dp3d::mindlin_magnitude(kt, dp3d::len3(h), p.mu * fn);
     a = 2.0 * c.rstar;

@@ -308,6 +308,15 @@ def test_a_bonded_chain_translates_to_the_stiffness_law(tmp_path):
     ([("K_T(1)=5.0000E+08", "K_T(1)=0.0")], "Dp3dInputError", r"K_T\(1\) must be > 0"),
     ([("sig_T(1,1)=1.0000E+30", "")], "Dp3dInputError", r"sig_T\(1,1\) is needed"),
     ([("adhes(1,1)=0.0000E+00", "adhes(1,1)=0.1")], "NotSupportedYet", "adhesion"),
+    # dp3D 3.6 stops on the first: "The fracture criterion part_hydrostatic does not use
+    # any bond strength in shear"
+    ([("\nstiffness\n", "\nstiffness\npart_hydrostatic\n")], "Dp3dInputError",
+     "does not use any bond strength in shear"),
+    ([("\nstiffness\n", "\nstiffness\npart_hydrostatic\nRankine\n"),
+      ("sig_T(1,1)=1.0000E+30", "sig_T(1,1)=0.")], "NotSupportedYet", "Rankine with part_hydro"),
+    ([("\nstiffness\n", "\nstiffness\npart_hydrostatic\n"),
+      ("sig_T(1,1)=1.0000E+30", "sig_T(1,1)=0."), ("sig_N(1,1)=1.0000E+30", "sig_N(1,1)=0.")],
+     "Dp3dInputError", r"sig_N\(1,1\) must be > 0"),
 ])
 def test_what_bonds_do_not_run_yet_is_refused(tmp_path, edits, error, said):
     from dp3d_lmp.translators import errors
@@ -517,3 +526,49 @@ def test_fracture_between_planes_stops_after_the_bond_breaks(tmp_path):
     assert break_strain == pytest.approx(6.75e-4, rel=1e-2)
     assert break_strain < rows[-1]["C2epsx"] < 1.5 * break_strain
     assert abs(rows[-1]["C11sigxx"]) <= 0.05 * peak
+
+
+@pytest.mark.scene
+@pytest.mark.parametrize("r2", [CHAINS.R, 0.06])
+def test_part_hydrostatic_breaks_a_particle_bonds_at_its_stress(tmp_path, r2):
+    """part_hydrostatic with only_bonds (dp3D 3.6's 'particle strength bond model'): the
+    ring of four bonded spheres pulled along x breaks when a particle's hydrostatic stress,
+    sum N_t (R - delta/2) / (3 V), V = 4/3 pi R^3 / rho, reaches sig_N = 0.3 MPa; all of
+    that particle's bonds at once. Equal radii: every particle at 4.254e-3; radii 0.1 and
+    0.06 mm: the small ones first, at 3.478e-3, and with them all four bonds. dp3D 3.6 breaks
+    the same rings 3 steps later (steps 8512 and 6959 at fixed_dt 5e-4 s, measured
+    2026-12-25: benchmarks/dp3d_bond_laws.py); here within 2 steps of the law."""
+    import subprocess
+    import sys
+
+    folder = tmp_path / "ring"
+    CHAINS.write_ring(folder, r2)
+    out = subprocess.run([str(Path(sys.executable).parent / "dp3d-lmp"), str(folder)],
+                         capture_output=True, text=True, timeout=600)
+    assert out.returncode == 0, out.stdout + out.stderr
+    assert "particle_strength v_dp3d_density" in (folder / "output" / "lammps"
+                                                  / "case.lmp").read_text()
+    steps = CHAINS.ring_break_steps(folder / "output")
+    assert len(steps) == 4 and len(set(steps)) == 1
+    per_step = CHAINS.RING_RATE * CHAINS.RING_DT
+    assert steps[0] * per_step == pytest.approx(CHAINS.ring_break_strain(r2), abs=2 * per_step)
+    assert CHAINS.ring_break_strain(r2) == pytest.approx(4.254e-3 if r2 == CHAINS.R
+                                                          else 3.478e-3, rel=1e-3)
+
+
+def test_only_bonds_silences_contacts_never_bonded(tmp_path):
+    """only_bonds (dp3D 3.6, measured on chains and between planes): a contact never bonded
+    carries no force; a broken bond still pushes from delta_0."""
+    from scenes import sphere_scene
+
+    for flag, x2, expected in ((0, 2 * R - 0.5 * DELTA0, 0.0),
+                               (2, 2 * R - 1.5 * DELTA0, 2 * KN * RSTAR * 0.5 * DELTA0)):
+        history = tmp_path / f"bond{flag}.si"
+        history.write_text(f"1 2 0 0 0 0 {flag} 0 {DELTA0!r} 0 0 0 0\n" if flag else "")
+        lmp = sphere_scene([(1, 0.0, 0.0, 0.0, 2 * R), (1, x2, 0.0, 0.0, 2 * R)],
+                           [f"pair_coeff 1 1 stiffness {KN!r} {KT!r} 1e30 1e30 0.5 0"],
+                           pair_style=f"dp3d bond_reach 0.1 only_bonds yes history_file {history}",
+                           after=["timestep 1e-6", "run 0"])
+        assert lmp.numpy.extract_atom("f")[0][0] == pytest.approx(-expected, rel=1e-12,
+                                                                  abs=1e-30)
+        lmp.close()

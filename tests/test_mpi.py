@@ -233,11 +233,12 @@ def test_viscoplastic_on_one_and_two_ranks(tmp_path):
     assert s1["C33viscoplast"] == s2["C33viscoplast"] == s1["C5kn1"] > 1000
 
 
-def write_bonded_lattice(folder: Path) -> None:
+def write_bonded_lattice(folder: Path, particle_strength: bool = False) -> None:
     """64 spheres of R = 0.1 mm on a jittered cubic lattice of 0.19 mm in a periodic box,
     each bonded to its six neighbours (the stiffness model, K_N 1e9 Pa, sig_N 1 MPa, sig_T
     0.5 MPa, free rotations), pulled along x at 1e-3 /s until about half the bonds along x
-    have broken (the strain of eq. 30's sig_N: 1.6e-3)."""
+    have broken (the strain of eq. 30's sig_N: 1.6e-3). particle_strength: part_hydrostatic
+    in place of eq. (30), sig_T 0 and sig_N 0.3 MPa, each particle's strength."""
     import random
 
     sys.path.insert(0, str(ROOT / "benchmarks"))
@@ -267,7 +268,11 @@ def write_bonded_lattice(folder: Path) -> None:
     folder.mkdir(parents=True)
     (folder / "chain4").write_text(format_coord(in_millimetres(coord, "mm")))
     text = chains.input_text(dict(shape="x", kn={1: 1e9}, kt={1: 5e8}, rate=1e-3,
-                                  strain=2.6e-3, sig_n=1e6, sig_t=0.5e6, no_rotation=False))
+                                  strain=2.6e-3, sig_n=0.3e6 if particle_strength else 1e6,
+                                  sig_t=0.0 if particle_strength else 0.5e6, no_rotation=False))
+    if particle_strength:
+        text = text.replace("# bond key words:\nstiffness", "# bond key words:\nstiffness\n"
+                            "part_hydrostatic")
     (folder / "input_dp3D").write_text(text.replace("damping=0.0000E+00", "damping=0.5000E-01"))
 
 
@@ -305,6 +310,28 @@ def test_bonds_on_one_and_two_ranks(tmp_path):
         for k in names:
             assert abs(r2[k] - r1[k]) <= (1e-9 if whole else 1e-4) * scale, (k, r1["timestep"])
     assert held >= 5
+
+
+@pytest.mark.scene
+def test_part_hydrostatic_on_one_and_two_ranks(tmp_path):
+    """part_hydrostatic sums each particle's shares on its owner (reverse communication)
+    and tells the ghosts which particles break (forward communication): 1 and 2 ranks break
+    the same bonds at the same outputs."""
+    from conftest import read_rows
+
+    mpirun = BIN / "mpirun"
+    if not mpirun.exists():
+        pytest.skip("the mpich wheel's mpirun is missing")
+    case = tmp_path / "case"
+    write_bonded_lattice(case, particle_strength=True)
+    run([str(BIN / "dp3d-lmp"), str(case), "--out", str(tmp_path / "one")])
+    run([str(mpirun), "-np", "2", str(BIN / "dp3d-lmp"), str(case), "--out",
+         str(tmp_path / "two")])
+    c1, c2 = (read_rows(tmp_path / d / "cstatus") for d in ("one", "two"))
+    assert [r["C17bonded"] for r in c1] == [r["C17bonded"] for r in c2]
+    assert c1[0]["C17bonded"] == 192 and c1[-1]["C17bonded"] < 192
+    f1, f2 = ((tmp_path / d / "fract_bonds").read_text().splitlines()[1:] for d in ("one", "two"))
+    assert sorted(f1) == sorted(f2) and f1
 
 
 @pytest.mark.scene

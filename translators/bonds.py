@@ -21,7 +21,8 @@ from .scene import Material
 BONDS_CLASS = "elasto_plasticity and jamming key words"
 BOND_KEYS = "bond key words"
 # the bond key words this version runs; every other one is refused with its reason
-STIFFNESS_KEYS = ("stiffness", "Rankine", "geom")   # geom changes nothing there (measured)
+STIFFNESS_KEYS = ("stiffness", "Rankine", "geom",   # geom changes nothing there (measured)
+                  "only_bonds", "part_hydrostatic")
 # a bond holds while its spheres are at most (R_i + R_j)(1 + BOND_REACH) apart (pair_style
 # dp3d bond_reach): the neighbour cutoff of a bonded scene. The stiffness bonds break, or
 # hold, far below it (their strains are ~1e-3); a bond stretched past it stops the run.
@@ -85,6 +86,12 @@ def check_bonds(case: Case, coord: CoordFile) -> list[str]:
     for key in b.values if b else {}:
         raise NotSupportedYet(f"not supported yet: {key}= under '# bond key words:' with the "
                               "stiffness bond model (guide 2.8-2.14)", case.path, line)
+    if "part_hydrostatic" in keys:
+        _check_particle_strength(case, "Rankine" in keys)
+        if coord.objects:
+            notes.append(f"WARNING: {case.path}: part_hydrostatic sums each particle's "
+                         "contacts with particles; its contacts with the objects are left "
+                         "out (what dp3D 3.6 does with them is not measured)")
     adhes = case.pair_values("work of adhesion parameters", "adhes")
     if any(v > 0.0 for v in adhes.values()):
         ab = case.block("work of adhesion parameters")
@@ -100,16 +107,52 @@ def check_bonds(case: Case, coord: CoordFile) -> list[str]:
     return notes
 
 
-def stiffness_laws(case: Case, present: list[int], bonded_pairs: set[tuple[int, int]]
-                   ) -> ContactModel:
+def _check_particle_strength(case: Case, rankine: bool) -> None:
+    """part_hydrostatic's inputs as dp3D 3.6 takes them: no strength in shear, and one
+    strength per material, sig_N(m,m) (measured: 'Mean particle strength' of its log)."""
+    if rankine:
+        raise NotSupportedYet("not supported yet: Rankine with part_hydrostatic (two bond "
+                              "failure criteria; what dp3D 3.6 does with both is not measured)",
+                              case.path, case.block(BOND_KEYS).line)
+    sig_t = case.pair_values("bond strength in shear", "sig_T")
+    shear = [(i, j) for (i, j), v in sig_t.items() if v != 0.0]
+    if shear:
+        i, j = shear[0]
+        raise Dp3dInputError(f"sig_T({i},{j})={sig_t[(i, j)]:g}: the fracture criterion "
+                             "part_hydrostatic does not use any bond strength in shear (dp3D "
+                             "3.6 stops on it: give sig_T=0 or none)", case.path,
+                             case.block("bond strength in shear").line)
+    sig_n = case.pair_values("bond strength in tension", "sig_N")
+    mixed = [(i, j) for (i, j), v in sig_n.items() if i != j and v != 0.0]
+    if mixed:
+        i, j = mixed[0]
+        raise NotSupportedYet(f"not supported yet: sig_N({i},{j}) between two materials with "
+                              "part_hydrostatic, whose strength is each particle's own, "
+                              "sig_N(m,m) of its material (dp3D 3.6, measured)", case.path,
+                              case.block("bond strength in tension").line)
+
+
+def bond_style_words(case: Case) -> str:
+    """pair_style dp3d's words of the bond key words: only_bonds, and part_hydrostatic's
+    relative density (the packing's, v_dp3d_density)."""
+    keys = case.flags(BOND_KEYS)
+    return ((" only_bonds yes" if "only_bonds" in keys else "")
+            + (" particle_strength v_dp3d_density" if "part_hydrostatic" in keys else ""))
+
+
+def stiffness_laws(case: Case, present: list[int], bonded_pairs: set[tuple[int, int]],
+                   particle_materials: frozenset[int] = frozenset()) -> ContactModel:
     """Eq. (35)'s K of each material pair, 2 K1 K2 / (K1 + K2) (dp3D 3.6, measured), its
-    strengths and friction."""
+    strengths and friction; particle_materials: those of the particles (part_hydrostatic
+    needs their strengths)."""
     kn = case.material_values("bond stiffnesses", "K_N")
     kt = case.material_values("bond stiffnesses", "K_T")
     sig_n = case.pair_values("bond strength in tension", "sig_N")
     sig_t = case.pair_values("bond strength in shear", "sig_T")
     frict = case.pair_values("friction parameters", "frict")
     rankine = "Rankine" in case.flags(BOND_KEYS)
+    # part_hydrostatic: sig_N(m,m) is the strength of each particle of material m
+    particle_strength = "part_hydrostatic" in case.flags(BOND_KEYS)
     for m in present:
         for name, k in (("K_N", kn), ("K_T", kt)):
             if k.get(m, 0.0) <= 0.0:
@@ -123,7 +166,13 @@ def stiffness_laws(case: Case, present: list[int], bonded_pairs: set[tuple[int, 
         for j in present:
             if i > j:
                 continue
-            if (i, j) in bonded_pairs:
+            if particle_strength:
+                if i == j and i in particle_materials and sig_n.get((i, i), 0.0) <= 0.0:
+                    sb = case.block("bond strength in tension")
+                    raise Dp3dInputError(f"sig_N({i},{i}) must be > 0: with part_hydrostatic "
+                                         f"it is the strength of the particles of material {i}",
+                                         case.path, sb.line if sb else None)
+            elif (i, j) in bonded_pairs:
                 for name, table, needed in (("sig_N", sig_n, True), ("sig_T", sig_t, not rankine)):
                     if needed and (i, j) not in table:
                         key = ("bond strength in tension" if name == "sig_N"

@@ -231,7 +231,9 @@ CLASSES: tuple[KeywordClass, ...] = (
            "byte-identical tstress and fract_bonds on chains)"),
         _k("toughness", FLAG, meaning="toughness model for bond fracture [14]"),
         _k("impinge", FLAG, meaning="listed in the examples' option lines"),
-        _k("only_bonds", FLAG, meaning="non-bonded particles transmit no force"),
+        _k("only_bonds", FLAG, meaning="non-bonded particles transmit no force",
+           support="pair_style dp3d only_bonds: a contact never bonded carries no force, "
+           "with a particle or an object; a broken bond still pushes (dp3D 3.6, measured)"),
         _k("clump_cluster", FLAG, meaning="bonded particles are clumped together"),
         _k("beam", FLAG, meaning="resisting moments enter the bond stress [24]"),
         _k("stiffness", FLAG, meaning="bond stiffness from K_N, K_T",
@@ -246,8 +248,11 @@ CLASSES: tuple[KeywordClass, ...] = (
            valid="> 0"),
         _k("strength_deviation", VALUE, unit="Pa or J/m2",
            meaning="standard deviation of a Gaussian bond strength", valid=">= 0"),
-        _k("part_hydrostatic", FLAG, meaning="listed on dp3D 3.6's comment lines",
-           not_yet="not defined by the guide (it appears only on dp3D 3.6's comment lines)"),
+        _k("part_hydrostatic", FLAG, meaning="particle-level bond failure (dp3D 3.6's "
+           "'particle strength bond model'; not in the guide)",
+           support="pair_style dp3d particle_strength: a particle's bonds all break once "
+           "sum N_t (R - delta/2) / (3 V), V = 4/3 pi R^3 / rho, reaches sig_N(m,m) of its "
+           "material (dp3D 3.6, measured on chains: docs/contact_laws.md)"),
     ), later="guide 2.8-2.13"),
     KeywordClass("viscoplastic model", "models", "6", False, (
         _k("standard", FLAG, meaning="sigma = sigma1 eps^M epsdot^N",

@@ -21,6 +21,7 @@ from .bonds import (
     BOND_REACH,
     BONDS_CLASS,
     bond_history_text,
+    bond_style_words,
     bonded_material_pairs,
     check_bonds,
     equivalent_materials,
@@ -351,7 +352,8 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
             mats[m] = Material(young[m], case.material_value("elastic parameters", "poisson", m),
                                density_si(ro))
     if bonded:    # the numerics see the equivalent E of eq. (38), no law does
-        laws = stiffness_laws(case, present, bonded_material_pairs(coord))
+        laws = stiffness_laws(case, present, bonded_material_pairs(coord),
+                              frozenset(q.material for q in coord.particles))
         mats = equivalent_materials(case, present, {m: v.density for m, v in mats.items()})
 
     estar = {(i, j): effective_modulus(mats[i].young, mats[i].poisson, mats[j].young,
@@ -1002,7 +1004,7 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         # dp3D's viscous contact damping under --damping dp3d (docs/numerics.md, Damping)
         + (f" viscous_damping {rounded(viscous)}" if viscous else "")
         + (" history_file ${dp3d_dir}/contact_history.si" if restart_history else "")
-        + (f" bond_reach {BOND_REACH:g}" if uses_bonds(case) else "")
+        + (f" bond_reach {BOND_REACH:g}{bond_style_words(case)}" if uses_bonds(case) else "")
         + (" material_stress yes" if len(material_stress_columns(coord)) else "")
         # each particle's contacts tallied on output steps: the per-particle stress columns
         # of the _coord files (guide 3.1.30, eq. 61), the stress of a reference volume, and

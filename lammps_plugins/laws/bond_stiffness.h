@@ -105,6 +105,34 @@ inline int bond_fracture(const StiffnessBondParams &p, double rstar, double n_te
   return BOND_HOLDS;
 }
 
+// The normal force (repulsive > 0) of a contact of this model as the step finds it: a bond
+// pulls and pushes from delta_0, a broken bond pushes from delta_0, a contact never bonded
+// pushes from zero overlap, and with only_bonds not at all (dp3D 3.6, measured)
+inline double stiffness_normal_force(const StiffnessBondParams &p, double rstar, double delta,
+                                     bool bonded, bool broken, double delta0, bool only_bonds)
+{
+  if (bonded) return bond_normal_force(p, rstar, delta - delta0);
+  const double u_n = broken ? delta - delta0 : only_bonds ? 0.0 : delta;
+  return u_n > 0.0 ? bond_normal_force(p, rstar, u_n) : 0.0;
+}
+
+// part_hydrostatic, a particle-level criterion (dp3D 3.6's "particle strength bond model",
+// not in the guide; measured on chains of four spheres, docs/contact_laws.md): particle i's
+// hydrostatic stress is p_i = sum over its contacts of N_t (R_i - delta / 2) / (3 V_i), N_t
+// the normal force positive in tension (bonds, and the push of broken bonds and unbonded
+// contacts), delta the overlap, V_i = 4/3 pi R_i^3 / rho its share of the packing (rho the
+// relative density); once p_i reaches sig_N of i's material, every bond of i breaks.
+// Neither sig_T nor the bond's own sigma_N enters.
+inline double hydrostatic_share(double n_tension, double radius, double delta)
+{
+  return n_tension * (radius - 0.5 * delta);
+}
+inline double particle_hydrostatic_stress(double share_sum, double radius, double density)
+{
+  const double volume = 4.0 / 3.0 * M_PI * radius * radius * radius / density;
+  return share_sum / (3.0 * volume);
+}
+
 // The relative rotation a bond resists, theta = integral of (omega_i - omega_j) dt, kept as
 // its twist theta_N about n and its bending theta_T in the tangent plane (turned into the
 // current one, its length kept), advanced by dtheta = (omega_i - omega_j) dt
