@@ -369,7 +369,7 @@ double PairDp3d::stiffness_object_contact(int i, const PairModel &m, const dp3d:
       dp3d::accumulate_rotation(twist, bending, c.n, dtheta);
       dp3d::bond_moment(p, c.rstar, twist, bending, c.n, true, moment);
     }
-  } else if (u_n > 0.0) {
+  } else if (u_n > 0.0 && (flag == BROKEN || !only_bonds)) {
     fn = dp3d::bond_normal_force(p, c.rstar, u_n);
     motion.slides = dp3d::mindlin_force(h, c.n, vtr, kt, std::numeric_limits<double>::max(),
                                         dt_history, p.mu * fn, ft, whole_slip);

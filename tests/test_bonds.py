@@ -572,3 +572,25 @@ def test_only_bonds_silences_contacts_never_bonded(tmp_path):
         assert lmp.numpy.extract_atom("f")[0][0] == pytest.approx(-expected, rel=1e-12,
                                                                   abs=1e-30)
         lmp.close()
+
+
+def test_only_bonds_silences_the_planes_not_bonded(tmp_path):
+    """only_bonds against objects: the two bonded spheres pressed by the planes they are
+    not bonded to feel nothing from them (dp3D 3.6 on the same case: the planes' force 0,
+    their contacts' indentation 0 in its _histc); their bond still holds them together."""
+    import subprocess
+    import sys
+
+    folder = tmp_path / "walls"
+    CHAINS.write_walls(folder, 1e9)
+    p = folder / "input_dp3D"
+    p.write_text(p.read_text().replace("# bond key words:\nstiffness",
+                                       "# bond key words:\nstiffness\nonly_bonds"))
+    subprocess.run([str(Path(sys.executable).parent / "dp3d-lmp"), str(folder), "--damping",
+                    "dp3d"], check=True, capture_output=True)
+    rows = read_rows(folder / "output" / "object")
+    assert rows[-1]["epsx"] < -1e-3
+    assert len(rows) > 5 and all(r[k] == 0.0 for r in rows for k in r
+                                 if "force" in k or k.startswith("f"))
+    last = read_rows(folder / "output" / "cstatus")[-1]
+    assert last["C17bonded"] == 1
