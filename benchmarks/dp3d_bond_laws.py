@@ -304,6 +304,63 @@ def write_ring(folder: Path, r2: float = R, strain: float = 6e-3, outputs: int =
     (folder / "input_dp3D").write_text(text)
 
 
+HEATED_RISE = 100.0       # K: the heated pair's stage, from T_INIT over one second
+HEATED_T_INIT = 100.0     # degC
+
+
+def write_heated_pair(folder: Path, betas: tuple[float, ...] = (5e-6,), r2: float = R,
+                      overlap: float = 0.05, duration: float = 1.0) -> None:
+    """Thermal expansion of a bond: two spheres of radii R and r2 (materials 1 and 2 when
+    two T_expansion are given) bonded at `overlap` mm, free (no periodic axis), heated from
+    HEATED_T_INIT by HEATED_RISE over `duration` s; outputs and _histc every 10 degC."""
+    folder.mkdir(parents=True)
+    mats = (1, 2) if len(betas) == 2 else (1, 1)
+    d0 = R + r2 - overlap
+    coord = CoordFile(box=(-0.5, -0.5, -0.5, 0.5, 0.5, 0.5),
+                      particles=(Particle(mats[0], "cu", -d0 / 2, 0.0, 0.0, R),
+                                 Particle(mats[1], "cu", d0 / 2, 0.0, 0.0, r2)),
+                      bonds=((1, 2),), bond_type="geom")
+    (folder / "chain4").write_text(format_coord(in_millimetres(coord, "mm")))
+    kn = {m: 1e9 for m in set(mats)}
+    text = input_text(dict(shape="x", kn=kn, kt={m: 5e8 for m in kn}, rate=0.0, strain=1.0,
+                           materials=mats))
+    t1 = HEATED_T_INIT + HEATED_RISE
+    expansion = "\n".join(f"T_expansion({m})={b:.4E}" for m, b in zip(sorted(set(mats)), betas,
+                                                                     strict=True))
+    for old, new in (
+            ("# simulation termination:\nepsilon>=1.0000E+00", f"# simulation termination:\n"
+             f"Temp>={t1:.1f}"),
+            ("# writing coordinate files:\nepsilon=5.0000E-02", "# writing coordinate files:\n"
+             "Temp=10."),
+            ("# writing output files:\nepsilon=5.0000E-02", "# writing output files:\nTemp=1."),
+            ("# writing contact history files:\nnone", "# writing contact history files:\n"
+             "Temp=10."),
+            ("# periodic conditions:\n1x1y1z", "# periodic conditions:\n0x0y0z"),
+            ("# affine motion conditions:\n1x1y1z", "# affine motion conditions:\n0x0y0z"),
+            # dp3D 3.6 skips the line after this header (T_init was lost without a comment)
+            ("epszdot=0.0000E+00\n", f"epszdot=0.0000E+00\n{SEP}\n# temperatures (deg C) and "
+             f"duration (s) for stage 1:\n# none T_init= T_final= time=\nT_init="
+             f"{HEATED_T_INIT:.1f}\nT_final={t1:.1f}\ntime={duration:.4E}\n"),
+            (f"\n{SEP}\n# affine motion", f"\n{SEP}\n# Thermal expansion:\n# T_expansion(1)=\n"
+             f"{expansion}\n{SEP}\n# affine motion"),
+            ("damping=0.0000E+00", "damping=0.5000E-01")):
+        assert old in text, old
+        text = text.replace(old, new, 1)
+    (folder / "input_dp3D").write_text(text)
+
+
+def heated_references(out: Path) -> list[tuple[float, float, float]]:
+    """(temperature of the _coord, C19_hinit, C4_indent), mm, of each _histc's bond."""
+    rows = []
+    for histc in sorted(out.glob("_*_histc")):
+        k = histc.name[1:5]
+        coord = (out / f"_coord{k}").read_text().splitlines()
+        temp = float(coord[3].split()[6])
+        w = next(ln.split() for ln in histc.read_text().splitlines()[2:] if "bonded" in ln)
+        rows.append((temp, float(w[18]), float(w[3])))
+    return rows
+
+
 def ring_break_strain(r2: float = R, sig_n: float = 0.3e6) -> float:
     """The strain at which the ring's smaller particles reach sig_N: p = 2 N_t (r - delta/2)
     / (3 V), V = 4/3 pi r^3 / rho (laws/bond_stiffness.h), N_t = 2 K R* s (e^eps - 1)."""

@@ -208,6 +208,12 @@ def packing_constants(tr: Translation) -> dp3d_tables.PackingConstants:
                                         _viscoplastic(tr), _sintering(tr))
 
 
+def _heated(tr: Translation) -> bool:
+    """The case follows temperature stages: the sintering mode, or bonds that expand (its
+    temperature is tstress's C29 and its particles' in the _coord files)."""
+    return _sintering(tr) or bool(tr.meta.get("temperature"))
+
+
 def _sintering(tr: Translation) -> bool:
     """The case runs in the sintering mode (its statuses are dp3D's sinter, small_sinter and
     sinter_equil; it writes no _histc, as dp3D 3.6)."""
@@ -313,7 +319,8 @@ def run_translation(tr: Translation, lammps_dir: Path, out_dir: Path, comm=None,
             full, defs = record_variables(
                 THERMO + (LOVE_THERMO if tr.meta.get("love_stress") else ())
                 + (BOND_STRESS_THERMO if tr.meta.get("bonds") else ())
-                + (SINTER_THERMO if _sintering(tr) else ())
+                + (SINTER_THERMO if _sintering(tr) else ("v_dp3d_temperature_c",)
+                   if _heated(tr) else ())
                 + (TRANSPOSED_THERMO if tr.meta.get("transposed_stress") else ())
                 + tuple(f"v_dp3d_{c}" for c in extra_columns) + tuple(objects)
                 + tuple(tallies), {**objects, **tallies})
@@ -901,9 +908,9 @@ def _write_coord(lmp, tr: Translation, out_dir: Path, number: int, world,
         # deltats (not filled: zeros), the nine stress components (MPa; dp3D's sigxy is
         # sum F_x l_y, our yx column: xx yy zz yx zx xy zy xz yz of PARTICLE_VIRIAL_COLUMNS),
         # the local density (large_dens; else a zero) and eps (zeros)
-        # the sintering mode's particles are at its temperature (dp3D 3.6's _coord files)
+        # the particles are at the stages' temperature (dp3D 3.6's _coord files)
         temperature = ([format_e((rec or {}).get("temperature_c", 0.0), 4)]
-                       * tr.coord.n_particles if _sintering(tr)
+                       * tr.coord.n_particles if _heated(tr)
                        else _input_temperatures(tr.coord))
         zero = [format_e(0.0, 4)] * n
 

@@ -2,7 +2,7 @@
 # of the directories on LAMMPS_PLUGIN_PATH; the name must end in 'plugin'.
 add_library(dp3dplugin MODULE dp3d_plugin.cpp pair_dp3d.cpp fix_dp3d_box.cpp fix_dp3d_halt.cpp
             fix_dp3d_timestep.cpp fix_dp3d_mass_scale.cpp fix_dp3d_wall_affine.cpp fix_dp3d_object.cpp fix_dp3d_local_density.cpp
-            fix_dp3d_velocity_reset.cpp fix_dp3d_imposed.cpp
+            fix_dp3d_velocity_reset.cpp fix_dp3d_imposed.cpp fix_dp3d_bond_reach.cpp
             compute_dp3d_state.cpp compute_dp3d_solid.cpp compute_dp3d_contacts.cpp
             compute_dp3d_kinetic_energy.cpp compute_dp3d_force_error.cpp
             compute_dp3d_material_stress.cpp compute_dp3d_particle_virial.cpp

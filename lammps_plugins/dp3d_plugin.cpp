@@ -21,6 +21,7 @@
 #include "fix_dp3d_velocity_reset.h"
 #include "fix_dp3d_imposed.h"
 #include "fix_dp3d_local_density.h"
+#include "fix_dp3d_bond_reach.h"
 #include "pair_dp3d.h"
 #include "utils.h"
 
@@ -40,6 +41,11 @@ static void *pair_dp3d_creator(void *lmp)
 static void *fix_dp3d_box_creator(void *lmp, int argc, char **argv)
 {
   return (void *) new FixDp3dBox((LAMMPS *) lmp, argc, argv);
+}
+
+static void *fix_dp3d_bond_reach_creator(void *lmp, int argc, char **argv)
+{
+  return (void *) new FixDp3dBondReach((LAMMPS *) lmp, argc, argv);
 }
 
 static void *fix_dp3d_halt_creator(void *lmp, int argc, char **argv)
@@ -162,6 +168,11 @@ extern "C" void lammpsplugin_init(void *lmpptr, void *handle, void *regfunc)
   plugin.name = "dp3d/box";
   plugin.info = "dp3D box loading: strain rates, stress and pressure control, affine axes";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_dp3d_box_creator;
+  reg(&plugin, lmp);
+
+  plugin.name = "dp3d/bond_reach";
+  plugin.info = "keeps stiffness bonds apart through neighbor-list builds (pair dp3d adds it)";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_dp3d_bond_reach_creator;
   reg(&plugin, lmp);
 
   plugin.name = "dp3d/halt";

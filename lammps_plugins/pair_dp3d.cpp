@@ -42,6 +42,7 @@ using namespace LAMMPS_NS;
 
 static const char HISTORY_ID[] = "NEIGH_HISTORY_DP3D";
 static const char DUMMY_ID[] = "NEIGH_HISTORY_DP3D_DUMMY";
+static const char BOND_REACH_ID[] = "DP3D_BOND_REACH";
 // The history per contact is what the scene's laws declare (laws/contact_state.h): the
 // tangential slip delta_t of Mindlin, shear and Coulomb; delta_max and the flag of plastic
 // contacts (1 plastic, 2 snapped off) and coated ones (1 on branch 2, Fig. 30); large_dens's
@@ -57,7 +58,8 @@ PairDp3d::PairDp3d(LAMMPS *lmp) :
     no_elasticity(0), prefactor_storakers(0), rot_elast_only(0), material_stress(0), particle_stress(0), nmax_particle(0),
     particle_virial(nullptr), nhistory(0), fix_history(nullptr),
     history_pending(false), chi_warned(false), temperature_ivar(-1), temperature_now(0.0),
-    only_bonds(0), particle_strength_ivar(-1), comm_mode(COMM_PARTICLE_ROWS)
+    only_bonds(0), bond_expansion(0), bond_expansion_t0(0.0), bond_temperature_rise(0.0),
+    particle_strength_ivar(-1), comm_mode(COMM_PARTICLE_ROWS)
 {
   for (double &v : contact_stats) v = 0.0;
   bond_reach = 0.1;
@@ -75,6 +77,7 @@ PairDp3d::~PairDp3d()
   if (copymode) return;
   if (modify->get_fix_by_id(HISTORY_ID)) modify->delete_fix(HISTORY_ID);
   if (modify->get_fix_by_id(DUMMY_ID)) modify->delete_fix(DUMMY_ID);
+  if (modify->get_fix_by_id(BOND_REACH_ID)) modify->delete_fix(BOND_REACH_ID);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -104,7 +107,7 @@ void PairDp3d::allocate()
 //     [particle_strength v_NAME]
 void PairDp3d::settings(int narg, char **arg)
 {
-  only_bonds = 0;
+  only_bonds = bond_expansion = 0;
   particle_strength_variable.clear();
   affine = no_elasticity = prefactor_storakers = rot_elast_only = material_stress = 0;
   whole_slip = 0;
@@ -130,6 +133,11 @@ void PairDp3d::settings(int narg, char **arg)
       iarg += 2;
     } else if (strcmp(arg[iarg], "only_bonds") == 0 && iarg + 1 < narg) {
       only_bonds = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "bond_expansion") == 0 && iarg + 1 < narg) {
+      // T_expansion of the bonds: T0 (K), the temperature their delta_0 holds at
+      bond_expansion = 1;
+      bond_expansion_t0 = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       iarg += 2;
     } else if (strcmp(arg[iarg], "particle_strength") == 0 && iarg + 1 < narg) {
       // part_hydrostatic: the relative density, an equal-style variable read every step
@@ -193,7 +201,7 @@ void PairDp3d::settings(int narg, char **arg)
                  "rot_elast_only yes|no, material_stress yes|no, particle_stress yes|no, "
                  "slip whole|elastic, kernel specialised|generic, viscous_damping D, "
                  "bond_reach F, temperature v_NAME, only_bonds yes|no, "
-                 "particle_strength v_NAME)",
+                 "particle_strength v_NAME, bond_expansion T0)",
                  arg[iarg]);
     }
   }
@@ -259,12 +267,19 @@ void PairDp3d::coeff(int narg, char **arg)
         iarg += 1 + dp3d::VISCOPLASTIC_VALUES;
       } else if (strcmp(kw, "stiffness") == 0) {
         // guide 2.12: the stiffness bond model, which is the pair's only law
-        if (iarg != 2 || narg != 3 + dp3d::STIFFNESS_BOND_VALUES)
-          error->all(FLERR, "pair_coeff dp3d: 'stiffness K_N K_T sig_N sig_T mu rankine' is "
-                     "the pair's only law");
+        // [expansion BETA]: the pair's mean T_expansion (1/K)
+        const bool expansion = narg == 5 + dp3d::STIFFNESS_BOND_VALUES &&
+            strcmp(arg[3 + dp3d::STIFFNESS_BOND_VALUES], "expansion") == 0;
+        if (iarg != 2 || (narg != 3 + dp3d::STIFFNESS_BOND_VALUES && !expansion))
+          error->all(FLERR, "pair_coeff dp3d: 'stiffness K_N K_T sig_N sig_T mu rankine "
+                     "[expansion BETA]' is the pair's only law");
         nlaw = STIFFNESS;
         proto.bond = dp3d::parse_stiffness_bond(values(iarg, dp3d::STIFFNESS_BOND_VALUES));
         iarg += 1 + dp3d::STIFFNESS_BOND_VALUES;
+        if (expansion) {
+          proto.bond.expansion = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+          iarg += 2;
+        }
       } else if (strcmp(kw, "sinter") == 0) {
         // guide 2.16: the sintering necks of eqs. (43)-(44) and (50), the pair's only law
         if (iarg != 2 || narg != 3 + dp3d::SINTER_VALUES)
@@ -362,6 +377,14 @@ void PairDp3d::init_style()
   if ((only_bonds || !particle_strength_variable.empty()) && !bonds)
     error->all(FLERR, "pair dp3d: only_bonds and particle_strength belong to the stiffness "
                "bond model");
+  if (bond_expansion) {
+    if (!bonds) error->all(FLERR, "pair dp3d: bond_expansion belongs to the stiffness bond model");
+    temperature_ivar = input->variable->find(temperature_variable.c_str());
+    if (temperature_variable.empty() || temperature_ivar < 0 ||
+        !input->variable->equalstyle(temperature_ivar))
+      error->all(FLERR, "pair dp3d: bond_expansion needs pair_style dp3d temperature v_NAME, "
+                 "NAME an equal-style variable (K)");
+  }
   if (!particle_strength_variable.empty()) {
     particle_strength_ivar = input->variable->find(particle_strength_variable.c_str());
     if (particle_strength_ivar < 0 || !input->variable->equalstyle(particle_strength_ivar))
@@ -430,6 +453,15 @@ void PairDp3d::init_style()
     }
   } else {
     neighbor->add_request(this, NeighConst::REQ_SIZE);
+  }
+  // the bonds apart keep their history through the list builds (fix_dp3d_bond_reach.h)
+  if (bonds) {
+    const std::string reach = fmt::format("{} all dp3d/bond_reach {:.17g}", BOND_REACH_ID,
+                                          1.0 + bond_reach);
+    if (modify->get_fix_by_id(BOND_REACH_ID)) modify->delete_fix(BOND_REACH_ID);
+    modify->add_fix(reach, 1);
+  } else if (modify->get_fix_by_id(BOND_REACH_ID)) {
+    modify->delete_fix(BOND_REACH_ID);
   }
   if (comm->me == 0)
     utils::logmesg(lmp, "pair dp3d: {}\n", uses_specialised_kernel()
@@ -958,7 +990,10 @@ int PairDp3d::contact_list(std::vector<double> &out)
       }
       row[col::N1] = layout.get(hist, BOND_FORCE);    // N_1 (large_dens)
       // the stiffness bonds' delta_0 and relative rotations (of tag i relative to tag j)
-      row[col::DELTA_0] = layout.get(hist, dp3d::BOND_REFERENCE);
+      // at this step's temperature (dp3D 3.6's hinit of a heated bond: measured)
+      row[col::DELTA_0] = bonds ? bond_reference(pm.bond, layout.get(hist, dp3d::BOND_REFERENCE),
+                                                 radius[i] + radius[j])
+                                : layout.get(hist, dp3d::BOND_REFERENCE);
       row[col::THETA_N] = (swap ? -1.0 : 1.0) * layout.get(hist, dp3d::BOND_TWIST);
       for (int k = 0; k < 3; k++)
         row[col::THETA_TX + k] = (swap ? -1.0 : 1.0) * layout.get(hist, dp3d::BOND_BENDING, k);

@@ -254,6 +254,15 @@ class PairDp3d : public Pair {
   // only_bonds (guide 6): a contact never bonded carries no force, against a particle or an
   // object; a broken bond still pushes (dp3D 3.6, measured)
   int only_bonds;
+  // T_expansion (laws/bond_stiffness.h, thermal_reference): pair_style dp3d bond_expansion
+  // T0 with temperature v_NAME; the bonds' T - T0 this step (0 without)
+  int bond_expansion;
+  double bond_expansion_t0, bond_temperature_rise;
+  // a bond's delta_0 at this step's temperature
+  double bond_reference(const dp3d::StiffnessBondParams &p, double delta0, double radsum) const
+  {
+    return dp3d::thermal_reference(delta0, radsum, p.expansion, bond_temperature_rise);
+  }
   // part_hydrostatic (laws/bond_stiffness.h): pair_style dp3d particle_strength v_NAME, the
   // packing's relative density; each particle's sum of hydrostatic shares this step, and
   // whether its bonds break (ghosts included)

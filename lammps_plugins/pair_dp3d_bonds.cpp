@@ -76,9 +76,10 @@ void PairDp3d::flag_breaking_particles()
       const double radsum = radius[i] + radius[j];
       if (rsq == 0.0 || (flag != BONDED && rsq >= radsum * radsum)) continue;
       const dp3d::Contact c = dp3d::pair_contact(del, rsq, radius[i], radius[j]);
+      const dp3d::StiffnessBondParams &p = model(type[i], type[j]).bond;
       const double tension = -dp3d::stiffness_normal_force(
-          model(type[i], type[j]).bond, c.rstar, c.delta, flag == BONDED, flag == BROKEN,
-          hist[reference], only_bonds);
+          p, c.rstar, c.delta, flag == BONDED, flag == BROKEN,
+          bond_reference(p, hist[reference], radsum), only_bonds);
       hydrostatic_sum[i] += dp3d::hydrostatic_share(tension, radius[i], c.delta);
       if (force->newton_pair || j < nlocal)
         hydrostatic_sum[j] += dp3d::hydrostatic_share(tension, radius[j], c.delta);
@@ -104,6 +105,8 @@ void PairDp3d::flag_breaking_particles()
 void PairDp3d::eval_bonds_stats(int eflag, int vflag)
 {
   clear_tallies();
+  if (bond_expansion)
+    bond_temperature_rise = input->variable->compute_equal(temperature_ivar) - bond_expansion_t0;
   if (particle_strength_ivar >= 0) flag_breaking_particles();
   if (affine) {
     if (eflag_global) eval_bonds<1, 1>(eflag, vflag);
@@ -177,7 +180,8 @@ template <int AFFINE, int STATS> void PairDp3d::eval_bonds(int eflag, int /*vfla
       const dp3d::StiffnessBondParams &p = model(itype, jtype).bond;
       const dp3d::Contact c = dp3d::pair_contact(del, rsq, radi, radius[j]);
       // eq. (35)'s u_n from the overlap when the bond was made; 0 for a contact never bonded
-      const double u_n = c.delta - (flag != TOUCHING ? hist[reference] : 0.0);
+      const double u_n = c.delta - (flag != TOUCHING ? bond_reference(p, hist[reference], radsum)
+                                                     : 0.0);
       double vr[3], wr[3], vtr[3];
       for (int k = 0; k < 3; k++) {
         vr[k] = v[i][k] - v[j][k] + (AFFINE ? grad[k] * del[k] : 0.0);
@@ -300,7 +304,9 @@ void PairDp3d::bond_contact_values(const dp3d::Contact &c, const PairModel &m,
 {
   const dp3d::StiffnessBondParams &p = m.bond;
   const double flag = layout.get(hist, CONTACT_FLAG);
-  const double u_n = c.delta - (flag != TOUCHING ? layout.get(hist, dp3d::BOND_REFERENCE) : 0.0);
+  const double u_n = c.delta - (flag != TOUCHING
+                                ? bond_reference(p, layout.get(hist, dp3d::BOND_REFERENCE), c.r + c.delta)
+                                : 0.0);
   double h[3];
   for (int k = 0; k < 3; k++) h[k] = layout.get(hist, TANGENTIAL_SLIP, k);
   const double kt = dp3d::bond_tangential_stiffness(p, c.rstar);

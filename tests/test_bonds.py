@@ -325,6 +325,22 @@ def test_what_bonds_do_not_run_yet_is_refused(tmp_path, edits, error, said):
         _chain_case(tmp_path, edits)
 
 
+def test_i_range_bonds_run_as_geom_bonds(tmp_path):
+    """A coordinate file whose bonds are 'i_range' (the release's thermal_dilatation): dp3D
+    3.6 runs the stiffness model on them as on geom bonds (byte-identical tstress on this
+    chain, measured), and so does the translation; Coble stays refused (dp3D: "geom option
+    in input_dp3D but Coble bonds in coordinate file", with the stiffness model alone)."""
+    chain = tmp_path / "case" / "chain4"
+    t = _chain_case(tmp_path)
+    geom_lmp = t.case_lmp
+    chain.write_text(chain.read_text().replace(" geom\n", " i_range\n"))
+    from dp3d_lmp.case_io import translate_case
+
+    assert " i_range\n" in chain.read_text()
+    i_range_lmp = translate_case(tmp_path / "case").case_lmp
+    assert i_range_lmp.split("\n", 1)[1] == geom_lmp.split("\n", 1)[1]
+
+
 def test_an_object_needs_its_bond_stiffness(tmp_path):
     """A plane of material 0 pushes with the stiffness model too: it needs K_N(0), K_T(0)."""
     from dp3d_lmp.translators.errors import Dp3dInputError
@@ -594,3 +610,64 @@ def test_only_bonds_silences_the_planes_not_bonded(tmp_path):
                                  if "force" in k or k.startswith("f"))
     last = read_rows(folder / "output" / "cstatus")[-1]
     assert last["C17bonded"] == 1
+
+
+def test_a_bond_apart_holds_through_neighbor_list_builds(tmp_path):
+    """A bond whose spheres are apart (the release's thermal_dilatation and Brazilian_test
+    packings have a sixth of their bonds so, up to 7.5 % of R_i + R_j) keeps its law after
+    LAMMPS rebuilds its neighbor lists: the lists that carry contact history keep it only for
+    pairs closer than R_i + R_j at the build, and fix dp3d/bond_reach, which pair dp3d adds,
+    widens that to (R_i + R_j)(1 + bond_reach) for the build. The pair, 0.02 R apart and
+    bonded at 0.03 R apart, carried along x over 40 skins (a build at every step): it pushes
+    with 2 K_N R* 0.01 R at the end (lost, it would give nothing)."""
+    from scenes import sphere_scene
+
+    gap, delta0 = 0.02 * R, -0.03 * R
+    history = tmp_path / "bond.si"
+    history.write_text(f"1 2 0 0 0 0 1 0 {delta0!r} 0 0 0 0\n")
+    lmp = sphere_scene([(1, -0.5 * (2 * R + gap), 0.0, 0.0, 2 * R),
+                        (1, 0.5 * (2 * R + gap), 0.0, 0.0, 2 * R)],
+                       [f"pair_coeff 1 1 stiffness {KN!r} {KT!r} 1e30 1e30 0.5 0"],
+                       pair_style=f"dp3d bond_reach 0.1 history_file {history}",
+                       half_edge=1e-3,
+                       after=["neighbor 1e-6 bin", "neigh_modify delay 0 every 1 check yes",
+                              "timestep 1e-6", "fix carry all move linear 1.0 0 0"])
+    lmp.command("run 40")
+    builds = lmp.extract_global("ntimestep")
+    f = lmp.numpy.extract_atom("f")[:2].copy()
+    lmp.close()
+    assert builds == 40
+    push = 2 * KN * RSTAR * (-gap - delta0)          # u_n = delta - delta_0 = 0.01 R
+    assert f[0][0] == pytest.approx(-push, rel=1e-9)
+    assert f[1][0] == pytest.approx(push, rel=1e-9)
+
+
+@pytest.mark.scene
+@pytest.mark.parametrize("betas, r2, overlap", [((5e-6,), CHAINS.R, 0.05),
+                                                ((1e-4, 3e-4), 0.05, 0.01)])
+def test_a_heated_bond_expands_as_dp3d(tmp_path, betas, r2, overlap):
+    """T_expansion of a stiffness bond (dp3D 3.6, measured on the same free pairs heated from
+    100 to 200 degC: its _histc's hinit is delta_0 - d_0 beta (T - T_init) to all its
+    digits, 0.049925 mm at 200 degC for beta 5e-6, and with two materials of 1e-3 and 3e-3
+    beta their mean, -0.018 mm for d_0 0.14 mm): each _histc's C19_hinit is that law at the
+    _coord's temperature (printed to 4 digits: to the shift of 0.05 K), and the pair,
+    heated in 0.01 s here, follows it (C4_indent, the bond's u_n, within 1e-2 of the whole
+    shift)."""
+    import subprocess
+    import sys
+
+    folder = tmp_path / "pair"
+    CHAINS.write_heated_pair(folder, betas, r2, overlap, duration=0.01)
+    out = subprocess.run([str(Path(sys.executable).parent / "dp3d-lmp"), str(folder)],
+                         capture_output=True, text=True, timeout=600)
+    assert out.returncode == 0, out.stdout + out.stderr
+    rows = CHAINS.heated_references(folder / "output")
+    assert len(rows) >= 10 and rows[-1][0] == pytest.approx(200.0)
+    beta = sum(betas) / len(betas)
+    d0 = CHAINS.R + r2 - overlap
+    for temp, hinit, u_n in rows:
+        shift = d0 * beta * (temp - CHAINS.HEATED_T_INIT)
+        assert hinit == pytest.approx(overlap - shift, abs=d0 * beta * 0.05)
+        assert abs(u_n) <= 1e-2 * d0 * beta * 100.0
+    tstress = read_rows(folder / "output" / "tstress")
+    assert tstress[-1]["C29Temp(C)"] == pytest.approx(200.0)

@@ -301,7 +301,8 @@ def test_rates_and_adhesion_are_said_to_change_nothing(tmp_path):
 
 def test_temperatures_outside_the_sintering_mode_are_refused(tmp_path):
     folder = _case(tmp_path, {"# mode key word:\nsintering": "# mode key word:\nelasto_plasticity"})
-    with pytest.raises(NotSupportedYet, match="temperature stages in the elasto_plasticity"):
+    with pytest.raises(NotSupportedYet, match="temperature stages or T_expansion in the "
+                       "elasto_plasticity mode without bonds"):
         _translate(folder)
 
 

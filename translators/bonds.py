@@ -17,6 +17,7 @@ from .errors import Dp3dInputError, NotSupportedYet
 from .input_dp3d import Case
 from .periodic import nearest_image
 from .scene import Material
+from .thermal_expansion import has_stages, pair_expansion
 
 BONDS_CLASS = "elasto_plasticity and jamming key words"
 BOND_KEYS = "bond key words"
@@ -49,7 +50,9 @@ def check_bonds(case: Case, coord: CoordFile) -> list[str]:
                               "words:' (large_bonds_full, large_bonds, small_bonds: their "
                               "f_N and f_T of eqs. 25-28 are not measured yet; guide 2.9-2.11)",
                               case.path, line)
-    if coord.bond_type != "geom":
+    # i_range, a contact type of dp3D 3.6's list, runs the stiffness model as geom does
+    # (measured: byte-identical tstress on the chain; the release's thermal_dilatation has it)
+    if coord.bond_type not in ("geom", "i_range"):
         raise Dp3dInputError(f"{coord.path}: its bonds are '{coord.bond_type}', and the stiffness "
                              "bond model takes 'geom' bonds (dp3D 3.6 stops: \"geom option in "
                              "input_dp3D but Coble bonds in coordinate file\"); write 'geom' "
@@ -184,7 +187,8 @@ def stiffness_laws(case: Case, present: list[int], bonded_pairs: set[tuple[int, 
                                              sb.line if sb else None)
             law = StiffnessBond(mixed_stiffness(kn[i], kn[j]), mixed_stiffness(kt[i], kt[j]),
                                 sig_n.get((i, j), 0.0), sig_t.get((i, j), 0.0),
-                                frict.get((i, j), 0.0), rankine)
+                                frict.get((i, j), 0.0), rankine,
+                                pair_expansion(case, i, j) if has_stages(case) else 0.0)
             pairs[(i, j)] = PairLaws(None, (law,))
     return ContactModel(pairs)
 

@@ -172,12 +172,14 @@ class StiffnessBond(Law):
     sig_t: float
     mu: float
     rankine: bool
+    expansion: float = 0.0      # the pair's mean T_expansion (1/K), with temperature stages
     keeps_history = True
     is_friction = True          # its tangential springs and moments read the velocities
 
     def words(self) -> str:
         return (f"stiffness {rounded(self.kn)} {rounded(self.kt)} {rounded(self.sig_n)} "
-                f"{rounded(self.sig_t)} {rounded(self.mu)} {int(self.rankine)}")
+                f"{rounded(self.sig_t)} {rounded(self.mu)} {int(self.rankine)}"
+                + (f" expansion {rounded(self.expansion)}" if self.expansion else ""))
 
 
 @dataclass(frozen=True)

@@ -138,7 +138,8 @@ def _scheduled(support: str) -> tuple[Keyword, ...]:
     """The schedule keywords, with what dp3d-lmp does with them (Temp: the sintering
     mode's temperature only)."""
     return tuple(dataclasses.replace(k, support=(
-        "the sintering mode's temperature (tstress C29)" if k.name == "Temp" else support))
+        "the stages' temperature (tstress C29): the sintering mode, stiffness bonds"
+        if k.name == "Temp" else support))
         for k in _SCHEDULE)
 
 
@@ -308,7 +309,8 @@ CLASSES: tuple[KeywordClass, ...] = (
            valid="> 0", support="fix dp3d/halt on compute dp3d/force_error, every step (dp3D "
            "3.6's force error, measured: docs/outputs.md)"),
         _k("Temp", CONDITION, unit="degC", meaning="temperature",
-           support="the sintering mode's temperature (fix dp3d/halt on its variable)"),
+           support="the stages' temperature, the sintering mode and stiffness bonds "
+           "(fix dp3d/halt on its variable)"),
         _k("fracture", VALUE, unit="-",
            meaning="stop when stress <= value * max stress (with another criterion)",
               valid="(0, 1)", support="fix dp3d/halt on fix dp3d/box's max stress, that of "
@@ -356,11 +358,13 @@ CLASSES: tuple[KeywordClass, ...] = (
     KeywordClass("temperatures and duration for stage", "loadings", "6", True, (
         _k("none", FLAG, meaning="no imposed temperature", support="yes"),
         _k("T_init", VALUE, default=0.0, unit="degC", meaning="initial temperature of stage",
-           support="the sintering mode: the temperature variable (linear over the stage)"),
+           support="the sintering mode, and stiffness bonds with T_expansion: the "
+           "temperature variable (linear over the stage)"),
         _k("T_final", VALUE, default=0.0, unit="degC", meaning="final temperature of stage",
-           support="the sintering mode: the temperature variable (linear over the stage)"),
+           support="the sintering mode, and stiffness bonds with T_expansion: the "
+           "temperature variable (linear over the stage)"),
         _k("time", VALUE, default=0.0, unit="s", meaning="duration (0: unlimited)", valid=">= 0",
-           support="the sintering mode: the stage's duration"),
+           support="the sintering mode and stiffness bonds: the stage's duration"),
     ), repeated_blocks=True, later="guide 2.16, 2.17"),
     KeywordClass("properties of marked particles", "loadings", "6", True, (
         _k("fixed_Temp", VALUE, unit="degC", meaning="marked particles have a fixed temperature"),
@@ -472,7 +476,10 @@ CLASSES: tuple[KeywordClass, ...] = (
                      valid=">= 0"),)),
     KeywordClass("thermal expansion", "materials", "6", True,
                  (_k("T_thermal", MATERIAL, default=0.0, unit="1/K",
-                     meaning="linear thermal expansion", aliases=("T_expansion",)),)),
+                     meaning="linear thermal expansion", aliases=("T_expansion",),
+                     support="stiffness bonds with temperature stages: delta_0 - d_0 beta "
+                     "(T - T_init), beta the pair's mean (pair_coeff ... expansion; dp3D 3.6, "
+                     "measured); periodic axes refused"),)),
     KeywordClass("thermal diffusivity", "materials", "2.14", True,
                  (_k("T_diffusivity", MATERIAL, default=0.0, unit="m2/s",
                      meaning="thermal diffusivity", valid=">= 0"),)),

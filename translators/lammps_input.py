@@ -169,6 +169,7 @@ from .strength import EQ6_DEFAULTS, harthong_sigma_star, sigma_star
 from .stress_ref import check_stress_ref, controller, object_stress_control
 from .support import check_supported
 from .termination import opposed_stress_targets, termination_warnings
+from .thermal_expansion import check_heated, expansion_given, has_stages
 from .units import (
     LENGTH_SCALES,
     RADIUS_WARN_RANGE_M,
@@ -403,7 +404,8 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
         note = stress_targets(case, sum(radii) / len(radii))[1]
         notes += [note] if note else []
     else:
-        notes += outside_sintering(case)
+        check_heated(case, coord, bonded)
+        notes += outside_sintering(case, heated=bonded and has_stages(case))
     upscale = case.material_value("numerical parameters", "upscale", 1)
     fixed_dt = case.value("numerical parameters", "fixed_dt")
     time_step = plastic_options.get("time_step", "dp3d")
@@ -494,10 +496,17 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
         notes.append("bonds: the stiffness model as dp3D 3.6 computes it, eq. (35) with K = "
                      "2 K1 K2 / (K1 + K2) from the overlap when bonded, moments of eqs. "
                      "(36)-(37), fracture by "
-                     + ("Rankine's eq. (42)" if "Rankine" in case.flags(BOND_KEYS)
-                        else "eq. (30) without the moment terms")
-                     + " over the section pi (2 R*)^2; unbonded contacts are the same spring "
-                     "from zero overlap (docs/contact_laws.md)")
+                     + ("part_hydrostatic, each particle's bonds at once when its "
+                        "hydrostatic stress reaches sig_N of its material"
+                        if "part_hydrostatic" in case.flags(BOND_KEYS)
+                        else ("Rankine's eq. (42)" if "Rankine" in case.flags(BOND_KEYS)
+                              else "eq. (30) without the moment terms")
+                        + " over the section pi (2 R*)^2")
+                     + ("; contacts never bonded carry nothing (only_bonds)"
+                        if "only_bonds" in case.flags(BOND_KEYS)
+                        else "; unbonded contacts are the same spring from zero overlap")
+                     + ("; T_expansion shifts each bond's delta_0 by -d_0 beta (T - T_init)"
+                        if expansion_given(case) else "") + " (docs/contact_laws.md)")
     elif case.mode == "elasto_plasticity":
         pre = plastic_options.setdefault("prefactor", EQ6_DEFAULTS["prefactor"])
         mix = plastic_options.setdefault("sigma_mixing", EQ6_DEFAULTS["sigma_mixing"])
@@ -602,6 +611,8 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
         "length_unit": length_unit,
         "length_scale_to_m": scale,
         "mode": case.mode,
+        # the stages' temperature, outside the sintering mode (tstress C29, _coord Temp)
+        "temperature": bool(uses_bonds(case) and has_stages(case) and not sintering),
         "periodic": list(case.periodic),         # the views' cell (a _coord does not say)
         "mass_scale": numerics.mass_scale,
         "timestep": numerics.timestep,
@@ -987,8 +998,11 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         "# box, which 'fix deform remap x' leaves out of the particle velocities",
         "# (docs/references.md section 4)",
     ]
-    if sintering:
-        out += ["# the sintering laws' temperature (K): the stages of '# temperatures (deg C) "
+    heated = not sintering and uses_bonds(case) and has_stages(case)
+    expansion = heated and any(law.expansion for p in laws.pairs.values() for law in p.others)
+    if sintering or heated:
+        out += ["# the " + ("sintering laws'" if sintering else "bonds' (T_expansion)")
+                + " temperature (K): the stages of '# temperatures (deg C) "
                 "and duration (s)',",
                 "# each from T_init to T_final over its time, T(K) = T(degC) + 273 as dp3D 3.6",
                 equal("dp3d_temperature", temperature_formula(temperature_stages(case))),
@@ -996,7 +1010,10 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
     out += [
         "pair_style dp3d" + (" affine yes" if (any(rates) and laws.has_friction) or sintering
                              else "")
-        + (" temperature v_dp3d_temperature" if sintering else "")
+        + (" temperature v_dp3d_temperature" if sintering or expansion else "")
+        # the bonds' delta_0 hold at stage 1's T_init (translators/thermal_expansion.py)
+        + (f" bond_expansion {temperature_stages(case)[0][0] + KELVIN_OFFSET!r}" if expansion
+           else "")
         + _plastic_style(case, plastic_options)
         + _slip_style(laws, plastic_options["tangential_slip"])
         + (" large_dens_friction n" if large_dens and laws.has_friction

@@ -112,18 +112,19 @@ def check_sintering(case: Case, coord: CoordFile, present: list[int]) -> list[st
     return notes
 
 
-def outside_sintering(case: Case) -> list[str]:
-    """Temperatures and sintering parameters in another mode: the stages are refused (what
-    they would do there is the thermal mode's), the parameters change nothing (a warning)."""
+def outside_sintering(case: Case, heated: bool = False) -> list[str]:
+    """Temperatures and sintering parameters in another mode: the stages are refused unless
+    heated (stiffness bonds that expand: translators/thermal_expansion.py), the parameters
+    change nothing (a warning)."""
     for b in case.stages():
-        if b.values:
+        if b.values and not heated:
             raise NotSupportedYet(f"not supported yet: temperature stages in the {case.mode} "
                                   "mode (they act in the sintering mode; elsewhere they are "
                                   "the thermal mode's, guide 2.14)", case.path, b.line)
-    uses = [c.line for c in case.termination if c.name == "Temp"]
+    uses = [] if heated else [c.line for c in case.termination if c.name == "Temp"]
     uses += [case.block(k).line for k in ("writing coordinate files", "writing output files",
                                           "writing contact history files")
-             if case.schedule(k)[0] == "Temp"]
+             if case.schedule(k)[0] == "Temp" and not heated]
     if uses:
         raise NotSupportedYet(f"not supported yet: Temp in the {case.mode} mode (the "
                               "temperature is the sintering mode's; elsewhere the thermal "

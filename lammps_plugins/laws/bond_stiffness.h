@@ -37,6 +37,7 @@ namespace dp3d {
 struct StiffnessBondParams {
   double kn = 0.0, kt = 0.0, sig_n = 0.0, sig_t = 0.0, mu = 0.0;
   int rankine = 0;
+  double expansion = 0.0;    // pair_coeff ... expansion BETA: (beta_i + beta_j) / 2, 1/K
 };
 
 constexpr int STIFFNESS_BOND_VALUES = 6;
@@ -103,6 +104,16 @@ inline int bond_fracture(const StiffnessBondParams &p, double rstar, double n_te
   if (sigma_n >= p.sig_n) return BOND_BREAKS_IN_TENSION;
   if (sigma_t >= p.sig_t) return BOND_BREAKS_IN_SHEAR;
   return BOND_HOLDS;
+}
+
+// Thermal expansion of a bond (T_expansion with a temperature stage, dp3D 3.6, measured on a
+// free bonded pair heated from T_init: docs/contact_laws.md): its reference overlap falls
+// as delta_0(T) = delta_0 - d_0 beta (T - T_init), d_0 = R_i + R_j - delta_0 the centre
+// distance when it was made, beta the mean of the two materials' T_expansion; the spheres'
+// radii stay as they are. A broken bond keeps pushing from the same shifted delta_0.
+inline double thermal_reference(double delta0, double radsum, double beta, double d_temp)
+{
+  return delta0 - (radsum - delta0) * beta * d_temp;
 }
 
 // The normal force (repulsive > 0) of a contact of this model as the step finds it: a bond
