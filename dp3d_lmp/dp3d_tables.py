@@ -256,19 +256,23 @@ def fract_bonds_row(rec: dict[str, float], event: list[float], mats: list[int],
     j an object's number for a bond with it): the density and strains of the output that
     reports it (dp3D's: of the step of the break), the step, the pair, the mode (tension,
     shear: Rankine's are tension, as dp3D's), the bond radius 2 R* over the mean radius,
-    the strength it reached (MPa), the last _coord written, the materials; C14e_en and
-    C15-C18 written as zeros."""
-    step, i, j, mode = (int(v) for v in event[:4])
+    the strength it reached (MPa), the last _coord written, the materials; with
+    part_hydrostatic the particle that broke it (C15ijrm), its centre (C16-C18, micron) and
+    its strength, sig_N of its material (dp3D 3.6's, measured); C14e_en written as zero."""
+    step, i, j, mode, particle = (int(v) for v in event[:5])
     mi, mj = mats[i - 1], mats[j - 1]    # mats: the particles', then the objects'
     ri = radii[i - 1]
     rstar = ri * radii[j - 1] / (ri + radii[j - 1]) if j <= len(radii) else ri    # a plane
-    sig_n, sig_t = strengths.get(tuple(sorted((mi, mj))), (0.0, 0.0))
+    pair = (mats[particle - 1],) * 2 if particle else tuple(sorted((mi, mj)))
+    sig_n, sig_t = strengths.get(pair, (0.0, 0.0))
     values = {"C1rou": rec["density"], "C2epsx": rec["epsx"], "C3epsy": rec["epsy"],
               "C4epsz": rec["epsz"], "C5istep": step, "C6i": i, "C7j": j,
               "C8mode": "tension" if mode == 1 else "shear",
               "C9aoRpmean": 2.0 * rstar / mean_radius,
               "C10sigrbond(MPa)": (sig_n if mode == 1 else sig_t) * MPA,
-              "C11_coord": coord_name, "c12_mati": mi, "c13_matj": mj}
+              "C11_coord": coord_name, "c12_mati": mi, "c13_matj": mj, "C15ijrm": particle,
+              **({f"C{16 + k}{a}rm_micron": event[5 + k] * 1e6 for k, a in enumerate("xyz")}
+                 if particle else {})}
     return dp3d_row(FRACT_BONDS, values)
 
 

@@ -82,7 +82,9 @@ class PairDp3d : public Pair {
   }
   // a stiffness bond broken this step, between particles tag_i < tag_j, or a particle and
   // the object of dp3D's number tag_j (fix dp3d/object's); mode: dp3d::BondFracture
-  void record_bond_break(tagint tag_i, tagint tag_j, int mode);
+  // particle, centre: the particle whose stress broke it (part_hydrostatic) and where it is
+  void record_bond_break(tagint tag_i, tagint tag_j, int mode, tagint particle = 0,
+                         const double *centre = nullptr);
 
   // A particle against a rigid object of type jtype (guide 4.3): the same normal and
   // tangential laws as between particles, on the contact c of dp3d::object_contact (its

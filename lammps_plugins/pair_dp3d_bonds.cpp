@@ -205,8 +205,15 @@ template <int AFFINE, int STATS> void PairDp3d::eval_bonds(int eflag, int /*vfla
         if (out.fracture != dp3d::BOND_HOLDS) {
           // broken: it pushes only, its tangential spring starts again from zero
           flag = BROKEN;
-          if (newton_pair || j < nlocal || tag[i] < tag[j])    // each break once
-            record_bond_break(MIN(tag[i], tag[j]), MAX(tag[i], tag[j]), out.fracture);
+          if (newton_pair || j < nlocal || tag[i] < tag[j]) {    // each break once
+            // part_hydrostatic: the particle that broke it (the lower tag if both did)
+            int by = -1;
+            if (particle_strength_ivar >= 0)
+              by = particle_breaking[j] == 0.0 ||
+                  (particle_breaking[i] != 0.0 && tag[i] < tag[j]) ? i : j;
+            record_bond_break(MIN(tag[i], tag[j]), MAX(tag[i], tag[j]), out.fracture,
+                              by >= 0 ? tag[by] : 0, by >= 0 ? x[by] : nullptr);
+          }
           for (int k = 0; k < 3; k++) h[k] = out.ft[k] = 0.0;
           hist[twist_at] = 0.0;
           for (int k = 0; k < 3; k++) hist[bending_at + k] = 0.0;
@@ -285,10 +292,18 @@ template <int AFFINE, int STATS> void PairDp3d::eval_bonds(int eflag, int /*vfla
   }
 }
 
-void PairDp3d::record_bond_break(tagint tag_i, tagint tag_j, int mode)
+void PairDp3d::record_bond_break(tagint tag_i, tagint tag_j, int mode, tagint particle,
+                                  const double *centre)
 {
+  double at[3] = {0.0, 0.0, 0.0};
+  if (centre) {    // a ghost's image brought back into the box
+    imageint image = ((imageint) IMGMAX << IMG2BITS) | ((imageint) IMGMAX << IMGBITS) | IMGMAX;
+    for (int k = 0; k < 3; k++) at[k] = centre[k];
+    domain->remap(at, image);
+  }
   const double row[dp3d::columns::bond_break::COUNT] = {
-      (double) update->ntimestep, (double) tag_i, (double) tag_j, (double) mode};
+      (double) update->ntimestep, (double) tag_i, (double) tag_j, (double) mode,
+      (double) particle, at[0], at[1], at[2]};
   bond_break_rows.insert(bond_break_rows.end(), row, row + dp3d::columns::bond_break::COUNT);
 }
 

@@ -66,8 +66,9 @@ enum {
 // compute dp3d/bond_breaks, local array: the stiffness bonds broken since its last call
 // (tag i < tag j, or a particle and dp3D's number of an object), their mode (1 tension,
 // 2 shear)
+// (PARTICLE: the particle whose stress broke it, part_hydrostatic, else 0; X Y Z its centre)
 namespace bond_break {
-enum { STEP, I, J, MODE, COUNT };
+enum { STEP, I, J, MODE, PARTICLE, X, Y, Z, COUNT };
 }
 
 // fix dp3d/object, local array (NORMAL_X..Z: the unit normal from the particle towards

@@ -570,6 +570,19 @@ def test_part_hydrostatic_breaks_a_particle_bonds_at_its_stress(tmp_path, r2):
     assert steps[0] * per_step == pytest.approx(CHAINS.ring_break_strain(r2), abs=2 * per_step)
     assert CHAINS.ring_break_strain(r2) == pytest.approx(4.254e-3 if r2 == CHAINS.R
                                                           else 3.478e-3, rel=1e-3)
+    # fract_bonds names the particle that broke each bond (the lower if both did) and its
+    # centre (micron), as dp3D 3.6 on the same rings: 1 1 2 3 at -286.2, -286.2, -95.41,
+    # 95.41; 2 4 2 4 at -75.26, 225.8, -75.26, 225.8
+    rows = read_rows(folder / "output" / "fract_bonds")
+    expected = ({(1, 2): (1, -286.2), (1, 4): (1, -286.2), (2, 3): (2, -95.41),
+                 (3, 4): (3, 95.41)} if r2 == CHAINS.R else
+                {(1, 2): (2, -75.26), (1, 4): (4, 225.8), (2, 3): (2, -75.26),
+                 (3, 4): (4, 225.8)})
+    for r in rows:
+        particle, x = expected[(int(r["C6i"]), int(r["C7j"]))]
+        assert int(r["C15ijrm"]) == particle
+        assert r["C16xrm_micron"] == pytest.approx(x, rel=1e-3)
+        assert r["C10sigrbond(MPa)"] == pytest.approx(0.3)
 
 
 def test_only_bonds_silences_contacts_never_bonded(tmp_path):

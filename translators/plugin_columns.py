@@ -47,7 +47,8 @@ CONTACT_COLUMNS = ("i", "j", "delta", "a", "n", "h_x", "h_y", "h_z", "delta_max"
 # compute dp3d/bond_breaks, local array, one row per stiffness bond broken since its last
 # call: the step, tag i < tag j (j an object's dp3D number for a bond with it), the mode (1
 # tension, 2 shear)
-BOND_BREAK_COLUMNS = ("step", "i", "j", "mode")
+# particle: the one whose stress broke it (part_hydrostatic; else 0), x y z its centre (m)
+BOND_BREAK_COLUMNS = ("step", "i", "j", "mode", "particle", "x", "y", "z")
 # fix dp3d/object, local array, one row per contact with the object (normal_x..z: the unit
 # normal from the particle towards the object, as dp3D 3.6's _histc gives it; rstar: R*)
 OBJECT_CONTACT_COLUMNS = ("tag", "delta", "a", "n", "t", "status", "h_x", "h_y", "h_z",
