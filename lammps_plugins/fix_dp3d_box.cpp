@@ -123,6 +123,9 @@ FixDp3dBox::FixDp3dBox(LAMMPS *lmp, int narg, char **arg) :
       ke_every = (int) num(iarg + 3);
       ke_exponent = num(iarg + 4);
       ke_variable_name = arg[iarg + 5];
+      // kin_energy= starts at its lowest multiplier, as dp3D 3.6's does (measured: the
+      // release's crushing and Brazilian_test load at epsdot / ctrl_fact at their first step)
+      if (strcmp(kw, "kin_energy") == 0 && ctrl_fact > 0.0) rate_factor = 1.0 / ctrl_fact;
       if (ke_target <= 0.0) error->all(FLERR, "fix dp3d/box: {} target must be > 0", kw);
       if (ke_every < 1) error->all(FLERR, "fix dp3d/box: {} interval must be >= 1", kw);
       if (ke_exponent <= 0.0) error->all(FLERR, "fix dp3d/box: {} exponent must be > 0", kw);

@@ -107,10 +107,14 @@ def test_vmax_speed_unit_without_upscaling(tmp_path):
 def test_kin_energy_holds_the_normalised_kinetic_energy(tmp_path):
     """kin_energy=1e-7, ctrl_fact=100: once the die compaction is under way (above a
     density of 0.635), eq. (24) stays within 15 % of the target at every output row, with
-    a multiplier inside its bounds; the rates printed in tstress are the multiplied ones."""
+    a multiplier inside its bounds; the rates printed in tstress are the multiplied ones.
+    The multiplier starts at 1/ctrl_fact, as dp3D 3.6's (the release's crushing and
+    Brazilian_test load at epsdot/100 at their first steps, measured)."""
     target = 1.0e-7
     rows = run(closedie_case(tmp_path, f"kin_energy={target}\nctrl_fact=100.",
                              "density>=0.6400E+00"))
+    assert rows[0]["rate_factor"] == pytest.approx(0.01, rel=1e-12)
+    assert rows[0]["epsvdot"] == pytest.approx(RATE * 0.01, rel=1e-9)
     held = [r for r in rows if r["density"] >= 0.635]
     assert len(held) >= 4
     for r in held:
