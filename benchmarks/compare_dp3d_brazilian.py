@@ -20,7 +20,6 @@ from __future__ import annotations
 import argparse
 import shutil
 import sys
-import time
 from pathlib import Path
 
 import numpy as np
@@ -29,7 +28,7 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 
 from compare_dp3d import read_table, set_in_class  # noqa: E402
-from dp3d_bond_laws import run_code  # noqa: E402
+from compare_dp3d_buckling import print_totals, run_both  # noqa: E402
 
 
 def prepare(src: Path, folder: Path, strain: float) -> Path:
@@ -48,14 +47,11 @@ def main() -> int:
     ap.add_argument("--work", type=Path, default=Path("/tmp/compare_dp3d_brazilian"))
     args, options = ap.parse_known_args()    # the rest: dp3d-lmp's options
     shutil.rmtree(args.work, ignore_errors=True)
-    tables, status, walls = {}, {}, {}
-    for code, dp3d_dir in (("dp3D", args.dp3d_dir), ("dp3d-lmp", None)):
-        folder = prepare(args.examples / "Brazilian_test", args.work / code, args.strain)
-        start = time.perf_counter()
-        out = run_code(folder, dp3d_dir, *([] if dp3d_dir else options))
-        walls[code] = time.perf_counter() - start
-        tables[code], status[code] = read_table(out / "tstress"), read_table(out / "cstatus")
-    ref, ours = tables["dp3D"], tables["dp3d-lmp"]
+    outs, walls = run_both(lambda code: prepare(args.examples / "Brazilian_test",
+                                                args.work / code, args.strain),
+                           args.dp3d_dir, options)
+    status = {c: read_table(out / "cstatus") for c, out in outs.items()}
+    ref, ours = (read_table(outs[c] / "tstress") for c in ("dp3D", "dp3d-lmp"))
     order = np.argsort(-ours["epsz"])        # eps_z decreases: interpolate on -eps_z
     held = {c: (status[c]["epsz"], status[c]["bonded"]) for c in status}
     print("| eps_z | sigma_zz dp3D (MPa) | dp3d-lmp | ratio | epszdot dp3D | dp3d-lmp "
@@ -71,10 +67,7 @@ def main() -> int:
         print(f"| {e:.4e} | {ref['sigzz'][k]:.4e} | {at['sigzz']:.4e} | "
               f"{at['sigzz'] / ref['sigzz'][k]:.4f} | {ref['epszdot'][k]:.3e} | "
               f"{at['epszdot']:.3e} | {bonds['dp3D']} | {bonds['dp3d-lmp']} |")
-    print(f"\ndensity at the start: dp3D {ref['rou'][0]:.6f}, dp3d-lmp {ours['rou'][0]:.6f}")
-    print(f"steps: dp3D {ref['istep'][-1]:.0f}, dp3d-lmp {ours['istep'][-1]:.0f}; wall time: "
-          f"dp3D {walls['dp3D']:.1f} s, dp3d-lmp {walls['dp3d-lmp']:.1f} s "
-          f"({walls['dp3D'] / walls['dp3d-lmp']:.2f} times)")
+    print_totals(ref, ours, walls)
     return 0
 
 

@@ -50,13 +50,9 @@ def main() -> int:
     ap.add_argument("--work", type=Path, default=Path("/tmp/compare_dp3d_buckling"))
     args = ap.parse_args()
     shutil.rmtree(args.work, ignore_errors=True)
-    tables, walls = {}, {}
-    for code, dp3d_dir in (("dp3D", args.dp3d_dir), ("dp3d-lmp", None)):
-        folder = prepare(args.examples / "buckling", args.work / code, args.strain)
-        start = time.perf_counter()
-        tables[code] = read_table(run_code(folder, dp3d_dir) / "tstress")
-        walls[code] = time.perf_counter() - start
-    ref, ours = tables["dp3D"], tables["dp3d-lmp"]
+    outs, walls = run_both(lambda code: prepare(args.examples / "buckling", args.work / code,
+                                                args.strain), args.dp3d_dir)
+    ref, ours = (read_table(outs[c] / "tstress") for c in ("dp3D", "dp3d-lmp"))
     order = np.argsort(-ours["epsz"])        # eps_z decreases: interpolate on -eps_z
     print("| eps_z | sigma_zz dp3D (MPa) | dp3d-lmp | ratio | eps_x dp3D | dp3d-lmp "
           "| epszdot dp3D | dp3d-lmp | kin_n dp3D | dp3d-lmp |")
@@ -71,11 +67,28 @@ def main() -> int:
               f"{at['sigzz'] / ref['sigzz'][k]:.4f} | {ref['epsx'][k]:.3e} | {at['epsx']:.3e} | "
               f"{ref['epszdot'][k]:.3e} | {at['epszdot']:.3e} | {ref['kin_n'][k]:.2e} | "
               f"{at['kin_n']:.2e} |")
+    print_totals(ref, ours, walls)
+    return 0
+
+
+def run_both(prepare_for, dp3d_dir: Path, options: list[str] = ()) -> tuple[dict, dict]:
+    """Each code's output folder and wall time (s) on the case prepare_for(code) writes:
+    dp3D_seq of dp3d_dir, then dp3d-lmp on one core with options."""
+    outs, walls = {}, {}
+    for code, where in (("dp3D", dp3d_dir), ("dp3d-lmp", None)):
+        folder = prepare_for(code)
+        start = time.perf_counter()
+        outs[code] = run_code(folder, where, *([] if where else options))
+        walls[code] = time.perf_counter() - start
+    return outs, walls
+
+
+def print_totals(ref: dict, ours: dict, walls: dict) -> None:
+    """The starting densities, the step counts and the wall times of both tstress tables."""
     print(f"\ndensity at the start: dp3D {ref['rou'][0]:.6f}, dp3d-lmp {ours['rou'][0]:.6f}")
     print(f"steps: dp3D {ref['istep'][-1]:.0f}, dp3d-lmp {ours['istep'][-1]:.0f}; wall time: "
           f"dp3D {walls['dp3D']:.1f} s, dp3d-lmp {walls['dp3d-lmp']:.1f} s "
           f"({walls['dp3D'] / walls['dp3d-lmp']:.2f} times)")
-    return 0
 
 
 if __name__ == "__main__":

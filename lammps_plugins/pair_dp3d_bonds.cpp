@@ -226,7 +226,7 @@ template <int AFFINE, int STATS> void PairDp3d::eval_bonds(int eflag, int /*vfla
           dp3d::bond_moment(p, c.rstar, hist[twist_at], &hist[bending_at], c.n, true,
                             out.moment);
         }
-      } else if (u_n > 0.0 && (flag == BROKEN || !only_bonds)) {
+      } else if (dp3d::unbonded_pushes(u_n, flag == BROKEN, only_bonds)) {
         // a broken bond, or a contact never bonded: the spring pushes, T up to mu N
         out.a = 2.0 * c.rstar;
         out.fn = dp3d::bond_normal_force(p, c.rstar, u_n);
@@ -330,7 +330,7 @@ void PairDp3d::bond_contact_values(const dp3d::Contact &c, const PairModel &m,
     fn = dp3d::bond_normal_force(p, c.rstar, u_n);
     t = kt * dp3d::len3(h);
     a = 2.0 * c.rstar;
-  } else if (u_n > 0.0 && (flag == BROKEN || !only_bonds)) {
+  } else if (dp3d::unbonded_pushes(u_n, flag == BROKEN, only_bonds)) {
     fn = dp3d::bond_normal_force(p, c.rstar, u_n);
     t = dp3d::mindlin_magnitude(kt, dp3d::len3(h), p.mu * fn);
     a = 2.0 * c.rstar;
@@ -390,7 +390,7 @@ double PairDp3d::stiffness_object_contact(int i, const PairModel &m, const dp3d:
       dp3d::accumulate_rotation(twist, bending, c.n, dtheta);
       dp3d::bond_moment(p, c.rstar, twist, bending, c.n, true, moment);
     }
-  } else if (u_n > 0.0 && (flag == BROKEN || !only_bonds)) {
+  } else if (dp3d::unbonded_pushes(u_n, flag == BROKEN, only_bonds)) {
     fn = dp3d::bond_normal_force(p, c.rstar, u_n);
     motion.slides = dp3d::mindlin_force(h, c.n, vtr, kt, std::numeric_limits<double>::max(),
                                         dt_history, p.mu * fn, ft, whole_slip);

@@ -37,6 +37,13 @@ def uses_bonds(case: Case) -> bool:
     return "bonds" in case.flags(BONDS_CLASS)
 
 
+def heated_bonds(case: Case) -> bool:
+    """Stiffness bonds under temperature stages outside the sintering mode (their
+    T_expansion, translators/thermal_expansion.py; tstress C29 and the _coord Temp column
+    carry the temperature)."""
+    return case.mode != "sintering" and uses_bonds(case) and has_stages(case)
+
+
 def check_bonds(case: Case, coord: CoordFile) -> list[str]:
     """What this version runs with 'bonds': the stiffness model (K_N, K_T), eq. (30) or
     Rankine's eq. (42), from the coordinate file's bonds (between particles, and with

@@ -25,6 +25,7 @@ from .bonds import (
     bonded_material_pairs,
     check_bonds,
     equivalent_materials,
+    heated_bonds,
     object_bond_texts,
     stiffness_laws,
     uses_bonds,
@@ -169,7 +170,7 @@ from .strength import EQ6_DEFAULTS, harthong_sigma_star, sigma_star
 from .stress_ref import check_stress_ref, controller, object_stress_control
 from .support import check_supported
 from .termination import opposed_stress_targets, termination_warnings
-from .thermal_expansion import check_heated, expansion_given, has_stages
+from .thermal_expansion import check_heated, expansion_given
 from .units import (
     LENGTH_SCALES,
     RADIUS_WARN_RANGE_M,
@@ -405,7 +406,7 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
         notes += [note] if note else []
     else:
         check_heated(case, coord, bonded)
-        notes += outside_sintering(case, heated=bonded and has_stages(case))
+        notes += outside_sintering(case, heated=heated_bonds(case))
     upscale = case.material_value("numerical parameters", "upscale", 1)
     fixed_dt = case.value("numerical parameters", "fixed_dt")
     time_step = plastic_options.get("time_step", "dp3d")
@@ -612,7 +613,7 @@ def translate(case: Case, coord: CoordFile, case_dir: str | Path,
         "length_scale_to_m": scale,
         "mode": case.mode,
         # the stages' temperature, outside the sintering mode (tstress C29, _coord Temp)
-        "temperature": bool(uses_bonds(case) and has_stages(case) and not sintering),
+        "temperature": heated_bonds(case),
         "periodic": list(case.periodic),         # the views' cell (a _coord does not say)
         "mass_scale": numerics.mass_scale,
         "timestep": numerics.timestep,
@@ -998,8 +999,8 @@ def _case_lmp(case: Case, coord: CoordFile, box: list[float], radii: list[float]
         "# box, which 'fix deform remap x' leaves out of the particle velocities",
         "# (docs/references.md section 4)",
     ]
-    heated = not sintering and uses_bonds(case) and has_stages(case)
-    expansion = heated and any(law.expansion for p in laws.pairs.values() for law in p.others)
+    heated = heated_bonds(case)
+    expansion = heated and expansion_given(case)
     if sintering or heated:
         out += ["# the " + ("sintering laws'" if sintering else "bonds' (T_expansion)")
                 + " temperature (K): the stages of '# temperatures (deg C) "

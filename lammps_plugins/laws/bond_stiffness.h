@@ -116,15 +116,22 @@ inline double thermal_reference(double delta0, double radsum, double beta, doubl
   return delta0 - (radsum - delta0) * beta * d_temp;
 }
 
+// Whether a contact that is not a bond pushes: a broken bond from delta_0 (u_n = delta -
+// delta_0), a contact never bonded from zero overlap (u_n = delta), and with only_bonds not
+// at all (dp3D 3.6, measured)
+inline bool unbonded_pushes(double u_n, bool broken, bool only_bonds)
+{
+  return u_n > 0.0 && (broken || !only_bonds);
+}
+
 // The normal force (repulsive > 0) of a contact of this model as the step finds it: a bond
-// pulls and pushes from delta_0, a broken bond pushes from delta_0, a contact never bonded
-// pushes from zero overlap, and with only_bonds not at all (dp3D 3.6, measured)
+// pulls and pushes from delta_0, the others as unbonded_pushes says
 inline double stiffness_normal_force(const StiffnessBondParams &p, double rstar, double delta,
                                      bool bonded, bool broken, double delta0, bool only_bonds)
 {
   if (bonded) return bond_normal_force(p, rstar, delta - delta0);
-  const double u_n = broken ? delta - delta0 : only_bonds ? 0.0 : delta;
-  return u_n > 0.0 ? bond_normal_force(p, rstar, u_n) : 0.0;
+  const double u_n = broken ? delta - delta0 : delta;
+  return unbonded_pushes(u_n, broken, only_bonds) ? bond_normal_force(p, rstar, u_n) : 0.0;
 }
 
 // part_hydrostatic, a particle-level criterion (dp3D 3.6's "particle strength bond model",
